@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.22)
+project(topo_trigger LANGUAGES CXX VERSION 0.1.0)
+
+# Topo-trigger veto firmware: tables, golden reference, synthesizable kernel, generated RTL,
+# Verilator co-simulation. See README.md.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Where the tools find the project's tables unless told otherwise (--tables).
+set(TOPO_TABLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tables")
+
+# Warnings for the project's own targets (never for generated Verilator code).
+function(topo_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror)
+endfunction()
+
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(GTest REQUIRED)
+include(GoogleTest)
+enable_testing()
+
+add_subdirectory(sim)
+add_subdirectory(sim/ref)
+add_subdirectory(tests/ref)
+add_subdirectory(hls)
+add_subdirectory(rtl)
+add_subdirectory(tb)
+add_subdirectory(tests)

@@ -1,0 +1,1 @@
+# hls: filled in by the kernel / co-simulation work

@@ -1,0 +1,233 @@
+// Netlist construction with constant folding and sharing of identical nodes, so that the
+// recorded kernel is as small as its logic and the Verilog stays readable.
+#include "topo_hls/netlist.hpp"
+
+#include <stdexcept>
+
+namespace topo::hls {
+
+namespace {
+Netlist* g_recording = nullptr;
+}  // namespace
+
+Netlist& current_netlist() {
+  if (!g_recording) throw std::logic_error("sym<W> used outside a Recording");
+  return *g_recording;
+}
+
+Recording::Recording(Netlist& netlist) : previous_(g_recording) { g_recording = &netlist; }
+Recording::~Recording() { g_recording = previous_; }
+
+std::uint64_t width_mask(int width) {
+  return width >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << width) - 1;
+}
+
+int Netlist::intern(const Node& n) {
+  // Inputs and registers are distinct even when their shape is alike; their index tells apart.
+  const auto key = std::make_tuple(static_cast<int>(n.op), n.width, n.a, n.b, n.c, n.value,
+                                   n.lo, n.index);
+  const auto found = unique_.find(key);
+  if (found != unique_.end()) return found->second;
+  nodes_.push_back(n);
+  const int id = static_cast<int>(nodes_.size()) - 1;
+  unique_.emplace(key, id);
+  return id;
+}
+
+int Netlist::input(const std::string& name, int width, const std::string& comment) {
+  Node n{Op::input, width};
+  n.index = static_cast<int>(inputs_.size());
+  const int id = intern(n);
+  inputs_.push_back({name, width, comment, id});
+  return id;
+}
+
+int Netlist::reg(const std::string& name, int width, const std::string& comment) {
+  Node n{Op::reg_q, width};
+  n.index = static_cast<int>(regs_.size());
+  const int id = intern(n);
+  regs_.push_back({name, width, comment, id, -1});
+  return id;
+}
+
+void Netlist::set_next(int reg_index, int d_node) {
+  RegInfo& r = regs_.at(reg_index);
+  if (nodes_.at(d_node).width != r.width)
+    throw std::logic_error("register " + r.name + ": next state of the wrong width");
+  r.d_node = d_node;
+}
+
+void Netlist::output(const std::string& name, int node, const std::string& comment) {
+  outputs_.push_back({name, nodes_.at(node).width, comment, node});
+}
+
+int Netlist::constant(int width, std::uint64_t value) {
+  Node n{Op::constant, width};
+  n.value = value & width_mask(width);
+  return intern(n);
+}
+
+int Netlist::unary(Op op, int width, int a) {
+  const Node& x = nodes_.at(a);
+  if (op == Op::not_) {
+    if (x.op == Op::constant) return constant(width, ~x.value);
+    if (x.op == Op::not_) return x.a;
+  }
+  if (op == Op::any) {
+    if (x.op == Op::constant) return constant(1, x.value != 0);
+    if (x.width == 1) return a;
+  }
+  Node n{op, width};
+  n.a = a;
+  return intern(n);
+}
+
+int Netlist::fold_binary(Op op, int width, int a, int b) {
+  const std::uint64_t m = width_mask(nodes_[a].width);
+  const bool ca = is_const(a), cb = is_const(b);
+  if (ca && cb) {
+    const std::uint64_t x = cval(a), y = cval(b);
+    switch (op) {
+      case Op::and_: return constant(width, x & y);
+      case Op::or_: return constant(width, x | y);
+      case Op::xor_: return constant(width, x ^ y);
+      case Op::add: return constant(width, x + y);
+      case Op::sub: return constant(width, x - y);
+      case Op::eq: return constant(1, x == y);
+      case Op::ne: return constant(1, x != y);
+      case Op::lt: return constant(1, x < y);
+      default: break;
+    }
+  }
+  switch (op) {
+    case Op::and_:
+      if ((ca && cval(a) == 0) || (cb && cval(b) == 0)) return constant(width, 0);
+      if (ca && cval(a) == m) return b;
+      if (cb && cval(b) == m) return a;
+      if (a == b) return a;
+      break;
+    case Op::or_:
+      if ((ca && cval(a) == m) || (cb && cval(b) == m)) return constant(width, m);
+      if (ca && cval(a) == 0) return b;
+      if (cb && cval(b) == 0) return a;
+      if (a == b) return a;
+      break;
+    case Op::xor_:
+      if (ca && cval(a) == 0) return b;
+      if (cb && cval(b) == 0) return a;
+      break;
+    case Op::add:
+    case Op::sub:
+      if (cb && cval(b) == 0) return a;
+      break;
+    case Op::lt:
+      if (cb && cval(b) == 0) return constant(1, 0);  // nothing is below zero
+      if (a == b) return constant(1, 0);
+      break;
+    case Op::eq:
+      if (a == b) return constant(1, 1);
+      break;
+    case Op::ne:
+      if (a == b) return constant(1, 0);
+      break;
+    default:
+      break;
+  }
+  return -1;
+}
+
+int Netlist::binary(Op op, int width, int a, int b) {
+  if (nodes_.at(a).width != nodes_.at(b).width)
+    throw std::logic_error("binary operation on operands of different widths");
+  // Commutative operations get a canonical operand order so that a&b and b&a are one node.
+  const bool commutative = op == Op::and_ || op == Op::or_ || op == Op::xor_ || op == Op::add ||
+                           op == Op::eq || op == Op::ne;
+  if (commutative && a > b) std::swap(a, b);
+  const int folded = fold_binary(op, width, a, b);
+  if (folded >= 0) return folded;
+  Node n{op, width};
+  n.a = a;
+  n.b = b;
+  return intern(n);
+}
+
+int Netlist::mux(int sel, int a, int b) {
+  if (nodes_.at(sel).width != 1) throw std::logic_error("mux select wider than one bit");
+  if (nodes_.at(a).width != nodes_.at(b).width)
+    throw std::logic_error("mux of operands of different widths");
+  if (is_const(sel)) return cval(sel) ? a : b;
+  if (a == b) return a;
+  const int width = nodes_[a].width;
+  // A one-bit mux between constants is the select itself or its inverse.
+  if (width == 1 && is_const(a) && is_const(b)) return cval(a) ? sel : unary(Op::not_, 1, sel);
+  Node n{Op::mux, width};
+  n.a = sel;
+  n.b = a;
+  n.c = b;
+  return intern(n);
+}
+
+int Netlist::slice(int width, int a, int lo) {
+  const Node& x = nodes_.at(a);
+  if (lo < 0 || lo + width > x.width) throw std::logic_error("slice out of range");
+  if (lo == 0 && width == x.width) return a;
+  if (x.op == Op::constant) return constant(width, x.value >> lo);
+  if (x.op == Op::slice) return slice(width, x.a, x.lo + lo);
+  if (x.op == Op::concat) {
+    const int low_width = nodes_[x.b].width;
+    if (lo + width <= low_width) return slice(width, x.b, lo);
+    if (lo >= low_width) return slice(width, x.a, lo - low_width);
+  }
+  Node n{Op::slice, width};
+  n.a = a;
+  n.lo = lo;
+  return intern(n);
+}
+
+int Netlist::concat(int hi, int lo) {
+  const int lo_width = nodes_.at(lo).width;
+  const int width = nodes_.at(hi).width + lo_width;
+  if (width > 64) throw std::logic_error("concatenation wider than 64 bits");
+  if (is_const(hi) && is_const(lo)) return constant(width, (cval(hi) << lo_width) | cval(lo));
+  Node n{Op::concat, width};
+  n.a = hi;
+  n.b = lo;
+  return intern(n);
+}
+
+int Netlist::add_rom(RomInfo rom) {
+  for (std::size_t i = 0; i < roms_.size(); ++i)
+    if (roms_[i].name == rom.name) return static_cast<int>(i);
+  roms_.push_back(std::move(rom));
+  return static_cast<int>(roms_.size()) - 1;
+}
+
+int Netlist::rom_read(int rom_index, int addr) {
+  const RomInfo& rom = roms_.at(rom_index);
+  if (nodes_.at(addr).width != rom.addr_bits)
+    throw std::logic_error("ROM " + rom.name + " read with an address of the wrong width");
+  if (is_const(addr)) return constant(rom.data_bits, rom.words.at(cval(addr)));
+  Node n{Op::rom_read, rom.data_bits};
+  n.a = addr;
+  n.index = rom_index;
+  return intern(n);
+}
+
+void Netlist::label(int node, const std::string& name) {
+  Node& n = nodes_.at(node);
+  // Ports, registers and constants keep their own names; a node named twice keeps the first.
+  if (n.op == Op::input || n.op == Op::reg_q || n.op == Op::constant) return;
+  if (n.label.empty()) n.label = name;
+}
+
+void Netlist::check() const {
+  for (const RegInfo& r : regs_)
+    if (r.d_node < 0) throw std::logic_error("register " + r.name + " has no next state");
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const Node& n = nodes_[i];
+    for (int operand : {n.a, n.b, n.c})
+      if (operand >= static_cast<int>(i)) throw std::logic_error("netlist is not in order");
+  }
+}
+
+}  // namespace topo::hls

@@ -1,0 +1,236 @@
+// Verilog writer. Every register of the kernel becomes a <name>_q / <name>_d pair, every
+// labelled node a wire of that name, nodes used more than once a wire t<id>; the rest is
+// written inline. The ROM is a Verilog array with one commented line per word.
+#include "verilog.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace topo::hls {
+
+namespace {
+
+std::string range(int width) {
+  return width == 1 ? std::string() : "[" + std::to_string(width - 1) + ":0] ";
+}
+
+std::string literal(int width, std::uint64_t value) {
+  std::ostringstream s;
+  if (width <= 4)
+    s << width << "'d" << value;
+  else
+    s << width << "'h" << std::hex << value;
+  return s.str();
+}
+
+std::string pad(const std::string& text, std::size_t width) {
+  return text.size() >= width ? text + " " : text + std::string(width - text.size(), ' ');
+}
+
+class Writer {
+ public:
+  Writer(const Netlist& net, const VerilogModule& module) : net_(net), module_(module) {
+    mark_reachable();
+    count_uses();
+    assign_names();
+  }
+
+  std::string write() {
+    header();
+    ports();
+    roms();
+    registers();
+    logic();
+    sequential();
+    outputs();
+    out_ << "\nendmodule\n";
+    return out_.str();
+  }
+
+ private:
+  const Node& node(int id) const { return net_.nodes()[id]; }
+
+  void mark_reachable() {
+    reachable_.assign(net_.nodes().size(), false);
+    std::vector<int> todo;
+    for (const RegInfo& r : net_.regs()) todo.push_back(r.d_node);
+    for (const PortInfo& p : net_.outputs()) todo.push_back(p.node);
+    while (!todo.empty()) {
+      const int id = todo.back();
+      todo.pop_back();
+      if (id < 0 || reachable_[id]) continue;
+      reachable_[id] = true;
+      for (int operand : {node(id).a, node(id).b, node(id).c}) todo.push_back(operand);
+    }
+  }
+
+  void count_uses() {
+    uses_.assign(net_.nodes().size(), 0);
+    sliced_.assign(net_.nodes().size(), false);
+    for (std::size_t i = 0; i < net_.nodes().size(); ++i) {
+      if (!reachable_[i]) continue;
+      const Node& n = node(static_cast<int>(i));
+      for (int operand : {n.a, n.b, n.c})
+        if (operand >= 0) ++uses_[operand];
+      if (n.op == Op::slice) sliced_[n.a] = true;
+    }
+    for (const RegInfo& r : net_.regs()) ++uses_[r.d_node];
+    for (const PortInfo& p : net_.outputs()) ++uses_[p.node];
+  }
+
+  static bool is_leaf(Op op) { return op == Op::input || op == Op::reg_q || op == Op::constant; }
+
+  void assign_names() {
+    std::set<std::string> taken;
+    for (const PortInfo& p : net_.inputs()) taken.insert(p.name + "_i");
+    for (const PortInfo& p : net_.outputs()) taken.insert(p.name + "_o");
+    for (const RegInfo& r : net_.regs()) {
+      taken.insert(r.name + "_q");
+      taken.insert(r.name + "_d");
+    }
+    names_.assign(net_.nodes().size(), std::string());
+    for (std::size_t i = 0; i < net_.nodes().size(); ++i) {
+      const Node& n = node(static_cast<int>(i));
+      if (n.op == Op::input) names_[i] = net_.inputs()[n.index].name + "_i";
+      if (n.op == Op::reg_q) names_[i] = net_.regs()[n.index].name + "_q";
+      if (!reachable_[i] || is_leaf(n.op)) continue;
+      const bool wire = !n.label.empty() || uses_[i] > 1 || sliced_[i];
+      if (!wire) continue;
+      std::string name = n.label.empty() ? "t" + std::to_string(i) : n.label;
+      if (taken.count(name)) name += "_" + std::to_string(i);
+      taken.insert(name);
+      names_[i] = name;
+    }
+  }
+
+  // The expression for a node: its name, a literal, or the operation written out.
+  std::string ref(int id) const {
+    const Node& n = node(id);
+    if (n.op == Op::constant) return literal(n.width, n.value);
+    if (!names_[id].empty()) return names_[id];
+    return expression(id);
+  }
+
+  std::string expression(int id) const {
+    const Node& n = node(id);
+    auto bin = [&](const char* op) { return "(" + ref(n.a) + " " + op + " " + ref(n.b) + ")"; };
+    switch (n.op) {
+      case Op::not_: return "~" + ref(n.a);
+      case Op::and_: return bin("&");
+      case Op::or_: return bin("|");
+      case Op::xor_: return bin("^");
+      case Op::add: return bin("+");
+      case Op::sub: return bin("-");
+      case Op::eq: return bin("==");
+      case Op::ne: return bin("!=");
+      case Op::lt: return bin("<");
+      case Op::mux: return "(" + ref(n.a) + " ? " + ref(n.b) + " : " + ref(n.c) + ")";
+      case Op::slice:
+        if (n.width == 1) return ref(n.a) + "[" + std::to_string(n.lo) + "]";
+        return ref(n.a) + "[" + std::to_string(n.lo + n.width - 1) + ":" + std::to_string(n.lo) +
+               "]";
+      case Op::concat: return "{" + ref(n.a) + ", " + ref(n.b) + "}";
+      case Op::any: return "(|" + ref(n.a) + ")";
+      case Op::rom_read: return net_.roms()[n.index].name + "[" + ref(n.a) + "]";
+      default: throw std::logic_error("leaf node written as an expression");
+    }
+  }
+
+  void header() {
+    for (const std::string& line : module_.header_lines) out_ << "// " << line << "\n";
+    out_ << "\nmodule " << module_.name << " (\n";
+  }
+
+  void port_line(const std::string& dir, int width, const std::string& name,
+                 const std::string& comment, bool last) {
+    out_ << "  " << pad(dir + " wire " + range(width), 20) << pad(name + (last ? "" : ","), 22)
+         << "// " << comment << "\n";
+  }
+
+  void ports() {
+    port_line("input ", 1, "clk_i", module_.clock_comment, false);
+    port_line("input ", 1, "rst_i", "synchronous reset, active high: clears every register",
+              false);
+    for (const PortInfo& p : net_.inputs()) port_line("input ", p.width, p.name + "_i", p.comment, false);
+    for (std::size_t i = 0; i < net_.outputs().size(); ++i) {
+      const PortInfo& p = net_.outputs()[i];
+      port_line("output", p.width, p.name + "_o", p.comment, i + 1 == net_.outputs().size());
+    }
+    out_ << ");\n";
+  }
+
+  void roms() {
+    for (const RomInfo& rom : net_.roms()) {
+      const int depth = 1 << rom.addr_bits;
+      out_ << "\n  // ROM: " << rom.comment << "\n";
+      out_ << "  reg " << range(rom.data_bits) << rom.name << " [0:" << depth - 1 << "];\n";
+      out_ << "  integer " << rom.name << "_addr;\n";
+      out_ << "  initial begin\n";
+      out_ << "    for (" << rom.name << "_addr = 0; " << rom.name << "_addr < " << depth << "; "
+           << rom.name << "_addr = " << rom.name << "_addr + 1)\n";
+      out_ << "      " << rom.name << "[" << rom.name << "_addr] = " << literal(rom.data_bits, 0)
+           << ";\n";
+      for (int a = 0; a < depth; ++a) {
+        if (rom.word_labels[a].empty() && rom.words[a] == 0) continue;
+        std::ostringstream bitsline;
+        for (int b = rom.data_bits - 1; b >= 0; --b) bitsline << ((rom.words[a] >> b) & 1);
+        out_ << "    " << rom.name << "[" << literal(rom.addr_bits, a) << "] = " << rom.data_bits
+             << "'b" << bitsline.str() << ";  // " << rom.word_labels[a] << "\n";
+      }
+      out_ << "  end\n";
+    }
+  }
+
+  void registers() {
+    out_ << "\n  // Registers: <name>_q is the register, <name>_d its next state.\n";
+    for (const RegInfo& r : net_.regs()) {
+      out_ << "  " << pad("reg  " + range(r.width), 13) << pad(r.name + "_q;", 22) << "// "
+           << r.comment << "\n";
+      out_ << "  " << pad("wire " + range(r.width), 13) << r.name << "_d;\n";
+    }
+  }
+
+  void logic() {
+    out_ << "\n  // Combinational logic, in the order the kernel computes it.\n";
+    for (std::size_t i = 0; i < net_.nodes().size(); ++i) {
+      const int id = static_cast<int>(i);
+      if (names_[i].empty() || is_leaf(node(id).op)) continue;
+      out_ << "  wire " << range(node(id).width) << names_[i] << " = " << expression(id) << ";\n";
+    }
+    out_ << "\n  // Next state of every register.\n";
+    for (const RegInfo& r : net_.regs()) out_ << "  assign " << r.name << "_d = " << ref(r.d_node) << ";\n";
+  }
+
+  void sequential() {
+    out_ << "\n  always @(posedge clk_i) begin\n    if (rst_i) begin\n";
+    for (const RegInfo& r : net_.regs())
+      out_ << "      " << r.name << "_q <= " << literal(r.width, 0) << ";\n";
+    out_ << "    end else begin\n";
+    for (const RegInfo& r : net_.regs()) out_ << "      " << r.name << "_q <= " << r.name << "_d;\n";
+    out_ << "    end\n  end\n";
+  }
+
+  void outputs() {
+    out_ << "\n";
+    for (const PortInfo& p : net_.outputs()) out_ << "  assign " << p.name << "_o = " << ref(p.node) << ";\n";
+  }
+
+  const Netlist& net_;
+  const VerilogModule& module_;
+  std::vector<bool> reachable_;
+  std::vector<int> uses_;
+  std::vector<bool> sliced_;
+  std::vector<std::string> names_;
+  std::ostringstream out_;
+};
+
+}  // namespace
+
+std::string write_verilog(const Netlist& net, const VerilogModule& module) {
+  return Writer(net, module).write();
+}
+
+}  // namespace topo::hls

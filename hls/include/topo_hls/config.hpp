@@ -1,0 +1,100 @@
+// The board's timing contract: every figure is defined here once, in picoseconds, and every
+// cycle count is derived from it and the clock frequency. The kernel (hls/), the golden cycle
+// reference (sim/) and the testbench (tb/) all take their numbers from this file.
+#pragma once
+
+#include <cstdint>
+
+namespace topo {
+
+// Figures of the MAGIC trigger chain that the veto board must respect (paper, Section 2.1 and
+// 3.3) and the board's own choices. Integers in picoseconds: the kernel uses no floating point.
+struct TimingContract {
+  static constexpr std::int64_t capture_window_ps = 10'000;   // macrocell pattern OR window
+  static constexpr std::int64_t busy_ps = 100'000;            // per-telescope dead time
+  static constexpr std::int64_t coincidence_ps = 90'000;      // |t(M1) - t(M2)|, half of 180 ns
+  static constexpr std::int64_t veto_hold_ps = 100'000;       // veto line held after a decision
+  static constexpr int max_input_delay_cycles = 15;           // slow-control input delay range
+  static constexpr int az_bits = 16;                          // Az as a fraction of a turn
+};
+
+// Rounds a duration to whole clock cycles (nearest; ties up).
+constexpr int cycles_of(std::int64_t duration_ps, std::int64_t period_ps) {
+  return static_cast<int>((2 * duration_ps + period_ps) / (2 * period_ps));
+}
+
+// Bits needed to hold the values 0..max_value.
+constexpr int bits_for(std::int64_t max_value) {
+  int bits = 1;
+  while ((std::int64_t{1} << bits) <= max_value) ++bits;
+  return bits;
+}
+
+// The board at one clock frequency: the configuration struct handed to the kernel as a template
+// parameter (static constexpr members only).
+template <int ClockMHz, class Contract = TimingContract>
+struct BoardConfig {
+  static constexpr int clock_mhz = ClockMHz;
+  static constexpr std::int64_t period_ps = 1'000'000 / ClockMHz;
+
+  static constexpr int window_cycles = cycles_of(Contract::capture_window_ps, period_ps);
+  static constexpr int busy_cycles = cycles_of(Contract::busy_ps, period_ps);
+  static constexpr int coincidence_cycles = cycles_of(Contract::coincidence_ps, period_ps);
+  static constexpr int veto_hold_cycles = cycles_of(Contract::veto_hold_ps, period_ps);
+  static constexpr int max_delay_cycles = Contract::max_input_delay_cycles;
+  static constexpr int az_bits = Contract::az_bits;
+
+  static constexpr int sync_stages = 2;  // two-flop synchronizer on every asynchronous line
+  // A pending (captured, unpaired) capture is of use until its age since the L1 edge exceeds
+  // this: a partner with its edge coincidence_cycles later completes window_cycles - 1 later.
+  static constexpr int pending_max_age = coincidence_cycles + window_cycles - 1;
+  // Steps from the later L1 edge (in the synchronized, delayed stream) to decision_valid:
+  // the window, the pairing register and the decision register.
+  static constexpr int decision_latency_cycles = window_cycles;
+
+  static constexpr int busy_bits = bits_for(busy_cycles - 1);
+  static constexpr int window_bits = bits_for(window_cycles - 1);
+  static constexpr int age_bits = bits_for(pending_max_age + 1);
+  static constexpr int hold_bits = bits_for(veto_hold_cycles);
+  static constexpr int delay_bits = bits_for(max_delay_cycles);
+
+  static_assert(1'000'000 % ClockMHz == 0, "clock period must be a whole number of ps");
+  static_assert(window_cycles >= 1, "the capture window must last at least one cycle");
+  // One pending capture per telescope is enough only if a telescope's next capture cannot start
+  // while its previous one may still pair: busy must cover the coincidence and the window.
+  static_assert(busy_cycles >= coincidence_cycles + window_cycles,
+                "busy time must cover coincidence + window (single pending slot per telescope)");
+  static_assert(veto_hold_cycles >= 1, "veto must be held at least one cycle");
+};
+
+using Board100 = BoardConfig<100>;
+using Board200 = BoardConfig<200>;  // the default board clock
+using Board400 = BoardConfig<400>;
+
+// Run-time copy of a configuration's cycle counts, for code that is not templated on it
+// (the golden reference, the testbench).
+struct CycleTiming {
+  int clock_mhz;
+  std::int64_t period_ps;
+  int window_cycles;
+  int busy_cycles;
+  int coincidence_cycles;
+  int veto_hold_cycles;
+  int max_delay_cycles;
+  int decision_latency_cycles;
+
+  template <class Cfg>
+  static constexpr CycleTiming of() {
+    return {Cfg::clock_mhz,          Cfg::period_ps,          Cfg::window_cycles,
+            Cfg::busy_cycles,        Cfg::coincidence_cycles, Cfg::veto_hold_cycles,
+            Cfg::max_delay_cycles,   Cfg::decision_latency_cycles};
+  }
+};
+
+// The clocks the project builds and verifies the firmware for.
+inline constexpr int supported_clocks_mhz[] = {100, 200, 400};
+
+// Mode input encoding (2 bits). Codes not listed are reserved and treated as bypass.
+enum class ModeCode : unsigned { az_tables = 0, ring = 1, bypass = 2, reserved = 3 };
+
+}  // namespace topo

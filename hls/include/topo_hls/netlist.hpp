@@ -1,0 +1,124 @@
+// The netlist that a symbolic run of the kernel records: every operation, register and ROM read
+// of one step() becomes a node. The Verilog writer (hls/gen/verilog.cpp) prints it.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace topo::hls {
+
+enum class Op {
+  input,    // module input port
+  reg_q,    // register output (the value before the clock edge)
+  constant, // literal
+  not_,
+  and_,
+  or_,
+  xor_,
+  add,
+  sub,
+  eq,
+  ne,
+  lt,       // unsigned a < b
+  mux,      // a ? b : c
+  slice,    // a[lo + width - 1 : lo]
+  concat,   // {a, b}
+  any,      // |a
+  rom_read, // rom[a]
+};
+
+struct Node {
+  Op op;
+  int width;
+  int a = -1, b = -1, c = -1;  // operand node ids
+  std::uint64_t value = 0;     // constant value
+  int lo = 0;                  // slice offset
+  int index = -1;              // port, register or ROM index, by op
+  std::string label;           // name given by the kernel (name()), may be empty
+};
+
+struct PortInfo {
+  std::string name;     // without _i / _o suffix
+  int width;
+  std::string comment;
+  int node;             // input: its node; output: the node that drives it
+};
+
+struct RegInfo {
+  std::string name;     // without _q / _d suffix
+  int width;
+  std::string comment;
+  int q_node;
+  int d_node = -1;
+};
+
+struct RomInfo {
+  std::string name;
+  std::string comment;
+  int addr_bits;
+  int data_bits;
+  std::vector<std::uint64_t> words;
+  std::vector<std::string> word_labels;
+};
+
+class Netlist {
+ public:
+  // Node constructors; each folds constants and reuses an identical existing node.
+  int input(const std::string& name, int width, const std::string& comment);
+  int reg(const std::string& name, int width, const std::string& comment);
+  void set_next(int reg_index, int d_node);
+  void output(const std::string& name, int node, const std::string& comment);
+  int constant(int width, std::uint64_t value);
+  int unary(Op op, int width, int a);
+  int binary(Op op, int width, int a, int b);
+  int mux(int sel, int a, int b);
+  int slice(int width, int a, int lo);
+  int concat(int hi, int lo);
+  int rom_read(int rom_index, int addr);
+  int add_rom(RomInfo rom);  // returns its index; the same name twice returns the first
+  void label(int node, const std::string& name);
+
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<PortInfo>& inputs() const { return inputs_; }
+  const std::vector<PortInfo>& outputs() const { return outputs_; }
+  const std::vector<RegInfo>& regs() const { return regs_; }
+  const std::vector<RomInfo>& roms() const { return roms_; }
+
+  // Checks that every register has a next state and every node is well formed; throws
+  // std::logic_error naming the first problem.
+  void check() const;
+
+ private:
+  int intern(const Node& node);
+  bool is_const(int id) const { return nodes_[id].op == Op::constant; }
+  std::uint64_t cval(int id) const { return nodes_[id].value; }
+  int fold_binary(Op op, int width, int a, int b);
+
+  std::vector<Node> nodes_;
+  std::map<std::tuple<int, int, int, int, int, std::uint64_t, int, int>, int> unique_;
+  std::vector<PortInfo> inputs_;
+  std::vector<PortInfo> outputs_;
+  std::vector<RegInfo> regs_;
+  std::vector<RomInfo> roms_;
+};
+
+// The netlist that sym<W> operations record into while a Recording is alive.
+Netlist& current_netlist();
+
+class Recording {
+ public:
+  explicit Recording(Netlist& netlist);
+  ~Recording();
+  Recording(const Recording&) = delete;
+  Recording& operator=(const Recording&) = delete;
+
+ private:
+  Netlist* previous_;
+};
+
+std::uint64_t width_mask(int width);
+
+}  // namespace topo::hls

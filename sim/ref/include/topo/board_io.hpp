@@ -1,0 +1,57 @@
+// The veto board's inputs and outputs at one clock step, as every model of the board sees them:
+// the golden cycle reference, the native kernel and the Verilated RTL. See sim/TIMING.md.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "topo/tables.hpp"
+
+namespace topo {
+
+// The asynchronous lines of one telescope, as sampled at a clock edge.
+struct TelescopeLines {
+  bool l1 = false;  // L1 trigger line
+  Pattern mc;       // the 19 macrocell lines
+};
+
+// Everything the board is given at one step.
+struct RawInputs {
+  TelescopeLines m1;             // MAGIC-I trigger lines
+  TelescopeLines m2;             // MAGIC-II trigger lines
+  std::uint16_t az_turn = 0;     // pointing Az as a fraction of a turn (x 360 / 65536 deg)
+  bool az_valid = false;         // slow control: az_turn is current
+  unsigned mode = 0;             // ModeCode: 0 az tables, 1 ring, 2 bypass, 3 reserved
+  unsigned m1_delay = 0;         // MAGIC-I input delay, cycles (0..max_delay_cycles)
+  unsigned m2_delay = 0;         // MAGIC-II input delay, cycles
+  bool reset = false;            // synchronous reset
+};
+
+// Everything the board shows after one step (all registered).
+struct BoardOutputs {
+  bool decision_valid = false;  // a pair was decided (one step per pair)
+  bool accept = false;          // the verdict, with decision_valid; 0 otherwise
+  bool veto = false;            // the veto line to the prescaler
+  Pattern decision_m1;          // MAGIC-I pattern of the decided pair, with decision_valid
+  Pattern decision_m2;          // MAGIC-II pattern of the decided pair, with decision_valid
+
+  bool operator==(const BoardOutputs& o) const {
+    return decision_valid == o.decision_valid && accept == o.accept && veto == o.veto &&
+           decision_m1 == o.decision_m1 && decision_m2 == o.decision_m2;
+  }
+  bool operator!=(const BoardOutputs& o) const { return !(*this == o); }
+};
+
+// One line per field, for mismatch reports.
+std::string describe(const RawInputs& in);
+std::string describe(const BoardOutputs& out);
+
+// A model of the board that can be stepped: the reference, the kernel, the RTL.
+class BoardModel {
+ public:
+  virtual ~BoardModel() = default;
+  virtual const char* name() const = 0;
+  virtual BoardOutputs step(const RawInputs& in) = 0;
+};
+
+}  // namespace topo

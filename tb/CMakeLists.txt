@@ -1,0 +1,1 @@
+# tb: filled in by the kernel / co-simulation work
