@@ -1,1 +1,83 @@
-# hls: filled in by the kernel / co-simulation work
+# hls/: the synthesizable kernel, its ROM data (generated from tables/ at build time) and the
+# generator that records the kernel into Verilog.
+
+set(TOPO_GENERATED_DIR "${CMAKE_BINARY_DIR}/generated")
+set(TOPO_TABLE_FILES
+  "${TOPO_TABLES_DIR}/geometry.txt"
+  "${TOPO_TABLES_DIR}/az_bins.txt"
+  "${TOPO_TABLES_DIR}/selection.txt")
+
+add_library(topo_file_hash STATIC gen/file_hash.cpp)
+target_include_directories(topo_file_hash PUBLIC gen)
+target_link_libraries(topo_file_hash PUBLIC OpenSSL::Crypto)
+topo_warnings(topo_file_hash)
+
+# ROM contents and Az thresholds, from the tables.
+add_executable(topo-romgen gen/romgen.cpp)
+target_link_libraries(topo-romgen PRIVATE topo_core topo_file_hash Boost::program_options)
+topo_warnings(topo-romgen)
+
+set(TOPO_ROM_DATA "${TOPO_GENERATED_DIR}/topo_hls/rom_data.hpp")
+add_custom_command(
+  OUTPUT "${TOPO_ROM_DATA}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${TOPO_GENERATED_DIR}/topo_hls"
+  COMMAND topo-romgen --tables "${TOPO_TABLES_DIR}" --out "${TOPO_ROM_DATA}"
+          --source-root "${CMAKE_SOURCE_DIR}"
+  DEPENDS topo-romgen ${TOPO_TABLE_FILES}
+  COMMENT "Generating the kernel ROM data from tables/"
+  VERBATIM)
+add_custom_target(topo_rom_data DEPENDS "${TOPO_ROM_DATA}")
+
+# The kernel: header-only, over bits<W> natively or sym<W> for the generator.
+add_library(topo_kernel INTERFACE)
+target_include_directories(topo_kernel INTERFACE include "${TOPO_GENERATED_DIR}")
+add_dependencies(topo_kernel topo_rom_data)
+
+# Netlist recording and the Verilog writer.
+add_library(topo_netlist STATIC gen/netlist.cpp gen/verilog.cpp)
+target_include_directories(topo_netlist PUBLIC include gen)
+target_link_libraries(topo_netlist PUBLIC topo_kernel)
+topo_warnings(topo_netlist)
+
+add_executable(topo-rtlgen gen/rtlgen.cpp)
+target_link_libraries(topo-rtlgen PRIVATE topo_netlist topo_file_hash Boost::program_options)
+topo_warnings(topo-rtlgen)
+
+# Everything the generated Verilog depends on; each is listed with its SHA-256 in the file.
+set(TOPO_RTL_INPUTS
+  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/config.hpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/kernel.hpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/bits.hpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/rom.hpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/sym.hpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/record.hpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/netlist.hpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/gen/netlist.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/gen/verilog.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/gen/rtlgen.cpp"
+  ${TOPO_TABLE_FILES})
+
+set(TOPO_RTL_CLOCKS 100 200 400)
+set(TOPO_RTL_GENERATED_DIR "${CMAKE_BINARY_DIR}/rtl_generated")
+set(TOPO_RTL_GENERATED "")
+foreach(mhz ${TOPO_RTL_CLOCKS})
+  list(APPEND TOPO_RTL_GENERATED "${TOPO_RTL_GENERATED_DIR}/topo_veto_core_${mhz}mhz.v")
+endforeach()
+add_custom_command(
+  OUTPUT ${TOPO_RTL_GENERATED}
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${TOPO_RTL_GENERATED_DIR}"
+  COMMAND topo-rtlgen --out-dir "${TOPO_RTL_GENERATED_DIR}" --source-root "${CMAKE_SOURCE_DIR}"
+          --input ${TOPO_RTL_INPUTS}
+  DEPENDS topo-rtlgen ${TOPO_RTL_INPUTS}
+  COMMENT "Recording the kernel into Verilog"
+  VERBATIM)
+add_custom_target(topo_rtl_generated ALL DEPENDS ${TOPO_RTL_GENERATED})
+
+# Copies freshly generated Verilog over rtl/ (run after changing the kernel or the tables).
+add_custom_target(regen-rtl
+  COMMAND ${CMAKE_COMMAND} -E copy ${TOPO_RTL_GENERATED} "${CMAKE_SOURCE_DIR}/rtl/"
+  DEPENDS ${TOPO_RTL_GENERATED}
+  COMMENT "Updating rtl/ from the kernel")
+
+set(TOPO_RTL_CLOCKS ${TOPO_RTL_CLOCKS} PARENT_SCOPE)
+set(TOPO_RTL_GENERATED_DIR ${TOPO_RTL_GENERATED_DIR} PARENT_SCOPE)

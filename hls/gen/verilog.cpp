@@ -114,14 +114,58 @@ class Writer {
     return expression(id);
   }
 
+  bool inlined(int id) const { return names_[id].empty() && !is_leaf(node(id).op); }
+
+  // Operands of a chain of one associative operation, e.g. a | b | c for (a | (b | c)).
+  void chain_operands(int id, Op op, std::vector<int>& operands) const {
+    const Node& n = node(id);
+    for (int operand : {n.a, n.b}) {
+      if (inlined(operand) && node(operand).op == op)
+        chain_operands(operand, op, operands);
+      else
+        operands.push_back(operand);
+    }
+  }
+
+  std::string chain(int id, const char* op) const {
+    std::vector<int> operands;
+    chain_operands(id, node(id).op, operands);
+    std::string text = "(";
+    for (std::size_t i = 0; i < operands.size(); ++i)
+      text += (i ? std::string(" ") + op + " " : std::string()) + ref(operands[i]);
+    return text + ")";
+  }
+
+  // A mux whose else branch is another inlined mux, written one case per line.
+  std::string mux_chain(int id, const std::string& indent) const {
+    std::string text;
+    int at = id;
+    do {
+      const Node& n = node(at);
+      text += "\n" + indent + ref(n.a) + " ? " + ref(n.b) + " :";
+      at = n.c;
+    } while (inlined(at) && node(at).op == Op::mux);
+    return text + "\n" + indent + ref(at);
+  }
+
+  // The right-hand side of a wire or assign: long mux chains are split over lines.
+  std::string rhs(int id) const {
+    const Node& n = node(id);
+    if (n.op == Op::mux && inlined(n.c) && node(n.c).op == Op::mux) return mux_chain(id, "      ");
+    return " " + expression(id);
+  }
+
   std::string expression(int id) const {
     const Node& n = node(id);
     auto bin = [&](const char* op) { return "(" + ref(n.a) + " " + op + " " + ref(n.b) + ")"; };
     switch (n.op) {
-      case Op::not_: return "~" + ref(n.a);
-      case Op::and_: return bin("&");
-      case Op::or_: return bin("|");
-      case Op::xor_: return bin("^");
+      case Op::not_:
+        if (inlined(n.a) && node(n.a).op == Op::lt)  // ~(a < b) reads better as a >= b
+          return "(" + ref(node(n.a).a) + " >= " + ref(node(n.a).b) + ")";
+        return "~" + ref(n.a);
+      case Op::and_: return chain(id, "&");
+      case Op::or_: return chain(id, "|");
+      case Op::xor_: return chain(id, "^");
       case Op::add: return bin("+");
       case Op::sub: return bin("-");
       case Op::eq: return bin("==");
@@ -198,10 +242,14 @@ class Writer {
     for (std::size_t i = 0; i < net_.nodes().size(); ++i) {
       const int id = static_cast<int>(i);
       if (names_[i].empty() || is_leaf(node(id).op)) continue;
-      out_ << "  wire " << range(node(id).width) << names_[i] << " = " << expression(id) << ";\n";
+      out_ << "  wire " << range(node(id).width) << names_[i] << " =" << rhs(id) << ";\n";
     }
     out_ << "\n  // Next state of every register.\n";
-    for (const RegInfo& r : net_.regs()) out_ << "  assign " << r.name << "_d = " << ref(r.d_node) << ";\n";
+    for (const RegInfo& r : net_.regs()) {
+      const bool inline_rhs = inlined(r.d_node);
+      out_ << "  assign " << r.name << "_d =" << (inline_rhs ? rhs(r.d_node) : " " + ref(r.d_node))
+           << ";\n";
+    }
   }
 
   void sequential() {

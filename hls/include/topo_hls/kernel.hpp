@@ -175,12 +175,22 @@ struct VetoKernel {
 
   // Names of one telescope's labelled wires in the generated Verilog.
   struct Labels {
+    const char* lines;
     const char* start;
     const char* done;
     const char* pattern;
+    const char* waits;
+    const char* keeps;
   };
-  static constexpr Labels m1_labels{"m1_start", "m1_done", "m1_pattern"};
-  static constexpr Labels m2_labels{"m2_start", "m2_done", "m2_pattern"};
+  static constexpr Labels m1_labels{"m1_lines", "m1_start",   "m1_done",
+                                    "m1_pattern", "m1_waits", "m1_keeps"};
+  static constexpr Labels m2_labels{"m2_lines", "m2_start",   "m2_done",
+                                    "m2_pattern", "m2_waits", "m2_keeps"};
+  // hit_<m1>: MAGIC-I macrocell m1 fired and one of its accepted MAGIC-II macrocells did too.
+  static constexpr const char* hit_labels[mc_lines] = {
+      "hit_0",  "hit_1",  "hit_2",  "hit_3",  "hit_4",  "hit_5",  "hit_6",
+      "hit_7",  "hit_8",  "hit_9",  "hit_10", "hit_11", "hit_12", "hit_13",
+      "hit_14", "hit_15", "hit_16", "hit_17", "hit_18"};
 
   // What one telescope's capture logic produces in a cycle.
   struct Capture {
@@ -221,7 +231,7 @@ struct VetoKernel {
   static Capture telescope_step(const TelescopeState& q, const TelescopeInputs& in,
                                 const Labels& labels, TelescopeState& d) {
     shift_lines(q, in, d);
-    const B<line_bits> lines = delayed_lines(q, in.delay);
+    const B<line_bits> lines = name(labels.lines, delayed_lines(q, in.delay));
     const B<1> l1 = bit(lines, 0);
     const B<mc_lines> mc = slice<mc_lines>(lines, 1);
 
@@ -249,10 +259,11 @@ struct VetoKernel {
   // A completed capture that finds no partner waits in the pending slot until no capture of
   // the other telescope could still be within the coincidence window of it.
   static void update_pending(const TelescopeState& q, const Capture& c, const B<1>& paired,
-                             const B<1>& pending_taken, TelescopeState& d) {
-    const B<1> waits = c.done & ~paired;
-    const B<1> keeps = q.pend_valid & ~pending_taken &
-                       (q.pend_age < k<Cfg::age_bits>(Cfg::pending_max_age));
+                             const B<1>& pending_taken, const Labels& labels,
+                             TelescopeState& d) {
+    const B<1> waits = name(labels.waits, c.done & ~paired);
+    const B<1> keeps = name(labels.keeps, q.pend_valid & ~pending_taken &
+                                              (q.pend_age < k<Cfg::age_bits>(Cfg::pending_max_age)));
     d.pend_valid = waits | keeps;
     d.pend_age = mux(waits, k<Cfg::age_bits>(Cfg::window_cycles),
                      mux(keeps, q.pend_age + k<Cfg::age_bits>(1), k<Cfg::age_bits>(0)));
@@ -278,8 +289,8 @@ struct VetoKernel {
     const B<1> m2_takes_pending = c2.done & ~c1.done & q.m1.pend_valid;
     const B<1> paired = name("paired", both | m1_takes_pending | m2_takes_pending);
 
-    update_pending(q.m1, c1, paired, m2_takes_pending, d.m1);
-    update_pending(q.m2, c2, paired, m1_takes_pending, d.m2);
+    update_pending(q.m1, c1, paired, m2_takes_pending, m1_labels, d.m1);
+    update_pending(q.m2, c2, paired, m1_takes_pending, m2_labels, d.m2);
 
     const B<mc_lines> p1 = mux(c1.done, c1.pattern, q.m1.pend_pattern);
     const B<mc_lines> p2 = mux(c2.done, c2.pattern, q.m2.pend_pattern);
@@ -290,7 +301,7 @@ struct VetoKernel {
 
     const B<1> ring = in.mode == k<2>(static_cast<unsigned>(ModeCode::ring));
     const B<1> tables = in.mode == k<2>(static_cast<unsigned>(ModeCode::az_tables));
-    d.pair_table = mux(ring, k<table_bits>(rom::ring_table), az_table(in.az_turn));
+    d.pair_table = mux(ring, k<table_bits>(rom::ring_table), name("az_table", az_table(in.az_turn)));
     d.pair_fail_open = ~(ring | tables) | ~in.az_valid | (p1 == none) | (p2 == none);
   }
 
@@ -300,7 +311,7 @@ struct VetoKernel {
     for (int row = 0; row < mc_lines; ++row) {
       const B<rom_addr_bits> addr = concat(q.pair_table, k<row_bits>(row));
       const B<mc_lines> accepted_m2 = rom_read(selection_rom, addr);
-      hit = hit | (bit(q.pair_m1, row) & any(accepted_m2 & q.pair_m2));
+      hit = hit | name(hit_labels[row], bit(q.pair_m1, row) & any(accepted_m2 & q.pair_m2));
     }
     const B<1> accept = name("accept", q.pair_fail_open | hit);
     const B<1> vetoes = q.pair_valid & ~accept;

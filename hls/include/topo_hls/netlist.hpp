@@ -31,6 +31,7 @@ enum class Op {
 };
 
 struct Node {
+  Node(Op o, int w) : op(o), width(w) {}
   Op op;
   int width;
   int a = -1, b = -1, c = -1;  // operand node ids
