@@ -1,0 +1,17 @@
+# Unit tests of topo_core (tables, decision) and behaviour tests of the topo-tables tool.
+
+function(topo_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE topo_core GTest::gtest_main ${ARGN})
+  topo_warnings(${name})
+  gtest_discover_tests(${name})
+endfunction()
+
+topo_test(test_tables)
+topo_test(test_decision)
+
+# Runs the built tool as a user would and checks exit status, stdout, stderr and files.
+topo_test(test_topo_tables_cli nlohmann_json::nlohmann_json)
+target_compile_definitions(test_topo_tables_cli PRIVATE
+  TOPO_TABLES_BIN="$<TARGET_FILE:topo-tables>")
+add_dependencies(test_topo_tables_cli topo-tables)
