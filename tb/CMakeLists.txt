@@ -1,1 +1,21 @@
-# tb: filled in by the kernel / co-simulation work
+# tb/: the co-simulation. The committed Verilog under rtl/ (what goes onto the board) is
+# Verilated and run in lockstep with the native kernel and the golden cycle reference.
+
+find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(topo_rtl_models STATIC src/models.cpp)
+foreach(mhz ${TOPO_RTL_CLOCKS})
+  verilate(topo_rtl_models
+    SOURCES "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_${mhz}mhz.v"
+    TOP_MODULE topo_veto_core_${mhz}mhz
+    PREFIX Vtopo_veto_core_${mhz}mhz
+    TRACE_FST
+    VERILATOR_ARGS -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps)
+endforeach()
+target_include_directories(topo_rtl_models PUBLIC include)
+target_link_libraries(topo_rtl_models PUBLIC topo_ref topo_kernel Threads::Threads)
+
+add_executable(topo-cosim src/topo_cosim.cpp)
+target_link_libraries(topo-cosim PRIVATE topo_rtl_models Boost::program_options)
+topo_warnings(topo-cosim)

@@ -1,0 +1,65 @@
+// The synthesizable kernel run natively (bits<W>), as a BoardModel for the lockstep run.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "topo/board_io.hpp"
+#include "topo_hls/bits.hpp"
+#include "topo_hls/kernel.hpp"
+
+namespace topo::tb {
+
+// Checks that a slow-control value fits its port; the board's registers would refuse it too.
+inline unsigned checked_field(unsigned value, unsigned max_value, const char* what) {
+  if (value > max_value)
+    throw std::out_of_range(std::string(what) + " " + std::to_string(value) + " exceeds " +
+                            std::to_string(max_value));
+  return value;
+}
+
+template <class Cfg>
+class NativeKernelModel : public BoardModel {
+ public:
+  using Kernel = hls::VetoKernel<Cfg, hls::bits>;
+
+  const char* name() const override { return "native kernel"; }
+
+  BoardOutputs step(const RawInputs& in) override {
+    if (in.reset) {
+      q_ = typename Kernel::State{};
+    } else {
+      typename Kernel::State d = q_;
+      Kernel::step(q_, to_kernel(in), d);
+      q_ = d;
+    }
+    const typename Kernel::Outputs out = Kernel::outputs(q_);
+    BoardOutputs o;
+    o.decision_valid = out.decision_valid.v;
+    o.accept = out.accept.v;
+    o.veto = out.veto.v;
+    o.decision_m1 = Pattern(out.decision_m1.v);
+    o.decision_m2 = Pattern(out.decision_m2.v);
+    return o;
+  }
+
+ private:
+  static typename Kernel::Inputs to_kernel(const RawInputs& in) {
+    using hls::bits;
+    typename Kernel::Inputs k;
+    k.m1.l1 = bits<1>(in.m1.l1);
+    k.m1.mc = bits<hls::mc_lines>(in.m1.mc.to_ulong());
+    k.m1.delay = bits<Cfg::delay_bits>(checked_field(in.m1_delay, Cfg::max_delay_cycles, "m1_delay"));
+    k.m2.l1 = bits<1>(in.m2.l1);
+    k.m2.mc = bits<hls::mc_lines>(in.m2.mc.to_ulong());
+    k.m2.delay = bits<Cfg::delay_bits>(checked_field(in.m2_delay, Cfg::max_delay_cycles, "m2_delay"));
+    k.az_turn = bits<Cfg::az_bits>(in.az_turn);
+    k.az_valid = bits<1>(in.az_valid);
+    k.mode = bits<2>(checked_field(in.mode, 3, "mode"));
+    return k;
+  }
+
+  typename Kernel::State q_{};
+};
+
+}  // namespace topo::tb

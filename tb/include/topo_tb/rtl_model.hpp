@@ -1,0 +1,89 @@
+// The generated Verilog under Verilator, as a BoardModel: one clock cycle per step, inputs set
+// while the clock is low, outputs read after the rising edge. Optionally writes an FST waveform.
+#pragma once
+
+#include <verilated.h>
+#include <verilated_fst_c.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "topo/board_io.hpp"
+#include "topo_tb/native_model.hpp"
+
+namespace topo::tb {
+
+template <class Cfg, class V>
+class RtlModel : public BoardModel {
+ public:
+  RtlModel() : context_(std::make_unique<VerilatedContext>()) {
+    context_->traceEverOn(true);
+    top_ = std::make_unique<V>(context_.get(), "top");
+    top_->clk_i = 0;
+    top_->rst_i = 1;  // registers start cleared, as the native models do
+    top_->eval();
+    top_->clk_i = 1;
+    top_->eval();
+    top_->rst_i = 0;
+    top_->clk_i = 0;
+    top_->eval();
+  }
+  ~RtlModel() override {
+    if (trace_) trace_->close();
+    top_->final();
+  }
+
+  const char* name() const override { return "Verilated RTL"; }
+
+  // Starts writing the waveform of every following step to `path`.
+  void open_trace(const std::string& path) {
+    trace_ = std::make_unique<VerilatedFstC>();
+    top_->trace(trace_.get(), 99);
+    trace_->open(path.c_str());
+  }
+  void close_trace() {
+    if (trace_) trace_->close();
+    trace_.reset();
+  }
+
+  BoardOutputs step(const RawInputs& in) override {
+    top_->rst_i = in.reset;
+    top_->m1_l1_i = in.m1.l1;
+    top_->m1_mc_i = static_cast<std::uint32_t>(in.m1.mc.to_ulong());
+    top_->m1_delay_i = checked_field(in.m1_delay, Cfg::max_delay_cycles, "m1_delay");
+    top_->m2_l1_i = in.m2.l1;
+    top_->m2_mc_i = static_cast<std::uint32_t>(in.m2.mc.to_ulong());
+    top_->m2_delay_i = checked_field(in.m2_delay, Cfg::max_delay_cycles, "m2_delay");
+    top_->az_turn_i = in.az_turn;
+    top_->az_valid_i = in.az_valid;
+    top_->mode_i = checked_field(in.mode, 3, "mode");
+    top_->clk_i = 0;
+    top_->eval();
+    dump();
+    top_->clk_i = 1;
+    top_->eval();
+    dump();
+    BoardOutputs o;
+    o.decision_valid = top_->decision_valid_o;
+    o.accept = top_->accept_o;
+    o.veto = top_->veto_o;
+    o.decision_m1 = Pattern(top_->decision_m1_o);
+    o.decision_m2 = Pattern(top_->decision_m2_o);
+    return o;
+  }
+
+ private:
+  // Half a period per phase, in the waveform's picosecond time unit.
+  void dump() {
+    time_ps_ += Cfg::period_ps / 2;
+    if (trace_) trace_->dump(time_ps_);
+  }
+
+  std::unique_ptr<VerilatedContext> context_;
+  std::unique_ptr<V> top_;
+  std::unique_ptr<VerilatedFstC> trace_;
+  std::uint64_t time_ps_ = 0;
+};
+
+}  // namespace topo::tb

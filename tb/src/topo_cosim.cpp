@@ -1,0 +1,269 @@
+// topo-cosim: the co-simulation. Drives the golden cycle reference, the native kernel and the
+// Verilated RTL in lockstep with the same stimulus, compares every output on every cycle, and
+// models the prescaler that latches the veto line. Exits non-zero on any mismatch or timing
+// violation.
+#include <boost/program_options.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "topo/decision.hpp"
+#include "topo/lockstep.hpp"
+#include "topo/sampler.hpp"
+#include "topo_tb/models.hpp"
+
+namespace po = boost::program_options;
+
+namespace {
+
+constexpr int exit_ok = 0;
+constexpr int exit_failed = 1;  // a mismatch or a timing violation
+constexpr int exit_usage = 2;   // bad options or input
+
+struct Options {
+  topo::ScenarioConfig scenario;
+  int clock_mhz = 200;
+  std::string mode = "az_tables";
+  bool mode_given = false;
+  std::string trace_path;
+  std::string json_path;
+  std::string mismatch_fst = "topo-cosim-mismatch.fst";
+  bool quiet = false;
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::string scenario_list() {
+  std::string list;
+  for (const std::string& s : topo::scenario_names()) list += (list.empty() ? "" : ", ") + s;
+  return list;
+}
+
+po::options_description describe_options(Options& o, double& az_deg, double& rate_m1,
+                                          double& rate_m2) {
+  po::options_description d(
+      "topo-cosim: run the veto board's golden reference, native kernel and generated RTL\n"
+      "(Verilator) in lockstep on one stimulus, cycle by cycle, with the prescaler model.\n\n"
+      "Usage: topo-cosim [options]\n\nOptions");
+  d.add_options()("help,h", "show this help")
+      ("events", po::value(&o.scenario.events)->default_value(o.scenario.events),
+       "events to generate (what counts as one depends on the scenario: see below)")
+      ("seed", po::value(&o.scenario.seed)->default_value(o.scenario.seed), "random seed")
+      ("scenario", po::value(&o.scenario.scenario)->default_value(o.scenario.scenario),
+       ("stimulus: " + scenario_list()).c_str())
+      ("clock-mhz", po::value(&o.clock_mhz)->default_value(o.clock_mhz),
+       "board clock: 100, 200 or 400 MHz")
+      ("az", po::value(&az_deg), "fixed pointing Az in degrees (default: the scenario's)")
+      ("mode", po::value(&o.mode), "fixed mode: az_tables, ring or bypass (default: the "
+                                   "scenario's, az_tables for most)")
+      ("l1-rate-m1", po::value(&rate_m1), "MAGIC-I accidental L1 rate, Hz (accidental scenarios)")
+      ("l1-rate-m2", po::value(&rate_m2), "MAGIC-II accidental L1 rate, Hz")
+      ("trace", po::value(&o.trace_path), "write an FST waveform of the whole RTL run to FILE")
+      ("json", po::value(&o.json_path), "write the summary as JSON to FILE")
+      ("mismatch-fst", po::value(&o.mismatch_fst)->default_value(o.mismatch_fst),
+       "where a mismatch's waveform (the cycles around it) is written")
+      ("quiet,q", po::bool_switch(&o.quiet), "no progress output");
+  return d;
+}
+
+Options parse(int argc, char** argv, bool& help) {
+  Options o;
+  double az_deg = 0, rate_m1 = 0, rate_m2 = 0;
+  po::options_description d = describe_options(o, az_deg, rate_m1, rate_m2);
+  po::variables_map vm;
+  try {
+    po::store(po::parse_command_line(argc, argv, d), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw UsageError(e.what());
+  }
+  help = vm.count("help") > 0;
+  if (help) {
+    std::cout << d << "\nScenarios: accidental and trigger-chain count MAGIC-I L1 triggers as "
+                      "events, gamma counts showers,\nedges counts timing-edge cases; mixed "
+                      "(the default) interleaves accidentals, showers and\nslow-control "
+                      "changes. The summary's figures are explained in README.md.\n";
+    return o;
+  }
+  if (vm.count("az")) {
+    if (!std::isfinite(az_deg)) throw UsageError("--az must be a finite number of degrees");
+    o.scenario.az_deg = az_deg;
+  }
+  if (vm.count("l1-rate-m1")) {
+    if (!(rate_m1 > 0)) throw UsageError("--l1-rate-m1 must be a positive rate in Hz");
+    o.scenario.l1_rate_m1_hz = rate_m1;
+  }
+  if (vm.count("l1-rate-m2")) {
+    if (!(rate_m2 > 0)) throw UsageError("--l1-rate-m2 must be a positive rate in Hz");
+    o.scenario.l1_rate_m2_hz = rate_m2;
+  }
+  if (o.scenario.events < 1) throw UsageError("--events must be at least 1");
+  if (vm.count("mode")) {
+    try {
+      topo::parse_mode(o.mode);
+    } catch (const std::exception&) {
+      throw UsageError("--mode " + o.mode + ": expected az_tables, ring or bypass");
+    }
+    o.mode_given = true;
+  }
+  try {
+    topo::tb::timing_of(o.clock_mhz);
+  } catch (const std::exception& e) {
+    throw UsageError(std::string("--clock-mhz: ") + e.what());
+  }
+  return o;
+}
+
+unsigned mode_code(topo::Mode mode) {
+  switch (mode) {
+    case topo::Mode::az_tables: return static_cast<unsigned>(topo::ModeCode::az_tables);
+    case topo::Mode::ring: return static_cast<unsigned>(topo::ModeCode::ring);
+    case topo::Mode::bypass: return static_cast<unsigned>(topo::ModeCode::bypass);
+  }
+  return static_cast<unsigned>(topo::ModeCode::bypass);
+}
+
+// A mode given on the command line holds for the whole run.
+void fix_mode(topo::Stimulus& stimulus, const Options& o) {
+  if (!o.mode_given) return;
+  const unsigned code = mode_code(topo::parse_mode(o.mode));
+  stimulus.initial.mode = code;
+  for (topo::ControlChange& c : stimulus.controls) c.state.mode = code;
+}
+
+// Replays the stimulus through a fresh RTL model and writes the waveform of the cycles around
+// `step` (the run is deterministic, so the replay reaches the same state).
+void write_mismatch_waveform(const Options& o, const topo::Tables& tables,
+                             const topo::Stimulus& stimulus, std::int64_t step) {
+  constexpr std::int64_t before = 64, after = 8;
+  topo::tb::ModelSet replay = topo::tb::make_models(o.clock_mhz, tables);
+  topo::Sampler sampler(stimulus, replay.timing.period_ps);
+  const std::int64_t first = std::max<std::int64_t>(0, step - before);
+  for (std::int64_t n = 0; n <= step + after && n < sampler.end_step(); ++n) {
+    if (n == first) replay.trace_rtl(o.mismatch_fst);
+    replay.rtl->step(sampler.next());
+  }
+  replay.trace_rtl("");
+  std::cerr << "topo-cosim: waveform of cycles " << first << " to " << step + after
+            << " written to " << o.mismatch_fst << "\n";
+}
+
+std::string fmt_latency(const std::optional<double>& ns) {
+  if (!ns) return "-";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(1) << *ns << " ns";
+  return s.str();
+}
+
+void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTiming& t) {
+  std::cout << "topo-cosim: scenario " << o.scenario.scenario << ", " << o.scenario.events
+            << " events, seed " << o.scenario.seed << ", " << t.clock_mhz << " MHz\n"
+            << "  models in lockstep   reference, native kernel, Verilated RTL\n";
+  auto row = [](const char* label, const std::string& value) {
+    std::cout << "  " << std::left << std::setw(21) << label << value << "\n";
+  };
+  row("cycles", std::to_string(s.cycles));
+  row("L1 MAGIC-I / II", std::to_string(s.l1_m1) + " / " + std::to_string(s.l1_m2));
+  row("pairs decided", std::to_string(s.pairs));
+  row("accepted / vetoed", std::to_string(s.accepted) + " / " + std::to_string(s.vetoed));
+  row("prescaler L3s", std::to_string(s.l3) + " (recorded " + std::to_string(s.recorded) +
+                           ", vetoed " + std::to_string(s.vetoed_by_prescaler) +
+                           ", undecided " + std::to_string(s.l3_undecided) + ")");
+  row("gamma-like vetoed", std::to_string(s.gamma_vetoed) + " of " + std::to_string(s.gamma_total));
+  row("decision latency", fmt_latency(s.latency_ns_min) + " .. " + fmt_latency(s.latency_ns_max) +
+                              " after the later L1 edge");
+  row("timing violations", std::to_string(s.timing_violations));
+  row("mismatches", std::to_string(s.mismatches));
+  std::ostringstream speed;
+  speed << std::fixed << std::setprecision(2) << s.cycles_per_second / 1e6
+        << " M cycles/s (all three models)";
+  row("speed", speed.str());
+  std::cout << "  result               "
+            << (s.mismatches == 0 && s.timing_violations == 0 ? "PASS" : "FAIL") << "\n";
+}
+
+void write_json(const std::string& path, const Options& o, const topo::Summary& s) {
+  nlohmann::json j = s.to_json_with_details();
+  j["scenario"] = o.scenario.scenario;
+  j["events"] = o.scenario.events;
+  j["seed"] = o.scenario.seed;
+  j["clock_mhz"] = o.clock_mhz;
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << "\n";
+    if (!out) throw std::runtime_error(path + ": cannot write");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+int run(const Options& o) {
+  const topo::Tables tables = topo::load_tables(topo::TableFiles::project_defaults());
+  if (!topo::tb::tables_match_rom(tables))
+    throw std::runtime_error("the project's tables differ from the ROM the RTL was generated "
+                             "with: rebuild (and regenerate rtl/ with the regen-rtl target)");
+  topo::tb::ModelSet set = topo::tb::make_models(o.clock_mhz, tables);
+  topo::Stimulus stimulus = topo::generate_stimulus(o.scenario, tables.geometry, set.timing);
+  fix_mode(stimulus, o);
+  if (!o.trace_path.empty()) set.trace_rtl(o.trace_path);
+
+  topo::LockstepOptions options;
+  const auto start = std::chrono::steady_clock::now();
+  auto last = start;
+  if (!o.quiet)
+    options.progress = [&](std::int64_t done, std::int64_t planned) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last < std::chrono::seconds(2) || done == planned) return;
+      last = now;
+      std::cerr << "topo-cosim: " << done << " / " << planned << " cycles ("
+                << (100 * done / std::max<std::int64_t>(planned, 1)) << "%)\n";
+    };
+  options.progress_interval = std::int64_t{1} << 20;
+  const topo::Summary summary = topo::run_lockstep(set.models(), stimulus, set.timing, options);
+  set.trace_rtl("");
+
+  print_summary(o, summary, set.timing);
+  if (summary.first_mismatch) {
+    std::cerr << "\nFIRST MISMATCH\n" << summary.first_mismatch->text() << "\n";
+    write_mismatch_waveform(o, tables, stimulus, summary.first_mismatch->step);
+  }
+  for (const topo::TimingViolation& v : summary.violation_details)
+    std::cerr << "timing violation: " << topo::to_json(v).dump() << "\n";
+  if (!o.json_path.empty()) write_json(o.json_path, o, summary);
+  return summary.mismatches == 0 && summary.timing_violations == 0 ? exit_ok : exit_failed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  try {
+    bool help = false;
+    o = parse(argc, argv, help);
+    if (help) return exit_ok;
+  } catch (const UsageError& e) {
+    std::cerr << "topo-cosim: " << e.what() << " (see --help)\n";
+    return exit_usage;
+  }
+  try {
+    return run(o);
+  } catch (const topo::TableError& e) {
+    std::cerr << "topo-cosim: " << e.what() << "\n";
+    return exit_usage;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "topo-cosim: " << e.what() << "\n";
+    return exit_usage;
+  } catch (const std::exception& e) {
+    std::cerr << "topo-cosim: " << e.what() << "\n";
+    return exit_failed;
+  }
+}
