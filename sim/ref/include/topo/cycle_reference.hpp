@@ -1,0 +1,99 @@
+// The golden cycle reference: the board of sim/TIMING.md written the plain way, one register at
+// a time, as the spec reads. Every other model of the board (the HLS kernel, the Verilated RTL)
+// is compared with it on every output field of every step.
+//
+// It is deliberately not optimized: explicit two-flop synchronizers, a history deque for the
+// input delay, a list of completed unpaired captures per telescope with the general "earliest
+// unpaired within C" pairing rule, a queue for the decision shown one step later and a counter
+// for the veto line.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "topo/board_io.hpp"
+#include "topo/decision.hpp"
+#include "topo/tables.hpp"
+#include "topo_hls/config.hpp"
+
+namespace topo {
+
+// Throws std::invalid_argument, naming the offending figure, unless the reference can implement
+// the timing (window >= 1, busy >= coincidence + window, hold >= 1, delays 0..15, ...).
+void validate_cycle_timing(const CycleTiming& timing);
+
+// What the testbench needs to know about the decision shown after a step; not part of the
+// compared outputs.
+struct DecisionTrace {
+  std::int64_t shown_step = 0;      // the step after which decision_valid is 1
+  std::int64_t pair_step = 0;       // the step at which the two captures paired
+  std::int64_t m1_edge_step = 0;    // edge step (synchronized, delayed stream) of the M1 capture
+  std::int64_t m2_edge_step = 0;    // ... of the M2 capture
+  std::int64_t m1_source_step = 0;  // raw input step whose L1 level produced the M1 edge
+  std::int64_t m2_source_step = 0;  // (edge step - 2 - delay in effect at the edge step)
+  Pattern m1;
+  Pattern m2;
+  bool accept = false;
+  bool fail_open = false;  // accepted without consulting a table (bypass, az invalid, empty)
+};
+
+class CycleReference : public BoardModel {
+ public:
+  CycleReference(const Tables& tables, const CycleTiming& timing);
+
+  const char* name() const override { return "reference"; }
+  BoardOutputs step(const RawInputs& in) override;
+
+  // The decision shown after the last step, if that step showed one.
+  const std::optional<DecisionTrace>& last_decision() const { return last_decision_; }
+  // Number of steps taken so far = index of the next step.
+  std::int64_t steps() const { return step_; }
+  const CycleTiming& timing() const { return timing_; }
+
+ private:
+  struct Capture {
+    std::int64_t edge_step = 0;
+    std::int64_t source_step = 0;
+    Pattern pattern;
+    bool complete = false;
+  };
+
+  struct Telescope {
+    TelescopeLines sync1;                // first synchronizer flip-flop: x[n-1] after step n-1
+    TelescopeLines sync2;                // second flip-flop: x[n-2] at step n
+    std::deque<TelescopeLines> history;  // history[k] = z[n-k], k = 0..max_delay
+    bool previous_l1 = false;            // v.l1[n-1]
+    std::optional<std::int64_t> busy_since;  // edge step of the capture that made it busy
+    std::optional<Capture> open;         // the capture whose window is running
+    std::vector<Capture> unpaired;       // completed, not paired yet, ordered by edge step
+  };
+
+  void clear();
+  void advance_veto_and_show(BoardOutputs& out);
+  // Synchronizer, delay, edge and capture of one telescope at the current step; returns the
+  // capture that completed at this step, if any.
+  std::optional<Capture> advance_front_end(Telescope& t, const TelescopeLines& raw,
+                                           unsigned delay);
+  TelescopeLines synchronize(Telescope& t, const TelescopeLines& raw) const;
+  TelescopeLines delay_line(Telescope& t, const TelescopeLines& z, unsigned delay) const;
+  bool is_busy(const Telescope& t) const;
+  // Pairs the capture of `own` with edge step own_edge, if it is still unpaired, with the
+  // earliest unpaired capture of `other` within C; both leave their lists.
+  std::optional<DecisionTrace> try_pair(Telescope& own, std::int64_t own_edge, Telescope& other,
+                                        bool own_is_m1);
+  void drop_stale(Telescope& t) const;
+  void decide_pair(DecisionTrace& trace, const RawInputs& in) const;
+
+  const Tables& tables_;
+  CycleTiming timing_;
+  std::int64_t step_ = 0;
+  Telescope m1_;
+  Telescope m2_;
+  std::deque<DecisionTrace> decision_queue_;  // pairs waiting to be shown next step
+  int veto_counter_ = 0;                      // steps the veto line stays high
+  std::optional<DecisionTrace> last_decision_;
+};
+
+}  // namespace topo

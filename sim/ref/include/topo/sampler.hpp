@@ -1,0 +1,83 @@
+// Streams a continuous-time Stimulus into the board's per-step RawInputs at one clock period:
+// at step n (time t_n = n * period_ps) a line is high iff some pulse [start, start + width)
+// covers t_n. O(1) amortized per step: a cursor into each time-sorted pulse list and a short
+// list of the pulses currently high (pulses may overlap in pile-up).
+//
+// It also remembers, for every L1 trigger, the first and last step at which its pulse was seen
+// high, so that an edge of the reference (DecisionTrace::m1_source_step) can be traced back to
+// the trigger that caused it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "topo/board_io.hpp"
+#include "topo/stimulus.hpp"
+
+namespace topo {
+
+class Sampler {
+ public:
+  // The stimulus must be finalized and outlive the sampler. Throws std::invalid_argument for a
+  // non-positive period.
+  Sampler(const Stimulus& stimulus, std::int64_t period_ps);
+
+  // The inputs of step step(); then advances to the next step.
+  RawInputs next();
+  std::int64_t step() const { return step_; }
+  // Steps that cover the stimulus: the first n with n * period_ps >= end_ps.
+  std::int64_t end_step() const { return end_step_; }
+  std::int64_t period_ps() const { return period_ps_; }
+
+  // The trigger (index into stimulus.of(t)) whose L1 pulse was high at a step already sampled:
+  // the first one that rose at that step if any (a rising edge), else the latest-starting one
+  // still high then. nullopt if no pulse was high.
+  std::optional<std::size_t> trigger_at(TelescopeId t, std::int64_t step) const;
+  // First step at which a trigger's L1 pulse was seen high; nullopt if never (so far).
+  std::optional<std::int64_t> first_seen(TelescopeId t, std::size_t index) const;
+  // Number of L1 triggers of a telescope seen high at least once so far.
+  std::int64_t seen_count(TelescopeId t) const;
+
+ private:
+  struct Pulse {
+    std::int64_t start = 0;
+    std::int64_t end = 0;  // exclusive
+    Pattern bits;          // macrocell lines of the pulse; unused for L1 and reset pulses
+    std::size_t trigger = 0;
+  };
+  // A time-sorted pulse list with a cursor and the pulses high at the current step.
+  struct Track {
+    std::vector<Pulse> pulses;
+    std::size_t next = 0;
+    std::vector<std::size_t> active;
+    // Advances to time t; returns the pulses that cover t.
+    const std::vector<std::size_t>& at(std::int64_t t);
+  };
+  struct Seen {
+    std::vector<std::int64_t> first;  // per trigger, -1 = not yet
+    std::vector<std::int64_t> last;
+    std::vector<std::pair<std::int64_t, std::size_t>> by_first_step;  // in step order
+    std::int64_t max_width_steps = 0;
+  };
+
+  static Track l1_track(const std::vector<L1Trigger>& triggers);
+  static Track mc_track(const std::vector<L1Trigger>& triggers);
+  TelescopeLines sample_telescope(std::size_t t, std::int64_t time);
+  void record_seen(std::size_t t, std::size_t trigger);
+  ControlState control_at(std::int64_t time);
+
+  const Stimulus& stimulus_;
+  std::int64_t period_ps_;
+  std::int64_t end_step_ = 0;
+  std::int64_t step_ = 0;
+  Track l1_[2];
+  Track mc_[2];
+  Track reset_;
+  std::size_t next_control_ = 0;
+  ControlState control_;
+  Seen seen_[2];
+};
+
+}  // namespace topo

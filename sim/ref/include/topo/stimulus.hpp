@@ -1,0 +1,135 @@
+// The board's stimulus in continuous time: the L1 trigger pulses of both telescopes with their
+// macrocell pulses, the slow-control settings over time and reset pulses. The Sampler turns it
+// into per-step RawInputs at a given clock; the Prescaler model reads the same pulses.
+//
+// Generators (all deterministic for a seed, std::mt19937_64) build the scenarios used by the
+// lockstep runs. What `events` counts depends on the scenario:
+//   accidental, trigger-chain, pileup, mixed: the number of MAGIC-I L1 triggers; MAGIC-II
+//       runs at its own rate over the same time (so at 78 / 125 kHz, 1000 events are 12.8 ms
+//       and about 23 accidental stereo coincidences);
+//   gamma: the number of gamma coincidences;
+//   edges: the number of timing-edge cases (the sweep repeats with new macrocells).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "topo/tables.hpp"
+#include "topo_hls/config.hpp"
+
+namespace topo {
+
+enum class TelescopeId { m1 = 0, m2 = 1 };
+
+// Figures of the stimulus that the TimingContract does not hold (it is the board's contract,
+// these describe the signals arriving at it).
+struct StimulusDefaults {
+  static constexpr std::int64_t pulse_width_ps = 5'500;       // L1 / macrocell LVDS, 5.5 ns
+  static constexpr double two_macrocell_fraction = 0.004;     // paper: P2M = 0.4% P1M
+  static constexpr double l1_rate_m1_hz = 78e3;               // reduced DT, paper Table 1
+  static constexpr double l1_rate_m2_hz = 125e3;
+  static constexpr double pileup_rate_hz = 3e6;               // per telescope
+  static constexpr double gamma_rate_hz = 10e3;               // "mixed": gammas among L1s
+  static constexpr std::int64_t gamma_max_dt_ps = 5'000;      // |t(M2) - t(M1)| of a shower
+  static constexpr double gamma_second_cell_fraction = 0.1;   // showers on 2 adjacent cells
+  static constexpr std::int64_t gamma_min_gap_ps = 300'000;   // showers never overlap
+  static constexpr std::int64_t gamma_mean_extra_gap_ps = 700'000;  // random part of the gap
+  static constexpr std::int64_t start_ps = 1'000'000;         // quiet lead-in
+  static constexpr std::int64_t drain_ps = 2'000'000;         // quiet tail after the last L1
+  static constexpr double default_az_deg = 0.0;
+  // "mixed": mean time between slow-control events, and how long a temporary one lasts.
+  static constexpr std::int64_t control_mean_interval_ps = 500'000'000;  // 0.5 ms
+  static constexpr std::int64_t valid_drop_ps = 5'000'000;
+  static constexpr std::int64_t mode_change_ps = 20'000'000;
+};
+
+// One L1 trigger of one telescope: the L1 pulse [t_ps, t_ps + width_ps) and the pulse of the
+// macrocells in `mc`, [t_ps + mc_offset_ps, t_ps + mc_offset_ps + width_ps).
+struct L1Trigger {
+  std::int64_t t_ps = 0;
+  Pattern mc;
+  std::int64_t mc_offset_ps = 0;
+  std::int64_t width_ps = StimulusDefaults::pulse_width_ps;
+  std::int64_t id = 0;  // unique within the stimulus (both telescopes)
+};
+
+// The slow-control registers and mode, as the board's inputs show them.
+struct ControlState {
+  std::uint16_t az_turn = 0;
+  bool az_valid = true;
+  unsigned mode = 0;  // ModeCode
+  unsigned m1_delay = 0;
+  unsigned m2_delay = 0;
+};
+
+struct ControlChange {
+  std::int64_t t_ps = 0;  // the state holds from t_ps (inclusive) to the next change
+  ControlState state;
+};
+
+struct ResetPulse {
+  std::int64_t t_ps = 0;
+  std::int64_t width_ps = 0;
+};
+
+// A shower seen by both telescopes: the ids of its two L1 triggers.
+struct GammaEvent {
+  std::int64_t m1_id = 0;
+  std::int64_t m2_id = 0;
+};
+
+struct Stimulus {
+  std::string scenario;
+  std::array<std::vector<L1Trigger>, 2> triggers;  // by TelescopeId; sorted by t_ps
+  ControlState initial;                            // before the first change
+  std::vector<ControlChange> controls;             // sorted by t_ps
+  std::vector<ResetPulse> resets;                  // sorted by t_ps
+  std::vector<GammaEvent> gammas;
+  std::int64_t end_ps = 0;  // the run covers [0, end_ps)
+
+  const std::vector<L1Trigger>& of(TelescopeId t) const {
+    return triggers[static_cast<std::size_t>(t)];
+  }
+  // Adds a trigger with a fresh id and returns the id.
+  std::int64_t add(TelescopeId t, L1Trigger trigger);
+  // Sorts everything by time and checks it (positive widths, unique ids, end_ps after every
+  // pulse start, delays within max_delay_cycles of TimingContract, mode within 2 bits); throws
+  // std::invalid_argument naming the problem. Builds the id index.
+  void finalize();
+  // Position of a trigger in of(t), by id (after finalize).
+  std::optional<std::size_t> index_of(TelescopeId t, std::int64_t id) const;
+
+ private:
+  std::int64_t next_id_ = 0;
+  std::array<std::unordered_map<std::int64_t, std::size_t>, 2> index_;
+};
+
+// Az in degrees to the 16-bit turn fraction: round(az / 360 * 65536) mod 65536.
+std::uint16_t az_turn_of_deg(double az_deg);
+
+struct ScenarioConfig {
+  std::string scenario = "mixed";  // accidental gamma edges pileup mixed trigger-chain
+  std::int64_t events = 1000;      // see the header comment
+  std::uint64_t seed = 1;
+  std::optional<double> l1_rate_m1_hz;  // default per scenario (reduced DT; pile-up 3 MHz)
+  std::optional<double> l1_rate_m2_hz;
+  double gamma_rate_hz = StimulusDefaults::gamma_rate_hz;  // "mixed" only
+  // Fixed pointing Az. When given it is never changed; when absent the default is used and
+  // "mixed" changes it from time to time.
+  std::optional<double> az_deg;
+};
+
+// The scenario names generate_stimulus() accepts.
+const std::vector<std::string>& scenario_names();
+
+// Builds and finalizes a scenario; throws std::invalid_argument for an unknown scenario or
+// nonsensical figures (events < 1, rates <= 0). The timing is needed by "edges" only, whose
+// cases are placed relative to the clock period.
+Stimulus generate_stimulus(const ScenarioConfig& config, const Geometry& geometry,
+                           const CycleTiming& timing);
+
+}  // namespace topo

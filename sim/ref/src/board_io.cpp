@@ -1,0 +1,53 @@
+#include "topo/board_io.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace topo {
+
+namespace {
+
+// "0x00005 {0,2}": the raw 19-bit value and the macrocells it names.
+std::string describe(const Pattern& p) {
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "0x%05lx", p.to_ulong());
+  std::string text = hex;
+  text += " {";
+  bool first = true;
+  for (int i = 0; i < n_macrocells; ++i) {
+    if (!p.test(i)) continue;
+    if (!first) text += ",";
+    text += std::to_string(i);
+    first = false;
+  }
+  return text + "}";
+}
+
+}  // namespace
+
+std::string describe(const RawInputs& in) {
+  std::ostringstream s;
+  s << "m1.l1      = " << in.m1.l1 << "\n"
+    << "m1.mc      = " << describe(in.m1.mc) << "\n"
+    << "m2.l1      = " << in.m2.l1 << "\n"
+    << "m2.mc      = " << describe(in.m2.mc) << "\n"
+    << "az_turn    = " << in.az_turn << " (" << in.az_turn * 360.0 / 65536 << " deg)\n"
+    << "az_valid   = " << in.az_valid << "\n"
+    << "mode       = " << in.mode << "\n"
+    << "m1_delay   = " << in.m1_delay << "\n"
+    << "m2_delay   = " << in.m2_delay << "\n"
+    << "reset      = " << in.reset << "\n";
+  return s.str();
+}
+
+std::string describe(const BoardOutputs& out) {
+  std::ostringstream s;
+  s << "decision_valid = " << out.decision_valid << "\n"
+    << "accept         = " << out.accept << "\n"
+    << "veto           = " << out.veto << "\n"
+    << "decision_m1    = " << describe(out.decision_m1) << "\n"
+    << "decision_m2    = " << describe(out.decision_m2) << "\n";
+  return s.str();
+}
+
+}  // namespace topo

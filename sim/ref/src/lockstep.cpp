@@ -1,0 +1,283 @@
+#include "topo/lockstep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "topo/sampler.hpp"
+
+namespace topo {
+
+namespace {
+
+nlohmann::json inputs_json(const RawInputs& in) {
+  return {{"m1_l1", in.m1.l1},         {"m1_mc", in.m1.mc.to_ulong()},
+          {"m2_l1", in.m2.l1},         {"m2_mc", in.m2.mc.to_ulong()},
+          {"az_turn", in.az_turn},     {"az_valid", in.az_valid},
+          {"mode", in.mode},           {"m1_delay", in.m1_delay},
+          {"m2_delay", in.m2_delay},   {"reset", in.reset}};
+}
+
+nlohmann::json outputs_json(const BoardOutputs& out) {
+  return {{"decision_valid", out.decision_valid}, {"accept", out.accept}, {"veto", out.veto},
+          {"decision_m1", out.decision_m1.to_ulong()},
+          {"decision_m2", out.decision_m2.to_ulong()}};
+}
+
+bool same_timing(const CycleTiming& a, const CycleTiming& b) {
+  return a.clock_mhz == b.clock_mhz && a.period_ps == b.period_ps &&
+         a.window_cycles == b.window_cycles && a.busy_cycles == b.busy_cycles &&
+         a.coincidence_cycles == b.coincidence_cycles &&
+         a.veto_hold_cycles == b.veto_hold_cycles && a.max_delay_cycles == b.max_delay_cycles &&
+         a.decision_latency_cycles == b.decision_latency_cycles;
+}
+
+CycleReference& reference_of(const std::vector<BoardModel*>& models, const CycleTiming& timing) {
+  if (models.empty()) throw std::invalid_argument("run_lockstep: no models");
+  for (BoardModel* m : models) {
+    if (m == nullptr) throw std::invalid_argument("run_lockstep: null model");
+  }
+  auto* ref = dynamic_cast<CycleReference*>(models[0]);
+  if (ref == nullptr) {
+    throw std::invalid_argument(std::string("run_lockstep: models[0] must be the CycleReference, got ") +
+                                models[0]->name());
+  }
+  if (!same_timing(ref->timing(), timing)) {
+    throw std::invalid_argument("run_lockstep: the reference was built for another CycleTiming");
+  }
+  return *ref;
+}
+
+// One lockstep run: the state that lives for its duration.
+class Run {
+ public:
+  Run(const std::vector<BoardModel*>& models, const Stimulus& stimulus, const CycleTiming& timing,
+      const LockstepOptions& options)
+      : models_(models),
+        reference_(reference_of(models, timing)),
+        stimulus_(stimulus),
+        timing_(timing),
+        options_(options),
+        sampler_(stimulus, timing.period_ps),
+        prescaler_(stimulus, timing, options.prescaler) {
+    index_gammas();
+  }
+
+  Summary execute() {
+    const auto start = std::chrono::steady_clock::now();
+    std::int64_t planned = sampler_.end_step();
+    if (options_.max_steps > 0) planned = std::min(planned, options_.max_steps);
+    while (sampler_.step() < planned) {
+      if (!advance()) break;
+      if (options_.progress && sampler_.step() % options_.progress_interval == 0) {
+        options_.progress(sampler_.step(), planned);
+      }
+    }
+    if (options_.progress) options_.progress(sampler_.step(), planned);
+    summary_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    finish();
+    return summary_;
+  }
+
+ private:
+  // One step of every model; false after a mismatch.
+  bool advance() {
+    const std::int64_t step = sampler_.step();
+    const RawInputs in = sampler_.next();
+    const BoardOutputs expected = reference_.step(in);
+    for (std::size_t i = 1; i < models_.size(); ++i) {
+      const BoardOutputs got = models_[i]->step(in);
+      if (got != expected) {
+        report_mismatch(step, in, expected, got, models_[i]->name());
+        return false;
+      }
+    }
+    account(expected);
+    prescaler_.on_step(step, expected.veto);
+    history_.emplace_back(step, in);
+    if (history_.size() > options_.history_steps) history_.pop_front();
+    return true;
+  }
+
+  void report_mismatch(std::int64_t step, const RawInputs& in, const BoardOutputs& expected,
+                       const BoardOutputs& got, const char* model) {
+    MismatchReport r;
+    r.step = step;
+    r.model = model;
+    r.fields = differing_fields(expected, got);
+    r.inputs = in;
+    r.expected = expected;
+    r.got = got;
+    r.preceding.assign(history_.begin(), history_.end());
+    summary_.first_mismatch = r;
+    summary_.mismatches = 1;
+  }
+
+  void account(const BoardOutputs& out) {
+    if (!out.decision_valid) return;
+    ++summary_.pairs;
+    ++(out.accept ? summary_.accepted : summary_.vetoed);
+    const std::optional<DecisionTrace>& trace = reference_.last_decision();
+    if (!trace) throw std::logic_error("run_lockstep: a decision without a trace");
+    const auto m1 = sampler_.trigger_at(TelescopeId::m1, trace->m1_source_step);
+    const auto m2 = sampler_.trigger_at(TelescopeId::m2, trace->m2_source_step);
+    if (!m1 || !m2) return;  // cannot happen: an edge needs a high input
+    prescaler_.on_decision(*m1, *m2, trace->shown_step, trace->accept);
+    record_latency(*trace, *m1, *m2);
+    if (!trace->accept) mark_gamma_vetoed(*m1, *m2);
+  }
+
+  void record_latency(const DecisionTrace& trace, std::size_t m1, std::size_t m2) {
+    const std::int64_t later = std::max(stimulus_.of(TelescopeId::m1)[m1].t_ps,
+                                        stimulus_.of(TelescopeId::m2)[m2].t_ps);
+    const double ns = static_cast<double>(trace.shown_step * timing_.period_ps - later) / 1000.0;
+    summary_.latency_ns_min = std::min(summary_.latency_ns_min.value_or(ns), ns);
+    summary_.latency_ns_max = std::max(summary_.latency_ns_max.value_or(ns), ns);
+  }
+
+  void index_gammas() {
+    for (std::size_t g = 0; g < stimulus_.gammas.size(); ++g) {
+      gamma_of_[0][*stimulus_.index_of(TelescopeId::m1, stimulus_.gammas[g].m1_id)] = g;
+      gamma_of_[1][*stimulus_.index_of(TelescopeId::m2, stimulus_.gammas[g].m2_id)] = g;
+    }
+  }
+
+  void mark_gamma_vetoed(std::size_t m1, std::size_t m2) {
+    for (auto [t, index] : {std::pair<std::size_t, std::size_t>{0, m1}, {1, m2}}) {
+      auto it = gamma_of_[t].find(index);
+      if (it != gamma_of_[t].end()) vetoed_gammas_.insert(it->second);
+    }
+  }
+
+  void finish() {
+    summary_.cycles = sampler_.step();
+    summary_.l1_m1 = sampler_.seen_count(TelescopeId::m1);
+    summary_.l1_m2 = sampler_.seen_count(TelescopeId::m2);
+    const PrescalerCounts& p = prescaler_.counts();
+    summary_.recorded = p.recorded;
+    summary_.vetoed_by_prescaler = p.vetoed;
+    summary_.l3 = p.l3;
+    summary_.l3_undecided = p.l3_undecided;
+    summary_.timing_violations = p.timing_violations;
+    summary_.violation_details = prescaler_.violations();
+    for (std::size_t g = 0; g < stimulus_.gammas.size(); ++g) {
+      if (!gamma_seen(g)) continue;
+      ++summary_.gamma_total;
+      if (vetoed_gammas_.count(g)) ++summary_.gamma_vetoed;
+    }
+    if (summary_.seconds > 0) {
+      summary_.cycles_per_second = static_cast<double>(summary_.cycles) / summary_.seconds;
+    }
+  }
+
+  bool gamma_seen(std::size_t g) const {
+    const GammaEvent& e = stimulus_.gammas[g];
+    return sampler_.first_seen(TelescopeId::m1, *stimulus_.index_of(TelescopeId::m1, e.m1_id)) &&
+           sampler_.first_seen(TelescopeId::m2, *stimulus_.index_of(TelescopeId::m2, e.m2_id));
+  }
+
+  const std::vector<BoardModel*>& models_;
+  CycleReference& reference_;
+  const Stimulus& stimulus_;
+  CycleTiming timing_;
+  const LockstepOptions& options_;
+  Sampler sampler_;
+  Prescaler prescaler_;
+  Summary summary_;
+  std::deque<std::pair<std::int64_t, RawInputs>> history_;
+  std::unordered_map<std::size_t, std::size_t> gamma_of_[2];  // trigger index -> gamma index
+  std::unordered_set<std::size_t> vetoed_gammas_;
+};
+
+}  // namespace
+
+std::vector<std::string> differing_fields(const BoardOutputs& e, const BoardOutputs& g) {
+  std::vector<std::string> fields;
+  if (e.decision_valid != g.decision_valid) fields.push_back("decision_valid");
+  if (e.accept != g.accept) fields.push_back("accept");
+  if (e.veto != g.veto) fields.push_back("veto");
+  if (e.decision_m1 != g.decision_m1) fields.push_back("decision_m1");
+  if (e.decision_m2 != g.decision_m2) fields.push_back("decision_m2");
+  return fields;
+}
+
+std::string MismatchReport::text() const {
+  std::ostringstream s;
+  s << "MISMATCH at step " << step << ": model '" << model << "' differs from the reference in";
+  for (const std::string& f : fields) s << " " << f;
+  s << "\n--- inputs of step " << step << "\n" << describe(inputs) << "--- expected (reference)\n"
+    << describe(expected) << "--- got (" << model << ")\n" << describe(got);
+  for (const auto& [n, in] : preceding) s << "--- inputs of step " << n << "\n" << describe(in);
+  return s.str();
+}
+
+nlohmann::json MismatchReport::to_json() const {
+  nlohmann::json before = nlohmann::json::array();
+  for (const auto& [n, in] : preceding) before.push_back({{"step", n}, {"inputs", inputs_json(in)}});
+  return {{"step", step},
+          {"model", model},
+          {"fields", fields},
+          {"inputs", inputs_json(inputs)},
+          {"expected", outputs_json(expected)},
+          {"got", outputs_json(got)},
+          {"preceding", before}};
+}
+
+nlohmann::json Summary::to_json() const {
+  auto optional_number = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  return {{"cycles", cycles},
+          {"l1_m1", l1_m1},
+          {"l1_m2", l1_m2},
+          {"pairs", pairs},
+          {"accepted", accepted},
+          {"vetoed", vetoed},
+          {"recorded", recorded},
+          {"vetoed_by_prescaler", vetoed_by_prescaler},
+          {"l3", l3},
+          {"l3_undecided", l3_undecided},
+          {"timing_violations", timing_violations},
+          {"mismatches", mismatches},
+          {"latency_ns_min", optional_number(latency_ns_min)},
+          {"latency_ns_max", optional_number(latency_ns_max)},
+          {"gamma_total", gamma_total},
+          {"gamma_vetoed", gamma_vetoed},
+          {"cycles_per_second", cycles_per_second},
+          {"seconds", seconds}};
+}
+
+nlohmann::json Summary::to_json_with_details() const {
+  nlohmann::json j = to_json();
+  j["first_mismatch"] = first_mismatch ? first_mismatch->to_json() : nlohmann::json(nullptr);
+  nlohmann::json details = nlohmann::json::array();
+  for (const TimingViolation& v : violation_details) details.push_back(topo::to_json(v));
+  j["timing_violation_details"] = details;
+  return j;
+}
+
+nlohmann::json to_json(const TimingViolation& v) {
+  return {{"m1_id", v.m1_id},
+          {"m2_id", v.m2_id},
+          {"t_m1_ps", v.l3.t_m1_ps},
+          {"t_m2_ps", v.l3.t_m2_ps},
+          {"t_l3_ps", v.l3.t_l3_ps},
+          {"t_latch_ps", v.l3.t_latch_ps},
+          {"decision_step", v.decision_step},
+          {"decision_ps", v.decision_ps},
+          {"accept", v.accept},
+          {"veto_at_latch", v.veto_at_latch},
+          {"reason", v.reason}};
+}
+
+Summary run_lockstep(const std::vector<BoardModel*>& models, const Stimulus& stimulus,
+                     const CycleTiming& timing, const LockstepOptions& options) {
+  Run run(models, stimulus, timing, options);
+  return run.execute();
+}
+
+}  // namespace topo

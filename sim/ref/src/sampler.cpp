@@ -1,0 +1,130 @@
+#include "topo/sampler.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace topo {
+
+const std::vector<std::size_t>& Sampler::Track::at(std::int64_t t) {
+  while (next < pulses.size() && pulses[next].start <= t) active.push_back(next++);
+  // A pulse that started and ended between two steps is added and removed here: never seen.
+  active.erase(std::remove_if(active.begin(), active.end(),
+                              [&](std::size_t i) { return pulses[i].end <= t; }),
+               active.end());
+  return active;
+}
+
+Sampler::Track Sampler::l1_track(const std::vector<L1Trigger>& triggers) {
+  Track track;
+  for (std::size_t i = 0; i < triggers.size(); ++i) {
+    const L1Trigger& trig = triggers[i];
+    track.pulses.push_back({trig.t_ps, trig.t_ps + trig.width_ps, Pattern{}, i});
+  }
+  return track;  // already time-sorted: the stimulus is finalized
+}
+
+Sampler::Track Sampler::mc_track(const std::vector<L1Trigger>& triggers) {
+  Track track;
+  for (std::size_t i = 0; i < triggers.size(); ++i) {
+    const L1Trigger& trig = triggers[i];
+    const std::int64_t start = trig.t_ps + trig.mc_offset_ps;
+    track.pulses.push_back({start, start + trig.width_ps, trig.mc, i});
+  }
+  // Offsets differ between triggers, so the macrocell pulses need their own order.
+  std::stable_sort(track.pulses.begin(), track.pulses.end(),
+                   [](const Pulse& a, const Pulse& b) { return a.start < b.start; });
+  return track;
+}
+
+Sampler::Sampler(const Stimulus& stimulus, std::int64_t period_ps)
+    : stimulus_(stimulus), period_ps_(period_ps), control_(stimulus.initial) {
+  if (period_ps <= 0) throw std::invalid_argument("Sampler: period_ps must be positive");
+  end_step_ = (stimulus.end_ps + period_ps - 1) / period_ps;
+  for (std::size_t t = 0; t < 2; ++t) {
+    const auto& triggers = stimulus.triggers[t];
+    l1_[t] = l1_track(triggers);
+    mc_[t] = mc_track(triggers);
+    seen_[t].first.assign(triggers.size(), -1);
+    seen_[t].last.assign(triggers.size(), -1);
+    for (const L1Trigger& trig : triggers) {
+      seen_[t].max_width_steps =
+          std::max(seen_[t].max_width_steps, trig.width_ps / period_ps + 1);
+    }
+  }
+  for (const ResetPulse& r : stimulus.resets) {
+    reset_.pulses.push_back({r.t_ps, r.t_ps + r.width_ps, Pattern{}, 0});
+  }
+}
+
+RawInputs Sampler::next() {
+  const std::int64_t time = step_ * period_ps_;
+  RawInputs in;
+  in.m1 = sample_telescope(0, time);
+  in.m2 = sample_telescope(1, time);
+  const ControlState c = control_at(time);
+  in.az_turn = c.az_turn;
+  in.az_valid = c.az_valid;
+  in.mode = c.mode;
+  in.m1_delay = c.m1_delay;
+  in.m2_delay = c.m2_delay;
+  in.reset = !reset_.at(time).empty();
+  ++step_;
+  return in;
+}
+
+TelescopeLines Sampler::sample_telescope(std::size_t t, std::int64_t time) {
+  TelescopeLines lines;
+  for (std::size_t i : l1_[t].at(time)) {
+    lines.l1 = true;
+    record_seen(t, l1_[t].pulses[i].trigger);
+  }
+  for (std::size_t i : mc_[t].at(time)) lines.mc |= mc_[t].pulses[i].bits;
+  return lines;
+}
+
+void Sampler::record_seen(std::size_t t, std::size_t trigger) {
+  Seen& s = seen_[t];
+  if (s.first[trigger] < 0) {
+    s.first[trigger] = step_;
+    s.by_first_step.emplace_back(step_, trigger);
+  }
+  s.last[trigger] = step_;
+}
+
+// The latest change at or before `time` (changes at equal times: the last one listed wins).
+ControlState Sampler::control_at(std::int64_t time) {
+  const auto& changes = stimulus_.controls;
+  while (next_control_ < changes.size() && changes[next_control_].t_ps <= time) {
+    control_ = changes[next_control_++].state;
+  }
+  return control_;
+}
+
+std::optional<std::size_t> Sampler::trigger_at(TelescopeId tel, std::int64_t step) const {
+  const Seen& s = seen_[static_cast<std::size_t>(tel)];
+  const auto& list = s.by_first_step;
+  auto after = std::upper_bound(list.begin(), list.end(), step,
+                                [](std::int64_t v, const auto& e) { return v < e.first; });
+  auto rose = std::lower_bound(list.begin(), after, step,
+                               [](const auto& e, std::int64_t v) { return e.first < v; });
+  if (rose != after) return rose->second;  // a pulse first seen at exactly this step
+  // No pulse rose then (a delay change replayed the line): the latest one still high.
+  for (auto it = after; it != list.begin();) {
+    --it;
+    if (it->first < step - s.max_width_steps) break;
+    if (s.last[it->second] >= step) return it->second;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::int64_t> Sampler::first_seen(TelescopeId tel, std::size_t index) const {
+  const std::int64_t first = seen_[static_cast<std::size_t>(tel)].first.at(index);
+  if (first < 0) return std::nullopt;
+  return first;
+}
+
+std::int64_t Sampler::seen_count(TelescopeId tel) const {
+  return static_cast<std::int64_t>(seen_[static_cast<std::size_t>(tel)].by_first_step.size());
+}
+
+}  // namespace topo
