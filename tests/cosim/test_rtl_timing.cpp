@@ -1,0 +1,301 @@
+// The timing edges of sim/TIMING.md, each a named test, run through the golden reference, the
+// native kernel and the Verilated RTL in lockstep. Each test states what the contract demands
+// (step numbers are raw input steps: an L1 first seen at step n has its edge at step n + 2).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "topo/lockstep.hpp"
+#include "topo_tb/event_driver.hpp"
+
+namespace topo::tb {
+namespace {
+
+const Tables& project_tables() {
+  static const Tables tables = load_tables(TableFiles::project_defaults());
+  return tables;
+}
+
+Pattern one(int m) { return Pattern().set(m); }
+
+// Ring mode: same or neighbouring macrocells accept, anything else vetoes.
+RawInputs ring_controls() {
+  RawInputs in;
+  in.az_valid = true;
+  in.mode = static_cast<unsigned>(ModeCode::ring);
+  return in;
+}
+
+// A scripted run: at each listed step the given lines are high for that one step.
+struct Script {
+  struct Pulse {
+    int step;
+    bool m1;  // else MAGIC-II
+    bool l1;
+    Pattern mc;
+  };
+  std::vector<Pulse> pulses;
+  std::vector<int> resets;
+  std::map<int, RawInputs> controls_at;  // controls from that step on
+
+  void run(EventDriver& driver, const RawInputs& initial, int steps) const {
+    RawInputs controls = initial;
+    for (int n = 0; n < steps; ++n) {
+      if (controls_at.count(n)) controls = controls_at.at(n);
+      RawInputs in = EventDriver::quiet(controls);
+      for (const Pulse& p : pulses) {
+        if (p.step != n) continue;
+        TelescopeLines& lines = p.m1 ? in.m1 : in.m2;
+        lines.l1 = lines.l1 || p.l1;
+        lines.mc |= p.mc;
+      }
+      in.reset = std::find(resets.begin(), resets.end(), n) != resets.end();
+      driver.step(in);
+    }
+  }
+};
+
+class RtlTiming : public ::testing::Test {
+ protected:
+  ModelSet set = make_models(200, project_tables());
+  EventDriver driver{set};
+  const CycleTiming& t = set.timing;
+
+  void TearDown() override {
+    EXPECT_FALSE(driver.first_mismatch()) << *driver.first_mismatch();
+  }
+  int settle() const { return driver.settle_steps(); }
+};
+
+constexpr int n0 = 10;  // step at which the scripted L1s arrive
+
+TEST_F(RtlTiming, DecisionComesWindowStepsAfterTheLaterEdge) {
+  Script s;
+  s.pulses = {{n0, true, true, one(0)}, {n0 + 3, false, true, one(1)}};
+  s.run(driver, ring_controls(), n0 + settle());
+  ASSERT_EQ(driver.decisions().size(), 1u);
+  EXPECT_EQ(driver.decisions()[0].step, n0 + 3 + 2 + t.window_cycles);
+  EXPECT_TRUE(driver.decisions()[0].accept);
+}
+
+TEST_F(RtlTiming, MacrocellPulseOneCycleBeforeTheWindowIsNotCaptured) {
+  Script s;
+  s.pulses = {{n0 - 1, true, false, one(5)}, {n0, true, true, one(0)}, {n0, false, true, one(0)}};
+  s.run(driver, ring_controls(), n0 + settle());
+  ASSERT_EQ(driver.decisions().size(), 1u);
+  EXPECT_EQ(driver.decisions()[0].m1, one(0));
+}
+
+TEST_F(RtlTiming, MacrocellPulseOnTheLastWindowCycleIsCaptured) {
+  Script s;
+  s.pulses = {{n0, true, true, one(0)},
+              {n0 + t.window_cycles - 1, true, false, one(5)},
+              {n0, false, true, one(0)}};
+  s.run(driver, ring_controls(), n0 + settle());
+  ASSERT_EQ(driver.decisions().size(), 1u);
+  EXPECT_EQ(driver.decisions()[0].m1, one(0) | one(5));
+}
+
+TEST_F(RtlTiming, MacrocellPulseOneCycleAfterTheWindowIsNotCaptured) {
+  Script s;
+  s.pulses = {{n0, true, true, one(0)},
+              {n0 + t.window_cycles, true, false, one(5)},
+              {n0, false, true, one(0)}};
+  s.run(driver, ring_controls(), n0 + settle());
+  ASSERT_EQ(driver.decisions().size(), 1u);
+  EXPECT_EQ(driver.decisions()[0].m1, one(0));
+}
+
+// The second MAGIC-I edge falls in the busy time: MAGIC-II's capture, B - 1 steps after the
+// first (more than C), finds no partner.
+TEST_F(RtlTiming, L1EdgeDuringBusyStartsNothing) {
+  Script s;
+  s.pulses = {{n0, true, true, one(0)},
+              {n0 + t.busy_cycles - 1, true, true, one(3)},
+              {n0 + t.busy_cycles - 1, false, true, one(3)}};
+  s.run(driver, ring_controls(), n0 + t.busy_cycles + settle());
+  EXPECT_TRUE(driver.decisions().empty());
+}
+
+TEST_F(RtlTiming, L1EdgeJustAfterBusyStartsACapture) {
+  Script s;
+  s.pulses = {{n0, true, true, one(0)},
+              {n0 + t.busy_cycles, true, true, one(3)},
+              {n0 + t.busy_cycles, false, true, one(3)}};
+  s.run(driver, ring_controls(), n0 + t.busy_cycles + settle());
+  ASSERT_EQ(driver.decisions().size(), 1u);
+  EXPECT_EQ(driver.decisions()[0].m1, one(3));
+}
+
+TEST_F(RtlTiming, L1EdgesCoincidenceCyclesApartPair) {
+  for (int dt : {t.coincidence_cycles, -t.coincidence_cycles}) {
+    const auto d = driver.coincidence(ring_controls(), one(2), one(2), dt);
+    EXPECT_TRUE(d) << "dt " << dt;
+  }
+}
+
+TEST_F(RtlTiming, L1EdgesOneCycleInsideTheCoincidencePair) {
+  for (int dt : {t.coincidence_cycles - 1, -(t.coincidence_cycles - 1)})
+    EXPECT_TRUE(driver.coincidence(ring_controls(), one(2), one(2), dt)) << "dt " << dt;
+}
+
+TEST_F(RtlTiming, L1EdgesOneCycleOutsideTheCoincidenceDoNotPair) {
+  for (int dt : {t.coincidence_cycles + 1, -(t.coincidence_cycles + 1)})
+    EXPECT_FALSE(driver.coincidence(ring_controls(), one(2), one(2), dt)) << "dt " << dt;
+}
+
+// The Az bin in force at the pairing step (the later capture's last window step) decides.
+TEST_F(RtlTiming, AzChangingDuringAnEventUsesTheValueAtThePairingStep) {
+  const Tables& tables = project_tables();
+  // Bins 0 (19-49) and 6 (199-229) disagree on M1 0 / M2 1: selected in bin 0 only.
+  ASSERT_TRUE(tables.az_tables[0].selected(0, 1));
+  ASSERT_FALSE(tables.az_tables[6].selected(0, 1));
+  RawInputs bin0;
+  bin0.az_valid = true;
+  bin0.az_turn = az_turn_at_least(34);
+  RawInputs bin6 = bin0;
+  bin6.az_turn = az_turn_at_least(214);
+  const int pairing = n0 + 2 + t.window_cycles - 1;
+
+  Script s;
+  s.pulses = {{n0, true, true, one(0)}, {n0, false, true, one(1)}};
+  s.controls_at = {{0, bin6}, {pairing, bin0}, {pairing + 1, bin6}};
+  s.run(driver, bin6, n0 + settle());
+  ASSERT_EQ(driver.decisions().size(), 1u);
+  EXPECT_TRUE(driver.decisions()[0].accept);
+
+  Script late;
+  late.pulses = {{n0, true, true, one(0)}, {n0, false, true, one(1)}};
+  late.controls_at = {{0, bin0}, {pairing, bin6}, {pairing + 1, bin0}};
+  late.run(driver, bin0, n0 + settle());
+  ASSERT_EQ(driver.decisions().size(), 2u);
+  EXPECT_FALSE(driver.decisions()[1].accept);
+}
+
+TEST_F(RtlTiming, ResetInTheMiddleOfAnEventDropsIt) {
+  Script s;
+  s.pulses = {{n0, true, true, one(0)}, {n0 + 1, false, true, one(9)}};
+  s.resets = {n0 + 3};
+  s.run(driver, ring_controls(), n0 + settle());
+  EXPECT_TRUE(driver.decisions().empty());
+  // The board works normally afterwards.
+  EXPECT_TRUE(driver.coincidence(ring_controls(), one(4), one(4)));
+}
+
+TEST_F(RtlTiming, ResetWhileTheVetoIsHeldDropsTheVeto) {
+  const auto d = driver.coincidence(ring_controls(), one(0), one(12));  // not neighbours
+  ASSERT_TRUE(d);
+  ASSERT_FALSE(d->accept);
+  Script s;
+  s.pulses = {{n0, true, true, one(0)}, {n0, false, true, one(12)}};
+  s.resets = {n0 + 2 + t.window_cycles + 3};
+  s.run(driver, ring_controls(), n0 + settle());
+  EXPECT_FALSE(driver.step(EventDriver::quiet(ring_controls())).veto);
+}
+
+TEST_F(RtlTiming, VetoIsHeldForTheHoldTimeThenFalls) {
+  RawInputs c = ring_controls();
+  int high = 0;
+  Script s;
+  s.pulses = {{n0, true, true, one(0)}, {n0, false, true, one(12)}};
+  for (int n = 0; n < n0 + settle(); ++n) {
+    RawInputs in = EventDriver::quiet(c);
+    if (n == n0) in.m1 = {true, one(0)}, in.m2 = {true, one(12)};
+    high += driver.step(in).veto;
+  }
+  EXPECT_EQ(high, t.veto_hold_cycles);
+}
+
+// A pair of sampled pulses each one step long is what a pulse shorter than a clock period
+// gives when it covers an edge; one that falls between two edges is never seen.
+TEST_F(RtlTiming, PulseShorterThanAClockPeriodIsSeenOnlyIfItCoversAnEdge) {
+  const Tables& tables = project_tables();
+  Stimulus st;
+  st.initial.mode = static_cast<unsigned>(ModeCode::ring);
+  st.initial.az_valid = true;
+  const std::int64_t T = t.period_ps;
+  auto add_pair = [&](std::int64_t at, std::int64_t width) {
+    for (TelescopeId tel : {TelescopeId::m1, TelescopeId::m2}) {
+      L1Trigger trig;
+      trig.t_ps = at;
+      trig.width_ps = width;
+      trig.mc = one(6);
+      st.add(tel, trig);
+    }
+  };
+  add_pair(100 * T + 1, T - 2);        // between edges 100 and 101: never sampled
+  add_pair(200 * T - 1, 2);            // covers edge 200 only
+  st.end_ps = 400 * T;
+  st.finalize();
+  const Summary s = run_lockstep(set.models(), st, t);
+  EXPECT_EQ(s.mismatches, 0) << (s.first_mismatch ? s.first_mismatch->text() : "");
+  EXPECT_EQ(s.pairs, 1);
+  EXPECT_EQ(s.l1_m1, 1);
+  (void)tables;
+}
+
+// The prescaler latches the veto line at L3 + latch delay; a decision on the line exactly at
+// the latch time is in time, one clock later is a violation.
+TEST_F(RtlTiming, DecisionOnTheLatchDeadlineIsInTimeOneCycleLaterIsAViolation) {
+  const std::int64_t T = t.period_ps;
+  Stimulus st;
+  st.initial.mode = static_cast<unsigned>(ModeCode::ring);
+  st.initial.az_valid = true;
+  const std::int64_t l1_at = 100 * T - 1000;  // first seen at step 100
+  for (TelescopeId tel : {TelescopeId::m1, TelescopeId::m2}) {
+    L1Trigger trig;
+    trig.t_ps = l1_at;
+    trig.mc = one(tel == TelescopeId::m1 ? 0 : 12);  // not neighbours: a veto on the line
+    st.add(tel, trig);
+  }
+  st.end_ps = 400 * T;
+  st.finalize();
+  const std::int64_t decision_ps = (100 + 2 + t.window_cycles) * T;
+
+  LockstepOptions on_time;
+  on_time.prescaler.l3_latency_ps = 0;
+  on_time.prescaler.latch_delay_ps = decision_ps - l1_at;
+  const Summary a = run_lockstep(set.models(), st, t, on_time);
+  EXPECT_EQ(a.mismatches, 0);
+  EXPECT_EQ(a.l3, 1);
+  EXPECT_EQ(a.timing_violations, 0);
+
+  ModelSet fresh = make_models(200, project_tables());
+  LockstepOptions early = on_time;
+  early.prescaler.latch_delay_ps -= T;
+  const Summary b = run_lockstep(fresh.models(), st, t, early);
+  EXPECT_EQ(b.mismatches, 0);
+  EXPECT_EQ(b.timing_violations, 1);
+}
+
+// Every scenario at every clock: zero mismatches between the three models.
+class RtlScenarios : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
+
+TEST_P(RtlScenarios, LockstepHasNoMismatch) {
+  const auto& [scenario, mhz] = GetParam();
+  ModelSet set = make_models(mhz, project_tables());
+  ScenarioConfig config;
+  config.scenario = scenario;
+  config.events = scenario == "edges" ? 400 : 300;
+  config.seed = 7;
+  const Stimulus st = generate_stimulus(config, project_tables().geometry, set.timing);
+  const Summary s = run_lockstep(set.models(), st, set.timing);
+  EXPECT_EQ(s.mismatches, 0) << (s.first_mismatch ? s.first_mismatch->text() : "");
+  EXPECT_GT(s.pairs, 0);
+  EXPECT_EQ(s.timing_violations, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, RtlScenarios,
+    ::testing::Combine(::testing::Values("accidental", "gamma", "edges", "pileup", "mixed",
+                                         "trigger-chain"),
+                       ::testing::Values(100, 200, 400)),
+    [](const ::testing::TestParamInfo<std::tuple<std::string, int>>& p) {
+      std::string name = std::get<0>(p.param) + "_" + std::to_string(std::get<1>(p.param)) + "MHz";
+      std::replace(name.begin(), name.end(), '-', '_');
+      return name;
+    });
+
+}  // namespace
+}  // namespace topo::tb
