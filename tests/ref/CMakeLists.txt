@@ -10,3 +10,7 @@ function(topo_ref_test name)
 endfunction()
 
 topo_ref_test(test_cycle_reference)
+topo_ref_test(test_sampler)
+topo_ref_test(test_stimulus)
+topo_ref_test(test_prescaler)
+topo_ref_test(test_lockstep)

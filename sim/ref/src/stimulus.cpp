@@ -478,9 +478,14 @@ void add_control_cases(std::vector<EdgeCase>& cases, const CycleTiming& tm) {
   }
 }
 
+// Resets before the L1 reaches the synchronizer, in it, on the edge, window, pairing and
+// decision steps, and on the last step of a veto: that one comes after the prescaler's latch
+// (2 + W + H - 1 steps are at least 107 ns), so it tests the veto counter's reset without
+// taking a latched decision off the line.
 void add_reset_cases(std::vector<EdgeCase>& cases, const CycleTiming& tm) {
   const int W = tm.window_cycles;
-  for (int j : {-2, -1, 0, 1, 2, 3, W, W + 1, W + 2, W + 3}) {
+  const int last_veto_step = 2 + W + tm.veto_hold_cycles - 1;
+  for (int j : {-2, -1, 0, 1, 2, 3, W, W + 1, W + 2, last_veto_step}) {
     cases.push_back([=](EdgeContext& c) {
       c.coincidence(0);
       c.reset_step(j);

@@ -1,0 +1,202 @@
+// The lockstep driver: agreement, the first-mismatch report, the Summary's accounting.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <stdexcept>
+
+#include "ref_test_util.hpp"
+#include "topo/lockstep.hpp"
+
+using namespace topo_test;
+using topo::BoardOutputs;
+using topo::CycleReference;
+using topo::RawInputs;
+using topo::ScenarioConfig;
+using topo::Stimulus;
+using topo::TelescopeId;
+
+namespace {
+
+Stimulus make(const std::string& scenario, std::int64_t events,
+              const topo::CycleTiming& timing = timing200()) {
+  ScenarioConfig cfg;
+  cfg.scenario = scenario;
+  cfg.events = events;
+  return topo::generate_stimulus(cfg, project_tables().geometry, timing);
+}
+
+// A reference that flips the veto output at one step: a model with a known bug.
+class FlipsVetoAt : public topo::BoardModel {
+ public:
+  explicit FlipsVetoAt(std::int64_t step) : inner_(project_tables(), timing200()), step_(step) {}
+  const char* name() const override { return "flips-veto"; }
+  BoardOutputs step(const RawInputs& in) override {
+    BoardOutputs out = inner_.step(in);
+    if (inner_.steps() - 1 == step_) out.veto = !out.veto;
+    return out;
+  }
+
+ private:
+  CycleReference inner_;
+  std::int64_t step_;
+};
+
+void expect_consistent(const topo::Summary& s) {
+  EXPECT_EQ(s.pairs, s.accepted + s.vetoed);
+  EXPECT_EQ(s.l3, s.recorded + s.vetoed_by_prescaler);
+  EXPECT_LE(s.l3_undecided + s.timing_violations, s.l3);
+  EXPECT_LE(s.gamma_vetoed, s.gamma_total);
+  EXPECT_GT(s.cycles, 0);
+}
+
+TEST(Lockstep, TwoReferencesAgreeOnMixed) {
+  const Stimulus stim = make("mixed", 400);
+  CycleReference a(project_tables(), timing200());
+  CycleReference b(project_tables(), timing200());
+  const topo::Summary s = topo::run_lockstep({&a, &b}, stim, timing200());
+  EXPECT_EQ(s.mismatches, 0);
+  EXPECT_FALSE(s.first_mismatch);
+  EXPECT_EQ(s.l1_m1, 400);
+  EXPECT_GT(s.pairs, 0);
+  EXPECT_GT(s.gamma_total, 0);
+  EXPECT_EQ(s.timing_violations, 0);
+  EXPECT_EQ(s.cycles, (stim.end_ps + timing200().period_ps - 1) / timing200().period_ps);
+  expect_consistent(s);
+  // No delays in "mixed": 20 <= latency < 25 ns at 200 MHz (TIMING.md).
+  ASSERT_TRUE(s.latency_ns_min && s.latency_ns_max);
+  EXPECT_GE(*s.latency_ns_min, 20.0);
+  EXPECT_LT(*s.latency_ns_max, 25.0);
+}
+
+TEST(Lockstep, FirstMismatchStopsTheRunWithAReport) {
+  const Stimulus stim = make("gamma", 50);
+  CycleReference ref(project_tables(), timing200());
+  FlipsVetoAt faulty(700);
+  const topo::Summary s = topo::run_lockstep({&ref, &faulty}, stim, timing200());
+  EXPECT_EQ(s.mismatches, 1);
+  EXPECT_EQ(s.cycles, 701);
+  ASSERT_TRUE(s.first_mismatch);
+  const topo::MismatchReport& r = *s.first_mismatch;
+  EXPECT_EQ(r.step, 700);
+  EXPECT_EQ(r.model, "flips-veto");
+  EXPECT_EQ(r.fields, std::vector<std::string>{"veto"});
+  EXPECT_NE(r.expected.veto, r.got.veto);
+  ASSERT_EQ(r.preceding.size(), 8u);
+  EXPECT_EQ(r.preceding.front().first, 692);
+  EXPECT_EQ(r.preceding.back().first, 699);
+  EXPECT_NE(r.text().find("MISMATCH at step 700"), std::string::npos) << r.text();
+  EXPECT_NE(r.text().find("--- got (flips-veto)"), std::string::npos);
+  EXPECT_EQ(r.to_json()["step"], 700);
+  EXPECT_EQ(s.to_json_with_details()["first_mismatch"]["model"], "flips-veto");
+}
+
+TEST(Lockstep, DifferingFieldsAreNamed) {
+  BoardOutputs a;
+  BoardOutputs b;
+  EXPECT_TRUE(topo::differing_fields(a, b).empty());
+  b.decision_valid = true;
+  b.decision_m2.set(3);
+  EXPECT_EQ(topo::differing_fields(a, b), (std::vector<std::string>{"decision_valid", "decision_m2"}));
+}
+
+TEST(Lockstep, RejectsBadModelLists) {
+  const Stimulus stim = make("gamma", 5);
+  CycleReference ref(project_tables(), timing200());
+  FlipsVetoAt other(1);
+  EXPECT_THROW(topo::run_lockstep({}, stim, timing200()), std::invalid_argument);
+  EXPECT_THROW(topo::run_lockstep({&other, &ref}, stim, timing200()), std::invalid_argument);
+  EXPECT_THROW(topo::run_lockstep({&ref, nullptr}, stim, timing200()), std::invalid_argument);
+  EXPECT_THROW(topo::run_lockstep({&ref}, stim, topo::CycleTiming::of<topo::Board100>()),
+               std::invalid_argument);
+}
+
+TEST(Lockstep, MaxStepsAndProgress) {
+  const Stimulus stim = make("gamma", 50);
+  CycleReference ref(project_tables(), timing200());
+  topo::LockstepOptions options;
+  options.max_steps = 1000;
+  options.progress_interval = 256;
+  std::vector<std::int64_t> calls;
+  options.progress = [&](std::int64_t done, std::int64_t planned) {
+    calls.push_back(done);
+    EXPECT_EQ(planned, 1000);
+  };
+  const topo::Summary s = topo::run_lockstep({&ref}, stim, timing200(), options);
+  EXPECT_EQ(s.cycles, 1000);
+  EXPECT_EQ(calls, (std::vector<std::int64_t>{256, 512, 768, 1000}));
+}
+
+// Every shower is one coincidence; its verdict follows from its patterns alone.
+TEST(Lockstep, GammaVetoesMatchTheEventDecision) {
+  Stimulus stim = make("gamma", 400);
+  CycleReference ref(project_tables(), timing200());
+  const topo::Summary s = topo::run_lockstep({&ref}, stim, timing200());
+  std::int64_t expected = 0;
+  const double az = stim.initial.az_turn * 360.0 / 65536;
+  for (const topo::GammaEvent& g : stim.gammas) {
+    const auto& p1 = stim.of(TelescopeId::m1)[*stim.index_of(TelescopeId::m1, g.m1_id)].mc;
+    const auto& p2 = stim.of(TelescopeId::m2)[*stim.index_of(TelescopeId::m2, g.m2_id)].mc;
+    expected += topo::decide(project_tables(), p1, p2, az, topo::Mode::az_tables) ==
+                topo::Verdict::veto;
+  }
+  EXPECT_EQ(s.gamma_total, 400);
+  EXPECT_EQ(s.pairs, 400);
+  EXPECT_EQ(s.l3, 400);
+  EXPECT_EQ(s.gamma_vetoed, expected);
+  EXPECT_EQ(s.vetoed, expected);
+  EXPECT_EQ(s.vetoed_by_prescaler, expected);
+  EXPECT_GT(expected, 0);
+  expect_consistent(s);
+
+  stim.initial.mode = static_cast<unsigned>(topo::ModeCode::ring);  // showers are all "near"
+  CycleReference ring(project_tables(), timing200());
+  EXPECT_EQ(topo::run_lockstep({&ring}, stim, timing200()).gamma_vetoed, 0);
+}
+
+TEST(Lockstep, SummaryJsonHasTheAgreedFields) {
+  CycleReference ref(project_tables(), timing200());
+  const nlohmann::json j = topo::run_lockstep({&ref}, make("gamma", 5), timing200()).to_json();
+  std::set<std::string> keys;
+  for (const auto& item : j.items()) keys.insert(item.key());
+  const std::set<std::string> expected{
+      "cycles",         "l1_m1",          "l1_m2",         "pairs",
+      "accepted",       "vetoed",         "recorded",      "vetoed_by_prescaler",
+      "l3",             "l3_undecided",   "timing_violations", "mismatches",
+      "latency_ns_min", "latency_ns_max", "gamma_total",   "gamma_vetoed",
+      "cycles_per_second", "seconds"};
+  EXPECT_EQ(keys, expected);
+  EXPECT_EQ(j["gamma_total"], 5);
+  EXPECT_TRUE(j["latency_ns_min"].is_number());
+}
+
+TEST(Lockstep, NoPairsGiveNullLatency) {
+  Stimulus s;
+  s.end_ps = 1'000'000;
+  s.finalize();
+  CycleReference ref(project_tables(), timing200());
+  EXPECT_TRUE(topo::run_lockstep({&ref}, s, timing200()).to_json()["latency_ns_min"].is_null());
+}
+
+void run_edges(const topo::CycleTiming& timing) {
+  const Stimulus stim = make("edges", 260, timing);
+  CycleReference ref(project_tables(), timing);
+  const topo::Summary s = topo::run_lockstep({&ref}, stim, timing);
+  expect_consistent(s);
+  EXPECT_GT(s.pairs, 100);
+  EXPECT_GT(s.l3_undecided, 0);  // C + 1 and missed short pulses
+  ASSERT_TRUE(s.latency_ns_max);
+  // The largest delay (15 cycles) shows in the latency.
+  EXPECT_GE(*s.latency_ns_max, 15.0 * static_cast<double>(timing.period_ps) / 1000.0);
+}
+
+TEST(Lockstep, EdgeSweepAt100MHz) { run_edges(topo::CycleTiming::of<topo::Board100>()); }
+TEST(Lockstep, EdgeSweepAt200MHz) { run_edges(timing200()); }
+TEST(Lockstep, EdgeSweepAt400MHz) { run_edges(topo::CycleTiming::of<topo::Board400>()); }
+
+TEST(Lockstep, EdgeSweepAt200MHzMeetsTheLatch) {
+  CycleReference ref(project_tables(), timing200());
+  const topo::Summary s = topo::run_lockstep({&ref}, make("edges", 260), timing200());
+  EXPECT_EQ(s.timing_violations, 0) << s.to_json_with_details().dump(1);
+}
+
+}  // namespace
