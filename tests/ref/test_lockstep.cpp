@@ -96,7 +96,8 @@ TEST(Lockstep, DifferingFieldsAreNamed) {
   EXPECT_TRUE(topo::differing_fields(a, b).empty());
   b.decision_valid = true;
   b.decision_m2.set(3);
-  EXPECT_EQ(topo::differing_fields(a, b), (std::vector<std::string>{"decision_valid", "decision_m2"}));
+  EXPECT_EQ(topo::differing_fields(a, b),
+            (std::vector<std::string>{"decision_valid", "decision_m2"}));
 }
 
 TEST(Lockstep, RejectsBadModelLists) {
@@ -136,8 +137,8 @@ TEST(Lockstep, GammaVetoesMatchTheEventDecision) {
   for (const topo::GammaEvent& g : stim.gammas) {
     const auto& p1 = stim.of(TelescopeId::m1)[*stim.index_of(TelescopeId::m1, g.m1_id)].mc;
     const auto& p2 = stim.of(TelescopeId::m2)[*stim.index_of(TelescopeId::m2, g.m2_id)].mc;
-    expected += topo::decide(project_tables(), p1, p2, az, topo::Mode::az_tables) ==
-                topo::Verdict::veto;
+    expected +=
+        topo::decide(project_tables(), p1, p2, az, topo::Mode::az_tables) == topo::Verdict::veto;
   }
   EXPECT_EQ(s.gamma_total, 400);
   EXPECT_EQ(s.pairs, 400);
@@ -158,12 +159,24 @@ TEST(Lockstep, SummaryJsonHasTheAgreedFields) {
   const nlohmann::json j = topo::run_lockstep({&ref}, make("gamma", 5), timing200()).to_json();
   std::set<std::string> keys;
   for (const auto& item : j.items()) keys.insert(item.key());
-  const std::set<std::string> expected{
-      "cycles",         "l1_m1",          "l1_m2",         "pairs",
-      "accepted",       "vetoed",         "recorded",      "vetoed_by_prescaler",
-      "l3",             "l3_undecided",   "timing_violations", "mismatches",
-      "latency_ns_min", "latency_ns_max", "gamma_total",   "gamma_vetoed",
-      "cycles_per_second", "seconds"};
+  const std::set<std::string> expected{"cycles",
+                                       "l1_m1",
+                                       "l1_m2",
+                                       "pairs",
+                                       "accepted",
+                                       "vetoed",
+                                       "recorded",
+                                       "vetoed_by_prescaler",
+                                       "l3",
+                                       "l3_undecided",
+                                       "timing_violations",
+                                       "mismatches",
+                                       "latency_ns_min",
+                                       "latency_ns_max",
+                                       "gamma_total",
+                                       "gamma_vetoed",
+                                       "cycles_per_second",
+                                       "seconds"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["gamma_total"], 5);
   EXPECT_TRUE(j["latency_ns_min"].is_number());

@@ -235,7 +235,8 @@ TEST(Stimulus, EdgeSweepCoversDelaysResetsAndShortPulses) {
   EXPECT_TRUE(max_delay);
   EXPECT_GE(s.resets.size(), 10u);
   int short_pulses = 0;
-  for (const L1Trigger& t : s.of(TelescopeId::m1)) short_pulses += t.width_ps < timing200().period_ps;
+  for (const L1Trigger& t : s.of(TelescopeId::m1))
+    short_pulses += t.width_ps < timing200().period_ps;
   EXPECT_GT(short_pulses, 10);
   // Cases are placed on the clock grid: the reference time of each slot is a whole step.
   EXPECT_EQ(s.of(TelescopeId::m1).front().t_ps % timing200().period_ps, 0);

@@ -62,10 +62,13 @@ BoardOutputs CycleReference::step(const RawInputs& in) {
     ++step_;
     return out;
   }
-  if (in.mode > 3) throw std::invalid_argument("RawInputs.mode is 2 bits, got " + std::to_string(in.mode));
+  if (in.mode > 3) {
+    throw std::invalid_argument("RawInputs.mode is 2 bits, got " + std::to_string(in.mode));
+  }
   for (unsigned d : {in.m1_delay, in.m2_delay}) {
     if (d > static_cast<unsigned>(timing_.max_delay_cycles)) {
-      throw std::invalid_argument("RawInputs delay " + std::to_string(d) + " exceeds max_delay_cycles " +
+      throw std::invalid_argument("RawInputs delay " + std::to_string(d) +
+                                  " exceeds max_delay_cycles " +
                                   std::to_string(timing_.max_delay_cycles));
     }
   }
@@ -119,8 +122,9 @@ void CycleReference::advance_veto_and_show(BoardOutputs& out) {
   out.veto = veto_counter_ > 0;
 }
 
-std::optional<CycleReference::Capture> CycleReference::advance_front_end(
-    Telescope& t, const TelescopeLines& raw, unsigned delay) {
+std::optional<CycleReference::Capture> CycleReference::advance_front_end(Telescope& t,
+                                                                         const TelescopeLines& raw,
+                                                                         unsigned delay) {
   const TelescopeLines z = synchronize(t, raw);
   const TelescopeLines v = delay_line(t, z, delay);
   const bool edge = v.l1 && !t.previous_l1;
@@ -193,8 +197,7 @@ std::optional<DecisionTrace> CycleReference::try_pair(Telescope& own, std::int64
 void CycleReference::drop_stale(Telescope& t) const {
   const std::int64_t last_useful = timing_.coincidence_cycles + timing_.window_cycles - 1;
   auto stale = [&](const Capture& c) { return c.edge_step + last_useful <= step_; };
-  t.unpaired.erase(std::remove_if(t.unpaired.begin(), t.unpaired.end(), stale),
-                   t.unpaired.end());
+  t.unpaired.erase(std::remove_if(t.unpaired.begin(), t.unpaired.end(), stale), t.unpaired.end());
 }
 
 // TIMING.md step 7: fail open for bypass / reserved / invalid Az / an empty pattern, otherwise

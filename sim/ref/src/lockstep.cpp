@@ -15,15 +15,17 @@ namespace topo {
 namespace {
 
 nlohmann::json inputs_json(const RawInputs& in) {
-  return {{"m1_l1", in.m1.l1},         {"m1_mc", in.m1.mc.to_ulong()},
-          {"m2_l1", in.m2.l1},         {"m2_mc", in.m2.mc.to_ulong()},
-          {"az_turn", in.az_turn},     {"az_valid", in.az_valid},
-          {"mode", in.mode},           {"m1_delay", in.m1_delay},
-          {"m2_delay", in.m2_delay},   {"reset", in.reset}};
+  return {{"m1_l1", in.m1.l1},       {"m1_mc", in.m1.mc.to_ulong()},
+          {"m2_l1", in.m2.l1},       {"m2_mc", in.m2.mc.to_ulong()},
+          {"az_turn", in.az_turn},   {"az_valid", in.az_valid},
+          {"mode", in.mode},         {"m1_delay", in.m1_delay},
+          {"m2_delay", in.m2_delay}, {"reset", in.reset}};
 }
 
 nlohmann::json outputs_json(const BoardOutputs& out) {
-  return {{"decision_valid", out.decision_valid}, {"accept", out.accept}, {"veto", out.veto},
+  return {{"decision_valid", out.decision_valid},
+          {"accept", out.accept},
+          {"veto", out.veto},
           {"decision_m1", out.decision_m1.to_ulong()},
           {"decision_m2", out.decision_m2.to_ulong()}};
 }
@@ -31,8 +33,8 @@ nlohmann::json outputs_json(const BoardOutputs& out) {
 bool same_timing(const CycleTiming& a, const CycleTiming& b) {
   return a.clock_mhz == b.clock_mhz && a.period_ps == b.period_ps &&
          a.window_cycles == b.window_cycles && a.busy_cycles == b.busy_cycles &&
-         a.coincidence_cycles == b.coincidence_cycles &&
-         a.veto_hold_cycles == b.veto_hold_cycles && a.max_delay_cycles == b.max_delay_cycles &&
+         a.coincidence_cycles == b.coincidence_cycles && a.veto_hold_cycles == b.veto_hold_cycles &&
+         a.max_delay_cycles == b.max_delay_cycles &&
          a.decision_latency_cycles == b.decision_latency_cycles;
 }
 
@@ -43,8 +45,9 @@ CycleReference& reference_of(const std::vector<BoardModel*>& models, const Cycle
   }
   auto* ref = dynamic_cast<CycleReference*>(models[0]);
   if (ref == nullptr) {
-    throw std::invalid_argument(std::string("run_lockstep: models[0] must be the CycleReference, got ") +
-                                models[0]->name());
+    throw std::invalid_argument(
+        std::string("run_lockstep: models[0] must be the CycleReference, got ") +
+        models[0]->name());
   }
   if (!same_timing(ref->timing(), timing)) {
     throw std::invalid_argument("run_lockstep: the reference was built for another CycleTiming");
@@ -78,7 +81,8 @@ class Run {
       }
     }
     if (options_.progress) options_.progress(sampler_.step(), planned);
-    summary_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary_.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     finish();
     return summary_;
   }
@@ -132,8 +136,8 @@ class Run {
   }
 
   void record_latency(const DecisionTrace& trace, std::size_t m1, std::size_t m2) {
-    const std::int64_t later = std::max(stimulus_.of(TelescopeId::m1)[m1].t_ps,
-                                        stimulus_.of(TelescopeId::m2)[m2].t_ps);
+    const std::int64_t later =
+        std::max(stimulus_.of(TelescopeId::m1)[m1].t_ps, stimulus_.of(TelescopeId::m2)[m2].t_ps);
     const double ns = static_cast<double>(trace.shown_step * timing_.period_ps - later) / 1000.0;
     summary_.latency_ns_min = std::min(summary_.latency_ns_min.value_or(ns), ns);
     summary_.latency_ns_max = std::max(summary_.latency_ns_max.value_or(ns), ns);
@@ -209,15 +213,18 @@ std::string MismatchReport::text() const {
   std::ostringstream s;
   s << "MISMATCH at step " << step << ": model '" << model << "' differs from the reference in";
   for (const std::string& f : fields) s << " " << f;
-  s << "\n--- inputs of step " << step << "\n" << describe(inputs) << "--- expected (reference)\n"
-    << describe(expected) << "--- got (" << model << ")\n" << describe(got);
+  s << "\n--- inputs of step " << step << "\n"
+    << describe(inputs) << "--- expected (reference)\n"
+    << describe(expected) << "--- got (" << model << ")\n"
+    << describe(got);
   for (const auto& [n, in] : preceding) s << "--- inputs of step " << n << "\n" << describe(in);
   return s.str();
 }
 
 nlohmann::json MismatchReport::to_json() const {
   nlohmann::json before = nlohmann::json::array();
-  for (const auto& [n, in] : preceding) before.push_back({{"step", n}, {"inputs", inputs_json(in)}});
+  for (const auto& [n, in] : preceding)
+    before.push_back({{"step", n}, {"inputs", inputs_json(in)}});
   return {{"step", step},
           {"model", model},
           {"fields", fields},

@@ -89,7 +89,7 @@ std::uint16_t az_turn_of_deg(double az_deg) {
 }
 
 const std::vector<std::string>& scenario_names() {
-  static const std::vector<std::string> names{"accidental", "gamma",  "edges",
+  static const std::vector<std::string> names{"accidental", "gamma", "edges",
                                               "pileup",     "mixed", "trigger-chain"};
   return names;
 }
@@ -186,7 +186,7 @@ void apply_l1_busy(std::vector<Candidate>& c) {
 }
 
 struct ProcessPlan {
-  double rate_m1_hz = 0;      // accidentals; 0 = none
+  double rate_m1_hz = 0;  // accidentals; 0 = none
   double rate_m2_hz = 0;
   double gamma_gap_ps = 0;    // mean gap between showers; 0 = none
   bool l1_busy = true;        // false in pile-up
@@ -295,7 +295,8 @@ Stimulus from_processes(const ProcessPlan& plan, const ScenarioConfig& cfg, cons
     const Candidates c = candidates_until(plan, cfg.seed, until, g);
     if (const auto cut = cut_time(c, plan, cfg.events)) {
       // MAGIC-I ends with its last counted L1; MAGIC-II may still see that shower's partner.
-      const std::int64_t cut_m2 = plan.count_gammas ? *cut : *cut + StimulusDefaults::gamma_max_dt_ps;
+      const std::int64_t cut_m2 =
+          plan.count_gammas ? *cut : *cut + StimulusDefaults::gamma_max_dt_ps;
       const std::int64_t max_gammas =
           plan.count_gammas ? cfg.events : std::numeric_limits<std::int64_t>::max();
       return assemble(c, *cut, cut_m2, max_gammas);
@@ -462,8 +463,9 @@ void add_control_cases(std::vector<EdgeCase>& cases, const CycleTiming& tm) {
   for (int j : {-1, 0, 1}) {
     cases.push_back([=](EdgeContext& c) {  // Az flips to the opposite side near pairing
       c.coincidence(0);
-      c.control_at((c.pair_rel() + j) * T,
-                   [](ControlState& s) { s.az_turn = static_cast<std::uint16_t>(s.az_turn + 32768); });
+      c.control_at((c.pair_rel() + j) * T, [](ControlState& s) {
+        s.az_turn = static_cast<std::uint16_t>(s.az_turn + 32768);
+      });
     });
     for (unsigned mode : {1u, 2u, 3u}) {
       cases.push_back([=](EdgeContext& c) {
@@ -562,13 +564,14 @@ Stimulus edges(const ScenarioConfig& cfg, const Geometry& g, const CycleTiming& 
 Stimulus generate_stimulus(const ScenarioConfig& cfg, const Geometry& g, const CycleTiming& tm) {
   require(cfg.events >= 1, "events must be at least 1, got " + std::to_string(cfg.events));
   const std::string& name = cfg.scenario;
-  require(std::find(scenario_names().begin(), scenario_names().end(), name) !=
-              scenario_names().end(),
-          "unknown scenario '" + name +
-              "' (accidental, gamma, edges, pileup, mixed, trigger-chain)");
+  require(
+      std::find(scenario_names().begin(), scenario_names().end(), name) != scenario_names().end(),
+      "unknown scenario '" + name + "' (accidental, gamma, edges, pileup, mixed, trigger-chain)");
   const bool pileup = name == "pileup";
-  const double default_m1 = pileup ? StimulusDefaults::pileup_rate_hz : StimulusDefaults::l1_rate_m1_hz;
-  const double default_m2 = pileup ? StimulusDefaults::pileup_rate_hz : StimulusDefaults::l1_rate_m2_hz;
+  const double default_m1 =
+      pileup ? StimulusDefaults::pileup_rate_hz : StimulusDefaults::l1_rate_m1_hz;
+  const double default_m2 =
+      pileup ? StimulusDefaults::pileup_rate_hz : StimulusDefaults::l1_rate_m2_hz;
   ProcessPlan plan;
   plan.rate_m1_hz = cfg.l1_rate_m1_hz.value_or(default_m1);
   plan.rate_m2_hz = cfg.l1_rate_m2_hz.value_or(default_m2);
