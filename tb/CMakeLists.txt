@@ -19,3 +19,12 @@ target_link_libraries(topo_rtl_models PUBLIC topo_ref topo_kernel Threads::Threa
 add_executable(topo-cosim src/topo_cosim.cpp)
 target_link_libraries(topo-cosim PRIVATE topo_rtl_models Boost::program_options)
 topo_warnings(topo-cosim)
+
+# Benchmark: lockstep speed, each model alone, and Icarus Verilog on the same RTL and stimulus.
+find_program(IVERILOG_BIN iverilog REQUIRED)
+find_program(VVP_BIN vvp REQUIRED)
+add_executable(topo-bench-cosim src/bench_cosim.cpp)
+target_link_libraries(topo-bench-cosim PRIVATE topo_rtl_models Boost::program_options)
+target_compile_definitions(topo-bench-cosim PRIVATE TOPO_IVERILOG="${IVERILOG_BIN}"
+  TOPO_VVP="${VVP_BIN}" TOPO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+topo_warnings(topo-bench-cosim)

@@ -283,7 +283,16 @@ TEST_P(RtlScenarios, LockstepHasNoMismatch) {
   const Summary s = run_lockstep(set.models(), st, set.timing);
   EXPECT_EQ(s.mismatches, 0) << (s.first_mismatch ? s.first_mismatch->text() : "");
   EXPECT_GT(s.pairs, 0);
-  EXPECT_EQ(s.timing_violations, 0);
+  if (scenario != "edges") {
+    EXPECT_EQ(s.timing_violations, 0);
+    return;
+  }
+  // The edge sweep sets input delays up to 15 cycles: 150 ns at 100 MHz, more than the
+  // placeholder latch (110 ns after the later L1) allows. Those decisions must be flagged as
+  // late; no violation may be a wrong value on the line.
+  for (const TimingViolation& v : s.violation_details)
+    EXPECT_GT(v.decision_ps, v.l3.t_latch_ps) << v.reason;
+  if (mhz >= 200) EXPECT_EQ(s.timing_violations, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -48,6 +48,11 @@ class RtlModel : public BoardModel {
   }
 
   BoardOutputs step(const RawInputs& in) override {
+    // Falling edge first, with the previous inputs still applied: nothing but the clock
+    // changes, so this evaluation is cheap. The new inputs then meet the rising edge.
+    top_->clk_i = 0;
+    top_->eval();
+    dump();
     top_->rst_i = in.reset;
     top_->m1_l1_i = in.m1.l1;
     top_->m1_mc_i = static_cast<std::uint32_t>(in.m1.mc.to_ulong());
@@ -58,9 +63,6 @@ class RtlModel : public BoardModel {
     top_->az_turn_i = in.az_turn;
     top_->az_valid_i = in.az_valid;
     top_->mode_i = checked_field(in.mode, 3, "mode");
-    top_->clk_i = 0;
-    top_->eval();
-    dump();
     top_->clk_i = 1;
     top_->eval();
     dump();
