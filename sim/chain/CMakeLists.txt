@@ -1,0 +1,19 @@
+# The trigger-chain Monte Carlo (topo_chain), the topo-sim tool built on it, and topo-filter,
+# the offline decision of recorded macrocell patterns. See README.md in this folder.
+
+add_library(topo_chain STATIC
+  src/fast_decision.cpp
+  src/chain.cpp
+  src/results.cpp
+  src/plots.cpp
+)
+target_include_directories(topo_chain PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_SOURCE_DIR}/hls/include  # topo_hls/config.hpp: the timing contract
+)
+target_link_libraries(topo_chain PUBLIC topo_ref topo_core nlohmann_json::nlohmann_json)
+topo_warnings(topo_chain)
+
+add_executable(topo-sim tools/topo_sim.cpp)
+target_link_libraries(topo-sim PRIVATE topo_chain Boost::program_options)
+topo_warnings(topo-sim)
