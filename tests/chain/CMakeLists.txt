@@ -1,0 +1,13 @@
+# Tests of the trigger-chain Monte Carlo (the paper's Table 1 and rejection figures), the fast
+# decision path against topo::decide(), topo-filter's parsing and decisions, and one lockstep
+# run of the firmware models on a trigger-chain stimulus.
+
+function(topo_chain_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE topo_chain GTest::gtest_main ${ARGN})
+  topo_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+topo_chain_test(test_chain)
+topo_chain_test(test_fast_decision)
