@@ -164,6 +164,22 @@ std::string fmt_latency(const std::optional<double>& ns) {
   return s.str();
 }
 
+// The trigger-chain scenario holds accidental L1s only, so every pair the board decided is an
+// accidental stereo coincidence: the vetoed fraction is the measured rejection, with its
+// binomial error.
+struct Rejection {
+  double value = 0;
+  double error = 0;
+};
+
+Rejection accidental_rejection(const topo::Summary& s) {
+  if (s.pairs <= 0) return {std::nan(""), std::nan("")};
+  const double p = static_cast<double>(s.vetoed) / static_cast<double>(s.pairs);
+  return {p, std::sqrt(p * (1 - p) / static_cast<double>(s.pairs))};
+}
+
+bool reports_rejection(const Options& o) { return o.scenario.scenario == "trigger-chain"; }
+
 void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTiming& t) {
   std::cout << "topo-cosim: scenario " << o.scenario.scenario << ", " << o.scenario.events
             << " events, seed " << o.scenario.seed << ", " << t.clock_mhz << " MHz\n"
@@ -179,6 +195,13 @@ void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTi
                            ", vetoed " + std::to_string(s.vetoed_by_prescaler) +
                            ", undecided " + std::to_string(s.l3_undecided) + ")");
   row("gamma-like vetoed", std::to_string(s.gamma_vetoed) + " of " + std::to_string(s.gamma_total));
+  if (reports_rejection(o)) {
+    const Rejection r = accidental_rejection(s);
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(2) << 100 * r.value << " ± " << 100 * r.error
+         << " % (vetoed / pairs, binomial error)";
+    row("accidental rejection", text.str());
+  }
   row("decision latency", fmt_latency(s.latency_ns_min) + " .. " + fmt_latency(s.latency_ns_max) +
                               " after the later L1 edge");
   row("timing violations", std::to_string(s.timing_violations));
@@ -197,6 +220,11 @@ void write_json(const std::string& path, const Options& o, const topo::Summary& 
   j["events"] = o.scenario.events;
   j["seed"] = o.scenario.seed;
   j["clock_mhz"] = o.clock_mhz;
+  if (reports_rejection(o)) {
+    const Rejection r = accidental_rejection(s);
+    j["accidental_rejection"] = {{"vetoed", s.vetoed}, {"pairs", s.pairs},
+                                 {"rejection", r.value}, {"rejection_err", r.error}};
+  }
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
