@@ -11,3 +11,6 @@ endfunction()
 
 topo_chain_test(test_chain)
 topo_chain_test(test_fast_decision)
+
+# Through the firmware: the Verilated RTL in lockstep (needs the tb/ models).
+topo_chain_test(test_chain_firmware topo_rtl_models)
