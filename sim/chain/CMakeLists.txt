@@ -6,6 +6,7 @@ add_library(topo_chain STATIC
   src/chain.cpp
   src/results.cpp
   src/plots.cpp
+  src/event_file.cpp
 )
 target_include_directories(topo_chain PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -17,3 +18,7 @@ topo_warnings(topo_chain)
 add_executable(topo-sim tools/topo_sim.cpp)
 target_link_libraries(topo-sim PRIVATE topo_chain Boost::program_options)
 topo_warnings(topo-sim)
+
+add_executable(topo-filter tools/topo_filter.cpp)
+target_link_libraries(topo-filter PRIVATE topo_chain Boost::program_options)
+topo_warnings(topo-filter)
