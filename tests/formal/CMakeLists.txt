@@ -1,0 +1,76 @@
+# tests/formal/: formal proofs of the generated RTL with Yosys (SAT and equivalence). Each proof
+# is a CTest test; each also runs on deliberately broken copies of the core, where it must find
+# a counterexample (tests named *_detects_*), so that it is known to be able to fail.
+
+find_program(YOSYS_BIN yosys REQUIRED)
+
+set(formal_core "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz.v")
+set(formal_out "${CMAKE_CURRENT_BINARY_DIR}")
+
+# The independent reference, written from tables/ alone.
+add_executable(topo-formal-ref gen_decision_ref.cpp)
+target_link_libraries(topo-formal-ref PRIVATE topo_core Boost::program_options)
+topo_warnings(topo-formal-ref)
+
+set(formal_ref "${formal_out}/topo_decision_ref.v")
+add_custom_command(
+  OUTPUT "${formal_ref}"
+  COMMAND topo-formal-ref --tables "${TOPO_TABLES_DIR}" --out "${formal_ref}"
+  DEPENDS topo-formal-ref
+          "${TOPO_TABLES_DIR}/geometry.txt" "${TOPO_TABLES_DIR}/az_bins.txt"
+          "${TOPO_TABLES_DIR}/selection.txt"
+  COMMENT "Writing the reference decision for the formal proofs from tables/"
+  VERBATIM)
+
+# Deliberately broken copies of the core (break_core.cmake lists what each variant changes).
+set(formal_variants rom_bit hit_gate fail_open veto_hold)
+set(formal_broken "")
+foreach(variant ${formal_variants})
+  set(out "${formal_out}/broken_${variant}/topo_veto_core_200mhz.v")
+  add_custom_command(
+    OUTPUT "${out}"
+    COMMAND ${CMAKE_COMMAND} -E make_directory "${formal_out}/broken_${variant}"
+    COMMAND ${CMAKE_COMMAND} -DSRC=${formal_core} -DOUT=${out} -DVARIANT=${variant}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/break_core.cmake"
+    DEPENDS "${formal_core}" "${CMAKE_CURRENT_SOURCE_DIR}/break_core.cmake"
+    COMMENT "Writing a broken copy of the core (${variant}) for the formal tests"
+    VERBATIM)
+  list(APPEND formal_broken "${out}")
+endforeach()
+add_custom_target(topo_formal_inputs ALL DEPENDS "${formal_ref}" ${formal_broken})
+
+set(sat_pass "SAT proof finished - no model found: SUCCESS!")
+set(sat_fail "SAT proof finished - model found: FAIL!")
+
+# topo_formal_test(NAME <test> SCRIPT <ys> EXPECT pass|fail SOURCES <v...>
+#                  [PASS_REGEX r] [FAIL_REGEX r])
+function(topo_formal_test)
+  cmake_parse_arguments(arg "" "NAME;SCRIPT;EXPECT;PASS_REGEX;FAIL_REGEX" "SOURCES" ${ARGN})
+  if(NOT arg_PASS_REGEX)
+    set(arg_PASS_REGEX "${sat_pass}")
+  endif()
+  if(NOT arg_FAIL_REGEX)
+    set(arg_FAIL_REGEX "${sat_fail}")
+  endif()
+  string(REPLACE ";" "|" sources "${arg_SOURCES}")
+  add_test(NAME ${arg_NAME}
+    COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} "-DSOURCES=${sources}"
+      -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/${arg_SCRIPT} -DLOG=${formal_out}/${arg_NAME}.log
+      -DEXPECT=${arg_EXPECT} "-DPASS_REGEX=${arg_PASS_REGEX}" "-DFAIL_REGEX=${arg_FAIL_REGEX}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_proof.cmake)
+  set_tests_properties(${arg_NAME} PROPERTIES LABELS formal TIMEOUT 900)
+endfunction()
+
+function(broken_core variant out_var)
+  set(${out_var} "${formal_out}/broken_${variant}/topo_veto_core_200mhz.v" PARENT_SCOPE)
+endfunction()
+
+# (a) The decision equals the tables' OR over selected pairs.
+set(miter "${CMAKE_CURRENT_SOURCE_DIR}/decision_miter.v")
+topo_formal_test(NAME formal_decision_equals_tables SCRIPT proof_decision.ys EXPECT pass
+  SOURCES "${formal_core}" "${formal_ref}" "${miter}")
+foreach(variant rom_bit hit_gate)
+  broken_core(${variant} broken)
+  topo_formal_test(NAME formal_decision_detects_${variant} SCRIPT proof_decision.ys
+    EXPECT fail SOURCES "${broken}" "${formal_ref}" "${miter}")
+endforeach()
