@@ -40,7 +40,7 @@ target_link_libraries(topo_netlist PUBLIC topo_kernel)
 topo_warnings(topo_netlist)
 
 add_executable(topo-rtlgen gen/rtlgen.cpp)
-target_link_libraries(topo-rtlgen PRIVATE topo_netlist topo_file_hash Boost::program_options)
+target_link_libraries(topo-rtlgen PRIVATE topo_netlist topo_file_hash topo_core Boost::program_options)
 topo_warnings(topo-rtlgen)
 
 # Everything the generated Verilog depends on; each is listed with its SHA-256 in the file.

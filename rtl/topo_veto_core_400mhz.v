@@ -12,7 +12,7 @@
 //   0c5289a766c089652ac3eeb76df4d17f40f8369714d443a8030e5d0899f15231  hls/include/topo_hls/netlist.hpp
 //   be95e17d6724a9cbb246887dabedbd0ec03653c61a295fb608ed5a7c38605ca5  hls/gen/netlist.cpp
 //   3115ca9b9ae29fdb0a1e6391beeabe3cc319cf254cbae67e24cd6645a121dcdb  hls/gen/verilog.cpp
-//   ec08f171ea7a57fcf30c2c4c12c5bbf203fc24d7a0fc6b0e5a8c6c450afa94ae  hls/gen/rtlgen.cpp
+//   7bfa235a162da06cd031248c91a30e437782184da73a87890bbb24baf255b31e  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt

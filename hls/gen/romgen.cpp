@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "file_hash.hpp"
+#include "topo/cli.hpp"
 #include "topo/tables.hpp"
 
 namespace po = boost::program_options;
@@ -80,31 +81,15 @@ int main(int argc, char** argv) {
       ("tables", po::value(&tables_dir)->required(), "table directory (as tables/)")
       ("out", po::value(&out_path)->required(), "header to write")
       ("source-root", po::value(&root)->default_value("."), "paths in the header are relative to this");
-  try {
-    po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, opts), vm);
-    if (vm.count("help")) {
-      std::cout << opts << "\n";
-      return 0;
-    }
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "topo-romgen: " << e.what() << " (see --help)\n";
-    return 2;
-  }
+  po::variables_map vm;
+  if (const auto stop = topo::cli::parse(argc, argv, opts, "topo-romgen", vm)) return *stop;
   try {
     const topo::TableFiles files = topo::TableFiles::in_dir(tables_dir);
     const topo::Tables tables = topo::load_tables(files);
-    const std::string tmp = out_path + ".tmp";
-    {
-      std::ofstream out(tmp);
-      out << rom_header(tables, files, root);
-      if (!out) throw std::runtime_error(tmp + ": cannot write");
-    }
-    std::filesystem::rename(tmp, out_path);
+    topo::cli::write_file_atomically(out_path, rom_header(tables, files, root));
   } catch (const std::exception& e) {
     std::cerr << "topo-romgen: " << e.what() << "\n";
-    return 1;
+    return topo::cli::exit_failed;
   }
-  return 0;
+  return topo::cli::exit_ok;
 }

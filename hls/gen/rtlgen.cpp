@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "file_hash.hpp"
+#include "topo/cli.hpp"
 #include "topo_hls/record.hpp"
 #include "verilog.hpp"
 
@@ -53,13 +54,7 @@ void write_module(const std::string& dir, const Provenance& p) {
   topo::hls::VerilogModule module{module_name<Cfg>(), header_lines<Cfg>(net, p),
                                   "board clock, " + std::to_string(Cfg::clock_mhz) + " MHz"};
   const std::string path = dir + "/" + module.name + ".v";
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << topo::hls::write_verilog(net, module);
-    if (!out) throw std::runtime_error(tmp + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);
+  topo::cli::write_file_atomically(path, topo::hls::write_verilog(net, module));
   std::cout << "topo-rtlgen: wrote " << path << "\n";
 }
 
@@ -75,18 +70,8 @@ int main(int argc, char** argv) {
       ("out-dir", po::value(&out_dir)->required(), "directory for topo_veto_core_<f>mhz.v")
       ("source-root", po::value(&p.root)->default_value("."), "paths in headers are relative to this")
       ("input", po::value(&p.inputs)->multitoken(), "source files to list with their SHA-256");
-  try {
-    po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, opts), vm);
-    if (vm.count("help")) {
-      std::cout << opts << "\n";
-      return 0;
-    }
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "topo-rtlgen: " << e.what() << " (see --help)\n";
-    return 2;
-  }
+  po::variables_map vm;
+  if (const auto stop = topo::cli::parse(argc, argv, opts, "topo-rtlgen", vm)) return *stop;
   try {
     if (!std::filesystem::is_directory(out_dir))
       throw std::runtime_error("--out-dir " + out_dir + ": not a directory");
@@ -95,7 +80,7 @@ int main(int argc, char** argv) {
     write_module<topo::Board400>(out_dir, p);
   } catch (const std::exception& e) {
     std::cerr << "topo-rtlgen: " << e.what() << "\n";
-    return 1;
+    return topo::cli::exit_failed;
   }
-  return 0;
+  return topo::cli::exit_ok;
 }

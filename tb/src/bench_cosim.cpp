@@ -12,6 +12,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "topo/cli.hpp"
 #include "topo/lockstep.hpp"
 #include "topo/sampler.hpp"
 #include "topo_tb/models.hpp"
@@ -143,20 +144,15 @@ int main(int argc, char** argv) {
        "time each model alone this many times and keep the fastest (a loaded machine is noisy)")
       ("work-dir", po::value(&work_dir)->default_value(work_dir), "where the Icarus files go")
       ("json", po::value(&json_path), "also write the figures as JSON to FILE");
+  po::variables_map vm;
+  if (const auto stop = topo::cli::parse(argc, argv, opts, "topo-bench-cosim", vm)) return *stop;
   try {
-    po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, opts), vm);
-    if (vm.count("help")) {
-      std::cout << opts << "\n";
-      return 0;
-    }
-    po::notify(vm);
     topo::tb::timing_of(mhz);
-    if (icarus_cycles < 1) throw po::error("--icarus-cycles must be at least 1");
-    if (repeats < 1) throw po::error("--repeat must be at least 1");
+    if (icarus_cycles < 1) throw std::invalid_argument("--icarus-cycles must be at least 1");
+    if (repeats < 1) throw std::invalid_argument("--repeat must be at least 1");
   } catch (const std::exception& e) {
     std::cerr << "topo-bench-cosim: " << e.what() << " (see --help)\n";
-    return 2;
+    return topo::cli::exit_usage;
   }
   try {
     const topo::Tables tables = topo::load_tables(topo::TableFiles::project_defaults());
@@ -222,13 +218,11 @@ int main(int argc, char** argv) {
                           {"icarus_cycles_per_second", icarus_rate},
                           {"verilator_over_icarus", verilator_rate / icarus_rate},
                           {"outputs_identical", same_outputs}};
-      const std::string tmp = json_path + ".tmp";
-      std::ofstream(tmp) << j.dump(2) << "\n";
-      std::filesystem::rename(tmp, json_path);
+      topo::cli::write_file_atomically(json_path, j.dump(2) + "\n");
     }
-    return same_outputs ? 0 : 1;
+    return same_outputs ? topo::cli::exit_ok : topo::cli::exit_failed;
   } catch (const std::exception& e) {
     std::cerr << "topo-bench-cosim: " << e.what() << "\n";
-    return 1;
+    return topo::cli::exit_failed;
   }
 }

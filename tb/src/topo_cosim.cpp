@@ -13,6 +13,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "topo/cli.hpp"
 #include "topo/decision.hpp"
 #include "topo/lockstep.hpp"
 #include "topo/sampler.hpp"
@@ -22,9 +23,9 @@ namespace po = boost::program_options;
 
 namespace {
 
-constexpr int exit_ok = 0;
-constexpr int exit_failed = 1;  // a mismatch or a timing violation
-constexpr int exit_usage = 2;   // bad options or input
+using topo::cli::exit_failed;  // a mismatch or a timing violation
+using topo::cli::exit_ok;
+using topo::cli::exit_usage;  // bad options or input
 
 struct Options {
   topo::ScenarioConfig scenario;
@@ -225,13 +226,7 @@ void write_json(const std::string& path, const Options& o, const topo::Summary& 
     j["accidental_rejection"] = {{"vetoed", s.vetoed}, {"pairs", s.pairs},
                                  {"rejection", r.value}, {"rejection_err", r.error}};
   }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << j.dump(2) << "\n";
-    if (!out) throw std::runtime_error(path + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);
+  topo::cli::write_file_atomically(path, j.dump(2) + "\n");
 }
 
 int run(const Options& o) {

@@ -7,17 +7,11 @@
 #include <random>
 
 #include "topo/decision.hpp"
+#include "cosim_test_util.hpp"
 #include "topo_tb/event_driver.hpp"
 
 namespace topo::tb {
 namespace {
-
-const Tables& project_tables() {
-  static const Tables tables = load_tables(TableFiles::project_defaults());
-  return tables;
-}
-
-Pattern one(int m) { return Pattern().set(m); }
 
 RawInputs controls(std::uint16_t az_turn, ModeCode mode, bool az_valid = true) {
   RawInputs in;

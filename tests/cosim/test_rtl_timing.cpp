@@ -7,17 +7,11 @@
 #include <map>
 
 #include "topo/lockstep.hpp"
+#include "cosim_test_util.hpp"
 #include "topo_tb/event_driver.hpp"
 
 namespace topo::tb {
 namespace {
-
-const Tables& project_tables() {
-  static const Tables tables = load_tables(TableFiles::project_defaults());
-  return tables;
-}
-
-Pattern one(int m) { return Pattern().set(m); }
 
 // Ring mode: same or neighbouring macrocells accept, anything else vetoes.
 RawInputs ring_controls() {
@@ -290,9 +284,12 @@ TEST_P(RtlScenarios, LockstepHasNoMismatch) {
   // The edge sweep sets input delays up to 15 cycles: 150 ns at 100 MHz, more than the
   // placeholder latch (110 ns after the later L1) allows. Those decisions must be flagged as
   // late; no violation may be a wrong value on the line.
-  for (const TimingViolation& v : s.violation_details)
+  for (const TimingViolation& v : s.violation_details) {
     EXPECT_GT(v.decision_ps, v.l3.t_latch_ps) << v.reason;
-  if (mhz >= 200) EXPECT_EQ(s.timing_violations, 0);
+  }
+  if (mhz >= 200) {
+    EXPECT_EQ(s.timing_violations, 0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
