@@ -14,3 +14,11 @@ topo_chain_test(test_fast_decision)
 
 # Through the firmware: the Verilated RTL in lockstep (needs the tb/ models).
 topo_chain_test(test_chain_firmware topo_rtl_models)
+
+topo_chain_test(test_event_file)
+
+# The tools run as a user would.
+topo_chain_test(test_tools_cli)
+target_compile_definitions(test_tools_cli PRIVATE TOPO_FILTER_BIN="$<TARGET_FILE:topo-filter>"
+  TOPO_SIM_BIN="$<TARGET_FILE:topo-sim>")
+add_dependencies(test_tools_cli topo-filter topo-sim)
