@@ -28,3 +28,7 @@ target_link_libraries(test_rtl_corrupted PRIVATE topo_rtl_models GTest::gtest_ma
 set_source_files_properties(test_rtl_corrupted.cpp PROPERTIES
   COMPILE_OPTIONS "-Wall;-Wextra;-Wshadow;-Werror")
 gtest_discover_tests(test_rtl_corrupted DISCOVERY_TIMEOUT 60)
+
+topo_cosim_test(test_topo_cosim_cli)
+target_compile_definitions(test_topo_cosim_cli PRIVATE TOPO_COSIM_BIN="$<TARGET_FILE:topo-cosim>")
+add_dependencies(test_topo_cosim_cli topo-cosim)

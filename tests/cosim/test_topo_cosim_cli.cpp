@@ -1,0 +1,124 @@
+// topo-cosim as a user runs it: exit codes, the summary, the JSON names scripts rely on, clear
+// errors for bad options, and the waveform writer used for mismatches.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "cosim_test_util.hpp"
+#include "topo_tb/event_driver.hpp"
+
+namespace topo::tb {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class TopoCosimCli : public ::testing::Test {
+ protected:
+  fs::path dir;
+  void SetUp() override {
+    char pattern[] = "/tmp/topo-cosim-cli-XXXXXX";
+    dir = mkdtemp(pattern);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  ToolRun run(const std::string& args) {
+    const std::string cmd = "cd '" + dir.string() + "' && '" + TOPO_COSIM_BIN + "' " + args +
+                            " >stdout 2>stderr";
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "stdout"), slurp(dir / "stderr")};
+  }
+};
+
+TEST_F(TopoCosimCli, HelpListsTheOptionsAndExitsZero) {
+  const ToolRun r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* option : {"--events", "--seed", "--scenario", "--clock-mhz", "--az", "--mode",
+                             "--trace", "--json"})
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+}
+
+TEST_F(TopoCosimCli, ShortRunPrintsASummaryAndWritesTheJsonNames) {
+  const ToolRun r = run("--events 200 --seed 3 --json summary.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("mismatches"), std::string::npos);
+  EXPECT_NE(r.out.find("PASS"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "summary.json"));
+  for (const char* key : {"cycles", "l1_m1", "l1_m2", "pairs", "accepted", "vetoed", "recorded",
+                          "timing_violations", "mismatches", "latency_ns_min", "latency_ns_max",
+                          "cycles_per_second"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["mismatches"], 0);
+  EXPECT_GT(j["cycles"].get<long>(), 0);
+  EXPECT_EQ(j["accepted"].get<long>() + j["vetoed"].get<long>(), j["pairs"].get<long>());
+  EXPECT_FALSE(fs::exists(dir / "summary.json.tmp"));
+}
+
+TEST_F(TopoCosimCli, EveryClockAndModeRuns) {
+  for (const char* args : {"--clock-mhz 100", "--clock-mhz 400", "--mode ring", "--mode bypass"}) {
+    const ToolRun r = run(std::string("--events 100 ") + args);
+    EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+  }
+  const ToolRun bypass = run("--events 300 --mode bypass --json b.json");
+  ASSERT_EQ(bypass.status, 0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "b.json"))["vetoed"], 0);  // fails open
+}
+
+TEST_F(TopoCosimCli, BadOptionsAreUsageErrorsNamingTheOption) {
+  const struct {
+    const char* args;
+    const char* phrase;
+  } cases[] = {{"--clock-mhz 150", "150 MHz is not built"},
+               {"--mode sideways", "--mode sideways"},
+               {"--events 0", "--events"},
+               {"--az nan", "--az"},
+               {"--l1-rate-m1 -5", "--l1-rate-m1"},
+               {"--scenario nonsense", "nonsense"},
+               {"--no-such-option", "no-such-option"},
+               {"--events", "events"}};
+  for (const auto& c : cases) {
+    const ToolRun r = run(std::string(c.args) + " --json never.json");
+    EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.phrase), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "never.json")) << c.args;
+  }
+}
+
+// The mismatch report's waveform comes from this writer: it must produce an FST file.
+TEST(RtlWaveform, TraceWritesAnFstFileOfTheSteps) {
+  char pattern[] = "/tmp/topo-fst-XXXXXX";
+  const fs::path dir = mkdtemp(pattern);
+  const std::string path = (dir / "wave.fst").string();
+  {
+    ModelSet set = make_models(200, project_tables());
+    EventDriver driver(set);
+    set.trace_rtl(path);
+    RawInputs c;
+    c.az_valid = true;
+    driver.coincidence(c, one(0), one(1));
+    set.trace_rtl("");
+  }
+  ASSERT_TRUE(fs::exists(path));
+  EXPECT_GT(fs::file_size(path), 200u);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace topo::tb
