@@ -11,6 +11,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# -DTOPO_SANITIZE=ON builds everything with AddressSanitizer and UndefinedBehaviorSanitizer.
+option(TOPO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TOPO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Where the tools find the project's tables unless told otherwise (--tables).
 set(TOPO_TABLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tables")
 

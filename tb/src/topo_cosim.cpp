@@ -195,7 +195,8 @@ void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTi
   row("prescaler L3s", std::to_string(s.l3) + " (recorded " + std::to_string(s.recorded) +
                            ", vetoed " + std::to_string(s.vetoed_by_prescaler) +
                            ", undecided " + std::to_string(s.l3_undecided) + ")");
-  row("gamma-like vetoed", std::to_string(s.gamma_vetoed) + " of " + std::to_string(s.gamma_total));
+  row("toy gammas vetoed", std::to_string(s.gamma_vetoed) + " of " + std::to_string(s.gamma_total) +
+                               " (reference; see README)");
   if (reports_rejection(o)) {
     const Rejection r = accidental_rejection(s);
     std::ostringstream text;

@@ -12,8 +12,8 @@ void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument("CycleTiming: " + message);
 }
 
-// The slow-control delay inputs are 4 bits wide on the board.
-constexpr int delay_input_max = 15;
+// The largest delay the board's slow-control delay inputs hold.
+constexpr int delay_input_max = TimingContract::max_input_delay_cycles;
 
 }  // namespace
 
