@@ -87,7 +87,7 @@ void validate(const ChainConfig& c, const Tables& tables) {
             "Az bin " + std::to_string(b) + " does not exist");
 }
 
-// Generates the toy showers in time order and hands each telescope its L1 of every shower.
+// Generates the toy showers in time order and queues each telescope's L1 of every shower.
 class ShowerSource {
  public:
   ShowerSource(double rate_hz, std::uint64_t seed, double end_ps)
@@ -95,16 +95,20 @@ class ShowerSource {
         end_ps_(end_ps) {
     if (rate_hz > 0) next_ps_ = rng_.exponential(mean_gap_ps_);
   }
-  // Makes sure the queue holds every shower L1 that could come before t_accidental or before
-  // the queue's first entry (a later-drawn shower's MAGIC-II L1 may precede an earlier one's).
-  void fill_for(std::deque<L1>& q, double t_accidental) {
-    while (mean_gap_ps_ > 0) {
-      const double limit = q.empty() ? t_accidental : std::min(t_accidental, q.front().t);
-      if (next_ps_ - gamma_max_dt_ps > limit) break;
-      emit();
+  // Queues every shower whose L1s could come before t: a MAGIC-II L1 precedes its shower's
+  // MAGIC-I time by at most gamma_max_dt_ps.
+  void generate_until(double t) {
+    while (mean_gap_ps_ > 0 && next_ps_ < t + gamma_max_dt_ps) emit();
+  }
+  // Moves the queued L1s of a telescope before t into `out` (sorted).
+  void take_before(TelescopeId tel, double t, std::vector<L1>& out) {
+    std::deque<L1>& q = queues_[static_cast<std::size_t>(tel)];
+    out.clear();
+    while (!q.empty() && q.front().t < t) {
+      out.push_back(q.front());
+      q.pop_front();
     }
   }
-  std::deque<L1>& queue(TelescopeId t) { return queues_[static_cast<std::size_t>(t)]; }
   std::int64_t generated_before_end() const { return before_end_; }
 
  private:
@@ -112,8 +116,8 @@ class ShowerSource {
     before_end_ += next_ps_ < end_ps_;
     Shower s{next_id_++, rng_.below(n_macrocells), rng_.uniform(), rng_.uniform()};
     const double t2 = next_ps_ + (2 * rng_.uniform() - 1) * gamma_max_dt_ps;
-    queue(TelescopeId::m1).push_back({next_ps_, s});
-    insert_sorted(queue(TelescopeId::m2), {t2, s});
+    queues_[0].push_back({next_ps_, s});
+    insert_sorted(queues_[1], {t2, s});
     next_ps_ += rng_.exponential(mean_gap_ps_);
   }
   static void insert_sorted(std::deque<L1>& q, const L1& x) {
@@ -131,45 +135,53 @@ class ShowerSource {
   std::array<std::deque<L1>, 2> queues_;
 };
 
-// One telescope's issued L1s in time order: its accidental candidates merged with its shower
-// L1s, minus those that fall into the busy of the previous issued L1.
+// One telescope's issued L1s of a block of time: t ascending; shower[i] indexes `showers`
+// (-1 for an accidental L1).
+struct Block {
+  std::vector<double> t;
+  std::vector<std::int32_t> shower;
+  std::vector<Shower> showers;
+  void clear() {
+    t.clear();
+    shower.clear();
+    showers.clear();
+  }
+};
+
+// A telescope's accidental candidates merged with its shower L1s, minus those that fall into
+// the busy of the previous issued L1. Generated block by block so that memory stays bounded;
+// the tight loop is what makes the simulation fast.
 class Telescope {
  public:
-  Telescope(TelescopeId id, double rate_hz, std::uint64_t seed, ShowerSource& showers)
-      : id_(id), rng_(seed, id == TelescopeId::m1 ? stream_m1 : stream_m2),
-        mean_gap_ps_(rate_hz > 0 ? ps_per_s / rate_hz : 0), showers_(showers) {
+  Telescope(TelescopeId id, double rate_hz, std::uint64_t seed)
+      : rng_(seed, id == TelescopeId::m1 ? stream_m1 : stream_m2),
+        mean_gap_ps_(rate_hz > 0 ? ps_per_s / rate_hz : 0) {
     next_accidental_ = rate_hz > 0 ? rng_.exponential(mean_gap_ps_)
                                    : std::numeric_limits<double>::infinity();
   }
 
-  L1 next() {
+  // The issued L1s before t_end (continuing from the previous block); gammas sorted by time.
+  void fill(double t_end, const std::vector<L1>& gammas, Block& out) {
+    out.clear();
+    std::size_t g = 0;
     for (;;) {
-      const L1 c = next_candidate();
-      if (c.t - last_issued_ >= busy_ps) {
-        last_issued_ = c.t;
-        return c;
+      const bool gamma_first = g < gammas.size() && gammas[g].t <= next_accidental_;
+      const double t = gamma_first ? gammas[g].t : next_accidental_;
+      if (t >= t_end) break;
+      if (t - last_issued_ >= busy_ps) {
+        last_issued_ = t;
+        out.t.push_back(t);
+        out.shower.push_back(gamma_first ? static_cast<std::int32_t>(out.showers.size()) : -1);
+        if (gamma_first) out.showers.push_back(gammas[g].shower);
       }
+      if (gamma_first) ++g;
+      else next_accidental_ += rng_.exponential(mean_gap_ps_);
     }
   }
 
  private:
-  L1 next_candidate() {
-    std::deque<L1>& q = showers_.queue(id_);
-    showers_.fill_for(q, next_accidental_);
-    if (!q.empty() && q.front().t <= next_accidental_) {
-      const L1 g = q.front();
-      q.pop_front();
-      return g;
-    }
-    const L1 a{next_accidental_, Shower{}};
-    next_accidental_ += rng_.exponential(mean_gap_ps_);
-    return a;
-  }
-
-  TelescopeId id_;
   Rng rng_;
   double mean_gap_ps_;
-  ShowerSource& showers_;
   double next_accidental_;
   double last_issued_ = never;
 };
@@ -183,14 +195,15 @@ class PairJudge {
     for (int c = 0; c < n_macrocells; ++c) neighbourhood_[c] = mask_of(geometry_.neighbourhood(c));
   }
 
-  void judge(const L1& a, const L1& b) {
-    const bool gamma = a.shower.id >= 0 && a.shower.id == b.shower.id;
+  // a, b: the showers of the MAGIC-I and MAGIC-II L1, nullptr for accidental ones.
+  void judge(const Shower* a, const Shower* b) {
+    const bool gamma = a && b && a->id == b->id;
     (gamma ? result_.gamma_pairs : result_.accidental_pairs)++;
-    const Mask p1 = a.shower.id >= 0 ? Mask{1} << a.shower.m1_cell : accidental_mask();
-    const Mask p2_acc = b.shower.id >= 0 ? 0 : accidental_mask();
+    const Mask p1 = a ? Mask{1} << a->m1_cell : accidental_mask();
+    const Mask p2_acc = b ? 0 : accidental_mask();
     int c_az = 0, c_ring = 0;
     for (BinResult& bin : result_.bins) {
-      const Mask p2 = b.shower.id >= 0 ? Mask{1} << m2_cell(b.shower, bin.bin) : p2_acc;
+      const Mask p2 = b ? Mask{1} << m2_cell(*b, bin.bin) : p2_acc;
       const bool az = decider_.accept(bin.bin, p1, p2);
       const bool ring = decider_.accept(decider_.ring_table(), p1, p2);
       count(bin.az_tables, gamma, az);
@@ -265,34 +278,122 @@ void init_bins(ChainResult& r, const Tables& tables, const FastDecider& d) {
 // The L3: L1s in time order (M1 first at equal times); each pairs on arrival with the other
 // telescope's unpaired L1 if that is within the coincidence. The busy (100 ns) exceeds the
 // coincidence (90 ns), so at most one unpaired L1 of the other telescope can still qualify,
-// and an older unpaired L1 of the same telescope can never pair again.
-void merge_and_pair(Telescope& m1, Telescope& m2, double end_ps, PairJudge& judge,
-                    ChainResult& r) {
-  L1 a = m1.next(), b = m2.next();
-  L1 open[2];
-  bool has_open[2] = {false, false};
-  const double step_ps = r.config.progress_interval_s * ps_per_s;
+// and an older unpaired L1 of the same telescope can never pair again. Hence an L1 without
+// any L1 of the other telescope within the coincidence changes nothing: only the few L1s that
+// have one ("candidates", found with two pointers) go through the arrival-order logic.
+class L3Former {
+ public:
+  explicit L3Former(PairJudge& judge) : judge_(judge) {}
+
+  // Both blocks cover [t0, t1); L1s within the coincidence of the block edges are candidates
+  // too, since their partners may lie in the neighbouring block.
+  void pair(const Block& b1, const Block& b2, double t0, double t1) {
+    mark_candidates(b1, b2, t0, t1);
+    std::size_t i = 0, j = 0;
+    while (i < c1_.size() || j < c2_.size()) {
+      const bool m1_next =
+          j == c2_.size() || (i < c1_.size() && b1.t[c1_[i]] <= b2.t[c2_[j]]);
+      if (m1_next) arrive(0, b1, c1_[i++]);
+      else arrive(1, b2, c2_[j++]);
+    }
+  }
+
+ private:
+  struct Open {
+    bool valid = false;
+    double t = 0;
+    bool gamma = false;
+    Shower shower;
+  };
+
+  static bool near_edge(double t, double t0, double t1) {
+    return t - t0 <= coincidence_ps || t1 - t <= coincidence_ps;
+  }
+
+  // Cells of the coincidence width over the block: an L1 in cell k can only have partners in
+  // cells k - 1 .. k + 1, and each cell holds at most one L1 of a telescope (busy > width).
+  // Checking three bits per L1 is nearly free of branches, unlike a two-pointer walk; it may
+  // flag L1s whose partner is up to 270 ns away, which is harmless (see above).
+  // Cells a hair wider than the coincidence, so that t - C and t + C always fall into the
+  // neighbouring cells despite rounding; a multiplication instead of a division per L1.
+  static constexpr double per_cell = 1.0 / (coincidence_ps * (1 + 1e-9));
+  static void cells_of(const Block& b, double t0, std::vector<std::uint32_t>& cells,
+                       std::vector<std::uint64_t>& bits) {
+    cells.resize(b.t.size());
+    for (std::size_t i = 0; i < b.t.size(); ++i) {
+      const auto k = static_cast<std::uint32_t>((b.t[i] - t0) * per_cell) + 1;  // room for k-1
+      cells[i] = k;
+      bits[k >> 6] |= std::uint64_t{1} << (k & 63);
+    }
+  }
+  static bool any_near(const std::vector<std::uint64_t>& bits, std::uint32_t k) {
+    auto bit = [&bits](std::uint32_t c) { return (bits[c >> 6] >> (c & 63)) & 1; };
+    return (bit(k - 1) | bit(k) | bit(k + 1)) != 0;
+  }
+  static void collect(const Block& b, const std::vector<std::uint32_t>& cells,
+                      const std::vector<std::uint64_t>& other, double t0, double t1,
+                      std::vector<std::size_t>& out) {
+    out.clear();
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      if (any_near(other, cells[i]) || near_edge(b.t[i], t0, t1)) out.push_back(i);
+  }
+
+  void mark_candidates(const Block& b1, const Block& b2, double t0, double t1) {
+    const std::size_t words = static_cast<std::size_t>((t1 - t0) * per_cell) / 64 + 2;
+    bits1_.assign(words, 0);
+    bits2_.assign(words, 0);
+    cells_of(b1, t0, cells1_, bits1_);
+    cells_of(b2, t0, cells2_, bits2_);
+    collect(b1, cells1_, bits2_, t0, t1, c1_);
+    collect(b2, cells2_, bits1_, t0, t1, c2_);
+  }
+
+  void arrive(int tel, const Block& b, std::size_t k) {
+    const int s = b.shower[k];
+    Open x{true, b.t[k], s >= 0, s >= 0 ? b.showers[static_cast<std::size_t>(s)] : Shower{}};
+    Open& other = open_[1 - tel];
+    if (other.valid && x.t - other.t <= coincidence_ps) {
+      other.valid = false;
+      const Open& a = tel == 0 ? x : other;
+      const Open& c = tel == 0 ? other : x;
+      judge_.judge(a.gamma ? &a.shower : nullptr, c.gamma ? &c.shower : nullptr);
+    } else {
+      open_[tel] = x;
+    }
+  }
+
+  PairJudge& judge_;
+  Open open_[2];
+  std::vector<std::size_t> c1_, c2_;
+  std::vector<std::uint64_t> bits1_, bits2_;
+  std::vector<std::uint32_t> cells1_, cells2_;
+};
+
+// Simulated time per block: ~2000 L1s per telescope at the reduced-threshold rates.
+constexpr double block_ps = 10e9;
+
+void simulate(const ChainConfig& config, PairJudge& judge, ChainResult& r,
+              ShowerSource& showers) {
+  Telescope m1(TelescopeId::m1, config.l1_rate_m1_hz, config.seed);
+  Telescope m2(TelescopeId::m2, config.l1_rate_m2_hz, config.seed);
+  L3Former l3(judge);
+  Block b1, b2;
+  std::vector<L1> g1, g2;
+  const double end_ps = config.duration_s * ps_per_s;
+  const double step_ps = config.progress_interval_s * ps_per_s;
   double next_progress = step_ps;
-  while (std::min(a.t, b.t) < end_ps) {
-    const int t = a.t <= b.t ? 0 : 1;
-    const L1 x = t == 0 ? a : b;
-    if (t == 0) {
-      ++r.l1_m1;
-      a = m1.next();
-    } else {
-      ++r.l1_m2;
-      b = m2.next();
-    }
-    const int o = 1 - t;
-    if (has_open[o] && x.t - open[o].t <= coincidence_ps) {
-      has_open[o] = false;
-      if (t == 0) judge.judge(x, open[o]); else judge.judge(open[o], x);
-    } else {
-      open[t] = x;
-      has_open[t] = true;
-    }
-    if (r.config.progress && x.t >= next_progress) {
-      r.config.progress(x.t / ps_per_s, r.config.duration_s);
+  for (double t0 = 0; t0 < end_ps; t0 += block_ps) {
+    const double t1 = std::min(t0 + block_ps, end_ps);
+    showers.generate_until(t1);
+    showers.take_before(TelescopeId::m1, t1, g1);
+    showers.take_before(TelescopeId::m2, t1, g2);
+    m1.fill(t1, g1, b1);
+    m2.fill(t1, g2, b2);
+    r.l1_m1 += static_cast<std::int64_t>(b1.t.size());
+    r.l1_m2 += static_cast<std::int64_t>(b2.t.size());
+    l3.pair(b1, b2, t0, t1);
+    if (config.progress && t1 >= next_progress) {
+      config.progress(t1 / ps_per_s, config.duration_s);
       next_progress += step_ps;
     }
   }
@@ -326,9 +427,7 @@ ChainResult run_chain(const Tables& tables, const ChainConfig& config) {
   init_bins(r, tables, judge.decider());
   const double end_ps = config.duration_s * ps_per_s;
   ShowerSource showers(config.gamma_rate_hz, config.seed, end_ps);
-  Telescope m1(TelescopeId::m1, config.l1_rate_m1_hz, config.seed, showers);
-  Telescope m2(TelescopeId::m2, config.l1_rate_m2_hz, config.seed, showers);
-  merge_and_pair(m1, m2, end_ps, judge, r);
+  simulate(r.config, judge, r, showers);
   // The source may have drawn a few showers beyond the end: they are not counted.
   r.showers = showers.generated_before_end();
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -3,10 +3,46 @@
 // std::mt19937_64 plus std::exponential_distribution would dominate the run.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace topo::chain {
+
+// ln(x) for positive normal doubles, several times faster than std::log: the exponent from
+// the bit pattern, the mantissa m in [1, 2) split at its top 8 bits into a table point c and
+// a remainder d = (m - c) / c with |d| < 2^-9, ln(m) = ln(c) + ln(1 + d) by five terms of the
+// series (truncation error below d^6 / 6 ~ 1e-17). test_chain checks it against std::log.
+class FastLog {
+ public:
+  FastLog() {
+    for (int i = 0; i < size; ++i) {
+      const double c = centre(i);
+      log_c_[static_cast<std::size_t>(i)] = std::log(c);
+      inv_c_[static_cast<std::size_t>(i)] = 1 / c;
+    }
+  }
+  double operator()(double x) const {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    const int exponent = static_cast<int>(b >> 52) - 1023;
+    const std::size_t i = (b >> (52 - bits)) & (size - 1);
+    const std::uint64_t mb = (b & 0x000FFFFFFFFFFFFFULL) | 0x3FF0000000000000ULL;
+    double m;
+    std::memcpy(&m, &mb, sizeof m);
+    const double d = (m - centre(static_cast<int>(i))) * inv_c_[i];
+    const double series = d * (1 - d * (0.5 - d * (1.0 / 3 - d * (0.25 - d * 0.2))));
+    return exponent * 0.69314718055994530942 + log_c_[i] + series;
+  }
+
+ private:
+  static constexpr int bits = 8;
+  static constexpr int size = 1 << bits;
+  static double centre(int i) { return 1 + (i + 0.5) / size; }
+  std::array<double, size> log_c_{};
+  std::array<double, size> inv_c_{};
+};
 
 class Rng {
  public:
@@ -29,10 +65,13 @@ class Rng {
     return result;
   }
   // Uniform in [0, 1).
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform() { return static_cast<double>(static_cast<std::int64_t>(next() >> 11)) * 0x1.0p-53; }
   // Uniform in (0, 1]: safe for log.
-  double uniform_open0() { return static_cast<double>((next() >> 11) + 1) * 0x1.0p-53; }
-  double exponential(double mean) { return -mean * std::log(uniform_open0()); }
+  // (Signed conversions: the unsigned 64-bit one costs a branch on x86-64.)
+  double uniform_open0() {
+    return static_cast<double>(static_cast<std::int64_t>((next() >> 11) + 1)) * 0x1.0p-53;
+  }
+  double exponential(double mean) { return -mean * log_(uniform_open0()); }
   bool chance(double p) { return uniform() < p; }
   // Uniform integer in [0, n).
   int below(int n) { return static_cast<int>(uniform() * n); }
@@ -46,6 +85,7 @@ class Rng {
     return z ^ (z >> 31);
   }
   std::uint64_t s_[4];
+  FastLog log_;
 };
 
 }  // namespace topo::chain
