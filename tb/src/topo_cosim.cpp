@@ -236,7 +236,9 @@ int run(const Options& o) {
     throw std::runtime_error("the project's tables differ from the ROM the RTL was generated "
                              "with: rebuild (and regenerate rtl/ with the regen-rtl target)");
   topo::tb::ModelSet set = topo::tb::make_models(o.clock_mhz, tables);
-  topo::Stimulus stimulus = topo::generate_stimulus(o.scenario, tables.geometry, set.timing);
+  topo::ScenarioConfig scenario = o.scenario;
+  scenario.shower_tables = &tables;  // toy showers land where the tables say showers land
+  topo::Stimulus stimulus = topo::generate_stimulus(scenario, tables.geometry, set.timing);
   fix_mode(stimulus, o);
   if (!o.trace_path.empty()) set.trace_rtl(o.trace_path);
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "ref_test_util.hpp"
+#include "topo/decision.hpp"
 #include "topo/stimulus.hpp"
 
 using namespace topo_test;
@@ -187,6 +188,39 @@ TEST(Stimulus, ShowersAreCoincidentOnNeighbouringMacrocells) {
   }
   EXPECT_GT(gaps.size(), 1900u);  // not on a grid
   EXPECT_NEAR(two_cells, 200, 60);
+}
+
+// With the tables given, every toy shower is a pair the Az table of its pointing accepts, and
+// still the same or a neighbouring macrocell; without them some are not (the test can fail).
+TEST(Stimulus, ShowersFollowTheAzTablesWhenGiven) {
+  const topo::Tables& tables = project_tables();
+  auto accepted_fraction = [&](const topo::Tables* shower_tables) {
+    topo::ScenarioConfig cfg;
+    cfg.scenario = "mixed";
+    cfg.events = 3000;
+    cfg.seed = 11;
+    cfg.shower_tables = shower_tables;
+    const Stimulus s = topo::generate_stimulus(cfg, tables.geometry, timing200());
+    int accepted = 0;
+    for (const topo::GammaEvent& e : s.gammas) {
+      const L1Trigger& a = s.of(TelescopeId::m1)[*s.index_of(TelescopeId::m1, e.m1_id)];
+      const L1Trigger& b = s.of(TelescopeId::m2)[*s.index_of(TelescopeId::m2, e.m2_id)];
+      topo::ControlState at = s.initial;
+      for (const topo::ControlChange& c : s.controls)
+        if (c.t_ps <= a.t_ps) at = c.state;
+      const double az = at.az_turn * 360.0 / 65536.0;
+      accepted += topo::decide(tables, a.mc, b.mc, az, topo::Mode::az_tables) ==
+                  topo::Verdict::accept;
+      topo::Pattern reach;
+      for (int i = 0; i < topo::n_macrocells; ++i)
+        if (a.mc.test(static_cast<std::size_t>(i))) reach |= tables.geometry.neighbourhood(i);
+      EXPECT_TRUE((b.mc & reach).any());
+    }
+    EXPECT_GT(s.gammas.size(), 100u);
+    return static_cast<double>(accepted) / static_cast<double>(s.gammas.size());
+  };
+  EXPECT_EQ(accepted_fraction(&tables), 1.0);
+  EXPECT_LT(accepted_fraction(nullptr), 0.95);
 }
 
 TEST(Stimulus, MixedChangesControlsUnlessAzIsFixed) {

@@ -1,5 +1,7 @@
 #include "topo/stimulus.hpp"
 
+#include "topo/decision.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -557,6 +559,37 @@ Stimulus edges(const ScenarioConfig& cfg, const Geometry& g, const CycleTiming& 
   return s;
 }
 
+// The control state in force at time t (controls sorted by time, as finalize() leaves them).
+ControlState control_at(const Stimulus& s, std::int64_t t_ps) {
+  ControlState state = s.initial;
+  for (const ControlChange& c : s.controls) {
+    if (c.t_ps > t_ps) break;
+    state = c.state;
+  }
+  return state;
+}
+
+// See ScenarioConfig::shower_tables.
+void follow_tables(Stimulus& s, const Tables& tables, std::uint64_t seed) {
+  Rng rng = stream(seed, 5);
+  for (const GammaEvent& g : s.gammas) {
+    L1Trigger& t1 = s.triggers[0][*s.index_of(TelescopeId::m1, g.m1_id)];
+    L1Trigger& t2 = s.triggers[1][*s.index_of(TelescopeId::m2, g.m2_id)];
+    const double az_deg = control_at(s, t1.t_ps).az_turn * 360.0 / 65536.0;
+    if (decide(tables, t1.mc, t2.mc, az_deg, Mode::az_tables) == Verdict::accept) continue;
+    const int bin = tables.az_bins.bin_of(az_deg);
+    std::vector<int> cells;
+    for (int m = 0; m < n_macrocells; ++m)
+      if (t1.mc.test(m)) cells.push_back(m);
+    const int m1 = cells[std::uniform_int_distribution<std::size_t>(0, cells.size() - 1)(rng)];
+    std::vector<int> accepted;
+    for (int m = 0; m < n_macrocells; ++m)
+      if (tables.az_tables[bin].selected(m1, m)) accepted.push_back(m);
+    if (accepted.empty()) continue;  // a row that accepts nothing: leave the shower as it is
+    t2.mc = cell_pattern(accepted[std::uniform_int_distribution<std::size_t>(0, accepted.size() - 1)(rng)]);
+  }
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -598,6 +631,7 @@ Stimulus generate_stimulus(const ScenarioConfig& cfg, const Geometry& g, const C
   }
   s.scenario = name;
   s.finalize();
+  if (cfg.shower_tables) follow_tables(s, *cfg.shower_tables, cfg.seed);
   return s;
 }
 

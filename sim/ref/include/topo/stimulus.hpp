@@ -121,6 +121,12 @@ struct ScenarioConfig {
   // Fixed pointing Az. When given it is never changed; when absent the default is used and
   // "mixed" changes it from time to time.
   std::optional<double> az_deg;
+  // When set, a toy shower's MAGIC-II pattern is redrawn, if the Az table of the pointing at
+  // its time does not accept it, from what that table accepts for one of its MAGIC-I
+  // macrocells (always the same or a neighbouring macrocell): the tables were made from
+  // simulated showers, so showers land on them. Without it the toy picks the same or any
+  // neighbouring macrocell.
+  const Tables* shower_tables = nullptr;
 };
 
 // The scenario names generate_stimulus() accepts.
