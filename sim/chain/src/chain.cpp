@@ -2,6 +2,7 @@
 // 6e13 ps, far inside the 2^53 range where doubles hold integers exactly.
 #include "topo/chain.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -135,22 +136,26 @@ class ShowerSource {
   std::array<std::deque<L1>, 2> queues_;
 };
 
-// One telescope's issued L1s of a block of time: t ascending; shower[i] indexes `showers`
-// (-1 for an accidental L1).
+// One telescope's issued L1s of a block of time, t ascending; the few that belong to a toy
+// shower are listed separately by index (ascending).
 struct Block {
   std::vector<double> t;
-  std::vector<std::int32_t> shower;
-  std::vector<Shower> showers;
+  std::vector<std::pair<std::size_t, Shower>> gammas;
   void clear() {
     t.clear();
-    shower.clear();
-    showers.clear();
+    gammas.clear();
+  }
+  const Shower* shower_at(std::size_t k) const {
+    auto it = std::lower_bound(gammas.begin(), gammas.end(), k,
+                               [](const auto& g, std::size_t i) { return g.first < i; });
+    return it != gammas.end() && it->first == k ? &it->second : nullptr;
   }
 };
 
 // A telescope's accidental candidates merged with its shower L1s, minus those that fall into
-// the busy of the previous issued L1. Generated block by block so that memory stays bounded;
-// the tight loop is what makes the simulation fast.
+// the busy of the previous issued L1. Generated block by block so that memory stays bounded.
+// The candidates are drawn first (independent draws, which the CPU overlaps) and the busy is
+// applied in a second, branch-free pass: this is what makes the simulation fast.
 class Telescope {
  public:
   Telescope(TelescopeId id, double rate_hz, std::uint64_t seed)
@@ -162,28 +167,62 @@ class Telescope {
 
   // The issued L1s before t_end (continuing from the previous block); gammas sorted by time.
   void fill(double t_end, const std::vector<L1>& gammas, Block& out) {
-    out.clear();
-    std::size_t g = 0;
-    for (;;) {
-      const bool gamma_first = g < gammas.size() && gammas[g].t <= next_accidental_;
-      const double t = gamma_first ? gammas[g].t : next_accidental_;
-      if (t >= t_end) break;
-      if (t - last_issued_ >= busy_ps) {
-        last_issued_ = t;
-        out.t.push_back(t);
-        out.shower.push_back(gamma_first ? static_cast<std::int32_t>(out.showers.size()) : -1);
-        if (gamma_first) out.showers.push_back(gammas[g].shower);
-      }
-      if (gamma_first) ++g;
-      else next_accidental_ += rng_.exponential(mean_gap_ps_);
+    raw_.clear();
+    while (next_accidental_ < t_end) {
+      raw_.push_back(next_accidental_);
+      next_accidental_ += rng_.exponential(mean_gap_ps_);
     }
+    out.clear();
+    if (gammas.empty()) apply_busy(out);
+    else merge_with_gammas(gammas, out);
   }
 
  private:
+  // An L1 is issued when it comes at least busy_ps after the last issued one. When it comes
+  // that long after the previous candidate (nearly always), this holds whatever that one's
+  // fate: so the loop compares with the last issued L1 only in the rare other case, and has
+  // no long chain of dependent operations.
+  void apply_busy(Block& out) {
+    out.t.resize(raw_.size());
+    double* o = out.t.data();
+    std::size_t n = 0;
+    double prev = last_candidate_, last = last_issued_;
+    bool prev_issued = prev == last;
+    for (double t : raw_) {
+      const bool issued = t - prev >= busy_ps || (!prev_issued && t - last >= busy_ps);
+      if (issued) {
+        o[n++] = t;
+        last = t;
+      }
+      prev_issued = issued;
+      prev = t;
+    }
+    out.t.resize(n);
+    last_issued_ = last;
+    last_candidate_ = prev;
+  }
+
+  void merge_with_gammas(const std::vector<L1>& gammas, Block& out) {
+    std::size_t a = 0, g = 0;
+    while (a < raw_.size() || g < gammas.size()) {
+      const bool gamma = g < gammas.size() && (a == raw_.size() || gammas[g].t <= raw_[a]);
+      const double t = gamma ? gammas[g].t : raw_[a];
+      if (t - last_issued_ >= busy_ps) {
+        last_issued_ = t;
+        if (gamma) out.gammas.push_back({out.t.size(), gammas[g].shower});
+        out.t.push_back(t);
+      }
+      last_candidate_ = t;
+      (gamma ? g : a)++;
+    }
+  }
+
   Rng rng_;
   double mean_gap_ps_;
   double next_accidental_;
   double last_issued_ = never;
+  double last_candidate_ = never;  // equal to last_issued_ when that candidate was issued
+  std::vector<double> raw_;
 };
 
 // Decides every pair in every requested bin and mode and keeps the counts.
@@ -306,10 +345,6 @@ class L3Former {
     Shower shower;
   };
 
-  static bool near_edge(double t, double t0, double t1) {
-    return t - t0 <= coincidence_ps || t1 - t <= coincidence_ps;
-  }
-
   // Cells of the coincidence width over the block: an L1 in cell k can only have partners in
   // cells k - 1 .. k + 1, and each cell holds at most one L1 of a telescope (busy > width).
   // Checking three bits per L1 is nearly free of branches, unlike a two-pointer walk; it may
@@ -326,16 +361,28 @@ class L3Former {
       bits[k >> 6] |= std::uint64_t{1} << (k & 63);
     }
   }
-  static bool any_near(const std::vector<std::uint64_t>& bits, std::uint32_t k) {
-    auto bit = [&bits](std::uint32_t c) { return (bits[c >> 6] >> (c & 63)) & 1; };
-    return (bit(k - 1) | bit(k) | bit(k + 1)) != 0;
+  // Bit k set when cell k - 1, k or k + 1 is occupied.
+  static void dilate(const std::vector<std::uint64_t>& bits, std::vector<std::uint64_t>& out) {
+    const std::size_t n = bits.size();
+    out.resize(n);
+    for (std::size_t w = 0; w < n; ++w) {
+      const std::uint64_t below = w > 0 ? bits[w - 1] >> 63 : 0;
+      const std::uint64_t above = w + 1 < n ? bits[w + 1] << 63 : 0;
+      out[w] = bits[w] | (bits[w] << 1) | below | (bits[w] >> 1) | above;
+    }
   }
+  // The L1s of b with an L1 of the other telescope in reach, and those near the block edges.
   static void collect(const Block& b, const std::vector<std::uint32_t>& cells,
-                      const std::vector<std::uint64_t>& other, double t0, double t1,
+                      const std::vector<std::uint64_t>& other_near, double t0, double t1,
                       std::vector<std::size_t>& out) {
     out.clear();
-    for (std::size_t i = 0; i < cells.size(); ++i)
-      if (any_near(other, cells[i]) || near_edge(b.t[i], t0, t1)) out.push_back(i);
+    const std::size_t n = cells.size();
+    std::size_t lo = 0, hi = n;
+    while (lo < n && b.t[lo] - t0 <= coincidence_ps) out.push_back(lo++);
+    while (hi > lo && t1 - b.t[hi - 1] <= coincidence_ps) --hi;
+    for (std::size_t i = lo; i < hi; ++i)
+      if ((other_near[cells[i] >> 6] >> (cells[i] & 63)) & 1) out.push_back(i);
+    for (std::size_t i = hi; i < n; ++i) out.push_back(i);
   }
 
   void mark_candidates(const Block& b1, const Block& b2, double t0, double t1) {
@@ -344,13 +391,15 @@ class L3Former {
     bits2_.assign(words, 0);
     cells_of(b1, t0, cells1_, bits1_);
     cells_of(b2, t0, cells2_, bits2_);
-    collect(b1, cells1_, bits2_, t0, t1, c1_);
-    collect(b2, cells2_, bits1_, t0, t1, c2_);
+    dilate(bits1_, near1_);
+    dilate(bits2_, near2_);
+    collect(b1, cells1_, near2_, t0, t1, c1_);
+    collect(b2, cells2_, near1_, t0, t1, c2_);
   }
 
   void arrive(int tel, const Block& b, std::size_t k) {
-    const int s = b.shower[k];
-    Open x{true, b.t[k], s >= 0, s >= 0 ? b.showers[static_cast<std::size_t>(s)] : Shower{}};
+    const Shower* s = b.gammas.empty() ? nullptr : b.shower_at(k);
+    Open x{true, b.t[k], s != nullptr, s ? *s : Shower{}};
     Open& other = open_[1 - tel];
     if (other.valid && x.t - other.t <= coincidence_ps) {
       other.valid = false;
@@ -365,7 +414,7 @@ class L3Former {
   PairJudge& judge_;
   Open open_[2];
   std::vector<std::size_t> c1_, c2_;
-  std::vector<std::uint64_t> bits1_, bits2_;
+  std::vector<std::uint64_t> bits1_, bits2_, near1_, near2_;
   std::vector<std::uint32_t> cells1_, cells2_;
 };
 
