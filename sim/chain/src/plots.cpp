@@ -11,7 +11,7 @@ namespace topo::chain {
 namespace {
 
 constexpr double width = 760, height = 520;
-constexpr double left = 90, right = 190, top = 50, bottom = 70;
+constexpr double left = 90, right = 230, top = 50, bottom = 70;
 constexpr double plot_w = width - left - right, plot_h = height - top - bottom;
 
 std::string num(double v, int precision = 1) {
@@ -206,7 +206,7 @@ std::string bins_svg(const ChainResult& r) {
       << cx + slot / 2 - 2 << "\" y2=\"" << ay.y(pred)
       << "\" stroke=\"red\" stroke-dasharray=\"3,2\"/>\n"
       << "<text x=\"" << cx << "\" y=\"" << top + plot_h + 16
-      << "\" text-anchor=\"middle\" font-size=\"10\">" << r.bins[i].label << "</text>\n";
+      << "\" text-anchor=\"middle\" font-size=\"9\">" << r.bins[i].label << "</text>\n";
   }
   s << "<line x1=\"" << left << "\" y1=\"" << ay.y(ring.value) << "\" x2=\"" << left + plot_w
     << "\" y2=\"" << ay.y(ring.value) << "\" stroke=\"#d95f02\" stroke-width=\"2\"/>\n"
@@ -220,7 +220,7 @@ std::string bins_svg(const ChainResult& r) {
     << "\" font-size=\"10\">(dashed)</text>\n"
     << legend_entry(4, "line", "#d95f02", "ring, measured")
     << legend_entry(5, "line", "#d95f02",
-                    "ring, (361 - " + std::to_string(r.ring_combinations) + ") / 361 (dashed)")
+                    "ring, (361-" + std::to_string(r.ring_combinations) + ")/361 dashed")
     << "</svg>\n";
   return s.str();
 }
