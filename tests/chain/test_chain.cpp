@@ -215,3 +215,26 @@ TEST(Chain, JsonCarriesTheNamesScriptsUse) {
 }
 
 }  // namespace
+
+// The simulation's table-based logarithm (sim/chain/src/rng.hpp) against std::log, over the
+// whole range of the uniform draws it is used on.
+#include "../../sim/chain/src/rng.hpp"
+
+namespace {
+
+TEST(FastLog, MatchesStdLog) {
+  const topo::chain::FastLog fast_log;
+  topo::chain::Rng rng(1, 99);
+  double worst = 0;
+  for (int i = 0; i < 1000000; ++i) {
+    const double u = i < 64 ? std::ldexp(1.0, -i) : rng.uniform_open0();
+    worst = std::max(worst, std::abs(fast_log(u) - std::log(u)));
+  }
+  EXPECT_LT(worst, 1e-13);
+  // The exponential draws have the right mean (1, standard error 1e-3).
+  double sum = 0;
+  for (int i = 0; i < 1000000; ++i) sum += rng.exponential(1.0);
+  EXPECT_NEAR(sum / 1e6, 1.0, 4e-3);
+}
+
+}  // namespace
