@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include <sys/wait.h>
+
 #include <nlohmann/json.hpp>
 
 #include "topo/decision.hpp"

@@ -21,11 +21,6 @@ GammaKind parse_gamma_kind(const std::string& name) {
 
 const char* gamma_kind_name(GammaKind kind) { return kind == GammaKind::ring ? "ring" : "table"; }
 
-double bin_centre_deg(const AzBin& bin) {
-  const int width = ((bin.to_deg - bin.from_deg) % 360 + 360) % 360;
-  return wrap_az_deg(bin.from_deg + width / 2.0);
-}
-
 Estimate ratio(const Estimate& a, const Estimate& b) {
   const double r = a.value / b.value;
   const double rel = std::hypot(a.error / a.value, b.error / b.value);

@@ -136,9 +136,6 @@ ChainResult run_chain(const Tables& tables, const ChainConfig& config);
 double predicted_acceptance(const FastDecider& decider, int table, const Geometry& geometry,
                             double two_macrocell_fraction);
 
-// Centre of an Az bin in degrees, in [0, 360).
-double bin_centre_deg(const AzBin& bin);
-
 // a / b with the errors propagated (relative errors in quadrature).
 Estimate ratio(const Estimate& a, const Estimate& b);
 
