@@ -11,12 +11,13 @@
 //   5e4666a9f69a1b18301317df505e984558d7c6c53546d8868dfe1c3ca473e4b4  hls/include/topo_hls/record.hpp
 //   0c5289a766c089652ac3eeb76df4d17f40f8369714d443a8030e5d0899f15231  hls/include/topo_hls/netlist.hpp
 //   be95e17d6724a9cbb246887dabedbd0ec03653c61a295fb608ed5a7c38605ca5  hls/gen/netlist.cpp
-//   3115ca9b9ae29fdb0a1e6391beeabe3cc319cf254cbae67e24cd6645a121dcdb  hls/gen/verilog.cpp
+//   4e3fb45f503118dbe22580b9e6a971fe22ac6b4caab5026bb2f3449605a527bf  hls/gen/verilog.cpp
 //   7bfa235a162da06cd031248c91a30e437782184da73a87890bbb24baf255b31e  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
 
+/* verilator lint_off MULTITOP */
 module topo_veto_core_400mhz (
   input  wire         clk_i,                // board clock, 400 MHz
   input  wire         rst_i,                // synchronous reset, active high: clears every register

@@ -83,6 +83,12 @@ class Writer {
 
   static bool is_leaf(Op op) { return op == Op::input || op == Op::reg_q || op == Op::constant; }
 
+  // A multiplexer choosing between two multiplexers (a level of a mux tree) gets a wire of its
+  // own, so that a tree reads as one line per node instead of one nested expression.
+  bool mux_tree_level(const Node& n) const {
+    return n.op == Op::mux && node(n.b).op == Op::mux && node(n.c).op == Op::mux;
+  }
+
   void assign_names() {
     std::set<std::string> taken;
     for (const PortInfo& p : net_.inputs()) taken.insert(p.name + "_i");
@@ -97,7 +103,7 @@ class Writer {
       if (n.op == Op::input) names_[i] = net_.inputs()[n.index].name + "_i";
       if (n.op == Op::reg_q) names_[i] = net_.regs()[n.index].name + "_q";
       if (!reachable_[i] || is_leaf(n.op)) continue;
-      const bool wire = !n.label.empty() || uses_[i] > 1 || sliced_[i];
+      const bool wire = !n.label.empty() || uses_[i] > 1 || sliced_[i] || mux_tree_level(n);
       if (!wire) continue;
       std::string name = n.label.empty() ? "t" + std::to_string(i) : n.label;
       if (taken.count(name)) name += "_" + std::to_string(i);
@@ -136,7 +142,7 @@ class Writer {
     return text + ")";
   }
 
-  // A mux whose else branch is another inlined mux, written one case per line.
+  // A priority chain (a mux whose else branch is another inlined mux), one case per line.
   std::string mux_chain(int id, const std::string& indent) const {
     std::string text;
     int at = id;
@@ -151,7 +157,9 @@ class Writer {
   // The right-hand side of a wire or assign: long mux chains are split over lines.
   std::string rhs(int id) const {
     const Node& n = node(id);
-    if (n.op == Op::mux && inlined(n.c) && node(n.c).op == Op::mux) return mux_chain(id, "      ");
+    const bool priority_chain = n.op == Op::mux && inlined(n.c) && node(n.c).op == Op::mux &&
+                                !(inlined(n.b) && node(n.b).op == Op::mux);
+    if (priority_chain) return mux_chain(id, "      ");
     return " " + expression(id);
   }
 
@@ -185,7 +193,9 @@ class Writer {
 
   void header() {
     for (const std::string& line : module_.header_lines) out_ << "// " << line << "\n";
-    out_ << "\nmodule " << module_.name << " (\n";
+    // Linting rtl/ as a whole sees one core per clock, each a top module by design.
+    out_ << "\n/* verilator lint_off MULTITOP */\n";
+    out_ << "module " << module_.name << " (\n";
   }
 
   void port_line(const std::string& dir, int width, const std::string& name,
