@@ -90,10 +90,12 @@ std::optional<RecordedEvent> parse_event_line(std::string_view line) {
   return e;
 }
 
-EventFile read_events(std::istream& in, const std::string& name, bool skip_bad) {
+EventFile read_events(std::istream& in, const std::string& name, bool skip_bad,
+                      const std::function<void(long)>& progress) {
   EventFile file;
   std::string text;
   for (long number = 1; std::getline(in, text); ++number) {
+    if (progress && (number & ((1L << 20) - 1)) == 0) progress(number);
     try {
       std::optional<RecordedEvent> e = parse_event_line(text);
       if (!e) continue;

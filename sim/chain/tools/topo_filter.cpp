@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -142,11 +143,23 @@ void print_summary(const nlohmann::json& j) {
   }
 }
 
+// Progress on stderr at most every two seconds, for long files.
+std::function<void(long)> progress_printer() {
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>(
+      std::chrono::steady_clock::now());
+  return [last](long line) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - *last < std::chrono::seconds(2)) return;
+    *last = now;
+    std::cerr << "topo-filter: " << line << " lines read\n";
+  };
+}
+
 EventFile read_input(const Options& o) {
-  if (o.input == "-") return read_events(std::cin, "<stdin>", o.skip_bad);
+  if (o.input == "-") return read_events(std::cin, "<stdin>", o.skip_bad, progress_printer());
   std::ifstream in(o.input);
   if (!in) throw std::runtime_error(o.input + ": cannot open");
-  return read_events(in, o.input, o.skip_bad);
+  return read_events(in, o.input, o.skip_bad, progress_printer());
 }
 
 int filter(const Options& o, const topo::Tables& tables) {

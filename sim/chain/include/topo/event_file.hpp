@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cmath>
+#include <functional>
 #include <istream>
 #include <limits>
 #include <optional>
@@ -58,7 +59,9 @@ class EventFileError : public std::runtime_error {
 };
 
 // Reads every line. A bad line throws EventFileError, or with skip_bad is recorded in
-// `skipped` and the reading goes on.
-EventFile read_events(std::istream& in, const std::string& name, bool skip_bad);
+// `skipped` and the reading goes on. `progress`, if set, is called with the line number every
+// 2^20 lines.
+EventFile read_events(std::istream& in, const std::string& name, bool skip_bad,
+                      const std::function<void(long)>& progress = {});
 
 }  // namespace topo::chain
