@@ -34,6 +34,12 @@ struct Options {
   bool quiet = false;
 };
 
+std::string fixed(double v, int precision) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(precision) << v;
+  return s.str();
+}
+
 po::options_description describe(Options& o, double& az) {
   po::options_description d(
       "topo-sim: trigger-chain Monte Carlo of the two MAGIC telescopes. Accidental L1s\n"
@@ -57,10 +63,12 @@ po::options_description describe(Options& o, double& az) {
        "how a shower's MAGIC-II cell is chosen: 'table' (from MAGIC-I's row of the bin's Az "
        "table, --gamma-off-table of them from the unselected same/neighbour cells) or 'ring' "
        "(same cell with probability --gamma-same, else a neighbour)")
-      ("gamma-same", po::value(&c.gamma.same_fraction)->default_value(c.gamma.same_fraction),
+      ("gamma-same", po::value(&c.gamma.same_fraction)
+                         ->default_value(c.gamma.same_fraction, fixed(c.gamma.same_fraction, 2)),
        "ring model: fraction of showers on the same cell")
       ("gamma-off-table",
-       po::value(&c.gamma.off_table_fraction)->default_value(c.gamma.off_table_fraction),
+       po::value(&c.gamma.off_table_fraction)
+           ->default_value(c.gamma.off_table_fraction, fixed(c.gamma.off_table_fraction, 2)),
        "table model: fraction of showers off the Az table")
       ("seed", po::value(&c.seed)->default_value(c.seed), "random seed")
       ("az", po::value(&az), "simulate only the Az bin of this pointing (degrees); default: "
@@ -126,12 +134,6 @@ Options parse(int argc, char** argv, bool& help) {
     o.az_deg = az;
   }
   return o;
-}
-
-std::string fixed(double v, int precision) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(precision) << v;
-  return s.str();
 }
 
 std::string pm(const Estimate& e, double scale, int precision, const char* unit) {
