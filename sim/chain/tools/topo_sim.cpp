@@ -87,7 +87,7 @@ po::options_description describe(Options& o, double& az) {
        "rate after the veto here with the nominal rate without it")
       ("bench", po::bool_switch(&o.bench),
        "benchmark: simulated time per wall second at the given rates, veto in all bins and "
-       "both modes (target 1000x real time)")
+       "both modes (target 1000x real time); --duration defaults to 60 s here")
       ("quiet,q", po::bool_switch(&o.quiet), "no progress output");
   return d;
 }
@@ -112,6 +112,8 @@ Options parse(int argc, char** argv, bool& help) {
     std::cout << d;
     return o;
   }
+  // A benchmark of a default 1 s run would time a few milliseconds, mostly noise.
+  if (o.bench && !vm.count("duration")) o.chain.duration_s = 60;
   const ChainConfig& c = o.chain;
   check(std::isfinite(c.l1_rate_m1_hz) && c.l1_rate_m1_hz >= 0, "--l1-rate-m1 must be >= 0 Hz");
   check(std::isfinite(c.l1_rate_m2_hz) && c.l1_rate_m2_hz >= 0, "--l1-rate-m2 must be >= 0 Hz");
