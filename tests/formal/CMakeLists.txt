@@ -23,7 +23,7 @@ add_custom_command(
   VERBATIM)
 
 # Deliberately broken copies of the core (break_core.cmake lists what each variant changes).
-set(formal_variants rom_bit hit_gate fail_open veto_hold)
+set(formal_variants rom_bit hit_gate fail_open veto_hold latency)
 set(formal_broken "")
 foreach(variant ${formal_variants})
   set(out "${formal_out}/broken_${variant}/topo_veto_core_200mhz.v")
@@ -43,9 +43,9 @@ set(sat_pass "SAT proof finished - no model found: SUCCESS!")
 set(sat_fail "SAT proof finished - model found: FAIL!")
 
 # topo_formal_test(NAME <test> SCRIPT <ys> EXPECT pass|fail SOURCES <v...>
-#                  [PASS_REGEX r] [FAIL_REGEX r])
+#                  [PASS_REGEX r] [FAIL_REGEX r] [PRE yosys-commands])
 function(topo_formal_test)
-  cmake_parse_arguments(arg "" "NAME;SCRIPT;EXPECT;PASS_REGEX;FAIL_REGEX" "SOURCES" ${ARGN})
+  cmake_parse_arguments(arg "" "NAME;SCRIPT;EXPECT;PASS_REGEX;FAIL_REGEX;PRE" "SOURCES" ${ARGN})
   if(NOT arg_PASS_REGEX)
     set(arg_PASS_REGEX "${sat_pass}")
   endif()
@@ -56,7 +56,7 @@ function(topo_formal_test)
   add_test(NAME ${arg_NAME}
     COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} "-DSOURCES=${sources}"
       -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/${arg_SCRIPT} -DLOG=${formal_out}/${arg_NAME}.log
-      -DEXPECT=${arg_EXPECT} "-DPASS_REGEX=${arg_PASS_REGEX}" "-DFAIL_REGEX=${arg_FAIL_REGEX}"
+      -DEXPECT=${arg_EXPECT} "-DPRE=${arg_PRE}" "-DPASS_REGEX=${arg_PASS_REGEX}" "-DFAIL_REGEX=${arg_FAIL_REGEX}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_proof.cmake)
   set_tests_properties(${arg_NAME} PROPERTIES LABELS formal TIMEOUT 900)
 endfunction()
@@ -73,4 +73,40 @@ foreach(variant rom_bit hit_gate)
   broken_core(${variant} broken)
   topo_formal_test(NAME formal_decision_detects_${variant} SCRIPT proof_decision.ys
     EXPECT fail SOURCES "${broken}" "${formal_ref}" "${miter}")
+endforeach()
+
+# (c) Bounded properties of the sequential core (props_checker.v states them). Its parameters
+# come from the timing line of the generated core and from config.hpp, never typed in here.
+file(READ "${formal_core}" formal_core_text)
+if(NOT formal_core_text MATCHES
+   "// Timing \\(sim/TIMING.md\\): window ([0-9]+), busy [0-9]+, coincidence \\+-([0-9]+), veto hold ([0-9]+) cycles")
+  message(FATAL_ERROR "tests/formal: timing line not found in ${formal_core}")
+endif()
+set(formal_window ${CMAKE_MATCH_1})
+set(formal_coinc ${CMAKE_MATCH_2})
+set(formal_hold ${CMAKE_MATCH_3})
+file(READ "${CMAKE_SOURCE_DIR}/hls/include/topo_hls/config.hpp" formal_config_text)
+if(NOT formal_config_text MATCHES "sync_stages = ([0-9]+);")
+  message(FATAL_ERROR "tests/formal: sync_stages not found in config.hpp")
+endif()
+set(formal_sync ${CMAKE_MATCH_1})
+if(NOT formal_config_text MATCHES "max_input_delay_cycles = ([0-9]+);")
+  message(FATAL_ERROR "tests/formal: max_input_delay_cycles not found in config.hpp")
+endif()
+set(formal_max_delay ${CMAKE_MATCH_1})
+set(set_params "chparam -set SYNC ${formal_sync} -set WINDOW ${formal_window} -set COINC ${formal_coinc} -set HOLD ${formal_hold} -set MAX_DELAY ${formal_max_delay} props_checker")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${formal_core}"
+  "${CMAKE_SOURCE_DIR}/hls/include/topo_hls/config.hpp")
+
+set(checker "${CMAKE_CURRENT_SOURCE_DIR}/props_checker.v")
+# property -> the broken copy it must catch
+foreach(pair "veto:veto_hold" "fail_open:fail_open" "latency:latency")
+  string(REPLACE ":" ";" pair "${pair}")
+  list(GET pair 0 property)
+  list(GET pair 1 variant)
+  topo_formal_test(NAME formal_bounded_${property} SCRIPT proof_${property}.ys EXPECT pass
+    PRE "${set_params}" SOURCES "${formal_core}" "${checker}")
+  broken_core(${variant} broken)
+  topo_formal_test(NAME formal_bounded_${property}_detects_${variant} SCRIPT proof_${property}.ys
+    EXPECT fail PRE "${set_params}" SOURCES "${broken}" "${checker}")
 endforeach()

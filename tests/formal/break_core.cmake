@@ -8,6 +8,8 @@
 #   hit_gate     a broken gate in the decision: hit_7 ORs instead of ANDs the MAGIC-I bit
 #   fail_open    a broken gate in the fail-open term: az_valid no longer forces an accept
 #   veto_hold    the veto counter is reloaded without a decision (veto rises unpaired)
+#   latency      MAGIC-II delay 0 takes the first delay register instead of the synchronizer:
+#                one cycle more latency for MAGIC-II edges
 foreach(var SRC OUT VARIANT)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "break_core: -D${var}=... is required")
@@ -26,6 +28,9 @@ elseif(VARIANT STREQUAL "fail_open")
 elseif(VARIANT STREQUAL "veto_hold")
   set(good "(veto_count_q == 5'h0) ? 5'h0 :")
   set(bad  "(veto_count_q == 5'h0) ? {4'h0, m1_l1_i} :")
+elseif(VARIANT STREQUAL "latency")
+  set(good "(m2_delay_i == 4'd1) ? m2_delay1_q :\n      m2_sync2_q;")
+  set(bad  "(m2_delay_i == 4'd1) ? m2_delay1_q :\n      m2_delay1_q;")
 else()
   message(FATAL_ERROR "break_core: unknown VARIANT '${VARIANT}'")
 endif()

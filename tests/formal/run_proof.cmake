@@ -1,6 +1,8 @@
 # Runs one Yosys proof and checks its outcome.
 #   cmake -DYOSYS=<yosys> -DSOURCES=<a.v|b.v|...> -DSCRIPT=<proof.ys> -DLOG=<log file>
 #         -DEXPECT=pass|fail -DPASS_REGEX=<regex> -DFAIL_REGEX=<regex> -P run_proof.cmake
+# Optional -DPRE=<yosys commands> run after reading the sources and before the script
+# (e.g. chparam).
 # EXPECT=pass: Yosys must exit 0 and its log must match PASS_REGEX.
 # EXPECT=fail: (a proof on a deliberately broken copy) Yosys must exit non-zero and its log
 # must match FAIL_REGEX, i.e. it failed because the proof found a counterexample, not because
@@ -16,8 +18,11 @@ foreach(src ${SOURCES})
   if(NOT EXISTS "${src}")
     message(FATAL_ERROR "run_proof: source ${src} does not exist")
   endif()
-  string(APPEND commands "read_verilog -defer ${src}; ")
+  string(APPEND commands "read_verilog -sv ${src}; ")
 endforeach()
+if(DEFINED PRE AND NOT PRE STREQUAL "")
+  string(APPEND commands "${PRE}; ")
+endif()
 string(APPEND commands "script ${SCRIPT}")
 string(TIMESTAMP start "%s")
 execute_process(COMMAND ${YOSYS} -l "${LOG}" -q -p "${commands}"

@@ -1,0 +1,136 @@
+// Checker for the bounded proofs (c) of the sequential core: the core and monitors of its
+// inputs and outputs, and one ok output per property. The proofs start in the state right after
+// a reset (every register zero) with rst_i held low, and check every step of the bound.
+//
+// Steps: at step t the inputs are those of clock edge t and the outputs those of the registers
+// before it. A raw L1 that rises at step t (high at t, low at t - 1) reaches the core's edge
+// detector SYNC + d steps later (two-flop synchronizer, delay d); a pair whose later capture
+// starts there is decided, and decision_valid_o is high, WINDOW + 1 steps after that: the
+// decision latency is LATENCY + d = SYNC + WINDOW + 1 + d steps after the later raw rise.
+//
+// ok_veto_o       the veto line never rises without a vetoing decision (decision_valid_o with
+//                 accept_o low, in the same step), and is high only within HOLD steps of one
+// ok_fail_open_o  a vetoing decision only for a pair whose patterns are both non-empty and whose
+//                 pairing step (two steps before the decision) had mode 0 or 1 and az_valid
+//                 high; and, as a consequence, the veto line is low at step t when the controls
+//                 failed open (bypass or reserved mode, or az_valid low) in each of the HOLD
+//                 steps t - HOLD - 1 .. t - 2 (the pairing steps of every decision whose veto
+//                 could still be held at t)
+// ok_latency_o    for constant delays: every decision comes exactly LATENCY + d after the raw
+//                 L1 rise of one telescope (delay d), and the other telescope's raw L1 rose so
+//                 that its capture edge lies at most COINC steps earlier (a paired coincidence)
+// Each ok is also 1 in every step once a delay input changed (ok_latency_o; the others hold
+// for any delays).
+
+module props_checker #(
+  parameter int SYNC      = 2,   // synchronizer stages
+  parameter int WINDOW    = 2,   // capture window, cycles
+  parameter int COINC     = 18,  // coincidence window, +- cycles
+  parameter int HOLD      = 20,  // veto hold, cycles
+  parameter int MAX_DELAY = 15   // largest input delay, cycles
+) (
+  input  wire        clk_i,           // clock
+  input  wire        rst_i,           // synchronous reset of the core (held low by the proofs)
+  input  wire        m1_l1_i,         // MAGIC-I L1 line
+  input  wire [18:0] m1_mc_i,         // MAGIC-I macrocell lines
+  input  wire [3:0]  m1_delay_i,      // MAGIC-I input delay
+  input  wire        m2_l1_i,         // MAGIC-II L1 line
+  input  wire [18:0] m2_mc_i,         // MAGIC-II macrocell lines
+  input  wire [3:0]  m2_delay_i,      // MAGIC-II input delay
+  input  wire [15:0] az_turn_i,       // pointing Az
+  input  wire        az_valid_i,      // Az valid
+  input  wire [1:0]  mode_i,          // mode
+  output wire        ok_veto_o,       // veto only after a vetoing decision, held at most HOLD
+  output wire        ok_fail_open_o,  // no veto from fail-open controls or empty patterns
+  output wire        ok_latency_o     // constant decision latency after a paired coincidence
+);
+
+  localparam int LATENCY = SYNC + WINDOW + 1;
+  localparam int HIST = LATENCY + MAX_DELAY + COINC + 1;  // raw L1 rises kept, steps
+
+  wire        decision_valid;
+  wire        accept;
+  wire        veto;
+  wire [18:0] decision_m1;
+  wire [18:0] decision_m2;
+
+  topo_veto_core_200mhz u_core (
+    .clk_i            (clk_i),
+    .rst_i            (rst_i),
+    .m1_l1_i          (m1_l1_i),
+    .m1_mc_i          (m1_mc_i),
+    .m1_delay_i       (m1_delay_i),
+    .m2_l1_i          (m2_l1_i),
+    .m2_mc_i          (m2_mc_i),
+    .m2_delay_i       (m2_delay_i),
+    .az_turn_i        (az_turn_i),
+    .az_valid_i       (az_valid_i),
+    .mode_i           (mode_i),
+    .decision_valid_o (decision_valid),
+    .accept_o         (accept),
+    .veto_o           (veto),
+    .decision_m1_o    (decision_m1),
+    .decision_m2_o    (decision_m2)
+  );
+
+  wire veto_decision = decision_valid & ~accept;
+
+  // --- ok_veto_o ---------------------------------------------------------------------------
+  reg       veto_prev_q;     // veto line one step earlier
+  reg       seen_veto_q;     // a vetoing decision happened before this step
+  reg [7:0] veto_age_q;      // steps from the last vetoing decision to the previous step
+  wire [7:0] veto_age = veto_decision ? 8'd0 :
+                        (veto_age_q == 8'hff) ? 8'hff : veto_age_q + 8'd1;
+  always @(posedge clk_i) begin
+    veto_prev_q <= veto;
+    seen_veto_q <= seen_veto_q | veto_decision;
+    veto_age_q  <= veto_age;
+  end
+  wire veto_recent = veto_decision | (seen_veto_q & (veto_age < HOLD));
+  assign ok_veto_o = (~(veto & ~veto_prev_q) | veto_decision) & (~veto | veto_recent);
+
+  // --- ok_fail_open_o ----------------------------------------------------------------------
+  wire fail_open_ctl = mode_i[1] | ~az_valid_i;   // bypass, reserved, or no valid Az
+  reg        ctl1_q;         // controls of the previous step were not fail-open
+  reg        ctl2_q;         // ... of two steps back (the pairing step of a decision now)
+  reg  [7:0] fo1_q;          // consecutive fail-open steps ending one step back
+  reg  [7:0] fo2_q;          // ... ending two steps back
+  always @(posedge clk_i) begin
+    ctl1_q <= ~fail_open_ctl;
+    ctl2_q <= ctl1_q;
+    fo1_q  <= fail_open_ctl ? ((fo1_q == 8'hff) ? 8'hff : fo1_q + 8'd1) : 8'd0;
+    fo2_q  <= fo1_q;
+  end
+  wire vetoed_pair_ok = ctl2_q & (|decision_m1) & (|decision_m2);
+  assign ok_fail_open_o = (~veto_decision | vetoed_pair_ok) & ~(veto & (fo2_q >= HOLD));
+
+  // --- ok_latency_o ------------------------------------------------------------------------
+  reg            m1_l1_prev_q;   // raw L1 lines one step earlier
+  reg            m2_l1_prev_q;
+  reg [HIST-1:0] m1_rise_q;      // bit j: the raw MAGIC-I L1 rose j + 1 steps ago
+  reg [HIST-1:0] m2_rise_q;
+  reg            started_q;      // not the first step
+  reg [3:0]      m1_delay_q;     // delays of the previous step
+  reg [3:0]      m2_delay_q;
+  reg            delay_changed_q;
+  wire delay_changed = delay_changed_q |
+                       (started_q & ((m1_delay_i != m1_delay_q) | (m2_delay_i != m2_delay_q)));
+  always @(posedge clk_i) begin
+    m1_l1_prev_q    <= m1_l1_i;
+    m2_l1_prev_q    <= m2_l1_i;
+    m1_rise_q       <= {m1_rise_q[HIST-2:0], m1_l1_i & ~m1_l1_prev_q};
+    m2_rise_q       <= {m2_rise_q[HIST-2:0], m2_l1_i & ~m2_l1_prev_q};
+    started_q       <= 1'b1;
+    m1_delay_q      <= m1_delay_i;
+    m2_delay_q      <= m2_delay_i;
+    delay_changed_q <= delay_changed;
+  end
+  // Rise exactly LATENCY + d steps ago, and any rise LATENCY + d .. LATENCY + d + COINC ago.
+  wire [HIST-1:0] m1_from = m1_rise_q >> (LATENCY + m1_delay_i - 1);
+  wire [HIST-1:0] m2_from = m2_rise_q >> (LATENCY + m2_delay_i - 1);
+  wire [HIST-1:0] coinc_mask = {{(HIST - COINC - 1){1'b0}}, {(COINC + 1){1'b1}}};
+  wire m1_later = m1_from[0] & (|(m2_from & coinc_mask));
+  wire m2_later = m2_from[0] & (|(m1_from & coinc_mask));
+  assign ok_latency_o = delay_changed | ~decision_valid | m1_later | m2_later;
+
+endmodule
