@@ -113,7 +113,7 @@ Options parse(int argc, char** argv, bool& help) {
     return o;
   }
   // A benchmark of a default 1 s run would time a few milliseconds, mostly noise.
-  if (o.bench && !vm.count("duration")) o.chain.duration_s = 60;
+  if (o.bench && vm["duration"].defaulted()) o.chain.duration_s = 60;
   const ChainConfig& c = o.chain;
   check(std::isfinite(c.l1_rate_m1_hz) && c.l1_rate_m1_hz >= 0, "--l1-rate-m1 must be >= 0 Hz");
   check(std::isfinite(c.l1_rate_m2_hz) && c.l1_rate_m2_hz >= 0, "--l1-rate-m2 must be >= 0 Hz");
