@@ -24,6 +24,11 @@ set(TOPO_TABLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tables")
 # Warnings for the project's own targets (never for generated Verilator code).
 function(topo_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror)
+  if(TOPO_SANITIZE)
+    # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ (std::regex,
+    # std::function) once the sanitizers instrument it.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
 
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)

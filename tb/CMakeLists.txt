@@ -5,13 +5,20 @@ find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(topo_rtl_models STATIC src/models.cpp)
+# Each core twice: as it runs fastest, and with FST tracing for waveforms.
+set(TOPO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps)
 foreach(mhz ${TOPO_RTL_CLOCKS})
   verilate(topo_rtl_models
     SOURCES "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_${mhz}mhz.v"
     TOP_MODULE topo_veto_core_${mhz}mhz
     PREFIX Vtopo_veto_core_${mhz}mhz
+    VERILATOR_ARGS ${TOPO_VERILATOR_ARGS})
+  verilate(topo_rtl_models
+    SOURCES "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_${mhz}mhz.v"
+    TOP_MODULE topo_veto_core_${mhz}mhz
+    PREFIX Vtopo_veto_core_${mhz}mhz_traced
     TRACE_FST
-    VERILATOR_ARGS -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps)
+    VERILATOR_ARGS ${TOPO_VERILATOR_ARGS})
 endforeach()
 target_include_directories(topo_rtl_models PUBLIC include)
 target_link_libraries(topo_rtl_models PUBLIC topo_ref topo_kernel Threads::Threads)

@@ -3,8 +3,11 @@
 #include <stdexcept>
 
 #include "Vtopo_veto_core_100mhz.h"
+#include "Vtopo_veto_core_100mhz_traced.h"
 #include "Vtopo_veto_core_200mhz.h"
+#include "Vtopo_veto_core_200mhz_traced.h"
 #include "Vtopo_veto_core_400mhz.h"
+#include "Vtopo_veto_core_400mhz_traced.h"
 #include "topo_tb/native_model.hpp"
 #include "topo_tb/rtl_model.hpp"
 
@@ -12,14 +15,18 @@ namespace topo::tb {
 
 namespace {
 
-template <class Cfg, class V>
-ModelSet models_for(const Tables& tables) {
+template <class Cfg, class V, class VTraced>
+ModelSet models_for(const Tables& tables, bool traced) {
   ModelSet set;
   set.timing = CycleTiming::of<Cfg>();
   set.reference = std::make_unique<CycleReference>(tables, set.timing);
   set.native = std::make_unique<NativeKernelModel<Cfg>>();
-  auto rtl = std::make_unique<RtlModel<Cfg, V>>();
-  RtlModel<Cfg, V>* raw = rtl.get();
+  if (!traced) {
+    set.rtl = std::make_unique<RtlModel<Cfg, V>>();
+    return set;
+  }
+  auto rtl = std::make_unique<RtlModel<Cfg, VTraced, true>>();
+  RtlModel<Cfg, VTraced, true>* raw = rtl.get();
   set.trace_rtl = [raw](const std::string& path) {
     if (path.empty())
       raw->close_trace();
@@ -49,11 +56,17 @@ CycleTiming timing_of(int clock_mhz) {
   }
 }
 
-ModelSet make_models(int clock_mhz, const Tables& tables) {
+ModelSet make_models(int clock_mhz, const Tables& tables, bool traced) {
   switch (clock_mhz) {
-    case 100: return models_for<Board100, Vtopo_veto_core_100mhz>(tables);
-    case 200: return models_for<Board200, Vtopo_veto_core_200mhz>(tables);
-    case 400: return models_for<Board400, Vtopo_veto_core_400mhz>(tables);
+    case 100:
+      return models_for<Board100, Vtopo_veto_core_100mhz, Vtopo_veto_core_100mhz_traced>(tables,
+                                                                                       traced);
+    case 200:
+      return models_for<Board200, Vtopo_veto_core_200mhz, Vtopo_veto_core_200mhz_traced>(tables,
+                                                                                       traced);
+    case 400:
+      return models_for<Board400, Vtopo_veto_core_400mhz, Vtopo_veto_core_400mhz_traced>(tables,
+                                                                                       traced);
     default: timing_of(clock_mhz);  // throws with the list of clocks
   }
   throw std::logic_error("unreachable");

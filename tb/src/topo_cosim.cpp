@@ -146,7 +146,7 @@ void fix_mode(topo::Stimulus& stimulus, const Options& o) {
 void write_mismatch_waveform(const Options& o, const topo::Tables& tables,
                              const topo::Stimulus& stimulus, std::int64_t step) {
   constexpr std::int64_t before = 64, after = 8;
-  topo::tb::ModelSet replay = topo::tb::make_models(o.clock_mhz, tables);
+  topo::tb::ModelSet replay = topo::tb::make_models(o.clock_mhz, tables, /*traced=*/true);
   topo::Sampler sampler(stimulus, replay.timing.period_ps);
   const std::int64_t first = std::max<std::int64_t>(0, step - before);
   for (std::int64_t n = 0; n <= step + after && n < sampler.end_step(); ++n) {
@@ -235,7 +235,7 @@ int run(const Options& o) {
   if (!topo::tb::tables_match_rom(tables))
     throw std::runtime_error("the project's tables differ from the ROM the RTL was generated "
                              "with: rebuild (and regenerate rtl/ with the regen-rtl target)");
-  topo::tb::ModelSet set = topo::tb::make_models(o.clock_mhz, tables);
+  topo::tb::ModelSet set = topo::tb::make_models(o.clock_mhz, tables, !o.trace_path.empty());
   topo::ScenarioConfig scenario = o.scenario;
   scenario.shower_tables = &tables;  // toy showers land where the tables say showers land
   topo::Stimulus stimulus = topo::generate_stimulus(scenario, tables.geometry, set.timing);
@@ -255,7 +255,7 @@ int run(const Options& o) {
     };
   options.progress_interval = std::int64_t{1} << 20;
   const topo::Summary summary = topo::run_lockstep(set.models(), stimulus, set.timing, options);
-  set.trace_rtl("");
+  if (set.trace_rtl) set.trace_rtl("");
 
   print_summary(o, summary, set.timing);
   if (summary.first_mismatch) {

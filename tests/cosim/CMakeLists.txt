@@ -20,8 +20,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz.v" corrupt_rom_bit.cmake)
 add_executable(test_rtl_corrupted test_rtl_corrupted.cpp)
 verilate(test_rtl_corrupted SOURCES "${corrupt_v}" TOP_MODULE topo_veto_core_200mhz
-  PREFIX Vcorrupt_rom VERILATOR_ARGS -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps
-  TRACE_FST)
+  PREFIX Vcorrupt_rom VERILATOR_ARGS -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps)
 target_include_directories(test_rtl_corrupted SYSTEM PRIVATE "${VERILATOR_ROOT}/include")
 target_link_libraries(test_rtl_corrupted PRIVATE topo_rtl_models GTest::gtest_main)
 # Warnings for the test's own source only: the Verilated sources of the target are not ours.

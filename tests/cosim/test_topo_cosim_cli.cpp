@@ -81,6 +81,13 @@ TEST_F(TopoCosimCli, EveryClockAndModeRuns) {
   EXPECT_EQ(nlohmann::json::parse(slurp(dir / "b.json"))["vetoed"], 0);  // fails open
 }
 
+TEST_F(TopoCosimCli, TraceWritesTheWaveformOfTheRun) {
+  const ToolRun r = run("--events 20 --trace run.fst");
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_TRUE(fs::exists(dir / "run.fst"));
+  EXPECT_GT(fs::file_size(dir / "run.fst"), 200u);
+}
+
 TEST_F(TopoCosimCli, BadOptionsAreUsageErrorsNamingTheOption) {
   const struct {
     const char* args;
@@ -107,7 +114,7 @@ TEST(RtlWaveform, TraceWritesAnFstFileOfTheSteps) {
   const fs::path dir = mkdtemp(pattern);
   const std::string path = (dir / "wave.fst").string();
   {
-    ModelSet set = make_models(200, project_tables());
+    ModelSet set = make_models(200, project_tables(), /*traced=*/true);
     EventDriver driver(set);
     set.trace_rtl(path);
     RawInputs c;

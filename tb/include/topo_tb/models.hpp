@@ -18,7 +18,8 @@ struct ModelSet {
   std::unique_ptr<CycleReference> reference;
   std::unique_ptr<BoardModel> native;
   std::unique_ptr<BoardModel> rtl;
-  // Starts an FST waveform of the RTL from the next step on; closes it when called with "".
+  // Only for a set made with `traced`: starts an FST waveform of the RTL from the next step on;
+  // closes it when called with "". Empty otherwise.
   std::function<void(const std::string&)> trace_rtl;
 
   // reference first: the lockstep driver compares every other model with models()[0].
@@ -27,7 +28,8 @@ struct ModelSet {
 
 // Throws std::invalid_argument naming the supported clocks for any other frequency.
 CycleTiming timing_of(int clock_mhz);
-ModelSet make_models(int clock_mhz, const Tables& tables);
+// `traced`: the RTL model is the one Verilated with FST tracing (slower), for waveforms.
+ModelSet make_models(int clock_mhz, const Tables& tables, bool traced = false);
 
 // The RTL is generated from the kernel for the project's tables; a run with other tables would
 // compare the reference against a ROM that does not hold them.

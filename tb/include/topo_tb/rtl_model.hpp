@@ -1,5 +1,7 @@
 // The generated Verilog under Verilator, as a BoardModel: one clock cycle per step, inputs set
-// while the clock is low, outputs read after the rising edge. Optionally writes an FST waveform.
+// while the clock is low, outputs read after the rising edge. A model Verilated with tracing
+// (Traced = true) can write an FST waveform; tracing costs speed, so the plain runs use models
+// Verilated without it.
 #pragma once
 
 #include <verilated.h>
@@ -14,11 +16,11 @@
 
 namespace topo::tb {
 
-template <class Cfg, class V>
+template <class Cfg, class V, bool Traced = false>
 class RtlModel : public BoardModel {
  public:
   RtlModel() : context_(std::make_unique<VerilatedContext>()) {
-    context_->traceEverOn(true);
+    if constexpr (Traced) context_->traceEverOn(true);
     top_ = std::make_unique<V>(context_.get(), "top");
     top_->clk_i = 0;
     top_->rst_i = 1;  // registers start cleared, as the native models do
@@ -38,6 +40,7 @@ class RtlModel : public BoardModel {
 
   // Starts writing the waveform of every following step to `path`.
   void open_trace(const std::string& path) {
+    static_assert(Traced, "this model was Verilated without tracing");
     trace_ = std::make_unique<VerilatedFstC>();
     top_->trace(trace_.get(), 99);
     trace_->open(path.c_str());
@@ -78,8 +81,10 @@ class RtlModel : public BoardModel {
  private:
   // Half a period per phase, in the waveform's picosecond time unit.
   void dump() {
-    time_ps_ += Cfg::period_ps / 2;
-    if (trace_) trace_->dump(time_ps_);
+    if constexpr (Traced) {
+      time_ps_ += Cfg::period_ps / 2;
+      if (trace_) trace_->dump(time_ps_);
+    }
   }
 
   std::unique_ptr<VerilatedContext> context_;
