@@ -34,6 +34,10 @@ constexpr double never = -std::numeric_limits<double>::infinity();
 constexpr double busy_ps = static_cast<double>(TimingContract::busy_ps);
 constexpr double coincidence_ps = static_cast<double>(TimingContract::coincidence_ps);
 constexpr double gamma_max_dt_ps = static_cast<double>(StimulusDefaults::gamma_max_dt_ps);
+// The L3 logic below keeps one unpaired L1 per telescope and the candidate search one L1 per
+// telescope and cell of the coincidence width: both need the busy to exceed the coincidence.
+static_assert(TimingContract::busy_ps > TimingContract::coincidence_ps,
+              "the trigger-chain simulation assumes busy > coincidence");
 
 // Stream numbers of the random processes.
 enum : std::uint64_t { stream_m1 = 1, stream_m2 = 2, stream_showers = 3, stream_patterns = 4 };
@@ -314,7 +318,8 @@ void init_bins(ChainResult& r, const Tables& tables, const FastDecider& d) {
 // coincidence (90 ns), so at most one unpaired L1 of the other telescope can still qualify,
 // and an older unpaired L1 of the same telescope can never pair again. Hence an L1 without
 // any L1 of the other telescope within the coincidence changes nothing: only the few L1s that
-// have one ("candidates", found with two pointers) go through the arrival-order logic.
+// have one ("candidates", found with a bitmap of time cells) go through the arrival-order
+// logic.
 class L3Former {
  public:
   explicit L3Former(PairJudge& judge) : judge_(judge) {}
