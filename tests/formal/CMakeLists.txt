@@ -43,9 +43,9 @@ set(sat_pass "SAT proof finished - no model found: SUCCESS!")
 set(sat_fail "SAT proof finished - model found: FAIL!")
 
 # topo_formal_test(NAME <test> SCRIPT <ys> EXPECT pass|fail SOURCES <v...>
-#                  [PASS_REGEX r] [FAIL_REGEX r] [PRE yosys-commands])
+#                  [PASS_REGEX r] [FAIL_REGEX r] [PRE yosys-commands] [SUBST N=path|...])
 function(topo_formal_test)
-  cmake_parse_arguments(arg "" "NAME;SCRIPT;EXPECT;PASS_REGEX;FAIL_REGEX;PRE" "SOURCES" ${ARGN})
+  cmake_parse_arguments(arg "" "NAME;SCRIPT;EXPECT;PASS_REGEX;FAIL_REGEX;PRE;SUBST" "SOURCES" ${ARGN})
   if(NOT arg_PASS_REGEX)
     set(arg_PASS_REGEX "${sat_pass}")
   endif()
@@ -56,7 +56,7 @@ function(topo_formal_test)
   add_test(NAME ${arg_NAME}
     COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} "-DSOURCES=${sources}"
       -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/${arg_SCRIPT} -DLOG=${formal_out}/${arg_NAME}.log
-      -DEXPECT=${arg_EXPECT} "-DPRE=${arg_PRE}" "-DPASS_REGEX=${arg_PASS_REGEX}" "-DFAIL_REGEX=${arg_FAIL_REGEX}"
+      -DEXPECT=${arg_EXPECT} "-DPRE=${arg_PRE}" "-DSUBST=${arg_SUBST}" "-DPASS_REGEX=${arg_PASS_REGEX}" "-DFAIL_REGEX=${arg_FAIL_REGEX}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_proof.cmake)
   set_tests_properties(${arg_NAME} PROPERTIES LABELS formal TIMEOUT 900)
 endfunction()
@@ -110,3 +110,22 @@ foreach(pair "veto:veto_hold" "fail_open:fail_open" "latency:latency")
   topo_formal_test(NAME formal_bounded_${property}_detects_${variant} SCRIPT proof_${property}.ys
     EXPECT fail PRE "${set_params}" SOURCES "${broken}" "${checker}")
 endforeach()
+
+# (b) The synth_ice40 netlist equals the RTL. The fixture test synthesizes the core (about 20 s)
+# and writes the broken netlist (one LUT inverted).
+set(netlist "${formal_out}/ice40_netlist.v")
+set(netlist_broken "${formal_out}/ice40_netlist_broken_lut.v")
+add_test(NAME formal_synth_netlist
+  COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DRTL=${formal_core} -DTOP=topo_veto_core_200mhz
+    -DOUT=${netlist} -DBROKEN=${netlist_broken} -P ${CMAKE_CURRENT_SOURCE_DIR}/synth_netlist.cmake)
+set_tests_properties(formal_synth_netlist PROPERTIES LABELS formal TIMEOUT 600
+  FIXTURES_SETUP formal_netlist)
+set(equiv_pass "Equivalence successfully proven!")
+set(equiv_fail "Found [0-9]+ unproven \\$equiv cells")
+topo_formal_test(NAME formal_synth_equals_rtl SCRIPT proof_synth.ys EXPECT pass
+  SUBST "GOLD=${formal_core}|GATE=${netlist}" PASS_REGEX "${equiv_pass}" FAIL_REGEX "${equiv_fail}")
+topo_formal_test(NAME formal_synth_detects_broken_lut SCRIPT proof_synth.ys EXPECT fail
+  SUBST "GOLD=${formal_core}|GATE=${netlist_broken}" PASS_REGEX "${equiv_pass}"
+  FAIL_REGEX "${equiv_fail}")
+set_tests_properties(formal_synth_equals_rtl formal_synth_detects_broken_lut PROPERTIES
+  FIXTURES_REQUIRED formal_netlist)
