@@ -51,3 +51,11 @@ add_test(NAME synth_report_fits_hx8k
           -DCLOCK_MHZ=${synth_clock_mhz} -DWINDOW_NS=${synth_window_ns} -DYOSYS=${YOSYS_BIN}
           -DNEXTPNR=${NEXTPNR_ICE40_BIN} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_report.cmake)
 set_tests_properties(synth_report_fits_hx8k PROPERTIES LABELS synth TIMEOUT 900)
+
+# The report must fail (exit 1, "does NOT fit") when the design does not fit: the same core on
+# the smallest iCE40 (LP384, 384 logic cells, too few pins).
+add_test(NAME synth_report_detects_no_fit
+  COMMAND ${CMAKE_COMMAND} -DREPORT=$<TARGET_FILE:topo-synth-report> -DRTL=${synth_rtl}
+          -DTOP=${synth_top} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/no_fit -DYOSYS=${YOSYS_BIN}
+          -DNEXTPNR=${NEXTPNR_ICE40_BIN} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_no_fit.cmake)
+set_tests_properties(synth_report_detects_no_fit PROPERTIES LABELS synth TIMEOUT 600)
