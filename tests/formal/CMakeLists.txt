@@ -129,3 +129,44 @@ topo_formal_test(NAME formal_synth_detects_broken_lut SCRIPT proof_synth.ys EXPE
   FAIL_REGEX "${equiv_fail}")
 set_tests_properties(formal_synth_equals_rtl formal_synth_detects_broken_lut PROPERTIES
   FIXTURES_REQUIRED formal_netlist)
+
+# --- The board top (rtl/topo_veto_board.v) ---------------------------------------------------
+find_program(VERILATOR_BIN verilator REQUIRED)
+find_program(IVERILOG_BIN iverilog REQUIRED)
+find_program(VVP_BIN vvp REQUIRED)
+set(board_sources "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board.v"
+  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_counter.v" "${formal_core}")
+add_test(NAME board_verilator_lint
+  COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module topo_veto_board ${board_sources})
+string(REPLACE ";" " " board_sources_words "${board_sources}")
+add_test(NAME board_yosys_read
+  COMMAND ${YOSYS_BIN} -q -e ".*" -p "read_verilog -sv ${board_sources_words}; hierarchy -check -top topo_veto_board; proc; check -assert")
+string(REPLACE ";" "|" board_smoke_sources "${board_sources};${CMAKE_CURRENT_SOURCE_DIR}/board/board_smoke_tb.v")
+add_test(NAME board_smoke
+  COMMAND ${CMAKE_COMMAND} -DTABLES_TOOL=$<TARGET_FILE:topo-tables>
+    -DAZ_BINS=${TOPO_TABLES_DIR}/az_bins.txt -DIVERILOG=${IVERILOG_BIN} -DVVP=${VVP_BIN}
+    "-DSOURCES=${board_smoke_sources}" -DWORK=${formal_out}/board_smoke
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/board/run_board_smoke.cmake)
+set_tests_properties(board_verilator_lint board_yosys_read board_smoke PROPERTIES LABELS board)
+
+# The counters saturate; and the proof fails on a counter that wraps.
+set(counter_v "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_counter.v")
+set(counter_broken "${formal_out}/broken_counter_wrap/topo_veto_board_counter.v")
+add_custom_command(
+  OUTPUT "${counter_broken}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${formal_out}/broken_counter_wrap"
+  COMMAND ${CMAKE_COMMAND} -DSRC=${counter_v} -DOUT=${counter_broken} -DVARIANT=counter_wrap
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/break_core.cmake"
+  DEPENDS "${counter_v}" "${CMAKE_CURRENT_SOURCE_DIR}/break_core.cmake"
+  COMMENT "Writing a broken copy of the board counter (wraps) for the formal tests"
+  VERBATIM)
+add_custom_target(topo_formal_board_inputs ALL DEPENDS "${counter_broken}")
+set(tempinduct_pass "Induction step proven: SUCCESS!")
+set(tempinduct_fail "SAT temporal induction proof finished - model found for base case: FAIL!")
+set(counter_checker "${CMAKE_CURRENT_SOURCE_DIR}/board/counter_checker.v")
+topo_formal_test(NAME formal_board_counter_saturates SCRIPT board/proof_counter.ys EXPECT pass
+  SOURCES "${counter_v}" "${counter_checker}" PASS_REGEX "${tempinduct_pass}"
+  FAIL_REGEX "${tempinduct_fail}")
+topo_formal_test(NAME formal_board_counter_detects_counter_wrap SCRIPT board/proof_counter.ys
+  EXPECT fail SOURCES "${counter_broken}" "${counter_checker}" PASS_REGEX "${tempinduct_pass}"
+  FAIL_REGEX "${tempinduct_fail}")

@@ -8,6 +8,7 @@
 #   hit_gate     a broken gate in the decision: hit_7 ORs instead of ANDs the MAGIC-I bit
 #   fail_open    a broken gate in the fail-open term: az_valid no longer forces an accept
 #   veto_hold    the veto counter is reloaded without a decision (veto rises unpaired)
+#   counter_wrap (rtl/topo_veto_board_counter.v) the counter no longer stops at all ones
 #   latency      MAGIC-II delay 0 takes the first delay register instead of the synchronizer:
 #                one cycle more latency for MAGIC-II edges
 foreach(var SRC OUT VARIANT)
@@ -31,6 +32,9 @@ elseif(VARIANT STREQUAL "veto_hold")
 elseif(VARIANT STREQUAL "latency")
   set(good "(m2_delay_i == 4'd1) ? m2_delay1_q :\n      m2_sync2_q;")
   set(bad  "(m2_delay_i == 4'd1) ? m2_delay1_q :\n      m2_delay1_q;")
+elseif(VARIANT STREQUAL "counter_wrap")
+  set(good "(inc_i && (count_q != {Width{1'b1}})) ? count_q + 1'b1 :")
+  set(bad  "inc_i ? count_q + 1'b1 :")
 else()
   message(FATAL_ERROR "break_core: unknown VARIANT '${VARIANT}'")
 endif()
