@@ -170,3 +170,14 @@ topo_formal_test(NAME formal_board_counter_saturates SCRIPT board/proof_counter.
 topo_formal_test(NAME formal_board_counter_detects_counter_wrap SCRIPT board/proof_counter.ys
   EXPECT fail SOURCES "${counter_broken}" "${counter_checker}" PASS_REGEX "${tempinduct_pass}"
   FAIL_REGEX "${tempinduct_fail}")
+
+# The iCE40 HX8K example shell places and routes (about 1-2 minutes).
+find_program(NEXTPNR_ICE40_BIN nextpnr-ice40 REQUIRED)
+set(board_example "${CMAKE_SOURCE_DIR}/rtl/board_examples/ice40_hx8k")
+string(REPLACE ";" "|" board_example_sources
+  "${board_sources};${board_example}/topo_veto_board_ice40_hx8k.v")
+add_test(NAME board_example_ice40_pnr
+  COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DNEXTPNR=${NEXTPNR_ICE40_BIN}
+    "-DSOURCES=${board_example_sources}" -DPCF=${board_example}/topo_veto_board_ice40_hx8k.pcf
+    -DWORK=${formal_out}/board_example -P ${CMAKE_CURRENT_SOURCE_DIR}/board/run_board_pnr.cmake)
+set_tests_properties(board_example_ice40_pnr PROPERTIES LABELS board TIMEOUT 900)

@@ -1,0 +1,57 @@
+// Example only (Lattice iCE40 HX8K, e.g. the iCE40-HX8K breakout board): the vendor-specific
+// shell around the vendor-neutral board top rtl/topo_veto_board.v. It derives the core clock
+// from the board's 12 MHz oscillator with the iCE40 PLL (SB_PLL40_CORE: the oscillator pin J3 of
+// the breakout board is not a PLL input pin, so the reference comes through the fabric) and
+// passes everything else through.
+//
+// PLL: f_out = 12 MHz * (DIVF + 1) / ((DIVR + 1) * 2^DIVQ) = 12 * 67 / 4 = 201 MHz
+// (VCO 804 MHz, phase-detector input 12 MHz; the nearest the PLL gets to 200 MHz from 12 MHz).
+// NOTE: the iCE40 does not close timing at 200 MHz with this core (rtl/synth/README.md reports
+// about 60 MHz on the HX8K); this file shows the structure, not a working 200 MHz iCE40 board.
+
+module topo_veto_board_ice40_hx8k (
+  input  wire        clk_12mhz_i,   // 12 MHz board oscillator
+  input  wire        rst_ni,        // reset button, active low
+  input  wire        m1_l1_i,       // MAGIC-I L1 trigger line
+  input  wire [18:0] m1_mc_i,       // MAGIC-I macrocell lines
+  input  wire        m2_l1_i,       // MAGIC-II L1 trigger line
+  input  wire [18:0] m2_mc_i,       // MAGIC-II macrocell lines
+  output wire        veto_o,        // veto line to the prescaler
+  input  wire [6:0]  reg_addr_i,    // slow control: word address
+  input  wire        reg_we_i,      // slow control: write strobe
+  input  wire [31:0] reg_wdata_i,   // slow control: write data
+  output wire [31:0] reg_rdata_o    // slow control: read data
+);
+
+  wire clk;         // PLL output, the board clock
+  wire pll_locked;  // PLL lock: the board is held in reset until the clock is stable
+
+  SB_PLL40_CORE #(
+    .FEEDBACK_PATH ("SIMPLE"),
+    .DIVR          (4'b0000),    // reference divider 1
+    .DIVF          (7'b1000010), // feedback divider 67
+    .DIVQ          (3'b010),     // output divider 4
+    .FILTER_RANGE  (3'b001)
+  ) u_pll (
+    .REFERENCECLK (clk_12mhz_i),
+    .PLLOUTGLOBAL (clk),
+    .LOCK         (pll_locked),
+    .RESETB       (1'b1),
+    .BYPASS       (1'b0)
+  );
+
+  topo_veto_board u_board (
+    .clk_i       (clk),
+    .rst_ni      (rst_ni & pll_locked),
+    .m1_l1_i     (m1_l1_i),
+    .m1_mc_i     (m1_mc_i),
+    .m2_l1_i     (m2_l1_i),
+    .m2_mc_i     (m2_mc_i),
+    .veto_o      (veto_o),
+    .reg_addr_i  (reg_addr_i),
+    .reg_we_i    (reg_we_i),
+    .reg_wdata_i (reg_wdata_i),
+    .reg_rdata_o (reg_rdata_o)
+  );
+
+endmodule
