@@ -27,13 +27,21 @@ set(synth_rtl "${CMAKE_SOURCE_DIR}/rtl/${synth_top}.v")
 set(synth_work "${CMAKE_BINARY_DIR}/synth")
 set(synth_cosim_json "${synth_work}/cosim.json")
 
+# The iCE40 misses the 200 MHz target (README.md), so the report states it without failing;
+# -DTOPO_SYNTH_REQUIRE_CLOCK=ON makes synth-report fail when the target clock is missed.
+option(TOPO_SYNTH_REQUIRE_CLOCK "synth-report fails when the iCE40 misses the target clock" OFF)
+set(synth_require_clock "")
+if(TOPO_SYNTH_REQUIRE_CLOCK)
+  set(synth_require_clock --require-clock)
+endif()
+
 add_custom_target(synth-report
   COMMAND ${CMAKE_COMMAND} -E make_directory "${synth_work}"
   COMMAND topo-cosim --clock-mhz ${synth_clock_mhz} --json "${synth_cosim_json}"
   COMMAND topo-synth-report --rtl "${synth_rtl}" --top ${synth_top} --work-dir "${synth_work}"
           --json "${CMAKE_BINARY_DIR}/synth-report.json" --cosim-json "${synth_cosim_json}"
           --window-ns ${synth_window_ns} --target-mhz ${synth_clock_mhz}
-          --yosys "${YOSYS_BIN}" --nextpnr "${NEXTPNR_ICE40_BIN}"
+          --yosys "${YOSYS_BIN}" --nextpnr "${NEXTPNR_ICE40_BIN}" ${synth_require_clock}
   DEPENDS topo-synth-report topo-cosim
   WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
   USES_TERMINAL
@@ -52,10 +60,13 @@ add_test(NAME synth_report_fits_hx8k
           -DNEXTPNR=${NEXTPNR_ICE40_BIN} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_report.cmake)
 set_tests_properties(synth_report_fits_hx8k PROPERTIES LABELS synth TIMEOUT 900)
 
-# The report must fail (exit 1, "does NOT fit") when the design does not fit: the same core on
-# the smallest iCE40 (LP384, 384 logic cells, too few pins).
-add_test(NAME synth_report_detects_no_fit
-  COMMAND ${CMAKE_COMMAND} -DREPORT=$<TARGET_FILE:topo-synth-report> -DRTL=${synth_rtl}
-          -DTOP=${synth_top} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/no_fit -DYOSYS=${YOSYS_BIN}
-          -DNEXTPNR=${NEXTPNR_ICE40_BIN} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_no_fit.cmake)
-set_tests_properties(synth_report_detects_no_fit PROPERTIES LABELS synth TIMEOUT 600)
+# The report must fail (exit 1) when the design does not fit (the core on the smallest iCE40,
+# the LP384) and, with --require-clock, when the target clock is missed (1000 MHz).
+foreach(mode no_fit missed_clock)
+  add_test(NAME synth_report_detects_${mode}
+    COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DREPORT=$<TARGET_FILE:topo-synth-report>
+            -DRTL=${synth_rtl} -DTOP=${synth_top} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${mode}
+            -DYOSYS=${YOSYS_BIN} -DNEXTPNR=${NEXTPNR_ICE40_BIN}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_no_fit.cmake)
+  set_tests_properties(synth_report_detects_${mode} PROPERTIES LABELS synth TIMEOUT 600)
+endforeach()
