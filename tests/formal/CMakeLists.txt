@@ -111,8 +111,8 @@ foreach(pair "veto:veto_hold" "fail_open:fail_open" "latency:latency")
     EXPECT fail PRE "${set_params}" SOURCES "${broken}" "${checker}")
 endforeach()
 
-# (b) The synth_ice40 netlist equals the RTL. The fixture test synthesizes the core (about 20 s)
-# and writes the broken netlist (one LUT inverted).
+# (b) The synth_ice40 netlist equals the RTL. The fixture test synthesizes the core, writes the
+# broken netlist (one LUT inverted) and flattens both with the cell models (about 1-2 min).
 set(netlist "${formal_out}/ice40_netlist.v")
 set(netlist_broken "${formal_out}/ice40_netlist_broken_lut.v")
 add_test(NAME formal_synth_netlist
@@ -123,9 +123,9 @@ set_tests_properties(formal_synth_netlist PROPERTIES LABELS formal TIMEOUT 600
 set(equiv_pass "Equivalence successfully proven!")
 set(equiv_fail "Found [0-9]+ unproven \\$equiv cells")
 topo_formal_test(NAME formal_synth_equals_rtl SCRIPT proof_synth.ys EXPECT pass
-  SUBST "GOLD=${formal_core}|GATE=${netlist}" PASS_REGEX "${equiv_pass}" FAIL_REGEX "${equiv_fail}")
+  SUBST "GOLD=${formal_core}|GATE=${netlist}.il" PASS_REGEX "${equiv_pass}" FAIL_REGEX "${equiv_fail}")
 topo_formal_test(NAME formal_synth_detects_broken_lut SCRIPT proof_synth.ys EXPECT fail
-  SUBST "GOLD=${formal_core}|GATE=${netlist_broken}" PASS_REGEX "${equiv_pass}"
+  SUBST "GOLD=${formal_core}|GATE=${netlist_broken}.il" PASS_REGEX "${equiv_pass}"
   FAIL_REGEX "${equiv_fail}")
 set_tests_properties(formal_synth_equals_rtl formal_synth_detects_broken_lut PROPERTIES
   FIXTURES_REQUIRED formal_netlist)
