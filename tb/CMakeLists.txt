@@ -35,3 +35,10 @@ target_link_libraries(topo-bench-cosim PRIVATE topo_rtl_models Boost::program_op
 target_compile_definitions(topo-bench-cosim PRIVATE TOPO_IVERILOG="${IVERILOG_BIN}"
   TOPO_VVP="${VVP_BIN}" TOPO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 topo_warnings(topo-bench-cosim)
+
+if(TOPO_SANITIZE)
+  # Verilator's bundled FST writer (gtkwave's fstapi.c, included by verilated_fst_c.cpp) stores
+  # to unaligned addresses and shifts negative values by design: UBSan is off for it alone.
+  set_source_files_properties("${VERILATOR_ROOT}/include/verilated_fst_c.cpp" PROPERTIES
+    COMPILE_OPTIONS "-fno-sanitize=undefined")
+endif()
