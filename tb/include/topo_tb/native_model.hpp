@@ -2,6 +2,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <utility>
 #include <string>
 
 #include "topo/board_io.hpp"
@@ -23,17 +24,22 @@ class NativeKernelModel : public BoardModel {
  public:
   using Kernel = hls::VetoKernel<Cfg, hls::bits>;
 
+  NativeKernelModel() = default;
+  NativeKernelModel(const NativeKernelModel&) = delete;  // q_ and d_ point into this object
+  NativeKernelModel& operator=(const NativeKernelModel&) = delete;
+
   const char* name() const override { return "native kernel"; }
 
   BoardOutputs step(const RawInputs& in) override {
     if (in.reset) {
-      q_ = typename Kernel::State{};
+      *q_ = typename Kernel::State{};
     } else {
-      typename Kernel::State d = q_;
-      Kernel::step(q_, to_kernel(in), d);
-      q_ = d;
+      // step() assigns every register's next state (the RTL generator checks this when it
+      // records the kernel), so the two state buffers simply swap roles.
+      Kernel::step(*q_, to_kernel(in), *d_);
+      std::swap(q_, d_);
     }
-    const typename Kernel::Outputs out = Kernel::outputs(q_);
+    const typename Kernel::Outputs out = Kernel::outputs(*q_);
     BoardOutputs o;
     o.decision_valid = out.decision_valid.v;
     o.accept = out.accept.v;
@@ -59,7 +65,10 @@ class NativeKernelModel : public BoardModel {
     return k;
   }
 
-  typename Kernel::State q_{};
+  typename Kernel::State state_a_{};
+  typename Kernel::State state_b_{};
+  typename Kernel::State* q_ = &state_a_;  // the registers
+  typename Kernel::State* d_ = &state_b_;  // their next state, written by step()
 };
 
 }  // namespace topo::tb
