@@ -38,10 +38,7 @@ struct Options {
   bool quiet = false;
 };
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using topo::cli::UsageError;
 
 std::string scenario_list() {
   std::string list;
@@ -271,25 +268,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options o;
-  try {
-    bool help = false;
-    o = parse(argc, argv, help);
-    if (help) return exit_ok;
-  } catch (const UsageError& e) {
-    std::cerr << "topo-cosim: " << e.what() << " (see --help)\n";
-    return exit_usage;
-  }
-  try {
-    return run(o);
-  } catch (const topo::TableError& e) {
-    std::cerr << "topo-cosim: " << e.what() << "\n";
-    return exit_usage;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "topo-cosim: " << e.what() << "\n";
-    return exit_usage;
-  } catch (const std::exception& e) {
-    std::cerr << "topo-cosim: " << e.what() << "\n";
-    return exit_failed;
-  }
+  return topo::cli::guarded_main("topo-cosim", argc, argv, parse, run);
 }

@@ -13,12 +13,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli_common.hpp"
+#include "topo/cli.hpp"
 #include "topo/event_file.hpp"
 #include "topo/fast_decision.hpp"
 
 namespace po = boost::program_options;
 using namespace topo::chain;
+namespace cli = topo::cli;
 using cli::UsageError;
 
 namespace {
@@ -281,22 +282,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options o;
-  try {
-    bool help = false;
-    o = parse(argc, argv, help);
-    if (help) return cli::exit_ok;
-  } catch (const UsageError& e) {
-    std::cerr << "topo-filter: " << e.what() << " (see --help)\n";
-    return cli::exit_usage;
-  }
-  try {
-    return run(o);
-  } catch (const topo::TableError& e) {
-    std::cerr << "topo-filter: " << e.what() << "\n";
-    return cli::exit_usage;
-  } catch (const std::exception& e) {
-    std::cerr << "topo-filter: " << e.what() << "\n";
-    return cli::exit_failed;
-  }
+  return topo::cli::guarded_main("topo-filter", argc, argv, parse, run);
 }

@@ -11,12 +11,13 @@
 #include <optional>
 #include <sstream>
 
-#include "cli_common.hpp"
+#include "topo/cli.hpp"
 #include "topo/chain.hpp"
 #include "topo/chain_plots.hpp"
 
 namespace po = boost::program_options;
 using namespace topo::chain;
+namespace cli = topo::cli;
 using cli::UsageError;
 
 namespace {
@@ -287,25 +288,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options o;
-  try {
-    bool help = false;
-    o = parse(argc, argv, help);
-    if (help) return cli::exit_ok;
-  } catch (const UsageError& e) {
-    std::cerr << "topo-sim: " << e.what() << " (see --help)\n";
-    return cli::exit_usage;
-  }
-  try {
-    return run(o);
-  } catch (const topo::TableError& e) {
-    std::cerr << "topo-sim: " << e.what() << "\n";
-    return cli::exit_usage;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "topo-sim: " << e.what() << "\n";
-    return cli::exit_usage;
-  } catch (const std::exception& e) {
-    std::cerr << "topo-sim: " << e.what() << "\n";
-    return cli::exit_failed;
-  }
+  return topo::cli::guarded_main("topo-sim", argc, argv, parse, run);
 }

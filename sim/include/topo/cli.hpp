@@ -11,11 +11,47 @@
 #include <stdexcept>
 #include <string>
 
+#include "topo/tables.hpp"
+
 namespace topo::cli {
 
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_failed = 1;  // the run found a problem (mismatch, bad data, ...)
 inline constexpr int exit_usage = 2;   // the command line was wrong
+
+// A wrong command line (an option's value out of range, a missing input): exit_usage.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The main() of a tool: `parse(argc, argv, help)` returns the options (setting `help` when it
+// printed --help), `run(options)` the exit code. Usage errors and std::invalid_argument exit
+// with exit_usage, bad table data and every other failure with exit_failed; each with one
+// line on stderr naming the tool.
+template <class Parse, class Run>
+int guarded_main(const char* tool, int argc, char** argv, Parse parse, Run run) {
+  auto fail = [&](const std::exception& e, int code, const char* hint) {
+    std::cerr << tool << ": " << e.what() << hint << "\n";
+    return code;
+  };
+  try {
+    bool help = false;
+    auto options = parse(argc, argv, help);
+    if (help) return exit_ok;
+    try {
+      return run(options);
+    } catch (const TableError& e) {
+      return fail(e, exit_failed, "");
+    } catch (const std::invalid_argument& e) {
+      return fail(e, exit_usage, "");
+    }
+  } catch (const UsageError& e) {
+    return fail(e, exit_usage, " (see --help)");
+  } catch (const std::exception& e) {
+    return fail(e, exit_failed, "");
+  }
+}
 
 // Parses the command line into `vm`. Returns an exit code when the tool should stop: exit_ok
 // after printing --help, exit_usage (with a message naming the option) on a bad command line.
