@@ -3,9 +3,6 @@
 #include <boost/program_options.hpp>
 
 #include <algorithm>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <vector>

@@ -191,11 +191,9 @@ TEST_F(RtlTiming, ResetWhileTheVetoIsHeldDropsTheVeto) {
 TEST_F(RtlTiming, VetoIsHeldForTheHoldTimeThenFalls) {
   RawInputs c = ring_controls();
   int high = 0;
-  Script s;
-  s.pulses = {{n0, true, true, one(0)}, {n0, false, true, one(12)}};
   for (int n = 0; n < n0 + settle(); ++n) {
     RawInputs in = EventDriver::quiet(c);
-    if (n == n0) in.m1 = {true, one(0)}, in.m2 = {true, one(12)};
+    if (n == n0) in.m1 = {true, one(0)}, in.m2 = {true, one(12)};  // not neighbours: a veto
     high += driver.step(in).veto;
   }
   EXPECT_EQ(high, t.veto_hold_cycles);
@@ -204,7 +202,6 @@ TEST_F(RtlTiming, VetoIsHeldForTheHoldTimeThenFalls) {
 // A pair of sampled pulses each one step long is what a pulse shorter than a clock period
 // gives when it covers an edge; one that falls between two edges is never seen.
 TEST_F(RtlTiming, PulseShorterThanAClockPeriodIsSeenOnlyIfItCoversAnEdge) {
-  const Tables& tables = project_tables();
   Stimulus st;
   st.initial.mode = static_cast<unsigned>(ModeCode::ring);
   st.initial.az_valid = true;
@@ -226,7 +223,6 @@ TEST_F(RtlTiming, PulseShorterThanAClockPeriodIsSeenOnlyIfItCoversAnEdge) {
   EXPECT_EQ(s.mismatches, 0) << (s.first_mismatch ? s.first_mismatch->text() : "");
   EXPECT_EQ(s.pairs, 1);
   EXPECT_EQ(s.l1_m1, 1);
-  (void)tables;
 }
 
 // The prescaler latches the veto line at L3 + latch delay; a decision on the line exactly at
