@@ -18,6 +18,8 @@ packages=(
   yosys                         # synthesis reports and RTL read check
   nextpnr-ice40                 # place and route for the iCE40 report
   zlib1g-dev                    # FST waveform writer used by Verilator traces
+  clang                         # fuzz targets (tests/fuzz, -DTOPO_FUZZ=ON)
+  libclang-rt-dev               # libFuzzer and clang's ASan/UBSan runtimes (libclang_rt.*)
 )
 
 missing=()

@@ -116,17 +116,22 @@ std::vector<std::string> split_commas(const std::string& text) {
   }
 }
 
-std::vector<DataLine> read_data_lines(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw TableError(path, 0, "cannot open file");
+std::vector<DataLine> read_data_lines(std::istream& in, const std::string& name) {
   std::vector<DataLine> lines;
   std::string text;
   for (int number = 1; std::getline(in, text); ++number) {
     text = trim(text.substr(0, text.find('#')));
     if (!text.empty()) lines.push_back({number, text});
   }
-  if (lines.empty()) throw TableError(path, 0, "no data lines (empty file)");
+  if (in.bad()) throw TableError(name, 0, "read error");
+  if (lines.empty()) throw TableError(name, 0, "no data lines (empty file)");
   return lines;
+}
+
+std::ifstream open_table(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw TableError(path, 0, "cannot open file");
+  return in;
 }
 
 // Where a finding is, so that the checks below can report it in one call.
@@ -242,10 +247,15 @@ void check_tiling(const std::string& path, std::vector<std::pair<AzBin, int>> bi
 }  // namespace
 
 AzBins load_az_bins(const std::string& path) {
+  std::ifstream in = open_table(path);
+  return parse_az_bins(in, path);
+}
+
+AzBins parse_az_bins(std::istream& in, const std::string& path) {
   AzBins result;
   std::vector<std::pair<AzBin, int>> bins_and_lines;
   std::map<std::pair<int, int>, int> first_line;
-  for (const DataLine& line : read_data_lines(path)) {
+  for (const DataLine& line : read_data_lines(in, path)) {
     const Where where{path, line.number};
     const AzBin bin = parse_az_bin(where, line.text);
     const auto [it, is_new] = first_line.emplace(std::pair(bin.from_deg, bin.to_deg), line.number);
@@ -291,6 +301,19 @@ std::vector<int> parse_neighbours(const Where& where, int id, const std::string&
   return neighbours;
 }
 
+// The 19 macrocells span a few hexagons. The bound keeps the axial distances and the drawings'
+// columns (2q + r) far from int overflow, which any int coordinates could reach.
+constexpr int max_coordinate = 99;
+
+int coordinate(const Where& where, const std::string& token, const std::string& what) {
+  const int value = integer(where, token, what);
+  if (value < -max_coordinate || value > max_coordinate) {
+    where.fail(what + " " + token + " out of range " + std::to_string(-max_coordinate) + " to " +
+               std::to_string(max_coordinate));
+  }
+  return value;
+}
+
 Macrocell parse_macrocell(const Where& where, const std::string& text) {
   const auto colon = text.find(':');
   if (colon == std::string::npos) where.fail("missing ':' before the neighbour list");
@@ -308,8 +331,8 @@ Macrocell parse_macrocell(const Where& where, const std::string& text) {
                " but belongs to ring " + std::to_string(expected_ring(cell.id)) +
                " (0: macrocell 0, 1: macrocells 1-6, 2: macrocells 7-18)");
   }
-  cell.q = integer(where, head[2], "q");
-  cell.r = integer(where, head[3], "r");
+  cell.q = coordinate(where, head[2], "q");
+  cell.r = coordinate(where, head[3], "r");
   cell.neighbours = parse_neighbours(where, cell.id, text.substr(colon + 1));
   return cell;
 }
@@ -368,9 +391,14 @@ void check_neighbours_adjacent(const std::string& path, const Geometry& geometry
 }  // namespace
 
 Geometry load_geometry(const std::string& path) {
+  std::ifstream in = open_table(path);
+  return parse_geometry(in, path);
+}
+
+Geometry parse_geometry(std::istream& in, const std::string& path) {
   Geometry geometry;
   LineOfCell line_of{};  // 0 = not seen yet
-  for (const DataLine& line : read_data_lines(path)) {
+  for (const DataLine& line : read_data_lines(in, path)) {
     const Where where{path, line.number};
     Macrocell cell = parse_macrocell(where, line.text);
     if (line_of[cell.id] != 0) {
@@ -470,9 +498,15 @@ SelectionRow parse_selection_row(const Where& where, const std::string& text,
 
 std::vector<SelectionTable> load_selection(const std::string& path, const Geometry& geometry,
                                           const AzBins& bins) {
+  std::ifstream in = open_table(path);
+  return parse_selection(in, path, geometry, bins);
+}
+
+std::vector<SelectionTable> parse_selection(std::istream& in, const std::string& path,
+                                           const Geometry& geometry, const AzBins& bins) {
   std::vector<SelectionTable> tables(bins.bins.size());
   std::map<std::pair<int, int>, int> line_of_row;  // (bin, m1) -> line
-  for (const DataLine& line : read_data_lines(path)) {
+  for (const DataLine& line : read_data_lines(in, path)) {
     const Where where{path, line.number};
     const SelectionRow row = parse_selection_row(where, line.text, geometry, bins);
     const auto [it, is_new] = line_of_row.emplace(std::pair(row.bin, row.m1), line.number);

@@ -6,6 +6,7 @@
 #include <array>
 #include <bitset>
 #include <cstdint>
+#include <iosfwd>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,7 +22,7 @@ using Pattern = std::bitset<n_macrocells>;
 struct Macrocell {
   int id = 0;                    // 0-18
   int ring = 0;                  // 0 centre, 1 inner ring, 2 outer ring
-  int q = 0, r = 0;              // axial hexagon coordinates
+  int q = 0, r = 0;              // axial hexagon coordinates, -99 to 99
   std::vector<int> neighbours;   // ids sharing a side, ascending
 };
 
@@ -100,6 +101,13 @@ Geometry load_geometry(const std::string& path);
 AzBins load_az_bins(const std::string& path);
 std::vector<SelectionTable> load_selection(const std::string& path, const Geometry& geometry,
                                           const AzBins& bins);
+
+// The same loaders on text already in memory (the fuzz targets): `name` stands for the file in
+// TableError messages.
+Geometry parse_geometry(std::istream& in, const std::string& name);
+AzBins parse_az_bins(std::istream& in, const std::string& name);
+std::vector<SelectionTable> parse_selection(std::istream& in, const std::string& name,
+                                           const Geometry& geometry, const AzBins& bins);
 
 // The ring selection derived from the geometry: rows[m] = neighbourhood(m).
 SelectionTable ring_selection(const Geometry& geometry);

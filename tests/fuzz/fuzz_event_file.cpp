@@ -1,0 +1,11 @@
+// libFuzzer target: topo-filter's event files through topo::chain::read_events().
+// The invariants are in invariants.hpp; a violation aborts, so libFuzzer keeps the input.
+#include <cstddef>
+#include <cstdint>
+
+#include "invariants.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  topo_fuzz::abort_on_violation(topo_fuzz::check_event_file(topo_fuzz::bytes(data, size)));
+  return 0;
+}
