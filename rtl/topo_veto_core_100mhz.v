@@ -1,10 +1,10 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<100>>::step() of hls/include/topo_hls/kernel.hpp
 // Timing (sim/TIMING.md): window 1, busy 10, coincidence +-9, veto hold 10 cycles at 100 MHz
-// Size: 55 registers, 827 flip-flops
+// Size: 60 registers, 854 flip-flops
 // Inputs (SHA-256):
 //   7326557a97d9d90b2dbec112d873e684fa27dd287b16c2be20e107a54e47334f  hls/include/topo_hls/config.hpp
-//   816b23dc7424359560131d53969edf39772850a9c1531143efec950a57e58602  hls/include/topo_hls/kernel.hpp
+//   689f46d3aee4b08341ff6e8bfcb81b02c4dadb67fc63a128d10078df1efdbae3  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
@@ -293,6 +293,16 @@ module topo_veto_core_100mhz (
   end
 
   // Registers: <name>_q is the register, <name>_d its next state.
+  reg  [3:0]   ctrl_m1_delay_q;      // MAGIC-I input delay of the previous cycle
+  wire [3:0]   ctrl_m1_delay_d;
+  reg  [3:0]   ctrl_m2_delay_q;      // MAGIC-II input delay of the previous cycle
+  wire [3:0]   ctrl_m2_delay_d;
+  reg  [15:0]  ctrl_az_turn_q;       // pointing Az of the previous cycle
+  wire [15:0]  ctrl_az_turn_d;
+  reg          ctrl_az_valid_q;      // Az valid flag of the previous cycle
+  wire         ctrl_az_valid_d;
+  reg  [1:0]   ctrl_mode_q;          // mode of the previous cycle
+  wire [1:0]   ctrl_mode_d;
   reg  [19:0]  m1_sync1_q;           // two-flop synchronizer, first flop {mc, l1}
   wire [19:0]  m1_sync1_d;
   reg  [19:0]  m1_sync2_q;           // two-flop synchronizer, second flop {mc, l1}
@@ -406,71 +416,71 @@ module topo_veto_core_100mhz (
 
   // Combinational logic, in the order the kernel computes it.
   wire [19:0] m1_lines =
-      (m1_delay_i == 4'd15) ? m1_delay15_q :
-      (m1_delay_i == 4'd14) ? m1_delay14_q :
-      (m1_delay_i == 4'd13) ? m1_delay13_q :
-      (m1_delay_i == 4'd12) ? m1_delay12_q :
-      (m1_delay_i == 4'd11) ? m1_delay11_q :
-      (m1_delay_i == 4'd10) ? m1_delay10_q :
-      (m1_delay_i == 4'd9) ? m1_delay9_q :
-      (m1_delay_i == 4'd8) ? m1_delay8_q :
-      (m1_delay_i == 4'd7) ? m1_delay7_q :
-      (m1_delay_i == 4'd6) ? m1_delay6_q :
-      (m1_delay_i == 4'd5) ? m1_delay5_q :
-      (m1_delay_i == 4'd4) ? m1_delay4_q :
-      (m1_delay_i == 4'd3) ? m1_delay3_q :
-      (m1_delay_i == 4'd2) ? m1_delay2_q :
-      (m1_delay_i == 4'd1) ? m1_delay1_q :
+      (ctrl_m1_delay_q == 4'd15) ? m1_delay15_q :
+      (ctrl_m1_delay_q == 4'd14) ? m1_delay14_q :
+      (ctrl_m1_delay_q == 4'd13) ? m1_delay13_q :
+      (ctrl_m1_delay_q == 4'd12) ? m1_delay12_q :
+      (ctrl_m1_delay_q == 4'd11) ? m1_delay11_q :
+      (ctrl_m1_delay_q == 4'd10) ? m1_delay10_q :
+      (ctrl_m1_delay_q == 4'd9) ? m1_delay9_q :
+      (ctrl_m1_delay_q == 4'd8) ? m1_delay8_q :
+      (ctrl_m1_delay_q == 4'd7) ? m1_delay7_q :
+      (ctrl_m1_delay_q == 4'd6) ? m1_delay6_q :
+      (ctrl_m1_delay_q == 4'd5) ? m1_delay5_q :
+      (ctrl_m1_delay_q == 4'd4) ? m1_delay4_q :
+      (ctrl_m1_delay_q == 4'd3) ? m1_delay3_q :
+      (ctrl_m1_delay_q == 4'd2) ? m1_delay2_q :
+      (ctrl_m1_delay_q == 4'd1) ? m1_delay1_q :
       m1_sync2_q;
-  wire t110 = m1_lines[0];
-  wire [18:0] t111 = m1_lines[19:1];
-  wire t113 = (m1_busy_q == 4'd0);
-  wire m1_start = (t113 & t110 & ~m1_l1_prev_q);
+  wire t115 = m1_lines[0];
+  wire [18:0] t116 = m1_lines[19:1];
+  wire t118 = (m1_busy_q == 4'd0);
+  wire m1_start = (t118 & t115 & ~m1_l1_prev_q);
   wire [19:0] m2_lines =
-      (m2_delay_i == 4'd15) ? m2_delay15_q :
-      (m2_delay_i == 4'd14) ? m2_delay14_q :
-      (m2_delay_i == 4'd13) ? m2_delay13_q :
-      (m2_delay_i == 4'd12) ? m2_delay12_q :
-      (m2_delay_i == 4'd11) ? m2_delay11_q :
-      (m2_delay_i == 4'd10) ? m2_delay10_q :
-      (m2_delay_i == 4'd9) ? m2_delay9_q :
-      (m2_delay_i == 4'd8) ? m2_delay8_q :
-      (m2_delay_i == 4'd7) ? m2_delay7_q :
-      (m2_delay_i == 4'd6) ? m2_delay6_q :
-      (m2_delay_i == 4'd5) ? m2_delay5_q :
-      (m2_delay_i == 4'd4) ? m2_delay4_q :
-      (m2_delay_i == 4'd3) ? m2_delay3_q :
-      (m2_delay_i == 4'd2) ? m2_delay2_q :
-      (m2_delay_i == 4'd1) ? m2_delay1_q :
+      (ctrl_m2_delay_q == 4'd15) ? m2_delay15_q :
+      (ctrl_m2_delay_q == 4'd14) ? m2_delay14_q :
+      (ctrl_m2_delay_q == 4'd13) ? m2_delay13_q :
+      (ctrl_m2_delay_q == 4'd12) ? m2_delay12_q :
+      (ctrl_m2_delay_q == 4'd11) ? m2_delay11_q :
+      (ctrl_m2_delay_q == 4'd10) ? m2_delay10_q :
+      (ctrl_m2_delay_q == 4'd9) ? m2_delay9_q :
+      (ctrl_m2_delay_q == 4'd8) ? m2_delay8_q :
+      (ctrl_m2_delay_q == 4'd7) ? m2_delay7_q :
+      (ctrl_m2_delay_q == 4'd6) ? m2_delay6_q :
+      (ctrl_m2_delay_q == 4'd5) ? m2_delay5_q :
+      (ctrl_m2_delay_q == 4'd4) ? m2_delay4_q :
+      (ctrl_m2_delay_q == 4'd3) ? m2_delay3_q :
+      (ctrl_m2_delay_q == 4'd2) ? m2_delay2_q :
+      (ctrl_m2_delay_q == 4'd1) ? m2_delay1_q :
       m2_sync2_q;
-  wire t153 = m2_lines[0];
-  wire [18:0] t154 = m2_lines[19:1];
-  wire t155 = (m2_busy_q == 4'd0);
-  wire m2_start = (t155 & t153 & ~m2_l1_prev_q);
-  wire t165 = (m2_pend_valid_q & m1_start & ~m2_start);
-  wire t168 = (m1_pend_valid_q & m2_start & ~m1_start);
-  wire paired = (t168 | (m1_start & m2_start) | t165);
-  wire t171 = ~paired;
-  wire m1_waits = (m1_start & t171);
-  wire m1_keeps = ((m1_pend_age_q < 4'd9) & m1_pend_valid_q & ~t168);
-  wire m2_waits = (m2_start & t171);
-  wire m2_keeps = ((m2_pend_age_q < 4'd9) & m2_pend_valid_q & ~t165);
-  wire [18:0] t194 = (m1_start ? t111 : m1_pend_pattern_q);
-  wire [18:0] t195 = (m2_start ? t154 : m2_pend_pattern_q);
-  wire t199 = (mode_i == 2'd1);
+  wire t158 = m2_lines[0];
+  wire [18:0] t159 = m2_lines[19:1];
+  wire t160 = (m2_busy_q == 4'd0);
+  wire m2_start = (t160 & t158 & ~m2_l1_prev_q);
+  wire t170 = (m2_pend_valid_q & m1_start & ~m2_start);
+  wire t173 = (m1_pend_valid_q & m2_start & ~m1_start);
+  wire paired = (t173 | (m1_start & m2_start) | t170);
+  wire t176 = ~paired;
+  wire m1_waits = (m1_start & t176);
+  wire m1_keeps = ((m1_pend_age_q < 4'd9) & m1_pend_valid_q & ~t173);
+  wire m2_waits = (m2_start & t176);
+  wire m2_keeps = ((m2_pend_age_q < 4'd9) & m2_pend_valid_q & ~t170);
+  wire [18:0] t199 = (m1_start ? t116 : m1_pend_pattern_q);
+  wire [18:0] t200 = (m2_start ? t159 : m2_pend_pattern_q);
+  wire t204 = (ctrl_mode_q == 2'd1);
   wire [3:0] az_table =
-      (az_turn_i >= 16'hf82e) ? 4'd11 :
-      (az_turn_i >= 16'he2d9) ? 4'd10 :
-      (az_turn_i >= 16'hcd83) ? 4'd9 :
-      (az_turn_i >= 16'hb82e) ? 4'd8 :
-      (az_turn_i >= 16'ha2d9) ? 4'd7 :
-      (az_turn_i >= 16'h8d83) ? 4'd6 :
-      (az_turn_i >= 16'h782e) ? 4'd5 :
-      (az_turn_i >= 16'h62d9) ? 4'd4 :
-      (az_turn_i >= 16'h4d83) ? 4'd3 :
-      (az_turn_i >= 16'h382e) ? 4'd2 :
-      (az_turn_i >= 16'h22d9) ? 4'd1 :
-      (az_turn_i >= 16'hd83) ? 4'd0 :
+      (ctrl_az_turn_q >= 16'hf82e) ? 4'd11 :
+      (ctrl_az_turn_q >= 16'he2d9) ? 4'd10 :
+      (ctrl_az_turn_q >= 16'hcd83) ? 4'd9 :
+      (ctrl_az_turn_q >= 16'hb82e) ? 4'd8 :
+      (ctrl_az_turn_q >= 16'ha2d9) ? 4'd7 :
+      (ctrl_az_turn_q >= 16'h8d83) ? 4'd6 :
+      (ctrl_az_turn_q >= 16'h782e) ? 4'd5 :
+      (ctrl_az_turn_q >= 16'h62d9) ? 4'd4 :
+      (ctrl_az_turn_q >= 16'h4d83) ? 4'd3 :
+      (ctrl_az_turn_q >= 16'h382e) ? 4'd2 :
+      (ctrl_az_turn_q >= 16'h22d9) ? 4'd1 :
+      (ctrl_az_turn_q >= 16'hd83) ? 4'd0 :
       4'd11;
   wire hit_0 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h0}])) & pair_m1_q[0]);
   wire hit_1 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h1}])) & pair_m1_q[1]);
@@ -492,13 +502,18 @@ module topo_veto_core_100mhz (
   wire hit_17 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h11}])) & pair_m1_q[17]);
   wire hit_18 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h12}])) & pair_m1_q[18]);
   wire accept = (pair_fail_open_q | hit_0 | hit_1 | hit_2 | hit_3 | hit_4 | hit_5 | hit_6 | hit_7 | hit_8 | hit_9 | hit_10 | hit_11 | hit_12 | hit_13 | hit_14 | hit_15 | hit_16 | hit_17 | hit_18);
-  wire [3:0] t418 =
+  wire [3:0] t423 =
       (pair_valid_q & ~accept) ? 4'd10 :
       pair_valid_q ? 4'd0 :
       (veto_count_q == 4'd0) ? 4'd0 :
       (veto_count_q - 4'd1);
 
   // Next state of every register.
+  assign ctrl_m1_delay_d = m1_delay_i;
+  assign ctrl_m2_delay_d = m2_delay_i;
+  assign ctrl_az_turn_d = az_turn_i;
+  assign ctrl_az_valid_d = az_valid_i;
+  assign ctrl_mode_d = mode_i;
   assign m1_sync1_d = {m1_mc_i, m1_l1_i};
   assign m1_sync2_d = m1_sync1_q;
   assign m1_delay1_d = m1_sync2_q;
@@ -516,10 +531,10 @@ module topo_veto_core_100mhz (
   assign m1_delay13_d = m1_delay12_q;
   assign m1_delay14_d = m1_delay13_q;
   assign m1_delay15_d = m1_delay14_q;
-  assign m1_l1_prev_d = t110;
+  assign m1_l1_prev_d = t115;
   assign m1_busy_d =
       m1_start ? 4'd9 :
-      t113 ? m1_busy_q :
+      t118 ? m1_busy_q :
       (m1_busy_q - 4'd1);
   assign m1_pend_valid_d = (m1_waits | m1_keeps);
   assign m1_pend_age_d =
@@ -527,7 +542,7 @@ module topo_veto_core_100mhz (
       m1_keeps ? (m1_pend_age_q + 4'd1) :
       4'd0;
   assign m1_pend_pattern_d =
-      m1_waits ? t111 :
+      m1_waits ? t116 :
       m1_keeps ? m1_pend_pattern_q :
       19'h0;
   assign m2_sync1_d = {m2_mc_i, m2_l1_i};
@@ -547,10 +562,10 @@ module topo_veto_core_100mhz (
   assign m2_delay13_d = m2_delay12_q;
   assign m2_delay14_d = m2_delay13_q;
   assign m2_delay15_d = m2_delay14_q;
-  assign m2_l1_prev_d = t153;
+  assign m2_l1_prev_d = t158;
   assign m2_busy_d =
       m2_start ? 4'd9 :
-      t155 ? m2_busy_q :
+      t160 ? m2_busy_q :
       (m2_busy_q - 4'd1);
   assign m2_pend_valid_d = (m2_waits | m2_keeps);
   assign m2_pend_age_d =
@@ -558,23 +573,28 @@ module topo_veto_core_100mhz (
       m2_keeps ? (m2_pend_age_q + 4'd1) :
       4'd0;
   assign m2_pend_pattern_d =
-      m2_waits ? t154 :
+      m2_waits ? t159 :
       m2_keeps ? m2_pend_pattern_q :
       19'h0;
   assign pair_valid_d = paired;
-  assign pair_m1_d = (paired ? t194 : 19'h0);
-  assign pair_m2_d = (paired ? t195 : 19'h0);
-  assign pair_table_d = (t199 ? 4'd12 : az_table);
-  assign pair_fail_open_d = ((19'h0 == t195) | (19'h0 == t194) | ~az_valid_i | ~(t199 | (mode_i == 2'd0)));
+  assign pair_m1_d = (paired ? t199 : 19'h0);
+  assign pair_m2_d = (paired ? t200 : 19'h0);
+  assign pair_table_d = (t204 ? 4'd12 : az_table);
+  assign pair_fail_open_d = ((19'h0 == t200) | (19'h0 == t199) | ~ctrl_az_valid_q | ~(t204 | (ctrl_mode_q == 2'd0)));
   assign dec_valid_d = pair_valid_q;
   assign dec_accept_d = (pair_valid_q & accept);
   assign dec_m1_d = pair_m1_q;
   assign dec_m2_d = pair_m2_q;
-  assign veto_count_d = t418;
-  assign veto_d = (4'd0 != t418);
+  assign veto_count_d = t423;
+  assign veto_d = (4'd0 != t423);
 
   always @(posedge clk_i) begin
     if (rst_i) begin
+      ctrl_m1_delay_q <= 4'd0;
+      ctrl_m2_delay_q <= 4'd0;
+      ctrl_az_turn_q <= 16'h0;
+      ctrl_az_valid_q <= 1'd0;
+      ctrl_mode_q <= 2'd0;
       m1_sync1_q <= 20'h0;
       m1_sync2_q <= 20'h0;
       m1_delay1_q <= 20'h0;
@@ -631,6 +651,11 @@ module topo_veto_core_100mhz (
       veto_count_q <= 4'd0;
       veto_q <= 1'd0;
     end else begin
+      ctrl_m1_delay_q <= ctrl_m1_delay_d;
+      ctrl_m2_delay_q <= ctrl_m2_delay_d;
+      ctrl_az_turn_q <= ctrl_az_turn_d;
+      ctrl_az_valid_q <= ctrl_az_valid_d;
+      ctrl_mode_q <= ctrl_mode_d;
       m1_sync1_q <= m1_sync1_d;
       m1_sync2_q <= m1_sync2_d;
       m1_delay1_q <= m1_delay1_d;

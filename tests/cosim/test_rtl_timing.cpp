@@ -139,8 +139,9 @@ TEST_F(RtlTiming, L1EdgesOneCycleOutsideTheCoincidenceDoNotPair) {
     EXPECT_FALSE(driver.coincidence(ring_controls(), one(2), one(2), dt)) << "dt " << dt;
 }
 
-// The Az bin in force at the pairing step (the later capture's last window step) decides.
-TEST_F(RtlTiming, AzChangingDuringAnEventUsesTheValueAtThePairingStep) {
+// The Az bin in force at the pairing step (the later capture's last window step) decides: the
+// one presented the step before, since the board registers its slow-control inputs.
+TEST_F(RtlTiming, AzChangingDuringAnEventUsesTheValueInForceAtThePairingStep) {
   const Tables& tables = project_tables();
   // Bins 0 (19-49) and 6 (199-229) disagree on M1 0 / M2 1: selected in bin 0 only.
   ASSERT_TRUE(tables.az_tables[0].selected(0, 1));
@@ -151,17 +152,18 @@ TEST_F(RtlTiming, AzChangingDuringAnEventUsesTheValueAtThePairingStep) {
   RawInputs bin6 = bin0;
   bin6.az_turn = az_turn_at_least(214);
   const int pairing = n0 + 2 + t.window_cycles - 1;
+  const int presented = pairing - 1;  // in force at the pairing step
 
   Script s;
   s.pulses = {{n0, true, true, one(0)}, {n0, false, true, one(1)}};
-  s.controls_at = {{0, bin6}, {pairing, bin0}, {pairing + 1, bin6}};
+  s.controls_at = {{0, bin6}, {presented, bin0}, {presented + 1, bin6}};
   s.run(driver, bin6, n0 + settle());
   ASSERT_EQ(driver.decisions().size(), 1u);
   EXPECT_TRUE(driver.decisions()[0].accept);
 
   Script late;
   late.pulses = {{n0, true, true, one(0)}, {n0, false, true, one(1)}};
-  late.controls_at = {{0, bin0}, {pairing, bin6}, {pairing + 1, bin0}};
+  late.controls_at = {{0, bin0}, {presented, bin6}, {presented + 1, bin0}};
   late.run(driver, bin0, n0 + settle());
   ASSERT_EQ(driver.decisions().size(), 2u);
   EXPECT_FALSE(driver.decisions()[1].accept);

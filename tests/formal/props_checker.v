@@ -12,10 +12,11 @@
 //                 accept_o low, in the same step), and is high only within HOLD steps of one
 // ok_fail_open_o  a vetoing decision only for a pair whose patterns are both non-empty and whose
 //                 pairing step (two steps before the decision) had mode 0 or 1 and az_valid
-//                 high; and, as a consequence, the veto line is low at step t when the controls
-//                 failed open (bypass or reserved mode, or az_valid low) in each of the HOLD
-//                 steps t - HOLD - 1 .. t - 2 (the pairing steps of every decision whose veto
-//                 could still be held at t)
+//                 high in effect, i.e. presented one step earlier still (the core registers
+//                 the slow control); and, as a consequence, the veto line is low at step t when
+//                 the controls presented failed open (bypass or reserved mode, or az_valid low)
+//                 in each of the HOLD steps t - HOLD - 2 .. t - 3 (those in effect at the
+//                 pairing steps of every decision whose veto could still be held at t)
 // ok_latency_o    for constant delays: every decision comes exactly LATENCY + d after the raw
 //                 L1 rise of one telescope (delay d), and the other telescope's raw L1 rose so
 //                 that its capture edge lies at most COINC steps earlier (a paired coincidence)
@@ -92,17 +93,21 @@ module props_checker #(
   // --- ok_fail_open_o ----------------------------------------------------------------------
   wire fail_open_ctl = mode_i[1] | ~az_valid_i;   // bypass, reserved, or no valid Az
   reg        ctl1_q;         // controls of the previous step were not fail-open
-  reg        ctl2_q;         // ... of two steps back (the pairing step of a decision now)
+  reg        ctl2_q;         // ... of two steps back
+  reg        ctl3_q;         // ... of three steps back (in effect at the pairing step)
   reg  [7:0] fo1_q;          // consecutive fail-open steps ending one step back
   reg  [7:0] fo2_q;          // ... ending two steps back
+  reg  [7:0] fo3_q;          // ... ending three steps back
   always @(posedge clk_i) begin
     ctl1_q <= ~fail_open_ctl;
     ctl2_q <= ctl1_q;
+    ctl3_q <= ctl2_q;
     fo1_q  <= fail_open_ctl ? ((fo1_q == 8'hff) ? 8'hff : fo1_q + 8'd1) : 8'd0;
     fo2_q  <= fo1_q;
+    fo3_q  <= fo2_q;
   end
-  wire vetoed_pair_ok = ctl2_q & (|decision_m1) & (|decision_m2);
-  assign ok_fail_open_o = (~veto_decision | vetoed_pair_ok) & ~(veto & (fo2_q >= HOLD));
+  wire vetoed_pair_ok = ctl3_q & (|decision_m1) & (|decision_m2);
+  assign ok_fail_open_o = (~veto_decision | vetoed_pair_ok) & ~(veto & (fo3_q >= HOLD));
 
   // --- ok_latency_o ------------------------------------------------------------------------
   reg            m1_l1_prev_q;   // raw L1 lines one step earlier

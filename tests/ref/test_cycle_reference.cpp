@@ -162,22 +162,28 @@ TEST(CycleReferenceTimeline, M1EdgeCPlusOneStepsAfterM2DoesNotPair) {
   EXPECT_TRUE(decision_steps(run_reference(coincidence(70, 29, 10, c0, c0), timing200())).empty());
 }
 
-TEST(CycleReferenceTimeline, AzOfThePairingStepCounts) {
-  // (4,5) is vetoed at 30 and accepted at 60 degrees; the pair forms at step 13.
+TEST(CycleReferenceTimeline, AzInForceAtThePairingStepCounts) {
+  // (4,5) is vetoed at 30 and accepted at 60 degrees; the pair forms at step 13, so the Az
+  // presented at step 12 (in force at 13: slow control is registered) decides it.
   auto az_from = [](int step) {
     Script s = coincidence(40, 10, 10, c4, c5);
     s.from(step, [](RawInputs& in) { in.az_turn = az_60deg; });
     return run_reference(s, timing200());
   };
-  EXPECT_TRUE(az_from(13)[14].accept);
-  EXPECT_FALSE(az_from(14)[14].accept);
   EXPECT_TRUE(az_from(12)[14].accept);
-  // 60 degrees only on step 12: back at 30 for the pairing step.
-  Script s = coincidence(40, 10, 10, c4, c5);
-  s.at(12, [](RawInputs& in) { in.az_turn = az_60deg; });
-  const auto out = run_reference(s, timing200());
-  ASSERT_TRUE(out[14].decision_valid);
-  EXPECT_FALSE(out[14].accept);
+  EXPECT_FALSE(az_from(13)[14].accept);
+  EXPECT_TRUE(az_from(11)[14].accept);
+  // 60 degrees presented only at step 12: in force exactly at the pairing step.
+  auto az_only_at = [](int step) {
+    Script s = coincidence(40, 10, 10, c4, c5);
+    s.at(step, [](RawInputs& in) { in.az_turn = az_60deg; });
+    const auto out = run_reference(s, timing200());
+    EXPECT_TRUE(out[14].decision_valid);
+    return out[14].accept;
+  };
+  EXPECT_TRUE(az_only_at(12));
+  EXPECT_FALSE(az_only_at(11));
+  EXPECT_FALSE(az_only_at(13));
 }
 
 TEST(CycleReferenceTimeline, ResetInTheMiddleOfAnEventLeavesNoDecision) {
@@ -236,23 +242,30 @@ TEST(CycleReferenceTimeline, InputDelayDecidesTheCoincidence) {
   EXPECT_EQ(decisions(15, 15), std::vector<int>{47});
 }
 
-TEST(CycleReferenceTimeline, DelayChangeTakesEffectAtOnce) {
-  // M1 delay 5 from step 12: v[12] = z[7] = 0, v[17] = z[12] = 1: the edge moves to 17.
-  Script s = coincidence(60, 10, 10, c0, c0);
-  s.from(12, [](RawInputs& in) { in.m1_delay = 5; });
-  CycleReference ref(project_tables(), timing200());
-  std::vector<int> shown;
-  for (const auto& in : s.inputs()) {
-    if (ref.step(in).decision_valid) {
-      shown.push_back(static_cast<int>(ref.steps()) - 1);
-      ASSERT_TRUE(ref.last_decision());
-      EXPECT_EQ(ref.last_decision()->m1_edge_step, 17);
-      EXPECT_EQ(ref.last_decision()->m1_source_step, 10);
-      EXPECT_EQ(ref.last_decision()->m2_edge_step, 12);
-      EXPECT_EQ(ref.last_decision()->pair_step, 18);
-    }
-  }
-  EXPECT_EQ(shown, std::vector<int>{19});
+TEST(CycleReferenceTimeline, DelayChangeTakesEffectAtTheNextStep) {
+  // M1 delay 5 presented from step 11, in force from 12: v[12] = z[7] = 0, v[17] = z[12] = 1:
+  // the edge moves to 17.
+  auto run = [](int from) {
+    Script s = coincidence(60, 10, 10, c0, c0);
+    s.from(from, [](RawInputs& in) { in.m1_delay = 5; });
+    CycleReference ref(project_tables(), timing200());
+    std::vector<topo::DecisionTrace> shown;
+    for (const auto& in : s.inputs())
+      if (ref.step(in).decision_valid) shown.push_back(*ref.last_decision());
+    return shown;
+  };
+  const auto moved = run(11);
+  ASSERT_EQ(moved.size(), 1u);
+  EXPECT_EQ(moved[0].m1_edge_step, 17);
+  EXPECT_EQ(moved[0].m1_source_step, 10);
+  EXPECT_EQ(moved[0].m2_edge_step, 12);
+  EXPECT_EQ(moved[0].pair_step, 18);
+  EXPECT_EQ(moved[0].shown_step, 19);
+  // Presented at step 12, the delay is not yet in force there: the edge stays at 12.
+  const auto kept = run(12);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].m1_edge_step, 12);
+  EXPECT_EQ(kept[0].shown_step, 14);
 }
 
 TEST(CycleReferenceTimeline, EmptyPatternIsAccepted) {

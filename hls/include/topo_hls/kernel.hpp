@@ -119,7 +119,29 @@ struct VetoKernel {
     }
   };
 
+  // The slow-control inputs, registered once: the logic uses the controls presented one step
+  // earlier (TIMING.md), so the tap multiplexer and the Az compare chain hang off registers,
+  // not off input pins (a shorter input-to-register path on the board, and in Verilator the
+  // input change of every clock no longer re-evaluates them).
+  struct Controls {
+    B<Cfg::delay_bits> m1_delay;     // MAGIC-I input delay
+    B<Cfg::delay_bits> m2_delay;     // MAGIC-II input delay
+    B<az_bits> az_turn;              // pointing Az
+    B<1> az_valid;                   // Az is current
+    B<2> mode;                       // ModeCode
+
+    template <class F>
+    void visit(F&& f) {
+      f("ctrl_m1_delay", m1_delay, "MAGIC-I input delay of the previous cycle");
+      f("ctrl_m2_delay", m2_delay, "MAGIC-II input delay of the previous cycle");
+      f("ctrl_az_turn", az_turn, "pointing Az of the previous cycle");
+      f("ctrl_az_valid", az_valid, "Az valid flag of the previous cycle");
+      f("ctrl_mode", mode, "mode of the previous cycle");
+    }
+  };
+
   struct State {
+    Controls ctrl;                     // slow control, registered
     TelescopeState m1;                 // MAGIC-I
     TelescopeState m2;                 // MAGIC-II
     B<1> pair_valid;                   // a pair formed in the previous cycle
@@ -136,6 +158,7 @@ struct VetoKernel {
 
     template <class F>
     void visit(F&& f) {
+      ctrl.visit(f);
       m1.visit("m1", f);
       m2.visit("m2", f);
       f("pair_valid", pair_valid, "a pair of captures formed last cycle");
@@ -200,9 +223,10 @@ struct VetoKernel {
 
   // The next state d from the state q and the inputs of this cycle.
   static void step(const State& q, const Inputs& in, State& d) {
-    const Capture c1 = telescope_step(q.m1, in.m1, m1_labels, d.m1);
-    const Capture c2 = telescope_step(q.m2, in.m2, m2_labels, d.m2);
-    pairing_step(q, in, c1, c2, d);
+    register_controls(in, d.ctrl);
+    const Capture c1 = telescope_step(q.m1, in.m1, q.ctrl.m1_delay, m1_labels, d.m1);
+    const Capture c2 = telescope_step(q.m2, in.m2, q.ctrl.m2_delay, m2_labels, d.m2);
+    pairing_step(q, c1, c2, d);
     decision_step(q, d);
   }
 
@@ -220,6 +244,14 @@ struct VetoKernel {
     return lines;
   }
 
+  static void register_controls(const Inputs& in, Controls& d) {
+    d.m1_delay = in.m1.delay;
+    d.m2_delay = in.m2.delay;
+    d.az_turn = in.az_turn;
+    d.az_valid = in.az_valid;
+    d.mode = in.mode;
+  }
+
   static void shift_lines(const TelescopeState& q, const TelescopeInputs& in, TelescopeState& d) {
     d.sync1 = concat(in.mc, in.l1);
     d.sync2 = q.sync1;
@@ -229,9 +261,10 @@ struct VetoKernel {
 
   // Edge detection, busy and the capture window of one telescope.
   static Capture telescope_step(const TelescopeState& q, const TelescopeInputs& in,
-                                const Labels& labels, TelescopeState& d) {
+                                const B<Cfg::delay_bits>& delay, const Labels& labels,
+                                TelescopeState& d) {
     shift_lines(q, in, d);
-    const B<line_bits> lines = name(labels.lines, delayed_lines(q, in.delay));
+    const B<line_bits> lines = name(labels.lines, delayed_lines(q, delay));
     const B<1> l1 = bit(lines, 0);
     const B<mc_lines> mc = slice<mc_lines>(lines, 1);
 
@@ -282,8 +315,7 @@ struct VetoKernel {
 
   // Pairing: a capture that completes pairs with the other telescope's waiting capture, or with
   // the other telescope's capture completing in the same cycle.
-  static void pairing_step(const State& q, const Inputs& in, const Capture& c1, const Capture& c2,
-                           State& d) {
+  static void pairing_step(const State& q, const Capture& c1, const Capture& c2, State& d) {
     const B<1> both = c1.done & c2.done;
     const B<1> m1_takes_pending = c1.done & ~c2.done & q.m2.pend_valid;
     const B<1> m2_takes_pending = c2.done & ~c1.done & q.m1.pend_valid;
@@ -299,10 +331,12 @@ struct VetoKernel {
     d.pair_m1 = mux(paired, p1, none);
     d.pair_m2 = mux(paired, p2, none);
 
-    const B<1> ring = in.mode == k<2>(static_cast<unsigned>(ModeCode::ring));
-    const B<1> tables = in.mode == k<2>(static_cast<unsigned>(ModeCode::az_tables));
-    d.pair_table = mux(ring, k<table_bits>(rom::ring_table), name("az_table", az_table(in.az_turn)));
-    d.pair_fail_open = ~(ring | tables) | ~in.az_valid | (p1 == none) | (p2 == none);
+    const Controls& ctrl = q.ctrl;
+    const B<1> ring = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::ring));
+    const B<1> tables = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::az_tables));
+    d.pair_table =
+        mux(ring, k<table_bits>(rom::ring_table), name("az_table", az_table(ctrl.az_turn)));
+    d.pair_fail_open = ~(ring | tables) | ~ctrl.az_valid | (p1 == none) | (p2 == none);
   }
 
   // Decision: any selected (M1, M2) pair of the patterns accepts; the veto line follows.

@@ -50,6 +50,7 @@ void CycleReference::clear() {
     *t = Telescope{};
     t->history.assign(static_cast<std::size_t>(timing_.max_delay_cycles) + 1, TelescopeLines{});
   }
+  controls_ = Controls{};
   decision_queue_.clear();
   veto_counter_ = 0;
 }
@@ -73,10 +74,14 @@ BoardOutputs CycleReference::step(const RawInputs& in) {
     }
   }
 
+  // TIMING.md: the slow-control inputs take effect one step after they are presented.
+  const Controls ctrl = controls_;
+  controls_ = Controls{in.az_turn, in.az_valid, in.mode, in.m1_delay, in.m2_delay};
+
   advance_veto_and_show(out);
 
-  const std::optional<Capture> c1 = advance_front_end(m1_, in.m1, in.m1_delay);
-  const std::optional<Capture> c2 = advance_front_end(m2_, in.m2, in.m2_delay);
+  const std::optional<Capture> c1 = advance_front_end(m1_, in.m1, ctrl.m1_delay);
+  const std::optional<Capture> c2 = advance_front_end(m2_, in.m2, ctrl.m2_delay);
   // Both new captures count as "completed at or before this step" for either telescope.
   if (c1) m1_.unpaired.push_back(*c1);
   if (c2) m2_.unpaired.push_back(*c2);
@@ -94,7 +99,7 @@ BoardOutputs CycleReference::step(const RawInputs& in) {
                            "coincidence_cycles + window_cycles?)");
   }
   for (DecisionTrace& pair : formed) {
-    decide_pair(pair, in);
+    decide_pair(pair, ctrl);
     decision_queue_.push_back(pair);
   }
 
@@ -200,17 +205,17 @@ void CycleReference::drop_stale(Telescope& t) const {
   t.unpaired.erase(std::remove_if(t.unpaired.begin(), t.unpaired.end(), stale), t.unpaired.end());
 }
 
-// TIMING.md step 7: fail open for bypass / reserved / invalid Az / an empty pattern, otherwise
-// the event-level decision with the slow-control inputs of the pairing step.
-void CycleReference::decide_pair(DecisionTrace& trace, const RawInputs& in) const {
-  const auto mode = static_cast<ModeCode>(in.mode);
-  trace.fail_open = mode == ModeCode::bypass || mode == ModeCode::reserved || !in.az_valid ||
+// TIMING.md step 8: fail open for bypass / reserved / invalid Az / an empty pattern, otherwise
+// the event-level decision with the slow-control inputs in effect at the pairing step.
+void CycleReference::decide_pair(DecisionTrace& trace, const Controls& ctrl) const {
+  const auto mode = static_cast<ModeCode>(ctrl.mode);
+  trace.fail_open = mode == ModeCode::bypass || mode == ModeCode::reserved || !ctrl.az_valid ||
                     trace.m1.none() || trace.m2.none();
   if (trace.fail_open) {
     trace.accept = true;
     return;
   }
-  const double az_deg = in.az_turn * 360.0 / 65536;
+  const double az_deg = ctrl.az_turn * 360.0 / 65536;
   const Mode table = mode == ModeCode::ring ? Mode::ring : Mode::az_tables;
   trace.accept = decide(tables_, trace.m1, trace.m2, az_deg, table) == Verdict::accept;
 }

@@ -60,6 +60,16 @@ class CycleReference : public BoardModel {
     bool complete = false;
   };
 
+  // The slow-control inputs as the board holds them: registered once, so a step uses those
+  // presented at the step before (all zero after a reset: Az invalid, so fail open).
+  struct Controls {
+    std::uint16_t az_turn = 0;
+    bool az_valid = false;
+    unsigned mode = 0;
+    unsigned m1_delay = 0;
+    unsigned m2_delay = 0;
+  };
+
   struct Telescope {
     TelescopeLines sync1;                // first synchronizer flip-flop: x[n-1] after step n-1
     TelescopeLines sync2;                // second flip-flop: x[n-2] at step n
@@ -84,11 +94,12 @@ class CycleReference : public BoardModel {
   std::optional<DecisionTrace> try_pair(Telescope& own, std::int64_t own_edge, Telescope& other,
                                         bool own_is_m1);
   void drop_stale(Telescope& t) const;
-  void decide_pair(DecisionTrace& trace, const RawInputs& in) const;
+  void decide_pair(DecisionTrace& trace, const Controls& ctrl) const;
 
   const Tables& tables_;
   CycleTiming timing_;
   std::int64_t step_ = 0;
+  Controls controls_;  // presented at the previous step, in effect at this one
   Telescope m1_;
   Telescope m2_;
   std::deque<DecisionTrace> decision_queue_;  // pairs waiting to be shown next step
