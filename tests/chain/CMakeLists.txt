@@ -22,3 +22,6 @@ topo_chain_test(test_tools_cli)
 target_compile_definitions(test_tools_cli PRIVATE TOPO_FILTER_BIN="$<TARGET_FILE:topo-filter>"
   TOPO_SIM_BIN="$<TARGET_FILE:topo-sim>")
 add_dependencies(test_tools_cli topo-filter topo-sim)
+
+# The exponential draws of the simulation (the ziggurat) against the exponential distribution.
+topo_chain_test(test_rng)

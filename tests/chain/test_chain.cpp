@@ -72,6 +72,35 @@ TEST(Chain, L1BusyReducesTheIssuedRate) {
             125e3);
 }
 
+// The busy with shower L1s merged in (they restart the dead time, after which the accidental
+// stream is drawn afresh): the candidates are then a Poisson process at the sum of the rates,
+// and the issued rate is again R / (1 + R * busy). At these rates ~5% of the candidates fall
+// into the busy, so a wrong restart would show.
+TEST(Chain, L1BusyWithShowersMergedIn) {
+  ChainConfig c = rates(300e3, 300e3, 1, 12);
+  c.gamma_rate_hz = 200e3;
+  c.gamma.kind = GammaKind::ring;
+  const ChainResult r = run_chain(tables(), c);
+  const double busy_s = static_cast<double>(topo::TimingContract::busy_ps) * 1e-12;
+  const double candidates = 300e3 + 200e3;
+  const double expected = candidates / (1 + candidates * busy_s);
+  EXPECT_TRUE(within(r.l1_rate(topo::TelescopeId::m1), expected));
+  EXPECT_TRUE(within(r.l1_rate(topo::TelescopeId::m2), expected));
+  EXPECT_FALSE(within(r.l1_rate(topo::TelescopeId::m1), candidates));
+}
+
+// Far above the paper's rates (a fifth of the time in the busy), where the pairing logic and
+// the candidate search are stressed hardest: every L1 has several of the other telescope's in
+// reach. The stereo rate of two independent stationary streams of issued L1s is R1 R2 W as
+// long as pairs are rare against L1s; here they are not, so only the rejection is checked,
+// which the pairing must not bias.
+TEST(Rejection, UnbiasedAtVeryHighRates) {
+  const ChainResult r = run_chain(tables(), rates(2e6, 3e6, 0.2, 13));
+  EXPECT_GT(r.accidental_pairs, 100000);
+  EXPECT_TRUE(within(r.rejection(Mode::ring), r.predicted_rejection(Mode::ring)));
+  EXPECT_TRUE(within(r.rejection(Mode::az_tables), r.predicted_rejection(Mode::az_tables)));
+}
+
 ChainConfig rejection_run(double two_cell_fraction) {
   ChainConfig c = rates(400e3, 400e3, 0.5, 7);  // high rates: many pairs in a short run
   c.two_macrocell_fraction = two_cell_fraction;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <limits>
 #include <stdexcept>
@@ -135,10 +136,32 @@ class ShowerSource {
   std::array<std::deque<L1>, 2> queues_;
 };
 
+// An allocator whose resize() leaves new elements uninitialized: the time buffers are written
+// right after they grow, so zero-filling them first would be a wasted pass over memory.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <class U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using Times = std::vector<double, UninitializedAllocator<double>>;
+
 // One telescope's issued L1s of a block of time, t ascending; the few that belong to a toy
 // shower are listed separately by index (ascending).
 struct Block {
-  std::vector<double> t;
+  Times t;
   std::vector<std::pair<std::size_t, Shower>> gammas;
   void clear() {
     t.clear();
@@ -151,77 +174,81 @@ struct Block {
   }
 };
 
-// A telescope's accidental candidates merged with its shower L1s, minus those that fall into
-// the busy of the previous issued L1. Generated block by block so that memory stays bounded.
-// The candidates are drawn first (independent draws, which the CPU overlaps) and the busy is
-// applied in a second, branch-free pass: this is what makes the simulation fast.
+// A telescope's issued L1s, block by block so that memory stays bounded: its accidental L1s
+// merged with its shower L1s, minus those within the busy of the previous issued L1.
+//
+// The accidental L1s are drawn as issued ones, not as Poisson candidates thinned by the busy
+// afterwards, and this is exact: after an issued L1 at s the telescope is dead until s + busy,
+// a stopping time of the process, and the NSB candidates are a Poisson process, so the first
+// candidate after s + busy lies at s + busy + Exp(1 / rate), independent of everything before
+// (strong Markov property). The candidates inside the dead time are never issued, and the busy
+// does not extend on them (it runs from the last issued L1), so they need not be drawn. The
+// accidental stream alone is then the renewal process with gaps busy + Exp: one draw per
+// issued L1 and no second pass. An issued shower L1 restarts the dead time: the accidental
+// drawn beforehand lies after the shower L1, which is all that it told about the Poisson
+// process; given that, its points after the shower L1 are again a Poisson process, so the next
+// accidental is drawn afresh from the end of the new dead time.
 class Telescope {
  public:
   Telescope(TelescopeId id, double rate_hz, std::uint64_t seed)
       : rng_(seed, id == TelescopeId::m1 ? stream_m1 : stream_m2),
+        exponential_(ExponentialZiggurat::shared()),
         mean_gap_ps_(rate_hz > 0 ? ps_per_s / rate_hz : 0) {
-    next_accidental_ = rate_hz > 0 ? rng_.exponential(mean_gap_ps_)
+    // The run starts live: the first candidate is issued.
+    next_accidental_ = rate_hz > 0 ? mean_gap_ps_ * exponential_(rng_)
                                    : std::numeric_limits<double>::infinity();
   }
 
   // The issued L1s before t_end (continuing from the previous block); gammas sorted by time.
+  // At equal times a shower L1 comes first.
   void fill(double t_end, const std::vector<L1>& gammas, Block& out) {
-    raw_.clear();
-    while (next_accidental_ < t_end) {
-      raw_.push_back(next_accidental_);
-      next_accidental_ += rng_.exponential(mean_gap_ps_);
-    }
     out.clear();
-    if (gammas.empty()) apply_busy(out);
-    else merge_with_gammas(gammas, out);
+    for (const L1& g : gammas) {
+      issue_accidentals_before(g.t, out.t);
+      if (g.t - last_issued_ >= busy_ps) issue_shower_l1(g, out);
+    }
+    issue_accidentals_before(t_end, out.t);
   }
 
  private:
-  // An L1 is issued when it comes at least busy_ps after the last issued one. When it comes
-  // that long after the previous candidate (nearly always), this holds whatever that one's
-  // fate: so the loop compares with the last issued L1 only in the rare other case, and has
-  // no long chain of dependent operations.
-  void apply_busy(Block& out) {
-    out.t.resize(raw_.size());
-    double* o = out.t.data();
-    std::size_t n = 0;
-    double prev = last_candidate_, last = last_issued_;
-    bool prev_issued = prev == last;
-    for (double t : raw_) {
-      const bool issued = t - prev >= busy_ps || (!prev_issued && t - last >= busy_ps);
-      if (issued) {
-        o[n++] = t;
-        last = t;
+  // The hot loop of the simulation: the generator's state and the times are kept in locals
+  // (in registers, not reloaded after every store) and written chunk by chunk.
+  void issue_accidentals_before(double t_end, Times& out) {
+    double next = next_accidental_;
+    if (!(next < t_end)) return;
+    constexpr std::size_t chunk = 1024;
+    Rng rng = rng_;
+    const ExponentialZiggurat& exponential = exponential_;
+    const double mean_gap = mean_gap_ps_;
+    std::size_t n = out.size();
+    while (next < t_end) {
+      out.resize(n + chunk);
+      double* p = out.data() + n;
+      double* const end = p + chunk;
+      for (; p != end && next < t_end; ++p) {
+        *p = next;
+        next += busy_ps + mean_gap * exponential(rng);
       }
-      prev_issued = issued;
-      prev = t;
+      n = static_cast<std::size_t>(p - out.data());
     }
-    out.t.resize(n);
-    last_issued_ = last;
-    last_candidate_ = prev;
+    out.resize(n);
+    rng_ = rng;
+    last_issued_ = out.back();
+    next_accidental_ = next;
   }
 
-  void merge_with_gammas(const std::vector<L1>& gammas, Block& out) {
-    std::size_t a = 0, g = 0;
-    while (a < raw_.size() || g < gammas.size()) {
-      const bool gamma = g < gammas.size() && (a == raw_.size() || gammas[g].t <= raw_[a]);
-      const double t = gamma ? gammas[g].t : raw_[a];
-      if (t - last_issued_ >= busy_ps) {
-        last_issued_ = t;
-        if (gamma) out.gammas.push_back({out.t.size(), gammas[g].shower});
-        out.t.push_back(t);
-      }
-      last_candidate_ = t;
-      (gamma ? g : a)++;
-    }
+  void issue_shower_l1(const L1& g, Block& out) {
+    out.gammas.push_back({out.t.size(), g.shower});
+    out.t.push_back(g.t);
+    last_issued_ = g.t;
+    if (mean_gap_ps_ > 0) next_accidental_ = g.t + busy_ps + mean_gap_ps_ * exponential_(rng_);
   }
 
   Rng rng_;
+  const ExponentialZiggurat& exponential_;
   double mean_gap_ps_;
   double next_accidental_;
   double last_issued_ = never;
-  double last_candidate_ = never;  // equal to last_issued_ when that candidate was issued
-  std::vector<double> raw_;
 };
 
 // Decides every pair in every requested bin and mode and keeps the counts.
@@ -233,15 +260,60 @@ class PairJudge {
     for (int c = 0; c < n_macrocells; ++c) neighbourhood_[c] = mask_of(geometry_.neighbourhood(c));
   }
 
+  // Call once result.bins is complete. More bins than verdict bits (other tables than the
+  // project's 12 bins) are decided bin by bin.
+  void prepare_verdicts() {
+    verdict_bits_ = result_.bins.size() < 32;
+    if (!verdict_bits_) return;
+    for (int a = 0; a < n_macrocells; ++a)
+      for (int b = 0; b < n_macrocells; ++b) {
+        const Mask m1 = Mask{1} << a, m2 = Mask{1} << b;
+        std::uint32_t v = decider_.accept(decider_.ring_table(), m1, m2) ? ring_bit : 0;
+        for (std::size_t j = 0; j < result_.bins.size(); ++j)
+          v |= std::uint32_t{decider_.accept(result_.bins[j].bin, m1, m2)} << j;
+        verdicts_[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = v;
+      }
+  }
+
   // a, b: the showers of the MAGIC-I and MAGIC-II L1, nullptr for accidental ones.
   void judge(const Shower* a, const Shower* b) {
     const bool gamma = a && b && a->id == b->id;
     (gamma ? result_.gamma_pairs : result_.accidental_pairs)++;
     const Mask p1 = a ? Mask{1} << a->m1_cell : accidental_mask();
-    const Mask p2_acc = b ? 0 : accidental_mask();
+    const Mask p2 = b ? 0 : accidental_mask();
+    if (!b && verdict_bits_) judge_in_every_bin(p1, p2);
+    else judge_bin_by_bin(p1, b, p2, gamma);
+  }
+
+  const FastDecider& decider() const { return decider_; }
+
+ private:
+  static constexpr std::uint32_t ring_bit = 1u << 31;  // below it, one bit per result bin
+
+  // MAGIC-II accidental: its pattern, and so every verdict, is one for all bins, read from
+  // the per-cell-pair verdict bits: a pattern pair is accepted when one of its cell pairs is,
+  // as in FastDecider::accept() (the patterns are never empty here).
+  void judge_in_every_bin(Mask p1, Mask p2) {
+    std::uint32_t v = 0;
+    for (Mask r1 = p1; r1 != 0; r1 &= r1 - 1)
+      for (Mask r2 = p2; r2 != 0; r2 &= r2 - 1)
+        v |= verdicts_[static_cast<std::size_t>(__builtin_ctz(r1))]
+                      [static_cast<std::size_t>(__builtin_ctz(r2))];
+    const bool ring = v & ring_bit;
+    for (std::size_t j = 0; j < result_.bins.size(); ++j) {
+      result_.bins[j].az_tables.accidental_accepted += (v >> j) & 1;
+      result_.bins[j].ring.accidental_accepted += ring;
+    }
+    add(result_.az_tables_sums, false, __builtin_popcount(v & ~ring_bit));
+    add(result_.ring_sums, false, ring ? static_cast<std::int64_t>(result_.bins.size()) : 0);
+  }
+
+  // MAGIC-II from a shower b, whose cell depends on the bin (the table model), or else
+  // accidental with the pattern p2.
+  void judge_bin_by_bin(Mask p1, const Shower* b, Mask p2_accidental, bool gamma) {
     int c_az = 0, c_ring = 0;
     for (BinResult& bin : result_.bins) {
-      const Mask p2 = b ? Mask{1} << m2_cell(*b, bin.bin) : p2_acc;
+      const Mask p2 = b ? Mask{1} << m2_cell(*b, bin.bin) : p2_accidental;
       const bool az = decider_.accept(bin.bin, p1, p2);
       const bool ring = decider_.accept(decider_.ring_table(), p1, p2);
       count(bin.az_tables, gamma, az);
@@ -253,9 +325,6 @@ class PairJudge {
     add(result_.ring_sums, gamma, c_ring);
   }
 
-  const FastDecider& decider() const { return decider_; }
-
- private:
   static void count(ModeCounts& m, bool gamma, bool accept) {
     (gamma ? m.gamma_accepted : m.accidental_accepted) += accept;
   }
@@ -293,6 +362,9 @@ class PairJudge {
   ChainResult& result_;
   Rng rng_;
   std::array<Mask, n_macrocells> neighbourhood_{};
+  // Per MAGIC-I and MAGIC-II cell: bit j = result bin j accepts, ring_bit = the ring does.
+  std::array<std::array<std::uint32_t, n_macrocells>, n_macrocells> verdicts_{};
+  bool verdict_bits_ = false;
 };
 
 void init_bins(ChainResult& r, const Tables& tables, const FastDecider& d) {
@@ -317,9 +389,10 @@ void init_bins(ChainResult& r, const Tables& tables, const FastDecider& d) {
 // telescope's unpaired L1 if that is within the coincidence. The busy (100 ns) exceeds the
 // coincidence (90 ns), so at most one unpaired L1 of the other telescope can still qualify,
 // and an older unpaired L1 of the same telescope can never pair again. Hence an L1 without
-// any L1 of the other telescope within the coincidence changes nothing: only the few L1s that
-// have one ("candidates", found with a bitmap of time cells) go through the arrival-order
-// logic.
+// any L1 of the other telescope within the coincidence changes nothing: it pairs with nothing,
+// and the unpaired L1 of its telescope that it replaces could not have paired any more. So
+// only the few L1s that have one ("candidates") go through the arrival-order logic, and any
+// superset of them gives the same pairs.
 class L3Former {
  public:
   explicit L3Former(PairJudge& judge) : judge_(judge) {}
@@ -327,7 +400,9 @@ class L3Former {
   // Both blocks cover [t0, t1); L1s within the coincidence of the block edges are candidates
   // too, since their partners may lie in the neighbouring block.
   void pair(const Block& b1, const Block& b2, double t0, double t1) {
-    mark_candidates(b1, b2, t0, t1);
+    mark_cells(b2, t0, t1);
+    collect_m1(b1, t0, t1);
+    collect_m2(b1, b2, t0, t1);
     std::size_t i = 0, j = 0;
     while (i < c1_.size() || j < c2_.size()) {
       const bool m1_next =
@@ -345,56 +420,90 @@ class L3Former {
     Shower shower;
   };
 
-  // Cells of the coincidence width over the block: an L1 in cell k can only have partners in
-  // cells k - 1 .. k + 1, and each cell holds at most one L1 of a telescope (busy > width).
-  // Checking three bits per L1 is nearly free of branches, unlike a two-pointer walk; it may
-  // flag L1s whose partner is up to 270 ns away, which is harmless (see above).
-  // Cells a hair wider than the coincidence, so that t - C and t + C always fall into the
-  // neighbouring cells despite rounding; a multiplication instead of a division per L1.
+  // The block in cells a hair wider than the coincidence, so that an L1 in cell k has its
+  // partners in cells k - 1 .. k + 1 despite rounding (t - t0 is exact: t0 <= t < 2 t0 or t0 = 0;
+  // the product is off by far less than the 1e-9 margin). Each cell holds at most one L1 of a
+  // telescope (busy > width). A multiplication instead of a division per L1.
   static constexpr double per_cell = 1.0 / (coincidence_ps * (1 + 1e-9));
-  static void cells_of(const Block& b, double t0, std::vector<std::uint32_t>& cells,
-                       std::vector<std::uint64_t>& bits) {
-    cells.resize(b.t.size());
-    for (std::size_t i = 0; i < b.t.size(); ++i) {
-      const auto k = static_cast<std::uint32_t>((b.t[i] - t0) * per_cell) + 1;  // room for k-1
-      cells[i] = k;
-      bits[k >> 6] |= std::uint64_t{1} << (k & 63);
-    }
-  }
-  // Bit k set when cell k - 1, k or k + 1 is occupied.
-  static void dilate(const std::vector<std::uint64_t>& bits, std::vector<std::uint64_t>& out) {
-    const std::size_t n = bits.size();
-    out.resize(n);
-    for (std::size_t w = 0; w < n; ++w) {
-      const std::uint64_t below = w > 0 ? bits[w - 1] >> 63 : 0;
-      const std::uint64_t above = w + 1 < n ? bits[w + 1] << 63 : 0;
-      out[w] = bits[w] | (bits[w] << 1) | below | (bits[w] >> 1) | above;
-    }
-  }
-  // The L1s of b with an L1 of the other telescope in reach, and those near the block edges.
-  static void collect(const Block& b, const std::vector<std::uint32_t>& cells,
-                      const std::vector<std::uint64_t>& other_near, double t0, double t1,
-                      std::vector<std::size_t>& out) {
-    out.clear();
-    const std::size_t n = cells.size();
-    std::size_t lo = 0, hi = n;
-    while (lo < n && b.t[lo] - t0 <= coincidence_ps) out.push_back(lo++);
-    while (hi > lo && t1 - b.t[hi - 1] <= coincidence_ps) --hi;
-    for (std::size_t i = lo; i < hi; ++i)
-      if ((other_near[cells[i] >> 6] >> (cells[i] & 63)) & 1) out.push_back(i);
-    for (std::size_t i = hi; i < n; ++i) out.push_back(i);
+  static std::size_t cell_of(double t, double t0) {
+    // (Through the signed conversion: the unsigned one costs a branch on x86-64.)
+    return static_cast<std::size_t>(static_cast<std::int64_t>((t - t0) * per_cell)) + 1;
   }
 
-  void mark_candidates(const Block& b1, const Block& b2, double t0, double t1) {
-    const std::size_t words = static_cast<std::size_t>((t1 - t0) * per_cell) / 64 + 2;
-    bits1_.assign(words, 0);
+  // MAGIC-II's occupied cells as a bitmap, and per word of it the index of its first L1, so
+  // that the L1 in an occupied cell is found by counting the bits below it. Filled backwards:
+  // the last write to a word is then its first L1. Words without L1s keep stale indices,
+  // never read.
+  void mark_cells(const Block& b2, double t0, double t1) {
+    const std::size_t words = static_cast<std::size_t>((t1 - t0) * per_cell) / 64 + 3;
     bits2_.assign(words, 0);
-    cells_of(b1, t0, cells1_, bits1_);
-    cells_of(b2, t0, cells2_, bits2_);
-    dilate(bits1_, near1_);
-    dilate(bits2_, near2_);
-    collect(b1, cells1_, near2_, t0, t1, c1_);
-    collect(b2, cells2_, near1_, t0, t1, c2_);
+    if (first2_.size() < words) first2_.resize(words);
+    std::uint64_t* bits = bits2_.data();
+    std::uint32_t* first = first2_.data();
+    for (std::size_t i = b2.t.size(); i-- > 0;) {
+      const std::size_t k = cell_of(b2.t[i], t0);
+      bits[k >> 6] |= std::uint64_t{1} << (k & 63);
+      first[k >> 6] = static_cast<std::uint32_t>(i);
+    }
+  }
+  // The index of MAGIC-II's L1 in cell k, or -1 when the cell is empty.
+  std::ptrdiff_t m2_in_cell(std::size_t k) const {
+    const std::uint64_t word = bits2_[k >> 6];
+    const std::uint64_t bit = std::uint64_t{1} << (k & 63);
+    if (!(word & bit)) return -1;
+    return first2_[k >> 6] + __builtin_popcountll(word & (bit - 1));
+  }
+  // Whether MAGIC-II occupies cell k - 1, k or k + 1: the three bits from one unaligned load
+  // (the bitmap's words are little-endian, so bit k is bit k % 8 of byte k / 8).
+  bool m2_near(std::size_t k) const {
+    static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "bit k is in byte k / 8");
+    std::uint64_t window;
+    std::memcpy(&window, reinterpret_cast<const unsigned char*>(bits2_.data()) + ((k - 1) >> 3),
+                sizeof window);
+    return (window >> ((k - 1) & 7)) & 7;
+  }
+
+  // The MAGIC-I candidates: the L1s with a MAGIC-II L1 in a neighbouring cell (a superset of
+  // those with one within the coincidence), and those near the block edges. Written without a
+  // branch per L1: every index is stored, and kept only when it qualifies.
+  void collect_m1(const Block& b1, double t0, double t1) {
+    const Times& t = b1.t;
+    const std::size_t n = t.size();
+    c1_.resize(n);
+    std::size_t* out = c1_.data();
+    std::size_t kept = 0, lo = 0, hi = n;
+    while (lo < n && t[lo] - t0 <= coincidence_ps) out[kept++] = lo++;
+    while (hi > lo && t1 - t[hi - 1] <= coincidence_ps) --hi;
+    for (std::size_t i = lo; i < hi; ++i) {
+      out[kept] = i;
+      kept += m2_near(cell_of(t[i], t0));
+    }
+    for (std::size_t i = hi; i < n; ++i) out[kept++] = i;
+    c1_.resize(kept);
+  }
+
+  // The MAGIC-II candidates: those in the cells next to a MAGIC-I candidate's (every MAGIC-II
+  // L1 with a partner in this block is one, since its partner is a candidate), and those near
+  // the block edges; ascending and each once.
+  void collect_m2(const Block& b1, const Block& b2, double t0, double t1) {
+    const Times& t = b2.t;
+    c2_.clear();
+    std::size_t listed = 0;  // the indices below are done: listed, or out of every reach
+    auto list = [&](std::size_t k) {
+      if (k >= listed) c2_.push_back(k);
+      listed = std::max(listed, k + 1);
+    };
+    for (std::size_t k = 0; k < t.size() && t[k] - t0 <= coincidence_ps; ++k) list(k);
+    for (std::size_t i : c1_) {
+      const std::size_t cell = cell_of(b1.t[i], t0);
+      for (std::size_t c = cell - 1; c <= cell + 1; ++c) {
+        const std::ptrdiff_t k = m2_in_cell(c);
+        if (k >= 0) list(static_cast<std::size_t>(k));
+      }
+    }
+    std::size_t edge = t.size();
+    while (edge > listed && t1 - t[edge - 1] <= coincidence_ps) --edge;
+    for (std::size_t k = edge; k < t.size(); ++k) list(k);
   }
 
   void arrive(int tel, const Block& b, std::size_t k) {
@@ -413,9 +522,9 @@ class L3Former {
 
   PairJudge& judge_;
   Open open_[2];
-  std::vector<std::size_t> c1_, c2_;
-  std::vector<std::uint64_t> bits1_, bits2_, near1_, near2_;
-  std::vector<std::uint32_t> cells1_, cells2_;
+  std::vector<std::size_t> c1_, c2_;  // candidate indices into the blocks, ascending
+  std::vector<std::uint64_t> bits2_;
+  std::vector<std::uint32_t> first2_;
 };
 
 // Simulated time per block: ~2000 L1s per telescope at the reduced-threshold rates.
@@ -474,6 +583,7 @@ ChainResult run_chain(const Tables& tables, const ChainConfig& config) {
   r.config = config;
   PairJudge judge(tables, r.config, r);
   init_bins(r, tables, judge.decider());
+  judge.prepare_verdicts();
   const double end_ps = config.duration_s * ps_per_s;
   ShowerSource showers(config.gamma_rate_hz, config.seed, end_ps);
   simulate(r.config, judge, r, showers);

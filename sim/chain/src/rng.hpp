@@ -1,8 +1,11 @@
-// A small, fast generator (xoshiro256**, Blackman & Vigna) for the trigger-chain Monte Carlo:
-// the simulation draws a few hundred thousand numbers per simulated second, so the cost of
-// std::mt19937_64 plus std::exponential_distribution would dominate the run.
+// A small, fast generator (xoshiro256**, Blackman & Vigna) for the trigger-chain Monte Carlo,
+// and exponential variates by the ziggurat method: the simulation draws one exponential gap
+// per L1 (some twelve million per simulated minute at the reduced-threshold rates), so the
+// cost of std::mt19937_64 plus std::exponential_distribution, or even of one logarithm per
+// draw, would dominate the run.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -71,7 +74,8 @@ class Rng {
   double uniform_open0() {
     return static_cast<double>(static_cast<std::int64_t>((next() >> 11) + 1)) * 0x1.0p-53;
   }
-  double exponential(double mean) { return -mean * log_(uniform_open0()); }
+  // Exponential with the given mean (ExponentialZiggurat below).
+  double exponential(double mean);
   bool chance(double p) { return uniform() < p; }
   // Uniform integer in [0, n).
   int below(int n) { return static_cast<int>(uniform() * n); }
@@ -85,7 +89,93 @@ class Rng {
     return z ^ (z >> 31);
   }
   std::uint64_t s_[4];
+};
+
+// Exp(1) variates by the ziggurat method (Marsaglia & Tsang, "The Ziggurat Method for
+// Generating Random Variables", J. Stat. Softw. 5(8), 2000), 256 layers of equal area v under
+// the density e^-x: the base layer (the strip [0, r] x [0, e^-r] plus the tail beyond r) and
+// 255 rectangles stacked on it. A draw picks a layer uniformly and a uniform point x across
+// it; where the rectangle lies wholly under the curve (x below the right edge of the layer
+// above, ~98.9% of draws) x is returned after one random number and a multiplication. Else
+// the exact test follows: in the tail, r + Exp(1) (the tail of an exponential is an
+// exponential); in a wedge, a uniform height against e^-x; on a miss, a fresh draw. This is
+// the rejection method, so the result has exactly the exponential distribution, up to the
+// 53-bit resolution of the uniforms (as -log(U) has). The layer comes from the low 8 bits of
+// the random number and x from its top 53 bits, so the two are independent (Doornik's remark
+// on the original, which took both from one 32-bit word).
+class ExponentialZiggurat {
+ public:
+  ExponentialZiggurat() {
+    // r closes the top layer: with v = e^-r (r + 1) the 255 rectangles built downwards from
+    // r end at x = 0 to 1.3e-13 (relative, in the top layer's area; test_rng checks it).
+    double x = tail_start;
+    const double v = area();
+    const double q = v / std::exp(-x);  // the base layer as a rectangle of height e^-r
+    k_[0] = static_cast<std::uint64_t>((x / q) * scale);
+    k_[1] = 0;
+    w_[0] = q / scale;
+    w_[layers - 1] = x / scale;
+    f_[0] = 1;
+    f_[layers - 1] = std::exp(-x);
+    for (int i = layers - 2; i >= 1; --i) {
+      const double below = -std::log(v / x + std::exp(-x));  // left-hand neighbour's edge
+      k_[static_cast<std::size_t>(i + 1)] = static_cast<std::uint64_t>((below / x) * scale);
+      x = below;
+      f_[static_cast<std::size_t>(i)] = std::exp(-x);
+      w_[static_cast<std::size_t>(i)] = x / scale;
+    }
+  }
+
+  // The one table every generator shares (built on first use).
+  static const ExponentialZiggurat& shared() {
+    static const ExponentialZiggurat table;
+    return table;
+  }
+
+  double operator()(Rng& rng) const {
+    for (;;) {
+      const std::uint64_t bits = rng.next();
+      const std::size_t i = bits & (layers - 1);
+      const std::uint64_t u = bits >> 11;
+      const double x = static_cast<double>(static_cast<std::int64_t>(u)) * w_[i];
+      if (__builtin_expect(u < k_[i], 1)) return x;
+      if (i == 0) return tail_start - log_(rng.uniform_open0());
+      if (in_wedge(i, x, rng.uniform())) return x;
+    }
+  }
+
+  // The right edge of layer i (layer 0: where the tail begins) and the area of every layer.
+  double edge(int i) const { return i == 0 ? tail_start : w_[static_cast<std::size_t>(i)] * scale; }
+  static double area() { return std::exp(-tail_start) * (tail_start + 1); }
+
+  static constexpr int layers = 256;
+  static constexpr double tail_start = 7.69711747013104972;  // r, Marsaglia & Tsang's value
+
+  // x in layer i, right of the part wholly under the curve: a uniform height between the
+  // layer's bottom and top against the density. e^-x is convex, so over the layer it lies
+  // below the chord between the layer's corners and above its tangents there: these settle
+  // most points without computing e^-x (with a margin far above their rounding, so that they
+  // never decide a point the exact test would decide otherwise). Public for test_rng, which
+  // checks the shortcuts against e^-x.
+  bool in_wedge(std::size_t i, double x, double height) const {
+    constexpr double margin = 1e-12;
+    const double left = i == 1 ? 0 : edge(static_cast<int>(i) - 1), right = edge(static_cast<int>(i));
+    const double y = f_[i] + height * (f_[i - 1] - f_[i]);
+    const double chord = f_[i - 1] + (x - left) * (f_[i] - f_[i - 1]) / (right - left);
+    if (y > chord * (1 + margin)) return false;
+    const double tangent = std::max(f_[i - 1] * (1 - (x - left)), f_[i] * (1 - (x - right)));
+    if (y < tangent * (1 - margin)) return true;
+    return y < std::exp(-x);
+  }
+
+ private:
+  static constexpr double scale = 0x1.0p53;  // the uniforms are 53-bit integers
+  std::array<std::uint64_t, layers> k_{};  // u below k_[i]: wholly under the curve
+  std::array<double, layers> w_{};         // x = u * w_[i]
+  std::array<double, layers> f_{};         // e^-(right edge): layer i's bottom, f_[i - 1] its top
   FastLog log_;
 };
+
+inline double Rng::exponential(double mean) { return mean * ExponentialZiggurat::shared()(*this); }
 
 }  // namespace topo::chain
