@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <sys/wait.h>
 
@@ -144,6 +145,120 @@ TEST(TopoSim, UsageErrors) {
   EXPECT_EQ(run(sim + " --gamma-model other").status, 2);
   EXPECT_EQ(run(sim + " --bogus").status, 2);
   EXPECT_EQ(run(sim + " --help").status, 0);
+}
+
+// Every bad value of every option: exit 2, a message naming the option, and no file left in
+// the output directory (the outputs are checked before any work, and written whole or not at
+// all). `{out}` in the arguments stands for a file in a fresh directory.
+struct BadCommand {
+  std::string tool;
+  std::string args;
+  std::string named;  // what the message must contain
+};
+
+std::string with_out(std::string args, const fs::path& dir) {
+  for (std::size_t at; (at = args.find("{out}")) != std::string::npos;)
+    args.replace(at, 5, (dir / "out.json").string());
+  return args;
+}
+
+void expect_usage_error(const BadCommand& c) {
+  const fs::path d = temp_dir();
+  const Outcome r = run(c.tool + " " + with_out(c.args, d));
+  EXPECT_EQ(r.status, 2) << c.args << "\n" << r.out;
+  EXPECT_NE(r.out.find(c.named), std::string::npos) << c.args << ": message does not name '"
+                                                    << c.named << "'\n" << r.out;
+  EXPECT_TRUE(fs::is_empty(d)) << c.args << ": left a file behind";
+  fs::remove_all(d);
+}
+
+TEST(TopoSim, EveryBadOptionIsAUsageError) {
+  const std::vector<BadCommand> bad = {
+      {sim, "--bogus", "bogus"},
+      {sim, "stray-word", "positional"},
+      {sim, "--duration", "--duration"},  // missing value
+      {sim, "--json", "--json"},
+      {sim, "--duration 1 --duration 2", "--duration"},
+      {sim, "--duration 0 --json {out}", "--duration"},
+      {sim, "--duration -1 --json {out}", "--duration"},
+      {sim, "--duration nan --json {out}", "--duration"},
+      {sim, "--duration inf --json {out}", "--duration"},
+      {sim, "--duration 1e4", "--duration"},
+      {sim, "--duration abc", "--duration"},
+      {sim, "--l1-rate-m1 -5 --json {out}", "--l1-rate-m1"},
+      {sim, "--l1-rate-m1 nan --json {out}", "--l1-rate-m1"},
+      {sim, "--l1-rate-m1 inf", "--l1-rate-m1"},
+      {sim, "--l1-rate-m2 -1e3 --json {out}", "--l1-rate-m2"},
+      {sim, "--l1-rate-m2 1e300", "--l1-rate-m2"},
+      {sim, "--gamma-rate -1 --json {out}", "--gamma-rate"},
+      {sim, "--gamma-rate nan", "--gamma-rate"},
+      {sim, "--gamma-rate 1e300", "--gamma-rate"},
+      {sim, "--gamma-model other --json {out}", "--gamma-model"},
+      {sim, "--gamma-same 1.5", "--gamma-same"},
+      {sim, "--gamma-same nan", "--gamma-same"},
+      {sim, "--gamma-off-table -0.1", "--gamma-off-table"},
+      {sim, "--gamma-off-table inf", "--gamma-off-table"},
+      {sim, "--seed -1 --json {out}", "--seed"},
+      {sim, "--seed 1.5", "--seed"},
+      {sim, "--seed 99999999999999999999", "--seed"},
+      {sim, "--az nan --json {out}", "--az"},
+      {sim, "--az inf", "--az"},
+      {sim, "--sweep-points 1", "--sweep-points"},
+      {sim, "--sweep-points 2.5", "--sweep-points"},
+      {sim, "--sweep-duration 0", "--sweep-duration"},
+      {sim, "--sweep-duration nan", "--sweep-duration"},
+      {sim, "--json ''", "--json"},
+      {sim, "--json /", "--json"},  // a directory
+      {sim, "--svg /nonexistent-dir/a.svg", "--svg"},
+      {sim, "--svg-bins /nonexistent-dir/b.svg", "--svg-bins"},
+      {sim, "--json {out} --svg {out}", "--svg"},
+      {sim, "--bench --json {out}", "--bench"},
+      {sim, "--bench --compare-nominal", "--compare-nominal"},
+  };
+  for (const BadCommand& c : bad) expect_usage_error(c);
+}
+
+TEST(TopoFilter, EveryBadOptionIsAUsageError) {
+  const std::string in = (temp_dir() / "in.txt").string();
+  write(in, "a 10 0 0\n");
+  const std::vector<BadCommand> bad = {
+      {filter, "--bogus " + in, "bogus"},
+      {filter, in + " " + in, "positional"},
+      {filter, "", "input file"},
+      {filter, "--mode", "--mode"},  // missing value
+      {filter, "--mode nonsense " + in, "--mode"},
+      {filter, "--out", "--out"},
+      {filter, "--out '' " + in, "--out"},
+      {filter, "--out / " + in, "--out"},
+      {filter, "--json /nonexistent-dir/s.json " + in, "--json"},
+      {filter, "--out {out} --json {out} " + in, "--json"},
+      {filter, "--seed 3 " + in, "--seed"},
+      {filter, "--bench 0", "--bench"},
+      {filter, "--bench -3", "--bench"},
+      {filter, "--bench nan", "--bench"},
+      {filter, "--bench 1e9", "--bench"},
+      {filter, "--bench 1000000000", "--bench"},
+      {filter, "--bench 10 " + in, "--bench"},
+      {filter, "--bench 10 --out {out}", "--out"},
+      {filter, "--bench 10 --json {out}", "--json"},
+      {filter, "--bench 10 --skip-bad", "--skip-bad"},
+      {filter, "--bench 10 --seed -1", "--seed"},
+  };
+  for (const BadCommand& c : bad) expect_usage_error(c);
+  fs::remove_all(fs::path(in).parent_path());
+}
+
+// The checks do not reject what is meant: zero L1 rates with showers, the largest seed, an
+// output in the current directory's subfolder given relative.
+TEST(TopoSim, EdgeValuesAreAccepted) {
+  const fs::path d = temp_dir();
+  const Outcome r = run("cd " + d.string() + " && mkdir sub && " + sim +
+                        " --l1-rate-m1 0 --l1-rate-m2 0 --gamma-rate 1000 --duration 0.01 -q "
+                        "--seed 18446744073709551615 --json sub/s.json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(d / "sub" / "s.json"));
+  EXPECT_EQ(j["seed"].get<std::uint64_t>(), 18446744073709551615ull);
+  fs::remove_all(d);
 }
 
 }  // namespace

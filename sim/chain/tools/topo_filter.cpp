@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "topo/chain_cli.hpp"
 #include "topo/cli.hpp"
 #include "topo/event_file.hpp"
 #include "topo/fast_decision.hpp"
@@ -20,6 +21,7 @@
 namespace po = boost::program_options;
 using namespace topo::chain;
 namespace cli = topo::cli;
+namespace cli_checks = topo::chain::cli_checks;
 using cli::UsageError;
 
 namespace {
@@ -46,8 +48,31 @@ struct Options {
   std::string mode = "az_tables";
   bool skip_bad = false;
   std::int64_t bench = 0;
+  std::string seed_text = "1";
   std::uint64_t seed = 1;
 };
+
+// The generated text of --bench takes ~24 bytes per event, and the events as many again.
+constexpr std::int64_t max_bench_events = 50'000'000;
+
+void check_bench(Options& o, const po::variables_map& vm) {
+  if (o.bench < 1 || o.bench > max_bench_events)
+    throw UsageError("--bench must be 1 to " + std::to_string(max_bench_events) + " events");
+  if (!o.input.empty()) throw UsageError("--bench takes no input file");
+  for (const char* option : {"out", "json", "skip-bad"})
+    if (vm.count(option) && !vm[option].defaulted())
+      throw UsageError(std::string("--bench does not take --") + option);
+  o.seed = cli_checks::parse_seed(o.seed_text, "--seed");
+}
+
+void check_filter(const Options& o, const po::variables_map& vm) {
+  if (o.input.empty()) throw UsageError("no input file given (use '-' for stdin)");
+  if (!vm["seed"].defaulted()) throw UsageError("--seed is for --bench only");
+  std::vector<std::pair<std::string, std::string>> outputs;
+  if (vm.count("out")) outputs.emplace_back("--out", o.out_path);
+  if (vm.count("json")) outputs.emplace_back("--json", o.json_path);
+  cli_checks::check_outputs(outputs);
+}
 
 Options parse(int argc, char** argv, bool& help) {
   Options o;
@@ -63,7 +88,7 @@ Options parse(int argc, char** argv, bool& help) {
       ("tables", po::value(&o.tables_dir), "table directory (default: the project's tables/)")
       ("bench", po::value(&o.bench), "benchmark: decisions per second on N generated "
                                      "in-memory events, time split into parsing and deciding")
-      ("seed", po::value(&o.seed)->default_value(o.seed), "--bench: random seed");
+      ("seed", po::value(&o.seed_text)->default_value(o.seed_text), "--bench: random seed");
   po::options_description hidden;
   hidden.add_options()("input", po::value(&o.input));
   po::options_description all;
@@ -87,12 +112,8 @@ Options parse(int argc, char** argv, bool& help) {
   } catch (const std::invalid_argument&) {
     throw UsageError("--mode " + o.mode + ": expected az_tables, ring or bypass");
   }
-  if (vm.count("bench")) {
-    if (o.bench < 1) throw UsageError("--bench must be at least 1 event");
-    if (!o.input.empty()) throw UsageError("--bench takes no input file");
-  } else if (o.input.empty()) {
-    throw UsageError("no input file given (use '-' for stdin)");
-  }
+  if (vm.count("bench")) check_bench(o, vm);
+  else check_filter(o, vm);
   return o;
 }
 

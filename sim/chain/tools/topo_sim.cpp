@@ -13,11 +13,13 @@
 
 #include "topo/cli.hpp"
 #include "topo/chain.hpp"
+#include "topo/chain_cli.hpp"
 #include "topo/chain_plots.hpp"
 
 namespace po = boost::program_options;
 using namespace topo::chain;
 namespace cli = topo::cli;
+namespace cli_checks = topo::chain::cli_checks;
 using cli::UsageError;
 
 namespace {
@@ -28,6 +30,7 @@ struct Options {
   std::string gamma_model = "table";
   std::string tables_dir;
   std::string json_path, svg_path, svg_bins_path;
+  std::string seed_text = "1";
   int sweep_points = 8;
   double sweep_duration_s = 0.5;
   bool compare_nominal = false;
@@ -71,7 +74,7 @@ po::options_description describe(Options& o, double& az) {
        po::value(&c.gamma.off_table_fraction)
            ->default_value(c.gamma.off_table_fraction, fixed(c.gamma.off_table_fraction, 2)),
        "table model: fraction of showers off the Az table")
-      ("seed", po::value(&c.seed)->default_value(c.seed), "random seed")
+      ("seed", po::value(&o.seed_text)->default_value(o.seed_text), "random seed (0 to 2^64 - 1)")
       ("az", po::value(&az), "simulate only the Az bin of this pointing (degrees); default: "
                              "all bins")
       ("tables", po::value(&o.tables_dir), "table directory (default: the project's tables/)")
@@ -97,13 +100,49 @@ void check(bool ok, const std::string& message) {
   if (!ok) throw UsageError(message);
 }
 
+// Far above any trigger rate (the busy alone caps the issued L1s at 10 MHz); the showers are
+// all generated, so their rate also bounds the run's time and memory.
+constexpr double max_l1_rate_hz = 1e9;
+constexpr double max_gamma_rate_hz = 1e7;
+
+void check_values(const Options& o) {
+  using cli_checks::check_range;
+  const ChainConfig& c = o.chain;
+  check_range(c.l1_rate_m1_hz, 0, max_l1_rate_hz, "--l1-rate-m1 must be a rate from 0 to 1e9 Hz");
+  check_range(c.l1_rate_m2_hz, 0, max_l1_rate_hz, "--l1-rate-m2 must be a rate from 0 to 1e9 Hz");
+  check(std::isfinite(c.duration_s) && c.duration_s > 0 && c.duration_s < 9000,
+        "--duration must be between 0 and 9000 s");
+  check_range(c.gamma_rate_hz, 0, max_gamma_rate_hz, "--gamma-rate must be a rate from 0 to 1e7 Hz");
+  check_range(c.gamma.same_fraction, 0, 1, "--gamma-same must be in [0, 1]");
+  check_range(c.gamma.off_table_fraction, 0, 1, "--gamma-off-table must be in [0, 1]");
+  check(o.sweep_points >= 2 && o.sweep_points <= 100, "--sweep-points must be 2 to 100");
+  check(o.sweep_duration_s > 0 && o.sweep_duration_s < 9000,
+        "--sweep-duration must be between 0 and 9000 s");
+}
+
+// The output files, checked before the run (a bad path would otherwise fail after it).
+void check_outputs(const Options& o, const po::variables_map& vm) {
+  std::vector<std::pair<std::string, std::string>> outputs;
+  const std::pair<const char*, const std::string*> files[] = {
+      {"json", &o.json_path}, {"svg", &o.svg_path}, {"svg-bins", &o.svg_bins_path}};
+  for (const auto& [name, path] : files)
+    if (vm.count(name)) outputs.emplace_back(std::string("--") + name, *path);
+  if (o.bench && !outputs.empty())
+    throw UsageError("--bench writes no files: drop " + outputs.front().first);
+  if (o.bench && o.compare_nominal) throw UsageError("--bench does not take --compare-nominal");
+  cli_checks::check_outputs(outputs);
+}
+
 Options parse(int argc, char** argv, bool& help) {
   Options o;
   double az = 0;
   po::options_description d = describe(o, az);
   po::variables_map vm;
   try {
-    po::store(po::parse_command_line(argc, argv, d), vm);
+    // No positional options: a stray word is an error, not ignored.
+    po::store(po::command_line_parser(argc, argv).options(d)
+                  .positional(po::positional_options_description()).run(),
+              vm);
     po::notify(vm);
   } catch (const po::error& e) {
     throw UsageError(e.what());
@@ -115,18 +154,9 @@ Options parse(int argc, char** argv, bool& help) {
   }
   // A benchmark of a default 1 s run would time a few milliseconds, mostly noise.
   if (o.bench && vm["duration"].defaulted()) o.chain.duration_s = 60;
-  const ChainConfig& c = o.chain;
-  check(std::isfinite(c.l1_rate_m1_hz) && c.l1_rate_m1_hz >= 0, "--l1-rate-m1 must be >= 0 Hz");
-  check(std::isfinite(c.l1_rate_m2_hz) && c.l1_rate_m2_hz >= 0, "--l1-rate-m2 must be >= 0 Hz");
-  check(std::isfinite(c.duration_s) && c.duration_s > 0 && c.duration_s < 9000,
-        "--duration must be between 0 and 9000 s");
-  check(std::isfinite(c.gamma_rate_hz) && c.gamma_rate_hz >= 0, "--gamma-rate must be >= 0 Hz");
-  check(c.gamma.same_fraction >= 0 && c.gamma.same_fraction <= 1,
-        "--gamma-same must be in [0, 1]");
-  check(c.gamma.off_table_fraction >= 0 && c.gamma.off_table_fraction <= 1,
-        "--gamma-off-table must be in [0, 1]");
-  check(o.sweep_points >= 2 && o.sweep_points <= 100, "--sweep-points must be 2 to 100");
-  check(o.sweep_duration_s > 0 && o.sweep_duration_s < 9000, "--sweep-duration must be > 0 s");
+  o.chain.seed = cli_checks::parse_seed(o.seed_text, "--seed");
+  check_values(o);
+  check_outputs(o, vm);
   try {
     o.chain.gamma.kind = parse_gamma_kind(o.gamma_model);
   } catch (const std::invalid_argument& e) {
