@@ -21,6 +21,11 @@
 //   0x06 VETOED     ro  vetoed pairs                       (32-bit, saturating)
 //   0x07 LAST_M1    ro  [18:0] MAGIC-I pattern of the last decided pair
 //   0x08 LAST_M2    ro  [18:0] MAGIC-II pattern of the last decided pair
+//   0x09 MASK_M1    rw  [18:0] MAGIC-I macrocells left out of every pattern (a stuck channel)
+//   0x0a MASK_M2    rw  [18:0] MAGIC-II macrocells left out of every pattern
+//   0x0b AZ_TIMEOUT rw  [15:0] fail open when AZ was not written for this many ms (0: never);
+//                       1000 after reset
+//   0x0c STATUS     ro  [0] az_stale: AZ older than AZ_TIMEOUT, the board does not veto
 //   0x20 + i        ro  decided pairs with MAGIC-I macrocell i in the capture, i = 0..18
 //   0x40 + i        ro  decided pairs with MAGIC-II macrocell i in the capture (16-bit each,
 //                       saturating)
@@ -59,9 +64,17 @@ module topo_veto_board (
   reg  [1:0]  mode_q;       // decision mode
   reg  [3:0]  m1_delay_q;   // MAGIC-I input delay, cycles
   reg  [3:0]  m2_delay_q;   // MAGIC-II input delay, cycles
+  reg  [18:0] m1_mask_q;    // MAGIC-I macrocells left out
+  reg  [18:0] m2_mask_q;    // MAGIC-II macrocells left out
+  reg  [15:0] az_timeout_q; // Az age limit, ms
+  reg         az_strobe_q;  // AZ was written in the previous cycle (with az_turn_q new)
+  localparam logic [15:0] AzTimeoutResetMs = 16'd1000;  // drive reports come far more often
   wire        wr_az    = reg_we_i && (reg_addr_i == 7'h00);
   wire        wr_mode  = reg_we_i && (reg_addr_i == 7'h01);
   wire        wr_delay = reg_we_i && (reg_addr_i == 7'h02);
+  wire        wr_mask1 = reg_we_i && (reg_addr_i == 7'h09);
+  wire        wr_mask2 = reg_we_i && (reg_addr_i == 7'h0a);
+  wire        wr_tmo   = reg_we_i && (reg_addr_i == 7'h0b);
   wire        clr      = reg_we_i && (reg_addr_i == 7'h03) && reg_wdata_i[0];
 
   always @(posedge clk_i) begin
@@ -71,7 +84,21 @@ module topo_veto_board (
       mode_q     <= 2'd0;
       m1_delay_q <= 4'd0;
       m2_delay_q <= 4'd0;
+      m1_mask_q  <= 19'h0;
+      m2_mask_q  <= 19'h0;
+      az_timeout_q <= AzTimeoutResetMs;
+      az_strobe_q  <= 1'b0;
     end else begin
+      az_strobe_q <= wr_az;
+      if (wr_mask1) begin
+        m1_mask_q <= reg_wdata_i[18:0];
+      end
+      if (wr_mask2) begin
+        m2_mask_q <= reg_wdata_i[18:0];
+      end
+      if (wr_tmo) begin
+        az_timeout_q <= reg_wdata_i[15:0];
+      end
       if (wr_az) begin
         az_turn_q  <= reg_wdata_i[15:0];
         az_valid_q <= reg_wdata_i[16];
@@ -94,6 +121,7 @@ module topo_veto_board (
   wire        accept;
   wire [18:0] decision_m1;
   wire [18:0] decision_m2;
+  wire        az_stale;
 
   topo_veto_core_200mhz u_core (
     .clk_i            (clk_i),
@@ -107,11 +135,16 @@ module topo_veto_board (
     .az_turn_i        (az_turn_q),
     .az_valid_i       (az_valid_q),
     .mode_i           (mode_q),
+    .m1_mask_i        (m1_mask_q),
+    .m2_mask_i        (m2_mask_q),
+    .az_strobe_i      (az_strobe_q),
+    .az_timeout_i     (az_timeout_q),
     .decision_valid_o (decision_valid),
     .accept_o         (accept),
     .veto_o           (veto_o),
     .decision_m1_o    (decision_m1),
-    .decision_m2_o    (decision_m2)
+    .decision_m2_o    (decision_m2),
+    .az_stale_o       (az_stale)
   );
 
   // --- Counters and captures --------------------------------------------------------------
@@ -174,6 +207,10 @@ module topo_veto_board (
       7'h06: rdata_d = vetoed_count;
       7'h07: rdata_d = {13'h0, last_m1_q};
       7'h08: rdata_d = {13'h0, last_m2_q};
+      7'h09: rdata_d = {13'h0, m1_mask_q};
+      7'h0a: rdata_d = {13'h0, m2_mask_q};
+      7'h0b: rdata_d = {16'h0, az_timeout_q};
+      7'h0c: rdata_d = {31'h0, az_stale};
       default: begin
         if (reg_addr_i[6:5] == 2'b01 && mc_index < NumMcIdx) begin
           rdata_d = {16'h0, m1_mc_count[16*mc_index +: 16]};

@@ -1,10 +1,10 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<100>>::step() of hls/include/topo_hls/kernel.hpp
 // Timing (sim/TIMING.md): window 1, busy 10, coincidence +-9, veto hold 10 cycles at 100 MHz
-// Size: 60 registers, 854 flip-flops
+// Size: 67 registers, 943 flip-flops
 // Inputs (SHA-256):
-//   7326557a97d9d90b2dbec112d873e684fa27dd287b16c2be20e107a54e47334f  hls/include/topo_hls/config.hpp
-//   689f46d3aee4b08341ff6e8bfcb81b02c4dadb67fc63a128d10078df1efdbae3  hls/include/topo_hls/kernel.hpp
+//   46e243b4bda768ef852f887fc3af6703ca60b75266fdc52e5086cb0517ba2d6e  hls/include/topo_hls/config.hpp
+//   bfb17b8f96fe1740c657ecac4c182adff08a24c22d77324a3bb0fc749e36c7dd  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
@@ -30,11 +30,16 @@ module topo_veto_core_100mhz (
   input  wire [15:0]  az_turn_i,            // pointing Az, fraction of a turn (slow control)
   input  wire         az_valid_i,           // az_turn is current (slow control)
   input  wire [1:0]   mode_i,               // 0 Az tables, 1 ring, 2 bypass, 3 reserved = bypass
+  input  wire [18:0]  m1_mask_i,            // MAGIC-I macrocells left out of the pattern (slow control)
+  input  wire [18:0]  m2_mask_i,            // MAGIC-II macrocells left out of the pattern (slow control)
+  input  wire         az_strobe_i,          // the Az was written this cycle (slow control)
+  input  wire [15:0]  az_timeout_i,         // fail open once the Az is this many ms old; 0: never
   output wire         decision_valid_o,     // a pair is decided this cycle
   output wire         accept_o,             // verdict of the decided pair (1 = keep)
   output wire         veto_o,               // veto line to the prescaler, held after a veto
   output wire [18:0]  decision_m1_o,        // MAGIC-I macrocell pattern of the decided pair
-  output wire [18:0]  decision_m2_o         // MAGIC-II macrocell pattern of the decided pair
+  output wire [18:0]  decision_m2_o,        // MAGIC-II macrocell pattern of the decided pair
+  output wire         az_stale_o            // status: Az not written within its limit, no veto
 );
 
   // ROM: selection tables: word {table, M1 macrocell} = accepted M2 macrocells
@@ -303,6 +308,14 @@ module topo_veto_core_100mhz (
   wire         ctrl_az_valid_d;
   reg  [1:0]   ctrl_mode_q;          // mode of the previous cycle
   wire [1:0]   ctrl_mode_d;
+  reg  [18:0]  ctrl_m1_mask_q;       // MAGIC-I macrocell mask of the previous cycle
+  wire [18:0]  ctrl_m1_mask_d;
+  reg  [18:0]  ctrl_m2_mask_q;       // MAGIC-II macrocell mask of the previous cycle
+  wire [18:0]  ctrl_m2_mask_d;
+  reg          ctrl_az_strobe_q;     // Az write strobe of the previous cycle
+  wire         ctrl_az_strobe_d;
+  reg  [15:0]  ctrl_az_timeout_q;    // Az age limit of the previous cycle, ms
+  wire [15:0]  ctrl_az_timeout_d;
   reg  [19:0]  m1_sync1_q;           // two-flop synchronizer, first flop {mc, l1}
   wire [19:0]  m1_sync1_d;
   reg  [19:0]  m1_sync2_q;           // two-flop synchronizer, second flop {mc, l1}
@@ -413,6 +426,12 @@ module topo_veto_core_100mhz (
   wire [3:0]   veto_count_d;
   reg          veto_q;               // veto line to the prescaler
   wire         veto_d;
+  reg  [16:0]  age_tick_q;           // cycles into the current millisecond of Az age
+  wire [16:0]  age_tick_d;
+  reg  [15:0]  az_age_q;             // ms since the last Az write (saturating)
+  wire [15:0]  az_age_d;
+  reg          az_stale_q;           // Az older than its limit: decisions fail open
+  wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
   wire [19:0] m1_lines =
@@ -432,10 +451,10 @@ module topo_veto_core_100mhz (
       (ctrl_m1_delay_q == 4'd2) ? m1_delay2_q :
       (ctrl_m1_delay_q == 4'd1) ? m1_delay1_q :
       m1_sync2_q;
-  wire t115 = m1_lines[0];
-  wire [18:0] t116 = m1_lines[19:1];
-  wire t118 = (m1_busy_q == 4'd0);
-  wire m1_start = (t118 & t115 & ~m1_l1_prev_q);
+  wire t126 = m1_lines[0];
+  wire [18:0] t129 = (~ctrl_m1_mask_q & m1_lines[19:1]);
+  wire t131 = (m1_busy_q == 4'd0);
+  wire m1_start = (t131 & t126 & ~m1_l1_prev_q);
   wire [19:0] m2_lines =
       (ctrl_m2_delay_q == 4'd15) ? m2_delay15_q :
       (ctrl_m2_delay_q == 4'd14) ? m2_delay14_q :
@@ -453,21 +472,21 @@ module topo_veto_core_100mhz (
       (ctrl_m2_delay_q == 4'd2) ? m2_delay2_q :
       (ctrl_m2_delay_q == 4'd1) ? m2_delay1_q :
       m2_sync2_q;
-  wire t158 = m2_lines[0];
-  wire [18:0] t159 = m2_lines[19:1];
-  wire t160 = (m2_busy_q == 4'd0);
-  wire m2_start = (t160 & t158 & ~m2_l1_prev_q);
-  wire t170 = (m2_pend_valid_q & m1_start & ~m2_start);
-  wire t173 = (m1_pend_valid_q & m2_start & ~m1_start);
-  wire paired = (t173 | (m1_start & m2_start) | t170);
-  wire t176 = ~paired;
-  wire m1_waits = (m1_start & t176);
-  wire m1_keeps = ((m1_pend_age_q < 4'd9) & m1_pend_valid_q & ~t173);
-  wire m2_waits = (m2_start & t176);
-  wire m2_keeps = ((m2_pend_age_q < 4'd9) & m2_pend_valid_q & ~t170);
-  wire [18:0] t199 = (m1_start ? t116 : m1_pend_pattern_q);
-  wire [18:0] t200 = (m2_start ? t159 : m2_pend_pattern_q);
-  wire t204 = (ctrl_mode_q == 2'd1);
+  wire t171 = m2_lines[0];
+  wire [18:0] t174 = (~ctrl_m2_mask_q & m2_lines[19:1]);
+  wire t175 = (m2_busy_q == 4'd0);
+  wire m2_start = (t175 & t171 & ~m2_l1_prev_q);
+  wire t185 = (m2_pend_valid_q & m1_start & ~m2_start);
+  wire t188 = (m1_pend_valid_q & m2_start & ~m1_start);
+  wire paired = (t188 | (m1_start & m2_start) | t185);
+  wire t191 = ~paired;
+  wire m1_waits = (m1_start & t191);
+  wire m1_keeps = ((m1_pend_age_q < 4'd9) & m1_pend_valid_q & ~t188);
+  wire m2_waits = (m2_start & t191);
+  wire m2_keeps = ((m2_pend_age_q < 4'd9) & m2_pend_valid_q & ~t185);
+  wire [18:0] t214 = (m1_start ? t129 : m1_pend_pattern_q);
+  wire [18:0] t215 = (m2_start ? t174 : m2_pend_pattern_q);
+  wire t219 = (ctrl_mode_q == 2'd1);
   wire [3:0] az_table =
       (ctrl_az_turn_q >= 16'hf82e) ? 4'd11 :
       (ctrl_az_turn_q >= 16'he2d9) ? 4'd10 :
@@ -502,11 +521,17 @@ module topo_veto_core_100mhz (
   wire hit_17 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h11}])) & pair_m1_q[17]);
   wire hit_18 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h12}])) & pair_m1_q[18]);
   wire accept = (pair_fail_open_q | hit_0 | hit_1 | hit_2 | hit_3 | hit_4 | hit_5 | hit_6 | hit_7 | hit_8 | hit_9 | hit_10 | hit_11 | hit_12 | hit_13 | hit_14 | hit_15 | hit_16 | hit_17 | hit_18);
-  wire [3:0] t423 =
+  wire [3:0] t439 =
       (pair_valid_q & ~accept) ? 4'd10 :
       pair_valid_q ? 4'd0 :
       (veto_count_q == 4'd0) ? 4'd0 :
       (veto_count_q - 4'd1);
+  wire t442 = (age_tick_q == 17'h1869f);
+  wire [15:0] t454 =
+      ctrl_az_strobe_q ? 16'h0 :
+      (t442 & (az_age_q != 16'hffff)) ? (az_age_q + 16'h1) :
+      az_age_q;
+  wire az_too_old = ((t454 >= ctrl_az_timeout_q) & (ctrl_az_timeout_q != 16'h0));
 
   // Next state of every register.
   assign ctrl_m1_delay_d = m1_delay_i;
@@ -514,6 +539,10 @@ module topo_veto_core_100mhz (
   assign ctrl_az_turn_d = az_turn_i;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
+  assign ctrl_m1_mask_d = m1_mask_i;
+  assign ctrl_m2_mask_d = m2_mask_i;
+  assign ctrl_az_strobe_d = az_strobe_i;
+  assign ctrl_az_timeout_d = az_timeout_i;
   assign m1_sync1_d = {m1_mc_i, m1_l1_i};
   assign m1_sync2_d = m1_sync1_q;
   assign m1_delay1_d = m1_sync2_q;
@@ -531,10 +560,10 @@ module topo_veto_core_100mhz (
   assign m1_delay13_d = m1_delay12_q;
   assign m1_delay14_d = m1_delay13_q;
   assign m1_delay15_d = m1_delay14_q;
-  assign m1_l1_prev_d = t115;
+  assign m1_l1_prev_d = t126;
   assign m1_busy_d =
       m1_start ? 4'd9 :
-      t118 ? m1_busy_q :
+      t131 ? m1_busy_q :
       (m1_busy_q - 4'd1);
   assign m1_pend_valid_d = (m1_waits | m1_keeps);
   assign m1_pend_age_d =
@@ -542,7 +571,7 @@ module topo_veto_core_100mhz (
       m1_keeps ? (m1_pend_age_q + 4'd1) :
       4'd0;
   assign m1_pend_pattern_d =
-      m1_waits ? t116 :
+      m1_waits ? t129 :
       m1_keeps ? m1_pend_pattern_q :
       19'h0;
   assign m2_sync1_d = {m2_mc_i, m2_l1_i};
@@ -562,10 +591,10 @@ module topo_veto_core_100mhz (
   assign m2_delay13_d = m2_delay12_q;
   assign m2_delay14_d = m2_delay13_q;
   assign m2_delay15_d = m2_delay14_q;
-  assign m2_l1_prev_d = t158;
+  assign m2_l1_prev_d = t171;
   assign m2_busy_d =
       m2_start ? 4'd9 :
-      t160 ? m2_busy_q :
+      t175 ? m2_busy_q :
       (m2_busy_q - 4'd1);
   assign m2_pend_valid_d = (m2_waits | m2_keeps);
   assign m2_pend_age_d =
@@ -573,20 +602,23 @@ module topo_veto_core_100mhz (
       m2_keeps ? (m2_pend_age_q + 4'd1) :
       4'd0;
   assign m2_pend_pattern_d =
-      m2_waits ? t159 :
+      m2_waits ? t174 :
       m2_keeps ? m2_pend_pattern_q :
       19'h0;
   assign pair_valid_d = paired;
-  assign pair_m1_d = (paired ? t199 : 19'h0);
-  assign pair_m2_d = (paired ? t200 : 19'h0);
-  assign pair_table_d = (t204 ? 4'd12 : az_table);
-  assign pair_fail_open_d = ((19'h0 == t200) | (19'h0 == t199) | ~ctrl_az_valid_q | ~(t204 | (ctrl_mode_q == 2'd0)));
+  assign pair_m1_d = (paired ? t214 : 19'h0);
+  assign pair_m2_d = (paired ? t215 : 19'h0);
+  assign pair_table_d = (t219 ? 4'd12 : az_table);
+  assign pair_fail_open_d = ((19'h0 == t215) | (19'h0 == t214) | az_stale_q | ~ctrl_az_valid_q | ~(t219 | (ctrl_mode_q == 2'd0)));
   assign dec_valid_d = pair_valid_q;
   assign dec_accept_d = (pair_valid_q & accept);
   assign dec_m1_d = pair_m1_q;
   assign dec_m2_d = pair_m2_q;
-  assign veto_count_d = t423;
-  assign veto_d = (4'd0 != t423);
+  assign veto_count_d = t439;
+  assign veto_d = (4'd0 != t439);
+  assign age_tick_d = (t442 ? 17'h0 : (age_tick_q + 17'h1));
+  assign az_age_d = t454;
+  assign az_stale_d = az_too_old;
 
   always @(posedge clk_i) begin
     if (rst_i) begin
@@ -595,6 +627,10 @@ module topo_veto_core_100mhz (
       ctrl_az_turn_q <= 16'h0;
       ctrl_az_valid_q <= 1'd0;
       ctrl_mode_q <= 2'd0;
+      ctrl_m1_mask_q <= 19'h0;
+      ctrl_m2_mask_q <= 19'h0;
+      ctrl_az_strobe_q <= 1'd0;
+      ctrl_az_timeout_q <= 16'h0;
       m1_sync1_q <= 20'h0;
       m1_sync2_q <= 20'h0;
       m1_delay1_q <= 20'h0;
@@ -650,12 +686,19 @@ module topo_veto_core_100mhz (
       dec_m2_q <= 19'h0;
       veto_count_q <= 4'd0;
       veto_q <= 1'd0;
+      age_tick_q <= 17'h0;
+      az_age_q <= 16'h0;
+      az_stale_q <= 1'd0;
     end else begin
       ctrl_m1_delay_q <= ctrl_m1_delay_d;
       ctrl_m2_delay_q <= ctrl_m2_delay_d;
       ctrl_az_turn_q <= ctrl_az_turn_d;
       ctrl_az_valid_q <= ctrl_az_valid_d;
       ctrl_mode_q <= ctrl_mode_d;
+      ctrl_m1_mask_q <= ctrl_m1_mask_d;
+      ctrl_m2_mask_q <= ctrl_m2_mask_d;
+      ctrl_az_strobe_q <= ctrl_az_strobe_d;
+      ctrl_az_timeout_q <= ctrl_az_timeout_d;
       m1_sync1_q <= m1_sync1_d;
       m1_sync2_q <= m1_sync2_d;
       m1_delay1_q <= m1_delay1_d;
@@ -711,6 +754,9 @@ module topo_veto_core_100mhz (
       dec_m2_q <= dec_m2_d;
       veto_count_q <= veto_count_d;
       veto_q <= veto_d;
+      age_tick_q <= age_tick_d;
+      az_age_q <= az_age_d;
+      az_stale_q <= az_stale_d;
     end
   end
 
@@ -719,5 +765,6 @@ module topo_veto_core_100mhz (
   assign veto_o = veto_q;
   assign decision_m1_o = dec_m1_q;
   assign decision_m2_o = dec_m2_q;
+  assign az_stale_o = az_stale_q;
 
 endmodule

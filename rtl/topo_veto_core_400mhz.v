@@ -1,10 +1,10 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<400>>::step() of hls/include/topo_hls/kernel.hpp
 // Timing (sim/TIMING.md): window 4, busy 40, coincidence +-36, veto hold 40 cycles at 400 MHz
-// Size: 64 registers, 906 flip-flops
+// Size: 71 registers, 997 flip-flops
 // Inputs (SHA-256):
-//   7326557a97d9d90b2dbec112d873e684fa27dd287b16c2be20e107a54e47334f  hls/include/topo_hls/config.hpp
-//   689f46d3aee4b08341ff6e8bfcb81b02c4dadb67fc63a128d10078df1efdbae3  hls/include/topo_hls/kernel.hpp
+//   46e243b4bda768ef852f887fc3af6703ca60b75266fdc52e5086cb0517ba2d6e  hls/include/topo_hls/config.hpp
+//   bfb17b8f96fe1740c657ecac4c182adff08a24c22d77324a3bb0fc749e36c7dd  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
@@ -30,11 +30,16 @@ module topo_veto_core_400mhz (
   input  wire [15:0]  az_turn_i,            // pointing Az, fraction of a turn (slow control)
   input  wire         az_valid_i,           // az_turn is current (slow control)
   input  wire [1:0]   mode_i,               // 0 Az tables, 1 ring, 2 bypass, 3 reserved = bypass
+  input  wire [18:0]  m1_mask_i,            // MAGIC-I macrocells left out of the pattern (slow control)
+  input  wire [18:0]  m2_mask_i,            // MAGIC-II macrocells left out of the pattern (slow control)
+  input  wire         az_strobe_i,          // the Az was written this cycle (slow control)
+  input  wire [15:0]  az_timeout_i,         // fail open once the Az is this many ms old; 0: never
   output wire         decision_valid_o,     // a pair is decided this cycle
   output wire         accept_o,             // verdict of the decided pair (1 = keep)
   output wire         veto_o,               // veto line to the prescaler, held after a veto
   output wire [18:0]  decision_m1_o,        // MAGIC-I macrocell pattern of the decided pair
-  output wire [18:0]  decision_m2_o         // MAGIC-II macrocell pattern of the decided pair
+  output wire [18:0]  decision_m2_o,        // MAGIC-II macrocell pattern of the decided pair
+  output wire         az_stale_o            // status: Az not written within its limit, no veto
 );
 
   // ROM: selection tables: word {table, M1 macrocell} = accepted M2 macrocells
@@ -303,6 +308,14 @@ module topo_veto_core_400mhz (
   wire         ctrl_az_valid_d;
   reg  [1:0]   ctrl_mode_q;          // mode of the previous cycle
   wire [1:0]   ctrl_mode_d;
+  reg  [18:0]  ctrl_m1_mask_q;       // MAGIC-I macrocell mask of the previous cycle
+  wire [18:0]  ctrl_m1_mask_d;
+  reg  [18:0]  ctrl_m2_mask_q;       // MAGIC-II macrocell mask of the previous cycle
+  wire [18:0]  ctrl_m2_mask_d;
+  reg          ctrl_az_strobe_q;     // Az write strobe of the previous cycle
+  wire         ctrl_az_strobe_d;
+  reg  [15:0]  ctrl_az_timeout_q;    // Az age limit of the previous cycle, ms
+  wire [15:0]  ctrl_az_timeout_d;
   reg  [19:0]  m1_sync1_q;           // two-flop synchronizer, first flop {mc, l1}
   wire [19:0]  m1_sync1_d;
   reg  [19:0]  m1_sync2_q;           // two-flop synchronizer, second flop {mc, l1}
@@ -421,6 +434,12 @@ module topo_veto_core_400mhz (
   wire [5:0]   veto_count_d;
   reg          veto_q;               // veto line to the prescaler
   wire         veto_d;
+  reg  [18:0]  age_tick_q;           // cycles into the current millisecond of Az age
+  wire [18:0]  age_tick_d;
+  reg  [15:0]  az_age_q;             // ms since the last Az write (saturating)
+  wire [15:0]  az_age_d;
+  reg          az_stale_q;           // Az older than its limit: decisions fail open
+  wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
   wire [19:0] m1_lines =
@@ -440,13 +459,13 @@ module topo_veto_core_400mhz (
       (ctrl_m1_delay_q == 4'd2) ? m1_delay2_q :
       (ctrl_m1_delay_q == 4'd1) ? m1_delay1_q :
       m1_sync2_q;
-  wire t119 = m1_lines[0];
-  wire t122 = (m1_busy_q == 6'h0);
-  wire m1_start = (t122 & t119 & ~m1_l1_prev_q);
-  wire t132 = (m1_window_q != 2'd0);
+  wire t130 = m1_lines[0];
+  wire t135 = (m1_busy_q == 6'h0);
+  wire m1_start = (t135 & t130 & ~m1_l1_prev_q);
+  wire t145 = (m1_window_q != 2'd0);
   wire m1_done = (m1_window_q == 2'd1);
-  wire [18:0] m1_pattern = (m1_lines[19:1] | (m1_start ? 19'h0 : m1_acc_q));
-  wire t142 = ~m1_done;
+  wire [18:0] m1_pattern = ((~ctrl_m1_mask_q & m1_lines[19:1]) | (m1_start ? 19'h0 : m1_acc_q));
+  wire t155 = ~m1_done;
   wire [19:0] m2_lines =
       (ctrl_m2_delay_q == 4'd15) ? m2_delay15_q :
       (ctrl_m2_delay_q == 4'd14) ? m2_delay14_q :
@@ -464,24 +483,24 @@ module topo_veto_core_400mhz (
       (ctrl_m2_delay_q == 4'd2) ? m2_delay2_q :
       (ctrl_m2_delay_q == 4'd1) ? m2_delay1_q :
       m2_sync2_q;
-  wire t177 = m2_lines[0];
-  wire t179 = (m2_busy_q == 6'h0);
-  wire m2_start = (t179 & t177 & ~m2_l1_prev_q);
-  wire t186 = (m2_window_q != 2'd0);
+  wire t190 = m2_lines[0];
+  wire t194 = (m2_busy_q == 6'h0);
+  wire m2_start = (t194 & t190 & ~m2_l1_prev_q);
+  wire t201 = (m2_window_q != 2'd0);
   wire m2_done = (m2_window_q == 2'd1);
-  wire [18:0] m2_pattern = (m2_lines[19:1] | (m2_start ? 19'h0 : m2_acc_q));
-  wire t193 = ~m2_done;
-  wire t199 = (m2_pend_valid_q & m1_done & t193);
-  wire t201 = (m1_pend_valid_q & t142 & m2_done);
-  wire paired = (t201 | (m1_done & m2_done) | t199);
-  wire t204 = ~paired;
-  wire m1_waits = (m1_done & t204);
-  wire m1_keeps = ((m1_pend_age_q < 6'h27) & m1_pend_valid_q & ~t201);
-  wire m2_waits = (m2_done & t204);
-  wire m2_keeps = ((m2_pend_age_q < 6'h27) & m2_pend_valid_q & ~t199);
-  wire [18:0] t228 = (m1_done ? m1_pattern : m1_pend_pattern_q);
-  wire [18:0] t229 = (m2_done ? m2_pattern : m2_pend_pattern_q);
-  wire t232 = (ctrl_mode_q == 2'd1);
+  wire [18:0] m2_pattern = ((~ctrl_m2_mask_q & m2_lines[19:1]) | (m2_start ? 19'h0 : m2_acc_q));
+  wire t208 = ~m2_done;
+  wire t214 = (m2_pend_valid_q & m1_done & t208);
+  wire t216 = (m1_pend_valid_q & t155 & m2_done);
+  wire paired = (t216 | (m1_done & m2_done) | t214);
+  wire t219 = ~paired;
+  wire m1_waits = (m1_done & t219);
+  wire m1_keeps = ((m1_pend_age_q < 6'h27) & m1_pend_valid_q & ~t216);
+  wire m2_waits = (m2_done & t219);
+  wire m2_keeps = ((m2_pend_age_q < 6'h27) & m2_pend_valid_q & ~t214);
+  wire [18:0] t243 = (m1_done ? m1_pattern : m1_pend_pattern_q);
+  wire [18:0] t244 = (m2_done ? m2_pattern : m2_pend_pattern_q);
+  wire t247 = (ctrl_mode_q == 2'd1);
   wire [3:0] az_table =
       (ctrl_az_turn_q >= 16'hf82e) ? 4'd11 :
       (ctrl_az_turn_q >= 16'he2d9) ? 4'd10 :
@@ -516,11 +535,17 @@ module topo_veto_core_400mhz (
   wire hit_17 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h11}])) & pair_m1_q[17]);
   wire hit_18 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h12}])) & pair_m1_q[18]);
   wire accept = (pair_fail_open_q | hit_0 | hit_1 | hit_2 | hit_3 | hit_4 | hit_5 | hit_6 | hit_7 | hit_8 | hit_9 | hit_10 | hit_11 | hit_12 | hit_13 | hit_14 | hit_15 | hit_16 | hit_17 | hit_18);
-  wire [5:0] t453 =
+  wire [5:0] t469 =
       (pair_valid_q & ~accept) ? 6'h28 :
       pair_valid_q ? 6'h0 :
       (veto_count_q == 6'h0) ? 6'h0 :
       (veto_count_q - 6'h1);
+  wire t472 = (age_tick_q == 19'h61a7f);
+  wire [15:0] t483 =
+      ctrl_az_strobe_q ? 16'h0 :
+      (t472 & (az_age_q != 16'hffff)) ? (az_age_q + 16'h1) :
+      az_age_q;
+  wire az_too_old = ((t483 >= ctrl_az_timeout_q) & (ctrl_az_timeout_q != 16'h0));
 
   // Next state of every register.
   assign ctrl_m1_delay_d = m1_delay_i;
@@ -528,6 +553,10 @@ module topo_veto_core_400mhz (
   assign ctrl_az_turn_d = az_turn_i;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
+  assign ctrl_m1_mask_d = m1_mask_i;
+  assign ctrl_m2_mask_d = m2_mask_i;
+  assign ctrl_az_strobe_d = az_strobe_i;
+  assign ctrl_az_timeout_d = az_timeout_i;
   assign m1_sync1_d = {m1_mc_i, m1_l1_i};
   assign m1_sync2_d = m1_sync1_q;
   assign m1_delay1_d = m1_sync2_q;
@@ -545,16 +574,16 @@ module topo_veto_core_400mhz (
   assign m1_delay13_d = m1_delay12_q;
   assign m1_delay14_d = m1_delay13_q;
   assign m1_delay15_d = m1_delay14_q;
-  assign m1_l1_prev_d = t119;
+  assign m1_l1_prev_d = t130;
   assign m1_busy_d =
       m1_start ? 6'h27 :
-      t122 ? m1_busy_q :
+      t135 ? m1_busy_q :
       (m1_busy_q - 6'h1);
   assign m1_window_d =
       m1_start ? 2'd3 :
-      t132 ? (m1_window_q - 2'd1) :
+      t145 ? (m1_window_q - 2'd1) :
       m1_window_q;
-  assign m1_acc_d = ((m1_start | (t132 & t142)) ? m1_pattern : 19'h0);
+  assign m1_acc_d = ((m1_start | (t145 & t155)) ? m1_pattern : 19'h0);
   assign m1_pend_valid_d = (m1_waits | m1_keeps);
   assign m1_pend_age_d =
       m1_waits ? 6'h4 :
@@ -581,16 +610,16 @@ module topo_veto_core_400mhz (
   assign m2_delay13_d = m2_delay12_q;
   assign m2_delay14_d = m2_delay13_q;
   assign m2_delay15_d = m2_delay14_q;
-  assign m2_l1_prev_d = t177;
+  assign m2_l1_prev_d = t190;
   assign m2_busy_d =
       m2_start ? 6'h27 :
-      t179 ? m2_busy_q :
+      t194 ? m2_busy_q :
       (m2_busy_q - 6'h1);
   assign m2_window_d =
       m2_start ? 2'd3 :
-      t186 ? (m2_window_q - 2'd1) :
+      t201 ? (m2_window_q - 2'd1) :
       m2_window_q;
-  assign m2_acc_d = ((m2_start | (t186 & t193)) ? m2_pattern : 19'h0);
+  assign m2_acc_d = ((m2_start | (t201 & t208)) ? m2_pattern : 19'h0);
   assign m2_pend_valid_d = (m2_waits | m2_keeps);
   assign m2_pend_age_d =
       m2_waits ? 6'h4 :
@@ -601,16 +630,19 @@ module topo_veto_core_400mhz (
       m2_keeps ? m2_pend_pattern_q :
       19'h0;
   assign pair_valid_d = paired;
-  assign pair_m1_d = (paired ? t228 : 19'h0);
-  assign pair_m2_d = (paired ? t229 : 19'h0);
-  assign pair_table_d = (t232 ? 4'd12 : az_table);
-  assign pair_fail_open_d = ((19'h0 == t229) | (19'h0 == t228) | ~ctrl_az_valid_q | ~(t232 | (ctrl_mode_q == 2'd0)));
+  assign pair_m1_d = (paired ? t243 : 19'h0);
+  assign pair_m2_d = (paired ? t244 : 19'h0);
+  assign pair_table_d = (t247 ? 4'd12 : az_table);
+  assign pair_fail_open_d = ((19'h0 == t244) | (19'h0 == t243) | az_stale_q | ~ctrl_az_valid_q | ~(t247 | (ctrl_mode_q == 2'd0)));
   assign dec_valid_d = pair_valid_q;
   assign dec_accept_d = (pair_valid_q & accept);
   assign dec_m1_d = pair_m1_q;
   assign dec_m2_d = pair_m2_q;
-  assign veto_count_d = t453;
-  assign veto_d = (6'h0 != t453);
+  assign veto_count_d = t469;
+  assign veto_d = (6'h0 != t469);
+  assign age_tick_d = (t472 ? 19'h0 : (age_tick_q + 19'h1));
+  assign az_age_d = t483;
+  assign az_stale_d = az_too_old;
 
   always @(posedge clk_i) begin
     if (rst_i) begin
@@ -619,6 +651,10 @@ module topo_veto_core_400mhz (
       ctrl_az_turn_q <= 16'h0;
       ctrl_az_valid_q <= 1'd0;
       ctrl_mode_q <= 2'd0;
+      ctrl_m1_mask_q <= 19'h0;
+      ctrl_m2_mask_q <= 19'h0;
+      ctrl_az_strobe_q <= 1'd0;
+      ctrl_az_timeout_q <= 16'h0;
       m1_sync1_q <= 20'h0;
       m1_sync2_q <= 20'h0;
       m1_delay1_q <= 20'h0;
@@ -678,12 +714,19 @@ module topo_veto_core_400mhz (
       dec_m2_q <= 19'h0;
       veto_count_q <= 6'h0;
       veto_q <= 1'd0;
+      age_tick_q <= 19'h0;
+      az_age_q <= 16'h0;
+      az_stale_q <= 1'd0;
     end else begin
       ctrl_m1_delay_q <= ctrl_m1_delay_d;
       ctrl_m2_delay_q <= ctrl_m2_delay_d;
       ctrl_az_turn_q <= ctrl_az_turn_d;
       ctrl_az_valid_q <= ctrl_az_valid_d;
       ctrl_mode_q <= ctrl_mode_d;
+      ctrl_m1_mask_q <= ctrl_m1_mask_d;
+      ctrl_m2_mask_q <= ctrl_m2_mask_d;
+      ctrl_az_strobe_q <= ctrl_az_strobe_d;
+      ctrl_az_timeout_q <= ctrl_az_timeout_d;
       m1_sync1_q <= m1_sync1_d;
       m1_sync2_q <= m1_sync2_d;
       m1_delay1_q <= m1_delay1_d;
@@ -743,6 +786,9 @@ module topo_veto_core_400mhz (
       dec_m2_q <= dec_m2_d;
       veto_count_q <= veto_count_d;
       veto_q <= veto_d;
+      age_tick_q <= age_tick_d;
+      az_age_q <= az_age_d;
+      az_stale_q <= az_stale_d;
     end
   end
 
@@ -751,5 +797,6 @@ module topo_veto_core_400mhz (
   assign veto_o = veto_q;
   assign decision_m1_o = dec_m1_q;
   assign decision_m2_o = dec_m2_q;
+  assign az_stale_o = az_stale_q;
 
 endmodule

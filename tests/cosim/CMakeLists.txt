@@ -10,6 +10,9 @@ endfunction()
 
 topo_cosim_test(test_rtl_tables)
 topo_cosim_test(test_rtl_timing)
+topo_cosim_test(test_rtl_faults)
+# 10^8 cycles through all three models: about 20 s on a quiet core.
+topo_cosim_test(test_soak)
 
 # A deliberately corrupted copy of the RTL, to show that the comparison can fail.
 set(corrupt_v "${CMAKE_CURRENT_BINARY_DIR}/corrupt_rom/topo_veto_core_200mhz.v")

@@ -274,6 +274,7 @@ TEST_P(RtlScenarios, LockstepHasNoMismatch) {
   const Stimulus st = generate_stimulus(config, project_tables().geometry, set.timing);
   const Summary s = run_lockstep(set.models(), st, set.timing);
   EXPECT_EQ(s.mismatches, 0) << (s.first_mismatch ? s.first_mismatch->text() : "");
+  EXPECT_EQ(s.gammas_lost, 0);
   EXPECT_GT(s.pairs, 0);
   if (scenario != "edges") {
     EXPECT_EQ(s.timing_violations, 0);
@@ -292,9 +293,7 @@ TEST_P(RtlScenarios, LockstepHasNoMismatch) {
 
 INSTANTIATE_TEST_SUITE_P(
     All, RtlScenarios,
-    ::testing::Combine(::testing::Values("accidental", "gamma", "edges", "pileup", "mixed",
-                                         "trigger-chain"),
-                       ::testing::Values(100, 200, 400)),
+    ::testing::Combine(::testing::ValuesIn(scenario_names()), ::testing::Values(100, 200, 400)),
     [](const ::testing::TestParamInfo<std::tuple<std::string, int>>& p) {
       std::string name = std::get<0>(p.param) + "_" + std::to_string(std::get<1>(p.param)) + "MHz";
       std::replace(name.begin(), name.end(), '-', '_');

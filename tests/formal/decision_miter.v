@@ -8,6 +8,8 @@
 // after every step, that
 //   decision_valid_o = 1  =>  accept_o = reference(controls three steps earlier, patterns)
 //   decision_valid_o = 0  =>  accept_o = 0.
+// A stale Az (az_stale_o at the pairing step) counts as an invalid one. The masks only shape
+// the patterns, which the miter reads from the decision outputs.
 // The proof runs four steps from an arbitrary state (every register of the core free, so the
 // pair registers hold any patterns) and checks the fourth: every input, every pattern, every
 // Az, every mode.
@@ -24,6 +26,10 @@ module decision_miter (
   input  wire [15:0] az_turn_i,    // pointing Az
   input  wire        az_valid_i,   // Az valid
   input  wire [1:0]  mode_i,       // mode
+  input  wire [18:0] m1_mask_i,    // MAGIC-I macrocell mask
+  input  wire [18:0] m2_mask_i,    // MAGIC-II macrocell mask
+  input  wire        az_strobe_i,  // Az written
+  input  wire [15:0] az_timeout_i, // Az age limit, ms
   output wire        ok_o          // 1 while the core agrees with the reference
 );
 
@@ -32,6 +38,7 @@ module decision_miter (
   wire        veto;
   wire [18:0] decision_m1;
   wire [18:0] decision_m2;
+  wire        az_stale;
 
   topo_veto_core_200mhz u_core (
     .clk_i            (clk_i),
@@ -45,11 +52,16 @@ module decision_miter (
     .az_turn_i        (az_turn_i),
     .az_valid_i       (az_valid_i),
     .mode_i           (mode_i),
+    .m1_mask_i        (m1_mask_i),
+    .m2_mask_i        (m2_mask_i),
+    .az_strobe_i      (az_strobe_i),
+    .az_timeout_i     (az_timeout_i),
     .decision_valid_o (decision_valid),
     .accept_o         (accept),
     .veto_o           (veto),
     .decision_m1_o    (decision_m1),
-    .decision_m2_o    (decision_m2)
+    .decision_m2_o    (decision_m2),
+    .az_stale_o       (az_stale)
   );
 
   // Slow-control inputs one, two and three steps back: the last are those in effect at the
@@ -57,17 +69,23 @@ module decision_miter (
   reg [18:0] ctl1_q;
   reg [18:0] ctl2_q;
   reg [18:0] ctl3_q;
+  // The Az-stale status shown one and two steps back: the second is the one the pairing step
+  // saw (a stale Az fails open like an invalid one).
+  reg        stale1_q;
+  reg        stale2_q;
   always @(posedge clk_i) begin
-    ctl1_q <= {mode_i, az_valid_i, az_turn_i};
-    ctl2_q <= ctl1_q;
-    ctl3_q <= ctl2_q;
+    ctl1_q   <= {mode_i, az_valid_i, az_turn_i};
+    ctl2_q   <= ctl1_q;
+    ctl3_q   <= ctl2_q;
+    stale1_q <= az_stale;
+    stale2_q <= stale1_q;
   end
 
   wire ref_accept;
   topo_decision_ref u_ref (
     .mode_i     (ctl3_q[18:17]),
     .az_turn_i  (ctl3_q[15:0]),
-    .az_valid_i (ctl3_q[16]),
+    .az_valid_i (ctl3_q[16] & ~stale2_q),
     .m1_i       (decision_m1),
     .m2_i       (decision_m2),
     .accept_o   (ref_accept)

@@ -41,6 +41,10 @@ module props_checker #(
   input  wire [15:0] az_turn_i,       // pointing Az
   input  wire        az_valid_i,      // Az valid
   input  wire [1:0]  mode_i,          // mode
+  input  wire [18:0] m1_mask_i,       // MAGIC-I macrocell mask
+  input  wire [18:0] m2_mask_i,       // MAGIC-II macrocell mask
+  input  wire        az_strobe_i,     // Az written
+  input  wire [15:0] az_timeout_i,    // Az age limit, ms
   output wire        ok_veto_o,       // veto only after a vetoing decision, held at most HOLD
   output wire        ok_fail_open_o,  // no veto from fail-open controls or empty patterns
   output wire        ok_latency_o     // constant decision latency after a paired coincidence
@@ -54,6 +58,7 @@ module props_checker #(
   wire        veto;
   wire [18:0] decision_m1;
   wire [18:0] decision_m2;
+  wire        az_stale;
 
   topo_veto_core_200mhz u_core (
     .clk_i            (clk_i),
@@ -67,11 +72,16 @@ module props_checker #(
     .az_turn_i        (az_turn_i),
     .az_valid_i       (az_valid_i),
     .mode_i           (mode_i),
+    .m1_mask_i        (m1_mask_i),
+    .m2_mask_i        (m2_mask_i),
+    .az_strobe_i      (az_strobe_i),
+    .az_timeout_i     (az_timeout_i),
     .decision_valid_o (decision_valid),
     .accept_o         (accept),
     .veto_o           (veto),
     .decision_m1_o    (decision_m1),
-    .decision_m2_o    (decision_m2)
+    .decision_m2_o    (decision_m2),
+    .az_stale_o       (az_stale)
   );
 
   wire veto_decision = decision_valid & ~accept;

@@ -41,6 +41,21 @@ class FlipsVetoAt : public topo::BoardModel {
   std::int64_t step_;
 };
 
+// A reference whose every decision is a veto: it loses every shower the reference keeps.
+class VetoesEverything : public topo::BoardModel {
+ public:
+  VetoesEverything() : inner_(project_tables(), timing200()) {}
+  const char* name() const override { return "vetoes-everything"; }
+  BoardOutputs step(const RawInputs& in) override {
+    BoardOutputs out = inner_.step(in);
+    if (out.decision_valid) out.accept = false;
+    return out;
+  }
+
+ private:
+  CycleReference inner_;
+};
+
 void expect_consistent(const topo::Summary& s) {
   EXPECT_EQ(s.pairs, s.accepted + s.vetoed);
   EXPECT_EQ(s.l3, s.recorded + s.vetoed_by_prescaler);
@@ -88,6 +103,19 @@ TEST(Lockstep, FirstMismatchStopsTheRunWithAReport) {
   EXPECT_NE(r.text().find("--- got (flips-veto)"), std::string::npos);
   EXPECT_EQ(r.to_json()["step"], 700);
   EXPECT_EQ(s.to_json_with_details()["first_mismatch"]["model"], "flips-veto");
+}
+
+TEST(Lockstep, AShowerTheReferenceKeepsAndAModelVetoesCountsAsLost) {
+  const Stimulus stim = make("gamma", 20);
+  CycleReference ref(project_tables(), timing200());
+  CycleReference same(project_tables(), timing200());
+  EXPECT_EQ(topo::run_lockstep({&ref, &same}, stim, timing200()).gammas_lost, 0);
+  CycleReference fresh(project_tables(), timing200());
+  VetoesEverything bad;
+  const topo::Summary s = topo::run_lockstep({&fresh, &bad}, stim, timing200());
+  EXPECT_EQ(s.gammas_lost, 1);  // then the run stops at the mismatch
+  EXPECT_EQ(s.mismatches, 1);
+  EXPECT_EQ(s.to_json()["gammas_lost"], 1);
 }
 
 TEST(Lockstep, DifferingFieldsAreNamed) {
@@ -175,6 +203,8 @@ TEST(Lockstep, SummaryJsonHasTheAgreedFields) {
                                        "latency_ns_max",
                                        "gamma_total",
                                        "gamma_vetoed",
+                                       "gammas_lost",
+                                       "az_stale_cycles",
                                        "cycles_per_second",
                                        "seconds"};
   EXPECT_EQ(keys, expected);

@@ -16,6 +16,9 @@ struct TimingContract {
   static constexpr std::int64_t veto_hold_ps = 100'000;       // veto line held after a decision
   static constexpr int max_input_delay_cycles = 15;           // slow-control input delay range
   static constexpr int az_bits = 16;                          // Az as a fraction of a turn
+  // Az age: counted in milliseconds up to a 16-bit timeout (65 s), saturating.
+  static constexpr std::int64_t az_age_unit_ps = 1'000'000'000;  // 1 ms
+  static constexpr int az_age_bits = 16;
 };
 
 // Rounds a duration to whole clock cycles (nearest; ties up).
@@ -43,6 +46,10 @@ struct BoardConfig {
   static constexpr int veto_hold_cycles = cycles_of(Contract::veto_hold_ps, period_ps);
   static constexpr int max_delay_cycles = Contract::max_input_delay_cycles;
   static constexpr int az_bits = Contract::az_bits;
+  static constexpr int az_age_bits = Contract::az_age_bits;
+  // Clock cycles per Az age unit (1 ms): the age counts one unit each time a free-running
+  // counter of this many cycles wraps.
+  static constexpr std::int64_t cycles_per_age_unit = Contract::az_age_unit_ps / period_ps;
 
   static constexpr int sync_stages = 2;  // two-flop synchronizer on every asynchronous line
   // A pending (captured, unpaired) capture is of use until its age since the L1 edge exceeds
@@ -57,6 +64,7 @@ struct BoardConfig {
   static constexpr int age_bits = bits_for(pending_max_age + 1);
   static constexpr int hold_bits = bits_for(veto_hold_cycles);
   static constexpr int delay_bits = bits_for(max_delay_cycles);
+  static constexpr int age_tick_bits = bits_for(cycles_per_age_unit - 1);
 
   static_assert(1'000'000 % ClockMHz == 0, "clock period must be a whole number of ps");
   static_assert(window_cycles >= 1, "the capture window must last at least one cycle");
@@ -65,6 +73,8 @@ struct BoardConfig {
   static_assert(busy_cycles >= coincidence_cycles + window_cycles,
                 "busy time must cover coincidence + window (single pending slot per telescope)");
   static_assert(veto_hold_cycles >= 1, "veto must be held at least one cycle");
+  static_assert(Contract::az_age_unit_ps % period_ps == 0,
+                "the Az age unit must be a whole number of clock cycles");
 };
 
 using Board100 = BoardConfig<100>;
@@ -82,12 +92,14 @@ struct CycleTiming {
   int veto_hold_cycles;
   int max_delay_cycles;
   int decision_latency_cycles;
+  std::int64_t cycles_per_age_unit;  // clock cycles per millisecond of Az age
 
   template <class Cfg>
   static constexpr CycleTiming of() {
     return {Cfg::clock_mhz,          Cfg::period_ps,          Cfg::window_cycles,
             Cfg::busy_cycles,        Cfg::coincidence_cycles, Cfg::veto_hold_cycles,
-            Cfg::max_delay_cycles,   Cfg::decision_latency_cycles};
+            Cfg::max_delay_cycles,   Cfg::decision_latency_cycles,
+            Cfg::cycles_per_age_unit};
   }
 };
 

@@ -66,6 +66,7 @@ struct VetoKernel {
     B<1> l1;                         // L1 trigger line (asynchronous)
     B<mc_lines> mc;                  // macrocell lines (asynchronous)
     B<Cfg::delay_bits> delay;        // slow control: input delay in cycles
+    B<mc_lines> mask;                // slow control: macrocells left out of the pattern
   };
 
   struct Inputs {
@@ -74,6 +75,8 @@ struct VetoKernel {
     B<az_bits> az_turn;              // slow control: Az as a fraction of a turn
     B<1> az_valid;                   // slow control: az_turn is current
     B<2> mode;                       // slow control: ModeCode
+    B<1> az_strobe;                  // slow control: the Az was written this cycle
+    B<Cfg::az_age_bits> az_timeout;  // slow control: Az age limit in ms (0: no limit)
 
     template <class F>
     void visit(F&& f) {
@@ -86,6 +89,10 @@ struct VetoKernel {
       f("az_turn", az_turn, "pointing Az, fraction of a turn (slow control)");
       f("az_valid", az_valid, "az_turn is current (slow control)");
       f("mode", mode, "0 Az tables, 1 ring, 2 bypass, 3 reserved = bypass");
+      f("m1_mask", m1.mask, "MAGIC-I macrocells left out of the pattern (slow control)");
+      f("m2_mask", m2.mask, "MAGIC-II macrocells left out of the pattern (slow control)");
+      f("az_strobe", az_strobe, "the Az was written this cycle (slow control)");
+      f("az_timeout", az_timeout, "fail open once the Az is this many ms old; 0: never");
     }
   };
 
@@ -129,6 +136,10 @@ struct VetoKernel {
     B<az_bits> az_turn;              // pointing Az
     B<1> az_valid;                   // Az is current
     B<2> mode;                       // ModeCode
+    B<mc_lines> m1_mask;             // MAGIC-I macrocells left out
+    B<mc_lines> m2_mask;             // MAGIC-II macrocells left out
+    B<1> az_strobe;                  // the Az was written
+    B<Cfg::az_age_bits> az_timeout;  // Az age limit, ms
 
     template <class F>
     void visit(F&& f) {
@@ -137,6 +148,10 @@ struct VetoKernel {
       f("ctrl_az_turn", az_turn, "pointing Az of the previous cycle");
       f("ctrl_az_valid", az_valid, "Az valid flag of the previous cycle");
       f("ctrl_mode", mode, "mode of the previous cycle");
+      f("ctrl_m1_mask", m1_mask, "MAGIC-I macrocell mask of the previous cycle");
+      f("ctrl_m2_mask", m2_mask, "MAGIC-II macrocell mask of the previous cycle");
+      f("ctrl_az_strobe", az_strobe, "Az write strobe of the previous cycle");
+      f("ctrl_az_timeout", az_timeout, "Az age limit of the previous cycle, ms");
     }
   };
 
@@ -155,6 +170,9 @@ struct VetoKernel {
     B<mc_lines> dec_m2;                // decided MAGIC-II pattern
     B<Cfg::hold_bits> veto_count;      // veto cycles left
     B<1> veto;                         // veto line register
+    B<Cfg::age_tick_bits> age_tick;    // cycles into the current millisecond
+    B<Cfg::az_age_bits> az_age;        // ms since the last Az write, saturating
+    B<1> az_stale;                     // the Az is older than its limit: fail open
 
     template <class F>
     void visit(F&& f) {
@@ -172,6 +190,9 @@ struct VetoKernel {
       f("dec_m2", dec_m2, "decided MAGIC-II pattern");
       f("veto_count", veto_count, "veto cycles left");
       f("veto", veto, "veto line to the prescaler");
+      f("age_tick", age_tick, "cycles into the current millisecond of Az age");
+      f("az_age", az_age, "ms since the last Az write (saturating)");
+      f("az_stale", az_stale, "Az older than its limit: decisions fail open");
     }
   };
 
@@ -181,6 +202,7 @@ struct VetoKernel {
     B<1> veto;                // veto line to the prescaler
     B<mc_lines> decision_m1;  // MAGIC-I pattern of the decided pair
     B<mc_lines> decision_m2;  // MAGIC-II pattern of the decided pair
+    B<1> az_stale;            // status: the Az is too old, the board fails open
 
     template <class F>
     void visit(F&& f) {
@@ -189,11 +211,12 @@ struct VetoKernel {
       f("veto", veto, "veto line to the prescaler, held after a veto");
       f("decision_m1", decision_m1, "MAGIC-I macrocell pattern of the decided pair");
       f("decision_m2", decision_m2, "MAGIC-II macrocell pattern of the decided pair");
+      f("az_stale", az_stale, "status: Az not written within its limit, no veto");
     }
   };
 
   static Outputs outputs(const State& q) {
-    return {q.dec_valid, q.dec_accept, q.veto, q.dec_m1, q.dec_m2};
+    return {q.dec_valid, q.dec_accept, q.veto, q.dec_m1, q.dec_m2, q.az_stale};
   }
 
   // Names of one telescope's labelled wires in the generated Verilog.
@@ -224,10 +247,13 @@ struct VetoKernel {
   // The next state d from the state q and the inputs of this cycle.
   static void step(const State& q, const Inputs& in, State& d) {
     register_controls(in, d.ctrl);
-    const Capture c1 = telescope_step(q.m1, in.m1, q.ctrl.m1_delay, m1_labels, d.m1);
-    const Capture c2 = telescope_step(q.m2, in.m2, q.ctrl.m2_delay, m2_labels, d.m2);
+    const Capture c1 =
+        telescope_step(q.m1, in.m1, q.ctrl.m1_delay, q.ctrl.m1_mask, m1_labels, d.m1);
+    const Capture c2 =
+        telescope_step(q.m2, in.m2, q.ctrl.m2_delay, q.ctrl.m2_mask, m2_labels, d.m2);
     pairing_step(q, c1, c2, d);
     decision_step(q, d);
+    az_age_step(q, d);
   }
 
  private:
@@ -250,6 +276,10 @@ struct VetoKernel {
     d.az_turn = in.az_turn;
     d.az_valid = in.az_valid;
     d.mode = in.mode;
+    d.m1_mask = in.m1.mask;
+    d.m2_mask = in.m2.mask;
+    d.az_strobe = in.az_strobe;
+    d.az_timeout = in.az_timeout;
   }
 
   static void shift_lines(const TelescopeState& q, const TelescopeInputs& in, TelescopeState& d) {
@@ -261,12 +291,12 @@ struct VetoKernel {
 
   // Edge detection, busy and the capture window of one telescope.
   static Capture telescope_step(const TelescopeState& q, const TelescopeInputs& in,
-                                const B<Cfg::delay_bits>& delay, const Labels& labels,
-                                TelescopeState& d) {
+                                const B<Cfg::delay_bits>& delay, const B<mc_lines>& mask,
+                                const Labels& labels, TelescopeState& d) {
     shift_lines(q, in, d);
     const B<line_bits> lines = name(labels.lines, delayed_lines(q, delay));
     const B<1> l1 = bit(lines, 0);
-    const B<mc_lines> mc = slice<mc_lines>(lines, 1);
+    const B<mc_lines> mc = slice<mc_lines>(lines, 1) & ~mask;
 
     const B<1> idle = q.busy == k<Cfg::busy_bits>(0);
     const B<1> start = name(labels.start, l1 & ~q.l1_prev & idle);
@@ -336,7 +366,8 @@ struct VetoKernel {
     const B<1> tables = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::az_tables));
     d.pair_table =
         mux(ring, k<table_bits>(rom::ring_table), name("az_table", az_table(ctrl.az_turn)));
-    d.pair_fail_open = ~(ring | tables) | ~ctrl.az_valid | (p1 == none) | (p2 == none);
+    d.pair_fail_open =
+        ~(ring | tables) | ~ctrl.az_valid | q.az_stale | (p1 == none) | (p2 == none);
   }
 
   // Decision: any selected (M1, M2) pair of the patterns accepts; the veto line follows.
@@ -361,6 +392,20 @@ struct VetoKernel {
     d.veto_count = mux(vetoes, k<Cfg::hold_bits>(Cfg::veto_hold_cycles),
                        mux(q.pair_valid, zero, counting));
     d.veto = d.veto_count != zero;
+  }
+
+  // Az age: a free-running millisecond tick; the age restarts at every Az write and saturates.
+  // The Az is stale (decisions fail open) once its age reaches a non-zero limit.
+  static void az_age_step(const State& q, State& d) {
+    using Age = B<Cfg::az_age_bits>;
+    const B<1> tick = q.age_tick == k<Cfg::age_tick_bits>(Cfg::cycles_per_age_unit - 1);
+    d.age_tick = mux(tick, k<Cfg::age_tick_bits>(0), q.age_tick + k<Cfg::age_tick_bits>(1));
+    const Age age_max = k<Cfg::az_age_bits>((std::uint64_t{1} << Cfg::az_age_bits) - 1);
+    const Age aged =
+        mux(tick & (q.az_age != age_max), q.az_age + k<Cfg::az_age_bits>(1), q.az_age);
+    d.az_age = mux(q.ctrl.az_strobe, k<Cfg::az_age_bits>(0), aged);
+    d.az_stale = name("az_too_old", (q.ctrl.az_timeout != k<Cfg::az_age_bits>(0)) &
+                                        (d.az_age >= q.ctrl.az_timeout));
   }
 };
 

@@ -36,6 +36,10 @@ std::string describe(const RawInputs& in) {
     << "mode       = " << in.mode << "\n"
     << "m1_delay   = " << in.m1_delay << "\n"
     << "m2_delay   = " << in.m2_delay << "\n"
+    << "m1_mask    = " << describe(in.m1_mask) << "\n"
+    << "m2_mask    = " << describe(in.m2_mask) << "\n"
+    << "az_strobe  = " << in.az_strobe << "\n"
+    << "az_timeout = " << in.az_timeout_ms << " ms\n"
     << "reset      = " << in.reset << "\n";
   return s.str();
 }
@@ -46,7 +50,8 @@ std::string describe(const BoardOutputs& out) {
     << "accept         = " << out.accept << "\n"
     << "veto           = " << out.veto << "\n"
     << "decision_m1    = " << describe(out.decision_m1) << "\n"
-    << "decision_m2    = " << describe(out.decision_m2) << "\n";
+    << "decision_m2    = " << describe(out.decision_m2) << "\n"
+    << "az_stale       = " << out.az_stale << "\n";
   return s.str();
 }
 

@@ -19,6 +19,8 @@ constexpr int delay_input_max = TimingContract::max_input_delay_cycles;
 
 void validate_cycle_timing(const CycleTiming& t) {
   require(t.period_ps > 0, "period_ps must be positive, got " + std::to_string(t.period_ps));
+  require(t.cycles_per_age_unit >= 1, "cycles_per_age_unit must be at least 1, got " +
+                                          std::to_string(t.cycles_per_age_unit));
   require(t.window_cycles >= 1,
           "window_cycles must be at least 1, got " + std::to_string(t.window_cycles));
   require(t.coincidence_cycles >= 0,
@@ -51,6 +53,7 @@ void CycleReference::clear() {
     t->history.assign(static_cast<std::size_t>(timing_.max_delay_cycles) + 1, TelescopeLines{});
   }
   controls_ = Controls{};
+  az_age_ = AzAge{};
   decision_queue_.clear();
   veto_counter_ = 0;
 }
@@ -76,12 +79,13 @@ BoardOutputs CycleReference::step(const RawInputs& in) {
 
   // TIMING.md: the slow-control inputs take effect one step after they are presented.
   const Controls ctrl = controls_;
-  controls_ = Controls{in.az_turn, in.az_valid, in.mode, in.m1_delay, in.m2_delay};
+  controls_ = Controls{in.az_turn, in.az_valid, in.mode,      in.m1_delay,    in.m2_delay,
+                       in.m1_mask,  in.m2_mask,  in.az_strobe, in.az_timeout_ms};
 
   advance_veto_and_show(out);
 
-  const std::optional<Capture> c1 = advance_front_end(m1_, in.m1, ctrl.m1_delay);
-  const std::optional<Capture> c2 = advance_front_end(m2_, in.m2, ctrl.m2_delay);
+  const std::optional<Capture> c1 = advance_front_end(m1_, in.m1, ctrl.m1_delay, ctrl.m1_mask);
+  const std::optional<Capture> c2 = advance_front_end(m2_, in.m2, ctrl.m2_delay, ctrl.m2_mask);
   // Both new captures count as "completed at or before this step" for either telescope.
   if (c1) m1_.unpaired.push_back(*c1);
   if (c2) m2_.unpaired.push_back(*c2);
@@ -99,9 +103,11 @@ BoardOutputs CycleReference::step(const RawInputs& in) {
                            "coincidence_cycles + window_cycles?)");
   }
   for (DecisionTrace& pair : formed) {
-    decide_pair(pair, ctrl);
+    decide_pair(pair, ctrl, az_age_.stale);  // the status shown before this step
     decision_queue_.push_back(pair);
   }
+  advance_az_age(ctrl);
+  out.az_stale = az_age_.stale;
 
   drop_stale(m1_);
   drop_stale(m2_);
@@ -129,7 +135,8 @@ void CycleReference::advance_veto_and_show(BoardOutputs& out) {
 
 std::optional<CycleReference::Capture> CycleReference::advance_front_end(Telescope& t,
                                                                          const TelescopeLines& raw,
-                                                                         unsigned delay) {
+                                                                         unsigned delay,
+                                                                         const Pattern& mask) {
   const TelescopeLines z = synchronize(t, raw);
   const TelescopeLines v = delay_line(t, z, delay);
   const bool edge = v.l1 && !t.previous_l1;
@@ -140,7 +147,7 @@ std::optional<CycleReference::Capture> CycleReference::advance_front_end(Telesco
     t.busy_since = step_;
   }
   if (!t.open) return std::nullopt;
-  t.open->pattern |= v.mc;
+  t.open->pattern |= v.mc & ~mask;  // masked macrocells never enter a pattern
   if (step_ < t.open->edge_step + timing_.window_cycles - 1) return std::nullopt;
   Capture done = *t.open;
   done.complete = true;
@@ -205,11 +212,27 @@ void CycleReference::drop_stale(Telescope& t) const {
   t.unpaired.erase(std::remove_if(t.unpaired.begin(), t.unpaired.end(), stale), t.unpaired.end());
 }
 
+// TIMING.md step 10: a tick every millisecond since reset; a write in force restarts the age,
+// which otherwise counts ticks up to its 16-bit maximum; stale once it reaches a non-zero limit.
+void CycleReference::advance_az_age(const Controls& ctrl) {
+  constexpr int age_max = 0xffff;
+  const bool tick = az_age_.cycles_into_ms == timing_.cycles_per_age_unit - 1;
+  az_age_.cycles_into_ms = tick ? 0 : az_age_.cycles_into_ms + 1;
+  if (ctrl.az_strobe) {
+    az_age_.age_ms = 0;
+  } else if (tick && az_age_.age_ms < age_max) {
+    ++az_age_.age_ms;
+  }
+  az_age_.stale = ctrl.az_timeout_ms != 0 && az_age_.age_ms >= ctrl.az_timeout_ms;
+}
+
 // TIMING.md step 8: fail open for bypass / reserved / invalid Az / an empty pattern, otherwise
 // the event-level decision with the slow-control inputs in effect at the pairing step.
-void CycleReference::decide_pair(DecisionTrace& trace, const Controls& ctrl) const {
+void CycleReference::decide_pair(DecisionTrace& trace, const Controls& ctrl,
+                                 bool az_stale) const {
   const auto mode = static_cast<ModeCode>(ctrl.mode);
   trace.fail_open = mode == ModeCode::bypass || mode == ModeCode::reserved || !ctrl.az_valid ||
+                    az_stale ||
                     trace.m1.none() || trace.m2.none();
   if (trace.fail_open) {
     trace.accept = true;

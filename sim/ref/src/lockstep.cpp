@@ -19,7 +19,9 @@ nlohmann::json inputs_json(const RawInputs& in) {
           {"m2_l1", in.m2.l1},       {"m2_mc", in.m2.mc.to_ulong()},
           {"az_turn", in.az_turn},   {"az_valid", in.az_valid},
           {"mode", in.mode},         {"m1_delay", in.m1_delay},
-          {"m2_delay", in.m2_delay}, {"reset", in.reset}};
+          {"m2_delay", in.m2_delay}, {"m1_mask", in.m1_mask.to_ulong()},
+          {"m2_mask", in.m2_mask.to_ulong()}, {"az_strobe", in.az_strobe},
+          {"az_timeout_ms", in.az_timeout_ms}, {"reset", in.reset}};
 }
 
 nlohmann::json outputs_json(const BoardOutputs& out) {
@@ -27,7 +29,8 @@ nlohmann::json outputs_json(const BoardOutputs& out) {
           {"accept", out.accept},
           {"veto", out.veto},
           {"decision_m1", out.decision_m1.to_ulong()},
-          {"decision_m2", out.decision_m2.to_ulong()}};
+          {"decision_m2", out.decision_m2.to_ulong()},
+          {"az_stale", out.az_stale}};
 }
 
 bool same_timing(const CycleTiming& a, const CycleTiming& b) {
@@ -35,7 +38,8 @@ bool same_timing(const CycleTiming& a, const CycleTiming& b) {
          a.window_cycles == b.window_cycles && a.busy_cycles == b.busy_cycles &&
          a.coincidence_cycles == b.coincidence_cycles && a.veto_hold_cycles == b.veto_hold_cycles &&
          a.max_delay_cycles == b.max_delay_cycles &&
-         a.decision_latency_cycles == b.decision_latency_cycles;
+         a.decision_latency_cycles == b.decision_latency_cycles &&
+         a.cycles_per_age_unit == b.cycles_per_age_unit;
 }
 
 CycleReference& reference_of(const std::vector<BoardModel*>& models, const CycleTiming& timing) {
@@ -93,8 +97,10 @@ class Run {
     const std::int64_t step = sampler_.step();
     const RawInputs in = sampler_.next();
     const BoardOutputs expected = reference_.step(in);
+    const bool gamma_accepted = expected.decision_valid && expected.accept && is_gamma_pair();
     for (std::size_t i = 1; i < models_.size(); ++i) {
       const BoardOutputs got = models_[i]->step(in);
+      if (gamma_accepted && got.decision_valid && !got.accept) ++summary_.gammas_lost;
       if (got != expected) {
         report_mismatch(step, in, expected, got, models_[i]->name());
         return false;
@@ -122,6 +128,7 @@ class Run {
   }
 
   void account(const BoardOutputs& out) {
+    if (out.az_stale) ++summary_.az_stale_cycles;
     if (!out.decision_valid) return;
     ++summary_.pairs;
     ++(out.accept ? summary_.accepted : summary_.vetoed);
@@ -141,6 +148,15 @@ class Run {
     const double ns = static_cast<double>(trace.shown_step * timing_.period_ps - later) / 1000.0;
     summary_.latency_ns_min = std::min(summary_.latency_ns_min.value_or(ns), ns);
     summary_.latency_ns_max = std::max(summary_.latency_ns_max.value_or(ns), ns);
+  }
+
+  // The reference's decision of this step pairs a shower's L1 (as mark_gamma_vetoed counts).
+  bool is_gamma_pair() const {
+    const std::optional<DecisionTrace>& trace = reference_.last_decision();
+    if (!trace) return false;
+    const auto m1 = sampler_.trigger_at(TelescopeId::m1, trace->m1_source_step);
+    const auto m2 = sampler_.trigger_at(TelescopeId::m2, trace->m2_source_step);
+    return (m1 && gamma_of_[0].count(*m1)) || (m2 && gamma_of_[1].count(*m2));
   }
 
   void index_gammas() {
@@ -206,6 +222,7 @@ std::vector<std::string> differing_fields(const BoardOutputs& e, const BoardOutp
   if (e.veto != g.veto) fields.push_back("veto");
   if (e.decision_m1 != g.decision_m1) fields.push_back("decision_m1");
   if (e.decision_m2 != g.decision_m2) fields.push_back("decision_m2");
+  if (e.az_stale != g.az_stale) fields.push_back("az_stale");
   return fields;
 }
 
@@ -254,6 +271,8 @@ nlohmann::json Summary::to_json() const {
           {"latency_ns_max", optional_number(latency_ns_max)},
           {"gamma_total", gamma_total},
           {"gamma_vetoed", gamma_vetoed},
+          {"gammas_lost", gammas_lost},
+          {"az_stale_cycles", az_stale_cycles},
           {"cycles_per_second", cycles_per_second},
           {"seconds", seconds}};
 }

@@ -6,10 +6,19 @@
 namespace topo {
 
 const std::vector<std::size_t>& Sampler::Track::at(std::int64_t t) {
-  while (next < pulses.size() && pulses[next].start <= t) active.push_back(next++);
+  // A coin per edge that falls exactly on t, when the stimulus asks for it: true = the flop
+  // saw the line before the change.
+  auto before_change = [&] { return edge_rng != nullptr && ((*edge_rng)() & 1) != 0; };
+  while (next < pulses.size() && pulses[next].start <= t) {
+    if (pulses[next].start == t && before_change()) break;  // seen from the next step on
+    active.push_back(next++);
+  }
   // A pulse that started and ended between two steps is added and removed here: never seen.
   active.erase(std::remove_if(active.begin(), active.end(),
-                              [&](std::size_t i) { return pulses[i].end <= t; }),
+                              [&](std::size_t i) {
+                                if (pulses[i].end < t) return true;
+                                return pulses[i].end == t && !before_change();
+                              }),
                active.end());
   return active;
 }
@@ -54,6 +63,10 @@ Sampler::Sampler(const Stimulus& stimulus, std::int64_t period_ps)
   for (const ResetPulse& r : stimulus.resets) {
     reset_.pulses.push_back({r.t_ps, r.t_ps + r.width_ps, Pattern{}, 0});
   }
+  if (stimulus.edge_resolution_seed) {
+    edge_rng_.seed(*stimulus.edge_resolution_seed);
+    for (std::size_t t = 0; t < 2; ++t) l1_[t].edge_rng = mc_[t].edge_rng = &edge_rng_;
+  }
 }
 
 RawInputs Sampler::next() {
@@ -67,6 +80,10 @@ RawInputs Sampler::next() {
   in.mode = c.mode;
   in.m1_delay = c.m1_delay;
   in.m2_delay = c.m2_delay;
+  in.m1_mask = c.m1_mask;
+  in.m2_mask = c.m2_mask;
+  in.az_timeout_ms = c.az_timeout_ms;
+  in.az_strobe = az_written_by(time);
   in.reset = !reset_.at(time).empty();
   ++step_;
   return in;
@@ -79,7 +96,41 @@ TelescopeLines Sampler::sample_telescope(std::size_t t, std::int64_t time) {
     record_seen(t, l1_[t].pulses[i].trigger);
   }
   for (std::size_t i : mc_[t].at(time)) lines.mc |= mc_[t].pulses[i].bits;
+  apply_faults(t, time, lines);
   return lines;
+}
+
+// Faults override what the triggers put on a line (the one that started later wins). The
+// faults are sorted by start; a cursor and a list of those in force keep this O(1) per step.
+void Sampler::apply_faults(std::size_t t, std::int64_t time, TelescopeLines& lines) {
+  const auto& faults = stimulus_.faults;
+  FaultCursor& c = faults_[t];
+  for (; c.next < faults.size() && faults[c.next].from_ps <= time; ++c.next) {
+    if (static_cast<std::size_t>(faults[c.next].telescope) == t) c.active.push_back(c.next);
+  }
+  c.active.erase(std::remove_if(c.active.begin(), c.active.end(),
+                                [&](std::size_t i) { return faults[i].to_ps <= time; }),
+                 c.active.end());
+  for (std::size_t i : c.active) {
+    const LineFault& f = faults[i];
+    if (f.line == LineFault::l1_line) {
+      lines.l1 = f.level;
+    } else {
+      lines.mc.set(static_cast<std::size_t>(f.line), f.level);
+    }
+  }
+}
+
+// True once per Az write, at the first step at or after it (writes closer than a period
+// merge into one strobe, as the register would take the last).
+bool Sampler::az_written_by(std::int64_t time) {
+  const auto& writes = stimulus_.az_writes;
+  bool written = false;
+  while (next_az_write_ < writes.size() && writes[next_az_write_] <= time) {
+    written = true;
+    ++next_az_write_;
+  }
+  return written;
 }
 
 void Sampler::record_seen(std::size_t t, std::size_t trigger) {

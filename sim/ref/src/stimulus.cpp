@@ -68,6 +68,17 @@ void Stimulus::finalize() {
     require(r.width_ps > 0, "stimulus: reset pulse with a non-positive width");
     last_start = std::max(last_start, r.t_ps);
   }
+  std::sort(az_writes.begin(), az_writes.end());
+  if (!az_writes.empty()) last_start = std::max(last_start, az_writes.back());
+  std::stable_sort(faults.begin(), faults.end(),
+                   [](const LineFault& a, const LineFault& b) { return a.from_ps < b.from_ps; });
+  for (const LineFault& f : faults) {
+    require(f.line >= LineFault::l1_line && f.line < n_macrocells,
+            "stimulus: fault on line " + std::to_string(f.line) + " (L1 is -1, macrocells 0.." +
+                std::to_string(n_macrocells - 1) + ")");
+    require(f.to_ps > f.from_ps, "stimulus: fault that ends before it starts");
+    last_start = std::max(last_start, f.from_ps);
+  }
   for (const GammaEvent& g : gammas) {
     require(index_of(TelescopeId::m1, g.m1_id) && index_of(TelescopeId::m2, g.m2_id),
             "stimulus: gamma event refers to an unknown trigger id");
@@ -91,9 +102,16 @@ std::uint16_t az_turn_of_deg(double az_deg) {
 }
 
 const std::vector<std::string>& scenario_names() {
-  static const std::vector<std::string> names{"accidental", "gamma", "edges",
-                                              "pileup",     "mixed", "trigger-chain"};
+  static const std::vector<std::string> names{
+      "accidental",      "gamma",     "edges",     "pileup",   "mixed",       "trigger-chain",
+      "stuck-macrocell", "l1-faults", "az-outage", "glitches", "edge-aligned"};
   return names;
+}
+
+std::string scenario_list() {
+  std::string list;
+  for (const std::string& n : scenario_names()) list += (list.empty() ? "" : ", ") + n;
+  return list;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -560,6 +578,74 @@ Stimulus edges(const ScenarioConfig& cfg, const Geometry& g, const CycleTiming& 
 }
 
 // The control state in force at time t (controls sorted by time, as finalize() leaves them).
+// ---------------------------------------------------------------------------------------------
+// Faults on top of "mixed" traffic (issue: robustness)
+
+bool is_fault_scenario(const std::string& name) {
+  return name == "stuck-macrocell" || name == "l1-faults" || name == "az-outage" ||
+         name == "glitches" || name == "edge-aligned";
+}
+
+constexpr int stuck_macrocell = 9;  // an outer-ring macrocell
+
+void add_stuck_macrocell(Stimulus& s) {
+  s.faults.push_back({TelescopeId::m1, stuck_macrocell, true, 0, s.end_ps});
+  ControlState masked = s.initial;
+  masked.m1_mask.set(stuck_macrocell);
+  s.controls.push_back({s.end_ps / 2, masked});
+}
+
+void add_l1_faults(Stimulus& s) {
+  const std::int64_t quarter = s.end_ps / 4;
+  s.faults.push_back({TelescopeId::m2, LineFault::l1_line, true, quarter, 2 * quarter});
+  s.faults.push_back({TelescopeId::m1, LineFault::l1_line, false, 2 * quarter, 3 * quarter});
+}
+
+void add_az_outage(Stimulus& s) {
+  constexpr std::int64_t write_interval_ps = 500'000'000;  // 0.5 ms
+  s.initial.az_timeout_ms = 2;
+  const std::int64_t third = s.end_ps / 3;
+  for (std::int64_t t = 0; t < s.end_ps; t += write_interval_ps) {
+    if (t < third || t >= 2 * third) s.az_writes.push_back(t);
+  }
+}
+
+void add_glitches(Stimulus& s, const ScenarioConfig& cfg, const CycleTiming& tm) {
+  constexpr double glitch_rate_hz = 1e6;  // per camera, over all 20 lines
+  Rng rng = stream(cfg.seed, 7);
+  std::uniform_int_distribution<int> line(LineFault::l1_line, n_macrocells - 1);
+  std::uniform_int_distribution<std::int64_t> width(1, tm.period_ps - 1);
+  for (TelescopeId tel : {TelescopeId::m1, TelescopeId::m2}) {
+    for (std::int64_t t = exponential_ps(rng, 1e12 / glitch_rate_hz); t < s.end_ps;
+         t += exponential_ps(rng, 1e12 / glitch_rate_hz)) {
+      s.faults.push_back({tel, line(rng), true, t, t + width(rng)});
+    }
+  }
+}
+
+// Every pulse edge on a clock edge: trigger times, offsets and widths in whole periods.
+void align_edges(Stimulus& s, const ScenarioConfig& cfg, const CycleTiming& tm) {
+  const std::int64_t T = tm.period_ps;
+  auto round_to_period = [T](std::int64_t t) { return (t + T / 2) / T * T; };
+  for (auto& list : s.triggers) {
+    for (L1Trigger& trig : list) {
+      trig.t_ps = round_to_period(trig.t_ps);
+      trig.mc_offset_ps = round_to_period(trig.mc_offset_ps);
+      trig.width_ps = std::max(T, round_to_period(trig.width_ps));
+    }
+  }
+  s.edge_resolution_seed = cfg.seed;
+}
+
+void add_faults(Stimulus& s, const ScenarioConfig& cfg, const CycleTiming& tm) {
+  const std::string& name = cfg.scenario;
+  if (name == "stuck-macrocell") add_stuck_macrocell(s);
+  if (name == "l1-faults") add_l1_faults(s);
+  if (name == "az-outage") add_az_outage(s);
+  if (name == "glitches") add_glitches(s, cfg, tm);
+  if (name == "edge-aligned") align_edges(s, cfg, tm);
+}
+
 ControlState control_at(const Stimulus& s, std::int64_t t_ps) {
   ControlState state = s.initial;
   for (const ControlChange& c : s.controls) {
@@ -599,7 +685,7 @@ Stimulus generate_stimulus(const ScenarioConfig& cfg, const Geometry& g, const C
   const std::string& name = cfg.scenario;
   require(
       std::find(scenario_names().begin(), scenario_names().end(), name) != scenario_names().end(),
-      "unknown scenario '" + name + "' (accidental, gamma, edges, pileup, mixed, trigger-chain)");
+      "unknown scenario '" + name + "' (" + scenario_list() + ")");
   const bool pileup = name == "pileup";
   const double default_m1 =
       pileup ? StimulusDefaults::pileup_rate_hz : StimulusDefaults::l1_rate_m1_hz;
@@ -620,7 +706,7 @@ Stimulus generate_stimulus(const ScenarioConfig& cfg, const Geometry& g, const C
       plan.gamma_gap_ps = static_cast<double>(StimulusDefaults::gamma_min_gap_ps +
                                               StimulusDefaults::gamma_mean_extra_gap_ps);
       plan.count_gammas = true;
-    } else if (name == "mixed") {
+    } else if (name == "mixed" || is_fault_scenario(name)) {
       require(cfg.gamma_rate_hz > 0, "gamma rate must be positive");
       plan.gamma_gap_ps = 1e12 / cfg.gamma_rate_hz;
     }
@@ -628,6 +714,7 @@ Stimulus generate_stimulus(const ScenarioConfig& cfg, const Geometry& g, const C
     s.initial = base_control(cfg);
     s.end_ps = last_trigger_ps(s) + StimulusDefaults::drain_ps;
     if (name == "mixed") add_control_events(s, cfg, last_trigger_ps(s));
+    if (is_fault_scenario(name)) add_faults(s, cfg, tm);
   }
   s.scenario = name;
   s.finalize();

@@ -46,6 +46,7 @@ class NativeKernelModel : public BoardModel {
     o.veto = out.veto.v;
     o.decision_m1 = Pattern(out.decision_m1.v);
     o.decision_m2 = Pattern(out.decision_m2.v);
+    o.az_stale = out.az_stale.v;
     return o;
   }
 
@@ -62,6 +63,10 @@ class NativeKernelModel : public BoardModel {
     k.az_turn = bits<Cfg::az_bits>(in.az_turn);
     k.az_valid = bits<1>(in.az_valid);
     k.mode = bits<2>(checked_field(in.mode, 3, "mode"));
+    k.m1.mask = bits<hls::mc_lines>(in.m1_mask.to_ulong());
+    k.m2.mask = bits<hls::mc_lines>(in.m2_mask.to_ulong());
+    k.az_strobe = bits<1>(in.az_strobe);
+    k.az_timeout = bits<Cfg::az_age_bits>(in.az_timeout_ms);
     return k;
   }
 

@@ -66,6 +66,10 @@ class RtlModel : public BoardModel {
     top_->az_turn_i = in.az_turn;
     top_->az_valid_i = in.az_valid;
     top_->mode_i = checked_field(in.mode, 3, "mode");
+    top_->m1_mask_i = static_cast<std::uint32_t>(in.m1_mask.to_ulong());
+    top_->m2_mask_i = static_cast<std::uint32_t>(in.m2_mask.to_ulong());
+    top_->az_strobe_i = in.az_strobe;
+    top_->az_timeout_i = in.az_timeout_ms;
     top_->clk_i = 1;
     top_->eval();
     dump();
@@ -75,6 +79,7 @@ class RtlModel : public BoardModel {
     o.veto = top_->veto_o;
     o.decision_m1 = Pattern(top_->decision_m1_o);
     o.decision_m2 = Pattern(top_->decision_m2_o);
+    o.az_stale = top_->az_stale_o;
     return o;
   }
 

@@ -24,6 +24,10 @@ struct RawInputs {
   unsigned mode = 0;             // ModeCode: 0 az tables, 1 ring, 2 bypass, 3 reserved
   unsigned m1_delay = 0;         // MAGIC-I input delay, cycles (0..max_delay_cycles)
   unsigned m2_delay = 0;         // MAGIC-II input delay, cycles
+  Pattern m1_mask;               // MAGIC-I macrocells left out of the pattern
+  Pattern m2_mask;               // MAGIC-II macrocells left out of the pattern
+  bool az_strobe = false;        // slow control: the Az was written at this step
+  std::uint16_t az_timeout_ms = 0;  // Az age limit (ms) before the board fails open; 0: none
   bool reset = false;            // synchronous reset
 };
 
@@ -34,10 +38,12 @@ struct BoardOutputs {
   bool veto = false;            // the veto line to the prescaler
   Pattern decision_m1;          // MAGIC-I pattern of the decided pair, with decision_valid
   Pattern decision_m2;          // MAGIC-II pattern of the decided pair, with decision_valid
+  bool az_stale = false;        // status: the Az is older than its limit (fail open)
 
   bool operator==(const BoardOutputs& o) const {
     return decision_valid == o.decision_valid && accept == o.accept && veto == o.veto &&
-           decision_m1 == o.decision_m1 && decision_m2 == o.decision_m2;
+           decision_m1 == o.decision_m1 && decision_m2 == o.decision_m2 &&
+           az_stale == o.az_stale;
   }
   bool operator!=(const BoardOutputs& o) const { return !(*this == o); }
 };

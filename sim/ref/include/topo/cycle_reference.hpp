@@ -68,6 +68,18 @@ class CycleReference : public BoardModel {
     unsigned mode = 0;
     unsigned m1_delay = 0;
     unsigned m2_delay = 0;
+    Pattern m1_mask;
+    Pattern m2_mask;
+    bool az_strobe = false;
+    std::uint16_t az_timeout_ms = 0;
+  };
+
+  // The Az age (TIMING.md step 10): a millisecond tick counted from reset, the age in ms since
+  // the last Az write in force, and whether it has reached the limit.
+  struct AzAge {
+    std::int64_t cycles_into_ms = 0;
+    int age_ms = 0;
+    bool stale = false;
   };
 
   struct Telescope {
@@ -85,7 +97,8 @@ class CycleReference : public BoardModel {
   // Synchronizer, delay, edge and capture of one telescope at the current step; returns the
   // capture that completed at this step, if any.
   std::optional<Capture> advance_front_end(Telescope& t, const TelescopeLines& raw,
-                                           unsigned delay);
+                                           unsigned delay, const Pattern& mask);
+  void advance_az_age(const Controls& ctrl);
   TelescopeLines synchronize(Telescope& t, const TelescopeLines& raw) const;
   TelescopeLines delay_line(Telescope& t, const TelescopeLines& z, unsigned delay) const;
   bool is_busy(const Telescope& t) const;
@@ -94,12 +107,13 @@ class CycleReference : public BoardModel {
   std::optional<DecisionTrace> try_pair(Telescope& own, std::int64_t own_edge, Telescope& other,
                                         bool own_is_m1);
   void drop_stale(Telescope& t) const;
-  void decide_pair(DecisionTrace& trace, const Controls& ctrl) const;
+  void decide_pair(DecisionTrace& trace, const Controls& ctrl, bool az_stale) const;
 
   const Tables& tables_;
   CycleTiming timing_;
   std::int64_t step_ = 0;
   Controls controls_;  // presented at the previous step, in effect at this one
+  AzAge az_age_;       // after the previous step
   Telescope m1_;
   Telescope m2_;
   std::deque<DecisionTrace> decision_queue_;  // pairs waiting to be shown next step

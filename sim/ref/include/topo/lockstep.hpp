@@ -74,6 +74,10 @@ struct Summary {
   std::optional<double> latency_ns_max;
   std::int64_t gamma_total = 0;   // showers whose two L1s the board saw
   std::int64_t gamma_vetoed = 0;  // showers one of whose L1s is in a pair the reference vetoed
+  // Pairs with a shower's L1 that the reference accepts and another model vetoes (each model
+  // counts): must be 0. The run stops at the first mismatch, so this is 0 or 1 per model.
+  std::int64_t gammas_lost = 0;
+  std::int64_t az_stale_cycles = 0;  // steps with the az_stale status high
   double cycles_per_second = 0;
   double seconds = 0;
 

@@ -6,10 +6,15 @@
 // It also remembers, for every L1 trigger, the first and last step at which its pulse was seen
 // high, so that an edge of the reference (DecisionTrace::m1_source_step) can be traced back to
 // the trigger that caused it.
+//
+// Besides the triggers it applies the stimulus's line faults (forced levels), strobes az_strobe
+// at the first step at or after each Az write, and, when the stimulus asks for it, resolves a
+// line that changes exactly at a clock edge either way at random.
 #pragma once
 
 #include <cstdint>
 #include <optional>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -52,6 +57,8 @@ class Sampler {
     std::vector<Pulse> pulses;
     std::size_t next = 0;
     std::vector<std::size_t> active;
+    // When set, a pulse starting or ending exactly at t is seen or not at random.
+    std::mt19937_64* edge_rng = nullptr;
     // Advances to time t; returns the pulses that cover t.
     const std::vector<std::size_t>& at(std::int64_t t);
   };
@@ -67,6 +74,13 @@ class Sampler {
   TelescopeLines sample_telescope(std::size_t t, std::int64_t time);
   void record_seen(std::size_t t, std::size_t trigger);
   ControlState control_at(std::int64_t time);
+  bool az_written_by(std::int64_t time);
+  void apply_faults(std::size_t t, std::int64_t time, TelescopeLines& lines);
+
+  struct FaultCursor {
+    std::size_t next = 0;             // first fault of the stimulus not yet started
+    std::vector<std::size_t> active;  // faults of this telescope in force, in stimulus order
+  };
 
   const Stimulus& stimulus_;
   std::int64_t period_ps_;
@@ -77,6 +91,9 @@ class Sampler {
   Track reset_;
   std::size_t next_control_ = 0;
   ControlState control_;
+  std::size_t next_az_write_ = 0;
+  FaultCursor faults_[2];
+  std::mt19937_64 edge_rng_;
   Seen seen_[2];
 };
 

@@ -8,7 +8,15 @@
 //       runs at its own rate over the same time (so at 78 / 125 kHz, 1000 events are 12.8 ms
 //       and about 23 accidental stereo coincidences);
 //   gamma: the number of gamma coincidences;
-//   edges: the number of timing-edge cases (the sweep repeats with new macrocells).
+//   edges: the number of timing-edge cases (the sweep repeats with new macrocells);
+//   stuck-macrocell, l1-faults, az-outage, glitches, edge-aligned: "mixed" traffic (accidentals
+//       and showers, fixed controls; events count MAGIC-I L1 triggers) with faults on top:
+//       stuck-macrocell  MAGIC-I macrocell 9 stuck on all run, masked from half-time on;
+//       l1-faults        MAGIC-II L1 stuck on in the second quarter, MAGIC-I L1 dead in the
+//                        third;
+//       az-outage        Az written every 0.5 ms with a 2 ms limit, except in the middle third;
+//       glitches         pulses shorter than a clock period on random lines, 1 MHz per camera;
+//       edge-aligned     every pulse edge on a clock edge, sampled either way at random.
 #pragma once
 
 #include <array>
@@ -64,6 +72,20 @@ struct ControlState {
   unsigned mode = 0;  // ModeCode
   unsigned m1_delay = 0;
   unsigned m2_delay = 0;
+  Pattern m1_mask;                  // macrocells the operator left out
+  Pattern m2_mask;
+  std::uint16_t az_timeout_ms = 0;  // Az age limit; 0: none
+};
+
+// A line of one telescope forced high or low for a while, over what the triggers put on it:
+// a stuck or dead channel, or (short, high) a glitch.
+struct LineFault {
+  static constexpr int l1_line = -1;  // `line` of the L1 trigger line; 0..18 are macrocells
+  TelescopeId telescope = TelescopeId::m1;
+  int line = l1_line;
+  bool level = true;        // forced value
+  std::int64_t from_ps = 0;  // [from_ps, to_ps)
+  std::int64_t to_ps = 0;
 };
 
 struct ControlChange {
@@ -89,6 +111,11 @@ struct Stimulus {
   std::vector<ControlChange> controls;             // sorted by t_ps
   std::vector<ResetPulse> resets;                  // sorted by t_ps
   std::vector<GammaEvent> gammas;
+  std::vector<std::int64_t> az_writes;             // Az register writes (strobes), sorted
+  std::vector<LineFault> faults;                   // sorted by from_ps
+  // When set, a line that changes exactly at a clock edge is sampled before or after the
+  // change at random (this seed): the synchronizer's first flop may resolve either way.
+  std::optional<std::uint64_t> edge_resolution_seed;
   std::int64_t end_ps = 0;  // the run covers [0, end_ps)
 
   const std::vector<L1Trigger>& of(TelescopeId t) const {
@@ -129,8 +156,9 @@ struct ScenarioConfig {
   const Tables* shower_tables = nullptr;
 };
 
-// The scenario names generate_stimulus() accepts.
+// The scenario names generate_stimulus() accepts, and the same as "a, b, c" for messages.
 const std::vector<std::string>& scenario_names();
+std::string scenario_list();
 
 // Builds and finalizes a scenario; throws std::invalid_argument for an unknown scenario or
 // nonsensical figures (events < 1, rates <= 0). The timing is needed by "edges" only, whose
