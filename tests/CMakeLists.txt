@@ -9,6 +9,7 @@ endfunction()
 
 topo_test(test_tables)
 topo_test(test_decision)
+topo_test(test_cli Boost::program_options)
 
 # Runs the built tool as a user would and checks exit status, stdout, stderr and files.
 topo_test(test_topo_tables_cli nlohmann_json::nlohmann_json)

@@ -360,7 +360,12 @@ int main(int argc, char** argv) {
   std::vector<const Family*> targets;
   try {
     po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, opts), vm);
+    // No positional arguments: a stray word is an error, not ignored.
+    po::store(po::command_line_parser(argc, argv)
+                  .options(opts)
+                  .positional(po::positional_options_description())
+                  .run(),
+              vm);
     if (vm.count("help")) {
       std::cout << opts << "\n";
       return 0;

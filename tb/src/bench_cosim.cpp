@@ -5,6 +5,7 @@
 #include <boost/program_options.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -39,7 +40,8 @@ std::vector<topo::RawInputs> sample_all(const topo::Stimulus& stimulus, std::int
 }
 
 std::uint64_t output_word(const topo::BoardOutputs& o) {
-  return (std::uint64_t{o.decision_valid} << 40) | (std::uint64_t{o.accept} << 39) |
+  return (std::uint64_t{o.az_stale} << 41) |
+         (std::uint64_t{o.decision_valid} << 40) | (std::uint64_t{o.accept} << 39) |
          (std::uint64_t{o.veto} << 38) | (o.decision_m1.to_ullong() << 19) |
          o.decision_m2.to_ullong();
 }
@@ -61,15 +63,22 @@ Timing run_alone(topo::BoardModel& model, const std::vector<topo::RawInputs>& in
   return t;
 }
 
-// The packing of tb/icarus/tb_bench.v: bits 0-63 in `low`, 64-67 in `high`.
+// The packing of tb/icarus/tb_bench.v: bits 0-63 in `low`, 64-127 in `mid`, 128-143 in `high`.
 std::string hex_word(const topo::RawInputs& in) {
   const std::uint64_t low = std::uint64_t{in.m1.l1} | (std::uint64_t{in.m1.mc.to_ulong()} << 1) |
                             (std::uint64_t{in.m1_delay} << 20) | (std::uint64_t{in.m2.l1} << 24) |
                             (std::uint64_t{in.m2.mc.to_ulong()} << 25) |
                             (std::uint64_t{in.m2_delay} << 44) | (std::uint64_t{in.az_turn} << 48);
-  const unsigned high = unsigned{in.az_valid} | (in.mode << 1) | (unsigned{in.reset} << 3);
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%02x%016llx", high, static_cast<unsigned long long>(low));
+  const std::uint64_t mid = std::uint64_t{in.az_valid} | (std::uint64_t{in.mode} << 1) |
+                            (std::uint64_t{in.reset} << 3) |
+                            (std::uint64_t{in.m1_mask.to_ulong()} << 4) |
+                            (std::uint64_t{in.m2_mask.to_ulong()} << 23) |
+                            (std::uint64_t{in.az_strobe} << 42) |
+                            (std::uint64_t{in.az_timeout_ms} << 43);
+  const unsigned high = 0;  // spare
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%04x%016llx%016llx", high, static_cast<unsigned long long>(mid),
+                static_cast<unsigned long long>(low));
   return buf;
 }
 
@@ -127,18 +136,18 @@ int main(int argc, char** argv) {
   topo::ScenarioConfig scenario;
   scenario.events = 2000;
   int mhz = 200;
-  std::size_t icarus_cycles = 200'000;
+  std::int64_t icarus_cycles_option = 200'000;  // signed: "-1" must be refused, not wrapped
   int repeats = 3;
-  std::string json_path, work_dir = "topo-bench-work";
+  std::string json_path, work_dir = "topo-bench-work", seed_text = "1";
   po::options_description opts(
       "topo-bench-cosim: co-simulation speed, and Verilator against Icarus on the same RTL and\n"
       "stimulus\n\nUsage: topo-bench-cosim [options]\n\nOptions");
   opts.add_options()("help,h", "show this help")
       ("events", po::value(&scenario.events)->default_value(scenario.events), "events of the stimulus")
       ("scenario", po::value(&scenario.scenario)->default_value(scenario.scenario), "stimulus scenario")
-      ("seed", po::value(&scenario.seed)->default_value(scenario.seed), "random seed")
+      ("seed", po::value(&seed_text)->default_value(seed_text), "random seed, 0 to 2^64 - 1")
       ("clock-mhz", po::value(&mhz)->default_value(mhz), "board clock: 100, 200 or 400")
-      ("icarus-cycles", po::value(&icarus_cycles)->default_value(icarus_cycles),
+      ("icarus-cycles", po::value(&icarus_cycles_option)->default_value(icarus_cycles_option),
        "cycles to run under Icarus (it is slow): the first of the stimulus")
       ("repeat", po::value(&repeats)->default_value(repeats),
        "time each model alone this many times and keep the fastest (a loaded machine is noisy)")
@@ -148,8 +157,13 @@ int main(int argc, char** argv) {
   if (const auto stop = topo::cli::parse(argc, argv, opts, "topo-bench-cosim", vm)) return *stop;
   try {
     topo::tb::timing_of(mhz);
-    if (icarus_cycles < 1) throw std::invalid_argument("--icarus-cycles must be at least 1");
+    if (icarus_cycles_option < 1)
+      throw std::invalid_argument("--icarus-cycles must be at least 1");
     if (repeats < 1) throw std::invalid_argument("--repeat must be at least 1");
+    if (scenario.events < 1) throw std::invalid_argument("--events must be at least 1");
+    scenario.seed = topo::cli::parse_seed(seed_text, "--seed");
+    if (vm.count("json")) topo::cli::check_outputs({{"--json", json_path}});
+    if (work_dir.empty()) throw std::invalid_argument("--work-dir needs a folder name");
   } catch (const std::exception& e) {
     std::cerr << "topo-bench-cosim: " << e.what() << " (see --help)\n";
     return topo::cli::exit_usage;
@@ -161,7 +175,8 @@ int main(int argc, char** argv) {
     std::cerr << "topo-bench-cosim: sampling the stimulus\n";
     const std::vector<topo::RawInputs> inputs = sample_all(stimulus, set.timing.period_ps);
     const std::size_t cycles = inputs.size();
-    icarus_cycles = std::min(icarus_cycles, cycles);
+    const std::size_t icarus_cycles =
+        std::min(static_cast<std::size_t>(icarus_cycles_option), cycles);
 
     std::cerr << "topo-bench-cosim: full lockstep run over " << cycles << " cycles\n";
     const topo::Summary lockstep = topo::run_lockstep(set.models(), stimulus, set.timing);

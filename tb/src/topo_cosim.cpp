@@ -35,16 +35,11 @@ struct Options {
   std::string trace_path;
   std::string json_path;
   std::string mismatch_fst = "topo-cosim-mismatch.fst";
+  std::string seed_text = "1";
   bool quiet = false;
 };
 
 using topo::cli::UsageError;
-
-std::string scenario_list() {
-  std::string list;
-  for (const std::string& s : topo::scenario_names()) list += (list.empty() ? "" : ", ") + s;
-  return list;
-}
 
 po::options_description describe_options(Options& o, double& az_deg, double& rate_m1,
                                           double& rate_m2) {
@@ -55,9 +50,10 @@ po::options_description describe_options(Options& o, double& az_deg, double& rat
   d.add_options()("help,h", "show this help")
       ("events", po::value(&o.scenario.events)->default_value(o.scenario.events),
        "events to generate (what counts as one depends on the scenario: see below)")
-      ("seed", po::value(&o.scenario.seed)->default_value(o.scenario.seed), "random seed")
+      ("seed", po::value(&o.seed_text)->default_value(o.seed_text),
+       "random seed, 0 to 2^64 - 1")
       ("scenario", po::value(&o.scenario.scenario)->default_value(o.scenario.scenario),
-       ("stimulus: " + scenario_list()).c_str())
+       ("stimulus: " + topo::scenario_list()).c_str())
       ("clock-mhz", po::value(&o.clock_mhz)->default_value(o.clock_mhz),
        "board clock: 100, 200 or 400 MHz")
       ("az", po::value(&az_deg), "fixed pointing Az in degrees (default: the scenario's)")
@@ -79,7 +75,7 @@ Options parse(int argc, char** argv, bool& help) {
   po::options_description d = describe_options(o, az_deg, rate_m1, rate_m2);
   po::variables_map vm;
   try {
-    po::store(po::parse_command_line(argc, argv, d), vm);
+    topo::cli::store_options(argc, argv, d, vm);
     po::notify(vm);
   } catch (const po::error& e) {
     throw UsageError(e.what());
@@ -89,7 +85,9 @@ Options parse(int argc, char** argv, bool& help) {
     std::cout << d << "\nScenarios: accidental and trigger-chain count MAGIC-I L1 triggers as "
                       "events, gamma counts showers,\nedges counts timing-edge cases; mixed "
                       "(the default) interleaves accidentals, showers and\nslow-control "
-                      "changes. The summary's figures are explained in README.md.\n";
+                      "changes; stuck-macrocell, l1-faults, az-outage, glitches and\n"
+                      "edge-aligned put faults on top of mixed traffic. The summary's figures "
+                      "are\nexplained in README.md.\n";
     return o;
   }
   if (vm.count("az")) {
@@ -118,6 +116,11 @@ Options parse(int argc, char** argv, bool& help) {
   } catch (const std::exception& e) {
     throw UsageError(std::string("--clock-mhz: ") + e.what());
   }
+  o.scenario.seed = topo::cli::parse_seed(o.seed_text, "--seed");
+  std::vector<std::pair<std::string, std::string>> outputs{{"--mismatch-fst", o.mismatch_fst}};
+  if (vm.count("trace")) outputs.emplace_back("--trace", o.trace_path);
+  if (vm.count("json")) outputs.emplace_back("--json", o.json_path);
+  topo::cli::check_outputs(outputs);  // before the run, so that a bad path costs nothing
   return o;
 }
 
@@ -194,6 +197,11 @@ void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTi
                            ", undecided " + std::to_string(s.l3_undecided) + ")");
   row("toy gammas vetoed", std::to_string(s.gamma_vetoed) + " of " + std::to_string(s.gamma_total) +
                                " (reference; see README)");
+  row("gammas lost", std::to_string(s.gammas_lost) +
+                         " (shower pairs the reference accepts and the firmware vetoes)");
+  if (s.az_stale_cycles > 0) {
+    row("Az stale", std::to_string(s.az_stale_cycles) + " cycles (no veto while stale)");
+  }
   if (reports_rejection(o)) {
     const Rejection r = accidental_rejection(s);
     std::ostringstream text;
@@ -210,7 +218,9 @@ void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTi
         << " M cycles/s (all three models)";
   row("speed", speed.str());
   std::cout << "  result               "
-            << (s.mismatches == 0 && s.timing_violations == 0 ? "PASS" : "FAIL") << "\n";
+            << (s.mismatches == 0 && s.timing_violations == 0 && s.gammas_lost == 0 ? "PASS"
+                                                                                     : "FAIL")
+            << "\n";
 }
 
 void write_json(const std::string& path, const Options& o, const topo::Summary& s) {
@@ -262,7 +272,9 @@ int run(const Options& o) {
   for (const topo::TimingViolation& v : summary.violation_details)
     std::cerr << "timing violation: " << topo::to_json(v).dump() << "\n";
   if (!o.json_path.empty()) write_json(o.json_path, o, summary);
-  return summary.mismatches == 0 && summary.timing_violations == 0 ? exit_ok : exit_failed;
+  return summary.mismatches == 0 && summary.timing_violations == 0 && summary.gammas_lost == 0
+             ? exit_ok
+             : exit_failed;
 }
 
 }  // namespace

@@ -99,12 +99,32 @@ TEST_F(TopoCosimCli, BadOptionsAreUsageErrorsNamingTheOption) {
                {"--l1-rate-m1 -5", "--l1-rate-m1"},
                {"--scenario nonsense", "nonsense"},
                {"--no-such-option", "no-such-option"},
-               {"--events", "events"}};
+               {"--events", "events"},
+               {"--clock-mhz 0", "--clock-mhz"},
+               {"--seed -1", "--seed"},
+               {"--seed 1e3", "--seed"},
+               {"stray-word", "stray-word"},
+               {"--trace ''", "--trace"},
+               {"--trace never.json", "the same file"},
+               {"--mismatch-fst no/such/dir/m.fst", "--mismatch-fst"}};
   for (const auto& c : cases) {
     const ToolRun r = run(std::string(c.args) + " --json never.json");
     EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
     EXPECT_NE(r.err.find(c.phrase), std::string::npos) << c.args << ": " << r.err;
     EXPECT_FALSE(fs::exists(dir / "never.json")) << c.args;
+  }
+}
+
+// An output that cannot be written is refused before the run, and nothing is left behind.
+TEST_F(TopoCosimCli, UnwritableOutputsAreRefusedBeforeTheRun) {
+  fs::create_directories(dir / "a_folder");
+  for (const char* args : {"--json a_folder", "--json missing/x.json", "--json ''",
+                                  "--trace a_folder"}) {
+    const ToolRun r = run(std::string("--events 50 ") + args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_EQ(r.out.find("cycles"), std::string::npos) << args << ": ran anyway";
+    EXPECT_FALSE(fs::exists(dir / "a_folder.tmp")) << args;
+    EXPECT_TRUE(fs::is_empty(dir / "a_folder")) << args;
   }
 }
 

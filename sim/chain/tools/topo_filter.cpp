@@ -13,7 +13,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "topo/chain_cli.hpp"
 #include "topo/cli.hpp"
 #include "topo/event_file.hpp"
 #include "topo/fast_decision.hpp"
@@ -21,7 +20,7 @@
 namespace po = boost::program_options;
 using namespace topo::chain;
 namespace cli = topo::cli;
-namespace cli_checks = topo::chain::cli_checks;
+namespace cli_checks = topo::cli;  // parse_seed, check_outputs, check_range
 using cli::UsageError;
 
 namespace {

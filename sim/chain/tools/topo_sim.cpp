@@ -13,13 +13,12 @@
 
 #include "topo/cli.hpp"
 #include "topo/chain.hpp"
-#include "topo/chain_cli.hpp"
 #include "topo/chain_plots.hpp"
 
 namespace po = boost::program_options;
 using namespace topo::chain;
 namespace cli = topo::cli;
-namespace cli_checks = topo::chain::cli_checks;
+namespace cli_checks = topo::cli;  // parse_seed, check_outputs, check_range
 using cli::UsageError;
 
 namespace {

@@ -4,12 +4,16 @@
 
 #include <boost/program_options.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "topo/tables.hpp"
 
@@ -53,6 +57,63 @@ int guarded_main(const char* tool, int argc, char** argv, Parse parse, Run run) 
   }
 }
 
+// Stores the command line in `vm`; a word that is no option (this parser takes no positional
+// arguments) is an error, not silently dropped.
+inline void store_options(int argc, char** argv,
+                          const boost::program_options::options_description& options,
+                          boost::program_options::variables_map& vm) {
+  namespace po = boost::program_options;
+  const po::parsed_options parsed =
+      po::command_line_parser(argc, argv).options(options).allow_unregistered().run();
+  po::store(parsed, vm);  // first: a bad value names its option
+  const std::vector<std::string> stray =
+      po::collect_unrecognized(parsed.options, po::include_positional);
+  if (!stray.empty()) {
+    const bool dashed = stray.front().rfind('-', 0) == 0;
+    throw po::error(std::string(dashed ? "unrecognised option '" : "unexpected argument '") +
+                    stray.front() + "'");
+  }
+}
+
+// A seed: decimal digits only. (Boost's lexical_cast turns "-1" into 2^64 - 1 for an
+// unsigned option, so the value is taken as text.)
+inline std::uint64_t parse_seed(const std::string& text, const std::string& option) {
+  const bool digits = !text.empty() && text.size() <= 20 &&
+                      text.find_first_not_of("0123456789") == std::string::npos;
+  try {
+    if (digits) return std::stoull(text);
+  } catch (const std::out_of_range&) {
+  }
+  throw UsageError(option + " '" + text + "': expected an integer from 0 to " +
+                   std::to_string(UINT64_MAX));
+}
+
+// A file to write: a name, not a directory, in a directory that exists.
+inline void check_output_path(const std::string& path, const std::string& option) {
+  namespace fs = std::filesystem;
+  if (path.empty()) throw UsageError(option + " needs a file name");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw UsageError(option + " " + path + ": is a directory");
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    throw UsageError(option + " " + path + ": no directory " + parent.string());
+}
+
+// (option, path) of every output given: each checked, and no two the same file.
+inline void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  std::set<std::filesystem::path> seen;
+  for (const auto& [option, path] : outputs) {
+    check_output_path(path, option);
+    if (!seen.insert(std::filesystem::absolute(path).lexically_normal()).second)
+      throw UsageError(option + " " + path + ": the same file as another output");
+  }
+}
+
+// A finite value in [lo, hi] (NaN and infinities fail); `what` is the message otherwise.
+inline void check_range(double v, double lo, double hi, const std::string& what) {
+  if (!(v >= lo && v <= hi)) throw UsageError(what);
+}
+
 // Parses the command line into `vm`. Returns an exit code when the tool should stop: exit_ok
 // after printing --help, exit_usage (with a message naming the option) on a bad command line.
 inline std::optional<int> parse(int argc, char** argv,
@@ -61,7 +122,7 @@ inline std::optional<int> parse(int argc, char** argv,
                                 boost::program_options::variables_map& vm) {
   namespace po = boost::program_options;
   try {
-    po::store(po::parse_command_line(argc, argv, options), vm);
+    store_options(argc, argv, options, vm);
     if (vm.count("help")) {
       std::cout << options << "\n";
       return exit_ok;
@@ -86,7 +147,13 @@ inline void write_file_atomically(const std::string& path, const std::string& te
       throw std::runtime_error(path + ": cannot write");
     }
   }
-  std::filesystem::rename(tmp, path);
+  std::error_code renamed;
+  std::filesystem::rename(tmp, path, renamed);
+  if (renamed) {  // e.g. the path is a directory: leave nothing behind
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error(path + ": cannot write (" + renamed.message() + ")");
+  }
 }
 
 }  // namespace topo::cli
