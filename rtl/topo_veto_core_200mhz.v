@@ -4,7 +4,7 @@
 // Size: 71 registers, 989 flip-flops
 // Inputs (SHA-256):
 //   46e243b4bda768ef852f887fc3af6703ca60b75266fdc52e5086cb0517ba2d6e  hls/include/topo_hls/config.hpp
-//   bfb17b8f96fe1740c657ecac4c182adff08a24c22d77324a3bb0fc749e36c7dd  hls/include/topo_hls/kernel.hpp
+//   4a9e10735a5596c74f45f1c444d1f5dc2b8d6a98baf3aac3896a39cc3f512fab  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
@@ -515,37 +515,38 @@ module topo_veto_core_200mhz (
       (ctrl_az_turn_q >= 16'h22d9) ? 4'd1 :
       (ctrl_az_turn_q >= 16'hd83) ? 4'd0 :
       4'd11;
-  wire hit_0 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h0}])) & pair_m1_q[0]);
-  wire hit_1 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h1}])) & pair_m1_q[1]);
-  wire hit_2 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h2}])) & pair_m1_q[2]);
-  wire hit_3 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h3}])) & pair_m1_q[3]);
-  wire hit_4 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h4}])) & pair_m1_q[4]);
-  wire hit_5 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h5}])) & pair_m1_q[5]);
-  wire hit_6 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h6}])) & pair_m1_q[6]);
-  wire hit_7 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h7}])) & pair_m1_q[7]);
-  wire hit_8 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h8}])) & pair_m1_q[8]);
-  wire hit_9 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h9}])) & pair_m1_q[9]);
-  wire hit_10 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'ha}])) & pair_m1_q[10]);
-  wire hit_11 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'hb}])) & pair_m1_q[11]);
-  wire hit_12 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'hc}])) & pair_m1_q[12]);
-  wire hit_13 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'hd}])) & pair_m1_q[13]);
-  wire hit_14 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'he}])) & pair_m1_q[14]);
-  wire hit_15 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'hf}])) & pair_m1_q[15]);
-  wire hit_16 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h10}])) & pair_m1_q[16]);
-  wire hit_17 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h11}])) & pair_m1_q[17]);
-  wire hit_18 = ((|(pair_m2_q & selection_rom[{pair_table_q, 5'h12}])) & pair_m1_q[18]);
-  wire accept = (pair_fail_open_q | hit_0 | hit_1 | hit_2 | hit_3 | hit_4 | hit_5 | hit_6 | hit_7 | hit_8 | hit_9 | hit_10 | hit_11 | hit_12 | hit_13 | hit_14 | hit_15 | hit_16 | hit_17 | hit_18);
-  wire [4:0] t466 =
+  wire [18:0] accepted_0 = (pair_m1_q[0] ? selection_rom[{pair_table_q, 5'h0}] : 19'h0);
+  wire [18:0] accepted_1 = (pair_m1_q[1] ? selection_rom[{pair_table_q, 5'h1}] : 19'h0);
+  wire [18:0] accepted_2 = (pair_m1_q[2] ? selection_rom[{pair_table_q, 5'h2}] : 19'h0);
+  wire [18:0] accepted_3 = (pair_m1_q[3] ? selection_rom[{pair_table_q, 5'h3}] : 19'h0);
+  wire [18:0] accepted_4 = (pair_m1_q[4] ? selection_rom[{pair_table_q, 5'h4}] : 19'h0);
+  wire [18:0] accepted_5 = (pair_m1_q[5] ? selection_rom[{pair_table_q, 5'h5}] : 19'h0);
+  wire [18:0] accepted_6 = (pair_m1_q[6] ? selection_rom[{pair_table_q, 5'h6}] : 19'h0);
+  wire [18:0] accepted_7 = (pair_m1_q[7] ? selection_rom[{pair_table_q, 5'h7}] : 19'h0);
+  wire [18:0] accepted_8 = (pair_m1_q[8] ? selection_rom[{pair_table_q, 5'h8}] : 19'h0);
+  wire [18:0] accepted_9 = (pair_m1_q[9] ? selection_rom[{pair_table_q, 5'h9}] : 19'h0);
+  wire [18:0] accepted_10 = (pair_m1_q[10] ? selection_rom[{pair_table_q, 5'ha}] : 19'h0);
+  wire [18:0] accepted_11 = (pair_m1_q[11] ? selection_rom[{pair_table_q, 5'hb}] : 19'h0);
+  wire [18:0] accepted_12 = (pair_m1_q[12] ? selection_rom[{pair_table_q, 5'hc}] : 19'h0);
+  wire [18:0] accepted_13 = (pair_m1_q[13] ? selection_rom[{pair_table_q, 5'hd}] : 19'h0);
+  wire [18:0] accepted_14 = (pair_m1_q[14] ? selection_rom[{pair_table_q, 5'he}] : 19'h0);
+  wire [18:0] accepted_15 = (pair_m1_q[15] ? selection_rom[{pair_table_q, 5'hf}] : 19'h0);
+  wire [18:0] accepted_16 = (pair_m1_q[16] ? selection_rom[{pair_table_q, 5'h10}] : 19'h0);
+  wire [18:0] accepted_17 = (pair_m1_q[17] ? selection_rom[{pair_table_q, 5'h11}] : 19'h0);
+  wire [18:0] accepted_18 = (pair_m1_q[18] ? selection_rom[{pair_table_q, 5'h12}] : 19'h0);
+  wire hit = (|(pair_m2_q & (accepted_0 | accepted_1 | accepted_2 | accepted_3 | accepted_4 | accepted_5 | accepted_6 | accepted_7 | accepted_8 | accepted_9 | accepted_10 | accepted_11 | accepted_12 | accepted_13 | accepted_14 | accepted_15 | accepted_16 | accepted_17 | accepted_18)));
+  wire accept = (pair_fail_open_q | hit);
+  wire [4:0] t430 =
       (pair_valid_q & ~accept) ? 5'h14 :
       pair_valid_q ? 5'h0 :
       (veto_count_q == 5'h0) ? 5'h0 :
       (veto_count_q - 5'h1);
-  wire t469 = (age_tick_q == 18'h30d3f);
-  wire [15:0] t481 =
+  wire t433 = (age_tick_q == 18'h30d3f);
+  wire [15:0] t445 =
       ctrl_az_strobe_q ? 16'h0 :
-      (t469 & (az_age_q != 16'hffff)) ? (az_age_q + 16'h1) :
+      (t433 & (az_age_q != 16'hffff)) ? (az_age_q + 16'h1) :
       az_age_q;
-  wire az_too_old = ((t481 >= ctrl_az_timeout_q) & (ctrl_az_timeout_q != 16'h0));
+  wire az_too_old = ((t445 >= ctrl_az_timeout_q) & (ctrl_az_timeout_q != 16'h0));
 
   // Next state of every register.
   assign ctrl_m1_delay_d = m1_delay_i;
@@ -638,10 +639,10 @@ module topo_veto_core_200mhz (
   assign dec_accept_d = (pair_valid_q & accept);
   assign dec_m1_d = pair_m1_q;
   assign dec_m2_d = pair_m2_q;
-  assign veto_count_d = t466;
-  assign veto_d = (5'h0 != t466);
-  assign age_tick_d = (t469 ? 18'h0 : (age_tick_q + 18'h1));
-  assign az_age_d = t481;
+  assign veto_count_d = t430;
+  assign veto_d = (5'h0 != t430);
+  assign age_tick_d = (t433 ? 18'h0 : (age_tick_q + 18'h1));
+  assign az_age_d = t445;
   assign az_stale_d = az_too_old;
 
   always @(posedge clk_i) begin

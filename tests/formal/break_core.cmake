@@ -5,7 +5,8 @@
 # Variants:
 #   rom_bit      one ROM bit flipped: Az bin 19-49, MAGIC-I macrocell 0 no longer accepts
 #                MAGIC-II macrocell 1
-#   hit_gate     a broken gate in the decision: hit_7 ORs instead of ANDs the MAGIC-I bit
+#   hit_gate     a broken gate in the decision: row 7 of the ROM counts whether or not MAGIC-I
+#                macrocell 7 fired
 #   fail_open    a broken gate in the fail-open term: az_valid no longer forces an accept
 #   veto_hold    the veto counter is reloaded without a decision (veto rises unpaired)
 #   counter_wrap (rtl/topo_veto_board_counter.v) the counter no longer stops at all ones
@@ -21,8 +22,8 @@ if(VARIANT STREQUAL "rom_bit")
   set(good "selection_rom[9'h0] = 19'b0000000000000000111;")
   set(bad  "selection_rom[9'h0] = 19'b0000000000000000101;")
 elseif(VARIANT STREQUAL "hit_gate")
-  set(good "selection_rom[{pair_table_q, 5'h7}])) & pair_m1_q[7]);")
-  set(bad  "selection_rom[{pair_table_q, 5'h7}])) | pair_m1_q[7]);")
+  set(good "(pair_m1_q[7] ? selection_rom[{pair_table_q, 5'h7}] : 19'h0);")
+  set(bad  "(1'b1 ? selection_rom[{pair_table_q, 5'h7}] : 19'h0);")
 elseif(VARIANT STREQUAL "fail_open")
   set(good "| ~ctrl_az_valid_q |")
   set(bad  "| 1'b0 |")

@@ -232,11 +232,12 @@ struct VetoKernel {
                                     "m1_pattern", "m1_waits", "m1_keeps"};
   static constexpr Labels m2_labels{"m2_lines", "m2_start",   "m2_done",
                                     "m2_pattern", "m2_waits", "m2_keeps"};
-  // hit_<m1>: MAGIC-I macrocell m1 fired and one of its accepted MAGIC-II macrocells did too.
-  static constexpr const char* hit_labels[mc_lines] = {
-      "hit_0",  "hit_1",  "hit_2",  "hit_3",  "hit_4",  "hit_5",  "hit_6",
-      "hit_7",  "hit_8",  "hit_9",  "hit_10", "hit_11", "hit_12", "hit_13",
-      "hit_14", "hit_15", "hit_16", "hit_17", "hit_18"};
+  // accepted_<m1>: the MAGIC-II macrocells accepted with MAGIC-I macrocell m1, if it fired.
+  static constexpr const char* accepted_labels[mc_lines] = {
+      "accepted_0",  "accepted_1",  "accepted_2",  "accepted_3",  "accepted_4",
+      "accepted_5",  "accepted_6",  "accepted_7",  "accepted_8",  "accepted_9",
+      "accepted_10", "accepted_11", "accepted_12", "accepted_13", "accepted_14",
+      "accepted_15", "accepted_16", "accepted_17", "accepted_18"};
 
   // What one telescope's capture logic produces in a cycle.
   struct Capture {
@@ -370,14 +371,19 @@ struct VetoKernel {
         ~(ring | tables) | ~ctrl.az_valid | q.az_stale | (p1 == none) | (p2 == none);
   }
 
-  // Decision: any selected (M1, M2) pair of the patterns accepts; the veto line follows.
+  // Decision: any selected (M1, M2) pair of the patterns accepts; the veto line follows. The
+  // ROM rows of the fired MAGIC-I macrocells are OR-ed into the MAGIC-II macrocells they accept,
+  // which then meet the MAGIC-II pattern once (the OR over pairs, regrouped: one AND-reduce
+  // instead of one per row, which also makes the Verilated model cheaper).
   static void decision_step(const State& q, State& d) {
-    B<1> hit = k<1>(0);
+    B<mc_lines> accepted = k<mc_lines>(0);
     for (int row = 0; row < mc_lines; ++row) {
       const B<rom_addr_bits> addr = concat(q.pair_table, k<row_bits>(row));
-      const B<mc_lines> accepted_m2 = rom_read(selection_rom, addr);
-      hit = hit | name(hit_labels[row], bit(q.pair_m1, row) & any(accepted_m2 & q.pair_m2));
+      const B<mc_lines> row_m2 = rom_read(selection_rom, addr);
+      accepted = accepted |
+                 name(accepted_labels[row], mux(bit(q.pair_m1, row), row_m2, k<mc_lines>(0)));
     }
+    const B<1> hit = name("hit", any(accepted & q.pair_m2));
     const B<1> accept = name("accept", q.pair_fail_open | hit);
     const B<1> vetoes = q.pair_valid & ~accept;
 
