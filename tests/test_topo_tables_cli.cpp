@@ -294,4 +294,18 @@ TEST(Cli, ShowOutOfRangeWritesNothing) {
   EXPECT_FALSE(fs::exists(svg_path + ".tmp"));
 }
 
+TEST(Cli, ShowRefusesAnSvgPathItCannotWriteBeforeDrawing) {
+  TableFixture scratch;
+  const std::string folder = scratch.path("a_folder");
+  fs::create_directories(folder);
+  const Result dir = run_tool("show --bin 0 --m1 3 --svg " + quoted(folder));
+  EXPECT_EQ(dir.status, 2);
+  expect_one_line_error(dir, "--svg");
+  EXPECT_TRUE(dir.out.empty()) << "drew the camera anyway";
+  EXPECT_FALSE(fs::exists(folder + ".tmp"));
+  const Result missing = run_tool("show --bin 0 --m1 3 --svg " + quoted(scratch.path("no/x.svg")));
+  EXPECT_EQ(missing.status, 2);
+  expect_one_line_error(missing, "no directory");
+}
+
 }  // namespace

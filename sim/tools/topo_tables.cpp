@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "camera_view.hpp"
+#include "topo/cli.hpp"
 #include "topo/decision.hpp"
 #include "topo/tables.hpp"
 
@@ -28,9 +29,7 @@ constexpr const char* program = "topo-tables";
 constexpr int all_pairs = topo::n_macrocells * topo::n_macrocells;  // 361
 
 // A mistake on the command line (exit status 2), as opposed to bad table data (1).
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using topo::cli::UsageError;
 
 // Options every subcommand accepts.
 struct CommonOptions {
@@ -291,26 +290,6 @@ int parse_bin(const std::string& text, const topo::AzBins& bins) {
   return bin;
 }
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw std::runtime_error("cannot write '" + temporary + "'");
-    }
-  }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error) {
-    fs::remove(temporary, error);
-    throw std::runtime_error("cannot rename '" + temporary + "' to '" + path + "'");
-  }
-}
-
 struct ShowRequest {
   std::string bin;
   int m1 = -1;
@@ -370,11 +349,12 @@ int run_show(const std::vector<std::string>& args, CommonOptions common) {
     throw UsageError("show: --m1 " + std::to_string(request.m1) + " out of range 0-18");
   }
   const topo::Mode mode = show_mode(request);
+  if (values.count("svg")) topo::cli::check_output_path(request.svg, "--svg");  // before work
   const topo::Tables tables = load_dir(common.tables_dir);
   const topo::CameraPicture picture = picture_for(tables, request, mode);
   std::cout << topo::camera_text(tables.geometry, picture);
   if (!request.svg.empty()) {
-    write_file_atomically(request.svg, topo::camera_svg(tables.geometry, picture));
+    topo::cli::write_file_atomically(request.svg, topo::camera_svg(tables.geometry, picture));
     std::cout << "SVG written to " << request.svg << "\n";
   }
   return 0;
