@@ -8,7 +8,8 @@ find_program(NEXTPNR_ICE40_BIN nextpnr-ice40 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_executable(topo-synth-report synth_report.cpp)
-target_link_libraries(topo-synth-report PRIVATE Boost::program_options
+# topo_core for the shared command-line helpers (topo/cli.hpp).
+target_link_libraries(topo-synth-report PRIVATE topo_core Boost::program_options
   nlohmann_json::nlohmann_json Threads::Threads)
 topo_warnings(topo-synth-report)
 

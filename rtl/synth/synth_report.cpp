@@ -27,6 +27,8 @@
 #include <thread>
 #include <vector>
 
+#include "topo/cli.hpp"
+
 namespace po = boost::program_options;
 using nlohmann::json;
 
@@ -360,12 +362,7 @@ int main(int argc, char** argv) {
   std::vector<const Family*> targets;
   try {
     po::variables_map vm;
-    // No positional arguments: a stray word is an error, not ignored.
-    po::store(po::command_line_parser(argc, argv)
-                  .options(opts)
-                  .positional(po::positional_options_description())
-                  .run(),
-              vm);
+    topo::cli::store_options(argc, argv, opts, vm);  // a stray word is an error
     if (vm.count("help")) {
       std::cout << opts << "\n";
       return 0;

@@ -5,8 +5,8 @@
 `timescale 1ps/1ps
 module tb_bench;
   reg         clk = 1'b0;
-  reg  [143:0] stim [0:`CYCLES-1];
-  reg  [143:0] w;
+  reg  [127:0] stim [0:`CYCLES-1];
+  reg  [127:0] w;
   reg  [63:0] checksum = 64'd0;
   integer     n;
 
@@ -27,7 +27,7 @@ module tb_bench;
 
   initial begin
     $readmemh(`STIM_FILE, stim);
-    w = 144'd0;
+    w = 128'd0;
     for (n = 0; n < `CYCLES; n = n + 1) begin
       w = stim[n];
       #1 clk = 1'b1;

@@ -63,21 +63,20 @@ Timing run_alone(topo::BoardModel& model, const std::vector<topo::RawInputs>& in
   return t;
 }
 
-// The packing of tb/icarus/tb_bench.v: bits 0-63 in `low`, 64-127 in `mid`, 128-143 in `high`.
+// The packing of tb/icarus/tb_bench.v: bits 0-63 in `low`, 64-127 in `high`.
 std::string hex_word(const topo::RawInputs& in) {
   const std::uint64_t low = std::uint64_t{in.m1.l1} | (std::uint64_t{in.m1.mc.to_ulong()} << 1) |
                             (std::uint64_t{in.m1_delay} << 20) | (std::uint64_t{in.m2.l1} << 24) |
                             (std::uint64_t{in.m2.mc.to_ulong()} << 25) |
                             (std::uint64_t{in.m2_delay} << 44) | (std::uint64_t{in.az_turn} << 48);
-  const std::uint64_t mid = std::uint64_t{in.az_valid} | (std::uint64_t{in.mode} << 1) |
+  const std::uint64_t high = std::uint64_t{in.az_valid} | (std::uint64_t{in.mode} << 1) |
                             (std::uint64_t{in.reset} << 3) |
                             (std::uint64_t{in.m1_mask.to_ulong()} << 4) |
                             (std::uint64_t{in.m2_mask.to_ulong()} << 23) |
                             (std::uint64_t{in.az_strobe} << 42) |
                             (std::uint64_t{in.az_timeout_ms} << 43);
-  const unsigned high = 0;  // spare
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%04x%016llx%016llx", high, static_cast<unsigned long long>(mid),
+  std::snprintf(buf, sizeof buf, "%016llx%016llx", static_cast<unsigned long long>(high),
                 static_cast<unsigned long long>(low));
   return buf;
 }

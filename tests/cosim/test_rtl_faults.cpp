@@ -19,46 +19,28 @@
 namespace topo::tb {
 namespace {
 
-struct SeenDecision {
-  std::int64_t step = 0;
-  bool accept = false;
-  Pattern m1;
-  Pattern m2;
-};
-
-// What a faulted run shows, step by step, once every model agreed on every output.
+// What a faulted run shows, step by step, with every model compared on every step.
 struct Observed {
-  std::vector<SeenDecision> decisions;
+  std::vector<Decision> decisions;
   std::vector<std::int64_t> veto_rises;
   std::vector<std::int64_t> stale_steps;
-  std::int64_t steps = 0;
   std::string mismatch;  // empty when all models agreed on every step
 };
 
 Observed run_observed(ModelSet& set, const Stimulus& st) {
   Observed o;
   Sampler sampler(st, set.timing.period_ps);
-  std::vector<BoardModel*> models = set.models();
+  EventDriver driver(set);
   bool veto_before = false;
-  while (sampler.step() < sampler.end_step()) {
+  while (sampler.step() < sampler.end_step() && !driver.first_mismatch()) {
     const std::int64_t step = sampler.step();
-    const RawInputs in = sampler.next();
-    const BoardOutputs expected = models[0]->step(in);
-    for (std::size_t i = 1; i < models.size(); ++i) {
-      const BoardOutputs got = models[i]->step(in);
-      if (got != expected && o.mismatch.empty()) {
-        o.mismatch = "step " + std::to_string(step) + ", " + models[i]->name() + "\ninputs\n" +
-                     describe(in) + "expected\n" + describe(expected) + "got\n" + describe(got);
-      }
-    }
-    if (!o.mismatch.empty()) break;
-    if (expected.decision_valid)
-      o.decisions.push_back({step, expected.accept, expected.decision_m1, expected.decision_m2});
-    if (expected.veto && !veto_before) o.veto_rises.push_back(step);
-    if (expected.az_stale) o.stale_steps.push_back(step);
-    veto_before = expected.veto;
+    const BoardOutputs out = driver.step(sampler.next());
+    if (out.veto && !veto_before) o.veto_rises.push_back(step);
+    if (out.az_stale) o.stale_steps.push_back(step);
+    veto_before = out.veto;
   }
-  o.steps = sampler.step();
+  o.decisions = driver.decisions();
+  if (driver.first_mismatch()) o.mismatch = *driver.first_mismatch();
   return o;
 }
 
@@ -85,7 +67,7 @@ TEST_P(RtlFaults, StuckMacrocellShowsInTheCountsAndTheMaskRemovesIt) {
   const std::int64_t masked_from = step_of(st.end_ps / 2, set.timing) + 1;  // in force
   const std::int64_t settle = 64;  // an event under way at the change still has it
   std::array<int, 2> pairs{}, with_9{};
-  for (const SeenDecision& d : o.decisions) {
+  for (const Decision& d : o.decisions) {
     if (d.step > masked_from - 1 && d.step < masked_from + settle) continue;
     const int half = d.step >= masked_from ? 1 : 0;
     ++pairs[half];
@@ -108,7 +90,7 @@ TEST_P(RtlFaults, StuckOrDeadL1LineNeverVetoesAndTheBoardRecovers) {
   // A capture of the MAGIC-II rise at the start of the fault may still pair and be decided.
   const std::int64_t margin = 2 + 15 + set.timing.busy_cycles + set.timing.veto_hold_cycles;
   int before = 0, during = 0, after = 0;
-  for (const SeenDecision& d : o.decisions) {
+  for (const Decision& d : o.decisions) {
     if (d.step < quarter) ++before;
     if (d.step > quarter + margin && d.step < 3 * quarter) ++during;
     if (d.step > 3 * quarter + margin) ++after;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "topo/cli.hpp"
 #include "topo/tables.hpp"
 
 namespace po = boost::program_options;
@@ -104,12 +105,7 @@ int main(int argc, char** argv) {
       "out", po::value(&out_path)->required(), "Verilog file to write");
   po::variables_map vm;
   try {
-    // No positional arguments: a stray word is an error, not ignored.
-    po::store(po::command_line_parser(argc, argv)
-                  .options(opts)
-                  .positional(po::positional_options_description())
-                  .run(),
-              vm);
+    topo::cli::store_options(argc, argv, opts, vm);  // a stray word is an error
     if (vm.count("help")) {
       std::cout << opts << "\n";
       return 0;

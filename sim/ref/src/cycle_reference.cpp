@@ -52,7 +52,7 @@ void CycleReference::clear() {
     *t = Telescope{};
     t->history.assign(static_cast<std::size_t>(timing_.max_delay_cycles) + 1, TelescopeLines{});
   }
-  controls_ = Controls{};
+  controls_ = RawInputs{};
   az_age_ = AzAge{};
   decision_queue_.clear();
   veto_counter_ = 0;
@@ -78,9 +78,8 @@ BoardOutputs CycleReference::step(const RawInputs& in) {
   }
 
   // TIMING.md: the slow-control inputs take effect one step after they are presented.
-  const Controls ctrl = controls_;
-  controls_ = Controls{in.az_turn, in.az_valid, in.mode,      in.m1_delay,    in.m2_delay,
-                       in.m1_mask,  in.m2_mask,  in.az_strobe, in.az_timeout_ms};
+  const RawInputs ctrl = controls_;
+  controls_ = in;
 
   advance_veto_and_show(out);
 
@@ -214,7 +213,7 @@ void CycleReference::drop_stale(Telescope& t) const {
 
 // TIMING.md step 10: a tick every millisecond since reset; a write in force restarts the age,
 // which otherwise counts ticks up to its 16-bit maximum; stale once it reaches a non-zero limit.
-void CycleReference::advance_az_age(const Controls& ctrl) {
+void CycleReference::advance_az_age(const RawInputs& ctrl) {
   constexpr int age_max = 0xffff;
   const bool tick = az_age_.cycles_into_ms == timing_.cycles_per_age_unit - 1;
   az_age_.cycles_into_ms = tick ? 0 : az_age_.cycles_into_ms + 1;
@@ -228,7 +227,7 @@ void CycleReference::advance_az_age(const Controls& ctrl) {
 
 // TIMING.md step 8: fail open for bypass / reserved / invalid Az / an empty pattern, otherwise
 // the event-level decision with the slow-control inputs in effect at the pairing step.
-void CycleReference::decide_pair(DecisionTrace& trace, const Controls& ctrl,
+void CycleReference::decide_pair(DecisionTrace& trace, const RawInputs& ctrl,
                                  bool az_stale) const {
   const auto mode = static_cast<ModeCode>(ctrl.mode);
   trace.fail_open = mode == ModeCode::bypass || mode == ModeCode::reserved || !ctrl.az_valid ||

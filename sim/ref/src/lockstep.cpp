@@ -97,7 +97,8 @@ class Run {
     const std::int64_t step = sampler_.step();
     const RawInputs in = sampler_.next();
     const BoardOutputs expected = reference_.step(in);
-    const bool gamma_accepted = expected.decision_valid && expected.accept && is_gamma_pair();
+    const std::optional<TriggerPair> decided = decided_triggers(expected);
+    const bool gamma_accepted = decided && expected.accept && is_gamma(*decided);
     for (std::size_t i = 1; i < models_.size(); ++i) {
       const BoardOutputs got = models_[i]->step(in);
       if (gamma_accepted && got.decision_valid && !got.accept) ++summary_.gammas_lost;
@@ -106,7 +107,7 @@ class Run {
         return false;
       }
     }
-    account(expected);
+    account(expected, decided);
     prescaler_.on_step(step, expected.veto);
     history_.emplace_back(step, in);
     if (history_.size() > options_.history_steps) history_.pop_front();
@@ -127,19 +128,32 @@ class Run {
     summary_.mismatches = 1;
   }
 
-  void account(const BoardOutputs& out) {
-    if (out.az_stale) ++summary_.az_stale_cycles;
-    if (!out.decision_valid) return;
-    ++summary_.pairs;
-    ++(out.accept ? summary_.accepted : summary_.vetoed);
+  // The stimulus triggers (indices into Stimulus::of()) of the pair the reference decided at
+  // this step, if it decided one.
+  struct TriggerPair {
+    std::size_t m1 = 0;
+    std::size_t m2 = 0;
+  };
+  std::optional<TriggerPair> decided_triggers(const BoardOutputs& expected) const {
+    if (!expected.decision_valid) return std::nullopt;
     const std::optional<DecisionTrace>& trace = reference_.last_decision();
     if (!trace) throw std::logic_error("run_lockstep: a decision without a trace");
     const auto m1 = sampler_.trigger_at(TelescopeId::m1, trace->m1_source_step);
     const auto m2 = sampler_.trigger_at(TelescopeId::m2, trace->m2_source_step);
-    if (!m1 || !m2) return;  // cannot happen: an edge needs a high input
-    prescaler_.on_decision(*m1, *m2, trace->shown_step, trace->accept);
-    record_latency(*trace, *m1, *m2);
-    if (!trace->accept) mark_gamma_vetoed(*m1, *m2);
+    if (!m1 || !m2) return std::nullopt;  // cannot happen: an edge needs a high input
+    return TriggerPair{*m1, *m2};
+  }
+
+  void account(const BoardOutputs& out, const std::optional<TriggerPair>& decided) {
+    if (out.az_stale) ++summary_.az_stale_cycles;
+    if (!out.decision_valid) return;
+    ++summary_.pairs;
+    ++(out.accept ? summary_.accepted : summary_.vetoed);
+    if (!decided) return;
+    const DecisionTrace& trace = *reference_.last_decision();
+    prescaler_.on_decision(decided->m1, decided->m2, trace.shown_step, trace.accept);
+    record_latency(trace, decided->m1, decided->m2);
+    if (!trace.accept) mark_gamma_vetoed(*decided);
   }
 
   void record_latency(const DecisionTrace& trace, std::size_t m1, std::size_t m2) {
@@ -150,13 +164,9 @@ class Run {
     summary_.latency_ns_max = std::max(summary_.latency_ns_max.value_or(ns), ns);
   }
 
-  // The reference's decision of this step pairs a shower's L1 (as mark_gamma_vetoed counts).
-  bool is_gamma_pair() const {
-    const std::optional<DecisionTrace>& trace = reference_.last_decision();
-    if (!trace) return false;
-    const auto m1 = sampler_.trigger_at(TelescopeId::m1, trace->m1_source_step);
-    const auto m2 = sampler_.trigger_at(TelescopeId::m2, trace->m2_source_step);
-    return (m1 && gamma_of_[0].count(*m1)) || (m2 && gamma_of_[1].count(*m2));
+  // The pair holds a shower's L1 (as mark_gamma_vetoed counts).
+  bool is_gamma(const TriggerPair& p) const {
+    return gamma_of_[0].count(p.m1) > 0 || gamma_of_[1].count(p.m2) > 0;
   }
 
   void index_gammas() {
@@ -166,8 +176,8 @@ class Run {
     }
   }
 
-  void mark_gamma_vetoed(std::size_t m1, std::size_t m2) {
-    for (auto [t, index] : {std::pair<std::size_t, std::size_t>{0, m1}, {1, m2}}) {
+  void mark_gamma_vetoed(const TriggerPair& p) {
+    for (auto [t, index] : {std::pair<std::size_t, std::size_t>{0, p.m1}, {1, p.m2}}) {
       auto it = gamma_of_[t].find(index);
       if (it != gamma_of_[t].end()) vetoed_gammas_.insert(it->second);
     }

@@ -60,20 +60,6 @@ class CycleReference : public BoardModel {
     bool complete = false;
   };
 
-  // The slow-control inputs as the board holds them: registered once, so a step uses those
-  // presented at the step before (all zero after a reset: Az invalid, so fail open).
-  struct Controls {
-    std::uint16_t az_turn = 0;
-    bool az_valid = false;
-    unsigned mode = 0;
-    unsigned m1_delay = 0;
-    unsigned m2_delay = 0;
-    Pattern m1_mask;
-    Pattern m2_mask;
-    bool az_strobe = false;
-    std::uint16_t az_timeout_ms = 0;
-  };
-
   // The Az age (TIMING.md step 10): a millisecond tick counted from reset, the age in ms since
   // the last Az write in force, and whether it has reached the limit.
   struct AzAge {
@@ -98,7 +84,7 @@ class CycleReference : public BoardModel {
   // capture that completed at this step, if any.
   std::optional<Capture> advance_front_end(Telescope& t, const TelescopeLines& raw,
                                            unsigned delay, const Pattern& mask);
-  void advance_az_age(const Controls& ctrl);
+  void advance_az_age(const RawInputs& ctrl);
   TelescopeLines synchronize(Telescope& t, const TelescopeLines& raw) const;
   TelescopeLines delay_line(Telescope& t, const TelescopeLines& z, unsigned delay) const;
   bool is_busy(const Telescope& t) const;
@@ -107,12 +93,15 @@ class CycleReference : public BoardModel {
   std::optional<DecisionTrace> try_pair(Telescope& own, std::int64_t own_edge, Telescope& other,
                                         bool own_is_m1);
   void drop_stale(Telescope& t) const;
-  void decide_pair(DecisionTrace& trace, const Controls& ctrl, bool az_stale) const;
+  void decide_pair(DecisionTrace& trace, const RawInputs& ctrl, bool az_stale) const;
 
   const Tables& tables_;
   CycleTiming timing_;
   std::int64_t step_ = 0;
-  Controls controls_;  // presented at the previous step, in effect at this one
+  // The inputs presented at the previous step (all zero at the start and after a reset): the
+  // board registers its slow control, so their slow-control fields are the ones in force now.
+  // Their trigger lines are not used.
+  RawInputs controls_;
   AzAge az_age_;       // after the previous step
   Telescope m1_;
   Telescope m2_;
