@@ -181,6 +181,12 @@ Rejection accidental_rejection(const topo::Summary& s) {
 
 bool reports_rejection(const Options& o) { return o.scenario.scenario == "trigger-chain"; }
 
+// PASS, and exit 0: every model agreed with the reference on every step, every decision was on
+// the veto line at the prescaler's latch, and no shower the reference keeps was vetoed.
+bool passed(const topo::Summary& s) {
+  return s.mismatches == 0 && s.timing_violations == 0 && s.gammas_lost == 0;
+}
+
 void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTiming& t) {
   std::cout << "topo-cosim: scenario " << o.scenario.scenario << ", " << o.scenario.events
             << " events, seed " << o.scenario.seed << ", " << t.clock_mhz << " MHz\n"
@@ -217,10 +223,7 @@ void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTi
   speed << std::fixed << std::setprecision(2) << s.cycles_per_second / 1e6
         << " M cycles/s (all three models)";
   row("speed", speed.str());
-  std::cout << "  result               "
-            << (s.mismatches == 0 && s.timing_violations == 0 && s.gammas_lost == 0 ? "PASS"
-                                                                                     : "FAIL")
-            << "\n";
+  std::cout << "  result               " << (passed(s) ? "PASS" : "FAIL") << "\n";
 }
 
 void write_json(const std::string& path, const Options& o, const topo::Summary& s) {
@@ -272,9 +275,7 @@ int run(const Options& o) {
   for (const topo::TimingViolation& v : summary.violation_details)
     std::cerr << "timing violation: " << topo::to_json(v).dump() << "\n";
   if (!o.json_path.empty()) write_json(o.json_path, o, summary);
-  return summary.mismatches == 0 && summary.timing_violations == 0 && summary.gammas_lost == 0
-             ? exit_ok
-             : exit_failed;
+  return passed(summary) ? exit_ok : exit_failed;
 }
 
 }  // namespace

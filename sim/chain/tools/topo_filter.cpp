@@ -20,7 +20,6 @@
 namespace po = boost::program_options;
 using namespace topo::chain;
 namespace cli = topo::cli;
-namespace cli_checks = topo::cli;  // parse_seed, check_outputs, check_range
 using cli::UsageError;
 
 namespace {
@@ -61,7 +60,7 @@ void check_bench(Options& o, const po::variables_map& vm) {
   for (const char* option : {"out", "json", "skip-bad"})
     if (vm.count(option) && !vm[option].defaulted())
       throw UsageError(std::string("--bench does not take --") + option);
-  o.seed = cli_checks::parse_seed(o.seed_text, "--seed");
+  o.seed = cli::parse_seed(o.seed_text, "--seed");
 }
 
 void check_filter(const Options& o, const po::variables_map& vm) {
@@ -70,7 +69,7 @@ void check_filter(const Options& o, const po::variables_map& vm) {
   std::vector<std::pair<std::string, std::string>> outputs;
   if (vm.count("out")) outputs.emplace_back("--out", o.out_path);
   if (vm.count("json")) outputs.emplace_back("--json", o.json_path);
-  cli_checks::check_outputs(outputs);
+  cli::check_outputs(outputs);
 }
 
 Options parse(int argc, char** argv, bool& help) {

@@ -18,7 +18,6 @@
 namespace po = boost::program_options;
 using namespace topo::chain;
 namespace cli = topo::cli;
-namespace cli_checks = topo::cli;  // parse_seed, check_outputs, check_range
 using cli::UsageError;
 
 namespace {
@@ -105,7 +104,7 @@ constexpr double max_l1_rate_hz = 1e9;
 constexpr double max_gamma_rate_hz = 1e7;
 
 void check_values(const Options& o) {
-  using cli_checks::check_range;
+  using cli::check_range;
   const ChainConfig& c = o.chain;
   check_range(c.l1_rate_m1_hz, 0, max_l1_rate_hz, "--l1-rate-m1 must be a rate from 0 to 1e9 Hz");
   check_range(c.l1_rate_m2_hz, 0, max_l1_rate_hz, "--l1-rate-m2 must be a rate from 0 to 1e9 Hz");
@@ -129,7 +128,7 @@ void check_outputs(const Options& o, const po::variables_map& vm) {
   if (o.bench && !outputs.empty())
     throw UsageError("--bench writes no files: drop " + outputs.front().first);
   if (o.bench && o.compare_nominal) throw UsageError("--bench does not take --compare-nominal");
-  cli_checks::check_outputs(outputs);
+  cli::check_outputs(outputs);
 }
 
 Options parse(int argc, char** argv, bool& help) {
@@ -153,7 +152,7 @@ Options parse(int argc, char** argv, bool& help) {
   }
   // A benchmark of a default 1 s run would time a few milliseconds, mostly noise.
   if (o.bench && vm["duration"].defaulted()) o.chain.duration_s = 60;
-  o.chain.seed = cli_checks::parse_seed(o.seed_text, "--seed");
+  o.chain.seed = cli::parse_seed(o.seed_text, "--seed");
   check_values(o);
   check_outputs(o, vm);
   try {

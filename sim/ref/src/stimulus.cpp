@@ -577,31 +577,25 @@ Stimulus edges(const ScenarioConfig& cfg, const Geometry& g, const CycleTiming& 
   return s;
 }
 
-// The control state in force at time t (controls sorted by time, as finalize() leaves them).
 // ---------------------------------------------------------------------------------------------
 // Faults on top of "mixed" traffic (issue: robustness)
 
-bool is_fault_scenario(const std::string& name) {
-  return name == "stuck-macrocell" || name == "l1-faults" || name == "az-outage" ||
-         name == "glitches" || name == "edge-aligned";
-}
-
 constexpr int stuck_macrocell = 9;  // an outer-ring macrocell
 
-void add_stuck_macrocell(Stimulus& s) {
+void add_stuck_macrocell(Stimulus& s, const ScenarioConfig&, const CycleTiming&) {
   s.faults.push_back({TelescopeId::m1, stuck_macrocell, true, 0, s.end_ps});
   ControlState masked = s.initial;
   masked.m1_mask.set(stuck_macrocell);
   s.controls.push_back({s.end_ps / 2, masked});
 }
 
-void add_l1_faults(Stimulus& s) {
+void add_l1_faults(Stimulus& s, const ScenarioConfig&, const CycleTiming&) {
   const std::int64_t quarter = s.end_ps / 4;
   s.faults.push_back({TelescopeId::m2, LineFault::l1_line, true, quarter, 2 * quarter});
   s.faults.push_back({TelescopeId::m1, LineFault::l1_line, false, 2 * quarter, 3 * quarter});
 }
 
-void add_az_outage(Stimulus& s) {
+void add_az_outage(Stimulus& s, const ScenarioConfig&, const CycleTiming&) {
   constexpr std::int64_t write_interval_ps = 500'000'000;  // 0.5 ms
   s.initial.az_timeout_ms = 2;
   const std::int64_t third = s.end_ps / 3;
@@ -637,15 +631,24 @@ void align_edges(Stimulus& s, const ScenarioConfig& cfg, const CycleTiming& tm) 
   s.edge_resolution_seed = cfg.seed;
 }
 
-void add_faults(Stimulus& s, const ScenarioConfig& cfg, const CycleTiming& tm) {
-  const std::string& name = cfg.scenario;
-  if (name == "stuck-macrocell") add_stuck_macrocell(s);
-  if (name == "l1-faults") add_l1_faults(s);
-  if (name == "az-outage") add_az_outage(s);
-  if (name == "glitches") add_glitches(s, cfg, tm);
-  if (name == "edge-aligned") align_edges(s, cfg, tm);
+// The fault scenarios and what each puts on top of the mixed traffic.
+struct FaultScenario {
+  const char* name;
+  void (*add)(Stimulus&, const ScenarioConfig&, const CycleTiming&);
+};
+constexpr FaultScenario fault_scenarios[] = {{"stuck-macrocell", add_stuck_macrocell},
+                                             {"l1-faults", add_l1_faults},
+                                             {"az-outage", add_az_outage},
+                                             {"glitches", add_glitches},
+                                             {"edge-aligned", align_edges}};
+
+const FaultScenario* fault_scenario(const std::string& name) {
+  for (const FaultScenario& f : fault_scenarios)
+    if (name == f.name) return &f;
+  return nullptr;
 }
 
+// The control state in force at time t (controls sorted by time, as finalize() leaves them).
 ControlState control_at(const Stimulus& s, std::int64_t t_ps) {
   ControlState state = s.initial;
   for (const ControlChange& c : s.controls) {
@@ -706,7 +709,7 @@ Stimulus generate_stimulus(const ScenarioConfig& cfg, const Geometry& g, const C
       plan.gamma_gap_ps = static_cast<double>(StimulusDefaults::gamma_min_gap_ps +
                                               StimulusDefaults::gamma_mean_extra_gap_ps);
       plan.count_gammas = true;
-    } else if (name == "mixed" || is_fault_scenario(name)) {
+    } else if (name == "mixed" || fault_scenario(name)) {
       require(cfg.gamma_rate_hz > 0, "gamma rate must be positive");
       plan.gamma_gap_ps = 1e12 / cfg.gamma_rate_hz;
     }
@@ -714,7 +717,7 @@ Stimulus generate_stimulus(const ScenarioConfig& cfg, const Geometry& g, const C
     s.initial = base_control(cfg);
     s.end_ps = last_trigger_ps(s) + StimulusDefaults::drain_ps;
     if (name == "mixed") add_control_events(s, cfg, last_trigger_ps(s));
-    if (is_fault_scenario(name)) add_faults(s, cfg, tm);
+    if (const FaultScenario* fault = fault_scenario(name)) fault->add(s, cfg, tm);
   }
   s.scenario = name;
   s.finalize();
