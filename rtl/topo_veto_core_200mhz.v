@@ -3,7 +3,7 @@
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
 // Size: 71 registers, 989 flip-flops
 // Inputs (SHA-256):
-//   46e243b4bda768ef852f887fc3af6703ca60b75266fdc52e5086cb0517ba2d6e  hls/include/topo_hls/config.hpp
+//   0d3b309bac48fd131d95e5881dafe24b5241b204332b5ae5430ee2fdbd8c99a5  hls/include/topo_hls/config.hpp
 //   4a9e10735a5596c74f45f1c444d1f5dc2b8d6a98baf3aac3896a39cc3f512fab  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp

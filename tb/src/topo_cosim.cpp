@@ -182,9 +182,11 @@ Rejection accidental_rejection(const topo::Summary& s) {
 bool reports_rejection(const Options& o) { return o.scenario.scenario == "trigger-chain"; }
 
 // PASS, and exit 0: every model agreed with the reference on every step, every decision was on
-// the veto line at the prescaler's latch, and no shower the reference keeps was vetoed.
+// the veto line at the prescaler's latch and within the decision deadline, and no shower the
+// reference keeps was vetoed.
 bool passed(const topo::Summary& s) {
-  return s.mismatches == 0 && s.timing_violations == 0 && s.gammas_lost == 0;
+  return s.mismatches == 0 && s.timing_violations == 0 && s.deadline_misses == 0 &&
+         s.gammas_lost == 0;
 }
 
 void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTiming& t) {
@@ -217,6 +219,8 @@ void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTi
   }
   row("decision latency", fmt_latency(s.latency_ns_min) + " .. " + fmt_latency(s.latency_ns_max) +
                               " after the later L1 edge");
+  row("deadline", fmt_latency(static_cast<double>(s.decision_deadline_ps) / 1000.0) + ", " +
+                      std::to_string(s.deadline_misses) + " decisions later (at delay 0)");
   row("timing violations", std::to_string(s.timing_violations));
   row("mismatches", std::to_string(s.mismatches));
   std::ostringstream speed;

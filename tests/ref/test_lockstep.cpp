@@ -75,6 +75,8 @@ TEST(Lockstep, TwoReferencesAgreeOnMixed) {
   EXPECT_GT(s.pairs, 0);
   EXPECT_GT(s.gamma_total, 0);
   EXPECT_EQ(s.timing_violations, 0);
+  EXPECT_EQ(s.deadline_misses, 0);
+  EXPECT_EQ(s.decision_deadline_ps, topo::TimingContract::decision_deadline_ps);
   EXPECT_EQ(s.cycles, (stim.end_ps + timing200().period_ps - 1) / timing200().period_ps);
   expect_consistent(s);
   // No delays in "mixed": 20 <= latency < 25 ns at 200 MHz (TIMING.md).
@@ -201,6 +203,8 @@ TEST(Lockstep, SummaryJsonHasTheAgreedFields) {
                                        "mismatches",
                                        "latency_ns_min",
                                        "latency_ns_max",
+                                       "decision_deadline_ns",
+                                       "deadline_misses",
                                        "gamma_total",
                                        "gamma_vetoed",
                                        "gammas_lost",
@@ -210,6 +214,36 @@ TEST(Lockstep, SummaryJsonHasTheAgreedFields) {
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["gamma_total"], 5);
   EXPECT_TRUE(j["latency_ns_min"].is_number());
+}
+
+// A deadline below the board's latency (20-25 ns at 200 MHz) is missed by every decision, and
+// the summary says so; the contract's 50 ns deadline is met by all of them.
+TEST(Lockstep, CountsDecisionsLaterThanTheDeadline) {
+  const Stimulus stim = make("mixed", 200);
+  topo::CycleTiming tight = timing200();
+  tight.decision_deadline_ps = 20'000;
+  CycleReference a(project_tables(), tight);
+  CycleReference b(project_tables(), tight);
+  const topo::Summary s = topo::run_lockstep({&a, &b}, stim, tight);
+  ASSERT_GT(s.pairs, 0);
+  EXPECT_GT(s.deadline_misses, 0);
+  EXPECT_LE(s.deadline_misses, s.pairs);
+  EXPECT_EQ(s.to_json()["decision_deadline_ns"], 20.0);
+  EXPECT_GT(*s.latency_ns_max, 20.0);
+}
+
+// The deadline holds at input delay 0: a programmed delay adds latency but no deadline miss.
+TEST(Lockstep, ProgrammedDelaysAreNotDeadlineMisses) {
+  Stimulus stim = make("mixed", 200);
+  const unsigned max_delay = topo::TimingContract::max_input_delay_cycles;
+  stim.initial.m1_delay = stim.initial.m2_delay = max_delay;
+  for (auto& change : stim.controls) change.state.m1_delay = change.state.m2_delay = max_delay;
+  CycleReference a(project_tables(), timing200());
+  CycleReference b(project_tables(), timing200());
+  const topo::Summary s = topo::run_lockstep({&a, &b}, stim, timing200());
+  ASSERT_GT(s.pairs, 0);
+  EXPECT_GT(*s.latency_ns_max, topo::TimingContract::decision_deadline_ps / 1000.0);
+  EXPECT_EQ(s.deadline_misses, 0);
 }
 
 TEST(Lockstep, NoPairsGiveNullLatency) {

@@ -19,6 +19,11 @@ struct TimingContract {
   // Az age: counted in milliseconds up to a 16-bit timeout (65 s), saturating.
   static constexpr std::int64_t az_age_unit_ps = 1'000'000'000;  // 1 ms
   static constexpr int az_age_bits = 16;
+  // Latency budget, from the prescaler: a pair's decision is on the veto line at most this long
+  // after the later raw L1 edge, at input delay 0. The prescaler latches the line 110 ns after
+  // the later L1 and the veto is held 100 ns, so a decision from 10 ns to 110 ns after it is
+  // seen; the 60 ns left over cover cables and the prescaler's unknown figures.
+  static constexpr std::int64_t decision_deadline_ps = 50'000;
 };
 
 // Rounds a duration to whole clock cycles (nearest; ties up).
@@ -58,6 +63,12 @@ struct BoardConfig {
   // Steps from the later L1 edge (in the synchronized, delayed stream) to decision_valid:
   // the window, the pairing register and the decision register.
   static constexpr int decision_latency_cycles = window_cycles;
+  // A raw L1 first seen at step n0 (it rose less than one period before t_n0) gives a decision
+  // after step n0 + raw_decision_cycles at delay 0: the synchronizer, then the steps above.
+  static constexpr int raw_decision_cycles = sync_stages + decision_latency_cycles;
+  static constexpr std::int64_t decision_deadline_ps = Contract::decision_deadline_ps;
+  // The latest a decision can come after its later raw L1 edge, at delay 0 (exclusive bound).
+  static constexpr std::int64_t worst_latency_ps = (raw_decision_cycles + 1) * period_ps;
 
   static constexpr int busy_bits = bits_for(busy_cycles - 1);
   static constexpr int window_bits = bits_for(window_cycles - 1);
@@ -75,6 +86,9 @@ struct BoardConfig {
   static_assert(veto_hold_cycles >= 1, "veto must be held at least one cycle");
   static_assert(Contract::az_age_unit_ps % period_ps == 0,
                 "the Az age unit must be a whole number of clock cycles");
+  static_assert(worst_latency_ps <= decision_deadline_ps,
+                "the decision misses its deadline (TimingContract::decision_deadline_ps) at this "
+                "clock: fewer pipeline stages or a faster clock");
 };
 
 using Board100 = BoardConfig<100>;
@@ -93,13 +107,16 @@ struct CycleTiming {
   int max_delay_cycles;
   int decision_latency_cycles;
   std::int64_t cycles_per_age_unit;  // clock cycles per millisecond of Az age
+  std::int64_t decision_deadline_ps; // latest decision after the later raw L1 edge
+  int sync_stages;                   // synchronizer flip-flops on every asynchronous line
 
   template <class Cfg>
   static constexpr CycleTiming of() {
     return {Cfg::clock_mhz,          Cfg::period_ps,          Cfg::window_cycles,
             Cfg::busy_cycles,        Cfg::coincidence_cycles, Cfg::veto_hold_cycles,
             Cfg::max_delay_cycles,   Cfg::decision_latency_cycles,
-            Cfg::cycles_per_age_unit};
+            Cfg::cycles_per_age_unit, Cfg::decision_deadline_ps,
+            Cfg::sync_stages};
   }
 };
 

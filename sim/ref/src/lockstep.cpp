@@ -39,7 +39,8 @@ bool same_timing(const CycleTiming& a, const CycleTiming& b) {
          a.coincidence_cycles == b.coincidence_cycles && a.veto_hold_cycles == b.veto_hold_cycles &&
          a.max_delay_cycles == b.max_delay_cycles &&
          a.decision_latency_cycles == b.decision_latency_cycles &&
-         a.cycles_per_age_unit == b.cycles_per_age_unit;
+         a.cycles_per_age_unit == b.cycles_per_age_unit &&
+         a.decision_deadline_ps == b.decision_deadline_ps && a.sync_stages == b.sync_stages;
 }
 
 CycleReference& reference_of(const std::vector<BoardModel*>& models, const CycleTiming& timing) {
@@ -157,11 +158,19 @@ class Run {
   }
 
   void record_latency(const DecisionTrace& trace, std::size_t m1, std::size_t m2) {
-    const std::int64_t later =
-        std::max(stimulus_.of(TelescopeId::m1)[m1].t_ps, stimulus_.of(TelescopeId::m2)[m2].t_ps);
-    const double ns = static_cast<double>(trace.shown_step * timing_.period_ps - later) / 1000.0;
+    const std::int64_t t1 = stimulus_.of(TelescopeId::m1)[m1].t_ps;
+    const std::int64_t t2 = stimulus_.of(TelescopeId::m2)[m2].t_ps;
+    const std::int64_t latency_ps = trace.shown_step * timing_.period_ps - std::max(t1, t2);
+    const double ns = static_cast<double>(latency_ps) / 1000.0;
     summary_.latency_ns_min = std::min(summary_.latency_ns_min.value_or(ns), ns);
     summary_.latency_ns_max = std::max(summary_.latency_ns_max.value_or(ns), ns);
+    // The deadline holds at input delay 0: the later L1's programmed delay is not counted.
+    const bool m1_later = t1 >= t2;
+    const std::int64_t delay_cycles =
+        m1_later ? trace.m1_edge_step - trace.m1_source_step - timing_.sync_stages
+                 : trace.m2_edge_step - trace.m2_source_step - timing_.sync_stages;
+    if (latency_ps - delay_cycles * timing_.period_ps > timing_.decision_deadline_ps)
+      ++summary_.deadline_misses;
   }
 
   // The pair holds a shower's L1 (as mark_gamma_vetoed counts).
@@ -185,6 +194,7 @@ class Run {
 
   void finish() {
     summary_.cycles = sampler_.step();
+    summary_.decision_deadline_ps = timing_.decision_deadline_ps;
     summary_.l1_m1 = sampler_.seen_count(TelescopeId::m1);
     summary_.l1_m2 = sampler_.seen_count(TelescopeId::m2);
     const PrescalerCounts& p = prescaler_.counts();
@@ -279,6 +289,8 @@ nlohmann::json Summary::to_json() const {
           {"mismatches", mismatches},
           {"latency_ns_min", optional_number(latency_ns_min)},
           {"latency_ns_max", optional_number(latency_ns_max)},
+          {"decision_deadline_ns", static_cast<double>(decision_deadline_ps) / 1000.0},
+          {"deadline_misses", deadline_misses},
           {"gamma_total", gamma_total},
           {"gamma_vetoed", gamma_vetoed},
           {"gammas_lost", gammas_lost},

@@ -72,6 +72,10 @@ struct Summary {
   std::int64_t mismatches = 0;  // 0 or 1: the run stops at the first
   std::optional<double> latency_ns_min;  // decision time - later raw L1 edge of the pair
   std::optional<double> latency_ns_max;
+  // Decisions later than the deadline after their later raw L1 edge (TimingContract); the
+  // deadline itself, copied from the timing, for the JSON.
+  std::int64_t deadline_misses = 0;
+  std::int64_t decision_deadline_ps = 0;
   std::int64_t gamma_total = 0;   // showers whose two L1s the board saw
   std::int64_t gamma_vetoed = 0;  // showers one of whose L1s is in a pair the reference vetoed
   // Pairs with a shower's L1 that the reference accepts and another model vetoes (each model
