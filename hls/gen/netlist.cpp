@@ -42,11 +42,12 @@ int Netlist::input(const std::string& name, int width, const std::string& commen
   return id;
 }
 
-int Netlist::reg(const std::string& name, int width, const std::string& comment) {
+int Netlist::reg(const std::string& name, int width, const std::string& comment, bool reset,
+                 bool keep) {
   Node n{Op::reg_q, width};
   n.index = static_cast<int>(regs_.size());
   const int id = intern(n);
-  regs_.push_back({name, width, comment, id, -1});
+  regs_.push_back({name, width, comment, id, -1, reset, keep});
   return id;
 }
 

@@ -241,8 +241,9 @@ class Writer {
   void registers() {
     out_ << "\n  // Registers: <name>_q is the register, <name>_d its next state.\n";
     for (const RegInfo& r : net_.regs()) {
-      out_ << "  " << pad("reg  " + range(r.width), 13) << pad(r.name + "_q;", 22) << "// "
-           << r.comment << "\n";
+      out_ << "  " << (r.keep ? "(* keep *) " : "") << pad("reg  " + range(r.width), 13)
+           << pad(r.name + "_q;", 22) << "// " << r.comment << (r.reset ? "" : " (no reset)")
+           << "\n";
       out_ << "  " << pad("wire " + range(r.width), 13) << r.name << "_d;\n";
     }
   }
@@ -262,13 +263,23 @@ class Writer {
     }
   }
 
+  // Registers with a reset in one block, pure pipeline stages (no reset) in another.
   void sequential() {
     out_ << "\n  always @(posedge clk_i) begin\n    if (rst_i) begin\n";
     for (const RegInfo& r : net_.regs())
-      out_ << "      " << r.name << "_q <= " << literal(r.width, 0) << ";\n";
+      if (r.reset) out_ << "      " << r.name << "_q <= " << literal(r.width, 0) << ";\n";
     out_ << "    end else begin\n";
-    for (const RegInfo& r : net_.regs()) out_ << "      " << r.name << "_q <= " << r.name << "_d;\n";
+    for (const RegInfo& r : net_.regs())
+      if (r.reset) out_ << "      " << r.name << "_q <= " << r.name << "_d;\n";
     out_ << "    end\n  end\n";
+    bool any_pipe = false;
+    for (const RegInfo& r : net_.regs()) any_pipe = any_pipe || !r.reset;
+    if (!any_pipe) return;
+    out_ << "\n  // Pipeline stages without reset: their contents count only with a valid bit.\n";
+    out_ << "  always @(posedge clk_i) begin\n";
+    for (const RegInfo& r : net_.regs())
+      if (!r.reset) out_ << "    " << r.name << "_q <= " << r.name << "_d;\n";
+    out_ << "  end\n";
   }
 
   void outputs() {

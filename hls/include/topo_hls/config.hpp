@@ -19,11 +19,15 @@ struct TimingContract {
   // Az age: counted in milliseconds up to a 16-bit timeout (65 s), saturating.
   static constexpr std::int64_t az_age_unit_ps = 1'000'000'000;  // 1 ms
   static constexpr int az_age_bits = 16;
-  // Latency budget, from the prescaler: a pair's decision is on the veto line at most this long
-  // after the later raw L1 edge, at input delay 0. The prescaler latches the line 110 ns after
-  // the later L1 and the veto is held 100 ns, so a decision from 10 ns to 110 ns after it is
-  // seen; the 60 ns left over cover cables and the prescaler's unknown figures.
+  // Latency budget (from the prescaler): a pair's decision is on the veto line at most this long
+  // after the later raw L1 edge, at input delay 0. The prescaler latches the line 110 ns after the
+  // later L1 and the veto is held 100 ns, so any decision from 10 ns to 110 ns is seen; the 60 ns
+  // left over cover cables and the prescaler's unknown figures.
   static constexpr std::int64_t decision_deadline_ps = 50'000;
+  // Fastest clock whose core still decides in two stages after pairing with the trigger lines
+  // used straight off the delay line (about four LUT4 levels per stage on the iCE40); faster
+  // clocks add the line register and a third decision stage (two LUT4 levels per stage).
+  static constexpr std::int64_t shallow_pipeline_min_period_ps = 10'000;
 };
 
 // Rounds a duration to whole clock cycles (nearest; ties up).
@@ -35,6 +39,13 @@ constexpr int cycles_of(std::int64_t duration_ps, std::int64_t period_ps) {
 constexpr int bits_for(std::int64_t max_value) {
   int bits = 1;
   while ((std::int64_t{1} << bits) <= max_value) ++bits;
+  return bits;
+}
+
+// Exponent of the largest power of two, at most 2^max_bits, that divides value.
+constexpr int low_power_of_two_bits(std::int64_t value, int max_bits) {
+  int bits = 0;
+  while (bits < max_bits && value % (std::int64_t{2} << bits) == 0) ++bits;
   return bits;
 }
 
@@ -57,17 +68,29 @@ struct BoardConfig {
   static constexpr std::int64_t cycles_per_age_unit = Contract::az_age_unit_ps / period_ps;
 
   static constexpr int sync_stages = 2;  // two-flop synchronizer on every asynchronous line
+
+  // Pipeline depth (TIMING.md): register stages on the trigger lines after the delay line, and
+  // from the pairing register to the decision outputs. Derived from the clock period: a slower
+  // clock has room for more logic per stage and less time to spare in stages.
+  static constexpr bool deep_pipeline = period_ps < Contract::shallow_pipeline_min_period_ps;
+  static constexpr int line_stages = deep_pipeline ? 1 : 0;
+  static constexpr int decision_stages = deep_pipeline ? 3 : 2;
+  // Slow control of the decision (Az, Az valid, mode): the input register, the Az's bytes
+  // compared with the bin edges', the whole compare, the bin as one-hot, the table index, and
+  // the table rows.
+  static constexpr int table_control_stages = 6;
+  // Steps from a raw input to the delayed stream the capture logic sees (at delay 0).
+  static constexpr int front_latency_cycles = sync_stages + line_stages;
   // A pending (captured, unpaired) capture is of use until its age since the L1 edge exceeds
   // this: a partner with its edge coincidence_cycles later completes window_cycles - 1 later.
   static constexpr int pending_max_age = coincidence_cycles + window_cycles - 1;
   // Steps from the later L1 edge (in the synchronized, delayed stream) to decision_valid:
-  // the window, the pairing register and the decision register.
-  static constexpr int decision_latency_cycles = window_cycles;
-  // A raw L1 first seen at step n0 (it rose less than one period before t_n0) gives a decision
-  // after step n0 + raw_decision_cycles at delay 0: the synchronizer, then the steps above.
-  static constexpr int raw_decision_cycles = sync_stages + decision_latency_cycles;
+  // the rest of the window, then the decision stages after the pairing step.
+  static constexpr int decision_latency_cycles = window_cycles - 1 + decision_stages;
+  // Steps from the raw later L1 (first seen at step n0) to the decision (after step n0 + this),
+  // at delay 0; the raw edge comes up to one period before n0.
+  static constexpr int raw_decision_cycles = front_latency_cycles + decision_latency_cycles;
   static constexpr std::int64_t decision_deadline_ps = Contract::decision_deadline_ps;
-  // The latest a decision can come after its later raw L1 edge, at delay 0 (exclusive bound).
   static constexpr std::int64_t worst_latency_ps = (raw_decision_cycles + 1) * period_ps;
 
   static constexpr int busy_bits = bits_for(busy_cycles - 1);
@@ -76,6 +99,11 @@ struct BoardConfig {
   static constexpr int hold_bits = bits_for(veto_hold_cycles);
   static constexpr int delay_bits = bits_for(max_delay_cycles);
   static constexpr int age_tick_bits = bits_for(cycles_per_age_unit - 1);
+  // The millisecond counted in two parts: a binary counter over the largest power of two (up
+  // to 2^7) that divides it, and the number of its wraps.
+  static constexpr int tick_lo_bits = low_power_of_two_bits(cycles_per_age_unit, 7);
+  static constexpr std::int64_t tick_hi_period = cycles_per_age_unit >> tick_lo_bits;
+  static constexpr int tick_hi_bits = bits_for(tick_hi_period - 1);
 
   static_assert(1'000'000 % ClockMHz == 0, "clock period must be a whole number of ps");
   static_assert(window_cycles >= 1, "the capture window must last at least one cycle");
@@ -89,6 +117,10 @@ struct BoardConfig {
   static_assert(worst_latency_ps <= decision_deadline_ps,
                 "the decision misses its deadline (TimingContract::decision_deadline_ps) at this "
                 "clock: fewer pipeline stages or a faster clock");
+  static_assert(busy_cycles >= 3 && window_cycles + coincidence_cycles >= 3,
+                "the busy and pending timers assume at least three busy steps");
+  static_assert(tick_lo_bits >= 2 && tick_hi_period >= 2,
+                "the Az age tick assumes a millisecond of at least 4 x 2 cycles");
 };
 
 using Board100 = BoardConfig<100>;
@@ -107,6 +139,10 @@ struct CycleTiming {
   int max_delay_cycles;
   int decision_latency_cycles;
   std::int64_t cycles_per_age_unit;  // clock cycles per millisecond of Az age
+  int front_latency_cycles;          // raw input -> delayed stream, at delay 0
+  int line_stages;                   // registers after the delay line
+  int decision_stages;               // pairing register -> decision outputs
+  int table_control_stages;          // Az / mode presented -> table rows in use
   std::int64_t decision_deadline_ps; // latest decision after the later raw L1 edge
   int sync_stages;                   // synchronizer flip-flops on every asynchronous line
 
@@ -115,7 +151,9 @@ struct CycleTiming {
     return {Cfg::clock_mhz,          Cfg::period_ps,          Cfg::window_cycles,
             Cfg::busy_cycles,        Cfg::coincidence_cycles, Cfg::veto_hold_cycles,
             Cfg::max_delay_cycles,   Cfg::decision_latency_cycles,
-            Cfg::cycles_per_age_unit, Cfg::decision_deadline_ps,
+            Cfg::cycles_per_age_unit, Cfg::front_latency_cycles,
+            Cfg::line_stages,        Cfg::decision_stages,
+            Cfg::table_control_stages, Cfg::decision_deadline_ps,
             Cfg::sync_stages};
   }
 };

@@ -52,6 +52,16 @@ inline std::string selection_word_label(int address) {
   return label;
 }
 
+// How the generator writes a register: with or without the synchronous reset, and whether
+// synthesis must keep it apart from registers with the same next state.
+struct RegKind {
+  bool reset;  // cleared by rst_i (state); false: a pure pipeline stage, guarded by a valid bit
+  bool keep;   // a replica that spreads a high fan-out: not to be merged with its twins
+};
+inline constexpr RegKind state_reg{true, false};
+inline constexpr RegKind pipe_reg{false, false};
+inline constexpr RegKind copy_reg{true, true};
+
 inline constexpr Rom<rom_addr_bits, mc_lines> selection_rom{
     "selection_rom", "selection tables: word {table, M1 macrocell} = accepted M2 macrocells",
     selection_rom_words.data(), &selection_word_label};
@@ -60,6 +70,9 @@ template <class Cfg, template <int> class B>
 struct VetoKernel {
   static constexpr int line_bits = mc_lines + 1;  // {mc[18:0], l1} of one telescope
   static constexpr int az_bits = Cfg::az_bits;
+  static constexpr int sel_bits = Cfg::max_delay_cycles + 1;  // one-hot delay 0..max
+  static constexpr int win_bits = Cfg::window_cycles > 1 ? Cfg::window_cycles - 1 : 1;
+  static constexpr int bin_sel_bits = rom::n_az_bins + 1;     // one per threshold, + wrap
 
   // One telescope's inputs, as the board receives them.
   struct TelescopeInputs {
@@ -98,42 +111,49 @@ struct VetoKernel {
 
   // The registers of one telescope's input and capture logic.
   struct TelescopeState {
-    B<line_bits> sync1;                                  // synchronizer, first flop
-    B<line_bits> sync2;                                  // synchronizer, second flop
-    std::array<B<line_bits>, Cfg::max_delay_cycles> delay_line;  // delayed copies of sync2
-    B<1> l1_prev;                                        // delayed L1 of the previous cycle
-    B<Cfg::busy_bits> busy;                              // busy cycles left
-    B<Cfg::window_bits> window;                          // capture window cycles left
-    B<mc_lines> acc;                                     // pattern OR-ed so far
-    B<1> pend_valid;                                     // a completed capture awaits a partner
-    B<Cfg::age_bits> pend_age;                           // its age since its L1 edge, cycles
-    B<mc_lines> pend_pattern;                            // its pattern
+    B<line_bits> sync1;                                    // synchronizer, first flop
+    B<line_bits> sync2;                                    // synchronizer, second flop
+    std::array<B<line_bits>, Cfg::max_delay_cycles> line;  // insertion delay line
+    B<line_bits> lines;                                    // line register (line_stages == 1)
+    B<1> l1_prev;                                          // L1 of the previous cycle
+    B<1> busy;                                             // a capture started < B steps ago
+    B<Cfg::busy_bits> busy_left;                           // busy steps left after the next
+    B<1> busy_ending;                                      // the last busy step
+    B<1> in_time;                                          // the capture may still pair
+    B<win_bits> window;                                    // window steps, one-hot shift
+    B<mc_lines> acc;                                       // pattern OR-ed so far
+    B<1> pend_valid;                                       // a completed capture waits
+    B<mc_lines> pend_pattern;                              // its pattern
 
     template <class F>
     void visit(const std::string& t, F&& f) {
-      f(t + "_sync1", sync1, "two-flop synchronizer, first flop {mc, l1}");
-      f(t + "_sync2", sync2, "two-flop synchronizer, second flop {mc, l1}");
+      f(t + "_sync1", sync1, "two-flop synchronizer, first flop {mc, l1}", state_reg);
+      f(t + "_sync2", sync2, "two-flop synchronizer, second flop {mc, l1}", state_reg);
       for (int i = 0; i < Cfg::max_delay_cycles; ++i)
-        f(t + "_delay" + std::to_string(i + 1), delay_line[i],
-          "input delay line, " + std::to_string(i + 1) + " cycle(s) after sync2");
-      f(t + "_l1_prev", l1_prev, "delayed L1 of the previous cycle (edge detect)");
-      f(t + "_busy", busy, "busy cycles left after an accepted L1 edge");
-      if (Cfg::window_cycles > 1) f(t + "_window", window, "capture window cycles left");
-      if (Cfg::window_cycles > 1) f(t + "_acc", acc, "macrocell pattern OR-ed so far");
-      f(t + "_pend_valid", pend_valid, "a completed capture waits for a partner");
-      f(t + "_pend_age", pend_age, "cycles since the waiting capture's L1 edge");
-      f(t + "_pend_pattern", pend_pattern, "pattern of the waiting capture");
+        f(t + "_line" + std::to_string(i), line[i],
+          "delay line: samples leaving it in " + std::to_string(i + 1) + " cycle(s)", state_reg);
+      if (Cfg::line_stages == 1)
+        f(t + "_lines", lines, "delayed, masked lines {mc, l1} (line register)", state_reg);
+      f(t + "_l1_prev", l1_prev, "delayed L1 of the previous cycle (edge detect)", state_reg);
+      f(t + "_busy", busy, "busy after an accepted L1 edge", state_reg);
+      f(t + "_busy_left", busy_left, "busy cycles left after the next one", pipe_reg);
+      f(t + "_busy_ending", busy_ending, "this is the last busy cycle", state_reg);
+      f(t + "_in_time", in_time, "the latest capture may still pair next cycle", state_reg);
+      if (Cfg::window_cycles > 1) {
+        f(t + "_window", window, "capture window, one bit per cycle after the edge", state_reg);
+        f(t + "_acc", acc, "macrocell pattern OR-ed so far", pipe_reg);
+      }
+      f(t + "_pend_valid", pend_valid, "a completed capture waits for a partner", state_reg);
+      f(t + "_pend_pattern", pend_pattern, "pattern of the waiting capture", pipe_reg);
     }
   };
 
   // The slow-control inputs, registered once: the logic uses the controls presented one step
-  // earlier (TIMING.md), so the tap multiplexer and the Az compare chain hang off registers,
-  // not off input pins (a shorter input-to-register path on the board, and in Verilator the
-  // input change of every clock no longer re-evaluates them).
+  // earlier (TIMING.md), so that nothing but a register hangs off the input pins.
   struct Controls {
-    B<Cfg::delay_bits> m1_delay;     // MAGIC-I input delay
-    B<Cfg::delay_bits> m2_delay;     // MAGIC-II input delay
-    B<az_bits> az_turn;              // pointing Az
+    B<sel_bits> m1_delay_sel;        // MAGIC-I input delay, one-hot
+    B<sel_bits> m2_delay_sel;        // MAGIC-II input delay, one-hot
+    std::array<B<az_bits>, 3> az_turn;  // pointing Az, one copy per byte compare (fan-out)
     B<1> az_valid;                   // Az is current
     B<2> mode;                       // ModeCode
     B<mc_lines> m1_mask;             // MAGIC-I macrocells left out
@@ -143,58 +163,167 @@ struct VetoKernel {
 
     template <class F>
     void visit(F&& f) {
-      f("ctrl_m1_delay", m1_delay, "MAGIC-I input delay of the previous cycle");
-      f("ctrl_m2_delay", m2_delay, "MAGIC-II input delay of the previous cycle");
-      f("ctrl_az_turn", az_turn, "pointing Az of the previous cycle");
-      f("ctrl_az_valid", az_valid, "Az valid flag of the previous cycle");
-      f("ctrl_mode", mode, "mode of the previous cycle");
-      f("ctrl_m1_mask", m1_mask, "MAGIC-I macrocell mask of the previous cycle");
-      f("ctrl_m2_mask", m2_mask, "MAGIC-II macrocell mask of the previous cycle");
-      f("ctrl_az_strobe", az_strobe, "Az write strobe of the previous cycle");
-      f("ctrl_az_timeout", az_timeout, "Az age limit of the previous cycle, ms");
+      f("ctrl_m1_delay_sel", m1_delay_sel, "MAGIC-I input delay (one-hot), previous cycle", state_reg);
+      f("ctrl_m2_delay_sel", m2_delay_sel, "MAGIC-II input delay (one-hot), previous cycle", state_reg);
+      for (int i = 0; i < 3; ++i)
+        f("ctrl_az_turn" + std::to_string(i), az_turn[i],
+          "pointing Az of the previous cycle, copy " + std::to_string(i), copy_reg);
+      f("ctrl_az_valid", az_valid, "Az valid flag of the previous cycle", state_reg);
+      f("ctrl_mode", mode, "mode of the previous cycle", state_reg);
+      f("ctrl_m1_mask", m1_mask, "MAGIC-I macrocell mask of the previous cycle", state_reg);
+      f("ctrl_m2_mask", m2_mask, "MAGIC-II macrocell mask of the previous cycle", state_reg);
+      f("ctrl_az_strobe", az_strobe, "Az write strobe of the previous cycle", state_reg);
+      f("ctrl_az_timeout", az_timeout, "Az age limit of the previous cycle, ms", state_reg);
+    }
+  };
+
+  // The decision's slow control in register stages after Controls (TIMING.md step 2): the Az
+  // against every bin edge, the bin one-hot, the table index, the table rows. The fail-open
+  // flag of the controls travels beside them, so that both apply from the same step.
+  struct TableControl {
+    B<rom::n_az_bins> hi_above;                // Az high byte above each edge's
+    B<rom::n_az_bins> hi_equal;                // Az high byte equal to each edge's
+    B<rom::n_az_bins> lo_at_least;             // Az low byte at or above each edge's
+    B<rom::n_az_bins> az_ge;                   // Az >= each bin's lower edge
+    B<bin_sel_bits> bin_sel;                   // the Az's bin, one-hot (last bit: wrap bin)
+    B<table_bits> table;                       // selection table (Az bin or ring)
+    std::array<B<mc_lines>, mc_lines> rows;    // its rows: accepted M2 cells per M1 cell
+    std::array<B<1>, 5> open;                  // fail open: bypass, reserved or Az invalid
+    std::array<B<1>, 3> ring;                  // ring selection
+
+    template <class F>
+    void visit(F&& f) {
+      f("tc_hi_above", hi_above, "Az high byte above each bin edge's", state_reg);
+      f("tc_hi_equal", hi_equal, "Az high byte equal to each bin edge's", state_reg);
+      f("tc_lo_at_least", lo_at_least, "Az low byte at or above each bin edge's", state_reg);
+      f("tc_az_ge", az_ge, "Az at or above each bin's lower edge", state_reg);
+      f("tc_bin_sel", bin_sel, "Az bin, one-hot (top bit: the bin through North)", state_reg);
+      f("tc_table", table, "selection table in use (Az bin or ring)", state_reg);
+      for (int i = 0; i < mc_lines; ++i)
+        f("tc_row" + std::to_string(i), rows[i],
+          "MAGIC-II cells accepted with MAGIC-I cell " + std::to_string(i), state_reg);
+      for (int i = 0; i < 5; ++i)
+        f("tc_open" + std::to_string(i + 1), open[i],
+          "controls fail open (bypass, reserved, Az invalid), stage " + std::to_string(i + 1),
+          state_reg);
+      for (int i = 0; i < 3; ++i)
+        f("tc_ring" + std::to_string(i + 1), ring[i],
+          "ring selection, stage " + std::to_string(i + 1), state_reg);
+    }
+  };
+
+  // First decision stage: the MAGIC-II cells the MAGIC-I pattern accepts.
+  struct StageA {
+    B<1> valid;              // a pair is in this stage
+    B<mc_lines> accepted;    // OR of the table rows of the fired MAGIC-I cells
+    B<mc_lines> m1;          // the pair's MAGIC-I pattern
+    B<mc_lines> m2;          // the pair's MAGIC-II pattern
+    B<2> m1_any;             // the MAGIC-I pattern is not empty, in two parts
+    B<2> m2_any;             // the MAGIC-II pattern is not empty, in two parts
+    B<1> open;               // the controls fail open
+
+    template <class F>
+    void visit(F&& f) {
+      f("a_valid", valid, "decision stage A holds a pair", state_reg);
+      f("a_accepted", accepted, "MAGIC-II cells accepted by the MAGIC-I pattern", pipe_reg);
+      f("a_m1", m1, "MAGIC-I pattern of the pair in stage A", pipe_reg);
+      f("a_m2", m2, "MAGIC-II pattern of the pair in stage A", pipe_reg);
+      f("a_m1_any", m1_any, "MAGIC-I pattern not empty (two partial ORs)", pipe_reg);
+      f("a_m2_any", m2_any, "MAGIC-II pattern not empty (two partial ORs)", pipe_reg);
+      f("a_open", open, "fail open by slow control or a stale Az", pipe_reg);
+    }
+  };
+
+  // Second decision stage: the accepted cells met with the MAGIC-II pattern, in three parts.
+  struct StageB {
+    B<1> valid;              // a pair is in this stage
+    B<3> hit;                // some selected pair fired, per group of MAGIC-II cells
+    B<1> judged;             // the tables decide (not fail open, both patterns non-empty)
+    B<mc_lines> m1;          // the pair's MAGIC-I pattern
+    B<mc_lines> m2;          // the pair's MAGIC-II pattern
+
+    template <class F>
+    void visit(F&& f) {
+      f("b_valid", valid, "decision stage B holds a pair", state_reg);
+      f("b_hit", hit, "a selected pair fired, per group of MAGIC-II cells", pipe_reg);
+      f("b_judged", judged, "the tables decide the pair (no fail open)", pipe_reg);
+      f("b_m1", m1, "MAGIC-I pattern of the pair in stage B", pipe_reg);
+      f("b_m2", m2, "MAGIC-II pattern of the pair in stage B", pipe_reg);
     }
   };
 
   struct State {
     Controls ctrl;                     // slow control, registered
+    TableControl tc;                   // the decision's slow control, staged
     TelescopeState m1;                 // MAGIC-I
     TelescopeState m2;                 // MAGIC-II
     B<1> pair_valid;                   // a pair formed in the previous cycle
     B<mc_lines> pair_m1;               // its MAGIC-I pattern
     B<mc_lines> pair_m2;               // its MAGIC-II pattern
-    B<table_bits> pair_table;          // selection table to decide it with
-    B<1> pair_fail_open;               // accept without looking (bypass, no Az, empty)
+    StageA a;                          // decision stage A (decision_stages == 3)
+    StageB b;                          // decision stage B (decision_stages >= 2)
     B<1> dec_valid;                    // decision output register
     B<1> dec_accept;                   // verdict output register
     B<mc_lines> dec_m1;                // decided MAGIC-I pattern
     B<mc_lines> dec_m2;                // decided MAGIC-II pattern
-    B<Cfg::hold_bits> veto_count;      // veto cycles left
     B<1> veto;                         // veto line register
-    B<Cfg::age_tick_bits> age_tick;    // cycles into the current millisecond
+    B<Cfg::hold_bits> veto_left;       // veto cycles left after the next one
+    B<1> veto_ending;                  // the veto line falls after this cycle
+    B<Cfg::tick_lo_bits> tick_lo;      // cycles into the millisecond, low part
+    B<Cfg::tick_hi_bits> tick_hi;      // wraps of tick_lo in the millisecond
+    B<1> tick_hi_last;                 // tick_hi at its last value
+    B<1> tick;                         // the last cycle of a millisecond
     B<Cfg::az_age_bits> az_age;        // ms since the last Az write, saturating
+    B<Cfg::az_age_bits> age_next;      // az_age + 1, registered
+    B<1> age_full;                     // az_age at its maximum, registered
+    B<1> az_strobe_prev;               // the Az write strobe in force one step earlier
+    B<1> age_hi_above;                 // age high byte above the limit's
+    B<1> age_hi_equal;                 // age high byte equal to the limit's
+    B<1> age_lo_at_least;              // age low byte at or above the limit's
+    B<1> age_reached;                  // the age has reached the limit
+    B<1> limit_set;                    // a non-zero limit is set
+    B<1> limit_set_prev;               // ... one step earlier, beside age_reached
     B<1> az_stale;                     // the Az is older than its limit: fail open
 
     template <class F>
     void visit(F&& f) {
       ctrl.visit(f);
+      tc.visit(f);
       m1.visit("m1", f);
       m2.visit("m2", f);
-      f("pair_valid", pair_valid, "a pair of captures formed last cycle");
-      f("pair_m1", pair_m1, "MAGIC-I pattern of the pair");
-      f("pair_m2", pair_m2, "MAGIC-II pattern of the pair");
-      f("pair_table", pair_table, "selection table for the pair (Az bin or ring)");
-      f("pair_fail_open", pair_fail_open, "pair is accepted unseen (bypass, Az invalid, empty)");
-      f("dec_valid", dec_valid, "decision output");
-      f("dec_accept", dec_accept, "verdict output");
-      f("dec_m1", dec_m1, "decided MAGIC-I pattern");
-      f("dec_m2", dec_m2, "decided MAGIC-II pattern");
-      f("veto_count", veto_count, "veto cycles left");
-      f("veto", veto, "veto line to the prescaler");
-      f("age_tick", age_tick, "cycles into the current millisecond of Az age");
-      f("az_age", az_age, "ms since the last Az write (saturating)");
-      f("az_stale", az_stale, "Az older than its limit: decisions fail open");
+      f("pair_valid", pair_valid, "a pair of captures formed last cycle", state_reg);
+      f("pair_m1", pair_m1, "MAGIC-I pattern of the pair", pipe_reg);
+      f("pair_m2", pair_m2, "MAGIC-II pattern of the pair", pipe_reg);
+      if (Cfg::decision_stages >= 3) a.visit(f);
+      if (Cfg::decision_stages >= 2) b.visit(f);
+      f("dec_valid", dec_valid, "decision output", state_reg);
+      f("dec_accept", dec_accept, "verdict output", state_reg);
+      f("dec_m1", dec_m1, "decided MAGIC-I pattern", state_reg);
+      f("dec_m2", dec_m2, "decided MAGIC-II pattern", state_reg);
+      f("veto", veto, "veto line to the prescaler", state_reg);
+      f("veto_left", veto_left, "veto cycles left after the next one", pipe_reg);
+      f("veto_ending", veto_ending, "the veto line falls after this cycle", state_reg);
+      f("tick_lo", tick_lo, "cycles into the millisecond of Az age, low bits", state_reg);
+      f("tick_hi", tick_hi, "wraps of tick_lo in the millisecond", state_reg);
+      f("tick_hi_last", tick_hi_last, "tick_hi at its last value", state_reg);
+      f("tick", tick, "last cycle of a millisecond of Az age", state_reg);
+      f("az_age", az_age, "ms since the last Az write (saturating)", state_reg);
+      f("age_next", age_next, "Az age plus one, for the next tick", pipe_reg);
+      f("age_full", age_full, "Az age at its maximum, for the next tick", pipe_reg);
+      f("az_strobe_prev", az_strobe_prev, "Az write strobe in force one step earlier", state_reg);
+      f("age_hi_above", age_hi_above, "Az age high byte above the limit's", state_reg);
+      f("age_hi_equal", age_hi_equal, "Az age high byte equal to the limit's", state_reg);
+      f("age_lo_at_least", age_lo_at_least, "Az age low byte at or above the limit's", state_reg);
+      f("age_reached", age_reached, "Az age at or above its limit", state_reg);
+      f("limit_set", limit_set, "a non-zero Az age limit is set", state_reg);
+      f("limit_set_prev", limit_set_prev, "a non-zero limit was set one step earlier", state_reg);
+      f("az_stale", az_stale, "Az older than its limit: decisions fail open", state_reg);
     }
   };
+
+  static_assert(Cfg::decision_stages >= 1 && Cfg::decision_stages <= 3,
+                "the decision has three parts: one to three register stages");
+  static_assert(Cfg::line_stages == 0 || Cfg::line_stages == 1, "at most one line register");
 
   struct Outputs {
     B<1> decision_valid;      // one cycle per decided pair
@@ -223,21 +352,14 @@ struct VetoKernel {
   struct Labels {
     const char* lines;
     const char* start;
-    const char* done;
     const char* pattern;
     const char* waits;
     const char* keeps;
   };
-  static constexpr Labels m1_labels{"m1_lines", "m1_start",   "m1_done",
-                                    "m1_pattern", "m1_waits", "m1_keeps"};
-  static constexpr Labels m2_labels{"m2_lines", "m2_start",   "m2_done",
-                                    "m2_pattern", "m2_waits", "m2_keeps"};
-  // accepted_<m1>: the MAGIC-II macrocells accepted with MAGIC-I macrocell m1, if it fired.
-  static constexpr const char* accepted_labels[mc_lines] = {
-      "accepted_0",  "accepted_1",  "accepted_2",  "accepted_3",  "accepted_4",
-      "accepted_5",  "accepted_6",  "accepted_7",  "accepted_8",  "accepted_9",
-      "accepted_10", "accepted_11", "accepted_12", "accepted_13", "accepted_14",
-      "accepted_15", "accepted_16", "accepted_17", "accepted_18"};
+  static constexpr Labels m1_labels{"m1_lines_used", "m1_start", "m1_pattern", "m1_waits",
+                                    "m1_keeps"};
+  static constexpr Labels m2_labels{"m2_lines_used", "m2_start", "m2_pattern", "m2_waits",
+                                    "m2_keeps"};
 
   // What one telescope's capture logic produces in a cycle.
   struct Capture {
@@ -248,10 +370,11 @@ struct VetoKernel {
   // The next state d from the state q and the inputs of this cycle.
   static void step(const State& q, const Inputs& in, State& d) {
     register_controls(in, d.ctrl);
+    table_control_step(q, d.tc);
     const Capture c1 =
-        telescope_step(q.m1, in.m1, q.ctrl.m1_delay, q.ctrl.m1_mask, m1_labels, d.m1);
+        telescope_step(q.m1, in.m1, q.ctrl.m1_delay_sel, q.ctrl.m1_mask, m1_labels, d.m1);
     const Capture c2 =
-        telescope_step(q.m2, in.m2, q.ctrl.m2_delay, q.ctrl.m2_mask, m2_labels, d.m2);
+        telescope_step(q.m2, in.m2, q.ctrl.m2_delay_sel, q.ctrl.m2_mask, m2_labels, d.m2);
     pairing_step(q, c1, c2, d);
     decision_step(q, d);
     az_age_step(q, d);
@@ -263,18 +386,19 @@ struct VetoKernel {
     return B<W>(value);
   }
 
-  // The line values after the programmable delay: sync2 delayed by `delay` cycles.
-  static B<line_bits> delayed_lines(const TelescopeState& q, const B<Cfg::delay_bits>& delay) {
-    B<line_bits> lines = q.sync2;
-    for (int i = 1; i <= Cfg::max_delay_cycles; ++i)
-      lines = mux(delay == k<Cfg::delay_bits>(i), q.delay_line[i - 1], lines);
-    return lines;
+  // One-hot code of the delay: bit i set when the delay is i cycles.
+  static B<sel_bits> one_hot_delay(const B<Cfg::delay_bits>& delay) {
+    B<sel_bits> sel = k<sel_bits>(0);
+    for (int i = 0; i < sel_bits; ++i)
+      sel = sel | mux(delay == k<Cfg::delay_bits>(i), k<sel_bits>(std::uint64_t{1} << i),
+                      k<sel_bits>(0));
+    return sel;
   }
 
   static void register_controls(const Inputs& in, Controls& d) {
-    d.m1_delay = in.m1.delay;
-    d.m2_delay = in.m2.delay;
-    d.az_turn = in.az_turn;
+    d.m1_delay_sel = one_hot_delay(in.m1.delay);
+    d.m2_delay_sel = one_hot_delay(in.m2.delay);
+    for (auto& copy : d.az_turn) copy = in.az_turn;
     d.az_valid = in.az_valid;
     d.mode = in.mode;
     d.m1_mask = in.m1.mask;
@@ -283,65 +407,139 @@ struct VetoKernel {
     d.az_timeout = in.az_timeout;
   }
 
-  static void shift_lines(const TelescopeState& q, const TelescopeInputs& in, TelescopeState& d) {
-    d.sync1 = concat(in.mc, in.l1);
-    d.sync2 = q.sync1;
-    d.delay_line[0] = q.sync2;
-    for (int i = 1; i < Cfg::max_delay_cycles; ++i) d.delay_line[i] = q.delay_line[i - 1];
+  // The Az's bin, in stages: compare with every lower edge (ascending), the bin as one-hot
+  // (an Az below the first edge is in the bin through North), then the table index and rows.
+  static void table_control_step(const State& q, TableControl& d) {
+    const Controls& ctrl = q.ctrl;
+    // Az >= edge, byte by byte: high byte above, or equal with the low byte at least as high.
+    static_assert(az_bits == 16, "the Az compare is split into two bytes");
+    const B<8> az_hi_a = slice<8>(ctrl.az_turn[0], 8);
+    const B<8> az_hi_b = slice<8>(ctrl.az_turn[1], 8);
+    const B<8> az_lo = slice<8>(ctrl.az_turn[2], 0);
+    B<rom::n_az_bins> hi_above = k<rom::n_az_bins>(0);
+    B<rom::n_az_bins> hi_equal = k<rom::n_az_bins>(0);
+    B<rom::n_az_bins> lo_at_least = k<rom::n_az_bins>(0);
+    for (int i = 0; i < rom::n_az_bins; ++i) {
+      const std::uint64_t edge = rom::az_threshold[i];
+      hi_above = hi_above | shifted(above_constant(az_hi_a, edge >> 8, false), i);
+      hi_equal = hi_equal | shifted(az_hi_b == k<8>(edge >> 8), i);
+      lo_at_least = lo_at_least | shifted(above_constant(az_lo, edge & 0xff, true), i);
+    }
+    d.hi_above = hi_above;
+    d.hi_equal = hi_equal;
+    d.lo_at_least = lo_at_least;
+    d.az_ge = q.tc.hi_above | (q.tc.hi_equal & q.tc.lo_at_least);
+    B<bin_sel_bits> sel = shifted_sel(~bit(q.tc.az_ge, 0), rom::n_az_bins);
+    for (int i = 0; i < rom::n_az_bins; ++i) {
+      const B<1> above = i + 1 < rom::n_az_bins ? bit(q.tc.az_ge, i + 1) : k<1>(0);
+      sel = sel | shifted_sel(bit(q.tc.az_ge, i) & ~above, i);
+    }
+    d.bin_sel = sel;
+    B<table_bits> table = k<table_bits>(0);
+    for (int i = 0; i <= rom::n_az_bins; ++i) {
+      const int bin = i < rom::n_az_bins ? rom::az_threshold_bin[i] : rom::wrap_bin;
+      table = table | mux(bit(q.tc.bin_sel, i), k<table_bits>(bin), k<table_bits>(0));
+    }
+    d.table = mux(q.tc.ring[2], k<table_bits>(rom::ring_table), table);
+    for (int row = 0; row < mc_lines; ++row)
+      d.rows[row] = rom_read(selection_rom, concat(q.tc.table, k<row_bits>(row)));
+
+    const B<1> ring = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::ring));
+    const B<1> tables = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::az_tables));
+    d.open[0] = ~(ring | tables) | ~ctrl.az_valid;
+    for (int i = 1; i < 5; ++i) d.open[i] = q.tc.open[i - 1];
+    d.ring[0] = ring;
+    for (int i = 1; i < 3; ++i) d.ring[i] = q.tc.ring[i - 1];
+  }
+
+  // x > c (or x >= c when or_equal) for a constant c, written as gates from the top bit down
+  // rather than as a subtraction: synthesis maps it to a small LUT tree instead of a carry
+  // chain hanging off a register with a dozen such compares.
+  template <int W>
+  static B<1> above_constant(const B<W>& x, std::uint64_t c, bool or_equal) {
+    B<1> lower = k<1>(or_equal ? 1 : 0);  // the compare of the bits below, from bit 0 up
+    for (int i = 0; i < W; ++i)
+      lower = ((c >> i) & 1) ? bit(x, i) & lower : bit(x, i) | lower;
+    return lower;
+  }
+
+  static B<rom::n_az_bins> shifted(const B<1>& b, int i) {
+    return mux(b, k<rom::n_az_bins>(std::uint64_t{1} << i), k<rom::n_az_bins>(0));
+  }
+  static B<bin_sel_bits> shifted_sel(const B<1>& b, int i) {
+    return mux(b, k<bin_sel_bits>(std::uint64_t{1} << i), k<bin_sel_bits>(0));
+  }
+
+  // The insertion delay line: a sample enters at the position of its delay and moves one
+  // position per cycle towards the output, so it leaves `delay` cycles after it entered
+  // (TIMING.md step 4); delay 0 passes the synchronizer's output straight through.
+  static B<line_bits> delay_step(const TelescopeState& q, const B<sel_bits>& sel,
+                                 TelescopeState& d) {
+    const B<line_bits> z = q.sync2;
+    constexpr int top = Cfg::max_delay_cycles - 1;
+    for (int i = 0; i < top; ++i) d.line[i] = mux(bit(sel, i + 1), z, q.line[i + 1]);
+    // The top position takes the sample or nothing. Written as an AND with the select spread
+    // over the line's width, so that synthesis keeps it in the LUT rather than making the
+    // select a synchronous reset (whose net it would promote to a slow global buffer).
+    d.line[top] = z & mux(bit(sel, top + 1), k<line_bits>(~std::uint64_t{0}), k<line_bits>(0));
+    return mux(bit(sel, 0), z, q.line[0]);
   }
 
   // Edge detection, busy and the capture window of one telescope.
   static Capture telescope_step(const TelescopeState& q, const TelescopeInputs& in,
-                                const B<Cfg::delay_bits>& delay, const B<mc_lines>& mask,
+                                const B<sel_bits>& sel, const B<mc_lines>& mask,
                                 const Labels& labels, TelescopeState& d) {
-    shift_lines(q, in, d);
-    const B<line_bits> lines = name(labels.lines, delayed_lines(q, delay));
+    d.sync1 = concat(in.mc, in.l1);
+    d.sync2 = q.sync1;
+    const B<line_bits> delayed = delay_step(q, sel, d) & concat(~mask, k<1>(1));
+    B<line_bits> lines = delayed;
+    if constexpr (Cfg::line_stages == 1) {
+      d.lines = delayed;
+      lines = q.lines;
+    }
+    name(labels.lines, lines);
     const B<1> l1 = bit(lines, 0);
-    const B<mc_lines> mc = slice<mc_lines>(lines, 1) & ~mask;
+    const B<mc_lines> mc = slice<mc_lines>(lines, 1);
 
-    const B<1> idle = q.busy == k<Cfg::busy_bits>(0);
-    const B<1> start = name(labels.start, l1 & ~q.l1_prev & idle);
+    const B<1> start = name(labels.start, l1 & ~q.l1_prev & ~q.busy);
     d.l1_prev = l1;
-    d.busy = mux(start, k<Cfg::busy_bits>(Cfg::busy_cycles - 1),
-                 mux(idle, q.busy, q.busy - k<Cfg::busy_bits>(1)));
+    // Busy for the edge step and B - 1 more: busy_left counts down from the step after the edge.
+    d.busy = start | (q.busy & ~q.busy_ending);
+    d.busy_left = mux(start, k<Cfg::busy_bits>(Cfg::busy_cycles - 2),
+                      q.busy_left - k<Cfg::busy_bits>(1));
+    d.busy_ending = q.busy & (q.busy_left == k<Cfg::busy_bits>(1));
+    // The capture may pair while its age since the edge is below pending_max_age; busy_left
+    // tells the age, and this register says it one step ahead.
+    constexpr int in_time_left = Cfg::busy_cycles - Cfg::pending_max_age + 1;
+    d.in_time = start | (q.busy & (q.busy_left >= k<Cfg::busy_bits>(in_time_left)));
 
     if constexpr (Cfg::window_cycles == 1) {
-      d.window = k<Cfg::window_bits>(0);
+      d.window = k<win_bits>(0);
       d.acc = k<mc_lines>(0);
       return {start, mc};
     } else {
-      const B<1> capturing = q.window != k<Cfg::window_bits>(0);
-      const B<1> done = name(labels.done, q.window == k<Cfg::window_bits>(1));
-      const B<mc_lines> pattern = name(labels.pattern, mux(start, k<mc_lines>(0), q.acc) | mc);
-      d.window = mux(start, k<Cfg::window_bits>(Cfg::window_cycles - 1),
-                     mux(capturing, q.window - k<Cfg::window_bits>(1), q.window));
-      d.acc = mux(start | (capturing & ~done), pattern, k<mc_lines>(0));
+      const B<1> done = bit(q.window, Cfg::window_cycles - 2);
+      const B<mc_lines> pattern = name(labels.pattern, q.acc | mc);
+      if constexpr (Cfg::window_cycles == 2) {
+        d.window = start;
+      } else {
+        d.window = concat(slice<win_bits - 1>(q.window, 0), start);
+      }
+      d.acc = mux(start, mc, pattern);
       return {done, pattern};
     }
   }
 
   // A completed capture that finds no partner waits in the pending slot until no capture of
   // the other telescope could still be within the coincidence window of it.
-  static void update_pending(const TelescopeState& q, const Capture& c, const B<1>& paired,
-                             const B<1>& pending_taken, const Labels& labels,
-                             TelescopeState& d) {
-    const B<1> waits = name(labels.waits, c.done & ~paired);
-    const B<1> keeps = name(labels.keeps, q.pend_valid & ~pending_taken &
-                                              (q.pend_age < k<Cfg::age_bits>(Cfg::pending_max_age)));
+  static void update_pending(const TelescopeState& q, const Capture& c, const Capture& other,
+                             const TelescopeState& other_q, const B<1>& pending_taken,
+                             const Labels& labels, TelescopeState& d) {
+    // Completes with no partner: the other telescope neither completes nor waits (one LUT).
+    const B<1> waits = name(labels.waits, c.done & ~other.done & ~other_q.pend_valid);
+    const B<1> keeps = name(labels.keeps, q.pend_valid & ~pending_taken & q.in_time);
     d.pend_valid = waits | keeps;
-    d.pend_age = mux(waits, k<Cfg::age_bits>(Cfg::window_cycles),
-                     mux(keeps, q.pend_age + k<Cfg::age_bits>(1), k<Cfg::age_bits>(0)));
-    d.pend_pattern = mux(waits, c.pattern, mux(keeps, q.pend_pattern, k<mc_lines>(0)));
-  }
-
-  // Selection table of the Az: the bins' lower edges, ascending, as fixed-point thresholds; an
-  // Az below the first threshold is in the bin that wraps through North.
-  static B<table_bits> az_table(const B<az_bits>& az_turn) {
-    B<table_bits> table = k<table_bits>(rom::wrap_bin);
-    for (int i = 0; i < rom::n_az_bins; ++i)
-      table = mux(az_turn >= k<az_bits>(rom::az_threshold[i]),
-                  k<table_bits>(rom::az_threshold_bin[i]), table);
-    return table;
+    d.pend_pattern = mux(waits, c.pattern, q.pend_pattern);
   }
 
   // Pairing: a capture that completes pairs with the other telescope's waiting capture, or with
@@ -352,66 +550,108 @@ struct VetoKernel {
     const B<1> m2_takes_pending = c2.done & ~c1.done & q.m1.pend_valid;
     const B<1> paired = name("paired", both | m1_takes_pending | m2_takes_pending);
 
-    update_pending(q.m1, c1, paired, m2_takes_pending, m1_labels, d.m1);
-    update_pending(q.m2, c2, paired, m1_takes_pending, m2_labels, d.m2);
+    update_pending(q.m1, c1, c2, q.m2, m2_takes_pending, m1_labels, d.m1);
+    update_pending(q.m2, c2, c1, q.m1, m1_takes_pending, m2_labels, d.m2);
 
-    const B<mc_lines> p1 = mux(c1.done, c1.pattern, q.m1.pend_pattern);
-    const B<mc_lines> p2 = mux(c2.done, c2.pattern, q.m2.pend_pattern);
-    const B<mc_lines> none = k<mc_lines>(0);
     d.pair_valid = paired;
-    d.pair_m1 = mux(paired, p1, none);
-    d.pair_m2 = mux(paired, p2, none);
-
-    const Controls& ctrl = q.ctrl;
-    const B<1> ring = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::ring));
-    const B<1> tables = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::az_tables));
-    d.pair_table =
-        mux(ring, k<table_bits>(rom::ring_table), name("az_table", az_table(ctrl.az_turn)));
-    d.pair_fail_open =
-        ~(ring | tables) | ~ctrl.az_valid | q.az_stale | (p1 == none) | (p2 == none);
+    d.pair_m1 = mux(c1.done, c1.pattern, q.m1.pend_pattern);
+    d.pair_m2 = mux(c2.done, c2.pattern, q.m2.pend_pattern);
   }
 
-  // Decision: any selected (M1, M2) pair of the patterns accepts; the veto line follows. The
-  // ROM rows of the fired MAGIC-I macrocells are OR-ed into the MAGIC-II macrocells they accept,
-  // which then meet the MAGIC-II pattern once (the OR over pairs, regrouped: one AND-reduce
-  // instead of one per row, which also makes the Verilated model cheaper).
-  static void decision_step(const State& q, State& d) {
+  // Decision stage A: the table rows of the fired MAGIC-I cells OR-ed into the MAGIC-II cells
+  // they accept; the emptiness of both patterns in two partial ORs each; the controls' verdict.
+  static StageA stage_a(const State& q) {
     B<mc_lines> accepted = k<mc_lines>(0);
-    for (int row = 0; row < mc_lines; ++row) {
-      const B<rom_addr_bits> addr = concat(q.pair_table, k<row_bits>(row));
-      const B<mc_lines> row_m2 = rom_read(selection_rom, addr);
-      accepted = accepted |
-                 name(accepted_labels[row], mux(bit(q.pair_m1, row), row_m2, k<mc_lines>(0)));
+    for (int row = 0; row < mc_lines; ++row)
+      accepted = accepted | mux(bit(q.pair_m1, row), q.tc.rows[row], k<mc_lines>(0));
+    const auto halves = [](const B<mc_lines>& p) {
+      return concat(any(slice<3>(p, 16)), any(slice<16>(p, 0)));
+    };
+    return {q.pair_valid, name("accepted", accepted), q.pair_m1, q.pair_m2, halves(q.pair_m1),
+            halves(q.pair_m2), q.tc.open[4] | q.az_stale};
+  }
+
+  // Decision stage B: the accepted cells met with the MAGIC-II pattern, per group of cells.
+  static StageB stage_b(const StageA& a) {
+    const B<mc_lines> both = a.accepted & a.m2;
+    const B<3> hit = concat(any(slice<3>(both, 16)),
+                            concat(any(slice<8>(both, 8)), any(slice<8>(both, 0))));
+    const B<1> judged = a.valid & ~a.open & any(a.m1_any) & any(a.m2_any);
+    return {a.valid, name("hit_parts", hit), judged, a.m1, a.m2};
+  }
+
+  // Decision output and the veto line: a veto holds the line for H cycles, an accept clears it.
+  static void stage_out(const State& q, const StageB& b, State& d) {
+    const B<1> vetoes = name("vetoes", b.judged & ~any(b.hit));
+    const B<mc_lines> none = k<mc_lines>(0);
+    d.dec_valid = b.valid;
+    d.dec_accept = b.valid & ~vetoes;
+    d.dec_m1 = mux(b.valid, b.m1, none);
+    d.dec_m2 = mux(b.valid, b.m2, none);
+
+    // The hold counter restarts at every decision: it matters only while a veto holds the
+    // line, and an accept drops the line anyway (so the verdict drives two loads, not ten).
+    using Hold = B<Cfg::hold_bits>;
+    d.veto = vetoes | (q.veto & ~q.veto_ending & ~b.valid);
+    d.veto_left = mux(b.valid, Hold(Cfg::veto_hold_cycles - 1), q.veto_left - Hold(1));
+    const B<1> last_after_decision = k<1>(Cfg::veto_hold_cycles == 1 ? 1 : 0);
+    d.veto_ending = mux(b.valid, last_after_decision, q.veto_left == Hold(1));
+  }
+
+  // The decision in decision_stages register stages after the pairing register.
+  static void decision_step(const State& q, State& d) {
+    StageA a = stage_a(q);
+    if constexpr (Cfg::decision_stages >= 3) {
+      d.a = a;
+      a = q.a;
     }
-    const B<1> hit = name("hit", any(accepted & q.pair_m2));
-    const B<1> accept = name("accept", q.pair_fail_open | hit);
-    const B<1> vetoes = q.pair_valid & ~accept;
-
-    d.dec_valid = q.pair_valid;
-    d.dec_accept = q.pair_valid & accept;
-    d.dec_m1 = q.pair_m1;
-    d.dec_m2 = q.pair_m2;
-
-    const B<Cfg::hold_bits> zero = k<Cfg::hold_bits>(0);
-    const B<Cfg::hold_bits> counting = mux(q.veto_count == zero, zero,
-                                           q.veto_count - k<Cfg::hold_bits>(1));
-    d.veto_count = mux(vetoes, k<Cfg::hold_bits>(Cfg::veto_hold_cycles),
-                       mux(q.pair_valid, zero, counting));
-    d.veto = d.veto_count != zero;
+    StageB b = stage_b(a);
+    if constexpr (Cfg::decision_stages >= 2) {
+      d.b = b;
+      b = q.b;
+    }
+    stage_out(q, b, d);
   }
 
   // Az age: a free-running millisecond tick; the age restarts at every Az write and saturates.
-  // The Az is stale (decisions fail open) once its age reaches a non-zero limit.
+  // The Az is stale (decisions fail open) once its age reaches a non-zero limit; the compare
+  // and the flag are one register stage each (TIMING.md step 10). Every carry chain ends in a
+  // register: the tick is known one step ahead, and the age's increment and saturation are
+  // registered every step (they are used only at a tick, never the step after one; a write
+  // one step before the tick is seen through az_strobe_prev).
   static void az_age_step(const State& q, State& d) {
-    using Age = B<Cfg::az_age_bits>;
-    const B<1> tick = q.age_tick == k<Cfg::age_tick_bits>(Cfg::cycles_per_age_unit - 1);
-    d.age_tick = mux(tick, k<Cfg::age_tick_bits>(0), q.age_tick + k<Cfg::age_tick_bits>(1));
-    const Age age_max = k<Cfg::az_age_bits>((std::uint64_t{1} << Cfg::az_age_bits) - 1);
-    const Age aged =
-        mux(tick & (q.az_age != age_max), q.az_age + k<Cfg::az_age_bits>(1), q.az_age);
-    d.az_age = mux(q.ctrl.az_strobe, k<Cfg::az_age_bits>(0), aged);
-    d.az_stale = name("az_too_old", (q.ctrl.az_timeout != k<Cfg::az_age_bits>(0)) &
-                                        (d.az_age >= q.ctrl.az_timeout));
+    // The millisecond tick from two counters: a free-running binary counter over the largest
+    // power of two dividing the millisecond, and a counter of its wraps; the tick register is
+    // set one step ahead (the last wrap count is registered too: it changes only at a wrap).
+    using Lo = B<Cfg::tick_lo_bits>;
+    using Hi = B<Cfg::tick_hi_bits>;
+    constexpr std::uint64_t lo_last = (std::uint64_t{1} << Cfg::tick_lo_bits) - 1;
+    const B<1> wraps = q.tick_lo == Lo(lo_last);
+    d.tick_lo = q.tick_lo + Lo(1);
+    d.tick_hi = mux(wraps, mux(q.tick_hi_last, Hi(0), q.tick_hi + Hi(1)), q.tick_hi);
+    d.tick_hi_last = q.tick_hi == Hi(Cfg::tick_hi_period - 1);
+    d.tick = (q.tick_lo == Lo(lo_last - 1)) & q.tick_hi_last;
+    constexpr int w = Cfg::az_age_bits;
+    using Age = B<w>;
+    const Age age_max = Age((std::uint64_t{1} << w) - 1);
+    d.age_next = q.az_age + Age(1);
+    d.age_full = q.az_age == age_max;
+    d.az_strobe_prev = q.ctrl.az_strobe;
+    const B<1> written_before = q.az_strobe_prev;  // the age is 0 now, whatever was registered
+    const Age next = mux(written_before, Age(1), q.age_next);
+    const B<1> full = q.age_full & ~written_before;
+    const Age aged = mux(q.tick & ~full, next, q.az_age);
+    d.az_age = mux(q.ctrl.az_strobe, Age(0), aged);
+    // Age >= limit, byte by byte (as the Az compare), then the flag.
+    static_assert(w == 16, "the age compare is split into two bytes");
+    const B<8> age_hi = slice<8>(q.az_age, 8), limit_hi = slice<8>(q.ctrl.az_timeout, 8);
+    d.age_hi_above = age_hi > limit_hi;
+    d.age_hi_equal = age_hi == limit_hi;
+    d.age_lo_at_least = slice<8>(q.az_age, 0) >= slice<8>(q.ctrl.az_timeout, 0);
+    d.age_reached = q.age_hi_above | (q.age_hi_equal & q.age_lo_at_least);
+    d.limit_set = q.ctrl.az_timeout != Age(0);
+    d.limit_set_prev = q.limit_set;
+    d.az_stale = name("az_too_old", q.age_reached & q.limit_set_prev);
   }
 };
 

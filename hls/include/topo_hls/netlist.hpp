@@ -54,6 +54,8 @@ struct RegInfo {
   std::string comment;
   int q_node;
   int d_node = -1;
+  bool reset = true;    // cleared by the synchronous reset; false: a pure pipeline stage
+  bool keep = false;    // a replica synthesis must not merge with registers of the same input
 };
 
 struct RomInfo {
@@ -69,7 +71,8 @@ class Netlist {
  public:
   // Node constructors; each folds constants and reuses an identical existing node.
   int input(const std::string& name, int width, const std::string& comment);
-  int reg(const std::string& name, int width, const std::string& comment);
+  int reg(const std::string& name, int width, const std::string& comment, bool reset = true,
+          bool keep = false);
   void set_next(int reg_index, int d_node);
   void output(const std::string& name, int node, const std::string& comment);
   int constant(int width, std::uint64_t value);

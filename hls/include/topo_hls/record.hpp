@@ -22,15 +22,15 @@ Netlist record_kernel() {
     s.id = net.input(name, std::decay_t<decltype(s)>::width, comment);
   });
   typename Kernel::State q;
-  q.visit([&](const std::string& name, auto& s, const std::string& comment) {
-    s.id = net.reg(name, std::decay_t<decltype(s)>::width, comment);
+  q.visit([&](const std::string& name, auto& s, const std::string& comment, RegKind kind) {
+    s.id = net.reg(name, std::decay_t<decltype(s)>::width, comment, kind.reset, kind.keep);
   });
 
   typename Kernel::State d;
   Kernel::step(q, in, d);
 
   int reg_index = 0;
-  d.visit([&](const std::string&, auto& s, const std::string&) {
+  d.visit([&](const std::string&, auto& s, const std::string&, RegKind) {
     net.set_next(reg_index++, detail::use(s));
   });
   typename Kernel::Outputs out = Kernel::outputs(q);
