@@ -1,17 +1,17 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<400>>::step() of hls/include/topo_hls/kernel.hpp
 // Timing (sim/TIMING.md): window 4, busy 40, coincidence +-36, veto hold 40 cycles at 400 MHz
-// Size: 71 registers, 997 flip-flops
+// Size: 135 registers, 1651 flip-flops
 // Inputs (SHA-256):
-//   0d3b309bac48fd131d95e5881dafe24b5241b204332b5ae5430ee2fdbd8c99a5  hls/include/topo_hls/config.hpp
-//   4a9e10735a5596c74f45f1c444d1f5dc2b8d6a98baf3aac3896a39cc3f512fab  hls/include/topo_hls/kernel.hpp
+//   61a515565f769360186747e08b9d4ec735519201e104e3332b50b9df8df1c98f  hls/include/topo_hls/config.hpp
+//   4dc9027e59131232ea9abb72464caf8b785c0d5337c64ccb8d5c75ab174a41c8  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
-//   5e4666a9f69a1b18301317df505e984558d7c6c53546d8868dfe1c3ca473e4b4  hls/include/topo_hls/record.hpp
-//   0c5289a766c089652ac3eeb76df4d17f40f8369714d443a8030e5d0899f15231  hls/include/topo_hls/netlist.hpp
-//   be95e17d6724a9cbb246887dabedbd0ec03653c61a295fb608ed5a7c38605ca5  hls/gen/netlist.cpp
-//   4e3fb45f503118dbe22580b9e6a971fe22ac6b4caab5026bb2f3449605a527bf  hls/gen/verilog.cpp
+//   f7f0874afc1ce771da9812debdd0fa3c8ab8a58471aa0c9944271201e25f1c9d  hls/include/topo_hls/record.hpp
+//   e7d2bbbe136f1f4055caa989ec0f0e73d5fe7f31a7ce5c54334e48a9fb4410cd  hls/include/topo_hls/netlist.hpp
+//   8e8231c03b16f812bbc1641175bc2a1b4f08019dde2334641d49d380f8c0f012  hls/gen/netlist.cpp
+//   3e04ba1cf1aa119adf001a197552cea3e3006618be0495bf2e5e2323dc7f3073  hls/gen/verilog.cpp
 //   7bfa235a162da06cd031248c91a30e437782184da73a87890bbb24baf255b31e  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
@@ -298,12 +298,16 @@ module topo_veto_core_400mhz (
   end
 
   // Registers: <name>_q is the register, <name>_d its next state.
-  reg  [3:0]   ctrl_m1_delay_q;      // MAGIC-I input delay of the previous cycle
-  wire [3:0]   ctrl_m1_delay_d;
-  reg  [3:0]   ctrl_m2_delay_q;      // MAGIC-II input delay of the previous cycle
-  wire [3:0]   ctrl_m2_delay_d;
-  reg  [15:0]  ctrl_az_turn_q;       // pointing Az of the previous cycle
-  wire [15:0]  ctrl_az_turn_d;
+  reg  [15:0]  ctrl_m1_delay_sel_q;  // MAGIC-I input delay (one-hot), previous cycle
+  wire [15:0]  ctrl_m1_delay_sel_d;
+  reg  [15:0]  ctrl_m2_delay_sel_q;  // MAGIC-II input delay (one-hot), previous cycle
+  wire [15:0]  ctrl_m2_delay_sel_d;
+  (* keep *) reg  [15:0]  ctrl_az_turn0_q;      // pointing Az of the previous cycle, copy 0
+  wire [15:0]  ctrl_az_turn0_d;
+  (* keep *) reg  [15:0]  ctrl_az_turn1_q;      // pointing Az of the previous cycle, copy 1
+  wire [15:0]  ctrl_az_turn1_d;
+  (* keep *) reg  [15:0]  ctrl_az_turn2_q;      // pointing Az of the previous cycle, copy 2
+  wire [15:0]  ctrl_az_turn2_d;
   reg          ctrl_az_valid_q;      // Az valid flag of the previous cycle
   wire         ctrl_az_valid_d;
   reg  [1:0]   ctrl_mode_q;          // mode of the previous cycle
@@ -316,112 +320,210 @@ module topo_veto_core_400mhz (
   wire         ctrl_az_strobe_d;
   reg  [15:0]  ctrl_az_timeout_q;    // Az age limit of the previous cycle, ms
   wire [15:0]  ctrl_az_timeout_d;
+  reg  [11:0]  tc_hi_above_q;        // Az high byte above each bin edge's
+  wire [11:0]  tc_hi_above_d;
+  reg  [11:0]  tc_hi_equal_q;        // Az high byte equal to each bin edge's
+  wire [11:0]  tc_hi_equal_d;
+  reg  [11:0]  tc_lo_at_least_q;     // Az low byte at or above each bin edge's
+  wire [11:0]  tc_lo_at_least_d;
+  reg  [11:0]  tc_az_ge_q;           // Az at or above each bin's lower edge
+  wire [11:0]  tc_az_ge_d;
+  reg  [12:0]  tc_bin_sel_q;         // Az bin, one-hot (top bit: the bin through North)
+  wire [12:0]  tc_bin_sel_d;
+  reg  [3:0]   tc_table_q;           // selection table in use (Az bin or ring)
+  wire [3:0]   tc_table_d;
+  reg  [18:0]  tc_row0_q;            // MAGIC-II cells accepted with MAGIC-I cell 0
+  wire [18:0]  tc_row0_d;
+  reg  [18:0]  tc_row1_q;            // MAGIC-II cells accepted with MAGIC-I cell 1
+  wire [18:0]  tc_row1_d;
+  reg  [18:0]  tc_row2_q;            // MAGIC-II cells accepted with MAGIC-I cell 2
+  wire [18:0]  tc_row2_d;
+  reg  [18:0]  tc_row3_q;            // MAGIC-II cells accepted with MAGIC-I cell 3
+  wire [18:0]  tc_row3_d;
+  reg  [18:0]  tc_row4_q;            // MAGIC-II cells accepted with MAGIC-I cell 4
+  wire [18:0]  tc_row4_d;
+  reg  [18:0]  tc_row5_q;            // MAGIC-II cells accepted with MAGIC-I cell 5
+  wire [18:0]  tc_row5_d;
+  reg  [18:0]  tc_row6_q;            // MAGIC-II cells accepted with MAGIC-I cell 6
+  wire [18:0]  tc_row6_d;
+  reg  [18:0]  tc_row7_q;            // MAGIC-II cells accepted with MAGIC-I cell 7
+  wire [18:0]  tc_row7_d;
+  reg  [18:0]  tc_row8_q;            // MAGIC-II cells accepted with MAGIC-I cell 8
+  wire [18:0]  tc_row8_d;
+  reg  [18:0]  tc_row9_q;            // MAGIC-II cells accepted with MAGIC-I cell 9
+  wire [18:0]  tc_row9_d;
+  reg  [18:0]  tc_row10_q;           // MAGIC-II cells accepted with MAGIC-I cell 10
+  wire [18:0]  tc_row10_d;
+  reg  [18:0]  tc_row11_q;           // MAGIC-II cells accepted with MAGIC-I cell 11
+  wire [18:0]  tc_row11_d;
+  reg  [18:0]  tc_row12_q;           // MAGIC-II cells accepted with MAGIC-I cell 12
+  wire [18:0]  tc_row12_d;
+  reg  [18:0]  tc_row13_q;           // MAGIC-II cells accepted with MAGIC-I cell 13
+  wire [18:0]  tc_row13_d;
+  reg  [18:0]  tc_row14_q;           // MAGIC-II cells accepted with MAGIC-I cell 14
+  wire [18:0]  tc_row14_d;
+  reg  [18:0]  tc_row15_q;           // MAGIC-II cells accepted with MAGIC-I cell 15
+  wire [18:0]  tc_row15_d;
+  reg  [18:0]  tc_row16_q;           // MAGIC-II cells accepted with MAGIC-I cell 16
+  wire [18:0]  tc_row16_d;
+  reg  [18:0]  tc_row17_q;           // MAGIC-II cells accepted with MAGIC-I cell 17
+  wire [18:0]  tc_row17_d;
+  reg  [18:0]  tc_row18_q;           // MAGIC-II cells accepted with MAGIC-I cell 18
+  wire [18:0]  tc_row18_d;
+  reg          tc_open1_q;           // controls fail open (bypass, reserved, Az invalid), stage 1
+  wire         tc_open1_d;
+  reg          tc_open2_q;           // controls fail open (bypass, reserved, Az invalid), stage 2
+  wire         tc_open2_d;
+  reg          tc_open3_q;           // controls fail open (bypass, reserved, Az invalid), stage 3
+  wire         tc_open3_d;
+  reg          tc_open4_q;           // controls fail open (bypass, reserved, Az invalid), stage 4
+  wire         tc_open4_d;
+  reg          tc_open5_q;           // controls fail open (bypass, reserved, Az invalid), stage 5
+  wire         tc_open5_d;
+  reg          tc_ring1_q;           // ring selection, stage 1
+  wire         tc_ring1_d;
+  reg          tc_ring2_q;           // ring selection, stage 2
+  wire         tc_ring2_d;
+  reg          tc_ring3_q;           // ring selection, stage 3
+  wire         tc_ring3_d;
   reg  [19:0]  m1_sync1_q;           // two-flop synchronizer, first flop {mc, l1}
   wire [19:0]  m1_sync1_d;
   reg  [19:0]  m1_sync2_q;           // two-flop synchronizer, second flop {mc, l1}
   wire [19:0]  m1_sync2_d;
-  reg  [19:0]  m1_delay1_q;          // input delay line, 1 cycle(s) after sync2
-  wire [19:0]  m1_delay1_d;
-  reg  [19:0]  m1_delay2_q;          // input delay line, 2 cycle(s) after sync2
-  wire [19:0]  m1_delay2_d;
-  reg  [19:0]  m1_delay3_q;          // input delay line, 3 cycle(s) after sync2
-  wire [19:0]  m1_delay3_d;
-  reg  [19:0]  m1_delay4_q;          // input delay line, 4 cycle(s) after sync2
-  wire [19:0]  m1_delay4_d;
-  reg  [19:0]  m1_delay5_q;          // input delay line, 5 cycle(s) after sync2
-  wire [19:0]  m1_delay5_d;
-  reg  [19:0]  m1_delay6_q;          // input delay line, 6 cycle(s) after sync2
-  wire [19:0]  m1_delay6_d;
-  reg  [19:0]  m1_delay7_q;          // input delay line, 7 cycle(s) after sync2
-  wire [19:0]  m1_delay7_d;
-  reg  [19:0]  m1_delay8_q;          // input delay line, 8 cycle(s) after sync2
-  wire [19:0]  m1_delay8_d;
-  reg  [19:0]  m1_delay9_q;          // input delay line, 9 cycle(s) after sync2
-  wire [19:0]  m1_delay9_d;
-  reg  [19:0]  m1_delay10_q;         // input delay line, 10 cycle(s) after sync2
-  wire [19:0]  m1_delay10_d;
-  reg  [19:0]  m1_delay11_q;         // input delay line, 11 cycle(s) after sync2
-  wire [19:0]  m1_delay11_d;
-  reg  [19:0]  m1_delay12_q;         // input delay line, 12 cycle(s) after sync2
-  wire [19:0]  m1_delay12_d;
-  reg  [19:0]  m1_delay13_q;         // input delay line, 13 cycle(s) after sync2
-  wire [19:0]  m1_delay13_d;
-  reg  [19:0]  m1_delay14_q;         // input delay line, 14 cycle(s) after sync2
-  wire [19:0]  m1_delay14_d;
-  reg  [19:0]  m1_delay15_q;         // input delay line, 15 cycle(s) after sync2
-  wire [19:0]  m1_delay15_d;
+  reg  [19:0]  m1_line0_q;           // delay line: samples leaving it in 1 cycle(s)
+  wire [19:0]  m1_line0_d;
+  reg  [19:0]  m1_line1_q;           // delay line: samples leaving it in 2 cycle(s)
+  wire [19:0]  m1_line1_d;
+  reg  [19:0]  m1_line2_q;           // delay line: samples leaving it in 3 cycle(s)
+  wire [19:0]  m1_line2_d;
+  reg  [19:0]  m1_line3_q;           // delay line: samples leaving it in 4 cycle(s)
+  wire [19:0]  m1_line3_d;
+  reg  [19:0]  m1_line4_q;           // delay line: samples leaving it in 5 cycle(s)
+  wire [19:0]  m1_line4_d;
+  reg  [19:0]  m1_line5_q;           // delay line: samples leaving it in 6 cycle(s)
+  wire [19:0]  m1_line5_d;
+  reg  [19:0]  m1_line6_q;           // delay line: samples leaving it in 7 cycle(s)
+  wire [19:0]  m1_line6_d;
+  reg  [19:0]  m1_line7_q;           // delay line: samples leaving it in 8 cycle(s)
+  wire [19:0]  m1_line7_d;
+  reg  [19:0]  m1_line8_q;           // delay line: samples leaving it in 9 cycle(s)
+  wire [19:0]  m1_line8_d;
+  reg  [19:0]  m1_line9_q;           // delay line: samples leaving it in 10 cycle(s)
+  wire [19:0]  m1_line9_d;
+  reg  [19:0]  m1_line10_q;          // delay line: samples leaving it in 11 cycle(s)
+  wire [19:0]  m1_line10_d;
+  reg  [19:0]  m1_line11_q;          // delay line: samples leaving it in 12 cycle(s)
+  wire [19:0]  m1_line11_d;
+  reg  [19:0]  m1_line12_q;          // delay line: samples leaving it in 13 cycle(s)
+  wire [19:0]  m1_line12_d;
+  reg  [19:0]  m1_line13_q;          // delay line: samples leaving it in 14 cycle(s)
+  wire [19:0]  m1_line13_d;
+  reg  [19:0]  m1_line14_q;          // delay line: samples leaving it in 15 cycle(s)
+  wire [19:0]  m1_line14_d;
+  reg  [19:0]  m1_lines_q;           // delayed, masked lines {mc, l1} (line register)
+  wire [19:0]  m1_lines_d;
   reg          m1_l1_prev_q;         // delayed L1 of the previous cycle (edge detect)
   wire         m1_l1_prev_d;
-  reg  [5:0]   m1_busy_q;            // busy cycles left after an accepted L1 edge
-  wire [5:0]   m1_busy_d;
-  reg  [1:0]   m1_window_q;          // capture window cycles left
-  wire [1:0]   m1_window_d;
-  reg  [18:0]  m1_acc_q;             // macrocell pattern OR-ed so far
+  reg          m1_busy_q;            // busy after an accepted L1 edge
+  wire         m1_busy_d;
+  reg  [5:0]   m1_busy_left_q;       // busy cycles left after the next one (no reset)
+  wire [5:0]   m1_busy_left_d;
+  reg          m1_busy_ending_q;     // this is the last busy cycle
+  wire         m1_busy_ending_d;
+  reg          m1_in_time_q;         // the latest capture may still pair next cycle
+  wire         m1_in_time_d;
+  reg  [2:0]   m1_window_q;          // capture window, one bit per cycle after the edge
+  wire [2:0]   m1_window_d;
+  reg  [18:0]  m1_acc_q;             // macrocell pattern OR-ed so far (no reset)
   wire [18:0]  m1_acc_d;
   reg          m1_pend_valid_q;      // a completed capture waits for a partner
   wire         m1_pend_valid_d;
-  reg  [5:0]   m1_pend_age_q;        // cycles since the waiting capture's L1 edge
-  wire [5:0]   m1_pend_age_d;
-  reg  [18:0]  m1_pend_pattern_q;    // pattern of the waiting capture
+  reg  [18:0]  m1_pend_pattern_q;    // pattern of the waiting capture (no reset)
   wire [18:0]  m1_pend_pattern_d;
   reg  [19:0]  m2_sync1_q;           // two-flop synchronizer, first flop {mc, l1}
   wire [19:0]  m2_sync1_d;
   reg  [19:0]  m2_sync2_q;           // two-flop synchronizer, second flop {mc, l1}
   wire [19:0]  m2_sync2_d;
-  reg  [19:0]  m2_delay1_q;          // input delay line, 1 cycle(s) after sync2
-  wire [19:0]  m2_delay1_d;
-  reg  [19:0]  m2_delay2_q;          // input delay line, 2 cycle(s) after sync2
-  wire [19:0]  m2_delay2_d;
-  reg  [19:0]  m2_delay3_q;          // input delay line, 3 cycle(s) after sync2
-  wire [19:0]  m2_delay3_d;
-  reg  [19:0]  m2_delay4_q;          // input delay line, 4 cycle(s) after sync2
-  wire [19:0]  m2_delay4_d;
-  reg  [19:0]  m2_delay5_q;          // input delay line, 5 cycle(s) after sync2
-  wire [19:0]  m2_delay5_d;
-  reg  [19:0]  m2_delay6_q;          // input delay line, 6 cycle(s) after sync2
-  wire [19:0]  m2_delay6_d;
-  reg  [19:0]  m2_delay7_q;          // input delay line, 7 cycle(s) after sync2
-  wire [19:0]  m2_delay7_d;
-  reg  [19:0]  m2_delay8_q;          // input delay line, 8 cycle(s) after sync2
-  wire [19:0]  m2_delay8_d;
-  reg  [19:0]  m2_delay9_q;          // input delay line, 9 cycle(s) after sync2
-  wire [19:0]  m2_delay9_d;
-  reg  [19:0]  m2_delay10_q;         // input delay line, 10 cycle(s) after sync2
-  wire [19:0]  m2_delay10_d;
-  reg  [19:0]  m2_delay11_q;         // input delay line, 11 cycle(s) after sync2
-  wire [19:0]  m2_delay11_d;
-  reg  [19:0]  m2_delay12_q;         // input delay line, 12 cycle(s) after sync2
-  wire [19:0]  m2_delay12_d;
-  reg  [19:0]  m2_delay13_q;         // input delay line, 13 cycle(s) after sync2
-  wire [19:0]  m2_delay13_d;
-  reg  [19:0]  m2_delay14_q;         // input delay line, 14 cycle(s) after sync2
-  wire [19:0]  m2_delay14_d;
-  reg  [19:0]  m2_delay15_q;         // input delay line, 15 cycle(s) after sync2
-  wire [19:0]  m2_delay15_d;
+  reg  [19:0]  m2_line0_q;           // delay line: samples leaving it in 1 cycle(s)
+  wire [19:0]  m2_line0_d;
+  reg  [19:0]  m2_line1_q;           // delay line: samples leaving it in 2 cycle(s)
+  wire [19:0]  m2_line1_d;
+  reg  [19:0]  m2_line2_q;           // delay line: samples leaving it in 3 cycle(s)
+  wire [19:0]  m2_line2_d;
+  reg  [19:0]  m2_line3_q;           // delay line: samples leaving it in 4 cycle(s)
+  wire [19:0]  m2_line3_d;
+  reg  [19:0]  m2_line4_q;           // delay line: samples leaving it in 5 cycle(s)
+  wire [19:0]  m2_line4_d;
+  reg  [19:0]  m2_line5_q;           // delay line: samples leaving it in 6 cycle(s)
+  wire [19:0]  m2_line5_d;
+  reg  [19:0]  m2_line6_q;           // delay line: samples leaving it in 7 cycle(s)
+  wire [19:0]  m2_line6_d;
+  reg  [19:0]  m2_line7_q;           // delay line: samples leaving it in 8 cycle(s)
+  wire [19:0]  m2_line7_d;
+  reg  [19:0]  m2_line8_q;           // delay line: samples leaving it in 9 cycle(s)
+  wire [19:0]  m2_line8_d;
+  reg  [19:0]  m2_line9_q;           // delay line: samples leaving it in 10 cycle(s)
+  wire [19:0]  m2_line9_d;
+  reg  [19:0]  m2_line10_q;          // delay line: samples leaving it in 11 cycle(s)
+  wire [19:0]  m2_line10_d;
+  reg  [19:0]  m2_line11_q;          // delay line: samples leaving it in 12 cycle(s)
+  wire [19:0]  m2_line11_d;
+  reg  [19:0]  m2_line12_q;          // delay line: samples leaving it in 13 cycle(s)
+  wire [19:0]  m2_line12_d;
+  reg  [19:0]  m2_line13_q;          // delay line: samples leaving it in 14 cycle(s)
+  wire [19:0]  m2_line13_d;
+  reg  [19:0]  m2_line14_q;          // delay line: samples leaving it in 15 cycle(s)
+  wire [19:0]  m2_line14_d;
+  reg  [19:0]  m2_lines_q;           // delayed, masked lines {mc, l1} (line register)
+  wire [19:0]  m2_lines_d;
   reg          m2_l1_prev_q;         // delayed L1 of the previous cycle (edge detect)
   wire         m2_l1_prev_d;
-  reg  [5:0]   m2_busy_q;            // busy cycles left after an accepted L1 edge
-  wire [5:0]   m2_busy_d;
-  reg  [1:0]   m2_window_q;          // capture window cycles left
-  wire [1:0]   m2_window_d;
-  reg  [18:0]  m2_acc_q;             // macrocell pattern OR-ed so far
+  reg          m2_busy_q;            // busy after an accepted L1 edge
+  wire         m2_busy_d;
+  reg  [5:0]   m2_busy_left_q;       // busy cycles left after the next one (no reset)
+  wire [5:0]   m2_busy_left_d;
+  reg          m2_busy_ending_q;     // this is the last busy cycle
+  wire         m2_busy_ending_d;
+  reg          m2_in_time_q;         // the latest capture may still pair next cycle
+  wire         m2_in_time_d;
+  reg  [2:0]   m2_window_q;          // capture window, one bit per cycle after the edge
+  wire [2:0]   m2_window_d;
+  reg  [18:0]  m2_acc_q;             // macrocell pattern OR-ed so far (no reset)
   wire [18:0]  m2_acc_d;
   reg          m2_pend_valid_q;      // a completed capture waits for a partner
   wire         m2_pend_valid_d;
-  reg  [5:0]   m2_pend_age_q;        // cycles since the waiting capture's L1 edge
-  wire [5:0]   m2_pend_age_d;
-  reg  [18:0]  m2_pend_pattern_q;    // pattern of the waiting capture
+  reg  [18:0]  m2_pend_pattern_q;    // pattern of the waiting capture (no reset)
   wire [18:0]  m2_pend_pattern_d;
   reg          pair_valid_q;         // a pair of captures formed last cycle
   wire         pair_valid_d;
-  reg  [18:0]  pair_m1_q;            // MAGIC-I pattern of the pair
+  reg  [18:0]  pair_m1_q;            // MAGIC-I pattern of the pair (no reset)
   wire [18:0]  pair_m1_d;
-  reg  [18:0]  pair_m2_q;            // MAGIC-II pattern of the pair
+  reg  [18:0]  pair_m2_q;            // MAGIC-II pattern of the pair (no reset)
   wire [18:0]  pair_m2_d;
-  reg  [3:0]   pair_table_q;         // selection table for the pair (Az bin or ring)
-  wire [3:0]   pair_table_d;
-  reg          pair_fail_open_q;     // pair is accepted unseen (bypass, Az invalid, empty)
-  wire         pair_fail_open_d;
+  reg          a_valid_q;            // decision stage A holds a pair
+  wire         a_valid_d;
+  reg  [18:0]  a_accepted_q;         // MAGIC-II cells accepted by the MAGIC-I pattern (no reset)
+  wire [18:0]  a_accepted_d;
+  reg  [18:0]  a_m1_q;               // MAGIC-I pattern of the pair in stage A (no reset)
+  wire [18:0]  a_m1_d;
+  reg  [18:0]  a_m2_q;               // MAGIC-II pattern of the pair in stage A (no reset)
+  wire [18:0]  a_m2_d;
+  reg  [1:0]   a_m1_any_q;           // MAGIC-I pattern not empty (two partial ORs) (no reset)
+  wire [1:0]   a_m1_any_d;
+  reg  [1:0]   a_m2_any_q;           // MAGIC-II pattern not empty (two partial ORs) (no reset)
+  wire [1:0]   a_m2_any_d;
+  reg          a_open_q;             // fail open by slow control or a stale Az (no reset)
+  wire         a_open_d;
+  reg          b_valid_q;            // decision stage B holds a pair
+  wire         b_valid_d;
+  reg  [2:0]   b_hit_q;              // a selected pair fired, per group of MAGIC-II cells (no reset)
+  wire [2:0]   b_hit_d;
+  reg          b_judged_q;           // the tables decide the pair (no fail open) (no reset)
+  wire         b_judged_d;
+  reg  [18:0]  b_m1_q;               // MAGIC-I pattern of the pair in stage B (no reset)
+  wire [18:0]  b_m1_d;
+  reg  [18:0]  b_m2_q;               // MAGIC-II pattern of the pair in stage B (no reset)
+  wire [18:0]  b_m2_d;
   reg          dec_valid_q;          // decision output
   wire         dec_valid_d;
   reg          dec_accept_q;         // verdict output
@@ -430,367 +532,510 @@ module topo_veto_core_400mhz (
   wire [18:0]  dec_m1_d;
   reg  [18:0]  dec_m2_q;             // decided MAGIC-II pattern
   wire [18:0]  dec_m2_d;
-  reg  [5:0]   veto_count_q;         // veto cycles left
-  wire [5:0]   veto_count_d;
   reg          veto_q;               // veto line to the prescaler
   wire         veto_d;
-  reg  [18:0]  age_tick_q;           // cycles into the current millisecond of Az age
-  wire [18:0]  age_tick_d;
+  reg  [5:0]   veto_left_q;          // veto cycles left after the next one (no reset)
+  wire [5:0]   veto_left_d;
+  reg          veto_ending_q;        // the veto line falls after this cycle
+  wire         veto_ending_d;
+  reg  [6:0]   tick_lo_q;            // cycles into the millisecond of Az age, low bits
+  wire [6:0]   tick_lo_d;
+  reg  [11:0]  tick_hi_q;            // wraps of tick_lo in the millisecond
+  wire [11:0]  tick_hi_d;
+  reg          tick_hi_last_q;       // tick_hi at its last value
+  wire         tick_hi_last_d;
+  reg          tick_q;               // last cycle of a millisecond of Az age
+  wire         tick_d;
   reg  [15:0]  az_age_q;             // ms since the last Az write (saturating)
   wire [15:0]  az_age_d;
+  reg  [15:0]  age_next_q;           // Az age plus one, for the next tick (no reset)
+  wire [15:0]  age_next_d;
+  reg          age_full_q;           // Az age at its maximum, for the next tick (no reset)
+  wire         age_full_d;
+  reg          az_strobe_prev_q;     // Az write strobe in force one step earlier
+  wire         az_strobe_prev_d;
+  reg          age_hi_above_q;       // Az age high byte above the limit's
+  wire         age_hi_above_d;
+  reg          age_hi_equal_q;       // Az age high byte equal to the limit's
+  wire         age_hi_equal_d;
+  reg          age_lo_at_least_q;    // Az age low byte at or above the limit's
+  wire         age_lo_at_least_d;
+  reg          age_reached_q;        // Az age at or above its limit
+  wire         age_reached_d;
+  reg          limit_set_q;          // a non-zero Az age limit is set
+  wire         limit_set_d;
+  reg          limit_set_prev_q;     // a non-zero limit was set one step earlier
+  wire         limit_set_prev_d;
   reg          az_stale_q;           // Az older than its limit: decisions fail open
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [19:0] m1_lines =
-      (ctrl_m1_delay_q == 4'd15) ? m1_delay15_q :
-      (ctrl_m1_delay_q == 4'd14) ? m1_delay14_q :
-      (ctrl_m1_delay_q == 4'd13) ? m1_delay13_q :
-      (ctrl_m1_delay_q == 4'd12) ? m1_delay12_q :
-      (ctrl_m1_delay_q == 4'd11) ? m1_delay11_q :
-      (ctrl_m1_delay_q == 4'd10) ? m1_delay10_q :
-      (ctrl_m1_delay_q == 4'd9) ? m1_delay9_q :
-      (ctrl_m1_delay_q == 4'd8) ? m1_delay8_q :
-      (ctrl_m1_delay_q == 4'd7) ? m1_delay7_q :
-      (ctrl_m1_delay_q == 4'd6) ? m1_delay6_q :
-      (ctrl_m1_delay_q == 4'd5) ? m1_delay5_q :
-      (ctrl_m1_delay_q == 4'd4) ? m1_delay4_q :
-      (ctrl_m1_delay_q == 4'd3) ? m1_delay3_q :
-      (ctrl_m1_delay_q == 4'd2) ? m1_delay2_q :
-      (ctrl_m1_delay_q == 4'd1) ? m1_delay1_q :
-      m1_sync2_q;
-  wire t130 = m1_lines[0];
-  wire t135 = (m1_busy_q == 6'h0);
-  wire m1_start = (t135 & t130 & ~m1_l1_prev_q);
-  wire t145 = (m1_window_q != 2'd0);
-  wire m1_done = (m1_window_q == 2'd1);
-  wire [18:0] m1_pattern = ((~ctrl_m1_mask_q & m1_lines[19:1]) | (m1_start ? 19'h0 : m1_acc_q));
-  wire t155 = ~m1_done;
-  wire [19:0] m2_lines =
-      (ctrl_m2_delay_q == 4'd15) ? m2_delay15_q :
-      (ctrl_m2_delay_q == 4'd14) ? m2_delay14_q :
-      (ctrl_m2_delay_q == 4'd13) ? m2_delay13_q :
-      (ctrl_m2_delay_q == 4'd12) ? m2_delay12_q :
-      (ctrl_m2_delay_q == 4'd11) ? m2_delay11_q :
-      (ctrl_m2_delay_q == 4'd10) ? m2_delay10_q :
-      (ctrl_m2_delay_q == 4'd9) ? m2_delay9_q :
-      (ctrl_m2_delay_q == 4'd8) ? m2_delay8_q :
-      (ctrl_m2_delay_q == 4'd7) ? m2_delay7_q :
-      (ctrl_m2_delay_q == 4'd6) ? m2_delay6_q :
-      (ctrl_m2_delay_q == 4'd5) ? m2_delay5_q :
-      (ctrl_m2_delay_q == 4'd4) ? m2_delay4_q :
-      (ctrl_m2_delay_q == 4'd3) ? m2_delay3_q :
-      (ctrl_m2_delay_q == 4'd2) ? m2_delay2_q :
-      (ctrl_m2_delay_q == 4'd1) ? m2_delay1_q :
-      m2_sync2_q;
-  wire t190 = m2_lines[0];
-  wire t194 = (m2_busy_q == 6'h0);
-  wire m2_start = (t194 & t190 & ~m2_l1_prev_q);
-  wire t201 = (m2_window_q != 2'd0);
-  wire m2_done = (m2_window_q == 2'd1);
-  wire [18:0] m2_pattern = ((~ctrl_m2_mask_q & m2_lines[19:1]) | (m2_start ? 19'h0 : m2_acc_q));
-  wire t208 = ~m2_done;
-  wire t214 = (m2_pend_valid_q & m1_done & t208);
-  wire t216 = (m1_pend_valid_q & t155 & m2_done);
-  wire paired = (t216 | (m1_done & m2_done) | t214);
-  wire t219 = ~paired;
-  wire m1_waits = (m1_done & t219);
-  wire m1_keeps = ((m1_pend_age_q < 6'h27) & m1_pend_valid_q & ~t216);
-  wire m2_waits = (m2_done & t219);
-  wire m2_keeps = ((m2_pend_age_q < 6'h27) & m2_pend_valid_q & ~t214);
-  wire [18:0] t243 = (m1_done ? m1_pattern : m1_pend_pattern_q);
-  wire [18:0] t244 = (m2_done ? m2_pattern : m2_pend_pattern_q);
-  wire t247 = (ctrl_mode_q == 2'd1);
-  wire [3:0] az_table =
-      (ctrl_az_turn_q >= 16'hf82e) ? 4'd11 :
-      (ctrl_az_turn_q >= 16'he2d9) ? 4'd10 :
-      (ctrl_az_turn_q >= 16'hcd83) ? 4'd9 :
-      (ctrl_az_turn_q >= 16'hb82e) ? 4'd8 :
-      (ctrl_az_turn_q >= 16'ha2d9) ? 4'd7 :
-      (ctrl_az_turn_q >= 16'h8d83) ? 4'd6 :
-      (ctrl_az_turn_q >= 16'h782e) ? 4'd5 :
-      (ctrl_az_turn_q >= 16'h62d9) ? 4'd4 :
-      (ctrl_az_turn_q >= 16'h4d83) ? 4'd3 :
-      (ctrl_az_turn_q >= 16'h382e) ? 4'd2 :
-      (ctrl_az_turn_q >= 16'h22d9) ? 4'd1 :
-      (ctrl_az_turn_q >= 16'hd83) ? 4'd0 :
-      4'd11;
-  wire [18:0] accepted_0 = (pair_m1_q[0] ? selection_rom[{pair_table_q, 5'h0}] : 19'h0);
-  wire [18:0] accepted_1 = (pair_m1_q[1] ? selection_rom[{pair_table_q, 5'h1}] : 19'h0);
-  wire [18:0] accepted_2 = (pair_m1_q[2] ? selection_rom[{pair_table_q, 5'h2}] : 19'h0);
-  wire [18:0] accepted_3 = (pair_m1_q[3] ? selection_rom[{pair_table_q, 5'h3}] : 19'h0);
-  wire [18:0] accepted_4 = (pair_m1_q[4] ? selection_rom[{pair_table_q, 5'h4}] : 19'h0);
-  wire [18:0] accepted_5 = (pair_m1_q[5] ? selection_rom[{pair_table_q, 5'h5}] : 19'h0);
-  wire [18:0] accepted_6 = (pair_m1_q[6] ? selection_rom[{pair_table_q, 5'h6}] : 19'h0);
-  wire [18:0] accepted_7 = (pair_m1_q[7] ? selection_rom[{pair_table_q, 5'h7}] : 19'h0);
-  wire [18:0] accepted_8 = (pair_m1_q[8] ? selection_rom[{pair_table_q, 5'h8}] : 19'h0);
-  wire [18:0] accepted_9 = (pair_m1_q[9] ? selection_rom[{pair_table_q, 5'h9}] : 19'h0);
-  wire [18:0] accepted_10 = (pair_m1_q[10] ? selection_rom[{pair_table_q, 5'ha}] : 19'h0);
-  wire [18:0] accepted_11 = (pair_m1_q[11] ? selection_rom[{pair_table_q, 5'hb}] : 19'h0);
-  wire [18:0] accepted_12 = (pair_m1_q[12] ? selection_rom[{pair_table_q, 5'hc}] : 19'h0);
-  wire [18:0] accepted_13 = (pair_m1_q[13] ? selection_rom[{pair_table_q, 5'hd}] : 19'h0);
-  wire [18:0] accepted_14 = (pair_m1_q[14] ? selection_rom[{pair_table_q, 5'he}] : 19'h0);
-  wire [18:0] accepted_15 = (pair_m1_q[15] ? selection_rom[{pair_table_q, 5'hf}] : 19'h0);
-  wire [18:0] accepted_16 = (pair_m1_q[16] ? selection_rom[{pair_table_q, 5'h10}] : 19'h0);
-  wire [18:0] accepted_17 = (pair_m1_q[17] ? selection_rom[{pair_table_q, 5'h11}] : 19'h0);
-  wire [18:0] accepted_18 = (pair_m1_q[18] ? selection_rom[{pair_table_q, 5'h12}] : 19'h0);
-  wire hit = (|(pair_m2_q & (accepted_0 | accepted_1 | accepted_2 | accepted_3 | accepted_4 | accepted_5 | accepted_6 | accepted_7 | accepted_8 | accepted_9 | accepted_10 | accepted_11 | accepted_12 | accepted_13 | accepted_14 | accepted_15 | accepted_16 | accepted_17 | accepted_18)));
-  wire accept = (pair_fail_open_q | hit);
-  wire [5:0] t432 =
-      (pair_valid_q & ~accept) ? 6'h28 :
-      pair_valid_q ? 6'h0 :
-      (veto_count_q == 6'h0) ? 6'h0 :
-      (veto_count_q - 6'h1);
-  wire t435 = (age_tick_q == 19'h61a7f);
-  wire [15:0] t446 =
-      ctrl_az_strobe_q ? 16'h0 :
-      (t435 & (az_age_q != 16'hffff)) ? (az_age_q + 16'h1) :
-      az_age_q;
-  wire az_too_old = ((t446 >= ctrl_az_timeout_q) & (ctrl_az_timeout_q != 16'h0));
+  wire [7:0] t276 = ctrl_az_turn1_q[15:8];
+  wire t280 = ctrl_az_turn0_q[8];
+  wire t281 = ctrl_az_turn0_q[9];
+  wire t282 = ctrl_az_turn0_q[10];
+  wire t284 = ctrl_az_turn0_q[11];
+  wire t286 = ctrl_az_turn0_q[12];
+  wire t288 = ctrl_az_turn0_q[13];
+  wire t289 = ((t281 & t282 & t284) | t286 | t288);
+  wire t290 = ctrl_az_turn0_q[14];
+  wire t291 = (t289 | t290);
+  wire t292 = ctrl_az_turn0_q[15];
+  wire t300 = ctrl_az_turn2_q[0];
+  wire t301 = ctrl_az_turn2_q[1];
+  wire t303 = ctrl_az_turn2_q[2];
+  wire t305 = ctrl_az_turn2_q[3];
+  wire t307 = ctrl_az_turn2_q[4];
+  wire t309 = ctrl_az_turn2_q[5];
+  wire t311 = ctrl_az_turn2_q[6];
+  wire t313 = ctrl_az_turn2_q[7];
+  wire t314 = (((t300 & t301) | t303 | t305 | t307 | t309 | t311) & t313);
+  wire t320 = (t288 & (t286 | t284 | t282 | (t280 & t281)));
+  wire t321 = (t290 | t320);
+  wire t336 = (t313 & t311 & (t309 | (t307 & t305 & (t303 | t300 | t301))));
+  wire t343 = (t288 & t286 & t284 & (t282 | t280 | t281));
+  wire t344 = (t290 | t343);
+  wire t358 = (t313 | t311 | (t309 & (t307 | (t305 & t301 & t303))));
+  wire t361 = (t289 & t290);
+  wire t372 = (t290 & t320);
+  wire t383 = (t290 & t343);
+  wire t456 = tc_az_ge_q[0];
+  wire t461 = tc_az_ge_q[1];
+  wire t467 = tc_az_ge_q[2];
+  wire t473 = tc_az_ge_q[3];
+  wire t479 = tc_az_ge_q[4];
+  wire t485 = tc_az_ge_q[5];
+  wire t491 = tc_az_ge_q[6];
+  wire t497 = tc_az_ge_q[7];
+  wire t503 = tc_az_ge_q[8];
+  wire t509 = tc_az_ge_q[9];
+  wire t515 = tc_az_ge_q[10];
+  wire t521 = tc_az_ge_q[11];
+  wire t625 = (ctrl_mode_q == 2'd1);
+  wire t671 = m1_lines_q[0];
+  wire [18:0] t672 = m1_lines_q[19:1];
+  wire m1_start = (~m1_busy_q & t671 & ~m1_l1_prev_q);
+  wire t691 = m1_window_q[2];
+  wire [18:0] m1_pattern = (m1_acc_q | t672);
+  wire t733 = m2_lines_q[0];
+  wire [18:0] t734 = m2_lines_q[19:1];
+  wire m2_start = (~m2_busy_q & t733 & ~m2_l1_prev_q);
+  wire t750 = m2_window_q[2];
+  wire [18:0] m2_pattern = (m2_acc_q | t734);
+  wire t757 = (t691 & ~t750);
+  wire t758 = (m2_pend_valid_q & t757);
+  wire t760 = (t750 & ~t691);
+  wire t761 = (m1_pend_valid_q & t760);
+  wire paired = (t761 | (t691 & t750) | t758);
+  wire m1_waits = (t757 & ~m2_pend_valid_q);
+  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t761);
+  wire m2_waits = (t760 & ~m1_pend_valid_q);
+  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t758);
+  wire [18:0] accepted = ((pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[18] ? tc_row18_q : 19'h0));
+  wire [18:0] t848 = (a_accepted_q & a_m2_q);
+  wire [2:0] hit_parts = {(|t848[18:16]), {(|t848[15:8]), (|t848[7:0])}};
+  wire vetoes = (b_judged_q & ~(|b_hit_q));
+  wire [7:0] t902 = az_age_q[15:8];
+  wire [7:0] t903 = ctrl_az_timeout_q[15:8];
+  wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
-  assign ctrl_m1_delay_d = m1_delay_i;
-  assign ctrl_m2_delay_d = m2_delay_i;
-  assign ctrl_az_turn_d = az_turn_i;
+  assign ctrl_m1_delay_sel_d = (((m1_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m1_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m1_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m1_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m1_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m1_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m1_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m1_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m1_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m1_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m1_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m1_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m1_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m1_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m1_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m1_delay_i == 4'd15) ? 16'h8000 : 16'h0));
+  assign ctrl_m2_delay_sel_d = (((m2_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m2_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m2_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m2_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m2_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m2_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m2_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m2_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m2_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m2_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m2_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m2_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m2_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m2_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m2_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m2_delay_i == 4'd15) ? 16'h8000 : 16'h0));
+  assign ctrl_az_turn0_d = az_turn_i;
+  assign ctrl_az_turn1_d = az_turn_i;
+  assign ctrl_az_turn2_d = az_turn_i;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
+  assign tc_hi_above_d = (((t291 | t292) ? 12'h1 : 12'h0) | ((t292 | t321) ? 12'h2 : 12'h0) | ((t292 | t344) ? 12'h4 : 12'h0) | ((t292 | t361) ? 12'h8 : 12'h0) | ((t292 | t372) ? 12'h10 : 12'h0) | ((t292 | t383) ? 12'h20 : 12'h0) | ((t291 & t292) ? 12'h40 : 12'h0) | ((t292 & t321) ? 12'h80 : 12'h0) | ((t292 & t344) ? 12'h100 : 12'h0) | ((t292 & t361) ? 12'h200 : 12'h0) | ((t292 & t372) ? 12'h400 : 12'h0) | ((t292 & t383) ? 12'h800 : 12'h0));
+  assign tc_hi_equal_d = (((t276 == 8'hd) ? 12'h1 : 12'h0) | ((t276 == 8'h22) ? 12'h2 : 12'h0) | ((t276 == 8'h38) ? 12'h4 : 12'h0) | ((t276 == 8'h4d) ? 12'h8 : 12'h0) | ((t276 == 8'h62) ? 12'h10 : 12'h0) | ((t276 == 8'h78) ? 12'h20 : 12'h0) | ((t276 == 8'h8d) ? 12'h40 : 12'h0) | ((t276 == 8'ha2) ? 12'h80 : 12'h0) | ((t276 == 8'hb8) ? 12'h100 : 12'h0) | ((t276 == 8'hcd) ? 12'h200 : 12'h0) | ((t276 == 8'he2) ? 12'h400 : 12'h0) | ((t276 == 8'hf8) ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t314 ? 12'h1 : 12'h0) | (t336 ? 12'h2 : 12'h0) | (t358 ? 12'h4 : 12'h0) | (t314 ? 12'h8 : 12'h0) | (t336 ? 12'h10 : 12'h0) | (t358 ? 12'h20 : 12'h0) | (t314 ? 12'h40 : 12'h0) | (t336 ? 12'h80 : 12'h0) | (t358 ? 12'h100 : 12'h0) | (t314 ? 12'h200 : 12'h0) | (t336 ? 12'h400 : 12'h0) | (t358 ? 12'h800 : 12'h0));
+  assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
+  assign tc_bin_sel_d = ((~t456 ? 13'h1000 : 13'h0) | ((t456 & ~t461) ? 13'h1 : 13'h0) | ((t461 & ~t467) ? 13'h2 : 13'h0) | ((t467 & ~t473) ? 13'h4 : 13'h0) | ((t473 & ~t479) ? 13'h8 : 13'h0) | ((t479 & ~t485) ? 13'h10 : 13'h0) | ((t485 & ~t491) ? 13'h20 : 13'h0) | ((t491 & ~t497) ? 13'h40 : 13'h0) | ((t497 & ~t503) ? 13'h80 : 13'h0) | ((t503 & ~t509) ? 13'h100 : 13'h0) | ((t509 & ~t515) ? 13'h200 : 13'h0) | ((t515 & ~t521) ? 13'h400 : 13'h0) | (t521 ? 13'h800 : 13'h0));
+  assign tc_table_d = (tc_ring3_q ? 4'd12 : ((tc_bin_sel_q[1] ? 4'd1 : 4'd0) | (tc_bin_sel_q[2] ? 4'd2 : 4'd0) | (tc_bin_sel_q[3] ? 4'd3 : 4'd0) | (tc_bin_sel_q[4] ? 4'd4 : 4'd0) | (tc_bin_sel_q[5] ? 4'd5 : 4'd0) | (tc_bin_sel_q[6] ? 4'd6 : 4'd0) | (tc_bin_sel_q[7] ? 4'd7 : 4'd0) | (tc_bin_sel_q[8] ? 4'd8 : 4'd0) | (tc_bin_sel_q[9] ? 4'd9 : 4'd0) | (tc_bin_sel_q[10] ? 4'd10 : 4'd0) | (tc_bin_sel_q[11] ? 4'd11 : 4'd0) | (tc_bin_sel_q[12] ? 4'd11 : 4'd0)));
+  assign tc_row0_d = selection_rom[{tc_table_q, 5'h0}];
+  assign tc_row1_d = selection_rom[{tc_table_q, 5'h1}];
+  assign tc_row2_d = selection_rom[{tc_table_q, 5'h2}];
+  assign tc_row3_d = selection_rom[{tc_table_q, 5'h3}];
+  assign tc_row4_d = selection_rom[{tc_table_q, 5'h4}];
+  assign tc_row5_d = selection_rom[{tc_table_q, 5'h5}];
+  assign tc_row6_d = selection_rom[{tc_table_q, 5'h6}];
+  assign tc_row7_d = selection_rom[{tc_table_q, 5'h7}];
+  assign tc_row8_d = selection_rom[{tc_table_q, 5'h8}];
+  assign tc_row9_d = selection_rom[{tc_table_q, 5'h9}];
+  assign tc_row10_d = selection_rom[{tc_table_q, 5'ha}];
+  assign tc_row11_d = selection_rom[{tc_table_q, 5'hb}];
+  assign tc_row12_d = selection_rom[{tc_table_q, 5'hc}];
+  assign tc_row13_d = selection_rom[{tc_table_q, 5'hd}];
+  assign tc_row14_d = selection_rom[{tc_table_q, 5'he}];
+  assign tc_row15_d = selection_rom[{tc_table_q, 5'hf}];
+  assign tc_row16_d = selection_rom[{tc_table_q, 5'h10}];
+  assign tc_row17_d = selection_rom[{tc_table_q, 5'h11}];
+  assign tc_row18_d = selection_rom[{tc_table_q, 5'h12}];
+  assign tc_open1_d = (~ctrl_az_valid_q | ~(t625 | (ctrl_mode_q == 2'd0)));
+  assign tc_open2_d = tc_open1_q;
+  assign tc_open3_d = tc_open2_q;
+  assign tc_open4_d = tc_open3_q;
+  assign tc_open5_d = tc_open4_q;
+  assign tc_ring1_d = t625;
+  assign tc_ring2_d = tc_ring1_q;
+  assign tc_ring3_d = tc_ring2_q;
   assign m1_sync1_d = {m1_mc_i, m1_l1_i};
   assign m1_sync2_d = m1_sync1_q;
-  assign m1_delay1_d = m1_sync2_q;
-  assign m1_delay2_d = m1_delay1_q;
-  assign m1_delay3_d = m1_delay2_q;
-  assign m1_delay4_d = m1_delay3_q;
-  assign m1_delay5_d = m1_delay4_q;
-  assign m1_delay6_d = m1_delay5_q;
-  assign m1_delay7_d = m1_delay6_q;
-  assign m1_delay8_d = m1_delay7_q;
-  assign m1_delay9_d = m1_delay8_q;
-  assign m1_delay10_d = m1_delay9_q;
-  assign m1_delay11_d = m1_delay10_q;
-  assign m1_delay12_d = m1_delay11_q;
-  assign m1_delay13_d = m1_delay12_q;
-  assign m1_delay14_d = m1_delay13_q;
-  assign m1_delay15_d = m1_delay14_q;
-  assign m1_l1_prev_d = t130;
-  assign m1_busy_d =
-      m1_start ? 6'h27 :
-      t135 ? m1_busy_q :
-      (m1_busy_q - 6'h1);
-  assign m1_window_d =
-      m1_start ? 2'd3 :
-      t145 ? (m1_window_q - 2'd1) :
-      m1_window_q;
-  assign m1_acc_d = ((m1_start | (t145 & t155)) ? m1_pattern : 19'h0);
+  assign m1_line0_d = (ctrl_m1_delay_sel_q[1] ? m1_sync2_q : m1_line1_q);
+  assign m1_line1_d = (ctrl_m1_delay_sel_q[2] ? m1_sync2_q : m1_line2_q);
+  assign m1_line2_d = (ctrl_m1_delay_sel_q[3] ? m1_sync2_q : m1_line3_q);
+  assign m1_line3_d = (ctrl_m1_delay_sel_q[4] ? m1_sync2_q : m1_line4_q);
+  assign m1_line4_d = (ctrl_m1_delay_sel_q[5] ? m1_sync2_q : m1_line5_q);
+  assign m1_line5_d = (ctrl_m1_delay_sel_q[6] ? m1_sync2_q : m1_line6_q);
+  assign m1_line6_d = (ctrl_m1_delay_sel_q[7] ? m1_sync2_q : m1_line7_q);
+  assign m1_line7_d = (ctrl_m1_delay_sel_q[8] ? m1_sync2_q : m1_line8_q);
+  assign m1_line8_d = (ctrl_m1_delay_sel_q[9] ? m1_sync2_q : m1_line9_q);
+  assign m1_line9_d = (ctrl_m1_delay_sel_q[10] ? m1_sync2_q : m1_line10_q);
+  assign m1_line10_d = (ctrl_m1_delay_sel_q[11] ? m1_sync2_q : m1_line11_q);
+  assign m1_line11_d = (ctrl_m1_delay_sel_q[12] ? m1_sync2_q : m1_line12_q);
+  assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync2_q : m1_line13_q);
+  assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync2_q : m1_line14_q);
+  assign m1_line14_d = (m1_sync2_q & (ctrl_m1_delay_sel_q[15] ? 20'hfffff : 20'h0));
+  assign m1_lines_d = ({~ctrl_m1_mask_q, 1'd1} & (ctrl_m1_delay_sel_q[0] ? m1_sync2_q : m1_line0_q));
+  assign m1_l1_prev_d = t671;
+  assign m1_busy_d = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  assign m1_busy_left_d = (m1_start ? 6'h26 : (m1_busy_left_q - 6'h1));
+  assign m1_busy_ending_d = (m1_busy_q & (m1_busy_left_q == 6'h1));
+  assign m1_in_time_d = (m1_start | (m1_busy_q & (m1_busy_left_q >= 6'h2)));
+  assign m1_window_d = {m1_window_q[1:0], m1_start};
+  assign m1_acc_d = (m1_start ? t672 : m1_pattern);
   assign m1_pend_valid_d = (m1_waits | m1_keeps);
-  assign m1_pend_age_d =
-      m1_waits ? 6'h4 :
-      m1_keeps ? (m1_pend_age_q + 6'h1) :
-      6'h0;
-  assign m1_pend_pattern_d =
-      m1_waits ? m1_pattern :
-      m1_keeps ? m1_pend_pattern_q :
-      19'h0;
+  assign m1_pend_pattern_d = (m1_waits ? m1_pattern : m1_pend_pattern_q);
   assign m2_sync1_d = {m2_mc_i, m2_l1_i};
   assign m2_sync2_d = m2_sync1_q;
-  assign m2_delay1_d = m2_sync2_q;
-  assign m2_delay2_d = m2_delay1_q;
-  assign m2_delay3_d = m2_delay2_q;
-  assign m2_delay4_d = m2_delay3_q;
-  assign m2_delay5_d = m2_delay4_q;
-  assign m2_delay6_d = m2_delay5_q;
-  assign m2_delay7_d = m2_delay6_q;
-  assign m2_delay8_d = m2_delay7_q;
-  assign m2_delay9_d = m2_delay8_q;
-  assign m2_delay10_d = m2_delay9_q;
-  assign m2_delay11_d = m2_delay10_q;
-  assign m2_delay12_d = m2_delay11_q;
-  assign m2_delay13_d = m2_delay12_q;
-  assign m2_delay14_d = m2_delay13_q;
-  assign m2_delay15_d = m2_delay14_q;
-  assign m2_l1_prev_d = t190;
-  assign m2_busy_d =
-      m2_start ? 6'h27 :
-      t194 ? m2_busy_q :
-      (m2_busy_q - 6'h1);
-  assign m2_window_d =
-      m2_start ? 2'd3 :
-      t201 ? (m2_window_q - 2'd1) :
-      m2_window_q;
-  assign m2_acc_d = ((m2_start | (t201 & t208)) ? m2_pattern : 19'h0);
+  assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync2_q : m2_line1_q);
+  assign m2_line1_d = (ctrl_m2_delay_sel_q[2] ? m2_sync2_q : m2_line2_q);
+  assign m2_line2_d = (ctrl_m2_delay_sel_q[3] ? m2_sync2_q : m2_line3_q);
+  assign m2_line3_d = (ctrl_m2_delay_sel_q[4] ? m2_sync2_q : m2_line4_q);
+  assign m2_line4_d = (ctrl_m2_delay_sel_q[5] ? m2_sync2_q : m2_line5_q);
+  assign m2_line5_d = (ctrl_m2_delay_sel_q[6] ? m2_sync2_q : m2_line6_q);
+  assign m2_line6_d = (ctrl_m2_delay_sel_q[7] ? m2_sync2_q : m2_line7_q);
+  assign m2_line7_d = (ctrl_m2_delay_sel_q[8] ? m2_sync2_q : m2_line8_q);
+  assign m2_line8_d = (ctrl_m2_delay_sel_q[9] ? m2_sync2_q : m2_line9_q);
+  assign m2_line9_d = (ctrl_m2_delay_sel_q[10] ? m2_sync2_q : m2_line10_q);
+  assign m2_line10_d = (ctrl_m2_delay_sel_q[11] ? m2_sync2_q : m2_line11_q);
+  assign m2_line11_d = (ctrl_m2_delay_sel_q[12] ? m2_sync2_q : m2_line12_q);
+  assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync2_q : m2_line13_q);
+  assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync2_q : m2_line14_q);
+  assign m2_line14_d = (m2_sync2_q & (ctrl_m2_delay_sel_q[15] ? 20'hfffff : 20'h0));
+  assign m2_lines_d = ({~ctrl_m2_mask_q, 1'd1} & (ctrl_m2_delay_sel_q[0] ? m2_sync2_q : m2_line0_q));
+  assign m2_l1_prev_d = t733;
+  assign m2_busy_d = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  assign m2_busy_left_d = (m2_start ? 6'h26 : (m2_busy_left_q - 6'h1));
+  assign m2_busy_ending_d = (m2_busy_q & (m2_busy_left_q == 6'h1));
+  assign m2_in_time_d = (m2_start | (m2_busy_q & (m2_busy_left_q >= 6'h2)));
+  assign m2_window_d = {m2_window_q[1:0], m2_start};
+  assign m2_acc_d = (m2_start ? t734 : m2_pattern);
   assign m2_pend_valid_d = (m2_waits | m2_keeps);
-  assign m2_pend_age_d =
-      m2_waits ? 6'h4 :
-      m2_keeps ? (m2_pend_age_q + 6'h1) :
-      6'h0;
-  assign m2_pend_pattern_d =
-      m2_waits ? m2_pattern :
-      m2_keeps ? m2_pend_pattern_q :
-      19'h0;
+  assign m2_pend_pattern_d = (m2_waits ? m2_pattern : m2_pend_pattern_q);
   assign pair_valid_d = paired;
-  assign pair_m1_d = (paired ? t243 : 19'h0);
-  assign pair_m2_d = (paired ? t244 : 19'h0);
-  assign pair_table_d = (t247 ? 4'd12 : az_table);
-  assign pair_fail_open_d = ((19'h0 == t244) | (19'h0 == t243) | az_stale_q | ~ctrl_az_valid_q | ~(t247 | (ctrl_mode_q == 2'd0)));
-  assign dec_valid_d = pair_valid_q;
-  assign dec_accept_d = (pair_valid_q & accept);
-  assign dec_m1_d = pair_m1_q;
-  assign dec_m2_d = pair_m2_q;
-  assign veto_count_d = t432;
-  assign veto_d = (6'h0 != t432);
-  assign age_tick_d = (t435 ? 19'h0 : (age_tick_q + 19'h1));
-  assign az_age_d = t446;
+  assign pair_m1_d = (t691 ? m1_pattern : m1_pend_pattern_q);
+  assign pair_m2_d = (t750 ? m2_pattern : m2_pend_pattern_q);
+  assign a_valid_d = pair_valid_q;
+  assign a_accepted_d = accepted;
+  assign a_m1_d = pair_m1_q;
+  assign a_m2_d = pair_m2_q;
+  assign a_m1_any_d = {(|pair_m1_q[18:16]), (|pair_m1_q[15:0])};
+  assign a_m2_any_d = {(|pair_m2_q[18:16]), (|pair_m2_q[15:0])};
+  assign a_open_d = (tc_open5_q | az_stale_q);
+  assign b_valid_d = a_valid_q;
+  assign b_hit_d = hit_parts;
+  assign b_judged_d = ((|a_m2_any_q) & (|a_m1_any_q) & a_valid_q & ~a_open_q);
+  assign b_m1_d = a_m1_q;
+  assign b_m2_d = a_m2_q;
+  assign dec_valid_d = b_valid_q;
+  assign dec_accept_d = (b_valid_q & ~vetoes);
+  assign dec_m1_d = (b_valid_q ? b_m1_q : 19'h0);
+  assign dec_m2_d = (b_valid_q ? b_m2_q : 19'h0);
+  assign veto_d = (vetoes | (~b_valid_q & veto_q & ~veto_ending_q));
+  assign veto_left_d = (b_valid_q ? 6'h27 : (veto_left_q - 6'h1));
+  assign veto_ending_d = (b_valid_q ? 1'd0 : (veto_left_q == 6'h1));
+  assign tick_lo_d = (tick_lo_q + 7'h1);
+  assign tick_hi_d = ((tick_lo_q == 7'h7f) ? (tick_hi_last_q ? 12'h0 : (tick_hi_q + 12'h1)) : tick_hi_q);
+  assign tick_hi_last_d = (tick_hi_q == 12'hc34);
+  assign tick_d = (tick_hi_last_q & (tick_lo_q == 7'h7e));
+  assign az_age_d =
+      ctrl_az_strobe_q ? 16'h0 :
+      (tick_q & ~(age_full_q & ~az_strobe_prev_q)) ? (az_strobe_prev_q ? 16'h1 : age_next_q) :
+      az_age_q;
+  assign age_next_d = (az_age_q + 16'h1);
+  assign age_full_d = (az_age_q == 16'hffff);
+  assign az_strobe_prev_d = ctrl_az_strobe_q;
+  assign age_hi_above_d = (t903 < t902);
+  assign age_hi_equal_d = (t902 == t903);
+  assign age_lo_at_least_d = (az_age_q[7:0] >= ctrl_az_timeout_q[7:0]);
+  assign age_reached_d = (age_hi_above_q | (age_hi_equal_q & age_lo_at_least_q));
+  assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
+  assign limit_set_prev_d = limit_set_q;
   assign az_stale_d = az_too_old;
 
   always @(posedge clk_i) begin
     if (rst_i) begin
-      ctrl_m1_delay_q <= 4'd0;
-      ctrl_m2_delay_q <= 4'd0;
-      ctrl_az_turn_q <= 16'h0;
+      ctrl_m1_delay_sel_q <= 16'h0;
+      ctrl_m2_delay_sel_q <= 16'h0;
+      ctrl_az_turn0_q <= 16'h0;
+      ctrl_az_turn1_q <= 16'h0;
+      ctrl_az_turn2_q <= 16'h0;
       ctrl_az_valid_q <= 1'd0;
       ctrl_mode_q <= 2'd0;
       ctrl_m1_mask_q <= 19'h0;
       ctrl_m2_mask_q <= 19'h0;
       ctrl_az_strobe_q <= 1'd0;
       ctrl_az_timeout_q <= 16'h0;
+      tc_hi_above_q <= 12'h0;
+      tc_hi_equal_q <= 12'h0;
+      tc_lo_at_least_q <= 12'h0;
+      tc_az_ge_q <= 12'h0;
+      tc_bin_sel_q <= 13'h0;
+      tc_table_q <= 4'd0;
+      tc_row0_q <= 19'h0;
+      tc_row1_q <= 19'h0;
+      tc_row2_q <= 19'h0;
+      tc_row3_q <= 19'h0;
+      tc_row4_q <= 19'h0;
+      tc_row5_q <= 19'h0;
+      tc_row6_q <= 19'h0;
+      tc_row7_q <= 19'h0;
+      tc_row8_q <= 19'h0;
+      tc_row9_q <= 19'h0;
+      tc_row10_q <= 19'h0;
+      tc_row11_q <= 19'h0;
+      tc_row12_q <= 19'h0;
+      tc_row13_q <= 19'h0;
+      tc_row14_q <= 19'h0;
+      tc_row15_q <= 19'h0;
+      tc_row16_q <= 19'h0;
+      tc_row17_q <= 19'h0;
+      tc_row18_q <= 19'h0;
+      tc_open1_q <= 1'd0;
+      tc_open2_q <= 1'd0;
+      tc_open3_q <= 1'd0;
+      tc_open4_q <= 1'd0;
+      tc_open5_q <= 1'd0;
+      tc_ring1_q <= 1'd0;
+      tc_ring2_q <= 1'd0;
+      tc_ring3_q <= 1'd0;
       m1_sync1_q <= 20'h0;
       m1_sync2_q <= 20'h0;
-      m1_delay1_q <= 20'h0;
-      m1_delay2_q <= 20'h0;
-      m1_delay3_q <= 20'h0;
-      m1_delay4_q <= 20'h0;
-      m1_delay5_q <= 20'h0;
-      m1_delay6_q <= 20'h0;
-      m1_delay7_q <= 20'h0;
-      m1_delay8_q <= 20'h0;
-      m1_delay9_q <= 20'h0;
-      m1_delay10_q <= 20'h0;
-      m1_delay11_q <= 20'h0;
-      m1_delay12_q <= 20'h0;
-      m1_delay13_q <= 20'h0;
-      m1_delay14_q <= 20'h0;
-      m1_delay15_q <= 20'h0;
+      m1_line0_q <= 20'h0;
+      m1_line1_q <= 20'h0;
+      m1_line2_q <= 20'h0;
+      m1_line3_q <= 20'h0;
+      m1_line4_q <= 20'h0;
+      m1_line5_q <= 20'h0;
+      m1_line6_q <= 20'h0;
+      m1_line7_q <= 20'h0;
+      m1_line8_q <= 20'h0;
+      m1_line9_q <= 20'h0;
+      m1_line10_q <= 20'h0;
+      m1_line11_q <= 20'h0;
+      m1_line12_q <= 20'h0;
+      m1_line13_q <= 20'h0;
+      m1_line14_q <= 20'h0;
+      m1_lines_q <= 20'h0;
       m1_l1_prev_q <= 1'd0;
-      m1_busy_q <= 6'h0;
-      m1_window_q <= 2'd0;
-      m1_acc_q <= 19'h0;
+      m1_busy_q <= 1'd0;
+      m1_busy_ending_q <= 1'd0;
+      m1_in_time_q <= 1'd0;
+      m1_window_q <= 3'd0;
       m1_pend_valid_q <= 1'd0;
-      m1_pend_age_q <= 6'h0;
-      m1_pend_pattern_q <= 19'h0;
       m2_sync1_q <= 20'h0;
       m2_sync2_q <= 20'h0;
-      m2_delay1_q <= 20'h0;
-      m2_delay2_q <= 20'h0;
-      m2_delay3_q <= 20'h0;
-      m2_delay4_q <= 20'h0;
-      m2_delay5_q <= 20'h0;
-      m2_delay6_q <= 20'h0;
-      m2_delay7_q <= 20'h0;
-      m2_delay8_q <= 20'h0;
-      m2_delay9_q <= 20'h0;
-      m2_delay10_q <= 20'h0;
-      m2_delay11_q <= 20'h0;
-      m2_delay12_q <= 20'h0;
-      m2_delay13_q <= 20'h0;
-      m2_delay14_q <= 20'h0;
-      m2_delay15_q <= 20'h0;
+      m2_line0_q <= 20'h0;
+      m2_line1_q <= 20'h0;
+      m2_line2_q <= 20'h0;
+      m2_line3_q <= 20'h0;
+      m2_line4_q <= 20'h0;
+      m2_line5_q <= 20'h0;
+      m2_line6_q <= 20'h0;
+      m2_line7_q <= 20'h0;
+      m2_line8_q <= 20'h0;
+      m2_line9_q <= 20'h0;
+      m2_line10_q <= 20'h0;
+      m2_line11_q <= 20'h0;
+      m2_line12_q <= 20'h0;
+      m2_line13_q <= 20'h0;
+      m2_line14_q <= 20'h0;
+      m2_lines_q <= 20'h0;
       m2_l1_prev_q <= 1'd0;
-      m2_busy_q <= 6'h0;
-      m2_window_q <= 2'd0;
-      m2_acc_q <= 19'h0;
+      m2_busy_q <= 1'd0;
+      m2_busy_ending_q <= 1'd0;
+      m2_in_time_q <= 1'd0;
+      m2_window_q <= 3'd0;
       m2_pend_valid_q <= 1'd0;
-      m2_pend_age_q <= 6'h0;
-      m2_pend_pattern_q <= 19'h0;
       pair_valid_q <= 1'd0;
-      pair_m1_q <= 19'h0;
-      pair_m2_q <= 19'h0;
-      pair_table_q <= 4'd0;
-      pair_fail_open_q <= 1'd0;
+      a_valid_q <= 1'd0;
+      b_valid_q <= 1'd0;
       dec_valid_q <= 1'd0;
       dec_accept_q <= 1'd0;
       dec_m1_q <= 19'h0;
       dec_m2_q <= 19'h0;
-      veto_count_q <= 6'h0;
       veto_q <= 1'd0;
-      age_tick_q <= 19'h0;
+      veto_ending_q <= 1'd0;
+      tick_lo_q <= 7'h0;
+      tick_hi_q <= 12'h0;
+      tick_hi_last_q <= 1'd0;
+      tick_q <= 1'd0;
       az_age_q <= 16'h0;
+      az_strobe_prev_q <= 1'd0;
+      age_hi_above_q <= 1'd0;
+      age_hi_equal_q <= 1'd0;
+      age_lo_at_least_q <= 1'd0;
+      age_reached_q <= 1'd0;
+      limit_set_q <= 1'd0;
+      limit_set_prev_q <= 1'd0;
       az_stale_q <= 1'd0;
     end else begin
-      ctrl_m1_delay_q <= ctrl_m1_delay_d;
-      ctrl_m2_delay_q <= ctrl_m2_delay_d;
-      ctrl_az_turn_q <= ctrl_az_turn_d;
+      ctrl_m1_delay_sel_q <= ctrl_m1_delay_sel_d;
+      ctrl_m2_delay_sel_q <= ctrl_m2_delay_sel_d;
+      ctrl_az_turn0_q <= ctrl_az_turn0_d;
+      ctrl_az_turn1_q <= ctrl_az_turn1_d;
+      ctrl_az_turn2_q <= ctrl_az_turn2_d;
       ctrl_az_valid_q <= ctrl_az_valid_d;
       ctrl_mode_q <= ctrl_mode_d;
       ctrl_m1_mask_q <= ctrl_m1_mask_d;
       ctrl_m2_mask_q <= ctrl_m2_mask_d;
       ctrl_az_strobe_q <= ctrl_az_strobe_d;
       ctrl_az_timeout_q <= ctrl_az_timeout_d;
+      tc_hi_above_q <= tc_hi_above_d;
+      tc_hi_equal_q <= tc_hi_equal_d;
+      tc_lo_at_least_q <= tc_lo_at_least_d;
+      tc_az_ge_q <= tc_az_ge_d;
+      tc_bin_sel_q <= tc_bin_sel_d;
+      tc_table_q <= tc_table_d;
+      tc_row0_q <= tc_row0_d;
+      tc_row1_q <= tc_row1_d;
+      tc_row2_q <= tc_row2_d;
+      tc_row3_q <= tc_row3_d;
+      tc_row4_q <= tc_row4_d;
+      tc_row5_q <= tc_row5_d;
+      tc_row6_q <= tc_row6_d;
+      tc_row7_q <= tc_row7_d;
+      tc_row8_q <= tc_row8_d;
+      tc_row9_q <= tc_row9_d;
+      tc_row10_q <= tc_row10_d;
+      tc_row11_q <= tc_row11_d;
+      tc_row12_q <= tc_row12_d;
+      tc_row13_q <= tc_row13_d;
+      tc_row14_q <= tc_row14_d;
+      tc_row15_q <= tc_row15_d;
+      tc_row16_q <= tc_row16_d;
+      tc_row17_q <= tc_row17_d;
+      tc_row18_q <= tc_row18_d;
+      tc_open1_q <= tc_open1_d;
+      tc_open2_q <= tc_open2_d;
+      tc_open3_q <= tc_open3_d;
+      tc_open4_q <= tc_open4_d;
+      tc_open5_q <= tc_open5_d;
+      tc_ring1_q <= tc_ring1_d;
+      tc_ring2_q <= tc_ring2_d;
+      tc_ring3_q <= tc_ring3_d;
       m1_sync1_q <= m1_sync1_d;
       m1_sync2_q <= m1_sync2_d;
-      m1_delay1_q <= m1_delay1_d;
-      m1_delay2_q <= m1_delay2_d;
-      m1_delay3_q <= m1_delay3_d;
-      m1_delay4_q <= m1_delay4_d;
-      m1_delay5_q <= m1_delay5_d;
-      m1_delay6_q <= m1_delay6_d;
-      m1_delay7_q <= m1_delay7_d;
-      m1_delay8_q <= m1_delay8_d;
-      m1_delay9_q <= m1_delay9_d;
-      m1_delay10_q <= m1_delay10_d;
-      m1_delay11_q <= m1_delay11_d;
-      m1_delay12_q <= m1_delay12_d;
-      m1_delay13_q <= m1_delay13_d;
-      m1_delay14_q <= m1_delay14_d;
-      m1_delay15_q <= m1_delay15_d;
+      m1_line0_q <= m1_line0_d;
+      m1_line1_q <= m1_line1_d;
+      m1_line2_q <= m1_line2_d;
+      m1_line3_q <= m1_line3_d;
+      m1_line4_q <= m1_line4_d;
+      m1_line5_q <= m1_line5_d;
+      m1_line6_q <= m1_line6_d;
+      m1_line7_q <= m1_line7_d;
+      m1_line8_q <= m1_line8_d;
+      m1_line9_q <= m1_line9_d;
+      m1_line10_q <= m1_line10_d;
+      m1_line11_q <= m1_line11_d;
+      m1_line12_q <= m1_line12_d;
+      m1_line13_q <= m1_line13_d;
+      m1_line14_q <= m1_line14_d;
+      m1_lines_q <= m1_lines_d;
       m1_l1_prev_q <= m1_l1_prev_d;
       m1_busy_q <= m1_busy_d;
+      m1_busy_ending_q <= m1_busy_ending_d;
+      m1_in_time_q <= m1_in_time_d;
       m1_window_q <= m1_window_d;
-      m1_acc_q <= m1_acc_d;
       m1_pend_valid_q <= m1_pend_valid_d;
-      m1_pend_age_q <= m1_pend_age_d;
-      m1_pend_pattern_q <= m1_pend_pattern_d;
       m2_sync1_q <= m2_sync1_d;
       m2_sync2_q <= m2_sync2_d;
-      m2_delay1_q <= m2_delay1_d;
-      m2_delay2_q <= m2_delay2_d;
-      m2_delay3_q <= m2_delay3_d;
-      m2_delay4_q <= m2_delay4_d;
-      m2_delay5_q <= m2_delay5_d;
-      m2_delay6_q <= m2_delay6_d;
-      m2_delay7_q <= m2_delay7_d;
-      m2_delay8_q <= m2_delay8_d;
-      m2_delay9_q <= m2_delay9_d;
-      m2_delay10_q <= m2_delay10_d;
-      m2_delay11_q <= m2_delay11_d;
-      m2_delay12_q <= m2_delay12_d;
-      m2_delay13_q <= m2_delay13_d;
-      m2_delay14_q <= m2_delay14_d;
-      m2_delay15_q <= m2_delay15_d;
+      m2_line0_q <= m2_line0_d;
+      m2_line1_q <= m2_line1_d;
+      m2_line2_q <= m2_line2_d;
+      m2_line3_q <= m2_line3_d;
+      m2_line4_q <= m2_line4_d;
+      m2_line5_q <= m2_line5_d;
+      m2_line6_q <= m2_line6_d;
+      m2_line7_q <= m2_line7_d;
+      m2_line8_q <= m2_line8_d;
+      m2_line9_q <= m2_line9_d;
+      m2_line10_q <= m2_line10_d;
+      m2_line11_q <= m2_line11_d;
+      m2_line12_q <= m2_line12_d;
+      m2_line13_q <= m2_line13_d;
+      m2_line14_q <= m2_line14_d;
+      m2_lines_q <= m2_lines_d;
       m2_l1_prev_q <= m2_l1_prev_d;
       m2_busy_q <= m2_busy_d;
+      m2_busy_ending_q <= m2_busy_ending_d;
+      m2_in_time_q <= m2_in_time_d;
       m2_window_q <= m2_window_d;
-      m2_acc_q <= m2_acc_d;
       m2_pend_valid_q <= m2_pend_valid_d;
-      m2_pend_age_q <= m2_pend_age_d;
-      m2_pend_pattern_q <= m2_pend_pattern_d;
       pair_valid_q <= pair_valid_d;
-      pair_m1_q <= pair_m1_d;
-      pair_m2_q <= pair_m2_d;
-      pair_table_q <= pair_table_d;
-      pair_fail_open_q <= pair_fail_open_d;
+      a_valid_q <= a_valid_d;
+      b_valid_q <= b_valid_d;
       dec_valid_q <= dec_valid_d;
       dec_accept_q <= dec_accept_d;
       dec_m1_q <= dec_m1_d;
       dec_m2_q <= dec_m2_d;
-      veto_count_q <= veto_count_d;
       veto_q <= veto_d;
-      age_tick_q <= age_tick_d;
+      veto_ending_q <= veto_ending_d;
+      tick_lo_q <= tick_lo_d;
+      tick_hi_q <= tick_hi_d;
+      tick_hi_last_q <= tick_hi_last_d;
+      tick_q <= tick_d;
       az_age_q <= az_age_d;
+      az_strobe_prev_q <= az_strobe_prev_d;
+      age_hi_above_q <= age_hi_above_d;
+      age_hi_equal_q <= age_hi_equal_d;
+      age_lo_at_least_q <= age_lo_at_least_d;
+      age_reached_q <= age_reached_d;
+      limit_set_q <= limit_set_d;
+      limit_set_prev_q <= limit_set_prev_d;
       az_stale_q <= az_stale_d;
     end
+  end
+
+  // Pipeline stages without reset: their contents count only with a valid bit.
+  always @(posedge clk_i) begin
+    m1_busy_left_q <= m1_busy_left_d;
+    m1_acc_q <= m1_acc_d;
+    m1_pend_pattern_q <= m1_pend_pattern_d;
+    m2_busy_left_q <= m2_busy_left_d;
+    m2_acc_q <= m2_acc_d;
+    m2_pend_pattern_q <= m2_pend_pattern_d;
+    pair_m1_q <= pair_m1_d;
+    pair_m2_q <= pair_m2_d;
+    a_accepted_q <= a_accepted_d;
+    a_m1_q <= a_m1_d;
+    a_m2_q <= a_m2_d;
+    a_m1_any_q <= a_m1_any_d;
+    a_m2_any_q <= a_m2_any_d;
+    a_open_q <= a_open_d;
+    b_hit_q <= b_hit_d;
+    b_judged_q <= b_judged_d;
+    b_m1_q <= b_m1_d;
+    b_m2_q <= b_m2_d;
+    veto_left_q <= veto_left_d;
+    age_next_q <= age_next_d;
+    age_full_q <= age_full_d;
   end
 
   assign decision_valid_o = dec_valid_q;

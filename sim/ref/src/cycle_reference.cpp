@@ -35,10 +35,18 @@ void validate_cycle_timing(const CycleTiming& t) {
   require(t.max_delay_cycles >= 0 && t.max_delay_cycles <= delay_input_max,
           "max_delay_cycles must be within 0.." + std::to_string(delay_input_max) + ", got " +
               std::to_string(t.max_delay_cycles));
-  require(t.decision_latency_cycles == t.window_cycles,
+  require(t.decision_stages >= 1,
+          "decision_stages must be at least 1, got " + std::to_string(t.decision_stages));
+  require(t.line_stages >= 0, "line_stages must not be negative");
+  require(t.table_control_stages >= 2,
+          "table_control_stages must be at least 2, got " + std::to_string(t.table_control_stages));
+  require(t.sync_stages >= 1, "sync_stages must be at least 1");
+  require(t.front_latency_cycles == t.sync_stages + t.line_stages,
+          "front_latency_cycles must be sync_stages + line_stages");
+  require(t.decision_latency_cycles == t.window_cycles - 1 + t.decision_stages,
           "decision_latency_cycles (" + std::to_string(t.decision_latency_cycles) +
-              ") must equal window_cycles (" + std::to_string(t.window_cycles) +
-              "): TIMING.md shows a decision W steps after the later edge step");
+              ") must be window_cycles - 1 + decision_stages: TIMING.md shows a decision "
+              "decision_stages steps after the pairing step");
 }
 
 CycleReference::CycleReference(const Tables& tables, const CycleTiming& timing)
@@ -50,9 +58,11 @@ CycleReference::CycleReference(const Tables& tables, const CycleTiming& timing)
 void CycleReference::clear() {
   for (Telescope* t : {&m1_, &m2_}) {
     *t = Telescope{};
-    t->history.assign(static_cast<std::size_t>(timing_.max_delay_cycles) + 1, TelescopeLines{});
+    t->line_register.assign(static_cast<std::size_t>(timing_.line_stages), Sample{});
   }
-  controls_ = RawInputs{};
+  presented_.assign(static_cast<std::size_t>(timing_.table_control_stages), RawInputs{});
+  age_history_.assign(3, 0);
+  limit_history_.assign(2, 0);
   az_age_ = AzAge{};
   decision_queue_.clear();
   veto_counter_ = 0;
@@ -64,6 +74,7 @@ BoardOutputs CycleReference::step(const RawInputs& in) {
   if (in.reset) {
     clear();
     ++step_;
+    reset_step_ = step_;
     return out;
   }
   if (in.mode > 3) {
@@ -77,9 +88,10 @@ BoardOutputs CycleReference::step(const RawInputs& in) {
     }
   }
 
-  // TIMING.md: the slow-control inputs take effect one step after they are presented.
-  const RawInputs ctrl = controls_;
-  controls_ = in;
+  // TIMING.md step 2: the slow-control inputs take effect one step after they are presented;
+  // the decision's Az, Az valid and mode table_control_stages - 1 steps after.
+  const RawInputs ctrl = presented(1);
+  const RawInputs decision_ctrl = presented(timing_.table_control_stages - 1);
 
   advance_veto_and_show(out);
 
@@ -101,12 +113,16 @@ BoardOutputs CycleReference::step(const RawInputs& in) {
                            "; the timing configuration allows it (busy_cycles < "
                            "coincidence_cycles + window_cycles?)");
   }
-  for (DecisionTrace& pair : formed) {
-    decide_pair(pair, ctrl, az_age_.stale);  // the status shown before this step
-    decision_queue_.push_back(pair);
-  }
   advance_az_age(ctrl);
   out.az_stale = az_age_.stale;
+  for (DecisionTrace& pair : formed) {
+    // TIMING.md step 8: the controls presented table_control_stages - 1 steps ago and the
+    // status shown after this step.
+    decide_pair(pair, decision_ctrl, az_age_.stale);
+    decision_queue_.push_back(pair);
+  }
+  presented_.push_front(in);
+  presented_.pop_back();
 
   drop_stale(m1_);
   drop_stale(m2_);
@@ -114,11 +130,16 @@ BoardOutputs CycleReference::step(const RawInputs& in) {
   return out;
 }
 
-// The decision registered at the previous step is shown now; the veto counter counts down and
-// is reloaded by every decision (the line carries the latest one).
+const RawInputs& CycleReference::presented(int lag) const {
+  return presented_.at(static_cast<std::size_t>(lag - 1));
+}
+
+// The decision of the pair formed decision_stages steps ago is shown now; the veto counter
+// counts down and is reloaded by every decision (the line carries the latest one).
 void CycleReference::advance_veto_and_show(BoardOutputs& out) {
   if (veto_counter_ > 0) --veto_counter_;
-  if (!decision_queue_.empty() && decision_queue_.front().pair_step + 1 == step_) {
+  if (!decision_queue_.empty() &&
+      decision_queue_.front().pair_step + timing_.decision_stages == step_) {
     DecisionTrace d = decision_queue_.front();
     decision_queue_.pop_front();
     d.shown_step = step_;
@@ -137,16 +158,18 @@ std::optional<CycleReference::Capture> CycleReference::advance_front_end(Telesco
                                                                          unsigned delay,
                                                                          const Pattern& mask) {
   const TelescopeLines z = synchronize(t, raw);
-  const TelescopeLines v = delay_line(t, z, delay);
-  const bool edge = v.l1 && !t.previous_l1;
-  t.previous_l1 = v.l1;
+  Sample delayed = delay_line(t, z, delay);
+  delayed.lines.mc &= ~mask;  // masked macrocells never enter a pattern (step 4)
+  const Sample v = line_register(t, delayed);
+  const bool edge = v.lines.l1 && !t.previous_l1;
+  t.previous_l1 = v.lines.l1;
 
   if (edge && !is_busy(t)) {
-    t.open = Capture{step_, step_ - 2 - static_cast<std::int64_t>(delay), Pattern{}, false};
+    t.open = Capture{step_, v.source_step, Pattern{}, false};
     t.busy_since = step_;
   }
   if (!t.open) return std::nullopt;
-  t.open->pattern |= v.mc & ~mask;  // masked macrocells never enter a pattern
+  t.open->pattern |= v.lines.mc;
   if (step_ < t.open->edge_step + timing_.window_cycles - 1) return std::nullopt;
   Capture done = *t.open;
   done.complete = true;
@@ -162,12 +185,27 @@ TelescopeLines CycleReference::synchronize(Telescope& t, const TelescopeLines& r
   return z;
 }
 
-// v[n] = z[n-d]: a shift register with a tap selected by the current delay input.
-TelescopeLines CycleReference::delay_line(Telescope& t, const TelescopeLines& z,
-                                          unsigned delay) const {
-  t.history.push_front(z);
-  t.history.pop_back();
-  return t.history.at(delay);
+// TIMING.md step 4: the sample z[n] leaves the delay line at step n + d (d in force at step n);
+// of two samples leaving at the same step the later one is kept; a step that no sample leaves
+// at shows all lines low.
+CycleReference::Sample CycleReference::delay_line(Telescope& t, const TelescopeLines& z,
+                                                  unsigned delay) const {
+  const std::int64_t source = step_ - timing_.sync_stages;
+  const bool started = source >= reset_step_;  // the synchronizer held nothing before
+  t.leaving[step_ + delay] = Sample{z, started ? source : -1};
+  Sample out = t.leaving.begin()->first == step_ ? t.leaving.begin()->second : Sample{};
+  t.leaving.erase(t.leaving.begin(), t.leaving.upper_bound(step_));
+  return out;
+}
+
+// The line register(s) after the delay line: the capture logic sees the delayed, masked sample
+// of line_stages steps earlier.
+CycleReference::Sample CycleReference::line_register(Telescope& t, const Sample& delayed) const {
+  if (timing_.line_stages == 0) return delayed;
+  t.line_register.push_back(delayed);
+  const Sample out = t.line_register.front();
+  t.line_register.pop_front();
+  return out;
 }
 
 // Busy for steps e .. e+B-1 after a capture started at edge step e.
@@ -213,16 +251,24 @@ void CycleReference::drop_stale(Telescope& t) const {
 
 // TIMING.md step 10: a tick every millisecond since reset; a write in force restarts the age,
 // which otherwise counts ticks up to its 16-bit maximum; stale once it reaches a non-zero limit.
+// The age compare and the flag are one register stage each: az_stale after step n compares the
+// age after step n - 3 with the limit in force at step n - 2.
 void CycleReference::advance_az_age(const RawInputs& ctrl) {
   constexpr int age_max = 0xffff;
   const bool tick = az_age_.cycles_into_ms == timing_.cycles_per_age_unit - 1;
   az_age_.cycles_into_ms = tick ? 0 : az_age_.cycles_into_ms + 1;
+  const int age_three_ago = age_history_.back();
+  const unsigned limit_two_ago = limit_history_.back();
+  az_age_.stale = limit_two_ago != 0 && static_cast<unsigned>(age_three_ago) >= limit_two_ago;
   if (ctrl.az_strobe) {
     az_age_.age_ms = 0;
   } else if (tick && az_age_.age_ms < age_max) {
     ++az_age_.age_ms;
   }
-  az_age_.stale = ctrl.az_timeout_ms != 0 && az_age_.age_ms >= ctrl.az_timeout_ms;
+  age_history_.push_front(az_age_.age_ms);
+  age_history_.pop_back();
+  limit_history_.push_front(ctrl.az_timeout_ms);
+  limit_history_.pop_back();
 }
 
 // TIMING.md step 8: fail open for bypass / reserved / invalid Az / an empty pattern, otherwise

@@ -40,7 +40,10 @@ bool same_timing(const CycleTiming& a, const CycleTiming& b) {
          a.max_delay_cycles == b.max_delay_cycles &&
          a.decision_latency_cycles == b.decision_latency_cycles &&
          a.cycles_per_age_unit == b.cycles_per_age_unit &&
-         a.decision_deadline_ps == b.decision_deadline_ps && a.sync_stages == b.sync_stages;
+         a.decision_deadline_ps == b.decision_deadline_ps && a.sync_stages == b.sync_stages &&
+         a.front_latency_cycles == b.front_latency_cycles && a.line_stages == b.line_stages &&
+         a.decision_stages == b.decision_stages &&
+         a.table_control_stages == b.table_control_stages;
 }
 
 CycleReference& reference_of(const std::vector<BoardModel*>& models, const CycleTiming& timing) {
@@ -167,8 +170,8 @@ class Run {
     // The deadline holds at input delay 0: the later L1's programmed delay is not counted.
     const bool m1_later = t1 >= t2;
     const std::int64_t delay_cycles =
-        m1_later ? trace.m1_edge_step - trace.m1_source_step - timing_.sync_stages
-                 : trace.m2_edge_step - trace.m2_source_step - timing_.sync_stages;
+        m1_later ? trace.m1_edge_step - trace.m1_source_step - timing_.front_latency_cycles
+                 : trace.m2_edge_step - trace.m2_source_step - timing_.front_latency_cycles;
     if (latency_ps - delay_cycles * timing_.period_ps > timing_.decision_deadline_ps)
       ++summary_.deadline_misses;
   }

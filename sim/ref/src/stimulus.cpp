@@ -416,7 +416,7 @@ struct EdgeContext {
   void reset_step(std::int64_t rel_steps) { s.resets.push_back({t0 + rel_steps * T(), T()}); }
   std::int64_t lead_cycles() const { return edge_lead_cycles(timing); }
   // Steps from the reference step to the pairing step of two L1s at phase 0 and zero delay.
-  std::int64_t pair_rel() const { return 2 + timing.window_cycles - 1; }
+  std::int64_t pair_rel() const { return timing.front_latency_cycles + timing.window_cycles - 1; }
 };
 
 using EdgeCase = std::function<void(EdgeContext&)>;

@@ -75,8 +75,8 @@ class EventDriver {
   // pairing, decision and the veto hold.
   int settle_steps() const {
     const CycleTiming& t = set_.timing;
-    return 2 + t.max_delay_cycles + t.busy_cycles + t.coincidence_cycles + t.window_cycles +
-           t.veto_hold_cycles + 4;
+    return t.front_latency_cycles + t.max_delay_cycles + t.busy_cycles + t.coincidence_cycles +
+           t.decision_latency_cycles + t.table_control_stages + t.veto_hold_cycles + 4;
   }
 
   static RawInputs quiet(const RawInputs& controls) {

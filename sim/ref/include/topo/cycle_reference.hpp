@@ -2,14 +2,16 @@
 // a time, as the spec reads. Every other model of the board (the HLS kernel, the Verilated RTL)
 // is compared with it on every output field of every step.
 //
-// It is deliberately not optimized: explicit two-flop synchronizers, a history deque for the
-// input delay, a list of completed unpaired captures per telescope with the general "earliest
-// unpaired within C" pairing rule, a queue for the decision shown one step later and a counter
-// for the veto line.
+// It is deliberately not optimized: explicit two-flop synchronizers, the input delay as a table
+// of samples by the step they leave it, a queue for the line register, a list of completed
+// unpaired captures per telescope with the general "earliest unpaired within C" pairing rule, a
+// queue of decisions shown decision_stages steps after pairing, a counter for the veto line and
+// a history of the presented slow control for the steps at which each field takes effect.
 #pragma once
 
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -32,7 +34,7 @@ struct DecisionTrace {
   std::int64_t m1_edge_step = 0;    // edge step (synchronized, delayed stream) of the M1 capture
   std::int64_t m2_edge_step = 0;    // ... of the M2 capture
   std::int64_t m1_source_step = 0;  // raw input step whose L1 level produced the M1 edge
-  std::int64_t m2_source_step = 0;  // (edge step - 2 - delay in effect at the edge step)
+  std::int64_t m2_source_step = 0;  // (the sample's step in the synchronized stream - 2)
   Pattern m1;
   Pattern m2;
   bool accept = false;
@@ -68,10 +70,17 @@ class CycleReference : public BoardModel {
     bool stale = false;
   };
 
+  // A sample of the lines and the raw step it was taken at.
+  struct Sample {
+    TelescopeLines lines;
+    std::int64_t source_step = -1;  // -1: no sample (all lines low)
+  };
+
   struct Telescope {
     TelescopeLines sync1;                // first synchronizer flip-flop: x[n-1] after step n-1
     TelescopeLines sync2;                // second flip-flop: x[n-2] at step n
-    std::deque<TelescopeLines> history;  // history[k] = z[n-k], k = 0..max_delay
+    std::map<std::int64_t, Sample> leaving;  // delay line: samples by the step they leave it
+    std::deque<Sample> line_register;    // the delayed, masked samples of the last line_stages
     bool previous_l1 = false;            // v.l1[n-1]
     std::optional<std::int64_t> busy_since;  // edge step of the capture that made it busy
     std::optional<Capture> open;         // the capture whose window is running
@@ -86,7 +95,11 @@ class CycleReference : public BoardModel {
                                            unsigned delay, const Pattern& mask);
   void advance_az_age(const RawInputs& ctrl);
   TelescopeLines synchronize(Telescope& t, const TelescopeLines& raw) const;
-  TelescopeLines delay_line(Telescope& t, const TelescopeLines& z, unsigned delay) const;
+  Sample delay_line(Telescope& t, const TelescopeLines& z, unsigned delay) const;
+  Sample line_register(Telescope& t, const Sample& delayed) const;
+  // The inputs presented `lag` steps before the current one (all zero before the start or the
+  // last reset).
+  const RawInputs& presented(int lag) const;
   bool is_busy(const Telescope& t) const;
   // Pairs the capture of `own` with edge step own_edge, if it is still unpaired, with the
   // earliest unpaired capture of `other` within C; both leave their lists.
@@ -98,11 +111,17 @@ class CycleReference : public BoardModel {
   const Tables& tables_;
   CycleTiming timing_;
   std::int64_t step_ = 0;
-  // The inputs presented at the previous step (all zero at the start and after a reset): the
-  // board registers its slow control, so their slow-control fields are the ones in force now.
+  std::int64_t reset_step_ = 0;  // the first step after the last reset (0 without one)
+  // The inputs presented at the last steps, newest first (all zero at the start and after a
+  // reset), for the slow control in force: presented(1) for delays, masks and the Az age,
+  // presented(table_control_stages - 1) for the decision of a pair formed at this step.
   // Their trigger lines are not used.
-  RawInputs controls_;
+  std::deque<RawInputs> presented_;
   AzAge az_age_;       // after the previous step
+  // The Az age after the last steps and the limit in force at them, newest first: az_stale
+  // after step n compares the age after step n - 3 with the limit in force at step n - 2.
+  std::deque<int> age_history_;
+  std::deque<unsigned> limit_history_;
   Telescope m1_;
   Telescope m2_;
   std::deque<DecisionTrace> decision_queue_;  // pairs waiting to be shown next step
