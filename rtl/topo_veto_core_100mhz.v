@@ -1,10 +1,11 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<100>>::step() of hls/include/topo_hls/kernel.hpp
 // Timing (sim/TIMING.md): window 1, busy 10, coincidence +-9, veto hold 10 cycles at 100 MHz
-// Size: 122 registers, 1496 flip-flops
+// Pipeline: front latency 2, decision stages 2, table control stages 6, max delay 15 cycles
+// Size: 121 registers, 1470 flip-flops
 // Inputs (SHA-256):
 //   61a515565f769360186747e08b9d4ec735519201e104e3332b50b9df8df1c98f  hls/include/topo_hls/config.hpp
-//   4dc9027e59131232ea9abb72464caf8b785c0d5337c64ccb8d5c75ab174a41c8  hls/include/topo_hls/kernel.hpp
+//   d6694bf532962d08d23f943300869ae8e506e9260405826f3df448b234042240  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
@@ -12,7 +13,7 @@
 //   e7d2bbbe136f1f4055caa989ec0f0e73d5fe7f31a7ce5c54334e48a9fb4410cd  hls/include/topo_hls/netlist.hpp
 //   8e8231c03b16f812bbc1641175bc2a1b4f08019dde2334641d49d380f8c0f012  hls/gen/netlist.cpp
 //   3e04ba1cf1aa119adf001a197552cea3e3006618be0495bf2e5e2323dc7f3073  hls/gen/verilog.cpp
-//   7bfa235a162da06cd031248c91a30e437782184da73a87890bbb24baf255b31e  hls/gen/rtlgen.cpp
+//   c9bffcafb3363fe920b38f9c8a681ba57c2ea9fc412be289735209953e2e4891  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
@@ -302,12 +303,12 @@ module topo_veto_core_100mhz (
   wire [15:0]  ctrl_m1_delay_sel_d;
   reg  [15:0]  ctrl_m2_delay_sel_q;  // MAGIC-II input delay (one-hot), previous cycle
   wire [15:0]  ctrl_m2_delay_sel_d;
-  (* keep *) reg  [15:0]  ctrl_az_turn0_q;      // pointing Az of the previous cycle, copy 0
-  wire [15:0]  ctrl_az_turn0_d;
-  (* keep *) reg  [15:0]  ctrl_az_turn1_q;      // pointing Az of the previous cycle, copy 1
-  wire [15:0]  ctrl_az_turn1_d;
-  (* keep *) reg  [15:0]  ctrl_az_turn2_q;      // pointing Az of the previous cycle, copy 2
-  wire [15:0]  ctrl_az_turn2_d;
+  (* keep *) reg  [7:0]   ctrl_az_hi0_q;        // pointing Az of the previous cycle, high byte, copy 0
+  wire [7:0]   ctrl_az_hi0_d;
+  (* keep *) reg  [7:0]   ctrl_az_hi1_q;        // pointing Az of the previous cycle, high byte, copy 1
+  wire [7:0]   ctrl_az_hi1_d;
+  reg  [7:0]   ctrl_az_lo_q;         // pointing Az of the previous cycle, low byte
+  wire [7:0]   ctrl_az_lo_d;
   reg          ctrl_az_valid_q;      // Az valid flag of the previous cycle
   wire         ctrl_az_valid_d;
   reg  [1:0]   ctrl_mode_q;          // mode of the previous cycle
@@ -328,8 +329,8 @@ module topo_veto_core_100mhz (
   wire [11:0]  tc_lo_at_least_d;
   reg  [11:0]  tc_az_ge_q;           // Az at or above each bin's lower edge
   wire [11:0]  tc_az_ge_d;
-  reg  [12:0]  tc_bin_sel_q;         // Az bin, one-hot (top bit: the bin through North)
-  wire [12:0]  tc_bin_sel_d;
+  reg  [11:0]  tc_table_sel_q;       // selection table, one-hot (bit t - 1: table t; none: 0)
+  wire [11:0]  tc_table_sel_d;
   reg  [3:0]   tc_table_q;           // selection table in use (Az bin or ring)
   wire [3:0]   tc_table_d;
   reg  [18:0]  tc_row0_q;            // MAGIC-II cells accepted with MAGIC-I cell 0
@@ -370,22 +371,20 @@ module topo_veto_core_100mhz (
   wire [18:0]  tc_row17_d;
   reg  [18:0]  tc_row18_q;           // MAGIC-II cells accepted with MAGIC-I cell 18
   wire [18:0]  tc_row18_d;
-  reg          tc_open1_q;           // controls fail open (bypass, reserved, Az invalid), stage 1
-  wire         tc_open1_d;
-  reg          tc_open2_q;           // controls fail open (bypass, reserved, Az invalid), stage 2
-  wire         tc_open2_d;
-  reg          tc_open3_q;           // controls fail open (bypass, reserved, Az invalid), stage 3
-  wire         tc_open3_d;
-  reg          tc_open4_q;           // controls fail open (bypass, reserved, Az invalid), stage 4
-  wire         tc_open4_d;
-  reg          tc_open5_q;           // controls fail open (bypass, reserved, Az invalid), stage 5
-  wire         tc_open5_d;
+  reg          tc_decides1_q;        // controls let the tables decide (mode 0/1, Az valid), stage 1
+  wire         tc_decides1_d;
+  reg          tc_decides2_q;        // controls let the tables decide (mode 0/1, Az valid), stage 2
+  wire         tc_decides2_d;
+  reg          tc_decides3_q;        // controls let the tables decide (mode 0/1, Az valid), stage 3
+  wire         tc_decides3_d;
+  reg          tc_decides4_q;        // controls let the tables decide (mode 0/1, Az valid), stage 4
+  wire         tc_decides4_d;
+  reg          tc_decides5_q;        // controls let the tables decide (mode 0/1, Az valid), stage 5
+  wire         tc_decides5_d;
   reg          tc_ring1_q;           // ring selection, stage 1
   wire         tc_ring1_d;
   reg          tc_ring2_q;           // ring selection, stage 2
   wire         tc_ring2_d;
-  reg          tc_ring3_q;           // ring selection, stage 3
-  wire         tc_ring3_d;
   reg  [19:0]  m1_sync1_q;           // two-flop synchronizer, first flop {mc, l1}
   wire [19:0]  m1_sync1_d;
   reg  [19:0]  m1_sync2_q;           // two-flop synchronizer, second flop {mc, l1}
@@ -492,7 +491,7 @@ module topo_veto_core_100mhz (
   wire         b_valid_d;
   reg  [2:0]   b_hit_q;              // a selected pair fired, per group of MAGIC-II cells (no reset)
   wire [2:0]   b_hit_d;
-  reg          b_judged_q;           // the tables decide the pair (no fail open) (no reset)
+  reg          b_judged_q;           // the tables decide the pair (no fail open)
   wire         b_judged_d;
   reg  [18:0]  b_m1_q;               // MAGIC-I pattern of the pair in stage B (no reset)
   wire [18:0]  b_m1_d;
@@ -544,91 +543,90 @@ module topo_veto_core_100mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t263 = ctrl_az_turn1_q[15:8];
-  wire t267 = ctrl_az_turn0_q[8];
-  wire t268 = ctrl_az_turn0_q[9];
-  wire t269 = ctrl_az_turn0_q[10];
-  wire t271 = ctrl_az_turn0_q[11];
-  wire t273 = ctrl_az_turn0_q[12];
-  wire t275 = ctrl_az_turn0_q[13];
-  wire t276 = ((t268 & t269 & t271) | t273 | t275);
-  wire t277 = ctrl_az_turn0_q[14];
-  wire t278 = (t276 | t277);
-  wire t279 = ctrl_az_turn0_q[15];
-  wire t287 = ctrl_az_turn2_q[0];
-  wire t288 = ctrl_az_turn2_q[1];
-  wire t290 = ctrl_az_turn2_q[2];
-  wire t292 = ctrl_az_turn2_q[3];
-  wire t294 = ctrl_az_turn2_q[4];
-  wire t296 = ctrl_az_turn2_q[5];
-  wire t298 = ctrl_az_turn2_q[6];
-  wire t300 = ctrl_az_turn2_q[7];
-  wire t301 = (((t287 & t288) | t290 | t292 | t294 | t296 | t298) & t300);
-  wire t307 = (t275 & (t273 | t271 | t269 | (t267 & t268)));
-  wire t308 = (t277 | t307);
-  wire t323 = (t300 & t298 & (t296 | (t294 & t292 & (t290 | t287 | t288))));
-  wire t330 = (t275 & t273 & t271 & (t269 | t267 | t268));
-  wire t331 = (t277 | t330);
-  wire t345 = (t300 | t298 | (t296 & (t294 | (t292 & t288 & t290))));
-  wire t348 = (t276 & t277);
-  wire t359 = (t277 & t307);
-  wire t370 = (t277 & t330);
-  wire t443 = tc_az_ge_q[0];
-  wire t448 = tc_az_ge_q[1];
-  wire t454 = tc_az_ge_q[2];
-  wire t460 = tc_az_ge_q[3];
-  wire t466 = tc_az_ge_q[4];
-  wire t472 = tc_az_ge_q[5];
-  wire t478 = tc_az_ge_q[6];
-  wire t484 = tc_az_ge_q[7];
-  wire t490 = tc_az_ge_q[8];
-  wire t496 = tc_az_ge_q[9];
-  wire t502 = tc_az_ge_q[10];
-  wire t508 = tc_az_ge_q[11];
-  wire t612 = (ctrl_mode_q == 2'd1);
+  wire [7:0] t261 = az_turn_i[15:8];
+  wire t265 = ctrl_az_hi0_q[0];
+  wire t266 = ctrl_az_hi0_q[1];
+  wire t267 = ctrl_az_hi0_q[2];
+  wire t269 = ctrl_az_hi0_q[3];
+  wire t271 = ctrl_az_hi0_q[4];
+  wire t273 = ctrl_az_hi0_q[5];
+  wire t274 = ((t266 & t267 & t269) | t271 | t273);
+  wire t275 = ctrl_az_hi0_q[6];
+  wire t276 = (t274 | t275);
+  wire t277 = ctrl_az_hi0_q[7];
+  wire t285 = ctrl_az_lo_q[0];
+  wire t286 = ctrl_az_lo_q[1];
+  wire t288 = ctrl_az_lo_q[2];
+  wire t290 = ctrl_az_lo_q[3];
+  wire t292 = ctrl_az_lo_q[4];
+  wire t294 = ctrl_az_lo_q[5];
+  wire t296 = ctrl_az_lo_q[6];
+  wire t298 = ctrl_az_lo_q[7];
+  wire t299 = (((t285 & t286) | t288 | t290 | t292 | t294 | t296) & t298);
+  wire t305 = (t273 & (t271 | t269 | t267 | (t265 & t266)));
+  wire t306 = (t275 | t305);
+  wire t321 = (t298 & t296 & (t294 | (t292 & t290 & (t288 | t285 | t286))));
+  wire t328 = (t273 & t271 & t269 & (t267 | t265 | t266));
+  wire t329 = (t275 | t328);
+  wire t343 = (t298 | t296 | (t294 & (t292 | (t290 & t286 & t288))));
+  wire t346 = (t274 & t275);
+  wire t357 = (t275 & t305);
+  wire t368 = (t275 & t328);
+  wire t442 = ~tc_ring2_q;
+  wire t452 = tc_az_ge_q[2];
+  wire t458 = tc_az_ge_q[3];
+  wire t464 = tc_az_ge_q[4];
+  wire t470 = tc_az_ge_q[5];
+  wire t476 = tc_az_ge_q[6];
+  wire t482 = tc_az_ge_q[7];
+  wire t488 = tc_az_ge_q[8];
+  wire t494 = tc_az_ge_q[9];
+  wire t500 = tc_az_ge_q[10];
+  wire t506 = tc_az_ge_q[11];
+  wire t608 = (ctrl_mode_q == 2'd1);
   wire [19:0] m1_lines_used = ({~ctrl_m1_mask_q, 1'd1} & (ctrl_m1_delay_sel_q[0] ? m1_sync2_q : m1_line0_q));
-  wire t658 = m1_lines_used[0];
-  wire [18:0] t659 = m1_lines_used[19:1];
-  wire m1_start = (~m1_busy_q & t658 & ~m1_l1_prev_q);
+  wire t652 = m1_lines_used[0];
+  wire [18:0] t653 = m1_lines_used[19:1];
+  wire m1_start = (~m1_busy_q & t652 & ~m1_l1_prev_q);
   wire [19:0] m2_lines_used = ({~ctrl_m2_mask_q, 1'd1} & (ctrl_m2_delay_sel_q[0] ? m2_sync2_q : m2_line0_q));
-  wire t713 = m2_lines_used[0];
-  wire [18:0] t714 = m2_lines_used[19:1];
-  wire m2_start = (~m2_busy_q & t713 & ~m2_l1_prev_q);
-  wire t732 = (m1_start & ~m2_start);
-  wire t733 = (m2_pend_valid_q & t732);
-  wire t735 = (m2_start & ~m1_start);
-  wire t736 = (m1_pend_valid_q & t735);
-  wire paired = (t736 | (m1_start & m2_start) | t733);
-  wire m1_waits = (t732 & ~m2_pend_valid_q);
-  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t736);
-  wire m2_waits = (t735 & ~m1_pend_valid_q);
-  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t733);
+  wire t707 = m2_lines_used[0];
+  wire [18:0] t708 = m2_lines_used[19:1];
+  wire m2_start = (~m2_busy_q & t707 & ~m2_l1_prev_q);
+  wire t726 = (m1_start & ~m2_start);
+  wire t727 = (m2_pend_valid_q & t726);
+  wire t729 = (m2_start & ~m1_start);
+  wire t730 = (m1_pend_valid_q & t729);
+  wire paired = (t730 | (m1_start & m2_start) | t727);
+  wire m1_waits = (t726 & ~m2_pend_valid_q);
+  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t730);
+  wire m2_waits = (t729 & ~m1_pend_valid_q);
+  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t727);
   wire [18:0] accepted = ((pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[18] ? tc_row18_q : 19'h0));
-  wire [18:0] t822 = (pair_m2_q & accepted);
-  wire [2:0] hit_parts = {(|t822[18:16]), {(|t822[15:8]), (|t822[7:0])}};
+  wire [18:0] t817 = (pair_m2_q & accepted);
+  wire [2:0] hit_parts = {(|t817[18:16]), {(|t817[15:8]), (|t817[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [7:0] t874 = az_age_q[15:8];
-  wire [7:0] t875 = ctrl_az_timeout_q[15:8];
+  wire [7:0] t869 = az_age_q[15:8];
+  wire [7:0] t870 = ctrl_az_timeout_q[15:8];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (((m1_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m1_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m1_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m1_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m1_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m1_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m1_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m1_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m1_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m1_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m1_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m1_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m1_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m1_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m1_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m1_delay_i == 4'd15) ? 16'h8000 : 16'h0));
   assign ctrl_m2_delay_sel_d = (((m2_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m2_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m2_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m2_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m2_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m2_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m2_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m2_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m2_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m2_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m2_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m2_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m2_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m2_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m2_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m2_delay_i == 4'd15) ? 16'h8000 : 16'h0));
-  assign ctrl_az_turn0_d = az_turn_i;
-  assign ctrl_az_turn1_d = az_turn_i;
-  assign ctrl_az_turn2_d = az_turn_i;
+  assign ctrl_az_hi0_d = t261;
+  assign ctrl_az_hi1_d = t261;
+  assign ctrl_az_lo_d = az_turn_i[7:0];
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t278 | t279) ? 12'h1 : 12'h0) | ((t279 | t308) ? 12'h2 : 12'h0) | ((t279 | t331) ? 12'h4 : 12'h0) | ((t279 | t348) ? 12'h8 : 12'h0) | ((t279 | t359) ? 12'h10 : 12'h0) | ((t279 | t370) ? 12'h20 : 12'h0) | ((t278 & t279) ? 12'h40 : 12'h0) | ((t279 & t308) ? 12'h80 : 12'h0) | ((t279 & t331) ? 12'h100 : 12'h0) | ((t279 & t348) ? 12'h200 : 12'h0) | ((t279 & t359) ? 12'h400 : 12'h0) | ((t279 & t370) ? 12'h800 : 12'h0));
-  assign tc_hi_equal_d = (((t263 == 8'hd) ? 12'h1 : 12'h0) | ((t263 == 8'h22) ? 12'h2 : 12'h0) | ((t263 == 8'h38) ? 12'h4 : 12'h0) | ((t263 == 8'h4d) ? 12'h8 : 12'h0) | ((t263 == 8'h62) ? 12'h10 : 12'h0) | ((t263 == 8'h78) ? 12'h20 : 12'h0) | ((t263 == 8'h8d) ? 12'h40 : 12'h0) | ((t263 == 8'ha2) ? 12'h80 : 12'h0) | ((t263 == 8'hb8) ? 12'h100 : 12'h0) | ((t263 == 8'hcd) ? 12'h200 : 12'h0) | ((t263 == 8'he2) ? 12'h400 : 12'h0) | ((t263 == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t301 ? 12'h1 : 12'h0) | (t323 ? 12'h2 : 12'h0) | (t345 ? 12'h4 : 12'h0) | (t301 ? 12'h8 : 12'h0) | (t323 ? 12'h10 : 12'h0) | (t345 ? 12'h20 : 12'h0) | (t301 ? 12'h40 : 12'h0) | (t323 ? 12'h80 : 12'h0) | (t345 ? 12'h100 : 12'h0) | (t301 ? 12'h200 : 12'h0) | (t323 ? 12'h400 : 12'h0) | (t345 ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t276 | t277) ? 12'h1 : 12'h0) | ((t277 | t306) ? 12'h2 : 12'h0) | ((t277 | t329) ? 12'h4 : 12'h0) | ((t277 | t346) ? 12'h8 : 12'h0) | ((t277 | t357) ? 12'h10 : 12'h0) | ((t277 | t368) ? 12'h20 : 12'h0) | ((t276 & t277) ? 12'h40 : 12'h0) | ((t277 & t306) ? 12'h80 : 12'h0) | ((t277 & t329) ? 12'h100 : 12'h0) | ((t277 & t346) ? 12'h200 : 12'h0) | ((t277 & t357) ? 12'h400 : 12'h0) | ((t277 & t368) ? 12'h800 : 12'h0));
+  assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t299 ? 12'h1 : 12'h0) | (t321 ? 12'h2 : 12'h0) | (t343 ? 12'h4 : 12'h0) | (t299 ? 12'h8 : 12'h0) | (t321 ? 12'h10 : 12'h0) | (t343 ? 12'h20 : 12'h0) | (t299 ? 12'h40 : 12'h0) | (t321 ? 12'h80 : 12'h0) | (t343 ? 12'h100 : 12'h0) | (t299 ? 12'h200 : 12'h0) | (t321 ? 12'h400 : 12'h0) | (t343 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_bin_sel_d = ((~t443 ? 13'h1000 : 13'h0) | ((t443 & ~t448) ? 13'h1 : 13'h0) | ((t448 & ~t454) ? 13'h2 : 13'h0) | ((t454 & ~t460) ? 13'h4 : 13'h0) | ((t460 & ~t466) ? 13'h8 : 13'h0) | ((t466 & ~t472) ? 13'h10 : 13'h0) | ((t472 & ~t478) ? 13'h20 : 13'h0) | ((t478 & ~t484) ? 13'h40 : 13'h0) | ((t484 & ~t490) ? 13'h80 : 13'h0) | ((t490 & ~t496) ? 13'h100 : 13'h0) | ((t496 & ~t502) ? 13'h200 : 13'h0) | ((t502 & ~t508) ? 13'h400 : 13'h0) | (t508 ? 13'h800 : 13'h0));
-  assign tc_table_d = (tc_ring3_q ? 4'd12 : ((tc_bin_sel_q[1] ? 4'd1 : 4'd0) | (tc_bin_sel_q[2] ? 4'd2 : 4'd0) | (tc_bin_sel_q[3] ? 4'd3 : 4'd0) | (tc_bin_sel_q[4] ? 4'd4 : 4'd0) | (tc_bin_sel_q[5] ? 4'd5 : 4'd0) | (tc_bin_sel_q[6] ? 4'd6 : 4'd0) | (tc_bin_sel_q[7] ? 4'd7 : 4'd0) | (tc_bin_sel_q[8] ? 4'd8 : 4'd0) | (tc_bin_sel_q[9] ? 4'd9 : 4'd0) | (tc_bin_sel_q[10] ? 4'd10 : 4'd0) | (tc_bin_sel_q[11] ? 4'd11 : 4'd0) | (tc_bin_sel_q[12] ? 4'd11 : 4'd0)));
+  assign tc_table_sel_d = ((tc_ring2_q ? 12'h800 : 12'h0) | ((t442 & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((t442 & tc_az_ge_q[1] & ~t452) ? 12'h1 : 12'h0) | ((t442 & t452 & ~t458) ? 12'h2 : 12'h0) | ((t442 & t458 & ~t464) ? 12'h4 : 12'h0) | ((t442 & t464 & ~t470) ? 12'h8 : 12'h0) | ((t442 & t470 & ~t476) ? 12'h10 : 12'h0) | ((t442 & t476 & ~t482) ? 12'h20 : 12'h0) | ((t442 & t482 & ~t488) ? 12'h40 : 12'h0) | ((t442 & t488 & ~t494) ? 12'h80 : 12'h0) | ((t442 & t494 & ~t500) ? 12'h100 : 12'h0) | ((t442 & t500 & ~t506) ? 12'h200 : 12'h0) | ((t442 & t506) ? 12'h400 : 12'h0));
+  assign tc_table_d = ((tc_table_sel_q[0] ? 4'd1 : 4'd0) | (tc_table_sel_q[1] ? 4'd2 : 4'd0) | (tc_table_sel_q[2] ? 4'd3 : 4'd0) | (tc_table_sel_q[3] ? 4'd4 : 4'd0) | (tc_table_sel_q[4] ? 4'd5 : 4'd0) | (tc_table_sel_q[5] ? 4'd6 : 4'd0) | (tc_table_sel_q[6] ? 4'd7 : 4'd0) | (tc_table_sel_q[7] ? 4'd8 : 4'd0) | (tc_table_sel_q[8] ? 4'd9 : 4'd0) | (tc_table_sel_q[9] ? 4'd10 : 4'd0) | (tc_table_sel_q[10] ? 4'd11 : 4'd0) | (tc_table_sel_q[11] ? 4'd12 : 4'd0));
   assign tc_row0_d = selection_rom[{tc_table_q, 5'h0}];
   assign tc_row1_d = selection_rom[{tc_table_q, 5'h1}];
   assign tc_row2_d = selection_rom[{tc_table_q, 5'h2}];
@@ -648,14 +646,13 @@ module topo_veto_core_100mhz (
   assign tc_row16_d = selection_rom[{tc_table_q, 5'h10}];
   assign tc_row17_d = selection_rom[{tc_table_q, 5'h11}];
   assign tc_row18_d = selection_rom[{tc_table_q, 5'h12}];
-  assign tc_open1_d = (~ctrl_az_valid_q | ~(t612 | (ctrl_mode_q == 2'd0)));
-  assign tc_open2_d = tc_open1_q;
-  assign tc_open3_d = tc_open2_q;
-  assign tc_open4_d = tc_open3_q;
-  assign tc_open5_d = tc_open4_q;
-  assign tc_ring1_d = t612;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t608 | (ctrl_mode_q == 2'd0)));
+  assign tc_decides2_d = tc_decides1_q;
+  assign tc_decides3_d = tc_decides2_q;
+  assign tc_decides4_d = tc_decides3_q;
+  assign tc_decides5_d = tc_decides4_q;
+  assign tc_ring1_d = t608;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_ring3_d = tc_ring2_q;
   assign m1_sync1_d = {m1_mc_i, m1_l1_i};
   assign m1_sync2_d = m1_sync1_q;
   assign m1_line0_d = (ctrl_m1_delay_sel_q[1] ? m1_sync2_q : m1_line1_q);
@@ -673,13 +670,13 @@ module topo_veto_core_100mhz (
   assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync2_q : m1_line13_q);
   assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync2_q : m1_line14_q);
   assign m1_line14_d = (m1_sync2_q & (ctrl_m1_delay_sel_q[15] ? 20'hfffff : 20'h0));
-  assign m1_l1_prev_d = t658;
+  assign m1_l1_prev_d = t652;
   assign m1_busy_d = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
   assign m1_busy_left_d = (m1_start ? 4'd8 : (m1_busy_left_q - 4'd1));
   assign m1_busy_ending_d = (m1_busy_q & (m1_busy_left_q == 4'd1));
   assign m1_in_time_d = (m1_start | (m1_busy_q & (m1_busy_left_q >= 4'd2)));
   assign m1_pend_valid_d = (m1_waits | m1_keeps);
-  assign m1_pend_pattern_d = (m1_waits ? t659 : m1_pend_pattern_q);
+  assign m1_pend_pattern_d = (m1_waits ? t653 : m1_pend_pattern_q);
   assign m2_sync1_d = {m2_mc_i, m2_l1_i};
   assign m2_sync2_d = m2_sync1_q;
   assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync2_q : m2_line1_q);
@@ -697,19 +694,19 @@ module topo_veto_core_100mhz (
   assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync2_q : m2_line13_q);
   assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync2_q : m2_line14_q);
   assign m2_line14_d = (m2_sync2_q & (ctrl_m2_delay_sel_q[15] ? 20'hfffff : 20'h0));
-  assign m2_l1_prev_d = t713;
+  assign m2_l1_prev_d = t707;
   assign m2_busy_d = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
   assign m2_busy_left_d = (m2_start ? 4'd8 : (m2_busy_left_q - 4'd1));
   assign m2_busy_ending_d = (m2_busy_q & (m2_busy_left_q == 4'd1));
   assign m2_in_time_d = (m2_start | (m2_busy_q & (m2_busy_left_q >= 4'd2)));
   assign m2_pend_valid_d = (m2_waits | m2_keeps);
-  assign m2_pend_pattern_d = (m2_waits ? t714 : m2_pend_pattern_q);
+  assign m2_pend_pattern_d = (m2_waits ? t708 : m2_pend_pattern_q);
   assign pair_valid_d = paired;
-  assign pair_m1_d = (m1_start ? t659 : m1_pend_pattern_q);
-  assign pair_m2_d = (m2_start ? t714 : m2_pend_pattern_q);
+  assign pair_m1_d = (m1_start ? t653 : m1_pend_pattern_q);
+  assign pair_m2_d = (m2_start ? t708 : m2_pend_pattern_q);
   assign b_valid_d = pair_valid_q;
   assign b_hit_d = hit_parts;
-  assign b_judged_d = ((|{(|pair_m2_q[18:16]), (|pair_m2_q[15:0])}) & (|{(|pair_m1_q[18:16]), (|pair_m1_q[15:0])}) & pair_valid_q & ~(tc_open5_q | az_stale_q));
+  assign b_judged_d = ((|{(|pair_m2_q[18:16]), (|pair_m2_q[15:0])}) & (|{(|pair_m1_q[18:16]), (|pair_m1_q[15:0])}) & pair_valid_q & ~(az_stale_q | ~tc_decides5_q));
   assign b_m1_d = pair_m1_q;
   assign b_m2_d = pair_m2_q;
   assign dec_valid_d = b_valid_q;
@@ -730,8 +727,8 @@ module topo_veto_core_100mhz (
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_hi_above_d = (t875 < t874);
-  assign age_hi_equal_d = (t874 == t875);
+  assign age_hi_above_d = (t870 < t869);
+  assign age_hi_equal_d = (t869 == t870);
   assign age_lo_at_least_d = (az_age_q[7:0] >= ctrl_az_timeout_q[7:0]);
   assign age_reached_d = (age_hi_above_q | (age_hi_equal_q & age_lo_at_least_q));
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
@@ -742,9 +739,9 @@ module topo_veto_core_100mhz (
     if (rst_i) begin
       ctrl_m1_delay_sel_q <= 16'h0;
       ctrl_m2_delay_sel_q <= 16'h0;
-      ctrl_az_turn0_q <= 16'h0;
-      ctrl_az_turn1_q <= 16'h0;
-      ctrl_az_turn2_q <= 16'h0;
+      ctrl_az_hi0_q <= 8'h0;
+      ctrl_az_hi1_q <= 8'h0;
+      ctrl_az_lo_q <= 8'h0;
       ctrl_az_valid_q <= 1'd0;
       ctrl_mode_q <= 2'd0;
       ctrl_m1_mask_q <= 19'h0;
@@ -755,7 +752,7 @@ module topo_veto_core_100mhz (
       tc_hi_equal_q <= 12'h0;
       tc_lo_at_least_q <= 12'h0;
       tc_az_ge_q <= 12'h0;
-      tc_bin_sel_q <= 13'h0;
+      tc_table_sel_q <= 12'h0;
       tc_table_q <= 4'd0;
       tc_row0_q <= 19'h0;
       tc_row1_q <= 19'h0;
@@ -776,14 +773,13 @@ module topo_veto_core_100mhz (
       tc_row16_q <= 19'h0;
       tc_row17_q <= 19'h0;
       tc_row18_q <= 19'h0;
-      tc_open1_q <= 1'd0;
-      tc_open2_q <= 1'd0;
-      tc_open3_q <= 1'd0;
-      tc_open4_q <= 1'd0;
-      tc_open5_q <= 1'd0;
+      tc_decides1_q <= 1'd0;
+      tc_decides2_q <= 1'd0;
+      tc_decides3_q <= 1'd0;
+      tc_decides4_q <= 1'd0;
+      tc_decides5_q <= 1'd0;
       tc_ring1_q <= 1'd0;
       tc_ring2_q <= 1'd0;
-      tc_ring3_q <= 1'd0;
       m1_sync1_q <= 20'h0;
       m1_sync2_q <= 20'h0;
       m1_line0_q <= 20'h0;
@@ -830,6 +826,7 @@ module topo_veto_core_100mhz (
       m2_pend_valid_q <= 1'd0;
       pair_valid_q <= 1'd0;
       b_valid_q <= 1'd0;
+      b_judged_q <= 1'd0;
       dec_valid_q <= 1'd0;
       dec_accept_q <= 1'd0;
       dec_m1_q <= 19'h0;
@@ -852,9 +849,9 @@ module topo_veto_core_100mhz (
     end else begin
       ctrl_m1_delay_sel_q <= ctrl_m1_delay_sel_d;
       ctrl_m2_delay_sel_q <= ctrl_m2_delay_sel_d;
-      ctrl_az_turn0_q <= ctrl_az_turn0_d;
-      ctrl_az_turn1_q <= ctrl_az_turn1_d;
-      ctrl_az_turn2_q <= ctrl_az_turn2_d;
+      ctrl_az_hi0_q <= ctrl_az_hi0_d;
+      ctrl_az_hi1_q <= ctrl_az_hi1_d;
+      ctrl_az_lo_q <= ctrl_az_lo_d;
       ctrl_az_valid_q <= ctrl_az_valid_d;
       ctrl_mode_q <= ctrl_mode_d;
       ctrl_m1_mask_q <= ctrl_m1_mask_d;
@@ -865,7 +862,7 @@ module topo_veto_core_100mhz (
       tc_hi_equal_q <= tc_hi_equal_d;
       tc_lo_at_least_q <= tc_lo_at_least_d;
       tc_az_ge_q <= tc_az_ge_d;
-      tc_bin_sel_q <= tc_bin_sel_d;
+      tc_table_sel_q <= tc_table_sel_d;
       tc_table_q <= tc_table_d;
       tc_row0_q <= tc_row0_d;
       tc_row1_q <= tc_row1_d;
@@ -886,14 +883,13 @@ module topo_veto_core_100mhz (
       tc_row16_q <= tc_row16_d;
       tc_row17_q <= tc_row17_d;
       tc_row18_q <= tc_row18_d;
-      tc_open1_q <= tc_open1_d;
-      tc_open2_q <= tc_open2_d;
-      tc_open3_q <= tc_open3_d;
-      tc_open4_q <= tc_open4_d;
-      tc_open5_q <= tc_open5_d;
+      tc_decides1_q <= tc_decides1_d;
+      tc_decides2_q <= tc_decides2_d;
+      tc_decides3_q <= tc_decides3_d;
+      tc_decides4_q <= tc_decides4_d;
+      tc_decides5_q <= tc_decides5_d;
       tc_ring1_q <= tc_ring1_d;
       tc_ring2_q <= tc_ring2_d;
-      tc_ring3_q <= tc_ring3_d;
       m1_sync1_q <= m1_sync1_d;
       m1_sync2_q <= m1_sync2_d;
       m1_line0_q <= m1_line0_d;
@@ -940,6 +936,7 @@ module topo_veto_core_100mhz (
       m2_pend_valid_q <= m2_pend_valid_d;
       pair_valid_q <= pair_valid_d;
       b_valid_q <= b_valid_d;
+      b_judged_q <= b_judged_d;
       dec_valid_q <= dec_valid_d;
       dec_accept_q <= dec_accept_d;
       dec_m1_q <= dec_m1_d;
@@ -971,7 +968,6 @@ module topo_veto_core_100mhz (
     pair_m1_q <= pair_m1_d;
     pair_m2_q <= pair_m2_d;
     b_hit_q <= b_hit_d;
-    b_judged_q <= b_judged_d;
     b_m1_q <= b_m1_d;
     b_m2_q <= b_m2_d;
     veto_left_q <= veto_left_d;

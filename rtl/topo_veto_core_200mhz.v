@@ -1,10 +1,11 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<200>>::step() of hls/include/topo_hls/kernel.hpp
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
-// Size: 135 registers, 1643 flip-flops
+// Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
+// Size: 134 registers, 1617 flip-flops
 // Inputs (SHA-256):
 //   61a515565f769360186747e08b9d4ec735519201e104e3332b50b9df8df1c98f  hls/include/topo_hls/config.hpp
-//   4dc9027e59131232ea9abb72464caf8b785c0d5337c64ccb8d5c75ab174a41c8  hls/include/topo_hls/kernel.hpp
+//   d6694bf532962d08d23f943300869ae8e506e9260405826f3df448b234042240  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
@@ -12,7 +13,7 @@
 //   e7d2bbbe136f1f4055caa989ec0f0e73d5fe7f31a7ce5c54334e48a9fb4410cd  hls/include/topo_hls/netlist.hpp
 //   8e8231c03b16f812bbc1641175bc2a1b4f08019dde2334641d49d380f8c0f012  hls/gen/netlist.cpp
 //   3e04ba1cf1aa119adf001a197552cea3e3006618be0495bf2e5e2323dc7f3073  hls/gen/verilog.cpp
-//   7bfa235a162da06cd031248c91a30e437782184da73a87890bbb24baf255b31e  hls/gen/rtlgen.cpp
+//   c9bffcafb3363fe920b38f9c8a681ba57c2ea9fc412be289735209953e2e4891  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
@@ -302,12 +303,12 @@ module topo_veto_core_200mhz (
   wire [15:0]  ctrl_m1_delay_sel_d;
   reg  [15:0]  ctrl_m2_delay_sel_q;  // MAGIC-II input delay (one-hot), previous cycle
   wire [15:0]  ctrl_m2_delay_sel_d;
-  (* keep *) reg  [15:0]  ctrl_az_turn0_q;      // pointing Az of the previous cycle, copy 0
-  wire [15:0]  ctrl_az_turn0_d;
-  (* keep *) reg  [15:0]  ctrl_az_turn1_q;      // pointing Az of the previous cycle, copy 1
-  wire [15:0]  ctrl_az_turn1_d;
-  (* keep *) reg  [15:0]  ctrl_az_turn2_q;      // pointing Az of the previous cycle, copy 2
-  wire [15:0]  ctrl_az_turn2_d;
+  (* keep *) reg  [7:0]   ctrl_az_hi0_q;        // pointing Az of the previous cycle, high byte, copy 0
+  wire [7:0]   ctrl_az_hi0_d;
+  (* keep *) reg  [7:0]   ctrl_az_hi1_q;        // pointing Az of the previous cycle, high byte, copy 1
+  wire [7:0]   ctrl_az_hi1_d;
+  reg  [7:0]   ctrl_az_lo_q;         // pointing Az of the previous cycle, low byte
+  wire [7:0]   ctrl_az_lo_d;
   reg          ctrl_az_valid_q;      // Az valid flag of the previous cycle
   wire         ctrl_az_valid_d;
   reg  [1:0]   ctrl_mode_q;          // mode of the previous cycle
@@ -328,8 +329,8 @@ module topo_veto_core_200mhz (
   wire [11:0]  tc_lo_at_least_d;
   reg  [11:0]  tc_az_ge_q;           // Az at or above each bin's lower edge
   wire [11:0]  tc_az_ge_d;
-  reg  [12:0]  tc_bin_sel_q;         // Az bin, one-hot (top bit: the bin through North)
-  wire [12:0]  tc_bin_sel_d;
+  reg  [11:0]  tc_table_sel_q;       // selection table, one-hot (bit t - 1: table t; none: 0)
+  wire [11:0]  tc_table_sel_d;
   reg  [3:0]   tc_table_q;           // selection table in use (Az bin or ring)
   wire [3:0]   tc_table_d;
   reg  [18:0]  tc_row0_q;            // MAGIC-II cells accepted with MAGIC-I cell 0
@@ -370,22 +371,20 @@ module topo_veto_core_200mhz (
   wire [18:0]  tc_row17_d;
   reg  [18:0]  tc_row18_q;           // MAGIC-II cells accepted with MAGIC-I cell 18
   wire [18:0]  tc_row18_d;
-  reg          tc_open1_q;           // controls fail open (bypass, reserved, Az invalid), stage 1
-  wire         tc_open1_d;
-  reg          tc_open2_q;           // controls fail open (bypass, reserved, Az invalid), stage 2
-  wire         tc_open2_d;
-  reg          tc_open3_q;           // controls fail open (bypass, reserved, Az invalid), stage 3
-  wire         tc_open3_d;
-  reg          tc_open4_q;           // controls fail open (bypass, reserved, Az invalid), stage 4
-  wire         tc_open4_d;
-  reg          tc_open5_q;           // controls fail open (bypass, reserved, Az invalid), stage 5
-  wire         tc_open5_d;
+  reg          tc_decides1_q;        // controls let the tables decide (mode 0/1, Az valid), stage 1
+  wire         tc_decides1_d;
+  reg          tc_decides2_q;        // controls let the tables decide (mode 0/1, Az valid), stage 2
+  wire         tc_decides2_d;
+  reg          tc_decides3_q;        // controls let the tables decide (mode 0/1, Az valid), stage 3
+  wire         tc_decides3_d;
+  reg          tc_decides4_q;        // controls let the tables decide (mode 0/1, Az valid), stage 4
+  wire         tc_decides4_d;
+  reg          tc_decides5_q;        // controls let the tables decide (mode 0/1, Az valid), stage 5
+  wire         tc_decides5_d;
   reg          tc_ring1_q;           // ring selection, stage 1
   wire         tc_ring1_d;
   reg          tc_ring2_q;           // ring selection, stage 2
   wire         tc_ring2_d;
-  reg          tc_ring3_q;           // ring selection, stage 3
-  wire         tc_ring3_d;
   reg  [19:0]  m1_sync1_q;           // two-flop synchronizer, first flop {mc, l1}
   wire [19:0]  m1_sync1_d;
   reg  [19:0]  m1_sync2_q;           // two-flop synchronizer, second flop {mc, l1}
@@ -518,7 +517,7 @@ module topo_veto_core_200mhz (
   wire         b_valid_d;
   reg  [2:0]   b_hit_q;              // a selected pair fired, per group of MAGIC-II cells (no reset)
   wire [2:0]   b_hit_d;
-  reg          b_judged_q;           // the tables decide the pair (no fail open) (no reset)
+  reg          b_judged_q;           // the tables decide the pair (no fail open)
   wire         b_judged_d;
   reg  [18:0]  b_m1_q;               // MAGIC-I pattern of the pair in stage B (no reset)
   wire [18:0]  b_m1_d;
@@ -570,91 +569,90 @@ module topo_veto_core_200mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t276 = ctrl_az_turn1_q[15:8];
-  wire t280 = ctrl_az_turn0_q[8];
-  wire t281 = ctrl_az_turn0_q[9];
-  wire t282 = ctrl_az_turn0_q[10];
-  wire t284 = ctrl_az_turn0_q[11];
-  wire t286 = ctrl_az_turn0_q[12];
-  wire t288 = ctrl_az_turn0_q[13];
-  wire t289 = ((t281 & t282 & t284) | t286 | t288);
-  wire t290 = ctrl_az_turn0_q[14];
-  wire t291 = (t289 | t290);
-  wire t292 = ctrl_az_turn0_q[15];
-  wire t300 = ctrl_az_turn2_q[0];
-  wire t301 = ctrl_az_turn2_q[1];
-  wire t303 = ctrl_az_turn2_q[2];
-  wire t305 = ctrl_az_turn2_q[3];
-  wire t307 = ctrl_az_turn2_q[4];
-  wire t309 = ctrl_az_turn2_q[5];
-  wire t311 = ctrl_az_turn2_q[6];
-  wire t313 = ctrl_az_turn2_q[7];
-  wire t314 = (((t300 & t301) | t303 | t305 | t307 | t309 | t311) & t313);
-  wire t320 = (t288 & (t286 | t284 | t282 | (t280 & t281)));
-  wire t321 = (t290 | t320);
-  wire t336 = (t313 & t311 & (t309 | (t307 & t305 & (t303 | t300 | t301))));
-  wire t343 = (t288 & t286 & t284 & (t282 | t280 | t281));
-  wire t344 = (t290 | t343);
-  wire t358 = (t313 | t311 | (t309 & (t307 | (t305 & t301 & t303))));
-  wire t361 = (t289 & t290);
-  wire t372 = (t290 & t320);
-  wire t383 = (t290 & t343);
-  wire t456 = tc_az_ge_q[0];
-  wire t461 = tc_az_ge_q[1];
-  wire t467 = tc_az_ge_q[2];
-  wire t473 = tc_az_ge_q[3];
-  wire t479 = tc_az_ge_q[4];
-  wire t485 = tc_az_ge_q[5];
-  wire t491 = tc_az_ge_q[6];
-  wire t497 = tc_az_ge_q[7];
-  wire t503 = tc_az_ge_q[8];
-  wire t509 = tc_az_ge_q[9];
-  wire t515 = tc_az_ge_q[10];
-  wire t521 = tc_az_ge_q[11];
-  wire t625 = (ctrl_mode_q == 2'd1);
-  wire t671 = m1_lines_q[0];
-  wire [18:0] t672 = m1_lines_q[19:1];
-  wire m1_start = (~m1_busy_q & t671 & ~m1_l1_prev_q);
-  wire [18:0] m1_pattern = (m1_acc_q | t672);
-  wire t727 = m2_lines_q[0];
-  wire [18:0] t728 = m2_lines_q[19:1];
-  wire m2_start = (~m2_busy_q & t727 & ~m2_l1_prev_q);
-  wire [18:0] m2_pattern = (m2_acc_q | t728);
-  wire t748 = (m1_window_q & ~m2_window_q);
-  wire t749 = (m2_pend_valid_q & t748);
-  wire t751 = (m2_window_q & ~m1_window_q);
-  wire t752 = (m1_pend_valid_q & t751);
-  wire paired = (t752 | (m1_window_q & m2_window_q) | t749);
-  wire m1_waits = (t748 & ~m2_pend_valid_q);
-  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t752);
-  wire m2_waits = (t751 & ~m1_pend_valid_q);
-  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t749);
+  wire [7:0] t274 = az_turn_i[15:8];
+  wire t278 = ctrl_az_hi0_q[0];
+  wire t279 = ctrl_az_hi0_q[1];
+  wire t280 = ctrl_az_hi0_q[2];
+  wire t282 = ctrl_az_hi0_q[3];
+  wire t284 = ctrl_az_hi0_q[4];
+  wire t286 = ctrl_az_hi0_q[5];
+  wire t287 = ((t279 & t280 & t282) | t284 | t286);
+  wire t288 = ctrl_az_hi0_q[6];
+  wire t289 = (t287 | t288);
+  wire t290 = ctrl_az_hi0_q[7];
+  wire t298 = ctrl_az_lo_q[0];
+  wire t299 = ctrl_az_lo_q[1];
+  wire t301 = ctrl_az_lo_q[2];
+  wire t303 = ctrl_az_lo_q[3];
+  wire t305 = ctrl_az_lo_q[4];
+  wire t307 = ctrl_az_lo_q[5];
+  wire t309 = ctrl_az_lo_q[6];
+  wire t311 = ctrl_az_lo_q[7];
+  wire t312 = (((t298 & t299) | t301 | t303 | t305 | t307 | t309) & t311);
+  wire t318 = (t286 & (t284 | t282 | t280 | (t278 & t279)));
+  wire t319 = (t288 | t318);
+  wire t334 = (t311 & t309 & (t307 | (t305 & t303 & (t301 | t298 | t299))));
+  wire t341 = (t286 & t284 & t282 & (t280 | t278 | t279));
+  wire t342 = (t288 | t341);
+  wire t356 = (t311 | t309 | (t307 & (t305 | (t303 & t299 & t301))));
+  wire t359 = (t287 & t288);
+  wire t370 = (t288 & t318);
+  wire t381 = (t288 & t341);
+  wire t455 = ~tc_ring2_q;
+  wire t465 = tc_az_ge_q[2];
+  wire t471 = tc_az_ge_q[3];
+  wire t477 = tc_az_ge_q[4];
+  wire t483 = tc_az_ge_q[5];
+  wire t489 = tc_az_ge_q[6];
+  wire t495 = tc_az_ge_q[7];
+  wire t501 = tc_az_ge_q[8];
+  wire t507 = tc_az_ge_q[9];
+  wire t513 = tc_az_ge_q[10];
+  wire t519 = tc_az_ge_q[11];
+  wire t621 = (ctrl_mode_q == 2'd1);
+  wire t665 = m1_lines_q[0];
+  wire [18:0] t666 = m1_lines_q[19:1];
+  wire m1_start = (~m1_busy_q & t665 & ~m1_l1_prev_q);
+  wire [18:0] m1_pattern = (m1_acc_q | t666);
+  wire t721 = m2_lines_q[0];
+  wire [18:0] t722 = m2_lines_q[19:1];
+  wire m2_start = (~m2_busy_q & t721 & ~m2_l1_prev_q);
+  wire [18:0] m2_pattern = (m2_acc_q | t722);
+  wire t742 = (m1_window_q & ~m2_window_q);
+  wire t743 = (m2_pend_valid_q & t742);
+  wire t745 = (m2_window_q & ~m1_window_q);
+  wire t746 = (m1_pend_valid_q & t745);
+  wire paired = (t746 | (m1_window_q & m2_window_q) | t743);
+  wire m1_waits = (t742 & ~m2_pend_valid_q);
+  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t746);
+  wire m2_waits = (t745 & ~m1_pend_valid_q);
+  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t743);
   wire [18:0] accepted = ((pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[18] ? tc_row18_q : 19'h0));
-  wire [18:0] t839 = (a_accepted_q & a_m2_q);
-  wire [2:0] hit_parts = {(|t839[18:16]), {(|t839[15:8]), (|t839[7:0])}};
+  wire [18:0] t834 = (a_accepted_q & a_m2_q);
+  wire [2:0] hit_parts = {(|t834[18:16]), {(|t834[15:8]), (|t834[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [7:0] t893 = az_age_q[15:8];
-  wire [7:0] t894 = ctrl_az_timeout_q[15:8];
+  wire [7:0] t888 = az_age_q[15:8];
+  wire [7:0] t889 = ctrl_az_timeout_q[15:8];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (((m1_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m1_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m1_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m1_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m1_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m1_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m1_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m1_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m1_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m1_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m1_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m1_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m1_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m1_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m1_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m1_delay_i == 4'd15) ? 16'h8000 : 16'h0));
   assign ctrl_m2_delay_sel_d = (((m2_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m2_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m2_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m2_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m2_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m2_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m2_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m2_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m2_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m2_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m2_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m2_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m2_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m2_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m2_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m2_delay_i == 4'd15) ? 16'h8000 : 16'h0));
-  assign ctrl_az_turn0_d = az_turn_i;
-  assign ctrl_az_turn1_d = az_turn_i;
-  assign ctrl_az_turn2_d = az_turn_i;
+  assign ctrl_az_hi0_d = t274;
+  assign ctrl_az_hi1_d = t274;
+  assign ctrl_az_lo_d = az_turn_i[7:0];
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t291 | t292) ? 12'h1 : 12'h0) | ((t292 | t321) ? 12'h2 : 12'h0) | ((t292 | t344) ? 12'h4 : 12'h0) | ((t292 | t361) ? 12'h8 : 12'h0) | ((t292 | t372) ? 12'h10 : 12'h0) | ((t292 | t383) ? 12'h20 : 12'h0) | ((t291 & t292) ? 12'h40 : 12'h0) | ((t292 & t321) ? 12'h80 : 12'h0) | ((t292 & t344) ? 12'h100 : 12'h0) | ((t292 & t361) ? 12'h200 : 12'h0) | ((t292 & t372) ? 12'h400 : 12'h0) | ((t292 & t383) ? 12'h800 : 12'h0));
-  assign tc_hi_equal_d = (((t276 == 8'hd) ? 12'h1 : 12'h0) | ((t276 == 8'h22) ? 12'h2 : 12'h0) | ((t276 == 8'h38) ? 12'h4 : 12'h0) | ((t276 == 8'h4d) ? 12'h8 : 12'h0) | ((t276 == 8'h62) ? 12'h10 : 12'h0) | ((t276 == 8'h78) ? 12'h20 : 12'h0) | ((t276 == 8'h8d) ? 12'h40 : 12'h0) | ((t276 == 8'ha2) ? 12'h80 : 12'h0) | ((t276 == 8'hb8) ? 12'h100 : 12'h0) | ((t276 == 8'hcd) ? 12'h200 : 12'h0) | ((t276 == 8'he2) ? 12'h400 : 12'h0) | ((t276 == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t314 ? 12'h1 : 12'h0) | (t336 ? 12'h2 : 12'h0) | (t358 ? 12'h4 : 12'h0) | (t314 ? 12'h8 : 12'h0) | (t336 ? 12'h10 : 12'h0) | (t358 ? 12'h20 : 12'h0) | (t314 ? 12'h40 : 12'h0) | (t336 ? 12'h80 : 12'h0) | (t358 ? 12'h100 : 12'h0) | (t314 ? 12'h200 : 12'h0) | (t336 ? 12'h400 : 12'h0) | (t358 ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t289 | t290) ? 12'h1 : 12'h0) | ((t290 | t319) ? 12'h2 : 12'h0) | ((t290 | t342) ? 12'h4 : 12'h0) | ((t290 | t359) ? 12'h8 : 12'h0) | ((t290 | t370) ? 12'h10 : 12'h0) | ((t290 | t381) ? 12'h20 : 12'h0) | ((t289 & t290) ? 12'h40 : 12'h0) | ((t290 & t319) ? 12'h80 : 12'h0) | ((t290 & t342) ? 12'h100 : 12'h0) | ((t290 & t359) ? 12'h200 : 12'h0) | ((t290 & t370) ? 12'h400 : 12'h0) | ((t290 & t381) ? 12'h800 : 12'h0));
+  assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t312 ? 12'h1 : 12'h0) | (t334 ? 12'h2 : 12'h0) | (t356 ? 12'h4 : 12'h0) | (t312 ? 12'h8 : 12'h0) | (t334 ? 12'h10 : 12'h0) | (t356 ? 12'h20 : 12'h0) | (t312 ? 12'h40 : 12'h0) | (t334 ? 12'h80 : 12'h0) | (t356 ? 12'h100 : 12'h0) | (t312 ? 12'h200 : 12'h0) | (t334 ? 12'h400 : 12'h0) | (t356 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_bin_sel_d = ((~t456 ? 13'h1000 : 13'h0) | ((t456 & ~t461) ? 13'h1 : 13'h0) | ((t461 & ~t467) ? 13'h2 : 13'h0) | ((t467 & ~t473) ? 13'h4 : 13'h0) | ((t473 & ~t479) ? 13'h8 : 13'h0) | ((t479 & ~t485) ? 13'h10 : 13'h0) | ((t485 & ~t491) ? 13'h20 : 13'h0) | ((t491 & ~t497) ? 13'h40 : 13'h0) | ((t497 & ~t503) ? 13'h80 : 13'h0) | ((t503 & ~t509) ? 13'h100 : 13'h0) | ((t509 & ~t515) ? 13'h200 : 13'h0) | ((t515 & ~t521) ? 13'h400 : 13'h0) | (t521 ? 13'h800 : 13'h0));
-  assign tc_table_d = (tc_ring3_q ? 4'd12 : ((tc_bin_sel_q[1] ? 4'd1 : 4'd0) | (tc_bin_sel_q[2] ? 4'd2 : 4'd0) | (tc_bin_sel_q[3] ? 4'd3 : 4'd0) | (tc_bin_sel_q[4] ? 4'd4 : 4'd0) | (tc_bin_sel_q[5] ? 4'd5 : 4'd0) | (tc_bin_sel_q[6] ? 4'd6 : 4'd0) | (tc_bin_sel_q[7] ? 4'd7 : 4'd0) | (tc_bin_sel_q[8] ? 4'd8 : 4'd0) | (tc_bin_sel_q[9] ? 4'd9 : 4'd0) | (tc_bin_sel_q[10] ? 4'd10 : 4'd0) | (tc_bin_sel_q[11] ? 4'd11 : 4'd0) | (tc_bin_sel_q[12] ? 4'd11 : 4'd0)));
+  assign tc_table_sel_d = ((tc_ring2_q ? 12'h800 : 12'h0) | ((t455 & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((t455 & tc_az_ge_q[1] & ~t465) ? 12'h1 : 12'h0) | ((t455 & t465 & ~t471) ? 12'h2 : 12'h0) | ((t455 & t471 & ~t477) ? 12'h4 : 12'h0) | ((t455 & t477 & ~t483) ? 12'h8 : 12'h0) | ((t455 & t483 & ~t489) ? 12'h10 : 12'h0) | ((t455 & t489 & ~t495) ? 12'h20 : 12'h0) | ((t455 & t495 & ~t501) ? 12'h40 : 12'h0) | ((t455 & t501 & ~t507) ? 12'h80 : 12'h0) | ((t455 & t507 & ~t513) ? 12'h100 : 12'h0) | ((t455 & t513 & ~t519) ? 12'h200 : 12'h0) | ((t455 & t519) ? 12'h400 : 12'h0));
+  assign tc_table_d = ((tc_table_sel_q[0] ? 4'd1 : 4'd0) | (tc_table_sel_q[1] ? 4'd2 : 4'd0) | (tc_table_sel_q[2] ? 4'd3 : 4'd0) | (tc_table_sel_q[3] ? 4'd4 : 4'd0) | (tc_table_sel_q[4] ? 4'd5 : 4'd0) | (tc_table_sel_q[5] ? 4'd6 : 4'd0) | (tc_table_sel_q[6] ? 4'd7 : 4'd0) | (tc_table_sel_q[7] ? 4'd8 : 4'd0) | (tc_table_sel_q[8] ? 4'd9 : 4'd0) | (tc_table_sel_q[9] ? 4'd10 : 4'd0) | (tc_table_sel_q[10] ? 4'd11 : 4'd0) | (tc_table_sel_q[11] ? 4'd12 : 4'd0));
   assign tc_row0_d = selection_rom[{tc_table_q, 5'h0}];
   assign tc_row1_d = selection_rom[{tc_table_q, 5'h1}];
   assign tc_row2_d = selection_rom[{tc_table_q, 5'h2}];
@@ -674,14 +672,13 @@ module topo_veto_core_200mhz (
   assign tc_row16_d = selection_rom[{tc_table_q, 5'h10}];
   assign tc_row17_d = selection_rom[{tc_table_q, 5'h11}];
   assign tc_row18_d = selection_rom[{tc_table_q, 5'h12}];
-  assign tc_open1_d = (~ctrl_az_valid_q | ~(t625 | (ctrl_mode_q == 2'd0)));
-  assign tc_open2_d = tc_open1_q;
-  assign tc_open3_d = tc_open2_q;
-  assign tc_open4_d = tc_open3_q;
-  assign tc_open5_d = tc_open4_q;
-  assign tc_ring1_d = t625;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t621 | (ctrl_mode_q == 2'd0)));
+  assign tc_decides2_d = tc_decides1_q;
+  assign tc_decides3_d = tc_decides2_q;
+  assign tc_decides4_d = tc_decides3_q;
+  assign tc_decides5_d = tc_decides4_q;
+  assign tc_ring1_d = t621;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_ring3_d = tc_ring2_q;
   assign m1_sync1_d = {m1_mc_i, m1_l1_i};
   assign m1_sync2_d = m1_sync1_q;
   assign m1_line0_d = (ctrl_m1_delay_sel_q[1] ? m1_sync2_q : m1_line1_q);
@@ -700,13 +697,13 @@ module topo_veto_core_200mhz (
   assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync2_q : m1_line14_q);
   assign m1_line14_d = (m1_sync2_q & (ctrl_m1_delay_sel_q[15] ? 20'hfffff : 20'h0));
   assign m1_lines_d = ({~ctrl_m1_mask_q, 1'd1} & (ctrl_m1_delay_sel_q[0] ? m1_sync2_q : m1_line0_q));
-  assign m1_l1_prev_d = t671;
+  assign m1_l1_prev_d = t665;
   assign m1_busy_d = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
   assign m1_busy_left_d = (m1_start ? 5'h12 : (m1_busy_left_q - 5'h1));
   assign m1_busy_ending_d = (m1_busy_q & (m1_busy_left_q == 5'h1));
   assign m1_in_time_d = (m1_start | (m1_busy_q & (m1_busy_left_q >= 5'h2)));
   assign m1_window_d = m1_start;
-  assign m1_acc_d = (m1_start ? t672 : m1_pattern);
+  assign m1_acc_d = (m1_start ? t666 : m1_pattern);
   assign m1_pend_valid_d = (m1_waits | m1_keeps);
   assign m1_pend_pattern_d = (m1_waits ? m1_pattern : m1_pend_pattern_q);
   assign m2_sync1_d = {m2_mc_i, m2_l1_i};
@@ -727,13 +724,13 @@ module topo_veto_core_200mhz (
   assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync2_q : m2_line14_q);
   assign m2_line14_d = (m2_sync2_q & (ctrl_m2_delay_sel_q[15] ? 20'hfffff : 20'h0));
   assign m2_lines_d = ({~ctrl_m2_mask_q, 1'd1} & (ctrl_m2_delay_sel_q[0] ? m2_sync2_q : m2_line0_q));
-  assign m2_l1_prev_d = t727;
+  assign m2_l1_prev_d = t721;
   assign m2_busy_d = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
   assign m2_busy_left_d = (m2_start ? 5'h12 : (m2_busy_left_q - 5'h1));
   assign m2_busy_ending_d = (m2_busy_q & (m2_busy_left_q == 5'h1));
   assign m2_in_time_d = (m2_start | (m2_busy_q & (m2_busy_left_q >= 5'h2)));
   assign m2_window_d = m2_start;
-  assign m2_acc_d = (m2_start ? t728 : m2_pattern);
+  assign m2_acc_d = (m2_start ? t722 : m2_pattern);
   assign m2_pend_valid_d = (m2_waits | m2_keeps);
   assign m2_pend_pattern_d = (m2_waits ? m2_pattern : m2_pend_pattern_q);
   assign pair_valid_d = paired;
@@ -745,7 +742,7 @@ module topo_veto_core_200mhz (
   assign a_m2_d = pair_m2_q;
   assign a_m1_any_d = {(|pair_m1_q[18:16]), (|pair_m1_q[15:0])};
   assign a_m2_any_d = {(|pair_m2_q[18:16]), (|pair_m2_q[15:0])};
-  assign a_open_d = (tc_open5_q | az_stale_q);
+  assign a_open_d = (az_stale_q | ~tc_decides5_q);
   assign b_valid_d = a_valid_q;
   assign b_hit_d = hit_parts;
   assign b_judged_d = ((|a_m2_any_q) & (|a_m1_any_q) & a_valid_q & ~a_open_q);
@@ -769,8 +766,8 @@ module topo_veto_core_200mhz (
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_hi_above_d = (t894 < t893);
-  assign age_hi_equal_d = (t893 == t894);
+  assign age_hi_above_d = (t889 < t888);
+  assign age_hi_equal_d = (t888 == t889);
   assign age_lo_at_least_d = (az_age_q[7:0] >= ctrl_az_timeout_q[7:0]);
   assign age_reached_d = (age_hi_above_q | (age_hi_equal_q & age_lo_at_least_q));
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
@@ -781,9 +778,9 @@ module topo_veto_core_200mhz (
     if (rst_i) begin
       ctrl_m1_delay_sel_q <= 16'h0;
       ctrl_m2_delay_sel_q <= 16'h0;
-      ctrl_az_turn0_q <= 16'h0;
-      ctrl_az_turn1_q <= 16'h0;
-      ctrl_az_turn2_q <= 16'h0;
+      ctrl_az_hi0_q <= 8'h0;
+      ctrl_az_hi1_q <= 8'h0;
+      ctrl_az_lo_q <= 8'h0;
       ctrl_az_valid_q <= 1'd0;
       ctrl_mode_q <= 2'd0;
       ctrl_m1_mask_q <= 19'h0;
@@ -794,7 +791,7 @@ module topo_veto_core_200mhz (
       tc_hi_equal_q <= 12'h0;
       tc_lo_at_least_q <= 12'h0;
       tc_az_ge_q <= 12'h0;
-      tc_bin_sel_q <= 13'h0;
+      tc_table_sel_q <= 12'h0;
       tc_table_q <= 4'd0;
       tc_row0_q <= 19'h0;
       tc_row1_q <= 19'h0;
@@ -815,14 +812,13 @@ module topo_veto_core_200mhz (
       tc_row16_q <= 19'h0;
       tc_row17_q <= 19'h0;
       tc_row18_q <= 19'h0;
-      tc_open1_q <= 1'd0;
-      tc_open2_q <= 1'd0;
-      tc_open3_q <= 1'd0;
-      tc_open4_q <= 1'd0;
-      tc_open5_q <= 1'd0;
+      tc_decides1_q <= 1'd0;
+      tc_decides2_q <= 1'd0;
+      tc_decides3_q <= 1'd0;
+      tc_decides4_q <= 1'd0;
+      tc_decides5_q <= 1'd0;
       tc_ring1_q <= 1'd0;
       tc_ring2_q <= 1'd0;
-      tc_ring3_q <= 1'd0;
       m1_sync1_q <= 20'h0;
       m1_sync2_q <= 20'h0;
       m1_line0_q <= 20'h0;
@@ -874,6 +870,7 @@ module topo_veto_core_200mhz (
       pair_valid_q <= 1'd0;
       a_valid_q <= 1'd0;
       b_valid_q <= 1'd0;
+      b_judged_q <= 1'd0;
       dec_valid_q <= 1'd0;
       dec_accept_q <= 1'd0;
       dec_m1_q <= 19'h0;
@@ -896,9 +893,9 @@ module topo_veto_core_200mhz (
     end else begin
       ctrl_m1_delay_sel_q <= ctrl_m1_delay_sel_d;
       ctrl_m2_delay_sel_q <= ctrl_m2_delay_sel_d;
-      ctrl_az_turn0_q <= ctrl_az_turn0_d;
-      ctrl_az_turn1_q <= ctrl_az_turn1_d;
-      ctrl_az_turn2_q <= ctrl_az_turn2_d;
+      ctrl_az_hi0_q <= ctrl_az_hi0_d;
+      ctrl_az_hi1_q <= ctrl_az_hi1_d;
+      ctrl_az_lo_q <= ctrl_az_lo_d;
       ctrl_az_valid_q <= ctrl_az_valid_d;
       ctrl_mode_q <= ctrl_mode_d;
       ctrl_m1_mask_q <= ctrl_m1_mask_d;
@@ -909,7 +906,7 @@ module topo_veto_core_200mhz (
       tc_hi_equal_q <= tc_hi_equal_d;
       tc_lo_at_least_q <= tc_lo_at_least_d;
       tc_az_ge_q <= tc_az_ge_d;
-      tc_bin_sel_q <= tc_bin_sel_d;
+      tc_table_sel_q <= tc_table_sel_d;
       tc_table_q <= tc_table_d;
       tc_row0_q <= tc_row0_d;
       tc_row1_q <= tc_row1_d;
@@ -930,14 +927,13 @@ module topo_veto_core_200mhz (
       tc_row16_q <= tc_row16_d;
       tc_row17_q <= tc_row17_d;
       tc_row18_q <= tc_row18_d;
-      tc_open1_q <= tc_open1_d;
-      tc_open2_q <= tc_open2_d;
-      tc_open3_q <= tc_open3_d;
-      tc_open4_q <= tc_open4_d;
-      tc_open5_q <= tc_open5_d;
+      tc_decides1_q <= tc_decides1_d;
+      tc_decides2_q <= tc_decides2_d;
+      tc_decides3_q <= tc_decides3_d;
+      tc_decides4_q <= tc_decides4_d;
+      tc_decides5_q <= tc_decides5_d;
       tc_ring1_q <= tc_ring1_d;
       tc_ring2_q <= tc_ring2_d;
-      tc_ring3_q <= tc_ring3_d;
       m1_sync1_q <= m1_sync1_d;
       m1_sync2_q <= m1_sync2_d;
       m1_line0_q <= m1_line0_d;
@@ -989,6 +985,7 @@ module topo_veto_core_200mhz (
       pair_valid_q <= pair_valid_d;
       a_valid_q <= a_valid_d;
       b_valid_q <= b_valid_d;
+      b_judged_q <= b_judged_d;
       dec_valid_q <= dec_valid_d;
       dec_accept_q <= dec_accept_d;
       dec_m1_q <= dec_m1_d;
@@ -1028,7 +1025,6 @@ module topo_veto_core_200mhz (
     a_m2_any_q <= a_m2_any_d;
     a_open_q <= a_open_d;
     b_hit_q <= b_hit_d;
-    b_judged_q <= b_judged_d;
     b_m1_q <= b_m1_d;
     b_m2_q <= b_m2_d;
     veto_left_q <= veto_left_d;

@@ -40,6 +40,10 @@ std::vector<std::string> header_lines(const topo::hls::Netlist& net, const Prove
           std::to_string(Cfg::coincidence_cycles) + ", veto hold " +
           std::to_string(Cfg::veto_hold_cycles) + " cycles at " +
           std::to_string(Cfg::clock_mhz) + " MHz",
+      "Pipeline: front latency " + std::to_string(Cfg::front_latency_cycles) +
+          ", decision stages " + std::to_string(Cfg::decision_stages) +
+          ", table control stages " + std::to_string(Cfg::table_control_stages) +
+          ", max delay " + std::to_string(Cfg::max_delay_cycles) + " cycles",
       "Size: " + std::to_string(net.regs().size()) + " registers, " + std::to_string(flops) +
           " flip-flops",
       "Inputs (SHA-256):"};

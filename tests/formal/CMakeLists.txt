@@ -53,9 +53,13 @@ function(topo_formal_test)
     set(arg_FAIL_REGEX "${sat_fail}")
   endif()
   string(REPLACE ";" "|" sources "${arg_SOURCES}")
+  set(script "${arg_SCRIPT}")
+  if(NOT IS_ABSOLUTE "${script}")
+    set(script "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
+  endif()
   add_test(NAME ${arg_NAME}
     COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} "-DSOURCES=${sources}"
-      -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/${arg_SCRIPT} -DLOG=${formal_out}/${arg_NAME}.log
+      -DSCRIPT=${script} -DLOG=${formal_out}/${arg_NAME}.log
       -DEXPECT=${arg_EXPECT} "-DPRE=${arg_PRE}" "-DSUBST=${arg_SUBST}" "-DPASS_REGEX=${arg_PASS_REGEX}" "-DFAIL_REGEX=${arg_FAIL_REGEX}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_proof.cmake)
   set_tests_properties(${arg_NAME} PROPERTIES LABELS formal TIMEOUT 900)
@@ -66,14 +70,6 @@ function(broken_core variant out_var)
 endfunction()
 
 # (a) The decision equals the tables' OR over selected pairs.
-set(miter "${CMAKE_CURRENT_SOURCE_DIR}/decision_miter.v")
-topo_formal_test(NAME formal_decision_equals_tables SCRIPT proof_decision.ys EXPECT pass
-  SOURCES "${formal_core}" "${formal_ref}" "${miter}")
-foreach(variant rom_bit hit_gate)
-  broken_core(${variant} broken)
-  topo_formal_test(NAME formal_decision_detects_${variant} SCRIPT proof_decision.ys
-    EXPECT fail SOURCES "${broken}" "${formal_ref}" "${miter}")
-endforeach()
 
 # (c) Bounded properties of the sequential core (props_checker.v states them). Its parameters
 # come from the timing line of the generated core and from config.hpp, never typed in here.
@@ -85,18 +81,40 @@ endif()
 set(formal_window ${CMAKE_MATCH_1})
 set(formal_coinc ${CMAKE_MATCH_2})
 set(formal_hold ${CMAKE_MATCH_3})
-file(READ "${CMAKE_SOURCE_DIR}/hls/include/topo_hls/config.hpp" formal_config_text)
-if(NOT formal_config_text MATCHES "sync_stages = ([0-9]+);")
-  message(FATAL_ERROR "tests/formal: sync_stages not found in config.hpp")
+if(NOT formal_core_text MATCHES
+   "// Pipeline: front latency ([0-9]+), decision stages ([0-9]+), table control stages ([0-9]+), max delay ([0-9]+) cycles")
+  message(FATAL_ERROR "tests/formal: pipeline line not found in ${formal_core}")
 endif()
-set(formal_sync ${CMAKE_MATCH_1})
-if(NOT formal_config_text MATCHES "max_input_delay_cycles = ([0-9]+);")
-  message(FATAL_ERROR "tests/formal: max_input_delay_cycles not found in config.hpp")
-endif()
-set(formal_max_delay ${CMAKE_MATCH_1})
-set(set_params "chparam -set SYNC ${formal_sync} -set WINDOW ${formal_window} -set COINC ${formal_coinc} -set HOLD ${formal_hold} -set MAX_DELAY ${formal_max_delay} props_checker")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${formal_core}"
-  "${CMAKE_SOURCE_DIR}/hls/include/topo_hls/config.hpp")
+set(formal_front ${CMAKE_MATCH_1})
+set(formal_stages ${CMAKE_MATCH_2})
+set(formal_table_stages ${CMAKE_MATCH_3})
+set(formal_max_delay ${CMAKE_MATCH_4})
+set(set_params "chparam -set FRONT ${formal_front} -set WINDOW ${formal_window} -set COINC ${formal_coinc} -set HOLD ${formal_hold} -set MAX_DELAY ${formal_max_delay} -set STAGES ${formal_stages} -set TABLE_STAGES ${formal_table_stages} props_checker")
+# The miter's control history: a decision shown at step t used the controls presented at
+# t - (decision stages + table control stages) and the az_stale shown at t - decision stages.
+math(EXPR formal_ctl_lag "${formal_stages} + ${formal_table_stages}")
+set(miter_params "chparam -set CTL_LAG ${formal_ctl_lag} -set STALE_LAG ${formal_stages} decision_miter")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${formal_core}")
+
+# The proofs' depths, from the pipeline: the decision proof runs until the decision on the
+# outputs depends only on steps of the run (the control history), the bounded proofs until the
+# latest decision of a pair with the largest delay and edge distance, and two steps more.
+math(EXPR formal_decision_seq "${formal_ctl_lag} + 1")
+math(EXPR formal_decision_skip "${formal_ctl_lag}")
+math(EXPR formal_bounded_seq
+  "${formal_front} + ${formal_window} - 1 + ${formal_stages} + ${formal_max_delay} + ${formal_coinc} + 2")
+foreach(proof decision veto fail_open latency)
+  configure_file(proof_${proof}.ys.in "${formal_out}/proof_${proof}.ys" @ONLY)
+endforeach()
+
+set(miter "${CMAKE_CURRENT_SOURCE_DIR}/decision_miter.v")
+topo_formal_test(NAME formal_decision_equals_tables SCRIPT "${formal_out}/proof_decision.ys"
+  EXPECT pass PRE "${miter_params}" SOURCES "${formal_core}" "${formal_ref}" "${miter}")
+foreach(variant rom_bit hit_gate)
+  broken_core(${variant} broken)
+  topo_formal_test(NAME formal_decision_detects_${variant} SCRIPT "${formal_out}/proof_decision.ys"
+    EXPECT fail PRE "${miter_params}" SOURCES "${broken}" "${formal_ref}" "${miter}")
+endforeach()
 
 set(checker "${CMAKE_CURRENT_SOURCE_DIR}/props_checker.v")
 # property -> the broken copy it must catch
@@ -104,10 +122,11 @@ foreach(pair "veto:veto_hold" "fail_open:fail_open" "latency:latency")
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 property)
   list(GET pair 1 variant)
-  topo_formal_test(NAME formal_bounded_${property} SCRIPT proof_${property}.ys EXPECT pass
-    PRE "${set_params}" SOURCES "${formal_core}" "${checker}")
+  topo_formal_test(NAME formal_bounded_${property} SCRIPT "${formal_out}/proof_${property}.ys"
+    EXPECT pass PRE "${set_params}" SOURCES "${formal_core}" "${checker}")
   broken_core(${variant} broken)
-  topo_formal_test(NAME formal_bounded_${property}_detects_${variant} SCRIPT proof_${property}.ys
+  topo_formal_test(NAME formal_bounded_${property}_detects_${variant}
+    SCRIPT "${formal_out}/proof_${property}.ys"
     EXPECT fail PRE "${set_params}" SOURCES "${broken}" "${checker}")
 endforeach()
 

@@ -5,13 +5,13 @@
 # Variants:
 #   rom_bit      one ROM bit flipped: Az bin 19-49, MAGIC-I macrocell 0 no longer accepts
 #                MAGIC-II macrocell 1
-#   hit_gate     a broken gate in the decision: row 7 of the ROM counts whether or not MAGIC-I
+#   hit_gate     a broken gate in the decision: table row 7 counts whether or not MAGIC-I
 #                macrocell 7 fired
 #   fail_open    a broken gate in the fail-open term: az_valid no longer forces an accept
-#   veto_hold    the veto counter is reloaded without a decision (veto rises unpaired)
+#   veto_hold    the veto line rises with the raw MAGIC-I L1 line (veto without a decision)
 #   counter_wrap (rtl/topo_veto_board_counter.v) the counter no longer stops at all ones
-#   latency      MAGIC-II delay 0 takes the first delay register instead of the synchronizer:
-#                one cycle more latency for MAGIC-II edges
+#   latency      the MAGIC-II edge detector reads the line register's input instead of its
+#                output: MAGIC-II edges one cycle early
 foreach(var SRC OUT VARIANT)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "break_core: -D${var}=... is required")
@@ -22,17 +22,17 @@ if(VARIANT STREQUAL "rom_bit")
   set(good "selection_rom[9'h0] = 19'b0000000000000000111;")
   set(bad  "selection_rom[9'h0] = 19'b0000000000000000101;")
 elseif(VARIANT STREQUAL "hit_gate")
-  set(good "(pair_m1_q[7] ? selection_rom[{pair_table_q, 5'h7}] : 19'h0);")
-  set(bad  "(1'b1 ? selection_rom[{pair_table_q, 5'h7}] : 19'h0);")
+  set(good "(pair_m1_q[7] ? tc_row7_q : 19'h0)")
+  set(bad  "(1'b1 ? tc_row7_q : 19'h0)")
 elseif(VARIANT STREQUAL "fail_open")
-  set(good "| ~ctrl_az_valid_q |")
-  set(bad  "| 1'b0 |")
+  set(good "(ctrl_az_valid_q & ")
+  set(bad  "(1'b1 & ")
 elseif(VARIANT STREQUAL "veto_hold")
-  set(good "(veto_count_q == 5'h0) ? 5'h0 :")
-  set(bad  "(veto_count_q == 5'h0) ? {4'h0, m1_l1_i} :")
+  set(good "assign veto_d = (vetoes | ")
+  set(bad  "assign veto_d = (vetoes | m1_l1_i | ")
 elseif(VARIANT STREQUAL "latency")
-  set(good "(ctrl_m2_delay_q == 4'd1) ? m2_delay1_q :\n      m2_sync2_q;")
-  set(bad  "(ctrl_m2_delay_q == 4'd1) ? m2_delay1_q :\n      m2_delay1_q;")
+  set(good "m2_lines_q[0]")
+  set(bad  "m2_lines_d[0]")
 elseif(VARIANT STREQUAL "counter_wrap")
   set(good "(inc_i && (count_q != {Width{1'b1}})) ? count_q + 1'b1 :")
   set(bad  "inc_i ? count_q + 1'b1 :")

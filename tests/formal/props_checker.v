@@ -4,19 +4,20 @@
 //
 // Steps: at step t the inputs are those of clock edge t and the outputs those of the registers
 // before it. A raw L1 that rises at step t (high at t, low at t - 1) reaches the core's edge
-// detector SYNC + d steps later (two-flop synchronizer, delay d); a pair whose later capture
-// starts there is decided, and decision_valid_o is high, WINDOW + 1 steps after that: the
-// decision latency is LATENCY + d = SYNC + WINDOW + 1 + d steps after the later raw rise.
+// detector FRONT + d steps later (synchronizer and line register, delay d); a pair whose later
+// capture starts there is decided, and decision_valid_o is high, WINDOW - 1 + STAGES + 1 steps
+// after that: the decision latency is LATENCY + d = FRONT + WINDOW + STAGES + d steps after the
+// later raw rise. A decision at step t used the controls presented CTL_LAG = STAGES +
+// TABLE_STAGES steps earlier.
 //
 // ok_veto_o       the veto line never rises without a vetoing decision (decision_valid_o with
 //                 accept_o low, in the same step), and is high only within HOLD steps of one
 // ok_fail_open_o  a vetoing decision only for a pair whose patterns are both non-empty and whose
-//                 pairing step (two steps before the decision) had mode 0 or 1 and az_valid
-//                 high in effect, i.e. presented one step earlier still (the core registers
-//                 the slow control); and, as a consequence, the veto line is low at step t when
+//                 controls (presented CTL_LAG steps before the decision) had mode 0 or 1 and
+//                 az_valid high; and, as a consequence, the veto line is low at step t when
 //                 the controls presented failed open (bypass or reserved mode, or az_valid low)
-//                 in each of the HOLD steps t - HOLD - 2 .. t - 3 (those in effect at the
-//                 pairing steps of every decision whose veto could still be held at t)
+//                 in each of the HOLD steps t - HOLD - CTL_LAG + 1 .. t - CTL_LAG (those used by
+//                 every decision whose veto could still be held at t)
 // ok_latency_o    for constant delays: every decision comes exactly LATENCY + d after the raw
 //                 L1 rise of one telescope (delay d), and the other telescope's raw L1 rose so
 //                 that its capture edge lies at most COINC steps earlier (a paired coincidence)
@@ -24,8 +25,10 @@
 // for any delays).
 
 module props_checker #(
-  parameter int SYNC      = 2,   // synchronizer stages
+  parameter int FRONT        = 3,   // synchronizer and line register stages
   parameter int WINDOW    = 2,   // capture window, cycles
+  parameter int STAGES       = 3,   // decision stages after the pairing register
+  parameter int TABLE_STAGES = 6,   // slow control presented -> table rows in use
   parameter int COINC     = 18,  // coincidence window, +- cycles
   parameter int HOLD      = 20,  // veto hold, cycles
   parameter int MAX_DELAY = 15   // largest input delay, cycles
@@ -50,7 +53,8 @@ module props_checker #(
   output wire        ok_latency_o     // constant decision latency after a paired coincidence
 );
 
-  localparam int LATENCY = SYNC + WINDOW + 1;
+  localparam int LATENCY = FRONT + WINDOW + STAGES;
+  localparam int CTL_LAG = STAGES + TABLE_STAGES;
   localparam int HIST = LATENCY + MAX_DELAY + COINC + 1;  // raw L1 rises kept, steps
 
   wire        decision_valid;
@@ -102,22 +106,17 @@ module props_checker #(
 
   // --- ok_fail_open_o ----------------------------------------------------------------------
   wire fail_open_ctl = mode_i[1] | ~az_valid_i;   // bypass, reserved, or no valid Az
-  reg        ctl1_q;         // controls of the previous step were not fail-open
-  reg        ctl2_q;         // ... of two steps back
-  reg        ctl3_q;         // ... of three steps back (in effect at the pairing step)
-  reg  [7:0] fo1_q;          // consecutive fail-open steps ending one step back
-  reg  [7:0] fo2_q;          // ... ending two steps back
-  reg  [7:0] fo3_q;          // ... ending three steps back
+  reg  [CTL_LAG-1:0] ctl_ok_q;  // bit j: the controls of j + 1 steps back were not fail-open
+  reg  [7:0] fo_q [0:CTL_LAG-1];  // consecutive fail-open steps ending j + 1 steps back
+  integer j;
   always @(posedge clk_i) begin
-    ctl1_q <= ~fail_open_ctl;
-    ctl2_q <= ctl1_q;
-    ctl3_q <= ctl2_q;
-    fo1_q  <= fail_open_ctl ? ((fo1_q == 8'hff) ? 8'hff : fo1_q + 8'd1) : 8'd0;
-    fo2_q  <= fo1_q;
-    fo3_q  <= fo2_q;
+    ctl_ok_q <= {ctl_ok_q[CTL_LAG-2:0], ~fail_open_ctl};
+    fo_q[0]  <= fail_open_ctl ? ((fo_q[0] == 8'hff) ? 8'hff : fo_q[0] + 8'd1) : 8'd0;
+    for (j = 1; j < CTL_LAG; j = j + 1) fo_q[j] <= fo_q[j - 1];
   end
-  wire vetoed_pair_ok = ctl3_q & (|decision_m1) & (|decision_m2);
-  assign ok_fail_open_o = (~veto_decision | vetoed_pair_ok) & ~(veto & (fo3_q >= HOLD));
+  wire vetoed_pair_ok = ctl_ok_q[CTL_LAG-1] & (|decision_m1) & (|decision_m2);
+  assign ok_fail_open_o = (~veto_decision | vetoed_pair_ok) &
+                          ~(veto & (fo_q[CTL_LAG-1] >= HOLD));
 
   // --- ok_latency_o ------------------------------------------------------------------------
   reg            m1_l1_prev_q;   // raw L1 lines one step earlier

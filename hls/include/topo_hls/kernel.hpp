@@ -72,7 +72,7 @@ struct VetoKernel {
   static constexpr int az_bits = Cfg::az_bits;
   static constexpr int sel_bits = Cfg::max_delay_cycles + 1;  // one-hot delay 0..max
   static constexpr int win_bits = Cfg::window_cycles > 1 ? Cfg::window_cycles - 1 : 1;
-  static constexpr int bin_sel_bits = rom::n_az_bins + 1;     // one per threshold, + wrap
+  static constexpr int table_sel_bits = rom::n_tables - 1;    // one-hot of tables 1..n-1
 
   // One telescope's inputs, as the board receives them.
   struct TelescopeInputs {
@@ -153,7 +153,8 @@ struct VetoKernel {
   struct Controls {
     B<sel_bits> m1_delay_sel;        // MAGIC-I input delay, one-hot
     B<sel_bits> m2_delay_sel;        // MAGIC-II input delay, one-hot
-    std::array<B<az_bits>, 3> az_turn;  // pointing Az, one copy per byte compare (fan-out)
+    std::array<B<8>, 2> az_hi;       // pointing Az, high byte, one copy per compare (fan-out)
+    B<8> az_lo;                      // pointing Az, low byte
     B<1> az_valid;                   // Az is current
     B<2> mode;                       // ModeCode
     B<mc_lines> m1_mask;             // MAGIC-I macrocells left out
@@ -165,9 +166,10 @@ struct VetoKernel {
     void visit(F&& f) {
       f("ctrl_m1_delay_sel", m1_delay_sel, "MAGIC-I input delay (one-hot), previous cycle", state_reg);
       f("ctrl_m2_delay_sel", m2_delay_sel, "MAGIC-II input delay (one-hot), previous cycle", state_reg);
-      for (int i = 0; i < 3; ++i)
-        f("ctrl_az_turn" + std::to_string(i), az_turn[i],
-          "pointing Az of the previous cycle, copy " + std::to_string(i), copy_reg);
+      for (int i = 0; i < 2; ++i)
+        f("ctrl_az_hi" + std::to_string(i), az_hi[i],
+          "pointing Az of the previous cycle, high byte, copy " + std::to_string(i), copy_reg);
+      f("ctrl_az_lo", az_lo, "pointing Az of the previous cycle, low byte", state_reg);
       f("ctrl_az_valid", az_valid, "Az valid flag of the previous cycle", state_reg);
       f("ctrl_mode", mode, "mode of the previous cycle", state_reg);
       f("ctrl_m1_mask", m1_mask, "MAGIC-I macrocell mask of the previous cycle", state_reg);
@@ -178,18 +180,19 @@ struct VetoKernel {
   };
 
   // The decision's slow control in register stages after Controls (TIMING.md step 2): the Az
-  // against every bin edge, the bin one-hot, the table index, the table rows. The fail-open
-  // flag of the controls travels beside them, so that both apply from the same step.
+  // against every bin edge, the bin one-hot, the table index, the table rows. The flag that
+  // the controls let the tables decide travels beside them, so that both apply from the same
+  // step; it is 0 after a reset, so the board fails open until controls have come through.
   struct TableControl {
     B<rom::n_az_bins> hi_above;                // Az high byte above each edge's
     B<rom::n_az_bins> hi_equal;                // Az high byte equal to each edge's
     B<rom::n_az_bins> lo_at_least;             // Az low byte at or above each edge's
     B<rom::n_az_bins> az_ge;                   // Az >= each bin's lower edge
-    B<bin_sel_bits> bin_sel;                   // the Az's bin, one-hot (last bit: wrap bin)
+    B<table_sel_bits> table_sel;               // the table, one-hot (bit t - 1: table t)
     B<table_bits> table;                       // selection table (Az bin or ring)
     std::array<B<mc_lines>, mc_lines> rows;    // its rows: accepted M2 cells per M1 cell
-    std::array<B<1>, 5> open;                  // fail open: bypass, reserved or Az invalid
-    std::array<B<1>, 3> ring;                  // ring selection
+    std::array<B<1>, 5> decides;               // the tables decide: mode 0/1 and Az valid
+    std::array<B<1>, 2> ring;                  // ring selection
 
     template <class F>
     void visit(F&& f) {
@@ -197,16 +200,17 @@ struct VetoKernel {
       f("tc_hi_equal", hi_equal, "Az high byte equal to each bin edge's", state_reg);
       f("tc_lo_at_least", lo_at_least, "Az low byte at or above each bin edge's", state_reg);
       f("tc_az_ge", az_ge, "Az at or above each bin's lower edge", state_reg);
-      f("tc_bin_sel", bin_sel, "Az bin, one-hot (top bit: the bin through North)", state_reg);
+      f("tc_table_sel", table_sel, "selection table, one-hot (bit t - 1: table t; none: 0)",
+        state_reg);
       f("tc_table", table, "selection table in use (Az bin or ring)", state_reg);
       for (int i = 0; i < mc_lines; ++i)
         f("tc_row" + std::to_string(i), rows[i],
           "MAGIC-II cells accepted with MAGIC-I cell " + std::to_string(i), state_reg);
       for (int i = 0; i < 5; ++i)
-        f("tc_open" + std::to_string(i + 1), open[i],
-          "controls fail open (bypass, reserved, Az invalid), stage " + std::to_string(i + 1),
+        f("tc_decides" + std::to_string(i + 1), decides[i],
+          "controls let the tables decide (mode 0/1, Az valid), stage " + std::to_string(i + 1),
           state_reg);
-      for (int i = 0; i < 3; ++i)
+      for (int i = 0; i < 2; ++i)
         f("tc_ring" + std::to_string(i + 1), ring[i],
           "ring selection, stage " + std::to_string(i + 1), state_reg);
     }
@@ -246,7 +250,8 @@ struct VetoKernel {
     void visit(F&& f) {
       f("b_valid", valid, "decision stage B holds a pair", state_reg);
       f("b_hit", hit, "a selected pair fired, per group of MAGIC-II cells", pipe_reg);
-      f("b_judged", judged, "the tables decide the pair (no fail open)", pipe_reg);
+      // Reset: it gates the veto, which must not rise from a pair of before a reset.
+      f("b_judged", judged, "the tables decide the pair (no fail open)", state_reg);
       f("b_m1", m1, "MAGIC-I pattern of the pair in stage B", pipe_reg);
       f("b_m2", m2, "MAGIC-II pattern of the pair in stage B", pipe_reg);
     }
@@ -398,7 +403,9 @@ struct VetoKernel {
   static void register_controls(const Inputs& in, Controls& d) {
     d.m1_delay_sel = one_hot_delay(in.m1.delay);
     d.m2_delay_sel = one_hot_delay(in.m2.delay);
-    for (auto& copy : d.az_turn) copy = in.az_turn;
+    static_assert(az_bits == 16, "the Az compare is split into two bytes");
+    for (auto& copy : d.az_hi) copy = slice<8>(in.az_turn, 8);
+    d.az_lo = slice<8>(in.az_turn, 0);
     d.az_valid = in.az_valid;
     d.mode = in.mode;
     d.m1_mask = in.m1.mask;
@@ -412,10 +419,9 @@ struct VetoKernel {
   static void table_control_step(const State& q, TableControl& d) {
     const Controls& ctrl = q.ctrl;
     // Az >= edge, byte by byte: high byte above, or equal with the low byte at least as high.
-    static_assert(az_bits == 16, "the Az compare is split into two bytes");
-    const B<8> az_hi_a = slice<8>(ctrl.az_turn[0], 8);
-    const B<8> az_hi_b = slice<8>(ctrl.az_turn[1], 8);
-    const B<8> az_lo = slice<8>(ctrl.az_turn[2], 0);
+    const B<8>& az_hi_a = ctrl.az_hi[0];
+    const B<8>& az_hi_b = ctrl.az_hi[1];
+    const B<8>& az_lo = ctrl.az_lo;
     B<rom::n_az_bins> hi_above = k<rom::n_az_bins>(0);
     B<rom::n_az_bins> hi_equal = k<rom::n_az_bins>(0);
     B<rom::n_az_bins> lo_at_least = k<rom::n_az_bins>(0);
@@ -429,27 +435,29 @@ struct VetoKernel {
     d.hi_equal = hi_equal;
     d.lo_at_least = lo_at_least;
     d.az_ge = q.tc.hi_above | (q.tc.hi_equal & q.tc.lo_at_least);
-    B<bin_sel_bits> sel = shifted_sel(~bit(q.tc.az_ge, 0), rom::n_az_bins);
+    // The table one-hot: the ring, or the Az's bin (between two edges, or below the first: the
+    // bin through North). Table 0 needs no bit of its own: it is the index with none set.
+    const B<1> ring_now = q.tc.ring[1];
+    B<table_sel_bits> sel = table_bit(ring_now, rom::ring_table);
+    sel = sel | table_bit(~bit(q.tc.az_ge, 0) & ~ring_now, rom::wrap_bin);
     for (int i = 0; i < rom::n_az_bins; ++i) {
       const B<1> above = i + 1 < rom::n_az_bins ? bit(q.tc.az_ge, i + 1) : k<1>(0);
-      sel = sel | shifted_sel(bit(q.tc.az_ge, i) & ~above, i);
+      sel = sel | table_bit(bit(q.tc.az_ge, i) & ~above & ~ring_now, rom::az_threshold_bin[i]);
     }
-    d.bin_sel = sel;
+    d.table_sel = sel;
     B<table_bits> table = k<table_bits>(0);
-    for (int i = 0; i <= rom::n_az_bins; ++i) {
-      const int bin = i < rom::n_az_bins ? rom::az_threshold_bin[i] : rom::wrap_bin;
-      table = table | mux(bit(q.tc.bin_sel, i), k<table_bits>(bin), k<table_bits>(0));
-    }
-    d.table = mux(q.tc.ring[2], k<table_bits>(rom::ring_table), table);
+    for (int t = 1; t < rom::n_tables; ++t)
+      table = table | mux(bit(q.tc.table_sel, t - 1), k<table_bits>(t), k<table_bits>(0));
+    d.table = table;
     for (int row = 0; row < mc_lines; ++row)
       d.rows[row] = rom_read(selection_rom, concat(q.tc.table, k<row_bits>(row)));
 
     const B<1> ring = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::ring));
     const B<1> tables = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::az_tables));
-    d.open[0] = ~(ring | tables) | ~ctrl.az_valid;
-    for (int i = 1; i < 5; ++i) d.open[i] = q.tc.open[i - 1];
+    d.decides[0] = (ring | tables) & ctrl.az_valid;
+    for (int i = 1; i < 5; ++i) d.decides[i] = q.tc.decides[i - 1];
     d.ring[0] = ring;
-    for (int i = 1; i < 3; ++i) d.ring[i] = q.tc.ring[i - 1];
+    d.ring[1] = q.tc.ring[0];
   }
 
   // x > c (or x >= c when or_equal) for a constant c, written as gates from the top bit down
@@ -466,8 +474,10 @@ struct VetoKernel {
   static B<rom::n_az_bins> shifted(const B<1>& b, int i) {
     return mux(b, k<rom::n_az_bins>(std::uint64_t{1} << i), k<rom::n_az_bins>(0));
   }
-  static B<bin_sel_bits> shifted_sel(const B<1>& b, int i) {
-    return mux(b, k<bin_sel_bits>(std::uint64_t{1} << i), k<bin_sel_bits>(0));
+  // The one-hot bit of table t (none for table 0), set by b.
+  static B<table_sel_bits> table_bit(const B<1>& b, int t) {
+    if (t == 0) return k<table_sel_bits>(0);
+    return mux(b, k<table_sel_bits>(std::uint64_t{1} << (t - 1)), k<table_sel_bits>(0));
   }
 
   // The insertion delay line: a sample enters at the position of its delay and moves one
@@ -568,7 +578,7 @@ struct VetoKernel {
       return concat(any(slice<3>(p, 16)), any(slice<16>(p, 0)));
     };
     return {q.pair_valid, name("accepted", accepted), q.pair_m1, q.pair_m2, halves(q.pair_m1),
-            halves(q.pair_m2), q.tc.open[4] | q.az_stale};
+            halves(q.pair_m2), ~q.tc.decides[4] | q.az_stale};
   }
 
   // Decision stage B: the accepted cells met with the MAGIC-II pattern, per group of cells.
