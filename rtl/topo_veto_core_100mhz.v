@@ -4,7 +4,7 @@
 // Pipeline: front latency 2, decision stages 2, table control stages 6, max delay 15 cycles
 // Size: 121 registers, 1470 flip-flops
 // Inputs (SHA-256):
-//   61a515565f769360186747e08b9d4ec735519201e104e3332b50b9df8df1c98f  hls/include/topo_hls/config.hpp
+//   d9d5efa89e901385ace33c61928665e6c2fbff068d07dfd66e8ddfcd3bb2e5df  hls/include/topo_hls/config.hpp
 //   d6694bf532962d08d23f943300869ae8e506e9260405826f3df448b234042240  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp

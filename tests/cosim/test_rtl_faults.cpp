@@ -103,8 +103,8 @@ TEST_P(RtlFaults, StuckOrDeadL1LineNeverVetoesAndTheBoardRecovers) {
 }
 
 // Az written every 0.5 ms with a 2 ms limit, then not at all for the middle third: the board
-// raises az_stale between 2 and 3 ms after the last write, never vetoes while stale, and
-// resumes (status low) as soon as the next write is in force.
+// raises az_stale between 2 and 3 ms after the last write (plus the status's lag), never vetoes
+// while stale, and resumes (status low) the lag after the next write is in force.
 TEST_P(RtlFaults, AzNotWrittenFailsOpenRaisesTheFlagAndResumes) {
   ModelSet set = make_models(GetParam(), project_tables());
   const Stimulus st = scenario("az-outage", 2000, set.timing);
@@ -122,8 +122,10 @@ TEST_P(RtlFaults, AzNotWrittenFailsOpenRaisesTheFlagAndResumes) {
   const std::int64_t write_step = (last_before + set.timing.period_ps - 1) / set.timing.period_ps;
   const std::int64_t stale_from = o.stale_steps.front();
   EXPECT_GE(stale_from, write_step + 2 * ms - 1);
-  EXPECT_LE(stale_from, write_step + 3 * ms + 1);
-  const std::int64_t resume_step = (first_after + set.timing.period_ps - 1) / set.timing.period_ps;
+  const int lag = set.timing.az_stale_lag_cycles;
+  EXPECT_LE(stale_from, write_step + 3 * ms + lag);
+  const std::int64_t resume_step =
+      (first_after + set.timing.period_ps - 1) / set.timing.period_ps + lag;
   EXPECT_EQ(o.stale_steps.back(), resume_step) << "stale until the write is in force";
   EXPECT_EQ(static_cast<std::int64_t>(o.stale_steps.size()), resume_step - stale_from + 1);
 

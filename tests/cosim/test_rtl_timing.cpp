@@ -69,7 +69,8 @@ TEST_F(RtlTiming, DecisionComesWindowStepsAfterTheLaterEdge) {
   s.pulses = {{n0, true, true, one(0)}, {n0 + 3, false, true, one(1)}};
   s.run(driver, ring_controls(), n0 + settle());
   ASSERT_EQ(driver.decisions().size(), 1u);
-  EXPECT_EQ(driver.decisions()[0].step, n0 + 3 + 2 + t.window_cycles);
+  EXPECT_EQ(driver.decisions()[0].step,
+            n0 + 3 + t.front_latency_cycles + t.decision_latency_cycles);
   EXPECT_TRUE(driver.decisions()[0].accept);
 }
 
@@ -139,8 +140,9 @@ TEST_F(RtlTiming, L1EdgesOneCycleOutsideTheCoincidenceDoNotPair) {
     EXPECT_FALSE(driver.coincidence(ring_controls(), one(2), one(2), dt)) << "dt " << dt;
 }
 
-// The Az bin in force at the pairing step (the later capture's last window step) decides: the
-// one presented the step before, since the board registers its slow-control inputs.
+// The Az bin in force for the decision decides: the one presented table_control_stages - 1
+// steps before the pairing step (the later capture's last window step), since the board
+// registers its slow control and stages the table look-up (TIMING.md step 2).
 TEST_F(RtlTiming, AzChangingDuringAnEventUsesTheValueInForceAtThePairingStep) {
   const Tables& tables = project_tables();
   // Bins 0 (19-49) and 6 (199-229) disagree on M1 0 / M2 1: selected in bin 0 only.
@@ -151,8 +153,8 @@ TEST_F(RtlTiming, AzChangingDuringAnEventUsesTheValueInForceAtThePairingStep) {
   bin0.az_turn = az_turn_at_least(34);
   RawInputs bin6 = bin0;
   bin6.az_turn = az_turn_at_least(214);
-  const int pairing = n0 + 2 + t.window_cycles - 1;
-  const int presented = pairing - 1;  // in force at the pairing step
+  const int pairing = n0 + t.front_latency_cycles + t.window_cycles - 1;
+  const int presented = pairing + 1 - t.table_control_stages;  // in force for the decision
 
   Script s;
   s.pulses = {{n0, true, true, one(0)}, {n0, false, true, one(1)}};
@@ -185,7 +187,7 @@ TEST_F(RtlTiming, ResetWhileTheVetoIsHeldDropsTheVeto) {
   ASSERT_FALSE(d->accept);
   Script s;
   s.pulses = {{n0, true, true, one(0)}, {n0, false, true, one(12)}};
-  s.resets = {n0 + 2 + t.window_cycles + 3};
+  s.resets = {n0 + t.front_latency_cycles + t.decision_latency_cycles + 3};
   s.run(driver, ring_controls(), n0 + settle());
   EXPECT_FALSE(driver.step(EventDriver::quiet(ring_controls())).veto);
 }
@@ -243,7 +245,8 @@ TEST_F(RtlTiming, DecisionOnTheLatchDeadlineIsInTimeOneCycleLaterIsAViolation) {
   }
   st.end_ps = 400 * T;
   st.finalize();
-  const std::int64_t decision_ps = (100 + 2 + t.window_cycles) * T;
+  const std::int64_t decision_ps =
+      (100 + t.front_latency_cycles + t.decision_latency_cycles) * T;
 
   LockstepOptions on_time;
   on_time.prescaler.l3_latency_ps = 0;

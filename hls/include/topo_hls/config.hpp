@@ -79,6 +79,9 @@ struct BoardConfig {
   // compared with the bin edges', the whole compare, the bin as one-hot, the table index, and
   // the table rows.
   static constexpr int table_control_stages = 6;
+  // Steps from the Az age to the az_stale status: the byte compares, the whole compare, the
+  // flag (TIMING.md step 10).
+  static constexpr int az_stale_lag_cycles = 3;
   // Steps from a raw input to the delayed stream the capture logic sees (at delay 0).
   static constexpr int front_latency_cycles = sync_stages + line_stages;
   // A pending (captured, unpaired) capture is of use until its age since the L1 edge exceeds
@@ -145,6 +148,7 @@ struct CycleTiming {
   int table_control_stages;          // Az / mode presented -> table rows in use
   std::int64_t decision_deadline_ps; // latest decision after the later raw L1 edge
   int sync_stages;                   // synchronizer flip-flops on every asynchronous line
+  int az_stale_lag_cycles;           // Az age -> az_stale status
 
   template <class Cfg>
   static constexpr CycleTiming of() {
@@ -154,7 +158,7 @@ struct CycleTiming {
             Cfg::cycles_per_age_unit, Cfg::front_latency_cycles,
             Cfg::line_stages,        Cfg::decision_stages,
             Cfg::table_control_stages, Cfg::decision_deadline_ps,
-            Cfg::sync_stages};
+            Cfg::sync_stages,        Cfg::az_stale_lag_cycles};
   }
 };
 

@@ -41,6 +41,7 @@ void validate_cycle_timing(const CycleTiming& t) {
   require(t.table_control_stages >= 2,
           "table_control_stages must be at least 2, got " + std::to_string(t.table_control_stages));
   require(t.sync_stages >= 1, "sync_stages must be at least 1");
+  require(t.az_stale_lag_cycles >= 2, "az_stale_lag_cycles must be at least 2");
   require(t.front_latency_cycles == t.sync_stages + t.line_stages,
           "front_latency_cycles must be sync_stages + line_stages");
   require(t.decision_latency_cycles == t.window_cycles - 1 + t.decision_stages,
@@ -61,8 +62,8 @@ void CycleReference::clear() {
     t->line_register.assign(static_cast<std::size_t>(timing_.line_stages), Sample{});
   }
   presented_.assign(static_cast<std::size_t>(timing_.table_control_stages), RawInputs{});
-  age_history_.assign(3, 0);
-  limit_history_.assign(2, 0);
+  age_history_.assign(static_cast<std::size_t>(timing_.az_stale_lag_cycles), 0);
+  limit_history_.assign(static_cast<std::size_t>(timing_.az_stale_lag_cycles - 1), 0);
   az_age_ = AzAge{};
   decision_queue_.clear();
   veto_counter_ = 0;
@@ -251,15 +252,15 @@ void CycleReference::drop_stale(Telescope& t) const {
 
 // TIMING.md step 10: a tick every millisecond since reset; a write in force restarts the age,
 // which otherwise counts ticks up to its 16-bit maximum; stale once it reaches a non-zero limit.
-// The age compare and the flag are one register stage each: az_stale after step n compares the
-// age after step n - 3 with the limit in force at step n - 2.
+// The age compare and the flag are register stages: az_stale after step n compares the age
+// after step n - lag with the limit in force at step n - lag + 1 (lag = az_stale_lag_cycles).
 void CycleReference::advance_az_age(const RawInputs& ctrl) {
   constexpr int age_max = 0xffff;
   const bool tick = az_age_.cycles_into_ms == timing_.cycles_per_age_unit - 1;
   az_age_.cycles_into_ms = tick ? 0 : az_age_.cycles_into_ms + 1;
-  const int age_three_ago = age_history_.back();
-  const unsigned limit_two_ago = limit_history_.back();
-  az_age_.stale = limit_two_ago != 0 && static_cast<unsigned>(age_three_ago) >= limit_two_ago;
+  const int age_then = age_history_.back();
+  const unsigned limit_then = limit_history_.back();
+  az_age_.stale = limit_then != 0 && static_cast<unsigned>(age_then) >= limit_then;
   if (ctrl.az_strobe) {
     az_age_.age_ms = 0;
   } else if (tick && az_age_.age_ms < age_max) {

@@ -43,7 +43,8 @@ bool same_timing(const CycleTiming& a, const CycleTiming& b) {
          a.decision_deadline_ps == b.decision_deadline_ps && a.sync_stages == b.sync_stages &&
          a.front_latency_cycles == b.front_latency_cycles && a.line_stages == b.line_stages &&
          a.decision_stages == b.decision_stages &&
-         a.table_control_stages == b.table_control_stages;
+         a.table_control_stages == b.table_control_stages &&
+         a.az_stale_lag_cycles == b.az_stale_lag_cycles;
 }
 
 CycleReference& reference_of(const std::vector<BoardModel*>& models, const CycleTiming& timing) {

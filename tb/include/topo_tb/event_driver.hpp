@@ -51,12 +51,14 @@ class EventDriver {
     for (int i = 0; i < count; ++i) step(in);
   }
 
-  // One coincidence: MAGIC-I's lines high for one step, MAGIC-II's `dt_steps` later (or
-  // earlier, when negative), then quiet until every model is idle again. Returns the decision,
-  // if one was made.
+  // One coincidence: the controls presented until they are in force for a decision
+  // (table_control_stages steps), then MAGIC-I's lines high for one step, MAGIC-II's
+  // `dt_steps` later (or earlier, when negative), then quiet until every model is idle again.
+  // Returns the decision, if one was made.
   std::optional<Decision> coincidence(const RawInputs& controls, const Pattern& m1,
                                       const Pattern& m2, int dt_steps = 0) {
     const std::size_t before = decisions_.size();
+    idle(quiet(controls), set_.timing.table_control_stages);
     const int m1_at = dt_steps < 0 ? -dt_steps : 0;
     const int m2_at = dt_steps < 0 ? 0 : dt_steps;
     const int span = std::max(m1_at, m2_at);

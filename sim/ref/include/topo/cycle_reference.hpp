@@ -119,7 +119,8 @@ class CycleReference : public BoardModel {
   std::deque<RawInputs> presented_;
   AzAge az_age_;       // after the previous step
   // The Az age after the last steps and the limit in force at them, newest first: az_stale
-  // after step n compares the age after step n - 3 with the limit in force at step n - 2.
+  // after step n compares the age after step n - 3 with the limit in force at step n - 2
+  // (az_stale_lag_cycles = 3).
   std::deque<int> age_history_;
   std::deque<unsigned> limit_history_;
   Telescope m1_;
