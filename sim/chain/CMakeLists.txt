@@ -7,6 +7,8 @@ add_library(topo_chain STATIC
   src/results.cpp
   src/plots.cpp
   src/event_file.cpp
+  src/derive.cpp
+  src/showers.cpp
 )
 target_include_directories(topo_chain PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -22,3 +24,17 @@ topo_warnings(topo-sim)
 add_executable(topo-filter tools/topo_filter.cpp)
 target_link_libraries(topo-filter PRIVATE topo_chain Boost::program_options)
 topo_warnings(topo-filter)
+
+# Selection tables from gamma events (topo-derive) and the geometric toy of gamma showers that
+# feeds it (topo-showers). Both live beside topo-tables in build/sim/.
+add_executable(topo-derive tools/topo_derive.cpp)
+target_link_libraries(topo-derive PRIVATE topo_chain topo_camera_view topo_file_hash
+  Boost::program_options)
+topo_warnings(topo-derive)
+
+add_executable(topo-showers tools/topo_showers.cpp)
+target_link_libraries(topo-showers PRIVATE topo_chain Boost::program_options)
+topo_warnings(topo-showers)
+
+set_target_properties(topo-derive topo-showers PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/sim")

@@ -76,7 +76,25 @@ struct Point {
 };
 
 Point centre_of(const Macrocell& cell) {
-  return {hex_radius * std::sqrt(3.0) * (cell.q + cell.r / 2.0), hex_radius * 1.5 * cell.r};
+  const LatticePoint p = lattice_position(cell);
+  return {hex_radius * std::sqrt(3.0) * p.x, hex_radius * std::sqrt(3.0) * p.y};
+}
+
+// White to dark blue with the percentage (0 to the largest of the picture).
+std::string heat_colour(double percent, double max_percent) {
+  const double f = max_percent > 0 ? std::clamp(percent / max_percent, 0.0, 1.0) : 0.0;
+  char colour[8];
+  std::snprintf(colour, sizeof colour, "#%02x%02x%02x", static_cast<int>(255 - 225 * f),
+                static_cast<int>(255 - 165 * f), static_cast<int>(255 - 55 * f));
+  return colour;
+}
+
+std::string fill_of(const Macrocell& cell, const CameraPicture& picture) {
+  if (picture.percent) {
+    const double max = *std::max_element(picture.percent->begin(), picture.percent->end());
+    return heat_colour((*picture.percent)[static_cast<std::size_t>(cell.id)], max);
+  }
+  return picture.selected.test(cell.id) ? "#f5a623" : "#f4f4f4";
 }
 
 std::string hexagon_points(Point centre) {
@@ -95,18 +113,27 @@ std::string hexagon_element(const Macrocell& cell, Point offset, const CameraPic
   const Point at{c.x + offset.x, c.y + offset.y};
   const bool is_m1 = cell.id == picture.m1;
   std::ostringstream svg;
-  svg << "  <polygon points=\"" << hexagon_points(at) << "\" fill=\""
-      << (picture.selected.test(cell.id) ? "#f5a623" : "#f4f4f4") << "\" stroke=\""
-      << (is_m1 ? "#d0021b" : "#555555") << "\" stroke-width=\"" << (is_m1 ? 5 : 1.5)
+  const bool outlined = picture.percent && picture.selected.test(cell.id);
+  svg << "  <polygon points=\"" << hexagon_points(at) << "\" fill=\"" << fill_of(cell, picture)
+      << "\" stroke=\"" << (is_m1 ? "#d0021b" : outlined ? "#f5a623" : "#555555")
+      << "\" stroke-width=\"" << (is_m1 || outlined ? 5 : 1.5)
       << "\"/>\n";
   return svg.str();
 }
 
-std::string label_element(const Macrocell& cell, Point offset) {
+std::string label_element(const Macrocell& cell, Point offset, const CameraPicture& picture) {
   const Point c = centre_of(cell);
   std::ostringstream svg;
-  svg << "  <text x=\"" << c.x + offset.x << "\" y=\"" << c.y + offset.y + 6
+  const double dy = picture.percent ? -4 : 6;
+  svg << "  <text x=\"" << c.x + offset.x << "\" y=\"" << c.y + offset.y + dy
       << "\" text-anchor=\"middle\" font-size=\"18\">" << cell.id << "</text>\n";
+  if (picture.percent) {
+    char percent[16];
+    std::snprintf(percent, sizeof percent, "%.1f%%",
+                  (*picture.percent)[static_cast<std::size_t>(cell.id)]);
+    svg << "  <text x=\"" << c.x + offset.x << "\" y=\"" << c.y + offset.y + 16
+        << "\" text-anchor=\"middle\" font-size=\"13\">" << percent << "</text>\n";
+  }
   return svg.str();
 }
 
@@ -138,10 +165,11 @@ std::string camera_svg(const Geometry& geometry, const CameraPicture& picture) {
     if (cell.id != picture.m1) svg << hexagon_element(cell, offset, picture);
   }
   svg << hexagon_element(geometry.cells.at(picture.m1), offset, picture);
-  for (const Macrocell& cell : geometry.cells) svg << label_element(cell, offset);
+  for (const Macrocell& cell : geometry.cells) svg << label_element(cell, offset, picture);
   const double legend_y = height - legend_height;
   svg << "  <text x=\"" << margin << "\" y=\"" << legend_y + 15
-      << "\" font-size=\"13\">filled: selected MAGIC-II macrocells: "
+      << "\" font-size=\"13\">" << (picture.percent ? "orange outline" : "filled")
+      << ": selected MAGIC-II macrocells: "
       << selected_list(picture.selected) << "</text>\n"
       << "  <text x=\"" << margin << "\" y=\"" << legend_y + 35
       << "\" font-size=\"13\">red outline: position of MAGIC-I macrocell " << picture.m1

@@ -2,6 +2,8 @@
 // selection row accepts, and where the MAGIC-I macrocell of that row sits.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 
 #include "topo/tables.hpp"
@@ -12,6 +14,9 @@ struct CameraPicture {
   std::string title;  // e.g. "Az 19-49, MAGIC-I macrocell 3"
   Pattern selected;   // MAGIC-II macrocells accepted
   int m1 = 0;         // MAGIC-I macrocell, marked at its own position in the MAGIC-II camera
+  // When set (the paper's Fig. 5): the percentage of gammas in each MAGIC-II macrocell, shown
+  // in the cell and as its fill colour; the selected cells are then outlined.
+  std::optional<std::array<double, n_macrocells>> percent;
 };
 
 // Honeycomb as text, one line per row of hexagons, with a legend and the selected list.

@@ -26,6 +26,15 @@ bool Geometry::are_neighbours(int a, int b) const {
   return std::find(list.begin(), list.end(), b) != list.end();
 }
 
+LatticePoint lattice_position(const Macrocell& cell) {
+  return {cell.q + cell.r / 2.0, cell.r * std::sqrt(3.0) / 2.0};
+}
+
+double accidental_rejection(int combinations) {
+  constexpr int all_pairs = n_macrocells * n_macrocells;
+  return static_cast<double>(all_pairs - combinations) / all_pairs;
+}
+
 Pattern Geometry::neighbourhood(int m) const {
   Pattern result;
   result.set(m);

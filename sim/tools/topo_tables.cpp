@@ -5,6 +5,8 @@
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -26,7 +28,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* program = "topo-tables";
-constexpr int all_pairs = topo::n_macrocells * topo::n_macrocells;  // 361
 
 // A mistake on the command line (exit status 2), as opposed to bad table data (1).
 using topo::cli::UsageError;
@@ -69,9 +70,7 @@ po::variables_map parse_command(const std::vector<std::string>& args,
   return values;
 }
 
-double rejection(int combinations) {
-  return static_cast<double>(all_pairs - combinations) / all_pairs;
-}
+double rejection(int combinations) { return topo::accidental_rejection(combinations); }
 
 // ---------------------------------------------------------------------------------------------
 // check
@@ -141,7 +140,7 @@ int run_check(const std::vector<std::string>& args, CommonOptions common) {
 // stats
 
 const char* stats_help =
-    "Usage: topo-tables stats [--json]\n"
+    "Usage: topo-tables stats [--tables DIR] [--json]\n"
     "\n"
     "For each Az bin the number N of selected (MAGIC-I, MAGIC-II) macrocell combinations and the\n"
     "fraction (361 - N) / 361 of accidental stereo triggers rejected, assuming accidentals fire\n"
@@ -361,6 +360,164 @@ int run_show(const std::vector<std::string>& args, CommonOptions common) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// compare
+
+const char* compare_help =
+    "Usage: topo-tables compare A B [--json FILE] [--pairs]\n"
+    "\n"
+    "Compare two table sets (directories laid out like tables/, with the same Az bins): for each\n"
+    "bin the selected pairs in both, only in A, only in B, and the Jaccard index\n"
+    "both / (both + only A + only B) (1 when neither selects anything); then the sums over the\n"
+    "bins with their Jaccard index, and the mean of the bins' Jaccard indices. --pairs also\n"
+    "lists the pairs that differ, as (m1,m2). --json FILE writes the same as an object: bins\n"
+    "(bin, az_from, az_to, both, only_a, only_b, jaccard, pairs_only_a, pairs_only_b as [m1, m2]),\n"
+    "overall (both, only_a, only_b, jaccard), mean_jaccard, a, b.\n";
+
+struct BinComparison {
+  int both = 0, only_a = 0, only_b = 0;
+  std::vector<std::array<int, 2>> pairs_only_a, pairs_only_b;
+  double jaccard() const {
+    const int either = both + only_a + only_b;
+    return either == 0 ? 1.0 : static_cast<double>(both) / either;
+  }
+};
+
+BinComparison compare_bin(const topo::SelectionTable& a, const topo::SelectionTable& b) {
+  BinComparison c;
+  for (int m1 = 0; m1 < topo::n_macrocells; ++m1) {
+    for (int m2 = 0; m2 < topo::n_macrocells; ++m2) {
+      const bool in_a = a.selected(m1, m2), in_b = b.selected(m1, m2);
+      if (in_a && in_b) ++c.both;
+      if (in_a && !in_b) c.pairs_only_a.push_back({m1, m2});
+      if (in_b && !in_a) c.pairs_only_b.push_back({m1, m2});
+    }
+  }
+  c.only_a = static_cast<int>(c.pairs_only_a.size());
+  c.only_b = static_cast<int>(c.pairs_only_b.size());
+  return c;
+}
+
+std::vector<BinComparison> compare_sets(const topo::Tables& a, const topo::Tables& b,
+                                        const std::string& dir_b) {
+  const auto& bins_a = a.az_bins.bins;
+  const auto& bins_b = b.az_bins.bins;
+  const bool same = bins_a.size() == bins_b.size() &&
+                    std::equal(bins_a.begin(), bins_a.end(), bins_b.begin(), [](auto& x, auto& y) {
+                      return x.from_deg == y.from_deg && x.to_deg == y.to_deg;
+                    });
+  if (!same) {
+    throw topo::TableError(topo::TableFiles::in_dir(dir_b).az_bins, 0,
+                           "its Az bins differ from those of the first set; compare needs the "
+                           "same bins");
+  }
+  std::vector<BinComparison> out;
+  for (std::size_t bin = 0; bin < a.az_tables.size(); ++bin)
+    out.push_back(compare_bin(a.az_tables[bin], b.az_tables[bin]));
+  return out;
+}
+
+BinComparison overall(const std::vector<BinComparison>& bins) {
+  BinComparison sum;
+  for (const auto& c : bins) {
+    sum.both += c.both;
+    sum.only_a += c.only_a;
+    sum.only_b += c.only_b;
+  }
+  return sum;
+}
+
+double mean_jaccard(const std::vector<BinComparison>& bins) {
+  double sum = 0;
+  for (const auto& c : bins) sum += c.jaccard();
+  return bins.empty() ? 0 : sum / static_cast<double>(bins.size());
+}
+
+nlohmann::json pairs_json(const std::vector<std::array<int, 2>>& pairs) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& p : pairs) list.push_back({p[0], p[1]});
+  return list;
+}
+
+nlohmann::json compare_json(const std::vector<BinComparison>& bins, const topo::AzBins& az,
+                            const std::string& a, const std::string& b) {
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t i = 0; i < bins.size(); ++i) {
+    const BinComparison& c = bins[i];
+    list.push_back({{"bin", i}, {"az_from", az.bins[i].from_deg}, {"az_to", az.bins[i].to_deg},
+                    {"both", c.both}, {"only_a", c.only_a}, {"only_b", c.only_b},
+                    {"jaccard", c.jaccard()}, {"pairs_only_a", pairs_json(c.pairs_only_a)},
+                    {"pairs_only_b", pairs_json(c.pairs_only_b)}});
+  }
+  const BinComparison sum = overall(bins);
+  return {{"a", a}, {"b", b}, {"bins", list}, {"mean_jaccard", mean_jaccard(bins)},
+          {"overall", {{"both", sum.both}, {"only_a", sum.only_a}, {"only_b", sum.only_b},
+                       {"jaccard", sum.jaccard()}}}};
+}
+
+std::string pair_list(const std::vector<std::array<int, 2>>& pairs) {
+  std::string text;
+  for (const auto& p : pairs)
+    text += " (" + std::to_string(p[0]) + "," + std::to_string(p[1]) + ")";
+  return text.empty() ? " none" : text;
+}
+
+void print_comparison(const std::vector<BinComparison>& bins, const topo::AzBins& az,
+                      const std::string& a, const std::string& b, bool pairs) {
+  std::cout << "A: " << a << "\nB: " << b << "\n\n"
+            << "bin  Az range   both  only A  only B  Jaccard\n" << std::fixed;
+  auto row = [](const BinComparison& c) {
+    std::cout << std::setw(7) << c.both << std::setw(8) << c.only_a << std::setw(8) << c.only_b
+              << std::setw(9) << std::setprecision(3) << c.jaccard() << "\n";
+  };
+  for (std::size_t i = 0; i < bins.size(); ++i) {
+    std::cout << std::setw(3) << i << "  " << std::left << std::setw(9) << az.bins[i].label()
+              << std::right;
+    row(bins[i]);
+  }
+  std::cout << "all bins      ";
+  row(overall(bins));
+  std::cout << "mean Jaccard of the bins: " << std::setprecision(3) << mean_jaccard(bins) << "\n";
+  if (!pairs) return;
+  for (std::size_t i = 0; i < bins.size(); ++i) {
+    std::cout << "bin " << az.bins[i].label() << " only A:" << pair_list(bins[i].pairs_only_a)
+              << "\nbin " << az.bins[i].label() << " only B:" << pair_list(bins[i].pairs_only_b)
+              << "\n";
+  }
+}
+
+int run_compare(const std::vector<std::string>& args, CommonOptions common) {
+  std::vector<std::string> dirs;
+  std::string json;
+  bool pairs = false;
+  po::options_description visible("compare options");
+  visible.add(common_options_description(common));
+  visible.add_options()
+      ("json", po::value<std::string>(&json)->value_name("FILE"), "also write JSON to FILE")
+      ("pairs", po::bool_switch(&pairs), "list the pairs that differ");
+  po::options_description options;
+  options.add(visible).add_options()("dir", po::value<std::vector<std::string>>(&dirs), "sets");
+  po::positional_options_description positional;
+  positional.add("dir", -1);
+  const auto values = parse_command(args, options, common, positional);
+  if (common.help) {
+    std::cout << compare_help << "\n" << visible;
+    return 0;
+  }
+  if (dirs.size() != 2) throw UsageError("compare: expected two table set directories A B");
+  for (const auto& dir : dirs)
+    if (!fs::is_directory(dir)) throw UsageError("compare: '" + dir + "' is not a directory");
+  if (values.count("json")) topo::cli::check_output_path(json, "--json");
+  const topo::Tables a = load_dir(dirs[0]), b = load_dir(dirs[1]);
+  const std::vector<BinComparison> bins = compare_sets(a, b, dirs[1]);
+  print_comparison(bins, a.az_bins, dirs[0], dirs[1], pairs);
+  if (!json.empty()) {
+    topo::cli::write_file_atomically(json,
+                                     compare_json(bins, a.az_bins, dirs[0], dirs[1]).dump(2) + "\n");
+  }
+  return 0;
+}
+
+// ---------------------------------------------------------------------------------------------
 // Dispatch
 
 const char* general_help =
@@ -374,6 +531,8 @@ const char* general_help =
     "  dump             every selected pair as '<bin> <m1> <m2>'\n"
     "  show --bin B --m1 K [--svg FILE] [--mode az_tables|ring]\n"
     "                   draw the MAGIC-II camera with the macrocells selected for MAGIC-I K\n"
+    "  compare A B [--json FILE] [--pairs]\n"
+    "                   pairs in both sets, in one only, and the Jaccard index, per Az bin\n"
     "\n"
     "'topo-tables <command> --help' describes one command.\n"
     "Exit status: 0 success, 1 bad table data or unwritable output, 2 usage error.\n";
@@ -382,7 +541,8 @@ using Command = std::function<int(const std::vector<std::string>&, CommonOptions
 
 const std::map<std::string, Command>& commands() {
   static const std::map<std::string, Command> table = {
-      {"check", run_check}, {"stats", run_stats}, {"dump", run_dump}, {"show", run_show}};
+      {"check", run_check}, {"stats", run_stats}, {"dump", run_dump}, {"show", run_show},
+      {"compare", run_compare}};
   return table;
 }
 
@@ -415,13 +575,14 @@ int run(int argc, char** argv) {
   const auto global_options = common_options_description(common);
   parse_command(split.global, global_options, common);
   if (!split.command) {
-    if (!common.help) throw UsageError("missing command (check, stats, dump or show)");
+    if (!common.help) throw UsageError("missing command (check, stats, dump, show or compare)");
     std::cout << general_help << "\n" << global_options;
     return 0;
   }
   const auto command = commands().find(*split.command);
   if (command == commands().end()) {
-    throw UsageError("unknown command '" + *split.command + "' (check, stats, dump or show)");
+    throw UsageError("unknown command '" + *split.command +
+                     "' (check, stats, dump, show or compare)");
   }
   return command->second(split.command_args, common);
 }

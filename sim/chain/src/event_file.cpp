@@ -62,6 +62,14 @@ double parse_az(std::string_view field) {
   return az;
 }
 
+double parse_weight(std::string_view field) {
+  double w = 0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), w);
+  if (ec != std::errc() || end != field.data() + field.size() || !std::isfinite(w) || w < 0)
+    throw LineError("weight " + quoted(field) + " is not a finite number >= 0");
+  return w;
+}
+
 }  // namespace
 
 Mask parse_cells(std::string_view field) {
@@ -71,7 +79,7 @@ Mask parse_cells(std::string_view field) {
   return parse_cell_list(field);
 }
 
-std::optional<RecordedEvent> parse_event_line(std::string_view line) {
+std::optional<RecordedEvent> parse_event_line(std::string_view line, bool weight_column) {
   std::string_view rest = line;
   const std::string_view id = next_token(rest);
   if (id.empty() || id[0] == '#') return std::nullopt;
@@ -79,10 +87,15 @@ std::optional<RecordedEvent> parse_event_line(std::string_view line) {
   if (m2.empty())
     throw LineError("expected 4 fields (id, Az, MAGIC-I cells, MAGIC-II cells), got " +
                     std::to_string(m1.empty() ? (az.empty() ? 1 : 2) : 3));
-  const std::string_view extra = next_token(rest);
-  if (!extra.empty() && extra[0] != '#')
-    throw LineError("unexpected 5th field " + quoted(extra) + " (comments start with '#')");
+  std::string_view extra = next_token(rest);
   RecordedEvent e;
+  if (weight_column && !extra.empty() && extra[0] != '#') {
+    e.weight = parse_weight(extra);
+    extra = next_token(rest);
+  }
+  if (!extra.empty() && extra[0] != '#')
+    throw LineError("unexpected " + std::string(weight_column ? "6th" : "5th") + " field " +
+                    quoted(extra) + " (comments start with '#')");
   e.id = std::string(id);
   e.az_deg = parse_az(az);
   e.m1 = parse_cells(m1);
@@ -91,13 +104,13 @@ std::optional<RecordedEvent> parse_event_line(std::string_view line) {
 }
 
 EventFile read_events(std::istream& in, const std::string& name, bool skip_bad,
-                      const std::function<void(long)>& progress) {
+                      const std::function<void(long)>& progress, bool weight_column) {
   EventFile file;
   std::string text;
   for (long number = 1; std::getline(in, text); ++number) {
     if (progress && (number & ((1L << 20) - 1)) == 0) progress(number);
     try {
-      std::optional<RecordedEvent> e = parse_event_line(text);
+      std::optional<RecordedEvent> e = parse_event_line(text, weight_column);
       if (!e) continue;
       e->line = number;
       file.events.push_back(std::move(*e));

@@ -26,6 +26,14 @@ struct Macrocell {
   std::vector<int> neighbours;   // ids sharing a side, ascending
 };
 
+// A macrocell's centre on the hexagonal lattice, in units of the distance between
+// neighbouring centres: x = q + r/2, y = r * sqrt(3)/2 (x towards macrocell 1, y towards the
+// row of macrocell 6, counter-clockwise in a drawing whose y axis points up).
+struct LatticePoint {
+  double x = 0, y = 0;
+};
+LatticePoint lattice_position(const Macrocell& cell);
+
 struct Geometry {
   std::array<Macrocell, n_macrocells> cells{};
 
@@ -59,6 +67,10 @@ struct SelectionTable {
   bool selected(int m1, int m2) const { return rows.at(m1).test(m2); }
   int combinations() const;  // number of selected (m1, m2) pairs
 };
+
+// Fraction (361 - combinations) / 361 of accidental pairs rejected when each accidental fires
+// one uniformly random macrocell in each camera.
+double accidental_rejection(int combinations);
 
 struct Tables {
   Geometry geometry;

@@ -7,6 +7,8 @@
 // are either a comma-separated list of ids 0-18 ("0,1,2", "7"), a 19-bit hex mask with a 0x
 // prefix ("0x00007" = cells 0, 1, 2), or '-' for none. Blank lines and lines starting with
 // '#' are ignored; anything after a '#' that follows the four fields is a comment.
+// Read with the weight column (topo-derive), an optional fifth field is the event's weight, a
+// finite number >= 0.
 #pragma once
 
 #include <cmath>
@@ -28,7 +30,8 @@ struct RecordedEvent {
   double az_deg = std::numeric_limits<double>::quiet_NaN();  // NaN: no valid Az
   Mask m1 = 0;
   Mask m2 = 0;
-  long line = 0;  // in the input
+  long line = 0;      // in the input
+  double weight = 1;  // the fifth field when read with the weight column
 };
 
 // What is wrong with one line (no file or line number: the caller adds them).
@@ -40,7 +43,7 @@ class LineError : public std::runtime_error {
 // The cells of one field; throws LineError naming the problem.
 Mask parse_cells(std::string_view field);
 // One line: nullopt for a blank or comment line; throws LineError for a bad one.
-std::optional<RecordedEvent> parse_event_line(std::string_view line);
+std::optional<RecordedEvent> parse_event_line(std::string_view line, bool weight_column = false);
 
 struct SkippedLine {
   long line = 0;
@@ -62,6 +65,6 @@ class EventFileError : public std::runtime_error {
 // `skipped` and the reading goes on. `progress`, if set, is called with the line number every
 // 2^20 lines.
 EventFile read_events(std::istream& in, const std::string& name, bool skip_bad,
-                      const std::function<void(long)>& progress = {});
+                      const std::function<void(long)>& progress = {}, bool weight_column = false);
 
 }  // namespace topo::chain
