@@ -82,7 +82,7 @@ TEST(Cli, GeneralHelpExitsZero) {
   const Result result = run_tool("--help");
   EXPECT_EQ(result.status, 0);
   EXPECT_TRUE(contains(result.out, "Usage: topo-tables"));
-  for (const char* command : {"check", "stats", "dump", "show"}) {
+  for (const char* command : {"check", "stats", "dump", "show", "compare"}) {
     EXPECT_TRUE(contains(result.out, command)) << command;
   }
   EXPECT_TRUE(result.err.empty());
@@ -306,6 +306,91 @@ TEST(Cli, ShowRefusesAnSvgPathItCannotWriteBeforeDrawing) {
   const Result missing = run_tool("show --bin 0 --m1 3 --svg " + quoted(scratch.path("no/x.svg")));
   EXPECT_EQ(missing.status, 2);
   expect_one_line_error(missing, "no directory");
+}
+
+// ---------------------------------------------------------------------------------------------
+// compare
+
+std::string project_dir() {
+  return fs::path(topo::TableFiles::project_defaults().geometry).parent_path().string();
+}
+
+TEST(Compare, ASetAgainstItselfAgreesEverywhere) {
+  TableFixture json_dir;
+  const std::string json = json_dir.path("c.json");
+  const Result result = run_tool("compare " + quoted(project_dir()) + " " + quoted(project_dir()) +
+                                 " --json " + quoted(json));
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_TRUE(contains(result.out, "mean Jaccard of the bins: 1.000")) << result.out;
+  const auto j = nlohmann::json::parse(slurp(json));
+  const topo::Tables tables = topo::load_tables(topo::TableFiles::project_defaults());
+  int total = 0;
+  for (const auto& t : tables.az_tables) total += t.combinations();
+  EXPECT_EQ(j["overall"]["both"], total);
+  EXPECT_EQ(j["overall"]["only_a"], 0);
+  EXPECT_EQ(j["bins"].size(), tables.az_tables.size());
+  EXPECT_EQ(j["mean_jaccard"], 1.0);
+}
+
+// Bin 19-49 row 0 of the project ('0, 1, 2') becomes '0, 1, 6' in B: (0,2) only in A, (0,6) only
+// in B; bin 49-79 row 1 loses (1,1) in B.
+TEST(Compare, CountsAndListsTheDifferingPairs) {
+  TableFixture b;
+  b.replace_line("selection.txt", "19-49 0 : 0, 1, 2", "19-49 0 : 0, 1, 6");
+  b.replace_line("selection.txt", "49-79 1 : 1, 7, 8, 18", "49-79 1 : 7, 8, 18");
+  const topo::Tables project = topo::load_tables(topo::TableFiles::project_defaults());
+  const std::string json = b.path("c.json");
+  const Result result = run_tool("compare " + quoted(project_dir()) + " " + quoted(b.dir()) +
+                                 " --pairs --json " + quoted(json));
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_TRUE(contains(result.out, "bin 19-49 only A: (0,2)")) << result.out;
+  EXPECT_TRUE(contains(result.out, "bin 19-49 only B: (0,6)")) << result.out;
+  EXPECT_TRUE(contains(result.out, "bin 49-79 only A: (1,1)\n")) << result.out;
+  const auto j = nlohmann::json::parse(slurp(json));
+  const int n0 = project.az_tables[0].combinations(), n1 = project.az_tables[1].combinations();
+  EXPECT_EQ(j["bins"][0]["both"], n0 - 1);
+  EXPECT_EQ(j["bins"][0]["only_a"], 1);
+  EXPECT_EQ(j["bins"][0]["only_b"], 1);
+  EXPECT_DOUBLE_EQ(j["bins"][0]["jaccard"].get<double>(), (n0 - 1.0) / (n0 + 1.0));
+  EXPECT_EQ(j["bins"][0]["pairs_only_b"], nlohmann::json::parse("[[0, 6]]"));
+  EXPECT_DOUBLE_EQ(j["bins"][1]["jaccard"].get<double>(), (n1 - 1.0) / n1);
+  EXPECT_EQ(j["bins"][2]["jaccard"], 1.0);
+  EXPECT_EQ(j["overall"]["only_a"], 2);
+  EXPECT_EQ(j["overall"]["only_b"], 1);
+}
+
+TEST(Compare, OtherBinsFailAndBadArgumentsAreUsageErrors) {
+  TableFixture b;
+  b.write("az_bins.txt", "0 180\n180 0\n");
+  std::string selection;
+  for (const char* bin : {"0-180", "180-0"})
+    for (int m = 0; m < topo::n_macrocells; ++m)
+      selection += std::string(bin) + " " + std::to_string(m) + " : " + std::to_string(m) + "\n";
+  b.write("selection.txt", selection);
+  ASSERT_EQ(run_tool("check " + quoted(b.dir())).status, 0);
+  const Result bins = run_tool("compare " + quoted(project_dir()) + " " + quoted(b.dir()));
+  EXPECT_EQ(bins.status, 1);
+  expect_one_line_error(bins, "az_bins.txt:0: its Az bins differ");
+  EXPECT_EQ(run_tool("compare " + quoted(project_dir())).status, 2);
+  EXPECT_EQ(run_tool("compare " + quoted(project_dir()) + " /nonexistent").status, 2);
+  EXPECT_EQ(run_tool("compare --bogus").status, 2);
+  EXPECT_EQ(run_tool("compare " + quoted(project_dir()) + " " + quoted(project_dir()) +
+                     " --json /nonexistent/x.json")
+                .status,
+            2);
+  const Result help = run_tool("compare --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_TRUE(contains(help.out, "Jaccard"));
+}
+
+TEST(Compare, StatsOfAnotherSetWithTheTablesOption) {
+  TableFixture b;
+  b.replace_line("selection.txt", "19-49 0 : 0, 1, 2", "19-49 0 : 0");
+  const Result result = run_tool("stats --json --tables " + quoted(b.dir()));
+  ASSERT_EQ(result.status, 0) << result.err;
+  const topo::Tables project = topo::load_tables(topo::TableFiles::project_defaults());
+  EXPECT_EQ(nlohmann::json::parse(result.out)["bins"][0]["combinations"],
+            project.az_tables[0].combinations() - 2);
 }
 
 }  // namespace

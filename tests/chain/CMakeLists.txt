@@ -25,3 +25,14 @@ add_dependencies(test_tools_cli topo-filter topo-sim)
 
 # The exponential draws of the simulation (the ziggurat) against the exponential distribution.
 topo_chain_test(test_rng)
+
+# Selection tables from gamma events (the paper's rule, hit maps, merging) and the shower toy.
+topo_chain_test(test_derive)
+topo_chain_test(test_showers)
+
+# topo-derive and topo-showers run as a user would.
+topo_chain_test(test_derive_cli topo_file_hash)
+target_compile_definitions(test_derive_cli PRIVATE TOPO_DERIVE_BIN="$<TARGET_FILE:topo-derive>"
+  TOPO_SHOWERS_BIN="$<TARGET_FILE:topo-showers>" TOPO_TABLES_BIN="$<TARGET_FILE:topo-tables>"
+  TOPO_FILTER_BIN="$<TARGET_FILE:topo-filter>")
+add_dependencies(test_derive_cli topo-derive topo-showers topo-tables topo-filter)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -21,9 +22,13 @@ std::vector<int> cells_of(chain::Mask mask) {
   return cells;
 }
 
+// The shortest text that reads back as exactly v.
 std::string number_text(double v) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, v);
+    if (std::strtod(text, nullptr) == v) break;
+  }
   return text;
 }
 
@@ -319,7 +324,7 @@ DerivedBin derive_bin(const BinCounts& c, const Geometry& geometry, const Rule& 
   const std::vector<Candidate> list = candidates(c, geometry, rule.include_multi);
   double ring_weight = 0, kept = 0;
   for (const Candidate& p : list) ring_weight += p.weight;
-  const double target = rule.efficiency * out.weight;
+  const double target = rule.efficiency * (rule.target_ring_only ? ring_weight : out.weight);
   for (std::size_t i = 0; i < list.size(); ++i) {
     // A group of equal weight is taken whole once its first member is taken.
     const bool same_group = i > 0 && list[i].weight == list[i - 1].weight;

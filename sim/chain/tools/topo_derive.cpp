@@ -50,7 +50,7 @@ struct Options {
   std::vector<std::string> inputs;
   std::string out, hitmap, tables_dir, svg, svg_bin = "all";
   double efficiency = Rule{}.efficiency;
-  bool include_multi = false;
+  bool include_multi = false, ring_target = false;
   int svg_m1 = 0;
 };
 
@@ -65,6 +65,9 @@ po::options_description describe(Options& o) {
       ("include-multi", po::bool_switch(&o.include_multi),
        "also count events with more than one macrocell in a camera (weight shared equally "
        "among their pairs)")
+      ("ring-target", po::bool_switch(&o.ring_target),
+       "the efficiency target counts only the gammas on same-or-neighbouring pairs (those a "
+       "table can select) instead of all the bin's gammas")
       ("tables", po::value(&o.tables_dir)->value_name("DIR"),
        "Az bins and geometry to use and copy (default: the project's tables/)")
       ("svg", po::value(&o.svg)->value_name("FILE"),
@@ -101,8 +104,8 @@ void check_derive(const Options& o) {
 void check_merge(const Options& o, const po::variables_map& vm) {
   if (o.inputs.empty()) throw UsageError("merge: no hit maps given");
   if (o.out.empty()) throw UsageError("merge: --out FILE is required");
-  for (const char* option : {"hitmap", "efficiency", "include-multi", "tables", "svg", "svg-m1",
-                             "svg-bin"})
+  for (const char* option : {"hitmap", "efficiency", "include-multi", "ring-target", "tables",
+                             "svg", "svg-m1", "svg-bin"})
     if (vm.count(option) && !vm[option].defaulted())
       throw UsageError(std::string("merge does not take --") + option);
   cli::check_outputs({{"--out", o.out}});
@@ -223,8 +226,10 @@ std::vector<std::string> selection_header(const Options& o, const std::string& t
                                      ? "all (with more than one macrocell: weight shared "
                                        "equally among their pairs)"
                                      : "only those with exactly one macrocell in each camera"),
+      std::string("Target: ") + (o.ring_target ? "the bin's gammas on same-or-neighbouring pairs"
+                                                : "all the bin's gammas"),
       "Parameters: --efficiency " + efficiency.str() + ", --include-multi " +
-          (o.include_multi ? "on" : "off"),
+          (o.include_multi ? "on" : "off") + ", --ring-target " + (o.ring_target ? "on" : "off"),
       ""};
   header.insert(header.end(), summary.begin(), summary.end());
   header.insert(header.end(), {"", "Format: as tables/selection.txt."});
@@ -276,7 +281,8 @@ int run_derive(const Options& o) {
     return cli::exit_ok;
   }
   const std::vector<DerivedBin> bins =
-      derive(map, tables.geometry, {o.efficiency, o.include_multi}, o.inputs.front());
+      derive(map, tables.geometry, {o.efficiency, o.include_multi, o.ring_target},
+             o.inputs.front());
   const std::vector<std::string> summary = summary_lines(bins, tables.az_bins);
   const std::string selection =
       selection_text(bins, tables.az_bins, selection_header(o, tables_dir, summary));

@@ -66,16 +66,17 @@ void add_physics(po::options_description& d, ToyConfig& t) {
       ("image-width", po::value(&t.image_width_deg)->default_value(t.image_width_deg),
        "deg; r.m.s. across the image axis (Hillas width; toy guess)")
       ("cell-pitch", po::value(&t.cell_pitch_deg)->default_value(t.cell_pitch_deg),
-       "deg; distance of neighbouring macrocell centres: 2 sqrt(3) pixels of 0.1 deg, as in the "
-       "old MAGIC-I camera (shared README)")
+       "deg; distance of neighbouring macrocell centres; unknown for the current cameras (the "
+       "old MAGIC-I camera: 0.346): the README study's best of its scan")
       ("cell-size", po::value(&t.cell_size_deg)->default_value(t.cell_size_deg),
        "deg; a macrocell's trigger region, centre to corner: 3 pixels, the 36-pixel hexagon's "
        "outer pixel centres (paper Sec. 2.1)")
       ("rotation", po::value(&t.rotation_deg)->default_value(t.rotation_deg),
        "deg; orientation of the cells on the sky: direction of macrocell 1 from the centre, "
-       "counter-clockwise from camera x (increasing Az); unknown, the study scans it")
-      ("mirror", po::bool_switch(&t.mirror),
-       "with --rotation: cells numbered clockwise (a mirrored camera); unknown, scanned too");
+       "counter-clockwise from camera x (increasing Az); unknown: the README study's best")
+      ("mirror", po::value(&t.mirror)->default_value(t.mirror)->implicit_value(true),
+       "with --rotation, the orientation: false = macrocells 1, 2, 3, ... clockwise on the "
+       "camera (y up), true = counter-clockwise; unknown: the README study's best");
 }
 
 po::options_description describe(Options& o) {

@@ -27,8 +27,8 @@ struct Macrocell {
 };
 
 // A macrocell's centre on the hexagonal lattice, in units of the distance between
-// neighbouring centres: x = q + r/2, y = r * sqrt(3)/2 (x towards macrocell 1, y towards the
-// row of macrocell 6, counter-clockwise in a drawing whose y axis points up).
+// neighbouring centres: x = q + r/2, y = r * sqrt(3)/2. Macrocell 1 lies at (1, 0), 6 at 60
+// degrees and 2 at -60 degrees, so with y up the numbering 1, 2, 3, ... runs clockwise.
 struct LatticePoint {
   double x = 0, y = 0;
 };

@@ -12,8 +12,8 @@
 //
 // "1-1" events fired exactly one macrocell in each camera; "multi" events fired more in at
 // least one camera, and their weight is shared equally among their (m1, m2) pairs. Only pairs
-// with something in them are listed. Weights are written with 17 significant digits, so a
-// file read back gives the same numbers to the bit.
+// with something in them are listed. Weights are written in the shortest form that reads back
+// as the same number to the bit.
 #pragma once
 
 #include <array>
@@ -75,6 +75,9 @@ HitMap merge(const std::vector<HitMap>& maps, const std::vector<std::string>& na
 struct Rule {
   double efficiency = 0.99;    // fraction of a bin's gamma weight to keep, in (0, 1]
   bool include_multi = false;  // also count the events with more than one macrocell
+  // The target's base: false = all the bin's gammas (the paper's rule), true = only those on
+  // same-or-neighbouring pairs, the ones a table can select (the paper found no others).
+  bool target_ring_only = false;
 };
 
 // One bin's derived row set.
@@ -89,7 +92,7 @@ struct DerivedBin {
 // Per bin, the same-or-neighbouring pairs ordered by weight, largest first, are kept until
 // their weight reaches `efficiency` of the bin's whole weight (pairs outside the ring count in
 // the whole but can never be selected: the table format allows only same or neighbouring
-// macrocells). Tie rule: pairs of equal weight are kept or dropped together, so that when the
+// macrocells; with target_ring_only they do not count in the target either). Tie rule: pairs of equal weight are kept or dropped together, so that when the
 // target is reached within a group of equal weight the whole group is kept; the result never
 // depends on how the macrocells are numbered. Pairs of zero weight are never kept. Throws
 // InputError (naming `name`, line 0) for a bin without gamma weight.

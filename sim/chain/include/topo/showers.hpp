@@ -21,7 +21,7 @@
 //     facing the neighbours); overlapping regions make several cells fire.
 //
 // The orientation of the hexagon of macrocells on the sky is unknown: one global rotation and
-// an optional mirror, the same for both cameras.
+// mirror, the same for both cameras and every pointing.
 #pragma once
 
 #include <array>
@@ -53,10 +53,17 @@ struct ToyConfig {
   double pool_falloff_m = 40;
   double image_length_deg = 0.12;
   double image_width_deg = 0.04;
-  double cell_pitch_deg = 0.346;  // 2 sqrt(3) pixel pitches of 0.1 deg (../shared/README.md)
-  double cell_size_deg = 0.30;    // trigger region, centre to corner: 3 pixel pitches
-  double rotation_deg = 0;        // direction of macrocell 1 from the centre, from camera x
-  bool mirror = false;            // macrocells numbered clockwise instead of counter-clockwise
+  // The macrocells. Pitch, rotation and mirror are unknown (../shared/README.md); the defaults
+  // are the best agreement of the README study's scan with the paper's tables, where every
+  // value tried is reported. The old MAGIC-I camera had a pitch of 0.346 deg.
+  double cell_pitch_deg = 0.50;  // distance of neighbouring centres
+  double cell_size_deg = 0.30;   // trigger region, centre to corner: 3 pixel pitches of 0.1 deg
+  // The camera point of a lattice point (tables::lattice_position times the pitch): y
+  // negated when mirrored, then turned counter-clockwise by rotation_deg. So macrocell 1 lies
+  // at rotation_deg from camera x; the numbering 1, 2, 3, ... runs clockwise (camera y up),
+  // counter-clockwise when mirrored.
+  double rotation_deg = 240;
+  bool mirror = true;
 };
 
 // Throws std::invalid_argument naming the first figure out of its range.
