@@ -18,8 +18,22 @@ if(TOPO_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Where the tools find the project's tables unless told otherwise (--tables).
-set(TOPO_TABLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tables")
+# The table set that the kernel ROM, the core generated in the build folder, the reference and
+# the tools' default (--tables) come from. -DTOPO_TABLES_DIR=DIR builds them from another set
+# (e.g. one that topo-derive wrote); the committed rtl/ stays the one made from tables/
+# (regen-rtl refuses to copy a core of another set over it, and the rtl_up_to_date tests then
+# fail by design).
+set(TOPO_PROJECT_TABLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tables")
+set(TOPO_TABLES_DIR "${TOPO_PROJECT_TABLES_DIR}" CACHE PATH
+  "table set for the kernel ROM, the generated core and the tools (default: tables/)")
+get_filename_component(TOPO_TABLES_DIR "${TOPO_TABLES_DIR}" REALPATH)
+get_filename_component(topo_project_tables_real "${TOPO_PROJECT_TABLES_DIR}" REALPATH)
+if(TOPO_TABLES_DIR STREQUAL topo_project_tables_real)
+  set(TOPO_OTHER_TABLES OFF)
+else()
+  set(TOPO_OTHER_TABLES ON)
+  message(STATUS "Topo-trigger tables: ${TOPO_TABLES_DIR} (not tables/)")
+endif()
 
 # Warnings for the project's own targets (never for generated Verilator code).
 function(topo_warnings target)
@@ -58,3 +72,6 @@ topo_optional_subdirectory(tests/chain)
 topo_optional_subdirectory(rtl/synth)
 topo_optional_subdirectory(tests/formal)
 topo_optional_subdirectory(tests/fuzz)
+if(NOT TOPO_OTHER_TABLES)
+  topo_optional_subdirectory(tests/tables_dir)
+endif()

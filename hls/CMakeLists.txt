@@ -74,10 +74,18 @@ add_custom_command(
 add_custom_target(topo_rtl_generated ALL DEPENDS ${TOPO_RTL_GENERATED})
 
 # Copies freshly generated Verilog over rtl/ (run after changing the kernel or the tables).
-add_custom_target(regen-rtl
-  COMMAND ${CMAKE_COMMAND} -E copy ${TOPO_RTL_GENERATED} "${CMAKE_SOURCE_DIR}/rtl/"
-  DEPENDS ${TOPO_RTL_GENERATED}
-  COMMENT "Updating rtl/ from the kernel")
+# rtl/ is made from tables/ only: in a build of another set (-DTOPO_TABLES_DIR) it refuses.
+if(TOPO_OTHER_TABLES)
+  add_custom_target(regen-rtl
+    COMMAND ${CMAKE_COMMAND} -E echo "regen-rtl: this build's core is made from ${TOPO_TABLES_DIR}; rtl/ holds the core of tables/ only"
+    COMMAND ${CMAKE_COMMAND} -E false
+    VERBATIM)
+else()
+  add_custom_target(regen-rtl
+    COMMAND ${CMAKE_COMMAND} -E copy ${TOPO_RTL_GENERATED} "${CMAKE_SOURCE_DIR}/rtl/"
+    DEPENDS ${TOPO_RTL_GENERATED}
+    COMMENT "Updating rtl/ from the kernel")
+endif()
 
 set(TOPO_RTL_CLOCKS ${TOPO_RTL_CLOCKS} PARENT_SCOPE)
 set(TOPO_RTL_GENERATED_DIR ${TOPO_RTL_GENERATED_DIR} PARENT_SCOPE)

@@ -19,7 +19,7 @@ add_custom_command(
   DEPENDS topo-formal-ref
           "${TOPO_TABLES_DIR}/geometry.txt" "${TOPO_TABLES_DIR}/az_bins.txt"
           "${TOPO_TABLES_DIR}/selection.txt"
-  COMMENT "Writing the reference decision for the formal proofs from tables/"
+  COMMENT "Writing the reference decision for the formal proofs from ${TOPO_TABLES_DIR}"
   VERBATIM)
 
 # Deliberately broken copies of the core (break_core.cmake lists what each variant changes).
@@ -65,10 +65,15 @@ function(broken_core variant out_var)
   set(${out_var} "${formal_out}/broken_${variant}/topo_veto_core_200mhz.v" PARENT_SCOPE)
 endfunction()
 
-# (a) The decision equals the tables' OR over selected pairs.
+# (a) The decision equals the tables' OR over selected pairs. In a build of another table set
+# (-DTOPO_TABLES_DIR) the core proved is the one generated in the build folder from that set.
 set(miter "${CMAKE_CURRENT_SOURCE_DIR}/decision_miter.v")
+set(formal_decision_core "${formal_core}")
+if(TOPO_OTHER_TABLES)
+  set(formal_decision_core "${TOPO_RTL_GENERATED_DIR}/topo_veto_core_200mhz.v")
+endif()
 topo_formal_test(NAME formal_decision_equals_tables SCRIPT proof_decision.ys EXPECT pass
-  SOURCES "${formal_core}" "${formal_ref}" "${miter}")
+  SOURCES "${formal_decision_core}" "${formal_ref}" "${miter}")
 foreach(variant rom_bit hit_gate)
   broken_core(${variant} broken)
   topo_formal_test(NAME formal_decision_detects_${variant} SCRIPT proof_decision.ys

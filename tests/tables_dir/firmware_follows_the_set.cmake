@@ -1,0 +1,65 @@
+# cmake -DSOURCE=<project> -DWORK=<scratch dir> -DYOSYS=<yosys> -P firmware_follows_the_set.cmake
+#
+# 1. An altered set: tables/ with one pair removed and one added in bin 19-49.
+# 2. A build of the project with -DTOPO_TABLES_DIR=<altered set>: only the generated core and
+#    the formal reference (a Debug build, to compile fast).
+# 3. The core generated there differs from the committed one; the decision proof passes on it
+#    and fails (a counterexample) on the committed core; rtl/ is unchanged.
+foreach(var SOURCE WORK YOSYS)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "-D${var}=... is required")
+  endif()
+endforeach()
+set(set_dir "${WORK}/altered_tables")
+set(build "${WORK}/build")
+set(committed "${SOURCE}/rtl/topo_veto_core_200mhz.v")
+file(SHA256 "${committed}" committed_before)
+
+file(REMOVE_RECURSE "${set_dir}")
+file(MAKE_DIRECTORY "${set_dir}")
+file(COPY "${SOURCE}/tables/geometry.txt" "${SOURCE}/tables/az_bins.txt" DESTINATION "${set_dir}")
+file(READ "${SOURCE}/tables/selection.txt" selection)
+foreach(edit "19-49     0 : 0, 1, 2=19-49     0 : 0, 1" "19-49     8 : 8=19-49     8 : 1, 8")
+  string(REPLACE "=" ";" edit "${edit}")
+  list(GET edit 0 from)
+  list(GET edit 1 to)
+  string(FIND "${selection}" "\n${from}\n" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "tables/selection.txt has no line '${from}'")
+  endif()
+  string(REPLACE "\n${from}\n" "\n${to}\n" selection "${selection}")
+endforeach()
+file(WRITE "${set_dir}/selection.txt" "${selection}")
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "failed (${status}): ${ARGN}\n${out}")
+  endif()
+endfunction()
+run(${CMAKE_COMMAND} -S "${SOURCE}" -B "${build}" -DTOPO_TABLES_DIR=${set_dir}
+    -DCMAKE_BUILD_TYPE=Debug)
+run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_formal_inputs)
+
+set(generated "${build}/rtl_generated/topo_veto_core_200mhz.v")
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${generated}" "${committed}"
+                RESULT_VARIABLE same)
+if(same EQUAL 0)
+  message(FATAL_ERROR "the core built from the altered set equals the committed one")
+endif()
+
+set(proof_args -DYOSYS=${YOSYS} -DSCRIPT=${SOURCE}/tests/formal/proof_decision.ys
+    "-DPASS_REGEX=SAT proof finished - no model found: SUCCESS!"
+    "-DFAIL_REGEX=SAT proof finished - model found: FAIL!")
+set(reference "${build}/tests/formal/topo_decision_ref.v")
+set(miter "${SOURCE}/tests/formal/decision_miter.v")
+run(${CMAKE_COMMAND} ${proof_args} -DEXPECT=pass "-DSOURCES=${generated}|${reference}|${miter}"
+    -DLOG=${WORK}/proof_generated.log -P ${SOURCE}/tests/formal/run_proof.cmake)
+run(${CMAKE_COMMAND} ${proof_args} -DEXPECT=fail "-DSOURCES=${committed}|${reference}|${miter}"
+    -DLOG=${WORK}/proof_committed.log -P ${SOURCE}/tests/formal/run_proof.cmake)
+
+file(SHA256 "${committed}" committed_after)
+if(NOT committed_before STREQUAL committed_after)
+  message(FATAL_ERROR "rtl/ was changed by a build of another table set")
+endif()
+message(STATUS "the core follows ${set_dir}; rtl/ unchanged")
