@@ -119,13 +119,7 @@ Options parse(int argc, char** argv, bool& help) {
   po::positional_options_description pos;
   pos.add("input", -1);
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    throw UsageError(e.what());
-  }
-  help = vm.count("help") > 0;
+  help = cli::store_or_usage_error(argc, argv, all, &pos, vm);
   if (help) {
     std::cout << visible << "\n";
     return o;
@@ -248,6 +242,11 @@ std::string fig5_svg(const Options& o, const HitMap& map, const std::vector<Deri
   if (bin >= 0) picture.selected = bins[static_cast<std::size_t>(bin)].table.rows[o.svg_m1];
   picture.title = "Az " + (bin < 0 ? std::string("0-360") : tables.az_bins.bins[bin].label()) +
                   ": % of 1-1 gammas of MAGIC-I macrocell " + std::to_string(o.svg_m1);
+  std::cout << picture.title << ":";
+  for (int m2 = 0; m2 < topo::n_macrocells; ++m2)
+    if ((*picture.percent)[static_cast<std::size_t>(m2)] > 0)
+      std::cout << " " << m2 << ": " << percent((*picture.percent)[m2] / 100) << "%";
+  std::cout << "\n";
   return topo::camera_svg(tables.geometry, picture);
 }
 

@@ -94,13 +94,7 @@ Options parse(int argc, char** argv, bool& help) {
   po::positional_options_description pos;
   pos.add("input", 1);
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    throw UsageError(e.what());
-  }
-  help = vm.count("help") > 0;
+  help = cli::store_or_usage_error(argc, argv, all, &pos, vm);
   if (help) {
     std::cout << d << "\n" << format_help;
     return o;

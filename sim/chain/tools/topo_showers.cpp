@@ -98,13 +98,7 @@ Options parse(int argc, char** argv, bool& help) {
   Options o;
   const po::options_description d = describe(o);
   po::variables_map vm;
-  try {
-    cli::store_options(argc, argv, d, vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    throw UsageError(e.what());
-  }
-  help = vm.count("help") > 0;
+  help = cli::store_or_usage_error(argc, argv, d, nullptr, vm);
   if (help) {
     std::cout << d << "\n";
     return o;

@@ -75,6 +75,28 @@ inline void store_options(int argc, char** argv,
   }
 }
 
+// Stores and checks the command line in `vm`, the words that are no option going to
+// `positional` (without it, a stray word is an error as in store_options); a bad command line
+// throws UsageError. Returns whether --help was given.
+inline bool store_or_usage_error(int argc, char** argv,
+                                 const boost::program_options::options_description& options,
+                                 const boost::program_options::positional_options_description*
+                                     positional,
+                                 boost::program_options::variables_map& vm) {
+  namespace po = boost::program_options;
+  try {
+    if (positional)
+      po::store(po::command_line_parser(argc, argv).options(options).positional(*positional).run(),
+                vm);
+    else
+      store_options(argc, argv, options, vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw UsageError(e.what());
+  }
+  return vm.count("help") > 0;
+}
+
 // A seed: decimal digits only. (Boost's lexical_cast turns "-1" into 2^64 - 1 for an
 // unsigned option, so the value is taken as text.)
 inline std::uint64_t parse_seed(const std::string& text, const std::string& option) {
