@@ -13,37 +13,17 @@
 #include <vector>
 
 #include "file_hash.hpp"
+#include "tool_run.hpp"
 #include "topo/tables.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-fs::path temp_dir() {
-  const fs::path d =
-      fs::temp_directory_path() / ("topo_derive_cli_" + std::to_string(std::random_device{}()));
-  fs::create_directories(d);
-  return d;
-}
-
-Outcome run(const std::string& command) {
-  const fs::path d = temp_dir();
-  const int raw = std::system((command + " >" + (d / "o").string() + " 2>" + (d / "e").string())
-                                  .c_str());
-  Outcome r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(d / "o"), slurp(d / "e")};
-  fs::remove_all(d);
-  return r;
-}
+using topo_test::Outcome;
+using topo_test::run;
+using topo_test::slurp;
+using topo_test::temp_dir;
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
@@ -76,11 +56,11 @@ TEST(TopoDerive, WritesATableSetThatTopoTablesAccepts) {
   const Outcome r = run(derive + " " + (d / "ev.txt").string() + " --out " +
                         (d / "set").string() + " --efficiency 0.5 --hitmap " +
                         (d / "h.txt").string());
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.status, 0) << r.out;
   // Per bin: 4 events; (0,0) holds half, so 0.5 keeps it alone.
   EXPECT_TRUE(contains(r.out, "  0  19-49            4             1   50.00")) << r.out;
   const Outcome check = run(tables + " check " + (d / "set").string());
-  EXPECT_EQ(check.status, 0) << check.err;
+  EXPECT_EQ(check.status, 0) << check.out;
   EXPECT_TRUE(contains(check.out, "12 selected combinations")) << check.out;
   const std::string selection = slurp(d / "set" / "selection.txt");
   EXPECT_TRUE(contains(selection, "# Input: " + (d / "ev.txt").string() + " (SHA-256 " +
@@ -92,7 +72,7 @@ TEST(TopoDerive, WritesATableSetThatTopoTablesAccepts) {
   // The hit map derives the same tables as the events.
   const Outcome again = run(derive + " " + (d / "h.txt").string() + " --out " +
                             (d / "set2").string() + " --efficiency 0.5");
-  ASSERT_EQ(again.status, 0) << again.err;
+  ASSERT_EQ(again.status, 0) << again.out;
   const Outcome cmp = run(tables + " compare " + (d / "set").string() + " " + (d / "set2").string());
   EXPECT_TRUE(contains(cmp.out, "mean Jaccard of the bins: 1.000")) << cmp.out;
   fs::remove_all(d);
@@ -116,14 +96,14 @@ TEST(TopoDerive, BadInputNamesFileAndLineAndWritesNothing) {
     const Outcome r = run(derive + " " + (d / "ev.txt").string() + " --out " +
                           (d / "set").string() + " --hitmap " + (d / "h.txt").string());
     EXPECT_EQ(r.status, 1) << c.message;
-    EXPECT_TRUE(contains(r.err, c.message)) << r.err;
+    EXPECT_TRUE(contains(r.out, c.message)) << r.out;
     EXPECT_FALSE(fs::exists(d / "set")) << c.message;
     EXPECT_FALSE(fs::exists(d / "h.txt")) << c.message;
   }
   std::ofstream(d / "h.txt") << "topo-hitmap 1\nbins 1 0-360\nfoo\n";
   const Outcome map = run(derive + " " + (d / "h.txt").string() + " --out " + (d / "set").string());
   EXPECT_EQ(map.status, 1);
-  EXPECT_TRUE(contains(map.err, "h.txt:3: unknown record 'foo'")) << map.err;
+  EXPECT_TRUE(contains(map.out, "h.txt:3: unknown record 'foo'")) << map.out;
   fs::remove_all(d);
 }
 
@@ -144,7 +124,7 @@ TEST(TopoDerive, MergeDoesNotDependOnTheOrder) {
   const Outcome bad = run(derive + " merge" + h(0) + " " + (d / "ev0").string() + " --out " +
                           (d / "m3").string());
   EXPECT_EQ(bad.status, 1);
-  EXPECT_TRUE(contains(bad.err, "ev0:1: expected 'topo-hitmap 1' first")) << bad.err;
+  EXPECT_TRUE(contains(bad.out, "ev0:1: expected 'topo-hitmap 1' first")) << bad.out;
   EXPECT_FALSE(fs::exists(d / "m3"));
   fs::remove_all(d);
 }
@@ -165,7 +145,7 @@ TEST(TopoDerive, HelpAndUsageErrors) {
         ev + " --svg x.svg --hitmap " + (d / "h").string(), " merge" + ev,
         " merge" + ev + out + " --efficiency 0.5", ev + " --out " + (d / "ev.txt").string()}) {
     const Outcome r = run(derive + args);
-    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
     EXPECT_FALSE(fs::exists(d / "set")) << args;
   }
   fs::remove_all(d);
@@ -188,10 +168,10 @@ TEST(TopoShowers, SeededEventsThatTheOtherToolsRead) {
   EXPECT_EQ(events, 3000);
   EXPECT_EQ(differ, 0);
   const Outcome f = run(filter + " " + a + " --out " + (d / "f.txt").string());
-  EXPECT_EQ(f.status, 0) << f.err;
+  EXPECT_EQ(f.status, 0) << f.out;
   const Outcome t = run(derive + " " + a + " --out " + (d / "set").string() + " --svg " +
                         (d / "fig5.svg").string() + " --svg-m1 0");
-  EXPECT_EQ(t.status, 0) << t.err;
+  EXPECT_EQ(t.status, 0) << t.out;
   EXPECT_TRUE(contains(slurp(d / "fig5.svg"), "% of 1-1 gammas of MAGIC-I macrocell 0"));
   fs::remove_all(d);
 }
@@ -212,14 +192,14 @@ TEST(TopoShowers, HelpAndUsageErrors) {
         " --events 10 --seed 1 --bogus" + out, " --events 10 --seed 1 stray" + out,
         " --events 10 --seed 1 --out " + d.string()}) {
     const Outcome r = run(showers + args);
-    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
     EXPECT_FALSE(fs::exists(d / "x.txt")) << args;
   }
   std::ofstream(d / "tel.txt") << "M1 0 0 0\nM2 1 x 0\n";
   const Outcome bad = run(showers + " --events 10 --seed 1 --telescopes " +
                           (d / "tel.txt").string() + out);
   EXPECT_EQ(bad.status, 1);
-  EXPECT_TRUE(contains(bad.err, "tel.txt:2: expected '<name> <x> <y> <z>'")) << bad.err;
+  EXPECT_TRUE(contains(bad.out, "tel.txt:2: expected '<name> <x> <y> <z>'")) << bad.out;
   EXPECT_FALSE(fs::exists(d / "x.txt"));
   fs::remove_all(d);
 }

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tool_run.hpp"
 #include "topo/decision.hpp"
 #include "topo/tables.hpp"
 
@@ -20,36 +21,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status = -1;
-  std::string out;
-};
-
-// Runs a command; stdout captured, stderr to a file whose text is appended to `out` after a
-// marker line.
-Outcome run(const std::string& command) {
-  const fs::path err = fs::temp_directory_path() / "topo_chain_cli_stderr.txt";
-  Outcome r;
-  FILE* p = popen((command + " 2>" + err.string()).c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err);
-  r.out += "\n--stderr--\n" + std::string(std::istreambuf_iterator<char>(e), {});
-  return r;
-}
-
-fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() /
-                     ("topo_chain_cli_" + std::to_string(std::random_device{}()));
-  fs::create_directories(d);
-  return d;
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+using topo_test::Outcome;
+using topo_test::run;
+using topo_test::temp_dir;
+using topo_test::write;
 
 const std::string filter = TOPO_FILTER_BIN;
 const std::string sim = TOPO_SIM_BIN;
