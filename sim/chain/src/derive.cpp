@@ -74,12 +74,7 @@ void add_event(HitMap& map, const AzBins& az_bins, const chain::RecordedEvent& e
 }
 
 HitMap read_events(std::istream& in, const std::string& name, const AzBins& az_bins) {
-  chain::EventFile file;
-  try {
-    file = chain::read_events(in, name, false, {}, true);
-  } catch (const chain::EventFileError& e) {
-    throw std::runtime_error(e.what());
-  }
+  const chain::EventFile file = chain::read_events(in, name, false, {}, true);
   HitMap map = HitMap::empty_for(az_bins);
   for (const chain::RecordedEvent& e : file.events) add_event(map, az_bins, e, e.weight, name);
   return map;
