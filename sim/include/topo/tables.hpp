@@ -26,6 +26,14 @@ struct Macrocell {
   std::vector<int> neighbours;   // ids sharing a side, ascending
 };
 
+// A macrocell's centre on the hexagonal lattice, in units of the distance between
+// neighbouring centres: x = q + r/2, y = r * sqrt(3)/2. Macrocell 1 lies at (1, 0), 6 at 60
+// degrees and 2 at -60 degrees, so with y up the numbering 1, 2, 3, ... runs clockwise.
+struct LatticePoint {
+  double x = 0, y = 0;
+};
+LatticePoint lattice_position(const Macrocell& cell);
+
 struct Geometry {
   std::array<Macrocell, n_macrocells> cells{};
 
@@ -59,6 +67,10 @@ struct SelectionTable {
   bool selected(int m1, int m2) const { return rows.at(m1).test(m2); }
   int combinations() const;  // number of selected (m1, m2) pairs
 };
+
+// Fraction (361 - combinations) / 361 of accidental pairs rejected when each accidental fires
+// one uniformly random macrocell in each camera.
+double accidental_rejection(int combinations);
 
 struct Tables {
   Geometry geometry;
