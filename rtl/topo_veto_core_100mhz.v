@@ -2,10 +2,10 @@
 // Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<100>>::step() of hls/include/topo_hls/kernel.hpp
 // Timing (sim/TIMING.md): window 1, busy 10, coincidence +-9, veto hold 10 cycles at 100 MHz
 // Pipeline: front latency 2, decision stages 2, table control stages 6, max delay 15 cycles
-// Size: 121 registers, 1470 flip-flops
+// Size: 120 registers, 1475 flip-flops
 // Inputs (SHA-256):
-//   d9d5efa89e901385ace33c61928665e6c2fbff068d07dfd66e8ddfcd3bb2e5df  hls/include/topo_hls/config.hpp
-//   d6694bf532962d08d23f943300869ae8e506e9260405826f3df448b234042240  hls/include/topo_hls/kernel.hpp
+//   b6fd0fd6fa3f59c405f3738206f2212c14baa541ddec8b211414a94be3b3ff98  hls/include/topo_hls/config.hpp
+//   0a3932dec40caee25145aa7370856c314f2c4fb311c79b725b8452f5687f896a  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
@@ -527,12 +527,10 @@ module topo_veto_core_100mhz (
   wire         age_full_d;
   reg          az_strobe_prev_q;     // Az write strobe in force one step earlier
   wire         az_strobe_prev_d;
-  reg          age_hi_above_q;       // Az age high byte above the limit's
-  wire         age_hi_above_d;
-  reg          age_hi_equal_q;       // Az age high byte equal to the limit's
-  wire         age_hi_equal_d;
-  reg          age_lo_at_least_q;    // Az age low byte at or above the limit's
-  wire         age_lo_at_least_d;
+  reg  [3:0]   age_above_q;          // per nibble: Az age above its limit
+  wire [3:0]   age_above_d;
+  reg  [3:0]   age_equal_q;          // per nibble: Az age equal to its limit
+  wire [3:0]   age_equal_d;
   reg          age_reached_q;        // Az age at or above its limit
   wire         age_reached_d;
   reg          limit_set_q;          // a non-zero Az age limit is set
@@ -543,77 +541,83 @@ module topo_veto_core_100mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t261 = az_turn_i[15:8];
-  wire t265 = ctrl_az_hi0_q[0];
-  wire t266 = ctrl_az_hi0_q[1];
-  wire t267 = ctrl_az_hi0_q[2];
-  wire t269 = ctrl_az_hi0_q[3];
-  wire t271 = ctrl_az_hi0_q[4];
-  wire t273 = ctrl_az_hi0_q[5];
-  wire t274 = ((t266 & t267 & t269) | t271 | t273);
-  wire t275 = ctrl_az_hi0_q[6];
-  wire t276 = (t274 | t275);
-  wire t277 = ctrl_az_hi0_q[7];
-  wire t285 = ctrl_az_lo_q[0];
-  wire t286 = ctrl_az_lo_q[1];
-  wire t288 = ctrl_az_lo_q[2];
-  wire t290 = ctrl_az_lo_q[3];
-  wire t292 = ctrl_az_lo_q[4];
-  wire t294 = ctrl_az_lo_q[5];
-  wire t296 = ctrl_az_lo_q[6];
-  wire t298 = ctrl_az_lo_q[7];
-  wire t299 = (((t285 & t286) | t288 | t290 | t292 | t294 | t296) & t298);
-  wire t305 = (t273 & (t271 | t269 | t267 | (t265 & t266)));
-  wire t306 = (t275 | t305);
-  wire t321 = (t298 & t296 & (t294 | (t292 & t290 & (t288 | t285 | t286))));
-  wire t328 = (t273 & t271 & t269 & (t267 | t265 | t266));
-  wire t329 = (t275 | t328);
-  wire t343 = (t298 | t296 | (t294 & (t292 | (t290 & t286 & t288))));
-  wire t346 = (t274 & t275);
-  wire t357 = (t275 & t305);
-  wire t368 = (t275 & t328);
-  wire t442 = ~tc_ring2_q;
-  wire t452 = tc_az_ge_q[2];
-  wire t458 = tc_az_ge_q[3];
-  wire t464 = tc_az_ge_q[4];
-  wire t470 = tc_az_ge_q[5];
-  wire t476 = tc_az_ge_q[6];
-  wire t482 = tc_az_ge_q[7];
-  wire t488 = tc_az_ge_q[8];
-  wire t494 = tc_az_ge_q[9];
-  wire t500 = tc_az_ge_q[10];
-  wire t506 = tc_az_ge_q[11];
-  wire t608 = (ctrl_mode_q == 2'd1);
+  wire [7:0] t260 = az_turn_i[15:8];
+  wire t264 = ctrl_az_hi0_q[0];
+  wire t265 = ctrl_az_hi0_q[1];
+  wire t266 = ctrl_az_hi0_q[2];
+  wire t268 = ctrl_az_hi0_q[3];
+  wire t270 = ctrl_az_hi0_q[4];
+  wire t272 = ctrl_az_hi0_q[5];
+  wire t273 = ((t265 & t266 & t268) | t270 | t272);
+  wire t274 = ctrl_az_hi0_q[6];
+  wire t275 = (t273 | t274);
+  wire t276 = ctrl_az_hi0_q[7];
+  wire t284 = ctrl_az_lo_q[0];
+  wire t285 = ctrl_az_lo_q[1];
+  wire t287 = ctrl_az_lo_q[2];
+  wire t289 = ctrl_az_lo_q[3];
+  wire t291 = ctrl_az_lo_q[4];
+  wire t293 = ctrl_az_lo_q[5];
+  wire t295 = ctrl_az_lo_q[6];
+  wire t297 = ctrl_az_lo_q[7];
+  wire t298 = (((t284 & t285) | t287 | t289 | t291 | t293 | t295) & t297);
+  wire t304 = (t272 & (t270 | t268 | t266 | (t264 & t265)));
+  wire t305 = (t274 | t304);
+  wire t320 = (t297 & t295 & (t293 | (t291 & t289 & (t287 | t284 | t285))));
+  wire t327 = (t272 & t270 & t268 & (t266 | t264 | t265));
+  wire t328 = (t274 | t327);
+  wire t342 = (t297 | t295 | (t293 & (t291 | (t289 & t285 & t287))));
+  wire t345 = (t273 & t274);
+  wire t356 = (t274 & t304);
+  wire t367 = (t274 & t327);
+  wire t441 = ~tc_ring2_q;
+  wire t451 = tc_az_ge_q[2];
+  wire t457 = tc_az_ge_q[3];
+  wire t463 = tc_az_ge_q[4];
+  wire t469 = tc_az_ge_q[5];
+  wire t475 = tc_az_ge_q[6];
+  wire t481 = tc_az_ge_q[7];
+  wire t487 = tc_az_ge_q[8];
+  wire t493 = tc_az_ge_q[9];
+  wire t499 = tc_az_ge_q[10];
+  wire t505 = tc_az_ge_q[11];
+  wire t607 = (ctrl_mode_q == 2'd1);
   wire [19:0] m1_lines_used = ({~ctrl_m1_mask_q, 1'd1} & (ctrl_m1_delay_sel_q[0] ? m1_sync2_q : m1_line0_q));
-  wire t652 = m1_lines_used[0];
-  wire [18:0] t653 = m1_lines_used[19:1];
-  wire m1_start = (~m1_busy_q & t652 & ~m1_l1_prev_q);
+  wire t651 = m1_lines_used[0];
+  wire [18:0] t652 = m1_lines_used[19:1];
+  wire m1_start = (~m1_busy_q & t651 & ~m1_l1_prev_q);
   wire [19:0] m2_lines_used = ({~ctrl_m2_mask_q, 1'd1} & (ctrl_m2_delay_sel_q[0] ? m2_sync2_q : m2_line0_q));
-  wire t707 = m2_lines_used[0];
-  wire [18:0] t708 = m2_lines_used[19:1];
-  wire m2_start = (~m2_busy_q & t707 & ~m2_l1_prev_q);
-  wire t726 = (m1_start & ~m2_start);
-  wire t727 = (m2_pend_valid_q & t726);
-  wire t729 = (m2_start & ~m1_start);
-  wire t730 = (m1_pend_valid_q & t729);
-  wire paired = (t730 | (m1_start & m2_start) | t727);
-  wire m1_waits = (t726 & ~m2_pend_valid_q);
-  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t730);
-  wire m2_waits = (t729 & ~m1_pend_valid_q);
-  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t727);
+  wire t706 = m2_lines_used[0];
+  wire [18:0] t707 = m2_lines_used[19:1];
+  wire m2_start = (~m2_busy_q & t706 & ~m2_l1_prev_q);
+  wire t725 = (m1_start & ~m2_start);
+  wire t726 = (m2_pend_valid_q & t725);
+  wire t728 = (m2_start & ~m1_start);
+  wire t729 = (m1_pend_valid_q & t728);
+  wire paired = (t729 | (m1_start & m2_start) | t726);
+  wire m1_waits = (t725 & ~m2_pend_valid_q);
+  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t729);
+  wire m2_waits = (t728 & ~m1_pend_valid_q);
+  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t726);
   wire [18:0] accepted = ((pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[18] ? tc_row18_q : 19'h0));
-  wire [18:0] t817 = (pair_m2_q & accepted);
-  wire [2:0] hit_parts = {(|t817[18:16]), {(|t817[15:8]), (|t817[7:0])}};
+  wire [18:0] t816 = (pair_m2_q & accepted);
+  wire [2:0] hit_parts = {(|t816[18:16]), {(|t816[15:8]), (|t816[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [7:0] t869 = az_age_q[15:8];
-  wire [7:0] t870 = ctrl_az_timeout_q[15:8];
+  wire [3:0] t868 = az_age_q[3:0];
+  wire [3:0] t869 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t874 = az_age_q[7:4];
+  wire [3:0] t875 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t882 = az_age_q[11:8];
+  wire [3:0] t883 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t890 = az_age_q[15:12];
+  wire [3:0] t891 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (((m1_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m1_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m1_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m1_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m1_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m1_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m1_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m1_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m1_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m1_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m1_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m1_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m1_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m1_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m1_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m1_delay_i == 4'd15) ? 16'h8000 : 16'h0));
   assign ctrl_m2_delay_sel_d = (((m2_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m2_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m2_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m2_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m2_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m2_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m2_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m2_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m2_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m2_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m2_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m2_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m2_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m2_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m2_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m2_delay_i == 4'd15) ? 16'h8000 : 16'h0));
-  assign ctrl_az_hi0_d = t261;
-  assign ctrl_az_hi1_d = t261;
+  assign ctrl_az_hi0_d = t260;
+  assign ctrl_az_hi1_d = t260;
   assign ctrl_az_lo_d = az_turn_i[7:0];
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
@@ -621,11 +625,11 @@ module topo_veto_core_100mhz (
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t276 | t277) ? 12'h1 : 12'h0) | ((t277 | t306) ? 12'h2 : 12'h0) | ((t277 | t329) ? 12'h4 : 12'h0) | ((t277 | t346) ? 12'h8 : 12'h0) | ((t277 | t357) ? 12'h10 : 12'h0) | ((t277 | t368) ? 12'h20 : 12'h0) | ((t276 & t277) ? 12'h40 : 12'h0) | ((t277 & t306) ? 12'h80 : 12'h0) | ((t277 & t329) ? 12'h100 : 12'h0) | ((t277 & t346) ? 12'h200 : 12'h0) | ((t277 & t357) ? 12'h400 : 12'h0) | ((t277 & t368) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t275 | t276) ? 12'h1 : 12'h0) | ((t276 | t305) ? 12'h2 : 12'h0) | ((t276 | t328) ? 12'h4 : 12'h0) | ((t276 | t345) ? 12'h8 : 12'h0) | ((t276 | t356) ? 12'h10 : 12'h0) | ((t276 | t367) ? 12'h20 : 12'h0) | ((t275 & t276) ? 12'h40 : 12'h0) | ((t276 & t305) ? 12'h80 : 12'h0) | ((t276 & t328) ? 12'h100 : 12'h0) | ((t276 & t345) ? 12'h200 : 12'h0) | ((t276 & t356) ? 12'h400 : 12'h0) | ((t276 & t367) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t299 ? 12'h1 : 12'h0) | (t321 ? 12'h2 : 12'h0) | (t343 ? 12'h4 : 12'h0) | (t299 ? 12'h8 : 12'h0) | (t321 ? 12'h10 : 12'h0) | (t343 ? 12'h20 : 12'h0) | (t299 ? 12'h40 : 12'h0) | (t321 ? 12'h80 : 12'h0) | (t343 ? 12'h100 : 12'h0) | (t299 ? 12'h200 : 12'h0) | (t321 ? 12'h400 : 12'h0) | (t343 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t298 ? 12'h1 : 12'h0) | (t320 ? 12'h2 : 12'h0) | (t342 ? 12'h4 : 12'h0) | (t298 ? 12'h8 : 12'h0) | (t320 ? 12'h10 : 12'h0) | (t342 ? 12'h20 : 12'h0) | (t298 ? 12'h40 : 12'h0) | (t320 ? 12'h80 : 12'h0) | (t342 ? 12'h100 : 12'h0) | (t298 ? 12'h200 : 12'h0) | (t320 ? 12'h400 : 12'h0) | (t342 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_table_sel_d = ((tc_ring2_q ? 12'h800 : 12'h0) | ((t442 & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((t442 & tc_az_ge_q[1] & ~t452) ? 12'h1 : 12'h0) | ((t442 & t452 & ~t458) ? 12'h2 : 12'h0) | ((t442 & t458 & ~t464) ? 12'h4 : 12'h0) | ((t442 & t464 & ~t470) ? 12'h8 : 12'h0) | ((t442 & t470 & ~t476) ? 12'h10 : 12'h0) | ((t442 & t476 & ~t482) ? 12'h20 : 12'h0) | ((t442 & t482 & ~t488) ? 12'h40 : 12'h0) | ((t442 & t488 & ~t494) ? 12'h80 : 12'h0) | ((t442 & t494 & ~t500) ? 12'h100 : 12'h0) | ((t442 & t500 & ~t506) ? 12'h200 : 12'h0) | ((t442 & t506) ? 12'h400 : 12'h0));
+  assign tc_table_sel_d = ((tc_ring2_q ? 12'h800 : 12'h0) | ((t441 & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((t441 & tc_az_ge_q[1] & ~t451) ? 12'h1 : 12'h0) | ((t441 & t451 & ~t457) ? 12'h2 : 12'h0) | ((t441 & t457 & ~t463) ? 12'h4 : 12'h0) | ((t441 & t463 & ~t469) ? 12'h8 : 12'h0) | ((t441 & t469 & ~t475) ? 12'h10 : 12'h0) | ((t441 & t475 & ~t481) ? 12'h20 : 12'h0) | ((t441 & t481 & ~t487) ? 12'h40 : 12'h0) | ((t441 & t487 & ~t493) ? 12'h80 : 12'h0) | ((t441 & t493 & ~t499) ? 12'h100 : 12'h0) | ((t441 & t499 & ~t505) ? 12'h200 : 12'h0) | ((t441 & t505) ? 12'h400 : 12'h0));
   assign tc_table_d = ((tc_table_sel_q[0] ? 4'd1 : 4'd0) | (tc_table_sel_q[1] ? 4'd2 : 4'd0) | (tc_table_sel_q[2] ? 4'd3 : 4'd0) | (tc_table_sel_q[3] ? 4'd4 : 4'd0) | (tc_table_sel_q[4] ? 4'd5 : 4'd0) | (tc_table_sel_q[5] ? 4'd6 : 4'd0) | (tc_table_sel_q[6] ? 4'd7 : 4'd0) | (tc_table_sel_q[7] ? 4'd8 : 4'd0) | (tc_table_sel_q[8] ? 4'd9 : 4'd0) | (tc_table_sel_q[9] ? 4'd10 : 4'd0) | (tc_table_sel_q[10] ? 4'd11 : 4'd0) | (tc_table_sel_q[11] ? 4'd12 : 4'd0));
   assign tc_row0_d = selection_rom[{tc_table_q, 5'h0}];
   assign tc_row1_d = selection_rom[{tc_table_q, 5'h1}];
@@ -646,12 +650,12 @@ module topo_veto_core_100mhz (
   assign tc_row16_d = selection_rom[{tc_table_q, 5'h10}];
   assign tc_row17_d = selection_rom[{tc_table_q, 5'h11}];
   assign tc_row18_d = selection_rom[{tc_table_q, 5'h12}];
-  assign tc_decides1_d = (ctrl_az_valid_q & (t608 | (ctrl_mode_q == 2'd0)));
+  assign tc_decides1_d = (ctrl_az_valid_q & (t607 | (ctrl_mode_q == 2'd0)));
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
-  assign tc_ring1_d = t608;
+  assign tc_ring1_d = t607;
   assign tc_ring2_d = tc_ring1_q;
   assign m1_sync1_d = {m1_mc_i, m1_l1_i};
   assign m1_sync2_d = m1_sync1_q;
@@ -670,13 +674,13 @@ module topo_veto_core_100mhz (
   assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync2_q : m1_line13_q);
   assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync2_q : m1_line14_q);
   assign m1_line14_d = (m1_sync2_q & (ctrl_m1_delay_sel_q[15] ? 20'hfffff : 20'h0));
-  assign m1_l1_prev_d = t652;
+  assign m1_l1_prev_d = t651;
   assign m1_busy_d = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
   assign m1_busy_left_d = (m1_start ? 4'd8 : (m1_busy_left_q - 4'd1));
   assign m1_busy_ending_d = (m1_busy_q & (m1_busy_left_q == 4'd1));
   assign m1_in_time_d = (m1_start | (m1_busy_q & (m1_busy_left_q >= 4'd2)));
   assign m1_pend_valid_d = (m1_waits | m1_keeps);
-  assign m1_pend_pattern_d = (m1_waits ? t653 : m1_pend_pattern_q);
+  assign m1_pend_pattern_d = (m1_waits ? t652 : m1_pend_pattern_q);
   assign m2_sync1_d = {m2_mc_i, m2_l1_i};
   assign m2_sync2_d = m2_sync1_q;
   assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync2_q : m2_line1_q);
@@ -694,16 +698,16 @@ module topo_veto_core_100mhz (
   assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync2_q : m2_line13_q);
   assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync2_q : m2_line14_q);
   assign m2_line14_d = (m2_sync2_q & (ctrl_m2_delay_sel_q[15] ? 20'hfffff : 20'h0));
-  assign m2_l1_prev_d = t707;
+  assign m2_l1_prev_d = t706;
   assign m2_busy_d = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
   assign m2_busy_left_d = (m2_start ? 4'd8 : (m2_busy_left_q - 4'd1));
   assign m2_busy_ending_d = (m2_busy_q & (m2_busy_left_q == 4'd1));
   assign m2_in_time_d = (m2_start | (m2_busy_q & (m2_busy_left_q >= 4'd2)));
   assign m2_pend_valid_d = (m2_waits | m2_keeps);
-  assign m2_pend_pattern_d = (m2_waits ? t708 : m2_pend_pattern_q);
+  assign m2_pend_pattern_d = (m2_waits ? t707 : m2_pend_pattern_q);
   assign pair_valid_d = paired;
-  assign pair_m1_d = (m1_start ? t653 : m1_pend_pattern_q);
-  assign pair_m2_d = (m2_start ? t708 : m2_pend_pattern_q);
+  assign pair_m1_d = (m1_start ? t652 : m1_pend_pattern_q);
+  assign pair_m2_d = (m2_start ? t707 : m2_pend_pattern_q);
   assign b_valid_d = pair_valid_q;
   assign b_hit_d = hit_parts;
   assign b_judged_d = ((|{(|pair_m2_q[18:16]), (|pair_m2_q[15:0])}) & (|{(|pair_m1_q[18:16]), (|pair_m1_q[15:0])}) & pair_valid_q & ~(az_stale_q | ~tc_decides5_q));
@@ -727,10 +731,9 @@ module topo_veto_core_100mhz (
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_hi_above_d = (t870 < t869);
-  assign age_hi_equal_d = (t869 == t870);
-  assign age_lo_at_least_d = (az_age_q[7:0] >= ctrl_az_timeout_q[7:0]);
-  assign age_reached_d = (age_hi_above_q | (age_hi_equal_q & age_lo_at_least_q));
+  assign age_above_d = (((t869 < t868) ? 4'd1 : 4'd0) | ((t875 < t874) ? 4'd2 : 4'd0) | ((t883 < t882) ? 4'd4 : 4'd0) | ((t891 < t890) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t868 == t869) ? 4'd1 : 4'd0) | ((t874 == t875) ? 4'd2 : 4'd0) | ((t882 == t883) ? 4'd4 : 4'd0) | ((t890 == t891) ? 4'd8 : 4'd0));
+  assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
   assign az_stale_d = az_too_old;
@@ -839,9 +842,8 @@ module topo_veto_core_100mhz (
       tick_q <= 1'd0;
       az_age_q <= 16'h0;
       az_strobe_prev_q <= 1'd0;
-      age_hi_above_q <= 1'd0;
-      age_hi_equal_q <= 1'd0;
-      age_lo_at_least_q <= 1'd0;
+      age_above_q <= 4'd0;
+      age_equal_q <= 4'd0;
       age_reached_q <= 1'd0;
       limit_set_q <= 1'd0;
       limit_set_prev_q <= 1'd0;
@@ -949,9 +951,8 @@ module topo_veto_core_100mhz (
       tick_q <= tick_d;
       az_age_q <= az_age_d;
       az_strobe_prev_q <= az_strobe_prev_d;
-      age_hi_above_q <= age_hi_above_d;
-      age_hi_equal_q <= age_hi_equal_d;
-      age_lo_at_least_q <= age_lo_at_least_d;
+      age_above_q <= age_above_d;
+      age_equal_q <= age_equal_d;
       age_reached_q <= age_reached_d;
       limit_set_q <= limit_set_d;
       limit_set_prev_q <= limit_set_prev_d;

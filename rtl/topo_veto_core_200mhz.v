@@ -2,10 +2,10 @@
 // Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<200>>::step() of hls/include/topo_hls/kernel.hpp
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 134 registers, 1617 flip-flops
+// Size: 133 registers, 1622 flip-flops
 // Inputs (SHA-256):
-//   d9d5efa89e901385ace33c61928665e6c2fbff068d07dfd66e8ddfcd3bb2e5df  hls/include/topo_hls/config.hpp
-//   d6694bf532962d08d23f943300869ae8e506e9260405826f3df448b234042240  hls/include/topo_hls/kernel.hpp
+//   b6fd0fd6fa3f59c405f3738206f2212c14baa541ddec8b211414a94be3b3ff98  hls/include/topo_hls/config.hpp
+//   0a3932dec40caee25145aa7370856c314f2c4fb311c79b725b8452f5687f896a  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
@@ -553,12 +553,10 @@ module topo_veto_core_200mhz (
   wire         age_full_d;
   reg          az_strobe_prev_q;     // Az write strobe in force one step earlier
   wire         az_strobe_prev_d;
-  reg          age_hi_above_q;       // Az age high byte above the limit's
-  wire         age_hi_above_d;
-  reg          age_hi_equal_q;       // Az age high byte equal to the limit's
-  wire         age_hi_equal_d;
-  reg          age_lo_at_least_q;    // Az age low byte at or above the limit's
-  wire         age_lo_at_least_d;
+  reg  [3:0]   age_above_q;          // per nibble: Az age above its limit
+  wire [3:0]   age_above_d;
+  reg  [3:0]   age_equal_q;          // per nibble: Az age equal to its limit
+  wire [3:0]   age_equal_d;
   reg          age_reached_q;        // Az age at or above its limit
   wire         age_reached_d;
   reg          limit_set_q;          // a non-zero Az age limit is set
@@ -569,77 +567,83 @@ module topo_veto_core_200mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t274 = az_turn_i[15:8];
-  wire t278 = ctrl_az_hi0_q[0];
-  wire t279 = ctrl_az_hi0_q[1];
-  wire t280 = ctrl_az_hi0_q[2];
-  wire t282 = ctrl_az_hi0_q[3];
-  wire t284 = ctrl_az_hi0_q[4];
-  wire t286 = ctrl_az_hi0_q[5];
-  wire t287 = ((t279 & t280 & t282) | t284 | t286);
-  wire t288 = ctrl_az_hi0_q[6];
-  wire t289 = (t287 | t288);
-  wire t290 = ctrl_az_hi0_q[7];
-  wire t298 = ctrl_az_lo_q[0];
-  wire t299 = ctrl_az_lo_q[1];
-  wire t301 = ctrl_az_lo_q[2];
-  wire t303 = ctrl_az_lo_q[3];
-  wire t305 = ctrl_az_lo_q[4];
-  wire t307 = ctrl_az_lo_q[5];
-  wire t309 = ctrl_az_lo_q[6];
-  wire t311 = ctrl_az_lo_q[7];
-  wire t312 = (((t298 & t299) | t301 | t303 | t305 | t307 | t309) & t311);
-  wire t318 = (t286 & (t284 | t282 | t280 | (t278 & t279)));
-  wire t319 = (t288 | t318);
-  wire t334 = (t311 & t309 & (t307 | (t305 & t303 & (t301 | t298 | t299))));
-  wire t341 = (t286 & t284 & t282 & (t280 | t278 | t279));
-  wire t342 = (t288 | t341);
-  wire t356 = (t311 | t309 | (t307 & (t305 | (t303 & t299 & t301))));
-  wire t359 = (t287 & t288);
-  wire t370 = (t288 & t318);
-  wire t381 = (t288 & t341);
-  wire t455 = ~tc_ring2_q;
-  wire t465 = tc_az_ge_q[2];
-  wire t471 = tc_az_ge_q[3];
-  wire t477 = tc_az_ge_q[4];
-  wire t483 = tc_az_ge_q[5];
-  wire t489 = tc_az_ge_q[6];
-  wire t495 = tc_az_ge_q[7];
-  wire t501 = tc_az_ge_q[8];
-  wire t507 = tc_az_ge_q[9];
-  wire t513 = tc_az_ge_q[10];
-  wire t519 = tc_az_ge_q[11];
-  wire t621 = (ctrl_mode_q == 2'd1);
-  wire t665 = m1_lines_q[0];
-  wire [18:0] t666 = m1_lines_q[19:1];
-  wire m1_start = (~m1_busy_q & t665 & ~m1_l1_prev_q);
-  wire [18:0] m1_pattern = (m1_acc_q | t666);
-  wire t721 = m2_lines_q[0];
-  wire [18:0] t722 = m2_lines_q[19:1];
-  wire m2_start = (~m2_busy_q & t721 & ~m2_l1_prev_q);
-  wire [18:0] m2_pattern = (m2_acc_q | t722);
-  wire t742 = (m1_window_q & ~m2_window_q);
-  wire t743 = (m2_pend_valid_q & t742);
-  wire t745 = (m2_window_q & ~m1_window_q);
-  wire t746 = (m1_pend_valid_q & t745);
-  wire paired = (t746 | (m1_window_q & m2_window_q) | t743);
-  wire m1_waits = (t742 & ~m2_pend_valid_q);
-  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t746);
-  wire m2_waits = (t745 & ~m1_pend_valid_q);
-  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t743);
+  wire [7:0] t273 = az_turn_i[15:8];
+  wire t277 = ctrl_az_hi0_q[0];
+  wire t278 = ctrl_az_hi0_q[1];
+  wire t279 = ctrl_az_hi0_q[2];
+  wire t281 = ctrl_az_hi0_q[3];
+  wire t283 = ctrl_az_hi0_q[4];
+  wire t285 = ctrl_az_hi0_q[5];
+  wire t286 = ((t278 & t279 & t281) | t283 | t285);
+  wire t287 = ctrl_az_hi0_q[6];
+  wire t288 = (t286 | t287);
+  wire t289 = ctrl_az_hi0_q[7];
+  wire t297 = ctrl_az_lo_q[0];
+  wire t298 = ctrl_az_lo_q[1];
+  wire t300 = ctrl_az_lo_q[2];
+  wire t302 = ctrl_az_lo_q[3];
+  wire t304 = ctrl_az_lo_q[4];
+  wire t306 = ctrl_az_lo_q[5];
+  wire t308 = ctrl_az_lo_q[6];
+  wire t310 = ctrl_az_lo_q[7];
+  wire t311 = (((t297 & t298) | t300 | t302 | t304 | t306 | t308) & t310);
+  wire t317 = (t285 & (t283 | t281 | t279 | (t277 & t278)));
+  wire t318 = (t287 | t317);
+  wire t333 = (t310 & t308 & (t306 | (t304 & t302 & (t300 | t297 | t298))));
+  wire t340 = (t285 & t283 & t281 & (t279 | t277 | t278));
+  wire t341 = (t287 | t340);
+  wire t355 = (t310 | t308 | (t306 & (t304 | (t302 & t298 & t300))));
+  wire t358 = (t286 & t287);
+  wire t369 = (t287 & t317);
+  wire t380 = (t287 & t340);
+  wire t454 = ~tc_ring2_q;
+  wire t464 = tc_az_ge_q[2];
+  wire t470 = tc_az_ge_q[3];
+  wire t476 = tc_az_ge_q[4];
+  wire t482 = tc_az_ge_q[5];
+  wire t488 = tc_az_ge_q[6];
+  wire t494 = tc_az_ge_q[7];
+  wire t500 = tc_az_ge_q[8];
+  wire t506 = tc_az_ge_q[9];
+  wire t512 = tc_az_ge_q[10];
+  wire t518 = tc_az_ge_q[11];
+  wire t620 = (ctrl_mode_q == 2'd1);
+  wire t664 = m1_lines_q[0];
+  wire [18:0] t665 = m1_lines_q[19:1];
+  wire m1_start = (~m1_busy_q & t664 & ~m1_l1_prev_q);
+  wire [18:0] m1_pattern = (m1_acc_q | t665);
+  wire t720 = m2_lines_q[0];
+  wire [18:0] t721 = m2_lines_q[19:1];
+  wire m2_start = (~m2_busy_q & t720 & ~m2_l1_prev_q);
+  wire [18:0] m2_pattern = (m2_acc_q | t721);
+  wire t741 = (m1_window_q & ~m2_window_q);
+  wire t742 = (m2_pend_valid_q & t741);
+  wire t744 = (m2_window_q & ~m1_window_q);
+  wire t745 = (m1_pend_valid_q & t744);
+  wire paired = (t745 | (m1_window_q & m2_window_q) | t742);
+  wire m1_waits = (t741 & ~m2_pend_valid_q);
+  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t745);
+  wire m2_waits = (t744 & ~m1_pend_valid_q);
+  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t742);
   wire [18:0] accepted = ((pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[18] ? tc_row18_q : 19'h0));
-  wire [18:0] t834 = (a_accepted_q & a_m2_q);
-  wire [2:0] hit_parts = {(|t834[18:16]), {(|t834[15:8]), (|t834[7:0])}};
+  wire [18:0] t833 = (a_accepted_q & a_m2_q);
+  wire [2:0] hit_parts = {(|t833[18:16]), {(|t833[15:8]), (|t833[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [7:0] t888 = az_age_q[15:8];
-  wire [7:0] t889 = ctrl_az_timeout_q[15:8];
+  wire [3:0] t887 = az_age_q[3:0];
+  wire [3:0] t888 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t893 = az_age_q[7:4];
+  wire [3:0] t894 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t901 = az_age_q[11:8];
+  wire [3:0] t902 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t909 = az_age_q[15:12];
+  wire [3:0] t910 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (((m1_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m1_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m1_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m1_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m1_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m1_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m1_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m1_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m1_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m1_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m1_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m1_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m1_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m1_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m1_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m1_delay_i == 4'd15) ? 16'h8000 : 16'h0));
   assign ctrl_m2_delay_sel_d = (((m2_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m2_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m2_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m2_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m2_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m2_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m2_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m2_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m2_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m2_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m2_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m2_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m2_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m2_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m2_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m2_delay_i == 4'd15) ? 16'h8000 : 16'h0));
-  assign ctrl_az_hi0_d = t274;
-  assign ctrl_az_hi1_d = t274;
+  assign ctrl_az_hi0_d = t273;
+  assign ctrl_az_hi1_d = t273;
   assign ctrl_az_lo_d = az_turn_i[7:0];
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
@@ -647,11 +651,11 @@ module topo_veto_core_200mhz (
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t289 | t290) ? 12'h1 : 12'h0) | ((t290 | t319) ? 12'h2 : 12'h0) | ((t290 | t342) ? 12'h4 : 12'h0) | ((t290 | t359) ? 12'h8 : 12'h0) | ((t290 | t370) ? 12'h10 : 12'h0) | ((t290 | t381) ? 12'h20 : 12'h0) | ((t289 & t290) ? 12'h40 : 12'h0) | ((t290 & t319) ? 12'h80 : 12'h0) | ((t290 & t342) ? 12'h100 : 12'h0) | ((t290 & t359) ? 12'h200 : 12'h0) | ((t290 & t370) ? 12'h400 : 12'h0) | ((t290 & t381) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t288 | t289) ? 12'h1 : 12'h0) | ((t289 | t318) ? 12'h2 : 12'h0) | ((t289 | t341) ? 12'h4 : 12'h0) | ((t289 | t358) ? 12'h8 : 12'h0) | ((t289 | t369) ? 12'h10 : 12'h0) | ((t289 | t380) ? 12'h20 : 12'h0) | ((t288 & t289) ? 12'h40 : 12'h0) | ((t289 & t318) ? 12'h80 : 12'h0) | ((t289 & t341) ? 12'h100 : 12'h0) | ((t289 & t358) ? 12'h200 : 12'h0) | ((t289 & t369) ? 12'h400 : 12'h0) | ((t289 & t380) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t312 ? 12'h1 : 12'h0) | (t334 ? 12'h2 : 12'h0) | (t356 ? 12'h4 : 12'h0) | (t312 ? 12'h8 : 12'h0) | (t334 ? 12'h10 : 12'h0) | (t356 ? 12'h20 : 12'h0) | (t312 ? 12'h40 : 12'h0) | (t334 ? 12'h80 : 12'h0) | (t356 ? 12'h100 : 12'h0) | (t312 ? 12'h200 : 12'h0) | (t334 ? 12'h400 : 12'h0) | (t356 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t311 ? 12'h1 : 12'h0) | (t333 ? 12'h2 : 12'h0) | (t355 ? 12'h4 : 12'h0) | (t311 ? 12'h8 : 12'h0) | (t333 ? 12'h10 : 12'h0) | (t355 ? 12'h20 : 12'h0) | (t311 ? 12'h40 : 12'h0) | (t333 ? 12'h80 : 12'h0) | (t355 ? 12'h100 : 12'h0) | (t311 ? 12'h200 : 12'h0) | (t333 ? 12'h400 : 12'h0) | (t355 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_table_sel_d = ((tc_ring2_q ? 12'h800 : 12'h0) | ((t455 & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((t455 & tc_az_ge_q[1] & ~t465) ? 12'h1 : 12'h0) | ((t455 & t465 & ~t471) ? 12'h2 : 12'h0) | ((t455 & t471 & ~t477) ? 12'h4 : 12'h0) | ((t455 & t477 & ~t483) ? 12'h8 : 12'h0) | ((t455 & t483 & ~t489) ? 12'h10 : 12'h0) | ((t455 & t489 & ~t495) ? 12'h20 : 12'h0) | ((t455 & t495 & ~t501) ? 12'h40 : 12'h0) | ((t455 & t501 & ~t507) ? 12'h80 : 12'h0) | ((t455 & t507 & ~t513) ? 12'h100 : 12'h0) | ((t455 & t513 & ~t519) ? 12'h200 : 12'h0) | ((t455 & t519) ? 12'h400 : 12'h0));
+  assign tc_table_sel_d = ((tc_ring2_q ? 12'h800 : 12'h0) | ((t454 & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((t454 & tc_az_ge_q[1] & ~t464) ? 12'h1 : 12'h0) | ((t454 & t464 & ~t470) ? 12'h2 : 12'h0) | ((t454 & t470 & ~t476) ? 12'h4 : 12'h0) | ((t454 & t476 & ~t482) ? 12'h8 : 12'h0) | ((t454 & t482 & ~t488) ? 12'h10 : 12'h0) | ((t454 & t488 & ~t494) ? 12'h20 : 12'h0) | ((t454 & t494 & ~t500) ? 12'h40 : 12'h0) | ((t454 & t500 & ~t506) ? 12'h80 : 12'h0) | ((t454 & t506 & ~t512) ? 12'h100 : 12'h0) | ((t454 & t512 & ~t518) ? 12'h200 : 12'h0) | ((t454 & t518) ? 12'h400 : 12'h0));
   assign tc_table_d = ((tc_table_sel_q[0] ? 4'd1 : 4'd0) | (tc_table_sel_q[1] ? 4'd2 : 4'd0) | (tc_table_sel_q[2] ? 4'd3 : 4'd0) | (tc_table_sel_q[3] ? 4'd4 : 4'd0) | (tc_table_sel_q[4] ? 4'd5 : 4'd0) | (tc_table_sel_q[5] ? 4'd6 : 4'd0) | (tc_table_sel_q[6] ? 4'd7 : 4'd0) | (tc_table_sel_q[7] ? 4'd8 : 4'd0) | (tc_table_sel_q[8] ? 4'd9 : 4'd0) | (tc_table_sel_q[9] ? 4'd10 : 4'd0) | (tc_table_sel_q[10] ? 4'd11 : 4'd0) | (tc_table_sel_q[11] ? 4'd12 : 4'd0));
   assign tc_row0_d = selection_rom[{tc_table_q, 5'h0}];
   assign tc_row1_d = selection_rom[{tc_table_q, 5'h1}];
@@ -672,12 +676,12 @@ module topo_veto_core_200mhz (
   assign tc_row16_d = selection_rom[{tc_table_q, 5'h10}];
   assign tc_row17_d = selection_rom[{tc_table_q, 5'h11}];
   assign tc_row18_d = selection_rom[{tc_table_q, 5'h12}];
-  assign tc_decides1_d = (ctrl_az_valid_q & (t621 | (ctrl_mode_q == 2'd0)));
+  assign tc_decides1_d = (ctrl_az_valid_q & (t620 | (ctrl_mode_q == 2'd0)));
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
-  assign tc_ring1_d = t621;
+  assign tc_ring1_d = t620;
   assign tc_ring2_d = tc_ring1_q;
   assign m1_sync1_d = {m1_mc_i, m1_l1_i};
   assign m1_sync2_d = m1_sync1_q;
@@ -697,13 +701,13 @@ module topo_veto_core_200mhz (
   assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync2_q : m1_line14_q);
   assign m1_line14_d = (m1_sync2_q & (ctrl_m1_delay_sel_q[15] ? 20'hfffff : 20'h0));
   assign m1_lines_d = ({~ctrl_m1_mask_q, 1'd1} & (ctrl_m1_delay_sel_q[0] ? m1_sync2_q : m1_line0_q));
-  assign m1_l1_prev_d = t665;
+  assign m1_l1_prev_d = t664;
   assign m1_busy_d = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
   assign m1_busy_left_d = (m1_start ? 5'h12 : (m1_busy_left_q - 5'h1));
   assign m1_busy_ending_d = (m1_busy_q & (m1_busy_left_q == 5'h1));
   assign m1_in_time_d = (m1_start | (m1_busy_q & (m1_busy_left_q >= 5'h2)));
   assign m1_window_d = m1_start;
-  assign m1_acc_d = (m1_start ? t666 : m1_pattern);
+  assign m1_acc_d = (m1_start ? t665 : m1_pattern);
   assign m1_pend_valid_d = (m1_waits | m1_keeps);
   assign m1_pend_pattern_d = (m1_waits ? m1_pattern : m1_pend_pattern_q);
   assign m2_sync1_d = {m2_mc_i, m2_l1_i};
@@ -724,13 +728,13 @@ module topo_veto_core_200mhz (
   assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync2_q : m2_line14_q);
   assign m2_line14_d = (m2_sync2_q & (ctrl_m2_delay_sel_q[15] ? 20'hfffff : 20'h0));
   assign m2_lines_d = ({~ctrl_m2_mask_q, 1'd1} & (ctrl_m2_delay_sel_q[0] ? m2_sync2_q : m2_line0_q));
-  assign m2_l1_prev_d = t721;
+  assign m2_l1_prev_d = t720;
   assign m2_busy_d = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
   assign m2_busy_left_d = (m2_start ? 5'h12 : (m2_busy_left_q - 5'h1));
   assign m2_busy_ending_d = (m2_busy_q & (m2_busy_left_q == 5'h1));
   assign m2_in_time_d = (m2_start | (m2_busy_q & (m2_busy_left_q >= 5'h2)));
   assign m2_window_d = m2_start;
-  assign m2_acc_d = (m2_start ? t722 : m2_pattern);
+  assign m2_acc_d = (m2_start ? t721 : m2_pattern);
   assign m2_pend_valid_d = (m2_waits | m2_keeps);
   assign m2_pend_pattern_d = (m2_waits ? m2_pattern : m2_pend_pattern_q);
   assign pair_valid_d = paired;
@@ -766,10 +770,9 @@ module topo_veto_core_200mhz (
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_hi_above_d = (t889 < t888);
-  assign age_hi_equal_d = (t888 == t889);
-  assign age_lo_at_least_d = (az_age_q[7:0] >= ctrl_az_timeout_q[7:0]);
-  assign age_reached_d = (age_hi_above_q | (age_hi_equal_q & age_lo_at_least_q));
+  assign age_above_d = (((t888 < t887) ? 4'd1 : 4'd0) | ((t894 < t893) ? 4'd2 : 4'd0) | ((t902 < t901) ? 4'd4 : 4'd0) | ((t910 < t909) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t887 == t888) ? 4'd1 : 4'd0) | ((t893 == t894) ? 4'd2 : 4'd0) | ((t901 == t902) ? 4'd4 : 4'd0) | ((t909 == t910) ? 4'd8 : 4'd0));
+  assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
   assign az_stale_d = az_too_old;
@@ -883,9 +886,8 @@ module topo_veto_core_200mhz (
       tick_q <= 1'd0;
       az_age_q <= 16'h0;
       az_strobe_prev_q <= 1'd0;
-      age_hi_above_q <= 1'd0;
-      age_hi_equal_q <= 1'd0;
-      age_lo_at_least_q <= 1'd0;
+      age_above_q <= 4'd0;
+      age_equal_q <= 4'd0;
       age_reached_q <= 1'd0;
       limit_set_q <= 1'd0;
       limit_set_prev_q <= 1'd0;
@@ -998,9 +1000,8 @@ module topo_veto_core_200mhz (
       tick_q <= tick_d;
       az_age_q <= az_age_d;
       az_strobe_prev_q <= az_strobe_prev_d;
-      age_hi_above_q <= age_hi_above_d;
-      age_hi_equal_q <= age_hi_equal_d;
-      age_lo_at_least_q <= age_lo_at_least_d;
+      age_above_q <= age_above_d;
+      age_equal_q <= age_equal_d;
       age_reached_q <= age_reached_d;
       limit_set_q <= limit_set_d;
       limit_set_prev_q <= limit_set_prev_d;

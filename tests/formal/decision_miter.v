@@ -10,7 +10,8 @@
 // histories and checks, after every step, that
 //   decision_valid_o = 1  =>  accept_o = reference(controls CTL_LAG steps earlier, patterns)
 //   decision_valid_o = 0  =>  accept_o = 0.
-// A stale Az counts as an invalid one. The masks only shape the patterns, which the miter reads
+// A stale Az counts as an invalid one; a reset clears the control history as it clears the
+// core's slow control. The masks only shape the patterns, which the miter reads
 // from the decision outputs. The proof runs CTL_LAG + 1 steps from an arbitrary state (every
 // register of the core free, so the pair registers hold any patterns) and checks the last:
 // every input, every pattern, every Az, every mode. The test sets both lags from the core's
@@ -74,10 +75,11 @@ module decision_miter #(
   reg [18:0] ctl_q [0:CTL_LAG-1];
   reg        stale_q [0:STALE_LAG-1];
   integer i;
+  // A reset clears the history: controls presented before it read as zero (TIMING.md step 2).
   always @(posedge clk_i) begin
-    ctl_q[0]   <= {mode_i, az_valid_i, az_turn_i};
+    ctl_q[0]   <= rst_i ? 19'h0 : {mode_i, az_valid_i, az_turn_i};
     stale_q[0] <= az_stale;
-    for (i = 1; i < CTL_LAG; i = i + 1) ctl_q[i] <= ctl_q[i - 1];
+    for (i = 1; i < CTL_LAG; i = i + 1) ctl_q[i] <= rst_i ? 19'h0 : ctl_q[i - 1];
     for (i = 1; i < STALE_LAG; i = i + 1) stale_q[i] <= stale_q[i - 1];
   end
   wire [18:0] ctl_used   = ctl_q[CTL_LAG - 1];

@@ -98,6 +98,21 @@ inline std::vector<int> veto_steps(const std::vector<topo::BoardOutputs>& out) {
   return steps_where(out, [](const topo::BoardOutputs& o) { return o.veto; });
 }
 
+inline std::vector<int> az_stale_steps(const std::vector<topo::BoardOutputs>& out) {
+  return steps_where(out, [](const topo::BoardOutputs& o) { return o.az_stale; });
+}
+
+// The traces of the decisions the reference shows over the script, in order.
+inline std::vector<topo::DecisionTrace> decision_traces(const Script& script,
+                                                        const topo::CycleTiming& timing) {
+  topo::CycleReference ref(project_tables(), timing);
+  std::vector<topo::DecisionTrace> shown;
+  for (const auto& in : script.inputs()) {
+    if (ref.step(in).decision_valid) shown.push_back(*ref.last_decision());
+  }
+  return shown;
+}
+
 inline std::vector<int> range(int first, int last) {  // first .. last inclusive
   std::vector<int> r;
   for (int n = first; n <= last; ++n) r.push_back(n);

@@ -1,11 +1,15 @@
-// Hand-worked timelines of sim/TIMING.md at 200 MHz (W = 2, B = 20, C = 18, H = 20): every
-// expected step number below is worked out from the spec, not taken from the reference.
+// Hand-worked timelines of sim/TIMING.md at 200 MHz (W = 2, B = 20, C = 18, H = 20, F = 3,
+// D = 3, S = 6): every expected step number below is worked out from the spec, not taken from
+// the reference.
 //
-// Raw inputs at step r reach the synchronized stream at r + 2, so an L1 raw-high from step 10
-// has its edge at step 12, its capture window at 12..13, pairs at 13 and is shown after 14.
+// Raw inputs at step r reach the capture logic at r + F (two synchronizer flops, then the line
+// register after the delay line), so an L1 raw-high from step 10 has its edge at step 13, its
+// capture window at 13..14, pairs at 14 (= 13 + W - 1) and is shown after step 17 (= 14 + D);
+// the pair is decided with the Az, Az valid and mode presented at step 14 + 1 - S = 9.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <string>
 
 #include "ref_test_util.hpp"
 
@@ -17,10 +21,29 @@ using topo::RawInputs;
 
 namespace {
 
-static_assert(topo::Board200::window_cycles == 2 && topo::Board200::busy_cycles == 20 &&
-                  topo::Board200::coincidence_cycles == 18 &&
-                  topo::Board200::veto_hold_cycles == 20,
+using Cfg = topo::Board200;
+constexpr int F = Cfg::front_latency_cycles;  // raw input -> capture logic, at delay 0
+constexpr int W = Cfg::window_cycles;
+constexpr int D = Cfg::decision_stages;        // pairing step -> shown
+constexpr int S = Cfg::table_control_stages;   // decision controls presented S - 1 before pairing
+constexpr int B = Cfg::busy_cycles;
+constexpr int C = Cfg::coincidence_cycles;
+constexpr int H = Cfg::veto_hold_cycles;
+
+static_assert(W == 2 && B == 20 && C == 18 && H == 20 && F == 3 && D == 3 && S == 6 &&
+                  Cfg::sync_stages == 2 && Cfg::line_stages == 1,
               "the timelines below are worked out for these figures");
+
+// The steps of an event whose L1 lines are raw-high from step `raw` on, at delay 0.
+constexpr int edge_of(int raw) { return raw + F; }              // 10 -> 13
+constexpr int pair_of(int raw) { return edge_of(raw) + W - 1; }  // 10 -> 14
+constexpr int shown_of(int raw) { return pair_of(raw) + D; }     // 10 -> 17
+// The step whose Az, Az valid and mode decide a pair formed at step k (TIMING.md step 2).
+constexpr int decision_controls_of(int k) { return k + 1 - S; }  // 14 -> 9
+
+static_assert(edge_of(10) == 13 && pair_of(10) == 14 && shown_of(10) == 17 &&
+                  decision_controls_of(pair_of(10)) == 9,
+              "the worked numbers quoted in the comments");
 
 constexpr int M1 = 1;
 constexpr int M2 = 2;
@@ -39,175 +62,257 @@ Script coincidence(int steps, int m1_raw, int m2_raw, topo::Pattern p1, topo::Pa
   return s;
 }
 
-TEST(CycleReferenceTimeline, SingleCoincidenceIsShownWStepsAfterTheEdgeStep) {
+TEST(CycleReferenceTimeline, SingleCoincidenceIsShownWMinusOnePlusDStepsAfterTheEdgeStep) {
   const auto out = run_reference(coincidence(60, 10, 10, c0, c0), timing200());
-  EXPECT_EQ(decision_steps(out), std::vector<int>{14});  // 10 + 2 + W
-  EXPECT_TRUE(out[14].accept);
-  EXPECT_EQ(out[14].decision_m1, c0);
-  EXPECT_EQ(out[14].decision_m2, c0);
+  const int shown = shown_of(10);  // 17 = 10 + F + W - 1 + D
+  EXPECT_EQ(decision_steps(out), std::vector<int>{shown});
+  EXPECT_EQ(shown - edge_of(10), Cfg::decision_latency_cycles);
+  EXPECT_TRUE(out[shown].accept);
+  EXPECT_EQ(out[shown].decision_m1, c0);
+  EXPECT_EQ(out[shown].decision_m2, c0);
   EXPECT_TRUE(veto_steps(out).empty());
-  EXPECT_EQ(out[13], BoardOutputs{});
-  EXPECT_EQ(out[15], BoardOutputs{});
+  EXPECT_EQ(out[shown - 1], BoardOutputs{});
+  EXPECT_EQ(out[shown + 1], BoardOutputs{});
 }
 
 TEST(CycleReferenceTimeline, VetoIsHeldForHSteps) {
   const auto out = run_reference(coincidence(60, 10, 10, c0, c9), timing200());
-  EXPECT_EQ(decision_steps(out), std::vector<int>{14});
-  EXPECT_FALSE(out[14].accept);
-  EXPECT_EQ(veto_steps(out), range(14, 33));  // after steps k+1 .. k+H with k = 13
+  const int shown = shown_of(10);  // 17
+  EXPECT_EQ(decision_steps(out), std::vector<int>{shown});
+  EXPECT_FALSE(out[shown].accept);
+  EXPECT_EQ(veto_steps(out), range(shown, shown + H - 1));  // after steps s .. s+H-1: 17 .. 36
 }
 
 // At B = H a second pair is shown no earlier than H steps after the first, when the veto has
 // just expired; a longer hold makes the clearing and reloading visible.
+constexpr int long_hold_cycles = 30;
 CycleTiming long_hold() {
   CycleTiming t = timing200();
-  t.veto_hold_cycles = 30;
+  t.veto_hold_cycles = long_hold_cycles;
   return t;
 }
 
 TEST(CycleReferenceTimeline, VetoIsClearedByALaterAccept) {
   Script s = coincidence(90, 10, 10, c0, c9);
-  s.pulse(M1, 30, 2, c0).pulse(M2, 30, 2, c0);  // edges at 32 = 12 + B: a new capture
+  s.pulse(M1, 10 + B, 2, c0).pulse(M2, 10 + B, 2, c0);  // edges at 33 = 13 + B: a new capture
   const auto out = run_reference(s, long_hold());
-  EXPECT_EQ(decision_steps(out), (std::vector<int>{14, 34}));
-  EXPECT_TRUE(out[34].accept);
-  EXPECT_EQ(veto_steps(out), range(14, 33));  // not 14 .. 43
+  EXPECT_EQ(decision_steps(out), (std::vector<int>{shown_of(10), shown_of(10 + B)}));  // 17, 37
+  EXPECT_TRUE(out[shown_of(10 + B)].accept);
+  EXPECT_EQ(veto_steps(out), range(shown_of(10), shown_of(10 + B) - 1));  // 17 .. 36, not .. 46
 }
 
 TEST(CycleReferenceTimeline, VetoIsReloadedByALaterVeto) {
   Script s = coincidence(100, 10, 10, c0, c9);
   s.pulse(M1, 31, 2, c0).pulse(M2, 31, 2, c9);
   const auto out = run_reference(s, long_hold());
-  EXPECT_EQ(decision_steps(out), (std::vector<int>{14, 35}));
-  EXPECT_EQ(veto_steps(out), range(14, 64));  // 35 + 30 - 1
+  EXPECT_EQ(decision_steps(out), (std::vector<int>{shown_of(10), shown_of(31)}));  // 17, 38
+  EXPECT_EQ(veto_steps(out), range(shown_of(10), shown_of(31) + long_hold_cycles - 1));  // ..67
 }
 
 TEST(CycleReferenceTimeline, VetoExpiresBeforeALaterVetoAtDefaultHold) {
   Script s = coincidence(90, 10, 10, c0, c9);
   s.pulse(M1, 31, 2, c0).pulse(M2, 31, 2, c9);
   const auto out = run_reference(s, timing200());
-  std::vector<int> expected = range(14, 33);
-  for (int n : range(35, 54)) expected.push_back(n);
-  EXPECT_EQ(veto_steps(out), expected);  // low after step 34
+  std::vector<int> expected = range(shown_of(10), shown_of(10) + H - 1);  // 17 .. 36
+  for (int n : range(shown_of(31), shown_of(31) + H - 1)) expected.push_back(n);  // 38 .. 57
+  EXPECT_EQ(veto_steps(out), expected);  // low after step 37
 }
 
-// The window of an edge at step 12 covers synchronized steps 12..13, i.e. raw steps 10..11.
+// The window of an edge at step 13 covers capture-logic steps 13..14, i.e. raw steps 10..11.
 TEST(CycleReferenceTimeline, MacrocellPulseFromOneCycleBeforeTheWindowIsCaptured) {
   Script s(40);
   s.l1(M1, 10, 2).macrocells(M1, 9, 2, c0).pulse(M2, 10, 2, c0);  // raw 9..10
   const auto out = run_reference(s, timing200());
-  ASSERT_EQ(decision_steps(out), std::vector<int>{14});
-  EXPECT_EQ(out[14].decision_m1, c0);
+  ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10)});
+  EXPECT_EQ(out[shown_of(10)].decision_m1, c0);
 }
 
 TEST(CycleReferenceTimeline, MacrocellPulseEndingBeforeTheWindowIsNotCaptured) {
   Script s(40);
   s.l1(M1, 10, 2).macrocells(M1, 9, 1, c9).pulse(M2, 10, 2, c0);  // raw 9 only
   const auto out = run_reference(s, timing200());
-  ASSERT_EQ(decision_steps(out), std::vector<int>{14});
-  EXPECT_TRUE(out[14].decision_m1.none());
-  EXPECT_TRUE(out[14].accept);  // empty pattern: fail open
+  ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10)});
+  EXPECT_TRUE(out[shown_of(10)].decision_m1.none());
+  EXPECT_TRUE(out[shown_of(10)].accept);  // empty pattern: fail open
 }
 
 TEST(CycleReferenceTimeline, MacrocellPulseOnTheLastWindowCycleIsCaptured) {
   Script s(40);
-  s.l1(M1, 10, 2).macrocells(M1, 11, 2, c9).pulse(M2, 10, 2, c0);  // raw 11 = 10 + W - 1
+  s.l1(M1, 10, 2).macrocells(M1, 10 + W - 1, 2, c9).pulse(M2, 10, 2, c0);  // raw 11
   const auto out = run_reference(s, timing200());
-  ASSERT_EQ(decision_steps(out), std::vector<int>{14});
-  EXPECT_EQ(out[14].decision_m1, c9);
-  EXPECT_FALSE(out[14].accept);
+  ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10)});
+  EXPECT_EQ(out[shown_of(10)].decision_m1, c9);
+  EXPECT_FALSE(out[shown_of(10)].accept);
 }
 
 TEST(CycleReferenceTimeline, MacrocellPulseOneCycleAfterTheWindowIsNotCaptured) {
   Script s(40);
-  s.l1(M1, 10, 2).macrocells(M1, 12, 2, c9).pulse(M2, 10, 2, c0);  // raw 12 = 10 + W
+  s.l1(M1, 10, 2).macrocells(M1, 10 + W, 2, c9).pulse(M2, 10, 2, c0);  // raw 12
   const auto out = run_reference(s, timing200());
-  ASSERT_EQ(decision_steps(out), std::vector<int>{14});
-  EXPECT_TRUE(out[14].decision_m1.none());
-  EXPECT_TRUE(out[14].accept);
+  ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10)});
+  EXPECT_TRUE(out[shown_of(10)].decision_m1.none());
+  EXPECT_TRUE(out[shown_of(10)].accept);
 }
 
 TEST(CycleReferenceTimeline, L1EdgeDuringBusyStartsNothing) {
-  // M1 edges at 12 and 31 (= 12 + B - 1, busy); the M2 edge at 33 is 21 > C from the first.
+  // M1 edges at 13 and 32 (= 13 + B - 1, busy); the M2 edge at 34 is 21 > C from the first.
   Script s(80);
-  s.pulse(M1, 10, 2, c0).pulse(M1, 29, 2, c0).pulse(M2, 31, 2, c0);
+  s.pulse(M1, 10, 2, c0).pulse(M1, 10 + B - 1, 2, c0).pulse(M2, 31, 2, c0);
+  static_assert(edge_of(31) - edge_of(10) > C, "the M2 edge is out of reach of the first");
   EXPECT_TRUE(decision_steps(run_reference(s, timing200())).empty());
 }
 
 TEST(CycleReferenceTimeline, L1EdgeAtBusyEndStartsACapture) {
-  // M1 edges at 12 and 32 (= 12 + B); M2 edge at 34 pairs with the second at 35.
+  // M1 edges at 13 and 33 (= 13 + B); the M2 edge at 35 pairs with the second at 36.
   Script s(80);
-  s.pulse(M1, 10, 2, c9).pulse(M1, 30, 2, c0).pulse(M2, 32, 2, c0);
+  s.pulse(M1, 10, 2, c9).pulse(M1, 10 + B, 2, c0).pulse(M2, 32, 2, c0);
   const auto out = run_reference(s, timing200());
-  ASSERT_EQ(decision_steps(out), std::vector<int>{36});
-  EXPECT_EQ(out[36].decision_m1, c0);
-  EXPECT_TRUE(out[36].accept);
+  ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(32)});  // 39
+  EXPECT_EQ(out[shown_of(32)].decision_m1, c0);
+  EXPECT_TRUE(out[shown_of(32)].accept);
 }
 
 TEST(CycleReferenceTimeline, M2EdgeCStepsAfterM1Pairs) {
-  const auto out = run_reference(coincidence(70, 10, 28, c0, c0), timing200());
-  EXPECT_EQ(decision_steps(out), std::vector<int>{32});  // M2 edge 30, completes 31
+  const auto out = run_reference(coincidence(70, 10, 10 + C, c0, c0), timing200());
+  EXPECT_EQ(decision_steps(out), std::vector<int>{shown_of(10 + C)});  // M2 edge 31, pairs 32: 35
 }
 
 TEST(CycleReferenceTimeline, M2EdgeCPlusOneStepsAfterM1DoesNotPair) {
-  EXPECT_TRUE(decision_steps(run_reference(coincidence(70, 10, 29, c0, c0), timing200())).empty());
+  EXPECT_TRUE(
+      decision_steps(run_reference(coincidence(70, 10, 10 + C + 1, c0, c0), timing200())).empty());
 }
 
 TEST(CycleReferenceTimeline, M1EdgeCStepsAfterM2Pairs) {
-  const auto out = run_reference(coincidence(70, 28, 10, c0, c0), timing200());
-  EXPECT_EQ(decision_steps(out), std::vector<int>{32});
+  const auto out = run_reference(coincidence(70, 10 + C, 10, c0, c0), timing200());
+  EXPECT_EQ(decision_steps(out), std::vector<int>{shown_of(10 + C)});  // 35
 }
 
 TEST(CycleReferenceTimeline, M1EdgeCPlusOneStepsAfterM2DoesNotPair) {
-  EXPECT_TRUE(decision_steps(run_reference(coincidence(70, 29, 10, c0, c0), timing200())).empty());
+  EXPECT_TRUE(
+      decision_steps(run_reference(coincidence(70, 10 + C + 1, 10, c0, c0), timing200())).empty());
 }
 
-TEST(CycleReferenceTimeline, AzInForceAtThePairingStepCounts) {
-  // (4,5) is vetoed at 30 and accepted at 60 degrees; the pair forms at step 13, so the Az
-  // presented at step 12 (in force at 13: slow control is registered) decides it.
+TEST(CycleReferenceTimeline, AzPresentedSMinusOneStepsBeforeThePairingStepDecides) {
+  // (4,5) is vetoed at 30 and accepted at 60 degrees; the pair forms at step 14, so the Az
+  // presented at step 14 + 1 - S = 9 decides it (the table-control stages).
+  constexpr int taken = decision_controls_of(pair_of(10));  // 9
   auto az_from = [](int step) {
     Script s = coincidence(40, 10, 10, c4, c5);
     s.from(step, [](RawInputs& in) { in.az_turn = az_60deg; });
-    return run_reference(s, timing200());
+    const auto out = run_reference(s, timing200());
+    EXPECT_TRUE(out[shown_of(10)].decision_valid);
+    return out[shown_of(10)].accept;
   };
-  EXPECT_TRUE(az_from(12)[14].accept);
-  EXPECT_FALSE(az_from(13)[14].accept);
-  EXPECT_TRUE(az_from(11)[14].accept);
-  // 60 degrees presented only at step 12: in force exactly at the pairing step.
+  EXPECT_TRUE(az_from(taken));
+  EXPECT_FALSE(az_from(taken + 1));  // 10: still 30 degrees at step 9
+  EXPECT_TRUE(az_from(taken - 1));
+  EXPECT_FALSE(az_from(pair_of(10) - 1));  // 13: in force at the pairing step, but too late
+  // 60 degrees presented only at step 9: that one step decides.
   auto az_only_at = [](int step) {
     Script s = coincidence(40, 10, 10, c4, c5);
     s.at(step, [](RawInputs& in) { in.az_turn = az_60deg; });
     const auto out = run_reference(s, timing200());
-    EXPECT_TRUE(out[14].decision_valid);
-    return out[14].accept;
+    EXPECT_TRUE(out[shown_of(10)].decision_valid);
+    return out[shown_of(10)].accept;
   };
-  EXPECT_TRUE(az_only_at(12));
-  EXPECT_FALSE(az_only_at(11));
-  EXPECT_FALSE(az_only_at(13));
+  EXPECT_TRUE(az_only_at(taken));
+  EXPECT_FALSE(az_only_at(taken - 1));
+  EXPECT_FALSE(az_only_at(taken + 1));
+}
+
+TEST(CycleReferenceTimeline, ModeAndAzValidAreTakenWithTheAz) {
+  // The vetoed pair (0,9), formed at 14: bypass or an invalid Az presented only at step 9
+  // makes it fail open; one step earlier or later they are not the decision's.
+  constexpr int taken = decision_controls_of(pair_of(10));  // 9
+  auto accept_with = [](int step, const std::function<void(RawInputs&)>& change) {
+    Script s = coincidence(40, 10, 10, c0, c9);
+    s.at(step, change);
+    const auto out = run_reference(s, timing200());
+    EXPECT_TRUE(out[shown_of(10)].decision_valid);
+    return out[shown_of(10)].accept;
+  };
+  const auto bypass = [](RawInputs& in) { in.mode = 2; };
+  const auto invalid = [](RawInputs& in) { in.az_valid = false; };
+  EXPECT_TRUE(accept_with(taken, bypass));
+  EXPECT_FALSE(accept_with(taken - 1, bypass));
+  EXPECT_FALSE(accept_with(taken + 1, bypass));
+  EXPECT_TRUE(accept_with(taken, invalid));
+  EXPECT_FALSE(accept_with(taken - 1, invalid));
+  EXPECT_FALSE(accept_with(taken + 1, invalid));
 }
 
 TEST(CycleReferenceTimeline, ResetInTheMiddleOfAnEventLeavesNoDecision) {
-  for (int reset_step : {11, 12, 13, 14}) {
+  // From raw step 11 (the first sample is in the synchronizer, the second is ignored) to the
+  // shown step 17 (the outputs after a reset step are all 0).
+  for (int reset_step : range(11, shown_of(10))) {
     Script s = coincidence(60, 10, 10, c0, c9);
     s.at(reset_step, [](RawInputs& in) { in.reset = true; });
     const auto out = run_reference(s, timing200());
     EXPECT_TRUE(decision_steps(out).empty()) << "reset at step " << reset_step;
     EXPECT_TRUE(veto_steps(out).empty()) << "reset at step " << reset_step;
   }
+  // One step after the shown step, the decision has been shown and its veto lasts one step.
+  Script s = coincidence(60, 10, 10, c0, c9);
+  s.at(shown_of(10) + 1, [](RawInputs& in) { in.reset = true; });
+  const auto out = run_reference(s, timing200());
+  EXPECT_EQ(decision_steps(out), std::vector<int>{shown_of(10)});
+  EXPECT_EQ(veto_steps(out), std::vector<int>{shown_of(10)});
 }
 
 TEST(CycleReferenceTimeline, ResetBeforeTheSynchronizerKeepsTheEvent) {
   // Raw step 9 is still empty: the pulse from raw 10 arrives after the reset.
   Script s = coincidence(60, 10, 10, c0, c0);
   s.at(9, [](RawInputs& in) { in.reset = true; });
-  EXPECT_EQ(decision_steps(run_reference(s, timing200())), std::vector<int>{14});
+  EXPECT_EQ(decision_steps(run_reference(s, timing200())), std::vector<int>{shown_of(10)});
+}
+
+TEST(CycleReferenceTimeline, ResetOnTheFirstRawStepKeepsTheSecondSample) {
+  // Reset at raw step 10: the pulse's sample of step 10 is ignored, that of step 11 makes the
+  // edge (14), the pair (15) and the decision (18). The pair's controls would be those
+  // presented at 15 + 1 - S = 10, the reset step: all zero, so the (0,9) pair fails open.
+  Script s = coincidence(60, 10, 10, c0, c9);
+  s.at(10, [](RawInputs& in) { in.reset = true; });
+  const auto shown = decision_traces(s, timing200());
+  ASSERT_EQ(shown.size(), 1u);
+  EXPECT_EQ(shown[0].m1_source_step, 11);
+  EXPECT_EQ(shown[0].m1_edge_step, edge_of(11));
+  EXPECT_EQ(shown[0].pair_step, pair_of(11));
+  EXPECT_EQ(shown[0].shown_step, shown_of(11));
+  EXPECT_TRUE(shown[0].accept);
+  EXPECT_TRUE(shown[0].fail_open);
+}
+
+TEST(CycleReferenceTimeline, FailsOpenAfterAResetUntilTheControlsHaveComeThrough) {
+  // The (0,9) pair formed at 14 is decided with the controls presented at step 9. A reset at
+  // step r clears the slow control: the presentations up to r read as all zero (Az invalid).
+  constexpr int taken = decision_controls_of(pair_of(10));  // 9
+  for (int reset_step : range(0, taken)) {
+    Script s = coincidence(60, 10, 10, c0, c9);
+    s.at(reset_step, [](RawInputs& in) { in.reset = true; });
+    const auto out = run_reference(s, timing200());
+    ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10)}) << "reset at " << reset_step;
+    // Fail open exactly when the reset is at or after the step whose controls decide.
+    EXPECT_EQ(out[shown_of(10)].accept, reset_step >= taken) << "reset at " << reset_step;
+  }
+}
+
+TEST(CycleReferenceTimeline, FailsOpenBeforeTheControlsOfTheStartHaveComeThrough) {
+  // A pair formed at step k < S - 1 is decided with controls "presented" before step 0: all
+  // zero. Raw 0: pair at 4, controls of step -1; raw 1: pair at 5, controls of step 0.
+  static_assert(decision_controls_of(pair_of(0)) == -1 && decision_controls_of(pair_of(1)) == 0);
+  const auto at_0 = run_reference(coincidence(40, 0, 0, c0, c9), timing200());
+  ASSERT_EQ(decision_steps(at_0), std::vector<int>{shown_of(0)});
+  EXPECT_TRUE(at_0[shown_of(0)].accept);
+  const auto at_1 = run_reference(coincidence(40, 1, 1, c0, c9), timing200());
+  ASSERT_EQ(decision_steps(at_1), std::vector<int>{shown_of(1)});
+  EXPECT_FALSE(at_1[shown_of(1)].accept);
 }
 
 TEST(CycleReferenceTimeline, ResetClearsTheVetoLine) {
   Script s = coincidence(60, 10, 10, c0, c9);
   s.at(20, [](RawInputs& in) { in.reset = true; });
   const auto out = run_reference(s, timing200());
-  EXPECT_EQ(veto_steps(out), range(14, 19));
+  EXPECT_EQ(veto_steps(out), range(shown_of(10), 19));  // 17 .. 19
 }
 
 TEST(CycleReferenceTimeline, ResetIgnoresTheOtherInputsOfItsStep) {
@@ -221,61 +326,162 @@ TEST(CycleReferenceTimeline, ResetIgnoresTheOtherInputsOfItsStep) {
 TEST(CycleReferenceTimeline, InputDelayShiftsTheEdge) {
   Script s = coincidence(60, 10, 10, c0, c0);
   s.from(0, [](RawInputs& in) { in.m1_delay = 3; });
-  // M1 edge at 15, M2 edge at 12: pair when M1 completes at 16, shown at 17 = 10 + 2 + 3 + W.
-  EXPECT_EQ(decision_steps(run_reference(s, timing200())), std::vector<int>{17});
+  // M1 edge at 16 = 13 + 3, M2 edge at 13: pair when M1 completes at 17, shown at 20.
+  EXPECT_EQ(decision_steps(run_reference(s, timing200())), std::vector<int>{shown_of(10) + 3});
 }
 
 TEST(CycleReferenceTimeline, InputDelayDecidesTheCoincidence) {
-  // M2 raw 18 steps after M1: edges 12 and 30 pair; one more cycle of M2 delay breaks it, one
+  // M2 raw C steps after M1: edges 13 and 31 pair; one more cycle of M2 delay breaks it, one
   // cycle of M1 delay brings them closer.
   auto decisions = [](unsigned d1, unsigned d2) {
-    Script s = coincidence(70, 10, 28, c0, c0);
+    Script s = coincidence(70, 10, 10 + C, c0, c0);
     s.from(0, [&](RawInputs& in) {
       in.m1_delay = d1;
       in.m2_delay = d2;
     });
     return decision_steps(run_reference(s, timing200()));
   };
-  EXPECT_EQ(decisions(0, 0), std::vector<int>{32});
+  EXPECT_EQ(decisions(0, 0), std::vector<int>{shown_of(10 + C)});  // 35
   EXPECT_TRUE(decisions(0, 1).empty());
-  EXPECT_EQ(decisions(1, 0), std::vector<int>{32});
-  EXPECT_EQ(decisions(15, 15), std::vector<int>{47});
+  EXPECT_EQ(decisions(1, 0), std::vector<int>{shown_of(10 + C)});
+  EXPECT_EQ(decisions(15, 15), std::vector<int>{shown_of(10 + C) + 15});  // 50
 }
 
 TEST(CycleReferenceTimeline, DelayChangeTakesEffectAtTheNextStep) {
-  // M1 delay 5 presented from step 11, in force from 12: v[12] = z[7] = 0, v[17] = z[12] = 1:
-  // the edge moves to 17.
+  // M1 delay 5 presented from step 11, in force from 12: the sample z[12] (raw 10) enters the
+  // line at 12 and leaves it at 17, the line register shows it at 18: the edge moves to 18,
+  // pairs at 19 and is shown at 22. (z[11] left at 11; no sample leaves at 12 .. 16.)
   auto run = [](int from) {
     Script s = coincidence(60, 10, 10, c0, c0);
     s.from(from, [](RawInputs& in) { in.m1_delay = 5; });
-    CycleReference ref(project_tables(), timing200());
-    std::vector<topo::DecisionTrace> shown;
-    for (const auto& in : s.inputs())
-      if (ref.step(in).decision_valid) shown.push_back(*ref.last_decision());
-    return shown;
+    return decision_traces(s, timing200());
   };
   const auto moved = run(11);
   ASSERT_EQ(moved.size(), 1u);
-  EXPECT_EQ(moved[0].m1_edge_step, 17);
+  EXPECT_EQ(moved[0].m1_edge_step, edge_of(10) + 5);  // 18
   EXPECT_EQ(moved[0].m1_source_step, 10);
-  EXPECT_EQ(moved[0].m2_edge_step, 12);
-  EXPECT_EQ(moved[0].pair_step, 18);
-  EXPECT_EQ(moved[0].shown_step, 19);
-  // Presented at step 12, the delay is not yet in force there: the edge stays at 12.
+  EXPECT_EQ(moved[0].m2_edge_step, edge_of(10));  // 13
+  EXPECT_EQ(moved[0].pair_step, pair_of(10) + 5);  // 19
+  EXPECT_EQ(moved[0].shown_step, shown_of(10) + 5);  // 22
+  EXPECT_EQ(moved[0].m1, c0);
+  // Presented at step 12, the delay is not yet in force there: z[12] leaves at 12 and the edge
+  // stays at 13. z[13] (raw 11) is delayed to 18: the window 13..14 sees a gap at 14, and the
+  // L1 rising again at 19 is within the busy time.
   const auto kept = run(12);
   ASSERT_EQ(kept.size(), 1u);
-  EXPECT_EQ(kept[0].m1_edge_step, 12);
-  EXPECT_EQ(kept[0].shown_step, 14);
+  EXPECT_EQ(kept[0].m1_edge_step, edge_of(10));
+  EXPECT_EQ(kept[0].shown_step, shown_of(10));
+  EXPECT_EQ(kept[0].m1, c0);
+}
+
+TEST(CycleReferenceTimeline, LoweringTheDelayDropsTheOvertakenSample) {
+  // M1 L1 raw 10..11 with c0 at raw 10 and c9 at raw 11, delay 5 from the start: z[12] and
+  // z[13] leave at 17 and 18 (edge 18, window 18..19, pattern c0 + c9). The delay lowered to 4
+  // in force at 14: z[14] (all low) also leaves at 18 and, the later sample, is kept: z[13] is
+  // dropped and the pattern is c0 alone. In force at 15 instead, z[15] overtakes z[14]: no loss.
+  // Lowered to 3 in force at 14, z[14] and z[15] overtake z[12] and z[13]: no M1 edge at all.
+  auto traces = [](int lowered_from, unsigned to) {
+    Script s(60);
+    s.l1(M1, 10, 2).macrocells(M1, 10, 1, c0).macrocells(M1, 11, 1, c9).pulse(M2, 10, 2, c0);
+    s.from(0, [](RawInputs& in) { in.m1_delay = 5; });
+    if (lowered_from >= 0) s.from(lowered_from, [=](RawInputs& in) { in.m1_delay = to; });
+    return decision_traces(s, timing200());
+  };
+  const topo::Pattern both = c0 | c9;
+  const auto unchanged = traces(-1, 0);
+  ASSERT_EQ(unchanged.size(), 1u);
+  EXPECT_EQ(unchanged[0].m1_edge_step, edge_of(10) + 5);  // 18
+  EXPECT_EQ(unchanged[0].m1, both);
+
+  const auto dropped = traces(13, 4);  // presented at 13, in force at 14
+  ASSERT_EQ(dropped.size(), 1u);
+  EXPECT_EQ(dropped[0].m1_edge_step, edge_of(10) + 5);  // z[12] still leaves at 17
+  EXPECT_EQ(dropped[0].m1_source_step, 10);
+  EXPECT_EQ(dropped[0].m1, c0);
+  EXPECT_EQ(dropped[0].shown_step, shown_of(10) + 5);  // 22
+
+  const auto later = traces(14, 4);  // in force at 15
+  ASSERT_EQ(later.size(), 1u);
+  EXPECT_EQ(later[0].m1, both);
+
+  EXPECT_TRUE(traces(13, 3).empty());
+}
+
+TEST(CycleReferenceTimeline, RaisingTheDelayLeavesAGap) {
+  // M1 L1 raw-high from 10 to 40: edge 13, busy 13..32. The delay raised from 0 to 1 in force
+  // at 31 (presented at 30): z[30] leaves at 30, z[31] at 32, none at 31. The line register
+  // shows the gap at 32 and the L1 rising again at 33 = 13 + B: a new capture, with its source
+  // z[31] = raw 29. M2 pulses at raw 10 and 30 (edges 13 and 33) pair with both captures.
+  auto traces = [](bool raise) {
+    Script s(80);
+    s.pulse(M1, 10, 31, c0).pulse(M2, 10, 2, c0).pulse(M2, 10 + B, 2, c0);
+    if (raise) s.from(30, [](RawInputs& in) { in.m1_delay = 1; });
+    return decision_traces(s, timing200());
+  };
+  const auto raised = traces(true);
+  ASSERT_EQ(raised.size(), 2u);
+  EXPECT_EQ(raised[0].shown_step, shown_of(10));  // 17
+  EXPECT_EQ(raised[1].m1_edge_step, edge_of(10) + B);  // 33
+  EXPECT_EQ(raised[1].m1_source_step, 29);
+  EXPECT_EQ(raised[1].m2_edge_step, edge_of(10 + B));  // 33
+  EXPECT_EQ(raised[1].shown_step, shown_of(10 + B));  // 37
+  // Without the raise the L1 stays high: one edge, and the second M2 capture finds no partner.
+  const auto steady = traces(false);
+  ASSERT_EQ(steady.size(), 1u);
+  EXPECT_EQ(steady[0].shown_step, shown_of(10));
+}
+
+TEST(CycleReferenceTimeline, RaisingTheDelayNeverRepeatsAnEdge) {
+  // M1 pulse A at raw 10..11 (edge 13, busy 13..32) and pulse B at raw 28..29 (z[30], z[31],
+  // edge 31: busy, starts nothing). The delay raised to 5 in force at 32 (presented at 31):
+  // z[30] and z[31] have left; no sample leaves at 32 .. 36, so B is not seen again after the
+  // busy time. M2 raw 33 (edge 36) would pair with a repeated B at 36; it is 23 > C from A.
+  auto decisions = [](int raised_from) {
+    Script s(90);
+    s.pulse(M1, 10, 2, c0).pulse(M1, 28, 2, c0).pulse(M2, 33, 2, c0);
+    s.from(raised_from, [](RawInputs& in) { in.m1_delay = 5; });
+    return decision_steps(run_reference(s, timing200()));
+  };
+  static_assert(edge_of(28) < edge_of(10) + B && edge_of(33) - edge_of(10) > C);
+  EXPECT_TRUE(decisions(31).empty());
+  // Raised in force at 26 (presented at 25) instead, B itself is delayed: z[30] leaves at 35,
+  // edge 36 after the busy time, pairs with M2 at 37, shown at 40.
+  EXPECT_EQ(decisions(25), std::vector<int>{shown_of(33)});
+}
+
+TEST(CycleReferenceTimeline, MaskInForceWhenTheSampleLeavesTheLineCounts) {
+  // M1 L1 raw 10..11 with c0 at raw 10, c9 at raw 11: window 13..14 sees the line outputs of
+  // steps 12 and 13 (z[12], z[13]), each AND-ed with the mask in force at its step.
+  auto pattern = [](int mask_from, topo::Pattern mask, unsigned delay) {
+    Script s(60);
+    s.l1(M1, 10, 2).macrocells(M1, 10, 1, c0).macrocells(M1, 11, 1, c9).pulse(M2, 10, 2, c0);
+    s.from(0, [=](RawInputs& in) { in.m1_delay = delay; });
+    s.from(mask_from, [=](RawInputs& in) { in.m1_mask = mask; });
+    const auto shown = decision_traces(s, timing200());
+    EXPECT_EQ(shown.size(), 1u);  // the L1 line is never masked
+    return shown.empty() ? topo::Pattern{} : shown[0].m1;
+  };
+  const topo::Pattern both = c0 | c9;
+  EXPECT_EQ(pattern(11, c0, 0), c9);    // in force at 12: masks z[12]
+  EXPECT_EQ(pattern(12, c0, 0), both);  // in force at 13: too late for z[12]
+  EXPECT_EQ(pattern(12, c9, 0), c0);    // in force at 13: masks z[13]
+  EXPECT_EQ(pattern(13, c9, 0), both);
+  // With delay 3, z[12] leaves at 15: the mask in force there counts, not the one at 12.
+  EXPECT_EQ(pattern(14, c0, 3), c9);
+  EXPECT_EQ(pattern(15, c0, 3), both);
+  EXPECT_EQ(pattern(11, c0, 3), c9);
+  // Every macrocell masked: the L1 still pairs, the empty pattern fails open.
+  EXPECT_TRUE(pattern(0, ~topo::Pattern{}, 0).none());
 }
 
 TEST(CycleReferenceTimeline, EmptyPatternIsAccepted) {
   Script s(40);
   s.pulse(M1, 10, 2, c0).l1(M2, 10, 2);
   const auto out = run_reference(s, timing200());
-  ASSERT_EQ(decision_steps(out), std::vector<int>{14});
-  EXPECT_TRUE(out[14].accept);
-  EXPECT_EQ(out[14].decision_m1, c0);
-  EXPECT_TRUE(out[14].decision_m2.none());
+  ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10)});
+  EXPECT_TRUE(out[shown_of(10)].accept);
+  EXPECT_EQ(out[shown_of(10)].decision_m1, c0);
+  EXPECT_TRUE(out[shown_of(10)].decision_m2.none());
 }
 
 TEST(CycleReferenceTimeline, BypassReservedAndInvalidAzAccept) {
@@ -283,8 +489,8 @@ TEST(CycleReferenceTimeline, BypassReservedAndInvalidAzAccept) {
     Script s = coincidence(40, 10, 10, c0, c9);
     s.from(0, change);
     const auto out = run_reference(s, timing200());
-    EXPECT_TRUE(out[14].decision_valid);
-    return out[14].accept;
+    EXPECT_TRUE(out[shown_of(10)].decision_valid);
+    return out[shown_of(10)].accept;
   };
   EXPECT_FALSE(verdict([](RawInputs&) {}));  // the pair itself is vetoed
   EXPECT_FALSE(verdict([](RawInputs& in) { in.mode = 1; }));
@@ -301,51 +507,132 @@ TEST(CycleReferenceTimeline, RingAndAzTablesDifferForANeighbourPair) {
   auto accept_in = [](unsigned mode) {
     Script s = coincidence(40, 10, 10, c0, c3);
     s.from(0, [=](RawInputs& in) { in.mode = mode; });
-    return run_reference(s, timing200())[14].accept;
+    return run_reference(s, timing200())[shown_of(10)].accept;
   };
   EXPECT_FALSE(accept_in(0));
   EXPECT_TRUE(accept_in(1));
 }
 
 TEST(CycleReferenceTimeline, EachCapturePairsOnce) {
-  // M1 edge 12, M2 edge 27 (pair at 28); a second M1 edge at 32 is within C of the M2 edge,
+  // M1 edge 13, M2 edge 28 (pair at 29); a second M1 edge at 33 is within C of the M2 edge,
   // but that capture is taken.
   Script s(90);
   s.pulse(M1, 10, 2, c0).pulse(M2, 25, 2, c0).pulse(M1, 30, 2, c9);
   const auto out = run_reference(s, timing200());
-  ASSERT_EQ(decision_steps(out), std::vector<int>{29});
-  EXPECT_EQ(out[29].decision_m1, c0);
+  ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(25)});  // 32
+  EXPECT_EQ(out[shown_of(25)].decision_m1, c0);
 }
 
 TEST(CycleReferenceTimeline, OnlyCompletedCapturesAreCandidates) {
-  // M1 edges 12 and 32, M2 edge 30: when M2 completes (31) only the first M1 capture has
-  // completed (the second completes at 33), and it is exactly C away: they pair, and the
+  // M1 edges 13 and 33, M2 edge 31: when M2 completes (32) only the first M1 capture has
+  // completed (the second completes at 34), and it is exactly C away: they pair, and the
   // second M1 capture finds nothing.
   Script s(90);
-  s.pulse(M1, 10, 2, c9).pulse(M1, 30, 2, c0).pulse(M2, 28, 2, c0);
+  s.pulse(M1, 10, 2, c9).pulse(M1, 30, 2, c0).pulse(M2, 10 + C, 2, c0);
   CycleReference ref(project_tables(), timing200());
   const auto out = run(ref, s);
-  ASSERT_EQ(decision_steps(out), std::vector<int>{32});
-  EXPECT_EQ(out[32].decision_m1, c9);
+  ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10 + C)});  // 35
+  EXPECT_EQ(out[shown_of(10 + C)].decision_m1, c9);
 }
 
 TEST(CycleReferenceTimeline, TraceOfTheDecision) {
+  // M1 raw 10 (edge 13), M2 raw 11 (edge 14): the pair forms when M2 completes at 15 and is
+  // shown after step 18.
   Script s = coincidence(40, 10, 11, c0, c0);
   CycleReference ref(project_tables(), timing200());
-  for (int n = 0; n <= 15; ++n) ref.step(s.inputs()[static_cast<std::size_t>(n)]);
+  const int shown = shown_of(11);  // 18
+  for (int n = 0; n <= shown; ++n) ref.step(s.inputs()[static_cast<std::size_t>(n)]);
   ASSERT_TRUE(ref.last_decision());
   const topo::DecisionTrace& d = *ref.last_decision();
-  EXPECT_EQ(d.shown_step, 15);
-  EXPECT_EQ(d.pair_step, 14);
-  EXPECT_EQ(d.m1_edge_step, 12);
-  EXPECT_EQ(d.m2_edge_step, 13);
+  EXPECT_EQ(d.shown_step, shown);
+  EXPECT_EQ(d.pair_step, pair_of(11));  // 15
+  EXPECT_EQ(d.m1_edge_step, edge_of(10));  // 13
+  EXPECT_EQ(d.m2_edge_step, edge_of(11));  // 14
   EXPECT_EQ(d.m1_source_step, 10);
   EXPECT_EQ(d.m2_source_step, 11);
-  EXPECT_EQ(ref.steps(), 16);
-  ref.step(s.inputs()[16]);
+  EXPECT_FALSE(d.fail_open);
+  EXPECT_EQ(ref.steps(), shown + 1);
+  ref.step(s.inputs()[static_cast<std::size_t>(shown + 1)]);
   EXPECT_FALSE(ref.last_decision());
 }
 
+// The Az age with a 4-cycle "millisecond" (TIMING.md step 10): ticks at steps 3, 7, 11, ...
+// (P - 1 steps after the start, then every P). az_stale after step n compares the age after
+// step n - 3 with the limit in force at step n - 2 (presented at n - 3).
+constexpr int short_ms = 4;
+constexpr int lag = Cfg::az_stale_lag_cycles;  // the age compare and the flag: n - 3, n - 2
+static_assert(lag == 3, "TIMING.md step 10");
+CycleTiming short_age_unit() {
+  CycleTiming t = timing200();
+  t.cycles_per_age_unit = short_ms;
+  return t;
+}
+
+TEST(CycleReferenceAzAge, StaleThreeStepsAfterTheAgeReachesTheLimit) {
+  // Limit 2 ms from the start, no write: the age is 2 after step 7 (ticks at 3 and 7), the flag
+  // rises after step 10 and stays.
+  Script s(60);
+  s.from(0, [](RawInputs& in) { in.az_timeout_ms = 2; });
+  const auto out = run_reference(s, short_age_unit());
+  EXPECT_EQ(az_stale_steps(out), range(2 * short_ms - 1 + lag, 59));  // 10 .. 59
+}
+
+TEST(CycleReferenceAzAge, AWriteClearsTheFlagThreeStepsAfterItIsInForce) {
+  // As above, and the Az written at step 20 (strobe in force at 21): the age is 0 after steps
+  // 21 and 22, 1 after the tick at 23, 2 after the tick at 27. The flag is high after 10 .. 23
+  // (ages after 7 .. 20), low after 24 .. 29, high again from 30 (age after 27).
+  Script s(60);
+  s.from(0, [](RawInputs& in) { in.az_timeout_ms = 2; });
+  s.at(20, [](RawInputs& in) { in.az_strobe = true; });
+  const auto out = run_reference(s, short_age_unit());
+  std::vector<int> expected = range(2 * short_ms - 1 + lag, 20 + lag);  // 10 .. 23
+  for (int n : range(27 + lag, 59)) expected.push_back(n);             // 30 .. 59
+  EXPECT_EQ(az_stale_steps(out), expected);
+}
+
+TEST(CycleReferenceAzAge, TheLimitCountsTwoStepsAfterItIsInForce) {
+  // No limit until the limit 1 is presented at 20 (in force at 21): high after 23; the limit
+  // removed at 40 (in force at 41): low after 43. The age is long past 1 by then.
+  Script s(60);
+  s.from(20, [](RawInputs& in) { in.az_timeout_ms = 1; });
+  s.from(40, [](RawInputs& in) { in.az_timeout_ms = 0; });
+  const auto out = run_reference(s, short_age_unit());
+  EXPECT_EQ(az_stale_steps(out), range(20 + lag, 40 + lag - 1));  // 23 .. 42
+}
+
+TEST(CycleReferenceAzAge, AResetRestartsTheAgeAndItsTick) {
+  // Limit 1 from the start: high after 6 (age 1 after the tick at 3). A reset at step 20 clears
+  // the age, the limit and the tick: the state after the reset is that before step 0, so the
+  // first tick after it is at 20 + P = 24 and the flag rises again after 27 (the limit is back
+  // in force from 22).
+  Script s(60);
+  s.from(0, [](RawInputs& in) { in.az_timeout_ms = 1; });
+  s.at(20, [](RawInputs& in) { in.reset = true; });
+  const auto out = run_reference(s, short_age_unit());
+  std::vector<int> expected = range(short_ms - 1 + lag, 19);  // 6 .. 19
+  for (int n : range(20 + short_ms + lag, 59)) expected.push_back(n);  // 27 .. 59
+  EXPECT_EQ(az_stale_steps(out), expected);
+}
+
+TEST(CycleReferenceAzAge, StaleAtThePairingStepFailsOpen) {
+  // The vetoed (0,9) pair forms at 14 and is decided with az_stale shown after step 14. The
+  // limit 1 presented from step 11 raises the flag after 14 (the age is 3 after step 11): the
+  // pair fails open. Presented from 12, the flag rises after 15: too late, the pair is vetoed,
+  // although the flag is high when the decision is shown (after 17).
+  auto decided = [](int limit_from) {
+    Script s = coincidence(60, 10, 10, c0, c9);
+    s.from(limit_from, [](RawInputs& in) { in.az_timeout_ms = 1; });
+    const auto out = run_reference(s, short_age_unit());
+    EXPECT_EQ(az_stale_steps(out).front(), limit_from + lag);
+    EXPECT_TRUE(out[shown_of(10)].decision_valid);
+    EXPECT_TRUE(out[shown_of(10)].az_stale);
+    return out[shown_of(10)].accept;
+  };
+  EXPECT_TRUE(decided(pair_of(10) - lag));       // 11
+  EXPECT_FALSE(decided(pair_of(10) - lag + 1));  // 12
+}
+
+// Steps from the first raw step of the later L1 to the decision, at delay 0.
 int latency_steps(const CycleTiming& timing) {
   Script s = coincidence(80, 10, 10, c0, c0);
   const auto out = run_reference(s, timing);
@@ -353,16 +640,38 @@ int latency_steps(const CycleTiming& timing) {
   return shown.size() == 1 ? shown[0] - 10 : -1;
 }
 
+// TIMING.md's table: raw_decision_cycles = F + W - 1 + D is 2 + 1 - 1 + 2 = 4 at 100 MHz,
+// 3 + 2 - 1 + 3 = 7 at 200 MHz and 3 + 4 - 1 + 3 = 9 at 400 MHz.
 TEST(CycleReferenceLatency, At100MHz) {
-  EXPECT_EQ(latency_steps(CycleTiming::of<topo::Board100>()), 2 + topo::Board100::window_cycles);
-  EXPECT_EQ(topo::Board100::window_cycles, 1);
+  using C100 = topo::Board100;
+  static_assert(C100::front_latency_cycles == 2 && C100::window_cycles == 1 &&
+                C100::decision_stages == 2);
+  EXPECT_EQ(latency_steps(CycleTiming::of<C100>()), 4);
+  EXPECT_EQ(C100::raw_decision_cycles, 4);
 }
 
-TEST(CycleReferenceLatency, At200MHz) { EXPECT_EQ(latency_steps(timing200()), 4); }
+TEST(CycleReferenceLatency, At200MHz) {
+  EXPECT_EQ(latency_steps(timing200()), 7);
+  EXPECT_EQ(latency_steps(timing200()), F + W - 1 + D);
+  EXPECT_EQ(Cfg::raw_decision_cycles, 7);
+}
 
 TEST(CycleReferenceLatency, At400MHz) {
-  EXPECT_EQ(latency_steps(CycleTiming::of<topo::Board400>()), 2 + 4);
-  EXPECT_EQ(topo::Board400::window_cycles, 4);
+  using C400 = topo::Board400;
+  static_assert(C400::front_latency_cycles == 3 && C400::window_cycles == 4 &&
+                C400::decision_stages == 3);
+  EXPECT_EQ(latency_steps(CycleTiming::of<C400>()), 9);
+  EXPECT_EQ(C400::raw_decision_cycles, 9);
+}
+
+// The message of the std::invalid_argument the reference's constructor throws, "" if none.
+std::string rejection(const CycleTiming& t) {
+  try {
+    CycleReference ref(project_tables(), t);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
 }
 
 TEST(CycleReferenceValidation, RejectsTimingItCannotImplement) {
@@ -371,8 +680,8 @@ TEST(CycleReferenceValidation, RejectsTimingItCannotImplement) {
   EXPECT_THROW(CycleReference(project_tables(), t), std::invalid_argument);
   t = timing200();
   t.window_cycles = 0;
-  t.decision_latency_cycles = 0;
-  EXPECT_THROW(CycleReference(project_tables(), t), std::invalid_argument);
+  t.decision_latency_cycles = t.window_cycles - 1 + t.decision_stages;
+  EXPECT_NE(rejection(t).find("window_cycles"), std::string::npos) << rejection(t);
   t = timing200();
   t.veto_hold_cycles = 0;
   EXPECT_THROW(CycleReference(project_tables(), t), std::invalid_argument);
@@ -388,6 +697,41 @@ TEST(CycleReferenceValidation, RejectsTimingItCannotImplement) {
     EXPECT_NE(std::string(e.what()).find("busy_cycles"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(CycleReference(project_tables(), timing200()));
+}
+
+TEST(CycleReferenceValidation, RejectsAnInconsistentPipeline) {
+  // The decision latency must be W - 1 + D: the pre-pipeline figure (W) is refused.
+  CycleTiming t = timing200();
+  t.decision_latency_cycles = t.window_cycles;
+  EXPECT_NE(rejection(t).find("decision_latency_cycles"), std::string::npos) << rejection(t);
+  // The front latency must be the synchronizer plus the line register.
+  t = timing200();
+  t.front_latency_cycles = t.sync_stages;
+  EXPECT_NE(rejection(t).find("front_latency_cycles"), std::string::npos) << rejection(t);
+  t = timing200();
+  t.decision_stages = 0;
+  t.decision_latency_cycles = t.window_cycles - 1;
+  EXPECT_NE(rejection(t).find("decision_stages"), std::string::npos) << rejection(t);
+  t = timing200();
+  t.table_control_stages = 1;
+  EXPECT_NE(rejection(t).find("table_control_stages"), std::string::npos) << rejection(t);
+  t = timing200();
+  t.line_stages = -1;
+  t.front_latency_cycles = t.sync_stages - 1;
+  EXPECT_NE(rejection(t).find("line_stages"), std::string::npos) << rejection(t);
+  t = timing200();
+  t.sync_stages = 0;
+  t.front_latency_cycles = t.line_stages;
+  EXPECT_NE(rejection(t).find("sync_stages"), std::string::npos) << rejection(t);
+  t = timing200();
+  t.az_stale_lag_cycles = 1;
+  EXPECT_NE(rejection(t).find("az_stale_lag_cycles"), std::string::npos) << rejection(t);
+}
+
+TEST(CycleReferenceValidation, AcceptsEverySupportedClock) {
+  EXPECT_EQ(rejection(CycleTiming::of<topo::Board100>()), "");
+  EXPECT_EQ(rejection(timing200()), "");
+  EXPECT_EQ(rejection(CycleTiming::of<topo::Board400>()), "");
 }
 
 TEST(CycleReferenceValidation, RejectsInputsOutOfRange) {

@@ -79,10 +79,16 @@ TEST(Lockstep, TwoReferencesAgreeOnMixed) {
   EXPECT_EQ(s.decision_deadline_ps, topo::TimingContract::decision_deadline_ps);
   EXPECT_EQ(s.cycles, (stim.end_ps + timing200().period_ps - 1) / timing200().period_ps);
   expect_consistent(s);
-  // No delays in "mixed": 20 <= latency < 25 ns at 200 MHz (TIMING.md).
+  // No delays in "mixed": the decision comes raw_decision_cycles (7) steps after the step at
+  // which the later L1 is first seen, which is up to one period after the L1 edge: 35 <= latency
+  // < 40 ns at 200 MHz (TIMING.md).
+  constexpr double period_ns = topo::Board200::period_ps / 1000.0;
+  constexpr double fastest_ns = topo::Board200::raw_decision_cycles * period_ns;
+  static_assert(fastest_ns == 35.0);
   ASSERT_TRUE(s.latency_ns_min && s.latency_ns_max);
-  EXPECT_GE(*s.latency_ns_min, 20.0);
-  EXPECT_LT(*s.latency_ns_max, 25.0);
+  EXPECT_GE(*s.latency_ns_min, fastest_ns);
+  EXPECT_LT(*s.latency_ns_max, fastest_ns + period_ns);
+  EXPECT_LE(*s.latency_ns_max, topo::Board200::worst_latency_ps / 1000.0);
 }
 
 TEST(Lockstep, FirstMismatchStopsTheRunWithAReport) {
@@ -216,7 +222,7 @@ TEST(Lockstep, SummaryJsonHasTheAgreedFields) {
   EXPECT_TRUE(j["latency_ns_min"].is_number());
 }
 
-// A deadline below the board's latency (20-25 ns at 200 MHz) is missed by every decision, and
+// A deadline below the board's latency (35-40 ns at 200 MHz) is missed by every decision, and
 // the summary says so; the contract's 50 ns deadline is met by all of them.
 TEST(Lockstep, CountsDecisionsLaterThanTheDeadline) {
   const Stimulus stim = make("mixed", 200);

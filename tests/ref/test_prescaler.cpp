@@ -15,6 +15,12 @@ using topo::TelescopeId;
 namespace {
 
 constexpr std::int64_t T = 5000;  // 200 MHz
+static_assert(topo::Board200::period_ps == T);
+// Steps from the raw step at which the later L1 is first seen to the decision (TIMING.md:
+// F + W - 1 + D = 3 + 2 - 1 + 3), and the veto hold.
+constexpr int R = topo::Board200::raw_decision_cycles;
+constexpr int H = topo::Board200::veto_hold_cycles;
+static_assert(R == 7 && H == 20, "the latch times below are worked out for these figures");
 
 L1Trigger l1_at(std::int64_t t, topo::Pattern mc = cells({0}), std::int64_t width = 5500) {
   L1Trigger trig;
@@ -59,7 +65,8 @@ TEST(PrescalerL3, TimesOfL3AndLatch) {
   EXPECT_EQ(l3[0].t_latch_ps, 1'003'000 + 110'000);
 }
 
-// One coincidence raw-first-seen at step 10 (t = 50 ns), shown after step 14 (t = 70 ns).
+// One coincidence raw-first-seen at step 10 (t = 50 ns), shown after step 17 = 10 + R
+// (t = 85 ns).
 topo::Summary run_one(topo::Pattern p2, PrescalerConfig prescaler, std::int64_t m1_t = 10 * T,
                       std::int64_t m1_width = 5500) {
   Stimulus s;
@@ -82,7 +89,7 @@ PrescalerConfig latch_after_l1(std::int64_t ps) {
 }
 
 TEST(PrescalerLatch, DecisionAtTheLatchTimeIsInTime) {
-  const topo::Summary s = run_one(cells({9}), latch_after_l1(4 * T));  // latch at t_14
+  const topo::Summary s = run_one(cells({9}), latch_after_l1(R * T));  // latch at t_17
   ASSERT_EQ(s.pairs, 1);
   EXPECT_EQ(s.l3, 1);
   EXPECT_EQ(s.timing_violations, 0);
@@ -91,24 +98,26 @@ TEST(PrescalerLatch, DecisionAtTheLatchTimeIsInTime) {
 }
 
 TEST(PrescalerLatch, DecisionOneStepAfterTheLatchIsAViolation) {
-  const topo::Summary s = run_one(cells({9}), latch_after_l1(4 * T - 1));  // latch in step 13
+  const topo::Summary s = run_one(cells({9}), latch_after_l1(R * T - 1));  // latch in step 16
   EXPECT_EQ(s.l3, 1);
   EXPECT_EQ(s.timing_violations, 1);
   EXPECT_EQ(s.recorded, 1);
   ASSERT_EQ(s.violation_details.size(), 1u);
   EXPECT_EQ(s.violation_details[0].reason, "decided after the latch");
-  EXPECT_EQ(s.violation_details[0].decision_step, 14);
+  EXPECT_EQ(s.violation_details[0].decision_step, 10 + R);  // 17
 }
 
 TEST(PrescalerLatch, LateAcceptIsAViolationToo) {
-  EXPECT_EQ(run_one(cells({0}), latch_after_l1(4 * T - 1)).timing_violations, 1);
-  EXPECT_EQ(run_one(cells({0}), latch_after_l1(4 * T)).timing_violations, 0);
+  EXPECT_EQ(run_one(cells({0}), latch_after_l1(R * T - 1)).timing_violations, 1);
+  EXPECT_EQ(run_one(cells({0}), latch_after_l1(R * T)).timing_violations, 0);
 }
 
 TEST(PrescalerLatch, ExpiredVetoIsAViolation) {
-  // The veto is high after steps 14 .. 33, i.e. up to t = 33 T; the latch at 34 T sees it low.
-  EXPECT_EQ(run_one(cells({9}), latch_after_l1(23 * T)).timing_violations, 0);
-  const topo::Summary s = run_one(cells({9}), latch_after_l1(24 * T));
+  // The veto is high after steps 17 .. 36 (17 + H - 1), i.e. from t = 17 T until 37 T: a latch
+  // at 36 T or at 37 T - 1 ps sees it high, the latch at 37 T low.
+  EXPECT_EQ(run_one(cells({9}), latch_after_l1((R + H - 1) * T)).timing_violations, 0);
+  EXPECT_EQ(run_one(cells({9}), latch_after_l1((R + H) * T - 1)).timing_violations, 0);
+  const topo::Summary s = run_one(cells({9}), latch_after_l1((R + H) * T));
   EXPECT_EQ(s.timing_violations, 1);
   ASSERT_EQ(s.violation_details.size(), 1u);
   EXPECT_EQ(s.violation_details[0].reason, "vetoed, but the veto line was low at the latch");

@@ -79,7 +79,7 @@ struct BoardConfig {
   // compared with the bin edges', the whole compare, the bin as one-hot, the table index, and
   // the table rows.
   static constexpr int table_control_stages = 6;
-  // Steps from the Az age to the az_stale status: the byte compares, the whole compare, the
+  // Steps from the Az age to the az_stale status: the nibble compares, the whole compare, the
   // flag (TIMING.md step 10).
   static constexpr int az_stale_lag_cycles = 3;
   // Steps from a raw input to the delayed stream the capture logic sees (at delay 0).

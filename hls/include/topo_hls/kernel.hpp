@@ -282,9 +282,8 @@ struct VetoKernel {
     B<Cfg::az_age_bits> age_next;      // az_age + 1, registered
     B<1> age_full;                     // az_age at its maximum, registered
     B<1> az_strobe_prev;               // the Az write strobe in force one step earlier
-    B<1> age_hi_above;                 // age high byte above the limit's
-    B<1> age_hi_equal;                 // age high byte equal to the limit's
-    B<1> age_lo_at_least;              // age low byte at or above the limit's
+    B<4> age_above;                    // per nibble: age above the limit
+    B<4> age_equal;                    // per nibble: age equal to the limit
     B<1> age_reached;                  // the age has reached the limit
     B<1> limit_set;                    // a non-zero limit is set
     B<1> limit_set_prev;               // ... one step earlier, beside age_reached
@@ -316,9 +315,8 @@ struct VetoKernel {
       f("age_next", age_next, "Az age plus one, for the next tick", pipe_reg);
       f("age_full", age_full, "Az age at its maximum, for the next tick", pipe_reg);
       f("az_strobe_prev", az_strobe_prev, "Az write strobe in force one step earlier", state_reg);
-      f("age_hi_above", age_hi_above, "Az age high byte above the limit's", state_reg);
-      f("age_hi_equal", age_hi_equal, "Az age high byte equal to the limit's", state_reg);
-      f("age_lo_at_least", age_lo_at_least, "Az age low byte at or above the limit's", state_reg);
+      f("age_above", age_above, "per nibble: Az age above its limit", state_reg);
+      f("age_equal", age_equal, "per nibble: Az age equal to its limit", state_reg);
       f("age_reached", age_reached, "Az age at or above its limit", state_reg);
       f("limit_set", limit_set, "a non-zero Az age limit is set", state_reg);
       f("limit_set_prev", limit_set_prev, "a non-zero limit was set one step earlier", state_reg);
@@ -652,13 +650,20 @@ struct VetoKernel {
     const B<1> full = q.age_full & ~written_before;
     const Age aged = mux(q.tick & ~full, next, q.az_age);
     d.az_age = mux(q.ctrl.az_strobe, Age(0), aged);
-    // Age >= limit, byte by byte (as the Az compare), then the flag.
-    static_assert(w == 16, "the age compare is split into two bytes");
-    const B<8> age_hi = slice<8>(q.az_age, 8), limit_hi = slice<8>(q.ctrl.az_timeout, 8);
-    d.age_hi_above = age_hi > limit_hi;
-    d.age_hi_equal = age_hi == limit_hi;
-    d.age_lo_at_least = slice<8>(q.az_age, 0) >= slice<8>(q.ctrl.az_timeout, 0);
-    d.age_reached = q.age_hi_above | (q.age_hi_equal & q.age_lo_at_least);
+    // Age >= limit, nibble by nibble (short carry chains), then the whole compare, then the flag.
+    static_assert(w == 16, "the age compare is split into four nibbles");
+    B<4> above = k<4>(0), equal = k<4>(0);
+    for (int i = 0; i < 4; ++i) {
+      const B<4> a = slice<4>(q.az_age, 4 * i), l = slice<4>(q.ctrl.az_timeout, 4 * i);
+      const B<4> bit_i = k<4>(std::uint64_t{1} << i);
+      above = above | mux(a > l, bit_i, k<4>(0));
+      equal = equal | mux(a == l, bit_i, k<4>(0));
+    }
+    d.age_above = above;
+    d.age_equal = equal;
+    B<1> reached = k<1>(1);  // equal in every nibble
+    for (int i = 0; i < 4; ++i) reached = bit(q.age_above, i) | (bit(q.age_equal, i) & reached);
+    d.age_reached = reached;
     d.limit_set = q.ctrl.az_timeout != Age(0);
     d.limit_set_prev = q.limit_set;
     d.az_stale = name("az_too_old", q.age_reached & q.limit_set_prev);
