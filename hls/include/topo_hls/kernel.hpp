@@ -372,8 +372,16 @@ struct VetoKernel {
 
   // The next state d from the state q and the inputs of this cycle.
   static void step(const State& q, const Inputs& in, State& d) {
-    register_controls(in, d.ctrl);
     table_control_step(q, d.tc);
+    step_with_settled_table(q, in, d);
+  }
+
+  // step() for a state whose table control is settled (d.tc would equal q.tc: the decision's
+  // controls have been presented unchanged for longer than table_control_stages steps); the
+  // caller copies q.tc to d.tc. A native model takes this path to skip the slow control's
+  // work on most cycles; the co-simulation compares it with the reference on every cycle.
+  static void step_with_settled_table(const State& q, const Inputs& in, State& d) {
+    register_controls(in, d.ctrl);
     const Capture c1 =
         telescope_step(q.m1, in.m1, q.ctrl.m1_delay_sel, q.ctrl.m1_mask, m1_labels, d.m1);
     const Capture c2 =

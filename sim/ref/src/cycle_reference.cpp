@@ -60,6 +60,7 @@ void CycleReference::clear() {
   for (Telescope* t : {&m1_, &m2_}) {
     *t = Telescope{};
     t->line_register.assign(static_cast<std::size_t>(timing_.line_stages), Sample{});
+    t->leaving.assign(static_cast<std::size_t>(timing_.max_delay_cycles) + 1, {-1, Sample{}});
   }
   presented_.assign(static_cast<std::size_t>(timing_.table_control_stages), RawInputs{});
   age_history_.assign(static_cast<std::size_t>(timing_.az_stale_lag_cycles), 0);
@@ -193,10 +194,12 @@ CycleReference::Sample CycleReference::delay_line(Telescope& t, const TelescopeL
                                                   unsigned delay) const {
   const std::int64_t source = step_ - timing_.sync_stages;
   const bool started = source >= reset_step_;  // the synchronizer held nothing before
-  t.leaving[step_ + delay] = Sample{z, started ? source : -1};
-  Sample out = t.leaving.begin()->first == step_ ? t.leaving.begin()->second : Sample{};
-  t.leaving.erase(t.leaving.begin(), t.leaving.upper_bound(step_));
-  return out;
+  const auto slot = [&](std::int64_t s) -> std::pair<std::int64_t, Sample>& {
+    return t.leaving[static_cast<std::size_t>(s % static_cast<std::int64_t>(t.leaving.size()))];
+  };
+  slot(step_ + delay) = {step_ + delay, Sample{z, started ? source : -1}};  // the later wins
+  const auto& leaving_now = slot(step_);
+  return leaving_now.first == step_ ? leaving_now.second : Sample{};
 }
 
 // The line register(s) after the delay line: the capture logic sees the delayed, masked sample

@@ -168,12 +168,13 @@ class Run {
     const double ns = static_cast<double>(latency_ps) / 1000.0;
     summary_.latency_ns_min = std::min(summary_.latency_ns_min.value_or(ns), ns);
     summary_.latency_ns_max = std::max(summary_.latency_ns_max.value_or(ns), ns);
-    // The deadline holds at input delay 0: the later L1's programmed delay is not counted.
-    const bool m1_later = t1 >= t2;
-    const std::int64_t delay_cycles =
-        m1_later ? trace.m1_edge_step - trace.m1_source_step - timing_.front_latency_cycles
-                 : trace.m2_edge_step - trace.m2_source_step - timing_.front_latency_cycles;
-    if (latency_ps - delay_cycles * timing_.period_ps > timing_.decision_deadline_ps)
+    // The deadline holds at input delay 0: each L1 counts from its raw edge plus the delay it
+    // went through (edge step - source step - front latency).
+    const std::int64_t d1 = trace.m1_edge_step - trace.m1_source_step - timing_.front_latency_cycles;
+    const std::int64_t d2 = trace.m2_edge_step - trace.m2_source_step - timing_.front_latency_cycles;
+    const std::int64_t later_delayed =
+        std::max(t1 + d1 * timing_.period_ps, t2 + d2 * timing_.period_ps);
+    if (trace.shown_step * timing_.period_ps - later_delayed > timing_.decision_deadline_ps)
       ++summary_.deadline_misses;
   }
 

@@ -11,7 +11,6 @@
 
 #include <cstdint>
 #include <deque>
-#include <map>
 #include <optional>
 #include <vector>
 
@@ -79,7 +78,9 @@ class CycleReference : public BoardModel {
   struct Telescope {
     TelescopeLines sync1;                // first synchronizer flip-flop: x[n-1] after step n-1
     TelescopeLines sync2;                // second flip-flop: x[n-2] at step n
-    std::map<std::int64_t, Sample> leaving;  // delay line: samples by the step they leave it
+    // The delay line: slot (s mod size) holds the sample that leaves at step s (size
+    // max_delay + 1), with the step it leaves, so that a stale slot reads as empty.
+    std::vector<std::pair<std::int64_t, Sample>> leaving;
     std::deque<Sample> line_register;    // the delayed, masked samples of the last line_stages
     bool previous_l1 = false;            // v.l1[n-1]
     std::optional<std::int64_t> busy_since;  // edge step of the capture that made it busy
