@@ -1,28 +1,64 @@
 # Shows that topo-synth-report can fail. MODE=no_fit: the core on an iCE40 LP384 (qn32), which
 # it does not fit; passes only if the report exits 1 and says so. MODE=missed_clock: the HX8K
 # with --require-clock and a 1000 MHz target no iCE40 reaches; passes only if the report exits
-# 1 and says the target is not met.
-#   cmake -DMODE=no_fit|missed_clock -DREPORT=<topo-synth-report> -DRTL=<v> -DTOP=<m>
-#         -DWORK=<dir> -DYOSYS=<yosys> -DNEXTPNR=<nextpnr-ice40> -P run_no_fit.cmake
+# 1 and says the target is not met. MODE=worst_of_seeds: the HX8K with the default seeds;
+# passes only if the report lists five seeds and its fmax_mhz is the lowest of them.
+#   cmake -DMODE=no_fit|missed_clock|worst_of_seeds -DREPORT=<topo-synth-report> -DRTL=<v>
+#         -DTOP=<m> -DWORK=<dir> -DYOSYS=<yosys> -DNEXTPNR=<nextpnr-ice40> -P run_no_fit.cmake
 foreach(var MODE REPORT RTL TOP WORK YOSYS NEXTPNR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_no_fit: -D${var}=... is required")
   endif()
 endforeach()
 if(MODE STREQUAL "no_fit")
-  set(args --device lp384 --package qn32)
+  set(args --device lp384 --package qn32 --seeds 1)
   set(expect "does NOT fit")
 elseif(MODE STREQUAL "missed_clock")
-  set(args --target-mhz 1000 --require-clock)
-  set(expect "target 1000 MHz, margin .*NOT met")
+  set(args --target-mhz 1000 --require-clock --seeds 1)
+  set(expect "target 1000(\\.0+)? MHz, margin .*NOT met")
+elseif(MODE STREQUAL "worst_of_seeds")
+  set(args "")
+  set(expect "worst of 5 seeds")
 else()
-  message(FATAL_ERROR "run_no_fit: MODE must be no_fit or missed_clock")
+  message(FATAL_ERROR "run_no_fit: MODE must be no_fit, missed_clock or worst_of_seeds")
 endif()
 file(MAKE_DIRECTORY "${WORK}")
 execute_process(COMMAND ${REPORT} --rtl ${RTL} --top ${TOP} --work-dir ${WORK}
     --json ${WORK}/synth-report.json --targets ice40 ${args} --yosys ${YOSYS} --nextpnr ${NEXTPNR}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR NOT out MATCHES "${expect}")
-  message(FATAL_ERROR "run_no_fit: expected exit 1 and /${expect}/, got exit ${rc}:\n${out}${err}")
+set(expect_rc 1)
+if(MODE STREQUAL "worst_of_seeds")
+  set(expect_rc 0)
+endif()
+if(NOT rc EQUAL expect_rc OR NOT out MATCHES "${expect}")
+  message(FATAL_ERROR "run_no_fit: expected exit ${expect_rc} and /${expect}/, got exit ${rc}:\n"
+    "${out}${err}")
+endif()
+if(MODE STREQUAL "worst_of_seeds")
+  file(READ "${WORK}/synth-report.json" json)
+  string(JSON n LENGTH "${json}" targets ice40 seeds)
+  if(NOT n EQUAL 5)
+    message(FATAL_ERROR "run_no_fit: ${n} seeds in targets.ice40.seeds, expected 5")
+  endif()
+  string(JSON worst GET "${json}" targets ice40 fmax_mhz)
+  set(min "")
+  set(seeds "")
+  math(EXPR last "${n} - 1")
+  foreach(i RANGE ${last})
+    string(JSON seed GET "${json}" targets ice40 seeds ${i} seed)
+    string(JSON f GET "${json}" targets ice40 seeds ${i} fmax_mhz)
+    list(APPEND seeds ${seed})
+    if(min STREQUAL "" OR f LESS min)
+      set(min ${f})
+    endif()
+  endforeach()
+  if(NOT seeds STREQUAL "1;2;3;4;5")
+    message(FATAL_ERROR "run_no_fit: seeds ${seeds}, expected 1;2;3;4;5")
+  endif()
+  if(NOT worst EQUAL min)
+    message(FATAL_ERROR "run_no_fit: fmax_mhz ${worst} is not the lowest seed's ${min}")
+  endif()
+  message(STATUS "run_no_fit: 5 seeds (${seeds}), fmax_mhz ${worst} = the lowest of them")
+  return()
 endif()
 message(STATUS "run_no_fit: the report fails (${MODE}), as it must")

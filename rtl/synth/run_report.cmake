@@ -1,14 +1,21 @@
 # The synthesis report as a CTest test: a co-simulation run for the latency, then
-# topo-synth-report, which exits non-zero when the design does not fit the HX8K, a tool fails
-# or the latency misses its goal; then the JSON must carry every field scripts rely on.
+# topo-synth-report on the core and the iCE40 board example, which exits non-zero when a design
+# does not fit the HX8K, a tool fails, the latency misses the co-simulation's deadline or (with
+# REQUIRE_CLOCK=ON: --require-clock) the worst seed of the core misses its target clock or the
+# board example its PLL clock; then the JSON must carry every field scripts rely on.
 #   cmake -DWORK=<dir> -DCOSIM=<topo-cosim> -DREPORT=<topo-synth-report> -DRTL=<v> -DTOP=<m>
-#         -DCLOCK_MHZ=<n> -DWINDOW_NS=<n> -DYOSYS=<yosys> -DNEXTPNR=<nextpnr-ice40>
-#         -P run_report.cmake
-foreach(var WORK COSIM REPORT RTL TOP CLOCK_MHZ WINDOW_NS YOSYS NEXTPNR)
+#         -DCLOCK_MHZ=<n> -DYOSYS=<yosys> -DNEXTPNR=<nextpnr-ice40> -DBOARD_RTL=<a.v,b.v,...>
+#         -DBOARD_TOP=<m> -DBOARD_PCF=<pcf> -DREQUIRE_CLOCK=ON|OFF -P run_report.cmake
+foreach(var WORK COSIM REPORT RTL TOP CLOCK_MHZ YOSYS NEXTPNR BOARD_RTL BOARD_TOP BOARD_PCF
+    REQUIRE_CLOCK)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_report: -D${var}=... is required")
   endif()
 endforeach()
+set(require "")
+if(REQUIRE_CLOCK)
+  set(require --require-clock)
+endif()
 file(MAKE_DIRECTORY "${WORK}")
 execute_process(COMMAND ${COSIM} --clock-mhz ${CLOCK_MHZ} --json ${WORK}/cosim.json
   RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -16,14 +23,26 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "run_report: topo-cosim failed (exit ${rc})")
 endif()
 execute_process(COMMAND ${REPORT} --rtl ${RTL} --top ${TOP} --work-dir ${WORK}
-    --json ${WORK}/synth-report.json --cosim-json ${WORK}/cosim.json --window-ns ${WINDOW_NS}
-    --target-mhz ${CLOCK_MHZ} --yosys ${YOSYS} --nextpnr ${NEXTPNR}
+    --json ${WORK}/synth-report.json --cosim-json ${WORK}/cosim.json
+    --target-mhz ${CLOCK_MHZ} --board-rtl ${BOARD_RTL} --board-top ${BOARD_TOP}
+    --board-pcf ${BOARD_PCF} --yosys ${YOSYS} --nextpnr ${NEXTPNR} ${require}
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "run_report: topo-synth-report failed (exit ${rc}); see ${WORK}")
+  set(why "")
+  if(EXISTS "${WORK}/synth-report.json")
+    file(READ "${WORK}/synth-report.json" json)
+    foreach(check meets_target_clock board_example_meets_clock fits_ice40
+        board_example_fits_ice40 latency_meets_deadline)
+      string(JSON value ERROR_VARIABLE err GET "${json}" checks ${check})
+      if(NOT err AND value STREQUAL "OFF")
+        string(APPEND why " ${check}=false")
+      endif()
+    endforeach()
+  endif()
+  message(FATAL_ERROR "run_report: topo-synth-report failed (exit ${rc});${why} see ${WORK}")
 endif()
 file(READ "${WORK}/synth-report.json" json)
-foreach(target xc7 ice40 ecp5 cyclone)
+foreach(target xc7 ice40 ecp5 cyclone ice40_board_example)
   foreach(key luts ffs memories logic_depth)
     string(JSON value ERROR_VARIABLE err GET "${json}" targets ${target} ${key})
     if(err OR NOT value MATCHES "^[0-9]+$")
@@ -31,13 +50,49 @@ foreach(target xc7 ice40 ecp5 cyclone)
     endif()
   endforeach()
 endforeach()
-string(JSON fmax ERROR_VARIABLE err GET "${json}" targets ice40 fmax_mhz)
-if(err OR NOT fmax MATCHES "^[0-9]+(\\.[0-9]+)?$")
-  message(FATAL_ERROR "run_report: targets.ice40.fmax_mhz missing: ${err}")
+foreach(target ice40 ice40_board_example)
+  foreach(key fmax_mhz target_mhz margin_mhz)
+    string(JSON value ERROR_VARIABLE err GET "${json}" targets ${target} ${key})
+    if(err OR NOT value MATCHES "^-?[0-9]+(\\.[0-9]+)?$")
+      message(FATAL_ERROR "run_report: targets.${target}.${key} missing: ${err}")
+    endif()
+    set(${target}_${key} "${value}")
+  endforeach()
+  string(JSON n ERROR_VARIABLE err LENGTH "${json}" targets ${target} seeds)
+  if(err OR n LESS 1)
+    message(FATAL_ERROR "run_report: targets.${target}.seeds missing: ${err}")
+  endif()
+endforeach()
+foreach(tool yosys nextpnr)
+  string(JSON value ERROR_VARIABLE err GET "${json}" tools ${tool})
+  if(err OR value STREQUAL "")
+    message(FATAL_ERROR "run_report: tools.${tool} missing: ${err}")
+  endif()
+endforeach()
+string(JSON value ERROR_VARIABLE err GET "${json}" options nextpnr)
+if(err)
+  message(FATAL_ERROR "run_report: options.nextpnr missing: ${err}")
+endif()
+string(JSON value ERROR_VARIABLE err GET "${json}" options yosys ice40)
+if(err OR NOT value MATCHES "^synth_ice40")
+  message(FATAL_ERROR "run_report: options.yosys.ice40 missing: ${err}")
 endif()
 string(JSON lat ERROR_VARIABLE err GET "${json}" decision_latency latency_ns_max)
 if(err)
   message(FATAL_ERROR "run_report: decision_latency.latency_ns_max missing: ${err}")
 endif()
-message(STATUS "run_report: fits the HX8K; iCE40 fmax ${fmax} MHz (target ${CLOCK_MHZ} MHz "
-  "reported, not enforced); latency up to ${lat} ns")
+string(JSON deadline ERROR_VARIABLE err GET "${json}" decision_latency deadline_ns)
+if(err OR deadline STREQUAL "null")
+  set(deadline "none given by the co-simulation")
+else()
+  set(deadline "${deadline} ns")
+endif()
+if(REQUIRE_CLOCK)
+  set(enforced "enforced")
+else()
+  set(enforced "reported, not enforced")
+endif()
+message(STATUS "run_report: fits the HX8K; core fmax ${ice40_fmax_mhz} MHz (worst seed, target "
+  "${ice40_target_mhz} MHz), board example ${ice40_board_example_fmax_mhz} MHz (PLL clock "
+  "${ice40_board_example_target_mhz} MHz): clocks ${enforced}; latency up to ${lat} ns, "
+  "deadline ${deadline}")

@@ -1,26 +1,33 @@
 // topo-synth-report: synthesizes the generated core with Yosys for four FPGA families, places
-// and routes it on an iCE40 HX8K with nextpnr-ice40, adds the decision latency measured by the
+// and routes it on an iCE40 HX8K with nextpnr-ice40 with several placement seeds (and, when
+// given, the iCE40 board example around it), adds the decision latency measured by the
 // co-simulation, prints a table and writes the JSON report (synth-report.json) that CI reads.
 //
 //   topo-synth-report --rtl rtl/topo_veto_core_200mhz.v --top topo_veto_core_200mhz
 //                     --work-dir DIR --json synth-report.json [--cosim-json F]
 //                     [--targets xc7,ice40,ecp5,cyclone] [--target-mhz 200] [--require-clock]
+//                     [--seeds 1,2,3,4,5] [--jobs 2] [--yosys-ice40-options S]
+//                     [--nextpnr-options S] [--board-rtl A.v,B.v,... --board-top M --board-pcf P]
 //
 // Exit codes: 0 report written and every enforced check passed; 1 a tool failed, the design
-// does not fit the HX8K, the latency misses its goal, or (with --require-clock) the iCE40 misses
-// the target clock; 2 usage error. The report is written whenever the tools ran, also when a
-// check fails, and never half-written.
+// does not fit the HX8K, the latency misses the co-simulation's deadline, or (with
+// --require-clock) the worst seed misses the target clock or the board example misses its PLL
+// clock; 2 usage error. The report is written whenever the tools ran, also when a check fails,
+// and never half-written.
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -33,6 +40,14 @@ namespace po = boost::program_options;
 using nlohmann::json;
 
 namespace {
+
+// The flow's defaults, in one place. rtl/synth/README.md ("What was tried") gives the measured
+// figures behind each choice: none of the Yosys or nextpnr options tried raised the worst of
+// five seeds without a cost the project does not accept, so both stay empty.
+const char* const default_ice40_synth_options = "";  // appended to synth_ice40
+const char* const default_nextpnr_options = "";      // appended to the nextpnr-ice40 command
+const char* const default_seeds = "1,2,3,4,5";       // placement seeds; the worst is reported
+constexpr int default_jobs = 2;                      // Yosys / nextpnr runs at once
 
 // One FPGA family: how Yosys synthesizes for it and how its cells are counted. Cell types are
 // matched by prefix.
@@ -52,7 +67,7 @@ const std::vector<Family>& families() {
        {"RAMB", "RAM16", "RAM32", "RAM64", "RAM128", "RAM256"},
        {"IBUF", "OBUF", "BUFG"}},
       {"ice40", "Lattice iCE40", "synth_ice40", {"SB_LUT4"}, {"SB_DFF"}, {"SB_RAM"},
-       {"SB_IO", "SB_GB"}},
+       {"SB_IO", "SB_GB", "SB_PLL"}},
       {"ecp5", "Lattice ECP5", "synth_ecp5", {"LUT4"}, {"TRELLIS_FF"},
        {"DP16KD", "PDPW16KD", "TRELLIS_DPR16X4"}, {"TRELLIS_IO"}},
       {"cyclone", "Intel Cyclone IV GX", "synth_intel -family cycloneiv",
@@ -74,11 +89,16 @@ struct Options {
   std::string device = "hx8k";
   std::string package = "ct256";
   std::string pcf;
+  std::string ice40_synth_options = default_ice40_synth_options;
+  std::string nextpnr_options = default_nextpnr_options;
+  std::string seeds_text = default_seeds;
+  std::vector<int> seeds;
+  int jobs = default_jobs;
+  std::string board_rtl;  // comma-separated Verilog files of the board example
+  std::string board_top;
+  std::string board_pcf;
   double target_mhz = 200.0;
-  double window_ns = -1.0;  // capture window, for the latency goal
-  int goal_cycles = 3;      // latency goal: window + this many clock cycles
   bool require_clock = false;
-  int seed = 1;
 };
 
 class ReportError : public std::runtime_error {
@@ -94,26 +114,51 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-void write_file_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f.flush()) {
-      std::remove(tmp.c_str());
-      throw ReportError("cannot write " + tmp);
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw ReportError("cannot rename " + tmp + " to " + path);
-  }
-}
-
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
   return out + "'";
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::vector<std::string> split(const std::string& list, char sep) {
+  std::vector<std::string> out;
+  std::stringstream s(list);
+  std::string item;
+  while (std::getline(s, item, sep))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// The first line a command prints (stdout and stderr), for the tool versions.
+std::string first_line_of(const std::string& cmd) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) throw ReportError("cannot run " + cmd);
+  std::string out;
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int rc = pclose(p);
+  const std::string line = out.substr(0, out.find('\n'));
+  if (rc != 0 || line.empty()) throw ReportError("'" + cmd + "' failed (exit " +
+                                                 std::to_string(rc) + "): " + out);
+  return line;
+}
+
+// Runs task(0) .. task(n - 1), at most `jobs` at once.
+void run_parallel(std::size_t n, int jobs, const std::function<void(std::size_t)>& task) {
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> threads;
+  const std::size_t workers = std::min<std::size_t>(n, static_cast<std::size_t>(jobs));
+  for (std::size_t w = 0; w < workers; ++w)
+    threads.emplace_back([&] {
+      for (std::size_t i = next++; i < n; i = next++) task(i);
+    });
+  for (auto& t : threads) t.join();
 }
 
 bool has_prefix(const std::string& s, const std::vector<std::string>& prefixes) {
@@ -131,35 +176,56 @@ std::string logic_selection(const Family& f) {
   return sel;
 }
 
+// What is synthesized: the core, or the board example around it.
+struct Design {
+  std::string name;               // file prefix in the work folder: "" for the core
+  std::vector<std::string> rtl;   // Verilog files
+  std::string top;
+};
+
+std::string path_in(const Options& o, const std::string& name) { return o.work_dir + "/" + name; }
+std::string prefixed(const Design& d, const std::string& key) {
+  return d.name.empty() ? key : d.name + "." + key;
+}
+
+// The Yosys synthesis command of a family, as run (the iCE40 with its configured options).
+std::string synth_command(const Options& o, const Family& f, const Design& d) {
+  std::string cmd = f.synth;
+  if (f.key == "ice40" && !o.ice40_synth_options.empty()) cmd += " " + o.ice40_synth_options;
+  return cmd + " -top " + d.top;
+}
+
 struct SynthResult {
   int exit_code = -1;
   std::string log;
 };
 
-std::string path_in(const Options& o, const std::string& name) { return o.work_dir + "/" + name; }
-
 // Writes the Yosys script of one family and runs it; the result files are read afterwards.
-SynthResult run_yosys(const Options& o, const Family& f) {
+SynthResult run_yosys(const Options& o, const Family& f, const Design& d) {
+  const std::string key = prefixed(d, f.key);
   std::ostringstream ys;
-  ys << "# Generated by topo-synth-report: synthesis of " << o.top << " for " << f.label << "\n"
-     << "read_verilog -defer " << o.rtl << "\n"
-     << f.synth << " -top " << o.top << "\n"
-     << "tee -q -o " << path_in(o, f.key + ".stat.json") << " stat -json\n"
-     << "tee -q -o " << path_in(o, f.key + ".ltp.txt") << " ltp -noff " << logic_selection(f)
+  ys << "# Generated by topo-synth-report: synthesis of " << d.top << " for " << f.label << "\n"
+     << "read_verilog -sv -defer";
+  for (const auto& v : d.rtl) ys << " " << v;
+  ys << "\n"
+     << synth_command(o, f, d) << "\n"
+     << "tee -q -o " << path_in(o, key + ".stat.json") << " stat -json\n"
+     << "tee -q -o " << path_in(o, key + ".ltp.txt") << " ltp -noff " << logic_selection(f)
      << "\n";
-  if (f.key == "ice40") ys << "write_json " << path_in(o, "ice40.json") << "\n";
-  const std::string script = path_in(o, f.key + ".ys");
-  write_file_atomic(script, ys.str());
+  if (f.key == "ice40") ys << "write_json " << path_in(o, key + ".json") << "\n";
+  const std::string script = path_in(o, key + ".ys");
+  topo::cli::write_file_atomically(script, ys.str());
   SynthResult r;
-  r.log = path_in(o, f.key + ".yosys.log");
+  r.log = path_in(o, key + ".yosys.log");
   const std::string cmd = shell_quote(o.yosys) + " -q -s " + shell_quote(script) + " > " +
                           shell_quote(r.log) + " 2>&1";
   r.exit_code = std::system(cmd.c_str());
   return r;
 }
 
-json count_cells(const Options& o, const Family& f) {
-  const json stat = json::parse(read_file(path_in(o, f.key + ".stat.json")));
+json count_cells(const Options& o, const Family& f, const Design& d) {
+  const std::string key = prefixed(d, f.key);
+  const json stat = json::parse(read_file(path_in(o, key + ".stat.json")));
   const json& design = stat.at("design");
   const json by_type = design.value("num_cells_by_type", json::object());
   long luts = 0, ffs = 0, mems = 0;
@@ -172,18 +238,18 @@ json count_cells(const Options& o, const Family& f) {
   // Memories Yosys left unmapped count too (none is expected).
   mems += design.value("num_memories", 0L);
 
-  const std::string ltp = read_file(path_in(o, f.key + ".ltp.txt"));
+  const std::string ltp = read_file(path_in(o, key + ".ltp.txt"));
   if (ltp.find("Detected loop") != std::string::npos)
     throw ReportError(f.key + ": ltp found a combinational loop (a flip-flop type missing from "
-                      "the family's list?); see " + path_in(o, f.key + ".ltp.txt"));
+                      "the family's list?); see " + path_in(o, key + ".ltp.txt"));
   std::smatch m;
   static const std::regex length_re(R"(Longest topological path in \S+ \(length=(-?\d+)\))");
   if (!std::regex_search(ltp, m, length_re) || std::stol(m[1]) < 0)
-    throw ReportError(f.key + ": no logic depth in " + path_in(o, f.key + ".ltp.txt"));
+    throw ReportError(f.key + ": no logic depth in " + path_in(o, key + ".ltp.txt"));
 
   json t;
   t["family"] = f.label;
-  t["synth_command"] = f.synth;
+  t["synth_command"] = synth_command(o, f, d);
   t["luts"] = luts;
   t["ffs"] = ffs;
   t["memories"] = mems;
@@ -192,61 +258,119 @@ json count_cells(const Options& o, const Family& f) {
   return t;
 }
 
-// Places and routes the iCE40 netlist; adds fmax, margin and utilisation to the target.
-void run_nextpnr(const Options& o, json& t) {
-  const std::string report = path_in(o, "ice40.nextpnr.json");
-  const std::string log = path_in(o, "ice40.nextpnr.log");
-  std::remove(report.c_str());
+// The nextpnr-ice40 options every run shares (no file names, no seed).
+std::string nextpnr_common_options(const Options& o) {
+  std::ostringstream freq;
+  freq << o.target_mhz;
+  std::string s = "--" + o.device + " --package " + o.package + " --freq " + freq.str() +
+                  " --timing-allow-fail --pcf-allow-unconstrained";
+  if (!o.nextpnr_options.empty()) s += " " + o.nextpnr_options;
+  return s;
+}
+
+// One place-and-route run of an iCE40 netlist with one seed.
+struct PnrRun {
+  int seed = 0;
+  int exit_code = -1;
+  std::string report;  // nextpnr --report JSON
+  std::string log;
+};
+
+PnrRun run_nextpnr(const Options& o, const Design& d, const std::string& pcf, int seed) {
+  PnrRun r;
+  r.seed = seed;
+  const std::string stem = prefixed(d, "ice40.seed" + std::to_string(seed));
+  r.report = path_in(o, stem + ".nextpnr.json");
+  r.log = path_in(o, stem + ".nextpnr.log");
+  std::remove(r.report.c_str());
   std::ostringstream cmd;
-  cmd << shell_quote(o.nextpnr) << " --" << o.device << " --package " << o.package << " --json "
-      << shell_quote(path_in(o, "ice40.json")) << " --freq " << o.target_mhz
-      << " --timing-allow-fail --seed " << o.seed << " --asc "
-      << shell_quote(path_in(o, "ice40.asc")) << " --report " << shell_quote(report);
-  if (o.pcf.empty())
-    cmd << " --pcf-allow-unconstrained";
-  else
-    cmd << " --pcf " << shell_quote(o.pcf);
-  cmd << " > " << shell_quote(log) << " 2>&1";
-  const int rc = std::system(cmd.str().c_str());
-  t["device"] = "iCE40 " + o.device + " " + o.package;
-  t["pnr_log"] = log;
-  std::ifstream probe(report);
-  if (rc != 0 || !probe) {
-    // nextpnr fails when the design does not fit or cannot be placed/routed.
-    t["fits"] = false;
+  cmd << shell_quote(o.nextpnr) << " " << nextpnr_common_options(o) << " --seed " << seed
+      << " --json " << shell_quote(path_in(o, prefixed(d, "ice40.json"))) << " --asc "
+      << shell_quote(path_in(o, stem + ".asc")) << " --report " << shell_quote(r.report);
+  if (!pcf.empty()) cmd << " --pcf " << shell_quote(pcf);
+  cmd << " > " << shell_quote(r.log) << " 2>&1";
+  r.exit_code = std::system(cmd.str().c_str());
+  return r;
+}
+
+double round2(double v) { return std::round(v * 100.0) / 100.0; }
+
+// The clock of a board with a PLL: nextpnr derives the PLL output's constraint from the PLL
+// parameters and the oscillator frequency in the pcf, and logs it. Returns {net, MHz}.
+std::pair<std::string, double> derived_clock(const std::string& log_path) {
+  const std::string log = read_file(log_path);
+  static const std::regex re(R"(Derived frequency constraint of ([0-9.]+) MHz for net (\S+))");
+  std::vector<std::pair<std::string, double>> found;
+  for (std::sregex_iterator it(log.begin(), log.end(), re), end; it != end; ++it)
+    found.emplace_back((*it)[2], std::stod((*it)[1]));
+  if (found.size() != 1)
+    throw ReportError(log_path + ": expected one PLL clock derived by nextpnr, found " +
+                      std::to_string(found.size()) +
+                      " (the pcf must give the oscillator frequency with set_frequency)");
+  return found.front();
+}
+
+// The seeds' results of one design: `clock` picks the clock nets (the slowest counts);
+// `target_mhz` < 0 takes the target from nextpnr's constraint of that net. Sets the per-seed
+// list, the worst seed's fmax and margin, fit and utilisation on `t`.
+void summarize_pnr(const std::vector<PnrRun>& runs, const std::function<bool(const std::string&)>& clock,
+                   double target_mhz, json& t) {
+  json seeds = json::array();
+  bool fits = true;
+  double worst = -1.0, best = -1.0, target = target_mhz;
+  int worst_seed = 0;
+  for (const PnrRun& run : runs) {
+    std::ifstream probe(run.report);
+    if (run.exit_code != 0 || !probe) {
+      // nextpnr fails when the design does not fit or cannot be placed/routed.
+      fits = false;
+      seeds.push_back({{"seed", run.seed}, {"fmax_mhz", nullptr}, {"log", run.log}});
+      std::cerr << "topo-synth-report: nextpnr-ice40 failed (seed " << run.seed << ", exit "
+                << run.exit_code << "); see " << run.log << "\n";
+      continue;
+    }
+    const json r = json::parse(read_file(run.report));
+    json util = json::object();
+    for (const auto& [res, u] : r.at("utilization").items()) {
+      const long used = u.at("used").get<long>();
+      const long avail = u.at("available").get<long>();
+      if (used > avail) fits = false;
+      if (used > 0) util[res] = {{"used", used}, {"available", avail}};
+    }
+    double fmax = -1.0;
+    std::string net;
+    for (const auto& [name, c] : r.at("fmax").items()) {
+      if (!clock(name)) continue;
+      const double achieved = c.at("achieved").get<double>();
+      if (fmax < 0 || achieved < fmax) {
+        fmax = achieved;
+        net = name;
+        if (target_mhz < 0) target = c.at("constraint").get<double>();
+      }
+    }
+    if (fmax < 0) throw ReportError("nextpnr report " + run.report + " has no fmax of the clock");
+    seeds.push_back({{"seed", run.seed}, {"fmax_mhz", round2(fmax)}, {"log", run.log}});
+    if (worst < 0 || fmax < worst) {
+      worst = fmax;
+      worst_seed = run.seed;
+      t["utilization"] = util;
+      t["clock_net"] = net;
+    }
+    best = std::max(best, fmax);
+  }
+  t["seeds"] = seeds;
+  t["fits"] = fits;
+  if (!fits || worst < 0) {
     t["fmax_mhz"] = nullptr;
-    std::cerr << "topo-synth-report: nextpnr-ice40 failed (exit " << rc << "); see " << log
-              << "\n";
     return;
   }
-  const json r = json::parse(read_file(report));
-  bool fits = true;
-  json util = json::object();
-  for (const auto& [res, u] : r.at("utilization").items()) {
-    const long used = u.at("used").get<long>();
-    const long avail = u.at("available").get<long>();
-    if (used > avail) fits = false;
-    if (used > 0) util[res] = {{"used", used}, {"available", avail}};
-  }
-  double fmax = -1.0;
-  std::string clock;
-  for (const auto& [name, c] : r.at("fmax").items()) {
-    if (name.find("clk_i") == std::string::npos) continue;
-    const double achieved = c.at("achieved").get<double>();
-    if (fmax < 0 || achieved < fmax) {
-      fmax = achieved;
-      clock = name;
-    }
-  }
-  if (fmax < 0) throw ReportError("nextpnr report " + report + " has no fmax for clk_i");
-  t["fits"] = fits;
-  t["utilization"] = util;
-  t["clock_net"] = clock;
-  t["fmax_mhz"] = std::round(fmax * 100.0) / 100.0;
-  t["target_mhz"] = o.target_mhz;
-  t["margin_mhz"] = std::round((fmax - o.target_mhz) * 100.0) / 100.0;
-  t["margin_percent"] = std::round((fmax / o.target_mhz - 1.0) * 1000.0) / 10.0;
-  t["meets_target"] = fmax >= o.target_mhz;
+  t["fmax_mhz"] = round2(worst);  // the worst seed
+  t["worst_seed"] = worst_seed;
+  t["best_fmax_mhz"] = round2(best);
+  t["target_mhz"] = round2(target);
+  t["margin_mhz"] = round2(worst - target);
+  t["margin_percent"] = std::round((worst / target - 1.0) * 1000.0) / 10.0;
+  t["meets_target"] = worst >= target;
 }
 
 json latency_from_cosim(const Options& o) {
@@ -259,65 +383,89 @@ json latency_from_cosim(const Options& o) {
   l["latency_ns_max"] = c.at("latency_ns_max");
   if (c.at("latency_ns_max").is_null())
     throw ReportError("co-simulation " + o.cosim_json + " decided no pair: no latency");
-  if (o.window_ns < 0) throw ReportError("--window-ns is required with --cosim-json");
-  const double period_ns = 1000.0 / c.at("clock_mhz").get<double>();
-  const double goal = o.window_ns + o.goal_cycles * period_ns;
-  l["goal_ns"] = goal;
-  l["goal"] = std::to_string(static_cast<int>(o.window_ns)) + " ns window + " +
-              std::to_string(o.goal_cycles) + " clock cycles";
-  l["meets_goal"] = c.at("latency_ns_max").get<double>() <= goal + 1e-9;
+  // The deadline is the timing contract's (issue 11), as the co-simulation reports it; the
+  // report keeps no figure of its own.
+  if (c.contains("decision_deadline_ns") && c.at("decision_deadline_ns").is_number()) {
+    const double deadline = c.at("decision_deadline_ns").get<double>();
+    l["deadline_ns"] = deadline;
+    l["meets_deadline"] = c.at("latency_ns_max").get<double>() <= deadline + 1e-9;
+  } else {
+    l["deadline_ns"] = nullptr;
+    l["meets_deadline"] = nullptr;
+    l["note"] = "the co-simulation JSON has no decision_deadline_ns: latency reported without "
+                "a goal";
+  }
   return l;
 }
 
-std::string fixed(double v, int digits) {
+std::string seed_list(const json& t) {
   std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
+  for (const auto& e : t.at("seeds")) {
+    s << "  seed " << e.at("seed") << ": ";
+    if (e.at("fmax_mhz").is_number())
+      s << fixed(e.at("fmax_mhz").get<double>(), 2);
+    else
+      s << "failed";
+  }
   return s.str();
+}
+
+void print_pnr(const std::string& what, const json& t) {
+  if (!t.value("fits", false)) {
+    std::cout << "  " << what << ": does NOT fit or failed to place and route\n";
+    return;
+  }
+  std::cout << "  " << what << ": fmax " << fixed(t.at("fmax_mhz").get<double>(), 2)
+            << " MHz (worst of " << t.at("seeds").size() << " seeds: seed " << t.at("worst_seed")
+            << "; best " << fixed(t.at("best_fmax_mhz").get<double>(), 2) << "), target "
+            << fixed(t.at("target_mhz").get<double>(), 2) << " MHz, margin "
+            << fixed(t.at("margin_mhz").get<double>(), 2) << " MHz ("
+            << fixed(t.at("margin_percent").get<double>(), 1) << "%): "
+            << (t.at("meets_target").get<bool>() ? "met" : "NOT met") << "\n";
+  std::cout << "   " << seed_list(t) << "\n";
+  std::cout << "    utilisation:";
+  for (const auto& [res, u] : t.at("utilization").items())
+    std::cout << " " << res << " " << u.at("used") << "/" << u.at("available");
+  std::cout << "\n";
 }
 
 void print_table(const Options& o, const json& report) {
   std::cout << "topo-synth-report: " << o.top << " (" << o.rtl << ")\n\n";
-  std::cout << "  " << std::left << std::setw(10) << "target" << std::setw(22) << "family"
+  std::cout << "  " << std::left << std::setw(22) << "target" << std::setw(22) << "family"
             << std::right << std::setw(7) << "LUTs" << std::setw(7) << "FFs" << std::setw(6)
             << "mem" << std::setw(7) << "depth" << std::setw(12) << "fmax MHz" << "\n";
   for (const auto& [key, t] : report.at("targets").items()) {
     std::string fmax = "-";
     if (t.contains("fmax_mhz") && t.at("fmax_mhz").is_number())
       fmax = fixed(t.at("fmax_mhz").get<double>(), 1);
-    std::cout << "  " << std::left << std::setw(10) << key << std::setw(22)
+    std::cout << "  " << std::left << std::setw(22) << key << std::setw(22)
               << t.at("family").get<std::string>() << std::right << std::setw(7)
               << t.at("luts").get<long>() << std::setw(7) << t.at("ffs").get<long>()
               << std::setw(6) << t.at("memories").get<long>() << std::setw(7)
               << t.at("logic_depth").get<long>() << std::setw(12) << fmax << "\n";
   }
   std::cout << "\n  depth: cells on the longest combinational path between registers and ports"
-               " (Yosys ltp)\n";
-  if (report.at("targets").contains("ice40")) {
-    const json& t = report.at("targets").at("ice40");
-    if (!t.value("fits", false)) {
-      std::cout << "  iCE40 " << o.device << ": does NOT fit or failed to place and route\n";
-    } else {
-      std::cout << "  iCE40 " << o.device << " " << o.package << " (nextpnr-ice40): fmax "
-                << fixed(t.at("fmax_mhz").get<double>(), 2) << " MHz, target "
-                << fixed(o.target_mhz, 0) << " MHz, margin "
-                << fixed(t.at("margin_mhz").get<double>(), 2) << " MHz ("
-                << fixed(t.at("margin_percent").get<double>(), 1) << "%): "
-                << (t.at("meets_target").get<bool>() ? "met" : "NOT met") << "\n";
-      std::cout << "  iCE40 utilisation:";
-      for (const auto& [res, u] : t.at("utilization").items())
-        std::cout << " " << res << " " << u.at("used") << "/" << u.at("available");
-      std::cout << "\n";
-    }
-  }
+               " (Yosys ltp); fmax: the worst placement seed\n";
+  const std::string device = "iCE40 " + o.device + " " + o.package;
+  if (report.at("targets").contains("ice40"))
+    print_pnr(device + " (nextpnr-ice40), the core", report.at("targets").at("ice40"));
+  if (report.at("targets").contains("ice40_board_example"))
+    print_pnr(device + ", the board example at its PLL clock",
+              report.at("targets").at("ice40_board_example"));
   if (report.contains("decision_latency")) {
     const json& l = report.at("decision_latency");
     std::cout << "  decision latency (co-simulation, " << l.at("clock_mhz") << " MHz): "
               << fixed(l.at("latency_ns_min").get<double>(), 1) << " .. "
-              << fixed(l.at("latency_ns_max").get<double>(), 1)
-              << " ns after the later L1 edge; goal " << fixed(l.at("goal_ns").get<double>(), 1)
-              << " ns (" << l.at("goal").get<std::string>() << "): "
-              << (l.at("meets_goal").get<bool>() ? "met" : "NOT met") << "\n";
+              << fixed(l.at("latency_ns_max").get<double>(), 1) << " ns after the later L1 edge; ";
+    if (l.at("deadline_ns").is_number())
+      std::cout << "deadline " << fixed(l.at("deadline_ns").get<double>(), 1) << " ns: "
+                << (l.at("meets_deadline").get<bool>() ? "met" : "NOT met") << "\n";
+    else
+      std::cout << "no goal (the co-simulation JSON gives no decision_deadline_ns)\n";
   }
+  const json& tools = report.at("tools");
+  std::cout << "  tools: " << tools.at("yosys").get<std::string>() << "; "
+            << tools.at("nextpnr").get<std::string>() << "\n";
 }
 
 std::vector<const Family*> selected_families(const std::string& list) {
@@ -335,6 +483,20 @@ std::vector<const Family*> selected_families(const std::string& list) {
   return out;
 }
 
+std::vector<int> parse_seeds(const std::string& text) {
+  std::vector<int> seeds;
+  std::set<int> seen;
+  for (const auto& item : split(text, ',')) {
+    const std::uint64_t v = topo::cli::parse_seed(item, "--seeds");
+    if (v > 2147483647u) throw topo::cli::UsageError("--seeds " + item + ": at most 2147483647");
+    if (!seen.insert(static_cast<int>(v)).second)
+      throw topo::cli::UsageError("--seeds: seed " + item + " given twice");
+    seeds.push_back(static_cast<int>(v));
+  }
+  if (seeds.empty()) throw topo::cli::UsageError("--seeds is empty");
+  return seeds;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -345,20 +507,31 @@ int main(int argc, char** argv) {
       "top", po::value(&o.top)->required(), "top module")(
       "work-dir", po::value(&o.work_dir)->required(), "folder for scripts, netlists and logs")(
       "json", po::value(&o.json_out)->required(), "report to write (synth-report.json)")(
-      "cosim-json", po::value(&o.cosim_json), "topo-cosim --json output, for the latency")(
-      "window-ns", po::value(&o.window_ns), "capture window in ns (latency goal)")(
-      "goal-cycles", po::value(&o.goal_cycles)->default_value(3),
-      "latency goal: window + this many clock cycles")(
+      "cosim-json", po::value(&o.cosim_json),
+      "topo-cosim --json output: the decision latency, against its decision_deadline_ns")(
       "targets", po::value(&o.targets)->default_value(o.targets), "comma-separated targets")(
       "target-mhz", po::value(&o.target_mhz)->default_value(200.0), "target clock for clk_i")(
       "require-clock", po::bool_switch(&o.require_clock),
-      "fail (exit 1) when the iCE40 misses the target clock")(
+      "fail (exit 1) when the worst seed misses the target clock, or the board example its "
+      "PLL clock")(
+      "seeds", po::value(&o.seeds_text)->default_value(o.seeds_text),
+      "nextpnr placement seeds, comma-separated; the worst is reported")(
+      "jobs", po::value(&o.jobs)->default_value(o.jobs), "Yosys and nextpnr runs at once")(
+      "yosys-ice40-options", po::value(&o.ice40_synth_options)->default_value(o.ice40_synth_options),
+      "options appended to synth_ice40")(
+      "nextpnr-options", po::value(&o.nextpnr_options)->default_value(o.nextpnr_options),
+      "options appended to every nextpnr-ice40 run")(
       "yosys", po::value(&o.yosys)->default_value(o.yosys), "Yosys executable")(
       "nextpnr", po::value(&o.nextpnr)->default_value(o.nextpnr), "nextpnr-ice40 executable")(
       "device", po::value(&o.device)->default_value(o.device), "iCE40 device (nextpnr flag)")(
       "package", po::value(&o.package)->default_value(o.package), "iCE40 package")(
-      "pcf", po::value(&o.pcf), "pin constraints (default: unconstrained pins)")(
-      "seed", po::value(&o.seed)->default_value(1), "nextpnr placement seed");
+      "pcf", po::value(&o.pcf), "pin constraints of the core (default: unconstrained pins)")(
+      "board-rtl", po::value(&o.board_rtl),
+      "Verilog files of the iCE40 board example (comma-separated; with --board-top, "
+      "--board-pcf): reported at the PLL clock nextpnr derives")(
+      "board-top", po::value(&o.board_top), "top module of the board example")(
+      "board-pcf", po::value(&o.board_pcf),
+      "pin constraints of the board example, with the oscillator's set_frequency");
   std::vector<const Family*> targets;
   try {
     po::variables_map vm;
@@ -369,63 +542,145 @@ int main(int argc, char** argv) {
     }
     po::notify(vm);
     targets = selected_families(o.targets);
-    if (o.target_mhz <= 0) throw po::error("--target-mhz must be positive");
+    o.seeds = parse_seeds(o.seeds_text);
+    topo::cli::check_range(o.target_mhz, 1e-3, 1e6, "--target-mhz must be positive");
+    if (o.jobs < 1) throw topo::cli::UsageError("--jobs must be at least 1");
+    const bool board = !o.board_rtl.empty() || !o.board_top.empty() || !o.board_pcf.empty();
+    if (board && (o.board_rtl.empty() || o.board_top.empty() || o.board_pcf.empty()))
+      throw topo::cli::UsageError("--board-rtl, --board-top and --board-pcf go together");
+    topo::cli::check_outputs({{"--json", o.json_out}});
   } catch (const po::error& e) {
     std::cerr << "topo-synth-report: " << e.what() << "\n" << opts << "\n";
+    return 2;
+  } catch (const topo::cli::UsageError& e) {
+    std::cerr << "topo-synth-report: " << e.what() << " (see --help)\n";
     return 2;
   }
 
   try {
     if (!std::ifstream(o.rtl)) throw ReportError("cannot read the RTL " + o.rtl);
-    // Every family in parallel: each Yosys run is single-threaded.
-    std::vector<SynthResult> results(targets.size());
-    std::vector<std::thread> threads;
-    std::cout << "topo-synth-report: synthesizing for " << o.targets << " in parallel ("
-              << o.work_dir << ")" << std::endl;
-    for (std::size_t i = 0; i < targets.size(); ++i)
-      threads.emplace_back([&, i] { results[i] = run_yosys(o, *targets[i]); });
-    for (auto& t : threads) t.join();
+    const Design core{"", {o.rtl}, o.top};
+    const Design board{"board", split(o.board_rtl, ','), o.board_top};
+    const bool with_board = !o.board_top.empty();
+    const Family* ice40 = nullptr;
+    for (const auto& f : families())
+      if (f.key == "ice40") ice40 = &f;
+    for (const auto& v : board.rtl)
+      if (!std::ifstream(v)) throw ReportError("cannot read the board example's RTL " + v);
+    if (with_board && !std::ifstream(o.board_pcf))
+      throw ReportError("cannot read the board example's pcf " + o.board_pcf);
 
     json report;
     report["generator"] = "topo-synth-report (rtl/synth/synth_report.cpp)";
     report["rtl"] = o.rtl;
     report["top"] = o.top;
     report["target_clock_mhz"] = o.target_mhz;
+    report["tools"] = {{"yosys", first_line_of(shell_quote(o.yosys) + " -V")},
+                       {"nextpnr", first_line_of(shell_quote(o.nextpnr) + " --version")}};
+
+    // Every synthesis (each family, the board example), then every place and route (each
+    // seed of the core and of the board), at most --jobs at once.
+    std::vector<std::pair<const Family*, const Design*>> synths;
+    for (const Family* f : targets) synths.emplace_back(f, &core);
+    if (with_board) synths.emplace_back(ice40, &board);
+    std::vector<SynthResult> results(synths.size());
+    std::cout << "topo-synth-report: synthesizing for " << o.targets
+              << (with_board ? " and the board example" : "") << ", " << o.jobs
+              << " at once (" << o.work_dir << ")" << std::endl;
+    run_parallel(synths.size(), o.jobs,
+                 [&](std::size_t i) { results[i] = run_yosys(o, *synths[i].first, *synths[i].second); });
+
     report["targets"] = json::object();
-    bool ok = true;
-    for (std::size_t i = 0; i < targets.size(); ++i) {
+    json yosys_commands = json::object();
+    for (std::size_t i = 0; i < synths.size(); ++i) {
+      const auto& [f, d] = synths[i];
+      const std::string key = d == &board ? "ice40_board_example" : f->key;
       if (results[i].exit_code != 0)
-        throw ReportError("Yosys failed for " + targets[i]->key + "; see " + results[i].log);
-      report["targets"][targets[i]->key] = count_cells(o, *targets[i]);
-      report["targets"][targets[i]->key]["yosys_log"] = results[i].log;
+        throw ReportError("Yosys failed for " + key + "; see " + results[i].log);
+      report["targets"][key] = count_cells(o, *f, *d);
+      report["targets"][key]["yosys_log"] = results[i].log;
+      if (d == &core) yosys_commands[f->key] = synth_command(o, *f, *d);
     }
+    report["options"] = {{"yosys", yosys_commands},
+                         {"nextpnr", nextpnr_common_options(o)},
+                         {"seeds", o.seeds}};
+    if (with_board) report["options"]["yosys_board_example"] = synth_command(o, *ice40, board);
+
     json checks = json::object();
-    if (report["targets"].contains("ice40")) {
-      std::cout << "topo-synth-report: place and route on iCE40 " << o.device << std::endl;
-      run_nextpnr(o, report["targets"]["ice40"]);
-      const json& t = report["targets"]["ice40"];
+    const bool core_pnr = report["targets"].contains("ice40");
+    std::vector<std::pair<const Design*, int>> pnrs;
+    for (int seed : o.seeds) {
+      if (core_pnr) pnrs.emplace_back(&core, seed);
+      if (with_board) pnrs.emplace_back(&board, seed);
+    }
+    std::vector<PnrRun> runs(pnrs.size());
+    std::cout << "topo-synth-report: place and route on iCE40 " << o.device << ", seeds "
+              << o.seeds_text << std::endl;
+    run_parallel(pnrs.size(), o.jobs, [&](std::size_t i) {
+      const Design& d = *pnrs[i].first;
+      runs[i] = run_nextpnr(o, d, &d == &board ? o.board_pcf : o.pcf, pnrs[i].second);
+    });
+    std::vector<PnrRun> core_runs, board_runs;
+    for (std::size_t i = 0; i < pnrs.size(); ++i)
+      (pnrs[i].first == &board ? board_runs : core_runs).push_back(runs[i]);
+
+    bool ok = true;
+    if (core_pnr) {
+      json& t = report["targets"]["ice40"];
+      t["device"] = "iCE40 " + o.device + " " + o.package;
+      summarize_pnr(core_runs, [](const std::string& net) {
+        return net.find("clk_i") != std::string::npos;
+      }, o.target_mhz, t);
       checks["fits_ice40"] = t.at("fits");
       if (!t.at("fits").get<bool>()) ok = false;
       if (t.contains("meets_target")) {
         checks["meets_target_clock"] = t.at("meets_target");
-        checks["target_clock_enforced"] = o.require_clock;
         if (o.require_clock && !t.at("meets_target").get<bool>()) ok = false;
       }
     }
+    if (with_board) {
+      json& t = report["targets"]["ice40_board_example"];
+      t["device"] = "iCE40 " + o.device + " " + o.package;
+      t["top"] = o.board_top;
+      t["pcf"] = o.board_pcf;
+      std::string net;
+      for (const PnrRun& r : board_runs)
+        if (r.exit_code == 0) {
+          const auto derived = derived_clock(r.log);
+          net = derived.first;
+          t["target_source"] = "nextpnr: PLL clock derived from the PLL parameters and the "
+                               "oscillator's set_frequency in the pcf (" +
+                               fixed(derived.second, 2) + " MHz on net " + net + ")";
+          break;
+        }
+      summarize_pnr(board_runs, [&](const std::string& name) { return name == net; }, -1.0, t);
+      checks["board_example_fits_ice40"] = t.at("fits");
+      if (!t.at("fits").get<bool>()) ok = false;
+      if (t.contains("meets_target")) {
+        checks["board_example_meets_clock"] = t.at("meets_target");
+        if (o.require_clock && !t.at("meets_target").get<bool>()) ok = false;
+      }
+    }
+    checks["target_clock_enforced"] = o.require_clock;
     if (!o.cosim_json.empty()) {
       report["decision_latency"] = latency_from_cosim(o);
-      checks["latency_meets_goal"] = report["decision_latency"].at("meets_goal");
-      if (!report["decision_latency"].at("meets_goal").get<bool>()) ok = false;
+      const json& met = report["decision_latency"].at("meets_deadline");
+      checks["latency_meets_deadline"] = met;
+      if (met.is_boolean() && !met.get<bool>()) ok = false;
     }
     report["checks"] = checks;
     report["pass"] = ok;
-    write_file_atomic(o.json_out, report.dump(2) + "\n");
+    topo::cli::write_file_atomically(o.json_out, report.dump(2) + "\n");
     print_table(o, report);
     std::cout << "  report: " << o.json_out << "\n  result: " << (ok ? "PASS" : "FAIL");
-    if (report["targets"].contains("ice40") && !o.require_clock &&
-        report["targets"]["ice40"].contains("meets_target") &&
-        !report["targets"]["ice40"]["meets_target"].get<bool>())
-      std::cout << " (the target clock is reported, not enforced: --require-clock enforces it)";
+    const bool missed = (checks.contains("meets_target_clock") &&
+                         !checks["meets_target_clock"].get<bool>()) ||
+                        (checks.contains("board_example_meets_clock") &&
+                         !checks["board_example_meets_clock"].get<bool>());
+    if (missed)
+      std::cout << (o.require_clock ? " (a target clock is missed and enforced)"
+                                    : " (a target clock is missed: reported, not enforced; "
+                                      "--require-clock enforces it)");
     std::cout << "\n";
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
