@@ -42,10 +42,11 @@ using nlohmann::json;
 namespace {
 
 // The flow's defaults, in one place. rtl/synth/README.md ("What was tried") gives the measured
-// figures behind each choice: none of the Yosys or nextpnr options tried raised the worst of
-// five seeds without a cost the project does not accept, so both stay empty.
+// worst-of-seeds figures behind each choice: the placer's timing weight 20 (default 10) raised
+// the worst seed of a deeply pipelined design and did not lower the core's; no Yosys option
+// raised the core's worst seed without a cost the project does not accept.
 const char* const default_ice40_synth_options = "";  // appended to synth_ice40
-const char* const default_nextpnr_options = "";      // appended to the nextpnr-ice40 command
+const char* const default_nextpnr_options = "--placer-heap-timingweight 20";  // every run
 const char* const default_seeds = "1,2,3,4,5";       // placement seeds; the worst is reported
 constexpr int default_jobs = 2;                      // Yosys / nextpnr runs at once
 
@@ -296,13 +297,14 @@ PnrRun run_nextpnr(const Options& o, const Design& d, const std::string& pcf, in
 double round2(double v) { return std::round(v * 100.0) / 100.0; }
 
 // The clock of a board with a PLL: nextpnr derives the PLL output's constraint from the PLL
-// parameters and the oscillator frequency in the pcf, and logs it. Returns {net, MHz}.
-std::pair<std::string, double> derived_clock(const std::string& log_path) {
+// parameters and the oscillator frequency in the pcf, and logs it. Returns the net; the
+// constraint itself is read from nextpnr's report.
+std::string derived_clock(const std::string& log_path) {
   const std::string log = read_file(log_path);
   static const std::regex re(R"(Derived frequency constraint of ([0-9.]+) MHz for net (\S+))");
-  std::vector<std::pair<std::string, double>> found;
+  std::vector<std::string> found;
   for (std::sregex_iterator it(log.begin(), log.end(), re), end; it != end; ++it)
-    found.emplace_back((*it)[2], std::stod((*it)[1]));
+    found.push_back((*it)[2]);
   if (found.size() != 1)
     throw ReportError(log_path + ": expected one PLL clock derived by nextpnr, found " +
                       std::to_string(found.size()) +
@@ -646,11 +648,9 @@ int main(int argc, char** argv) {
       std::string net;
       for (const PnrRun& r : board_runs)
         if (r.exit_code == 0) {
-          const auto derived = derived_clock(r.log);
-          net = derived.first;
-          t["target_source"] = "nextpnr: PLL clock derived from the PLL parameters and the "
-                               "oscillator's set_frequency in the pcf (" +
-                               fixed(derived.second, 2) + " MHz on net " + net + ")";
+          net = derived_clock(r.log);
+          t["target_source"] = "net " + net + ": the constraint nextpnr derives from the "
+                               "PLL parameters and the oscillator's set_frequency in the pcf";
           break;
         }
       summarize_pnr(board_runs, [&](const std::string& name) { return name == net; }, -1.0, t);
