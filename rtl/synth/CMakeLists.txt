@@ -39,7 +39,7 @@ set(synth_board_args --board-rtl "${synth_board_rtl_list}" --board-top ${synth_b
 # switch: OFF while the core misses 200 MHz on the iCE40 (about 55 MHz, rtl/synth/README.md);
 # flip this one default to ON once the core closes, and a change that loses timing fails CI.
 option(TOPO_SYNTH_REQUIRE_CLOCK "synth-report fails when a target clock is missed" ON)
-option(TOPO_SYNTH_TEST_REQUIRE_CLOCK "the synth_report_fits_hx8k test (CI) fails when a target clock is missed" OFF)
+option(TOPO_SYNTH_TEST_REQUIRE_CLOCK "synth_report_fits_hx8k (CI) fails on a missed clock" OFF)
 set(synth_require_clock "")
 if(TOPO_SYNTH_REQUIRE_CLOCK)
   set(synth_require_clock --require-clock)
@@ -60,7 +60,7 @@ add_custom_target(synth-report
   DEPENDS topo-synth-report topo-cosim
   WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
   USES_TERMINAL
-  COMMENT "Synthesis report (Yosys x4, nextpnr-ice40 x5 seeds, the board example, co-simulation latency)")
+  COMMENT "Synthesis report (Yosys x4, nextpnr-ice40 x5 seeds, board example, cosim latency)")
 
 # CTest: the whole report (four syntheses and the board example's, five seeds of place and
 # route for the core and for the board, a co-simulation run; a few minutes on two cores), into

@@ -315,8 +315,9 @@ std::string derived_clock(const std::string& log_path) {
 // The seeds' results of one design: `clock` picks the clock nets (the slowest counts);
 // `target_mhz` < 0 takes the target from nextpnr's constraint of that net. Sets the per-seed
 // list, the worst seed's fmax and margin, fit and utilisation on `t`.
-void summarize_pnr(const std::vector<PnrRun>& runs, const std::function<bool(const std::string&)>& clock,
-                   double target_mhz, json& t) {
+void summarize_pnr(const std::vector<PnrRun>& runs,
+                   const std::function<bool(const std::string&)>& clock, double target_mhz,
+                   json& t) {
   json seeds = json::array();
   bool fits = true;
   double worst = -1.0, best = -1.0, target = target_mhz;
@@ -519,7 +520,8 @@ int main(int argc, char** argv) {
       "seeds", po::value(&o.seeds_text)->default_value(o.seeds_text),
       "nextpnr placement seeds, comma-separated; the worst is reported")(
       "jobs", po::value(&o.jobs)->default_value(o.jobs), "Yosys and nextpnr runs at once")(
-      "yosys-ice40-options", po::value(&o.ice40_synth_options)->default_value(o.ice40_synth_options),
+      "yosys-ice40-options",
+      po::value(&o.ice40_synth_options)->default_value(o.ice40_synth_options),
       "options appended to synth_ice40")(
       "nextpnr-options", po::value(&o.nextpnr_options)->default_value(o.nextpnr_options),
       "options appended to every nextpnr-ice40 run")(
@@ -589,8 +591,9 @@ int main(int argc, char** argv) {
     std::cout << "topo-synth-report: synthesizing for " << o.targets
               << (with_board ? " and the board example" : "") << ", " << o.jobs
               << " at once (" << o.work_dir << ")" << std::endl;
-    run_parallel(synths.size(), o.jobs,
-                 [&](std::size_t i) { results[i] = run_yosys(o, *synths[i].first, *synths[i].second); });
+    run_parallel(synths.size(), o.jobs, [&](std::size_t i) {
+      results[i] = run_yosys(o, *synths[i].first, *synths[i].second);
+    });
 
     report["targets"] = json::object();
     json yosys_commands = json::object();
@@ -672,15 +675,23 @@ int main(int argc, char** argv) {
     report["pass"] = ok;
     topo::cli::write_file_atomically(o.json_out, report.dump(2) + "\n");
     print_table(o, report);
+    // The result line names every check that failed, and says whether a missed clock counts.
+    std::vector<std::string> failed, missed;
+    for (const auto& [name, value] : checks.items()) {
+      if (!value.is_boolean() || value.get<bool>() || name == "target_clock_enforced") continue;
+      const bool clock = name == "meets_target_clock" || name == "board_example_meets_clock";
+      (clock && !o.require_clock ? missed : failed).push_back(name);
+    }
+    auto joined = [](const std::vector<std::string>& v) {
+      std::string out;
+      for (const auto& x : v) out += (out.empty() ? "" : ", ") + x;
+      return out;
+    };
     std::cout << "  report: " << o.json_out << "\n  result: " << (ok ? "PASS" : "FAIL");
-    const bool missed = (checks.contains("meets_target_clock") &&
-                         !checks["meets_target_clock"].get<bool>()) ||
-                        (checks.contains("board_example_meets_clock") &&
-                         !checks["board_example_meets_clock"].get<bool>());
-    if (missed)
-      std::cout << (o.require_clock ? " (a target clock is missed and enforced)"
-                                    : " (a target clock is missed: reported, not enforced; "
-                                      "--require-clock enforces it)");
+    if (!failed.empty()) std::cout << " (failed: " << joined(failed) << ")";
+    if (!missed.empty())
+      std::cout << " (missed, reported, not enforced: " << joined(missed)
+                << "; --require-clock enforces it)";
     std::cout << "\n";
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
