@@ -6,10 +6,19 @@
 //   core, whose two-flop synchronizers (m1_sync1_q/m1_sync2_q, m2_...) are the only ones on
 //   these lines: the co-simulated design is the one on the board.
 // - The external reset (asynchronous, active low) is synchronized here: asserted at once,
-//   released two clock edges after rst_ni rises; the core gets it as its synchronous reset.
+//   released four clock edges after rst_ni rises; the core gets it as its synchronous reset.
 // - A slow-control register block on a simple synchronous bus in the clk_i domain (a bridge
 //   from UART, SPI or the experiment's bus sits in front of it, outside this file). After reset
 //   az_valid is 0, so the board fails open (never vetoes) until the Az is written.
+// - Built to run at the board clock (201 MHz on the iCE40; the board logic alone, with the
+//   core replaced by registers, places above 220 MHz): the bus is registered on the way in
+//   (a write takes effect three edges after it is presented), the read multiplexer is a
+//   pipeline of two address registers and three stages (ReadLatency = 5 cycles from
+//   reg_addr_i to reg_rdata_o; one read may start every cycle; a read presented in any cycle
+//   after a write's returns the written value), and the counters are pipelined
+//   (topo_veto_board_counter.v: a count read back is exact, never torn, but a few cycles old:
+//   it leaves out the events of the last 3 (16-bit) or 5 (32-bit) cycles before the read's
+//   sampling).
 //
 // Register map (word addresses; 32-bit data; unused bits read 0):
 //   0x00 AZ         rw  [15:0] az_turn (fraction of a turn), [16] az_valid
@@ -41,22 +50,27 @@ module topo_veto_board (
   input  wire [6:0]  reg_addr_i,    // slow control: word address
   input  wire        reg_we_i,      // slow control: write reg_wdata_i to reg_addr_i this cycle
   input  wire [31:0] reg_wdata_i,   // slow control: write data
-  output wire [31:0] reg_rdata_o    // slow control: read data of reg_addr_i, one cycle later
+  output wire [31:0] reg_rdata_o    // slow control: read data of the reg_addr_i presented
+                                    // ReadLatency (5) cycles earlier
 );
 
   localparam int NumMc = 19;  // macrocells per camera
-  localparam logic [4:0] NumMcIdx = 5'd19;  // the same, as a register index
 
   // --- Reset synchronizer: asynchronous assertion, synchronous release -------------------
-  reg [1:0] rst_sync_q;  // shifts in ones after rst_ni rises
+  reg [3:0] rst_sync_q;  // set while rst_ni is low, shifts in zeros after rst_ni rises
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      rst_sync_q <= 2'b00;
+      rst_sync_q <= 4'b1111;
     end else begin
-      rst_sync_q <= {rst_sync_q[0], 1'b1};
+      rst_sync_q <= {rst_sync_q[2:0], 1'b0};
     end
   end
-  wire rst = ~rst_sync_q[1];  // synchronous, active-high reset of everything below
+  wire rst = rst_sync_q[3];  // synchronous, active-high reset of everything below (straight
+                             // from a flip-flop; nextpnr puts it on a global buffer)
+  // rst two cycles early (already through two flip-flops), for the registers below that are
+  // set in the same cycles as rst two stages later: the gates in front of them then take a
+  // local net, not the global one.
+  wire rst_early = rst_sync_q[1];
 
   // --- Slow-control registers -----------------------------------------------------------
   reg  [15:0] az_turn_q;    // pointing Az, fraction of a turn
@@ -69,52 +83,76 @@ module topo_veto_board (
   reg  [15:0] az_timeout_q; // Az age limit, ms
   reg         az_strobe_q;  // AZ was written in the previous cycle (with az_turn_q new)
   localparam logic [15:0] AzTimeoutResetMs = 16'd1000;  // drive reports come far more often
-  wire        wr_az    = reg_we_i && (reg_addr_i == 7'h00);
-  wire        wr_mode  = reg_we_i && (reg_addr_i == 7'h01);
-  wire        wr_delay = reg_we_i && (reg_addr_i == 7'h02);
-  wire        wr_mask1 = reg_we_i && (reg_addr_i == 7'h09);
-  wire        wr_mask2 = reg_we_i && (reg_addr_i == 7'h0a);
-  wire        wr_tmo   = reg_we_i && (reg_addr_i == 7'h0b);
-  wire        clr      = reg_we_i && (reg_addr_i == 7'h03) && reg_wdata_i[0];
+
+  // The bus, registered on the way in, in two stages (_p_q, then _q). Each register's load
+  // enable comes straight from a flip-flop, and so does the D input of that flip-flop
+  // (nextpnr puts such enables on global buffers and the flip-flop next to the buffer at the
+  // die's edge; a gate in front of it would cost the trip there): the write strobes are
+  // decoded in the first stage, and are also set while rst is (rst_early, two cycles ahead),
+  // when the registers load their reset values (the write data is replaced by them in the
+  // second stage). A write takes effect three edges after it is
+  // presented.
+  reg  [5:0]  wr_p_q;       // stage 1 of the strobes below, in their order
+  reg         wr_az_q;      // AZ written, or reset
+  reg         wr_mode_q;    // MODE written, or reset
+  reg         wr_delay_q;   // DELAY written, or reset
+  reg         wr_mask1_q;   // MASK_M1 written, or reset
+  reg         wr_mask2_q;   // MASK_M2 written, or reset
+  reg         wr_tmo_q;     // AZ_TIMEOUT written, or reset
+  reg  [18:0] wdata_p_q;    // stage 1 of wdata_q
+  reg  [18:0] wdata_q;      // the write data bits that registers hold (0 while rst)
+  reg  [15:0] tmo_data_q;   // the AZ_TIMEOUT write data (its reset value while rst)
+  reg         rst_p_q;      // rst one cycle early (selects the reset values in stage 2)
+  reg         az_wr_p_q;    // AZ written (stage 1), not by the reset
+  reg         az_wr_q;      // AZ written (stage 2), not during the reset
+  always @(posedge clk_i) begin
+    wr_p_q <= {6{rst_early}} | ({6{reg_we_i}} & {
+      reg_addr_i == 7'h00, reg_addr_i == 7'h01, reg_addr_i == 7'h02,
+      reg_addr_i == 7'h09, reg_addr_i == 7'h0a, reg_addr_i == 7'h0b});
+    {wr_az_q, wr_mode_q, wr_delay_q, wr_mask1_q, wr_mask2_q, wr_tmo_q} <= wr_p_q;
+    rst_p_q    <= rst_early;
+    wdata_p_q  <= reg_wdata_i[18:0];
+    wdata_q    <= rst_p_q ? 19'h0 : wdata_p_q;
+    tmo_data_q <= rst_p_q ? AzTimeoutResetMs : wdata_p_q[15:0];
+    az_wr_p_q  <= reg_we_i && (reg_addr_i == 7'h00);
+    az_wr_q    <= az_wr_p_q && !rst_p_q;
+  end
+  // The counters' and captures' clear: the reset (rst) or CLEAR (at the same edge as the
+  // write strobes), from one flip-flop, since it drives every counter register.
+  wire        cnt_clr_p_d = rst_early | (reg_we_i && (reg_addr_i == 7'h03) && reg_wdata_i[0]);
+  reg         cnt_clr_p_q;  // stage 1 of cnt_clr_q
+  reg         cnt_clr_q;
+  always @(posedge clk_i) begin
+    cnt_clr_p_q <= cnt_clr_p_d;
+    cnt_clr_q   <= cnt_clr_p_q;
+  end
 
   always @(posedge clk_i) begin
-    if (rst) begin
-      az_turn_q  <= 16'h0;
-      az_valid_q <= 1'b0;
-      mode_q     <= 2'd0;
-      m1_delay_q <= 4'd0;
-      m2_delay_q <= 4'd0;
-      m1_mask_q  <= 19'h0;
-      m2_mask_q  <= 19'h0;
-      az_timeout_q <= AzTimeoutResetMs;
-      az_strobe_q  <= 1'b0;
-    end else begin
-      az_strobe_q <= wr_az;
-      if (wr_mask1) begin
-        m1_mask_q <= reg_wdata_i[18:0];
-      end
-      if (wr_mask2) begin
-        m2_mask_q <= reg_wdata_i[18:0];
-      end
-      if (wr_tmo) begin
-        az_timeout_q <= reg_wdata_i[15:0];
-      end
-      if (wr_az) begin
-        az_turn_q  <= reg_wdata_i[15:0];
-        az_valid_q <= reg_wdata_i[16];
-      end
-      if (wr_mode) begin
-        mode_q <= reg_wdata_i[1:0];
-      end
-      if (wr_delay) begin
-        m1_delay_q <= reg_wdata_i[3:0];
-        m2_delay_q <= reg_wdata_i[7:4];
-      end
+    az_strobe_q <= az_wr_q;
+    if (wr_mask1_q) begin
+      m1_mask_q <= wdata_q[18:0];
+    end
+    if (wr_mask2_q) begin
+      m2_mask_q <= wdata_q[18:0];
+    end
+    if (wr_tmo_q) begin
+      az_timeout_q <= tmo_data_q;
+    end
+    if (wr_az_q) begin
+      az_turn_q  <= wdata_q[15:0];
+      az_valid_q <= wdata_q[16];
+    end
+    if (wr_mode_q) begin
+      mode_q <= wdata_q[1:0];
+    end
+    if (wr_delay_q) begin
+      m1_delay_q <= wdata_q[3:0];
+      m2_delay_q <= wdata_q[7:4];
     end
   end
 
   // Write-data bits that no register holds (the bus is 32 bits wide).
-  wire unused_wdata = ^reg_wdata_i[31:17];
+  wire unused_wdata = ^reg_wdata_i[31:19];
 
   // --- The core ---------------------------------------------------------------------------
   wire        decision_valid;
@@ -153,14 +191,14 @@ module topo_veto_board (
   wire [31:0] vetoed_count;
 
   topo_veto_board_counter #(.Width(32)) u_pairs (
-    .clk_i (clk_i), .rst_i (rst), .clr_i (clr), .inc_i (decision_valid), .count_o (pairs_count)
+    .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (decision_valid), .count_o (pairs_count)
   );
   topo_veto_board_counter #(.Width(32)) u_accepted (
-    .clk_i (clk_i), .rst_i (rst), .clr_i (clr), .inc_i (decision_valid & accept),
+    .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (decision_valid & accept),
     .count_o (accepted_count)
   );
   topo_veto_board_counter #(.Width(32)) u_vetoed (
-    .clk_i (clk_i), .rst_i (rst), .clr_i (clr), .inc_i (decision_valid & ~accept),
+    .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (decision_valid & ~accept),
     .count_o (vetoed_count)
   );
 
@@ -170,62 +208,143 @@ module topo_veto_board (
   generate
     for (i = 0; i < NumMc; i = i + 1) begin : g_mc_count
       topo_veto_board_counter #(.Width(16)) u_m1 (
-        .clk_i (clk_i), .rst_i (rst), .clr_i (clr), .inc_i (decision_valid & decision_m1[i]),
+        .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (decision_valid & decision_m1[i]),
         .count_o (m1_mc_count[16*i +: 16])
       );
       topo_veto_board_counter #(.Width(16)) u_m2 (
-        .clk_i (clk_i), .rst_i (rst), .clr_i (clr), .inc_i (decision_valid & decision_m2[i]),
+        .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (decision_valid & decision_m2[i]),
         .count_o (m2_mc_count[16*i +: 16])
       );
     end
   endgenerate
 
-  reg [18:0] last_m1_q;  // patterns of the last decided pair
+  // Captures: the decided pair's patterns go through two registers (_p_q, _d_q), then are
+  // loaded with an enable (last_we_q) that comes straight from a flip-flop, as does its D
+  // input; on a clear (cnt_clr_q, aligned with last_we_q) zeros are loaded: the clear wins.
+  reg        last_we_p_q;  // a decision or a clear (stage 1)
+  reg        last_we_q;    // a decision or a clear two cycles ago
+  reg [18:0] last_m1_p_q;  // the MAGIC-I pattern of that decision (stage 1)
+  reg [18:0] last_m2_p_q;  // the MAGIC-II pattern of that decision (stage 1)
+  reg [18:0] last_m1_d_q;  // the MAGIC-I pattern of that decision
+  reg [18:0] last_m2_d_q;  // the MAGIC-II pattern of that decision
+  reg [18:0] last_m1_q;    // patterns of the last decided pair
   reg [18:0] last_m2_q;
   always @(posedge clk_i) begin
-    if (rst || clr) begin
-      last_m1_q <= 19'h0;
-      last_m2_q <= 19'h0;
-    end else if (decision_valid) begin
-      last_m1_q <= decision_m1;
-      last_m2_q <= decision_m2;
+    last_we_p_q <= decision_valid | cnt_clr_p_d;
+    last_m1_p_q <= decision_m1;
+    last_m2_p_q <= decision_m2;
+    last_we_q   <= last_we_p_q;
+    last_m1_d_q <= last_m1_p_q;
+    last_m2_d_q <= last_m2_p_q;
+    if (last_we_q) begin
+      last_m1_q <= cnt_clr_q ? 19'h0 : last_m1_d_q;
+      last_m2_q <= cnt_clr_q ? 19'h0 : last_m2_d_q;
     end
   end
 
-  // --- Read mux (registered) --------------------------------------------------------------
-  reg  [31:0] rdata_q;
-  reg  [31:0] rdata_d;
-  wire [4:0]  mc_index = reg_addr_i[4:0];
-  always @(*) begin
-    rdata_d = 32'h0;
-    case (reg_addr_i)
-      7'h00: rdata_d = {15'h0, az_valid_q, az_turn_q};
-      7'h01: rdata_d = {30'h0, mode_q};
-      7'h02: rdata_d = {24'h0, m2_delay_q, m1_delay_q};
-      7'h04: rdata_d = pairs_count;
-      7'h05: rdata_d = accepted_count;
-      7'h06: rdata_d = vetoed_count;
-      7'h07: rdata_d = {13'h0, last_m1_q};
-      7'h08: rdata_d = {13'h0, last_m2_q};
-      7'h09: rdata_d = {13'h0, m1_mask_q};
-      7'h0a: rdata_d = {13'h0, m2_mask_q};
-      7'h0b: rdata_d = {16'h0, az_timeout_q};
-      7'h0c: rdata_d = {31'h0, az_stale};
-      default: begin
-        if (reg_addr_i[6:5] == 2'b01 && mc_index < NumMcIdx) begin
-          rdata_d = {16'h0, m1_mc_count[16*mc_index +: 16]};
-        end else if (reg_addr_i[6:5] == 2'b10 && mc_index < NumMcIdx) begin
-          rdata_d = {16'h0, m2_mc_count[16*mc_index +: 16]};
-        end
-      end
-    endcase
+  // --- Read mux (pipelined) ---------------------------------------------------------------
+  // Stage A: the address, registered twice. Stage B: 4-to-1 multiplexers by address bits [1:0]
+  // within groups of four registers (the low registers 0x00-0x0f in four groups, each camera's
+  // macrocell counts in five), and one-hot selects of the group from the rest of the address
+  // (all zero for an address that holds nothing). Stage C: per region, the selected group
+  // (an AND-OR of the groups with their selects). Stage D: the OR of the three regions.
+  // No stage has more than about two LUT4 levels.
+  localparam int NumMcGroups = (NumMc + 3) / 4;  // groups of four macrocell counts (the last
+                                                 // one with three)
+  reg  [6:0]  addr_p_q;  // stage A1: the read address
+  reg  [6:0]  addr_q;    // stage A2: the read address, one cycle later (so that a read presented
+                         // in the cycle after a write returns the written value)
+  always @(posedge clk_i) begin
+    addr_p_q <= reg_addr_i;
+    addr_q   <= addr_p_q;
   end
 
+  // The readable values, by address (0 where nothing is held).
+  wire [32*16-1:0] lo_reg = {  // registers 0x0f (top) .. 0x00 (bottom)
+    32'h0, 32'h0, 32'h0,                        // 0x0f .. 0x0d
+    {31'h0, az_stale},                          // 0x0c
+    {16'h0, az_timeout_q},                      // 0x0b
+    {13'h0, m2_mask_q}, {13'h0, m1_mask_q},     // 0x0a, 0x09
+    {13'h0, last_m2_q}, {13'h0, last_m1_q},     // 0x08, 0x07
+    vetoed_count, accepted_count, pairs_count,  // 0x06 .. 0x04
+    32'h0,                                      // 0x03: CLEAR reads 0
+    {24'h0, m2_delay_q, m1_delay_q},            // 0x02
+    {30'h0, mode_q},                            // 0x01
+    {15'h0, az_valid_q, az_turn_q}              // 0x00
+  };
+  // The macrocell counts, 0 past the last macrocell.
+  wire [16*4*NumMcGroups-1:0] m1_reg = {{(16*(4*NumMcGroups-NumMc)){1'b0}}, m1_mc_count};
+  wire [16*4*NumMcGroups-1:0] m2_reg = {{(16*(4*NumMcGroups-NumMc)){1'b0}}, m2_mc_count};
+
+  // Stages B and C.
+  wire [32*4-1:0]           lo_b;  // stage B outputs, group g in bits [32g +: 32] (lo) ...
+  wire [16*NumMcGroups-1:0] m1_b;  // ... and [16g +: 16] (macrocell counts)
+  wire [16*NumMcGroups-1:0] m2_b;
+  wire [3:0]                lo_sel_b;  // one-hot: the address is 0x00 + 4g + 0..3
+  wire [NumMcGroups-1:0]    m1_sel_b;  // one-hot: the address is 0x20 + 4g + 0..3, a macrocell
+  wire [NumMcGroups-1:0]    m2_sel_b;  // one-hot: the address is 0x40 + 4g + 0..3, a macrocell
+  genvar g;
+  generate
+    for (g = 0; g < 4; g = g + 1) begin : g_lo
+      reg [31:0] data_q;  // register 4g + addr_q[1:0]
+      reg        sel_q;   // this group is read
+      always @(posedge clk_i) begin
+        data_q <= lo_reg[32*(4*g) + 32*addr_q[1:0] +: 32];
+        sel_q  <= (addr_q[6:4] == 3'b000) && (addr_q[3:2] == g);
+      end
+      assign lo_b[32*g +: 32] = data_q;
+      assign lo_sel_b[g]      = sel_q;
+    end
+    for (g = 0; g < NumMcGroups; g = g + 1) begin : g_mc
+      reg [15:0] m1_q;      // MAGIC-I count 4g + addr_q[1:0]
+      reg [15:0] m2_q;      // MAGIC-II count 4g + addr_q[1:0]
+      reg        m1_sel_q;  // this MAGIC-I group is read
+      reg        m2_sel_q;  // this MAGIC-II group is read
+      always @(posedge clk_i) begin
+        m1_q     <= m1_reg[16*(4*g) + 16*addr_q[1:0] +: 16];
+        m2_q     <= m2_reg[16*(4*g) + 16*addr_q[1:0] +: 16];
+        m1_sel_q <= (addr_q[6:5] == 2'b01) && (addr_q[4:2] == g);
+        m2_sel_q <= (addr_q[6:5] == 2'b10) && (addr_q[4:2] == g);
+      end
+      assign m1_b[16*g +: 16] = m1_q;
+      assign m2_b[16*g +: 16] = m2_q;
+      assign m1_sel_b[g]      = m1_sel_q;
+      assign m2_sel_b[g]      = m2_sel_q;
+    end
+  endgenerate
+
+  reg [31:0] lo_c_d;
+  reg [15:0] m1_c_d;
+  reg [15:0] m2_c_d;
+  integer c;
+  always @(*) begin
+    lo_c_d = 32'h0;
+    m1_c_d = 16'h0;
+    m2_c_d = 16'h0;
+    for (c = 0; c < 4; c = c + 1) begin
+      lo_c_d = lo_c_d | (lo_b[32*c +: 32] & {32{lo_sel_b[c]}});
+    end
+    for (c = 0; c < NumMcGroups; c = c + 1) begin
+      m1_c_d = m1_c_d | (m1_b[16*c +: 16] & {16{m1_sel_b[c]}});
+      m2_c_d = m2_c_d | (m2_b[16*c +: 16] & {16{m2_sel_b[c]}});
+    end
+  end
+  reg [31:0] lo_c_q;  // the low register read, or 0
+  reg [15:0] m1_c_q;  // the MAGIC-I macrocell count read, or 0
+  reg [15:0] m2_c_q;  // the MAGIC-II macrocell count read, or 0
+  always @(posedge clk_i) begin
+    lo_c_q <= lo_c_d;
+    m1_c_q <= m1_c_d;
+    m2_c_q <= m2_c_d;
+  end
+
+  // Stage D.
+  reg [31:0] rdata_q;
   always @(posedge clk_i) begin
     if (rst) begin
       rdata_q <= 32'h0;
     end else begin
-      rdata_q <= rdata_d;
+      rdata_q <= lo_c_q | {16'h0, m1_c_q | m2_c_q};
     end
   end
 

@@ -9,7 +9,8 @@
 #                macrocell 7 fired
 #   fail_open    a broken gate in the fail-open term: az_valid no longer forces an accept
 #   veto_hold    the veto counter is reloaded without a decision (veto rises unpaired)
-#   counter_wrap (rtl/topo_veto_board_counter.v) the counter no longer stops at all ones
+#   counter_wrap (rtl/topo_veto_board_counter.v) the counter no longer stops at all ones: its
+#                lowest segment counts on when saturated (stop_q ignored), so the top one wraps
 #   latency      MAGIC-II delay 0 takes the first delay register instead of the synchronizer:
 #                one cycle more latency for MAGIC-II edges
 foreach(var SRC OUT VARIANT)
@@ -34,8 +35,8 @@ elseif(VARIANT STREQUAL "latency")
   set(good "(ctrl_m2_delay_q == 4'd1) ? m2_delay1_q :\n      m2_sync2_q;")
   set(bad  "(ctrl_m2_delay_q == 4'd1) ? m2_delay1_q :\n      m2_delay1_q;")
 elseif(VARIANT STREQUAL "counter_wrap")
-  set(good "(inc_i && (count_q != {Width{1'b1}})) ? count_q + 1'b1 :")
-  set(bad  "inc_i ? count_q + 1'b1 :")
+  set(good "{carry_q[NumSeg-2:0], inc_q & ~stop_q}")
+  set(bad  "{carry_q[NumSeg-2:0], inc_q}")
 else()
   message(FATAL_ERROR "break_core: unknown VARIANT '${VARIANT}'")
 endif()

@@ -46,11 +46,14 @@ module board_smoke_tb;
     end
   endtask
 
+  // The board's read pipeline: reg_rdata_o answers the address of ReadLatency cycles earlier.
+  localparam integer ReadLatency = 5;
+
   task expect_reg(input [6:0] a, input [31:0] want, input [8*24-1:0] what);
     begin
       @(negedge clk);
       addr = a;
-      @(negedge clk);
+      repeat (ReadLatency) @(negedge clk);
       if (rdata !== want) begin
         $display("FAIL: %0s (reg 0x%02h) = %0d, expected %0d", what, a, rdata, want);
         errors = errors + 1;
@@ -83,6 +86,8 @@ module board_smoke_tb;
     repeat (4) @(posedge clk);
     rst_n = 1'b1;
     repeat (4) @(posedge clk);
+    expect_reg(7'h0b, 32'd1000, "AZ_TIMEOUT after reset");
+    expect_reg(7'h00, 32'd0, "AZ after reset");
 
     // Fail open after reset: az_valid is 0, so the vetoing pair is accepted.
     coincidence(veto_m1, veto_m2);
