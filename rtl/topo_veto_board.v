@@ -17,7 +17,7 @@
 //   reg_addr_i to reg_rdata_o; one read may start every cycle; a read presented in any cycle
 //   after a write's returns the written value), and the counters are pipelined
 //   (topo_veto_board_counter.v: a count read back is exact, never torn, but a few cycles old:
-//   it leaves out the events of the last 3 (16-bit) or 5 (32-bit) cycles before the read's
+//   it leaves out the events of the last 5 (16-bit) or 7 (32-bit) cycles before the read's
 //   sampling).
 //
 // Register map (word addresses; 32-bit data; unused bits read 0):
@@ -190,15 +190,30 @@ module topo_veto_board (
   wire [31:0] accepted_count;
   wire [31:0] vetoed_count;
 
+  // The counters' events, registered next to the core (decision_valid would otherwise have
+  // to reach all 41 counters, spread over the die, in one cycle).
+  reg             pairs_inc_q;     // a pair was decided
+  reg             accepted_inc_q;  // ... and accepted
+  reg             vetoed_inc_q;    // ... and vetoed
+  reg [NumMc-1:0] m1_inc_q;        // ... with MAGIC-I macrocell i in the capture
+  reg [NumMc-1:0] m2_inc_q;        // ... with MAGIC-II macrocell i in the capture
+  always @(posedge clk_i) begin
+    pairs_inc_q    <= decision_valid;
+    accepted_inc_q <= decision_valid & accept;
+    vetoed_inc_q   <= decision_valid & ~accept;
+    m1_inc_q       <= {NumMc{decision_valid}} & decision_m1;
+    m2_inc_q       <= {NumMc{decision_valid}} & decision_m2;
+  end
+
   topo_veto_board_counter #(.Width(32)) u_pairs (
-    .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (decision_valid), .count_o (pairs_count)
+    .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (pairs_inc_q), .count_o (pairs_count)
   );
   topo_veto_board_counter #(.Width(32)) u_accepted (
-    .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (decision_valid & accept),
+    .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (accepted_inc_q),
     .count_o (accepted_count)
   );
   topo_veto_board_counter #(.Width(32)) u_vetoed (
-    .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (decision_valid & ~accept),
+    .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (vetoed_inc_q),
     .count_o (vetoed_count)
   );
 
@@ -208,11 +223,11 @@ module topo_veto_board (
   generate
     for (i = 0; i < NumMc; i = i + 1) begin : g_mc_count
       topo_veto_board_counter #(.Width(16)) u_m1 (
-        .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (decision_valid & decision_m1[i]),
+        .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (m1_inc_q[i]),
         .count_o (m1_mc_count[16*i +: 16])
       );
       topo_veto_board_counter #(.Width(16)) u_m2 (
-        .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (decision_valid & decision_m2[i]),
+        .clk_i (clk_i), .clr_i (cnt_clr_q), .inc_i (m2_inc_q[i]),
         .count_o (m2_mc_count[16*i +: 16])
       );
     end
@@ -243,7 +258,7 @@ module topo_veto_board (
   end
 
   // --- Read mux (pipelined) ---------------------------------------------------------------
-  // Stage A: the address, registered twice. Stage B: 4-to-1 multiplexers by address bits [1:0]
+  // Stage A: the address, registered twice (the second time per group). Stage B: 4-to-1 multiplexers by address bits [1:0]
   // within groups of four registers (the low registers 0x00-0x0f in four groups, each camera's
   // macrocell counts in five), and one-hot selects of the group from the rest of the address
   // (all zero for an address that holds nothing). Stage C: per region, the selected group
@@ -251,12 +266,10 @@ module topo_veto_board (
   // No stage has more than about two LUT4 levels.
   localparam int NumMcGroups = (NumMc + 3) / 4;  // groups of four macrocell counts (the last
                                                  // one with three)
-  reg  [6:0]  addr_p_q;  // stage A1: the read address
-  reg  [6:0]  addr_q;    // stage A2: the read address, one cycle later (so that a read presented
-                         // in the cycle after a write returns the written value)
+  reg  [1:0]  addr_p_q;  // stage A1: the read address within its group of four (the groups
+                         // decode the rest themselves)
   always @(posedge clk_i) begin
-    addr_p_q <= reg_addr_i;
-    addr_q   <= addr_p_q;
+    addr_p_q <= reg_addr_i[1:0];
   end
 
   // The readable values, by address (0 where nothing is held).
@@ -285,26 +298,47 @@ module topo_veto_board (
   wire [NumMcGroups-1:0]    m2_sel_b;  // one-hot: the address is 0x40 + 4g + 0..3, a macrocell
   genvar g;
   generate
+    // Stages A1 and A2 per group, so that no address bit drives every multiplexer of stage B:
+    // whether the group is read (decoded in A1), and the register within it (idx, 0 when the
+    // group is not read, which also keeps the groups' copies distinct for the synthesis).
     for (g = 0; g < 4; g = g + 1) begin : g_lo
-      reg [31:0] data_q;  // register 4g + addr_q[1:0]
-      reg        sel_q;   // this group is read
+      reg        miss_p_q;  // stage A1: this group is not read (decoded from reg_addr_i)
+      reg [1:0]  idx_q;     // stage A2: register 4g + idx_q
+      reg        hit_q;     // stage A2: this group is read
+      reg [31:0] data_q;    // stage B: register 4g + idx_q
+      reg        sel_q;     // stage B: this group is read
       always @(posedge clk_i) begin
-        data_q <= lo_reg[32*(4*g) + 32*addr_q[1:0] +: 32];
-        sel_q  <= (addr_q[6:4] == 3'b000) && (addr_q[3:2] == g);
+        miss_p_q <= !((reg_addr_i[6:4] == 3'b000) && (reg_addr_i[3:2] == g));
+        idx_q  <= miss_p_q ? 2'b00 : addr_p_q[1:0];
+        hit_q  <= !miss_p_q;
+        data_q <= lo_reg[32*(4*g) + 32*idx_q +: 32];
+        sel_q  <= hit_q;
       end
       assign lo_b[32*g +: 32] = data_q;
       assign lo_sel_b[g]      = sel_q;
     end
     for (g = 0; g < NumMcGroups; g = g + 1) begin : g_mc
-      reg [15:0] m1_q;      // MAGIC-I count 4g + addr_q[1:0]
-      reg [15:0] m2_q;      // MAGIC-II count 4g + addr_q[1:0]
-      reg        m1_sel_q;  // this MAGIC-I group is read
-      reg        m2_sel_q;  // this MAGIC-II group is read
+      reg        m1_miss_p_q;  // stage A1: this MAGIC-I group is not read
+      reg        m2_miss_p_q;  // stage A1: this MAGIC-II group is not read
+      reg [1:0]  m1_idx_q;  // stage A2: MAGIC-I count 4g + m1_idx_q
+      reg [1:0]  m2_idx_q;  // stage A2: MAGIC-II count 4g + m2_idx_q
+      reg        m1_hit_q;  // stage A2: this MAGIC-I group is read
+      reg        m2_hit_q;  // stage A2: this MAGIC-II group is read
+      reg [15:0] m1_q;      // stage B: MAGIC-I count 4g + m1_idx_q
+      reg [15:0] m2_q;      // stage B: MAGIC-II count 4g + m2_idx_q
+      reg        m1_sel_q;  // stage B: this MAGIC-I group is read
+      reg        m2_sel_q;  // stage B: this MAGIC-II group is read
       always @(posedge clk_i) begin
-        m1_q     <= m1_reg[16*(4*g) + 16*addr_q[1:0] +: 16];
-        m2_q     <= m2_reg[16*(4*g) + 16*addr_q[1:0] +: 16];
-        m1_sel_q <= (addr_q[6:5] == 2'b01) && (addr_q[4:2] == g);
-        m2_sel_q <= (addr_q[6:5] == 2'b10) && (addr_q[4:2] == g);
+        m1_miss_p_q <= !((reg_addr_i[6:5] == 2'b01) && (reg_addr_i[4:2] == g));
+        m2_miss_p_q <= !((reg_addr_i[6:5] == 2'b10) && (reg_addr_i[4:2] == g));
+        m1_idx_q <= m1_miss_p_q ? 2'b00 : addr_p_q[1:0];
+        m2_idx_q <= m2_miss_p_q ? 2'b00 : addr_p_q[1:0];
+        m1_hit_q <= !m1_miss_p_q;
+        m2_hit_q <= !m2_miss_p_q;
+        m1_q     <= m1_reg[16*(4*g) + 16*m1_idx_q +: 16];
+        m2_q     <= m2_reg[16*(4*g) + 16*m2_idx_q +: 16];
+        m1_sel_q <= m1_hit_q;
+        m2_sel_q <= m2_hit_q;
       end
       assign m1_b[16*g +: 16] = m1_q;
       assign m2_b[16*g +: 16] = m2_q;

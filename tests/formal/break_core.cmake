@@ -9,8 +9,8 @@
 #                macrocell 7 fired
 #   fail_open    a broken gate in the fail-open term: az_valid no longer forces an accept
 #   veto_hold    the veto counter is reloaded without a decision (veto rises unpaired)
-#   counter_wrap (rtl/topo_veto_board_counter.v) the counter no longer stops at all ones: its
-#                lowest segment counts on when saturated (stop_q ignored), so the top one wraps
+#   counter_wrap (rtl/topo_veto_board_counter.v) the counter no longer stops at all ones: the
+#                saturation flag is never set, so the count wraps with its top segment
 #   latency      MAGIC-II delay 0 takes the first delay register instead of the synchronizer:
 #                one cycle more latency for MAGIC-II edges
 foreach(var SRC OUT VARIANT)
@@ -35,8 +35,8 @@ elseif(VARIANT STREQUAL "latency")
   set(good "(ctrl_m2_delay_q == 4'd1) ? m2_delay1_q :\n      m2_sync2_q;")
   set(bad  "(ctrl_m2_delay_q == 4'd1) ? m2_delay1_q :\n      m2_delay1_q;")
 elseif(VARIANT STREQUAL "counter_wrap")
-  set(good "{carry_q[NumSeg-2:0], inc_q & ~stop_q}")
-  set(bad  "{carry_q[NumSeg-2:0], inc_q}")
+  set(good "sat_d = sat_q | (")
+  set(bad  "sat_d = 1'b0 & (")
 else()
   message(FATAL_ERROR "break_core: unknown VARIANT '${VARIANT}'")
 endif()

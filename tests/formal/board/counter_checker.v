@@ -17,7 +17,7 @@ module counter_checker #(
 );
 
   localparam int NumSeg  = (Width + SegWidth - 1) / SegWidth;
-  localparam int Latency = NumSeg + 1;  // cycles from inc_i to count_o
+  localparam int Latency = NumSeg + 2;  // cycles from inc_i to count_o
 
   wire [Width-1:0] count;
   topo_veto_board_counter #(.Width(Width), .SegWidth(SegWidth)) u_counter (
