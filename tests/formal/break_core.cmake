@@ -9,7 +9,8 @@
 #                macrocell 7 fired
 #   fail_open    a broken gate in the fail-open term: az_valid no longer forces an accept
 #   veto_hold    the veto line rises with the raw MAGIC-I L1 line (veto without a decision)
-#   counter_wrap (rtl/topo_veto_board_counter.v) the counter no longer stops at all ones
+#   counter_wrap (rtl/topo_veto_board_counter.v) the counter no longer stops at all ones: the
+#                saturation flag is never set, so the count wraps with its top segment
 #   latency      the MAGIC-II edge detector reads the line register's input instead of its
 #                output: MAGIC-II edges one cycle early
 foreach(var SRC OUT VARIANT)
@@ -34,8 +35,8 @@ elseif(VARIANT STREQUAL "latency")
   set(good "m2_lines_q[0]")
   set(bad  "m2_lines_d[0]")
 elseif(VARIANT STREQUAL "counter_wrap")
-  set(good "(inc_i && (count_q != {Width{1'b1}})) ? count_q + 1'b1 :")
-  set(bad  "inc_i ? count_q + 1'b1 :")
+  set(good "sat_d = sat_q | (")
+  set(bad  "sat_d = 1'b0 & (")
 else()
   message(FATAL_ERROR "break_core: unknown VARIANT '${VARIANT}'")
 endif()
