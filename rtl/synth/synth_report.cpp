@@ -43,9 +43,10 @@ namespace {
 
 // The flow's defaults, in one place. rtl/synth/README.md ("What was tried") gives the measured
 // worst-of-seeds figures behind each choice: the placer's timing weight 20 (default 10) raised
-// the worst seed of a deeply pipelined design and did not lower the core's; no Yosys option
-// raised the core's worst seed without a cost the project does not accept.
-const char* const default_ice40_synth_options = "";  // appended to synth_ice40
+// the worst seed of a deeply pipelined design and did not lower the core's.
+// -dffe_min_ce_use 20: a clock enable shared by fewer flip-flops stays in the LUTs; nextpnr
+// would promote such enables to global buffers, whose long input nets limited the core (rtl/synth/README.md).
+const char* const default_ice40_synth_options = "-dffe_min_ce_use 20";  // appended to synth_ice40
 const char* const default_nextpnr_options = "--placer-heap-timingweight 20";  // every run
 const char* const default_seeds = "1,2,3,4,5";       // placement seeds; the worst is reported
 constexpr int default_jobs = 2;                      // Yosys / nextpnr runs at once
@@ -71,7 +72,8 @@ const std::vector<Family>& families() {
        {"SB_IO", "SB_GB", "SB_PLL"}},
       {"ecp5", "Lattice ECP5", "synth_ecp5", {"LUT4"}, {"TRELLIS_FF"},
        {"DP16KD", "PDPW16KD", "TRELLIS_DPR16X4"}, {"TRELLIS_IO"}},
-      {"cyclone", "Intel Cyclone IV GX", "synth_intel -family cycloneiv",
+      // -nobram: Yosys 0.23 fails to map the selection ROM's contents onto M9K blocks.
+      {"cyclone", "Intel Cyclone IV GX", "synth_intel -family cycloneiv -nobram",
        {"cycloneiv_lcell_comb"}, {"dffeas"}, {"cycloneiv_ram_block", "altsyncram"},
        {"cycloneiv_io"}},
   };
