@@ -36,10 +36,13 @@ set(synth_board_args --board-rtl "${synth_board_rtl_list}" --board-top ${synth_b
 # (exit 1) when the worst placement seed of the core misses its target clock or the board
 # example misses its PLL clock. The CTest test synth_report_fits_hx8k enforces the same when
 # TOPO_SYNTH_REQUIRE_CLOCK and TOPO_SYNTH_TEST_REQUIRE_CLOCK are both on. The latter is the CI
-# switch: OFF while the core misses 200 MHz on the iCE40 (about 55 MHz, rtl/synth/README.md);
-# flip this one default to ON once the core closes, and a change that loses timing fails CI.
+# switch for both clocks: OFF while the board example misses its PLL clock (rtl/synth/README.md);
+# flip this one default to ON once it closes. The core closes at 200 MHz, so CI enforces the
+# core's clock now (TOPO_SYNTH_TEST_REQUIRE_CORE_CLOCK): a change that loses it fails CI.
 option(TOPO_SYNTH_REQUIRE_CLOCK "synth-report fails when a target clock is missed" ON)
 option(TOPO_SYNTH_TEST_REQUIRE_CLOCK "synth_report_fits_hx8k (CI) fails on a missed clock" OFF)
+option(TOPO_SYNTH_TEST_REQUIRE_CORE_CLOCK
+  "synth_report_fits_hx8k (CI) fails when the core misses its clock" ON)
 set(synth_require_clock "")
 if(TOPO_SYNTH_REQUIRE_CLOCK)
   set(synth_require_clock --require-clock)
@@ -74,6 +77,7 @@ add_test(NAME synth_report_fits_hx8k
           -DCLOCK_MHZ=${synth_clock_mhz} -DYOSYS=${YOSYS_BIN} -DNEXTPNR=${NEXTPNR_ICE40_BIN}
           "-DBOARD_RTL=${synth_board_rtl_list}" -DBOARD_TOP=${synth_board_top}
           -DBOARD_PCF=${synth_board_pcf} -DREQUIRE_CLOCK=${synth_test_require_clock}
+          -DREQUIRE_CORE_CLOCK=${TOPO_SYNTH_TEST_REQUIRE_CORE_CLOCK}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_report.cmake)
 set_tests_properties(synth_report_fits_hx8k PROPERTIES LABELS synth TIMEOUT 900)
 

@@ -2,12 +2,15 @@
 # topo-synth-report on the core and the iCE40 board example, which exits non-zero when a design
 # does not fit the HX8K, a tool fails, the latency misses the co-simulation's deadline or (with
 # REQUIRE_CLOCK=ON: --require-clock) the worst seed of the core misses its target clock or the
-# board example its PLL clock; then the JSON must carry every field scripts rely on.
+# board example its PLL clock; then the JSON must carry every field scripts rely on; with
+# REQUIRE_CORE_CLOCK=ON the core's worst seed must reach its clock (the board example's is
+# then only reported).
 #   cmake -DWORK=<dir> -DCOSIM=<topo-cosim> -DREPORT=<topo-synth-report> -DRTL=<v> -DTOP=<m>
 #         -DCLOCK_MHZ=<n> -DYOSYS=<yosys> -DNEXTPNR=<nextpnr-ice40> -DBOARD_RTL=<a.v,b.v,...>
-#         -DBOARD_TOP=<m> -DBOARD_PCF=<pcf> -DREQUIRE_CLOCK=ON|OFF -P run_report.cmake
+#         -DBOARD_TOP=<m> -DBOARD_PCF=<pcf> -DREQUIRE_CLOCK=ON|OFF -DREQUIRE_CORE_CLOCK=ON|OFF
+#         -P run_report.cmake
 foreach(var WORK COSIM REPORT RTL TOP CLOCK_MHZ YOSYS NEXTPNR BOARD_RTL BOARD_TOP BOARD_PCF
-    REQUIRE_CLOCK)
+    REQUIRE_CLOCK REQUIRE_CORE_CLOCK)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_report: -D${var}=... is required")
   endif()
@@ -87,8 +90,15 @@ if(err OR deadline STREQUAL "null")
 else()
   set(deadline "${deadline} ns")
 endif()
+# The core's clock, enforced on its own (REQUIRE_CORE_CLOCK): the worst seed must reach it.
+if(REQUIRE_CORE_CLOCK AND ice40_fmax_mhz LESS ice40_target_mhz)
+  message(FATAL_ERROR "run_report: the core's worst seed, ${ice40_fmax_mhz} MHz, misses its "
+    "${ice40_target_mhz} MHz clock")
+endif()
 if(REQUIRE_CLOCK)
   set(enforced "enforced")
+elseif(REQUIRE_CORE_CLOCK)
+  set(enforced "the core's enforced, the board example's reported")
 else()
   set(enforced "reported, not enforced")
 endif()
