@@ -127,21 +127,18 @@ module topo_veto_board (
     cnt_clr_q   <= cnt_clr_p_q;
   end
 
+  // The registers whose write strobe loads more than 15 flip-flops hold their value with an
+  // AND-OR instead of a load enable: nextpnr puts enables of that fanout on global buffers, and
+  // the trip to the buffer at the die's edge (3-4 ns) was the board's limit; Yosys 0.23 maps
+  // the AND-OR into the LUT in front of each flip-flop (the same as synth_ice40
+  // -dffe_min_ce_use, without changing the flow). MODE and DELAY (10 flip-flops) keep theirs.
   always @(posedge clk_i) begin
     az_strobe_q <= az_wr_q;
-    if (wr_mask1_q) begin
-      m1_mask_q <= wdata_q[18:0];
-    end
-    if (wr_mask2_q) begin
-      m2_mask_q <= wdata_q[18:0];
-    end
-    if (wr_tmo_q) begin
-      az_timeout_q <= tmo_data_q;
-    end
-    if (wr_az_q) begin
-      az_turn_q  <= wdata_q[15:0];
-      az_valid_q <= wdata_q[16];
-    end
+    m1_mask_q    <= (wdata_q[18:0] & {19{wr_mask1_q}}) | (m1_mask_q & {19{~wr_mask1_q}});
+    m2_mask_q    <= (wdata_q[18:0] & {19{wr_mask2_q}}) | (m2_mask_q & {19{~wr_mask2_q}});
+    az_timeout_q <= (tmo_data_q & {16{wr_tmo_q}}) | (az_timeout_q & {16{~wr_tmo_q}});
+    az_turn_q    <= (wdata_q[15:0] & {16{wr_az_q}}) | (az_turn_q & {16{~wr_az_q}});
+    az_valid_q   <= (wdata_q[16] & wr_az_q) | (az_valid_q & ~wr_az_q);
     if (wr_mode_q) begin
       mode_q <= wdata_q[1:0];
     end
@@ -234,10 +231,12 @@ module topo_veto_board (
   endgenerate
 
   // Captures: the decided pair's patterns go through two registers (_p_q, _d_q), then are
-  // loaded with an enable (last_we_q) that comes straight from a flip-flop, as does its D
-  // input; on a clear (cnt_clr_q, aligned with last_we_q) zeros are loaded: the clear wins.
+  // loaded when last_we_q (a flip-flop; an AND-OR hold, not an enable, see above); on a clear
+  // (aligned with last_we_q) zeros are loaded: the clear wins.
   reg        last_we_p_q;  // a decision or a clear (stage 1)
   reg        last_we_q;    // a decision or a clear two cycles ago
+  reg        last_ld_q;    // a decision and no clear two cycles ago (not cnt_clr_q itself:
+                           // that one is on a global buffer, slow to reach a LUT input)
   reg [18:0] last_m1_p_q;  // the MAGIC-I pattern of that decision (stage 1)
   reg [18:0] last_m2_p_q;  // the MAGIC-II pattern of that decision (stage 1)
   reg [18:0] last_m1_d_q;  // the MAGIC-I pattern of that decision
@@ -251,10 +250,9 @@ module topo_veto_board (
     last_we_q   <= last_we_p_q;
     last_m1_d_q <= last_m1_p_q;
     last_m2_d_q <= last_m2_p_q;
-    if (last_we_q) begin
-      last_m1_q <= cnt_clr_q ? 19'h0 : last_m1_d_q;
-      last_m2_q <= cnt_clr_q ? 19'h0 : last_m2_d_q;
-    end
+    last_ld_q   <= last_we_p_q & ~cnt_clr_p_q;
+    last_m1_q <= (last_m1_d_q & {19{last_ld_q}}) | (last_m1_q & {19{~last_we_q}});
+    last_m2_q <= (last_m2_d_q & {19{last_ld_q}}) | (last_m2_q & {19{~last_we_q}});
   end
 
   // --- Read mux (pipelined) ---------------------------------------------------------------

@@ -20,7 +20,7 @@ module topo_veto_board_ice40_hx8k (
   input  wire [6:0]  reg_addr_i,    // slow control: word address
   input  wire        reg_we_i,      // slow control: write strobe
   input  wire [31:0] reg_wdata_i,   // slow control: write data
-  output wire [31:0] reg_rdata_o    // slow control: read data
+  output wire [31:0] reg_rdata_o    // slow control: read data (5 cycles after the address)
 );
 
   wire clk;         // PLL output, the board clock
