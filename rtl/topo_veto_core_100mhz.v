@@ -5,7 +5,7 @@
 // Size: 120 registers, 1475 flip-flops
 // Inputs (SHA-256):
 //   b6fd0fd6fa3f59c405f3738206f2212c14baa541ddec8b211414a94be3b3ff98  hls/include/topo_hls/config.hpp
-//   0a3932dec40caee25145aa7370856c314f2c4fb311c79b725b8452f5687f896a  hls/include/topo_hls/kernel.hpp
+//   45e6a68733d6a9fd46fba7ba2c85e786c975215f7bfb05f23a534670329dbd96  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
@@ -541,47 +541,47 @@ module topo_veto_core_100mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t260 = az_turn_i[15:8];
-  wire t264 = ctrl_az_hi0_q[0];
-  wire t265 = ctrl_az_hi0_q[1];
-  wire t266 = ctrl_az_hi0_q[2];
-  wire t268 = ctrl_az_hi0_q[3];
-  wire t270 = ctrl_az_hi0_q[4];
-  wire t272 = ctrl_az_hi0_q[5];
-  wire t273 = ((t265 & t266 & t268) | t270 | t272);
-  wire t274 = ctrl_az_hi0_q[6];
-  wire t275 = (t273 | t274);
-  wire t276 = ctrl_az_hi0_q[7];
-  wire t284 = ctrl_az_lo_q[0];
-  wire t285 = ctrl_az_lo_q[1];
-  wire t287 = ctrl_az_lo_q[2];
-  wire t289 = ctrl_az_lo_q[3];
-  wire t291 = ctrl_az_lo_q[4];
-  wire t293 = ctrl_az_lo_q[5];
-  wire t295 = ctrl_az_lo_q[6];
-  wire t297 = ctrl_az_lo_q[7];
-  wire t298 = (((t284 & t285) | t287 | t289 | t291 | t293 | t295) & t297);
-  wire t304 = (t272 & (t270 | t268 | t266 | (t264 & t265)));
-  wire t305 = (t274 | t304);
-  wire t320 = (t297 & t295 & (t293 | (t291 & t289 & (t287 | t284 | t285))));
-  wire t327 = (t272 & t270 & t268 & (t266 | t264 | t265));
-  wire t328 = (t274 | t327);
-  wire t342 = (t297 | t295 | (t293 & (t291 | (t289 & t285 & t287))));
-  wire t345 = (t273 & t274);
-  wire t356 = (t274 & t304);
-  wire t367 = (t274 & t327);
-  wire t441 = ~tc_ring2_q;
-  wire t451 = tc_az_ge_q[2];
-  wire t457 = tc_az_ge_q[3];
-  wire t463 = tc_az_ge_q[4];
-  wire t469 = tc_az_ge_q[5];
-  wire t475 = tc_az_ge_q[6];
-  wire t481 = tc_az_ge_q[7];
-  wire t487 = tc_az_ge_q[8];
-  wire t493 = tc_az_ge_q[9];
-  wire t499 = tc_az_ge_q[10];
-  wire t505 = tc_az_ge_q[11];
-  wire t607 = (ctrl_mode_q == 2'd1);
+  wire t135 = ctrl_az_hi0_q[0];
+  wire t136 = ctrl_az_hi0_q[1];
+  wire t137 = ctrl_az_hi0_q[2];
+  wire t139 = ctrl_az_hi0_q[3];
+  wire t141 = ctrl_az_hi0_q[4];
+  wire t143 = ctrl_az_hi0_q[5];
+  wire t144 = ((t136 & t137 & t139) | t141 | t143);
+  wire t145 = ctrl_az_hi0_q[6];
+  wire t146 = (t144 | t145);
+  wire t147 = ctrl_az_hi0_q[7];
+  wire t155 = ctrl_az_lo_q[0];
+  wire t156 = ctrl_az_lo_q[1];
+  wire t158 = ctrl_az_lo_q[2];
+  wire t160 = ctrl_az_lo_q[3];
+  wire t162 = ctrl_az_lo_q[4];
+  wire t164 = ctrl_az_lo_q[5];
+  wire t166 = ctrl_az_lo_q[6];
+  wire t168 = ctrl_az_lo_q[7];
+  wire t169 = (((t155 & t156) | t158 | t160 | t162 | t164 | t166) & t168);
+  wire t175 = (t143 & (t141 | t139 | t137 | (t135 & t136)));
+  wire t176 = (t145 | t175);
+  wire t191 = (t168 & t166 & (t164 | (t162 & t160 & (t158 | t155 | t156))));
+  wire t198 = (t143 & t141 & t139 & (t137 | t135 | t136));
+  wire t199 = (t145 | t198);
+  wire t213 = (t168 | t166 | (t164 & (t162 | (t160 & t156 & t158))));
+  wire t216 = (t144 & t145);
+  wire t227 = (t145 & t175);
+  wire t238 = (t145 & t198);
+  wire t312 = ~tc_ring2_q;
+  wire t322 = tc_az_ge_q[2];
+  wire t328 = tc_az_ge_q[3];
+  wire t334 = tc_az_ge_q[4];
+  wire t340 = tc_az_ge_q[5];
+  wire t346 = tc_az_ge_q[6];
+  wire t352 = tc_az_ge_q[7];
+  wire t358 = tc_az_ge_q[8];
+  wire t364 = tc_az_ge_q[9];
+  wire t370 = tc_az_ge_q[10];
+  wire t376 = tc_az_ge_q[11];
+  wire t491 = (ctrl_mode_q == 2'd1);
+  wire [7:0] t610 = az_turn_i[15:8];
   wire [19:0] m1_lines_used = ({~ctrl_m1_mask_q, 1'd1} & (ctrl_m1_delay_sel_q[0] ? m1_sync2_q : m1_line0_q));
   wire t651 = m1_lines_used[0];
   wire [18:0] t652 = m1_lines_used[19:1];
@@ -616,8 +616,8 @@ module topo_veto_core_100mhz (
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (((m1_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m1_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m1_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m1_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m1_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m1_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m1_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m1_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m1_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m1_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m1_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m1_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m1_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m1_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m1_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m1_delay_i == 4'd15) ? 16'h8000 : 16'h0));
   assign ctrl_m2_delay_sel_d = (((m2_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m2_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m2_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m2_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m2_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m2_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m2_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m2_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m2_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m2_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m2_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m2_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m2_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m2_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m2_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m2_delay_i == 4'd15) ? 16'h8000 : 16'h0));
-  assign ctrl_az_hi0_d = t260;
-  assign ctrl_az_hi1_d = t260;
+  assign ctrl_az_hi0_d = t610;
+  assign ctrl_az_hi1_d = t610;
   assign ctrl_az_lo_d = az_turn_i[7:0];
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
@@ -625,11 +625,11 @@ module topo_veto_core_100mhz (
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t275 | t276) ? 12'h1 : 12'h0) | ((t276 | t305) ? 12'h2 : 12'h0) | ((t276 | t328) ? 12'h4 : 12'h0) | ((t276 | t345) ? 12'h8 : 12'h0) | ((t276 | t356) ? 12'h10 : 12'h0) | ((t276 | t367) ? 12'h20 : 12'h0) | ((t275 & t276) ? 12'h40 : 12'h0) | ((t276 & t305) ? 12'h80 : 12'h0) | ((t276 & t328) ? 12'h100 : 12'h0) | ((t276 & t345) ? 12'h200 : 12'h0) | ((t276 & t356) ? 12'h400 : 12'h0) | ((t276 & t367) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t146 | t147) ? 12'h1 : 12'h0) | ((t147 | t176) ? 12'h2 : 12'h0) | ((t147 | t199) ? 12'h4 : 12'h0) | ((t147 | t216) ? 12'h8 : 12'h0) | ((t147 | t227) ? 12'h10 : 12'h0) | ((t147 | t238) ? 12'h20 : 12'h0) | ((t146 & t147) ? 12'h40 : 12'h0) | ((t147 & t176) ? 12'h80 : 12'h0) | ((t147 & t199) ? 12'h100 : 12'h0) | ((t147 & t216) ? 12'h200 : 12'h0) | ((t147 & t227) ? 12'h400 : 12'h0) | ((t147 & t238) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t298 ? 12'h1 : 12'h0) | (t320 ? 12'h2 : 12'h0) | (t342 ? 12'h4 : 12'h0) | (t298 ? 12'h8 : 12'h0) | (t320 ? 12'h10 : 12'h0) | (t342 ? 12'h20 : 12'h0) | (t298 ? 12'h40 : 12'h0) | (t320 ? 12'h80 : 12'h0) | (t342 ? 12'h100 : 12'h0) | (t298 ? 12'h200 : 12'h0) | (t320 ? 12'h400 : 12'h0) | (t342 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t169 ? 12'h1 : 12'h0) | (t191 ? 12'h2 : 12'h0) | (t213 ? 12'h4 : 12'h0) | (t169 ? 12'h8 : 12'h0) | (t191 ? 12'h10 : 12'h0) | (t213 ? 12'h20 : 12'h0) | (t169 ? 12'h40 : 12'h0) | (t191 ? 12'h80 : 12'h0) | (t213 ? 12'h100 : 12'h0) | (t169 ? 12'h200 : 12'h0) | (t191 ? 12'h400 : 12'h0) | (t213 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_table_sel_d = ((tc_ring2_q ? 12'h800 : 12'h0) | ((t441 & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((t441 & tc_az_ge_q[1] & ~t451) ? 12'h1 : 12'h0) | ((t441 & t451 & ~t457) ? 12'h2 : 12'h0) | ((t441 & t457 & ~t463) ? 12'h4 : 12'h0) | ((t441 & t463 & ~t469) ? 12'h8 : 12'h0) | ((t441 & t469 & ~t475) ? 12'h10 : 12'h0) | ((t441 & t475 & ~t481) ? 12'h20 : 12'h0) | ((t441 & t481 & ~t487) ? 12'h40 : 12'h0) | ((t441 & t487 & ~t493) ? 12'h80 : 12'h0) | ((t441 & t493 & ~t499) ? 12'h100 : 12'h0) | ((t441 & t499 & ~t505) ? 12'h200 : 12'h0) | ((t441 & t505) ? 12'h400 : 12'h0));
+  assign tc_table_sel_d = ((tc_ring2_q ? 12'h800 : 12'h0) | ((t312 & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((t312 & tc_az_ge_q[1] & ~t322) ? 12'h1 : 12'h0) | ((t312 & t322 & ~t328) ? 12'h2 : 12'h0) | ((t312 & t328 & ~t334) ? 12'h4 : 12'h0) | ((t312 & t334 & ~t340) ? 12'h8 : 12'h0) | ((t312 & t340 & ~t346) ? 12'h10 : 12'h0) | ((t312 & t346 & ~t352) ? 12'h20 : 12'h0) | ((t312 & t352 & ~t358) ? 12'h40 : 12'h0) | ((t312 & t358 & ~t364) ? 12'h80 : 12'h0) | ((t312 & t364 & ~t370) ? 12'h100 : 12'h0) | ((t312 & t370 & ~t376) ? 12'h200 : 12'h0) | ((t312 & t376) ? 12'h400 : 12'h0));
   assign tc_table_d = ((tc_table_sel_q[0] ? 4'd1 : 4'd0) | (tc_table_sel_q[1] ? 4'd2 : 4'd0) | (tc_table_sel_q[2] ? 4'd3 : 4'd0) | (tc_table_sel_q[3] ? 4'd4 : 4'd0) | (tc_table_sel_q[4] ? 4'd5 : 4'd0) | (tc_table_sel_q[5] ? 4'd6 : 4'd0) | (tc_table_sel_q[6] ? 4'd7 : 4'd0) | (tc_table_sel_q[7] ? 4'd8 : 4'd0) | (tc_table_sel_q[8] ? 4'd9 : 4'd0) | (tc_table_sel_q[9] ? 4'd10 : 4'd0) | (tc_table_sel_q[10] ? 4'd11 : 4'd0) | (tc_table_sel_q[11] ? 4'd12 : 4'd0));
   assign tc_row0_d = selection_rom[{tc_table_q, 5'h0}];
   assign tc_row1_d = selection_rom[{tc_table_q, 5'h1}];
@@ -650,12 +650,12 @@ module topo_veto_core_100mhz (
   assign tc_row16_d = selection_rom[{tc_table_q, 5'h10}];
   assign tc_row17_d = selection_rom[{tc_table_q, 5'h11}];
   assign tc_row18_d = selection_rom[{tc_table_q, 5'h12}];
-  assign tc_decides1_d = (ctrl_az_valid_q & (t607 | (ctrl_mode_q == 2'd0)));
+  assign tc_decides1_d = (ctrl_az_valid_q & (t491 | (ctrl_mode_q == 2'd0)));
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
-  assign tc_ring1_d = t607;
+  assign tc_ring1_d = t491;
   assign tc_ring2_d = tc_ring1_q;
   assign m1_sync1_d = {m1_mc_i, m1_l1_i};
   assign m1_sync2_d = m1_sync1_q;

@@ -5,7 +5,7 @@
 // Size: 133 registers, 1630 flip-flops
 // Inputs (SHA-256):
 //   b6fd0fd6fa3f59c405f3738206f2212c14baa541ddec8b211414a94be3b3ff98  hls/include/topo_hls/config.hpp
-//   0a3932dec40caee25145aa7370856c314f2c4fb311c79b725b8452f5687f896a  hls/include/topo_hls/kernel.hpp
+//   45e6a68733d6a9fd46fba7ba2c85e786c975215f7bfb05f23a534670329dbd96  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
@@ -567,47 +567,47 @@ module topo_veto_core_400mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t273 = az_turn_i[15:8];
-  wire t277 = ctrl_az_hi0_q[0];
-  wire t278 = ctrl_az_hi0_q[1];
-  wire t279 = ctrl_az_hi0_q[2];
-  wire t281 = ctrl_az_hi0_q[3];
-  wire t283 = ctrl_az_hi0_q[4];
-  wire t285 = ctrl_az_hi0_q[5];
-  wire t286 = ((t278 & t279 & t281) | t283 | t285);
-  wire t287 = ctrl_az_hi0_q[6];
-  wire t288 = (t286 | t287);
-  wire t289 = ctrl_az_hi0_q[7];
-  wire t297 = ctrl_az_lo_q[0];
-  wire t298 = ctrl_az_lo_q[1];
-  wire t300 = ctrl_az_lo_q[2];
-  wire t302 = ctrl_az_lo_q[3];
-  wire t304 = ctrl_az_lo_q[4];
-  wire t306 = ctrl_az_lo_q[5];
-  wire t308 = ctrl_az_lo_q[6];
-  wire t310 = ctrl_az_lo_q[7];
-  wire t311 = (((t297 & t298) | t300 | t302 | t304 | t306 | t308) & t310);
-  wire t317 = (t285 & (t283 | t281 | t279 | (t277 & t278)));
-  wire t318 = (t287 | t317);
-  wire t333 = (t310 & t308 & (t306 | (t304 & t302 & (t300 | t297 | t298))));
-  wire t340 = (t285 & t283 & t281 & (t279 | t277 | t278));
-  wire t341 = (t287 | t340);
-  wire t355 = (t310 | t308 | (t306 & (t304 | (t302 & t298 & t300))));
-  wire t358 = (t286 & t287);
-  wire t369 = (t287 & t317);
-  wire t380 = (t287 & t340);
-  wire t454 = ~tc_ring2_q;
-  wire t464 = tc_az_ge_q[2];
-  wire t470 = tc_az_ge_q[3];
-  wire t476 = tc_az_ge_q[4];
-  wire t482 = tc_az_ge_q[5];
-  wire t488 = tc_az_ge_q[6];
-  wire t494 = tc_az_ge_q[7];
-  wire t500 = tc_az_ge_q[8];
-  wire t506 = tc_az_ge_q[9];
-  wire t512 = tc_az_ge_q[10];
-  wire t518 = tc_az_ge_q[11];
-  wire t620 = (ctrl_mode_q == 2'd1);
+  wire t148 = ctrl_az_hi0_q[0];
+  wire t149 = ctrl_az_hi0_q[1];
+  wire t150 = ctrl_az_hi0_q[2];
+  wire t152 = ctrl_az_hi0_q[3];
+  wire t154 = ctrl_az_hi0_q[4];
+  wire t156 = ctrl_az_hi0_q[5];
+  wire t157 = ((t149 & t150 & t152) | t154 | t156);
+  wire t158 = ctrl_az_hi0_q[6];
+  wire t159 = (t157 | t158);
+  wire t160 = ctrl_az_hi0_q[7];
+  wire t168 = ctrl_az_lo_q[0];
+  wire t169 = ctrl_az_lo_q[1];
+  wire t171 = ctrl_az_lo_q[2];
+  wire t173 = ctrl_az_lo_q[3];
+  wire t175 = ctrl_az_lo_q[4];
+  wire t177 = ctrl_az_lo_q[5];
+  wire t179 = ctrl_az_lo_q[6];
+  wire t181 = ctrl_az_lo_q[7];
+  wire t182 = (((t168 & t169) | t171 | t173 | t175 | t177 | t179) & t181);
+  wire t188 = (t156 & (t154 | t152 | t150 | (t148 & t149)));
+  wire t189 = (t158 | t188);
+  wire t204 = (t181 & t179 & (t177 | (t175 & t173 & (t171 | t168 | t169))));
+  wire t211 = (t156 & t154 & t152 & (t150 | t148 | t149));
+  wire t212 = (t158 | t211);
+  wire t226 = (t181 | t179 | (t177 & (t175 | (t173 & t169 & t171))));
+  wire t229 = (t157 & t158);
+  wire t240 = (t158 & t188);
+  wire t251 = (t158 & t211);
+  wire t325 = ~tc_ring2_q;
+  wire t335 = tc_az_ge_q[2];
+  wire t341 = tc_az_ge_q[3];
+  wire t347 = tc_az_ge_q[4];
+  wire t353 = tc_az_ge_q[5];
+  wire t359 = tc_az_ge_q[6];
+  wire t365 = tc_az_ge_q[7];
+  wire t371 = tc_az_ge_q[8];
+  wire t377 = tc_az_ge_q[9];
+  wire t383 = tc_az_ge_q[10];
+  wire t389 = tc_az_ge_q[11];
+  wire t504 = (ctrl_mode_q == 2'd1);
+  wire [7:0] t623 = az_turn_i[15:8];
   wire t664 = m1_lines_q[0];
   wire [18:0] t665 = m1_lines_q[19:1];
   wire m1_start = (~m1_busy_q & t664 & ~m1_l1_prev_q);
@@ -644,8 +644,8 @@ module topo_veto_core_400mhz (
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (((m1_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m1_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m1_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m1_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m1_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m1_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m1_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m1_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m1_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m1_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m1_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m1_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m1_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m1_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m1_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m1_delay_i == 4'd15) ? 16'h8000 : 16'h0));
   assign ctrl_m2_delay_sel_d = (((m2_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m2_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m2_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m2_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m2_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m2_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m2_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m2_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m2_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m2_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m2_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m2_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m2_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m2_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m2_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m2_delay_i == 4'd15) ? 16'h8000 : 16'h0));
-  assign ctrl_az_hi0_d = t273;
-  assign ctrl_az_hi1_d = t273;
+  assign ctrl_az_hi0_d = t623;
+  assign ctrl_az_hi1_d = t623;
   assign ctrl_az_lo_d = az_turn_i[7:0];
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
@@ -653,11 +653,11 @@ module topo_veto_core_400mhz (
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t288 | t289) ? 12'h1 : 12'h0) | ((t289 | t318) ? 12'h2 : 12'h0) | ((t289 | t341) ? 12'h4 : 12'h0) | ((t289 | t358) ? 12'h8 : 12'h0) | ((t289 | t369) ? 12'h10 : 12'h0) | ((t289 | t380) ? 12'h20 : 12'h0) | ((t288 & t289) ? 12'h40 : 12'h0) | ((t289 & t318) ? 12'h80 : 12'h0) | ((t289 & t341) ? 12'h100 : 12'h0) | ((t289 & t358) ? 12'h200 : 12'h0) | ((t289 & t369) ? 12'h400 : 12'h0) | ((t289 & t380) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t159 | t160) ? 12'h1 : 12'h0) | ((t160 | t189) ? 12'h2 : 12'h0) | ((t160 | t212) ? 12'h4 : 12'h0) | ((t160 | t229) ? 12'h8 : 12'h0) | ((t160 | t240) ? 12'h10 : 12'h0) | ((t160 | t251) ? 12'h20 : 12'h0) | ((t159 & t160) ? 12'h40 : 12'h0) | ((t160 & t189) ? 12'h80 : 12'h0) | ((t160 & t212) ? 12'h100 : 12'h0) | ((t160 & t229) ? 12'h200 : 12'h0) | ((t160 & t240) ? 12'h400 : 12'h0) | ((t160 & t251) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t311 ? 12'h1 : 12'h0) | (t333 ? 12'h2 : 12'h0) | (t355 ? 12'h4 : 12'h0) | (t311 ? 12'h8 : 12'h0) | (t333 ? 12'h10 : 12'h0) | (t355 ? 12'h20 : 12'h0) | (t311 ? 12'h40 : 12'h0) | (t333 ? 12'h80 : 12'h0) | (t355 ? 12'h100 : 12'h0) | (t311 ? 12'h200 : 12'h0) | (t333 ? 12'h400 : 12'h0) | (t355 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t182 ? 12'h1 : 12'h0) | (t204 ? 12'h2 : 12'h0) | (t226 ? 12'h4 : 12'h0) | (t182 ? 12'h8 : 12'h0) | (t204 ? 12'h10 : 12'h0) | (t226 ? 12'h20 : 12'h0) | (t182 ? 12'h40 : 12'h0) | (t204 ? 12'h80 : 12'h0) | (t226 ? 12'h100 : 12'h0) | (t182 ? 12'h200 : 12'h0) | (t204 ? 12'h400 : 12'h0) | (t226 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_table_sel_d = ((tc_ring2_q ? 12'h800 : 12'h0) | ((t454 & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((t454 & tc_az_ge_q[1] & ~t464) ? 12'h1 : 12'h0) | ((t454 & t464 & ~t470) ? 12'h2 : 12'h0) | ((t454 & t470 & ~t476) ? 12'h4 : 12'h0) | ((t454 & t476 & ~t482) ? 12'h8 : 12'h0) | ((t454 & t482 & ~t488) ? 12'h10 : 12'h0) | ((t454 & t488 & ~t494) ? 12'h20 : 12'h0) | ((t454 & t494 & ~t500) ? 12'h40 : 12'h0) | ((t454 & t500 & ~t506) ? 12'h80 : 12'h0) | ((t454 & t506 & ~t512) ? 12'h100 : 12'h0) | ((t454 & t512 & ~t518) ? 12'h200 : 12'h0) | ((t454 & t518) ? 12'h400 : 12'h0));
+  assign tc_table_sel_d = ((tc_ring2_q ? 12'h800 : 12'h0) | ((t325 & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((t325 & tc_az_ge_q[1] & ~t335) ? 12'h1 : 12'h0) | ((t325 & t335 & ~t341) ? 12'h2 : 12'h0) | ((t325 & t341 & ~t347) ? 12'h4 : 12'h0) | ((t325 & t347 & ~t353) ? 12'h8 : 12'h0) | ((t325 & t353 & ~t359) ? 12'h10 : 12'h0) | ((t325 & t359 & ~t365) ? 12'h20 : 12'h0) | ((t325 & t365 & ~t371) ? 12'h40 : 12'h0) | ((t325 & t371 & ~t377) ? 12'h80 : 12'h0) | ((t325 & t377 & ~t383) ? 12'h100 : 12'h0) | ((t325 & t383 & ~t389) ? 12'h200 : 12'h0) | ((t325 & t389) ? 12'h400 : 12'h0));
   assign tc_table_d = ((tc_table_sel_q[0] ? 4'd1 : 4'd0) | (tc_table_sel_q[1] ? 4'd2 : 4'd0) | (tc_table_sel_q[2] ? 4'd3 : 4'd0) | (tc_table_sel_q[3] ? 4'd4 : 4'd0) | (tc_table_sel_q[4] ? 4'd5 : 4'd0) | (tc_table_sel_q[5] ? 4'd6 : 4'd0) | (tc_table_sel_q[6] ? 4'd7 : 4'd0) | (tc_table_sel_q[7] ? 4'd8 : 4'd0) | (tc_table_sel_q[8] ? 4'd9 : 4'd0) | (tc_table_sel_q[9] ? 4'd10 : 4'd0) | (tc_table_sel_q[10] ? 4'd11 : 4'd0) | (tc_table_sel_q[11] ? 4'd12 : 4'd0));
   assign tc_row0_d = selection_rom[{tc_table_q, 5'h0}];
   assign tc_row1_d = selection_rom[{tc_table_q, 5'h1}];
@@ -678,12 +678,12 @@ module topo_veto_core_400mhz (
   assign tc_row16_d = selection_rom[{tc_table_q, 5'h10}];
   assign tc_row17_d = selection_rom[{tc_table_q, 5'h11}];
   assign tc_row18_d = selection_rom[{tc_table_q, 5'h12}];
-  assign tc_decides1_d = (ctrl_az_valid_q & (t620 | (ctrl_mode_q == 2'd0)));
+  assign tc_decides1_d = (ctrl_az_valid_q & (t504 | (ctrl_mode_q == 2'd0)));
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
-  assign tc_ring1_d = t620;
+  assign tc_ring1_d = t504;
   assign tc_ring2_d = tc_ring1_q;
   assign m1_sync1_d = {m1_mc_i, m1_l1_i};
   assign m1_sync2_d = m1_sync1_q;
