@@ -4,7 +4,7 @@
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
 // Size: 133 registers, 1630 flip-flops
 // Inputs (SHA-256):
-//   b6fd0fd6fa3f59c405f3738206f2212c14baa541ddec8b211414a94be3b3ff98  hls/include/topo_hls/config.hpp
+//   406fb97be7067449b1e51ebf4589ebc1e5858a43454d2721e2c8bf880b7efa80  hls/include/topo_hls/config.hpp
 //   45e6a68733d6a9fd46fba7ba2c85e786c975215f7bfb05f23a534670329dbd96  hls/include/topo_hls/kernel.hpp
 //   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp

@@ -97,11 +97,8 @@ struct BoardConfig {
   static constexpr std::int64_t worst_latency_ps = (raw_decision_cycles + 1) * period_ps;
 
   static constexpr int busy_bits = bits_for(busy_cycles - 1);
-  static constexpr int window_bits = bits_for(window_cycles - 1);
-  static constexpr int age_bits = bits_for(pending_max_age + 1);
   static constexpr int hold_bits = bits_for(veto_hold_cycles);
   static constexpr int delay_bits = bits_for(max_delay_cycles);
-  static constexpr int age_tick_bits = bits_for(cycles_per_age_unit - 1);
   // The millisecond counted in two parts: a binary counter over the largest power of two (up
   // to 2^7) that divides it, and the number of its wraps.
   static constexpr int tick_lo_bits = low_power_of_two_bits(cycles_per_age_unit, 7);
