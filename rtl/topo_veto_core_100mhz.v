@@ -5,14 +5,14 @@
 // Size: 120 registers, 1475 flip-flops
 // Inputs (SHA-256):
 //   406fb97be7067449b1e51ebf4589ebc1e5858a43454d2721e2c8bf880b7efa80  hls/include/topo_hls/config.hpp
-//   45e6a68733d6a9fd46fba7ba2c85e786c975215f7bfb05f23a534670329dbd96  hls/include/topo_hls/kernel.hpp
-//   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
+//   8c705208af8d62375f608dcd05d2eaf66100f893538309bef8cc3dfe18a04738  hls/include/topo_hls/kernel.hpp
+//   fd52e0787b174d39f17c58917c21bc16f40d3dfd6f4c2ef92916f89bc4722dc0  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
-//   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
+//   45d0c49e4c2d0f68c1a79fcf3427e82f8ecab3d5c3e73f31d91071d477d00e23  hls/include/topo_hls/sym.hpp
 //   f7f0874afc1ce771da9812debdd0fa3c8ab8a58471aa0c9944271201e25f1c9d  hls/include/topo_hls/record.hpp
-//   e7d2bbbe136f1f4055caa989ec0f0e73d5fe7f31a7ce5c54334e48a9fb4410cd  hls/include/topo_hls/netlist.hpp
-//   8e8231c03b16f812bbc1641175bc2a1b4f08019dde2334641d49d380f8c0f012  hls/gen/netlist.cpp
-//   3e04ba1cf1aa119adf001a197552cea3e3006618be0495bf2e5e2323dc7f3073  hls/gen/verilog.cpp
+//   573185a24cc447995391f1800cb20a4800c5902cfb4b2dd4f3b8d1ba88625664  hls/include/topo_hls/netlist.hpp
+//   266cfa13987a88830027b410dead7f86d823981c07bffb2ded9c74479352cf06  hls/gen/netlist.cpp
+//   dd041dedacb6c7762091ef17d788c1621c3070646264f828093c5ac8a6d55ef0  hls/gen/verilog.cpp
 //   c9bffcafb3363fe920b38f9c8a681ba57c2ea9fc412be289735209953e2e4891  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
@@ -581,43 +581,43 @@ module topo_veto_core_100mhz (
   wire t370 = tc_az_ge_q[10];
   wire t376 = tc_az_ge_q[11];
   wire t491 = (ctrl_mode_q == 2'd1);
-  wire [7:0] t610 = az_turn_i[15:8];
+  wire [7:0] t499 = az_turn_i[15:8];
   wire [19:0] m1_lines_used = ({~ctrl_m1_mask_q, 1'd1} & (ctrl_m1_delay_sel_q[0] ? m1_sync2_q : m1_line0_q));
-  wire t651 = m1_lines_used[0];
-  wire [18:0] t652 = m1_lines_used[19:1];
-  wire m1_start = (~m1_busy_q & t651 & ~m1_l1_prev_q);
+  wire t540 = m1_lines_used[0];
+  wire [18:0] t541 = m1_lines_used[19:1];
+  wire m1_start = (~m1_busy_q & t540 & ~m1_l1_prev_q);
   wire [19:0] m2_lines_used = ({~ctrl_m2_mask_q, 1'd1} & (ctrl_m2_delay_sel_q[0] ? m2_sync2_q : m2_line0_q));
-  wire t706 = m2_lines_used[0];
-  wire [18:0] t707 = m2_lines_used[19:1];
-  wire m2_start = (~m2_busy_q & t706 & ~m2_l1_prev_q);
-  wire t725 = (m1_start & ~m2_start);
-  wire t726 = (m2_pend_valid_q & t725);
-  wire t728 = (m2_start & ~m1_start);
-  wire t729 = (m1_pend_valid_q & t728);
-  wire paired = (t729 | (m1_start & m2_start) | t726);
-  wire m1_waits = (t725 & ~m2_pend_valid_q);
-  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t729);
-  wire m2_waits = (t728 & ~m1_pend_valid_q);
-  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t726);
-  wire [18:0] accepted = ((pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[18] ? tc_row18_q : 19'h0));
-  wire [18:0] t816 = (pair_m2_q & accepted);
-  wire [2:0] hit_parts = {(|t816[18:16]), {(|t816[15:8]), (|t816[7:0])}};
+  wire t595 = m2_lines_used[0];
+  wire [18:0] t596 = m2_lines_used[19:1];
+  wire m2_start = (~m2_busy_q & t595 & ~m2_l1_prev_q);
+  wire t614 = (m1_start & ~m2_start);
+  wire t615 = (m2_pend_valid_q & t614);
+  wire t617 = (m2_start & ~m1_start);
+  wire t618 = (m1_pend_valid_q & t617);
+  wire paired = (t618 | (m1_start & m2_start) | t615);
+  wire m1_waits = (t614 & ~m2_pend_valid_q);
+  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t618);
+  wire m2_waits = (t617 & ~m1_pend_valid_q);
+  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t615);
+  wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
+  wire [18:0] t705 = (pair_m2_q & accepted);
+  wire [2:0] hit_parts = {(|t705[18:16]), {(|t705[15:8]), (|t705[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [3:0] t868 = az_age_q[3:0];
-  wire [3:0] t869 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t874 = az_age_q[7:4];
-  wire [3:0] t875 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t882 = az_age_q[11:8];
-  wire [3:0] t883 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t890 = az_age_q[15:12];
-  wire [3:0] t891 = ctrl_az_timeout_q[15:12];
+  wire [3:0] t759 = az_age_q[3:0];
+  wire [3:0] t760 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t765 = az_age_q[7:4];
+  wire [3:0] t766 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t773 = az_age_q[11:8];
+  wire [3:0] t774 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t781 = az_age_q[15:12];
+  wire [3:0] t782 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
-  assign ctrl_m1_delay_sel_d = (((m1_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m1_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m1_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m1_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m1_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m1_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m1_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m1_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m1_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m1_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m1_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m1_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m1_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m1_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m1_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m1_delay_i == 4'd15) ? 16'h8000 : 16'h0));
-  assign ctrl_m2_delay_sel_d = (((m2_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m2_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m2_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m2_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m2_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m2_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m2_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m2_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m2_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m2_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m2_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m2_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m2_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m2_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m2_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m2_delay_i == 4'd15) ? 16'h8000 : 16'h0));
-  assign ctrl_az_hi0_d = t610;
-  assign ctrl_az_hi1_d = t610;
+  assign ctrl_m1_delay_sel_d = (16'h1 << m1_delay_i);
+  assign ctrl_m2_delay_sel_d = (16'h1 << m2_delay_i);
+  assign ctrl_az_hi0_d = t499;
+  assign ctrl_az_hi1_d = t499;
   assign ctrl_az_lo_d = az_turn_i[7:0];
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
@@ -674,13 +674,13 @@ module topo_veto_core_100mhz (
   assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync2_q : m1_line13_q);
   assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync2_q : m1_line14_q);
   assign m1_line14_d = (m1_sync2_q & (ctrl_m1_delay_sel_q[15] ? 20'hfffff : 20'h0));
-  assign m1_l1_prev_d = t651;
+  assign m1_l1_prev_d = t540;
   assign m1_busy_d = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
   assign m1_busy_left_d = (m1_start ? 4'd8 : (m1_busy_left_q - 4'd1));
   assign m1_busy_ending_d = (m1_busy_q & (m1_busy_left_q == 4'd1));
   assign m1_in_time_d = (m1_start | (m1_busy_q & (m1_busy_left_q >= 4'd2)));
   assign m1_pend_valid_d = (m1_waits | m1_keeps);
-  assign m1_pend_pattern_d = (m1_waits ? t652 : m1_pend_pattern_q);
+  assign m1_pend_pattern_d = (m1_waits ? t541 : m1_pend_pattern_q);
   assign m2_sync1_d = {m2_mc_i, m2_l1_i};
   assign m2_sync2_d = m2_sync1_q;
   assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync2_q : m2_line1_q);
@@ -698,16 +698,16 @@ module topo_veto_core_100mhz (
   assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync2_q : m2_line13_q);
   assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync2_q : m2_line14_q);
   assign m2_line14_d = (m2_sync2_q & (ctrl_m2_delay_sel_q[15] ? 20'hfffff : 20'h0));
-  assign m2_l1_prev_d = t706;
+  assign m2_l1_prev_d = t595;
   assign m2_busy_d = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
   assign m2_busy_left_d = (m2_start ? 4'd8 : (m2_busy_left_q - 4'd1));
   assign m2_busy_ending_d = (m2_busy_q & (m2_busy_left_q == 4'd1));
   assign m2_in_time_d = (m2_start | (m2_busy_q & (m2_busy_left_q >= 4'd2)));
   assign m2_pend_valid_d = (m2_waits | m2_keeps);
-  assign m2_pend_pattern_d = (m2_waits ? t707 : m2_pend_pattern_q);
+  assign m2_pend_pattern_d = (m2_waits ? t596 : m2_pend_pattern_q);
   assign pair_valid_d = paired;
-  assign pair_m1_d = (m1_start ? t652 : m1_pend_pattern_q);
-  assign pair_m2_d = (m2_start ? t707 : m2_pend_pattern_q);
+  assign pair_m1_d = (m1_start ? t541 : m1_pend_pattern_q);
+  assign pair_m2_d = (m2_start ? t596 : m2_pend_pattern_q);
   assign b_valid_d = pair_valid_q;
   assign b_hit_d = hit_parts;
   assign b_judged_d = ((|{(|pair_m2_q[18:16]), (|pair_m2_q[15:0])}) & (|{(|pair_m1_q[18:16]), (|pair_m1_q[15:0])}) & pair_valid_q & ~(az_stale_q | ~tc_decides5_q));
@@ -724,15 +724,12 @@ module topo_veto_core_100mhz (
   assign tick_hi_d = ((tick_lo_q == 5'h1f) ? (tick_hi_last_q ? 12'h0 : (tick_hi_q + 12'h1)) : tick_hi_q);
   assign tick_hi_last_d = (tick_hi_q == 12'hc34);
   assign tick_d = (tick_hi_last_q & (tick_lo_q == 5'h1e));
-  assign az_age_d =
-      ctrl_az_strobe_q ? 16'h0 :
-      (tick_q & ~(age_full_q & ~az_strobe_prev_q)) ? (az_strobe_prev_q ? 16'h1 : age_next_q) :
-      az_age_q;
+  assign az_age_d = (((tick_q & ~(age_full_q & ~az_strobe_prev_q)) ? (az_strobe_prev_q ? 16'h1 : age_next_q) : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t869 < t868) ? 4'd1 : 4'd0) | ((t875 < t874) ? 4'd2 : 4'd0) | ((t883 < t882) ? 4'd4 : 4'd0) | ((t891 < t890) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t868 == t869) ? 4'd1 : 4'd0) | ((t874 == t875) ? 4'd2 : 4'd0) | ((t882 == t883) ? 4'd4 : 4'd0) | ((t890 == t891) ? 4'd8 : 4'd0));
+  assign age_above_d = (((t760 < t759) ? 4'd1 : 4'd0) | ((t766 < t765) ? 4'd2 : 4'd0) | ((t774 < t773) ? 4'd4 : 4'd0) | ((t782 < t781) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t759 == t760) ? 4'd1 : 4'd0) | ((t765 == t766) ? 4'd2 : 4'd0) | ((t773 == t774) ? 4'd4 : 4'd0) | ((t781 == t782) ? 4'd8 : 4'd0));
   assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;

@@ -5,14 +5,14 @@
 // Size: 133 registers, 1630 flip-flops
 // Inputs (SHA-256):
 //   406fb97be7067449b1e51ebf4589ebc1e5858a43454d2721e2c8bf880b7efa80  hls/include/topo_hls/config.hpp
-//   45e6a68733d6a9fd46fba7ba2c85e786c975215f7bfb05f23a534670329dbd96  hls/include/topo_hls/kernel.hpp
-//   f2390331a48cc08360984a5cfe75daa37c9ade17fd84f3be9c96347fbb55dd93  hls/include/topo_hls/bits.hpp
+//   8c705208af8d62375f608dcd05d2eaf66100f893538309bef8cc3dfe18a04738  hls/include/topo_hls/kernel.hpp
+//   fd52e0787b174d39f17c58917c21bc16f40d3dfd6f4c2ef92916f89bc4722dc0  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
-//   123380e8907ffc7ebc4a90952c1825646a722476b2eab1b9274afe51180aa0dc  hls/include/topo_hls/sym.hpp
+//   45d0c49e4c2d0f68c1a79fcf3427e82f8ecab3d5c3e73f31d91071d477d00e23  hls/include/topo_hls/sym.hpp
 //   f7f0874afc1ce771da9812debdd0fa3c8ab8a58471aa0c9944271201e25f1c9d  hls/include/topo_hls/record.hpp
-//   e7d2bbbe136f1f4055caa989ec0f0e73d5fe7f31a7ce5c54334e48a9fb4410cd  hls/include/topo_hls/netlist.hpp
-//   8e8231c03b16f812bbc1641175bc2a1b4f08019dde2334641d49d380f8c0f012  hls/gen/netlist.cpp
-//   3e04ba1cf1aa119adf001a197552cea3e3006618be0495bf2e5e2323dc7f3073  hls/gen/verilog.cpp
+//   573185a24cc447995391f1800cb20a4800c5902cfb4b2dd4f3b8d1ba88625664  hls/include/topo_hls/netlist.hpp
+//   266cfa13987a88830027b410dead7f86d823981c07bffb2ded9c74479352cf06  hls/gen/netlist.cpp
+//   dd041dedacb6c7762091ef17d788c1621c3070646264f828093c5ac8a6d55ef0  hls/gen/verilog.cpp
 //   c9bffcafb3363fe920b38f9c8a681ba57c2ea9fc412be289735209953e2e4891  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
@@ -607,45 +607,45 @@ module topo_veto_core_400mhz (
   wire t383 = tc_az_ge_q[10];
   wire t389 = tc_az_ge_q[11];
   wire t504 = (ctrl_mode_q == 2'd1);
-  wire [7:0] t623 = az_turn_i[15:8];
-  wire t664 = m1_lines_q[0];
-  wire [18:0] t665 = m1_lines_q[19:1];
-  wire m1_start = (~m1_busy_q & t664 & ~m1_l1_prev_q);
-  wire t684 = m1_window_q[2];
-  wire [18:0] m1_pattern = (m1_acc_q | t665);
-  wire t726 = m2_lines_q[0];
-  wire [18:0] t727 = m2_lines_q[19:1];
-  wire m2_start = (~m2_busy_q & t726 & ~m2_l1_prev_q);
-  wire t743 = m2_window_q[2];
-  wire [18:0] m2_pattern = (m2_acc_q | t727);
-  wire t750 = (t684 & ~t743);
-  wire t751 = (m2_pend_valid_q & t750);
-  wire t753 = (t743 & ~t684);
-  wire t754 = (m1_pend_valid_q & t753);
-  wire paired = (t754 | (t684 & t743) | t751);
-  wire m1_waits = (t750 & ~m2_pend_valid_q);
-  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t754);
-  wire m2_waits = (t753 & ~m1_pend_valid_q);
-  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t751);
-  wire [18:0] accepted = ((pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[18] ? tc_row18_q : 19'h0));
-  wire [18:0] t842 = (a_accepted_q & a_m2_q);
-  wire [2:0] hit_parts = {(|t842[18:16]), {(|t842[15:8]), (|t842[7:0])}};
+  wire [7:0] t512 = az_turn_i[15:8];
+  wire t553 = m1_lines_q[0];
+  wire [18:0] t554 = m1_lines_q[19:1];
+  wire m1_start = (~m1_busy_q & t553 & ~m1_l1_prev_q);
+  wire t573 = m1_window_q[2];
+  wire [18:0] m1_pattern = (m1_acc_q | t554);
+  wire t615 = m2_lines_q[0];
+  wire [18:0] t616 = m2_lines_q[19:1];
+  wire m2_start = (~m2_busy_q & t615 & ~m2_l1_prev_q);
+  wire t632 = m2_window_q[2];
+  wire [18:0] m2_pattern = (m2_acc_q | t616);
+  wire t639 = (t573 & ~t632);
+  wire t640 = (m2_pend_valid_q & t639);
+  wire t642 = (t632 & ~t573);
+  wire t643 = (m1_pend_valid_q & t642);
+  wire paired = (t643 | (t573 & t632) | t640);
+  wire m1_waits = (t639 & ~m2_pend_valid_q);
+  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t643);
+  wire m2_waits = (t642 & ~m1_pend_valid_q);
+  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t640);
+  wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
+  wire [18:0] t731 = (a_accepted_q & a_m2_q);
+  wire [2:0] hit_parts = {(|t731[18:16]), {(|t731[15:8]), (|t731[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [3:0] t896 = az_age_q[3:0];
-  wire [3:0] t897 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t902 = az_age_q[7:4];
-  wire [3:0] t903 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t910 = az_age_q[11:8];
-  wire [3:0] t911 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t918 = az_age_q[15:12];
-  wire [3:0] t919 = ctrl_az_timeout_q[15:12];
+  wire [3:0] t787 = az_age_q[3:0];
+  wire [3:0] t788 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t793 = az_age_q[7:4];
+  wire [3:0] t794 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t801 = az_age_q[11:8];
+  wire [3:0] t802 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t809 = az_age_q[15:12];
+  wire [3:0] t810 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
-  assign ctrl_m1_delay_sel_d = (((m1_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m1_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m1_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m1_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m1_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m1_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m1_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m1_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m1_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m1_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m1_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m1_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m1_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m1_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m1_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m1_delay_i == 4'd15) ? 16'h8000 : 16'h0));
-  assign ctrl_m2_delay_sel_d = (((m2_delay_i == 4'd0) ? 16'h1 : 16'h0) | ((m2_delay_i == 4'd1) ? 16'h2 : 16'h0) | ((m2_delay_i == 4'd2) ? 16'h4 : 16'h0) | ((m2_delay_i == 4'd3) ? 16'h8 : 16'h0) | ((m2_delay_i == 4'd4) ? 16'h10 : 16'h0) | ((m2_delay_i == 4'd5) ? 16'h20 : 16'h0) | ((m2_delay_i == 4'd6) ? 16'h40 : 16'h0) | ((m2_delay_i == 4'd7) ? 16'h80 : 16'h0) | ((m2_delay_i == 4'd8) ? 16'h100 : 16'h0) | ((m2_delay_i == 4'd9) ? 16'h200 : 16'h0) | ((m2_delay_i == 4'd10) ? 16'h400 : 16'h0) | ((m2_delay_i == 4'd11) ? 16'h800 : 16'h0) | ((m2_delay_i == 4'd12) ? 16'h1000 : 16'h0) | ((m2_delay_i == 4'd13) ? 16'h2000 : 16'h0) | ((m2_delay_i == 4'd14) ? 16'h4000 : 16'h0) | ((m2_delay_i == 4'd15) ? 16'h8000 : 16'h0));
-  assign ctrl_az_hi0_d = t623;
-  assign ctrl_az_hi1_d = t623;
+  assign ctrl_m1_delay_sel_d = (16'h1 << m1_delay_i);
+  assign ctrl_m2_delay_sel_d = (16'h1 << m2_delay_i);
+  assign ctrl_az_hi0_d = t512;
+  assign ctrl_az_hi1_d = t512;
   assign ctrl_az_lo_d = az_turn_i[7:0];
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
@@ -703,13 +703,13 @@ module topo_veto_core_400mhz (
   assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync2_q : m1_line14_q);
   assign m1_line14_d = (m1_sync2_q & (ctrl_m1_delay_sel_q[15] ? 20'hfffff : 20'h0));
   assign m1_lines_d = ({~ctrl_m1_mask_q, 1'd1} & (ctrl_m1_delay_sel_q[0] ? m1_sync2_q : m1_line0_q));
-  assign m1_l1_prev_d = t664;
+  assign m1_l1_prev_d = t553;
   assign m1_busy_d = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
   assign m1_busy_left_d = (m1_start ? 6'h26 : (m1_busy_left_q - 6'h1));
   assign m1_busy_ending_d = (m1_busy_q & (m1_busy_left_q == 6'h1));
   assign m1_in_time_d = (m1_start | (m1_busy_q & (m1_busy_left_q >= 6'h2)));
   assign m1_window_d = {m1_window_q[1:0], m1_start};
-  assign m1_acc_d = (m1_start ? t665 : m1_pattern);
+  assign m1_acc_d = (m1_start ? t554 : m1_pattern);
   assign m1_pend_valid_d = (m1_waits | m1_keeps);
   assign m1_pend_pattern_d = (m1_waits ? m1_pattern : m1_pend_pattern_q);
   assign m2_sync1_d = {m2_mc_i, m2_l1_i};
@@ -730,18 +730,18 @@ module topo_veto_core_400mhz (
   assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync2_q : m2_line14_q);
   assign m2_line14_d = (m2_sync2_q & (ctrl_m2_delay_sel_q[15] ? 20'hfffff : 20'h0));
   assign m2_lines_d = ({~ctrl_m2_mask_q, 1'd1} & (ctrl_m2_delay_sel_q[0] ? m2_sync2_q : m2_line0_q));
-  assign m2_l1_prev_d = t726;
+  assign m2_l1_prev_d = t615;
   assign m2_busy_d = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
   assign m2_busy_left_d = (m2_start ? 6'h26 : (m2_busy_left_q - 6'h1));
   assign m2_busy_ending_d = (m2_busy_q & (m2_busy_left_q == 6'h1));
   assign m2_in_time_d = (m2_start | (m2_busy_q & (m2_busy_left_q >= 6'h2)));
   assign m2_window_d = {m2_window_q[1:0], m2_start};
-  assign m2_acc_d = (m2_start ? t727 : m2_pattern);
+  assign m2_acc_d = (m2_start ? t616 : m2_pattern);
   assign m2_pend_valid_d = (m2_waits | m2_keeps);
   assign m2_pend_pattern_d = (m2_waits ? m2_pattern : m2_pend_pattern_q);
   assign pair_valid_d = paired;
-  assign pair_m1_d = (t684 ? m1_pattern : m1_pend_pattern_q);
-  assign pair_m2_d = (t743 ? m2_pattern : m2_pend_pattern_q);
+  assign pair_m1_d = (t573 ? m1_pattern : m1_pend_pattern_q);
+  assign pair_m2_d = (t632 ? m2_pattern : m2_pend_pattern_q);
   assign a_valid_d = pair_valid_q;
   assign a_accepted_d = accepted;
   assign a_m1_d = pair_m1_q;
@@ -765,15 +765,12 @@ module topo_veto_core_400mhz (
   assign tick_hi_d = ((tick_lo_q == 7'h7f) ? (tick_hi_last_q ? 12'h0 : (tick_hi_q + 12'h1)) : tick_hi_q);
   assign tick_hi_last_d = (tick_hi_q == 12'hc34);
   assign tick_d = (tick_hi_last_q & (tick_lo_q == 7'h7e));
-  assign az_age_d =
-      ctrl_az_strobe_q ? 16'h0 :
-      (tick_q & ~(age_full_q & ~az_strobe_prev_q)) ? (az_strobe_prev_q ? 16'h1 : age_next_q) :
-      az_age_q;
+  assign az_age_d = (((tick_q & ~(age_full_q & ~az_strobe_prev_q)) ? (az_strobe_prev_q ? 16'h1 : age_next_q) : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t897 < t896) ? 4'd1 : 4'd0) | ((t903 < t902) ? 4'd2 : 4'd0) | ((t911 < t910) ? 4'd4 : 4'd0) | ((t919 < t918) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t896 == t897) ? 4'd1 : 4'd0) | ((t902 == t903) ? 4'd2 : 4'd0) | ((t910 == t911) ? 4'd4 : 4'd0) | ((t918 == t919) ? 4'd8 : 4'd0));
+  assign age_above_d = (((t788 < t787) ? 4'd1 : 4'd0) | ((t794 < t793) ? 4'd2 : 4'd0) | ((t802 < t801) ? 4'd4 : 4'd0) | ((t810 < t809) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t787 == t788) ? 4'd1 : 4'd0) | ((t793 == t794) ? 4'd2 : 4'd0) | ((t801 == t802) ? 4'd4 : 4'd0) | ((t809 == t810) ? 4'd8 : 4'd0));
   assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;

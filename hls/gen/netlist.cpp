@@ -185,6 +185,22 @@ int Netlist::slice(int width, int a, int lo) {
   return intern(n);
 }
 
+int Netlist::shift_left(int a, int b) {
+  const int width = nodes_.at(a).width;
+  nodes_.at(b);
+  if (is_const(b)) {
+    const std::uint64_t by = cval(b);
+    if (by >= static_cast<std::uint64_t>(width)) return constant(width, 0);
+    if (by == 0) return a;
+    if (is_const(a)) return constant(width, cval(a) << by);
+  }
+  if (is_const(a) && cval(a) == 0) return a;
+  Node n{Op::shl, width};
+  n.a = a;
+  n.b = b;
+  return intern(n);
+}
+
 int Netlist::concat(int hi, int lo) {
   const int lo_width = nodes_.at(lo).width;
   const int width = nodes_.at(hi).width + lo_width;

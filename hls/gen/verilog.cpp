@@ -179,6 +179,7 @@ class Writer {
       case Op::eq: return bin("==");
       case Op::ne: return bin("!=");
       case Op::lt: return bin("<");
+      case Op::shl: return bin("<<");
       case Op::mux: return "(" + ref(n.a) + " ? " + ref(n.b) + " : " + ref(n.c) + ")";
       case Op::slice:
         if (n.width == 1) return ref(n.a) + "[" + std::to_string(n.lo) + "]";

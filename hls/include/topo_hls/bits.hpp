@@ -10,6 +10,7 @@
 //   concat(hi, lo)         {hi, lo}
 //   any(x)                 OR of all bits of x
 //   mux(sel, a, b)         sel ? a : b
+//   shl(x, n)              x << n, of x's width (n unsigned, of any width; n >= W gives 0)
 //   name("label", x)       x, labelled for the generated Verilog
 #pragma once
 
@@ -65,6 +66,11 @@ template <int W> constexpr bits<1> any(bits<W> x) { return bits<1>(x.v != 0); }
 template <int W>
 constexpr bits<W> mux(bits<1> sel, bits<W> a, bits<W> b) {
   return sel.v ? a : b;
+}
+
+template <int W, int N>
+constexpr bits<W> shl(bits<W> x, bits<N> n) {
+  return bits<W>(n.v >= static_cast<std::uint64_t>(W) ? 0 : x.v << n.v);
 }
 
 template <int W>

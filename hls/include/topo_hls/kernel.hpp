@@ -397,13 +397,10 @@ struct VetoKernel {
     return B<W>(value);
   }
 
-  // One-hot code of the delay: bit i set when the delay is i cycles.
+  // One-hot code of the delay: bit i set when the delay is i cycles. A decoder in synthesis;
+  // written as a shift, it costs a simulator one operation instead of a compare per bit.
   static B<sel_bits> one_hot_delay(const B<Cfg::delay_bits>& delay) {
-    B<sel_bits> sel = k<sel_bits>(0);
-    for (int i = 0; i < sel_bits; ++i)
-      sel = sel | mux(delay == k<Cfg::delay_bits>(i), k<sel_bits>(std::uint64_t{1} << i),
-                      k<sel_bits>(0));
-    return sel;
+    return shl(k<sel_bits>(1), delay);
   }
 
   static void register_controls(const Inputs& in, Controls& d) {
@@ -475,6 +472,19 @@ struct VetoKernel {
     for (int i = 0; i < W; ++i)
       lower = ((c >> i) & 1) ? bit(x, i) & lower : bit(x, i) | lower;
     return lower;
+  }
+
+  // The OR of all terms, as a balanced tree: the same gates as a chain, but the native build's
+  // terms do not wait for each other (a chain made the decision loop a third of its step).
+  template <int W, std::size_t N>
+  static B<W> or_tree(std::array<B<W>, N> terms) {
+    for (std::size_t n = N; n > 1;) {
+      const std::size_t half = n / 2;
+      for (std::size_t i = 0; i < half; ++i) terms[i] = terms[2 * i] | terms[2 * i + 1];
+      if (n % 2) terms[half] = terms[n - 1];
+      n = half + n % 2;
+    }
+    return terms[0];
   }
 
   static B<rom::n_az_bins> shifted(const B<1>& b, int i) {
@@ -577,9 +587,10 @@ struct VetoKernel {
   // Decision stage A: the table rows of the fired MAGIC-I cells OR-ed into the MAGIC-II cells
   // they accept; the emptiness of both patterns in two partial ORs each; the controls' verdict.
   static StageA stage_a(const State& q) {
-    B<mc_lines> accepted = k<mc_lines>(0);
+    std::array<B<mc_lines>, mc_lines> selected;
     for (int row = 0; row < mc_lines; ++row)
-      accepted = accepted | mux(bit(q.pair_m1, row), q.tc.rows[row], k<mc_lines>(0));
+      selected[row] = mux(bit(q.pair_m1, row), q.tc.rows[row], k<mc_lines>(0));
+    const B<mc_lines> accepted = or_tree(selected);
     const auto halves = [](const B<mc_lines>& p) {
       return concat(any(slice<3>(p, 16)), any(slice<16>(p, 0)));
     };
@@ -657,7 +668,10 @@ struct VetoKernel {
     const Age next = mux(written_before, Age(1), q.age_next);
     const B<1> full = q.age_full & ~written_before;
     const Age aged = mux(q.tick & ~full, next, q.az_age);
-    d.az_age = mux(q.ctrl.az_strobe, Age(0), aged);
+    // A write clears the age. Written as an AND with the strobe spread over the width, so that
+    // synthesis keeps it in the LUT rather than making the strobe a synchronous reset (whose
+    // net it would promote to a slow global buffer: the core's worst path once).
+    d.az_age = aged & mux(q.ctrl.az_strobe, Age(0), age_max);
     // Age >= limit, nibble by nibble (short carry chains), then the whole compare, then the flag.
     static_assert(w == 16, "the age compare is split into four nibbles");
     B<4> above = k<4>(0), equal = k<4>(0);

@@ -23,6 +23,7 @@ enum class Op {
   eq,
   ne,
   lt,       // unsigned a < b
+  shl,      // a << b: a's width, the shift amount b unsigned and of any width
   mux,      // a ? b : c
   slice,    // a[lo + width - 1 : lo]
   concat,   // {a, b}
@@ -80,6 +81,7 @@ class Netlist {
   int binary(Op op, int width, int a, int b);
   int mux(int sel, int a, int b);
   int slice(int width, int a, int lo);
+  int shift_left(int a, int b);
   int concat(int hi, int lo);
   int rom_read(int rom_index, int addr);
   int add_rom(RomInfo rom);  // returns its index; the same name twice returns the first

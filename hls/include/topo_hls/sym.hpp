@@ -90,6 +90,11 @@ sym<W> mux(const sym<1>& sel, const sym<W>& a, const sym<W>& b) {
       current_netlist().mux(detail::use(sel), detail::use(a), detail::use(b)));
 }
 
+template <int W, int N>
+sym<W> shl(const sym<W>& x, const sym<N>& n) {
+  return sym<W>::of_node(current_netlist().shift_left(detail::use(x), detail::use(n)));
+}
+
 template <int W>
 sym<W> name(const char* label, const sym<W>& x) {
   current_netlist().label(detail::use(x), label);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -114,9 +113,20 @@ class Run {
     }
     account(expected, decided);
     prescaler_.on_step(step, expected.veto);
-    history_.emplace_back(step, in);
-    if (history_.size() > options_.history_steps) history_.pop_front();
+    remember(step, in);
     return true;
+  }
+
+  // Keeps the inputs of the latest history_steps steps for a mismatch report, in a ring (a
+  // deque's allocations would cost more than a model's step).
+  void remember(std::int64_t step, const RawInputs& in) {
+    if (options_.history_steps == 0) return;
+    if (history_.size() < options_.history_steps) {
+      history_.emplace_back(step, in);
+      return;
+    }
+    history_[history_next_] = {step, in};
+    history_next_ = (history_next_ + 1) % history_.size();
   }
 
   void report_mismatch(std::int64_t step, const RawInputs& in, const BoardOutputs& expected,
@@ -128,7 +138,11 @@ class Run {
     r.inputs = in;
     r.expected = expected;
     r.got = got;
-    r.preceding.assign(history_.begin(), history_.end());
+    // The ring holds the latest steps; once full, the oldest is at history_next_.
+    r.preceding.assign(history_.begin() + static_cast<std::ptrdiff_t>(history_next_),
+                       history_.end());
+    r.preceding.insert(r.preceding.end(), history_.begin(),
+                       history_.begin() + static_cast<std::ptrdiff_t>(history_next_));
     summary_.first_mismatch = r;
     summary_.mismatches = 1;
   }
@@ -233,7 +247,8 @@ class Run {
   Sampler sampler_;
   Prescaler prescaler_;
   Summary summary_;
-  std::deque<std::pair<std::int64_t, RawInputs>> history_;
+  std::vector<std::pair<std::int64_t, RawInputs>> history_;  // ring of the latest steps
+  std::size_t history_next_ = 0;                             // its oldest entry, once full
   std::unordered_map<std::size_t, std::size_t> gamma_of_[2];  // trigger index -> gamma index
   std::unordered_set<std::size_t> vetoed_gammas_;
 };

@@ -9,6 +9,8 @@ const std::vector<std::size_t>& Sampler::Track::at(std::int64_t t) {
   // A coin per edge that falls exactly on t, when the stimulus asks for it: true = the flop
   // saw the line before the change.
   auto before_change = [&] { return edge_rng != nullptr && ((*edge_rng)() & 1) != 0; };
+  // Most steps fall between pulses: nothing high and nothing starting (no coin is drawn).
+  if (active.empty() && (next == pulses.size() || pulses[next].start > t)) return active;
   while (next < pulses.size() && pulses[next].start <= t) {
     if (pulses[next].start == t && before_change()) break;  // seen from the next step on
     active.push_back(next++);
@@ -105,6 +107,7 @@ TelescopeLines Sampler::sample_telescope(std::size_t t, std::int64_t time) {
 void Sampler::apply_faults(std::size_t t, std::int64_t time, TelescopeLines& lines) {
   const auto& faults = stimulus_.faults;
   FaultCursor& c = faults_[t];
+  if (c.active.empty() && (c.next == faults.size() || faults[c.next].from_ps > time)) return;
   for (; c.next < faults.size() && faults[c.next].from_ps <= time; ++c.next) {
     if (static_cast<std::size_t>(faults[c.next].telescope) == t) c.active.push_back(c.next);
   }
