@@ -610,19 +610,31 @@ struct VetoKernel {
   // Decision output and the veto line: a veto holds the line for H cycles, an accept clears it.
   static void stage_out(const State& q, const StageB& b, State& d) {
     const B<1> vetoes = name("vetoes", b.judged & ~any(b.hit));
-    const B<mc_lines> none = k<mc_lines>(0);
     d.dec_valid = b.valid;
     d.dec_accept = b.valid & ~vetoes;
-    d.dec_m1 = mux(b.valid, b.m1, none);
-    d.dec_m2 = mux(b.valid, b.m2, none);
+    // The patterns pass with a decision and are 0 otherwise. Written as an AND with b.valid
+    // spread over the width (as in delay_step), not as a choice of 0: synthesis would make
+    // ~b.valid, OR-ed with the reset, the synchronous reset of these 38 flip-flops, and
+    // nextpnr promotes that net to a global buffer, whose trip to the die's edge and back was
+    // the board example's critical path.
+    const B<mc_lines> pass = mux(b.valid, k<mc_lines>(~std::uint64_t{0}), k<mc_lines>(0));
+    d.dec_m1 = b.m1 & pass;
+    d.dec_m2 = b.m2 & pass;
 
     // The hold counter restarts at every decision: it matters only while a veto holds the
     // line, and an accept drops the line anyway (so the verdict drives two loads, not ten).
     using Hold = B<Cfg::hold_bits>;
     d.veto = vetoes | (q.veto & ~q.veto_ending & ~b.valid);
     d.veto_left = mux(b.valid, Hold(Cfg::veto_hold_cycles - 1), q.veto_left - Hold(1));
-    const B<1> last_after_decision = k<1>(Cfg::veto_hold_cycles == 1 ? 1 : 0);
-    d.veto_ending = mux(b.valid, last_after_decision, q.veto_left == Hold(1));
+    // The line falls after the decision's cycle only for a one-cycle hold. Gates, not a choice
+    // of a constant: that would be a synchronous reset by b.valid OR-ed with the reset, one
+    // more LUT in front of the flip-flop's reset pin with the reset's long net into it.
+    const B<1> ends = q.veto_left == Hold(1);
+    if constexpr (Cfg::veto_hold_cycles == 1) {
+      d.veto_ending = b.valid | ends;
+    } else {
+      d.veto_ending = ends & ~b.valid;
+    }
   }
 
   // The decision in decision_stages register stages after the pairing register.
