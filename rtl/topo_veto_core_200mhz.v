@@ -2,17 +2,17 @@
 // Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<200>>::step() of hls/include/topo_hls/kernel.hpp
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 133 registers, 1622 flip-flops
+// Size: 137 registers, 1630 flip-flops
 // Inputs (SHA-256):
-//   406fb97be7067449b1e51ebf4589ebc1e5858a43454d2721e2c8bf880b7efa80  hls/include/topo_hls/config.hpp
-//   8c705208af8d62375f608dcd05d2eaf66100f893538309bef8cc3dfe18a04738  hls/include/topo_hls/kernel.hpp
-//   fd52e0787b174d39f17c58917c21bc16f40d3dfd6f4c2ef92916f89bc4722dc0  hls/include/topo_hls/bits.hpp
+//   defc4031a2efb79a41384610b41706cbaad74712b97e076eaf794e64813ac55e  hls/include/topo_hls/config.hpp
+//   e7e8dbf81342e3391c865ebf5772d01eb2cf6f74a728732dd4767cb1b5e8c761  hls/include/topo_hls/kernel.hpp
+//   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
-//   45d0c49e4c2d0f68c1a79fcf3427e82f8ecab3d5c3e73f31d91071d477d00e23  hls/include/topo_hls/sym.hpp
-//   f7f0874afc1ce771da9812debdd0fa3c8ab8a58471aa0c9944271201e25f1c9d  hls/include/topo_hls/record.hpp
-//   573185a24cc447995391f1800cb20a4800c5902cfb4b2dd4f3b8d1ba88625664  hls/include/topo_hls/netlist.hpp
-//   266cfa13987a88830027b410dead7f86d823981c07bffb2ded9c74479352cf06  hls/gen/netlist.cpp
-//   dd041dedacb6c7762091ef17d788c1621c3070646264f828093c5ac8a6d55ef0  hls/gen/verilog.cpp
+//   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
+//   27af5c7612e2b6835da051d7fe98b276f5c2e4f8481ae5e124f0e0714be4a945  hls/include/topo_hls/record.hpp
+//   5735ab6ec10b4e76a6154902631d7b97fc67453ec971e0819266a73e0b17b663  hls/include/topo_hls/netlist.hpp
+//   a5dcf5241e749157b83dddac39828048ab93c1a3bd00360edeb4c6f6734b0ad0  hls/gen/netlist.cpp
+//   73b279862cb2cde4958cd10d8466a6dc4cb4a3fc8710a5bd2c72832ad9009102  hls/gen/verilog.cpp
 //   c9bffcafb3363fe920b38f9c8a681ba57c2ea9fc412be289735209953e2e4891  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
@@ -329,50 +329,31 @@ module topo_veto_core_200mhz (
   wire [11:0]  tc_lo_at_least_d;
   reg  [11:0]  tc_az_ge_q;           // Az at or above each bin's lower edge
   wire [11:0]  tc_az_ge_d;
-  reg  [11:0]  tc_table_sel_q;       // selection table, one-hot (bit t - 1: table t; none: 0)
-  wire [11:0]  tc_table_sel_d;
-  reg  [3:0]   tc_table_q;           // selection table in use (Az bin or ring)
-  wire [3:0]   tc_table_d;
-  reg  [18:0]  tc_row0_q;            // MAGIC-II cells accepted with MAGIC-I cell 0
-  wire [18:0]  tc_row0_d;
-  reg  [18:0]  tc_row1_q;            // MAGIC-II cells accepted with MAGIC-I cell 1
-  wire [18:0]  tc_row1_d;
-  reg  [18:0]  tc_row2_q;            // MAGIC-II cells accepted with MAGIC-I cell 2
-  wire [18:0]  tc_row2_d;
-  reg  [18:0]  tc_row3_q;            // MAGIC-II cells accepted with MAGIC-I cell 3
-  wire [18:0]  tc_row3_d;
-  reg  [18:0]  tc_row4_q;            // MAGIC-II cells accepted with MAGIC-I cell 4
-  wire [18:0]  tc_row4_d;
-  reg  [18:0]  tc_row5_q;            // MAGIC-II cells accepted with MAGIC-I cell 5
-  wire [18:0]  tc_row5_d;
-  reg  [18:0]  tc_row6_q;            // MAGIC-II cells accepted with MAGIC-I cell 6
-  wire [18:0]  tc_row6_d;
-  reg  [18:0]  tc_row7_q;            // MAGIC-II cells accepted with MAGIC-I cell 7
-  wire [18:0]  tc_row7_d;
-  reg  [18:0]  tc_row8_q;            // MAGIC-II cells accepted with MAGIC-I cell 8
-  wire [18:0]  tc_row8_d;
-  reg  [18:0]  tc_row9_q;            // MAGIC-II cells accepted with MAGIC-I cell 9
-  wire [18:0]  tc_row9_d;
-  reg  [18:0]  tc_row10_q;           // MAGIC-II cells accepted with MAGIC-I cell 10
-  wire [18:0]  tc_row10_d;
-  reg  [18:0]  tc_row11_q;           // MAGIC-II cells accepted with MAGIC-I cell 11
-  wire [18:0]  tc_row11_d;
-  reg  [18:0]  tc_row12_q;           // MAGIC-II cells accepted with MAGIC-I cell 12
-  wire [18:0]  tc_row12_d;
-  reg  [18:0]  tc_row13_q;           // MAGIC-II cells accepted with MAGIC-I cell 13
-  wire [18:0]  tc_row13_d;
-  reg  [18:0]  tc_row14_q;           // MAGIC-II cells accepted with MAGIC-I cell 14
-  wire [18:0]  tc_row14_d;
-  reg  [18:0]  tc_row15_q;           // MAGIC-II cells accepted with MAGIC-I cell 15
-  wire [18:0]  tc_row15_d;
-  reg  [18:0]  tc_row16_q;           // MAGIC-II cells accepted with MAGIC-I cell 16
-  wire [18:0]  tc_row16_d;
-  reg  [18:0]  tc_row17_q;           // MAGIC-II cells accepted with MAGIC-I cell 17
-  wire [18:0]  tc_row17_d;
-  reg  [18:0]  tc_row18_q;           // MAGIC-II cells accepted with MAGIC-I cell 18
-  wire [18:0]  tc_row18_d;
   reg          tc_decides1_q;        // controls let the tables decide (mode 0/1, Az valid), stage 1
   wire         tc_decides1_d;
+  reg          tc_ring1_q;           // ring selection, stage 1
+  wire         tc_ring1_d;
+  reg  [11:0]  tc_table_sel_q;       // selection table, one-hot (bit t - 1: table t; none: 0) (no reset) (loads when tc_later_q)
+  reg  [3:0]   tc_table_q;           // selection table in use (Az bin or ring) (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row0_q;            // MAGIC-II cells accepted with MAGIC-I cell 0 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row1_q;            // MAGIC-II cells accepted with MAGIC-I cell 1 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row2_q;            // MAGIC-II cells accepted with MAGIC-I cell 2 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row3_q;            // MAGIC-II cells accepted with MAGIC-I cell 3 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row4_q;            // MAGIC-II cells accepted with MAGIC-I cell 4 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row5_q;            // MAGIC-II cells accepted with MAGIC-I cell 5 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row6_q;            // MAGIC-II cells accepted with MAGIC-I cell 6 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row7_q;            // MAGIC-II cells accepted with MAGIC-I cell 7 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row8_q;            // MAGIC-II cells accepted with MAGIC-I cell 8 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row9_q;            // MAGIC-II cells accepted with MAGIC-I cell 9 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row10_q;           // MAGIC-II cells accepted with MAGIC-I cell 10 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row11_q;           // MAGIC-II cells accepted with MAGIC-I cell 11 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row12_q;           // MAGIC-II cells accepted with MAGIC-I cell 12 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row13_q;           // MAGIC-II cells accepted with MAGIC-I cell 13 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row14_q;           // MAGIC-II cells accepted with MAGIC-I cell 14 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row15_q;           // MAGIC-II cells accepted with MAGIC-I cell 15 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row16_q;           // MAGIC-II cells accepted with MAGIC-I cell 16 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row17_q;           // MAGIC-II cells accepted with MAGIC-I cell 17 (no reset) (loads when tc_later_q)
+  reg  [18:0]  tc_row18_q;           // MAGIC-II cells accepted with MAGIC-I cell 18 (no reset) (loads when tc_later_q)
   reg          tc_decides2_q;        // controls let the tables decide (mode 0/1, Az valid), stage 2
   wire         tc_decides2_d;
   reg          tc_decides3_q;        // controls let the tables decide (mode 0/1, Az valid), stage 3
@@ -381,10 +362,16 @@ module topo_veto_core_200mhz (
   wire         tc_decides4_d;
   reg          tc_decides5_q;        // controls let the tables decide (mode 0/1, Az valid), stage 5
   wire         tc_decides5_d;
-  reg          tc_ring1_q;           // ring selection, stage 1
-  wire         tc_ring1_d;
   reg          tc_ring2_q;           // ring selection, stage 2
   wire         tc_ring2_d;
+  reg  [2:0]   tc_changed_q;         // Az low byte, high byte, mode or Az valid changed (reset to 3'd7)
+  wire [2:0]   tc_changed_d;
+  reg          tc_seen_q;            // the decision's controls changed (reset to 1'd1)
+  wire         tc_seen_d;
+  reg  [2:0]   tc_recent_q;          // they changed 1 .. 3 steps before tc_seen, one bit each (reset to 3'd7)
+  wire [2:0]   tc_recent_d;
+  reg          tc_later_q;           // table control stages 3 to 5 load this step (reset to 1'd1)
+  wire         tc_later_d;
   reg  [19:0]  m1_sync1_q;           // two-flop synchronizer, first flop {mc, l1}
   wire [19:0]  m1_sync1_d;
   reg  [19:0]  m1_sync2_q;           // two-flop synchronizer, second flop {mc, l1}
@@ -567,122 +554,97 @@ module topo_veto_core_200mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire t148 = ctrl_az_hi0_q[0];
-  wire t149 = ctrl_az_hi0_q[1];
-  wire t150 = ctrl_az_hi0_q[2];
-  wire t152 = ctrl_az_hi0_q[3];
-  wire t154 = ctrl_az_hi0_q[4];
-  wire t156 = ctrl_az_hi0_q[5];
-  wire t157 = ((t149 & t150 & t152) | t154 | t156);
-  wire t158 = ctrl_az_hi0_q[6];
-  wire t159 = (t157 | t158);
-  wire t160 = ctrl_az_hi0_q[7];
-  wire t168 = ctrl_az_lo_q[0];
-  wire t169 = ctrl_az_lo_q[1];
-  wire t171 = ctrl_az_lo_q[2];
-  wire t173 = ctrl_az_lo_q[3];
-  wire t175 = ctrl_az_lo_q[4];
-  wire t177 = ctrl_az_lo_q[5];
-  wire t179 = ctrl_az_lo_q[6];
-  wire t181 = ctrl_az_lo_q[7];
-  wire t182 = (((t168 & t169) | t171 | t173 | t175 | t177 | t179) & t181);
-  wire t188 = (t156 & (t154 | t152 | t150 | (t148 & t149)));
-  wire t189 = (t158 | t188);
-  wire t204 = (t181 & t179 & (t177 | (t175 & t173 & (t171 | t168 | t169))));
-  wire t211 = (t156 & t154 & t152 & (t150 | t148 | t149));
-  wire t212 = (t158 | t211);
-  wire t226 = (t181 | t179 | (t177 & (t175 | (t173 & t169 & t171))));
-  wire t229 = (t157 & t158);
-  wire t240 = (t158 & t188);
-  wire t251 = (t158 & t211);
-  wire t325 = ~tc_ring2_q;
-  wire t335 = tc_az_ge_q[2];
-  wire t341 = tc_az_ge_q[3];
-  wire t347 = tc_az_ge_q[4];
-  wire t353 = tc_az_ge_q[5];
-  wire t359 = tc_az_ge_q[6];
-  wire t365 = tc_az_ge_q[7];
-  wire t371 = tc_az_ge_q[8];
-  wire t377 = tc_az_ge_q[9];
-  wire t383 = tc_az_ge_q[10];
-  wire t389 = tc_az_ge_q[11];
-  wire t504 = (ctrl_mode_q == 2'd1);
-  wire [7:0] t512 = az_turn_i[15:8];
-  wire t553 = m1_lines_q[0];
-  wire [18:0] t554 = m1_lines_q[19:1];
-  wire m1_start = (~m1_busy_q & t553 & ~m1_l1_prev_q);
-  wire [18:0] m1_pattern = (m1_acc_q | t554);
-  wire t609 = m2_lines_q[0];
-  wire [18:0] t610 = m2_lines_q[19:1];
-  wire m2_start = (~m2_busy_q & t609 & ~m2_l1_prev_q);
-  wire [18:0] m2_pattern = (m2_acc_q | t610);
-  wire t630 = (m1_window_q & ~m2_window_q);
-  wire t631 = (m2_pend_valid_q & t630);
-  wire t633 = (m2_window_q & ~m1_window_q);
-  wire t634 = (m1_pend_valid_q & t633);
-  wire paired = (t634 | (m1_window_q & m2_window_q) | t631);
-  wire m1_waits = (t630 & ~m2_pend_valid_q);
-  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t634);
-  wire m2_waits = (t633 & ~m1_pend_valid_q);
-  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t631);
+  wire [7:0] t153 = az_turn_i[15:8];
+  wire [7:0] t154 = az_turn_i[7:0];
+  wire t157 = ctrl_az_hi0_q[0];
+  wire t158 = ctrl_az_hi0_q[1];
+  wire t159 = ctrl_az_hi0_q[2];
+  wire t161 = ctrl_az_hi0_q[3];
+  wire t163 = ctrl_az_hi0_q[4];
+  wire t165 = ctrl_az_hi0_q[5];
+  wire t166 = ((t158 & t159 & t161) | t163 | t165);
+  wire t167 = ctrl_az_hi0_q[6];
+  wire t168 = (t166 | t167);
+  wire t169 = ctrl_az_hi0_q[7];
+  wire t177 = ctrl_az_lo_q[0];
+  wire t178 = ctrl_az_lo_q[1];
+  wire t180 = ctrl_az_lo_q[2];
+  wire t182 = ctrl_az_lo_q[3];
+  wire t184 = ctrl_az_lo_q[4];
+  wire t186 = ctrl_az_lo_q[5];
+  wire t188 = ctrl_az_lo_q[6];
+  wire t190 = ctrl_az_lo_q[7];
+  wire t191 = (((t177 & t178) | t180 | t182 | t184 | t186 | t188) & t190);
+  wire t197 = (t165 & (t163 | t161 | t159 | (t157 & t158)));
+  wire t198 = (t167 | t197);
+  wire t213 = (t190 & t188 & (t186 | (t184 & t182 & (t180 | t177 | t178))));
+  wire t220 = (t165 & t163 & t161 & (t159 | t157 | t158));
+  wire t221 = (t167 | t220);
+  wire t235 = (t190 | t188 | (t186 & (t184 | (t182 & t178 & t180))));
+  wire t238 = (t166 & t167);
+  wire t249 = (t167 & t197);
+  wire t260 = (t167 & t220);
+  wire t334 = (ctrl_mode_q == 2'd1);
+  wire t590 = m1_lines_q[0];
+  wire [18:0] t591 = m1_lines_q[19:1];
+  wire m1_start = (~m1_busy_q & t590 & ~m1_l1_prev_q);
+  wire [18:0] m1_pattern = (m1_acc_q | t591);
+  wire t646 = m2_lines_q[0];
+  wire [18:0] t647 = m2_lines_q[19:1];
+  wire m2_start = (~m2_busy_q & t646 & ~m2_l1_prev_q);
+  wire [18:0] m2_pattern = (m2_acc_q | t647);
+  wire t667 = (m1_window_q & ~m2_window_q);
+  wire t668 = (m2_pend_valid_q & t667);
+  wire t670 = (m2_window_q & ~m1_window_q);
+  wire t671 = (m1_pend_valid_q & t670);
+  wire paired = (t671 | (m1_window_q & m2_window_q) | t668);
+  wire m1_waits = (t667 & ~m2_pend_valid_q);
+  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t671);
+  wire m2_waits = (t670 & ~m1_pend_valid_q);
+  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t668);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t722 = (a_accepted_q & a_m2_q);
-  wire [2:0] hit_parts = {(|t722[18:16]), {(|t722[15:8]), (|t722[7:0])}};
+  wire [18:0] t759 = (a_accepted_q & a_m2_q);
+  wire [2:0] hit_parts = {(|t759[18:16]), {(|t759[15:8]), (|t759[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [3:0] t778 = az_age_q[3:0];
-  wire [3:0] t779 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t784 = az_age_q[7:4];
-  wire [3:0] t785 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t792 = az_age_q[11:8];
-  wire [3:0] t793 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t800 = az_age_q[15:12];
-  wire [3:0] t801 = ctrl_az_timeout_q[15:12];
+  wire [18:0] t780 = (b_valid_q ? 19'h7ffff : 19'h0);
+  wire t783 = ~b_valid_q;
+  wire [3:0] t817 = az_age_q[3:0];
+  wire [3:0] t818 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t823 = az_age_q[7:4];
+  wire [3:0] t824 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t831 = az_age_q[11:8];
+  wire [3:0] t832 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t839 = az_age_q[15:12];
+  wire [3:0] t840 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (16'h1 << m1_delay_i);
   assign ctrl_m2_delay_sel_d = (16'h1 << m2_delay_i);
-  assign ctrl_az_hi0_d = t512;
-  assign ctrl_az_hi1_d = t512;
-  assign ctrl_az_lo_d = az_turn_i[7:0];
+  assign ctrl_az_hi0_d = t153;
+  assign ctrl_az_hi1_d = t153;
+  assign ctrl_az_lo_d = t154;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t159 | t160) ? 12'h1 : 12'h0) | ((t160 | t189) ? 12'h2 : 12'h0) | ((t160 | t212) ? 12'h4 : 12'h0) | ((t160 | t229) ? 12'h8 : 12'h0) | ((t160 | t240) ? 12'h10 : 12'h0) | ((t160 | t251) ? 12'h20 : 12'h0) | ((t159 & t160) ? 12'h40 : 12'h0) | ((t160 & t189) ? 12'h80 : 12'h0) | ((t160 & t212) ? 12'h100 : 12'h0) | ((t160 & t229) ? 12'h200 : 12'h0) | ((t160 & t240) ? 12'h400 : 12'h0) | ((t160 & t251) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t168 | t169) ? 12'h1 : 12'h0) | ((t169 | t198) ? 12'h2 : 12'h0) | ((t169 | t221) ? 12'h4 : 12'h0) | ((t169 | t238) ? 12'h8 : 12'h0) | ((t169 | t249) ? 12'h10 : 12'h0) | ((t169 | t260) ? 12'h20 : 12'h0) | ((t168 & t169) ? 12'h40 : 12'h0) | ((t169 & t198) ? 12'h80 : 12'h0) | ((t169 & t221) ? 12'h100 : 12'h0) | ((t169 & t238) ? 12'h200 : 12'h0) | ((t169 & t249) ? 12'h400 : 12'h0) | ((t169 & t260) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t182 ? 12'h1 : 12'h0) | (t204 ? 12'h2 : 12'h0) | (t226 ? 12'h4 : 12'h0) | (t182 ? 12'h8 : 12'h0) | (t204 ? 12'h10 : 12'h0) | (t226 ? 12'h20 : 12'h0) | (t182 ? 12'h40 : 12'h0) | (t204 ? 12'h80 : 12'h0) | (t226 ? 12'h100 : 12'h0) | (t182 ? 12'h200 : 12'h0) | (t204 ? 12'h400 : 12'h0) | (t226 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t191 ? 12'h1 : 12'h0) | (t213 ? 12'h2 : 12'h0) | (t235 ? 12'h4 : 12'h0) | (t191 ? 12'h8 : 12'h0) | (t213 ? 12'h10 : 12'h0) | (t235 ? 12'h20 : 12'h0) | (t191 ? 12'h40 : 12'h0) | (t213 ? 12'h80 : 12'h0) | (t235 ? 12'h100 : 12'h0) | (t191 ? 12'h200 : 12'h0) | (t213 ? 12'h400 : 12'h0) | (t235 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_table_sel_d = ((tc_ring2_q ? 12'h800 : 12'h0) | ((t325 & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((t325 & tc_az_ge_q[1] & ~t335) ? 12'h1 : 12'h0) | ((t325 & t335 & ~t341) ? 12'h2 : 12'h0) | ((t325 & t341 & ~t347) ? 12'h4 : 12'h0) | ((t325 & t347 & ~t353) ? 12'h8 : 12'h0) | ((t325 & t353 & ~t359) ? 12'h10 : 12'h0) | ((t325 & t359 & ~t365) ? 12'h20 : 12'h0) | ((t325 & t365 & ~t371) ? 12'h40 : 12'h0) | ((t325 & t371 & ~t377) ? 12'h80 : 12'h0) | ((t325 & t377 & ~t383) ? 12'h100 : 12'h0) | ((t325 & t383 & ~t389) ? 12'h200 : 12'h0) | ((t325 & t389) ? 12'h400 : 12'h0));
-  assign tc_table_d = ((tc_table_sel_q[0] ? 4'd1 : 4'd0) | (tc_table_sel_q[1] ? 4'd2 : 4'd0) | (tc_table_sel_q[2] ? 4'd3 : 4'd0) | (tc_table_sel_q[3] ? 4'd4 : 4'd0) | (tc_table_sel_q[4] ? 4'd5 : 4'd0) | (tc_table_sel_q[5] ? 4'd6 : 4'd0) | (tc_table_sel_q[6] ? 4'd7 : 4'd0) | (tc_table_sel_q[7] ? 4'd8 : 4'd0) | (tc_table_sel_q[8] ? 4'd9 : 4'd0) | (tc_table_sel_q[9] ? 4'd10 : 4'd0) | (tc_table_sel_q[10] ? 4'd11 : 4'd0) | (tc_table_sel_q[11] ? 4'd12 : 4'd0));
-  assign tc_row0_d = selection_rom[{tc_table_q, 5'h0}];
-  assign tc_row1_d = selection_rom[{tc_table_q, 5'h1}];
-  assign tc_row2_d = selection_rom[{tc_table_q, 5'h2}];
-  assign tc_row3_d = selection_rom[{tc_table_q, 5'h3}];
-  assign tc_row4_d = selection_rom[{tc_table_q, 5'h4}];
-  assign tc_row5_d = selection_rom[{tc_table_q, 5'h5}];
-  assign tc_row6_d = selection_rom[{tc_table_q, 5'h6}];
-  assign tc_row7_d = selection_rom[{tc_table_q, 5'h7}];
-  assign tc_row8_d = selection_rom[{tc_table_q, 5'h8}];
-  assign tc_row9_d = selection_rom[{tc_table_q, 5'h9}];
-  assign tc_row10_d = selection_rom[{tc_table_q, 5'ha}];
-  assign tc_row11_d = selection_rom[{tc_table_q, 5'hb}];
-  assign tc_row12_d = selection_rom[{tc_table_q, 5'hc}];
-  assign tc_row13_d = selection_rom[{tc_table_q, 5'hd}];
-  assign tc_row14_d = selection_rom[{tc_table_q, 5'he}];
-  assign tc_row15_d = selection_rom[{tc_table_q, 5'hf}];
-  assign tc_row16_d = selection_rom[{tc_table_q, 5'h10}];
-  assign tc_row17_d = selection_rom[{tc_table_q, 5'h11}];
-  assign tc_row18_d = selection_rom[{tc_table_q, 5'h12}];
-  assign tc_decides1_d = (ctrl_az_valid_q & (t504 | (ctrl_mode_q == 2'd0)));
+  assign tc_decides1_d = (ctrl_az_valid_q & (t334 | (ctrl_mode_q == 2'd0)));
+  assign tc_ring1_d = t334;
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
-  assign tc_ring1_d = t504;
   assign tc_ring2_d = tc_ring1_q;
+  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t153), (ctrl_az_lo_q != t154)}};
+  assign tc_seen_d = (|tc_changed_q);
+  assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
+  assign tc_later_d = (tc_seen_q | (|tc_recent_q));
   assign m1_sync1_d = {m1_mc_i, m1_l1_i};
   assign m1_sync2_d = m1_sync1_q;
   assign m1_line0_d = (ctrl_m1_delay_sel_q[1] ? m1_sync2_q : m1_line1_q);
@@ -701,13 +663,13 @@ module topo_veto_core_200mhz (
   assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync2_q : m1_line14_q);
   assign m1_line14_d = (m1_sync2_q & (ctrl_m1_delay_sel_q[15] ? 20'hfffff : 20'h0));
   assign m1_lines_d = ({~ctrl_m1_mask_q, 1'd1} & (ctrl_m1_delay_sel_q[0] ? m1_sync2_q : m1_line0_q));
-  assign m1_l1_prev_d = t553;
+  assign m1_l1_prev_d = t590;
   assign m1_busy_d = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
   assign m1_busy_left_d = (m1_start ? 5'h12 : (m1_busy_left_q - 5'h1));
   assign m1_busy_ending_d = (m1_busy_q & (m1_busy_left_q == 5'h1));
-  assign m1_in_time_d = (m1_start | (m1_busy_q & (m1_busy_left_q >= 5'h2)));
+  assign m1_in_time_d = (m1_start | ((m1_busy_left_q != 5'h1) & m1_busy_q & m1_in_time_q));
   assign m1_window_d = m1_start;
-  assign m1_acc_d = (m1_start ? t554 : m1_pattern);
+  assign m1_acc_d = (m1_start ? t591 : m1_pattern);
   assign m1_pend_valid_d = (m1_waits | m1_keeps);
   assign m1_pend_pattern_d = (m1_waits ? m1_pattern : m1_pend_pattern_q);
   assign m2_sync1_d = {m2_mc_i, m2_l1_i};
@@ -728,13 +690,13 @@ module topo_veto_core_200mhz (
   assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync2_q : m2_line14_q);
   assign m2_line14_d = (m2_sync2_q & (ctrl_m2_delay_sel_q[15] ? 20'hfffff : 20'h0));
   assign m2_lines_d = ({~ctrl_m2_mask_q, 1'd1} & (ctrl_m2_delay_sel_q[0] ? m2_sync2_q : m2_line0_q));
-  assign m2_l1_prev_d = t609;
+  assign m2_l1_prev_d = t646;
   assign m2_busy_d = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
   assign m2_busy_left_d = (m2_start ? 5'h12 : (m2_busy_left_q - 5'h1));
   assign m2_busy_ending_d = (m2_busy_q & (m2_busy_left_q == 5'h1));
-  assign m2_in_time_d = (m2_start | (m2_busy_q & (m2_busy_left_q >= 5'h2)));
+  assign m2_in_time_d = (m2_start | ((m2_busy_left_q != 5'h1) & m2_busy_q & m2_in_time_q));
   assign m2_window_d = m2_start;
-  assign m2_acc_d = (m2_start ? t610 : m2_pattern);
+  assign m2_acc_d = (m2_start ? t647 : m2_pattern);
   assign m2_pend_valid_d = (m2_waits | m2_keeps);
   assign m2_pend_pattern_d = (m2_waits ? m2_pattern : m2_pend_pattern_q);
   assign pair_valid_d = paired;
@@ -754,11 +716,11 @@ module topo_veto_core_200mhz (
   assign b_m2_d = a_m2_q;
   assign dec_valid_d = b_valid_q;
   assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_valid_q ? b_m1_q : 19'h0);
-  assign dec_m2_d = (b_valid_q ? b_m2_q : 19'h0);
-  assign veto_d = (vetoes | (~b_valid_q & veto_q & ~veto_ending_q));
+  assign dec_m1_d = (b_m1_q & t780);
+  assign dec_m2_d = (b_m2_q & t780);
+  assign veto_d = (vetoes | (t783 & veto_q & ~veto_ending_q));
   assign veto_left_d = (b_valid_q ? 5'h13 : (veto_left_q - 5'h1));
-  assign veto_ending_d = (b_valid_q ? 1'd0 : (veto_left_q == 5'h1));
+  assign veto_ending_d = (t783 & (veto_left_q == 5'h1));
   assign tick_lo_d = (tick_lo_q + 6'h1);
   assign tick_hi_d = ((tick_lo_q == 6'h3f) ? (tick_hi_last_q ? 12'h0 : (tick_hi_q + 12'h1)) : tick_hi_q);
   assign tick_hi_last_d = (tick_hi_q == 12'hc34);
@@ -767,8 +729,8 @@ module topo_veto_core_200mhz (
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t779 < t778) ? 4'd1 : 4'd0) | ((t785 < t784) ? 4'd2 : 4'd0) | ((t793 < t792) ? 4'd4 : 4'd0) | ((t801 < t800) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t778 == t779) ? 4'd1 : 4'd0) | ((t784 == t785) ? 4'd2 : 4'd0) | ((t792 == t793) ? 4'd4 : 4'd0) | ((t800 == t801) ? 4'd8 : 4'd0));
+  assign age_above_d = (((t818 < t817) ? 4'd1 : 4'd0) | ((t824 < t823) ? 4'd2 : 4'd0) | ((t832 < t831) ? 4'd4 : 4'd0) | ((t840 < t839) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t817 == t818) ? 4'd1 : 4'd0) | ((t823 == t824) ? 4'd2 : 4'd0) | ((t831 == t832) ? 4'd4 : 4'd0) | ((t839 == t840) ? 4'd8 : 4'd0));
   assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
@@ -791,34 +753,17 @@ module topo_veto_core_200mhz (
       tc_hi_equal_q <= 12'h0;
       tc_lo_at_least_q <= 12'h0;
       tc_az_ge_q <= 12'h0;
-      tc_table_sel_q <= 12'h0;
-      tc_table_q <= 4'd0;
-      tc_row0_q <= 19'h0;
-      tc_row1_q <= 19'h0;
-      tc_row2_q <= 19'h0;
-      tc_row3_q <= 19'h0;
-      tc_row4_q <= 19'h0;
-      tc_row5_q <= 19'h0;
-      tc_row6_q <= 19'h0;
-      tc_row7_q <= 19'h0;
-      tc_row8_q <= 19'h0;
-      tc_row9_q <= 19'h0;
-      tc_row10_q <= 19'h0;
-      tc_row11_q <= 19'h0;
-      tc_row12_q <= 19'h0;
-      tc_row13_q <= 19'h0;
-      tc_row14_q <= 19'h0;
-      tc_row15_q <= 19'h0;
-      tc_row16_q <= 19'h0;
-      tc_row17_q <= 19'h0;
-      tc_row18_q <= 19'h0;
       tc_decides1_q <= 1'd0;
+      tc_ring1_q <= 1'd0;
       tc_decides2_q <= 1'd0;
       tc_decides3_q <= 1'd0;
       tc_decides4_q <= 1'd0;
       tc_decides5_q <= 1'd0;
-      tc_ring1_q <= 1'd0;
       tc_ring2_q <= 1'd0;
+      tc_changed_q <= 3'd7;
+      tc_seen_q <= 1'd1;
+      tc_recent_q <= 3'd7;
+      tc_later_q <= 1'd1;
       m1_sync1_q <= 20'h0;
       m1_sync2_q <= 20'h0;
       m1_line0_q <= 20'h0;
@@ -905,34 +850,17 @@ module topo_veto_core_200mhz (
       tc_hi_equal_q <= tc_hi_equal_d;
       tc_lo_at_least_q <= tc_lo_at_least_d;
       tc_az_ge_q <= tc_az_ge_d;
-      tc_table_sel_q <= tc_table_sel_d;
-      tc_table_q <= tc_table_d;
-      tc_row0_q <= tc_row0_d;
-      tc_row1_q <= tc_row1_d;
-      tc_row2_q <= tc_row2_d;
-      tc_row3_q <= tc_row3_d;
-      tc_row4_q <= tc_row4_d;
-      tc_row5_q <= tc_row5_d;
-      tc_row6_q <= tc_row6_d;
-      tc_row7_q <= tc_row7_d;
-      tc_row8_q <= tc_row8_d;
-      tc_row9_q <= tc_row9_d;
-      tc_row10_q <= tc_row10_d;
-      tc_row11_q <= tc_row11_d;
-      tc_row12_q <= tc_row12_d;
-      tc_row13_q <= tc_row13_d;
-      tc_row14_q <= tc_row14_d;
-      tc_row15_q <= tc_row15_d;
-      tc_row16_q <= tc_row16_d;
-      tc_row17_q <= tc_row17_d;
-      tc_row18_q <= tc_row18_d;
       tc_decides1_q <= tc_decides1_d;
+      tc_ring1_q <= tc_ring1_d;
       tc_decides2_q <= tc_decides2_d;
       tc_decides3_q <= tc_decides3_d;
       tc_decides4_q <= tc_decides4_d;
       tc_decides5_q <= tc_decides5_d;
-      tc_ring1_q <= tc_ring1_d;
       tc_ring2_q <= tc_ring2_d;
+      tc_changed_q <= tc_changed_d;
+      tc_seen_q <= tc_seen_d;
+      tc_recent_q <= tc_recent_d;
+      tc_later_q <= tc_later_d;
       m1_sync1_q <= m1_sync1_d;
       m1_sync2_q <= m1_sync2_d;
       m1_line0_q <= m1_line0_d;
@@ -1028,6 +956,29 @@ module topo_veto_core_200mhz (
     veto_left_q <= veto_left_d;
     age_next_q <= age_next_d;
     age_full_q <= age_full_d;
+    if (tc_later_q) begin
+      tc_table_sel_q <= ((tc_ring2_q ? 12'h800 : 12'h0) | ((~tc_ring2_q & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[1] & ~tc_az_ge_q[2]) ? 12'h1 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[2] & ~tc_az_ge_q[3]) ? 12'h2 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[3] & ~tc_az_ge_q[4]) ? 12'h4 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[4] & ~tc_az_ge_q[5]) ? 12'h8 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[5] & ~tc_az_ge_q[6]) ? 12'h10 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[6] & ~tc_az_ge_q[7]) ? 12'h20 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[7] & ~tc_az_ge_q[8]) ? 12'h40 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[8] & ~tc_az_ge_q[9]) ? 12'h80 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[9] & ~tc_az_ge_q[10]) ? 12'h100 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[10] & ~tc_az_ge_q[11]) ? 12'h200 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[11]) ? 12'h400 : 12'h0));
+      tc_table_q <= ((tc_table_sel_q[0] ? 4'd1 : 4'd0) | (tc_table_sel_q[1] ? 4'd2 : 4'd0) | (tc_table_sel_q[2] ? 4'd3 : 4'd0) | (tc_table_sel_q[3] ? 4'd4 : 4'd0) | (tc_table_sel_q[4] ? 4'd5 : 4'd0) | (tc_table_sel_q[5] ? 4'd6 : 4'd0) | (tc_table_sel_q[6] ? 4'd7 : 4'd0) | (tc_table_sel_q[7] ? 4'd8 : 4'd0) | (tc_table_sel_q[8] ? 4'd9 : 4'd0) | (tc_table_sel_q[9] ? 4'd10 : 4'd0) | (tc_table_sel_q[10] ? 4'd11 : 4'd0) | (tc_table_sel_q[11] ? 4'd12 : 4'd0));
+      tc_row0_q <= selection_rom[{tc_table_q, 5'h0}];
+      tc_row1_q <= selection_rom[{tc_table_q, 5'h1}];
+      tc_row2_q <= selection_rom[{tc_table_q, 5'h2}];
+      tc_row3_q <= selection_rom[{tc_table_q, 5'h3}];
+      tc_row4_q <= selection_rom[{tc_table_q, 5'h4}];
+      tc_row5_q <= selection_rom[{tc_table_q, 5'h5}];
+      tc_row6_q <= selection_rom[{tc_table_q, 5'h6}];
+      tc_row7_q <= selection_rom[{tc_table_q, 5'h7}];
+      tc_row8_q <= selection_rom[{tc_table_q, 5'h8}];
+      tc_row9_q <= selection_rom[{tc_table_q, 5'h9}];
+      tc_row10_q <= selection_rom[{tc_table_q, 5'ha}];
+      tc_row11_q <= selection_rom[{tc_table_q, 5'hb}];
+      tc_row12_q <= selection_rom[{tc_table_q, 5'hc}];
+      tc_row13_q <= selection_rom[{tc_table_q, 5'hd}];
+      tc_row14_q <= selection_rom[{tc_table_q, 5'he}];
+      tc_row15_q <= selection_rom[{tc_table_q, 5'hf}];
+      tc_row16_q <= selection_rom[{tc_table_q, 5'h10}];
+      tc_row17_q <= selection_rom[{tc_table_q, 5'h11}];
+      tc_row18_q <= selection_rom[{tc_table_q, 5'h12}];
+    end
   end
 
   assign decision_valid_o = dec_valid_q;

@@ -43,11 +43,11 @@ int Netlist::input(const std::string& name, int width, const std::string& commen
 }
 
 int Netlist::reg(const std::string& name, int width, const std::string& comment, bool reset,
-                 bool keep) {
+                 bool keep, std::uint64_t reset_value) {
   Node n{Op::reg_q, width};
   n.index = static_cast<int>(regs_.size());
   const int id = intern(n);
-  regs_.push_back({name, width, comment, id, -1, reset, keep});
+  regs_.push_back({name, width, comment, id, -1, reset, keep, reset_value & width_mask(width)});
   return id;
 }
 
@@ -166,6 +166,13 @@ int Netlist::mux(int sel, int a, int b) {
   n.b = a;
   n.c = b;
   return intern(n);
+}
+
+int Netlist::enable_mux(int load, int x, int q) {
+  const int id = mux(load, x, q);
+  if (nodes_[id].op == Op::mux && nodes_[id].a == load && nodes_[id].c == q)
+    enable_muxes_.insert(id);
+  return id;
 }
 
 int Netlist::slice(int width, int a, int lo) {

@@ -1,6 +1,8 @@
 // Verilog writer. Every register of the kernel becomes a <name>_q / <name>_d pair, every
 // labelled node a wire of that name, nodes used more than once a wire t<id>; the rest is
-// written inline. The ROM is a Verilog array with one commented line per word.
+// written inline. A register with an enable has no _d: it loads inside `if (<load>)`, with the
+// logic only it uses written out there. The ROM is a Verilog array with one commented line per
+// word.
 #include "verilog.hpp"
 
 #include <algorithm>
@@ -33,8 +35,10 @@ std::string pad(const std::string& text, std::size_t width) {
 class Writer {
  public:
   Writer(const Netlist& net, const VerilogModule& module) : net_(net), module_(module) {
+    find_enables();
     mark_reachable();
     count_uses();
+    find_private_nodes();
     assign_names();
   }
 
@@ -53,10 +57,62 @@ class Writer {
  private:
   const Node& node(int id) const { return net_.nodes()[id]; }
 
+  // A register whose next state is an enable mux of itself, enable(load, x, q), is written as
+  // `if (load) q <= x`: enable_[r] is the load node, loaded_[r] the node x (else both -1).
+  void find_enables() {
+    enable_.assign(net_.regs().size(), -1);
+    loaded_.assign(net_.regs().size(), -1);
+    for (std::size_t i = 0; i < net_.regs().size(); ++i) {
+      const RegInfo& r = net_.regs()[i];
+      const Node& d = node(r.d_node);
+      if (!net_.is_enable_mux(r.d_node) || d.c != r.q_node) continue;
+      enable_[i] = d.a;
+      loaded_[i] = d.b;
+    }
+  }
+  bool has_enable(std::size_t reg) const { return enable_[reg] >= 0; }
+
+  // The nodes a register's next state is written from: the next state, or the load and the
+  // loaded value of a register with an enable.
+  std::vector<int> roots_of(std::size_t reg) const {
+    if (has_enable(reg)) return {enable_[reg], loaded_[reg]};
+    return {net_.regs()[reg].d_node};
+  }
+
+  // Nodes used only inside the `if (load)` of one enable ("private" to it) are written inline
+  // there, not as wires: a simulator then evaluates them only while the enable is set.
+  // private_to_[id] is that load node, or -1.
+  void find_private_nodes() {
+    constexpr int unseen = -2, shared = -1;
+    std::vector<int> context(net_.nodes().size(), unseen);
+    auto meet = [&](int id, int c) {
+      if (id < 0) return;
+      context[id] = context[id] == unseen || context[id] == c ? c : shared;
+    };
+    for (std::size_t i = 0; i < net_.regs().size(); ++i) {
+      if (has_enable(i)) {
+        meet(enable_[i], shared);
+        meet(loaded_[i], enable_[i]);
+      } else {
+        meet(net_.regs()[i].d_node, shared);
+      }
+    }
+    for (const PortInfo& p : net_.outputs()) meet(p.node, shared);
+    // Operands have lower ids than their users, so every use is seen before the node itself.
+    for (int id = static_cast<int>(net_.nodes().size()) - 1; id >= 0; --id) {
+      if (context[id] == unseen) continue;
+      for (int operand : {node(id).a, node(id).b, node(id).c}) meet(operand, context[id]);
+    }
+    private_to_.assign(net_.nodes().size(), -1);
+    for (std::size_t i = 0; i < context.size(); ++i)
+      if (context[i] >= 0) private_to_[i] = context[i];
+  }
+
   void mark_reachable() {
     reachable_.assign(net_.nodes().size(), false);
     std::vector<int> todo;
-    for (const RegInfo& r : net_.regs()) todo.push_back(r.d_node);
+    for (std::size_t i = 0; i < net_.regs().size(); ++i)
+      for (int root : roots_of(i)) todo.push_back(root);
     for (const PortInfo& p : net_.outputs()) todo.push_back(p.node);
     while (!todo.empty()) {
       const int id = todo.back();
@@ -77,7 +133,8 @@ class Writer {
         if (operand >= 0) ++uses_[operand];
       if (n.op == Op::slice) sliced_[n.a] = true;
     }
-    for (const RegInfo& r : net_.regs()) ++uses_[r.d_node];
+    for (std::size_t i = 0; i < net_.regs().size(); ++i)
+      for (int root : roots_of(i)) ++uses_[root];
     for (const PortInfo& p : net_.outputs()) ++uses_[p.node];
   }
 
@@ -103,7 +160,10 @@ class Writer {
       if (n.op == Op::input) names_[i] = net_.inputs()[n.index].name + "_i";
       if (n.op == Op::reg_q) names_[i] = net_.regs()[n.index].name + "_q";
       if (!reachable_[i] || is_leaf(n.op)) continue;
-      const bool wire = !n.label.empty() || uses_[i] > 1 || sliced_[i] || mux_tree_level(n);
+      // A Verilog expression cannot be sliced: a sliced node is a wire wherever it is used.
+      const bool in_enable = private_to_[i] >= 0;
+      const bool wire = !n.label.empty() || sliced_[i] ||
+                        (!in_enable && (uses_[i] > 1 || mux_tree_level(n)));
       if (!wire) continue;
       std::string name = n.label.empty() ? "t" + std::to_string(i) : n.label;
       if (taken.count(name)) name += "_" + std::to_string(i);
@@ -241,11 +301,14 @@ class Writer {
 
   void registers() {
     out_ << "\n  // Registers: <name>_q is the register, <name>_d its next state.\n";
-    for (const RegInfo& r : net_.regs()) {
+    for (std::size_t i = 0; i < net_.regs().size(); ++i) {
+      const RegInfo& r = net_.regs()[i];
+      std::string notes = r.reset ? "" : " (no reset)";
+      if (r.reset && r.reset_value != 0) notes += " (reset to " + literal(r.width, r.reset_value) + ")";
+      if (has_enable(i)) notes += " (loads when " + ref(enable_[i]) + ")";
       out_ << "  " << (r.keep ? "(* keep *) " : "") << pad("reg  " + range(r.width), 13)
-           << pad(r.name + "_q;", 22) << "// " << r.comment << (r.reset ? "" : " (no reset)")
-           << "\n";
-      out_ << "  " << pad("wire " + range(r.width), 13) << r.name << "_d;\n";
+           << pad(r.name + "_q;", 22) << "// " << r.comment << notes << "\n";
+      if (!has_enable(i)) out_ << "  " << pad("wire " + range(r.width), 13) << r.name << "_d;\n";
     }
   }
 
@@ -257,10 +320,34 @@ class Writer {
       out_ << "  wire " << range(node(id).width) << names_[i] << " =" << rhs(id) << ";\n";
     }
     out_ << "\n  // Next state of every register.\n";
-    for (const RegInfo& r : net_.regs()) {
+    for (std::size_t i = 0; i < net_.regs().size(); ++i) {
+      const RegInfo& r = net_.regs()[i];
+      if (has_enable(i)) continue;  // written inside its enable (sequential())
       const bool inline_rhs = inlined(r.d_node);
       out_ << "  assign " << r.name << "_d =" << (inline_rhs ? rhs(r.d_node) : " " + ref(r.d_node))
            << ";\n";
+    }
+  }
+
+  // The loads of one always block: registers without an enable from their _d, then each
+  // enable's registers inside `if (load)`, their next state written out there.
+  void loads(bool with_reset, const std::string& indent) {
+    std::vector<int> enables;
+    for (std::size_t i = 0; i < net_.regs().size(); ++i) {
+      const RegInfo& r = net_.regs()[i];
+      if (r.reset != with_reset) continue;
+      if (!has_enable(i)) {
+        out_ << indent << r.name << "_q <= " << r.name << "_d;\n";
+      } else if (std::find(enables.begin(), enables.end(), enable_[i]) == enables.end()) {
+        enables.push_back(enable_[i]);
+      }
+    }
+    for (int load : enables) {
+      out_ << indent << "if (" << ref(load) << ") begin\n";
+      for (std::size_t i = 0; i < net_.regs().size(); ++i)
+        if (net_.regs()[i].reset == with_reset && enable_[i] == load)
+          out_ << indent << "  " << net_.regs()[i].name << "_q <= " << ref(loaded_[i]) << ";\n";
+      out_ << indent << "end\n";
     }
   }
 
@@ -268,18 +355,16 @@ class Writer {
   void sequential() {
     out_ << "\n  always @(posedge clk_i) begin\n    if (rst_i) begin\n";
     for (const RegInfo& r : net_.regs())
-      if (r.reset) out_ << "      " << r.name << "_q <= " << literal(r.width, 0) << ";\n";
+      if (r.reset) out_ << "      " << r.name << "_q <= " << literal(r.width, r.reset_value) << ";\n";
     out_ << "    end else begin\n";
-    for (const RegInfo& r : net_.regs())
-      if (r.reset) out_ << "      " << r.name << "_q <= " << r.name << "_d;\n";
+    loads(true, "      ");
     out_ << "    end\n  end\n";
     bool any_pipe = false;
     for (const RegInfo& r : net_.regs()) any_pipe = any_pipe || !r.reset;
     if (!any_pipe) return;
     out_ << "\n  // Pipeline stages without reset: their contents count only with a valid bit.\n";
     out_ << "  always @(posedge clk_i) begin\n";
-    for (const RegInfo& r : net_.regs())
-      if (!r.reset) out_ << "    " << r.name << "_q <= " << r.name << "_d;\n";
+    loads(false, "    ");
     out_ << "  end\n";
   }
 
@@ -290,6 +375,9 @@ class Writer {
 
   const Netlist& net_;
   const VerilogModule& module_;
+  std::vector<int> enable_;      // per register: its load node, or -1
+  std::vector<int> loaded_;      // per register with an enable: the node it loads
+  std::vector<int> private_to_;  // per node: the load node of the only enable using it, or -1
   std::vector<bool> reachable_;
   std::vector<int> uses_;
   std::vector<bool> sliced_;

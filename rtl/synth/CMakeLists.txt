@@ -32,15 +32,14 @@ set(synth_board_pcf "${synth_board_dir}/${synth_board_top}.pcf")
 set(synth_board_args --board-rtl "${synth_board_rtl_list}" --board-top ${synth_board_top}
   --board-pcf "${synth_board_pcf}")
 
-# Clock enforcement (issue 11): with TOPO_SYNTH_REQUIRE_CLOCK the synth-report target fails
-# (exit 1) when the worst placement seed of the core misses its target clock or the board
-# example misses its PLL clock. The CTest test synth_report_fits_hx8k enforces the same when
-# TOPO_SYNTH_REQUIRE_CLOCK and TOPO_SYNTH_TEST_REQUIRE_CLOCK are both on. The latter is the CI
-# switch for both clocks: OFF while the board example misses its PLL clock (rtl/synth/README.md);
-# flip this one default to ON once it closes. The core closes at 200 MHz, so CI enforces the
-# core's clock now (TOPO_SYNTH_TEST_REQUIRE_CORE_CLOCK): a change that loses it fails CI.
+# Clock enforcement: with TOPO_SYNTH_REQUIRE_CLOCK the synth-report target fails (exit 1) when
+# the worst placement seed of the core misses its target clock or the board example misses its
+# PLL clock. The CTest test synth_report_fits_hx8k (CI) enforces the same when
+# TOPO_SYNTH_REQUIRE_CLOCK and TOPO_SYNTH_TEST_REQUIRE_CLOCK are both on (the default): a change
+# that loses either clock fails CI. TOPO_SYNTH_TEST_REQUIRE_CORE_CLOCK alone enforces only the
+# core's, for experiments with a board top that does not close.
 option(TOPO_SYNTH_REQUIRE_CLOCK "synth-report fails when a target clock is missed" ON)
-option(TOPO_SYNTH_TEST_REQUIRE_CLOCK "synth_report_fits_hx8k (CI) fails on a missed clock" OFF)
+option(TOPO_SYNTH_TEST_REQUIRE_CLOCK "synth_report_fits_hx8k (CI) fails on a missed clock" ON)
 option(TOPO_SYNTH_TEST_REQUIRE_CORE_CLOCK
   "synth_report_fits_hx8k (CI) fails when the core misses its clock" ON)
 set(synth_require_clock "")

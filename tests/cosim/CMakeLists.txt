@@ -9,6 +9,7 @@ function(topo_cosim_test name)
 endfunction()
 
 topo_cosim_test(test_rtl_tables)
+topo_cosim_test(test_kernel_table_enable)
 topo_cosim_test(test_rtl_timing)
 topo_cosim_test(test_rtl_faults)
 # 10^8 cycles through all three models: about 20 s on a quiet core.

@@ -107,6 +107,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${formal_core}")
 # latest decision of a pair with the largest delay and edge distance, and two steps more.
 math(EXPR formal_decision_seq "${formal_ctl_lag} + 1")
 math(EXPR formal_decision_skip "${formal_ctl_lag}")
+# The table control's later stages (all but the input register and the two compare stages) load
+# while tc_later is set and tc_recent, one bit per stage, remembers a change: all set after a reset.
+math(EXPR formal_refresh_all "(1 << (${formal_table_stages} - 3)) - 1")
 math(EXPR formal_bounded_seq
   "${formal_front} + ${formal_window} - 1 + ${formal_stages} + ${formal_max_delay} + ${formal_coinc} + 2")
 foreach(proof decision veto fail_open latency)

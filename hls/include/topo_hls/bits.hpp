@@ -10,6 +10,7 @@
 //   concat(hi, lo)         {hi, lo}
 //   any(x)                 OR of all bits of x
 //   mux(sel, a, b)         sel ? a : b
+//   enable(load, x, q)     load ? x : q, the next state of a register q with an enable
 //   shl(x, n)              x << n, of x's width (n unsigned, of any width; n >= W gives 0)
 //   name("label", x)       x, labelled for the generated Verilog
 #pragma once
@@ -66,6 +67,11 @@ template <int W> constexpr bits<1> any(bits<W> x) { return bits<1>(x.v != 0); }
 template <int W>
 constexpr bits<W> mux(bits<1> sel, bits<W> a, bits<W> b) {
   return sel.v ? a : b;
+}
+
+template <int W>
+constexpr bits<W> enable(bits<1> load, bits<W> x, bits<W> q) {
+  return load.v ? x : q;
 }
 
 template <int W, int N>

@@ -79,6 +79,9 @@ struct BoardConfig {
   // compared with the bin edges', the whole compare, the bin as one-hot, the table index, and
   // the table rows.
   static constexpr int table_control_stages = 6;
+  // The later table-control stages load only after a change of their controls (an enable);
+  // false loads them every step: the same registers on every step, which a test checks.
+  static constexpr bool table_control_enable = true;
   // Steps from the Az age to the az_stale status: the nibble compares, the whole compare, the
   // flag (TIMING.md step 10).
   static constexpr int az_stale_lag_cycles = 3;

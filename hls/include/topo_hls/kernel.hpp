@@ -5,12 +5,15 @@
 // independently, and the co-simulation holds the two together on every cycle.
 //
 // Rules for this file: fixed widths, no heap, no floating point, no recursion, loops with
-// compile-time bounds, no branching on signal values (mux() instead), all state in State.
+// compile-time bounds, no branching on signal values (mux() instead; when() is the one
+// exception, for registers with an enable), all state in State.
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include "topo_hls/bits.hpp"
 #include "topo_hls/config.hpp"
@@ -55,8 +58,10 @@ inline std::string selection_word_label(int address) {
 // How the generator writes a register: with or without the synchronous reset, and whether
 // synthesis must keep it apart from registers with the same next state.
 struct RegKind {
-  bool reset;  // cleared by rst_i (state); false: a pure pipeline stage, guarded by a valid bit
+  bool reset;  // set to reset_value by rst_i (state); false: a pure pipeline stage, guarded by a
+               // valid bit
   bool keep;   // a replica that spreads a high fan-out: not to be merged with its twins
+  std::uint64_t reset_value = 0;  // the value rst_i loads
 };
 inline constexpr RegKind state_reg{true, false};
 inline constexpr RegKind pipe_reg{false, false};
@@ -180,19 +185,20 @@ struct VetoKernel {
   };
 
   // The decision's slow control in register stages after Controls (TIMING.md step 2): the Az
-  // against every bin edge, the bin one-hot, the table index, the table rows. The flag that
-  // the controls let the tables decide travels beside them, so that both apply from the same
-  // step; it is 0 after a reset, so the board fails open until controls have come through.
-  struct TableControl {
+  // against every bin edge, the whole compare, the bin one-hot, the table index, the table
+  // rows. The flag that the controls let the tables decide travels beside them, so that both
+  // apply from the same step; it is 0 after a reset, so the board fails open until controls
+  // have come through.
+  //
+  // Stages 1 and 2, loaded every step: the Az against every bin edge (byte by byte, then whole)
+  // and the mode's verdicts.
+  struct TableCompare {
     B<rom::n_az_bins> hi_above;                // Az high byte above each edge's
     B<rom::n_az_bins> hi_equal;                // Az high byte equal to each edge's
     B<rom::n_az_bins> lo_at_least;             // Az low byte at or above each edge's
-    B<rom::n_az_bins> az_ge;                   // Az >= each bin's lower edge
-    B<table_sel_bits> table_sel;               // the table, one-hot (bit t - 1: table t)
-    B<table_bits> table;                       // selection table (Az bin or ring)
-    std::array<B<mc_lines>, mc_lines> rows;    // its rows: accepted M2 cells per M1 cell
-    std::array<B<1>, 5> decides;               // the tables decide: mode 0/1 and Az valid
-    std::array<B<1>, 2> ring;                  // ring selection
+    B<rom::n_az_bins> az_ge;                   // Az >= each bin's lower edge (stage 2)
+    B<1> decides;                              // the tables decide: mode 0/1 and Az valid
+    B<1> ring;                                 // ring selection
 
     template <class F>
     void visit(F&& f) {
@@ -200,19 +206,73 @@ struct VetoKernel {
       f("tc_hi_equal", hi_equal, "Az high byte equal to each bin edge's", state_reg);
       f("tc_lo_at_least", lo_at_least, "Az low byte at or above each bin edge's", state_reg);
       f("tc_az_ge", az_ge, "Az at or above each bin's lower edge", state_reg);
-      f("tc_table_sel", table_sel, "selection table, one-hot (bit t - 1: table t; none: 0)",
+      f("tc_decides1", decides, "controls let the tables decide (mode 0/1, Az valid), stage 1",
         state_reg);
-      f("tc_table", table, "selection table in use (Az bin or ring)", state_reg);
+      f("tc_ring1", ring, "ring selection, stage 1", state_reg);
+    }
+  };
+
+  // Stages 3 to 5, the table: registers with an enable. They load only while TableRefresh says
+  // that the controls changed a few steps ago, and hold otherwise, so that a simulator does no
+  // work for slow control that has not changed. The outcome is that of loading every step:
+  // while the enable is low, each stage's input equals what the stage holds. No reset: they
+  // count only once `decides` (TableFlags, loaded every step) has come through beside them;
+  // after a reset they load as after a change.
+  struct TableControl {
+    B<table_sel_bits> table_sel;               // the table, one-hot (bit t - 1: table t)
+    B<table_bits> table;                       // selection table (Az bin or ring)
+    std::array<B<mc_lines>, mc_lines> rows;    // its rows: accepted M2 cells per M1 cell
+
+    template <class F>
+    void visit(F&& f) {
+      f("tc_table_sel", table_sel, "selection table, one-hot (bit t - 1: table t; none: 0)",
+        pipe_reg);
+      f("tc_table", table, "selection table in use (Az bin or ring)", pipe_reg);
       for (int i = 0; i < mc_lines; ++i)
         f("tc_row" + std::to_string(i), rows[i],
-          "MAGIC-II cells accepted with MAGIC-I cell " + std::to_string(i), state_reg);
-      for (int i = 0; i < 5; ++i)
-        f("tc_decides" + std::to_string(i + 1), decides[i],
-          "controls let the tables decide (mode 0/1, Az valid), stage " + std::to_string(i + 1),
+          "MAGIC-II cells accepted with MAGIC-I cell " + std::to_string(i), pipe_reg);
+    }
+  };
+  static constexpr int gated_stages = 3;  // TableControl: stages 3 to 5
+  static_assert(Cfg::table_control_stages == 3 + gated_stages,
+                "the table control: Controls, TableCompare's two stages, the gated stages");
+
+  // The flags beside stages 2 to 5, loaded every step: the tables decide, the ring is selected.
+  struct TableFlags {
+    std::array<B<1>, 4> decides;               // the tables decide, stages 2 to 5
+    B<1> ring;                                 // ring selection, stage 2
+
+    template <class F>
+    void visit(F&& f) {
+      for (int i = 0; i < 4; ++i)
+        f("tc_decides" + std::to_string(i + 2), decides[i],
+          "controls let the tables decide (mode 0/1, Az valid), stage " + std::to_string(i + 2),
           state_reg);
-      for (int i = 0; i < 2; ++i)
-        f("tc_ring" + std::to_string(i + 1), ring[i],
-          "ring selection, stage " + std::to_string(i + 1), state_reg);
+      f("tc_ring2", ring, "ring selection, stage 2", state_reg);
+    }
+  };
+
+  // When the gated stages load. A change of the Az, its valid flag or the mode is seen as a
+  // difference between the inputs and Controls (`changed`, in three parts, then `seen`); the
+  // stages then load for gated_stages steps and one more as a margin (`recent` remembers the
+  // change, `later` is the enable). Each flag is one LUT from registers. A reset sets them all,
+  // as if every control had just changed: the compare stages then start from the reset value
+  // of Controls, and the gated stages load until that has come through.
+  struct TableRefresh {
+    B<3> changed;                // the Az low byte, its high byte, or the mode and Az valid
+    B<1> seen;                   // some part changed
+    B<gated_stages> recent;      // `seen` 1 .. gated_stages steps ago, one bit each
+    B<1> later;                  // the gated stages load this step
+
+    template <class F>
+    void visit(F&& f) {
+      f("tc_changed", changed, "Az low byte, high byte, mode or Az valid changed",
+        RegKind{true, false, 7});
+      f("tc_seen", seen, "the decision's controls changed", RegKind{true, false, 1});
+      f("tc_recent", recent, "they changed 1 .. 3 steps before tc_seen, one bit each",
+        RegKind{true, false, (std::uint64_t{1} << gated_stages) - 1});
+      f("tc_later", later, "table control stages 3 to 5 load this step",
+        RegKind{true, false, 1});
     }
   };
 
@@ -259,7 +319,10 @@ struct VetoKernel {
 
   struct State {
     Controls ctrl;                     // slow control, registered
-    TableControl tc;                   // the decision's slow control, staged
+    TableCompare tcmp;                 // the decision's slow control, stages 1 and 2
+    TableControl tc;                   // ... stages 3 to 5, with an enable
+    TableFlags tflags;                 // ... the flags beside stages 2 to 5
+    TableRefresh refresh;              // ... their enable
     TelescopeState m1;                 // MAGIC-I
     TelescopeState m2;                 // MAGIC-II
     B<1> pair_valid;                   // a pair formed in the previous cycle
@@ -292,7 +355,10 @@ struct VetoKernel {
     template <class F>
     void visit(F&& f) {
       ctrl.visit(f);
+      tcmp.visit(f);
       tc.visit(f);
+      tflags.visit(f);
+      refresh.visit(f);
       m1.visit("m1", f);
       m2.visit("m2", f);
       f("pair_valid", pair_valid, "a pair of captures formed last cycle", state_reg);
@@ -372,16 +438,14 @@ struct VetoKernel {
 
   // The next state d from the state q and the inputs of this cycle.
   static void step(const State& q, const Inputs& in, State& d) {
-    table_control_step(q, d.tc);
-    step_with_settled_table(q, in, d);
-  }
-
-  // step() for a state whose table control is settled (d.tc would equal q.tc: the decision's
-  // controls have been presented unchanged for longer than table_control_stages steps); the
-  // caller copies q.tc to d.tc. A native model takes this path to skip the slow control's
-  // work on most cycles; the co-simulation compares it with the reference on every cycle.
-  static void step_with_settled_table(const State& q, const Inputs& in, State& d) {
     register_controls(in, d.ctrl);
+    table_compare_step(q, d.tcmp);
+    table_refresh_step(q, in, d.refresh);
+    table_flags_step(q, d.tflags);
+    if constexpr (Cfg::table_control_enable)
+      when(q.refresh.later, q.tc, d.tc, [&] { table_control_step(q, d.tc); });
+    else
+      table_control_step(q, d.tc);
     const Capture c1 =
         telescope_step(q.m1, in.m1, q.ctrl.m1_delay_sel, q.ctrl.m1_mask, m1_labels, d.m1);
     const Capture c2 =
@@ -389,6 +453,15 @@ struct VetoKernel {
     pairing_step(q, c1, c2, d);
     decision_step(q, d);
     az_age_step(q, d);
+  }
+
+  // The registers after a reset: every reset value (pipeline stages without a reset read 0).
+  static State reset_state() {
+    State s{};
+    s.visit([](const std::string&, auto& reg, const std::string&, RegKind kind) {
+      reg = std::decay_t<decltype(reg)>(kind.reset ? kind.reset_value : 0);
+    });
+    return s;
   }
 
  private:
@@ -419,7 +492,7 @@ struct VetoKernel {
 
   // The Az's bin, in stages: compare with every lower edge (ascending), the bin as one-hot
   // (an Az below the first edge is in the bin through North), then the table index and rows.
-  static void table_control_step(const State& q, TableControl& d) {
+  static void table_compare_step(const State& q, TableCompare& d) {
     const Controls& ctrl = q.ctrl;
     // Az >= edge, byte by byte: high byte above, or equal with the low byte at least as high.
     const B<8>& az_hi_a = ctrl.az_hi[0];
@@ -437,15 +510,23 @@ struct VetoKernel {
     d.hi_above = hi_above;
     d.hi_equal = hi_equal;
     d.lo_at_least = lo_at_least;
-    d.az_ge = q.tc.hi_above | (q.tc.hi_equal & q.tc.lo_at_least);
+    d.az_ge = q.tcmp.hi_above | (q.tcmp.hi_equal & q.tcmp.lo_at_least);
+    const B<1> ring = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::ring));
+    const B<1> tables = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::az_tables));
+    d.decides = (ring | tables) & ctrl.az_valid;
+    d.ring = ring;
+  }
+
+  static void table_control_step(const State& q, TableControl& d) {
+    const B<rom::n_az_bins>& az_ge = q.tcmp.az_ge;
     // The table one-hot: the ring, or the Az's bin (between two edges, or below the first: the
     // bin through North). Table 0 needs no bit of its own: it is the index with none set.
-    const B<1> ring_now = q.tc.ring[1];
+    const B<1> ring_now = q.tflags.ring;
     B<table_sel_bits> sel = table_bit(ring_now, rom::ring_table);
-    sel = sel | table_bit(~bit(q.tc.az_ge, 0) & ~ring_now, rom::wrap_bin);
+    sel = sel | table_bit(~bit(az_ge, 0) & ~ring_now, rom::wrap_bin);
     for (int i = 0; i < rom::n_az_bins; ++i) {
-      const B<1> above = i + 1 < rom::n_az_bins ? bit(q.tc.az_ge, i + 1) : k<1>(0);
-      sel = sel | table_bit(bit(q.tc.az_ge, i) & ~above & ~ring_now, rom::az_threshold_bin[i]);
+      const B<1> above = i + 1 < rom::n_az_bins ? bit(az_ge, i + 1) : k<1>(0);
+      sel = sel | table_bit(bit(az_ge, i) & ~above & ~ring_now, rom::az_threshold_bin[i]);
     }
     d.table_sel = sel;
     B<table_bits> table = k<table_bits>(0);
@@ -454,13 +535,51 @@ struct VetoKernel {
     d.table = table;
     for (int row = 0; row < mc_lines; ++row)
       d.rows[row] = rom_read(selection_rom, concat(q.tc.table, k<row_bits>(row)));
+  }
 
-    const B<1> ring = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::ring));
-    const B<1> tables = ctrl.mode == k<2>(static_cast<unsigned>(ModeCode::az_tables));
-    d.decides[0] = (ring | tables) & ctrl.az_valid;
-    for (int i = 1; i < 5; ++i) d.decides[i] = q.tc.decides[i - 1];
-    d.ring[0] = ring;
-    d.ring[1] = q.tc.ring[0];
+  static void table_flags_step(const State& q, TableFlags& d) {
+    d.decides[0] = q.tcmp.decides;
+    for (std::size_t i = 1; i < d.decides.size(); ++i) d.decides[i] = q.tflags.decides[i - 1];
+    d.ring = q.tcmp.ring;
+  }
+
+  // The gated stages' enable. The controls change at step i exactly when `changed` is set at
+  // step i (it compares the inputs of step i - 1 with the Controls they replace); az_ge holds
+  // the new compare from step i + 2, so stage s (3 .. 5) must load at step i + s - 1: `later`
+  // is set at steps i + 2 .. i + gated_stages + 2.
+  static void table_refresh_step(const State& q, const Inputs& in, TableRefresh& d) {
+    const Controls& ctrl = q.ctrl;
+    const B<1> lo_changed = slice<8>(in.az_turn, 0) != ctrl.az_lo;
+    const B<1> hi_changed = slice<8>(in.az_turn, 8) != ctrl.az_hi[0];
+    const B<1> mode_changed = (in.mode != ctrl.mode) | (in.az_valid != ctrl.az_valid);
+    d.changed = concat(mode_changed, concat(hi_changed, lo_changed));
+    d.seen = any(q.refresh.changed);
+    d.recent = concat(slice<gated_stages - 1>(q.refresh.recent, 0), q.refresh.seen);
+    d.later = q.refresh.seen | any(q.refresh.recent);
+  }
+
+  // Registers with an enable: the registers of d load what `update` writes into them when
+  // `load` is set, and hold (d = q) otherwise. Natively the update is skipped while `load` is
+  // low (the one branch on a signal in this file); recorded, every register's next state is
+  // enable(load, new, q), which the Verilog writer prints inside an `if (load)`.
+  template <class S, class F>
+  static void when(const B<1>& load, const S& q, S& d, F&& update) {
+    if constexpr (std::is_same_v<B<1>, bits<1>>) {
+      if (load.v)
+        update();
+      else
+        d = q;
+    } else {
+      update();
+      d.visit([&](const std::string&, auto& reg, const std::string&, RegKind) {
+        // The same member of q: at the same offset in the same type.
+        using R = std::decay_t<decltype(reg)>;
+        const std::ptrdiff_t at =
+            reinterpret_cast<const char*>(&reg) - reinterpret_cast<const char*>(&d);
+        const R& held = *reinterpret_cast<const R*>(reinterpret_cast<const char*>(&q) + at);
+        reg = enable(load, reg, held);
+      });
+    }
   }
 
   // x > c (or x >= c when or_equal) for a constant c, written as gates from the top bit down
@@ -535,9 +654,14 @@ struct VetoKernel {
                       q.busy_left - k<Cfg::busy_bits>(1));
     d.busy_ending = q.busy & (q.busy_left == k<Cfg::busy_bits>(1));
     // The capture may pair while its age since the edge is below pending_max_age; busy_left
-    // tells the age, and this register says it one step ahead.
+    // tells the age, and this register says it one step ahead: set at the edge, it falls once
+    // busy_left has counted below in_time_left. An equality, not busy_left >= in_time_left: the
+    // compare's carry chain was a worst path of the board example.
     constexpr int in_time_left = Cfg::busy_cycles - Cfg::pending_max_age + 1;
-    d.in_time = start | (q.busy & (q.busy_left >= k<Cfg::busy_bits>(in_time_left)));
+    static_assert(in_time_left >= 1 && in_time_left <= Cfg::busy_cycles - 1,
+                  "busy_left passes in_time_left - 1 while busy");
+    d.in_time = start | (q.in_time & q.busy &
+                         (q.busy_left != k<Cfg::busy_bits>(in_time_left - 1)));
 
     if constexpr (Cfg::window_cycles == 1) {
       d.window = k<win_bits>(0);
@@ -595,7 +719,7 @@ struct VetoKernel {
       return concat(any(slice<3>(p, 16)), any(slice<16>(p, 0)));
     };
     return {q.pair_valid, name("accepted", accepted), q.pair_m1, q.pair_m2, halves(q.pair_m1),
-            halves(q.pair_m2), ~q.tc.decides[4] | q.az_stale};
+            halves(q.pair_m2), ~q.tflags.decides[3] | q.az_stale};
   }
 
   // Decision stage B: the accepted cells met with the MAGIC-II pattern, per group of cells.

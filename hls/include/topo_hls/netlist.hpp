@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -57,6 +58,7 @@ struct RegInfo {
   int d_node = -1;
   bool reset = true;    // cleared by the synchronous reset; false: a pure pipeline stage
   bool keep = false;    // a replica synthesis must not merge with registers of the same input
+  std::uint64_t reset_value = 0;  // loaded by the synchronous reset
 };
 
 struct RomInfo {
@@ -73,13 +75,17 @@ class Netlist {
   // Node constructors; each folds constants and reuses an identical existing node.
   int input(const std::string& name, int width, const std::string& comment);
   int reg(const std::string& name, int width, const std::string& comment, bool reset = true,
-          bool keep = false);
+          bool keep = false, std::uint64_t reset_value = 0);
   void set_next(int reg_index, int d_node);
   void output(const std::string& name, int node, const std::string& comment);
   int constant(int width, std::uint64_t value);
   int unary(Op op, int width, int a);
   int binary(Op op, int width, int a, int b);
   int mux(int sel, int a, int b);
+  // mux(load, x, q) as the next state of the register q with the enable `load`: marked, so that
+  // the writer prints `if (load) q <= x`. The mark stays with the node (it may fold into x or q).
+  int enable_mux(int load, int x, int q);
+  bool is_enable_mux(int node) const { return enable_muxes_.count(node) != 0; }
   int slice(int width, int a, int lo);
   int shift_left(int a, int b);
   int concat(int hi, int lo);
@@ -109,6 +115,7 @@ class Netlist {
   std::vector<PortInfo> outputs_;
   std::vector<RegInfo> regs_;
   std::vector<RomInfo> roms_;
+  std::set<int> enable_muxes_;
 };
 
 // The netlist that sym<W> operations record into while a Recording is alive.

@@ -23,7 +23,8 @@ Netlist record_kernel() {
   });
   typename Kernel::State q;
   q.visit([&](const std::string& name, auto& s, const std::string& comment, RegKind kind) {
-    s.id = net.reg(name, std::decay_t<decltype(s)>::width, comment, kind.reset, kind.keep);
+    s.id = net.reg(name, std::decay_t<decltype(s)>::width, comment, kind.reset, kind.keep,
+                   kind.reset_value);
   });
 
   typename Kernel::State d;

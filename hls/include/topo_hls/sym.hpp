@@ -90,6 +90,14 @@ sym<W> mux(const sym<1>& sel, const sym<W>& a, const sym<W>& b) {
       current_netlist().mux(detail::use(sel), detail::use(a), detail::use(b)));
 }
 
+// The next state of a register q with an enable: a mux the netlist marks, so that the Verilog
+// writer prints an enable.
+template <int W>
+sym<W> enable(const sym<1>& load, const sym<W>& x, const sym<W>& q) {
+  return sym<W>::of_node(
+      current_netlist().enable_mux(detail::use(load), detail::use(x), detail::use(q)));
+}
+
 template <int W, int N>
 sym<W> shl(const sym<W>& x, const sym<N>& n) {
   return sym<W>::of_node(current_netlist().shift_left(detail::use(x), detail::use(n)));

@@ -32,23 +32,12 @@ class NativeKernelModel : public BoardModel {
 
   BoardOutputs step(const RawInputs& in) override {
     if (in.reset) {
-      *q_ = typename Kernel::State{};
-      settled_steps_ = 0;
+      *q_ = Kernel::reset_state();
     } else {
       // step() assigns every register's next state (the RTL generator checks this when it
-      // records the kernel), so the two state buffers simply swap roles. Once the decision's
-      // controls have been presented unchanged for longer than the table-control stages, those
-      // stages hold their values and are copied instead of recomputed.
-      const bool same = in.az_turn == last_.az_turn && in.az_valid == last_.az_valid &&
-                        in.mode == last_.mode;
-      settled_steps_ = same ? settled_steps_ + 1 : 0;
-      last_ = in;
-      if (settled_steps_ > Cfg::table_control_stages) {
-        d_->tc = q_->tc;
-        Kernel::step_with_settled_table(*q_, to_kernel(in), *d_);
-      } else {
-        Kernel::step(*q_, to_kernel(in), *d_);
-      }
+      // records the kernel), so the two state buffers simply swap roles. The table control's
+      // enable makes step() skip the slow control's work while it has not changed.
+      Kernel::step(*q_, to_kernel(in), *d_);
       std::swap(q_, d_);
     }
     const typename Kernel::Outputs out = Kernel::outputs(*q_);
@@ -82,12 +71,10 @@ class NativeKernelModel : public BoardModel {
     return k;
   }
 
-  typename Kernel::State state_a_{};
-  typename Kernel::State state_b_{};
+  typename Kernel::State state_a_ = Kernel::reset_state();
+  typename Kernel::State state_b_ = Kernel::reset_state();
   typename Kernel::State* q_ = &state_a_;  // the registers
   typename Kernel::State* d_ = &state_b_;  // their next state, written by step()
-  RawInputs last_;                         // the inputs of the previous step
-  int settled_steps_ = 0;                  // steps the decision's controls stayed the same
 };
 
 }  // namespace topo::tb
