@@ -16,3 +16,6 @@ topo_test(test_topo_tables_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(test_topo_tables_cli PRIVATE
   TOPO_TABLES_BIN="$<TARGET_FILE:topo-tables>")
 add_dependencies(test_topo_tables_cli topo-tables)
+
+# The kernel generator's own unit tests (hls/gen), with their test kernels Verilated.
+add_subdirectory(hls)

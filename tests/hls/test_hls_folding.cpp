@@ -1,0 +1,421 @@
+// Constant folding and node sharing in the recorded netlist (hls/gen/netlist.cpp): for each
+// folding rule, the node the operation records (the operand itself, a constant, or a simpler
+// node), and that the recorded netlist computes what the same expression computes natively.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "topo_hls/bits.hpp"
+#include "topo_hls/netlist.hpp"
+#include "topo_hls/rom.hpp"
+#include "topo_hls/sym.hpp"
+
+using topo::hls::bits;
+using topo::hls::Netlist;
+using topo::hls::Node;
+using topo::hls::Op;
+using topo::hls::Recording;
+using topo::hls::slice;  // explicit template argument: ordinary lookup must see it (C++17)
+using topo::hls::sym;
+using topo::hls::width_mask;
+
+namespace {
+
+// A recording with inputs x and y of W bits and a one-bit select s (inputs 0, 1 and 2).
+// Commutative operations order their operands by node id, so a rule for a constant on the
+// left runs only when the constant is older than the other operand: with constants_first,
+// the constants the rules look for (0, 1, all ones) exist before the inputs.
+template <int W>
+struct Rec {
+  explicit Rec(bool constants_first = false) : early(constants_first ? make_constants() : 0) {}
+
+  Netlist net;
+  Recording recording{net};
+  int early;
+  sym<W> x = input<W>("x");
+  sym<W> y = input<W>("y");
+  sym<1> s = input<1>("s");
+
+  template <int N>
+  sym<N> input(const char* name) {
+    return sym<N>::of_node(net.input(name, N, ""));
+  }
+  template <int N>
+  const Node& node(const sym<N>& v) const {
+    return net.nodes().at(v.id);
+  }
+  int make_constants() {
+    for (std::uint64_t v : {std::uint64_t{0}, std::uint64_t{1}, width_mask(W)}) {
+      net.constant(W, v);
+      net.constant(1, v);
+    }
+    return 1;
+  }
+  // Folded away: nothing but inputs and constants was recorded.
+  bool only_leaves() const {
+    for (const Node& n : net.nodes())
+      if (n.op != Op::input && n.op != Op::constant) return false;
+    return true;
+  }
+};
+
+// The value of a node for these input values: the netlist's meaning, independent of the
+// Verilog writer (what the lockstep tests check for the writer).
+std::uint64_t eval(const Netlist& net, int id, const std::vector<std::uint64_t>& in) {
+  const Node& n = net.nodes().at(id);
+  const std::uint64_t m = width_mask(n.width);
+  auto a = [&] { return eval(net, n.a, in); };
+  auto b = [&] { return eval(net, n.b, in); };
+  switch (n.op) {
+    case Op::input: return in.at(n.index);
+    case Op::constant: return n.value;
+    case Op::not_: return ~a() & m;
+    case Op::and_: return a() & b();
+    case Op::or_: return a() | b();
+    case Op::xor_: return a() ^ b();
+    case Op::add: return (a() + b()) & m;
+    case Op::sub: return (a() - b()) & m;
+    case Op::eq: return a() == b();
+    case Op::ne: return a() != b();
+    case Op::lt: return a() < b();
+    case Op::mux: return a() ? b() : eval(net, n.c, in);
+    case Op::slice: return (a() >> n.lo) & m;
+    case Op::concat: return ((a() << net.nodes().at(n.b).width) | b()) & m;
+    case Op::any: return a() != 0;
+    case Op::rom_read: return net.roms().at(n.index).words.at(a());
+    default: throw std::logic_error("eval: unexpected node");
+  }
+}
+
+// Operand values at which the rules matter (0, 1, all ones) and a few random ones.
+template <int W>
+std::vector<std::uint64_t> test_values() {
+  const std::uint64_t m = width_mask(W);
+  std::vector<std::uint64_t> v = {0, 1 & m, m, (m - 1) & m};
+  std::mt19937_64 rng(W);
+  for (int i = 0; i < 4; ++i) v.push_back(rng() & m);
+  return v;
+}
+
+// f(x, y, s), written once over sym and bits, recorded and evaluated: what it records must
+// pass `recorded`, and the netlist must compute the native value for every operand value.
+// Both with the constants recorded after the inputs and before them (see Rec).
+template <int W, class F, class Check>
+void expect_records(F f, Check recorded, bool both_orders = true) {
+  for (bool constants_first : {false, true}) {
+    if (constants_first && !both_orders) continue;
+    SCOPED_TRACE(constants_first ? "constants recorded first" : "inputs recorded first");
+    Rec<W> r(constants_first);
+    const auto out = f(r.x, r.y, r.s);
+    recorded(r, out);
+    for (std::uint64_t x : test_values<W>())
+      for (std::uint64_t y : test_values<W>())
+        for (std::uint64_t s : {0, 1}) {
+          const auto native = f(bits<W>(x), bits<W>(y), bits<1>(s));
+          ASSERT_EQ(eval(r.net, out.id, {x, y, s}), native.value())
+              << "x=" << x << " y=" << y << " s=" << s;
+        }
+  }
+}
+
+// The rule returns operand x (or y, s) itself, recording nothing.
+template <int W, class F>
+void expect_folds_to_x(F f, bool both_orders = true) {
+  expect_records<W>(
+      f,
+      [](const auto& r, const auto& out) {
+        EXPECT_EQ(out.id, r.x.id);
+        EXPECT_TRUE(r.only_leaves());
+      },
+      both_orders);
+}
+template <int W, class F>
+void expect_folds_to_y(F f) {
+  expect_records<W>(f, [](const auto& r, const auto& out) {
+    EXPECT_EQ(out.id, r.y.id);
+    EXPECT_TRUE(r.only_leaves());
+  });
+}
+template <int W, class F>
+void expect_folds_to_s(F f) {
+  expect_records<W>(f, [](const auto& r, const auto& out) {
+    EXPECT_EQ(out.id, r.s.id);
+    EXPECT_TRUE(r.only_leaves());
+  });
+}
+
+// The rule returns a constant of that value, recording no operation.
+template <int W, class F>
+void expect_folds_to_constant(F f, std::uint64_t value) {
+  expect_records<W>(f, [value](const auto& r, const auto& out) {
+    EXPECT_EQ(r.node(out).op, Op::constant);
+    EXPECT_EQ(r.node(out).value, value);
+    EXPECT_TRUE(r.only_leaves());
+  });
+}
+
+// Nothing to fold: the operation is recorded as one node of its own.
+template <int W, class F>
+void expect_node(F f, Op op) {
+  expect_records<W>(f, [op](const auto& r, const auto& out) { EXPECT_EQ(r.node(out).op, op); });
+}
+
+template <int W>
+void and_rules() {
+  const std::uint64_t m = width_mask(W);
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return x & decltype(x)(0); }, 0);
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return decltype(x)(0) & x; }, 0);
+  expect_folds_to_x<W>([m](auto x, auto, auto) { return x & decltype(x)(m); });
+  expect_folds_to_x<W>([m](auto x, auto, auto) { return decltype(x)(m) & x; });
+  expect_folds_to_x<W>([](auto x, auto, auto) { return x & x; });
+  expect_node<W>([](auto x, auto y, auto) { return x & y; }, Op::and_);
+}
+
+TEST(HlsFolding, And) {
+  and_rules<1>();
+  and_rules<8>();
+  and_rules<64>();
+}
+
+template <int W>
+void or_rules() {
+  const std::uint64_t m = width_mask(W);
+  expect_folds_to_constant<W>([m](auto x, auto, auto) { return x | decltype(x)(m); }, m);
+  expect_folds_to_constant<W>([m](auto x, auto, auto) { return decltype(x)(m) | x; }, m);
+  expect_folds_to_x<W>([](auto x, auto, auto) { return x | decltype(x)(0); });
+  expect_folds_to_x<W>([](auto x, auto, auto) { return decltype(x)(0) | x; });
+  expect_folds_to_x<W>([](auto x, auto, auto) { return x | x; });
+  expect_node<W>([](auto x, auto y, auto) { return x | y; }, Op::or_);
+}
+
+TEST(HlsFolding, Or) {
+  or_rules<1>();
+  or_rules<8>();
+  or_rules<64>();
+}
+
+template <int W>
+void xor_rules() {
+  expect_folds_to_x<W>([](auto x, auto, auto) { return x ^ decltype(x)(0); });
+  expect_folds_to_x<W>([](auto x, auto, auto) { return decltype(x)(0) ^ x; });
+  // x ^ all ones is ~x, and x ^ x is 0: neither is a rule, both stay xor nodes (and correct).
+  expect_node<W>([](auto x, auto, auto) { return x ^ decltype(x)(width_mask(W)); }, Op::xor_);
+  expect_node<W>([](auto x, auto, auto) { return x ^ x; }, Op::xor_);
+}
+
+TEST(HlsFolding, Xor) {
+  xor_rules<1>();
+  xor_rules<8>();
+  xor_rules<64>();
+}
+
+template <int W>
+void add_sub_rules() {
+  // Only with the inputs recorded first: see AddOfAnOlderZeroIsNotFolded.
+  expect_folds_to_x<W>([](auto x, auto, auto) { return x + decltype(x)(0); }, false);
+  expect_folds_to_x<W>([](auto x, auto, auto) { return decltype(x)(0) + x; }, false);
+  expect_folds_to_x<W>([](auto x, auto, auto) { return x - decltype(x)(0); });
+  // 0 - x is -x, not x: subtraction does not commute.
+  expect_node<W>([](auto x, auto, auto) { return decltype(x)(0) - x; }, Op::sub);
+  expect_node<W>([](auto x, auto y, auto) { return x + y; }, Op::add);
+}
+
+TEST(HlsFolding, AddAndSubtractZero) {
+  add_sub_rules<1>();
+  add_sub_rules<8>();
+  add_sub_rules<64>();
+}
+
+template <int W>
+void compare_rules() {
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return x < decltype(x)(0); }, 0);
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return x >= decltype(x)(0); }, 1);
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return x < x; }, 0);
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return x > x; }, 0);
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return x <= x; }, 1);
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return x >= x; }, 1);
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return x == x; }, 1);
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return x != x; }, 0);
+  // 0 < x is x != 0, not a rule: it stays a comparison.
+  expect_node<W>([](auto x, auto, auto) { return decltype(x)(0) < x; }, Op::lt);
+  expect_node<W>([](auto x, auto y, auto) { return x == y; }, Op::eq);
+  expect_node<W>([](auto x, auto y, auto) { return x != y; }, Op::ne);
+  // a > b is recorded as b < a, a <= b as ~(b < a).
+  expect_node<W>([](auto x, auto y, auto) { return x > y; }, Op::lt);
+  expect_node<W>([](auto x, auto y, auto) { return x <= y; }, Op::not_);
+}
+
+// The add rule looks for the zero on the right only, and the canonical order puts an older
+// constant on the left: x + 0 folds when x is older than the constant 0 (the case in
+// record.hpp for ports and registers) but not when the constant is, e.g. when x is computed
+// in step() after an earlier k<W>(0). The add is correct, only not folded. Reported as a
+// missed fold in the generator; when it is fixed, this test fails and becomes a fold check.
+TEST(HlsFolding, AddOfAnOlderZeroIsNotFolded) {
+  Rec<8> r(true);
+  EXPECT_EQ(r.node(r.x + sym<8>(0)).op, Op::add);
+  EXPECT_EQ(r.node(sym<8>(0) + r.x).op, Op::add);
+  EXPECT_EQ((r.x - sym<8>(0)).id, r.x.id);  // not commutative, so never reordered: folded
+}
+
+TEST(HlsFolding, Comparisons) {
+  compare_rules<1>();
+  compare_rules<8>();
+  compare_rules<64>();
+}
+
+TEST(HlsFolding, ConstantOperandsAreEvaluatedAtTheirWidth) {
+  // Wrap-around at the operands' width, as bits<W> and the Verilog do.
+  expect_folds_to_constant<8>([](auto x, auto, auto) { using T = decltype(x); return T(0xff) + T(1); }, 0);
+  expect_folds_to_constant<8>([](auto x, auto, auto) { using T = decltype(x); return T(0) - T(1); }, 0xff);
+  expect_folds_to_constant<64>([](auto x, auto, auto) { using T = decltype(x); return T(0) - T(1); }, ~std::uint64_t{0});
+  expect_folds_to_constant<8>([](auto x, auto, auto) { using T = decltype(x); return T(0x0f) & T(0x3c); }, 0x0c);
+  expect_folds_to_constant<8>([](auto x, auto, auto) { using T = decltype(x); return T(0x0f) | T(0x30); }, 0x3f);
+  expect_folds_to_constant<8>([](auto x, auto, auto) { using T = decltype(x); return T(0x0f) ^ T(0x3c); }, 0x33);
+  expect_folds_to_constant<8>([](auto x, auto, auto) { using T = decltype(x); return T(3) == T(3); }, 1);
+  expect_folds_to_constant<8>([](auto x, auto, auto) { using T = decltype(x); return T(3) != T(4); }, 1);
+  expect_folds_to_constant<8>([](auto x, auto, auto) { using T = decltype(x); return T(3) < T(4); }, 1);
+  expect_folds_to_constant<64>([](auto x, auto, auto) { using T = decltype(x); return T(~0ull) > T(1); }, 1);
+}
+
+TEST(HlsFolding, Not) {
+  // The inner ~x is recorded (and, unused, not written); the outer one returns x.
+  auto is_x = [](const auto& r, const auto& out) { EXPECT_EQ(out.id, r.x.id); };
+  expect_records<8>([](auto x, auto, auto) { return ~~x; }, is_x);
+  expect_records<1>([](auto x, auto, auto) { return ~~x; }, is_x);
+  expect_folds_to_constant<8>([](auto x, auto, auto) { return ~decltype(x)(0x0f); }, 0xf0);
+  expect_folds_to_constant<64>([](auto x, auto, auto) { return ~decltype(x)(0); }, ~std::uint64_t{0});
+  expect_node<8>([](auto x, auto, auto) { return ~~~x; }, Op::not_);
+}
+
+template <int W>
+void mux_rules() {
+  expect_folds_to_x<W>([](auto x, auto y, auto s) { return mux(decltype(s)(1), x, y); });
+  expect_folds_to_y<W>([](auto x, auto y, auto s) { return mux(decltype(s)(0), x, y); });
+  expect_folds_to_x<W>([](auto x, auto, auto s) { return mux(s, x, x); });
+  expect_node<W>([](auto x, auto y, auto s) { return mux(s, x, y); }, Op::mux);
+}
+
+TEST(HlsFolding, Mux) {
+  mux_rules<1>();
+  mux_rules<8>();
+  mux_rules<64>();
+}
+
+TEST(HlsFolding, OneBitMuxOfConstantsIsTheSelect) {
+  expect_folds_to_s<1>([](auto, auto, auto s) { using T = decltype(s); return mux(s, T(1), T(0)); });
+  expect_records<1>([](auto, auto, auto s) { using T = decltype(s); return mux(s, T(0), T(1)); },
+                    [](const auto& r, const auto& out) {
+                      EXPECT_EQ(r.node(out).op, Op::not_);
+                      EXPECT_EQ(r.node(out).a, r.s.id);
+                    });
+  expect_folds_to_constant<1>([](auto, auto, auto s) { using T = decltype(s); return mux(s, T(1), T(1)); }, 1);
+  // Wider than one bit, a mux of constants stays a mux.
+  expect_node<8>([](auto x, auto, auto s) { using T = decltype(x); return mux(s, T(1), T(0)); }, Op::mux);
+}
+
+TEST(HlsFolding, SliceOfItsWholeSourceIsTheSource) {
+  expect_folds_to_x<8>([](auto x, auto, auto) { return slice<8>(x, 0); });
+  expect_folds_to_x<64>([](auto x, auto, auto) { return slice<64>(x, 0); });
+  expect_folds_to_x<1>([](auto x, auto, auto) { return bit(x, 0); });
+  expect_folds_to_x<1>([](auto x, auto, auto) { return any(x); });  // |x of one bit is x
+}
+
+TEST(HlsFolding, SliceOfAConstantIsAConstant) {
+  expect_folds_to_constant<64>([](auto x, auto, auto) { return slice<8>(decltype(x)(0x0123456789abcdef), 24); }, 0x89);
+  expect_folds_to_constant<8>([](auto x, auto, auto) { return bit(decltype(x)(0x80), 7); }, 1);
+}
+
+TEST(HlsFolding, SliceOfASliceIsOneSlice) {
+  expect_records<64>([](auto x, auto, auto) { return slice<4>(slice<16>(x, 40), 3); },
+                     [](const auto& r, const auto& out) {
+                       EXPECT_EQ(r.node(out).op, Op::slice);
+                       EXPECT_EQ(r.node(out).a, r.x.id);
+                       EXPECT_EQ(r.node(out).lo, 43);
+                       EXPECT_EQ(r.node(out).width, 4);
+                     });
+}
+
+// The concatenation itself is recorded before the slice folds it away (and, unused, is not
+// written): these check the slice's result, not that nothing was recorded.
+template <int W, class F>
+void expect_slice_of(F f, bool of_x, int lo) {
+  expect_records<W>(f, [of_x, lo](const auto& r, const auto& out) {
+    const int part = of_x ? r.x.id : r.y.id;
+    if (r.node(out).op == Op::slice) {
+      EXPECT_EQ(r.node(out).a, part);
+      EXPECT_EQ(r.node(out).lo, lo);
+    } else {
+      EXPECT_EQ(out.id, part);  // the whole part
+    }
+  });
+}
+
+TEST(HlsFolding, SliceOfAConcatWithinOnePartIsASliceOfThatPart) {
+  // concat(x, y) of 8 + 8 bits: y is bits 0..7, x bits 8..15.
+  expect_slice_of<8>([](auto x, auto y, auto) { return slice<8>(concat(x, y), 0); }, false, 0);
+  expect_slice_of<8>([](auto x, auto y, auto) { return slice<8>(concat(x, y), 8); }, true, 0);
+  expect_slice_of<8>([](auto x, auto y, auto) { return slice<3>(concat(x, y), 10); }, true, 2);
+  expect_slice_of<8>([](auto x, auto y, auto) { return slice<3>(concat(x, y), 1); }, false, 1);
+  // Across the boundary it stays a slice of the concatenation.
+  expect_records<8>([](auto x, auto y, auto) { return slice<4>(concat(x, y), 6); },
+                    [](const auto& r, const auto& out) {
+                      EXPECT_EQ(r.node(out).op, Op::slice);
+                      EXPECT_EQ(r.net.nodes().at(r.node(out).a).op, Op::concat);
+                    });
+}
+
+TEST(HlsFolding, ConcatAndAnyOfConstants) {
+  expect_folds_to_constant<8>([](auto x, auto, auto) { using T = decltype(x); return concat(T(0xab), T(0xcd)); }, 0xabcd);
+  expect_folds_to_constant<32>([](auto x, auto, auto) { using T = decltype(x); return concat(T(0xffffffff), T(1)); }, 0xffffffff00000001);
+  expect_folds_to_constant<8>([](auto x, auto, auto) { return any(decltype(x)(0)); }, 0);
+  expect_folds_to_constant<64>([](auto x, auto, auto) { return any(decltype(x)(std::uint64_t{1} << 63)); }, 1);
+  expect_node<8>([](auto x, auto y, auto) { return concat(x, y); }, Op::concat);
+  expect_node<8>([](auto x, auto, auto) { return any(x); }, Op::any);
+}
+
+constexpr std::array<std::uint64_t, 4> rom_words = {0x11, 0x22, 0x33, 0x44};
+constexpr topo::hls::Rom<2, 8> test_rom{"test_rom", "four words", rom_words.data(), nullptr};
+
+TEST(HlsFolding, RomReadAtAConstantAddressIsTheWord) {
+  for (std::uint64_t a = 0; a < 4; ++a)
+    expect_folds_to_constant<2>([a](auto x, auto, auto) { return rom_read(test_rom, decltype(x)(a)); },
+                                rom_words[a]);
+  expect_node<2>([](auto x, auto, auto) { return rom_read(test_rom, x); }, Op::rom_read);
+}
+
+TEST(HlsSharing, SameOperationTwiceIsOneNode) {
+  Rec<8> r;
+  const auto a = r.x + r.y;
+  const std::size_t nodes = r.net.nodes().size();
+  EXPECT_EQ((r.x + r.y).id, a.id);
+  EXPECT_EQ((r.y + r.x).id, a.id);  // commutative: one canonical operand order
+  EXPECT_EQ((r.y & r.x).id, (r.x & r.y).id);
+  EXPECT_EQ((r.y == r.x).id, (r.x == r.y).id);
+  EXPECT_EQ(r.net.nodes().size(), nodes + 2);  // only & and == were new
+  EXPECT_NE((r.x - r.y).id, (r.y - r.x).id);
+  EXPECT_NE((r.x < r.y).id, (r.y < r.x).id);
+}
+
+TEST(HlsSharing, InputsAndRegistersOfOneShapeStayApart) {
+  Netlist net;
+  EXPECT_NE(net.input("a", 8, ""), net.input("b", 8, ""));
+  EXPECT_NE(net.reg("r", 8, ""), net.reg("s", 8, ""));
+  EXPECT_EQ(net.constant(8, 5), net.constant(8, 0x105));  // masked to its width first
+  EXPECT_NE(net.constant(8, 5), net.constant(9, 5));
+}
+
+TEST(HlsLabels, NameLabelsAnOperationButNotAPortOrAConstant) {
+  Rec<8> r;
+  const auto sum = name("sum", r.x + r.y);
+  name("later", sum);
+  name("port", r.x);
+  name("lit", sym<8>(3));
+  EXPECT_EQ(r.node(sum).label, "sum");  // a node named twice keeps the first name
+  EXPECT_EQ(r.node(r.x).label, "");
+  EXPECT_EQ(r.node(sym<8>(3)).label, "");
+}
+
+}  // namespace

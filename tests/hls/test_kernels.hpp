@@ -1,0 +1,275 @@
+// Small kernels for the generator's tests, written once over a bit-vector type B exactly as
+// the real kernel (hls/include/topo_hls/kernel.hpp) is: fixed widths, mux() instead of
+// branches, all state in State, and Inputs / State / Outputs with visit(). Outputs depend on
+// the registers and the inputs of the same cycle, so that every operation sees fresh random
+// operands on every cycle.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "topo_hls/bits.hpp"
+#include "topo_hls/kernel.hpp"  // RegKind: state_reg, pipe_reg, copy_reg
+#include "topo_hls/rom.hpp"
+#include "topo_hls/sym.hpp"
+
+namespace topo_hls_test {
+
+// slice<N>(x, lo) has an explicit template argument, so ordinary lookup must see it as a
+// template (C++17); the other operations are found by argument-dependent lookup.
+using topo::hls::slice;
+
+using topo::hls::copy_reg;
+using topo::hls::pipe_reg;
+using topo::hls::RegKind;
+using topo::hls::Rom;
+using topo::hls::state_reg;
+
+// The same-width operations on two W-bit operands: & | ^ ~ + - and the six comparisons.
+template <template <int> class B, int W>
+struct Arith {
+  B<W> and_, or_, xor_, not_, add, sub;
+  B<1> eq, ne, lt, le, gt, ge;
+
+  static Arith of(const B<W>& a, const B<W>& b) {
+    Arith r;
+    r.and_ = a & b;
+    r.or_ = a | b;
+    r.xor_ = a ^ b;
+    r.not_ = ~a;
+    r.add = a + b;
+    r.sub = a - b;
+    r.eq = a == b;
+    r.ne = a != b;
+    r.lt = a < b;
+    r.le = a <= b;
+    r.gt = a > b;
+    r.ge = a >= b;
+    return r;
+  }
+
+  template <class F>
+  void visit(const std::string& p, F&& f) {
+    f(p + "_and", and_, "a & b");
+    f(p + "_or", or_, "a | b");
+    f(p + "_xor", xor_, "a ^ b");
+    f(p + "_not", not_, "~a");
+    f(p + "_add", add, "a + b");
+    f(p + "_sub", sub, "a - b");
+    f(p + "_eq", eq, "a == b");
+    f(p + "_ne", ne, "a != b");
+    f(p + "_lt", lt, "a < b");
+    f(p + "_le", le, "a <= b");
+    f(p + "_gt", gt, "a > b");
+    f(p + "_ge", ge, "a >= b");
+  }
+};
+
+// ROM contents with no structure, so that a wrong address shows.
+inline constexpr std::array<std::uint64_t, 32> rom32_words = {
+    0x000, 0xfff, 0x123, 0x456, 0x789, 0xabc, 0xdef, 0x001, 0x800, 0x7ff, 0x0f0,
+    0xf0f, 0x555, 0xaaa, 0x3c3, 0xc3c, 0x111, 0x222, 0x333, 0x444, 0x000, 0x666,
+    0x777, 0x888, 0x999, 0xbbb, 0xccc, 0xddd, 0xeee, 0x0ff, 0xff0, 0x5a5};
+inline constexpr std::array<std::uint64_t, 2> rom2_words = {0xfedcba9876543210,
+                                                            0xffffffffffffffff};
+inline std::string rom32_label(int address) { return "word " + std::to_string(address); }
+
+inline constexpr Rom<5, 12> rom32{"rom32", "32 words of 12 bits", rom32_words.data(),
+                                  &rom32_label};
+inline constexpr Rom<1, 64> rom2{"rom2", "2 words of 64 bits", rom2_words.data(), nullptr};
+
+// Every operation of bits.hpp / sym.hpp and a ROM read, at widths 1, 7, 32 and 64 where the
+// operation allows, on the inputs and on one register.
+template <template <int> class B>
+struct OpsKernel {
+  static constexpr const char* module_name = "ops_kernel";
+
+  struct Inputs {
+    B<1> a1, b1, sel;
+    B<7> a7, b7;
+    B<32> a32, b32;
+    B<64> a64, b64;
+    B<5> addr5;
+
+    template <class F>
+    void visit(F&& f) {
+      f("a1", a1, "1-bit operand a");
+      f("b1", b1, "1-bit operand b");
+      f("sel", sel, "mux select");
+      f("a7", a7, "7-bit operand a");
+      f("b7", b7, "7-bit operand b");
+      f("a32", a32, "32-bit operand a");
+      f("b32", b32, "32-bit operand b");
+      f("a64", a64, "64-bit operand a");
+      f("b64", b64, "64-bit operand b");
+      f("addr5", addr5, "rom32 address");
+    }
+  };
+
+  struct State {
+    B<7> acc7;  // so that operations also read a register
+
+    template <class F>
+    void visit(F&& f) {
+      f("acc7", acc7, "running sum of a7", state_reg);
+    }
+  };
+
+  struct Outputs {
+    Arith<B, 1> w1;
+    Arith<B, 7> w7;
+    Arith<B, 32> w32;
+    Arith<B, 64> w64;
+    Arith<B, 7> reg7;  // register against input
+    B<1> bit7_0, bit32_17, bit64_63, bit1_0;
+    B<8> slice64_hi;
+    B<31> slice32_hi;
+    B<1> slice7_top;
+    B<64> slice64_all;
+    B<2> concat1_1;
+    B<8> concat7_1;
+    B<64> concat32_32;
+    B<32> concat_nested;
+    B<1> any1, any7, any64;
+    B<1> mux1;
+    B<7> mux7;
+    B<64> mux64;
+    B<32> named;
+    B<12> rom32_word;
+    B<64> rom2_word;
+
+    template <class F>
+    void visit(F&& f) {
+      w1.visit("w1", f);
+      w7.visit("w7", f);
+      w32.visit("w32", f);
+      w64.visit("w64", f);
+      reg7.visit("reg7", f);
+      f("bit7_0", bit7_0, "bit(a7, 0)");
+      f("bit32_17", bit32_17, "bit(a32, 17)");
+      f("bit64_63", bit64_63, "bit(a64, 63)");
+      f("bit1_0", bit1_0, "bit(a1, 0)");
+      f("slice64_hi", slice64_hi, "slice<8>(a64, 56)");
+      f("slice32_hi", slice32_hi, "slice<31>(a32, 1)");
+      f("slice7_top", slice7_top, "slice<1>(a7, 6)");
+      f("slice64_all", slice64_all, "slice<64>(b64, 0)");
+      f("concat1_1", concat1_1, "{a1, b1}");
+      f("concat7_1", concat7_1, "{a7, b1}");
+      f("concat32_32", concat32_32, "{a32, b32}");
+      f("concat_nested", concat_nested, "{{a1, b7}, b32[26:3]}");
+      f("any1", any1, "|a1");
+      f("any7", any7, "|a7");
+      f("any64", any64, "|a64");
+      f("mux1", mux1, "sel ? a1 : b1");
+      f("mux7", mux7, "sel ? a7 : b7");
+      f("mux64", mux64, "sel ? a64 : b64");
+      f("named", named, "a32 + b32, labelled ops_sum");
+      f("rom32_word", rom32_word, "rom32[addr5]");
+      f("rom2_word", rom2_word, "rom2[a1]");
+    }
+  };
+
+  static void step(const State& q, const Inputs& in, State& d) { d.acc7 = q.acc7 + in.a7; }
+
+  static Outputs outputs(const State& q, const Inputs& in) {
+    Outputs o;
+    o.w1 = Arith<B, 1>::of(in.a1, in.b1);
+    o.w7 = Arith<B, 7>::of(in.a7, in.b7);
+    o.w32 = Arith<B, 32>::of(in.a32, in.b32);
+    o.w64 = Arith<B, 64>::of(in.a64, in.b64);
+    o.reg7 = Arith<B, 7>::of(q.acc7, in.a7);
+    o.bit7_0 = bit(in.a7, 0);
+    o.bit32_17 = bit(in.a32, 17);
+    o.bit64_63 = bit(in.a64, 63);
+    o.bit1_0 = bit(in.a1, 0);
+    o.slice64_hi = slice<8>(in.a64, 56);
+    o.slice32_hi = slice<31>(in.a32, 1);
+    o.slice7_top = slice<1>(in.a7, 6);
+    o.slice64_all = slice<64>(in.b64, 0);
+    o.concat1_1 = concat(in.a1, in.b1);
+    o.concat7_1 = concat(in.a7, in.b1);
+    o.concat32_32 = concat(in.a32, in.b32);
+    o.concat_nested = concat(concat(in.a1, in.b7), slice<24>(in.b32, 3));
+    o.any1 = any(in.a1);
+    o.any7 = any(in.a7);
+    o.any64 = any(in.a64);
+    o.mux1 = mux(in.sel, in.a1, in.b1);
+    o.mux7 = mux(in.sel, in.a7, in.b7);
+    o.mux64 = mux(in.sel, in.a64, in.b64);
+    o.named = name("ops_sum", in.a32 + in.b32);
+    o.rom32_word = rom_read(rom32, in.addr5);
+    o.rom2_word = rom_read(rom2, in.a1);
+    return o;
+  }
+};
+
+// One register of each kind, with next states that make a reset visible: a counter and a flag
+// (state_reg), a two-stage pipeline (pipe_reg) and a kept pair of replicas (copy_reg).
+template <template <int> class B>
+struct RegsKernel {
+  static constexpr const char* module_name = "regs_kernel";
+
+  struct Inputs {
+    B<8> inc;
+    B<1> hold;
+    B<32> data;
+
+    template <class F>
+    void visit(F&& f) {
+      f("inc", inc, "counter increment");
+      f("hold", hold, "the counter keeps its value");
+      f("data", data, "pipeline input");
+    }
+  };
+
+  struct State {
+    B<8> count;
+    B<1> flag;
+    B<32> stage1, stage2;
+    B<16> copy0, copy1;
+
+    template <class F>
+    void visit(F&& f) {
+      f("count", count, "counter", state_reg);
+      f("flag", flag, "toggles when data is not zero", state_reg);
+      f("stage1", stage1, "data, one cycle late", pipe_reg);
+      f("stage2", stage2, "stage1 + 1, one cycle later", pipe_reg);
+      f("copy0", copy0, "{count, data[7:0]}, copy 0", copy_reg);
+      f("copy1", copy1, "{count, data[7:0]}, copy 1", copy_reg);
+    }
+  };
+
+  struct Outputs {
+    B<8> count;
+    B<1> flag;
+    B<32> stage1, stage2;
+    B<16> copy0, copy1;
+
+    template <class F>
+    void visit(F&& f) {
+      f("count", count, "counter");
+      f("flag", flag, "flag");
+      f("stage1", stage1, "first pipeline stage");
+      f("stage2", stage2, "second pipeline stage");
+      f("copy0", copy0, "replica 0");
+      f("copy1", copy1, "replica 1");
+    }
+  };
+
+  static void step(const State& q, const Inputs& in, State& d) {
+    d.count = mux(in.hold, q.count, q.count + in.inc);
+    d.flag = q.flag ^ any(in.data);
+    d.stage1 = in.data;
+    d.stage2 = q.stage1 + B<32>(1);
+    const B<16> both = concat(q.count, slice<8>(in.data, 0));
+    d.copy0 = both;
+    d.copy1 = both;
+  }
+
+  static Outputs outputs(const State& q, const Inputs&) {
+    return Outputs{q.count, q.flag, q.stage1, q.stage2, q.copy0, q.copy1};
+  }
+};
+
+}  // namespace topo_hls_test
