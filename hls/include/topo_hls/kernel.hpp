@@ -584,9 +584,11 @@ struct VetoKernel {
 
   // x > c (or x >= c when or_equal) for a constant c, written as gates from the top bit down
   // rather than as a subtraction: synthesis maps it to a small LUT tree instead of a carry
-  // chain hanging off a register with a dozen such compares.
+  // chain hanging off a register with a dozen such compares. Natively the same compare is one
+  // operation (it runs every step; the lockstep run holds the two forms together).
   template <int W>
   static B<1> above_constant(const B<W>& x, std::uint64_t c, bool or_equal) {
+    if constexpr (std::is_same_v<B<1>, bits<1>>) return B<1>(or_equal ? x.v >= c : x.v > c);
     B<1> lower = k<1>(or_equal ? 1 : 0);  // the compare of the bits below, from bit 0 up
     for (int i = 0; i < W; ++i)
       lower = ((c >> i) & 1) ? bit(x, i) & lower : bit(x, i) | lower;
