@@ -57,6 +57,8 @@ int main(int argc, char** argv) {
   try {
     generate<topo_hls_test::OpsKernel>(argv[1]);
     generate<topo_hls_test::RegsKernel>(argv[1]);
+    generate<topo_hls_test::EnableKernel>(argv[1]);
+    generate<topo_hls_test::ResetsKernel>(argv[1]);
     generate<topo_hls_test::RandomKernel>(argv[1]);
   } catch (const std::exception& e) {
     std::cerr << "topo-hls-test-gen: " << e.what() << "\n";

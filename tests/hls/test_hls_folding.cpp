@@ -81,6 +81,10 @@ std::uint64_t eval(const Netlist& net, int id, const std::vector<std::uint64_t>&
     case Op::eq: return a() == b();
     case Op::ne: return a() != b();
     case Op::lt: return a() < b();
+    case Op::shl: {
+      const std::uint64_t by = b();
+      return by >= static_cast<std::uint64_t>(n.width) ? 0 : (a() << by) & m;
+    }
     case Op::mux: return a() ? b() : eval(net, n.c, in);
     case Op::slice: return (a() >> n.lo) & m;
     case Op::concat: return ((a() << net.nodes().at(n.b).width) | b()) & m;
@@ -88,6 +92,19 @@ std::uint64_t eval(const Netlist& net, int id, const std::vector<std::uint64_t>&
     case Op::rom_read: return net.roms().at(n.index).words.at(a());
     default: throw std::logic_error("eval: unexpected node");
   }
+}
+
+// A value of the same kind (bits or sym) as x but N bits wide: shl's amount has a width of its
+// own.
+template <class T, int N>
+struct resized;
+template <template <int> class B, int W, int N>
+struct resized<B<W>, N> {
+  using type = B<N>;
+};
+template <int N, class T>
+typename resized<T, N>::type of_width(const T&, std::uint64_t value) {
+  return typename resized<T, N>::type(value);
 }
 
 // Operand values at which the rules matter (0, 1, all ones) and a few random ones.
@@ -302,6 +319,58 @@ TEST(HlsFolding, Mux) {
   mux_rules<1>();
   mux_rules<8>();
   mux_rules<64>();
+}
+
+// shl(x, n): a constant amount >= x's width gives 0, an amount 0 gives x, a constant by a
+// constant is a constant, and 0 shifted by anything is that 0. Amounts of x's width, of one bit
+// and of 64 bits.
+template <int W>
+void shl_rules() {
+  const std::uint64_t m = width_mask(W);
+  // At and beyond the width, also with amounts far beyond it.
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return shl(x, decltype(x)(W)); }, 0);
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return shl(x, of_width<64>(x, W)); }, 0);
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return shl(x, of_width<64>(x, ~0ull)); }, 0);
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return shl(x, of_width<8>(x, 0xff)); }, 0);
+  // A one-bit amount of 1 shifts all of a one-bit x out, and a wider x by one place.
+  if (W == 1)
+    expect_folds_to_constant<W>([](auto x, auto, auto) { return shl(x, of_width<1>(x, 1)); }, 0);
+  else
+    expect_node<W>([](auto x, auto, auto) { return shl(x, of_width<1>(x, 1)); }, Op::shl);
+  // Amount 0.
+  expect_folds_to_x<W>([](auto x, auto, auto) { return shl(x, decltype(x)(0)); });
+  expect_folds_to_x<W>([](auto x, auto, auto) { return shl(x, of_width<1>(x, 0)); });
+  expect_folds_to_x<W>([](auto x, auto, auto) { return shl(x, of_width<64>(x, 0)); });
+  // Both constant.
+  expect_folds_to_constant<W>([](auto x, auto, auto) { return shl(decltype(x)(1), of_width<7>(x, W - 1)); },
+                              std::uint64_t{1} << (W - 1));
+  expect_folds_to_constant<W>([m](auto x, auto, auto) { return shl(decltype(x)(m), of_width<3>(x, 1)); },
+                              (m << 1) & m);
+  // Zero by a signal.
+  expect_folds_to_constant<W>([](auto x, auto y, auto) { return shl(decltype(x)(0), y); }, 0);
+  expect_folds_to_constant<W>([](auto x, auto, auto s) { return shl(decltype(x)(0), s); }, 0);
+  // Nothing to fold: a signal by a signal, a non-zero constant by a signal, a signal by a
+  // constant amount inside the width.
+  expect_node<W>([](auto x, auto y, auto) { return shl(x, y); }, Op::shl);
+  expect_node<W>([](auto x, auto, auto s) { return shl(x, s); }, Op::shl);
+  expect_node<W>([](auto x, auto y, auto) { return shl(decltype(x)(1), y); }, Op::shl);
+  if (W > 1)
+    expect_node<W>([](auto x, auto, auto) { return shl(x, of_width<7>(x, W - 1)); }, Op::shl);
+}
+
+TEST(HlsFolding, ShiftLeft) {
+  shl_rules<1>();
+  shl_rules<8>();
+  shl_rules<64>();
+}
+
+TEST(HlsFolding, ShiftLeftOfConstantsIsEvaluatedAtTheirWidth) {
+  expect_folds_to_constant<8>([](auto x, auto, auto) { return shl(decltype(x)(0x0f), of_width<3>(x, 2)); }, 0x3c);
+  expect_folds_to_constant<8>([](auto x, auto, auto) { return shl(decltype(x)(0xff), of_width<3>(x, 4)); }, 0xf0);
+  expect_folds_to_constant<8>([](auto x, auto, auto) { return shl(decltype(x)(0x81), of_width<3>(x, 7)); }, 0x80);
+  expect_folds_to_constant<64>([](auto x, auto, auto) { return shl(decltype(x)(0x8000000000000001), of_width<7>(x, 63)); },
+                               std::uint64_t{1} << 63);
+  expect_folds_to_constant<64>([](auto x, auto, auto) { return shl(decltype(x)(3), of_width<7>(x, 64)); }, 0);
 }
 
 TEST(HlsFolding, OneBitMuxOfConstantsIsTheSelect) {

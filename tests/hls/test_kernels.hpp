@@ -79,7 +79,7 @@ inline constexpr Rom<5, 12> rom32{"rom32", "32 words of 12 bits", rom32_words.da
                                   &rom32_label};
 inline constexpr Rom<1, 64> rom2{"rom2", "2 words of 64 bits", rom2_words.data(), nullptr};
 
-// Every operation of bits.hpp / sym.hpp and a ROM read, at widths 1, 7, 32 and 64 where the
+// Every operation of bits.hpp / sym.hpp (but enable(), EnableKernel's) and a ROM read, at widths 1, 7, 32 and 64 where the
 // operation allows, on the inputs and on one register.
 template <template <int> class B>
 struct OpsKernel {
@@ -91,6 +91,7 @@ struct OpsKernel {
     B<32> a32, b32;
     B<64> a64, b64;
     B<5> addr5;
+    B<3> sh3;
 
     template <class F>
     void visit(F&& f) {
@@ -104,6 +105,7 @@ struct OpsKernel {
       f("a64", a64, "64-bit operand a");
       f("b64", b64, "64-bit operand b");
       f("addr5", addr5, "rom32 address");
+      f("sh3", sh3, "3-bit shift amount");
     }
   };
 
@@ -138,6 +140,13 @@ struct OpsKernel {
     B<32> named;
     B<12> rom32_word;
     B<64> rom2_word;
+    // shl(x, n) at several widths of x and of n, with amounts below, at and above x's width.
+    B<1> shl1_1;
+    B<7> shl7_3, shl7_5, shl7_64;
+    B<8> shl_one_hot;
+    B<32> shl32_5, shl32_7;
+    B<64> shl64_1, shl64_7, shl64_64;
+    B<7> shl_reg7;
 
     template <class F>
     void visit(F&& f) {
@@ -167,6 +176,17 @@ struct OpsKernel {
       f("named", named, "a32 + b32, labelled ops_sum");
       f("rom32_word", rom32_word, "rom32[addr5]");
       f("rom2_word", rom2_word, "rom2[a1]");
+      f("shl1_1", shl1_1, "a1 << b1");
+      f("shl7_3", shl7_3, "a7 << sh3 (sh3 = 7 shifts all out)");
+      f("shl7_5", shl7_5, "a7 << addr5");
+      f("shl7_64", shl7_64, "b7 << a64");
+      f("shl_one_hot", shl_one_hot, "8'd1 << sh3");
+      f("shl32_5", shl32_5, "a32 << addr5");
+      f("shl32_7", shl32_7, "a32 << b7");
+      f("shl64_1", shl64_1, "a64 << sel");
+      f("shl64_7", shl64_7, "a64 << b7");
+      f("shl64_64", shl64_64, "b64 << a64");
+      f("shl_reg7", shl_reg7, "acc7 << sh3");
     }
   };
 
@@ -200,6 +220,17 @@ struct OpsKernel {
     o.named = name("ops_sum", in.a32 + in.b32);
     o.rom32_word = rom_read(rom32, in.addr5);
     o.rom2_word = rom_read(rom2, in.a1);
+    o.shl1_1 = shl(in.a1, in.b1);
+    o.shl7_3 = shl(in.a7, in.sh3);
+    o.shl7_5 = shl(in.a7, in.addr5);
+    o.shl7_64 = shl(in.b7, in.a64);
+    o.shl_one_hot = shl(B<8>(1), in.sh3);
+    o.shl32_5 = shl(in.a32, in.addr5);
+    o.shl32_7 = shl(in.a32, in.b7);
+    o.shl64_1 = shl(in.a64, in.sel);
+    o.shl64_7 = shl(in.a64, in.b7);
+    o.shl64_64 = shl(in.b64, in.a64);
+    o.shl_reg7 = shl(q.acc7, in.sh3);
     return o;
   }
 };
@@ -269,6 +300,182 @@ struct RegsKernel {
 
   static Outputs outputs(const State& q, const Inputs&) {
     return Outputs{q.count, q.flag, q.stage1, q.stage2, q.copy0, q.copy1};
+  }
+};
+
+// Registers with an enable (enable(load, x, q)): two enables, each loading a register with a
+// reset and one without. Enable a is a port, enable b is computed (and an output, so that the
+// tests see it). The writer must put each enable's registers inside `if (<load>)`, and:
+//   - a_next = a_count + inc is used by both registers of a and nothing else: private to a,
+//     written inline inside a's `if` (twice), with no wire;
+//   - shared = data ^ mix is loaded under a and also read by `plain`, a register without an
+//     enable: a wire;
+//   - b_sum is labelled and used only under b: still a wire of that name;
+//   - b_mixed = wide ^ b_acc is used only under b but sliced: a wire.
+template <template <int> class B>
+struct EnableKernel {
+  static constexpr const char* module_name = "enable_kernel";
+
+  struct Inputs {
+    B<1> load_a, go;
+    B<8> inc, pick;
+    B<32> data, mix;
+    B<64> wide;
+
+    template <class F>
+    void visit(F&& f) {
+      f("load_a", load_a, "enable a");
+      f("go", go, "enable b, with pick below 0xc0");
+      f("inc", inc, "a_count's increment");
+      f("pick", pick, "enable b, with go");
+      f("data", data, "32-bit operand");
+      f("mix", mix, "32-bit operand");
+      f("wide", wide, "64-bit operand");
+    }
+  };
+
+  struct State {
+    B<8> a_count;
+    B<32> a_word;
+    B<64> b_acc;
+    B<1> b_flag;
+    B<32> b_snap;
+    B<32> plain;
+
+    template <class F>
+    void visit(F&& f) {
+      f("a_count", a_count, "a_count + inc, loaded under enable a", state_reg);
+      f("a_word", a_word, "shared - {mix[23:0], a_count + inc}, under enable a", pipe_reg);
+      f("b_acc", b_acc, "b_acc + wide, under enable b; reset to a pattern",
+        RegKind{true, false, 0x0123456789abcdef});
+      f("b_flag", b_flag, "bit 63 of wide ^ b_acc, under enable b", pipe_reg);
+      f("b_snap", b_snap, "plain, under enable b", state_reg);
+      f("plain", plain, "plain + shared, no enable", state_reg);
+    }
+  };
+
+  struct Outputs {
+    B<1> b_load;
+    B<8> a_count;
+    B<32> a_word;
+    B<64> b_acc;
+    B<1> b_flag;
+    B<32> b_snap, plain;
+
+    template <class F>
+    void visit(F&& f) {
+      f("b_load", b_load, "enable b");
+      f("a_count", a_count, "register");
+      f("a_word", a_word, "register");
+      f("b_acc", b_acc, "register");
+      f("b_flag", b_flag, "register");
+      f("b_snap", b_snap, "register");
+      f("plain", plain, "register");
+    }
+  };
+
+  static B<1> load_b(const Inputs& in) { return in.go & (in.pick < B<8>(0xc0)); }
+
+  static void step(const State& q, const Inputs& in, State& d) {
+    const B<32> shared = in.data ^ in.mix;
+    const B<8> a_next = q.a_count + in.inc;
+    d.a_count = enable(in.load_a, a_next, q.a_count);
+    d.a_word = enable(in.load_a, shared - concat(slice<24>(in.mix, 0), a_next), q.a_word);
+    const B<1> b = load_b(in);
+    d.b_acc = enable(b, name("b_sum", q.b_acc + in.wide), q.b_acc);
+    const B<64> b_mixed = in.wide ^ q.b_acc;
+    d.b_flag = enable(b, bit(b_mixed, 63), q.b_flag);
+    d.b_snap = enable(b, q.plain, q.b_snap);
+    d.plain = q.plain + shared;
+  }
+
+  static Outputs outputs(const State& q, const Inputs& in) {
+    return Outputs{load_b(in), q.a_count, q.a_word, q.b_acc, q.b_flag, q.b_snap, q.plain};
+  }
+};
+
+// Registers with reset values (RegKind::reset_value) of widths 1 to 64, next states that move
+// away from them, and a pipeline stage whose reset value must be ignored (it has no reset).
+template <template <int> class B>
+struct ResetsKernel {
+  static constexpr const char* module_name = "resets_kernel";
+
+  struct Inputs {
+    B<1> t1;
+    B<7> a7;
+    B<8> a8;
+    B<16> a16;
+    B<32> a32;
+    B<64> a64;
+
+    template <class F>
+    void visit(F&& f) {
+      f("t1", t1, "toggles r1");
+      f("a7", a7, "added to r7");
+      f("a8", a8, "loaded into r8");
+      f("a16", a16, "loaded into p16 and added to c16");
+      f("a32", a32, "xored into r32");
+      f("a64", a64, "added to r64");
+    }
+  };
+
+  struct State {
+    B<1> r1;
+    B<7> r7;
+    B<8> r8;
+    B<16> c16;
+    B<32> r32;
+    B<64> r64, z64;
+    B<16> p16;
+
+    template <class F>
+    void visit(F&& f) {
+      f("r1", r1, "reset to 1", RegKind{true, false, 1});
+      f("r7", r7, "reset to 0x55", RegKind{true, false, 0x55});
+      f("r8", r8, "reset to 0x1ff, i.e. 0xff", RegKind{true, false, 0x1ff});
+      f("c16", c16, "kept, reset to 0xbeef", RegKind{true, true, 0xbeef});
+      f("r32", r32, "reset to 0xdeadbeef", RegKind{true, false, 0xdeadbeef});
+      f("r64", r64, "reset to all ones", RegKind{true, false, ~std::uint64_t{0}});
+      f("z64", z64, "reset to 0", state_reg);
+      f("p16", p16, "no reset: its reset value is unused", RegKind{false, false, 0x1234});
+    }
+  };
+
+  struct Outputs {
+    B<1> r1;
+    B<7> r7;
+    B<8> r8;
+    B<16> c16;
+    B<32> r32;
+    B<64> r64, z64;
+    B<16> p16;
+
+    template <class F>
+    void visit(F&& f) {
+      f("r1", r1, "register");
+      f("r7", r7, "register");
+      f("r8", r8, "register");
+      f("c16", c16, "register");
+      f("r32", r32, "register");
+      f("r64", r64, "register");
+      f("z64", z64, "register");
+      f("p16", p16, "register");
+    }
+  };
+
+  static void step(const State& q, const Inputs& in, State& d) {
+    d.r1 = q.r1 ^ in.t1;
+    d.r7 = q.r7 + in.a7;
+    d.r8 = in.a8;
+    d.c16 = q.c16 + in.a16;
+    d.r32 = q.r32 ^ in.a32;
+    d.r64 = q.r64 + in.a64;
+    d.z64 = q.z64 - in.a64;
+    d.p16 = in.a16;
+  }
+
+  static Outputs outputs(const State& q, const Inputs&) {
+    return Outputs{q.r1, q.r7, q.r8, q.c16, q.r32, q.r64, q.z64, q.p16};
   }
 };
 

@@ -29,7 +29,8 @@ topo::hls::Netlist record_test_kernel() {
   });
   typename K::State q;
   q.visit([&](const std::string& name, auto& s, const std::string& comment, RegKind kind) {
-    s.id = net.reg(name, std::decay_t<decltype(s)>::width, comment, kind.reset, kind.keep);
+    s.id = net.reg(name, std::decay_t<decltype(s)>::width, comment, kind.reset, kind.keep,
+                   kind.reset_value);
   });
 
   typename K::State d;
@@ -80,8 +81,8 @@ Struct struct_of(const Values& values) {
 }
 
 // The kernel run natively over bits<W>, one clock() per cycle. The reset is applied as the
-// generated Verilog does it: registers with reset (state_reg, copy_reg) become 0, pipe_reg
-// ones still take their next state.
+// generated Verilog does it: registers with reset (state_reg, copy_reg, RegKind{true, ...})
+// load their reset value, pipe_reg ones still take their next state.
 template <template <template <int> class> class Kernel>
 class NativeRun {
  public:
@@ -97,14 +98,10 @@ class NativeRun {
     const auto in = struct_of<typename K::Inputs>(inputs);
     typename K::State d;
     K::step(q_, in, d);
-    std::vector<bool> cleared;
-    d.visit([&](const std::string&, auto&, const std::string&, topo::hls::RegKind kind) {
-      cleared.push_back(rst && kind.reset);
+    d.visit([&](const std::string&, auto& reg, const std::string&, topo::hls::RegKind kind) {
+      if (rst && kind.reset) reg = std::decay_t<decltype(reg)>(kind.reset_value);
     });
-    Values next = values_of(d);
-    for (std::size_t i = 0; i < next.size(); ++i)
-      if (cleared[i]) next[i] = 0;
-    q_ = struct_of<typename K::State>(next);
+    q_ = d;
   }
 
  private:
