@@ -11,7 +11,7 @@
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
 //   27af5c7612e2b6835da051d7fe98b276f5c2e4f8481ae5e124f0e0714be4a945  hls/include/topo_hls/record.hpp
 //   5735ab6ec10b4e76a6154902631d7b97fc67453ec971e0819266a73e0b17b663  hls/include/topo_hls/netlist.hpp
-//   a5dcf5241e749157b83dddac39828048ab93c1a3bd00360edeb4c6f6734b0ad0  hls/gen/netlist.cpp
+//   f75a473b050e67bdda9a0d01073d16230013e33fa7b75d63c3e730a611c1748f  hls/gen/netlist.cpp
 //   73b279862cb2cde4958cd10d8466a6dc4cb4a3fc8710a5bd2c72832ad9009102  hls/gen/verilog.cpp
 //   c9bffcafb3363fe920b38f9c8a681ba57c2ea9fc412be289735209953e2e4891  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt

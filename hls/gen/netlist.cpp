@@ -117,7 +117,10 @@ int Netlist::fold_binary(Op op, int width, int a, int b) {
       if (ca && cval(a) == 0) return b;
       if (cb && cval(b) == 0) return a;
       break;
-    case Op::add:
+    case Op::add:  // commutative: the canonical order may put the zero on either side
+      if (ca && cval(a) == 0) return b;
+      if (cb && cval(b) == 0) return a;
+      break;
     case Op::sub:
       if (cb && cval(b) == 0) return a;
       break;

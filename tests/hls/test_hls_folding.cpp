@@ -231,9 +231,8 @@ TEST(HlsFolding, Xor) {
 
 template <int W>
 void add_sub_rules() {
-  // Only with the inputs recorded first: see AddOfAnOlderZeroIsNotFolded.
-  expect_folds_to_x<W>([](auto x, auto, auto) { return x + decltype(x)(0); }, false);
-  expect_folds_to_x<W>([](auto x, auto, auto) { return decltype(x)(0) + x; }, false);
+  expect_folds_to_x<W>([](auto x, auto, auto) { return x + decltype(x)(0); });
+  expect_folds_to_x<W>([](auto x, auto, auto) { return decltype(x)(0) + x; });
   expect_folds_to_x<W>([](auto x, auto, auto) { return x - decltype(x)(0); });
   // 0 - x is -x, not x: subtraction does not commute.
   expect_node<W>([](auto x, auto, auto) { return decltype(x)(0) - x; }, Op::sub);
@@ -265,16 +264,17 @@ void compare_rules() {
   expect_node<W>([](auto x, auto y, auto) { return x <= y; }, Op::not_);
 }
 
-// The add rule looks for the zero on the right only, and the canonical order puts an older
-// constant on the left: x + 0 folds when x is older than the constant 0 (the case in
-// record.hpp for ports and registers) but not when the constant is, e.g. when x is computed
-// in step() after an earlier k<W>(0). The add is correct, only not folded. Reported as a
-// missed fold in the generator; when it is fixed, this test fails and becomes a fold check.
-TEST(HlsFolding, AddOfAnOlderZeroIsNotFolded) {
+// Commutative operations put the older operand on the left, so a zero recorded before x (an
+// earlier k<W>(0), or a constant shared with other logic) is the left operand of x + 0: the add
+// rule folds a zero on either side (this was once missed). Subtraction is never reordered.
+TEST(HlsFolding, AddOfAnOlderZeroIsFolded) {
   Rec<8> r(true);
-  EXPECT_EQ(r.node(r.x + sym<8>(0)).op, Op::add);
-  EXPECT_EQ(r.node(sym<8>(0) + r.x).op, Op::add);
-  EXPECT_EQ((r.x - sym<8>(0)).id, r.x.id);  // not commutative, so never reordered: folded
+  const std::size_t nodes = r.net.nodes().size();
+  EXPECT_EQ((r.x + sym<8>(0)).id, r.x.id);
+  EXPECT_EQ((sym<8>(0) + r.x).id, r.x.id);
+  EXPECT_EQ((r.x - sym<8>(0)).id, r.x.id);
+  EXPECT_EQ(r.net.nodes().size(), nodes);  // nothing recorded
+  EXPECT_EQ(r.node(sym<8>(0) - r.x).op, Op::sub);
 }
 
 TEST(HlsFolding, Comparisons) {
