@@ -239,12 +239,12 @@ struct VetoKernel {
 
   // The flags beside stages 2 to 5, loaded every step: the tables decide, the ring is selected.
   struct TableFlags {
-    std::array<B<1>, 4> decides;               // the tables decide, stages 2 to 5
-    B<1> ring;                                 // ring selection, stage 2
+    std::array<B<1>, 1 + gated_stages> decides;  // the tables decide, stages 2 to 5
+    B<1> ring;                                   // ring selection, stage 2
 
     template <class F>
     void visit(F&& f) {
-      for (int i = 0; i < 4; ++i)
+      for (int i = 0; i < 1 + gated_stages; ++i)
         f("tc_decides" + std::to_string(i + 2), decides[i],
           "controls let the tables decide (mode 0/1, Az valid), stage " + std::to_string(i + 2),
           state_reg);
@@ -721,7 +721,7 @@ struct VetoKernel {
       return concat(any(slice<3>(p, 16)), any(slice<16>(p, 0)));
     };
     return {q.pair_valid, name("accepted", accepted), q.pair_m1, q.pair_m2, halves(q.pair_m1),
-            halves(q.pair_m2), ~q.tflags.decides[3] | q.az_stale};
+            halves(q.pair_m2), ~q.tflags.decides.back() | q.az_stale};
   }
 
   // Decision stage B: the accepted cells met with the MAGIC-II pattern, per group of cells.
