@@ -5,7 +5,7 @@
 // Size: 137 registers, 1638 flip-flops
 // Inputs (SHA-256):
 //   defc4031a2efb79a41384610b41706cbaad74712b97e076eaf794e64813ac55e  hls/include/topo_hls/config.hpp
-//   8014b6d095d200b7a41441962cb4fa1ac33f20c538528ed06afc5d27c776d6c7  hls/include/topo_hls/kernel.hpp
+//   9b3c28cc43abd417639bb1b3ba533b9ae095e94e50ab4659fc7929ac33f5af41  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp

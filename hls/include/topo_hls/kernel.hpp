@@ -78,6 +78,7 @@ struct VetoKernel {
   static constexpr int sel_bits = Cfg::max_delay_cycles + 1;  // one-hot delay 0..max
   static constexpr int win_bits = Cfg::window_cycles > 1 ? Cfg::window_cycles - 1 : 1;
   static constexpr int table_sel_bits = rom::n_tables - 1;    // one-hot of tables 1..n-1
+  static constexpr bool native = std::is_same_v<B<1>, bits<1>>;  // run natively, not recorded
 
   // One telescope's inputs, as the board receives them.
   struct TelescopeInputs {
@@ -439,7 +440,15 @@ struct VetoKernel {
   // The next state d from the state q and the inputs of this cycle.
   static void step(const State& q, const Inputs& in, State& d) {
     register_controls(in, d.ctrl);
-    table_compare_step(q, d.tcmp);
+    if constexpr (Cfg::table_control_enable && native) {
+      // Natively the compare stages are skipped too while their controls have not changed (they
+      // would load what they hold: Controls the same this step and the last). The hardware loads
+      // them every step; KernelTableEnable compares every register with a kernel that does.
+      const B<1> fresh = any(q.refresh.changed) | q.refresh.seen | q.refresh.later;
+      when(fresh, q.tcmp, d.tcmp, [&] { table_compare_step(q, d.tcmp); });
+    } else {
+      table_compare_step(q, d.tcmp);
+    }
     table_refresh_step(q, in, d.refresh);
     table_flags_step(q, d.tflags);
     if constexpr (Cfg::table_control_enable)
@@ -564,7 +573,7 @@ struct VetoKernel {
   // enable(load, new, q), which the Verilog writer prints inside an `if (load)`.
   template <class S, class F>
   static void when(const B<1>& load, const S& q, S& d, F&& update) {
-    if constexpr (std::is_same_v<B<1>, bits<1>>) {
+    if constexpr (native) {
       if (load.v)
         update();
       else
@@ -588,17 +597,24 @@ struct VetoKernel {
   // operation (it runs every step; the lockstep run holds the two forms together).
   template <int W>
   static B<1> above_constant(const B<W>& x, std::uint64_t c, bool or_equal) {
-    if constexpr (std::is_same_v<B<1>, bits<1>>) return B<1>(or_equal ? x.v >= c : x.v > c);
+    if constexpr (native) return B<1>(or_equal ? x.v >= c : x.v > c);
     B<1> lower = k<1>(or_equal ? 1 : 0);  // the compare of the bits below, from bit 0 up
     for (int i = 0; i < W; ++i)
       lower = ((c >> i) & 1) ? bit(x, i) & lower : bit(x, i) | lower;
     return lower;
   }
 
-  // The OR of all terms, as a balanced tree: the same gates as a chain, but the native build's
-  // terms do not wait for each other (a chain made the decision loop a third of its step).
+  // The OR of all terms, computed apart (OR-ed into a sum as they were computed, the native
+  // build's muxes waited for each other: a chain of conditional moves that made the decision's
+  // row OR a third of its step). Natively a loop; recorded, a balanced tree (the netlist, and so
+  // the placement measured in rtl/synth/README.md, is that of the tree).
   template <int W, std::size_t N>
   static B<W> or_tree(std::array<B<W>, N> terms) {
+    if constexpr (native) {
+      B<W> all = terms[0];
+      for (std::size_t i = 1; i < N; ++i) all = all | terms[i];
+      return all;
+    }
     for (std::size_t n = N; n > 1;) {
       const std::size_t half = n / 2;
       for (std::size_t i = 0; i < half; ++i) terms[i] = terms[2 * i] | terms[2 * i + 1];
