@@ -5,14 +5,14 @@
 // Size: 137 registers, 1638 flip-flops
 // Inputs (SHA-256):
 //   defc4031a2efb79a41384610b41706cbaad74712b97e076eaf794e64813ac55e  hls/include/topo_hls/config.hpp
-//   9b3c28cc43abd417639bb1b3ba533b9ae095e94e50ab4659fc7929ac33f5af41  hls/include/topo_hls/kernel.hpp
+//   4903466ba4d254c51f0e2009433f569a518bb20cbcf3bde7569b71bfba90857b  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
 //   27af5c7612e2b6835da051d7fe98b276f5c2e4f8481ae5e124f0e0714be4a945  hls/include/topo_hls/record.hpp
 //   5735ab6ec10b4e76a6154902631d7b97fc67453ec971e0819266a73e0b17b663  hls/include/topo_hls/netlist.hpp
 //   f75a473b050e67bdda9a0d01073d16230013e33fa7b75d63c3e730a611c1748f  hls/gen/netlist.cpp
-//   7a9fa48e058ebad82e43a52ed881b5c6b160ef3372044b2c63d6df2e4b024fab  hls/gen/verilog.cpp
+//   bb93eeaed7418c23c1ac730706fcbf6aa2319aedec2e1a18c3df569283a3105f  hls/gen/verilog.cpp
 //   c9bffcafb3363fe920b38f9c8a681ba57c2ea9fc412be289735209953e2e4891  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
@@ -21,7 +21,7 @@
 /* verilator lint_off MULTITOP */
 module topo_veto_core_400mhz (
   input  wire         clk_i,                // board clock, 400 MHz
-  input  wire         rst_i,                // synchronous reset, active high: every register with a reset to its reset value
+  input  wire         rst_i,                // synchronous reset, active high: loads each register's reset value
   input  wire         m1_l1_i,              // MAGIC-I L1 trigger line (asynchronous)
   input  wire [18:0]  m1_mc_i,              // MAGIC-I macrocell lines (asynchronous)
   input  wire [3:0]   m1_delay_i,           // MAGIC-I input delay, clock cycles (slow control)
@@ -368,7 +368,7 @@ module topo_veto_core_400mhz (
   wire [2:0]   tc_changed_d;
   reg          tc_seen_q;            // the decision's controls changed (reset to 1'd1)
   wire         tc_seen_d;
-  reg  [2:0]   tc_recent_q;          // they changed 1 .. 3 steps before tc_seen, one bit each (reset to 3'd7)
+  reg  [2:0]   tc_recent_q;          // tc_seen of 1 .. 3 steps ago, one bit each (reset to 3'd7)
   wire [2:0]   tc_recent_d;
   reg          tc_later_q;           // table control stages 3 to 5 load this step (reset to 1'd1)
   wire         tc_later_d;

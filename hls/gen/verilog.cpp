@@ -267,8 +267,8 @@ class Writer {
 
   void ports() {
     port_line("input ", 1, "clk_i", module_.clock_comment, false);
-    port_line("input ", 1, "rst_i", "synchronous reset, active high: every register with a reset to its reset value",
-              false);
+    port_line("input ", 1, "rst_i",
+              "synchronous reset, active high: loads each register's reset value", false);
     for (const PortInfo& p : net_.inputs()) port_line("input ", p.width, p.name + "_i", p.comment, false);
     for (std::size_t i = 0; i < net_.outputs().size(); ++i) {
       const PortInfo& p = net_.outputs()[i];

@@ -270,7 +270,8 @@ struct VetoKernel {
       f("tc_changed", changed, "Az low byte, high byte, mode or Az valid changed",
         RegKind{true, false, 7});
       f("tc_seen", seen, "the decision's controls changed", RegKind{true, false, 1});
-      f("tc_recent", recent, "they changed 1 .. 3 steps before tc_seen, one bit each",
+      f("tc_recent", recent,
+        "tc_seen of 1 .. " + std::to_string(gated_stages) + " steps ago, one bit each",
         RegKind{true, false, (std::uint64_t{1} << gated_stages) - 1});
       f("tc_later", later, "table control stages 3 to 5 load this step",
         RegKind{true, false, 1});
