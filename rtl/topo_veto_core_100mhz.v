@@ -2,10 +2,10 @@
 // Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<100>>::step() of hls/include/topo_hls/kernel.hpp
 // Timing (sim/TIMING.md): window 1, busy 10, coincidence +-9, veto hold 10 cycles at 100 MHz
 // Pipeline: front latency 2, decision stages 2, table control stages 6, max delay 15 cycles
-// Size: 124 registers, 1483 flip-flops
+// Size: 134 registers, 2131 flip-flops
 // Inputs (SHA-256):
-//   defc4031a2efb79a41384610b41706cbaad74712b97e076eaf794e64813ac55e  hls/include/topo_hls/config.hpp
-//   4903466ba4d254c51f0e2009433f569a518bb20cbcf3bde7569b71bfba90857b  hls/include/topo_hls/kernel.hpp
+//   16b765752372c2052d17c95614671c58c496056ae8d9b53921ee987992bb85e9  hls/include/topo_hls/config.hpp
+//   ec8ec36643dafd7b30e0c93087495a702374cd36808ac144890649083fdc0c7f  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
@@ -22,11 +22,11 @@
 module topo_veto_core_100mhz (
   input  wire         clk_i,                // board clock, 100 MHz
   input  wire         rst_i,                // synchronous reset, active high: loads each register's reset value
-  input  wire         m1_l1_i,              // MAGIC-I L1 trigger line (asynchronous)
-  input  wire [18:0]  m1_mc_i,              // MAGIC-I macrocell lines (asynchronous)
+  input  wire [1:0]   m1_l1_i,              // MAGIC-I L1 line, DDR input register {fall, rise}
+  input  wire [37:0]  m1_mc_i,              // MAGIC-I macrocell lines, DDR input register {fall, rise}
   input  wire [3:0]   m1_delay_i,           // MAGIC-I input delay, clock cycles (slow control)
-  input  wire         m2_l1_i,              // MAGIC-II L1 trigger line (asynchronous)
-  input  wire [18:0]  m2_mc_i,              // MAGIC-II macrocell lines (asynchronous)
+  input  wire [1:0]   m2_l1_i,              // MAGIC-II L1 line, DDR input register {fall, rise}
+  input  wire [37:0]  m2_mc_i,              // MAGIC-II macrocell lines, DDR input register {fall, rise}
   input  wire [3:0]   m2_delay_i,           // MAGIC-II input delay, clock cycles (slow control)
   input  wire [15:0]  az_turn_i,            // pointing Az, fraction of a turn (slow control)
   input  wire         az_valid_i,           // az_turn is current (slow control)
@@ -372,100 +372,120 @@ module topo_veto_core_100mhz (
   wire [2:0]   tc_recent_d;
   reg          tc_later_q;           // table control stages 3 to 5 load this step (reset to 1'd1)
   wire         tc_later_d;
-  reg  [19:0]  m1_sync1_q;           // two-flop synchronizer, first flop {mc, l1}
-  wire [19:0]  m1_sync1_d;
-  reg  [19:0]  m1_sync2_q;           // two-flop synchronizer, second flop {mc, l1}
-  wire [19:0]  m1_sync2_d;
-  reg  [19:0]  m1_line0_q;           // delay line: samples leaving it in 1 cycle(s)
-  wire [19:0]  m1_line0_d;
-  reg  [19:0]  m1_line1_q;           // delay line: samples leaving it in 2 cycle(s)
-  wire [19:0]  m1_line1_d;
-  reg  [19:0]  m1_line2_q;           // delay line: samples leaving it in 3 cycle(s)
-  wire [19:0]  m1_line2_d;
-  reg  [19:0]  m1_line3_q;           // delay line: samples leaving it in 4 cycle(s)
-  wire [19:0]  m1_line3_d;
-  reg  [19:0]  m1_line4_q;           // delay line: samples leaving it in 5 cycle(s)
-  wire [19:0]  m1_line4_d;
-  reg  [19:0]  m1_line5_q;           // delay line: samples leaving it in 6 cycle(s)
-  wire [19:0]  m1_line5_d;
-  reg  [19:0]  m1_line6_q;           // delay line: samples leaving it in 7 cycle(s)
-  wire [19:0]  m1_line6_d;
-  reg  [19:0]  m1_line7_q;           // delay line: samples leaving it in 8 cycle(s)
-  wire [19:0]  m1_line7_d;
-  reg  [19:0]  m1_line8_q;           // delay line: samples leaving it in 9 cycle(s)
-  wire [19:0]  m1_line8_d;
-  reg  [19:0]  m1_line9_q;           // delay line: samples leaving it in 10 cycle(s)
-  wire [19:0]  m1_line9_d;
-  reg  [19:0]  m1_line10_q;          // delay line: samples leaving it in 11 cycle(s)
-  wire [19:0]  m1_line10_d;
-  reg  [19:0]  m1_line11_q;          // delay line: samples leaving it in 12 cycle(s)
-  wire [19:0]  m1_line11_d;
-  reg  [19:0]  m1_line12_q;          // delay line: samples leaving it in 13 cycle(s)
-  wire [19:0]  m1_line12_d;
-  reg  [19:0]  m1_line13_q;          // delay line: samples leaving it in 14 cycle(s)
-  wire [19:0]  m1_line13_d;
-  reg  [19:0]  m1_line14_q;          // delay line: samples leaving it in 15 cycle(s)
-  wire [19:0]  m1_line14_d;
-  reg          m1_l1_prev_q;         // delayed L1 of the previous cycle (edge detect)
+  reg  [39:0]  m1_sync0_q;           // synchronizer after the DDR input register, {fall, rise} x {mc, l1}
+  wire [39:0]  m1_sync0_d;
+  reg  [39:0]  m1_line0_q;           // delay line: samples leaving it in 1 cycle(s)
+  wire [39:0]  m1_line0_d;
+  reg  [39:0]  m1_line1_q;           // delay line: samples leaving it in 2 cycle(s)
+  wire [39:0]  m1_line1_d;
+  reg  [39:0]  m1_line2_q;           // delay line: samples leaving it in 3 cycle(s)
+  wire [39:0]  m1_line2_d;
+  reg  [39:0]  m1_line3_q;           // delay line: samples leaving it in 4 cycle(s)
+  wire [39:0]  m1_line3_d;
+  reg  [39:0]  m1_line4_q;           // delay line: samples leaving it in 5 cycle(s)
+  wire [39:0]  m1_line4_d;
+  reg  [39:0]  m1_line5_q;           // delay line: samples leaving it in 6 cycle(s)
+  wire [39:0]  m1_line5_d;
+  reg  [39:0]  m1_line6_q;           // delay line: samples leaving it in 7 cycle(s)
+  wire [39:0]  m1_line6_d;
+  reg  [39:0]  m1_line7_q;           // delay line: samples leaving it in 8 cycle(s)
+  wire [39:0]  m1_line7_d;
+  reg  [39:0]  m1_line8_q;           // delay line: samples leaving it in 9 cycle(s)
+  wire [39:0]  m1_line8_d;
+  reg  [39:0]  m1_line9_q;           // delay line: samples leaving it in 10 cycle(s)
+  wire [39:0]  m1_line9_d;
+  reg  [39:0]  m1_line10_q;          // delay line: samples leaving it in 11 cycle(s)
+  wire [39:0]  m1_line10_d;
+  reg  [39:0]  m1_line11_q;          // delay line: samples leaving it in 12 cycle(s)
+  wire [39:0]  m1_line11_d;
+  reg  [39:0]  m1_line12_q;          // delay line: samples leaving it in 13 cycle(s)
+  wire [39:0]  m1_line12_d;
+  reg  [39:0]  m1_line13_q;          // delay line: samples leaving it in 14 cycle(s)
+  wire [39:0]  m1_line13_d;
+  reg  [39:0]  m1_line14_q;          // delay line: samples leaving it in 15 cycle(s)
+  wire [39:0]  m1_line14_d;
+  reg          m1_l1_prev_q;         // delayed L1 of the previous sample (edge detect)
   wire         m1_l1_prev_d;
+  reg          m1_edge_fall_q;       // the latest capture's edge was a falling-edge sample
+  wire         m1_edge_fall_d;
   reg          m1_busy_q;            // busy after an accepted L1 edge
   wire         m1_busy_d;
   reg  [3:0]   m1_busy_left_q;       // busy cycles left after the next one (no reset)
   wire [3:0]   m1_busy_left_d;
   reg          m1_busy_ending_q;     // this is the last busy cycle
   wire         m1_busy_ending_d;
+  reg          m1_busy_tail_q;       // busy in this cycle's rising-edge sample only
+  wire         m1_busy_tail_d;
   reg          m1_in_time_q;         // the latest capture may still pair next cycle
   wire         m1_in_time_d;
+  reg          m1_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
+  wire         m1_in_time_tail_d;
+  reg          m1_window_fall_q;     // capture window after a falling-edge sample, one-hot
+  wire         m1_window_fall_d;
+  reg  [18:0]  m1_acc_q;             // macrocell pattern OR-ed so far (no reset)
+  wire [18:0]  m1_acc_d;
   reg          m1_pend_valid_q;      // a completed capture waits for a partner
   wire         m1_pend_valid_d;
+  reg          m1_pend_tail_q;       // it waits for a falling-edge partner only
+  wire         m1_pend_tail_d;
   reg  [18:0]  m1_pend_pattern_q;    // pattern of the waiting capture (no reset)
   wire [18:0]  m1_pend_pattern_d;
-  reg  [19:0]  m2_sync1_q;           // two-flop synchronizer, first flop {mc, l1}
-  wire [19:0]  m2_sync1_d;
-  reg  [19:0]  m2_sync2_q;           // two-flop synchronizer, second flop {mc, l1}
-  wire [19:0]  m2_sync2_d;
-  reg  [19:0]  m2_line0_q;           // delay line: samples leaving it in 1 cycle(s)
-  wire [19:0]  m2_line0_d;
-  reg  [19:0]  m2_line1_q;           // delay line: samples leaving it in 2 cycle(s)
-  wire [19:0]  m2_line1_d;
-  reg  [19:0]  m2_line2_q;           // delay line: samples leaving it in 3 cycle(s)
-  wire [19:0]  m2_line2_d;
-  reg  [19:0]  m2_line3_q;           // delay line: samples leaving it in 4 cycle(s)
-  wire [19:0]  m2_line3_d;
-  reg  [19:0]  m2_line4_q;           // delay line: samples leaving it in 5 cycle(s)
-  wire [19:0]  m2_line4_d;
-  reg  [19:0]  m2_line5_q;           // delay line: samples leaving it in 6 cycle(s)
-  wire [19:0]  m2_line5_d;
-  reg  [19:0]  m2_line6_q;           // delay line: samples leaving it in 7 cycle(s)
-  wire [19:0]  m2_line6_d;
-  reg  [19:0]  m2_line7_q;           // delay line: samples leaving it in 8 cycle(s)
-  wire [19:0]  m2_line7_d;
-  reg  [19:0]  m2_line8_q;           // delay line: samples leaving it in 9 cycle(s)
-  wire [19:0]  m2_line8_d;
-  reg  [19:0]  m2_line9_q;           // delay line: samples leaving it in 10 cycle(s)
-  wire [19:0]  m2_line9_d;
-  reg  [19:0]  m2_line10_q;          // delay line: samples leaving it in 11 cycle(s)
-  wire [19:0]  m2_line10_d;
-  reg  [19:0]  m2_line11_q;          // delay line: samples leaving it in 12 cycle(s)
-  wire [19:0]  m2_line11_d;
-  reg  [19:0]  m2_line12_q;          // delay line: samples leaving it in 13 cycle(s)
-  wire [19:0]  m2_line12_d;
-  reg  [19:0]  m2_line13_q;          // delay line: samples leaving it in 14 cycle(s)
-  wire [19:0]  m2_line13_d;
-  reg  [19:0]  m2_line14_q;          // delay line: samples leaving it in 15 cycle(s)
-  wire [19:0]  m2_line14_d;
-  reg          m2_l1_prev_q;         // delayed L1 of the previous cycle (edge detect)
+  reg  [39:0]  m2_sync0_q;           // synchronizer after the DDR input register, {fall, rise} x {mc, l1}
+  wire [39:0]  m2_sync0_d;
+  reg  [39:0]  m2_line0_q;           // delay line: samples leaving it in 1 cycle(s)
+  wire [39:0]  m2_line0_d;
+  reg  [39:0]  m2_line1_q;           // delay line: samples leaving it in 2 cycle(s)
+  wire [39:0]  m2_line1_d;
+  reg  [39:0]  m2_line2_q;           // delay line: samples leaving it in 3 cycle(s)
+  wire [39:0]  m2_line2_d;
+  reg  [39:0]  m2_line3_q;           // delay line: samples leaving it in 4 cycle(s)
+  wire [39:0]  m2_line3_d;
+  reg  [39:0]  m2_line4_q;           // delay line: samples leaving it in 5 cycle(s)
+  wire [39:0]  m2_line4_d;
+  reg  [39:0]  m2_line5_q;           // delay line: samples leaving it in 6 cycle(s)
+  wire [39:0]  m2_line5_d;
+  reg  [39:0]  m2_line6_q;           // delay line: samples leaving it in 7 cycle(s)
+  wire [39:0]  m2_line6_d;
+  reg  [39:0]  m2_line7_q;           // delay line: samples leaving it in 8 cycle(s)
+  wire [39:0]  m2_line7_d;
+  reg  [39:0]  m2_line8_q;           // delay line: samples leaving it in 9 cycle(s)
+  wire [39:0]  m2_line8_d;
+  reg  [39:0]  m2_line9_q;           // delay line: samples leaving it in 10 cycle(s)
+  wire [39:0]  m2_line9_d;
+  reg  [39:0]  m2_line10_q;          // delay line: samples leaving it in 11 cycle(s)
+  wire [39:0]  m2_line10_d;
+  reg  [39:0]  m2_line11_q;          // delay line: samples leaving it in 12 cycle(s)
+  wire [39:0]  m2_line11_d;
+  reg  [39:0]  m2_line12_q;          // delay line: samples leaving it in 13 cycle(s)
+  wire [39:0]  m2_line12_d;
+  reg  [39:0]  m2_line13_q;          // delay line: samples leaving it in 14 cycle(s)
+  wire [39:0]  m2_line13_d;
+  reg  [39:0]  m2_line14_q;          // delay line: samples leaving it in 15 cycle(s)
+  wire [39:0]  m2_line14_d;
+  reg          m2_l1_prev_q;         // delayed L1 of the previous sample (edge detect)
   wire         m2_l1_prev_d;
+  reg          m2_edge_fall_q;       // the latest capture's edge was a falling-edge sample
+  wire         m2_edge_fall_d;
   reg          m2_busy_q;            // busy after an accepted L1 edge
   wire         m2_busy_d;
   reg  [3:0]   m2_busy_left_q;       // busy cycles left after the next one (no reset)
   wire [3:0]   m2_busy_left_d;
   reg          m2_busy_ending_q;     // this is the last busy cycle
   wire         m2_busy_ending_d;
+  reg          m2_busy_tail_q;       // busy in this cycle's rising-edge sample only
+  wire         m2_busy_tail_d;
   reg          m2_in_time_q;         // the latest capture may still pair next cycle
   wire         m2_in_time_d;
+  reg          m2_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
+  wire         m2_in_time_tail_d;
+  reg          m2_window_fall_q;     // capture window after a falling-edge sample, one-hot
+  wire         m2_window_fall_d;
+  reg  [18:0]  m2_acc_q;             // macrocell pattern OR-ed so far (no reset)
+  wire [18:0]  m2_acc_d;
   reg          m2_pend_valid_q;      // a completed capture waits for a partner
   wire         m2_pend_valid_d;
+  reg          m2_pend_tail_q;       // it waits for a falling-edge partner only
+  wire         m2_pend_tail_d;
   reg  [18:0]  m2_pend_pattern_q;    // pattern of the waiting capture (no reset)
   wire [18:0]  m2_pend_pattern_d;
   reg          pair_valid_q;         // a pair of captures formed last cycle
@@ -528,148 +548,188 @@ module topo_veto_core_100mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t140 = az_turn_i[15:8];
-  wire [7:0] t141 = az_turn_i[7:0];
-  wire t144 = ctrl_az_hi0_q[0];
-  wire t145 = ctrl_az_hi0_q[1];
-  wire t146 = ctrl_az_hi0_q[2];
-  wire t148 = ctrl_az_hi0_q[3];
-  wire t150 = ctrl_az_hi0_q[4];
-  wire t152 = ctrl_az_hi0_q[5];
-  wire t153 = ((t145 & t146 & t148) | t150 | t152);
-  wire t154 = ctrl_az_hi0_q[6];
-  wire t155 = (t153 | t154);
-  wire t156 = ctrl_az_hi0_q[7];
-  wire t164 = ctrl_az_lo_q[0];
-  wire t165 = ctrl_az_lo_q[1];
-  wire t167 = ctrl_az_lo_q[2];
-  wire t169 = ctrl_az_lo_q[3];
-  wire t171 = ctrl_az_lo_q[4];
-  wire t173 = ctrl_az_lo_q[5];
-  wire t175 = ctrl_az_lo_q[6];
-  wire t177 = ctrl_az_lo_q[7];
-  wire t178 = (((t164 & t165) | t167 | t169 | t171 | t173 | t175) & t177);
-  wire t184 = (t152 & (t150 | t148 | t146 | (t144 & t145)));
-  wire t185 = (t154 | t184);
-  wire t200 = (t177 & t175 & (t173 | (t171 & t169 & (t167 | t164 | t165))));
-  wire t207 = (t152 & t150 & t148 & (t146 | t144 | t145));
-  wire t208 = (t154 | t207);
-  wire t222 = (t177 | t175 | (t173 & (t171 | (t169 & t165 & t167))));
-  wire t225 = (t153 & t154);
-  wire t236 = (t154 & t184);
-  wire t247 = (t154 & t207);
-  wire t321 = (ctrl_mode_q == 2'd1);
-  wire [19:0] m1_lines_used = ({~ctrl_m1_mask_q, 1'd1} & (ctrl_m1_delay_sel_q[0] ? m1_sync2_q : m1_line0_q));
-  wire t577 = m1_lines_used[0];
-  wire [18:0] t578 = m1_lines_used[19:1];
-  wire m1_start = (~m1_busy_q & t577 & ~m1_l1_prev_q);
-  wire [19:0] m2_lines_used = ({~ctrl_m2_mask_q, 1'd1} & (ctrl_m2_delay_sel_q[0] ? m2_sync2_q : m2_line0_q));
-  wire t632 = m2_lines_used[0];
-  wire [18:0] t633 = m2_lines_used[19:1];
-  wire m2_start = (~m2_busy_q & t632 & ~m2_l1_prev_q);
-  wire t651 = (m1_start & ~m2_start);
-  wire t652 = (m2_pend_valid_q & t651);
-  wire t654 = (m2_start & ~m1_start);
-  wire t655 = (m1_pend_valid_q & t654);
-  wire paired = (t655 | (m1_start & m2_start) | t652);
-  wire m1_waits = (t651 & ~m2_pend_valid_q);
-  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t655);
-  wire m2_waits = (t654 & ~m1_pend_valid_q);
-  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t652);
+  wire [7:0] t150 = az_turn_i[15:8];
+  wire [7:0] t151 = az_turn_i[7:0];
+  wire t154 = ctrl_az_hi0_q[0];
+  wire t155 = ctrl_az_hi0_q[1];
+  wire t156 = ctrl_az_hi0_q[2];
+  wire t158 = ctrl_az_hi0_q[3];
+  wire t160 = ctrl_az_hi0_q[4];
+  wire t162 = ctrl_az_hi0_q[5];
+  wire t163 = ((t155 & t156 & t158) | t160 | t162);
+  wire t164 = ctrl_az_hi0_q[6];
+  wire t165 = (t163 | t164);
+  wire t166 = ctrl_az_hi0_q[7];
+  wire t174 = ctrl_az_lo_q[0];
+  wire t175 = ctrl_az_lo_q[1];
+  wire t177 = ctrl_az_lo_q[2];
+  wire t179 = ctrl_az_lo_q[3];
+  wire t181 = ctrl_az_lo_q[4];
+  wire t183 = ctrl_az_lo_q[5];
+  wire t185 = ctrl_az_lo_q[6];
+  wire t187 = ctrl_az_lo_q[7];
+  wire t188 = (((t174 & t175) | t177 | t179 | t181 | t183 | t185) & t187);
+  wire t194 = (t162 & (t160 | t158 | t156 | (t154 & t155)));
+  wire t195 = (t164 | t194);
+  wire t210 = (t187 & t185 & (t183 | (t181 & t179 & (t177 | t174 | t175))));
+  wire t217 = (t162 & t160 & t158 & (t156 | t154 | t155));
+  wire t218 = (t164 | t217);
+  wire t232 = (t187 | t185 | (t183 & (t181 | (t179 & t175 & t177))));
+  wire t235 = (t163 & t164);
+  wire t246 = (t164 & t194);
+  wire t257 = (t164 & t217);
+  wire t331 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t556 = {~ctrl_m1_mask_q, 1'd1};
+  wire [39:0] m1_lines_used = ({t556, t556} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_line0_q));
+  wire t594 = m1_lines_used[0];
+  wire [18:0] t595 = m1_lines_used[19:1];
+  wire t596 = m1_lines_used[20];
+  wire [18:0] t597 = m1_lines_used[39:21];
+  wire t599 = ~m1_busy_q;
+  wire t603 = (~m1_busy_tail_q & t599 & t594 & ~m1_l1_prev_q);
+  wire t606 = (t599 & t596 & ~t594);
+  wire m1_start = (t603 | t606);
+  wire t614 = (m1_busy_left_q == 4'd1);
+  wire t619 = (t614 & m1_busy_q & m1_in_time_q);
+  wire [18:0] t624 = (t595 | t597);
+  wire [18:0] m1_pattern = ((t597 & (~m1_window_fall_q ? 19'h7ffff : 19'h0)) | m1_acc_q | t595);
+  wire t634 = (m1_window_fall_q | t603);
+  wire [18:0] t635 = (t603 ? t624 : m1_pattern);
+  wire [19:0] t644 = {~ctrl_m2_mask_q, 1'd1};
+  wire [39:0] m2_lines_used = ({t644, t644} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
+  wire t680 = m2_lines_used[0];
+  wire [18:0] t681 = m2_lines_used[19:1];
+  wire t682 = m2_lines_used[20];
+  wire [18:0] t683 = m2_lines_used[39:21];
+  wire t685 = ~m2_busy_q;
+  wire t689 = (~m2_busy_tail_q & t685 & t680 & ~m2_l1_prev_q);
+  wire t692 = (t685 & t682 & ~t680);
+  wire m2_start = (t689 | t692);
+  wire t700 = (m2_busy_left_q == 4'd1);
+  wire t705 = (t700 & m2_busy_q & m2_in_time_q);
+  wire [18:0] t710 = (t681 | t683);
+  wire [18:0] m2_pattern = ((t683 & (~m2_window_fall_q ? 19'h7ffff : 19'h0)) | m2_acc_q | t681);
+  wire t718 = (m2_window_fall_q | t689);
+  wire [18:0] t719 = (t689 ? t710 : m2_pattern);
+  wire t724 = (t634 & ~t718);
+  wire t726 = ((m1_window_fall_q | ~m2_pend_tail_q) & m2_pend_valid_q & t724);
+  wire t730 = (t718 & ~t634);
+  wire t732 = ((m2_window_fall_q | ~m1_pend_tail_q) & m1_pend_valid_q & t730);
+  wire paired = (t732 | (t634 & t718) | t726);
+  wire t735 = ~t726;
+  wire m1_waits = (t724 & t735);
+  wire t737 = ~t732;
+  wire t738 = (m1_pend_valid_q & t737);
+  wire m1_keeps = (m1_in_time_q & t738);
+  wire t740 = (m1_in_time_tail_q & t738);
+  wire m2_waits = (t730 & t737);
+  wire t747 = (m2_pend_valid_q & t735);
+  wire m2_keeps = (m2_in_time_q & t747);
+  wire t749 = (m2_in_time_tail_q & t747);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t742 = (pair_m2_q & accepted);
-  wire [2:0] hit_parts = {(|t742[18:16]), {(|t742[15:8]), (|t742[7:0])}};
+  wire [18:0] t825 = (pair_m2_q & accepted);
+  wire [2:0] hit_parts = {(|t825[18:16]), {(|t825[15:8]), (|t825[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [18:0] t763 = (b_valid_q ? 19'h7ffff : 19'h0);
-  wire t766 = ~b_valid_q;
-  wire [3:0] t798 = az_age_q[3:0];
-  wire [3:0] t799 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t804 = az_age_q[7:4];
-  wire [3:0] t805 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t812 = az_age_q[11:8];
-  wire [3:0] t813 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t820 = az_age_q[15:12];
-  wire [3:0] t821 = ctrl_az_timeout_q[15:12];
+  wire [18:0] t845 = (b_valid_q ? 19'h7ffff : 19'h0);
+  wire t848 = ~b_valid_q;
+  wire [3:0] t880 = az_age_q[3:0];
+  wire [3:0] t881 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t886 = az_age_q[7:4];
+  wire [3:0] t887 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t894 = az_age_q[11:8];
+  wire [3:0] t895 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t902 = az_age_q[15:12];
+  wire [3:0] t903 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (16'h1 << m1_delay_i);
   assign ctrl_m2_delay_sel_d = (16'h1 << m2_delay_i);
-  assign ctrl_az_hi0_d = t140;
-  assign ctrl_az_hi1_d = t140;
-  assign ctrl_az_lo_d = t141;
+  assign ctrl_az_hi0_d = t150;
+  assign ctrl_az_hi1_d = t150;
+  assign ctrl_az_lo_d = t151;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t155 | t156) ? 12'h1 : 12'h0) | ((t156 | t185) ? 12'h2 : 12'h0) | ((t156 | t208) ? 12'h4 : 12'h0) | ((t156 | t225) ? 12'h8 : 12'h0) | ((t156 | t236) ? 12'h10 : 12'h0) | ((t156 | t247) ? 12'h20 : 12'h0) | ((t155 & t156) ? 12'h40 : 12'h0) | ((t156 & t185) ? 12'h80 : 12'h0) | ((t156 & t208) ? 12'h100 : 12'h0) | ((t156 & t225) ? 12'h200 : 12'h0) | ((t156 & t236) ? 12'h400 : 12'h0) | ((t156 & t247) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t165 | t166) ? 12'h1 : 12'h0) | ((t166 | t195) ? 12'h2 : 12'h0) | ((t166 | t218) ? 12'h4 : 12'h0) | ((t166 | t235) ? 12'h8 : 12'h0) | ((t166 | t246) ? 12'h10 : 12'h0) | ((t166 | t257) ? 12'h20 : 12'h0) | ((t165 & t166) ? 12'h40 : 12'h0) | ((t166 & t195) ? 12'h80 : 12'h0) | ((t166 & t218) ? 12'h100 : 12'h0) | ((t166 & t235) ? 12'h200 : 12'h0) | ((t166 & t246) ? 12'h400 : 12'h0) | ((t166 & t257) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t178 ? 12'h1 : 12'h0) | (t200 ? 12'h2 : 12'h0) | (t222 ? 12'h4 : 12'h0) | (t178 ? 12'h8 : 12'h0) | (t200 ? 12'h10 : 12'h0) | (t222 ? 12'h20 : 12'h0) | (t178 ? 12'h40 : 12'h0) | (t200 ? 12'h80 : 12'h0) | (t222 ? 12'h100 : 12'h0) | (t178 ? 12'h200 : 12'h0) | (t200 ? 12'h400 : 12'h0) | (t222 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t188 ? 12'h1 : 12'h0) | (t210 ? 12'h2 : 12'h0) | (t232 ? 12'h4 : 12'h0) | (t188 ? 12'h8 : 12'h0) | (t210 ? 12'h10 : 12'h0) | (t232 ? 12'h20 : 12'h0) | (t188 ? 12'h40 : 12'h0) | (t210 ? 12'h80 : 12'h0) | (t232 ? 12'h100 : 12'h0) | (t188 ? 12'h200 : 12'h0) | (t210 ? 12'h400 : 12'h0) | (t232 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_decides1_d = (ctrl_az_valid_q & (t321 | (ctrl_mode_q == 2'd0)));
-  assign tc_ring1_d = t321;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t331 | (ctrl_mode_q == 2'd0)));
+  assign tc_ring1_d = t331;
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t140), (ctrl_az_lo_q != t141)}};
+  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t150), (ctrl_az_lo_q != t151)}};
   assign tc_seen_d = (|tc_changed_q);
   assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
   assign tc_later_d = (tc_seen_q | (|tc_recent_q));
-  assign m1_sync1_d = {m1_mc_i, m1_l1_i};
-  assign m1_sync2_d = m1_sync1_q;
-  assign m1_line0_d = (ctrl_m1_delay_sel_q[1] ? m1_sync2_q : m1_line1_q);
-  assign m1_line1_d = (ctrl_m1_delay_sel_q[2] ? m1_sync2_q : m1_line2_q);
-  assign m1_line2_d = (ctrl_m1_delay_sel_q[3] ? m1_sync2_q : m1_line3_q);
-  assign m1_line3_d = (ctrl_m1_delay_sel_q[4] ? m1_sync2_q : m1_line4_q);
-  assign m1_line4_d = (ctrl_m1_delay_sel_q[5] ? m1_sync2_q : m1_line5_q);
-  assign m1_line5_d = (ctrl_m1_delay_sel_q[6] ? m1_sync2_q : m1_line6_q);
-  assign m1_line6_d = (ctrl_m1_delay_sel_q[7] ? m1_sync2_q : m1_line7_q);
-  assign m1_line7_d = (ctrl_m1_delay_sel_q[8] ? m1_sync2_q : m1_line8_q);
-  assign m1_line8_d = (ctrl_m1_delay_sel_q[9] ? m1_sync2_q : m1_line9_q);
-  assign m1_line9_d = (ctrl_m1_delay_sel_q[10] ? m1_sync2_q : m1_line10_q);
-  assign m1_line10_d = (ctrl_m1_delay_sel_q[11] ? m1_sync2_q : m1_line11_q);
-  assign m1_line11_d = (ctrl_m1_delay_sel_q[12] ? m1_sync2_q : m1_line12_q);
-  assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync2_q : m1_line13_q);
-  assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync2_q : m1_line14_q);
-  assign m1_line14_d = (m1_sync2_q & (ctrl_m1_delay_sel_q[15] ? 20'hfffff : 20'h0));
-  assign m1_l1_prev_d = t577;
+  assign m1_sync0_d = {{m1_mc_i[37:19], m1_l1_i[1]}, {m1_mc_i[18:0], m1_l1_i[0]}};
+  assign m1_line0_d = (ctrl_m1_delay_sel_q[1] ? m1_sync0_q : m1_line1_q);
+  assign m1_line1_d = (ctrl_m1_delay_sel_q[2] ? m1_sync0_q : m1_line2_q);
+  assign m1_line2_d = (ctrl_m1_delay_sel_q[3] ? m1_sync0_q : m1_line3_q);
+  assign m1_line3_d = (ctrl_m1_delay_sel_q[4] ? m1_sync0_q : m1_line4_q);
+  assign m1_line4_d = (ctrl_m1_delay_sel_q[5] ? m1_sync0_q : m1_line5_q);
+  assign m1_line5_d = (ctrl_m1_delay_sel_q[6] ? m1_sync0_q : m1_line6_q);
+  assign m1_line6_d = (ctrl_m1_delay_sel_q[7] ? m1_sync0_q : m1_line7_q);
+  assign m1_line7_d = (ctrl_m1_delay_sel_q[8] ? m1_sync0_q : m1_line8_q);
+  assign m1_line8_d = (ctrl_m1_delay_sel_q[9] ? m1_sync0_q : m1_line9_q);
+  assign m1_line9_d = (ctrl_m1_delay_sel_q[10] ? m1_sync0_q : m1_line10_q);
+  assign m1_line10_d = (ctrl_m1_delay_sel_q[11] ? m1_sync0_q : m1_line11_q);
+  assign m1_line11_d = (ctrl_m1_delay_sel_q[12] ? m1_sync0_q : m1_line12_q);
+  assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync0_q : m1_line13_q);
+  assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync0_q : m1_line14_q);
+  assign m1_line14_d = (m1_sync0_q & (ctrl_m1_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
+  assign m1_l1_prev_d = t596;
+  assign m1_edge_fall_d = (m1_start ? t606 : m1_edge_fall_q);
   assign m1_busy_d = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
   assign m1_busy_left_d = (m1_start ? 4'd8 : (m1_busy_left_q - 4'd1));
-  assign m1_busy_ending_d = (m1_busy_q & (m1_busy_left_q == 4'd1));
-  assign m1_in_time_d = (m1_start | ((m1_busy_left_q != 4'd1) & m1_busy_q & m1_in_time_q));
-  assign m1_pend_valid_d = (m1_waits | m1_keeps);
-  assign m1_pend_pattern_d = (m1_waits ? t578 : m1_pend_pattern_q);
-  assign m2_sync1_d = {m2_mc_i, m2_l1_i};
-  assign m2_sync2_d = m2_sync1_q;
-  assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync2_q : m2_line1_q);
-  assign m2_line1_d = (ctrl_m2_delay_sel_q[2] ? m2_sync2_q : m2_line2_q);
-  assign m2_line2_d = (ctrl_m2_delay_sel_q[3] ? m2_sync2_q : m2_line3_q);
-  assign m2_line3_d = (ctrl_m2_delay_sel_q[4] ? m2_sync2_q : m2_line4_q);
-  assign m2_line4_d = (ctrl_m2_delay_sel_q[5] ? m2_sync2_q : m2_line5_q);
-  assign m2_line5_d = (ctrl_m2_delay_sel_q[6] ? m2_sync2_q : m2_line6_q);
-  assign m2_line6_d = (ctrl_m2_delay_sel_q[7] ? m2_sync2_q : m2_line7_q);
-  assign m2_line7_d = (ctrl_m2_delay_sel_q[8] ? m2_sync2_q : m2_line8_q);
-  assign m2_line8_d = (ctrl_m2_delay_sel_q[9] ? m2_sync2_q : m2_line9_q);
-  assign m2_line9_d = (ctrl_m2_delay_sel_q[10] ? m2_sync2_q : m2_line10_q);
-  assign m2_line10_d = (ctrl_m2_delay_sel_q[11] ? m2_sync2_q : m2_line11_q);
-  assign m2_line11_d = (ctrl_m2_delay_sel_q[12] ? m2_sync2_q : m2_line12_q);
-  assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync2_q : m2_line13_q);
-  assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync2_q : m2_line14_q);
-  assign m2_line14_d = (m2_sync2_q & (ctrl_m2_delay_sel_q[15] ? 20'hfffff : 20'h0));
-  assign m2_l1_prev_d = t632;
+  assign m1_busy_ending_d = (m1_busy_q & t614);
+  assign m1_busy_tail_d = (m1_edge_fall_q & m1_busy_q & m1_busy_ending_q);
+  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t619));
+  assign m1_in_time_tail_d = (m1_edge_fall_q & t619);
+  assign m1_window_fall_d = t606;
+  assign m1_acc_d = (m1_start ? (t606 ? t597 : t624) : m1_pattern);
+  assign m1_pend_valid_d = (t740 | m1_waits | m1_keeps);
+  assign m1_pend_tail_d = (t740 & ~m1_waits);
+  assign m1_pend_pattern_d = (m1_waits ? t635 : m1_pend_pattern_q);
+  assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
+  assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync0_q : m2_line1_q);
+  assign m2_line1_d = (ctrl_m2_delay_sel_q[2] ? m2_sync0_q : m2_line2_q);
+  assign m2_line2_d = (ctrl_m2_delay_sel_q[3] ? m2_sync0_q : m2_line3_q);
+  assign m2_line3_d = (ctrl_m2_delay_sel_q[4] ? m2_sync0_q : m2_line4_q);
+  assign m2_line4_d = (ctrl_m2_delay_sel_q[5] ? m2_sync0_q : m2_line5_q);
+  assign m2_line5_d = (ctrl_m2_delay_sel_q[6] ? m2_sync0_q : m2_line6_q);
+  assign m2_line6_d = (ctrl_m2_delay_sel_q[7] ? m2_sync0_q : m2_line7_q);
+  assign m2_line7_d = (ctrl_m2_delay_sel_q[8] ? m2_sync0_q : m2_line8_q);
+  assign m2_line8_d = (ctrl_m2_delay_sel_q[9] ? m2_sync0_q : m2_line9_q);
+  assign m2_line9_d = (ctrl_m2_delay_sel_q[10] ? m2_sync0_q : m2_line10_q);
+  assign m2_line10_d = (ctrl_m2_delay_sel_q[11] ? m2_sync0_q : m2_line11_q);
+  assign m2_line11_d = (ctrl_m2_delay_sel_q[12] ? m2_sync0_q : m2_line12_q);
+  assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync0_q : m2_line13_q);
+  assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync0_q : m2_line14_q);
+  assign m2_line14_d = (m2_sync0_q & (ctrl_m2_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
+  assign m2_l1_prev_d = t682;
+  assign m2_edge_fall_d = (m2_start ? t692 : m2_edge_fall_q);
   assign m2_busy_d = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
   assign m2_busy_left_d = (m2_start ? 4'd8 : (m2_busy_left_q - 4'd1));
-  assign m2_busy_ending_d = (m2_busy_q & (m2_busy_left_q == 4'd1));
-  assign m2_in_time_d = (m2_start | ((m2_busy_left_q != 4'd1) & m2_busy_q & m2_in_time_q));
-  assign m2_pend_valid_d = (m2_waits | m2_keeps);
-  assign m2_pend_pattern_d = (m2_waits ? t633 : m2_pend_pattern_q);
+  assign m2_busy_ending_d = (m2_busy_q & t700);
+  assign m2_busy_tail_d = (m2_edge_fall_q & m2_busy_q & m2_busy_ending_q);
+  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t705));
+  assign m2_in_time_tail_d = (m2_edge_fall_q & t705);
+  assign m2_window_fall_d = t692;
+  assign m2_acc_d = (m2_start ? (t692 ? t683 : t710) : m2_pattern);
+  assign m2_pend_valid_d = (t749 | m2_waits | m2_keeps);
+  assign m2_pend_tail_d = (t749 & ~m2_waits);
+  assign m2_pend_pattern_d = (m2_waits ? t719 : m2_pend_pattern_q);
   assign pair_valid_d = paired;
-  assign pair_m1_d = (m1_start ? t578 : m1_pend_pattern_q);
-  assign pair_m2_d = (m2_start ? t633 : m2_pend_pattern_q);
+  assign pair_m1_d = (t634 ? t635 : m1_pend_pattern_q);
+  assign pair_m2_d = (t718 ? t719 : m2_pend_pattern_q);
   assign b_valid_d = pair_valid_q;
   assign b_hit_d = hit_parts;
   assign b_judged_d = ((|{(|pair_m2_q[18:16]), (|pair_m2_q[15:0])}) & (|{(|pair_m1_q[18:16]), (|pair_m1_q[15:0])}) & pair_valid_q & ~(az_stale_q | ~tc_decides5_q));
@@ -677,11 +737,11 @@ module topo_veto_core_100mhz (
   assign b_m2_d = pair_m2_q;
   assign dec_valid_d = b_valid_q;
   assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_m1_q & t763);
-  assign dec_m2_d = (b_m2_q & t763);
-  assign veto_d = (vetoes | (t766 & veto_q & ~veto_ending_q));
+  assign dec_m1_d = (b_m1_q & t845);
+  assign dec_m2_d = (b_m2_q & t845);
+  assign veto_d = (vetoes | (t848 & veto_q & ~veto_ending_q));
   assign veto_left_d = (b_valid_q ? 4'd9 : (veto_left_q - 4'd1));
-  assign veto_ending_d = (t766 & (veto_left_q == 4'd1));
+  assign veto_ending_d = (t848 & (veto_left_q == 4'd1));
   assign tick_lo_d = (tick_lo_q + 5'h1);
   assign tick_hi_d = ((tick_lo_q == 5'h1f) ? (tick_hi_last_q ? 12'h0 : (tick_hi_q + 12'h1)) : tick_hi_q);
   assign tick_hi_last_d = (tick_hi_q == 12'hc34);
@@ -690,8 +750,8 @@ module topo_veto_core_100mhz (
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t799 < t798) ? 4'd1 : 4'd0) | ((t805 < t804) ? 4'd2 : 4'd0) | ((t813 < t812) ? 4'd4 : 4'd0) | ((t821 < t820) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t798 == t799) ? 4'd1 : 4'd0) | ((t804 == t805) ? 4'd2 : 4'd0) | ((t812 == t813) ? 4'd4 : 4'd0) | ((t820 == t821) ? 4'd8 : 4'd0));
+  assign age_above_d = (((t881 < t880) ? 4'd1 : 4'd0) | ((t887 < t886) ? 4'd2 : 4'd0) | ((t895 < t894) ? 4'd4 : 4'd0) | ((t903 < t902) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t880 == t881) ? 4'd1 : 4'd0) | ((t886 == t887) ? 4'd2 : 4'd0) | ((t894 == t895) ? 4'd4 : 4'd0) | ((t902 == t903) ? 4'd8 : 4'd0));
   assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
@@ -725,50 +785,58 @@ module topo_veto_core_100mhz (
       tc_seen_q <= 1'd1;
       tc_recent_q <= 3'd7;
       tc_later_q <= 1'd1;
-      m1_sync1_q <= 20'h0;
-      m1_sync2_q <= 20'h0;
-      m1_line0_q <= 20'h0;
-      m1_line1_q <= 20'h0;
-      m1_line2_q <= 20'h0;
-      m1_line3_q <= 20'h0;
-      m1_line4_q <= 20'h0;
-      m1_line5_q <= 20'h0;
-      m1_line6_q <= 20'h0;
-      m1_line7_q <= 20'h0;
-      m1_line8_q <= 20'h0;
-      m1_line9_q <= 20'h0;
-      m1_line10_q <= 20'h0;
-      m1_line11_q <= 20'h0;
-      m1_line12_q <= 20'h0;
-      m1_line13_q <= 20'h0;
-      m1_line14_q <= 20'h0;
+      m1_sync0_q <= 40'h0;
+      m1_line0_q <= 40'h0;
+      m1_line1_q <= 40'h0;
+      m1_line2_q <= 40'h0;
+      m1_line3_q <= 40'h0;
+      m1_line4_q <= 40'h0;
+      m1_line5_q <= 40'h0;
+      m1_line6_q <= 40'h0;
+      m1_line7_q <= 40'h0;
+      m1_line8_q <= 40'h0;
+      m1_line9_q <= 40'h0;
+      m1_line10_q <= 40'h0;
+      m1_line11_q <= 40'h0;
+      m1_line12_q <= 40'h0;
+      m1_line13_q <= 40'h0;
+      m1_line14_q <= 40'h0;
       m1_l1_prev_q <= 1'd0;
+      m1_edge_fall_q <= 1'd0;
       m1_busy_q <= 1'd0;
       m1_busy_ending_q <= 1'd0;
+      m1_busy_tail_q <= 1'd0;
       m1_in_time_q <= 1'd0;
+      m1_in_time_tail_q <= 1'd0;
+      m1_window_fall_q <= 1'd0;
       m1_pend_valid_q <= 1'd0;
-      m2_sync1_q <= 20'h0;
-      m2_sync2_q <= 20'h0;
-      m2_line0_q <= 20'h0;
-      m2_line1_q <= 20'h0;
-      m2_line2_q <= 20'h0;
-      m2_line3_q <= 20'h0;
-      m2_line4_q <= 20'h0;
-      m2_line5_q <= 20'h0;
-      m2_line6_q <= 20'h0;
-      m2_line7_q <= 20'h0;
-      m2_line8_q <= 20'h0;
-      m2_line9_q <= 20'h0;
-      m2_line10_q <= 20'h0;
-      m2_line11_q <= 20'h0;
-      m2_line12_q <= 20'h0;
-      m2_line13_q <= 20'h0;
-      m2_line14_q <= 20'h0;
+      m1_pend_tail_q <= 1'd0;
+      m2_sync0_q <= 40'h0;
+      m2_line0_q <= 40'h0;
+      m2_line1_q <= 40'h0;
+      m2_line2_q <= 40'h0;
+      m2_line3_q <= 40'h0;
+      m2_line4_q <= 40'h0;
+      m2_line5_q <= 40'h0;
+      m2_line6_q <= 40'h0;
+      m2_line7_q <= 40'h0;
+      m2_line8_q <= 40'h0;
+      m2_line9_q <= 40'h0;
+      m2_line10_q <= 40'h0;
+      m2_line11_q <= 40'h0;
+      m2_line12_q <= 40'h0;
+      m2_line13_q <= 40'h0;
+      m2_line14_q <= 40'h0;
       m2_l1_prev_q <= 1'd0;
+      m2_edge_fall_q <= 1'd0;
       m2_busy_q <= 1'd0;
       m2_busy_ending_q <= 1'd0;
+      m2_busy_tail_q <= 1'd0;
       m2_in_time_q <= 1'd0;
+      m2_in_time_tail_q <= 1'd0;
+      m2_window_fall_q <= 1'd0;
       m2_pend_valid_q <= 1'd0;
+      m2_pend_tail_q <= 1'd0;
       pair_valid_q <= 1'd0;
       b_valid_q <= 1'd0;
       b_judged_q <= 1'd0;
@@ -817,8 +885,7 @@ module topo_veto_core_100mhz (
       tc_seen_q <= tc_seen_d;
       tc_recent_q <= tc_recent_d;
       tc_later_q <= tc_later_d;
-      m1_sync1_q <= m1_sync1_d;
-      m1_sync2_q <= m1_sync2_d;
+      m1_sync0_q <= m1_sync0_d;
       m1_line0_q <= m1_line0_d;
       m1_line1_q <= m1_line1_d;
       m1_line2_q <= m1_line2_d;
@@ -835,12 +902,16 @@ module topo_veto_core_100mhz (
       m1_line13_q <= m1_line13_d;
       m1_line14_q <= m1_line14_d;
       m1_l1_prev_q <= m1_l1_prev_d;
+      m1_edge_fall_q <= m1_edge_fall_d;
       m1_busy_q <= m1_busy_d;
       m1_busy_ending_q <= m1_busy_ending_d;
+      m1_busy_tail_q <= m1_busy_tail_d;
       m1_in_time_q <= m1_in_time_d;
+      m1_in_time_tail_q <= m1_in_time_tail_d;
+      m1_window_fall_q <= m1_window_fall_d;
       m1_pend_valid_q <= m1_pend_valid_d;
-      m2_sync1_q <= m2_sync1_d;
-      m2_sync2_q <= m2_sync2_d;
+      m1_pend_tail_q <= m1_pend_tail_d;
+      m2_sync0_q <= m2_sync0_d;
       m2_line0_q <= m2_line0_d;
       m2_line1_q <= m2_line1_d;
       m2_line2_q <= m2_line2_d;
@@ -857,10 +928,15 @@ module topo_veto_core_100mhz (
       m2_line13_q <= m2_line13_d;
       m2_line14_q <= m2_line14_d;
       m2_l1_prev_q <= m2_l1_prev_d;
+      m2_edge_fall_q <= m2_edge_fall_d;
       m2_busy_q <= m2_busy_d;
       m2_busy_ending_q <= m2_busy_ending_d;
+      m2_busy_tail_q <= m2_busy_tail_d;
       m2_in_time_q <= m2_in_time_d;
+      m2_in_time_tail_q <= m2_in_time_tail_d;
+      m2_window_fall_q <= m2_window_fall_d;
       m2_pend_valid_q <= m2_pend_valid_d;
+      m2_pend_tail_q <= m2_pend_tail_d;
       pair_valid_q <= pair_valid_d;
       b_valid_q <= b_valid_d;
       b_judged_q <= b_judged_d;
@@ -888,8 +964,10 @@ module topo_veto_core_100mhz (
   // Pipeline stages without reset: their contents count only with a valid bit.
   always @(posedge clk_i) begin
     m1_busy_left_q <= m1_busy_left_d;
+    m1_acc_q <= m1_acc_d;
     m1_pend_pattern_q <= m1_pend_pattern_d;
     m2_busy_left_q <= m2_busy_left_d;
+    m2_acc_q <= m2_acc_d;
     m2_pend_pattern_q <= m2_pend_pattern_d;
     pair_m1_q <= pair_m1_d;
     pair_m2_q <= pair_m2_d;

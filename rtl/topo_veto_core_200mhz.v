@@ -2,10 +2,10 @@
 // Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<200>>::step() of hls/include/topo_hls/kernel.hpp
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 137 registers, 1630 flip-flops
+// Size: 145 registers, 2282 flip-flops
 // Inputs (SHA-256):
-//   defc4031a2efb79a41384610b41706cbaad74712b97e076eaf794e64813ac55e  hls/include/topo_hls/config.hpp
-//   4903466ba4d254c51f0e2009433f569a518bb20cbcf3bde7569b71bfba90857b  hls/include/topo_hls/kernel.hpp
+//   16b765752372c2052d17c95614671c58c496056ae8d9b53921ee987992bb85e9  hls/include/topo_hls/config.hpp
+//   ec8ec36643dafd7b30e0c93087495a702374cd36808ac144890649083fdc0c7f  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
@@ -22,11 +22,11 @@
 module topo_veto_core_200mhz (
   input  wire         clk_i,                // board clock, 200 MHz
   input  wire         rst_i,                // synchronous reset, active high: loads each register's reset value
-  input  wire         m1_l1_i,              // MAGIC-I L1 trigger line (asynchronous)
-  input  wire [18:0]  m1_mc_i,              // MAGIC-I macrocell lines (asynchronous)
+  input  wire [1:0]   m1_l1_i,              // MAGIC-I L1 line, DDR input register {fall, rise}
+  input  wire [37:0]  m1_mc_i,              // MAGIC-I macrocell lines, DDR input register {fall, rise}
   input  wire [3:0]   m1_delay_i,           // MAGIC-I input delay, clock cycles (slow control)
-  input  wire         m2_l1_i,              // MAGIC-II L1 trigger line (asynchronous)
-  input  wire [18:0]  m2_mc_i,              // MAGIC-II macrocell lines (asynchronous)
+  input  wire [1:0]   m2_l1_i,              // MAGIC-II L1 line, DDR input register {fall, rise}
+  input  wire [37:0]  m2_mc_i,              // MAGIC-II macrocell lines, DDR input register {fall, rise}
   input  wire [3:0]   m2_delay_i,           // MAGIC-II input delay, clock cycles (slow control)
   input  wire [15:0]  az_turn_i,            // pointing Az, fraction of a turn (slow control)
   input  wire         az_valid_i,           // az_turn is current (slow control)
@@ -372,112 +372,128 @@ module topo_veto_core_200mhz (
   wire [2:0]   tc_recent_d;
   reg          tc_later_q;           // table control stages 3 to 5 load this step (reset to 1'd1)
   wire         tc_later_d;
-  reg  [19:0]  m1_sync1_q;           // two-flop synchronizer, first flop {mc, l1}
-  wire [19:0]  m1_sync1_d;
-  reg  [19:0]  m1_sync2_q;           // two-flop synchronizer, second flop {mc, l1}
-  wire [19:0]  m1_sync2_d;
-  reg  [19:0]  m1_line0_q;           // delay line: samples leaving it in 1 cycle(s)
-  wire [19:0]  m1_line0_d;
-  reg  [19:0]  m1_line1_q;           // delay line: samples leaving it in 2 cycle(s)
-  wire [19:0]  m1_line1_d;
-  reg  [19:0]  m1_line2_q;           // delay line: samples leaving it in 3 cycle(s)
-  wire [19:0]  m1_line2_d;
-  reg  [19:0]  m1_line3_q;           // delay line: samples leaving it in 4 cycle(s)
-  wire [19:0]  m1_line3_d;
-  reg  [19:0]  m1_line4_q;           // delay line: samples leaving it in 5 cycle(s)
-  wire [19:0]  m1_line4_d;
-  reg  [19:0]  m1_line5_q;           // delay line: samples leaving it in 6 cycle(s)
-  wire [19:0]  m1_line5_d;
-  reg  [19:0]  m1_line6_q;           // delay line: samples leaving it in 7 cycle(s)
-  wire [19:0]  m1_line6_d;
-  reg  [19:0]  m1_line7_q;           // delay line: samples leaving it in 8 cycle(s)
-  wire [19:0]  m1_line7_d;
-  reg  [19:0]  m1_line8_q;           // delay line: samples leaving it in 9 cycle(s)
-  wire [19:0]  m1_line8_d;
-  reg  [19:0]  m1_line9_q;           // delay line: samples leaving it in 10 cycle(s)
-  wire [19:0]  m1_line9_d;
-  reg  [19:0]  m1_line10_q;          // delay line: samples leaving it in 11 cycle(s)
-  wire [19:0]  m1_line10_d;
-  reg  [19:0]  m1_line11_q;          // delay line: samples leaving it in 12 cycle(s)
-  wire [19:0]  m1_line11_d;
-  reg  [19:0]  m1_line12_q;          // delay line: samples leaving it in 13 cycle(s)
-  wire [19:0]  m1_line12_d;
-  reg  [19:0]  m1_line13_q;          // delay line: samples leaving it in 14 cycle(s)
-  wire [19:0]  m1_line13_d;
-  reg  [19:0]  m1_line14_q;          // delay line: samples leaving it in 15 cycle(s)
-  wire [19:0]  m1_line14_d;
-  reg  [19:0]  m1_lines_q;           // delayed, masked lines {mc, l1} (line register)
-  wire [19:0]  m1_lines_d;
-  reg          m1_l1_prev_q;         // delayed L1 of the previous cycle (edge detect)
+  reg  [39:0]  m1_sync0_q;           // synchronizer after the DDR input register, {fall, rise} x {mc, l1}
+  wire [39:0]  m1_sync0_d;
+  reg  [39:0]  m1_line0_q;           // delay line: samples leaving it in 1 cycle(s)
+  wire [39:0]  m1_line0_d;
+  reg  [39:0]  m1_line1_q;           // delay line: samples leaving it in 2 cycle(s)
+  wire [39:0]  m1_line1_d;
+  reg  [39:0]  m1_line2_q;           // delay line: samples leaving it in 3 cycle(s)
+  wire [39:0]  m1_line2_d;
+  reg  [39:0]  m1_line3_q;           // delay line: samples leaving it in 4 cycle(s)
+  wire [39:0]  m1_line3_d;
+  reg  [39:0]  m1_line4_q;           // delay line: samples leaving it in 5 cycle(s)
+  wire [39:0]  m1_line4_d;
+  reg  [39:0]  m1_line5_q;           // delay line: samples leaving it in 6 cycle(s)
+  wire [39:0]  m1_line5_d;
+  reg  [39:0]  m1_line6_q;           // delay line: samples leaving it in 7 cycle(s)
+  wire [39:0]  m1_line6_d;
+  reg  [39:0]  m1_line7_q;           // delay line: samples leaving it in 8 cycle(s)
+  wire [39:0]  m1_line7_d;
+  reg  [39:0]  m1_line8_q;           // delay line: samples leaving it in 9 cycle(s)
+  wire [39:0]  m1_line8_d;
+  reg  [39:0]  m1_line9_q;           // delay line: samples leaving it in 10 cycle(s)
+  wire [39:0]  m1_line9_d;
+  reg  [39:0]  m1_line10_q;          // delay line: samples leaving it in 11 cycle(s)
+  wire [39:0]  m1_line10_d;
+  reg  [39:0]  m1_line11_q;          // delay line: samples leaving it in 12 cycle(s)
+  wire [39:0]  m1_line11_d;
+  reg  [39:0]  m1_line12_q;          // delay line: samples leaving it in 13 cycle(s)
+  wire [39:0]  m1_line12_d;
+  reg  [39:0]  m1_line13_q;          // delay line: samples leaving it in 14 cycle(s)
+  wire [39:0]  m1_line13_d;
+  reg  [39:0]  m1_line14_q;          // delay line: samples leaving it in 15 cycle(s)
+  wire [39:0]  m1_line14_d;
+  reg  [39:0]  m1_lines_q;           // delayed, masked lines (line register)
+  wire [39:0]  m1_lines_d;
+  reg          m1_l1_prev_q;         // delayed L1 of the previous sample (edge detect)
   wire         m1_l1_prev_d;
+  reg          m1_edge_fall_q;       // the latest capture's edge was a falling-edge sample
+  wire         m1_edge_fall_d;
   reg          m1_busy_q;            // busy after an accepted L1 edge
   wire         m1_busy_d;
   reg  [4:0]   m1_busy_left_q;       // busy cycles left after the next one (no reset)
   wire [4:0]   m1_busy_left_d;
   reg          m1_busy_ending_q;     // this is the last busy cycle
   wire         m1_busy_ending_d;
+  reg          m1_busy_tail_q;       // busy in this cycle's rising-edge sample only
+  wire         m1_busy_tail_d;
   reg          m1_in_time_q;         // the latest capture may still pair next cycle
   wire         m1_in_time_d;
-  reg          m1_window_q;          // capture window, one bit per cycle after the edge
+  reg          m1_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
+  wire         m1_in_time_tail_d;
+  reg          m1_window_q;          // capture window after a rising-edge sample, one-hot
   wire         m1_window_d;
+  reg  [1:0]   m1_window_fall_q;     // capture window after a falling-edge sample, one-hot
+  wire [1:0]   m1_window_fall_d;
   reg  [18:0]  m1_acc_q;             // macrocell pattern OR-ed so far (no reset)
   wire [18:0]  m1_acc_d;
   reg          m1_pend_valid_q;      // a completed capture waits for a partner
   wire         m1_pend_valid_d;
+  reg          m1_pend_tail_q;       // it waits for a falling-edge partner only
+  wire         m1_pend_tail_d;
   reg  [18:0]  m1_pend_pattern_q;    // pattern of the waiting capture (no reset)
   wire [18:0]  m1_pend_pattern_d;
-  reg  [19:0]  m2_sync1_q;           // two-flop synchronizer, first flop {mc, l1}
-  wire [19:0]  m2_sync1_d;
-  reg  [19:0]  m2_sync2_q;           // two-flop synchronizer, second flop {mc, l1}
-  wire [19:0]  m2_sync2_d;
-  reg  [19:0]  m2_line0_q;           // delay line: samples leaving it in 1 cycle(s)
-  wire [19:0]  m2_line0_d;
-  reg  [19:0]  m2_line1_q;           // delay line: samples leaving it in 2 cycle(s)
-  wire [19:0]  m2_line1_d;
-  reg  [19:0]  m2_line2_q;           // delay line: samples leaving it in 3 cycle(s)
-  wire [19:0]  m2_line2_d;
-  reg  [19:0]  m2_line3_q;           // delay line: samples leaving it in 4 cycle(s)
-  wire [19:0]  m2_line3_d;
-  reg  [19:0]  m2_line4_q;           // delay line: samples leaving it in 5 cycle(s)
-  wire [19:0]  m2_line4_d;
-  reg  [19:0]  m2_line5_q;           // delay line: samples leaving it in 6 cycle(s)
-  wire [19:0]  m2_line5_d;
-  reg  [19:0]  m2_line6_q;           // delay line: samples leaving it in 7 cycle(s)
-  wire [19:0]  m2_line6_d;
-  reg  [19:0]  m2_line7_q;           // delay line: samples leaving it in 8 cycle(s)
-  wire [19:0]  m2_line7_d;
-  reg  [19:0]  m2_line8_q;           // delay line: samples leaving it in 9 cycle(s)
-  wire [19:0]  m2_line8_d;
-  reg  [19:0]  m2_line9_q;           // delay line: samples leaving it in 10 cycle(s)
-  wire [19:0]  m2_line9_d;
-  reg  [19:0]  m2_line10_q;          // delay line: samples leaving it in 11 cycle(s)
-  wire [19:0]  m2_line10_d;
-  reg  [19:0]  m2_line11_q;          // delay line: samples leaving it in 12 cycle(s)
-  wire [19:0]  m2_line11_d;
-  reg  [19:0]  m2_line12_q;          // delay line: samples leaving it in 13 cycle(s)
-  wire [19:0]  m2_line12_d;
-  reg  [19:0]  m2_line13_q;          // delay line: samples leaving it in 14 cycle(s)
-  wire [19:0]  m2_line13_d;
-  reg  [19:0]  m2_line14_q;          // delay line: samples leaving it in 15 cycle(s)
-  wire [19:0]  m2_line14_d;
-  reg  [19:0]  m2_lines_q;           // delayed, masked lines {mc, l1} (line register)
-  wire [19:0]  m2_lines_d;
-  reg          m2_l1_prev_q;         // delayed L1 of the previous cycle (edge detect)
+  reg  [39:0]  m2_sync0_q;           // synchronizer after the DDR input register, {fall, rise} x {mc, l1}
+  wire [39:0]  m2_sync0_d;
+  reg  [39:0]  m2_line0_q;           // delay line: samples leaving it in 1 cycle(s)
+  wire [39:0]  m2_line0_d;
+  reg  [39:0]  m2_line1_q;           // delay line: samples leaving it in 2 cycle(s)
+  wire [39:0]  m2_line1_d;
+  reg  [39:0]  m2_line2_q;           // delay line: samples leaving it in 3 cycle(s)
+  wire [39:0]  m2_line2_d;
+  reg  [39:0]  m2_line3_q;           // delay line: samples leaving it in 4 cycle(s)
+  wire [39:0]  m2_line3_d;
+  reg  [39:0]  m2_line4_q;           // delay line: samples leaving it in 5 cycle(s)
+  wire [39:0]  m2_line4_d;
+  reg  [39:0]  m2_line5_q;           // delay line: samples leaving it in 6 cycle(s)
+  wire [39:0]  m2_line5_d;
+  reg  [39:0]  m2_line6_q;           // delay line: samples leaving it in 7 cycle(s)
+  wire [39:0]  m2_line6_d;
+  reg  [39:0]  m2_line7_q;           // delay line: samples leaving it in 8 cycle(s)
+  wire [39:0]  m2_line7_d;
+  reg  [39:0]  m2_line8_q;           // delay line: samples leaving it in 9 cycle(s)
+  wire [39:0]  m2_line8_d;
+  reg  [39:0]  m2_line9_q;           // delay line: samples leaving it in 10 cycle(s)
+  wire [39:0]  m2_line9_d;
+  reg  [39:0]  m2_line10_q;          // delay line: samples leaving it in 11 cycle(s)
+  wire [39:0]  m2_line10_d;
+  reg  [39:0]  m2_line11_q;          // delay line: samples leaving it in 12 cycle(s)
+  wire [39:0]  m2_line11_d;
+  reg  [39:0]  m2_line12_q;          // delay line: samples leaving it in 13 cycle(s)
+  wire [39:0]  m2_line12_d;
+  reg  [39:0]  m2_line13_q;          // delay line: samples leaving it in 14 cycle(s)
+  wire [39:0]  m2_line13_d;
+  reg  [39:0]  m2_line14_q;          // delay line: samples leaving it in 15 cycle(s)
+  wire [39:0]  m2_line14_d;
+  reg  [39:0]  m2_lines_q;           // delayed, masked lines (line register)
+  wire [39:0]  m2_lines_d;
+  reg          m2_l1_prev_q;         // delayed L1 of the previous sample (edge detect)
   wire         m2_l1_prev_d;
+  reg          m2_edge_fall_q;       // the latest capture's edge was a falling-edge sample
+  wire         m2_edge_fall_d;
   reg          m2_busy_q;            // busy after an accepted L1 edge
   wire         m2_busy_d;
   reg  [4:0]   m2_busy_left_q;       // busy cycles left after the next one (no reset)
   wire [4:0]   m2_busy_left_d;
   reg          m2_busy_ending_q;     // this is the last busy cycle
   wire         m2_busy_ending_d;
+  reg          m2_busy_tail_q;       // busy in this cycle's rising-edge sample only
+  wire         m2_busy_tail_d;
   reg          m2_in_time_q;         // the latest capture may still pair next cycle
   wire         m2_in_time_d;
-  reg          m2_window_q;          // capture window, one bit per cycle after the edge
+  reg          m2_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
+  wire         m2_in_time_tail_d;
+  reg          m2_window_q;          // capture window after a rising-edge sample, one-hot
   wire         m2_window_d;
+  reg  [1:0]   m2_window_fall_q;     // capture window after a falling-edge sample, one-hot
+  wire [1:0]   m2_window_fall_d;
   reg  [18:0]  m2_acc_q;             // macrocell pattern OR-ed so far (no reset)
   wire [18:0]  m2_acc_d;
   reg          m2_pend_valid_q;      // a completed capture waits for a partner
   wire         m2_pend_valid_d;
+  reg          m2_pend_tail_q;       // it waits for a falling-edge partner only
+  wire         m2_pend_tail_d;
   reg  [18:0]  m2_pend_pattern_q;    // pattern of the waiting capture (no reset)
   wire [18:0]  m2_pend_pattern_d;
   reg          pair_valid_q;         // a pair of captures formed last cycle
@@ -554,154 +570,188 @@ module topo_veto_core_200mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t153 = az_turn_i[15:8];
-  wire [7:0] t154 = az_turn_i[7:0];
-  wire t157 = ctrl_az_hi0_q[0];
-  wire t158 = ctrl_az_hi0_q[1];
-  wire t159 = ctrl_az_hi0_q[2];
-  wire t161 = ctrl_az_hi0_q[3];
-  wire t163 = ctrl_az_hi0_q[4];
-  wire t165 = ctrl_az_hi0_q[5];
-  wire t166 = ((t158 & t159 & t161) | t163 | t165);
-  wire t167 = ctrl_az_hi0_q[6];
-  wire t168 = (t166 | t167);
-  wire t169 = ctrl_az_hi0_q[7];
-  wire t177 = ctrl_az_lo_q[0];
-  wire t178 = ctrl_az_lo_q[1];
-  wire t180 = ctrl_az_lo_q[2];
-  wire t182 = ctrl_az_lo_q[3];
-  wire t184 = ctrl_az_lo_q[4];
-  wire t186 = ctrl_az_lo_q[5];
-  wire t188 = ctrl_az_lo_q[6];
-  wire t190 = ctrl_az_lo_q[7];
-  wire t191 = (((t177 & t178) | t180 | t182 | t184 | t186 | t188) & t190);
-  wire t197 = (t165 & (t163 | t161 | t159 | (t157 & t158)));
-  wire t198 = (t167 | t197);
-  wire t213 = (t190 & t188 & (t186 | (t184 & t182 & (t180 | t177 | t178))));
-  wire t220 = (t165 & t163 & t161 & (t159 | t157 | t158));
-  wire t221 = (t167 | t220);
-  wire t235 = (t190 | t188 | (t186 & (t184 | (t182 & t178 & t180))));
-  wire t238 = (t166 & t167);
-  wire t249 = (t167 & t197);
-  wire t260 = (t167 & t220);
-  wire t334 = (ctrl_mode_q == 2'd1);
-  wire t590 = m1_lines_q[0];
-  wire [18:0] t591 = m1_lines_q[19:1];
-  wire m1_start = (~m1_busy_q & t590 & ~m1_l1_prev_q);
-  wire [18:0] m1_pattern = (m1_acc_q | t591);
-  wire t646 = m2_lines_q[0];
-  wire [18:0] t647 = m2_lines_q[19:1];
-  wire m2_start = (~m2_busy_q & t646 & ~m2_l1_prev_q);
-  wire [18:0] m2_pattern = (m2_acc_q | t647);
-  wire t667 = (m1_window_q & ~m2_window_q);
-  wire t668 = (m2_pend_valid_q & t667);
-  wire t670 = (m2_window_q & ~m1_window_q);
-  wire t671 = (m1_pend_valid_q & t670);
-  wire paired = (t671 | (m1_window_q & m2_window_q) | t668);
-  wire m1_waits = (t667 & ~m2_pend_valid_q);
-  wire m1_keeps = (m1_in_time_q & m1_pend_valid_q & ~t671);
-  wire m2_waits = (t670 & ~m1_pend_valid_q);
-  wire m2_keeps = (m2_in_time_q & m2_pend_valid_q & ~t668);
+  wire [7:0] t161 = az_turn_i[15:8];
+  wire [7:0] t162 = az_turn_i[7:0];
+  wire t165 = ctrl_az_hi0_q[0];
+  wire t166 = ctrl_az_hi0_q[1];
+  wire t167 = ctrl_az_hi0_q[2];
+  wire t169 = ctrl_az_hi0_q[3];
+  wire t171 = ctrl_az_hi0_q[4];
+  wire t173 = ctrl_az_hi0_q[5];
+  wire t174 = ((t166 & t167 & t169) | t171 | t173);
+  wire t175 = ctrl_az_hi0_q[6];
+  wire t176 = (t174 | t175);
+  wire t177 = ctrl_az_hi0_q[7];
+  wire t185 = ctrl_az_lo_q[0];
+  wire t186 = ctrl_az_lo_q[1];
+  wire t188 = ctrl_az_lo_q[2];
+  wire t190 = ctrl_az_lo_q[3];
+  wire t192 = ctrl_az_lo_q[4];
+  wire t194 = ctrl_az_lo_q[5];
+  wire t196 = ctrl_az_lo_q[6];
+  wire t198 = ctrl_az_lo_q[7];
+  wire t199 = (((t185 & t186) | t188 | t190 | t192 | t194 | t196) & t198);
+  wire t205 = (t173 & (t171 | t169 | t167 | (t165 & t166)));
+  wire t206 = (t175 | t205);
+  wire t221 = (t198 & t196 & (t194 | (t192 & t190 & (t188 | t185 | t186))));
+  wire t228 = (t173 & t171 & t169 & (t167 | t165 | t166));
+  wire t229 = (t175 | t228);
+  wire t243 = (t198 | t196 | (t194 & (t192 | (t190 & t186 & t188))));
+  wire t246 = (t174 & t175);
+  wire t257 = (t175 & t205);
+  wire t268 = (t175 & t228);
+  wire t342 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t567 = {~ctrl_m1_mask_q, 1'd1};
+  wire t605 = m1_lines_q[0];
+  wire [18:0] t606 = m1_lines_q[19:1];
+  wire t607 = m1_lines_q[20];
+  wire [18:0] t608 = m1_lines_q[39:21];
+  wire t610 = ~m1_busy_q;
+  wire t614 = (~m1_busy_tail_q & t610 & t605 & ~m1_l1_prev_q);
+  wire t617 = (t610 & t607 & ~t605);
+  wire m1_start = (t614 | t617);
+  wire t625 = (m1_busy_left_q == 5'h1);
+  wire t630 = (t625 & m1_busy_q & m1_in_time_q);
+  wire t635 = m1_window_fall_q[1];
+  wire [18:0] m1_pattern = ((t608 & (~t635 ? 19'h7ffff : 19'h0)) | m1_acc_q | t606);
+  wire t648 = (m1_window_q | t635);
+  wire [19:0] t657 = {~ctrl_m2_mask_q, 1'd1};
+  wire t693 = m2_lines_q[0];
+  wire [18:0] t694 = m2_lines_q[19:1];
+  wire t695 = m2_lines_q[20];
+  wire [18:0] t696 = m2_lines_q[39:21];
+  wire t698 = ~m2_busy_q;
+  wire t702 = (~m2_busy_tail_q & t698 & t693 & ~m2_l1_prev_q);
+  wire t705 = (t698 & t695 & ~t693);
+  wire m2_start = (t702 | t705);
+  wire t713 = (m2_busy_left_q == 5'h1);
+  wire t718 = (t713 & m2_busy_q & m2_in_time_q);
+  wire t723 = m2_window_fall_q[1];
+  wire [18:0] m2_pattern = ((t696 & (~t723 ? 19'h7ffff : 19'h0)) | m2_acc_q | t694);
+  wire t734 = (m2_window_q | t723);
+  wire t739 = (t648 & ~t734);
+  wire t741 = ((t635 | ~m2_pend_tail_q) & m2_pend_valid_q & t739);
+  wire t745 = (t734 & ~t648);
+  wire t747 = ((t723 | ~m1_pend_tail_q) & m1_pend_valid_q & t745);
+  wire paired = (t747 | (t648 & t734) | t741);
+  wire t750 = ~t741;
+  wire m1_waits = (t739 & t750);
+  wire t752 = ~t747;
+  wire t753 = (m1_pend_valid_q & t752);
+  wire m1_keeps = (m1_in_time_q & t753);
+  wire t755 = (m1_in_time_tail_q & t753);
+  wire m2_waits = (t745 & t752);
+  wire t762 = (m2_pend_valid_q & t750);
+  wire m2_keeps = (m2_in_time_q & t762);
+  wire t764 = (m2_in_time_tail_q & t762);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t759 = (a_accepted_q & a_m2_q);
-  wire [2:0] hit_parts = {(|t759[18:16]), {(|t759[15:8]), (|t759[7:0])}};
+  wire [18:0] t840 = (a_accepted_q & a_m2_q);
+  wire [2:0] hit_parts = {(|t840[18:16]), {(|t840[15:8]), (|t840[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [18:0] t780 = (b_valid_q ? 19'h7ffff : 19'h0);
-  wire t783 = ~b_valid_q;
-  wire [3:0] t817 = az_age_q[3:0];
-  wire [3:0] t818 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t823 = az_age_q[7:4];
-  wire [3:0] t824 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t831 = az_age_q[11:8];
-  wire [3:0] t832 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t839 = az_age_q[15:12];
-  wire [3:0] t840 = ctrl_az_timeout_q[15:12];
+  wire [18:0] t860 = (b_valid_q ? 19'h7ffff : 19'h0);
+  wire t863 = ~b_valid_q;
+  wire [3:0] t897 = az_age_q[3:0];
+  wire [3:0] t898 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t903 = az_age_q[7:4];
+  wire [3:0] t904 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t911 = az_age_q[11:8];
+  wire [3:0] t912 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t919 = az_age_q[15:12];
+  wire [3:0] t920 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (16'h1 << m1_delay_i);
   assign ctrl_m2_delay_sel_d = (16'h1 << m2_delay_i);
-  assign ctrl_az_hi0_d = t153;
-  assign ctrl_az_hi1_d = t153;
-  assign ctrl_az_lo_d = t154;
+  assign ctrl_az_hi0_d = t161;
+  assign ctrl_az_hi1_d = t161;
+  assign ctrl_az_lo_d = t162;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t168 | t169) ? 12'h1 : 12'h0) | ((t169 | t198) ? 12'h2 : 12'h0) | ((t169 | t221) ? 12'h4 : 12'h0) | ((t169 | t238) ? 12'h8 : 12'h0) | ((t169 | t249) ? 12'h10 : 12'h0) | ((t169 | t260) ? 12'h20 : 12'h0) | ((t168 & t169) ? 12'h40 : 12'h0) | ((t169 & t198) ? 12'h80 : 12'h0) | ((t169 & t221) ? 12'h100 : 12'h0) | ((t169 & t238) ? 12'h200 : 12'h0) | ((t169 & t249) ? 12'h400 : 12'h0) | ((t169 & t260) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t176 | t177) ? 12'h1 : 12'h0) | ((t177 | t206) ? 12'h2 : 12'h0) | ((t177 | t229) ? 12'h4 : 12'h0) | ((t177 | t246) ? 12'h8 : 12'h0) | ((t177 | t257) ? 12'h10 : 12'h0) | ((t177 | t268) ? 12'h20 : 12'h0) | ((t176 & t177) ? 12'h40 : 12'h0) | ((t177 & t206) ? 12'h80 : 12'h0) | ((t177 & t229) ? 12'h100 : 12'h0) | ((t177 & t246) ? 12'h200 : 12'h0) | ((t177 & t257) ? 12'h400 : 12'h0) | ((t177 & t268) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t191 ? 12'h1 : 12'h0) | (t213 ? 12'h2 : 12'h0) | (t235 ? 12'h4 : 12'h0) | (t191 ? 12'h8 : 12'h0) | (t213 ? 12'h10 : 12'h0) | (t235 ? 12'h20 : 12'h0) | (t191 ? 12'h40 : 12'h0) | (t213 ? 12'h80 : 12'h0) | (t235 ? 12'h100 : 12'h0) | (t191 ? 12'h200 : 12'h0) | (t213 ? 12'h400 : 12'h0) | (t235 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t199 ? 12'h1 : 12'h0) | (t221 ? 12'h2 : 12'h0) | (t243 ? 12'h4 : 12'h0) | (t199 ? 12'h8 : 12'h0) | (t221 ? 12'h10 : 12'h0) | (t243 ? 12'h20 : 12'h0) | (t199 ? 12'h40 : 12'h0) | (t221 ? 12'h80 : 12'h0) | (t243 ? 12'h100 : 12'h0) | (t199 ? 12'h200 : 12'h0) | (t221 ? 12'h400 : 12'h0) | (t243 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_decides1_d = (ctrl_az_valid_q & (t334 | (ctrl_mode_q == 2'd0)));
-  assign tc_ring1_d = t334;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t342 | (ctrl_mode_q == 2'd0)));
+  assign tc_ring1_d = t342;
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t153), (ctrl_az_lo_q != t154)}};
+  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t161), (ctrl_az_lo_q != t162)}};
   assign tc_seen_d = (|tc_changed_q);
   assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
   assign tc_later_d = (tc_seen_q | (|tc_recent_q));
-  assign m1_sync1_d = {m1_mc_i, m1_l1_i};
-  assign m1_sync2_d = m1_sync1_q;
-  assign m1_line0_d = (ctrl_m1_delay_sel_q[1] ? m1_sync2_q : m1_line1_q);
-  assign m1_line1_d = (ctrl_m1_delay_sel_q[2] ? m1_sync2_q : m1_line2_q);
-  assign m1_line2_d = (ctrl_m1_delay_sel_q[3] ? m1_sync2_q : m1_line3_q);
-  assign m1_line3_d = (ctrl_m1_delay_sel_q[4] ? m1_sync2_q : m1_line4_q);
-  assign m1_line4_d = (ctrl_m1_delay_sel_q[5] ? m1_sync2_q : m1_line5_q);
-  assign m1_line5_d = (ctrl_m1_delay_sel_q[6] ? m1_sync2_q : m1_line6_q);
-  assign m1_line6_d = (ctrl_m1_delay_sel_q[7] ? m1_sync2_q : m1_line7_q);
-  assign m1_line7_d = (ctrl_m1_delay_sel_q[8] ? m1_sync2_q : m1_line8_q);
-  assign m1_line8_d = (ctrl_m1_delay_sel_q[9] ? m1_sync2_q : m1_line9_q);
-  assign m1_line9_d = (ctrl_m1_delay_sel_q[10] ? m1_sync2_q : m1_line10_q);
-  assign m1_line10_d = (ctrl_m1_delay_sel_q[11] ? m1_sync2_q : m1_line11_q);
-  assign m1_line11_d = (ctrl_m1_delay_sel_q[12] ? m1_sync2_q : m1_line12_q);
-  assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync2_q : m1_line13_q);
-  assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync2_q : m1_line14_q);
-  assign m1_line14_d = (m1_sync2_q & (ctrl_m1_delay_sel_q[15] ? 20'hfffff : 20'h0));
-  assign m1_lines_d = ({~ctrl_m1_mask_q, 1'd1} & (ctrl_m1_delay_sel_q[0] ? m1_sync2_q : m1_line0_q));
-  assign m1_l1_prev_d = t590;
+  assign m1_sync0_d = {{m1_mc_i[37:19], m1_l1_i[1]}, {m1_mc_i[18:0], m1_l1_i[0]}};
+  assign m1_line0_d = (ctrl_m1_delay_sel_q[1] ? m1_sync0_q : m1_line1_q);
+  assign m1_line1_d = (ctrl_m1_delay_sel_q[2] ? m1_sync0_q : m1_line2_q);
+  assign m1_line2_d = (ctrl_m1_delay_sel_q[3] ? m1_sync0_q : m1_line3_q);
+  assign m1_line3_d = (ctrl_m1_delay_sel_q[4] ? m1_sync0_q : m1_line4_q);
+  assign m1_line4_d = (ctrl_m1_delay_sel_q[5] ? m1_sync0_q : m1_line5_q);
+  assign m1_line5_d = (ctrl_m1_delay_sel_q[6] ? m1_sync0_q : m1_line6_q);
+  assign m1_line6_d = (ctrl_m1_delay_sel_q[7] ? m1_sync0_q : m1_line7_q);
+  assign m1_line7_d = (ctrl_m1_delay_sel_q[8] ? m1_sync0_q : m1_line8_q);
+  assign m1_line8_d = (ctrl_m1_delay_sel_q[9] ? m1_sync0_q : m1_line9_q);
+  assign m1_line9_d = (ctrl_m1_delay_sel_q[10] ? m1_sync0_q : m1_line10_q);
+  assign m1_line10_d = (ctrl_m1_delay_sel_q[11] ? m1_sync0_q : m1_line11_q);
+  assign m1_line11_d = (ctrl_m1_delay_sel_q[12] ? m1_sync0_q : m1_line12_q);
+  assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync0_q : m1_line13_q);
+  assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync0_q : m1_line14_q);
+  assign m1_line14_d = (m1_sync0_q & (ctrl_m1_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
+  assign m1_lines_d = ({t567, t567} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_line0_q));
+  assign m1_l1_prev_d = t607;
+  assign m1_edge_fall_d = (m1_start ? t617 : m1_edge_fall_q);
   assign m1_busy_d = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
   assign m1_busy_left_d = (m1_start ? 5'h12 : (m1_busy_left_q - 5'h1));
-  assign m1_busy_ending_d = (m1_busy_q & (m1_busy_left_q == 5'h1));
-  assign m1_in_time_d = (m1_start | ((m1_busy_left_q != 5'h1) & m1_busy_q & m1_in_time_q));
-  assign m1_window_d = m1_start;
-  assign m1_acc_d = (m1_start ? t591 : m1_pattern);
-  assign m1_pend_valid_d = (m1_waits | m1_keeps);
+  assign m1_busy_ending_d = (m1_busy_q & t625);
+  assign m1_busy_tail_d = (m1_edge_fall_q & m1_busy_q & m1_busy_ending_q);
+  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t630));
+  assign m1_in_time_tail_d = (m1_edge_fall_q & t630);
+  assign m1_window_d = t614;
+  assign m1_window_fall_d = {m1_window_fall_q[0], t617};
+  assign m1_acc_d = (m1_start ? (t617 ? t608 : (t606 | t608)) : m1_pattern);
+  assign m1_pend_valid_d = (t755 | m1_waits | m1_keeps);
+  assign m1_pend_tail_d = (t755 & ~m1_waits);
   assign m1_pend_pattern_d = (m1_waits ? m1_pattern : m1_pend_pattern_q);
-  assign m2_sync1_d = {m2_mc_i, m2_l1_i};
-  assign m2_sync2_d = m2_sync1_q;
-  assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync2_q : m2_line1_q);
-  assign m2_line1_d = (ctrl_m2_delay_sel_q[2] ? m2_sync2_q : m2_line2_q);
-  assign m2_line2_d = (ctrl_m2_delay_sel_q[3] ? m2_sync2_q : m2_line3_q);
-  assign m2_line3_d = (ctrl_m2_delay_sel_q[4] ? m2_sync2_q : m2_line4_q);
-  assign m2_line4_d = (ctrl_m2_delay_sel_q[5] ? m2_sync2_q : m2_line5_q);
-  assign m2_line5_d = (ctrl_m2_delay_sel_q[6] ? m2_sync2_q : m2_line6_q);
-  assign m2_line6_d = (ctrl_m2_delay_sel_q[7] ? m2_sync2_q : m2_line7_q);
-  assign m2_line7_d = (ctrl_m2_delay_sel_q[8] ? m2_sync2_q : m2_line8_q);
-  assign m2_line8_d = (ctrl_m2_delay_sel_q[9] ? m2_sync2_q : m2_line9_q);
-  assign m2_line9_d = (ctrl_m2_delay_sel_q[10] ? m2_sync2_q : m2_line10_q);
-  assign m2_line10_d = (ctrl_m2_delay_sel_q[11] ? m2_sync2_q : m2_line11_q);
-  assign m2_line11_d = (ctrl_m2_delay_sel_q[12] ? m2_sync2_q : m2_line12_q);
-  assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync2_q : m2_line13_q);
-  assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync2_q : m2_line14_q);
-  assign m2_line14_d = (m2_sync2_q & (ctrl_m2_delay_sel_q[15] ? 20'hfffff : 20'h0));
-  assign m2_lines_d = ({~ctrl_m2_mask_q, 1'd1} & (ctrl_m2_delay_sel_q[0] ? m2_sync2_q : m2_line0_q));
-  assign m2_l1_prev_d = t646;
+  assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
+  assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync0_q : m2_line1_q);
+  assign m2_line1_d = (ctrl_m2_delay_sel_q[2] ? m2_sync0_q : m2_line2_q);
+  assign m2_line2_d = (ctrl_m2_delay_sel_q[3] ? m2_sync0_q : m2_line3_q);
+  assign m2_line3_d = (ctrl_m2_delay_sel_q[4] ? m2_sync0_q : m2_line4_q);
+  assign m2_line4_d = (ctrl_m2_delay_sel_q[5] ? m2_sync0_q : m2_line5_q);
+  assign m2_line5_d = (ctrl_m2_delay_sel_q[6] ? m2_sync0_q : m2_line6_q);
+  assign m2_line6_d = (ctrl_m2_delay_sel_q[7] ? m2_sync0_q : m2_line7_q);
+  assign m2_line7_d = (ctrl_m2_delay_sel_q[8] ? m2_sync0_q : m2_line8_q);
+  assign m2_line8_d = (ctrl_m2_delay_sel_q[9] ? m2_sync0_q : m2_line9_q);
+  assign m2_line9_d = (ctrl_m2_delay_sel_q[10] ? m2_sync0_q : m2_line10_q);
+  assign m2_line10_d = (ctrl_m2_delay_sel_q[11] ? m2_sync0_q : m2_line11_q);
+  assign m2_line11_d = (ctrl_m2_delay_sel_q[12] ? m2_sync0_q : m2_line12_q);
+  assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync0_q : m2_line13_q);
+  assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync0_q : m2_line14_q);
+  assign m2_line14_d = (m2_sync0_q & (ctrl_m2_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
+  assign m2_lines_d = ({t657, t657} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
+  assign m2_l1_prev_d = t695;
+  assign m2_edge_fall_d = (m2_start ? t705 : m2_edge_fall_q);
   assign m2_busy_d = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
   assign m2_busy_left_d = (m2_start ? 5'h12 : (m2_busy_left_q - 5'h1));
-  assign m2_busy_ending_d = (m2_busy_q & (m2_busy_left_q == 5'h1));
-  assign m2_in_time_d = (m2_start | ((m2_busy_left_q != 5'h1) & m2_busy_q & m2_in_time_q));
-  assign m2_window_d = m2_start;
-  assign m2_acc_d = (m2_start ? t647 : m2_pattern);
-  assign m2_pend_valid_d = (m2_waits | m2_keeps);
+  assign m2_busy_ending_d = (m2_busy_q & t713);
+  assign m2_busy_tail_d = (m2_edge_fall_q & m2_busy_q & m2_busy_ending_q);
+  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t718));
+  assign m2_in_time_tail_d = (m2_edge_fall_q & t718);
+  assign m2_window_d = t702;
+  assign m2_window_fall_d = {m2_window_fall_q[0], t705};
+  assign m2_acc_d = (m2_start ? (t705 ? t696 : (t694 | t696)) : m2_pattern);
+  assign m2_pend_valid_d = (t764 | m2_waits | m2_keeps);
+  assign m2_pend_tail_d = (t764 & ~m2_waits);
   assign m2_pend_pattern_d = (m2_waits ? m2_pattern : m2_pend_pattern_q);
   assign pair_valid_d = paired;
-  assign pair_m1_d = (m1_window_q ? m1_pattern : m1_pend_pattern_q);
-  assign pair_m2_d = (m2_window_q ? m2_pattern : m2_pend_pattern_q);
+  assign pair_m1_d = (t648 ? m1_pattern : m1_pend_pattern_q);
+  assign pair_m2_d = (t734 ? m2_pattern : m2_pend_pattern_q);
   assign a_valid_d = pair_valid_q;
   assign a_accepted_d = accepted;
   assign a_m1_d = pair_m1_q;
@@ -716,11 +766,11 @@ module topo_veto_core_200mhz (
   assign b_m2_d = a_m2_q;
   assign dec_valid_d = b_valid_q;
   assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_m1_q & t780);
-  assign dec_m2_d = (b_m2_q & t780);
-  assign veto_d = (vetoes | (t783 & veto_q & ~veto_ending_q));
+  assign dec_m1_d = (b_m1_q & t860);
+  assign dec_m2_d = (b_m2_q & t860);
+  assign veto_d = (vetoes | (t863 & veto_q & ~veto_ending_q));
   assign veto_left_d = (b_valid_q ? 5'h13 : (veto_left_q - 5'h1));
-  assign veto_ending_d = (t783 & (veto_left_q == 5'h1));
+  assign veto_ending_d = (t863 & (veto_left_q == 5'h1));
   assign tick_lo_d = (tick_lo_q + 6'h1);
   assign tick_hi_d = ((tick_lo_q == 6'h3f) ? (tick_hi_last_q ? 12'h0 : (tick_hi_q + 12'h1)) : tick_hi_q);
   assign tick_hi_last_d = (tick_hi_q == 12'hc34);
@@ -729,8 +779,8 @@ module topo_veto_core_200mhz (
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t818 < t817) ? 4'd1 : 4'd0) | ((t824 < t823) ? 4'd2 : 4'd0) | ((t832 < t831) ? 4'd4 : 4'd0) | ((t840 < t839) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t817 == t818) ? 4'd1 : 4'd0) | ((t823 == t824) ? 4'd2 : 4'd0) | ((t831 == t832) ? 4'd4 : 4'd0) | ((t839 == t840) ? 4'd8 : 4'd0));
+  assign age_above_d = (((t898 < t897) ? 4'd1 : 4'd0) | ((t904 < t903) ? 4'd2 : 4'd0) | ((t912 < t911) ? 4'd4 : 4'd0) | ((t920 < t919) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t897 == t898) ? 4'd1 : 4'd0) | ((t903 == t904) ? 4'd2 : 4'd0) | ((t911 == t912) ? 4'd4 : 4'd0) | ((t919 == t920) ? 4'd8 : 4'd0));
   assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
@@ -764,54 +814,62 @@ module topo_veto_core_200mhz (
       tc_seen_q <= 1'd1;
       tc_recent_q <= 3'd7;
       tc_later_q <= 1'd1;
-      m1_sync1_q <= 20'h0;
-      m1_sync2_q <= 20'h0;
-      m1_line0_q <= 20'h0;
-      m1_line1_q <= 20'h0;
-      m1_line2_q <= 20'h0;
-      m1_line3_q <= 20'h0;
-      m1_line4_q <= 20'h0;
-      m1_line5_q <= 20'h0;
-      m1_line6_q <= 20'h0;
-      m1_line7_q <= 20'h0;
-      m1_line8_q <= 20'h0;
-      m1_line9_q <= 20'h0;
-      m1_line10_q <= 20'h0;
-      m1_line11_q <= 20'h0;
-      m1_line12_q <= 20'h0;
-      m1_line13_q <= 20'h0;
-      m1_line14_q <= 20'h0;
-      m1_lines_q <= 20'h0;
+      m1_sync0_q <= 40'h0;
+      m1_line0_q <= 40'h0;
+      m1_line1_q <= 40'h0;
+      m1_line2_q <= 40'h0;
+      m1_line3_q <= 40'h0;
+      m1_line4_q <= 40'h0;
+      m1_line5_q <= 40'h0;
+      m1_line6_q <= 40'h0;
+      m1_line7_q <= 40'h0;
+      m1_line8_q <= 40'h0;
+      m1_line9_q <= 40'h0;
+      m1_line10_q <= 40'h0;
+      m1_line11_q <= 40'h0;
+      m1_line12_q <= 40'h0;
+      m1_line13_q <= 40'h0;
+      m1_line14_q <= 40'h0;
+      m1_lines_q <= 40'h0;
       m1_l1_prev_q <= 1'd0;
+      m1_edge_fall_q <= 1'd0;
       m1_busy_q <= 1'd0;
       m1_busy_ending_q <= 1'd0;
+      m1_busy_tail_q <= 1'd0;
       m1_in_time_q <= 1'd0;
+      m1_in_time_tail_q <= 1'd0;
       m1_window_q <= 1'd0;
+      m1_window_fall_q <= 2'd0;
       m1_pend_valid_q <= 1'd0;
-      m2_sync1_q <= 20'h0;
-      m2_sync2_q <= 20'h0;
-      m2_line0_q <= 20'h0;
-      m2_line1_q <= 20'h0;
-      m2_line2_q <= 20'h0;
-      m2_line3_q <= 20'h0;
-      m2_line4_q <= 20'h0;
-      m2_line5_q <= 20'h0;
-      m2_line6_q <= 20'h0;
-      m2_line7_q <= 20'h0;
-      m2_line8_q <= 20'h0;
-      m2_line9_q <= 20'h0;
-      m2_line10_q <= 20'h0;
-      m2_line11_q <= 20'h0;
-      m2_line12_q <= 20'h0;
-      m2_line13_q <= 20'h0;
-      m2_line14_q <= 20'h0;
-      m2_lines_q <= 20'h0;
+      m1_pend_tail_q <= 1'd0;
+      m2_sync0_q <= 40'h0;
+      m2_line0_q <= 40'h0;
+      m2_line1_q <= 40'h0;
+      m2_line2_q <= 40'h0;
+      m2_line3_q <= 40'h0;
+      m2_line4_q <= 40'h0;
+      m2_line5_q <= 40'h0;
+      m2_line6_q <= 40'h0;
+      m2_line7_q <= 40'h0;
+      m2_line8_q <= 40'h0;
+      m2_line9_q <= 40'h0;
+      m2_line10_q <= 40'h0;
+      m2_line11_q <= 40'h0;
+      m2_line12_q <= 40'h0;
+      m2_line13_q <= 40'h0;
+      m2_line14_q <= 40'h0;
+      m2_lines_q <= 40'h0;
       m2_l1_prev_q <= 1'd0;
+      m2_edge_fall_q <= 1'd0;
       m2_busy_q <= 1'd0;
       m2_busy_ending_q <= 1'd0;
+      m2_busy_tail_q <= 1'd0;
       m2_in_time_q <= 1'd0;
+      m2_in_time_tail_q <= 1'd0;
       m2_window_q <= 1'd0;
+      m2_window_fall_q <= 2'd0;
       m2_pend_valid_q <= 1'd0;
+      m2_pend_tail_q <= 1'd0;
       pair_valid_q <= 1'd0;
       a_valid_q <= 1'd0;
       b_valid_q <= 1'd0;
@@ -861,8 +919,7 @@ module topo_veto_core_200mhz (
       tc_seen_q <= tc_seen_d;
       tc_recent_q <= tc_recent_d;
       tc_later_q <= tc_later_d;
-      m1_sync1_q <= m1_sync1_d;
-      m1_sync2_q <= m1_sync2_d;
+      m1_sync0_q <= m1_sync0_d;
       m1_line0_q <= m1_line0_d;
       m1_line1_q <= m1_line1_d;
       m1_line2_q <= m1_line2_d;
@@ -880,13 +937,17 @@ module topo_veto_core_200mhz (
       m1_line14_q <= m1_line14_d;
       m1_lines_q <= m1_lines_d;
       m1_l1_prev_q <= m1_l1_prev_d;
+      m1_edge_fall_q <= m1_edge_fall_d;
       m1_busy_q <= m1_busy_d;
       m1_busy_ending_q <= m1_busy_ending_d;
+      m1_busy_tail_q <= m1_busy_tail_d;
       m1_in_time_q <= m1_in_time_d;
+      m1_in_time_tail_q <= m1_in_time_tail_d;
       m1_window_q <= m1_window_d;
+      m1_window_fall_q <= m1_window_fall_d;
       m1_pend_valid_q <= m1_pend_valid_d;
-      m2_sync1_q <= m2_sync1_d;
-      m2_sync2_q <= m2_sync2_d;
+      m1_pend_tail_q <= m1_pend_tail_d;
+      m2_sync0_q <= m2_sync0_d;
       m2_line0_q <= m2_line0_d;
       m2_line1_q <= m2_line1_d;
       m2_line2_q <= m2_line2_d;
@@ -904,11 +965,16 @@ module topo_veto_core_200mhz (
       m2_line14_q <= m2_line14_d;
       m2_lines_q <= m2_lines_d;
       m2_l1_prev_q <= m2_l1_prev_d;
+      m2_edge_fall_q <= m2_edge_fall_d;
       m2_busy_q <= m2_busy_d;
       m2_busy_ending_q <= m2_busy_ending_d;
+      m2_busy_tail_q <= m2_busy_tail_d;
       m2_in_time_q <= m2_in_time_d;
+      m2_in_time_tail_q <= m2_in_time_tail_d;
       m2_window_q <= m2_window_d;
+      m2_window_fall_q <= m2_window_fall_d;
       m2_pend_valid_q <= m2_pend_valid_d;
+      m2_pend_tail_q <= m2_pend_tail_d;
       pair_valid_q <= pair_valid_d;
       a_valid_q <= a_valid_d;
       b_valid_q <= b_valid_d;

@@ -63,22 +63,46 @@ Timing run_alone(topo::BoardModel& model, const std::vector<topo::RawInputs>& in
   return t;
 }
 
-// The packing of tb/icarus/tb_bench.v: bits 0-63 in `low`, 64-127 in `high`.
+// The packing of tb/icarus/tb_bench.v, lowest bit first, in a 192-bit word (48 hex digits).
+class PackedWord {
+ public:
+  void put(std::uint64_t value, int width) {
+    for (int i = 0; i < width; ++i, ++pos_) {
+      if ((value >> i) & 1) parts_[pos_ / 64] |= std::uint64_t{1} << (pos_ % 64);
+    }
+  }
+  std::string hex() const {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%016llx%016llx%016llx",
+                  static_cast<unsigned long long>(parts_[2]),
+                  static_cast<unsigned long long>(parts_[1]),
+                  static_cast<unsigned long long>(parts_[0]));
+    return buf;
+  }
+
+ private:
+  std::uint64_t parts_[3] = {0, 0, 0};
+  int pos_ = 0;
+};
+
 std::string hex_word(const topo::RawInputs& in) {
-  const std::uint64_t low = std::uint64_t{in.m1.l1} | (std::uint64_t{in.m1.mc.to_ulong()} << 1) |
-                            (std::uint64_t{in.m1_delay} << 20) | (std::uint64_t{in.m2.l1} << 24) |
-                            (std::uint64_t{in.m2.mc.to_ulong()} << 25) |
-                            (std::uint64_t{in.m2_delay} << 44) | (std::uint64_t{in.az_turn} << 48);
-  const std::uint64_t high = std::uint64_t{in.az_valid} | (std::uint64_t{in.mode} << 1) |
-                            (std::uint64_t{in.reset} << 3) |
-                            (std::uint64_t{in.m1_mask.to_ulong()} << 4) |
-                            (std::uint64_t{in.m2_mask.to_ulong()} << 23) |
-                            (std::uint64_t{in.az_strobe} << 42) |
-                            (std::uint64_t{in.az_timeout_ms} << 43);
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%016llx%016llx", static_cast<unsigned long long>(high),
-                static_cast<unsigned long long>(low));
-  return buf;
+  constexpr int mc = topo::n_macrocells;
+  PackedWord w;
+  w.put(topo::packed_l1(in.m1), 2);
+  w.put(topo::packed_mc(in.m1), 2 * mc);
+  w.put(in.m1_delay, 4);
+  w.put(topo::packed_l1(in.m2), 2);
+  w.put(topo::packed_mc(in.m2), 2 * mc);
+  w.put(in.m2_delay, 4);
+  w.put(in.az_turn, 16);
+  w.put(in.az_valid, 1);
+  w.put(in.mode, 2);
+  w.put(in.reset, 1);
+  w.put(in.m1_mask.to_ulong(), mc);
+  w.put(in.m2_mask.to_ulong(), mc);
+  w.put(in.az_strobe, 1);
+  w.put(in.az_timeout_ms, 16);
+  return w.hex();
 }
 
 struct IcarusRun {

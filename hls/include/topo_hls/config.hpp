@@ -56,9 +56,18 @@ struct BoardConfig {
   static constexpr int clock_mhz = ClockMHz;
   static constexpr std::int64_t period_ps = 1'000'000 / ClockMHz;
 
-  static constexpr int window_cycles = cycles_of(Contract::capture_window_ps, period_ps);
-  static constexpr int busy_cycles = cycles_of(Contract::busy_ps, period_ps);
-  static constexpr int coincidence_cycles = cycles_of(Contract::coincidence_ps, period_ps);
+  // The trigger lines are sampled on both clock edges (DDR input registers in the I/O cells),
+  // so the figures of the trigger path are counted in samples, half a period apart.
+  static constexpr int samples_per_cycle = 2;
+  static constexpr std::int64_t sample_period_ps = period_ps / samples_per_cycle;
+  static constexpr int window_samples = cycles_of(Contract::capture_window_ps, sample_period_ps);
+  static constexpr int busy_samples = cycles_of(Contract::busy_ps, sample_period_ps);
+  static constexpr int coincidence_samples =
+      cycles_of(Contract::coincidence_ps, sample_period_ps);
+  // The same in whole cycles: the kernel counts cycles and tells the half apart.
+  static constexpr int window_cycles = window_samples / samples_per_cycle;
+  static constexpr int busy_cycles = busy_samples / samples_per_cycle;
+  static constexpr int coincidence_cycles = coincidence_samples / samples_per_cycle;
   static constexpr int veto_hold_cycles = cycles_of(Contract::veto_hold_ps, period_ps);
   static constexpr int max_delay_cycles = Contract::max_input_delay_cycles;
   static constexpr int az_bits = Contract::az_bits;
@@ -67,7 +76,12 @@ struct BoardConfig {
   // counter of this many cycles wraps.
   static constexpr std::int64_t cycles_per_age_unit = Contract::az_age_unit_ps / period_ps;
 
-  static constexpr int sync_stages = 2;  // two-flop synchronizer on every asynchronous line
+  // Two-flop synchronizer on every trigger line: the first flop is the DDR input register in
+  // the I/O cell (outside the core: the core's trigger inputs are its outputs), the second is in
+  // the core. The falling-edge sample crosses into the rising-edge domain in half a period.
+  static constexpr int sync_stages = 2;
+  static constexpr int io_register_stages = 1;
+  static constexpr int core_sync_stages = sync_stages - io_register_stages;
 
   // Pipeline depth (TIMING.md): register stages on the trigger lines after the delay line, and
   // from the pairing register to the decision outputs. Derived from the clock period: a slower
@@ -85,16 +99,20 @@ struct BoardConfig {
   // Steps from the Az age to the az_stale status: the nibble compares, the whole compare, the
   // flag (TIMING.md step 10).
   static constexpr int az_stale_lag_cycles = 3;
-  // Steps from a raw input to the delayed stream the capture logic sees (at delay 0).
+  // Steps from a sample taken at the pins (in the cycle of step n) to the delayed stream the
+  // capture logic sees (at step n + front_latency_cycles, at delay 0).
   static constexpr int front_latency_cycles = sync_stages + line_stages;
-  // A pending (captured, unpaired) capture is of use until its age since the L1 edge exceeds
-  // this: a partner with its edge coincidence_cycles later completes window_cycles - 1 later.
+  // A pending (captured, unpaired) capture is of use until its age since the L1 edge's step
+  // exceeds this: a partner with its edge coincidence_samples later completes window_cycles - 1
+  // steps after its own edge step. Only a capture whose edge was the falling-edge sample stays
+  // of use one step more, and only to a partner whose edge was one too (TIMING.md step 7).
   static constexpr int pending_max_age = coincidence_cycles + window_cycles - 1;
   // Steps from the later L1 edge (in the synchronized, delayed stream) to decision_valid:
   // the rest of the window, then the decision stages after the pairing step.
   static constexpr int decision_latency_cycles = window_cycles - 1 + decision_stages;
-  // Steps from the raw later L1 (first seen at step n0) to the decision (after step n0 + this),
-  // at delay 0; the raw edge comes up to one period before n0.
+  // Steps from the raw later L1 (first seen in a sample of step n0) to the decision (after step
+  // n0 + this, one more if it was the falling-edge sample), at delay 0; the raw edge comes up
+  // to half a period before its sample.
   static constexpr int raw_decision_cycles = front_latency_cycles + decision_latency_cycles;
   static constexpr std::int64_t decision_deadline_ps = Contract::decision_deadline_ps;
   static constexpr std::int64_t worst_latency_ps = (raw_decision_cycles + 1) * period_ps;
@@ -109,10 +127,14 @@ struct BoardConfig {
   static constexpr int tick_hi_bits = bits_for(tick_hi_period - 1);
 
   static_assert(1'000'000 % ClockMHz == 0, "clock period must be a whole number of ps");
+  static_assert(period_ps % samples_per_cycle == 0, "the sample period must be whole ps");
+  static_assert(window_samples % samples_per_cycle == 0 && busy_samples % samples_per_cycle == 0 &&
+                    coincidence_samples % samples_per_cycle == 0,
+                "the kernel counts the window, busy time and coincidence in whole cycles");
   static_assert(window_cycles >= 1, "the capture window must last at least one cycle");
   // One pending capture per telescope is enough only if a telescope's next capture cannot start
   // while its previous one may still pair: busy must cover the coincidence and the window.
-  static_assert(busy_cycles >= coincidence_cycles + window_cycles,
+  static_assert(busy_samples >= coincidence_samples + window_samples,
                 "busy time must cover coincidence + window (single pending slot per telescope)");
   static_assert(veto_hold_cycles >= 1, "veto must be held at least one cycle");
   static_assert(Contract::az_age_unit_ps % period_ps == 0,
@@ -138,6 +160,10 @@ struct CycleTiming {
   int window_cycles;
   int busy_cycles;
   int coincidence_cycles;
+  int samples_per_cycle;             // trigger-line samples per clock cycle (DDR: 2)
+  int window_samples;                // the figures above in samples
+  int busy_samples;
+  int coincidence_samples;
   int veto_hold_cycles;
   int max_delay_cycles;
   int decision_latency_cycles;
@@ -147,18 +173,21 @@ struct CycleTiming {
   int decision_stages;               // pairing register -> decision outputs
   int table_control_stages;          // Az / mode presented -> table rows in use
   std::int64_t decision_deadline_ps; // latest decision after the later raw L1 edge
-  int sync_stages;                   // synchronizer flip-flops on every asynchronous line
+  int sync_stages;                   // synchronizer flip-flops on every trigger line
+  int core_sync_stages;              // ... of them in the core (after the DDR input register)
   int az_stale_lag_cycles;           // Az age -> az_stale status
 
   template <class Cfg>
   static constexpr CycleTiming of() {
     return {Cfg::clock_mhz,          Cfg::period_ps,          Cfg::window_cycles,
-            Cfg::busy_cycles,        Cfg::coincidence_cycles, Cfg::veto_hold_cycles,
+            Cfg::busy_cycles,        Cfg::coincidence_cycles, Cfg::samples_per_cycle,
+            Cfg::window_samples,     Cfg::busy_samples,       Cfg::coincidence_samples,
+            Cfg::veto_hold_cycles,
             Cfg::max_delay_cycles,   Cfg::decision_latency_cycles,
             Cfg::cycles_per_age_unit, Cfg::front_latency_cycles,
             Cfg::line_stages,        Cfg::decision_stages,
             Cfg::table_control_stages, Cfg::decision_deadline_ps,
-            Cfg::sync_stages,        Cfg::az_stale_lag_cycles};
+            Cfg::sync_stages,        Cfg::core_sync_stages,   Cfg::az_stale_lag_cycles};
   }
 };
 

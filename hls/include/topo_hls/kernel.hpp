@@ -73,17 +73,25 @@ inline constexpr Rom<rom_addr_bits, mc_lines> selection_rom{
 
 template <class Cfg, template <int> class B>
 struct VetoKernel {
-  static constexpr int line_bits = mc_lines + 1;  // {mc[18:0], l1} of one telescope
+  static constexpr int line_bits = mc_lines + 1;  // {mc[18:0], l1} of one telescope, one sample
+  // Both samples of a cycle, {fall, rise}: the trigger lines are sampled on both clock edges.
+  static constexpr int pair_bits = 2 * line_bits;
   static constexpr int az_bits = Cfg::az_bits;
   static constexpr int sel_bits = Cfg::max_delay_cycles + 1;  // one-hot delay 0..max
+  // The capture window as one-hot shifts, after an edge in the rising-edge sample (it ends
+  // window_cycles - 1 steps after the edge step) and in the falling-edge sample (one step later).
   static constexpr int win_bits = Cfg::window_cycles > 1 ? Cfg::window_cycles - 1 : 1;
+  static constexpr int win_fall_bits = Cfg::window_cycles;
   static constexpr int table_sel_bits = rom::n_tables - 1;    // one-hot of tables 1..n-1
   static constexpr bool native = std::is_same_v<B<1>, bits<1>>;  // run natively, not recorded
 
   // One telescope's inputs, as the board receives them.
+  // The trigger lines come from the board's DDR input registers (TIMING.md, "Inputs"): two
+  // samples of the last cycle, bit 0 (l1) or bits 0..18 (mc) at its rising clock edge, bit 1 or
+  // bits 19..37 half a period later, at the falling edge.
   struct TelescopeInputs {
-    B<1> l1;                         // L1 trigger line (asynchronous)
-    B<mc_lines> mc;                  // macrocell lines (asynchronous)
+    B<2> l1;                         // L1 trigger line: {fall, rise} samples
+    B<2 * mc_lines> mc;              // macrocell lines: {fall[18:0], rise[18:0]} samples
     B<Cfg::delay_bits> delay;        // slow control: input delay in cycles
     B<mc_lines> mask;                // slow control: macrocells left out of the pattern
   };
@@ -99,11 +107,11 @@ struct VetoKernel {
 
     template <class F>
     void visit(F&& f) {
-      f("m1_l1", m1.l1, "MAGIC-I L1 trigger line (asynchronous)");
-      f("m1_mc", m1.mc, "MAGIC-I macrocell lines (asynchronous)");
+      f("m1_l1", m1.l1, "MAGIC-I L1 line, DDR input register {fall, rise}");
+      f("m1_mc", m1.mc, "MAGIC-I macrocell lines, DDR input register {fall, rise}");
       f("m1_delay", m1.delay, "MAGIC-I input delay, clock cycles (slow control)");
-      f("m2_l1", m2.l1, "MAGIC-II L1 trigger line (asynchronous)");
-      f("m2_mc", m2.mc, "MAGIC-II macrocell lines (asynchronous)");
+      f("m2_l1", m2.l1, "MAGIC-II L1 line, DDR input register {fall, rise}");
+      f("m2_mc", m2.mc, "MAGIC-II macrocell lines, DDR input register {fall, rise}");
       f("m2_delay", m2.delay, "MAGIC-II input delay, clock cycles (slow control)");
       f("az_turn", az_turn, "pointing Az, fraction of a turn (slow control)");
       f("az_valid", az_valid, "az_turn is current (slow control)");
@@ -117,39 +125,52 @@ struct VetoKernel {
 
   // The registers of one telescope's input and capture logic.
   struct TelescopeState {
-    B<line_bits> sync1;                                    // synchronizer, first flop
-    B<line_bits> sync2;                                    // synchronizer, second flop
-    std::array<B<line_bits>, Cfg::max_delay_cycles> line;  // insertion delay line
-    B<line_bits> lines;                                    // line register (line_stages == 1)
-    B<1> l1_prev;                                          // L1 of the previous cycle
+    std::array<B<pair_bits>, Cfg::core_sync_stages> sync;  // synchronizer after the DDR register
+    std::array<B<pair_bits>, Cfg::max_delay_cycles> line;  // insertion delay line
+    B<pair_bits> lines;                                    // line register (line_stages == 1)
+    B<1> l1_prev;                                          // L1 of the previous sample
+    B<1> edge_fall;                                        // the latest edge: falling-edge sample
     B<1> busy;                                             // a capture started < B steps ago
     B<Cfg::busy_bits> busy_left;                           // busy steps left after the next
     B<1> busy_ending;                                      // the last busy step
+    B<1> busy_tail;                                        // busy in the rising-edge sample only
     B<1> in_time;                                          // the capture may still pair
+    B<1> in_time_tail;                                     // ... with a falling-edge partner only
     B<win_bits> window;                                    // window steps, one-hot shift
+    B<win_fall_bits> window_fall;                          // ... after a falling-edge sample
     B<mc_lines> acc;                                       // pattern OR-ed so far
     B<1> pend_valid;                                       // a completed capture waits
+    B<1> pend_tail;                                        // ... for a falling-edge partner only
     B<mc_lines> pend_pattern;                              // its pattern
 
     template <class F>
     void visit(const std::string& t, F&& f) {
-      f(t + "_sync1", sync1, "two-flop synchronizer, first flop {mc, l1}", state_reg);
-      f(t + "_sync2", sync2, "two-flop synchronizer, second flop {mc, l1}", state_reg);
+      for (int i = 0; i < Cfg::core_sync_stages; ++i)
+        f(t + "_sync" + std::to_string(i), sync[i],
+          "synchronizer after the DDR input register, {fall, rise} x {mc, l1}", state_reg);
       for (int i = 0; i < Cfg::max_delay_cycles; ++i)
         f(t + "_line" + std::to_string(i), line[i],
           "delay line: samples leaving it in " + std::to_string(i + 1) + " cycle(s)", state_reg);
       if (Cfg::line_stages == 1)
-        f(t + "_lines", lines, "delayed, masked lines {mc, l1} (line register)", state_reg);
-      f(t + "_l1_prev", l1_prev, "delayed L1 of the previous cycle (edge detect)", state_reg);
+        f(t + "_lines", lines, "delayed, masked lines (line register)", state_reg);
+      f(t + "_l1_prev", l1_prev, "delayed L1 of the previous sample (edge detect)", state_reg);
+      f(t + "_edge_fall", edge_fall, "the latest capture's edge was a falling-edge sample",
+        state_reg);
       f(t + "_busy", busy, "busy after an accepted L1 edge", state_reg);
       f(t + "_busy_left", busy_left, "busy cycles left after the next one", pipe_reg);
       f(t + "_busy_ending", busy_ending, "this is the last busy cycle", state_reg);
+      f(t + "_busy_tail", busy_tail, "busy in this cycle's rising-edge sample only", state_reg);
       f(t + "_in_time", in_time, "the latest capture may still pair next cycle", state_reg);
-      if (Cfg::window_cycles > 1) {
-        f(t + "_window", window, "capture window, one bit per cycle after the edge", state_reg);
-        f(t + "_acc", acc, "macrocell pattern OR-ed so far", pipe_reg);
-      }
+      f(t + "_in_time_tail", in_time_tail,
+        "the latest capture may pair next cycle with a falling-edge partner only", state_reg);
+      if (Cfg::window_cycles > 1)
+        f(t + "_window", window, "capture window after a rising-edge sample, one-hot",
+          state_reg);
+      f(t + "_window_fall", window_fall, "capture window after a falling-edge sample, one-hot",
+        state_reg);
+      f(t + "_acc", acc, "macrocell pattern OR-ed so far", pipe_reg);
       f(t + "_pend_valid", pend_valid, "a completed capture waits for a partner", state_reg);
+      f(t + "_pend_tail", pend_tail, "it waits for a falling-edge partner only", state_reg);
       f(t + "_pend_pattern", pend_pattern, "pattern of the waiting capture", pipe_reg);
     }
   };
@@ -436,6 +457,7 @@ struct VetoKernel {
   struct Capture {
     B<1> done;              // a capture completes this cycle
     B<mc_lines> pattern;    // its pattern
+    B<1> fall;              // its edge was a falling-edge sample
   };
 
   // The next state d from the state q and the inputs of this cycle.
@@ -634,69 +656,116 @@ struct VetoKernel {
     return mux(b, k<table_sel_bits>(std::uint64_t{1} << (t - 1)), k<table_sel_bits>(0));
   }
 
-  // The insertion delay line: a sample enters at the position of its delay and moves one
-  // position per cycle towards the output, so it leaves `delay` cycles after it entered
+  // The insertion delay line: a cycle's samples enter at the position of the delay and move one
+  // position per cycle towards the output, so they leave `delay` cycles after they entered
   // (TIMING.md step 4); delay 0 passes the synchronizer's output straight through.
-  static B<line_bits> delay_step(const TelescopeState& q, const B<sel_bits>& sel,
+  static B<pair_bits> delay_step(const TelescopeState& q, const B<sel_bits>& sel,
                                  TelescopeState& d) {
-    const B<line_bits> z = q.sync2;
+    const B<pair_bits> z = q.sync[Cfg::core_sync_stages - 1];
     constexpr int top = Cfg::max_delay_cycles - 1;
     for (int i = 0; i < top; ++i) d.line[i] = mux(bit(sel, i + 1), z, q.line[i + 1]);
     // The top position takes the sample or nothing. Written as an AND with the select spread
     // over the line's width, so that synthesis keeps it in the LUT rather than making the
     // select a synchronous reset (whose net it would promote to a slow global buffer).
-    d.line[top] = z & mux(bit(sel, top + 1), k<line_bits>(~std::uint64_t{0}), k<line_bits>(0));
+    d.line[top] = z & mux(bit(sel, top + 1), k<pair_bits>(~std::uint64_t{0}), k<pair_bits>(0));
     return mux(bit(sel, 0), z, q.line[0]);
   }
 
-  // Edge detection, busy and the capture window of one telescope.
+  // The synchronizer: the DDR input register's two samples, one flop per core stage.
+  static B<pair_bits> sync_step(const TelescopeState& q, const TelescopeInputs& in,
+                                TelescopeState& d) {
+    const B<pair_bits> raw = concat(concat(slice<mc_lines>(in.mc, mc_lines), bit(in.l1, 1)),
+                                    concat(slice<mc_lines>(in.mc, 0), bit(in.l1, 0)));
+    d.sync[0] = raw;
+    for (int i = 1; i < Cfg::core_sync_stages; ++i) d.sync[i] = q.sync[i - 1];
+    return raw;
+  }
+
+  // Edge detection, busy and the capture window of one telescope. The stream has two samples
+  // per cycle: an edge is a rise from the previous sample, in either half of the cycle, and the
+  // window, the busy time and the pending slot's age count from the edge's sample (TIMING.md
+  // steps 5 to 7).
   static Capture telescope_step(const TelescopeState& q, const TelescopeInputs& in,
                                 const B<sel_bits>& sel, const B<mc_lines>& mask,
                                 const Labels& labels, TelescopeState& d) {
-    d.sync1 = concat(in.mc, in.l1);
-    d.sync2 = q.sync1;
-    const B<line_bits> delayed = delay_step(q, sel, d) & concat(~mask, k<1>(1));
-    B<line_bits> lines = delayed;
+    sync_step(q, in, d);
+    const B<line_bits> keep = concat(~mask, k<1>(1));
+    const B<pair_bits> delayed = delay_step(q, sel, d) & concat(keep, keep);
+    B<pair_bits> lines = delayed;
     if constexpr (Cfg::line_stages == 1) {
       d.lines = delayed;
       lines = q.lines;
     }
     name(labels.lines, lines);
-    const B<1> l1 = bit(lines, 0);
-    const B<mc_lines> mc = slice<mc_lines>(lines, 1);
+    const B<1> l1_rise = bit(lines, 0);
+    const B<mc_lines> mc_rise = slice<mc_lines>(lines, 1);
+    const B<1> l1_fall = bit(lines, line_bits);
+    const B<mc_lines> mc_fall = slice<mc_lines>(lines, line_bits + 1);
 
-    const B<1> start = name(labels.start, l1 & ~q.l1_prev & ~q.busy);
-    d.l1_prev = l1;
+    // An edge in the rising-edge sample needs the telescope free in both halves; one in the
+    // falling-edge sample, free in that half (the previous capture's busy time may end between).
+    const B<1> start_rise = l1_rise & ~q.l1_prev & ~q.busy & ~q.busy_tail;
+    const B<1> start_fall = l1_fall & ~l1_rise & ~q.busy;
+    const B<1> start = name(labels.start, start_rise | start_fall);
+    d.l1_prev = l1_fall;
+    d.edge_fall = mux(start, start_fall, q.edge_fall);
     // Busy for the edge step and B - 1 more: busy_left counts down from the step after the edge.
+    // After a falling-edge sample's edge the busy time ends in the next step's first half.
     d.busy = start | (q.busy & ~q.busy_ending);
     d.busy_left = mux(start, k<Cfg::busy_bits>(Cfg::busy_cycles - 2),
                       q.busy_left - k<Cfg::busy_bits>(1));
     d.busy_ending = q.busy & (q.busy_left == k<Cfg::busy_bits>(1));
-    // The capture may pair while its age since the edge is below pending_max_age; busy_left
+    d.busy_tail = q.busy & q.busy_ending & q.edge_fall;
+    // The capture may pair while its age since the edge step is below pending_max_age; busy_left
     // tells the age, and this register says it one step ahead: set at the edge, it falls once
     // busy_left has counted below in_time_left. An equality, not busy_left >= in_time_left: the
-    // compare's carry chain was a worst path of the board example.
+    // compare's carry chain was a worst path of the board example. After a falling-edge
+    // sample's edge the capture stays of use one step more, to a falling-edge partner only.
     constexpr int in_time_left = Cfg::busy_cycles - Cfg::pending_max_age + 1;
     static_assert(in_time_left >= 1 && in_time_left <= Cfg::busy_cycles - 1,
                   "busy_left passes in_time_left - 1 while busy");
-    d.in_time = start | (q.in_time & q.busy &
-                         (q.busy_left != k<Cfg::busy_bits>(in_time_left - 1)));
+    const B<1> in_time_ends = q.in_time & q.busy &
+                              (q.busy_left == k<Cfg::busy_bits>(in_time_left - 1));
+    d.in_time = start | (q.in_time & ~in_time_ends);
+    d.in_time_tail = in_time_ends & q.edge_fall;
 
+    // The window: both samples of the steps after the edge, the edge's own sample and the one
+    // after it, up to window_samples samples: the falling-edge sample's window ends with the
+    // rising-edge sample of its last step (`tail`).
+    const B<1> tail = bit(q.window_fall, Cfg::window_cycles - 1);
+    if constexpr (Cfg::window_cycles == 1) {
+      d.window_fall = start_fall;
+    } else {
+      d.window_fall = concat(slice<win_fall_bits - 1>(q.window_fall, 0), start_fall);
+    }
+    const B<mc_lines> both = mc_rise | mc_fall;
+    const B<mc_lines> running = name(labels.pattern, q.acc | mc_rise | (mc_fall & spread(~tail)));
+    d.acc = mux(start, mux(start_fall, mc_fall, both), running);
     if constexpr (Cfg::window_cycles == 1) {
       d.window = k<win_bits>(0);
-      d.acc = k<mc_lines>(0);
-      return {start, mc};
+      // A rising-edge sample's window is its own cycle.
+      return {start_rise | tail, mux(start_rise, both, running), tail};
     } else {
-      const B<1> done = bit(q.window, Cfg::window_cycles - 2);
-      const B<mc_lines> pattern = name(labels.pattern, q.acc | mc);
       if constexpr (Cfg::window_cycles == 2) {
-        d.window = start;
+        d.window = start_rise;
       } else {
-        d.window = concat(slice<win_bits - 1>(q.window, 0), start);
+        d.window = concat(slice<win_bits - 1>(q.window, 0), start_rise);
       }
-      d.acc = mux(start, mc, pattern);
-      return {done, pattern};
+      return {bit(q.window, Cfg::window_cycles - 2) | tail, running, tail};
     }
+  }
+
+  // A one-bit condition spread over a pattern's width: an AND, not a choice of 0 (see
+  // delay_step for why).
+  static B<mc_lines> spread(const B<1>& b) {
+    return mux(b, k<mc_lines>(~std::uint64_t{0}), k<mc_lines>(0));
+  }
+
+  // The other telescope's waiting capture is of use to this one's completing capture: still in
+  // time, or at its tail step with a falling-edge capture completing.
+  static B<1> takes_pending(const Capture& c, const Capture& other,
+                            const TelescopeState& other_q) {
+    return c.done & ~other.done & other_q.pend_valid & (~other_q.pend_tail | c.fall);
   }
 
   // A completed capture that finds no partner waits in the pending slot until no capture of
@@ -704,10 +773,14 @@ struct VetoKernel {
   static void update_pending(const TelescopeState& q, const Capture& c, const Capture& other,
                              const TelescopeState& other_q, const B<1>& pending_taken,
                              const Labels& labels, TelescopeState& d) {
-    // Completes with no partner: the other telescope neither completes nor waits (one LUT).
-    const B<1> waits = name(labels.waits, c.done & ~other.done & ~other_q.pend_valid);
+    // Completes with no partner: the other telescope neither completes nor has a capture
+    // waiting that it may take.
+    const B<1> waits =
+        name(labels.waits, c.done & ~other.done & ~takes_pending(c, other, other_q));
     const B<1> keeps = name(labels.keeps, q.pend_valid & ~pending_taken & q.in_time);
-    d.pend_valid = waits | keeps;
+    const B<1> keeps_tail = q.pend_valid & ~pending_taken & q.in_time_tail;
+    d.pend_valid = waits | keeps | keeps_tail;
+    d.pend_tail = keeps_tail & ~waits;
     d.pend_pattern = mux(waits, c.pattern, q.pend_pattern);
   }
 
@@ -715,8 +788,8 @@ struct VetoKernel {
   // the other telescope's capture completing in the same cycle.
   static void pairing_step(const State& q, const Capture& c1, const Capture& c2, State& d) {
     const B<1> both = c1.done & c2.done;
-    const B<1> m1_takes_pending = c1.done & ~c2.done & q.m2.pend_valid;
-    const B<1> m2_takes_pending = c2.done & ~c1.done & q.m1.pend_valid;
+    const B<1> m1_takes_pending = takes_pending(c1, c2, q.m2);
+    const B<1> m2_takes_pending = takes_pending(c2, c1, q.m1);
     const B<1> paired = name("paired", both | m1_takes_pending | m2_takes_pending);
 
     update_pending(q.m1, c1, c2, q.m2, m2_takes_pending, m1_labels, d.m1);

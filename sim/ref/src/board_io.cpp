@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <sstream>
+#include <utility>
 
 namespace topo {
 
@@ -27,11 +28,15 @@ std::string describe(const Pattern& p) {
 
 std::string describe(const RawInputs& in) {
   std::ostringstream s;
-  s << "m1.l1      = " << in.m1.l1 << "\n"
-    << "m1.mc      = " << describe(in.m1.mc) << "\n"
-    << "m2.l1      = " << in.m2.l1 << "\n"
-    << "m2.mc      = " << describe(in.m2.mc) << "\n"
-    << "az_turn    = " << in.az_turn << " (" << in.az_turn * 360.0 / 65536 << " deg)\n"
+  for (const auto& [name, lines] : {std::pair{"m1", &in.m1}, std::pair{"m2", &in.m2}}) {
+    for (int half = 0; half < 2; ++half) {
+      const LineSample& x = lines->sample(half);
+      const char* edge = half == 0 ? "rise" : "fall";
+      s << name << "." << edge << ".l1 = " << x.l1 << "\n"
+        << name << "." << edge << ".mc = " << describe(x.mc) << "\n";
+    }
+  }
+  s << "az_turn    = " << in.az_turn << " (" << in.az_turn * 360.0 / 65536 << " deg)\n"
     << "az_valid   = " << in.az_valid << "\n"
     << "mode       = " << in.mode << "\n"
     << "m1_delay   = " << in.m1_delay << "\n"

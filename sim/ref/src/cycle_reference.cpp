@@ -25,11 +25,16 @@ void validate_cycle_timing(const CycleTiming& t) {
           "window_cycles must be at least 1, got " + std::to_string(t.window_cycles));
   require(t.coincidence_cycles >= 0,
           "coincidence_cycles must not be negative, got " + std::to_string(t.coincidence_cycles));
-  require(t.busy_cycles >= t.coincidence_cycles + t.window_cycles,
-          "busy_cycles (" + std::to_string(t.busy_cycles) +
-              ") must be >= coincidence_cycles + window_cycles (" +
-              std::to_string(t.coincidence_cycles) + " + " + std::to_string(t.window_cycles) +
+  require(t.samples_per_cycle == 2,
+          "samples_per_cycle must be 2 (DDR inputs), got " + std::to_string(t.samples_per_cycle));
+  require(t.window_samples >= 2,
+          "window_samples must be at least 2, got " + std::to_string(t.window_samples));
+  require(t.busy_samples >= t.coincidence_samples + t.window_samples,
+          "busy_samples (" + std::to_string(t.busy_samples) +
+              ") must be >= coincidence_samples + window_samples (" +
+              std::to_string(t.coincidence_samples) + " + " + std::to_string(t.window_samples) +
               "), otherwise two pairs could form in one step");
+  require(t.coincidence_samples >= 0, "coincidence_samples must not be negative");
   require(t.veto_hold_cycles >= 1,
           "veto_hold_cycles must be at least 1, got " + std::to_string(t.veto_hold_cycles));
   require(t.max_delay_cycles >= 0 && t.max_delay_cycles <= delay_input_max,
@@ -40,7 +45,9 @@ void validate_cycle_timing(const CycleTiming& t) {
   require(t.line_stages >= 0, "line_stages must not be negative");
   require(t.table_control_stages >= 2,
           "table_control_stages must be at least 2, got " + std::to_string(t.table_control_stages));
-  require(t.sync_stages >= 1, "sync_stages must be at least 1");
+  require(t.core_sync_stages >= 1 && t.core_sync_stages < t.sync_stages,
+          "core_sync_stages must be within 1..sync_stages - 1 (the first stage is the DDR "
+          "input register)");
   require(t.az_stale_lag_cycles >= 2, "az_stale_lag_cycles must be at least 2");
   require(t.front_latency_cycles == t.sync_stages + t.line_stages,
           "front_latency_cycles must be sync_stages + line_stages");
@@ -59,6 +66,7 @@ CycleReference::CycleReference(const Tables& tables, const CycleTiming& timing)
 void CycleReference::clear() {
   for (Telescope* t : {&m1_, &m2_}) {
     *t = Telescope{};
+    t->sync.assign(static_cast<std::size_t>(timing_.core_sync_stages), TelescopeLines{});
     t->line_register.assign(static_cast<std::size_t>(timing_.line_stages), Sample{});
     t->leaving.assign(static_cast<std::size_t>(timing_.max_delay_cycles) + 1, {-1, Sample{}});
   }
@@ -105,10 +113,10 @@ BoardOutputs CycleReference::step(const RawInputs& in) {
 
   std::vector<DecisionTrace> formed;
   if (c1) {  // MAGIC-I's capture is matched first
-    if (auto pair = try_pair(m1_, c1->edge_step, m2_, true)) formed.push_back(*pair);
+    if (auto pair = try_pair(m1_, c1->edge_sample, m2_, true)) formed.push_back(*pair);
   }
   if (c2) {
-    if (auto pair = try_pair(m2_, c2->edge_step, m1_, false)) formed.push_back(*pair);
+    if (auto pair = try_pair(m2_, c2->edge_sample, m1_, false)) formed.push_back(*pair);
   }
   if (formed.size() > 1) {
     throw std::logic_error("CycleReference: two pairs formed at step " + std::to_string(step_) +
@@ -161,29 +169,36 @@ std::optional<CycleReference::Capture> CycleReference::advance_front_end(Telesco
                                                                          const Pattern& mask) {
   const TelescopeLines z = synchronize(t, raw);
   Sample delayed = delay_line(t, z, delay);
-  delayed.lines.mc &= ~mask;  // masked macrocells never enter a pattern (step 4)
+  for (int half = 0; half < 2; ++half) delayed.lines.sample(half).mc &= ~mask;  // step 4
   const Sample v = line_register(t, delayed);
-  const bool edge = v.lines.l1 && !t.previous_l1;
-  t.previous_l1 = v.lines.l1;
 
-  if (edge && !is_busy(t)) {
-    t.open = Capture{step_, v.source_step, Pattern{}, false};
-    t.busy_since = step_;
+  // Steps 5 and 6, one sample at a time: sample h of step n is sample 2 n + h of the stream.
+  std::optional<Capture> done;
+  for (int half = 0; half < 2; ++half) {
+    const std::int64_t sample = 2 * step_ + half;
+    const LineSample& x = v.lines.sample(half);
+    const bool edge = x.l1 && !t.previous_l1;
+    t.previous_l1 = x.l1;
+    if (edge && !is_busy(t, sample)) {
+      const std::int64_t source = v.source_step < 0 ? -1 : 2 * v.source_step + half;
+      t.open = Capture{sample, source, Pattern{}};
+      t.busy_since = sample;
+    }
+    if (!t.open) continue;
+    t.open->pattern |= x.mc;
+    if (sample < t.open->edge_sample + timing_.window_samples - 1) continue;
+    if (done) throw std::logic_error("CycleReference: two captures completed in one step");
+    done = *t.open;
+    t.open.reset();
   }
-  if (!t.open) return std::nullopt;
-  t.open->pattern |= v.lines.mc;
-  if (step_ < t.open->edge_step + timing_.window_cycles - 1) return std::nullopt;
-  Capture done = *t.open;
-  done.complete = true;
-  t.open.reset();
   return done;
 }
 
-// z[n] = x[n-2]: the value leaving the second flip-flop.
+// The core's flip-flops after the DDR input register: z[n] = in[n - core_sync_stages].
 TelescopeLines CycleReference::synchronize(Telescope& t, const TelescopeLines& raw) const {
-  const TelescopeLines z = t.sync2;
-  t.sync2 = t.sync1;
-  t.sync1 = raw;
+  const TelescopeLines z = t.sync.front();
+  t.sync.pop_front();
+  t.sync.push_back(raw);
   return z;
 }
 
@@ -192,7 +207,7 @@ TelescopeLines CycleReference::synchronize(Telescope& t, const TelescopeLines& r
 // at shows all lines low.
 CycleReference::Sample CycleReference::delay_line(Telescope& t, const TelescopeLines& z,
                                                   unsigned delay) const {
-  const std::int64_t source = step_ - timing_.sync_stages;
+  const std::int64_t source = step_ - timing_.core_sync_stages;
   const bool started = source >= reset_step_;  // the synchronizer held nothing before
   const auto slot = [&](std::int64_t s) -> std::pair<std::int64_t, Sample>& {
     return t.leaving[static_cast<std::size_t>(s % static_cast<std::int64_t>(t.leaving.size()))];
@@ -212,21 +227,21 @@ CycleReference::Sample CycleReference::line_register(Telescope& t, const Sample&
   return out;
 }
 
-// Busy for steps e .. e+B-1 after a capture started at edge step e.
-bool CycleReference::is_busy(const Telescope& t) const {
-  return t.busy_since && step_ < *t.busy_since + timing_.busy_cycles;
+// Busy for samples e .. e+B-1 after a capture started at edge sample e (B in samples).
+bool CycleReference::is_busy(const Telescope& t, std::int64_t sample) const {
+  return t.busy_since && sample < *t.busy_since + timing_.busy_samples;
 }
 
 std::optional<DecisionTrace> CycleReference::try_pair(Telescope& own, std::int64_t own_edge,
                                                       Telescope& other, bool own_is_m1) {
   auto mine = std::find_if(own.unpaired.begin(), own.unpaired.end(),
-                           [&](const Capture& c) { return c.edge_step == own_edge; });
+                           [&](const Capture& c) { return c.edge_sample == own_edge; });
   if (mine == own.unpaired.end()) return std::nullopt;  // already taken this step
 
-  // The other telescope's list is in edge-step order, so the first match is the earliest.
+  // The other telescope's list is in edge-sample order, so the first match is the earliest.
   auto partner = std::find_if(other.unpaired.begin(), other.unpaired.end(), [&](const Capture& c) {
-    const std::int64_t diff = c.edge_step - own_edge;
-    return diff <= timing_.coincidence_cycles && -diff <= timing_.coincidence_cycles;
+    const std::int64_t diff = c.edge_sample - own_edge;
+    return diff <= timing_.coincidence_samples && -diff <= timing_.coincidence_samples;
   });
   if (partner == other.unpaired.end()) return std::nullopt;
 
@@ -234,10 +249,10 @@ std::optional<DecisionTrace> CycleReference::try_pair(Telescope& own, std::int64
   const Capture& c2 = own_is_m1 ? *partner : *mine;
   DecisionTrace trace;
   trace.pair_step = step_;
-  trace.m1_edge_step = c1.edge_step;
-  trace.m2_edge_step = c2.edge_step;
-  trace.m1_source_step = c1.source_step;
-  trace.m2_source_step = c2.source_step;
+  trace.m1_edge_sample = c1.edge_sample;
+  trace.m2_edge_sample = c2.edge_sample;
+  trace.m1_source_sample = c1.source_sample;
+  trace.m2_source_sample = c2.source_sample;
   trace.m1 = c1.pattern;
   trace.m2 = c2.pattern;
   own.unpaired.erase(mine);
@@ -245,11 +260,14 @@ std::optional<DecisionTrace> CycleReference::try_pair(Telescope& own, std::int64
   return trace;
 }
 
-// A capture with edge step e can still be chosen by a capture of the other telescope completing
-// later, whose edge step is at least step+2-W; it is useless once that exceeds e + C.
+// A capture with edge sample e can still be chosen by a capture of the other telescope that
+// completes at a later step: its last window sample is at least 2 (step + 1), so its edge
+// sample is at least 2 (step + 1) - W + 1 (W in samples). Useless once that exceeds e + C.
 void CycleReference::drop_stale(Telescope& t) const {
-  const std::int64_t last_useful = timing_.coincidence_cycles + timing_.window_cycles - 1;
-  auto stale = [&](const Capture& c) { return c.edge_step + last_useful <= step_; };
+  const std::int64_t earliest_later_edge = 2 * (step_ + 1) - timing_.window_samples + 1;
+  auto stale = [&](const Capture& c) {
+    return earliest_later_edge - c.edge_sample > timing_.coincidence_samples;
+  };
   t.unpaired.erase(std::remove_if(t.unpaired.begin(), t.unpaired.end(), stale), t.unpaired.end());
 }
 

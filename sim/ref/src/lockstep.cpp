@@ -14,8 +14,10 @@ namespace topo {
 namespace {
 
 nlohmann::json inputs_json(const RawInputs& in) {
-  return {{"m1_l1", in.m1.l1},       {"m1_mc", in.m1.mc.to_ulong()},
-          {"m2_l1", in.m2.l1},       {"m2_mc", in.m2.mc.to_ulong()},
+  return {{"m1_l1", {in.m1.rise.l1, in.m1.fall.l1}},
+          {"m1_mc", {in.m1.rise.mc.to_ulong(), in.m1.fall.mc.to_ulong()}},
+          {"m2_l1", {in.m2.rise.l1, in.m2.fall.l1}},
+          {"m2_mc", {in.m2.rise.mc.to_ulong(), in.m2.fall.mc.to_ulong()}},
           {"az_turn", in.az_turn},   {"az_valid", in.az_valid},
           {"mode", in.mode},         {"m1_delay", in.m1_delay},
           {"m2_delay", in.m2_delay}, {"m1_mask", in.m1_mask.to_ulong()},
@@ -35,7 +37,10 @@ nlohmann::json outputs_json(const BoardOutputs& out) {
 bool same_timing(const CycleTiming& a, const CycleTiming& b) {
   return a.clock_mhz == b.clock_mhz && a.period_ps == b.period_ps &&
          a.window_cycles == b.window_cycles && a.busy_cycles == b.busy_cycles &&
-         a.coincidence_cycles == b.coincidence_cycles && a.veto_hold_cycles == b.veto_hold_cycles &&
+         a.coincidence_cycles == b.coincidence_cycles &&
+         a.window_samples == b.window_samples && a.busy_samples == b.busy_samples &&
+         a.coincidence_samples == b.coincidence_samples &&
+         a.samples_per_cycle == b.samples_per_cycle && a.core_sync_stages == b.core_sync_stages && a.veto_hold_cycles == b.veto_hold_cycles &&
          a.max_delay_cycles == b.max_delay_cycles &&
          a.decision_latency_cycles == b.decision_latency_cycles &&
          a.cycles_per_age_unit == b.cycles_per_age_unit &&
@@ -157,8 +162,8 @@ class Run {
     if (!expected.decision_valid) return std::nullopt;
     const std::optional<DecisionTrace>& trace = reference_.last_decision();
     if (!trace) throw std::logic_error("run_lockstep: a decision without a trace");
-    const auto m1 = sampler_.trigger_at(TelescopeId::m1, trace->m1_source_step);
-    const auto m2 = sampler_.trigger_at(TelescopeId::m2, trace->m2_source_step);
+    const auto m1 = sampler_.trigger_at(TelescopeId::m1, trace->m1_source_sample);
+    const auto m2 = sampler_.trigger_at(TelescopeId::m2, trace->m2_source_sample);
     if (!m1 || !m2) return std::nullopt;  // cannot happen: an edge needs a high input
     return TriggerPair{*m1, *m2};
   }
@@ -183,9 +188,14 @@ class Run {
     summary_.latency_ns_min = std::min(summary_.latency_ns_min.value_or(ns), ns);
     summary_.latency_ns_max = std::max(summary_.latency_ns_max.value_or(ns), ns);
     // The deadline holds at input delay 0: each L1 counts from its raw edge plus the delay it
-    // went through (edge step - source step - front latency).
-    const std::int64_t d1 = trace.m1_edge_step - trace.m1_source_step - timing_.front_latency_cycles;
-    const std::int64_t d2 = trace.m2_edge_step - trace.m2_source_step - timing_.front_latency_cycles;
+    // went through: the steps from its input sample to its edge sample, less the core's front
+    // latency (its synchronizer and line register).
+    const std::int64_t core_front = timing_.core_sync_stages + timing_.line_stages;
+    const auto delay_of = [&](std::int64_t edge, std::int64_t source) {
+      return (edge - source) / timing_.samples_per_cycle - core_front;
+    };
+    const std::int64_t d1 = delay_of(trace.m1_edge_sample, trace.m1_source_sample);
+    const std::int64_t d2 = delay_of(trace.m2_edge_sample, trace.m2_source_sample);
     const std::int64_t later_delayed =
         std::max(t1 + d1 * timing_.period_ps, t2 + d2 * timing_.period_ps);
     if (trace.shown_step * timing_.period_ps - later_delayed > timing_.decision_deadline_ps)

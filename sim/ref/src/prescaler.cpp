@@ -67,14 +67,14 @@ std::int64_t Prescaler::latch_step(const L3Trigger& l3) const {
 }
 
 // After this step neither the latch nor a decision of the board for this L3 can still come:
-// an L1 first seen at step n0 gives an edge by n0 + front latency + max_delay and a decision
-// decision_latency_cycles later.
+// an L1 sampled in the cycle of step n0 gives an edge by n0 + front latency + max_delay and a
+// decision decision_latency_cycles later, one step more for a falling-edge sample.
 std::int64_t Prescaler::settle_step(const L3Trigger& l3) const {
   const std::int64_t later = std::max(l3.t_m1_ps, l3.t_m2_ps);
   const std::int64_t first_seen = (later + timing_.period_ps - 1) / timing_.period_ps;
   const std::int64_t last_decision =
       first_seen + timing_.front_latency_cycles + timing_.max_delay_cycles +
-      timing_.decision_latency_cycles + 1;
+      timing_.decision_latency_cycles + 2;
   return std::max(latch_step(l3), last_decision);
 }
 

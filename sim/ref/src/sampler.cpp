@@ -50,7 +50,8 @@ Sampler::Track Sampler::mc_track(const std::vector<L1Trigger>& triggers) {
 Sampler::Sampler(const Stimulus& stimulus, std::int64_t period_ps)
     : stimulus_(stimulus), period_ps_(period_ps), control_(stimulus.initial) {
   if (period_ps <= 0) throw std::invalid_argument("Sampler: period_ps must be positive");
-  end_step_ = (stimulus.end_ps + period_ps - 1) / period_ps;
+  if (period_ps % 2 != 0) throw std::invalid_argument("Sampler: period_ps must be even");
+  end_step_ = (stimulus.end_ps + period_ps - 1) / period_ps + 1;
   for (std::size_t t = 0; t < 2; ++t) {
     const auto& triggers = stimulus.triggers[t];
     l1_[t] = l1_track(triggers);
@@ -58,8 +59,8 @@ Sampler::Sampler(const Stimulus& stimulus, std::int64_t period_ps)
     seen_[t].first.assign(triggers.size(), -1);
     seen_[t].last.assign(triggers.size(), -1);
     for (const L1Trigger& trig : triggers) {
-      seen_[t].max_width_steps =
-          std::max(seen_[t].max_width_steps, trig.width_ps / period_ps + 1);
+      seen_[t].max_width_samples =
+          std::max(seen_[t].max_width_samples, trig.width_ps / (period_ps / 2) + 1);
     }
   }
   for (const ResetPulse& r : stimulus.resets) {
@@ -74,8 +75,11 @@ Sampler::Sampler(const Stimulus& stimulus, std::int64_t period_ps)
 RawInputs Sampler::next() {
   const std::int64_t time = step_ * period_ps_;
   RawInputs in;
-  in.m1 = sample_telescope(0, time);
-  in.m2 = sample_telescope(1, time);
+  for (std::size_t t = 0; t < 2; ++t) {
+    TelescopeLines& lines = t == 0 ? in.m1 : in.m2;
+    lines.rise = sample_telescope(t, 2 * step_);
+    lines.fall = sample_telescope(t, 2 * step_ + 1);
+  }
   const ControlState c = control_at(time);
   in.az_turn = c.az_turn;
   in.az_valid = c.az_valid;
@@ -91,11 +95,16 @@ RawInputs Sampler::next() {
   return in;
 }
 
-TelescopeLines Sampler::sample_telescope(std::size_t t, std::int64_t time) {
-  TelescopeLines lines;
+std::int64_t Sampler::sample_time_ps(std::int64_t sample) const {
+  return (sample / 2 - 1) * period_ps_ + (sample % 2) * (period_ps_ / 2);
+}
+
+LineSample Sampler::sample_telescope(std::size_t t, std::int64_t sample) {
+  const std::int64_t time = sample_time_ps(sample);
+  LineSample lines;
   for (std::size_t i : l1_[t].at(time)) {
     lines.l1 = true;
-    record_seen(t, l1_[t].pulses[i].trigger);
+    record_seen(t, l1_[t].pulses[i].trigger, sample);
   }
   for (std::size_t i : mc_[t].at(time)) lines.mc |= mc_[t].pulses[i].bits;
   apply_faults(t, time, lines);
@@ -104,7 +113,7 @@ TelescopeLines Sampler::sample_telescope(std::size_t t, std::int64_t time) {
 
 // Faults override what the triggers put on a line (the one that started later wins). The
 // faults are sorted by start; a cursor and a list of those in force keep this O(1) per step.
-void Sampler::apply_faults(std::size_t t, std::int64_t time, TelescopeLines& lines) {
+void Sampler::apply_faults(std::size_t t, std::int64_t time, LineSample& lines) {
   const auto& faults = stimulus_.faults;
   FaultCursor& c = faults_[t];
   if (c.active.empty() && (c.next == faults.size() || faults[c.next].from_ps > time)) return;
@@ -136,13 +145,13 @@ bool Sampler::az_written_by(std::int64_t time) {
   return written;
 }
 
-void Sampler::record_seen(std::size_t t, std::size_t trigger) {
+void Sampler::record_seen(std::size_t t, std::size_t trigger, std::int64_t sample) {
   Seen& s = seen_[t];
   if (s.first[trigger] < 0) {
-    s.first[trigger] = step_;
-    s.by_first_step.emplace_back(step_, trigger);
+    s.first[trigger] = sample;
+    s.by_first_sample.emplace_back(sample, trigger);
   }
-  s.last[trigger] = step_;
+  s.last[trigger] = sample;
 }
 
 // The latest change at or before `time` (changes at equal times: the last one listed wins).
@@ -154,19 +163,19 @@ ControlState Sampler::control_at(std::int64_t time) {
   return control_;
 }
 
-std::optional<std::size_t> Sampler::trigger_at(TelescopeId tel, std::int64_t step) const {
+std::optional<std::size_t> Sampler::trigger_at(TelescopeId tel, std::int64_t sample) const {
   const Seen& s = seen_[static_cast<std::size_t>(tel)];
-  const auto& list = s.by_first_step;
-  auto after = std::upper_bound(list.begin(), list.end(), step,
+  const auto& list = s.by_first_sample;
+  auto after = std::upper_bound(list.begin(), list.end(), sample,
                                 [](std::int64_t v, const auto& e) { return v < e.first; });
-  auto rose = std::lower_bound(list.begin(), after, step,
+  auto rose = std::lower_bound(list.begin(), after, sample,
                                [](const auto& e, std::int64_t v) { return e.first < v; });
-  if (rose != after) return rose->second;  // a pulse first seen at exactly this step
+  if (rose != after) return rose->second;  // a pulse first seen in exactly this sample
   // No pulse rose then (a delay change replayed the line): the latest one still high.
   for (auto it = after; it != list.begin();) {
     --it;
-    if (it->first < step - s.max_width_steps) break;
-    if (s.last[it->second] >= step) return it->second;
+    if (it->first < sample - s.max_width_samples) break;
+    if (s.last[it->second] >= sample) return it->second;
   }
   return std::nullopt;
 }
@@ -178,7 +187,7 @@ std::optional<std::int64_t> Sampler::first_seen(TelescopeId tel, std::size_t ind
 }
 
 std::int64_t Sampler::seen_count(TelescopeId tel) const {
-  return static_cast<std::int64_t>(seen_[static_cast<std::size_t>(tel)].by_first_step.size());
+  return static_cast<std::int64_t>(seen_[static_cast<std::size_t>(tel)].by_first_sample.size());
 }
 
 }  // namespace topo

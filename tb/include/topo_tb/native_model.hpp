@@ -55,11 +55,11 @@ class NativeKernelModel : public BoardModel {
   static typename Kernel::Inputs to_kernel(const RawInputs& in) {
     using hls::bits;
     typename Kernel::Inputs k;
-    k.m1.l1 = bits<1>(in.m1.l1);
-    k.m1.mc = bits<hls::mc_lines>(in.m1.mc.to_ulong());
+    k.m1.l1 = bits<2>(packed_l1(in.m1));
+    k.m1.mc = bits<2 * hls::mc_lines>(packed_mc(in.m1));
     k.m1.delay = bits<Cfg::delay_bits>(checked_field(in.m1_delay, Cfg::max_delay_cycles, "m1_delay"));
-    k.m2.l1 = bits<1>(in.m2.l1);
-    k.m2.mc = bits<hls::mc_lines>(in.m2.mc.to_ulong());
+    k.m2.l1 = bits<2>(packed_l1(in.m2));
+    k.m2.mc = bits<2 * hls::mc_lines>(packed_mc(in.m2));
     k.m2.delay = bits<Cfg::delay_bits>(checked_field(in.m2_delay, Cfg::max_delay_cycles, "m2_delay"));
     k.az_turn = bits<Cfg::az_bits>(in.az_turn);
     k.az_valid = bits<1>(in.az_valid);

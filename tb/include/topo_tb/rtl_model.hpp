@@ -57,11 +57,11 @@ class RtlModel : public BoardModel {
     top_->eval();
     dump();
     top_->rst_i = in.reset;
-    top_->m1_l1_i = in.m1.l1;
-    top_->m1_mc_i = static_cast<std::uint32_t>(in.m1.mc.to_ulong());
+    top_->m1_l1_i = packed_l1(in.m1);
+    top_->m1_mc_i = packed_mc(in.m1);
     top_->m1_delay_i = checked_field(in.m1_delay, Cfg::max_delay_cycles, "m1_delay");
-    top_->m2_l1_i = in.m2.l1;
-    top_->m2_mc_i = static_cast<std::uint32_t>(in.m2.mc.to_ulong());
+    top_->m2_l1_i = packed_l1(in.m2);
+    top_->m2_mc_i = packed_mc(in.m2);
     top_->m2_delay_i = checked_field(in.m2_delay, Cfg::max_delay_cycles, "m2_delay");
     top_->az_turn_i = in.az_turn;
     top_->az_valid_i = in.az_valid;

@@ -9,11 +9,37 @@
 
 namespace topo {
 
-// The asynchronous lines of one telescope, as sampled at a clock edge.
-struct TelescopeLines {
+// The levels of one telescope's trigger lines at one sampling instant.
+struct LineSample {
   bool l1 = false;  // L1 trigger line
   Pattern mc;       // the 19 macrocell lines
+
+  bool operator==(const LineSample& o) const { return l1 == o.l1 && mc == o.mc; }
 };
+
+// One telescope's trigger lines as the core receives them at a step: the two samples that the
+// board's DDR input registers took in the clock cycle before (sim/TIMING.md, "Inputs").
+struct TelescopeLines {
+  LineSample rise;  // at the rising clock edge that began the cycle
+  LineSample fall;  // half a period later, at the falling edge
+
+  // Sample 0 (rise) or 1 (fall), in time order.
+  const LineSample& sample(int half) const { return half == 0 ? rise : fall; }
+  LineSample& sample(int half) { return half == 0 ? rise : fall; }
+  // Lines that hold the same levels through the cycle.
+  static TelescopeLines held(bool l1, const Pattern& mc = {}) {
+    return {{l1, mc}, {l1, mc}};
+  }
+};
+
+// The core's packed trigger inputs (kernel.hpp, TelescopeInputs): l1 as {fall, rise}, mc as
+// {fall[18:0], rise[18:0]}.
+inline unsigned packed_l1(const TelescopeLines& t) {
+  return (t.fall.l1 ? 2u : 0u) | (t.rise.l1 ? 1u : 0u);
+}
+inline std::uint64_t packed_mc(const TelescopeLines& t) {
+  return (std::uint64_t{t.fall.mc.to_ulong()} << n_macrocells) | t.rise.mc.to_ulong();
+}
 
 // Everything the board is given at one step.
 struct RawInputs {

@@ -2,8 +2,9 @@
 // a time, as the spec reads. Every other model of the board (the HLS kernel, the Verilated RTL)
 // is compared with it on every output field of every step.
 //
-// It is deliberately not optimized: explicit two-flop synchronizers, the input delay as a table
-// of samples by the step they leave it, a queue for the line register, a list of completed
+// It is deliberately not optimized: the trigger path is walked one sample at a time (two per
+// step, TIMING.md), the synchronizer as a queue, the input delay as a table of each step's
+// samples by the step they leave it, a queue for the line register, a list of completed
 // unpaired captures per telescope with the general "earliest unpaired within C" pairing rule, a
 // queue of decisions shown decision_stages steps after pairing, a counter for the veto line and
 // a history of the presented slow control for the steps at which each field takes effect.
@@ -30,10 +31,11 @@ void validate_cycle_timing(const CycleTiming& timing);
 struct DecisionTrace {
   std::int64_t shown_step = 0;      // the step after which decision_valid is 1
   std::int64_t pair_step = 0;       // the step at which the two captures paired
-  std::int64_t m1_edge_step = 0;    // edge step (synchronized, delayed stream) of the M1 capture
-  std::int64_t m2_edge_step = 0;    // ... of the M2 capture
-  std::int64_t m1_source_step = 0;  // raw input step whose L1 level produced the M1 edge
-  std::int64_t m2_source_step = 0;  // (the sample's step in the synchronized stream - 2)
+  // Samples are numbered 2 n + h: sample h (0 rise, 1 fall) of step n's inputs or stream.
+  std::int64_t m1_edge_sample = 0;    // edge sample (synchronized, delayed stream), M1 capture
+  std::int64_t m2_edge_sample = 0;    // ... of the M2 capture
+  std::int64_t m1_source_sample = 0;  // input sample whose L1 level produced the M1 edge
+  std::int64_t m2_source_sample = 0;  // ... the M2 edge
   Pattern m1;
   Pattern m2;
   bool accept = false;
@@ -55,10 +57,9 @@ class CycleReference : public BoardModel {
 
  private:
   struct Capture {
-    std::int64_t edge_step = 0;
-    std::int64_t source_step = 0;
+    std::int64_t edge_sample = 0;
+    std::int64_t source_sample = 0;
     Pattern pattern;
-    bool complete = false;
   };
 
   // The Az age (TIMING.md step 10): a millisecond tick counted from reset, the age in ms since
@@ -69,23 +70,22 @@ class CycleReference : public BoardModel {
     bool stale = false;
   };
 
-  // A sample of the lines and the raw step it was taken at.
+  // One step's samples of the lines and the input step they came in at.
   struct Sample {
     TelescopeLines lines;
     std::int64_t source_step = -1;  // -1: no sample (all lines low)
   };
 
   struct Telescope {
-    TelescopeLines sync1;                // first synchronizer flip-flop: x[n-1] after step n-1
-    TelescopeLines sync2;                // second flip-flop: x[n-2] at step n
+    std::deque<TelescopeLines> sync;     // the core's synchronizer flip-flops, oldest first
     // The delay line: slot (s mod size) holds the sample that leaves at step s (size
     // max_delay + 1), with the step it leaves, so that a stale slot reads as empty.
     std::vector<std::pair<std::int64_t, Sample>> leaving;
     std::deque<Sample> line_register;    // the delayed, masked samples of the last line_stages
-    bool previous_l1 = false;            // v.l1[n-1]
-    std::optional<std::int64_t> busy_since;  // edge step of the capture that made it busy
+    bool previous_l1 = false;            // L1 of the stream's previous sample
+    std::optional<std::int64_t> busy_since;  // edge sample of the capture that made it busy
     std::optional<Capture> open;         // the capture whose window is running
-    std::vector<Capture> unpaired;       // completed, not paired yet, ordered by edge step
+    std::vector<Capture> unpaired;       // completed, not paired yet, ordered by edge sample
   };
 
   void clear();
@@ -101,8 +101,8 @@ class CycleReference : public BoardModel {
   // The inputs presented `lag` steps before the current one (all zero before the start or the
   // last reset).
   const RawInputs& presented(int lag) const;
-  bool is_busy(const Telescope& t) const;
-  // Pairs the capture of `own` with edge step own_edge, if it is still unpaired, with the
+  bool is_busy(const Telescope& t, std::int64_t sample) const;
+  // Pairs the capture of `own` with edge sample own_edge, if it is still unpaired, with the
   // earliest unpaired capture of `other` within C; both leave their lists.
   std::optional<DecisionTrace> try_pair(Telescope& own, std::int64_t own_edge, Telescope& other,
                                         bool own_is_m1);

@@ -1,11 +1,14 @@
-// Streams a continuous-time Stimulus into the board's per-step RawInputs at one clock period:
-// at step n (time t_n = n * period_ps) a line is high iff some pulse [start, start + width)
-// covers t_n. O(1) amortized per step: a cursor into each time-sorted pulse list and a short
-// list of the pulses currently high (pulses may overlap in pile-up).
+// Streams a continuous-time Stimulus into the board's per-step RawInputs at one clock period T.
+// The trigger lines are sampled twice per cycle, as the board's DDR input registers do: the
+// inputs of step n (t_n = n T) hold the samples taken at t_n - T (rise) and t_n - T/2 (fall);
+// a line is high in a sample iff some pulse [start, start + width) covers its time. Sample h of
+// step n is sample 2 n + h. The slow control and the reset are read at t_n. O(1) amortized per
+// sample: a cursor into each time-sorted pulse list and a short list of the pulses currently
+// high (pulses may overlap in pile-up).
 //
-// It also remembers, for every L1 trigger, the first and last step at which its pulse was seen
-// high, so that an edge of the reference (DecisionTrace::m1_source_step) can be traced back to
-// the trigger that caused it.
+// It also remembers, for every L1 trigger, the first and last sample in which its pulse was
+// seen high, so that an edge of the reference (DecisionTrace::m1_source_sample) can be traced
+// back to the trigger that caused it.
 //
 // Besides the triggers it applies the stimulus's line faults (forced levels), strobes az_strobe
 // at the first step at or after each Az write, and, when the stimulus asks for it, resolves a
@@ -32,15 +35,17 @@ class Sampler {
   // The inputs of step step(); then advances to the next step.
   RawInputs next();
   std::int64_t step() const { return step_; }
-  // Steps that cover the stimulus: the first n with n * period_ps >= end_ps.
+  // Steps that cover the stimulus: the first n whose samples are all at or after end_ps.
   std::int64_t end_step() const { return end_step_; }
   std::int64_t period_ps() const { return period_ps_; }
 
-  // The trigger (index into stimulus.of(t)) whose L1 pulse was high at a step already sampled:
-  // the first one that rose at that step if any (a rising edge), else the latest-starting one
+  // The trigger (index into stimulus.of(t)) whose L1 pulse was high in a sample already taken:
+  // the first one that rose in that sample if any (a rising edge), else the latest-starting one
   // still high then. nullopt if no pulse was high.
-  std::optional<std::size_t> trigger_at(TelescopeId t, std::int64_t step) const;
-  // First step at which a trigger's L1 pulse was seen high; nullopt if never (so far).
+  std::optional<std::size_t> trigger_at(TelescopeId t, std::int64_t sample) const;
+  // Time of sample 2 n + h: (n - 1) T + h T / 2.
+  std::int64_t sample_time_ps(std::int64_t sample) const;
+  // First sample in which a trigger's L1 pulse was seen high; nullopt if never (so far).
   std::optional<std::int64_t> first_seen(TelescopeId t, std::size_t index) const;
   // Number of L1 triggers of a telescope seen high at least once so far.
   std::int64_t seen_count(TelescopeId t) const;
@@ -65,17 +70,17 @@ class Sampler {
   struct Seen {
     std::vector<std::int64_t> first;  // per trigger, -1 = not yet
     std::vector<std::int64_t> last;
-    std::vector<std::pair<std::int64_t, std::size_t>> by_first_step;  // in step order
-    std::int64_t max_width_steps = 0;
+    std::vector<std::pair<std::int64_t, std::size_t>> by_first_sample;  // in sample order
+    std::int64_t max_width_samples = 0;
   };
 
   static Track l1_track(const std::vector<L1Trigger>& triggers);
   static Track mc_track(const std::vector<L1Trigger>& triggers);
-  TelescopeLines sample_telescope(std::size_t t, std::int64_t time);
-  void record_seen(std::size_t t, std::size_t trigger);
+  LineSample sample_telescope(std::size_t t, std::int64_t sample);
+  void record_seen(std::size_t t, std::size_t trigger, std::int64_t sample);
   ControlState control_at(std::int64_t time);
   bool az_written_by(std::int64_t time);
-  void apply_faults(std::size_t t, std::int64_t time, TelescopeLines& lines);
+  void apply_faults(std::size_t t, std::int64_t time, LineSample& lines);
 
   struct FaultCursor {
     std::size_t next = 0;             // first fault of the stimulus not yet started
