@@ -1,6 +1,7 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<200>>::step() of hls/include/topo_hls/kernel.hpp
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
+// Sampling: trigger lines on both clock edges, 2 samples per cycle; window 4, busy 40, coincidence +-36 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
 // Size: 145 registers, 2282 flip-flops
 // Inputs (SHA-256):
@@ -13,7 +14,7 @@
 //   5735ab6ec10b4e76a6154902631d7b97fc67453ec971e0819266a73e0b17b663  hls/include/topo_hls/netlist.hpp
 //   f75a473b050e67bdda9a0d01073d16230013e33fa7b75d63c3e730a611c1748f  hls/gen/netlist.cpp
 //   bb93eeaed7418c23c1ac730706fcbf6aa2319aedec2e1a18c3df569283a3105f  hls/gen/verilog.cpp
-//   c9bffcafb3363fe920b38f9c8a681ba57c2ea9fc412be289735209953e2e4891  hls/gen/rtlgen.cpp
+//   587ed95bd0fd13a2c2cbc6d6163ee6e057c5fd5bc796031bb693f58986664201  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt

@@ -40,6 +40,13 @@ std::vector<std::string> header_lines(const topo::hls::Netlist& net, const Prove
           std::to_string(Cfg::coincidence_cycles) + ", veto hold " +
           std::to_string(Cfg::veto_hold_cycles) + " cycles at " +
           std::to_string(Cfg::clock_mhz) + " MHz",
+      "Sampling: trigger lines on both clock edges, " +
+          std::to_string(Cfg::samples_per_cycle) + " samples per cycle; window " +
+          std::to_string(Cfg::window_samples) + ", busy " + std::to_string(Cfg::busy_samples) +
+          ", coincidence +-" + std::to_string(Cfg::coincidence_samples) +
+          " samples; core front latency " +
+          std::to_string(Cfg::core_sync_stages + Cfg::line_stages) +
+          " cycles (after the DDR input register)",
       "Pipeline: front latency " + std::to_string(Cfg::front_latency_cycles) +
           ", decision stages " + std::to_string(Cfg::decision_stages) +
           ", table control stages " + std::to_string(Cfg::table_control_stages) +
