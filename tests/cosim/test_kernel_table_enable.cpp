@@ -36,7 +36,7 @@ std::vector<std::pair<std::string, std::uint64_t>> registers(State& s) {
 // One step's inputs, for either kernel.
 struct Step {
   bool reset = false;
-  bool m1_l1 = false, m2_l1 = false;
+  unsigned m1_l1 = 0, m2_l1 = 0;  // {fall, rise} samples
   std::uint64_t m1_mc = 0, m2_mc = 0;
   unsigned m1_delay = 0, m2_delay = 0;
   std::uint16_t az = 0;
@@ -48,8 +48,8 @@ struct Step {
 template <class Kernel>
 typename Kernel::Inputs inputs_of(const Step& s) {
   typename Kernel::Inputs in;
-  in.m1.l1 = bits<1>(s.m1_l1);
-  in.m2.l1 = bits<1>(s.m2_l1);
+  in.m1.l1 = bits<2>(s.m1_l1);
+  in.m2.l1 = bits<2>(s.m2_l1);
   in.m1.mc = decltype(in.m1.mc)(s.m1_mc);
   in.m2.mc = decltype(in.m2.mc)(s.m2_mc);
   in.m1.delay = decltype(in.m1.delay)(s.m1_delay);
@@ -78,8 +78,8 @@ class StepSource {
       hold_ = pick(5) == 0 ? 1 + pick(40) : 1 + pick(9);
     }
     s_.reset = pick(3000) == 0;
-    s_.m1_l1 = pick(7) == 0;
-    s_.m2_l1 = pick(7) == 0;
+    s_.m1_l1 = static_cast<unsigned>(pick(7) == 0) | (pick(7) == 0 ? 2u : 0u);
+    s_.m2_l1 = static_cast<unsigned>(pick(7) == 0) | (pick(7) == 0 ? 2u : 0u);
     s_.m1_mc = rng_();
     s_.m2_mc = rng_();
     s_.m1_delay = static_cast<unsigned>(pick(4));

@@ -162,11 +162,12 @@ TEST_P(RtlFaults, EdgeAlignedSamplingResolvesBothWays) {
   std::size_t next = 0;
   const auto& m1 = st.of(TelescopeId::m1);
   while (sampler.step() < sampler.end_step() && next < m1.size()) {
-    const std::int64_t time = sampler.step() * t.period_ps;
+    // The rise sample of step n is taken at the clock edge (n - 1) T.
+    const std::int64_t time = (sampler.step() - 1) * t.period_ps;
     const RawInputs in = sampler.next();
     if (m1[next].t_ps == time) {
       ASSERT_EQ(time % t.period_ps, 0);
-      ++(in.m1.l1 ? on_time : late);
+      ++(in.m1.rise.l1 ? on_time : late);
       ++next;
     } else if (m1[next].t_ps < time) {
       ++next;
@@ -199,8 +200,8 @@ TEST_P(RtlFaults, ResetAtEveryStepOfAnEvent) {
       int decisions_after_reset = 0;
       for (int n = 0; n < n0 + span; ++n) {
         RawInputs in = EventDriver::quiet(ring);
-        if (n == n0) in.m1 = {true, e.m1};
-        if (n == n0 + e.m2_offset) in.m2 = {true, e.m2};
+        if (n == n0) in.m1 = TelescopeLines::held(true, e.m1);
+        if (n == n0 + e.m2_offset) in.m2 = TelescopeLines::held(true, e.m2);
         in.reset = n == reset_at;
         const BoardOutputs out = driver.step(in);
         if (n > reset_at + 2 && n0 + e.m2_offset <= reset_at) {

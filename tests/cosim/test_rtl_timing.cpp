@@ -21,7 +21,9 @@ RawInputs ring_controls() {
   return in;
 }
 
-// A scripted run: at each listed step the given lines are high for that one step.
+// A scripted run: at each listed step the given lines are high for that one step, in both of its
+// samples. The steps are those of the pins: the DDR input register shows a step's samples to
+// the core one step later (io_register_stages), as in sim/TIMING.md.
 struct Script {
   struct Pulse {
     int step;
@@ -39,10 +41,12 @@ struct Script {
       if (controls_at.count(n)) controls = controls_at.at(n);
       RawInputs in = EventDriver::quiet(controls);
       for (const Pulse& p : pulses) {
-        if (p.step != n) continue;
+        if (p.step + topo::Board200::io_register_stages != n) continue;
         TelescopeLines& lines = p.m1 ? in.m1 : in.m2;
-        lines.l1 = lines.l1 || p.l1;
-        lines.mc |= p.mc;
+        for (int h = 0; h < 2; ++h) {
+          lines.sample(h).l1 = lines.sample(h).l1 || p.l1;
+          lines.sample(h).mc |= p.mc;
+        }
       }
       in.reset = std::find(resets.begin(), resets.end(), n) != resets.end();
       driver.step(in);
@@ -197,7 +201,10 @@ TEST_F(RtlTiming, VetoIsHeldForTheHoldTimeThenFalls) {
   int high = 0;
   for (int n = 0; n < n0 + settle(); ++n) {
     RawInputs in = EventDriver::quiet(c);
-    if (n == n0) in.m1 = {true, one(0)}, in.m2 = {true, one(12)};  // not neighbours: a veto
+    if (n == n0) {  // not neighbours: a veto
+      in.m1 = TelescopeLines::held(true, one(0));
+      in.m2 = TelescopeLines::held(true, one(12));
+    }
     high += driver.step(in).veto;
   }
   EXPECT_EQ(high, t.veto_hold_cycles);

@@ -29,6 +29,12 @@ inline constexpr std::uint16_t az_30deg = 5461;   // 29.998 deg
 inline constexpr std::uint16_t az_60deg = 10923;  // 60.002 deg
 
 // Raw inputs for steps 0 .. n-1: Az valid at 30 degrees, az_tables mode, no delay.
+//
+// The trigger lines are written as the pins carry them: "raw step n" is the cycle of clock edge
+// n, in which the DDR input register takes the samples x[n] (TIMING.md); the core's inputs of
+// step n + 1 hold them. A line high at raw steps a .. b is high in both samples of each; the
+// *_samples variants address single samples, 2 n + h (h = 0 rise, 1 fall). The other inputs
+// (slow control, reset) are those of the step itself.
 class Script {
  public:
   explicit Script(int steps) : in_(static_cast<std::size_t>(steps)) {
@@ -43,12 +49,23 @@ class Script {
     return macrocells(telescope, first, length, mc);
   }
   Script& l1(int telescope, int first, int length) {
-    for (int n = first; n < first + length; ++n) lines(telescope, n).l1 = true;
-    return *this;
+    return l1_samples(telescope, 2 * first, 2 * length);
   }
   Script& macrocells(int telescope, int first, int length, topo::Pattern mc) {
-    for (int n = first; n < first + length; ++n) lines(telescope, n).mc |= mc;
+    return macrocell_samples(telescope, 2 * first, 2 * length, mc);
+  }
+  // The same for samples first .. first + length - 1 of the pins.
+  Script& l1_samples(int telescope, int first, int length) {
+    for (int s = first; s < first + length; ++s) sample(telescope, s).l1 = true;
     return *this;
+  }
+  Script& macrocell_samples(int telescope, int first, int length, topo::Pattern mc) {
+    for (int s = first; s < first + length; ++s) sample(telescope, s).mc |= mc;
+    return *this;
+  }
+  Script& pulse_samples(int telescope, int first, int length, topo::Pattern mc) {
+    l1_samples(telescope, first, length);
+    return macrocell_samples(telescope, first, length, mc);
   }
   // Applies a change to the inputs of steps from .. end.
   Script& from(int first, const std::function<void(topo::RawInputs&)>& change) {
@@ -59,14 +76,29 @@ class Script {
     change(in_.at(static_cast<std::size_t>(step)));
     return *this;
   }
-  const std::vector<topo::RawInputs>& inputs() const { return in_; }
+  // The inputs of every step: the trigger lines one step after the pins (the DDR register).
+  std::vector<topo::RawInputs> inputs() const {
+    std::vector<topo::RawInputs> in = in_;
+    for (std::size_t n = 0; n < in.size(); ++n) {
+      const bool held = n >= io_stages && n - io_stages < pins_.size();
+      in[n].m1 = held ? pins_[n - io_stages].m1 : topo::TelescopeLines{};
+      in[n].m2 = held ? pins_[n - io_stages].m2 : topo::TelescopeLines{};
+    }
+    return in;
+  }
 
  private:
-  topo::TelescopeLines& lines(int telescope, int n) {
-    auto& s = in_.at(static_cast<std::size_t>(n));
-    return telescope == 1 ? s.m1 : s.m2;
+  static constexpr std::size_t io_stages = topo::Board200::io_register_stages;
+  struct Pins {
+    topo::TelescopeLines m1, m2;
+  };
+  topo::LineSample& sample(int telescope, int s) {
+    if (pins_.size() < in_.size()) pins_.resize(in_.size());
+    Pins& p = pins_.at(static_cast<std::size_t>(s / 2));
+    return (telescope == 1 ? p.m1 : p.m2).sample(s % 2);
   }
   std::vector<topo::RawInputs> in_;
+  std::vector<Pins> pins_;
 };
 
 inline std::vector<topo::BoardOutputs> run(topo::BoardModel& model, const Script& script) {

@@ -38,6 +38,11 @@ static_assert(W == 2 && B == 20 && C == 18 && H == 20 && F == 3 && D == 3 && S =
 constexpr int edge_of(int raw) { return raw + F; }              // 10 -> 13
 constexpr int pair_of(int raw) { return edge_of(raw) + W - 1; }  // 10 -> 14
 constexpr int shown_of(int raw) { return pair_of(raw) + D; }     // 10 -> 17
+// The core's input sample (DecisionTrace::m1_source_sample) holding the pins' sample h of raw
+// step `raw`: the DDR input register passes it on one step later.
+constexpr int input_sample_of(int raw, int half = 0) {
+  return 2 * (raw + Cfg::io_register_stages) + half;
+}
 // The step whose Az, Az valid and mode decide a pair formed at step k (TIMING.md step 2).
 constexpr int decision_controls_of(int k) { return k + 1 - S; }  // 14 -> 9
 
@@ -242,9 +247,10 @@ TEST(CycleReferenceTimeline, ModeAndAzValidAreTakenWithTheAz) {
 }
 
 TEST(CycleReferenceTimeline, ResetInTheMiddleOfAnEventLeavesNoDecision) {
-  // From raw step 11 (the first sample is in the synchronizer, the second is ignored) to the
-  // shown step 17 (the outputs after a reset step are all 0).
-  for (int reset_step : range(11, shown_of(10))) {
+  // From step 12 (raw 10's samples are in the core's synchronizer, raw 11's, in the DDR input
+  // register, reach the core at the reset step and are ignored) to the shown step 17 (the
+  // outputs after a reset step are all 0).
+  for (int reset_step : range(12, shown_of(10))) {
     Script s = coincidence(60, 10, 10, c0, c9);
     s.at(reset_step, [](RawInputs& in) { in.reset = true; });
     const auto out = run_reference(s, timing200());
@@ -260,22 +266,26 @@ TEST(CycleReferenceTimeline, ResetInTheMiddleOfAnEventLeavesNoDecision) {
 }
 
 TEST(CycleReferenceTimeline, ResetBeforeTheSynchronizerKeepsTheEvent) {
-  // Raw step 9 is still empty: the pulse from raw 10 arrives after the reset.
-  Script s = coincidence(60, 10, 10, c0, c0);
-  s.at(9, [](RawInputs& in) { in.reset = true; });
-  EXPECT_EQ(decision_steps(run_reference(s, timing200())), std::vector<int>{shown_of(10)});
+  // Reset at raw step 9 or 10: the pulse's samples of raw 10 are in the DDR input register,
+  // which has no reset, and reach the core after the reset step.
+  for (int reset_step : {9, 10}) {
+    Script s = coincidence(60, 10, 10, c0, c0);
+    s.at(reset_step, [](RawInputs& in) { in.reset = true; });
+    EXPECT_EQ(decision_steps(run_reference(s, timing200())), std::vector<int>{shown_of(10)})
+        << "reset at step " << reset_step;
+  }
 }
 
-TEST(CycleReferenceTimeline, ResetOnTheFirstRawStepKeepsTheSecondSample) {
-  // Reset at raw step 10: the pulse's sample of step 10 is ignored, that of step 11 makes the
-  // edge (14), the pair (15) and the decision (18). The pair's controls would be those
-  // presented at 15 + 1 - S = 10, the reset step: all zero, so the (0,9) pair fails open.
+TEST(CycleReferenceTimeline, ResetAsTheFirstSamplesArriveKeepsTheSecond) {
+  // Reset at step 11, when raw 10's samples reach the core: they are ignored, raw 11's make
+  // the edge (14), the pair (15) and the decision (18). The pair's controls would be those
+  // presented at 15 + 1 - S = 10, before the reset: all zero, so the (0,9) pair fails open.
   Script s = coincidence(60, 10, 10, c0, c9);
-  s.at(10, [](RawInputs& in) { in.reset = true; });
+  s.at(11, [](RawInputs& in) { in.reset = true; });
   const auto shown = decision_traces(s, timing200());
   ASSERT_EQ(shown.size(), 1u);
-  EXPECT_EQ(shown[0].m1_source_step, 11);
-  EXPECT_EQ(shown[0].m1_edge_step, edge_of(11));
+  EXPECT_EQ(shown[0].m1_source_sample, input_sample_of(11));
+  EXPECT_EQ(shown[0].m1_edge_sample, 2 * (edge_of(11)));
   EXPECT_EQ(shown[0].pair_step, pair_of(11));
   EXPECT_EQ(shown[0].shown_step, shown_of(11));
   EXPECT_TRUE(shown[0].accept);
@@ -316,11 +326,16 @@ TEST(CycleReferenceTimeline, ResetClearsTheVetoLine) {
 }
 
 TEST(CycleReferenceTimeline, ResetIgnoresTheOtherInputsOfItsStep) {
-  // A pulse raw-high only at the reset step is lost.
-  Script s(40);
-  s.pulse(M1, 10, 1, c0).pulse(M2, 10, 1, c0);
-  s.at(10, [](RawInputs& in) { in.reset = true; });
-  EXPECT_TRUE(decision_steps(run_reference(s, timing200())).empty());
+  // A pulse raw-high only at raw step 10 reaches the core at step 11: lost to a reset there,
+  // kept with the reset one step earlier (the DDR input register has no reset).
+  auto decisions = [](int reset_step) {
+    Script s(40);
+    s.pulse(M1, 10, 1, c0).pulse(M2, 10, 1, c0);
+    s.at(reset_step, [](RawInputs& in) { in.reset = true; });
+    return decision_steps(run_reference(s, timing200()));
+  };
+  EXPECT_TRUE(decisions(11).empty());
+  EXPECT_EQ(decisions(10), std::vector<int>{shown_of(10)});
 }
 
 TEST(CycleReferenceTimeline, InputDelayShiftsTheEdge) {
@@ -358,9 +373,9 @@ TEST(CycleReferenceTimeline, DelayChangeTakesEffectAtTheNextStep) {
   };
   const auto moved = run(11);
   ASSERT_EQ(moved.size(), 1u);
-  EXPECT_EQ(moved[0].m1_edge_step, edge_of(10) + 5);  // 18
-  EXPECT_EQ(moved[0].m1_source_step, 10);
-  EXPECT_EQ(moved[0].m2_edge_step, edge_of(10));  // 13
+  EXPECT_EQ(moved[0].m1_edge_sample, 2 * (edge_of(10) + 5));  // 18
+  EXPECT_EQ(moved[0].m1_source_sample, input_sample_of(10));
+  EXPECT_EQ(moved[0].m2_edge_sample, 2 * (edge_of(10)));  // 13
   EXPECT_EQ(moved[0].pair_step, pair_of(10) + 5);  // 19
   EXPECT_EQ(moved[0].shown_step, shown_of(10) + 5);  // 22
   EXPECT_EQ(moved[0].m1, c0);
@@ -369,7 +384,7 @@ TEST(CycleReferenceTimeline, DelayChangeTakesEffectAtTheNextStep) {
   // L1 rising again at 19 is within the busy time.
   const auto kept = run(12);
   ASSERT_EQ(kept.size(), 1u);
-  EXPECT_EQ(kept[0].m1_edge_step, edge_of(10));
+  EXPECT_EQ(kept[0].m1_edge_sample, 2 * (edge_of(10)));
   EXPECT_EQ(kept[0].shown_step, shown_of(10));
   EXPECT_EQ(kept[0].m1, c0);
 }
@@ -390,13 +405,13 @@ TEST(CycleReferenceTimeline, LoweringTheDelayDropsTheOvertakenSample) {
   const topo::Pattern both = c0 | c9;
   const auto unchanged = traces(-1, 0);
   ASSERT_EQ(unchanged.size(), 1u);
-  EXPECT_EQ(unchanged[0].m1_edge_step, edge_of(10) + 5);  // 18
+  EXPECT_EQ(unchanged[0].m1_edge_sample, 2 * (edge_of(10) + 5));  // 18
   EXPECT_EQ(unchanged[0].m1, both);
 
   const auto dropped = traces(13, 4);  // presented at 13, in force at 14
   ASSERT_EQ(dropped.size(), 1u);
-  EXPECT_EQ(dropped[0].m1_edge_step, edge_of(10) + 5);  // z[12] still leaves at 17
-  EXPECT_EQ(dropped[0].m1_source_step, 10);
+  EXPECT_EQ(dropped[0].m1_edge_sample, 2 * (edge_of(10) + 5));  // z[12] still leaves at 17
+  EXPECT_EQ(dropped[0].m1_source_sample, input_sample_of(10));
   EXPECT_EQ(dropped[0].m1, c0);
   EXPECT_EQ(dropped[0].shown_step, shown_of(10) + 5);  // 22
 
@@ -421,9 +436,9 @@ TEST(CycleReferenceTimeline, RaisingTheDelayLeavesAGap) {
   const auto raised = traces(true);
   ASSERT_EQ(raised.size(), 2u);
   EXPECT_EQ(raised[0].shown_step, shown_of(10));  // 17
-  EXPECT_EQ(raised[1].m1_edge_step, edge_of(10) + B);  // 33
-  EXPECT_EQ(raised[1].m1_source_step, 29);
-  EXPECT_EQ(raised[1].m2_edge_step, edge_of(10 + B));  // 33
+  EXPECT_EQ(raised[1].m1_edge_sample, 2 * (edge_of(10) + B));  // 33
+  EXPECT_EQ(raised[1].m1_source_sample, input_sample_of(29));
+  EXPECT_EQ(raised[1].m2_edge_sample, 2 * (edge_of(10 + B)));  // 33
   EXPECT_EQ(raised[1].shown_step, shown_of(10 + B));  // 37
   // Without the raise the L1 stays high: one edge, and the second M2 capture finds no partner.
   const auto steady = traces(false);
@@ -546,10 +561,10 @@ TEST(CycleReferenceTimeline, TraceOfTheDecision) {
   const topo::DecisionTrace& d = *ref.last_decision();
   EXPECT_EQ(d.shown_step, shown);
   EXPECT_EQ(d.pair_step, pair_of(11));  // 15
-  EXPECT_EQ(d.m1_edge_step, edge_of(10));  // 13
-  EXPECT_EQ(d.m2_edge_step, edge_of(11));  // 14
-  EXPECT_EQ(d.m1_source_step, 10);
-  EXPECT_EQ(d.m2_source_step, 11);
+  EXPECT_EQ(d.m1_edge_sample, 2 * (edge_of(10)));  // 13
+  EXPECT_EQ(d.m2_edge_sample, 2 * (edge_of(11)));  // 14
+  EXPECT_EQ(d.m1_source_sample, input_sample_of(10));
+  EXPECT_EQ(d.m2_source_sample, input_sample_of(11));
   EXPECT_FALSE(d.fail_open);
   EXPECT_EQ(ref.steps(), shown + 1);
   ref.step(s.inputs()[static_cast<std::size_t>(shown + 1)]);
@@ -676,12 +691,14 @@ std::string rejection(const CycleTiming& t) {
 
 TEST(CycleReferenceValidation, RejectsTimingItCannotImplement) {
   CycleTiming t = timing200();
-  t.busy_cycles = t.coincidence_cycles + t.window_cycles - 1;
+  t.busy_samples = t.coincidence_samples + t.window_samples - 1;
   EXPECT_THROW(CycleReference(project_tables(), t), std::invalid_argument);
   t = timing200();
-  t.window_cycles = 0;
-  t.decision_latency_cycles = t.window_cycles - 1 + t.decision_stages;
-  EXPECT_NE(rejection(t).find("window_cycles"), std::string::npos) << rejection(t);
+  t.window_samples = 1;
+  EXPECT_NE(rejection(t).find("window_samples"), std::string::npos) << rejection(t);
+  t = timing200();
+  t.samples_per_cycle = 1;
+  EXPECT_NE(rejection(t).find("samples_per_cycle"), std::string::npos) << rejection(t);
   t = timing200();
   t.veto_hold_cycles = 0;
   EXPECT_THROW(CycleReference(project_tables(), t), std::invalid_argument);
@@ -690,13 +707,27 @@ TEST(CycleReferenceValidation, RejectsTimingItCannotImplement) {
   EXPECT_THROW(CycleReference(project_tables(), t), std::invalid_argument);
   try {
     t = timing200();
-    t.busy_cycles = 5;
+    t.busy_samples = 5;
     CycleReference ref(project_tables(), t);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("busy_cycles"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("busy_samples"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(CycleReference(project_tables(), timing200()));
+}
+
+TEST(CycleReferenceValidation, RejectsCycleFiguresThatDisagreeWithTheSamples) {
+  // The figures in cycles are those in samples over samples_per_cycle.
+  CycleTiming t = timing200();
+  t.window_cycles = 1;
+  t.decision_latency_cycles = t.window_cycles - 1 + t.decision_stages;
+  EXPECT_NE(rejection(t).find("window_cycles"), std::string::npos) << rejection(t);
+  t = timing200();
+  t.busy_cycles += 1;
+  EXPECT_NE(rejection(t).find("busy_cycles"), std::string::npos) << rejection(t);
+  t = timing200();
+  t.coincidence_cycles -= 1;
+  EXPECT_NE(rejection(t).find("coincidence_cycles"), std::string::npos) << rejection(t);
 }
 
 TEST(CycleReferenceValidation, RejectsAnInconsistentPipeline) {

@@ -1,4 +1,5 @@
-// The sampler: a pulse [s, s + w) is high at every step with s <= t_n < s + w.
+// The sampler: a pulse [s, s + w) is high in every sample whose time t satisfies s <= t < s + w;
+// two samples per step, T / 2 apart, as the DDR input registers take them.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -36,12 +37,16 @@ std::vector<RawInputs> sample(Stimulus& s, std::int64_t steps) {
   return in;
 }
 
+// The sample times, in half periods (k T / 2), at which MAGIC-I's L1 was high. The inputs of
+// step n hold the samples at (n - 1) T (rise) and (n - 1) T + T / 2 (fall): k = 2 n + h - 2.
 std::vector<int> m1_high(const std::vector<RawInputs>& in) {
-  std::vector<int> steps;
+  std::vector<int> halves;
   for (std::size_t n = 0; n < in.size(); ++n) {
-    if (in[n].m1.l1) steps.push_back(static_cast<int>(n));
+    for (int h = 0; h < 2; ++h) {
+      if (in[n].m1.sample(h).l1) halves.push_back(static_cast<int>(2 * n) + h - 2);
+    }
   }
-  return steps;
+  return halves;
 }
 
 std::vector<int> m1_high_for(std::int64_t t, std::int64_t width) {
@@ -50,64 +55,83 @@ std::vector<int> m1_high_for(std::int64_t t, std::int64_t width) {
   return m1_high(sample(s, 20));
 }
 
-TEST(Sampler, PulseStartIsInclusive) { EXPECT_EQ(m1_high_for(10 * T, T), std::vector<int>{10}); }
+constexpr std::int64_t half = T / 2;
+
+TEST(Sampler, PulseStartIsInclusive) {
+  EXPECT_EQ(m1_high_for(10 * T, half), std::vector<int>{20});
+  EXPECT_EQ(m1_high_for(10 * T + half, half), std::vector<int>{21});
+}
 
 TEST(Sampler, PulseEndIsExclusive) {
-  EXPECT_EQ(m1_high_for(10 * T, T + 1), (std::vector<int>{10, 11}));
-  EXPECT_EQ(m1_high_for(10 * T - 1, T), std::vector<int>{10});
+  EXPECT_EQ(m1_high_for(10 * T, half + 1), (std::vector<int>{20, 21}));
+  EXPECT_EQ(m1_high_for(10 * T - 1, half), std::vector<int>{20});
   EXPECT_EQ(m1_high_for(10 * T - 1, 1), std::vector<int>{});
 }
 
-TEST(Sampler, ShortPulseSeenOnlyIfItCoversAClockEdge) {
-  EXPECT_EQ(m1_high_for(10 * T, 1), std::vector<int>{10});
-  EXPECT_TRUE(m1_high_for(10 * T + 1, T - 1).empty());
-  EXPECT_EQ(m1_high_for(10 * T + 1, T), std::vector<int>{11});
+TEST(Sampler, BothClockEdgesSample) {
+  // A pulse of one period covers one rising and one falling edge, whatever its phase.
+  EXPECT_EQ(m1_high_for(10 * T, T), (std::vector<int>{20, 21}));
+  EXPECT_EQ(m1_high_for(10 * T + 1, T), (std::vector<int>{21, 22}));
+  EXPECT_EQ(m1_high_for(10 * T + half + 1, T), (std::vector<int>{22, 23}));
 }
 
-TEST(Sampler, FiveAndAHalfNanosecondPulseCoversOneOrTwoEdges) {
-  EXPECT_EQ(m1_high_for(10 * T, 5500), (std::vector<int>{10, 11}));
-  EXPECT_EQ(m1_high_for(10 * T + 600, 5500), std::vector<int>{11});
+TEST(Sampler, PulseShorterThanHalfAPeriodSeenOnlyIfItCoversAnEdge) {
+  EXPECT_EQ(m1_high_for(10 * T, 1), std::vector<int>{20});
+  EXPECT_EQ(m1_high_for(10 * T + half, 1), std::vector<int>{21});
+  EXPECT_TRUE(m1_high_for(10 * T + 1, half - 1).empty());
+  EXPECT_EQ(m1_high_for(10 * T + 1, half), std::vector<int>{21});
+}
+
+TEST(Sampler, FiveAndAHalfNanosecondPulseCoversTwoOrThreeSamples) {
+  EXPECT_EQ(m1_high_for(10 * T, 5500), (std::vector<int>{20, 21, 22}));
+  EXPECT_EQ(m1_high_for(10 * T + 600, 5500), (std::vector<int>{21, 22}));
 }
 
 TEST(Sampler, MacrocellPulseFollowsItsOffset) {
   Stimulus s;
-  s.add(TelescopeId::m2, pulse(10 * T, T, cells({4, 5}), -2 * T));
+  s.add(TelescopeId::m2, pulse(10 * T, half, cells({4, 5}), -2 * T));
   const auto in = sample(s, 20);
+  // Time 10 T is the rise sample of step 11, 8 T that of step 9.
   for (int n = 0; n < 20; ++n) {
-    EXPECT_EQ(in[static_cast<std::size_t>(n)].m2.l1, n == 10) << n;
-    EXPECT_EQ(in[static_cast<std::size_t>(n)].m2.mc, n == 8 ? cells({4, 5}) : topo::Pattern{}) << n;
-    EXPECT_FALSE(in[static_cast<std::size_t>(n)].m1.l1);
+    const auto& m2 = in[static_cast<std::size_t>(n)].m2;
+    EXPECT_EQ(m2.rise.l1, n == 11) << n;
+    EXPECT_FALSE(m2.fall.l1) << n;
+    EXPECT_EQ(m2.rise.mc, n == 9 ? cells({4, 5}) : topo::Pattern{}) << n;
+    EXPECT_EQ(m2.fall.mc, topo::Pattern{}) << n;
+    EXPECT_FALSE(in[static_cast<std::size_t>(n)].m1.rise.l1);
   }
 }
 
 TEST(Sampler, OverlappingPulsesAreOred) {
   Stimulus s;
-  const std::int64_t a = s.add(TelescopeId::m1, pulse(10 * T, 3 * T, cells({1})));
-  const std::int64_t b = s.add(TelescopeId::m1, pulse(11 * T, 3 * T, cells({2})));
+  s.add(TelescopeId::m1, pulse(10 * T, 3 * T, cells({1})));
+  s.add(TelescopeId::m1, pulse(11 * T, 3 * T, cells({2})));
   const auto in = sample(s, 20);
-  EXPECT_EQ(m1_high(in), range(10, 13));
-  EXPECT_EQ(in[10].m1.mc, cells({1}));
-  EXPECT_EQ(in[11].m1.mc, cells({1, 2}));
-  EXPECT_EQ(in[13].m1.mc, cells({2}));
-  (void)a;
-  (void)b;
+  EXPECT_EQ(m1_high(in), range(20, 27));
+  EXPECT_EQ(in[11].m1.rise.mc, cells({1}));
+  EXPECT_EQ(in[12].m1.fall.mc, cells({1, 2}));
+  EXPECT_EQ(in[14].m1.fall.mc, cells({2}));
 }
 
-TEST(Sampler, TracesStepsBackToTriggers) {
+TEST(Sampler, TracesSamplesBackToTriggers) {
   Stimulus s;
   s.add(TelescopeId::m1, pulse(10 * T, 3 * T));
   s.add(TelescopeId::m1, pulse(11 * T, 3 * T));
-  s.add(TelescopeId::m1, pulse(15 * T + 1, 1));  // never seen
+  s.add(TelescopeId::m1, pulse(15 * T + 1, half - 1));  // never seen
   s.end_ps = 30 * T;
   s.finalize();
   Sampler sampler(s, T);
   while (sampler.step() < 30) sampler.next();
-  EXPECT_EQ(sampler.trigger_at(TelescopeId::m1, 10), std::optional<std::size_t>{0});
-  EXPECT_EQ(sampler.trigger_at(TelescopeId::m1, 11), std::optional<std::size_t>{1});
-  EXPECT_EQ(sampler.trigger_at(TelescopeId::m1, 12), std::optional<std::size_t>{1});
-  EXPECT_EQ(sampler.trigger_at(TelescopeId::m1, 14), std::nullopt);
-  EXPECT_EQ(sampler.trigger_at(TelescopeId::m2, 10), std::nullopt);
-  EXPECT_EQ(sampler.first_seen(TelescopeId::m1, 1), std::optional<std::int64_t>{11});
+  // Sample s is taken at (s / 2 - 1) T + (s % 2) T / 2: time 10 T is sample 22.
+  EXPECT_EQ(sampler.sample_time_ps(22), 10 * T);
+  EXPECT_EQ(sampler.sample_time_ps(23), 10 * T + half);
+  EXPECT_EQ(sampler.trigger_at(TelescopeId::m1, 22), std::optional<std::size_t>{0});
+  EXPECT_EQ(sampler.trigger_at(TelescopeId::m1, 23), std::optional<std::size_t>{0});
+  EXPECT_EQ(sampler.trigger_at(TelescopeId::m1, 24), std::optional<std::size_t>{1});
+  EXPECT_EQ(sampler.trigger_at(TelescopeId::m1, 26), std::optional<std::size_t>{1});
+  EXPECT_EQ(sampler.trigger_at(TelescopeId::m1, 30), std::nullopt);
+  EXPECT_EQ(sampler.trigger_at(TelescopeId::m2, 22), std::nullopt);
+  EXPECT_EQ(sampler.first_seen(TelescopeId::m1, 1), std::optional<std::int64_t>{24});
   EXPECT_EQ(sampler.first_seen(TelescopeId::m1, 2), std::nullopt);
   EXPECT_EQ(sampler.seen_count(TelescopeId::m1), 2);
   EXPECT_EQ(sampler.seen_count(TelescopeId::m2), 0);
@@ -136,8 +160,10 @@ TEST(Sampler, EndStepCoversTheStimulus) {
   Stimulus s;
   s.end_ps = 10 * T + 1;
   s.finalize();
-  EXPECT_EQ(Sampler(s, T).end_step(), 11);
+  // Step 12's samples (11 T, 11 T + T/2) are the first after the end.
+  EXPECT_EQ(Sampler(s, T).end_step(), 12);
   EXPECT_THROW(Sampler(s, 0), std::invalid_argument);
+  EXPECT_THROW(Sampler(s, T + 1), std::invalid_argument);
 }
 
 }  // namespace

@@ -35,6 +35,14 @@ void validate_cycle_timing(const CycleTiming& t) {
               std::to_string(t.coincidence_samples) + " + " + std::to_string(t.window_samples) +
               "), otherwise two pairs could form in one step");
   require(t.coincidence_samples >= 0, "coincidence_samples must not be negative");
+  const auto require_cycles = [&](int cycles, int samples, const char* name) {
+    require(cycles * t.samples_per_cycle == samples,
+            std::string(name) + " (" + std::to_string(cycles) + ") must be the figure in samples (" +
+                std::to_string(samples) + ") over samples_per_cycle");
+  };
+  require_cycles(t.window_cycles, t.window_samples, "window_cycles");
+  require_cycles(t.busy_cycles, t.busy_samples, "busy_cycles");
+  require_cycles(t.coincidence_cycles, t.coincidence_samples, "coincidence_cycles");
   require(t.veto_hold_cycles >= 1,
           "veto_hold_cycles must be at least 1, got " + std::to_string(t.veto_hold_cycles));
   require(t.max_delay_cycles >= 0 && t.max_delay_cycles <= delay_input_max,

@@ -64,8 +64,8 @@ class EventDriver {
     const int span = std::max(m1_at, m2_at);
     for (int n = 0; n <= span; ++n) {
       RawInputs in = controls;
-      in.m1 = n == m1_at ? TelescopeLines{true, m1} : TelescopeLines{};
-      in.m2 = n == m2_at ? TelescopeLines{true, m2} : TelescopeLines{};
+      in.m1 = n == m1_at ? TelescopeLines::held(true, m1) : TelescopeLines{};
+      in.m2 = n == m2_at ? TelescopeLines::held(true, m2) : TelescopeLines{};
       step(in);
     }
     idle(quiet(controls), settle_steps());
