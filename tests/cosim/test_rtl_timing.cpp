@@ -210,9 +210,10 @@ TEST_F(RtlTiming, VetoIsHeldForTheHoldTimeThenFalls) {
   EXPECT_EQ(high, t.veto_hold_cycles);
 }
 
-// A pair of sampled pulses each one step long is what a pulse shorter than a clock period
-// gives when it covers an edge; one that falls between two edges is never seen.
-TEST_F(RtlTiming, PulseShorterThanAClockPeriodIsSeenOnlyIfItCoversAnEdge) {
+// The lines are sampled on both clock edges: a pulse shorter than half a period is seen only if
+// it covers a rising or a falling edge; one a period long (less two ps) falls between two
+// rising edges but covers the falling edge between them.
+TEST_F(RtlTiming, PulseShorterThanHalfAPeriodIsSeenOnlyIfItCoversAnEdge) {
   Stimulus st;
   st.initial.mode = static_cast<unsigned>(ModeCode::ring);
   st.initial.az_valid = true;
@@ -226,14 +227,17 @@ TEST_F(RtlTiming, PulseShorterThanAClockPeriodIsSeenOnlyIfItCoversAnEdge) {
       st.add(tel, trig);
     }
   };
-  add_pair(100 * T + 1, T - 2);        // between edges 100 and 101: never sampled
-  add_pair(200 * T - 1, 2);            // covers edge 200 only
-  st.end_ps = 400 * T;
+  add_pair(100 * T + 1, T / 2 - 2);     // between rising edge 100 and the falling one after
+  add_pair(200 * T - 1, 2);             // covers rising edge 200 only
+  add_pair(300 * T + T / 2 - 1, 2);     // covers the falling edge after rising edge 300 only
+  add_pair(400 * T + 1, T - 2);         // between rising edges, over a falling one
+  st.end_ps = 500 * T;
   st.finalize();
   const Summary s = run_lockstep(set.models(), st, t);
   EXPECT_EQ(s.mismatches, 0) << (s.first_mismatch ? s.first_mismatch->text() : "");
-  EXPECT_EQ(s.pairs, 1);
-  EXPECT_EQ(s.l1_m1, 1);
+  EXPECT_EQ(s.pairs, 3);
+  EXPECT_EQ(s.l1_m1, 3);
+  EXPECT_EQ(s.l3_undecided, 1);  // the prescaler saw the unsampled pair
 }
 
 // The prescaler latches the veto line at L3 + latch delay; a decision on the line exactly at

@@ -6,6 +6,7 @@
 
 #include "ref_test_util.hpp"
 #include "topo/lockstep.hpp"
+#include "topo/sampler.hpp"
 
 using namespace topo_test;
 using topo::BoardOutputs;
@@ -77,11 +78,11 @@ TEST(Lockstep, TwoReferencesAgreeOnMixed) {
   EXPECT_EQ(s.timing_violations, 0);
   EXPECT_EQ(s.deadline_misses, 0);
   EXPECT_EQ(s.decision_deadline_ps, topo::TimingContract::decision_deadline_ps);
-  EXPECT_EQ(s.cycles, (stim.end_ps + timing200().period_ps - 1) / timing200().period_ps);
+  EXPECT_EQ(s.cycles, topo::Sampler(stim, timing200().period_ps).end_step());
   expect_consistent(s);
-  // No delays in "mixed": the decision comes raw_decision_cycles (7) steps after the step at
-  // which the later L1 is first seen, which is up to one period after the L1 edge: 35 <= latency
-  // < 40 ns at 200 MHz (TIMING.md).
+  // No delays in "mixed": the decision comes raw_decision_cycles (7) steps after the clock edge
+  // of the later L1's first sample, one more if that was the falling-edge sample; the sample
+  // is up to half a period after the L1 edge: 35 <= latency < 40 ns at 200 MHz (TIMING.md).
   constexpr double period_ns = topo::Board200::period_ps / 1000.0;
   constexpr double fastest_ns = topo::Board200::raw_decision_cycles * period_ns;
   static_assert(fastest_ns == 35.0);
