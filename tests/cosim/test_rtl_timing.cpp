@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <map>
+#include <random>
 
 #include "topo/lockstep.hpp"
 #include "cosim_test_util.hpp"
@@ -274,6 +275,194 @@ TEST_F(RtlTiming, DecisionOnTheLatchDeadlineIsInTimeOneCycleLaterIsAViolation) {
   EXPECT_EQ(b.mismatches, 0);
   EXPECT_EQ(b.timing_violations, 1);
 }
+
+// DDR capture (sim/TIMING.md, "Inputs"): coincident L1 pulses of both telescopes, with their
+// macrocell pulses, of every width from widths_from_ps to widths_to_ps (every 100 ps), each at
+// `phases` random phases against the clock; the pairs are far enough apart to be independent.
+// The macrocells (0 and 12) are not neighbours, so a pair whose two patterns are captured is
+// vetoed in ring mode, and one with a pattern lost would fail open.
+struct PulseSweep {
+  Stimulus stimulus;
+  int pairs = 0;
+};
+
+PulseSweep pulse_sweep(std::int64_t period_ps, std::int64_t widths_from_ps,
+                       std::int64_t widths_to_ps, int phases, std::uint64_t seed) {
+  PulseSweep sweep;
+  Stimulus& st = sweep.stimulus;
+  st.initial.mode = static_cast<unsigned>(ModeCode::ring);
+  st.initial.az_valid = true;
+  constexpr std::int64_t spacing_ps = 2'000'000;  // 2 us: busy, hold and delay line are quiet
+  std::mt19937_64 rng(seed);
+  std::int64_t slot = 1;
+  for (std::int64_t width = widths_from_ps; width <= widths_to_ps; width += 100) {
+    for (int k = 0; k < phases; ++k, ++slot) {
+      const std::int64_t at =
+          slot * spacing_ps + static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(period_ps));
+      for (TelescopeId tel : {TelescopeId::m1, TelescopeId::m2}) {
+        L1Trigger trig;
+        trig.t_ps = at;
+        trig.width_ps = width;
+        trig.mc = one(tel == TelescopeId::m1 ? 0 : 12);
+        st.add(tel, trig);
+      }
+      ++sweep.pairs;
+    }
+  }
+  st.end_ps = (slot + 1) * spacing_ps;
+  st.finalize();
+  return sweep;
+}
+
+class DdrCapture : public ::testing::TestWithParam<int> {};
+
+// Every pulse longer than the sample period (half a clock period) by 0.5 ns or more, up to
+// 20 ns, at any phase, covers a sample of each line: every L1 is seen, every pair is decided
+// with both patterns, and the prescaler finds no L3 the board left undecided.
+TEST_P(DdrCapture, EveryPulseLongerThanTheSamplePeriodIsCaptured) {
+  ModelSet set = make_models(GetParam(), project_tables());
+  const std::int64_t sample_period = set.timing.period_ps / set.timing.samples_per_cycle;
+  const PulseSweep sweep = pulse_sweep(set.timing.period_ps, sample_period + 500, 20'000, 4, 12);
+  const Summary s = run_lockstep(set.models(), sweep.stimulus, set.timing);
+  EXPECT_EQ(s.mismatches, 0) << (s.first_mismatch ? s.first_mismatch->text() : "");
+  EXPECT_EQ(s.l1_m1, sweep.pairs);
+  EXPECT_EQ(s.l1_m2, sweep.pairs);
+  EXPECT_EQ(s.pairs, sweep.pairs);
+  EXPECT_EQ(s.vetoed, sweep.pairs);
+  EXPECT_EQ(s.l3, sweep.pairs);
+  EXPECT_EQ(s.l3_undecided, 0);
+  EXPECT_EQ(s.timing_violations, 0);
+}
+
+// Shorter pulses may fall between two samples; all three models agree on which were seen.
+TEST_P(DdrCapture, ShorterPulsesMayBeMissedAndTheModelsAgree) {
+  ModelSet set = make_models(GetParam(), project_tables());
+  const std::int64_t sample_period = set.timing.period_ps / set.timing.samples_per_cycle;
+  const PulseSweep sweep = pulse_sweep(set.timing.period_ps, 100, sample_period - 100, 8, 13);
+  const Summary s = run_lockstep(set.models(), sweep.stimulus, set.timing);
+  EXPECT_EQ(s.mismatches, 0) << (s.first_mismatch ? s.first_mismatch->text() : "");
+  EXPECT_GT(s.l1_m1, 0);
+  EXPECT_LT(s.l1_m1, sweep.pairs);
+  EXPECT_EQ(s.l3_undecided + s.pairs, s.l3);
+}
+
+// The coincidence counted in samples: L1 pulses one sample long, the MAGIC-II one dt samples
+// after the MAGIC-I one, for dt at and just beyond +-C (C in samples), with the MAGIC-I pulse in
+// either half of the cycle: a pair forms exactly when |dt| <= C. (With both edges in falling
+// halves and dt = C the earlier capture waits one step longer than any other: the kernel's
+// pending slot's tail.)
+TEST_P(DdrCapture, CoincidenceIsCountedInSamples) {
+  ModelSet set = make_models(GetParam(), project_tables());
+  const std::int64_t half = set.timing.period_ps / set.timing.samples_per_cycle;
+  const int c = set.timing.coincidence_samples;
+  Stimulus st;
+  st.initial.mode = static_cast<unsigned>(ModeCode::ring);
+  st.initial.az_valid = true;
+  constexpr std::int64_t spacing_ps = 2'000'000;
+  int expected_pairs = 0;
+  int slot = 1;
+  for (int dt : {-c - 1, -c, -c + 1, c - 1, c, c + 1}) {
+    for (int m1_half = 0; m1_half < 2; ++m1_half, ++slot) {
+      // Sample times are multiples of half a period; a pulse over (k - 1/2, k + 1/2) halves
+      // covers sample k alone.
+      const std::int64_t m1_at = (slot * spacing_ps / set.timing.period_ps) * set.timing.period_ps +
+                                 m1_half * half - half / 2;
+      for (TelescopeId tel : {TelescopeId::m1, TelescopeId::m2}) {
+        L1Trigger trig;
+        trig.t_ps = tel == TelescopeId::m1 ? m1_at : m1_at + dt * half;
+        trig.width_ps = half;
+        trig.mc = one(tel == TelescopeId::m1 ? 0 : 12);
+        st.add(tel, trig);
+      }
+      if (dt >= -c && dt <= c) ++expected_pairs;
+    }
+  }
+  st.end_ps = (slot + 1) * spacing_ps;
+  st.finalize();
+  const Summary s = run_lockstep(set.models(), st, set.timing);
+  EXPECT_EQ(s.mismatches, 0) << (s.first_mismatch ? s.first_mismatch->text() : "");
+  EXPECT_EQ(s.l1_m1, slot - 1);
+  EXPECT_EQ(s.l1_m2, slot - 1);
+  EXPECT_EQ(s.pairs, expected_pairs);
+  EXPECT_EQ(s.vetoed, expected_pairs);
+}
+
+// The busy time counted in samples: a coincident pair of one-sample pulses, then another B + d
+// samples later (B in samples), the first in either half of the cycle: the second pair starts
+// captures only from d = 0 on, so it is decided exactly then.
+TEST_P(DdrCapture, BusyIsCountedInSamples) {
+  ModelSet set = make_models(GetParam(), project_tables());
+  const std::int64_t half = set.timing.period_ps / set.timing.samples_per_cycle;
+  const int busy = set.timing.busy_samples;
+  Stimulus st;
+  st.initial.mode = static_cast<unsigned>(ModeCode::ring);
+  st.initial.az_valid = true;
+  constexpr std::int64_t spacing_ps = 2'000'000;
+  int expected_pairs = 0;
+  int slot = 1;
+  for (int d : {-1, 0}) {
+    for (int first_half = 0; first_half < 2; ++first_half, ++slot) {
+      const std::int64_t first =
+          (slot * spacing_ps / set.timing.period_ps) * set.timing.period_ps +
+          first_half * half - half / 2;
+      for (std::int64_t at : {first, first + (busy + d) * half}) {
+        for (TelescopeId tel : {TelescopeId::m1, TelescopeId::m2}) {
+          L1Trigger trig;
+          trig.t_ps = at;
+          trig.width_ps = half;
+          trig.mc = one(tel == TelescopeId::m1 ? 0 : 12);
+          st.add(tel, trig);
+        }
+      }
+      expected_pairs += d == 0 ? 2 : 1;
+    }
+  }
+  st.end_ps = (slot + 1) * spacing_ps;
+  st.finalize();
+  const Summary s = run_lockstep(set.models(), st, set.timing);
+  EXPECT_EQ(s.mismatches, 0) << (s.first_mismatch ? s.first_mismatch->text() : "");
+  EXPECT_EQ(s.pairs, expected_pairs);
+}
+
+// The capture window counted in samples: MAGIC-I's macrocell pulse, one sample long, comes in
+// the window's last sample (W - 1 after the edge's, W in samples) or in the sample after it,
+// the edge in either half of the cycle. Inside, the pair (12, 0) is vetoed in ring mode;
+// outside, MAGIC-I's pattern is empty and the pair fails open.
+TEST_P(DdrCapture, WindowIsCountedInSamples) {
+  ModelSet set = make_models(GetParam(), project_tables());
+  const std::int64_t half = set.timing.period_ps / set.timing.samples_per_cycle;
+  const int window = set.timing.window_samples;
+  Stimulus st;
+  st.initial.mode = static_cast<unsigned>(ModeCode::ring);
+  st.initial.az_valid = true;
+  constexpr std::int64_t spacing_ps = 2'000'000;
+  int inside = 0;
+  int slot = 1;
+  for (int after : {window - 1, window}) {
+    for (int edge_half = 0; edge_half < 2; ++edge_half, ++slot) {
+      const std::int64_t at = (slot * spacing_ps / set.timing.period_ps) * set.timing.period_ps +
+                              edge_half * half - half / 2;
+      for (TelescopeId tel : {TelescopeId::m1, TelescopeId::m2}) {
+        L1Trigger trig;
+        trig.t_ps = at;
+        trig.width_ps = half;
+        trig.mc = one(tel == TelescopeId::m1 ? 12 : 0);
+        if (tel == TelescopeId::m1) trig.mc_offset_ps = after * half;
+        st.add(tel, trig);
+      }
+      if (after < window) ++inside;
+    }
+  }
+  st.end_ps = (slot + 1) * spacing_ps;
+  st.finalize();
+  const Summary s = run_lockstep(set.models(), st, set.timing);
+  EXPECT_EQ(s.mismatches, 0) << (s.first_mismatch ? s.first_mismatch->text() : "");
+  EXPECT_EQ(s.pairs, slot - 1);
+  EXPECT_EQ(s.vetoed, inside);
+}
+
+INSTANTIATE_TEST_SUITE_P(Clocks, DdrCapture, ::testing::ValuesIn(supported_clocks_mhz),
+                         [](const ::testing::TestParamInfo<int>& p) { return std::to_string(p.param) + "MHz"; });
 
 // Every scenario at every clock: zero mismatches between the three models.
 class RtlScenarios : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
