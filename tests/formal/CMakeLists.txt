@@ -23,7 +23,7 @@ add_custom_command(
   VERBATIM)
 
 # Deliberately broken copies of the core (break_core.cmake lists what each variant changes).
-set(formal_variants rom_bit hit_gate fail_open veto_hold latency)
+set(formal_variants rom_bit hit_gate fail_open veto_hold latency latency_fall)
 set(formal_broken "")
 foreach(variant ${formal_variants})
   set(out "${formal_out}/broken_${variant}/topo_veto_core_200mhz.v")
@@ -78,24 +78,38 @@ if(TOPO_OTHER_TABLES)
 endif()
 
 # (c) Bounded properties of the sequential core (props_checker.v states them). Its parameters
-# come from the timing line of the generated core and from config.hpp, never typed in here.
+# come from the header lines of the generated core (written by topo-rtlgen from config.hpp),
+# never typed in here: the trigger path's figures in samples from the Sampling line (the lines
+# are sampled on both clock edges), the veto hold from the Timing line, the pipeline from the
+# Pipeline line. The front latency of the checker is the core's own (ports to edge detector),
+# not the Pipeline line's, which counts the DDR input register outside the core too.
 file(READ "${formal_core}" formal_core_text)
 if(NOT formal_core_text MATCHES
-   "// Timing \\(sim/TIMING.md\\): window ([0-9]+), busy [0-9]+, coincidence \\+-([0-9]+), veto hold ([0-9]+) cycles")
+   "// Timing \\(sim/TIMING.md\\): window [0-9]+, busy [0-9]+, coincidence \\+-[0-9]+, veto hold ([0-9]+) cycles")
   message(FATAL_ERROR "tests/formal: timing line not found in ${formal_core}")
 endif()
-set(formal_window ${CMAKE_MATCH_1})
-set(formal_coinc ${CMAKE_MATCH_2})
-set(formal_hold ${CMAKE_MATCH_3})
+set(formal_hold ${CMAKE_MATCH_1})
 if(NOT formal_core_text MATCHES
-   "// Pipeline: front latency ([0-9]+), decision stages ([0-9]+), table control stages ([0-9]+), max delay ([0-9]+) cycles")
+   "// Sampling: trigger lines on both clock edges, ([0-9]+) samples per cycle; window ([0-9]+), busy [0-9]+, coincidence \\+-([0-9]+) samples; core front latency ([0-9]+) cycles")
+  message(FATAL_ERROR "tests/formal: sampling line not found in ${formal_core}")
+endif()
+set(formal_samples_per_cycle ${CMAKE_MATCH_1})
+set(formal_window ${CMAKE_MATCH_2})
+set(formal_coinc ${CMAKE_MATCH_3})
+set(formal_core_front ${CMAKE_MATCH_4})
+# props_checker.v and decision_miter.v take the core's ports as two samples a step.
+if(NOT formal_samples_per_cycle EQUAL 2)
+  message(FATAL_ERROR "tests/formal: the checkers take 2 samples per cycle, the core "
+    "${formal_core} has ${formal_samples_per_cycle}")
+endif()
+if(NOT formal_core_text MATCHES
+   "// Pipeline: front latency [0-9]+, decision stages ([0-9]+), table control stages ([0-9]+), max delay ([0-9]+) cycles")
   message(FATAL_ERROR "tests/formal: pipeline line not found in ${formal_core}")
 endif()
-set(formal_front ${CMAKE_MATCH_1})
-set(formal_stages ${CMAKE_MATCH_2})
-set(formal_table_stages ${CMAKE_MATCH_3})
-set(formal_max_delay ${CMAKE_MATCH_4})
-set(set_params "chparam -set FRONT ${formal_front} -set WINDOW ${formal_window} -set COINC ${formal_coinc} -set HOLD ${formal_hold} -set MAX_DELAY ${formal_max_delay} -set STAGES ${formal_stages} -set TABLE_STAGES ${formal_table_stages} props_checker")
+set(formal_stages ${CMAKE_MATCH_1})
+set(formal_table_stages ${CMAKE_MATCH_2})
+set(formal_max_delay ${CMAKE_MATCH_3})
+set(set_params "chparam -set CORE_FRONT ${formal_core_front} -set WINDOW ${formal_window} -set COINC ${formal_coinc} -set HOLD ${formal_hold} -set MAX_DELAY ${formal_max_delay} -set STAGES ${formal_stages} -set TABLE_STAGES ${formal_table_stages} props_checker")
 # The miter's control history: a decision shown at step t used the controls presented at
 # t - (decision stages + table control stages) and the az_stale shown at t - decision stages.
 math(EXPR formal_ctl_lag "${formal_stages} + ${formal_table_stages}")
@@ -103,15 +117,22 @@ set(miter_params "chparam -set CTL_LAG ${formal_ctl_lag} -set STALE_LAG ${formal
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${formal_core}")
 
 # The proofs' depths, from the pipeline: the decision proof runs until the decision on the
-# outputs depends only on steps of the run (the control history), the bounded proofs until the
-# latest decision of a pair with the largest delay and edge distance, and two steps more.
+# outputs depends only on steps of the run (the control history); the bounded proofs until the
+# latest decision of a pair whose earlier L1 rises in the first step (step 0), with the largest
+# delay and edge distance. That rise is latest in the falling-edge sample (raw sample 1; one in
+# sample 0 is decided no later); with delay MAX_DELAY it is edge sample
+# e = 2 (CORE_FRONT + MAX_DELAY) + 1, the later edge is e + COINC, its window completes at step
+# floor((e + COINC + WINDOW - 1) / 2) = CORE_FRONT + MAX_DELAY + floor((COINC + WINDOW) / 2),
+# the decision is on the outputs STAGES + 1 steps after that, and sat counts steps from 1:
+#   N = CORE_FRONT + MAX_DELAY + floor((COINC + WINDOW) / 2) + STAGES + 2  (COINC and WINDOW
+#   in samples).
 math(EXPR formal_decision_seq "${formal_ctl_lag} + 1")
 math(EXPR formal_decision_skip "${formal_ctl_lag}")
 # The table control's later stages (all but the input register and the two compare stages) load
 # while tc_later is set and tc_recent, one bit per stage, remembers a change: all set after a reset.
 math(EXPR formal_refresh_all "(1 << (${formal_table_stages} - 3)) - 1")
 math(EXPR formal_bounded_seq
-  "${formal_front} + ${formal_window} - 1 + ${formal_stages} + ${formal_max_delay} + ${formal_coinc} + 2")
+  "${formal_core_front} + ${formal_max_delay} + (${formal_coinc} + ${formal_window}) / 2 + ${formal_stages} + 2")
 foreach(proof decision veto fail_open latency)
   configure_file(proof_${proof}.ys.in "${formal_out}/proof_${proof}.ys" @ONLY)
 endforeach()
@@ -126,13 +147,15 @@ foreach(variant rom_bit hit_gate)
 endforeach()
 
 set(checker "${CMAKE_CURRENT_SOURCE_DIR}/props_checker.v")
-# property -> the broken copy it must catch
-foreach(pair "veto:veto_hold" "fail_open:fail_open" "latency:latency")
+foreach(property veto fail_open latency)
+  topo_formal_test(NAME formal_bounded_${property} SCRIPT "${formal_out}/proof_${property}.ys"
+    EXPECT pass PRE "${set_params}" SOURCES "${formal_core}" "${checker}")
+endforeach()
+# property -> a broken copy it must catch
+foreach(pair "veto:veto_hold" "fail_open:fail_open" "latency:latency" "latency:latency_fall")
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 property)
   list(GET pair 1 variant)
-  topo_formal_test(NAME formal_bounded_${property} SCRIPT "${formal_out}/proof_${property}.ys"
-    EXPECT pass PRE "${set_params}" SOURCES "${formal_core}" "${checker}")
   broken_core(${variant} broken)
   topo_formal_test(NAME formal_bounded_${property}_detects_${variant}
     SCRIPT "${formal_out}/proof_${property}.ys"

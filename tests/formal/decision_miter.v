@@ -11,8 +11,9 @@
 //   decision_valid_o = 1  =>  accept_o = reference(controls CTL_LAG steps earlier, patterns)
 //   decision_valid_o = 0  =>  accept_o = 0.
 // A stale Az counts as an invalid one; a reset clears the control history as it clears the
-// core's slow control. The masks only shape the patterns, which the miter reads
-// from the decision outputs. The proof runs CTL_LAG + 1 steps from an arbitrary state (every
+// core's slow control. The trigger lines (two samples a step, {fall, rise}) and the masks
+// only decide when pairs form and what their patterns are, which the miter reads from the
+// decision outputs. The proof runs CTL_LAG + 1 steps from an arbitrary state (every
 // register of the core free, so the pair registers hold any patterns) and checks the last:
 // every input, every pattern, every Az, every mode. The test sets both lags from the core's
 // header (tests/formal/CMakeLists.txt).
@@ -23,11 +24,11 @@ module decision_miter #(
 ) (
   input  wire        clk_i,        // clock of the core and the miter
   input  wire        rst_i,        // synchronous reset of the core (free)
-  input  wire        m1_l1_i,      // MAGIC-I L1 line
-  input  wire [18:0] m1_mc_i,      // MAGIC-I macrocell lines
+  input  wire [1:0]  m1_l1_i,      // MAGIC-I L1 line, DDR samples {fall, rise}
+  input  wire [37:0] m1_mc_i,      // MAGIC-I macrocell lines, DDR samples {fall, rise}
   input  wire [3:0]  m1_delay_i,   // MAGIC-I input delay
-  input  wire        m2_l1_i,      // MAGIC-II L1 line
-  input  wire [18:0] m2_mc_i,      // MAGIC-II macrocell lines
+  input  wire [1:0]  m2_l1_i,      // MAGIC-II L1 line, DDR samples {fall, rise}
+  input  wire [37:0] m2_mc_i,      // MAGIC-II macrocell lines, DDR samples {fall, rise}
   input  wire [3:0]  m2_delay_i,   // MAGIC-II input delay
   input  wire [15:0] az_turn_i,    // pointing Az
   input  wire        az_valid_i,   // Az valid

@@ -2,13 +2,23 @@
 // inputs and outputs, and one ok output per property. The proofs start in the state right after
 // a reset (every register zero) with rst_i held low, and check every step of the bound.
 //
-// Steps: at step t the inputs are those of clock edge t and the outputs those of the registers
-// before it. A raw L1 that rises at step t (high at t, low at t - 1) reaches the core's edge
-// detector FRONT + d steps later (synchronizer and line register, delay d); a pair whose later
-// capture starts there is decided, and decision_valid_o is high, WINDOW - 1 + STAGES + 1 steps
-// after that: the decision latency is LATENCY + d = FRONT + WINDOW + STAGES + d steps after the
-// later raw rise. A decision at step t used the controls presented CTL_LAG = STAGES +
-// TABLE_STAGES steps earlier.
+// Steps and samples: at step t the inputs are those of clock edge t and the outputs those of
+// the registers before it. The trigger lines come as the two samples of the DDR input register
+// of step t, {fall, rise}; sample s = 2 t + h is sample h of step t (h = 0 the rising-edge
+// sample, bit 0 / bits [18:0]; h = 1 the falling-edge one, half a period later, bit 1 / bits
+// [37:19]). A raw L1 rise is a sample high after a low one: the rising-edge sample after the
+// previous step's falling-edge one, or the falling-edge sample after its step's rising-edge one.
+// With delay d (constant) the core's edge detector sees sample s of the inputs as sample
+// e = s + 2 (CORE_FRONT + d) of its stream (CORE_FRONT: the core's front latency, from its
+// ports to the edge detector, after the DDR input register outside the core). A capture started at edge sample e
+// completes at step floor((e + WINDOW - 1) / 2), WINDOW in samples; the pair formed there shows
+// its decision STAGES steps later, on the outputs one step after that. So a decision whose later
+// edge comes from raw sample 2 n + h is seen at step
+//   n + CORE_FRONT + d + floor((h + WINDOW - 1) / 2) + STAGES + 1
+// (with WINDOW = 2 w samples: n + CORE_FRONT + d + w - 1 + h + STAGES + 1; an edge in the
+// falling-edge sample is decided one step later than one in the rising-edge sample of the same
+// step). A decision at step t used the controls presented CTL_LAG = STAGES + TABLE_STAGES steps
+// earlier.
 //
 // ok_veto_o       the veto line never rises without a vetoing decision (decision_valid_o with
 //                 accept_o low, in the same step), and is high only within HOLD steps of one
@@ -18,29 +28,30 @@
 //                 the controls presented failed open (bypass or reserved mode, or az_valid low)
 //                 in each of the HOLD steps t - HOLD - CTL_LAG + 1 .. t - CTL_LAG (those used by
 //                 every decision whose veto could still be held at t)
-// ok_latency_o    for constant delays: every decision comes exactly LATENCY + d after the raw
-//                 L1 rise of one telescope (delay d), and the other telescope's raw L1 rose so
-//                 that its capture edge lies at most COINC steps earlier (a paired coincidence)
+// ok_latency_o    for constant delays: every decision comes exactly at the step above after a
+//                 raw L1 rise of one telescope (its delay d, its sample's half h), and the other
+//                 telescope's raw L1 rose so that its edge sample lies at most COINC samples
+//                 before that one's (or in the same sample): a paired coincidence
 // Each ok is also 1 in every step once a delay input changed (ok_latency_o; the others hold
 // for any delays).
 
 module props_checker #(
-  parameter int FRONT        = 3,   // synchronizer and line register stages
-  parameter int WINDOW    = 2,   // capture window, cycles
+  parameter int CORE_FRONT   = 2,   // core front latency (ports -> edge detector), cycles
+  parameter int WINDOW       = 4,   // capture window, samples
   parameter int STAGES       = 3,   // decision stages after the pairing register
   parameter int TABLE_STAGES = 6,   // slow control presented -> table rows in use
-  parameter int COINC     = 18,  // coincidence window, +- cycles
-  parameter int HOLD      = 20,  // veto hold, cycles
-  parameter int MAX_DELAY = 15   // largest input delay, cycles
+  parameter int COINC        = 36,  // coincidence window, +- samples
+  parameter int HOLD         = 20,  // veto hold, cycles
+  parameter int MAX_DELAY    = 15   // largest input delay, cycles
 ) (
   input  wire        clk_i,           // clock
   input  wire        rst_i,           // synchronous reset of the core (held low by the proofs)
-  input  wire        m1_l1_i,         // MAGIC-I L1 line
-  input  wire [18:0] m1_mc_i,         // MAGIC-I macrocell lines
-  input  wire [3:0]  m1_delay_i,      // MAGIC-I input delay
-  input  wire        m2_l1_i,         // MAGIC-II L1 line
-  input  wire [18:0] m2_mc_i,         // MAGIC-II macrocell lines
-  input  wire [3:0]  m2_delay_i,      // MAGIC-II input delay
+  input  wire [1:0]  m1_l1_i,         // MAGIC-I L1 line, DDR samples {fall, rise}
+  input  wire [37:0] m1_mc_i,         // MAGIC-I macrocell lines, DDR samples {fall, rise}
+  input  wire [3:0]  m1_delay_i,      // MAGIC-I input delay, cycles
+  input  wire [1:0]  m2_l1_i,         // MAGIC-II L1 line, DDR samples {fall, rise}
+  input  wire [37:0] m2_mc_i,         // MAGIC-II macrocell lines, DDR samples {fall, rise}
+  input  wire [3:0]  m2_delay_i,      // MAGIC-II input delay, cycles
   input  wire [15:0] az_turn_i,       // pointing Az
   input  wire        az_valid_i,      // Az valid
   input  wire [1:0]  mode_i,          // mode
@@ -53,9 +64,7 @@ module props_checker #(
   output wire        ok_latency_o     // constant decision latency after a paired coincidence
 );
 
-  localparam int LATENCY = FRONT + WINDOW + STAGES;
   localparam int CTL_LAG = STAGES + TABLE_STAGES;
-  localparam int HIST = LATENCY + MAX_DELAY + COINC + 1;  // raw L1 rises kept, steps
 
   wire        decision_valid;
   wire        accept;
@@ -119,32 +128,51 @@ module props_checker #(
                           ~(veto & (fo_q[CTL_LAG-1] >= HOLD));
 
   // --- ok_latency_o ------------------------------------------------------------------------
-  reg            m1_l1_prev_q;   // raw L1 lines one step earlier
+  // The raw L1 rises, one bit per sample, the newest first: after step t - 1, bit j stands for
+  // sample 2 t - 1 - j (bit 0: the falling-edge sample of step t - 1, bit 1: its rising-edge
+  // sample). A rise in the rising-edge sample is one from the previous step's falling-edge one.
+  localparam int K_RISE = 2 * (CORE_FRONT + (WINDOW - 1) / 2 + STAGES + 1) - 1;
+  localparam int K_FALL = 2 * (CORE_FRONT + WINDOW / 2 + STAGES + 1) - 2;
+  localparam int K_MAX = (K_RISE > K_FALL) ? K_RISE : K_FALL;
+  localparam int HIST = 2 * MAX_DELAY + K_MAX + COINC + 1;  // raw L1 rises kept, samples
+  reg            m1_l1_prev_q;   // raw L1 lines, the falling-edge sample of one step earlier
   reg            m2_l1_prev_q;
-  reg [HIST-1:0] m1_rise_q;      // bit j: the raw MAGIC-I L1 rose j + 1 steps ago
+  reg [HIST-1:0] m1_rise_q;      // bit j: the raw MAGIC-I L1 rose in sample 2 t - 1 - j
   reg [HIST-1:0] m2_rise_q;
   reg            started_q;      // not the first step
   reg [3:0]      m1_delay_q;     // delays of the previous step
   reg [3:0]      m2_delay_q;
   reg            delay_changed_q;
+  wire m1_rise_r = m1_l1_i[0] & ~m1_l1_prev_q;  // rose in the rising-edge sample
+  wire m1_rise_f = m1_l1_i[1] & ~m1_l1_i[0];    // rose in the falling-edge sample
+  wire m2_rise_r = m2_l1_i[0] & ~m2_l1_prev_q;
+  wire m2_rise_f = m2_l1_i[1] & ~m2_l1_i[0];
   wire delay_changed = delay_changed_q |
                        (started_q & ((m1_delay_i != m1_delay_q) | (m2_delay_i != m2_delay_q)));
   always @(posedge clk_i) begin
-    m1_l1_prev_q    <= m1_l1_i;
-    m2_l1_prev_q    <= m2_l1_i;
-    m1_rise_q       <= {m1_rise_q[HIST-2:0], m1_l1_i & ~m1_l1_prev_q};
-    m2_rise_q       <= {m2_rise_q[HIST-2:0], m2_l1_i & ~m2_l1_prev_q};
+    m1_l1_prev_q    <= m1_l1_i[1];
+    m2_l1_prev_q    <= m2_l1_i[1];
+    m1_rise_q       <= {m1_rise_q[HIST-3:0], m1_rise_r, m1_rise_f};
+    m2_rise_q       <= {m2_rise_q[HIST-3:0], m2_rise_r, m2_rise_f};
     started_q       <= 1'b1;
     m1_delay_q      <= m1_delay_i;
     m2_delay_q      <= m2_delay_i;
     delay_changed_q <= delay_changed;
   end
-  // Rise exactly LATENCY + d steps ago, and any rise LATENCY + d .. LATENCY + d + COINC ago.
-  wire [HIST-1:0] m1_from = m1_rise_q >> (LATENCY + m1_delay_i - 1);
-  wire [HIST-1:0] m2_from = m2_rise_q >> (LATENCY + m2_delay_i - 1);
+  // Aligned by the delay: bit k of m*_at is a rise whose sample reached the edge detector as
+  // stream sample 2 t - 1 - k + 2 CORE_FRONT (2 d samples later than its raw sample), the same
+  // for both telescopes, so that bit distances are edge distances in samples. A decision shown
+  // at step t is that of the later capture's edge in bit K_RISE (a rising-edge sample) or
+  // K_FALL (a falling-edge sample, whose window completes one step later).
+  wire [HIST-1:0] m1_at = m1_rise_q >> (2 * m1_delay_i);
+  wire [HIST-1:0] m2_at = m2_rise_q >> (2 * m2_delay_i);
   wire [HIST-1:0] coinc_mask = {{(HIST - COINC - 1){1'b0}}, {(COINC + 1){1'b1}}};
-  wire m1_later = m1_from[0] & (|(m2_from & coinc_mask));
-  wire m2_later = m2_from[0] & (|(m1_from & coinc_mask));
+  // The later edge at bit k, the other telescope's at bit k .. k + COINC (at most COINC samples
+  // earlier, or in the same sample).
+  wire m1_later = (m1_at[K_RISE] & (|((m2_at >> K_RISE) & coinc_mask))) |
+                  (m1_at[K_FALL] & (|((m2_at >> K_FALL) & coinc_mask)));
+  wire m2_later = (m2_at[K_RISE] & (|((m1_at >> K_RISE) & coinc_mask))) |
+                  (m2_at[K_FALL] & (|((m1_at >> K_FALL) & coinc_mask)));
   assign ok_latency_o = delay_changed | ~decision_valid | m1_later | m2_later;
 
 endmodule
