@@ -1,6 +1,7 @@
 #include "topo/sampler.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace topo {
@@ -75,10 +76,14 @@ Sampler::Sampler(const Stimulus& stimulus, std::int64_t period_ps)
 RawInputs Sampler::next() {
   const std::int64_t time = step_ * period_ps_;
   RawInputs in;
-  for (std::size_t t = 0; t < 2; ++t) {
-    TelescopeLines& lines = t == 0 ? in.m1 : in.m2;
-    lines.rise = sample_telescope(t, 2 * step_);
-    lines.fall = sample_telescope(t, 2 * step_ + 1);
+  // Most steps fall between pulses: every trigger line is low until lines_quiet_until_.
+  if (sample_time_ps(2 * step_ + 1) >= lines_quiet_until_) {
+    for (std::size_t t = 0; t < 2; ++t) {
+      TelescopeLines& lines = t == 0 ? in.m1 : in.m2;
+      lines.rise = sample_telescope(t, 2 * step_);
+      lines.fall = sample_telescope(t, 2 * step_ + 1);
+    }
+    lines_quiet_until_ = next_line_change_ps();
   }
   const ControlState c = control_at(time);
   in.az_turn = c.az_turn;
@@ -93,6 +98,24 @@ RawInputs Sampler::next() {
   in.reset = !reset_.at(time).empty();
   ++step_;
   return in;
+}
+
+// The time of the next change on any trigger line, if every line is low now (no pulse or fault
+// in force); otherwise the lowest time, so that the next step samples every line.
+std::int64_t Sampler::next_line_change_ps() const {
+  std::int64_t next = std::numeric_limits<std::int64_t>::max();
+  for (std::size_t t = 0; t < 2; ++t) {
+    for (const Track* track : {&l1_[t], &mc_[t]}) {
+      if (!track->active.empty()) return std::numeric_limits<std::int64_t>::min();
+      if (track->next < track->pulses.size())
+        next = std::min(next, track->pulses[track->next].start);
+    }
+    if (!faults_[t].active.empty()) return std::numeric_limits<std::int64_t>::min();
+  }
+  const auto& faults = stimulus_.faults;
+  const std::size_t first = std::min(faults_[0].next, faults_[1].next);
+  if (first < faults.size()) next = std::min(next, faults[first].from_ps);
+  return next;
 }
 
 std::int64_t Sampler::sample_time_ps(std::int64_t sample) const {

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <random>
 #include <utility>
@@ -79,6 +80,7 @@ class Sampler {
   LineSample sample_telescope(std::size_t t, std::int64_t sample);
   void record_seen(std::size_t t, std::size_t trigger, std::int64_t sample);
   ControlState control_at(std::int64_t time);
+  std::int64_t next_line_change_ps() const;
   bool az_written_by(std::int64_t time);
   void apply_faults(std::size_t t, std::int64_t time, LineSample& lines);
 
@@ -100,6 +102,9 @@ class Sampler {
   FaultCursor faults_[2];
   std::mt19937_64 edge_rng_;
   Seen seen_[2];
+  // Every trigger line is low in the samples before this time (no pulse or fault in force and
+  // none starting): the next steps need not look at the pulse lists.
+  std::int64_t lines_quiet_until_ = std::numeric_limits<std::int64_t>::min();
 };
 
 }  // namespace topo
