@@ -11,12 +11,15 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <string>
 
 #include "topo/cli.hpp"
 #include "topo/decision.hpp"
 #include "topo/lockstep.hpp"
 #include "topo/sampler.hpp"
+#include "topo/stimulus.hpp"
 #include "topo_tb/models.hpp"
 
 namespace po = boost::program_options;
@@ -41,8 +44,18 @@ struct Options {
 
 using topo::cli::UsageError;
 
-po::options_description describe_options(Options& o, double& az_deg, double& rate_m1,
-                                          double& rate_m2) {
+// Figures given as doubles on the command line, checked and converted after parsing.
+struct RawFigures {
+  double az_deg = 0;
+  double rate_m1 = 0;
+  double rate_m2 = 0;
+  double pulse_width_ns = topo::StimulusDefaults::pulse_width_ps / 1000.0;
+};
+
+// Longer pulses cover a whole run anyway; the limit keeps the conversion to ps in range.
+constexpr double max_pulse_width_ns = 1e6;  // 1 ms
+
+po::options_description describe_options(Options& o, RawFigures& f) {
   po::options_description d(
       "topo-cosim: run the veto board's golden reference, native kernel and generated RTL\n"
       "(Verilator) in lockstep on one stimulus, cycle by cycle, with the prescaler model.\n\n"
@@ -56,11 +69,14 @@ po::options_description describe_options(Options& o, double& az_deg, double& rat
        ("stimulus: " + topo::scenario_list()).c_str())
       ("clock-mhz", po::value(&o.clock_mhz)->default_value(o.clock_mhz),
        "board clock: 100, 200 or 400 MHz")
-      ("az", po::value(&az_deg), "fixed pointing Az in degrees (default: the scenario's)")
+      ("az", po::value(&f.az_deg), "fixed pointing Az in degrees (default: the scenario's)")
       ("mode", po::value(&o.mode), "fixed mode: az_tables, ring or bypass (default: the "
                                    "scenario's, az_tables for most)")
-      ("l1-rate-m1", po::value(&rate_m1), "MAGIC-I accidental L1 rate, Hz (accidental scenarios)")
-      ("l1-rate-m2", po::value(&rate_m2), "MAGIC-II accidental L1 rate, Hz")
+      ("l1-rate-m1", po::value(&f.rate_m1), "MAGIC-I accidental L1 rate, Hz (accidental scenarios)")
+      ("l1-rate-m2", po::value(&f.rate_m2), "MAGIC-II accidental L1 rate, Hz")
+      ("pulse-width-ns", po::value(&f.pulse_width_ns)->default_value(f.pulse_width_ns),
+       "width of every L1 and macrocell pulse in ns, in every scenario (default: the paper's "
+       "5.5 ns LVDS pulses)")
       ("trace", po::value(&o.trace_path), "write an FST waveform of the whole RTL run to FILE")
       ("json", po::value(&o.json_path), "write the summary as JSON to FILE")
       ("mismatch-fst", po::value(&o.mismatch_fst)->default_value(o.mismatch_fst),
@@ -69,10 +85,22 @@ po::options_description describe_options(Options& o, double& az_deg, double& rat
   return d;
 }
 
+// The pulse width in whole ps (rounded to the nearest), the stimulus' resolution.
+std::int64_t pulse_width_ps_of(double ns) {
+  std::ostringstream given;
+  given << ns;
+  if (!std::isfinite(ns) || !(ns > 0) || ns > max_pulse_width_ns)
+    throw UsageError("--pulse-width-ns " + given.str() + ": expected a positive number of ns, "
+                     "at most " + std::to_string(static_cast<long>(max_pulse_width_ns)));
+  const std::int64_t ps = std::llround(ns * 1000.0);
+  if (ps < 1) throw UsageError("--pulse-width-ns " + given.str() + ": shorter than 1 ps");
+  return ps;
+}
+
 Options parse(int argc, char** argv, bool& help) {
   Options o;
-  double az_deg = 0, rate_m1 = 0, rate_m2 = 0;
-  po::options_description d = describe_options(o, az_deg, rate_m1, rate_m2);
+  RawFigures f;
+  po::options_description d = describe_options(o, f);
   po::variables_map vm;
   try {
     topo::cli::store_options(argc, argv, d, vm);
@@ -91,17 +119,18 @@ Options parse(int argc, char** argv, bool& help) {
     return o;
   }
   if (vm.count("az")) {
-    if (!std::isfinite(az_deg)) throw UsageError("--az must be a finite number of degrees");
-    o.scenario.az_deg = az_deg;
+    if (!std::isfinite(f.az_deg)) throw UsageError("--az must be a finite number of degrees");
+    o.scenario.az_deg = f.az_deg;
   }
   if (vm.count("l1-rate-m1")) {
-    if (!(rate_m1 > 0)) throw UsageError("--l1-rate-m1 must be a positive rate in Hz");
-    o.scenario.l1_rate_m1_hz = rate_m1;
+    if (!(f.rate_m1 > 0)) throw UsageError("--l1-rate-m1 must be a positive rate in Hz");
+    o.scenario.l1_rate_m1_hz = f.rate_m1;
   }
   if (vm.count("l1-rate-m2")) {
-    if (!(rate_m2 > 0)) throw UsageError("--l1-rate-m2 must be a positive rate in Hz");
-    o.scenario.l1_rate_m2_hz = rate_m2;
+    if (!(f.rate_m2 > 0)) throw UsageError("--l1-rate-m2 must be a positive rate in Hz");
+    o.scenario.l1_rate_m2_hz = f.rate_m2;
   }
+  o.scenario.pulse_width_ps = pulse_width_ps_of(f.pulse_width_ns);
   if (o.scenario.events < 1) throw UsageError("--events must be at least 1");
   if (vm.count("mode")) {
     try {
@@ -181,6 +210,36 @@ Rejection accidental_rejection(const topo::Summary& s) {
 
 bool reports_rejection(const Options& o) { return o.scenario.scenario == "trigger-chain"; }
 
+// A width in ps as ns with as many decimals as it needs: 5500 -> "5.5", 500 -> "0.5".
+std::string fmt_ns(std::int64_t ps) {
+  std::string text = std::to_string(ps / 1000);
+  if (ps % 1000 == 0) return text;
+  std::string decimals = std::to_string(1000 + ps % 1000).substr(1);
+  decimals.erase(decimals.find_last_not_of('0') + 1);
+  return text + "." + decimals;
+}
+
+// Undecided L3s as a fraction of all L3s; nullopt without L3s.
+std::optional<double> undecided_fraction(const topo::Summary& s) {
+  if (s.l3 <= 0) return std::nullopt;
+  return static_cast<double>(s.l3_undecided) / static_cast<double>(s.l3);
+}
+
+// "68.8 %"; a non-zero fraction never reads as 0.0 %.
+std::string fmt_percent(double fraction) {
+  if (fraction > 0 && fraction < 0.0005) return "< 0.1 %";
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(1) << 100 * fraction << " %";
+  return text.str();
+}
+
+// "1831 of 2660 (68.8 %)".
+std::string undecided_count(const topo::Summary& s) {
+  std::string text = std::to_string(s.l3_undecided) + " of " + std::to_string(s.l3);
+  if (const auto f = undecided_fraction(s)) text += " (" + fmt_percent(*f) + ")";
+  return text;
+}
+
 // PASS, and exit 0: every model agreed with the reference on every step, every decision was on
 // the veto line at the prescaler's latch and within the decision deadline, and no shower the
 // reference keeps was vetoed.
@@ -189,9 +248,21 @@ bool passed(const topo::Summary& s) {
          s.gammas_lost == 0;
 }
 
+// Undecided L3s do not fail the run (the board fails open), but the result line says so: a run
+// where the board decided few pairs must not pass unnoticed.
+std::string result_line(const topo::Summary& s) {
+  std::string line = passed(s) ? "PASS" : "FAIL";
+  if (s.l3_undecided == 0) return line;
+  line += " — " + std::to_string(s.l3_undecided) + (s.l3_undecided == 1 ? " L3" : " L3s") +
+          " undecided";
+  if (const auto f = undecided_fraction(s)) line += " (" + fmt_percent(*f) + ")";
+  return line;
+}
+
 void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTiming& t) {
   std::cout << "topo-cosim: scenario " << o.scenario.scenario << ", " << o.scenario.events
-            << " events, seed " << o.scenario.seed << ", " << t.clock_mhz << " MHz\n"
+            << " events, seed " << o.scenario.seed << ", " << t.clock_mhz << " MHz, pulses "
+            << fmt_ns(o.scenario.pulse_width_ps) << " ns\n"
             << "  models in lockstep   reference, native kernel, Verilated RTL\n";
   auto row = [](const char* label, const std::string& value) {
     std::cout << "  " << std::left << std::setw(21) << label << value << "\n";
@@ -201,8 +272,9 @@ void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTi
   row("pairs decided", std::to_string(s.pairs));
   row("accepted / vetoed", std::to_string(s.accepted) + " / " + std::to_string(s.vetoed));
   row("prescaler L3s", std::to_string(s.l3) + " (recorded " + std::to_string(s.recorded) +
-                           ", vetoed " + std::to_string(s.vetoed_by_prescaler) +
-                           ", undecided " + std::to_string(s.l3_undecided) + ")");
+                           ", vetoed " + std::to_string(s.vetoed_by_prescaler) + ")");
+  row("L3s undecided",
+      undecided_count(s) + ": the board did not pair them; recorded (fail open)");
   row("toy gammas vetoed", std::to_string(s.gamma_vetoed) + " of " + std::to_string(s.gamma_total) +
                                " (reference; see README)");
   row("gammas lost", std::to_string(s.gammas_lost) +
@@ -227,7 +299,7 @@ void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTi
   speed << std::fixed << std::setprecision(2) << s.cycles_per_second / 1e6
         << " M cycles/s (all three models)";
   row("speed", speed.str());
-  std::cout << "  result               " << (passed(s) ? "PASS" : "FAIL") << "\n";
+  row("result", result_line(s));
 }
 
 void write_json(const std::string& path, const Options& o, const topo::Summary& s) {
@@ -236,6 +308,9 @@ void write_json(const std::string& path, const Options& o, const topo::Summary& 
   j["events"] = o.scenario.events;
   j["seed"] = o.scenario.seed;
   j["clock_mhz"] = o.clock_mhz;
+  j["pulse_width_ps"] = o.scenario.pulse_width_ps;
+  const auto undecided = undecided_fraction(s);
+  j["l3_undecided_fraction"] = undecided ? nlohmann::json(*undecided) : nlohmann::json();
   if (reports_rejection(o)) {
     const Rejection r = accidental_rejection(s);
     j["accidental_rejection"] = {{"vetoed", s.vetoed}, {"pairs", s.pairs},

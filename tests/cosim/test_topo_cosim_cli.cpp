@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -45,13 +46,31 @@ class TopoCosimCli : public ::testing::Test {
     const int raw = std::system(cmd.c_str());
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "stdout"), slurp(dir / "stderr")};
   }
+
+  // Exit 2, the phrase on stderr, and no JSON written.
+  void expect_usage_error(const std::string& args, const std::string& phrase) {
+    const ToolRun r = run(args + " --json never.json");
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(phrase), std::string::npos) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "never.json")) << args;
+  }
 };
+
+// The value of the summary row `label`: the text after the two-space indent and the 21 wide
+// label column.
+std::string row(const std::string& out, const std::string& label) {
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("  " + label, 0) == 0) return line.substr(2 + 21);
+  }
+  return "(no row '" + label + "')";
+}
 
 TEST_F(TopoCosimCli, HelpListsTheOptionsAndExitsZero) {
   const ToolRun r = run("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* option : {"--events", "--seed", "--scenario", "--clock-mhz", "--az", "--mode",
-                             "--trace", "--json"})
+                             "--trace", "--json", "--pulse-width-ns arg (=5.5)"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 
@@ -107,12 +126,57 @@ TEST_F(TopoCosimCli, BadOptionsAreUsageErrorsNamingTheOption) {
                {"--trace ''", "--trace"},
                {"--trace never.json", "the same file"},
                {"--mismatch-fst no/such/dir/m.fst", "--mismatch-fst"}};
-  for (const auto& c : cases) {
-    const ToolRun r = run(std::string(c.args) + " --json never.json");
-    EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
-    EXPECT_NE(r.err.find(c.phrase), std::string::npos) << c.args << ": " << r.err;
-    EXPECT_FALSE(fs::exists(dir / "never.json")) << c.args;
-  }
+  for (const auto& c : cases) expect_usage_error(c.args, c.phrase);
+}
+
+TEST_F(TopoCosimCli, APulseWidthThatIsNoPositiveNumberIsAUsageError) {
+  for (const char* args : {"--pulse-width-ns 0", "--pulse-width-ns abc", "--pulse-width-ns -2",
+                           "--pulse-width-ns nan", "--pulse-width-ns inf",
+                           "--pulse-width-ns 0.0001", "--pulse-width-ns 1e300"})
+    expect_usage_error(args, "--pulse-width-ns");
+}
+
+// The width is in the header and the JSON; the undecided L3s have their own row, with the
+// same count and fraction as the JSON.
+TEST_F(TopoCosimCli, SummaryShowsThePulseWidthAndTheUndecidedL3s) {
+  const ToolRun r = run("--events 200 --seed 3 --pulse-width-ns 7.25 --json s.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find(", 200 MHz, pulses 7.25 ns\n"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "s.json"));
+  EXPECT_EQ(j["pulse_width_ps"], 7250);
+  const long undecided = j["l3_undecided"].get<long>();
+  const long l3 = j["l3"].get<long>();
+  ASSERT_GT(l3, 0);
+  EXPECT_DOUBLE_EQ(j["l3_undecided_fraction"].get<double>(),
+                   static_cast<double>(undecided) / static_cast<double>(l3));
+  EXPECT_EQ(row(r.out, "L3s undecided").rfind(std::to_string(undecided) + " of " +
+                                                  std::to_string(l3) + " (",
+                                              0),
+            0u)
+      << r.out;
+  EXPECT_NE(run("--events 20").out.find(" MHz, pulses 5.5 ns\n"), std::string::npos);
+}
+
+// A 0.5 ns pulse at 100 MHz falls between two samples most of the time: most L3s go
+// undecided, the run still passes (the board fails open) and the result line says so.
+TEST_F(TopoCosimCli, UndecidedL3sShowInTheResultLine) {
+  const ToolRun r = run("--pulse-width-ns 0.5 --clock-mhz 100 --events 300 --json u.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "u.json"));
+  const long undecided = j["l3_undecided"].get<long>();
+  ASSERT_GT(undecided, 0);
+  std::ostringstream percent;
+  percent << std::fixed << std::setprecision(1) << 100 * j["l3_undecided_fraction"].get<double>();
+  EXPECT_EQ(row(r.out, "result"), "PASS — " + std::to_string(undecided) + " L3s undecided (" +
+                                      percent.str() + " %)");
+}
+
+// At 200 MHz every 5.5 ns pulse covers a sample: the result line is a plain PASS.
+TEST_F(TopoCosimCli, ANormalRunHasNoUndecidedL3sInTheResultLine) {
+  const ToolRun r = run("--events 300 --json n.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "n.json"))["l3_undecided"], 0);
+  EXPECT_EQ(row(r.out, "result"), "PASS");
 }
 
 // An output that cannot be written is refused before the run, and nothing is left behind.

@@ -134,6 +134,77 @@ TEST(Stimulus, PulsesAreFiveAndAHalfNanosecondsWide) {
   }
 }
 
+Stimulus make_with_width(const std::string& scenario, std::int64_t events,
+                         std::int64_t pulse_width_ps) {
+  ScenarioConfig cfg;
+  cfg.scenario = scenario;
+  cfg.events = events;
+  cfg.pulse_width_ps = pulse_width_ps;
+  return topo::generate_stimulus(cfg, project_tables().geometry, timing200());
+}
+
+// Every scenario puts the configured width on its L1 and macrocell pulses; only the edge
+// sweep's short-pulse cases (MAGIC-I, up to a period and a bit) keep their clock-relative
+// widths. 15 ns is three periods, so "edge-aligned" leaves it as it is.
+TEST(Stimulus, ThePulseWidthReachesEveryScenario) {
+  const std::int64_t T = timing200().period_ps;
+  const std::int64_t width = 3 * T;
+  ASSERT_NE(width, StimulusDefaults::pulse_width_ps);
+  for (const std::string& name : topo::scenario_names()) {
+    const Stimulus s = make_with_width(name, 200, width);
+    std::int64_t wide = 0;
+    std::int64_t other = 0;
+    std::int64_t example = 0;
+    for (TelescopeId t : {TelescopeId::m1, TelescopeId::m2}) {
+      for (const L1Trigger& trig : s.of(t)) {
+        const bool short_case =
+            name == "edges" && t == TelescopeId::m1 && trig.width_ps <= T + 1;
+        if (trig.width_ps == width) {
+          ++wide;
+        } else if (!short_case) {
+          ++other;
+          example = trig.width_ps;
+        }
+      }
+    }
+    EXPECT_GT(wide, 100) << name;
+    EXPECT_EQ(other, 0) << name << ": e.g. a width of " << example << " ps";
+  }
+}
+
+TEST(Stimulus, ANonPositivePulseWidthIsRejectedByName) {
+  for (const char* name : {"mixed", "edges", "glitches"}) {
+    for (std::int64_t width : {std::int64_t{0}, std::int64_t{-5500}}) {
+      try {
+        make_with_width(name, 10, width);
+        ADD_FAILURE() << name << " accepted a width of " << width << " ps";
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("pulse_width_ps"), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
+// The edge sweep's macrocell-before-L1 cases follow the width: the earliest macrocell pulse has
+// ended before the L1's first sample (outside the window), and a later one still covers it.
+TEST(Stimulus, EdgeSweepPutsAMacrocellJustBeforeTheWindowForAnyWidth) {
+  const std::int64_t T = timing200().period_ps;
+  for (std::int64_t width : {StimulusDefaults::pulse_width_ps, std::int64_t{23'000}}) {
+    const Stimulus s = make_with_width("edges", 200, width);
+    bool ends_before = false;
+    bool covers_first_sample = false;
+    for (const L1Trigger& t : s.of(TelescopeId::m1)) {
+      if (t.mc_offset_ps >= 0) continue;
+      const std::int64_t first_sample = (t.t_ps + T - 1) / T * T;
+      const std::int64_t mc_end = t.t_ps + t.mc_offset_ps + t.width_ps;
+      ends_before |= mc_end <= first_sample;
+      covers_first_sample |= mc_end > first_sample;
+    }
+    EXPECT_TRUE(ends_before) << width;
+    EXPECT_TRUE(covers_first_sample) << width;
+  }
+}
+
 TEST(Stimulus, AccidentalsAreOneMacrocellOrTwoNeighbours) {
   const std::int64_t n = 50000;
   const Stimulus s = make("accidental", n);

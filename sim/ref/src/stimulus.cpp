@@ -268,7 +268,7 @@ std::optional<std::int64_t> cut_time(const Candidates& c, const ProcessPlan& pla
 }
 
 Stimulus assemble(const Candidates& c, std::int64_t cut_m1_ps, std::int64_t cut_m2_ps,
-                  std::int64_t max_gammas) {
+                  std::int64_t max_gammas, std::int64_t pulse_width_ps) {
   Stimulus s;
   std::unordered_map<std::int64_t, GammaEvent> showers;
   std::unordered_map<std::int64_t, int> parts;
@@ -279,6 +279,7 @@ Stimulus assemble(const Candidates& c, std::int64_t cut_m1_ps, std::int64_t cut_
       L1Trigger trig;
       trig.t_ps = x.t_ps;
       trig.mc = x.mc;
+      trig.width_ps = pulse_width_ps;
       const std::int64_t id = s.add(static_cast<TelescopeId>(t), trig);
       if (x.gamma < 0) continue;
       (t == 0 ? showers[x.gamma].m1_id : showers[x.gamma].m2_id) = id;
@@ -319,7 +320,7 @@ Stimulus from_processes(const ProcessPlan& plan, const ScenarioConfig& cfg, cons
           plan.count_gammas ? *cut : *cut + StimulusDefaults::gamma_max_dt_ps;
       const std::int64_t max_gammas =
           plan.count_gammas ? cfg.events : std::numeric_limits<std::int64_t>::max();
-      return assemble(c, *cut, cut_m2, max_gammas);
+      return assemble(c, *cut, cut_m2, max_gammas, cfg.pulse_width_ps);
     }
     duration_ps *= 2;
   }
@@ -369,10 +370,17 @@ void add_control_events(Stimulus& s, const ScenarioConfig& cfg, std::int64_t unt
 // ---------------------------------------------------------------------------------------------
 // "edges": a deterministic sweep of the timing edges, one case per slot of the clock grid.
 
-// Quiet steps before a case's reference time: room for an L1 up to C + 1 cycles early and for
-// the delay line.
-std::int64_t edge_lead_cycles(const CycleTiming& tm) {
-  return tm.coincidence_cycles + tm.max_delay_cycles + 8;
+// Clock periods a pulse of this width spans, rounded up: a macrocell pulse that starts this many
+// periods before its L1 has ended before the L1's first sample, whatever the phase.
+std::int64_t pulse_cycles(std::int64_t width_ps, const CycleTiming& tm) {
+  return (width_ps + tm.period_ps - 1) / tm.period_ps;
+}
+
+// Quiet steps before a case's reference time: room for an L1 up to C + 1 cycles early or a
+// macrocell pulse pulse_cycles early, and for the delay line.
+std::int64_t edge_lead_cycles(const CycleTiming& tm, std::int64_t width_ps) {
+  return std::max<std::int64_t>(tm.coincidence_cycles + 1, pulse_cycles(width_ps, tm)) +
+         tm.max_delay_cycles + 7;
 }
 
 struct EdgeContext {
@@ -382,13 +390,15 @@ struct EdgeContext {
   const CycleTiming& timing;
   std::int64_t t0;  // reference time of the case, on the clock grid (step t0 / T)
   ControlState base;
+  std::int64_t width_ps;  // the scenario's pulse width
   int m1_cell = 0;
 
   std::int64_t T() const { return timing.period_ps; }
 
-  std::int64_t l1(TelescopeId tel, std::int64_t rel_ps,
-                  std::int64_t width = StimulusDefaults::pulse_width_ps,
-                  std::int64_t mc_offset = 0) {
+  // An L1 with its macrocell pulse, both of the scenario's width.
+  std::int64_t l1(TelescopeId tel, std::int64_t rel_ps) { return l1(tel, rel_ps, width_ps, 0); }
+  std::int64_t l1(TelescopeId tel, std::int64_t rel_ps, std::int64_t width,
+                  std::int64_t mc_offset) {
     // MAGIC-II on MAGIC-I's macrocell or a neighbour half of the time, so verdicts vary.
     int cell = uniform_cell(rng);
     if (tel == TelescopeId::m1) m1_cell = cell;
@@ -414,7 +424,7 @@ struct EdgeContext {
     s.controls.push_back({t0 - lead_cycles() * T(), base});
   }
   void reset_step(std::int64_t rel_steps) { s.resets.push_back({t0 + rel_steps * T(), T()}); }
-  std::int64_t lead_cycles() const { return edge_lead_cycles(timing); }
+  std::int64_t lead_cycles() const { return edge_lead_cycles(timing, width_ps); }
   // Steps from the reference step to the pairing step of two L1s at phase 0 and zero delay.
   std::int64_t pair_rel() const { return timing.front_latency_cycles + timing.window_cycles - 1; }
 };
@@ -436,16 +446,21 @@ void add_time_difference_cases(std::vector<EdgeCase>& cases, const CycleTiming& 
   }
 }
 
-void add_window_cases(std::vector<EdgeCase>& cases, const CycleTiming& tm) {
+// The macrocell pulse starts `off` periods from its L1: early enough (-n, n = pulse_cycles) to
+// have ended before the window opens, one period later (its last sample may fall into the
+// window, depending on the phase), just before or with the L1, and around the window's end.
+void add_window_cases(std::vector<EdgeCase>& cases, const CycleTiming& tm,
+                      std::int64_t width_ps) {
   const std::int64_t T = tm.period_ps;
-  const int W = tm.window_cycles;
-  std::vector<int> offsets{-2, -1, 0, W - 2, W - 1, W, W + 1};
+  const std::int64_t W = tm.window_cycles;
+  const std::int64_t n = pulse_cycles(width_ps, tm);
+  std::vector<std::int64_t> offsets{-n, -(n - 1), -1, 0, W - 2, W - 1, W, W + 1};
   std::sort(offsets.begin(), offsets.end());
   offsets.erase(std::unique(offsets.begin(), offsets.end()), offsets.end());
   for (std::int64_t phase : {std::int64_t{0}, T / 2, T - 1}) {
-    for (int off : offsets) {
+    for (std::int64_t off : offsets) {
       cases.push_back([=](EdgeContext& c) {
-        c.l1(TelescopeId::m1, phase, StimulusDefaults::pulse_width_ps, off * T);
+        c.l1(TelescopeId::m1, phase, c.width_ps, off * T);
         c.l1(TelescopeId::m2, 0);
       });
     }
@@ -466,12 +481,14 @@ void add_busy_cases(std::vector<EdgeCase>& cases, const CycleTiming& tm) {
   }
 }
 
+// MAGIC-I pulses from 1 ps to just over a period, whatever the scenario's width: what the
+// sampling of a short pulse gives depends on the clock alone.
 void add_short_pulse_cases(std::vector<EdgeCase>& cases, const CycleTiming& tm) {
   const std::int64_t T = tm.period_ps;
   for (std::int64_t width : {std::int64_t{1}, T / 4, T / 2, T - 1, T, T + 1}) {
     for (std::int64_t phase : {std::int64_t{0}, std::int64_t{1}, T / 2, T - 1}) {
       cases.push_back([=](EdgeContext& c) {
-        c.l1(TelescopeId::m1, phase, width);
+        c.l1(TelescopeId::m1, phase, width, 0);
         c.l1(TelescopeId::m2, 0);
       });
     }
@@ -543,10 +560,10 @@ void add_delay_cases(std::vector<EdgeCase>& cases, const CycleTiming& tm) {
   }
 }
 
-std::vector<EdgeCase> edge_cases(const CycleTiming& tm) {
+std::vector<EdgeCase> edge_cases(const CycleTiming& tm, std::int64_t width_ps) {
   std::vector<EdgeCase> cases;
   add_time_difference_cases(cases, tm);
-  add_window_cases(cases, tm);
+  add_window_cases(cases, tm, width_ps);
   add_busy_cases(cases, tm);
   add_short_pulse_cases(cases, tm);
   add_control_cases(cases, tm);
@@ -556,12 +573,14 @@ std::vector<EdgeCase> edge_cases(const CycleTiming& tm) {
 }
 
 Stimulus edges(const ScenarioConfig& cfg, const Geometry& g, const CycleTiming& tm) {
-  const std::vector<EdgeCase> cases = edge_cases(tm);
+  const std::int64_t width = cfg.pulse_width_ps;
+  const std::vector<EdgeCase> cases = edge_cases(tm, width);
   const std::int64_t T = tm.period_ps;
-  const std::int64_t lead = edge_lead_cycles(tm);
+  const std::int64_t lead = edge_lead_cycles(tm, width);
+  // The decisions, the prescaler's latch (with margin) and the end of the last pulse.
   const std::int64_t body = 2 * tm.busy_cycles + tm.coincidence_cycles + tm.veto_hold_cycles +
                             tm.max_delay_cycles + tm.window_cycles + 24 +
-                            cycles_of(200'000, T);  // the prescaler's latch, with margin
+                            cycles_of(200'000, T) + pulse_cycles(width, tm);
   const std::int64_t slot_ps = (lead + body) * T;
   const std::int64_t first_ps = (StimulusDefaults::start_ps / T + 1) * T;
 
@@ -569,7 +588,7 @@ Stimulus edges(const ScenarioConfig& cfg, const Geometry& g, const CycleTiming& 
   s.initial = base_control(cfg);
   Rng rng = stream(cfg.seed, 5);
   for (std::int64_t i = 0; i < cfg.events; ++i) {
-    EdgeContext c{s, rng, g, tm, first_ps + i * slot_ps + lead * T, s.initial, 0};
+    EdgeContext c{s, rng, g, tm, first_ps + i * slot_ps + lead * T, s.initial, width, 0};
     c.slot_control([](ControlState&) {});  // every slot starts from the base settings
     cases[static_cast<std::size_t>(i) % cases.size()](c);
   }
@@ -685,6 +704,8 @@ void follow_tables(Stimulus& s, const Tables& tables, std::uint64_t seed) {
 
 Stimulus generate_stimulus(const ScenarioConfig& cfg, const Geometry& g, const CycleTiming& tm) {
   require(cfg.events >= 1, "events must be at least 1, got " + std::to_string(cfg.events));
+  require(cfg.pulse_width_ps > 0, "pulse_width_ps must be positive, got " +
+                                      std::to_string(cfg.pulse_width_ps) + " ps");
   const std::string& name = cfg.scenario;
   require(
       std::find(scenario_names().begin(), scenario_names().end(), name) != scenario_names().end(),

@@ -17,6 +17,14 @@
 //       az-outage        Az written every 0.5 ms with a 2 ms limit, except in the middle third;
 //       glitches         pulses shorter than a clock period on random lines, 1 MHz per camera;
 //       edge-aligned     every pulse edge on a clock edge, sampled either way at random.
+//
+// Every L1 pulse and its macrocell pulse are ScenarioConfig::pulse_width_ps wide (default the
+// paper's 5.5 ns LVDS), in every scenario ("edge-aligned" rounds it to whole periods, at
+// least one); what stays fixed is what is defined against the clock: the glitches, and the
+// short-pulse cases of "edges" (1 ps up to one period and a bit).
+// "edges" sizes its slots and its macrocell-before-L1 cases from the width. From about the L1
+// busy (100 ns) on, consecutive L1s of a telescope may overlap and merge into one pulse (in
+// pile-up they may at any width).
 #pragma once
 
 #include <array>
@@ -145,6 +153,8 @@ struct ScenarioConfig {
   std::optional<double> l1_rate_m1_hz;  // default per scenario (reduced DT; pile-up 3 MHz)
   std::optional<double> l1_rate_m2_hz;
   double gamma_rate_hz = StimulusDefaults::gamma_rate_hz;  // "mixed" only
+  // Width of every L1 pulse and of its macrocell pulse (see the header comment); > 0.
+  std::int64_t pulse_width_ps = StimulusDefaults::pulse_width_ps;
   // Fixed pointing Az. When given it is never changed; when absent the default is used and
   // "mixed" changes it from time to time.
   std::optional<double> az_deg;
@@ -161,7 +171,7 @@ const std::vector<std::string>& scenario_names();
 std::string scenario_list();
 
 // Builds and finalizes a scenario; throws std::invalid_argument for an unknown scenario or
-// nonsensical figures (events < 1, rates <= 0). The timing is needed by "edges" only, whose
+// nonsensical figures (events < 1, rates <= 0, pulse_width_ps <= 0). The timing is needed by "edges" only, whose
 // cases are placed relative to the clock period.
 Stimulus generate_stimulus(const ScenarioConfig& config, const Geometry& geometry,
                            const CycleTiming& timing);
