@@ -6,7 +6,7 @@
 // Size: 145 registers, 2282 flip-flops
 // Inputs (SHA-256):
 //   16b765752372c2052d17c95614671c58c496056ae8d9b53921ee987992bb85e9  hls/include/topo_hls/config.hpp
-//   ec8ec36643dafd7b30e0c93087495a702374cd36808ac144890649083fdc0c7f  hls/include/topo_hls/kernel.hpp
+//   a30ee4d90fd1f63eeea16c250b8ec131fe9f18def6010dd8d915b3e83710d88b  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp

@@ -672,13 +672,10 @@ struct VetoKernel {
   }
 
   // The synchronizer: the DDR input register's two samples, one flop per core stage.
-  static B<pair_bits> sync_step(const TelescopeState& q, const TelescopeInputs& in,
-                                TelescopeState& d) {
-    const B<pair_bits> raw = concat(concat(slice<mc_lines>(in.mc, mc_lines), bit(in.l1, 1)),
-                                    concat(slice<mc_lines>(in.mc, 0), bit(in.l1, 0)));
-    d.sync[0] = raw;
+  static void sync_step(const TelescopeState& q, const TelescopeInputs& in, TelescopeState& d) {
+    d.sync[0] = concat(concat(slice<mc_lines>(in.mc, mc_lines), bit(in.l1, 1)),
+                       concat(slice<mc_lines>(in.mc, 0), bit(in.l1, 0)));
     for (int i = 1; i < Cfg::core_sync_stages; ++i) d.sync[i] = q.sync[i - 1];
-    return raw;
   }
 
   // Edge detection, busy and the capture window of one telescope. The stream has two samples
