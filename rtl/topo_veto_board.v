@@ -2,9 +2,17 @@
 // Hand-written (not generated); vendor specifics (clock primitives, pins) live in
 // rtl/board_examples/.
 //
-// - The asynchronous trigger inputs (2 x 19 macrocell lines, 2 L1 lines) go straight to the
-//   core, whose two-flop synchronizers (m1_sync1_q/m1_sync2_q, m2_...) are the only ones on
-//   these lines: the co-simulated design is the one on the board.
+// - The asynchronous trigger inputs (2 x 19 macrocell lines, 2 L1 lines) are sampled on both
+//   clock edges by DDR input registers (topo_ddr_in: the I/O cells' input registers; the
+//   generic rtl/topo_ddr_in.v, or a board's vendor cell of the same name, e.g.
+//   board_examples/ice40_hx8k/topo_ddr_in.v), which are the first synchronizer stage; the
+//   core's one-flop synchronizers (m1_sync0_q, m2_sync0_q) are the second, and the only other
+//   flip-flops on these lines: the co-simulated design is the one on the board. The core takes
+//   each telescope's lines as {fall, rise}: at rising edge n it registers the sample of rising
+//   edge n - 1 (rise) and that of the falling edge half a period later (fall). The path from
+//   the falling-edge registers into the core is a half-cycle path (T/2, about 2.5 ns at the
+//   iCE40 board's 201 MHz): nothing may sit between them, so the pins go to topo_ddr_in and
+//   its outputs to the core with no logic in between.
 // - The external reset (asynchronous, active low) is synchronized here: asserted at once,
 //   released four clock edges after rst_ni rises; the core gets it as its synchronous reset.
 // - A slow-control register block on a simple synchronous bus in the clk_i domain (a bridge
@@ -42,10 +50,10 @@
 module topo_veto_board (
   input  wire        clk_i,         // board clock, 200 MHz (from a PLL, see board_examples/)
   input  wire        rst_ni,        // external reset, asynchronous, active low
-  input  wire        m1_l1_i,       // MAGIC-I L1 trigger line (asynchronous)
-  input  wire [18:0] m1_mc_i,       // MAGIC-I macrocell lines (asynchronous)
-  input  wire        m2_l1_i,       // MAGIC-II L1 trigger line (asynchronous)
-  input  wire [18:0] m2_mc_i,       // MAGIC-II macrocell lines (asynchronous)
+  input  wire        m1_l1_i,       // MAGIC-I L1 trigger line (asynchronous; DDR-sampled)
+  input  wire [18:0] m1_mc_i,       // MAGIC-I macrocell lines (asynchronous; DDR-sampled)
+  input  wire        m2_l1_i,       // MAGIC-II L1 trigger line (asynchronous; DDR-sampled)
+  input  wire [18:0] m2_mc_i,       // MAGIC-II macrocell lines (asynchronous; DDR-sampled)
   output wire        veto_o,        // veto line to the prescaler
   input  wire [6:0]  reg_addr_i,    // slow control: word address
   input  wire        reg_we_i,      // slow control: write reg_wdata_i to reg_addr_i this cycle
@@ -151,6 +159,27 @@ module topo_veto_board (
   // Write-data bits that no register holds (the bus is 32 bits wide).
   wire unused_wdata = ^reg_wdata_i[31:19];
 
+  // --- DDR input registers (first synchronizer stage) ------------------------------------
+  // Per telescope, the 20 lines as {mc[18:0], l1}: bit 0 the L1 line, bits [19:1] the
+  // macrocells; the core's ports are {fall, rise} per kind of line.
+  wire [NumMc:0] m1_rise;  // MAGIC-I lines sampled at the rising edge, {mc, l1}
+  wire [NumMc:0] m1_fall;  // MAGIC-I lines sampled at the falling edge after it, {mc, l1}
+  wire [NumMc:0] m2_rise;  // MAGIC-II lines sampled at the rising edge, {mc, l1}
+  wire [NumMc:0] m2_fall;  // MAGIC-II lines sampled at the falling edge after it, {mc, l1}
+
+  topo_ddr_in #(.Width(NumMc + 1)) u_m1_ddr (
+    .clk_i    (clk_i),
+    .d_i      ({m1_mc_i, m1_l1_i}),
+    .q_rise_o (m1_rise),
+    .q_fall_o (m1_fall)
+  );
+  topo_ddr_in #(.Width(NumMc + 1)) u_m2_ddr (
+    .clk_i    (clk_i),
+    .d_i      ({m2_mc_i, m2_l1_i}),
+    .q_rise_o (m2_rise),
+    .q_fall_o (m2_fall)
+  );
+
   // --- The core ---------------------------------------------------------------------------
   wire        decision_valid;
   wire        accept;
@@ -161,11 +190,11 @@ module topo_veto_board (
   topo_veto_core_200mhz u_core (
     .clk_i            (clk_i),
     .rst_i            (rst),
-    .m1_l1_i          (m1_l1_i),
-    .m1_mc_i          (m1_mc_i),
+    .m1_l1_i          ({m1_fall[0], m1_rise[0]}),
+    .m1_mc_i          ({m1_fall[NumMc:1], m1_rise[NumMc:1]}),
     .m1_delay_i       (m1_delay_q),
-    .m2_l1_i          (m2_l1_i),
-    .m2_mc_i          (m2_mc_i),
+    .m2_l1_i          ({m2_fall[0], m2_rise[0]}),
+    .m2_mc_i          ({m2_fall[NumMc:1], m2_rise[NumMc:1]}),
     .m2_delay_i       (m2_delay_q),
     .az_turn_i        (az_turn_q),
     .az_valid_i       (az_valid_q),

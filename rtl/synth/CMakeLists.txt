@@ -21,12 +21,14 @@ set(synth_work "${CMAKE_BINARY_DIR}/synth")
 set(synth_cosim_json "${synth_work}/cosim.json")
 
 # The iCE40 board example (the PLL shell around the board top), reported at the PLL clock that
-# nextpnr derives from its PLL parameters and the oscillator frequency in its pcf.
+# nextpnr derives from its PLL parameters and the oscillator frequency in its pcf. Its DDR input
+# registers are the iCE40's SB_IO (board_examples/ice40_hx8k/topo_ddr_in.v), not the generic
+# rtl/topo_ddr_in.v.
 set(synth_board_dir "${CMAKE_SOURCE_DIR}/rtl/board_examples/ice40_hx8k")
 set(synth_board_top topo_veto_board_ice40_hx8k)
 set(synth_board_rtl "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board.v"
   "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_counter.v" "${synth_rtl}"
-  "${synth_board_dir}/${synth_board_top}.v")
+  "${synth_board_dir}/topo_ddr_in.v" "${synth_board_dir}/${synth_board_top}.v")
 string(REPLACE ";" "," synth_board_rtl_list "${synth_board_rtl}")
 set(synth_board_pcf "${synth_board_dir}/${synth_board_top}.pcf")
 set(synth_board_args --board-rtl "${synth_board_rtl_list}" --board-top ${synth_board_top}

@@ -2,12 +2,14 @@
 // shell around the vendor-neutral board top rtl/topo_veto_board.v. It derives the core clock
 // from the board's 12 MHz oscillator with the iCE40 PLL (SB_PLL40_CORE: the oscillator pin J3 of
 // the breakout board is not a PLL input pin, so the reference comes through the fabric) and
-// passes everything else through.
+// passes everything else through. The trigger lines go to the board top's DDR input registers
+// (topo_ddr_in): in this board's file list that is topo_ddr_in.v of this folder, one SB_IO per
+// line in DDR input mode (D_IN_0 on the rising, D_IN_1 on the falling edge of the PLL clock),
+// instead of the generic rtl/topo_ddr_in.v; their pins are in topo_veto_board_ice40_hx8k.pcf.
 //
 // PLL: f_out = 12 MHz * (DIVF + 1) / ((DIVR + 1) * 2^DIVQ) = 12 * 67 / 4 = 201 MHz
 // (VCO 804 MHz, phase-detector input 12 MHz; the nearest the PLL gets to 200 MHz from 12 MHz).
-// NOTE: the iCE40 does not close timing at 200 MHz with this core (rtl/synth/README.md reports
-// about 60 MHz on the HX8K); this file shows the structure, not a working 200 MHz iCE40 board.
+// Whether it closes at that clock: rtl/synth/README.md and ../README.md.
 
 module topo_veto_board_ice40_hx8k (
   input  wire        clk_12mhz_i,   // 12 MHz board oscillator

@@ -2,6 +2,18 @@
 // accepted and one vetoed coincidence, the veto line, and the counters read back. Which pair
 // the tables veto is decided by the test's arguments (+VETO_M1, +VETO_M2, +KEEP_M2: macrocells
 // taken from `topo-tables dump` by the CMake test), not typed in here.
+//
+// The trigger lines are driven at the board's pins, through its DDR input registers
+// (topo_ddr_in, sampled on both clock edges): two vetoed coincidences of pulses shorter than a
+// clock period (5 ns) but longer than half of it, one covering a falling clock edge and no
+// rising one (seen only by the falling-edge sample), one covering a rising edge and no falling
+// one, must each be decided and vetoed. With the lines sampled on the rising edge alone the
+// first is missed: the test then fails (board_smoke_detects_single_edge). Two pairs of
+// one-sample pulses 92.5 and 87.5 ns apart (37 and 35 samples, the window is 36) check that
+// the core gets each cycle's samples in their order (board_smoke_detects_swapped_samples).
+// With the iCE40 example's SB_IO wrapper and Yosys's SB_IO simulation model the same test
+// checks the SB_IO's D_IN_0 / D_IN_1 edges (board_smoke_ice40_sb_io).
+// The lines change 1 ns or more away from every clock edge (no race with the samplers).
 `timescale 1ns / 1ps
 
 module board_smoke_tb;
@@ -61,20 +73,40 @@ module board_smoke_tb;
     end
   endtask
 
-  // A coincidence: both L1 lines and the given macrocells high for 30 ns, then 300 ns quiet.
-  task coincidence(input integer mc1, input integer mc2);
+  // Pulses on both telescopes' lines: each telescope's L1 line and its given macrocell high
+  // for width_ns, rising m1_ns (MAGIC-I) and m2_ns (MAGIC-II) after a rising clock edge (taken
+  // as 0 ns: the rising edges are at 5k ns, the falling ones at 5k + 2.5 ns; a pulse is high
+  // over [start, start + width)), then 300 ns of quiet lines, watching the veto line.
+  task pulses(input integer mc1, input integer mc2, input real m1_ns, input real m2_ns,
+              input real width_ns);
     begin
-      @(negedge clk);
-      m1_l1 = 1'b1; m2_l1 = 1'b1;
-      m1_mc = 19'h1 << mc1; m2_mc = 19'h1 << mc2;
-      #30;
-      m1_l1 = 1'b0; m2_l1 = 1'b0; m1_mc = 19'h0; m2_mc = 19'h0;
+      @(posedge clk);
+      fork
+        begin
+          #(m1_ns);
+          m1_l1 = 1'b1; m1_mc = 19'h1 << mc1;
+          #(width_ns);
+          m1_l1 = 1'b0; m1_mc = 19'h0;
+        end
+        begin
+          #(m2_ns);
+          m2_l1 = 1'b1; m2_mc = 19'h1 << mc2;
+          #(width_ns);
+          m2_l1 = 1'b0; m2_mc = 19'h0;
+        end
+      join
       saw_veto = 1'b0;
       repeat (60) begin
         @(posedge clk);
         if (veto) saw_veto = 1'b1;
       end
     end
+  endtask
+
+  // A coincidence: 30 ns pulses (six clock periods) on both telescopes at once, from 1 ns
+  // after a rising edge.
+  task coincidence(input integer mc1, input integer mc2);
+    pulses(mc1, mc2, 1.0, 1.0, 30.0);
   endtask
 
   initial begin
@@ -111,13 +143,44 @@ module board_smoke_tb;
       errors = errors + 1;
     end
 
-    expect_reg(7'h04, 32'd3, "PAIRS");
+    // Pulses shorter than a period, longer than half of it (3.5 ns at 5 ns): from 1 to 4.5 ns
+    // after a rising edge, so only the falling edge at 2.5 ns samples them high ...
+    pulses(veto_m1, veto_m2, 1.0, 1.0, 3.5);
+    if (!saw_veto) begin
+      $display("FAIL: no veto on a 3.5 ns coincidence that only a falling clock edge samples");
+      errors = errors + 1;
+    end
+    // ... and from 3 to 6.5 ns, so only the rising edge at 5 ns does.
+    pulses(veto_m1, veto_m2, 3.0, 3.0, 3.5);
+    if (!saw_veto) begin
+      $display("FAIL: no veto on a 3.5 ns coincidence that only a rising clock edge samples");
+      errors = errors + 1;
+    end
+
+    // The order of the two samples of a cycle ({fall, rise} into the core): the coincidence
+    // window is +-90 ns, 36 samples of 2.5 ns. MAGIC-I's pulse seen by the rising edge at 5 ns
+    // alone, MAGIC-II's by the falling edge at 97.5 ns alone: 92.5 ns, 37 samples apart, no
+    // pair (35 with the samples swapped: a pair) ...
+    pulses(veto_m1, veto_m2, 3.0, 96.0, 3.5);
+    if (saw_veto) begin
+      $display("FAIL: veto on L1 samples 92.5 ns apart (samples of a cycle out of order?)");
+      errors = errors + 1;
+    end
+    // ... MAGIC-II's by the falling edge at 7.5 ns, MAGIC-I's by the rising edge at 95 ns:
+    // 87.5 ns, 35 samples apart, a (vetoed) pair (37 with the samples swapped: none).
+    pulses(veto_m1, veto_m2, 93.0, 6.0, 3.5);
+    if (!saw_veto) begin
+      $display("FAIL: no veto on L1 samples 87.5 ns apart (samples of a cycle out of order?)");
+      errors = errors + 1;
+    end
+
+    expect_reg(7'h04, 32'd6, "PAIRS");
     expect_reg(7'h05, 32'd2, "ACCEPTED");
-    expect_reg(7'h06, 32'd1, "VETOED");
+    expect_reg(7'h06, 32'd4, "VETOED");
     expect_reg(7'h07, 32'h1 << veto_m1, "LAST_M1");
     expect_reg(7'h08, 32'h1 << veto_m2, "LAST_M2");
-    expect_reg(7'h20 + veto_m1, 32'd3, "MAGIC-I macrocell count");
-    expect_reg(7'h40 + veto_m2, 32'd2, "MAGIC-II macrocell count");
+    expect_reg(7'h20 + veto_m1, 32'd6, "MAGIC-I macrocell count");
+    expect_reg(7'h40 + veto_m2, 32'd5, "MAGIC-II macrocell count");
     write_reg(7'h03, 32'd1);                     // clear the counters
     expect_reg(7'h04, 32'd0, "PAIRS after clear");
 

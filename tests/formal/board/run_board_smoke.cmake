@@ -1,13 +1,24 @@
 # Board smoke test: picks, for Az bin 0 and MAGIC-I macrocell 0, one MAGIC-II macrocell the
 # tables select and one they do not (from `topo-tables dump`), the middle of bin 0 as the Az
 # (from tables/az_bins.txt), then simulates board_smoke_tb.v with Icarus Verilog.
+# EXPECT=fail (default pass) runs it on a broken board (SOURCES with a broken file) and passes
+# only when the simulation fails with a line matching FAIL_REGEX: the check it must trip.
+# DEFINES (optional, NAME|NAME=value|...) are passed to iverilog as -D (the iCE40 run needs
+# NO_ICE40_DEFAULT_ASSIGNMENTS for Yosys's cell models).
 #   cmake -DTABLES_TOOL=<topo-tables> -DAZ_BINS=<az_bins.txt> -DIVERILOG=<iverilog> -DVVP=<vvp>
-#         -DSOURCES=<a.v|b.v|...> -DWORK=<dir> -P run_board_smoke.cmake
+#         -DSOURCES=<a.v|b.v|...> -DWORK=<dir> [-DDEFINES=<D|D=v|...>]
+#         [-DEXPECT=fail -DFAIL_REGEX=<regex>] -P run_board_smoke.cmake
 foreach(var TABLES_TOOL AZ_BINS IVERILOG VVP SOURCES WORK)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_board_smoke: -D${var}=... is required")
   endif()
 endforeach()
+if(NOT DEFINED EXPECT)
+  set(EXPECT pass)
+endif()
+if(NOT EXPECT MATCHES "^(pass|fail)$" OR (EXPECT STREQUAL "fail" AND NOT DEFINED FAIL_REGEX))
+  message(FATAL_ERROR "run_board_smoke: EXPECT must be pass or fail (fail with -DFAIL_REGEX=...)")
+endif()
 execute_process(COMMAND ${TABLES_TOOL} dump OUTPUT_VARIABLE dump RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "run_board_smoke: topo-tables dump failed (exit ${rc})")
@@ -46,7 +57,15 @@ math(EXPR az_turn "((${from} + ${to}) * 65536 / 720) % 65536")
 
 file(MAKE_DIRECTORY "${WORK}")
 string(REPLACE "|" ";" SOURCES "${SOURCES}")
-execute_process(COMMAND ${IVERILOG} -g2012 -o ${WORK}/board_smoke.vvp -s board_smoke_tb ${SOURCES}
+set(define_args "")
+if(DEFINED DEFINES AND NOT DEFINES STREQUAL "")
+  string(REPLACE "|" ";" DEFINES "${DEFINES}")
+  foreach(d ${DEFINES})
+    list(APPEND define_args "-D${d}")
+  endforeach()
+endif()
+execute_process(COMMAND ${IVERILOG} -g2012 ${define_args} -o ${WORK}/board_smoke.vvp
+    -s board_smoke_tb ${SOURCES}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "run_board_smoke: iverilog failed:\n${out}${err}")
@@ -56,6 +75,12 @@ execute_process(COMMAND ${VVP} -n ${WORK}/board_smoke.vvp +VETO_M1=0 +VETO_M2=${
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "run_board_smoke: Az turn ${az_turn} (bin ${from}-${to}), MAGIC-I 0 with "
   "MAGIC-II ${keep_m2} (selected) and ${veto_m2} (not selected)\n${out}")
-if(NOT rc EQUAL 0 OR NOT out MATCHES "PASS: board smoke test" OR out MATCHES "FAIL")
+if(EXPECT STREQUAL "fail")
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "FAIL: [0-9]+ errors" OR NOT out MATCHES "${FAIL_REGEX}")
+    message(FATAL_ERROR "run_board_smoke: the broken board was not caught (expected a failure "
+      "matching '${FAIL_REGEX}'):\n${out}${err}")
+  endif()
+  message(STATUS "run_board_smoke: the broken board fails as expected")
+elseif(NOT rc EQUAL 0 OR NOT out MATCHES "PASS: board smoke test" OR out MATCHES "FAIL")
   message(FATAL_ERROR "run_board_smoke: the simulation failed:\n${out}${err}")
 endif()
