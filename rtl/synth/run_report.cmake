@@ -66,6 +66,14 @@ foreach(target ice40 ice40_board_example)
     message(FATAL_ERROR "run_report: targets.${target}.seeds missing: ${err}")
   endif()
 endforeach()
+# The board example's half-cycle paths (its DDR inputs' falling-edge registers into the core).
+foreach(key paths half_period_ns worst_slack_ns)
+  string(JSON value ERROR_VARIABLE err GET "${json}" targets ice40_board_example half_cycle ${key})
+  if(err OR NOT value MATCHES "^-?[0-9]+(\\.[0-9]+)?$")
+    message(FATAL_ERROR "run_report: targets.ice40_board_example.half_cycle.${key} missing: ${err}")
+  endif()
+  set(half_cycle_${key} "${value}")
+endforeach()
 foreach(tool yosys nextpnr)
   string(JSON value ERROR_VARIABLE err GET "${json}" tools ${tool})
   if(err OR value STREQUAL "")
@@ -104,5 +112,6 @@ else()
 endif()
 message(STATUS "run_report: fits the HX8K; core fmax ${ice40_fmax_mhz} MHz (worst seed, target "
   "${ice40_target_mhz} MHz), board example ${ice40_board_example_fmax_mhz} MHz (PLL clock "
-  "${ice40_board_example_target_mhz} MHz): clocks ${enforced}; latency up to ${lat} ns, "
-  "deadline ${deadline}")
+  "${ice40_board_example_target_mhz} MHz): clocks ${enforced}; its ${half_cycle_paths} "
+  "half-cycle paths (required in ${half_cycle_half_period_ns} ns) have ${half_cycle_worst_slack_ns} ns "
+  "of slack (worst seed); latency up to ${lat} ns, deadline ${deadline}")

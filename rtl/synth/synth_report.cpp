@@ -10,10 +10,11 @@
 //                     [--nextpnr-options S] [--board-rtl A.v,B.v,... --board-top M --board-pcf P]
 //
 // Exit codes: 0 report written and every enforced check passed; 1 a tool failed, the design
-// does not fit the HX8K, the latency misses the co-simulation's deadline, or (with
-// --require-clock) the worst seed misses the target clock or the board example misses its PLL
-// clock; 2 usage error. The report is written whenever the tools ran, also when a check fails,
-// and never half-written.
+// does not fit the HX8K, the latency misses the co-simulation's deadline, the board example
+// has no half-cycle paths (its DDR inputs' falling-edge registers into the core) timed as half
+// a period, or (with --require-clock) the worst seed misses the target clock, the board example
+// misses its PLL clock or a half-cycle path has negative slack on a seed; 2 usage error. The
+// report is written whenever the tools ran, also when a check fails, and never half-written.
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
@@ -279,7 +280,12 @@ struct PnrRun {
   std::string log;
 };
 
-PnrRun run_nextpnr(const Options& o, const Design& d, const std::string& pcf, int seed) {
+// What the board example's runs add to the common options: per-endpoint timing in the report,
+// for its half-cycle paths (half_cycle_paths below). It changes no placement or routing.
+const char* const board_nextpnr_extra_options = "--detailed-timing-report";
+
+PnrRun run_nextpnr(const Options& o, const Design& d, const std::string& pcf, int seed,
+                   const std::string& extra_options = "") {
   PnrRun r;
   r.seed = seed;
   const std::string stem = prefixed(d, "ice40.seed" + std::to_string(seed));
@@ -290,6 +296,7 @@ PnrRun run_nextpnr(const Options& o, const Design& d, const std::string& pcf, in
   cmd << shell_quote(o.nextpnr) << " " << nextpnr_common_options(o) << " --seed " << seed
       << " --json " << shell_quote(path_in(o, prefixed(d, "ice40.json"))) << " --asc "
       << shell_quote(path_in(o, stem + ".asc")) << " --report " << shell_quote(r.report);
+  if (!extra_options.empty()) cmd << " " << extra_options;
   if (!pcf.empty()) cmd << " --pcf " << shell_quote(pcf);
   cmd << " > " << shell_quote(r.log) << " 2>&1";
   r.exit_code = std::system(cmd.str().c_str());
@@ -378,6 +385,98 @@ void summarize_pnr(const std::vector<PnrRun>& runs,
   t["meets_target"] = worst >= target;
 }
 
+// The half-cycle paths of one routed board: from registers launched on the falling edge of
+// `clock` (the DDR input registers' falling-edge outputs, SB_IO D_IN_1) to registers on its
+// rising edge. nextpnr-ice40 times them against the clock's low time, half the period, and
+// folds them into the clock's fmax (as 500 / delay, so a met clock implies met half-cycle
+// paths); its critical-path report names only the worst path of the clock, so the report takes
+// them from the detailed net timings (--detailed-timing-report): per endpoint the arrival with
+// the setup time ("delay") and the time it is required by ("budget").
+json half_cycle_paths(const PnrRun& run, const std::string& clock) {
+  const json r = json::parse(read_file(run.report));
+  if (!r.contains("detailed_net_timings"))
+    throw ReportError(run.report + ": no detailed_net_timings (nextpnr run without " +
+                      board_nextpnr_extra_options + "?)");
+  long paths = 0;
+  double worst_slack = 0, worst_delay = 0, min_required = 0, max_required = 0;
+  std::string worst_path;
+  for (const auto& net : r.at("detailed_net_timings")) {
+    if (net.value("event", "") != "negedge " + clock) continue;
+    for (const auto& e : net.at("endpoints")) {
+      if (e.value("event", "") != "posedge " + clock) continue;
+      const double required = e.at("budget").get<double>();
+      const double delay = e.at("delay").get<double>();
+      const double slack = required - delay;
+      if (paths == 0 || slack < worst_slack) {
+        worst_slack = slack;
+        worst_delay = delay;
+        worst_path = net.value("driver", "?") + "." + net.value("port", "?") + " -> " +
+                     e.value("cell", "?") + "." + e.value("port", "?") + " (net " +
+                     net.value("net", "?") + ")";
+      }
+      min_required = paths == 0 ? required : std::min(min_required, required);
+      max_required = paths == 0 ? required : std::max(max_required, required);
+      ++paths;
+    }
+  }
+  json h = {{"paths", paths}};
+  if (paths == 0) return h;
+  h["required_ns_min"] = std::round(min_required * 1000.0) / 1000.0;
+  h["required_ns_max"] = std::round(max_required * 1000.0) / 1000.0;
+  h["worst_slack_ns"] = std::round(worst_slack * 1000.0) / 1000.0;
+  h["worst_delay_ns"] = std::round(worst_delay * 1000.0) / 1000.0;
+  h["worst_path"] = worst_path;
+  return h;
+}
+
+// The board example's half-cycle paths over its seeds (each seed's in its `seeds` entry as
+// `half_cycle`): they must exist, be required within half the clock period (the PLL clock's
+// constraint, 50% duty) and, to be met, have no negative slack on any seed.
+void summarize_half_cycle(const std::vector<PnrRun>& runs, const std::string& clock, json& t) {
+  json h;
+  h["launch"] = "negedge " + clock;
+  h["capture"] = "posedge " + clock;
+  if (!t.contains("target_mhz") || !t.at("fits").get<bool>()) {
+    t["half_cycle"] = h;
+    return;
+  }
+  const double half_period = 500.0 / t.at("target_mhz").get<double>();
+  h["half_period_ns"] = std::round(half_period * 1000.0) / 1000.0;
+  bool constrained = true, met = true;
+  long paths = -1;
+  double worst = 0;
+  int worst_seed = 0;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const json s = half_cycle_paths(runs[i], clock);
+    t["seeds"][i]["half_cycle"] = s;
+    const long n = s.at("paths").get<long>();
+    if (paths >= 0 && n != paths) constrained = false;  // the same netlist on every seed
+    paths = n;
+    if (n == 0) {
+      constrained = false;
+      continue;
+    }
+    // nextpnr's figures are in whole ps; the clock's, from the report, rounded to 0.01 MHz.
+    if (std::abs(s.at("required_ns_min").get<double>() - half_period) > 0.002 ||
+        std::abs(s.at("required_ns_max").get<double>() - half_period) > 0.002)
+      constrained = false;
+    const double slack = s.at("worst_slack_ns").get<double>();
+    if (worst_seed == 0 || slack < worst) {
+      worst = slack;
+      worst_seed = runs[i].seed;
+    }
+    if (slack < 0) met = false;
+  }
+  h["paths"] = paths;
+  h["constrained_as_half_period"] = constrained;
+  if (worst_seed != 0) {
+    h["worst_slack_ns"] = worst;
+    h["worst_seed"] = worst_seed;
+  }
+  h["met"] = constrained && met;
+  t["half_cycle"] = h;
+}
+
 json latency_from_cosim(const Options& o) {
   const json c = json::parse(read_file(o.cosim_json));
   json l;
@@ -428,6 +527,24 @@ void print_pnr(const std::string& what, const json& t) {
             << fixed(t.at("margin_percent").get<double>(), 1) << "%): "
             << (t.at("meets_target").get<bool>() ? "met" : "NOT met") << "\n";
   std::cout << "   " << seed_list(t) << "\n";
+  if (t.contains("half_cycle") && t.at("half_cycle").contains("half_period_ns")) {
+    const json& h = t.at("half_cycle");
+    std::cout << "    half-cycle paths (" << h.at("launch").get<std::string>() << " -> "
+              << h.at("capture").get<std::string>() << "): " << h.at("paths") << ", required in "
+              << fixed(h.at("half_period_ns").get<double>(), 3) << " ns (half the period): "
+              << (h.at("constrained_as_half_period").get<bool>() ? "so constrained"
+                                                                  : "NOT so constrained");
+    if (h.contains("worst_slack_ns"))
+      std::cout << "; worst slack " << fixed(h.at("worst_slack_ns").get<double>(), 3)
+                << " ns (seed " << h.at("worst_seed") << "): "
+                << (h.at("met").get<bool>() ? "met" : "NOT met");
+    std::cout << "\n     ";
+    for (const auto& e : t.at("seeds"))
+      if (e.contains("half_cycle") && e.at("half_cycle").contains("worst_slack_ns"))
+        std::cout << "  seed " << e.at("seed") << ": "
+                  << fixed(e.at("half_cycle").at("worst_slack_ns").get<double>(), 3);
+    std::cout << " (ns of slack)\n";
+  }
   std::cout << "    utilisation:";
   for (const auto& [res, u] : t.at("utilization").items())
     std::cout << " " << res << " " << u.at("used") << "/" << u.at("available");
@@ -611,7 +728,10 @@ int main(int argc, char** argv) {
     report["options"] = {{"yosys", yosys_commands},
                          {"nextpnr", nextpnr_common_options(o)},
                          {"seeds", o.seeds}};
-    if (with_board) report["options"]["yosys_board_example"] = synth_command(o, *ice40, board);
+    if (with_board) {
+      report["options"]["yosys_board_example"] = synth_command(o, *ice40, board);
+      report["options"]["nextpnr_board_example_extra"] = board_nextpnr_extra_options;
+    }
 
     json checks = json::object();
     const bool core_pnr = report["targets"].contains("ice40");
@@ -625,7 +745,10 @@ int main(int argc, char** argv) {
               << o.seeds_text << std::endl;
     run_parallel(pnrs.size(), o.jobs, [&](std::size_t i) {
       const Design& d = *pnrs[i].first;
-      runs[i] = run_nextpnr(o, d, &d == &board ? o.board_pcf : o.pcf, pnrs[i].second);
+      if (&d == &board)
+        runs[i] = run_nextpnr(o, d, o.board_pcf, pnrs[i].second, board_nextpnr_extra_options);
+      else
+        runs[i] = run_nextpnr(o, d, o.pcf, pnrs[i].second);
     });
     std::vector<PnrRun> core_runs, board_runs;
     for (std::size_t i = 0; i < pnrs.size(); ++i)
@@ -664,6 +787,14 @@ int main(int argc, char** argv) {
       if (t.contains("meets_target")) {
         checks["board_example_meets_clock"] = t.at("meets_target");
         if (o.require_clock && !t.at("meets_target").get<bool>()) ok = false;
+        // The DDR inputs' falling-edge registers into the core: always required to be timed
+        // as half-period paths; their slack is enforced with the clocks.
+        summarize_half_cycle(board_runs, net, t);
+        const json& h = t.at("half_cycle");
+        checks["board_example_half_cycle_constrained"] = h.at("constrained_as_half_period");
+        if (!h.at("constrained_as_half_period").get<bool>()) ok = false;
+        checks["board_example_half_cycle_met"] = h.at("met");
+        if (o.require_clock && !h.at("met").get<bool>()) ok = false;
       }
     }
     checks["target_clock_enforced"] = o.require_clock;
@@ -681,7 +812,8 @@ int main(int argc, char** argv) {
     std::vector<std::string> failed, missed;
     for (const auto& [name, value] : checks.items()) {
       if (!value.is_boolean() || value.get<bool>() || name == "target_clock_enforced") continue;
-      const bool clock = name == "meets_target_clock" || name == "board_example_meets_clock";
+      const bool clock = name == "meets_target_clock" || name == "board_example_meets_clock" ||
+                         name == "board_example_half_cycle_met";
       (clock && !o.require_clock ? missed : failed).push_back(name);
     }
     auto joined = [](const std::vector<std::string>& v) {
