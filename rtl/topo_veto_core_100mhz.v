@@ -3,10 +3,10 @@
 // Timing (sim/TIMING.md): window 1, busy 10, coincidence +-9, veto hold 10 cycles at 100 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 2, busy 20, coincidence +-18 samples; core front latency 1 cycles (after the DDR input register)
 // Pipeline: front latency 2, decision stages 2, table control stages 6, max delay 15 cycles
-// Size: 134 registers, 2131 flip-flops
+// Size: 138 registers, 2171 flip-flops
 // Inputs (SHA-256):
 //   16b765752372c2052d17c95614671c58c496056ae8d9b53921ee987992bb85e9  hls/include/topo_hls/config.hpp
-//   a30ee4d90fd1f63eeea16c250b8ec131fe9f18def6010dd8d915b3e83710d88b  hls/include/topo_hls/kernel.hpp
+//   881678454eb9c16259de1d54d5ba00bb9fa803f654826b57269fb89ec6189689  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
@@ -415,16 +415,20 @@ module topo_veto_core_100mhz (
   wire [3:0]   m1_busy_left_d;
   reg          m1_busy_ending_q;     // this is the last busy cycle
   wire         m1_busy_ending_d;
-  reg          m1_busy_tail_q;       // busy in this cycle's rising-edge sample only
-  wire         m1_busy_tail_d;
+  (* keep *) reg          m1_free_rise_q;       // not busy in this cycle (an edge in either sample starts) (reset to 1'd1)
+  wire         m1_free_rise_d;
+  (* keep *) reg          m1_free_fall_q;       // not busy in this cycle's falling-edge sample (reset to 1'd1)
+  wire         m1_free_fall_d;
   reg          m1_in_time_q;         // the latest capture may still pair next cycle
   wire         m1_in_time_d;
   reg          m1_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
   wire         m1_in_time_tail_d;
   reg          m1_window_fall_q;     // capture window after a falling-edge sample, one-hot
   wire         m1_window_fall_d;
-  reg  [18:0]  m1_acc_q;             // macrocell pattern OR-ed so far (no reset)
-  wire [18:0]  m1_acc_d;
+  reg  [18:0]  m1_acc_rise_q;        // rising-edge macrocell samples OR-ed so far (no reset)
+  wire [18:0]  m1_acc_rise_d;
+  reg  [18:0]  m1_acc_fall_q;        // falling-edge macrocell samples OR-ed so far (no reset)
+  wire [18:0]  m1_acc_fall_d;
   reg          m1_pend_valid_q;      // a completed capture waits for a partner
   wire         m1_pend_valid_d;
   reg          m1_pend_tail_q;       // it waits for a falling-edge partner only
@@ -473,16 +477,20 @@ module topo_veto_core_100mhz (
   wire [3:0]   m2_busy_left_d;
   reg          m2_busy_ending_q;     // this is the last busy cycle
   wire         m2_busy_ending_d;
-  reg          m2_busy_tail_q;       // busy in this cycle's rising-edge sample only
-  wire         m2_busy_tail_d;
+  (* keep *) reg          m2_free_rise_q;       // not busy in this cycle (an edge in either sample starts) (reset to 1'd1)
+  wire         m2_free_rise_d;
+  (* keep *) reg          m2_free_fall_q;       // not busy in this cycle's falling-edge sample (reset to 1'd1)
+  wire         m2_free_fall_d;
   reg          m2_in_time_q;         // the latest capture may still pair next cycle
   wire         m2_in_time_d;
   reg          m2_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
   wire         m2_in_time_tail_d;
   reg          m2_window_fall_q;     // capture window after a falling-edge sample, one-hot
   wire         m2_window_fall_d;
-  reg  [18:0]  m2_acc_q;             // macrocell pattern OR-ed so far (no reset)
-  wire [18:0]  m2_acc_d;
+  reg  [18:0]  m2_acc_rise_q;        // rising-edge macrocell samples OR-ed so far (no reset)
+  wire [18:0]  m2_acc_rise_d;
+  reg  [18:0]  m2_acc_fall_q;        // falling-edge macrocell samples OR-ed so far (no reset)
+  wire [18:0]  m2_acc_fall_d;
   reg          m2_pend_valid_q;      // a completed capture waits for a partner
   wire         m2_pend_valid_d;
   reg          m2_pend_tail_q;       // it waits for a falling-edge partner only
@@ -549,124 +557,126 @@ module topo_veto_core_100mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t150 = az_turn_i[15:8];
-  wire [7:0] t151 = az_turn_i[7:0];
-  wire t154 = ctrl_az_hi0_q[0];
-  wire t155 = ctrl_az_hi0_q[1];
-  wire t156 = ctrl_az_hi0_q[2];
-  wire t158 = ctrl_az_hi0_q[3];
-  wire t160 = ctrl_az_hi0_q[4];
-  wire t162 = ctrl_az_hi0_q[5];
-  wire t163 = ((t155 & t156 & t158) | t160 | t162);
-  wire t164 = ctrl_az_hi0_q[6];
-  wire t165 = (t163 | t164);
-  wire t166 = ctrl_az_hi0_q[7];
-  wire t174 = ctrl_az_lo_q[0];
-  wire t175 = ctrl_az_lo_q[1];
-  wire t177 = ctrl_az_lo_q[2];
-  wire t179 = ctrl_az_lo_q[3];
-  wire t181 = ctrl_az_lo_q[4];
-  wire t183 = ctrl_az_lo_q[5];
-  wire t185 = ctrl_az_lo_q[6];
-  wire t187 = ctrl_az_lo_q[7];
-  wire t188 = (((t174 & t175) | t177 | t179 | t181 | t183 | t185) & t187);
-  wire t194 = (t162 & (t160 | t158 | t156 | (t154 & t155)));
-  wire t195 = (t164 | t194);
-  wire t210 = (t187 & t185 & (t183 | (t181 & t179 & (t177 | t174 | t175))));
-  wire t217 = (t162 & t160 & t158 & (t156 | t154 | t155));
-  wire t218 = (t164 | t217);
-  wire t232 = (t187 | t185 | (t183 & (t181 | (t179 & t175 & t177))));
-  wire t235 = (t163 & t164);
-  wire t246 = (t164 & t194);
-  wire t257 = (t164 & t217);
-  wire t331 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t556 = {~ctrl_m1_mask_q, 1'd1};
-  wire [39:0] m1_lines_used = ({t556, t556} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_line0_q));
-  wire t594 = m1_lines_used[0];
-  wire [18:0] t595 = m1_lines_used[19:1];
-  wire t596 = m1_lines_used[20];
-  wire [18:0] t597 = m1_lines_used[39:21];
-  wire t599 = ~m1_busy_q;
-  wire t603 = (~m1_busy_tail_q & t599 & t594 & ~m1_l1_prev_q);
-  wire t606 = (t599 & t596 & ~t594);
-  wire m1_start = (t603 | t606);
-  wire t614 = (m1_busy_left_q == 4'd1);
-  wire t619 = (t614 & m1_busy_q & m1_in_time_q);
-  wire [18:0] t624 = (t595 | t597);
-  wire [18:0] m1_pattern = ((t597 & (~m1_window_fall_q ? 19'h7ffff : 19'h0)) | m1_acc_q | t595);
-  wire t634 = (m1_window_fall_q | t603);
-  wire [18:0] t635 = (t603 ? t624 : m1_pattern);
-  wire [19:0] t644 = {~ctrl_m2_mask_q, 1'd1};
-  wire [39:0] m2_lines_used = ({t644, t644} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
-  wire t680 = m2_lines_used[0];
-  wire [18:0] t681 = m2_lines_used[19:1];
-  wire t682 = m2_lines_used[20];
-  wire [18:0] t683 = m2_lines_used[39:21];
-  wire t685 = ~m2_busy_q;
-  wire t689 = (~m2_busy_tail_q & t685 & t680 & ~m2_l1_prev_q);
-  wire t692 = (t685 & t682 & ~t680);
-  wire m2_start = (t689 | t692);
-  wire t700 = (m2_busy_left_q == 4'd1);
-  wire t705 = (t700 & m2_busy_q & m2_in_time_q);
-  wire [18:0] t710 = (t681 | t683);
-  wire [18:0] m2_pattern = ((t683 & (~m2_window_fall_q ? 19'h7ffff : 19'h0)) | m2_acc_q | t681);
-  wire t718 = (m2_window_fall_q | t689);
-  wire [18:0] t719 = (t689 ? t710 : m2_pattern);
-  wire t724 = (t634 & ~t718);
-  wire t726 = ((m1_window_fall_q | ~m2_pend_tail_q) & m2_pend_valid_q & t724);
-  wire t730 = (t718 & ~t634);
-  wire t732 = ((m2_window_fall_q | ~m1_pend_tail_q) & m1_pend_valid_q & t730);
-  wire paired = (t732 | (t634 & t718) | t726);
-  wire t735 = ~t726;
-  wire m1_waits = (t724 & t735);
-  wire t737 = ~t732;
-  wire t738 = (m1_pend_valid_q & t737);
-  wire m1_keeps = (m1_in_time_q & t738);
-  wire t740 = (m1_in_time_tail_q & t738);
-  wire m2_waits = (t730 & t737);
-  wire t747 = (m2_pend_valid_q & t735);
-  wire m2_keeps = (m2_in_time_q & t747);
-  wire t749 = (m2_in_time_tail_q & t747);
+  wire [7:0] t154 = az_turn_i[15:8];
+  wire [7:0] t155 = az_turn_i[7:0];
+  wire t158 = ctrl_az_hi0_q[0];
+  wire t159 = ctrl_az_hi0_q[1];
+  wire t160 = ctrl_az_hi0_q[2];
+  wire t162 = ctrl_az_hi0_q[3];
+  wire t164 = ctrl_az_hi0_q[4];
+  wire t166 = ctrl_az_hi0_q[5];
+  wire t167 = ((t159 & t160 & t162) | t164 | t166);
+  wire t168 = ctrl_az_hi0_q[6];
+  wire t169 = (t167 | t168);
+  wire t170 = ctrl_az_hi0_q[7];
+  wire t178 = ctrl_az_lo_q[0];
+  wire t179 = ctrl_az_lo_q[1];
+  wire t181 = ctrl_az_lo_q[2];
+  wire t183 = ctrl_az_lo_q[3];
+  wire t185 = ctrl_az_lo_q[4];
+  wire t187 = ctrl_az_lo_q[5];
+  wire t189 = ctrl_az_lo_q[6];
+  wire t191 = ctrl_az_lo_q[7];
+  wire t192 = (((t178 & t179) | t181 | t183 | t185 | t187 | t189) & t191);
+  wire t198 = (t166 & (t164 | t162 | t160 | (t158 & t159)));
+  wire t199 = (t168 | t198);
+  wire t214 = (t191 & t189 & (t187 | (t185 & t183 & (t181 | t178 | t179))));
+  wire t221 = (t166 & t164 & t162 & (t160 | t158 | t159));
+  wire t222 = (t168 | t221);
+  wire t236 = (t191 | t189 | (t187 & (t185 | (t183 & t179 & t181))));
+  wire t239 = (t167 & t168);
+  wire t250 = (t168 & t198);
+  wire t261 = (t168 & t221);
+  wire t335 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t560 = {~ctrl_m1_mask_q, 1'd1};
+  wire [39:0] m1_lines_used = ({t560, t560} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_line0_q));
+  wire t598 = m1_lines_used[0];
+  wire t599 = m1_lines_used[20];
+  wire [18:0] t600 = m1_lines_used[19:1];
+  wire [18:0] t606 = ((~m1_window_fall_q ? 19'h7ffff : 19'h0) & m1_lines_used[39:21]);
+  wire t611 = (m1_free_rise_q & t598 & ~m1_l1_prev_q);
+  wire t612 = (m1_free_fall_q & t599 & ~t598);
+  wire m1_start = (t611 | t612);
+  wire t617 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t620 = (m1_busy_left_q == 4'd1);
+  wire t624 = ~t617;
+  wire t628 = (t620 & m1_busy_q & m1_in_time_q);
+  wire [18:0] m1_pattern = (t606 | t600 | m1_acc_rise_q | m1_acc_fall_q);
+  wire [18:0] t639 = (~m1_start ? 19'h7ffff : 19'h0);
+  wire t645 = (m1_window_fall_q | t611);
+  wire [19:0] t656 = {~ctrl_m2_mask_q, 1'd1};
+  wire [39:0] m2_lines_used = ({t656, t656} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
+  wire t692 = m2_lines_used[0];
+  wire t693 = m2_lines_used[20];
+  wire [18:0] t694 = m2_lines_used[19:1];
+  wire [18:0] t698 = ((~m2_window_fall_q ? 19'h7ffff : 19'h0) & m2_lines_used[39:21]);
+  wire t703 = (m2_free_rise_q & t692 & ~m2_l1_prev_q);
+  wire t704 = (m2_free_fall_q & t693 & ~t692);
+  wire m2_start = (t703 | t704);
+  wire t709 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t712 = (m2_busy_left_q == 4'd1);
+  wire t716 = ~t709;
+  wire t720 = (t712 & m2_busy_q & m2_in_time_q);
+  wire [18:0] m2_pattern = (t698 | t694 | m2_acc_rise_q | m2_acc_fall_q);
+  wire [18:0] t731 = (~m2_start ? 19'h7ffff : 19'h0);
+  wire t737 = (m2_window_fall_q | t703);
+  wire t744 = (t645 & ~t737);
+  wire t746 = ((m1_window_fall_q | ~m2_pend_tail_q) & m2_pend_valid_q & t744);
+  wire t750 = (t737 & ~t645);
+  wire t752 = ((m2_window_fall_q | ~m1_pend_tail_q) & m1_pend_valid_q & t750);
+  wire paired = (t752 | (t645 & t737) | t746);
+  wire t755 = ~t746;
+  wire m1_waits = (t744 & t755);
+  wire t757 = ~t752;
+  wire t758 = (m1_pend_valid_q & t757);
+  wire m1_keeps = (m1_in_time_q & t758);
+  wire t760 = (m1_in_time_tail_q & t758);
+  wire [18:0] t765 = (t645 ? (t611 ? (t600 | t606) : m1_pattern) : m1_pend_pattern_q);
+  wire m2_waits = (t750 & t757);
+  wire t767 = (m2_pend_valid_q & t755);
+  wire m2_keeps = (m2_in_time_q & t767);
+  wire t769 = (m2_in_time_tail_q & t767);
+  wire [18:0] t774 = (t737 ? (t703 ? (t694 | t698) : m2_pattern) : m2_pend_pattern_q);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t825 = (pair_m2_q & accepted);
-  wire [2:0] hit_parts = {(|t825[18:16]), {(|t825[15:8]), (|t825[7:0])}};
+  wire [18:0] t843 = (pair_m2_q & accepted);
+  wire [2:0] hit_parts = {(|t843[18:16]), {(|t843[15:8]), (|t843[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [18:0] t845 = (b_valid_q ? 19'h7ffff : 19'h0);
-  wire t848 = ~b_valid_q;
-  wire [3:0] t880 = az_age_q[3:0];
-  wire [3:0] t881 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t886 = az_age_q[7:4];
-  wire [3:0] t887 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t894 = az_age_q[11:8];
-  wire [3:0] t895 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t902 = az_age_q[15:12];
-  wire [3:0] t903 = ctrl_az_timeout_q[15:12];
+  wire [18:0] t863 = (b_valid_q ? 19'h7ffff : 19'h0);
+  wire t866 = ~b_valid_q;
+  wire [3:0] t898 = az_age_q[3:0];
+  wire [3:0] t899 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t904 = az_age_q[7:4];
+  wire [3:0] t905 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t912 = az_age_q[11:8];
+  wire [3:0] t913 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t920 = az_age_q[15:12];
+  wire [3:0] t921 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (16'h1 << m1_delay_i);
   assign ctrl_m2_delay_sel_d = (16'h1 << m2_delay_i);
-  assign ctrl_az_hi0_d = t150;
-  assign ctrl_az_hi1_d = t150;
-  assign ctrl_az_lo_d = t151;
+  assign ctrl_az_hi0_d = t154;
+  assign ctrl_az_hi1_d = t154;
+  assign ctrl_az_lo_d = t155;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t165 | t166) ? 12'h1 : 12'h0) | ((t166 | t195) ? 12'h2 : 12'h0) | ((t166 | t218) ? 12'h4 : 12'h0) | ((t166 | t235) ? 12'h8 : 12'h0) | ((t166 | t246) ? 12'h10 : 12'h0) | ((t166 | t257) ? 12'h20 : 12'h0) | ((t165 & t166) ? 12'h40 : 12'h0) | ((t166 & t195) ? 12'h80 : 12'h0) | ((t166 & t218) ? 12'h100 : 12'h0) | ((t166 & t235) ? 12'h200 : 12'h0) | ((t166 & t246) ? 12'h400 : 12'h0) | ((t166 & t257) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t169 | t170) ? 12'h1 : 12'h0) | ((t170 | t199) ? 12'h2 : 12'h0) | ((t170 | t222) ? 12'h4 : 12'h0) | ((t170 | t239) ? 12'h8 : 12'h0) | ((t170 | t250) ? 12'h10 : 12'h0) | ((t170 | t261) ? 12'h20 : 12'h0) | ((t169 & t170) ? 12'h40 : 12'h0) | ((t170 & t199) ? 12'h80 : 12'h0) | ((t170 & t222) ? 12'h100 : 12'h0) | ((t170 & t239) ? 12'h200 : 12'h0) | ((t170 & t250) ? 12'h400 : 12'h0) | ((t170 & t261) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t188 ? 12'h1 : 12'h0) | (t210 ? 12'h2 : 12'h0) | (t232 ? 12'h4 : 12'h0) | (t188 ? 12'h8 : 12'h0) | (t210 ? 12'h10 : 12'h0) | (t232 ? 12'h20 : 12'h0) | (t188 ? 12'h40 : 12'h0) | (t210 ? 12'h80 : 12'h0) | (t232 ? 12'h100 : 12'h0) | (t188 ? 12'h200 : 12'h0) | (t210 ? 12'h400 : 12'h0) | (t232 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t192 ? 12'h1 : 12'h0) | (t214 ? 12'h2 : 12'h0) | (t236 ? 12'h4 : 12'h0) | (t192 ? 12'h8 : 12'h0) | (t214 ? 12'h10 : 12'h0) | (t236 ? 12'h20 : 12'h0) | (t192 ? 12'h40 : 12'h0) | (t214 ? 12'h80 : 12'h0) | (t236 ? 12'h100 : 12'h0) | (t192 ? 12'h200 : 12'h0) | (t214 ? 12'h400 : 12'h0) | (t236 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_decides1_d = (ctrl_az_valid_q & (t331 | (ctrl_mode_q == 2'd0)));
-  assign tc_ring1_d = t331;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t335 | (ctrl_mode_q == 2'd0)));
+  assign tc_ring1_d = t335;
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t150), (ctrl_az_lo_q != t151)}};
+  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t154), (ctrl_az_lo_q != t155)}};
   assign tc_seen_d = (|tc_changed_q);
   assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
   assign tc_later_d = (tc_seen_q | (|tc_recent_q));
@@ -686,19 +696,21 @@ module topo_veto_core_100mhz (
   assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync0_q : m1_line13_q);
   assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync0_q : m1_line14_q);
   assign m1_line14_d = (m1_sync0_q & (ctrl_m1_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
-  assign m1_l1_prev_d = t596;
-  assign m1_edge_fall_d = (m1_start ? t606 : m1_edge_fall_q);
-  assign m1_busy_d = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  assign m1_l1_prev_d = t599;
+  assign m1_edge_fall_d = (m1_start ? t612 : m1_edge_fall_q);
+  assign m1_busy_d = t617;
   assign m1_busy_left_d = (m1_start ? 4'd8 : (m1_busy_left_q - 4'd1));
-  assign m1_busy_ending_d = (m1_busy_q & t614);
-  assign m1_busy_tail_d = (m1_edge_fall_q & m1_busy_q & m1_busy_ending_q);
-  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t619));
-  assign m1_in_time_tail_d = (m1_edge_fall_q & t619);
-  assign m1_window_fall_d = t606;
-  assign m1_acc_d = (m1_start ? (t606 ? t597 : t624) : m1_pattern);
-  assign m1_pend_valid_d = (t740 | m1_waits | m1_keeps);
-  assign m1_pend_tail_d = (t740 & ~m1_waits);
-  assign m1_pend_pattern_d = (m1_waits ? t635 : m1_pend_pattern_q);
+  assign m1_busy_ending_d = (m1_busy_q & t620);
+  assign m1_free_rise_d = (t624 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q));
+  assign m1_free_fall_d = t624;
+  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t628));
+  assign m1_in_time_tail_d = (m1_edge_fall_q & t628);
+  assign m1_window_fall_d = t612;
+  assign m1_acc_rise_d = ((~t612 ? 19'h7ffff : 19'h0) & (t600 | (m1_acc_rise_q & t639)));
+  assign m1_acc_fall_d = (t606 | (m1_acc_fall_q & t639));
+  assign m1_pend_valid_d = (t760 | m1_waits | m1_keeps);
+  assign m1_pend_tail_d = (t760 & ~m1_waits);
+  assign m1_pend_pattern_d = t765;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
   assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync0_q : m2_line1_q);
   assign m2_line1_d = (ctrl_m2_delay_sel_q[2] ? m2_sync0_q : m2_line2_q);
@@ -715,22 +727,24 @@ module topo_veto_core_100mhz (
   assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync0_q : m2_line13_q);
   assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync0_q : m2_line14_q);
   assign m2_line14_d = (m2_sync0_q & (ctrl_m2_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
-  assign m2_l1_prev_d = t682;
-  assign m2_edge_fall_d = (m2_start ? t692 : m2_edge_fall_q);
-  assign m2_busy_d = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  assign m2_l1_prev_d = t693;
+  assign m2_edge_fall_d = (m2_start ? t704 : m2_edge_fall_q);
+  assign m2_busy_d = t709;
   assign m2_busy_left_d = (m2_start ? 4'd8 : (m2_busy_left_q - 4'd1));
-  assign m2_busy_ending_d = (m2_busy_q & t700);
-  assign m2_busy_tail_d = (m2_edge_fall_q & m2_busy_q & m2_busy_ending_q);
-  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t705));
-  assign m2_in_time_tail_d = (m2_edge_fall_q & t705);
-  assign m2_window_fall_d = t692;
-  assign m2_acc_d = (m2_start ? (t692 ? t683 : t710) : m2_pattern);
-  assign m2_pend_valid_d = (t749 | m2_waits | m2_keeps);
-  assign m2_pend_tail_d = (t749 & ~m2_waits);
-  assign m2_pend_pattern_d = (m2_waits ? t719 : m2_pend_pattern_q);
+  assign m2_busy_ending_d = (m2_busy_q & t712);
+  assign m2_free_rise_d = (t716 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q));
+  assign m2_free_fall_d = t716;
+  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t720));
+  assign m2_in_time_tail_d = (m2_edge_fall_q & t720);
+  assign m2_window_fall_d = t704;
+  assign m2_acc_rise_d = ((~t704 ? 19'h7ffff : 19'h0) & (t694 | (m2_acc_rise_q & t731)));
+  assign m2_acc_fall_d = (t698 | (m2_acc_fall_q & t731));
+  assign m2_pend_valid_d = (t769 | m2_waits | m2_keeps);
+  assign m2_pend_tail_d = (t769 & ~m2_waits);
+  assign m2_pend_pattern_d = t774;
   assign pair_valid_d = paired;
-  assign pair_m1_d = (t634 ? t635 : m1_pend_pattern_q);
-  assign pair_m2_d = (t718 ? t719 : m2_pend_pattern_q);
+  assign pair_m1_d = t765;
+  assign pair_m2_d = t774;
   assign b_valid_d = pair_valid_q;
   assign b_hit_d = hit_parts;
   assign b_judged_d = ((|{(|pair_m2_q[18:16]), (|pair_m2_q[15:0])}) & (|{(|pair_m1_q[18:16]), (|pair_m1_q[15:0])}) & pair_valid_q & ~(az_stale_q | ~tc_decides5_q));
@@ -738,11 +752,11 @@ module topo_veto_core_100mhz (
   assign b_m2_d = pair_m2_q;
   assign dec_valid_d = b_valid_q;
   assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_m1_q & t845);
-  assign dec_m2_d = (b_m2_q & t845);
-  assign veto_d = (vetoes | (t848 & veto_q & ~veto_ending_q));
+  assign dec_m1_d = (b_m1_q & t863);
+  assign dec_m2_d = (b_m2_q & t863);
+  assign veto_d = (vetoes | (t866 & veto_q & ~veto_ending_q));
   assign veto_left_d = (b_valid_q ? 4'd9 : (veto_left_q - 4'd1));
-  assign veto_ending_d = (t848 & (veto_left_q == 4'd1));
+  assign veto_ending_d = (t866 & (veto_left_q == 4'd1));
   assign tick_lo_d = (tick_lo_q + 5'h1);
   assign tick_hi_d = ((tick_lo_q == 5'h1f) ? (tick_hi_last_q ? 12'h0 : (tick_hi_q + 12'h1)) : tick_hi_q);
   assign tick_hi_last_d = (tick_hi_q == 12'hc34);
@@ -751,8 +765,8 @@ module topo_veto_core_100mhz (
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t881 < t880) ? 4'd1 : 4'd0) | ((t887 < t886) ? 4'd2 : 4'd0) | ((t895 < t894) ? 4'd4 : 4'd0) | ((t903 < t902) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t880 == t881) ? 4'd1 : 4'd0) | ((t886 == t887) ? 4'd2 : 4'd0) | ((t894 == t895) ? 4'd4 : 4'd0) | ((t902 == t903) ? 4'd8 : 4'd0));
+  assign age_above_d = (((t899 < t898) ? 4'd1 : 4'd0) | ((t905 < t904) ? 4'd2 : 4'd0) | ((t913 < t912) ? 4'd4 : 4'd0) | ((t921 < t920) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t898 == t899) ? 4'd1 : 4'd0) | ((t904 == t905) ? 4'd2 : 4'd0) | ((t912 == t913) ? 4'd4 : 4'd0) | ((t920 == t921) ? 4'd8 : 4'd0));
   assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
@@ -806,7 +820,8 @@ module topo_veto_core_100mhz (
       m1_edge_fall_q <= 1'd0;
       m1_busy_q <= 1'd0;
       m1_busy_ending_q <= 1'd0;
-      m1_busy_tail_q <= 1'd0;
+      m1_free_rise_q <= 1'd1;
+      m1_free_fall_q <= 1'd1;
       m1_in_time_q <= 1'd0;
       m1_in_time_tail_q <= 1'd0;
       m1_window_fall_q <= 1'd0;
@@ -832,7 +847,8 @@ module topo_veto_core_100mhz (
       m2_edge_fall_q <= 1'd0;
       m2_busy_q <= 1'd0;
       m2_busy_ending_q <= 1'd0;
-      m2_busy_tail_q <= 1'd0;
+      m2_free_rise_q <= 1'd1;
+      m2_free_fall_q <= 1'd1;
       m2_in_time_q <= 1'd0;
       m2_in_time_tail_q <= 1'd0;
       m2_window_fall_q <= 1'd0;
@@ -906,7 +922,8 @@ module topo_veto_core_100mhz (
       m1_edge_fall_q <= m1_edge_fall_d;
       m1_busy_q <= m1_busy_d;
       m1_busy_ending_q <= m1_busy_ending_d;
-      m1_busy_tail_q <= m1_busy_tail_d;
+      m1_free_rise_q <= m1_free_rise_d;
+      m1_free_fall_q <= m1_free_fall_d;
       m1_in_time_q <= m1_in_time_d;
       m1_in_time_tail_q <= m1_in_time_tail_d;
       m1_window_fall_q <= m1_window_fall_d;
@@ -932,7 +949,8 @@ module topo_veto_core_100mhz (
       m2_edge_fall_q <= m2_edge_fall_d;
       m2_busy_q <= m2_busy_d;
       m2_busy_ending_q <= m2_busy_ending_d;
-      m2_busy_tail_q <= m2_busy_tail_d;
+      m2_free_rise_q <= m2_free_rise_d;
+      m2_free_fall_q <= m2_free_fall_d;
       m2_in_time_q <= m2_in_time_d;
       m2_in_time_tail_q <= m2_in_time_tail_d;
       m2_window_fall_q <= m2_window_fall_d;
@@ -965,10 +983,12 @@ module topo_veto_core_100mhz (
   // Pipeline stages without reset: their contents count only with a valid bit.
   always @(posedge clk_i) begin
     m1_busy_left_q <= m1_busy_left_d;
-    m1_acc_q <= m1_acc_d;
+    m1_acc_rise_q <= m1_acc_rise_d;
+    m1_acc_fall_q <= m1_acc_fall_d;
     m1_pend_pattern_q <= m1_pend_pattern_d;
     m2_busy_left_q <= m2_busy_left_d;
-    m2_acc_q <= m2_acc_d;
+    m2_acc_rise_q <= m2_acc_rise_d;
+    m2_acc_fall_q <= m2_acc_fall_d;
     m2_pend_pattern_q <= m2_pend_pattern_d;
     pair_m1_q <= pair_m1_d;
     pair_m2_q <= pair_m2_d;

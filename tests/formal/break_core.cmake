@@ -12,8 +12,8 @@
 #                a decision)
 #   counter_wrap (rtl/topo_veto_board_counter.v) the counter no longer stops at all ones: the
 #                saturation flag is never set, so the count wraps with its top segment
-#   latency      the MAGIC-II edge detector reads the line register's input instead of its
-#                output for the rising-edge sample's L1: MAGIC-II edges in rising-edge samples
+#   latency      the MAGIC-II capture start reads the rising-edge flag in front of the line
+#                register instead of the registered one: MAGIC-II edges in rising-edge samples
 #                one cycle early
 #   latency_fall a MAGIC-I capture that starts in a falling-edge sample completes one step early,
 #                in the step a capture from the rising-edge sample of its step completes (its
@@ -37,8 +37,8 @@ elseif(VARIANT STREQUAL "veto_hold")
   set(good "assign veto_d = (vetoes | ")
   set(bad  "assign veto_d = (vetoes | (|m1_l1_i) | ")
 elseif(VARIANT STREQUAL "latency")
-  set(good "m2_lines_q[0]")
-  set(bad  "m2_lines_d[0]")
+  set(good "m2_edges_q[0]")
+  set(bad  "m2_edges_d[0]")
 elseif(VARIANT STREQUAL "latency_fall")
   set(good "m1_window_fall_q[1]")
   set(bad  "m1_window_fall_q[0]")

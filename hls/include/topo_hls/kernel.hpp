@@ -127,18 +127,21 @@ struct VetoKernel {
   struct TelescopeState {
     std::array<B<pair_bits>, Cfg::core_sync_stages> sync;  // synchronizer after the DDR register
     std::array<B<pair_bits>, Cfg::max_delay_cycles> line;  // insertion delay line
-    B<pair_bits> lines;                                    // line register (line_stages == 1)
+    B<pair_bits - 1> lines;                                // line register (line_stages == 1)
+    B<2> edges;                                            // ... its L1 edges {fall, rise}
     B<1> l1_prev;                                          // L1 of the previous sample
     B<1> edge_fall;                                        // the latest edge: falling-edge sample
     B<1> busy;                                             // a capture started < B steps ago
     B<Cfg::busy_bits> busy_left;                           // busy steps left after the next
     B<1> busy_ending;                                      // the last busy step
-    B<1> busy_tail;                                        // busy in the rising-edge sample only
+    B<1> free_rise;                                        // not busy in either sample
+    B<1> free_fall;                                        // not busy in the falling-edge sample
     B<1> in_time;                                          // the capture may still pair
     B<1> in_time_tail;                                     // ... with a falling-edge partner only
     B<win_bits> window;                                    // window steps, one-hot shift
     B<win_fall_bits> window_fall;                          // ... after a falling-edge sample
-    B<mc_lines> acc;                                       // pattern OR-ed so far
+    B<mc_lines> acc_rise;                                  // rising-edge samples OR-ed so far
+    B<mc_lines> acc_fall;                                  // falling-edge samples OR-ed so far
     B<1> pend_valid;                                       // a completed capture waits
     B<1> pend_tail;                                        // ... for a falling-edge partner only
     B<mc_lines> pend_pattern;                              // its pattern
@@ -151,15 +154,23 @@ struct VetoKernel {
       for (int i = 0; i < Cfg::max_delay_cycles; ++i)
         f(t + "_line" + std::to_string(i), line[i],
           "delay line: samples leaving it in " + std::to_string(i + 1) + " cycle(s)", state_reg);
-      if (Cfg::line_stages == 1)
-        f(t + "_lines", lines, "delayed, masked lines (line register)", state_reg);
-      f(t + "_l1_prev", l1_prev, "delayed L1 of the previous sample (edge detect)", state_reg);
+      if (Cfg::line_stages == 1) {
+        f(t + "_lines", lines, "delayed, masked lines but the rising-edge L1 (line register)",
+          state_reg);
+        f(t + "_edges", edges, "L1 edges of the line register's samples {fall, rise}",
+          state_reg);
+      } else {
+        f(t + "_l1_prev", l1_prev, "delayed L1 of the previous sample (edge detect)", state_reg);
+      }
       f(t + "_edge_fall", edge_fall, "the latest capture's edge was a falling-edge sample",
         state_reg);
       f(t + "_busy", busy, "busy after an accepted L1 edge", state_reg);
       f(t + "_busy_left", busy_left, "busy cycles left after the next one", pipe_reg);
       f(t + "_busy_ending", busy_ending, "this is the last busy cycle", state_reg);
-      f(t + "_busy_tail", busy_tail, "busy in this cycle's rising-edge sample only", state_reg);
+      f(t + "_free_rise", free_rise, "not busy in this cycle (an edge in either sample starts)",
+        RegKind{true, true, 1});
+      f(t + "_free_fall", free_fall, "not busy in this cycle's falling-edge sample",
+        RegKind{true, true, 1});
       f(t + "_in_time", in_time, "the latest capture may still pair next cycle", state_reg);
       f(t + "_in_time_tail", in_time_tail,
         "the latest capture may pair next cycle with a falling-edge partner only", state_reg);
@@ -168,7 +179,8 @@ struct VetoKernel {
           state_reg);
       f(t + "_window_fall", window_fall, "capture window after a falling-edge sample, one-hot",
         state_reg);
-      f(t + "_acc", acc, "macrocell pattern OR-ed so far", pipe_reg);
+      f(t + "_acc_rise", acc_rise, "rising-edge macrocell samples OR-ed so far", pipe_reg);
+      f(t + "_acc_fall", acc_fall, "falling-edge macrocell samples OR-ed so far", pipe_reg);
       f(t + "_pend_valid", pend_valid, "a completed capture waits for a partner", state_reg);
       f(t + "_pend_tail", pend_tail, "it waits for a falling-edge partner only", state_reg);
       f(t + "_pend_pattern", pend_pattern, "pattern of the waiting capture", pipe_reg);
@@ -688,23 +700,46 @@ struct VetoKernel {
     sync_step(q, in, d);
     const B<line_bits> keep = concat(~mask, k<1>(1));
     const B<pair_bits> delayed = delay_step(q, sel, d) & concat(keep, keep);
-    B<pair_bits> lines = delayed;
+    // The falling-edge capture's window ends with the rising-edge sample of its last step
+    // (`tail`): the falling-edge sample's macrocells of that step are left out.
+    const B<1> tail = bit(q.window_fall, Cfg::window_cycles - 1);
+    B<1> edge_rise, edge_fall;
+    B<mc_lines> mc_rise, mc_fall;
     if constexpr (Cfg::line_stages == 1) {
-      d.lines = delayed;
-      lines = q.lines;
+      // The edges and the tail's mask are worked out in front of the line register, so that
+      // the capture logic starts from flip-flops (its start fans out to 40 registers).
+      static_assert(Cfg::window_cycles >= 2, "the tail is known a step ahead");
+      const B<1> tail_next = bit(q.window_fall, Cfg::window_cycles - 2);
+      // The register holds {mc fall, l1 fall, mc rise}: the rising-edge L1 is used only for the
+      // edges, which are registered beside it.
+      const B<pair_bits - 1> tail_mask = concat(concat(spread(~tail_next), k<1>(1)),
+                                                k<mc_lines>(~std::uint64_t{0}));
+      d.lines = slice<pair_bits - 1>(delayed, 1) & tail_mask;
+      d.edges = concat(bit(delayed, line_bits) & ~bit(delayed, 0),
+                       bit(delayed, 0) & ~bit(q.lines, mc_lines));
+      name(labels.lines, q.lines);
+      mc_rise = slice<mc_lines>(q.lines, 0);
+      mc_fall = slice<mc_lines>(q.lines, line_bits);
+      edge_rise = bit(q.edges, 0);
+      edge_fall = bit(q.edges, 1);
+    } else {
+      name(labels.lines, delayed);
+      const B<1> l1_rise = bit(delayed, 0);
+      const B<1> l1_fall = bit(delayed, line_bits);
+      mc_rise = slice<mc_lines>(delayed, 1);
+      mc_fall = slice<mc_lines>(delayed, line_bits + 1) & spread(~tail);
+      edge_rise = l1_rise & ~q.l1_prev;
+      edge_fall = l1_fall & ~l1_rise;
+      d.l1_prev = l1_fall;
     }
-    name(labels.lines, lines);
-    const B<1> l1_rise = bit(lines, 0);
-    const B<mc_lines> mc_rise = slice<mc_lines>(lines, 1);
-    const B<1> l1_fall = bit(lines, line_bits);
-    const B<mc_lines> mc_fall = slice<mc_lines>(lines, line_bits + 1);
 
     // An edge in the rising-edge sample needs the telescope free in both halves; one in the
     // falling-edge sample, free in that half (the previous capture's busy time may end between).
-    const B<1> start_rise = l1_rise & ~q.l1_prev & ~q.busy & ~q.busy_tail;
-    const B<1> start_fall = l1_fall & ~l1_rise & ~q.busy;
+    // The two free flags say it from flip-flops, so that the start (which fans out to 40
+    // registers) is one LUT from registers.
+    const B<1> start_rise = edge_rise & q.free_rise;
+    const B<1> start_fall = edge_fall & q.free_fall;
     const B<1> start = name(labels.start, start_rise | start_fall);
-    d.l1_prev = l1_fall;
     d.edge_fall = mux(start, start_fall, q.edge_fall);
     // Busy for the edge step and B - 1 more: busy_left counts down from the step after the edge.
     // After a falling-edge sample's edge the busy time ends in the next step's first half.
@@ -712,7 +747,11 @@ struct VetoKernel {
     d.busy_left = mux(start, k<Cfg::busy_bits>(Cfg::busy_cycles - 2),
                       q.busy_left - k<Cfg::busy_bits>(1));
     d.busy_ending = q.busy & (q.busy_left == k<Cfg::busy_bits>(1));
-    d.busy_tail = q.busy & q.busy_ending & q.edge_fall;
+    // The next step is busy in its rising-edge sample only when it ends a falling-edge
+    // sample's busy time.
+    const B<1> busy_tail_next = q.busy & q.busy_ending & q.edge_fall;
+    d.free_fall = ~d.busy;
+    d.free_rise = ~d.busy & ~busy_tail_next;
     // The capture may pair while its age since the edge step is below pending_max_age; busy_left
     // tells the age, and this register says it one step ahead: set at the edge, it falls once
     // busy_left has counted below in_time_left. An equality, not busy_left >= in_time_left: the
@@ -726,22 +765,22 @@ struct VetoKernel {
     d.in_time = start | (q.in_time & ~in_time_ends);
     d.in_time_tail = in_time_ends & q.edge_fall;
 
-    // The window: both samples of the steps after the edge, the edge's own sample and the one
-    // after it, up to window_samples samples: the falling-edge sample's window ends with the
-    // rising-edge sample of its last step (`tail`).
-    const B<1> tail = bit(q.window_fall, Cfg::window_cycles - 1);
+    // The window: the edge's own sample and the ones after it, window_samples in all. Each half
+    // is OR-ed apart, so that every accumulator bit is one LUT after the start (at a
+    // falling-edge start the rising-edge sample before the edge is left out).
     if constexpr (Cfg::window_cycles == 1) {
       d.window_fall = start_fall;
     } else {
       d.window_fall = concat(slice<win_fall_bits - 1>(q.window_fall, 0), start_fall);
     }
-    const B<mc_lines> both = mc_rise | mc_fall;
-    const B<mc_lines> running = name(labels.pattern, q.acc | mc_rise | (mc_fall & spread(~tail)));
-    d.acc = mux(start, mux(start_fall, mc_fall, both), running);
+    const B<mc_lines> running =
+        name(labels.pattern, q.acc_rise | q.acc_fall | mc_rise | mc_fall);
+    d.acc_rise = ((q.acc_rise & spread(~start)) | mc_rise) & spread(~start_fall);
+    d.acc_fall = (q.acc_fall & spread(~start)) | mc_fall;
     if constexpr (Cfg::window_cycles == 1) {
       d.window = k<win_bits>(0);
       // A rising-edge sample's window is its own cycle.
-      return {start_rise | tail, mux(start_rise, both, running), tail};
+      return {start_rise | tail, mux(start_rise, mc_rise | mc_fall, running), tail};
     } else {
       if constexpr (Cfg::window_cycles == 2) {
         d.window = start_rise;
@@ -778,7 +817,9 @@ struct VetoKernel {
     const B<1> keeps_tail = q.pend_valid & ~pending_taken & q.in_time_tail;
     d.pend_valid = waits | keeps | keeps_tail;
     d.pend_tail = keeps_tail & ~waits;
-    d.pend_pattern = mux(waits, c.pattern, q.pend_pattern);
+    // The pattern loads at every completion, paired or not (a paired one is never used), so
+    // that its 19 bits wait for the completion flag alone and not for the pairing decision.
+    d.pend_pattern = mux(c.done, c.pattern, q.pend_pattern);
   }
 
   // Pairing: a capture that completes pairs with the other telescope's waiting capture, or with
