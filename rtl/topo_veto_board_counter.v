@@ -7,6 +7,8 @@
 // - the count is held in segments of SegWidth bits (seg_q); a segment that wraps registers a
 //   carry (carry_q) that the next segment adds one cycle later, so segment k lags segment 0
 //   by k cycles and each adder is SegWidth bits long (an adder, not an enable);
+// - whether a segment is all ones is registered (full_q), from its value and its step, so
+//   that the carry (which arrives from the segment below, across the die) meets one gate;
 // - the segments themselves count on past all ones (they wrap); saturation is a sticky flag,
 //   sat_q, set when the top segment wraps and cleared only by clr_i: the count is all ones
 //   from then on. This is exact: the count is 2^Width - 1 on the event that makes it so, and
@@ -41,6 +43,8 @@ module topo_veto_board_counter #(
   reg  [Width-1:0]  seg_d;
   reg  [NumSeg-2:0] carry_q;  // carry_q[k]: segment k wrapped, segment k + 1 adds one
   reg  [NumSeg-2:0] carry_d;
+  reg  [NumSeg-2:0] full_q;   // full_q[k]: segment k is all ones (its next step wraps it)
+  reg  [NumSeg-2:0] full_d;
   reg               sat_q;    // the count reached 2^Width (the top segment wrapped): saturated
   reg               sat_d;
 
@@ -50,9 +54,12 @@ module topo_veto_board_counter #(
   always @(*) begin
     seg_d   = seg_q;
     carry_d = {(NumSeg-1){1'b0}};
+    full_d  = {(NumSeg-1){1'b0}};
     for (k = 0; k < NumSeg - 1; k = k + 1) begin
       seg_d[SegWidth*k +: SegWidth] = seg_q[SegWidth*k +: SegWidth] + {{(SegWidth-1){1'b0}}, step[k]};
-      carry_d[k] = step[k] && (seg_q[SegWidth*k +: SegWidth] == {SegWidth{1'b1}});
+      carry_d[k] = step[k] && full_q[k];
+      full_d[k]  = step[k] ? (seg_q[SegWidth*k +: SegWidth] == {{(SegWidth-1){1'b1}}, 1'b0})
+                           : (seg_q[SegWidth*k +: SegWidth] == {SegWidth{1'b1}});
     end
     seg_d[Width-1 -: TopBits] = seg_q[Width-1 -: TopBits] + {{(TopBits-1){1'b0}}, step[NumSeg-1]};
     sat_d = sat_q | (step[NumSeg-1] && (seg_q[Width-1 -: TopBits] == {TopBits{1'b1}}));
@@ -63,11 +70,13 @@ module topo_veto_board_counter #(
       inc_q   <= 1'b0;
       seg_q   <= {Width{1'b0}};
       carry_q <= {(NumSeg-1){1'b0}};
+      full_q  <= {(NumSeg-1){1'b0}};
       sat_q   <= 1'b0;
     end else begin
       inc_q   <= inc_i;
       seg_q   <= seg_d;
       carry_q <= carry_d;
+      full_q  <= full_d;
       sat_q   <= sat_d;
     end
   end

@@ -6,7 +6,7 @@
 // Size: 138 registers, 2171 flip-flops
 // Inputs (SHA-256):
 //   16b765752372c2052d17c95614671c58c496056ae8d9b53921ee987992bb85e9  hls/include/topo_hls/config.hpp
-//   881678454eb9c16259de1d54d5ba00bb9fa803f654826b57269fb89ec6189689  hls/include/topo_hls/kernel.hpp
+//   73f571f0ab6d739b0d7cfe414677457390308ef22a796d9113c8fceb80aecbea  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
@@ -407,6 +407,10 @@ module topo_veto_core_100mhz (
   wire [39:0]  m1_line14_d;
   reg          m1_l1_prev_q;         // delayed L1 of the previous sample (edge detect)
   wire         m1_l1_prev_d;
+  reg          m1_free_rise_q;       // not busy in this cycle (an edge in either sample starts) (reset to 1'd1)
+  wire         m1_free_rise_d;
+  reg          m1_free_fall_q;       // not busy in this cycle's falling-edge sample (reset to 1'd1)
+  wire         m1_free_fall_d;
   reg          m1_edge_fall_q;       // the latest capture's edge was a falling-edge sample
   wire         m1_edge_fall_d;
   reg          m1_busy_q;            // busy after an accepted L1 edge
@@ -415,10 +419,6 @@ module topo_veto_core_100mhz (
   wire [3:0]   m1_busy_left_d;
   reg          m1_busy_ending_q;     // this is the last busy cycle
   wire         m1_busy_ending_d;
-  (* keep *) reg          m1_free_rise_q;       // not busy in this cycle (an edge in either sample starts) (reset to 1'd1)
-  wire         m1_free_rise_d;
-  (* keep *) reg          m1_free_fall_q;       // not busy in this cycle's falling-edge sample (reset to 1'd1)
-  wire         m1_free_fall_d;
   reg          m1_in_time_q;         // the latest capture may still pair next cycle
   wire         m1_in_time_d;
   reg          m1_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
@@ -469,6 +469,10 @@ module topo_veto_core_100mhz (
   wire [39:0]  m2_line14_d;
   reg          m2_l1_prev_q;         // delayed L1 of the previous sample (edge detect)
   wire         m2_l1_prev_d;
+  reg          m2_free_rise_q;       // not busy in this cycle (an edge in either sample starts) (reset to 1'd1)
+  wire         m2_free_rise_d;
+  reg          m2_free_fall_q;       // not busy in this cycle's falling-edge sample (reset to 1'd1)
+  wire         m2_free_fall_d;
   reg          m2_edge_fall_q;       // the latest capture's edge was a falling-edge sample
   wire         m2_edge_fall_d;
   reg          m2_busy_q;            // busy after an accepted L1 edge
@@ -477,10 +481,6 @@ module topo_veto_core_100mhz (
   wire [3:0]   m2_busy_left_d;
   reg          m2_busy_ending_q;     // this is the last busy cycle
   wire         m2_busy_ending_d;
-  (* keep *) reg          m2_free_rise_q;       // not busy in this cycle (an edge in either sample starts) (reset to 1'd1)
-  wire         m2_free_rise_d;
-  (* keep *) reg          m2_free_fall_q;       // not busy in this cycle's falling-edge sample (reset to 1'd1)
-  wire         m2_free_fall_d;
   reg          m2_in_time_q;         // the latest capture may still pair next cycle
   wire         m2_in_time_d;
   reg          m2_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
@@ -594,32 +594,32 @@ module topo_veto_core_100mhz (
   wire t599 = m1_lines_used[20];
   wire [18:0] t600 = m1_lines_used[19:1];
   wire [18:0] t606 = ((~m1_window_fall_q ? 19'h7ffff : 19'h0) & m1_lines_used[39:21]);
-  wire t611 = (m1_free_rise_q & t598 & ~m1_l1_prev_q);
+  wire t609 = (m1_free_rise_q & t598 & ~m1_l1_prev_q);
   wire t612 = (m1_free_fall_q & t599 & ~t598);
-  wire m1_start = (t611 | t612);
+  wire m1_start = (t609 | t612);
   wire t617 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
   wire t620 = (m1_busy_left_q == 4'd1);
   wire t624 = ~t617;
   wire t628 = (t620 & m1_busy_q & m1_in_time_q);
   wire [18:0] m1_pattern = (t606 | t600 | m1_acc_rise_q | m1_acc_fall_q);
   wire [18:0] t639 = (~m1_start ? 19'h7ffff : 19'h0);
-  wire t645 = (m1_window_fall_q | t611);
+  wire t645 = (m1_window_fall_q | t609);
   wire [19:0] t656 = {~ctrl_m2_mask_q, 1'd1};
   wire [39:0] m2_lines_used = ({t656, t656} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
   wire t692 = m2_lines_used[0];
   wire t693 = m2_lines_used[20];
   wire [18:0] t694 = m2_lines_used[19:1];
   wire [18:0] t698 = ((~m2_window_fall_q ? 19'h7ffff : 19'h0) & m2_lines_used[39:21]);
-  wire t703 = (m2_free_rise_q & t692 & ~m2_l1_prev_q);
+  wire t701 = (m2_free_rise_q & t692 & ~m2_l1_prev_q);
   wire t704 = (m2_free_fall_q & t693 & ~t692);
-  wire m2_start = (t703 | t704);
+  wire m2_start = (t701 | t704);
   wire t709 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
   wire t712 = (m2_busy_left_q == 4'd1);
   wire t716 = ~t709;
   wire t720 = (t712 & m2_busy_q & m2_in_time_q);
   wire [18:0] m2_pattern = (t698 | t694 | m2_acc_rise_q | m2_acc_fall_q);
   wire [18:0] t731 = (~m2_start ? 19'h7ffff : 19'h0);
-  wire t737 = (m2_window_fall_q | t703);
+  wire t737 = (m2_window_fall_q | t701);
   wire t744 = (t645 & ~t737);
   wire t746 = ((m1_window_fall_q | ~m2_pend_tail_q) & m2_pend_valid_q & t744);
   wire t750 = (t737 & ~t645);
@@ -631,12 +631,12 @@ module topo_veto_core_100mhz (
   wire t758 = (m1_pend_valid_q & t757);
   wire m1_keeps = (m1_in_time_q & t758);
   wire t760 = (m1_in_time_tail_q & t758);
-  wire [18:0] t765 = (t645 ? (t611 ? (t600 | t606) : m1_pattern) : m1_pend_pattern_q);
+  wire [18:0] t765 = (t645 ? (t609 ? (t600 | t606) : m1_pattern) : m1_pend_pattern_q);
   wire m2_waits = (t750 & t757);
   wire t767 = (m2_pend_valid_q & t755);
   wire m2_keeps = (m2_in_time_q & t767);
   wire t769 = (m2_in_time_tail_q & t767);
-  wire [18:0] t774 = (t737 ? (t703 ? (t694 | t698) : m2_pattern) : m2_pend_pattern_q);
+  wire [18:0] t774 = (t737 ? (t701 ? (t694 | t698) : m2_pattern) : m2_pend_pattern_q);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
   wire [18:0] t843 = (pair_m2_q & accepted);
   wire [2:0] hit_parts = {(|t843[18:16]), {(|t843[15:8]), (|t843[7:0])}};
@@ -697,12 +697,12 @@ module topo_veto_core_100mhz (
   assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync0_q : m1_line14_q);
   assign m1_line14_d = (m1_sync0_q & (ctrl_m1_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
   assign m1_l1_prev_d = t599;
+  assign m1_free_rise_d = (t624 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q));
+  assign m1_free_fall_d = t624;
   assign m1_edge_fall_d = (m1_start ? t612 : m1_edge_fall_q);
   assign m1_busy_d = t617;
   assign m1_busy_left_d = (m1_start ? 4'd8 : (m1_busy_left_q - 4'd1));
   assign m1_busy_ending_d = (m1_busy_q & t620);
-  assign m1_free_rise_d = (t624 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q));
-  assign m1_free_fall_d = t624;
   assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t628));
   assign m1_in_time_tail_d = (m1_edge_fall_q & t628);
   assign m1_window_fall_d = t612;
@@ -728,12 +728,12 @@ module topo_veto_core_100mhz (
   assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync0_q : m2_line14_q);
   assign m2_line14_d = (m2_sync0_q & (ctrl_m2_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
   assign m2_l1_prev_d = t693;
+  assign m2_free_rise_d = (t716 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q));
+  assign m2_free_fall_d = t716;
   assign m2_edge_fall_d = (m2_start ? t704 : m2_edge_fall_q);
   assign m2_busy_d = t709;
   assign m2_busy_left_d = (m2_start ? 4'd8 : (m2_busy_left_q - 4'd1));
   assign m2_busy_ending_d = (m2_busy_q & t712);
-  assign m2_free_rise_d = (t716 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q));
-  assign m2_free_fall_d = t716;
   assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t720));
   assign m2_in_time_tail_d = (m2_edge_fall_q & t720);
   assign m2_window_fall_d = t704;
@@ -817,11 +817,11 @@ module topo_veto_core_100mhz (
       m1_line13_q <= 40'h0;
       m1_line14_q <= 40'h0;
       m1_l1_prev_q <= 1'd0;
+      m1_free_rise_q <= 1'd1;
+      m1_free_fall_q <= 1'd1;
       m1_edge_fall_q <= 1'd0;
       m1_busy_q <= 1'd0;
       m1_busy_ending_q <= 1'd0;
-      m1_free_rise_q <= 1'd1;
-      m1_free_fall_q <= 1'd1;
       m1_in_time_q <= 1'd0;
       m1_in_time_tail_q <= 1'd0;
       m1_window_fall_q <= 1'd0;
@@ -844,11 +844,11 @@ module topo_veto_core_100mhz (
       m2_line13_q <= 40'h0;
       m2_line14_q <= 40'h0;
       m2_l1_prev_q <= 1'd0;
+      m2_free_rise_q <= 1'd1;
+      m2_free_fall_q <= 1'd1;
       m2_edge_fall_q <= 1'd0;
       m2_busy_q <= 1'd0;
       m2_busy_ending_q <= 1'd0;
-      m2_free_rise_q <= 1'd1;
-      m2_free_fall_q <= 1'd1;
       m2_in_time_q <= 1'd0;
       m2_in_time_tail_q <= 1'd0;
       m2_window_fall_q <= 1'd0;
@@ -919,11 +919,11 @@ module topo_veto_core_100mhz (
       m1_line13_q <= m1_line13_d;
       m1_line14_q <= m1_line14_d;
       m1_l1_prev_q <= m1_l1_prev_d;
+      m1_free_rise_q <= m1_free_rise_d;
+      m1_free_fall_q <= m1_free_fall_d;
       m1_edge_fall_q <= m1_edge_fall_d;
       m1_busy_q <= m1_busy_d;
       m1_busy_ending_q <= m1_busy_ending_d;
-      m1_free_rise_q <= m1_free_rise_d;
-      m1_free_fall_q <= m1_free_fall_d;
       m1_in_time_q <= m1_in_time_d;
       m1_in_time_tail_q <= m1_in_time_tail_d;
       m1_window_fall_q <= m1_window_fall_d;
@@ -946,11 +946,11 @@ module topo_veto_core_100mhz (
       m2_line13_q <= m2_line13_d;
       m2_line14_q <= m2_line14_d;
       m2_l1_prev_q <= m2_l1_prev_d;
+      m2_free_rise_q <= m2_free_rise_d;
+      m2_free_fall_q <= m2_free_fall_d;
       m2_edge_fall_q <= m2_edge_fall_d;
       m2_busy_q <= m2_busy_d;
       m2_busy_ending_q <= m2_busy_ending_d;
-      m2_free_rise_q <= m2_free_rise_d;
-      m2_free_fall_q <= m2_free_fall_d;
       m2_in_time_q <= m2_in_time_d;
       m2_in_time_tail_q <= m2_in_time_tail_d;
       m2_window_fall_q <= m2_window_fall_d;

@@ -3,10 +3,10 @@
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 4, busy 40, coincidence +-36 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 149 registers, 2322 flip-flops
+// Size: 145 registers, 2318 flip-flops
 // Inputs (SHA-256):
 //   16b765752372c2052d17c95614671c58c496056ae8d9b53921ee987992bb85e9  hls/include/topo_hls/config.hpp
-//   881678454eb9c16259de1d54d5ba00bb9fa803f654826b57269fb89ec6189689  hls/include/topo_hls/kernel.hpp
+//   73f571f0ab6d739b0d7cfe414677457390308ef22a796d9113c8fceb80aecbea  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
@@ -407,8 +407,8 @@ module topo_veto_core_200mhz (
   wire [39:0]  m1_line14_d;
   reg  [38:0]  m1_lines_q;           // delayed, masked lines but the rising-edge L1 (line register)
   wire [38:0]  m1_lines_d;
-  reg  [1:0]   m1_edges_q;           // L1 edges of the line register's samples {fall, rise}
-  wire [1:0]   m1_edges_d;
+  reg  [1:0]   m1_starts_q;          // captures starting in this cycle's samples {fall, rise}
+  wire [1:0]   m1_starts_d;
   reg          m1_edge_fall_q;       // the latest capture's edge was a falling-edge sample
   wire         m1_edge_fall_d;
   reg          m1_busy_q;            // busy after an accepted L1 edge
@@ -417,10 +417,6 @@ module topo_veto_core_200mhz (
   wire [4:0]   m1_busy_left_d;
   reg          m1_busy_ending_q;     // this is the last busy cycle
   wire         m1_busy_ending_d;
-  (* keep *) reg          m1_free_rise_q;       // not busy in this cycle (an edge in either sample starts) (reset to 1'd1)
-  wire         m1_free_rise_d;
-  (* keep *) reg          m1_free_fall_q;       // not busy in this cycle's falling-edge sample (reset to 1'd1)
-  wire         m1_free_fall_d;
   reg          m1_in_time_q;         // the latest capture may still pair next cycle
   wire         m1_in_time_d;
   reg          m1_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
@@ -473,8 +469,8 @@ module topo_veto_core_200mhz (
   wire [39:0]  m2_line14_d;
   reg  [38:0]  m2_lines_q;           // delayed, masked lines but the rising-edge L1 (line register)
   wire [38:0]  m2_lines_d;
-  reg  [1:0]   m2_edges_q;           // L1 edges of the line register's samples {fall, rise}
-  wire [1:0]   m2_edges_d;
+  reg  [1:0]   m2_starts_q;          // captures starting in this cycle's samples {fall, rise}
+  wire [1:0]   m2_starts_d;
   reg          m2_edge_fall_q;       // the latest capture's edge was a falling-edge sample
   wire         m2_edge_fall_d;
   reg          m2_busy_q;            // busy after an accepted L1 edge
@@ -483,10 +479,6 @@ module topo_veto_core_200mhz (
   wire [4:0]   m2_busy_left_d;
   reg          m2_busy_ending_q;     // this is the last busy cycle
   wire         m2_busy_ending_d;
-  (* keep *) reg          m2_free_rise_q;       // not busy in this cycle (an edge in either sample starts) (reset to 1'd1)
-  wire         m2_free_rise_d;
-  (* keep *) reg          m2_free_fall_q;       // not busy in this cycle's falling-edge sample (reset to 1'd1)
-  wire         m2_free_fall_d;
   reg          m2_in_time_q;         // the latest capture may still pair next cycle
   wire         m2_in_time_d;
   reg          m2_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
@@ -579,128 +571,128 @@ module topo_veto_core_200mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t165 = az_turn_i[15:8];
-  wire [7:0] t166 = az_turn_i[7:0];
-  wire t169 = ctrl_az_hi0_q[0];
-  wire t170 = ctrl_az_hi0_q[1];
-  wire t171 = ctrl_az_hi0_q[2];
-  wire t173 = ctrl_az_hi0_q[3];
-  wire t175 = ctrl_az_hi0_q[4];
-  wire t177 = ctrl_az_hi0_q[5];
-  wire t178 = ((t170 & t171 & t173) | t175 | t177);
-  wire t179 = ctrl_az_hi0_q[6];
-  wire t180 = (t178 | t179);
-  wire t181 = ctrl_az_hi0_q[7];
-  wire t189 = ctrl_az_lo_q[0];
-  wire t190 = ctrl_az_lo_q[1];
-  wire t192 = ctrl_az_lo_q[2];
-  wire t194 = ctrl_az_lo_q[3];
-  wire t196 = ctrl_az_lo_q[4];
-  wire t198 = ctrl_az_lo_q[5];
-  wire t200 = ctrl_az_lo_q[6];
-  wire t202 = ctrl_az_lo_q[7];
-  wire t203 = (((t189 & t190) | t192 | t194 | t196 | t198 | t200) & t202);
-  wire t209 = (t177 & (t175 | t173 | t171 | (t169 & t170)));
-  wire t210 = (t179 | t209);
-  wire t225 = (t202 & t200 & (t198 | (t196 & t194 & (t192 | t189 | t190))));
-  wire t232 = (t177 & t175 & t173 & (t171 | t169 | t170));
-  wire t233 = (t179 | t232);
-  wire t247 = (t202 | t200 | (t198 & (t196 | (t194 & t190 & t192))));
-  wire t250 = (t178 & t179);
-  wire t261 = (t179 & t209);
-  wire t272 = (t179 & t232);
-  wire t346 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t571 = {~ctrl_m1_mask_q, 1'd1};
-  wire [39:0] t608 = ({t571, t571} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_line0_q));
-  wire t609 = m1_window_fall_q[1];
-  wire t610 = m1_window_fall_q[0];
-  wire t621 = t608[0];
-  wire [18:0] t627 = m1_lines_q[18:0];
-  wire [18:0] t628 = m1_lines_q[38:20];
-  wire t631 = (m1_free_rise_q & m1_edges_q[0]);
-  wire t632 = (m1_free_fall_q & m1_edges_q[1]);
-  wire m1_start = (t631 | t632);
-  wire t637 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
-  wire t640 = (m1_busy_left_q == 5'h1);
-  wire t644 = ~t637;
-  wire t648 = (t640 & m1_busy_q & m1_in_time_q);
-  wire [18:0] m1_pattern = (t628 | t627 | m1_acc_rise_q | m1_acc_fall_q);
-  wire [18:0] t660 = (~m1_start ? 19'h7ffff : 19'h0);
-  wire t666 = (m1_window_q | t609);
-  wire [19:0] t675 = {~ctrl_m2_mask_q, 1'd1};
-  wire [39:0] t710 = ({t675, t675} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
-  wire t711 = m2_window_fall_q[1];
-  wire t712 = m2_window_fall_q[0];
-  wire t721 = t710[0];
-  wire [18:0] t727 = m2_lines_q[18:0];
-  wire [18:0] t728 = m2_lines_q[38:20];
-  wire t731 = (m2_free_rise_q & m2_edges_q[0]);
-  wire t732 = (m2_free_fall_q & m2_edges_q[1]);
-  wire m2_start = (t731 | t732);
-  wire t737 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
-  wire t740 = (m2_busy_left_q == 5'h1);
-  wire t744 = ~t737;
-  wire t748 = (t740 & m2_busy_q & m2_in_time_q);
-  wire [18:0] m2_pattern = (t728 | t727 | m2_acc_rise_q | m2_acc_fall_q);
-  wire [18:0] t760 = (~m2_start ? 19'h7ffff : 19'h0);
-  wire t766 = (m2_window_q | t711);
-  wire t771 = (t666 & ~t766);
-  wire t773 = ((t609 | ~m2_pend_tail_q) & m2_pend_valid_q & t771);
-  wire t777 = (t766 & ~t666);
-  wire t779 = ((t711 | ~m1_pend_tail_q) & m1_pend_valid_q & t777);
-  wire paired = (t779 | (t666 & t766) | t773);
-  wire t782 = ~t773;
-  wire m1_waits = (t771 & t782);
-  wire t784 = ~t779;
-  wire t785 = (m1_pend_valid_q & t784);
-  wire m1_keeps = (m1_in_time_q & t785);
-  wire t787 = (m1_in_time_tail_q & t785);
-  wire [18:0] t792 = (t666 ? m1_pattern : m1_pend_pattern_q);
-  wire m2_waits = (t777 & t784);
-  wire t794 = (m2_pend_valid_q & t782);
-  wire m2_keeps = (m2_in_time_q & t794);
-  wire t796 = (m2_in_time_tail_q & t794);
-  wire [18:0] t801 = (t766 ? m2_pattern : m2_pend_pattern_q);
+  wire [7:0] t161 = az_turn_i[15:8];
+  wire [7:0] t162 = az_turn_i[7:0];
+  wire t165 = ctrl_az_hi0_q[0];
+  wire t166 = ctrl_az_hi0_q[1];
+  wire t167 = ctrl_az_hi0_q[2];
+  wire t169 = ctrl_az_hi0_q[3];
+  wire t171 = ctrl_az_hi0_q[4];
+  wire t173 = ctrl_az_hi0_q[5];
+  wire t174 = ((t166 & t167 & t169) | t171 | t173);
+  wire t175 = ctrl_az_hi0_q[6];
+  wire t176 = (t174 | t175);
+  wire t177 = ctrl_az_hi0_q[7];
+  wire t185 = ctrl_az_lo_q[0];
+  wire t186 = ctrl_az_lo_q[1];
+  wire t188 = ctrl_az_lo_q[2];
+  wire t190 = ctrl_az_lo_q[3];
+  wire t192 = ctrl_az_lo_q[4];
+  wire t194 = ctrl_az_lo_q[5];
+  wire t196 = ctrl_az_lo_q[6];
+  wire t198 = ctrl_az_lo_q[7];
+  wire t199 = (((t185 & t186) | t188 | t190 | t192 | t194 | t196) & t198);
+  wire t205 = (t173 & (t171 | t169 | t167 | (t165 & t166)));
+  wire t206 = (t175 | t205);
+  wire t221 = (t198 & t196 & (t194 | (t192 & t190 & (t188 | t185 | t186))));
+  wire t228 = (t173 & t171 & t169 & (t167 | t165 | t166));
+  wire t229 = (t175 | t228);
+  wire t243 = (t198 | t196 | (t194 & (t192 | (t190 & t186 & t188))));
+  wire t246 = (t174 & t175);
+  wire t257 = (t175 & t205);
+  wire t268 = (t175 & t228);
+  wire t342 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t567 = {~ctrl_m1_mask_q, 1'd1};
+  wire [39:0] t604 = ({t567, t567} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_line0_q));
+  wire t605 = m1_window_fall_q[1];
+  wire t606 = m1_window_fall_q[0];
+  wire t617 = t604[0];
+  wire [18:0] t622 = m1_lines_q[18:0];
+  wire [18:0] t623 = m1_lines_q[38:20];
+  wire t624 = m1_starts_q[0];
+  wire t625 = m1_starts_q[1];
+  wire m1_start = (t624 | t625);
+  wire t630 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t633 = (m1_busy_left_q == 5'h1);
+  wire t637 = ~t630;
+  wire t644 = (t633 & m1_busy_q & m1_in_time_q);
+  wire [18:0] m1_pattern = (t623 | t622 | m1_acc_rise_q | m1_acc_fall_q);
+  wire [18:0] t656 = (~m1_start ? 19'h7ffff : 19'h0);
+  wire t662 = (m1_window_q | t605);
+  wire [19:0] t671 = {~ctrl_m2_mask_q, 1'd1};
+  wire [39:0] t706 = ({t671, t671} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
+  wire t707 = m2_window_fall_q[1];
+  wire t708 = m2_window_fall_q[0];
+  wire t717 = t706[0];
+  wire [18:0] t722 = m2_lines_q[18:0];
+  wire [18:0] t723 = m2_lines_q[38:20];
+  wire t724 = m2_starts_q[0];
+  wire t725 = m2_starts_q[1];
+  wire m2_start = (t724 | t725);
+  wire t730 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t733 = (m2_busy_left_q == 5'h1);
+  wire t737 = ~t730;
+  wire t744 = (t733 & m2_busy_q & m2_in_time_q);
+  wire [18:0] m2_pattern = (t723 | t722 | m2_acc_rise_q | m2_acc_fall_q);
+  wire [18:0] t756 = (~m2_start ? 19'h7ffff : 19'h0);
+  wire t762 = (m2_window_q | t707);
+  wire t767 = (t662 & ~t762);
+  wire t769 = ((t605 | ~m2_pend_tail_q) & m2_pend_valid_q & t767);
+  wire t773 = (t762 & ~t662);
+  wire t775 = ((t707 | ~m1_pend_tail_q) & m1_pend_valid_q & t773);
+  wire paired = (t775 | (t662 & t762) | t769);
+  wire t778 = ~t769;
+  wire m1_waits = (t767 & t778);
+  wire t780 = ~t775;
+  wire t781 = (m1_pend_valid_q & t780);
+  wire m1_keeps = (m1_in_time_q & t781);
+  wire t783 = (m1_in_time_tail_q & t781);
+  wire [18:0] t788 = (t662 ? m1_pattern : m1_pend_pattern_q);
+  wire m2_waits = (t773 & t780);
+  wire t790 = (m2_pend_valid_q & t778);
+  wire m2_keeps = (m2_in_time_q & t790);
+  wire t792 = (m2_in_time_tail_q & t790);
+  wire [18:0] t797 = (t762 ? m2_pattern : m2_pend_pattern_q);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t870 = (a_accepted_q & a_m2_q);
-  wire [2:0] hit_parts = {(|t870[18:16]), {(|t870[15:8]), (|t870[7:0])}};
+  wire [18:0] t866 = (a_accepted_q & a_m2_q);
+  wire [2:0] hit_parts = {(|t866[18:16]), {(|t866[15:8]), (|t866[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [18:0] t890 = (b_valid_q ? 19'h7ffff : 19'h0);
-  wire t893 = ~b_valid_q;
-  wire [3:0] t927 = az_age_q[3:0];
-  wire [3:0] t928 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t933 = az_age_q[7:4];
-  wire [3:0] t934 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t941 = az_age_q[11:8];
-  wire [3:0] t942 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t949 = az_age_q[15:12];
-  wire [3:0] t950 = ctrl_az_timeout_q[15:12];
+  wire [18:0] t886 = (b_valid_q ? 19'h7ffff : 19'h0);
+  wire t889 = ~b_valid_q;
+  wire [3:0] t923 = az_age_q[3:0];
+  wire [3:0] t924 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t929 = az_age_q[7:4];
+  wire [3:0] t930 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t937 = az_age_q[11:8];
+  wire [3:0] t938 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t945 = az_age_q[15:12];
+  wire [3:0] t946 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (16'h1 << m1_delay_i);
   assign ctrl_m2_delay_sel_d = (16'h1 << m2_delay_i);
-  assign ctrl_az_hi0_d = t165;
-  assign ctrl_az_hi1_d = t165;
-  assign ctrl_az_lo_d = t166;
+  assign ctrl_az_hi0_d = t161;
+  assign ctrl_az_hi1_d = t161;
+  assign ctrl_az_lo_d = t162;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t180 | t181) ? 12'h1 : 12'h0) | ((t181 | t210) ? 12'h2 : 12'h0) | ((t181 | t233) ? 12'h4 : 12'h0) | ((t181 | t250) ? 12'h8 : 12'h0) | ((t181 | t261) ? 12'h10 : 12'h0) | ((t181 | t272) ? 12'h20 : 12'h0) | ((t180 & t181) ? 12'h40 : 12'h0) | ((t181 & t210) ? 12'h80 : 12'h0) | ((t181 & t233) ? 12'h100 : 12'h0) | ((t181 & t250) ? 12'h200 : 12'h0) | ((t181 & t261) ? 12'h400 : 12'h0) | ((t181 & t272) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t176 | t177) ? 12'h1 : 12'h0) | ((t177 | t206) ? 12'h2 : 12'h0) | ((t177 | t229) ? 12'h4 : 12'h0) | ((t177 | t246) ? 12'h8 : 12'h0) | ((t177 | t257) ? 12'h10 : 12'h0) | ((t177 | t268) ? 12'h20 : 12'h0) | ((t176 & t177) ? 12'h40 : 12'h0) | ((t177 & t206) ? 12'h80 : 12'h0) | ((t177 & t229) ? 12'h100 : 12'h0) | ((t177 & t246) ? 12'h200 : 12'h0) | ((t177 & t257) ? 12'h400 : 12'h0) | ((t177 & t268) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t203 ? 12'h1 : 12'h0) | (t225 ? 12'h2 : 12'h0) | (t247 ? 12'h4 : 12'h0) | (t203 ? 12'h8 : 12'h0) | (t225 ? 12'h10 : 12'h0) | (t247 ? 12'h20 : 12'h0) | (t203 ? 12'h40 : 12'h0) | (t225 ? 12'h80 : 12'h0) | (t247 ? 12'h100 : 12'h0) | (t203 ? 12'h200 : 12'h0) | (t225 ? 12'h400 : 12'h0) | (t247 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t199 ? 12'h1 : 12'h0) | (t221 ? 12'h2 : 12'h0) | (t243 ? 12'h4 : 12'h0) | (t199 ? 12'h8 : 12'h0) | (t221 ? 12'h10 : 12'h0) | (t243 ? 12'h20 : 12'h0) | (t199 ? 12'h40 : 12'h0) | (t221 ? 12'h80 : 12'h0) | (t243 ? 12'h100 : 12'h0) | (t199 ? 12'h200 : 12'h0) | (t221 ? 12'h400 : 12'h0) | (t243 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_decides1_d = (ctrl_az_valid_q & (t346 | (ctrl_mode_q == 2'd0)));
-  assign tc_ring1_d = t346;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t342 | (ctrl_mode_q == 2'd0)));
+  assign tc_ring1_d = t342;
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t165), (ctrl_az_lo_q != t166)}};
+  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t161), (ctrl_az_lo_q != t162)}};
   assign tc_seen_d = (|tc_changed_q);
   assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
   assign tc_later_d = (tc_seen_q | (|tc_recent_q));
@@ -720,23 +712,21 @@ module topo_veto_core_200mhz (
   assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync0_q : m1_line13_q);
   assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync0_q : m1_line14_q);
   assign m1_line14_d = (m1_sync0_q & (ctrl_m1_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
-  assign m1_lines_d = ({{(~t610 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t608[39:1]);
-  assign m1_edges_d = {(~t621 & t608[20]), (~m1_lines_q[19] & t621)};
-  assign m1_edge_fall_d = (m1_start ? t632 : m1_edge_fall_q);
-  assign m1_busy_d = t637;
+  assign m1_lines_d = ({{(~t606 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t604[39:1]);
+  assign m1_starts_d = {(~t617 & t604[20] & t637), (~m1_lines_q[19] & t617 & t637 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q))};
+  assign m1_edge_fall_d = (m1_start ? t625 : m1_edge_fall_q);
+  assign m1_busy_d = t630;
   assign m1_busy_left_d = (m1_start ? 5'h12 : (m1_busy_left_q - 5'h1));
-  assign m1_busy_ending_d = (m1_busy_q & t640);
-  assign m1_free_rise_d = (t644 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q));
-  assign m1_free_fall_d = t644;
-  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t648));
-  assign m1_in_time_tail_d = (m1_edge_fall_q & t648);
-  assign m1_window_d = t631;
-  assign m1_window_fall_d = {t610, t632};
-  assign m1_acc_rise_d = ((~t632 ? 19'h7ffff : 19'h0) & (t627 | (m1_acc_rise_q & t660)));
-  assign m1_acc_fall_d = (t628 | (m1_acc_fall_q & t660));
-  assign m1_pend_valid_d = (t787 | m1_waits | m1_keeps);
-  assign m1_pend_tail_d = (t787 & ~m1_waits);
-  assign m1_pend_pattern_d = t792;
+  assign m1_busy_ending_d = (m1_busy_q & t633);
+  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t644));
+  assign m1_in_time_tail_d = (m1_edge_fall_q & t644);
+  assign m1_window_d = t624;
+  assign m1_window_fall_d = {t606, t625};
+  assign m1_acc_rise_d = ((~t625 ? 19'h7ffff : 19'h0) & (t622 | (m1_acc_rise_q & t656)));
+  assign m1_acc_fall_d = (t623 | (m1_acc_fall_q & t656));
+  assign m1_pend_valid_d = (t783 | m1_waits | m1_keeps);
+  assign m1_pend_tail_d = (t783 & ~m1_waits);
+  assign m1_pend_pattern_d = t788;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
   assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync0_q : m2_line1_q);
   assign m2_line1_d = (ctrl_m2_delay_sel_q[2] ? m2_sync0_q : m2_line2_q);
@@ -753,26 +743,24 @@ module topo_veto_core_200mhz (
   assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync0_q : m2_line13_q);
   assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync0_q : m2_line14_q);
   assign m2_line14_d = (m2_sync0_q & (ctrl_m2_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
-  assign m2_lines_d = ({{(~t712 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t710[39:1]);
-  assign m2_edges_d = {(~t721 & t710[20]), (~m2_lines_q[19] & t721)};
-  assign m2_edge_fall_d = (m2_start ? t732 : m2_edge_fall_q);
-  assign m2_busy_d = t737;
+  assign m2_lines_d = ({{(~t708 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t706[39:1]);
+  assign m2_starts_d = {(~t717 & t706[20] & t737), (~m2_lines_q[19] & t717 & t737 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q))};
+  assign m2_edge_fall_d = (m2_start ? t725 : m2_edge_fall_q);
+  assign m2_busy_d = t730;
   assign m2_busy_left_d = (m2_start ? 5'h12 : (m2_busy_left_q - 5'h1));
-  assign m2_busy_ending_d = (m2_busy_q & t740);
-  assign m2_free_rise_d = (t744 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q));
-  assign m2_free_fall_d = t744;
-  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t748));
-  assign m2_in_time_tail_d = (m2_edge_fall_q & t748);
-  assign m2_window_d = t731;
-  assign m2_window_fall_d = {t712, t732};
-  assign m2_acc_rise_d = ((~t732 ? 19'h7ffff : 19'h0) & (t727 | (m2_acc_rise_q & t760)));
-  assign m2_acc_fall_d = (t728 | (m2_acc_fall_q & t760));
-  assign m2_pend_valid_d = (t796 | m2_waits | m2_keeps);
-  assign m2_pend_tail_d = (t796 & ~m2_waits);
-  assign m2_pend_pattern_d = t801;
+  assign m2_busy_ending_d = (m2_busy_q & t733);
+  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t744));
+  assign m2_in_time_tail_d = (m2_edge_fall_q & t744);
+  assign m2_window_d = t724;
+  assign m2_window_fall_d = {t708, t725};
+  assign m2_acc_rise_d = ((~t725 ? 19'h7ffff : 19'h0) & (t722 | (m2_acc_rise_q & t756)));
+  assign m2_acc_fall_d = (t723 | (m2_acc_fall_q & t756));
+  assign m2_pend_valid_d = (t792 | m2_waits | m2_keeps);
+  assign m2_pend_tail_d = (t792 & ~m2_waits);
+  assign m2_pend_pattern_d = t797;
   assign pair_valid_d = paired;
-  assign pair_m1_d = t792;
-  assign pair_m2_d = t801;
+  assign pair_m1_d = t788;
+  assign pair_m2_d = t797;
   assign a_valid_d = pair_valid_q;
   assign a_accepted_d = accepted;
   assign a_m1_d = pair_m1_q;
@@ -787,11 +775,11 @@ module topo_veto_core_200mhz (
   assign b_m2_d = a_m2_q;
   assign dec_valid_d = b_valid_q;
   assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_m1_q & t890);
-  assign dec_m2_d = (b_m2_q & t890);
-  assign veto_d = (vetoes | (t893 & veto_q & ~veto_ending_q));
+  assign dec_m1_d = (b_m1_q & t886);
+  assign dec_m2_d = (b_m2_q & t886);
+  assign veto_d = (vetoes | (t889 & veto_q & ~veto_ending_q));
   assign veto_left_d = (b_valid_q ? 5'h13 : (veto_left_q - 5'h1));
-  assign veto_ending_d = (t893 & (veto_left_q == 5'h1));
+  assign veto_ending_d = (t889 & (veto_left_q == 5'h1));
   assign tick_lo_d = (tick_lo_q + 6'h1);
   assign tick_hi_d = ((tick_lo_q == 6'h3f) ? (tick_hi_last_q ? 12'h0 : (tick_hi_q + 12'h1)) : tick_hi_q);
   assign tick_hi_last_d = (tick_hi_q == 12'hc34);
@@ -800,8 +788,8 @@ module topo_veto_core_200mhz (
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t928 < t927) ? 4'd1 : 4'd0) | ((t934 < t933) ? 4'd2 : 4'd0) | ((t942 < t941) ? 4'd4 : 4'd0) | ((t950 < t949) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t927 == t928) ? 4'd1 : 4'd0) | ((t933 == t934) ? 4'd2 : 4'd0) | ((t941 == t942) ? 4'd4 : 4'd0) | ((t949 == t950) ? 4'd8 : 4'd0));
+  assign age_above_d = (((t924 < t923) ? 4'd1 : 4'd0) | ((t930 < t929) ? 4'd2 : 4'd0) | ((t938 < t937) ? 4'd4 : 4'd0) | ((t946 < t945) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t923 == t924) ? 4'd1 : 4'd0) | ((t929 == t930) ? 4'd2 : 4'd0) | ((t937 == t938) ? 4'd4 : 4'd0) | ((t945 == t946) ? 4'd8 : 4'd0));
   assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
@@ -852,12 +840,10 @@ module topo_veto_core_200mhz (
       m1_line13_q <= 40'h0;
       m1_line14_q <= 40'h0;
       m1_lines_q <= 39'h0;
-      m1_edges_q <= 2'd0;
+      m1_starts_q <= 2'd0;
       m1_edge_fall_q <= 1'd0;
       m1_busy_q <= 1'd0;
       m1_busy_ending_q <= 1'd0;
-      m1_free_rise_q <= 1'd1;
-      m1_free_fall_q <= 1'd1;
       m1_in_time_q <= 1'd0;
       m1_in_time_tail_q <= 1'd0;
       m1_window_q <= 1'd0;
@@ -881,12 +867,10 @@ module topo_veto_core_200mhz (
       m2_line13_q <= 40'h0;
       m2_line14_q <= 40'h0;
       m2_lines_q <= 39'h0;
-      m2_edges_q <= 2'd0;
+      m2_starts_q <= 2'd0;
       m2_edge_fall_q <= 1'd0;
       m2_busy_q <= 1'd0;
       m2_busy_ending_q <= 1'd0;
-      m2_free_rise_q <= 1'd1;
-      m2_free_fall_q <= 1'd1;
       m2_in_time_q <= 1'd0;
       m2_in_time_tail_q <= 1'd0;
       m2_window_q <= 1'd0;
@@ -959,12 +943,10 @@ module topo_veto_core_200mhz (
       m1_line13_q <= m1_line13_d;
       m1_line14_q <= m1_line14_d;
       m1_lines_q <= m1_lines_d;
-      m1_edges_q <= m1_edges_d;
+      m1_starts_q <= m1_starts_d;
       m1_edge_fall_q <= m1_edge_fall_d;
       m1_busy_q <= m1_busy_d;
       m1_busy_ending_q <= m1_busy_ending_d;
-      m1_free_rise_q <= m1_free_rise_d;
-      m1_free_fall_q <= m1_free_fall_d;
       m1_in_time_q <= m1_in_time_d;
       m1_in_time_tail_q <= m1_in_time_tail_d;
       m1_window_q <= m1_window_d;
@@ -988,12 +970,10 @@ module topo_veto_core_200mhz (
       m2_line13_q <= m2_line13_d;
       m2_line14_q <= m2_line14_d;
       m2_lines_q <= m2_lines_d;
-      m2_edges_q <= m2_edges_d;
+      m2_starts_q <= m2_starts_d;
       m2_edge_fall_q <= m2_edge_fall_d;
       m2_busy_q <= m2_busy_d;
       m2_busy_ending_q <= m2_busy_ending_d;
-      m2_free_rise_q <= m2_free_rise_d;
-      m2_free_fall_q <= m2_free_fall_d;
       m2_in_time_q <= m2_in_time_d;
       m2_in_time_tail_q <= m2_in_time_tail_d;
       m2_window_q <= m2_window_d;

@@ -128,7 +128,7 @@ struct VetoKernel {
     std::array<B<pair_bits>, Cfg::core_sync_stages> sync;  // synchronizer after the DDR register
     std::array<B<pair_bits>, Cfg::max_delay_cycles> line;  // insertion delay line
     B<pair_bits - 1> lines;                                // line register (line_stages == 1)
-    B<2> edges;                                            // ... its L1 edges {fall, rise}
+    B<2> starts;                                           // captures starting {fall, rise}
     B<1> l1_prev;                                          // L1 of the previous sample
     B<1> edge_fall;                                        // the latest edge: falling-edge sample
     B<1> busy;                                             // a capture started < B steps ago
@@ -157,20 +157,20 @@ struct VetoKernel {
       if (Cfg::line_stages == 1) {
         f(t + "_lines", lines, "delayed, masked lines but the rising-edge L1 (line register)",
           state_reg);
-        f(t + "_edges", edges, "L1 edges of the line register's samples {fall, rise}",
+        f(t + "_starts", starts, "captures starting in this cycle's samples {fall, rise}",
           state_reg);
       } else {
         f(t + "_l1_prev", l1_prev, "delayed L1 of the previous sample (edge detect)", state_reg);
+        f(t + "_free_rise", free_rise, "not busy in this cycle (an edge in either sample starts)",
+          RegKind{true, false, 1});
+        f(t + "_free_fall", free_fall, "not busy in this cycle's falling-edge sample",
+          RegKind{true, false, 1});
       }
       f(t + "_edge_fall", edge_fall, "the latest capture's edge was a falling-edge sample",
         state_reg);
       f(t + "_busy", busy, "busy after an accepted L1 edge", state_reg);
       f(t + "_busy_left", busy_left, "busy cycles left after the next one", pipe_reg);
       f(t + "_busy_ending", busy_ending, "this is the last busy cycle", state_reg);
-      f(t + "_free_rise", free_rise, "not busy in this cycle (an edge in either sample starts)",
-        RegKind{true, true, 1});
-      f(t + "_free_fall", free_fall, "not busy in this cycle's falling-edge sample",
-        RegKind{true, true, 1});
       f(t + "_in_time", in_time, "the latest capture may still pair next cycle", state_reg);
       f(t + "_in_time_tail", in_time_tail,
         "the latest capture may pair next cycle with a falling-edge partner only", state_reg);
@@ -703,42 +703,37 @@ struct VetoKernel {
     // The falling-edge capture's window ends with the rising-edge sample of its last step
     // (`tail`): the falling-edge sample's macrocells of that step are left out.
     const B<1> tail = bit(q.window_fall, Cfg::window_cycles - 1);
-    B<1> edge_rise, edge_fall;
+    B<1> start_rise, start_fall, edge_rise_next, edge_fall_next;
     B<mc_lines> mc_rise, mc_fall;
     if constexpr (Cfg::line_stages == 1) {
-      // The edges and the tail's mask are worked out in front of the line register, so that
-      // the capture logic starts from flip-flops (its start fans out to 40 registers).
+      // The starts and the tail's mask are worked out in front of the line register, so that
+      // the capture logic starts from flip-flops (a start fans out to 40 registers).
       static_assert(Cfg::window_cycles >= 2, "the tail is known a step ahead");
       const B<1> tail_next = bit(q.window_fall, Cfg::window_cycles - 2);
       // The register holds {mc fall, l1 fall, mc rise}: the rising-edge L1 is used only for the
-      // edges, which are registered beside it.
+      // starts, which are registered beside it.
       const B<pair_bits - 1> tail_mask = concat(concat(spread(~tail_next), k<1>(1)),
                                                 k<mc_lines>(~std::uint64_t{0}));
       d.lines = slice<pair_bits - 1>(delayed, 1) & tail_mask;
-      d.edges = concat(bit(delayed, line_bits) & ~bit(delayed, 0),
-                       bit(delayed, 0) & ~bit(q.lines, mc_lines));
+      edge_rise_next = bit(delayed, 0) & ~bit(q.lines, mc_lines);
+      edge_fall_next = bit(delayed, line_bits) & ~bit(delayed, 0);
       name(labels.lines, q.lines);
       mc_rise = slice<mc_lines>(q.lines, 0);
       mc_fall = slice<mc_lines>(q.lines, line_bits);
-      edge_rise = bit(q.edges, 0);
-      edge_fall = bit(q.edges, 1);
+      start_rise = bit(q.starts, 0);
+      start_fall = bit(q.starts, 1);
     } else {
       name(labels.lines, delayed);
       const B<1> l1_rise = bit(delayed, 0);
       const B<1> l1_fall = bit(delayed, line_bits);
       mc_rise = slice<mc_lines>(delayed, 1);
       mc_fall = slice<mc_lines>(delayed, line_bits + 1) & spread(~tail);
-      edge_rise = l1_rise & ~q.l1_prev;
-      edge_fall = l1_fall & ~l1_rise;
+      // An edge in the rising-edge sample needs the telescope free in both halves; one in the
+      // falling-edge sample, free in that half (the previous busy time may end between).
+      start_rise = l1_rise & ~q.l1_prev & q.free_rise;
+      start_fall = l1_fall & ~l1_rise & q.free_fall;
       d.l1_prev = l1_fall;
     }
-
-    // An edge in the rising-edge sample needs the telescope free in both halves; one in the
-    // falling-edge sample, free in that half (the previous capture's busy time may end between).
-    // The two free flags say it from flip-flops, so that the start (which fans out to 40
-    // registers) is one LUT from registers.
-    const B<1> start_rise = edge_rise & q.free_rise;
-    const B<1> start_fall = edge_fall & q.free_fall;
     const B<1> start = name(labels.start, start_rise | start_fall);
     d.edge_fall = mux(start, start_fall, q.edge_fall);
     // Busy for the edge step and B - 1 more: busy_left counts down from the step after the edge.
@@ -748,10 +743,17 @@ struct VetoKernel {
                       q.busy_left - k<Cfg::busy_bits>(1));
     d.busy_ending = q.busy & (q.busy_left == k<Cfg::busy_bits>(1));
     // The next step is busy in its rising-edge sample only when it ends a falling-edge
-    // sample's busy time.
+    // sample's busy time. An edge in the rising-edge sample needs the telescope free in both
+    // halves; one in the falling-edge sample, free in that half.
     const B<1> busy_tail_next = q.busy & q.busy_ending & q.edge_fall;
-    d.free_fall = ~d.busy;
-    d.free_rise = ~d.busy & ~busy_tail_next;
+    const B<1> free_fall_next = ~d.busy;
+    const B<1> free_rise_next = ~d.busy & ~busy_tail_next;
+    if constexpr (Cfg::line_stages == 1) {
+      d.starts = concat(edge_fall_next & free_fall_next, edge_rise_next & free_rise_next);
+    } else {
+      d.free_fall = free_fall_next;
+      d.free_rise = free_rise_next;
+    }
     // The capture may pair while its age since the edge step is below pending_max_age; busy_left
     // tells the age, and this register says it one step ahead: set at the edge, it falls once
     // busy_left has counted below in_time_left. An equality, not busy_left >= in_time_left: the
