@@ -3,10 +3,10 @@
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 4, busy 40, coincidence +-36 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 145 registers, 2318 flip-flops
+// Size: 146 registers, 2330 flip-flops
 // Inputs (SHA-256):
 //   16b765752372c2052d17c95614671c58c496056ae8d9b53921ee987992bb85e9  hls/include/topo_hls/config.hpp
-//   73f571f0ab6d739b0d7cfe414677457390308ef22a796d9113c8fceb80aecbea  hls/include/topo_hls/kernel.hpp
+//   ffe0b1aa36af4adc68452a5ef341a3362ae30d28850d009657187a5e093dc4f4  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
@@ -421,8 +421,8 @@ module topo_veto_core_200mhz (
   wire         m1_in_time_d;
   reg          m1_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
   wire         m1_in_time_tail_d;
-  reg          m1_window_q;          // capture window after a rising-edge sample, one-hot
-  wire         m1_window_d;
+  reg          m1_done_q;            // a capture completes in this cycle
+  wire         m1_done_d;
   reg  [1:0]   m1_window_fall_q;     // capture window after a falling-edge sample, one-hot
   wire [1:0]   m1_window_fall_d;
   reg  [18:0]  m1_acc_rise_q;        // rising-edge macrocell samples OR-ed so far (no reset)
@@ -483,8 +483,8 @@ module topo_veto_core_200mhz (
   wire         m2_in_time_d;
   reg          m2_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
   wire         m2_in_time_tail_d;
-  reg          m2_window_q;          // capture window after a rising-edge sample, one-hot
-  wire         m2_window_d;
+  reg          m2_done_q;            // a capture completes in this cycle
+  wire         m2_done_d;
   reg  [1:0]   m2_window_fall_q;     // capture window after a falling-edge sample, one-hot
   wire [1:0]   m2_window_fall_d;
   reg  [18:0]  m2_acc_rise_q;        // rising-edge macrocell samples OR-ed so far (no reset)
@@ -499,9 +499,9 @@ module topo_veto_core_200mhz (
   wire [18:0]  m2_pend_pattern_d;
   reg          pair_valid_q;         // a pair of captures formed last cycle
   wire         pair_valid_d;
-  reg  [18:0]  pair_m1_q;            // MAGIC-I pattern of the pair (no reset)
+  (* keep *) reg  [18:0]  pair_m1_q;            // MAGIC-I pattern of the pair (no reset)
   wire [18:0]  pair_m1_d;
-  reg  [18:0]  pair_m2_q;            // MAGIC-II pattern of the pair (no reset)
+  (* keep *) reg  [18:0]  pair_m2_q;            // MAGIC-II pattern of the pair (no reset)
   wire [18:0]  pair_m2_d;
   reg          a_valid_q;            // decision stage A holds a pair
   wire         a_valid_d;
@@ -545,6 +545,8 @@ module topo_veto_core_200mhz (
   wire [5:0]   tick_lo_d;
   reg  [11:0]  tick_hi_q;            // wraps of tick_lo in the millisecond
   wire [11:0]  tick_hi_d;
+  reg  [11:0]  tick_hi_next_q;       // wraps of tick_lo plus one, for the next wrap (no reset)
+  wire [11:0]  tick_hi_next_d;
   reg          tick_hi_last_q;       // tick_hi at its last value
   wire         tick_hi_last_d;
   reg          tick_q;               // last cycle of a millisecond of Az age
@@ -571,128 +573,124 @@ module topo_veto_core_200mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t161 = az_turn_i[15:8];
-  wire [7:0] t162 = az_turn_i[7:0];
-  wire t165 = ctrl_az_hi0_q[0];
-  wire t166 = ctrl_az_hi0_q[1];
-  wire t167 = ctrl_az_hi0_q[2];
-  wire t169 = ctrl_az_hi0_q[3];
-  wire t171 = ctrl_az_hi0_q[4];
-  wire t173 = ctrl_az_hi0_q[5];
-  wire t174 = ((t166 & t167 & t169) | t171 | t173);
-  wire t175 = ctrl_az_hi0_q[6];
-  wire t176 = (t174 | t175);
-  wire t177 = ctrl_az_hi0_q[7];
-  wire t185 = ctrl_az_lo_q[0];
-  wire t186 = ctrl_az_lo_q[1];
-  wire t188 = ctrl_az_lo_q[2];
-  wire t190 = ctrl_az_lo_q[3];
-  wire t192 = ctrl_az_lo_q[4];
-  wire t194 = ctrl_az_lo_q[5];
-  wire t196 = ctrl_az_lo_q[6];
-  wire t198 = ctrl_az_lo_q[7];
-  wire t199 = (((t185 & t186) | t188 | t190 | t192 | t194 | t196) & t198);
-  wire t205 = (t173 & (t171 | t169 | t167 | (t165 & t166)));
-  wire t206 = (t175 | t205);
-  wire t221 = (t198 & t196 & (t194 | (t192 & t190 & (t188 | t185 | t186))));
-  wire t228 = (t173 & t171 & t169 & (t167 | t165 | t166));
-  wire t229 = (t175 | t228);
-  wire t243 = (t198 | t196 | (t194 & (t192 | (t190 & t186 & t188))));
-  wire t246 = (t174 & t175);
-  wire t257 = (t175 & t205);
-  wire t268 = (t175 & t228);
-  wire t342 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t567 = {~ctrl_m1_mask_q, 1'd1};
-  wire [39:0] t604 = ({t567, t567} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_line0_q));
-  wire t605 = m1_window_fall_q[1];
-  wire t606 = m1_window_fall_q[0];
-  wire t617 = t604[0];
-  wire [18:0] t622 = m1_lines_q[18:0];
-  wire [18:0] t623 = m1_lines_q[38:20];
-  wire t624 = m1_starts_q[0];
-  wire t625 = m1_starts_q[1];
-  wire m1_start = (t624 | t625);
-  wire t630 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
-  wire t633 = (m1_busy_left_q == 5'h1);
-  wire t637 = ~t630;
-  wire t644 = (t633 & m1_busy_q & m1_in_time_q);
-  wire [18:0] m1_pattern = (t623 | t622 | m1_acc_rise_q | m1_acc_fall_q);
-  wire [18:0] t656 = (~m1_start ? 19'h7ffff : 19'h0);
-  wire t662 = (m1_window_q | t605);
-  wire [19:0] t671 = {~ctrl_m2_mask_q, 1'd1};
-  wire [39:0] t706 = ({t671, t671} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
-  wire t707 = m2_window_fall_q[1];
-  wire t708 = m2_window_fall_q[0];
-  wire t717 = t706[0];
-  wire [18:0] t722 = m2_lines_q[18:0];
-  wire [18:0] t723 = m2_lines_q[38:20];
-  wire t724 = m2_starts_q[0];
-  wire t725 = m2_starts_q[1];
-  wire m2_start = (t724 | t725);
-  wire t730 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
-  wire t733 = (m2_busy_left_q == 5'h1);
-  wire t737 = ~t730;
-  wire t744 = (t733 & m2_busy_q & m2_in_time_q);
-  wire [18:0] m2_pattern = (t723 | t722 | m2_acc_rise_q | m2_acc_fall_q);
-  wire [18:0] t756 = (~m2_start ? 19'h7ffff : 19'h0);
-  wire t762 = (m2_window_q | t707);
-  wire t767 = (t662 & ~t762);
-  wire t769 = ((t605 | ~m2_pend_tail_q) & m2_pend_valid_q & t767);
-  wire t773 = (t762 & ~t662);
-  wire t775 = ((t707 | ~m1_pend_tail_q) & m1_pend_valid_q & t773);
-  wire paired = (t775 | (t662 & t762) | t769);
-  wire t778 = ~t769;
-  wire m1_waits = (t767 & t778);
-  wire t780 = ~t775;
-  wire t781 = (m1_pend_valid_q & t780);
-  wire m1_keeps = (m1_in_time_q & t781);
-  wire t783 = (m1_in_time_tail_q & t781);
-  wire [18:0] t788 = (t662 ? m1_pattern : m1_pend_pattern_q);
-  wire m2_waits = (t773 & t780);
-  wire t790 = (m2_pend_valid_q & t778);
-  wire m2_keeps = (m2_in_time_q & t790);
-  wire t792 = (m2_in_time_tail_q & t790);
-  wire [18:0] t797 = (t762 ? m2_pattern : m2_pend_pattern_q);
+  wire [7:0] t162 = az_turn_i[15:8];
+  wire [7:0] t163 = az_turn_i[7:0];
+  wire t166 = ctrl_az_hi0_q[0];
+  wire t167 = ctrl_az_hi0_q[1];
+  wire t168 = ctrl_az_hi0_q[2];
+  wire t170 = ctrl_az_hi0_q[3];
+  wire t172 = ctrl_az_hi0_q[4];
+  wire t174 = ctrl_az_hi0_q[5];
+  wire t175 = ((t167 & t168 & t170) | t172 | t174);
+  wire t176 = ctrl_az_hi0_q[6];
+  wire t177 = (t175 | t176);
+  wire t178 = ctrl_az_hi0_q[7];
+  wire t186 = ctrl_az_lo_q[0];
+  wire t187 = ctrl_az_lo_q[1];
+  wire t189 = ctrl_az_lo_q[2];
+  wire t191 = ctrl_az_lo_q[3];
+  wire t193 = ctrl_az_lo_q[4];
+  wire t195 = ctrl_az_lo_q[5];
+  wire t197 = ctrl_az_lo_q[6];
+  wire t199 = ctrl_az_lo_q[7];
+  wire t200 = (((t186 & t187) | t189 | t191 | t193 | t195 | t197) & t199);
+  wire t206 = (t174 & (t172 | t170 | t168 | (t166 & t167)));
+  wire t207 = (t176 | t206);
+  wire t222 = (t199 & t197 & (t195 | (t193 & t191 & (t189 | t186 | t187))));
+  wire t229 = (t174 & t172 & t170 & (t168 | t166 | t167));
+  wire t230 = (t176 | t229);
+  wire t244 = (t199 | t197 | (t195 & (t193 | (t191 & t187 & t189))));
+  wire t247 = (t175 & t176);
+  wire t258 = (t176 & t206);
+  wire t269 = (t176 & t229);
+  wire t343 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t568 = {~ctrl_m1_mask_q, 1'd1};
+  wire [39:0] t605 = ({t568, t568} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_line0_q));
+  wire t607 = m1_window_fall_q[0];
+  wire t618 = t605[0];
+  wire [18:0] t623 = m1_lines_q[18:0];
+  wire [18:0] t624 = m1_lines_q[38:20];
+  wire m1_rise_done = m1_starts_q[0];
+  wire t626 = m1_starts_q[1];
+  wire m1_start = (m1_rise_done | t626);
+  wire t631 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t634 = (m1_busy_left_q == 5'h1);
+  wire t638 = ~t631;
+  wire t645 = (t634 & m1_busy_q & m1_in_time_q);
+  wire [18:0] m1_pattern = (t624 | t623 | m1_acc_rise_q | m1_acc_fall_q);
+  wire [18:0] t657 = (~m1_start ? 19'h7ffff : 19'h0);
+  wire [19:0] t672 = {~ctrl_m2_mask_q, 1'd1};
+  wire [39:0] t707 = ({t672, t672} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
+  wire t709 = m2_window_fall_q[0];
+  wire t718 = t707[0];
+  wire [18:0] t723 = m2_lines_q[18:0];
+  wire [18:0] t724 = m2_lines_q[38:20];
+  wire m2_rise_done = m2_starts_q[0];
+  wire t726 = m2_starts_q[1];
+  wire m2_start = (m2_rise_done | t726);
+  wire t731 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t734 = (m2_busy_left_q == 5'h1);
+  wire t738 = ~t731;
+  wire t745 = (t734 & m2_busy_q & m2_in_time_q);
+  wire [18:0] m2_pattern = (t724 | t723 | m2_acc_rise_q | m2_acc_fall_q);
+  wire [18:0] t757 = (~m2_start ? 19'h7ffff : 19'h0);
+  wire t768 = (m1_done_q & ~m2_done_q);
+  wire t770 = ((m1_window_fall_q[1] | ~m2_pend_tail_q) & m2_pend_valid_q & t768);
+  wire t774 = (m2_done_q & ~m1_done_q);
+  wire t776 = ((m2_window_fall_q[1] | ~m1_pend_tail_q) & m1_pend_valid_q & t774);
+  wire paired = (t776 | (m1_done_q & m2_done_q) | t770);
+  wire t779 = ~t770;
+  wire m1_waits = (t768 & t779);
+  wire t781 = ~t776;
+  wire t782 = (m1_pend_valid_q & t781);
+  wire m1_keeps = (m1_in_time_q & t782);
+  wire t784 = (m1_in_time_tail_q & t782);
+  wire [18:0] t789 = (m1_done_q ? m1_pattern : m1_pend_pattern_q);
+  wire m2_waits = (t774 & t781);
+  wire t791 = (m2_pend_valid_q & t779);
+  wire m2_keeps = (m2_in_time_q & t791);
+  wire t793 = (m2_in_time_tail_q & t791);
+  wire [18:0] t798 = (m2_done_q ? m2_pattern : m2_pend_pattern_q);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t866 = (a_accepted_q & a_m2_q);
-  wire [2:0] hit_parts = {(|t866[18:16]), {(|t866[15:8]), (|t866[7:0])}};
+  wire [18:0] t867 = (a_accepted_q & a_m2_q);
+  wire [2:0] hit_parts = {(|t867[18:16]), {(|t867[15:8]), (|t867[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [18:0] t886 = (b_valid_q ? 19'h7ffff : 19'h0);
-  wire t889 = ~b_valid_q;
-  wire [3:0] t923 = az_age_q[3:0];
-  wire [3:0] t924 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t929 = az_age_q[7:4];
-  wire [3:0] t930 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t937 = az_age_q[11:8];
-  wire [3:0] t938 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t945 = az_age_q[15:12];
-  wire [3:0] t946 = ctrl_az_timeout_q[15:12];
+  wire [18:0] t887 = (b_valid_q ? 19'h7ffff : 19'h0);
+  wire t890 = ~b_valid_q;
+  wire [3:0] t924 = az_age_q[3:0];
+  wire [3:0] t925 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t930 = az_age_q[7:4];
+  wire [3:0] t931 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t938 = az_age_q[11:8];
+  wire [3:0] t939 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t946 = az_age_q[15:12];
+  wire [3:0] t947 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (16'h1 << m1_delay_i);
   assign ctrl_m2_delay_sel_d = (16'h1 << m2_delay_i);
-  assign ctrl_az_hi0_d = t161;
-  assign ctrl_az_hi1_d = t161;
-  assign ctrl_az_lo_d = t162;
+  assign ctrl_az_hi0_d = t162;
+  assign ctrl_az_hi1_d = t162;
+  assign ctrl_az_lo_d = t163;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t176 | t177) ? 12'h1 : 12'h0) | ((t177 | t206) ? 12'h2 : 12'h0) | ((t177 | t229) ? 12'h4 : 12'h0) | ((t177 | t246) ? 12'h8 : 12'h0) | ((t177 | t257) ? 12'h10 : 12'h0) | ((t177 | t268) ? 12'h20 : 12'h0) | ((t176 & t177) ? 12'h40 : 12'h0) | ((t177 & t206) ? 12'h80 : 12'h0) | ((t177 & t229) ? 12'h100 : 12'h0) | ((t177 & t246) ? 12'h200 : 12'h0) | ((t177 & t257) ? 12'h400 : 12'h0) | ((t177 & t268) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t177 | t178) ? 12'h1 : 12'h0) | ((t178 | t207) ? 12'h2 : 12'h0) | ((t178 | t230) ? 12'h4 : 12'h0) | ((t178 | t247) ? 12'h8 : 12'h0) | ((t178 | t258) ? 12'h10 : 12'h0) | ((t178 | t269) ? 12'h20 : 12'h0) | ((t177 & t178) ? 12'h40 : 12'h0) | ((t178 & t207) ? 12'h80 : 12'h0) | ((t178 & t230) ? 12'h100 : 12'h0) | ((t178 & t247) ? 12'h200 : 12'h0) | ((t178 & t258) ? 12'h400 : 12'h0) | ((t178 & t269) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t199 ? 12'h1 : 12'h0) | (t221 ? 12'h2 : 12'h0) | (t243 ? 12'h4 : 12'h0) | (t199 ? 12'h8 : 12'h0) | (t221 ? 12'h10 : 12'h0) | (t243 ? 12'h20 : 12'h0) | (t199 ? 12'h40 : 12'h0) | (t221 ? 12'h80 : 12'h0) | (t243 ? 12'h100 : 12'h0) | (t199 ? 12'h200 : 12'h0) | (t221 ? 12'h400 : 12'h0) | (t243 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t200 ? 12'h1 : 12'h0) | (t222 ? 12'h2 : 12'h0) | (t244 ? 12'h4 : 12'h0) | (t200 ? 12'h8 : 12'h0) | (t222 ? 12'h10 : 12'h0) | (t244 ? 12'h20 : 12'h0) | (t200 ? 12'h40 : 12'h0) | (t222 ? 12'h80 : 12'h0) | (t244 ? 12'h100 : 12'h0) | (t200 ? 12'h200 : 12'h0) | (t222 ? 12'h400 : 12'h0) | (t244 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_decides1_d = (ctrl_az_valid_q & (t342 | (ctrl_mode_q == 2'd0)));
-  assign tc_ring1_d = t342;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t343 | (ctrl_mode_q == 2'd0)));
+  assign tc_ring1_d = t343;
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t161), (ctrl_az_lo_q != t162)}};
+  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t162), (ctrl_az_lo_q != t163)}};
   assign tc_seen_d = (|tc_changed_q);
   assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
   assign tc_later_d = (tc_seen_q | (|tc_recent_q));
@@ -712,21 +710,21 @@ module topo_veto_core_200mhz (
   assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync0_q : m1_line13_q);
   assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync0_q : m1_line14_q);
   assign m1_line14_d = (m1_sync0_q & (ctrl_m1_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
-  assign m1_lines_d = ({{(~t606 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t604[39:1]);
-  assign m1_starts_d = {(~t617 & t604[20] & t637), (~m1_lines_q[19] & t617 & t637 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q))};
-  assign m1_edge_fall_d = (m1_start ? t625 : m1_edge_fall_q);
-  assign m1_busy_d = t630;
+  assign m1_lines_d = ({{(~t607 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t605[39:1]);
+  assign m1_starts_d = {(~t618 & t605[20] & t638), (~m1_lines_q[19] & t618 & t638 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q))};
+  assign m1_edge_fall_d = (m1_start ? t626 : m1_edge_fall_q);
+  assign m1_busy_d = t631;
   assign m1_busy_left_d = (m1_start ? 5'h12 : (m1_busy_left_q - 5'h1));
-  assign m1_busy_ending_d = (m1_busy_q & t633);
-  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t644));
-  assign m1_in_time_tail_d = (m1_edge_fall_q & t644);
-  assign m1_window_d = t624;
-  assign m1_window_fall_d = {t606, t625};
-  assign m1_acc_rise_d = ((~t625 ? 19'h7ffff : 19'h0) & (t622 | (m1_acc_rise_q & t656)));
-  assign m1_acc_fall_d = (t623 | (m1_acc_fall_q & t656));
-  assign m1_pend_valid_d = (t783 | m1_waits | m1_keeps);
-  assign m1_pend_tail_d = (t783 & ~m1_waits);
-  assign m1_pend_pattern_d = t788;
+  assign m1_busy_ending_d = (m1_busy_q & t634);
+  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t645));
+  assign m1_in_time_tail_d = (m1_edge_fall_q & t645);
+  assign m1_done_d = (t607 | m1_rise_done);
+  assign m1_window_fall_d = {t607, t626};
+  assign m1_acc_rise_d = ((~t626 ? 19'h7ffff : 19'h0) & (t623 | (m1_acc_rise_q & t657)));
+  assign m1_acc_fall_d = (t624 | (m1_acc_fall_q & t657));
+  assign m1_pend_valid_d = (t784 | m1_waits | m1_keeps);
+  assign m1_pend_tail_d = (t784 & ~m1_waits);
+  assign m1_pend_pattern_d = t789;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
   assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync0_q : m2_line1_q);
   assign m2_line1_d = (ctrl_m2_delay_sel_q[2] ? m2_sync0_q : m2_line2_q);
@@ -743,24 +741,24 @@ module topo_veto_core_200mhz (
   assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync0_q : m2_line13_q);
   assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync0_q : m2_line14_q);
   assign m2_line14_d = (m2_sync0_q & (ctrl_m2_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
-  assign m2_lines_d = ({{(~t708 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t706[39:1]);
-  assign m2_starts_d = {(~t717 & t706[20] & t737), (~m2_lines_q[19] & t717 & t737 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q))};
-  assign m2_edge_fall_d = (m2_start ? t725 : m2_edge_fall_q);
-  assign m2_busy_d = t730;
+  assign m2_lines_d = ({{(~t709 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t707[39:1]);
+  assign m2_starts_d = {(~t718 & t707[20] & t738), (~m2_lines_q[19] & t718 & t738 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q))};
+  assign m2_edge_fall_d = (m2_start ? t726 : m2_edge_fall_q);
+  assign m2_busy_d = t731;
   assign m2_busy_left_d = (m2_start ? 5'h12 : (m2_busy_left_q - 5'h1));
-  assign m2_busy_ending_d = (m2_busy_q & t733);
-  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t744));
-  assign m2_in_time_tail_d = (m2_edge_fall_q & t744);
-  assign m2_window_d = t724;
-  assign m2_window_fall_d = {t708, t725};
-  assign m2_acc_rise_d = ((~t725 ? 19'h7ffff : 19'h0) & (t722 | (m2_acc_rise_q & t756)));
-  assign m2_acc_fall_d = (t723 | (m2_acc_fall_q & t756));
-  assign m2_pend_valid_d = (t792 | m2_waits | m2_keeps);
-  assign m2_pend_tail_d = (t792 & ~m2_waits);
-  assign m2_pend_pattern_d = t797;
+  assign m2_busy_ending_d = (m2_busy_q & t734);
+  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t745));
+  assign m2_in_time_tail_d = (m2_edge_fall_q & t745);
+  assign m2_done_d = (t709 | m2_rise_done);
+  assign m2_window_fall_d = {t709, t726};
+  assign m2_acc_rise_d = ((~t726 ? 19'h7ffff : 19'h0) & (t723 | (m2_acc_rise_q & t757)));
+  assign m2_acc_fall_d = (t724 | (m2_acc_fall_q & t757));
+  assign m2_pend_valid_d = (t793 | m2_waits | m2_keeps);
+  assign m2_pend_tail_d = (t793 & ~m2_waits);
+  assign m2_pend_pattern_d = t798;
   assign pair_valid_d = paired;
-  assign pair_m1_d = t788;
-  assign pair_m2_d = t797;
+  assign pair_m1_d = t789;
+  assign pair_m2_d = t798;
   assign a_valid_d = pair_valid_q;
   assign a_accepted_d = accepted;
   assign a_m1_d = pair_m1_q;
@@ -775,21 +773,22 @@ module topo_veto_core_200mhz (
   assign b_m2_d = a_m2_q;
   assign dec_valid_d = b_valid_q;
   assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_m1_q & t886);
-  assign dec_m2_d = (b_m2_q & t886);
-  assign veto_d = (vetoes | (t889 & veto_q & ~veto_ending_q));
+  assign dec_m1_d = (b_m1_q & t887);
+  assign dec_m2_d = (b_m2_q & t887);
+  assign veto_d = (vetoes | (t890 & veto_q & ~veto_ending_q));
   assign veto_left_d = (b_valid_q ? 5'h13 : (veto_left_q - 5'h1));
-  assign veto_ending_d = (t889 & (veto_left_q == 5'h1));
+  assign veto_ending_d = (t890 & (veto_left_q == 5'h1));
   assign tick_lo_d = (tick_lo_q + 6'h1);
-  assign tick_hi_d = ((tick_lo_q == 6'h3f) ? (tick_hi_last_q ? 12'h0 : (tick_hi_q + 12'h1)) : tick_hi_q);
+  assign tick_hi_d = ((tick_lo_q == 6'h3f) ? (tick_hi_last_q ? 12'h0 : tick_hi_next_q) : tick_hi_q);
+  assign tick_hi_next_d = (tick_hi_q + 12'h1);
   assign tick_hi_last_d = (tick_hi_q == 12'hc34);
   assign tick_d = (tick_hi_last_q & (tick_lo_q == 6'h3e));
   assign az_age_d = (((tick_q & ~(age_full_q & ~az_strobe_prev_q)) ? (az_strobe_prev_q ? 16'h1 : age_next_q) : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t924 < t923) ? 4'd1 : 4'd0) | ((t930 < t929) ? 4'd2 : 4'd0) | ((t938 < t937) ? 4'd4 : 4'd0) | ((t946 < t945) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t923 == t924) ? 4'd1 : 4'd0) | ((t929 == t930) ? 4'd2 : 4'd0) | ((t937 == t938) ? 4'd4 : 4'd0) | ((t945 == t946) ? 4'd8 : 4'd0));
+  assign age_above_d = (((t925 < t924) ? 4'd1 : 4'd0) | ((t931 < t930) ? 4'd2 : 4'd0) | ((t939 < t938) ? 4'd4 : 4'd0) | ((t947 < t946) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t924 == t925) ? 4'd1 : 4'd0) | ((t930 == t931) ? 4'd2 : 4'd0) | ((t938 == t939) ? 4'd4 : 4'd0) | ((t946 == t947) ? 4'd8 : 4'd0));
   assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
@@ -846,7 +845,7 @@ module topo_veto_core_200mhz (
       m1_busy_ending_q <= 1'd0;
       m1_in_time_q <= 1'd0;
       m1_in_time_tail_q <= 1'd0;
-      m1_window_q <= 1'd0;
+      m1_done_q <= 1'd0;
       m1_window_fall_q <= 2'd0;
       m1_pend_valid_q <= 1'd0;
       m1_pend_tail_q <= 1'd0;
@@ -873,7 +872,7 @@ module topo_veto_core_200mhz (
       m2_busy_ending_q <= 1'd0;
       m2_in_time_q <= 1'd0;
       m2_in_time_tail_q <= 1'd0;
-      m2_window_q <= 1'd0;
+      m2_done_q <= 1'd0;
       m2_window_fall_q <= 2'd0;
       m2_pend_valid_q <= 1'd0;
       m2_pend_tail_q <= 1'd0;
@@ -949,7 +948,7 @@ module topo_veto_core_200mhz (
       m1_busy_ending_q <= m1_busy_ending_d;
       m1_in_time_q <= m1_in_time_d;
       m1_in_time_tail_q <= m1_in_time_tail_d;
-      m1_window_q <= m1_window_d;
+      m1_done_q <= m1_done_d;
       m1_window_fall_q <= m1_window_fall_d;
       m1_pend_valid_q <= m1_pend_valid_d;
       m1_pend_tail_q <= m1_pend_tail_d;
@@ -976,7 +975,7 @@ module topo_veto_core_200mhz (
       m2_busy_ending_q <= m2_busy_ending_d;
       m2_in_time_q <= m2_in_time_d;
       m2_in_time_tail_q <= m2_in_time_tail_d;
-      m2_window_q <= m2_window_d;
+      m2_done_q <= m2_done_d;
       m2_window_fall_q <= m2_window_fall_d;
       m2_pend_valid_q <= m2_pend_valid_d;
       m2_pend_tail_q <= m2_pend_tail_d;
@@ -1027,6 +1026,7 @@ module topo_veto_core_200mhz (
     b_m1_q <= b_m1_d;
     b_m2_q <= b_m2_d;
     veto_left_q <= veto_left_d;
+    tick_hi_next_q <= tick_hi_next_d;
     age_next_q <= age_next_d;
     age_full_q <= age_full_d;
     if (tc_later_q) begin

@@ -3,10 +3,10 @@
 // Timing (sim/TIMING.md): window 4, busy 40, coincidence +-36, veto hold 40 cycles at 400 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 8, busy 80, coincidence +-72 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 145 registers, 2330 flip-flops
+// Size: 148 registers, 2342 flip-flops
 // Inputs (SHA-256):
 //   16b765752372c2052d17c95614671c58c496056ae8d9b53921ee987992bb85e9  hls/include/topo_hls/config.hpp
-//   73f571f0ab6d739b0d7cfe414677457390308ef22a796d9113c8fceb80aecbea  hls/include/topo_hls/kernel.hpp
+//   ffe0b1aa36af4adc68452a5ef341a3362ae30d28850d009657187a5e093dc4f4  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
@@ -421,8 +421,10 @@ module topo_veto_core_400mhz (
   wire         m1_in_time_d;
   reg          m1_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
   wire         m1_in_time_tail_d;
-  reg  [2:0]   m1_window_q;          // capture window after a rising-edge sample, one-hot
-  wire [2:0]   m1_window_d;
+  reg  [1:0]   m1_window_q;          // capture window after a rising-edge sample, one-hot
+  wire [1:0]   m1_window_d;
+  reg          m1_done_q;            // a capture completes in this cycle
+  wire         m1_done_d;
   reg  [3:0]   m1_window_fall_q;     // capture window after a falling-edge sample, one-hot
   wire [3:0]   m1_window_fall_d;
   reg  [18:0]  m1_acc_rise_q;        // rising-edge macrocell samples OR-ed so far (no reset)
@@ -483,8 +485,10 @@ module topo_veto_core_400mhz (
   wire         m2_in_time_d;
   reg          m2_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
   wire         m2_in_time_tail_d;
-  reg  [2:0]   m2_window_q;          // capture window after a rising-edge sample, one-hot
-  wire [2:0]   m2_window_d;
+  reg  [1:0]   m2_window_q;          // capture window after a rising-edge sample, one-hot
+  wire [1:0]   m2_window_d;
+  reg          m2_done_q;            // a capture completes in this cycle
+  wire         m2_done_d;
   reg  [3:0]   m2_window_fall_q;     // capture window after a falling-edge sample, one-hot
   wire [3:0]   m2_window_fall_d;
   reg  [18:0]  m2_acc_rise_q;        // rising-edge macrocell samples OR-ed so far (no reset)
@@ -499,9 +503,9 @@ module topo_veto_core_400mhz (
   wire [18:0]  m2_pend_pattern_d;
   reg          pair_valid_q;         // a pair of captures formed last cycle
   wire         pair_valid_d;
-  reg  [18:0]  pair_m1_q;            // MAGIC-I pattern of the pair (no reset)
+  (* keep *) reg  [18:0]  pair_m1_q;            // MAGIC-I pattern of the pair (no reset)
   wire [18:0]  pair_m1_d;
-  reg  [18:0]  pair_m2_q;            // MAGIC-II pattern of the pair (no reset)
+  (* keep *) reg  [18:0]  pair_m2_q;            // MAGIC-II pattern of the pair (no reset)
   wire [18:0]  pair_m2_d;
   reg          a_valid_q;            // decision stage A holds a pair
   wire         a_valid_d;
@@ -545,6 +549,8 @@ module topo_veto_core_400mhz (
   wire [6:0]   tick_lo_d;
   reg  [11:0]  tick_hi_q;            // wraps of tick_lo in the millisecond
   wire [11:0]  tick_hi_d;
+  reg  [11:0]  tick_hi_next_q;       // wraps of tick_lo plus one, for the next wrap (no reset)
+  wire [11:0]  tick_hi_next_d;
   reg          tick_hi_last_q;       // tick_hi at its last value
   wire         tick_hi_last_d;
   reg          tick_q;               // last cycle of a millisecond of Az age
@@ -571,126 +577,126 @@ module topo_veto_core_400mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t161 = az_turn_i[15:8];
-  wire [7:0] t162 = az_turn_i[7:0];
-  wire t165 = ctrl_az_hi0_q[0];
-  wire t166 = ctrl_az_hi0_q[1];
-  wire t167 = ctrl_az_hi0_q[2];
-  wire t169 = ctrl_az_hi0_q[3];
-  wire t171 = ctrl_az_hi0_q[4];
-  wire t173 = ctrl_az_hi0_q[5];
-  wire t174 = ((t166 & t167 & t169) | t171 | t173);
-  wire t175 = ctrl_az_hi0_q[6];
-  wire t176 = (t174 | t175);
-  wire t177 = ctrl_az_hi0_q[7];
-  wire t185 = ctrl_az_lo_q[0];
-  wire t186 = ctrl_az_lo_q[1];
-  wire t188 = ctrl_az_lo_q[2];
-  wire t190 = ctrl_az_lo_q[3];
-  wire t192 = ctrl_az_lo_q[4];
-  wire t194 = ctrl_az_lo_q[5];
-  wire t196 = ctrl_az_lo_q[6];
-  wire t198 = ctrl_az_lo_q[7];
-  wire t199 = (((t185 & t186) | t188 | t190 | t192 | t194 | t196) & t198);
-  wire t205 = (t173 & (t171 | t169 | t167 | (t165 & t166)));
-  wire t206 = (t175 | t205);
-  wire t221 = (t198 & t196 & (t194 | (t192 & t190 & (t188 | t185 | t186))));
-  wire t228 = (t173 & t171 & t169 & (t167 | t165 | t166));
-  wire t229 = (t175 | t228);
-  wire t243 = (t198 | t196 | (t194 & (t192 | (t190 & t186 & t188))));
-  wire t246 = (t174 & t175);
-  wire t257 = (t175 & t205);
-  wire t268 = (t175 & t228);
-  wire t342 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t567 = {~ctrl_m1_mask_q, 1'd1};
-  wire [39:0] t604 = ({t567, t567} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_line0_q));
-  wire t605 = m1_window_fall_q[3];
-  wire t617 = t604[0];
-  wire [18:0] t622 = m1_lines_q[18:0];
-  wire [18:0] t623 = m1_lines_q[38:20];
-  wire t624 = m1_starts_q[0];
-  wire t625 = m1_starts_q[1];
-  wire m1_start = (t624 | t625);
-  wire t630 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
-  wire t635 = (m1_busy_left_q == 6'h1);
-  wire t639 = ~t630;
-  wire t646 = (t635 & m1_busy_q & m1_in_time_q);
-  wire [18:0] m1_pattern = (t623 | t622 | m1_acc_rise_q | m1_acc_fall_q);
-  wire [18:0] t659 = (~m1_start ? 19'h7ffff : 19'h0);
-  wire t668 = (t605 | m1_window_q[2]);
-  wire [19:0] t677 = {~ctrl_m2_mask_q, 1'd1};
-  wire [39:0] t712 = ({t677, t677} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
-  wire t713 = m2_window_fall_q[3];
-  wire t723 = t712[0];
-  wire [18:0] t728 = m2_lines_q[18:0];
-  wire [18:0] t729 = m2_lines_q[38:20];
-  wire t730 = m2_starts_q[0];
-  wire t731 = m2_starts_q[1];
-  wire m2_start = (t730 | t731);
-  wire t736 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
-  wire t739 = (m2_busy_left_q == 6'h1);
-  wire t743 = ~t736;
-  wire t750 = (t739 & m2_busy_q & m2_in_time_q);
-  wire [18:0] m2_pattern = (t729 | t728 | m2_acc_rise_q | m2_acc_fall_q);
-  wire [18:0] t763 = (~m2_start ? 19'h7ffff : 19'h0);
-  wire t772 = (t713 | m2_window_q[2]);
-  wire t777 = (t668 & ~t772);
-  wire t779 = ((t605 | ~m2_pend_tail_q) & m2_pend_valid_q & t777);
-  wire t783 = (t772 & ~t668);
-  wire t785 = ((t713 | ~m1_pend_tail_q) & m1_pend_valid_q & t783);
-  wire paired = (t785 | (t668 & t772) | t779);
-  wire t788 = ~t779;
-  wire m1_waits = (t777 & t788);
-  wire t790 = ~t785;
-  wire t791 = (m1_pend_valid_q & t790);
-  wire m1_keeps = (m1_in_time_q & t791);
-  wire t793 = (m1_in_time_tail_q & t791);
-  wire [18:0] t798 = (t668 ? m1_pattern : m1_pend_pattern_q);
-  wire m2_waits = (t783 & t790);
-  wire t800 = (m2_pend_valid_q & t788);
-  wire m2_keeps = (m2_in_time_q & t800);
-  wire t802 = (m2_in_time_tail_q & t800);
-  wire [18:0] t807 = (t772 ? m2_pattern : m2_pend_pattern_q);
+  wire [7:0] t164 = az_turn_i[15:8];
+  wire [7:0] t165 = az_turn_i[7:0];
+  wire t168 = ctrl_az_hi0_q[0];
+  wire t169 = ctrl_az_hi0_q[1];
+  wire t170 = ctrl_az_hi0_q[2];
+  wire t172 = ctrl_az_hi0_q[3];
+  wire t174 = ctrl_az_hi0_q[4];
+  wire t176 = ctrl_az_hi0_q[5];
+  wire t177 = ((t169 & t170 & t172) | t174 | t176);
+  wire t178 = ctrl_az_hi0_q[6];
+  wire t179 = (t177 | t178);
+  wire t180 = ctrl_az_hi0_q[7];
+  wire t188 = ctrl_az_lo_q[0];
+  wire t189 = ctrl_az_lo_q[1];
+  wire t191 = ctrl_az_lo_q[2];
+  wire t193 = ctrl_az_lo_q[3];
+  wire t195 = ctrl_az_lo_q[4];
+  wire t197 = ctrl_az_lo_q[5];
+  wire t199 = ctrl_az_lo_q[6];
+  wire t201 = ctrl_az_lo_q[7];
+  wire t202 = (((t188 & t189) | t191 | t193 | t195 | t197 | t199) & t201);
+  wire t208 = (t176 & (t174 | t172 | t170 | (t168 & t169)));
+  wire t209 = (t178 | t208);
+  wire t224 = (t201 & t199 & (t197 | (t195 & t193 & (t191 | t188 | t189))));
+  wire t231 = (t176 & t174 & t172 & (t170 | t168 | t169));
+  wire t232 = (t178 | t231);
+  wire t246 = (t201 | t199 | (t197 & (t195 | (t193 & t189 & t191))));
+  wire t249 = (t177 & t178);
+  wire t260 = (t178 & t208);
+  wire t271 = (t178 & t231);
+  wire t345 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t570 = {~ctrl_m1_mask_q, 1'd1};
+  wire [39:0] t607 = ({t570, t570} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_line0_q));
+  wire t609 = m1_window_fall_q[2];
+  wire t620 = t607[0];
+  wire [18:0] t625 = m1_lines_q[18:0];
+  wire [18:0] t626 = m1_lines_q[38:20];
+  wire t627 = m1_starts_q[0];
+  wire t628 = m1_starts_q[1];
+  wire m1_start = (t627 | t628);
+  wire t633 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t638 = (m1_busy_left_q == 6'h1);
+  wire t642 = ~t633;
+  wire t649 = (t638 & m1_busy_q & m1_in_time_q);
+  wire [18:0] m1_pattern = (t626 | t625 | m1_acc_rise_q | m1_acc_fall_q);
+  wire [18:0] t662 = (~m1_start ? 19'h7ffff : 19'h0);
+  wire m1_rise_done = m1_window_q[1];
+  wire [19:0] t680 = {~ctrl_m2_mask_q, 1'd1};
+  wire [39:0] t715 = ({t680, t680} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
+  wire t717 = m2_window_fall_q[2];
+  wire t726 = t715[0];
+  wire [18:0] t731 = m2_lines_q[18:0];
+  wire [18:0] t732 = m2_lines_q[38:20];
+  wire t733 = m2_starts_q[0];
+  wire t734 = m2_starts_q[1];
+  wire m2_start = (t733 | t734);
+  wire t739 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t742 = (m2_busy_left_q == 6'h1);
+  wire t746 = ~t739;
+  wire t753 = (t742 & m2_busy_q & m2_in_time_q);
+  wire [18:0] m2_pattern = (t732 | t731 | m2_acc_rise_q | m2_acc_fall_q);
+  wire [18:0] t766 = (~m2_start ? 19'h7ffff : 19'h0);
+  wire m2_rise_done = m2_window_q[1];
+  wire t780 = (m1_done_q & ~m2_done_q);
+  wire t782 = ((m1_window_fall_q[3] | ~m2_pend_tail_q) & m2_pend_valid_q & t780);
+  wire t786 = (m2_done_q & ~m1_done_q);
+  wire t788 = ((m2_window_fall_q[3] | ~m1_pend_tail_q) & m1_pend_valid_q & t786);
+  wire paired = (t788 | (m1_done_q & m2_done_q) | t782);
+  wire t791 = ~t782;
+  wire m1_waits = (t780 & t791);
+  wire t793 = ~t788;
+  wire t794 = (m1_pend_valid_q & t793);
+  wire m1_keeps = (m1_in_time_q & t794);
+  wire t796 = (m1_in_time_tail_q & t794);
+  wire [18:0] t801 = (m1_done_q ? m1_pattern : m1_pend_pattern_q);
+  wire m2_waits = (t786 & t793);
+  wire t803 = (m2_pend_valid_q & t791);
+  wire m2_keeps = (m2_in_time_q & t803);
+  wire t805 = (m2_in_time_tail_q & t803);
+  wire [18:0] t810 = (m2_done_q ? m2_pattern : m2_pend_pattern_q);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t876 = (a_accepted_q & a_m2_q);
-  wire [2:0] hit_parts = {(|t876[18:16]), {(|t876[15:8]), (|t876[7:0])}};
+  wire [18:0] t879 = (a_accepted_q & a_m2_q);
+  wire [2:0] hit_parts = {(|t879[18:16]), {(|t879[15:8]), (|t879[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [18:0] t896 = (b_valid_q ? 19'h7ffff : 19'h0);
-  wire t899 = ~b_valid_q;
-  wire [3:0] t933 = az_age_q[3:0];
-  wire [3:0] t934 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t939 = az_age_q[7:4];
-  wire [3:0] t940 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t947 = az_age_q[11:8];
-  wire [3:0] t948 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t955 = az_age_q[15:12];
-  wire [3:0] t956 = ctrl_az_timeout_q[15:12];
+  wire [18:0] t899 = (b_valid_q ? 19'h7ffff : 19'h0);
+  wire t902 = ~b_valid_q;
+  wire [3:0] t936 = az_age_q[3:0];
+  wire [3:0] t937 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t942 = az_age_q[7:4];
+  wire [3:0] t943 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t950 = az_age_q[11:8];
+  wire [3:0] t951 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t958 = az_age_q[15:12];
+  wire [3:0] t959 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
   assign ctrl_m1_delay_sel_d = (16'h1 << m1_delay_i);
   assign ctrl_m2_delay_sel_d = (16'h1 << m2_delay_i);
-  assign ctrl_az_hi0_d = t161;
-  assign ctrl_az_hi1_d = t161;
-  assign ctrl_az_lo_d = t162;
+  assign ctrl_az_hi0_d = t164;
+  assign ctrl_az_hi1_d = t164;
+  assign ctrl_az_lo_d = t165;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t176 | t177) ? 12'h1 : 12'h0) | ((t177 | t206) ? 12'h2 : 12'h0) | ((t177 | t229) ? 12'h4 : 12'h0) | ((t177 | t246) ? 12'h8 : 12'h0) | ((t177 | t257) ? 12'h10 : 12'h0) | ((t177 | t268) ? 12'h20 : 12'h0) | ((t176 & t177) ? 12'h40 : 12'h0) | ((t177 & t206) ? 12'h80 : 12'h0) | ((t177 & t229) ? 12'h100 : 12'h0) | ((t177 & t246) ? 12'h200 : 12'h0) | ((t177 & t257) ? 12'h400 : 12'h0) | ((t177 & t268) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t179 | t180) ? 12'h1 : 12'h0) | ((t180 | t209) ? 12'h2 : 12'h0) | ((t180 | t232) ? 12'h4 : 12'h0) | ((t180 | t249) ? 12'h8 : 12'h0) | ((t180 | t260) ? 12'h10 : 12'h0) | ((t180 | t271) ? 12'h20 : 12'h0) | ((t179 & t180) ? 12'h40 : 12'h0) | ((t180 & t209) ? 12'h80 : 12'h0) | ((t180 & t232) ? 12'h100 : 12'h0) | ((t180 & t249) ? 12'h200 : 12'h0) | ((t180 & t260) ? 12'h400 : 12'h0) | ((t180 & t271) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t199 ? 12'h1 : 12'h0) | (t221 ? 12'h2 : 12'h0) | (t243 ? 12'h4 : 12'h0) | (t199 ? 12'h8 : 12'h0) | (t221 ? 12'h10 : 12'h0) | (t243 ? 12'h20 : 12'h0) | (t199 ? 12'h40 : 12'h0) | (t221 ? 12'h80 : 12'h0) | (t243 ? 12'h100 : 12'h0) | (t199 ? 12'h200 : 12'h0) | (t221 ? 12'h400 : 12'h0) | (t243 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t202 ? 12'h1 : 12'h0) | (t224 ? 12'h2 : 12'h0) | (t246 ? 12'h4 : 12'h0) | (t202 ? 12'h8 : 12'h0) | (t224 ? 12'h10 : 12'h0) | (t246 ? 12'h20 : 12'h0) | (t202 ? 12'h40 : 12'h0) | (t224 ? 12'h80 : 12'h0) | (t246 ? 12'h100 : 12'h0) | (t202 ? 12'h200 : 12'h0) | (t224 ? 12'h400 : 12'h0) | (t246 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_decides1_d = (ctrl_az_valid_q & (t342 | (ctrl_mode_q == 2'd0)));
-  assign tc_ring1_d = t342;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t345 | (ctrl_mode_q == 2'd0)));
+  assign tc_ring1_d = t345;
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t161), (ctrl_az_lo_q != t162)}};
+  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t164), (ctrl_az_lo_q != t165)}};
   assign tc_seen_d = (|tc_changed_q);
   assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
   assign tc_later_d = (tc_seen_q | (|tc_recent_q));
@@ -710,21 +716,22 @@ module topo_veto_core_400mhz (
   assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync0_q : m1_line13_q);
   assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync0_q : m1_line14_q);
   assign m1_line14_d = (m1_sync0_q & (ctrl_m1_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
-  assign m1_lines_d = ({{(~m1_window_fall_q[2] ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t604[39:1]);
-  assign m1_starts_d = {(~t617 & t604[20] & t639), (~m1_lines_q[19] & t617 & t639 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q))};
-  assign m1_edge_fall_d = (m1_start ? t625 : m1_edge_fall_q);
-  assign m1_busy_d = t630;
+  assign m1_lines_d = ({{(~t609 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t607[39:1]);
+  assign m1_starts_d = {(~t620 & t607[20] & t642), (~m1_lines_q[19] & t620 & t642 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q))};
+  assign m1_edge_fall_d = (m1_start ? t628 : m1_edge_fall_q);
+  assign m1_busy_d = t633;
   assign m1_busy_left_d = (m1_start ? 6'h26 : (m1_busy_left_q - 6'h1));
-  assign m1_busy_ending_d = (m1_busy_q & t635);
-  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t646));
-  assign m1_in_time_tail_d = (m1_edge_fall_q & t646);
-  assign m1_window_d = {m1_window_q[1:0], t624};
-  assign m1_window_fall_d = {m1_window_fall_q[2:0], t625};
-  assign m1_acc_rise_d = ((~t625 ? 19'h7ffff : 19'h0) & (t622 | (m1_acc_rise_q & t659)));
-  assign m1_acc_fall_d = (t623 | (m1_acc_fall_q & t659));
-  assign m1_pend_valid_d = (t793 | m1_waits | m1_keeps);
-  assign m1_pend_tail_d = (t793 & ~m1_waits);
-  assign m1_pend_pattern_d = t798;
+  assign m1_busy_ending_d = (m1_busy_q & t638);
+  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t649));
+  assign m1_in_time_tail_d = (m1_edge_fall_q & t649);
+  assign m1_window_d = {m1_window_q[0], t627};
+  assign m1_done_d = (t609 | m1_rise_done);
+  assign m1_window_fall_d = {m1_window_fall_q[2:0], t628};
+  assign m1_acc_rise_d = ((~t628 ? 19'h7ffff : 19'h0) & (t625 | (m1_acc_rise_q & t662)));
+  assign m1_acc_fall_d = (t626 | (m1_acc_fall_q & t662));
+  assign m1_pend_valid_d = (t796 | m1_waits | m1_keeps);
+  assign m1_pend_tail_d = (t796 & ~m1_waits);
+  assign m1_pend_pattern_d = t801;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
   assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync0_q : m2_line1_q);
   assign m2_line1_d = (ctrl_m2_delay_sel_q[2] ? m2_sync0_q : m2_line2_q);
@@ -741,24 +748,25 @@ module topo_veto_core_400mhz (
   assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync0_q : m2_line13_q);
   assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync0_q : m2_line14_q);
   assign m2_line14_d = (m2_sync0_q & (ctrl_m2_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
-  assign m2_lines_d = ({{(~m2_window_fall_q[2] ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t712[39:1]);
-  assign m2_starts_d = {(~t723 & t712[20] & t743), (~m2_lines_q[19] & t723 & t743 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q))};
-  assign m2_edge_fall_d = (m2_start ? t731 : m2_edge_fall_q);
-  assign m2_busy_d = t736;
+  assign m2_lines_d = ({{(~t717 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t715[39:1]);
+  assign m2_starts_d = {(~t726 & t715[20] & t746), (~m2_lines_q[19] & t726 & t746 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q))};
+  assign m2_edge_fall_d = (m2_start ? t734 : m2_edge_fall_q);
+  assign m2_busy_d = t739;
   assign m2_busy_left_d = (m2_start ? 6'h26 : (m2_busy_left_q - 6'h1));
-  assign m2_busy_ending_d = (m2_busy_q & t739);
-  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t750));
-  assign m2_in_time_tail_d = (m2_edge_fall_q & t750);
-  assign m2_window_d = {m2_window_q[1:0], t730};
-  assign m2_window_fall_d = {m2_window_fall_q[2:0], t731};
-  assign m2_acc_rise_d = ((~t731 ? 19'h7ffff : 19'h0) & (t728 | (m2_acc_rise_q & t763)));
-  assign m2_acc_fall_d = (t729 | (m2_acc_fall_q & t763));
-  assign m2_pend_valid_d = (t802 | m2_waits | m2_keeps);
-  assign m2_pend_tail_d = (t802 & ~m2_waits);
-  assign m2_pend_pattern_d = t807;
+  assign m2_busy_ending_d = (m2_busy_q & t742);
+  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t753));
+  assign m2_in_time_tail_d = (m2_edge_fall_q & t753);
+  assign m2_window_d = {m2_window_q[0], t733};
+  assign m2_done_d = (t717 | m2_rise_done);
+  assign m2_window_fall_d = {m2_window_fall_q[2:0], t734};
+  assign m2_acc_rise_d = ((~t734 ? 19'h7ffff : 19'h0) & (t731 | (m2_acc_rise_q & t766)));
+  assign m2_acc_fall_d = (t732 | (m2_acc_fall_q & t766));
+  assign m2_pend_valid_d = (t805 | m2_waits | m2_keeps);
+  assign m2_pend_tail_d = (t805 & ~m2_waits);
+  assign m2_pend_pattern_d = t810;
   assign pair_valid_d = paired;
-  assign pair_m1_d = t798;
-  assign pair_m2_d = t807;
+  assign pair_m1_d = t801;
+  assign pair_m2_d = t810;
   assign a_valid_d = pair_valid_q;
   assign a_accepted_d = accepted;
   assign a_m1_d = pair_m1_q;
@@ -773,21 +781,22 @@ module topo_veto_core_400mhz (
   assign b_m2_d = a_m2_q;
   assign dec_valid_d = b_valid_q;
   assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_m1_q & t896);
-  assign dec_m2_d = (b_m2_q & t896);
-  assign veto_d = (vetoes | (t899 & veto_q & ~veto_ending_q));
+  assign dec_m1_d = (b_m1_q & t899);
+  assign dec_m2_d = (b_m2_q & t899);
+  assign veto_d = (vetoes | (t902 & veto_q & ~veto_ending_q));
   assign veto_left_d = (b_valid_q ? 6'h27 : (veto_left_q - 6'h1));
-  assign veto_ending_d = (t899 & (veto_left_q == 6'h1));
+  assign veto_ending_d = (t902 & (veto_left_q == 6'h1));
   assign tick_lo_d = (tick_lo_q + 7'h1);
-  assign tick_hi_d = ((tick_lo_q == 7'h7f) ? (tick_hi_last_q ? 12'h0 : (tick_hi_q + 12'h1)) : tick_hi_q);
+  assign tick_hi_d = ((tick_lo_q == 7'h7f) ? (tick_hi_last_q ? 12'h0 : tick_hi_next_q) : tick_hi_q);
+  assign tick_hi_next_d = (tick_hi_q + 12'h1);
   assign tick_hi_last_d = (tick_hi_q == 12'hc34);
   assign tick_d = (tick_hi_last_q & (tick_lo_q == 7'h7e));
   assign az_age_d = (((tick_q & ~(age_full_q & ~az_strobe_prev_q)) ? (az_strobe_prev_q ? 16'h1 : age_next_q) : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t934 < t933) ? 4'd1 : 4'd0) | ((t940 < t939) ? 4'd2 : 4'd0) | ((t948 < t947) ? 4'd4 : 4'd0) | ((t956 < t955) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t933 == t934) ? 4'd1 : 4'd0) | ((t939 == t940) ? 4'd2 : 4'd0) | ((t947 == t948) ? 4'd4 : 4'd0) | ((t955 == t956) ? 4'd8 : 4'd0));
+  assign age_above_d = (((t937 < t936) ? 4'd1 : 4'd0) | ((t943 < t942) ? 4'd2 : 4'd0) | ((t951 < t950) ? 4'd4 : 4'd0) | ((t959 < t958) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t936 == t937) ? 4'd1 : 4'd0) | ((t942 == t943) ? 4'd2 : 4'd0) | ((t950 == t951) ? 4'd4 : 4'd0) | ((t958 == t959) ? 4'd8 : 4'd0));
   assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
@@ -844,7 +853,8 @@ module topo_veto_core_400mhz (
       m1_busy_ending_q <= 1'd0;
       m1_in_time_q <= 1'd0;
       m1_in_time_tail_q <= 1'd0;
-      m1_window_q <= 3'd0;
+      m1_window_q <= 2'd0;
+      m1_done_q <= 1'd0;
       m1_window_fall_q <= 4'd0;
       m1_pend_valid_q <= 1'd0;
       m1_pend_tail_q <= 1'd0;
@@ -871,7 +881,8 @@ module topo_veto_core_400mhz (
       m2_busy_ending_q <= 1'd0;
       m2_in_time_q <= 1'd0;
       m2_in_time_tail_q <= 1'd0;
-      m2_window_q <= 3'd0;
+      m2_window_q <= 2'd0;
+      m2_done_q <= 1'd0;
       m2_window_fall_q <= 4'd0;
       m2_pend_valid_q <= 1'd0;
       m2_pend_tail_q <= 1'd0;
@@ -948,6 +959,7 @@ module topo_veto_core_400mhz (
       m1_in_time_q <= m1_in_time_d;
       m1_in_time_tail_q <= m1_in_time_tail_d;
       m1_window_q <= m1_window_d;
+      m1_done_q <= m1_done_d;
       m1_window_fall_q <= m1_window_fall_d;
       m1_pend_valid_q <= m1_pend_valid_d;
       m1_pend_tail_q <= m1_pend_tail_d;
@@ -975,6 +987,7 @@ module topo_veto_core_400mhz (
       m2_in_time_q <= m2_in_time_d;
       m2_in_time_tail_q <= m2_in_time_tail_d;
       m2_window_q <= m2_window_d;
+      m2_done_q <= m2_done_d;
       m2_window_fall_q <= m2_window_fall_d;
       m2_pend_valid_q <= m2_pend_valid_d;
       m2_pend_tail_q <= m2_pend_tail_d;
@@ -1025,6 +1038,7 @@ module topo_veto_core_400mhz (
     b_m1_q <= b_m1_d;
     b_m2_q <= b_m2_d;
     veto_left_q <= veto_left_d;
+    tick_hi_next_q <= tick_hi_next_d;
     age_next_q <= age_next_d;
     age_full_q <= age_full_d;
     if (tc_later_q) begin

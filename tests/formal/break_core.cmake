@@ -12,12 +12,13 @@
 #                a decision)
 #   counter_wrap (rtl/topo_veto_board_counter.v) the counter no longer stops at all ones: the
 #                saturation flag is never set, so the count wraps with its top segment
-#   latency      the MAGIC-II capture start reads the rising-edge flag in front of the line
-#                register instead of the registered one: MAGIC-II edges in rising-edge samples
-#                one cycle early
+#   latency      MAGIC-II's completion of a capture from a rising-edge sample reads the start
+#                in front of its register instead of the registered one: such captures complete
+#                (and pair) one cycle early
 #   latency_fall a MAGIC-I capture that starts in a falling-edge sample completes one step early,
 #                in the step a capture from the rising-edge sample of its step completes (its
-#                window one cycle short): the decision no longer one step later for it
+#                window shift reads the start instead of its first stage: one cycle short):
+#                the decision no longer one step later for it
 foreach(var SRC OUT VARIANT)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "break_core: -D${var}=... is required")
@@ -37,11 +38,11 @@ elseif(VARIANT STREQUAL "veto_hold")
   set(good "assign veto_d = (vetoes | ")
   set(bad  "assign veto_d = (vetoes | (|m1_l1_i) | ")
 elseif(VARIANT STREQUAL "latency")
-  set(good "m2_edges_q[0]")
-  set(bad  "m2_edges_d[0]")
+  set(good "| m2_rise_done);")
+  set(bad  "| m2_starts_d[0]);")
 elseif(VARIANT STREQUAL "latency_fall")
-  set(good "m1_window_fall_q[1]")
-  set(bad  "m1_window_fall_q[0]")
+  set(good "= m1_window_fall_q[0];")
+  set(bad  "= m1_starts_q[1];")
 elseif(VARIANT STREQUAL "counter_wrap")
   set(good "sat_d = sat_q | (")
   set(bad  "sat_d = 1'b0 & (")

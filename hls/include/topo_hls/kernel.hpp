@@ -80,7 +80,8 @@ struct VetoKernel {
   static constexpr int sel_bits = Cfg::max_delay_cycles + 1;  // one-hot delay 0..max
   // The capture window as one-hot shifts, after an edge in the rising-edge sample (it ends
   // window_cycles - 1 steps after the edge step) and in the falling-edge sample (one step later).
-  static constexpr int win_bits = Cfg::window_cycles > 1 ? Cfg::window_cycles - 1 : 1;
+  // (The completion itself is a register, `done`, so the rising-edge shift stops one short.)
+  static constexpr int win_bits = Cfg::window_cycles > 2 ? Cfg::window_cycles - 2 : 1;
   static constexpr int win_fall_bits = Cfg::window_cycles;
   static constexpr int table_sel_bits = rom::n_tables - 1;    // one-hot of tables 1..n-1
   static constexpr bool native = std::is_same_v<B<1>, bits<1>>;  // run natively, not recorded
@@ -139,6 +140,7 @@ struct VetoKernel {
     B<1> in_time;                                          // the capture may still pair
     B<1> in_time_tail;                                     // ... with a falling-edge partner only
     B<win_bits> window;                                    // window steps, one-hot shift
+    B<1> done;                                             // a capture completes (window >= 2)
     B<win_fall_bits> window_fall;                          // ... after a falling-edge sample
     B<mc_lines> acc_rise;                                  // rising-edge samples OR-ed so far
     B<mc_lines> acc_fall;                                  // falling-edge samples OR-ed so far
@@ -174,9 +176,11 @@ struct VetoKernel {
       f(t + "_in_time", in_time, "the latest capture may still pair next cycle", state_reg);
       f(t + "_in_time_tail", in_time_tail,
         "the latest capture may pair next cycle with a falling-edge partner only", state_reg);
-      if (Cfg::window_cycles > 1)
+      if (Cfg::window_cycles > 2)
         f(t + "_window", window, "capture window after a rising-edge sample, one-hot",
           state_reg);
+      if (Cfg::window_cycles > 1)
+        f(t + "_done", done, "a capture completes in this cycle", state_reg);
       f(t + "_window_fall", window_fall, "capture window after a falling-edge sample, one-hot",
         state_reg);
       f(t + "_acc_rise", acc_rise, "rising-edge macrocell samples OR-ed so far", pipe_reg);
@@ -374,6 +378,7 @@ struct VetoKernel {
     B<1> veto_ending;                  // the veto line falls after this cycle
     B<Cfg::tick_lo_bits> tick_lo;      // cycles into the millisecond, low part
     B<Cfg::tick_hi_bits> tick_hi;      // wraps of tick_lo in the millisecond
+    B<Cfg::tick_hi_bits> tick_hi_next; // tick_hi + 1, registered
     B<1> tick_hi_last;                 // tick_hi at its last value
     B<1> tick;                         // the last cycle of a millisecond
     B<Cfg::az_age_bits> az_age;        // ms since the last Az write, saturating
@@ -397,8 +402,10 @@ struct VetoKernel {
       m1.visit("m1", f);
       m2.visit("m2", f);
       f("pair_valid", pair_valid, "a pair of captures formed last cycle", state_reg);
-      f("pair_m1", pair_m1, "MAGIC-I pattern of the pair", pipe_reg);
-      f("pair_m2", pair_m2, "MAGIC-II pattern of the pair", pipe_reg);
+      // Kept apart from the pending patterns, which load the same way: these sit by the
+      // decision's row OR, those by the pairing.
+      f("pair_m1", pair_m1, "MAGIC-I pattern of the pair", RegKind{false, true});
+      f("pair_m2", pair_m2, "MAGIC-II pattern of the pair", RegKind{false, true});
       if (Cfg::decision_stages >= 3) a.visit(f);
       if (Cfg::decision_stages >= 2) b.visit(f);
       f("dec_valid", dec_valid, "decision output", state_reg);
@@ -410,6 +417,7 @@ struct VetoKernel {
       f("veto_ending", veto_ending, "the veto line falls after this cycle", state_reg);
       f("tick_lo", tick_lo, "cycles into the millisecond of Az age, low bits", state_reg);
       f("tick_hi", tick_hi, "wraps of tick_lo in the millisecond", state_reg);
+      f("tick_hi_next", tick_hi_next, "wraps of tick_lo plus one, for the next wrap", pipe_reg);
       f("tick_hi_last", tick_hi_last, "tick_hi at its last value", state_reg);
       f("tick", tick, "last cycle of a millisecond of Az age", state_reg);
       f("az_age", az_age, "ms since the last Az write (saturating)", state_reg);
@@ -459,11 +467,12 @@ struct VetoKernel {
     const char* pattern;
     const char* waits;
     const char* keeps;
+    const char* rise_done;
   };
   static constexpr Labels m1_labels{"m1_lines_used", "m1_start", "m1_pattern", "m1_waits",
-                                    "m1_keeps"};
+                                    "m1_keeps", "m1_rise_done"};
   static constexpr Labels m2_labels{"m2_lines_used", "m2_start", "m2_pattern", "m2_waits",
-                                    "m2_keeps"};
+                                    "m2_keeps", "m2_rise_done"};
 
   // What one telescope's capture logic produces in a cycle.
   struct Capture {
@@ -784,12 +793,18 @@ struct VetoKernel {
       // A rising-edge sample's window is its own cycle.
       return {start_rise | tail, mux(start_rise, mc_rise | mc_fall, running), tail};
     } else {
-      if constexpr (Cfg::window_cycles == 2) {
+      // The completion one step ahead, as a register: the pairing and the pending pattern's
+      // 19 bits then wait for one flip-flop.
+      B<1> rise_done_next = start_rise;
+      if constexpr (Cfg::window_cycles == 3) {
         d.window = start_rise;
-      } else {
+        rise_done_next = q.window;
+      } else if constexpr (Cfg::window_cycles > 3) {
         d.window = concat(slice<win_bits - 1>(q.window, 0), start_rise);
+        rise_done_next = bit(q.window, win_bits - 1);
       }
-      return {bit(q.window, Cfg::window_cycles - 2) | tail, running, tail};
+      d.done = name(labels.rise_done, rise_done_next) | bit(q.window_fall, Cfg::window_cycles - 2);
+      return {q.done, running, tail};
     }
   }
 
@@ -923,7 +938,10 @@ struct VetoKernel {
     constexpr std::uint64_t lo_last = (std::uint64_t{1} << Cfg::tick_lo_bits) - 1;
     const B<1> wraps = q.tick_lo == Lo(lo_last);
     d.tick_lo = q.tick_lo + Lo(1);
-    d.tick_hi = mux(wraps, mux(q.tick_hi_last, Hi(0), q.tick_hi + Hi(1)), q.tick_hi);
+    // The wrap count's increment is registered every step: it is used only at a wrap, never
+    // the step after one, so its carry chain ends in a register.
+    d.tick_hi_next = q.tick_hi + Hi(1);
+    d.tick_hi = mux(wraps, mux(q.tick_hi_last, Hi(0), q.tick_hi_next), q.tick_hi);
     d.tick_hi_last = q.tick_hi == Hi(Cfg::tick_hi_period - 1);
     d.tick = (q.tick_lo == Lo(lo_last - 1)) & q.tick_hi_last;
     constexpr int w = Cfg::az_age_bits;
