@@ -6,7 +6,7 @@
 // Size: 148 registers, 2342 flip-flops
 // Inputs (SHA-256):
 //   16b765752372c2052d17c95614671c58c496056ae8d9b53921ee987992bb85e9  hls/include/topo_hls/config.hpp
-//   ffe0b1aa36af4adc68452a5ef341a3362ae30d28850d009657187a5e093dc4f4  hls/include/topo_hls/kernel.hpp
+//   4a6d9e2b2cc19f2c61265342ceb186e0e7bc969585433a66b688e1d66c383864  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
@@ -300,9 +300,9 @@ module topo_veto_core_400mhz (
   end
 
   // Registers: <name>_q is the register, <name>_d its next state.
-  reg  [15:0]  ctrl_m1_delay_sel_q;  // MAGIC-I input delay (one-hot), previous cycle
+  reg  [15:0]  ctrl_m1_delay_sel_q;  // MAGIC-I input delay (one-hot), previous cycle (no reset)
   wire [15:0]  ctrl_m1_delay_sel_d;
-  reg  [15:0]  ctrl_m2_delay_sel_q;  // MAGIC-II input delay (one-hot), previous cycle
+  reg  [15:0]  ctrl_m2_delay_sel_q;  // MAGIC-II input delay (one-hot), previous cycle (no reset)
   wire [15:0]  ctrl_m2_delay_sel_d;
   (* keep *) reg  [7:0]   ctrl_az_hi0_q;        // pointing Az of the previous cycle, high byte, copy 0
   wire [7:0]   ctrl_az_hi0_d;
@@ -804,8 +804,6 @@ module topo_veto_core_400mhz (
 
   always @(posedge clk_i) begin
     if (rst_i) begin
-      ctrl_m1_delay_sel_q <= 16'h0;
-      ctrl_m2_delay_sel_q <= 16'h0;
       ctrl_az_hi0_q <= 8'h0;
       ctrl_az_hi1_q <= 8'h0;
       ctrl_az_lo_q <= 8'h0;
@@ -909,8 +907,6 @@ module topo_veto_core_400mhz (
       limit_set_prev_q <= 1'd0;
       az_stale_q <= 1'd0;
     end else begin
-      ctrl_m1_delay_sel_q <= ctrl_m1_delay_sel_d;
-      ctrl_m2_delay_sel_q <= ctrl_m2_delay_sel_d;
       ctrl_az_hi0_q <= ctrl_az_hi0_d;
       ctrl_az_hi1_q <= ctrl_az_hi1_d;
       ctrl_az_lo_q <= ctrl_az_lo_d;
@@ -1018,6 +1014,8 @@ module topo_veto_core_400mhz (
 
   // Pipeline stages without reset: their contents count only with a valid bit.
   always @(posedge clk_i) begin
+    ctrl_m1_delay_sel_q <= ctrl_m1_delay_sel_d;
+    ctrl_m2_delay_sel_q <= ctrl_m2_delay_sel_d;
     m1_busy_left_q <= m1_busy_left_d;
     m1_acc_rise_q <= m1_acc_rise_d;
     m1_acc_fall_q <= m1_acc_fall_d;

@@ -207,8 +207,14 @@ struct VetoKernel {
 
     template <class F>
     void visit(F&& f) {
-      f("ctrl_m1_delay_sel", m1_delay_sel, "MAGIC-I input delay (one-hot), previous cycle", state_reg);
-      f("ctrl_m2_delay_sel", m2_delay_sel, "MAGIC-II input delay (one-hot), previous cycle", state_reg);
+      // No reset: in the step after a reset the synchronizer and the delay line hold only
+      // zeros, so whatever delay is in force then inserts and shows zeros, as delay 0 would
+      // (TIMING.md step 1). A reset would have synthesis fold the decoder into the flip-flops'
+      // reset pins, behind the reset's long net.
+      f("ctrl_m1_delay_sel", m1_delay_sel, "MAGIC-I input delay (one-hot), previous cycle",
+        pipe_reg);
+      f("ctrl_m2_delay_sel", m2_delay_sel, "MAGIC-II input delay (one-hot), previous cycle",
+        pipe_reg);
       for (int i = 0; i < 2; ++i)
         f("ctrl_az_hi" + std::to_string(i), az_hi[i],
           "pointing Az of the previous cycle, high byte, copy " + std::to_string(i), copy_reg);
