@@ -41,4 +41,10 @@ if(TOPO_SANITIZE)
   # to unaligned addresses and shifts negative values by design: UBSan is off for it alone.
   set_source_files_properties("${VERILATOR_ROOT}/include/verilated_fst_c.cpp" PROPERTIES
     COMPILE_OPTIONS "-fno-sanitize=undefined")
+  # Verilator's trace code (verilated_trace.h, chgQData, inlined into the generated trace
+  # functions) reads a 64-bit signal from its 32-bit-aligned trace buffer by design; the cores'
+  # 40-bit signals (two samples of a telescope's 20 lines) reach it. Only the alignment check is
+  # off, for the Verilated models' library alone; the native kernel instantiated there is also
+  # compiled with every check by the tests that use it directly (tests/hls, KernelTableEnable).
+  target_compile_options(topo_rtl_models PRIVATE -fno-sanitize=alignment)
 endif()
