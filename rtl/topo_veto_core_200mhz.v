@@ -6,7 +6,7 @@
 // Size: 146 registers, 2330 flip-flops
 // Inputs (SHA-256):
 //   16b765752372c2052d17c95614671c58c496056ae8d9b53921ee987992bb85e9  hls/include/topo_hls/config.hpp
-//   4a6d9e2b2cc19f2c61265342ceb186e0e7bc969585433a66b688e1d66c383864  hls/include/topo_hls/kernel.hpp
+//   ec3f84e42c9a444022f1ae107dacdf3f94cb47dcafa16f27af4b1b7dc5e50487  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp

@@ -694,7 +694,7 @@ struct VetoKernel {
     // The top position takes the sample or nothing. Written as an AND with the select spread
     // over the line's width, so that synthesis keeps it in the LUT rather than making the
     // select a synchronous reset (whose net it would promote to a slow global buffer).
-    d.line[top] = z & mux(bit(sel, top + 1), k<pair_bits>(~std::uint64_t{0}), k<pair_bits>(0));
+    d.line[top] = z & spread<pair_bits>(bit(sel, top + 1));
     return mux(bit(sel, 0), z, q.line[0]);
   }
 
@@ -816,8 +816,9 @@ struct VetoKernel {
 
   // A one-bit condition spread over a pattern's width: an AND, not a choice of 0 (see
   // delay_step for why).
-  static B<mc_lines> spread(const B<1>& b) {
-    return mux(b, k<mc_lines>(~std::uint64_t{0}), k<mc_lines>(0));
+  template <int W = mc_lines>
+  static B<W> spread(const B<1>& b) {
+    return mux(b, k<W>(~std::uint64_t{0}), k<W>(0));
   }
 
   // The other telescope's waiting capture is of use to this one's completing capture: still in
@@ -894,7 +895,7 @@ struct VetoKernel {
     // ~b.valid, OR-ed with the reset, the synchronous reset of these 38 flip-flops, and
     // nextpnr promotes that net to a global buffer, whose trip to the die's edge and back was
     // the board example's critical path.
-    const B<mc_lines> pass = mux(b.valid, k<mc_lines>(~std::uint64_t{0}), k<mc_lines>(0));
+    const B<mc_lines> pass = spread(b.valid);
     d.dec_m1 = b.m1 & pass;
     d.dec_m2 = b.m2 & pass;
 
