@@ -3,17 +3,17 @@
 // Timing (sim/TIMING.md): window 1, busy 10, coincidence +-9, veto hold 10 cycles at 100 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 2, busy 20, coincidence +-18 samples; core front latency 1 cycles (after the DDR input register)
 // Pipeline: front latency 2, decision stages 2, table control stages 6, max delay 15 cycles
-// Size: 139 registers, 2183 flip-flops
+// Size: 133 registers, 1439 flip-flops
 // Inputs (SHA-256):
 //   16b765752372c2052d17c95614671c58c496056ae8d9b53921ee987992bb85e9  hls/include/topo_hls/config.hpp
-//   ec3f84e42c9a444022f1ae107dacdf3f94cb47dcafa16f27af4b1b7dc5e50487  hls/include/topo_hls/kernel.hpp
+//   ce43f7dd148a808c103f10c0ec025136cc59556cee47dafe537e068948f0a770  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
-//   27af5c7612e2b6835da051d7fe98b276f5c2e4f8481ae5e124f0e0714be4a945  hls/include/topo_hls/record.hpp
-//   5735ab6ec10b4e76a6154902631d7b97fc67453ec971e0819266a73e0b17b663  hls/include/topo_hls/netlist.hpp
-//   f75a473b050e67bdda9a0d01073d16230013e33fa7b75d63c3e730a611c1748f  hls/gen/netlist.cpp
-//   bb93eeaed7418c23c1ac730706fcbf6aa2319aedec2e1a18c3df569283a3105f  hls/gen/verilog.cpp
+//   710b580b1c7cc9aec4f17a99f9bd0b02fcf1700cf310d4c88aa635c42ee41f82  hls/include/topo_hls/record.hpp
+//   b0ff3ee3c25e362bc9c1e7f37541e82edae91a374482050edb804f4bf3c9c8a4  hls/include/topo_hls/netlist.hpp
+//   43f93948ae53d11a072224b21d6575bcf1743f32bea000353b2dba8d3df686bb  hls/gen/netlist.cpp
+//   652793dffe73195a49af2d078faa5167648eed83fd262ddd7968db1246de926c  hls/gen/verilog.cpp
 //   587ed95bd0fd13a2c2cbc6d6163ee6e057c5fd5bc796031bb693f58986664201  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
@@ -299,11 +299,25 @@ module topo_veto_core_100mhz (
     selection_rom[9'h192] = 19'b1100000000011000010;  // ring, M1 18: 1 6 7 17 18
   end
 
+  // Memory (no reset; a word counts only with its valid bit): delay line: {fall, rise} x {mc, l1} samples, by the cycle they leave (mod depth)
+  (* no_rw_check *) reg [39:0] m1_delay_mem [0:15];
+
+  // Memory (no reset; a word counts only with its valid bit): delay line: {fall, rise} x {mc, l1} samples, by the cycle they leave (mod depth)
+  (* no_rw_check *) reg [39:0] m2_delay_mem [0:15];
+
   // Registers: <name>_q is the register, <name>_d its next state.
+  reg  [3:0]   ctrl_m1_delay_q;      // MAGIC-I input delay, previous cycle (no reset)
+  wire [3:0]   ctrl_m1_delay_d;
+  reg  [3:0]   ctrl_m2_delay_q;      // MAGIC-II input delay, previous cycle (no reset)
+  wire [3:0]   ctrl_m2_delay_d;
   reg  [15:0]  ctrl_m1_delay_sel_q;  // MAGIC-I input delay (one-hot), previous cycle (no reset)
   wire [15:0]  ctrl_m1_delay_sel_d;
   reg  [15:0]  ctrl_m2_delay_sel_q;  // MAGIC-II input delay (one-hot), previous cycle (no reset)
   wire [15:0]  ctrl_m2_delay_sel_d;
+  reg          ctrl_m1_far_q;        // MAGIC-I input delay 4 or more, previous cycle (no reset)
+  wire         ctrl_m1_far_d;
+  reg          ctrl_m2_far_q;        // MAGIC-II input delay 4 or more, previous cycle (no reset)
+  wire         ctrl_m2_far_d;
   (* keep *) reg  [7:0]   ctrl_az_hi0_q;        // pointing Az of the previous cycle, high byte, copy 0
   wire [7:0]   ctrl_az_hi0_d;
   (* keep *) reg  [7:0]   ctrl_az_hi1_q;        // pointing Az of the previous cycle, high byte, copy 1
@@ -375,36 +389,26 @@ module topo_veto_core_100mhz (
   wire         tc_later_d;
   reg  [39:0]  m1_sync0_q;           // synchronizer after the DDR input register, {fall, rise} x {mc, l1}
   wire [39:0]  m1_sync0_d;
-  reg  [39:0]  m1_line0_q;           // delay line: samples leaving it in 1 cycle(s)
-  wire [39:0]  m1_line0_d;
-  reg  [39:0]  m1_line1_q;           // delay line: samples leaving it in 2 cycle(s)
-  wire [39:0]  m1_line1_d;
-  reg  [39:0]  m1_line2_q;           // delay line: samples leaving it in 3 cycle(s)
-  wire [39:0]  m1_line2_d;
-  reg  [39:0]  m1_line3_q;           // delay line: samples leaving it in 4 cycle(s)
-  wire [39:0]  m1_line3_d;
-  reg  [39:0]  m1_line4_q;           // delay line: samples leaving it in 5 cycle(s)
-  wire [39:0]  m1_line4_d;
-  reg  [39:0]  m1_line5_q;           // delay line: samples leaving it in 6 cycle(s)
-  wire [39:0]  m1_line5_d;
-  reg  [39:0]  m1_line6_q;           // delay line: samples leaving it in 7 cycle(s)
-  wire [39:0]  m1_line6_d;
-  reg  [39:0]  m1_line7_q;           // delay line: samples leaving it in 8 cycle(s)
-  wire [39:0]  m1_line7_d;
-  reg  [39:0]  m1_line8_q;           // delay line: samples leaving it in 9 cycle(s)
-  wire [39:0]  m1_line8_d;
-  reg  [39:0]  m1_line9_q;           // delay line: samples leaving it in 10 cycle(s)
-  wire [39:0]  m1_line9_d;
-  reg  [39:0]  m1_line10_q;          // delay line: samples leaving it in 11 cycle(s)
-  wire [39:0]  m1_line10_d;
-  reg  [39:0]  m1_line11_q;          // delay line: samples leaving it in 12 cycle(s)
-  wire [39:0]  m1_line11_d;
-  reg  [39:0]  m1_line12_q;          // delay line: samples leaving it in 13 cycle(s)
-  wire [39:0]  m1_line12_d;
-  reg  [39:0]  m1_line13_q;          // delay line: samples leaving it in 14 cycle(s)
-  wire [39:0]  m1_line13_d;
-  reg  [39:0]  m1_line14_q;          // delay line: samples leaving it in 15 cycle(s)
-  wire [39:0]  m1_line14_d;
+  reg  [3:0]   m1_slot_q;            // delay line: this cycle, mod its depth
+  wire [3:0]   m1_slot_d;
+  reg  [3:0]   m1_read_slot_q;       // delay line: three cycles on, mod its depth (reset to 4'd3)
+  wire [3:0]   m1_read_slot_d;
+  reg  [39:0]  m1_read_word_q;       // delay line word leaving in two cycles (the memory's read) (no reset)
+  wire [39:0]  m1_read_word_d;
+  reg  [12:0]  m1_written_q;         // bit i: the memory holds a word leaving in i + 2 cycles (bit 0: read_word's)
+  wire [12:0]  m1_written_d;
+  reg  [39:0]  m1_mem_word_q;        // memory word leaving next cycle, 0 if none was written
+  wire [39:0]  m1_mem_word_d;
+  reg  [39:0]  m1_late_word_q;       // sample leaving next cycle after a delay of 2 or 3 (no reset)
+  wire [39:0]  m1_late_word_d;
+  reg          m1_late_valid_q;      // late_word holds a sample
+  wire         m1_late_valid_d;
+  reg  [39:0]  m1_sync_prev_q;       // synchronizer output of last cycle (no reset)
+  wire [39:0]  m1_sync_prev_d;
+  reg          m1_late3_q;           // sync_prev came with delay 3
+  wire         m1_late3_d;
+  reg  [39:0]  m1_out_q;             // delay line output of next cycle (delays 1 to max)
+  wire [39:0]  m1_out_d;
   reg          m1_l1_prev_q;         // delayed L1 of the previous sample (edge detect)
   wire         m1_l1_prev_d;
   reg          m1_free_rise_q;       // not busy in this cycle (an edge in either sample starts) (reset to 1'd1)
@@ -437,36 +441,26 @@ module topo_veto_core_100mhz (
   wire [18:0]  m1_pend_pattern_d;
   reg  [39:0]  m2_sync0_q;           // synchronizer after the DDR input register, {fall, rise} x {mc, l1}
   wire [39:0]  m2_sync0_d;
-  reg  [39:0]  m2_line0_q;           // delay line: samples leaving it in 1 cycle(s)
-  wire [39:0]  m2_line0_d;
-  reg  [39:0]  m2_line1_q;           // delay line: samples leaving it in 2 cycle(s)
-  wire [39:0]  m2_line1_d;
-  reg  [39:0]  m2_line2_q;           // delay line: samples leaving it in 3 cycle(s)
-  wire [39:0]  m2_line2_d;
-  reg  [39:0]  m2_line3_q;           // delay line: samples leaving it in 4 cycle(s)
-  wire [39:0]  m2_line3_d;
-  reg  [39:0]  m2_line4_q;           // delay line: samples leaving it in 5 cycle(s)
-  wire [39:0]  m2_line4_d;
-  reg  [39:0]  m2_line5_q;           // delay line: samples leaving it in 6 cycle(s)
-  wire [39:0]  m2_line5_d;
-  reg  [39:0]  m2_line6_q;           // delay line: samples leaving it in 7 cycle(s)
-  wire [39:0]  m2_line6_d;
-  reg  [39:0]  m2_line7_q;           // delay line: samples leaving it in 8 cycle(s)
-  wire [39:0]  m2_line7_d;
-  reg  [39:0]  m2_line8_q;           // delay line: samples leaving it in 9 cycle(s)
-  wire [39:0]  m2_line8_d;
-  reg  [39:0]  m2_line9_q;           // delay line: samples leaving it in 10 cycle(s)
-  wire [39:0]  m2_line9_d;
-  reg  [39:0]  m2_line10_q;          // delay line: samples leaving it in 11 cycle(s)
-  wire [39:0]  m2_line10_d;
-  reg  [39:0]  m2_line11_q;          // delay line: samples leaving it in 12 cycle(s)
-  wire [39:0]  m2_line11_d;
-  reg  [39:0]  m2_line12_q;          // delay line: samples leaving it in 13 cycle(s)
-  wire [39:0]  m2_line12_d;
-  reg  [39:0]  m2_line13_q;          // delay line: samples leaving it in 14 cycle(s)
-  wire [39:0]  m2_line13_d;
-  reg  [39:0]  m2_line14_q;          // delay line: samples leaving it in 15 cycle(s)
-  wire [39:0]  m2_line14_d;
+  reg  [3:0]   m2_slot_q;            // delay line: this cycle, mod its depth
+  wire [3:0]   m2_slot_d;
+  reg  [3:0]   m2_read_slot_q;       // delay line: three cycles on, mod its depth (reset to 4'd3)
+  wire [3:0]   m2_read_slot_d;
+  reg  [39:0]  m2_read_word_q;       // delay line word leaving in two cycles (the memory's read) (no reset)
+  wire [39:0]  m2_read_word_d;
+  reg  [12:0]  m2_written_q;         // bit i: the memory holds a word leaving in i + 2 cycles (bit 0: read_word's)
+  wire [12:0]  m2_written_d;
+  reg  [39:0]  m2_mem_word_q;        // memory word leaving next cycle, 0 if none was written
+  wire [39:0]  m2_mem_word_d;
+  reg  [39:0]  m2_late_word_q;       // sample leaving next cycle after a delay of 2 or 3 (no reset)
+  wire [39:0]  m2_late_word_d;
+  reg          m2_late_valid_q;      // late_word holds a sample
+  wire         m2_late_valid_d;
+  reg  [39:0]  m2_sync_prev_q;       // synchronizer output of last cycle (no reset)
+  wire [39:0]  m2_sync_prev_d;
+  reg          m2_late3_q;           // sync_prev came with delay 3
+  wire         m2_late3_d;
+  reg  [39:0]  m2_out_q;             // delay line output of next cycle (delays 1 to max)
+  wire [39:0]  m2_out_d;
   reg          m2_l1_prev_q;         // delayed L1 of the previous sample (edge detect)
   wire         m2_l1_prev_d;
   reg          m2_free_rise_q;       // not busy in this cycle (an edge in either sample starts) (reset to 1'd1)
@@ -559,194 +553,196 @@ module topo_veto_core_100mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t155 = az_turn_i[15:8];
-  wire [7:0] t156 = az_turn_i[7:0];
-  wire t159 = ctrl_az_hi0_q[0];
-  wire t160 = ctrl_az_hi0_q[1];
-  wire t161 = ctrl_az_hi0_q[2];
-  wire t163 = ctrl_az_hi0_q[3];
-  wire t165 = ctrl_az_hi0_q[4];
-  wire t167 = ctrl_az_hi0_q[5];
-  wire t168 = ((t160 & t161 & t163) | t165 | t167);
-  wire t169 = ctrl_az_hi0_q[6];
-  wire t170 = (t168 | t169);
-  wire t171 = ctrl_az_hi0_q[7];
-  wire t179 = ctrl_az_lo_q[0];
-  wire t180 = ctrl_az_lo_q[1];
-  wire t182 = ctrl_az_lo_q[2];
-  wire t184 = ctrl_az_lo_q[3];
-  wire t186 = ctrl_az_lo_q[4];
-  wire t188 = ctrl_az_lo_q[5];
-  wire t190 = ctrl_az_lo_q[6];
-  wire t192 = ctrl_az_lo_q[7];
-  wire t193 = (((t179 & t180) | t182 | t184 | t186 | t188 | t190) & t192);
-  wire t199 = (t167 & (t165 | t163 | t161 | (t159 & t160)));
-  wire t200 = (t169 | t199);
-  wire t215 = (t192 & t190 & (t188 | (t186 & t184 & (t182 | t179 | t180))));
-  wire t222 = (t167 & t165 & t163 & (t161 | t159 | t160));
-  wire t223 = (t169 | t222);
-  wire t237 = (t192 | t190 | (t188 & (t186 | (t184 & t180 & t182))));
-  wire t240 = (t168 & t169);
-  wire t251 = (t169 & t199);
-  wire t262 = (t169 & t222);
-  wire t336 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t561 = {~ctrl_m1_mask_q, 1'd1};
-  wire [39:0] m1_lines_used = ({t561, t561} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_line0_q));
-  wire t599 = m1_lines_used[0];
-  wire t600 = m1_lines_used[20];
-  wire [18:0] t601 = m1_lines_used[19:1];
-  wire [18:0] t607 = ((~m1_window_fall_q ? 19'h7ffff : 19'h0) & m1_lines_used[39:21]);
-  wire t610 = (m1_free_rise_q & t599 & ~m1_l1_prev_q);
-  wire t613 = (m1_free_fall_q & t600 & ~t599);
-  wire m1_start = (t610 | t613);
-  wire t618 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
-  wire t621 = (m1_busy_left_q == 4'd1);
-  wire t625 = ~t618;
-  wire t629 = (t621 & m1_busy_q & m1_in_time_q);
-  wire [18:0] m1_pattern = (t607 | t601 | m1_acc_rise_q | m1_acc_fall_q);
-  wire [18:0] t640 = (~m1_start ? 19'h7ffff : 19'h0);
-  wire t646 = (m1_window_fall_q | t610);
-  wire [19:0] t657 = {~ctrl_m2_mask_q, 1'd1};
-  wire [39:0] m2_lines_used = ({t657, t657} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
-  wire t693 = m2_lines_used[0];
-  wire t694 = m2_lines_used[20];
-  wire [18:0] t695 = m2_lines_used[19:1];
-  wire [18:0] t699 = ((~m2_window_fall_q ? 19'h7ffff : 19'h0) & m2_lines_used[39:21]);
-  wire t702 = (m2_free_rise_q & t693 & ~m2_l1_prev_q);
-  wire t705 = (m2_free_fall_q & t694 & ~t693);
-  wire m2_start = (t702 | t705);
-  wire t710 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
-  wire t713 = (m2_busy_left_q == 4'd1);
-  wire t717 = ~t710;
-  wire t721 = (t713 & m2_busy_q & m2_in_time_q);
-  wire [18:0] m2_pattern = (t699 | t695 | m2_acc_rise_q | m2_acc_fall_q);
-  wire [18:0] t732 = (~m2_start ? 19'h7ffff : 19'h0);
-  wire t738 = (m2_window_fall_q | t702);
-  wire t745 = (t646 & ~t738);
-  wire t747 = ((m1_window_fall_q | ~m2_pend_tail_q) & m2_pend_valid_q & t745);
-  wire t751 = (t738 & ~t646);
-  wire t753 = ((m2_window_fall_q | ~m1_pend_tail_q) & m1_pend_valid_q & t751);
-  wire paired = (t753 | (t646 & t738) | t747);
-  wire t756 = ~t747;
-  wire m1_waits = (t745 & t756);
-  wire t758 = ~t753;
-  wire t759 = (m1_pend_valid_q & t758);
-  wire m1_keeps = (m1_in_time_q & t759);
-  wire t761 = (m1_in_time_tail_q & t759);
-  wire [18:0] t766 = (t646 ? (t610 ? (t601 | t607) : m1_pattern) : m1_pend_pattern_q);
-  wire m2_waits = (t751 & t758);
-  wire t768 = (m2_pend_valid_q & t756);
-  wire m2_keeps = (m2_in_time_q & t768);
-  wire t770 = (m2_in_time_tail_q & t768);
-  wire [18:0] t775 = (t738 ? (t702 ? (t695 | t699) : m2_pattern) : m2_pend_pattern_q);
+  wire [7:0] t154 = az_turn_i[15:8];
+  wire [7:0] t155 = az_turn_i[7:0];
+  wire t158 = ctrl_az_hi0_q[0];
+  wire t159 = ctrl_az_hi0_q[1];
+  wire t160 = ctrl_az_hi0_q[2];
+  wire t162 = ctrl_az_hi0_q[3];
+  wire t164 = ctrl_az_hi0_q[4];
+  wire t166 = ctrl_az_hi0_q[5];
+  wire t167 = ((t159 & t160 & t162) | t164 | t166);
+  wire t168 = ctrl_az_hi0_q[6];
+  wire t169 = (t167 | t168);
+  wire t170 = ctrl_az_hi0_q[7];
+  wire t178 = ctrl_az_lo_q[0];
+  wire t179 = ctrl_az_lo_q[1];
+  wire t181 = ctrl_az_lo_q[2];
+  wire t183 = ctrl_az_lo_q[3];
+  wire t185 = ctrl_az_lo_q[4];
+  wire t187 = ctrl_az_lo_q[5];
+  wire t189 = ctrl_az_lo_q[6];
+  wire t191 = ctrl_az_lo_q[7];
+  wire t192 = (((t178 & t179) | t181 | t183 | t185 | t187 | t189) & t191);
+  wire t198 = (t166 & (t164 | t162 | t160 | (t158 & t159)));
+  wire t199 = (t168 | t198);
+  wire t214 = (t191 & t189 & (t187 | (t185 & t183 & (t181 | t178 | t179))));
+  wire t221 = (t166 & t164 & t162 & (t160 | t158 | t159));
+  wire t222 = (t168 | t221);
+  wire t236 = (t191 | t189 | (t187 & (t185 | (t183 & t179 & t181))));
+  wire t239 = (t167 & t168);
+  wire t250 = (t168 & t198);
+  wire t261 = (t168 & t221);
+  wire t335 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t559 = {~ctrl_m1_mask_q, 1'd1};
+  wire t575 = ctrl_m1_delay_sel_q[2];
+  wire [39:0] m1_lines_used = ({t559, t559} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_out_q));
+  wire t585 = m1_lines_used[0];
+  wire t586 = m1_lines_used[20];
+  wire [18:0] t587 = m1_lines_used[19:1];
+  wire [18:0] t593 = ((~m1_window_fall_q ? 19'h7ffff : 19'h0) & m1_lines_used[39:21]);
+  wire t596 = (m1_free_rise_q & t585 & ~m1_l1_prev_q);
+  wire t599 = (m1_free_fall_q & t586 & ~t585);
+  wire m1_start = (t596 | t599);
+  wire t604 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t607 = (m1_busy_left_q == 4'd1);
+  wire t611 = ~t604;
+  wire t615 = (t607 & m1_busy_q & m1_in_time_q);
+  wire [18:0] m1_pattern = (t593 | t587 | m1_acc_rise_q | m1_acc_fall_q);
+  wire [18:0] t626 = (~m1_start ? 19'h7ffff : 19'h0);
+  wire t632 = (m1_window_fall_q | t596);
+  wire [19:0] t643 = {~ctrl_m2_mask_q, 1'd1};
+  wire t657 = ctrl_m2_delay_sel_q[2];
+  wire [39:0] m2_lines_used = ({t643, t643} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_out_q));
+  wire t667 = m2_lines_used[0];
+  wire t668 = m2_lines_used[20];
+  wire [18:0] t669 = m2_lines_used[19:1];
+  wire [18:0] t673 = ((~m2_window_fall_q ? 19'h7ffff : 19'h0) & m2_lines_used[39:21]);
+  wire t676 = (m2_free_rise_q & t667 & ~m2_l1_prev_q);
+  wire t679 = (m2_free_fall_q & t668 & ~t667);
+  wire m2_start = (t676 | t679);
+  wire t684 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t687 = (m2_busy_left_q == 4'd1);
+  wire t691 = ~t684;
+  wire t695 = (t687 & m2_busy_q & m2_in_time_q);
+  wire [18:0] m2_pattern = (t673 | t669 | m2_acc_rise_q | m2_acc_fall_q);
+  wire [18:0] t706 = (~m2_start ? 19'h7ffff : 19'h0);
+  wire t712 = (m2_window_fall_q | t676);
+  wire t719 = (t632 & ~t712);
+  wire t721 = ((m1_window_fall_q | ~m2_pend_tail_q) & m2_pend_valid_q & t719);
+  wire t725 = (t712 & ~t632);
+  wire t727 = ((m2_window_fall_q | ~m1_pend_tail_q) & m1_pend_valid_q & t725);
+  wire paired = (t727 | (t632 & t712) | t721);
+  wire t730 = ~t721;
+  wire m1_waits = (t719 & t730);
+  wire t732 = ~t727;
+  wire t733 = (m1_pend_valid_q & t732);
+  wire m1_keeps = (m1_in_time_q & t733);
+  wire t735 = (m1_in_time_tail_q & t733);
+  wire [18:0] t740 = (t632 ? (t596 ? (t587 | t593) : m1_pattern) : m1_pend_pattern_q);
+  wire m2_waits = (t725 & t732);
+  wire t742 = (m2_pend_valid_q & t730);
+  wire m2_keeps = (m2_in_time_q & t742);
+  wire t744 = (m2_in_time_tail_q & t742);
+  wire [18:0] t749 = (t712 ? (t676 ? (t669 | t673) : m2_pattern) : m2_pend_pattern_q);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t844 = (pair_m2_q & accepted);
-  wire [2:0] hit_parts = {(|t844[18:16]), {(|t844[15:8]), (|t844[7:0])}};
+  wire [18:0] t818 = (pair_m2_q & accepted);
+  wire [2:0] hit_parts = {(|t818[18:16]), {(|t818[15:8]), (|t818[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [18:0] t864 = (b_valid_q ? 19'h7ffff : 19'h0);
-  wire t867 = ~b_valid_q;
-  wire [3:0] t899 = az_age_q[3:0];
-  wire [3:0] t900 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t905 = az_age_q[7:4];
-  wire [3:0] t906 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t913 = az_age_q[11:8];
-  wire [3:0] t914 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t921 = az_age_q[15:12];
-  wire [3:0] t922 = ctrl_az_timeout_q[15:12];
+  wire [18:0] t838 = (b_valid_q ? 19'h7ffff : 19'h0);
+  wire t841 = ~b_valid_q;
+  wire [3:0] t873 = az_age_q[3:0];
+  wire [3:0] t874 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t879 = az_age_q[7:4];
+  wire [3:0] t880 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t887 = az_age_q[11:8];
+  wire [3:0] t888 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t895 = az_age_q[15:12];
+  wire [3:0] t896 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
+  assign ctrl_m1_delay_d = m1_delay_i;
+  assign ctrl_m2_delay_d = m2_delay_i;
   assign ctrl_m1_delay_sel_d = (16'h1 << m1_delay_i);
   assign ctrl_m2_delay_sel_d = (16'h1 << m2_delay_i);
-  assign ctrl_az_hi0_d = t155;
-  assign ctrl_az_hi1_d = t155;
-  assign ctrl_az_lo_d = t156;
+  assign ctrl_m1_far_d = (m1_delay_i >= 4'd4);
+  assign ctrl_m2_far_d = (m2_delay_i >= 4'd4);
+  assign ctrl_az_hi0_d = t154;
+  assign ctrl_az_hi1_d = t154;
+  assign ctrl_az_lo_d = t155;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t170 | t171) ? 12'h1 : 12'h0) | ((t171 | t200) ? 12'h2 : 12'h0) | ((t171 | t223) ? 12'h4 : 12'h0) | ((t171 | t240) ? 12'h8 : 12'h0) | ((t171 | t251) ? 12'h10 : 12'h0) | ((t171 | t262) ? 12'h20 : 12'h0) | ((t170 & t171) ? 12'h40 : 12'h0) | ((t171 & t200) ? 12'h80 : 12'h0) | ((t171 & t223) ? 12'h100 : 12'h0) | ((t171 & t240) ? 12'h200 : 12'h0) | ((t171 & t251) ? 12'h400 : 12'h0) | ((t171 & t262) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t169 | t170) ? 12'h1 : 12'h0) | ((t170 | t199) ? 12'h2 : 12'h0) | ((t170 | t222) ? 12'h4 : 12'h0) | ((t170 | t239) ? 12'h8 : 12'h0) | ((t170 | t250) ? 12'h10 : 12'h0) | ((t170 | t261) ? 12'h20 : 12'h0) | ((t169 & t170) ? 12'h40 : 12'h0) | ((t170 & t199) ? 12'h80 : 12'h0) | ((t170 & t222) ? 12'h100 : 12'h0) | ((t170 & t239) ? 12'h200 : 12'h0) | ((t170 & t250) ? 12'h400 : 12'h0) | ((t170 & t261) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t193 ? 12'h1 : 12'h0) | (t215 ? 12'h2 : 12'h0) | (t237 ? 12'h4 : 12'h0) | (t193 ? 12'h8 : 12'h0) | (t215 ? 12'h10 : 12'h0) | (t237 ? 12'h20 : 12'h0) | (t193 ? 12'h40 : 12'h0) | (t215 ? 12'h80 : 12'h0) | (t237 ? 12'h100 : 12'h0) | (t193 ? 12'h200 : 12'h0) | (t215 ? 12'h400 : 12'h0) | (t237 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t192 ? 12'h1 : 12'h0) | (t214 ? 12'h2 : 12'h0) | (t236 ? 12'h4 : 12'h0) | (t192 ? 12'h8 : 12'h0) | (t214 ? 12'h10 : 12'h0) | (t236 ? 12'h20 : 12'h0) | (t192 ? 12'h40 : 12'h0) | (t214 ? 12'h80 : 12'h0) | (t236 ? 12'h100 : 12'h0) | (t192 ? 12'h200 : 12'h0) | (t214 ? 12'h400 : 12'h0) | (t236 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_decides1_d = (ctrl_az_valid_q & (t336 | (ctrl_mode_q == 2'd0)));
-  assign tc_ring1_d = t336;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t335 | (ctrl_mode_q == 2'd0)));
+  assign tc_ring1_d = t335;
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t155), (ctrl_az_lo_q != t156)}};
+  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t154), (ctrl_az_lo_q != t155)}};
   assign tc_seen_d = (|tc_changed_q);
   assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
   assign tc_later_d = (tc_seen_q | (|tc_recent_q));
   assign m1_sync0_d = {{m1_mc_i[37:19], m1_l1_i[1]}, {m1_mc_i[18:0], m1_l1_i[0]}};
-  assign m1_line0_d = (ctrl_m1_delay_sel_q[1] ? m1_sync0_q : m1_line1_q);
-  assign m1_line1_d = (ctrl_m1_delay_sel_q[2] ? m1_sync0_q : m1_line2_q);
-  assign m1_line2_d = (ctrl_m1_delay_sel_q[3] ? m1_sync0_q : m1_line3_q);
-  assign m1_line3_d = (ctrl_m1_delay_sel_q[4] ? m1_sync0_q : m1_line4_q);
-  assign m1_line4_d = (ctrl_m1_delay_sel_q[5] ? m1_sync0_q : m1_line5_q);
-  assign m1_line5_d = (ctrl_m1_delay_sel_q[6] ? m1_sync0_q : m1_line6_q);
-  assign m1_line6_d = (ctrl_m1_delay_sel_q[7] ? m1_sync0_q : m1_line7_q);
-  assign m1_line7_d = (ctrl_m1_delay_sel_q[8] ? m1_sync0_q : m1_line8_q);
-  assign m1_line8_d = (ctrl_m1_delay_sel_q[9] ? m1_sync0_q : m1_line9_q);
-  assign m1_line9_d = (ctrl_m1_delay_sel_q[10] ? m1_sync0_q : m1_line10_q);
-  assign m1_line10_d = (ctrl_m1_delay_sel_q[11] ? m1_sync0_q : m1_line11_q);
-  assign m1_line11_d = (ctrl_m1_delay_sel_q[12] ? m1_sync0_q : m1_line12_q);
-  assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync0_q : m1_line13_q);
-  assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync0_q : m1_line14_q);
-  assign m1_line14_d = (m1_sync0_q & (ctrl_m1_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
-  assign m1_l1_prev_d = t600;
-  assign m1_free_rise_d = (t625 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q));
-  assign m1_free_fall_d = t625;
-  assign m1_edge_fall_d = (m1_start ? t613 : m1_edge_fall_q);
-  assign m1_busy_d = t618;
+  assign m1_slot_d = (m1_slot_q + 4'd1);
+  assign m1_read_slot_d = (m1_read_slot_q + 4'd1);
+  assign m1_read_word_d = m1_delay_mem[m1_read_slot_q];
+  assign m1_written_d = ({ctrl_m1_delay_sel_q[15:4], 1'd0} | {1'd0, m1_written_q[12:1]});
+  assign m1_mem_word_d = (m1_read_word_q & (m1_written_q[0] ? 40'hffffffffff : 40'h0));
+  assign m1_late_word_d = (t575 ? m1_sync0_q : m1_sync_prev_q);
+  assign m1_late_valid_d = (m1_late3_q | t575);
+  assign m1_sync_prev_d = m1_sync0_q;
+  assign m1_late3_d = ctrl_m1_delay_sel_q[3];
+  assign m1_out_d =
+      ctrl_m1_delay_sel_q[1] ? m1_sync0_q :
+      m1_late_valid_q ? m1_late_word_q :
+      m1_mem_word_q;
+  assign m1_l1_prev_d = t586;
+  assign m1_free_rise_d = (t611 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q));
+  assign m1_free_fall_d = t611;
+  assign m1_edge_fall_d = (m1_start ? t599 : m1_edge_fall_q);
+  assign m1_busy_d = t604;
   assign m1_busy_left_d = (m1_start ? 4'd8 : (m1_busy_left_q - 4'd1));
-  assign m1_busy_ending_d = (m1_busy_q & t621);
-  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t629));
-  assign m1_in_time_tail_d = (m1_edge_fall_q & t629);
-  assign m1_window_fall_d = t613;
-  assign m1_acc_rise_d = ((~t613 ? 19'h7ffff : 19'h0) & (t601 | (m1_acc_rise_q & t640)));
-  assign m1_acc_fall_d = (t607 | (m1_acc_fall_q & t640));
-  assign m1_pend_valid_d = (t761 | m1_waits | m1_keeps);
-  assign m1_pend_tail_d = (t761 & ~m1_waits);
-  assign m1_pend_pattern_d = t766;
+  assign m1_busy_ending_d = (m1_busy_q & t607);
+  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t615));
+  assign m1_in_time_tail_d = (m1_edge_fall_q & t615);
+  assign m1_window_fall_d = t599;
+  assign m1_acc_rise_d = ((~t599 ? 19'h7ffff : 19'h0) & (t587 | (m1_acc_rise_q & t626)));
+  assign m1_acc_fall_d = (t593 | (m1_acc_fall_q & t626));
+  assign m1_pend_valid_d = (t735 | m1_waits | m1_keeps);
+  assign m1_pend_tail_d = (t735 & ~m1_waits);
+  assign m1_pend_pattern_d = t740;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
-  assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync0_q : m2_line1_q);
-  assign m2_line1_d = (ctrl_m2_delay_sel_q[2] ? m2_sync0_q : m2_line2_q);
-  assign m2_line2_d = (ctrl_m2_delay_sel_q[3] ? m2_sync0_q : m2_line3_q);
-  assign m2_line3_d = (ctrl_m2_delay_sel_q[4] ? m2_sync0_q : m2_line4_q);
-  assign m2_line4_d = (ctrl_m2_delay_sel_q[5] ? m2_sync0_q : m2_line5_q);
-  assign m2_line5_d = (ctrl_m2_delay_sel_q[6] ? m2_sync0_q : m2_line6_q);
-  assign m2_line6_d = (ctrl_m2_delay_sel_q[7] ? m2_sync0_q : m2_line7_q);
-  assign m2_line7_d = (ctrl_m2_delay_sel_q[8] ? m2_sync0_q : m2_line8_q);
-  assign m2_line8_d = (ctrl_m2_delay_sel_q[9] ? m2_sync0_q : m2_line9_q);
-  assign m2_line9_d = (ctrl_m2_delay_sel_q[10] ? m2_sync0_q : m2_line10_q);
-  assign m2_line10_d = (ctrl_m2_delay_sel_q[11] ? m2_sync0_q : m2_line11_q);
-  assign m2_line11_d = (ctrl_m2_delay_sel_q[12] ? m2_sync0_q : m2_line12_q);
-  assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync0_q : m2_line13_q);
-  assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync0_q : m2_line14_q);
-  assign m2_line14_d = (m2_sync0_q & (ctrl_m2_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
-  assign m2_l1_prev_d = t694;
-  assign m2_free_rise_d = (t717 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q));
-  assign m2_free_fall_d = t717;
-  assign m2_edge_fall_d = (m2_start ? t705 : m2_edge_fall_q);
-  assign m2_busy_d = t710;
+  assign m2_slot_d = (m2_slot_q + 4'd1);
+  assign m2_read_slot_d = (m2_read_slot_q + 4'd1);
+  assign m2_read_word_d = m2_delay_mem[m2_read_slot_q];
+  assign m2_written_d = ({ctrl_m2_delay_sel_q[15:4], 1'd0} | {1'd0, m2_written_q[12:1]});
+  assign m2_mem_word_d = (m2_read_word_q & (m2_written_q[0] ? 40'hffffffffff : 40'h0));
+  assign m2_late_word_d = (t657 ? m2_sync0_q : m2_sync_prev_q);
+  assign m2_late_valid_d = (m2_late3_q | t657);
+  assign m2_sync_prev_d = m2_sync0_q;
+  assign m2_late3_d = ctrl_m2_delay_sel_q[3];
+  assign m2_out_d =
+      ctrl_m2_delay_sel_q[1] ? m2_sync0_q :
+      m2_late_valid_q ? m2_late_word_q :
+      m2_mem_word_q;
+  assign m2_l1_prev_d = t668;
+  assign m2_free_rise_d = (t691 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q));
+  assign m2_free_fall_d = t691;
+  assign m2_edge_fall_d = (m2_start ? t679 : m2_edge_fall_q);
+  assign m2_busy_d = t684;
   assign m2_busy_left_d = (m2_start ? 4'd8 : (m2_busy_left_q - 4'd1));
-  assign m2_busy_ending_d = (m2_busy_q & t713);
-  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t721));
-  assign m2_in_time_tail_d = (m2_edge_fall_q & t721);
-  assign m2_window_fall_d = t705;
-  assign m2_acc_rise_d = ((~t705 ? 19'h7ffff : 19'h0) & (t695 | (m2_acc_rise_q & t732)));
-  assign m2_acc_fall_d = (t699 | (m2_acc_fall_q & t732));
-  assign m2_pend_valid_d = (t770 | m2_waits | m2_keeps);
-  assign m2_pend_tail_d = (t770 & ~m2_waits);
-  assign m2_pend_pattern_d = t775;
+  assign m2_busy_ending_d = (m2_busy_q & t687);
+  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t695));
+  assign m2_in_time_tail_d = (m2_edge_fall_q & t695);
+  assign m2_window_fall_d = t679;
+  assign m2_acc_rise_d = ((~t679 ? 19'h7ffff : 19'h0) & (t669 | (m2_acc_rise_q & t706)));
+  assign m2_acc_fall_d = (t673 | (m2_acc_fall_q & t706));
+  assign m2_pend_valid_d = (t744 | m2_waits | m2_keeps);
+  assign m2_pend_tail_d = (t744 & ~m2_waits);
+  assign m2_pend_pattern_d = t749;
   assign pair_valid_d = paired;
-  assign pair_m1_d = t766;
-  assign pair_m2_d = t775;
+  assign pair_m1_d = t740;
+  assign pair_m2_d = t749;
   assign b_valid_d = pair_valid_q;
   assign b_hit_d = hit_parts;
   assign b_judged_d = ((|{(|pair_m2_q[18:16]), (|pair_m2_q[15:0])}) & (|{(|pair_m1_q[18:16]), (|pair_m1_q[15:0])}) & pair_valid_q & ~(az_stale_q | ~tc_decides5_q));
@@ -754,11 +750,11 @@ module topo_veto_core_100mhz (
   assign b_m2_d = pair_m2_q;
   assign dec_valid_d = b_valid_q;
   assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_m1_q & t864);
-  assign dec_m2_d = (b_m2_q & t864);
-  assign veto_d = (vetoes | (t867 & veto_q & ~veto_ending_q));
+  assign dec_m1_d = (b_m1_q & t838);
+  assign dec_m2_d = (b_m2_q & t838);
+  assign veto_d = (vetoes | (t841 & veto_q & ~veto_ending_q));
   assign veto_left_d = (b_valid_q ? 4'd9 : (veto_left_q - 4'd1));
-  assign veto_ending_d = (t867 & (veto_left_q == 4'd1));
+  assign veto_ending_d = (t841 & (veto_left_q == 4'd1));
   assign tick_lo_d = (tick_lo_q + 5'h1);
   assign tick_hi_d = ((tick_lo_q == 5'h1f) ? (tick_hi_last_q ? 12'h0 : tick_hi_next_q) : tick_hi_q);
   assign tick_hi_next_d = (tick_hi_q + 12'h1);
@@ -768,8 +764,8 @@ module topo_veto_core_100mhz (
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t900 < t899) ? 4'd1 : 4'd0) | ((t906 < t905) ? 4'd2 : 4'd0) | ((t914 < t913) ? 4'd4 : 4'd0) | ((t922 < t921) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t899 == t900) ? 4'd1 : 4'd0) | ((t905 == t906) ? 4'd2 : 4'd0) | ((t913 == t914) ? 4'd4 : 4'd0) | ((t921 == t922) ? 4'd8 : 4'd0));
+  assign age_above_d = (((t874 < t873) ? 4'd1 : 4'd0) | ((t880 < t879) ? 4'd2 : 4'd0) | ((t888 < t887) ? 4'd4 : 4'd0) | ((t896 < t895) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t873 == t874) ? 4'd1 : 4'd0) | ((t879 == t880) ? 4'd2 : 4'd0) | ((t887 == t888) ? 4'd4 : 4'd0) | ((t895 == t896) ? 4'd8 : 4'd0));
   assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
@@ -802,21 +798,13 @@ module topo_veto_core_100mhz (
       tc_recent_q <= 3'd7;
       tc_later_q <= 1'd1;
       m1_sync0_q <= 40'h0;
-      m1_line0_q <= 40'h0;
-      m1_line1_q <= 40'h0;
-      m1_line2_q <= 40'h0;
-      m1_line3_q <= 40'h0;
-      m1_line4_q <= 40'h0;
-      m1_line5_q <= 40'h0;
-      m1_line6_q <= 40'h0;
-      m1_line7_q <= 40'h0;
-      m1_line8_q <= 40'h0;
-      m1_line9_q <= 40'h0;
-      m1_line10_q <= 40'h0;
-      m1_line11_q <= 40'h0;
-      m1_line12_q <= 40'h0;
-      m1_line13_q <= 40'h0;
-      m1_line14_q <= 40'h0;
+      m1_slot_q <= 4'd0;
+      m1_read_slot_q <= 4'd3;
+      m1_written_q <= 13'h0;
+      m1_mem_word_q <= 40'h0;
+      m1_late_valid_q <= 1'd0;
+      m1_late3_q <= 1'd0;
+      m1_out_q <= 40'h0;
       m1_l1_prev_q <= 1'd0;
       m1_free_rise_q <= 1'd1;
       m1_free_fall_q <= 1'd1;
@@ -829,21 +817,13 @@ module topo_veto_core_100mhz (
       m1_pend_valid_q <= 1'd0;
       m1_pend_tail_q <= 1'd0;
       m2_sync0_q <= 40'h0;
-      m2_line0_q <= 40'h0;
-      m2_line1_q <= 40'h0;
-      m2_line2_q <= 40'h0;
-      m2_line3_q <= 40'h0;
-      m2_line4_q <= 40'h0;
-      m2_line5_q <= 40'h0;
-      m2_line6_q <= 40'h0;
-      m2_line7_q <= 40'h0;
-      m2_line8_q <= 40'h0;
-      m2_line9_q <= 40'h0;
-      m2_line10_q <= 40'h0;
-      m2_line11_q <= 40'h0;
-      m2_line12_q <= 40'h0;
-      m2_line13_q <= 40'h0;
-      m2_line14_q <= 40'h0;
+      m2_slot_q <= 4'd0;
+      m2_read_slot_q <= 4'd3;
+      m2_written_q <= 13'h0;
+      m2_mem_word_q <= 40'h0;
+      m2_late_valid_q <= 1'd0;
+      m2_late3_q <= 1'd0;
+      m2_out_q <= 40'h0;
       m2_l1_prev_q <= 1'd0;
       m2_free_rise_q <= 1'd1;
       m2_free_fall_q <= 1'd1;
@@ -902,21 +882,13 @@ module topo_veto_core_100mhz (
       tc_recent_q <= tc_recent_d;
       tc_later_q <= tc_later_d;
       m1_sync0_q <= m1_sync0_d;
-      m1_line0_q <= m1_line0_d;
-      m1_line1_q <= m1_line1_d;
-      m1_line2_q <= m1_line2_d;
-      m1_line3_q <= m1_line3_d;
-      m1_line4_q <= m1_line4_d;
-      m1_line5_q <= m1_line5_d;
-      m1_line6_q <= m1_line6_d;
-      m1_line7_q <= m1_line7_d;
-      m1_line8_q <= m1_line8_d;
-      m1_line9_q <= m1_line9_d;
-      m1_line10_q <= m1_line10_d;
-      m1_line11_q <= m1_line11_d;
-      m1_line12_q <= m1_line12_d;
-      m1_line13_q <= m1_line13_d;
-      m1_line14_q <= m1_line14_d;
+      m1_slot_q <= m1_slot_d;
+      m1_read_slot_q <= m1_read_slot_d;
+      m1_written_q <= m1_written_d;
+      m1_mem_word_q <= m1_mem_word_d;
+      m1_late_valid_q <= m1_late_valid_d;
+      m1_late3_q <= m1_late3_d;
+      m1_out_q <= m1_out_d;
       m1_l1_prev_q <= m1_l1_prev_d;
       m1_free_rise_q <= m1_free_rise_d;
       m1_free_fall_q <= m1_free_fall_d;
@@ -929,21 +901,13 @@ module topo_veto_core_100mhz (
       m1_pend_valid_q <= m1_pend_valid_d;
       m1_pend_tail_q <= m1_pend_tail_d;
       m2_sync0_q <= m2_sync0_d;
-      m2_line0_q <= m2_line0_d;
-      m2_line1_q <= m2_line1_d;
-      m2_line2_q <= m2_line2_d;
-      m2_line3_q <= m2_line3_d;
-      m2_line4_q <= m2_line4_d;
-      m2_line5_q <= m2_line5_d;
-      m2_line6_q <= m2_line6_d;
-      m2_line7_q <= m2_line7_d;
-      m2_line8_q <= m2_line8_d;
-      m2_line9_q <= m2_line9_d;
-      m2_line10_q <= m2_line10_d;
-      m2_line11_q <= m2_line11_d;
-      m2_line12_q <= m2_line12_d;
-      m2_line13_q <= m2_line13_d;
-      m2_line14_q <= m2_line14_d;
+      m2_slot_q <= m2_slot_d;
+      m2_read_slot_q <= m2_read_slot_d;
+      m2_written_q <= m2_written_d;
+      m2_mem_word_q <= m2_mem_word_d;
+      m2_late_valid_q <= m2_late_valid_d;
+      m2_late3_q <= m2_late3_d;
+      m2_out_q <= m2_out_d;
       m2_l1_prev_q <= m2_l1_prev_d;
       m2_free_rise_q <= m2_free_rise_d;
       m2_free_fall_q <= m2_free_fall_d;
@@ -979,14 +943,24 @@ module topo_veto_core_100mhz (
     end
   end
 
-  // Pipeline stages without reset: their contents count only with a valid bit.
+  // Pipeline stages and memories without reset: their contents count only with a valid bit.
   always @(posedge clk_i) begin
+    ctrl_m1_delay_q <= ctrl_m1_delay_d;
+    ctrl_m2_delay_q <= ctrl_m2_delay_d;
     ctrl_m1_delay_sel_q <= ctrl_m1_delay_sel_d;
     ctrl_m2_delay_sel_q <= ctrl_m2_delay_sel_d;
+    ctrl_m1_far_q <= ctrl_m1_far_d;
+    ctrl_m2_far_q <= ctrl_m2_far_d;
+    m1_read_word_q <= m1_read_word_d;
+    m1_late_word_q <= m1_late_word_d;
+    m1_sync_prev_q <= m1_sync_prev_d;
     m1_busy_left_q <= m1_busy_left_d;
     m1_acc_rise_q <= m1_acc_rise_d;
     m1_acc_fall_q <= m1_acc_fall_d;
     m1_pend_pattern_q <= m1_pend_pattern_d;
+    m2_read_word_q <= m2_read_word_d;
+    m2_late_word_q <= m2_late_word_d;
+    m2_sync_prev_q <= m2_sync_prev_d;
     m2_busy_left_q <= m2_busy_left_d;
     m2_acc_rise_q <= m2_acc_rise_d;
     m2_acc_fall_q <= m2_acc_fall_d;
@@ -1023,6 +997,8 @@ module topo_veto_core_100mhz (
       tc_row17_q <= selection_rom[{tc_table_q, 5'h11}];
       tc_row18_q <= selection_rom[{tc_table_q, 5'h12}];
     end
+    if (ctrl_m1_far_q) m1_delay_mem[(ctrl_m1_delay_q + m1_slot_q)] <= m1_sync0_q;
+    if (ctrl_m2_far_q) m2_delay_mem[(ctrl_m2_delay_q + m2_slot_q)] <= m2_sync0_q;
   end
 
   assign decision_valid_o = dec_valid_q;

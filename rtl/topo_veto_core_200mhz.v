@@ -3,17 +3,17 @@
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 4, busy 40, coincidence +-36 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 146 registers, 2330 flip-flops
+// Size: 144 registers, 1590 flip-flops
 // Inputs (SHA-256):
 //   16b765752372c2052d17c95614671c58c496056ae8d9b53921ee987992bb85e9  hls/include/topo_hls/config.hpp
-//   ec3f84e42c9a444022f1ae107dacdf3f94cb47dcafa16f27af4b1b7dc5e50487  hls/include/topo_hls/kernel.hpp
+//   ce43f7dd148a808c103f10c0ec025136cc59556cee47dafe537e068948f0a770  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
-//   27af5c7612e2b6835da051d7fe98b276f5c2e4f8481ae5e124f0e0714be4a945  hls/include/topo_hls/record.hpp
-//   5735ab6ec10b4e76a6154902631d7b97fc67453ec971e0819266a73e0b17b663  hls/include/topo_hls/netlist.hpp
-//   f75a473b050e67bdda9a0d01073d16230013e33fa7b75d63c3e730a611c1748f  hls/gen/netlist.cpp
-//   bb93eeaed7418c23c1ac730706fcbf6aa2319aedec2e1a18c3df569283a3105f  hls/gen/verilog.cpp
+//   710b580b1c7cc9aec4f17a99f9bd0b02fcf1700cf310d4c88aa635c42ee41f82  hls/include/topo_hls/record.hpp
+//   b0ff3ee3c25e362bc9c1e7f37541e82edae91a374482050edb804f4bf3c9c8a4  hls/include/topo_hls/netlist.hpp
+//   43f93948ae53d11a072224b21d6575bcf1743f32bea000353b2dba8d3df686bb  hls/gen/netlist.cpp
+//   652793dffe73195a49af2d078faa5167648eed83fd262ddd7968db1246de926c  hls/gen/verilog.cpp
 //   587ed95bd0fd13a2c2cbc6d6163ee6e057c5fd5bc796031bb693f58986664201  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
@@ -299,11 +299,25 @@ module topo_veto_core_200mhz (
     selection_rom[9'h192] = 19'b1100000000011000010;  // ring, M1 18: 1 6 7 17 18
   end
 
+  // Memory (no reset; a word counts only with its valid bit): delay line: {fall, rise} x {mc, l1} samples, by the cycle they leave (mod depth)
+  (* no_rw_check *) reg [39:0] m1_delay_mem [0:15];
+
+  // Memory (no reset; a word counts only with its valid bit): delay line: {fall, rise} x {mc, l1} samples, by the cycle they leave (mod depth)
+  (* no_rw_check *) reg [39:0] m2_delay_mem [0:15];
+
   // Registers: <name>_q is the register, <name>_d its next state.
+  reg  [3:0]   ctrl_m1_delay_q;      // MAGIC-I input delay, previous cycle (no reset)
+  wire [3:0]   ctrl_m1_delay_d;
+  reg  [3:0]   ctrl_m2_delay_q;      // MAGIC-II input delay, previous cycle (no reset)
+  wire [3:0]   ctrl_m2_delay_d;
   reg  [15:0]  ctrl_m1_delay_sel_q;  // MAGIC-I input delay (one-hot), previous cycle (no reset)
   wire [15:0]  ctrl_m1_delay_sel_d;
   reg  [15:0]  ctrl_m2_delay_sel_q;  // MAGIC-II input delay (one-hot), previous cycle (no reset)
   wire [15:0]  ctrl_m2_delay_sel_d;
+  reg          ctrl_m1_far_q;        // MAGIC-I input delay 4 or more, previous cycle (no reset)
+  wire         ctrl_m1_far_d;
+  reg          ctrl_m2_far_q;        // MAGIC-II input delay 4 or more, previous cycle (no reset)
+  wire         ctrl_m2_far_d;
   (* keep *) reg  [7:0]   ctrl_az_hi0_q;        // pointing Az of the previous cycle, high byte, copy 0
   wire [7:0]   ctrl_az_hi0_d;
   (* keep *) reg  [7:0]   ctrl_az_hi1_q;        // pointing Az of the previous cycle, high byte, copy 1
@@ -375,40 +389,34 @@ module topo_veto_core_200mhz (
   wire         tc_later_d;
   reg  [39:0]  m1_sync0_q;           // synchronizer after the DDR input register, {fall, rise} x {mc, l1}
   wire [39:0]  m1_sync0_d;
-  reg  [39:0]  m1_line0_q;           // delay line: samples leaving it in 1 cycle(s)
-  wire [39:0]  m1_line0_d;
-  reg  [39:0]  m1_line1_q;           // delay line: samples leaving it in 2 cycle(s)
-  wire [39:0]  m1_line1_d;
-  reg  [39:0]  m1_line2_q;           // delay line: samples leaving it in 3 cycle(s)
-  wire [39:0]  m1_line2_d;
-  reg  [39:0]  m1_line3_q;           // delay line: samples leaving it in 4 cycle(s)
-  wire [39:0]  m1_line3_d;
-  reg  [39:0]  m1_line4_q;           // delay line: samples leaving it in 5 cycle(s)
-  wire [39:0]  m1_line4_d;
-  reg  [39:0]  m1_line5_q;           // delay line: samples leaving it in 6 cycle(s)
-  wire [39:0]  m1_line5_d;
-  reg  [39:0]  m1_line6_q;           // delay line: samples leaving it in 7 cycle(s)
-  wire [39:0]  m1_line6_d;
-  reg  [39:0]  m1_line7_q;           // delay line: samples leaving it in 8 cycle(s)
-  wire [39:0]  m1_line7_d;
-  reg  [39:0]  m1_line8_q;           // delay line: samples leaving it in 9 cycle(s)
-  wire [39:0]  m1_line8_d;
-  reg  [39:0]  m1_line9_q;           // delay line: samples leaving it in 10 cycle(s)
-  wire [39:0]  m1_line9_d;
-  reg  [39:0]  m1_line10_q;          // delay line: samples leaving it in 11 cycle(s)
-  wire [39:0]  m1_line10_d;
-  reg  [39:0]  m1_line11_q;          // delay line: samples leaving it in 12 cycle(s)
-  wire [39:0]  m1_line11_d;
-  reg  [39:0]  m1_line12_q;          // delay line: samples leaving it in 13 cycle(s)
-  wire [39:0]  m1_line12_d;
-  reg  [39:0]  m1_line13_q;          // delay line: samples leaving it in 14 cycle(s)
-  wire [39:0]  m1_line13_d;
-  reg  [39:0]  m1_line14_q;          // delay line: samples leaving it in 15 cycle(s)
-  wire [39:0]  m1_line14_d;
+  reg  [3:0]   m1_slot_q;            // delay line: this cycle, mod its depth
+  wire [3:0]   m1_slot_d;
+  reg  [3:0]   m1_read_slot_q;       // delay line: three cycles on, mod its depth (reset to 4'd3)
+  wire [3:0]   m1_read_slot_d;
+  reg  [39:0]  m1_read_word_q;       // delay line word leaving in two cycles (the memory's read) (no reset)
+  wire [39:0]  m1_read_word_d;
+  reg  [12:0]  m1_written_q;         // bit i: the memory holds a word leaving in i + 2 cycles (bit 0: read_word's)
+  wire [12:0]  m1_written_d;
+  reg  [39:0]  m1_mem_word_q;        // memory word leaving next cycle, 0 if none was written
+  wire [39:0]  m1_mem_word_d;
+  reg  [39:0]  m1_late_word_q;       // sample leaving next cycle after a delay of 2 or 3 (no reset)
+  wire [39:0]  m1_late_word_d;
+  reg          m1_late_valid_q;      // late_word holds a sample
+  wire         m1_late_valid_d;
+  reg  [39:0]  m1_sync_prev_q;       // synchronizer output of last cycle (no reset)
+  wire [39:0]  m1_sync_prev_d;
+  reg          m1_late3_q;           // sync_prev came with delay 3
+  wire         m1_late3_d;
+  reg  [39:0]  m1_out_q;             // delay line output of next cycle (delays 1 to max)
+  wire [39:0]  m1_out_d;
   reg  [38:0]  m1_lines_q;           // delayed, masked lines but the rising-edge L1 (line register)
   wire [38:0]  m1_lines_d;
   reg  [1:0]   m1_starts_q;          // captures starting in this cycle's samples {fall, rise}
   wire [1:0]   m1_starts_d;
+  reg          m1_blocked_rise_q;    // busy in this cycle after an earlier capture (no edge starts)
+  wire         m1_blocked_rise_d;
+  reg          m1_blocked_fall_q;    // busy in this cycle's falling-edge sample after an earlier capture
+  wire         m1_blocked_fall_d;
   reg          m1_edge_fall_q;       // the latest capture's edge was a falling-edge sample
   wire         m1_edge_fall_d;
   reg          m1_busy_q;            // busy after an accepted L1 edge
@@ -437,40 +445,34 @@ module topo_veto_core_200mhz (
   wire [18:0]  m1_pend_pattern_d;
   reg  [39:0]  m2_sync0_q;           // synchronizer after the DDR input register, {fall, rise} x {mc, l1}
   wire [39:0]  m2_sync0_d;
-  reg  [39:0]  m2_line0_q;           // delay line: samples leaving it in 1 cycle(s)
-  wire [39:0]  m2_line0_d;
-  reg  [39:0]  m2_line1_q;           // delay line: samples leaving it in 2 cycle(s)
-  wire [39:0]  m2_line1_d;
-  reg  [39:0]  m2_line2_q;           // delay line: samples leaving it in 3 cycle(s)
-  wire [39:0]  m2_line2_d;
-  reg  [39:0]  m2_line3_q;           // delay line: samples leaving it in 4 cycle(s)
-  wire [39:0]  m2_line3_d;
-  reg  [39:0]  m2_line4_q;           // delay line: samples leaving it in 5 cycle(s)
-  wire [39:0]  m2_line4_d;
-  reg  [39:0]  m2_line5_q;           // delay line: samples leaving it in 6 cycle(s)
-  wire [39:0]  m2_line5_d;
-  reg  [39:0]  m2_line6_q;           // delay line: samples leaving it in 7 cycle(s)
-  wire [39:0]  m2_line6_d;
-  reg  [39:0]  m2_line7_q;           // delay line: samples leaving it in 8 cycle(s)
-  wire [39:0]  m2_line7_d;
-  reg  [39:0]  m2_line8_q;           // delay line: samples leaving it in 9 cycle(s)
-  wire [39:0]  m2_line8_d;
-  reg  [39:0]  m2_line9_q;           // delay line: samples leaving it in 10 cycle(s)
-  wire [39:0]  m2_line9_d;
-  reg  [39:0]  m2_line10_q;          // delay line: samples leaving it in 11 cycle(s)
-  wire [39:0]  m2_line10_d;
-  reg  [39:0]  m2_line11_q;          // delay line: samples leaving it in 12 cycle(s)
-  wire [39:0]  m2_line11_d;
-  reg  [39:0]  m2_line12_q;          // delay line: samples leaving it in 13 cycle(s)
-  wire [39:0]  m2_line12_d;
-  reg  [39:0]  m2_line13_q;          // delay line: samples leaving it in 14 cycle(s)
-  wire [39:0]  m2_line13_d;
-  reg  [39:0]  m2_line14_q;          // delay line: samples leaving it in 15 cycle(s)
-  wire [39:0]  m2_line14_d;
+  reg  [3:0]   m2_slot_q;            // delay line: this cycle, mod its depth
+  wire [3:0]   m2_slot_d;
+  reg  [3:0]   m2_read_slot_q;       // delay line: three cycles on, mod its depth (reset to 4'd3)
+  wire [3:0]   m2_read_slot_d;
+  reg  [39:0]  m2_read_word_q;       // delay line word leaving in two cycles (the memory's read) (no reset)
+  wire [39:0]  m2_read_word_d;
+  reg  [12:0]  m2_written_q;         // bit i: the memory holds a word leaving in i + 2 cycles (bit 0: read_word's)
+  wire [12:0]  m2_written_d;
+  reg  [39:0]  m2_mem_word_q;        // memory word leaving next cycle, 0 if none was written
+  wire [39:0]  m2_mem_word_d;
+  reg  [39:0]  m2_late_word_q;       // sample leaving next cycle after a delay of 2 or 3 (no reset)
+  wire [39:0]  m2_late_word_d;
+  reg          m2_late_valid_q;      // late_word holds a sample
+  wire         m2_late_valid_d;
+  reg  [39:0]  m2_sync_prev_q;       // synchronizer output of last cycle (no reset)
+  wire [39:0]  m2_sync_prev_d;
+  reg          m2_late3_q;           // sync_prev came with delay 3
+  wire         m2_late3_d;
+  reg  [39:0]  m2_out_q;             // delay line output of next cycle (delays 1 to max)
+  wire [39:0]  m2_out_d;
   reg  [38:0]  m2_lines_q;           // delayed, masked lines but the rising-edge L1 (line register)
   wire [38:0]  m2_lines_d;
   reg  [1:0]   m2_starts_q;          // captures starting in this cycle's samples {fall, rise}
   wire [1:0]   m2_starts_d;
+  reg          m2_blocked_rise_q;    // busy in this cycle after an earlier capture (no edge starts)
+  wire         m2_blocked_rise_d;
+  reg          m2_blocked_fall_q;    // busy in this cycle's falling-edge sample after an earlier capture
+  wire         m2_blocked_fall_d;
   reg          m2_edge_fall_q;       // the latest capture's edge was a falling-edge sample
   wire         m2_edge_fall_d;
   reg          m2_busy_q;            // busy after an accepted L1 edge
@@ -573,192 +575,204 @@ module topo_veto_core_200mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t162 = az_turn_i[15:8];
-  wire [7:0] t163 = az_turn_i[7:0];
-  wire t166 = ctrl_az_hi0_q[0];
-  wire t167 = ctrl_az_hi0_q[1];
-  wire t168 = ctrl_az_hi0_q[2];
-  wire t170 = ctrl_az_hi0_q[3];
-  wire t172 = ctrl_az_hi0_q[4];
-  wire t174 = ctrl_az_hi0_q[5];
-  wire t175 = ((t167 & t168 & t170) | t172 | t174);
-  wire t176 = ctrl_az_hi0_q[6];
-  wire t177 = (t175 | t176);
-  wire t178 = ctrl_az_hi0_q[7];
-  wire t186 = ctrl_az_lo_q[0];
-  wire t187 = ctrl_az_lo_q[1];
-  wire t189 = ctrl_az_lo_q[2];
-  wire t191 = ctrl_az_lo_q[3];
-  wire t193 = ctrl_az_lo_q[4];
-  wire t195 = ctrl_az_lo_q[5];
-  wire t197 = ctrl_az_lo_q[6];
-  wire t199 = ctrl_az_lo_q[7];
-  wire t200 = (((t186 & t187) | t189 | t191 | t193 | t195 | t197) & t199);
-  wire t206 = (t174 & (t172 | t170 | t168 | (t166 & t167)));
-  wire t207 = (t176 | t206);
-  wire t222 = (t199 & t197 & (t195 | (t193 & t191 & (t189 | t186 | t187))));
-  wire t229 = (t174 & t172 & t170 & (t168 | t166 | t167));
-  wire t230 = (t176 | t229);
-  wire t244 = (t199 | t197 | (t195 & (t193 | (t191 & t187 & t189))));
-  wire t247 = (t175 & t176);
-  wire t258 = (t176 & t206);
-  wire t269 = (t176 & t229);
-  wire t343 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t568 = {~ctrl_m1_mask_q, 1'd1};
-  wire [39:0] t605 = ({t568, t568} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_line0_q));
-  wire t607 = m1_window_fall_q[0];
-  wire t618 = t605[0];
-  wire [18:0] t623 = m1_lines_q[18:0];
-  wire [18:0] t624 = m1_lines_q[38:20];
+  wire [7:0] t165 = az_turn_i[15:8];
+  wire [7:0] t166 = az_turn_i[7:0];
+  wire t169 = ctrl_az_hi0_q[0];
+  wire t170 = ctrl_az_hi0_q[1];
+  wire t171 = ctrl_az_hi0_q[2];
+  wire t173 = ctrl_az_hi0_q[3];
+  wire t175 = ctrl_az_hi0_q[4];
+  wire t177 = ctrl_az_hi0_q[5];
+  wire t178 = ((t170 & t171 & t173) | t175 | t177);
+  wire t179 = ctrl_az_hi0_q[6];
+  wire t180 = (t178 | t179);
+  wire t181 = ctrl_az_hi0_q[7];
+  wire t189 = ctrl_az_lo_q[0];
+  wire t190 = ctrl_az_lo_q[1];
+  wire t192 = ctrl_az_lo_q[2];
+  wire t194 = ctrl_az_lo_q[3];
+  wire t196 = ctrl_az_lo_q[4];
+  wire t198 = ctrl_az_lo_q[5];
+  wire t200 = ctrl_az_lo_q[6];
+  wire t202 = ctrl_az_lo_q[7];
+  wire t203 = (((t189 & t190) | t192 | t194 | t196 | t198 | t200) & t202);
+  wire t209 = (t177 & (t175 | t173 | t171 | (t169 & t170)));
+  wire t210 = (t179 | t209);
+  wire t225 = (t202 & t200 & (t198 | (t196 & t194 & (t192 | t189 | t190))));
+  wire t232 = (t177 & t175 & t173 & (t171 | t169 | t170));
+  wire t233 = (t179 | t232);
+  wire t247 = (t202 | t200 | (t198 & (t196 | (t194 & t190 & t192))));
+  wire t250 = (t178 & t179);
+  wire t261 = (t179 & t209);
+  wire t272 = (t179 & t232);
+  wire t346 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t570 = {~ctrl_m1_mask_q, 1'd1};
+  wire t586 = ctrl_m1_delay_sel_q[2];
+  wire [39:0] t595 = ({t570, t570} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_out_q));
+  wire t597 = m1_window_fall_q[0];
+  wire t608 = t595[0];
+  wire [18:0] t613 = m1_lines_q[18:0];
+  wire [18:0] t614 = m1_lines_q[38:20];
   wire m1_rise_done = m1_starts_q[0];
-  wire t626 = m1_starts_q[1];
-  wire m1_start = (m1_rise_done | t626);
-  wire t631 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
-  wire t634 = (m1_busy_left_q == 5'h1);
-  wire t638 = ~t631;
-  wire t645 = (t634 & m1_busy_q & m1_in_time_q);
-  wire [18:0] m1_pattern = (t624 | t623 | m1_acc_rise_q | m1_acc_fall_q);
-  wire [18:0] t657 = (~m1_start ? 19'h7ffff : 19'h0);
-  wire [19:0] t672 = {~ctrl_m2_mask_q, 1'd1};
-  wire [39:0] t707 = ({t672, t672} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_line0_q));
-  wire t709 = m2_window_fall_q[0];
-  wire t718 = t707[0];
-  wire [18:0] t723 = m2_lines_q[18:0];
-  wire [18:0] t724 = m2_lines_q[38:20];
+  wire t616 = m1_starts_q[1];
+  wire m1_start = (m1_rise_done | t616);
+  wire t618 = (m1_start ? t616 : m1_edge_fall_q);
+  wire t621 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t624 = (m1_busy_left_q == 5'h1);
+  wire t625 = (m1_busy_q & t624);
+  wire t632 = ~m1_start;
+  wire t640 = (t621 & ~t625);
+  wire t645 = (t624 & m1_busy_q & m1_in_time_q);
+  wire [18:0] m1_pattern = (t614 | t613 | m1_acc_rise_q | m1_acc_fall_q);
+  wire [18:0] t656 = (t632 ? 19'h7ffff : 19'h0);
+  wire [19:0] t671 = {~ctrl_m2_mask_q, 1'd1};
+  wire t685 = ctrl_m2_delay_sel_q[2];
+  wire [39:0] t694 = ({t671, t671} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_out_q));
+  wire t696 = m2_window_fall_q[0];
+  wire t705 = t694[0];
+  wire [18:0] t710 = m2_lines_q[18:0];
+  wire [18:0] t711 = m2_lines_q[38:20];
   wire m2_rise_done = m2_starts_q[0];
-  wire t726 = m2_starts_q[1];
-  wire m2_start = (m2_rise_done | t726);
-  wire t731 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
-  wire t734 = (m2_busy_left_q == 5'h1);
-  wire t738 = ~t731;
-  wire t745 = (t734 & m2_busy_q & m2_in_time_q);
-  wire [18:0] m2_pattern = (t724 | t723 | m2_acc_rise_q | m2_acc_fall_q);
-  wire [18:0] t757 = (~m2_start ? 19'h7ffff : 19'h0);
-  wire t768 = (m1_done_q & ~m2_done_q);
-  wire t770 = ((m1_window_fall_q[1] | ~m2_pend_tail_q) & m2_pend_valid_q & t768);
-  wire t774 = (m2_done_q & ~m1_done_q);
-  wire t776 = ((m2_window_fall_q[1] | ~m1_pend_tail_q) & m1_pend_valid_q & t774);
-  wire paired = (t776 | (m1_done_q & m2_done_q) | t770);
-  wire t779 = ~t770;
-  wire m1_waits = (t768 & t779);
-  wire t781 = ~t776;
-  wire t782 = (m1_pend_valid_q & t781);
-  wire m1_keeps = (m1_in_time_q & t782);
-  wire t784 = (m1_in_time_tail_q & t782);
-  wire [18:0] t789 = (m1_done_q ? m1_pattern : m1_pend_pattern_q);
-  wire m2_waits = (t774 & t781);
-  wire t791 = (m2_pend_valid_q & t779);
-  wire m2_keeps = (m2_in_time_q & t791);
-  wire t793 = (m2_in_time_tail_q & t791);
-  wire [18:0] t798 = (m2_done_q ? m2_pattern : m2_pend_pattern_q);
+  wire t713 = m2_starts_q[1];
+  wire m2_start = (m2_rise_done | t713);
+  wire t715 = (m2_start ? t713 : m2_edge_fall_q);
+  wire t718 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t721 = (m2_busy_left_q == 5'h1);
+  wire t722 = (m2_busy_q & t721);
+  wire t729 = ~m2_start;
+  wire t737 = (t718 & ~t722);
+  wire t742 = (t721 & m2_busy_q & m2_in_time_q);
+  wire [18:0] m2_pattern = (t711 | t710 | m2_acc_rise_q | m2_acc_fall_q);
+  wire [18:0] t753 = (t729 ? 19'h7ffff : 19'h0);
+  wire t764 = (m1_done_q & ~m2_done_q);
+  wire t766 = ((m1_window_fall_q[1] | ~m2_pend_tail_q) & m2_pend_valid_q & t764);
+  wire t770 = (m2_done_q & ~m1_done_q);
+  wire t772 = ((m2_window_fall_q[1] | ~m1_pend_tail_q) & m1_pend_valid_q & t770);
+  wire paired = (t772 | (m1_done_q & m2_done_q) | t766);
+  wire t775 = ~t766;
+  wire m1_waits = (t764 & t775);
+  wire t777 = ~t772;
+  wire t778 = (m1_pend_valid_q & t777);
+  wire m1_keeps = (m1_in_time_q & t778);
+  wire t780 = (m1_in_time_tail_q & t778);
+  wire [18:0] t785 = (m1_done_q ? m1_pattern : m1_pend_pattern_q);
+  wire m2_waits = (t770 & t777);
+  wire t787 = (m2_pend_valid_q & t775);
+  wire m2_keeps = (m2_in_time_q & t787);
+  wire t789 = (m2_in_time_tail_q & t787);
+  wire [18:0] t794 = (m2_done_q ? m2_pattern : m2_pend_pattern_q);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t867 = (a_accepted_q & a_m2_q);
-  wire [2:0] hit_parts = {(|t867[18:16]), {(|t867[15:8]), (|t867[7:0])}};
+  wire [18:0] t863 = (a_accepted_q & a_m2_q);
+  wire [2:0] hit_parts = {(|t863[18:16]), {(|t863[15:8]), (|t863[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [18:0] t887 = (b_valid_q ? 19'h7ffff : 19'h0);
-  wire t890 = ~b_valid_q;
-  wire [3:0] t924 = az_age_q[3:0];
-  wire [3:0] t925 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t930 = az_age_q[7:4];
-  wire [3:0] t931 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t938 = az_age_q[11:8];
-  wire [3:0] t939 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t946 = az_age_q[15:12];
-  wire [3:0] t947 = ctrl_az_timeout_q[15:12];
+  wire [18:0] t883 = (b_valid_q ? 19'h7ffff : 19'h0);
+  wire t886 = ~b_valid_q;
+  wire [3:0] t920 = az_age_q[3:0];
+  wire [3:0] t921 = ctrl_az_timeout_q[3:0];
+  wire [3:0] t926 = az_age_q[7:4];
+  wire [3:0] t927 = ctrl_az_timeout_q[7:4];
+  wire [3:0] t934 = az_age_q[11:8];
+  wire [3:0] t935 = ctrl_az_timeout_q[11:8];
+  wire [3:0] t942 = az_age_q[15:12];
+  wire [3:0] t943 = ctrl_az_timeout_q[15:12];
   wire az_too_old = (age_reached_q & limit_set_prev_q);
 
   // Next state of every register.
+  assign ctrl_m1_delay_d = m1_delay_i;
+  assign ctrl_m2_delay_d = m2_delay_i;
   assign ctrl_m1_delay_sel_d = (16'h1 << m1_delay_i);
   assign ctrl_m2_delay_sel_d = (16'h1 << m2_delay_i);
-  assign ctrl_az_hi0_d = t162;
-  assign ctrl_az_hi1_d = t162;
-  assign ctrl_az_lo_d = t163;
+  assign ctrl_m1_far_d = (m1_delay_i >= 4'd4);
+  assign ctrl_m2_far_d = (m2_delay_i >= 4'd4);
+  assign ctrl_az_hi0_d = t165;
+  assign ctrl_az_hi1_d = t165;
+  assign ctrl_az_lo_d = t166;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t177 | t178) ? 12'h1 : 12'h0) | ((t178 | t207) ? 12'h2 : 12'h0) | ((t178 | t230) ? 12'h4 : 12'h0) | ((t178 | t247) ? 12'h8 : 12'h0) | ((t178 | t258) ? 12'h10 : 12'h0) | ((t178 | t269) ? 12'h20 : 12'h0) | ((t177 & t178) ? 12'h40 : 12'h0) | ((t178 & t207) ? 12'h80 : 12'h0) | ((t178 & t230) ? 12'h100 : 12'h0) | ((t178 & t247) ? 12'h200 : 12'h0) | ((t178 & t258) ? 12'h400 : 12'h0) | ((t178 & t269) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t180 | t181) ? 12'h1 : 12'h0) | ((t181 | t210) ? 12'h2 : 12'h0) | ((t181 | t233) ? 12'h4 : 12'h0) | ((t181 | t250) ? 12'h8 : 12'h0) | ((t181 | t261) ? 12'h10 : 12'h0) | ((t181 | t272) ? 12'h20 : 12'h0) | ((t180 & t181) ? 12'h40 : 12'h0) | ((t181 & t210) ? 12'h80 : 12'h0) | ((t181 & t233) ? 12'h100 : 12'h0) | ((t181 & t250) ? 12'h200 : 12'h0) | ((t181 & t261) ? 12'h400 : 12'h0) | ((t181 & t272) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t200 ? 12'h1 : 12'h0) | (t222 ? 12'h2 : 12'h0) | (t244 ? 12'h4 : 12'h0) | (t200 ? 12'h8 : 12'h0) | (t222 ? 12'h10 : 12'h0) | (t244 ? 12'h20 : 12'h0) | (t200 ? 12'h40 : 12'h0) | (t222 ? 12'h80 : 12'h0) | (t244 ? 12'h100 : 12'h0) | (t200 ? 12'h200 : 12'h0) | (t222 ? 12'h400 : 12'h0) | (t244 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t203 ? 12'h1 : 12'h0) | (t225 ? 12'h2 : 12'h0) | (t247 ? 12'h4 : 12'h0) | (t203 ? 12'h8 : 12'h0) | (t225 ? 12'h10 : 12'h0) | (t247 ? 12'h20 : 12'h0) | (t203 ? 12'h40 : 12'h0) | (t225 ? 12'h80 : 12'h0) | (t247 ? 12'h100 : 12'h0) | (t203 ? 12'h200 : 12'h0) | (t225 ? 12'h400 : 12'h0) | (t247 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_decides1_d = (ctrl_az_valid_q & (t343 | (ctrl_mode_q == 2'd0)));
-  assign tc_ring1_d = t343;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t346 | (ctrl_mode_q == 2'd0)));
+  assign tc_ring1_d = t346;
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t162), (ctrl_az_lo_q != t163)}};
+  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t165), (ctrl_az_lo_q != t166)}};
   assign tc_seen_d = (|tc_changed_q);
   assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
   assign tc_later_d = (tc_seen_q | (|tc_recent_q));
   assign m1_sync0_d = {{m1_mc_i[37:19], m1_l1_i[1]}, {m1_mc_i[18:0], m1_l1_i[0]}};
-  assign m1_line0_d = (ctrl_m1_delay_sel_q[1] ? m1_sync0_q : m1_line1_q);
-  assign m1_line1_d = (ctrl_m1_delay_sel_q[2] ? m1_sync0_q : m1_line2_q);
-  assign m1_line2_d = (ctrl_m1_delay_sel_q[3] ? m1_sync0_q : m1_line3_q);
-  assign m1_line3_d = (ctrl_m1_delay_sel_q[4] ? m1_sync0_q : m1_line4_q);
-  assign m1_line4_d = (ctrl_m1_delay_sel_q[5] ? m1_sync0_q : m1_line5_q);
-  assign m1_line5_d = (ctrl_m1_delay_sel_q[6] ? m1_sync0_q : m1_line6_q);
-  assign m1_line6_d = (ctrl_m1_delay_sel_q[7] ? m1_sync0_q : m1_line7_q);
-  assign m1_line7_d = (ctrl_m1_delay_sel_q[8] ? m1_sync0_q : m1_line8_q);
-  assign m1_line8_d = (ctrl_m1_delay_sel_q[9] ? m1_sync0_q : m1_line9_q);
-  assign m1_line9_d = (ctrl_m1_delay_sel_q[10] ? m1_sync0_q : m1_line10_q);
-  assign m1_line10_d = (ctrl_m1_delay_sel_q[11] ? m1_sync0_q : m1_line11_q);
-  assign m1_line11_d = (ctrl_m1_delay_sel_q[12] ? m1_sync0_q : m1_line12_q);
-  assign m1_line12_d = (ctrl_m1_delay_sel_q[13] ? m1_sync0_q : m1_line13_q);
-  assign m1_line13_d = (ctrl_m1_delay_sel_q[14] ? m1_sync0_q : m1_line14_q);
-  assign m1_line14_d = (m1_sync0_q & (ctrl_m1_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
-  assign m1_lines_d = ({{(~t607 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t605[39:1]);
-  assign m1_starts_d = {(~t618 & t605[20] & t638), (~m1_lines_q[19] & t618 & t638 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q))};
-  assign m1_edge_fall_d = (m1_start ? t626 : m1_edge_fall_q);
-  assign m1_busy_d = t631;
+  assign m1_slot_d = (m1_slot_q + 4'd1);
+  assign m1_read_slot_d = (m1_read_slot_q + 4'd1);
+  assign m1_read_word_d = m1_delay_mem[m1_read_slot_q];
+  assign m1_written_d = ({ctrl_m1_delay_sel_q[15:4], 1'd0} | {1'd0, m1_written_q[12:1]});
+  assign m1_mem_word_d = (m1_read_word_q & (m1_written_q[0] ? 40'hffffffffff : 40'h0));
+  assign m1_late_word_d = (t586 ? m1_sync0_q : m1_sync_prev_q);
+  assign m1_late_valid_d = (m1_late3_q | t586);
+  assign m1_sync_prev_d = m1_sync0_q;
+  assign m1_late3_d = ctrl_m1_delay_sel_q[3];
+  assign m1_out_d =
+      ctrl_m1_delay_sel_q[1] ? m1_sync0_q :
+      m1_late_valid_q ? m1_late_word_q :
+      m1_mem_word_q;
+  assign m1_lines_d = ({{(~t597 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t595[39:1]);
+  assign m1_starts_d = {(~m1_blocked_fall_q & ~t608 & t595[20] & t632), (~m1_blocked_rise_q & ~m1_lines_q[19] & t608 & t632)};
+  assign m1_blocked_rise_d = (t640 | (t618 & t621 & t625));
+  assign m1_blocked_fall_d = t640;
+  assign m1_edge_fall_d = t618;
+  assign m1_busy_d = t621;
   assign m1_busy_left_d = (m1_start ? 5'h12 : (m1_busy_left_q - 5'h1));
-  assign m1_busy_ending_d = (m1_busy_q & t634);
+  assign m1_busy_ending_d = t625;
   assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t645));
   assign m1_in_time_tail_d = (m1_edge_fall_q & t645);
-  assign m1_done_d = (t607 | m1_rise_done);
-  assign m1_window_fall_d = {t607, t626};
-  assign m1_acc_rise_d = ((~t626 ? 19'h7ffff : 19'h0) & (t623 | (m1_acc_rise_q & t657)));
-  assign m1_acc_fall_d = (t624 | (m1_acc_fall_q & t657));
-  assign m1_pend_valid_d = (t784 | m1_waits | m1_keeps);
-  assign m1_pend_tail_d = (t784 & ~m1_waits);
-  assign m1_pend_pattern_d = t789;
+  assign m1_done_d = (t597 | m1_rise_done);
+  assign m1_window_fall_d = {t597, t616};
+  assign m1_acc_rise_d = ((~t616 ? 19'h7ffff : 19'h0) & (t613 | (m1_acc_rise_q & t656)));
+  assign m1_acc_fall_d = (t614 | (m1_acc_fall_q & t656));
+  assign m1_pend_valid_d = (t780 | m1_waits | m1_keeps);
+  assign m1_pend_tail_d = (t780 & ~m1_waits);
+  assign m1_pend_pattern_d = t785;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
-  assign m2_line0_d = (ctrl_m2_delay_sel_q[1] ? m2_sync0_q : m2_line1_q);
-  assign m2_line1_d = (ctrl_m2_delay_sel_q[2] ? m2_sync0_q : m2_line2_q);
-  assign m2_line2_d = (ctrl_m2_delay_sel_q[3] ? m2_sync0_q : m2_line3_q);
-  assign m2_line3_d = (ctrl_m2_delay_sel_q[4] ? m2_sync0_q : m2_line4_q);
-  assign m2_line4_d = (ctrl_m2_delay_sel_q[5] ? m2_sync0_q : m2_line5_q);
-  assign m2_line5_d = (ctrl_m2_delay_sel_q[6] ? m2_sync0_q : m2_line6_q);
-  assign m2_line6_d = (ctrl_m2_delay_sel_q[7] ? m2_sync0_q : m2_line7_q);
-  assign m2_line7_d = (ctrl_m2_delay_sel_q[8] ? m2_sync0_q : m2_line8_q);
-  assign m2_line8_d = (ctrl_m2_delay_sel_q[9] ? m2_sync0_q : m2_line9_q);
-  assign m2_line9_d = (ctrl_m2_delay_sel_q[10] ? m2_sync0_q : m2_line10_q);
-  assign m2_line10_d = (ctrl_m2_delay_sel_q[11] ? m2_sync0_q : m2_line11_q);
-  assign m2_line11_d = (ctrl_m2_delay_sel_q[12] ? m2_sync0_q : m2_line12_q);
-  assign m2_line12_d = (ctrl_m2_delay_sel_q[13] ? m2_sync0_q : m2_line13_q);
-  assign m2_line13_d = (ctrl_m2_delay_sel_q[14] ? m2_sync0_q : m2_line14_q);
-  assign m2_line14_d = (m2_sync0_q & (ctrl_m2_delay_sel_q[15] ? 40'hffffffffff : 40'h0));
-  assign m2_lines_d = ({{(~t709 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t707[39:1]);
-  assign m2_starts_d = {(~t718 & t707[20] & t738), (~m2_lines_q[19] & t718 & t738 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q))};
-  assign m2_edge_fall_d = (m2_start ? t726 : m2_edge_fall_q);
-  assign m2_busy_d = t731;
+  assign m2_slot_d = (m2_slot_q + 4'd1);
+  assign m2_read_slot_d = (m2_read_slot_q + 4'd1);
+  assign m2_read_word_d = m2_delay_mem[m2_read_slot_q];
+  assign m2_written_d = ({ctrl_m2_delay_sel_q[15:4], 1'd0} | {1'd0, m2_written_q[12:1]});
+  assign m2_mem_word_d = (m2_read_word_q & (m2_written_q[0] ? 40'hffffffffff : 40'h0));
+  assign m2_late_word_d = (t685 ? m2_sync0_q : m2_sync_prev_q);
+  assign m2_late_valid_d = (m2_late3_q | t685);
+  assign m2_sync_prev_d = m2_sync0_q;
+  assign m2_late3_d = ctrl_m2_delay_sel_q[3];
+  assign m2_out_d =
+      ctrl_m2_delay_sel_q[1] ? m2_sync0_q :
+      m2_late_valid_q ? m2_late_word_q :
+      m2_mem_word_q;
+  assign m2_lines_d = ({{(~t696 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t694[39:1]);
+  assign m2_starts_d = {(~m2_blocked_fall_q & ~t705 & t694[20] & t729), (~m2_blocked_rise_q & ~m2_lines_q[19] & t705 & t729)};
+  assign m2_blocked_rise_d = (t737 | (t715 & t718 & t722));
+  assign m2_blocked_fall_d = t737;
+  assign m2_edge_fall_d = t715;
+  assign m2_busy_d = t718;
   assign m2_busy_left_d = (m2_start ? 5'h12 : (m2_busy_left_q - 5'h1));
-  assign m2_busy_ending_d = (m2_busy_q & t734);
-  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t745));
-  assign m2_in_time_tail_d = (m2_edge_fall_q & t745);
-  assign m2_done_d = (t709 | m2_rise_done);
-  assign m2_window_fall_d = {t709, t726};
-  assign m2_acc_rise_d = ((~t726 ? 19'h7ffff : 19'h0) & (t723 | (m2_acc_rise_q & t757)));
-  assign m2_acc_fall_d = (t724 | (m2_acc_fall_q & t757));
-  assign m2_pend_valid_d = (t793 | m2_waits | m2_keeps);
-  assign m2_pend_tail_d = (t793 & ~m2_waits);
-  assign m2_pend_pattern_d = t798;
+  assign m2_busy_ending_d = t722;
+  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t742));
+  assign m2_in_time_tail_d = (m2_edge_fall_q & t742);
+  assign m2_done_d = (t696 | m2_rise_done);
+  assign m2_window_fall_d = {t696, t713};
+  assign m2_acc_rise_d = ((~t713 ? 19'h7ffff : 19'h0) & (t710 | (m2_acc_rise_q & t753)));
+  assign m2_acc_fall_d = (t711 | (m2_acc_fall_q & t753));
+  assign m2_pend_valid_d = (t789 | m2_waits | m2_keeps);
+  assign m2_pend_tail_d = (t789 & ~m2_waits);
+  assign m2_pend_pattern_d = t794;
   assign pair_valid_d = paired;
-  assign pair_m1_d = t789;
-  assign pair_m2_d = t798;
+  assign pair_m1_d = t785;
+  assign pair_m2_d = t794;
   assign a_valid_d = pair_valid_q;
   assign a_accepted_d = accepted;
   assign a_m1_d = pair_m1_q;
@@ -773,11 +787,11 @@ module topo_veto_core_200mhz (
   assign b_m2_d = a_m2_q;
   assign dec_valid_d = b_valid_q;
   assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_m1_q & t887);
-  assign dec_m2_d = (b_m2_q & t887);
-  assign veto_d = (vetoes | (t890 & veto_q & ~veto_ending_q));
+  assign dec_m1_d = (b_m1_q & t883);
+  assign dec_m2_d = (b_m2_q & t883);
+  assign veto_d = (vetoes | (t886 & veto_q & ~veto_ending_q));
   assign veto_left_d = (b_valid_q ? 5'h13 : (veto_left_q - 5'h1));
-  assign veto_ending_d = (t890 & (veto_left_q == 5'h1));
+  assign veto_ending_d = (t886 & (veto_left_q == 5'h1));
   assign tick_lo_d = (tick_lo_q + 6'h1);
   assign tick_hi_d = ((tick_lo_q == 6'h3f) ? (tick_hi_last_q ? 12'h0 : tick_hi_next_q) : tick_hi_q);
   assign tick_hi_next_d = (tick_hi_q + 12'h1);
@@ -787,8 +801,8 @@ module topo_veto_core_200mhz (
   assign age_next_d = (az_age_q + 16'h1);
   assign age_full_d = (az_age_q == 16'hffff);
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t925 < t924) ? 4'd1 : 4'd0) | ((t931 < t930) ? 4'd2 : 4'd0) | ((t939 < t938) ? 4'd4 : 4'd0) | ((t947 < t946) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t924 == t925) ? 4'd1 : 4'd0) | ((t930 == t931) ? 4'd2 : 4'd0) | ((t938 == t939) ? 4'd4 : 4'd0) | ((t946 == t947) ? 4'd8 : 4'd0));
+  assign age_above_d = (((t921 < t920) ? 4'd1 : 4'd0) | ((t927 < t926) ? 4'd2 : 4'd0) | ((t935 < t934) ? 4'd4 : 4'd0) | ((t943 < t942) ? 4'd8 : 4'd0));
+  assign age_equal_d = (((t920 == t921) ? 4'd1 : 4'd0) | ((t926 == t927) ? 4'd2 : 4'd0) | ((t934 == t935) ? 4'd4 : 4'd0) | ((t942 == t943) ? 4'd8 : 4'd0));
   assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
@@ -821,23 +835,17 @@ module topo_veto_core_200mhz (
       tc_recent_q <= 3'd7;
       tc_later_q <= 1'd1;
       m1_sync0_q <= 40'h0;
-      m1_line0_q <= 40'h0;
-      m1_line1_q <= 40'h0;
-      m1_line2_q <= 40'h0;
-      m1_line3_q <= 40'h0;
-      m1_line4_q <= 40'h0;
-      m1_line5_q <= 40'h0;
-      m1_line6_q <= 40'h0;
-      m1_line7_q <= 40'h0;
-      m1_line8_q <= 40'h0;
-      m1_line9_q <= 40'h0;
-      m1_line10_q <= 40'h0;
-      m1_line11_q <= 40'h0;
-      m1_line12_q <= 40'h0;
-      m1_line13_q <= 40'h0;
-      m1_line14_q <= 40'h0;
+      m1_slot_q <= 4'd0;
+      m1_read_slot_q <= 4'd3;
+      m1_written_q <= 13'h0;
+      m1_mem_word_q <= 40'h0;
+      m1_late_valid_q <= 1'd0;
+      m1_late3_q <= 1'd0;
+      m1_out_q <= 40'h0;
       m1_lines_q <= 39'h0;
       m1_starts_q <= 2'd0;
+      m1_blocked_rise_q <= 1'd0;
+      m1_blocked_fall_q <= 1'd0;
       m1_edge_fall_q <= 1'd0;
       m1_busy_q <= 1'd0;
       m1_busy_ending_q <= 1'd0;
@@ -848,23 +856,17 @@ module topo_veto_core_200mhz (
       m1_pend_valid_q <= 1'd0;
       m1_pend_tail_q <= 1'd0;
       m2_sync0_q <= 40'h0;
-      m2_line0_q <= 40'h0;
-      m2_line1_q <= 40'h0;
-      m2_line2_q <= 40'h0;
-      m2_line3_q <= 40'h0;
-      m2_line4_q <= 40'h0;
-      m2_line5_q <= 40'h0;
-      m2_line6_q <= 40'h0;
-      m2_line7_q <= 40'h0;
-      m2_line8_q <= 40'h0;
-      m2_line9_q <= 40'h0;
-      m2_line10_q <= 40'h0;
-      m2_line11_q <= 40'h0;
-      m2_line12_q <= 40'h0;
-      m2_line13_q <= 40'h0;
-      m2_line14_q <= 40'h0;
+      m2_slot_q <= 4'd0;
+      m2_read_slot_q <= 4'd3;
+      m2_written_q <= 13'h0;
+      m2_mem_word_q <= 40'h0;
+      m2_late_valid_q <= 1'd0;
+      m2_late3_q <= 1'd0;
+      m2_out_q <= 40'h0;
       m2_lines_q <= 39'h0;
       m2_starts_q <= 2'd0;
+      m2_blocked_rise_q <= 1'd0;
+      m2_blocked_fall_q <= 1'd0;
       m2_edge_fall_q <= 1'd0;
       m2_busy_q <= 1'd0;
       m2_busy_ending_q <= 1'd0;
@@ -922,23 +924,17 @@ module topo_veto_core_200mhz (
       tc_recent_q <= tc_recent_d;
       tc_later_q <= tc_later_d;
       m1_sync0_q <= m1_sync0_d;
-      m1_line0_q <= m1_line0_d;
-      m1_line1_q <= m1_line1_d;
-      m1_line2_q <= m1_line2_d;
-      m1_line3_q <= m1_line3_d;
-      m1_line4_q <= m1_line4_d;
-      m1_line5_q <= m1_line5_d;
-      m1_line6_q <= m1_line6_d;
-      m1_line7_q <= m1_line7_d;
-      m1_line8_q <= m1_line8_d;
-      m1_line9_q <= m1_line9_d;
-      m1_line10_q <= m1_line10_d;
-      m1_line11_q <= m1_line11_d;
-      m1_line12_q <= m1_line12_d;
-      m1_line13_q <= m1_line13_d;
-      m1_line14_q <= m1_line14_d;
+      m1_slot_q <= m1_slot_d;
+      m1_read_slot_q <= m1_read_slot_d;
+      m1_written_q <= m1_written_d;
+      m1_mem_word_q <= m1_mem_word_d;
+      m1_late_valid_q <= m1_late_valid_d;
+      m1_late3_q <= m1_late3_d;
+      m1_out_q <= m1_out_d;
       m1_lines_q <= m1_lines_d;
       m1_starts_q <= m1_starts_d;
+      m1_blocked_rise_q <= m1_blocked_rise_d;
+      m1_blocked_fall_q <= m1_blocked_fall_d;
       m1_edge_fall_q <= m1_edge_fall_d;
       m1_busy_q <= m1_busy_d;
       m1_busy_ending_q <= m1_busy_ending_d;
@@ -949,23 +945,17 @@ module topo_veto_core_200mhz (
       m1_pend_valid_q <= m1_pend_valid_d;
       m1_pend_tail_q <= m1_pend_tail_d;
       m2_sync0_q <= m2_sync0_d;
-      m2_line0_q <= m2_line0_d;
-      m2_line1_q <= m2_line1_d;
-      m2_line2_q <= m2_line2_d;
-      m2_line3_q <= m2_line3_d;
-      m2_line4_q <= m2_line4_d;
-      m2_line5_q <= m2_line5_d;
-      m2_line6_q <= m2_line6_d;
-      m2_line7_q <= m2_line7_d;
-      m2_line8_q <= m2_line8_d;
-      m2_line9_q <= m2_line9_d;
-      m2_line10_q <= m2_line10_d;
-      m2_line11_q <= m2_line11_d;
-      m2_line12_q <= m2_line12_d;
-      m2_line13_q <= m2_line13_d;
-      m2_line14_q <= m2_line14_d;
+      m2_slot_q <= m2_slot_d;
+      m2_read_slot_q <= m2_read_slot_d;
+      m2_written_q <= m2_written_d;
+      m2_mem_word_q <= m2_mem_word_d;
+      m2_late_valid_q <= m2_late_valid_d;
+      m2_late3_q <= m2_late3_d;
+      m2_out_q <= m2_out_d;
       m2_lines_q <= m2_lines_d;
       m2_starts_q <= m2_starts_d;
+      m2_blocked_rise_q <= m2_blocked_rise_d;
+      m2_blocked_fall_q <= m2_blocked_fall_d;
       m2_edge_fall_q <= m2_edge_fall_d;
       m2_busy_q <= m2_busy_d;
       m2_busy_ending_q <= m2_busy_ending_d;
@@ -1000,14 +990,24 @@ module topo_veto_core_200mhz (
     end
   end
 
-  // Pipeline stages without reset: their contents count only with a valid bit.
+  // Pipeline stages and memories without reset: their contents count only with a valid bit.
   always @(posedge clk_i) begin
+    ctrl_m1_delay_q <= ctrl_m1_delay_d;
+    ctrl_m2_delay_q <= ctrl_m2_delay_d;
     ctrl_m1_delay_sel_q <= ctrl_m1_delay_sel_d;
     ctrl_m2_delay_sel_q <= ctrl_m2_delay_sel_d;
+    ctrl_m1_far_q <= ctrl_m1_far_d;
+    ctrl_m2_far_q <= ctrl_m2_far_d;
+    m1_read_word_q <= m1_read_word_d;
+    m1_late_word_q <= m1_late_word_d;
+    m1_sync_prev_q <= m1_sync_prev_d;
     m1_busy_left_q <= m1_busy_left_d;
     m1_acc_rise_q <= m1_acc_rise_d;
     m1_acc_fall_q <= m1_acc_fall_d;
     m1_pend_pattern_q <= m1_pend_pattern_d;
+    m2_read_word_q <= m2_read_word_d;
+    m2_late_word_q <= m2_late_word_d;
+    m2_sync_prev_q <= m2_sync_prev_d;
     m2_busy_left_q <= m2_busy_left_d;
     m2_acc_rise_q <= m2_acc_rise_d;
     m2_acc_fall_q <= m2_acc_fall_d;
@@ -1050,6 +1050,8 @@ module topo_veto_core_200mhz (
       tc_row17_q <= selection_rom[{tc_table_q, 5'h11}];
       tc_row18_q <= selection_rom[{tc_table_q, 5'h12}];
     end
+    if (ctrl_m1_far_q) m1_delay_mem[(ctrl_m1_delay_q + m1_slot_q)] <= m1_sync0_q;
+    if (ctrl_m2_far_q) m2_delay_mem[(ctrl_m2_delay_q + m2_slot_q)] <= m2_sync0_q;
   end
 
   assign decision_valid_o = dec_valid_q;

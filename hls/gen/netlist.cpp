@@ -240,6 +240,37 @@ int Netlist::rom_read(int rom_index, int addr) {
   return intern(n);
 }
 
+int Netlist::add_memory(const std::string& name, int addr_bits, int data_bits,
+                        const std::string& comment) {
+  for (const MemInfo& m : memories_)
+    if (m.name == name) throw std::logic_error("memory " + name + " declared twice");
+  if (addr_bits < 1 || addr_bits > 16 || data_bits < 1 || data_bits > 64)
+    throw std::logic_error("memory " + name + ": 1 to 16 address bits, 1 to 64 data bits");
+  memories_.push_back({name, comment, addr_bits, data_bits});
+  return static_cast<int>(memories_.size()) - 1;
+}
+
+int Netlist::mem_read(int mem_index, int addr) {
+  const MemInfo& m = memories_.at(mem_index);
+  if (nodes_.at(addr).width != m.addr_bits)
+    throw std::logic_error("memory " + m.name + " read with an address of the wrong width");
+  Node n{Op::mem_read, m.data_bits};
+  n.a = addr;
+  n.index = mem_index;
+  return intern(n);
+}
+
+void Netlist::set_write(int mem_index, int we, int waddr, int wdata) {
+  MemInfo& m = memories_.at(mem_index);
+  if (m.we >= 0) throw std::logic_error("memory " + m.name + " written twice in one step");
+  if (nodes_.at(we).width != 1 || nodes_.at(waddr).width != m.addr_bits ||
+      nodes_.at(wdata).width != m.data_bits)
+    throw std::logic_error("memory " + m.name + ": write port of the wrong widths");
+  m.we = we;
+  m.waddr = waddr;
+  m.wdata = wdata;
+}
+
 void Netlist::label(int node, const std::string& name) {
   Node& n = nodes_.at(node);
   // Ports, registers and constants keep their own names; a node named twice keeps the first.
@@ -250,6 +281,8 @@ void Netlist::label(int node, const std::string& name) {
 void Netlist::check() const {
   for (const RegInfo& r : regs_)
     if (r.d_node < 0) throw std::logic_error("register " + r.name + " has no next state");
+  for (const MemInfo& m : memories_)
+    if (m.we < 0) throw std::logic_error("memory " + m.name + " has no write port");
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const Node& n = nodes_[i];
     for (int operand : {n.a, n.b, n.c})

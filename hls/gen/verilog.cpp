@@ -2,7 +2,7 @@
 // labelled node a wire of that name, nodes used more than once a wire t<id>; the rest is
 // written inline. A register with an enable has no _d: it loads inside `if (<load>)`, with the
 // logic only it uses written out there. The ROM is a Verilog array with one commented line per
-// word.
+// word; a memory (ram.hpp) an array written in the block of the registers without reset.
 #include "verilog.hpp"
 
 #include <algorithm>
@@ -46,6 +46,7 @@ class Writer {
     header();
     ports();
     roms();
+    memories();
     registers();
     logic();
     sequential();
@@ -98,6 +99,7 @@ class Writer {
       }
     }
     for (const PortInfo& p : net_.outputs()) meet(p.node, shared);
+    for (int root : memory_roots()) meet(root, shared);
     // Operands have lower ids than their users, so every use is seen before the node itself.
     for (int id = static_cast<int>(net_.nodes().size()) - 1; id >= 0; --id) {
       if (context[id] == unseen) continue;
@@ -108,12 +110,20 @@ class Writer {
       if (context[i] >= 0) private_to_[i] = context[i];
   }
 
+  // The nodes of every memory's write port.
+  std::vector<int> memory_roots() const {
+    std::vector<int> roots;
+    for (const MemInfo& m : net_.memories()) roots.insert(roots.end(), {m.we, m.waddr, m.wdata});
+    return roots;
+  }
+
   void mark_reachable() {
     reachable_.assign(net_.nodes().size(), false);
     std::vector<int> todo;
     for (std::size_t i = 0; i < net_.regs().size(); ++i)
       for (int root : roots_of(i)) todo.push_back(root);
     for (const PortInfo& p : net_.outputs()) todo.push_back(p.node);
+    for (int root : memory_roots()) todo.push_back(root);
     while (!todo.empty()) {
       const int id = todo.back();
       todo.pop_back();
@@ -136,6 +146,7 @@ class Writer {
     for (std::size_t i = 0; i < net_.regs().size(); ++i)
       for (int root : roots_of(i)) ++uses_[root];
     for (const PortInfo& p : net_.outputs()) ++uses_[p.node];
+    for (int root : memory_roots()) ++uses_[root];
   }
 
   static bool is_leaf(Op op) { return op == Op::input || op == Op::reg_q || op == Op::constant; }
@@ -154,6 +165,7 @@ class Writer {
       taken.insert(r.name + "_q");
       taken.insert(r.name + "_d");
     }
+    for (const MemInfo& m : net_.memories()) taken.insert(m.name);
     names_.assign(net_.nodes().size(), std::string());
     for (std::size_t i = 0; i < net_.nodes().size(); ++i) {
       const Node& n = node(static_cast<int>(i));
@@ -248,6 +260,7 @@ class Writer {
       case Op::concat: return "{" + ref(n.a) + ", " + ref(n.b) + "}";
       case Op::any: return "(|" + ref(n.a) + ")";
       case Op::rom_read: return net_.roms()[n.index].name + "[" + ref(n.a) + "]";
+      case Op::mem_read: return net_.memories()[n.index].name + "[" + ref(n.a) + "]";
       default: throw std::logic_error("leaf node written as an expression");
     }
   }
@@ -296,6 +309,16 @@ class Writer {
              << "'b" << bitsline.str() << ";  // " << rom.word_labels[a] << "\n";
       }
       out_ << "  end\n";
+    }
+  }
+
+  // no_rw_check: the kernel never reads a word in the step that writes it (ram.hpp), so a block
+  // RAM's undefined read-during-write output is never seen, and synthesis need not emulate it.
+  void memories() {
+    for (const MemInfo& m : net_.memories()) {
+      out_ << "\n  // Memory (no reset; a word counts only with its valid bit): " << m.comment << "\n";
+      out_ << "  (* no_rw_check *) reg " << range(m.data_bits) << m.name << " [0:"
+           << (1 << m.addr_bits) - 1 << "];\n";
     }
   }
 
@@ -359,12 +382,19 @@ class Writer {
     out_ << "    end else begin\n";
     loads(true, "      ");
     out_ << "    end\n  end\n";
-    bool any_pipe = false;
+    bool any_pipe = !net_.memories().empty();
     for (const RegInfo& r : net_.regs()) any_pipe = any_pipe || !r.reset;
     if (!any_pipe) return;
-    out_ << "\n  // Pipeline stages without reset: their contents count only with a valid bit.\n";
+    out_ << "\n  // Pipeline stages and memories without reset: their contents count only with a valid "
+            "bit.\n";
     out_ << "  always @(posedge clk_i) begin\n";
     loads(false, "    ");
+    for (const MemInfo& m : net_.memories()) {
+      const bool always = node(m.we).op == Op::constant;
+      if (always && node(m.we).value == 0) continue;
+      out_ << "    " << (always ? "" : "if (" + ref(m.we) + ") ") << m.name << "[" << ref(m.waddr)
+           << "] <= " << ref(m.wdata) << ";\n";
+    }
     out_ << "  end\n";
   }
 

@@ -83,9 +83,10 @@ add_test(NAME synth_report_fits_hx8k
 set_tests_properties(synth_report_fits_hx8k PROPERTIES LABELS synth TIMEOUT 900)
 
 # The report must fail (exit 1) when the design does not fit (the core on the smallest iCE40,
-# the LP384) and, with --require-clock, when the target clock is missed (1000 MHz); and the
+# the LP384), when it exceeds its size budget (100 flip-flops) and, with --require-clock, when
+# the target clock is missed (1000 MHz); and the
 # per-seed list: the default five seeds, the reported fmax the worst of them.
-foreach(mode no_fit missed_clock worst_of_seeds)
+foreach(mode no_fit missed_clock over_size worst_of_seeds)
   set(name synth_report_detects_${mode})
   if(mode STREQUAL "worst_of_seeds")
     set(name synth_report_worst_of_seeds)

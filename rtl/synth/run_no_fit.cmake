@@ -3,8 +3,10 @@
 # with --require-clock and a 1000 MHz target no iCE40 reaches; passes only if the report exits
 # 1 and says the target is not met. MODE=worst_of_seeds: the HX8K with the default seeds;
 # passes only if the report lists five seeds and its fmax_mhz is the lowest of them.
-#   cmake -DMODE=no_fit|missed_clock|worst_of_seeds -DREPORT=<topo-synth-report> -DRTL=<v>
-#         -DTOP=<m> -DWORK=<dir> -DYOSYS=<yosys> -DNEXTPNR=<nextpnr-ice40> -P run_no_fit.cmake
+# MODE=over_size: the HX8K with a budget of 100 flip-flops; passes only if the report exits 1
+# naming the size check.
+#   cmake -DMODE=no_fit|missed_clock|worst_of_seeds|over_size -DREPORT=<topo-synth-report>
+#         -DRTL=<v> -DTOP=<m> -DWORK=<dir> -DYOSYS=<yosys> -DNEXTPNR=<nextpnr-ice40> -P run_no_fit.cmake
 foreach(var MODE REPORT RTL TOP WORK YOSYS NEXTPNR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_no_fit: -D${var}=... is required")
@@ -16,11 +18,14 @@ if(MODE STREQUAL "no_fit")
 elseif(MODE STREQUAL "missed_clock")
   set(args --target-mhz 1000 --require-clock --seeds 1)
   set(expect "target 1000(\\.0+)? MHz, margin .*NOT met")
+elseif(MODE STREQUAL "over_size")
+  set(args --max-ice40-ffs 100 --seeds 1)
+  set(expect "failed: [^\n]*ice40_within_size_limits")
 elseif(MODE STREQUAL "worst_of_seeds")
   set(args "")
   set(expect "worst of 5 seeds")
 else()
-  message(FATAL_ERROR "run_no_fit: MODE must be no_fit, missed_clock or worst_of_seeds")
+  message(FATAL_ERROR "run_no_fit: MODE must be no_fit, missed_clock, over_size or worst_of_seeds")
 endif()
 file(MAKE_DIRECTORY "${WORK}")
 execute_process(COMMAND ${REPORT} --rtl ${RTL} --top ${TOP} --work-dir ${WORK}

@@ -103,6 +103,9 @@ struct Options {
   std::string board_pcf;
   double target_mhz = 200.0;
   bool require_clock = false;
+  // The core's size budget on the iCE40 (issue 11): LUT4s and flip-flops after synth_ice40.
+  long max_ice40_luts = 1500;
+  long max_ice40_ffs = 1200;
 };
 
 class ReportError : public std::runtime_error {
@@ -633,6 +636,10 @@ int main(int argc, char** argv) {
       "topo-cosim --json output: the decision latency, against its decision_deadline_ns")(
       "targets", po::value(&o.targets)->default_value(o.targets), "comma-separated targets")(
       "target-mhz", po::value(&o.target_mhz)->default_value(200.0), "target clock for clk_i")(
+      "max-ice40-luts", po::value(&o.max_ice40_luts)->default_value(o.max_ice40_luts),
+      "fail (exit 1) when the core needs more iCE40 LUT4s")(
+      "max-ice40-ffs", po::value(&o.max_ice40_ffs)->default_value(o.max_ice40_ffs),
+      "fail (exit 1) when the core needs more iCE40 flip-flops")(
       "require-clock", po::bool_switch(&o.require_clock),
       "fail (exit 1) when the worst seed misses the target clock, or the board example its "
       "PLL clock")(
@@ -668,6 +675,8 @@ int main(int argc, char** argv) {
     o.seeds = parse_seeds(o.seeds_text);
     topo::cli::check_range(o.target_mhz, 1e-3, 1e6, "--target-mhz must be positive");
     if (o.jobs < 1) throw topo::cli::UsageError("--jobs must be at least 1");
+    if (o.max_ice40_luts < 1) throw topo::cli::UsageError("--max-ice40-luts must be at least 1");
+    if (o.max_ice40_ffs < 1) throw topo::cli::UsageError("--max-ice40-ffs must be at least 1");
     const bool board = !o.board_rtl.empty() || !o.board_top.empty() || !o.board_pcf.empty();
     if (board && (o.board_rtl.empty() || o.board_top.empty() || o.board_pcf.empty()))
       throw topo::cli::UsageError("--board-rtl, --board-top and --board-pcf go together");
@@ -735,6 +744,16 @@ int main(int argc, char** argv) {
 
     json checks = json::object();
     const bool core_pnr = report["targets"].contains("ice40");
+    bool ok = true;
+    if (core_pnr) {
+      json& t = report["targets"]["ice40"];
+      const bool within = t.at("luts").get<long>() <= o.max_ice40_luts &&
+                          t.at("ffs").get<long>() <= o.max_ice40_ffs;
+      t["size_limits"] = {{"max_luts", o.max_ice40_luts}, {"max_ffs", o.max_ice40_ffs},
+                          {"within", within}};
+      checks["ice40_within_size_limits"] = within;
+      if (!within) ok = false;
+    }
     std::vector<std::pair<const Design*, int>> pnrs;
     for (int seed : o.seeds) {
       if (core_pnr) pnrs.emplace_back(&core, seed);
@@ -754,7 +773,6 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < pnrs.size(); ++i)
       (pnrs[i].first == &board ? board_runs : core_runs).push_back(runs[i]);
 
-    bool ok = true;
     if (core_pnr) {
       json& t = report["targets"]["ice40"];
       t["device"] = "iCE40 " + o.device + " " + o.package;

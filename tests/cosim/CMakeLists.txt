@@ -12,6 +12,7 @@ topo_cosim_test(test_rtl_tables)
 topo_cosim_test(test_kernel_table_enable)
 topo_cosim_test(test_rtl_timing)
 topo_cosim_test(test_ddr_capture)
+topo_cosim_test(test_delay_line)
 topo_cosim_test(test_rtl_faults)
 # 10^8 cycles through all three models: about 20 s on a quiet core.
 topo_cosim_test(test_soak)

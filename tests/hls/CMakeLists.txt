@@ -32,7 +32,7 @@ add_dependencies(hls_test_kernels hls_test_random_kernel)
 add_executable(topo-hls-test-gen gen_test_kernels.cpp)
 target_link_libraries(topo-hls-test-gen PRIVATE hls_test_kernels)
 topo_warnings(topo-hls-test-gen)
-set(hls_test_modules ops_kernel regs_kernel enable_kernel resets_kernel random_kernel)
+set(hls_test_modules ops_kernel regs_kernel enable_kernel resets_kernel random_kernel ram_kernel)
 set(hls_test_written "")
 foreach(module ${hls_test_modules})
   list(APPEND hls_test_written "${hls_test_generated}/${module}.v"

@@ -91,6 +91,22 @@ TEST(HlsChecks, RomAddressOfTheWrongWidthThrows) {
   EXPECT_EQ(net.add_rom({"r", "", 2, 8, {}, {}}), rom);  // the same ROM name is one ROM
 }
 
+TEST(HlsChecks, MemoryNeedsOneWritePortOfItsWidths) {
+  Netlist net;
+  const int mem = net.add_memory("m", 2, 8, "");
+  EXPECT_THROW(net.add_memory("m", 2, 8, ""), std::logic_error);  // a name is one memory
+  EXPECT_THROW(net.add_memory("wide", 2, 65, ""), std::logic_error);
+  EXPECT_THROW(net.mem_read(mem, net.input("a3", 3, "")), std::logic_error);
+  EXPECT_NO_THROW(net.mem_read(mem, net.input("a2", 2, "")));
+  EXPECT_THROW(net.check(), std::logic_error);  // no write port yet
+  const int we = net.input("we", 1, ""), addr = net.input("wa", 2, "");
+  EXPECT_THROW(net.set_write(mem, we, addr, net.input("d7", 7, "")), std::logic_error);
+  EXPECT_THROW(net.set_write(mem, addr, addr, net.input("d8", 8, "")), std::logic_error);
+  net.set_write(mem, we, addr, net.input("d8", 8, ""));
+  EXPECT_NO_THROW(net.check());
+  EXPECT_THROW(net.set_write(mem, we, addr, net.input("e8", 8, "")), std::logic_error);
+}
+
 TEST(HlsChecks, SymbolsNeedARecordingAndAValue) {
   EXPECT_THROW(sym<4>(1), std::logic_error);  // no Recording alive
   Netlist net;

@@ -12,6 +12,7 @@
 
 #include "Venable_kernel_ports.hpp"
 #include "Vops_kernel_ports.hpp"
+#include "Vram_kernel_ports.hpp"
 #include "Vrandom_kernel_ports.hpp"
 #include "Vregs_kernel_ports.hpp"
 #include "Vresets_kernel_ports.hpp"
@@ -182,6 +183,45 @@ TEST(HlsRtl, EnableKernelMatchesNative) {
 
 TEST(HlsRtl, RandomKernelMatchesNative) {
   expect_lockstep<RandomKernel, Vrandom_kernel_ports>(lockstep_cycles, 3);
+}
+
+// RamKernel's inputs, in visit order.
+namespace ram_in {
+enum { we, waddr, raddr, wdata, we64, waddr64, raddr64, wdata64 };
+}
+
+// Small address ranges at times, so that reads often find words written a few cycles before
+// (and at the address written in the same cycle, which must read the old word).
+struct RamAccesses {
+  std::mt19937_64 rng{12};
+  void operator()(Values& in, int) {
+    if (rng() % 2 == 0) {
+      in.at(ram_in::waddr) &= 3;
+      in.at(ram_in::raddr) &= 3;
+      in.at(ram_in::waddr64) &= 1;
+      in.at(ram_in::raddr64) &= 1;
+    }
+  }
+};
+
+TEST(HlsRtl, RamKernelMatchesNative) {
+  expect_lockstep<RamKernel, Vram_kernel_ports>(lockstep_cycles, 7, RamAccesses{});
+}
+
+// The memory's Verilog: an array marked no_rw_check (block RAM with no read-during-write
+// emulation), written in the block without reset, read as an array index.
+TEST(HlsRtl, MemoryIsAnArrayWrittenWithoutReset) {
+  const std::string v =
+      topo::hls::write_verilog(record_test_kernel<RamKernel>(), {"ram_kernel", {}, "clock"});
+  EXPECT_TRUE(std::regex_search(v, std::regex(R"(\(\* no_rw_check \*\) reg \[39:0\] mem40 \[0:15\];)")));
+  EXPECT_TRUE(std::regex_search(v, std::regex(R"(\(\* no_rw_check \*\) reg \[63:0\] mem64 \[0:7\];)")));
+  EXPECT_TRUE(std::regex_search(v, std::regex(R"(assign word40_d = mem40\[raddr_i\];)")));
+  // The writes sit in the always block without reset (after its `always`, not under rst_i).
+  const std::size_t pipe_block = v.rfind("always @(posedge clk_i)");
+  const std::size_t write = v.find("if (we_i) mem40[waddr_i] <= wdata_i;");
+  ASSERT_NE(write, std::string::npos);
+  EXPECT_GT(write, pipe_block);
+  EXPECT_NE(v.find("if (we64_i) mem64[waddr64_i] <= wdata64_i;"), std::string::npos);
 }
 
 // RegsKernel's output order (RegsKernel::Outputs::visit).

@@ -11,6 +11,7 @@
 
 #include "topo_hls/bits.hpp"
 #include "topo_hls/kernel.hpp"  // RegKind: state_reg, pipe_reg, copy_reg
+#include "topo_hls/ram.hpp"
 #include "topo_hls/rom.hpp"
 #include "topo_hls/sym.hpp"
 
@@ -22,6 +23,7 @@ using topo::hls::slice;
 
 using topo::hls::copy_reg;
 using topo::hls::pipe_reg;
+using topo::hls::Ram;
 using topo::hls::RegKind;
 using topo::hls::Rom;
 using topo::hls::state_reg;
@@ -476,6 +478,92 @@ struct ResetsKernel {
 
   static Outputs outputs(const State& q, const Inputs&) {
     return Outputs{q.r1, q.r7, q.r8, q.c16, q.r32, q.r64, q.z64, q.p16};
+  }
+};
+
+// Memories (ram.hpp) used as the real kernel uses its delay line: written on some steps, read
+// into a register without reset (a block RAM's read port) and counted only with valid bits
+// kept in registers. A 16 x 40 memory with a registered read, and an 8 x 64 one also read
+// combinationally by an output. Each word is valid once written since the last reset; the
+// outputs show words only when valid, so a memory's undefined contents after power-up never
+// reach them (in the native run they start at zero, in the Verilated model they need not).
+template <template <int> class B>
+struct RamKernel {
+  static constexpr const char* module_name = "ram_kernel";
+
+  struct Inputs {
+    B<1> we;
+    B<4> waddr, raddr;
+    B<40> wdata;
+    B<1> we64;
+    B<3> waddr64, raddr64;
+    B<64> wdata64;
+
+    template <class F>
+    void visit(F&& f) {
+      f("we", we, "write enable of mem40");
+      f("waddr", waddr, "write address of mem40");
+      f("raddr", raddr, "read address of mem40");
+      f("wdata", wdata, "write data of mem40");
+      f("we64", we64, "write enable of mem64");
+      f("waddr64", waddr64, "write address of mem64");
+      f("raddr64", raddr64, "read address of mem64");
+      f("wdata64", wdata64, "write data of mem64");
+    }
+  };
+
+  struct State {
+    Ram<B, 4, 40> mem40;
+    Ram<B, 3, 64> mem64;
+    B<16> valid40;
+    B<8> valid64;
+    B<40> word40;
+    B<1> word40_valid;
+
+    template <class F>
+    void visit_memories(F&& f) {
+      f("mem40", mem40, "16 x 40 bits, registered read");
+      f("mem64", mem64, "8 x 64 bits, combinational read");
+    }
+    template <class F>
+    void visit(F&& f) {
+      f("valid40", valid40, "mem40 words written since the reset", state_reg);
+      f("valid64", valid64, "mem64 words written since the reset", state_reg);
+      f("word40", word40, "mem40[raddr] of the last cycle (the read port)", pipe_reg);
+      f("word40_valid", word40_valid, "word40 was written", state_reg);
+    }
+  };
+
+  struct Outputs {
+    B<40> word40;
+    B<64> word64;
+
+    template <class F>
+    void visit(F&& f) {
+      f("word40", word40, "mem40[raddr] of the last cycle, or 0 if never written");
+      f("word64", word64, "mem64[raddr64] now, or 0 if never written");
+    }
+  };
+
+  static B<1> valid_at(const B<16>& valid, const B<4>& addr) { return any(valid & shl(B<16>(1), addr)); }
+  static B<1> valid_at(const B<8>& valid, const B<3>& addr) { return any(valid & shl(B<8>(1), addr)); }
+
+  static void step(const State& q, const Inputs& in, State& d) {
+    ram_write(q.mem40, d.mem40, in.we, in.waddr, in.wdata);
+    ram_write(q.mem64, d.mem64, in.we64, in.waddr64, in.wdata64);
+    d.valid40 = q.valid40 | (shl(B<16>(1), in.waddr) & mux(in.we, B<16>(0xffff), B<16>(0)));
+    d.valid64 = q.valid64 | (shl(B<8>(1), in.waddr64) & mux(in.we64, B<8>(0xff), B<8>(0)));
+    // Read before the write of the same step: the old word, also at the written address.
+    d.word40 = ram_read(q.mem40, in.raddr);
+    d.word40_valid = valid_at(q.valid40, in.raddr);
+  }
+
+  static Outputs outputs(const State& q, const Inputs& in) {
+    Outputs o;
+    o.word40 = q.word40 & mux(q.word40_valid, B<40>(~std::uint64_t{0}), B<40>(0));
+    o.word64 = ram_read(q.mem64, in.raddr64) &
+               mux(valid_at(q.valid64, in.raddr64), B<64>(~std::uint64_t{0}), B<64>(0));
+    return o;
   }
 };
 

@@ -12,6 +12,7 @@
 #include "topo_hls/bits.hpp"
 #include "topo_hls/kernel.hpp"
 #include "topo_hls/netlist.hpp"
+#include "topo_hls/ram.hpp"
 #include "topo_hls/sym.hpp"
 
 namespace topo_hls_test {
@@ -31,6 +32,10 @@ topo::hls::Netlist record_test_kernel() {
   q.visit([&](const std::string& name, auto& s, const std::string& comment, RegKind kind) {
     s.id = net.reg(name, std::decay_t<decltype(s)>::width, comment, kind.reset, kind.keep,
                    kind.reset_value);
+  });
+  topo::hls::visit_memories(q, [&](const std::string& name, auto& m, const std::string& comment) {
+    using M = std::decay_t<decltype(m)>;
+    m.index = net.add_memory(name, M::addr_bits, M::data_bits, comment);
   });
 
   typename K::State d;

@@ -17,6 +17,7 @@
 
 #include "topo_hls/bits.hpp"
 #include "topo_hls/config.hpp"
+#include "topo_hls/ram.hpp"
 #include "topo_hls/rom.hpp"
 #include "topo_hls/rom_data.hpp"  // generated from tables/ at build time
 
@@ -77,7 +78,17 @@ struct VetoKernel {
   // Both samples of a cycle, {fall, rise}: the trigger lines are sampled on both clock edges.
   static constexpr int pair_bits = 2 * line_bits;
   static constexpr int az_bits = Cfg::az_bits;
+  // The delay line is a memory of one word per step, addressed by the step its samples leave
+  // (mod its depth); delays 0 to 3 come from registers, with no memory access (delay_step).
+  static constexpr int slot_bits = Cfg::delay_bits;
+  static constexpr int slots = 1 << slot_bits;
+  static constexpr int near_delays = 4;  // delays 0 to 3 come from registers
   static constexpr int sel_bits = Cfg::max_delay_cycles + 1;  // one-hot delay 0..max
+  // Words in the memory by the steps they leave in, 2 to max - 1 steps on (written_bits).
+  static constexpr int written_bits = Cfg::max_delay_cycles - 2;
+  static_assert(Cfg::max_delay_cycles > near_delays && Cfg::max_delay_cycles <= slots + 2,
+                "a word written for d >= 4 steps ahead is read 3 steps before it leaves, and no "
+                "slot is read between");
   // The capture window as one-hot shifts, after an edge in the rising-edge sample (it ends
   // window_cycles - 1 steps after the edge step) and in the falling-edge sample (one step later).
   // (The completion itself is a register, `done`, so the rising-edge shift stops one short.)
@@ -127,7 +138,17 @@ struct VetoKernel {
   // The registers of one telescope's input and capture logic.
   struct TelescopeState {
     std::array<B<pair_bits>, Cfg::core_sync_stages> sync;  // synchronizer after the DDR register
-    std::array<B<pair_bits>, Cfg::max_delay_cycles> line;  // insertion delay line
+    Ram<B, slot_bits, pair_bits> delay_mem;                 // delay line, by leaving step
+    B<slot_bits> slot;                                     // this step, mod slots
+    B<slot_bits> read_slot;                                // three steps on, mod slots
+    B<pair_bits> read_word;                                // memory word for 2 steps on
+    B<written_bits> written;                               // bit i: a word for i + 2 steps on
+    B<pair_bits> mem_word;                                 // memory word for the next step, or 0
+    B<pair_bits> late_word;                                // delay 2 or 3 sample: next step
+    B<1> late_valid;                                       // ... there is one
+    B<pair_bits> sync_prev;                                // the last step's synchronizer
+    B<1> late3;                                            // ... came with delay 3
+    B<pair_bits> out;                                      // the line's output next step
     B<pair_bits - 1> lines;                                // line register (line_stages == 1)
     B<2> starts;                                           // captures starting {fall, rise}
     B<1> l1_prev;                                          // L1 of the previous sample
@@ -137,6 +158,9 @@ struct VetoKernel {
     B<1> busy_ending;                                      // the last busy step
     B<1> free_rise;                                        // not busy in either sample
     B<1> free_fall;                                        // not busy in the falling-edge sample
+    B<1> blocked_rise;                                     // busy in either sample but for a
+                                                           // capture starting now (L = 1)
+    B<1> blocked_fall;                                     // ... in the falling-edge sample
     B<1> in_time;                                          // the capture may still pair
     B<1> in_time_tail;                                     // ... with a falling-edge partner only
     B<win_bits> window;                                    // window steps, one-hot shift
@@ -149,18 +173,42 @@ struct VetoKernel {
     B<mc_lines> pend_pattern;                              // its pattern
 
     template <class F>
+    void visit_memories(const std::string& t, F&& f) {
+      f(t + "_delay_mem", delay_mem,
+        "delay line: {fall, rise} x {mc, l1} samples, by the cycle they leave (mod depth)");
+    }
+
+    template <class F>
     void visit(const std::string& t, F&& f) {
       for (int i = 0; i < Cfg::core_sync_stages; ++i)
         f(t + "_sync" + std::to_string(i), sync[i],
           "synchronizer after the DDR input register, {fall, rise} x {mc, l1}", state_reg);
-      for (int i = 0; i < Cfg::max_delay_cycles; ++i)
-        f(t + "_line" + std::to_string(i), line[i],
-          "delay line: samples leaving it in " + std::to_string(i + 1) + " cycle(s)", state_reg);
+      f(t + "_slot", slot, "delay line: this cycle, mod its depth", state_reg);
+      f(t + "_read_slot", read_slot, "delay line: three cycles on, mod its depth",
+        RegKind{true, false, 3});
+      // No reset: with a reset the memory's read port would need reset logic; the word counts
+      // only with read_valid.
+      f(t + "_read_word", read_word, "delay line word leaving in two cycles (the memory's read)",
+        pipe_reg);
+      f(t + "_written", written,
+        "bit i: the memory holds a word leaving in i + 2 cycles (bit 0: read_word's)", state_reg);
+      f(t + "_mem_word", mem_word, "memory word leaving next cycle, 0 if none was written",
+        state_reg);
+      f(t + "_late_word", late_word, "sample leaving next cycle after a delay of 2 or 3",
+        pipe_reg);
+      f(t + "_late_valid", late_valid, "late_word holds a sample", state_reg);
+      f(t + "_sync_prev", sync_prev, "synchronizer output of last cycle", pipe_reg);
+      f(t + "_late3", late3, "sync_prev came with delay 3", state_reg);
+      f(t + "_out", out, "delay line output of next cycle (delays 1 to max)", state_reg);
       if (Cfg::line_stages == 1) {
         f(t + "_lines", lines, "delayed, masked lines but the rising-edge L1 (line register)",
           state_reg);
         f(t + "_starts", starts, "captures starting in this cycle's samples {fall, rise}",
           state_reg);
+        f(t + "_blocked_rise", blocked_rise,
+          "busy in this cycle after an earlier capture (no edge starts)", state_reg);
+        f(t + "_blocked_fall", blocked_fall,
+          "busy in this cycle's falling-edge sample after an earlier capture", state_reg);
       } else {
         f(t + "_l1_prev", l1_prev, "delayed L1 of the previous sample (edge detect)", state_reg);
         f(t + "_free_rise", free_rise, "not busy in this cycle (an edge in either sample starts)",
@@ -194,8 +242,12 @@ struct VetoKernel {
   // The slow-control inputs, registered once: the logic uses the controls presented one step
   // earlier (TIMING.md), so that nothing but a register hangs off the input pins.
   struct Controls {
-    B<sel_bits> m1_delay_sel;        // MAGIC-I input delay, one-hot
-    B<sel_bits> m2_delay_sel;        // MAGIC-II input delay, one-hot
+    B<Cfg::delay_bits> m1_delay;     // MAGIC-I input delay
+    B<Cfg::delay_bits> m2_delay;     // MAGIC-II input delay
+    B<sel_bits> m1_delay_sel;        // ... one-hot
+    B<sel_bits> m2_delay_sel;        // MAGIC-II's
+    B<1> m1_far;                     // MAGIC-I input delay 4 or more: from the memory
+    B<1> m2_far;                     // MAGIC-II's
     std::array<B<8>, 2> az_hi;       // pointing Az, high byte, one copy per compare (fan-out)
     B<8> az_lo;                      // pointing Az, low byte
     B<1> az_valid;                   // Az is current
@@ -211,10 +263,15 @@ struct VetoKernel {
       // zeros, so whatever delay is in force then inserts and shows zeros, as delay 0 would
       // (TIMING.md step 1). A reset would have synthesis fold the decoder into the flip-flops'
       // reset pins, behind the reset's long net.
+      f("ctrl_m1_delay", m1_delay, "MAGIC-I input delay, previous cycle", pipe_reg);
+      f("ctrl_m2_delay", m2_delay, "MAGIC-II input delay, previous cycle", pipe_reg);
       f("ctrl_m1_delay_sel", m1_delay_sel, "MAGIC-I input delay (one-hot), previous cycle",
         pipe_reg);
       f("ctrl_m2_delay_sel", m2_delay_sel, "MAGIC-II input delay (one-hot), previous cycle",
         pipe_reg);
+      // Its own flip-flop, so that the memory's write enable comes straight from a register.
+      f("ctrl_m1_far", m1_far, "MAGIC-I input delay 4 or more, previous cycle", pipe_reg);
+      f("ctrl_m2_far", m2_far, "MAGIC-II input delay 4 or more, previous cycle", pipe_reg);
       for (int i = 0; i < 2; ++i)
         f("ctrl_az_hi" + std::to_string(i), az_hi[i],
           "pointing Az of the previous cycle, high byte, copy " + std::to_string(i), copy_reg);
@@ -399,6 +456,12 @@ struct VetoKernel {
     B<1> az_stale;                     // the Az is older than its limit: fail open
 
     template <class F>
+    void visit_memories(F&& f) {
+      m1.visit_memories("m1", f);
+      m2.visit_memories("m2", f);
+    }
+
+    template <class F>
     void visit(F&& f) {
       ctrl.visit(f);
       tcmp.visit(f);
@@ -506,9 +569,11 @@ struct VetoKernel {
     else
       table_control_step(q, d.tc);
     const Capture c1 =
-        telescope_step(q.m1, in.m1, q.ctrl.m1_delay_sel, q.ctrl.m1_mask, m1_labels, d.m1);
+        telescope_step(q.m1, in.m1, q.ctrl.m1_delay, q.ctrl.m1_delay_sel, q.ctrl.m1_far,
+                       q.ctrl.m1_mask, m1_labels, d.m1);
     const Capture c2 =
-        telescope_step(q.m2, in.m2, q.ctrl.m2_delay_sel, q.ctrl.m2_mask, m2_labels, d.m2);
+        telescope_step(q.m2, in.m2, q.ctrl.m2_delay, q.ctrl.m2_delay_sel, q.ctrl.m2_far,
+                       q.ctrl.m2_mask, m2_labels, d.m2);
     pairing_step(q, c1, c2, d);
     decision_step(q, d);
     az_age_step(q, d);
@@ -534,10 +599,17 @@ struct VetoKernel {
   static B<sel_bits> one_hot_delay(const B<Cfg::delay_bits>& delay) {
     return shl(k<sel_bits>(1), delay);
   }
+  static B<1> far_delay(const B<Cfg::delay_bits>& delay) {
+    return ~(delay < k<Cfg::delay_bits>(near_delays));
+  }
 
   static void register_controls(const Inputs& in, Controls& d) {
+    d.m1_delay = in.m1.delay;
+    d.m2_delay = in.m2.delay;
     d.m1_delay_sel = one_hot_delay(in.m1.delay);
     d.m2_delay_sel = one_hot_delay(in.m2.delay);
+    d.m1_far = far_delay(in.m1.delay);
+    d.m2_far = far_delay(in.m2.delay);
     static_assert(az_bits == 16, "the Az compare is split into two bytes");
     for (auto& copy : d.az_hi) copy = slice<8>(in.az_turn, 8);
     d.az_lo = slice<8>(in.az_turn, 0);
@@ -683,19 +755,39 @@ struct VetoKernel {
     return mux(b, k<table_sel_bits>(std::uint64_t{1} << (t - 1)), k<table_sel_bits>(0));
   }
 
-  // The insertion delay line: a cycle's samples enter at the position of the delay and move one
-  // position per cycle towards the output, so they leave `delay` cycles after they entered
-  // (TIMING.md step 4); delay 0 passes the synchronizer's output straight through.
-  static B<pair_bits> delay_step(const TelescopeState& q, const B<sel_bits>& sel,
-                                 TelescopeState& d) {
+  // The insertion delay line (TIMING.md step 4): a step's samples leave `delay` steps later,
+  // and a later sample bound for the same step replaces an earlier one; a step no sample is bound
+  // for shows zeros. Delay 0 passes the synchronizer's output straight through. The rest is a
+  // memory addressed by the step a word leaves, mod its depth, written with delays 4 and up,
+  // read three steps ahead into a register (a block RAM's read port) and then into a flip-flop
+  // beside the line's output; delays 1 to 3 come from registers. Which steps on the memory holds
+  // a word for is a shift register (`written`), so the read needs no look-up by address.
+  //
+  // No read meets a write of its address (ram.hpp): in step n the memory is read at n + 3 and
+  // written at n + d with 4 <= d <= max_delay_cycles <= slots + 2, so the slots differ.
+  static B<pair_bits> delay_step(const TelescopeState& q, const B<Cfg::delay_bits>& delay,
+                                 const B<sel_bits>& sel, const B<1>& far, TelescopeState& d) {
+    static_assert(slot_bits == Cfg::delay_bits, "a slot is the step plus the delay");
     const B<pair_bits> z = q.sync[Cfg::core_sync_stages - 1];
-    constexpr int top = Cfg::max_delay_cycles - 1;
-    for (int i = 0; i < top; ++i) d.line[i] = mux(bit(sel, i + 1), z, q.line[i + 1]);
-    // The top position takes the sample or nothing. Written as an AND with the select spread
-    // over the line's width, so that synthesis keeps it in the LUT rather than making the
-    // select a synchronous reset (whose net it would promote to a slow global buffer).
-    d.line[top] = z & spread<pair_bits>(bit(sel, top + 1));
-    return mux(bit(sel, 0), z, q.line[0]);
+    ram_write(q.delay_mem, d.delay_mem, far, q.slot + delay, z);
+    d.slot = q.slot + k<slot_bits>(1);
+    d.read_slot = q.read_slot + k<slot_bits>(1);
+    d.read_word = ram_read(q.delay_mem, q.read_slot);
+    // Bit i of `written` stands for i + 2 steps on: next step it is bit i + 1's, or set by this
+    // step's write with delay i + 3 (only delays 4 and up reach the memory: bit 0 never is).
+    const B<written_bits> written_now = concat(slice<written_bits - 1>(sel, near_delays), k<1>(0));
+    d.written = concat(k<1>(0), slice<written_bits - 1>(q.written, 1)) | written_now;
+    // The memory's word, gated by its bit, straight into a flip-flop (one gate after the block
+    // RAM's slow output); beside it the sample that came with delay 2 (this step) or 3 (the last).
+    d.mem_word = q.read_word & spread<pair_bits>(bit(q.written, 0));
+    d.late_word = mux(bit(sel, 2), z, q.sync_prev);
+    d.late_valid = bit(sel, 2) | q.late3;
+    d.sync_prev = z;
+    d.late3 = bit(sel, 3);
+    // Next step's output: the latest sample bound for it comes first (this step's with delay 1,
+    // then delay 2, delay 3, the memory's word; zeros if none).
+    d.out = mux(bit(sel, 1), z, mux(q.late_valid, q.late_word, q.mem_word));
+    return mux(bit(sel, 0), z, q.out);
   }
 
   // The synchronizer: the DDR input register's two samples, one flop per core stage.
@@ -710,11 +802,12 @@ struct VetoKernel {
   // window, the busy time and the pending slot's age count from the edge's sample (TIMING.md
   // steps 5 to 7).
   static Capture telescope_step(const TelescopeState& q, const TelescopeInputs& in,
-                                const B<sel_bits>& sel, const B<mc_lines>& mask,
+                                const B<Cfg::delay_bits>& delay, const B<sel_bits>& sel,
+                                const B<1>& far, const B<mc_lines>& mask,
                                 const Labels& labels, TelescopeState& d) {
     sync_step(q, in, d);
     const B<line_bits> keep = concat(~mask, k<1>(1));
-    const B<pair_bits> delayed = delay_step(q, sel, d) & concat(keep, keep);
+    const B<pair_bits> delayed = delay_step(q, delay, sel, far, d) & concat(keep, keep);
     // The falling-edge capture's window ends with the rising-edge sample of its last step
     // (`tail`): the falling-edge sample's macrocells of that step are left out.
     const B<1> tail = bit(q.window_fall, Cfg::window_cycles - 1);
@@ -764,7 +857,12 @@ struct VetoKernel {
     const B<1> free_fall_next = ~d.busy;
     const B<1> free_rise_next = ~d.busy & ~busy_tail_next;
     if constexpr (Cfg::line_stages == 1) {
-      d.starts = concat(edge_fall_next & free_fall_next, edge_rise_next & free_rise_next);
+      // free_fall_next and free_rise_next, with the part from earlier captures worked out a step
+      // ahead (`blocked_*`), so that a start meets the next one two LUT levels later.
+      d.starts = concat(edge_fall_next & ~start & ~q.blocked_fall,
+                        edge_rise_next & ~start & ~q.blocked_rise);
+      d.blocked_fall = d.busy & ~d.busy_ending;
+      d.blocked_rise = d.blocked_fall | (d.busy & d.busy_ending & d.edge_fall);
     } else {
       d.free_fall = free_fall_next;
       d.free_rise = free_rise_next;

@@ -30,6 +30,7 @@ enum class Op {
   concat,   // {a, b}
   any,      // |a
   rom_read, // rom[a]
+  mem_read, // mem[a]: the word before this clock edge's write (ram.hpp)
 };
 
 struct Node {
@@ -70,6 +71,18 @@ struct RomInfo {
   std::vector<std::string> word_labels;
 };
 
+// A memory of the kernel (ram.hpp): 2^addr_bits words of data_bits bits, one write port, read
+// ports by mem_read. It has no reset: its contents count only with valid bits kept elsewhere.
+struct MemInfo {
+  std::string name;
+  std::string comment;
+  int addr_bits;
+  int data_bits;
+  int we = -1;     // write port: enable, address and data nodes (-1 until set_write)
+  int waddr = -1;
+  int wdata = -1;
+};
+
 class Netlist {
  public:
   // Node constructors; each folds constants and reuses an identical existing node.
@@ -91,6 +104,11 @@ class Netlist {
   int concat(int hi, int lo);
   int rom_read(int rom_index, int addr);
   int add_rom(RomInfo rom);  // returns its index; the same name twice returns the first
+  int add_memory(const std::string& name, int addr_bits, int data_bits,
+                 const std::string& comment);  // returns its index
+  int mem_read(int mem_index, int addr);
+  // The memory's one write port: at the clock edge, mem[waddr] <= wdata when we.
+  void set_write(int mem_index, int we, int waddr, int wdata);
   void label(int node, const std::string& name);
 
   const std::vector<Node>& nodes() const { return nodes_; }
@@ -98,8 +116,10 @@ class Netlist {
   const std::vector<PortInfo>& outputs() const { return outputs_; }
   const std::vector<RegInfo>& regs() const { return regs_; }
   const std::vector<RomInfo>& roms() const { return roms_; }
+  const std::vector<MemInfo>& memories() const { return memories_; }
 
-  // Checks that every register has a next state and every node is well formed; throws
+  // Checks that every register has a next state, every memory a write port and every node is
+  // well formed; throws
   // std::logic_error naming the first problem.
   void check() const;
 
@@ -115,6 +135,7 @@ class Netlist {
   std::vector<PortInfo> outputs_;
   std::vector<RegInfo> regs_;
   std::vector<RomInfo> roms_;
+  std::vector<MemInfo> memories_;
   std::set<int> enable_muxes_;
 };
 

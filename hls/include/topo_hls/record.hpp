@@ -7,6 +7,7 @@
 
 #include "topo_hls/kernel.hpp"
 #include "topo_hls/netlist.hpp"
+#include "topo_hls/ram.hpp"
 #include "topo_hls/sym.hpp"
 
 namespace topo::hls {
@@ -25,6 +26,10 @@ Netlist record_kernel() {
   q.visit([&](const std::string& name, auto& s, const std::string& comment, RegKind kind) {
     s.id = net.reg(name, std::decay_t<decltype(s)>::width, comment, kind.reset, kind.keep,
                    kind.reset_value);
+  });
+  visit_memories(q, [&](const std::string& name, auto& m, const std::string& comment) {
+    using M = std::decay_t<decltype(m)>;
+    m.index = net.add_memory(name, M::addr_bits, M::data_bits, comment);
   });
 
   typename Kernel::State d;
