@@ -35,7 +35,7 @@ file(WRITE ${BROKEN}.tmp "${head}.LUT_INIT(16'h${inverted})${tail}")
 file(RENAME ${BROKEN}.tmp ${BROKEN})
 message(STATUS "synth_netlist: ${OUT}; broken copy ${BROKEN}: LUT_INIT ${init} -> ${inverted}")
 
-execute_process(COMMAND ${YOSYS} -q -l ${OUT}.flatten.log -p "read_verilog +/ice40/cells_sim.v; design -save cells; read_verilog ${OUT}; hierarchy -top ${TOP}; proc; flatten; opt_clean; write_rtlil ${OUT}.il.tmp; design -load cells; read_verilog ${BROKEN}; hierarchy -top ${TOP}; proc; flatten; opt_clean; write_rtlil ${BROKEN}.il.tmp"
+execute_process(COMMAND ${YOSYS} -q -l ${OUT}.flatten.log -p "read_verilog +/ice40/cells_sim.v; blackbox SB_RAM40_4K; design -save cells; read_verilog ${OUT}; hierarchy -top ${TOP}; proc; flatten; opt_clean; write_rtlil ${OUT}.il.tmp; design -load cells; read_verilog ${BROKEN}; hierarchy -top ${TOP}; proc; flatten; opt_clean; write_rtlil ${BROKEN}.il.tmp"
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "synth_netlist: flattening with the cell models failed (exit ${rc}); see ${OUT}.flatten.log")
