@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 
+#include "topo/checksum.hpp"
 #include "topo/cli.hpp"
 #include "topo/decision.hpp"
 #include "topo/lockstep.hpp"
@@ -40,6 +41,7 @@ struct Options {
   std::string mismatch_fst = "topo-cosim-mismatch.fst";
   std::string seed_text = "1";
   bool quiet = false;
+  bool checksum = false;
 };
 
 using topo::cli::UsageError;
@@ -81,6 +83,9 @@ po::options_description describe_options(Options& o, RawFigures& f) {
       ("json", po::value(&o.json_path), "write the summary as JSON to FILE")
       ("mismatch-fst", po::value(&o.mismatch_fst)->default_value(o.mismatch_fst),
        "where a mismatch's waveform (the cycles around it) is written")
+      ("checksum", po::bool_switch(&o.checksum),
+       "print (and write to the JSON) FNV-1a 64 checksums of every output of every cycle and "
+       "of every input: equal checksums for the same options mean identical runs")
       ("quiet,q", po::bool_switch(&o.quiet), "no progress output");
   return d;
 }
@@ -299,6 +304,10 @@ void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTi
   speed << std::fixed << std::setprecision(2) << s.cycles_per_second / 1e6
         << " M cycles/s (all three models)";
   row("speed", speed.str());
+  if (s.checksums) {
+    row("output checksum", topo::hex64(s.checksums->outputs) + " (FNV-1a 64, every cycle)");
+    row("input checksum", topo::hex64(s.checksums->inputs));
+  }
   row("result", result_line(s));
 }
 
@@ -343,6 +352,7 @@ int run(const Options& o) {
                 << (100 * done / std::max<std::int64_t>(planned, 1)) << "%)\n";
     };
   options.progress_interval = std::int64_t{1} << 20;
+  options.checksums = o.checksum;
   const topo::Summary summary = topo::run_lockstep(set.models(), stimulus, set.timing, options);
   if (set.trace_rtl) set.trace_rtl("");
 

@@ -70,7 +70,7 @@ TEST_F(TopoCosimCli, HelpListsTheOptionsAndExitsZero) {
   const ToolRun r = run("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* option : {"--events", "--seed", "--scenario", "--clock-mhz", "--az", "--mode",
-                             "--trace", "--json", "--pulse-width-ns arg (=5.5)"})
+                             "--trace", "--json", "--pulse-width-ns arg (=5.5)", "--checksum"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 
@@ -88,6 +88,30 @@ TEST_F(TopoCosimCli, ShortRunPrintsASummaryAndWritesTheJsonNames) {
   EXPECT_GT(j["cycles"].get<long>(), 0);
   EXPECT_EQ(j["accepted"].get<long>() + j["vetoed"].get<long>(), j["pairs"].get<long>());
   EXPECT_FALSE(fs::exists(dir / "summary.json.tmp"));
+}
+
+// --checksum: the same options give the same checksums (row and JSON), another seed others;
+// without it none are computed.
+TEST_F(TopoCosimCli, ChecksumsRepeatAndFollowTheRun) {
+  auto checksums = [&](const std::string& args, const std::string& json) {
+    const ToolRun r = run("--events 150 --checksum --json " + json + " " + args);
+    EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+    const nlohmann::json j = nlohmann::json::parse(slurp(dir / json));
+    EXPECT_EQ(row(r.out, "output checksum").substr(0, 18), j["output_checksum"]) << args;
+    EXPECT_EQ(row(r.out, "input checksum"), j["input_checksum"]) << args;
+    return j["output_checksum"].get<std::string>() + " " + j["input_checksum"].get<std::string>();
+  };
+  const std::string first = checksums("--seed 5", "a.json");
+  EXPECT_EQ(first.size(), 37u) << first;  // two "0x" and 16 hex digits
+  EXPECT_EQ(checksums("--seed 5", "b.json"), first);
+  const std::string other_seed = checksums("--seed 6", "c.json");
+  EXPECT_NE(other_seed.substr(0, 18), first.substr(0, 18));
+  EXPECT_NE(checksums("--seed 5 --clock-mhz 100", "d.json").substr(0, 18), first.substr(0, 18));
+
+  const ToolRun plain = run("--events 150 --seed 5 --json e.json");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_EQ(plain.out.find("checksum"), std::string::npos);
+  EXPECT_TRUE(nlohmann::json::parse(slurp(dir / "e.json"))["output_checksum"].is_null());
 }
 
 TEST_F(TopoCosimCli, EveryClockAndModeRuns) {

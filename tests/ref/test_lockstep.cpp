@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "ref_test_util.hpp"
+#include "topo/checksum.hpp"
 #include "topo/lockstep.hpp"
 #include "topo/sampler.hpp"
 
@@ -281,6 +282,65 @@ TEST(Lockstep, EdgeSweepAt200MHzMeetsTheLatch) {
   CycleReference ref(project_tables(), timing200());
   const topo::Summary s = topo::run_lockstep({&ref}, make("edges", 260), timing200());
   EXPECT_EQ(s.timing_violations, 0) << s.to_json_with_details().dump(1);
+}
+
+}  // namespace
+
+namespace {
+
+topo::RunChecksums checksums_of(const Stimulus& stim, std::vector<topo::BoardModel*> models) {
+  topo::LockstepOptions options;
+  options.checksums = true;
+  const topo::Summary s = topo::run_lockstep(models, stim, timing200(), options);
+  EXPECT_TRUE(s.checksums);
+  return s.checksums.value_or(topo::RunChecksums{});
+}
+
+TEST(Lockstep, ChecksumsAreOffByDefault) {
+  CycleReference ref(project_tables(), timing200());
+  const topo::Summary s = topo::run_lockstep({&ref}, make("mixed", 50), timing200());
+  EXPECT_FALSE(s.checksums);
+  EXPECT_TRUE(s.to_json()["output_checksum"].is_null());
+}
+
+TEST(Lockstep, ChecksumsRepeatForTheSameRunAndFollowEveryOutput) {
+  const Stimulus stim = make("mixed", 300);
+  CycleReference a(project_tables(), timing200());
+  CycleReference b(project_tables(), timing200());
+  const topo::RunChecksums first = checksums_of(stim, {&a});
+  const topo::RunChecksums again = checksums_of(stim, {&b});
+  EXPECT_EQ(first.outputs, again.outputs);
+  EXPECT_EQ(first.inputs, again.inputs);
+  EXPECT_NE(first.outputs, first.inputs);
+
+  // One MAGIC-II macrocell of one decided pair moved: the decision's pattern (an output) changes.
+  Stimulus moved = stim;
+  topo::L1Trigger& t = moved.triggers[1][moved.triggers[1].size() / 2];
+  t.mc = topo::Pattern{}.set(t.mc.test(0) ? 1 : 0);
+  moved.finalize();
+  CycleReference c(project_tables(), timing200());
+  const topo::RunChecksums changed = checksums_of(moved, {&c});
+  EXPECT_NE(changed.outputs, first.outputs);
+  EXPECT_NE(changed.inputs, first.inputs);
+}
+
+TEST(Lockstep, ChecksumsDifferBetweenSeeds) {
+  ScenarioConfig cfg;
+  cfg.events = 300;
+  cfg.seed = 2;
+  const Stimulus other = topo::generate_stimulus(cfg, project_tables().geometry, timing200());
+  CycleReference a(project_tables(), timing200());
+  CycleReference b(project_tables(), timing200());
+  EXPECT_NE(checksums_of(make("mixed", 300), {&a}).outputs, checksums_of(other, {&b}).outputs);
+}
+
+// The hash is FNV-1a 64: the published value of "a" (0x61) is 0xaf63dc4c8601ec8c.
+TEST(Lockstep, TheChecksumIsFnv1a64) {
+  topo::Fnv1a64 h;
+  EXPECT_EQ(h.value(), 0xcbf29ce484222325ull);
+  h.add(0x61, 1);
+  EXPECT_EQ(h.value(), 0xaf63dc4c8601ec8cull);
+  EXPECT_EQ(topo::hex64(h.value()), "0xaf63dc4c8601ec8c");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "topo/checksum.hpp"
 #include "topo/sampler.hpp"
 
 namespace topo {
@@ -117,6 +118,10 @@ class Run {
       }
     }
     account(expected, decided);
+    if (options_.checksums) {
+      output_hash_.add(packed(expected), 6);
+      add_inputs(input_hash_, in);
+    }
     prescaler_.on_step(step, expected.veto);
     remember(step, in);
     return true;
@@ -233,6 +238,8 @@ class Run {
     summary_.l3_undecided = p.l3_undecided;
     summary_.timing_violations = p.timing_violations;
     summary_.violation_details = prescaler_.violations();
+    if (options_.checksums)
+      summary_.checksums = RunChecksums{output_hash_.value(), input_hash_.value()};
     for (std::size_t g = 0; g < stimulus_.gammas.size(); ++g) {
       if (!gamma_seen(g)) continue;
       ++summary_.gamma_total;
@@ -261,6 +268,8 @@ class Run {
   std::size_t history_next_ = 0;                             // its oldest entry, once full
   std::unordered_map<std::size_t, std::size_t> gamma_of_[2];  // trigger index -> gamma index
   std::unordered_set<std::size_t> vetoed_gammas_;
+  Fnv1a64 output_hash_;
+  Fnv1a64 input_hash_;
 };
 
 }  // namespace
@@ -326,7 +335,9 @@ nlohmann::json Summary::to_json() const {
           {"gammas_lost", gammas_lost},
           {"az_stale_cycles", az_stale_cycles},
           {"cycles_per_second", cycles_per_second},
-          {"seconds", seconds}};
+          {"seconds", seconds},
+          {"output_checksum", checksums ? nlohmann::json(hex64(checksums->outputs)) : nullptr},
+          {"input_checksum", checksums ? nlohmann::json(hex64(checksums->inputs)) : nullptr}};
 }
 
 nlohmann::json Summary::to_json_with_details() const {

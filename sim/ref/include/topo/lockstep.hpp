@@ -41,6 +41,16 @@ struct LockstepOptions {
   std::int64_t progress_interval = std::int64_t{1} << 22;
   std::size_t history_steps = 8;  // inputs of this many preceding steps in a mismatch report
   PrescalerConfig prescaler;
+  // Fingerprints of the run (Summary::checksums): FNV-1a 64 over every step's outputs and
+  // inputs. Off by default: it costs a little on every step.
+  bool checksums = false;
+};
+
+// FNV-1a 64 (topo/checksum.hpp) over every step of a run: the reference's outputs (the other
+// models' are equal on every step that is checked, or the run stops) and the inputs.
+struct RunChecksums {
+  std::uint64_t outputs = 0;
+  std::uint64_t inputs = 0;
 };
 
 struct MismatchReport {
@@ -87,8 +97,10 @@ struct Summary {
 
   std::optional<MismatchReport> first_mismatch;
   std::vector<TimingViolation> violation_details;  // the first few, see PrescalerConfig
+  std::optional<RunChecksums> checksums;           // with LockstepOptions::checksums
 
-  // The fields above, by these names (scripts rely on them); null latencies without pairs.
+  // The fields above but the details, by these names (scripts rely on them); null latencies
+  // without pairs; the checksums as "0x" and 16 hex digits, null when not computed.
   nlohmann::json to_json() const;
   // to_json() plus "first_mismatch" and "timing_violation_details".
   nlohmann::json to_json_with_details() const;
