@@ -31,6 +31,7 @@ add_custom_target(topo_rom_data DEPENDS "${TOPO_ROM_DATA}")
 # The kernel: header-only, over bits<W> natively or sym<W> for the generator.
 add_library(topo_kernel INTERFACE)
 target_include_directories(topo_kernel INTERFACE include "${TOPO_GENERATED_DIR}")
+target_link_libraries(topo_kernel INTERFACE topo_spec)  # topo/timing_contract.hpp
 add_dependencies(topo_kernel topo_rom_data)
 
 # Netlist recording and the Verilog writer.
@@ -45,6 +46,7 @@ topo_warnings(topo-rtlgen)
 
 # Everything the generated Verilog depends on; each is listed with its SHA-256 in the file.
 set(TOPO_RTL_INPUTS
+  "${CMAKE_SOURCE_DIR}/sim/include/topo/timing_contract.hpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/config.hpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/kernel.hpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/bits.hpp"
@@ -57,7 +59,7 @@ set(TOPO_RTL_INPUTS
   "${CMAKE_CURRENT_SOURCE_DIR}/gen/rtlgen.cpp"
   ${TOPO_TABLE_FILES})
 
-set(TOPO_RTL_CLOCKS 100 200 400)
+set(TOPO_RTL_CLOCKS ${TOPO_SUPPORTED_CLOCKS_MHZ})  # sim/CMakeLists.txt: the one list
 set(TOPO_RTL_GENERATED_DIR "${CMAKE_BINARY_DIR}/rtl_generated")
 set(TOPO_RTL_GENERATED "")
 foreach(mhz ${TOPO_RTL_CLOCKS})

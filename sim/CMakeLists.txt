@@ -1,16 +1,33 @@
-# The golden reference: table loading/validation and the event decision (topo_core), and the
-# topo-tables command-line tool built on it.
+# The specification, at the bottom of the project: the timing contract (a header of its own,
+# topo_spec), the tables' loading and validation and the event decision (topo_core), and the
+# topo-tables command-line tool built on it. Nothing here uses the firmware (hls/) or the
+# testbench (tb/).
+
+# The clocks the project builds and verifies the firmware for: the one list. C++ reads it from
+# the generated topo/supported_clocks.hpp, CMake (the generated cores, the Verilated models)
+# from this variable.
+set(TOPO_SUPPORTED_CLOCKS_MHZ 100 200 400)
+set(TOPO_SUPPORTED_CLOCKS_MHZ ${TOPO_SUPPORTED_CLOCKS_MHZ} PARENT_SCOPE)
+string(REPLACE ";" ", " TOPO_SUPPORTED_CLOCKS_CXX "${TOPO_SUPPORTED_CLOCKS_MHZ}")
+set(topo_spec_generated "${CMAKE_BINARY_DIR}/spec_generated")
+configure_file(include/topo/supported_clocks.hpp.in
+  "${topo_spec_generated}/topo/supported_clocks.hpp" @ONLY)
+
+# The timing contract (topo/timing_contract.hpp): header-only.
+add_library(topo_spec INTERFACE)
+target_include_directories(topo_spec INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include
+  "${topo_spec_generated}")
 
 add_library(topo_core STATIC
   src/tables.cpp
   src/decision.cpp)
 target_include_directories(topo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(topo_core PUBLIC topo_spec)
 target_compile_definitions(topo_core PRIVATE TOPO_TABLES_DIR="${TOPO_TABLES_DIR}")
 topo_warnings(topo_core)
 
 # Camera pictures (text and SVG) of the tools.
 add_library(topo_camera_view STATIC src/camera_view.cpp)
-target_include_directories(topo_camera_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(topo_camera_view PUBLIC topo_core)
 topo_warnings(topo_camera_view)
 

@@ -1,13 +1,30 @@
 # tb/: the co-simulation. The committed Verilog under rtl/ (what goes onto the board) is
 # Verilated and run in lockstep with the native kernel and the golden cycle reference.
 
+# What drives and checks the models of the board: the continuous-time stimulus and its
+# scenarios, the sampler, the prescaler model and the lockstep driver (topo_tb; it needs the
+# specification and the reference only, not the firmware).
+add_library(topo_tb STATIC
+  src/stimulus/stimulus.cpp
+  src/stimulus/random_processes.cpp
+  src/stimulus/edge_cases.cpp
+  src/stimulus/faults.cpp
+  src/stimulus/scenarios.cpp
+  src/sampler.cpp
+  src/prescaler.cpp
+  src/lockstep.cpp
+)
+target_include_directories(topo_tb PUBLIC include)
+target_link_libraries(topo_tb PUBLIC topo_ref topo_core nlohmann_json::nlohmann_json)
+topo_warnings(topo_tb)
+
 find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(topo_rtl_models STATIC src/models.cpp)
 # Each core twice: as it runs fastest, and with FST tracing for waveforms.
 set(TOPO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps)
-foreach(mhz ${TOPO_RTL_CLOCKS})
+foreach(mhz ${TOPO_SUPPORTED_CLOCKS_MHZ})
   verilate(topo_rtl_models
     SOURCES "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_${mhz}mhz.v"
     TOP_MODULE topo_veto_core_${mhz}mhz
@@ -20,8 +37,20 @@ foreach(mhz ${TOPO_RTL_CLOCKS})
     TRACE_FST
     VERILATOR_ARGS ${TOPO_VERILATOR_ARGS})
 endforeach()
+# The cores by clock for models.cpp (VerilatedCore<MHz>::fast and ::traced).
+set(TOPO_CORE_INCLUDES "")
+set(TOPO_CORE_TYPES "")
+foreach(mhz ${TOPO_SUPPORTED_CLOCKS_MHZ})
+  set(v Vtopo_veto_core_${mhz}mhz)
+  string(APPEND TOPO_CORE_INCLUDES "#include \"${v}.h\"\n#include \"${v}_traced.h\"\n")
+  string(APPEND TOPO_CORE_TYPES "template <>\nstruct VerilatedCore<${mhz}> {\n"
+    "  using fast = ${v};\n  using traced = ${v}_traced;\n};\n")
+endforeach()
+configure_file(src/verilated_cores.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/verilated_cores.hpp"
+  @ONLY)
 target_include_directories(topo_rtl_models PUBLIC include)
-target_link_libraries(topo_rtl_models PUBLIC topo_ref topo_kernel Threads::Threads)
+target_include_directories(topo_rtl_models PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+target_link_libraries(topo_rtl_models PUBLIC topo_tb topo_kernel Threads::Threads)
 
 add_executable(topo-cosim src/topo_cosim.cpp)
 target_link_libraries(topo-cosim PRIVATE topo_rtl_models Boost::program_options)

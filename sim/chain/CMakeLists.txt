@@ -10,11 +10,8 @@ add_library(topo_chain STATIC
   src/derive.cpp
   src/showers.cpp
 )
-target_include_directories(topo_chain PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/include
-  ${CMAKE_SOURCE_DIR}/hls/include  # topo_hls/config.hpp: the timing contract
-)
-target_link_libraries(topo_chain PUBLIC topo_ref topo_core nlohmann_json::nlohmann_json)
+target_include_directories(topo_chain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(topo_chain PUBLIC topo_core topo_spec nlohmann_json::nlohmann_json)
 topo_warnings(topo_chain)
 
 add_executable(topo-sim tools/topo_sim.cpp)

@@ -1,4 +1,4 @@
-#include "camera_view.hpp"
+#include "topo/camera_view.hpp"
 
 #include <algorithm>
 #include <cmath>

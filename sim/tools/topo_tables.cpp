@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "camera_view.hpp"
+#include "topo/camera_view.hpp"
 #include "topo/cli.hpp"
 #include "topo/decision.hpp"
 #include "topo/tables.hpp"

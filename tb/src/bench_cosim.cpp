@@ -14,8 +14,8 @@
 #include <sstream>
 
 #include "topo/cli.hpp"
-#include "topo/lockstep.hpp"
-#include "topo/sampler.hpp"
+#include "topo_tb/lockstep.hpp"
+#include "topo_tb/sampler.hpp"
 #include "topo_tb/models.hpp"
 
 namespace po = boost::program_options;

@@ -1,22 +1,22 @@
 #include "topo_tb/models.hpp"
 
+#include <iterator>
 #include <stdexcept>
+#include <utility>
 
-#include "Vtopo_veto_core_100mhz.h"
-#include "Vtopo_veto_core_100mhz_traced.h"
-#include "Vtopo_veto_core_200mhz.h"
-#include "Vtopo_veto_core_200mhz_traced.h"
-#include "Vtopo_veto_core_400mhz.h"
-#include "Vtopo_veto_core_400mhz_traced.h"
 #include "topo_tb/native_model.hpp"
 #include "topo_tb/rtl_model.hpp"
+#include "verilated_cores.hpp"  // generated: VerilatedCore<MHz> for every supported clock
 
 namespace topo::tb {
 
 namespace {
 
-template <class Cfg, class V, class VTraced>
+template <int MHz>
 ModelSet models_for(const Tables& tables, bool traced) {
+  using Cfg = BoardConfig<MHz>;
+  using V = typename VerilatedCore<MHz>::fast;
+  using VTraced = typename VerilatedCore<MHz>::traced;
   ModelSet set;
   set.timing = CycleTiming::of<Cfg>();
   set.reference = std::make_unique<CycleReference>(tables, set.timing);
@@ -43,33 +43,39 @@ std::string supported_list() {
   return list;
 }
 
-}  // namespace
+constexpr auto clock_indices = std::make_index_sequence<std::size(supported_clocks_mhz)>{};
 
-CycleTiming timing_of(int clock_mhz) {
-  switch (clock_mhz) {
-    case 100: return CycleTiming::of<Board100>();
-    case 200: return CycleTiming::of<Board200>();
-    case 400: return CycleTiming::of<Board400>();
-    default:
-      throw std::invalid_argument("clock " + std::to_string(clock_mhz) +
-                                  " MHz is not built; supported: " + supported_list() + " MHz");
-  }
+[[noreturn]] void unsupported(int clock_mhz) {
+  throw std::invalid_argument("clock " + std::to_string(clock_mhz) +
+                              " MHz is not built; supported: " + supported_list() + " MHz");
 }
 
+template <std::size_t... I>
+CycleTiming timing_at(int clock_mhz, std::index_sequence<I...>) {
+  CycleTiming timing{};
+  const bool found = ((clock_mhz == supported_clocks_mhz[I] &&
+                       (timing = CycleTiming::of<BoardTiming<supported_clocks_mhz[I]>>(), true)) ||
+                      ...);
+  if (!found) unsupported(clock_mhz);
+  return timing;
+}
+
+template <std::size_t... I>
+ModelSet models_at(int clock_mhz, const Tables& tables, bool traced, std::index_sequence<I...>) {
+  ModelSet set;
+  const bool found = ((clock_mhz == supported_clocks_mhz[I] &&
+                       (set = models_for<supported_clocks_mhz[I]>(tables, traced), true)) ||
+                      ...);
+  if (!found) unsupported(clock_mhz);
+  return set;
+}
+
+}  // namespace
+
+CycleTiming timing_of(int clock_mhz) { return timing_at(clock_mhz, clock_indices); }
+
 ModelSet make_models(int clock_mhz, const Tables& tables, bool traced) {
-  switch (clock_mhz) {
-    case 100:
-      return models_for<Board100, Vtopo_veto_core_100mhz, Vtopo_veto_core_100mhz_traced>(tables,
-                                                                                       traced);
-    case 200:
-      return models_for<Board200, Vtopo_veto_core_200mhz, Vtopo_veto_core_200mhz_traced>(tables,
-                                                                                       traced);
-    case 400:
-      return models_for<Board400, Vtopo_veto_core_400mhz, Vtopo_veto_core_400mhz_traced>(tables,
-                                                                                       traced);
-    default: timing_of(clock_mhz);  // throws with the list of clocks
-  }
-  throw std::logic_error("unreachable");
+  return models_at(clock_mhz, tables, traced, clock_indices);
 }
 
 bool tables_match_rom(const Tables& tables) {

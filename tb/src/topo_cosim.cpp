@@ -11,16 +11,17 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 #include <string>
 
-#include "topo/checksum.hpp"
+#include "topo_tb/checksum.hpp"
 #include "topo/cli.hpp"
 #include "topo/decision.hpp"
-#include "topo/lockstep.hpp"
-#include "topo/sampler.hpp"
-#include "topo/stimulus.hpp"
+#include "topo_tb/lockstep.hpp"
+#include "topo_tb/sampler.hpp"
+#include "topo_tb/stimulus.hpp"
 #include "topo_tb/models.hpp"
 
 namespace po = boost::program_options;
@@ -57,6 +58,28 @@ struct RawFigures {
 // Longer pulses cover a whole run anyway; the limit keeps the conversion to ps in range.
 constexpr double max_pulse_width_ns = 1e6;  // 1 ms
 
+// "100, 200 or 400".
+std::string clock_list() {
+  std::string list;
+  const std::size_t n = std::size(topo::supported_clocks_mhz);
+  for (std::size_t i = 0; i < n; ++i) {
+    const char* separator = i == 0 ? "" : i + 1 == n ? " or " : ", ";
+    list += separator + std::to_string(topo::supported_clocks_mhz[i]);
+  }
+  return list;
+}
+
+// The scenario table (topo_tb/stimulus.hpp), one line each.
+std::string scenario_help() {
+  std::ostringstream text;
+  text << "\nScenarios (--scenario; --events counts MAGIC-I L1 triggers unless said):\n";
+  for (const topo::Scenario& s : topo::scenarios())
+    text << "  " << std::left << std::setw(17) << s.name << s.summary << "\n";
+  text << "The fault scenarios put their faults on top of mixed traffic without its control "
+          "changes.\nThe summary's figures are explained in README.md.\n";
+  return text.str();
+}
+
 po::options_description describe_options(Options& o, RawFigures& f) {
   po::options_description d(
       "topo-cosim: run the veto board's golden reference, native kernel and generated RTL\n"
@@ -68,9 +91,9 @@ po::options_description describe_options(Options& o, RawFigures& f) {
       ("seed", po::value(&o.seed_text)->default_value(o.seed_text),
        "random seed, 0 to 2^64 - 1")
       ("scenario", po::value(&o.scenario.scenario)->default_value(o.scenario.scenario),
-       ("stimulus: " + topo::scenario_list()).c_str())
+       "stimulus: one of the scenarios below")
       ("clock-mhz", po::value(&o.clock_mhz)->default_value(o.clock_mhz),
-       "board clock: 100, 200 or 400 MHz")
+       ("board clock in MHz: " + clock_list()).c_str())
       ("az", po::value(&f.az_deg), "fixed pointing Az in degrees (default: the scenario's)")
       ("mode", po::value(&o.mode), "fixed mode: az_tables, ring or bypass (default: the "
                                    "scenario's, az_tables for most)")
@@ -115,12 +138,7 @@ Options parse(int argc, char** argv, bool& help) {
   }
   help = vm.count("help") > 0;
   if (help) {
-    std::cout << d << "\nScenarios: accidental and trigger-chain count MAGIC-I L1 triggers as "
-                      "events, gamma counts showers,\nedges counts timing-edge cases; mixed "
-                      "(the default) interleaves accidentals, showers and\nslow-control "
-                      "changes; stuck-macrocell, l1-faults, az-outage, glitches and\n"
-                      "edge-aligned put faults on top of mixed traffic. The summary's figures "
-                      "are\nexplained in README.md.\n";
+    std::cout << d << scenario_help();
     return o;
   }
   if (vm.count("az")) {
@@ -137,6 +155,9 @@ Options parse(int argc, char** argv, bool& help) {
   }
   o.scenario.pulse_width_ps = pulse_width_ps_of(f.pulse_width_ns);
   if (o.scenario.events < 1) throw UsageError("--events must be at least 1");
+  if (!topo::find_scenario(o.scenario.scenario))
+    throw UsageError("--scenario " + o.scenario.scenario + ": unknown; expected one of " +
+                     topo::scenario_list());
   if (vm.count("mode")) {
     try {
       topo::parse_mode(o.mode);

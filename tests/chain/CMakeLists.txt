@@ -17,6 +17,9 @@ topo_chain_test(test_chain_firmware topo_rtl_models)
 
 topo_chain_test(test_event_file)
 
+# The simulation's L3 rule against the prescaler model's (tb/), pair for pair.
+topo_chain_test(test_l3_rule topo_tb)
+
 # The tools run as a user would.
 topo_chain_test(test_tools_cli)
 target_compile_definitions(test_tools_cli PRIVATE TOPO_FILTER_BIN="$<TARGET_FILE:topo-filter>"

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "topo/chain.hpp"
+#include "topo/chain_rng.hpp"
 
 namespace {
 
@@ -137,7 +138,7 @@ TEST(Rejection, AzTablesPerBinSingleCells) {
 // cell can only add selected pairs); the exact prediction accounts for it and the simulation
 // must agree with it, not with (361 - N) / 361.
 TEST(Rejection, TwoMacrocellAccidentalsShiftThePrediction) {
-  const ChainResult r = run_chain(tables(), rejection_run(topo::StimulusDefaults::two_macrocell_fraction));
+  const ChainResult r = run_chain(tables(), rejection_run(topo::TriggerSignals::two_macrocell_fraction));
   for (std::size_t i = 0; i < r.bins.size(); ++i) {
     const double naive = (361.0 - r.bins[i].combinations) / 361.0;
     EXPECT_LT(r.bins[i].predicted_rejection_az, naive);
@@ -245,9 +246,8 @@ TEST(Chain, JsonCarriesTheNamesScriptsUse) {
 
 }  // namespace
 
-// The simulation's table-based logarithm (sim/chain/src/rng.hpp) against std::log, over the
-// whole range of the uniform draws it is used on.
-#include "../../sim/chain/src/rng.hpp"
+// The simulation's table-based logarithm (topo/chain_rng.hpp) against std::log, over the whole
+// range of the uniform draws it is used on.
 
 namespace {
 

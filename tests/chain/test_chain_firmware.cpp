@@ -8,7 +8,7 @@
 #include <iostream>
 
 #include "topo/chain.hpp"
-#include "topo/lockstep.hpp"
+#include "topo_tb/lockstep.hpp"
 #include "topo_tb/models.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// The trigger-chain simulation's exponential draws (sim/chain/src/rng.hpp): the ziggurat must
+// The trigger-chain simulation's exponential draws (sim/chain/include/topo/chain_rng.hpp): the ziggurat must
 // give exactly the exponential distribution, since every L1 gap is one of its draws.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "../../sim/chain/src/rng.hpp"
+#include "topo/chain_rng.hpp"
 
 namespace {
 

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "cosim_test_util.hpp"
-#include "topo/lockstep.hpp"
-#include "topo/sampler.hpp"
-#include "topo/stimulus.hpp"
+#include "topo_tb/lockstep.hpp"
+#include "topo_tb/sampler.hpp"
+#include "topo_tb/stimulus.hpp"
 #include "topo_tb/event_driver.hpp"
 #include "topo_tb/models.hpp"
 
@@ -222,7 +222,7 @@ TEST_P(RtlFaults, ResetAtEveryStepOfAnEvent) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Clocks, RtlFaults, ::testing::Values(100, 200, 400),
+INSTANTIATE_TEST_SUITE_P(Clocks, RtlFaults, ::testing::ValuesIn(supported_clocks_mhz),
                          [](const ::testing::TestParamInfo<int>& p) {
                            return std::to_string(p.param) + "MHz";
                          });

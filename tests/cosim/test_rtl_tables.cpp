@@ -131,8 +131,10 @@ TEST_P(RtlTables, RandomMultiMacrocellPatternsFollowTheEventLevelDecision) {
   EXPECT_FALSE(driver.first_mismatch()) << *driver.first_mismatch();
 }
 
-INSTANTIATE_TEST_SUITE_P(Clocks, RtlTables, ::testing::Values(100, 200, 400),
-                         [](const ::testing::TestParamInfo<int>& p) { return std::to_string(p.param) + "MHz"; });
+INSTANTIATE_TEST_SUITE_P(Clocks, RtlTables, ::testing::ValuesIn(supported_clocks_mhz),
+                         [](const ::testing::TestParamInfo<int>& p) {
+                           return std::to_string(p.param) + "MHz";
+                         });
 
 }  // namespace
 }  // namespace topo::tb

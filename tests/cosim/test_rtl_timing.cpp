@@ -1,13 +1,14 @@
 // The timing edges of sim/TIMING.md, each a named test, run through the golden reference, the
-// native kernel and the Verilated RTL in lockstep. Each test states what the contract demands
-// (step numbers are raw input steps: an L1 first seen at step n has its edge at step n + 2).
+// native kernel and the Verilated RTL in lockstep at every supported clock. Each test states
+// what the contract demands in the clock's own figures (step numbers are the pins' steps: an
+// L1 first seen at step n has its edge at step n + front_latency_cycles).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <map>
 #include <random>
 
-#include "topo/lockstep.hpp"
+#include "topo_tb/lockstep.hpp"
 #include "cosim_test_util.hpp"
 #include "topo_tb/event_driver.hpp"
 
@@ -35,6 +36,7 @@ struct Script {
   std::vector<Pulse> pulses;
   std::vector<int> resets;
   std::map<int, RawInputs> controls_at;  // controls from that step on
+  static constexpr int io_register_stages = BoardTiming<200>::io_register_stages;  // any clock
 
   void run(EventDriver& driver, const RawInputs& initial, int steps) const {
     RawInputs controls = initial;
@@ -42,7 +44,7 @@ struct Script {
       if (controls_at.count(n)) controls = controls_at.at(n);
       RawInputs in = EventDriver::quiet(controls);
       for (const Pulse& p : pulses) {
-        if (p.step + topo::Board200::io_register_stages != n) continue;
+        if (p.step + io_register_stages != n) continue;
         TelescopeLines& lines = p.m1 ? in.m1 : in.m2;
         for (int h = 0; h < 2; ++h) {
           lines.sample(h).l1 = lines.sample(h).l1 || p.l1;
@@ -55,9 +57,9 @@ struct Script {
   }
 };
 
-class RtlTiming : public ::testing::Test {
+class RtlTiming : public ::testing::TestWithParam<int> {
  protected:
-  ModelSet set = make_models(200, project_tables());
+  ModelSet set = make_models(GetParam(), project_tables());
   EventDriver driver{set};
   const CycleTiming& t = set.timing;
 
@@ -69,7 +71,7 @@ class RtlTiming : public ::testing::Test {
 
 constexpr int n0 = 10;  // step at which the scripted L1s arrive
 
-TEST_F(RtlTiming, DecisionComesWindowStepsAfterTheLaterEdge) {
+TEST_P(RtlTiming, DecisionComesWindowStepsAfterTheLaterEdge) {
   Script s;
   s.pulses = {{n0, true, true, one(0)}, {n0 + 3, false, true, one(1)}};
   s.run(driver, ring_controls(), n0 + settle());
@@ -79,7 +81,7 @@ TEST_F(RtlTiming, DecisionComesWindowStepsAfterTheLaterEdge) {
   EXPECT_TRUE(driver.decisions()[0].accept);
 }
 
-TEST_F(RtlTiming, MacrocellPulseOneCycleBeforeTheWindowIsNotCaptured) {
+TEST_P(RtlTiming, MacrocellPulseOneCycleBeforeTheWindowIsNotCaptured) {
   Script s;
   s.pulses = {{n0 - 1, true, false, one(5)}, {n0, true, true, one(0)}, {n0, false, true, one(0)}};
   s.run(driver, ring_controls(), n0 + settle());
@@ -87,7 +89,7 @@ TEST_F(RtlTiming, MacrocellPulseOneCycleBeforeTheWindowIsNotCaptured) {
   EXPECT_EQ(driver.decisions()[0].m1, one(0));
 }
 
-TEST_F(RtlTiming, MacrocellPulseOnTheLastWindowCycleIsCaptured) {
+TEST_P(RtlTiming, MacrocellPulseOnTheLastWindowCycleIsCaptured) {
   Script s;
   s.pulses = {{n0, true, true, one(0)},
               {n0 + t.window_cycles - 1, true, false, one(5)},
@@ -97,7 +99,7 @@ TEST_F(RtlTiming, MacrocellPulseOnTheLastWindowCycleIsCaptured) {
   EXPECT_EQ(driver.decisions()[0].m1, one(0) | one(5));
 }
 
-TEST_F(RtlTiming, MacrocellPulseOneCycleAfterTheWindowIsNotCaptured) {
+TEST_P(RtlTiming, MacrocellPulseOneCycleAfterTheWindowIsNotCaptured) {
   Script s;
   s.pulses = {{n0, true, true, one(0)},
               {n0 + t.window_cycles, true, false, one(5)},
@@ -109,7 +111,7 @@ TEST_F(RtlTiming, MacrocellPulseOneCycleAfterTheWindowIsNotCaptured) {
 
 // The second MAGIC-I edge falls in the busy time: MAGIC-II's capture, B - 1 steps after the
 // first (more than C), finds no partner.
-TEST_F(RtlTiming, L1EdgeDuringBusyStartsNothing) {
+TEST_P(RtlTiming, L1EdgeDuringBusyStartsNothing) {
   Script s;
   s.pulses = {{n0, true, true, one(0)},
               {n0 + t.busy_cycles - 1, true, true, one(3)},
@@ -118,7 +120,7 @@ TEST_F(RtlTiming, L1EdgeDuringBusyStartsNothing) {
   EXPECT_TRUE(driver.decisions().empty());
 }
 
-TEST_F(RtlTiming, L1EdgeJustAfterBusyStartsACapture) {
+TEST_P(RtlTiming, L1EdgeJustAfterBusyStartsACapture) {
   Script s;
   s.pulses = {{n0, true, true, one(0)},
               {n0 + t.busy_cycles, true, true, one(3)},
@@ -128,19 +130,19 @@ TEST_F(RtlTiming, L1EdgeJustAfterBusyStartsACapture) {
   EXPECT_EQ(driver.decisions()[0].m1, one(3));
 }
 
-TEST_F(RtlTiming, L1EdgesCoincidenceCyclesApartPair) {
+TEST_P(RtlTiming, L1EdgesCoincidenceCyclesApartPair) {
   for (int dt : {t.coincidence_cycles, -t.coincidence_cycles}) {
     const auto d = driver.coincidence(ring_controls(), one(2), one(2), dt);
     EXPECT_TRUE(d) << "dt " << dt;
   }
 }
 
-TEST_F(RtlTiming, L1EdgesOneCycleInsideTheCoincidencePair) {
+TEST_P(RtlTiming, L1EdgesOneCycleInsideTheCoincidencePair) {
   for (int dt : {t.coincidence_cycles - 1, -(t.coincidence_cycles - 1)})
     EXPECT_TRUE(driver.coincidence(ring_controls(), one(2), one(2), dt)) << "dt " << dt;
 }
 
-TEST_F(RtlTiming, L1EdgesOneCycleOutsideTheCoincidenceDoNotPair) {
+TEST_P(RtlTiming, L1EdgesOneCycleOutsideTheCoincidenceDoNotPair) {
   for (int dt : {t.coincidence_cycles + 1, -(t.coincidence_cycles + 1)})
     EXPECT_FALSE(driver.coincidence(ring_controls(), one(2), one(2), dt)) << "dt " << dt;
 }
@@ -148,7 +150,7 @@ TEST_F(RtlTiming, L1EdgesOneCycleOutsideTheCoincidenceDoNotPair) {
 // The Az bin in force for the decision decides: the one presented table_control_stages - 1
 // steps before the pairing step (the later capture's last window step), since the board
 // registers its slow control and stages the table look-up (TIMING.md step 2).
-TEST_F(RtlTiming, AzChangingDuringAnEventUsesTheValueInForceAtThePairingStep) {
+TEST_P(RtlTiming, AzChangingDuringAnEventUsesTheValueInForceAtThePairingStep) {
   const Tables& tables = project_tables();
   // Bins 0 (19-49) and 6 (199-229) disagree on M1 0 / M2 1: selected in bin 0 only.
   ASSERT_TRUE(tables.az_tables[0].selected(0, 1));
@@ -176,7 +178,7 @@ TEST_F(RtlTiming, AzChangingDuringAnEventUsesTheValueInForceAtThePairingStep) {
   EXPECT_FALSE(driver.decisions()[1].accept);
 }
 
-TEST_F(RtlTiming, ResetInTheMiddleOfAnEventDropsIt) {
+TEST_P(RtlTiming, ResetInTheMiddleOfAnEventDropsIt) {
   Script s;
   s.pulses = {{n0, true, true, one(0)}, {n0 + 1, false, true, one(9)}};
   s.resets = {n0 + 3};
@@ -186,7 +188,7 @@ TEST_F(RtlTiming, ResetInTheMiddleOfAnEventDropsIt) {
   EXPECT_TRUE(driver.coincidence(ring_controls(), one(4), one(4)));
 }
 
-TEST_F(RtlTiming, ResetWhileTheVetoIsHeldDropsTheVeto) {
+TEST_P(RtlTiming, ResetWhileTheVetoIsHeldDropsTheVeto) {
   const auto d = driver.coincidence(ring_controls(), one(0), one(12));  // not neighbours
   ASSERT_TRUE(d);
   ASSERT_FALSE(d->accept);
@@ -197,7 +199,7 @@ TEST_F(RtlTiming, ResetWhileTheVetoIsHeldDropsTheVeto) {
   EXPECT_FALSE(driver.step(EventDriver::quiet(ring_controls())).veto);
 }
 
-TEST_F(RtlTiming, VetoIsHeldForTheHoldTimeThenFalls) {
+TEST_P(RtlTiming, VetoIsHeldForTheHoldTimeThenFalls) {
   RawInputs c = ring_controls();
   int high = 0;
   for (int n = 0; n < n0 + settle(); ++n) {
@@ -214,7 +216,7 @@ TEST_F(RtlTiming, VetoIsHeldForTheHoldTimeThenFalls) {
 // The lines are sampled on both clock edges: a pulse shorter than half a period is seen only if
 // it covers a rising or a falling edge; one a period long (less two ps) falls between two
 // rising edges but covers the falling edge between them.
-TEST_F(RtlTiming, PulseShorterThanHalfAPeriodIsSeenOnlyIfItCoversAnEdge) {
+TEST_P(RtlTiming, PulseShorterThanHalfAPeriodIsSeenOnlyIfItCoversAnEdge) {
   Stimulus st;
   st.initial.mode = static_cast<unsigned>(ModeCode::ring);
   st.initial.az_valid = true;
@@ -243,7 +245,7 @@ TEST_F(RtlTiming, PulseShorterThanHalfAPeriodIsSeenOnlyIfItCoversAnEdge) {
 
 // The prescaler latches the veto line at L3 + latch delay; a decision on the line exactly at
 // the latch time is in time, one clock later is a violation.
-TEST_F(RtlTiming, DecisionOnTheLatchDeadlineIsInTimeOneCycleLaterIsAViolation) {
+TEST_P(RtlTiming, DecisionOnTheLatchDeadlineIsInTimeOneCycleLaterIsAViolation) {
   const std::int64_t T = t.period_ps;
   Stimulus st;
   st.initial.mode = static_cast<unsigned>(ModeCode::ring);
@@ -268,13 +270,19 @@ TEST_F(RtlTiming, DecisionOnTheLatchDeadlineIsInTimeOneCycleLaterIsAViolation) {
   EXPECT_EQ(a.l3, 1);
   EXPECT_EQ(a.timing_violations, 0);
 
-  ModelSet fresh = make_models(200, project_tables());
+  ModelSet fresh = make_models(GetParam(), project_tables());
   LockstepOptions early = on_time;
   early.prescaler.latch_delay_ps -= T;
   const Summary b = run_lockstep(fresh.models(), st, t, early);
   EXPECT_EQ(b.mismatches, 0);
   EXPECT_EQ(b.timing_violations, 1);
 }
+
+std::string clock_name(const ::testing::TestParamInfo<int>& p) {
+  return std::to_string(p.param) + "MHz";
+}
+
+INSTANTIATE_TEST_SUITE_P(Clocks, RtlTiming, ::testing::ValuesIn(supported_clocks_mhz), clock_name);
 
 // Every scenario at every clock: zero mismatches between the three models.
 class RtlScenarios : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
@@ -308,7 +316,8 @@ TEST_P(RtlScenarios, LockstepHasNoMismatch) {
 
 INSTANTIATE_TEST_SUITE_P(
     All, RtlScenarios,
-    ::testing::Combine(::testing::ValuesIn(scenario_names()), ::testing::Values(100, 200, 400)),
+    ::testing::Combine(::testing::ValuesIn(scenario_names()),
+                       ::testing::ValuesIn(supported_clocks_mhz)),
     [](const ::testing::TestParamInfo<std::tuple<std::string, int>>& p) {
       std::string name = std::get<0>(p.param) + "_" + std::to_string(std::get<1>(p.param)) + "MHz";
       std::replace(name.begin(), name.end(), '-', '_');

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "cosim_test_util.hpp"
-#include "topo/lockstep.hpp"
+#include "topo_tb/lockstep.hpp"
 #include "topo_tb/models.hpp"
 
 namespace topo::tb {

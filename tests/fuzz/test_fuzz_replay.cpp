@@ -26,9 +26,7 @@ const Target targets[] = {
     {"az_bins", topo_fuzz::check_az_bins},
     {"selection", topo_fuzz::check_selection},
     {"table_set", topo_fuzz::check_table_set},
-#ifdef TOPO_FUZZ_EVENT_FILE
     {"event_file", topo_fuzz::check_event_file},
-#endif
 };
 
 std::string read_bytes(const fs::path& path) {

@@ -9,7 +9,7 @@
 #include "topo/board_io.hpp"
 #include "topo/cycle_reference.hpp"
 #include "topo/tables.hpp"
-#include "topo_hls/config.hpp"
+#include "topo/timing_contract.hpp"
 
 namespace topo_test {
 
@@ -88,7 +88,7 @@ class Script {
   }
 
  private:
-  static constexpr std::size_t io_stages = topo::Board200::io_register_stages;
+  static constexpr std::size_t io_stages = topo::BoardTiming<200>::io_register_stages;
   struct Pins {
     topo::TelescopeLines m1, m2;
   };
@@ -151,6 +151,6 @@ inline std::vector<int> range(int first, int last) {  // first .. last inclusive
   return r;
 }
 
-inline topo::CycleTiming timing200() { return topo::CycleTiming::of<topo::Board200>(); }
+inline topo::CycleTiming timing200() { return topo::CycleTiming::of<topo::BoardTiming<200>>(); }
 
 }  // namespace topo_test

@@ -21,7 +21,7 @@ using topo::RawInputs;
 
 namespace {
 
-using Cfg = topo::Board200;
+using Cfg = topo::BoardTiming<200>;
 constexpr int F = Cfg::front_latency_cycles;  // raw input -> capture logic, at delay 0
 constexpr int W = Cfg::window_cycles;
 constexpr int D = Cfg::decision_stages;        // pairing step -> shown
@@ -658,7 +658,7 @@ int latency_steps(const CycleTiming& timing) {
 // TIMING.md's table: raw_decision_cycles = F + W - 1 + D is 2 + 1 - 1 + 2 = 4 at 100 MHz,
 // 3 + 2 - 1 + 3 = 7 at 200 MHz and 3 + 4 - 1 + 3 = 9 at 400 MHz.
 TEST(CycleReferenceLatency, At100MHz) {
-  using C100 = topo::Board100;
+  using C100 = topo::BoardTiming<100>;
   static_assert(C100::front_latency_cycles == 2 && C100::window_cycles == 1 &&
                 C100::decision_stages == 2);
   EXPECT_EQ(latency_steps(CycleTiming::of<C100>()), 4);
@@ -672,7 +672,7 @@ TEST(CycleReferenceLatency, At200MHz) {
 }
 
 TEST(CycleReferenceLatency, At400MHz) {
-  using C400 = topo::Board400;
+  using C400 = topo::BoardTiming<400>;
   static_assert(C400::front_latency_cycles == 3 && C400::window_cycles == 4 &&
                 C400::decision_stages == 3);
   EXPECT_EQ(latency_steps(CycleTiming::of<C400>()), 9);
@@ -760,9 +760,9 @@ TEST(CycleReferenceValidation, RejectsAnInconsistentPipeline) {
 }
 
 TEST(CycleReferenceValidation, AcceptsEverySupportedClock) {
-  EXPECT_EQ(rejection(CycleTiming::of<topo::Board100>()), "");
+  EXPECT_EQ(rejection(CycleTiming::of<topo::BoardTiming<100>>()), "");
   EXPECT_EQ(rejection(timing200()), "");
-  EXPECT_EQ(rejection(CycleTiming::of<topo::Board400>()), "");
+  EXPECT_EQ(rejection(CycleTiming::of<topo::BoardTiming<400>>()), "");
 }
 
 TEST(CycleReferenceValidation, RejectsInputsOutOfRange) {

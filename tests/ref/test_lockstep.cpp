@@ -5,9 +5,9 @@
 #include <stdexcept>
 
 #include "ref_test_util.hpp"
-#include "topo/checksum.hpp"
-#include "topo/lockstep.hpp"
-#include "topo/sampler.hpp"
+#include "topo_tb/checksum.hpp"
+#include "topo_tb/lockstep.hpp"
+#include "topo_tb/sampler.hpp"
 
 using namespace topo_test;
 using topo::BoardOutputs;
@@ -84,13 +84,13 @@ TEST(Lockstep, TwoReferencesAgreeOnMixed) {
   // No delays in "mixed": the decision comes raw_decision_cycles (7) steps after the clock edge
   // of the later L1's first sample, one more if that was the falling-edge sample; the sample
   // is up to half a period after the L1 edge: 35 <= latency < 40 ns at 200 MHz (TIMING.md).
-  constexpr double period_ns = topo::Board200::period_ps / 1000.0;
-  constexpr double fastest_ns = topo::Board200::raw_decision_cycles * period_ns;
+  constexpr double period_ns = topo::BoardTiming<200>::period_ps / 1000.0;
+  constexpr double fastest_ns = topo::BoardTiming<200>::raw_decision_cycles * period_ns;
   static_assert(fastest_ns == 35.0);
   ASSERT_TRUE(s.latency_ns_min && s.latency_ns_max);
   EXPECT_GE(*s.latency_ns_min, fastest_ns);
   EXPECT_LT(*s.latency_ns_max, fastest_ns + period_ns);
-  EXPECT_LE(*s.latency_ns_max, topo::Board200::worst_latency_ps / 1000.0);
+  EXPECT_LE(*s.latency_ns_max, topo::BoardTiming<200>::worst_latency_ps / 1000.0);
 }
 
 TEST(Lockstep, FirstMismatchStopsTheRunWithAReport) {
@@ -145,7 +145,7 @@ TEST(Lockstep, RejectsBadModelLists) {
   EXPECT_THROW(topo::run_lockstep({}, stim, timing200()), std::invalid_argument);
   EXPECT_THROW(topo::run_lockstep({&other, &ref}, stim, timing200()), std::invalid_argument);
   EXPECT_THROW(topo::run_lockstep({&ref, nullptr}, stim, timing200()), std::invalid_argument);
-  EXPECT_THROW(topo::run_lockstep({&ref}, stim, topo::CycleTiming::of<topo::Board100>()),
+  EXPECT_THROW(topo::run_lockstep({&ref}, stim, topo::CycleTiming::of<topo::BoardTiming<100>>()),
                std::invalid_argument);
 }
 
@@ -218,7 +218,9 @@ TEST(Lockstep, SummaryJsonHasTheAgreedFields) {
                                        "gammas_lost",
                                        "az_stale_cycles",
                                        "cycles_per_second",
-                                       "seconds"};
+                                       "seconds",
+                                       "output_checksum",
+                                       "input_checksum"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["gamma_total"], 5);
   EXPECT_TRUE(j["latency_ns_min"].is_number());
@@ -274,9 +276,9 @@ void run_edges(const topo::CycleTiming& timing) {
   EXPECT_GE(*s.latency_ns_max, 15.0 * static_cast<double>(timing.period_ps) / 1000.0);
 }
 
-TEST(Lockstep, EdgeSweepAt100MHz) { run_edges(topo::CycleTiming::of<topo::Board100>()); }
+TEST(Lockstep, EdgeSweepAt100MHz) { run_edges(topo::CycleTiming::of<topo::BoardTiming<100>>()); }
 TEST(Lockstep, EdgeSweepAt200MHz) { run_edges(timing200()); }
-TEST(Lockstep, EdgeSweepAt400MHz) { run_edges(topo::CycleTiming::of<topo::Board400>()); }
+TEST(Lockstep, EdgeSweepAt400MHz) { run_edges(topo::CycleTiming::of<topo::BoardTiming<400>>()); }
 
 TEST(Lockstep, EdgeSweepAt200MHzMeetsTheLatch) {
   CycleReference ref(project_tables(), timing200());
@@ -313,9 +315,12 @@ TEST(Lockstep, ChecksumsRepeatForTheSameRunAndFollowEveryOutput) {
   EXPECT_EQ(first.inputs, again.inputs);
   EXPECT_NE(first.outputs, first.inputs);
 
-  // One MAGIC-II macrocell of one decided pair moved: the decision's pattern (an output) changes.
+  // The MAGIC-II macrocell of a shower (both of its L1s pair) moved: the decision's pattern, an
+  // output, changes.
   Stimulus moved = stim;
-  topo::L1Trigger& t = moved.triggers[1][moved.triggers[1].size() / 2];
+  ASSERT_FALSE(moved.gammas.empty());
+  topo::L1Trigger& t =
+      moved.triggers[1][*moved.index_of(TelescopeId::m2, moved.gammas.front().m2_id)];
   t.mc = topo::Pattern{}.set(t.mc.test(0) ? 1 : 0);
   moved.finalize();
   CycleReference c(project_tables(), timing200());

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "ref_test_util.hpp"
-#include "topo/lockstep.hpp"
-#include "topo/prescaler.hpp"
+#include "topo_tb/lockstep.hpp"
+#include "topo_tb/prescaler.hpp"
 
 using namespace topo_test;
 using topo::L1Trigger;
@@ -15,11 +15,11 @@ using topo::TelescopeId;
 namespace {
 
 constexpr std::int64_t T = 5000;  // 200 MHz
-static_assert(topo::Board200::period_ps == T);
+static_assert(topo::BoardTiming<200>::period_ps == T);
 // Steps from the raw step at which the later L1 is first seen to the decision (TIMING.md:
 // F + W - 1 + D = 3 + 2 - 1 + 3), and the veto hold.
-constexpr int R = topo::Board200::raw_decision_cycles;
-constexpr int H = topo::Board200::veto_hold_cycles;
+constexpr int R = topo::BoardTiming<200>::raw_decision_cycles;
+constexpr int H = topo::BoardTiming<200>::veto_hold_cycles;
 static_assert(R == 7 && H == 20, "the latch times below are worked out for these figures");
 
 L1Trigger l1_at(std::int64_t t, topo::Pattern mc = cells({0}), std::int64_t width = 5500) {

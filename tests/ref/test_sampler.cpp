@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "ref_test_util.hpp"
-#include "topo/sampler.hpp"
+#include "topo_tb/sampler.hpp"
 
 using namespace topo_test;
 using topo::L1Trigger;

@@ -8,7 +8,7 @@
 
 #include "ref_test_util.hpp"
 #include "topo/decision.hpp"
-#include "topo/stimulus.hpp"
+#include "topo_tb/stimulus.hpp"
 
 using namespace topo_test;
 using topo::L1Trigger;

@@ -1,39 +1,14 @@
-// The board's timing contract: every figure is defined here once, in picoseconds, and every
-// cycle count is derived from it and the clock frequency. The kernel (hls/), the golden cycle
-// reference (sim/) and the testbench (tb/) all take their numbers from this file.
+// The firmware's configuration: the board's timing contract (sim/include/topo/
+// timing_contract.hpp, the specification) at one clock, plus the figures of the kernel's own
+// implementation (counter widths, the table controls' enable, the pending captures' lifetime).
+// Every timing figure comes from the contract; none is defined here.
 #pragma once
 
 #include <cstdint>
 
+#include "topo/timing_contract.hpp"
+
 namespace topo {
-
-// Figures of the MAGIC trigger chain that the veto board must respect (paper, Section 2.1 and
-// 3.3) and the board's own choices. Integers in picoseconds: the kernel uses no floating point.
-struct TimingContract {
-  static constexpr std::int64_t capture_window_ps = 10'000;   // macrocell pattern OR window
-  static constexpr std::int64_t busy_ps = 100'000;            // per-telescope dead time
-  static constexpr std::int64_t coincidence_ps = 90'000;      // |t(M1) - t(M2)|, half of 180 ns
-  static constexpr std::int64_t veto_hold_ps = 100'000;       // veto line held after a decision
-  static constexpr int max_input_delay_cycles = 15;           // slow-control input delay range
-  static constexpr int az_bits = 16;                          // Az as a fraction of a turn
-  // Az age: counted in milliseconds up to a 16-bit timeout (65 s), saturating.
-  static constexpr std::int64_t az_age_unit_ps = 1'000'000'000;  // 1 ms
-  static constexpr int az_age_bits = 16;
-  // Latency budget (from the prescaler): a pair's decision is on the veto line at most this long
-  // after the later raw L1 edge, at input delay 0. The prescaler latches the line 110 ns after the
-  // later L1 and the veto is held 100 ns, so any decision from 10 ns to 110 ns is seen; the 60 ns
-  // left over cover cables and the prescaler's unknown figures.
-  static constexpr std::int64_t decision_deadline_ps = 50'000;
-  // Fastest clock whose core still decides in two stages after pairing with the trigger lines
-  // used straight off the delay line (about four LUT4 levels per stage on the iCE40); faster
-  // clocks add the line register and a third decision stage (two LUT4 levels per stage).
-  static constexpr std::int64_t shallow_pipeline_min_period_ps = 10'000;
-};
-
-// Rounds a duration to whole clock cycles (nearest; ties up).
-constexpr int cycles_of(std::int64_t duration_ps, std::int64_t period_ps) {
-  return static_cast<int>((2 * duration_ps + period_ps) / (2 * period_ps));
-}
 
 // Bits needed to hold the values 0..max_value.
 constexpr int bits_for(std::int64_t max_value) {
@@ -50,99 +25,31 @@ constexpr int low_power_of_two_bits(std::int64_t value, int max_bits) {
 }
 
 // The board at one clock frequency: the configuration struct handed to the kernel as a template
-// parameter (static constexpr members only).
+// parameter (static constexpr members only): the contract's cycle counts (BoardTiming) and the
+// kernel's implementation figures.
 template <int ClockMHz, class Contract = TimingContract>
-struct BoardConfig {
-  static constexpr int clock_mhz = ClockMHz;
-  static constexpr std::int64_t period_ps = 1'000'000 / ClockMHz;
+struct BoardConfig : BoardTiming<ClockMHz, Contract> {
+  using Timing = BoardTiming<ClockMHz, Contract>;
 
-  // The trigger lines are sampled on both clock edges (DDR input registers in the I/O cells),
-  // so the figures of the trigger path are counted in samples, half a period apart.
-  static constexpr int samples_per_cycle = 2;
-  static constexpr std::int64_t sample_period_ps = period_ps / samples_per_cycle;
-  static constexpr int window_samples = cycles_of(Contract::capture_window_ps, sample_period_ps);
-  static constexpr int busy_samples = cycles_of(Contract::busy_ps, sample_period_ps);
-  static constexpr int coincidence_samples =
-      cycles_of(Contract::coincidence_ps, sample_period_ps);
-  // The same in whole cycles: the kernel counts cycles and tells the half apart.
-  static constexpr int window_cycles = window_samples / samples_per_cycle;
-  static constexpr int busy_cycles = busy_samples / samples_per_cycle;
-  static constexpr int coincidence_cycles = coincidence_samples / samples_per_cycle;
-  static constexpr int veto_hold_cycles = cycles_of(Contract::veto_hold_ps, period_ps);
-  static constexpr int max_delay_cycles = Contract::max_input_delay_cycles;
-  static constexpr int az_bits = Contract::az_bits;
-  static constexpr int az_age_bits = Contract::az_age_bits;
-  // Clock cycles per Az age unit (1 ms): the age counts one unit each time a free-running
-  // counter of this many cycles wraps.
-  static constexpr std::int64_t cycles_per_age_unit = Contract::az_age_unit_ps / period_ps;
-
-  // Two-flop synchronizer on every trigger line: the first flop is the DDR input register in
-  // the I/O cell (outside the core: the core's trigger inputs are its outputs), the second is in
-  // the core. The falling-edge sample crosses into the rising-edge domain in half a period.
-  static constexpr int sync_stages = 2;
-  static constexpr int io_register_stages = 1;
-  static constexpr int core_sync_stages = sync_stages - io_register_stages;
-
-  // Pipeline depth (TIMING.md): register stages on the trigger lines after the delay line, and
-  // from the pairing register to the decision outputs. Derived from the clock period: a slower
-  // clock has room for more logic per stage and less time to spare in stages.
-  static constexpr bool deep_pipeline = period_ps < Contract::shallow_pipeline_min_period_ps;
-  static constexpr int line_stages = deep_pipeline ? 1 : 0;
-  static constexpr int decision_stages = deep_pipeline ? 3 : 2;
-  // Slow control of the decision (Az, Az valid, mode): the input register, the Az's bytes
-  // compared with the bin edges', the whole compare, the bin as one-hot, the table index, and
-  // the table rows.
-  static constexpr int table_control_stages = 6;
   // The later table-control stages load only after a change of their controls (an enable);
   // false loads them every step: the same registers on every step, which a test checks.
   static constexpr bool table_control_enable = true;
-  // Steps from the Az age to the az_stale status: the nibble compares, the whole compare, the
-  // flag (TIMING.md step 10).
-  static constexpr int az_stale_lag_cycles = 3;
-  // Steps from a sample taken at the pins (in the cycle of step n) to the delayed stream the
-  // capture logic sees (at step n + front_latency_cycles, at delay 0).
-  static constexpr int front_latency_cycles = sync_stages + line_stages;
   // A pending (captured, unpaired) capture is of use until its age since the L1 edge's step
   // exceeds this: a partner with its edge coincidence_samples later completes window_cycles - 1
   // steps after its own edge step. Only a capture whose edge was the falling-edge sample stays
   // of use one step more, and only to a partner whose edge was one too (TIMING.md step 7).
-  static constexpr int pending_max_age = coincidence_cycles + window_cycles - 1;
-  // Steps from the later L1 edge (in the synchronized, delayed stream) to decision_valid:
-  // the rest of the window, then the decision stages after the pairing step.
-  static constexpr int decision_latency_cycles = window_cycles - 1 + decision_stages;
-  // Steps from the raw later L1 (first seen in a sample of step n0) to the decision (after step
-  // n0 + this, one more if it was the falling-edge sample), at delay 0; the raw edge comes up
-  // to half a period before its sample.
-  static constexpr int raw_decision_cycles = front_latency_cycles + decision_latency_cycles;
-  static constexpr std::int64_t decision_deadline_ps = Contract::decision_deadline_ps;
-  static constexpr std::int64_t worst_latency_ps = (raw_decision_cycles + 1) * period_ps;
+  static constexpr int pending_max_age = Timing::coincidence_cycles + Timing::window_cycles - 1;
 
-  static constexpr int busy_bits = bits_for(busy_cycles - 1);
-  static constexpr int hold_bits = bits_for(veto_hold_cycles);
-  static constexpr int delay_bits = bits_for(max_delay_cycles);
+  static constexpr int busy_bits = bits_for(Timing::busy_cycles - 1);
+  static constexpr int hold_bits = bits_for(Timing::veto_hold_cycles);
+  static constexpr int delay_bits = bits_for(Timing::max_delay_cycles);
   // The millisecond counted in two parts: a binary counter over the largest power of two (up
   // to 2^7) that divides it, and the number of its wraps.
-  static constexpr int tick_lo_bits = low_power_of_two_bits(cycles_per_age_unit, 7);
-  static constexpr std::int64_t tick_hi_period = cycles_per_age_unit >> tick_lo_bits;
+  static constexpr int tick_lo_bits = low_power_of_two_bits(Timing::cycles_per_age_unit, 7);
+  static constexpr std::int64_t tick_hi_period = Timing::cycles_per_age_unit >> tick_lo_bits;
   static constexpr int tick_hi_bits = bits_for(tick_hi_period - 1);
 
-  static_assert(1'000'000 % ClockMHz == 0, "clock period must be a whole number of ps");
-  static_assert(period_ps % samples_per_cycle == 0, "the sample period must be whole ps");
-  static_assert(window_samples % samples_per_cycle == 0 && busy_samples % samples_per_cycle == 0 &&
-                    coincidence_samples % samples_per_cycle == 0,
-                "the kernel counts the window, busy time and coincidence in whole cycles");
-  static_assert(window_cycles >= 1, "the capture window must last at least one cycle");
-  // One pending capture per telescope is enough only if a telescope's next capture cannot start
-  // while its previous one may still pair: busy must cover the coincidence and the window.
-  static_assert(busy_samples >= coincidence_samples + window_samples,
-                "busy time must cover coincidence + window (single pending slot per telescope)");
-  static_assert(veto_hold_cycles >= 1, "veto must be held at least one cycle");
-  static_assert(Contract::az_age_unit_ps % period_ps == 0,
-                "the Az age unit must be a whole number of clock cycles");
-  static_assert(worst_latency_ps <= decision_deadline_ps,
-                "the decision misses its deadline (TimingContract::decision_deadline_ps) at this "
-                "clock: fewer pipeline stages or a faster clock");
-  static_assert(busy_cycles >= 3 && window_cycles + coincidence_cycles >= 3,
+  static_assert(Timing::busy_cycles >= 3 && Timing::window_cycles + Timing::coincidence_cycles >= 3,
                 "the busy and pending timers assume at least three busy steps");
   static_assert(tick_lo_bits >= 2 && tick_hi_period >= 2,
                 "the Az age tick assumes a millisecond of at least 4 x 2 cycles");
@@ -151,50 +58,5 @@ struct BoardConfig {
 using Board100 = BoardConfig<100>;
 using Board200 = BoardConfig<200>;  // the default board clock
 using Board400 = BoardConfig<400>;
-
-// Run-time copy of a configuration's cycle counts, for code that is not templated on it
-// (the golden reference, the testbench).
-struct CycleTiming {
-  int clock_mhz;
-  std::int64_t period_ps;
-  int window_cycles;
-  int busy_cycles;
-  int coincidence_cycles;
-  int samples_per_cycle;             // trigger-line samples per clock cycle (DDR: 2)
-  int window_samples;                // the figures above in samples
-  int busy_samples;
-  int coincidence_samples;
-  int veto_hold_cycles;
-  int max_delay_cycles;
-  int decision_latency_cycles;
-  std::int64_t cycles_per_age_unit;  // clock cycles per millisecond of Az age
-  int front_latency_cycles;          // raw input -> delayed stream, at delay 0
-  int line_stages;                   // registers after the delay line
-  int decision_stages;               // pairing register -> decision outputs
-  int table_control_stages;          // Az / mode presented -> table rows in use
-  std::int64_t decision_deadline_ps; // latest decision after the later raw L1 edge
-  int sync_stages;                   // synchronizer flip-flops on every trigger line
-  int core_sync_stages;              // ... of them in the core (after the DDR input register)
-  int az_stale_lag_cycles;           // Az age -> az_stale status
-
-  template <class Cfg>
-  static constexpr CycleTiming of() {
-    return {Cfg::clock_mhz,          Cfg::period_ps,          Cfg::window_cycles,
-            Cfg::busy_cycles,        Cfg::coincidence_cycles, Cfg::samples_per_cycle,
-            Cfg::window_samples,     Cfg::busy_samples,       Cfg::coincidence_samples,
-            Cfg::veto_hold_cycles,
-            Cfg::max_delay_cycles,   Cfg::decision_latency_cycles,
-            Cfg::cycles_per_age_unit, Cfg::front_latency_cycles,
-            Cfg::line_stages,        Cfg::decision_stages,
-            Cfg::table_control_stages, Cfg::decision_deadline_ps,
-            Cfg::sync_stages,        Cfg::core_sync_stages,   Cfg::az_stale_lag_cycles};
-  }
-};
-
-// The clocks the project builds and verifies the firmware for.
-inline constexpr int supported_clocks_mhz[] = {100, 200, 400};
-
-// Mode input encoding (2 bits). Codes not listed are reserved and treated as bypass.
-enum class ModeCode : unsigned { az_tables = 0, ring = 1, bypass = 2, reserved = 3 };
 
 }  // namespace topo

@@ -10,7 +10,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "rng.hpp"
+#include "topo/chain_rng.hpp"
 
 namespace topo::chain {
 
@@ -34,7 +34,7 @@ constexpr double ps_per_s = 1e12;
 constexpr double never = -std::numeric_limits<double>::infinity();
 constexpr double busy_ps = static_cast<double>(TimingContract::busy_ps);
 constexpr double coincidence_ps = static_cast<double>(TimingContract::coincidence_ps);
-constexpr double gamma_max_dt_ps = static_cast<double>(StimulusDefaults::gamma_max_dt_ps);
+constexpr double gamma_max_dt_ps = static_cast<double>(TriggerSignals::gamma_max_dt_ps);
 // The L3 logic below keeps one unpaired L1 per telescope and the candidate search one L1 per
 // telescope and cell of the coincidence width: both need the busy to exceed the coincidence.
 static_assert(TimingContract::busy_ps > TimingContract::coincidence_ps,
@@ -275,8 +275,9 @@ class PairJudge {
       }
   }
 
-  // a, b: the showers of the MAGIC-I and MAGIC-II L1, nullptr for accidental ones.
-  void judge(const Shower* a, const Shower* b) {
+  // a, b: the showers of the MAGIC-I and MAGIC-II L1, nullptr for accidental ones (the pair's
+  // times do not matter here).
+  void judge(const Shower* a, const Shower* b, double, double) {
     const bool gamma = a && b && a->id == b->id;
     (gamma ? result_.gamma_pairs : result_.accidental_pairs)++;
     const Mask p1 = a ? Mask{1} << a->m1_cell : accidental_mask();
@@ -392,10 +393,14 @@ void init_bins(ChainResult& r, const Tables& tables, const FastDecider& d) {
 // any L1 of the other telescope within the coincidence changes nothing: it pairs with nothing,
 // and the unpaired L1 of its telescope that it replaces could not have paired any more. So
 // only the few L1s that have one ("candidates") go through the arrival-order logic, and any
-// superset of them gives the same pairs.
+// superset of them gives the same pairs. The prescaler model of the testbench forms its L3s
+// by the same rule, plainly (topo_tb/prescaler.hpp, form_l3); a test compares the two pair for
+// pair on the same L1 streams (tests/chain, L3Rule). Judge::judge(shower1, shower2, t1, t2)
+// takes each pair: the MAGIC-I and MAGIC-II L1's showers (nullptr for accidentals) and times.
+template <class Judge>
 class L3Former {
  public:
-  explicit L3Former(PairJudge& judge) : judge_(judge) {}
+  explicit L3Former(Judge& judge) : judge_(judge) {}
 
   // Both blocks cover [t0, t1); L1s within the coincidence of the block edges are candidates
   // too, since their partners may lie in the neighbouring block.
@@ -514,13 +519,13 @@ class L3Former {
       other.valid = false;
       const Open& a = tel == 0 ? x : other;
       const Open& c = tel == 0 ? other : x;
-      judge_.judge(a.gamma ? &a.shower : nullptr, c.gamma ? &c.shower : nullptr);
+      judge_.judge(a.gamma ? &a.shower : nullptr, c.gamma ? &c.shower : nullptr, a.t, c.t);
     } else {
       open_[tel] = x;
     }
   }
 
-  PairJudge& judge_;
+  Judge& judge_;
   Open open_[2];
   std::vector<std::size_t> c1_, c2_;  // candidate indices into the blocks, ascending
   std::vector<std::uint64_t> bits2_;
@@ -534,7 +539,7 @@ void simulate(const ChainConfig& config, PairJudge& judge, ChainResult& r,
               ShowerSource& showers) {
   Telescope m1(TelescopeId::m1, config.l1_rate_m1_hz, config.seed);
   Telescope m2(TelescopeId::m2, config.l1_rate_m2_hz, config.seed);
-  L3Former l3(judge);
+  L3Former<PairJudge> l3(judge);
   Block b1, b2;
   std::vector<L1> g1, g2;
   const double end_ps = config.duration_s * ps_per_s;
@@ -557,7 +562,40 @@ void simulate(const ChainConfig& config, PairJudge& judge, ChainResult& r,
   }
 }
 
+// Keeps the times of every pair (for l3_pairs).
+struct PairRecorder {
+  std::vector<std::pair<double, double>> pairs;
+  void judge(const Shower*, const Shower*, double t1, double t2) { pairs.emplace_back(t1, t2); }
+};
+
+// The L1s of one sorted list in [t0, t1), as a block.
+void fill_block(const std::vector<double>& times, double t0, double t1, Block& out) {
+  out.clear();
+  const auto first = std::lower_bound(times.begin(), times.end(), t0);
+  const auto end = std::lower_bound(first, times.end(), t1);
+  out.t.assign(first, end);
+}
+
 }  // namespace
+
+std::vector<std::pair<double, double>> l3_pairs(const std::vector<double>& m1_ps,
+                                                const std::vector<double>& m2_ps) {
+  for (const std::vector<double>* times : {&m1_ps, &m2_ps})
+    for (std::size_t i = 1; i < times->size(); ++i)
+      require((*times)[i] - (*times)[i - 1] >= busy_ps,
+              "l3_pairs: the L1s of a telescope must be ascending and at least the busy apart");
+  PairRecorder recorder;
+  L3Former<PairRecorder> l3(recorder);
+  const double last = std::max(m1_ps.empty() ? 0.0 : m1_ps.back(),
+                               m2_ps.empty() ? 0.0 : m2_ps.back());
+  Block b1, b2;
+  for (double t0 = 0; t0 <= last; t0 += block_ps) {
+    fill_block(m1_ps, t0, t0 + block_ps, b1);
+    fill_block(m2_ps, t0, t0 + block_ps, b2);
+    l3.pair(b1, b2, t0, t0 + block_ps);
+  }
+  return recorder.pairs;
+}
 
 double predicted_acceptance(const FastDecider& d, int table, const Geometry& g, double f2) {
   // Every pattern with its probability: a single cell, or a cell plus one of its neighbours.

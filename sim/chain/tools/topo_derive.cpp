@@ -12,7 +12,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "camera_view.hpp"
+#include "topo/camera_view.hpp"
 #include "file_hash.hpp"
 #include "topo/cli.hpp"
 #include "topo/derive.hpp"

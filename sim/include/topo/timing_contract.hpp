@@ -164,6 +164,8 @@ enum class ModeCode : unsigned { az_tables = 0, ring = 1, bypass = 2, reserved =
 // The Az input: a fraction of a turn in TimingContract::az_bits bits.
 inline constexpr std::int64_t az_turn_steps = std::int64_t{1} << TimingContract::az_bits;
 
+static_assert(TimingContract::az_bits == 16, "az_turn_of_deg returns the Az in 16 bits");
+
 // Degrees of an Az given as a fraction of a turn: turn * 360 / 2^16.
 constexpr double az_deg_of_turn(std::uint32_t turn) {
   return turn * 360.0 / static_cast<double>(az_turn_steps);

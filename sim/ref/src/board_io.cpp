@@ -36,7 +36,7 @@ std::string describe(const RawInputs& in) {
         << name << "." << edge << ".mc = " << describe(x.mc) << "\n";
     }
   }
-  s << "az_turn    = " << in.az_turn << " (" << in.az_turn * 360.0 / 65536 << " deg)\n"
+  s << "az_turn    = " << in.az_turn << " (" << az_deg_of_turn(in.az_turn) << " deg)\n"
     << "az_valid   = " << in.az_valid << "\n"
     << "mode       = " << in.mode << "\n"
     << "m1_delay   = " << in.m1_delay << "\n"

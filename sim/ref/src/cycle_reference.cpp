@@ -313,7 +313,7 @@ void CycleReference::decide_pair(DecisionTrace& trace, const RawInputs& ctrl,
     trace.accept = true;
     return;
   }
-  const double az_deg = ctrl.az_turn * 360.0 / 65536;
+  const double az_deg = az_deg_of_turn(ctrl.az_turn);
   const Mode table = mode == ModeCode::ring ? Mode::ring : Mode::az_tables;
   trace.accept = decide(tables_, trace.m1, trace.m2, az_deg, table) == Verdict::accept;
 }

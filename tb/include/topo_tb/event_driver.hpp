@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "topo/lockstep.hpp"
+#include "topo_tb/lockstep.hpp"
 #include "topo_tb/models.hpp"
 
 namespace topo::tb {
@@ -105,8 +105,8 @@ class EventDriver {
 inline std::uint16_t az_turn_at_least(double deg) {
   const double exact = deg * 65536.0 / 360.0;
   std::int64_t t = static_cast<std::int64_t>(exact);
-  while (t * 360.0 / 65536.0 < deg) ++t;
-  while (t > 0 && (t - 1) * 360.0 / 65536.0 >= deg) --t;
+  while (az_deg_of_turn(t) < deg) ++t;
+  while (t > 0 && az_deg_of_turn(t - 1) >= deg) --t;
   return static_cast<std::uint16_t>(t & 0xffff);
 }
 

@@ -17,14 +17,15 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "topo/fast_decision.hpp"
-#include "topo/stimulus.hpp"
 #include "topo/tables.hpp"
-#include "topo_hls/config.hpp"
+#include "topo/timing_contract.hpp"
+#include "topo/trigger_signals.hpp"
 
 namespace topo::chain {
 
@@ -37,7 +38,7 @@ struct PaperRates {
 };
 
 // How the toy showers choose MAGIC-II's macrocell (MAGIC-I's is uniform over the camera).
-// Both telescopes trigger within StimulusDefaults::gamma_max_dt_ps of each other.
+// Both telescopes trigger within TriggerSignals::gamma_max_dt_ps of each other.
 //   ring:  MAGIC-II on the same macrocell with probability same_fraction, otherwise on a
 //          uniformly chosen neighbour (the paper's Sec. 2.2 picture, 1 ring at most).
 //   table: MAGIC-II drawn uniformly from MAGIC-I's row of the Az table of the bin being
@@ -56,12 +57,12 @@ struct GammaModel {
 };
 
 struct ChainConfig {
-  double l1_rate_m1_hz = StimulusDefaults::l1_rate_m1_hz;  // accidental candidates, before busy
-  double l1_rate_m2_hz = StimulusDefaults::l1_rate_m2_hz;
+  double l1_rate_m1_hz = TriggerSignals::l1_rate_m1_hz;  // accidental candidates, before busy
+  double l1_rate_m2_hz = TriggerSignals::l1_rate_m2_hz;
   double duration_s = 1.0;
   double gamma_rate_hz = 0.0;  // toy showers; 0 = none
   GammaModel gamma;
-  double two_macrocell_fraction = StimulusDefaults::two_macrocell_fraction;
+  double two_macrocell_fraction = TriggerSignals::two_macrocell_fraction;
   std::vector<int> bins;  // Az bins to decide in; empty = all
   std::uint64_t seed = 1;
   // Called after every progress_interval_s of simulated time with (done, total) seconds.
@@ -138,5 +139,12 @@ double predicted_acceptance(const FastDecider& decider, int table, const Geometr
 
 // a / b with the errors propagated (relative errors in quadrature).
 Estimate ratio(const Estimate& a, const Estimate& b);
+
+// The simulation's L3 rule on given L1 times (ps, each telescope's ascending and at least
+// TimingContract::busy_ps apart, as the L1 busy leaves them; all >= 0): the pairs formed, as
+// (MAGIC-I time, MAGIC-II time), in the order they form. Throws std::invalid_argument for
+// times closer than the busy. For comparing the rule with the prescaler model's.
+std::vector<std::pair<double, double>> l3_pairs(const std::vector<double>& m1_ps,
+                                                const std::vector<double>& m2_ps);
 
 }  // namespace topo::chain

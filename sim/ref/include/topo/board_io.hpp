@@ -6,6 +6,7 @@
 #include <string>
 
 #include "topo/tables.hpp"
+#include "topo/timing_contract.hpp"
 
 namespace topo {
 

@@ -18,7 +18,7 @@
 #include "topo/board_io.hpp"
 #include "topo/decision.hpp"
 #include "topo/tables.hpp"
-#include "topo_hls/config.hpp"
+#include "topo/timing_contract.hpp"
 
 namespace topo {
 

@@ -1,4 +1,4 @@
-#include "topo/prescaler.hpp"
+#include "topo_tb/prescaler.hpp"
 
 #include <algorithm>
 #include <stdexcept>

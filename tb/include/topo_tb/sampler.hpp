@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "topo/board_io.hpp"
-#include "topo/stimulus.hpp"
+#include "topo_tb/stimulus.hpp"
 
 namespace topo {
 

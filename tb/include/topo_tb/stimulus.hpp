@@ -2,21 +2,14 @@
 // macrocell pulses, the slow-control settings over time and reset pulses. The Sampler turns it
 // into per-step RawInputs at a given clock; the Prescaler model reads the same pulses.
 //
-// Generators (all deterministic for a seed, std::mt19937_64) build the scenarios used by the
-// lockstep runs. What `events` counts depends on the scenario:
-//   accidental, trigger-chain, pileup, mixed: the number of MAGIC-I L1 triggers; MAGIC-II
-//       runs at its own rate over the same time (so at 78 / 125 kHz, 1000 events are 12.8 ms
-//       and about 23 accidental stereo coincidences);
-//   gamma: the number of gamma coincidences;
-//   edges: the number of timing-edge cases (the sweep repeats with new macrocells);
-//   stuck-macrocell, l1-faults, az-outage, glitches, edge-aligned: "mixed" traffic (accidentals
-//       and showers, fixed controls; events count MAGIC-I L1 triggers) with faults on top:
-//       stuck-macrocell  MAGIC-I macrocell 9 stuck on all run, masked from half-time on;
-//       l1-faults        MAGIC-II L1 stuck on in the second quarter, MAGIC-I L1 dead in the
-//                        third;
-//       az-outage        Az written every 0.5 ms with a 2 ms limit, except in the middle third;
-//       glitches         pulses shorter than a clock period on random lines, 1 MHz per camera;
-//       edge-aligned     every pulse edge on a clock edge, sampled either way at random.
+// Generators (all deterministic for a seed, std::mt19937_64, one named stream per random
+// process) build the scenarios used by the lockstep runs. scenarios() is their one list, with a
+// line on each (tb/src/stimulus/scenarios.cpp; random_processes.cpp, edge_cases.cpp and
+// faults.cpp hold what they are built from). `events` counts MAGIC-I L1 triggers, except in
+// "gamma" (showers) and "edges" (timing-edge cases; the sweep repeats with new macrocells);
+// MAGIC-II runs at its own rate over the same time (so at 78 / 125 kHz, 1000 events are
+// 12.8 ms and about 23 accidental stereo coincidences). The fault scenarios put their faults
+// on top of "mixed" traffic without its slow-control changes.
 //
 // Every L1 pulse and its macrocell pulse are ScenarioConfig::pulse_width_ps wide (default the
 // paper's 5.5 ns LVDS), in every scenario ("edge-aligned" rounds it to whole periods, at
@@ -35,22 +28,21 @@
 #include <vector>
 
 #include "topo/tables.hpp"
-#include "topo_hls/config.hpp"
+#include "topo/timing_contract.hpp"
+#include "topo/trigger_signals.hpp"
 
 namespace topo {
-
-enum class TelescopeId { m1 = 0, m2 = 1 };
 
 // Figures of the stimulus that the TimingContract does not hold (it is the board's contract,
 // these describe the signals arriving at it).
 struct StimulusDefaults {
-  static constexpr std::int64_t pulse_width_ps = 5'500;       // L1 / macrocell LVDS, 5.5 ns
-  static constexpr double two_macrocell_fraction = 0.004;     // paper: P2M = 0.4% P1M
-  static constexpr double l1_rate_m1_hz = 78e3;               // reduced DT, paper Table 1
-  static constexpr double l1_rate_m2_hz = 125e3;
+  static constexpr std::int64_t pulse_width_ps = TriggerSignals::pulse_width_ps;
+  static constexpr double two_macrocell_fraction = TriggerSignals::two_macrocell_fraction;
+  static constexpr double l1_rate_m1_hz = TriggerSignals::l1_rate_m1_hz;
+  static constexpr double l1_rate_m2_hz = TriggerSignals::l1_rate_m2_hz;
   static constexpr double pileup_rate_hz = 3e6;               // per telescope
   static constexpr double gamma_rate_hz = 10e3;               // "mixed": gammas among L1s
-  static constexpr std::int64_t gamma_max_dt_ps = 5'000;      // |t(M2) - t(M1)| of a shower
+  static constexpr std::int64_t gamma_max_dt_ps = TriggerSignals::gamma_max_dt_ps;
   static constexpr double gamma_second_cell_fraction = 0.1;   // showers on 2 adjacent cells
   static constexpr std::int64_t gamma_min_gap_ps = 300'000;   // showers never overlap
   static constexpr std::int64_t gamma_mean_extra_gap_ps = 700'000;  // random part of the gap
@@ -143,11 +135,8 @@ struct Stimulus {
   std::array<std::unordered_map<std::int64_t, std::size_t>, 2> index_;
 };
 
-// Az in degrees to the 16-bit turn fraction: round(az / 360 * 65536) mod 65536.
-std::uint16_t az_turn_of_deg(double az_deg);
-
 struct ScenarioConfig {
-  std::string scenario = "mixed";  // accidental gamma edges pileup mixed trigger-chain
+  std::string scenario = "mixed";  // a name in scenarios()
   std::int64_t events = 1000;      // see the header comment
   std::uint64_t seed = 1;
   std::optional<double> l1_rate_m1_hz;  // default per scenario (reduced DT; pile-up 3 MHz)
@@ -166,13 +155,24 @@ struct ScenarioConfig {
   const Tables* shower_tables = nullptr;
 };
 
-// The scenario names generate_stimulus() accepts, and the same as "a, b, c" for messages.
+// One scenario: its name (topo-cosim --scenario), a line on what it is, and its builder (an
+// unfinalized stimulus; generate_stimulus() checks the figures and finalizes it).
+struct Scenario {
+  const char* name;
+  const char* summary;
+  Stimulus (*build)(const ScenarioConfig&, const Geometry&, const CycleTiming&);
+};
+
+// Every scenario, in the order of the help text; nullptr for an unknown name.
+const std::vector<Scenario>& scenarios();
+const Scenario* find_scenario(const std::string& name);
+// Their names, and the same as "a, b, c" for messages.
 const std::vector<std::string>& scenario_names();
 std::string scenario_list();
 
 // Builds and finalizes a scenario; throws std::invalid_argument for an unknown scenario or
-// nonsensical figures (events < 1, rates <= 0, pulse_width_ps <= 0). The timing is needed by "edges" only, whose
-// cases are placed relative to the clock period.
+// nonsensical figures (events < 1, rates <= 0, pulse_width_ps <= 0). The timing is needed by
+// "edges" and the faults only, whose cases are placed relative to the clock period.
 Stimulus generate_stimulus(const ScenarioConfig& config, const Geometry& geometry,
                            const CycleTiming& timing);
 

@@ -10,8 +10,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "topo/stimulus.hpp"
-#include "topo_hls/config.hpp"
+#include "topo_tb/stimulus.hpp"
+#include "topo/timing_contract.hpp"
 
 namespace topo {
 

@@ -29,8 +29,8 @@
 
 #include "topo/board_io.hpp"
 #include "topo/cycle_reference.hpp"
-#include "topo/prescaler.hpp"
-#include "topo/stimulus.hpp"
+#include "topo_tb/prescaler.hpp"
+#include "topo_tb/stimulus.hpp"
 
 namespace topo {
 

@@ -1,4 +1,4 @@
-#include "topo/lockstep.hpp"
+#include "topo_tb/lockstep.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,8 +7,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "topo/checksum.hpp"
-#include "topo/sampler.hpp"
+#include "topo_tb/checksum.hpp"
+#include "topo_tb/sampler.hpp"
 
 namespace topo {
 
@@ -41,7 +41,8 @@ bool same_timing(const CycleTiming& a, const CycleTiming& b) {
          a.coincidence_cycles == b.coincidence_cycles &&
          a.window_samples == b.window_samples && a.busy_samples == b.busy_samples &&
          a.coincidence_samples == b.coincidence_samples &&
-         a.samples_per_cycle == b.samples_per_cycle && a.core_sync_stages == b.core_sync_stages && a.veto_hold_cycles == b.veto_hold_cycles &&
+         a.samples_per_cycle == b.samples_per_cycle &&
+         a.core_sync_stages == b.core_sync_stages && a.veto_hold_cycles == b.veto_hold_cycles &&
          a.max_delay_cycles == b.max_delay_cycles &&
          a.decision_latency_cycles == b.decision_latency_cycles &&
          a.cycles_per_age_unit == b.cycles_per_age_unit &&

@@ -1,4 +1,4 @@
-#include "topo/sampler.hpp"
+#include "topo_tb/sampler.hpp"
 
 #include <algorithm>
 #include <limits>
