@@ -37,28 +37,7 @@ ModelSet models_for(const Tables& tables, bool traced) {
   return set;
 }
 
-std::string supported_list() {
-  std::string list;
-  for (int mhz : supported_clocks_mhz) list += (list.empty() ? "" : ", ") + std::to_string(mhz);
-  return list;
-}
-
 constexpr auto clock_indices = std::make_index_sequence<std::size(supported_clocks_mhz)>{};
-
-[[noreturn]] void unsupported(int clock_mhz) {
-  throw std::invalid_argument("clock " + std::to_string(clock_mhz) +
-                              " MHz is not built; supported: " + supported_list() + " MHz");
-}
-
-template <std::size_t... I>
-CycleTiming timing_at(int clock_mhz, std::index_sequence<I...>) {
-  CycleTiming timing{};
-  const bool found = ((clock_mhz == supported_clocks_mhz[I] &&
-                       (timing = CycleTiming::of<BoardTiming<supported_clocks_mhz[I]>>(), true)) ||
-                      ...);
-  if (!found) unsupported(clock_mhz);
-  return timing;
-}
 
 template <std::size_t... I>
 ModelSet models_at(int clock_mhz, const Tables& tables, bool traced, std::index_sequence<I...>) {
@@ -66,13 +45,13 @@ ModelSet models_at(int clock_mhz, const Tables& tables, bool traced, std::index_
   const bool found = ((clock_mhz == supported_clocks_mhz[I] &&
                        (set = models_for<supported_clocks_mhz[I]>(tables, traced), true)) ||
                       ...);
-  if (!found) unsupported(clock_mhz);
+  if (!found) cycle_timing_of(clock_mhz);  // throws, naming the supported clocks
   return set;
 }
 
 }  // namespace
 
-CycleTiming timing_of(int clock_mhz) { return timing_at(clock_mhz, clock_indices); }
+CycleTiming timing_of(int clock_mhz) { return cycle_timing_of(clock_mhz); }
 
 ModelSet make_models(int clock_mhz, const Tables& tables, bool traced) {
   return models_at(clock_mhz, tables, traced, clock_indices);

@@ -276,15 +276,26 @@ void run_edges(const topo::CycleTiming& timing) {
   EXPECT_GE(*s.latency_ns_max, 15.0 * static_cast<double>(timing.period_ps) / 1000.0);
 }
 
-TEST(Lockstep, EdgeSweepAt100MHz) { run_edges(topo::CycleTiming::of<topo::BoardTiming<100>>()); }
-TEST(Lockstep, EdgeSweepAt200MHz) { run_edges(timing200()); }
-TEST(Lockstep, EdgeSweepAt400MHz) { run_edges(topo::CycleTiming::of<topo::BoardTiming<400>>()); }
+class LockstepAtEveryClock : public ::testing::TestWithParam<int> {};
 
-TEST(Lockstep, EdgeSweepAt200MHzMeetsTheLatch) {
-  CycleReference ref(project_tables(), timing200());
-  const topo::Summary s = topo::run_lockstep({&ref}, make("edges", 260), timing200());
-  EXPECT_EQ(s.timing_violations, 0) << s.to_json_with_details().dump(1);
+TEST_P(LockstepAtEveryClock, EdgeSweep) { run_edges(topo::cycle_timing_of(GetParam())); }
+
+// At 100 MHz the sweep's largest input delays (15 cycles, 150 ns) put decisions after the
+// prescaler's latch; from 200 MHz on every latch is met.
+TEST_P(LockstepAtEveryClock, EdgeSweepMeetsTheLatchFrom200MHz) {
+  const topo::CycleTiming timing = topo::cycle_timing_of(GetParam());
+  CycleReference ref(project_tables(), timing);
+  const topo::Summary s = topo::run_lockstep({&ref}, make("edges", 260, timing), timing);
+  if (timing.clock_mhz >= 200) {
+    EXPECT_EQ(s.timing_violations, 0) << s.to_json_with_details().dump(1);
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(Clocks, LockstepAtEveryClock,
+                         ::testing::ValuesIn(topo::supported_clocks_mhz),
+                         [](const ::testing::TestParamInfo<int>& p) {
+                           return std::to_string(p.param) + "MHz";
+                         });
 
 }  // namespace
 

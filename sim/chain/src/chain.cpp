@@ -393,10 +393,10 @@ void init_bins(ChainResult& r, const Tables& tables, const FastDecider& d) {
 // any L1 of the other telescope within the coincidence changes nothing: it pairs with nothing,
 // and the unpaired L1 of its telescope that it replaces could not have paired any more. So
 // only the few L1s that have one ("candidates") go through the arrival-order logic, and any
-// superset of them gives the same pairs. The prescaler model of the testbench forms its L3s
-// by the same rule, plainly (topo_tb/prescaler.hpp, form_l3); a test compares the two pair for
-// pair on the same L1 streams (tests/chain, L3Rule). Judge::judge(shower1, shower2, t1, t2)
-// takes each pair: the MAGIC-I and MAGIC-II L1's showers (nullptr for accidentals) and times.
+// superset of them gives the same pairs. The testbench's prescaler model forms its L3s by the
+// same rule, plainly (tb/, form_l3); a test compares the two pair for pair on the same L1
+// streams (tests/chain/test_l3_rule.cpp). Judge::judge(shower1, shower2, t1, t2) takes each
+// pair: the MAGIC-I and MAGIC-II L1s' showers (nullptr for accidentals) and times.
 template <class Judge>
 class L3Former {
  public:

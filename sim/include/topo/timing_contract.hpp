@@ -1,13 +1,17 @@
 // The board's timing contract (sim/TIMING.md): every figure is defined here once, in
 // picoseconds, and every cycle count of the contract is derived from it and the clock
 // frequency. This header is part of the specification: the golden cycle reference (sim/), the
-// firmware (hls/, through topo_hls/config.hpp) and the testbench (tb/) all take their numbers
+// firmware (hls/, through its config.hpp) and the testbench (tb/) all take their numbers
 // from it; it includes nothing of theirs.
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "topo/supported_clocks.hpp"  // generated: supported_clocks_mhz
 
@@ -157,6 +161,36 @@ struct CycleTiming {
             Cfg::sync_stages,        Cfg::core_sync_stages,   Cfg::az_stale_lag_cycles};
   }
 };
+
+namespace detail {
+
+template <std::size_t... I>
+bool cycle_timing_at(int clock_mhz, CycleTiming& out, std::index_sequence<I...>) {
+  return ((clock_mhz == supported_clocks_mhz[I] &&
+           (out = CycleTiming::of<BoardTiming<supported_clocks_mhz[I]>>(), true)) ||
+          ...);
+}
+
+}  // namespace detail
+
+// "100, 200, 400".
+inline std::string supported_clock_list() {
+  std::string list;
+  for (int mhz : supported_clocks_mhz) list += (list.empty() ? "" : ", ") + std::to_string(mhz);
+  return list;
+}
+
+// The cycle counts at one of the supported clocks; throws std::invalid_argument naming the
+// supported clocks for any other frequency.
+inline CycleTiming cycle_timing_of(int clock_mhz) {
+  CycleTiming timing{};
+  const auto clocks = std::make_index_sequence<std::size(supported_clocks_mhz)>{};
+  if (!detail::cycle_timing_at(clock_mhz, timing, clocks))
+    throw std::invalid_argument("clock " + std::to_string(clock_mhz) +
+                                " MHz is not built; supported: " + supported_clock_list() +
+                                " MHz");
+  return timing;
+}
 
 // Mode input encoding (2 bits). Codes not listed are reserved and treated as bypass.
 enum class ModeCode : unsigned { az_tables = 0, ring = 1, bypass = 2, reserved = 3 };
