@@ -109,13 +109,14 @@ TEST_P(RtlTiming, MacrocellPulseOneCycleAfterTheWindowIsNotCaptured) {
   EXPECT_EQ(driver.decisions()[0].m1, one(0));
 }
 
-// The second MAGIC-I edge falls in the busy time: MAGIC-II's capture, B - 1 steps after the
-// first (more than C), finds no partner.
+// The second MAGIC-I edge falls in the busy time (B - 1 steps after the first): MAGIC-II's
+// capture, C + 1 steps after the first (out of its reach) and within C of the second, finds
+// no partner. (At 100 MHz B - 1 = C, so MAGIC-II cannot simply come with the second edge.)
 TEST_P(RtlTiming, L1EdgeDuringBusyStartsNothing) {
   Script s;
   s.pulses = {{n0, true, true, one(0)},
               {n0 + t.busy_cycles - 1, true, true, one(3)},
-              {n0 + t.busy_cycles - 1, false, true, one(3)}};
+              {n0 + t.coincidence_cycles + 1, false, true, one(3)}};
   s.run(driver, ring_controls(), n0 + t.busy_cycles + settle());
   EXPECT_TRUE(driver.decisions().empty());
 }

@@ -13,6 +13,7 @@
 
 #include "cosim_test_util.hpp"
 #include "topo_tb/event_driver.hpp"
+#include "topo_tb/stimulus.hpp"
 
 namespace topo::tb {
 namespace {
@@ -72,6 +73,8 @@ TEST_F(TopoCosimCli, HelpListsTheOptionsAndExitsZero) {
   for (const char* option : {"--events", "--seed", "--scenario", "--clock-mhz", "--az", "--mode",
                              "--trace", "--json", "--pulse-width-ns arg (=5.5)", "--checksum"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  for (const Scenario& scenario : scenarios())  // the help lists the scenario table
+    EXPECT_NE(r.out.find(std::string(scenario.name) + " "), std::string::npos) << scenario.name;
 }
 
 TEST_F(TopoCosimCli, ShortRunPrintsASummaryAndWritesTheJsonNames) {
@@ -140,7 +143,7 @@ TEST_F(TopoCosimCli, BadOptionsAreUsageErrorsNamingTheOption) {
                {"--events 0", "--events"},
                {"--az nan", "--az"},
                {"--l1-rate-m1 -5", "--l1-rate-m1"},
-               {"--scenario nonsense", "nonsense"},
+               {"--scenario nonsense", "--scenario nonsense: unknown; expected one of accidental"},
                {"--no-such-option", "no-such-option"},
                {"--events", "events"},
                {"--clock-mhz 0", "--clock-mhz"},

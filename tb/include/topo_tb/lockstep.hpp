@@ -6,7 +6,7 @@
 // Running the reference alone:
 //
 //   topo::Tables tables = topo::load_tables(topo::TableFiles::project_defaults());
-//   topo::CycleTiming timing = topo::CycleTiming::of<topo::Board200>();
+//   topo::CycleTiming timing = topo::cycle_timing_of(200);
 //   topo::ScenarioConfig scenario;             // "mixed", 1000 events, seed 1
 //   topo::Stimulus stimulus = topo::generate_stimulus(scenario, tables.geometry, timing);
 //   topo::CycleReference reference(tables, timing);
