@@ -5,8 +5,9 @@
 #include <stdexcept>
 
 #include "ref_test_util.hpp"
-#include "topo/lockstep.hpp"
-#include "topo/sampler.hpp"
+#include "topo_tb/checksum.hpp"
+#include "topo_tb/lockstep.hpp"
+#include "topo_tb/sampler.hpp"
 
 using namespace topo_test;
 using topo::BoardOutputs;
@@ -83,13 +84,13 @@ TEST(Lockstep, TwoReferencesAgreeOnMixed) {
   // No delays in "mixed": the decision comes raw_decision_cycles (7) steps after the clock edge
   // of the later L1's first sample, one more if that was the falling-edge sample; the sample
   // is up to half a period after the L1 edge: 35 <= latency < 40 ns at 200 MHz (TIMING.md).
-  constexpr double period_ns = topo::Board200::period_ps / 1000.0;
-  constexpr double fastest_ns = topo::Board200::raw_decision_cycles * period_ns;
+  constexpr double period_ns = topo::BoardTiming<200>::period_ps / 1000.0;
+  constexpr double fastest_ns = topo::BoardTiming<200>::raw_decision_cycles * period_ns;
   static_assert(fastest_ns == 35.0);
   ASSERT_TRUE(s.latency_ns_min && s.latency_ns_max);
   EXPECT_GE(*s.latency_ns_min, fastest_ns);
   EXPECT_LT(*s.latency_ns_max, fastest_ns + period_ns);
-  EXPECT_LE(*s.latency_ns_max, topo::Board200::worst_latency_ps / 1000.0);
+  EXPECT_LE(*s.latency_ns_max, topo::BoardTiming<200>::worst_latency_ps / 1000.0);
 }
 
 TEST(Lockstep, FirstMismatchStopsTheRunWithAReport) {
@@ -144,7 +145,7 @@ TEST(Lockstep, RejectsBadModelLists) {
   EXPECT_THROW(topo::run_lockstep({}, stim, timing200()), std::invalid_argument);
   EXPECT_THROW(topo::run_lockstep({&other, &ref}, stim, timing200()), std::invalid_argument);
   EXPECT_THROW(topo::run_lockstep({&ref, nullptr}, stim, timing200()), std::invalid_argument);
-  EXPECT_THROW(topo::run_lockstep({&ref}, stim, topo::CycleTiming::of<topo::Board100>()),
+  EXPECT_THROW(topo::run_lockstep({&ref}, stim, topo::CycleTiming::of<topo::BoardTiming<100>>()),
                std::invalid_argument);
 }
 
@@ -217,7 +218,9 @@ TEST(Lockstep, SummaryJsonHasTheAgreedFields) {
                                        "gammas_lost",
                                        "az_stale_cycles",
                                        "cycles_per_second",
-                                       "seconds"};
+                                       "seconds",
+                                       "output_checksum",
+                                       "input_checksum"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["gamma_total"], 5);
   EXPECT_TRUE(j["latency_ns_min"].is_number());
@@ -273,14 +276,87 @@ void run_edges(const topo::CycleTiming& timing) {
   EXPECT_GE(*s.latency_ns_max, 15.0 * static_cast<double>(timing.period_ps) / 1000.0);
 }
 
-TEST(Lockstep, EdgeSweepAt100MHz) { run_edges(topo::CycleTiming::of<topo::Board100>()); }
-TEST(Lockstep, EdgeSweepAt200MHz) { run_edges(timing200()); }
-TEST(Lockstep, EdgeSweepAt400MHz) { run_edges(topo::CycleTiming::of<topo::Board400>()); }
+class LockstepAtEveryClock : public ::testing::TestWithParam<int> {};
 
-TEST(Lockstep, EdgeSweepAt200MHzMeetsTheLatch) {
+TEST_P(LockstepAtEveryClock, EdgeSweep) { run_edges(topo::cycle_timing_of(GetParam())); }
+
+// At 100 MHz the sweep's largest input delays (15 cycles, 150 ns) put decisions after the
+// prescaler's latch; from 200 MHz on every latch is met.
+TEST_P(LockstepAtEveryClock, EdgeSweepMeetsTheLatchFrom200MHz) {
+  const topo::CycleTiming timing = topo::cycle_timing_of(GetParam());
+  CycleReference ref(project_tables(), timing);
+  const topo::Summary s = topo::run_lockstep({&ref}, make("edges", 260, timing), timing);
+  if (timing.clock_mhz >= 200) {
+    EXPECT_EQ(s.timing_violations, 0) << s.to_json_with_details().dump(1);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Clocks, LockstepAtEveryClock,
+                         ::testing::ValuesIn(topo::supported_clocks_mhz),
+                         [](const ::testing::TestParamInfo<int>& p) {
+                           return std::to_string(p.param) + "MHz";
+                         });
+
+}  // namespace
+
+namespace {
+
+topo::RunChecksums checksums_of(const Stimulus& stim, std::vector<topo::BoardModel*> models) {
+  topo::LockstepOptions options;
+  options.checksums = true;
+  const topo::Summary s = topo::run_lockstep(models, stim, timing200(), options);
+  EXPECT_TRUE(s.checksums);
+  return s.checksums.value_or(topo::RunChecksums{});
+}
+
+TEST(Lockstep, ChecksumsAreOffByDefault) {
   CycleReference ref(project_tables(), timing200());
-  const topo::Summary s = topo::run_lockstep({&ref}, make("edges", 260), timing200());
-  EXPECT_EQ(s.timing_violations, 0) << s.to_json_with_details().dump(1);
+  const topo::Summary s = topo::run_lockstep({&ref}, make("mixed", 50), timing200());
+  EXPECT_FALSE(s.checksums);
+  EXPECT_TRUE(s.to_json()["output_checksum"].is_null());
+}
+
+TEST(Lockstep, ChecksumsRepeatForTheSameRunAndFollowEveryOutput) {
+  const Stimulus stim = make("mixed", 300);
+  CycleReference a(project_tables(), timing200());
+  CycleReference b(project_tables(), timing200());
+  const topo::RunChecksums first = checksums_of(stim, {&a});
+  const topo::RunChecksums again = checksums_of(stim, {&b});
+  EXPECT_EQ(first.outputs, again.outputs);
+  EXPECT_EQ(first.inputs, again.inputs);
+  EXPECT_NE(first.outputs, first.inputs);
+
+  // The MAGIC-II macrocell of a shower (both of its L1s pair) moved: the decision's pattern, an
+  // output, changes.
+  Stimulus moved = stim;
+  ASSERT_FALSE(moved.gammas.empty());
+  topo::L1Trigger& t =
+      moved.triggers[1][*moved.index_of(TelescopeId::m2, moved.gammas.front().m2_id)];
+  t.mc = topo::Pattern{}.set(t.mc.test(0) ? 1 : 0);
+  moved.finalize();
+  CycleReference c(project_tables(), timing200());
+  const topo::RunChecksums changed = checksums_of(moved, {&c});
+  EXPECT_NE(changed.outputs, first.outputs);
+  EXPECT_NE(changed.inputs, first.inputs);
+}
+
+TEST(Lockstep, ChecksumsDifferBetweenSeeds) {
+  ScenarioConfig cfg;
+  cfg.events = 300;
+  cfg.seed = 2;
+  const Stimulus other = topo::generate_stimulus(cfg, project_tables().geometry, timing200());
+  CycleReference a(project_tables(), timing200());
+  CycleReference b(project_tables(), timing200());
+  EXPECT_NE(checksums_of(make("mixed", 300), {&a}).outputs, checksums_of(other, {&b}).outputs);
+}
+
+// The hash is FNV-1a 64: the published value of "a" (0x61) is 0xaf63dc4c8601ec8c.
+TEST(Lockstep, TheChecksumIsFnv1a64) {
+  topo::Fnv1a64 h;
+  EXPECT_EQ(h.value(), 0xcbf29ce484222325ull);
+  h.add(0x61, 1);
+  EXPECT_EQ(h.value(), 0xaf63dc4c8601ec8cull);
+  EXPECT_EQ(topo::hex64(h.value()), "0xaf63dc4c8601ec8c");
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "topo/lockstep.hpp"
+#include "topo_tb/lockstep.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "topo/sampler.hpp"
+#include "topo_tb/checksum.hpp"
+#include "topo_tb/sampler.hpp"
 
 namespace topo {
 
@@ -40,7 +41,8 @@ bool same_timing(const CycleTiming& a, const CycleTiming& b) {
          a.coincidence_cycles == b.coincidence_cycles &&
          a.window_samples == b.window_samples && a.busy_samples == b.busy_samples &&
          a.coincidence_samples == b.coincidence_samples &&
-         a.samples_per_cycle == b.samples_per_cycle && a.core_sync_stages == b.core_sync_stages && a.veto_hold_cycles == b.veto_hold_cycles &&
+         a.samples_per_cycle == b.samples_per_cycle &&
+         a.core_sync_stages == b.core_sync_stages && a.veto_hold_cycles == b.veto_hold_cycles &&
          a.max_delay_cycles == b.max_delay_cycles &&
          a.decision_latency_cycles == b.decision_latency_cycles &&
          a.cycles_per_age_unit == b.cycles_per_age_unit &&
@@ -117,6 +119,10 @@ class Run {
       }
     }
     account(expected, decided);
+    if (options_.checksums) {
+      output_hash_.add(packed(expected), 6);
+      add_inputs(input_hash_, in);
+    }
     prescaler_.on_step(step, expected.veto);
     remember(step, in);
     return true;
@@ -233,6 +239,8 @@ class Run {
     summary_.l3_undecided = p.l3_undecided;
     summary_.timing_violations = p.timing_violations;
     summary_.violation_details = prescaler_.violations();
+    if (options_.checksums)
+      summary_.checksums = RunChecksums{output_hash_.value(), input_hash_.value()};
     for (std::size_t g = 0; g < stimulus_.gammas.size(); ++g) {
       if (!gamma_seen(g)) continue;
       ++summary_.gamma_total;
@@ -261,6 +269,8 @@ class Run {
   std::size_t history_next_ = 0;                             // its oldest entry, once full
   std::unordered_map<std::size_t, std::size_t> gamma_of_[2];  // trigger index -> gamma index
   std::unordered_set<std::size_t> vetoed_gammas_;
+  Fnv1a64 output_hash_;
+  Fnv1a64 input_hash_;
 };
 
 }  // namespace
@@ -326,7 +336,9 @@ nlohmann::json Summary::to_json() const {
           {"gammas_lost", gammas_lost},
           {"az_stale_cycles", az_stale_cycles},
           {"cycles_per_second", cycles_per_second},
-          {"seconds", seconds}};
+          {"seconds", seconds},
+          {"output_checksum", checksums ? nlohmann::json(hex64(checksums->outputs)) : nullptr},
+          {"input_checksum", checksums ? nlohmann::json(hex64(checksums->inputs)) : nullptr}};
 }
 
 nlohmann::json Summary::to_json_with_details() const {
