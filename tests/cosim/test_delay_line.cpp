@@ -13,7 +13,7 @@
 #include <random>
 
 #include "cosim_test_util.hpp"
-#include "topo/lockstep.hpp"
+#include "topo_tb/lockstep.hpp"
 #include "topo_tb/models.hpp"
 
 namespace topo::tb {
