@@ -20,32 +20,20 @@
 //   az_valid is 0, so the board fails open (never vetoes) until the Az is written.
 // - Built to run at the board clock (201 MHz on the iCE40; the board logic alone, with the
 //   core replaced by registers, places above 220 MHz): the bus is registered on the way in
-//   (a write takes effect three edges after it is presented), the read multiplexer is a
-//   pipeline of two address registers and three stages (ReadLatency = 5 cycles from
-//   reg_addr_i to reg_rdata_o; one read may start every cycle; a read presented in any cycle
-//   after a write's returns the written value), and the counters are pipelined
+//   (a write takes effect RegsWriteLatency = 3 edges after it is presented), the read
+//   multiplexer is a pipeline of two address registers and three stages (RegsReadLatency = 5
+//   cycles from reg_addr_i to reg_rdata_o; one read may start every cycle; a read presented in
+//   any cycle after a write's returns the written value; both latencies are stated in the
+//   register description and checked by tests/board), and the counters are pipelined
 //   (topo_veto_board_counter.v: a count read back is exact, never torn, but a few cycles old:
 //   it leaves out the events of the last 5 (16-bit) or 7 (32-bit) cycles before the read's
 //   sampling).
 //
-// Register map (word addresses; 32-bit data; unused bits read 0):
-//   0x00 AZ         rw  [15:0] az_turn (fraction of a turn), [16] az_valid
-//   0x01 MODE       rw  [1:0] mode: 0 Az tables, 1 ring, 2 bypass, 3 reserved = bypass
-//   0x02 DELAY      rw  [3:0] MAGIC-I input delay, [7:4] MAGIC-II input delay (cycles)
-//   0x03 CLEAR      wo  write bit 0 = 1: clear every counter (reads 0)
-//   0x04 PAIRS      ro  decided pairs                      (32-bit, saturating)
-//   0x05 ACCEPTED   ro  accepted pairs                     (32-bit, saturating)
-//   0x06 VETOED     ro  vetoed pairs                       (32-bit, saturating)
-//   0x07 LAST_M1    ro  [18:0] MAGIC-I pattern of the last decided pair
-//   0x08 LAST_M2    ro  [18:0] MAGIC-II pattern of the last decided pair
-//   0x09 MASK_M1    rw  [18:0] MAGIC-I macrocells left out of every pattern (a stuck channel)
-//   0x0a MASK_M2    rw  [18:0] MAGIC-II macrocells left out of every pattern
-//   0x0b AZ_TIMEOUT rw  [15:0] fail open when AZ was not written for this many ms (0: never);
-//                       1000 after reset
-//   0x0c STATUS     ro  [0] az_stale: AZ older than AZ_TIMEOUT, the board does not veto
-//   0x20 + i        ro  decided pairs with MAGIC-I macrocell i in the capture, i = 0..18
-//   0x40 + i        ro  decided pairs with MAGIC-II macrocell i in the capture (16-bit each,
-//                       saturating)
+// Register map: rtl/topo_veto_board_regs.txt is its one description (addresses, fields, reset
+// values, access); topo-regmap writes from it rtl/topo_veto_board_regs.vh, included below (the
+// addresses, the write decode, the read multiplexer's group decodes and its readable values by
+// address: no address is written here by hand), the slow-control header
+// rtl/topo_veto_board_regs.hpp and the table in README.md ("The board's registers").
 
 module topo_veto_board (
   input  wire        clk_i,         // board clock, 200 MHz (from a PLL, see board_examples/)
@@ -59,7 +47,7 @@ module topo_veto_board (
   input  wire        reg_we_i,      // slow control: write reg_wdata_i to reg_addr_i this cycle
   input  wire [31:0] reg_wdata_i,   // slow control: write data
   output wire [31:0] reg_rdata_o    // slow control: read data of the reg_addr_i presented
-                                    // ReadLatency (5) cycles earlier
+                                    // RegsReadLatency (5) cycles earlier
 );
 
   localparam int NumMc = 19;  // macrocells per camera
@@ -90,7 +78,21 @@ module topo_veto_board (
   reg  [18:0] m2_mask_q;    // MAGIC-II macrocells left out
   reg  [15:0] az_timeout_q; // Az age limit, ms
   reg         az_strobe_q;  // AZ was written in the previous cycle (with az_turn_q new)
-  localparam logic [15:0] AzTimeoutResetMs = 16'd1000;  // drive reports come far more often
+
+  // The readable values that the blocks below make (declared here for the register map).
+  wire [31:0]         pairs_count;     // decided pairs (saturating)
+  wire [31:0]         accepted_count;  // accepted pairs (saturating)
+  wire [31:0]         vetoed_count;    // vetoed pairs (saturating)
+  wire [16*NumMc-1:0] m1_mc_count;     // per-macrocell capture counts, 16 bits each
+  wire [16*NumMc-1:0] m2_mc_count;
+  reg  [18:0]         last_m1_q;       // patterns of the last decided pair
+  reg  [18:0]         last_m2_q;
+  wire                az_stale;        // the core's status: the Az is older than its limit
+
+  // The register map (generated): Reg<Name>Addr, Reg<Name><Field>Lsb / Width / Reset, the
+  // write decode regs_wr_<name> and, per read region, regs_<region>_group_hit and
+  // regs_<region>_table.
+  `include "topo_veto_board_regs.vh"
 
   // The bus, registered on the way in, in two stages (_p_q, then _q). Each register's load
   // enable comes straight from a flip-flop, and so does the D input of that flip-flop
@@ -107,27 +109,31 @@ module topo_veto_board (
   reg         wr_mask1_q;   // MASK_M1 written, or reset
   reg         wr_mask2_q;   // MASK_M2 written, or reset
   reg         wr_tmo_q;     // AZ_TIMEOUT written, or reset
-  reg  [18:0] wdata_p_q;    // stage 1 of wdata_q
-  reg  [18:0] wdata_q;      // the write data bits that registers hold (0 while rst)
+  reg  [RegsWriteDataBits-1:0] wdata_p_q;  // stage 1 of wdata_q
+  reg  [RegsWriteDataBits-1:0] wdata_q;    // the write data bits that registers hold (0 while
+                                           // rst: the reset value of every register loaded
+                                           // from it)
   reg  [15:0] tmo_data_q;   // the AZ_TIMEOUT write data (its reset value while rst)
   reg         rst_p_q;      // rst one cycle early (selects the reset values in stage 2)
   reg         az_wr_p_q;    // AZ written (stage 1), not by the reset
   reg         az_wr_q;      // AZ written (stage 2), not during the reset
   always @(posedge clk_i) begin
     wr_p_q <= {6{rst_early}} | ({6{reg_we_i}} & {
-      reg_addr_i == 7'h00, reg_addr_i == 7'h01, reg_addr_i == 7'h02,
-      reg_addr_i == 7'h09, reg_addr_i == 7'h0a, reg_addr_i == 7'h0b});
+      regs_wr_az, regs_wr_mode, regs_wr_delay, regs_wr_mask_m1, regs_wr_mask_m2,
+      regs_wr_az_timeout});
     {wr_az_q, wr_mode_q, wr_delay_q, wr_mask1_q, wr_mask2_q, wr_tmo_q} <= wr_p_q;
     rst_p_q    <= rst_early;
-    wdata_p_q  <= reg_wdata_i[18:0];
-    wdata_q    <= rst_p_q ? 19'h0 : wdata_p_q;
-    tmo_data_q <= rst_p_q ? AzTimeoutResetMs : wdata_p_q[15:0];
-    az_wr_p_q  <= reg_we_i && (reg_addr_i == 7'h00);
+    wdata_p_q  <= reg_wdata_i[RegsWriteDataBits-1:0];
+    wdata_q    <= rst_p_q ? {RegsWriteDataBits{1'b0}} : wdata_p_q;
+    tmo_data_q <= rst_p_q ? RegAzTimeoutTimeoutMsReset
+                          : wdata_p_q[RegAzTimeoutTimeoutMsLsb +: RegAzTimeoutTimeoutMsWidth];
+    az_wr_p_q  <= reg_we_i && regs_wr_az;
     az_wr_q    <= az_wr_p_q && !rst_p_q;
   end
   // The counters' and captures' clear: the reset (rst) or CLEAR (at the same edge as the
   // write strobes), from one flip-flop, since it drives every counter register.
-  wire        cnt_clr_p_d = rst_early | (reg_we_i && (reg_addr_i == 7'h03) && reg_wdata_i[0]);
+  wire        cnt_clr_p_d = rst_early |
+                            (reg_we_i && regs_wr_clear && reg_wdata_i[RegClearClearLsb]);
   reg         cnt_clr_p_q;  // stage 1 of cnt_clr_q
   reg         cnt_clr_q;
   always @(posedge clk_i) begin
@@ -142,22 +148,25 @@ module topo_veto_board (
   // -dffe_min_ce_use, without changing the flow). MODE and DELAY (10 flip-flops) keep theirs.
   always @(posedge clk_i) begin
     az_strobe_q <= az_wr_q;
-    m1_mask_q    <= (wdata_q[18:0] & {19{wr_mask1_q}}) | (m1_mask_q & {19{~wr_mask1_q}});
-    m2_mask_q    <= (wdata_q[18:0] & {19{wr_mask2_q}}) | (m2_mask_q & {19{~wr_mask2_q}});
+    m1_mask_q    <= (wdata_q[RegMaskM1MaskLsb +: RegMaskM1MaskWidth] & {19{wr_mask1_q}}) |
+                    (m1_mask_q & {19{~wr_mask1_q}});
+    m2_mask_q    <= (wdata_q[RegMaskM2MaskLsb +: RegMaskM2MaskWidth] & {19{wr_mask2_q}}) |
+                    (m2_mask_q & {19{~wr_mask2_q}});
     az_timeout_q <= (tmo_data_q & {16{wr_tmo_q}}) | (az_timeout_q & {16{~wr_tmo_q}});
-    az_turn_q    <= (wdata_q[15:0] & {16{wr_az_q}}) | (az_turn_q & {16{~wr_az_q}});
-    az_valid_q   <= (wdata_q[16] & wr_az_q) | (az_valid_q & ~wr_az_q);
+    az_turn_q    <= (wdata_q[RegAzAzTurnLsb +: RegAzAzTurnWidth] & {16{wr_az_q}}) |
+                    (az_turn_q & {16{~wr_az_q}});
+    az_valid_q   <= (wdata_q[RegAzAzValidLsb] & wr_az_q) | (az_valid_q & ~wr_az_q);
     if (wr_mode_q) begin
-      mode_q <= wdata_q[1:0];
+      mode_q <= wdata_q[RegModeModeLsb +: RegModeModeWidth];
     end
     if (wr_delay_q) begin
-      m1_delay_q <= wdata_q[3:0];
-      m2_delay_q <= wdata_q[7:4];
+      m1_delay_q <= wdata_q[RegDelayM1DelayLsb +: RegDelayM1DelayWidth];
+      m2_delay_q <= wdata_q[RegDelayM2DelayLsb +: RegDelayM2DelayWidth];
     end
   end
 
   // Write-data bits that no register holds (the bus is 32 bits wide).
-  wire unused_wdata = ^reg_wdata_i[31:19];
+  wire unused_wdata = ^reg_wdata_i[RegsDataBits-1:RegsWriteDataBits];
 
   // --- DDR input registers (first synchronizer stage) ------------------------------------
   // Per telescope, the 20 lines as {mc[18:0], l1}: bit 0 the L1 line, bits [19:1] the
@@ -185,7 +194,6 @@ module topo_veto_board (
   wire        accept;
   wire [18:0] decision_m1;
   wire [18:0] decision_m2;
-  wire        az_stale;
 
   topo_veto_core_200mhz u_core (
     .clk_i            (clk_i),
@@ -212,9 +220,6 @@ module topo_veto_board (
   );
 
   // --- Counters and captures --------------------------------------------------------------
-  wire [31:0] pairs_count;
-  wire [31:0] accepted_count;
-  wire [31:0] vetoed_count;
 
   // The counters' events, registered next to the core (decision_valid would otherwise have
   // to reach all 41 counters, spread over the die, in one cycle).
@@ -243,8 +248,6 @@ module topo_veto_board (
     .count_o (vetoed_count)
   );
 
-  wire [16*NumMc-1:0] m1_mc_count;  // per-macrocell capture counts, 16 bits each
-  wire [16*NumMc-1:0] m2_mc_count;
   genvar i;
   generate
     for (i = 0; i < NumMc; i = i + 1) begin : g_mc_count
@@ -270,8 +273,6 @@ module topo_veto_board (
   reg [18:0] last_m2_p_q;  // the MAGIC-II pattern of that decision (stage 1)
   reg [18:0] last_m1_d_q;  // the MAGIC-I pattern of that decision
   reg [18:0] last_m2_d_q;  // the MAGIC-II pattern of that decision
-  reg [18:0] last_m1_q;    // patterns of the last decided pair
-  reg [18:0] last_m2_q;
   always @(posedge clk_i) begin
     last_we_p_q <= decision_valid | cnt_clr_p_d;
     last_m1_p_q <= decision_m1;
@@ -285,57 +286,48 @@ module topo_veto_board (
   end
 
   // --- Read mux (pipelined) ---------------------------------------------------------------
-  // Stage A: the address, registered twice (the second time per group). Stage B: 4-to-1 multiplexers by address bits [1:0]
-  // within groups of four registers (the low registers 0x00-0x0f in four groups, each camera's
-  // macrocell counts in five), and one-hot selects of the group from the rest of the address
-  // (all zero for an address that holds nothing). Stage C: per region, the selected group
+  // Stage A: the address, registered twice (the second time per group). Stage B: 4-to-1
+  // multiplexers by address bits [1:0] within groups of four registers (the single registers
+  // in RegsLoGroups groups, each camera's macrocell counts in RegsMcM1Groups), and one-hot
+  // selects of the group from the rest of the address (all zero for an address that holds
+  // nothing; the register map's regs_<region>_group_hit, registered in stage A1). Stage C: per region, the selected group
   // (an AND-OR of the groups with their selects). Stage D: the OR of the three regions.
   // No stage has more than about two LUT4 levels.
-  localparam int NumMcGroups = (NumMc + 3) / 4;  // groups of four macrocell counts (the last
-                                                 // one with three)
+  // (RegsLoGroups, RegsMcM1Groups and RegsMcM2Groups from the register map; the two cameras'
+  // counts share one loop of RegsMcM1Groups groups, as their arrays have the same size.)
+  localparam int NumMcGroups = RegsMcM1Groups;  // groups of four macrocell counts
   reg  [1:0]  addr_p_q;  // stage A1: the read address within its group of four (the groups
                          // decode the rest themselves)
   always @(posedge clk_i) begin
     addr_p_q <= reg_addr_i[1:0];
   end
 
-  // The readable values, by address (0 where nothing is held).
-  wire [32*16-1:0] lo_reg = {  // registers 0x0f (top) .. 0x00 (bottom)
-    32'h0, 32'h0, 32'h0,                        // 0x0f .. 0x0d
-    {31'h0, az_stale},                          // 0x0c
-    {16'h0, az_timeout_q},                      // 0x0b
-    {13'h0, m2_mask_q}, {13'h0, m1_mask_q},     // 0x0a, 0x09
-    {13'h0, last_m2_q}, {13'h0, last_m1_q},     // 0x08, 0x07
-    vetoed_count, accepted_count, pairs_count,  // 0x06 .. 0x04
-    32'h0,                                      // 0x03: CLEAR reads 0
-    {24'h0, m2_delay_q, m1_delay_q},            // 0x02
-    {30'h0, mode_q},                            // 0x01
-    {15'h0, az_valid_q, az_turn_q}              // 0x00
-  };
+  // The readable values, by address (0 where nothing is held; generated).
+  wire [32*4*RegsLoGroups-1:0] lo_reg = regs_lo_table;  // the single registers
   // The macrocell counts, 0 past the last macrocell.
-  wire [16*4*NumMcGroups-1:0] m1_reg = {{(16*(4*NumMcGroups-NumMc)){1'b0}}, m1_mc_count};
-  wire [16*4*NumMcGroups-1:0] m2_reg = {{(16*(4*NumMcGroups-NumMc)){1'b0}}, m2_mc_count};
+  wire [16*4*NumMcGroups-1:0]  m1_reg = regs_mc_m1_table;
+  wire [16*4*NumMcGroups-1:0]  m2_reg = regs_mc_m2_table;
 
   // Stages B and C.
-  wire [32*4-1:0]           lo_b;  // stage B outputs, group g in bits [32g +: 32] (lo) ...
+  wire [32*RegsLoGroups-1:0] lo_b;  // stage B outputs, group g in bits [32g +: 32] (lo) ...
   wire [16*NumMcGroups-1:0] m1_b;  // ... and [16g +: 16] (macrocell counts)
   wire [16*NumMcGroups-1:0] m2_b;
-  wire [3:0]                lo_sel_b;  // one-hot: the address is 0x00 + 4g + 0..3
-  wire [NumMcGroups-1:0]    m1_sel_b;  // one-hot: the address is 0x20 + 4g + 0..3, a macrocell
-  wire [NumMcGroups-1:0]    m2_sel_b;  // one-hot: the address is 0x40 + 4g + 0..3, a macrocell
+  wire [RegsLoGroups-1:0]   lo_sel_b;  // one-hot: the address is in low group g
+  wire [NumMcGroups-1:0]    m1_sel_b;  // one-hot: the address is in MC_M1 group g
+  wire [NumMcGroups-1:0]    m2_sel_b;  // one-hot: the address is in MC_M2 group g
   genvar g;
   generate
     // Stages A1 and A2 per group, so that no address bit drives every multiplexer of stage B:
     // whether the group is read (decoded in A1), and the register within it (idx, 0 when the
     // group is not read, which also keeps the groups' copies distinct for the synthesis).
-    for (g = 0; g < 4; g = g + 1) begin : g_lo
+    for (g = 0; g < RegsLoGroups; g = g + 1) begin : g_lo
       reg        miss_p_q;  // stage A1: this group is not read (decoded from reg_addr_i)
       reg [1:0]  idx_q;     // stage A2: register 4g + idx_q
       reg        hit_q;     // stage A2: this group is read
       reg [31:0] data_q;    // stage B: register 4g + idx_q
       reg        sel_q;     // stage B: this group is read
       always @(posedge clk_i) begin
-        miss_p_q <= !((reg_addr_i[6:4] == 3'b000) && (reg_addr_i[3:2] == g));
+        miss_p_q <= !regs_lo_group_hit[g];
         idx_q  <= miss_p_q ? 2'b00 : addr_p_q[1:0];
         hit_q  <= !miss_p_q;
         data_q <= lo_reg[32*(4*g) + 32*idx_q +: 32];
@@ -356,8 +348,8 @@ module topo_veto_board (
       reg        m1_sel_q;  // stage B: this MAGIC-I group is read
       reg        m2_sel_q;  // stage B: this MAGIC-II group is read
       always @(posedge clk_i) begin
-        m1_miss_p_q <= !((reg_addr_i[6:5] == 2'b01) && (reg_addr_i[4:2] == g));
-        m2_miss_p_q <= !((reg_addr_i[6:5] == 2'b10) && (reg_addr_i[4:2] == g));
+        m1_miss_p_q <= !regs_mc_m1_group_hit[g];
+        m2_miss_p_q <= !regs_mc_m2_group_hit[g];
         m1_idx_q <= m1_miss_p_q ? 2'b00 : addr_p_q[1:0];
         m2_idx_q <= m2_miss_p_q ? 2'b00 : addr_p_q[1:0];
         m1_hit_q <= !m1_miss_p_q;
@@ -382,7 +374,7 @@ module topo_veto_board (
     lo_c_d = 32'h0;
     m1_c_d = 16'h0;
     m2_c_d = 16'h0;
-    for (c = 0; c < 4; c = c + 1) begin
+    for (c = 0; c < RegsLoGroups; c = c + 1) begin
       lo_c_d = lo_c_d | (lo_b[32*c +: 32] & {32{lo_sel_b[c]}});
     end
     for (c = 0; c < NumMcGroups; c = c + 1) begin

@@ -192,7 +192,8 @@ set(board_sources_common "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board.v"
   "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_counter.v" "${formal_core}")
 set(board_sources ${board_sources_common} "${CMAKE_SOURCE_DIR}/rtl/topo_ddr_in.v")
 add_test(NAME board_verilator_lint
-  COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module topo_veto_board ${board_sources})
+  COMMAND ${VERILATOR_BIN} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/rtl --top-module topo_veto_board
+    ${board_sources})
 string(REPLACE ";" " " board_sources_words "${board_sources}")
 add_test(NAME board_yosys_read
   COMMAND ${YOSYS_BIN} -q -e ".*" -p "read_verilog -sv ${board_sources_words}; hierarchy -check -top topo_veto_board; proc; check -assert")
@@ -200,6 +201,7 @@ string(REPLACE ";" "|" board_smoke_sources "${board_sources};${CMAKE_CURRENT_SOU
 add_test(NAME board_smoke
   COMMAND ${CMAKE_COMMAND} -DTABLES_TOOL=$<TARGET_FILE:topo-tables>
     -DAZ_BINS=${TOPO_TABLES_DIR}/az_bins.txt -DIVERILOG=${IVERILOG_BIN} -DVVP=${VVP_BIN}
+      -DREGS_INCLUDE_DIR=${CMAKE_SOURCE_DIR}/rtl
     "-DSOURCES=${board_smoke_sources}" -DWORK=${formal_out}/board_smoke
     -P ${CMAKE_CURRENT_SOURCE_DIR}/board/run_board_smoke.cmake)
 # The smoke test's DDR checks must be able to fail: with input registers that sample on the
@@ -217,6 +219,7 @@ foreach(broken "single_edge:FAIL: no veto on a 3.5 ns coincidence that only a fa
   add_test(NAME board_smoke_detects_${variant}
     COMMAND ${CMAKE_COMMAND} -DTABLES_TOOL=$<TARGET_FILE:topo-tables>
       -DAZ_BINS=${TOPO_TABLES_DIR}/az_bins.txt -DIVERILOG=${IVERILOG_BIN} -DVVP=${VVP_BIN}
+      -DREGS_INCLUDE_DIR=${CMAKE_SOURCE_DIR}/rtl
       "-DSOURCES=${broken_sources}" -DWORK=${formal_out}/board_smoke_${variant}
       -DEXPECT=fail "-DFAIL_REGEX=${fail_regex}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/board/run_board_smoke.cmake)
@@ -244,6 +247,7 @@ if(TOPO_YOSYS_ICE40_CELLS_SIM)
   add_test(NAME board_smoke_ice40_sb_io
     COMMAND ${CMAKE_COMMAND} -DTABLES_TOOL=$<TARGET_FILE:topo-tables>
       -DAZ_BINS=${TOPO_TABLES_DIR}/az_bins.txt -DIVERILOG=${IVERILOG_BIN} -DVVP=${VVP_BIN}
+      -DREGS_INCLUDE_DIR=${CMAKE_SOURCE_DIR}/rtl
       "-DSOURCES=${board_smoke_ice40_sources}" -DWORK=${formal_out}/board_smoke_ice40_sb_io
       -DDEFINES=NO_ICE40_DEFAULT_ASSIGNMENTS
       -P ${CMAKE_CURRENT_SOURCE_DIR}/board/run_board_smoke.cmake)

@@ -58,14 +58,17 @@ module board_smoke_tb;
     end
   endtask
 
-  // The board's read pipeline: reg_rdata_o answers the address of ReadLatency cycles earlier.
-  localparam integer ReadLatency = 5;
+  // The register map's parameters (addresses, reset values, RegsReadLatency: reg_rdata_o
+  // answers the address of that many cycles earlier), from the generated map.
+  `define TOPO_VETO_BOARD_REGS_PARAMS_ONLY
+  `include "topo_veto_board_regs.vh"
+  `undef TOPO_VETO_BOARD_REGS_PARAMS_ONLY
 
   task expect_reg(input [6:0] a, input [31:0] want, input [8*24-1:0] what);
     begin
       @(negedge clk);
       addr = a;
-      repeat (ReadLatency) @(negedge clk);
+      repeat (RegsReadLatency) @(negedge clk);
       if (rdata !== want) begin
         $display("FAIL: %0s (reg 0x%02h) = %0d, expected %0d", what, a, rdata, want);
         errors = errors + 1;
@@ -118,8 +121,8 @@ module board_smoke_tb;
     repeat (4) @(posedge clk);
     rst_n = 1'b1;
     repeat (4) @(posedge clk);
-    expect_reg(7'h0b, 32'd1000, "AZ_TIMEOUT after reset");
-    expect_reg(7'h00, 32'd0, "AZ after reset");
+    expect_reg(RegAzTimeoutAddr, RegAzTimeoutReset, "AZ_TIMEOUT after reset");
+    expect_reg(RegAzAddr, RegAzReset, "AZ after reset");
 
     // Fail open after reset: az_valid is 0, so the vetoing pair is accepted.
     coincidence(veto_m1, veto_m2);
@@ -128,9 +131,9 @@ module board_smoke_tb;
       errors = errors + 1;
     end
 
-    write_reg(7'h00, (32'h1 << 16) | az_turn);   // Az, valid
-    write_reg(7'h01, 32'd0);                     // mode: Az tables
-    expect_reg(7'h00, (32'h1 << 16) | az_turn, "AZ");
+    write_reg(RegAzAddr, (32'h1 << RegAzAzValidLsb) | az_turn);  // Az, valid
+    write_reg(RegModeAddr, RegModeModeAzTables);                  // mode: Az tables
+    expect_reg(RegAzAddr, (32'h1 << RegAzAzValidLsb) | az_turn, "AZ");
 
     coincidence(veto_m1, keep_m2);
     if (saw_veto) begin
@@ -174,15 +177,15 @@ module board_smoke_tb;
       errors = errors + 1;
     end
 
-    expect_reg(7'h04, 32'd6, "PAIRS");
-    expect_reg(7'h05, 32'd2, "ACCEPTED");
-    expect_reg(7'h06, 32'd4, "VETOED");
-    expect_reg(7'h07, 32'h1 << veto_m1, "LAST_M1");
-    expect_reg(7'h08, 32'h1 << veto_m2, "LAST_M2");
-    expect_reg(7'h20 + veto_m1, 32'd6, "MAGIC-I macrocell count");
-    expect_reg(7'h40 + veto_m2, 32'd5, "MAGIC-II macrocell count");
-    write_reg(7'h03, 32'd1);                     // clear the counters
-    expect_reg(7'h04, 32'd0, "PAIRS after clear");
+    expect_reg(RegPairsAddr, 32'd6, "PAIRS");
+    expect_reg(RegAcceptedAddr, 32'd2, "ACCEPTED");
+    expect_reg(RegVetoedAddr, 32'd4, "VETOED");
+    expect_reg(RegLastM1Addr, 32'h1 << veto_m1, "LAST_M1");
+    expect_reg(RegLastM2Addr, 32'h1 << veto_m2, "LAST_M2");
+    expect_reg(RegMcM1Addr + veto_m1, 32'd6, "MAGIC-I macrocell count");
+    expect_reg(RegMcM2Addr + veto_m2, 32'd5, "MAGIC-II macrocell count");
+    write_reg(RegClearAddr, 32'h1 << RegClearClearLsb);  // clear the counters
+    expect_reg(RegPairsAddr, 32'd0, "PAIRS after clear");
 
     if (errors == 0) $display("PASS: board smoke test");
     else $display("FAIL: %0d errors", errors);

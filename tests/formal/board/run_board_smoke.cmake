@@ -6,9 +6,10 @@
 # DEFINES (optional, NAME|NAME=value|...) are passed to iverilog as -D (the iCE40 run needs
 # NO_ICE40_DEFAULT_ASSIGNMENTS for Yosys's cell models).
 #   cmake -DTABLES_TOOL=<topo-tables> -DAZ_BINS=<az_bins.txt> -DIVERILOG=<iverilog> -DVVP=<vvp>
-#         -DSOURCES=<a.v|b.v|...> -DWORK=<dir> [-DDEFINES=<D|D=v|...>]
+#         -DSOURCES=<a.v|b.v|...> -DWORK=<dir> -DREGS_INCLUDE_DIR=<dir of the register map>
+#         [-DDEFINES=<D|D=v|...>]
 #         [-DEXPECT=fail -DFAIL_REGEX=<regex>] -P run_board_smoke.cmake
-foreach(var TABLES_TOOL AZ_BINS IVERILOG VVP SOURCES WORK)
+foreach(var TABLES_TOOL AZ_BINS IVERILOG VVP SOURCES WORK REGS_INCLUDE_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_board_smoke: -D${var}=... is required")
   endif()
@@ -64,7 +65,9 @@ if(DEFINED DEFINES AND NOT DEFINES STREQUAL "")
     list(APPEND define_args "-D${d}")
   endforeach()
 endif()
-execute_process(COMMAND ${IVERILOG} -g2012 ${define_args} -o ${WORK}/board_smoke.vvp
+# The board top and the bench include the generated register map (topo_veto_board_regs.vh)
+# from REGS_INCLUDE_DIR.
+execute_process(COMMAND ${IVERILOG} -g2012 ${define_args} -I${REGS_INCLUDE_DIR} -o ${WORK}/board_smoke.vvp
     -s board_smoke_tb ${SOURCES}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

@@ -1,0 +1,749 @@
+#include "regmap.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace topo::regmap {
+
+RegMapError::RegMapError(const std::string& file, int line, const std::string& message)
+    : std::runtime_error(file + ":" + std::to_string(line) + ": " + message),
+      file_(file),
+      line_(line) {}
+
+const char* access_name(Access a) {
+  switch (a) {
+    case Access::rw: return "rw";
+    case Access::ro: return "ro";
+    case Access::wo: return "wo";
+  }
+  return "?";
+}
+
+std::uint32_t Field::mask() const {
+  const std::uint64_t ones = (std::uint64_t{1} << width()) - 1;
+  return static_cast<std::uint32_t>(ones << lsb);
+}
+
+std::uint32_t Register::reset() const {
+  std::uint32_t word = 0;
+  for (const Field& f : fields) word |= f.reset << f.lsb;
+  return word;
+}
+
+std::uint32_t Register::defined_bits() const {
+  std::uint32_t bits = 0;
+  for (const Field& f : fields) bits |= f.mask();
+  return bits;
+}
+
+unsigned Register::data_width() const {
+  unsigned w = 0;
+  for (const Field& f : fields) w = std::max(w, f.msb + 1);
+  return w;
+}
+
+const Register* RegMap::find(const std::string& name) const {
+  for (const Register& r : regs)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// "MASK_M1" -> "MaskM1", "az_turn" -> "AzTurn": the CamelCase of Verilog parameters.
+std::string camel(const std::string& s) {
+  std::string out;
+  bool up = true;
+  for (char c : s) {
+    if (c == '_') {
+      up = true;
+      continue;
+    }
+    out += up ? static_cast<char>(std::toupper(static_cast<unsigned char>(c)))
+              : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    up = false;
+  }
+  return out;
+}
+
+std::string hex(std::uint64_t v, int digits) {
+  std::ostringstream s;
+  s << "0x" << std::hex << std::setw(digits) << std::setfill('0') << v;
+  return s.str();
+}
+
+std::string vhex(unsigned bits, std::uint64_t v, int digits = 1) {
+  std::ostringstream s;
+  s << bits << "'h" << std::hex << std::setw(digits) << std::setfill('0') << v;
+  return s.str();
+}
+
+int addr_digits(const Bus& bus) { return static_cast<int>((bus.addr_bits + 3) / 4); }
+
+struct Token {
+  std::string text;
+  bool quoted = false;
+};
+
+class Parser {
+ public:
+  Parser(const std::string& file) : file_(file) {}
+
+  [[noreturn]] void fail(int line, const std::string& message) const {
+    throw RegMapError(file_, line, message);
+  }
+
+  std::vector<Token> tokens(const std::string& line, int n) const {
+    std::vector<Token> out;
+    std::size_t i = 0;
+    while (i < line.size()) {
+      const char c = line[i];
+      if (c == ' ' || c == '\t' || c == '\r') {
+        ++i;
+      } else if (c == '#') {
+        break;
+      } else if (c == '"') {
+        const std::size_t end = line.find('"', i + 1);
+        if (end == std::string::npos) fail(n, "unterminated doc line (a '\"' is missing)");
+        out.push_back({line.substr(i + 1, end - i - 1), true});
+        i = end + 1;
+      } else {
+        std::size_t end = i;
+        while (end < line.size() && line[end] != ' ' && line[end] != '\t' && line[end] != '\r' &&
+               line[end] != '"' && line[end] != '#')
+          ++end;
+        out.push_back({line.substr(i, end - i), false});
+        i = end;
+      }
+    }
+    return out;
+  }
+
+  std::uint64_t number(const Token& t, int n, const std::string& what) const {
+    const std::string& s = t.text;
+    bool ok = !t.quoted && !s.empty();
+    std::uint64_t v = 0;
+    if (ok && s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+      ok = s.size() <= 2 + 8 &&
+           s.find_first_not_of("0123456789abcdefABCDEF", 2) == std::string::npos;
+      if (ok) v = std::stoull(s.substr(2), nullptr, 16);
+    } else if (ok) {
+      ok = s.size() <= 10 && s.find_first_not_of("0123456789") == std::string::npos;
+      if (ok) v = std::stoull(s);
+    }
+    if (!ok || v > 0xffffffffull)
+      fail(n, what + " '" + s + "': expected a number (decimal or 0x hex, at most 32 bits)");
+    return v;
+  }
+
+  static bool is_name(const std::string& s, bool upper) {
+    if (s.empty()) return false;
+    const auto first = static_cast<unsigned char>(s[0]);
+    if (upper ? !std::isupper(first) : !std::islower(first)) return false;
+    for (char ch : s) {
+      const auto c = static_cast<unsigned char>(ch);
+      if (!(std::isdigit(c) || c == '_' || (upper ? std::isupper(c) : std::islower(c))))
+        return false;
+    }
+    return s.back() != '_' && s.find("__") == std::string::npos;
+  }
+  static bool is_identifier(const std::string& s) {
+    if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+    for (char ch : s) {
+      const auto c = static_cast<unsigned char>(ch);
+      if (!(std::isalnum(c) || c == '_')) return false;
+    }
+    return true;
+  }
+
+  // The doc line: the last token, quoted and not empty.
+  std::string doc(const std::vector<Token>& t, std::size_t at, int n) const {
+    if (t.size() <= at || !t[at].quoted)
+      fail(n, "'" + t[0].text + "': expected a quoted doc line at the end");
+    if (t.size() > at + 1) fail(n, "'" + t[0].text + "': unexpected '" + t[at + 1].text +
+                                       "' after the doc line");
+    if (t[at].text.empty()) fail(n, "'" + t[0].text + "': empty doc line");
+    if (t[at].text.find('|') != std::string::npos)
+      fail(n, "doc line: '|' is not allowed (it would break the README's table)");
+    return t[at].text;
+  }
+  void words(const std::vector<Token>& t, std::size_t upto, int n) const {
+    for (std::size_t i = 1; i < std::min(upto, t.size()); ++i)
+      if (t[i].quoted) fail(n, "'" + t[0].text + "': a doc line must come last");
+    if (t.size() < upto) fail(n, "'" + t[0].text + "': too few words");
+  }
+
+  RegMap parse(const std::string& text) {
+    RegMap map;
+    map.file = file_;
+    bool have_bus = false;
+    std::istringstream in(text);
+    std::string line;
+    int n = 0;
+    Register* reg = nullptr;
+    Field* field = nullptr;
+    while (std::getline(in, line)) {
+      ++n;
+      const std::vector<Token> t = tokens(line, n);
+      if (t.empty()) continue;
+      if (t[0].quoted) fail(n, "a line starts with a keyword, not a doc line");
+      const std::string& key = t[0].text;
+      if (key == "bus") {
+        if (have_bus) fail(n, "a second 'bus' line");
+        if (!map.regs.empty()) fail(n, "'bus' must come before the registers");
+        if (t.size() != 9) fail(n, "'bus': expected addr_bits N data_bits N write_latency N read_latency N");
+        std::map<std::string, unsigned*> slot = {{"addr_bits", &map.bus.addr_bits},
+                                                 {"data_bits", &map.bus.data_bits},
+                                                 {"write_latency", &map.bus.write_latency},
+                                                 {"read_latency", &map.bus.read_latency}};
+        std::set<std::string> seen;
+        for (std::size_t i = 1; i + 1 < t.size(); i += 2) {
+          const auto it = slot.find(t[i].text);
+          if (t[i].quoted || it == slot.end())
+            fail(n, "'bus': unknown key '" + t[i].text + "'");
+          if (!seen.insert(t[i].text).second) fail(n, "'bus': '" + t[i].text + "' twice");
+          *it->second = static_cast<unsigned>(number(t[i + 1], n, t[i].text));
+        }
+        if (map.bus.addr_bits < 3 || map.bus.addr_bits > 16)
+          fail(n, "'bus': addr_bits must be 3 .. 16");
+        if (map.bus.data_bits < 1 || map.bus.data_bits > 32)
+          fail(n, "'bus': data_bits must be 1 .. 32");
+        have_bus = true;
+      } else if (key == "reg" || key == "array") {
+        if (!have_bus) fail(n, "'" + key + "' before the 'bus' line");
+        finish(reg);
+        const bool array = key == "array";
+        const std::size_t n_words = array ? 5 : 4;
+        words(t, n_words, n);
+        Register r;
+        r.line = n;
+        r.is_array = array;
+        r.addr = static_cast<std::uint32_t>(number(t[1], n, "address"));
+        r.name = t[2].text;
+        if (!is_name(r.name, true))
+          fail(n, "register name '" + r.name + "': expected UPPER_SNAKE_CASE");
+        if (map.find(r.name)) fail(n, "register " + r.name + " is defined twice");
+        if (array) {
+          r.count = static_cast<std::uint32_t>(number(t[3], n, "count"));
+          if (r.count < 1) fail(n, "array " + r.name + ": count must be at least 1");
+        }
+        const std::string& access = t[n_words - 1].text;
+        if (access == "rw") r.access = Access::rw;
+        else if (access == "ro") r.access = Access::ro;
+        else if (access == "wo") r.access = Access::wo;
+        else fail(n, "register " + r.name + ": access '" + access + "': expected rw, ro or wo");
+        if (array && r.access != Access::ro) fail(n, "array " + r.name + ": only ro arrays are supported");
+        r.doc = doc(t, n_words, n);
+        const std::uint64_t last = std::uint64_t{r.addr} + r.count - 1;
+        if (last >= (std::uint64_t{1} << map.bus.addr_bits))
+          fail(n, r.name + ": address " + hex(last, addr_digits(map.bus)) + " does not fit " +
+                      std::to_string(map.bus.addr_bits) + " address bits");
+        for (const Register& o : map.regs)
+          if (r.addr <= o.addr + o.count - 1 && o.addr <= last)
+            fail(n, r.name + ": address " + hex(std::max(r.addr, o.addr), addr_digits(map.bus)) +
+                        " is also " + o.name + "'s (line " + std::to_string(o.line) + ")");
+        map.regs.push_back(r);
+        reg = &map.regs.back();
+        field = nullptr;
+      } else if (key == "field") {
+        if (!reg) fail(n, "'field' before any register");
+        words(t, 3, n);
+        Field f;
+        f.line = n;
+        const std::string& bits = t[1].text;
+        const std::size_t colon = bits.find(':');
+        const Token msb{bits.substr(0, colon), t[1].quoted};
+        f.msb = static_cast<unsigned>(number(msb, n, "bit"));
+        f.lsb = colon == std::string::npos
+                    ? f.msb
+                    : static_cast<unsigned>(number({bits.substr(colon + 1), false}, n, "bit"));
+        if (f.lsb > f.msb) fail(n, "field bits " + bits + ": expected MSB:LSB with MSB >= LSB");
+        if (f.msb >= map.bus.data_bits)
+          fail(n, "field bits " + bits + ": beyond the " + std::to_string(map.bus.data_bits) +
+                      "-bit data");
+        f.name = t[2].text;
+        if (!is_name(f.name, false))
+          fail(n, "field name '" + f.name + "': expected lower_snake_case");
+        for (const char* taken : {"addr", "access", "reset", "bits", "size", "addr_of", "encode"})
+          if (f.name == taken)
+            fail(n, "field name '" + f.name + "': taken by the C++ header's register constants");
+        bool have_reset = false;
+        std::size_t i = 3;
+        while (i < t.size() && !t[i].quoted) {
+          if (i + 1 >= t.size() || t[i + 1].quoted)
+            fail(n, "field " + f.name + ": '" + t[i].text + "' needs a value");
+          if (t[i].text == "reset" && !have_reset) {
+            f.reset = static_cast<std::uint32_t>(number(t[i + 1], n, "reset value"));
+            have_reset = true;
+          } else if (t[i].text == "rtl" && f.rtl.empty()) {
+            f.rtl = t[i + 1].text;
+            if (!is_identifier(f.rtl)) fail(n, "rtl signal '" + f.rtl + "': not a Verilog name");
+          } else {
+            fail(n, "field " + f.name + ": unexpected '" + t[i].text + "' (expected reset, rtl)");
+          }
+          i += 2;
+        }
+        if (!have_reset) fail(n, "field " + f.name + ": no reset value ('reset N')");
+        f.doc = doc(t, i, n);
+        if (f.width() < 32 && f.reset >> f.width())
+          fail(n, "field " + f.name + ": reset value " + std::to_string(f.reset) +
+                      " does not fit its " + std::to_string(f.width()) + " bits");
+        if (reg->access == Access::wo && !f.rtl.empty())
+          fail(n, "field " + f.name + ": a wo register's field has no rtl signal (it reads 0)");
+        if (reg->access != Access::wo && f.rtl.empty())
+          fail(n, "field " + f.name + ": no rtl signal ('rtl NAME'): the read table needs it");
+        if (reg->is_array && (!reg->fields.empty() || f.lsb != 0))
+          fail(n, "array " + reg->name + ": one field from bit 0 per element is supported");
+        for (const Field& o : reg->fields) {
+          if (o.name == f.name) fail(n, "field " + f.name + " twice in " + reg->name);
+          if (f.lsb <= o.msb && o.lsb <= f.msb)
+            fail(n, "field " + f.name + " overlaps " + o.name + " (line " +
+                        std::to_string(o.line) + ")");
+        }
+        reg->fields.push_back(f);
+        field = &reg->fields.back();
+      } else if (key == "value") {
+        if (!field) fail(n, "'value' before any field");
+        words(t, 3, n);
+        Value v;
+        v.line = n;
+        v.value = static_cast<std::uint32_t>(number(t[1], n, "value"));
+        v.name = t[2].text;
+        if (!is_name(v.name, false))
+          fail(n, "value name '" + v.name + "': expected lower_snake_case");
+        v.doc = doc(t, 3, n);
+        if (field->width() < 32 && v.value >> field->width())
+          fail(n, "value " + v.name + " does not fit field " + field->name);
+        for (const Value& o : field->values)
+          if (o.name == v.name || o.value == v.value)
+            fail(n, "value " + v.name + " repeats line " + std::to_string(o.line));
+        field->values.push_back(v);
+      } else {
+        fail(n, "unknown keyword '" + key + "' (expected bus, reg, array, field, value)");
+      }
+    }
+    finish(reg);
+    if (!have_bus) fail(0, "no 'bus' line");
+    if (map.regs.empty()) fail(0, "no registers");
+    std::stable_sort(map.regs.begin(), map.regs.end(),
+                     [](const Register& a, const Register& b) { return a.addr < b.addr; });
+    check_regions(map);
+    return map;
+  }
+
+  void finish(Register* reg) const {
+    if (!reg) return;
+    if (reg->fields.empty()) fail(reg->line, "register " + reg->name + " has no field");
+    std::sort(reg->fields.begin(), reg->fields.end(),
+              [](const Field& a, const Field& b) { return a.lsb < b.lsb; });
+  }
+
+  // The read multiplexer decodes groups of four addresses: each array from a multiple of 4,
+  // no two regions sharing a group.
+  void check_regions(const RegMap& map) const {
+    for (const Register& r : map.regs)
+      if (r.is_array && r.addr % 4 != 0)
+        fail(r.line, "array " + r.name + " at " + hex(r.addr, addr_digits(map.bus)) +
+                         ": the read multiplexer's groups of four need an address that is a "
+                         "multiple of 4");
+    const std::vector<Region> regions = map.regions();
+    for (std::size_t i = 0; i < regions.size(); ++i)
+      for (std::size_t j = i + 1; j < regions.size(); ++j) {
+        const Region& a = regions[i];
+        const Region& b = regions[j];
+        if (a.base < b.base + 4 * b.groups && b.base < a.base + 4 * a.groups) {
+          const Register* arr = a.array ? a.array : b.array;
+          fail(arr->line, "array " + arr->name +
+                              " shares a group of four addresses with another region (the "
+                              "single registers span " +
+                              hex(regions[0].base, addr_digits(map.bus)) + " .. " +
+                              hex(regions[0].base + 4 * regions[0].groups - 1,
+                                  addr_digits(map.bus)) + ")");
+        }
+      }
+  }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace
+
+std::vector<Region> RegMap::regions() const {
+  std::vector<Region> out;
+  Region lo;
+  lo.name = "lo";
+  bool any = false;
+  std::uint32_t first = 0;
+  std::uint32_t last = 0;
+  for (const Register& r : regs) {
+    if (r.is_array) continue;
+    if (!any) first = r.addr;
+    last = std::max(last, r.addr);
+    any = true;
+  }
+  if (any) {
+    lo.base = first & ~3u;
+    lo.groups = (last - lo.base) / 4 + 1;
+    lo.width = bus.data_bits;
+    out.push_back(lo);
+  }
+  for (const Register& r : regs) {
+    if (!r.is_array) continue;
+    Region a;
+    a.name = lower(r.name);
+    a.base = r.addr;
+    a.groups = (r.count + 3) / 4;
+    a.width = r.fields.front().width();
+    a.array = &r;
+    out.push_back(a);
+  }
+  return out;
+}
+
+RegMap parse_regmap(const std::string& text, const std::string& file) {
+  return Parser(file).parse(text);
+}
+
+RegMap load_regmap(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RegMapError(path, 0, "cannot read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_regmap(text.str(), path);
+}
+
+void swap_addresses(RegMap& map, const std::string& a, const std::string& b) {
+  Register* ra = nullptr;
+  Register* rb = nullptr;
+  for (Register& r : map.regs) {
+    if (r.name == a) ra = &r;
+    if (r.name == b) rb = &r;
+  }
+  if (!ra || !rb || ra == rb || ra->is_array || rb->is_array)
+    throw std::invalid_argument("swap_decode: needs two different single registers, got '" + a +
+                                "' and '" + b + "'");
+  std::swap(ra->addr, rb->addr);
+  std::stable_sort(map.regs.begin(), map.regs.end(),
+                   [](const Register& x, const Register& y) { return x.addr < y.addr; });
+}
+
+namespace {
+
+void provenance_lines(std::ostringstream& o, const Provenance& p, const std::string& c) {
+  if (p.mutation.empty())
+    o << c << "Generated file: do not edit. " << p.regen_hint << "\n";
+  else
+    o << c << "Generated file, a DELIBERATELY BROKEN register map for the tests (" << p.mutation
+      << "); never use it.\n";
+  o << c << "Generator: topo-regmap (hls/gen/regmap.cpp), from the register description.\n";
+  o << c << "Inputs (SHA-256):\n";
+  for (const auto& [hash, path] : p.inputs) o << c << "  " << hash << "  " << path << "\n";
+}
+
+std::string access_doc(const Register& r) {
+  return std::string(access_name(r.access));
+}
+
+std::string reg_title(const RegMap& map, const Register& r) {
+  std::ostringstream s;
+  s << r.name << " (" << hex(r.addr, addr_digits(map.bus));
+  if (r.is_array) s << " + i, i = 0 .. " << r.count - 1;
+  s << ", " << access_doc(r) << "): " << r.doc;
+  return s.str();
+}
+
+}  // namespace
+
+std::string write_verilog(const RegMap& map, const Provenance& p) {
+  const Bus& bus = map.bus;
+  const unsigned ab = bus.addr_bits;
+  std::ostringstream o;
+  provenance_lines(o, p, "// ");
+  o << "//\n"
+       "// The board's register map, included by rtl/topo_veto_board.v after its signal\n"
+       "// declarations: the addresses, fields and reset values (parameters), the bus's write\n"
+       "// decode and, for the pipelined read multiplexer, each region's one-hot group decode\n"
+       "// and its readable values by address (every signal named here is the board top's).\n"
+       "// Bus: " << ab << "-bit word addresses, " << bus.data_bits
+    << "-bit data; a write takes effect " << bus.write_latency
+    << " edges after it is presented, a read\n// returns " << bus.read_latency
+    << " cycles after its address.\n"
+       "// A bench that defines TOPO_VETO_BOARD_REGS_PARAMS_ONLY before including it (and undefines\n"
+       "// it after) gets the parameters alone.\n\n";
+
+  o << "/* verilator lint_off UNUSEDPARAM */  // the whole map, whether the board top uses it "
+       "or not\n";
+  o << "localparam int RegsAddrBits = " << ab << ";  // word address bits\n";
+  o << "localparam int RegsDataBits = " << bus.data_bits << ";\n";
+  o << "localparam int RegsWriteLatency = " << bus.write_latency
+    << ";  // edges from a write presented to the register holding it\n";
+  o << "localparam int RegsReadLatency = " << bus.read_latency
+    << ";  // cycles from reg_addr_i to reg_rdata_o\n\n";
+  for (const Register& r : map.regs) {
+    const std::string R = "Reg" + camel(r.name);
+    o << "// " << reg_title(map, r) << "\n";
+    o << "localparam logic [" << ab - 1 << ":0] " << R << "Addr = " << vhex(ab, r.addr, addr_digits(bus)) << ";\n";
+    if (r.is_array) o << "localparam int " << R << "Count = " << r.count << ";\n";
+    o << "localparam logic [" << bus.data_bits - 1 << ":0] " << R
+      << "Reset = " << vhex(bus.data_bits, r.reset()) << ";\n";
+    for (const Field& f : r.fields) {
+      const std::string F = R + camel(f.name);
+      o << "localparam int " << F << "Lsb = " << f.lsb << ";  // [" << f.msb;
+      if (f.msb != f.lsb) o << ":" << f.lsb;
+      o << "] " << f.name << ": " << f.doc << "\n";
+      o << "localparam int " << F << "Width = " << f.width() << ";\n";
+      o << "localparam logic [" << f.width() - 1 << ":0] " << F
+        << "Reset = " << vhex(f.width(), f.reset) << ";\n";
+      for (const Value& v : f.values)
+        o << "localparam logic [" << f.width() - 1 << ":0] " << F << camel(v.name) << " = "
+          << vhex(f.width(), v.value) << ";  // " << v.doc << "\n";
+    }
+  }
+  unsigned write_bits = 0;
+  for (const Register& r : map.regs)
+    if (r.access == Access::rw) write_bits = std::max(write_bits, r.data_width());
+  o << "localparam int RegsWriteDataBits = " << write_bits
+    << ";  // the write data bits that rw registers hold ([RegsWriteDataBits-1:0])\n\n";
+  o << "`ifndef TOPO_VETO_BOARD_REGS_PARAMS_ONLY\n\n";
+
+  o << "// Write decode: reg_addr_i addresses the register (a write needs reg_we_i too).\n";
+  for (const Register& r : map.regs)
+    if (r.writable())
+      o << "wire regs_wr_" << lower(r.name) << " = (reg_addr_i == Reg" << camel(r.name)
+        << "Addr);\n";
+  o << "\n";
+
+  o << "// Read: per region, whether reg_addr_i lies in its group g (one-hot, all zero for an\n"
+       "// address outside the region), and the readable values by address, the value at\n"
+       "// base + k in bits [W*k +: W] (0 where nothing is read).\n";
+  for (const Region& rg : map.regions()) {
+    const std::string P = "Regs" + camel(rg.name);
+    o << "localparam int " << P << "Groups = " << rg.groups << ";  // "
+      << hex(rg.base, addr_digits(bus)) << " .. " << hex(rg.base + 4 * rg.groups - 1, addr_digits(bus))
+      << (rg.array ? ": " + rg.array->name : ": the single registers") << "\n";
+    o << "localparam int " << P << "Width = " << rg.width << ";  // bits of each value\n";
+    o << "wire [" << rg.groups - 1 << ":0] regs_" << rg.name << "_group_hit;\n";
+    for (unsigned g = 0; g < rg.groups; ++g)
+      o << "assign regs_" << rg.name << "_group_hit[" << g << "] = (reg_addr_i[" << ab - 1
+        << ":2] == " << vhex(ab - 2, (rg.base >> 2) + g, static_cast<int>((ab + 1) / 4)) << ");\n";
+    const unsigned slots = 4 * rg.groups;
+    o << "wire [" << rg.width << "*" << slots << "-1:0] regs_" << rg.name << "_table = {\n";
+    if (rg.array) {
+      const unsigned pad = rg.width * (slots - rg.array->count);
+      o << "  ";
+      if (pad) o << vhex(pad, 0) << ", ";
+      o << rg.array->fields.front().rtl << "  // " << rg.array->name << "[" << rg.array->count - 1
+        << "] (top) .. [0]\n";
+    } else {
+      for (unsigned k = slots; k-- > 0;) {
+        const std::uint32_t addr = rg.base + k;
+        const Register* r = nullptr;
+        for (const Register& c : map.regs)
+          if (!c.is_array && c.addr == addr) r = &c;
+        std::string word;
+        std::string note;
+        if (!r) {
+          word = vhex(rg.width, 0);
+          note = "nothing";
+        } else if (!r->readable()) {
+          word = vhex(rg.width, 0);
+          note = r->name + " (" + access_name(r->access) + ", reads 0)";
+        } else {
+          std::vector<std::string> parts;
+          unsigned top = rg.width;
+          for (auto it = r->fields.rbegin(); it != r->fields.rend(); ++it) {
+            if (top > it->msb + 1) parts.push_back(vhex(top - it->msb - 1, 0));
+            parts.push_back(it->rtl);
+            top = it->lsb;
+          }
+          if (top > 0) parts.push_back(vhex(top, 0));
+          word = "{";
+          for (std::size_t i = 0; i < parts.size(); ++i) word += (i ? ", " : "") + parts[i];
+          word += "}";
+          note = r->name;
+        }
+        o << "  " << word << (k ? "," : "") << "  // " << hex(addr, addr_digits(bus)) << " "
+          << note << "\n";
+      }
+    }
+    o << "};\n";
+  }
+  o << "\n`endif  // TOPO_VETO_BOARD_REGS_PARAMS_ONLY\n";
+  o << "/* verilator lint_on UNUSEDPARAM */\n";
+  return o.str();
+}
+
+std::string write_cpp_header(const RegMap& map, const Provenance& p) {
+  const Bus& bus = map.bus;
+  std::ostringstream o;
+  provenance_lines(o, p, "// ");
+  o << "//\n"
+       "// The board's slow-control registers (rtl/topo_veto_board.v) for slow-control software\n"
+       "// and tests: addresses, fields (shift, width, mask), reset values, named field values\n"
+       "// and encoders/decoders. Standalone: the standard library only.\n"
+       "#pragma once\n\n#include <cstdint>\n#include <stdexcept>\n\n"
+       "namespace topo::board_regs {\n\n";
+  o << "inline constexpr unsigned addr_bits = " << bus.addr_bits << ";  // word addresses\n";
+  o << "inline constexpr unsigned data_bits = " << bus.data_bits << ";\n";
+  o << "// A write takes effect (the register holds it) this many clock edges after it is\n"
+       "// presented on the bus.\n";
+  o << "inline constexpr unsigned write_latency = " << bus.write_latency << ";\n";
+  o << "// reg_rdata_o carries the data of the address presented this many cycles earlier.\n";
+  o << "inline constexpr unsigned read_latency = " << bus.read_latency << ";\n\n";
+  o << "enum class Access { rw, ro, wo };\n\n"
+       "// A field of a register word.\n"
+       "struct Field {\n"
+       "  unsigned shift;  // lowest bit\n"
+       "  unsigned width;\n"
+       "  constexpr std::uint32_t mask() const {\n"
+       "    return static_cast<std::uint32_t>(((std::uint64_t{1} << width) - 1) << shift);\n"
+       "  }\n"
+       "  // The field's value in a register word.\n"
+       "  constexpr std::uint32_t decode(std::uint32_t word) const { return (word & mask()) >> shift; }\n"
+       "  // The value placed in a register word; throws std::out_of_range if it does not fit.\n"
+       "  constexpr std::uint32_t encode(std::uint32_t value) const {\n"
+       "    if (width < 32 && (value >> width) != 0) throw std::out_of_range(\"field value too wide\");\n"
+       "    return static_cast<std::uint32_t>(value << shift);\n"
+       "  }\n"
+       "};\n\n"
+       "// A register, or an array of registers at addr + i, i < count.\n"
+       "struct Register {\n"
+       "  const char* name;\n"
+       "  std::uint32_t addr;\n"
+       "  std::uint32_t count;  // 1 for a single register\n"
+       "  Access access;\n"
+       "  std::uint32_t reset;  // the word after reset (a wo register reads 0)\n"
+       "  std::uint32_t bits;   // the bits its fields hold (the others read 0, ignore writes)\n"
+       "  const char* doc;\n"
+       "};\n\n";
+  for (const Register& r : map.regs) {
+    const std::string ns = lower(r.name);
+    o << "// " << reg_title(map, r) << "\n";
+    o << "namespace " << ns << " {\n";
+    o << "inline constexpr std::uint32_t addr = " << hex(r.addr, addr_digits(bus)) << ";\n";
+    if (r.is_array) {
+      o << "inline constexpr std::uint32_t size = " << r.count << ";  // elements\n";
+      o << "// The address of element i; throws std::out_of_range for i >= size.\n";
+      o << "constexpr std::uint32_t addr_of(std::uint32_t i) {\n"
+           "  if (i >= size) throw std::out_of_range(\"" << r.name << ": no such element\");\n"
+           "  return addr + i;\n}\n";
+    }
+    o << "inline constexpr Access access = Access::" << access_name(r.access) << ";\n";
+    o << "inline constexpr std::uint32_t reset = " << hex(r.reset(), 8) << ";\n";
+    o << "inline constexpr std::uint32_t bits = " << hex(r.defined_bits(), 8) << ";\n";
+    for (const Field& f : r.fields) {
+      o << "inline constexpr Field " << f.name << "{" << f.lsb << ", " << f.width() << "};  // ["
+        << f.msb;
+      if (f.msb != f.lsb) o << ":" << f.lsb;
+      o << "] " << f.doc << "; reset " << f.reset << "\n";
+      if (!f.values.empty()) {
+        o << "namespace " << f.name << "_values {\n";
+        for (const Value& v : f.values)
+          o << "inline constexpr std::uint32_t " << v.name << " = " << v.value << ";  // " << v.doc
+            << "\n";
+        o << "}  // namespace " << f.name << "_values\n";
+      }
+    }
+    if (r.writable()) {
+      o << "// The word that sets every field (each checked against its width).\n";
+      o << "constexpr std::uint32_t encode(";
+      for (std::size_t i = 0; i < r.fields.size(); ++i)
+        o << (i ? ", " : "") << "std::uint32_t " << r.fields[i].name << "_value";
+      o << ") {\n  return ";
+      for (std::size_t i = 0; i < r.fields.size(); ++i)
+        o << (i ? " | " : "") << r.fields[i].name << ".encode(" << r.fields[i].name << "_value)";
+      o << ";\n}\n";
+    }
+    o << "}  // namespace " << ns << "\n\n";
+  }
+  o << "// Every register, in address order.\n";
+  o << "inline constexpr Register registers[] = {\n";
+  for (const Register& r : map.regs)
+    o << "    {\"" << r.name << "\", " << hex(r.addr, addr_digits(bus)) << ", " << r.count
+      << ", Access::" << access_name(r.access) << ", " << hex(r.reset(), 8) << ", "
+      << hex(r.defined_bits(), 8) << ", \"" << r.doc << "\"},\n";
+  o << "};\n\n}  // namespace topo::board_regs\n";
+  return o.str();
+}
+
+std::string write_readme_table(const RegMap& map, const Provenance& p) {
+  const Bus& bus = map.bus;
+  std::ostringstream o;
+  o << "<!-- Generated by topo-regmap (hls/gen/regmap.cpp) from";
+  for (const auto& [hash, path] : p.inputs) o << " " << path << " (SHA-256 " << hash << ")";
+  o << "; do not edit between the markers: " << p.regen_hint << " -->\n";
+  o << bus.addr_bits << "-bit word addresses, " << bus.data_bits
+    << "-bit data; bits no field names read 0. A write takes effect " << bus.write_latency
+    << " clock edges after it is presented; `reg_rdata_o` carries the data of the address "
+       "presented "
+    << bus.read_latency << " cycles earlier.\n\n";
+  o << "| address | register | access | bits | field | reset | description |\n";
+  o << "|---|---|---|---|---|---|---|\n";
+  for (const Register& r : map.regs) {
+    std::string addr = hex(r.addr, addr_digits(bus));
+    if (r.is_array) addr += " + i (i = 0 .. " + std::to_string(r.count - 1) + ")";
+    o << "| " << addr << " | `" << r.name << "` | " << access_name(r.access) << " | | | "
+      << hex(r.reset(), 8) << " | " << r.doc << " |\n";
+    for (const Field& f : r.fields) {
+      std::string bits = "[" + std::to_string(f.msb);
+      if (f.msb != f.lsb) bits += ":" + std::to_string(f.lsb);
+      bits += "]";
+      std::string doc = f.doc;
+      if (!f.values.empty()) {
+        doc += ":";
+        for (std::size_t i = 0; i < f.values.size(); ++i)
+          doc += std::string(i ? "," : "") + " " + std::to_string(f.values[i].value) + " `" +
+                 f.values[i].name + "` " + f.values[i].doc;
+      }
+      o << "| | | | " << bits << " | `" << f.name << "` | " << f.reset << " | " << doc << " |\n";
+    }
+  }
+  return o.str();
+}
+
+std::string replace_readme_table(const std::string& readme, const std::string& readme_file,
+                                 const std::string& table) {
+  std::istringstream in(readme);
+  std::string line;
+  std::ostringstream out;
+  int n = 0;
+  int begin_line = 0;
+  int end_line = 0;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line == readme_begin_marker) {
+      if (begin_line) throw RegMapError(readme_file, n, std::string("a second ") + readme_begin_marker);
+      begin_line = n;
+      inside = true;
+      out << line << "\n" << table;
+      continue;
+    }
+    if (line == readme_end_marker) {
+      if (!inside)
+        throw RegMapError(readme_file, n, std::string(readme_end_marker) + " without " +
+                                              readme_begin_marker + " before it");
+      end_line = n;
+      inside = false;
+    }
+    if (!inside) out << line << (in.eof() ? "" : "\n");
+  }
+  if (!begin_line) throw RegMapError(readme_file, 0, std::string("no line ") + readme_begin_marker);
+  if (!end_line)
+    throw RegMapError(readme_file, begin_line,
+                      std::string(readme_begin_marker) + " without " + readme_end_marker);
+  return out.str();
+}
+
+}  // namespace topo::regmap

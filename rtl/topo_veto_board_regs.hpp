@@ -1,0 +1,258 @@
+// Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
+// Generator: topo-regmap (hls/gen/regmap.cpp), from the register description.
+// Inputs (SHA-256):
+//   023c02dc863abe1e964d91f4294506ab8de2c26be50af1a6bd007c412730a63e  rtl/topo_veto_board_regs.txt
+//   e69e1b1ce5d0e13f90bf3211b2afb504757f01aead3666c9198c0f9cb14ea7a5  hls/gen/regmap.hpp
+//   ff78cc0ca5233aab5f3d7d0c0b8de6a007babe2af8861e0434966d9309055af3  hls/gen/regmap.cpp
+//   86010eebea4f877aab649708791bd78506ce166d66e4e53468ded2c61e3bb48f  hls/gen/regmap_main.cpp
+//
+// The board's slow-control registers (rtl/topo_veto_board.v) for slow-control software
+// and tests: addresses, fields (shift, width, mask), reset values, named field values
+// and encoders/decoders. Standalone: the standard library only.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+
+namespace topo::board_regs {
+
+inline constexpr unsigned addr_bits = 7;  // word addresses
+inline constexpr unsigned data_bits = 32;
+// A write takes effect (the register holds it) this many clock edges after it is
+// presented on the bus.
+inline constexpr unsigned write_latency = 3;
+// reg_rdata_o carries the data of the address presented this many cycles earlier.
+inline constexpr unsigned read_latency = 5;
+
+enum class Access { rw, ro, wo };
+
+// A field of a register word.
+struct Field {
+  unsigned shift;  // lowest bit
+  unsigned width;
+  constexpr std::uint32_t mask() const {
+    return static_cast<std::uint32_t>(((std::uint64_t{1} << width) - 1) << shift);
+  }
+  // The field's value in a register word.
+  constexpr std::uint32_t decode(std::uint32_t word) const { return (word & mask()) >> shift; }
+  // The value placed in a register word; throws std::out_of_range if it does not fit.
+  constexpr std::uint32_t encode(std::uint32_t value) const {
+    if (width < 32 && (value >> width) != 0) throw std::out_of_range("field value too wide");
+    return static_cast<std::uint32_t>(value << shift);
+  }
+};
+
+// A register, or an array of registers at addr + i, i < count.
+struct Register {
+  const char* name;
+  std::uint32_t addr;
+  std::uint32_t count;  // 1 for a single register
+  Access access;
+  std::uint32_t reset;  // the word after reset (a wo register reads 0)
+  std::uint32_t bits;   // the bits its fields hold (the others read 0, ignore writes)
+  const char* doc;
+};
+
+// AZ (0x00, rw): pointing Az; after reset az_valid is 0 and the board fails open (never vetoes)
+namespace az {
+inline constexpr std::uint32_t addr = 0x00;
+inline constexpr Access access = Access::rw;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0x0001ffff;
+inline constexpr Field az_turn{0, 16};  // [15:0] pointing Az as a fraction of a turn (x 360 / 65536 deg); reset 0
+inline constexpr Field az_valid{16, 1};  // [16] az_turn is current; every write restarts the Az age; reset 0
+// The word that sets every field (each checked against its width).
+constexpr std::uint32_t encode(std::uint32_t az_turn_value, std::uint32_t az_valid_value) {
+  return az_turn.encode(az_turn_value) | az_valid.encode(az_valid_value);
+}
+}  // namespace az
+
+// MODE (0x01, rw): decision mode
+namespace mode {
+inline constexpr std::uint32_t addr = 0x01;
+inline constexpr Access access = Access::rw;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0x00000003;
+inline constexpr Field mode{0, 2};  // [1:0] how a pair is decided; reset 0
+namespace mode_values {
+inline constexpr std::uint32_t az_tables = 0;  // the Az table of the pointing
+inline constexpr std::uint32_t ring = 1;  // ring selection (same or neighbouring macrocell)
+inline constexpr std::uint32_t bypass = 2;  // no veto
+inline constexpr std::uint32_t reserved = 3;  // reserved: as bypass
+}  // namespace mode_values
+// The word that sets every field (each checked against its width).
+constexpr std::uint32_t encode(std::uint32_t mode_value) {
+  return mode.encode(mode_value);
+}
+}  // namespace mode
+
+// DELAY (0x02, rw): input delays of the trigger lines
+namespace delay {
+inline constexpr std::uint32_t addr = 0x02;
+inline constexpr Access access = Access::rw;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0x000000ff;
+inline constexpr Field m1_delay{0, 4};  // [3:0] MAGIC-I input delay, cycles; reset 0
+inline constexpr Field m2_delay{4, 4};  // [7:4] MAGIC-II input delay, cycles; reset 0
+// The word that sets every field (each checked against its width).
+constexpr std::uint32_t encode(std::uint32_t m1_delay_value, std::uint32_t m2_delay_value) {
+  return m1_delay.encode(m1_delay_value) | m2_delay.encode(m2_delay_value);
+}
+}  // namespace delay
+
+// CLEAR (0x03, wo): clear the counters and captures (reads 0)
+namespace clear {
+inline constexpr std::uint32_t addr = 0x03;
+inline constexpr Access access = Access::wo;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0x00000001;
+inline constexpr Field clear{0, 1};  // [0] write 1: clear every counter and LAST_M1, LAST_M2; reset 0
+// The word that sets every field (each checked against its width).
+constexpr std::uint32_t encode(std::uint32_t clear_value) {
+  return clear.encode(clear_value);
+}
+}  // namespace clear
+
+// PAIRS (0x04, ro): decided pairs
+namespace pairs {
+inline constexpr std::uint32_t addr = 0x04;
+inline constexpr Access access = Access::ro;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0xffffffff;
+inline constexpr Field count{0, 32};  // [31:0] 32-bit, saturating; reset 0
+}  // namespace pairs
+
+// ACCEPTED (0x05, ro): accepted pairs
+namespace accepted {
+inline constexpr std::uint32_t addr = 0x05;
+inline constexpr Access access = Access::ro;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0xffffffff;
+inline constexpr Field count{0, 32};  // [31:0] 32-bit, saturating; reset 0
+}  // namespace accepted
+
+// VETOED (0x06, ro): vetoed pairs
+namespace vetoed {
+inline constexpr std::uint32_t addr = 0x06;
+inline constexpr Access access = Access::ro;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0xffffffff;
+inline constexpr Field count{0, 32};  // [31:0] 32-bit, saturating; reset 0
+}  // namespace vetoed
+
+// LAST_M1 (0x07, ro): MAGIC-I pattern of the last decided pair
+namespace last_m1 {
+inline constexpr std::uint32_t addr = 0x07;
+inline constexpr Access access = Access::ro;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0x0007ffff;
+inline constexpr Field pattern{0, 19};  // [18:0] bit i: macrocell i; reset 0
+}  // namespace last_m1
+
+// LAST_M2 (0x08, ro): MAGIC-II pattern of the last decided pair
+namespace last_m2 {
+inline constexpr std::uint32_t addr = 0x08;
+inline constexpr Access access = Access::ro;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0x0007ffff;
+inline constexpr Field pattern{0, 19};  // [18:0] bit i: macrocell i; reset 0
+}  // namespace last_m2
+
+// MASK_M1 (0x09, rw): MAGIC-I macrocells left out of every pattern (a stuck channel)
+namespace mask_m1 {
+inline constexpr std::uint32_t addr = 0x09;
+inline constexpr Access access = Access::rw;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0x0007ffff;
+inline constexpr Field mask{0, 19};  // [18:0] bit i: macrocell i; reset 0
+// The word that sets every field (each checked against its width).
+constexpr std::uint32_t encode(std::uint32_t mask_value) {
+  return mask.encode(mask_value);
+}
+}  // namespace mask_m1
+
+// MASK_M2 (0x0a, rw): MAGIC-II macrocells left out of every pattern
+namespace mask_m2 {
+inline constexpr std::uint32_t addr = 0x0a;
+inline constexpr Access access = Access::rw;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0x0007ffff;
+inline constexpr Field mask{0, 19};  // [18:0] bit i: macrocell i; reset 0
+// The word that sets every field (each checked against its width).
+constexpr std::uint32_t encode(std::uint32_t mask_value) {
+  return mask.encode(mask_value);
+}
+}  // namespace mask_m2
+
+// AZ_TIMEOUT (0x0b, rw): Az age limit: fail open when AZ was not written for this long
+namespace az_timeout {
+inline constexpr std::uint32_t addr = 0x0b;
+inline constexpr Access access = Access::rw;
+inline constexpr std::uint32_t reset = 0x000003e8;
+inline constexpr std::uint32_t bits = 0x0000ffff;
+inline constexpr Field timeout_ms{0, 16};  // [15:0] milliseconds; 0: no limit; reset 1000
+// The word that sets every field (each checked against its width).
+constexpr std::uint32_t encode(std::uint32_t timeout_ms_value) {
+  return timeout_ms.encode(timeout_ms_value);
+}
+}  // namespace az_timeout
+
+// STATUS (0x0c, ro): status
+namespace status {
+inline constexpr std::uint32_t addr = 0x0c;
+inline constexpr Access access = Access::ro;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0x00000001;
+inline constexpr Field az_stale{0, 1};  // [0] the Az is older than AZ_TIMEOUT: the board does not veto; reset 0
+}  // namespace status
+
+// MC_M1 (0x20 + i, i = 0 .. 18, ro): decided pairs with MAGIC-I macrocell i in the capture
+namespace mc_m1 {
+inline constexpr std::uint32_t addr = 0x20;
+inline constexpr std::uint32_t size = 19;  // elements
+// The address of element i; throws std::out_of_range for i >= size.
+constexpr std::uint32_t addr_of(std::uint32_t i) {
+  if (i >= size) throw std::out_of_range("MC_M1: no such element");
+  return addr + i;
+}
+inline constexpr Access access = Access::ro;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0x0000ffff;
+inline constexpr Field count{0, 16};  // [15:0] 16-bit, saturating; reset 0
+}  // namespace mc_m1
+
+// MC_M2 (0x40 + i, i = 0 .. 18, ro): decided pairs with MAGIC-II macrocell i in the capture
+namespace mc_m2 {
+inline constexpr std::uint32_t addr = 0x40;
+inline constexpr std::uint32_t size = 19;  // elements
+// The address of element i; throws std::out_of_range for i >= size.
+constexpr std::uint32_t addr_of(std::uint32_t i) {
+  if (i >= size) throw std::out_of_range("MC_M2: no such element");
+  return addr + i;
+}
+inline constexpr Access access = Access::ro;
+inline constexpr std::uint32_t reset = 0x00000000;
+inline constexpr std::uint32_t bits = 0x0000ffff;
+inline constexpr Field count{0, 16};  // [15:0] 16-bit, saturating; reset 0
+}  // namespace mc_m2
+
+// Every register, in address order.
+inline constexpr Register registers[] = {
+    {"AZ", 0x00, 1, Access::rw, 0x00000000, 0x0001ffff, "pointing Az; after reset az_valid is 0 and the board fails open (never vetoes)"},
+    {"MODE", 0x01, 1, Access::rw, 0x00000000, 0x00000003, "decision mode"},
+    {"DELAY", 0x02, 1, Access::rw, 0x00000000, 0x000000ff, "input delays of the trigger lines"},
+    {"CLEAR", 0x03, 1, Access::wo, 0x00000000, 0x00000001, "clear the counters and captures (reads 0)"},
+    {"PAIRS", 0x04, 1, Access::ro, 0x00000000, 0xffffffff, "decided pairs"},
+    {"ACCEPTED", 0x05, 1, Access::ro, 0x00000000, 0xffffffff, "accepted pairs"},
+    {"VETOED", 0x06, 1, Access::ro, 0x00000000, 0xffffffff, "vetoed pairs"},
+    {"LAST_M1", 0x07, 1, Access::ro, 0x00000000, 0x0007ffff, "MAGIC-I pattern of the last decided pair"},
+    {"LAST_M2", 0x08, 1, Access::ro, 0x00000000, 0x0007ffff, "MAGIC-II pattern of the last decided pair"},
+    {"MASK_M1", 0x09, 1, Access::rw, 0x00000000, 0x0007ffff, "MAGIC-I macrocells left out of every pattern (a stuck channel)"},
+    {"MASK_M2", 0x0a, 1, Access::rw, 0x00000000, 0x0007ffff, "MAGIC-II macrocells left out of every pattern"},
+    {"AZ_TIMEOUT", 0x0b, 1, Access::rw, 0x000003e8, 0x0000ffff, "Az age limit: fail open when AZ was not written for this long"},
+    {"STATUS", 0x0c, 1, Access::ro, 0x00000000, 0x00000001, "status"},
+    {"MC_M1", 0x20, 19, Access::ro, 0x00000000, 0x0000ffff, "decided pairs with MAGIC-I macrocell i in the capture"},
+    {"MC_M2", 0x40, 19, Access::ro, 0x00000000, 0x0000ffff, "decided pairs with MAGIC-II macrocell i in the capture"},
+};
+
+}  // namespace topo::board_regs

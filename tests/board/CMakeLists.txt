@@ -1,0 +1,86 @@
+# tests/board/: the board top (rtl/topo_veto_board.v) Verilated and driven through its register
+# bus and trigger pins, with the golden reference in lockstep (test_board_regs), the same tests
+# against a board whose register map has two addresses swapped (must fail), and the register
+# description's generator, topo-regmap (test_regmap). All labelled "board".
+
+find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator REQUIRED)
+find_package(Threads REQUIRED)
+find_program(MAKE_BIN make REQUIRED)
+
+# The board with the generic behavioural DDR input register (rtl/topo_ddr_in.v).
+set(board_test_rtl
+  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board.v"
+  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_counter.v"
+  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz.v"
+  "${CMAKE_SOURCE_DIR}/rtl/topo_ddr_in.v")
+set(board_test_verilator_args -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps)
+
+# The Verilator runtime for the models below (Verilated at build time: the mutant's register
+# map is written by topo-regmap, so verilate(), which runs Verilator at configure time, cannot
+# take it; both models are made the same way).
+add_library(board_test_verilated STATIC "${VERILATOR_ROOT}/include/verilated.cpp"
+  "${VERILATOR_ROOT}/include/verilated_threads.cpp")
+target_include_directories(board_test_verilated SYSTEM PUBLIC "${VERILATOR_ROOT}/include"
+  "${VERILATOR_ROOT}/include/vltstd")
+target_compile_definitions(board_test_verilated PUBLIC VM_COVERAGE=0 VM_SC=0 VM_TRACE=0
+  VM_TRACE_FST=0 VM_TRACE_VCD=0)
+target_link_libraries(board_test_verilated PUBLIC Threads::Threads)
+
+# topo_board_test(<test executable> <model prefix> <folder of topo_veto_board_regs.vh> <its
+# file>): the board Verilated with that register map into model <prefix>, and the test built
+# against it.
+function(topo_board_test name prefix regs_dir regs_file)
+  set(mdir "${CMAKE_CURRENT_BINARY_DIR}/${prefix}")
+  add_custom_command(
+    OUTPUT "${mdir}/${prefix}__ALL.a" "${mdir}/${prefix}.h"
+    COMMAND ${VERILATOR_BIN} --cc ${board_test_verilator_args} --Mdir "${mdir}"
+            --prefix ${prefix} --top-module topo_veto_board "-I${regs_dir}" ${board_test_rtl}
+    # One compile at a time, outside the build's job server (a shared machine).
+    COMMAND ${CMAKE_COMMAND} -E env MAKEFLAGS= ${MAKE_BIN} -s -C "${mdir}" -f ${prefix}.mk
+            ${prefix}__ALL.a
+    DEPENDS ${board_test_rtl} "${regs_file}"
+    COMMENT "Verilating the board top (${prefix})"
+    VERBATIM)
+  add_custom_target(${prefix}_model DEPENDS "${mdir}/${prefix}__ALL.a" "${mdir}/${prefix}.h")
+  add_executable(${name} test_board_regs.cpp)
+  add_dependencies(${name} ${prefix}_model)
+  target_include_directories(${name} SYSTEM PRIVATE "${mdir}")
+  target_compile_definitions(${name} PRIVATE TOPO_BOARD_MODEL=${prefix}
+    "TOPO_BOARD_MODEL_HEADER=\"${prefix}.h\"")
+  target_link_libraries(${name} PRIVATE "${mdir}/${prefix}__ALL.a" board_test_verilated topo_ref
+    topo_kernel topo_board_regs GTest::gtest_main)
+  topo_warnings(${name})
+endfunction()
+
+# The board as committed.
+topo_board_test(test_board_regs Vtopo_veto_board "${CMAKE_SOURCE_DIR}/rtl"
+  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_regs.vh")
+gtest_discover_tests(test_board_regs TEST_PREFIX "board_regs." DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS board)
+
+# The mutant: MASK_M1 and MASK_M2 trade addresses in the register map (the write decode and the
+# read table alike, so every register still reads back what was written to its address). The
+# tests must fail, and the one that must catch it is the masks' effect on the trigger path.
+set(swap_dir "${CMAKE_CURRENT_BINARY_DIR}/regs_swap_decode")
+set(swap_vh "${swap_dir}/topo_veto_board_regs.vh")
+add_custom_command(
+  OUTPUT "${swap_vh}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${swap_dir}"
+  COMMAND topo-regmap --regs "${TOPO_REGS_DESCRIPTION}" --source-root "${CMAKE_SOURCE_DIR}"
+          --mutate swap_decode --swap MASK_M1,MASK_M2 --verilog "${swap_vh}"
+  DEPENDS topo-regmap "${TOPO_REGS_DESCRIPTION}"
+  COMMENT "Writing a broken register map (MASK_M1 and MASK_M2 swapped) for tests/board"
+  VERBATIM)
+topo_board_test(test_board_regs_swap_decode Vtopo_veto_board_swap_decode "${swap_dir}" "${swap_vh}")
+add_test(NAME board_regs_detects_swap_decode COMMAND test_board_regs_swap_decode)
+set_tests_properties(board_regs_detects_swap_decode PROPERTIES LABELS board
+  PASS_REGULAR_EXPRESSION "\\[  FAILED  \\] BoardTriggerPath\\.MasksTakeEffect")
+
+# The generator: parsing, its checks with FILE:LINE messages, and the tool's behaviour.
+add_executable(test_regmap test_regmap.cpp)
+target_link_libraries(test_regmap PRIVATE topo_regmap GTest::gtest_main)
+target_compile_definitions(test_regmap PRIVATE TOPO_REGMAP_BIN="$<TARGET_FILE:topo-regmap>"
+  TOPO_REGS_DESCRIPTION="${TOPO_REGS_DESCRIPTION}")
+add_dependencies(test_regmap topo-regmap)
+topo_warnings(test_regmap)
+gtest_discover_tests(test_regmap TEST_PREFIX "regs." PROPERTIES LABELS board)

@@ -1,0 +1,266 @@
+// The Verilated board top (rtl/topo_veto_board.v: DDR input registers, reset synchronizer,
+// register block, the 200 MHz core, counters) driven through its pins and its register bus,
+// with the golden cycle reference run in lockstep on what the core is given.
+//
+// One cycle() is one clock period: the trigger pins take the cycle's rise levels before the
+// rising edge and its fall levels before the falling edge (the generic behavioural
+// rtl/topo_ddr_in.v samples them there), the bus and rst_ni are set before the rising edge.
+// The reference is the board as sim/TIMING.md describes it from the core's ports on, so the
+// bench feeds it what the board top gives the core:
+//   - at rising edge k, the two samples the DDR registers took in cycle k - 1;
+//   - the synchronous reset rst: asserted while rst_ni is low, released four edges after it
+//     rises (the board's reset synchronizer);
+//   - the slow control as the bench wrote it, each write in force from the write_latency-th
+//     edge after the cycle it was presented in (AZ also strobes az_strobe then), the reset
+//     values while the reset is on. This is the register map's documented latency, taken from
+//     the generated header; it is not read from the board's insides, so a write that lands
+//     in the wrong register shows as a difference.
+// After every rising edge the board's veto_o is compared with the reference's veto; the first
+// difference is kept (mismatch()).
+#pragma once
+
+#include <verilated.h>
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "topo/board_io.hpp"
+#include "topo/cycle_reference.hpp"
+#include "topo/tables.hpp"
+#include "topo_hls/config.hpp"
+#include "topo_veto_board_regs.hpp"
+
+namespace topo::board_test {
+
+namespace regs = topo::board_regs;
+
+// What the reference decided, counted as the board's counters count it.
+struct ReferenceCounts {
+  std::uint64_t pairs = 0;
+  std::uint64_t accepted = 0;
+  std::uint64_t vetoed = 0;
+  std::uint64_t m1[n_macrocells] = {};
+  std::uint64_t m2[n_macrocells] = {};
+  Pattern last_m1;
+  Pattern last_m2;
+};
+
+template <class V>
+class BoardBench {
+ public:
+  explicit BoardBench(const Tables& tables)
+      : context_(std::make_unique<VerilatedContext>()),
+        top_(std::make_unique<V>(context_.get(), "board")),
+        reference_(tables, CycleTiming::of<Board200>()) {
+    reset_controls();
+    top_->clk_i = 0;
+    top_->rst_ni = 0;
+    top_->reg_we_i = 0;
+    top_->reg_addr_i = 0;
+    top_->reg_wdata_i = 0;
+    top_->eval();
+    reset();
+  }
+  ~BoardBench() { top_->final(); }
+
+  // rst_ni low for `low_cycles`, then high until the board is out of reset (plus a few
+  // cycles): every register at its reset value, the counters cleared.
+  void reset(int low_cycles = 3) {
+    rst_n_ = false;
+    for (int i = 0; i < low_cycles; ++i) cycle();
+    rst_n_ = true;
+    for (int i = 0; i < 8; ++i) cycle();
+  }
+
+  // One clock cycle with these trigger lines (default: all low) and the bus as set by
+  // present(); the bus returns to idle (no write) afterwards.
+  void cycle(const TelescopeLines& m1 = {}, const TelescopeLines& m2 = {}) {
+    // The reference's step for this rising edge.
+    const bool rst = !rst_n_ || (rst_sync_ & 8u);
+    RawInputs in;
+    in.m1 = prev_m1_;
+    in.m2 = prev_m2_;
+    in.reset = rst;
+    if (rst) {
+      reset_controls();
+      pending_.clear();
+    }
+    bool strobe = false;
+    while (!pending_.empty() && pending_.front().edge <= cycle_) {
+      strobe |= apply(pending_.front());
+      pending_.pop_front();
+    }
+    in.az_turn = controls_.az_turn;
+    in.az_valid = controls_.az_valid;
+    in.mode = controls_.mode;
+    in.m1_delay = controls_.m1_delay;
+    in.m2_delay = controls_.m2_delay;
+    in.m1_mask = controls_.m1_mask;
+    in.m2_mask = controls_.m2_mask;
+    in.az_timeout_ms = controls_.az_timeout_ms;
+    in.az_strobe = strobe;
+    const BoardOutputs want = reference_.step(in);
+    if (want.decision_valid && !rst) {
+      ++counts_.pairs;
+      ++(want.accept ? counts_.accepted : counts_.vetoed);
+      for (int i = 0; i < n_macrocells; ++i) {
+        counts_.m1[i] += want.decision_m1.test(i);
+        counts_.m2[i] += want.decision_m2.test(i);
+      }
+      counts_.last_m1 = want.decision_m1;
+      counts_.last_m2 = want.decision_m2;
+    }
+    stale_.push_back(want.az_stale);
+
+    // The board: bus, reset and the rise samples, then the rising edge.
+    top_->rst_ni = rst_n_;
+    top_->reg_addr_i = bus_addr_;
+    top_->reg_we_i = bus_we_;
+    top_->reg_wdata_i = bus_wdata_;
+    drive(m1.rise, m2.rise);
+    top_->clk_i = 1;
+    top_->eval();
+    if (bus_we_) pending_.push_back({cycle_ + regs::write_latency, bus_addr_, bus_wdata_});
+    rst_sync_ = rst_n_ ? ((rst_sync_ << 1) & 0xfu) : 0xfu;
+    const bool veto = top_->veto_o;
+    vetoes_.push_back(veto);
+    if (veto != want.veto && !mismatch_) {
+      std::ostringstream m;
+      m << "cycle " << cycle_ << ": board veto_o " << veto << ", reference " << want.veto;
+      mismatch_ = m.str();
+    }
+    // The fall samples, then the falling edge.
+    drive(m1.fall, m2.fall);
+    top_->clk_i = 0;
+    top_->eval();
+    prev_m1_ = m1;
+    prev_m2_ = m2;
+    bus_we_ = false;
+    ++cycle_;
+  }
+
+  void idle(std::int64_t cycles) {
+    for (std::int64_t i = 0; i < cycles; ++i) cycle();
+  }
+
+  // Sets the bus for the next cycle(): an address to read, or a write.
+  void present(std::uint32_t addr) { bus_addr_ = addr; }
+  void present_write(std::uint32_t addr, std::uint32_t data) {
+    bus_addr_ = addr;
+    bus_we_ = true;
+    bus_wdata_ = data;
+  }
+
+  // A write in one cycle.
+  void write(std::uint32_t addr, std::uint32_t data) {
+    present_write(addr, data);
+    cycle();
+  }
+  // Presents the address for one cycle and returns reg_rdata_o read_latency cycles after.
+  std::uint32_t read(std::uint32_t addr) {
+    present(addr);
+    for (unsigned i = 0; i < regs::read_latency; ++i) cycle();
+    return rdata();
+  }
+  std::uint32_t rdata() const { return top_->reg_rdata_o; }
+
+  std::int64_t cycles() const { return cycle_; }
+  bool veto_at(std::int64_t cycle) const { return vetoes_.at(static_cast<std::size_t>(cycle)); }
+  // The cycles after whose rising edge veto_o rose, from `from` on.
+  std::vector<std::int64_t> veto_rises(std::int64_t from = 0) const {
+    std::vector<std::int64_t> out;
+    for (std::int64_t k = std::max<std::int64_t>(from, 1); k < cycle_; ++k)
+      if (vetoes_[k] && !vetoes_[k - 1]) out.push_back(k);
+    return out;
+  }
+  // The reference's az_stale after the step of rising edge `cycle`.
+  bool reference_stale(std::int64_t cycle) const { return stale_.at(static_cast<std::size_t>(cycle)); }
+  const std::optional<std::string>& mismatch() const { return mismatch_; }
+  const ReferenceCounts& reference_counts() const { return counts_; }
+  void clear_reference_counts() { counts_ = {}; }
+  V& top() { return *top_; }
+
+ private:
+  struct Write {
+    std::int64_t edge;  // the rising edge at which the core first sees it
+    std::uint32_t addr;
+    std::uint32_t data;
+  };
+
+  void reset_controls() {
+    controls_ = {};
+    controls_.az_turn = static_cast<std::uint16_t>(regs::az::az_turn.decode(regs::az::reset));
+    controls_.az_valid = regs::az::az_valid.decode(regs::az::reset);
+    controls_.mode = regs::mode::mode.decode(regs::mode::reset);
+    controls_.m1_delay = regs::delay::m1_delay.decode(regs::delay::reset);
+    controls_.m2_delay = regs::delay::m2_delay.decode(regs::delay::reset);
+    controls_.m1_mask = Pattern(regs::mask_m1::mask.decode(regs::mask_m1::reset));
+    controls_.m2_mask = Pattern(regs::mask_m2::mask.decode(regs::mask_m2::reset));
+    controls_.az_timeout_ms =
+        static_cast<std::uint16_t>(regs::az_timeout::timeout_ms.decode(regs::az_timeout::reset));
+  }
+  // A write reaching the core; returns whether it strobes az_strobe.
+  bool apply(const Write& w) {
+    const std::uint32_t d = w.data;
+    switch (w.addr) {
+      case regs::az::addr:
+        controls_.az_turn = static_cast<std::uint16_t>(regs::az::az_turn.decode(d));
+        controls_.az_valid = regs::az::az_valid.decode(d);
+        return true;
+      case regs::mode::addr: controls_.mode = regs::mode::mode.decode(d); break;
+      case regs::delay::addr:
+        controls_.m1_delay = regs::delay::m1_delay.decode(d);
+        controls_.m2_delay = regs::delay::m2_delay.decode(d);
+        break;
+      case regs::mask_m1::addr: controls_.m1_mask = Pattern(regs::mask_m1::mask.decode(d)); break;
+      case regs::mask_m2::addr: controls_.m2_mask = Pattern(regs::mask_m2::mask.decode(d)); break;
+      case regs::az_timeout::addr:
+        controls_.az_timeout_ms = static_cast<std::uint16_t>(regs::az_timeout::timeout_ms.decode(d));
+        break;
+      default: break;  // CLEAR, read-only and unmapped addresses: no control changes
+    }
+    return false;
+  }
+  void drive(const LineSample& m1, const LineSample& m2) {
+    top_->m1_l1_i = m1.l1;
+    top_->m1_mc_i = static_cast<std::uint32_t>(m1.mc.to_ulong());
+    top_->m2_l1_i = m2.l1;
+    top_->m2_mc_i = static_cast<std::uint32_t>(m2.mc.to_ulong());
+  }
+
+  struct Controls {
+    std::uint16_t az_turn = 0;
+    bool az_valid = false;
+    unsigned mode = 0;
+    unsigned m1_delay = 0;
+    unsigned m2_delay = 0;
+    Pattern m1_mask;
+    Pattern m2_mask;
+    std::uint16_t az_timeout_ms = 0;
+  };
+
+  std::unique_ptr<VerilatedContext> context_;
+  std::unique_ptr<V> top_;
+  CycleReference reference_;
+  std::int64_t cycle_ = 0;
+  bool rst_n_ = false;
+  unsigned rst_sync_ = 0xf;
+  std::uint32_t bus_addr_ = 0;
+  bool bus_we_ = false;
+  std::uint32_t bus_wdata_ = 0;
+  std::deque<Write> pending_;
+  Controls controls_;
+  TelescopeLines prev_m1_;
+  TelescopeLines prev_m2_;
+  std::vector<bool> vetoes_;
+  std::vector<bool> stale_;
+  std::optional<std::string> mismatch_;
+  ReferenceCounts counts_;
+};
+
+}  // namespace topo::board_test

@@ -1,0 +1,481 @@
+// The board top through its register bus and its trigger pins (board_bench.hpp), addresses and
+// fields from the generated slow-control header (rtl/topo_veto_board_regs.hpp):
+//   - every register after reset, written and read back, and its access (ro ignores writes,
+//     wo reads 0, bits no field holds read 0), the read latency exactly;
+//   - each control taking effect on the trigger path (delays, masks, Az, mode, Az timeout),
+//     with the golden reference in lockstep on the veto line all along;
+//   - the counters and captures against the reference's decisions of the same stimulus, their
+//     clear and the 16-bit counters' saturation.
+// Built twice: against the board (test_board_regs) and against a board whose register map has
+// two addresses swapped (test_board_regs_swap_decode, which must fail; see CMakeLists.txt).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include TOPO_BOARD_MODEL_HEADER
+#include "board_bench.hpp"
+#include "topo/sampler.hpp"
+#include "topo/stimulus.hpp"
+
+namespace topo::board_test {
+namespace {
+
+using Bench = BoardBench<TOPO_BOARD_MODEL>;
+
+const Tables& tables() {
+  static const Tables t = load_tables(TableFiles::project_defaults());
+  return t;
+}
+
+// The middle of an Az bin as az_turn.
+std::uint16_t az_turn_of_bin(int bin) {
+  const AzBin& b = tables().az_bins.bins.at(bin);
+  const int to = b.to_deg < b.from_deg ? b.to_deg + 360 : b.to_deg;
+  return az_turn_of_deg((b.from_deg + to) / 2.0);
+}
+
+// Lines that hold these levels through a cycle.
+TelescopeLines lines(bool l1, const Pattern& mc = {}) { return TelescopeLines::held(l1, mc); }
+
+// One coincidence: MAGIC-I's L1 and macrocells high for two cycles, MAGIC-II's the same
+// `m2_lag` cycles later, then quiet for `quiet` cycles (every decision and its veto are over).
+// Returns whether veto_o rose.
+bool coincidence(Bench& b, const Pattern& m1, const Pattern& m2, int m2_lag = 0,
+                 int quiet = 90) {
+  const std::int64_t start = b.cycles();
+  const int span = std::max(2, m2_lag + 2);
+  for (int c = 0; c < span; ++c) {
+    const bool on1 = c < 2;
+    const bool on2 = c >= m2_lag && c < m2_lag + 2;
+    b.cycle(on1 ? lines(true, m1) : lines(false), on2 ? lines(true, m2) : lines(false));
+  }
+  b.idle(quiet);
+  return !b.veto_rises(start).empty();
+}
+
+Pattern cell(int i) { return Pattern().set(i); }
+
+// A pair (m1, m2) and two Az bins: selected in `keep`, not in `veto`.
+struct AzCase {
+  int m1 = -1, m2 = -1, keep = -1, veto = -1;
+};
+AzCase az_case() {
+  const Tables& t = tables();
+  for (int m1 = 0; m1 < n_macrocells; ++m1)
+    for (int m2 = 0; m2 < n_macrocells; ++m2)
+      for (std::size_t k = 0; k < t.az_tables.size(); ++k)
+        for (std::size_t v = 0; v < t.az_tables.size(); ++v)
+          if (t.az_tables[k].selected(m1, m2) && !t.az_tables[v].selected(m1, m2))
+            return {m1, m2, static_cast<int>(k), static_cast<int>(v)};
+  return {};
+}
+// Neighbours (ring accepts) that bin `bin`'s table does not select.
+std::pair<int, int> ring_only_pair(int bin) {
+  const Tables& t = tables();
+  for (int m1 = 0; m1 < n_macrocells; ++m1)
+    for (int m2 = 0; m2 < n_macrocells; ++m2)
+      if (t.ring.selected(m1, m2) && !t.az_tables[bin].selected(m1, m2)) return {m1, m2};
+  return {-1, -1};
+}
+// Not neighbours (every table vetoes them).
+std::pair<int, int> far_pair() {
+  for (int m1 = 0; m1 < n_macrocells; ++m1)
+    for (int m2 = 0; m2 < n_macrocells; ++m2)
+      if (!tables().ring.selected(m1, m2)) return {m1, m2};
+  return {-1, -1};
+}
+
+// A write, then quiet until it is in force everywhere on the trigger path (a write lands in
+// the register write_latency edges on; a pulse already in the core's front end meets the old
+// value, exactly as the reference says).
+void set(Bench& b, std::uint32_t addr, std::uint32_t value) {
+  b.write(addr, value);
+  b.idle(8);
+}
+
+void expect_lockstep(const Bench& b) {
+  EXPECT_FALSE(b.mismatch()) << *b.mismatch();
+}
+
+// The Az valid in bin `bin`, Az tables.
+void point(Bench& b, int bin) {
+  b.write(regs::az::addr, regs::az::encode(az_turn_of_bin(bin), 1));
+  b.write(regs::mode::addr, regs::mode::encode(regs::mode::mode_values::az_tables));
+  b.idle(8);
+}
+
+// --- The register map ------------------------------------------------------------------------
+
+TEST(BoardRegs, TheHeaderAgreesWithTheKernel) {
+  // MODE's values are the kernel's ModeCode (two statements of one fact: they must agree).
+  EXPECT_EQ(regs::mode::mode_values::az_tables, static_cast<unsigned>(ModeCode::az_tables));
+  EXPECT_EQ(regs::mode::mode_values::ring, static_cast<unsigned>(ModeCode::ring));
+  EXPECT_EQ(regs::mode::mode_values::bypass, static_cast<unsigned>(ModeCode::bypass));
+  EXPECT_EQ(regs::mode::mode_values::reserved, static_cast<unsigned>(ModeCode::reserved));
+  EXPECT_EQ(regs::delay::m1_delay.width, 4u);
+  EXPECT_EQ((1u << regs::delay::m1_delay.width) - 1, Board200::max_delay_cycles);
+  EXPECT_EQ(regs::mc_m1::size, static_cast<std::uint32_t>(n_macrocells));
+  EXPECT_EQ(regs::mask_m1::mask.width, static_cast<unsigned>(n_macrocells));
+  EXPECT_EQ(regs::last_m2::pattern.width, static_cast<unsigned>(n_macrocells));
+  EXPECT_THROW(regs::delay::encode(16, 0), std::out_of_range);
+  EXPECT_EQ(regs::delay::encode(3, 5), 0x53u);
+  EXPECT_EQ(regs::az::az_valid.decode(regs::az::encode(0x1234, 1)), 1u);
+  EXPECT_EQ(regs::mc_m2::addr_of(18), regs::mc_m2::addr + 18);
+  EXPECT_THROW(regs::mc_m2::addr_of(19), std::out_of_range);
+}
+
+TEST(BoardRegs, ResetValues) {
+  Bench b(tables());
+  for (const regs::Register& r : regs::registers)
+    for (std::uint32_t i = 0; i < r.count; ++i) {
+      const std::uint32_t want = r.access == regs::Access::wo ? 0 : r.reset;
+      EXPECT_EQ(b.read(r.addr + i), want) << r.name << " + " << i;
+    }
+  EXPECT_EQ(regs::az_timeout::timeout_ms.decode(b.read(regs::az_timeout::addr)), 1000u);
+  EXPECT_EQ(regs::az::az_valid.decode(b.read(regs::az::addr)), 0u);
+  expect_lockstep(b);
+}
+
+TEST(BoardRegs, EveryRegisterWrittenAndReadBack) {
+  Bench b(tables());
+  std::mt19937 rng(13);
+  for (int round = 0; round < 4; ++round) {
+    // Distinct values in every register at once, then all read back: a decode that hits
+    // two addresses, or misses one, shows.
+    std::vector<std::pair<const regs::Register*, std::uint32_t>> written;
+    for (const regs::Register& r : regs::registers) {
+      const std::uint32_t v = round == 0 ? 0xffffffffu : round == 1 ? 0u : rng();
+      b.write(r.addr, v);
+      written.push_back({&r, v});
+    }
+    for (const auto& [r, v] : written) {
+      const std::uint32_t got = b.read(r->addr);
+      if (r->access == regs::Access::rw)
+        EXPECT_EQ(got, v & r->bits) << r->name << " (rw) round " << round;
+      else if (r->access == regs::Access::wo)
+        EXPECT_EQ(got, 0u) << r->name << " (wo) reads 0";
+      else
+        EXPECT_EQ(got, r->reset) << r->name << " (ro) ignores writes";
+      EXPECT_EQ(got & ~r->bits, 0u) << r->name << ": bits no field holds read 0";
+    }
+  }
+  // Every array element ignores writes too; the addresses between the registers read 0 and
+  // take no write.
+  for (const regs::Register& r : regs::registers)
+    for (std::uint32_t i = 0; i < r.count; ++i) b.write(r.addr + i, 0xffffffffu);
+  b.write(regs::az_timeout::addr, 1234);
+  std::vector<bool> mapped(1u << regs::addr_bits, false);
+  for (const regs::Register& r : regs::registers)
+    for (std::uint32_t i = 0; i < r.count; ++i) mapped[r.addr + i] = true;
+  for (std::uint32_t a = 0; a < mapped.size(); ++a)
+    if (!mapped[a]) b.write(a, 0xffffffffu);
+  for (std::uint32_t a = 0; a < mapped.size(); ++a) {
+    if (!mapped[a]) {
+      EXPECT_EQ(b.read(a), 0u) << "unmapped address " << a;
+    }
+  }
+  EXPECT_EQ(b.read(regs::az_timeout::addr), 1234u);
+  for (std::uint32_t i = 0; i < regs::mc_m1::size; ++i) {
+    EXPECT_EQ(b.read(regs::mc_m1::addr_of(i)), 0u) << "MC_M1 " << i;
+    EXPECT_EQ(b.read(regs::mc_m2::addr_of(i)), 0u) << "MC_M2 " << i;
+  }
+  expect_lockstep(b);
+}
+
+TEST(BoardRegs, ReadLatencyAndReadAfterWrite) {
+  Bench b(tables());
+  // Distinct values, then one read started every cycle: the data of the address presented
+  // read_latency cycles earlier, never the neighbour's.
+  const std::vector<std::uint32_t> addrs = {regs::az::addr,       regs::mode::addr,
+                                            regs::delay::addr,    regs::mask_m1::addr,
+                                            regs::mask_m2::addr,  regs::az_timeout::addr};
+  const std::vector<std::uint32_t> values = {regs::az::encode(0x1357, 0), 2, 0x4b, 0x12345,
+                                             0x54321, 777};
+  for (std::size_t i = 0; i < addrs.size(); ++i) b.write(addrs[i], values[i]);
+  std::vector<std::uint32_t> got;
+  for (std::size_t i = 0; i < addrs.size() + regs::read_latency; ++i) {
+    b.present(addrs[i % addrs.size()]);
+    b.cycle();
+    got.push_back(b.rdata());
+  }
+  for (std::size_t i = 0; i < addrs.size(); ++i)
+    EXPECT_EQ(got[i + regs::read_latency - 1], values[i]) << "read " << i;
+  // A read presented in the cycle after a write returns the written value.
+  b.write(regs::mask_m1::addr, 0x7);
+  EXPECT_EQ(b.read(regs::mask_m1::addr), 0x7u);
+  b.write(regs::mask_m1::addr, 0x0);
+  EXPECT_EQ(b.read(regs::mask_m1::addr), 0x0u);
+}
+
+// --- The controls on the trigger path ----------------------------------------------------------
+
+TEST(BoardTriggerPath, FailsOpenUntilTheAzIsWritten) {
+  const AzCase c = az_case();
+  ASSERT_GE(c.m1, 0);
+  Bench b(tables());
+  EXPECT_FALSE(coincidence(b, cell(c.m1), cell(c.m2))) << "vetoed with az_valid 0";
+  point(b, c.veto);
+  EXPECT_TRUE(coincidence(b, cell(c.m1), cell(c.m2)));
+  b.write(regs::az::addr, regs::az::encode(az_turn_of_bin(c.veto), 0));  // valid cleared
+  b.idle(8);
+  EXPECT_FALSE(coincidence(b, cell(c.m1), cell(c.m2)));
+  expect_lockstep(b);
+}
+
+TEST(BoardTriggerPath, AzSelectsTheTable) {
+  const AzCase c = az_case();
+  ASSERT_GE(c.m1, 0);
+  Bench b(tables());
+  point(b, c.keep);
+  EXPECT_FALSE(coincidence(b, cell(c.m1), cell(c.m2))) << "bin " << c.keep << " selects it";
+  point(b, c.veto);
+  EXPECT_TRUE(coincidence(b, cell(c.m1), cell(c.m2))) << "bin " << c.veto << " does not";
+  expect_lockstep(b);
+}
+
+TEST(BoardTriggerPath, ModeTakesEffect) {
+  const int bin = 0;
+  const auto [r1, r2] = ring_only_pair(bin);
+  const auto [f1, f2] = far_pair();
+  ASSERT_GE(r1, 0);
+  ASSERT_GE(f1, 0);
+  Bench b(tables());
+  point(b, bin);
+  namespace mv = regs::mode::mode_values;
+  struct Case {
+    std::uint32_t mode;
+    bool ring_pair_vetoed;
+    bool far_pair_vetoed;
+  };
+  for (const Case& m : {Case{mv::az_tables, true, true}, Case{mv::ring, false, true},
+                        Case{mv::bypass, false, false}, Case{mv::reserved, false, false},
+                        Case{mv::az_tables, true, true}}) {
+    b.write(regs::mode::addr, regs::mode::encode(m.mode));
+    b.idle(8);
+    EXPECT_EQ(coincidence(b, cell(r1), cell(r2)), m.ring_pair_vetoed) << "mode " << m.mode;
+    EXPECT_EQ(coincidence(b, cell(f1), cell(f2)), m.far_pair_vetoed) << "mode " << m.mode;
+  }
+  expect_lockstep(b);
+}
+
+TEST(BoardTriggerPath, MasksTakeEffect) {
+  const auto [f1, f2] = far_pair();
+  ASSERT_GE(f1, 0);
+  const int other = (std::max(f1, f2) + 1) % n_macrocells;  // neither f1 nor f2
+  Bench b(tables());
+  point(b, 0);
+  EXPECT_TRUE(coincidence(b, cell(f1), cell(f2)));
+  // MAGIC-I's macrocell masked: an empty MAGIC-I pattern, never vetoed (fail open); masking
+  // that macrocell number in MAGIC-II, or another one in MAGIC-I, changes nothing.
+  set(b, regs::mask_m1::addr, regs::mask_m1::encode(1u << f1));
+  EXPECT_FALSE(coincidence(b, cell(f1), cell(f2))) << "MASK_M1 bit " << f1;
+  set(b, regs::mask_m1::addr, regs::mask_m1::encode(1u << other));
+  EXPECT_TRUE(coincidence(b, cell(f1), cell(f2))) << "MASK_M1 bit " << other;
+  set(b, regs::mask_m1::addr, 0);
+  set(b, regs::mask_m2::addr, regs::mask_m2::encode(1u << f1));
+  EXPECT_TRUE(coincidence(b, cell(f1), cell(f2))) << "MASK_M2 bit " << f1;
+  set(b, regs::mask_m2::addr, regs::mask_m2::encode(1u << f2));
+  EXPECT_FALSE(coincidence(b, cell(f1), cell(f2))) << "MASK_M2 bit " << f2;
+  set(b, regs::mask_m2::addr, 0);
+  EXPECT_TRUE(coincidence(b, cell(f1), cell(f2)));
+  // A two-macrocell MAGIC-I pattern: the vetoing pair with an accepted one is accepted (the
+  // OR over the pairs); its accepted macrocell masked, it is vetoed.
+  const AzCase c = az_case();
+  ASSERT_GE(c.m1, 0);
+  int x = -1;  // a MAGIC-I macrocell that bin c.veto's table does not pair with c.m2 either
+  for (int m = 0; m < n_macrocells && x < 0; ++m)
+    if (m != c.m1 && tables().az_tables[c.veto].selected(m, c.m2) == false) x = m;
+  int y = -1;  // one it does pair with c.m2
+  for (int m = 0; m < n_macrocells && y < 0; ++m)
+    if (tables().az_tables[c.veto].selected(m, c.m2)) y = m;
+  ASSERT_GE(x, 0);
+  ASSERT_GE(y, 0);
+  point(b, c.veto);
+  EXPECT_FALSE(coincidence(b, cell(x) | cell(y), cell(c.m2)));
+  set(b, regs::mask_m1::addr, regs::mask_m1::encode(1u << y));
+  EXPECT_TRUE(coincidence(b, cell(x) | cell(y), cell(c.m2))) << "MASK_M1 bit " << y;
+  expect_lockstep(b);
+}
+
+TEST(BoardTriggerPath, DelaysTakeEffect) {
+  const auto [f1, f2] = far_pair();
+  ASSERT_GE(f1, 0);
+  Bench b(tables());
+  point(b, 0);
+  // Simultaneous L1s: the decision comes later by the delay of the later line.
+  std::vector<std::int64_t> decided_after;  // cycles from the first L1 to the veto
+  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{0, 0}, {7, 7}, {15, 0}, {0, 11}}) {
+    set(b, regs::delay::addr, regs::delay::encode(d1, d2));
+    const std::int64_t start = b.cycles();
+    EXPECT_TRUE(coincidence(b, cell(f1), cell(f2))) << "delays " << d1 << ", " << d2;
+    const auto rises = b.veto_rises(start);
+    decided_after.push_back(rises.empty() ? -1 : rises.front() - start);
+  }
+  EXPECT_EQ(decided_after[1], decided_after[0] + 7);
+  EXPECT_EQ(decided_after[2], decided_after[0] + 15);
+  EXPECT_EQ(decided_after[3], decided_after[0] + 11);
+  // MAGIC-II's L1 16 cycles (80 ns) after MAGIC-I's, within the +-90 ns coincidence: MAGIC-I
+  // delayed by 15 still pairs (1 cycle apart), MAGIC-II delayed by 15 does not (155 ns).
+  const int lag = 16;
+  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{0, 0}, {15, 0}, {0, 15}}) {
+    set(b, regs::delay::addr, regs::delay::encode(d1, d2));
+    EXPECT_EQ(coincidence(b, cell(f1), cell(f2), lag), d2 != 15) << "delays " << d1 << ", " << d2
+                                                                 << ", MAGIC-II " << lag << " cycles later";
+  }
+  expect_lockstep(b);
+}
+
+TEST(BoardTriggerPath, AzTimeoutFailsOpenAndRaisesStatus) {
+  const auto [f1, f2] = far_pair();
+  ASSERT_GE(f1, 0);
+  const std::int64_t cycles_per_ms = Board200::cycles_per_age_unit;  // the Az age counts ms
+  Bench b(tables());
+  b.write(regs::az_timeout::addr, regs::az_timeout::encode(1));  // 1 ms
+  point(b, 0);
+  EXPECT_EQ(regs::status::az_stale.decode(b.read(regs::status::addr)), 0u);
+  // STATUS read every cycle from here on: it follows the reference's az_stale, read_latency - 1
+  // cycles late (the read table samples it one edge after the address is registered).
+  const std::int64_t written = b.cycles();
+  std::int64_t stale_from = -1;
+  for (std::int64_t i = 0; i < cycles_per_ms * 11 / 10; ++i) {
+    b.present(regs::status::addr);
+    b.cycle();
+    const std::int64_t k = b.cycles() - 1;
+    const bool stale = regs::status::az_stale.decode(b.rdata());
+    ASSERT_EQ(stale, b.reference_stale(k - (regs::read_latency - 2)))
+        << "STATUS at cycle " << k;
+    if (stale && stale_from < 0) stale_from = k;
+  }
+  ASSERT_GE(stale_from, 0) << "az_stale never rose";
+  EXPECT_GT(stale_from - written, cycles_per_ms * 9 / 10);
+  EXPECT_FALSE(coincidence(b, cell(f1), cell(f2))) << "vetoed with a stale Az";
+  // A write of AZ restarts the age: vetoes again, STATUS clear.
+  b.write(regs::az::addr, regs::az::encode(az_turn_of_bin(0), 1));
+  b.idle(8);
+  EXPECT_EQ(regs::status::az_stale.decode(b.read(regs::status::addr)), 0u);
+  EXPECT_TRUE(coincidence(b, cell(f1), cell(f2)));
+  // No limit (0): never stale.
+  b.write(regs::az_timeout::addr, 0);
+  b.idle(cycles_per_ms * 3 / 2);
+  EXPECT_EQ(regs::status::az_stale.decode(b.read(regs::status::addr)), 0u);
+  EXPECT_TRUE(coincidence(b, cell(f1), cell(f2)));
+  expect_lockstep(b);
+}
+
+// Controls rewritten every few hundred cycles under dense traffic: the reference, told each
+// write write_latency edges later, agrees on every cycle of the veto line.
+TEST(BoardTriggerPath, ControlsChangedUnderTrafficStayInLockstep) {
+  ScenarioConfig sc;
+  sc.scenario = "pileup";
+  sc.events = 3000;
+  sc.seed = 13;
+  const Stimulus stim = generate_stimulus(sc, tables().geometry, CycleTiming::of<Board200>());
+  Sampler sampler(stim, Board200::period_ps);
+  Bench b(tables());
+  point(b, 3);
+  std::mt19937 rng(2026);
+  std::int64_t n = 0;
+  while (sampler.step() < sampler.end_step()) {
+    const RawInputs in = sampler.next();
+    if (++n % 97 == 0) {
+      switch (rng() % 6) {
+        case 0: b.present_write(regs::mode::addr, rng() % 4); break;
+        case 1: b.present_write(regs::delay::addr, regs::delay::encode(rng() % 16, rng() % 16)); break;
+        case 2: b.present_write(regs::mask_m1::addr, rng() & rng() & 0x7ffff); break;
+        case 3: b.present_write(regs::mask_m2::addr, rng() & rng() & 0x7ffff); break;
+        case 4: b.present_write(regs::az::addr, regs::az::encode(rng() & 0xffff, rng() % 8 != 0)); break;
+        default: b.present_write(regs::mode::addr, regs::mode::mode_values::az_tables); break;
+      }
+    }
+    b.cycle(in.m1, in.m2);
+  }
+  b.idle(100);
+  EXPECT_GT(b.reference_counts().pairs, 100u);
+  EXPECT_GT(b.reference_counts().vetoed, 10u);
+  expect_lockstep(b);
+}
+
+// --- Counters ------------------------------------------------------------------------------
+
+void expect_counters(Bench& b, const char* what) {
+  const ReferenceCounts& want = b.reference_counts();
+  EXPECT_EQ(b.read(regs::pairs::addr), want.pairs) << what;
+  EXPECT_EQ(b.read(regs::accepted::addr), want.accepted) << what;
+  EXPECT_EQ(b.read(regs::vetoed::addr), want.vetoed) << what;
+  EXPECT_EQ(b.read(regs::last_m1::addr), want.last_m1.to_ulong()) << what;
+  EXPECT_EQ(b.read(regs::last_m2::addr), want.last_m2.to_ulong()) << what;
+  for (std::uint32_t i = 0; i < regs::mc_m1::size; ++i) {
+    EXPECT_EQ(b.read(regs::mc_m1::addr_of(i)), std::min<std::uint64_t>(want.m1[i], 0xffff))
+        << what << ": MC_M1 " << i;
+    EXPECT_EQ(b.read(regs::mc_m2::addr_of(i)), std::min<std::uint64_t>(want.m2[i], 0xffff))
+        << what << ": MC_M2 " << i;
+  }
+}
+
+TEST(BoardCounters, EqualTheReferencesCountsAndClear) {
+  // Gamma-like coincidences (same or neighbouring macrocells, the "gamma" scenario), Az
+  // tables at a fixed pointing.
+  ScenarioConfig sc;
+  sc.scenario = "gamma";
+  sc.events = 2000;
+  sc.seed = 5;
+  const Stimulus stim = generate_stimulus(sc, tables().geometry, CycleTiming::of<Board200>());
+  Sampler sampler(stim, Board200::period_ps);
+  Bench b(tables());
+  point(b, 2);
+  while (sampler.step() < sampler.end_step()) {
+    const RawInputs in = sampler.next();
+    b.cycle(in.m1, in.m2);
+  }
+  b.idle(100);
+  const ReferenceCounts& want = b.reference_counts();
+  ASSERT_GT(want.pairs, 1000u);
+  ASSERT_GT(want.accepted, 10u);
+  ASSERT_GT(want.vetoed, 10u);
+  int cells = 0;
+  for (int i = 0; i < n_macrocells; ++i) cells += want.m1[i] > 0 && want.m2[i] > 0;
+  EXPECT_GT(cells, 10) << "the stimulus reaches most macrocells";
+  expect_counters(b, "after the run");
+  // CLEAR (bit 0) clears every counter and capture; a write of 0 does not.
+  b.write(regs::clear::addr, regs::clear::encode(0));
+  b.idle(10);
+  EXPECT_EQ(b.read(regs::pairs::addr), want.pairs);
+  b.write(regs::clear::addr, regs::clear::encode(1));
+  b.idle(10);
+  b.clear_reference_counts();
+  expect_counters(b, "after CLEAR");
+  expect_lockstep(b);
+}
+
+TEST(BoardCounters, MacrocellCountersSaturateAt16Bits) {
+  // 65535 + 40 pairs with MAGIC-I macrocell a and MAGIC-II macrocell b: their counters stop at
+  // 65535, PAIRS counts on.
+  const auto [f1, f2] = far_pair();
+  ASSERT_GE(f1, 0);
+  Bench b(tables());
+  point(b, 0);
+  const std::uint64_t n = 0xffff + 40;
+  const int period = 25;  // cycles per coincidence: past the busy time (20 cycles)
+  for (std::uint64_t e = 0; e < n; ++e) {
+    b.cycle(lines(true, cell(f1)), lines(true, cell(f2)));
+    b.idle(period - 1);
+    if (e + 1 == 0xffff - 2) {  // just below saturation
+      b.idle(40);
+      EXPECT_EQ(b.read(regs::mc_m1::addr_of(f1)), 0xffffu - 2);
+    }
+  }
+  b.idle(100);
+  ASSERT_EQ(b.reference_counts().pairs, n);
+  EXPECT_EQ(b.read(regs::pairs::addr), n);
+  EXPECT_EQ(b.read(regs::vetoed::addr), n);
+  EXPECT_EQ(b.read(regs::mc_m1::addr_of(f1)), 0xffffu);
+  EXPECT_EQ(b.read(regs::mc_m2::addr_of(f2)), 0xffffu);
+  expect_counters(b, "saturated");
+  expect_lockstep(b);
+}
+
+}  // namespace
+}  // namespace topo::board_test
