@@ -79,19 +79,9 @@ module topo_veto_board (
   reg  [15:0] az_timeout_q; // Az age limit, ms
   reg         az_strobe_q;  // AZ was written in the previous cycle (with az_turn_q new)
 
-  // The readable values that the blocks below make (declared here for the register map).
-  wire [31:0]         pairs_count;     // decided pairs (saturating)
-  wire [31:0]         accepted_count;  // accepted pairs (saturating)
-  wire [31:0]         vetoed_count;    // vetoed pairs (saturating)
-  wire [16*NumMc-1:0] m1_mc_count;     // per-macrocell capture counts, 16 bits each
-  wire [16*NumMc-1:0] m2_mc_count;
-  reg  [18:0]         last_m1_q;       // patterns of the last decided pair
-  reg  [18:0]         last_m2_q;
-  wire                az_stale;        // the core's status: the Az is older than its limit
-
-  // The register map (generated): Reg<Name>Addr, Reg<Name><Field>Lsb / Width / Reset, the
-  // write decode regs_wr_<name> and, per read region, regs_<region>_group_hit and
-  // regs_<region>_table.
+  // The register map (generated), first part: Reg<Name>Addr, Reg<Name><Field>Lsb / Width /
+  // Reset, and the write decode regs_wr_<name>. (The second part, the read regions, is
+  // included before the read multiplexer.)
   `include "topo_veto_board_regs.vh"
 
   // The bus, registered on the way in, in two stages (_p_q, then _q). Each register's load
@@ -194,6 +184,7 @@ module topo_veto_board (
   wire        accept;
   wire [18:0] decision_m1;
   wire [18:0] decision_m2;
+  wire        az_stale;
 
   topo_veto_core_200mhz u_core (
     .clk_i            (clk_i),
@@ -220,6 +211,9 @@ module topo_veto_board (
   );
 
   // --- Counters and captures --------------------------------------------------------------
+  wire [31:0] pairs_count;
+  wire [31:0] accepted_count;
+  wire [31:0] vetoed_count;
 
   // The counters' events, registered next to the core (decision_valid would otherwise have
   // to reach all 41 counters, spread over the die, in one cycle).
@@ -248,6 +242,8 @@ module topo_veto_board (
     .count_o (vetoed_count)
   );
 
+  wire [16*NumMc-1:0] m1_mc_count;  // per-macrocell capture counts, 16 bits each
+  wire [16*NumMc-1:0] m2_mc_count;
   genvar i;
   generate
     for (i = 0; i < NumMc; i = i + 1) begin : g_mc_count
@@ -273,6 +269,8 @@ module topo_veto_board (
   reg [18:0] last_m2_p_q;  // the MAGIC-II pattern of that decision (stage 1)
   reg [18:0] last_m1_d_q;  // the MAGIC-I pattern of that decision
   reg [18:0] last_m2_d_q;  // the MAGIC-II pattern of that decision
+  reg [18:0] last_m1_q;    // patterns of the last decided pair
+  reg [18:0] last_m2_q;
   always @(posedge clk_i) begin
     last_we_p_q <= decision_valid | cnt_clr_p_d;
     last_m1_p_q <= decision_m1;
@@ -286,6 +284,13 @@ module topo_veto_board (
   end
 
   // --- Read mux (pipelined) ---------------------------------------------------------------
+  // The register map (generated), second part: per read region <region> (lo: the single
+  // registers; mc_m1, mc_m2: the arrays), Regs<Region>Groups, regs_<region>_group_hit (one-hot,
+  // the group of four that reg_addr_i lies in) and regs_<region>_table (the readable values by
+  // address, from the signals above).
+  `define TOPO_VETO_BOARD_REGS_READ
+  `include "topo_veto_board_regs.vh"
+  `undef TOPO_VETO_BOARD_REGS_READ
   // Stage A: the address, registered twice (the second time per group). Stage B: 4-to-1
   // multiplexers by address bits [1:0] within groups of four registers (the single registers
   // in RegsLoGroups groups, each camera's macrocell counts in RegsMcM1Groups), and one-hot

@@ -3,17 +3,20 @@
 // Inputs (SHA-256):
 //   023c02dc863abe1e964d91f4294506ab8de2c26be50af1a6bd007c412730a63e  rtl/topo_veto_board_regs.txt
 //   e69e1b1ce5d0e13f90bf3211b2afb504757f01aead3666c9198c0f9cb14ea7a5  hls/gen/regmap.hpp
-//   ff78cc0ca5233aab5f3d7d0c0b8de6a007babe2af8861e0434966d9309055af3  hls/gen/regmap.cpp
+//   d9118cf280cf74dd8f32fa10336c50a3f5c39bfe703cd8436f04dbd68b952009  hls/gen/regmap.cpp
 //   86010eebea4f877aab649708791bd78506ce166d66e4e53468ded2c61e3bb48f  hls/gen/regmap_main.cpp
 //
-// The board's register map, included by rtl/topo_veto_board.v after its signal
-// declarations: the addresses, fields and reset values (parameters), the bus's write
-// decode and, for the pipelined read multiplexer, each region's one-hot group decode
-// and its readable values by address (every signal named here is the board top's).
+// The board's register map, included twice by rtl/topo_veto_board.v: at the top, the
+// addresses, fields and reset values (parameters) and the bus's write decode; with
+// TOPO_VETO_BOARD_REGS_READ defined, before its read multiplexer (after every signal
+// named here is declared), each read region's one-hot group decode and its readable
+// values by address (every signal named here is the board top's).
 // Bus: 7-bit word addresses, 32-bit data; a write takes effect 3 edges after it is presented, a read
 // returns 5 cycles after its address.
 // A bench that defines TOPO_VETO_BOARD_REGS_PARAMS_ONLY before including it (and undefines
 // it after) gets the parameters alone.
+
+`ifndef TOPO_VETO_BOARD_REGS_READ
 
 /* verilator lint_off UNUSEDPARAM */  // the whole map, whether the board top uses it or not
 localparam int RegsAddrBits = 7;  // word address bits
@@ -124,6 +127,7 @@ localparam int RegMcM2CountLsb = 0;  // [15:0] count: 16-bit, saturating
 localparam int RegMcM2CountWidth = 16;
 localparam logic [15:0] RegMcM2CountReset = 16'h0;
 localparam int RegsWriteDataBits = 19;  // the write data bits that rw registers hold ([RegsWriteDataBits-1:0])
+/* verilator lint_on UNUSEDPARAM */
 
 `ifndef TOPO_VETO_BOARD_REGS_PARAMS_ONLY
 
@@ -136,16 +140,21 @@ wire regs_wr_mask_m1 = (reg_addr_i == RegMaskM1Addr);
 wire regs_wr_mask_m2 = (reg_addr_i == RegMaskM2Addr);
 wire regs_wr_az_timeout = (reg_addr_i == RegAzTimeoutAddr);
 
+`endif  // TOPO_VETO_BOARD_REGS_PARAMS_ONLY
+
+`else  // TOPO_VETO_BOARD_REGS_READ
+
+/* verilator lint_off UNUSEDPARAM */
 // Read: per region, whether reg_addr_i lies in its group g (one-hot, all zero for an
 // address outside the region), and the readable values by address, the value at
 // base + k in bits [W*k +: W] (0 where nothing is read).
 localparam int RegsLoGroups = 4;  // 0x00 .. 0x0f: the single registers
 localparam int RegsLoWidth = 32;  // bits of each value
 wire [3:0] regs_lo_group_hit;
-assign regs_lo_group_hit[0] = (reg_addr_i[6:2] == 5'h00);
-assign regs_lo_group_hit[1] = (reg_addr_i[6:2] == 5'h01);
-assign regs_lo_group_hit[2] = (reg_addr_i[6:2] == 5'h02);
-assign regs_lo_group_hit[3] = (reg_addr_i[6:2] == 5'h03);
+assign regs_lo_group_hit[0] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h0);
+assign regs_lo_group_hit[1] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h1);
+assign regs_lo_group_hit[2] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h2);
+assign regs_lo_group_hit[3] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h3);
 wire [32*16-1:0] regs_lo_table = {
   32'h0,  // 0x0f nothing
   32'h0,  // 0x0e nothing
@@ -167,25 +176,25 @@ wire [32*16-1:0] regs_lo_table = {
 localparam int RegsMcM1Groups = 5;  // 0x20 .. 0x33: MC_M1
 localparam int RegsMcM1Width = 16;  // bits of each value
 wire [4:0] regs_mc_m1_group_hit;
-assign regs_mc_m1_group_hit[0] = (reg_addr_i[6:2] == 5'h08);
-assign regs_mc_m1_group_hit[1] = (reg_addr_i[6:2] == 5'h09);
-assign regs_mc_m1_group_hit[2] = (reg_addr_i[6:2] == 5'h0a);
-assign regs_mc_m1_group_hit[3] = (reg_addr_i[6:2] == 5'h0b);
-assign regs_mc_m1_group_hit[4] = (reg_addr_i[6:2] == 5'h0c);
+assign regs_mc_m1_group_hit[0] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h0);
+assign regs_mc_m1_group_hit[1] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h1);
+assign regs_mc_m1_group_hit[2] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h2);
+assign regs_mc_m1_group_hit[3] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h3);
+assign regs_mc_m1_group_hit[4] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h4);
 wire [16*20-1:0] regs_mc_m1_table = {
   16'h0, m1_mc_count  // MC_M1[18] (top) .. [0]
 };
 localparam int RegsMcM2Groups = 5;  // 0x40 .. 0x53: MC_M2
 localparam int RegsMcM2Width = 16;  // bits of each value
 wire [4:0] regs_mc_m2_group_hit;
-assign regs_mc_m2_group_hit[0] = (reg_addr_i[6:2] == 5'h10);
-assign regs_mc_m2_group_hit[1] = (reg_addr_i[6:2] == 5'h11);
-assign regs_mc_m2_group_hit[2] = (reg_addr_i[6:2] == 5'h12);
-assign regs_mc_m2_group_hit[3] = (reg_addr_i[6:2] == 5'h13);
-assign regs_mc_m2_group_hit[4] = (reg_addr_i[6:2] == 5'h14);
+assign regs_mc_m2_group_hit[0] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h0);
+assign regs_mc_m2_group_hit[1] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h1);
+assign regs_mc_m2_group_hit[2] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h2);
+assign regs_mc_m2_group_hit[3] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h3);
+assign regs_mc_m2_group_hit[4] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h4);
 wire [16*20-1:0] regs_mc_m2_table = {
   16'h0, m2_mc_count  // MC_M2[18] (top) .. [0]
 };
-
-`endif  // TOPO_VETO_BOARD_REGS_PARAMS_ONLY
 /* verilator lint_on UNUSEDPARAM */
+
+`endif  // TOPO_VETO_BOARD_REGS_READ

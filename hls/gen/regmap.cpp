@@ -471,10 +471,11 @@ std::string write_verilog(const RegMap& map, const Provenance& p) {
   std::ostringstream o;
   provenance_lines(o, p, "// ");
   o << "//\n"
-       "// The board's register map, included by rtl/topo_veto_board.v after its signal\n"
-       "// declarations: the addresses, fields and reset values (parameters), the bus's write\n"
-       "// decode and, for the pipelined read multiplexer, each region's one-hot group decode\n"
-       "// and its readable values by address (every signal named here is the board top's).\n"
+       "// The board's register map, included twice by rtl/topo_veto_board.v: at the top, the\n"
+       "// addresses, fields and reset values (parameters) and the bus's write decode; with\n"
+       "// TOPO_VETO_BOARD_REGS_READ defined, before its read multiplexer (after every signal\n"
+       "// named here is declared), each read region's one-hot group decode and its readable\n"
+       "// values by address (every signal named here is the board top's).\n"
        "// Bus: " << ab << "-bit word addresses, " << bus.data_bits
     << "-bit data; a write takes effect " << bus.write_latency
     << " edges after it is presented, a read\n// returns " << bus.read_latency
@@ -482,6 +483,7 @@ std::string write_verilog(const RegMap& map, const Provenance& p) {
        "// A bench that defines TOPO_VETO_BOARD_REGS_PARAMS_ONLY before including it (and undefines\n"
        "// it after) gets the parameters alone.\n\n";
 
+  o << "`ifndef TOPO_VETO_BOARD_REGS_READ\n\n";
   o << "/* verilator lint_off UNUSEDPARAM */  // the whole map, whether the board top uses it "
        "or not\n";
   o << "localparam int RegsAddrBits = " << ab << ";  // word address bits\n";
@@ -514,7 +516,8 @@ std::string write_verilog(const RegMap& map, const Provenance& p) {
   for (const Register& r : map.regs)
     if (r.access == Access::rw) write_bits = std::max(write_bits, r.data_width());
   o << "localparam int RegsWriteDataBits = " << write_bits
-    << ";  // the write data bits that rw registers hold ([RegsWriteDataBits-1:0])\n\n";
+    << ";  // the write data bits that rw registers hold ([RegsWriteDataBits-1:0])\n";
+  o << "/* verilator lint_on UNUSEDPARAM */\n\n";
   o << "`ifndef TOPO_VETO_BOARD_REGS_PARAMS_ONLY\n\n";
 
   o << "// Write decode: reg_addr_i addresses the register (a write needs reg_we_i too).\n";
@@ -522,8 +525,9 @@ std::string write_verilog(const RegMap& map, const Provenance& p) {
     if (r.writable())
       o << "wire regs_wr_" << lower(r.name) << " = (reg_addr_i == Reg" << camel(r.name)
         << "Addr);\n";
-  o << "\n";
-
+  o << "\n`endif  // TOPO_VETO_BOARD_REGS_PARAMS_ONLY\n\n";
+  o << "`else  // TOPO_VETO_BOARD_REGS_READ\n\n";
+  o << "/* verilator lint_off UNUSEDPARAM */\n";
   o << "// Read: per region, whether reg_addr_i lies in its group g (one-hot, all zero for an\n"
        "// address outside the region), and the readable values by address, the value at\n"
        "// base + k in bits [W*k +: W] (0 where nothing is read).\n";
@@ -534,9 +538,22 @@ std::string write_verilog(const RegMap& map, const Provenance& p) {
       << (rg.array ? ": " + rg.array->name : ": the single registers") << "\n";
     o << "localparam int " << P << "Width = " << rg.width << ";  // bits of each value\n";
     o << "wire [" << rg.groups - 1 << ":0] regs_" << rg.name << "_group_hit;\n";
-    for (unsigned g = 0; g < rg.groups; ++g)
-      o << "assign regs_" << rg.name << "_group_hit[" << g << "] = (reg_addr_i[" << ab - 1
-        << ":2] == " << vhex(ab - 2, (rg.base >> 2) + g, static_cast<int>((ab + 1) / 4)) << ");\n";
+    // The region by the bits above the group index, when the region is aligned to its
+    // power-of-two span, and the group by its index bits; else the group by all the bits.
+    unsigned index_bits = 0;
+    while ((1u << index_bits) < rg.groups) ++index_bits;
+    const unsigned above = 2 + index_bits;  // lowest bit above the group index
+    const bool split = above < ab && rg.base % (1u << above) == 0;
+    for (unsigned g = 0; g < rg.groups; ++g) {
+      o << "assign regs_" << rg.name << "_group_hit[" << g << "] = ";
+      if (split && index_bits > 0)
+        o << "(reg_addr_i[" << ab - 1 << ":" << above << "] == "
+          << vhex(ab - above, rg.base >> above) << ") && (reg_addr_i[" << above - 1
+          << ":2] == " << vhex(index_bits, g) << ");\n";
+      else
+        o << "(reg_addr_i[" << ab - 1 << ":2] == "
+          << vhex(ab - 2, (rg.base >> 2) + g, static_cast<int>((ab + 1) / 4)) << ");\n";
+    }
     const unsigned slots = 4 * rg.groups;
     o << "wire [" << rg.width << "*" << slots << "-1:0] regs_" << rg.name << "_table = {\n";
     if (rg.array) {
@@ -579,8 +596,8 @@ std::string write_verilog(const RegMap& map, const Provenance& p) {
     }
     o << "};\n";
   }
-  o << "\n`endif  // TOPO_VETO_BOARD_REGS_PARAMS_ONLY\n";
-  o << "/* verilator lint_on UNUSEDPARAM */\n";
+  o << "/* verilator lint_on UNUSEDPARAM */\n\n";
+  o << "`endif  // TOPO_VETO_BOARD_REGS_READ\n";
   return o.str();
 }
 
