@@ -594,10 +594,22 @@ struct VetoKernel {
     return B<W>(value);
   }
 
-  // One-hot code of the delay: bit i set when the delay is i cycles. A decoder in synthesis;
-  // written as a shift, it costs a simulator one operation instead of a compare per bit.
+  // One-hot code of the delay: bit i set when the delay is i cycles, one compare per bit.
+  // (Written as a shift, 1 << delay, synthesis made each bit a flip-flop with a constant input
+  // and the decoder its set/reset pin: an SR path of 5 ns from the board's delay register.)
   static B<sel_bits> one_hot_delay(const B<Cfg::delay_bits>& delay) {
-    return shl(k<sel_bits>(1), delay);
+    std::array<B<1>, sel_bits> is{};
+    for (int i = 0; i < sel_bits; ++i) is[i] = delay == k<Cfg::delay_bits>(i);
+    return pack<sel_bits>(is.data());
+  }
+
+  // Single bits into a vector, b[0] the lowest.
+  template <int N>
+  static B<N> pack(const B<1>* b) {
+    if constexpr (N == 1)
+      return b[0];
+    else
+      return concat(pack<N - 1>(b + 1), b[0]);
   }
   static B<1> far_delay(const B<Cfg::delay_bits>& delay) {
     return ~(delay < k<Cfg::delay_bits>(near_delays));
