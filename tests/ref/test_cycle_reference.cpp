@@ -1,17 +1,22 @@
-// Hand-worked timelines of sim/TIMING.md at 200 MHz (W = 2, B = 20, C = 18, H = 20, F = 3,
-// D = 3, S = 6): every expected step number below is worked out from the spec, not taken from
-// the reference.
+// Hand-worked timelines of sim/TIMING.md at every supported clock: every expected step number
+// below is worked out from the spec's figures (F, W, D, S, B, C, H of the clock), not taken
+// from the reference. The comments quote the numbers at 200 MHz (W = 2, B = 20, C = 18,
+// H = 20, F = 3, D = 3, S = 6); 100 MHz (F = 2, W = 1, D = 2: no line register, the one-cycle
+// window) and 400 MHz (W = 4, B = 40, C = 36, H = 40) run the same timelines.
 //
 // Raw inputs at step r reach the capture logic at r + F (two synchronizer flops, then the line
-// register after the delay line), so an L1 raw-high from step 10 has its edge at step 13, its
-// capture window at 13..14, pairs at 14 (= 13 + W - 1) and is shown after step 17 (= 14 + D);
-// the pair is decided with the Az, Az valid and mode presented at step 14 + 1 - S = 9.
+// register after the delay line where the clock has one), so at 200 MHz an L1 raw-high from
+// step 10 has its edge at step 13, its capture window at 13..14, pairs at 14 (= 13 + W - 1) and
+// is shown after step 17 (= 14 + D); the pair is decided with the Az, Az valid and mode
+// presented at step 14 + 1 - S = 9.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
 #include "ref_test_util.hpp"
+#include "topo/supported_clocks.hpp"
 
 using namespace topo_test;
 using topo::BoardOutputs;
@@ -20,35 +25,6 @@ using topo::CycleTiming;
 using topo::RawInputs;
 
 namespace {
-
-using Cfg = topo::BoardTiming<200>;
-constexpr int F = Cfg::front_latency_cycles;  // raw input -> capture logic, at delay 0
-constexpr int W = Cfg::window_cycles;
-constexpr int D = Cfg::decision_stages;        // pairing step -> shown
-constexpr int S = Cfg::table_control_stages;   // decision controls presented S - 1 before pairing
-constexpr int B = Cfg::busy_cycles;
-constexpr int C = Cfg::coincidence_cycles;
-constexpr int H = Cfg::veto_hold_cycles;
-
-static_assert(W == 2 && B == 20 && C == 18 && H == 20 && F == 3 && D == 3 && S == 6 &&
-                  Cfg::sync_stages == 2 && Cfg::line_stages == 1,
-              "the timelines below are worked out for these figures");
-
-// The steps of an event whose L1 lines are raw-high from step `raw` on, at delay 0.
-constexpr int edge_of(int raw) { return raw + F; }              // 10 -> 13
-constexpr int pair_of(int raw) { return edge_of(raw) + W - 1; }  // 10 -> 14
-constexpr int shown_of(int raw) { return pair_of(raw) + D; }     // 10 -> 17
-// The core's input sample (DecisionTrace::m1_source_sample) holding the pins' sample h of raw
-// step `raw`: the DDR input register passes it on one step later.
-constexpr int input_sample_of(int raw, int half = 0) {
-  return 2 * (raw + Cfg::io_register_stages) + half;
-}
-// The step whose Az, Az valid and mode decide a pair formed at step k (TIMING.md step 2).
-constexpr int decision_controls_of(int k) { return k + 1 - S; }  // 14 -> 9
-
-static_assert(edge_of(10) == 13 && pair_of(10) == 14 && shown_of(10) == 17 &&
-                  decision_controls_of(pair_of(10)) == 9,
-              "the worked numbers quoted in the comments");
 
 constexpr int M1 = 1;
 constexpr int M2 = 2;
@@ -61,17 +37,76 @@ const topo::Pattern c4 = cells({4});
 const topo::Pattern c5 = cells({5});
 const topo::Pattern c9 = cells({9});
 
-Script coincidence(int steps, int m1_raw, int m2_raw, topo::Pattern p1, topo::Pattern p2) {
-  Script s(steps);
-  s.pulse(M1, m1_raw, 2, p1).pulse(M2, m2_raw, 2, p2);
-  return s;
+// The timelines at the clock of the test's parameter.
+class ClockTimeline : public ::testing::TestWithParam<int> {
+ protected:
+  const CycleTiming t_ = topo::cycle_timing_of(GetParam());
+  const int F = t_.front_latency_cycles;  // raw input -> capture logic, at delay 0
+  const int W = t_.window_cycles;
+  const int D = t_.decision_stages;       // pairing step -> shown
+  const int S = t_.table_control_stages;  // decision controls presented S - 1 before pairing
+  const int B = t_.busy_cycles;
+  const int C = t_.coincidence_cycles;
+  const int H = t_.veto_hold_cycles;
+
+  void SetUp() override {
+    // Assumptions of the timelines below, true at every supported clock.
+    ASSERT_EQ(t_.sync_stages, 2);
+    ASSERT_EQ(t_.samples_per_cycle, 2);
+    ASSERT_EQ(H, B) << "the veto-hold timelines take the hold equal to the busy time";
+    ASSERT_GT(B, C) << "an edge just after the busy time is out of reach of the first";
+    ASSERT_GE(C, 4);
+  }
+
+  CycleTiming timing() const { return t_; }
+  // The steps of an event whose L1 lines are raw-high from step `raw` on, at delay 0.
+  int edge_of(int raw) const { return raw + F; }              // 10 -> 13
+  int pair_of(int raw) const { return edge_of(raw) + W - 1; }  // 10 -> 14
+  int shown_of(int raw) const { return pair_of(raw) + D; }     // 10 -> 17
+  // The core's input sample (DecisionTrace::m1_source_sample) holding the pins' sample h of
+  // raw step `raw`: the DDR input register passes it on one step later.
+  int input_sample_of(int raw, int half = 0) const {
+    return 2 * (raw + t_.sync_stages - t_.core_sync_stages) + half;
+  }
+  // The step whose Az, Az valid and mode decide a pair formed at step k (TIMING.md step 2).
+  int decision_controls_of(int k) const { return k + 1 - S; }  // 14 -> 9
+
+  // A script of n steps at 200 MHz, longer where the busy time and the hold are.
+  int len(int n) const { return n + 2 * std::max(0, B - 20); }
+  Script script(int n) const { return Script(len(n)); }
+  Script coincidence(int steps, int m1_raw, int m2_raw, topo::Pattern p1,
+                     topo::Pattern p2) const {
+    Script s(steps);
+    s.pulse(M1, m1_raw, 2, p1).pulse(M2, m2_raw, 2, p2);
+    return s;
+  }
+};
+
+std::string clock_name(const ::testing::TestParamInfo<int>& info) {
+  return std::to_string(info.param) + "MHz";
 }
 
-TEST(CycleReferenceTimeline, SingleCoincidenceIsShownWMinusOnePlusDStepsAfterTheEdgeStep) {
-  const auto out = run_reference(coincidence(60, 10, 10, c0, c0), timing200());
+using CycleReferenceTimeline = ClockTimeline;
+INSTANTIATE_TEST_SUITE_P(Clocks, CycleReferenceTimeline,
+                         ::testing::ValuesIn(topo::supported_clocks_mhz), clock_name);
+
+// The 200 MHz numbers the comments quote.
+TEST(CycleReferenceTimelineComments, QuoteThe200MHzFigures) {
+  using Cfg = topo::BoardTiming<200>;
+  EXPECT_EQ(Cfg::front_latency_cycles, 3);
+  EXPECT_EQ(Cfg::window_cycles, 2);
+  EXPECT_EQ(Cfg::decision_stages, 3);
+  EXPECT_EQ(Cfg::table_control_stages, 6);
+  EXPECT_EQ(Cfg::busy_cycles, 20);
+  EXPECT_EQ(Cfg::coincidence_cycles, 18);
+  EXPECT_EQ(Cfg::veto_hold_cycles, 20);
+}
+
+TEST_P(CycleReferenceTimeline, SingleCoincidenceIsShownWMinusOnePlusDStepsAfterTheEdgeStep) {
+  const auto out = run_reference(coincidence(len(60), 10, 10, c0, c0), timing());
   const int shown = shown_of(10);  // 17 = 10 + F + W - 1 + D
   EXPECT_EQ(decision_steps(out), std::vector<int>{shown});
-  EXPECT_EQ(shown - edge_of(10), Cfg::decision_latency_cycles);
+  EXPECT_EQ(shown - edge_of(10), t_.decision_latency_cycles);
   EXPECT_TRUE(out[shown].accept);
   EXPECT_EQ(out[shown].decision_m1, c0);
   EXPECT_EQ(out[shown].decision_m2, c0);
@@ -80,8 +115,8 @@ TEST(CycleReferenceTimeline, SingleCoincidenceIsShownWMinusOnePlusDStepsAfterThe
   EXPECT_EQ(out[shown + 1], BoardOutputs{});
 }
 
-TEST(CycleReferenceTimeline, VetoIsHeldForHSteps) {
-  const auto out = run_reference(coincidence(60, 10, 10, c0, c9), timing200());
+TEST_P(CycleReferenceTimeline, VetoIsHeldForHSteps) {
+  const auto out = run_reference(coincidence(len(60), 10, 10, c0, c9), timing());
   const int shown = shown_of(10);  // 17
   EXPECT_EQ(decision_steps(out), std::vector<int>{shown});
   EXPECT_FALSE(out[shown].accept);
@@ -89,16 +124,22 @@ TEST(CycleReferenceTimeline, VetoIsHeldForHSteps) {
 }
 
 // At B = H a second pair is shown no earlier than H steps after the first, when the veto has
-// just expired; a longer hold makes the clearing and reloading visible.
-constexpr int long_hold_cycles = 30;
-CycleTiming long_hold() {
-  CycleTiming t = timing200();
-  t.veto_hold_cycles = long_hold_cycles;
-  return t;
-}
+// just expired; a longer hold (B + 10, 30 at 200 MHz) makes the clearing and reloading visible.
+class CycleReferenceVetoHold : public ClockTimeline {
+ protected:
+  const int long_hold_cycles = B + 10;
+  CycleTiming long_hold() const {
+    CycleTiming t = timing();
+    t.veto_hold_cycles = long_hold_cycles;
+    return t;
+  }
+  const int after_busy = 10 + B + 1;  // raw step of a second event just after the busy time: 31
+};
+INSTANTIATE_TEST_SUITE_P(Clocks, CycleReferenceVetoHold,
+                         ::testing::ValuesIn(topo::supported_clocks_mhz), clock_name);
 
-TEST(CycleReferenceTimeline, VetoIsClearedByALaterAccept) {
-  Script s = coincidence(90, 10, 10, c0, c9);
+TEST_P(CycleReferenceVetoHold, ClearedByALaterAccept) {
+  Script s = coincidence(len(90), 10, 10, c0, c9);
   s.pulse(M1, 10 + B, 2, c0).pulse(M2, 10 + B, 2, c0);  // edges at 33 = 13 + B: a new capture
   const auto out = run_reference(s, long_hold());
   EXPECT_EQ(decision_steps(out), (std::vector<int>{shown_of(10), shown_of(10 + B)}));  // 17, 37
@@ -106,105 +147,108 @@ TEST(CycleReferenceTimeline, VetoIsClearedByALaterAccept) {
   EXPECT_EQ(veto_steps(out), range(shown_of(10), shown_of(10 + B) - 1));  // 17 .. 36, not .. 46
 }
 
-TEST(CycleReferenceTimeline, VetoIsReloadedByALaterVeto) {
-  Script s = coincidence(100, 10, 10, c0, c9);
-  s.pulse(M1, 31, 2, c0).pulse(M2, 31, 2, c9);
+TEST_P(CycleReferenceVetoHold, ReloadedByALaterVeto) {
+  Script s = coincidence(len(100), 10, 10, c0, c9);
+  s.pulse(M1, after_busy, 2, c0).pulse(M2, after_busy, 2, c9);
   const auto out = run_reference(s, long_hold());
-  EXPECT_EQ(decision_steps(out), (std::vector<int>{shown_of(10), shown_of(31)}));  // 17, 38
-  EXPECT_EQ(veto_steps(out), range(shown_of(10), shown_of(31) + long_hold_cycles - 1));  // ..67
+  EXPECT_EQ(decision_steps(out), (std::vector<int>{shown_of(10), shown_of(after_busy)}));  // 17, 38
+  EXPECT_EQ(veto_steps(out),
+            range(shown_of(10), shown_of(after_busy) + long_hold_cycles - 1));  // 17 .. 67
 }
 
-TEST(CycleReferenceTimeline, VetoExpiresBeforeALaterVetoAtDefaultHold) {
-  Script s = coincidence(90, 10, 10, c0, c9);
-  s.pulse(M1, 31, 2, c0).pulse(M2, 31, 2, c9);
-  const auto out = run_reference(s, timing200());
+TEST_P(CycleReferenceVetoHold, ExpiresBeforeALaterVetoAtDefaultHold) {
+  Script s = coincidence(len(90), 10, 10, c0, c9);
+  s.pulse(M1, after_busy, 2, c0).pulse(M2, after_busy, 2, c9);
+  const auto out = run_reference(s, timing());
   std::vector<int> expected = range(shown_of(10), shown_of(10) + H - 1);  // 17 .. 36
-  for (int n : range(shown_of(31), shown_of(31) + H - 1)) expected.push_back(n);  // 38 .. 57
+  for (int n : range(shown_of(after_busy), shown_of(after_busy) + H - 1))
+    expected.push_back(n);  // 38 .. 57
   EXPECT_EQ(veto_steps(out), expected);  // low after step 37
 }
 
 // The window of an edge at step 13 covers capture-logic steps 13..14, i.e. raw steps 10..11.
-TEST(CycleReferenceTimeline, MacrocellPulseFromOneCycleBeforeTheWindowIsCaptured) {
-  Script s(40);
+TEST_P(CycleReferenceTimeline, MacrocellPulseFromOneCycleBeforeTheWindowIsCaptured) {
+  Script s = script(40);
   s.l1(M1, 10, 2).macrocells(M1, 9, 2, c0).pulse(M2, 10, 2, c0);  // raw 9..10
-  const auto out = run_reference(s, timing200());
+  const auto out = run_reference(s, timing());
   ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10)});
   EXPECT_EQ(out[shown_of(10)].decision_m1, c0);
 }
 
-TEST(CycleReferenceTimeline, MacrocellPulseEndingBeforeTheWindowIsNotCaptured) {
-  Script s(40);
+TEST_P(CycleReferenceTimeline, MacrocellPulseEndingBeforeTheWindowIsNotCaptured) {
+  Script s = script(40);
   s.l1(M1, 10, 2).macrocells(M1, 9, 1, c9).pulse(M2, 10, 2, c0);  // raw 9 only
-  const auto out = run_reference(s, timing200());
+  const auto out = run_reference(s, timing());
   ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10)});
   EXPECT_TRUE(out[shown_of(10)].decision_m1.none());
   EXPECT_TRUE(out[shown_of(10)].accept);  // empty pattern: fail open
 }
 
-TEST(CycleReferenceTimeline, MacrocellPulseOnTheLastWindowCycleIsCaptured) {
-  Script s(40);
+TEST_P(CycleReferenceTimeline, MacrocellPulseOnTheLastWindowCycleIsCaptured) {
+  Script s = script(40);
   s.l1(M1, 10, 2).macrocells(M1, 10 + W - 1, 2, c9).pulse(M2, 10, 2, c0);  // raw 11
-  const auto out = run_reference(s, timing200());
+  const auto out = run_reference(s, timing());
   ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10)});
   EXPECT_EQ(out[shown_of(10)].decision_m1, c9);
   EXPECT_FALSE(out[shown_of(10)].accept);
 }
 
-TEST(CycleReferenceTimeline, MacrocellPulseOneCycleAfterTheWindowIsNotCaptured) {
-  Script s(40);
+TEST_P(CycleReferenceTimeline, MacrocellPulseOneCycleAfterTheWindowIsNotCaptured) {
+  Script s = script(40);
   s.l1(M1, 10, 2).macrocells(M1, 10 + W, 2, c9).pulse(M2, 10, 2, c0);  // raw 12
-  const auto out = run_reference(s, timing200());
+  const auto out = run_reference(s, timing());
   ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10)});
   EXPECT_TRUE(out[shown_of(10)].decision_m1.none());
   EXPECT_TRUE(out[shown_of(10)].accept);
 }
 
-TEST(CycleReferenceTimeline, L1EdgeDuringBusyStartsNothing) {
+TEST_P(CycleReferenceTimeline, L1EdgeDuringBusyStartsNothing) {
   // M1 edges at 13 and 32 (= 13 + B - 1, busy); the M2 edge at 34 is 21 > C from the first.
-  Script s(80);
-  s.pulse(M1, 10, 2, c0).pulse(M1, 10 + B - 1, 2, c0).pulse(M2, 31, 2, c0);
-  static_assert(edge_of(31) - edge_of(10) > C, "the M2 edge is out of reach of the first");
-  EXPECT_TRUE(decision_steps(run_reference(s, timing200())).empty());
+  Script s = script(80);
+  s.pulse(M1, 10, 2, c0).pulse(M1, 10 + B - 1, 2, c0).pulse(M2, 10 + B + 1, 2, c0);
+  ASSERT_GT(edge_of(10 + B + 1) - edge_of(10), C) << "the M2 edge is out of reach of the first";
+  EXPECT_TRUE(decision_steps(run_reference(s, timing())).empty());
 }
 
-TEST(CycleReferenceTimeline, L1EdgeAtBusyEndStartsACapture) {
+TEST_P(CycleReferenceTimeline, L1EdgeAtBusyEndStartsACapture) {
   // M1 edges at 13 and 33 (= 13 + B); the M2 edge at 35 pairs with the second at 36.
-  Script s(80);
-  s.pulse(M1, 10, 2, c9).pulse(M1, 10 + B, 2, c0).pulse(M2, 32, 2, c0);
-  const auto out = run_reference(s, timing200());
-  ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(32)});  // 39
-  EXPECT_EQ(out[shown_of(32)].decision_m1, c0);
-  EXPECT_TRUE(out[shown_of(32)].accept);
+  Script s = script(80);
+  const int m2_raw = 10 + B + 2;  // 32
+  s.pulse(M1, 10, 2, c9).pulse(M1, 10 + B, 2, c0).pulse(M2, m2_raw, 2, c0);
+  const auto out = run_reference(s, timing());
+  ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(m2_raw)});  // 39
+  EXPECT_EQ(out[shown_of(m2_raw)].decision_m1, c0);
+  EXPECT_TRUE(out[shown_of(m2_raw)].accept);
 }
 
-TEST(CycleReferenceTimeline, M2EdgeCStepsAfterM1Pairs) {
-  const auto out = run_reference(coincidence(70, 10, 10 + C, c0, c0), timing200());
+TEST_P(CycleReferenceTimeline, M2EdgeCStepsAfterM1Pairs) {
+  const auto out = run_reference(coincidence(len(70), 10, 10 + C, c0, c0), timing());
   EXPECT_EQ(decision_steps(out), std::vector<int>{shown_of(10 + C)});  // M2 edge 31, pairs 32: 35
 }
 
-TEST(CycleReferenceTimeline, M2EdgeCPlusOneStepsAfterM1DoesNotPair) {
+TEST_P(CycleReferenceTimeline, M2EdgeCPlusOneStepsAfterM1DoesNotPair) {
   EXPECT_TRUE(
-      decision_steps(run_reference(coincidence(70, 10, 10 + C + 1, c0, c0), timing200())).empty());
+      decision_steps(run_reference(coincidence(len(70), 10, 10 + C + 1, c0, c0), timing())).empty());
 }
 
-TEST(CycleReferenceTimeline, M1EdgeCStepsAfterM2Pairs) {
-  const auto out = run_reference(coincidence(70, 10 + C, 10, c0, c0), timing200());
+TEST_P(CycleReferenceTimeline, M1EdgeCStepsAfterM2Pairs) {
+  const auto out = run_reference(coincidence(len(70), 10 + C, 10, c0, c0), timing());
   EXPECT_EQ(decision_steps(out), std::vector<int>{shown_of(10 + C)});  // 35
 }
 
-TEST(CycleReferenceTimeline, M1EdgeCPlusOneStepsAfterM2DoesNotPair) {
+TEST_P(CycleReferenceTimeline, M1EdgeCPlusOneStepsAfterM2DoesNotPair) {
   EXPECT_TRUE(
-      decision_steps(run_reference(coincidence(70, 10 + C + 1, 10, c0, c0), timing200())).empty());
+      decision_steps(run_reference(coincidence(len(70), 10 + C + 1, 10, c0, c0), timing())).empty());
 }
 
-TEST(CycleReferenceTimeline, AzPresentedSMinusOneStepsBeforeThePairingStepDecides) {
+TEST_P(CycleReferenceTimeline, AzPresentedSMinusOneStepsBeforeThePairingStepDecides) {
   // (4,5) is vetoed at 30 and accepted at 60 degrees; the pair forms at step 14, so the Az
   // presented at step 14 + 1 - S = 9 decides it (the table-control stages).
-  constexpr int taken = decision_controls_of(pair_of(10));  // 9
-  auto az_from = [](int step) {
-    Script s = coincidence(40, 10, 10, c4, c5);
+  const int taken = decision_controls_of(pair_of(10));  // 9
+  auto az_from = [&](int step) {
+    Script s = coincidence(len(40), 10, 10, c4, c5);
     s.from(step, [](RawInputs& in) { in.az_turn = az_60deg; });
-    const auto out = run_reference(s, timing200());
+    const auto out = run_reference(s, timing());
     EXPECT_TRUE(out[shown_of(10)].decision_valid);
     return out[shown_of(10)].accept;
   };
@@ -213,10 +257,10 @@ TEST(CycleReferenceTimeline, AzPresentedSMinusOneStepsBeforeThePairingStepDecide
   EXPECT_TRUE(az_from(taken - 1));
   EXPECT_FALSE(az_from(pair_of(10) - 1));  // 13: in force at the pairing step, but too late
   // 60 degrees presented only at step 9: that one step decides.
-  auto az_only_at = [](int step) {
-    Script s = coincidence(40, 10, 10, c4, c5);
+  auto az_only_at = [&](int step) {
+    Script s = coincidence(len(40), 10, 10, c4, c5);
     s.at(step, [](RawInputs& in) { in.az_turn = az_60deg; });
-    const auto out = run_reference(s, timing200());
+    const auto out = run_reference(s, timing());
     EXPECT_TRUE(out[shown_of(10)].decision_valid);
     return out[shown_of(10)].accept;
   };
@@ -225,14 +269,14 @@ TEST(CycleReferenceTimeline, AzPresentedSMinusOneStepsBeforeThePairingStepDecide
   EXPECT_FALSE(az_only_at(taken + 1));
 }
 
-TEST(CycleReferenceTimeline, ModeAndAzValidAreTakenWithTheAz) {
+TEST_P(CycleReferenceTimeline, ModeAndAzValidAreTakenWithTheAz) {
   // The vetoed pair (0,9), formed at 14: bypass or an invalid Az presented only at step 9
   // makes it fail open; one step earlier or later they are not the decision's.
-  constexpr int taken = decision_controls_of(pair_of(10));  // 9
-  auto accept_with = [](int step, const std::function<void(RawInputs&)>& change) {
-    Script s = coincidence(40, 10, 10, c0, c9);
+  const int taken = decision_controls_of(pair_of(10));  // 9
+  auto accept_with = [&](int step, const std::function<void(RawInputs&)>& change) {
+    Script s = coincidence(len(40), 10, 10, c0, c9);
     s.at(step, change);
-    const auto out = run_reference(s, timing200());
+    const auto out = run_reference(s, timing());
     EXPECT_TRUE(out[shown_of(10)].decision_valid);
     return out[shown_of(10)].accept;
   };
@@ -246,115 +290,126 @@ TEST(CycleReferenceTimeline, ModeAndAzValidAreTakenWithTheAz) {
   EXPECT_FALSE(accept_with(taken + 1, invalid));
 }
 
-TEST(CycleReferenceTimeline, ResetInTheMiddleOfAnEventLeavesNoDecision) {
+TEST_P(CycleReferenceTimeline, ResetInTheMiddleOfAnEventLeavesNoDecision) {
   // From step 12 (raw 10's samples are in the core's synchronizer, raw 11's, in the DDR input
   // register, reach the core at the reset step and are ignored) to the shown step 17 (the
   // outputs after a reset step are all 0).
   for (int reset_step : range(12, shown_of(10))) {
-    Script s = coincidence(60, 10, 10, c0, c9);
+    Script s = coincidence(len(60), 10, 10, c0, c9);
     s.at(reset_step, [](RawInputs& in) { in.reset = true; });
-    const auto out = run_reference(s, timing200());
+    const auto out = run_reference(s, timing());
     EXPECT_TRUE(decision_steps(out).empty()) << "reset at step " << reset_step;
     EXPECT_TRUE(veto_steps(out).empty()) << "reset at step " << reset_step;
   }
   // One step after the shown step, the decision has been shown and its veto lasts one step.
-  Script s = coincidence(60, 10, 10, c0, c9);
+  Script s = coincidence(len(60), 10, 10, c0, c9);
   s.at(shown_of(10) + 1, [](RawInputs& in) { in.reset = true; });
-  const auto out = run_reference(s, timing200());
+  const auto out = run_reference(s, timing());
   EXPECT_EQ(decision_steps(out), std::vector<int>{shown_of(10)});
   EXPECT_EQ(veto_steps(out), std::vector<int>{shown_of(10)});
 }
 
-TEST(CycleReferenceTimeline, ResetBeforeTheSynchronizerKeepsTheEvent) {
+TEST_P(CycleReferenceTimeline, ResetBeforeTheSynchronizerKeepsTheEvent) {
   // Reset at raw step 9 or 10: the pulse's samples of raw 10 are in the DDR input register,
   // which has no reset, and reach the core after the reset step.
   for (int reset_step : {9, 10}) {
-    Script s = coincidence(60, 10, 10, c0, c0);
+    Script s = coincidence(len(60), 10, 10, c0, c0);
     s.at(reset_step, [](RawInputs& in) { in.reset = true; });
-    EXPECT_EQ(decision_steps(run_reference(s, timing200())), std::vector<int>{shown_of(10)})
+    EXPECT_EQ(decision_steps(run_reference(s, timing())), std::vector<int>{shown_of(10)})
         << "reset at step " << reset_step;
   }
 }
 
-TEST(CycleReferenceTimeline, ResetAsTheFirstSamplesArriveKeepsTheSecond) {
+TEST_P(CycleReferenceTimeline, ResetAsTheFirstSamplesArriveKeepsTheSecond) {
   // Reset at step 11, when raw 10's samples reach the core: they are ignored, raw 11's make
   // the edge (14), the pair (15) and the decision (18). The pair's controls would be those
   // presented at 15 + 1 - S = 10, before the reset: all zero, so the (0,9) pair fails open.
-  Script s = coincidence(60, 10, 10, c0, c9);
+  Script s = coincidence(len(60), 10, 10, c0, c9);
+  // At 400 MHz they are presented after the reset (step 12): the pair is vetoed.
+  const bool controls_cleared = decision_controls_of(pair_of(11)) <= 11;
   s.at(11, [](RawInputs& in) { in.reset = true; });
-  const auto shown = decision_traces(s, timing200());
+  const auto shown = decision_traces(s, timing());
   ASSERT_EQ(shown.size(), 1u);
   EXPECT_EQ(shown[0].m1_source_sample, input_sample_of(11));
   EXPECT_EQ(shown[0].m1_edge_sample, 2 * (edge_of(11)));
   EXPECT_EQ(shown[0].pair_step, pair_of(11));
   EXPECT_EQ(shown[0].shown_step, shown_of(11));
-  EXPECT_TRUE(shown[0].accept);
-  EXPECT_TRUE(shown[0].fail_open);
+  EXPECT_EQ(shown[0].accept, controls_cleared);
+  EXPECT_EQ(shown[0].fail_open, controls_cleared);
 }
 
-TEST(CycleReferenceTimeline, FailsOpenAfterAResetUntilTheControlsHaveComeThrough) {
+TEST_P(CycleReferenceTimeline, FailsOpenAfterAResetUntilTheControlsHaveComeThrough) {
   // The (0,9) pair formed at 14 is decided with the controls presented at step 9. A reset at
   // step r clears the slow control: the presentations up to r read as all zero (Az invalid).
-  constexpr int taken = decision_controls_of(pair_of(10));  // 9
-  for (int reset_step : range(0, taken)) {
-    Script s = coincidence(60, 10, 10, c0, c9);
+  // A reset after raw step 10 would lose the event's first samples, so the resets end there;
+  // at 400 MHz the controls that decide come after that (step 11): every reset keeps them.
+  const int taken = decision_controls_of(pair_of(10));  // 9
+  for (int reset_step : range(0, std::min(taken, 10))) {
+    Script s = coincidence(len(60), 10, 10, c0, c9);
     s.at(reset_step, [](RawInputs& in) { in.reset = true; });
-    const auto out = run_reference(s, timing200());
+    const auto out = run_reference(s, timing());
     ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10)}) << "reset at " << reset_step;
     // Fail open exactly when the reset is at or after the step whose controls decide.
     EXPECT_EQ(out[shown_of(10)].accept, reset_step >= taken) << "reset at " << reset_step;
   }
 }
 
-TEST(CycleReferenceTimeline, FailsOpenBeforeTheControlsOfTheStartHaveComeThrough) {
+TEST_P(CycleReferenceTimeline, FailsOpenBeforeTheControlsOfTheStartHaveComeThrough) {
   // A pair formed at step k < S - 1 is decided with controls "presented" before step 0: all
-  // zero. Raw 0: pair at 4, controls of step -1; raw 1: pair at 5, controls of step 0.
-  static_assert(decision_controls_of(pair_of(0)) == -1 && decision_controls_of(pair_of(1)) == 0);
-  const auto at_0 = run_reference(coincidence(40, 0, 0, c0, c9), timing200());
-  ASSERT_EQ(decision_steps(at_0), std::vector<int>{shown_of(0)});
-  EXPECT_TRUE(at_0[shown_of(0)].accept);
-  const auto at_1 = run_reference(coincidence(40, 1, 1, c0, c9), timing200());
-  ASSERT_EQ(decision_steps(at_1), std::vector<int>{shown_of(1)});
-  EXPECT_FALSE(at_1[shown_of(1)].accept);
+  // zero. At 200 MHz raw 0: pair at 4, controls of step -1; raw 1: pair at 5, controls of
+  // step 0. At 400 MHz the earliest pair (raw 0) already has the controls of step 1.
+  const int first_presented = S - 1 - F - W + 1;  // raw step whose pair takes step 0's: 1
+  ASSERT_EQ(decision_controls_of(pair_of(first_presented)), 0);
+  if (first_presented >= 1) {
+    const int r = first_presented - 1;
+    const auto before = run_reference(coincidence(len(40), r, r, c0, c9), timing());
+    ASSERT_EQ(decision_steps(before), std::vector<int>{shown_of(r)});
+    EXPECT_TRUE(before[shown_of(r)].accept);
+  }
+  const int r = std::max(first_presented, 0);
+  const auto after = run_reference(coincidence(len(40), r, r, c0, c9), timing());
+  ASSERT_EQ(decision_steps(after), std::vector<int>{shown_of(r)});
+  EXPECT_FALSE(after[shown_of(r)].accept);
 }
 
-TEST(CycleReferenceTimeline, ResetClearsTheVetoLine) {
-  Script s = coincidence(60, 10, 10, c0, c9);
-  s.at(20, [](RawInputs& in) { in.reset = true; });
-  const auto out = run_reference(s, timing200());
-  EXPECT_EQ(veto_steps(out), range(shown_of(10), 19));  // 17 .. 19
+TEST_P(CycleReferenceTimeline, ResetClearsTheVetoLine) {
+  Script s = coincidence(len(60), 10, 10, c0, c9);
+  const int reset_step = shown_of(10) + 3;  // 20
+  s.at(reset_step, [](RawInputs& in) { in.reset = true; });
+  const auto out = run_reference(s, timing());
+  EXPECT_EQ(veto_steps(out), range(shown_of(10), reset_step - 1));  // 17 .. 19
 }
 
-TEST(CycleReferenceTimeline, ResetIgnoresTheOtherInputsOfItsStep) {
+TEST_P(CycleReferenceTimeline, ResetIgnoresTheOtherInputsOfItsStep) {
   // A pulse raw-high only at raw step 10 reaches the core at step 11: lost to a reset there,
   // kept with the reset one step earlier (the DDR input register has no reset).
-  auto decisions = [](int reset_step) {
-    Script s(40);
+  auto decisions = [&](int reset_step) {
+    Script s = script(40);
     s.pulse(M1, 10, 1, c0).pulse(M2, 10, 1, c0);
     s.at(reset_step, [](RawInputs& in) { in.reset = true; });
-    return decision_steps(run_reference(s, timing200()));
+    return decision_steps(run_reference(s, timing()));
   };
   EXPECT_TRUE(decisions(11).empty());
   EXPECT_EQ(decisions(10), std::vector<int>{shown_of(10)});
 }
 
-TEST(CycleReferenceTimeline, InputDelayShiftsTheEdge) {
-  Script s = coincidence(60, 10, 10, c0, c0);
+TEST_P(CycleReferenceTimeline, InputDelayShiftsTheEdge) {
+  Script s = coincidence(len(60), 10, 10, c0, c0);
   s.from(0, [](RawInputs& in) { in.m1_delay = 3; });
   // M1 edge at 16 = 13 + 3, M2 edge at 13: pair when M1 completes at 17, shown at 20.
-  EXPECT_EQ(decision_steps(run_reference(s, timing200())), std::vector<int>{shown_of(10) + 3});
+  EXPECT_EQ(decision_steps(run_reference(s, timing())), std::vector<int>{shown_of(10) + 3});
 }
 
-TEST(CycleReferenceTimeline, InputDelayDecidesTheCoincidence) {
+TEST_P(CycleReferenceTimeline, InputDelayDecidesTheCoincidence) {
   // M2 raw C steps after M1: edges 13 and 31 pair; one more cycle of M2 delay breaks it, one
   // cycle of M1 delay brings them closer.
-  auto decisions = [](unsigned d1, unsigned d2) {
-    Script s = coincidence(70, 10, 10 + C, c0, c0);
+  auto decisions = [&](unsigned d1, unsigned d2) {
+    Script s = coincidence(len(70), 10, 10 + C, c0, c0);
     s.from(0, [&](RawInputs& in) {
       in.m1_delay = d1;
       in.m2_delay = d2;
     });
-    return decision_steps(run_reference(s, timing200()));
+    return decision_steps(run_reference(s, timing()));
   };
   EXPECT_EQ(decisions(0, 0), std::vector<int>{shown_of(10 + C)});  // 35
   EXPECT_TRUE(decisions(0, 1).empty());
@@ -362,14 +417,14 @@ TEST(CycleReferenceTimeline, InputDelayDecidesTheCoincidence) {
   EXPECT_EQ(decisions(15, 15), std::vector<int>{shown_of(10 + C) + 15});  // 50
 }
 
-TEST(CycleReferenceTimeline, DelayChangeTakesEffectAtTheNextStep) {
+TEST_P(CycleReferenceTimeline, DelayChangeTakesEffectAtTheNextStep) {
   // M1 delay 5 presented from step 11, in force from 12: the sample z[12] (raw 10) enters the
   // line at 12 and leaves it at 17, the line register shows it at 18: the edge moves to 18,
   // pairs at 19 and is shown at 22. (z[11] left at 11; no sample leaves at 12 .. 16.)
-  auto run = [](int from) {
-    Script s = coincidence(60, 10, 10, c0, c0);
+  auto run = [&](int from) {
+    Script s = coincidence(len(60), 10, 10, c0, c0);
     s.from(from, [](RawInputs& in) { in.m1_delay = 5; });
-    return decision_traces(s, timing200());
+    return decision_traces(s, timing());
   };
   const auto moved = run(11);
   ASSERT_EQ(moved.size(), 1u);
@@ -389,20 +444,22 @@ TEST(CycleReferenceTimeline, DelayChangeTakesEffectAtTheNextStep) {
   EXPECT_EQ(kept[0].m1, c0);
 }
 
-TEST(CycleReferenceTimeline, LoweringTheDelayDropsTheOvertakenSample) {
+TEST_P(CycleReferenceTimeline, LoweringTheDelayDropsTheOvertakenSample) {
   // M1 L1 raw 10..11 with c0 at raw 10 and c9 at raw 11, delay 5 from the start: z[12] and
   // z[13] leave at 17 and 18 (edge 18, window 18..19, pattern c0 + c9). The delay lowered to 4
   // in force at 14: z[14] (all low) also leaves at 18 and, the later sample, is kept: z[13] is
   // dropped and the pattern is c0 alone. In force at 15 instead, z[15] overtakes z[14]: no loss.
   // Lowered to 3 in force at 14, z[14] and z[15] overtake z[12] and z[13]: no M1 edge at all.
-  auto traces = [](int lowered_from, unsigned to) {
-    Script s(60);
+  auto traces = [&](int lowered_from, unsigned to) {
+    Script s = script(60);
     s.l1(M1, 10, 2).macrocells(M1, 10, 1, c0).macrocells(M1, 11, 1, c9).pulse(M2, 10, 2, c0);
     s.from(0, [](RawInputs& in) { in.m1_delay = 5; });
     if (lowered_from >= 0) s.from(lowered_from, [=](RawInputs& in) { in.m1_delay = to; });
-    return decision_traces(s, timing200());
+    return decision_traces(s, timing());
   };
-  const topo::Pattern both = c0 | c9;
+  // The window sees raw 11 (c9) where it is two or more cycles long; at 100 MHz (W = 1) only
+  // raw 10, so the dropped sample is not visible there.
+  const topo::Pattern both = W >= 2 ? c0 | c9 : c0;
   const auto unchanged = traces(-1, 0);
   ASSERT_EQ(unchanged.size(), 1u);
   EXPECT_EQ(unchanged[0].m1_edge_sample, 2 * (edge_of(10) + 5));  // 18
@@ -422,22 +479,22 @@ TEST(CycleReferenceTimeline, LoweringTheDelayDropsTheOvertakenSample) {
   EXPECT_TRUE(traces(13, 3).empty());
 }
 
-TEST(CycleReferenceTimeline, RaisingTheDelayLeavesAGap) {
+TEST_P(CycleReferenceTimeline, RaisingTheDelayLeavesAGap) {
   // M1 L1 raw-high from 10 to 40: edge 13, busy 13..32. The delay raised from 0 to 1 in force
   // at 31 (presented at 30): z[30] leaves at 30, z[31] at 32, none at 31. The line register
   // shows the gap at 32 and the L1 rising again at 33 = 13 + B: a new capture, with its source
   // z[31] = raw 29. M2 pulses at raw 10 and 30 (edges 13 and 33) pair with both captures.
-  auto traces = [](bool raise) {
-    Script s(80);
-    s.pulse(M1, 10, 31, c0).pulse(M2, 10, 2, c0).pulse(M2, 10 + B, 2, c0);
-    if (raise) s.from(30, [](RawInputs& in) { in.m1_delay = 1; });
-    return decision_traces(s, timing200());
+  auto traces = [&](bool raise) {
+    Script s = script(80);
+    s.pulse(M1, 10, B + 11, c0).pulse(M2, 10, 2, c0).pulse(M2, 10 + B, 2, c0);
+    if (raise) s.from(10 + B, [](RawInputs& in) { in.m1_delay = 1; });
+    return decision_traces(s, timing());
   };
   const auto raised = traces(true);
   ASSERT_EQ(raised.size(), 2u);
   EXPECT_EQ(raised[0].shown_step, shown_of(10));  // 17
   EXPECT_EQ(raised[1].m1_edge_sample, 2 * (edge_of(10) + B));  // 33
-  EXPECT_EQ(raised[1].m1_source_sample, input_sample_of(29));
+  EXPECT_EQ(raised[1].m1_source_sample, input_sample_of(10 + B - 1));  // raw 29
   EXPECT_EQ(raised[1].m2_edge_sample, 2 * (edge_of(10 + B)));  // 33
   EXPECT_EQ(raised[1].shown_step, shown_of(10 + B));  // 37
   // Without the raise the L1 stays high: one edge, and the second M2 capture finds no partner.
@@ -446,64 +503,70 @@ TEST(CycleReferenceTimeline, RaisingTheDelayLeavesAGap) {
   EXPECT_EQ(steady[0].shown_step, shown_of(10));
 }
 
-TEST(CycleReferenceTimeline, RaisingTheDelayNeverRepeatsAnEdge) {
+TEST_P(CycleReferenceTimeline, RaisingTheDelayNeverRepeatsAnEdge) {
   // M1 pulse A at raw 10..11 (edge 13, busy 13..32) and pulse B at raw 28..29 (z[30], z[31],
   // edge 31: busy, starts nothing). The delay raised to 5 in force at 32 (presented at 31):
   // z[30] and z[31] have left; no sample leaves at 32 .. 36, so B is not seen again after the
   // busy time. M2 raw 33 (edge 36) would pair with a repeated B at 36; it is 23 > C from A.
-  auto decisions = [](int raised_from) {
-    Script s(90);
-    s.pulse(M1, 10, 2, c0).pulse(M1, 28, 2, c0).pulse(M2, 33, 2, c0);
+  const int pulse_b = 10 + B - 2;  // 28
+  const int m2_raw = 10 + B + 3;   // 33
+  auto decisions = [&](int raised_from) {
+    Script s = script(90);
+    s.pulse(M1, 10, 2, c0).pulse(M1, pulse_b, 2, c0).pulse(M2, m2_raw, 2, c0);
     s.from(raised_from, [](RawInputs& in) { in.m1_delay = 5; });
-    return decision_steps(run_reference(s, timing200()));
+    return decision_steps(run_reference(s, timing()));
   };
-  static_assert(edge_of(28) < edge_of(10) + B && edge_of(33) - edge_of(10) > C);
-  EXPECT_TRUE(decisions(31).empty());
+  ASSERT_LT(edge_of(pulse_b), edge_of(10) + B);
+  ASSERT_GT(edge_of(m2_raw) - edge_of(10), C);
+  EXPECT_TRUE(decisions(pulse_b + 3).empty());
   // Raised in force at 26 (presented at 25) instead, B itself is delayed: z[30] leaves at 35,
   // edge 36 after the busy time, pairs with M2 at 37, shown at 40.
-  EXPECT_EQ(decisions(25), std::vector<int>{shown_of(33)});
+  EXPECT_EQ(decisions(pulse_b - 3), std::vector<int>{shown_of(m2_raw)});
 }
 
-TEST(CycleReferenceTimeline, MaskInForceWhenTheSampleLeavesTheLineCounts) {
+TEST_P(CycleReferenceTimeline, MaskInForceWhenTheSampleLeavesTheLineCounts) {
   // M1 L1 raw 10..11 with c0 at raw 10, c9 at raw 11: window 13..14 sees the line outputs of
   // steps 12 and 13 (z[12], z[13]), each AND-ed with the mask in force at its step.
-  auto pattern = [](int mask_from, topo::Pattern mask, unsigned delay) {
-    Script s(60);
+  auto pattern = [&](int mask_from, topo::Pattern mask, unsigned delay) {
+    Script s = script(60);
     s.l1(M1, 10, 2).macrocells(M1, 10, 1, c0).macrocells(M1, 11, 1, c9).pulse(M2, 10, 2, c0);
     s.from(0, [=](RawInputs& in) { in.m1_delay = delay; });
     s.from(mask_from, [=](RawInputs& in) { in.m1_mask = mask; });
-    const auto shown = decision_traces(s, timing200());
+    const auto shown = decision_traces(s, timing());
     EXPECT_EQ(shown.size(), 1u);  // the L1 line is never masked
     return shown.empty() ? topo::Pattern{} : shown[0].m1;
   };
-  const topo::Pattern both = c0 | c9;
-  EXPECT_EQ(pattern(11, c0, 0), c9);    // in force at 12: masks z[12]
+  // z[13] (raw 11, c9) is in the window where it is two or more cycles long; at 100 MHz
+  // (W = 1) the window is z[12] alone.
+  const topo::Pattern late = W >= 2 ? c9 : topo::Pattern{};
+  const topo::Pattern both = c0 | late;
+  EXPECT_EQ(pattern(11, c0, 0), late);  // in force at 12: masks z[12]
   EXPECT_EQ(pattern(12, c0, 0), both);  // in force at 13: too late for z[12]
   EXPECT_EQ(pattern(12, c9, 0), c0);    // in force at 13: masks z[13]
   EXPECT_EQ(pattern(13, c9, 0), both);
   // With delay 3, z[12] leaves at 15: the mask in force there counts, not the one at 12.
-  EXPECT_EQ(pattern(14, c0, 3), c9);
+  EXPECT_EQ(pattern(14, c0, 3), late);
   EXPECT_EQ(pattern(15, c0, 3), both);
-  EXPECT_EQ(pattern(11, c0, 3), c9);
+  EXPECT_EQ(pattern(11, c0, 3), late);
   // Every macrocell masked: the L1 still pairs, the empty pattern fails open.
   EXPECT_TRUE(pattern(0, ~topo::Pattern{}, 0).none());
 }
 
-TEST(CycleReferenceTimeline, EmptyPatternIsAccepted) {
-  Script s(40);
+TEST_P(CycleReferenceTimeline, EmptyPatternIsAccepted) {
+  Script s = script(40);
   s.pulse(M1, 10, 2, c0).l1(M2, 10, 2);
-  const auto out = run_reference(s, timing200());
+  const auto out = run_reference(s, timing());
   ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10)});
   EXPECT_TRUE(out[shown_of(10)].accept);
   EXPECT_EQ(out[shown_of(10)].decision_m1, c0);
   EXPECT_TRUE(out[shown_of(10)].decision_m2.none());
 }
 
-TEST(CycleReferenceTimeline, BypassReservedAndInvalidAzAccept) {
-  auto verdict = [](const std::function<void(RawInputs&)>& change) {
-    Script s = coincidence(40, 10, 10, c0, c9);
+TEST_P(CycleReferenceTimeline, BypassReservedAndInvalidAzAccept) {
+  auto verdict = [&](const std::function<void(RawInputs&)>& change) {
+    Script s = coincidence(len(40), 10, 10, c0, c9);
     s.from(0, change);
-    const auto out = run_reference(s, timing200());
+    const auto out = run_reference(s, timing());
     EXPECT_TRUE(out[shown_of(10)].decision_valid);
     return out[shown_of(10)].accept;
   };
@@ -518,43 +581,45 @@ TEST(CycleReferenceTimeline, BypassReservedAndInvalidAzAccept) {
   }));
 }
 
-TEST(CycleReferenceTimeline, RingAndAzTablesDifferForANeighbourPair) {
-  auto accept_in = [](unsigned mode) {
-    Script s = coincidence(40, 10, 10, c0, c3);
+TEST_P(CycleReferenceTimeline, RingAndAzTablesDifferForANeighbourPair) {
+  auto accept_in = [&](unsigned mode) {
+    Script s = coincidence(len(40), 10, 10, c0, c3);
     s.from(0, [=](RawInputs& in) { in.mode = mode; });
-    return run_reference(s, timing200())[shown_of(10)].accept;
+    return run_reference(s, timing())[shown_of(10)].accept;
   };
   EXPECT_FALSE(accept_in(0));
   EXPECT_TRUE(accept_in(1));
 }
 
-TEST(CycleReferenceTimeline, EachCapturePairsOnce) {
+TEST_P(CycleReferenceTimeline, EachCapturePairsOnce) {
   // M1 edge 13, M2 edge 28 (pair at 29); a second M1 edge at 33 is within C of the M2 edge,
   // but that capture is taken.
-  Script s(90);
-  s.pulse(M1, 10, 2, c0).pulse(M2, 25, 2, c0).pulse(M1, 30, 2, c9);
-  const auto out = run_reference(s, timing200());
-  ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(25)});  // 32
-  EXPECT_EQ(out[shown_of(25)].decision_m1, c0);
+  Script s = script(90);
+  const int m2_raw = 10 + C - 3;  // 25
+  s.pulse(M1, 10, 2, c0).pulse(M2, m2_raw, 2, c0).pulse(M1, 10 + B, 2, c9);
+  ASSERT_LE(edge_of(10 + B) - edge_of(m2_raw), C);
+  const auto out = run_reference(s, timing());
+  ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(m2_raw)});  // 32
+  EXPECT_EQ(out[shown_of(m2_raw)].decision_m1, c0);
 }
 
-TEST(CycleReferenceTimeline, OnlyCompletedCapturesAreCandidates) {
+TEST_P(CycleReferenceTimeline, OnlyCompletedCapturesAreCandidates) {
   // M1 edges 13 and 33, M2 edge 31: when M2 completes (32) only the first M1 capture has
   // completed (the second completes at 34), and it is exactly C away: they pair, and the
   // second M1 capture finds nothing.
-  Script s(90);
-  s.pulse(M1, 10, 2, c9).pulse(M1, 30, 2, c0).pulse(M2, 10 + C, 2, c0);
-  CycleReference ref(project_tables(), timing200());
+  Script s = script(90);
+  s.pulse(M1, 10, 2, c9).pulse(M1, 10 + B, 2, c0).pulse(M2, 10 + C, 2, c0);
+  CycleReference ref(project_tables(), timing());
   const auto out = run(ref, s);
   ASSERT_EQ(decision_steps(out), std::vector<int>{shown_of(10 + C)});  // 35
   EXPECT_EQ(out[shown_of(10 + C)].decision_m1, c9);
 }
 
-TEST(CycleReferenceTimeline, TraceOfTheDecision) {
+TEST_P(CycleReferenceTimeline, TraceOfTheDecision) {
   // M1 raw 10 (edge 13), M2 raw 11 (edge 14): the pair forms when M2 completes at 15 and is
   // shown after step 18.
-  Script s = coincidence(40, 10, 11, c0, c0);
-  CycleReference ref(project_tables(), timing200());
+  Script s = coincidence(len(40), 10, 11, c0, c0);
+  CycleReference ref(project_tables(), timing());
   const int shown = shown_of(11);  // 18
   for (int n = 0; n <= shown; ++n) ref.step(s.inputs()[static_cast<std::size_t>(n)]);
   ASSERT_TRUE(ref.last_decision());
@@ -574,16 +639,24 @@ TEST(CycleReferenceTimeline, TraceOfTheDecision) {
 // The Az age with a 4-cycle "millisecond" (TIMING.md step 10): ticks at steps 3, 7, 11, ...
 // (P - 1 steps after the start, then every P). az_stale after step n compares the age after
 // step n - 3 with the limit in force at step n - 2 (presented at n - 3).
-constexpr int short_ms = 4;
-constexpr int lag = Cfg::az_stale_lag_cycles;  // the age compare and the flag: n - 3, n - 2
-static_assert(lag == 3, "TIMING.md step 10");
-CycleTiming short_age_unit() {
-  CycleTiming t = timing200();
-  t.cycles_per_age_unit = short_ms;
-  return t;
-}
+class CycleReferenceAzAge : public ClockTimeline {
+ protected:
+  static constexpr int short_ms = 4;
+  const int lag = t_.az_stale_lag_cycles;  // the age compare and the flag: n - 3, n - 2
+  void SetUp() override {
+    ClockTimeline::SetUp();
+    ASSERT_EQ(lag, 3) << "TIMING.md step 10";
+  }
+  CycleTiming short_age_unit() const {
+    CycleTiming t = timing();
+    t.cycles_per_age_unit = short_ms;
+    return t;
+  }
+};
+INSTANTIATE_TEST_SUITE_P(Clocks, CycleReferenceAzAge,
+                         ::testing::ValuesIn(topo::supported_clocks_mhz), clock_name);
 
-TEST(CycleReferenceAzAge, StaleThreeStepsAfterTheAgeReachesTheLimit) {
+TEST_P(CycleReferenceAzAge, StaleThreeStepsAfterTheAgeReachesTheLimit) {
   // Limit 2 ms from the start, no write: the age is 2 after step 7 (ticks at 3 and 7), the flag
   // rises after step 10 and stays.
   Script s(60);
@@ -592,7 +665,7 @@ TEST(CycleReferenceAzAge, StaleThreeStepsAfterTheAgeReachesTheLimit) {
   EXPECT_EQ(az_stale_steps(out), range(2 * short_ms - 1 + lag, 59));  // 10 .. 59
 }
 
-TEST(CycleReferenceAzAge, AWriteClearsTheFlagThreeStepsAfterItIsInForce) {
+TEST_P(CycleReferenceAzAge, AWriteClearsTheFlagThreeStepsAfterItIsInForce) {
   // As above, and the Az written at step 20 (strobe in force at 21): the age is 0 after steps
   // 21 and 22, 1 after the tick at 23, 2 after the tick at 27. The flag is high after 10 .. 23
   // (ages after 7 .. 20), low after 24 .. 29, high again from 30 (age after 27).
@@ -605,7 +678,7 @@ TEST(CycleReferenceAzAge, AWriteClearsTheFlagThreeStepsAfterItIsInForce) {
   EXPECT_EQ(az_stale_steps(out), expected);
 }
 
-TEST(CycleReferenceAzAge, TheLimitCountsTwoStepsAfterItIsInForce) {
+TEST_P(CycleReferenceAzAge, TheLimitCountsTwoStepsAfterItIsInForce) {
   // No limit until the limit 1 is presented at 20 (in force at 21): high after 23; the limit
   // removed at 40 (in force at 41): low after 43. The age is long past 1 by then.
   Script s(60);
@@ -615,7 +688,7 @@ TEST(CycleReferenceAzAge, TheLimitCountsTwoStepsAfterItIsInForce) {
   EXPECT_EQ(az_stale_steps(out), range(20 + lag, 40 + lag - 1));  // 23 .. 42
 }
 
-TEST(CycleReferenceAzAge, AResetRestartsTheAgeAndItsTick) {
+TEST_P(CycleReferenceAzAge, AResetRestartsTheAgeAndItsTick) {
   // Limit 1 from the start: high after 6 (age 1 after the tick at 3). A reset at step 20 clears
   // the age, the limit and the tick: the state after the reset is that before step 0, so the
   // first tick after it is at 20 + P = 24 and the flag rises again after 27 (the limit is back
@@ -629,13 +702,13 @@ TEST(CycleReferenceAzAge, AResetRestartsTheAgeAndItsTick) {
   EXPECT_EQ(az_stale_steps(out), expected);
 }
 
-TEST(CycleReferenceAzAge, StaleAtThePairingStepFailsOpen) {
+TEST_P(CycleReferenceAzAge, StaleAtThePairingStepFailsOpen) {
   // The vetoed (0,9) pair forms at 14 and is decided with az_stale shown after step 14. The
   // limit 1 presented from step 11 raises the flag after 14 (the age is 3 after step 11): the
   // pair fails open. Presented from 12, the flag rises after 15: too late, the pair is vetoed,
   // although the flag is high when the decision is shown (after 17).
-  auto decided = [](int limit_from) {
-    Script s = coincidence(60, 10, 10, c0, c9);
+  auto decided = [&](int limit_from) {
+    Script s = coincidence(len(60), 10, 10, c0, c9);
     s.from(limit_from, [](RawInputs& in) { in.az_timeout_ms = 1; });
     const auto out = run_reference(s, short_age_unit());
     EXPECT_EQ(az_stale_steps(out).front(), limit_from + lag);
@@ -649,10 +722,16 @@ TEST(CycleReferenceAzAge, StaleAtThePairingStepFailsOpen) {
 
 // Steps from the first raw step of the later L1 to the decision, at delay 0.
 int latency_steps(const CycleTiming& timing) {
-  Script s = coincidence(80, 10, 10, c0, c0);
+  Script s(80);
+  s.pulse(M1, 10, 2, c0).pulse(M2, 10, 2, c0);
   const auto out = run_reference(s, timing);
   const auto shown = decision_steps(out);
   return shown.size() == 1 ? shown[0] - 10 : -1;
+}
+
+TEST_P(CycleReferenceTimeline, LatencyIsFPlusWMinusOnePlusD) {
+  EXPECT_EQ(latency_steps(timing()), F + W - 1 + D);
+  EXPECT_EQ(latency_steps(timing()), t_.front_latency_cycles + t_.decision_latency_cycles);
 }
 
 // TIMING.md's table: raw_decision_cycles = F + W - 1 + D is 2 + 1 - 1 + 2 = 4 at 100 MHz,
@@ -667,8 +746,7 @@ TEST(CycleReferenceLatency, At100MHz) {
 
 TEST(CycleReferenceLatency, At200MHz) {
   EXPECT_EQ(latency_steps(timing200()), 7);
-  EXPECT_EQ(latency_steps(timing200()), F + W - 1 + D);
-  EXPECT_EQ(Cfg::raw_decision_cycles, 7);
+  EXPECT_EQ(topo::BoardTiming<200>::raw_decision_cycles, 7);
 }
 
 TEST(CycleReferenceLatency, At400MHz) {
@@ -760,9 +838,8 @@ TEST(CycleReferenceValidation, RejectsAnInconsistentPipeline) {
 }
 
 TEST(CycleReferenceValidation, AcceptsEverySupportedClock) {
-  EXPECT_EQ(rejection(CycleTiming::of<topo::BoardTiming<100>>()), "");
-  EXPECT_EQ(rejection(timing200()), "");
-  EXPECT_EQ(rejection(CycleTiming::of<topo::BoardTiming<400>>()), "");
+  for (int mhz : topo::supported_clocks_mhz)
+    EXPECT_EQ(rejection(topo::cycle_timing_of(mhz)), "") << mhz << " MHz";
 }
 
 TEST(CycleReferenceValidation, RejectsInputsOutOfRange) {
