@@ -7,11 +7,6 @@ set(TOPO_TABLE_FILES
   "${TOPO_TABLES_DIR}/az_bins.txt"
   "${TOPO_TABLES_DIR}/selection.txt")
 
-add_library(topo_file_hash STATIC gen/file_hash.cpp)
-target_include_directories(topo_file_hash PUBLIC gen)
-target_link_libraries(topo_file_hash PUBLIC OpenSSL::Crypto)
-topo_warnings(topo_file_hash)
-
 # ROM contents and Az thresholds, from the tables.
 add_executable(topo-romgen gen/romgen.cpp)
 target_link_libraries(topo-romgen PRIVATE topo_core topo_file_hash Boost::program_options)

@@ -4,7 +4,7 @@
 //   023c02dc863abe1e964d91f4294506ab8de2c26be50af1a6bd007c412730a63e  rtl/topo_veto_board_regs.txt
 //   e69e1b1ce5d0e13f90bf3211b2afb504757f01aead3666c9198c0f9cb14ea7a5  hls/gen/regmap.hpp
 //   d9118cf280cf74dd8f32fa10336c50a3f5c39bfe703cd8436f04dbd68b952009  hls/gen/regmap.cpp
-//   86010eebea4f877aab649708791bd78506ce166d66e4e53468ded2c61e3bb48f  hls/gen/regmap_main.cpp
+//   55c8b66490b301b7d67ae8b274601cc5f4ab99b13c37d2e72811ae00cf43696a  hls/gen/regmap_main.cpp
 //
 // The board's slow-control registers (rtl/topo_veto_board.v) for slow-control software
 // and tests: addresses, fields (shift, width, mask), reset values, named field values

@@ -26,6 +26,13 @@ target_link_libraries(topo_core PUBLIC topo_spec)
 target_compile_definitions(topo_core PRIVATE TOPO_TABLES_DIR="${TOPO_TABLES_DIR}")
 topo_warnings(topo_core)
 
+# SHA-256 of input files, for the provenance lines of every generated file (the generators in
+# hls/ and the trigger-chain tools).
+add_library(topo_file_hash STATIC src/file_hash.cpp)
+target_include_directories(topo_file_hash PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(topo_file_hash PUBLIC OpenSSL::Crypto)
+topo_warnings(topo_file_hash)
+
 # Camera pictures (text and SVG) of the tools.
 add_library(topo_camera_view STATIC src/camera_view.cpp)
 target_link_libraries(topo_camera_view PUBLIC topo_core)

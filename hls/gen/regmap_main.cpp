@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "file_hash.hpp"
+#include "topo/file_hash.hpp"
 #include "regmap.hpp"
 #include "topo/cli.hpp"
 
@@ -80,9 +80,9 @@ int main(int argc, char** argv) {
     topo::regmap::RegMap map = topo::regmap::load_regmap(regs_path);
     topo::regmap::Provenance p;
     p.regen_hint = "Regenerate with: cmake --build <build> --target regen-rtl";
-    p.inputs.push_back({topo::hls::sha256_file(regs_path), topo::hls::relative_to(regs_path, root)});
+    p.inputs.push_back({topo::sha256_file(regs_path), topo::relative_to(regs_path, root)});
     for (const std::string& f : inputs)
-      p.inputs.push_back({topo::hls::sha256_file(f), topo::hls::relative_to(f, root)});
+      p.inputs.push_back({topo::sha256_file(f), topo::relative_to(f, root)});
     if (mutate == "swap_decode") {
       const std::size_t comma = swap.find(',');
       if (comma == std::string::npos) {

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "file_hash.hpp"
+#include "topo/file_hash.hpp"
 #include "topo/cli.hpp"
 #include "topo/tables.hpp"
 
@@ -37,7 +37,7 @@ std::string rom_header(const topo::Tables& t, const topo::TableFiles& files,
   std::ostringstream o;
   o << "// Generated file: do not edit. Written by topo-romgen (hls/gen/romgen.cpp) from:\n";
   for (const std::string& f : {files.geometry, files.az_bins, files.selection})
-    o << "//   " << topo::hls::sha256_file(f) << "  " << topo::hls::relative_to(f, root) << "\n";
+    o << "//   " << topo::sha256_file(f) << "  " << topo::relative_to(f, root) << "\n";
   o << "#pragma once\n\n#include <cstdint>\n\nnamespace topo::hls::rom {\n\n";
   o << "inline constexpr int n_az_bins = " << n_bins << ";\n";
   o << "inline constexpr int ring_table = " << n_bins << ";  // after the Az tables\n";

@@ -8,7 +8,7 @@
 #include <iostream>
 #include <vector>
 
-#include "file_hash.hpp"
+#include "topo/file_hash.hpp"
 #include "topo/cli.hpp"
 #include "topo_hls/record.hpp"
 #include "verilog.hpp"
@@ -55,7 +55,7 @@ std::vector<std::string> header_lines(const topo::hls::Netlist& net, const Prove
           " flip-flops",
       "Inputs (SHA-256):"};
   for (const std::string& f : p.inputs)
-    lines.push_back("  " + topo::hls::sha256_file(f) + "  " + topo::hls::relative_to(f, p.root));
+    lines.push_back("  " + topo::sha256_file(f) + "  " + topo::relative_to(f, p.root));
   return lines;
 }
 

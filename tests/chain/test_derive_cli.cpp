@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "file_hash.hpp"
+#include "topo/file_hash.hpp"
 #include "tool_run.hpp"
 #include "topo/tables.hpp"
 
@@ -64,7 +64,7 @@ TEST(TopoDerive, WritesATableSetThatTopoTablesAccepts) {
   EXPECT_TRUE(contains(check.out, "12 selected combinations")) << check.out;
   const std::string selection = slurp(d / "set" / "selection.txt");
   EXPECT_TRUE(contains(selection, "# Input: " + (d / "ev.txt").string() + " (SHA-256 " +
-                                      topo::hls::sha256_file((d / "ev.txt").string()) + ")"));
+                                      topo::sha256_file((d / "ev.txt").string()) + ")"));
   EXPECT_TRUE(contains(selection, "--efficiency 0.5"));
   EXPECT_TRUE(contains(selection, "Ties: pairs of equal weight are"));
   EXPECT_EQ(slurp(d / "set" / "geometry.txt"), slurp(topo::TableFiles::project_defaults().geometry));

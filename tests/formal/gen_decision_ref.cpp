@@ -11,8 +11,6 @@
 #include <boost/program_options.hpp>
 
 #include <cstdint>
-#include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -115,28 +113,11 @@ int main(int argc, char** argv) {
     std::cerr << "topo-formal-ref: " << e.what() << "\n" << opts << "\n";
     return 2;
   }
-  std::string text;
   try {
     const topo::Tables tables = topo::load_tables(topo::TableFiles::in_dir(tables_dir));
-    text = write_reference(tables);
+    topo::cli::write_file_atomically(out_path, write_reference(tables));
   } catch (const std::exception& e) {
     std::cerr << "topo-formal-ref: " << e.what() << "\n";
-    return 1;
-  }
-  // Write to a temporary file and rename, so that no half-written file is ever left behind.
-  const std::string tmp = out_path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f.flush()) {
-      std::cerr << "topo-formal-ref: cannot write " << tmp << "\n";
-      std::remove(tmp.c_str());
-      return 1;
-    }
-  }
-  if (std::rename(tmp.c_str(), out_path.c_str()) != 0) {
-    std::cerr << "topo-formal-ref: cannot rename " << tmp << " to " << out_path << "\n";
-    std::remove(tmp.c_str());
     return 1;
   }
   return 0;

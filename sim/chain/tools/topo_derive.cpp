@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "topo/camera_view.hpp"
-#include "file_hash.hpp"
+#include "topo/file_hash.hpp"
 #include "topo/cli.hpp"
 #include "topo/derive.hpp"
 
@@ -151,7 +151,7 @@ HitMap load_input(const std::string& path, const topo::AzBins& az_bins) {
 }
 
 std::string input_line(const std::string& path) {
-  return path + " (SHA-256 " + topo::hls::sha256_file(path) + ")";
+  return path + " (SHA-256 " + topo::sha256_file(path) + ")";
 }
 
 int run_merge(const Options& o) {

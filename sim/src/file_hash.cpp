@@ -1,4 +1,4 @@
-#include "file_hash.hpp"
+#include "topo/file_hash.hpp"
 
 #include <openssl/evp.h>
 
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace topo::hls {
+namespace topo {
 
 std::string sha256_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -38,4 +38,4 @@ std::string relative_to(const std::string& path, const std::string& root) {
   return rel.generic_string();
 }
 
-}  // namespace topo::hls
+}  // namespace topo

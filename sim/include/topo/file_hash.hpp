@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace topo::hls {
+namespace topo {
 
 // Lower-case hex SHA-256 of a file's bytes; throws std::runtime_error naming the file if it
 // cannot be read.
@@ -12,4 +12,4 @@ std::string sha256_file(const std::string& path);
 // `path` relative to `root` when it lies below it, else unchanged.
 std::string relative_to(const std::string& path, const std::string& root);
 
-}  // namespace topo::hls
+}  // namespace topo
