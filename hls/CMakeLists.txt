@@ -34,8 +34,8 @@ target_include_directories(topo_kernel INTERFACE include "${TOPO_GENERATED_DIR}"
 target_link_libraries(topo_kernel INTERFACE topo_spec)  # topo/timing_contract.hpp
 add_dependencies(topo_kernel topo_rom_data)
 
-# Netlist recording and the Verilog writer.
-add_library(topo_netlist STATIC gen/netlist.cpp gen/verilog.cpp)
+# Netlist recording, the Verilog writer and the netlist interpreter.
+add_library(topo_netlist STATIC gen/netlist.cpp gen/verilog.cpp gen/interpret.cpp)
 target_include_directories(topo_netlist PUBLIC include gen)
 target_link_libraries(topo_netlist PUBLIC topo_kernel)
 topo_warnings(topo_netlist)
@@ -49,6 +49,7 @@ set(TOPO_RTL_INPUTS
   "${CMAKE_SOURCE_DIR}/sim/include/topo/timing_contract.hpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/config.hpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/kernel.hpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/ops.hpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/bits.hpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/rom.hpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/sym.hpp"

@@ -18,10 +18,6 @@ Netlist& current_netlist() {
 Recording::Recording(Netlist& netlist) : previous_(g_recording) { g_recording = &netlist; }
 Recording::~Recording() { g_recording = previous_; }
 
-std::uint64_t width_mask(int width) {
-  return width >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << width) - 1;
-}
-
 int Netlist::intern(const Node& n) {
   // Inputs and registers are distinct even when their shape is alike; their index tells apart.
   const auto key = std::make_tuple(static_cast<int>(n.op), n.width, n.a, n.b, n.c, n.value,
@@ -32,6 +28,32 @@ int Netlist::intern(const Node& n) {
   const int id = static_cast<int>(nodes_.size()) - 1;
   unique_.emplace(key, id);
   return id;
+}
+
+// An operation whose operands are all constants is the constant the op table computes.
+int Netlist::fold_constants(const Node& n) {
+  const EvalFn eval = op_info(n.op).eval;
+  if (!eval) return -1;
+  Operands o;
+  o.width = n.width;
+  o.lo = n.lo;
+  std::uint64_t* values[] = {&o.a, &o.b, &o.c};
+  const int operands[] = {n.a, n.b, n.c};
+  for (int i = 0; i < op_info(n.op).arity; ++i) {
+    if (!is_const(operands[i])) return -1;
+    *values[i] = cval(operands[i]);
+  }
+  if (n.b >= 0) o.b_width = nodes_[n.b].width;
+  return constant(n.width, op_eval(n.op, o));
+}
+
+// An operation no rule simplified: a constant if its operands are, else a (shared) node.
+int Netlist::make(const Node& n) {
+  if (folding_) {
+    const int folded = fold_constants(n);
+    if (folded >= 0) return folded;
+  }
+  return intern(n);
 }
 
 int Netlist::input(const std::string& name, int width, const std::string& comment) {
@@ -70,36 +92,31 @@ int Netlist::constant(int width, std::uint64_t value) {
 
 int Netlist::unary(Op op, int width, int a) {
   const Node& x = nodes_.at(a);
-  if (op == Op::not_) {
-    if (x.op == Op::constant) return constant(width, ~x.value);
-    if (x.op == Op::not_) return x.a;
-  }
-  if (op == Op::any) {
-    if (x.op == Op::constant) return constant(1, x.value != 0);
-    if (x.width == 1) return a;
-  }
+  if (op != Op::not_ && op != Op::any)
+    throw std::logic_error(std::string(op_info(op).name) + " is not a unary operation");
+  check_width(op, width, x.width);
   Node n{op, width};
   n.a = a;
+  if (folding_) {
+    const int folded = fold_constants(n);
+    if (folded >= 0) return folded;
+    if (op == Op::not_ && x.op == Op::not_) return x.a;
+    if (op == Op::any && x.width == 1) return a;
+  }
   return intern(n);
 }
 
+// The width a caller gives an operation must be its row's (ops.hpp).
+void Netlist::check_width(Op op, int width, int operand_width) const {
+  if (op_info(op).width == WidthRule::given) return;
+  if (width != op_result_width(op, operand_width))
+    throw std::logic_error(std::string(op_info(op).name) + " of the wrong result width");
+}
+
+// The algebraic rules of the binary operations (constant operands are folded before).
 int Netlist::fold_binary(Op op, int width, int a, int b) {
   const std::uint64_t m = width_mask(nodes_[a].width);
   const bool ca = is_const(a), cb = is_const(b);
-  if (ca && cb) {
-    const std::uint64_t x = cval(a), y = cval(b);
-    switch (op) {
-      case Op::and_: return constant(width, x & y);
-      case Op::or_: return constant(width, x | y);
-      case Op::xor_: return constant(width, x ^ y);
-      case Op::add: return constant(width, x + y);
-      case Op::sub: return constant(width, x - y);
-      case Op::eq: return constant(1, x == y);
-      case Op::ne: return constant(1, x != y);
-      case Op::lt: return constant(1, x < y);
-      default: break;
-    }
-  }
   switch (op) {
     case Op::and_:
       if ((ca && cval(a) == 0) || (cb && cval(b) == 0)) return constant(width, 0);
@@ -143,15 +160,19 @@ int Netlist::fold_binary(Op op, int width, int a, int b) {
 int Netlist::binary(Op op, int width, int a, int b) {
   if (nodes_.at(a).width != nodes_.at(b).width)
     throw std::logic_error("binary operation on operands of different widths");
+  if (op_info(op).arity != 2 || op == Op::shl || op == Op::concat)
+    throw std::logic_error(std::string(op_info(op).name) + " is not a same-width binary operation");
+  check_width(op, width, nodes_[a].width);
   // Commutative operations get a canonical operand order so that a&b and b&a are one node.
-  const bool commutative = op == Op::and_ || op == Op::or_ || op == Op::xor_ || op == Op::add ||
-                           op == Op::eq || op == Op::ne;
-  if (commutative && a > b) std::swap(a, b);
-  const int folded = fold_binary(op, width, a, b);
-  if (folded >= 0) return folded;
+  if (op_info(op).commutative && a > b) std::swap(a, b);
   Node n{op, width};
   n.a = a;
   n.b = b;
+  if (folding_) {
+    int folded = fold_constants(n);
+    if (folded < 0) folded = fold_binary(op, width, a, b);
+    if (folded >= 0) return folded;
+  }
   return intern(n);
 }
 
@@ -159,15 +180,16 @@ int Netlist::mux(int sel, int a, int b) {
   if (nodes_.at(sel).width != 1) throw std::logic_error("mux select wider than one bit");
   if (nodes_.at(a).width != nodes_.at(b).width)
     throw std::logic_error("mux of operands of different widths");
-  if (is_const(sel)) return cval(sel) ? a : b;
-  if (a == b) return a;
   const int width = nodes_[a].width;
-  // A one-bit mux between constants is the select itself or its inverse.
-  if (width == 1 && is_const(a) && is_const(b)) return cval(a) ? sel : unary(Op::not_, 1, sel);
   Node n{Op::mux, width};
   n.a = sel;
   n.b = a;
   n.c = b;
+  if (!folding_) return intern(n);
+  if (is_const(sel)) return cval(sel) ? a : b;
+  if (a == b) return a;
+  // A one-bit mux between constants is the select itself or its inverse.
+  if (width == 1 && is_const(a) && is_const(b)) return cval(a) ? sel : unary(Op::not_, 1, sel);
   return intern(n);
 }
 
@@ -180,34 +202,38 @@ int Netlist::enable_mux(int load, int x, int q) {
 
 int Netlist::slice(int width, int a, int lo) {
   const Node& x = nodes_.at(a);
-  if (lo < 0 || lo + width > x.width) throw std::logic_error("slice out of range");
+  if (lo < 0 || width < 1 || lo + width > x.width) throw std::logic_error("slice out of range");
+  Node n{Op::slice, width};
+  n.a = a;
+  n.lo = lo;
+  if (!folding_) return intern(n);
   if (lo == 0 && width == x.width) return a;
-  if (x.op == Op::constant) return constant(width, x.value >> lo);
+  const int folded = fold_constants(n);
+  if (folded >= 0) return folded;
   if (x.op == Op::slice) return slice(width, x.a, x.lo + lo);
   if (x.op == Op::concat) {
     const int low_width = nodes_[x.b].width;
     if (lo + width <= low_width) return slice(width, x.b, lo);
     if (lo >= low_width) return slice(width, x.a, lo - low_width);
   }
-  Node n{Op::slice, width};
-  n.a = a;
-  n.lo = lo;
   return intern(n);
 }
 
 int Netlist::shift_left(int a, int b) {
   const int width = nodes_.at(a).width;
   nodes_.at(b);
+  Node n{Op::shl, width};
+  n.a = a;
+  n.b = b;
+  if (!folding_) return intern(n);
+  const int folded = fold_constants(n);
+  if (folded >= 0) return folded;
   if (is_const(b)) {
     const std::uint64_t by = cval(b);
     if (by >= static_cast<std::uint64_t>(width)) return constant(width, 0);
     if (by == 0) return a;
-    if (is_const(a)) return constant(width, cval(a) << by);
   }
   if (is_const(a) && cval(a) == 0) return a;
-  Node n{Op::shl, width};
-  n.a = a;
-  n.b = b;
   return intern(n);
 }
 
@@ -215,16 +241,27 @@ int Netlist::concat(int hi, int lo) {
   const int lo_width = nodes_.at(lo).width;
   const int width = nodes_.at(hi).width + lo_width;
   if (width > 64) throw std::logic_error("concatenation wider than 64 bits");
-  if (is_const(hi) && is_const(lo)) return constant(width, (cval(hi) << lo_width) | cval(lo));
   Node n{Op::concat, width};
   n.a = hi;
   n.b = lo;
-  return intern(n);
+  return make(n);
 }
 
+// One ROM per content: the kernel may read one table through several Rom objects (or one
+// Rom from several places), and synthesis should see one array. A name stands for one content.
 int Netlist::add_rom(RomInfo rom) {
-  for (std::size_t i = 0; i < roms_.size(); ++i)
-    if (roms_[i].name == rom.name) return static_cast<int>(i);
+  if (rom.words.size() != std::size_t{1} << rom.addr_bits ||
+      (!rom.word_labels.empty() && rom.word_labels.size() != rom.words.size()))
+    throw std::logic_error("ROM " + rom.name + ": one word (and label) per address");
+  for (std::uint64_t& word : rom.words) word &= width_mask(rom.data_bits);
+  for (std::size_t i = 0; i < roms_.size(); ++i) {
+    const RomInfo& old = roms_[i];
+    const bool same_content = old.addr_bits == rom.addr_bits &&
+                              old.data_bits == rom.data_bits && old.words == rom.words;
+    if (same_content) return static_cast<int>(i);
+    if (old.name == rom.name)
+      throw std::logic_error("ROM " + rom.name + " declared twice with different contents");
+  }
   roms_.push_back(std::move(rom));
   return static_cast<int>(roms_.size()) - 1;
 }
@@ -233,7 +270,7 @@ int Netlist::rom_read(int rom_index, int addr) {
   const RomInfo& rom = roms_.at(rom_index);
   if (nodes_.at(addr).width != rom.addr_bits)
     throw std::logic_error("ROM " + rom.name + " read with an address of the wrong width");
-  if (is_const(addr)) return constant(rom.data_bits, rom.words.at(cval(addr)));
+  if (folding_ && is_const(addr)) return constant(rom.data_bits, rom.words.at(cval(addr)));
   Node n{Op::rom_read, rom.data_bits};
   n.a = addr;
   n.index = rom_index;

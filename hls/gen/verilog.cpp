@@ -149,7 +149,7 @@ class Writer {
     for (int root : memory_roots()) ++uses_[root];
   }
 
-  static bool is_leaf(Op op) { return op == Op::input || op == Op::reg_q || op == Op::constant; }
+  static bool is_leaf(Op op) { return op_info(op).form == Form::leaf; }
 
   // A multiplexer choosing between two multiplexers (a level of a mux tree) gets a wire of its
   // own, so that a tree reads as one line per node instead of one nested expression.
@@ -235,34 +235,33 @@ class Writer {
     return " " + expression(id);
   }
 
+  // The operation written out in its row's form (ops.hpp).
   std::string expression(int id) const {
     const Node& n = node(id);
-    auto bin = [&](const char* op) { return "(" + ref(n.a) + " " + op + " " + ref(n.b) + ")"; };
-    switch (n.op) {
-      case Op::not_:
-        if (inlined(n.a) && node(n.a).op == Op::lt)  // ~(a < b) reads better as a >= b
+    const OpInfo& op = op_info(n.op);
+    switch (op.form) {
+      case Form::prefix:
+        if (n.op == Op::not_ && inlined(n.a) && node(n.a).op == Op::lt)  // ~(a < b) reads better as a >= b
           return "(" + ref(node(n.a).a) + " >= " + ref(node(n.a).b) + ")";
-        return "~" + ref(n.a);
-      case Op::and_: return chain(id, "&");
-      case Op::or_: return chain(id, "|");
-      case Op::xor_: return chain(id, "^");
-      case Op::add: return bin("+");
-      case Op::sub: return bin("-");
-      case Op::eq: return bin("==");
-      case Op::ne: return bin("!=");
-      case Op::lt: return bin("<");
-      case Op::shl: return bin("<<");
-      case Op::mux: return "(" + ref(n.a) + " ? " + ref(n.b) + " : " + ref(n.c) + ")";
-      case Op::slice:
+        return op.token + ref(n.a);
+      case Form::chain: return chain(id, op.token);
+      case Form::infix: return "(" + ref(n.a) + " " + op.token + " " + ref(n.b) + ")";
+      case Form::reduce: return "(" + std::string(op.token) + ref(n.a) + ")";
+      case Form::ternary: return "(" + ref(n.a) + " ? " + ref(n.b) + " : " + ref(n.c) + ")";
+      case Form::slice:
         if (n.width == 1) return ref(n.a) + "[" + std::to_string(n.lo) + "]";
         return ref(n.a) + "[" + std::to_string(n.lo + n.width - 1) + ":" + std::to_string(n.lo) +
                "]";
-      case Op::concat: return "{" + ref(n.a) + ", " + ref(n.b) + "}";
-      case Op::any: return "(|" + ref(n.a) + ")";
-      case Op::rom_read: return net_.roms()[n.index].name + "[" + ref(n.a) + "]";
-      case Op::mem_read: return net_.memories()[n.index].name + "[" + ref(n.a) + "]";
-      default: throw std::logic_error("leaf node written as an expression");
+      case Form::concat: return "{" + ref(n.a) + ", " + ref(n.b) + "}";
+      case Form::index: return array_name(n) + "[" + ref(n.a) + "]";
+      case Form::leaf: break;
     }
+    throw std::logic_error("leaf node written as an expression");
+  }
+
+  const std::string& array_name(const Node& n) const {
+    if (n.op == Op::rom_read) return net_.roms()[n.index].name;
+    return net_.memories()[n.index].name;
   }
 
   void header() {

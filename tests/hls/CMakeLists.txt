@@ -1,6 +1,7 @@
 # tests/hls/: unit tests of the kernel generator (hls/gen): constant folding and node sharing,
-# the netlist's checks, and the Verilog it writes, Verilated and run in lockstep with the same
-# small test kernels run natively. All labelled "hls".
+# the netlist's checks, its interpreter (also on the real kernel's core), and the Verilog it
+# writes, Verilated and run in lockstep with the same small test kernels run natively and
+# interpreted. All labelled "hls".
 
 find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator REQUIRED)
 find_package(Threads REQUIRED)
@@ -84,6 +85,7 @@ endfunction()
 
 topo_hls_test(test_hls_folding)
 topo_hls_test(test_hls_checks)
+topo_hls_test(test_hls_interpret)
 
 # The Verilated test kernels against the same kernels run natively.
 topo_hls_test(test_hls_rtl ${hls_test_models} hls_test_verilated)

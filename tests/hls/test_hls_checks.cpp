@@ -4,11 +4,15 @@
 // reject most of these widths at compile time.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdint>
 #include <stdexcept>
+#include <string>
 
 #include "topo_hls/netlist.hpp"
 #include "topo_hls/rom.hpp"
 #include "topo_hls/sym.hpp"
+#include "verilog.hpp"
 
 using topo::hls::Netlist;
 using topo::hls::Op;
@@ -53,6 +57,21 @@ TEST(HlsChecks, BinaryOperandsOfDifferentWidthsThrow) {
   EXPECT_NO_THROW(net.binary(Op::and_, 4, a4, c4));
 }
 
+// The result width a caller gives must be the op table's (ops.hpp), and binary() takes only the
+// same-width binary operations (shl and concat have constructors of their own).
+TEST(HlsChecks, ResultWidthOtherThanTheTablesThrows) {
+  Netlist net;
+  const int a4 = net.input("a", 4, ""), c4 = net.input("c", 4, "");
+  EXPECT_THROW(net.binary(Op::eq, 4, a4, c4), std::logic_error);
+  EXPECT_THROW(net.binary(Op::and_, 1, a4, c4), std::logic_error);
+  EXPECT_THROW(net.unary(Op::not_, 1, a4), std::logic_error);
+  EXPECT_THROW(net.unary(Op::any, 4, a4), std::logic_error);
+  EXPECT_THROW(net.binary(Op::shl, 4, a4, c4), std::logic_error);
+  EXPECT_THROW(net.binary(Op::concat, 8, a4, c4), std::logic_error);
+  EXPECT_NO_THROW(net.binary(Op::lt, 1, a4, c4));
+  EXPECT_NO_THROW(net.unary(Op::any, 1, a4));
+}
+
 TEST(HlsChecks, MuxSelectWiderThanOneBitThrows) {
   Netlist net;
   const int s1 = net.input("s1", 1, ""), s2 = net.input("s2", 2, "");
@@ -88,7 +107,65 @@ TEST(HlsChecks, RomAddressOfTheWrongWidthThrows) {
   const int rom = net.add_rom({"r", "", 2, 8, {1, 2, 3, 4}, {"", "", "", ""}});
   EXPECT_THROW(net.rom_read(rom, net.input("a3", 3, "")), std::logic_error);
   EXPECT_NO_THROW(net.rom_read(rom, net.input("a2", 2, "")));
-  EXPECT_EQ(net.add_rom({"r", "", 2, 8, {}, {}}), rom);  // the same ROM name is one ROM
+}
+
+// ROMs are one per content (Netlist::add_rom): two Rom objects with the same words at the same
+// widths are one Verilog array, whatever their names; one name for two contents is an error.
+TEST(HlsRom, SameContentUnderAnotherNameIsOneRom) {
+  Netlist net;
+  const int first = net.add_rom({"first", "", 2, 8, {1, 2, 3, 4}, {}});
+  EXPECT_EQ(net.add_rom({"second", "", 2, 8, {1, 2, 3, 4}, {}}), first);
+  EXPECT_EQ(net.add_rom({"first", "", 2, 8, {1, 2, 3, 4}, {}}), first);
+  // Words beyond the data width are the same words once masked to it.
+  EXPECT_EQ(net.add_rom({"third", "", 2, 8, {0x101, 2, 3, 4}, {}}), first);
+  ASSERT_EQ(net.roms().size(), 1u);
+  EXPECT_EQ(net.roms()[0].name, "first");
+}
+
+TEST(HlsRom, OtherContentIsAnotherRom) {
+  Netlist net;
+  const int first = net.add_rom({"first", "", 2, 8, {1, 2, 3, 4}, {}});
+  EXPECT_NE(net.add_rom({"words", "", 2, 8, {1, 2, 3, 5}, {}}), first);
+  EXPECT_NE(net.add_rom({"wider", "", 2, 9, {1, 2, 3, 4}, {}}), first);  // same words, 9 bits
+  EXPECT_EQ(net.roms().size(), 3u);
+}
+
+TEST(HlsRom, OneNameForTwoContentsThrows) {
+  Netlist net;
+  net.add_rom({"r", "", 2, 8, {1, 2, 3, 4}, {}});
+  EXPECT_THROW(net.add_rom({"r", "", 2, 8, {1, 2, 3, 5}, {}}), std::logic_error);
+  EXPECT_THROW(net.add_rom({"r", "", 2, 9, {1, 2, 3, 4}, {}}), std::logic_error);
+  EXPECT_THROW(net.add_rom({"r", "", 1, 8, {1, 2}, {}}), std::logic_error);
+  EXPECT_EQ(net.roms().size(), 1u);
+}
+
+TEST(HlsRom, NeedsOneWordPerAddress) {
+  Netlist net;
+  EXPECT_THROW(net.add_rom({"short", "", 2, 8, {1, 2, 3}, {}}), std::logic_error);
+  EXPECT_THROW(net.add_rom({"labels", "", 2, 8, {1, 2, 3, 4}, {"", ""}}), std::logic_error);
+  EXPECT_TRUE(net.roms().empty());
+}
+
+constexpr std::array<std::uint64_t, 4> table_words = {0x11, 0x22, 0x33, 0x44};
+constexpr topo::hls::Rom<2, 8> table_a{"table_a", "four words", table_words.data(), nullptr};
+constexpr topo::hls::Rom<2, 8> table_b{"table_b", "the same four words", table_words.data(),
+                                       nullptr};
+
+// Recorded through sym<W>: reads of both Rom objects read one ROM, the Verilog has one array.
+TEST(HlsRom, TwoRomObjectsOfOneContentAreOneArray) {
+  Netlist net;
+  {
+    Recording recording(net);
+    const sym<2> a = sym<2>::of_node(net.input("a", 2, ""));
+    const sym<2> b = sym<2>::of_node(net.input("b", 2, ""));
+    net.output("x", rom_read(table_a, a).id, "");
+    net.output("y", rom_read(table_b, b).id, "");
+  }
+  ASSERT_EQ(net.roms().size(), 1u);
+  const std::string v = topo::hls::write_verilog(net, {"rom_test", {}, "clock"});
+  EXPECT_NE(v.find("table_a [0:3];"), std::string::npos);
+  EXPECT_NE(v.find("assign y_o = table_a[b_i];"), std::string::npos);
+  EXPECT_EQ(v.find("table_b"), std::string::npos);
 }
 
 TEST(HlsChecks, MemoryNeedsOneWritePortOfItsWidths) {

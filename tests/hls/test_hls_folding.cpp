@@ -1,19 +1,24 @@
 // Constant folding and node sharing in the recorded netlist (hls/gen/netlist.cpp): for each
 // folding rule, the node the operation records (the operand itself, a constant, or a simpler
-// node), and that the recorded netlist computes what the same expression computes natively.
+// node), and that the recorded netlist, interpreted (hls/gen/interpret.hpp), computes what the
+// same expression computes natively, folded and with folding off. Then random expressions over
+// every operation of the op table, folded and unfolded, interpreted side by side.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "interpret.hpp"
 #include "topo_hls/bits.hpp"
 #include "topo_hls/netlist.hpp"
 #include "topo_hls/rom.hpp"
 #include "topo_hls/sym.hpp"
 
 using topo::hls::bits;
+using topo::hls::Interpreter;
 using topo::hls::Netlist;
 using topo::hls::Node;
 using topo::hls::Op;
@@ -28,9 +33,11 @@ namespace {
 // Commutative operations order their operands by node id, so a rule for a constant on the
 // left runs only when the constant is older than the other operand: with constants_first,
 // the constants the rules look for (0, 1, all ones) exist before the inputs.
+// With folding false the netlist records every operation as written: the reference.
 template <int W>
 struct Rec {
-  explicit Rec(bool constants_first = false) : early(constants_first ? make_constants() : 0) {}
+  explicit Rec(bool constants_first = false, bool folding = true)
+      : early(prepare(constants_first, folding)) {}
 
   Netlist net;
   Recording recording{net};
@@ -47,6 +54,10 @@ struct Rec {
   const Node& node(const sym<N>& v) const {
     return net.nodes().at(v.id);
   }
+  int prepare(bool constants_first, bool folding) {
+    net.set_folding(folding);
+    return constants_first ? make_constants() : 0;
+  }
   int make_constants() {
     for (std::uint64_t v : {std::uint64_t{0}, std::uint64_t{1}, width_mask(W)}) {
       net.constant(W, v);
@@ -61,38 +72,6 @@ struct Rec {
     return true;
   }
 };
-
-// The value of a node for these input values: the netlist's meaning, independent of the
-// Verilog writer (what the lockstep tests check for the writer).
-std::uint64_t eval(const Netlist& net, int id, const std::vector<std::uint64_t>& in) {
-  const Node& n = net.nodes().at(id);
-  const std::uint64_t m = width_mask(n.width);
-  auto a = [&] { return eval(net, n.a, in); };
-  auto b = [&] { return eval(net, n.b, in); };
-  switch (n.op) {
-    case Op::input: return in.at(n.index);
-    case Op::constant: return n.value;
-    case Op::not_: return ~a() & m;
-    case Op::and_: return a() & b();
-    case Op::or_: return a() | b();
-    case Op::xor_: return a() ^ b();
-    case Op::add: return (a() + b()) & m;
-    case Op::sub: return (a() - b()) & m;
-    case Op::eq: return a() == b();
-    case Op::ne: return a() != b();
-    case Op::lt: return a() < b();
-    case Op::shl: {
-      const std::uint64_t by = b();
-      return by >= static_cast<std::uint64_t>(n.width) ? 0 : (a() << by) & m;
-    }
-    case Op::mux: return a() ? b() : eval(net, n.c, in);
-    case Op::slice: return (a() >> n.lo) & m;
-    case Op::concat: return ((a() << net.nodes().at(n.b).width) | b()) & m;
-    case Op::any: return a() != 0;
-    case Op::rom_read: return net.roms().at(n.index).words.at(a());
-    default: throw std::logic_error("eval: unexpected node");
-  }
-}
 
 // A value of the same kind (bits or sym) as x but N bits wide: shl's amount has a width of its
 // own.
@@ -118,8 +97,10 @@ std::vector<std::uint64_t> test_values() {
 }
 
 // f(x, y, s), written once over sym and bits, recorded and evaluated: what it records must
-// pass `recorded`, and the netlist must compute the native value for every operand value.
-// Both with the constants recorded after the inputs and before them (see Rec).
+// pass `recorded`, and the netlist must compute the native value for every operand value, as
+// must the same expression recorded with folding off (so that a wrong rule shows as a
+// difference from both). Both with the constants recorded after the inputs and before them
+// (see Rec).
 template <int W, class F, class Check>
 void expect_records(F f, Check recorded, bool both_orders = true) {
   for (bool constants_first : {false, true}) {
@@ -128,12 +109,20 @@ void expect_records(F f, Check recorded, bool both_orders = true) {
     Rec<W> r(constants_first);
     const auto out = f(r.x, r.y, r.s);
     recorded(r, out);
+    Rec<W> plain(constants_first, false);
+    const auto plain_out = f(plain.x, plain.y, plain.s);
+    Interpreter folded(r.net), unfolded(plain.net);
     for (std::uint64_t x : test_values<W>())
       for (std::uint64_t y : test_values<W>())
         for (std::uint64_t s : {0, 1}) {
           const auto native = f(bits<W>(x), bits<W>(y), bits<1>(s));
-          ASSERT_EQ(eval(r.net, out.id, {x, y, s}), native.value())
-              << "x=" << x << " y=" << y << " s=" << s;
+          folded.set_inputs({x, y, s});
+          folded.evaluate();
+          unfolded.set_inputs({x, y, s});
+          unfolded.evaluate();
+          ASSERT_EQ(folded.value(out.id), native.value()) << "x=" << x << " y=" << y << " s=" << s;
+          ASSERT_EQ(unfolded.value(plain_out.id), native.value())
+              << "unfolded, x=" << x << " y=" << y << " s=" << s;
         }
   }
 }
@@ -453,6 +442,182 @@ TEST(HlsFolding, RomReadAtAConstantAddressIsTheWord) {
     expect_folds_to_constant<2>([a](auto x, auto, auto) { return rom_read(test_rom, decltype(x)(a)); },
                                 rom_words[a]);
   expect_node<2>([](auto x, auto, auto) { return rom_read(test_rom, x); }, Op::rom_read);
+}
+
+// With folding off every rule is skipped: the operation is recorded as written.
+TEST(HlsFolding, FoldingOffRecordsEveryOperation) {
+  Rec<8> r(false, false);
+  using T = sym<8>;
+  EXPECT_EQ(r.node(r.x & T(0)).op, Op::and_);
+  EXPECT_EQ(r.node(T(3) + T(4)).op, Op::add);
+  EXPECT_EQ(r.node(~~r.x).op, Op::not_);
+  EXPECT_EQ(r.node(slice<8>(r.x, 0)).op, Op::slice);
+  EXPECT_EQ(r.node(mux(sym<1>(1), r.x, r.y)).op, Op::mux);
+  EXPECT_EQ(r.node(shl(r.x, T(0))).op, Op::shl);
+  EXPECT_EQ(r.node(concat(T(1), T(2))).op, Op::concat);
+  EXPECT_EQ(r.node(any(sym<1>(0))).op, Op::any);
+  EXPECT_EQ(r.node(rom_read(test_rom, sym<2>(1))).op, Op::rom_read);
+  EXPECT_EQ((r.x & r.y).id, (r.y & r.x).id);  // identical nodes are still shared
+}
+
+// Random expressions built with the Netlist's constructors on two netlists at once, one folding
+// and one not: the same calls, so entry i of the pool is one expression in both. The operation
+// of each call is drawn from the op table, its operands from the pool (often the same operand
+// twice) and from constants that the rules look for (0, 1, all ones).
+class RandomExpressions {
+ public:
+  explicit RandomExpressions(std::uint64_t seed) : rng_(seed) {
+    plain_.set_folding(false);
+    for (int w : {1, 3, 8, 13, 64}) {
+      pool_.push_back({folded_.input("i" + std::to_string(w), w, ""),
+                       plain_.input("i" + std::to_string(w), w, ""), w});
+      input_widths_.push_back(w);
+    }
+    rom_ = both([&](Netlist& net) {
+      return net.add_rom({"rom", "", 3, 8, {0, 0xff, 1, 0x80, 0x5a, 0, 0xa5, 0x7f}, {}});
+    }).folded;
+  }
+
+  void build(int operations) {
+    while (operations > 0) operations -= add_operation() ? 1 : 0;
+  }
+
+  // Every pool entry, folded and unfolded, on random inputs (often 0, 1 or all ones).
+  void expect_same_values(int vectors) {
+    Interpreter folded(folded_), plain(plain_);
+    for (int v = 0; v < vectors; ++v) {
+      std::vector<std::uint64_t> in;
+      for (int w : input_widths_) in.push_back(constant_value(w));
+      folded.set_inputs(in);
+      plain.set_inputs(in);
+      folded.evaluate();
+      plain.evaluate();
+      for (std::size_t i = 0; i < pool_.size(); ++i)
+        ASSERT_EQ(folded.value(pool_[i].folded), plain.value(pool_[i].plain))
+            << "entry " << i << " (" << topo::hls::op_info(plain_.nodes()[pool_[i].plain].op).name
+            << ") on input vector " << v;
+    }
+  }
+
+  std::size_t folded_nodes() const { return folded_.nodes().size(); }
+  std::size_t plain_nodes() const { return plain_.nodes().size(); }
+
+ private:
+  struct Entry {
+    int folded, plain, width;
+  };
+
+  template <class F>
+  Entry both(F f) {
+    const int a = f(folded_), b = f(plain_);
+    return {a, b, plain_.nodes().at(b).width};
+  }
+
+  int pick(std::size_t n) { return static_cast<int>(rng_() % n); }
+
+  // The entry's node in this netlist.
+  int of(const Netlist& net, const Entry& e) const { return &net == &folded_ ? e.folded : e.plain; }
+
+  std::uint64_t constant_value(int width) {
+    const std::uint64_t m = width_mask(width);
+    const std::uint64_t values[] = {0, 1 & m, m, rng_() & m};
+    return values[pick(4)];
+  }
+
+  // An operand of this width: a pool entry (the last one drawn again, one time in four) or a
+  // constant, or -1 if the pool has none of that width.
+  int operand(int width) {
+    if (pick(3) == 0) {
+      const std::uint64_t v = constant_value(width);
+      pool_.push_back(both([&](Netlist& net) { return net.constant(width, v); }));
+      return static_cast<int>(pool_.size()) - 1;
+    }
+    if (last_ >= 0 && pool_[last_].width == width && pick(4) == 0) return last_;
+    std::vector<int> fits;
+    for (std::size_t i = 0; i < pool_.size(); ++i)
+      if (pool_[i].width == width) fits.push_back(static_cast<int>(i));
+    if (fits.empty()) return -1;
+    return last_ = fits[pick(fits.size())];
+  }
+
+  int any_width() { return pool_[pick(pool_.size())].width; }
+
+  // One operation of the table on operands from the pool; false if none fitted.
+  bool add_operation() {
+    const Op op = static_cast<Op>(pick(topo::hls::op_count));
+    const topo::hls::OpInfo& info = topo::hls::op_info(op);
+    if (!info.eval && op != Op::rom_read) return false;  // leaves and memory reads
+    const int w = op == Op::rom_read ? 3 : any_width();
+    const int a = operand(op == Op::mux ? 1 : w);
+    if (a < 0) return false;
+    const Entry x = pool_[a];
+    Entry made{};
+    if (op == Op::not_ || op == Op::any) {
+      made = both([&](Netlist& net) {
+        return net.unary(op, topo::hls::op_result_width(op, w), of(net, x));
+      });
+    } else {
+      made = made_of(op, x, w);
+      if (made.width == 0) return false;
+    }
+    pool_.push_back(made);
+    return true;
+  }
+
+  // The operations other than the unary ones.
+  Entry made_of(Op op, const Entry& x, int w) {
+    if (op == Op::slice) {
+      const int n = 1 + pick(static_cast<std::size_t>(w));
+      const int lo = pick(static_cast<std::size_t>(w - n + 1));
+      return both([&](Netlist& net) { return net.slice(n, of(net, x), lo); });
+    }
+    if (op == Op::rom_read) return both([&](Netlist& net) { return net.rom_read(rom_, of(net, x)); });
+    if (op == Op::shl) {
+      const int b = operand(any_width());
+      if (b < 0) return {};
+      const Entry n = pool_[b];
+      return both([&](Netlist& net) { return net.shift_left(of(net, x), of(net, n)); });
+    }
+    if (op == Op::concat) {
+      const int b = operand(any_width());
+      if (b < 0 || pool_[b].width + w > 64) return {};
+      const Entry lo = pool_[b];
+      return both([&](Netlist& net) { return net.concat(of(net, x), of(net, lo)); });
+    }
+    const int vw = any_width();
+    const int b = operand(op == Op::mux ? vw : w), c = op == Op::mux ? operand(vw) : -1;
+    if (b < 0 || (op == Op::mux && c < 0)) return {};
+    const Entry y = pool_[b];
+    if (op == Op::mux) {
+      const Entry z = pool_[c];
+      return both([&](Netlist& net) { return net.mux(of(net, x), of(net, y), of(net, z)); });
+    }
+    return both([&](Netlist& net) {
+      return net.binary(op, topo::hls::op_result_width(op, w), of(net, x), of(net, y));
+    });
+  }
+
+  std::mt19937_64 rng_;
+  Netlist folded_, plain_;
+  std::vector<Entry> pool_;
+  std::vector<int> input_widths_;
+  int rom_ = -1;
+  int last_ = -1;
+};
+
+TEST(HlsFolding, RandomExpressionsFoldedAndUnfoldedAgree) {
+  std::size_t folded = 0, plain = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    RandomExpressions e(seed);
+    e.build(300);
+    e.expect_same_values(100);
+    if (::testing::Test::HasFailure()) return;
+    folded += e.folded_nodes();
+    plain += e.plain_nodes();
+  }
+  // The rules must have fired for the comparison to test them.
+  EXPECT_LT(folded, plain * 9 / 10);
 }
 
 TEST(HlsSharing, SameOperationTwiceIsOneNode) {

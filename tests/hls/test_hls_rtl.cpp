@@ -1,6 +1,7 @@
-// The generated Verilog of each test kernel, Verilated, against the same kernel run natively
-// over bits<W>: every output on every cycle, with random inputs and random resets (and random
-// load patterns for the registers with an enable). Then what a reset does to each register
+// The generated Verilog of each test kernel, Verilated, and its recorded netlist, interpreted
+// (hls/gen/interpret.hpp), against the same kernel run natively over bits<W>: every output on
+// every cycle, with random inputs and random resets (and random load patterns for the
+// registers with an enable). Then what a reset does to each register
 // kind and reset value, that a register with an enable holds while its load is low, and the
 // text the writer gives each kind.
 #include <gtest/gtest.h>
@@ -19,6 +20,7 @@
 #include "random_kernel.hpp"
 #include "test_kernels.hpp"
 #include "test_recorder.hpp"
+#include "interpret.hpp"
 #include "verilated.h"
 #include "verilog.hpp"
 
@@ -122,6 +124,8 @@ void expect_lockstep(int cycles, std::uint64_t seed, Shape shape = {}) {
   const auto names = output_names<Kernel>();
   NativeRun<Kernel> native;
   RtlRun<Ports> rtl;
+  const topo::hls::Netlist net = record_test_kernel<Kernel>();
+  topo::hls::Interpreter interpreter(net);
   Stimulus stimulus(seed);
   int resets = 0;
   for (int cycle = 0; cycle < warmup_cycles + cycles; ++cycle) {
@@ -131,13 +135,20 @@ void expect_lockstep(int cycles, std::uint64_t seed, Shape shape = {}) {
     resets += rst;
     const Values want = native.outputs(in);
     const Values got = rtl.outputs(in, rst);
+    interpreter.set_inputs(in);
+    const Values interpreted = interpreter.outputs();
     if (cycle >= warmup_cycles) {
       ASSERT_EQ(got.size(), want.size());
-      for (std::size_t i = 0; i < want.size(); ++i)
-        ASSERT_EQ(got[i], want[i]) << "output " << names[i] << " at cycle " << cycle;
+      ASSERT_EQ(interpreted.size(), want.size());
+      for (std::size_t i = 0; i < want.size(); ++i) {
+        ASSERT_EQ(got[i], want[i]) << "Verilog output " << names[i] << " at cycle " << cycle;
+        ASSERT_EQ(interpreted[i], want[i])
+            << "interpreted output " << names[i] << " at cycle " << cycle;
+      }
     }
     native.clock(in, rst);
     rtl.clock();
+    interpreter.clock(rst);
   }
   // The random resets must have happened for the check to cover them.
   EXPECT_GT(resets, warmup_cycles + cycles / 64);

@@ -1,5 +1,6 @@
 // Fixed-width bit vectors for the kernel run natively: bits<W> is an unsigned W-bit value
-// (W <= 64) whose operations wrap modulo 2^W exactly as the generated Verilog does.
+// (W <= 64) whose operations wrap modulo 2^W exactly as the generated Verilog does. Each
+// operation is a row of the op table (ops.hpp), which the netlist and its interpreter use too.
 //
 // The kernel (kernel.hpp) is written once over a bit-vector type; bits<W> runs it natively,
 // sym<W> (sym.hpp) records it into a netlist. Both provide the same free functions:
@@ -17,6 +18,8 @@
 
 #include <cstdint>
 
+#include "topo_hls/ops.hpp"
+
 namespace topo::hls {
 
 template <int W>
@@ -32,51 +35,64 @@ struct bits {
   constexpr std::uint64_t value() const { return v; }
 };
 
-template <int W> constexpr bits<W> operator&(bits<W> a, bits<W> b) { return bits<W>(a.v & b.v); }
-template <int W> constexpr bits<W> operator|(bits<W> a, bits<W> b) { return bits<W>(a.v | b.v); }
-template <int W> constexpr bits<W> operator^(bits<W> a, bits<W> b) { return bits<W>(a.v ^ b.v); }
-template <int W> constexpr bits<W> operator~(bits<W> a) { return bits<W>(~a.v); }
-template <int W> constexpr bits<W> operator+(bits<W> a, bits<W> b) { return bits<W>(a.v + b.v); }
-template <int W> constexpr bits<W> operator-(bits<W> a, bits<W> b) { return bits<W>(a.v - b.v); }
+namespace detail {
+// One operation of the table (ops.hpp) on bit vectors: the result's width from the row's rule,
+// its value from the row's evaluation, both resolved at compile time.
+template <Op op, int W>
+constexpr bits<op_result_width(op, W)> apply(bits<W> a, bits<W> b) {
+  constexpr int R = op_result_width(op, W);
+  return bits<R>(op_eval<op>({a.v, b.v, 0, R, W, 0}));
+}
+}  // namespace detail
 
-template <int W> constexpr bits<1> operator==(bits<W> a, bits<W> b) { return bits<1>(a.v == b.v); }
-template <int W> constexpr bits<1> operator!=(bits<W> a, bits<W> b) { return bits<1>(a.v != b.v); }
-template <int W> constexpr bits<1> operator<(bits<W> a, bits<W> b) { return bits<1>(a.v < b.v); }
-template <int W> constexpr bits<1> operator<=(bits<W> a, bits<W> b) { return bits<1>(a.v <= b.v); }
-template <int W> constexpr bits<1> operator>(bits<W> a, bits<W> b) { return bits<1>(a.v > b.v); }
-template <int W> constexpr bits<1> operator>=(bits<W> a, bits<W> b) { return bits<1>(a.v >= b.v); }
+template <int W> constexpr bits<W> operator&(bits<W> a, bits<W> b) { return detail::apply<Op::and_>(a, b); }
+template <int W> constexpr bits<W> operator|(bits<W> a, bits<W> b) { return detail::apply<Op::or_>(a, b); }
+template <int W> constexpr bits<W> operator^(bits<W> a, bits<W> b) { return detail::apply<Op::xor_>(a, b); }
+template <int W> constexpr bits<W> operator~(bits<W> a) { return detail::apply<Op::not_>(a, a); }
+template <int W> constexpr bits<W> operator+(bits<W> a, bits<W> b) { return detail::apply<Op::add>(a, b); }
+template <int W> constexpr bits<W> operator-(bits<W> a, bits<W> b) { return detail::apply<Op::sub>(a, b); }
+
+// The comparisons the table has (==, !=, <) and the others as the recorder writes them:
+// a > b is b < a, a <= b is ~(b < a), a >= b is ~(a < b).
+template <int W> constexpr bits<1> operator==(bits<W> a, bits<W> b) { return detail::apply<Op::eq>(a, b); }
+template <int W> constexpr bits<1> operator!=(bits<W> a, bits<W> b) { return detail::apply<Op::ne>(a, b); }
+template <int W> constexpr bits<1> operator<(bits<W> a, bits<W> b) { return detail::apply<Op::lt>(a, b); }
+template <int W> constexpr bits<1> operator>(bits<W> a, bits<W> b) { return detail::apply<Op::lt>(b, a); }
+template <int W> constexpr bits<1> operator<=(bits<W> a, bits<W> b) { return ~(b < a); }
+template <int W> constexpr bits<1> operator>=(bits<W> a, bits<W> b) { return ~(a < b); }
 
 template <int W>
 constexpr bits<1> bit(bits<W> x, int i) {
-  return bits<1>(x.v >> i);
+  return bits<1>(op_eval<Op::slice>({x.v, 0, 0, 1, 0, i}));
 }
 
 template <int N, int W>
 constexpr bits<N> slice(bits<W> x, int lo) {
   static_assert(N <= W, "slice wider than its source");
-  return bits<N>(x.v >> lo);
+  return bits<N>(op_eval<Op::slice>({x.v, 0, 0, N, 0, lo}));
 }
 
 template <int H, int L>
 constexpr bits<H + L> concat(bits<H> hi, bits<L> lo) {
-  return bits<H + L>((hi.v << L) | lo.v);
+  return bits<H + L>(op_eval<Op::concat>({hi.v, lo.v, 0, H + L, L, 0}));
 }
 
-template <int W> constexpr bits<1> any(bits<W> x) { return bits<1>(x.v != 0); }
+template <int W> constexpr bits<1> any(bits<W> x) { return bits<1>(op_eval<Op::any>({x.v, 0, 0, 1, 0, 0})); }
 
 template <int W>
 constexpr bits<W> mux(bits<1> sel, bits<W> a, bits<W> b) {
-  return sel.v ? a : b;
+  return bits<W>(op_eval<Op::mux>({sel.v, a.v, b.v, W, W, 0}));
 }
 
+// A mux, marked only when recorded (sym.hpp).
 template <int W>
 constexpr bits<W> enable(bits<1> load, bits<W> x, bits<W> q) {
-  return load.v ? x : q;
+  return mux(load, x, q);
 }
 
 template <int W, int N>
 constexpr bits<W> shl(bits<W> x, bits<N> n) {
-  return bits<W>(n.v >= static_cast<std::uint64_t>(W) ? 0 : x.v << n.v);
+  return bits<W>(op_eval<Op::shl>({x.v, n.v, 0, W, N, 0}));
 }
 
 template <int W>

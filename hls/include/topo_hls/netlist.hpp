@@ -9,29 +9,10 @@
 #include <tuple>
 #include <vector>
 
+#include "topo_hls/ops.hpp"  // Op, the operations of the nodes
+
 namespace topo::hls {
 
-enum class Op {
-  input,    // module input port
-  reg_q,    // register output (the value before the clock edge)
-  constant, // literal
-  not_,
-  and_,
-  or_,
-  xor_,
-  add,
-  sub,
-  eq,
-  ne,
-  lt,       // unsigned a < b
-  shl,      // a << b: a's width, the shift amount b unsigned and of any width
-  mux,      // a ? b : c
-  slice,    // a[lo + width - 1 : lo]
-  concat,   // {a, b}
-  any,      // |a
-  rom_read, // rom[a]
-  mem_read, // mem[a]: the word before this clock edge's write (ram.hpp)
-};
 
 struct Node {
   Node(Op o, int w) : op(o), width(w) {}
@@ -103,13 +84,20 @@ class Netlist {
   int shift_left(int a, int b);
   int concat(int hi, int lo);
   int rom_read(int rom_index, int addr);
-  int add_rom(RomInfo rom);  // returns its index; the same name twice returns the first
+  // Returns its index. The same words at the same widths return the first ROM of that content
+  // (whatever its name); a name already used for other contents throws std::logic_error.
+  int add_rom(RomInfo rom);
   int add_memory(const std::string& name, int addr_bits, int data_bits,
                  const std::string& comment);  // returns its index
   int mem_read(int mem_index, int addr);
   // The memory's one write port: at the clock edge, mem[waddr] <= wdata when we.
   void set_write(int mem_index, int we, int waddr, int wdata);
   void label(int node, const std::string& name);
+
+  // With folding off, every operation is recorded as written (identical nodes are still
+  // shared): the unsimplified netlist that tests evaluate beside the folded one.
+  void set_folding(bool on) { folding_ = on; }
+  bool folding() const { return folding_; }
 
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<PortInfo>& inputs() const { return inputs_; }
@@ -128,6 +116,9 @@ class Netlist {
   bool is_const(int id) const { return nodes_[id].op == Op::constant; }
   std::uint64_t cval(int id) const { return nodes_[id].value; }
   int fold_binary(Op op, int width, int a, int b);
+  int fold_constants(const Node& n);
+  int make(const Node& n);
+  void check_width(Op op, int width, int operand_width) const;
 
   std::vector<Node> nodes_;
   std::map<std::tuple<int, int, int, int, int, std::uint64_t, int, int>, int> unique_;
@@ -137,6 +128,7 @@ class Netlist {
   std::vector<RomInfo> roms_;
   std::vector<MemInfo> memories_;
   std::set<int> enable_muxes_;
+  bool folding_ = true;
 };
 
 // The netlist that sym<W> operations record into while a Recording is alive.
@@ -152,7 +144,5 @@ class Recording {
  private:
   Netlist* previous_;
 };
-
-std::uint64_t width_mask(int width);
 
 }  // namespace topo::hls

@@ -37,29 +37,28 @@ int use(const sym<W>& s) {
   if (s.id < 0) throw std::logic_error("kernel read a signal that was never assigned");
   return s.id;
 }
-template <int W>
-sym<W> bin(Op op, const sym<W>& a, const sym<W>& b) {
-  return sym<W>::of_node(current_netlist().binary(op, W, use(a), use(b)));
-}
-template <int W>
-sym<1> cmp(Op op, const sym<W>& a, const sym<W>& b) {
-  return sym<1>::of_node(current_netlist().binary(op, 1, use(a), use(b)));
+// A binary operation of the table (ops.hpp), its result width from the row's rule.
+template <Op op, int W>
+sym<op_result_width(op, W)> apply(const sym<W>& a, const sym<W>& b) {
+  constexpr int R = op_result_width(op, W);
+  return sym<R>::of_node(current_netlist().binary(op, R, use(a), use(b)));
 }
 }  // namespace detail
 
-template <int W> sym<W> operator&(const sym<W>& a, const sym<W>& b) { return detail::bin(Op::and_, a, b); }
-template <int W> sym<W> operator|(const sym<W>& a, const sym<W>& b) { return detail::bin(Op::or_, a, b); }
-template <int W> sym<W> operator^(const sym<W>& a, const sym<W>& b) { return detail::bin(Op::xor_, a, b); }
-template <int W> sym<W> operator+(const sym<W>& a, const sym<W>& b) { return detail::bin(Op::add, a, b); }
-template <int W> sym<W> operator-(const sym<W>& a, const sym<W>& b) { return detail::bin(Op::sub, a, b); }
+template <int W> sym<W> operator&(const sym<W>& a, const sym<W>& b) { return detail::apply<Op::and_>(a, b); }
+template <int W> sym<W> operator|(const sym<W>& a, const sym<W>& b) { return detail::apply<Op::or_>(a, b); }
+template <int W> sym<W> operator^(const sym<W>& a, const sym<W>& b) { return detail::apply<Op::xor_>(a, b); }
+template <int W> sym<W> operator+(const sym<W>& a, const sym<W>& b) { return detail::apply<Op::add>(a, b); }
+template <int W> sym<W> operator-(const sym<W>& a, const sym<W>& b) { return detail::apply<Op::sub>(a, b); }
 template <int W> sym<W> operator~(const sym<W>& a) {
-  return sym<W>::of_node(current_netlist().unary(Op::not_, W, detail::use(a)));
+  return sym<W>::of_node(
+      current_netlist().unary(Op::not_, op_result_width(Op::not_, W), detail::use(a)));
 }
 
-template <int W> sym<1> operator==(const sym<W>& a, const sym<W>& b) { return detail::cmp(Op::eq, a, b); }
-template <int W> sym<1> operator!=(const sym<W>& a, const sym<W>& b) { return detail::cmp(Op::ne, a, b); }
-template <int W> sym<1> operator<(const sym<W>& a, const sym<W>& b) { return detail::cmp(Op::lt, a, b); }
-template <int W> sym<1> operator>(const sym<W>& a, const sym<W>& b) { return detail::cmp(Op::lt, b, a); }
+template <int W> sym<1> operator==(const sym<W>& a, const sym<W>& b) { return detail::apply<Op::eq>(a, b); }
+template <int W> sym<1> operator!=(const sym<W>& a, const sym<W>& b) { return detail::apply<Op::ne>(a, b); }
+template <int W> sym<1> operator<(const sym<W>& a, const sym<W>& b) { return detail::apply<Op::lt>(a, b); }
+template <int W> sym<1> operator>(const sym<W>& a, const sym<W>& b) { return detail::apply<Op::lt>(b, a); }
 template <int W> sym<1> operator>=(const sym<W>& a, const sym<W>& b) { return ~(a < b); }
 template <int W> sym<1> operator<=(const sym<W>& a, const sym<W>& b) { return ~(b < a); }
 
@@ -81,7 +80,8 @@ sym<H + L> concat(const sym<H>& hi, const sym<L>& lo) {
 
 template <int W>
 sym<1> any(const sym<W>& x) {
-  return sym<1>::of_node(current_netlist().unary(Op::any, 1, detail::use(x)));
+  return sym<1>::of_node(
+      current_netlist().unary(Op::any, op_result_width(Op::any, W), detail::use(x)));
 }
 
 template <int W>
