@@ -19,6 +19,8 @@ namespace topo::hls {
 
 class Interpreter {
  public:
+  // Keeps a reference: the netlist must outlive the interpreter. Throws std::logic_error if
+  // the netlist fails Netlist::check().
   explicit Interpreter(const Netlist& net);
 
   // The inputs of this cycle, in the netlist's port order, each masked to its width.
