@@ -15,7 +15,7 @@
 //   710b580b1c7cc9aec4f17a99f9bd0b02fcf1700cf310d4c88aa635c42ee41f82  hls/include/topo_hls/record.hpp
 //   e7ec2f6f6e09953bf58d9efc77d0d2dee80091b7fe6521635f4470c0ddc6a8a2  hls/include/topo_hls/netlist.hpp
 //   55c0ea18d1a010df83713eca9ddb2a09faee57bca1a7af7e9277ea05edf5da53  hls/gen/netlist.cpp
-//   0b03279fbd512d70fc64dce21b1f73d39f56031533186e55d357a4003a174e94  hls/gen/verilog.cpp
+//   7b0b8a7d7b785d7725b33268b53c89cf8048ffc1884b8dada37f6da4326c76cb  hls/gen/verilog.cpp
 //   587ed95bd0fd13a2c2cbc6d6163ee6e057c5fd5bc796031bb693f58986664201  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt

@@ -241,7 +241,8 @@ class Writer {
     const OpInfo& op = op_info(n.op);
     switch (op.form) {
       case Form::prefix:
-        if (n.op == Op::not_ && inlined(n.a) && node(n.a).op == Op::lt)  // ~(a < b) reads better as a >= b
+        // ~(a < b) reads better as a >= b.
+        if (n.op == Op::not_ && inlined(n.a) && node(n.a).op == Op::lt)
           return "(" + ref(node(n.a).a) + " >= " + ref(node(n.a).b) + ")";
         return op.token + ref(n.a);
       case Form::chain: return chain(id, op.token);

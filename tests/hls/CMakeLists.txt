@@ -9,7 +9,8 @@ find_program(MAKE_BIN make REQUIRED)
 
 set(hls_test_generated "${CMAKE_CURRENT_BINARY_DIR}/generated")
 
-# The random register machine, drawn from a fixed seed (a different seed is another kernel).
+# The random register machines, drawn from a fixed seed and the next (a different seed is
+# another pair of kernels).
 set(TOPO_HLS_TEST_SEED 20240611 CACHE STRING "seed of tests/hls' random test kernel")
 add_executable(topo-hls-random-kernel gen_random_kernel.cpp)
 topo_warnings(topo-hls-random-kernel)
@@ -33,7 +34,8 @@ add_dependencies(hls_test_kernels hls_test_random_kernel)
 add_executable(topo-hls-test-gen gen_test_kernels.cpp)
 target_link_libraries(topo-hls-test-gen PRIVATE hls_test_kernels)
 topo_warnings(topo-hls-test-gen)
-set(hls_test_modules ops_kernel regs_kernel enable_kernel resets_kernel random_kernel ram_kernel)
+set(hls_test_modules ops_kernel regs_kernel enable_kernel resets_kernel random_kernel
+  random_kernel_2 ram_kernel)
 set(hls_test_written "")
 foreach(module ${hls_test_modules})
   list(APPEND hls_test_written "${hls_test_generated}/${module}.v"

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     generate<topo_hls_test::EnableKernel>(argv[1]);
     generate<topo_hls_test::ResetsKernel>(argv[1]);
     generate<topo_hls_test::RandomKernel>(argv[1]);
+    generate<topo_hls_test::RandomKernel2>(argv[1]);
     generate<topo_hls_test::RamKernel>(argv[1]);
   } catch (const std::exception& e) {
     std::cerr << "topo-hls-test-gen: " << e.what() << "\n";

@@ -14,6 +14,7 @@
 #include "Venable_kernel_ports.hpp"
 #include "Vops_kernel_ports.hpp"
 #include "Vram_kernel_ports.hpp"
+#include "Vrandom_kernel_2_ports.hpp"
 #include "Vrandom_kernel_ports.hpp"
 #include "Vregs_kernel_ports.hpp"
 #include "Vresets_kernel_ports.hpp"
@@ -194,6 +195,10 @@ TEST(HlsRtl, EnableKernelMatchesNative) {
 
 TEST(HlsRtl, RandomKernelMatchesNative) {
   expect_lockstep<RandomKernel, Vrandom_kernel_ports>(lockstep_cycles, 3);
+}
+
+TEST(HlsRtl, SecondRandomKernelMatchesNative) {
+  expect_lockstep<RandomKernel2, Vrandom_kernel_2_ports>(lockstep_cycles, 4);
 }
 
 // RamKernel's inputs, in visit order.
