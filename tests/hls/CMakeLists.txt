@@ -1,6 +1,7 @@
 # tests/hls/: unit tests of the kernel generator (hls/gen): constant folding and node sharing,
-# the netlist's checks, and the Verilog it writes, Verilated and run in lockstep with the same
-# small test kernels run natively. All labelled "hls".
+# the netlist's checks, its interpreter (also on the real kernel's core), and the Verilog it
+# writes, Verilated and run in lockstep with the same small test kernels run natively and
+# interpreted. All labelled "hls".
 
 find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator REQUIRED)
 find_package(Threads REQUIRED)
@@ -8,7 +9,8 @@ find_program(MAKE_BIN make REQUIRED)
 
 set(hls_test_generated "${CMAKE_CURRENT_BINARY_DIR}/generated")
 
-# The random register machine, drawn from a fixed seed (a different seed is another kernel).
+# The random register machines, drawn from a fixed seed and the next (a different seed is
+# another pair of kernels).
 set(TOPO_HLS_TEST_SEED 20240611 CACHE STRING "seed of tests/hls' random test kernel")
 add_executable(topo-hls-random-kernel gen_random_kernel.cpp)
 topo_warnings(topo-hls-random-kernel)
@@ -32,7 +34,8 @@ add_dependencies(hls_test_kernels hls_test_random_kernel)
 add_executable(topo-hls-test-gen gen_test_kernels.cpp)
 target_link_libraries(topo-hls-test-gen PRIVATE hls_test_kernels)
 topo_warnings(topo-hls-test-gen)
-set(hls_test_modules ops_kernel regs_kernel enable_kernel resets_kernel random_kernel ram_kernel)
+set(hls_test_modules ops_kernel regs_kernel enable_kernel resets_kernel random_kernel
+  random_kernel_2 ram_kernel)
 set(hls_test_written "")
 foreach(module ${hls_test_modules})
   list(APPEND hls_test_written "${hls_test_generated}/${module}.v"
@@ -84,6 +87,7 @@ endfunction()
 
 topo_hls_test(test_hls_folding)
 topo_hls_test(test_hls_checks)
+topo_hls_test(test_hls_interpret)
 
 # The Verilated test kernels against the same kernels run natively.
 topo_hls_test(test_hls_rtl ${hls_test_models} hls_test_verilated)
