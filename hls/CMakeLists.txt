@@ -40,13 +40,15 @@ target_include_directories(topo_netlist PUBLIC include gen)
 target_link_libraries(topo_netlist PUBLIC topo_kernel)
 topo_warnings(topo_netlist)
 
-add_executable(topo-rtlgen gen/rtlgen.cpp)
+add_executable(topo-rtlgen gen/rtlgen.cpp gen/instance.cpp)
 target_link_libraries(topo-rtlgen PRIVATE topo_netlist topo_file_hash topo_core Boost::program_options)
 topo_warnings(topo-rtlgen)
 
 # Everything the generated Verilog depends on; each is listed with its SHA-256 in the file.
 set(TOPO_RTL_INPUTS
   "${CMAKE_SOURCE_DIR}/sim/include/topo/timing_contract.hpp"
+  "${CMAKE_SOURCE_DIR}/sim/include/topo/board_interface.def"
+  "${CMAKE_SOURCE_DIR}/sim/include/topo/board_interface.hpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/config.hpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/kernel.hpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/bits.hpp"
@@ -57,13 +59,15 @@ set(TOPO_RTL_INPUTS
   "${CMAKE_CURRENT_SOURCE_DIR}/gen/netlist.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/gen/verilog.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/gen/rtlgen.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/gen/instance.cpp"
   ${TOPO_TABLE_FILES})
 
 set(TOPO_RTL_CLOCKS ${TOPO_SUPPORTED_CLOCKS_MHZ})  # sim/CMakeLists.txt: the one list
 set(TOPO_RTL_GENERATED_DIR "${CMAKE_BINARY_DIR}/rtl_generated")
 set(TOPO_RTL_GENERATED "")
 foreach(mhz ${TOPO_RTL_CLOCKS})
-  list(APPEND TOPO_RTL_GENERATED "${TOPO_RTL_GENERATED_DIR}/topo_veto_core_${mhz}mhz.v")
+  list(APPEND TOPO_RTL_GENERATED "${TOPO_RTL_GENERATED_DIR}/topo_veto_core_${mhz}mhz.v"
+    "${TOPO_RTL_GENERATED_DIR}/topo_veto_core_${mhz}mhz_inst.vh")
 endforeach()
 add_custom_command(
   OUTPUT ${TOPO_RTL_GENERATED}

@@ -13,6 +13,10 @@ foreach(mhz ${TOPO_RTL_CLOCKS})
   add_test(NAME rtl_up_to_date_${mhz}mhz
     COMMAND ${CMAKE_COMMAND} -E compare_files "${TOPO_RTL_GENERATED_DIR}/${module}.v" "${committed}")
 
+  add_test(NAME rtl_inst_up_to_date_${mhz}mhz
+    COMMAND ${CMAKE_COMMAND} -E compare_files "${TOPO_RTL_GENERATED_DIR}/${module}_inst.vh"
+      "${CMAKE_CURRENT_SOURCE_DIR}/${module}_inst.vh")
+
   add_test(NAME rtl_verilator_lint_${mhz}mhz
     COMMAND ${VERILATOR_BIN} --lint-only -Wall "${committed}")
 

@@ -6,8 +6,10 @@
 // Size: 133 registers, 1439 flip-flops
 // Inputs (SHA-256):
 //   f755d22a4425ca4b60c856a134aed3025040d0d7aca6bffa1c8287d31ab57454  sim/include/topo/timing_contract.hpp
+//   412fb74145988c7597dc40be72a1ff545a7c3bfabaeadf753016af50a1c012a2  sim/include/topo/board_interface.def
+//   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
 //   ce162987c82af82143e4d5fa3c48d1cf171572e145af828f36ee8bfe75329e65  hls/include/topo_hls/config.hpp
-//   aa56a6b2b0201062f29636db82b73c411841250eb3b3d7185b8d952889cb89b0  hls/include/topo_hls/kernel.hpp
+//   63bc7cf89ce4de9fe802aa16f35a09db6053ed6175eb42fd3d4f14ba9453644c  hls/include/topo_hls/kernel.hpp
 //   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
 //   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
@@ -15,7 +17,8 @@
 //   b0ff3ee3c25e362bc9c1e7f37541e82edae91a374482050edb804f4bf3c9c8a4  hls/include/topo_hls/netlist.hpp
 //   43f93948ae53d11a072224b21d6575bcf1743f32bea000353b2dba8d3df686bb  hls/gen/netlist.cpp
 //   652793dffe73195a49af2d078faa5167648eed83fd262ddd7968db1246de926c  hls/gen/verilog.cpp
-//   587ed95bd0fd13a2c2cbc6d6163ee6e057c5fd5bc796031bb693f58986664201  hls/gen/rtlgen.cpp
+//   536c8c83f01a0a951704c1711d1859b62a64f2ceb41b573f10849754962cc4f5  hls/gen/rtlgen.cpp
+//   fb24ae9aa6771f1f8c4cb7475a69088495c2f2da7e4870a806e3785ecacfe657  hls/gen/instance.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt

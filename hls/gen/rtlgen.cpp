@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "file_hash.hpp"
+#include "instance.hpp"
 #include "topo/cli.hpp"
 #include "topo_hls/record.hpp"
 #include "verilog.hpp"
@@ -67,6 +68,10 @@ void write_module(const std::string& dir, const Provenance& p) {
   const std::string path = dir + "/" + module.name + ".v";
   topo::cli::write_file_atomically(path, topo::hls::write_verilog(net, module));
   std::cout << "topo-rtlgen: wrote " << path << "\n";
+  // The core's instantiation for the harnesses, the benches and the board top.
+  const std::string inst = dir + "/" + module.name + "_inst.vh";
+  topo::cli::write_file_atomically(inst, topo::hls::write_instance_include(net, module));
+  std::cout << "topo-rtlgen: wrote " << inst << "\n";
 }
 
 }  // namespace
@@ -78,7 +83,7 @@ int main(int argc, char** argv) {
   std::string out_dir;
   Provenance p;
   opts.add_options()("help,h", "show this help")
-      ("out-dir", po::value(&out_dir)->required(), "directory for topo_veto_core_<f>mhz.v")
+      ("out-dir", po::value(&out_dir)->required(), "directory for topo_veto_core_<f>mhz.v and _inst.vh")
       ("source-root", po::value(&p.root)->default_value("."), "paths in headers are relative to this")
       ("input", po::value(&p.inputs)->multitoken(), "source files to list with their SHA-256");
   po::variables_map vm;

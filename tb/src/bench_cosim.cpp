@@ -12,6 +12,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "topo/cli.hpp"
 #include "topo_tb/lockstep.hpp"
@@ -39,11 +40,16 @@ std::vector<topo::RawInputs> sample_all(const topo::Stimulus& stimulus, std::int
   return inputs;
 }
 
+// The outputs in port order (topo/board_interface.def), the first in bit 0: the word
+// tb_bench.v adds to its checksum.
 std::uint64_t output_word(const topo::BoardOutputs& o) {
-  return (std::uint64_t{o.az_stale} << 41) |
-         (std::uint64_t{o.decision_valid} << 40) | (std::uint64_t{o.accept} << 39) |
-         (std::uint64_t{o.veto} << 38) | (o.decision_m1.to_ullong() << 19) |
-         o.decision_m2.to_ullong();
+  std::uint64_t word = 0;
+  int pos = 0;
+#define TOPO_OUTPUT(port, type, width, format, doc) \
+  word |= topo::port_value(o.port) << pos;           \
+  pos += (width);
+#include "topo/board_interface.def"
+  return word;
 }
 
 struct Timing {
@@ -67,6 +73,7 @@ Timing run_alone(topo::BoardModel& model, const std::vector<topo::RawInputs>& in
 class PackedWord {
  public:
   void put(std::uint64_t value, int width) {
+    if (pos_ + width > 192) throw std::logic_error("the inputs exceed tb_bench.v's 192-bit word");
     for (int i = 0; i < width; ++i, ++pos_) {
       if ((value >> i) & 1) parts_[pos_ / 64] |= std::uint64_t{1} << (pos_ % 64);
     }
@@ -85,23 +92,15 @@ class PackedWord {
   int pos_ = 0;
 };
 
+// Every input but the reset in port order (topo/board_interface.def), then the reset: the
+// packing tb_bench.v unpacks with the core's generated TOPO_CORE_INPUTS.
 std::string hex_word(const topo::RawInputs& in) {
-  constexpr int mc = topo::n_macrocells;
   PackedWord w;
-  w.put(topo::packed_l1(in.m1), 2);
-  w.put(topo::packed_mc(in.m1), 2 * mc);
-  w.put(in.m1_delay, 4);
-  w.put(topo::packed_l1(in.m2), 2);
-  w.put(topo::packed_mc(in.m2), 2 * mc);
-  w.put(in.m2_delay, 4);
-  w.put(in.az_turn, 16);
-  w.put(in.az_valid, 1);
-  w.put(in.mode, 2);
+#define TOPO_LINES(tel, kind, width, doc) w.put(topo::packed_##kind(in.tel), width);
+#define TOPO_CONTROL(port, field, type, width, format, doc) w.put(topo::port_value(in.field), width);
+#define TOPO_PULSE TOPO_CONTROL
+#include "topo/board_interface.def"
   w.put(in.reset, 1);
-  w.put(in.m1_mask.to_ulong(), mc);
-  w.put(in.m2_mask.to_ulong(), mc);
-  w.put(in.az_strobe, 1);
-  w.put(in.az_timeout_ms, 16);
   return w.hex();
 }
 
@@ -127,7 +126,8 @@ IcarusRun run_icarus(const std::vector<topo::RawInputs>& inputs, std::size_t cyc
   const std::string core = "topo_veto_core_" + std::to_string(mhz) + "mhz";
   IcarusRun r;
   auto start = Clock::now();
-  const std::string compile = std::string(TOPO_IVERILOG) + " -g2005 -o " + vvp + " -DCORE=" + core +
+  const std::string compile = std::string(TOPO_IVERILOG) + " -g2005 -o " + vvp + " -I" +
+                              TOPO_SOURCE_DIR + "/rtl '-DCORE_INST=\"" + core + "_inst.vh\"'" +
                               " -DCYCLES=" + std::to_string(cycles) + " '-DSTIM_FILE=\"" + stim +
                               "\"' " + TOPO_SOURCE_DIR + "/tb/icarus/tb_bench.v " +
                               TOPO_SOURCE_DIR + "/rtl/" + core + ".v";

@@ -14,25 +14,32 @@ namespace topo {
 
 namespace {
 
+// The JSON value of a field of the list (topo/board_interface.def).
+nlohmann::json json_value(bool v) { return v; }
+nlohmann::json json_value(unsigned v) { return v; }
+nlohmann::json json_value(std::uint16_t v) { return v; }
+nlohmann::json json_value(const Pattern& p) { return p.to_ulong(); }
+// A telescope's lines, as [rise, fall] of one kind.
+nlohmann::json json_lines_l1(const TelescopeLines& t) { return {t.rise.l1, t.fall.l1}; }
+nlohmann::json json_lines_mc(const TelescopeLines& t) {
+  return {t.rise.mc.to_ulong(), t.fall.mc.to_ulong()};
+}
+
 nlohmann::json inputs_json(const RawInputs& in) {
-  return {{"m1_l1", {in.m1.rise.l1, in.m1.fall.l1}},
-          {"m1_mc", {in.m1.rise.mc.to_ulong(), in.m1.fall.mc.to_ulong()}},
-          {"m2_l1", {in.m2.rise.l1, in.m2.fall.l1}},
-          {"m2_mc", {in.m2.rise.mc.to_ulong(), in.m2.fall.mc.to_ulong()}},
-          {"az_turn", in.az_turn},   {"az_valid", in.az_valid},
-          {"mode", in.mode},         {"m1_delay", in.m1_delay},
-          {"m2_delay", in.m2_delay}, {"m1_mask", in.m1_mask.to_ulong()},
-          {"m2_mask", in.m2_mask.to_ulong()}, {"az_strobe", in.az_strobe},
-          {"az_timeout_ms", in.az_timeout_ms}, {"reset", in.reset}};
+  nlohmann::json j;
+#define TOPO_LINES(tel, kind, width, doc) j[#tel "_" #kind] = json_lines_##kind(in.tel);
+#define TOPO_CONTROL(port, field, type, width, format, doc) j[#field] = json_value(in.field);
+#define TOPO_PULSE TOPO_CONTROL
+#include "topo/board_interface.def"
+  j["reset"] = in.reset;
+  return j;
 }
 
 nlohmann::json outputs_json(const BoardOutputs& out) {
-  return {{"decision_valid", out.decision_valid},
-          {"accept", out.accept},
-          {"veto", out.veto},
-          {"decision_m1", out.decision_m1.to_ulong()},
-          {"decision_m2", out.decision_m2.to_ulong()},
-          {"az_stale", out.az_stale}};
+  nlohmann::json j;
+#define TOPO_OUTPUT(port, type, width, format, doc) j[#port] = json_value(out.port);
+#include "topo/board_interface.def"
+  return j;
 }
 
 bool same_timing(const CycleTiming& a, const CycleTiming& b) {
@@ -276,14 +283,7 @@ class Run {
 }  // namespace
 
 std::vector<std::string> differing_fields(const BoardOutputs& e, const BoardOutputs& g) {
-  std::vector<std::string> fields;
-  if (e.decision_valid != g.decision_valid) fields.push_back("decision_valid");
-  if (e.accept != g.accept) fields.push_back("accept");
-  if (e.veto != g.veto) fields.push_back("veto");
-  if (e.decision_m1 != g.decision_m1) fields.push_back("decision_m1");
-  if (e.decision_m2 != g.decision_m2) fields.push_back("decision_m2");
-  if (e.az_stale != g.az_stale) fields.push_back("az_stale");
-  return fields;
+  return differing_outputs(e, g);
 }
 
 std::string MismatchReport::text() const {

@@ -86,14 +86,9 @@ RawInputs Sampler::next() {
     lines_quiet_until_ = next_line_change_ps();
   }
   const ControlState c = control_at(time);
-  in.az_turn = c.az_turn;
-  in.az_valid = c.az_valid;
-  in.mode = c.mode;
-  in.m1_delay = c.m1_delay;
-  in.m2_delay = c.m2_delay;
-  in.m1_mask = c.m1_mask;
-  in.m2_mask = c.m2_mask;
-  in.az_timeout_ms = c.az_timeout_ms;
+  // Every held slow-control field (topo/board_interface.def), from the registers' state.
+#define TOPO_CONTROL(port, field, type, width, format, doc) in.field = c.field;
+#include "topo/board_interface.def"
   in.az_strobe = az_written_by(time);
   in.reset = !reset_.at(time).empty();
   ++step_;

@@ -34,11 +34,13 @@ function(topo_board_test name prefix regs_dir regs_file)
   add_custom_command(
     OUTPUT "${mdir}/${prefix}__ALL.a" "${mdir}/${prefix}.h"
     COMMAND ${VERILATOR_BIN} --cc ${board_test_verilator_args} --Mdir "${mdir}"
-            --prefix ${prefix} --top-module topo_veto_board "-I${regs_dir}" ${board_test_rtl}
+            --prefix ${prefix} --top-module topo_veto_board "-I${regs_dir}"
+            "-I${CMAKE_SOURCE_DIR}/rtl" ${board_test_rtl}
     # One compile at a time, outside the build's job server (a shared machine).
     COMMAND ${CMAKE_COMMAND} -E env MAKEFLAGS= ${MAKE_BIN} -s -C "${mdir}" -f ${prefix}.mk
             ${prefix}__ALL.a
     DEPENDS ${board_test_rtl} "${regs_file}"
+            "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz_inst.vh"
     COMMENT "Verilating the board top (${prefix})"
     VERBATIM)
   add_custom_target(${prefix}_model DEPENDS "${mdir}/${prefix}__ALL.a" "${mdir}/${prefix}.h")

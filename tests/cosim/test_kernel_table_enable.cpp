@@ -48,12 +48,12 @@ struct Step {
 template <class Kernel>
 typename Kernel::Inputs inputs_of(const Step& s) {
   typename Kernel::Inputs in;
-  in.m1.l1 = bits<2>(s.m1_l1);
-  in.m2.l1 = bits<2>(s.m2_l1);
-  in.m1.mc = decltype(in.m1.mc)(s.m1_mc);
-  in.m2.mc = decltype(in.m2.mc)(s.m2_mc);
-  in.m1.delay = decltype(in.m1.delay)(s.m1_delay);
-  in.m2.delay = decltype(in.m2.delay)(s.m2_delay);
+  in.m1_l1 = bits<2>(s.m1_l1);
+  in.m2_l1 = bits<2>(s.m2_l1);
+  in.m1_mc = decltype(in.m1_mc)(s.m1_mc);
+  in.m2_mc = decltype(in.m2_mc)(s.m2_mc);
+  in.m1_delay = decltype(in.m1_delay)(s.m1_delay);
+  in.m2_delay = decltype(in.m2_delay)(s.m2_delay);
   in.az_turn = decltype(in.az_turn)(s.az);
   in.az_valid = bits<1>(s.az_valid);
   in.mode = bits<2>(s.mode);

@@ -24,52 +24,16 @@ module decision_miter #(
 ) (
   input  wire        clk_i,        // clock of the core and the miter
   input  wire        rst_i,        // synchronous reset of the core (free)
-  input  wire [1:0]  m1_l1_i,      // MAGIC-I L1 line, DDR samples {fall, rise}
-  input  wire [37:0] m1_mc_i,      // MAGIC-I macrocell lines, DDR samples {fall, rise}
-  input  wire [3:0]  m1_delay_i,   // MAGIC-I input delay
-  input  wire [1:0]  m2_l1_i,      // MAGIC-II L1 line, DDR samples {fall, rise}
-  input  wire [37:0] m2_mc_i,      // MAGIC-II macrocell lines, DDR samples {fall, rise}
-  input  wire [3:0]  m2_delay_i,   // MAGIC-II input delay
-  input  wire [15:0] az_turn_i,    // pointing Az
-  input  wire        az_valid_i,   // Az valid
-  input  wire [1:0]  mode_i,       // mode
-  input  wire [18:0] m1_mask_i,    // MAGIC-I macrocell mask
-  input  wire [18:0] m2_mask_i,    // MAGIC-II macrocell mask
-  input  wire        az_strobe_i,  // Az written
-  input  wire [15:0] az_timeout_i, // Az age limit, ms
+  // The core's inputs but clk_i and rst_i (generated from the core's port list):
+`define TOPO_CORE_INPUT_PORTS
+`include "topo_veto_core_200mhz_inst.vh"
   output wire        ok_o          // 1 while the core agrees with the reference
 );
 
-  wire        decision_valid;
-  wire        accept;
-  wire        veto;
-  wire [18:0] decision_m1;
-  wire [18:0] decision_m2;
-  wire        az_stale;
-
-  topo_veto_core_200mhz u_core (
-    .clk_i            (clk_i),
-    .rst_i            (rst_i),
-    .m1_l1_i          (m1_l1_i),
-    .m1_mc_i          (m1_mc_i),
-    .m1_delay_i       (m1_delay_i),
-    .m2_l1_i          (m2_l1_i),
-    .m2_mc_i          (m2_mc_i),
-    .m2_delay_i       (m2_delay_i),
-    .az_turn_i        (az_turn_i),
-    .az_valid_i       (az_valid_i),
-    .mode_i           (mode_i),
-    .m1_mask_i        (m1_mask_i),
-    .m2_mask_i        (m2_mask_i),
-    .az_strobe_i      (az_strobe_i),
-    .az_timeout_i     (az_timeout_i),
-    .decision_valid_o (decision_valid),
-    .accept_o         (accept),
-    .veto_o           (veto),
-    .decision_m1_o    (decision_m1),
-    .decision_m2_o    (decision_m2),
-    .az_stale_o       (az_stale)
-  );
+  // The core, its ports connected to the signals of their names (the generated include).
+`define TOPO_CORE_OUTPUT_WIRES
+`include "topo_veto_core_200mhz_inst.vh"
+`include "topo_veto_core_200mhz_inst.vh"
 
   // Slow-control inputs 1 .. CTL_LAG steps back (ctl_q[CTL_LAG - 1] is the oldest) and the
   // az_stale status 1 .. STALE_LAG steps back.
@@ -79,7 +43,7 @@ module decision_miter #(
   // A reset clears the history: controls presented before it read as zero (TIMING.md step 2).
   always @(posedge clk_i) begin
     ctl_q[0]   <= rst_i ? 19'h0 : {mode_i, az_valid_i, az_turn_i};
-    stale_q[0] <= az_stale;
+    stale_q[0] <= az_stale_o;
     for (i = 1; i < CTL_LAG; i = i + 1) ctl_q[i] <= rst_i ? 19'h0 : ctl_q[i - 1];
     for (i = 1; i < STALE_LAG; i = i + 1) stale_q[i] <= stale_q[i - 1];
   end
@@ -91,11 +55,11 @@ module decision_miter #(
     .mode_i     (ctl_used[18:17]),
     .az_turn_i  (ctl_used[15:0]),
     .az_valid_i (ctl_used[16] & ~stale_used),
-    .m1_i       (decision_m1),
-    .m2_i       (decision_m2),
+    .m1_i       (decision_m1_o),
+    .m2_i       (decision_m2_o),
     .accept_o   (ref_accept)
   );
 
-  assign ok_o = decision_valid ? (accept == ref_accept) : ~accept;
+  assign ok_o = decision_valid_o ? (accept_o == ref_accept) : ~accept_o;
 
 endmodule

@@ -46,19 +46,9 @@ module props_checker #(
 ) (
   input  wire        clk_i,           // clock
   input  wire        rst_i,           // synchronous reset of the core (held low by the proofs)
-  input  wire [1:0]  m1_l1_i,         // MAGIC-I L1 line, DDR samples {fall, rise}
-  input  wire [37:0] m1_mc_i,         // MAGIC-I macrocell lines, DDR samples {fall, rise}
-  input  wire [3:0]  m1_delay_i,      // MAGIC-I input delay, cycles
-  input  wire [1:0]  m2_l1_i,         // MAGIC-II L1 line, DDR samples {fall, rise}
-  input  wire [37:0] m2_mc_i,         // MAGIC-II macrocell lines, DDR samples {fall, rise}
-  input  wire [3:0]  m2_delay_i,      // MAGIC-II input delay, cycles
-  input  wire [15:0] az_turn_i,       // pointing Az
-  input  wire        az_valid_i,      // Az valid
-  input  wire [1:0]  mode_i,          // mode
-  input  wire [18:0] m1_mask_i,       // MAGIC-I macrocell mask
-  input  wire [18:0] m2_mask_i,       // MAGIC-II macrocell mask
-  input  wire        az_strobe_i,     // Az written
-  input  wire [15:0] az_timeout_i,    // Az age limit, ms
+  // The core's inputs but clk_i and rst_i (generated from the core's port list):
+`define TOPO_CORE_INPUT_PORTS
+`include "topo_veto_core_200mhz_inst.vh"
   output wire        ok_veto_o,       // veto only after a vetoing decision, held at most HOLD
   output wire        ok_fail_open_o,  // no veto from fail-open controls or empty patterns
   output wire        ok_latency_o     // constant decision latency after a paired coincidence
@@ -66,38 +56,12 @@ module props_checker #(
 
   localparam int CTL_LAG = STAGES + TABLE_STAGES;
 
-  wire        decision_valid;
-  wire        accept;
-  wire        veto;
-  wire [18:0] decision_m1;
-  wire [18:0] decision_m2;
-  wire        az_stale;
+  // The core, its ports connected to the signals of their names (the generated include).
+`define TOPO_CORE_OUTPUT_WIRES
+`include "topo_veto_core_200mhz_inst.vh"
+`include "topo_veto_core_200mhz_inst.vh"
 
-  topo_veto_core_200mhz u_core (
-    .clk_i            (clk_i),
-    .rst_i            (rst_i),
-    .m1_l1_i          (m1_l1_i),
-    .m1_mc_i          (m1_mc_i),
-    .m1_delay_i       (m1_delay_i),
-    .m2_l1_i          (m2_l1_i),
-    .m2_mc_i          (m2_mc_i),
-    .m2_delay_i       (m2_delay_i),
-    .az_turn_i        (az_turn_i),
-    .az_valid_i       (az_valid_i),
-    .mode_i           (mode_i),
-    .m1_mask_i        (m1_mask_i),
-    .m2_mask_i        (m2_mask_i),
-    .az_strobe_i      (az_strobe_i),
-    .az_timeout_i     (az_timeout_i),
-    .decision_valid_o (decision_valid),
-    .accept_o         (accept),
-    .veto_o           (veto),
-    .decision_m1_o    (decision_m1),
-    .decision_m2_o    (decision_m2),
-    .az_stale_o       (az_stale)
-  );
-
-  wire veto_decision = decision_valid & ~accept;
+  wire veto_decision = decision_valid_o & ~accept_o;
 
   // --- ok_veto_o ---------------------------------------------------------------------------
   reg       veto_prev_q;     // veto line one step earlier
@@ -106,12 +70,12 @@ module props_checker #(
   wire [7:0] veto_age = veto_decision ? 8'd0 :
                         (veto_age_q == 8'hff) ? 8'hff : veto_age_q + 8'd1;
   always @(posedge clk_i) begin
-    veto_prev_q <= veto;
+    veto_prev_q <= veto_o;
     seen_veto_q <= seen_veto_q | veto_decision;
     veto_age_q  <= veto_age;
   end
   wire veto_recent = veto_decision | (seen_veto_q & (veto_age < HOLD));
-  assign ok_veto_o = (~(veto & ~veto_prev_q) | veto_decision) & (~veto | veto_recent);
+  assign ok_veto_o = (~(veto_o & ~veto_prev_q) | veto_decision) & (~veto_o | veto_recent);
 
   // --- ok_fail_open_o ----------------------------------------------------------------------
   wire fail_open_ctl = mode_i[1] | ~az_valid_i;   // bypass, reserved, or no valid Az
@@ -123,9 +87,9 @@ module props_checker #(
     fo_q[0]  <= fail_open_ctl ? ((fo_q[0] == 8'hff) ? 8'hff : fo_q[0] + 8'd1) : 8'd0;
     for (j = 1; j < CTL_LAG; j = j + 1) fo_q[j] <= fo_q[j - 1];
   end
-  wire vetoed_pair_ok = ctl_ok_q[CTL_LAG-1] & (|decision_m1) & (|decision_m2);
+  wire vetoed_pair_ok = ctl_ok_q[CTL_LAG-1] & (|decision_m1_o) & (|decision_m2_o);
   assign ok_fail_open_o = (~veto_decision | vetoed_pair_ok) &
-                          ~(veto & (fo_q[CTL_LAG-1] >= HOLD));
+                          ~(veto_o & (fo_q[CTL_LAG-1] >= HOLD));
 
   // --- ok_latency_o ------------------------------------------------------------------------
   // The raw L1 rises, one bit per sample, the newest first: after step t - 1, bit j stands for
@@ -173,6 +137,6 @@ module props_checker #(
                   (m1_at[K_FALL] & (|((m2_at >> K_FALL) & coinc_mask)));
   wire m2_later = (m2_at[K_RISE] & (|((m1_at >> K_RISE) & coinc_mask))) |
                   (m2_at[K_FALL] & (|((m1_at >> K_FALL) & coinc_mask)));
-  assign ok_latency_o = delay_changed | ~decision_valid | m1_later | m2_later;
+  assign ok_latency_o = delay_changed | ~decision_valid_o | m1_later | m2_later;
 
 endmodule

@@ -15,6 +15,7 @@
 #include <string>
 #include <type_traits>
 
+#include "topo/board_interface.hpp"
 #include "topo_hls/bits.hpp"
 #include "topo_hls/config.hpp"
 #include "topo_hls/ram.hpp"
@@ -96,42 +97,38 @@ struct VetoKernel {
   static constexpr int win_fall_bits = Cfg::window_cycles;
   static constexpr int table_sel_bits = rom::n_tables - 1;    // one-hot of tables 1..n-1
   static constexpr bool native = std::is_same_v<B<1>, bits<1>>;  // run natively, not recorded
+  // The ports' widths come from the list (topo/board_interface.def); the logic's from Cfg.
+  static_assert(BoardPortBits::delay == Cfg::delay_bits && BoardPortBits::az == az_bits &&
+                    BoardPortBits::az_age == Cfg::az_age_bits && BoardPortBits::mc == mc_lines &&
+                    BoardPortBits::l1 + BoardPortBits::mc_pair == pair_bits,
+                "the ports and the logic agree on the widths");
 
-  // One telescope's inputs, as the board receives them.
+  // One telescope's trigger lines, as the capture logic takes them (from Inputs).
   // The trigger lines come from the board's DDR input registers (TIMING.md, "Inputs"): two
   // samples of the last cycle, bit 0 (l1) or bits 0..18 (mc) at its rising clock edge, bit 1 or
   // bits 19..37 half a period later, at the falling edge.
   struct TelescopeInputs {
-    B<2> l1;                         // L1 trigger line: {fall, rise} samples
-    B<2 * mc_lines> mc;              // macrocell lines: {fall[18:0], rise[18:0]} samples
-    B<Cfg::delay_bits> delay;        // slow control: input delay in cycles
-    B<mc_lines> mask;                // slow control: macrocells left out of the pattern
+    B<BoardPortBits::l1> l1;       // L1 trigger line: {fall, rise} samples
+    B<BoardPortBits::mc_pair> mc;  // macrocell lines: {fall[18:0], rise[18:0]} samples
   };
 
+  // The core's input ports, from their one list (topo/board_interface.def), in port order:
+  // <tel>_l1, <tel>_mc, the slow-control fields by their port names.
   struct Inputs {
-    TelescopeInputs m1;              // MAGIC-I
-    TelescopeInputs m2;              // MAGIC-II
-    B<az_bits> az_turn;              // slow control: Az as a fraction of a turn
-    B<1> az_valid;                   // slow control: az_turn is current
-    B<2> mode;                       // slow control: ModeCode
-    B<1> az_strobe;                  // slow control: the Az was written this cycle
-    B<Cfg::az_age_bits> az_timeout;  // slow control: Az age limit in ms (0: no limit)
+#define TOPO_LINES(tel, kind, width, doc) B<width> tel##_##kind;
+#define TOPO_CONTROL(port, field, type, width, format, doc) B<width> port;
+#define TOPO_PULSE TOPO_CONTROL
+#include "topo/board_interface.def"
+
+    TelescopeInputs m1_lines() const { return {m1_l1, m1_mc}; }
+    TelescopeInputs m2_lines() const { return {m2_l1, m2_mc}; }
 
     template <class F>
     void visit(F&& f) {
-      f("m1_l1", m1.l1, "MAGIC-I L1 line, DDR input register {fall, rise}");
-      f("m1_mc", m1.mc, "MAGIC-I macrocell lines, DDR input register {fall, rise}");
-      f("m1_delay", m1.delay, "MAGIC-I input delay, clock cycles (slow control)");
-      f("m2_l1", m2.l1, "MAGIC-II L1 line, DDR input register {fall, rise}");
-      f("m2_mc", m2.mc, "MAGIC-II macrocell lines, DDR input register {fall, rise}");
-      f("m2_delay", m2.delay, "MAGIC-II input delay, clock cycles (slow control)");
-      f("az_turn", az_turn, "pointing Az, fraction of a turn (slow control)");
-      f("az_valid", az_valid, "az_turn is current (slow control)");
-      f("mode", mode, "0 Az tables, 1 ring, 2 bypass, 3 reserved = bypass");
-      f("m1_mask", m1.mask, "MAGIC-I macrocells left out of the pattern (slow control)");
-      f("m2_mask", m2.mask, "MAGIC-II macrocells left out of the pattern (slow control)");
-      f("az_strobe", az_strobe, "the Az was written this cycle (slow control)");
-      f("az_timeout", az_timeout, "fail open once the Az is this many ms old; 0: never");
+#define TOPO_LINES(tel, kind, width, doc) f(#tel "_" #kind, tel##_##kind, doc);
+#define TOPO_CONTROL(port, field, type, width, format, doc) f(#port, port, doc);
+#define TOPO_PULSE TOPO_CONTROL
+#include "topo/board_interface.def"
     }
   };
 
@@ -506,27 +503,27 @@ struct VetoKernel {
                 "the decision has three parts: one to three register stages");
   static_assert(Cfg::line_stages == 0 || Cfg::line_stages == 1, "at most one line register");
 
+  // The core's output ports, from their one list (topo/board_interface.def), in port order.
   struct Outputs {
-    B<1> decision_valid;      // one cycle per decided pair
-    B<1> accept;              // the verdict, with decision_valid
-    B<1> veto;                // veto line to the prescaler
-    B<mc_lines> decision_m1;  // MAGIC-I pattern of the decided pair
-    B<mc_lines> decision_m2;  // MAGIC-II pattern of the decided pair
-    B<1> az_stale;            // status: the Az is too old, the board fails open
+#define TOPO_OUTPUT(port, type, width, format, doc) B<width> port;
+#include "topo/board_interface.def"
 
     template <class F>
     void visit(F&& f) {
-      f("decision_valid", decision_valid, "a pair is decided this cycle");
-      f("accept", accept, "verdict of the decided pair (1 = keep)");
-      f("veto", veto, "veto line to the prescaler, held after a veto");
-      f("decision_m1", decision_m1, "MAGIC-I macrocell pattern of the decided pair");
-      f("decision_m2", decision_m2, "MAGIC-II macrocell pattern of the decided pair");
-      f("az_stale", az_stale, "status: Az not written within its limit, no veto");
+#define TOPO_OUTPUT(port, type, width, format, doc) f(#port, port, doc);
+#include "topo/board_interface.def"
     }
   };
 
   static Outputs outputs(const State& q) {
-    return {q.dec_valid, q.dec_accept, q.veto, q.dec_m1, q.dec_m2, q.az_stale};
+    Outputs o;
+    o.decision_valid = q.dec_valid;
+    o.accept = q.dec_accept;
+    o.veto = q.veto;
+    o.decision_m1 = q.dec_m1;
+    o.decision_m2 = q.dec_m2;
+    o.az_stale = q.az_stale;
+    return o;
   }
 
   // Names of one telescope's labelled wires in the generated Verilog.
@@ -569,10 +566,10 @@ struct VetoKernel {
     else
       table_control_step(q, d.tc);
     const Capture c1 =
-        telescope_step(q.m1, in.m1, q.ctrl.m1_delay, q.ctrl.m1_delay_sel, q.ctrl.m1_far,
+        telescope_step(q.m1, in.m1_lines(), q.ctrl.m1_delay, q.ctrl.m1_delay_sel, q.ctrl.m1_far,
                        q.ctrl.m1_mask, m1_labels, d.m1);
     const Capture c2 =
-        telescope_step(q.m2, in.m2, q.ctrl.m2_delay, q.ctrl.m2_delay_sel, q.ctrl.m2_far,
+        telescope_step(q.m2, in.m2_lines(), q.ctrl.m2_delay, q.ctrl.m2_delay_sel, q.ctrl.m2_far,
                        q.ctrl.m2_mask, m2_labels, d.m2);
     pairing_step(q, c1, c2, d);
     decision_step(q, d);
@@ -616,19 +613,19 @@ struct VetoKernel {
   }
 
   static void register_controls(const Inputs& in, Controls& d) {
-    d.m1_delay = in.m1.delay;
-    d.m2_delay = in.m2.delay;
-    d.m1_delay_sel = one_hot_delay(in.m1.delay);
-    d.m2_delay_sel = one_hot_delay(in.m2.delay);
-    d.m1_far = far_delay(in.m1.delay);
-    d.m2_far = far_delay(in.m2.delay);
+    d.m1_delay = in.m1_delay;
+    d.m2_delay = in.m2_delay;
+    d.m1_delay_sel = one_hot_delay(in.m1_delay);
+    d.m2_delay_sel = one_hot_delay(in.m2_delay);
+    d.m1_far = far_delay(in.m1_delay);
+    d.m2_far = far_delay(in.m2_delay);
     static_assert(az_bits == 16, "the Az compare is split into two bytes");
     for (auto& copy : d.az_hi) copy = slice<8>(in.az_turn, 8);
     d.az_lo = slice<8>(in.az_turn, 0);
     d.az_valid = in.az_valid;
     d.mode = in.mode;
-    d.m1_mask = in.m1.mask;
-    d.m2_mask = in.m2.mask;
+    d.m1_mask = in.m1_mask;
+    d.m2_mask = in.m2_mask;
     d.az_strobe = in.az_strobe;
     d.az_timeout = in.az_timeout;
   }

@@ -27,15 +27,42 @@ class Fnv1a64 {
   std::uint64_t hash_ = offset_basis;
 };
 
-// Every field of one step's outputs, packed: decision_m1 in bits 0-18, decision_m2 in 19-37,
-// then decision_valid, accept, veto and az_stale.
+// Every output of one step, packed: the multi-bit outputs first, then the one-bit ones, each
+// group in port order (topo/board_interface.def): decision_m1 in bits 0-18, decision_m2 in
+// 19-37, then decision_valid, accept, veto and az_stale. (The order of the checksums recorded
+// before the list existed.)
 inline std::uint64_t packed(const BoardOutputs& out) {
-  return out.decision_m1.to_ullong() | out.decision_m2.to_ullong() << n_macrocells |
-         std::uint64_t{out.decision_valid} << 38 | std::uint64_t{out.accept} << 39 |
-         std::uint64_t{out.veto} << 40 | std::uint64_t{out.az_stale} << 41;
+  std::uint64_t word = 0;
+  int pos = 0;
+#define TOPO_OUTPUT(port, type, width, format, doc) \
+  if ((width) > 1) {                                 \
+    word |= port_value(out.port) << pos;             \
+    pos += (width);                                  \
+  }
+#include "topo/board_interface.def"
+#define TOPO_OUTPUT(port, type, width, format, doc) \
+  if ((width) == 1) {                                \
+    word |= port_value(out.port) << pos;             \
+    pos += (width);                                  \
+  }
+#include "topo/board_interface.def"
+  return word;
 }
 
-// Every field of one step's inputs, in the order of RawInputs.
+// The core's inputs, counted from the list: add_inputs() below names each of them.
+constexpr int n_input_ports() {
+  int n = 0;
+#define TOPO_LINES(tel, kind, width, doc) ++n;
+#define TOPO_CONTROL(port, field, type, width, format, doc) ++n;
+#define TOPO_PULSE TOPO_CONTROL
+#include "topo/board_interface.def"
+  return n;
+}
+
+// Every field of one step's inputs. Written out, not expanded from the list: its byte layout
+// is that of the checksums recorded so far, which must stay comparable. A new input port
+// fails the assertion until it is added here (at the end).
+static_assert(n_input_ports() == 13, "add the new input to add_inputs()");
 inline void add_inputs(Fnv1a64& h, const RawInputs& in) {
   for (const TelescopeLines* t : {&in.m1, &in.m2}) {
     h.add(packed_l1(*t), 1);

@@ -11,10 +11,12 @@
 
 namespace topo::tb {
 
-// Checks that a slow-control value fits its port; the board's registers would refuse it too.
-inline unsigned checked_field(unsigned value, unsigned max_value, const char* what) {
+// A field's value for its port of `width` bits; a value the port cannot hold is refused, as
+// the board's registers would refuse it.
+inline std::uint64_t checked_port(std::uint64_t value, int width, const char* port) {
+  const std::uint64_t max_value = (std::uint64_t{1} << width) - 1;
   if (value > max_value)
-    throw std::out_of_range(std::string(what) + " " + std::to_string(value) + " exceeds " +
+    throw std::out_of_range(std::string(port) + " " + std::to_string(value) + " exceeds " +
                             std::to_string(max_value));
   return value;
 }
@@ -40,34 +42,22 @@ class NativeKernelModel : public BoardModel {
       Kernel::step(*q_, to_kernel(in), *d_);
       std::swap(q_, d_);
     }
-    const typename Kernel::Outputs out = Kernel::outputs(*q_);
+    typename Kernel::Outputs out = Kernel::outputs(*q_);
     BoardOutputs o;
-    o.decision_valid = out.decision_valid.v;
-    o.accept = out.accept.v;
-    o.veto = out.veto.v;
-    o.decision_m1 = Pattern(out.decision_m1.v);
-    o.decision_m2 = Pattern(out.decision_m2.v);
-    o.az_stale = out.az_stale.v;
+#define TOPO_OUTPUT(port, type, width, format, doc) o.port = from_port<type>(out.port.v);
+#include "topo/board_interface.def"
     return o;
   }
 
  private:
+  // Every input port from the record, by the list (topo/board_interface.def).
   static typename Kernel::Inputs to_kernel(const RawInputs& in) {
-    using hls::bits;
     typename Kernel::Inputs k;
-    k.m1.l1 = bits<2>(packed_l1(in.m1));
-    k.m1.mc = bits<2 * hls::mc_lines>(packed_mc(in.m1));
-    k.m1.delay = bits<Cfg::delay_bits>(checked_field(in.m1_delay, Cfg::max_delay_cycles, "m1_delay"));
-    k.m2.l1 = bits<2>(packed_l1(in.m2));
-    k.m2.mc = bits<2 * hls::mc_lines>(packed_mc(in.m2));
-    k.m2.delay = bits<Cfg::delay_bits>(checked_field(in.m2_delay, Cfg::max_delay_cycles, "m2_delay"));
-    k.az_turn = bits<Cfg::az_bits>(in.az_turn);
-    k.az_valid = bits<1>(in.az_valid);
-    k.mode = bits<2>(checked_field(in.mode, 3, "mode"));
-    k.m1.mask = bits<hls::mc_lines>(in.m1_mask.to_ulong());
-    k.m2.mask = bits<hls::mc_lines>(in.m2_mask.to_ulong());
-    k.az_strobe = bits<1>(in.az_strobe);
-    k.az_timeout = bits<Cfg::az_age_bits>(in.az_timeout_ms);
+#define TOPO_LINES(tel, kind, width, doc) k.tel##_##kind = hls::bits<width>(packed_##kind(in.tel));
+#define TOPO_CONTROL(port, field, type, width, format, doc) \
+  k.port = hls::bits<width>(checked_port(port_value(in.field), width, #port));
+#define TOPO_PULSE TOPO_CONTROL
+#include "topo/board_interface.def"
     return k;
   }
 

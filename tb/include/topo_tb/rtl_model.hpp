@@ -57,33 +57,28 @@ class RtlModel : public BoardModel {
     top_->eval();
     dump();
     top_->rst_i = in.reset;
-    top_->m1_l1_i = packed_l1(in.m1);
-    top_->m1_mc_i = packed_mc(in.m1);
-    top_->m1_delay_i = checked_field(in.m1_delay, Cfg::max_delay_cycles, "m1_delay");
-    top_->m2_l1_i = packed_l1(in.m2);
-    top_->m2_mc_i = packed_mc(in.m2);
-    top_->m2_delay_i = checked_field(in.m2_delay, Cfg::max_delay_cycles, "m2_delay");
-    top_->az_turn_i = in.az_turn;
-    top_->az_valid_i = in.az_valid;
-    top_->mode_i = checked_field(in.mode, 3, "mode");
-    top_->m1_mask_i = static_cast<std::uint32_t>(in.m1_mask.to_ulong());
-    top_->m2_mask_i = static_cast<std::uint32_t>(in.m2_mask.to_ulong());
-    top_->az_strobe_i = in.az_strobe;
-    top_->az_timeout_i = in.az_timeout_ms;
+    // Every input port from the record, by the list (topo/board_interface.def).
+#define TOPO_LINES(tel, kind, width, doc) set_port(top_->tel##_##kind##_i, packed_##kind(in.tel));
+#define TOPO_CONTROL(port, field, type, width, format, doc) \
+  set_port(top_->port##_i, checked_port(port_value(in.field), width, #port));
+#define TOPO_PULSE TOPO_CONTROL
+#include "topo/board_interface.def"
     top_->clk_i = 1;
     top_->eval();
     dump();
     BoardOutputs o;
-    o.decision_valid = top_->decision_valid_o;
-    o.accept = top_->accept_o;
-    o.veto = top_->veto_o;
-    o.decision_m1 = Pattern(top_->decision_m1_o);
-    o.decision_m2 = Pattern(top_->decision_m2_o);
-    o.az_stale = top_->az_stale_o;
+#define TOPO_OUTPUT(port, type, width, format, doc) o.port = from_port<type>(top_->port##_o);
+#include "topo/board_interface.def"
     return o;
   }
 
  private:
+  // Verilator's port types: CData, SData, IData or QData by the width.
+  template <class Port>
+  static void set_port(Port& port, std::uint64_t value) {
+    port = static_cast<Port>(value);
+  }
+
   // Half a period per phase, in the waveform's picosecond time unit.
   void dump() {
     if constexpr (Traced) {

@@ -1,14 +1,19 @@
 // The veto board's inputs and outputs at one clock step, as every model of the board sees them:
-// the golden cycle reference, the native kernel and the Verilated RTL. See sim/TIMING.md.
+// the golden cycle reference, the native kernel and the Verilated RTL. See sim/TIMING.md. The
+// records are expanded from the one list of the core's ports, topo/board_interface.def.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "topo/board_interface.hpp"
 #include "topo/tables.hpp"
 #include "topo/timing_contract.hpp"
 
 namespace topo {
+
+static_assert(BoardPortBits::mc == n_macrocells, "a mask or pattern port: one bit a macrocell");
 
 // The levels of one telescope's trigger lines at one sampling instant.
 struct LineSample {
@@ -42,38 +47,48 @@ inline std::uint64_t packed_mc(const TelescopeLines& t) {
   return (std::uint64_t{t.fall.mc.to_ulong()} << n_macrocells) | t.rise.mc.to_ulong();
 }
 
-// Everything the board is given at one step.
+// Everything the board is given at one step. The fields are the core's ports, from their one
+// list (topo/board_interface.def), in port order; the reset comes last.
 struct RawInputs {
-  TelescopeLines m1;             // MAGIC-I trigger lines
-  TelescopeLines m2;             // MAGIC-II trigger lines
-  std::uint16_t az_turn = 0;     // pointing Az as a fraction of a turn (x 360 / 65536 deg)
-  bool az_valid = false;         // slow control: az_turn is current
-  unsigned mode = 0;             // ModeCode: 0 az tables, 1 ring, 2 bypass, 3 reserved
-  unsigned m1_delay = 0;         // MAGIC-I input delay, cycles (0..max_delay_cycles)
-  unsigned m2_delay = 0;         // MAGIC-II input delay, cycles
-  Pattern m1_mask;               // MAGIC-I macrocells left out of the pattern
-  Pattern m2_mask;               // MAGIC-II macrocells left out of the pattern
-  bool az_strobe = false;        // slow control: the Az was written at this step
-  std::uint16_t az_timeout_ms = 0;  // Az age limit (ms) before the board fails open; 0: none
-  bool reset = false;            // synchronous reset
+#define TOPO_LINES(tel, kind, width, doc) TOPO_LINES_MEMBER_##kind(tel, doc)
+#define TOPO_LINES_MEMBER_l1(tel, doc) TelescopeLines tel;  // the trigger lines of `tel`
+#define TOPO_LINES_MEMBER_mc(tel, doc)                     // part of the TelescopeLines above
+#define TOPO_CONTROL(port, field, type, width, format, doc) type field{};
+#define TOPO_PULSE(port, field, type, width, format, doc) type field{};
+#include "topo/board_interface.def"
+#undef TOPO_LINES_MEMBER_l1
+#undef TOPO_LINES_MEMBER_mc
+  bool reset = false;  // synchronous reset
 };
 
 // Everything the board shows after one step (all registered).
 struct BoardOutputs {
-  bool decision_valid = false;  // a pair was decided (one step per pair)
-  bool accept = false;          // the verdict, with decision_valid; 0 otherwise
-  bool veto = false;            // the veto line to the prescaler
-  Pattern decision_m1;          // MAGIC-I pattern of the decided pair, with decision_valid
-  Pattern decision_m2;          // MAGIC-II pattern of the decided pair, with decision_valid
-  bool az_stale = false;        // status: the Az is older than its limit (fail open)
+#define TOPO_OUTPUT(port, type, width, format, doc) type port{};
+#include "topo/board_interface.def"
 
   bool operator==(const BoardOutputs& o) const {
-    return decision_valid == o.decision_valid && accept == o.accept && veto == o.veto &&
-           decision_m1 == o.decision_m1 && decision_m2 == o.decision_m2 &&
-           az_stale == o.az_stale;
+    bool same = true;
+#define TOPO_OUTPUT(port, type, width, format, doc) same = same && port == o.port;
+#include "topo/board_interface.def"
+    return same;
   }
   bool operator!=(const BoardOutputs& o) const { return !(*this == o); }
 };
+
+// The names of the outputs that differ, in port order.
+std::vector<std::string> differing_outputs(const BoardOutputs& a, const BoardOutputs& b);
+
+// A field's value as its core port takes it, and back.
+inline std::uint64_t port_value(bool v) { return v ? 1u : 0u; }
+inline std::uint64_t port_value(unsigned v) { return v; }
+inline std::uint64_t port_value(std::uint16_t v) { return v; }
+inline std::uint64_t port_value(const Pattern& p) { return p.to_ullong(); }
+template <class T>
+T from_port(std::uint64_t v);
+template <>
+inline bool from_port<bool>(std::uint64_t v) { return v != 0; }
+template <>
+inline Pattern from_port<Pattern>(std::uint64_t v) { return Pattern(v); }
 
 // One line per field, for mismatch reports.
 std::string describe(const RawInputs& in);

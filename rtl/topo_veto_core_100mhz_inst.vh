@@ -1,0 +1,158 @@
+// Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
+// Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<100>>::step() of hls/include/topo_hls/kernel.hpp
+// Timing (sim/TIMING.md): window 1, busy 10, coincidence +-9, veto hold 10 cycles at 100 MHz
+// Sampling: trigger lines on both clock edges, 2 samples per cycle; window 2, busy 20, coincidence +-18 samples; core front latency 1 cycles (after the DDR input register)
+// Pipeline: front latency 2, decision stages 2, table control stages 6, max delay 15 cycles
+// Size: 133 registers, 1439 flip-flops
+// Inputs (SHA-256):
+//   f755d22a4425ca4b60c856a134aed3025040d0d7aca6bffa1c8287d31ab57454  sim/include/topo/timing_contract.hpp
+//   412fb74145988c7597dc40be72a1ff545a7c3bfabaeadf753016af50a1c012a2  sim/include/topo/board_interface.def
+//   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
+//   ce162987c82af82143e4d5fa3c48d1cf171572e145af828f36ee8bfe75329e65  hls/include/topo_hls/config.hpp
+//   63bc7cf89ce4de9fe802aa16f35a09db6053ed6175eb42fd3d4f14ba9453644c  hls/include/topo_hls/kernel.hpp
+//   a439b0a3e2e5b6db44fff9700669d58c8d2157c7ca42207ccad8375833329a71  hls/include/topo_hls/bits.hpp
+//   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
+//   21a3da8abc13a36848c515a2d43e9b3995f61b6b41661cccae1c8c8af5f54699  hls/include/topo_hls/sym.hpp
+//   710b580b1c7cc9aec4f17a99f9bd0b02fcf1700cf310d4c88aa635c42ee41f82  hls/include/topo_hls/record.hpp
+//   b0ff3ee3c25e362bc9c1e7f37541e82edae91a374482050edb804f4bf3c9c8a4  hls/include/topo_hls/netlist.hpp
+//   43f93948ae53d11a072224b21d6575bcf1743f32bea000353b2dba8d3df686bb  hls/gen/netlist.cpp
+//   652793dffe73195a49af2d078faa5167648eed83fd262ddd7968db1246de926c  hls/gen/verilog.cpp
+//   536c8c83f01a0a951704c1711d1859b62a64f2ceb41b573f10849754962cc4f5  hls/gen/rtlgen.cpp
+//   fb24ae9aa6771f1f8c4cb7475a69088495c2f2da7e4870a806e3785ecacfe657  hls/gen/instance.cpp
+//   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
+//   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
+//   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
+//
+// Instantiates topo_veto_core_100mhz as u_core. Define one macro before the include:
+//   (none)                    the instance, every port connected to the signal of its
+//                             own name (clk_i, rst_i, m1_l1_i, ..., az_stale_o)
+//   TOPO_CORE_INPUT_PORTS     the inputs but clk_i and rst_i as input ports, each line
+//                             ending in a comma (inside an ANSI port list)
+//   TOPO_CORE_INPUT_WIRES     the same inputs as wires
+//   TOPO_CORE_OUTPUT_WIRES    the outputs as wires
+//   TOPO_CORE_PACKING         `define TOPO_CORE_INPUTS / _OUTPUTS: {last, ..., first}
+//                             of the same inputs / of the outputs, and their _BITS;
+//                             TOPO_CORE_PREFIXED_INPUTS / _OUTPUTS: of core_<port>
+//   TOPO_CORE_PREFIXED_WIRES  wires core_<port> for every port but clk_i
+//   TOPO_CORE_PREFIXED        the instance connected to those core_<port> wires (for
+//                             a top whose own pins have the core's port names)
+// The file undefines the macro it used.
+
+`ifdef TOPO_CORE_INPUT_PORTS
+  input  wire [1:0]   m1_l1_i,                  // MAGIC-I L1 line, DDR input register {fall, rise}
+  input  wire [37:0]  m1_mc_i,                  // MAGIC-I macrocell lines, DDR input register {fall, rise}
+  input  wire [3:0]   m1_delay_i,               // MAGIC-I input delay, clock cycles (slow control)
+  input  wire [1:0]   m2_l1_i,                  // MAGIC-II L1 line, DDR input register {fall, rise}
+  input  wire [37:0]  m2_mc_i,                  // MAGIC-II macrocell lines, DDR input register {fall, rise}
+  input  wire [3:0]   m2_delay_i,               // MAGIC-II input delay, clock cycles (slow control)
+  input  wire [15:0]  az_turn_i,                // pointing Az, fraction of a turn (slow control)
+  input  wire         az_valid_i,               // az_turn is current (slow control)
+  input  wire [1:0]   mode_i,                   // 0 Az tables, 1 ring, 2 bypass, 3 reserved = bypass
+  input  wire [18:0]  m1_mask_i,                // MAGIC-I macrocells left out of the pattern (slow control)
+  input  wire [18:0]  m2_mask_i,                // MAGIC-II macrocells left out of the pattern (slow control)
+  input  wire         az_strobe_i,              // the Az was written this cycle (slow control)
+  input  wire [15:0]  az_timeout_i,             // fail open once the Az is this many ms old; 0: never
+`undef TOPO_CORE_INPUT_PORTS
+`elsif TOPO_CORE_INPUT_WIRES
+  wire [1:0]          m1_l1_i;                  // MAGIC-I L1 line, DDR input register {fall, rise}
+  wire [37:0]         m1_mc_i;                  // MAGIC-I macrocell lines, DDR input register {fall, rise}
+  wire [3:0]          m1_delay_i;               // MAGIC-I input delay, clock cycles (slow control)
+  wire [1:0]          m2_l1_i;                  // MAGIC-II L1 line, DDR input register {fall, rise}
+  wire [37:0]         m2_mc_i;                  // MAGIC-II macrocell lines, DDR input register {fall, rise}
+  wire [3:0]          m2_delay_i;               // MAGIC-II input delay, clock cycles (slow control)
+  wire [15:0]         az_turn_i;                // pointing Az, fraction of a turn (slow control)
+  wire                az_valid_i;               // az_turn is current (slow control)
+  wire [1:0]          mode_i;                   // 0 Az tables, 1 ring, 2 bypass, 3 reserved = bypass
+  wire [18:0]         m1_mask_i;                // MAGIC-I macrocells left out of the pattern (slow control)
+  wire [18:0]         m2_mask_i;                // MAGIC-II macrocells left out of the pattern (slow control)
+  wire                az_strobe_i;              // the Az was written this cycle (slow control)
+  wire [15:0]         az_timeout_i;             // fail open once the Az is this many ms old; 0: never
+`undef TOPO_CORE_INPUT_WIRES
+`elsif TOPO_CORE_OUTPUT_WIRES
+  wire                decision_valid_o;         // a pair is decided this cycle
+  wire                accept_o;                 // verdict of the decided pair (1 = keep)
+  wire                veto_o;                   // veto line to the prescaler, held after a veto
+  wire [18:0]         decision_m1_o;            // MAGIC-I macrocell pattern of the decided pair
+  wire [18:0]         decision_m2_o;            // MAGIC-II macrocell pattern of the decided pair
+  wire                az_stale_o;               // status: Az not written within its limit, no veto
+`undef TOPO_CORE_OUTPUT_WIRES
+`elsif TOPO_CORE_PACKING
+`define TOPO_CORE_INPUTS_BITS 162
+`define TOPO_CORE_INPUTS {az_timeout_i, az_strobe_i, m2_mask_i, m1_mask_i, mode_i, az_valid_i, az_turn_i, m2_delay_i, m2_mc_i, m2_l1_i, m1_delay_i, m1_mc_i, m1_l1_i}
+`define TOPO_CORE_OUTPUTS_BITS 42
+`define TOPO_CORE_OUTPUTS {az_stale_o, decision_m2_o, decision_m1_o, veto_o, accept_o, decision_valid_o}
+`define TOPO_CORE_PREFIXED_INPUTS {core_az_timeout_i, core_az_strobe_i, core_m2_mask_i, core_m1_mask_i, core_mode_i, core_az_valid_i, core_az_turn_i, core_m2_delay_i, core_m2_mc_i, core_m2_l1_i, core_m1_delay_i, core_m1_mc_i, core_m1_l1_i}
+`define TOPO_CORE_PREFIXED_OUTPUTS {core_az_stale_o, core_decision_m2_o, core_decision_m1_o, core_veto_o, core_accept_o, core_decision_valid_o}
+`undef TOPO_CORE_PACKING
+`elsif TOPO_CORE_PREFIXED_WIRES
+  wire                core_rst_i;               // synchronous reset, active high: loads each register's reset value
+  wire [1:0]          core_m1_l1_i;             // MAGIC-I L1 line, DDR input register {fall, rise}
+  wire [37:0]         core_m1_mc_i;             // MAGIC-I macrocell lines, DDR input register {fall, rise}
+  wire [3:0]          core_m1_delay_i;          // MAGIC-I input delay, clock cycles (slow control)
+  wire [1:0]          core_m2_l1_i;             // MAGIC-II L1 line, DDR input register {fall, rise}
+  wire [37:0]         core_m2_mc_i;             // MAGIC-II macrocell lines, DDR input register {fall, rise}
+  wire [3:0]          core_m2_delay_i;          // MAGIC-II input delay, clock cycles (slow control)
+  wire [15:0]         core_az_turn_i;           // pointing Az, fraction of a turn (slow control)
+  wire                core_az_valid_i;          // az_turn is current (slow control)
+  wire [1:0]          core_mode_i;              // 0 Az tables, 1 ring, 2 bypass, 3 reserved = bypass
+  wire [18:0]         core_m1_mask_i;           // MAGIC-I macrocells left out of the pattern (slow control)
+  wire [18:0]         core_m2_mask_i;           // MAGIC-II macrocells left out of the pattern (slow control)
+  wire                core_az_strobe_i;         // the Az was written this cycle (slow control)
+  wire [15:0]         core_az_timeout_i;        // fail open once the Az is this many ms old; 0: never
+  wire                core_decision_valid_o;    // a pair is decided this cycle
+  wire                core_accept_o;            // verdict of the decided pair (1 = keep)
+  wire                core_veto_o;              // veto line to the prescaler, held after a veto
+  wire [18:0]         core_decision_m1_o;       // MAGIC-I macrocell pattern of the decided pair
+  wire [18:0]         core_decision_m2_o;       // MAGIC-II macrocell pattern of the decided pair
+  wire                core_az_stale_o;          // status: Az not written within its limit, no veto
+`undef TOPO_CORE_PREFIXED_WIRES
+`elsif TOPO_CORE_PREFIXED
+  topo_veto_core_100mhz u_core (
+    .clk_i                (clk_i),
+    .rst_i                (core_rst_i),
+    .m1_l1_i              (core_m1_l1_i),
+    .m1_mc_i              (core_m1_mc_i),
+    .m1_delay_i           (core_m1_delay_i),
+    .m2_l1_i              (core_m2_l1_i),
+    .m2_mc_i              (core_m2_mc_i),
+    .m2_delay_i           (core_m2_delay_i),
+    .az_turn_i            (core_az_turn_i),
+    .az_valid_i           (core_az_valid_i),
+    .mode_i               (core_mode_i),
+    .m1_mask_i            (core_m1_mask_i),
+    .m2_mask_i            (core_m2_mask_i),
+    .az_strobe_i          (core_az_strobe_i),
+    .az_timeout_i         (core_az_timeout_i),
+    .decision_valid_o     (core_decision_valid_o),
+    .accept_o             (core_accept_o),
+    .veto_o               (core_veto_o),
+    .decision_m1_o        (core_decision_m1_o),
+    .decision_m2_o        (core_decision_m2_o),
+    .az_stale_o           (core_az_stale_o)
+  );
+`undef TOPO_CORE_PREFIXED
+`else
+  topo_veto_core_100mhz u_core (
+    .clk_i                (clk_i),
+    .rst_i                (rst_i),
+    .m1_l1_i              (m1_l1_i),
+    .m1_mc_i              (m1_mc_i),
+    .m1_delay_i           (m1_delay_i),
+    .m2_l1_i              (m2_l1_i),
+    .m2_mc_i              (m2_mc_i),
+    .m2_delay_i           (m2_delay_i),
+    .az_turn_i            (az_turn_i),
+    .az_valid_i           (az_valid_i),
+    .mode_i               (mode_i),
+    .m1_mask_i            (m1_mask_i),
+    .m2_mask_i            (m2_mask_i),
+    .az_strobe_i          (az_strobe_i),
+    .az_timeout_i         (az_timeout_i),
+    .decision_valid_o     (decision_valid_o),
+    .accept_o             (accept_o),
+    .veto_o               (veto_o),
+    .decision_m1_o        (decision_m1_o),
+    .decision_m2_o        (decision_m2_o),
+    .az_stale_o           (az_stale_o)
+  );
+`endif
