@@ -23,6 +23,8 @@ namespace po = boost::program_options;
 
 namespace {
 
+using topo::BoardPortBits;  // the widths of topo/board_interface.def
+
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
