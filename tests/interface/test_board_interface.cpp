@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "topo/board_interface.hpp"
+#include "topo/board_io.hpp"
 #include "topo/supported_clocks.hpp"
 #include "topo_hls/config.hpp"
 #include "topo_hls/record.hpp"
@@ -114,6 +115,59 @@ TEST(BoardInterface, IncludesConnectEveryListedPortByName) {
       EXPECT_TRUE(std::regex_search(text, prefixed)) << p.name << " in " << path;
     }
   }
+}
+
+// The reference's records print every field of the list, in port order, in the format the
+// mismatch reports had before the list (the outputs' text is unchanged to the byte).
+TEST(BoardInterface, RecordsDescribeEveryListedField) {
+  topo::BoardOutputs out;
+  out.decision_valid = true;
+  out.veto = true;
+  out.decision_m1 = topo::Pattern(0x5);
+  out.az_stale = true;
+  EXPECT_EQ(topo::describe(out),
+            "decision_valid = 1\n"
+            "accept         = 0\n"
+            "veto           = 1\n"
+            "decision_m1    = 0x00005 {0,2}\n"
+            "decision_m2    = 0x00000 {}\n"
+            "az_stale       = 1\n");
+  topo::RawInputs in;
+  in.m1.fall.l1 = true;
+  in.m2.rise.mc = topo::Pattern(0x40000);
+  in.m1_delay = 3;
+  in.az_turn = 16384;
+  in.mode = 1;
+  in.m2_mask = topo::Pattern(0x2);
+  in.az_timeout_ms = 1000;
+  EXPECT_EQ(topo::describe(in),
+            "m1.rise.l1 = 0\n"
+            "m1.rise.mc = 0x00000 {}\n"
+            "m1.fall.l1 = 1\n"
+            "m1.fall.mc = 0x00000 {}\n"
+            "m1_delay   = 3\n"
+            "m2.rise.l1 = 0\n"
+            "m2.rise.mc = 0x40000 {18}\n"
+            "m2.fall.l1 = 0\n"
+            "m2.fall.mc = 0x00000 {}\n"
+            "m2_delay   = 0\n"
+            "az_turn    = 16384 (90 deg)\n"
+            "az_valid   = 0\n"
+            "mode       = 1\n"
+            "m1_mask    = 0x00000 {}\n"
+            "m2_mask    = 0x00002 {1}\n"
+            "az_strobe  = 0\n"
+            "az_timeout = 1000 ms\n"
+            "reset      = 0\n");
+}
+
+TEST(BoardInterface, OutputsDifferByListedName) {
+  topo::BoardOutputs a, b;
+  EXPECT_TRUE(topo::differing_outputs(a, b).empty());
+  b.accept = true;
+  b.decision_m2 = topo::Pattern(1);
+  EXPECT_EQ(topo::differing_outputs(a, b), (std::vector<std::string>{"accept", "decision_m2"}));
+  EXPECT_NE(a, b);
 }
 
 }  // namespace
