@@ -65,16 +65,14 @@ struct L1Trigger {
   std::int64_t id = 0;  // unique within the stimulus (both telescopes)
 };
 
-// The slow-control registers and mode, as the board's inputs show them.
+// The slow-control registers and mode, as the board's inputs show them: every held field of
+// the core's port list (topo/board_interface.def; the Az strobe comes from the writes).
 struct ControlState {
-  std::uint16_t az_turn = 0;
-  bool az_valid = true;
-  unsigned mode = 0;  // ModeCode
-  unsigned m1_delay = 0;
-  unsigned m2_delay = 0;
-  Pattern m1_mask;                  // macrocells the operator left out
-  Pattern m2_mask;
-  std::uint16_t az_timeout_ms = 0;  // Az age limit; 0: none
+#define TOPO_CONTROL(port, field, type, width, format, doc) type field{};
+#include "topo/board_interface.def"
+
+  // A valid Az (0) from the start, so that the board decides; every other field 0.
+  ControlState() { az_valid = true; }
 };
 
 // A line of one telescope forced high or low for a while, over what the triggers put on it:
