@@ -18,6 +18,12 @@
 // every input, every pattern, every Az, every mode. The test sets both lags from the core's
 // header (tests/formal/CMakeLists.txt).
 
+// The core's generated instantiation (rtl/, read with -I rtl); another clock's with
+// -DCORE_INST='"topo_veto_core_<f>mhz_inst.vh"'.
+`ifndef CORE_INST
+`define CORE_INST "topo_veto_core_200mhz_inst.vh"
+`endif
+
 module decision_miter #(
   parameter int CTL_LAG   = 9,  // steps from presented controls to the decision using them
   parameter int STALE_LAG = 3   // steps from the az_stale status to the decision using it
@@ -26,14 +32,14 @@ module decision_miter #(
   input  wire        rst_i,        // synchronous reset of the core (free)
   // The core's inputs but clk_i and rst_i (generated from the core's port list):
 `define TOPO_CORE_INPUT_PORTS
-`include "topo_veto_core_200mhz_inst.vh"
+`include `CORE_INST
   output wire        ok_o          // 1 while the core agrees with the reference
 );
 
   // The core, its ports connected to the signals of their names (the generated include).
 `define TOPO_CORE_OUTPUT_WIRES
-`include "topo_veto_core_200mhz_inst.vh"
-`include "topo_veto_core_200mhz_inst.vh"
+`include `CORE_INST
+`include `CORE_INST
 
   // Slow-control inputs 1 .. CTL_LAG steps back (ctl_q[CTL_LAG - 1] is the oldest) and the
   // az_stale status 1 .. STALE_LAG steps back.

@@ -35,6 +35,12 @@
 // Each ok is also 1 in every step once a delay input changed (ok_latency_o; the others hold
 // for any delays).
 
+// The core's generated instantiation (rtl/, read with -I rtl); another clock's with
+// -DCORE_INST='"topo_veto_core_<f>mhz_inst.vh"'.
+`ifndef CORE_INST
+`define CORE_INST "topo_veto_core_200mhz_inst.vh"
+`endif
+
 module props_checker #(
   parameter int CORE_FRONT   = 2,   // core front latency (ports -> edge detector), cycles
   parameter int WINDOW       = 4,   // capture window, samples
@@ -48,7 +54,7 @@ module props_checker #(
   input  wire        rst_i,           // synchronous reset of the core (held low by the proofs)
   // The core's inputs but clk_i and rst_i (generated from the core's port list):
 `define TOPO_CORE_INPUT_PORTS
-`include "topo_veto_core_200mhz_inst.vh"
+`include `CORE_INST
   output wire        ok_veto_o,       // veto only after a vetoing decision, held at most HOLD
   output wire        ok_fail_open_o,  // no veto from fail-open controls or empty patterns
   output wire        ok_latency_o     // constant decision latency after a paired coincidence
@@ -58,8 +64,8 @@ module props_checker #(
 
   // The core, its ports connected to the signals of their names (the generated include).
 `define TOPO_CORE_OUTPUT_WIRES
-`include "topo_veto_core_200mhz_inst.vh"
-`include "topo_veto_core_200mhz_inst.vh"
+`include `CORE_INST
+`include `CORE_INST
 
   wire veto_decision = decision_valid_o & ~accept_o;
 
