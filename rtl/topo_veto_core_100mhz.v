@@ -6,8 +6,10 @@
 // Size: 133 registers, 1439 flip-flops
 // Inputs (SHA-256):
 //   f755d22a4425ca4b60c856a134aed3025040d0d7aca6bffa1c8287d31ab57454  sim/include/topo/timing_contract.hpp
+//   412fb74145988c7597dc40be72a1ff545a7c3bfabaeadf753016af50a1c012a2  sim/include/topo/board_interface.def
+//   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
 //   ce162987c82af82143e4d5fa3c48d1cf171572e145af828f36ee8bfe75329e65  hls/include/topo_hls/config.hpp
-//   aa56a6b2b0201062f29636db82b73c411841250eb3b3d7185b8d952889cb89b0  hls/include/topo_hls/kernel.hpp
+//   63bc7cf89ce4de9fe802aa16f35a09db6053ed6175eb42fd3d4f14ba9453644c  hls/include/topo_hls/kernel.hpp
 //   b08193adcb5ade0307f17cead7989df73cbfe964cb5472560ee959eef57619c1  hls/include/topo_hls/ops.hpp
 //   3d83d8afe5005beff4b29b723e173e5a0b708c8718594c30fbf873f903847482  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
@@ -16,7 +18,8 @@
 //   e7ec2f6f6e09953bf58d9efc77d0d2dee80091b7fe6521635f4470c0ddc6a8a2  hls/include/topo_hls/netlist.hpp
 //   55c0ea18d1a010df83713eca9ddb2a09faee57bca1a7af7e9277ea05edf5da53  hls/gen/netlist.cpp
 //   7b0b8a7d7b785d7725b33268b53c89cf8048ffc1884b8dada37f6da4326c76cb  hls/gen/verilog.cpp
-//   1c23a74dc64eb3547c050c3d51bf8624e869187f0624bc3456c1386ed279f3a1  hls/gen/rtlgen.cpp
+//   6b7dfa347789938d684cab1c4fc8be7ae66c6b6717e2a1f73865502ab414a8dc  hls/gen/rtlgen.cpp
+//   fb24ae9aa6771f1f8c4cb7475a69088495c2f2da7e4870a806e3785ecacfe657  hls/gen/instance.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
