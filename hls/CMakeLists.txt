@@ -40,8 +40,13 @@ target_include_directories(topo_netlist PUBLIC include gen)
 target_link_libraries(topo_netlist PUBLIC topo_kernel)
 topo_warnings(topo_netlist)
 
+# The deliberately broken copies of the core (topo-rtlgen --mutate), as netlist transformations.
+add_library(topo_mutate STATIC gen/mutate.cpp)
+target_link_libraries(topo_mutate PUBLIC topo_netlist)
+topo_warnings(topo_mutate)
+
 add_executable(topo-rtlgen gen/rtlgen.cpp)
-target_link_libraries(topo-rtlgen PRIVATE topo_netlist topo_file_hash topo_core Boost::program_options)
+target_link_libraries(topo-rtlgen PRIVATE topo_mutate topo_netlist topo_file_hash topo_core Boost::program_options)
 topo_warnings(topo-rtlgen)
 
 # Everything the generated Verilog depends on; each is listed with its SHA-256 in the file.
@@ -134,3 +139,4 @@ set(TOPO_REGS_GENERATOR_INPUTS ${TOPO_REGS_GENERATOR_INPUTS} PARENT_SCOPE)
 set(TOPO_REGS_GENERATED_VH ${TOPO_REGS_GENERATED_VH} PARENT_SCOPE)
 set(TOPO_REGS_GENERATED_HPP ${TOPO_REGS_GENERATED_HPP} PARENT_SCOPE)
 set(TOPO_REGS_GENERATED_README ${TOPO_REGS_GENERATED_README} PARENT_SCOPE)
+set(TOPO_RTL_INPUTS ${TOPO_RTL_INPUTS} PARENT_SCOPE)

@@ -15,7 +15,7 @@
 //   b0ff3ee3c25e362bc9c1e7f37541e82edae91a374482050edb804f4bf3c9c8a4  hls/include/topo_hls/netlist.hpp
 //   43f93948ae53d11a072224b21d6575bcf1743f32bea000353b2dba8d3df686bb  hls/gen/netlist.cpp
 //   652793dffe73195a49af2d078faa5167648eed83fd262ddd7968db1246de926c  hls/gen/verilog.cpp
-//   587ed95bd0fd13a2c2cbc6d6163ee6e057c5fd5bc796031bb693f58986664201  hls/gen/rtlgen.cpp
+//   d57c2317332a90954c46f4852cff316f68d336ac0035a9353e37aec94ba566fe  hls/gen/rtlgen.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt

@@ -1,14 +1,21 @@
 // topo-rtlgen: records the kernel (hls/include/topo_hls/kernel.hpp) once per supported clock
 // and writes each netlist as a Verilog module. The Verilog under rtl/ is this tool's output and
-// nothing else.
+// nothing else. With --mutate NAME it writes a deliberately broken copy of the core instead
+// (hls/gen/mutate.hpp), for the tests that must fail on it; with --formal-params DIR the formal
+// proofs' parameters (hls/gen/formal_params.hpp).
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
+#include <utility>
 #include <vector>
 
 #include "file_hash.hpp"
+#include "formal_params.hpp"
+#include "mutate.hpp"
 #include "topo/cli.hpp"
 #include "topo_hls/record.hpp"
 #include "verilog.hpp"
@@ -59,36 +66,133 @@ std::vector<std::string> header_lines(const topo::hls::Netlist& net, const Prove
   return lines;
 }
 
+// Writes the core, or with `mutant` its deliberately broken copy (the same module name, so that
+// the tests instantiate it in place of the core), its first lines saying so.
 template <class Cfg>
-void write_module(const std::string& dir, const Provenance& p) {
-  const topo::hls::Netlist net = topo::hls::record_kernel<Cfg>();
-  topo::hls::VerilogModule module{module_name<Cfg>(), header_lines<Cfg>(net, p),
+void write_module(const std::string& dir, const Provenance& p,
+                  const topo::hls::Mutant* mutant = nullptr) {
+  topo::hls::Netlist net = topo::hls::record_kernel<Cfg>();
+  std::vector<std::string> header;
+  if (mutant) {
+    try {
+      net = mutant->apply(net);
+    } catch (const topo::hls::MutationError& e) {
+      throw std::runtime_error(std::string(e.what()) + " (" + module_name<Cfg>() + ")");
+    }
+    header = {"DELIBERATELY BROKEN COPY of " + module_name<Cfg>() + ", mutant " + mutant->name +
+                  ": for the tests that must fail on it; never for a board.",
+              "Mutant " + mutant->name + ": " + mutant->summary + " (hls/gen/mutate.cpp).",
+              "Written by: topo-rtlgen --mutate " + mutant->name, ""};
+  }
+  for (std::string& line : header_lines<Cfg>(net, p)) header.push_back(std::move(line));
+  topo::hls::VerilogModule module{module_name<Cfg>(), header,
                                   "board clock, " + std::to_string(Cfg::clock_mhz) + " MHz"};
   const std::string path = dir + "/" + module.name + ".v";
   topo::cli::write_file_atomically(path, topo::hls::write_verilog(net, module));
   std::cout << "topo-rtlgen: wrote " << path << "\n";
 }
 
+template <class Cfg>
+void write_formal_params(const std::string& dir) {
+  const std::string path = dir + "/formal_params_" + std::to_string(Cfg::clock_mhz) + "mhz.cmake";
+  topo::cli::write_file_atomically(path, topo::hls::formal_params_cmake<Cfg>(module_name<Cfg>()));
+  std::cout << "topo-rtlgen: wrote " << path << "\n";
+}
+
+template <class Cfg>
+struct ClockTag {
+  using type = Cfg;
+};
+
+template <class F, std::size_t... I>
+void for_each_clock(const std::vector<int>& clocks, F f, std::index_sequence<I...>) {
+  auto selected = [&](int mhz) {
+    return clocks.empty() || std::find(clocks.begin(), clocks.end(), mhz) != clocks.end();
+  };
+  ((selected(topo::supported_clocks_mhz[I])
+        ? f(ClockTag<topo::BoardConfig<topo::supported_clocks_mhz[I]>>{})
+        : void()),
+   ...);
+}
+
+// Calls f(ClockTag<Cfg>{}) for each supported clock (topo/supported_clocks.hpp) selected
+// (every one if none is).
+template <class F>
+void for_each_clock(const std::vector<int>& clocks, F f) {
+  for_each_clock(clocks, f, std::make_index_sequence<std::size(topo::supported_clocks_mhz)>{});
+}
+
+std::string mutant_list() {
+  std::string text = "\nMutants (--mutate NAME; each changes one thing):\n";
+  for (const topo::hls::Mutant& m : topo::hls::core_mutants())
+    text += "  " + m.name + std::string(m.name.size() < 14 ? 14 - m.name.size() : 1, ' ') +
+            m.summary + "\n";
+  return text;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  po::options_description opts(
+  const std::string usage =
       "topo-rtlgen: generate the veto core's Verilog from the kernel, one module per clock\n\n"
-      "Usage: topo-rtlgen --out-dir DIR [--source-root DIR] [--input FILE...]\n\nOptions");
-  std::string out_dir;
+      "Usage: topo-rtlgen --out-dir DIR [--source-root DIR] [--input FILE...] [--clock MHZ...]\n"
+      "       topo-rtlgen --out-dir DIR --mutate NAME [--clock MHZ...]\n"
+      "       topo-rtlgen --formal-params DIR [--clock MHZ...]\n" +
+      mutant_list() + "\nOptions";
+  po::options_description opts(usage);
+  std::string out_dir, mutate, formal_dir;
+  std::vector<int> clocks;
   Provenance p;
   opts.add_options()("help,h", "show this help")
-      ("out-dir", po::value(&out_dir)->required(), "directory for topo_veto_core_<f>mhz.v")
+      ("out-dir", po::value(&out_dir), "directory for topo_veto_core_<f>mhz.v")
       ("source-root", po::value(&p.root)->default_value("."), "paths in headers are relative to this")
-      ("input", po::value(&p.inputs)->multitoken(), "source files to list with their SHA-256");
+      ("input", po::value(&p.inputs)->multitoken(), "source files to list with their SHA-256")
+      ("clock", po::value(&clocks)->multitoken(), "only these clocks, MHz (default: every one)")
+      ("mutate", po::value(&mutate),
+       "write the deliberately broken copy NAME of the core (listed above) instead of the core")
+      ("formal-params", po::value(&formal_dir),
+       "write DIR/formal_params_<f>mhz.cmake, the formal proofs' parameters, instead of Verilog");
   po::variables_map vm;
   if (const auto stop = topo::cli::parse(argc, argv, opts, "topo-rtlgen", vm)) return *stop;
+  const topo::hls::Mutant* mutant = nullptr;
   try {
-    if (!std::filesystem::is_directory(out_dir))
-      throw std::runtime_error("--out-dir " + out_dir + ": not a directory");
-    write_module<topo::Board100>(out_dir, p);
-    write_module<topo::Board200>(out_dir, p);
-    write_module<topo::Board400>(out_dir, p);
+    for (int mhz : clocks)
+      if (std::find(std::begin(topo::supported_clocks_mhz), std::end(topo::supported_clocks_mhz),
+                    mhz) == std::end(topo::supported_clocks_mhz))
+        throw std::invalid_argument("--clock " + std::to_string(mhz) + ": not a supported clock");
+    if (!mutate.empty()) mutant = &topo::hls::find_core_mutant(mutate);
+    if (formal_dir.empty() == out_dir.empty())
+      throw std::invalid_argument("give one of --out-dir and --formal-params");
+    if (!formal_dir.empty() && mutant)
+      throw std::invalid_argument("--mutate writes Verilog (--out-dir), not --formal-params");
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "topo-rtlgen: " << e.what() << " (see --help)\n";
+    return topo::cli::exit_usage;
+  }
+  try {
+    const std::string& dir = formal_dir.empty() ? out_dir : formal_dir;
+    if (!std::filesystem::is_directory(dir))
+      throw std::runtime_error(dir + ": not a directory");
+    if (!formal_dir.empty()) {
+      for_each_clock(clocks, [&](auto clock) {
+        write_formal_params<typename decltype(clock)::type>(formal_dir);
+      });
+    } else {
+      // A mutant is applied at every clock before anything is written: a mutant that does not
+      // apply at one clock writes nothing.
+      if (mutant)
+        for_each_clock(clocks, [&](auto clock) {
+          using Cfg = typename decltype(clock)::type;
+          try {
+            mutant->apply(topo::hls::record_kernel<Cfg>());
+          } catch (const topo::hls::MutationError& e) {
+            throw std::runtime_error(std::string(e.what()) + " (" + module_name<Cfg>() + ")");
+          }
+        });
+      for_each_clock(clocks, [&](auto clock) {
+        write_module<typename decltype(clock)::type>(out_dir, p, mutant);
+      });
+    }
   } catch (const std::exception& e) {
     std::cerr << "topo-rtlgen: " << e.what() << "\n";
     return topo::cli::exit_failed;

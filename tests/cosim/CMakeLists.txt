@@ -17,18 +17,41 @@ topo_cosim_test(test_rtl_faults)
 # 10^8 cycles through all three models: about 20 s on a quiet core.
 topo_cosim_test(test_soak)
 
-# A deliberately corrupted copy of the RTL, to show that the comparison can fail.
-set(corrupt_v "${CMAKE_CURRENT_BINARY_DIR}/corrupt_rom/topo_veto_core_200mhz.v")
-execute_process(COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz.v
-  -DOUT=${corrupt_v} -P ${CMAKE_CURRENT_SOURCE_DIR}/corrupt_rom_bit.cmake
-  COMMAND_ERROR_IS_FATAL ANY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz.v" corrupt_rom_bit.cmake)
+# A deliberately corrupted copy of the RTL, to show that the comparison can fail: the mutant
+# rom_bit of the 200 MHz core, written by topo-rtlgen --mutate at build time (hls/gen/mutate.cpp:
+# one ROM bit cleared). Verilator's verilate() runs Verilator at configure time, so it cannot
+# take Verilog written at build time: the copy is Verilated and compiled here, into a static
+# library, with the arguments tb/ uses (the Verilator runtime comes with topo_rtl_models).
+find_program(MAKE_BIN make REQUIRED)
+set(corrupt_dir "${CMAKE_CURRENT_BINARY_DIR}/mutant_rom_bit")
+set(corrupt_v "${corrupt_dir}/topo_veto_core_200mhz.v")
+set(corrupt_mdir "${CMAKE_CURRENT_BINARY_DIR}/Vcorrupt_rom")
+add_custom_command(
+  OUTPUT "${corrupt_v}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${corrupt_dir}"
+  COMMAND topo-rtlgen --out-dir "${corrupt_dir}" --mutate rom_bit --clock 200
+  DEPENDS topo-rtlgen ${TOPO_RTL_INPUTS}
+  COMMENT "Writing a broken copy of the 200 MHz core (mutant rom_bit) for test_rtl_corrupted"
+  VERBATIM)
+add_custom_command(
+  OUTPUT "${corrupt_mdir}/Vcorrupt_rom__ALL.a" "${corrupt_mdir}/Vcorrupt_rom.h"
+  COMMAND ${VERILATOR_BIN} --cc -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps
+          --Mdir "${corrupt_mdir}" --prefix Vcorrupt_rom --top-module topo_veto_core_200mhz
+          "${corrupt_v}"
+  # One compile at a time, outside the build's job server (a shared machine).
+  COMMAND ${CMAKE_COMMAND} -E env MAKEFLAGS= ${MAKE_BIN} -s -C "${corrupt_mdir}"
+          -f Vcorrupt_rom.mk Vcorrupt_rom__ALL.a
+  DEPENDS "${corrupt_v}"
+  COMMENT "Verilating the broken copy of the core (Vcorrupt_rom)"
+  VERBATIM)
+add_custom_target(corrupt_rom_model DEPENDS "${corrupt_mdir}/Vcorrupt_rom__ALL.a"
+  "${corrupt_mdir}/Vcorrupt_rom.h")
 add_executable(test_rtl_corrupted test_rtl_corrupted.cpp)
-verilate(test_rtl_corrupted SOURCES "${corrupt_v}" TOP_MODULE topo_veto_core_200mhz
-  PREFIX Vcorrupt_rom VERILATOR_ARGS -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps)
-target_include_directories(test_rtl_corrupted SYSTEM PRIVATE "${VERILATOR_ROOT}/include")
-target_link_libraries(test_rtl_corrupted PRIVATE topo_rtl_models GTest::gtest_main)
+add_dependencies(test_rtl_corrupted corrupt_rom_model)
+target_include_directories(test_rtl_corrupted SYSTEM PRIVATE "${corrupt_mdir}"
+  "${VERILATOR_ROOT}/include" "${VERILATOR_ROOT}/include/vltstd")
+target_link_libraries(test_rtl_corrupted PRIVATE "${corrupt_mdir}/Vcorrupt_rom__ALL.a"
+  topo_rtl_models GTest::gtest_main)
 # Warnings for the test's own source only: the Verilated sources of the target are not ours.
 set_source_files_properties(test_rtl_corrupted.cpp PROPERTIES
   COMPILE_OPTIONS "-Wall;-Wextra;-Wshadow;-Werror")

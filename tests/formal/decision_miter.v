@@ -47,7 +47,9 @@ module decision_miter #(
   wire [18:0] decision_m2;
   wire        az_stale;
 
-  topo_veto_core_200mhz u_core (
+  // The core at the proof's clock: `TOPO_CORE is its module, set by run_proof.cmake from the
+  // clock's formal_params_<f>mhz.cmake (read_verilog -DTOPO_CORE=topo_veto_core_<f>mhz).
+  `TOPO_CORE u_core (
     .clk_i            (clk_i),
     .rst_i            (rst_i),
     .m1_l1_i          (m1_l1_i),

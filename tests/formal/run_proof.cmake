@@ -5,27 +5,77 @@
 # (the script then reads its own sources; SOURCES may be empty).
 # Optional -DPRE=<yosys commands> run after reading the sources and before the script
 # (e.g. chparam).
+# Optional -DPARAMS=<formal_params_<f>mhz.cmake>: the proofs' parameters at one clock, written by
+# topo-rtlgen --formal-params from the configuration; included here, each @formal_<name>@ in the
+# script and in PRE is replaced by its value, and the sources are read with the macro
+# TOPO_CORE set to the core's module (the harnesses instantiate `TOPO_CORE).
+# Optional -DMUTATION=<ys file>: a deliberately broken copy made in Yosys's netlist (for a
+# hand-written module): the script's line @MUTATION@ becomes `script <file>` (without MUTATION,
+# a comment).
 # EXPECT=pass: Yosys must exit 0 and its log must match PASS_REGEX.
 # EXPECT=fail: (a proof on a deliberately broken copy) Yosys must exit non-zero and its log
 # must match FAIL_REGEX, i.e. it failed because the proof found a counterexample, not because
 # of a missing file or a syntax error.
+cmake_policy(VERSION 3.20)  # script mode: today's rules for @...@ in strings (CMP0053)
 foreach(var YOSYS SCRIPT LOG EXPECT PASS_REGEX FAIL_REGEX)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_proof: -D${var}=... is required")
   endif()
 endforeach()
+set(read_options "")
+if(DEFINED PARAMS AND NOT PARAMS STREQUAL "")
+  if(NOT EXISTS "${PARAMS}")
+    message(FATAL_ERROR "run_proof: parameters ${PARAMS} do not exist (built by topo_formal_inputs)")
+  endif()
+  include("${PARAMS}")
+  foreach(var formal_core formal_bounded_seq formal_decision_seq)
+    if(NOT DEFINED ${var})
+      message(FATAL_ERROR "run_proof: ${PARAMS} does not set ${var}")
+    endif()
+  endforeach()
+  set(read_options " -DTOPO_CORE=${formal_core}")
+endif()
+# Replaces each @formal_<name>@ in the variable `text_var` by the value PARAMS sets; fails on one
+# it does not set.
+function(fill_params text_var)
+  set(text "${${text_var}}")
+  string(REGEX MATCHALL "@formal_[a-z_]+@" used "${text}")
+  list(REMOVE_DUPLICATES used)
+  foreach(placeholder ${used})
+    string(REGEX REPLACE "^@(.*)@$" "\\1" var "${placeholder}")
+    if(NOT DEFINED ${var})
+      message(FATAL_ERROR "run_proof: ${placeholder} is not set (-DPARAMS=${PARAMS})")
+    endif()
+    string(REPLACE "${placeholder}" "${${var}}" text "${text}")
+  endforeach()
+  set(${text_var} "${text}" PARENT_SCOPE)
+endfunction()
+fill_params(PRE)
 set(commands "")
 string(REPLACE "|" ";" SOURCES "${SOURCES}")
 foreach(src ${SOURCES})
   if(NOT EXISTS "${src}")
     message(FATAL_ERROR "run_proof: source ${src} does not exist")
   endif()
-  string(APPEND commands "read_verilog -sv ${src}; ")
+  string(APPEND commands "read_verilog -sv${read_options} ${src}; ")
 endforeach()
 if(DEFINED PRE AND NOT PRE STREQUAL "")
   string(APPEND commands "${PRE}; ")
 endif()
 file(READ "${SCRIPT}" script_text)
+fill_params(script_text)
+if(DEFINED MUTATION AND NOT MUTATION STREQUAL "")
+  if(NOT EXISTS "${MUTATION}")
+    message(FATAL_ERROR "run_proof: mutation ${MUTATION} does not exist")
+  endif()
+  if(NOT script_text MATCHES "\n@MUTATION@\n")
+    message(FATAL_ERROR "run_proof: ${SCRIPT} has no line @MUTATION@ for ${MUTATION}")
+  endif()
+  string(REPLACE "\n@MUTATION@\n" "\nscript ${MUTATION}\n" script_text "${script_text}")
+else()
+  string(REPLACE "\n@MUTATION@\n" "\n# (no mutation: the design as written)\n" script_text
+    "${script_text}")
+endif()
 if(DEFINED SUBST AND NOT SUBST STREQUAL "")
   string(REPLACE "|" ";" SUBST "${SUBST}")
   foreach(item ${SUBST})
@@ -38,9 +88,12 @@ if(DEFINED SUBST AND NOT SUBST STREQUAL "")
     string(REPLACE "@${CMAKE_MATCH_1}@" "${CMAKE_MATCH_2}" script_text "${script_text}")
   endforeach()
 endif()
-if(script_text MATCHES "@[A-Z_]+@")
-  message(FATAL_ERROR "run_proof: ${SCRIPT} has a placeholder that SUBST does not set")
-endif()
+foreach(text_var script_text PRE)
+  if("${${text_var}}" MATCHES "@[A-Za-z_]+@")
+    message(FATAL_ERROR "run_proof: ${SCRIPT} or PRE has a placeholder that neither SUBST nor "
+      "PARAMS sets: ${CMAKE_MATCH_0}")
+  endif()
+endforeach()
 file(WRITE "${LOG}.ys" "${script_text}")
 string(APPEND commands "script ${LOG}.ys")
 string(TIMESTAMP start "%s")

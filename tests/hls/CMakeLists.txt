@@ -89,3 +89,8 @@ topo_hls_test(test_hls_checks)
 topo_hls_test(test_hls_rtl ${hls_test_models} hls_test_verilated)
 add_dependencies(test_hls_rtl hls_test_models)
 target_include_directories(test_hls_rtl SYSTEM PRIVATE ${hls_test_model_dirs})
+
+# The core's mutants (hls/gen/mutate.cpp) and topo-rtlgen --mutate.
+topo_hls_test(test_hls_mutate topo_mutate topo_kernel)
+target_compile_definitions(test_hls_mutate PRIVATE TOPO_RTLGEN_BIN="$<TARGET_FILE:topo-rtlgen>")
+add_dependencies(test_hls_mutate topo-rtlgen)

@@ -1,0 +1,86 @@
+// The formal proofs' parameters at one clock (tests/formal), from the configuration: the
+// parameters of props_checker.sv and decision_miter.v and the depths of their `sat -seq`
+// proofs. `topo-rtlgen --formal-params DIR` writes them as DIR/formal_params_<f>mhz.cmake, which
+// tests/formal/run_proof.cmake includes when the proof runs. Nothing here is read back from
+// generated text.
+#pragma once
+
+#include <sstream>
+#include <string>
+
+#include "topo_hls/config.hpp"
+
+namespace topo::hls {
+
+template <class Cfg>
+std::string formal_params_cmake(const std::string& module) {
+  // props_checker.sv and decision_miter.v take the core's ports as two samples a step.
+  static_assert(Cfg::samples_per_cycle == 2, "the formal harnesses take 2 samples per cycle");
+  static_assert(Cfg::table_control_stages >= 3, "tc_recent has table_control_stages - 3 bits");
+  // The checker's front latency is the core's own (ports to edge detector), not
+  // front_latency_cycles, which counts the DDR input register outside the core too.
+  constexpr int core_front = Cfg::core_sync_stages + Cfg::line_stages;
+  constexpr int window = Cfg::window_samples;     // samples
+  constexpr int coinc = Cfg::coincidence_samples; // samples
+  constexpr int hold = Cfg::veto_hold_cycles;
+  constexpr int max_delay = Cfg::max_delay_cycles;
+  constexpr int stages = Cfg::decision_stages;
+  constexpr int table_stages = Cfg::table_control_stages;
+  // The miter's control history: a decision shown at step t used the controls presented at
+  // t - (decision stages + table control stages) and the az_stale shown at t - decision stages.
+  constexpr int ctl_lag = stages + table_stages;
+  // (a) The decision proof runs until the decision on the outputs depends only on steps of the
+  // run (the control history), and is proved at its last step.
+  constexpr int decision_seq = ctl_lag + 1;
+  constexpr int decision_skip = ctl_lag;
+  // The table control's later stages (all but the input register and the two compare stages)
+  // load while tc_later is set, and tc_recent, one bit per stage, remembers a change: all set
+  // after a reset.
+  constexpr long refresh_all = (1L << (table_stages - 3)) - 1;
+  // (c) The bounded proofs run until the latest decision of a pair whose earlier L1 rises in
+  // the first step (step 0), with the largest delay and edge distance. That rise is latest in
+  // the falling-edge sample (raw sample 1; one in sample 0 is decided no later); with delay
+  // MAX_DELAY it is edge sample e = 2 (CORE_FRONT + MAX_DELAY) + 1, the later edge is
+  // e + COINC, its window completes at step floor((e + COINC + WINDOW - 1) / 2) =
+  // CORE_FRONT + MAX_DELAY + floor((COINC + WINDOW) / 2), the decision is on the outputs
+  // STAGES + 1 steps after that, and sat counts steps from 1.
+  constexpr int bounded_seq = core_front + max_delay + (coinc + window) / 2 + stages + 2;
+
+  std::ostringstream s;
+  s << "# The formal proofs' parameters for " << module << " (" << Cfg::clock_mhz
+    << " MHz). Generated file: do not edit.\n"
+    << "# Written by topo-rtlgen --formal-params (hls/gen/formal_params.hpp) from BoardConfig<"
+    << Cfg::clock_mhz << ">\n"
+    << "# (hls/include/topo_hls/config.hpp, sim/include/topo/timing_contract.hpp); included by\n"
+    << "# tests/formal/run_proof.cmake, which fills in the @formal_...@ of the proof scripts.\n";
+  auto set = [&](const std::string& name, const auto& value, const std::string& comment) {
+    s << "set(formal_" << name << " " << value << ")  # " << comment << "\n";
+  };
+  set("clock_mhz", Cfg::clock_mhz, "board clock");
+  set("core", module, "the core's module");
+  set("core_front", core_front, "CORE_FRONT: core front latency, ports -> edge detector, cycles");
+  set("window", window, "WINDOW: capture window, samples");
+  set("coinc", coinc, "COINC: coincidence window, +- samples");
+  set("hold", hold, "HOLD: veto hold, cycles");
+  set("max_delay", max_delay, "MAX_DELAY: largest input delay, cycles");
+  set("stages", stages, "STAGES (D): decision stages after the pairing register");
+  set("table_stages", table_stages, "TABLE_STAGES (S): slow control presented -> table rows");
+  set("ctl_lag", ctl_lag, "CTL_LAG = D + S");
+  set("decision_seq", decision_seq, "(a) sat -seq: CTL_LAG + 1");
+  set("decision_skip", decision_skip, "(a) sat -prove-skip: CTL_LAG");
+  set("refresh_all", refresh_all, "(a) tc_recent after a reset: table_stages - 3 ones");
+  set("bounded_seq", bounded_seq,
+      "(c) sat -seq: CORE_FRONT + MAX_DELAY + (COINC + WINDOW) / 2 + D + 2");
+  std::ostringstream checker, miter;
+  checker << "\"chparam -set CORE_FRONT " << core_front << " -set WINDOW " << window
+          << " -set COINC " << coinc << " -set HOLD " << hold << " -set MAX_DELAY " << max_delay
+          << " -set STAGES " << stages << " -set TABLE_STAGES " << table_stages
+          << " props_checker\"";
+  miter << "\"chparam -set CTL_LAG " << ctl_lag << " -set STALE_LAG " << stages
+        << " decision_miter\"";
+  set("checker_params", checker.str(), "props_checker's parameters");
+  set("miter_params", miter.str(), "decision_miter's parameters");
+  return s.str();
+}
+
+}  // namespace topo::hls

@@ -1,0 +1,278 @@
+// Mutants of the recorded core (mutate.hpp). Each is a transformation of the netlist that
+// topo-rtlgen records from the kernel: it finds the one node, register or ROM word it breaks
+// (MutationError if there is none, or more than one), and copies the netlist with that one
+// change. The breakages are the ones the tests were first shown to catch as text patches of the
+// generated Verilog (the line each replaced is quoted below, as it reads in the 200 MHz core).
+#include "mutate.hpp"
+
+#include <sstream>
+
+namespace topo::hls {
+
+Netlist copy_netlist(const Netlist& net, const CopyEdits& edits) {
+  Netlist out;
+  std::vector<RomInfo> roms = net.roms();
+  if (edits.roms) edits.roms(roms);
+  for (RomInfo& rom : roms) {
+    const std::size_t before = out.roms().size();
+    if (out.add_rom(std::move(rom)) != static_cast<int>(before))
+      throw std::logic_error("copy_netlist: two ROMs of one name");
+  }
+  for (const MemInfo& m : net.memories()) out.add_memory(m.name, m.addr_bits, m.data_bits, m.comment);
+
+  std::vector<int> map(net.nodes().size(), -1);
+  auto at = [&](int id) {
+    if (id < 0 || map.at(id) < 0) throw std::logic_error("copy_netlist: operand not copied yet");
+    return map[id];
+  };
+  for (std::size_t i = 0; i < net.nodes().size(); ++i) {
+    const Node& n = net.nodes()[i];
+    int id = -1;
+    // Inputs and registers first, so that their indices are the original's even where an edit
+    // replaces their node.
+    if (n.op == Op::input) {
+      const PortInfo& p = net.inputs().at(n.index);
+      id = out.input(p.name, p.width, p.comment);
+    } else if (n.op == Op::reg_q) {
+      const RegInfo& r = net.regs().at(n.index);
+      id = out.reg(r.name, r.width, r.comment, r.reset, r.keep, r.reset_value);
+    }
+    const auto edit = edits.nodes.find(static_cast<int>(i));
+    if (edit != edits.nodes.end()) {
+      id = edit->second(out, map);
+      if (out.nodes().at(id).width != n.width)
+        throw std::logic_error("copy_netlist: a replacement of another width");
+    } else if (id < 0) {
+      switch (n.op) {
+        case Op::constant: id = out.constant(n.width, n.value); break;
+        case Op::not_:
+        case Op::any: id = out.unary(n.op, n.width, at(n.a)); break;
+        case Op::and_:
+        case Op::or_:
+        case Op::xor_:
+        case Op::add:
+        case Op::sub:
+        case Op::eq:
+        case Op::ne:
+        case Op::lt: id = out.binary(n.op, n.width, at(n.a), at(n.b)); break;
+        case Op::shl: id = out.shift_left(at(n.a), at(n.b)); break;
+        case Op::mux:
+          id = net.is_enable_mux(static_cast<int>(i)) ? out.enable_mux(at(n.a), at(n.b), at(n.c))
+                                                      : out.mux(at(n.a), at(n.b), at(n.c));
+          break;
+        case Op::slice: id = out.slice(n.width, at(n.a), n.lo); break;
+        case Op::concat: id = out.concat(at(n.a), at(n.b)); break;
+        case Op::rom_read: id = out.rom_read(n.index, at(n.a)); break;
+        case Op::mem_read: id = out.mem_read(n.index, at(n.a)); break;
+        default: throw std::logic_error("copy_netlist: an operation it does not know");
+      }
+    }
+    if (!n.label.empty()) out.label(id, n.label);
+    map[i] = id;
+  }
+  for (std::size_t r = 0; r < net.regs().size(); ++r) {
+    const auto edit = edits.next_states.find(static_cast<int>(r));
+    out.set_next(static_cast<int>(r),
+                 edit != edits.next_states.end() ? edit->second(out, map) : at(net.regs()[r].d_node));
+  }
+  for (std::size_t m = 0; m < net.memories().size(); ++m) {
+    const MemInfo& mem = net.memories()[m];
+    out.set_write(static_cast<int>(m), at(mem.we), at(mem.waddr), at(mem.wdata));
+  }
+  for (const PortInfo& p : net.outputs()) out.output(p.name, at(p.node), p.comment);
+  out.check();
+  return out;
+}
+
+namespace {
+
+[[noreturn]] void missing(const std::string& mutant, const std::string& what) {
+  throw MutationError("mutant " + mutant + ": " + what + " not found in the netlist");
+}
+
+int reg_index(const Netlist& net, const std::string& mutant, const std::string& name) {
+  for (std::size_t i = 0; i < net.regs().size(); ++i)
+    if (net.regs()[i].name == name) return static_cast<int>(i);
+  missing(mutant, "register " + name);
+}
+
+int reg_q(const Netlist& net, const std::string& mutant, const std::string& name) {
+  return net.regs()[reg_index(net, mutant, name)].q_node;
+}
+
+int input_node(const Netlist& net, const std::string& mutant, const std::string& name) {
+  for (const PortInfo& p : net.inputs())
+    if (p.name == name) return p.node;
+  missing(mutant, "input " + name);
+}
+
+// The one node for which `is` holds; MutationError if there is none or more than one.
+template <class Pred>
+int the_node(const Netlist& net, const std::string& mutant, const std::string& what, Pred is) {
+  int found = -1;
+  for (std::size_t i = 0; i < net.nodes().size(); ++i) {
+    if (!is(net.nodes()[i])) continue;
+    if (found >= 0)
+      throw MutationError("mutant " + mutant + ": " + what + " found more than once: the change "
+                          "would not be one");
+    found = static_cast<int>(i);
+  }
+  if (found < 0) missing(mutant, what);
+  return found;
+}
+
+int labelled(const Netlist& net, const std::string& mutant, const std::string& label) {
+  return the_node(net, mutant, "the node " + label,
+                  [&](const Node& n) { return n.label == label; });
+}
+
+bool is_bit_of(const Netlist& net, int id, int q, int bit) {
+  const Node& n = net.nodes()[id];
+  return n.op == Op::slice && n.width == 1 && n.a == q && n.lo == bit;
+}
+
+// The register's next state, which must be `op` of two operands, one of them `operand`:
+// returns the other.
+int other_operand(const Netlist& net, const std::string& mutant, int reg, Op op, int operand,
+                  const std::string& what) {
+  const RegInfo& r = net.regs()[reg];
+  const Node& d = net.nodes()[r.d_node];
+  if (d.op != op || (d.a != operand && d.b != operand)) missing(mutant, what);
+  return d.a == operand ? d.b : d.a;
+}
+
+// rom_bit: `selection_rom[9'h0] = 19'b0000000000000000111;` -> `...101;`. The selection ROM's
+// word 0 (Az bin 19-49, MAGIC-I macrocell 0) loses bit 1: it no longer accepts MAGIC-II
+// macrocell 1.
+Netlist rom_bit(const Netlist& net) {
+  const std::string m = "rom_bit";
+  CopyEdits edits;
+  bool done = false;
+  edits.roms = [&](std::vector<RomInfo>& roms) {
+    for (RomInfo& rom : roms) {
+      if (rom.name != "selection_rom") continue;
+      if (rom.words.empty() || ((rom.words[0] >> 1) & 1) == 0)
+        missing(m, "bit 1 of word 0 set in selection_rom (Az bin 19-49, MAGIC-I 0 accepting "
+                   "MAGIC-II 1)");
+      rom.words[0] &= ~std::uint64_t{2};
+      done = true;
+    }
+  };
+  Netlist out = copy_netlist(net, edits);
+  if (!done) missing(m, "ROM selection_rom");
+  return out;
+}
+
+// hit_gate: `(pair_m1_q[7] ? tc_row7_q : 19'h0)` -> `(1'b1 ? tc_row7_q : 19'h0)`. A broken gate
+// in the decision: table row 7 counts whether or not MAGIC-I macrocell 7 fired.
+Netlist hit_gate(const Netlist& net) {
+  const std::string m = "hit_gate";
+  const int pair_m1 = reg_q(net, m, "pair_m1");
+  const int row7 = reg_q(net, m, "tc_row7");
+  const int gate = the_node(net, m, "the gate (pair_m1_q[7] ? tc_row7_q : 0)", [&](const Node& n) {
+    return n.op == Op::mux && is_bit_of(net, n.a, pair_m1, 7) && n.b == row7 &&
+           net.nodes()[n.c].op == Op::constant && net.nodes()[n.c].value == 0;
+  });
+  CopyEdits edits;
+  edits.nodes[gate] = [&net, gate](Netlist& out, const std::vector<int>& map) {
+    const Node& n = net.nodes()[gate];
+    return out.mux(out.constant(1, 1), map.at(n.b), map.at(n.c));
+  };
+  return copy_netlist(net, edits);
+}
+
+// fail_open: `assign tc_decides1_d = (ctrl_az_valid_q & ...)` -> `(1'b1 & ...)`. A broken gate
+// in the fail-open term: az_valid no longer forces an accept.
+Netlist fail_open(const Netlist& net) {
+  const std::string m = "fail_open";
+  const int reg = reg_index(net, m, "tc_decides1");
+  const int valid = reg_q(net, m, "ctrl_az_valid");
+  const int rest = other_operand(net, m, reg, Op::and_, valid,
+                                 "tc_decides1's next state (ctrl_az_valid_q & ...)");
+  const int width = net.regs()[reg].width;
+  CopyEdits edits;
+  edits.next_states[reg] = [rest, width](Netlist& out, const std::vector<int>& map) {
+    return out.binary(Op::and_, width, out.constant(width, width_mask(width)), map.at(rest));
+  };
+  return copy_netlist(net, edits);
+}
+
+// veto_hold: `assign veto_d = (vetoes | ...)` -> `(vetoes | (|m1_l1_i) | ...)`. The veto line
+// rises with the raw MAGIC-I L1 line, either sample (a veto without a decision).
+Netlist veto_hold(const Netlist& net) {
+  const std::string m = "veto_hold";
+  const int reg = reg_index(net, m, "veto");
+  const int l1 = input_node(net, m, "m1_l1");
+  other_operand(net, m, reg, Op::or_, labelled(net, m, "vetoes"), "veto's next state (vetoes | ...)");
+  const int d = net.regs()[reg].d_node;
+  CopyEdits edits;
+  edits.next_states[reg] = [d, l1](Netlist& out, const std::vector<int>& map) {
+    return out.binary(Op::or_, 1, map.at(d), out.unary(Op::any, 1, map.at(l1)));
+  };
+  return copy_netlist(net, edits);
+}
+
+// latency: `assign m2_done_d = (... | m2_rise_done);` -> `(... | m2_starts_d[0]);`. MAGIC-II's
+// completion of a capture from a rising-edge sample reads the start in front of its register
+// instead of the registered one: such captures complete (and pair) one cycle early.
+Netlist latency(const Netlist& net) {
+  const std::string m = "latency";
+  const int reg = reg_index(net, m, "m2_done");
+  const int starts = reg_index(net, m, "m2_starts");
+  const int rest = other_operand(net, m, reg, Op::or_, labelled(net, m, "m2_rise_done"),
+                                 "m2_done's next state (... | m2_rise_done)");
+  const int starts_d = net.regs()[starts].d_node;
+  CopyEdits edits;
+  edits.next_states[reg] = [rest, starts_d](Netlist& out, const std::vector<int>& map) {
+    return out.binary(Op::or_, 1, map.at(rest), out.slice(1, map.at(starts_d), 0));
+  };
+  return copy_netlist(net, edits);
+}
+
+// latency_fall: `= m1_window_fall_q[0];` -> `= m1_starts_q[1];`. A MAGIC-I capture that starts
+// in a falling-edge sample completes one step early, in the step a capture from the rising-edge
+// sample of its step completes (its window shift reads the start instead of its first stage:
+// one cycle short): the decision is no longer one step later for it.
+Netlist latency_fall(const Netlist& net) {
+  const std::string m = "latency_fall";
+  const int window_fall = reg_q(net, m, "m1_window_fall");
+  const int starts = reg_q(net, m, "m1_starts");
+  const int bit = the_node(net, m, "m1_window_fall_q[0]", [&](const Node& n) {
+    return n.op == Op::slice && n.width == 1 && n.a == window_fall && n.lo == 0;
+  });
+  CopyEdits edits;
+  edits.nodes[bit] = [starts](Netlist& out, const std::vector<int>& map) {
+    return out.slice(1, map.at(starts), 1);
+  };
+  return copy_netlist(net, edits);
+}
+
+}  // namespace
+
+const std::vector<Mutant>& core_mutants() {
+  static const std::vector<Mutant> list = {
+      {"rom_bit", "one ROM bit cleared: Az bin 19-49, MAGIC-I macrocell 0 no longer accepts "
+                  "MAGIC-II macrocell 1", rom_bit},
+      {"hit_gate", "table row 7 counts whether or not MAGIC-I macrocell 7 fired", hit_gate},
+      {"fail_open", "az_valid no longer forces an accept (the fail-open term without it)",
+       fail_open},
+      {"veto_hold", "the veto line rises with the raw MAGIC-I L1 line (a veto without a "
+                    "decision)", veto_hold},
+      {"latency", "MAGIC-II captures from a rising-edge sample complete one cycle early",
+       latency},
+      {"latency_fall", "MAGIC-I captures from a falling-edge sample complete one step early",
+       latency_fall},
+  };
+  return list;
+}
+
+const Mutant& find_core_mutant(const std::string& name) {
+  std::ostringstream known;
+  for (const Mutant& m : core_mutants()) {
+    if (m.name == name) return m;
+    known << (known.tellp() > 0 ? ", " : "") << m.name;
+  }
+  throw std::invalid_argument("unknown mutant '" + name + "' (known: " + known.str() + ")");
+}
+
+}  // namespace topo::hls
