@@ -1,6 +1,7 @@
-# tests/formal/: formal proofs of the generated RTL with Yosys (SAT and equivalence). Each proof
-# is a CTest test; each also runs on deliberately broken copies of the core, where it must find
-# a counterexample (tests named *_detects_*), so that it is known to be able to fail.
+# tests/formal/: formal proofs of the generated RTL with Yosys (SAT and equivalence), at every
+# supported clock. Each proof is a CTest test; each also runs on deliberately broken copies of
+# the core (written by topo-rtlgen --mutate), where it must find a counterexample (tests named
+# *_detects_*), so that it is known to be able to fail.
 
 find_program(YOSYS_BIN yosys REQUIRED)
 

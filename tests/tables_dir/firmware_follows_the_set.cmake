@@ -48,14 +48,11 @@ if(same EQUAL 0)
   message(FATAL_ERROR "the core built from the altered set equals the committed one")
 endif()
 
-# The miter's lags from the generated core's pipeline line, as tests/formal does.
-file(READ "${generated}" generated_text)
-if(NOT generated_text MATCHES "// Pipeline: front latency [0-9]+, decision stages ([0-9]+), table control stages ([0-9]+),")
-  message(FATAL_ERROR "no pipeline line in ${generated}")
-endif()
-math(EXPR ctl_lag "${CMAKE_MATCH_1} + ${CMAKE_MATCH_2}")
-set(proof_args -DYOSYS=${YOSYS} -DSCRIPT=${build}/tests/formal/proof_decision.ys
-    "-DPRE=chparam -set CTL_LAG ${ctl_lag} -set STALE_LAG ${CMAKE_MATCH_1} decision_miter"
+# The miter's parameters and the proof's depth from the configuration, as tests/formal takes
+# them: formal_params_200mhz.cmake, written in that build by topo-rtlgen --formal-params.
+set(proof_args -DYOSYS=${YOSYS} -DSCRIPT=${SOURCE}/tests/formal/proof_decision.ys.in
+    -DPARAMS=${build}/tests/formal/formal_params_200mhz.cmake
+    "-DPRE=@formal_miter_params@"
     "-DPASS_REGEX=SAT proof finished - no model found: SUCCESS!"
     "-DFAIL_REGEX=SAT proof finished - model found: FAIL!")
 set(reference "${build}/tests/formal/topo_decision_ref.v")
