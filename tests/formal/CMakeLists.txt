@@ -11,6 +11,10 @@ set(formal_out "${CMAKE_CURRENT_BINARY_DIR}")
 # CI time of each at each clock, and why).
 set(formal_clocks ${TOPO_SUPPORTED_CLOCKS_MHZ})
 set(formal_detects_clock 200)
+# The synthesis equivalence (b) takes about 6 min of CPU per clock (synth_ice40 and the cell
+# models), as much as all the other proofs of a clock together: by default at the default clock
+# only; ON proves the synthesized netlist of every clock's core.
+option(TOPO_FORMAL_SYNTH_EVERY_CLOCK "tests/formal: the synthesis equivalence at every clock" OFF)
 if(NOT formal_detects_clock IN_LIST formal_clocks)
   message(FATAL_ERROR "tests/formal: the broken copies' clock ${formal_detects_clock} MHz is "
     "not a supported clock (${formal_clocks})")
@@ -134,6 +138,9 @@ foreach(mhz ${formal_clocks})
 
   # (b) The synth_ice40 netlist equals the RTL. The fixture test synthesizes the core, writes
   # the broken netlist (one LUT inverted) and flattens both with the cell models (1-2 min).
+  if(NOT mhz EQUAL formal_detects_clock AND NOT TOPO_FORMAL_SYNTH_EVERY_CLOCK)
+    continue()
+  endif()
   formal_test_name(formal_synth_netlist ${mhz} fixture)
   formal_test_name(formal_synth_equals_rtl ${mhz} name)
   set(netlist "${formal_out}/ice40_netlist_${mhz}mhz.v")
