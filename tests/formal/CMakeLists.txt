@@ -103,7 +103,9 @@ function(topo_formal_test)
       -DMUTATION=${arg_MUTATION}
       -DEXPECT=${arg_EXPECT} "-DPRE=${arg_PRE}" "-DSUBST=${arg_SUBST}" "-DPASS_REGEX=${arg_PASS_REGEX}" "-DFAIL_REGEX=${arg_FAIL_REGEX}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_proof.cmake)
-  set_tests_properties(${arg_NAME} PROPERTIES LABELS formal TIMEOUT 900)
+  # 30 min: the 400 MHz latency proof takes 220 s of CPU, 11.5 min of wall time on the two
+  # shared cores under load, and once more than 15 min.
+  set_tests_properties(${arg_NAME} PROPERTIES LABELS formal TIMEOUT 1800)
 endfunction()
 
 function(broken_core mutant out_var)
