@@ -18,7 +18,7 @@
 //   e7ec2f6f6e09953bf58d9efc77d0d2dee80091b7fe6521635f4470c0ddc6a8a2  hls/include/topo_hls/netlist.hpp
 //   55c0ea18d1a010df83713eca9ddb2a09faee57bca1a7af7e9277ea05edf5da53  hls/gen/netlist.cpp
 //   7b0b8a7d7b785d7725b33268b53c89cf8048ffc1884b8dada37f6da4326c76cb  hls/gen/verilog.cpp
-//   6b7dfa347789938d684cab1c4fc8be7ae66c6b6717e2a1f73865502ab414a8dc  hls/gen/rtlgen.cpp
+//   cf304827d7d8a1710265529859337b2519a047ac9faff04a8fd22cbe1b20e3f1  hls/gen/rtlgen.cpp
 //   fb24ae9aa6771f1f8c4cb7475a69088495c2f2da7e4870a806e3785ecacfe657  hls/gen/instance.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
