@@ -180,31 +180,35 @@ module topo_veto_board (
   );
 
   // --- The core ---------------------------------------------------------------------------
-  // Instantiated by the generated include (from the core's port list): its ports connect to the
-  // wires core_<port>, as the board's own pins use some of the core's names (m1_l1_i is one
-  // line here, both samples of it at the core). Each input wire is driven below; a port added
-  // to the core is an undriven wire here until it is.
-`define TOPO_CORE_PREFIXED_WIRES
-`include "topo_veto_core_200mhz_inst.vh"
+  wire        decision_valid;
+  wire        accept;
+  wire [18:0] decision_m1;
+  wire [18:0] decision_m2;
+  wire        az_stale;
 
-  assign core_rst_i        = rst;
-  assign core_m1_l1_i      = {m1_fall[0], m1_rise[0]};
-  assign core_m1_mc_i      = {m1_fall[NumMc:1], m1_rise[NumMc:1]};
-  assign core_m1_delay_i   = m1_delay_q;
-  assign core_m2_l1_i      = {m2_fall[0], m2_rise[0]};
-  assign core_m2_mc_i      = {m2_fall[NumMc:1], m2_rise[NumMc:1]};
-  assign core_m2_delay_i   = m2_delay_q;
-  assign core_az_turn_i    = az_turn_q;
-  assign core_az_valid_i   = az_valid_q;
-  assign core_mode_i       = mode_q;
-  assign core_m1_mask_i    = m1_mask_q;
-  assign core_m2_mask_i    = m2_mask_q;
-  assign core_az_strobe_i  = az_strobe_q;
-  assign core_az_timeout_i = az_timeout_q;
-  assign veto_o            = core_veto_o;
-
-`define TOPO_CORE_PREFIXED
-`include "topo_veto_core_200mhz_inst.vh"
+  topo_veto_core_200mhz u_core (
+    .clk_i            (clk_i),
+    .rst_i            (rst),
+    .m1_l1_i          ({m1_fall[0], m1_rise[0]}),
+    .m1_mc_i          ({m1_fall[NumMc:1], m1_rise[NumMc:1]}),
+    .m1_delay_i       (m1_delay_q),
+    .m2_l1_i          ({m2_fall[0], m2_rise[0]}),
+    .m2_mc_i          ({m2_fall[NumMc:1], m2_rise[NumMc:1]}),
+    .m2_delay_i       (m2_delay_q),
+    .az_turn_i        (az_turn_q),
+    .az_valid_i       (az_valid_q),
+    .mode_i           (mode_q),
+    .m1_mask_i        (m1_mask_q),
+    .m2_mask_i        (m2_mask_q),
+    .az_strobe_i      (az_strobe_q),
+    .az_timeout_i     (az_timeout_q),
+    .decision_valid_o (decision_valid),
+    .accept_o         (accept),
+    .veto_o           (veto_o),
+    .decision_m1_o    (decision_m1),
+    .decision_m2_o    (decision_m2),
+    .az_stale_o       (az_stale)
+  );
 
   // --- Counters and captures --------------------------------------------------------------
   wire [31:0] pairs_count;
@@ -219,11 +223,11 @@ module topo_veto_board (
   reg [NumMc-1:0] m1_inc_q;        // ... with MAGIC-I macrocell i in the capture
   reg [NumMc-1:0] m2_inc_q;        // ... with MAGIC-II macrocell i in the capture
   always @(posedge clk_i) begin
-    pairs_inc_q    <= core_decision_valid_o;
-    accepted_inc_q <= core_decision_valid_o & core_accept_o;
-    vetoed_inc_q   <= core_decision_valid_o & ~core_accept_o;
-    m1_inc_q       <= {NumMc{core_decision_valid_o}} & core_decision_m1_o;
-    m2_inc_q       <= {NumMc{core_decision_valid_o}} & core_decision_m2_o;
+    pairs_inc_q    <= decision_valid;
+    accepted_inc_q <= decision_valid & accept;
+    vetoed_inc_q   <= decision_valid & ~accept;
+    m1_inc_q       <= {NumMc{decision_valid}} & decision_m1;
+    m2_inc_q       <= {NumMc{decision_valid}} & decision_m2;
   end
 
   topo_veto_board_counter #(.Width(32)) u_pairs (
@@ -268,9 +272,9 @@ module topo_veto_board (
   reg [18:0] last_m1_q;    // patterns of the last decided pair
   reg [18:0] last_m2_q;
   always @(posedge clk_i) begin
-    last_we_p_q <= core_decision_valid_o | cnt_clr_p_d;
-    last_m1_p_q <= core_decision_m1_o;
-    last_m2_p_q <= core_decision_m2_o;
+    last_we_p_q <= decision_valid | cnt_clr_p_d;
+    last_m1_p_q <= decision_m1;
+    last_m2_p_q <= decision_m2;
     last_we_q   <= last_we_p_q;
     last_m1_d_q <= last_m1_p_q;
     last_m2_d_q <= last_m2_p_q;

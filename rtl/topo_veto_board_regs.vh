@@ -1,7 +1,7 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-regmap (hls/gen/regmap.cpp), from the register description.
 // Inputs (SHA-256):
-//   79a4359f5e0a6d074760b9fb37fe6c26d4dad6c6a88ecfcba72d2a326372e8ff  rtl/topo_veto_board_regs.txt
+//   023c02dc863abe1e964d91f4294506ab8de2c26be50af1a6bd007c412730a63e  rtl/topo_veto_board_regs.txt
 //   e69e1b1ce5d0e13f90bf3211b2afb504757f01aead3666c9198c0f9cb14ea7a5  hls/gen/regmap.hpp
 //   d9118cf280cf74dd8f32fa10336c50a3f5c39bfe703cd8436f04dbd68b952009  hls/gen/regmap.cpp
 //   55c8b66490b301b7d67ae8b274601cc5f4ab99b13c37d2e72811ae00cf43696a  hls/gen/regmap_main.cpp
@@ -159,7 +159,7 @@ wire [32*16-1:0] regs_lo_table = {
   32'h0,  // 0x0f nothing
   32'h0,  // 0x0e nothing
   32'h0,  // 0x0d nothing
-  {31'h0, core_az_stale_o},  // 0x0c STATUS
+  {31'h0, az_stale},  // 0x0c STATUS
   {16'h0, az_timeout_q},  // 0x0b AZ_TIMEOUT
   {13'h0, m2_mask_q},  // 0x0a MASK_M2
   {13'h0, m1_mask_q},  // 0x09 MASK_M1
