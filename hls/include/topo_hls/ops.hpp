@@ -146,8 +146,11 @@ constexpr std::uint64_t op_eval(Op op, const Operands& o) {
 // call inlines to the integer operation (bits<W>'s hot path).
 template <Op op>
 constexpr std::uint64_t op_eval(const Operands& o) {
+  // (Asked of the form, not of the pointer: under GCC's sanitizers a function pointer's
+  // comparison with nullptr is not a constant expression.)
+  static_assert(op_info(op).form != Form::leaf && op_info(op).form != Form::index,
+                "op_eval of a leaf or a read");
   constexpr EvalFn f = op_info(op).eval;
-  static_assert(f != nullptr, "op_eval of a leaf or a read");
   return f(o) & width_mask(o.width);
 }
 
