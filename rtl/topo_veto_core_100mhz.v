@@ -3,13 +3,13 @@
 // Timing (sim/TIMING.md): window 1, busy 10, coincidence +-9, veto hold 10 cycles at 100 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 2, busy 20, coincidence +-18 samples; core front latency 1 cycles (after the DDR input register)
 // Pipeline: front latency 2, decision stages 2, table control stages 6, max delay 15 cycles
-// Size: 133 registers, 1439 flip-flops
+// Size: 137 registers, 1466 flip-flops
 // Inputs (SHA-256):
-//   f755d22a4425ca4b60c856a134aed3025040d0d7aca6bffa1c8287d31ab57454  sim/include/topo/timing_contract.hpp
+//   f2f55e7669e9939c59dcf55bf69855028ed765f3eb6c70099fb8e9ac5f839177  sim/include/topo/timing_contract.hpp
 //   412fb74145988c7597dc40be72a1ff545a7c3bfabaeadf753016af50a1c012a2  sim/include/topo/board_interface.def
 //   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
 //   ce162987c82af82143e4d5fa3c48d1cf171572e145af828f36ee8bfe75329e65  hls/include/topo_hls/config.hpp
-//   63bc7cf89ce4de9fe802aa16f35a09db6053ed6175eb42fd3d4f14ba9453644c  hls/include/topo_hls/kernel.hpp
+//   01e25454824df64d33c1f630a1d23bcaf08a0a1533b2fb074f2eb9b5f1167560  hls/include/topo_hls/kernel.hpp
 //   3b47bebd23dc47ce1e45db059abe368616ec8d579f23b37bd45d5c2ac0b9c861  hls/include/topo_hls/ops.hpp
 //   3d83d8afe5005beff4b29b723e173e5a0b708c8718594c30fbf873f903847482  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
@@ -538,18 +538,26 @@ module topo_veto_core_100mhz (
   wire         tick_d;
   reg  [15:0]  az_age_q;             // ms since the last Az write (saturating)
   wire [15:0]  az_age_d;
-  reg  [15:0]  age_next_q;           // Az age plus one, for the next tick (no reset)
-  wire [15:0]  age_next_d;
-  reg          age_full_q;           // Az age at its maximum, for the next tick (no reset)
-  wire         age_full_d;
   reg          az_strobe_prev_q;     // Az write strobe in force one step earlier
   wire         az_strobe_prev_d;
-  reg  [3:0]   age_above_q;          // per nibble: Az age above its limit
-  wire [3:0]   age_above_d;
-  reg  [3:0]   age_equal_q;          // per nibble: Az age equal to its limit
-  wire [3:0]   age_equal_d;
-  reg          age_reached_q;        // Az age at or above its limit
-  wire         age_reached_d;
+  reg  [15:0]  age_inc_q;            // Az age plus one (no reset)
+  wire [15:0]  age_inc_d;
+  reg  [15:0]  age_next_q;           // Az age after the next tick (1 after a write) (no reset)
+  wire [15:0]  age_next_d;
+  reg          age_at_max_q;         // Az age at its maximum (no reset)
+  wire         age_at_max_d;
+  reg          age_full_q;           // Az age at its maximum and not just written (no reset)
+  wire         age_full_d;
+  reg  [7:0]   age_gt_q;             // per 2-bit chunk: Az age above its limit
+  wire [7:0]   age_gt_d;
+  reg  [7:0]   age_eq_q;             // per 2-bit chunk: Az age equal to its limit
+  wire [7:0]   age_eq_d;
+  reg          age_ge_lo_q;          // low byte of the Az age at or above the limit's
+  wire         age_ge_lo_d;
+  reg          age_gt_hi_q;          // high byte of the Az age above the limit's
+  wire         age_gt_hi_d;
+  reg          age_eq_hi_q;          // high byte of the Az age equal to the limit's
+  wire         age_eq_hi_d;
   reg          limit_set_q;          // a non-zero Az age limit is set
   wire         limit_set_d;
   reg          limit_set_prev_q;     // a non-zero limit was set one step earlier
@@ -558,103 +566,115 @@ module topo_veto_core_100mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t228 = az_turn_i[15:8];
-  wire [7:0] t229 = az_turn_i[7:0];
-  wire t232 = ctrl_az_hi0_q[0];
-  wire t233 = ctrl_az_hi0_q[1];
-  wire t234 = ctrl_az_hi0_q[2];
-  wire t236 = ctrl_az_hi0_q[3];
-  wire t238 = ctrl_az_hi0_q[4];
-  wire t240 = ctrl_az_hi0_q[5];
-  wire t241 = ((t233 & t234 & t236) | t238 | t240);
-  wire t242 = ctrl_az_hi0_q[6];
-  wire t243 = (t241 | t242);
-  wire t244 = ctrl_az_hi0_q[7];
-  wire t252 = ctrl_az_lo_q[0];
-  wire t253 = ctrl_az_lo_q[1];
-  wire t255 = ctrl_az_lo_q[2];
-  wire t257 = ctrl_az_lo_q[3];
-  wire t259 = ctrl_az_lo_q[4];
-  wire t261 = ctrl_az_lo_q[5];
-  wire t263 = ctrl_az_lo_q[6];
-  wire t265 = ctrl_az_lo_q[7];
-  wire t266 = (((t252 & t253) | t255 | t257 | t259 | t261 | t263) & t265);
-  wire t272 = (t240 & (t238 | t236 | t234 | (t232 & t233)));
-  wire t273 = (t242 | t272);
-  wire t288 = (t265 & t263 & (t261 | (t259 & t257 & (t255 | t252 | t253))));
-  wire t295 = (t240 & t238 & t236 & (t234 | t232 | t233));
-  wire t296 = (t242 | t295);
-  wire t310 = (t265 | t263 | (t261 & (t259 | (t257 & t253 & t255))));
-  wire t313 = (t241 & t242);
-  wire t324 = (t242 & t272);
-  wire t335 = (t242 & t295);
-  wire t409 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t621 = {~ctrl_m1_mask_q, 1'd1};
-  wire t637 = ctrl_m1_delay_sel_q[2];
-  wire [39:0] m1_lines_used = ({t621, t621} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_out_q));
-  wire t647 = m1_lines_used[0];
-  wire t648 = m1_lines_used[20];
-  wire [18:0] t649 = m1_lines_used[19:1];
-  wire [18:0] t655 = ((~m1_window_fall_q ? 19'h7ffff : 19'h0) & m1_lines_used[39:21]);
-  wire t658 = (m1_free_rise_q & t647 & ~m1_l1_prev_q);
-  wire t661 = (m1_free_fall_q & t648 & ~t647);
-  wire m1_start = (t658 | t661);
-  wire t666 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
-  wire t669 = (m1_busy_left_q == 4'd1);
-  wire t673 = ~t666;
-  wire t677 = (t669 & m1_busy_q & m1_in_time_q);
-  wire [18:0] m1_pattern = (t655 | t649 | m1_acc_rise_q | m1_acc_fall_q);
-  wire [18:0] t688 = (~m1_start ? 19'h7ffff : 19'h0);
-  wire t694 = (m1_window_fall_q | t658);
-  wire [19:0] t705 = {~ctrl_m2_mask_q, 1'd1};
-  wire t719 = ctrl_m2_delay_sel_q[2];
-  wire [39:0] m2_lines_used = ({t705, t705} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_out_q));
-  wire t729 = m2_lines_used[0];
-  wire t730 = m2_lines_used[20];
-  wire [18:0] t731 = m2_lines_used[19:1];
-  wire [18:0] t735 = ((~m2_window_fall_q ? 19'h7ffff : 19'h0) & m2_lines_used[39:21]);
-  wire t738 = (m2_free_rise_q & t729 & ~m2_l1_prev_q);
-  wire t741 = (m2_free_fall_q & t730 & ~t729);
-  wire m2_start = (t738 | t741);
-  wire t746 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
-  wire t749 = (m2_busy_left_q == 4'd1);
-  wire t753 = ~t746;
-  wire t757 = (t749 & m2_busy_q & m2_in_time_q);
-  wire [18:0] m2_pattern = (t735 | t731 | m2_acc_rise_q | m2_acc_fall_q);
-  wire [18:0] t768 = (~m2_start ? 19'h7ffff : 19'h0);
-  wire t774 = (m2_window_fall_q | t738);
-  wire t781 = (t694 & ~t774);
-  wire t783 = ((m1_window_fall_q | ~m2_pend_tail_q) & m2_pend_valid_q & t781);
-  wire t787 = (t774 & ~t694);
-  wire t789 = ((m2_window_fall_q | ~m1_pend_tail_q) & m1_pend_valid_q & t787);
-  wire paired = (t789 | (t694 & t774) | t783);
-  wire t792 = ~t783;
-  wire m1_waits = (t781 & t792);
-  wire t794 = ~t789;
-  wire t795 = (m1_pend_valid_q & t794);
-  wire m1_keeps = (m1_in_time_q & t795);
-  wire t797 = (m1_in_time_tail_q & t795);
-  wire [18:0] t802 = (t694 ? (t658 ? (t649 | t655) : m1_pattern) : m1_pend_pattern_q);
-  wire m2_waits = (t787 & t794);
-  wire t804 = (m2_pend_valid_q & t792);
-  wire m2_keeps = (m2_in_time_q & t804);
-  wire t806 = (m2_in_time_tail_q & t804);
-  wire [18:0] t811 = (t774 ? (t738 ? (t731 | t735) : m2_pattern) : m2_pend_pattern_q);
+  wire [7:0] t232 = az_turn_i[15:8];
+  wire [7:0] t233 = az_turn_i[7:0];
+  wire t236 = ctrl_az_hi0_q[0];
+  wire t237 = ctrl_az_hi0_q[1];
+  wire t238 = ctrl_az_hi0_q[2];
+  wire t240 = ctrl_az_hi0_q[3];
+  wire t242 = ctrl_az_hi0_q[4];
+  wire t244 = ctrl_az_hi0_q[5];
+  wire t245 = ((t237 & t238 & t240) | t242 | t244);
+  wire t246 = ctrl_az_hi0_q[6];
+  wire t247 = (t245 | t246);
+  wire t248 = ctrl_az_hi0_q[7];
+  wire t256 = ctrl_az_lo_q[0];
+  wire t257 = ctrl_az_lo_q[1];
+  wire t259 = ctrl_az_lo_q[2];
+  wire t261 = ctrl_az_lo_q[3];
+  wire t263 = ctrl_az_lo_q[4];
+  wire t265 = ctrl_az_lo_q[5];
+  wire t267 = ctrl_az_lo_q[6];
+  wire t269 = ctrl_az_lo_q[7];
+  wire t270 = (((t256 & t257) | t259 | t261 | t263 | t265 | t267) & t269);
+  wire t276 = (t244 & (t242 | t240 | t238 | (t236 & t237)));
+  wire t277 = (t246 | t276);
+  wire t292 = (t269 & t267 & (t265 | (t263 & t261 & (t259 | t256 | t257))));
+  wire t299 = (t244 & t242 & t240 & (t238 | t236 | t237));
+  wire t300 = (t246 | t299);
+  wire t314 = (t269 | t267 | (t265 & (t263 | (t261 & t257 & t259))));
+  wire t317 = (t245 & t246);
+  wire t328 = (t246 & t276);
+  wire t339 = (t246 & t299);
+  wire t413 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t625 = {~ctrl_m1_mask_q, 1'd1};
+  wire t641 = ctrl_m1_delay_sel_q[2];
+  wire [39:0] m1_lines_used = ({t625, t625} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_out_q));
+  wire t651 = m1_lines_used[0];
+  wire t652 = m1_lines_used[20];
+  wire [18:0] t653 = m1_lines_used[19:1];
+  wire [18:0] t659 = ((~m1_window_fall_q ? 19'h7ffff : 19'h0) & m1_lines_used[39:21]);
+  wire t662 = (m1_free_rise_q & t651 & ~m1_l1_prev_q);
+  wire t665 = (m1_free_fall_q & t652 & ~t651);
+  wire m1_start = (t662 | t665);
+  wire t670 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t673 = (m1_busy_left_q == 4'd1);
+  wire t677 = ~t670;
+  wire t681 = (t673 & m1_busy_q & m1_in_time_q);
+  wire [18:0] m1_pattern = (t659 | t653 | m1_acc_rise_q | m1_acc_fall_q);
+  wire [18:0] t692 = (~m1_start ? 19'h7ffff : 19'h0);
+  wire t698 = (m1_window_fall_q | t662);
+  wire [19:0] t709 = {~ctrl_m2_mask_q, 1'd1};
+  wire t723 = ctrl_m2_delay_sel_q[2];
+  wire [39:0] m2_lines_used = ({t709, t709} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_out_q));
+  wire t733 = m2_lines_used[0];
+  wire t734 = m2_lines_used[20];
+  wire [18:0] t735 = m2_lines_used[19:1];
+  wire [18:0] t739 = ((~m2_window_fall_q ? 19'h7ffff : 19'h0) & m2_lines_used[39:21]);
+  wire t742 = (m2_free_rise_q & t733 & ~m2_l1_prev_q);
+  wire t745 = (m2_free_fall_q & t734 & ~t733);
+  wire m2_start = (t742 | t745);
+  wire t750 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t753 = (m2_busy_left_q == 4'd1);
+  wire t757 = ~t750;
+  wire t761 = (t753 & m2_busy_q & m2_in_time_q);
+  wire [18:0] m2_pattern = (t739 | t735 | m2_acc_rise_q | m2_acc_fall_q);
+  wire [18:0] t772 = (~m2_start ? 19'h7ffff : 19'h0);
+  wire t778 = (m2_window_fall_q | t742);
+  wire t785 = (t698 & ~t778);
+  wire t787 = ((m1_window_fall_q | ~m2_pend_tail_q) & m2_pend_valid_q & t785);
+  wire t791 = (t778 & ~t698);
+  wire t793 = ((m2_window_fall_q | ~m1_pend_tail_q) & m1_pend_valid_q & t791);
+  wire paired = (t793 | (t698 & t778) | t787);
+  wire t796 = ~t787;
+  wire m1_waits = (t785 & t796);
+  wire t798 = ~t793;
+  wire t799 = (m1_pend_valid_q & t798);
+  wire m1_keeps = (m1_in_time_q & t799);
+  wire t801 = (m1_in_time_tail_q & t799);
+  wire [18:0] t806 = (t698 ? (t662 ? (t653 | t659) : m1_pattern) : m1_pend_pattern_q);
+  wire m2_waits = (t791 & t798);
+  wire t808 = (m2_pend_valid_q & t796);
+  wire m2_keeps = (m2_in_time_q & t808);
+  wire t810 = (m2_in_time_tail_q & t808);
+  wire [18:0] t815 = (t778 ? (t742 ? (t735 | t739) : m2_pattern) : m2_pend_pattern_q);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t880 = (pair_m2_q & accepted);
-  wire [2:0] hit_parts = {(|t880[18:16]), {(|t880[15:8]), (|t880[7:0])}};
+  wire [18:0] t884 = (pair_m2_q & accepted);
+  wire [2:0] hit_parts = {(|t884[18:16]), {(|t884[15:8]), (|t884[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [18:0] t900 = (b_valid_q ? 19'h7ffff : 19'h0);
-  wire t903 = ~b_valid_q;
-  wire [3:0] t936 = az_age_q[3:0];
-  wire [3:0] t937 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t942 = az_age_q[7:4];
-  wire [3:0] t943 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t950 = az_age_q[11:8];
-  wire [3:0] t951 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t958 = az_age_q[15:12];
-  wire [3:0] t959 = ctrl_az_timeout_q[15:12];
-  wire az_too_old = (age_reached_q & limit_set_prev_q);
+  wire [18:0] t904 = (b_valid_q ? 19'h7ffff : 19'h0);
+  wire t907 = ~b_valid_q;
+  wire t928 = (ctrl_az_strobe_q | az_strobe_prev_q);
+  wire [1:0] t942 = az_age_q[1:0];
+  wire [1:0] t943 = ctrl_az_timeout_q[1:0];
+  wire [1:0] t949 = az_age_q[3:2];
+  wire [1:0] t950 = ctrl_az_timeout_q[3:2];
+  wire [1:0] t958 = az_age_q[5:4];
+  wire [1:0] t959 = ctrl_az_timeout_q[5:4];
+  wire [1:0] t967 = az_age_q[7:6];
+  wire [1:0] t968 = ctrl_az_timeout_q[7:6];
+  wire [1:0] t976 = az_age_q[9:8];
+  wire [1:0] t977 = ctrl_az_timeout_q[9:8];
+  wire [1:0] t985 = az_age_q[11:10];
+  wire [1:0] t986 = ctrl_az_timeout_q[11:10];
+  wire [1:0] t994 = az_age_q[13:12];
+  wire [1:0] t995 = ctrl_az_timeout_q[13:12];
+  wire [1:0] t1003 = az_age_q[15:14];
+  wire [1:0] t1004 = ctrl_az_timeout_q[15:14];
+  wire t1029 = age_eq_q[5];
+  wire t1034 = age_eq_q[6];
+  wire t1039 = age_eq_q[7];
+  wire az_too_old = (limit_set_prev_q & (age_gt_hi_q | (age_ge_lo_q & age_eq_hi_q)));
 
   // Next state of every register.
   assign ctrl_m1_delay_d = m1_delay_i;
@@ -663,27 +683,27 @@ module topo_veto_core_100mhz (
   assign ctrl_m2_delay_sel_d = {{{{{{{{{{{{{{{(m2_delay_i == 4'd15), (m2_delay_i == 4'd14)}, (m2_delay_i == 4'd13)}, (m2_delay_i == 4'd12)}, (m2_delay_i == 4'd11)}, (m2_delay_i == 4'd10)}, (m2_delay_i == 4'd9)}, (m2_delay_i == 4'd8)}, (m2_delay_i == 4'd7)}, (m2_delay_i == 4'd6)}, (m2_delay_i == 4'd5)}, (m2_delay_i == 4'd4)}, (m2_delay_i == 4'd3)}, (m2_delay_i == 4'd2)}, (m2_delay_i == 4'd1)}, (m2_delay_i == 4'd0)};
   assign ctrl_m1_far_d = (m1_delay_i >= 4'd4);
   assign ctrl_m2_far_d = (m2_delay_i >= 4'd4);
-  assign ctrl_az_hi0_d = t228;
-  assign ctrl_az_hi1_d = t228;
-  assign ctrl_az_lo_d = t229;
+  assign ctrl_az_hi0_d = t232;
+  assign ctrl_az_hi1_d = t232;
+  assign ctrl_az_lo_d = t233;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t243 | t244) ? 12'h1 : 12'h0) | ((t244 | t273) ? 12'h2 : 12'h0) | ((t244 | t296) ? 12'h4 : 12'h0) | ((t244 | t313) ? 12'h8 : 12'h0) | ((t244 | t324) ? 12'h10 : 12'h0) | ((t244 | t335) ? 12'h20 : 12'h0) | ((t243 & t244) ? 12'h40 : 12'h0) | ((t244 & t273) ? 12'h80 : 12'h0) | ((t244 & t296) ? 12'h100 : 12'h0) | ((t244 & t313) ? 12'h200 : 12'h0) | ((t244 & t324) ? 12'h400 : 12'h0) | ((t244 & t335) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t247 | t248) ? 12'h1 : 12'h0) | ((t248 | t277) ? 12'h2 : 12'h0) | ((t248 | t300) ? 12'h4 : 12'h0) | ((t248 | t317) ? 12'h8 : 12'h0) | ((t248 | t328) ? 12'h10 : 12'h0) | ((t248 | t339) ? 12'h20 : 12'h0) | ((t247 & t248) ? 12'h40 : 12'h0) | ((t248 & t277) ? 12'h80 : 12'h0) | ((t248 & t300) ? 12'h100 : 12'h0) | ((t248 & t317) ? 12'h200 : 12'h0) | ((t248 & t328) ? 12'h400 : 12'h0) | ((t248 & t339) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t266 ? 12'h1 : 12'h0) | (t288 ? 12'h2 : 12'h0) | (t310 ? 12'h4 : 12'h0) | (t266 ? 12'h8 : 12'h0) | (t288 ? 12'h10 : 12'h0) | (t310 ? 12'h20 : 12'h0) | (t266 ? 12'h40 : 12'h0) | (t288 ? 12'h80 : 12'h0) | (t310 ? 12'h100 : 12'h0) | (t266 ? 12'h200 : 12'h0) | (t288 ? 12'h400 : 12'h0) | (t310 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t270 ? 12'h1 : 12'h0) | (t292 ? 12'h2 : 12'h0) | (t314 ? 12'h4 : 12'h0) | (t270 ? 12'h8 : 12'h0) | (t292 ? 12'h10 : 12'h0) | (t314 ? 12'h20 : 12'h0) | (t270 ? 12'h40 : 12'h0) | (t292 ? 12'h80 : 12'h0) | (t314 ? 12'h100 : 12'h0) | (t270 ? 12'h200 : 12'h0) | (t292 ? 12'h400 : 12'h0) | (t314 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_decides1_d = (ctrl_az_valid_q & (t409 | (ctrl_mode_q == 2'd0)));
-  assign tc_ring1_d = t409;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t413 | (ctrl_mode_q == 2'd0)));
+  assign tc_ring1_d = t413;
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t228), (ctrl_az_lo_q != t229)}};
+  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t232), (ctrl_az_lo_q != t233)}};
   assign tc_seen_d = (|tc_changed_q);
   assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
   assign tc_later_d = (tc_seen_q | (|tc_recent_q));
@@ -693,61 +713,61 @@ module topo_veto_core_100mhz (
   assign m1_read_word_d = m1_delay_mem[m1_read_slot_q];
   assign m1_written_d = ({ctrl_m1_delay_sel_q[15:4], 1'd0} | {1'd0, m1_written_q[12:1]});
   assign m1_mem_word_d = (m1_read_word_q & (m1_written_q[0] ? 40'hffffffffff : 40'h0));
-  assign m1_late_word_d = (t637 ? m1_sync0_q : m1_sync_prev_q);
-  assign m1_late_valid_d = (m1_late3_q | t637);
+  assign m1_late_word_d = (t641 ? m1_sync0_q : m1_sync_prev_q);
+  assign m1_late_valid_d = (m1_late3_q | t641);
   assign m1_sync_prev_d = m1_sync0_q;
   assign m1_late3_d = ctrl_m1_delay_sel_q[3];
   assign m1_out_d =
       ctrl_m1_delay_sel_q[1] ? m1_sync0_q :
       m1_late_valid_q ? m1_late_word_q :
       m1_mem_word_q;
-  assign m1_l1_prev_d = t648;
-  assign m1_free_rise_d = (t673 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q));
-  assign m1_free_fall_d = t673;
-  assign m1_edge_fall_d = (m1_start ? t661 : m1_edge_fall_q);
-  assign m1_busy_d = t666;
+  assign m1_l1_prev_d = t652;
+  assign m1_free_rise_d = (t677 & ~(m1_edge_fall_q & m1_busy_q & m1_busy_ending_q));
+  assign m1_free_fall_d = t677;
+  assign m1_edge_fall_d = (m1_start ? t665 : m1_edge_fall_q);
+  assign m1_busy_d = t670;
   assign m1_busy_left_d = (m1_start ? 4'd8 : (m1_busy_left_q - 4'd1));
-  assign m1_busy_ending_d = (m1_busy_q & t669);
-  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t677));
-  assign m1_in_time_tail_d = (m1_edge_fall_q & t677);
-  assign m1_window_fall_d = t661;
-  assign m1_acc_rise_d = ((~t661 ? 19'h7ffff : 19'h0) & (t649 | (m1_acc_rise_q & t688)));
-  assign m1_acc_fall_d = (t655 | (m1_acc_fall_q & t688));
-  assign m1_pend_valid_d = (t797 | m1_waits | m1_keeps);
-  assign m1_pend_tail_d = (t797 & ~m1_waits);
-  assign m1_pend_pattern_d = t802;
+  assign m1_busy_ending_d = (m1_busy_q & t673);
+  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t681));
+  assign m1_in_time_tail_d = (m1_edge_fall_q & t681);
+  assign m1_window_fall_d = t665;
+  assign m1_acc_rise_d = ((~t665 ? 19'h7ffff : 19'h0) & (t653 | (m1_acc_rise_q & t692)));
+  assign m1_acc_fall_d = (t659 | (m1_acc_fall_q & t692));
+  assign m1_pend_valid_d = (t801 | m1_waits | m1_keeps);
+  assign m1_pend_tail_d = (t801 & ~m1_waits);
+  assign m1_pend_pattern_d = t806;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
   assign m2_slot_d = (m2_slot_q + 4'd1);
   assign m2_read_slot_d = (m2_read_slot_q + 4'd1);
   assign m2_read_word_d = m2_delay_mem[m2_read_slot_q];
   assign m2_written_d = ({ctrl_m2_delay_sel_q[15:4], 1'd0} | {1'd0, m2_written_q[12:1]});
   assign m2_mem_word_d = (m2_read_word_q & (m2_written_q[0] ? 40'hffffffffff : 40'h0));
-  assign m2_late_word_d = (t719 ? m2_sync0_q : m2_sync_prev_q);
-  assign m2_late_valid_d = (m2_late3_q | t719);
+  assign m2_late_word_d = (t723 ? m2_sync0_q : m2_sync_prev_q);
+  assign m2_late_valid_d = (m2_late3_q | t723);
   assign m2_sync_prev_d = m2_sync0_q;
   assign m2_late3_d = ctrl_m2_delay_sel_q[3];
   assign m2_out_d =
       ctrl_m2_delay_sel_q[1] ? m2_sync0_q :
       m2_late_valid_q ? m2_late_word_q :
       m2_mem_word_q;
-  assign m2_l1_prev_d = t730;
-  assign m2_free_rise_d = (t753 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q));
-  assign m2_free_fall_d = t753;
-  assign m2_edge_fall_d = (m2_start ? t741 : m2_edge_fall_q);
-  assign m2_busy_d = t746;
+  assign m2_l1_prev_d = t734;
+  assign m2_free_rise_d = (t757 & ~(m2_edge_fall_q & m2_busy_q & m2_busy_ending_q));
+  assign m2_free_fall_d = t757;
+  assign m2_edge_fall_d = (m2_start ? t745 : m2_edge_fall_q);
+  assign m2_busy_d = t750;
   assign m2_busy_left_d = (m2_start ? 4'd8 : (m2_busy_left_q - 4'd1));
-  assign m2_busy_ending_d = (m2_busy_q & t749);
-  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t757));
-  assign m2_in_time_tail_d = (m2_edge_fall_q & t757);
-  assign m2_window_fall_d = t741;
-  assign m2_acc_rise_d = ((~t741 ? 19'h7ffff : 19'h0) & (t731 | (m2_acc_rise_q & t768)));
-  assign m2_acc_fall_d = (t735 | (m2_acc_fall_q & t768));
-  assign m2_pend_valid_d = (t806 | m2_waits | m2_keeps);
-  assign m2_pend_tail_d = (t806 & ~m2_waits);
-  assign m2_pend_pattern_d = t811;
+  assign m2_busy_ending_d = (m2_busy_q & t753);
+  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t761));
+  assign m2_in_time_tail_d = (m2_edge_fall_q & t761);
+  assign m2_window_fall_d = t745;
+  assign m2_acc_rise_d = ((~t745 ? 19'h7ffff : 19'h0) & (t735 | (m2_acc_rise_q & t772)));
+  assign m2_acc_fall_d = (t739 | (m2_acc_fall_q & t772));
+  assign m2_pend_valid_d = (t810 | m2_waits | m2_keeps);
+  assign m2_pend_tail_d = (t810 & ~m2_waits);
+  assign m2_pend_pattern_d = t815;
   assign pair_valid_d = paired;
-  assign pair_m1_d = t802;
-  assign pair_m2_d = t811;
+  assign pair_m1_d = t806;
+  assign pair_m2_d = t815;
   assign b_valid_d = pair_valid_q;
   assign b_hit_d = hit_parts;
   assign b_judged_d = ((|{(|pair_m2_q[18:16]), (|pair_m2_q[15:0])}) & (|{(|pair_m1_q[18:16]), (|pair_m1_q[15:0])}) & pair_valid_q & ~(az_stale_q | ~tc_decides5_q));
@@ -755,23 +775,27 @@ module topo_veto_core_100mhz (
   assign b_m2_d = pair_m2_q;
   assign dec_valid_d = b_valid_q;
   assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_m1_q & t900);
-  assign dec_m2_d = (b_m2_q & t900);
-  assign veto_d = (vetoes | (t903 & veto_q & ~veto_ending_q));
+  assign dec_m1_d = (b_m1_q & t904);
+  assign dec_m2_d = (b_m2_q & t904);
+  assign veto_d = (vetoes | (t907 & veto_q & ~veto_ending_q));
   assign veto_left_d = (b_valid_q ? 4'd9 : (veto_left_q - 4'd1));
-  assign veto_ending_d = (t903 & (veto_left_q == 4'd1));
+  assign veto_ending_d = (t907 & (veto_left_q == 4'd1));
   assign tick_lo_d = (tick_lo_q + 5'h1);
   assign tick_hi_d = ((tick_lo_q == 5'h1f) ? (tick_hi_last_q ? 12'h0 : tick_hi_next_q) : tick_hi_q);
   assign tick_hi_next_d = (tick_hi_q + 12'h1);
   assign tick_hi_last_d = (tick_hi_q == 12'hc34);
   assign tick_d = (tick_hi_last_q & (tick_lo_q == 5'h1e));
-  assign az_age_d = (((tick_q & ~(age_full_q & ~az_strobe_prev_q)) ? (az_strobe_prev_q ? 16'h1 : age_next_q) : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
-  assign age_next_d = (az_age_q + 16'h1);
-  assign age_full_d = (az_age_q == 16'hffff);
+  assign az_age_d = (((tick_q & ~age_full_q) ? age_next_q : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t937 < t936) ? 4'd1 : 4'd0) | ((t943 < t942) ? 4'd2 : 4'd0) | ((t951 < t950) ? 4'd4 : 4'd0) | ((t959 < t958) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t936 == t937) ? 4'd1 : 4'd0) | ((t942 == t943) ? 4'd2 : 4'd0) | ((t950 == t951) ? 4'd4 : 4'd0) | ((t958 == t959) ? 4'd8 : 4'd0));
-  assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
+  assign age_inc_d = (az_age_q + 16'h1);
+  assign age_next_d = (t928 ? 16'h1 : age_inc_q);
+  assign age_at_max_d = (az_age_q == 16'hffff);
+  assign age_full_d = (age_at_max_q & ~t928);
+  assign age_gt_d = (((t943 < t942) ? 8'h1 : 8'h0) | ((t950 < t949) ? 8'h2 : 8'h0) | ((t959 < t958) ? 8'h4 : 8'h0) | ((t968 < t967) ? 8'h8 : 8'h0) | ((t977 < t976) ? 8'h10 : 8'h0) | ((t986 < t985) ? 8'h20 : 8'h0) | ((t995 < t994) ? 8'h40 : 8'h0) | ((t1004 < t1003) ? 8'h80 : 8'h0));
+  assign age_eq_d = (((t942 == t943) ? 8'h1 : 8'h0) | ((t949 == t950) ? 8'h2 : 8'h0) | ((t958 == t959) ? 8'h4 : 8'h0) | ((t967 == t968) ? 8'h8 : 8'h0) | ((t976 == t977) ? 8'h10 : 8'h0) | ((t985 == t986) ? 8'h20 : 8'h0) | ((t994 == t995) ? 8'h40 : 8'h0) | ((t1003 == t1004) ? 8'h80 : 8'h0));
+  assign age_ge_lo_d = (((((((age_eq_q[0] | age_gt_q[0]) & age_eq_q[1]) | age_gt_q[1]) & age_eq_q[2]) | age_gt_q[2]) & age_eq_q[3]) | age_gt_q[3]);
+  assign age_gt_hi_d = ((((((age_gt_q[4] & t1029) | age_gt_q[5]) & t1034) | age_gt_q[6]) & t1039) | age_gt_q[7]);
+  assign age_eq_hi_d = (age_eq_q[4] & t1029 & t1034 & t1039);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
   assign az_stale_d = az_too_old;
@@ -855,9 +879,11 @@ module topo_veto_core_100mhz (
       tick_q <= 1'd0;
       az_age_q <= 16'h0;
       az_strobe_prev_q <= 1'd0;
-      age_above_q <= 4'd0;
-      age_equal_q <= 4'd0;
-      age_reached_q <= 1'd0;
+      age_gt_q <= 8'h0;
+      age_eq_q <= 8'h0;
+      age_ge_lo_q <= 1'd0;
+      age_gt_hi_q <= 1'd0;
+      age_eq_hi_q <= 1'd0;
       limit_set_q <= 1'd0;
       limit_set_prev_q <= 1'd0;
       az_stale_q <= 1'd0;
@@ -939,9 +965,11 @@ module topo_veto_core_100mhz (
       tick_q <= tick_d;
       az_age_q <= az_age_d;
       az_strobe_prev_q <= az_strobe_prev_d;
-      age_above_q <= age_above_d;
-      age_equal_q <= age_equal_d;
-      age_reached_q <= age_reached_d;
+      age_gt_q <= age_gt_d;
+      age_eq_q <= age_eq_d;
+      age_ge_lo_q <= age_ge_lo_d;
+      age_gt_hi_q <= age_gt_hi_d;
+      age_eq_hi_q <= age_eq_hi_d;
       limit_set_q <= limit_set_d;
       limit_set_prev_q <= limit_set_prev_d;
       az_stale_q <= az_stale_d;
@@ -977,7 +1005,9 @@ module topo_veto_core_100mhz (
     b_m2_q <= b_m2_d;
     veto_left_q <= veto_left_d;
     tick_hi_next_q <= tick_hi_next_d;
+    age_inc_q <= age_inc_d;
     age_next_q <= age_next_d;
+    age_at_max_q <= age_at_max_d;
     age_full_q <= age_full_d;
     if (tc_later_q) begin
       tc_table_sel_q <= ((tc_ring2_q ? 12'h800 : 12'h0) | ((~tc_ring2_q & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[1] & ~tc_az_ge_q[2]) ? 12'h1 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[2] & ~tc_az_ge_q[3]) ? 12'h2 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[3] & ~tc_az_ge_q[4]) ? 12'h4 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[4] & ~tc_az_ge_q[5]) ? 12'h8 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[5] & ~tc_az_ge_q[6]) ? 12'h10 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[6] & ~tc_az_ge_q[7]) ? 12'h20 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[7] & ~tc_az_ge_q[8]) ? 12'h40 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[8] & ~tc_az_ge_q[9]) ? 12'h80 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[9] & ~tc_az_ge_q[10]) ? 12'h100 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[10] & ~tc_az_ge_q[11]) ? 12'h200 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[11]) ? 12'h400 : 12'h0));

@@ -3,13 +3,13 @@
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 4, busy 40, coincidence +-36 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 144 registers, 1590 flip-flops
+// Size: 148 registers, 1617 flip-flops
 // Inputs (SHA-256):
-//   f755d22a4425ca4b60c856a134aed3025040d0d7aca6bffa1c8287d31ab57454  sim/include/topo/timing_contract.hpp
+//   f2f55e7669e9939c59dcf55bf69855028ed765f3eb6c70099fb8e9ac5f839177  sim/include/topo/timing_contract.hpp
 //   412fb74145988c7597dc40be72a1ff545a7c3bfabaeadf753016af50a1c012a2  sim/include/topo/board_interface.def
 //   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
 //   ce162987c82af82143e4d5fa3c48d1cf171572e145af828f36ee8bfe75329e65  hls/include/topo_hls/config.hpp
-//   63bc7cf89ce4de9fe802aa16f35a09db6053ed6175eb42fd3d4f14ba9453644c  hls/include/topo_hls/kernel.hpp
+//   01e25454824df64d33c1f630a1d23bcaf08a0a1533b2fb074f2eb9b5f1167560  hls/include/topo_hls/kernel.hpp
 //   3b47bebd23dc47ce1e45db059abe368616ec8d579f23b37bd45d5c2ac0b9c861  hls/include/topo_hls/ops.hpp
 //   3d83d8afe5005beff4b29b723e173e5a0b708c8718594c30fbf873f903847482  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
@@ -560,18 +560,26 @@ module topo_veto_core_200mhz (
   wire         tick_d;
   reg  [15:0]  az_age_q;             // ms since the last Az write (saturating)
   wire [15:0]  az_age_d;
-  reg  [15:0]  age_next_q;           // Az age plus one, for the next tick (no reset)
-  wire [15:0]  age_next_d;
-  reg          age_full_q;           // Az age at its maximum, for the next tick (no reset)
-  wire         age_full_d;
   reg          az_strobe_prev_q;     // Az write strobe in force one step earlier
   wire         az_strobe_prev_d;
-  reg  [3:0]   age_above_q;          // per nibble: Az age above its limit
-  wire [3:0]   age_above_d;
-  reg  [3:0]   age_equal_q;          // per nibble: Az age equal to its limit
-  wire [3:0]   age_equal_d;
-  reg          age_reached_q;        // Az age at or above its limit
-  wire         age_reached_d;
+  reg  [15:0]  age_inc_q;            // Az age plus one (no reset)
+  wire [15:0]  age_inc_d;
+  reg  [15:0]  age_next_q;           // Az age after the next tick (1 after a write) (no reset)
+  wire [15:0]  age_next_d;
+  reg          age_at_max_q;         // Az age at its maximum (no reset)
+  wire         age_at_max_d;
+  reg          age_full_q;           // Az age at its maximum and not just written (no reset)
+  wire         age_full_d;
+  reg  [7:0]   age_gt_q;             // per 2-bit chunk: Az age above its limit
+  wire [7:0]   age_gt_d;
+  reg  [7:0]   age_eq_q;             // per 2-bit chunk: Az age equal to its limit
+  wire [7:0]   age_eq_d;
+  reg          age_ge_lo_q;          // low byte of the Az age at or above the limit's
+  wire         age_ge_lo_d;
+  reg          age_gt_hi_q;          // high byte of the Az age above the limit's
+  wire         age_gt_hi_d;
+  reg          age_eq_hi_q;          // high byte of the Az age equal to the limit's
+  wire         age_eq_hi_d;
   reg          limit_set_q;          // a non-zero Az age limit is set
   wire         limit_set_d;
   reg          limit_set_prev_q;     // a non-zero limit was set one step earlier
@@ -580,107 +588,119 @@ module topo_veto_core_200mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t239 = az_turn_i[15:8];
-  wire [7:0] t240 = az_turn_i[7:0];
-  wire t243 = ctrl_az_hi0_q[0];
-  wire t244 = ctrl_az_hi0_q[1];
-  wire t245 = ctrl_az_hi0_q[2];
-  wire t247 = ctrl_az_hi0_q[3];
-  wire t249 = ctrl_az_hi0_q[4];
-  wire t251 = ctrl_az_hi0_q[5];
-  wire t252 = ((t244 & t245 & t247) | t249 | t251);
-  wire t253 = ctrl_az_hi0_q[6];
-  wire t254 = (t252 | t253);
-  wire t255 = ctrl_az_hi0_q[7];
-  wire t263 = ctrl_az_lo_q[0];
-  wire t264 = ctrl_az_lo_q[1];
-  wire t266 = ctrl_az_lo_q[2];
-  wire t268 = ctrl_az_lo_q[3];
-  wire t270 = ctrl_az_lo_q[4];
-  wire t272 = ctrl_az_lo_q[5];
-  wire t274 = ctrl_az_lo_q[6];
-  wire t276 = ctrl_az_lo_q[7];
-  wire t277 = (((t263 & t264) | t266 | t268 | t270 | t272 | t274) & t276);
-  wire t283 = (t251 & (t249 | t247 | t245 | (t243 & t244)));
-  wire t284 = (t253 | t283);
-  wire t299 = (t276 & t274 & (t272 | (t270 & t268 & (t266 | t263 | t264))));
-  wire t306 = (t251 & t249 & t247 & (t245 | t243 | t244));
-  wire t307 = (t253 | t306);
-  wire t321 = (t276 | t274 | (t272 & (t270 | (t268 & t264 & t266))));
-  wire t324 = (t252 & t253);
-  wire t335 = (t253 & t283);
-  wire t346 = (t253 & t306);
-  wire t420 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t632 = {~ctrl_m1_mask_q, 1'd1};
-  wire t648 = ctrl_m1_delay_sel_q[2];
-  wire [39:0] t657 = ({t632, t632} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_out_q));
-  wire t659 = m1_window_fall_q[0];
-  wire t670 = t657[0];
-  wire [18:0] t675 = m1_lines_q[18:0];
-  wire [18:0] t676 = m1_lines_q[38:20];
+  wire [7:0] t243 = az_turn_i[15:8];
+  wire [7:0] t244 = az_turn_i[7:0];
+  wire t247 = ctrl_az_hi0_q[0];
+  wire t248 = ctrl_az_hi0_q[1];
+  wire t249 = ctrl_az_hi0_q[2];
+  wire t251 = ctrl_az_hi0_q[3];
+  wire t253 = ctrl_az_hi0_q[4];
+  wire t255 = ctrl_az_hi0_q[5];
+  wire t256 = ((t248 & t249 & t251) | t253 | t255);
+  wire t257 = ctrl_az_hi0_q[6];
+  wire t258 = (t256 | t257);
+  wire t259 = ctrl_az_hi0_q[7];
+  wire t267 = ctrl_az_lo_q[0];
+  wire t268 = ctrl_az_lo_q[1];
+  wire t270 = ctrl_az_lo_q[2];
+  wire t272 = ctrl_az_lo_q[3];
+  wire t274 = ctrl_az_lo_q[4];
+  wire t276 = ctrl_az_lo_q[5];
+  wire t278 = ctrl_az_lo_q[6];
+  wire t280 = ctrl_az_lo_q[7];
+  wire t281 = (((t267 & t268) | t270 | t272 | t274 | t276 | t278) & t280);
+  wire t287 = (t255 & (t253 | t251 | t249 | (t247 & t248)));
+  wire t288 = (t257 | t287);
+  wire t303 = (t280 & t278 & (t276 | (t274 & t272 & (t270 | t267 | t268))));
+  wire t310 = (t255 & t253 & t251 & (t249 | t247 | t248));
+  wire t311 = (t257 | t310);
+  wire t325 = (t280 | t278 | (t276 & (t274 | (t272 & t268 & t270))));
+  wire t328 = (t256 & t257);
+  wire t339 = (t257 & t287);
+  wire t350 = (t257 & t310);
+  wire t424 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t636 = {~ctrl_m1_mask_q, 1'd1};
+  wire t652 = ctrl_m1_delay_sel_q[2];
+  wire [39:0] t661 = ({t636, t636} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_out_q));
+  wire t663 = m1_window_fall_q[0];
+  wire t674 = t661[0];
+  wire [18:0] t679 = m1_lines_q[18:0];
+  wire [18:0] t680 = m1_lines_q[38:20];
   wire m1_rise_done = m1_starts_q[0];
-  wire t678 = m1_starts_q[1];
-  wire m1_start = (m1_rise_done | t678);
-  wire t680 = (m1_start ? t678 : m1_edge_fall_q);
-  wire t683 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
-  wire t686 = (m1_busy_left_q == 5'h1);
-  wire t687 = (m1_busy_q & t686);
-  wire t694 = ~m1_start;
-  wire t702 = (t683 & ~t687);
-  wire t707 = (t686 & m1_busy_q & m1_in_time_q);
-  wire [18:0] m1_pattern = (t676 | t675 | m1_acc_rise_q | m1_acc_fall_q);
-  wire [18:0] t718 = (t694 ? 19'h7ffff : 19'h0);
-  wire [19:0] t733 = {~ctrl_m2_mask_q, 1'd1};
-  wire t747 = ctrl_m2_delay_sel_q[2];
-  wire [39:0] t756 = ({t733, t733} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_out_q));
-  wire t758 = m2_window_fall_q[0];
-  wire t767 = t756[0];
-  wire [18:0] t772 = m2_lines_q[18:0];
-  wire [18:0] t773 = m2_lines_q[38:20];
+  wire t682 = m1_starts_q[1];
+  wire m1_start = (m1_rise_done | t682);
+  wire t684 = (m1_start ? t682 : m1_edge_fall_q);
+  wire t687 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t690 = (m1_busy_left_q == 5'h1);
+  wire t691 = (m1_busy_q & t690);
+  wire t698 = ~m1_start;
+  wire t706 = (t687 & ~t691);
+  wire t711 = (t690 & m1_busy_q & m1_in_time_q);
+  wire [18:0] m1_pattern = (t680 | t679 | m1_acc_rise_q | m1_acc_fall_q);
+  wire [18:0] t722 = (t698 ? 19'h7ffff : 19'h0);
+  wire [19:0] t737 = {~ctrl_m2_mask_q, 1'd1};
+  wire t751 = ctrl_m2_delay_sel_q[2];
+  wire [39:0] t760 = ({t737, t737} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_out_q));
+  wire t762 = m2_window_fall_q[0];
+  wire t771 = t760[0];
+  wire [18:0] t776 = m2_lines_q[18:0];
+  wire [18:0] t777 = m2_lines_q[38:20];
   wire m2_rise_done = m2_starts_q[0];
-  wire t775 = m2_starts_q[1];
-  wire m2_start = (m2_rise_done | t775);
-  wire t777 = (m2_start ? t775 : m2_edge_fall_q);
-  wire t780 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
-  wire t783 = (m2_busy_left_q == 5'h1);
-  wire t784 = (m2_busy_q & t783);
-  wire t791 = ~m2_start;
-  wire t799 = (t780 & ~t784);
-  wire t804 = (t783 & m2_busy_q & m2_in_time_q);
-  wire [18:0] m2_pattern = (t773 | t772 | m2_acc_rise_q | m2_acc_fall_q);
-  wire [18:0] t815 = (t791 ? 19'h7ffff : 19'h0);
-  wire t826 = (m1_done_q & ~m2_done_q);
-  wire t828 = ((m1_window_fall_q[1] | ~m2_pend_tail_q) & m2_pend_valid_q & t826);
-  wire t832 = (m2_done_q & ~m1_done_q);
-  wire t834 = ((m2_window_fall_q[1] | ~m1_pend_tail_q) & m1_pend_valid_q & t832);
-  wire paired = (t834 | (m1_done_q & m2_done_q) | t828);
-  wire t837 = ~t828;
-  wire m1_waits = (t826 & t837);
-  wire t839 = ~t834;
-  wire t840 = (m1_pend_valid_q & t839);
-  wire m1_keeps = (m1_in_time_q & t840);
-  wire t842 = (m1_in_time_tail_q & t840);
-  wire [18:0] t847 = (m1_done_q ? m1_pattern : m1_pend_pattern_q);
-  wire m2_waits = (t832 & t839);
-  wire t849 = (m2_pend_valid_q & t837);
-  wire m2_keeps = (m2_in_time_q & t849);
-  wire t851 = (m2_in_time_tail_q & t849);
-  wire [18:0] t856 = (m2_done_q ? m2_pattern : m2_pend_pattern_q);
+  wire t779 = m2_starts_q[1];
+  wire m2_start = (m2_rise_done | t779);
+  wire t781 = (m2_start ? t779 : m2_edge_fall_q);
+  wire t784 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t787 = (m2_busy_left_q == 5'h1);
+  wire t788 = (m2_busy_q & t787);
+  wire t795 = ~m2_start;
+  wire t803 = (t784 & ~t788);
+  wire t808 = (t787 & m2_busy_q & m2_in_time_q);
+  wire [18:0] m2_pattern = (t777 | t776 | m2_acc_rise_q | m2_acc_fall_q);
+  wire [18:0] t819 = (t795 ? 19'h7ffff : 19'h0);
+  wire t830 = (m1_done_q & ~m2_done_q);
+  wire t832 = ((m1_window_fall_q[1] | ~m2_pend_tail_q) & m2_pend_valid_q & t830);
+  wire t836 = (m2_done_q & ~m1_done_q);
+  wire t838 = ((m2_window_fall_q[1] | ~m1_pend_tail_q) & m1_pend_valid_q & t836);
+  wire paired = (t838 | (m1_done_q & m2_done_q) | t832);
+  wire t841 = ~t832;
+  wire m1_waits = (t830 & t841);
+  wire t843 = ~t838;
+  wire t844 = (m1_pend_valid_q & t843);
+  wire m1_keeps = (m1_in_time_q & t844);
+  wire t846 = (m1_in_time_tail_q & t844);
+  wire [18:0] t851 = (m1_done_q ? m1_pattern : m1_pend_pattern_q);
+  wire m2_waits = (t836 & t843);
+  wire t853 = (m2_pend_valid_q & t841);
+  wire m2_keeps = (m2_in_time_q & t853);
+  wire t855 = (m2_in_time_tail_q & t853);
+  wire [18:0] t860 = (m2_done_q ? m2_pattern : m2_pend_pattern_q);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t925 = (a_accepted_q & a_m2_q);
-  wire [2:0] hit_parts = {(|t925[18:16]), {(|t925[15:8]), (|t925[7:0])}};
+  wire [18:0] t929 = (a_accepted_q & a_m2_q);
+  wire [2:0] hit_parts = {(|t929[18:16]), {(|t929[15:8]), (|t929[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [18:0] t945 = (b_valid_q ? 19'h7ffff : 19'h0);
-  wire t948 = ~b_valid_q;
-  wire [3:0] t983 = az_age_q[3:0];
-  wire [3:0] t984 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t989 = az_age_q[7:4];
-  wire [3:0] t990 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t997 = az_age_q[11:8];
-  wire [3:0] t998 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t1005 = az_age_q[15:12];
-  wire [3:0] t1006 = ctrl_az_timeout_q[15:12];
-  wire az_too_old = (age_reached_q & limit_set_prev_q);
+  wire [18:0] t949 = (b_valid_q ? 19'h7ffff : 19'h0);
+  wire t952 = ~b_valid_q;
+  wire t975 = (ctrl_az_strobe_q | az_strobe_prev_q);
+  wire [1:0] t989 = az_age_q[1:0];
+  wire [1:0] t990 = ctrl_az_timeout_q[1:0];
+  wire [1:0] t996 = az_age_q[3:2];
+  wire [1:0] t997 = ctrl_az_timeout_q[3:2];
+  wire [1:0] t1005 = az_age_q[5:4];
+  wire [1:0] t1006 = ctrl_az_timeout_q[5:4];
+  wire [1:0] t1014 = az_age_q[7:6];
+  wire [1:0] t1015 = ctrl_az_timeout_q[7:6];
+  wire [1:0] t1023 = az_age_q[9:8];
+  wire [1:0] t1024 = ctrl_az_timeout_q[9:8];
+  wire [1:0] t1032 = az_age_q[11:10];
+  wire [1:0] t1033 = ctrl_az_timeout_q[11:10];
+  wire [1:0] t1041 = az_age_q[13:12];
+  wire [1:0] t1042 = ctrl_az_timeout_q[13:12];
+  wire [1:0] t1050 = az_age_q[15:14];
+  wire [1:0] t1051 = ctrl_az_timeout_q[15:14];
+  wire t1076 = age_eq_q[5];
+  wire t1081 = age_eq_q[6];
+  wire t1086 = age_eq_q[7];
+  wire az_too_old = (limit_set_prev_q & (age_gt_hi_q | (age_ge_lo_q & age_eq_hi_q)));
 
   // Next state of every register.
   assign ctrl_m1_delay_d = m1_delay_i;
@@ -689,27 +709,27 @@ module topo_veto_core_200mhz (
   assign ctrl_m2_delay_sel_d = {{{{{{{{{{{{{{{(m2_delay_i == 4'd15), (m2_delay_i == 4'd14)}, (m2_delay_i == 4'd13)}, (m2_delay_i == 4'd12)}, (m2_delay_i == 4'd11)}, (m2_delay_i == 4'd10)}, (m2_delay_i == 4'd9)}, (m2_delay_i == 4'd8)}, (m2_delay_i == 4'd7)}, (m2_delay_i == 4'd6)}, (m2_delay_i == 4'd5)}, (m2_delay_i == 4'd4)}, (m2_delay_i == 4'd3)}, (m2_delay_i == 4'd2)}, (m2_delay_i == 4'd1)}, (m2_delay_i == 4'd0)};
   assign ctrl_m1_far_d = (m1_delay_i >= 4'd4);
   assign ctrl_m2_far_d = (m2_delay_i >= 4'd4);
-  assign ctrl_az_hi0_d = t239;
-  assign ctrl_az_hi1_d = t239;
-  assign ctrl_az_lo_d = t240;
+  assign ctrl_az_hi0_d = t243;
+  assign ctrl_az_hi1_d = t243;
+  assign ctrl_az_lo_d = t244;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t254 | t255) ? 12'h1 : 12'h0) | ((t255 | t284) ? 12'h2 : 12'h0) | ((t255 | t307) ? 12'h4 : 12'h0) | ((t255 | t324) ? 12'h8 : 12'h0) | ((t255 | t335) ? 12'h10 : 12'h0) | ((t255 | t346) ? 12'h20 : 12'h0) | ((t254 & t255) ? 12'h40 : 12'h0) | ((t255 & t284) ? 12'h80 : 12'h0) | ((t255 & t307) ? 12'h100 : 12'h0) | ((t255 & t324) ? 12'h200 : 12'h0) | ((t255 & t335) ? 12'h400 : 12'h0) | ((t255 & t346) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t258 | t259) ? 12'h1 : 12'h0) | ((t259 | t288) ? 12'h2 : 12'h0) | ((t259 | t311) ? 12'h4 : 12'h0) | ((t259 | t328) ? 12'h8 : 12'h0) | ((t259 | t339) ? 12'h10 : 12'h0) | ((t259 | t350) ? 12'h20 : 12'h0) | ((t258 & t259) ? 12'h40 : 12'h0) | ((t259 & t288) ? 12'h80 : 12'h0) | ((t259 & t311) ? 12'h100 : 12'h0) | ((t259 & t328) ? 12'h200 : 12'h0) | ((t259 & t339) ? 12'h400 : 12'h0) | ((t259 & t350) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t277 ? 12'h1 : 12'h0) | (t299 ? 12'h2 : 12'h0) | (t321 ? 12'h4 : 12'h0) | (t277 ? 12'h8 : 12'h0) | (t299 ? 12'h10 : 12'h0) | (t321 ? 12'h20 : 12'h0) | (t277 ? 12'h40 : 12'h0) | (t299 ? 12'h80 : 12'h0) | (t321 ? 12'h100 : 12'h0) | (t277 ? 12'h200 : 12'h0) | (t299 ? 12'h400 : 12'h0) | (t321 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t281 ? 12'h1 : 12'h0) | (t303 ? 12'h2 : 12'h0) | (t325 ? 12'h4 : 12'h0) | (t281 ? 12'h8 : 12'h0) | (t303 ? 12'h10 : 12'h0) | (t325 ? 12'h20 : 12'h0) | (t281 ? 12'h40 : 12'h0) | (t303 ? 12'h80 : 12'h0) | (t325 ? 12'h100 : 12'h0) | (t281 ? 12'h200 : 12'h0) | (t303 ? 12'h400 : 12'h0) | (t325 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_decides1_d = (ctrl_az_valid_q & (t420 | (ctrl_mode_q == 2'd0)));
-  assign tc_ring1_d = t420;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t424 | (ctrl_mode_q == 2'd0)));
+  assign tc_ring1_d = t424;
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t239), (ctrl_az_lo_q != t240)}};
+  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t243), (ctrl_az_lo_q != t244)}};
   assign tc_seen_d = (|tc_changed_q);
   assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
   assign tc_later_d = (tc_seen_q | (|tc_recent_q));
@@ -719,65 +739,65 @@ module topo_veto_core_200mhz (
   assign m1_read_word_d = m1_delay_mem[m1_read_slot_q];
   assign m1_written_d = ({ctrl_m1_delay_sel_q[15:4], 1'd0} | {1'd0, m1_written_q[12:1]});
   assign m1_mem_word_d = (m1_read_word_q & (m1_written_q[0] ? 40'hffffffffff : 40'h0));
-  assign m1_late_word_d = (t648 ? m1_sync0_q : m1_sync_prev_q);
-  assign m1_late_valid_d = (m1_late3_q | t648);
+  assign m1_late_word_d = (t652 ? m1_sync0_q : m1_sync_prev_q);
+  assign m1_late_valid_d = (m1_late3_q | t652);
   assign m1_sync_prev_d = m1_sync0_q;
   assign m1_late3_d = ctrl_m1_delay_sel_q[3];
   assign m1_out_d =
       ctrl_m1_delay_sel_q[1] ? m1_sync0_q :
       m1_late_valid_q ? m1_late_word_q :
       m1_mem_word_q;
-  assign m1_lines_d = ({{(~t659 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t657[39:1]);
-  assign m1_starts_d = {(~m1_blocked_fall_q & ~t670 & t657[20] & t694), (~m1_blocked_rise_q & ~m1_lines_q[19] & t670 & t694)};
-  assign m1_blocked_rise_d = (t702 | (t680 & t683 & t687));
-  assign m1_blocked_fall_d = t702;
-  assign m1_edge_fall_d = t680;
-  assign m1_busy_d = t683;
+  assign m1_lines_d = ({{(~t663 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t661[39:1]);
+  assign m1_starts_d = {(~m1_blocked_fall_q & ~t674 & t661[20] & t698), (~m1_blocked_rise_q & ~m1_lines_q[19] & t674 & t698)};
+  assign m1_blocked_rise_d = (t706 | (t684 & t687 & t691));
+  assign m1_blocked_fall_d = t706;
+  assign m1_edge_fall_d = t684;
+  assign m1_busy_d = t687;
   assign m1_busy_left_d = (m1_start ? 5'h12 : (m1_busy_left_q - 5'h1));
-  assign m1_busy_ending_d = t687;
-  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t707));
-  assign m1_in_time_tail_d = (m1_edge_fall_q & t707);
-  assign m1_done_d = (t659 | m1_rise_done);
-  assign m1_window_fall_d = {t659, t678};
-  assign m1_acc_rise_d = ((~t678 ? 19'h7ffff : 19'h0) & (t675 | (m1_acc_rise_q & t718)));
-  assign m1_acc_fall_d = (t676 | (m1_acc_fall_q & t718));
-  assign m1_pend_valid_d = (t842 | m1_waits | m1_keeps);
-  assign m1_pend_tail_d = (t842 & ~m1_waits);
-  assign m1_pend_pattern_d = t847;
+  assign m1_busy_ending_d = t691;
+  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t711));
+  assign m1_in_time_tail_d = (m1_edge_fall_q & t711);
+  assign m1_done_d = (t663 | m1_rise_done);
+  assign m1_window_fall_d = {t663, t682};
+  assign m1_acc_rise_d = ((~t682 ? 19'h7ffff : 19'h0) & (t679 | (m1_acc_rise_q & t722)));
+  assign m1_acc_fall_d = (t680 | (m1_acc_fall_q & t722));
+  assign m1_pend_valid_d = (t846 | m1_waits | m1_keeps);
+  assign m1_pend_tail_d = (t846 & ~m1_waits);
+  assign m1_pend_pattern_d = t851;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
   assign m2_slot_d = (m2_slot_q + 4'd1);
   assign m2_read_slot_d = (m2_read_slot_q + 4'd1);
   assign m2_read_word_d = m2_delay_mem[m2_read_slot_q];
   assign m2_written_d = ({ctrl_m2_delay_sel_q[15:4], 1'd0} | {1'd0, m2_written_q[12:1]});
   assign m2_mem_word_d = (m2_read_word_q & (m2_written_q[0] ? 40'hffffffffff : 40'h0));
-  assign m2_late_word_d = (t747 ? m2_sync0_q : m2_sync_prev_q);
-  assign m2_late_valid_d = (m2_late3_q | t747);
+  assign m2_late_word_d = (t751 ? m2_sync0_q : m2_sync_prev_q);
+  assign m2_late_valid_d = (m2_late3_q | t751);
   assign m2_sync_prev_d = m2_sync0_q;
   assign m2_late3_d = ctrl_m2_delay_sel_q[3];
   assign m2_out_d =
       ctrl_m2_delay_sel_q[1] ? m2_sync0_q :
       m2_late_valid_q ? m2_late_word_q :
       m2_mem_word_q;
-  assign m2_lines_d = ({{(~t758 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t756[39:1]);
-  assign m2_starts_d = {(~m2_blocked_fall_q & ~t767 & t756[20] & t791), (~m2_blocked_rise_q & ~m2_lines_q[19] & t767 & t791)};
-  assign m2_blocked_rise_d = (t799 | (t777 & t780 & t784));
-  assign m2_blocked_fall_d = t799;
-  assign m2_edge_fall_d = t777;
-  assign m2_busy_d = t780;
+  assign m2_lines_d = ({{(~t762 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t760[39:1]);
+  assign m2_starts_d = {(~m2_blocked_fall_q & ~t771 & t760[20] & t795), (~m2_blocked_rise_q & ~m2_lines_q[19] & t771 & t795)};
+  assign m2_blocked_rise_d = (t803 | (t781 & t784 & t788));
+  assign m2_blocked_fall_d = t803;
+  assign m2_edge_fall_d = t781;
+  assign m2_busy_d = t784;
   assign m2_busy_left_d = (m2_start ? 5'h12 : (m2_busy_left_q - 5'h1));
-  assign m2_busy_ending_d = t784;
-  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t804));
-  assign m2_in_time_tail_d = (m2_edge_fall_q & t804);
-  assign m2_done_d = (t758 | m2_rise_done);
-  assign m2_window_fall_d = {t758, t775};
-  assign m2_acc_rise_d = ((~t775 ? 19'h7ffff : 19'h0) & (t772 | (m2_acc_rise_q & t815)));
-  assign m2_acc_fall_d = (t773 | (m2_acc_fall_q & t815));
-  assign m2_pend_valid_d = (t851 | m2_waits | m2_keeps);
-  assign m2_pend_tail_d = (t851 & ~m2_waits);
-  assign m2_pend_pattern_d = t856;
+  assign m2_busy_ending_d = t788;
+  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t808));
+  assign m2_in_time_tail_d = (m2_edge_fall_q & t808);
+  assign m2_done_d = (t762 | m2_rise_done);
+  assign m2_window_fall_d = {t762, t779};
+  assign m2_acc_rise_d = ((~t779 ? 19'h7ffff : 19'h0) & (t776 | (m2_acc_rise_q & t819)));
+  assign m2_acc_fall_d = (t777 | (m2_acc_fall_q & t819));
+  assign m2_pend_valid_d = (t855 | m2_waits | m2_keeps);
+  assign m2_pend_tail_d = (t855 & ~m2_waits);
+  assign m2_pend_pattern_d = t860;
   assign pair_valid_d = paired;
-  assign pair_m1_d = t847;
-  assign pair_m2_d = t856;
+  assign pair_m1_d = t851;
+  assign pair_m2_d = t860;
   assign a_valid_d = pair_valid_q;
   assign a_accepted_d = accepted;
   assign a_m1_d = pair_m1_q;
@@ -792,23 +812,27 @@ module topo_veto_core_200mhz (
   assign b_m2_d = a_m2_q;
   assign dec_valid_d = b_valid_q;
   assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_m1_q & t945);
-  assign dec_m2_d = (b_m2_q & t945);
-  assign veto_d = (vetoes | (t948 & veto_q & ~veto_ending_q));
+  assign dec_m1_d = (b_m1_q & t949);
+  assign dec_m2_d = (b_m2_q & t949);
+  assign veto_d = (vetoes | (t952 & veto_q & ~veto_ending_q));
   assign veto_left_d = (b_valid_q ? 5'h13 : (veto_left_q - 5'h1));
-  assign veto_ending_d = (t948 & (veto_left_q == 5'h1));
+  assign veto_ending_d = (t952 & (veto_left_q == 5'h1));
   assign tick_lo_d = (tick_lo_q + 6'h1);
   assign tick_hi_d = ((tick_lo_q == 6'h3f) ? (tick_hi_last_q ? 12'h0 : tick_hi_next_q) : tick_hi_q);
   assign tick_hi_next_d = (tick_hi_q + 12'h1);
   assign tick_hi_last_d = (tick_hi_q == 12'hc34);
   assign tick_d = (tick_hi_last_q & (tick_lo_q == 6'h3e));
-  assign az_age_d = (((tick_q & ~(age_full_q & ~az_strobe_prev_q)) ? (az_strobe_prev_q ? 16'h1 : age_next_q) : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
-  assign age_next_d = (az_age_q + 16'h1);
-  assign age_full_d = (az_age_q == 16'hffff);
+  assign az_age_d = (((tick_q & ~age_full_q) ? age_next_q : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t984 < t983) ? 4'd1 : 4'd0) | ((t990 < t989) ? 4'd2 : 4'd0) | ((t998 < t997) ? 4'd4 : 4'd0) | ((t1006 < t1005) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t983 == t984) ? 4'd1 : 4'd0) | ((t989 == t990) ? 4'd2 : 4'd0) | ((t997 == t998) ? 4'd4 : 4'd0) | ((t1005 == t1006) ? 4'd8 : 4'd0));
-  assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
+  assign age_inc_d = (az_age_q + 16'h1);
+  assign age_next_d = (t975 ? 16'h1 : age_inc_q);
+  assign age_at_max_d = (az_age_q == 16'hffff);
+  assign age_full_d = (age_at_max_q & ~t975);
+  assign age_gt_d = (((t990 < t989) ? 8'h1 : 8'h0) | ((t997 < t996) ? 8'h2 : 8'h0) | ((t1006 < t1005) ? 8'h4 : 8'h0) | ((t1015 < t1014) ? 8'h8 : 8'h0) | ((t1024 < t1023) ? 8'h10 : 8'h0) | ((t1033 < t1032) ? 8'h20 : 8'h0) | ((t1042 < t1041) ? 8'h40 : 8'h0) | ((t1051 < t1050) ? 8'h80 : 8'h0));
+  assign age_eq_d = (((t989 == t990) ? 8'h1 : 8'h0) | ((t996 == t997) ? 8'h2 : 8'h0) | ((t1005 == t1006) ? 8'h4 : 8'h0) | ((t1014 == t1015) ? 8'h8 : 8'h0) | ((t1023 == t1024) ? 8'h10 : 8'h0) | ((t1032 == t1033) ? 8'h20 : 8'h0) | ((t1041 == t1042) ? 8'h40 : 8'h0) | ((t1050 == t1051) ? 8'h80 : 8'h0));
+  assign age_ge_lo_d = (((((((age_eq_q[0] | age_gt_q[0]) & age_eq_q[1]) | age_gt_q[1]) & age_eq_q[2]) | age_gt_q[2]) & age_eq_q[3]) | age_gt_q[3]);
+  assign age_gt_hi_d = ((((((age_gt_q[4] & t1076) | age_gt_q[5]) & t1081) | age_gt_q[6]) & t1086) | age_gt_q[7]);
+  assign age_eq_hi_d = (age_eq_q[4] & t1076 & t1081 & t1086);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
   assign az_stale_d = az_too_old;
@@ -897,9 +921,11 @@ module topo_veto_core_200mhz (
       tick_q <= 1'd0;
       az_age_q <= 16'h0;
       az_strobe_prev_q <= 1'd0;
-      age_above_q <= 4'd0;
-      age_equal_q <= 4'd0;
-      age_reached_q <= 1'd0;
+      age_gt_q <= 8'h0;
+      age_eq_q <= 8'h0;
+      age_ge_lo_q <= 1'd0;
+      age_gt_hi_q <= 1'd0;
+      age_eq_hi_q <= 1'd0;
       limit_set_q <= 1'd0;
       limit_set_prev_q <= 1'd0;
       az_stale_q <= 1'd0;
@@ -986,9 +1012,11 @@ module topo_veto_core_200mhz (
       tick_q <= tick_d;
       az_age_q <= az_age_d;
       az_strobe_prev_q <= az_strobe_prev_d;
-      age_above_q <= age_above_d;
-      age_equal_q <= age_equal_d;
-      age_reached_q <= age_reached_d;
+      age_gt_q <= age_gt_d;
+      age_eq_q <= age_eq_d;
+      age_ge_lo_q <= age_ge_lo_d;
+      age_gt_hi_q <= age_gt_hi_d;
+      age_eq_hi_q <= age_eq_hi_d;
       limit_set_q <= limit_set_d;
       limit_set_prev_q <= limit_set_prev_d;
       az_stale_q <= az_stale_d;
@@ -1030,7 +1058,9 @@ module topo_veto_core_200mhz (
     b_m2_q <= b_m2_d;
     veto_left_q <= veto_left_d;
     tick_hi_next_q <= tick_hi_next_d;
+    age_inc_q <= age_inc_d;
     age_next_q <= age_next_d;
+    age_at_max_q <= age_at_max_d;
     age_full_q <= age_full_d;
     if (tc_later_q) begin
       tc_table_sel_q <= ((tc_ring2_q ? 12'h800 : 12'h0) | ((~tc_ring2_q & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[1] & ~tc_az_ge_q[2]) ? 12'h1 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[2] & ~tc_az_ge_q[3]) ? 12'h2 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[3] & ~tc_az_ge_q[4]) ? 12'h4 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[4] & ~tc_az_ge_q[5]) ? 12'h8 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[5] & ~tc_az_ge_q[6]) ? 12'h10 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[6] & ~tc_az_ge_q[7]) ? 12'h20 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[7] & ~tc_az_ge_q[8]) ? 12'h40 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[8] & ~tc_az_ge_q[9]) ? 12'h80 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[9] & ~tc_az_ge_q[10]) ? 12'h100 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[10] & ~tc_az_ge_q[11]) ? 12'h200 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[11]) ? 12'h400 : 12'h0));

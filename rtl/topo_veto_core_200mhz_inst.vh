@@ -3,13 +3,13 @@
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 4, busy 40, coincidence +-36 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 144 registers, 1590 flip-flops
+// Size: 148 registers, 1617 flip-flops
 // Inputs (SHA-256):
-//   f755d22a4425ca4b60c856a134aed3025040d0d7aca6bffa1c8287d31ab57454  sim/include/topo/timing_contract.hpp
+//   f2f55e7669e9939c59dcf55bf69855028ed765f3eb6c70099fb8e9ac5f839177  sim/include/topo/timing_contract.hpp
 //   412fb74145988c7597dc40be72a1ff545a7c3bfabaeadf753016af50a1c012a2  sim/include/topo/board_interface.def
 //   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
 //   ce162987c82af82143e4d5fa3c48d1cf171572e145af828f36ee8bfe75329e65  hls/include/topo_hls/config.hpp
-//   63bc7cf89ce4de9fe802aa16f35a09db6053ed6175eb42fd3d4f14ba9453644c  hls/include/topo_hls/kernel.hpp
+//   01e25454824df64d33c1f630a1d23bcaf08a0a1533b2fb074f2eb9b5f1167560  hls/include/topo_hls/kernel.hpp
 //   3b47bebd23dc47ce1e45db059abe368616ec8d579f23b37bd45d5c2ac0b9c861  hls/include/topo_hls/ops.hpp
 //   3d83d8afe5005beff4b29b723e173e5a0b708c8718594c30fbf873f903847482  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp

@@ -3,13 +3,13 @@
 // Timing (sim/TIMING.md): window 4, busy 40, coincidence +-36, veto hold 40 cycles at 400 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 8, busy 80, coincidence +-72 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 146 registers, 1602 flip-flops
+// Size: 150 registers, 1629 flip-flops
 // Inputs (SHA-256):
-//   f755d22a4425ca4b60c856a134aed3025040d0d7aca6bffa1c8287d31ab57454  sim/include/topo/timing_contract.hpp
+//   f2f55e7669e9939c59dcf55bf69855028ed765f3eb6c70099fb8e9ac5f839177  sim/include/topo/timing_contract.hpp
 //   412fb74145988c7597dc40be72a1ff545a7c3bfabaeadf753016af50a1c012a2  sim/include/topo/board_interface.def
 //   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
 //   ce162987c82af82143e4d5fa3c48d1cf171572e145af828f36ee8bfe75329e65  hls/include/topo_hls/config.hpp
-//   63bc7cf89ce4de9fe802aa16f35a09db6053ed6175eb42fd3d4f14ba9453644c  hls/include/topo_hls/kernel.hpp
+//   01e25454824df64d33c1f630a1d23bcaf08a0a1533b2fb074f2eb9b5f1167560  hls/include/topo_hls/kernel.hpp
 //   3b47bebd23dc47ce1e45db059abe368616ec8d579f23b37bd45d5c2ac0b9c861  hls/include/topo_hls/ops.hpp
 //   3d83d8afe5005beff4b29b723e173e5a0b708c8718594c30fbf873f903847482  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
@@ -564,18 +564,26 @@ module topo_veto_core_400mhz (
   wire         tick_d;
   reg  [15:0]  az_age_q;             // ms since the last Az write (saturating)
   wire [15:0]  az_age_d;
-  reg  [15:0]  age_next_q;           // Az age plus one, for the next tick (no reset)
-  wire [15:0]  age_next_d;
-  reg          age_full_q;           // Az age at its maximum, for the next tick (no reset)
-  wire         age_full_d;
   reg          az_strobe_prev_q;     // Az write strobe in force one step earlier
   wire         az_strobe_prev_d;
-  reg  [3:0]   age_above_q;          // per nibble: Az age above its limit
-  wire [3:0]   age_above_d;
-  reg  [3:0]   age_equal_q;          // per nibble: Az age equal to its limit
-  wire [3:0]   age_equal_d;
-  reg          age_reached_q;        // Az age at or above its limit
-  wire         age_reached_d;
+  reg  [15:0]  age_inc_q;            // Az age plus one (no reset)
+  wire [15:0]  age_inc_d;
+  reg  [15:0]  age_next_q;           // Az age after the next tick (1 after a write) (no reset)
+  wire [15:0]  age_next_d;
+  reg          age_at_max_q;         // Az age at its maximum (no reset)
+  wire         age_at_max_d;
+  reg          age_full_q;           // Az age at its maximum and not just written (no reset)
+  wire         age_full_d;
+  reg  [7:0]   age_gt_q;             // per 2-bit chunk: Az age above its limit
+  wire [7:0]   age_gt_d;
+  reg  [7:0]   age_eq_q;             // per 2-bit chunk: Az age equal to its limit
+  wire [7:0]   age_eq_d;
+  reg          age_ge_lo_q;          // low byte of the Az age at or above the limit's
+  wire         age_ge_lo_d;
+  reg          age_gt_hi_q;          // high byte of the Az age above the limit's
+  wire         age_gt_hi_d;
+  reg          age_eq_hi_q;          // high byte of the Az age equal to the limit's
+  wire         age_eq_hi_d;
   reg          limit_set_q;          // a non-zero Az age limit is set
   wire         limit_set_d;
   reg          limit_set_prev_q;     // a non-zero limit was set one step earlier
@@ -584,109 +592,121 @@ module topo_veto_core_400mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t241 = az_turn_i[15:8];
-  wire [7:0] t242 = az_turn_i[7:0];
-  wire t245 = ctrl_az_hi0_q[0];
-  wire t246 = ctrl_az_hi0_q[1];
-  wire t247 = ctrl_az_hi0_q[2];
-  wire t249 = ctrl_az_hi0_q[3];
-  wire t251 = ctrl_az_hi0_q[4];
-  wire t253 = ctrl_az_hi0_q[5];
-  wire t254 = ((t246 & t247 & t249) | t251 | t253);
-  wire t255 = ctrl_az_hi0_q[6];
-  wire t256 = (t254 | t255);
-  wire t257 = ctrl_az_hi0_q[7];
-  wire t265 = ctrl_az_lo_q[0];
-  wire t266 = ctrl_az_lo_q[1];
-  wire t268 = ctrl_az_lo_q[2];
-  wire t270 = ctrl_az_lo_q[3];
-  wire t272 = ctrl_az_lo_q[4];
-  wire t274 = ctrl_az_lo_q[5];
-  wire t276 = ctrl_az_lo_q[6];
-  wire t278 = ctrl_az_lo_q[7];
-  wire t279 = (((t265 & t266) | t268 | t270 | t272 | t274 | t276) & t278);
-  wire t285 = (t253 & (t251 | t249 | t247 | (t245 & t246)));
-  wire t286 = (t255 | t285);
-  wire t301 = (t278 & t276 & (t274 | (t272 & t270 & (t268 | t265 | t266))));
-  wire t308 = (t253 & t251 & t249 & (t247 | t245 | t246));
-  wire t309 = (t255 | t308);
-  wire t323 = (t278 | t276 | (t274 & (t272 | (t270 & t266 & t268))));
-  wire t326 = (t254 & t255);
-  wire t337 = (t255 & t285);
-  wire t348 = (t255 & t308);
-  wire t422 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t634 = {~ctrl_m1_mask_q, 1'd1};
-  wire t650 = ctrl_m1_delay_sel_q[2];
-  wire [39:0] t659 = ({t634, t634} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_out_q));
-  wire t661 = m1_window_fall_q[2];
-  wire t672 = t659[0];
-  wire [18:0] t677 = m1_lines_q[18:0];
-  wire [18:0] t678 = m1_lines_q[38:20];
-  wire t679 = m1_starts_q[0];
-  wire t680 = m1_starts_q[1];
-  wire m1_start = (t679 | t680);
-  wire t682 = (m1_start ? t680 : m1_edge_fall_q);
-  wire t685 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
-  wire t690 = (m1_busy_left_q == 6'h1);
-  wire t691 = (m1_busy_q & t690);
-  wire t698 = ~m1_start;
-  wire t706 = (t685 & ~t691);
-  wire t711 = (t690 & m1_busy_q & m1_in_time_q);
-  wire [18:0] m1_pattern = (t678 | t677 | m1_acc_rise_q | m1_acc_fall_q);
-  wire [18:0] t723 = (t698 ? 19'h7ffff : 19'h0);
+  wire [7:0] t245 = az_turn_i[15:8];
+  wire [7:0] t246 = az_turn_i[7:0];
+  wire t249 = ctrl_az_hi0_q[0];
+  wire t250 = ctrl_az_hi0_q[1];
+  wire t251 = ctrl_az_hi0_q[2];
+  wire t253 = ctrl_az_hi0_q[3];
+  wire t255 = ctrl_az_hi0_q[4];
+  wire t257 = ctrl_az_hi0_q[5];
+  wire t258 = ((t250 & t251 & t253) | t255 | t257);
+  wire t259 = ctrl_az_hi0_q[6];
+  wire t260 = (t258 | t259);
+  wire t261 = ctrl_az_hi0_q[7];
+  wire t269 = ctrl_az_lo_q[0];
+  wire t270 = ctrl_az_lo_q[1];
+  wire t272 = ctrl_az_lo_q[2];
+  wire t274 = ctrl_az_lo_q[3];
+  wire t276 = ctrl_az_lo_q[4];
+  wire t278 = ctrl_az_lo_q[5];
+  wire t280 = ctrl_az_lo_q[6];
+  wire t282 = ctrl_az_lo_q[7];
+  wire t283 = (((t269 & t270) | t272 | t274 | t276 | t278 | t280) & t282);
+  wire t289 = (t257 & (t255 | t253 | t251 | (t249 & t250)));
+  wire t290 = (t259 | t289);
+  wire t305 = (t282 & t280 & (t278 | (t276 & t274 & (t272 | t269 | t270))));
+  wire t312 = (t257 & t255 & t253 & (t251 | t249 | t250));
+  wire t313 = (t259 | t312);
+  wire t327 = (t282 | t280 | (t278 & (t276 | (t274 & t270 & t272))));
+  wire t330 = (t258 & t259);
+  wire t341 = (t259 & t289);
+  wire t352 = (t259 & t312);
+  wire t426 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t638 = {~ctrl_m1_mask_q, 1'd1};
+  wire t654 = ctrl_m1_delay_sel_q[2];
+  wire [39:0] t663 = ({t638, t638} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_out_q));
+  wire t665 = m1_window_fall_q[2];
+  wire t676 = t663[0];
+  wire [18:0] t681 = m1_lines_q[18:0];
+  wire [18:0] t682 = m1_lines_q[38:20];
+  wire t683 = m1_starts_q[0];
+  wire t684 = m1_starts_q[1];
+  wire m1_start = (t683 | t684);
+  wire t686 = (m1_start ? t684 : m1_edge_fall_q);
+  wire t689 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t694 = (m1_busy_left_q == 6'h1);
+  wire t695 = (m1_busy_q & t694);
+  wire t702 = ~m1_start;
+  wire t710 = (t689 & ~t695);
+  wire t715 = (t694 & m1_busy_q & m1_in_time_q);
+  wire [18:0] m1_pattern = (t682 | t681 | m1_acc_rise_q | m1_acc_fall_q);
+  wire [18:0] t727 = (t702 ? 19'h7ffff : 19'h0);
   wire m1_rise_done = m1_window_q[1];
-  wire [19:0] t741 = {~ctrl_m2_mask_q, 1'd1};
-  wire t755 = ctrl_m2_delay_sel_q[2];
-  wire [39:0] t764 = ({t741, t741} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_out_q));
-  wire t766 = m2_window_fall_q[2];
-  wire t775 = t764[0];
-  wire [18:0] t780 = m2_lines_q[18:0];
-  wire [18:0] t781 = m2_lines_q[38:20];
-  wire t782 = m2_starts_q[0];
-  wire t783 = m2_starts_q[1];
-  wire m2_start = (t782 | t783);
-  wire t785 = (m2_start ? t783 : m2_edge_fall_q);
-  wire t788 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
-  wire t791 = (m2_busy_left_q == 6'h1);
-  wire t792 = (m2_busy_q & t791);
-  wire t799 = ~m2_start;
-  wire t807 = (t788 & ~t792);
-  wire t812 = (t791 & m2_busy_q & m2_in_time_q);
-  wire [18:0] m2_pattern = (t781 | t780 | m2_acc_rise_q | m2_acc_fall_q);
-  wire [18:0] t824 = (t799 ? 19'h7ffff : 19'h0);
+  wire [19:0] t745 = {~ctrl_m2_mask_q, 1'd1};
+  wire t759 = ctrl_m2_delay_sel_q[2];
+  wire [39:0] t768 = ({t745, t745} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_out_q));
+  wire t770 = m2_window_fall_q[2];
+  wire t779 = t768[0];
+  wire [18:0] t784 = m2_lines_q[18:0];
+  wire [18:0] t785 = m2_lines_q[38:20];
+  wire t786 = m2_starts_q[0];
+  wire t787 = m2_starts_q[1];
+  wire m2_start = (t786 | t787);
+  wire t789 = (m2_start ? t787 : m2_edge_fall_q);
+  wire t792 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t795 = (m2_busy_left_q == 6'h1);
+  wire t796 = (m2_busy_q & t795);
+  wire t803 = ~m2_start;
+  wire t811 = (t792 & ~t796);
+  wire t816 = (t795 & m2_busy_q & m2_in_time_q);
+  wire [18:0] m2_pattern = (t785 | t784 | m2_acc_rise_q | m2_acc_fall_q);
+  wire [18:0] t828 = (t803 ? 19'h7ffff : 19'h0);
   wire m2_rise_done = m2_window_q[1];
-  wire t838 = (m1_done_q & ~m2_done_q);
-  wire t840 = ((m1_window_fall_q[3] | ~m2_pend_tail_q) & m2_pend_valid_q & t838);
-  wire t844 = (m2_done_q & ~m1_done_q);
-  wire t846 = ((m2_window_fall_q[3] | ~m1_pend_tail_q) & m1_pend_valid_q & t844);
-  wire paired = (t846 | (m1_done_q & m2_done_q) | t840);
-  wire t849 = ~t840;
-  wire m1_waits = (t838 & t849);
-  wire t851 = ~t846;
-  wire t852 = (m1_pend_valid_q & t851);
-  wire m1_keeps = (m1_in_time_q & t852);
-  wire t854 = (m1_in_time_tail_q & t852);
-  wire [18:0] t859 = (m1_done_q ? m1_pattern : m1_pend_pattern_q);
-  wire m2_waits = (t844 & t851);
-  wire t861 = (m2_pend_valid_q & t849);
-  wire m2_keeps = (m2_in_time_q & t861);
-  wire t863 = (m2_in_time_tail_q & t861);
-  wire [18:0] t868 = (m2_done_q ? m2_pattern : m2_pend_pattern_q);
+  wire t842 = (m1_done_q & ~m2_done_q);
+  wire t844 = ((m1_window_fall_q[3] | ~m2_pend_tail_q) & m2_pend_valid_q & t842);
+  wire t848 = (m2_done_q & ~m1_done_q);
+  wire t850 = ((m2_window_fall_q[3] | ~m1_pend_tail_q) & m1_pend_valid_q & t848);
+  wire paired = (t850 | (m1_done_q & m2_done_q) | t844);
+  wire t853 = ~t844;
+  wire m1_waits = (t842 & t853);
+  wire t855 = ~t850;
+  wire t856 = (m1_pend_valid_q & t855);
+  wire m1_keeps = (m1_in_time_q & t856);
+  wire t858 = (m1_in_time_tail_q & t856);
+  wire [18:0] t863 = (m1_done_q ? m1_pattern : m1_pend_pattern_q);
+  wire m2_waits = (t848 & t855);
+  wire t865 = (m2_pend_valid_q & t853);
+  wire m2_keeps = (m2_in_time_q & t865);
+  wire t867 = (m2_in_time_tail_q & t865);
+  wire [18:0] t872 = (m2_done_q ? m2_pattern : m2_pend_pattern_q);
   wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t937 = (a_accepted_q & a_m2_q);
-  wire [2:0] hit_parts = {(|t937[18:16]), {(|t937[15:8]), (|t937[7:0])}};
+  wire [18:0] t941 = (a_accepted_q & a_m2_q);
+  wire [2:0] hit_parts = {(|t941[18:16]), {(|t941[15:8]), (|t941[7:0])}};
   wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [18:0] t957 = (b_valid_q ? 19'h7ffff : 19'h0);
-  wire t960 = ~b_valid_q;
-  wire [3:0] t995 = az_age_q[3:0];
-  wire [3:0] t996 = ctrl_az_timeout_q[3:0];
-  wire [3:0] t1001 = az_age_q[7:4];
-  wire [3:0] t1002 = ctrl_az_timeout_q[7:4];
-  wire [3:0] t1009 = az_age_q[11:8];
-  wire [3:0] t1010 = ctrl_az_timeout_q[11:8];
-  wire [3:0] t1017 = az_age_q[15:12];
-  wire [3:0] t1018 = ctrl_az_timeout_q[15:12];
-  wire az_too_old = (age_reached_q & limit_set_prev_q);
+  wire [18:0] t961 = (b_valid_q ? 19'h7ffff : 19'h0);
+  wire t964 = ~b_valid_q;
+  wire t987 = (ctrl_az_strobe_q | az_strobe_prev_q);
+  wire [1:0] t1001 = az_age_q[1:0];
+  wire [1:0] t1002 = ctrl_az_timeout_q[1:0];
+  wire [1:0] t1008 = az_age_q[3:2];
+  wire [1:0] t1009 = ctrl_az_timeout_q[3:2];
+  wire [1:0] t1017 = az_age_q[5:4];
+  wire [1:0] t1018 = ctrl_az_timeout_q[5:4];
+  wire [1:0] t1026 = az_age_q[7:6];
+  wire [1:0] t1027 = ctrl_az_timeout_q[7:6];
+  wire [1:0] t1035 = az_age_q[9:8];
+  wire [1:0] t1036 = ctrl_az_timeout_q[9:8];
+  wire [1:0] t1044 = az_age_q[11:10];
+  wire [1:0] t1045 = ctrl_az_timeout_q[11:10];
+  wire [1:0] t1053 = az_age_q[13:12];
+  wire [1:0] t1054 = ctrl_az_timeout_q[13:12];
+  wire [1:0] t1062 = az_age_q[15:14];
+  wire [1:0] t1063 = ctrl_az_timeout_q[15:14];
+  wire t1088 = age_eq_q[5];
+  wire t1093 = age_eq_q[6];
+  wire t1098 = age_eq_q[7];
+  wire az_too_old = (limit_set_prev_q & (age_gt_hi_q | (age_ge_lo_q & age_eq_hi_q)));
 
   // Next state of every register.
   assign ctrl_m1_delay_d = m1_delay_i;
@@ -695,27 +715,27 @@ module topo_veto_core_400mhz (
   assign ctrl_m2_delay_sel_d = {{{{{{{{{{{{{{{(m2_delay_i == 4'd15), (m2_delay_i == 4'd14)}, (m2_delay_i == 4'd13)}, (m2_delay_i == 4'd12)}, (m2_delay_i == 4'd11)}, (m2_delay_i == 4'd10)}, (m2_delay_i == 4'd9)}, (m2_delay_i == 4'd8)}, (m2_delay_i == 4'd7)}, (m2_delay_i == 4'd6)}, (m2_delay_i == 4'd5)}, (m2_delay_i == 4'd4)}, (m2_delay_i == 4'd3)}, (m2_delay_i == 4'd2)}, (m2_delay_i == 4'd1)}, (m2_delay_i == 4'd0)};
   assign ctrl_m1_far_d = (m1_delay_i >= 4'd4);
   assign ctrl_m2_far_d = (m2_delay_i >= 4'd4);
-  assign ctrl_az_hi0_d = t241;
-  assign ctrl_az_hi1_d = t241;
-  assign ctrl_az_lo_d = t242;
+  assign ctrl_az_hi0_d = t245;
+  assign ctrl_az_hi1_d = t245;
+  assign ctrl_az_lo_d = t246;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t256 | t257) ? 12'h1 : 12'h0) | ((t257 | t286) ? 12'h2 : 12'h0) | ((t257 | t309) ? 12'h4 : 12'h0) | ((t257 | t326) ? 12'h8 : 12'h0) | ((t257 | t337) ? 12'h10 : 12'h0) | ((t257 | t348) ? 12'h20 : 12'h0) | ((t256 & t257) ? 12'h40 : 12'h0) | ((t257 & t286) ? 12'h80 : 12'h0) | ((t257 & t309) ? 12'h100 : 12'h0) | ((t257 & t326) ? 12'h200 : 12'h0) | ((t257 & t337) ? 12'h400 : 12'h0) | ((t257 & t348) ? 12'h800 : 12'h0));
+  assign tc_hi_above_d = (((t260 | t261) ? 12'h1 : 12'h0) | ((t261 | t290) ? 12'h2 : 12'h0) | ((t261 | t313) ? 12'h4 : 12'h0) | ((t261 | t330) ? 12'h8 : 12'h0) | ((t261 | t341) ? 12'h10 : 12'h0) | ((t261 | t352) ? 12'h20 : 12'h0) | ((t260 & t261) ? 12'h40 : 12'h0) | ((t261 & t290) ? 12'h80 : 12'h0) | ((t261 & t313) ? 12'h100 : 12'h0) | ((t261 & t330) ? 12'h200 : 12'h0) | ((t261 & t341) ? 12'h400 : 12'h0) | ((t261 & t352) ? 12'h800 : 12'h0));
   assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t279 ? 12'h1 : 12'h0) | (t301 ? 12'h2 : 12'h0) | (t323 ? 12'h4 : 12'h0) | (t279 ? 12'h8 : 12'h0) | (t301 ? 12'h10 : 12'h0) | (t323 ? 12'h20 : 12'h0) | (t279 ? 12'h40 : 12'h0) | (t301 ? 12'h80 : 12'h0) | (t323 ? 12'h100 : 12'h0) | (t279 ? 12'h200 : 12'h0) | (t301 ? 12'h400 : 12'h0) | (t323 ? 12'h800 : 12'h0));
+  assign tc_lo_at_least_d = ((t283 ? 12'h1 : 12'h0) | (t305 ? 12'h2 : 12'h0) | (t327 ? 12'h4 : 12'h0) | (t283 ? 12'h8 : 12'h0) | (t305 ? 12'h10 : 12'h0) | (t327 ? 12'h20 : 12'h0) | (t283 ? 12'h40 : 12'h0) | (t305 ? 12'h80 : 12'h0) | (t327 ? 12'h100 : 12'h0) | (t283 ? 12'h200 : 12'h0) | (t305 ? 12'h400 : 12'h0) | (t327 ? 12'h800 : 12'h0));
   assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_decides1_d = (ctrl_az_valid_q & (t422 | (ctrl_mode_q == 2'd0)));
-  assign tc_ring1_d = t422;
+  assign tc_decides1_d = (ctrl_az_valid_q & (t426 | (ctrl_mode_q == 2'd0)));
+  assign tc_ring1_d = t426;
   assign tc_decides2_d = tc_decides1_q;
   assign tc_decides3_d = tc_decides2_q;
   assign tc_decides4_d = tc_decides3_q;
   assign tc_decides5_d = tc_decides4_q;
   assign tc_ring2_d = tc_ring1_q;
-  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t241), (ctrl_az_lo_q != t242)}};
+  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t245), (ctrl_az_lo_q != t246)}};
   assign tc_seen_d = (|tc_changed_q);
   assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
   assign tc_later_d = (tc_seen_q | (|tc_recent_q));
@@ -725,67 +745,67 @@ module topo_veto_core_400mhz (
   assign m1_read_word_d = m1_delay_mem[m1_read_slot_q];
   assign m1_written_d = ({ctrl_m1_delay_sel_q[15:4], 1'd0} | {1'd0, m1_written_q[12:1]});
   assign m1_mem_word_d = (m1_read_word_q & (m1_written_q[0] ? 40'hffffffffff : 40'h0));
-  assign m1_late_word_d = (t650 ? m1_sync0_q : m1_sync_prev_q);
-  assign m1_late_valid_d = (m1_late3_q | t650);
+  assign m1_late_word_d = (t654 ? m1_sync0_q : m1_sync_prev_q);
+  assign m1_late_valid_d = (m1_late3_q | t654);
   assign m1_sync_prev_d = m1_sync0_q;
   assign m1_late3_d = ctrl_m1_delay_sel_q[3];
   assign m1_out_d =
       ctrl_m1_delay_sel_q[1] ? m1_sync0_q :
       m1_late_valid_q ? m1_late_word_q :
       m1_mem_word_q;
-  assign m1_lines_d = ({{(~t661 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t659[39:1]);
-  assign m1_starts_d = {(~m1_blocked_fall_q & ~t672 & t659[20] & t698), (~m1_blocked_rise_q & ~m1_lines_q[19] & t672 & t698)};
-  assign m1_blocked_rise_d = (t706 | (t682 & t685 & t691));
-  assign m1_blocked_fall_d = t706;
-  assign m1_edge_fall_d = t682;
-  assign m1_busy_d = t685;
+  assign m1_lines_d = ({{(~t665 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t663[39:1]);
+  assign m1_starts_d = {(~m1_blocked_fall_q & ~t676 & t663[20] & t702), (~m1_blocked_rise_q & ~m1_lines_q[19] & t676 & t702)};
+  assign m1_blocked_rise_d = (t710 | (t686 & t689 & t695));
+  assign m1_blocked_fall_d = t710;
+  assign m1_edge_fall_d = t686;
+  assign m1_busy_d = t689;
   assign m1_busy_left_d = (m1_start ? 6'h26 : (m1_busy_left_q - 6'h1));
-  assign m1_busy_ending_d = t691;
-  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t711));
-  assign m1_in_time_tail_d = (m1_edge_fall_q & t711);
-  assign m1_window_d = {m1_window_q[0], t679};
-  assign m1_done_d = (t661 | m1_rise_done);
-  assign m1_window_fall_d = {m1_window_fall_q[2:0], t680};
-  assign m1_acc_rise_d = ((~t680 ? 19'h7ffff : 19'h0) & (t677 | (m1_acc_rise_q & t723)));
-  assign m1_acc_fall_d = (t678 | (m1_acc_fall_q & t723));
-  assign m1_pend_valid_d = (t854 | m1_waits | m1_keeps);
-  assign m1_pend_tail_d = (t854 & ~m1_waits);
-  assign m1_pend_pattern_d = t859;
+  assign m1_busy_ending_d = t695;
+  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t715));
+  assign m1_in_time_tail_d = (m1_edge_fall_q & t715);
+  assign m1_window_d = {m1_window_q[0], t683};
+  assign m1_done_d = (t665 | m1_rise_done);
+  assign m1_window_fall_d = {m1_window_fall_q[2:0], t684};
+  assign m1_acc_rise_d = ((~t684 ? 19'h7ffff : 19'h0) & (t681 | (m1_acc_rise_q & t727)));
+  assign m1_acc_fall_d = (t682 | (m1_acc_fall_q & t727));
+  assign m1_pend_valid_d = (t858 | m1_waits | m1_keeps);
+  assign m1_pend_tail_d = (t858 & ~m1_waits);
+  assign m1_pend_pattern_d = t863;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
   assign m2_slot_d = (m2_slot_q + 4'd1);
   assign m2_read_slot_d = (m2_read_slot_q + 4'd1);
   assign m2_read_word_d = m2_delay_mem[m2_read_slot_q];
   assign m2_written_d = ({ctrl_m2_delay_sel_q[15:4], 1'd0} | {1'd0, m2_written_q[12:1]});
   assign m2_mem_word_d = (m2_read_word_q & (m2_written_q[0] ? 40'hffffffffff : 40'h0));
-  assign m2_late_word_d = (t755 ? m2_sync0_q : m2_sync_prev_q);
-  assign m2_late_valid_d = (m2_late3_q | t755);
+  assign m2_late_word_d = (t759 ? m2_sync0_q : m2_sync_prev_q);
+  assign m2_late_valid_d = (m2_late3_q | t759);
   assign m2_sync_prev_d = m2_sync0_q;
   assign m2_late3_d = ctrl_m2_delay_sel_q[3];
   assign m2_out_d =
       ctrl_m2_delay_sel_q[1] ? m2_sync0_q :
       m2_late_valid_q ? m2_late_word_q :
       m2_mem_word_q;
-  assign m2_lines_d = ({{(~t766 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t764[39:1]);
-  assign m2_starts_d = {(~m2_blocked_fall_q & ~t775 & t764[20] & t799), (~m2_blocked_rise_q & ~m2_lines_q[19] & t775 & t799)};
-  assign m2_blocked_rise_d = (t807 | (t785 & t788 & t792));
-  assign m2_blocked_fall_d = t807;
-  assign m2_edge_fall_d = t785;
-  assign m2_busy_d = t788;
+  assign m2_lines_d = ({{(~t770 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t768[39:1]);
+  assign m2_starts_d = {(~m2_blocked_fall_q & ~t779 & t768[20] & t803), (~m2_blocked_rise_q & ~m2_lines_q[19] & t779 & t803)};
+  assign m2_blocked_rise_d = (t811 | (t789 & t792 & t796));
+  assign m2_blocked_fall_d = t811;
+  assign m2_edge_fall_d = t789;
+  assign m2_busy_d = t792;
   assign m2_busy_left_d = (m2_start ? 6'h26 : (m2_busy_left_q - 6'h1));
-  assign m2_busy_ending_d = t792;
-  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t812));
-  assign m2_in_time_tail_d = (m2_edge_fall_q & t812);
-  assign m2_window_d = {m2_window_q[0], t782};
-  assign m2_done_d = (t766 | m2_rise_done);
-  assign m2_window_fall_d = {m2_window_fall_q[2:0], t783};
-  assign m2_acc_rise_d = ((~t783 ? 19'h7ffff : 19'h0) & (t780 | (m2_acc_rise_q & t824)));
-  assign m2_acc_fall_d = (t781 | (m2_acc_fall_q & t824));
-  assign m2_pend_valid_d = (t863 | m2_waits | m2_keeps);
-  assign m2_pend_tail_d = (t863 & ~m2_waits);
-  assign m2_pend_pattern_d = t868;
+  assign m2_busy_ending_d = t796;
+  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t816));
+  assign m2_in_time_tail_d = (m2_edge_fall_q & t816);
+  assign m2_window_d = {m2_window_q[0], t786};
+  assign m2_done_d = (t770 | m2_rise_done);
+  assign m2_window_fall_d = {m2_window_fall_q[2:0], t787};
+  assign m2_acc_rise_d = ((~t787 ? 19'h7ffff : 19'h0) & (t784 | (m2_acc_rise_q & t828)));
+  assign m2_acc_fall_d = (t785 | (m2_acc_fall_q & t828));
+  assign m2_pend_valid_d = (t867 | m2_waits | m2_keeps);
+  assign m2_pend_tail_d = (t867 & ~m2_waits);
+  assign m2_pend_pattern_d = t872;
   assign pair_valid_d = paired;
-  assign pair_m1_d = t859;
-  assign pair_m2_d = t868;
+  assign pair_m1_d = t863;
+  assign pair_m2_d = t872;
   assign a_valid_d = pair_valid_q;
   assign a_accepted_d = accepted;
   assign a_m1_d = pair_m1_q;
@@ -800,23 +820,27 @@ module topo_veto_core_400mhz (
   assign b_m2_d = a_m2_q;
   assign dec_valid_d = b_valid_q;
   assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_m1_q & t957);
-  assign dec_m2_d = (b_m2_q & t957);
-  assign veto_d = (vetoes | (t960 & veto_q & ~veto_ending_q));
+  assign dec_m1_d = (b_m1_q & t961);
+  assign dec_m2_d = (b_m2_q & t961);
+  assign veto_d = (vetoes | (t964 & veto_q & ~veto_ending_q));
   assign veto_left_d = (b_valid_q ? 6'h27 : (veto_left_q - 6'h1));
-  assign veto_ending_d = (t960 & (veto_left_q == 6'h1));
+  assign veto_ending_d = (t964 & (veto_left_q == 6'h1));
   assign tick_lo_d = (tick_lo_q + 7'h1);
   assign tick_hi_d = ((tick_lo_q == 7'h7f) ? (tick_hi_last_q ? 12'h0 : tick_hi_next_q) : tick_hi_q);
   assign tick_hi_next_d = (tick_hi_q + 12'h1);
   assign tick_hi_last_d = (tick_hi_q == 12'hc34);
   assign tick_d = (tick_hi_last_q & (tick_lo_q == 7'h7e));
-  assign az_age_d = (((tick_q & ~(age_full_q & ~az_strobe_prev_q)) ? (az_strobe_prev_q ? 16'h1 : age_next_q) : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
-  assign age_next_d = (az_age_q + 16'h1);
-  assign age_full_d = (az_age_q == 16'hffff);
+  assign az_age_d = (((tick_q & ~age_full_q) ? age_next_q : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_above_d = (((t996 < t995) ? 4'd1 : 4'd0) | ((t1002 < t1001) ? 4'd2 : 4'd0) | ((t1010 < t1009) ? 4'd4 : 4'd0) | ((t1018 < t1017) ? 4'd8 : 4'd0));
-  assign age_equal_d = (((t995 == t996) ? 4'd1 : 4'd0) | ((t1001 == t1002) ? 4'd2 : 4'd0) | ((t1009 == t1010) ? 4'd4 : 4'd0) | ((t1017 == t1018) ? 4'd8 : 4'd0));
-  assign age_reached_d = (((((((age_equal_q[0] | age_above_q[0]) & age_equal_q[1]) | age_above_q[1]) & age_equal_q[2]) | age_above_q[2]) & age_equal_q[3]) | age_above_q[3]);
+  assign age_inc_d = (az_age_q + 16'h1);
+  assign age_next_d = (t987 ? 16'h1 : age_inc_q);
+  assign age_at_max_d = (az_age_q == 16'hffff);
+  assign age_full_d = (age_at_max_q & ~t987);
+  assign age_gt_d = (((t1002 < t1001) ? 8'h1 : 8'h0) | ((t1009 < t1008) ? 8'h2 : 8'h0) | ((t1018 < t1017) ? 8'h4 : 8'h0) | ((t1027 < t1026) ? 8'h8 : 8'h0) | ((t1036 < t1035) ? 8'h10 : 8'h0) | ((t1045 < t1044) ? 8'h20 : 8'h0) | ((t1054 < t1053) ? 8'h40 : 8'h0) | ((t1063 < t1062) ? 8'h80 : 8'h0));
+  assign age_eq_d = (((t1001 == t1002) ? 8'h1 : 8'h0) | ((t1008 == t1009) ? 8'h2 : 8'h0) | ((t1017 == t1018) ? 8'h4 : 8'h0) | ((t1026 == t1027) ? 8'h8 : 8'h0) | ((t1035 == t1036) ? 8'h10 : 8'h0) | ((t1044 == t1045) ? 8'h20 : 8'h0) | ((t1053 == t1054) ? 8'h40 : 8'h0) | ((t1062 == t1063) ? 8'h80 : 8'h0));
+  assign age_ge_lo_d = (((((((age_eq_q[0] | age_gt_q[0]) & age_eq_q[1]) | age_gt_q[1]) & age_eq_q[2]) | age_gt_q[2]) & age_eq_q[3]) | age_gt_q[3]);
+  assign age_gt_hi_d = ((((((age_gt_q[4] & t1088) | age_gt_q[5]) & t1093) | age_gt_q[6]) & t1098) | age_gt_q[7]);
+  assign age_eq_hi_d = (age_eq_q[4] & t1088 & t1093 & t1098);
   assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign limit_set_prev_d = limit_set_q;
   assign az_stale_d = az_too_old;
@@ -907,9 +931,11 @@ module topo_veto_core_400mhz (
       tick_q <= 1'd0;
       az_age_q <= 16'h0;
       az_strobe_prev_q <= 1'd0;
-      age_above_q <= 4'd0;
-      age_equal_q <= 4'd0;
-      age_reached_q <= 1'd0;
+      age_gt_q <= 8'h0;
+      age_eq_q <= 8'h0;
+      age_ge_lo_q <= 1'd0;
+      age_gt_hi_q <= 1'd0;
+      age_eq_hi_q <= 1'd0;
       limit_set_q <= 1'd0;
       limit_set_prev_q <= 1'd0;
       az_stale_q <= 1'd0;
@@ -998,9 +1024,11 @@ module topo_veto_core_400mhz (
       tick_q <= tick_d;
       az_age_q <= az_age_d;
       az_strobe_prev_q <= az_strobe_prev_d;
-      age_above_q <= age_above_d;
-      age_equal_q <= age_equal_d;
-      age_reached_q <= age_reached_d;
+      age_gt_q <= age_gt_d;
+      age_eq_q <= age_eq_d;
+      age_ge_lo_q <= age_ge_lo_d;
+      age_gt_hi_q <= age_gt_hi_d;
+      age_eq_hi_q <= age_eq_hi_d;
       limit_set_q <= limit_set_d;
       limit_set_prev_q <= limit_set_prev_d;
       az_stale_q <= az_stale_d;
@@ -1042,7 +1070,9 @@ module topo_veto_core_400mhz (
     b_m2_q <= b_m2_d;
     veto_left_q <= veto_left_d;
     tick_hi_next_q <= tick_hi_next_d;
+    age_inc_q <= age_inc_d;
     age_next_q <= age_next_d;
+    age_at_max_q <= age_at_max_d;
     age_full_q <= age_full_d;
     if (tc_later_q) begin
       tc_table_sel_q <= ((tc_ring2_q ? 12'h800 : 12'h0) | ((~tc_ring2_q & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[1] & ~tc_az_ge_q[2]) ? 12'h1 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[2] & ~tc_az_ge_q[3]) ? 12'h2 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[3] & ~tc_az_ge_q[4]) ? 12'h4 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[4] & ~tc_az_ge_q[5]) ? 12'h8 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[5] & ~tc_az_ge_q[6]) ? 12'h10 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[6] & ~tc_az_ge_q[7]) ? 12'h20 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[7] & ~tc_az_ge_q[8]) ? 12'h40 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[8] & ~tc_az_ge_q[9]) ? 12'h80 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[9] & ~tc_az_ge_q[10]) ? 12'h100 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[10] & ~tc_az_ge_q[11]) ? 12'h200 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[11]) ? 12'h400 : 12'h0));

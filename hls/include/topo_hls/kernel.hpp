@@ -96,6 +96,7 @@ struct VetoKernel {
   static constexpr int win_bits = Cfg::window_cycles > 2 ? Cfg::window_cycles - 2 : 1;
   static constexpr int win_fall_bits = Cfg::window_cycles;
   static constexpr int table_sel_bits = rom::n_tables - 1;    // one-hot of tables 1..n-1
+  static constexpr int age_chunks = Cfg::az_age_bits / 2;     // 2-bit chunks of the Az age
   static constexpr bool native = std::is_same_v<B<1>, bits<1>>;  // run natively, not recorded
   // The ports' widths come from the list (topo/board_interface.def); the logic's from Cfg.
   static_assert(BoardPortBits::delay == Cfg::delay_bits && BoardPortBits::az == az_bits &&
@@ -442,14 +443,18 @@ struct VetoKernel {
     B<1> tick_hi_last;                 // tick_hi at its last value
     B<1> tick;                         // the last cycle of a millisecond
     B<Cfg::az_age_bits> az_age;        // ms since the last Az write, saturating
-    B<Cfg::az_age_bits> age_next;      // az_age + 1, registered
-    B<1> age_full;                     // az_age at its maximum, registered
     B<1> az_strobe_prev;               // the Az write strobe in force one step earlier
-    B<4> age_above;                    // per nibble: age above the limit
-    B<4> age_equal;                    // per nibble: age equal to the limit
-    B<1> age_reached;                  // the age has reached the limit
+    B<Cfg::az_age_bits> age_inc;       // az_age + 1, registered
+    B<Cfg::az_age_bits> age_next;      // the age after the next tick, registered
+    B<1> age_at_max;                   // az_age at its maximum, registered
+    B<1> age_full;                     // ... and not just written, registered
+    B<age_chunks> age_gt;              // per 2-bit chunk: age above the limit
+    B<age_chunks> age_eq;              // per 2-bit chunk: age equal to the limit
+    B<1> age_ge_lo;                    // low half of the age at or above the limit's
+    B<1> age_gt_hi;                    // high half of the age above the limit's
+    B<1> age_eq_hi;                    // high half of the age equal to the limit's
     B<1> limit_set;                    // a non-zero limit is set
-    B<1> limit_set_prev;               // ... one step earlier, beside age_reached
+    B<1> limit_set_prev;               // ... one step earlier, beside the halves' compares
     B<1> az_stale;                     // the Az is older than its limit: fail open
 
     template <class F>
@@ -487,12 +492,16 @@ struct VetoKernel {
       f("tick_hi_last", tick_hi_last, "tick_hi at its last value", state_reg);
       f("tick", tick, "last cycle of a millisecond of Az age", state_reg);
       f("az_age", az_age, "ms since the last Az write (saturating)", state_reg);
-      f("age_next", age_next, "Az age plus one, for the next tick", pipe_reg);
-      f("age_full", age_full, "Az age at its maximum, for the next tick", pipe_reg);
       f("az_strobe_prev", az_strobe_prev, "Az write strobe in force one step earlier", state_reg);
-      f("age_above", age_above, "per nibble: Az age above its limit", state_reg);
-      f("age_equal", age_equal, "per nibble: Az age equal to its limit", state_reg);
-      f("age_reached", age_reached, "Az age at or above its limit", state_reg);
+      f("age_inc", age_inc, "Az age plus one", pipe_reg);
+      f("age_next", age_next, "Az age after the next tick (1 after a write)", pipe_reg);
+      f("age_at_max", age_at_max, "Az age at its maximum", pipe_reg);
+      f("age_full", age_full, "Az age at its maximum and not just written", pipe_reg);
+      f("age_gt", age_gt, "per 2-bit chunk: Az age above its limit", state_reg);
+      f("age_eq", age_eq, "per 2-bit chunk: Az age equal to its limit", state_reg);
+      f("age_ge_lo", age_ge_lo, "low byte of the Az age at or above the limit's", state_reg);
+      f("age_gt_hi", age_gt_hi, "high byte of the Az age above the limit's", state_reg);
+      f("age_eq_hi", age_eq_hi, "high byte of the Az age equal to the limit's", state_reg);
       f("limit_set", limit_set, "a non-zero Az age limit is set", state_reg);
       f("limit_set_prev", limit_set_prev, "a non-zero limit was set one step earlier", state_reg);
       f("az_stale", az_stale, "Az older than its limit: decisions fail open", state_reg);
@@ -1041,8 +1050,8 @@ struct VetoKernel {
   // The Az is stale (decisions fail open) once its age reaches a non-zero limit; the compare
   // and the flag are one register stage each (TIMING.md step 10). Every carry chain ends in a
   // register: the tick is known one step ahead, and the age's increment and saturation are
-  // registered every step (they are used only at a tick, never the step after one; a write
-  // one step before the tick is seen through az_strobe_prev).
+  // registered every step, a write already taken into account (they are used only at a tick,
+  // never the step after one).
   static void az_age_step(const State& q, State& d) {
     // The millisecond tick from two counters: a free-running binary counter over the largest
     // power of two dividing the millisecond, and a counter of its wraps; the tick register is
@@ -1061,34 +1070,61 @@ struct VetoKernel {
     constexpr int w = Cfg::az_age_bits;
     using Age = B<w>;
     const Age age_max = Age((std::uint64_t{1} << w) - 1);
-    d.age_next = q.az_age + Age(1);
-    d.age_full = q.az_age == age_max;
+    // The age after the next tick, one step ahead: after a write (this step or the last) the
+    // age is 0, so it is 1, and the age is not full. Otherwise the age has not changed since
+    // the last step (it changes only at a write or at a tick, and ticks are at least three
+    // steps apart), so the increment and the maximum registered then still hold. Every carry
+    // chain and wide AND ends in a register, and two LUT levels at most follow each: the tick
+    // register's path is the advance (tick and not full, one LUT driving the 16 bits), then
+    // each bit's LUT.
+    static_assert((std::uint64_t{Cfg::tick_hi_period} << Cfg::tick_lo_bits) >= 3,
+                  "the age's registered increment needs ticks at least three steps apart");
     d.az_strobe_prev = q.ctrl.az_strobe;
-    const B<1> written_before = q.az_strobe_prev;  // the age is 0 now, whatever was registered
-    const Age next = mux(written_before, Age(1), q.age_next);
-    const B<1> full = q.age_full & ~written_before;
-    const Age aged = mux(q.tick & ~full, next, q.az_age);
+    const B<1> written = q.ctrl.az_strobe | q.az_strobe_prev;
+    d.age_inc = q.az_age + Age(1);
+    d.age_at_max = q.az_age == age_max;
+    d.age_next = mux(written, Age(1), q.age_inc);
+    d.age_full = ~written & q.age_at_max;
+    const B<1> advance = q.tick & ~q.age_full;
+    const Age aged = mux(advance, q.age_next, q.az_age);
     // A write clears the age. Written as an AND with the strobe spread over the width, so that
     // synthesis keeps it in the LUT rather than making the strobe a synchronous reset (whose
     // net it would promote to a slow global buffer: the core's worst path once).
     d.az_age = aged & mux(q.ctrl.az_strobe, Age(0), age_max);
-    // Age >= limit, nibble by nibble (short carry chains), then the whole compare, then the flag.
-    static_assert(w == 16, "the age compare is split into four nibbles");
-    B<4> above = k<4>(0), equal = k<4>(0);
-    for (int i = 0; i < 4; ++i) {
-      const B<4> a = slice<4>(q.az_age, 4 * i), l = slice<4>(q.ctrl.az_timeout, 4 * i);
-      const B<4> bit_i = k<4>(std::uint64_t{1} << i);
-      above = above | mux(a > l, bit_i, k<4>(0));
-      equal = equal | mux(a == l, bit_i, k<4>(0));
+    age_compare_step(q, d);
+  }
+
+  // Age >= limit in three register stages (the lag az_stale_lag_cycles of the timing contract),
+  // each at most two LUT4 levels: per 2-bit chunk above and equal; then the low byte at or
+  // above, the high byte above and equal; then the whole compare with the limit set, the flag.
+  static void age_compare_step(const State& q, State& d) {
+    constexpr int w = Cfg::az_age_bits;
+    using Age = B<w>;
+    static_assert(w == 2 * age_chunks, "the age compare is split into 2-bit chunks");
+    static_assert(Cfg::az_stale_lag_cycles == 3, "the age compare has three register stages");
+    B<age_chunks> gt = k<age_chunks>(0), eq = k<age_chunks>(0);
+    for (int i = 0; i < age_chunks; ++i) {
+      const B<2> a = slice<2>(q.az_age, 2 * i), l = slice<2>(q.ctrl.az_timeout, 2 * i);
+      const B<age_chunks> bit_i = k<age_chunks>(std::uint64_t{1} << i);
+      gt = gt | mux(a > l, bit_i, k<age_chunks>(0));
+      eq = eq | mux(a == l, bit_i, k<age_chunks>(0));
     }
-    d.age_above = above;
-    d.age_equal = equal;
-    B<1> reached = k<1>(1);  // equal in every nibble
-    for (int i = 0; i < 4; ++i) reached = bit(q.age_above, i) | (bit(q.age_equal, i) & reached);
-    d.age_reached = reached;
+    d.age_gt = gt;
+    d.age_eq = eq;
+    constexpr int half = age_chunks / 2;
+    B<1> ge_lo = k<1>(1), gt_hi = k<1>(0), eq_hi = k<1>(1);
+    for (int i = 0; i < half; ++i) ge_lo = bit(q.age_gt, i) | (bit(q.age_eq, i) & ge_lo);
+    for (int i = half; i < age_chunks; ++i) {
+      gt_hi = bit(q.age_gt, i) | (bit(q.age_eq, i) & gt_hi);
+      eq_hi = eq_hi & bit(q.age_eq, i);
+    }
+    d.age_ge_lo = ge_lo;
+    d.age_gt_hi = gt_hi;
+    d.age_eq_hi = eq_hi;
     d.limit_set = q.ctrl.az_timeout != Age(0);
     d.limit_set_prev = q.limit_set;
-    d.az_stale = name("az_too_old", q.age_reached & q.limit_set_prev);
+    const B<1> reached = q.age_gt_hi | (q.age_eq_hi & q.age_ge_lo);
+    d.az_stale = name("az_too_old", reached & q.limit_set_prev);
   }
 };
 

@@ -89,8 +89,8 @@ struct BoardTiming {
   // compared with the bin edges', the whole compare, the bin as one-hot, the table index, and
   // the table rows.
   static constexpr int table_control_stages = 6;
-  // Steps from the Az age to the az_stale status: the nibble compares, the whole compare, the
-  // flag (TIMING.md step 10).
+  // Steps from the Az age to the az_stale status: the compares of 2-bit chunks, those of the
+  // two bytes, the whole compare with the flag (TIMING.md step 10).
   static constexpr int az_stale_lag_cycles = 3;
   // Steps from a sample taken at the pins (in the cycle of step n) to the delayed stream the
   // capture logic sees (at step n + front_latency_cycles, at delay 0).
