@@ -14,7 +14,7 @@
 // No reset, as in the I/O cells: the core's own synchronizer stage is reset.
 
 module topo_ddr_in #(
-  parameter int Width = 1  // number of lines
+  parameter integer Width = 1  // number of lines
 ) (
   input  wire             clk_i,     // sampling clock (the core clock)
   input  wire [Width-1:0] d_i,       // pins: the asynchronous lines

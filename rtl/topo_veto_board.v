@@ -50,7 +50,7 @@ module topo_veto_board (
                                     // RegsReadLatency (5) cycles earlier
 );
 
-  localparam int NumMc = 19;  // macrocells per camera
+  localparam integer NumMc = 19;  // macrocells per camera
 
   // --- Reset synchronizer: asynchronous assertion, synchronous release -------------------
   reg [3:0] rst_sync_q;  // set while rst_ni is low, shifts in zeros after rst_ni rises
@@ -180,54 +180,46 @@ module topo_veto_board (
   );
 
   // --- The core ---------------------------------------------------------------------------
-  wire        decision_valid;
-  wire        accept;
-  wire [18:0] decision_m1;
-  wire [18:0] decision_m2;
-  wire        az_stale;
-
-  topo_veto_core_200mhz u_core (
-    .clk_i            (clk_i),
-    .rst_i            (rst),
-    .m1_l1_i          ({m1_fall[0], m1_rise[0]}),
-    .m1_mc_i          ({m1_fall[NumMc:1], m1_rise[NumMc:1]}),
-    .m1_delay_i       (m1_delay_q),
-    .m2_l1_i          ({m2_fall[0], m2_rise[0]}),
-    .m2_mc_i          ({m2_fall[NumMc:1], m2_rise[NumMc:1]}),
-    .m2_delay_i       (m2_delay_q),
-    .az_turn_i        (az_turn_q),
-    .az_valid_i       (az_valid_q),
-    .mode_i           (mode_q),
-    .m1_mask_i        (m1_mask_q),
-    .m2_mask_i        (m2_mask_q),
-    .az_strobe_i      (az_strobe_q),
-    .az_timeout_i     (az_timeout_q),
-    .decision_valid_o (decision_valid),
-    .accept_o         (accept),
-    .veto_o           (veto_o),
-    .decision_m1_o    (decision_m1),
-    .decision_m2_o    (decision_m2),
-    .az_stale_o       (az_stale)
-  );
+  // Its instance and port list come from the board interface (rtl/topo_veto_core_200mhz_inst.vh,
+  // written by topo-rtlgen): wires core_<port> for its ports, connected here, then the instance.
+`define TOPO_CORE_PREFIXED_WIRES
+`include "topo_veto_core_200mhz_inst.vh"
+  assign core_rst_i        = rst;
+  assign core_m1_l1_i      = {m1_fall[0], m1_rise[0]};
+  assign core_m1_mc_i      = {m1_fall[NumMc:1], m1_rise[NumMc:1]};
+  assign core_m1_delay_i   = m1_delay_q;
+  assign core_m2_l1_i      = {m2_fall[0], m2_rise[0]};
+  assign core_m2_mc_i      = {m2_fall[NumMc:1], m2_rise[NumMc:1]};
+  assign core_m2_delay_i   = m2_delay_q;
+  assign core_az_turn_i    = az_turn_q;
+  assign core_az_valid_i   = az_valid_q;
+  assign core_mode_i       = mode_q;
+  assign core_m1_mask_i    = m1_mask_q;
+  assign core_m2_mask_i    = m2_mask_q;
+  assign core_az_strobe_i  = az_strobe_q;
+  assign core_az_timeout_i = az_timeout_q;
+  assign veto_o            = core_veto_o;
+`define TOPO_CORE_PREFIXED
+`include "topo_veto_core_200mhz_inst.vh"
 
   // --- Counters and captures --------------------------------------------------------------
   wire [31:0] pairs_count;
   wire [31:0] accepted_count;
   wire [31:0] vetoed_count;
 
-  // The counters' events, registered next to the core (decision_valid would otherwise have
-  // to reach all 41 counters, spread over the die, in one cycle).
+  // The counters' events, registered next to the core (core_decision_valid_o would otherwise
+  // have to reach all 41 counters, spread over the die, in one cycle).
   reg             pairs_inc_q;     // a pair was decided
   reg             accepted_inc_q;  // ... and accepted
   reg             vetoed_inc_q;    // ... and vetoed
   reg [NumMc-1:0] m1_inc_q;        // ... with MAGIC-I macrocell i in the capture
   reg [NumMc-1:0] m2_inc_q;        // ... with MAGIC-II macrocell i in the capture
   always @(posedge clk_i) begin
-    pairs_inc_q    <= decision_valid;
-    accepted_inc_q <= decision_valid & accept;
-    vetoed_inc_q   <= decision_valid & ~accept;
-    m1_inc_q       <= {NumMc{decision_valid}} & decision_m1;
-    m2_inc_q       <= {NumMc{decision_valid}} & decision_m2;
+    pairs_inc_q    <= core_decision_valid_o;
+    accepted_inc_q <= core_decision_valid_o & core_accept_o;
+    vetoed_inc_q   <= core_decision_valid_o & ~core_accept_o;
+    m1_inc_q       <= {NumMc{core_decision_valid_o}} & core_decision_m1_o;
+    m2_inc_q       <= {NumMc{core_decision_valid_o}} & core_decision_m2_o;
   end
 
   topo_veto_board_counter #(.Width(32)) u_pairs (
@@ -272,9 +264,9 @@ module topo_veto_board (
   reg [18:0] last_m1_q;    // patterns of the last decided pair
   reg [18:0] last_m2_q;
   always @(posedge clk_i) begin
-    last_we_p_q <= decision_valid | cnt_clr_p_d;
-    last_m1_p_q <= decision_m1;
-    last_m2_p_q <= decision_m2;
+    last_we_p_q <= core_decision_valid_o | cnt_clr_p_d;
+    last_m1_p_q <= core_decision_m1_o;
+    last_m2_p_q <= core_decision_m2_o;
     last_we_q   <= last_we_p_q;
     last_m1_d_q <= last_m1_p_q;
     last_m2_d_q <= last_m2_p_q;
@@ -295,12 +287,13 @@ module topo_veto_board (
   // multiplexers by address bits [1:0] within groups of four registers (the single registers
   // in RegsLoGroups groups, each camera's macrocell counts in RegsMcM1Groups), and one-hot
   // selects of the group from the rest of the address (all zero for an address that holds
-  // nothing; the register map's regs_<region>_group_hit, registered in stage A1). Stage C: per region, the selected group
-  // (an AND-OR of the groups with their selects). Stage D: the OR of the three regions.
+  // nothing; the register map's regs_<region>_group_hit, registered in stage A1). Stage C: per
+  // region, the selected group (an AND-OR of the groups with their selects). Stage D: the OR of
+  // the three regions.
   // No stage has more than about two LUT4 levels.
   // (RegsLoGroups, RegsMcM1Groups and RegsMcM2Groups from the register map; the two cameras'
   // counts share one loop of RegsMcM1Groups groups, as their arrays have the same size.)
-  localparam int NumMcGroups = RegsMcM1Groups;  // groups of four macrocell counts
+  localparam integer NumMcGroups = RegsMcM1Groups;  // groups of four macrocell counts
   reg  [1:0]  addr_p_q;  // stage A1: the read address within its group of four (the groups
                          // decode the rest themselves)
   always @(posedge clk_i) begin

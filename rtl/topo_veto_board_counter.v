@@ -23,9 +23,9 @@
 // clear, and events still in the pipeline are dropped with it (clear wins).
 
 module topo_veto_board_counter #(
-  parameter int Width    = 32,  // counter width in bits
-  parameter int SegWidth = 8    // bits per segment, the longest carry chain (2 <= SegWidth <
-                                // Width: at least two segments)
+  parameter integer Width    = 32,  // counter width in bits
+  parameter integer SegWidth = 8    // bits per segment, the longest carry chain
+                                    // (2 <= SegWidth < Width: at least two segments)
 ) (
   input  wire             clk_i,    // board clock
   input  wire             clr_i,    // synchronous clear, active high: the board's reset or
@@ -34,9 +34,9 @@ module topo_veto_board_counter #(
   output wire [Width-1:0] count_o   // saturated count (at 2^Width - 1) of inc_i, Latency ago
 );
 
-  localparam int NumSeg  = (Width + SegWidth - 1) / SegWidth;  // segments, the top one may be
-                                                              // narrower
-  localparam int TopBits = Width - SegWidth * (NumSeg - 1);   // width of the top segment
+  // Segments (the top one may be narrower), and the width of the top segment.
+  localparam integer NumSeg  = (Width + SegWidth - 1) / SegWidth;
+  localparam integer TopBits = Width - SegWidth * (NumSeg - 1);
 
   reg               inc_q;    // inc_i, registered
   reg  [Width-1:0]  seg_q;    // the segments, segment k in bits [SegWidth*k +: width of k]
@@ -56,7 +56,8 @@ module topo_veto_board_counter #(
     carry_d = {(NumSeg-1){1'b0}};
     full_d  = {(NumSeg-1){1'b0}};
     for (k = 0; k < NumSeg - 1; k = k + 1) begin
-      seg_d[SegWidth*k +: SegWidth] = seg_q[SegWidth*k +: SegWidth] + {{(SegWidth-1){1'b0}}, step[k]};
+      seg_d[SegWidth*k +: SegWidth] = seg_q[SegWidth*k +: SegWidth] +
+                                      {{(SegWidth-1){1'b0}}, step[k]};
       carry_d[k] = step[k] && full_q[k];
       full_d[k]  = step[k] ? (seg_q[SegWidth*k +: SegWidth] == {{(SegWidth-1){1'b1}}, 1'b0})
                            : (seg_q[SegWidth*k +: SegWidth] == {SegWidth{1'b1}});
@@ -86,8 +87,8 @@ module topo_veto_board_counter #(
   genvar s;
   generate
     for (s = 0; s < NumSeg; s = s + 1) begin : g_align
-      localparam int Bits  = (s == NumSeg - 1) ? TopBits : SegWidth;  // this segment's width
-      localparam int Delay = NumSeg - 1 - s;                          // its delay, cycles
+      localparam integer Bits  = (s == NumSeg - 1) ? TopBits : SegWidth;  // this segment's width
+      localparam integer Delay = NumSeg - 1 - s;                          // its delay, cycles
       if (Delay == 0) begin : g_top
         assign aligned[SegWidth*s +: Bits] = seg_q[SegWidth*s +: Bits];
       end else begin : g_delay

@@ -1,9 +1,9 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-regmap (hls/gen/regmap.cpp), from the register description.
 // Inputs (SHA-256):
-//   023c02dc863abe1e964d91f4294506ab8de2c26be50af1a6bd007c412730a63e  rtl/topo_veto_board_regs.txt
+//   79a4359f5e0a6d074760b9fb37fe6c26d4dad6c6a88ecfcba72d2a326372e8ff  rtl/topo_veto_board_regs.txt
 //   e69e1b1ce5d0e13f90bf3211b2afb504757f01aead3666c9198c0f9cb14ea7a5  hls/gen/regmap.hpp
-//   d9118cf280cf74dd8f32fa10336c50a3f5c39bfe703cd8436f04dbd68b952009  hls/gen/regmap.cpp
+//   1967e9c1a6916b8dbd566978d2348f7b021ae27dd603e93a7c80b19c589f40a6  hls/gen/regmap.cpp
 //   55c8b66490b301b7d67ae8b274601cc5f4ab99b13c37d2e72811ae00cf43696a  hls/gen/regmap_main.cpp
 //
 // The board's register map, included twice by rtl/topo_veto_board.v: at the top, the
@@ -19,114 +19,114 @@
 `ifndef TOPO_VETO_BOARD_REGS_READ
 
 /* verilator lint_off UNUSEDPARAM */  // the whole map, whether the board top uses it or not
-localparam int RegsAddrBits = 7;  // word address bits
-localparam int RegsDataBits = 32;
-localparam int RegsWriteLatency = 3;  // edges from a write presented to the register holding it
-localparam int RegsReadLatency = 5;  // cycles from reg_addr_i to reg_rdata_o
+localparam integer RegsAddrBits = 7;  // word address bits
+localparam integer RegsDataBits = 32;
+localparam integer RegsWriteLatency = 3;  // edges from a write presented to the register holding it
+localparam integer RegsReadLatency = 5;  // cycles from reg_addr_i to reg_rdata_o
 
 // AZ (0x00, rw): pointing Az; after reset az_valid is 0 and the board fails open (never vetoes)
-localparam logic [6:0] RegAzAddr = 7'h00;
-localparam logic [31:0] RegAzReset = 32'h0;
-localparam int RegAzAzTurnLsb = 0;  // [15:0] az_turn: pointing Az as a fraction of a turn (x 360 / 65536 deg)
-localparam int RegAzAzTurnWidth = 16;
-localparam logic [15:0] RegAzAzTurnReset = 16'h0;
-localparam int RegAzAzValidLsb = 16;  // [16] az_valid: az_turn is current; every write restarts the Az age
-localparam int RegAzAzValidWidth = 1;
-localparam logic [0:0] RegAzAzValidReset = 1'h0;
+localparam [6:0] RegAzAddr = 7'h00;
+localparam [31:0] RegAzReset = 32'h0;
+localparam integer RegAzAzTurnLsb = 0;  // [15:0] az_turn: pointing Az as a fraction of a turn (x 360 / 65536 deg)
+localparam integer RegAzAzTurnWidth = 16;
+localparam [15:0] RegAzAzTurnReset = 16'h0;
+localparam integer RegAzAzValidLsb = 16;  // [16] az_valid: az_turn is current; every write restarts the Az age
+localparam integer RegAzAzValidWidth = 1;
+localparam [0:0] RegAzAzValidReset = 1'h0;
 // MODE (0x01, rw): decision mode
-localparam logic [6:0] RegModeAddr = 7'h01;
-localparam logic [31:0] RegModeReset = 32'h0;
-localparam int RegModeModeLsb = 0;  // [1:0] mode: how a pair is decided
-localparam int RegModeModeWidth = 2;
-localparam logic [1:0] RegModeModeReset = 2'h0;
-localparam logic [1:0] RegModeModeAzTables = 2'h0;  // the Az table of the pointing
-localparam logic [1:0] RegModeModeRing = 2'h1;  // ring selection (same or neighbouring macrocell)
-localparam logic [1:0] RegModeModeBypass = 2'h2;  // no veto
-localparam logic [1:0] RegModeModeReserved = 2'h3;  // reserved: as bypass
+localparam [6:0] RegModeAddr = 7'h01;
+localparam [31:0] RegModeReset = 32'h0;
+localparam integer RegModeModeLsb = 0;  // [1:0] mode: how a pair is decided
+localparam integer RegModeModeWidth = 2;
+localparam [1:0] RegModeModeReset = 2'h0;
+localparam [1:0] RegModeModeAzTables = 2'h0;  // the Az table of the pointing
+localparam [1:0] RegModeModeRing = 2'h1;  // ring selection (same or neighbouring macrocell)
+localparam [1:0] RegModeModeBypass = 2'h2;  // no veto
+localparam [1:0] RegModeModeReserved = 2'h3;  // reserved: as bypass
 // DELAY (0x02, rw): input delays of the trigger lines
-localparam logic [6:0] RegDelayAddr = 7'h02;
-localparam logic [31:0] RegDelayReset = 32'h0;
-localparam int RegDelayM1DelayLsb = 0;  // [3:0] m1_delay: MAGIC-I input delay, cycles
-localparam int RegDelayM1DelayWidth = 4;
-localparam logic [3:0] RegDelayM1DelayReset = 4'h0;
-localparam int RegDelayM2DelayLsb = 4;  // [7:4] m2_delay: MAGIC-II input delay, cycles
-localparam int RegDelayM2DelayWidth = 4;
-localparam logic [3:0] RegDelayM2DelayReset = 4'h0;
+localparam [6:0] RegDelayAddr = 7'h02;
+localparam [31:0] RegDelayReset = 32'h0;
+localparam integer RegDelayM1DelayLsb = 0;  // [3:0] m1_delay: MAGIC-I input delay, cycles
+localparam integer RegDelayM1DelayWidth = 4;
+localparam [3:0] RegDelayM1DelayReset = 4'h0;
+localparam integer RegDelayM2DelayLsb = 4;  // [7:4] m2_delay: MAGIC-II input delay, cycles
+localparam integer RegDelayM2DelayWidth = 4;
+localparam [3:0] RegDelayM2DelayReset = 4'h0;
 // CLEAR (0x03, wo): clear the counters and captures (reads 0)
-localparam logic [6:0] RegClearAddr = 7'h03;
-localparam logic [31:0] RegClearReset = 32'h0;
-localparam int RegClearClearLsb = 0;  // [0] clear: write 1: clear every counter and LAST_M1, LAST_M2
-localparam int RegClearClearWidth = 1;
-localparam logic [0:0] RegClearClearReset = 1'h0;
+localparam [6:0] RegClearAddr = 7'h03;
+localparam [31:0] RegClearReset = 32'h0;
+localparam integer RegClearClearLsb = 0;  // [0] clear: write 1: clear every counter and LAST_M1, LAST_M2
+localparam integer RegClearClearWidth = 1;
+localparam [0:0] RegClearClearReset = 1'h0;
 // PAIRS (0x04, ro): decided pairs
-localparam logic [6:0] RegPairsAddr = 7'h04;
-localparam logic [31:0] RegPairsReset = 32'h0;
-localparam int RegPairsCountLsb = 0;  // [31:0] count: 32-bit, saturating
-localparam int RegPairsCountWidth = 32;
-localparam logic [31:0] RegPairsCountReset = 32'h0;
+localparam [6:0] RegPairsAddr = 7'h04;
+localparam [31:0] RegPairsReset = 32'h0;
+localparam integer RegPairsCountLsb = 0;  // [31:0] count: 32-bit, saturating
+localparam integer RegPairsCountWidth = 32;
+localparam [31:0] RegPairsCountReset = 32'h0;
 // ACCEPTED (0x05, ro): accepted pairs
-localparam logic [6:0] RegAcceptedAddr = 7'h05;
-localparam logic [31:0] RegAcceptedReset = 32'h0;
-localparam int RegAcceptedCountLsb = 0;  // [31:0] count: 32-bit, saturating
-localparam int RegAcceptedCountWidth = 32;
-localparam logic [31:0] RegAcceptedCountReset = 32'h0;
+localparam [6:0] RegAcceptedAddr = 7'h05;
+localparam [31:0] RegAcceptedReset = 32'h0;
+localparam integer RegAcceptedCountLsb = 0;  // [31:0] count: 32-bit, saturating
+localparam integer RegAcceptedCountWidth = 32;
+localparam [31:0] RegAcceptedCountReset = 32'h0;
 // VETOED (0x06, ro): vetoed pairs
-localparam logic [6:0] RegVetoedAddr = 7'h06;
-localparam logic [31:0] RegVetoedReset = 32'h0;
-localparam int RegVetoedCountLsb = 0;  // [31:0] count: 32-bit, saturating
-localparam int RegVetoedCountWidth = 32;
-localparam logic [31:0] RegVetoedCountReset = 32'h0;
+localparam [6:0] RegVetoedAddr = 7'h06;
+localparam [31:0] RegVetoedReset = 32'h0;
+localparam integer RegVetoedCountLsb = 0;  // [31:0] count: 32-bit, saturating
+localparam integer RegVetoedCountWidth = 32;
+localparam [31:0] RegVetoedCountReset = 32'h0;
 // LAST_M1 (0x07, ro): MAGIC-I pattern of the last decided pair
-localparam logic [6:0] RegLastM1Addr = 7'h07;
-localparam logic [31:0] RegLastM1Reset = 32'h0;
-localparam int RegLastM1PatternLsb = 0;  // [18:0] pattern: bit i: macrocell i
-localparam int RegLastM1PatternWidth = 19;
-localparam logic [18:0] RegLastM1PatternReset = 19'h0;
+localparam [6:0] RegLastM1Addr = 7'h07;
+localparam [31:0] RegLastM1Reset = 32'h0;
+localparam integer RegLastM1PatternLsb = 0;  // [18:0] pattern: bit i: macrocell i
+localparam integer RegLastM1PatternWidth = 19;
+localparam [18:0] RegLastM1PatternReset = 19'h0;
 // LAST_M2 (0x08, ro): MAGIC-II pattern of the last decided pair
-localparam logic [6:0] RegLastM2Addr = 7'h08;
-localparam logic [31:0] RegLastM2Reset = 32'h0;
-localparam int RegLastM2PatternLsb = 0;  // [18:0] pattern: bit i: macrocell i
-localparam int RegLastM2PatternWidth = 19;
-localparam logic [18:0] RegLastM2PatternReset = 19'h0;
+localparam [6:0] RegLastM2Addr = 7'h08;
+localparam [31:0] RegLastM2Reset = 32'h0;
+localparam integer RegLastM2PatternLsb = 0;  // [18:0] pattern: bit i: macrocell i
+localparam integer RegLastM2PatternWidth = 19;
+localparam [18:0] RegLastM2PatternReset = 19'h0;
 // MASK_M1 (0x09, rw): MAGIC-I macrocells left out of every pattern (a stuck channel)
-localparam logic [6:0] RegMaskM1Addr = 7'h09;
-localparam logic [31:0] RegMaskM1Reset = 32'h0;
-localparam int RegMaskM1MaskLsb = 0;  // [18:0] mask: bit i: macrocell i
-localparam int RegMaskM1MaskWidth = 19;
-localparam logic [18:0] RegMaskM1MaskReset = 19'h0;
+localparam [6:0] RegMaskM1Addr = 7'h09;
+localparam [31:0] RegMaskM1Reset = 32'h0;
+localparam integer RegMaskM1MaskLsb = 0;  // [18:0] mask: bit i: macrocell i
+localparam integer RegMaskM1MaskWidth = 19;
+localparam [18:0] RegMaskM1MaskReset = 19'h0;
 // MASK_M2 (0x0a, rw): MAGIC-II macrocells left out of every pattern
-localparam logic [6:0] RegMaskM2Addr = 7'h0a;
-localparam logic [31:0] RegMaskM2Reset = 32'h0;
-localparam int RegMaskM2MaskLsb = 0;  // [18:0] mask: bit i: macrocell i
-localparam int RegMaskM2MaskWidth = 19;
-localparam logic [18:0] RegMaskM2MaskReset = 19'h0;
+localparam [6:0] RegMaskM2Addr = 7'h0a;
+localparam [31:0] RegMaskM2Reset = 32'h0;
+localparam integer RegMaskM2MaskLsb = 0;  // [18:0] mask: bit i: macrocell i
+localparam integer RegMaskM2MaskWidth = 19;
+localparam [18:0] RegMaskM2MaskReset = 19'h0;
 // AZ_TIMEOUT (0x0b, rw): Az age limit: fail open when AZ was not written for this long
-localparam logic [6:0] RegAzTimeoutAddr = 7'h0b;
-localparam logic [31:0] RegAzTimeoutReset = 32'h3e8;
-localparam int RegAzTimeoutTimeoutMsLsb = 0;  // [15:0] timeout_ms: milliseconds; 0: no limit
-localparam int RegAzTimeoutTimeoutMsWidth = 16;
-localparam logic [15:0] RegAzTimeoutTimeoutMsReset = 16'h3e8;
+localparam [6:0] RegAzTimeoutAddr = 7'h0b;
+localparam [31:0] RegAzTimeoutReset = 32'h3e8;
+localparam integer RegAzTimeoutTimeoutMsLsb = 0;  // [15:0] timeout_ms: milliseconds; 0: no limit
+localparam integer RegAzTimeoutTimeoutMsWidth = 16;
+localparam [15:0] RegAzTimeoutTimeoutMsReset = 16'h3e8;
 // STATUS (0x0c, ro): status
-localparam logic [6:0] RegStatusAddr = 7'h0c;
-localparam logic [31:0] RegStatusReset = 32'h0;
-localparam int RegStatusAzStaleLsb = 0;  // [0] az_stale: the Az is older than AZ_TIMEOUT: the board does not veto
-localparam int RegStatusAzStaleWidth = 1;
-localparam logic [0:0] RegStatusAzStaleReset = 1'h0;
+localparam [6:0] RegStatusAddr = 7'h0c;
+localparam [31:0] RegStatusReset = 32'h0;
+localparam integer RegStatusAzStaleLsb = 0;  // [0] az_stale: the Az is older than AZ_TIMEOUT: the board does not veto
+localparam integer RegStatusAzStaleWidth = 1;
+localparam [0:0] RegStatusAzStaleReset = 1'h0;
 // MC_M1 (0x20 + i, i = 0 .. 18, ro): decided pairs with MAGIC-I macrocell i in the capture
-localparam logic [6:0] RegMcM1Addr = 7'h20;
-localparam int RegMcM1Count = 19;
-localparam logic [31:0] RegMcM1Reset = 32'h0;
-localparam int RegMcM1CountLsb = 0;  // [15:0] count: 16-bit, saturating
-localparam int RegMcM1CountWidth = 16;
-localparam logic [15:0] RegMcM1CountReset = 16'h0;
+localparam [6:0] RegMcM1Addr = 7'h20;
+localparam integer RegMcM1Count = 19;
+localparam [31:0] RegMcM1Reset = 32'h0;
+localparam integer RegMcM1CountLsb = 0;  // [15:0] count: 16-bit, saturating
+localparam integer RegMcM1CountWidth = 16;
+localparam [15:0] RegMcM1CountReset = 16'h0;
 // MC_M2 (0x40 + i, i = 0 .. 18, ro): decided pairs with MAGIC-II macrocell i in the capture
-localparam logic [6:0] RegMcM2Addr = 7'h40;
-localparam int RegMcM2Count = 19;
-localparam logic [31:0] RegMcM2Reset = 32'h0;
-localparam int RegMcM2CountLsb = 0;  // [15:0] count: 16-bit, saturating
-localparam int RegMcM2CountWidth = 16;
-localparam logic [15:0] RegMcM2CountReset = 16'h0;
-localparam int RegsWriteDataBits = 19;  // the write data bits that rw registers hold ([RegsWriteDataBits-1:0])
+localparam [6:0] RegMcM2Addr = 7'h40;
+localparam integer RegMcM2Count = 19;
+localparam [31:0] RegMcM2Reset = 32'h0;
+localparam integer RegMcM2CountLsb = 0;  // [15:0] count: 16-bit, saturating
+localparam integer RegMcM2CountWidth = 16;
+localparam [15:0] RegMcM2CountReset = 16'h0;
+localparam integer RegsWriteDataBits = 19;  // the write data bits that rw registers hold ([RegsWriteDataBits-1:0])
 /* verilator lint_on UNUSEDPARAM */
 
 `ifndef TOPO_VETO_BOARD_REGS_PARAMS_ONLY
@@ -148,8 +148,8 @@ wire regs_wr_az_timeout = (reg_addr_i == RegAzTimeoutAddr);
 // Read: per region, whether reg_addr_i lies in its group g (one-hot, all zero for an
 // address outside the region), and the readable values by address, the value at
 // base + k in bits [W*k +: W] (0 where nothing is read).
-localparam int RegsLoGroups = 4;  // 0x00 .. 0x0f: the single registers
-localparam int RegsLoWidth = 32;  // bits of each value
+localparam integer RegsLoGroups = 4;  // 0x00 .. 0x0f: the single registers
+localparam integer RegsLoWidth = 32;  // bits of each value
 wire [3:0] regs_lo_group_hit;
 assign regs_lo_group_hit[0] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h0);
 assign regs_lo_group_hit[1] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h1);
@@ -159,7 +159,7 @@ wire [32*16-1:0] regs_lo_table = {
   32'h0,  // 0x0f nothing
   32'h0,  // 0x0e nothing
   32'h0,  // 0x0d nothing
-  {31'h0, az_stale},  // 0x0c STATUS
+  {31'h0, core_az_stale_o},  // 0x0c STATUS
   {16'h0, az_timeout_q},  // 0x0b AZ_TIMEOUT
   {13'h0, m2_mask_q},  // 0x0a MASK_M2
   {13'h0, m1_mask_q},  // 0x09 MASK_M1
@@ -173,8 +173,8 @@ wire [32*16-1:0] regs_lo_table = {
   {30'h0, mode_q},  // 0x01 MODE
   {15'h0, az_valid_q, az_turn_q}  // 0x00 AZ
 };
-localparam int RegsMcM1Groups = 5;  // 0x20 .. 0x33: MC_M1
-localparam int RegsMcM1Width = 16;  // bits of each value
+localparam integer RegsMcM1Groups = 5;  // 0x20 .. 0x33: MC_M1
+localparam integer RegsMcM1Width = 16;  // bits of each value
 wire [4:0] regs_mc_m1_group_hit;
 assign regs_mc_m1_group_hit[0] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h0);
 assign regs_mc_m1_group_hit[1] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h1);
@@ -184,8 +184,8 @@ assign regs_mc_m1_group_hit[4] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] =
 wire [16*20-1:0] regs_mc_m1_table = {
   16'h0, m1_mc_count  // MC_M1[18] (top) .. [0]
 };
-localparam int RegsMcM2Groups = 5;  // 0x40 .. 0x53: MC_M2
-localparam int RegsMcM2Width = 16;  // bits of each value
+localparam integer RegsMcM2Groups = 5;  // 0x40 .. 0x53: MC_M2
+localparam integer RegsMcM2Width = 16;  // bits of each value
 wire [4:0] regs_mc_m2_group_hit;
 assign regs_mc_m2_group_hit[0] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h0);
 assign regs_mc_m2_group_hit[1] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h1);

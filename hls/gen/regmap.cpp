@@ -486,36 +486,36 @@ std::string write_verilog(const RegMap& map, const Provenance& p) {
   o << "`ifndef TOPO_VETO_BOARD_REGS_READ\n\n";
   o << "/* verilator lint_off UNUSEDPARAM */  // the whole map, whether the board top uses it "
        "or not\n";
-  o << "localparam int RegsAddrBits = " << ab << ";  // word address bits\n";
-  o << "localparam int RegsDataBits = " << bus.data_bits << ";\n";
-  o << "localparam int RegsWriteLatency = " << bus.write_latency
+  o << "localparam integer RegsAddrBits = " << ab << ";  // word address bits\n";
+  o << "localparam integer RegsDataBits = " << bus.data_bits << ";\n";
+  o << "localparam integer RegsWriteLatency = " << bus.write_latency
     << ";  // edges from a write presented to the register holding it\n";
-  o << "localparam int RegsReadLatency = " << bus.read_latency
+  o << "localparam integer RegsReadLatency = " << bus.read_latency
     << ";  // cycles from reg_addr_i to reg_rdata_o\n\n";
   for (const Register& r : map.regs) {
     const std::string R = "Reg" + camel(r.name);
     o << "// " << reg_title(map, r) << "\n";
-    o << "localparam logic [" << ab - 1 << ":0] " << R << "Addr = " << vhex(ab, r.addr, addr_digits(bus)) << ";\n";
-    if (r.is_array) o << "localparam int " << R << "Count = " << r.count << ";\n";
-    o << "localparam logic [" << bus.data_bits - 1 << ":0] " << R
+    o << "localparam [" << ab - 1 << ":0] " << R << "Addr = " << vhex(ab, r.addr, addr_digits(bus)) << ";\n";
+    if (r.is_array) o << "localparam integer " << R << "Count = " << r.count << ";\n";
+    o << "localparam [" << bus.data_bits - 1 << ":0] " << R
       << "Reset = " << vhex(bus.data_bits, r.reset()) << ";\n";
     for (const Field& f : r.fields) {
       const std::string F = R + camel(f.name);
-      o << "localparam int " << F << "Lsb = " << f.lsb << ";  // [" << f.msb;
+      o << "localparam integer " << F << "Lsb = " << f.lsb << ";  // [" << f.msb;
       if (f.msb != f.lsb) o << ":" << f.lsb;
       o << "] " << f.name << ": " << f.doc << "\n";
-      o << "localparam int " << F << "Width = " << f.width() << ";\n";
-      o << "localparam logic [" << f.width() - 1 << ":0] " << F
+      o << "localparam integer " << F << "Width = " << f.width() << ";\n";
+      o << "localparam [" << f.width() - 1 << ":0] " << F
         << "Reset = " << vhex(f.width(), f.reset) << ";\n";
       for (const Value& v : f.values)
-        o << "localparam logic [" << f.width() - 1 << ":0] " << F << camel(v.name) << " = "
+        o << "localparam [" << f.width() - 1 << ":0] " << F << camel(v.name) << " = "
           << vhex(f.width(), v.value) << ";  // " << v.doc << "\n";
     }
   }
   unsigned write_bits = 0;
   for (const Register& r : map.regs)
     if (r.access == Access::rw) write_bits = std::max(write_bits, r.data_width());
-  o << "localparam int RegsWriteDataBits = " << write_bits
+  o << "localparam integer RegsWriteDataBits = " << write_bits
     << ";  // the write data bits that rw registers hold ([RegsWriteDataBits-1:0])\n";
   o << "/* verilator lint_on UNUSEDPARAM */\n\n";
   o << "`ifndef TOPO_VETO_BOARD_REGS_PARAMS_ONLY\n\n";
@@ -533,10 +533,10 @@ std::string write_verilog(const RegMap& map, const Provenance& p) {
        "// base + k in bits [W*k +: W] (0 where nothing is read).\n";
   for (const Region& rg : map.regions()) {
     const std::string P = "Regs" + camel(rg.name);
-    o << "localparam int " << P << "Groups = " << rg.groups << ";  // "
+    o << "localparam integer " << P << "Groups = " << rg.groups << ";  // "
       << hex(rg.base, addr_digits(bus)) << " .. " << hex(rg.base + 4 * rg.groups - 1, addr_digits(bus))
       << (rg.array ? ": " + rg.array->name : ": the single registers") << "\n";
-    o << "localparam int " << P << "Width = " << rg.width << ";  // bits of each value\n";
+    o << "localparam integer " << P << "Width = " << rg.width << ";  // bits of each value\n";
     o << "wire [" << rg.groups - 1 << ":0] regs_" << rg.name << "_group_hit;\n";
     // The region by the bits above the group index, when the region is aligned to its
     // power-of-two span, and the group by its index bits; else the group by all the bits.

@@ -189,9 +189,9 @@ TEST(RegMapTool, TheMutantSwapsExactlyTwoDecodes) {
                 (dir / "bad.vh").string()).status, 0);
   const std::string good = read(dir / "good.vh");
   const std::string bad = read(dir / "bad.vh");
-  EXPECT_NE(good.find("localparam logic [6:0] RegMaskM1Addr = 7'h09;"), std::string::npos);
-  EXPECT_NE(bad.find("localparam logic [6:0] RegMaskM1Addr = 7'h0a;"), std::string::npos);
-  EXPECT_NE(bad.find("localparam logic [6:0] RegMaskM2Addr = 7'h09;"), std::string::npos);
+  EXPECT_NE(good.find("localparam [6:0] RegMaskM1Addr = 7'h09;"), std::string::npos);
+  EXPECT_NE(bad.find("localparam [6:0] RegMaskM1Addr = 7'h0a;"), std::string::npos);
+  EXPECT_NE(bad.find("localparam [6:0] RegMaskM2Addr = 7'h09;"), std::string::npos);
   EXPECT_NE(bad.find("DELIBERATELY BROKEN"), std::string::npos);
   EXPECT_EQ(run(regs + " --mutate swap_decode --swap MASK_M1,NOPE --verilog " +
                 (dir / "x.vh").string()).status, 2);

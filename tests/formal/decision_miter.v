@@ -25,8 +25,8 @@
 `endif
 
 module decision_miter #(
-  parameter int CTL_LAG   = 9,  // steps from presented controls to the decision using them
-  parameter int STALE_LAG = 3   // steps from the az_stale status to the decision using it
+  parameter integer CTL_LAG   = 9,  // steps from presented controls to the decision using them
+  parameter integer STALE_LAG = 3   // steps from the az_stale status to the decision using it
 ) (
   input  wire        clk_i,        // clock of the core and the miter
   input  wire        rst_i,        // synchronous reset of the core (free)

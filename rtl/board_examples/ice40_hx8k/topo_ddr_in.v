@@ -14,7 +14,7 @@
 // CLOCK_ENABLE is left unconnected: the I/O tile then enables its registers (constant 1).
 
 module topo_ddr_in #(
-  parameter int Width = 1  // number of lines
+  parameter integer Width = 1  // number of lines
 ) (
   input  wire             clk_i,     // sampling clock (the core clock, from a global buffer)
   input  wire [Width-1:0] d_i,       // pins: the asynchronous lines (package pins)

@@ -5,10 +5,11 @@
 // cleared. So a count never wraps silently, never skips and never loses an event.
 
 module counter_checker #(
-  parameter int Width    = 5,  // counter width (the logic is the same for every width; 5 keeps a
-                               // wrap within 40 steps, so the broken copy fails fast)
-  parameter int SegWidth = 2   // segment width: three segments (2, 2 and 1 bits), so carries
-                               // between segments and a narrower top segment are covered
+  // Width 5 keeps a wrap within 40 steps, so the broken copy fails fast (the logic is the same
+  // for every width); SegWidth 2 makes three segments (2, 2 and 1 bits), so carries between
+  // segments and a narrower top segment are covered.
+  parameter integer Width    = 5,  // counter width
+  parameter integer SegWidth = 2   // segment width
 ) (
   input  wire clk_i,  // clock
   input  wire clr_i,  // synchronous clear (reset or CLEAR)
@@ -16,8 +17,8 @@ module counter_checker #(
   output wire ok_o    // 1 while the counter behaves as stated above
 );
 
-  localparam int NumSeg  = (Width + SegWidth - 1) / SegWidth;
-  localparam int Latency = NumSeg + 2;  // cycles from inc_i to count_o
+  localparam integer NumSeg  = (Width + SegWidth - 1) / SegWidth;
+  localparam integer Latency = NumSeg + 2;  // cycles from inc_i to count_o
 
   wire [Width-1:0] count;
   topo_veto_board_counter #(.Width(Width), .SegWidth(SegWidth)) u_counter (

@@ -4,7 +4,7 @@
 // board smoke test must then miss the short coincidence that only a falling edge samples.
 
 module topo_ddr_in #(
-  parameter int Width = 1  // number of lines
+  parameter integer Width = 1  // number of lines
 ) (
   input  wire             clk_i,     // sampling clock
   input  wire [Width-1:0] d_i,       // pins

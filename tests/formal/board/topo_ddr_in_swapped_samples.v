@@ -4,7 +4,7 @@
 // give them. The board smoke test must then pair L1 samples 37 apart and miss those 35 apart.
 
 module topo_ddr_in #(
-  parameter int Width = 1  // number of lines
+  parameter integer Width = 1  // number of lines
 ) (
   input  wire             clk_i,     // sampling clock
   input  wire [Width-1:0] d_i,       // pins
