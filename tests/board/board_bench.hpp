@@ -95,14 +95,8 @@ class BoardBench {
       strobe |= apply(pending_.front());
       pending_.pop_front();
     }
-    in.az_turn = controls_.az_turn;
-    in.az_valid = controls_.az_valid;
-    in.mode = controls_.mode;
-    in.m1_delay = controls_.m1_delay;
-    in.m2_delay = controls_.m2_delay;
-    in.m1_mask = controls_.m1_mask;
-    in.m2_mask = controls_.m2_mask;
-    in.az_timeout_ms = controls_.az_timeout_ms;
+#define TOPO_CONTROL(port, field, type, width, format, doc) in.field = controls_.field;
+#include "topo/board_interface.def"
     in.az_strobe = strobe;
     const BoardOutputs want = reference_.step(in);
     if (want.decision_valid && !rst) {
@@ -233,15 +227,10 @@ class BoardBench {
     top_->m2_mc_i = static_cast<std::uint32_t>(m2.mc.to_ulong());
   }
 
+  // The held slow-control fields the registers drive (topo/board_interface.def).
   struct Controls {
-    std::uint16_t az_turn = 0;
-    bool az_valid = false;
-    unsigned mode = 0;
-    unsigned m1_delay = 0;
-    unsigned m2_delay = 0;
-    Pattern m1_mask;
-    Pattern m2_mask;
-    std::uint16_t az_timeout_ms = 0;
+#define TOPO_CONTROL(port, field, type, width, format, doc) type field{};
+#include "topo/board_interface.def"
   };
 
   std::unique_ptr<VerilatedContext> context_;
