@@ -66,14 +66,19 @@ target_compile_definitions(topo-bench-cosim PRIVATE TOPO_IVERILOG="${IVERILOG_BI
 topo_warnings(topo-bench-cosim)
 
 if(TOPO_SANITIZE)
-  # Verilator's bundled FST writer (gtkwave's fstapi.c, included by verilated_fst_c.cpp) stores
-  # to unaligned addresses and shifts negative values by design: UBSan is off for it alone.
-  set_source_files_properties("${VERILATOR_ROOT}/include/verilated_fst_c.cpp" PROPERTIES
-    COMPILE_OPTIONS "-fno-sanitize=undefined")
-  # Verilator's trace code (verilated_trace.h, chgQData, inlined into the generated trace
-  # functions) reads a 64-bit signal from its 32-bit-aligned trace buffer by design; the cores'
-  # 40-bit signals (two samples of a telescope's 20 lines) reach it. Only the alignment check is
-  # off, for the Verilated models' library alone; the native kernel instantiated there is also
-  # compiled with every check by the tests that use it directly (tests/hls, KernelTableEnable).
+  # The code Verilator writes for the cores and its runtime (verilated*.cpp, with gtkwave's FST
+  # writer, which stores to unaligned addresses by design) are not the project's C++: they build
+  # without the sanitizers, at -O3, as in the plain build. The project's side of the models
+  # (models.cpp, the lockstep, the native kernel) keeps every check. The board, mutant and
+  # tests/hls models are built by Verilator's own makefiles and so are never instrumented.
+  get_target_property(rtl_model_sources topo_rtl_models SOURCES)
+  foreach(src ${rtl_model_sources})
+    if(src MATCHES "/Vtopo_veto_core_[^/]*\\.cpp$" OR src MATCHES "^${VERILATOR_ROOT}/include/")
+      set_source_files_properties("${src}" PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-O3")
+    endif()
+  endforeach()
+  # Verilator's trace code (verilated_trace.h, chgQData) reads a 64-bit signal from its
+  # 32-bit-aligned trace buffer by design, and models.cpp includes it: the alignment check alone
+  # is off for that file's target.
   target_compile_options(topo_rtl_models PRIVATE -fno-sanitize=alignment)
 endif()
