@@ -5,6 +5,7 @@
 // kernel and the Verilated RTL together and fails on the first step where any output differs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -134,6 +135,37 @@ TEST_P(RtlFaults, AzNotWrittenFailsOpenRaisesTheFlagAndResumes) {
     ++(rise >= stale_from && rise <= resume_step + 2 ? vetoes_while_stale : vetoes_otherwise);
   EXPECT_EQ(vetoes_while_stale, 0);
   EXPECT_GT(vetoes_otherwise, 0);
+}
+
+// The Az written at every offset from 4 steps before one of the age's millisecond ticks to 1
+// after (at every second tick, one offset each), every second time in two consecutive steps,
+// with a 2 ms limit: the firmware registers the age's next value a step ahead, with the writes
+// of this step and the last folded in, so a write just before a tick is where it could differ
+// from the reference's plain age (an age not cleared goes on from 2 ms: stale at once instead
+// of 2 ms later). The lockstep compares az_stale (and every decision) on every step.
+TEST_P(RtlFaults, AzWritesAtEveryOffsetFromATickAgeAsTheReference) {
+  ModelSet set = make_models(GetParam(), project_tables());
+  Stimulus st = scenario("accidental", 400, set.timing);
+  ASSERT_TRUE(st.az_writes.empty() && st.controls.empty()) << "a scenario without Az writes";
+  const std::int64_t T = set.timing.period_ps, ms = set.timing.cycles_per_age_unit;
+  constexpr int offsets = 6;
+  st.initial.az_timeout_ms = 2;
+  for (int j = 1; j <= offsets; ++j) {
+    const std::int64_t tick_step = 2 * j * ms;  // about where tick 2j falls (offsets cover it)
+    const std::int64_t step = tick_step - 4 + (j - 1);
+    st.az_writes.push_back(step * T);
+    if (j % 2 == 0) st.az_writes.push_back((step + 1) * T);
+  }
+  st.end_ps = std::max(st.end_ps, (2 * offsets + 1) * ms * T);
+  st.finalize();
+  const Observed o = run_observed(set, st);
+  ASSERT_TRUE(o.mismatch.empty()) << o.mismatch;
+  // Each write clears the age, and the second tick after it makes the Az stale again: the run
+  // exercises the flag.
+  int rises = 0;
+  for (std::size_t i = 0; i < o.stale_steps.size(); ++i)
+    rises += i == 0 || o.stale_steps[i] != o.stale_steps[i - 1] + 1;
+  EXPECT_GE(rises, offsets / 2);
 }
 
 // Glitches shorter than a period on every line, and pulses whose edges fall exactly on clock
