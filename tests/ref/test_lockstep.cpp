@@ -350,6 +350,42 @@ TEST(Lockstep, ChecksumsDifferBetweenSeeds) {
   EXPECT_NE(checksums_of(make("mixed", 300), {&a}).outputs, checksums_of(other, {&b}).outputs);
 }
 
+// The input hash covers every input of the list (topo/board_interface.def): each field, alone
+// at its highest bit, and the trigger lines' last samples change it.
+TEST(Lockstep, TheInputHashFollowsEveryInput) {
+  auto hash = [](const topo::RawInputs& in) {
+    topo::Fnv1a64 h;
+    topo::add_inputs(h, in);
+    return h.value();
+  };
+  using topo::BoardPortBits;  // the list's widths and types
+  using topo::Pattern;
+  const topo::RawInputs base;
+  const std::uint64_t h0 = hash(base);
+  // The highest bit of a field or of a telescope's lines (the falling edge's last line).
+  struct Top {
+    static void set(bool& line) { line = true; }
+    static void set(topo::Pattern& lines) { lines.set(topo::n_macrocells - 1); }
+  };
+#define TOPO_LINES(tel, kind, width, doc)            \
+  {                                                  \
+    topo::RawInputs in = base;                       \
+    Top::set(in.tel.fall.kind);                      \
+    EXPECT_NE(hash(in), h0) << #tel " " #kind;       \
+  }
+#define TOPO_CONTROL(port, field, type, width, format, doc)              \
+  {                                                                      \
+    topo::RawInputs in = base;                                           \
+    in.field = topo::from_port<type>(std::uint64_t{1} << ((width) - 1)); \
+    EXPECT_NE(hash(in), h0) << #field;                                   \
+  }
+#define TOPO_PULSE TOPO_CONTROL
+#include "topo/board_interface.def"
+  topo::RawInputs reset = base;
+  reset.reset = true;
+  EXPECT_NE(hash(reset), h0);
+}
+
 // The hash is FNV-1a 64: the published value of "a" (0x61) is 0xaf63dc4c8601ec8c.
 TEST(Lockstep, TheChecksumIsFnv1a64) {
   topo::Fnv1a64 h;

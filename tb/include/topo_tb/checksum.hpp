@@ -49,32 +49,16 @@ inline std::uint64_t packed(const BoardOutputs& out) {
   return word;
 }
 
-// The core's inputs, counted from the list: add_inputs() below names each of them.
-constexpr int n_input_ports() {
-  int n = 0;
-#define TOPO_LINES(tel, kind, width, doc) ++n;
-#define TOPO_CONTROL(port, field, type, width, format, doc) ++n;
+// Every input of one step: each port of the list (topo/board_interface.def) in port order, in
+// as many bytes as its width needs, lowest first; then the reset.
+inline void add_inputs(Fnv1a64& h, const RawInputs& in) {
+  constexpr auto bytes = [](int width) { return (width + 7) / 8; };
+#define TOPO_LINES(tel, kind, width, doc) h.add(packed_##kind(in.tel), bytes(width));
+#define TOPO_CONTROL(port, field, type, width, format, doc) \
+  h.add(port_value(in.field), bytes(width));
 #define TOPO_PULSE TOPO_CONTROL
 #include "topo/board_interface.def"
-  return n;
-}
-
-// Every field of one step's inputs. Written out, not expanded from the list: its byte layout
-// is that of the checksums recorded so far, which must stay comparable. A new input port
-// fails the assertion until it is added here (at the end).
-static_assert(n_input_ports() == 13, "add the new input to add_inputs()");
-inline void add_inputs(Fnv1a64& h, const RawInputs& in) {
-  for (const TelescopeLines* t : {&in.m1, &in.m2}) {
-    h.add(packed_l1(*t), 1);
-    h.add(packed_mc(*t), 5);
-  }
-  h.add(in.az_turn, 2);
-  h.add(std::uint64_t{in.az_valid} | std::uint64_t{in.az_strobe} << 1 |
-            std::uint64_t{in.reset} << 2 | std::uint64_t{in.mode} << 3,
-        1);
-  h.add(in.m1_delay | in.m2_delay << 8, 2);
-  h.add(in.m1_mask.to_ullong() | in.m2_mask.to_ullong() << n_macrocells, 5);
-  h.add(in.az_timeout_ms, 2);
+  h.add(std::uint64_t{in.reset}, 1);
 }
 
 // "0x" and 16 hex digits.

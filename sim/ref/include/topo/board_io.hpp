@@ -88,6 +88,12 @@ T from_port(std::uint64_t v);
 template <>
 inline bool from_port<bool>(std::uint64_t v) { return v != 0; }
 template <>
+inline unsigned from_port<unsigned>(std::uint64_t v) { return static_cast<unsigned>(v); }
+template <>
+inline std::uint16_t from_port<std::uint16_t>(std::uint64_t v) {
+  return static_cast<std::uint16_t>(v);
+}
+template <>
 inline Pattern from_port<Pattern>(std::uint64_t v) { return Pattern(v); }
 
 // One line per field, for mismatch reports.
