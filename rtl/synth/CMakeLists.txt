@@ -80,7 +80,8 @@ add_test(NAME synth_report_fits_hx8k
           -DBOARD_PCF=${synth_board_pcf} -DREQUIRE_CLOCK=${synth_test_require_clock}
           -DREQUIRE_CORE_CLOCK=${TOPO_SYNTH_TEST_REQUIRE_CORE_CLOCK}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_report.cmake)
-set_tests_properties(synth_report_fits_hx8k PROPERTIES LABELS synth TIMEOUT 900)
+# COST: started first by ctest -j on a machine without its cost data (164 s measured).
+set_tests_properties(synth_report_fits_hx8k PROPERTIES LABELS synth TIMEOUT 900 COST 164)
 
 # The report must fail (exit 1) when the design does not fit (the core on the smallest iCE40,
 # the LP384), when it exceeds its size budget (100 flip-flops) and, with --require-clock, when
