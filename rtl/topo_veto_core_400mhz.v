@@ -9,7 +9,7 @@
 //   412fb74145988c7597dc40be72a1ff545a7c3bfabaeadf753016af50a1c012a2  sim/include/topo/board_interface.def
 //   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
 //   ce162987c82af82143e4d5fa3c48d1cf171572e145af828f36ee8bfe75329e65  hls/include/topo_hls/config.hpp
-//   01e25454824df64d33c1f630a1d23bcaf08a0a1533b2fb074f2eb9b5f1167560  hls/include/topo_hls/kernel.hpp
+//   7cfda849cda380b5233512156a08c237eb836bc882f39235d21c24a096ccbf1e  hls/include/topo_hls/kernel.hpp
 //   3b47bebd23dc47ce1e45db059abe368616ec8d579f23b37bd45d5c2ac0b9c861  hls/include/topo_hls/ops.hpp
 //   3d83d8afe5005beff4b29b723e173e5a0b708c8718594c30fbf873f903847482  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp

@@ -1048,8 +1048,8 @@ struct VetoKernel {
 
   // Az age: a free-running millisecond tick; the age restarts at every Az write and saturates.
   // The Az is stale (decisions fail open) once its age reaches a non-zero limit; the compare
-  // and the flag are one register stage each (TIMING.md step 10). Every carry chain ends in a
-  // register: the tick is known one step ahead, and the age's increment and saturation are
+  // (two register stages) and the flag (one) lag the age by az_stale_lag_cycles (TIMING.md
+  // step 10). Every carry chain ends in a register: the tick is known one step ahead, and the age's increment and saturation are
   // registered every step, a write already taken into account (they are used only at a tick,
   // never the step after one).
   static void az_age_step(const State& q, State& d) {
