@@ -15,6 +15,7 @@ packages=(
   libssl-dev                    # SHA-256 of generator inputs (OpenSSL EVP)
   verilator                     # RTL lint and co-simulation
   iverilog                      # peer simulator for the benchmark
+  valgrind                      # callgrind: the benchmark's instructions per cycle
   yosys                         # synthesis reports and RTL read check
   nextpnr-ice40                 # place and route for the iCE40 report
   zlib1g-dev                    # FST waveform writer used by Verilator traces

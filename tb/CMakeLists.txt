@@ -61,8 +61,10 @@ find_program(IVERILOG_BIN iverilog REQUIRED)
 find_program(VVP_BIN vvp REQUIRED)
 add_executable(topo-bench-cosim src/bench_cosim.cpp)
 target_link_libraries(topo-bench-cosim PRIVATE topo_rtl_models Boost::program_options)
+# valgrind's callgrind counts the instructions per cycle of --instructions.
+find_program(VALGRIND_BIN valgrind REQUIRED)
 target_compile_definitions(topo-bench-cosim PRIVATE TOPO_IVERILOG="${IVERILOG_BIN}"
-  TOPO_VVP="${VVP_BIN}" TOPO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  TOPO_VVP="${VVP_BIN}" TOPO_VALGRIND="${VALGRIND_BIN}" TOPO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 topo_warnings(topo-bench-cosim)
 
 if(TOPO_SANITIZE)

@@ -60,3 +60,27 @@ gtest_discover_tests(test_rtl_corrupted DISCOVERY_TIMEOUT 60)
 topo_cosim_test(test_topo_cosim_cli)
 target_compile_definitions(test_topo_cosim_cli PRIVATE TOPO_COSIM_BIN="$<TARGET_FILE:topo-cosim>")
 add_dependencies(test_topo_cosim_cli topo-cosim)
+
+# topo-bench-cosim --instructions: callgrind counts the instructions of each co-simulation loop
+# per cycle, a figure that does not depend on the machine's load or clock. Neither test exists
+# in the sanitizer build: valgrind cannot run an ASan binary, and instrumented code would not be
+# what the figures describe.
+if(NOT TOPO_SANITIZE)
+  topo_cosim_test(test_bench_cosim_cli)
+  target_compile_definitions(test_bench_cosim_cli PRIVATE
+    TOPO_BENCH_COSIM_BIN="$<TARGET_FILE:topo-bench-cosim>")
+  add_dependencies(test_bench_cosim_cli topo-bench-cosim)
+  # The co-simulation must not get slower: a change that makes the Verilated RTL or the full
+  # lockstep at 200 MHz cost more instructions per cycle than these budgets fails CI. Measured
+  # 2026-12-22 on the default stimulus's first 200000 cycles:
+  # RTL 1976, lockstep 4607; the budgets leave 6% for compiler and library differences. Raise
+  # them only with the measurement and the reason in the commit.
+  set(TOPO_COSIM_MAX_RTL_INSTRUCTIONS 2100)
+  set(TOPO_COSIM_MAX_LOCKSTEP_INSTRUCTIONS 4900)
+  add_test(NAME cosim_instructions_within_budget
+    COMMAND topo-bench-cosim --instructions --clock-mhz 200
+            --max-rtl ${TOPO_COSIM_MAX_RTL_INSTRUCTIONS}
+            --max-lockstep ${TOPO_COSIM_MAX_LOCKSTEP_INSTRUCTIONS}
+            --work-dir "${CMAKE_CURRENT_BINARY_DIR}/instructions-work"
+            --json "${CMAKE_CURRENT_BINARY_DIR}/instructions.json")
+endif()

@@ -11,13 +11,21 @@
 
 namespace topo::tb {
 
+// The refusal of checked_port(), out of line: the check runs for every port on every cycle,
+// and the message's string work kept it from inlining (about 18 instructions a port).
+[[noreturn, gnu::cold, gnu::noinline]] inline void refuse_port(std::uint64_t value,
+                                                                std::uint64_t max_value,
+                                                                const char* port) {
+  throw std::out_of_range(std::string(port) + " " + std::to_string(value) + " exceeds " +
+                          std::to_string(max_value));
+}
+
 // A field's value for its port of `width` bits; a value the port cannot hold is refused, as
 // the board's registers would refuse it.
 inline std::uint64_t checked_port(std::uint64_t value, int width, const char* port) {
   const std::uint64_t max_value = (std::uint64_t{1} << width) - 1;
   if (value > max_value)
-    throw std::out_of_range(std::string(port) + " " + std::to_string(value) + " exceeds " +
-                            std::to_string(max_value));
+    refuse_port(value, max_value, port);
   return value;
 }
 
