@@ -2,59 +2,23 @@
 // are computed from callgrind runs of the loops alone, the budgets fail the run when exceeded,
 // and bad options are usage errors that write nothing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
+#include "tool_test_util.hpp"
+
+namespace topo::tb {
 namespace {
 
-namespace fs = std::filesystem;
-
-struct ToolRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class BenchCosimCli : public ::testing::Test {
+class BenchCosimCli : public ToolTest {
  protected:
-  fs::path dir;
-  void SetUp() override {
-    char pattern[] = "/tmp/topo-bench-cli-XXXXXX";
-    dir = mkdtemp(pattern);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-
-  ToolRun run(const std::string& args) {
-    const std::string cmd = "cd '" + dir.string() + "' && '" + TOPO_BENCH_COSIM_BIN + "' " +
-                            args + " >stdout 2>stderr";
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "stdout"), slurp(dir / "stderr")};
-  }
+  BenchCosimCli() : ToolTest(TOPO_BENCH_COSIM_BIN) {}
 
   nlohmann::json counts(const std::string& args, const std::string& json) {
     const ToolRun r = run("--instructions --work-dir work --json " + json + " " + args);
     EXPECT_EQ(r.status, 0) << r.out << r.err;
     return nlohmann::json::parse(slurp(dir / json));
-  }
-
-  // Exit 2, the phrase on stderr, and no JSON written.
-  void expect_usage_error(const std::string& args, const std::string& phrase) {
-    const ToolRun r = run(args + " --json never.json");
-    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
-    EXPECT_NE(r.err.find(phrase), std::string::npos) << args << ": " << r.err;
-    EXPECT_FALSE(fs::exists(dir / "never.json")) << args;
   }
 };
 
@@ -110,3 +74,4 @@ TEST_F(BenchCosimCli, AFigureOverItsBudgetFailsTheRunAndSaysSo) {
 }
 
 }  // namespace
+}  // namespace topo::tb

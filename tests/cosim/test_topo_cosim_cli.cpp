@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cosim_test_util.hpp"
+#include "tool_test_util.hpp"
 #include "topo_tb/event_driver.hpp"
 #include "topo_tb/stimulus.hpp"
 
@@ -20,41 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct ToolRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class TopoCosimCli : public ::testing::Test {
+class TopoCosimCli : public ToolTest {
  protected:
-  fs::path dir;
-  void SetUp() override {
-    char pattern[] = "/tmp/topo-cosim-cli-XXXXXX";
-    dir = mkdtemp(pattern);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-
-  ToolRun run(const std::string& args) {
-    const std::string cmd = "cd '" + dir.string() + "' && '" + TOPO_COSIM_BIN + "' " + args +
-                            " >stdout 2>stderr";
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "stdout"), slurp(dir / "stderr")};
-  }
-
-  // Exit 2, the phrase on stderr, and no JSON written.
-  void expect_usage_error(const std::string& args, const std::string& phrase) {
-    const ToolRun r = run(args + " --json never.json");
-    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
-    EXPECT_NE(r.err.find(phrase), std::string::npos) << args << ": " << r.err;
-    EXPECT_FALSE(fs::exists(dir / "never.json")) << args;
-  }
+  TopoCosimCli() : ToolTest(TOPO_COSIM_BIN) {}
 };
 
 // The value of the summary row `label`: the text after the two-space indent and the 21 wide
