@@ -73,8 +73,9 @@ struct Timing {
 
 // Steps one model over the first `cycles` inputs; the checksum is the one tb_bench.v computes.
 // Never inlined: --instructions counts the instructions inside counted_run(), which calls it.
-[[gnu::noinline]] Timing run_alone(topo::BoardModel& model, const std::vector<topo::RawInputs>& inputs,
-                 std::size_t cycles) {
+[[gnu::noinline]] Timing run_alone(topo::BoardModel& model,
+                                   const std::vector<topo::RawInputs>& inputs,
+                                   std::size_t cycles) {
   Timing t;
   const auto start = Clock::now();
   for (std::size_t n = 0; n < cycles; ++n)
@@ -123,8 +124,6 @@ struct IcarusRun {
   double run_seconds = 0;
   std::uint64_t checksum = 0;
 };
-
-
 
 int run_command(const std::string& command) { return std::system(command.c_str()); }
 
@@ -234,7 +233,6 @@ std::string shell_quote(const std::string& s) {
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
 }
-
 
 struct InstructionCount {
   std::uint64_t instructions = 0;
@@ -407,6 +405,8 @@ int run_timed(const Settings& settings) {
   row("Verilator / Icarus (RTL alone, same stimulus)", ratio.str());
   row("outputs, Verilator vs Icarus (checksum)", same_outputs ? "identical" : "DIFFERENT");
   row("target: Verilated RTL >= 20 M cycles/s", verilator_rate >= 20e6 ? "met" : "not met");
+  row("target: full lockstep >= 7 M cycles/s",
+      lockstep.cycles_per_second >= 7e6 ? "met" : "not met");
 
   if (!json_path.empty()) {
     nlohmann::json j = {{"clock_mhz", mhz},
@@ -465,6 +465,14 @@ int main(int argc, char** argv) {
     if (s.repeats < 1) throw std::invalid_argument("--repeat must be at least 1");
     if (s.scenario.events < 1) throw std::invalid_argument("--events must be at least 1");
     if (s.count_cycles < 1) throw std::invalid_argument("--cycles must be at least 1");
+    // Options of one mode are refused in the other, rather than silently ignored.
+    const bool counting = instructions || vm.count("count-steps");
+    if (!counting && !vm["cycles"].defaulted())
+      throw std::invalid_argument("--cycles needs --instructions");
+    for (const char* timed_only : {"repeat", "icarus-cycles"})
+      if (counting && !vm[timed_only].defaulted())
+        throw std::invalid_argument(std::string("--") + timed_only +
+                                    " is for the timed benchmark, not --instructions");
     for (const char* budget : {"max-rtl", "max-lockstep"}) {
       if (!vm.count(budget)) continue;
       if (!instructions)

@@ -37,6 +37,9 @@ TEST_F(BenchCosimCli, BadOptionsAreUsageErrorsNamingTheOption) {
   expect_usage_error("--instructions --cycles 0", "--cycles must be at least 1");
   expect_usage_error("--count-steps everything", "--count-steps must be lockstep, rtl");
   expect_usage_error("--instructions --clock-mhz 150", "150");
+  expect_usage_error("--cycles 5000", "--cycles needs --instructions");
+  expect_usage_error("--instructions --repeat 5", "--repeat is for the timed benchmark");
+  expect_usage_error("--instructions --icarus-cycles 10", "--icarus-cycles is for the timed");
 }
 
 // Every loop's figure comes from its own callgrind run; the lockstep steps all three models and
