@@ -13,9 +13,8 @@ endif()
 
 # -DTOPO_SANITIZE=ON builds everything with AddressSanitizer and UndefinedBehaviorSanitizer.
 option(TOPO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# They build at -O1, the level the sanitizers' documentation recommends: a test TU compiles 2.4x
-# faster than at -O3 under the sanitizers (test_rtl_timing.cpp: 12 s against 29 s, measured
-# 2026-12-15), which keeps CI's sanitizer stage within its budget.
+# They build at -O1, the level the sanitizers' documentation recommends: it compiles the test
+# TUs much faster than -O3, which keeps CI's sanitizer stage within its budget.
 if(TOPO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
     -O1)

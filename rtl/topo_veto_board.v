@@ -1,42 +1,15 @@
-// Topo-trigger veto board: the vendor-neutral top level around the generated 200 MHz core.
-// Hand-written (not generated); vendor specifics (clock primitives, pins) live in
-// rtl/board_examples/.
-//
-// - The asynchronous trigger inputs (2 x 19 macrocell lines, 2 L1 lines) are sampled on both
-//   clock edges by DDR input registers (topo_ddr_in: the I/O cells' input registers; the
-//   generic rtl/topo_ddr_in.v, or a board's vendor cell of the same name, e.g.
-//   board_examples/ice40_hx8k/topo_ddr_in.v), which are the first synchronizer stage; the
-//   core's one-flop synchronizers (m1_sync0_q, m2_sync0_q) are the second, and the only other
-//   flip-flops on these lines: the co-simulated design is the one on the board. The core takes
-//   each telescope's lines as {fall, rise}: at rising edge n it registers the sample of rising
-//   edge n - 1 (rise) and that of the falling edge half a period later (fall). The path from
-//   the falling-edge registers into the core is a half-cycle path (T/2, about 2.5 ns at the
-//   iCE40 board's 201 MHz): nothing may sit between them, so the pins go to topo_ddr_in and
-//   its outputs to the core with no logic in between.
-// - The external reset (asynchronous, active low) is synchronized here: asserted at once,
-//   released four clock edges after rst_ni rises; the core gets it as its synchronous reset.
-// - A slow-control register block on a simple synchronous bus in the clk_i domain (a bridge
-//   from UART, SPI or the experiment's bus sits in front of it, outside this file). After reset
-//   az_valid is 0, so the board fails open (never vetoes) until the Az is written.
-// - Built to run at the board clock (201 MHz on the iCE40; the board logic alone, with the
-//   core replaced by registers, places above 220 MHz): the bus is registered on the way in
-//   (a write takes effect RegsWriteLatency = 3 edges after it is presented), the read
-//   multiplexer is a pipeline of two address registers and three stages (RegsReadLatency = 5
-//   cycles from reg_addr_i to reg_rdata_o; one read may start every cycle; a read presented in
-//   any cycle after a write's returns the written value; both latencies are stated in the
-//   register description and checked by tests/board), and the counters are pipelined
-//   (topo_veto_board_counter.v: a count read back is exact, never torn, but a few cycles old:
-//   it leaves out the events of the last 5 (16-bit) or 7 (32-bit) cycles before the read's
-//   sampling).
-//
-// Register map: rtl/topo_veto_board_regs.txt is its one description (addresses, fields, reset
-// values, access); topo-regmap writes from it rtl/topo_veto_board_regs.vh, included below (the
-// addresses, the write decode, the read multiplexer's group decodes and its readable values by
-// address: no address is written here by hand), the slow-control header
-// rtl/topo_veto_board_regs.hpp and the table in README.md ("The board's registers").
+// Topo-trigger veto board: the vendor-neutral, hand-written top level around the generated
+// 200 MHz core; docs/board.md describes it, board/examples/ holds the vendor shells.
+// - The trigger pins go to the DDR input registers (topo_ddr_in, the first synchronizer stage)
+//   and from them to the core with nothing in between: the falling-edge sample reaches the core
+//   on a half-cycle path, so no logic may sit on it.
+// - The external reset is synchronized here: asserted at once, released four edges later.
+// - The slow-control bus, the read multiplexer and the counters are pipelined so that the board
+//   logic runs at the core's clock; the latencies are stated in the register description,
+//   from which topo-regmap writes the include below (no address is written here by hand).
 
 module topo_veto_board (
-  input  wire        clk_i,         // board clock, 200 MHz (from a PLL, see board_examples/)
+  input  wire        clk_i,         // board clock, 200 MHz (from a PLL, see board/examples/)
   input  wire        rst_ni,        // external reset, asynchronous, active low
   input  wire        m1_l1_i,       // MAGIC-I L1 trigger line (asynchronous; DDR-sampled)
   input  wire [18:0] m1_mc_i,       // MAGIC-I macrocell lines (asynchronous; DDR-sampled)
@@ -133,7 +106,7 @@ module topo_veto_board (
 
   // The registers whose write strobe loads more than 15 flip-flops hold their value with an
   // AND-OR instead of a load enable: nextpnr puts enables of that fanout on global buffers, and
-  // the trip to the buffer at the die's edge (3-4 ns) was the board's limit; Yosys 0.23 maps
+  // the trip to the buffer at the die's edge (3-4 ns) would limit the board's clock; Yosys maps
   // the AND-OR into the LUT in front of each flip-flop (the same as synth_ice40
   // -dffe_min_ce_use, without changing the flow). MODE and DELAY (10 flip-flops) keep theirs.
   always @(posedge clk_i) begin

@@ -80,7 +80,7 @@ add_test(NAME synth_report_fits_hx8k
           -DBOARD_PCF=${synth_board_pcf} -DREQUIRE_CLOCK=${synth_test_require_clock}
           -DREQUIRE_CORE_CLOCK=${TOPO_SYNTH_TEST_REQUIRE_CORE_CLOCK}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_report.cmake)
-# COST: started first by ctest -j on a machine without its cost data (164 s measured).
+# COST (its run time in seconds): started first by ctest -j on a machine without cost data.
 set_tests_properties(synth_report_fits_hx8k PROPERTIES LABELS synth TIMEOUT 900 COST 164)
 
 # The report must fail (exit 1) when the design does not fit (the core on the smallest iCE40,

@@ -42,11 +42,10 @@ using nlohmann::json;
 
 namespace {
 
-// The flow's defaults, in one place. rtl/synth/README.md ("What was tried") gives the measured
-// worst-of-seeds figures behind each choice: the placer's timing weight 20 (default 10) raised
-// the worst seed of a deeply pipelined design and did not lower the core's.
-// -dffe_min_ce_use 20: a clock enable shared by fewer flip-flops stays in the LUTs; nextpnr
-// would promote such enables to global buffers, whose long input nets limited the core (rtl/synth/README.md).
+// The flow's defaults, in one place. The placer's timing weight 20 (default 10) raises the worst
+// seed of deeply pipelined logic without lowering the core's (docs/measurements.md).
+// -dffe_min_ce_use 20: a clock enable shared by fewer flip-flops stays in the LUTs, since
+// nextpnr would promote it to a global buffer whose long input net limits the clock.
 const char* const default_ice40_synth_options = "-dffe_min_ce_use 20";  // appended to synth_ice40
 const char* const default_nextpnr_options = "--placer-heap-timingweight 20";  // every run
 const char* const default_seeds = "1,2,3,4,5";       // placement seeds; the worst is reported
@@ -103,7 +102,7 @@ struct Options {
   std::string board_pcf;
   double target_mhz = 200.0;
   bool require_clock = false;
-  // The core's size budget on the iCE40 (issue 11): LUT4s and flip-flops after synth_ice40.
+  // The core's size budget on the iCE40: LUT4s and flip-flops after synth_ice40.
   long max_ice40_luts = 1500;
   long max_ice40_ffs = 1200;
 };
@@ -490,7 +489,7 @@ json latency_from_cosim(const Options& o) {
   l["latency_ns_max"] = c.at("latency_ns_max");
   if (c.at("latency_ns_max").is_null())
     throw ReportError("co-simulation " + o.cosim_json + " decided no pair: no latency");
-  // The deadline is the timing contract's (issue 11), as the co-simulation reports it; the
+  // The deadline is the timing contract's, as the co-simulation reports it; the
   // report keeps no figure of its own.
   if (c.contains("decision_deadline_ns") && c.at("decision_deadline_ns").is_number()) {
     const double deadline = c.at("decision_deadline_ns").get<double>();

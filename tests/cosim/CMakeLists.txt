@@ -71,10 +71,9 @@ if(NOT TOPO_SANITIZE)
     TOPO_BENCH_COSIM_BIN="$<TARGET_FILE:topo-bench-cosim>")
   add_dependencies(test_bench_cosim_cli topo-bench-cosim)
   # The co-simulation must not get slower: a change that makes the Verilated RTL or the full
-  # lockstep at 200 MHz cost more instructions per cycle than these budgets fails CI. Measured
-  # 2026-12-22 on the default stimulus's first 200000 cycles: RTL 1976, lockstep 4607; the
-  # budgets leave 6% for compiler and library differences. Raise them only with the
-  # measurement and the reason in the commit.
+  # lockstep at 200 MHz cost more instructions per cycle than these budgets fails CI. They
+  # leave about 6% above the figures in docs/measurements.md for compiler and library
+  # differences; raise them only with a new measurement there and the reason in the commit.
   set(TOPO_COSIM_MAX_RTL_INSTRUCTIONS 2100)
   set(TOPO_COSIM_MAX_LOCKSTEP_INSTRUCTIONS 4900)
   add_test(NAME cosim_instructions_within_budget

@@ -58,8 +58,8 @@ TEST_F(BenchCosimCli, EachLoopIsCountedAndTheLockstepCostsMoreThanItsModels) {
 }
 
 // Only the loop is counted, not the tables, the stimulus or the models' construction: the
-// figure per cycle stays the same when the loop runs twice as long. (Counted from the start of
-// the program, the setup's 30 million instructions make the figures 5117 and 3630, measured.)
+// figure per cycle stays the same when the loop runs twice as long (counted from the start of
+// the program, the setup's instructions would dominate a short run).
 TEST_F(BenchCosimCli, OnlyTheLoopIsCountedSoTheFigurePerCycleDoesNotDependOnItsLength) {
   const double shorter = counts("--cycles 10000", "a.json")["instructions_per_cycle"]["rtl"];
   const double longer = counts("--cycles 20000", "b.json")["instructions_per_cycle"]["rtl"];

@@ -294,7 +294,7 @@ set_tests_properties(board_example_ice40_pnr PROPERTIES LABELS board TIMEOUT 900
 
 # The order in which ctest -j starts these on a machine without its cost data (a fresh clone,
 # as in CI): the longest first, so that the suite does not end with one proof running alone.
-# The figures are seconds measured in a clean clone on 2 cores (2026-12-15), for the order only.
+# The figures are approximate run times in seconds on two cores, for the order only.
 foreach(test_cost formal_bounded_latency_400mhz:180 formal_bounded_fail_open_400mhz:115
         formal_bounded_veto_400mhz:108 formal_bounded_latency:77 formal_synth_netlist:76
         formal_bounded_latency_detects_latency_fall:73 formal_bounded_latency_detects_latency:66

@@ -255,7 +255,7 @@ void compare_rules() {
 
 // Commutative operations put the older operand on the left, so a zero recorded before x (an
 // earlier k<W>(0), or a constant shared with other logic) is the left operand of x + 0: the add
-// rule folds a zero on either side (this was once missed). Subtraction is never reordered.
+// rule must fold a zero on either side. Subtraction is never reordered.
 TEST(HlsFolding, AddOfAnOlderZeroIsFolded) {
   Rec<8> r(true);
   const std::size_t nodes = r.net.nodes().size();

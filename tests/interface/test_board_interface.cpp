@@ -117,8 +117,8 @@ TEST(BoardInterface, IncludesConnectEveryListedPortByName) {
   }
 }
 
-// The reference's records print every field of the list, in port order, in the format the
-// mismatch reports had before the list (the outputs' text is unchanged to the byte).
+// The reference's records print every field of the list, in port order, in the mismatch
+// reports' format.
 TEST(BoardInterface, RecordsDescribeEveryListedField) {
   topo::BoardOutputs out;
   out.decision_valid = true;

@@ -7,6 +7,6 @@ find_program(YOSYS_BIN yosys REQUIRED)
 add_test(NAME tables_dir_firmware_follows_the_set
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work
     -DYOSYS=${YOSYS_BIN} -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware_follows_the_set.cmake)
-# COST: started early by ctest -j on a machine without its cost data (77 s measured).
+# COST (its run time in seconds): started early by ctest -j on a machine without cost data.
 set_tests_properties(tables_dir_firmware_follows_the_set PROPERTIES TIMEOUT 600
   LABELS tables_dir COST 77)

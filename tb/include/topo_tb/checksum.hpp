@@ -29,8 +29,8 @@ class Fnv1a64 {
 
 // Every output of one step, packed: the multi-bit outputs first, then the one-bit ones, each
 // group in port order (topo/board_interface.def): decision_m1 in bits 0-18, decision_m2 in
-// 19-37, then decision_valid, accept, veto and az_stale. (The order of the checksums recorded
-// before the list existed.)
+// 19-37, then decision_valid, accept, veto and az_stale: the order that keeps the recorded
+// output checksums valid.
 inline std::uint64_t packed(const BoardOutputs& out) {
   std::uint64_t word = 0;
   int pos = 0;

@@ -1,7 +1,7 @@
 // A geometric TOY of gamma-ray showers seen by two telescopes, for topo-derive: not the MAGIC
 // Monte Carlo (no CORSIKA, no light yield, no pixels). It keeps only the geometry that makes
-// the Topo-trigger tables depend on Az (../shared/README.md, "Facts for deriving selection
-// tables"):
+// the Topo-trigger tables depend on Az (docs/table-study.md, "Where the toy's figures come
+// from"):
 //
 //   - pointing Zd, Az drawn over the paper's ranges (Sec. 3); the source 0.4 deg from the
 //     camera centre, the wobble direction drawn uniformly;
@@ -41,7 +41,7 @@ struct Telescope {
 };
 
 struct ToyConfig {
-  // ctapipe_io_magic's positions of MAGIC-I and MAGIC-II (../shared/README.md).
+  // ctapipe_io_magic's positions of MAGIC-I and MAGIC-II (docs/table-study.md).
   std::array<Telescope, 2> telescopes{{{"M1", 34.99, -24.02, 0}, {"M2", -34.99, 24.02, 0}}};
   double zd_min_deg = 5, zd_max_deg = 35;    // paper Sec. 3
   double az_min_deg = 0, az_max_deg = 360;   // paper Sec. 3
@@ -53,8 +53,8 @@ struct ToyConfig {
   double pool_falloff_m = 40;
   double image_length_deg = 0.12;
   double image_width_deg = 0.04;
-  // The macrocells. Pitch, rotation and mirror are unknown (../shared/README.md); the defaults
-  // are the best agreement of the README study's scan with the paper's tables, where every
+  // The macrocells. Pitch, rotation and mirror are unknown (docs/table-study.md); the defaults
+  // are the best agreement of the study's scan with the paper's tables, where every
   // value tried is reported. The old MAGIC-I camera had a pitch of 0.346 deg.
   double cell_pitch_deg = 0.50;  // distance of neighbouring centres
   double cell_size_deg = 0.30;   // trigger region, centre to corner: 3 pixel pitches of 0.1 deg
