@@ -3,8 +3,8 @@
 #    every option it names for a tool (in backticks, or after build/bin/topo-NAME in a code
 #    block) is in that tool's --help, and every long option of the --help is named there;
 #    "### topo-NAME CMD" headings are commands whose own --help is read too.
-#  - every sh code block of README.md and docs/*.md: each build/bin/topo-NAME invocation names
-#    a built tool and only options of its --help; in the README, from the third block on (the
+#  - every code block of every Markdown file: each build/bin/topo-NAME invocation names a built
+#    tool and only options of its --help; in the README's sh blocks, from the third on (the
 #    first two are the commands CI runs), the lines that are fast (only --help, or topo-tables
 #    check, stats or dump) are run from the source folder as written.
 # Variables: SOURCE_DIR, TOOL_NAMES (comma-separated), TOOL_<name> (its executable); optional
@@ -187,9 +187,11 @@ foreach(tool IN LISTS tools)
   endforeach()
 endforeach()
 
-# The code blocks of the README and of docs/*.md.
-file(GLOB doc_files "${SOURCE_DIR}/docs/*.md")
-list(REMOVE_ITEM doc_files "${SOURCE_DIR}/docs/tools.md")
+# The code blocks of every Markdown file of the source tree (not of build folders).
+file(GLOB_RECURSE doc_files RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/*.md")
+list(FILTER doc_files EXCLUDE REGEX "^(build[^/]*|\\.git|tests/docs)/")  # tests/docs: fixtures
+list(TRANSFORM doc_files PREPEND "${SOURCE_DIR}/")
+list(REMOVE_ITEM doc_files "${README}" "${TOOLS_MD}")
 set(checked_lines 0)
 set(run_lines 0)
 foreach(file IN ITEMS "${README}" "${TOOLS_MD}" ${doc_files})
@@ -204,9 +206,13 @@ foreach(file IN ITEMS "${README}" "${TOOLS_MD}" ${doc_files})
     if(line MATCHES "^```")
       if(in_code)
         set(in_code OFF)
-      elseif(line MATCHES "^```(sh|bash)$")
+      else()
         set(in_code ON)
-        math(EXPR block "${block} + 1")
+        set(sh_block OFF)
+        if(line MATCHES "^```(sh|bash)$")
+          set(sh_block ON)
+          math(EXPR block "${block} + 1")
+        endif()
       endif()
       continue()
     endif()
@@ -240,7 +246,7 @@ foreach(file IN ITEMS "${README}" "${TOOLS_MD}" ${doc_files})
         set(fast OFF)
       endif()
     endforeach()
-    if(fast AND file STREQUAL README AND block GREATER 2)
+    if(fast AND sh_block AND file STREQUAL README AND block GREATER 2)
       unescape("${line}" command)
       foreach(tool IN LISTS tools)
         string(REPLACE "build/bin/${tool}" "${TOOL_${tool}}" command "${command}")
