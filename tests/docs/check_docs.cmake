@@ -8,6 +8,7 @@
 #    first two are the commands CI runs), the lines that are fast (only --help, or topo-tables
 #    check, stats or dump) are run from the source folder as written.
 # Variables: SOURCE_DIR, TOOL_NAMES (comma-separated), TOOL_<name> (its executable); optional
+# TOOLS_INTERNAL (test helpers that may sit beside the tools, comma-separated),
 # TOOLS_MD, README (other files to check), DROP_OPTION "tool:--opt" (remove every mention of the
 # option from the tool's section before the check, to show that the check notices) and
 # ADD_OPTION "tool:--opt" (name an option that does not exist in the tool's section).
@@ -80,6 +81,27 @@ function(invocations line out)
   endforeach()
   set(${out} "${result}" PARENT_SCOPE)
 endfunction()
+
+# Every topo-* executable beside a listed tool is listed too (build/bin holds them all), unless
+# it is a test's internal helper (TOOLS_INTERNAL).
+string(REPLACE "," ";" internal "${TOOLS_INTERNAL}")
+set(tool_dirs "")
+foreach(tool IN LISTS tools)
+  if(DEFINED TOOL_${tool})
+    get_filename_component(dir "${TOOL_${tool}}" DIRECTORY)
+    list(APPEND tool_dirs "${dir}")
+  endif()
+endforeach()
+list(REMOVE_DUPLICATES tool_dirs)
+foreach(dir IN LISTS tool_dirs)
+  file(GLOB beside LIST_DIRECTORIES false "${dir}/topo-*")
+  foreach(exe IN LISTS beside)
+    get_filename_component(name "${exe}" NAME)
+    if(NOT name IN_LIST tools AND NOT name IN_LIST internal)
+      fail("${dir}/${name} is not in docs/tools.md (list it in tests/docs/CMakeLists.txt)")
+    endif()
+  endforeach()
+endforeach()
 
 # --help of every tool, once.
 foreach(tool IN LISTS tools)
