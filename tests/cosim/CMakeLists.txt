@@ -14,7 +14,7 @@ topo_cosim_test(test_rtl_timing)
 topo_cosim_test(test_ddr_capture)
 topo_cosim_test(test_delay_line)
 topo_cosim_test(test_rtl_faults)
-# 10^8 cycles through all three models: about 20 s on a quiet core.
+# 10^8 cycles through all three models, the longest co-simulation of the suite.
 topo_cosim_test(test_soak)
 
 # A deliberately corrupted copy of the RTL, to show that the comparison can fail: the mutant

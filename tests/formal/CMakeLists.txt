@@ -7,13 +7,13 @@ find_program(YOSYS_BIN yosys REQUIRED)
 
 set(formal_out "${CMAKE_CURRENT_BINARY_DIR}")
 # The proofs run at every supported clock (sim/CMakeLists.txt, the one list); the proofs on the
-# deliberately broken copies (*_detects_*) at the default board clock only (README.md: the
-# CI time of each at each clock, and why).
+# deliberately broken copies (*_detects_*) at the default board clock only (README.md in this
+# folder says why).
 set(formal_clocks ${TOPO_SUPPORTED_CLOCKS_MHZ})
 set(formal_detects_clock 200)
-# The synthesis equivalence (b) takes about 6 min of CPU per clock (synth_ice40 and the cell
-# models), as much as all the other proofs of a clock together: by default at the default clock
-# only; ON proves the synthesized netlist of every clock's core.
+# The synthesis equivalence (b) costs as much CPU per clock as all the other proofs of a clock
+# together (synth_ice40 and the cell models): by default at the default clock only; ON proves
+# the synthesized netlist of every clock's core.
 option(TOPO_FORMAL_SYNTH_EVERY_CLOCK "tests/formal: the synthesis equivalence at every clock" OFF)
 if(NOT formal_detects_clock IN_LIST formal_clocks)
   message(FATAL_ERROR "tests/formal: the broken copies' clock ${formal_detects_clock} MHz is "
@@ -103,8 +103,8 @@ function(topo_formal_test)
       -DMUTATION=${arg_MUTATION}
       -DEXPECT=${arg_EXPECT} "-DPRE=${arg_PRE}" "-DSUBST=${arg_SUBST}" "-DPASS_REGEX=${arg_PASS_REGEX}" "-DFAIL_REGEX=${arg_FAIL_REGEX}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_proof.cmake)
-  # 30 min: the 400 MHz latency proof takes 220 s of CPU, 11.5 min of wall time on the two
-  # shared cores under load, and once more than 15 min.
+  # 30 min: the slowest proof (400 MHz latency) takes minutes of CPU and several times that
+  # of wall time on two shared cores under load (docs/measurements.md).
   set_tests_properties(${arg_NAME} PROPERTIES LABELS formal TIMEOUT 1800)
 endfunction()
 

@@ -12,7 +12,7 @@
 namespace topo::tb {
 
 // The refusal of checked_port(), out of line: the check runs for every port on every cycle,
-// and the message's string work kept it from inlining (about 18 instructions a port).
+// and the message's string work would keep it from inlining.
 [[noreturn, gnu::cold, gnu::noinline]] inline void refuse_port(std::uint64_t value,
                                                                 std::uint64_t max_value,
                                                                 const char* port) {
