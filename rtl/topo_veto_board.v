@@ -7,6 +7,8 @@
 // - The slow-control bus, the read multiplexer and the counters are pipelined so that the board
 //   logic runs at the core's clock; the latencies are stated in the register description,
 //   from which topo-regmap writes the include below (no address is written here by hand).
+// - The port list below is the board's one: topo-regmap writes board/topo_veto_board_inst.vh
+//   from it for the example shells and the smoke bench, so it keeps one port a line.
 
 module topo_veto_board (
   input  wire        clk_i,         // board clock, 200 MHz (from a PLL, see board/examples/)
