@@ -49,12 +49,26 @@ function(topo_warnings target)
   endif()
 endfunction()
 
+# Every tool a user runs is built into build/bin/ and installed into <prefix>/bin/ (test
+# executables stay in their folders).
+include(GNUInstallDirs)
+set(TOPO_BIN_DIR "${CMAKE_BINARY_DIR}/bin")
+function(topo_tool target)
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${TOPO_BIN_DIR}")
+  install(TARGETS ${target} RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endfunction()
+# Where the installed tools find the default table set, relative to their own folder.
+set(TOPO_INSTALL_TABLES_DIR "${CMAKE_INSTALL_DATADIR}/topo/tables")
+file(RELATIVE_PATH TOPO_INSTALLED_TABLES_FROM_BIN "/${CMAKE_INSTALL_BINDIR}"
+  "/${TOPO_INSTALL_TABLES_DIR}")
+
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 enable_testing()
+include(cmake/TopoVerilate.cmake)
 
 add_subdirectory(sim)
 add_subdirectory(sim/ref)

@@ -11,6 +11,7 @@ set(TOPO_TABLE_FILES
 add_executable(topo-romgen gen/romgen.cpp)
 target_link_libraries(topo-romgen PRIVATE topo_core topo_file_hash Boost::program_options)
 topo_warnings(topo-romgen)
+topo_tool(topo-romgen)
 
 set(TOPO_ROM_DATA "${TOPO_GENERATED_DIR}/topo_hls/rom_data.hpp")
 add_custom_command(
@@ -43,25 +44,12 @@ topo_warnings(topo_mutate)
 add_executable(topo-rtlgen gen/rtlgen.cpp gen/instance.cpp)
 target_link_libraries(topo-rtlgen PRIVATE topo_mutate topo_netlist topo_file_hash topo_core Boost::program_options)
 topo_warnings(topo-rtlgen)
+topo_tool(topo-rtlgen)
 
-# Everything the generated Verilog depends on; each is listed with its SHA-256 in the file.
-set(TOPO_RTL_INPUTS
-  "${CMAKE_SOURCE_DIR}/sim/include/topo/timing_contract.hpp"
-  "${CMAKE_SOURCE_DIR}/sim/include/topo/board_interface.def"
-  "${CMAKE_SOURCE_DIR}/sim/include/topo/board_interface.hpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/config.hpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/kernel.hpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/ops.hpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/bits.hpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/rom.hpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/sym.hpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/record.hpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/netlist.hpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/gen/netlist.cpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/gen/verilog.cpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/gen/rtlgen.cpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/gen/instance.cpp"
-  ${TOPO_TABLE_FILES})
+# The inputs of the generated Verilog besides topo-rtlgen itself (which the kernel, its
+# configuration and the generator are compiled into): the tables. The file names them and the
+# netlist by content (SHA-256), never a source file.
+set(TOPO_RTL_INPUTS ${TOPO_TABLE_FILES})
 
 set(TOPO_RTL_CLOCKS ${TOPO_SUPPORTED_CLOCKS_MHZ})  # sim/CMakeLists.txt: the one list
 set(TOPO_RTL_GENERATED_DIR "${CMAKE_BINARY_DIR}/rtl_generated")
@@ -73,8 +61,7 @@ endforeach()
 add_custom_command(
   OUTPUT ${TOPO_RTL_GENERATED}
   COMMAND ${CMAKE_COMMAND} -E make_directory "${TOPO_RTL_GENERATED_DIR}"
-  COMMAND topo-rtlgen --out-dir "${TOPO_RTL_GENERATED_DIR}" --source-root "${CMAKE_SOURCE_DIR}"
-          --input ${TOPO_RTL_INPUTS}
+  COMMAND topo-rtlgen --out-dir "${TOPO_RTL_GENERATED_DIR}"
   DEPENDS topo-rtlgen ${TOPO_RTL_INPUTS}
   COMMENT "Recording the kernel into Verilog"
   VERBATIM)
@@ -88,12 +75,9 @@ topo_warnings(topo_regmap)
 add_executable(topo-regmap gen/regmap_main.cpp)
 target_link_libraries(topo-regmap PRIVATE topo_regmap topo_file_hash topo_core Boost::program_options)
 topo_warnings(topo-regmap)
+topo_tool(topo-regmap)
 
 set(TOPO_REGS_DESCRIPTION "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_regs.txt")
-set(TOPO_REGS_GENERATOR_INPUTS
-  "${CMAKE_CURRENT_SOURCE_DIR}/gen/regmap.hpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/gen/regmap.cpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/gen/regmap_main.cpp")
 set(TOPO_REGS_GENERATED_VH "${TOPO_RTL_GENERATED_DIR}/topo_veto_board_regs.vh")
 set(TOPO_REGS_GENERATED_HPP "${TOPO_RTL_GENERATED_DIR}/topo_veto_board_regs.hpp")
 set(TOPO_REGS_GENERATED_README "${TOPO_RTL_GENERATED_DIR}/README.md")
@@ -101,19 +85,22 @@ add_custom_command(
   OUTPUT "${TOPO_REGS_GENERATED_VH}" "${TOPO_REGS_GENERATED_HPP}" "${TOPO_REGS_GENERATED_README}"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${TOPO_RTL_GENERATED_DIR}"
   COMMAND topo-regmap --regs "${TOPO_REGS_DESCRIPTION}" --source-root "${CMAKE_SOURCE_DIR}"
-          --input ${TOPO_REGS_GENERATOR_INPUTS}
           --verilog "${TOPO_REGS_GENERATED_VH}" --cpp "${TOPO_REGS_GENERATED_HPP}"
           --readme-in "${CMAKE_SOURCE_DIR}/README.md" --readme-out "${TOPO_REGS_GENERATED_README}"
-  DEPENDS topo-regmap "${TOPO_REGS_DESCRIPTION}" ${TOPO_REGS_GENERATOR_INPUTS}
+  DEPENDS topo-regmap "${TOPO_REGS_DESCRIPTION}"
           "${CMAKE_SOURCE_DIR}/README.md"
   COMMENT "Writing the board's register map from rtl/topo_veto_board_regs.txt"
   VERBATIM)
 add_custom_target(topo_regs_generated ALL DEPENDS
   "${TOPO_REGS_GENERATED_VH}" "${TOPO_REGS_GENERATED_HPP}" "${TOPO_REGS_GENERATED_README}")
 
-# The slow-control header (committed in rtl/, standalone), for software and the board tests.
+# The slow-control header (committed, standalone), for software and the board tests; installed
+# into <prefix>/include/topo/.
+set(TOPO_REGS_HEADER "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_regs.hpp")
+get_filename_component(topo_regs_header_dir "${TOPO_REGS_HEADER}" DIRECTORY)
 add_library(topo_board_regs INTERFACE)
-target_include_directories(topo_board_regs INTERFACE "${CMAKE_SOURCE_DIR}/rtl")
+target_include_directories(topo_board_regs INTERFACE "${topo_regs_header_dir}")
+install(FILES "${TOPO_REGS_HEADER}" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/topo")
 
 # Copies freshly generated Verilog over rtl/ (run after changing the kernel or the tables).
 # rtl/ is made from tables/ only: in a build of another set (-DTOPO_TABLES_DIR) it refuses.
@@ -135,8 +122,8 @@ endif()
 set(TOPO_RTL_CLOCKS ${TOPO_RTL_CLOCKS} PARENT_SCOPE)
 set(TOPO_RTL_GENERATED_DIR ${TOPO_RTL_GENERATED_DIR} PARENT_SCOPE)
 set(TOPO_REGS_DESCRIPTION ${TOPO_REGS_DESCRIPTION} PARENT_SCOPE)
-set(TOPO_REGS_GENERATOR_INPUTS ${TOPO_REGS_GENERATOR_INPUTS} PARENT_SCOPE)
 set(TOPO_REGS_GENERATED_VH ${TOPO_REGS_GENERATED_VH} PARENT_SCOPE)
 set(TOPO_REGS_GENERATED_HPP ${TOPO_REGS_GENERATED_HPP} PARENT_SCOPE)
 set(TOPO_REGS_GENERATED_README ${TOPO_REGS_GENERATED_README} PARENT_SCOPE)
 set(TOPO_RTL_INPUTS ${TOPO_RTL_INPUTS} PARENT_SCOPE)
+set(TOPO_REGS_HEADER ${TOPO_REGS_HEADER} PARENT_SCOPE)

@@ -1,10 +1,7 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
-// Generator: topo-regmap (hls/gen/regmap.cpp), from the register description.
+// Generator: topo-regmap, from the register description.
 // Inputs (SHA-256):
 //   79a4359f5e0a6d074760b9fb37fe6c26d4dad6c6a88ecfcba72d2a326372e8ff  rtl/topo_veto_board_regs.txt
-//   e69e1b1ce5d0e13f90bf3211b2afb504757f01aead3666c9198c0f9cb14ea7a5  hls/gen/regmap.hpp
-//   1967e9c1a6916b8dbd566978d2348f7b021ae27dd603e93a7c80b19c589f40a6  hls/gen/regmap.cpp
-//   55c8b66490b301b7d67ae8b274601cc5f4ab99b13c37d2e72811ae00cf43696a  hls/gen/regmap_main.cpp
 //
 // The board's register map, included twice by rtl/topo_veto_board.v: at the top, the
 // addresses, fields and reset values (parameters) and the bus's write decode; with

@@ -1,28 +1,16 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
-// Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<400>>::step() of hls/include/topo_hls/kernel.hpp
+// Generator: topo-rtlgen, recording VetoKernel<BoardConfig<400>>::step()
 // Timing (sim/TIMING.md): window 4, busy 40, coincidence +-36, veto hold 40 cycles at 400 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 8, busy 80, coincidence +-72 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
 // Size: 150 registers, 1629 flip-flops
 // Inputs (SHA-256):
-//   f2f55e7669e9939c59dcf55bf69855028ed765f3eb6c70099fb8e9ac5f839177  sim/include/topo/timing_contract.hpp
-//   412fb74145988c7597dc40be72a1ff545a7c3bfabaeadf753016af50a1c012a2  sim/include/topo/board_interface.def
-//   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
-//   ce162987c82af82143e4d5fa3c48d1cf171572e145af828f36ee8bfe75329e65  hls/include/topo_hls/config.hpp
-//   7cfda849cda380b5233512156a08c237eb836bc882f39235d21c24a096ccbf1e  hls/include/topo_hls/kernel.hpp
-//   3b47bebd23dc47ce1e45db059abe368616ec8d579f23b37bd45d5c2ac0b9c861  hls/include/topo_hls/ops.hpp
-//   3d83d8afe5005beff4b29b723e173e5a0b708c8718594c30fbf873f903847482  hls/include/topo_hls/bits.hpp
-//   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
-//   fc4049069b179a8194186767640a4925ad06439b27c1baa9a09a52fed89f5578  hls/include/topo_hls/sym.hpp
-//   710b580b1c7cc9aec4f17a99f9bd0b02fcf1700cf310d4c88aa635c42ee41f82  hls/include/topo_hls/record.hpp
-//   e7ec2f6f6e09953bf58d9efc77d0d2dee80091b7fe6521635f4470c0ddc6a8a2  hls/include/topo_hls/netlist.hpp
-//   55c0ea18d1a010df83713eca9ddb2a09faee57bca1a7af7e9277ea05edf5da53  hls/gen/netlist.cpp
-//   7b0b8a7d7b785d7725b33268b53c89cf8048ffc1884b8dada37f6da4326c76cb  hls/gen/verilog.cpp
-//   cf304827d7d8a1710265529859337b2519a047ac9faff04a8fd22cbe1b20e3f1  hls/gen/rtlgen.cpp
-//   fb24ae9aa6771f1f8c4cb7475a69088495c2f2da7e4870a806e3785ecacfe657  hls/gen/instance.cpp
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
+//   693358c41eeea66b8010f0de0ca2ceb73c79bdaa8463d717637ea552c327dbd2  BoardConfig<400> (its values, one 'name value' line each)
+// Netlist: SHA-256 of topo_veto_core_400mhz.v without this header:
+//   cf9498a6fda3b17db98a07df5b2055a76630922468f4c8d94b466f1304f20afd
 //
 // Instantiates topo_veto_core_400mhz as u_core. Define one macro before the include:
 //   (none)                    the instance, every port connected to the signal of its

@@ -16,11 +16,11 @@ printf '%-6s %-8s %-6s %12s %7s %8s\n' pitch rotation mirror combinations kept% 
 for pitch in $pitches; do
   for mirror in false true; do
     for rotation in $rotations; do
-      "$build/sim/topo-showers" --events "$events" --seed "$seed" --out "$out/scan_gammas.txt" \
+      "$build/bin/topo-showers" --events "$events" --seed "$seed" --out "$out/scan_gammas.txt" \
         --cell-pitch "$pitch" --rotation "$rotation" --mirror="$mirror" 2>/dev/null
-      derived=$("$build/sim/topo-derive" "$out/scan_gammas.txt" --out "$out/scan_tables" \
+      derived=$("$build/bin/topo-derive" "$out/scan_gammas.txt" --out "$out/scan_tables" \
         --ring-target | awk '/^mean of/ {print $5, $6}')
-      jaccard=$("$build/sim/topo-tables" compare "$(dirname "$0")/../tables" "$out/scan_tables" |
+      jaccard=$("$build/bin/topo-tables" compare "$(dirname "$0")/../tables" "$out/scan_tables" |
         awk '/^mean Jaccard/ {print $6}')
       printf '%-6s %-8s %-6s %12s %7s %8s\n' "$pitch" "$rotation" "$mirror" $derived "$jaccard"
     done

@@ -23,8 +23,13 @@ add_library(topo_core STATIC
   src/decision.cpp)
 target_include_directories(topo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(topo_core PUBLIC topo_spec)
-target_compile_definitions(topo_core PRIVATE TOPO_TABLES_DIR="${TOPO_TABLES_DIR}")
+# The default table set: <tool's folder>/TOPO_INSTALLED_TABLES_FROM_BIN when installed, else
+# the build's TOPO_TABLES_DIR.
+target_compile_definitions(topo_core PRIVATE TOPO_TABLES_DIR="${TOPO_TABLES_DIR}"
+  TOPO_INSTALLED_TABLES_FROM_BIN="${TOPO_INSTALLED_TABLES_FROM_BIN}")
 topo_warnings(topo_core)
+install(FILES "${TOPO_TABLES_DIR}/geometry.txt" "${TOPO_TABLES_DIR}/az_bins.txt"
+  "${TOPO_TABLES_DIR}/selection.txt" DESTINATION "${TOPO_INSTALL_TABLES_DIR}")
 
 # SHA-256 of input files, for the provenance lines of every generated file (the generators in
 # hls/ and the trigger-chain tools).
@@ -42,3 +47,4 @@ add_executable(topo-tables tools/topo_tables.cpp)
 target_link_libraries(topo-tables PRIVATE topo_core topo_camera_view Boost::program_options
   nlohmann_json::nlohmann_json)
 topo_warnings(topo-tables)
+topo_tool(topo-tables)

@@ -18,12 +18,11 @@ target_include_directories(topo_tb PUBLIC include)
 target_link_libraries(topo_tb PUBLIC topo_ref topo_core nlohmann_json::nlohmann_json)
 topo_warnings(topo_tb)
 
-find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(topo_rtl_models STATIC src/models.cpp)
-# Each core twice: as it runs fastest, and with FST tracing for waveforms.
-set(TOPO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps)
+# Each core twice: as it runs fastest, and with FST tracing for waveforms (Verilator's verilate()
+# at configure time, with the project's arguments, cmake/TopoVerilate.cmake).
 foreach(mhz ${TOPO_SUPPORTED_CLOCKS_MHZ})
   verilate(topo_rtl_models
     SOURCES "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_${mhz}mhz.v"
@@ -55,6 +54,7 @@ target_link_libraries(topo_rtl_models PUBLIC topo_tb topo_kernel Threads::Thread
 add_executable(topo-cosim src/topo_cosim.cpp)
 target_link_libraries(topo-cosim PRIVATE topo_rtl_models Boost::program_options)
 topo_warnings(topo-cosim)
+topo_tool(topo-cosim)
 
 # Benchmark: lockstep speed, each model alone, and Icarus Verilog on the same RTL and stimulus.
 find_program(IVERILOG_BIN iverilog REQUIRED)
@@ -66,6 +66,7 @@ find_program(VALGRIND_BIN valgrind REQUIRED)
 target_compile_definitions(topo-bench-cosim PRIVATE TOPO_IVERILOG="${IVERILOG_BIN}"
   TOPO_VVP="${VVP_BIN}" TOPO_VALGRIND="${VALGRIND_BIN}" TOPO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 topo_warnings(topo-bench-cosim)
+topo_tool(topo-bench-cosim)
 
 if(TOPO_SANITIZE)
   # The code Verilator writes for the cores and its runtime (verilated*.cpp, with gtkwave's FST

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <set>
 #include <string>
@@ -12,6 +13,7 @@
 
 namespace {
 
+namespace fs = std::filesystem;
 using topo::Pattern;
 using topo_test::TableFixture;
 
@@ -535,6 +537,30 @@ TEST(Selection, DashMeansEmptyRow) {
   const topo::Tables tables = topo::load_tables(f.files());
   EXPECT_TRUE(tables.az_tables[0].rows[0].none());
   EXPECT_EQ(tables.az_tables[0].combinations(), 46);
+}
+
+// The default table set: the first folder that exists, and a clear error naming every folder
+// tried when none does (an installed tool whose share/topo/tables was removed, say).
+TEST(DefaultTables, TheFirstExistingFolderIsTaken) {
+  const std::string real = fs::path(topo::TableFiles::project_defaults().geometry).parent_path();
+  EXPECT_EQ(topo::first_tables_dir({"/nonexistent/topo/a", real, "/nonexistent/topo/b"}), real);
+}
+
+TEST(DefaultTables, NoExistingFolderIsAnErrorNamingEach) {
+  try {
+    topo::first_tables_dir({"/nonexistent/topo/a", "/nonexistent/topo/b"});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("/nonexistent/topo/a"), std::string::npos) << what;
+    EXPECT_NE(what.find("/nonexistent/topo/b"), std::string::npos) << what;
+    EXPECT_NE(what.find("--tables"), std::string::npos) << what;
+  }
+}
+
+// In the build tree no share/topo/tables sits beside the executable: the build's set is taken.
+TEST(DefaultTables, TheBuildTreeUsesTheBuildsSet) {
+  EXPECT_EQ(fs::weakly_canonical(topo::default_tables_dir()), fs::weakly_canonical(TOPO_TABLES_DIR));
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <tuple>
 #include <vector>
 
+#include "run_tool.hpp"
 #include "table_fixture.hpp"
 #include "topo/tables.hpp"
 
@@ -22,34 +23,14 @@ namespace {
 namespace fs = std::filesystem;
 using topo_test::TableFixture;
 
-struct Result {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using Result = topo_test::ToolRun;
+using topo_test::slurp;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string quoted(const std::string& text) { return "'" + text + "'"; }
+std::string quoted(const std::string& text) { return topo_test::shell_quote(text); }
 
 // Runs topo-tables with the arguments (already shell-quoted where needed).
 Result run_tool(const std::string& arguments) {
-  TableFixture scratch;  // a private directory for the captured output
-  const std::string out = scratch.path("stdout");
-  const std::string err = scratch.path("stderr");
-  const std::string command = quoted(TOPO_TABLES_BIN) + " " + arguments + " >" + quoted(out) +
-                              " 2>" + quoted(err);
-  const int raw = std::system(command.c_str());
-  Result result;
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  result.out = slurp(out);
-  result.err = slurp(err);
-  return result;
+  return topo_test::run_tool(quoted(TOPO_TABLES_BIN) + " " + arguments);
 }
 
 std::vector<std::string> lines_of(const std::string& text) {

@@ -105,7 +105,9 @@ void swap_addresses(RegMap& map, const std::string& a, const std::string& b);
 // What the generated files' first lines name.
 struct Provenance {
   std::string regen_hint;  // how to regenerate
-  std::vector<std::pair<std::string, std::string>> inputs;  // (SHA-256, path) of each input
+  // (SHA-256, path) of the inputs that decide the content: the description alone, never the
+  // generator's sources.
+  std::vector<std::pair<std::string, std::string>> inputs;
   std::string mutation;    // "" for the real map, else what the mutant changes
 };
 

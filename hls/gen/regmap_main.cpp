@@ -33,12 +33,11 @@ int main(int argc, char** argv) {
       "topo-regmap: write the board's register map (Verilog include, C++ header, README table)\n"
       "from its description\n\n"
       "Usage: topo-regmap --regs FILE [--verilog FILE] [--cpp FILE]\n"
-      "                   [--readme-in FILE --readme-out FILE] [--source-root DIR] [--input FILE...]\n"
+      "                   [--readme-in FILE --readme-out FILE] [--source-root DIR]\n"
       "       topo-regmap --regs FILE --mutate swap_decode [--swap A,B] --verilog FILE\n\n"
       "Every output is written whole or not at all; a malformed description stops with\n"
       "FILE:LINE: and exit 1, and nothing is written.\n\nOptions");
   std::string regs_path, verilog_out, cpp_out, readme_in, readme_out, root, mutate, swap;
-  std::vector<std::string> inputs;
   opts.add_options()("help,h", "show this help")
       ("regs", po::value(&regs_path)->required(), "the register description")
       ("verilog", po::value(&verilog_out), "write the board top's include here")
@@ -46,8 +45,6 @@ int main(int argc, char** argv) {
       ("readme-in", po::value(&readme_in), "README holding the table's markers")
       ("readme-out", po::value(&readme_out), "write that README, with the table, here")
       ("source-root", po::value(&root)->default_value("."), "paths in headers are relative to this")
-      ("input", po::value(&inputs)->multitoken(),
-       "further inputs to list with their SHA-256 (the generator's sources)")
       ("mutate", po::value(&mutate),
        "write a broken include for the tests: swap_decode (two registers trade addresses, in "
        "the write decode and the read table alike)")
@@ -81,8 +78,6 @@ int main(int argc, char** argv) {
     topo::regmap::Provenance p;
     p.regen_hint = "Regenerate with: cmake --build <build> --target regen-rtl";
     p.inputs.push_back({topo::sha256_file(regs_path), topo::relative_to(regs_path, root)});
-    for (const std::string& f : inputs)
-      p.inputs.push_back({topo::sha256_file(f), topo::relative_to(f, root)});
     if (mutate == "swap_decode") {
       const std::size_t comma = swap.find(',');
       if (comma == std::string::npos) {

@@ -35,10 +35,14 @@ std::string rom_header(const topo::Tables& t, const topo::TableFiles& files,
   });
 
   std::ostringstream o;
-  o << "// Generated file: do not edit. Written by topo-romgen (hls/gen/romgen.cpp) from:\n";
-  for (const std::string& f : {files.geometry, files.az_bins, files.selection})
-    o << "//   " << topo::sha256_file(f) << "  " << topo::relative_to(f, root) << "\n";
+  o << "// Generated file: do not edit. Written by topo-romgen from the tables below.\n";
   o << "#pragma once\n\n#include <cstdint>\n\nnamespace topo::hls::rom {\n\n";
+  // The generated Verilog names the tables it was recorded from with these (topo-rtlgen).
+  o << "// The table files (SHA-256, path) the data below was written from.\n";
+  o << "inline constexpr const char* table_files[3][2] = {\n";
+  for (const std::string& f : {files.geometry, files.az_bins, files.selection})
+    o << "    {\"" << topo::sha256_file(f) << "\", \"" << topo::relative_to(f, root) << "\"},\n";
+  o << "};\n\n";
   o << "inline constexpr int n_az_bins = " << n_bins << ";\n";
   o << "inline constexpr int ring_table = " << n_bins << ";  // after the Az tables\n";
   o << "inline constexpr int n_tables = " << n_bins + 1 << ";\n\n";

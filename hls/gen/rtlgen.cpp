@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -19,30 +20,71 @@
 #include "topo/file_hash.hpp"
 #include "topo/cli.hpp"
 #include "topo_hls/record.hpp"
+#include "topo_hls/rom_data.hpp"
 #include "verilog.hpp"
 
 namespace po = boost::program_options;
 
 namespace {
 
-struct Provenance {
-  std::string root;
-  std::vector<std::string> inputs;
-};
-
 template <class Cfg>
 std::string module_name() {
   return "topo_veto_core_" + std::to_string(Cfg::clock_mhz) + "mhz";
 }
 
+// The configuration's values at one clock as canonical text ("name value" lines): its SHA-256
+// names the configuration in the header, so that a comment in config.hpp changes nothing.
 template <class Cfg>
-std::vector<std::string> header_lines(const topo::hls::Netlist& net, const Provenance& p) {
+std::string config_text() {
+  std::ostringstream s;
+  auto v = [&](const char* name, auto value) { s << name << " " << value << "\n"; };
+  v("clock_mhz", Cfg::clock_mhz);
+  v("period_ps", Cfg::period_ps);
+  v("samples_per_cycle", Cfg::samples_per_cycle);
+  v("window_samples", Cfg::window_samples);
+  v("busy_samples", Cfg::busy_samples);
+  v("coincidence_samples", Cfg::coincidence_samples);
+  v("window_cycles", Cfg::window_cycles);
+  v("busy_cycles", Cfg::busy_cycles);
+  v("coincidence_cycles", Cfg::coincidence_cycles);
+  v("veto_hold_cycles", Cfg::veto_hold_cycles);
+  v("max_delay_cycles", Cfg::max_delay_cycles);
+  v("az_bits", Cfg::az_bits);
+  v("az_age_bits", Cfg::az_age_bits);
+  v("cycles_per_age_unit", Cfg::cycles_per_age_unit);
+  v("sync_stages", Cfg::sync_stages);
+  v("io_register_stages", Cfg::io_register_stages);
+  v("core_sync_stages", Cfg::core_sync_stages);
+  v("deep_pipeline", Cfg::deep_pipeline);
+  v("line_stages", Cfg::line_stages);
+  v("decision_stages", Cfg::decision_stages);
+  v("table_control_stages", Cfg::table_control_stages);
+  v("az_stale_lag_cycles", Cfg::az_stale_lag_cycles);
+  v("front_latency_cycles", Cfg::front_latency_cycles);
+  v("table_control_enable", Cfg::table_control_enable);
+  v("pending_max_age", Cfg::pending_max_age);
+  v("busy_bits", Cfg::busy_bits);
+  v("hold_bits", Cfg::hold_bits);
+  v("delay_bits", Cfg::delay_bits);
+  v("tick_lo_bits", Cfg::tick_lo_bits);
+  v("tick_hi_period", Cfg::tick_hi_period);
+  v("tick_hi_bits", Cfg::tick_hi_bits);
+  return s.str();
+}
+
+// The header names what decides the file's content: the tables the kernel's ROM was written
+// from, the configuration, and the module itself (the SHA-256 of the Verilog below the header,
+// which changes exactly when the recorded netlist does). No source file is hashed: a comment
+// edit of the kernel or of a generator changes nothing here.
+template <class Cfg>
+std::vector<std::string> header_lines(const topo::hls::Netlist& net,
+                                      const std::string& module_hash) {
   int flops = 0;
   for (const auto& r : net.regs()) flops += r.width;
   std::vector<std::string> lines = {
       "Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl",
-      "Generator: topo-rtlgen (hls/gen/rtlgen.cpp), recording VetoKernel<BoardConfig<" +
-          std::to_string(Cfg::clock_mhz) + ">>::step() of hls/include/topo_hls/kernel.hpp",
+      "Generator: topo-rtlgen, recording VetoKernel<BoardConfig<" +
+          std::to_string(Cfg::clock_mhz) + ">>::step()",
       "Timing (sim/TIMING.md): window " + std::to_string(Cfg::window_cycles) + ", busy " +
           std::to_string(Cfg::busy_cycles) + ", coincidence +-" +
           std::to_string(Cfg::coincidence_cycles) + ", veto hold " +
@@ -62,16 +104,19 @@ std::vector<std::string> header_lines(const topo::hls::Netlist& net, const Prove
       "Size: " + std::to_string(net.regs().size()) + " registers, " + std::to_string(flops) +
           " flip-flops",
       "Inputs (SHA-256):"};
-  for (const std::string& f : p.inputs)
-    lines.push_back("  " + topo::sha256_file(f) + "  " + topo::relative_to(f, p.root));
+  for (const auto& file : topo::hls::rom::table_files)
+    lines.push_back("  " + std::string(file[0]) + "  " + file[1]);
+  lines.push_back("  " + topo::sha256_text(config_text<Cfg>()) + "  BoardConfig<" +
+                  std::to_string(Cfg::clock_mhz) + "> (its values, one 'name value' line each)");
+  lines.push_back("Netlist: SHA-256 of " + module_name<Cfg>() + ".v without this header:");
+  lines.push_back("  " + module_hash);
   return lines;
 }
 
 // Writes the core, or with `mutant` its deliberately broken copy (the same module name, so that
 // the tests instantiate it in place of the core), its first lines saying so.
 template <class Cfg>
-void write_module(const std::string& dir, const Provenance& p,
-                  const topo::hls::Mutant* mutant = nullptr) {
+void write_module(const std::string& dir, const topo::hls::Mutant* mutant = nullptr) {
   topo::hls::Netlist net = topo::hls::record_kernel<Cfg>();
   std::vector<std::string> header;
   if (mutant) {
@@ -85,9 +130,11 @@ void write_module(const std::string& dir, const Provenance& p,
               "Mutant " + mutant->name + ": " + mutant->summary + " (hls/gen/mutate.cpp).",
               "Written by: topo-rtlgen --mutate " + mutant->name, ""};
   }
-  for (std::string& line : header_lines<Cfg>(net, p)) header.push_back(std::move(line));
-  topo::hls::VerilogModule module{module_name<Cfg>(), header,
+  topo::hls::VerilogModule module{module_name<Cfg>(), {},
                                   "board clock, " + std::to_string(Cfg::clock_mhz) + " MHz"};
+  const std::string module_hash = topo::sha256_text(topo::hls::write_verilog(net, module));
+  for (std::string& line : header_lines<Cfg>(net, module_hash)) header.push_back(std::move(line));
+  module.header_lines = header;
   const std::string path = dir + "/" + module.name + ".v";
   topo::cli::write_file_atomically(path, topo::hls::write_verilog(net, module));
   std::cout << "topo-rtlgen: wrote " << path << "\n";
@@ -140,18 +187,15 @@ std::string mutant_list() {
 int main(int argc, char** argv) {
   const std::string usage =
       "topo-rtlgen: generate the veto core's Verilog from the kernel, one module per clock\n\n"
-      "Usage: topo-rtlgen --out-dir DIR [--source-root DIR] [--input FILE...] [--clock MHZ...]\n"
+      "Usage: topo-rtlgen --out-dir DIR [--clock MHZ...]\n"
       "       topo-rtlgen --out-dir DIR --mutate NAME [--clock MHZ...]\n"
       "       topo-rtlgen --formal-params DIR [--clock MHZ...]\n" +
       mutant_list() + "\nOptions";
   po::options_description opts(usage);
   std::string out_dir, mutate, formal_dir;
   std::vector<int> clocks;
-  Provenance p;
   opts.add_options()("help,h", "show this help")
       ("out-dir", po::value(&out_dir), "directory for topo_veto_core_<f>mhz.v and _inst.vh")
-      ("source-root", po::value(&p.root)->default_value("."), "paths in headers are relative to this")
-      ("input", po::value(&p.inputs)->multitoken(), "source files to list with their SHA-256")
       ("clock", po::value(&clocks)->multitoken(), "only these clocks, MHz (default: every one)")
       ("mutate", po::value(&mutate),
        "write the deliberately broken copy NAME of the core (listed above) instead of the core")
@@ -195,7 +239,7 @@ int main(int argc, char** argv) {
           }
         });
       for_each_clock(clocks, [&](auto clock) {
-        write_module<typename decltype(clock)::type>(out_dir, p, mutant);
+        write_module<typename decltype(clock)::type>(out_dir, mutant);
       });
     }
   } catch (const std::exception& e) {

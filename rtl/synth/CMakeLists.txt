@@ -13,6 +13,7 @@ add_executable(topo-synth-report synth_report.cpp)
 target_link_libraries(topo-synth-report PRIVATE topo_core Boost::program_options
   nlohmann_json::nlohmann_json Threads::Threads)
 topo_warnings(topo-synth-report)
+topo_tool(topo-synth-report)
 
 set(synth_clock_mhz 200)
 set(synth_top topo_veto_core_${synth_clock_mhz}mhz)

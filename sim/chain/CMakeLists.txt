@@ -17,21 +17,22 @@ topo_warnings(topo_chain)
 add_executable(topo-sim tools/topo_sim.cpp)
 target_link_libraries(topo-sim PRIVATE topo_chain Boost::program_options)
 topo_warnings(topo-sim)
+topo_tool(topo-sim)
 
 add_executable(topo-filter tools/topo_filter.cpp)
 target_link_libraries(topo-filter PRIVATE topo_chain Boost::program_options)
 topo_warnings(topo-filter)
+topo_tool(topo-filter)
 
 # Selection tables from gamma events (topo-derive) and the geometric toy of gamma showers that
-# feeds it (topo-showers). Both live beside topo-tables in build/sim/.
+# feeds it (topo-showers).
 add_executable(topo-derive tools/topo_derive.cpp)
 target_link_libraries(topo-derive PRIVATE topo_chain topo_camera_view topo_file_hash
   Boost::program_options)
 topo_warnings(topo-derive)
+topo_tool(topo-derive)
 
 add_executable(topo-showers tools/topo_showers.cpp)
 target_link_libraries(topo-showers PRIVATE topo_chain Boost::program_options)
 topo_warnings(topo-showers)
-
-set_target_properties(topo-derive topo-showers PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/sim")
+topo_tool(topo-showers)

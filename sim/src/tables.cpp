@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -14,6 +15,9 @@
 
 #ifndef TOPO_TABLES_DIR
 #error "TOPO_TABLES_DIR must be defined by the build (the project's tables/ directory)"
+#endif
+#ifndef TOPO_INSTALLED_TABLES_FROM_BIN
+#error "TOPO_INSTALLED_TABLES_FROM_BIN must be defined by the build (e.g. ../share/topo/tables)"
 #endif
 
 namespace topo {
@@ -85,7 +89,31 @@ TableFiles TableFiles::in_dir(const std::string& dir) {
   return {prefix + "geometry.txt", prefix + "az_bins.txt", prefix + "selection.txt"};
 }
 
-TableFiles TableFiles::project_defaults() { return in_dir(TOPO_TABLES_DIR); }
+std::string first_tables_dir(const std::vector<std::string>& candidates) {
+  std::string tried;
+  for (const std::string& dir : candidates) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(dir, ec)) return dir;
+    tried += (tried.empty() ? "" : ", ") + dir;
+  }
+  throw std::runtime_error("no default table set found (tried " + tried +
+                           "); give one with --tables DIR");
+}
+
+std::string default_tables_dir() {
+  std::vector<std::string> candidates;
+  // An installed tool: <prefix>/bin/<tool> next to <prefix>/share/topo/tables. In the build tree
+  // that folder does not exist, and the build's table set is the default.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    candidates.push_back(
+        (exe.parent_path() / TOPO_INSTALLED_TABLES_FROM_BIN).lexically_normal().string());
+  candidates.push_back(TOPO_TABLES_DIR);
+  return first_tables_dir(candidates);
+}
+
+TableFiles TableFiles::project_defaults() { return in_dir(default_tables_dir()); }
 
 // ---------------------------------------------------------------------------------------------
 // Reading helpers

@@ -3,54 +3,26 @@
 # against a board whose register map has two addresses swapped (must fail), and the register
 # description's generator, topo-regmap (test_regmap). All labelled "board".
 
-find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator REQUIRED)
-find_package(Threads REQUIRED)
-find_program(MAKE_BIN make REQUIRED)
-
 # The board with the generic behavioural DDR input register (rtl/topo_ddr_in.v).
 set(board_test_rtl
   "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board.v"
   "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_counter.v"
   "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz.v"
   "${CMAKE_SOURCE_DIR}/rtl/topo_ddr_in.v")
-set(board_test_verilator_args -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps)
-
-# The Verilator runtime for the models below (Verilated at build time: the mutant's register
-# map is written by topo-regmap, so verilate(), which runs Verilator at configure time, cannot
-# take it; both models are made the same way).
-add_library(board_test_verilated STATIC "${VERILATOR_ROOT}/include/verilated.cpp"
-  "${VERILATOR_ROOT}/include/verilated_threads.cpp")
-target_include_directories(board_test_verilated SYSTEM PUBLIC "${VERILATOR_ROOT}/include"
-  "${VERILATOR_ROOT}/include/vltstd")
-target_compile_definitions(board_test_verilated PUBLIC VM_COVERAGE=0 VM_SC=0 VM_TRACE=0
-  VM_TRACE_FST=0 VM_TRACE_VCD=0)
-target_link_libraries(board_test_verilated PUBLIC Threads::Threads)
 
 # topo_board_test(<test executable> <model prefix> <folder of topo_veto_board_regs.vh> <its
-# file>): the board Verilated with that register map into model <prefix>, and the test built
-# against it.
+# file>): the board Verilated with that register map into model <prefix> (at build time: the
+# mutant's register map is written by topo-regmap), and the test built against it.
 function(topo_board_test name prefix regs_dir regs_file)
-  set(mdir "${CMAKE_CURRENT_BINARY_DIR}/${prefix}")
-  add_custom_command(
-    OUTPUT "${mdir}/${prefix}__ALL.a" "${mdir}/${prefix}.h"
-    COMMAND ${VERILATOR_BIN} --cc ${board_test_verilator_args} --Mdir "${mdir}"
-            --prefix ${prefix} --top-module topo_veto_board "-I${regs_dir}"
-            "-I${CMAKE_SOURCE_DIR}/rtl" ${board_test_rtl}
-    # One compile at a time, outside the build's job server (a shared machine).
-    COMMAND ${CMAKE_COMMAND} -E env MAKEFLAGS= ${MAKE_BIN} -s -C "${mdir}" -f ${prefix}.mk
-            ${prefix}__ALL.a
-    DEPENDS ${board_test_rtl} "${regs_file}"
-            "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz_inst.vh"
-    COMMENT "Verilating the board top (${prefix})"
-    VERBATIM)
-  add_custom_target(${prefix}_model DEPENDS "${mdir}/${prefix}__ALL.a" "${mdir}/${prefix}.h")
+  topo_verilate_library(${prefix}_model PREFIX ${prefix} TOP topo_veto_board RUNTIME
+    SOURCES ${board_test_rtl}
+    INCLUDE_DIRS "${regs_dir}" "${CMAKE_SOURCE_DIR}/rtl"
+    DEPENDS "${regs_file}" "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz_inst.vh")
   add_executable(${name} test_board_regs.cpp)
-  add_dependencies(${name} ${prefix}_model)
-  target_include_directories(${name} SYSTEM PRIVATE "${mdir}")
   target_compile_definitions(${name} PRIVATE TOPO_BOARD_MODEL=${prefix}
     "TOPO_BOARD_MODEL_HEADER=\"${prefix}.h\"")
-  target_link_libraries(${name} PRIVATE "${mdir}/${prefix}__ALL.a" board_test_verilated topo_tb
-    topo_kernel topo_board_regs GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${prefix}_model topo_tb topo_kernel topo_board_regs
+    GTest::gtest_main)
   topo_warnings(${name})
 endfunction()
 
@@ -80,7 +52,7 @@ set_tests_properties(board_regs_detects_swap_decode PROPERTIES LABELS board
 
 # The generator: parsing, its checks with FILE:LINE messages, and the tool's behaviour.
 add_executable(test_regmap test_regmap.cpp)
-target_link_libraries(test_regmap PRIVATE topo_regmap GTest::gtest_main)
+target_link_libraries(test_regmap PRIVATE topo_regmap topo_test_run_tool GTest::gtest_main)
 target_compile_definitions(test_regmap PRIVATE TOPO_REGMAP_BIN="$<TARGET_FILE:topo-regmap>"
   TOPO_REGS_DESCRIPTION="${TOPO_REGS_DESCRIPTION}")
 add_dependencies(test_regmap topo-regmap)

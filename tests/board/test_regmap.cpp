@@ -13,6 +13,7 @@
 #include <string>
 
 #include "regmap.hpp"
+#include "run_tool.hpp"
 
 namespace {
 
@@ -120,21 +121,15 @@ TEST(RegMap, ReadmeMarkers) {
 
 // --- The tool ----------------------------------------------------------------------------
 
+// The tool's stdout and stderr together (its messages go to either).
 struct ToolRun {
   int status = -1;
   std::string out;
 };
 
 ToolRun run(const std::string& args) {
-  const std::string cmd = std::string(TOPO_REGMAP_BIN) + " " + args + " 2>&1";
-  ToolRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) r.out += buf;
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  const topo_test::ToolRun r = topo_test::run_tool(std::string(TOPO_REGMAP_BIN) + " " + args);
+  return {r.status, r.out + r.err};
 }
 
 fs::path fresh_dir(const std::string& name) {

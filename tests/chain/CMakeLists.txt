@@ -21,7 +21,7 @@ topo_chain_test(test_event_file)
 topo_chain_test(test_l3_rule topo_tb)
 
 # The tools run as a user would.
-topo_chain_test(test_tools_cli)
+topo_chain_test(test_tools_cli topo_test_run_tool)
 target_compile_definitions(test_tools_cli PRIVATE TOPO_FILTER_BIN="$<TARGET_FILE:topo-filter>"
   TOPO_SIM_BIN="$<TARGET_FILE:topo-sim>")
 add_dependencies(test_tools_cli topo-filter topo-sim)
@@ -34,7 +34,7 @@ topo_chain_test(test_derive)
 topo_chain_test(test_showers)
 
 # topo-derive and topo-showers run as a user would.
-topo_chain_test(test_derive_cli topo_file_hash)
+topo_chain_test(test_derive_cli topo_file_hash topo_test_run_tool)
 target_compile_definitions(test_derive_cli PRIVATE TOPO_DERIVE_BIN="$<TARGET_FILE:topo-derive>"
   TOPO_SHOWERS_BIN="$<TARGET_FILE:topo-showers>" TOPO_TABLES_BIN="$<TARGET_FILE:topo-tables>"
   TOPO_FILTER_BIN="$<TARGET_FILE:topo-filter>")

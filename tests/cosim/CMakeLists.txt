@@ -19,13 +19,10 @@ topo_cosim_test(test_soak)
 
 # A deliberately corrupted copy of the RTL, to show that the comparison can fail: the mutant
 # rom_bit of the 200 MHz core, written by topo-rtlgen --mutate at build time (hls/gen/mutate.cpp:
-# one ROM bit cleared). Verilator's verilate() runs Verilator at configure time, so it cannot
-# take Verilog written at build time: the copy is Verilated and compiled here, into a static
-# library, with the arguments tb/ uses (the Verilator runtime comes with topo_rtl_models).
-find_program(MAKE_BIN make REQUIRED)
+# one ROM bit cleared), so Verilated at build time too (the Verilator runtime comes with
+# topo_rtl_models).
 set(corrupt_dir "${CMAKE_CURRENT_BINARY_DIR}/mutant_rom_bit")
 set(corrupt_v "${corrupt_dir}/topo_veto_core_200mhz.v")
-set(corrupt_mdir "${CMAKE_CURRENT_BINARY_DIR}/Vcorrupt_rom")
 add_custom_command(
   OUTPUT "${corrupt_v}"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${corrupt_dir}"
@@ -33,32 +30,17 @@ add_custom_command(
   DEPENDS topo-rtlgen ${TOPO_RTL_INPUTS}
   COMMENT "Writing a broken copy of the 200 MHz core (mutant rom_bit) for test_rtl_corrupted"
   VERBATIM)
-add_custom_command(
-  OUTPUT "${corrupt_mdir}/Vcorrupt_rom__ALL.a" "${corrupt_mdir}/Vcorrupt_rom.h"
-  COMMAND ${VERILATOR_BIN} --cc -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps
-          --Mdir "${corrupt_mdir}" --prefix Vcorrupt_rom --top-module topo_veto_core_200mhz
-          "${corrupt_v}"
-  # One compile at a time, outside the build's job server (a shared machine).
-  COMMAND ${CMAKE_COMMAND} -E env MAKEFLAGS= ${MAKE_BIN} -s -C "${corrupt_mdir}"
-          -f Vcorrupt_rom.mk Vcorrupt_rom__ALL.a
-  DEPENDS "${corrupt_v}"
-  COMMENT "Verilating the broken copy of the core (Vcorrupt_rom)"
-  VERBATIM)
-add_custom_target(corrupt_rom_model DEPENDS "${corrupt_mdir}/Vcorrupt_rom__ALL.a"
-  "${corrupt_mdir}/Vcorrupt_rom.h")
+topo_verilate_library(corrupt_rom_model PREFIX Vcorrupt_rom TOP topo_veto_core_200mhz
+  SOURCES "${corrupt_v}")
 add_executable(test_rtl_corrupted test_rtl_corrupted.cpp)
-add_dependencies(test_rtl_corrupted corrupt_rom_model)
-target_include_directories(test_rtl_corrupted SYSTEM PRIVATE "${corrupt_mdir}"
-  "${VERILATOR_ROOT}/include" "${VERILATOR_ROOT}/include/vltstd")
-target_link_libraries(test_rtl_corrupted PRIVATE "${corrupt_mdir}/Vcorrupt_rom__ALL.a"
-  topo_rtl_models GTest::gtest_main)
-# Warnings for the test's own source only: the Verilated sources of the target are not ours.
-set_source_files_properties(test_rtl_corrupted.cpp PROPERTIES
-  COMPILE_OPTIONS "-Wall;-Wextra;-Wshadow;-Werror")
+target_link_libraries(test_rtl_corrupted PRIVATE corrupt_rom_model topo_rtl_models
+  GTest::gtest_main)
+topo_warnings(test_rtl_corrupted)
 gtest_discover_tests(test_rtl_corrupted DISCOVERY_TIMEOUT 60)
 
 topo_cosim_test(test_topo_cosim_cli)
 target_compile_definitions(test_topo_cosim_cli PRIVATE TOPO_COSIM_BIN="$<TARGET_FILE:topo-cosim>")
+target_link_libraries(test_topo_cosim_cli PRIVATE topo_test_run_tool)
 add_dependencies(test_topo_cosim_cli topo-cosim)
 
 # topo-bench-cosim --instructions: callgrind counts the instructions of each co-simulation loop
@@ -69,6 +51,7 @@ if(NOT TOPO_SANITIZE)
   topo_cosim_test(test_bench_cosim_cli)
   target_compile_definitions(test_bench_cosim_cli PRIVATE
     TOPO_BENCH_COSIM_BIN="$<TARGET_FILE:topo-bench-cosim>")
+  target_link_libraries(test_bench_cosim_cli PRIVATE topo_test_run_tool)
   add_dependencies(test_bench_cosim_cli topo-bench-cosim)
   # The co-simulation must not get slower: a change that makes the Verilated RTL or the full
   # lockstep at 200 MHz cost more instructions per cycle than these budgets fails CI. Measured

@@ -4,27 +4,16 @@
 #pragma once
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "run_tool.hpp"
 
 namespace topo::tb {
 
-struct ToolRun {
-  int status = -1;
-  std::string out, err;
-};
-
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using topo_test::ToolRun;
+using topo_test::slurp;
 
 class ToolTest : public ::testing::Test {
  protected:
@@ -32,17 +21,11 @@ class ToolTest : public ::testing::Test {
   explicit ToolTest(std::string binary) : binary_(std::move(binary)) {}
 
   std::filesystem::path dir;  // the run's working folder, removed after the test
-  void SetUp() override {
-    char pattern[] = "/tmp/topo-tool-test-XXXXXX";
-    dir = mkdtemp(pattern);
-  }
+  void SetUp() override { dir = topo_test::make_temp_dir("topo-tool-test"); }
   void TearDown() override { std::filesystem::remove_all(dir); }
 
   ToolRun run(const std::string& args) {
-    const std::string cmd =
-        "cd '" + dir.string() + "' && '" + binary_ + "' " + args + " >stdout 2>stderr";
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "stdout"), slurp(dir / "stderr")};
+    return topo_test::run_tool(topo_test::shell_quote(binary_) + " " + args, dir);
   }
 
   // Exit 2, the phrase on stderr, and no JSON written.

@@ -32,6 +32,7 @@ endfunction()
 add_executable(topo-formal-ref gen_decision_ref.cpp)
 target_link_libraries(topo-formal-ref PRIVATE topo_core Boost::program_options)
 topo_warnings(topo-formal-ref)
+topo_tool(topo-formal-ref)
 
 set(formal_ref "${formal_out}/topo_decision_ref.v")
 add_custom_command(

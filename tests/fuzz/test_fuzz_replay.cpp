@@ -61,9 +61,11 @@ TEST_P(FuzzReplay, SeedCorpusKeepsTheInvariants) {
   EXPECT_GT(replay(GetParam(), dir), 0u) << "no seed corpus in " << dir;
 }
 
-// A target without crashers has no folder; then there is nothing to replay.
+// A target without crashers has no folder (or an empty one): skipped, not passed.
 TEST_P(FuzzReplay, RegressionsKeepTheInvariants) {
-  replay(GetParam(), fs::path(TOPO_FUZZ_DIR) / "regressions" / GetParam().name);
+  const fs::path dir = fs::path(TOPO_FUZZ_DIR) / "regressions" / GetParam().name;
+  if (inputs_in(dir).empty()) GTEST_SKIP() << "no regressions kept in " << dir;
+  replay(GetParam(), dir);
 }
 
 std::string target_name(const testing::TestParamInfo<Target>& param) {

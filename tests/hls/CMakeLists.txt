@@ -3,10 +3,6 @@
 # writes, Verilated and run in lockstep with the same small test kernels run natively and
 # interpreted. All labelled "hls".
 
-find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator REQUIRED)
-find_package(Threads REQUIRED)
-find_program(MAKE_BIN make REQUIRED)
-
 set(hls_test_generated "${CMAKE_CURRENT_BINARY_DIR}/generated")
 
 # The random register machines, drawn from a fixed seed and the next (a different seed is
@@ -48,35 +44,14 @@ add_custom_command(
   COMMENT "Recording tests/hls' test kernels into Verilog"
   VERBATIM)
 
-# Verilator's verilate() runs Verilator at configure time, so it cannot take Verilog that is
-# written at build time: each model is Verilated and compiled here instead, with the arguments
-# tb/ uses, into a static library (the runtime, verilated.cpp, is compiled once below).
-set(hls_test_verilator_args -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps)
+# Each model Verilated at build time (its Verilog is written at build time).
+add_custom_target(hls_test_written DEPENDS ${hls_test_written})
 set(hls_test_models "")
 foreach(module ${hls_test_modules})
-  set(mdir "${CMAKE_CURRENT_BINARY_DIR}/V${module}")
-  add_custom_command(
-    OUTPUT "${mdir}/V${module}__ALL.a" "${mdir}/V${module}.h"
-    COMMAND ${VERILATOR_BIN} --cc ${hls_test_verilator_args} --Mdir "${mdir}"
-            --prefix V${module} --top-module ${module} "${hls_test_generated}/${module}.v"
-    # One compile at a time, outside the build's job server (small models, and a shared machine).
-    COMMAND ${CMAKE_COMMAND} -E env MAKEFLAGS= ${MAKE_BIN} -s -C "${mdir}" -f V${module}.mk
-            V${module}__ALL.a
-    DEPENDS "${hls_test_generated}/${module}.v"
-    COMMENT "Verilating tests/hls' ${module}"
-    VERBATIM)
-  list(APPEND hls_test_models "${mdir}/V${module}__ALL.a")
-  list(APPEND hls_test_model_dirs "${mdir}")
+  topo_verilate_library(hls_model_${module} PREFIX V${module} TOP ${module}
+    SOURCES "${hls_test_generated}/${module}.v")
+  list(APPEND hls_test_models hls_model_${module})
 endforeach()
-add_custom_target(hls_test_models DEPENDS ${hls_test_models} ${hls_test_written})
-
-add_library(hls_test_verilated STATIC "${VERILATOR_ROOT}/include/verilated.cpp"
-  "${VERILATOR_ROOT}/include/verilated_threads.cpp")
-target_include_directories(hls_test_verilated SYSTEM PUBLIC "${VERILATOR_ROOT}/include"
-  "${VERILATOR_ROOT}/include/vltstd")
-target_compile_definitions(hls_test_verilated PUBLIC VM_COVERAGE=0 VM_SC=0 VM_TRACE=0
-  VM_TRACE_FST=0 VM_TRACE_VCD=0)
-target_link_libraries(hls_test_verilated PUBLIC Threads::Threads)
 
 function(topo_hls_test name)
   add_executable(${name} ${name}.cpp)
@@ -90,11 +65,10 @@ topo_hls_test(test_hls_checks)
 topo_hls_test(test_hls_interpret)
 
 # The Verilated test kernels against the same kernels run natively.
-topo_hls_test(test_hls_rtl ${hls_test_models} hls_test_verilated)
-add_dependencies(test_hls_rtl hls_test_models)
-target_include_directories(test_hls_rtl SYSTEM PRIVATE ${hls_test_model_dirs})
+topo_hls_test(test_hls_rtl ${hls_test_models} topo_verilated_runtime)
+add_dependencies(test_hls_rtl hls_test_written)  # the models' port glue (V<module>_ports.hpp)
 
 # The core's mutants (hls/gen/mutate.cpp) and topo-rtlgen --mutate.
-topo_hls_test(test_hls_mutate topo_mutate topo_kernel)
+topo_hls_test(test_hls_mutate topo_mutate topo_kernel topo_test_run_tool)
 target_compile_definitions(test_hls_mutate PRIVATE TOPO_RTLGEN_BIN="$<TARGET_FILE:topo-rtlgen>")
 add_dependencies(test_hls_mutate topo-rtlgen)

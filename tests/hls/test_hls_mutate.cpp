@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "mutate.hpp"
+#include "run_tool.hpp"
 #include "test_kernels.hpp"
 #include "test_recorder.hpp"
 #include "topo_hls/config.hpp"
@@ -91,48 +92,25 @@ TEST(HlsMutate, AnUnknownMutantIsRefused) {
 }
 
 TEST(HlsMutate, TheGeneratorRefusesAnUnknownMutantAndWritesNothing) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("topo_mutate_test_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  const std::string command = std::string(TOPO_RTLGEN_BIN) + " --out-dir " + dir.string() +
-                              " --mutate no_such_mutant > " + (dir / "out.txt").string() +
-                              " 2>&1";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 2);  // topo::cli::exit_usage
-  std::size_t written = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    if (entry.path().filename() != "out.txt") ++written;
-  EXPECT_EQ(written, 0u);
-  std::string message;
-  {
-    std::FILE* f = std::fopen((dir / "out.txt").c_str(), "r");
-    ASSERT_NE(f, nullptr);
-    char buffer[512];
-    while (std::fgets(buffer, sizeof buffer, f)) message += buffer;
-    std::fclose(f);
-  }
-  EXPECT_NE(message.find("unknown mutant 'no_such_mutant'"), std::string::npos) << message;
-  EXPECT_NE(message.find("rom_bit"), std::string::npos) << message;  // the known ones are named
+  const std::filesystem::path dir = topo_test::make_temp_dir("topo_mutate_test");
+  const topo_test::ToolRun r = topo_test::run_tool(
+      std::string(TOPO_RTLGEN_BIN) + " --out-dir " + dir.string() + " --mutate no_such_mutant");
+  EXPECT_EQ(r.status, 2);  // topo::cli::exit_usage
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  EXPECT_NE(r.err.find("unknown mutant 'no_such_mutant'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("rom_bit"), std::string::npos) << r.err;  // the known ones are named
   std::filesystem::remove_all(dir);
 }
 
 TEST(HlsMutate, TheGeneratorWritesAMutantThatSaysSo) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("topo_mutate_test_w" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  const std::string command = std::string(TOPO_RTLGEN_BIN) + " --out-dir " + dir.string() +
-                              " --mutate hit_gate --clock 200 > /dev/null";
-  ASSERT_EQ(std::system(command.c_str()), 0);
-  std::FILE* f = std::fopen((dir / "topo_veto_core_200mhz.v").c_str(), "r");
-  ASSERT_NE(f, nullptr);
-  char line[512] = {};
-  ASSERT_NE(std::fgets(line, sizeof line, f), nullptr);
-  std::fclose(f);
-  EXPECT_EQ(std::string(line).rfind("// DELIBERATELY BROKEN COPY", 0), 0u) << line;
-  EXPECT_NE(std::string(line).find("mutant hit_gate"), std::string::npos) << line;
+  const std::filesystem::path dir = topo_test::make_temp_dir("topo_mutate_test_w");
+  const topo_test::ToolRun r = topo_test::run_tool(
+      std::string(TOPO_RTLGEN_BIN) + " --out-dir " + dir.string() + " --mutate hit_gate --clock 200");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = topo_test::slurp(dir / "topo_veto_core_200mhz.v");
+  const std::string line = text.substr(0, text.find('\n'));
+  EXPECT_EQ(line.rfind("// DELIBERATELY BROKEN COPY", 0), 0u) << line;
+  EXPECT_NE(line.find("mutant hit_gate"), std::string::npos) << line;
   std::filesystem::remove_all(dir);
 }
 

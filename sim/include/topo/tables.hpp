@@ -87,9 +87,16 @@ struct TableFiles {
   std::string selection;
   // The files in a directory laid out like tables/.
   static TableFiles in_dir(const std::string& dir);
-  // The project's own tables (the source tree's tables/ directory).
+  // The default table set, in default_tables_dir().
   static TableFiles project_defaults();
 };
+
+// The folder of the default table set: <the tool's folder>/../share/topo/tables in an installed
+// tree, else the set the build was made from (tables/ unless -DTOPO_TABLES_DIR). Throws
+// std::runtime_error naming the folders tried when neither exists.
+std::string default_tables_dir();
+// The first of `candidates` that is a directory; throws std::runtime_error naming them all if none.
+std::string first_tables_dir(const std::vector<std::string>& candidates);
 
 // Any problem with a table file. what() reads "<file>:<line>: <what is wrong>" (line 0 when
 // the problem concerns the file as a whole).
