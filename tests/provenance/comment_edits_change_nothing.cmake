@@ -1,0 +1,84 @@
+# cmake -DSOURCE=<project> -DWORK=<scratch> -DCOMMITTED=<a|b|...> -DREGS=<regs description>
+#       -P comment_edits_change_nothing.cmake
+#
+# COMMITTED: the committed generated files, relative to the source tree (each written by the
+# build into rtl_generated/ under its own name). REGS: the register description, relative too.
+# 1. A copy of the source tree, with a comment added to the kernel, the configuration, the
+#    generators (topo-rtlgen, topo-romgen, topo-regmap) and a line to README.md.
+# 2. A build of the copy (the generated files only): every one equals the committed file.
+# 3. One table entry and one reset value changed in the copy: the same build now writes cores
+#    and register files that differ from the committed ones (the up-to-date tests would fail).
+foreach(var SOURCE WORK COMMITTED REGS)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "-D${var}=... is required")
+  endif()
+endforeach()
+string(REPLACE "|" ";" committed "${COMMITTED}")
+set(copy "${WORK}/source")
+set(build "${WORK}/build")
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "failed (${status}): ${ARGN}\n${out}")
+  endif()
+endfunction()
+
+# The copy: everything but the version control and build folders.
+file(REMOVE_RECURSE "${copy}")
+file(MAKE_DIRECTORY "${copy}")
+file(GLOB entries LIST_DIRECTORIES true "${SOURCE}/*" "${SOURCE}/.ci")
+foreach(entry ${entries})
+  get_filename_component(name "${entry}" NAME)
+  if(name STREQUAL ".git" OR EXISTS "${entry}/CMakeCache.txt")
+    continue()
+  endif()
+  file(COPY "${entry}" DESTINATION "${copy}")
+endforeach()
+
+function(edit file from to)
+  file(READ "${copy}/${file}" text)
+  string(FIND "${text}" "${from}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "${file} has no '${from}'")
+  endif()
+  string(REPLACE "${from}" "${to}" text "${text}")
+  file(WRITE "${copy}/${file}" "${text}")
+endfunction()
+function(append file text)
+  if(NOT EXISTS "${copy}/${file}")
+    message(FATAL_ERROR "${file}: not in the source tree")
+  endif()
+  file(APPEND "${copy}/${file}" "${text}")
+endfunction()
+
+# 1. Comment-only edits.
+foreach(file hls/include/topo_hls/kernel.hpp hls/include/topo_hls/config.hpp hls/gen/rtlgen.cpp
+        hls/gen/romgen.cpp hls/gen/regmap.cpp)
+  append(${file} "\n// A comment-only edit (tests/provenance).\n")
+endforeach()
+append(README.md "\nA line of prose added by tests/provenance.\n")
+
+# 2. The generated files equal the committed ones.
+run(${CMAKE_COMMAND} -S "${copy}" -B "${build}" -DCMAKE_BUILD_TYPE=Debug)
+run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_regs_generated)
+function(compare expect_same)
+  foreach(file ${committed})
+    get_filename_component(name "${file}" NAME)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${build}/rtl_generated/${name}"
+                            "${SOURCE}/${file}" RESULT_VARIABLE differs)
+    if(expect_same AND differs)
+      message(FATAL_ERROR "${file} changed after a comment-only edit (see ${build}/rtl_generated/${name})")
+    elseif(NOT expect_same AND NOT differs)
+      message(FATAL_ERROR "${file} is unchanged after a change of the tables and of a reset value")
+    endif()
+  endforeach()
+endfunction()
+compare(TRUE)
+
+# 3. A table entry (bin 19-49, MAGIC-I 0 no longer pairs with MAGIC-II 2) and a reset value.
+edit(tables/selection.txt "\n19-49     0 : 0, 1, 2\n" "\n19-49     0 : 0, 1\n")
+edit(${REGS} "m1_delay reset 0 " "m1_delay reset 1 ")
+run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_regs_generated)
+compare(FALSE)
+message(STATUS "comment edits changed no generated file; a table and a reset value did")
