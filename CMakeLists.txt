@@ -59,8 +59,8 @@ function(topo_tool target)
 endfunction()
 # Where the installed tools find the default table set, relative to their own folder.
 set(TOPO_INSTALL_TABLES_DIR "${CMAKE_INSTALL_DATADIR}/topo/tables")
-file(RELATIVE_PATH TOPO_INSTALLED_TABLES_FROM_BIN "/${CMAKE_INSTALL_BINDIR}"
-  "/${TOPO_INSTALL_TABLES_DIR}")
+file(RELATIVE_PATH TOPO_INSTALLED_TABLES_FROM_BIN "${CMAKE_INSTALL_FULL_BINDIR}"
+  "${CMAKE_INSTALL_FULL_DATADIR}/topo/tables")
 
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.10 REQUIRED)
