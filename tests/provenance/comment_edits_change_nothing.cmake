@@ -4,7 +4,7 @@
 # COMMITTED: the committed generated files, relative to the source tree (each written by the
 # build into rtl_generated/ under its own name). REGS: the register description, relative too.
 # 1. A copy of the source tree, with a comment added to the kernel, the configuration, the
-#    generators (topo-rtlgen, topo-romgen, topo-regmap) and a line to README.md.
+#    generators' sources (topo-rtlgen, topo-romgen, topo-regmap) and a line to README.md.
 # 2. A build of the copy (the generated files only): every one equals the committed file.
 # 3. One table entry and one reset value changed in the copy: the same build now writes cores
 #    and register files that differ from the committed ones (the up-to-date tests would fail).
@@ -52,9 +52,16 @@ function(append file text)
   file(APPEND "${copy}/${file}" "${text}")
 endfunction()
 
-# 1. Comment-only edits.
-foreach(file hls/include/topo_hls/kernel.hpp hls/include/topo_hls/config.hpp hls/gen/rtlgen.cpp
-        hls/gen/romgen.cpp hls/gen/regmap.cpp)
+# 1. Comment-only edits: every header of the kernel and its configuration, every source of the
+# generators (all compiled afresh in the nested build, so editing them all costs nothing).
+file(GLOB_RECURSE edited RELATIVE "${copy}" "${copy}/hls/include/*.hpp" "${copy}/hls/gen/*.hpp"
+     "${copy}/hls/gen/*.cpp")
+list(APPEND edited sim/include/topo/timing_contract.hpp)
+list(FIND edited hls/include/topo_hls/kernel.hpp kernel_at)
+if(kernel_at LESS 0)
+  message(FATAL_ERROR "no hls/include/topo_hls/kernel.hpp among ${edited}")
+endif()
+foreach(file ${edited})
   append(${file} "\n// A comment-only edit (tests/provenance).\n")
 endforeach()
 append(README.md "\nA line of prose added by tests/provenance.\n")
