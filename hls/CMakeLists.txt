@@ -68,7 +68,7 @@ add_custom_command(
 add_custom_target(topo_rtl_generated ALL DEPENDS ${TOPO_RTL_GENERATED})
 
 # The board's register map: from its description (rtl/topo_veto_board_regs.txt), the board
-# top's include, the C++ header for slow-control software and the README's register table.
+# top's include, the C++ header for slow-control software and the register table of docs/board.md.
 add_library(topo_regmap STATIC gen/regmap.cpp)
 target_include_directories(topo_regmap PUBLIC gen)
 topo_warnings(topo_regmap)
@@ -80,15 +80,15 @@ topo_tool(topo-regmap)
 set(TOPO_REGS_DESCRIPTION "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_regs.txt")
 set(TOPO_REGS_GENERATED_VH "${TOPO_RTL_GENERATED_DIR}/topo_veto_board_regs.vh")
 set(TOPO_REGS_GENERATED_HPP "${TOPO_RTL_GENERATED_DIR}/topo_veto_board_regs.hpp")
-set(TOPO_REGS_GENERATED_README "${TOPO_RTL_GENERATED_DIR}/README.md")
+set(TOPO_REGS_GENERATED_README "${TOPO_RTL_GENERATED_DIR}/board.md")
 add_custom_command(
   OUTPUT "${TOPO_REGS_GENERATED_VH}" "${TOPO_REGS_GENERATED_HPP}" "${TOPO_REGS_GENERATED_README}"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${TOPO_RTL_GENERATED_DIR}"
   COMMAND topo-regmap --regs "${TOPO_REGS_DESCRIPTION}" --source-root "${CMAKE_SOURCE_DIR}"
           --verilog "${TOPO_REGS_GENERATED_VH}" --cpp "${TOPO_REGS_GENERATED_HPP}"
-          --readme-in "${CMAKE_SOURCE_DIR}/README.md" --readme-out "${TOPO_REGS_GENERATED_README}"
+          --readme-in "${CMAKE_SOURCE_DIR}/docs/board.md" --readme-out "${TOPO_REGS_GENERATED_README}"
   DEPENDS topo-regmap "${TOPO_REGS_DESCRIPTION}"
-          "${CMAKE_SOURCE_DIR}/README.md"
+          "${CMAKE_SOURCE_DIR}/docs/board.md"
   COMMENT "Writing the board's register map from rtl/topo_veto_board_regs.txt"
   VERBATIM)
 add_custom_target(topo_regs_generated ALL DEPENDS
@@ -113,10 +113,10 @@ else()
   add_custom_target(regen-rtl
     COMMAND ${CMAKE_COMMAND} -E copy ${TOPO_RTL_GENERATED} "${TOPO_REGS_GENERATED_VH}"
             "${TOPO_REGS_GENERATED_HPP}" "${CMAKE_SOURCE_DIR}/rtl/"
-    COMMAND ${CMAKE_COMMAND} -E copy "${TOPO_REGS_GENERATED_README}" "${CMAKE_SOURCE_DIR}/README.md"
+    COMMAND ${CMAKE_COMMAND} -E copy "${TOPO_REGS_GENERATED_README}" "${CMAKE_SOURCE_DIR}/docs/board.md"
     DEPENDS ${TOPO_RTL_GENERATED} "${TOPO_REGS_GENERATED_VH}" "${TOPO_REGS_GENERATED_HPP}"
             "${TOPO_REGS_GENERATED_README}"
-    COMMENT "Updating rtl/ from the kernel, rtl/ and README.md from the register description")
+    COMMENT "Updating rtl/ from the kernel, rtl/ and docs/board.md from the register description")
 endif()
 
 set(TOPO_RTL_CLOCKS ${TOPO_RTL_CLOCKS} PARENT_SCOPE)

@@ -26,8 +26,8 @@ foreach(mhz ${TOPO_RTL_CLOCKS})
       -p "read_verilog ${committed}; hierarchy -check -top ${module}; proc; check -assert")
 endforeach()
 
-# The register map: the include, the slow-control header and the README's table must be what
-# topo-regmap writes from rtl/topo_veto_board_regs.txt now (regen-rtl updates them).
+# The register map: the include, the slow-control header and the table in docs/board.md must
+# be what topo-regmap writes from rtl/topo_veto_board_regs.txt now (regen-rtl updates them).
 add_test(NAME regs_up_to_date_vh
   COMMAND ${CMAKE_COMMAND} -E compare_files "${TOPO_REGS_GENERATED_VH}"
     "${CMAKE_CURRENT_SOURCE_DIR}/topo_veto_board_regs.vh")
@@ -36,7 +36,7 @@ add_test(NAME regs_up_to_date_hpp
     "${CMAKE_CURRENT_SOURCE_DIR}/topo_veto_board_regs.hpp")
 add_test(NAME regs_up_to_date_readme
   COMMAND ${CMAKE_COMMAND} -E compare_files "${TOPO_REGS_GENERATED_README}"
-    "${CMAKE_SOURCE_DIR}/README.md")
+    "${CMAKE_SOURCE_DIR}/docs/board.md")
 # The slow-control header stands alone (the standard library only): it compiles by itself.
 add_test(NAME regs_header_standalone
   COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
