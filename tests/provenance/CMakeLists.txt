@@ -20,6 +20,6 @@ add_test(NAME provenance_comment_edits_change_nothing
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work
     "-DCOMMITTED=${committed}" -DREGS=${regs_description}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/comment_edits_change_nothing.cmake)
-# COST: started early by ctest -j (a nested build of the generators; 51 s measured).
+# COST (its run time in seconds): started early by ctest -j (a nested build of the generators).
 set_tests_properties(provenance_comment_edits_change_nothing PROPERTIES TIMEOUT 900
   LABELS provenance COST 60)
