@@ -14,7 +14,7 @@ topo_cosim_test(test_rtl_timing)
 topo_cosim_test(test_ddr_capture)
 topo_cosim_test(test_delay_line)
 topo_cosim_test(test_rtl_faults)
-# 10^8 cycles through all three models: about 20 s on a quiet core.
+# 10^8 cycles through all three models, the longest co-simulation of the suite.
 topo_cosim_test(test_soak)
 
 # A deliberately corrupted copy of the RTL, to show that the comparison can fail: the mutant
@@ -54,10 +54,9 @@ if(NOT TOPO_SANITIZE)
   target_link_libraries(test_bench_cosim_cli PRIVATE topo_test_run_tool)
   add_dependencies(test_bench_cosim_cli topo-bench-cosim)
   # The co-simulation must not get slower: a change that makes the Verilated RTL or the full
-  # lockstep at 200 MHz cost more instructions per cycle than these budgets fails CI. Measured
-  # 2026-12-22 on the default stimulus's first 200000 cycles: RTL 1976, lockstep 4607; the
-  # budgets leave 6% for compiler and library differences. Raise them only with the
-  # measurement and the reason in the commit.
+  # lockstep at 200 MHz cost more instructions per cycle than these budgets fails CI. They
+  # leave about 6% above the figures in docs/measurements.md for compiler and library
+  # differences; raise them only with a new measurement there and the reason in the commit.
   set(TOPO_COSIM_MAX_RTL_INSTRUCTIONS 2100)
   set(TOPO_COSIM_MAX_LOCKSTEP_INSTRUCTIONS 4900)
   add_test(NAME cosim_instructions_within_budget
