@@ -6,10 +6,18 @@
 // Size: 148 registers, 1617 flip-flops
 // Inputs (SHA-256):
 //   f2f55e7669e9939c59dcf55bf69855028ed765f3eb6c70099fb8e9ac5f839177  sim/include/topo/timing_contract.hpp
-//   412fb74145988c7597dc40be72a1ff545a7c3bfabaeadf753016af50a1c012a2  sim/include/topo/board_interface.def
+//   3618976d27107f7ab20817012d6f674cd25b4857b347527ae48a304eaf05172f  sim/include/topo/board_interface.def
 //   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
-//   ce162987c82af82143e4d5fa3c48d1cf171572e145af828f36ee8bfe75329e65  hls/include/topo_hls/config.hpp
-//   7cfda849cda380b5233512156a08c237eb836bc882f39235d21c24a096ccbf1e  hls/include/topo_hls/kernel.hpp
+//   c91b55820b75368966bbf3c3fafd4d863db0767797badf3af2880dd151086a52  hls/include/topo_hls/config.hpp
+//   c1c55886b6654e7d89c057f9994498dab4b1ed797b2a30f8c7efcbd67c0b0181  hls/include/topo_hls/kernel.hpp
+//   76188b6b2e88ad5e59a3cb27bce1a62788f69d1ebe318ef8f3f9f93162aa499b  hls/include/topo_hls/kernel/registers.hpp
+//   e9631c1556f28f7288c2d7404f50d5bbd3e499d7a4c239b4895cf6181e81567a  hls/include/topo_hls/kernel/gates.hpp
+//   59b9b5e25350a3b96c52b4e7bc987300a16c97c03fd2f85982ac636f9ffdcfdc  hls/include/topo_hls/kernel/ports.hpp
+//   ae35ee1f9dba79d421e628377dfd2d7ae22dfb3c1a156b3591a16003ab2c36ef  hls/include/topo_hls/kernel/controls.hpp
+//   3f1a2302b7d1d7027918c9f810878407262adc35beb3a660605160f00867e2b5  hls/include/topo_hls/kernel/table.hpp
+//   b61a98ed41a79e78f4787324ec44f3de8ed83bf6629e63d8c262bb3e2d293355  hls/include/topo_hls/kernel/capture.hpp
+//   80d2469db1e179dde258580f9c6fdeda04d1aee168fbebe6b8456c7ab3603b0c  hls/include/topo_hls/kernel/decision.hpp
+//   e22012bbc31bc9d923b709784e2aa1f934db4e7a242ef0f2722671d131f129d7  hls/include/topo_hls/kernel/az_age.hpp
 //   3b47bebd23dc47ce1e45db059abe368616ec8d579f23b37bd45d5c2ac0b9c861  hls/include/topo_hls/ops.hpp
 //   3d83d8afe5005beff4b29b723e173e5a0b708c8718594c30fbf873f903847482  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp

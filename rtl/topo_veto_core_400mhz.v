@@ -6,10 +6,18 @@
 // Size: 150 registers, 1629 flip-flops
 // Inputs (SHA-256):
 //   f2f55e7669e9939c59dcf55bf69855028ed765f3eb6c70099fb8e9ac5f839177  sim/include/topo/timing_contract.hpp
-//   412fb74145988c7597dc40be72a1ff545a7c3bfabaeadf753016af50a1c012a2  sim/include/topo/board_interface.def
+//   3618976d27107f7ab20817012d6f674cd25b4857b347527ae48a304eaf05172f  sim/include/topo/board_interface.def
 //   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
-//   ce162987c82af82143e4d5fa3c48d1cf171572e145af828f36ee8bfe75329e65  hls/include/topo_hls/config.hpp
-//   7cfda849cda380b5233512156a08c237eb836bc882f39235d21c24a096ccbf1e  hls/include/topo_hls/kernel.hpp
+//   c91b55820b75368966bbf3c3fafd4d863db0767797badf3af2880dd151086a52  hls/include/topo_hls/config.hpp
+//   c1c55886b6654e7d89c057f9994498dab4b1ed797b2a30f8c7efcbd67c0b0181  hls/include/topo_hls/kernel.hpp
+//   76188b6b2e88ad5e59a3cb27bce1a62788f69d1ebe318ef8f3f9f93162aa499b  hls/include/topo_hls/kernel/registers.hpp
+//   e9631c1556f28f7288c2d7404f50d5bbd3e499d7a4c239b4895cf6181e81567a  hls/include/topo_hls/kernel/gates.hpp
+//   59b9b5e25350a3b96c52b4e7bc987300a16c97c03fd2f85982ac636f9ffdcfdc  hls/include/topo_hls/kernel/ports.hpp
+//   ae35ee1f9dba79d421e628377dfd2d7ae22dfb3c1a156b3591a16003ab2c36ef  hls/include/topo_hls/kernel/controls.hpp
+//   3f1a2302b7d1d7027918c9f810878407262adc35beb3a660605160f00867e2b5  hls/include/topo_hls/kernel/table.hpp
+//   b61a98ed41a79e78f4787324ec44f3de8ed83bf6629e63d8c262bb3e2d293355  hls/include/topo_hls/kernel/capture.hpp
+//   80d2469db1e179dde258580f9c6fdeda04d1aee168fbebe6b8456c7ab3603b0c  hls/include/topo_hls/kernel/decision.hpp
+//   e22012bbc31bc9d923b709784e2aa1f934db4e7a242ef0f2722671d131f129d7  hls/include/topo_hls/kernel/az_age.hpp
 //   3b47bebd23dc47ce1e45db059abe368616ec8d579f23b37bd45d5c2ac0b9c861  hls/include/topo_hls/ops.hpp
 //   3d83d8afe5005beff4b29b723e173e5a0b708c8718594c30fbf873f903847482  hls/include/topo_hls/bits.hpp
 //   170512a1d2973f096aaef9130d73e06b19f930d00dc48def2c6cdaa0d93c8b58  hls/include/topo_hls/rom.hpp
@@ -315,23 +323,23 @@ module topo_veto_core_400mhz (
   wire [3:0]   ctrl_m1_delay_d;
   reg  [3:0]   ctrl_m2_delay_q;      // MAGIC-II input delay, previous cycle (no reset)
   wire [3:0]   ctrl_m2_delay_d;
-  reg  [15:0]  ctrl_m1_delay_sel_q;  // MAGIC-I input delay (one-hot), previous cycle (no reset)
-  wire [15:0]  ctrl_m1_delay_sel_d;
-  reg  [15:0]  ctrl_m2_delay_sel_q;  // MAGIC-II input delay (one-hot), previous cycle (no reset)
-  wire [15:0]  ctrl_m2_delay_sel_d;
-  reg          ctrl_m1_far_q;        // MAGIC-I input delay 4 or more, previous cycle (no reset)
-  wire         ctrl_m1_far_d;
-  reg          ctrl_m2_far_q;        // MAGIC-II input delay 4 or more, previous cycle (no reset)
-  wire         ctrl_m2_far_d;
-  (* keep *) reg  [7:0]   ctrl_az_hi0_q;        // pointing Az of the previous cycle, high byte, copy 0
-  wire [7:0]   ctrl_az_hi0_d;
-  (* keep *) reg  [7:0]   ctrl_az_hi1_q;        // pointing Az of the previous cycle, high byte, copy 1
-  wire [7:0]   ctrl_az_hi1_d;
-  reg  [7:0]   ctrl_az_lo_q;         // pointing Az of the previous cycle, low byte
-  wire [7:0]   ctrl_az_lo_d;
+  reg  [15:0]  ctrl_m1_delay_one_hot_q; // MAGIC-I input delay (one-hot), previous cycle (no reset)
+  wire [15:0]  ctrl_m1_delay_one_hot_d;
+  reg  [15:0]  ctrl_m2_delay_one_hot_q; // MAGIC-II input delay (one-hot), previous cycle (no reset)
+  wire [15:0]  ctrl_m2_delay_one_hot_d;
+  reg          ctrl_m1_uses_memory_q; // MAGIC-I input delay 4 or more (through the delay memory), previous cycle (no reset)
+  wire         ctrl_m1_uses_memory_d;
+  reg          ctrl_m2_uses_memory_q; // MAGIC-II input delay 4 or more (through the delay memory), previous cycle (no reset)
+  wire         ctrl_m2_uses_memory_d;
+  (* keep *) reg  [7:0]   ctrl_az_high0_q;      // pointing Az of the previous cycle, high byte, copy 0
+  wire [7:0]   ctrl_az_high0_d;
+  (* keep *) reg  [7:0]   ctrl_az_high1_q;      // pointing Az of the previous cycle, high byte, copy 1
+  wire [7:0]   ctrl_az_high1_d;
+  reg  [7:0]   ctrl_az_low_q;        // pointing Az of the previous cycle, low byte
+  wire [7:0]   ctrl_az_low_d;
   reg          ctrl_az_valid_q;      // Az valid flag of the previous cycle
   wire         ctrl_az_valid_d;
-  reg  [1:0]   ctrl_mode_q;          // mode of the previous cycle
+  reg  [1:0]   ctrl_mode_q;          // mode of the previous cycle (ModeCode)
   wire [1:0]   ctrl_mode_d;
   reg  [18:0]  ctrl_m1_mask_q;       // MAGIC-I macrocell mask of the previous cycle
   wire [18:0]  ctrl_m1_mask_d;
@@ -341,277 +349,277 @@ module topo_veto_core_400mhz (
   wire         ctrl_az_strobe_d;
   reg  [15:0]  ctrl_az_timeout_q;    // Az age limit of the previous cycle, ms
   wire [15:0]  ctrl_az_timeout_d;
-  reg  [11:0]  tc_hi_above_q;        // Az high byte above each bin edge's
-  wire [11:0]  tc_hi_above_d;
-  reg  [11:0]  tc_hi_equal_q;        // Az high byte equal to each bin edge's
-  wire [11:0]  tc_hi_equal_d;
-  reg  [11:0]  tc_lo_at_least_q;     // Az low byte at or above each bin edge's
-  wire [11:0]  tc_lo_at_least_d;
-  reg  [11:0]  tc_az_ge_q;           // Az at or above each bin's lower edge
-  wire [11:0]  tc_az_ge_d;
-  reg          tc_decides1_q;        // controls let the tables decide (mode 0/1, Az valid), stage 1
-  wire         tc_decides1_d;
-  reg          tc_ring1_q;           // ring selection, stage 1
-  wire         tc_ring1_d;
-  reg  [11:0]  tc_table_sel_q;       // selection table, one-hot (bit t - 1: table t; none: 0) (no reset) (loads when tc_later_q)
-  reg  [3:0]   tc_table_q;           // selection table in use (Az bin or ring) (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row0_q;            // MAGIC-II cells accepted with MAGIC-I cell 0 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row1_q;            // MAGIC-II cells accepted with MAGIC-I cell 1 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row2_q;            // MAGIC-II cells accepted with MAGIC-I cell 2 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row3_q;            // MAGIC-II cells accepted with MAGIC-I cell 3 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row4_q;            // MAGIC-II cells accepted with MAGIC-I cell 4 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row5_q;            // MAGIC-II cells accepted with MAGIC-I cell 5 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row6_q;            // MAGIC-II cells accepted with MAGIC-I cell 6 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row7_q;            // MAGIC-II cells accepted with MAGIC-I cell 7 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row8_q;            // MAGIC-II cells accepted with MAGIC-I cell 8 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row9_q;            // MAGIC-II cells accepted with MAGIC-I cell 9 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row10_q;           // MAGIC-II cells accepted with MAGIC-I cell 10 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row11_q;           // MAGIC-II cells accepted with MAGIC-I cell 11 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row12_q;           // MAGIC-II cells accepted with MAGIC-I cell 12 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row13_q;           // MAGIC-II cells accepted with MAGIC-I cell 13 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row14_q;           // MAGIC-II cells accepted with MAGIC-I cell 14 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row15_q;           // MAGIC-II cells accepted with MAGIC-I cell 15 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row16_q;           // MAGIC-II cells accepted with MAGIC-I cell 16 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row17_q;           // MAGIC-II cells accepted with MAGIC-I cell 17 (no reset) (loads when tc_later_q)
-  reg  [18:0]  tc_row18_q;           // MAGIC-II cells accepted with MAGIC-I cell 18 (no reset) (loads when tc_later_q)
-  reg          tc_decides2_q;        // controls let the tables decide (mode 0/1, Az valid), stage 2
-  wire         tc_decides2_d;
-  reg          tc_decides3_q;        // controls let the tables decide (mode 0/1, Az valid), stage 3
-  wire         tc_decides3_d;
-  reg          tc_decides4_q;        // controls let the tables decide (mode 0/1, Az valid), stage 4
-  wire         tc_decides4_d;
-  reg          tc_decides5_q;        // controls let the tables decide (mode 0/1, Az valid), stage 5
-  wire         tc_decides5_d;
-  reg          tc_ring2_q;           // ring selection, stage 2
-  wire         tc_ring2_d;
-  reg  [2:0]   tc_changed_q;         // Az low byte, high byte, mode or Az valid changed (reset to 3'd7)
-  wire [2:0]   tc_changed_d;
-  reg          tc_seen_q;            // the decision's controls changed (reset to 1'd1)
-  wire         tc_seen_d;
-  reg  [2:0]   tc_recent_q;          // tc_seen of 1 .. 3 steps ago, one bit each (reset to 3'd7)
-  wire [2:0]   tc_recent_d;
-  reg          tc_later_q;           // table control stages 3 to 5 load this step (reset to 1'd1)
-  wire         tc_later_d;
+  reg  [11:0]  az_high_above_edge_q; // Az high byte above each bin edge's
+  wire [11:0]  az_high_above_edge_d;
+  reg  [11:0]  az_high_equal_edge_q; // Az high byte equal to each bin edge's
+  wire [11:0]  az_high_equal_edge_d;
+  reg  [11:0]  az_low_at_least_edge_q; // Az low byte at or above each bin edge's
+  wire [11:0]  az_low_at_least_edge_d;
+  reg  [11:0]  az_at_least_edge_q;   // Az at or above each bin's lower edge (stage 2)
+  wire [11:0]  az_at_least_edge_d;
+  reg          tables_decide1_q;     // controls let the tables decide (mode 0/1, Az valid), stage 1
+  wire         tables_decide1_d;
+  reg          ring_selected1_q;     // ring selection, stage 1
+  wire         ring_selected1_d;
+  reg  [11:0]  table_one_hot_q;      // selection table, one-hot (bit t - 1: table t; none: table 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_index_q;        // selection table in use (Az bin or ring) (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row0_q;         // MAGIC-II cells accepted with MAGIC-I cell 0 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row1_q;         // MAGIC-II cells accepted with MAGIC-I cell 1 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row2_q;         // MAGIC-II cells accepted with MAGIC-I cell 2 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row3_q;         // MAGIC-II cells accepted with MAGIC-I cell 3 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row4_q;         // MAGIC-II cells accepted with MAGIC-I cell 4 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row5_q;         // MAGIC-II cells accepted with MAGIC-I cell 5 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row6_q;         // MAGIC-II cells accepted with MAGIC-I cell 6 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row7_q;         // MAGIC-II cells accepted with MAGIC-I cell 7 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row8_q;         // MAGIC-II cells accepted with MAGIC-I cell 8 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row9_q;         // MAGIC-II cells accepted with MAGIC-I cell 9 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row10_q;        // MAGIC-II cells accepted with MAGIC-I cell 10 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row11_q;        // MAGIC-II cells accepted with MAGIC-I cell 11 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row12_q;        // MAGIC-II cells accepted with MAGIC-I cell 12 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row13_q;        // MAGIC-II cells accepted with MAGIC-I cell 13 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row14_q;        // MAGIC-II cells accepted with MAGIC-I cell 14 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row15_q;        // MAGIC-II cells accepted with MAGIC-I cell 15 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row16_q;        // MAGIC-II cells accepted with MAGIC-I cell 16 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row17_q;        // MAGIC-II cells accepted with MAGIC-I cell 17 (no reset) (loads when lookup_load_q)
+  reg  [18:0]  table_row18_q;        // MAGIC-II cells accepted with MAGIC-I cell 18 (no reset) (loads when lookup_load_q)
+  reg          tables_decide2_q;     // controls let the tables decide (mode 0/1, Az valid), stage 2
+  wire         tables_decide2_d;
+  reg          tables_decide3_q;     // controls let the tables decide (mode 0/1, Az valid), stage 3
+  wire         tables_decide3_d;
+  reg          tables_decide4_q;     // controls let the tables decide (mode 0/1, Az valid), stage 4
+  wire         tables_decide4_d;
+  reg          tables_decide5_q;     // controls let the tables decide (mode 0/1, Az valid), stage 5
+  wire         tables_decide5_d;
+  reg          ring_selected2_q;     // ring selection, stage 2
+  wire         ring_selected2_d;
+  reg  [2:0]   controls_changed_q;   // Az low byte, high byte, mode or Az valid changed (reset to 3'd7)
+  wire [2:0]   controls_changed_d;
+  reg          change_seen_q;        // the decision's controls changed (reset to 1'd1)
+  wire         change_seen_d;
+  reg  [2:0]   change_recent_q;      // change_seen of 1 .. 3 steps ago, one bit each (reset to 3'd7)
+  wire [2:0]   change_recent_d;
+  reg          lookup_load_q;        // table lookup stages 3 to 5 load this step (reset to 1'd1)
+  wire         lookup_load_d;
   reg  [39:0]  m1_sync0_q;           // synchronizer after the DDR input register, {fall, rise} x {mc, l1}
   wire [39:0]  m1_sync0_d;
-  reg  [3:0]   m1_slot_q;            // delay line: this cycle, mod its depth
-  wire [3:0]   m1_slot_d;
+  reg  [3:0]   m1_current_slot_q;    // delay line: this cycle, mod its depth
+  wire [3:0]   m1_current_slot_d;
   reg  [3:0]   m1_read_slot_q;       // delay line: three cycles on, mod its depth (reset to 4'd3)
   wire [3:0]   m1_read_slot_d;
   reg  [39:0]  m1_read_word_q;       // delay line word leaving in two cycles (the memory's read) (no reset)
   wire [39:0]  m1_read_word_d;
-  reg  [12:0]  m1_written_q;         // bit i: the memory holds a word leaving in i + 2 cycles (bit 0: read_word's)
-  wire [12:0]  m1_written_d;
-  reg  [39:0]  m1_mem_word_q;        // memory word leaving next cycle, 0 if none was written
-  wire [39:0]  m1_mem_word_d;
-  reg  [39:0]  m1_late_word_q;       // sample leaving next cycle after a delay of 2 or 3 (no reset)
-  wire [39:0]  m1_late_word_d;
-  reg          m1_late_valid_q;      // late_word holds a sample
-  wire         m1_late_valid_d;
+  reg  [12:0]  m1_memory_holds_q;    // bit i: the memory holds a word leaving in i + 2 cycles (bit 0: read_word's)
+  wire [12:0]  m1_memory_holds_d;
+  reg  [39:0]  m1_memory_word_q;     // memory word leaving next cycle, 0 if none was written
+  wire [39:0]  m1_memory_word_d;
+  reg  [39:0]  m1_short_delay_word_q; // sample leaving next cycle after a delay of 2 or 3 (no reset)
+  wire [39:0]  m1_short_delay_word_d;
+  reg          m1_short_delay_valid_q; // short_delay_word holds a sample
+  wire         m1_short_delay_valid_d;
   reg  [39:0]  m1_sync_prev_q;       // synchronizer output of last cycle (no reset)
   wire [39:0]  m1_sync_prev_d;
-  reg          m1_late3_q;           // sync_prev came with delay 3
-  wire         m1_late3_d;
-  reg  [39:0]  m1_out_q;             // delay line output of next cycle (delays 1 to max)
-  wire [39:0]  m1_out_d;
-  reg  [38:0]  m1_lines_q;           // delayed, masked lines but the rising-edge L1 (line register)
-  wire [38:0]  m1_lines_d;
-  reg  [1:0]   m1_starts_q;          // captures starting in this cycle's samples {fall, rise}
-  wire [1:0]   m1_starts_d;
+  reg          m1_sync_prev_delay3_q; // sync_prev came with delay 3
+  wire         m1_sync_prev_delay3_d;
+  reg  [39:0]  m1_delay_out_q;       // delay line output of next cycle (delays 1 to max)
+  wire [39:0]  m1_delay_out_d;
+  reg  [38:0]  m1_masked_lines_q;    // delayed, masked lines but the rising-edge L1 (line register)
+  wire [38:0]  m1_masked_lines_d;
+  reg  [1:0]   m1_capture_starts_q;  // captures starting in this cycle's samples {fall, rise}
+  wire [1:0]   m1_capture_starts_d;
   reg          m1_blocked_rise_q;    // busy in this cycle after an earlier capture (no edge starts)
   wire         m1_blocked_rise_d;
   reg          m1_blocked_fall_q;    // busy in this cycle's falling-edge sample after an earlier capture
   wire         m1_blocked_fall_d;
-  reg          m1_edge_fall_q;       // the latest capture's edge was a falling-edge sample
-  wire         m1_edge_fall_d;
+  reg          m1_edge_was_fall_q;   // the latest capture's edge was a falling-edge sample
+  wire         m1_edge_was_fall_d;
   reg          m1_busy_q;            // busy after an accepted L1 edge
   wire         m1_busy_d;
   reg  [5:0]   m1_busy_left_q;       // busy cycles left after the next one (no reset)
   wire [5:0]   m1_busy_left_d;
   reg          m1_busy_ending_q;     // this is the last busy cycle
   wire         m1_busy_ending_d;
-  reg          m1_in_time_q;         // the latest capture may still pair next cycle
-  wire         m1_in_time_d;
-  reg          m1_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
-  wire         m1_in_time_tail_d;
-  reg  [1:0]   m1_window_q;          // capture window after a rising-edge sample, one-hot
-  wire [1:0]   m1_window_d;
-  reg          m1_done_q;            // a capture completes in this cycle
-  wire         m1_done_d;
+  reg          m1_may_pair_q;        // the latest capture may still pair next cycle
+  wire         m1_may_pair_d;
+  reg          m1_may_pair_fall_only_q; // the latest capture may pair next cycle with a falling-edge partner only
+  wire         m1_may_pair_fall_only_d;
+  reg  [1:0]   m1_window_rise_q;     // capture window after a rising-edge sample, one-hot
+  wire [1:0]   m1_window_rise_d;
+  reg          m1_capture_done_q;    // a capture completes in this cycle
+  wire         m1_capture_done_d;
   reg  [3:0]   m1_window_fall_q;     // capture window after a falling-edge sample, one-hot
   wire [3:0]   m1_window_fall_d;
-  reg  [18:0]  m1_acc_rise_q;        // rising-edge macrocell samples OR-ed so far (no reset)
-  wire [18:0]  m1_acc_rise_d;
-  reg  [18:0]  m1_acc_fall_q;        // falling-edge macrocell samples OR-ed so far (no reset)
-  wire [18:0]  m1_acc_fall_d;
-  reg          m1_pend_valid_q;      // a completed capture waits for a partner
-  wire         m1_pend_valid_d;
-  reg          m1_pend_tail_q;       // it waits for a falling-edge partner only
-  wire         m1_pend_tail_d;
-  reg  [18:0]  m1_pend_pattern_q;    // pattern of the waiting capture (no reset)
-  wire [18:0]  m1_pend_pattern_d;
+  reg  [18:0]  m1_pattern_rise_q;    // rising-edge macrocell samples OR-ed so far (no reset)
+  wire [18:0]  m1_pattern_rise_d;
+  reg  [18:0]  m1_pattern_fall_q;    // falling-edge macrocell samples OR-ed so far (no reset)
+  wire [18:0]  m1_pattern_fall_d;
+  reg          m1_waiting_q;         // a completed capture waits for a partner
+  wire         m1_waiting_d;
+  reg          m1_waiting_fall_only_q; // it waits for a falling-edge partner only
+  wire         m1_waiting_fall_only_d;
+  reg  [18:0]  m1_waiting_pattern_q; // pattern of the waiting capture (no reset)
+  wire [18:0]  m1_waiting_pattern_d;
   reg  [39:0]  m2_sync0_q;           // synchronizer after the DDR input register, {fall, rise} x {mc, l1}
   wire [39:0]  m2_sync0_d;
-  reg  [3:0]   m2_slot_q;            // delay line: this cycle, mod its depth
-  wire [3:0]   m2_slot_d;
+  reg  [3:0]   m2_current_slot_q;    // delay line: this cycle, mod its depth
+  wire [3:0]   m2_current_slot_d;
   reg  [3:0]   m2_read_slot_q;       // delay line: three cycles on, mod its depth (reset to 4'd3)
   wire [3:0]   m2_read_slot_d;
   reg  [39:0]  m2_read_word_q;       // delay line word leaving in two cycles (the memory's read) (no reset)
   wire [39:0]  m2_read_word_d;
-  reg  [12:0]  m2_written_q;         // bit i: the memory holds a word leaving in i + 2 cycles (bit 0: read_word's)
-  wire [12:0]  m2_written_d;
-  reg  [39:0]  m2_mem_word_q;        // memory word leaving next cycle, 0 if none was written
-  wire [39:0]  m2_mem_word_d;
-  reg  [39:0]  m2_late_word_q;       // sample leaving next cycle after a delay of 2 or 3 (no reset)
-  wire [39:0]  m2_late_word_d;
-  reg          m2_late_valid_q;      // late_word holds a sample
-  wire         m2_late_valid_d;
+  reg  [12:0]  m2_memory_holds_q;    // bit i: the memory holds a word leaving in i + 2 cycles (bit 0: read_word's)
+  wire [12:0]  m2_memory_holds_d;
+  reg  [39:0]  m2_memory_word_q;     // memory word leaving next cycle, 0 if none was written
+  wire [39:0]  m2_memory_word_d;
+  reg  [39:0]  m2_short_delay_word_q; // sample leaving next cycle after a delay of 2 or 3 (no reset)
+  wire [39:0]  m2_short_delay_word_d;
+  reg          m2_short_delay_valid_q; // short_delay_word holds a sample
+  wire         m2_short_delay_valid_d;
   reg  [39:0]  m2_sync_prev_q;       // synchronizer output of last cycle (no reset)
   wire [39:0]  m2_sync_prev_d;
-  reg          m2_late3_q;           // sync_prev came with delay 3
-  wire         m2_late3_d;
-  reg  [39:0]  m2_out_q;             // delay line output of next cycle (delays 1 to max)
-  wire [39:0]  m2_out_d;
-  reg  [38:0]  m2_lines_q;           // delayed, masked lines but the rising-edge L1 (line register)
-  wire [38:0]  m2_lines_d;
-  reg  [1:0]   m2_starts_q;          // captures starting in this cycle's samples {fall, rise}
-  wire [1:0]   m2_starts_d;
+  reg          m2_sync_prev_delay3_q; // sync_prev came with delay 3
+  wire         m2_sync_prev_delay3_d;
+  reg  [39:0]  m2_delay_out_q;       // delay line output of next cycle (delays 1 to max)
+  wire [39:0]  m2_delay_out_d;
+  reg  [38:0]  m2_masked_lines_q;    // delayed, masked lines but the rising-edge L1 (line register)
+  wire [38:0]  m2_masked_lines_d;
+  reg  [1:0]   m2_capture_starts_q;  // captures starting in this cycle's samples {fall, rise}
+  wire [1:0]   m2_capture_starts_d;
   reg          m2_blocked_rise_q;    // busy in this cycle after an earlier capture (no edge starts)
   wire         m2_blocked_rise_d;
   reg          m2_blocked_fall_q;    // busy in this cycle's falling-edge sample after an earlier capture
   wire         m2_blocked_fall_d;
-  reg          m2_edge_fall_q;       // the latest capture's edge was a falling-edge sample
-  wire         m2_edge_fall_d;
+  reg          m2_edge_was_fall_q;   // the latest capture's edge was a falling-edge sample
+  wire         m2_edge_was_fall_d;
   reg          m2_busy_q;            // busy after an accepted L1 edge
   wire         m2_busy_d;
   reg  [5:0]   m2_busy_left_q;       // busy cycles left after the next one (no reset)
   wire [5:0]   m2_busy_left_d;
   reg          m2_busy_ending_q;     // this is the last busy cycle
   wire         m2_busy_ending_d;
-  reg          m2_in_time_q;         // the latest capture may still pair next cycle
-  wire         m2_in_time_d;
-  reg          m2_in_time_tail_q;    // the latest capture may pair next cycle with a falling-edge partner only
-  wire         m2_in_time_tail_d;
-  reg  [1:0]   m2_window_q;          // capture window after a rising-edge sample, one-hot
-  wire [1:0]   m2_window_d;
-  reg          m2_done_q;            // a capture completes in this cycle
-  wire         m2_done_d;
+  reg          m2_may_pair_q;        // the latest capture may still pair next cycle
+  wire         m2_may_pair_d;
+  reg          m2_may_pair_fall_only_q; // the latest capture may pair next cycle with a falling-edge partner only
+  wire         m2_may_pair_fall_only_d;
+  reg  [1:0]   m2_window_rise_q;     // capture window after a rising-edge sample, one-hot
+  wire [1:0]   m2_window_rise_d;
+  reg          m2_capture_done_q;    // a capture completes in this cycle
+  wire         m2_capture_done_d;
   reg  [3:0]   m2_window_fall_q;     // capture window after a falling-edge sample, one-hot
   wire [3:0]   m2_window_fall_d;
-  reg  [18:0]  m2_acc_rise_q;        // rising-edge macrocell samples OR-ed so far (no reset)
-  wire [18:0]  m2_acc_rise_d;
-  reg  [18:0]  m2_acc_fall_q;        // falling-edge macrocell samples OR-ed so far (no reset)
-  wire [18:0]  m2_acc_fall_d;
-  reg          m2_pend_valid_q;      // a completed capture waits for a partner
-  wire         m2_pend_valid_d;
-  reg          m2_pend_tail_q;       // it waits for a falling-edge partner only
-  wire         m2_pend_tail_d;
-  reg  [18:0]  m2_pend_pattern_q;    // pattern of the waiting capture (no reset)
-  wire [18:0]  m2_pend_pattern_d;
+  reg  [18:0]  m2_pattern_rise_q;    // rising-edge macrocell samples OR-ed so far (no reset)
+  wire [18:0]  m2_pattern_rise_d;
+  reg  [18:0]  m2_pattern_fall_q;    // falling-edge macrocell samples OR-ed so far (no reset)
+  wire [18:0]  m2_pattern_fall_d;
+  reg          m2_waiting_q;         // a completed capture waits for a partner
+  wire         m2_waiting_d;
+  reg          m2_waiting_fall_only_q; // it waits for a falling-edge partner only
+  wire         m2_waiting_fall_only_d;
+  reg  [18:0]  m2_waiting_pattern_q; // pattern of the waiting capture (no reset)
+  wire [18:0]  m2_waiting_pattern_d;
   reg          pair_valid_q;         // a pair of captures formed last cycle
   wire         pair_valid_d;
   (* keep *) reg  [18:0]  pair_m1_q;            // MAGIC-I pattern of the pair (no reset)
   wire [18:0]  pair_m1_d;
   (* keep *) reg  [18:0]  pair_m2_q;            // MAGIC-II pattern of the pair (no reset)
   wire [18:0]  pair_m2_d;
-  reg          a_valid_q;            // decision stage A holds a pair
-  wire         a_valid_d;
-  reg  [18:0]  a_accepted_q;         // MAGIC-II cells accepted by the MAGIC-I pattern (no reset)
-  wire [18:0]  a_accepted_d;
-  reg  [18:0]  a_m1_q;               // MAGIC-I pattern of the pair in stage A (no reset)
-  wire [18:0]  a_m1_d;
-  reg  [18:0]  a_m2_q;               // MAGIC-II pattern of the pair in stage A (no reset)
-  wire [18:0]  a_m2_d;
-  reg  [1:0]   a_m1_any_q;           // MAGIC-I pattern not empty (two partial ORs) (no reset)
-  wire [1:0]   a_m1_any_d;
-  reg  [1:0]   a_m2_any_q;           // MAGIC-II pattern not empty (two partial ORs) (no reset)
-  wire [1:0]   a_m2_any_d;
-  reg          a_open_q;             // fail open by slow control or a stale Az (no reset)
-  wire         a_open_d;
-  reg          b_valid_q;            // decision stage B holds a pair
-  wire         b_valid_d;
-  reg  [2:0]   b_hit_q;              // a selected pair fired, per group of MAGIC-II cells (no reset)
-  wire [2:0]   b_hit_d;
-  reg          b_judged_q;           // the tables decide the pair (no fail open)
-  wire         b_judged_d;
-  reg  [18:0]  b_m1_q;               // MAGIC-I pattern of the pair in stage B (no reset)
-  wire [18:0]  b_m1_d;
-  reg  [18:0]  b_m2_q;               // MAGIC-II pattern of the pair in stage B (no reset)
-  wire [18:0]  b_m2_d;
-  reg          dec_valid_q;          // decision output
-  wire         dec_valid_d;
-  reg          dec_accept_q;         // verdict output
-  wire         dec_accept_d;
-  reg  [18:0]  dec_m1_q;             // decided MAGIC-I pattern
-  wire [18:0]  dec_m1_d;
-  reg  [18:0]  dec_m2_q;             // decided MAGIC-II pattern
-  wire [18:0]  dec_m2_d;
+  reg          accept_stage_valid_q; // the accept stage holds a pair
+  wire         accept_stage_valid_d;
+  reg  [18:0]  accept_stage_cells_q; // MAGIC-II cells accepted by the MAGIC-I pattern (no reset)
+  wire [18:0]  accept_stage_cells_d;
+  reg  [18:0]  accept_stage_m1_q;    // MAGIC-I pattern of the pair in the accept stage (no reset)
+  wire [18:0]  accept_stage_m1_d;
+  reg  [18:0]  accept_stage_m2_q;    // MAGIC-II pattern of the pair in the accept stage (no reset)
+  wire [18:0]  accept_stage_m2_d;
+  reg  [1:0]   accept_stage_m1_any_q; // MAGIC-I pattern not empty (two partial ORs) (no reset)
+  wire [1:0]   accept_stage_m1_any_d;
+  reg  [1:0]   accept_stage_m2_any_q; // MAGIC-II pattern not empty (two partial ORs) (no reset)
+  wire [1:0]   accept_stage_m2_any_d;
+  reg          accept_stage_fail_open_q; // fail open by slow control or a stale Az (no reset)
+  wire         accept_stage_fail_open_d;
+  reg          match_stage_valid_q;  // the match stage holds a pair
+  wire         match_stage_valid_d;
+  reg  [2:0]   match_stage_hit_q;    // a selected pair fired, per group of MAGIC-II cells (no reset)
+  wire [2:0]   match_stage_hit_d;
+  reg          match_stage_tables_decide_q; // the tables decide the pair (no fail open, both patterns non-empty)
+  wire         match_stage_tables_decide_d;
+  reg  [18:0]  match_stage_m1_q;     // MAGIC-I pattern of the pair in the match stage (no reset)
+  wire [18:0]  match_stage_m1_d;
+  reg  [18:0]  match_stage_m2_q;     // MAGIC-II pattern of the pair in the match stage (no reset)
+  wire [18:0]  match_stage_m2_d;
+  reg          decision_valid_q;     // a pair is decided (output register)
+  wire         decision_valid_d;
+  reg          accept_q;             // verdict of the decided pair, 1 = keep (output register)
+  wire         accept_d;
+  reg  [18:0]  decision_m1_q;        // decided MAGIC-I pattern
+  wire [18:0]  decision_m1_d;
+  reg  [18:0]  decision_m2_q;        // decided MAGIC-II pattern
+  wire [18:0]  decision_m2_d;
   reg          veto_q;               // veto line to the prescaler
   wire         veto_d;
   reg  [5:0]   veto_left_q;          // veto cycles left after the next one (no reset)
   wire [5:0]   veto_left_d;
   reg          veto_ending_q;        // the veto line falls after this cycle
   wire         veto_ending_d;
-  reg  [6:0]   tick_lo_q;            // cycles into the millisecond of Az age, low bits
-  wire [6:0]   tick_lo_d;
-  reg  [11:0]  tick_hi_q;            // wraps of tick_lo in the millisecond
-  wire [11:0]  tick_hi_d;
-  reg  [11:0]  tick_hi_next_q;       // wraps of tick_lo plus one, for the next wrap (no reset)
-  wire [11:0]  tick_hi_next_d;
-  reg          tick_hi_last_q;       // tick_hi at its last value
-  wire         tick_hi_last_d;
-  reg          tick_q;               // last cycle of a millisecond of Az age
-  wire         tick_d;
+  reg  [6:0]   ms_cycle_count_q;     // cycles into the millisecond of Az age, low bits
+  wire [6:0]   ms_cycle_count_d;
+  reg  [11:0]  ms_wrap_count_q;      // wraps of ms_cycle_count in the millisecond
+  wire [11:0]  ms_wrap_count_d;
+  reg  [11:0]  ms_wrap_count_plus1_q; // ms_wrap_count plus one, for the next wrap (no reset)
+  wire [11:0]  ms_wrap_count_plus1_d;
+  reg          ms_wrap_count_at_last_q; // ms_wrap_count at its last value
+  wire         ms_wrap_count_at_last_d;
+  reg          ms_tick_q;            // last cycle of a millisecond of Az age
+  wire         ms_tick_d;
   reg  [15:0]  az_age_q;             // ms since the last Az write (saturating)
   wire [15:0]  az_age_d;
   reg          az_strobe_prev_q;     // Az write strobe in force one step earlier
   wire         az_strobe_prev_d;
-  reg  [15:0]  age_inc_q;            // Az age plus one (no reset)
-  wire [15:0]  age_inc_d;
-  reg  [15:0]  age_next_q;           // Az age after the next tick (1 after a write) (no reset)
-  wire [15:0]  age_next_d;
-  reg          age_at_max_q;         // Az age at its maximum (no reset)
-  wire         age_at_max_d;
-  reg          age_full_q;           // Az age at its maximum and not just written (no reset)
-  wire         age_full_d;
-  reg  [7:0]   age_gt_q;             // per 2-bit chunk: Az age above its limit
-  wire [7:0]   age_gt_d;
-  reg  [7:0]   age_eq_q;             // per 2-bit chunk: Az age equal to its limit
-  wire [7:0]   age_eq_d;
-  reg          age_ge_lo_q;          // low byte of the Az age at or above the limit's
-  wire         age_ge_lo_d;
-  reg          age_gt_hi_q;          // high byte of the Az age above the limit's
-  wire         age_gt_hi_d;
-  reg          age_eq_hi_q;          // high byte of the Az age equal to the limit's
-  wire         age_eq_hi_d;
-  reg          limit_set_q;          // a non-zero Az age limit is set
-  wire         limit_set_d;
-  reg          limit_set_prev_q;     // a non-zero limit was set one step earlier
-  wire         limit_set_prev_d;
+  reg  [15:0]  az_age_plus1_q;       // Az age plus one (no reset)
+  wire [15:0]  az_age_plus1_d;
+  reg  [15:0]  az_age_next_q;        // Az age after the next tick (1 after a write) (no reset)
+  wire [15:0]  az_age_next_d;
+  reg          az_age_at_max_q;      // Az age at its maximum (no reset)
+  wire         az_age_at_max_d;
+  reg          az_age_full_q;        // Az age at its maximum and not just written (no reset)
+  wire         az_age_full_d;
+  reg  [7:0]   age_above_limit_q;    // per 2-bit chunk: Az age above its limit
+  wire [7:0]   age_above_limit_d;
+  reg  [7:0]   age_equal_limit_q;    // per 2-bit chunk: Az age equal to its limit
+  wire [7:0]   age_equal_limit_d;
+  reg          age_low_at_least_limit_q; // low byte of the Az age at or above the limit's
+  wire         age_low_at_least_limit_d;
+  reg          age_high_above_limit_q; // high byte of the Az age above the limit's
+  wire         age_high_above_limit_d;
+  reg          age_high_equal_limit_q; // high byte of the Az age equal to the limit's
+  wire         age_high_equal_limit_d;
+  reg          age_limit_set_q;      // a non-zero Az age limit is set
+  wire         age_limit_set_d;
+  reg          age_limit_set_prev_q; // a non-zero limit was set one step earlier
+  wire         age_limit_set_prev_d;
   reg          az_stale_q;           // Az older than its limit: decisions fail open
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
   wire [7:0] t245 = az_turn_i[15:8];
   wire [7:0] t246 = az_turn_i[7:0];
-  wire t249 = ctrl_az_hi0_q[0];
-  wire t250 = ctrl_az_hi0_q[1];
-  wire t251 = ctrl_az_hi0_q[2];
-  wire t253 = ctrl_az_hi0_q[3];
-  wire t255 = ctrl_az_hi0_q[4];
-  wire t257 = ctrl_az_hi0_q[5];
+  wire t249 = ctrl_az_high0_q[0];
+  wire t250 = ctrl_az_high0_q[1];
+  wire t251 = ctrl_az_high0_q[2];
+  wire t253 = ctrl_az_high0_q[3];
+  wire t255 = ctrl_az_high0_q[4];
+  wire t257 = ctrl_az_high0_q[5];
   wire t258 = ((t250 & t251 & t253) | t255 | t257);
-  wire t259 = ctrl_az_hi0_q[6];
+  wire t259 = ctrl_az_high0_q[6];
   wire t260 = (t258 | t259);
-  wire t261 = ctrl_az_hi0_q[7];
-  wire t269 = ctrl_az_lo_q[0];
-  wire t270 = ctrl_az_lo_q[1];
-  wire t272 = ctrl_az_lo_q[2];
-  wire t274 = ctrl_az_lo_q[3];
-  wire t276 = ctrl_az_lo_q[4];
-  wire t278 = ctrl_az_lo_q[5];
-  wire t280 = ctrl_az_lo_q[6];
-  wire t282 = ctrl_az_lo_q[7];
+  wire t261 = ctrl_az_high0_q[7];
+  wire t269 = ctrl_az_low_q[0];
+  wire t270 = ctrl_az_low_q[1];
+  wire t272 = ctrl_az_low_q[2];
+  wire t274 = ctrl_az_low_q[3];
+  wire t276 = ctrl_az_low_q[4];
+  wire t278 = ctrl_az_low_q[5];
+  wire t280 = ctrl_az_low_q[6];
+  wire t282 = ctrl_az_low_q[7];
   wire t283 = (((t269 & t270) | t272 | t274 | t276 | t278 | t280) & t282);
   wire t289 = (t257 & (t255 | t253 | t251 | (t249 & t250)));
   wire t290 = (t259 | t289);
@@ -624,68 +632,68 @@ module topo_veto_core_400mhz (
   wire t352 = (t259 & t312);
   wire t426 = (ctrl_mode_q == 2'd1);
   wire [19:0] t638 = {~ctrl_m1_mask_q, 1'd1};
-  wire t654 = ctrl_m1_delay_sel_q[2];
-  wire [39:0] t663 = ({t638, t638} & (ctrl_m1_delay_sel_q[0] ? m1_sync0_q : m1_out_q));
+  wire t654 = ctrl_m1_delay_one_hot_q[2];
+  wire [39:0] t663 = ({t638, t638} & (ctrl_m1_delay_one_hot_q[0] ? m1_sync0_q : m1_delay_out_q));
   wire t665 = m1_window_fall_q[2];
   wire t676 = t663[0];
-  wire [18:0] t681 = m1_lines_q[18:0];
-  wire [18:0] t682 = m1_lines_q[38:20];
-  wire t683 = m1_starts_q[0];
-  wire t684 = m1_starts_q[1];
+  wire [18:0] t681 = m1_masked_lines_q[18:0];
+  wire [18:0] t682 = m1_masked_lines_q[38:20];
+  wire t683 = m1_capture_starts_q[0];
+  wire t684 = m1_capture_starts_q[1];
   wire m1_start = (t683 | t684);
-  wire t686 = (m1_start ? t684 : m1_edge_fall_q);
+  wire t686 = (m1_start ? t684 : m1_edge_was_fall_q);
   wire t689 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
   wire t694 = (m1_busy_left_q == 6'h1);
   wire t695 = (m1_busy_q & t694);
   wire t702 = ~m1_start;
   wire t710 = (t689 & ~t695);
-  wire t715 = (t694 & m1_busy_q & m1_in_time_q);
-  wire [18:0] m1_pattern = (t682 | t681 | m1_acc_rise_q | m1_acc_fall_q);
+  wire t715 = (t694 & m1_busy_q & m1_may_pair_q);
+  wire [18:0] m1_pattern = (t682 | t681 | m1_pattern_rise_q | m1_pattern_fall_q);
   wire [18:0] t727 = (t702 ? 19'h7ffff : 19'h0);
-  wire m1_rise_done = m1_window_q[1];
+  wire m1_rise_done = m1_window_rise_q[1];
   wire [19:0] t745 = {~ctrl_m2_mask_q, 1'd1};
-  wire t759 = ctrl_m2_delay_sel_q[2];
-  wire [39:0] t768 = ({t745, t745} & (ctrl_m2_delay_sel_q[0] ? m2_sync0_q : m2_out_q));
+  wire t759 = ctrl_m2_delay_one_hot_q[2];
+  wire [39:0] t768 = ({t745, t745} & (ctrl_m2_delay_one_hot_q[0] ? m2_sync0_q : m2_delay_out_q));
   wire t770 = m2_window_fall_q[2];
   wire t779 = t768[0];
-  wire [18:0] t784 = m2_lines_q[18:0];
-  wire [18:0] t785 = m2_lines_q[38:20];
-  wire t786 = m2_starts_q[0];
-  wire t787 = m2_starts_q[1];
+  wire [18:0] t784 = m2_masked_lines_q[18:0];
+  wire [18:0] t785 = m2_masked_lines_q[38:20];
+  wire t786 = m2_capture_starts_q[0];
+  wire t787 = m2_capture_starts_q[1];
   wire m2_start = (t786 | t787);
-  wire t789 = (m2_start ? t787 : m2_edge_fall_q);
+  wire t789 = (m2_start ? t787 : m2_edge_was_fall_q);
   wire t792 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
   wire t795 = (m2_busy_left_q == 6'h1);
   wire t796 = (m2_busy_q & t795);
   wire t803 = ~m2_start;
   wire t811 = (t792 & ~t796);
-  wire t816 = (t795 & m2_busy_q & m2_in_time_q);
-  wire [18:0] m2_pattern = (t785 | t784 | m2_acc_rise_q | m2_acc_fall_q);
+  wire t816 = (t795 & m2_busy_q & m2_may_pair_q);
+  wire [18:0] m2_pattern = (t785 | t784 | m2_pattern_rise_q | m2_pattern_fall_q);
   wire [18:0] t828 = (t803 ? 19'h7ffff : 19'h0);
-  wire m2_rise_done = m2_window_q[1];
-  wire t842 = (m1_done_q & ~m2_done_q);
-  wire t844 = ((m1_window_fall_q[3] | ~m2_pend_tail_q) & m2_pend_valid_q & t842);
-  wire t848 = (m2_done_q & ~m1_done_q);
-  wire t850 = ((m2_window_fall_q[3] | ~m1_pend_tail_q) & m1_pend_valid_q & t848);
-  wire paired = (t850 | (m1_done_q & m2_done_q) | t844);
+  wire m2_rise_done = m2_window_rise_q[1];
+  wire t842 = (m1_capture_done_q & ~m2_capture_done_q);
+  wire t844 = ((m1_window_fall_q[3] | ~m2_waiting_fall_only_q) & m2_waiting_q & t842);
+  wire t848 = (m2_capture_done_q & ~m1_capture_done_q);
+  wire t850 = ((m2_window_fall_q[3] | ~m1_waiting_fall_only_q) & m1_waiting_q & t848);
+  wire paired = (t850 | (m1_capture_done_q & m2_capture_done_q) | t844);
   wire t853 = ~t844;
   wire m1_waits = (t842 & t853);
   wire t855 = ~t850;
-  wire t856 = (m1_pend_valid_q & t855);
-  wire m1_keeps = (m1_in_time_q & t856);
-  wire t858 = (m1_in_time_tail_q & t856);
-  wire [18:0] t863 = (m1_done_q ? m1_pattern : m1_pend_pattern_q);
+  wire t856 = (m1_waiting_q & t855);
+  wire m1_keeps = (m1_may_pair_q & t856);
+  wire t858 = (m1_may_pair_fall_only_q & t856);
+  wire [18:0] t863 = (m1_capture_done_q ? m1_pattern : m1_waiting_pattern_q);
   wire m2_waits = (t848 & t855);
-  wire t865 = (m2_pend_valid_q & t853);
-  wire m2_keeps = (m2_in_time_q & t865);
-  wire t867 = (m2_in_time_tail_q & t865);
-  wire [18:0] t872 = (m2_done_q ? m2_pattern : m2_pend_pattern_q);
-  wire [18:0] accepted = ((pair_m1_q[18] ? tc_row18_q : 19'h0) | (pair_m1_q[16] ? tc_row16_q : 19'h0) | (pair_m1_q[17] ? tc_row17_q : 19'h0) | (pair_m1_q[0] ? tc_row0_q : 19'h0) | (pair_m1_q[1] ? tc_row1_q : 19'h0) | (pair_m1_q[2] ? tc_row2_q : 19'h0) | (pair_m1_q[3] ? tc_row3_q : 19'h0) | (pair_m1_q[4] ? tc_row4_q : 19'h0) | (pair_m1_q[5] ? tc_row5_q : 19'h0) | (pair_m1_q[6] ? tc_row6_q : 19'h0) | (pair_m1_q[7] ? tc_row7_q : 19'h0) | (pair_m1_q[8] ? tc_row8_q : 19'h0) | (pair_m1_q[9] ? tc_row9_q : 19'h0) | (pair_m1_q[10] ? tc_row10_q : 19'h0) | (pair_m1_q[11] ? tc_row11_q : 19'h0) | (pair_m1_q[12] ? tc_row12_q : 19'h0) | (pair_m1_q[13] ? tc_row13_q : 19'h0) | (pair_m1_q[14] ? tc_row14_q : 19'h0) | (pair_m1_q[15] ? tc_row15_q : 19'h0));
-  wire [18:0] t941 = (a_accepted_q & a_m2_q);
+  wire t865 = (m2_waiting_q & t853);
+  wire m2_keeps = (m2_may_pair_q & t865);
+  wire t867 = (m2_may_pair_fall_only_q & t865);
+  wire [18:0] t872 = (m2_capture_done_q ? m2_pattern : m2_waiting_pattern_q);
+  wire [18:0] accepted = ((pair_m1_q[18] ? table_row18_q : 19'h0) | (pair_m1_q[16] ? table_row16_q : 19'h0) | (pair_m1_q[17] ? table_row17_q : 19'h0) | (pair_m1_q[0] ? table_row0_q : 19'h0) | (pair_m1_q[1] ? table_row1_q : 19'h0) | (pair_m1_q[2] ? table_row2_q : 19'h0) | (pair_m1_q[3] ? table_row3_q : 19'h0) | (pair_m1_q[4] ? table_row4_q : 19'h0) | (pair_m1_q[5] ? table_row5_q : 19'h0) | (pair_m1_q[6] ? table_row6_q : 19'h0) | (pair_m1_q[7] ? table_row7_q : 19'h0) | (pair_m1_q[8] ? table_row8_q : 19'h0) | (pair_m1_q[9] ? table_row9_q : 19'h0) | (pair_m1_q[10] ? table_row10_q : 19'h0) | (pair_m1_q[11] ? table_row11_q : 19'h0) | (pair_m1_q[12] ? table_row12_q : 19'h0) | (pair_m1_q[13] ? table_row13_q : 19'h0) | (pair_m1_q[14] ? table_row14_q : 19'h0) | (pair_m1_q[15] ? table_row15_q : 19'h0));
+  wire [18:0] t941 = (accept_stage_cells_q & accept_stage_m2_q);
   wire [2:0] hit_parts = {(|t941[18:16]), {(|t941[15:8]), (|t941[7:0])}};
-  wire vetoes = (b_judged_q & ~(|b_hit_q));
-  wire [18:0] t961 = (b_valid_q ? 19'h7ffff : 19'h0);
-  wire t964 = ~b_valid_q;
+  wire vetoes = (match_stage_tables_decide_q & ~(|match_stage_hit_q));
+  wire [18:0] t961 = (match_stage_valid_q ? 19'h7ffff : 19'h0);
+  wire t964 = ~match_stage_valid_q;
   wire t987 = (ctrl_az_strobe_q | az_strobe_prev_q);
   wire [1:0] t1001 = az_age_q[1:0];
   wire [1:0] t1002 = ctrl_az_timeout_q[1:0];
@@ -703,334 +711,334 @@ module topo_veto_core_400mhz (
   wire [1:0] t1054 = ctrl_az_timeout_q[13:12];
   wire [1:0] t1062 = az_age_q[15:14];
   wire [1:0] t1063 = ctrl_az_timeout_q[15:14];
-  wire t1088 = age_eq_q[5];
-  wire t1093 = age_eq_q[6];
-  wire t1098 = age_eq_q[7];
-  wire az_too_old = (limit_set_prev_q & (age_gt_hi_q | (age_ge_lo_q & age_eq_hi_q)));
+  wire t1088 = age_equal_limit_q[5];
+  wire t1093 = age_equal_limit_q[6];
+  wire t1098 = age_equal_limit_q[7];
+  wire az_too_old = (age_limit_set_prev_q & (age_high_above_limit_q | (age_low_at_least_limit_q & age_high_equal_limit_q)));
 
   // Next state of every register.
   assign ctrl_m1_delay_d = m1_delay_i;
   assign ctrl_m2_delay_d = m2_delay_i;
-  assign ctrl_m1_delay_sel_d = {{{{{{{{{{{{{{{(m1_delay_i == 4'd15), (m1_delay_i == 4'd14)}, (m1_delay_i == 4'd13)}, (m1_delay_i == 4'd12)}, (m1_delay_i == 4'd11)}, (m1_delay_i == 4'd10)}, (m1_delay_i == 4'd9)}, (m1_delay_i == 4'd8)}, (m1_delay_i == 4'd7)}, (m1_delay_i == 4'd6)}, (m1_delay_i == 4'd5)}, (m1_delay_i == 4'd4)}, (m1_delay_i == 4'd3)}, (m1_delay_i == 4'd2)}, (m1_delay_i == 4'd1)}, (m1_delay_i == 4'd0)};
-  assign ctrl_m2_delay_sel_d = {{{{{{{{{{{{{{{(m2_delay_i == 4'd15), (m2_delay_i == 4'd14)}, (m2_delay_i == 4'd13)}, (m2_delay_i == 4'd12)}, (m2_delay_i == 4'd11)}, (m2_delay_i == 4'd10)}, (m2_delay_i == 4'd9)}, (m2_delay_i == 4'd8)}, (m2_delay_i == 4'd7)}, (m2_delay_i == 4'd6)}, (m2_delay_i == 4'd5)}, (m2_delay_i == 4'd4)}, (m2_delay_i == 4'd3)}, (m2_delay_i == 4'd2)}, (m2_delay_i == 4'd1)}, (m2_delay_i == 4'd0)};
-  assign ctrl_m1_far_d = (m1_delay_i >= 4'd4);
-  assign ctrl_m2_far_d = (m2_delay_i >= 4'd4);
-  assign ctrl_az_hi0_d = t245;
-  assign ctrl_az_hi1_d = t245;
-  assign ctrl_az_lo_d = t246;
+  assign ctrl_m1_delay_one_hot_d = {{{{{{{{{{{{{{{(m1_delay_i == 4'd15), (m1_delay_i == 4'd14)}, (m1_delay_i == 4'd13)}, (m1_delay_i == 4'd12)}, (m1_delay_i == 4'd11)}, (m1_delay_i == 4'd10)}, (m1_delay_i == 4'd9)}, (m1_delay_i == 4'd8)}, (m1_delay_i == 4'd7)}, (m1_delay_i == 4'd6)}, (m1_delay_i == 4'd5)}, (m1_delay_i == 4'd4)}, (m1_delay_i == 4'd3)}, (m1_delay_i == 4'd2)}, (m1_delay_i == 4'd1)}, (m1_delay_i == 4'd0)};
+  assign ctrl_m2_delay_one_hot_d = {{{{{{{{{{{{{{{(m2_delay_i == 4'd15), (m2_delay_i == 4'd14)}, (m2_delay_i == 4'd13)}, (m2_delay_i == 4'd12)}, (m2_delay_i == 4'd11)}, (m2_delay_i == 4'd10)}, (m2_delay_i == 4'd9)}, (m2_delay_i == 4'd8)}, (m2_delay_i == 4'd7)}, (m2_delay_i == 4'd6)}, (m2_delay_i == 4'd5)}, (m2_delay_i == 4'd4)}, (m2_delay_i == 4'd3)}, (m2_delay_i == 4'd2)}, (m2_delay_i == 4'd1)}, (m2_delay_i == 4'd0)};
+  assign ctrl_m1_uses_memory_d = (m1_delay_i >= 4'd4);
+  assign ctrl_m2_uses_memory_d = (m2_delay_i >= 4'd4);
+  assign ctrl_az_high0_d = t245;
+  assign ctrl_az_high1_d = t245;
+  assign ctrl_az_low_d = t246;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign tc_hi_above_d = (((t260 | t261) ? 12'h1 : 12'h0) | ((t261 | t290) ? 12'h2 : 12'h0) | ((t261 | t313) ? 12'h4 : 12'h0) | ((t261 | t330) ? 12'h8 : 12'h0) | ((t261 | t341) ? 12'h10 : 12'h0) | ((t261 | t352) ? 12'h20 : 12'h0) | ((t260 & t261) ? 12'h40 : 12'h0) | ((t261 & t290) ? 12'h80 : 12'h0) | ((t261 & t313) ? 12'h100 : 12'h0) | ((t261 & t330) ? 12'h200 : 12'h0) | ((t261 & t341) ? 12'h400 : 12'h0) | ((t261 & t352) ? 12'h800 : 12'h0));
-  assign tc_hi_equal_d = (((ctrl_az_hi1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_hi1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_hi1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_hi1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_hi1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_hi1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_hi1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_hi1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_hi1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_hi1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_hi1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_hi1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign tc_lo_at_least_d = ((t283 ? 12'h1 : 12'h0) | (t305 ? 12'h2 : 12'h0) | (t327 ? 12'h4 : 12'h0) | (t283 ? 12'h8 : 12'h0) | (t305 ? 12'h10 : 12'h0) | (t327 ? 12'h20 : 12'h0) | (t283 ? 12'h40 : 12'h0) | (t305 ? 12'h80 : 12'h0) | (t327 ? 12'h100 : 12'h0) | (t283 ? 12'h200 : 12'h0) | (t305 ? 12'h400 : 12'h0) | (t327 ? 12'h800 : 12'h0));
-  assign tc_az_ge_d = (tc_hi_above_q | (tc_hi_equal_q & tc_lo_at_least_q));
-  assign tc_decides1_d = (ctrl_az_valid_q & (t426 | (ctrl_mode_q == 2'd0)));
-  assign tc_ring1_d = t426;
-  assign tc_decides2_d = tc_decides1_q;
-  assign tc_decides3_d = tc_decides2_q;
-  assign tc_decides4_d = tc_decides3_q;
-  assign tc_decides5_d = tc_decides4_q;
-  assign tc_ring2_d = tc_ring1_q;
-  assign tc_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_hi0_q != t245), (ctrl_az_lo_q != t246)}};
-  assign tc_seen_d = (|tc_changed_q);
-  assign tc_recent_d = {tc_recent_q[1:0], tc_seen_q};
-  assign tc_later_d = (tc_seen_q | (|tc_recent_q));
+  assign az_high_above_edge_d = (((t260 | t261) ? 12'h1 : 12'h0) | ((t261 | t290) ? 12'h2 : 12'h0) | ((t261 | t313) ? 12'h4 : 12'h0) | ((t261 | t330) ? 12'h8 : 12'h0) | ((t261 | t341) ? 12'h10 : 12'h0) | ((t261 | t352) ? 12'h20 : 12'h0) | ((t260 & t261) ? 12'h40 : 12'h0) | ((t261 & t290) ? 12'h80 : 12'h0) | ((t261 & t313) ? 12'h100 : 12'h0) | ((t261 & t330) ? 12'h200 : 12'h0) | ((t261 & t341) ? 12'h400 : 12'h0) | ((t261 & t352) ? 12'h800 : 12'h0));
+  assign az_high_equal_edge_d = (((ctrl_az_high1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_high1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_high1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_high1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_high1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_high1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_high1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_high1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_high1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_high1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_high1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_high1_q == 8'hf8) ? 12'h800 : 12'h0));
+  assign az_low_at_least_edge_d = ((t283 ? 12'h1 : 12'h0) | (t305 ? 12'h2 : 12'h0) | (t327 ? 12'h4 : 12'h0) | (t283 ? 12'h8 : 12'h0) | (t305 ? 12'h10 : 12'h0) | (t327 ? 12'h20 : 12'h0) | (t283 ? 12'h40 : 12'h0) | (t305 ? 12'h80 : 12'h0) | (t327 ? 12'h100 : 12'h0) | (t283 ? 12'h200 : 12'h0) | (t305 ? 12'h400 : 12'h0) | (t327 ? 12'h800 : 12'h0));
+  assign az_at_least_edge_d = (az_high_above_edge_q | (az_high_equal_edge_q & az_low_at_least_edge_q));
+  assign tables_decide1_d = (ctrl_az_valid_q & (t426 | (ctrl_mode_q == 2'd0)));
+  assign ring_selected1_d = t426;
+  assign tables_decide2_d = tables_decide1_q;
+  assign tables_decide3_d = tables_decide2_q;
+  assign tables_decide4_d = tables_decide3_q;
+  assign tables_decide5_d = tables_decide4_q;
+  assign ring_selected2_d = ring_selected1_q;
+  assign controls_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_high0_q != t245), (ctrl_az_low_q != t246)}};
+  assign change_seen_d = (|controls_changed_q);
+  assign change_recent_d = {change_recent_q[1:0], change_seen_q};
+  assign lookup_load_d = (change_seen_q | (|change_recent_q));
   assign m1_sync0_d = {{m1_mc_i[37:19], m1_l1_i[1]}, {m1_mc_i[18:0], m1_l1_i[0]}};
-  assign m1_slot_d = (m1_slot_q + 4'd1);
+  assign m1_current_slot_d = (m1_current_slot_q + 4'd1);
   assign m1_read_slot_d = (m1_read_slot_q + 4'd1);
   assign m1_read_word_d = m1_delay_mem[m1_read_slot_q];
-  assign m1_written_d = ({ctrl_m1_delay_sel_q[15:4], 1'd0} | {1'd0, m1_written_q[12:1]});
-  assign m1_mem_word_d = (m1_read_word_q & (m1_written_q[0] ? 40'hffffffffff : 40'h0));
-  assign m1_late_word_d = (t654 ? m1_sync0_q : m1_sync_prev_q);
-  assign m1_late_valid_d = (m1_late3_q | t654);
+  assign m1_memory_holds_d = ({ctrl_m1_delay_one_hot_q[15:4], 1'd0} | {1'd0, m1_memory_holds_q[12:1]});
+  assign m1_memory_word_d = (m1_read_word_q & (m1_memory_holds_q[0] ? 40'hffffffffff : 40'h0));
+  assign m1_short_delay_word_d = (t654 ? m1_sync0_q : m1_sync_prev_q);
+  assign m1_short_delay_valid_d = (m1_sync_prev_delay3_q | t654);
   assign m1_sync_prev_d = m1_sync0_q;
-  assign m1_late3_d = ctrl_m1_delay_sel_q[3];
-  assign m1_out_d =
-      ctrl_m1_delay_sel_q[1] ? m1_sync0_q :
-      m1_late_valid_q ? m1_late_word_q :
-      m1_mem_word_q;
-  assign m1_lines_d = ({{(~t665 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t663[39:1]);
-  assign m1_starts_d = {(~m1_blocked_fall_q & ~t676 & t663[20] & t702), (~m1_blocked_rise_q & ~m1_lines_q[19] & t676 & t702)};
+  assign m1_sync_prev_delay3_d = ctrl_m1_delay_one_hot_q[3];
+  assign m1_delay_out_d =
+      ctrl_m1_delay_one_hot_q[1] ? m1_sync0_q :
+      m1_short_delay_valid_q ? m1_short_delay_word_q :
+      m1_memory_word_q;
+  assign m1_masked_lines_d = ({{(~t665 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t663[39:1]);
+  assign m1_capture_starts_d = {(~m1_blocked_fall_q & ~t676 & t663[20] & t702), (~m1_blocked_rise_q & ~m1_masked_lines_q[19] & t676 & t702)};
   assign m1_blocked_rise_d = (t710 | (t686 & t689 & t695));
   assign m1_blocked_fall_d = t710;
-  assign m1_edge_fall_d = t686;
+  assign m1_edge_was_fall_d = t686;
   assign m1_busy_d = t689;
   assign m1_busy_left_d = (m1_start ? 6'h26 : (m1_busy_left_q - 6'h1));
   assign m1_busy_ending_d = t695;
-  assign m1_in_time_d = (m1_start | (m1_in_time_q & ~t715));
-  assign m1_in_time_tail_d = (m1_edge_fall_q & t715);
-  assign m1_window_d = {m1_window_q[0], t683};
-  assign m1_done_d = (t665 | m1_rise_done);
+  assign m1_may_pair_d = (m1_start | (m1_may_pair_q & ~t715));
+  assign m1_may_pair_fall_only_d = (m1_edge_was_fall_q & t715);
+  assign m1_window_rise_d = {m1_window_rise_q[0], t683};
+  assign m1_capture_done_d = (t665 | m1_rise_done);
   assign m1_window_fall_d = {m1_window_fall_q[2:0], t684};
-  assign m1_acc_rise_d = ((~t684 ? 19'h7ffff : 19'h0) & (t681 | (m1_acc_rise_q & t727)));
-  assign m1_acc_fall_d = (t682 | (m1_acc_fall_q & t727));
-  assign m1_pend_valid_d = (t858 | m1_waits | m1_keeps);
-  assign m1_pend_tail_d = (t858 & ~m1_waits);
-  assign m1_pend_pattern_d = t863;
+  assign m1_pattern_rise_d = ((~t684 ? 19'h7ffff : 19'h0) & (t681 | (m1_pattern_rise_q & t727)));
+  assign m1_pattern_fall_d = (t682 | (m1_pattern_fall_q & t727));
+  assign m1_waiting_d = (t858 | m1_waits | m1_keeps);
+  assign m1_waiting_fall_only_d = (t858 & ~m1_waits);
+  assign m1_waiting_pattern_d = t863;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
-  assign m2_slot_d = (m2_slot_q + 4'd1);
+  assign m2_current_slot_d = (m2_current_slot_q + 4'd1);
   assign m2_read_slot_d = (m2_read_slot_q + 4'd1);
   assign m2_read_word_d = m2_delay_mem[m2_read_slot_q];
-  assign m2_written_d = ({ctrl_m2_delay_sel_q[15:4], 1'd0} | {1'd0, m2_written_q[12:1]});
-  assign m2_mem_word_d = (m2_read_word_q & (m2_written_q[0] ? 40'hffffffffff : 40'h0));
-  assign m2_late_word_d = (t759 ? m2_sync0_q : m2_sync_prev_q);
-  assign m2_late_valid_d = (m2_late3_q | t759);
+  assign m2_memory_holds_d = ({ctrl_m2_delay_one_hot_q[15:4], 1'd0} | {1'd0, m2_memory_holds_q[12:1]});
+  assign m2_memory_word_d = (m2_read_word_q & (m2_memory_holds_q[0] ? 40'hffffffffff : 40'h0));
+  assign m2_short_delay_word_d = (t759 ? m2_sync0_q : m2_sync_prev_q);
+  assign m2_short_delay_valid_d = (m2_sync_prev_delay3_q | t759);
   assign m2_sync_prev_d = m2_sync0_q;
-  assign m2_late3_d = ctrl_m2_delay_sel_q[3];
-  assign m2_out_d =
-      ctrl_m2_delay_sel_q[1] ? m2_sync0_q :
-      m2_late_valid_q ? m2_late_word_q :
-      m2_mem_word_q;
-  assign m2_lines_d = ({{(~t770 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t768[39:1]);
-  assign m2_starts_d = {(~m2_blocked_fall_q & ~t779 & t768[20] & t803), (~m2_blocked_rise_q & ~m2_lines_q[19] & t779 & t803)};
+  assign m2_sync_prev_delay3_d = ctrl_m2_delay_one_hot_q[3];
+  assign m2_delay_out_d =
+      ctrl_m2_delay_one_hot_q[1] ? m2_sync0_q :
+      m2_short_delay_valid_q ? m2_short_delay_word_q :
+      m2_memory_word_q;
+  assign m2_masked_lines_d = ({{(~t770 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t768[39:1]);
+  assign m2_capture_starts_d = {(~m2_blocked_fall_q & ~t779 & t768[20] & t803), (~m2_blocked_rise_q & ~m2_masked_lines_q[19] & t779 & t803)};
   assign m2_blocked_rise_d = (t811 | (t789 & t792 & t796));
   assign m2_blocked_fall_d = t811;
-  assign m2_edge_fall_d = t789;
+  assign m2_edge_was_fall_d = t789;
   assign m2_busy_d = t792;
   assign m2_busy_left_d = (m2_start ? 6'h26 : (m2_busy_left_q - 6'h1));
   assign m2_busy_ending_d = t796;
-  assign m2_in_time_d = (m2_start | (m2_in_time_q & ~t816));
-  assign m2_in_time_tail_d = (m2_edge_fall_q & t816);
-  assign m2_window_d = {m2_window_q[0], t786};
-  assign m2_done_d = (t770 | m2_rise_done);
+  assign m2_may_pair_d = (m2_start | (m2_may_pair_q & ~t816));
+  assign m2_may_pair_fall_only_d = (m2_edge_was_fall_q & t816);
+  assign m2_window_rise_d = {m2_window_rise_q[0], t786};
+  assign m2_capture_done_d = (t770 | m2_rise_done);
   assign m2_window_fall_d = {m2_window_fall_q[2:0], t787};
-  assign m2_acc_rise_d = ((~t787 ? 19'h7ffff : 19'h0) & (t784 | (m2_acc_rise_q & t828)));
-  assign m2_acc_fall_d = (t785 | (m2_acc_fall_q & t828));
-  assign m2_pend_valid_d = (t867 | m2_waits | m2_keeps);
-  assign m2_pend_tail_d = (t867 & ~m2_waits);
-  assign m2_pend_pattern_d = t872;
+  assign m2_pattern_rise_d = ((~t787 ? 19'h7ffff : 19'h0) & (t784 | (m2_pattern_rise_q & t828)));
+  assign m2_pattern_fall_d = (t785 | (m2_pattern_fall_q & t828));
+  assign m2_waiting_d = (t867 | m2_waits | m2_keeps);
+  assign m2_waiting_fall_only_d = (t867 & ~m2_waits);
+  assign m2_waiting_pattern_d = t872;
   assign pair_valid_d = paired;
   assign pair_m1_d = t863;
   assign pair_m2_d = t872;
-  assign a_valid_d = pair_valid_q;
-  assign a_accepted_d = accepted;
-  assign a_m1_d = pair_m1_q;
-  assign a_m2_d = pair_m2_q;
-  assign a_m1_any_d = {(|pair_m1_q[18:16]), (|pair_m1_q[15:0])};
-  assign a_m2_any_d = {(|pair_m2_q[18:16]), (|pair_m2_q[15:0])};
-  assign a_open_d = (az_stale_q | ~tc_decides5_q);
-  assign b_valid_d = a_valid_q;
-  assign b_hit_d = hit_parts;
-  assign b_judged_d = ((|a_m2_any_q) & (|a_m1_any_q) & a_valid_q & ~a_open_q);
-  assign b_m1_d = a_m1_q;
-  assign b_m2_d = a_m2_q;
-  assign dec_valid_d = b_valid_q;
-  assign dec_accept_d = (b_valid_q & ~vetoes);
-  assign dec_m1_d = (b_m1_q & t961);
-  assign dec_m2_d = (b_m2_q & t961);
+  assign accept_stage_valid_d = pair_valid_q;
+  assign accept_stage_cells_d = accepted;
+  assign accept_stage_m1_d = pair_m1_q;
+  assign accept_stage_m2_d = pair_m2_q;
+  assign accept_stage_m1_any_d = {(|pair_m1_q[18:16]), (|pair_m1_q[15:0])};
+  assign accept_stage_m2_any_d = {(|pair_m2_q[18:16]), (|pair_m2_q[15:0])};
+  assign accept_stage_fail_open_d = (az_stale_q | ~tables_decide5_q);
+  assign match_stage_valid_d = accept_stage_valid_q;
+  assign match_stage_hit_d = hit_parts;
+  assign match_stage_tables_decide_d = ((|accept_stage_m2_any_q) & (|accept_stage_m1_any_q) & accept_stage_valid_q & ~accept_stage_fail_open_q);
+  assign match_stage_m1_d = accept_stage_m1_q;
+  assign match_stage_m2_d = accept_stage_m2_q;
+  assign decision_valid_d = match_stage_valid_q;
+  assign accept_d = (match_stage_valid_q & ~vetoes);
+  assign decision_m1_d = (match_stage_m1_q & t961);
+  assign decision_m2_d = (match_stage_m2_q & t961);
   assign veto_d = (vetoes | (t964 & veto_q & ~veto_ending_q));
-  assign veto_left_d = (b_valid_q ? 6'h27 : (veto_left_q - 6'h1));
+  assign veto_left_d = (match_stage_valid_q ? 6'h27 : (veto_left_q - 6'h1));
   assign veto_ending_d = (t964 & (veto_left_q == 6'h1));
-  assign tick_lo_d = (tick_lo_q + 7'h1);
-  assign tick_hi_d = ((tick_lo_q == 7'h7f) ? (tick_hi_last_q ? 12'h0 : tick_hi_next_q) : tick_hi_q);
-  assign tick_hi_next_d = (tick_hi_q + 12'h1);
-  assign tick_hi_last_d = (tick_hi_q == 12'hc34);
-  assign tick_d = (tick_hi_last_q & (tick_lo_q == 7'h7e));
-  assign az_age_d = (((tick_q & ~age_full_q) ? age_next_q : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
+  assign ms_cycle_count_d = (ms_cycle_count_q + 7'h1);
+  assign ms_wrap_count_d = ((ms_cycle_count_q == 7'h7f) ? (ms_wrap_count_at_last_q ? 12'h0 : ms_wrap_count_plus1_q) : ms_wrap_count_q);
+  assign ms_wrap_count_plus1_d = (ms_wrap_count_q + 12'h1);
+  assign ms_wrap_count_at_last_d = (ms_wrap_count_q == 12'hc34);
+  assign ms_tick_d = (ms_wrap_count_at_last_q & (ms_cycle_count_q == 7'h7e));
+  assign az_age_d = (((ms_tick_q & ~az_age_full_q) ? az_age_next_q : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
   assign az_strobe_prev_d = ctrl_az_strobe_q;
-  assign age_inc_d = (az_age_q + 16'h1);
-  assign age_next_d = (t987 ? 16'h1 : age_inc_q);
-  assign age_at_max_d = (az_age_q == 16'hffff);
-  assign age_full_d = (age_at_max_q & ~t987);
-  assign age_gt_d = (((t1002 < t1001) ? 8'h1 : 8'h0) | ((t1009 < t1008) ? 8'h2 : 8'h0) | ((t1018 < t1017) ? 8'h4 : 8'h0) | ((t1027 < t1026) ? 8'h8 : 8'h0) | ((t1036 < t1035) ? 8'h10 : 8'h0) | ((t1045 < t1044) ? 8'h20 : 8'h0) | ((t1054 < t1053) ? 8'h40 : 8'h0) | ((t1063 < t1062) ? 8'h80 : 8'h0));
-  assign age_eq_d = (((t1001 == t1002) ? 8'h1 : 8'h0) | ((t1008 == t1009) ? 8'h2 : 8'h0) | ((t1017 == t1018) ? 8'h4 : 8'h0) | ((t1026 == t1027) ? 8'h8 : 8'h0) | ((t1035 == t1036) ? 8'h10 : 8'h0) | ((t1044 == t1045) ? 8'h20 : 8'h0) | ((t1053 == t1054) ? 8'h40 : 8'h0) | ((t1062 == t1063) ? 8'h80 : 8'h0));
-  assign age_ge_lo_d = (((((((age_eq_q[0] | age_gt_q[0]) & age_eq_q[1]) | age_gt_q[1]) & age_eq_q[2]) | age_gt_q[2]) & age_eq_q[3]) | age_gt_q[3]);
-  assign age_gt_hi_d = ((((((age_gt_q[4] & t1088) | age_gt_q[5]) & t1093) | age_gt_q[6]) & t1098) | age_gt_q[7]);
-  assign age_eq_hi_d = (age_eq_q[4] & t1088 & t1093 & t1098);
-  assign limit_set_d = (ctrl_az_timeout_q != 16'h0);
-  assign limit_set_prev_d = limit_set_q;
+  assign az_age_plus1_d = (az_age_q + 16'h1);
+  assign az_age_next_d = (t987 ? 16'h1 : az_age_plus1_q);
+  assign az_age_at_max_d = (az_age_q == 16'hffff);
+  assign az_age_full_d = (az_age_at_max_q & ~t987);
+  assign age_above_limit_d = (((t1002 < t1001) ? 8'h1 : 8'h0) | ((t1009 < t1008) ? 8'h2 : 8'h0) | ((t1018 < t1017) ? 8'h4 : 8'h0) | ((t1027 < t1026) ? 8'h8 : 8'h0) | ((t1036 < t1035) ? 8'h10 : 8'h0) | ((t1045 < t1044) ? 8'h20 : 8'h0) | ((t1054 < t1053) ? 8'h40 : 8'h0) | ((t1063 < t1062) ? 8'h80 : 8'h0));
+  assign age_equal_limit_d = (((t1001 == t1002) ? 8'h1 : 8'h0) | ((t1008 == t1009) ? 8'h2 : 8'h0) | ((t1017 == t1018) ? 8'h4 : 8'h0) | ((t1026 == t1027) ? 8'h8 : 8'h0) | ((t1035 == t1036) ? 8'h10 : 8'h0) | ((t1044 == t1045) ? 8'h20 : 8'h0) | ((t1053 == t1054) ? 8'h40 : 8'h0) | ((t1062 == t1063) ? 8'h80 : 8'h0));
+  assign age_low_at_least_limit_d = (((((((age_equal_limit_q[0] | age_above_limit_q[0]) & age_equal_limit_q[1]) | age_above_limit_q[1]) & age_equal_limit_q[2]) | age_above_limit_q[2]) & age_equal_limit_q[3]) | age_above_limit_q[3]);
+  assign age_high_above_limit_d = ((((((age_above_limit_q[4] & t1088) | age_above_limit_q[5]) & t1093) | age_above_limit_q[6]) & t1098) | age_above_limit_q[7]);
+  assign age_high_equal_limit_d = (age_equal_limit_q[4] & t1088 & t1093 & t1098);
+  assign age_limit_set_d = (ctrl_az_timeout_q != 16'h0);
+  assign age_limit_set_prev_d = age_limit_set_q;
   assign az_stale_d = az_too_old;
 
   always @(posedge clk_i) begin
     if (rst_i) begin
-      ctrl_az_hi0_q <= 8'h0;
-      ctrl_az_hi1_q <= 8'h0;
-      ctrl_az_lo_q <= 8'h0;
+      ctrl_az_high0_q <= 8'h0;
+      ctrl_az_high1_q <= 8'h0;
+      ctrl_az_low_q <= 8'h0;
       ctrl_az_valid_q <= 1'd0;
       ctrl_mode_q <= 2'd0;
       ctrl_m1_mask_q <= 19'h0;
       ctrl_m2_mask_q <= 19'h0;
       ctrl_az_strobe_q <= 1'd0;
       ctrl_az_timeout_q <= 16'h0;
-      tc_hi_above_q <= 12'h0;
-      tc_hi_equal_q <= 12'h0;
-      tc_lo_at_least_q <= 12'h0;
-      tc_az_ge_q <= 12'h0;
-      tc_decides1_q <= 1'd0;
-      tc_ring1_q <= 1'd0;
-      tc_decides2_q <= 1'd0;
-      tc_decides3_q <= 1'd0;
-      tc_decides4_q <= 1'd0;
-      tc_decides5_q <= 1'd0;
-      tc_ring2_q <= 1'd0;
-      tc_changed_q <= 3'd7;
-      tc_seen_q <= 1'd1;
-      tc_recent_q <= 3'd7;
-      tc_later_q <= 1'd1;
+      az_high_above_edge_q <= 12'h0;
+      az_high_equal_edge_q <= 12'h0;
+      az_low_at_least_edge_q <= 12'h0;
+      az_at_least_edge_q <= 12'h0;
+      tables_decide1_q <= 1'd0;
+      ring_selected1_q <= 1'd0;
+      tables_decide2_q <= 1'd0;
+      tables_decide3_q <= 1'd0;
+      tables_decide4_q <= 1'd0;
+      tables_decide5_q <= 1'd0;
+      ring_selected2_q <= 1'd0;
+      controls_changed_q <= 3'd7;
+      change_seen_q <= 1'd1;
+      change_recent_q <= 3'd7;
+      lookup_load_q <= 1'd1;
       m1_sync0_q <= 40'h0;
-      m1_slot_q <= 4'd0;
+      m1_current_slot_q <= 4'd0;
       m1_read_slot_q <= 4'd3;
-      m1_written_q <= 13'h0;
-      m1_mem_word_q <= 40'h0;
-      m1_late_valid_q <= 1'd0;
-      m1_late3_q <= 1'd0;
-      m1_out_q <= 40'h0;
-      m1_lines_q <= 39'h0;
-      m1_starts_q <= 2'd0;
+      m1_memory_holds_q <= 13'h0;
+      m1_memory_word_q <= 40'h0;
+      m1_short_delay_valid_q <= 1'd0;
+      m1_sync_prev_delay3_q <= 1'd0;
+      m1_delay_out_q <= 40'h0;
+      m1_masked_lines_q <= 39'h0;
+      m1_capture_starts_q <= 2'd0;
       m1_blocked_rise_q <= 1'd0;
       m1_blocked_fall_q <= 1'd0;
-      m1_edge_fall_q <= 1'd0;
+      m1_edge_was_fall_q <= 1'd0;
       m1_busy_q <= 1'd0;
       m1_busy_ending_q <= 1'd0;
-      m1_in_time_q <= 1'd0;
-      m1_in_time_tail_q <= 1'd0;
-      m1_window_q <= 2'd0;
-      m1_done_q <= 1'd0;
+      m1_may_pair_q <= 1'd0;
+      m1_may_pair_fall_only_q <= 1'd0;
+      m1_window_rise_q <= 2'd0;
+      m1_capture_done_q <= 1'd0;
       m1_window_fall_q <= 4'd0;
-      m1_pend_valid_q <= 1'd0;
-      m1_pend_tail_q <= 1'd0;
+      m1_waiting_q <= 1'd0;
+      m1_waiting_fall_only_q <= 1'd0;
       m2_sync0_q <= 40'h0;
-      m2_slot_q <= 4'd0;
+      m2_current_slot_q <= 4'd0;
       m2_read_slot_q <= 4'd3;
-      m2_written_q <= 13'h0;
-      m2_mem_word_q <= 40'h0;
-      m2_late_valid_q <= 1'd0;
-      m2_late3_q <= 1'd0;
-      m2_out_q <= 40'h0;
-      m2_lines_q <= 39'h0;
-      m2_starts_q <= 2'd0;
+      m2_memory_holds_q <= 13'h0;
+      m2_memory_word_q <= 40'h0;
+      m2_short_delay_valid_q <= 1'd0;
+      m2_sync_prev_delay3_q <= 1'd0;
+      m2_delay_out_q <= 40'h0;
+      m2_masked_lines_q <= 39'h0;
+      m2_capture_starts_q <= 2'd0;
       m2_blocked_rise_q <= 1'd0;
       m2_blocked_fall_q <= 1'd0;
-      m2_edge_fall_q <= 1'd0;
+      m2_edge_was_fall_q <= 1'd0;
       m2_busy_q <= 1'd0;
       m2_busy_ending_q <= 1'd0;
-      m2_in_time_q <= 1'd0;
-      m2_in_time_tail_q <= 1'd0;
-      m2_window_q <= 2'd0;
-      m2_done_q <= 1'd0;
+      m2_may_pair_q <= 1'd0;
+      m2_may_pair_fall_only_q <= 1'd0;
+      m2_window_rise_q <= 2'd0;
+      m2_capture_done_q <= 1'd0;
       m2_window_fall_q <= 4'd0;
-      m2_pend_valid_q <= 1'd0;
-      m2_pend_tail_q <= 1'd0;
+      m2_waiting_q <= 1'd0;
+      m2_waiting_fall_only_q <= 1'd0;
       pair_valid_q <= 1'd0;
-      a_valid_q <= 1'd0;
-      b_valid_q <= 1'd0;
-      b_judged_q <= 1'd0;
-      dec_valid_q <= 1'd0;
-      dec_accept_q <= 1'd0;
-      dec_m1_q <= 19'h0;
-      dec_m2_q <= 19'h0;
+      accept_stage_valid_q <= 1'd0;
+      match_stage_valid_q <= 1'd0;
+      match_stage_tables_decide_q <= 1'd0;
+      decision_valid_q <= 1'd0;
+      accept_q <= 1'd0;
+      decision_m1_q <= 19'h0;
+      decision_m2_q <= 19'h0;
       veto_q <= 1'd0;
       veto_ending_q <= 1'd0;
-      tick_lo_q <= 7'h0;
-      tick_hi_q <= 12'h0;
-      tick_hi_last_q <= 1'd0;
-      tick_q <= 1'd0;
+      ms_cycle_count_q <= 7'h0;
+      ms_wrap_count_q <= 12'h0;
+      ms_wrap_count_at_last_q <= 1'd0;
+      ms_tick_q <= 1'd0;
       az_age_q <= 16'h0;
       az_strobe_prev_q <= 1'd0;
-      age_gt_q <= 8'h0;
-      age_eq_q <= 8'h0;
-      age_ge_lo_q <= 1'd0;
-      age_gt_hi_q <= 1'd0;
-      age_eq_hi_q <= 1'd0;
-      limit_set_q <= 1'd0;
-      limit_set_prev_q <= 1'd0;
+      age_above_limit_q <= 8'h0;
+      age_equal_limit_q <= 8'h0;
+      age_low_at_least_limit_q <= 1'd0;
+      age_high_above_limit_q <= 1'd0;
+      age_high_equal_limit_q <= 1'd0;
+      age_limit_set_q <= 1'd0;
+      age_limit_set_prev_q <= 1'd0;
       az_stale_q <= 1'd0;
     end else begin
-      ctrl_az_hi0_q <= ctrl_az_hi0_d;
-      ctrl_az_hi1_q <= ctrl_az_hi1_d;
-      ctrl_az_lo_q <= ctrl_az_lo_d;
+      ctrl_az_high0_q <= ctrl_az_high0_d;
+      ctrl_az_high1_q <= ctrl_az_high1_d;
+      ctrl_az_low_q <= ctrl_az_low_d;
       ctrl_az_valid_q <= ctrl_az_valid_d;
       ctrl_mode_q <= ctrl_mode_d;
       ctrl_m1_mask_q <= ctrl_m1_mask_d;
       ctrl_m2_mask_q <= ctrl_m2_mask_d;
       ctrl_az_strobe_q <= ctrl_az_strobe_d;
       ctrl_az_timeout_q <= ctrl_az_timeout_d;
-      tc_hi_above_q <= tc_hi_above_d;
-      tc_hi_equal_q <= tc_hi_equal_d;
-      tc_lo_at_least_q <= tc_lo_at_least_d;
-      tc_az_ge_q <= tc_az_ge_d;
-      tc_decides1_q <= tc_decides1_d;
-      tc_ring1_q <= tc_ring1_d;
-      tc_decides2_q <= tc_decides2_d;
-      tc_decides3_q <= tc_decides3_d;
-      tc_decides4_q <= tc_decides4_d;
-      tc_decides5_q <= tc_decides5_d;
-      tc_ring2_q <= tc_ring2_d;
-      tc_changed_q <= tc_changed_d;
-      tc_seen_q <= tc_seen_d;
-      tc_recent_q <= tc_recent_d;
-      tc_later_q <= tc_later_d;
+      az_high_above_edge_q <= az_high_above_edge_d;
+      az_high_equal_edge_q <= az_high_equal_edge_d;
+      az_low_at_least_edge_q <= az_low_at_least_edge_d;
+      az_at_least_edge_q <= az_at_least_edge_d;
+      tables_decide1_q <= tables_decide1_d;
+      ring_selected1_q <= ring_selected1_d;
+      tables_decide2_q <= tables_decide2_d;
+      tables_decide3_q <= tables_decide3_d;
+      tables_decide4_q <= tables_decide4_d;
+      tables_decide5_q <= tables_decide5_d;
+      ring_selected2_q <= ring_selected2_d;
+      controls_changed_q <= controls_changed_d;
+      change_seen_q <= change_seen_d;
+      change_recent_q <= change_recent_d;
+      lookup_load_q <= lookup_load_d;
       m1_sync0_q <= m1_sync0_d;
-      m1_slot_q <= m1_slot_d;
+      m1_current_slot_q <= m1_current_slot_d;
       m1_read_slot_q <= m1_read_slot_d;
-      m1_written_q <= m1_written_d;
-      m1_mem_word_q <= m1_mem_word_d;
-      m1_late_valid_q <= m1_late_valid_d;
-      m1_late3_q <= m1_late3_d;
-      m1_out_q <= m1_out_d;
-      m1_lines_q <= m1_lines_d;
-      m1_starts_q <= m1_starts_d;
+      m1_memory_holds_q <= m1_memory_holds_d;
+      m1_memory_word_q <= m1_memory_word_d;
+      m1_short_delay_valid_q <= m1_short_delay_valid_d;
+      m1_sync_prev_delay3_q <= m1_sync_prev_delay3_d;
+      m1_delay_out_q <= m1_delay_out_d;
+      m1_masked_lines_q <= m1_masked_lines_d;
+      m1_capture_starts_q <= m1_capture_starts_d;
       m1_blocked_rise_q <= m1_blocked_rise_d;
       m1_blocked_fall_q <= m1_blocked_fall_d;
-      m1_edge_fall_q <= m1_edge_fall_d;
+      m1_edge_was_fall_q <= m1_edge_was_fall_d;
       m1_busy_q <= m1_busy_d;
       m1_busy_ending_q <= m1_busy_ending_d;
-      m1_in_time_q <= m1_in_time_d;
-      m1_in_time_tail_q <= m1_in_time_tail_d;
-      m1_window_q <= m1_window_d;
-      m1_done_q <= m1_done_d;
+      m1_may_pair_q <= m1_may_pair_d;
+      m1_may_pair_fall_only_q <= m1_may_pair_fall_only_d;
+      m1_window_rise_q <= m1_window_rise_d;
+      m1_capture_done_q <= m1_capture_done_d;
       m1_window_fall_q <= m1_window_fall_d;
-      m1_pend_valid_q <= m1_pend_valid_d;
-      m1_pend_tail_q <= m1_pend_tail_d;
+      m1_waiting_q <= m1_waiting_d;
+      m1_waiting_fall_only_q <= m1_waiting_fall_only_d;
       m2_sync0_q <= m2_sync0_d;
-      m2_slot_q <= m2_slot_d;
+      m2_current_slot_q <= m2_current_slot_d;
       m2_read_slot_q <= m2_read_slot_d;
-      m2_written_q <= m2_written_d;
-      m2_mem_word_q <= m2_mem_word_d;
-      m2_late_valid_q <= m2_late_valid_d;
-      m2_late3_q <= m2_late3_d;
-      m2_out_q <= m2_out_d;
-      m2_lines_q <= m2_lines_d;
-      m2_starts_q <= m2_starts_d;
+      m2_memory_holds_q <= m2_memory_holds_d;
+      m2_memory_word_q <= m2_memory_word_d;
+      m2_short_delay_valid_q <= m2_short_delay_valid_d;
+      m2_sync_prev_delay3_q <= m2_sync_prev_delay3_d;
+      m2_delay_out_q <= m2_delay_out_d;
+      m2_masked_lines_q <= m2_masked_lines_d;
+      m2_capture_starts_q <= m2_capture_starts_d;
       m2_blocked_rise_q <= m2_blocked_rise_d;
       m2_blocked_fall_q <= m2_blocked_fall_d;
-      m2_edge_fall_q <= m2_edge_fall_d;
+      m2_edge_was_fall_q <= m2_edge_was_fall_d;
       m2_busy_q <= m2_busy_d;
       m2_busy_ending_q <= m2_busy_ending_d;
-      m2_in_time_q <= m2_in_time_d;
-      m2_in_time_tail_q <= m2_in_time_tail_d;
-      m2_window_q <= m2_window_d;
-      m2_done_q <= m2_done_d;
+      m2_may_pair_q <= m2_may_pair_d;
+      m2_may_pair_fall_only_q <= m2_may_pair_fall_only_d;
+      m2_window_rise_q <= m2_window_rise_d;
+      m2_capture_done_q <= m2_capture_done_d;
       m2_window_fall_q <= m2_window_fall_d;
-      m2_pend_valid_q <= m2_pend_valid_d;
-      m2_pend_tail_q <= m2_pend_tail_d;
+      m2_waiting_q <= m2_waiting_d;
+      m2_waiting_fall_only_q <= m2_waiting_fall_only_d;
       pair_valid_q <= pair_valid_d;
-      a_valid_q <= a_valid_d;
-      b_valid_q <= b_valid_d;
-      b_judged_q <= b_judged_d;
-      dec_valid_q <= dec_valid_d;
-      dec_accept_q <= dec_accept_d;
-      dec_m1_q <= dec_m1_d;
-      dec_m2_q <= dec_m2_d;
+      accept_stage_valid_q <= accept_stage_valid_d;
+      match_stage_valid_q <= match_stage_valid_d;
+      match_stage_tables_decide_q <= match_stage_tables_decide_d;
+      decision_valid_q <= decision_valid_d;
+      accept_q <= accept_d;
+      decision_m1_q <= decision_m1_d;
+      decision_m2_q <= decision_m2_d;
       veto_q <= veto_d;
       veto_ending_q <= veto_ending_d;
-      tick_lo_q <= tick_lo_d;
-      tick_hi_q <= tick_hi_d;
-      tick_hi_last_q <= tick_hi_last_d;
-      tick_q <= tick_d;
+      ms_cycle_count_q <= ms_cycle_count_d;
+      ms_wrap_count_q <= ms_wrap_count_d;
+      ms_wrap_count_at_last_q <= ms_wrap_count_at_last_d;
+      ms_tick_q <= ms_tick_d;
       az_age_q <= az_age_d;
       az_strobe_prev_q <= az_strobe_prev_d;
-      age_gt_q <= age_gt_d;
-      age_eq_q <= age_eq_d;
-      age_ge_lo_q <= age_ge_lo_d;
-      age_gt_hi_q <= age_gt_hi_d;
-      age_eq_hi_q <= age_eq_hi_d;
-      limit_set_q <= limit_set_d;
-      limit_set_prev_q <= limit_set_prev_d;
+      age_above_limit_q <= age_above_limit_d;
+      age_equal_limit_q <= age_equal_limit_d;
+      age_low_at_least_limit_q <= age_low_at_least_limit_d;
+      age_high_above_limit_q <= age_high_above_limit_d;
+      age_high_equal_limit_q <= age_high_equal_limit_d;
+      age_limit_set_q <= age_limit_set_d;
+      age_limit_set_prev_q <= age_limit_set_prev_d;
       az_stale_q <= az_stale_d;
     end
   end
@@ -1039,73 +1047,73 @@ module topo_veto_core_400mhz (
   always @(posedge clk_i) begin
     ctrl_m1_delay_q <= ctrl_m1_delay_d;
     ctrl_m2_delay_q <= ctrl_m2_delay_d;
-    ctrl_m1_delay_sel_q <= ctrl_m1_delay_sel_d;
-    ctrl_m2_delay_sel_q <= ctrl_m2_delay_sel_d;
-    ctrl_m1_far_q <= ctrl_m1_far_d;
-    ctrl_m2_far_q <= ctrl_m2_far_d;
+    ctrl_m1_delay_one_hot_q <= ctrl_m1_delay_one_hot_d;
+    ctrl_m2_delay_one_hot_q <= ctrl_m2_delay_one_hot_d;
+    ctrl_m1_uses_memory_q <= ctrl_m1_uses_memory_d;
+    ctrl_m2_uses_memory_q <= ctrl_m2_uses_memory_d;
     m1_read_word_q <= m1_read_word_d;
-    m1_late_word_q <= m1_late_word_d;
+    m1_short_delay_word_q <= m1_short_delay_word_d;
     m1_sync_prev_q <= m1_sync_prev_d;
     m1_busy_left_q <= m1_busy_left_d;
-    m1_acc_rise_q <= m1_acc_rise_d;
-    m1_acc_fall_q <= m1_acc_fall_d;
-    m1_pend_pattern_q <= m1_pend_pattern_d;
+    m1_pattern_rise_q <= m1_pattern_rise_d;
+    m1_pattern_fall_q <= m1_pattern_fall_d;
+    m1_waiting_pattern_q <= m1_waiting_pattern_d;
     m2_read_word_q <= m2_read_word_d;
-    m2_late_word_q <= m2_late_word_d;
+    m2_short_delay_word_q <= m2_short_delay_word_d;
     m2_sync_prev_q <= m2_sync_prev_d;
     m2_busy_left_q <= m2_busy_left_d;
-    m2_acc_rise_q <= m2_acc_rise_d;
-    m2_acc_fall_q <= m2_acc_fall_d;
-    m2_pend_pattern_q <= m2_pend_pattern_d;
+    m2_pattern_rise_q <= m2_pattern_rise_d;
+    m2_pattern_fall_q <= m2_pattern_fall_d;
+    m2_waiting_pattern_q <= m2_waiting_pattern_d;
     pair_m1_q <= pair_m1_d;
     pair_m2_q <= pair_m2_d;
-    a_accepted_q <= a_accepted_d;
-    a_m1_q <= a_m1_d;
-    a_m2_q <= a_m2_d;
-    a_m1_any_q <= a_m1_any_d;
-    a_m2_any_q <= a_m2_any_d;
-    a_open_q <= a_open_d;
-    b_hit_q <= b_hit_d;
-    b_m1_q <= b_m1_d;
-    b_m2_q <= b_m2_d;
+    accept_stage_cells_q <= accept_stage_cells_d;
+    accept_stage_m1_q <= accept_stage_m1_d;
+    accept_stage_m2_q <= accept_stage_m2_d;
+    accept_stage_m1_any_q <= accept_stage_m1_any_d;
+    accept_stage_m2_any_q <= accept_stage_m2_any_d;
+    accept_stage_fail_open_q <= accept_stage_fail_open_d;
+    match_stage_hit_q <= match_stage_hit_d;
+    match_stage_m1_q <= match_stage_m1_d;
+    match_stage_m2_q <= match_stage_m2_d;
     veto_left_q <= veto_left_d;
-    tick_hi_next_q <= tick_hi_next_d;
-    age_inc_q <= age_inc_d;
-    age_next_q <= age_next_d;
-    age_at_max_q <= age_at_max_d;
-    age_full_q <= age_full_d;
-    if (tc_later_q) begin
-      tc_table_sel_q <= ((tc_ring2_q ? 12'h800 : 12'h0) | ((~tc_ring2_q & ~tc_az_ge_q[0]) ? 12'h400 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[1] & ~tc_az_ge_q[2]) ? 12'h1 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[2] & ~tc_az_ge_q[3]) ? 12'h2 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[3] & ~tc_az_ge_q[4]) ? 12'h4 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[4] & ~tc_az_ge_q[5]) ? 12'h8 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[5] & ~tc_az_ge_q[6]) ? 12'h10 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[6] & ~tc_az_ge_q[7]) ? 12'h20 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[7] & ~tc_az_ge_q[8]) ? 12'h40 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[8] & ~tc_az_ge_q[9]) ? 12'h80 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[9] & ~tc_az_ge_q[10]) ? 12'h100 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[10] & ~tc_az_ge_q[11]) ? 12'h200 : 12'h0) | ((~tc_ring2_q & tc_az_ge_q[11]) ? 12'h400 : 12'h0));
-      tc_table_q <= ((tc_table_sel_q[0] ? 4'd1 : 4'd0) | (tc_table_sel_q[1] ? 4'd2 : 4'd0) | (tc_table_sel_q[2] ? 4'd3 : 4'd0) | (tc_table_sel_q[3] ? 4'd4 : 4'd0) | (tc_table_sel_q[4] ? 4'd5 : 4'd0) | (tc_table_sel_q[5] ? 4'd6 : 4'd0) | (tc_table_sel_q[6] ? 4'd7 : 4'd0) | (tc_table_sel_q[7] ? 4'd8 : 4'd0) | (tc_table_sel_q[8] ? 4'd9 : 4'd0) | (tc_table_sel_q[9] ? 4'd10 : 4'd0) | (tc_table_sel_q[10] ? 4'd11 : 4'd0) | (tc_table_sel_q[11] ? 4'd12 : 4'd0));
-      tc_row0_q <= selection_rom[{tc_table_q, 5'h0}];
-      tc_row1_q <= selection_rom[{tc_table_q, 5'h1}];
-      tc_row2_q <= selection_rom[{tc_table_q, 5'h2}];
-      tc_row3_q <= selection_rom[{tc_table_q, 5'h3}];
-      tc_row4_q <= selection_rom[{tc_table_q, 5'h4}];
-      tc_row5_q <= selection_rom[{tc_table_q, 5'h5}];
-      tc_row6_q <= selection_rom[{tc_table_q, 5'h6}];
-      tc_row7_q <= selection_rom[{tc_table_q, 5'h7}];
-      tc_row8_q <= selection_rom[{tc_table_q, 5'h8}];
-      tc_row9_q <= selection_rom[{tc_table_q, 5'h9}];
-      tc_row10_q <= selection_rom[{tc_table_q, 5'ha}];
-      tc_row11_q <= selection_rom[{tc_table_q, 5'hb}];
-      tc_row12_q <= selection_rom[{tc_table_q, 5'hc}];
-      tc_row13_q <= selection_rom[{tc_table_q, 5'hd}];
-      tc_row14_q <= selection_rom[{tc_table_q, 5'he}];
-      tc_row15_q <= selection_rom[{tc_table_q, 5'hf}];
-      tc_row16_q <= selection_rom[{tc_table_q, 5'h10}];
-      tc_row17_q <= selection_rom[{tc_table_q, 5'h11}];
-      tc_row18_q <= selection_rom[{tc_table_q, 5'h12}];
+    ms_wrap_count_plus1_q <= ms_wrap_count_plus1_d;
+    az_age_plus1_q <= az_age_plus1_d;
+    az_age_next_q <= az_age_next_d;
+    az_age_at_max_q <= az_age_at_max_d;
+    az_age_full_q <= az_age_full_d;
+    if (lookup_load_q) begin
+      table_one_hot_q <= ((ring_selected2_q ? 12'h800 : 12'h0) | ((~ring_selected2_q & ~az_at_least_edge_q[0]) ? 12'h400 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[1] & ~az_at_least_edge_q[2]) ? 12'h1 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[2] & ~az_at_least_edge_q[3]) ? 12'h2 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[3] & ~az_at_least_edge_q[4]) ? 12'h4 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[4] & ~az_at_least_edge_q[5]) ? 12'h8 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[5] & ~az_at_least_edge_q[6]) ? 12'h10 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[6] & ~az_at_least_edge_q[7]) ? 12'h20 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[7] & ~az_at_least_edge_q[8]) ? 12'h40 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[8] & ~az_at_least_edge_q[9]) ? 12'h80 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[9] & ~az_at_least_edge_q[10]) ? 12'h100 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[10] & ~az_at_least_edge_q[11]) ? 12'h200 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[11]) ? 12'h400 : 12'h0));
+      table_index_q <= ((table_one_hot_q[0] ? 4'd1 : 4'd0) | (table_one_hot_q[1] ? 4'd2 : 4'd0) | (table_one_hot_q[2] ? 4'd3 : 4'd0) | (table_one_hot_q[3] ? 4'd4 : 4'd0) | (table_one_hot_q[4] ? 4'd5 : 4'd0) | (table_one_hot_q[5] ? 4'd6 : 4'd0) | (table_one_hot_q[6] ? 4'd7 : 4'd0) | (table_one_hot_q[7] ? 4'd8 : 4'd0) | (table_one_hot_q[8] ? 4'd9 : 4'd0) | (table_one_hot_q[9] ? 4'd10 : 4'd0) | (table_one_hot_q[10] ? 4'd11 : 4'd0) | (table_one_hot_q[11] ? 4'd12 : 4'd0));
+      table_row0_q <= selection_rom[{table_index_q, 5'h0}];
+      table_row1_q <= selection_rom[{table_index_q, 5'h1}];
+      table_row2_q <= selection_rom[{table_index_q, 5'h2}];
+      table_row3_q <= selection_rom[{table_index_q, 5'h3}];
+      table_row4_q <= selection_rom[{table_index_q, 5'h4}];
+      table_row5_q <= selection_rom[{table_index_q, 5'h5}];
+      table_row6_q <= selection_rom[{table_index_q, 5'h6}];
+      table_row7_q <= selection_rom[{table_index_q, 5'h7}];
+      table_row8_q <= selection_rom[{table_index_q, 5'h8}];
+      table_row9_q <= selection_rom[{table_index_q, 5'h9}];
+      table_row10_q <= selection_rom[{table_index_q, 5'ha}];
+      table_row11_q <= selection_rom[{table_index_q, 5'hb}];
+      table_row12_q <= selection_rom[{table_index_q, 5'hc}];
+      table_row13_q <= selection_rom[{table_index_q, 5'hd}];
+      table_row14_q <= selection_rom[{table_index_q, 5'he}];
+      table_row15_q <= selection_rom[{table_index_q, 5'hf}];
+      table_row16_q <= selection_rom[{table_index_q, 5'h10}];
+      table_row17_q <= selection_rom[{table_index_q, 5'h11}];
+      table_row18_q <= selection_rom[{table_index_q, 5'h12}];
     end
-    if (ctrl_m1_far_q) m1_delay_mem[(ctrl_m1_delay_q + m1_slot_q)] <= m1_sync0_q;
-    if (ctrl_m2_far_q) m2_delay_mem[(ctrl_m2_delay_q + m2_slot_q)] <= m2_sync0_q;
+    if (ctrl_m1_uses_memory_q) m1_delay_mem[(ctrl_m1_delay_q + m1_current_slot_q)] <= m1_sync0_q;
+    if (ctrl_m2_uses_memory_q) m2_delay_mem[(ctrl_m2_delay_q + m2_current_slot_q)] <= m2_sync0_q;
   end
 
-  assign decision_valid_o = dec_valid_q;
-  assign accept_o = dec_accept_q;
+  assign decision_valid_o = decision_valid_q;
+  assign accept_o = accept_q;
   assign veto_o = veto_q;
-  assign decision_m1_o = dec_m1_q;
-  assign decision_m2_o = dec_m2_q;
+  assign decision_m1_o = decision_m1_q;
+  assign decision_m2_o = decision_m2_q;
   assign az_stale_o = az_stale_q;
 
 endmodule

@@ -16,7 +16,7 @@ template <class Cfg>
 std::string formal_params_cmake(const std::string& module) {
   // props_checker.sv and decision_miter.v take the core's ports as two samples a step.
   static_assert(Cfg::samples_per_cycle == 2, "the formal harnesses take 2 samples per cycle");
-  static_assert(Cfg::table_control_stages >= 3, "tc_recent has table_control_stages - 3 bits");
+  static_assert(Cfg::table_control_stages >= 3, "change_recent has table_control_stages - 3 bits");
   // The checker's front latency is the core's own (ports to edge detector), not
   // front_latency_cycles, which counts the DDR input register outside the core too.
   constexpr int core_front = Cfg::core_sync_stages + Cfg::line_stages;
@@ -34,8 +34,8 @@ std::string formal_params_cmake(const std::string& module) {
   constexpr int decision_seq = ctl_lag + 1;
   constexpr int decision_skip = ctl_lag;
   // The table control's later stages (all but the input register and the two compare stages)
-  // load while tc_later is set, and tc_recent, one bit per stage, remembers a change: all set
-  // after a reset.
+  // load while lookup_load is set, and change_recent, one bit per stage, remembers a change:
+  // all set after a reset.
   constexpr long refresh_all = (1L << (table_stages - 3)) - 1;
   // (c) The bounded proofs run until the latest decision of a pair whose earlier L1 rises in
   // the first step (step 0), with the largest delay and edge distance. That rise is latest in
@@ -68,7 +68,7 @@ std::string formal_params_cmake(const std::string& module) {
   set("ctl_lag", ctl_lag, "CTL_LAG = D + S");
   set("decision_seq", decision_seq, "(a) sat -seq: CTL_LAG + 1");
   set("decision_skip", decision_skip, "(a) sat -prove-skip: CTL_LAG");
-  set("refresh_all", refresh_all, "(a) tc_recent after a reset: table_stages - 3 ones");
+  set("refresh_all", refresh_all, "(a) change_recent after a reset: table_stages - 3 ones");
   set("bounded_seq", bounded_seq,
       "(c) sat -seq: CORE_FRONT + MAX_DELAY + (COINC + WINDOW) / 2 + D + 2");
   std::ostringstream checker, miter;

@@ -163,16 +163,17 @@ Netlist rom_bit(const Netlist& net) {
   return out;
 }
 
-// hit_gate: `(pair_m1_q[7] ? tc_row7_q : 19'h0)` -> `(1'b1 ? tc_row7_q : 19'h0)`. A broken gate
-// in the decision: table row 7 counts whether or not MAGIC-I macrocell 7 fired.
+// hit_gate: `(pair_m1_q[7] ? table_row7_q : 19'h0)` -> `(1'b1 ? table_row7_q : 19'h0)`. A
+// broken gate in the decision: table row 7 counts whether or not MAGIC-I macrocell 7 fired.
 Netlist hit_gate(const Netlist& net) {
   const std::string m = "hit_gate";
   const int pair_m1 = reg_q(net, m, "pair_m1");
-  const int row7 = reg_q(net, m, "tc_row7");
-  const int gate = the_node(net, m, "the gate (pair_m1_q[7] ? tc_row7_q : 0)", [&](const Node& n) {
-    return n.op == Op::mux && is_bit_of(net, n.a, pair_m1, 7) && n.b == row7 &&
-           net.nodes()[n.c].op == Op::constant && net.nodes()[n.c].value == 0;
-  });
+  const int row7 = reg_q(net, m, "table_row7");
+  const int gate =
+      the_node(net, m, "the gate (pair_m1_q[7] ? table_row7_q : 0)", [&](const Node& n) {
+        return n.op == Op::mux && is_bit_of(net, n.a, pair_m1, 7) && n.b == row7 &&
+               net.nodes()[n.c].op == Op::constant && net.nodes()[n.c].value == 0;
+      });
   CopyEdits edits;
   edits.nodes[gate] = [&net, gate](Netlist& out, const std::vector<int>& map) {
     const Node& n = net.nodes()[gate];
@@ -181,14 +182,14 @@ Netlist hit_gate(const Netlist& net) {
   return copy_netlist(net, edits);
 }
 
-// fail_open: `assign tc_decides1_d = (ctrl_az_valid_q & ...)` -> `(1'b1 & ...)`. A broken gate
-// in the fail-open term: az_valid no longer forces an accept.
+// fail_open: `assign tables_decide1_d = (ctrl_az_valid_q & ...)` -> `(1'b1 & ...)`. A broken
+// gate in the fail-open term: az_valid no longer forces an accept.
 Netlist fail_open(const Netlist& net) {
   const std::string m = "fail_open";
-  const int reg = reg_index(net, m, "tc_decides1");
+  const int reg = reg_index(net, m, "tables_decide1");
   const int valid = reg_q(net, m, "ctrl_az_valid");
   const int rest = other_operand(net, m, reg, Op::and_, valid,
-                                 "tc_decides1's next state (ctrl_az_valid_q & ...)");
+                                 "tables_decide1's next state (ctrl_az_valid_q & ...)");
   const int width = net.regs()[reg].width;
   CopyEdits edits;
   edits.next_states[reg] = [rest, width](Netlist& out, const std::vector<int>& map) {
@@ -212,15 +213,16 @@ Netlist veto_hold(const Netlist& net) {
   return copy_netlist(net, edits);
 }
 
-// latency: `assign m2_done_d = (... | m2_rise_done);` -> `(... | m2_starts_d[0]);`. MAGIC-II's
-// completion of a capture from a rising-edge sample reads the start in front of its register
-// instead of the registered one: such captures complete (and pair) one cycle early.
+// latency: `assign m2_capture_done_d = (... | m2_rise_done);` ->
+// `(... | m2_capture_starts_d[0]);`. MAGIC-II's completion of a capture from a rising-edge
+// sample reads the start in front of its register instead of the registered one: such captures
+// complete (and pair) one cycle early.
 Netlist latency(const Netlist& net) {
   const std::string m = "latency";
-  const int reg = reg_index(net, m, "m2_done");
-  const int starts = reg_index(net, m, "m2_starts");
+  const int reg = reg_index(net, m, "m2_capture_done");
+  const int starts = reg_index(net, m, "m2_capture_starts");
   const int rest = other_operand(net, m, reg, Op::or_, labelled(net, m, "m2_rise_done"),
-                                 "m2_done's next state (... | m2_rise_done)");
+                                 "m2_capture_done's next state (... | m2_rise_done)");
   const int starts_d = net.regs()[starts].d_node;
   CopyEdits edits;
   edits.next_states[reg] = [rest, starts_d](Netlist& out, const std::vector<int>& map) {
@@ -229,14 +231,14 @@ Netlist latency(const Netlist& net) {
   return copy_netlist(net, edits);
 }
 
-// latency_fall: `= m1_window_fall_q[0];` -> `= m1_starts_q[1];`. A MAGIC-I capture that starts
-// in a falling-edge sample completes one step early, in the step a capture from the rising-edge
-// sample of its step completes (its window shift reads the start instead of its first stage:
-// one cycle short): the decision is no longer one step later for it.
+// latency_fall: `= m1_window_fall_q[0];` -> `= m1_capture_starts_q[1];`. A MAGIC-I capture that
+// starts in a falling-edge sample completes one step early, in the step a capture from the
+// rising-edge sample of its step completes (its window shift reads the start instead of its
+// first stage: one cycle short): the decision is no longer one step later for it.
 Netlist latency_fall(const Netlist& net) {
   const std::string m = "latency_fall";
   const int window_fall = reg_q(net, m, "m1_window_fall");
-  const int starts = reg_q(net, m, "m1_starts");
+  const int starts = reg_q(net, m, "m1_capture_starts");
   const int bit = the_node(net, m, "m1_window_fall_q[0]", [&](const Node& n) {
     return n.op == Op::slice && n.width == 1 && n.a == window_fall && n.lo == 0;
   });

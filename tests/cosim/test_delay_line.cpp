@@ -2,7 +2,7 @@
 // reference's plain delay line (a sample leaves `delay` steps after it was synchronized; a later
 // sample bound for the same step replaces an earlier one, a step none is bound for shows zeros)
 // against the native kernel and the Verilated RTL, whose line is a memory by leaving step with
-// valid bits, delays 0 to 3 from registers (hls/include/topo_hls/kernel.hpp, delay_step). Dense
+// valid bits, delays 0 to 3 from registers (hls/include/topo_hls/kernel/capture.hpp, delay_next). Dense
 // L1 pulses on both telescopes with a random macrocell each, so that every delay error moves or
 // loses an edge or a pattern and shows in the decisions; the delays change every few cycles
 // (now and then on every cycle), across the boundary between registers and memory, and resets

@@ -1,4 +1,4 @@
-// The table control's enable (kernel.hpp, TableRefresh) must not change anything: with it, the
+// The table control's enable (kernel/table.hpp, LookupEnable) must not change anything: with it, the
 // later stages load only after a change of the Az, its valid flag or the mode; without it
 // (table_control_enable = false) they load every step. Both kernels run natively on the same
 // inputs, with control changes at every spacing, and must hold the same value in every
@@ -109,7 +109,7 @@ void expect_same_registers(std::uint64_t seed, int steps) {
       g = Gated::reset_state();
       p = Plain::reset_state();
     } else {
-      held += g.refresh.later.v == 0;
+      held += g.lookup_enable.lookup_load.v == 0;
       Gated::step(g, inputs_of<Gated>(in), g_next);
       g = g_next;
       Plain::step(p, inputs_of<Plain>(in), p_next);
@@ -141,10 +141,10 @@ TEST(KernelTableEnable, AnEnableThatStopsEarlyLeavesAStaleStage) {
   auto run = [&](int steps, bool cut_short) {
     for (int n = 0; n < steps; ++n) {
       Gated::step(g, inputs_of<Gated>(in), g_next);
-      if (cut_short && g.refresh.seen.v != 0) {
+      if (cut_short && g.lookup_enable.change_seen.v != 0) {
         // The first gated stage loads next step; the refresh forgets the change right away,
         // so the later stages never load it.
-        g_next.refresh.recent = decltype(g_next.refresh.recent)(0);
+        g_next.lookup_enable.change_recent = decltype(g_next.lookup_enable.change_recent)(0);
       }
       g = g_next;
       Plain::step(p, inputs_of<Plain>(in), p_next);

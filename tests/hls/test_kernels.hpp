@@ -10,7 +10,7 @@
 #include <string>
 
 #include "topo_hls/bits.hpp"
-#include "topo_hls/kernel.hpp"  // RegKind: state_reg, pipe_reg, copy_reg
+#include "topo_hls/kernel/registers.hpp"  // RegKind: state_reg, pipe_reg, copy_reg
 #include "topo_hls/ram.hpp"
 #include "topo_hls/rom.hpp"
 #include "topo_hls/sym.hpp"

@@ -43,15 +43,16 @@ struct BoardConfig : BoardTiming<ClockMHz, Contract> {
   static constexpr int busy_bits = bits_for(Timing::busy_cycles - 1);
   static constexpr int hold_bits = bits_for(Timing::veto_hold_cycles);
   static constexpr int delay_bits = bits_for(Timing::max_delay_cycles);
-  // The millisecond counted in two parts: a binary counter over the largest power of two (up
-  // to 2^7) that divides it, and the number of its wraps.
-  static constexpr int tick_lo_bits = low_power_of_two_bits(Timing::cycles_per_age_unit, 7);
-  static constexpr std::int64_t tick_hi_period = Timing::cycles_per_age_unit >> tick_lo_bits;
-  static constexpr int tick_hi_bits = bits_for(tick_hi_period - 1);
+  // The millisecond counted in two parts: a binary counter of cycles over the largest power of
+  // two (up to 2^7) that divides it, and a counter of its wraps (ms_wraps in a millisecond).
+  static constexpr int ms_cycle_count_bits =
+      low_power_of_two_bits(Timing::cycles_per_age_unit, 7);
+  static constexpr std::int64_t ms_wraps = Timing::cycles_per_age_unit >> ms_cycle_count_bits;
+  static constexpr int ms_wrap_count_bits = bits_for(ms_wraps - 1);
 
   static_assert(Timing::busy_cycles >= 3 && Timing::window_cycles + Timing::coincidence_cycles >= 3,
                 "the busy and pending timers assume at least three busy steps");
-  static_assert(tick_lo_bits >= 2 && tick_hi_period >= 2,
+  static_assert(ms_cycle_count_bits >= 2 && ms_wraps >= 2,
                 "the Az age tick assumes a millisecond of at least 4 x 2 cycles");
 };
 

@@ -38,7 +38,7 @@ struct TelescopeLines {
   }
 };
 
-// The core's packed trigger inputs (kernel.hpp, TelescopeInputs): l1 as {fall, rise}, mc as
+// The core's packed trigger inputs (kernel/ports.hpp, TelescopeInputs): l1 as {fall, rise}, mc as
 // {fall[18:0], rise[18:0]}.
 inline unsigned packed_l1(const TelescopeLines& t) {
   return (t.fall.l1 ? 2u : 0u) | (t.rise.l1 ? 1u : 0u);
