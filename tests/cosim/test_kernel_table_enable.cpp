@@ -1,6 +1,6 @@
-// The table control's enable (kernel/table.hpp, LookupEnable) must not change anything: with it, the
-// later stages load only after a change of the Az, its valid flag or the mode; without it
-// (table_control_enable = false) they load every step. Both kernels run natively on the same
+// The table control's enable (kernel/table.hpp, LookupEnable) must not change anything: with
+// it, the lookup stages load only after a change of the Az, its valid flag or the mode; without
+// it (table_control_enable = false) they load every step. Both kernels run natively on the same
 // inputs, with control changes at every spacing, and must hold the same value in every
 // register after every step.
 #include <gtest/gtest.h>
@@ -142,7 +142,7 @@ TEST(KernelTableEnable, AnEnableThatStopsEarlyLeavesAStaleStage) {
     for (int n = 0; n < steps; ++n) {
       Gated::step(g, inputs_of<Gated>(in), g_next);
       if (cut_short && g.lookup_enable.change_seen.v != 0) {
-        // The first gated stage loads next step; the refresh forgets the change right away,
+        // The first lookup stage loads next step; the enable forgets the change right away,
         // so the later stages never load it.
         g_next.lookup_enable.change_recent = decltype(g_next.lookup_enable.change_recent)(0);
       }

@@ -203,15 +203,15 @@ struct CaptureLogic {
     }
     // The capture may pair while its age since the edge step is below pending_max_age; busy_left
     // tells the age, and may_pair says it one step ahead: set at the edge, it falls once
-    // busy_left has counted below in_time_left. An equality, not busy_left >= in_time_left: the
+    // busy_left has counted below may_pair_left. An equality, not busy_left >= may_pair_left: the
     // compare's carry chain was a worst path of the board example. After a falling-edge
     // sample's edge the capture stays of use one step more, to a falling-edge partner only.
-    constexpr int in_time_left = Cfg::busy_cycles - Cfg::pending_max_age + 1;
-    static_assert(in_time_left >= 1 && in_time_left <= Cfg::busy_cycles - 1,
-                  "busy_left passes in_time_left - 1 while busy");
-    const B<1> in_time_ends = q.may_pair & q.busy & (q.busy_left == Busy(in_time_left - 1));
-    d.may_pair = start | (q.may_pair & ~in_time_ends);
-    d.may_pair_fall_only = in_time_ends & q.edge_was_fall;
+    constexpr int may_pair_left = Cfg::busy_cycles - Cfg::pending_max_age + 1;
+    static_assert(may_pair_left >= 1 && may_pair_left <= Cfg::busy_cycles - 1,
+                  "busy_left passes may_pair_left - 1 while busy");
+    const B<1> may_pair_ends = q.may_pair & q.busy & (q.busy_left == Busy(may_pair_left - 1));
+    d.may_pair = start | (q.may_pair & ~may_pair_ends);
+    d.may_pair_fall_only = may_pair_ends & q.edge_was_fall;
 
     // The window: the edge's own sample and the ones after it, window_samples in all. Each half
     // is OR-ed apart, so that every pattern bit is one LUT after the start (at a falling-edge
