@@ -11,11 +11,11 @@
 //   c91b55820b75368966bbf3c3fafd4d863db0767797badf3af2880dd151086a52  hls/include/topo_hls/config.hpp
 //   c1c55886b6654e7d89c057f9994498dab4b1ed797b2a30f8c7efcbd67c0b0181  hls/include/topo_hls/kernel.hpp
 //   76188b6b2e88ad5e59a3cb27bce1a62788f69d1ebe318ef8f3f9f93162aa499b  hls/include/topo_hls/kernel/registers.hpp
-//   e9631c1556f28f7288c2d7404f50d5bbd3e499d7a4c239b4895cf6181e81567a  hls/include/topo_hls/kernel/gates.hpp
+//   20b7f63df27ffce25c8024b78da8719fb774e90c76286d04d2329560cef7e15d  hls/include/topo_hls/kernel/gates.hpp
 //   59b9b5e25350a3b96c52b4e7bc987300a16c97c03fd2f85982ac636f9ffdcfdc  hls/include/topo_hls/kernel/ports.hpp
 //   ae35ee1f9dba79d421e628377dfd2d7ae22dfb3c1a156b3591a16003ab2c36ef  hls/include/topo_hls/kernel/controls.hpp
 //   3f1a2302b7d1d7027918c9f810878407262adc35beb3a660605160f00867e2b5  hls/include/topo_hls/kernel/table.hpp
-//   b61a98ed41a79e78f4787324ec44f3de8ed83bf6629e63d8c262bb3e2d293355  hls/include/topo_hls/kernel/capture.hpp
+//   1178d0f7268820ac76992d032ff1b6c45b153578638d374f1614ce7a629fec2b  hls/include/topo_hls/kernel/capture.hpp
 //   80d2469db1e179dde258580f9c6fdeda04d1aee168fbebe6b8456c7ab3603b0c  hls/include/topo_hls/kernel/decision.hpp
 //   e22012bbc31bc9d923b709784e2aa1f934db4e7a242ef0f2722671d131f129d7  hls/include/topo_hls/kernel/az_age.hpp
 //   3b47bebd23dc47ce1e45db059abe368616ec8d579f23b37bd45d5c2ac0b9c861  hls/include/topo_hls/ops.hpp

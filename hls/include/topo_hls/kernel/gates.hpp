@@ -1,6 +1,8 @@
 // Small building blocks of the kernel, written once over the bit-vector type B (bits<W>
 // natively, sym<W> recorded): a bit spread over a vector, bits packed into one, a balanced OR,
 // a compare with a constant as gates, and registers with an enable.
+// Each is declared inline, the hint a function defined in its class has: without it GCC left
+// pack() out of line in the native build, 70 instructions a cycle more.
 #pragma once
 
 #include <array>
@@ -21,19 +23,19 @@ inline constexpr bool runs_natively = std::is_same_v<B<1>, bits<1>>;
 // A one-bit condition spread over W bits: an AND, not a choice of 0 (a choice of 0 becomes a
 // synchronous reset in synthesis, see stage_out in decision.hpp).
 template <int W, template <int> class B>
-B<W> spread(const B<1>& b) {
+inline B<W> spread(const B<1>& b) {
   return mux(b, B<W>(~std::uint64_t{0}), B<W>(0));
 }
 
 // W bits, bit i set when b is: b placed at bit i.
 template <int W, template <int> class B>
-B<W> bit_at(const B<1>& b, int i) {
+inline B<W> bit_at(const B<1>& b, int i) {
   return mux(b, B<W>(std::uint64_t{1} << i), B<W>(0));
 }
 
 // Single bits into a vector, b[0] the lowest.
 template <int N, template <int> class B>
-B<N> pack(const B<1>* b) {
+inline B<N> pack(const B<1>* b) {
   if constexpr (N == 1)
     return b[0];
   else
@@ -45,7 +47,7 @@ B<N> pack(const B<1>* b) {
 // row OR a third of its step). Natively a loop; recorded, a balanced tree (the netlist, and so
 // the placement measured in rtl/synth/README.md, is that of the tree).
 template <template <int> class B, int W, std::size_t N>
-B<W> or_tree(std::array<B<W>, N> terms) {
+inline B<W> or_tree(std::array<B<W>, N> terms) {
   if constexpr (runs_natively<B>) {
     B<W> all = terms[0];
     for (std::size_t i = 1; i < N; ++i) all = all | terms[i];
@@ -65,7 +67,7 @@ B<W> or_tree(std::array<B<W>, N> terms) {
 // chain hanging off a register with a dozen such compares. Natively the same compare is one
 // operation (it runs every step; the lockstep run holds the two forms together).
 template <template <int> class B, int W>
-B<1> above_constant(const B<W>& x, std::uint64_t c, bool or_equal) {
+inline B<1> above_constant(const B<W>& x, std::uint64_t c, bool or_equal) {
   if constexpr (runs_natively<B>) return B<1>(or_equal ? x.v >= c : x.v > c);
   B<1> lower = B<1>(or_equal ? 1 : 0);  // the compare of the bits below, from bit 0 up
   for (int i = 0; i < W; ++i)
@@ -78,7 +80,7 @@ B<1> above_constant(const B<W>& x, std::uint64_t c, bool or_equal) {
 // low (the one branch on a signal in the kernel); recorded, every register's next state is
 // enable(load, new, q), which the Verilog writer prints inside an `if (load)`.
 template <template <int> class B, class S, class F>
-void when(const B<1>& load, const S& q, S& d, F&& update) {
+inline void when(const B<1>& load, const S& q, S& d, F&& update) {
   if constexpr (runs_natively<B>) {
     if (load.v)
       update();
