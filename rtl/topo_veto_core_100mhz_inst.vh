@@ -8,9 +8,9 @@
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
-//   3216936bee66f9e6881d36469758745207716a5462efee4b9bf4e11ebc114b26  BoardConfig<100> (its values, one 'name value' line each)
+//   62fc7897c0103e9bb7ef9792c6784450529d241436946e821b373fe27ee6ca55  BoardConfig<100> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_100mhz.v without this header:
-//   8482e4319761acfc85f89d4e44e136dfba546c658dc8be4c96776467f5e284c9
+//   135a50267922f2a0c3e4f430b94a54971a7eda2bde7ef62da4418396c0611389
 //
 // Instantiates topo_veto_core_100mhz as u_core. Define one macro before the include:
 //   (none)                    the instance, every port connected to the signal of its

@@ -8,9 +8,9 @@
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
-//   18a6aca52444b3ac342ad7619c32cddac4b57c15db438270411df2db6bdc20db  BoardConfig<200> (its values, one 'name value' line each)
+//   f8fe2705bbb4cf7721d6d286efdd293993352029b7caa2102b50e5a42bf41913  BoardConfig<200> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_200mhz.v without this header:
-//   074ad52877bf385b6e7a440bd22c4f53dbbf8e5a1f2d84f97607b2969f6c8228
+//   e31977f6b3b27ffbbb3265c97a53496765707a0b85f3f30e34c67a6d4f2abe2b
 //
 // Instantiates topo_veto_core_200mhz as u_core. Define one macro before the include:
 //   (none)                    the instance, every port connected to the signal of its

@@ -8,9 +8,9 @@
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
-//   693358c41eeea66b8010f0de0ca2ceb73c79bdaa8463d717637ea552c327dbd2  BoardConfig<400> (its values, one 'name value' line each)
+//   805e5fe0e84c8cbd6deccb05aba76893aec544295f8a46dd4caaece616c66417  BoardConfig<400> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_400mhz.v without this header:
-//   cf9498a6fda3b17db98a07df5b2055a76630922468f4c8d94b466f1304f20afd
+//   3788c4e56abb9b33a5f561d8c990bb7dc6c319b5ebeaa724efec5fa7e3f6dbd8
 //
 // Instantiates topo_veto_core_400mhz as u_core. Define one macro before the include:
 //   (none)                    the instance, every port connected to the signal of its

@@ -66,9 +66,9 @@ std::string config_text() {
   v("busy_bits", Cfg::busy_bits);
   v("hold_bits", Cfg::hold_bits);
   v("delay_bits", Cfg::delay_bits);
-  v("tick_lo_bits", Cfg::tick_lo_bits);
-  v("tick_hi_period", Cfg::tick_hi_period);
-  v("tick_hi_bits", Cfg::tick_hi_bits);
+  v("ms_cycle_count_bits", Cfg::ms_cycle_count_bits);
+  v("ms_wraps", Cfg::ms_wraps);
+  v("ms_wrap_count_bits", Cfg::ms_wrap_count_bits);
   return s.str();
 }
 
