@@ -80,40 +80,15 @@ add_custom_command(
   VERBATIM)
 add_custom_target(topo_rtl_generated ALL DEPENDS ${TOPO_RTL_GENERATED})
 
-# The board's register map: from its description (rtl/topo_veto_board_regs.txt), the board
-# top's include, the C++ header for slow-control software and the README's register table.
+# The board's register map generator (board/CMakeLists.txt runs it on board/'s description).
 add_library(topo_regmap STATIC gen/regmap.cpp)
 target_include_directories(topo_regmap PUBLIC gen)
+# The board interface and the timing contract: the core's controls and mode codes.
+target_link_libraries(topo_regmap PUBLIC topo_spec)
 topo_warnings(topo_regmap)
 add_executable(topo-regmap gen/regmap_main.cpp)
 target_link_libraries(topo-regmap PRIVATE topo_regmap topo_file_hash topo_core Boost::program_options)
 topo_warnings(topo-regmap)
-
-set(TOPO_REGS_DESCRIPTION "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_regs.txt")
-set(TOPO_REGS_GENERATOR_INPUTS
-  "${CMAKE_CURRENT_SOURCE_DIR}/gen/regmap.hpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/gen/regmap.cpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/gen/regmap_main.cpp")
-set(TOPO_REGS_GENERATED_VH "${TOPO_RTL_GENERATED_DIR}/topo_veto_board_regs.vh")
-set(TOPO_REGS_GENERATED_HPP "${TOPO_RTL_GENERATED_DIR}/topo_veto_board_regs.hpp")
-set(TOPO_REGS_GENERATED_README "${TOPO_RTL_GENERATED_DIR}/README.md")
-add_custom_command(
-  OUTPUT "${TOPO_REGS_GENERATED_VH}" "${TOPO_REGS_GENERATED_HPP}" "${TOPO_REGS_GENERATED_README}"
-  COMMAND ${CMAKE_COMMAND} -E make_directory "${TOPO_RTL_GENERATED_DIR}"
-  COMMAND topo-regmap --regs "${TOPO_REGS_DESCRIPTION}" --source-root "${CMAKE_SOURCE_DIR}"
-          --input ${TOPO_REGS_GENERATOR_INPUTS}
-          --verilog "${TOPO_REGS_GENERATED_VH}" --cpp "${TOPO_REGS_GENERATED_HPP}"
-          --readme-in "${CMAKE_SOURCE_DIR}/README.md" --readme-out "${TOPO_REGS_GENERATED_README}"
-  DEPENDS topo-regmap "${TOPO_REGS_DESCRIPTION}" ${TOPO_REGS_GENERATOR_INPUTS}
-          "${CMAKE_SOURCE_DIR}/README.md"
-  COMMENT "Writing the board's register map from rtl/topo_veto_board_regs.txt"
-  VERBATIM)
-add_custom_target(topo_regs_generated ALL DEPENDS
-  "${TOPO_REGS_GENERATED_VH}" "${TOPO_REGS_GENERATED_HPP}" "${TOPO_REGS_GENERATED_README}")
-
-# The slow-control header (committed in rtl/, standalone), for software and the board tests.
-add_library(topo_board_regs INTERFACE)
-target_include_directories(topo_board_regs INTERFACE "${CMAKE_SOURCE_DIR}/rtl")
 
 # Copies freshly generated Verilog over rtl/ (run after changing the kernel or the tables).
 # rtl/ is made from tables/ only: in a build of another set (-DTOPO_TABLES_DIR) it refuses.
@@ -124,19 +99,11 @@ if(TOPO_OTHER_TABLES)
     VERBATIM)
 else()
   add_custom_target(regen-rtl
-    COMMAND ${CMAKE_COMMAND} -E copy ${TOPO_RTL_GENERATED} "${TOPO_REGS_GENERATED_VH}"
-            "${TOPO_REGS_GENERATED_HPP}" "${CMAKE_SOURCE_DIR}/rtl/"
-    COMMAND ${CMAKE_COMMAND} -E copy "${TOPO_REGS_GENERATED_README}" "${CMAKE_SOURCE_DIR}/README.md"
-    DEPENDS ${TOPO_RTL_GENERATED} "${TOPO_REGS_GENERATED_VH}" "${TOPO_REGS_GENERATED_HPP}"
-            "${TOPO_REGS_GENERATED_README}"
-    COMMENT "Updating rtl/ from the kernel, rtl/ and README.md from the register description")
+    COMMAND ${CMAKE_COMMAND} -E copy ${TOPO_RTL_GENERATED} "${CMAKE_SOURCE_DIR}/rtl/"
+    DEPENDS ${TOPO_RTL_GENERATED}
+    COMMENT "Updating rtl/ from the kernel (board/ and docs/board.md through regen-board)")
 endif()
 
 set(TOPO_RTL_CLOCKS ${TOPO_RTL_CLOCKS} PARENT_SCOPE)
 set(TOPO_RTL_GENERATED_DIR ${TOPO_RTL_GENERATED_DIR} PARENT_SCOPE)
-set(TOPO_REGS_DESCRIPTION ${TOPO_REGS_DESCRIPTION} PARENT_SCOPE)
-set(TOPO_REGS_GENERATOR_INPUTS ${TOPO_REGS_GENERATOR_INPUTS} PARENT_SCOPE)
-set(TOPO_REGS_GENERATED_VH ${TOPO_REGS_GENERATED_VH} PARENT_SCOPE)
-set(TOPO_REGS_GENERATED_HPP ${TOPO_REGS_GENERATED_HPP} PARENT_SCOPE)
-set(TOPO_REGS_GENERATED_README ${TOPO_REGS_GENERATED_README} PARENT_SCOPE)
 set(TOPO_RTL_INPUTS ${TOPO_RTL_INPUTS} PARENT_SCOPE)

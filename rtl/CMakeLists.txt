@@ -1,5 +1,5 @@
-# rtl/: the Verilog that goes onto the board's FPGA, generated from hls/ by topo-rtlgen and
-# committed. The tests here check that it is up to date and clean for Verilator and Yosys.
+# rtl/: the generated cores (one per supported clock) and their instance includes, written from
+# hls/ by topo-rtlgen and committed. The tests here check that it is up to date and clean for Verilator and Yosys.
 
 find_program(VERILATOR_BIN verilator REQUIRED)
 find_program(YOSYS_BIN yosys REQUIRED)
@@ -25,19 +25,3 @@ foreach(mhz ${TOPO_RTL_CLOCKS})
     COMMAND ${YOSYS_BIN} -q -e ".*"
       -p "read_verilog ${committed}; hierarchy -check -top ${module}; proc; check -assert")
 endforeach()
-
-# The register map: the include, the slow-control header and the README's table must be what
-# topo-regmap writes from rtl/topo_veto_board_regs.txt now (regen-rtl updates them).
-add_test(NAME regs_up_to_date_vh
-  COMMAND ${CMAKE_COMMAND} -E compare_files "${TOPO_REGS_GENERATED_VH}"
-    "${CMAKE_CURRENT_SOURCE_DIR}/topo_veto_board_regs.vh")
-add_test(NAME regs_up_to_date_hpp
-  COMMAND ${CMAKE_COMMAND} -E compare_files "${TOPO_REGS_GENERATED_HPP}"
-    "${CMAKE_CURRENT_SOURCE_DIR}/topo_veto_board_regs.hpp")
-add_test(NAME regs_up_to_date_readme
-  COMMAND ${CMAKE_COMMAND} -E compare_files "${TOPO_REGS_GENERATED_README}"
-    "${CMAKE_SOURCE_DIR}/README.md")
-# The slow-control header stands alone (the standard library only): it compiles by itself.
-add_test(NAME regs_header_standalone
-  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
-    -include "${CMAKE_CURRENT_SOURCE_DIR}/topo_veto_board_regs.hpp" -x c++ /dev/null)

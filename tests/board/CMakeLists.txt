@@ -1,18 +1,15 @@
-# tests/board/: the board top (rtl/topo_veto_board.v) Verilated and driven through its register
+# tests/board/: the board top (board/topo_veto_board.v) Verilated and driven through its register
 # bus and trigger pins, with the golden reference in lockstep (test_board_regs), the same tests
-# against a board whose register map has two addresses swapped (must fail), and the register
-# description's generator, topo-regmap (test_regmap). All labelled "board".
+# against a board whose register map has two addresses swapped (must fail), the register
+# description's generator, topo-regmap (test_regmap), and the Icarus smoke test of the board's
+# pins and DDR input registers (board_smoke*, with its broken DDR cells). All labelled "board".
 
 find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator REQUIRED)
 find_package(Threads REQUIRED)
 find_program(MAKE_BIN make REQUIRED)
 
-# The board with the generic behavioural DDR input register (rtl/topo_ddr_in.v).
-set(board_test_rtl
-  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board.v"
-  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_counter.v"
-  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz.v"
-  "${CMAKE_SOURCE_DIR}/rtl/topo_ddr_in.v")
+# The board with the generic behavioural DDR input register (board/topo_ddr_in.v).
+set(board_test_rtl ${TOPO_BOARD_RTL} ${TOPO_BOARD_DDR_GENERIC})
 set(board_test_verilator_args -O3 --x-assign fast --x-initial fast --timescale 1ps/1ps)
 
 # The Verilator runtime for the models below (Verilated at build time: the mutant's register
@@ -55,8 +52,8 @@ function(topo_board_test name prefix regs_dir regs_file)
 endfunction()
 
 # The board as committed.
-topo_board_test(test_board_regs Vtopo_veto_board "${CMAKE_SOURCE_DIR}/rtl"
-  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_regs.vh")
+topo_board_test(test_board_regs Vtopo_veto_board "${TOPO_BOARD_DIR}"
+  "${TOPO_BOARD_DIR}/topo_veto_board_regs.vh")
 gtest_discover_tests(test_board_regs TEST_PREFIX "board_regs." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS board)
 
@@ -86,3 +83,64 @@ target_compile_definitions(test_regmap PRIVATE TOPO_REGMAP_BIN="$<TARGET_FILE:to
 add_dependencies(test_regmap topo-regmap)
 topo_warnings(test_regmap)
 gtest_discover_tests(test_regmap TEST_PREFIX "regs." PROPERTIES LABELS board)
+
+# --- The board's pins (Icarus Verilog) -------------------------------------------------------
+find_program(IVERILOG_BIN iverilog REQUIRED)
+find_program(VVP_BIN vvp REQUIRED)
+find_program(YOSYS_BIN yosys REQUIRED)
+# The smoke bench's signals and its instance of the board top come from the generated
+# board/topo_veto_board_inst.vh, found in the board's include folders.
+string(REPLACE ";" "|" board_smoke_includes "${TOPO_BOARD_INCLUDE_DIRS}")
+set(board_smoke_tb "${CMAKE_CURRENT_SOURCE_DIR}/board_smoke_tb.v")
+# topo_board_smoke(<test> <sources...> [EXPECT fail FAIL_REGEX r] [DEFINES d|...])
+function(topo_board_smoke name)
+  cmake_parse_arguments(arg "" "EXPECT;FAIL_REGEX;DEFINES" "SOURCES" ${ARGN})
+  if(NOT arg_EXPECT)
+    set(arg_EXPECT pass)
+  endif()
+  string(REPLACE ";" "|" sources "${arg_SOURCES};${board_smoke_tb}")
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DTABLES_TOOL=$<TARGET_FILE:topo-tables>
+      -DAZ_BINS=${TOPO_TABLES_DIR}/az_bins.txt -DIVERILOG=${IVERILOG_BIN} -DVVP=${VVP_BIN}
+      "-DINCLUDE_DIRS=${board_smoke_includes}" "-DSOURCES=${sources}"
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name} -DEXPECT=${arg_EXPECT}
+      "-DFAIL_REGEX=${arg_FAIL_REGEX}" "-DDEFINES=${arg_DEFINES}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_board_smoke.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS board)
+endfunction()
+
+topo_board_smoke(board_smoke SOURCES ${TOPO_BOARD_RTL} ${TOPO_BOARD_DDR_GENERIC})
+# The smoke test's DDR checks must be able to fail: with input registers that sample on the
+# rising edge only, the short coincidence that only a falling edge samples is missed; with the
+# two samples of a cycle swapped, L1 samples 37 apart pair and 35 apart do not.
+topo_board_smoke(board_smoke_detects_single_edge EXPECT fail
+  SOURCES ${TOPO_BOARD_RTL} "${CMAKE_CURRENT_SOURCE_DIR}/topo_ddr_in_single_edge.v"
+  FAIL_REGEX "FAIL: no veto on a 3.5 ns coincidence that only a falling clock edge samples")
+topo_board_smoke(board_smoke_detects_swapped_samples EXPECT fail
+  SOURCES ${TOPO_BOARD_RTL} "${CMAKE_CURRENT_SOURCE_DIR}/topo_ddr_in_swapped_samples.v"
+  FAIL_REGEX "FAIL: veto on L1 samples 92.5 ns apart")
+
+# The same smoke test on the iCE40 example's DDR input register (SB_IO, PIN_TYPE 6'b000000)
+# with Yosys's iCE40 simulation model of SB_IO: the D_IN_0 / D_IN_1 edges and their order.
+set(yosys_datdir "")
+find_program(YOSYS_CONFIG_BIN yosys-config)
+if(YOSYS_CONFIG_BIN)
+  execute_process(COMMAND ${YOSYS_CONFIG_BIN} --datdir OUTPUT_VARIABLE yosys_datdir
+    OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    set(yosys_datdir "")
+  endif()
+endif()
+if(yosys_datdir STREQUAL "")
+  get_filename_component(yosys_bin_dir "${YOSYS_BIN}" DIRECTORY)
+  get_filename_component(yosys_datdir "${yosys_bin_dir}/../share/yosys" ABSOLUTE)
+endif()
+find_file(TOPO_YOSYS_ICE40_CELLS_SIM cells_sim.v PATHS "${yosys_datdir}/ice40" NO_DEFAULT_PATH)
+if(TOPO_YOSYS_ICE40_CELLS_SIM)
+  topo_board_smoke(board_smoke_ice40_sb_io DEFINES NO_ICE40_DEFAULT_ASSIGNMENTS
+    SOURCES ${TOPO_BOARD_RTL} "${TOPO_BOARD_ICE40_DIR}/topo_ddr_in.v"
+      "${TOPO_YOSYS_ICE40_CELLS_SIM}")
+else()
+  message(WARNING "tests/board: Yosys's ice40/cells_sim.v not found under ${yosys_datdir}: "
+    "board_smoke_ice40_sb_io is not run")
+endif()

@@ -182,115 +182,22 @@ foreach(mhz ${formal_clocks})
   endif()
 endforeach()
 
-# --- The board top (rtl/topo_veto_board.v) ---------------------------------------------------
-find_program(VERILATOR_BIN verilator REQUIRED)
-find_program(IVERILOG_BIN iverilog REQUIRED)
-find_program(VVP_BIN vvp REQUIRED)
-# The board top with the vendor-neutral DDR input register (rtl/topo_ddr_in.v, behavioural);
-# a board's own file list replaces that file with its vendor cell of the same module name
-# (the iCE40 example below: board_examples/ice40_hx8k/topo_ddr_in.v, SB_IO).
-set(board_sources_common "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board.v"
-  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_counter.v"
-  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz.v")
-set(board_sources ${board_sources_common} "${CMAKE_SOURCE_DIR}/rtl/topo_ddr_in.v")
-add_test(NAME board_verilator_lint
-  COMMAND ${VERILATOR_BIN} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/rtl --top-module topo_veto_board
-    ${board_sources})
-string(REPLACE ";" " " board_sources_words "${board_sources}")
-add_test(NAME board_yosys_read
-  COMMAND ${YOSYS_BIN} -q -e ".*" -p "read_verilog -sv ${board_sources_words}; hierarchy -check -top topo_veto_board; proc; check -assert")
-string(REPLACE ";" "|" board_smoke_sources "${board_sources};${CMAKE_CURRENT_SOURCE_DIR}/board/board_smoke_tb.v")
-add_test(NAME board_smoke
-  COMMAND ${CMAKE_COMMAND} -DTABLES_TOOL=$<TARGET_FILE:topo-tables>
-    -DAZ_BINS=${TOPO_TABLES_DIR}/az_bins.txt -DIVERILOG=${IVERILOG_BIN} -DVVP=${VVP_BIN}
-      -DREGS_INCLUDE_DIR=${CMAKE_SOURCE_DIR}/rtl
-    "-DSOURCES=${board_smoke_sources}" -DWORK=${formal_out}/board_smoke
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/board/run_board_smoke.cmake)
-# The smoke test's DDR checks must be able to fail: with input registers that sample on the
-# rising edge only, the short coincidence that only a falling edge samples is missed; with the
-# two samples of a cycle swapped, L1 samples 37 apart pair and 35 apart do not.
-set(board_smoke_tb "${CMAKE_CURRENT_SOURCE_DIR}/board/board_smoke_tb.v")
-foreach(broken "single_edge:FAIL: no veto on a 3.5 ns coincidence that only a falling clock edge samples"
-    "swapped_samples:FAIL: veto on L1 samples 92.5 ns apart")
-  string(FIND "${broken}" ":" colon)
-  string(SUBSTRING "${broken}" 0 ${colon} variant)
-  math(EXPR colon "${colon} + 1")
-  string(SUBSTRING "${broken}" ${colon} -1 fail_regex)
-  string(REPLACE ";" "|" broken_sources
-    "${board_sources_common};${CMAKE_CURRENT_SOURCE_DIR}/board/topo_ddr_in_${variant}.v;${board_smoke_tb}")
-  add_test(NAME board_smoke_detects_${variant}
-    COMMAND ${CMAKE_COMMAND} -DTABLES_TOOL=$<TARGET_FILE:topo-tables>
-      -DAZ_BINS=${TOPO_TABLES_DIR}/az_bins.txt -DIVERILOG=${IVERILOG_BIN} -DVVP=${VVP_BIN}
-      -DREGS_INCLUDE_DIR=${CMAKE_SOURCE_DIR}/rtl
-      "-DSOURCES=${broken_sources}" -DWORK=${formal_out}/board_smoke_${variant}
-      -DEXPECT=fail "-DFAIL_REGEX=${fail_regex}"
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/board/run_board_smoke.cmake)
-  set_tests_properties(board_smoke_detects_${variant} PROPERTIES LABELS board)
-endforeach()
-# The same smoke test on the iCE40 example's DDR input register (SB_IO, PIN_TYPE 6'b000000)
-# with Yosys's iCE40 simulation model of SB_IO: the D_IN_0 / D_IN_1 edges and their order.
-set(yosys_datdir "")
-find_program(YOSYS_CONFIG_BIN yosys-config)
-if(YOSYS_CONFIG_BIN)
-  execute_process(COMMAND ${YOSYS_CONFIG_BIN} --datdir OUTPUT_VARIABLE yosys_datdir
-    OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    set(yosys_datdir "")
-  endif()
-endif()
-if(yosys_datdir STREQUAL "")
-  get_filename_component(yosys_bin_dir "${YOSYS_BIN}" DIRECTORY)
-  get_filename_component(yosys_datdir "${yosys_bin_dir}/../share/yosys" ABSOLUTE)
-endif()
-find_file(TOPO_YOSYS_ICE40_CELLS_SIM cells_sim.v PATHS "${yosys_datdir}/ice40" NO_DEFAULT_PATH)
-if(TOPO_YOSYS_ICE40_CELLS_SIM)
-  string(REPLACE ";" "|" board_smoke_ice40_sources
-    "${board_sources_common};${CMAKE_SOURCE_DIR}/rtl/board_examples/ice40_hx8k/topo_ddr_in.v;${TOPO_YOSYS_ICE40_CELLS_SIM};${board_smoke_tb}")
-  add_test(NAME board_smoke_ice40_sb_io
-    COMMAND ${CMAKE_COMMAND} -DTABLES_TOOL=$<TARGET_FILE:topo-tables>
-      -DAZ_BINS=${TOPO_TABLES_DIR}/az_bins.txt -DIVERILOG=${IVERILOG_BIN} -DVVP=${VVP_BIN}
-      -DREGS_INCLUDE_DIR=${CMAKE_SOURCE_DIR}/rtl
-      "-DSOURCES=${board_smoke_ice40_sources}" -DWORK=${formal_out}/board_smoke_ice40_sb_io
-      -DDEFINES=NO_ICE40_DEFAULT_ASSIGNMENTS
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/board/run_board_smoke.cmake)
-  set_tests_properties(board_smoke_ice40_sb_io PROPERTIES LABELS board)
-else()
-  message(WARNING "tests/formal: Yosys's ice40/cells_sim.v not found under ${yosys_datdir}: "
-    "board_smoke_ice40_sb_io is not run")
-endif()
-set_tests_properties(board_verilator_lint board_yosys_read board_smoke PROPERTIES LABELS board)
-
-# The counters saturate; and the proof fails on a counter that wraps. The counter
-# (rtl/topo_veto_board_counter.v) is written by hand, not by a project tool, so its broken copy
-# is made in the proof itself: board/mutate_counter_wrap.ys cuts the saturation flag's next
+# The board's counters saturate; and the proof fails on a counter that wraps. The counter
+# (board/topo_veto_board_counter.v) is written by hand, not by a project tool, so its broken
+# copy is made in the proof itself: mutate_board_counter_wrap.ys cuts the saturation flag's next
 # state from its logic and ties it to 0 in Yosys's netlist of the counter (failing if the one
 # cell it replaces is not found).
-set(counter_v "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_counter.v")
+set(counter_v "${TOPO_BOARD_DIR}/topo_veto_board_counter.v")
 set(tempinduct_pass "Induction step proven: SUCCESS!")
 set(tempinduct_fail "SAT temporal induction proof finished - model found for base case: FAIL!")
-set(counter_checker "${CMAKE_CURRENT_SOURCE_DIR}/board/counter_checker.v")
-topo_formal_test(NAME formal_board_counter_saturates SCRIPT board/proof_counter.ys EXPECT pass
+set(counter_checker "${CMAKE_CURRENT_SOURCE_DIR}/board_counter_checker.v")
+topo_formal_test(NAME formal_board_counter_saturates SCRIPT proof_board_counter.ys EXPECT pass
   SOURCES "${counter_v}" "${counter_checker}" PASS_REGEX "${tempinduct_pass}"
   FAIL_REGEX "${tempinduct_fail}")
-topo_formal_test(NAME formal_board_counter_detects_counter_wrap SCRIPT board/proof_counter.ys
+topo_formal_test(NAME formal_board_counter_detects_counter_wrap SCRIPT proof_board_counter.ys
   EXPECT fail SOURCES "${counter_v}" "${counter_checker}" PASS_REGEX "${tempinduct_pass}"
   FAIL_REGEX "${tempinduct_fail}"
-  MUTATION "${CMAKE_CURRENT_SOURCE_DIR}/board/mutate_counter_wrap.ys")
-
-# The iCE40 HX8K example shell places and routes (about 1-2 minutes), with its own DDR input
-# register (SB_IO) instead of rtl/topo_ddr_in.v; the script checks that the pcf puts the 40
-# trigger lines on I/O pins that are not global-buffer inputs, and that the paths from their
-# SB_IOs' falling-edge registers (D_IN_1) into the core are timed as half a period and close.
-find_program(NEXTPNR_ICE40_BIN nextpnr-ice40 REQUIRED)
-set(board_example "${CMAKE_SOURCE_DIR}/rtl/board_examples/ice40_hx8k")
-string(REPLACE ";" "|" board_example_sources
-  "${board_sources_common};${board_example}/topo_ddr_in.v;${board_example}/topo_veto_board_ice40_hx8k.v")
-add_test(NAME board_example_ice40_pnr
-  COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DNEXTPNR=${NEXTPNR_ICE40_BIN}
-    "-DSOURCES=${board_example_sources}" -DPCF=${board_example}/topo_veto_board_ice40_hx8k.pcf
-    -DWORK=${formal_out}/board_example -DDDR_LINES=40
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/board/run_board_pnr.cmake)
-set_tests_properties(board_example_ice40_pnr PROPERTIES LABELS board TIMEOUT 900)
+  MUTATION "${CMAKE_CURRENT_SOURCE_DIR}/mutate_board_counter_wrap.ys")
 
 # The order in which ctest -j starts these on a machine without its cost data (a fresh clone,
 # as in CI): the longest first, so that the suite does not end with one proof running alone.

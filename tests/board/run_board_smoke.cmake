@@ -6,18 +6,18 @@
 # DEFINES (optional, NAME|NAME=value|...) are passed to iverilog as -D (the iCE40 run needs
 # NO_ICE40_DEFAULT_ASSIGNMENTS for Yosys's cell models).
 #   cmake -DTABLES_TOOL=<topo-tables> -DAZ_BINS=<az_bins.txt> -DIVERILOG=<iverilog> -DVVP=<vvp>
-#         -DSOURCES=<a.v|b.v|...> -DWORK=<dir> -DREGS_INCLUDE_DIR=<dir of the register map>
+#         -DSOURCES=<a.v|b.v|...> -DWORK=<dir> -DINCLUDE_DIRS=<dir|dir|...>
 #         [-DDEFINES=<D|D=v|...>]
 #         [-DEXPECT=fail -DFAIL_REGEX=<regex>] -P run_board_smoke.cmake
-foreach(var TABLES_TOOL AZ_BINS IVERILOG VVP SOURCES WORK REGS_INCLUDE_DIR)
+foreach(var TABLES_TOOL AZ_BINS IVERILOG VVP SOURCES WORK INCLUDE_DIRS)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_board_smoke: -D${var}=... is required")
   endif()
 endforeach()
-if(NOT DEFINED EXPECT)
+if(NOT DEFINED EXPECT OR EXPECT STREQUAL "")
   set(EXPECT pass)
 endif()
-if(NOT EXPECT MATCHES "^(pass|fail)$" OR (EXPECT STREQUAL "fail" AND NOT DEFINED FAIL_REGEX))
+if(NOT EXPECT MATCHES "^(pass|fail)$" OR (EXPECT STREQUAL "fail" AND "${FAIL_REGEX}" STREQUAL ""))
   message(FATAL_ERROR "run_board_smoke: EXPECT must be pass or fail (fail with -DFAIL_REGEX=...)")
 endif()
 execute_process(COMMAND ${TABLES_TOOL} dump OUTPUT_VARIABLE dump RESULT_VARIABLE rc)
@@ -65,9 +65,14 @@ if(DEFINED DEFINES AND NOT DEFINES STREQUAL "")
     list(APPEND define_args "-D${d}")
   endforeach()
 endif()
-# The board top and the bench include the generated register map (topo_veto_board_regs.vh)
-# from REGS_INCLUDE_DIR.
-execute_process(COMMAND ${IVERILOG} -g2012 ${define_args} -I${REGS_INCLUDE_DIR} -o ${WORK}/board_smoke.vvp
+# The board top and the bench include the generated register map, the board's and the core's
+# instance includes, from INCLUDE_DIRS.
+string(REPLACE "|" ";" INCLUDE_DIRS "${INCLUDE_DIRS}")
+set(include_args "")
+foreach(dir ${INCLUDE_DIRS})
+  list(APPEND include_args "-I${dir}")
+endforeach()
+execute_process(COMMAND ${IVERILOG} -g2012 ${define_args} ${include_args} -o ${WORK}/board_smoke.vvp
     -s board_smoke_tb ${SOURCES}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

@@ -1,4 +1,4 @@
-# rtl/synth/: the synthesis report. `cmake --build <build> --target synth-report` synthesizes
+# board/synth/: the synthesis report. `cmake --build <build> --target synth-report` synthesizes
 # the 200 MHz core with Yosys for Xilinx 7-series, iCE40, ECP5 and Cyclone IV, places and
 # routes it and the iCE40 board example on an iCE40 HX8K with nextpnr-ice40 (five placement
 # seeds, the worst reported), adds the decision latency of a co-simulation run and writes
@@ -20,17 +20,13 @@ set(synth_rtl "${CMAKE_SOURCE_DIR}/rtl/${synth_top}.v")
 set(synth_work "${CMAKE_BINARY_DIR}/synth")
 set(synth_cosim_json "${synth_work}/cosim.json")
 
-# The iCE40 board example (the PLL shell around the board top), reported at the PLL clock that
-# nextpnr derives from its PLL parameters and the oscillator frequency in its pcf. Its DDR input
-# registers are the iCE40's SB_IO (board_examples/ice40_hx8k/topo_ddr_in.v), not the generic
-# rtl/topo_ddr_in.v.
-set(synth_board_dir "${CMAKE_SOURCE_DIR}/rtl/board_examples/ice40_hx8k")
-set(synth_board_top topo_veto_board_ice40_hx8k)
-set(synth_board_rtl "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board.v"
-  "${CMAKE_SOURCE_DIR}/rtl/topo_veto_board_counter.v" "${synth_rtl}"
-  "${synth_board_dir}/topo_ddr_in.v" "${synth_board_dir}/${synth_board_top}.v")
-string(REPLACE ";" "," synth_board_rtl_list "${synth_board_rtl}")
-set(synth_board_pcf "${synth_board_dir}/${synth_board_top}.pcf")
+# The iCE40 board example (the PLL shell around the board top, board/examples/ice40_hx8k/),
+# reported at the PLL clock that nextpnr derives from its PLL parameters and the oscillator
+# frequency in its pcf. Its DDR input registers are the iCE40's SB_IO, not the generic
+# board/topo_ddr_in.v. The report searches includes in the folders of the listed files.
+set(synth_board_top ${TOPO_BOARD_ICE40_TOP})
+string(REPLACE ";" "," synth_board_rtl_list "${TOPO_BOARD_ICE40_RTL}")
+set(synth_board_pcf "${TOPO_BOARD_ICE40_PCF}")
 set(synth_board_args --board-rtl "${synth_board_rtl_list}" --board-top ${synth_board_top}
   --board-pcf "${synth_board_pcf}")
 
@@ -99,3 +95,15 @@ foreach(mode no_fit missed_clock over_size worst_of_seeds)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_no_fit.cmake)
   set_tests_properties(${name} PROPERTIES LABELS synth TIMEOUT 600)
 endforeach()
+
+# The iCE40 HX8K example shell places and routes (one seed, about 1-2 minutes); the script checks
+# that the pcf puts the 40 trigger lines on I/O pins that are not global-buffer inputs, and that
+# the paths from their SB_IOs' falling-edge registers (D_IN_1) into the core are timed as half a
+# period and close.
+string(REPLACE ";" "|" board_example_sources "${TOPO_BOARD_ICE40_RTL}")
+add_test(NAME board_example_ice40_pnr
+  COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DNEXTPNR=${NEXTPNR_ICE40_BIN}
+    "-DSOURCES=${board_example_sources}" -DPCF=${TOPO_BOARD_ICE40_PCF}
+    -DTOP=${TOPO_BOARD_ICE40_TOP} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/board_example -DDDR_LINES=40
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_board_pnr.cmake)
+set_tests_properties(board_example_ice40_pnr PROPERTIES LABELS board TIMEOUT 900)

@@ -1,5 +1,5 @@
 # The iCE40 HX8K board example synthesizes, places and routes (the clock's fmax is reported by
-# nextpnr, not enforced here: the synthesis report, rtl/synth/, enforces it on five seeds).
+# nextpnr, not enforced here: the synthesis report, board/synth/, enforces it on five seeds).
 # Enforced here, on the DDR inputs (the trigger lines, DDR_LINES of them):
 # - every trigger line is constrained by the pcf to an I/O pin that is not one of the HX8K's
 #   eight global-buffer input pins (nextpnr's "constrained ... to bel" lines);
@@ -8,17 +8,26 @@
 #   of them, each required within half the clock period (nextpnr-ice40 times them against the
 #   clock's low time) and each with non-negative slack (from nextpnr's detailed net timings:
 #   per endpoint the arrival with setup, "delay", and the required time, "budget").
+# Includes are searched in the folders of the listed files.
 #   cmake -DYOSYS=<yosys> -DNEXTPNR=<nextpnr-ice40> -DSOURCES=<a.v|b.v|...> -DPCF=<pcf>
-#         -DWORK=<dir> -DDDR_LINES=<n> -P run_board_pnr.cmake
-foreach(var YOSYS NEXTPNR SOURCES PCF WORK DDR_LINES)
+#         -DTOP=<shell module> -DWORK=<dir> -DDDR_LINES=<n> -P run_board_pnr.cmake
+foreach(var YOSYS NEXTPNR SOURCES PCF TOP WORK DDR_LINES)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_board_pnr: -D${var}=... is required")
   endif()
 endforeach()
 file(MAKE_DIRECTORY "${WORK}")
+string(REPLACE "|" ";" source_list "${SOURCES}")
+set(include_dirs "")
+foreach(source ${source_list})
+  get_filename_component(dir "${source}" DIRECTORY)
+  list(APPEND include_dirs "-I${dir}")
+endforeach()
+list(REMOVE_DUPLICATES include_dirs)
+string(REPLACE ";" " " include_words "${include_dirs}")
 string(REPLACE "|" " " sources "${SOURCES}")
 execute_process(COMMAND ${YOSYS} -q -l ${WORK}/yosys.log
-    -p "read_verilog -sv ${sources}; synth_ice40 -top topo_veto_board_ice40_hx8k -json ${WORK}/board.json"
+    -p "read_verilog -sv ${include_words} ${sources}; synth_ice40 -top ${TOP} -json ${WORK}/board.json"
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "run_board_pnr: synth_ice40 failed (exit ${rc}); see ${WORK}/yosys.log")

@@ -1,5 +1,5 @@
 // Checker for the proof that the board's counters saturate: the counter's output follows its
-// events Latency cycles late (the counter is pipelined, see rtl/topo_veto_board_counter.v);
+// events Latency cycles late (the counter is pipelined, see board/topo_veto_board_counter.v);
 // from one step to the next it either stays, or grows by exactly one (an event Latency cycles
 // ago), or (clear) returns to zero at once; at all ones it stays at all ones until
 // cleared. So a count never wraps silently, never skips and never loses an event.

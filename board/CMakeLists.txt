@@ -1,0 +1,115 @@
+# board/: the board top around the generated 200 MHz core (topo_veto_board.v), its counter and
+# DDR input register, the register description (topo_veto_board_regs.txt) with what topo-regmap
+# writes from it, the vendor examples (examples/) and the synthesis report (synth/). The tests
+# that drive the board are in tests/board/; the counter's proof in tests/formal/.
+
+find_program(VERILATOR_BIN verilator REQUIRED)
+find_program(YOSYS_BIN yosys REQUIRED)
+
+# The board's file lists, for every flow that reads it (lint, tests/board, the synthesis
+# report): the board top, the counter and the core; then one DDR input register, the generic
+# behavioural one here or a board's vendor cell of the same module name (examples/<board>/).
+set(TOPO_BOARD_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+set(TOPO_BOARD_CORE "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz.v")
+set(TOPO_BOARD_RTL "${TOPO_BOARD_DIR}/topo_veto_board.v"
+  "${TOPO_BOARD_DIR}/topo_veto_board_counter.v" "${TOPO_BOARD_CORE}")
+set(TOPO_BOARD_DDR_GENERIC "${TOPO_BOARD_DIR}/topo_ddr_in.v")
+# The folders the board's includes are found in (-I): its register map and instance include
+# here, the core's instance include in rtl/.
+set(TOPO_BOARD_INCLUDE_DIRS "${TOPO_BOARD_DIR}" "${CMAKE_SOURCE_DIR}/rtl")
+set(TOPO_BOARD_ICE40_DIR "${TOPO_BOARD_DIR}/examples/ice40_hx8k")
+set(TOPO_BOARD_ICE40_TOP topo_veto_board_ice40_hx8k)
+set(TOPO_BOARD_ICE40_RTL ${TOPO_BOARD_RTL} "${TOPO_BOARD_ICE40_DIR}/topo_ddr_in.v"
+  "${TOPO_BOARD_ICE40_DIR}/${TOPO_BOARD_ICE40_TOP}.v")
+set(TOPO_BOARD_ICE40_PCF "${TOPO_BOARD_ICE40_DIR}/${TOPO_BOARD_ICE40_TOP}.pcf")
+
+# What topo-regmap writes from the register description and from the board top's port list:
+# the board top's register include, the slow-control header, the register table of
+# docs/board.md and the board top's instance include (for the example shells and the benches).
+set(TOPO_REGS_DESCRIPTION "${TOPO_BOARD_DIR}/topo_veto_board_regs.txt")
+set(TOPO_BOARD_TOP "${TOPO_BOARD_DIR}/topo_veto_board.v")
+set(TOPO_BOARD_DOC "${CMAKE_SOURCE_DIR}/docs/board.md")
+# The description's core fields and mode codes are checked against (and taken from) the
+# board interface and the timing contract, so those decide the generated files too.
+set(TOPO_REGS_GENERATOR_INPUTS
+  "${CMAKE_SOURCE_DIR}/sim/include/topo/board_interface.def"
+  "${CMAKE_SOURCE_DIR}/sim/include/topo/timing_contract.hpp"
+  "${CMAKE_SOURCE_DIR}/hls/gen/regmap.hpp"
+  "${CMAKE_SOURCE_DIR}/hls/gen/regmap.cpp"
+  "${CMAKE_SOURCE_DIR}/hls/gen/regmap_main.cpp")
+set(board_generated "${CMAKE_BINARY_DIR}/board_generated")
+set(TOPO_REGS_GENERATED_VH "${board_generated}/topo_veto_board_regs.vh")
+set(TOPO_REGS_GENERATED_HPP "${board_generated}/topo_veto_board_regs.hpp")
+set(TOPO_REGS_GENERATED_DOC "${board_generated}/board.md")
+set(TOPO_BOARD_GENERATED_INST "${board_generated}/topo_veto_board_inst.vh")
+set(board_generated_files "${TOPO_REGS_GENERATED_VH}" "${TOPO_REGS_GENERATED_HPP}"
+  "${TOPO_REGS_GENERATED_DOC}" "${TOPO_BOARD_GENERATED_INST}")
+add_custom_command(
+  OUTPUT ${board_generated_files}
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${board_generated}"
+  COMMAND topo-regmap --regs "${TOPO_REGS_DESCRIPTION}" --source-root "${CMAKE_SOURCE_DIR}"
+          --input ${TOPO_REGS_GENERATOR_INPUTS}
+          --verilog "${TOPO_REGS_GENERATED_VH}" --cpp "${TOPO_REGS_GENERATED_HPP}"
+          --readme-in "${TOPO_BOARD_DOC}" --readme-out "${TOPO_REGS_GENERATED_DOC}"
+          --board-top "${TOPO_BOARD_TOP}" --board-inst "${TOPO_BOARD_GENERATED_INST}"
+  DEPENDS topo-regmap "${TOPO_REGS_DESCRIPTION}" ${TOPO_REGS_GENERATOR_INPUTS}
+          "${TOPO_BOARD_DOC}" "${TOPO_BOARD_TOP}"
+  COMMENT "Writing the board's register map and instance include (board/)"
+  VERBATIM)
+add_custom_target(topo_regs_generated ALL DEPENDS ${board_generated_files})
+
+# The slow-control header (committed here, standalone), for software and the board tests.
+add_library(topo_board_regs INTERFACE)
+target_include_directories(topo_board_regs INTERFACE "${TOPO_BOARD_DIR}")
+
+# Copies them over board/ and docs/board.md; regen-rtl (hls/) runs it too, so that one target
+# updates every committed generated file.
+add_custom_target(regen-board
+  COMMAND ${CMAKE_COMMAND} -E copy "${TOPO_REGS_GENERATED_VH}" "${TOPO_REGS_GENERATED_HPP}"
+          "${TOPO_BOARD_GENERATED_INST}" "${TOPO_BOARD_DIR}/"
+  COMMAND ${CMAKE_COMMAND} -E copy "${TOPO_REGS_GENERATED_DOC}" "${TOPO_BOARD_DOC}"
+  DEPENDS ${board_generated_files}
+  COMMENT "Updating board/ and docs/board.md from the register description and the board top")
+add_dependencies(regen-rtl regen-board)
+
+# The committed files must be what topo-regmap writes now.
+add_test(NAME regs_up_to_date_vh
+  COMMAND ${CMAKE_COMMAND} -E compare_files "${TOPO_REGS_GENERATED_VH}"
+    "${TOPO_BOARD_DIR}/topo_veto_board_regs.vh")
+add_test(NAME regs_up_to_date_hpp
+  COMMAND ${CMAKE_COMMAND} -E compare_files "${TOPO_REGS_GENERATED_HPP}"
+    "${TOPO_BOARD_DIR}/topo_veto_board_regs.hpp")
+add_test(NAME regs_up_to_date_doc
+  COMMAND ${CMAKE_COMMAND} -E compare_files "${TOPO_REGS_GENERATED_DOC}" "${TOPO_BOARD_DOC}")
+add_test(NAME board_inst_up_to_date
+  COMMAND ${CMAKE_COMMAND} -E compare_files "${TOPO_BOARD_GENERATED_INST}"
+    "${TOPO_BOARD_DIR}/topo_veto_board_inst.vh")
+# The slow-control header stands alone (the standard library only): it compiles by itself.
+add_test(NAME regs_header_standalone
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
+    -include "${TOPO_BOARD_DIR}/topo_veto_board_regs.hpp" -x c++ /dev/null)
+
+# The board top, lint-clean for Verilator and Yosys (with the generic DDR input register).
+set(board_lint_sources ${TOPO_BOARD_RTL} ${TOPO_BOARD_DDR_GENERIC})
+set(board_include_args "")
+foreach(dir ${TOPO_BOARD_INCLUDE_DIRS})
+  list(APPEND board_include_args "-I${dir}")
+endforeach()
+add_test(NAME board_verilator_lint
+  COMMAND ${VERILATOR_BIN} --lint-only -Wall ${board_include_args} --top-module topo_veto_board
+    ${board_lint_sources})
+string(REPLACE ";" " " board_lint_words "${board_lint_sources}")
+string(REPLACE ";" " " board_include_words "${board_include_args}")
+add_test(NAME board_yosys_read
+  COMMAND ${YOSYS_BIN} -q -e ".*" -p "read_verilog -sv ${board_include_words} ${board_lint_words}; hierarchy -check -top topo_veto_board; proc; check -assert")
+set_tests_properties(board_verilator_lint board_yosys_read PROPERTIES LABELS board)
+
+foreach(var TOPO_BOARD_DIR TOPO_BOARD_CORE TOPO_BOARD_RTL TOPO_BOARD_DDR_GENERIC
+    TOPO_BOARD_INCLUDE_DIRS TOPO_BOARD_ICE40_DIR TOPO_BOARD_ICE40_TOP TOPO_BOARD_ICE40_RTL
+    TOPO_BOARD_ICE40_PCF TOPO_REGS_DESCRIPTION TOPO_REGS_GENERATOR_INPUTS
+    TOPO_REGS_GENERATED_VH TOPO_REGS_GENERATED_HPP TOPO_REGS_GENERATED_DOC
+    TOPO_BOARD_GENERATED_INST)
+  set(${var} ${${var}} PARENT_SCOPE)
+endforeach()
+
+add_subdirectory(synth)
