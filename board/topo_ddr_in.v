@@ -9,7 +9,7 @@
 // falling-edge register to the core is a half-cycle path.
 //
 // A board substitutes its vendor's DDR input cell in a file of the same module name and ports
-// (rtl/board_examples/<board>/topo_ddr_in.v, e.g. the iCE40's SB_IO), which its file list
+// (board/examples/<board>/topo_ddr_in.v, e.g. the iCE40's SB_IO), which its file list
 // names instead of this one: this file is for the generic flow (lint, Yosys read, simulation).
 // No reset, as in the I/O cells: the core's own synchronizer stage is reset.
 

@@ -1,11 +1,11 @@
 // Topo-trigger veto board: the vendor-neutral top level around the generated 200 MHz core.
 // Hand-written (not generated); vendor specifics (clock primitives, pins) live in
-// rtl/board_examples/.
+// board/examples/.
 //
 // - The asynchronous trigger inputs (2 x 19 macrocell lines, 2 L1 lines) are sampled on both
 //   clock edges by DDR input registers (topo_ddr_in: the I/O cells' input registers; the
-//   generic rtl/topo_ddr_in.v, or a board's vendor cell of the same name, e.g.
-//   board_examples/ice40_hx8k/topo_ddr_in.v), which are the first synchronizer stage; the
+//   generic board/topo_ddr_in.v, or a board's vendor cell of the same name, e.g.
+//   board/examples/ice40_hx8k/topo_ddr_in.v), which are the first synchronizer stage; the
 //   core's one-flop synchronizers (m1_sync0_q, m2_sync0_q) are the second, and the only other
 //   flip-flops on these lines: the co-simulated design is the one on the board. The core takes
 //   each telescope's lines as {fall, rise}: at rising edge n it registers the sample of rising
@@ -29,14 +29,19 @@
 //   it leaves out the events of the last 5 (16-bit) or 7 (32-bit) cycles before the read's
 //   sampling).
 //
-// Register map: rtl/topo_veto_board_regs.txt is its one description (addresses, fields, reset
-// values, access); topo-regmap writes from it rtl/topo_veto_board_regs.vh, included below (the
-// addresses, the write decode, the read multiplexer's group decodes and its readable values by
-// address: no address is written here by hand), the slow-control header
-// rtl/topo_veto_board_regs.hpp and the table in README.md ("The board's registers").
+// Register map: board/topo_veto_board_regs.txt is its one description (addresses, fields, reset
+// values, access, the core input each field holds); topo-regmap writes from it
+// board/topo_veto_board_regs.vh, included below (the addresses, the write decode, the read
+// multiplexer's group decodes and its readable values by address: no address is written here
+// by hand), the slow-control header board/topo_veto_board_regs.hpp and the table in
+// docs/board.md.
+//
+// The port list below is the board's one: topo-regmap writes board/topo_veto_board_inst.vh
+// from it (the instance, a shell's ports, a bench's signals) for the example shells and the
+// smoke bench (board_inst_up_to_date checks it), so it keeps one port a line.
 
 module topo_veto_board (
-  input  wire        clk_i,         // board clock, 200 MHz (from a PLL, see board_examples/)
+  input  wire        clk_i,         // board clock, 200 MHz (from a PLL, see board/examples/)
   input  wire        rst_ni,        // external reset, asynchronous, active low
   input  wire        m1_l1_i,       // MAGIC-I L1 trigger line (asynchronous; DDR-sampled)
   input  wire [18:0] m1_mc_i,       // MAGIC-I macrocell lines (asynchronous; DDR-sampled)
@@ -80,8 +85,8 @@ module topo_veto_board (
   reg         az_strobe_q;  // AZ was written in the previous cycle (with az_turn_q new)
 
   // The register map (generated), first part: Reg<Name>Addr, Reg<Name><Field>Lsb / Width /
-  // Reset, and the write decode regs_wr_<name>. (The second part, the read regions, is
-  // included before the read multiplexer.)
+  // Reset, and the write decode regs_wr_<name>. (The core's slow-control inputs are included
+  // at the core, the read regions before the read multiplexer.)
   `include "topo_veto_board_regs.vh"
 
   // The bus, registered on the way in, in two stages (_p_q, then _q). Each register's load
@@ -187,18 +192,14 @@ module topo_veto_board (
   assign core_rst_i        = rst;
   assign core_m1_l1_i      = {m1_fall[0], m1_rise[0]};
   assign core_m1_mc_i      = {m1_fall[NumMc:1], m1_rise[NumMc:1]};
-  assign core_m1_delay_i   = m1_delay_q;
   assign core_m2_l1_i      = {m2_fall[0], m2_rise[0]};
   assign core_m2_mc_i      = {m2_fall[NumMc:1], m2_rise[NumMc:1]};
-  assign core_m2_delay_i   = m2_delay_q;
-  assign core_az_turn_i    = az_turn_q;
-  assign core_az_valid_i   = az_valid_q;
-  assign core_mode_i       = mode_q;
-  assign core_m1_mask_i    = m1_mask_q;
-  assign core_m2_mask_i    = m2_mask_q;
-  assign core_az_strobe_i  = az_strobe_q;
-  assign core_az_timeout_i = az_timeout_q;
   assign veto_o            = core_veto_o;
+  // The slow-control inputs, each from the register that holds it (the register map, from the
+  // `core` and `pulse` of the description).
+`define TOPO_VETO_BOARD_REGS_CORE
+`include "topo_veto_board_regs.vh"
+`undef TOPO_VETO_BOARD_REGS_CORE
 `define TOPO_CORE_PREFIXED
 `include "topo_veto_core_200mhz_inst.vh"
 

@@ -1,10 +1,12 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-regmap (hls/gen/regmap.cpp), from the register description.
 // Inputs (SHA-256):
-//   79a4359f5e0a6d074760b9fb37fe6c26d4dad6c6a88ecfcba72d2a326372e8ff  rtl/topo_veto_board_regs.txt
-//   e69e1b1ce5d0e13f90bf3211b2afb504757f01aead3666c9198c0f9cb14ea7a5  hls/gen/regmap.hpp
-//   1967e9c1a6916b8dbd566978d2348f7b021ae27dd603e93a7c80b19c589f40a6  hls/gen/regmap.cpp
-//   55c8b66490b301b7d67ae8b274601cc5f4ab99b13c37d2e72811ae00cf43696a  hls/gen/regmap_main.cpp
+//   882168f102d4c1edd5107d19521fcc0a5ea88287d986fed1f7143d106bcfffd3  board/topo_veto_board_regs.txt
+//   4817adb84c3ad3cda7d550df68c3b9da87b0a615ee146a37e866309a26cd422e  sim/include/topo/board_interface.def
+//   8c5bca60387b7684a098039872d3aa26daf55f6f94fa4d7ac80857c40ab739a2  sim/include/topo/timing_contract.hpp
+//   a245bddaf5c61b82c9ea502224fa2dcf9707daa3d24bcf5b9bbef44d1492b519  hls/gen/regmap.hpp
+//   4a4129d3a2a9953d33487a91c1df013a3afc8c527379c57f8a082244170eae6b  hls/gen/regmap.cpp
+//   868f0035285085b5e3a57d0ce2e35538e6306302e8b3e7e6d54cea1ec10c1edf  hls/gen/regmap_main.cpp
 //
 // The board's slow-control registers (rtl/topo_veto_board.v) for slow-control software
 // and tests: addresses, fields (shift, width, mask), reset values, named field values
@@ -235,6 +237,58 @@ inline constexpr std::uint32_t reset = 0x00000000;
 inline constexpr std::uint32_t bits = 0x0000ffff;
 inline constexpr Field count{0, 16};  // [15:0] 16-bit, saturating; reset 0
 }  // namespace mc_m2
+
+// The core's slow-control inputs as the registers drive them, for benches that model
+// the board top's registers (sim/include/topo/board_interface.def names the inputs):
+// Held has a member per held input, Pulses one per pulse input, each named as the
+// reference's field. Templates, so that the header stays standalone.
+
+// Every held input at the reset value of the field that holds it.
+template <class Held>
+constexpr void reset_core_controls(Held& held) {
+  held.az_turn = static_cast<decltype(held.az_turn)>(az::az_turn.decode(az::reset));
+  held.az_valid = static_cast<decltype(held.az_valid)>(az::az_valid.decode(az::reset));
+  held.mode = static_cast<decltype(held.mode)>(mode::mode.decode(mode::reset));
+  held.m1_delay = static_cast<decltype(held.m1_delay)>(delay::m1_delay.decode(delay::reset));
+  held.m2_delay = static_cast<decltype(held.m2_delay)>(delay::m2_delay.decode(delay::reset));
+  held.m1_mask = static_cast<decltype(held.m1_mask)>(mask_m1::mask.decode(mask_m1::reset));
+  held.m2_mask = static_cast<decltype(held.m2_mask)>(mask_m2::mask.decode(mask_m2::reset));
+  held.az_timeout_ms = static_cast<decltype(held.az_timeout_ms)>(az_timeout::timeout_ms.decode(az_timeout::reset));
+}
+
+// A write of `data` to `addr` as it reaches the core: the held inputs of the register's
+// fields take their new values, its pulse input (if any) is raised; any other address
+// changes nothing.
+template <class Held, class Pulses>
+constexpr void apply_core_write(Held& held, Pulses& pulses, std::uint32_t addr,
+                                std::uint32_t data) {
+  switch (addr) {
+    case az::addr:
+      held.az_turn = static_cast<decltype(held.az_turn)>(az::az_turn.decode(data));
+      held.az_valid = static_cast<decltype(held.az_valid)>(az::az_valid.decode(data));
+      pulses.az_strobe = true;
+      break;
+    case mode::addr:
+      held.mode = static_cast<decltype(held.mode)>(mode::mode.decode(data));
+      break;
+    case delay::addr:
+      held.m1_delay = static_cast<decltype(held.m1_delay)>(delay::m1_delay.decode(data));
+      held.m2_delay = static_cast<decltype(held.m2_delay)>(delay::m2_delay.decode(data));
+      break;
+    case mask_m1::addr:
+      held.m1_mask = static_cast<decltype(held.m1_mask)>(mask_m1::mask.decode(data));
+      break;
+    case mask_m2::addr:
+      held.m2_mask = static_cast<decltype(held.m2_mask)>(mask_m2::mask.decode(data));
+      break;
+    case az_timeout::addr:
+      held.az_timeout_ms = static_cast<decltype(held.az_timeout_ms)>(az_timeout::timeout_ms.decode(data));
+      break;
+    default:
+      break;
+  }
+  static_cast<void>(pulses);
+}
 
 // Every register, in address order.
 inline constexpr Register registers[] = {

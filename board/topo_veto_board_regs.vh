@@ -1,22 +1,94 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-regmap (hls/gen/regmap.cpp), from the register description.
 // Inputs (SHA-256):
-//   79a4359f5e0a6d074760b9fb37fe6c26d4dad6c6a88ecfcba72d2a326372e8ff  rtl/topo_veto_board_regs.txt
-//   e69e1b1ce5d0e13f90bf3211b2afb504757f01aead3666c9198c0f9cb14ea7a5  hls/gen/regmap.hpp
-//   1967e9c1a6916b8dbd566978d2348f7b021ae27dd603e93a7c80b19c589f40a6  hls/gen/regmap.cpp
-//   55c8b66490b301b7d67ae8b274601cc5f4ab99b13c37d2e72811ae00cf43696a  hls/gen/regmap_main.cpp
+//   882168f102d4c1edd5107d19521fcc0a5ea88287d986fed1f7143d106bcfffd3  board/topo_veto_board_regs.txt
+//   4817adb84c3ad3cda7d550df68c3b9da87b0a615ee146a37e866309a26cd422e  sim/include/topo/board_interface.def
+//   8c5bca60387b7684a098039872d3aa26daf55f6f94fa4d7ac80857c40ab739a2  sim/include/topo/timing_contract.hpp
+//   a245bddaf5c61b82c9ea502224fa2dcf9707daa3d24bcf5b9bbef44d1492b519  hls/gen/regmap.hpp
+//   4a4129d3a2a9953d33487a91c1df013a3afc8c527379c57f8a082244170eae6b  hls/gen/regmap.cpp
+//   868f0035285085b5e3a57d0ce2e35538e6306302e8b3e7e6d54cea1ec10c1edf  hls/gen/regmap_main.cpp
 //
-// The board's register map, included twice by rtl/topo_veto_board.v: at the top, the
-// addresses, fields and reset values (parameters) and the bus's write decode; with
-// TOPO_VETO_BOARD_REGS_READ defined, before its read multiplexer (after every signal
-// named here is declared), each read region's one-hot group decode and its readable
-// values by address (every signal named here is the board top's).
+// The board's register map, included three times by board/topo_veto_board.v: at the
+// top, the addresses, fields and reset values (parameters) and the bus's write decode;
+// with TOPO_VETO_BOARD_REGS_CORE defined, after the core's core_<port> wires, the core's
+// slow-control inputs from the registers that hold them; with TOPO_VETO_BOARD_REGS_READ
+// defined, before its read multiplexer (after every signal named here is declared), each
+// read region's one-hot group decode and its readable values by address (every signal
+// named here is the board top's).
 // Bus: 7-bit word addresses, 32-bit data; a write takes effect 3 edges after it is presented, a read
 // returns 5 cycles after its address.
 // A bench that defines TOPO_VETO_BOARD_REGS_PARAMS_ONLY before including it (and undefines
 // it after) gets the parameters alone.
 
-`ifndef TOPO_VETO_BOARD_REGS_READ
+`ifdef TOPO_VETO_BOARD_REGS_CORE
+
+// The core's slow-control inputs: each from the register (field) that holds it.
+assign core_az_turn_i = az_turn_q;  // AZ.az_turn
+assign core_az_valid_i = az_valid_q;  // AZ.az_valid
+assign core_az_strobe_i = az_strobe_q;  // a write of AZ
+assign core_mode_i = mode_q;  // MODE.mode
+assign core_m1_delay_i = m1_delay_q;  // DELAY.m1_delay
+assign core_m2_delay_i = m2_delay_q;  // DELAY.m2_delay
+assign core_m1_mask_i = m1_mask_q;  // MASK_M1.mask
+assign core_m2_mask_i = m2_mask_q;  // MASK_M2.mask
+assign core_az_timeout_i = az_timeout_q;  // AZ_TIMEOUT.timeout_ms
+
+`elsif TOPO_VETO_BOARD_REGS_READ
+
+/* verilator lint_off UNUSEDPARAM */
+// Read: per region, whether reg_addr_i lies in its group g (one-hot, all zero for an
+// address outside the region), and the readable values by address, the value at
+// base + k in bits [W*k +: W] (0 where nothing is read).
+localparam integer RegsLoGroups = 4;  // 0x00 .. 0x0f: the single registers
+localparam integer RegsLoWidth = 32;  // bits of each value
+wire [3:0] regs_lo_group_hit;
+assign regs_lo_group_hit[0] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h0);
+assign regs_lo_group_hit[1] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h1);
+assign regs_lo_group_hit[2] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h2);
+assign regs_lo_group_hit[3] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h3);
+wire [32*16-1:0] regs_lo_table = {
+  32'h0,  // 0x0f nothing
+  32'h0,  // 0x0e nothing
+  32'h0,  // 0x0d nothing
+  {31'h0, core_az_stale_o},  // 0x0c STATUS
+  {16'h0, az_timeout_q},  // 0x0b AZ_TIMEOUT
+  {13'h0, m2_mask_q},  // 0x0a MASK_M2
+  {13'h0, m1_mask_q},  // 0x09 MASK_M1
+  {13'h0, last_m2_q},  // 0x08 LAST_M2
+  {13'h0, last_m1_q},  // 0x07 LAST_M1
+  {vetoed_count},  // 0x06 VETOED
+  {accepted_count},  // 0x05 ACCEPTED
+  {pairs_count},  // 0x04 PAIRS
+  32'h0,  // 0x03 CLEAR (wo, reads 0)
+  {24'h0, m2_delay_q, m1_delay_q},  // 0x02 DELAY
+  {30'h0, mode_q},  // 0x01 MODE
+  {15'h0, az_valid_q, az_turn_q}  // 0x00 AZ
+};
+localparam integer RegsMcM1Groups = 5;  // 0x20 .. 0x33: MC_M1
+localparam integer RegsMcM1Width = 16;  // bits of each value
+wire [4:0] regs_mc_m1_group_hit;
+assign regs_mc_m1_group_hit[0] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h0);
+assign regs_mc_m1_group_hit[1] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h1);
+assign regs_mc_m1_group_hit[2] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h2);
+assign regs_mc_m1_group_hit[3] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h3);
+assign regs_mc_m1_group_hit[4] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h4);
+wire [16*20-1:0] regs_mc_m1_table = {
+  16'h0, m1_mc_count  // MC_M1[18] (top) .. [0]
+};
+localparam integer RegsMcM2Groups = 5;  // 0x40 .. 0x53: MC_M2
+localparam integer RegsMcM2Width = 16;  // bits of each value
+wire [4:0] regs_mc_m2_group_hit;
+assign regs_mc_m2_group_hit[0] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h0);
+assign regs_mc_m2_group_hit[1] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h1);
+assign regs_mc_m2_group_hit[2] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h2);
+assign regs_mc_m2_group_hit[3] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h3);
+assign regs_mc_m2_group_hit[4] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h4);
+wire [16*20-1:0] regs_mc_m2_table = {
+  16'h0, m2_mc_count  // MC_M2[18] (top) .. [0]
+};
+/* verilator lint_on UNUSEDPARAM */
+
+`else  // the parameters and the write decode
 
 /* verilator lint_off UNUSEDPARAM */  // the whole map, whether the board top uses it or not
 localparam integer RegsAddrBits = 7;  // word address bits
@@ -142,59 +214,4 @@ wire regs_wr_az_timeout = (reg_addr_i == RegAzTimeoutAddr);
 
 `endif  // TOPO_VETO_BOARD_REGS_PARAMS_ONLY
 
-`else  // TOPO_VETO_BOARD_REGS_READ
-
-/* verilator lint_off UNUSEDPARAM */
-// Read: per region, whether reg_addr_i lies in its group g (one-hot, all zero for an
-// address outside the region), and the readable values by address, the value at
-// base + k in bits [W*k +: W] (0 where nothing is read).
-localparam integer RegsLoGroups = 4;  // 0x00 .. 0x0f: the single registers
-localparam integer RegsLoWidth = 32;  // bits of each value
-wire [3:0] regs_lo_group_hit;
-assign regs_lo_group_hit[0] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h0);
-assign regs_lo_group_hit[1] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h1);
-assign regs_lo_group_hit[2] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h2);
-assign regs_lo_group_hit[3] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h3);
-wire [32*16-1:0] regs_lo_table = {
-  32'h0,  // 0x0f nothing
-  32'h0,  // 0x0e nothing
-  32'h0,  // 0x0d nothing
-  {31'h0, core_az_stale_o},  // 0x0c STATUS
-  {16'h0, az_timeout_q},  // 0x0b AZ_TIMEOUT
-  {13'h0, m2_mask_q},  // 0x0a MASK_M2
-  {13'h0, m1_mask_q},  // 0x09 MASK_M1
-  {13'h0, last_m2_q},  // 0x08 LAST_M2
-  {13'h0, last_m1_q},  // 0x07 LAST_M1
-  {vetoed_count},  // 0x06 VETOED
-  {accepted_count},  // 0x05 ACCEPTED
-  {pairs_count},  // 0x04 PAIRS
-  32'h0,  // 0x03 CLEAR (wo, reads 0)
-  {24'h0, m2_delay_q, m1_delay_q},  // 0x02 DELAY
-  {30'h0, mode_q},  // 0x01 MODE
-  {15'h0, az_valid_q, az_turn_q}  // 0x00 AZ
-};
-localparam integer RegsMcM1Groups = 5;  // 0x20 .. 0x33: MC_M1
-localparam integer RegsMcM1Width = 16;  // bits of each value
-wire [4:0] regs_mc_m1_group_hit;
-assign regs_mc_m1_group_hit[0] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h0);
-assign regs_mc_m1_group_hit[1] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h1);
-assign regs_mc_m1_group_hit[2] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h2);
-assign regs_mc_m1_group_hit[3] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h3);
-assign regs_mc_m1_group_hit[4] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h4);
-wire [16*20-1:0] regs_mc_m1_table = {
-  16'h0, m1_mc_count  // MC_M1[18] (top) .. [0]
-};
-localparam integer RegsMcM2Groups = 5;  // 0x40 .. 0x53: MC_M2
-localparam integer RegsMcM2Width = 16;  // bits of each value
-wire [4:0] regs_mc_m2_group_hit;
-assign regs_mc_m2_group_hit[0] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h0);
-assign regs_mc_m2_group_hit[1] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h1);
-assign regs_mc_m2_group_hit[2] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h2);
-assign regs_mc_m2_group_hit[3] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h3);
-assign regs_mc_m2_group_hit[4] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h4);
-wire [16*20-1:0] regs_mc_m2_table = {
-  16'h0, m2_mc_count  // MC_M2[18] (top) .. [0]
-};
-/* verilator lint_on UNUSEDPARAM */
-
-`endif  // TOPO_VETO_BOARD_REGS_READ
+`endif

@@ -47,6 +47,7 @@ topo_warnings(topo-rtlgen)
 # Everything the generated Verilog depends on; each is listed with its SHA-256 in the file.
 set(TOPO_RTL_INPUTS
   "${CMAKE_SOURCE_DIR}/sim/include/topo/timing_contract.hpp"
+  "${CMAKE_SOURCE_DIR}/sim/include/topo/mode_codes.def"
   "${CMAKE_SOURCE_DIR}/sim/include/topo/board_interface.def"
   "${CMAKE_SOURCE_DIR}/sim/include/topo/board_interface.hpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/include/topo_hls/config.hpp"

@@ -5,8 +5,9 @@
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
 // Size: 148 registers, 1617 flip-flops
 // Inputs (SHA-256):
-//   f2f55e7669e9939c59dcf55bf69855028ed765f3eb6c70099fb8e9ac5f839177  sim/include/topo/timing_contract.hpp
-//   412fb74145988c7597dc40be72a1ff545a7c3bfabaeadf753016af50a1c012a2  sim/include/topo/board_interface.def
+//   8c5bca60387b7684a098039872d3aa26daf55f6f94fa4d7ac80857c40ab739a2  sim/include/topo/timing_contract.hpp
+//   6d391472963b4b753c7446ae4f86b99a9e4c8709103b7604fd81d338295f3041  sim/include/topo/mode_codes.def
+//   4817adb84c3ad3cda7d550df68c3b9da87b0a615ee146a37e866309a26cd422e  sim/include/topo/board_interface.def
 //   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
 //   ce162987c82af82143e4d5fa3c48d1cf171572e145af828f36ee8bfe75329e65  hls/include/topo_hls/config.hpp
 //   7cfda849cda380b5233512156a08c237eb836bc882f39235d21c24a096ccbf1e  hls/include/topo_hls/kernel.hpp
@@ -36,7 +37,7 @@ module topo_veto_core_200mhz (
   input  wire [3:0]   m2_delay_i,           // MAGIC-II input delay, clock cycles (slow control)
   input  wire [15:0]  az_turn_i,            // pointing Az, fraction of a turn (slow control)
   input  wire         az_valid_i,           // az_turn is current (slow control)
-  input  wire [1:0]   mode_i,               // 0 Az tables, 1 ring, 2 bypass, 3 reserved = bypass
+  input  wire [1:0]   mode_i,               // decision mode, a ModeCode (topo/mode_codes.def; slow control)
   input  wire [18:0]  m1_mask_i,            // MAGIC-I macrocells left out of the pattern (slow control)
   input  wire [18:0]  m2_mask_i,            // MAGIC-II macrocells left out of the pattern (slow control)
   input  wire         az_strobe_i,          // the Az was written this cycle (slow control)

@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "topo/board_interface.hpp"
+
 namespace topo::regmap {
 
 RegMapError::RegMapError(const std::string& file, int line, const std::string& message)
@@ -89,6 +91,37 @@ std::string vhex(unsigned bits, std::uint64_t v, int digits = 1) {
 }
 
 int addr_digits(const Bus& bus) { return static_cast<int>((bus.addr_bits + 3) / 4); }
+
+// The core's slow-control inputs (topo/board_interface.def): port, the reference's field, width.
+struct CorePort {
+  const char* port;
+  const char* field;
+  unsigned width;
+  bool pulse;  // raised for one cycle by a write (TOPO_PULSE), else held (TOPO_CONTROL)
+};
+const std::vector<CorePort>& core_ports() {
+  static const std::vector<CorePort> ports = {
+#define TOPO_CONTROL(port, field, type, width, format, doc) {#port, #field, (width), false},
+#define TOPO_PULSE(port, field, type, width, format, doc) {#port, #field, (width), true},
+#include "topo/board_interface.def"
+  };
+  return ports;
+}
+const CorePort* find_core_port(const std::string& port) {
+  for (const CorePort& c : core_ports())
+    if (port == c.port) return &c;
+  return nullptr;
+}
+
+// Named value lists a field can take whole (`values NAME`), from their one statement.
+std::vector<Value> named_values(const std::string& name) {
+  std::vector<Value> out;
+  if (name == "mode_codes") {
+#define TOPO_MODE_CODE(name_, code, doc) out.push_back({code, #name_, doc, 0});
+#include "topo/mode_codes.def"
+  }
+  return out;
+}
 
 struct Token {
   std::string text;
@@ -243,7 +276,24 @@ class Parser {
         else if (access == "wo") r.access = Access::wo;
         else fail(n, "register " + r.name + ": access '" + access + "': expected rw, ro or wo");
         if (array && r.access != Access::ro) fail(n, "array " + r.name + ": only ro arrays are supported");
-        r.doc = doc(t, n_words, n);
+        std::size_t at = n_words;
+        while (at < t.size() && !t[at].quoted) {
+          if (t[at].text != "pulse" || !r.pulse.empty())
+            fail(n, "register " + r.name + ": unexpected '" + t[at].text + "' (expected pulse)");
+          if (at + 2 >= t.size() || t[at + 1].quoted || t[at + 2].quoted)
+            fail(n, "register " + r.name + ": 'pulse' needs the core's port and the rtl signal");
+          r.pulse = t[at + 1].text;
+          r.pulse_rtl = t[at + 2].text;
+          const CorePort* c = find_core_port(r.pulse);
+          if (!c || !c->pulse)
+            fail(n, "register " + r.name + ": pulse '" + r.pulse +
+                        "' is not a pulse input of the core (topo/board_interface.def)");
+          if (!is_identifier(r.pulse_rtl))
+            fail(n, "rtl signal '" + r.pulse_rtl + "': not a Verilog name");
+          if (!r.writable()) fail(n, "register " + r.name + ": a pulse needs a writable register");
+          at += 3;
+        }
+        r.doc = doc(t, at, n);
         const std::uint64_t last = std::uint64_t{r.addr} + r.count - 1;
         if (last >= (std::uint64_t{1} << map.bus.addr_bits))
           fail(n, r.name + ": address " + hex(last, addr_digits(map.bus)) + " does not fit " +
@@ -288,8 +338,25 @@ class Parser {
           } else if (t[i].text == "rtl" && f.rtl.empty()) {
             f.rtl = t[i + 1].text;
             if (!is_identifier(f.rtl)) fail(n, "rtl signal '" + f.rtl + "': not a Verilog name");
+          } else if (t[i].text == "core" && f.core.empty()) {
+            f.core = t[i + 1].text;
+            const CorePort* c = find_core_port(f.core);
+            if (!c || c->pulse)
+              fail(n, "field " + f.name + ": core '" + f.core +
+                          "' is not a held slow-control input of the core "
+                          "(topo/board_interface.def)");
+            if (reg->access != Access::rw)
+              fail(n, "field " + f.name + ": a core input is held by an rw register");
+          } else if (t[i].text == "values" && f.values.empty()) {
+            f.values = named_values(t[i + 1].text);
+            if (f.values.empty())
+              fail(n, "field " + f.name + ": values '" + t[i + 1].text +
+                          "': unknown list (expected mode_codes)");
+            for (Value& v : f.values) v.line = n;
+            f.values_from = t[i + 1].text;
           } else {
-            fail(n, "field " + f.name + ": unexpected '" + t[i].text + "' (expected reset, rtl)");
+            fail(n, "field " + f.name + ": unexpected '" + t[i].text +
+                        "' (expected reset, rtl, core, values)");
           }
           i += 2;
         }
@@ -298,6 +365,12 @@ class Parser {
         if (f.width() < 32 && f.reset >> f.width())
           fail(n, "field " + f.name + ": reset value " + std::to_string(f.reset) +
                       " does not fit its " + std::to_string(f.width()) + " bits");
+        if (!f.core.empty() && find_core_port(f.core)->width != f.width())
+          fail(n, "field " + f.name + ": " + std::to_string(f.width()) + " bits, but the core's " +
+                      f.core + " input has " + std::to_string(find_core_port(f.core)->width));
+        for (const Value& v : f.values)
+          if (f.width() < 32 && v.value >> f.width())
+            fail(n, "value " + v.name + " does not fit field " + f.name);
         if (reg->access == Access::wo && !f.rtl.empty())
           fail(n, "field " + f.name + ": a wo register's field has no rtl signal (it reads 0)");
         if (reg->access != Access::wo && f.rtl.empty())
@@ -314,6 +387,8 @@ class Parser {
         field = &reg->fields.back();
       } else if (key == "value") {
         if (!field) fail(n, "'value' before any field");
+        if (!field->values_from.empty())
+          fail(n, "field " + field->name + ": its values come from " + field->values_from);
         words(t, 3, n);
         Value v;
         v.line = n;
@@ -446,7 +521,7 @@ void provenance_lines(std::ostringstream& o, const Provenance& p, const std::str
   else
     o << c << "Generated file, a DELIBERATELY BROKEN register map for the tests (" << p.mutation
       << "); never use it.\n";
-  o << c << "Generator: topo-regmap (hls/gen/regmap.cpp), from the register description.\n";
+  o << c << "Generator: topo-regmap (hls/gen/regmap.cpp), from " << p.from << ".\n";
   o << c << "Inputs (SHA-256):\n";
   for (const auto& [hash, path] : p.inputs) o << c << "  " << hash << "  " << path << "\n";
 }
@@ -465,68 +540,13 @@ std::string reg_title(const RegMap& map, const Register& r) {
 
 }  // namespace
 
-std::string write_verilog(const RegMap& map, const Provenance& p) {
+namespace {
+
+// The read regions' group decodes and readable values by address.
+void write_verilog_read(std::ostringstream& o, const RegMap& map) {
   const Bus& bus = map.bus;
   const unsigned ab = bus.addr_bits;
-  std::ostringstream o;
-  provenance_lines(o, p, "// ");
-  o << "//\n"
-       "// The board's register map, included twice by rtl/topo_veto_board.v: at the top, the\n"
-       "// addresses, fields and reset values (parameters) and the bus's write decode; with\n"
-       "// TOPO_VETO_BOARD_REGS_READ defined, before its read multiplexer (after every signal\n"
-       "// named here is declared), each read region's one-hot group decode and its readable\n"
-       "// values by address (every signal named here is the board top's).\n"
-       "// Bus: " << ab << "-bit word addresses, " << bus.data_bits
-    << "-bit data; a write takes effect " << bus.write_latency
-    << " edges after it is presented, a read\n// returns " << bus.read_latency
-    << " cycles after its address.\n"
-       "// A bench that defines TOPO_VETO_BOARD_REGS_PARAMS_ONLY before including it (and undefines\n"
-       "// it after) gets the parameters alone.\n\n";
 
-  o << "`ifndef TOPO_VETO_BOARD_REGS_READ\n\n";
-  o << "/* verilator lint_off UNUSEDPARAM */  // the whole map, whether the board top uses it "
-       "or not\n";
-  o << "localparam integer RegsAddrBits = " << ab << ";  // word address bits\n";
-  o << "localparam integer RegsDataBits = " << bus.data_bits << ";\n";
-  o << "localparam integer RegsWriteLatency = " << bus.write_latency
-    << ";  // edges from a write presented to the register holding it\n";
-  o << "localparam integer RegsReadLatency = " << bus.read_latency
-    << ";  // cycles from reg_addr_i to reg_rdata_o\n\n";
-  for (const Register& r : map.regs) {
-    const std::string R = "Reg" + camel(r.name);
-    o << "// " << reg_title(map, r) << "\n";
-    o << "localparam [" << ab - 1 << ":0] " << R << "Addr = " << vhex(ab, r.addr, addr_digits(bus)) << ";\n";
-    if (r.is_array) o << "localparam integer " << R << "Count = " << r.count << ";\n";
-    o << "localparam [" << bus.data_bits - 1 << ":0] " << R
-      << "Reset = " << vhex(bus.data_bits, r.reset()) << ";\n";
-    for (const Field& f : r.fields) {
-      const std::string F = R + camel(f.name);
-      o << "localparam integer " << F << "Lsb = " << f.lsb << ";  // [" << f.msb;
-      if (f.msb != f.lsb) o << ":" << f.lsb;
-      o << "] " << f.name << ": " << f.doc << "\n";
-      o << "localparam integer " << F << "Width = " << f.width() << ";\n";
-      o << "localparam [" << f.width() - 1 << ":0] " << F
-        << "Reset = " << vhex(f.width(), f.reset) << ";\n";
-      for (const Value& v : f.values)
-        o << "localparam [" << f.width() - 1 << ":0] " << F << camel(v.name) << " = "
-          << vhex(f.width(), v.value) << ";  // " << v.doc << "\n";
-    }
-  }
-  unsigned write_bits = 0;
-  for (const Register& r : map.regs)
-    if (r.access == Access::rw) write_bits = std::max(write_bits, r.data_width());
-  o << "localparam integer RegsWriteDataBits = " << write_bits
-    << ";  // the write data bits that rw registers hold ([RegsWriteDataBits-1:0])\n";
-  o << "/* verilator lint_on UNUSEDPARAM */\n\n";
-  o << "`ifndef TOPO_VETO_BOARD_REGS_PARAMS_ONLY\n\n";
-
-  o << "// Write decode: reg_addr_i addresses the register (a write needs reg_we_i too).\n";
-  for (const Register& r : map.regs)
-    if (r.writable())
-      o << "wire regs_wr_" << lower(r.name) << " = (reg_addr_i == Reg" << camel(r.name)
-        << "Addr);\n";
-  o << "\n`endif  // TOPO_VETO_BOARD_REGS_PARAMS_ONLY\n\n";
-  o << "`else  // TOPO_VETO_BOARD_REGS_READ\n\n";
   o << "/* verilator lint_off UNUSEDPARAM */\n";
   o << "// Read: per region, whether reg_addr_i lies in its group g (one-hot, all zero for an\n"
        "// address outside the region), and the readable values by address, the value at\n"
@@ -597,9 +617,141 @@ std::string write_verilog(const RegMap& map, const Provenance& p) {
     o << "};\n";
   }
   o << "/* verilator lint_on UNUSEDPARAM */\n\n";
-  o << "`endif  // TOPO_VETO_BOARD_REGS_READ\n";
+}
+
+}  // namespace
+
+std::string write_verilog(const RegMap& map, const Provenance& p) {
+  const Bus& bus = map.bus;
+  const unsigned ab = bus.addr_bits;
+  std::ostringstream o;
+  provenance_lines(o, p, "// ");
+  o << "//\n"
+       "// The board's register map, included three times by board/topo_veto_board.v: at the\n"
+       "// top, the addresses, fields and reset values (parameters) and the bus's write decode;\n"
+       "// with TOPO_VETO_BOARD_REGS_CORE defined, after the core's core_<port> wires, the core's\n"
+       "// slow-control inputs from the registers that hold them; with TOPO_VETO_BOARD_REGS_READ\n"
+       "// defined, before its read multiplexer (after every signal named here is declared), each\n"
+       "// read region's one-hot group decode and its readable values by address (every signal\n"
+       "// named here is the board top's).\n"
+       "// Bus: " << ab << "-bit word addresses, " << bus.data_bits
+    << "-bit data; a write takes effect " << bus.write_latency
+    << " edges after it is presented, a read\n// returns " << bus.read_latency
+    << " cycles after its address.\n"
+       "// A bench that defines TOPO_VETO_BOARD_REGS_PARAMS_ONLY before including it (and undefines\n"
+       "// it after) gets the parameters alone.\n\n";
+
+  o << "`ifdef TOPO_VETO_BOARD_REGS_CORE\n\n";
+  o << "// The core's slow-control inputs: each from the register (field) that holds it.\n";
+  for (const Register& r : map.regs) {
+    for (const Field& f : r.fields)
+      if (!f.core.empty())
+        o << "assign core_" << f.core << "_i = " << f.rtl << ";  // " << r.name << "." << f.name
+          << "\n";
+    if (!r.pulse.empty())
+      o << "assign core_" << r.pulse << "_i = " << r.pulse_rtl << ";  // a write of " << r.name
+        << "\n";
+  }
+  o << "\n`elsif TOPO_VETO_BOARD_REGS_READ\n\n";
+  write_verilog_read(o, map);
+  o << "`else  // the parameters and the write decode\n\n";
+  o << "/* verilator lint_off UNUSEDPARAM */  // the whole map, whether the board top uses it "
+       "or not\n";
+  o << "localparam integer RegsAddrBits = " << ab << ";  // word address bits\n";
+  o << "localparam integer RegsDataBits = " << bus.data_bits << ";\n";
+  o << "localparam integer RegsWriteLatency = " << bus.write_latency
+    << ";  // edges from a write presented to the register holding it\n";
+  o << "localparam integer RegsReadLatency = " << bus.read_latency
+    << ";  // cycles from reg_addr_i to reg_rdata_o\n\n";
+  for (const Register& r : map.regs) {
+    const std::string R = "Reg" + camel(r.name);
+    o << "// " << reg_title(map, r) << "\n";
+    o << "localparam [" << ab - 1 << ":0] " << R << "Addr = " << vhex(ab, r.addr, addr_digits(bus)) << ";\n";
+    if (r.is_array) o << "localparam integer " << R << "Count = " << r.count << ";\n";
+    o << "localparam [" << bus.data_bits - 1 << ":0] " << R
+      << "Reset = " << vhex(bus.data_bits, r.reset()) << ";\n";
+    for (const Field& f : r.fields) {
+      const std::string F = R + camel(f.name);
+      o << "localparam integer " << F << "Lsb = " << f.lsb << ";  // [" << f.msb;
+      if (f.msb != f.lsb) o << ":" << f.lsb;
+      o << "] " << f.name << ": " << f.doc << "\n";
+      o << "localparam integer " << F << "Width = " << f.width() << ";\n";
+      o << "localparam [" << f.width() - 1 << ":0] " << F
+        << "Reset = " << vhex(f.width(), f.reset) << ";\n";
+      for (const Value& v : f.values)
+        o << "localparam [" << f.width() - 1 << ":0] " << F << camel(v.name) << " = "
+          << vhex(f.width(), v.value) << ";  // " << v.doc << "\n";
+    }
+  }
+  unsigned write_bits = 0;
+  for (const Register& r : map.regs)
+    if (r.access == Access::rw) write_bits = std::max(write_bits, r.data_width());
+  o << "localparam integer RegsWriteDataBits = " << write_bits
+    << ";  // the write data bits that rw registers hold ([RegsWriteDataBits-1:0])\n";
+  o << "/* verilator lint_on UNUSEDPARAM */\n\n";
+  o << "`ifndef TOPO_VETO_BOARD_REGS_PARAMS_ONLY\n\n";
+
+  o << "// Write decode: reg_addr_i addresses the register (a write needs reg_we_i too).\n";
+  for (const Register& r : map.regs)
+    if (r.writable())
+      o << "wire regs_wr_" << lower(r.name) << " = (reg_addr_i == Reg" << camel(r.name)
+        << "Addr);\n";
+  o << "\n`endif  // TOPO_VETO_BOARD_REGS_PARAMS_ONLY\n\n";
+  o << "`endif\n";
   return o.str();
 }
+
+namespace {
+
+// The registers' effect on the core's slow-control inputs, for benches that model it (the
+// mapping from each `core` field and `pulse` register of the description).
+void write_core_controls(std::ostringstream& o, const RegMap& map) {
+  bool any = false;
+  for (const Register& r : map.regs) {
+    any |= !r.pulse.empty();
+    for (const Field& f : r.fields) any |= !f.core.empty();
+  }
+  if (!any) return;
+  o << "// The core's slow-control inputs as the registers drive them, for benches that model\n"
+       "// the board top's registers (sim/include/topo/board_interface.def names the inputs):\n"
+       "// Held has a member per held input, Pulses one per pulse input, each named as the\n"
+       "// reference's field. Templates, so that the header stays standalone.\n\n";
+  o << "// Every held input at the reset value of the field that holds it.\n";
+  o << "template <class Held>\nconstexpr void reset_core_controls(Held& held) {\n";
+  for (const Register& r : map.regs)
+    for (const Field& f : r.fields)
+      if (!f.core.empty()) {
+        const std::string m = find_core_port(f.core)->field;
+        o << "  held." << m << " = static_cast<decltype(held." << m << ")>(" << lower(r.name)
+          << "::" << f.name << ".decode(" << lower(r.name) << "::reset));\n";
+      }
+  o << "}\n\n";
+  o << "// A write of `data` to `addr` as it reaches the core: the held inputs of the register's\n"
+       "// fields take their new values, its pulse input (if any) is raised; any other address\n"
+       "// changes nothing.\n";
+  o << "template <class Held, class Pulses>\n"
+       "constexpr void apply_core_write(Held& held, Pulses& pulses, std::uint32_t addr,\n"
+       "                                std::uint32_t data) {\n"
+       "  switch (addr) {\n";
+  for (const Register& r : map.regs) {
+    std::vector<std::string> lines;
+    for (const Field& f : r.fields)
+      if (!f.core.empty()) {
+        const std::string m = find_core_port(f.core)->field;
+        lines.push_back("held." + m + " = static_cast<decltype(held." + m + ")>(" + lower(r.name) +
+                        "::" + f.name + ".decode(data));");
+      }
+    if (!r.pulse.empty())
+      lines.push_back(std::string("pulses.") + find_core_port(r.pulse)->field + " = true;");
+    if (lines.empty()) continue;
+    o << "    case " << lower(r.name) << "::addr:\n";
+    for (const std::string& l : lines) o << "      " << l << "\n";
+    o << "      break;\n";
+  }
+  o << "    default:\n      break;\n  }\n  static_cast<void>(pulses);\n}\n\n";
+}
+
+}  // namespace
 
 std::string write_cpp_header(const RegMap& map, const Provenance& p) {
   const Bus& bus = map.bus;
@@ -684,6 +836,7 @@ std::string write_cpp_header(const RegMap& map, const Provenance& p) {
     }
     o << "}  // namespace " << ns << "\n\n";
   }
+  write_core_controls(o, map);
   o << "// Every register, in address order.\n";
   o << "inline constexpr Register registers[] = {\n";
   for (const Register& r : map.regs)
@@ -761,6 +914,169 @@ std::string replace_readme_table(const std::string& readme, const std::string& r
     throw RegMapError(readme_file, begin_line,
                       std::string(readme_begin_marker) + " without " + readme_end_marker);
   return out.str();
+}
+
+void check_core_controls(const RegMap& map) {
+  // Every input driven at most once (named at the second register), then at least once.
+  std::vector<const Register*> by(core_ports().size(), nullptr);
+  for (const Register& r : map.regs)
+    for (std::size_t i = 0; i < core_ports().size(); ++i) {
+      const CorePort& c = core_ports()[i];
+      const bool drives = c.pulse ? r.pulse == c.port
+                                  : std::any_of(r.fields.begin(), r.fields.end(),
+                                                [&](const Field& f) { return f.core == c.port; });
+      if (!drives) continue;
+      if (by[i])
+        throw RegMapError(map.file, r.line, std::string("the core's ") + c.port +
+                                                " input is driven by " + by[i]->name + " and " +
+                                                r.name);
+      by[i] = &r;
+    }
+  for (std::size_t i = 0; i < core_ports().size(); ++i)
+    if (!by[i]) {
+      const CorePort& c = core_ports()[i];
+      throw RegMapError(map.file, 0, std::string("no register drives the core's ") + c.port +
+                                         " input (" +
+                                         (c.pulse ? "a register's 'pulse " : "a field's 'core ") +
+                                         c.port + "')");
+    }
+}
+
+std::vector<BoardPort> parse_board_ports(const std::string& verilog, const std::string& file,
+                                         const std::string& module) {
+  std::istringstream in(verilog);
+  std::string line;
+  int n = 0;
+  const std::string head = "module " + module + " (";
+  bool inside = false;
+  bool closed = false;
+  bool comma_missing = false;  // the previous port had no comma: it must be the last
+  std::vector<BoardPort> ports;
+  auto trim = [](std::string x) {
+    const auto b = x.find_first_not_of(" \t\r");
+    if (b == std::string::npos) return std::string();
+    const auto e = x.find_last_not_of(" \t\r");
+    return x.substr(b, e - b + 1);
+  };
+  while (std::getline(in, line)) {
+    ++n;
+    const std::string t = trim(line);
+    if (!inside) {
+      if (t == head) inside = true;
+      continue;
+    }
+    if (t == ");") {
+      closed = true;
+      break;
+    }
+    if (t.rfind("//", 0) == 0) {
+      if (ports.empty()) throw RegMapError(file, n, "a comment before the first port");
+      ports.back().doc += " " + trim(t.substr(2));
+      continue;
+    }
+    if (comma_missing) throw RegMapError(file, n, "a port after one without a comma");
+    std::string decl = t;
+    std::string doc;
+    const auto slash = t.find("//");
+    if (slash != std::string::npos) {
+      decl = trim(t.substr(0, slash));
+      doc = trim(t.substr(slash + 2));
+    }
+    BoardPort port;
+    port.line = n;
+    port.doc = doc;
+    std::istringstream words(decl);
+    std::string dir, kind, next;
+    words >> dir >> kind >> next;
+    if ((dir != "input" && dir != "output") || kind != "wire")
+      throw RegMapError(file, n, "expected 'input wire' or 'output wire' (one port a line)");
+    port.output = dir == "output";
+    if (!next.empty() && next[0] == '[') {
+      unsigned msb = 0;
+      if (next.size() < 5 || next.compare(next.size() - 3, 3, ":0]") != 0 ||
+          next.find_first_not_of("0123456789", 1) != next.size() - 3)
+        throw RegMapError(file, n, "width '" + next + "': expected [N:0]");
+      msb = static_cast<unsigned>(std::stoul(next.substr(1, next.size() - 4)));
+      port.width = msb + 1;
+      words >> next;
+    }
+    std::string rest;
+    std::getline(words, rest);
+    rest = trim(rest);
+    if (!next.empty() && next.back() == ',') {
+      next.pop_back();
+    } else if (rest == ",") {
+      rest.clear();
+    } else {
+      comma_missing = true;
+    }
+    if (!rest.empty()) throw RegMapError(file, n, "unexpected '" + rest + "' after the port");
+    if (!Parser::is_identifier(next)) throw RegMapError(file, n, "port name '" + next + "'");
+    for (const BoardPort& o : ports)
+      if (o.name == next) throw RegMapError(file, n, "port " + next + " twice");
+    port.name = next;
+    ports.push_back(port);
+  }
+  if (!inside) throw RegMapError(file, 0, "no line '" + head + "'");
+  if (!closed) throw RegMapError(file, n, "the port list of " + module + " does not end in ');'");
+  if (ports.empty()) throw RegMapError(file, n, module + " has no ports");
+  return ports;
+}
+
+std::string write_board_inst(const std::vector<BoardPort>& ports, const std::string& module,
+                             const Provenance& p) {
+  std::ostringstream o;
+  provenance_lines(o, p, "// ");
+  const std::vector<std::string> own = {"clk_i", "rst_ni"};  // what a shell makes itself
+  auto is_own = [&](const BoardPort& b) {
+    return std::find(own.begin(), own.end(), b.name) != own.end();
+  };
+  for (const std::string& name : own)
+    if (std::none_of(ports.begin(), ports.end(),
+                     [&](const BoardPort& b) { return b.name == name && !b.output; }))
+      throw RegMapError(p.inputs.empty() ? module : p.inputs.front().second, 0,
+                        module + " has no input " + name);
+  o << "//\n"
+       "// Instantiates " << module << " as u_board. Define one macro before the include:\n"
+       "//   (none)                    the instance, every port connected to the signal of its\n"
+       "//                             own name\n"
+       "//   TOPO_BOARD_SHELL_PORTS    the ports but clk_i and rst_ni as input / output ports,\n"
+       "//                             each line ending in a comma (inside the ANSI port list of\n"
+       "//                             a shell that makes the clock and the reset itself)\n"
+       "//   TOPO_BOARD_BENCH_SIGNALS  every input as a reg (initially 0), every output as a wire\n"
+       "// The file undefines the macro it used.\n\n";
+  size_t name_w = 0;
+  for (const BoardPort& b : ports) name_w = std::max(name_w, b.name.size());
+  auto range = [](const BoardPort& b) {
+    return b.width == 1 ? std::string() : "[" + std::to_string(b.width - 1) + ":0]";
+  };
+  auto pad = [](std::string x, std::size_t w) {
+    if (x.size() < w) x += std::string(w - x.size(), ' ');
+    return x;
+  };
+  o << "`ifdef TOPO_BOARD_SHELL_PORTS\n";
+  for (const BoardPort& b : ports) {
+    if (is_own(b)) continue;
+    o << "  " << (b.output ? "output" : "input ") << " wire " << pad(range(b), 7) << " "
+      << pad(b.name + ",", name_w + 1) << "  // " << b.doc << "\n";
+  }
+  o << "`undef TOPO_BOARD_SHELL_PORTS\n";
+  o << "`elsif TOPO_BOARD_BENCH_SIGNALS\n";
+  for (const BoardPort& b : ports) {
+    const std::string decl = b.output ? "wire" : "reg ";
+    o << "  " << decl << " " << pad(range(b), 7) << " "
+      << pad(b.name + (b.output ? ";" : " = " + std::to_string(b.width) + "'h0;"), name_w + 9)
+      << "  // " << b.doc << "\n";
+  }
+  o << "`undef TOPO_BOARD_BENCH_SIGNALS\n";
+  o << "`else\n";
+  o << "  " << module << " u_board (\n";
+  for (std::size_t i = 0; i < ports.size(); ++i)
+    o << "    ." << pad(ports[i].name, name_w) << " (" << ports[i].name << ")"
+      << (i + 1 < ports.size() ? "," : "") << "\n";
+  o << "  );\n";
+  o << "`endif\n";
+  return o.str();
 }
 
 }  // namespace topo::regmap

@@ -1,8 +1,9 @@
-// The board's register map, read from its one description (rtl/topo_veto_board_regs.txt, the
-// format is described at its top), and the three files written from it: the board top's
-// Verilog include (address decodes, readable values by address), the C++ header for
-// slow-control software and the README's register table. Used by topo-regmap
-// (hls/gen/regmap_main.cpp) and its tests.
+// The board's register map, read from its one description (board/topo_veto_board_regs.txt, the
+// format is described at its top), and the files written from it: the board top's Verilog
+// include (address decodes, readable values by address), the C++ header for slow-control
+// software and benches, and the register table of docs/board.md. Also the board top's port
+// list, read from the board top itself, and the instance include written from it. Used by
+// topo-regmap (hls/gen/regmap_main.cpp) and its tests.
 #pragma once
 
 #include <cstdint>
@@ -41,8 +42,10 @@ struct Field {
   std::string name;      // lower_snake_case, unique in its register
   std::uint32_t reset = 0;
   std::string rtl;       // the board top's signal ("" for a wo field)
+  std::string core;      // the core's slow-control input it holds (a TOPO_CONTROL port), or ""
   std::string doc;
   std::vector<Value> values;
+  std::string values_from;  // the named list the values were taken from ("" for value lines)
   int line = 0;
 
   unsigned width() const { return msb - lsb + 1; }
@@ -55,6 +58,8 @@ struct Register {
   bool is_array = false;
   std::uint32_t count = 1;  // registers addr .. addr + count - 1 (1 unless is_array)
   Access access = Access::rw;
+  std::string pulse;      // the core's input a write raises for one cycle (a TOPO_PULSE), or ""
+  std::string pulse_rtl;  // the board top's signal that drives it
   std::string doc;
   std::vector<Field> fields;  // ordered by lsb
   int line = 0;
@@ -98,6 +103,12 @@ RegMap parse_regmap(const std::string& text, const std::string& file);
 // Reads the file (RegMapError at line 0 if it cannot be read), then parse_regmap.
 RegMap load_regmap(const std::string& path);
 
+// The description against the core's board interface (topo/board_interface.def): every held
+// slow-control input (TOPO_CONTROL) is held by exactly one field of its width (`core`), every
+// pulse input (TOPO_PULSE) raised by exactly one register's writes (`pulse`); throws
+// RegMapError naming the line (0 for an input no field holds).
+void check_core_controls(const RegMap& map);
+
 // A mutant for the tests: registers a and b trade addresses (both single registers); throws
 // std::invalid_argument naming an unknown register.
 void swap_addresses(RegMap& map, const std::string& a, const std::string& b);
@@ -107,6 +118,7 @@ struct Provenance {
   std::string regen_hint;  // how to regenerate
   std::vector<std::pair<std::string, std::string>> inputs;  // (SHA-256, path) of each input
   std::string mutation;    // "" for the real map, else what the mutant changes
+  std::string from = "the register description";  // what the file is written from
 };
 
 std::string write_verilog(const RegMap& map, const Provenance& p);
@@ -121,5 +133,24 @@ inline constexpr const char* readme_end_marker = "<!-- topo-regmap: end -->";
 // repeated or out of order.
 std::string replace_readme_table(const std::string& readme, const std::string& readme_file,
                                  const std::string& table);
+
+// One port of the board top, as its ANSI port list declares it.
+struct BoardPort {
+  bool output = false;
+  unsigned width = 1;
+  std::string name;
+  std::string doc;  // its comment, continuation lines joined
+  int line = 0;
+};
+
+// The port list of `module <module> (` in `verilog`: one port a line, `input wire [N:0] name,
+// // doc` (comment lines after a port continue its doc); throws RegMapError naming `file` and
+// the line for anything else.
+std::vector<BoardPort> parse_board_ports(const std::string& verilog, const std::string& file,
+                                         const std::string& module);
+// The board top's instance include: the instance, the ports for a shell that makes the clock
+// and the reset itself, the signals for a bench (the file says which macro selects which).
+std::string write_board_inst(const std::vector<BoardPort>& ports, const std::string& module,
+                             const Provenance& p);
 
 }  // namespace topo::regmap

@@ -1,6 +1,7 @@
-// topo-regmap: reads the board's register description (rtl/topo_veto_board_regs.txt) and
+// topo-regmap: reads the board's register description (board/topo_veto_board_regs.txt) and
 // writes what is made from it: the board top's Verilog include, the C++ header for
-// slow-control software and the README's register table. With --mutate it writes a
+// slow-control software and benches, and the register table of a Markdown file (docs/board.md);
+// from the board top's port list, the board's instance include. With --mutate it writes a
 // deliberately broken Verilog include for the tests instead.
 #include <boost/program_options.hpp>
 
@@ -30,21 +31,25 @@ std::string read_text(const std::string& path) {
 
 int main(int argc, char** argv) {
   po::options_description opts(
-      "topo-regmap: write the board's register map (Verilog include, C++ header, README table)\n"
-      "from its description\n\n"
+      "topo-regmap: write the board's register map (Verilog include, C++ header, Markdown table)\n"
+      "from its description, and the board top's instance include from its port list\n\n"
       "Usage: topo-regmap --regs FILE [--verilog FILE] [--cpp FILE]\n"
-      "                   [--readme-in FILE --readme-out FILE] [--source-root DIR] [--input FILE...]\n"
+      "                   [--readme-in FILE --readme-out FILE] [--board-top FILE --board-inst FILE]\n"
+      "                   [--source-root DIR] [--input FILE...]\n"
       "       topo-regmap --regs FILE --mutate swap_decode [--swap A,B] --verilog FILE\n\n"
       "Every output is written whole or not at all; a malformed description stops with\n"
       "FILE:LINE: and exit 1, and nothing is written.\n\nOptions");
   std::string regs_path, verilog_out, cpp_out, readme_in, readme_out, root, mutate, swap;
+  std::string board_top, board_inst;
   std::vector<std::string> inputs;
   opts.add_options()("help,h", "show this help")
       ("regs", po::value(&regs_path)->required(), "the register description")
       ("verilog", po::value(&verilog_out), "write the board top's include here")
       ("cpp", po::value(&cpp_out), "write the C++ header here")
-      ("readme-in", po::value(&readme_in), "README holding the table's markers")
-      ("readme-out", po::value(&readme_out), "write that README, with the table, here")
+      ("readme-in", po::value(&readme_in), "Markdown file holding the table's markers")
+      ("readme-out", po::value(&readme_out), "write that file, with the table, here")
+      ("board-top", po::value(&board_top), "the board top (Verilog) whose port list --board-inst takes")
+      ("board-inst", po::value(&board_inst), "write the board top's instance include here")
       ("source-root", po::value(&root)->default_value("."), "paths in headers are relative to this")
       ("input", po::value(&inputs)->multitoken(),
        "further inputs to list with their SHA-256 (the generator's sources)")
@@ -60,10 +65,14 @@ int main(int argc, char** argv) {
   if (!verilog_out.empty()) outputs.push_back({"--verilog", verilog_out});
   if (!cpp_out.empty()) outputs.push_back({"--cpp", cpp_out});
   if (!readme_out.empty()) outputs.push_back({"--readme-out", readme_out});
+  if (!board_inst.empty()) outputs.push_back({"--board-inst", board_inst});
   try {
     if (readme_in.empty() != readme_out.empty())
       throw topo::cli::UsageError("--readme-in and --readme-out go together");
-    if (outputs.empty()) throw topo::cli::UsageError("nothing to write (--verilog, --cpp, --readme-out)");
+    if (board_top.empty() != board_inst.empty())
+      throw topo::cli::UsageError("--board-top and --board-inst go together");
+    if (outputs.empty())
+      throw topo::cli::UsageError("nothing to write (--verilog, --cpp, --readme-out, --board-inst)");
     if (!mutate.empty()) {
       if (mutate != "swap_decode")
         throw topo::cli::UsageError("--mutate " + mutate + ": unknown (swap_decode)");
@@ -78,6 +87,7 @@ int main(int argc, char** argv) {
 
   try {
     topo::regmap::RegMap map = topo::regmap::load_regmap(regs_path);
+    topo::regmap::check_core_controls(map);
     topo::regmap::Provenance p;
     p.regen_hint = "Regenerate with: cmake --build <build> --target regen-rtl";
     p.inputs.push_back({topo::sha256_file(regs_path), topo::relative_to(regs_path, root)});
@@ -107,6 +117,15 @@ int main(int argc, char** argv) {
       files.push_back({readme_out, topo::regmap::replace_readme_table(
                                        read_text(readme_in), readme_in,
                                        topo::regmap::write_readme_table(map, p))});
+    if (!board_inst.empty()) {
+      topo::regmap::Provenance bp;
+      bp.regen_hint = p.regen_hint;
+      bp.from = "the board top's port list";
+      bp.inputs.push_back({topo::sha256_file(board_top), topo::relative_to(board_top, root)});
+      const auto ports =
+          topo::regmap::parse_board_ports(read_text(board_top), board_top, "topo_veto_board");
+      files.push_back({board_inst, topo::regmap::write_board_inst(ports, "topo_veto_board", bp)});
+    }
     for (const auto& [path, text] : files) {
       topo::cli::write_file_atomically(path, text);
       std::cout << "topo-regmap: wrote " << path << "\n";

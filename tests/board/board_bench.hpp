@@ -1,10 +1,10 @@
-// The Verilated board top (rtl/topo_veto_board.v: DDR input registers, reset synchronizer,
+// The Verilated board top (board/topo_veto_board.v: DDR input registers, reset synchronizer,
 // register block, the 200 MHz core, counters) driven through its pins and its register bus,
 // with the golden cycle reference run in lockstep on what the core is given.
 //
 // One cycle() is one clock period: the trigger pins take the cycle's rise levels before the
 // rising edge and its fall levels before the falling edge (the generic behavioural
-// rtl/topo_ddr_in.v samples them there), the bus and rst_ni are set before the rising edge.
+// board/topo_ddr_in.v samples them there), the bus and rst_ni are set before the rising edge.
 // The reference is the board as sim/TIMING.md describes it from the core's ports on, so the
 // bench feeds it what the board top gives the core:
 //   - at rising edge k, the two samples the DDR registers took in cycle k - 1;
@@ -13,8 +13,10 @@
 //   - the slow control as the bench wrote it, each write in force from the write_latency-th
 //     edge after the cycle it was presented in (AZ also strobes az_strobe then), the reset
 //     values while the reset is on. This is the register map's documented latency, taken from
-//     the generated header; it is not read from the board's insides, so a write that lands
-//     in the wrong register shows as a difference.
+//     the generated header, and which field holds which core input comes from the register
+//     description through it too (reset_core_controls, apply_core_write); neither is read
+//     from the board's insides, so a write that lands in the wrong register shows as a
+//     difference.
 // After every rising edge the board's veto_o is compared with the reference's veto; the first
 // difference is kept (mismatch()).
 #pragma once
@@ -90,14 +92,14 @@ class BoardBench {
       reset_controls();
       pending_.clear();
     }
-    bool strobe = false;
+    Pulses pulses;
     while (!pending_.empty() && pending_.front().edge <= cycle_) {
-      strobe |= apply(pending_.front());
+      regs::apply_core_write(controls_, pulses, pending_.front().addr, pending_.front().data);
       pending_.pop_front();
     }
 #define TOPO_CONTROL(port, field, type, width, format, doc) in.field = controls_.field;
+#define TOPO_PULSE(port, field, type, width, format, doc) in.field = pulses.field;
 #include "topo/board_interface.def"
-    in.az_strobe = strobe;
     const BoardOutputs want = reference_.step(in);
     if (want.decision_valid && !rst) {
       ++counts_.pairs;
@@ -188,37 +190,7 @@ class BoardBench {
 
   void reset_controls() {
     controls_ = {};
-    controls_.az_turn = static_cast<std::uint16_t>(regs::az::az_turn.decode(regs::az::reset));
-    controls_.az_valid = regs::az::az_valid.decode(regs::az::reset);
-    controls_.mode = regs::mode::mode.decode(regs::mode::reset);
-    controls_.m1_delay = regs::delay::m1_delay.decode(regs::delay::reset);
-    controls_.m2_delay = regs::delay::m2_delay.decode(regs::delay::reset);
-    controls_.m1_mask = Pattern(regs::mask_m1::mask.decode(regs::mask_m1::reset));
-    controls_.m2_mask = Pattern(regs::mask_m2::mask.decode(regs::mask_m2::reset));
-    controls_.az_timeout_ms =
-        static_cast<std::uint16_t>(regs::az_timeout::timeout_ms.decode(regs::az_timeout::reset));
-  }
-  // A write reaching the core; returns whether it strobes az_strobe.
-  bool apply(const Write& w) {
-    const std::uint32_t d = w.data;
-    switch (w.addr) {
-      case regs::az::addr:
-        controls_.az_turn = static_cast<std::uint16_t>(regs::az::az_turn.decode(d));
-        controls_.az_valid = regs::az::az_valid.decode(d);
-        return true;
-      case regs::mode::addr: controls_.mode = regs::mode::mode.decode(d); break;
-      case regs::delay::addr:
-        controls_.m1_delay = regs::delay::m1_delay.decode(d);
-        controls_.m2_delay = regs::delay::m2_delay.decode(d);
-        break;
-      case regs::mask_m1::addr: controls_.m1_mask = Pattern(regs::mask_m1::mask.decode(d)); break;
-      case regs::mask_m2::addr: controls_.m2_mask = Pattern(regs::mask_m2::mask.decode(d)); break;
-      case regs::az_timeout::addr:
-        controls_.az_timeout_ms = static_cast<std::uint16_t>(regs::az_timeout::timeout_ms.decode(d));
-        break;
-      default: break;  // CLEAR, read-only and unmapped addresses: no control changes
-    }
-    return false;
+    regs::reset_core_controls(controls_);
   }
   void drive(const LineSample& m1, const LineSample& m2) {
     top_->m1_l1_i = m1.l1;
@@ -227,9 +199,14 @@ class BoardBench {
     top_->m2_mc_i = static_cast<std::uint32_t>(m2.mc.to_ulong());
   }
 
-  // The held slow-control fields the registers drive (topo/board_interface.def).
+  // The held slow-control fields the registers drive, and the pulses a write raises for a
+  // cycle (topo/board_interface.def).
   struct Controls {
 #define TOPO_CONTROL(port, field, type, width, format, doc) type field{};
+#include "topo/board_interface.def"
+  };
+  struct Pulses {
+#define TOPO_PULSE(port, field, type, width, format, doc) type field{};
 #include "topo/board_interface.def"
   };
 

@@ -18,43 +18,24 @@
 
 module board_smoke_tb;
 
-  reg         clk = 1'b0;
-  reg         rst_n = 1'b0;
-  reg         m1_l1 = 1'b0;
-  reg  [18:0] m1_mc = 19'h0;
-  reg         m2_l1 = 1'b0;
-  reg  [18:0] m2_mc = 19'h0;
-  wire        veto;
-  reg  [6:0]  addr = 7'h0;
-  reg         we = 1'b0;
-  reg  [31:0] wdata = 32'h0;
-  wire [31:0] rdata;
+  // The board top's pins as the bench's signals, and the board top connected to them
+  // (board/topo_veto_board_inst.vh, from the board top's port list).
+`define TOPO_BOARD_BENCH_SIGNALS
+`include "topo_veto_board_inst.vh"
   integer     errors = 0;
   integer     veto_m1, veto_m2, keep_m2, az_turn;
   reg         saw_veto;
 
-  always #2.5 clk = ~clk;  // 200 MHz
+  always #2.5 clk_i = ~clk_i;  // 200 MHz
 
-  topo_veto_board dut (
-    .clk_i       (clk),
-    .rst_ni      (rst_n),
-    .m1_l1_i     (m1_l1),
-    .m1_mc_i     (m1_mc),
-    .m2_l1_i     (m2_l1),
-    .m2_mc_i     (m2_mc),
-    .veto_o      (veto),
-    .reg_addr_i  (addr),
-    .reg_we_i    (we),
-    .reg_wdata_i (wdata),
-    .reg_rdata_o (rdata)
-  );
+`include "topo_veto_board_inst.vh"
 
   task write_reg(input [6:0] a, input [31:0] d);
     begin
-      @(negedge clk);
-      addr = a; wdata = d; we = 1'b1;
-      @(negedge clk);
-      we = 1'b0;
+      @(negedge clk_i);
+      reg_addr_i = a; reg_wdata_i = d; reg_we_i = 1'b1;
+      @(negedge clk_i);
+      reg_we_i = 1'b0;
     end
   endtask
 
@@ -66,11 +47,11 @@ module board_smoke_tb;
 
   task expect_reg(input [6:0] a, input [31:0] want, input [8*24-1:0] what);
     begin
-      @(negedge clk);
-      addr = a;
-      repeat (RegsReadLatency) @(negedge clk);
-      if (rdata !== want) begin
-        $display("FAIL: %0s (reg 0x%02h) = %0d, expected %0d", what, a, rdata, want);
+      @(negedge clk_i);
+      reg_addr_i = a;
+      repeat (RegsReadLatency) @(negedge clk_i);
+      if (reg_rdata_o !== want) begin
+        $display("FAIL: %0s (reg 0x%02h) = %0d, expected %0d", what, a, reg_rdata_o, want);
         errors = errors + 1;
       end
     end
@@ -83,25 +64,25 @@ module board_smoke_tb;
   task pulses(input integer mc1, input integer mc2, input real m1_ns, input real m2_ns,
               input real width_ns);
     begin
-      @(posedge clk);
+      @(posedge clk_i);
       fork
         begin
           #(m1_ns);
-          m1_l1 = 1'b1; m1_mc = 19'h1 << mc1;
+          m1_l1_i = 1'b1; m1_mc_i = 19'h1 << mc1;
           #(width_ns);
-          m1_l1 = 1'b0; m1_mc = 19'h0;
+          m1_l1_i = 1'b0; m1_mc_i = 19'h0;
         end
         begin
           #(m2_ns);
-          m2_l1 = 1'b1; m2_mc = 19'h1 << mc2;
+          m2_l1_i = 1'b1; m2_mc_i = 19'h1 << mc2;
           #(width_ns);
-          m2_l1 = 1'b0; m2_mc = 19'h0;
+          m2_l1_i = 1'b0; m2_mc_i = 19'h0;
         end
       join
       saw_veto = 1'b0;
       repeat (60) begin
-        @(posedge clk);
-        if (veto) saw_veto = 1'b1;
+        @(posedge clk_i);
+        if (veto_o) saw_veto = 1'b1;
       end
     end
   endtask
@@ -118,9 +99,9 @@ module board_smoke_tb;
       $display("FAIL: +VETO_M1, +VETO_M2, +KEEP_M2 and +AZ_TURN are required");
       $finish;
     end
-    repeat (4) @(posedge clk);
-    rst_n = 1'b1;
-    repeat (4) @(posedge clk);
+    repeat (4) @(posedge clk_i);
+    rst_ni = 1'b1;
+    repeat (4) @(posedge clk_i);
     expect_reg(RegAzTimeoutAddr, RegAzTimeoutReset, "AZ_TIMEOUT after reset");
     expect_reg(RegAzAddr, RegAzReset, "AZ after reset");
 

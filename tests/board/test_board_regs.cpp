@@ -1,5 +1,5 @@
 // The board top through its register bus and its trigger pins (board_bench.hpp), addresses and
-// fields from the generated slow-control header (rtl/topo_veto_board_regs.hpp):
+// fields from the generated slow-control header (board/topo_veto_board_regs.hpp):
 //   - every register after reset, written and read back, and its access (ro ignores writes,
 //     wo reads 0, bits no field holds read 0), the read latency exactly;
 //   - each control taking effect on the trigger path (delays, masks, Az, mode, Az timeout),
@@ -110,7 +110,8 @@ void point(Bench& b, int bin) {
 // --- The register map ------------------------------------------------------------------------
 
 TEST(BoardRegs, TheHeaderAgreesWithTheKernel) {
-  // MODE's values are the kernel's ModeCode (two statements of one fact: they must agree).
+  // MODE's values are written from the one list of the codes (topo/mode_codes.def), as is
+  // ModeCode: the committed header must give the same.
   EXPECT_EQ(regs::mode::mode_values::az_tables, static_cast<unsigned>(ModeCode::az_tables));
   EXPECT_EQ(regs::mode::mode_values::ring, static_cast<unsigned>(ModeCode::ring));
   EXPECT_EQ(regs::mode::mode_values::bypass, static_cast<unsigned>(ModeCode::bypass));

@@ -1,6 +1,7 @@
 // topo-regmap and its library (hls/gen/regmap.hpp): the committed description parses into the
-// board's map; a malformed description stops with FILE:LINE and the tool then exits 1 and
-// writes nothing; the mutant differs from the real map exactly in the two swapped decodes.
+// board's map, its core fields cover the core's controls; a malformed description (or board
+// top port list) stops with FILE:LINE and the tool then exits 1 and writes nothing; the mutant
+// differs from the real map exactly in the two swapped decodes.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -89,6 +90,23 @@ TEST(RegMap, MalformedDescriptionsNameTheirLine) {
       {bus + "frobnicate 1\n", 2, "unknown keyword"},
       {bus + reg + "field 3:0 reset reset 0 rtl az_q \"x\"\n", 3, "taken by the C++ header"},
       {bus, 0, "no registers"},
+      {bus + reg + "field 15:0 az reset 0 rtl az_q core nope \"x\"\n", 3,
+       "not a held slow-control input"},
+      {bus + reg + "field 15:0 az reset 0 rtl az_q core az_strobe \"x\"\n", 3,
+       "not a held slow-control input"},
+      {bus + reg + "field 7:0 az reset 0 rtl az_q core az_turn \"x\"\n", 3,
+       "but the core's az_turn input has 16"},
+      {bus + "reg 0x00 AZ ro \"doc\"\nfield 15:0 az reset 0 rtl az_q core az_turn \"x\"\n", 3,
+       "held by an rw register"},
+      {bus + "reg 0x00 AZ rw pulse az_turn az_q \"doc\"\n", 2, "not a pulse input"},
+      {bus + "reg 0x00 AZ rw pulse az_strobe \"doc\"\n", 2, "needs the core's port"},
+      {bus + "reg 0x00 AZ ro pulse az_strobe s_q \"doc\"\n", 2, "needs a writable register"},
+      {bus + "reg 0x00 AZ rw frob \"doc\"\n", 2, "expected pulse"},
+      {bus + reg + "field 1:0 m reset 0 rtl m_q values nope \"x\"\n", 3, "unknown list"},
+      {bus + reg + "field 0 m reset 0 rtl m_q values mode_codes \"x\"\n", 3,
+       "does not fit field m"},
+      {bus + reg + "field 1:0 m reset 0 rtl m_q values mode_codes \"x\"\nvalue 0 a \"a\"\n", 4,
+       "come from mode_codes"},
   };
   for (const Bad& c : cases) {
     try {
@@ -103,6 +121,93 @@ TEST(RegMap, MalformedDescriptionsNameTheirLine) {
           << e.what() << " (expected '" << c.says << "')";
     }
   }
+}
+
+// The MODE field's values are the mode codes' one list, and every core control is held by a
+// field of the description (a description that leaves one out is refused).
+TEST(RegMap, TheCoreControlsComeFromTheDescription) {
+  const auto map = topo::regmap::load_regmap(TOPO_REGS_DESCRIPTION);
+  EXPECT_NO_THROW(topo::regmap::check_core_controls(map));
+  const auto* mode = map.find("MODE");
+  ASSERT_NE(mode, nullptr);
+  ASSERT_EQ(mode->fields.size(), 1u);
+  EXPECT_EQ(mode->fields[0].core, "mode");
+  ASSERT_EQ(mode->fields[0].values.size(), 4u);
+  EXPECT_EQ(mode->fields[0].values[1].name, "ring");
+  EXPECT_EQ(mode->fields[0].values[1].value, 1u);
+  EXPECT_EQ(map.find("AZ")->pulse, "az_strobe");
+
+  const std::string partial = bus + "reg 0x00 AZ rw pulse az_strobe s_q \"doc\"\n"
+                              "field 15:0 az reset 0 rtl az_q core az_turn \"x\"\n";
+  try {
+    topo::regmap::check_core_controls(parse_regmap(partial, "regs.txt"));
+    ADD_FAILURE() << "a description without most core fields was accepted";
+  } catch (const RegMapError& e) {
+    EXPECT_NE(std::string(e.what()).find("no register drives the core's m1_delay input (a "
+                                         "field's 'core m1_delay')"),
+              std::string::npos) << e.what();
+  }
+  const std::string twice = bus + "reg 0x00 AZ rw pulse az_strobe s_q \"doc\"\n"
+                            "field 15:0 az reset 0 rtl az_q core az_turn \"x\"\n"
+                            "reg 0x01 AZ2 rw \"doc\"\n"
+                            "field 15:0 az reset 0 rtl az2_q core az_turn \"x\"\n";
+  try {
+    topo::regmap::check_core_controls(parse_regmap(twice, "regs.txt"));
+    ADD_FAILURE() << "az_turn held by two registers was accepted";
+  } catch (const RegMapError& e) {
+    EXPECT_EQ(e.line(), 4) << e.what();
+    EXPECT_NE(std::string(e.what()).find("driven by AZ and AZ2"), std::string::npos) << e.what();
+  }
+}
+
+// The board top's port list: read one port a line, anything else refused with its line.
+TEST(BoardPorts, TheBoardTopsPortList) {
+  const std::string top = "// x\nmodule topo_veto_board (\n"
+                          "  input  wire        clk_i,   // clock\n"
+                          "  input  wire        rst_ni,  // reset\n"
+                          "  input  wire [6:0]  a_i,     // address\n"
+                          "                              // continued\n"
+                          "  output wire [31:0] d_o      // data\n"
+                          ");\n";
+  const auto ports = topo::regmap::parse_board_ports(top, "top.v", "topo_veto_board");
+  ASSERT_EQ(ports.size(), 4u);
+  EXPECT_EQ(ports[2].name, "a_i");
+  EXPECT_EQ(ports[2].width, 7u);
+  EXPECT_EQ(ports[2].doc, "address continued");
+  EXPECT_TRUE(ports[3].output);
+  EXPECT_EQ(ports[3].width, 32u);
+  topo::regmap::Provenance p;
+  p.inputs.push_back({"0", "top.v"});
+  const std::string inst = topo::regmap::write_board_inst(ports, "topo_veto_board", p);
+  EXPECT_NE(inst.find("  input  wire [6:0]   a_i,"), std::string::npos) << inst;
+  EXPECT_NE(inst.find("  output wire [31:0]  d_o,"), std::string::npos) << inst;
+  EXPECT_EQ(inst.find("wire         clk_i,"), std::string::npos) << inst;  // a shell's own
+  EXPECT_NE(inst.find("reg  [6:0]   a_i = 7'h0;"), std::string::npos) << inst;
+  EXPECT_NE(inst.find("    .d_o    (d_o)\n  );"), std::string::npos) << inst;
+
+  const Bad bad[] = {
+      {"module other (\n);\n", 0, "no line 'module topo_veto_board ('"},
+      {"module topo_veto_board (\n  input wire clk_i,\n", 2, "does not end in ');'"},
+      {"module topo_veto_board (\n  inout wire x,\n);\n", 2, "expected 'input wire'"},
+      {"module topo_veto_board (\n  input wire [6:1] x,\n);\n", 2, "expected [N:0]"},
+      {"module topo_veto_board (\n  input wire x\n  input wire y\n);\n", 3, "without a comma"},
+      {"module topo_veto_board (\n  input wire x, y,\n);\n", 2, "unexpected 'y,'"},
+      {"module topo_veto_board (\n  input wire x,\n  input wire x\n);\n", 3, "twice"},
+      {"module topo_veto_board (\n  // doc\n);\n", 2, "before the first port"},
+  };
+  for (const Bad& c : bad) {
+    try {
+      topo::regmap::parse_board_ports(c.text, "top.v", "topo_veto_board");
+      ADD_FAILURE() << "accepted:\n" << c.text;
+    } catch (const RegMapError& e) {
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos)
+          << e.what() << " (expected '" << c.says << "')";
+    }
+  }
+  // A shell needs the board's clock and reset to make.
+  EXPECT_THROW(topo::regmap::write_board_inst({ports[2], ports[3]}, "topo_veto_board", p),
+               RegMapError);
 }
 
 TEST(RegMap, ReadmeMarkers) {
@@ -159,6 +264,7 @@ TEST(RegMapTool, HelpAndUsage) {
   EXPECT_EQ(run(std::string("--regs ") + TOPO_REGS_DESCRIPTION).status, 2);  // nothing to write
   EXPECT_EQ(run(std::string("--regs ") + TOPO_REGS_DESCRIPTION + " --readme-out /tmp/x").status, 2);
   EXPECT_EQ(run(std::string("--regs ") + TOPO_REGS_DESCRIPTION + " --mutate other --verilog /tmp/x").status, 2);
+  EXPECT_EQ(run(std::string("--regs ") + TOPO_REGS_DESCRIPTION + " --board-inst /tmp/x").status, 2);
 }
 
 TEST(RegMapTool, AMalformedDescriptionWritesNothing) {

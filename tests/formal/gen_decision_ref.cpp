@@ -18,6 +18,7 @@
 
 #include "topo/cli.hpp"
 #include "topo/tables.hpp"
+#include "topo/timing_contract.hpp"
 
 namespace po = boost::program_options;
 
@@ -46,6 +47,22 @@ std::string table_expression(const topo::SelectionTable& table, const std::strin
   return out;
 }
 
+// The modes the reference fails open on are the codes with the high bit set (mode_i[1] below,
+// and in props_checker.sv): checked against the one list of the codes.
+#define TOPO_MODE_CODE(name, code, doc)                                                  \
+  static_assert(((code) >> 1 != 0) == (topo::ModeCode::name == topo::ModeCode::bypass || \
+                                       topo::ModeCode::name == topo::ModeCode::reserved), \
+                "mode " #name ": fail open exactly when the high bit is set");
+#include "topo/mode_codes.def"
+
+// "0 az_tables, 1 ring, ...": the mode input's comment, from the one list of the codes.
+std::string mode_codes_doc() {
+  std::string doc;
+#define TOPO_MODE_CODE(name, code, doc_) doc += (doc.empty() ? "" : ", ") + std::to_string(code) + " " #name;
+#include "topo/mode_codes.def"
+  return doc;
+}
+
 std::string write_reference(const topo::Tables& tables) {
   std::ostringstream v;
   const auto& bins = tables.az_bins.bins;
@@ -53,7 +70,7 @@ std::string write_reference(const topo::Tables& tables) {
        "// from tables/ alone (not from the kernel, its ROM data or the generated RTL): the\n"
        "// reference decision of the formal proofs, the OR over the selected pairs of the tables.\n\n";
   v << "module topo_decision_ref (\n"
-       "  input  wire [1:0]  mode_i,      // 0 Az tables, 1 ring, 2 bypass, 3 reserved = bypass\n"
+       "  input  wire [1:0]  mode_i,      // " << mode_codes_doc() << "\n"
        "  input  wire [15:0] az_turn_i,   // pointing Az, fraction of a turn\n"
        "  input  wire        az_valid_i,  // az_turn_i is current\n"
        "  input  wire [18:0] m1_i,        // MAGIC-I macrocell pattern of the pair\n"
@@ -88,7 +105,8 @@ std::string write_reference(const topo::Tables& tables) {
   v << ";\n\n";
   v << "  // Fails open: bypass or reserved mode, no valid Az, or an empty pattern never veto.\n"
        "  wire fail_open = (mode_i[1]) | ~az_valid_i | ~(|m1_i) | ~(|m2_i);\n"
-       "  assign accept_o = fail_open | ((mode_i == 2'd0) ? sel_az : sel_ring);\n\n"
+       "  assign accept_o = fail_open | ((mode_i == 2'd"
+    << static_cast<unsigned>(topo::ModeCode::az_tables) << ") ? sel_az : sel_ring);\n\n"
        "endmodule\n";
   return v.str();
 }

@@ -84,7 +84,8 @@ module props_checker #(
   assign ok_veto_o = (~(veto_o & ~veto_prev_q) | veto_decision) & (~veto_o | veto_recent);
 
   // --- ok_fail_open_o ----------------------------------------------------------------------
-  wire fail_open_ctl = mode_i[1] | ~az_valid_i;   // bypass, reserved, or no valid Az
+  // bypass, reserved (the codes with the high bit set, topo/mode_codes.def), or no valid Az
+  wire fail_open_ctl = mode_i[1] | ~az_valid_i;
   reg  [CTL_LAG-1:0] ctl_ok_q;  // bit j: the controls of j + 1 steps back were not fail-open
   reg  [7:0] fo_q [0:CTL_LAG-1];  // consecutive fail-open steps ending j + 1 steps back
   integer j;

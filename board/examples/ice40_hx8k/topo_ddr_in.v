@@ -1,4 +1,4 @@
-// Example only (Lattice iCE40): the DDR input register of rtl/topo_ddr_in.v as the iCE40's
+// Example only (Lattice iCE40): the DDR input register of board/topo_ddr_in.v as the iCE40's
 // I/O cell, one SB_IO per line. Same module name and ports as the generic file, which the
 // iCE40 board's file list replaces with this one (see ../README.md).
 //

@@ -1,32 +1,28 @@
 // Example only (Lattice iCE40 HX8K, e.g. the iCE40-HX8K breakout board): the vendor-specific
-// shell around the vendor-neutral board top rtl/topo_veto_board.v. It derives the core clock
+// shell around the vendor-neutral board top board/topo_veto_board.v. It derives the core clock
 // from the board's 12 MHz oscillator with the iCE40 PLL (SB_PLL40_CORE: the oscillator pin J3 of
 // the breakout board is not a PLL input pin, so the reference comes through the fabric) and
 // passes everything else through. The trigger lines go to the board top's DDR input registers
 // (topo_ddr_in): in this board's file list that is topo_ddr_in.v of this folder, one SB_IO per
 // line in DDR input mode (D_IN_0 on the rising, D_IN_1 on the falling edge of the PLL clock),
-// instead of the generic rtl/topo_ddr_in.v; their pins are in topo_veto_board_ice40_hx8k.pcf.
+// instead of the generic board/topo_ddr_in.v; their pins are in topo_veto_board_ice40_hx8k.pcf.
+// The board top's ports and its instance come from its port list (board/topo_veto_board_inst.vh,
+// written by topo-regmap); this shell adds its oscillator and reset button.
 //
 // PLL: f_out = 12 MHz * (DIVF + 1) / ((DIVR + 1) * 2^DIVQ) = 12 * 67 / 4 = 201 MHz
 // (VCO 804 MHz, phase-detector input 12 MHz; the nearest the PLL gets to 200 MHz from 12 MHz).
-// Whether it closes at that clock: rtl/synth/README.md and ../README.md.
+// Whether it closes at that clock: board/synth/README.md.
 
 module topo_veto_board_ice40_hx8k (
-  input  wire        clk_12mhz_i,   // 12 MHz board oscillator
-  input  wire        rst_ni,        // reset button, active low
-  input  wire        m1_l1_i,       // MAGIC-I L1 trigger line
-  input  wire [18:0] m1_mc_i,       // MAGIC-I macrocell lines
-  input  wire        m2_l1_i,       // MAGIC-II L1 trigger line
-  input  wire [18:0] m2_mc_i,       // MAGIC-II macrocell lines
-  output wire        veto_o,        // veto line to the prescaler
-  input  wire [6:0]  reg_addr_i,    // slow control: word address
-  input  wire        reg_we_i,      // slow control: write strobe
-  input  wire [31:0] reg_wdata_i,   // slow control: write data
-  output wire [31:0] reg_rdata_o    // slow control: read data (5 cycles after the address)
+`define TOPO_BOARD_SHELL_PORTS
+`include "topo_veto_board_inst.vh"
+  input  wire        rst_button_ni,  // reset button, active low
+  input  wire        clk_12mhz_i     // 12 MHz board oscillator
 );
 
-  wire clk;         // PLL output, the board clock
+  wire clk_i;       // PLL output, the board clock
   wire pll_locked;  // PLL lock: the board is held in reset until the clock is stable
+  wire rst_ni = rst_button_ni & pll_locked;  // the board top's reset
 
   SB_PLL40_CORE #(
     .FEEDBACK_PATH ("SIMPLE"),
@@ -36,24 +32,12 @@ module topo_veto_board_ice40_hx8k (
     .FILTER_RANGE  (3'b001)
   ) u_pll (
     .REFERENCECLK (clk_12mhz_i),
-    .PLLOUTGLOBAL (clk),
+    .PLLOUTGLOBAL (clk_i),
     .LOCK         (pll_locked),
     .RESETB       (1'b1),
     .BYPASS       (1'b0)
   );
 
-  topo_veto_board u_board (
-    .clk_i       (clk),
-    .rst_ni      (rst_ni & pll_locked),
-    .m1_l1_i     (m1_l1_i),
-    .m1_mc_i     (m1_mc_i),
-    .m2_l1_i     (m2_l1_i),
-    .m2_mc_i     (m2_mc_i),
-    .veto_o      (veto_o),
-    .reg_addr_i  (reg_addr_i),
-    .reg_we_i    (reg_we_i),
-    .reg_wdata_i (reg_wdata_i),
-    .reg_rdata_o (reg_rdata_o)
-  );
+`include "topo_veto_board_inst.vh"
 
 endmodule

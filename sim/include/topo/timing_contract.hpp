@@ -192,8 +192,12 @@ inline CycleTiming cycle_timing_of(int clock_mhz) {
   return timing;
 }
 
-// Mode input encoding (2 bits). Codes not listed are reserved and treated as bypass.
-enum class ModeCode : unsigned { az_tables = 0, ring = 1, bypass = 2, reserved = 3 };
+// Mode input encoding (2 bits), from its one list (topo/mode_codes.def); reserved is treated
+// as bypass.
+enum class ModeCode : unsigned {
+#define TOPO_MODE_CODE(name, code, doc) name = code,
+#include "topo/mode_codes.def"
+};
 
 // The Az input: a fraction of a turn in TimingContract::az_bits bits.
 inline constexpr std::int64_t az_turn_steps = std::int64_t{1} << TimingContract::az_bits;
