@@ -758,7 +758,7 @@ std::string write_cpp_header(const RegMap& map, const Provenance& p) {
   std::ostringstream o;
   provenance_lines(o, p, "// ");
   o << "//\n"
-       "// The board's slow-control registers (rtl/topo_veto_board.v) for slow-control software\n"
+       "// The board's slow-control registers (board/topo_veto_board.v) for slow-control software\n"
        "// and tests: addresses, fields (shift, width, mask), reset values, named field values\n"
        "// and encoders/decoders. Standalone: the standard library only.\n"
        "#pragma once\n\n#include <cstdint>\n#include <stdexcept>\n\n"

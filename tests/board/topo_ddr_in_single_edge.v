@@ -1,4 +1,4 @@
-// Deliberately broken copy of rtl/topo_ddr_in.v for board_smoke_detects_single_edge: the
+// Deliberately broken copy of board/topo_ddr_in.v for board_smoke_detects_single_edge: the
 // "falling-edge" sample is taken at the rising edge, as a board whose I/O cells sample on one
 // edge only would (or a DDR cell wired with D_IN_0 and D_IN_1 swapped for D_IN_0 twice). The
 // board smoke test must then miss the short coincidence that only a falling edge samples.

@@ -1,4 +1,4 @@
-// Deliberately broken copy of rtl/topo_ddr_in.v for board_smoke_detects_swapped_samples: both
+// Deliberately broken copy of board/topo_ddr_in.v for board_smoke_detects_swapped_samples: both
 // samples are taken, but each on the other output (the rising-edge sample as q_fall_o, the
 // falling-edge one as q_rise_o), as a DDR cell wired with D_IN_0 and D_IN_1 swapped would
 // give them. The board smoke test must then pair L1 samples 37 apart and miss those 35 apart.
