@@ -5,7 +5,7 @@
 //   4817adb84c3ad3cda7d550df68c3b9da87b0a615ee146a37e866309a26cd422e  sim/include/topo/board_interface.def
 //   8c5bca60387b7684a098039872d3aa26daf55f6f94fa4d7ac80857c40ab739a2  sim/include/topo/timing_contract.hpp
 //   a245bddaf5c61b82c9ea502224fa2dcf9707daa3d24bcf5b9bbef44d1492b519  hls/gen/regmap.hpp
-//   e48d88804741d400875930a3c3ddfa0ca35fe39f355fc5c394670d2ed1110efe  hls/gen/regmap.cpp
+//   2946b66c69f7c1bcf97d2d647ccd6f121acd44514170b13d800ff4e31741074f  hls/gen/regmap.cpp
 //   868f0035285085b5e3a57d0ce2e35538e6306302e8b3e7e6d54cea1ec10c1edf  hls/gen/regmap_main.cpp
 //
 // The board's slow-control registers (board/topo_veto_board.v) for slow-control software

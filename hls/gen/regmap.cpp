@@ -1038,13 +1038,17 @@ std::string write_board_inst(const std::vector<BoardPort>& ports, const std::str
                         module + " has no input " + name);
   o << "//\n"
        "// Instantiates " << module << " as u_board. Define one macro before the include:\n"
-       "//   (none)                    the instance, every port connected to the signal of its\n"
-       "//                             own name\n"
-       "//   TOPO_BOARD_SHELL_PORTS    the ports but clk_i and rst_ni as input / output ports,\n"
-       "//                             each line ending in a comma (inside the ANSI port list of\n"
-       "//                             a shell that makes the clock and the reset itself)\n"
-       "//   TOPO_BOARD_BENCH_SIGNALS  every input as a reg (initially 0), every output as a wire\n"
-       "// The file undefines the macro it used.\n\n";
+       "//   (none)                     the instance, every port connected to the signal of its\n"
+       "//                              own name\n"
+       "//   TOPO_BOARD_SHELL_PORTS     the ports but clk_i and rst_ni as input / output ports,\n"
+       "//                              comma-separated, the last without a comma: they close\n"
+       "//                              the ANSI port list of a shell, after its own ports\n"
+       "//   TOPO_BOARD_SHELL_INSTANCE  the instance in such a shell: clk_i and rst_ni connected\n"
+       "//                              to `TOPO_BOARD_CLK and `TOPO_BOARD_RST_N (defined by the\n"
+       "//                              shell before the include), the other ports to the\n"
+       "//                              signals of their own names\n"
+       "//   TOPO_BOARD_BENCH_SIGNALS   every input as a reg (initially 0), every output as a wire\n"
+       "// The file undefines the macros it used.\n\n";
   size_t name_w = 0;
   for (const BoardPort& b : ports) name_w = std::max(name_w, b.name.size());
   auto range = [](const BoardPort& b) {
@@ -1054,11 +1058,14 @@ std::string write_board_inst(const std::vector<BoardPort>& ports, const std::str
     if (x.size() < w) x += std::string(w - x.size(), ' ');
     return x;
   };
+  std::vector<const BoardPort*> shell;
+  for (const BoardPort& b : ports)
+    if (!is_own(b)) shell.push_back(&b);
   o << "`ifdef TOPO_BOARD_SHELL_PORTS\n";
-  for (const BoardPort& b : ports) {
-    if (is_own(b)) continue;
+  for (std::size_t i = 0; i < shell.size(); ++i) {
+    const BoardPort& b = *shell[i];
     o << "  " << (b.output ? "output" : "input ") << " wire " << pad(range(b), 7) << " "
-      << pad(b.name + ",", name_w + 1) << "  // " << b.doc << "\n";
+      << pad(b.name + (i + 1 < shell.size() ? "," : ""), name_w + 1) << "  // " << b.doc << "\n";
   }
   o << "`undef TOPO_BOARD_SHELL_PORTS\n";
   o << "`elsif TOPO_BOARD_BENCH_SIGNALS\n";
@@ -1069,12 +1076,22 @@ std::string write_board_inst(const std::vector<BoardPort>& ports, const std::str
       << "  // " << b.doc << "\n";
   }
   o << "`undef TOPO_BOARD_BENCH_SIGNALS\n";
+  auto instance = [&](bool in_shell) {
+    o << "  " << module << " u_board (\n";
+    for (std::size_t i = 0; i < ports.size(); ++i) {
+      std::string net = ports[i].name;
+      if (in_shell && net == "clk_i") net = "`TOPO_BOARD_CLK";
+      if (in_shell && net == "rst_ni") net = "`TOPO_BOARD_RST_N";
+      o << "    ." << pad(ports[i].name, name_w) << " (" << net << ")"
+        << (i + 1 < ports.size() ? "," : "") << "\n";
+    }
+    o << "  );\n";
+  };
+  o << "`elsif TOPO_BOARD_SHELL_INSTANCE\n";
+  instance(true);
+  o << "`undef TOPO_BOARD_SHELL_INSTANCE\n`undef TOPO_BOARD_CLK\n`undef TOPO_BOARD_RST_N\n";
   o << "`else\n";
-  o << "  " << module << " u_board (\n";
-  for (std::size_t i = 0; i < ports.size(); ++i)
-    o << "    ." << pad(ports[i].name, name_w) << " (" << ports[i].name << ")"
-      << (i + 1 < ports.size() ? "," : "") << "\n";
-  o << "  );\n";
+  instance(false);
   o << "`endif\n";
   return o.str();
 }

@@ -180,7 +180,8 @@ TEST(BoardPorts, TheBoardTopsPortList) {
   p.inputs.push_back({"0", "top.v"});
   const std::string inst = topo::regmap::write_board_inst(ports, "topo_veto_board", p);
   EXPECT_NE(inst.find("  input  wire [6:0]   a_i,"), std::string::npos) << inst;
-  EXPECT_NE(inst.find("  output wire [31:0]  d_o,"), std::string::npos) << inst;
+  EXPECT_NE(inst.find("  output wire [31:0]  d_o      // data\n`undef"), std::string::npos) << inst;
+  EXPECT_NE(inst.find("    .clk_i  (`TOPO_BOARD_CLK),"), std::string::npos) << inst;
   EXPECT_EQ(inst.find("wire         clk_i,"), std::string::npos) << inst;  // a shell's own
   EXPECT_NE(inst.find("reg  [6:0]   a_i = 7'h0;"), std::string::npos) << inst;
   EXPECT_NE(inst.find("    .d_o    (d_o)\n  );"), std::string::npos) << inst;
