@@ -30,10 +30,13 @@ set(TOPO_REGS_DESCRIPTION "${TOPO_BOARD_DIR}/topo_veto_board_regs.txt")
 set(TOPO_BOARD_TOP "${TOPO_BOARD_DIR}/topo_veto_board.v")
 set(TOPO_BOARD_DOC "${CMAKE_SOURCE_DIR}/docs/board.md")
 # The description's core fields and mode codes are checked against (and taken from) the
-# board interface and the timing contract, so those decide the generated files too.
+# board interface (its port widths from board_interface.hpp and the timing contract) and the
+# mode codes' list, so those decide the generated files too.
 set(TOPO_REGS_GENERATOR_INPUTS
   "${CMAKE_SOURCE_DIR}/sim/include/topo/board_interface.def"
+  "${CMAKE_SOURCE_DIR}/sim/include/topo/board_interface.hpp"
   "${CMAKE_SOURCE_DIR}/sim/include/topo/timing_contract.hpp"
+  "${CMAKE_SOURCE_DIR}/sim/include/topo/mode_codes.def"
   "${CMAKE_SOURCE_DIR}/hls/gen/regmap.hpp"
   "${CMAKE_SOURCE_DIR}/hls/gen/regmap.cpp"
   "${CMAKE_SOURCE_DIR}/hls/gen/regmap_main.cpp")

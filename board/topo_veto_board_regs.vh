@@ -3,7 +3,9 @@
 // Inputs (SHA-256):
 //   882168f102d4c1edd5107d19521fcc0a5ea88287d986fed1f7143d106bcfffd3  board/topo_veto_board_regs.txt
 //   4817adb84c3ad3cda7d550df68c3b9da87b0a615ee146a37e866309a26cd422e  sim/include/topo/board_interface.def
+//   ff8ab0df3954ce2348f1d28ad76970051ca4a5b09fed5445fab7905b07fa817c  sim/include/topo/board_interface.hpp
 //   8c5bca60387b7684a098039872d3aa26daf55f6f94fa4d7ac80857c40ab739a2  sim/include/topo/timing_contract.hpp
+//   6d391472963b4b753c7446ae4f86b99a9e4c8709103b7604fd81d338295f3041  sim/include/topo/mode_codes.def
 //   a245bddaf5c61b82c9ea502224fa2dcf9707daa3d24bcf5b9bbef44d1492b519  hls/gen/regmap.hpp
 //   2946b66c69f7c1bcf97d2d647ccd6f121acd44514170b13d800ff4e31741074f  hls/gen/regmap.cpp
 //   868f0035285085b5e3a57d0ce2e35538e6306302e8b3e7e6d54cea1ec10c1edf  hls/gen/regmap_main.cpp
