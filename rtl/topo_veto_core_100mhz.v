@@ -10,7 +10,7 @@
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
 //   62fc7897c0103e9bb7ef9792c6784450529d241436946e821b373fe27ee6ca55  BoardConfig<100> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_100mhz.v without this header:
-//   135a50267922f2a0c3e4f430b94a54971a7eda2bde7ef62da4418396c0611389
+//   a1ad1f6a454e0f75e016f42124b3703d3702c6b44256a4155ed7749b3614eeb9
 
 /* verilator lint_off MULTITOP */
 module topo_veto_core_100mhz (
@@ -24,7 +24,7 @@ module topo_veto_core_100mhz (
   input  wire [3:0]   m2_delay_i,           // MAGIC-II input delay, clock cycles (slow control)
   input  wire [15:0]  az_turn_i,            // pointing Az, fraction of a turn (slow control)
   input  wire         az_valid_i,           // az_turn is current (slow control)
-  input  wire [1:0]   mode_i,               // 0 Az tables, 1 ring, 2 bypass, 3 reserved = bypass
+  input  wire [1:0]   mode_i,               // decision mode, a ModeCode (topo/mode_codes.def; slow control)
   input  wire [18:0]  m1_mask_i,            // MAGIC-I macrocells left out of the pattern (slow control)
   input  wire [18:0]  m2_mask_i,            // MAGIC-II macrocells left out of the pattern (slow control)
   input  wire         az_strobe_i,          // the Az was written this cycle (slow control)

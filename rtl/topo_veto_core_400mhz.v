@@ -10,7 +10,7 @@
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
 //   805e5fe0e84c8cbd6deccb05aba76893aec544295f8a46dd4caaece616c66417  BoardConfig<400> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_400mhz.v without this header:
-//   3788c4e56abb9b33a5f561d8c990bb7dc6c319b5ebeaa724efec5fa7e3f6dbd8
+//   30b68ee22b58942a56141e7b8ec33d6a38df3f45008c99776cb8372e4ac9143f
 
 /* verilator lint_off MULTITOP */
 module topo_veto_core_400mhz (
@@ -24,7 +24,7 @@ module topo_veto_core_400mhz (
   input  wire [3:0]   m2_delay_i,           // MAGIC-II input delay, clock cycles (slow control)
   input  wire [15:0]  az_turn_i,            // pointing Az, fraction of a turn (slow control)
   input  wire         az_valid_i,           // az_turn is current (slow control)
-  input  wire [1:0]   mode_i,               // 0 Az tables, 1 ring, 2 bypass, 3 reserved = bypass
+  input  wire [1:0]   mode_i,               // decision mode, a ModeCode (topo/mode_codes.def; slow control)
   input  wire [18:0]  m1_mask_i,            // MAGIC-I macrocells left out of the pattern (slow control)
   input  wire [18:0]  m2_mask_i,            // MAGIC-II macrocells left out of the pattern (slow control)
   input  wire         az_strobe_i,          // the Az was written this cycle (slow control)

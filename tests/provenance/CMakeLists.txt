@@ -14,11 +14,13 @@ endforeach()
 file(RELATIVE_PATH regs_header "${CMAKE_SOURCE_DIR}" "${TOPO_REGS_HEADER}")
 get_filename_component(regs_dir "${regs_header}" DIRECTORY)
 file(RELATIVE_PATH regs_description "${CMAKE_SOURCE_DIR}" "${TOPO_REGS_DESCRIPTION}")
-list(APPEND committed "${regs_header}" "${regs_dir}/topo_veto_board_regs.vh")
+file(RELATIVE_PATH board_top "${CMAKE_SOURCE_DIR}" "${TOPO_BOARD_TOP}")
+list(APPEND committed "${regs_header}" "${regs_dir}/topo_veto_board_regs.vh"
+  "${regs_dir}/topo_veto_board_inst.vh")
 string(REPLACE ";" "|" committed "${committed}")
 add_test(NAME provenance_comment_edits_change_nothing
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work
-    "-DCOMMITTED=${committed}" -DREGS=${regs_description}
+    "-DCOMMITTED=${committed}" -DREGS=${regs_description} -DBOARD_TOP=${board_top}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/comment_edits_change_nothing.cmake)
 # COST (its run time in seconds): started early by ctest -j (a nested build of the generators).
 set_tests_properties(provenance_comment_edits_change_nothing PROPERTIES TIMEOUT 900

@@ -2,13 +2,17 @@
 #       -P comment_edits_change_nothing.cmake
 #
 # COMMITTED: the committed generated files, relative to the source tree (each written by the
-# build into rtl_generated/ under its own name). REGS: the register description, relative too.
+# build into rtl_generated/ or board_generated/ under its own name). REGS: the register
+# description, BOARD_TOP the board top (whose port list the board's instance include is
+# written from), relative too.
 # 1. A copy of the source tree, with a comment added to the kernel, the configuration, the
-#    generators' sources (topo-rtlgen, topo-romgen, topo-regmap) and a line to README.md.
+#    generators' sources (topo-rtlgen, topo-romgen, topo-regmap), the board top and a line to
+#    README.md.
 # 2. A build of the copy (the generated files only): every one equals the committed file.
-# 3. One table entry and one reset value changed in the copy: the same build now writes cores
-#    and register files that differ from the committed ones (the up-to-date tests would fail).
-foreach(var SOURCE WORK COMMITTED REGS)
+# 3. One table entry, one reset value and one port's description changed in the copy: the same
+#    build now writes cores, register files and the board's instance include that differ from
+#    the committed ones (the up-to-date tests would fail).
+foreach(var SOURCE WORK COMMITTED REGS BOARD_TOP)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "-D${var}=... is required")
   endif()
@@ -65,6 +69,7 @@ foreach(file ${edited})
   append(${file} "\n// A comment-only edit (tests/provenance).\n")
 endforeach()
 append(README.md "\nA line of prose added by tests/provenance.\n")
+append(${BOARD_TOP} "\n// A comment-only edit (tests/provenance).\n")
 
 # 2. The generated files equal the committed ones.
 run(${CMAKE_COMMAND} -S "${copy}" -B "${build}" -DCMAKE_BUILD_TYPE=Debug)
@@ -72,10 +77,14 @@ run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_regs_ge
 function(compare expect_same)
   foreach(file ${committed})
     get_filename_component(name "${file}" NAME)
-    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${build}/rtl_generated/${name}"
-                            "${SOURCE}/${file}" RESULT_VARIABLE differs)
+    set(written "${build}/rtl_generated/${name}")
+    if(NOT EXISTS "${written}")
+      set(written "${build}/board_generated/${name}")
+    endif()
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${written}" "${SOURCE}/${file}"
+                    RESULT_VARIABLE differs)
     if(expect_same AND differs)
-      message(FATAL_ERROR "${file} changed after a comment-only edit (see ${build}/rtl_generated/${name})")
+      message(FATAL_ERROR "${file} changed after a comment-only edit (see ${written})")
     elseif(NOT expect_same AND NOT differs)
       message(FATAL_ERROR "${file} is unchanged after a change of the tables and of a reset value")
     endif()
@@ -86,6 +95,8 @@ compare(TRUE)
 # 3. A table entry (bin 19-49, MAGIC-I 0 no longer pairs with MAGIC-II 2) and a reset value.
 edit(tables/selection.txt "\n19-49     0 : 0, 1, 2\n" "\n19-49     0 : 0, 1\n")
 edit(${REGS} "m1_delay reset 0 " "m1_delay reset 1 ")
+# ... and a port's description in the board top's port list (its instance include follows).
+edit(${BOARD_TOP} "// board clock, " "// the board clock, ")
 run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_regs_generated)
 compare(FALSE)
 message(STATUS "comment edits changed no generated file; a table and a reset value did")

@@ -55,8 +55,8 @@ module topo_veto_board (
   reg         az_strobe_q;  // AZ was written in the previous cycle (with az_turn_q new)
 
   // The register map (generated), first part: Reg<Name>Addr, Reg<Name><Field>Lsb / Width /
-  // Reset, and the write decode regs_wr_<name>. (The second part, the read regions, is
-  // included before the read multiplexer.)
+  // Reset, and the write decode regs_wr_<name>. (The core's slow-control inputs are included
+  // at the core, the read regions before the read multiplexer.)
   `include "topo_veto_board_regs.vh"
 
   // The bus, registered on the way in, in two stages (_p_q, then _q). Each register's load
@@ -162,18 +162,14 @@ module topo_veto_board (
   assign core_rst_i        = rst;
   assign core_m1_l1_i      = {m1_fall[0], m1_rise[0]};
   assign core_m1_mc_i      = {m1_fall[NumMc:1], m1_rise[NumMc:1]};
-  assign core_m1_delay_i   = m1_delay_q;
   assign core_m2_l1_i      = {m2_fall[0], m2_rise[0]};
   assign core_m2_mc_i      = {m2_fall[NumMc:1], m2_rise[NumMc:1]};
-  assign core_m2_delay_i   = m2_delay_q;
-  assign core_az_turn_i    = az_turn_q;
-  assign core_az_valid_i   = az_valid_q;
-  assign core_mode_i       = mode_q;
-  assign core_m1_mask_i    = m1_mask_q;
-  assign core_m2_mask_i    = m2_mask_q;
-  assign core_az_strobe_i  = az_strobe_q;
-  assign core_az_timeout_i = az_timeout_q;
   assign veto_o            = core_veto_o;
+  // The slow-control inputs, each from the register that holds it (the register map, from the
+  // `core` and `pulse` of the description).
+`define TOPO_VETO_BOARD_REGS_CORE
+`include "topo_veto_board_regs.vh"
+`undef TOPO_VETO_BOARD_REGS_CORE
 `define TOPO_CORE_PREFIXED
 `include "topo_veto_core_200mhz_inst.vh"
 

@@ -1,19 +1,90 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-regmap, from the register description.
 // Inputs (SHA-256):
-//   79a4359f5e0a6d074760b9fb37fe6c26d4dad6c6a88ecfcba72d2a326372e8ff  rtl/topo_veto_board_regs.txt
+//   882168f102d4c1edd5107d19521fcc0a5ea88287d986fed1f7143d106bcfffd3  board/topo_veto_board_regs.txt
+//   fe132a24a8f293a1d45eb960b2d282edee28600d3e832bf5a3c8364e609d8584  mode codes (their values, one 'name code' line each)
 //
-// The board's register map, included twice by rtl/topo_veto_board.v: at the top, the
-// addresses, fields and reset values (parameters) and the bus's write decode; with
-// TOPO_VETO_BOARD_REGS_READ defined, before its read multiplexer (after every signal
-// named here is declared), each read region's one-hot group decode and its readable
-// values by address (every signal named here is the board top's).
+// The board's register map, included three times by board/topo_veto_board.v: at the
+// top, the addresses, fields and reset values (parameters) and the bus's write decode;
+// with TOPO_VETO_BOARD_REGS_CORE defined, after the core's core_<port> wires, the core's
+// slow-control inputs from the registers that hold them; with TOPO_VETO_BOARD_REGS_READ
+// defined, before its read multiplexer (after every signal named here is declared), each
+// read region's one-hot group decode and its readable values by address (every signal
+// named here is the board top's).
 // Bus: 7-bit word addresses, 32-bit data; a write takes effect 3 edges after it is presented, a read
 // returns 5 cycles after its address.
 // A bench that defines TOPO_VETO_BOARD_REGS_PARAMS_ONLY before including it (and undefines
 // it after) gets the parameters alone.
 
-`ifndef TOPO_VETO_BOARD_REGS_READ
+`ifdef TOPO_VETO_BOARD_REGS_CORE
+
+// The core's slow-control inputs: each from the register (field) that holds it.
+assign core_az_turn_i = az_turn_q;  // AZ.az_turn
+assign core_az_valid_i = az_valid_q;  // AZ.az_valid
+assign core_az_strobe_i = az_strobe_q;  // a write of AZ
+assign core_mode_i = mode_q;  // MODE.mode
+assign core_m1_delay_i = m1_delay_q;  // DELAY.m1_delay
+assign core_m2_delay_i = m2_delay_q;  // DELAY.m2_delay
+assign core_m1_mask_i = m1_mask_q;  // MASK_M1.mask
+assign core_m2_mask_i = m2_mask_q;  // MASK_M2.mask
+assign core_az_timeout_i = az_timeout_q;  // AZ_TIMEOUT.timeout_ms
+
+`elsif TOPO_VETO_BOARD_REGS_READ
+
+/* verilator lint_off UNUSEDPARAM */
+// Read: per region, whether reg_addr_i lies in its group g (one-hot, all zero for an
+// address outside the region), and the readable values by address, the value at
+// base + k in bits [W*k +: W] (0 where nothing is read).
+localparam integer RegsLoGroups = 4;  // 0x00 .. 0x0f: the single registers
+localparam integer RegsLoWidth = 32;  // bits of each value
+wire [3:0] regs_lo_group_hit;
+assign regs_lo_group_hit[0] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h0);
+assign regs_lo_group_hit[1] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h1);
+assign regs_lo_group_hit[2] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h2);
+assign regs_lo_group_hit[3] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h3);
+wire [32*16-1:0] regs_lo_table = {
+  32'h0,  // 0x0f nothing
+  32'h0,  // 0x0e nothing
+  32'h0,  // 0x0d nothing
+  {31'h0, core_az_stale_o},  // 0x0c STATUS
+  {16'h0, az_timeout_q},  // 0x0b AZ_TIMEOUT
+  {13'h0, m2_mask_q},  // 0x0a MASK_M2
+  {13'h0, m1_mask_q},  // 0x09 MASK_M1
+  {13'h0, last_m2_q},  // 0x08 LAST_M2
+  {13'h0, last_m1_q},  // 0x07 LAST_M1
+  {vetoed_count},  // 0x06 VETOED
+  {accepted_count},  // 0x05 ACCEPTED
+  {pairs_count},  // 0x04 PAIRS
+  32'h0,  // 0x03 CLEAR (wo, reads 0)
+  {24'h0, m2_delay_q, m1_delay_q},  // 0x02 DELAY
+  {30'h0, mode_q},  // 0x01 MODE
+  {15'h0, az_valid_q, az_turn_q}  // 0x00 AZ
+};
+localparam integer RegsMcM1Groups = 5;  // 0x20 .. 0x33: MC_M1
+localparam integer RegsMcM1Width = 16;  // bits of each value
+wire [4:0] regs_mc_m1_group_hit;
+assign regs_mc_m1_group_hit[0] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h0);
+assign regs_mc_m1_group_hit[1] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h1);
+assign regs_mc_m1_group_hit[2] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h2);
+assign regs_mc_m1_group_hit[3] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h3);
+assign regs_mc_m1_group_hit[4] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h4);
+wire [16*20-1:0] regs_mc_m1_table = {
+  16'h0, m1_mc_count  // MC_M1[18] (top) .. [0]
+};
+localparam integer RegsMcM2Groups = 5;  // 0x40 .. 0x53: MC_M2
+localparam integer RegsMcM2Width = 16;  // bits of each value
+wire [4:0] regs_mc_m2_group_hit;
+assign regs_mc_m2_group_hit[0] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h0);
+assign regs_mc_m2_group_hit[1] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h1);
+assign regs_mc_m2_group_hit[2] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h2);
+assign regs_mc_m2_group_hit[3] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h3);
+assign regs_mc_m2_group_hit[4] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h4);
+wire [16*20-1:0] regs_mc_m2_table = {
+  16'h0, m2_mc_count  // MC_M2[18] (top) .. [0]
+};
+/* verilator lint_on UNUSEDPARAM */
+
+`else  // the parameters and the write decode
 
 /* verilator lint_off UNUSEDPARAM */  // the whole map, whether the board top uses it or not
 localparam integer RegsAddrBits = 7;  // word address bits
@@ -139,59 +210,4 @@ wire regs_wr_az_timeout = (reg_addr_i == RegAzTimeoutAddr);
 
 `endif  // TOPO_VETO_BOARD_REGS_PARAMS_ONLY
 
-`else  // TOPO_VETO_BOARD_REGS_READ
-
-/* verilator lint_off UNUSEDPARAM */
-// Read: per region, whether reg_addr_i lies in its group g (one-hot, all zero for an
-// address outside the region), and the readable values by address, the value at
-// base + k in bits [W*k +: W] (0 where nothing is read).
-localparam integer RegsLoGroups = 4;  // 0x00 .. 0x0f: the single registers
-localparam integer RegsLoWidth = 32;  // bits of each value
-wire [3:0] regs_lo_group_hit;
-assign regs_lo_group_hit[0] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h0);
-assign regs_lo_group_hit[1] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h1);
-assign regs_lo_group_hit[2] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h2);
-assign regs_lo_group_hit[3] = (reg_addr_i[6:4] == 3'h0) && (reg_addr_i[3:2] == 2'h3);
-wire [32*16-1:0] regs_lo_table = {
-  32'h0,  // 0x0f nothing
-  32'h0,  // 0x0e nothing
-  32'h0,  // 0x0d nothing
-  {31'h0, core_az_stale_o},  // 0x0c STATUS
-  {16'h0, az_timeout_q},  // 0x0b AZ_TIMEOUT
-  {13'h0, m2_mask_q},  // 0x0a MASK_M2
-  {13'h0, m1_mask_q},  // 0x09 MASK_M1
-  {13'h0, last_m2_q},  // 0x08 LAST_M2
-  {13'h0, last_m1_q},  // 0x07 LAST_M1
-  {vetoed_count},  // 0x06 VETOED
-  {accepted_count},  // 0x05 ACCEPTED
-  {pairs_count},  // 0x04 PAIRS
-  32'h0,  // 0x03 CLEAR (wo, reads 0)
-  {24'h0, m2_delay_q, m1_delay_q},  // 0x02 DELAY
-  {30'h0, mode_q},  // 0x01 MODE
-  {15'h0, az_valid_q, az_turn_q}  // 0x00 AZ
-};
-localparam integer RegsMcM1Groups = 5;  // 0x20 .. 0x33: MC_M1
-localparam integer RegsMcM1Width = 16;  // bits of each value
-wire [4:0] regs_mc_m1_group_hit;
-assign regs_mc_m1_group_hit[0] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h0);
-assign regs_mc_m1_group_hit[1] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h1);
-assign regs_mc_m1_group_hit[2] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h2);
-assign regs_mc_m1_group_hit[3] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h3);
-assign regs_mc_m1_group_hit[4] = (reg_addr_i[6:5] == 2'h1) && (reg_addr_i[4:2] == 3'h4);
-wire [16*20-1:0] regs_mc_m1_table = {
-  16'h0, m1_mc_count  // MC_M1[18] (top) .. [0]
-};
-localparam integer RegsMcM2Groups = 5;  // 0x40 .. 0x53: MC_M2
-localparam integer RegsMcM2Width = 16;  // bits of each value
-wire [4:0] regs_mc_m2_group_hit;
-assign regs_mc_m2_group_hit[0] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h0);
-assign regs_mc_m2_group_hit[1] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h1);
-assign regs_mc_m2_group_hit[2] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h2);
-assign regs_mc_m2_group_hit[3] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h3);
-assign regs_mc_m2_group_hit[4] = (reg_addr_i[6:5] == 2'h2) && (reg_addr_i[4:2] == 3'h4);
-wire [16*20-1:0] regs_mc_m2_table = {
-  16'h0, m2_mc_count  // MC_M2[18] (top) .. [0]
-};
-/* verilator lint_on UNUSEDPARAM */
-
-`endif  // TOPO_VETO_BOARD_REGS_READ
+`endif

@@ -1,9 +1,10 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-regmap, from the register description.
 // Inputs (SHA-256):
-//   79a4359f5e0a6d074760b9fb37fe6c26d4dad6c6a88ecfcba72d2a326372e8ff  rtl/topo_veto_board_regs.txt
+//   882168f102d4c1edd5107d19521fcc0a5ea88287d986fed1f7143d106bcfffd3  board/topo_veto_board_regs.txt
+//   fe132a24a8f293a1d45eb960b2d282edee28600d3e832bf5a3c8364e609d8584  mode codes (their values, one 'name code' line each)
 //
-// The board's slow-control registers (rtl/topo_veto_board.v) for slow-control software
+// The board's slow-control registers (board/topo_veto_board.v) for slow-control software
 // and tests: addresses, fields (shift, width, mask), reset values, named field values
 // and encoders/decoders. Standalone: the standard library only.
 #pragma once
@@ -232,6 +233,58 @@ inline constexpr std::uint32_t reset = 0x00000000;
 inline constexpr std::uint32_t bits = 0x0000ffff;
 inline constexpr Field count{0, 16};  // [15:0] 16-bit, saturating; reset 0
 }  // namespace mc_m2
+
+// The core's slow-control inputs as the registers drive them, for benches that model
+// the board top's registers (sim/include/topo/board_interface.def names the inputs):
+// Held has a member per held input, Pulses one per pulse input, each named as the
+// reference's field. Templates, so that the header stays standalone.
+
+// Every held input at the reset value of the field that holds it.
+template <class Held>
+constexpr void reset_core_controls(Held& held) {
+  held.az_turn = static_cast<decltype(held.az_turn)>(az::az_turn.decode(az::reset));
+  held.az_valid = static_cast<decltype(held.az_valid)>(az::az_valid.decode(az::reset));
+  held.mode = static_cast<decltype(held.mode)>(mode::mode.decode(mode::reset));
+  held.m1_delay = static_cast<decltype(held.m1_delay)>(delay::m1_delay.decode(delay::reset));
+  held.m2_delay = static_cast<decltype(held.m2_delay)>(delay::m2_delay.decode(delay::reset));
+  held.m1_mask = static_cast<decltype(held.m1_mask)>(mask_m1::mask.decode(mask_m1::reset));
+  held.m2_mask = static_cast<decltype(held.m2_mask)>(mask_m2::mask.decode(mask_m2::reset));
+  held.az_timeout_ms = static_cast<decltype(held.az_timeout_ms)>(az_timeout::timeout_ms.decode(az_timeout::reset));
+}
+
+// A write of `data` to `addr` as it reaches the core: the held inputs of the register's
+// fields take their new values, its pulse input (if any) is raised; any other address
+// changes nothing.
+template <class Held, class Pulses>
+constexpr void apply_core_write(Held& held, Pulses& pulses, std::uint32_t addr,
+                                std::uint32_t data) {
+  switch (addr) {
+    case az::addr:
+      held.az_turn = static_cast<decltype(held.az_turn)>(az::az_turn.decode(data));
+      held.az_valid = static_cast<decltype(held.az_valid)>(az::az_valid.decode(data));
+      pulses.az_strobe = true;
+      break;
+    case mode::addr:
+      held.mode = static_cast<decltype(held.mode)>(mode::mode.decode(data));
+      break;
+    case delay::addr:
+      held.m1_delay = static_cast<decltype(held.m1_delay)>(delay::m1_delay.decode(data));
+      held.m2_delay = static_cast<decltype(held.m2_delay)>(delay::m2_delay.decode(data));
+      break;
+    case mask_m1::addr:
+      held.m1_mask = static_cast<decltype(held.m1_mask)>(mask_m1::mask.decode(data));
+      break;
+    case mask_m2::addr:
+      held.m2_mask = static_cast<decltype(held.m2_mask)>(mask_m2::mask.decode(data));
+      break;
+    case az_timeout::addr:
+      held.az_timeout_ms = static_cast<decltype(held.az_timeout_ms)>(az_timeout::timeout_ms.decode(data));
+      break;
+    default:
+      break;
+  }
+  static_cast<void>(pulses);
+}
 
 // Every register, in address order.
 inline constexpr Register registers[] = {
