@@ -4,10 +4,10 @@
 
 set(topo_documented_tools
   topo-cosim topo-bench-cosim topo-tables topo-sim topo-filter topo-derive topo-showers
-  topo-romgen topo-rtlgen topo-regmap topo-synth-report)
+  topo-romgen topo-rtlgen topo-regmap topo-formal-ref topo-synth-report)
 list(JOIN topo_documented_tools "," topo_tool_names)
 # Executables of the tests, not tools: they may sit beside the tools without a section.
-set(topo_test_helpers topo-formal-ref,topo-hls-test-gen,topo-hls-random-kernel)
+set(topo_test_helpers topo-hls-test-gen,topo-hls-random-kernel)
 set(topo_docs_args -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DTOOL_NAMES=${topo_tool_names}
   -DTOOLS_INTERNAL=${topo_test_helpers})
 foreach(tool ${topo_documented_tools})

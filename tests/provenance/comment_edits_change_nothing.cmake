@@ -29,7 +29,8 @@ function(run)
 endfunction()
 
 # The copy: everything but the version control and build folders.
-file(REMOVE_RECURSE "${copy}")
+# A fresh copy and a fresh build: nothing left from an earlier run (or layout) may answer.
+file(REMOVE_RECURSE "${copy}" "${build}")
 file(MAKE_DIRECTORY "${copy}")
 file(GLOB entries LIST_DIRECTORIES true "${SOURCE}/*" "${SOURCE}/.ci")
 foreach(entry ${entries})

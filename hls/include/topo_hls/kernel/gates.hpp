@@ -45,7 +45,7 @@ inline B<N> pack(const B<1>* b) {
 // The OR of all terms, computed apart (OR-ed into a sum as they were computed, the native
 // build's muxes waited for each other: a chain of conditional moves that made the decision's
 // row OR a third of its step). Natively a loop; recorded, a balanced tree (the netlist, and so
-// the placement measured in rtl/synth/README.md, is that of the tree).
+// the placement measured in board/synth/README.md, is that of the tree).
 template <template <int> class B, int W, std::size_t N>
 inline B<W> or_tree(std::array<B<W>, N> terms) {
   if constexpr (runs_natively<B>) {
