@@ -91,6 +91,7 @@ class BoardBench {
     if (rst) {
       reset_controls();
       pending_.clear();
+      counts_ = {};  // the board's reset clears the counters and captures
     }
     Pulses pulses;
     while (!pending_.empty() && pending_.front().edge <= cycle_) {
@@ -110,7 +111,13 @@ class BoardBench {
       }
       counts_.last_m1 = want.decision_m1;
       counts_.last_m2 = want.decision_m2;
+      decisions_.push_back(cycle_);
     }
+    // CLEAR (bit 0) presented in this cycle: the counters and captures hold the decisions of
+    // the steps after this one only (the register description's CLEAR: a decision in this
+    // very cycle is cleared with the rest).
+    if (bus_we_ && bus_addr_ == regs::clear::addr && regs::clear::clear.decode(bus_wdata_))
+      counts_ = {};
     stale_.push_back(want.az_stale);
 
     // The board: bus, reset and the rise samples, then the rising edge.
@@ -178,6 +185,13 @@ class BoardBench {
   bool reference_stale(std::int64_t cycle) const { return stale_.at(static_cast<std::size_t>(cycle)); }
   const std::optional<std::string>& mismatch() const { return mismatch_; }
   const ReferenceCounts& reference_counts() const { return counts_; }
+  // The cycles whose rising edge gave a decision (the reference's decision_valid, out of reset).
+  const std::vector<std::int64_t>& decisions() const { return decisions_; }
+  // rst_ni for the following cycles: low (asserted) or high; the reference follows the board's
+  // reset synchronizer (released four edges after rst_ni rises).
+  void hold_reset(bool asserted) { rst_n_ = !asserted; }
+  // Whether the core is in reset at the next rising edge (rst_ni low or not yet released).
+  bool in_reset() const { return !rst_n_ || (rst_sync_ & 8u); }
   void clear_reference_counts() { counts_ = {}; }
   V& top() { return *top_; }
 
@@ -227,6 +241,7 @@ class BoardBench {
   std::vector<bool> stale_;
   std::optional<std::string> mismatch_;
   ReferenceCounts counts_;
+  std::vector<std::int64_t> decisions_;
 };
 
 }  // namespace topo::board_test

@@ -12,7 +12,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include TOPO_BOARD_MODEL_HEADER
@@ -401,13 +403,15 @@ TEST(BoardTriggerPath, ControlsChangedUnderTrafficStayInLockstep) {
 
 // --- Counters ------------------------------------------------------------------------------
 
-void expect_counters(Bench& b, const char* what) {
+void expect_counters(Bench& b, const char* what, bool captures = true) {
   const ReferenceCounts& want = b.reference_counts();
   EXPECT_EQ(b.read(regs::pairs::addr), want.pairs) << what;
   EXPECT_EQ(b.read(regs::accepted::addr), want.accepted) << what;
   EXPECT_EQ(b.read(regs::vetoed::addr), want.vetoed) << what;
-  EXPECT_EQ(b.read(regs::last_m1::addr), want.last_m1.to_ulong()) << what;
-  EXPECT_EQ(b.read(regs::last_m2::addr), want.last_m2.to_ulong()) << what;
+  if (captures) {
+    EXPECT_EQ(b.read(regs::last_m1::addr), want.last_m1.to_ulong()) << what;
+    EXPECT_EQ(b.read(regs::last_m2::addr), want.last_m2.to_ulong()) << what;
+  }
   for (std::uint32_t i = 0; i < regs::mc_m1::size; ++i) {
     EXPECT_EQ(b.read(regs::mc_m1::addr_of(i)), std::min<std::uint64_t>(want.m1[i], 0xffff))
         << what << ": MC_M1 " << i;
@@ -475,6 +479,166 @@ TEST(BoardCounters, MacrocellCountersSaturateAt16Bits) {
   EXPECT_EQ(b.read(regs::mc_m1::addr_of(f1)), 0xffffu);
   EXPECT_EQ(b.read(regs::mc_m2::addr_of(f2)), 0xffffu);
   expect_counters(b, "saturated");
+  expect_lockstep(b);
+}
+
+// CLEAR written while pairs are decided: a CLEAR presented in cycle t clears every decision up to
+// and including the one of cycle t's rising edge (the clear wins over a simultaneous count), the
+// decisions from cycle t + 1 on count (the bench's model, board_bench.hpp). Pairs every 25
+// cycles; CLEAR at every offset from 12 cycles before to 12 after the second pair's decision,
+// with a third pair after it or not (then LAST_M1 / LAST_M2 must read 0 or the second pair).
+// `only_offset`: run that offset alone, with no pair after it.
+void clear_during_traffic(bool captures_at_zero, std::optional<int> only_offset = {}) {
+  const auto [f1, f2] = far_pair();
+  const auto [r1, r2] = ring_only_pair(2);
+  ASSERT_GE(f1, 0);
+  ASSERT_GE(r1, 0);
+  Bench b(tables());
+  point(b, 2);
+  // The decision latency from the first L1 cycle.
+  const std::int64_t s = b.cycles();
+  coincidence(b, cell(f1), cell(f2), 0, 40);
+  ASSERT_EQ(b.decisions().size(), 1u);
+  const std::int64_t latency = b.decisions().back() - s;
+  const int period = 25;
+  std::mt19937 rng(23);
+  int rounds = 0;
+  for (int later_pairs = 0; later_pairs <= (only_offset ? 0 : 1); ++later_pairs) {
+    for (int offset = only_offset.value_or(-12); offset <= only_offset.value_or(12); ++offset) {
+      const int n_pairs = 2 + later_pairs;
+      const std::int64_t start = b.cycles();
+      const std::int64_t clear_at = start + period + latency + offset;
+      const std::size_t decided_before = b.decisions().size();
+      std::vector<std::pair<Pattern, Pattern>> pairs;
+      for (int p = 0; p < n_pairs; ++p) {
+        // A vetoed or an accepted pair, one or two macrocells per camera.
+        Pattern m1 = rng() % 2 ? cell(f1) : cell(r1);
+        Pattern m2 = rng() % 2 ? cell(f2) : cell(r2);
+        if (rng() % 3 == 0) m1.set(rng() % n_macrocells);
+        pairs.push_back({m1, m2});
+      }
+      for (std::int64_t c = start; c < start + n_pairs * period + latency + 20; ++c) {
+        const std::int64_t k = c - start;
+        const int p = static_cast<int>(k / period);
+        const bool on = p < n_pairs && k % period < 2;
+        if (c == clear_at) b.present_write(regs::clear::addr, regs::clear::encode(1));
+        b.cycle(on ? lines(true, pairs[p].first) : lines(false),
+                on ? lines(true, pairs[p].second) : lines(false));
+      }
+      ASSERT_EQ(b.decisions().size(), decided_before + n_pairs) << "offset " << offset;
+      ASSERT_EQ(b.decisions()[decided_before + 1], clear_at - offset) << "offset " << offset;
+      const std::string what = "CLEAR " + std::to_string(offset) + " cycles after the decision, " +
+                               std::to_string(later_pairs) + " pair(s) after it";
+      // The first pair is always cleared, the second counts when the CLEAR came before its
+      // decision's cycle, the third always counts.
+      const std::uint64_t want_pairs = static_cast<std::uint64_t>(later_pairs + (offset < 0));
+      EXPECT_EQ(b.reference_counts().pairs, want_pairs) << what;
+      expect_counters(b, what.c_str(), captures_at_zero || offset != 0 || later_pairs > 0);
+      ++rounds;
+    }
+  }
+  EXPECT_EQ(rounds, only_offset ? 1 : 50);
+  expect_lockstep(b);
+}
+
+// Every offset; the captures are left out for a CLEAR presented in the very cycle of the last
+// pair's decision (see the disabled test below).
+TEST(BoardCounters, ClearDuringTrafficWinsOverASimultaneousCount) { clear_during_traffic(false); }
+
+// That case: the counters drop the pair decided at the edge that samples the CLEAR, but the
+// board's captures (last_ld_q, aligned one cycle earlier than the counters' clear) load its
+// patterns after the clear, so LAST_M1 / LAST_M2 read them while PAIRS reads 0. Disabled until
+// the board top's capture clear is aligned with the counters' (reported with issue 24).
+TEST(BoardCounters, DISABLED_ClearWinsOverASimultaneousCapture) { clear_during_traffic(true, 0); }
+
+// rst_ni asserted at seeded random cycles during traffic (the lines keep moving through the
+// reset), for 1 to 6 cycles, with the reference reset as the board's synchronizer releases it:
+// the veto line in lockstep on every cycle; afterwards every register reads its reset value (the
+// counters and captures: the decisions since the reset, 0 when the traffic stopped with the
+// reset), and the board fails open until AZ is written again.
+TEST(BoardReset, ResetDuringTrafficInLockstep) {
+  ScenarioConfig sc;
+  sc.scenario = "gamma";
+  sc.events = 6000;
+  sc.seed = 24;
+  sc.l1_rate_m1_hz = 2e6;  // a pair every 100 cycles or so
+  sc.l1_rate_m2_hz = 2e6;
+  const Stimulus stim = generate_stimulus(sc, tables().geometry, CycleTiming::of<Board200>());
+  Sampler sampler(stim, Board200::period_ps);
+  const auto quiet = [](const TelescopeLines& t) {
+    return !t.rise.l1 && !t.fall.l1 && t.rise.mc.none() && t.fall.mc.none();
+  };
+  // The next cycle of traffic; false once the stimulus is over.
+  const auto traffic = [&](Bench& b) {
+    if (sampler.step() >= sampler.end_step()) return false;
+    const RawInputs in = sampler.next();
+    b.cycle(in.m1, in.m2);
+    return true;
+  };
+  // Traffic until both telescopes' lines are low (a pause cuts no pulse).
+  const auto to_quiet = [&](Bench& b) {
+    while (sampler.step() < sampler.end_step()) {
+      const RawInputs in = sampler.next();
+      b.cycle(in.m1, in.m2);
+      if (quiet(in.m1) && quiet(in.m2)) return;
+    }
+  };
+  const auto [f1, f2] = far_pair();
+  ASSERT_GE(f1, 0);
+  Bench b(tables());
+  std::mt19937 rng(24);
+  int resets = 0;
+  int counted_before = 0;  // resets with pairs counted before them
+  std::uint64_t decided_fail_open = 0;
+  for (int round = 0; round < 16 && sampler.step() < sampler.end_step(); ++round) {
+    // Controls away from their reset values, then traffic for a while.
+    point(b, 1 + round % 3);
+    b.write(regs::delay::addr, regs::delay::encode(rng() % 4, rng() % 4));
+    b.write(regs::mask_m1::addr, regs::mask_m1::encode(1u << (rng() % n_macrocells)));
+    b.write(regs::az_timeout::addr, regs::az_timeout::encode(500 + rng() % 1000));
+    b.idle(8);
+    const int before = 200 + static_cast<int>(rng() % 1500);
+    for (int i = 0; i < before; ++i) traffic(b);
+    // The reset, the lines moving on; traffic after the release or not.
+    counted_before += b.reference_counts().pairs > 0;
+    b.hold_reset(true);
+    const int low = 1 + static_cast<int>(rng() % 6);
+    for (int i = 0; i < low; ++i) traffic(b) || (b.cycle(), true);
+    b.hold_reset(false);
+    const std::int64_t released = b.cycles();
+    ++resets;
+    const bool traffic_after = round % 2 == 1;
+    if (traffic_after) {
+      for (int i = 0; i < 2000 + static_cast<int>(rng() % 2000); ++i) traffic(b);
+      to_quiet(b);
+    }
+    b.idle(60);
+    // Fail open: no veto since the reset, though the reference decided pairs (when traffic ran).
+    EXPECT_TRUE(b.veto_rises(released).empty()) << "round " << round << ": vetoed after reset";
+    EXPECT_EQ(b.reference_counts().vetoed, 0u) << "round " << round;
+    decided_fail_open += b.reference_counts().pairs;
+    if (!traffic_after) {
+      EXPECT_EQ(b.reference_counts().pairs, 0u) << "round " << round;
+    }
+    // Every register at its reset value, the counters and captures the reference's.
+    const std::string what = "round " + std::to_string(round) + ", after the reset";
+    for (const regs::Register& r : regs::registers) {
+      if (r.access == regs::Access::ro) continue;  // counters, captures, STATUS: below
+      const std::uint32_t want = r.access == regs::Access::wo ? 0 : r.reset;
+      EXPECT_EQ(b.read(r.addr), want) << what << ": " << r.name;
+    }
+    EXPECT_EQ(b.read(regs::status::addr), 0u) << what << ": STATUS";
+    expect_counters(b, what.c_str());
+    EXPECT_FALSE(coincidence(b, cell(f1), cell(f2))) << what << ": vetoed before AZ is written";
+    b.write(regs::az::addr, regs::az::encode(az_turn_of_bin(0), 1));
+    b.idle(8);
+    EXPECT_TRUE(coincidence(b, cell(f1), cell(f2))) << what << ": AZ written, no veto";
+    to_quiet(b);
+    if (::testing::Test::HasFailure()) break;
+  }
+  EXPECT_GE(resets, 12);
+  EXPECT_GE(counted_before, 12) << "resets that had counts to clear";
+  EXPECT_GT(decided_fail_open, 50u) << "pairs decided while failing open after a reset";
   expect_lockstep(b);
 }
 
