@@ -642,5 +642,64 @@ TEST(BoardReset, ResetDuringTrafficInLockstep) {
   expect_lockstep(b);
 }
 
+// The 32-bit counters past 2^19, read through the bus while counting: pairs as densely as the
+// busy time allows (one per busy_cycles), accepted and vetoed ones alternating, PAIRS, ACCEPTED
+// and VETOED read during every pair (each within one pair of the reference's count, never
+// going back) and exactly at the end. Every read-data bit that a register can drive with the
+// counts reached here (bits 0..19: PAIRS passes 2^19) is seen both 0 and 1; bits 20..31 are
+// driven only by the 32-bit counters past 2^20 and are seen 0.
+TEST(BoardCounters, CountersPast2To19ReadThroughTheBus) {
+  const AzCase c = az_case();
+  const auto [f1, f2] = far_pair();
+  ASSERT_GE(c.m1, 0);
+  ASSERT_GE(f1, 0);
+  Bench b(tables());
+  point(b, c.keep);  // (c.m1, c.m2) accepted, (f1, f2) vetoed
+  const int period = Board200::busy_cycles;
+  const std::uint64_t n = (1u << 19) + (1u << 16);
+  std::uint32_t seen_one = 0, seen_zero = 0;
+  const std::uint32_t addrs[3] = {regs::pairs::addr, regs::accepted::addr, regs::vetoed::addr};
+  std::uint32_t last[3] = {0, 0, 0};
+  std::uint64_t reads = 0, far_reads = 0;
+  for (std::uint64_t e = 0; e < n; ++e) {
+    const bool accept = e % 2 == 0;
+    const Pattern m1 = accept ? cell(c.m1) : cell(f1);
+    const Pattern m2 = accept ? cell(c.m2) : cell(f2);
+    for (int k = 0; k < period; ++k) {
+      if (k < 3) b.present(addrs[k]);
+      b.cycle(k == 0 ? lines(true, m1) : lines(false), k == 0 ? lines(true, m2) : lines(false));
+      const int r = k - static_cast<int>(regs::read_latency - 1);  // the read that returns now
+      if (r >= 0 && r < 3) {
+        const std::uint32_t v = b.rdata();
+        const ReferenceCounts& want = b.reference_counts();
+        const std::uint64_t ref = r == 0 ? want.pairs : r == 1 ? want.accepted : want.vetoed;
+        seen_one |= v;
+        seen_zero |= ~v;
+        ++reads;
+        if (v > ref || ref - v > 1 || v < last[r]) {
+          ++far_reads;
+          if (far_reads < 5)
+            ADD_FAILURE() << "pair " << e << ": " << (r == 0 ? "PAIRS" : r == 1 ? "ACCEPTED" : "VETOED")
+                          << " read " << v << ", after " << last[r] << ", reference " << ref;
+        }
+        last[r] = v;
+      }
+    }
+  }
+  b.idle(100);
+  const ReferenceCounts& want = b.reference_counts();
+  ASSERT_EQ(want.pairs, n);
+  ASSERT_EQ(want.accepted, n / 2);
+  EXPECT_EQ(b.read(regs::pairs::addr), n);
+  EXPECT_EQ(b.read(regs::accepted::addr), n / 2);
+  EXPECT_EQ(b.read(regs::vetoed::addr), n / 2);
+  EXPECT_EQ(far_reads, 0u) << "of " << reads << " reads during the run";
+  // Bits 0..19 seen both ways; 20..31 only 0.
+  EXPECT_EQ(seen_one, (1u << 20) - 1);
+  EXPECT_EQ(seen_zero, 0xffffffffu);
+  expect_counters(b, "past 2^19");
+  expect_lockstep(b);
+}
+
 }  // namespace
 }  // namespace topo::board_test
