@@ -17,7 +17,8 @@ function(topo_board_test name prefix regs_dir regs_file)
     DEPENDS "${regs_file}" "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz_inst.vh")
   add_executable(${name} test_board_regs.cpp)
   target_compile_definitions(${name} PRIVATE TOPO_BOARD_MODEL=${prefix}
-    "TOPO_BOARD_MODEL_HEADER=\"${prefix}.h\"")
+    "TOPO_BOARD_MODEL_HEADER=\"${prefix}.h\""
+    "TOPO_BOARD_MODEL_ROOT_HEADER=\"${prefix}___024root.h\"")
   target_link_libraries(${name} PRIVATE ${prefix}_model topo_tb topo_kernel topo_board_regs
     GTest::gtest_main)
   topo_warnings(${name})

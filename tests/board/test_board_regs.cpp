@@ -18,6 +18,7 @@
 #include <vector>
 
 #include TOPO_BOARD_MODEL_HEADER
+#include TOPO_BOARD_MODEL_ROOT_HEADER  // the counters' state, preloaded by one test
 #include "board_bench.hpp"
 #include "topo_tb/sampler.hpp"
 #include "topo_tb/stimulus.hpp"
@@ -645,10 +646,10 @@ TEST(BoardReset, ResetDuringTrafficInLockstep) {
 // The 32-bit counters past 2^19, read through the bus while counting: pairs as densely as the
 // busy time allows (one per busy_cycles), accepted and vetoed ones alternating, PAIRS, ACCEPTED
 // and VETOED read during every pair (each within one pair of the reference's count, never
-// going back) and exactly at the end. Every read-data bit that a register can drive with the
-// counts reached here (bits 0..19: PAIRS passes 2^19) is seen both 0 and 1; bits 20..31 are
-// driven only by the 32-bit counters past 2^20 and are seen 0.
-TEST(BoardCounters, CountersPast2To19ReadThroughTheBus) {
+// going back) and exactly at the end: bits 0..19 of the read data seen both 0 and 1. Bits 20..31
+// are driven by the 32-bit counters only (no other field reaches past bit 18): seen 1 after the
+// counters' state is preloaded near 2^32, counting on into saturation.
+TEST(BoardCounters, CountersPast2To19AndIntoSaturationThroughTheBus) {
   const AzCase c = az_case();
   const auto [f1, f2] = far_pair();
   ASSERT_GE(c.m1, 0);
@@ -698,6 +699,47 @@ TEST(BoardCounters, CountersPast2To19ReadThroughTheBus) {
   EXPECT_EQ(seen_one, (1u << 20) - 1);
   EXPECT_EQ(seen_zero, 0xffffffffu);
   expect_counters(b, "past 2^19");
+
+  // Bits 20..31 and the saturation at 2^32 - 1 through the bus: the three counters' segments
+  // preloaded near the top while idle (4 billion pairs are out of reach; the counter settles
+  // its carry flags and output alignment from its segments within a few idle cycles), then
+  // pairs on until all three saturate.
+  const std::uint32_t preload[3] = {0xffffff00u, 0xffffff80u, 0xffffff80u};
+  // (seg_d too: the model computed the next segments before this write, and idle they hold.)
+  auto& root = *b.top().rootp;
+  root.topo_veto_board__DOT__u_pairs__DOT__seg_q = preload[0];
+  root.topo_veto_board__DOT__u_pairs__DOT__seg_d = preload[0];
+  root.topo_veto_board__DOT__u_accepted__DOT__seg_q = preload[1];
+  root.topo_veto_board__DOT__u_accepted__DOT__seg_d = preload[1];
+  root.topo_veto_board__DOT__u_vetoed__DOT__seg_q = preload[2];
+  root.topo_veto_board__DOT__u_vetoed__DOT__seg_d = preload[2];
+  b.idle(20);
+  const ReferenceCounts at_preload = b.reference_counts();
+  const auto board_count = [&](int r) {
+    const ReferenceCounts& w = b.reference_counts();
+    const std::uint64_t since = r == 0   ? w.pairs - at_preload.pairs
+                                : r == 1 ? w.accepted - at_preload.accepted
+                                         : w.vetoed - at_preload.vetoed;
+    return std::min<std::uint64_t>(preload[r] + since, 0xffffffffu);
+  };
+  for (int r = 0; r < 3; ++r) EXPECT_EQ(b.read(addrs[r]), preload[r]) << "preloaded " << r;
+  for (std::uint64_t e = 0; e < 400; ++e) {
+    const bool accept = e % 2 == 0;
+    b.cycle(lines(true, accept ? cell(c.m1) : cell(f1)), lines(true, accept ? cell(c.m2) : cell(f2)));
+    b.idle(period - 1);
+    if (e % 8 == 0) {
+      b.idle(20);
+      for (int r = 0; r < 3; ++r) {
+        const std::uint32_t v = b.read(addrs[r]);
+        seen_one |= v;
+        seen_zero |= ~v;
+        EXPECT_EQ(v, board_count(r)) << "register " << r << " after " << e + 1 << " pairs";
+      }
+    }
+  }
+  b.idle(100);
+  for (int r = 0; r < 3; ++r) EXPECT_EQ(b.read(addrs[r]), 0xffffffffu) << "saturated " << r;
+  EXPECT_EQ(seen_one, 0xffffffffu) << "every read-data bit seen 1";
   expect_lockstep(b);
 }
 
