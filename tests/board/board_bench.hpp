@@ -18,7 +18,9 @@
 //     from the board's insides, so a write that lands in the wrong register shows as a
 //     difference.
 // After every rising edge the board's veto_o is compared with the reference's veto; the first
-// difference is kept (mismatch()).
+// difference is kept (mismatch()). The reference's decisions are counted as the board's counters
+// count them (reference_counts()): none while the core is in reset, and a CLEAR presented in
+// cycle k leaves only the decisions of the rising edges after k's.
 #pragma once
 
 #include <verilated.h>
