@@ -1,7 +1,7 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-regmap, from the register description.
 // Inputs (SHA-256):
-//   882168f102d4c1edd5107d19521fcc0a5ea88287d986fed1f7143d106bcfffd3  board/topo_veto_board_regs.txt
+//   fc34d3ba4ec4d24d242fe63c995a6d9a1688bdcccfe08ba947c5b43ad589c43e  board/topo_veto_board_regs.txt
 //   fe132a24a8f293a1d45eb960b2d282edee28600d3e832bf5a3c8364e609d8584  mode codes (their values, one 'name code' line each)
 //
 // The board's slow-control registers (board/topo_veto_board.v) for slow-control software
@@ -104,7 +104,7 @@ inline constexpr std::uint32_t addr = 0x03;
 inline constexpr Access access = Access::wo;
 inline constexpr std::uint32_t reset = 0x00000000;
 inline constexpr std::uint32_t bits = 0x00000001;
-inline constexpr Field clear{0, 1};  // [0] write 1: clear every counter and LAST_M1, LAST_M2; reset 0
+inline constexpr Field clear{0, 1};  // [0] write 1: clear every counter and LAST_M1, LAST_M2 of the pairs decided up to the clock edge that takes the write, one decided at that edge too (the clear wins); later pairs count; reset 0
 // The word that sets every field (each checked against its width).
 constexpr std::uint32_t encode(std::uint32_t clear_value) {
   return clear.encode(clear_value);

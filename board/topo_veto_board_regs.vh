@@ -1,7 +1,7 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-regmap, from the register description.
 // Inputs (SHA-256):
-//   882168f102d4c1edd5107d19521fcc0a5ea88287d986fed1f7143d106bcfffd3  board/topo_veto_board_regs.txt
+//   fc34d3ba4ec4d24d242fe63c995a6d9a1688bdcccfe08ba947c5b43ad589c43e  board/topo_veto_board_regs.txt
 //   fe132a24a8f293a1d45eb960b2d282edee28600d3e832bf5a3c8364e609d8584  mode codes (their values, one 'name code' line each)
 //
 // The board's register map, included three times by board/topo_veto_board.v: at the
@@ -123,7 +123,7 @@ localparam [3:0] RegDelayM2DelayReset = 4'h0;
 // CLEAR (0x03, wo): clear the counters and captures (reads 0)
 localparam [6:0] RegClearAddr = 7'h03;
 localparam [31:0] RegClearReset = 32'h0;
-localparam integer RegClearClearLsb = 0;  // [0] clear: write 1: clear every counter and LAST_M1, LAST_M2
+localparam integer RegClearClearLsb = 0;  // [0] clear: write 1: clear every counter and LAST_M1, LAST_M2 of the pairs decided up to the clock edge that takes the write, one decided at that edge too (the clear wins); later pairs count
 localparam integer RegClearClearWidth = 1;
 localparam [0:0] RegClearClearReset = 1'h0;
 // PAIRS (0x04, ro): decided pairs

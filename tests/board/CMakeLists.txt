@@ -44,7 +44,9 @@ add_custom_command(
   COMMENT "Writing a broken register map (MASK_M1 and MASK_M2 swapped) for tests/board"
   VERBATIM)
 topo_board_test(test_board_regs_swap_decode Vtopo_veto_board_swap_decode "${swap_dir}" "${swap_vh}")
-add_test(NAME board_regs_detects_swap_decode COMMAND test_board_regs_swap_decode)
+# (Without the 2^19-pair counter test: it runs seconds and cannot see two swapped masks.)
+add_test(NAME board_regs_detects_swap_decode COMMAND test_board_regs_swap_decode
+  --gtest_filter=-BoardCounters.CountersPast2To19AndIntoSaturationThroughTheBus)
 set_tests_properties(board_regs_detects_swap_decode PROPERTIES LABELS board
   PASS_REGULAR_EXPRESSION "\\[  FAILED  \\] BoardTriggerPath\\.MasksTakeEffect")
 
