@@ -491,11 +491,11 @@ TEST(BoardCounters, MacrocellCountersSaturateAt16Bits) {
 // `only_offset`: run that offset alone, with no pair after it.
 void clear_during_traffic(bool captures_at_zero, std::optional<int> only_offset = {}) {
   const auto [f1, f2] = far_pair();
-  const auto [r1, r2] = ring_only_pair(2);
+  const AzCase a = az_case();
   ASSERT_GE(f1, 0);
-  ASSERT_GE(r1, 0);
+  ASSERT_GE(a.m1, 0);
   Bench b(tables());
-  point(b, 2);
+  point(b, a.keep);  // (a.m1, a.m2) accepted, (f1, f2) vetoed
   // The decision latency from the first L1 cycle.
   const std::int64_t s = b.cycles();
   coincidence(b, cell(f1), cell(f2), 0, 40);
@@ -504,6 +504,7 @@ void clear_during_traffic(bool captures_at_zero, std::optional<int> only_offset 
   const int period = 25;
   std::mt19937 rng(23);
   int rounds = 0;
+  std::uint64_t accepted = 0, vetoed = 0;  // counted after the CLEAR, over the rounds
   for (int later_pairs = 0; later_pairs <= (only_offset ? 0 : 1); ++later_pairs) {
     for (int offset = only_offset.value_or(-12); offset <= only_offset.value_or(12); ++offset) {
       const int n_pairs = 2 + later_pairs;
@@ -513,8 +514,9 @@ void clear_during_traffic(bool captures_at_zero, std::optional<int> only_offset 
       std::vector<std::pair<Pattern, Pattern>> pairs;
       for (int p = 0; p < n_pairs; ++p) {
         // A vetoed or an accepted pair, one or two macrocells per camera.
-        Pattern m1 = rng() % 2 ? cell(f1) : cell(r1);
-        Pattern m2 = rng() % 2 ? cell(f2) : cell(r2);
+        const bool veto = rng() % 2;
+        Pattern m1 = veto ? cell(f1) : cell(a.m1);
+        const Pattern m2 = veto ? cell(f2) : cell(a.m2);
         if (rng() % 3 == 0) m1.set(rng() % n_macrocells);
         pairs.push_back({m1, m2});
       }
@@ -535,10 +537,16 @@ void clear_during_traffic(bool captures_at_zero, std::optional<int> only_offset 
       const std::uint64_t want_pairs = static_cast<std::uint64_t>(later_pairs + (offset < 0));
       EXPECT_EQ(b.reference_counts().pairs, want_pairs) << what;
       expect_counters(b, what.c_str(), captures_at_zero || offset != 0 || later_pairs > 0);
+      accepted += b.reference_counts().accepted;
+      vetoed += b.reference_counts().vetoed;
       ++rounds;
     }
   }
   EXPECT_EQ(rounds, only_offset ? 1 : 50);
+  if (!only_offset) {
+    EXPECT_GT(accepted, 5u) << "accepted pairs counted after a CLEAR";
+    EXPECT_GT(vetoed, 5u) << "vetoed pairs counted after a CLEAR";
+  }
   expect_lockstep(b);
 }
 
@@ -604,7 +612,9 @@ TEST(BoardReset, ResetDuringTrafficInLockstep) {
     counted_before += b.reference_counts().pairs > 0;
     b.hold_reset(true);
     const int low = 1 + static_cast<int>(rng() % 6);
-    for (int i = 0; i < low; ++i) traffic(b) || (b.cycle(), true);
+    for (int i = 0; i < low; ++i) {
+      if (!traffic(b)) b.cycle();
+    }
     b.hold_reset(false);
     const std::int64_t released = b.cycles();
     ++resets;
