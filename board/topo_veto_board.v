@@ -223,11 +223,13 @@ module topo_veto_board (
 
   // Captures: the decided pair's patterns go through two registers (_p_q, _d_q), then are
   // loaded when last_we_q (a flip-flop; an AND-OR hold, not an enable, see above); on a clear
-  // (aligned with last_we_q) zeros are loaded: the clear wins.
+  // zeros are loaded: the clear wins. The clear comes through last_clr_q, aligned with the
+  // counters' cnt_clr_q, so that both drop the same decisions.
   reg        last_we_p_q;  // a decision or a clear (stage 1)
   reg        last_we_q;    // a decision or a clear two cycles ago
-  reg        last_ld_q;    // a decision and no clear two cycles ago (not cnt_clr_q itself:
-                           // that one is on a global buffer, slow to reach a LUT input)
+  reg        last_clr_q;   // cnt_clr_q's twin for the captures (cnt_clr_q itself is on a
+                           // global buffer, slow to reach a LUT input)
+  reg        last_ld_q;    // a decision and no clear two cycles ago
   reg [18:0] last_m1_p_q;  // the MAGIC-I pattern of that decision (stage 1)
   reg [18:0] last_m2_p_q;  // the MAGIC-II pattern of that decision (stage 1)
   reg [18:0] last_m1_d_q;  // the MAGIC-I pattern of that decision
@@ -235,13 +237,14 @@ module topo_veto_board (
   reg [18:0] last_m1_q;    // patterns of the last decided pair
   reg [18:0] last_m2_q;
   always @(posedge clk_i) begin
-    last_we_p_q <= core_decision_valid_o | cnt_clr_p_d;
+    last_we_p_q <= core_decision_valid_o | cnt_clr_p_q;
     last_m1_p_q <= core_decision_m1_o;
     last_m2_p_q <= core_decision_m2_o;
     last_we_q   <= last_we_p_q;
     last_m1_d_q <= last_m1_p_q;
     last_m2_d_q <= last_m2_p_q;
-    last_ld_q   <= last_we_p_q & ~cnt_clr_p_q;
+    last_clr_q  <= cnt_clr_p_q;
+    last_ld_q   <= last_we_p_q & ~last_clr_q;
     last_m1_q <= (last_m1_d_q & {19{last_ld_q}}) | (last_m1_q & {19{~last_we_q}});
     last_m2_q <= (last_m2_d_q & {19{last_ld_q}}) | (last_m2_q & {19{~last_we_q}});
   end

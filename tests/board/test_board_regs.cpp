@@ -404,15 +404,13 @@ TEST(BoardTriggerPath, ControlsChangedUnderTrafficStayInLockstep) {
 
 // --- Counters ------------------------------------------------------------------------------
 
-void expect_counters(Bench& b, const char* what, bool captures = true) {
+void expect_counters(Bench& b, const char* what) {
   const ReferenceCounts& want = b.reference_counts();
   EXPECT_EQ(b.read(regs::pairs::addr), want.pairs) << what;
   EXPECT_EQ(b.read(regs::accepted::addr), want.accepted) << what;
   EXPECT_EQ(b.read(regs::vetoed::addr), want.vetoed) << what;
-  if (captures) {
-    EXPECT_EQ(b.read(regs::last_m1::addr), want.last_m1.to_ulong()) << what;
-    EXPECT_EQ(b.read(regs::last_m2::addr), want.last_m2.to_ulong()) << what;
-  }
+  EXPECT_EQ(b.read(regs::last_m1::addr), want.last_m1.to_ulong()) << what;
+  EXPECT_EQ(b.read(regs::last_m2::addr), want.last_m2.to_ulong()) << what;
   for (std::uint32_t i = 0; i < regs::mc_m1::size; ++i) {
     EXPECT_EQ(b.read(regs::mc_m1::addr_of(i)), std::min<std::uint64_t>(want.m1[i], 0xffff))
         << what << ": MC_M1 " << i;
@@ -489,7 +487,7 @@ TEST(BoardCounters, MacrocellCountersSaturateAt16Bits) {
 // cycles; CLEAR at every offset from 12 cycles before to 12 after the second pair's decision,
 // with a third pair after it or not (then LAST_M1 / LAST_M2 must read 0 or the second pair).
 // `only_offset`: run that offset alone, with no pair after it.
-void clear_during_traffic(bool captures_at_zero, std::optional<int> only_offset = {}) {
+void clear_during_traffic(std::optional<int> only_offset = {}) {
   const auto [f1, f2] = far_pair();
   const AzCase a = az_case();
   ASSERT_GE(f1, 0);
@@ -536,7 +534,7 @@ void clear_during_traffic(bool captures_at_zero, std::optional<int> only_offset 
       // decision's cycle, the third always counts.
       const std::uint64_t want_pairs = static_cast<std::uint64_t>(later_pairs + (offset < 0));
       EXPECT_EQ(b.reference_counts().pairs, want_pairs) << what;
-      expect_counters(b, what.c_str(), captures_at_zero || offset != 0 || later_pairs > 0);
+      expect_counters(b, what.c_str());
       accepted += b.reference_counts().accepted;
       vetoed += b.reference_counts().vetoed;
       ++rounds;
@@ -550,15 +548,12 @@ void clear_during_traffic(bool captures_at_zero, std::optional<int> only_offset 
   expect_lockstep(b);
 }
 
-// Every offset; the captures are left out for a CLEAR presented in the very cycle of the last
-// pair's decision (see the disabled test below).
-TEST(BoardCounters, ClearDuringTrafficWinsOverASimultaneousCount) { clear_during_traffic(false); }
+// Every offset, the counters and the captures alike.
+TEST(BoardCounters, ClearDuringTrafficWinsOverASimultaneousCount) { clear_during_traffic(); }
 
-// That case: the counters drop the pair decided at the edge that samples the CLEAR, but the
-// board's captures (last_ld_q, aligned one cycle earlier than the counters' clear) load its
-// patterns after the clear, so LAST_M1 / LAST_M2 read them while PAIRS reads 0. Disabled until
-// the board top's capture clear is aligned with the counters' (reported with issue 24).
-TEST(BoardCounters, DISABLED_ClearWinsOverASimultaneousCapture) { clear_during_traffic(true, 0); }
+// The offset that found the captures' clear aligned one cycle before the counters' (they kept
+// the patterns of a pair the counters dropped): CLEAR in the very cycle of the decision.
+TEST(BoardCounters, ClearWinsOverASimultaneousCapture) { clear_during_traffic(0); }
 
 // rst_ni asserted at seeded random cycles during traffic (the lines keep moving through the
 // reset), for 1 to 6 cycles, with the reference reset as the board's synchronizer releases it:
