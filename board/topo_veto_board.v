@@ -223,12 +223,10 @@ module topo_veto_board (
 
   // Captures: the decided pair's patterns go through two registers (_p_q, _d_q), then are
   // loaded when last_we_q (a flip-flop; an AND-OR hold, not an enable, see above); on a clear
-  // zeros are loaded: the clear wins. The clear comes through last_clr_q, aligned with the
-  // counters' cnt_clr_q, so that both drop the same decisions.
+  // zeros are loaded: the clear wins. The clear is the counters' own cnt_clr_q, so that both
+  // drop the same decisions (a twin flip-flop would be merged with it by synthesis anyway).
   reg        last_we_p_q;  // a decision or a clear (stage 1)
   reg        last_we_q;    // a decision or a clear two cycles ago
-  reg        last_clr_q;   // cnt_clr_q's twin for the captures (cnt_clr_q itself is on a
-                           // global buffer, slow to reach a LUT input)
   reg        last_ld_q;    // a decision and no clear two cycles ago
   reg [18:0] last_m1_p_q;  // the MAGIC-I pattern of that decision (stage 1)
   reg [18:0] last_m2_p_q;  // the MAGIC-II pattern of that decision (stage 1)
@@ -243,8 +241,7 @@ module topo_veto_board (
     last_we_q   <= last_we_p_q;
     last_m1_d_q <= last_m1_p_q;
     last_m2_d_q <= last_m2_p_q;
-    last_clr_q  <= cnt_clr_p_q;
-    last_ld_q   <= last_we_p_q & ~last_clr_q;
+    last_ld_q   <= last_we_p_q & ~cnt_clr_q;
     last_m1_q <= (last_m1_d_q & {19{last_ld_q}}) | (last_m1_q & {19{~last_we_q}});
     last_m2_q <= (last_m2_d_q & {19{last_ld_q}}) | (last_m2_q & {19{~last_we_q}});
   end
