@@ -207,7 +207,7 @@ class Parser {
                                        "' after the doc line");
     if (t[at].text.empty()) fail(n, "'" + t[0].text + "': empty doc line");
     if (t[at].text.find('|') != std::string::npos)
-      fail(n, "doc line: '|' is not allowed (it would break the README's table)");
+      fail(n, "doc line: '|' is not allowed (it would break the Markdown table of docs/board.md)");
     return t[at].text;
   }
   void words(const std::vector<Token>& t, std::size_t upto, int n) const {

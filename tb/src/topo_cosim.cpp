@@ -76,7 +76,7 @@ std::string scenario_help() {
   for (const topo::Scenario& s : topo::scenarios())
     text << "  " << std::left << std::setw(17) << s.name << s.summary << "\n";
   text << "The fault scenarios put their faults on top of mixed traffic without its control "
-          "changes.\nThe summary's figures are explained in README.md.\n";
+          "changes.\nThe summary's figures are explained in README.md (What PASS means).\n";
   return text.str();
 }
 

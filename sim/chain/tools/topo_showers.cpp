@@ -28,7 +28,7 @@ const char* usage =
     "moved by a normal offset along and across the image axis; every macrocell whose trigger\n"
     "region (a hexagon of --cell-size around its centre on the lattice of geometry.txt, spaced\n"
     "--cell-pitch) holds the point fires. The camera frame turns with the alt-az mount. Events\n"
-    "with a macrocell in both cameras are written, until N; the defaults are the README study's.\n"
+    "with a macrocell in both cameras are written, until N; the defaults are docs/table-study.md's.\n"
     "The counts (showers drawn, events, one macrocell in each camera) go to stderr.\n\nOptions";
 
 struct Options {
@@ -67,16 +67,16 @@ void add_physics(po::options_description& d, ToyConfig& t) {
        "deg; r.m.s. across the image axis (Hillas width; toy guess)")
       ("cell-pitch", po::value(&t.cell_pitch_deg)->default_value(t.cell_pitch_deg),
        "deg; distance of neighbouring macrocell centres; unknown for the current cameras (the "
-       "old MAGIC-I camera: 0.346): the README study's best of its scan")
+       "old MAGIC-I camera: 0.346): the best of docs/table-study.md's scan")
       ("cell-size", po::value(&t.cell_size_deg)->default_value(t.cell_size_deg),
        "deg; a macrocell's trigger region, centre to corner: 3 pixels, the 36-pixel hexagon's "
        "outer pixel centres (paper Sec. 2.1)")
       ("rotation", po::value(&t.rotation_deg)->default_value(t.rotation_deg),
        "deg; orientation of the cells on the sky: direction of macrocell 1 from the centre, "
-       "counter-clockwise from camera x (increasing Az); unknown: the README study's best")
+       "counter-clockwise from camera x (increasing Az); unknown: docs/table-study.md's best")
       ("mirror", po::value(&t.mirror)->default_value(t.mirror)->implicit_value(true),
        "with --rotation, the orientation: false = macrocells 1, 2, 3, ... clockwise on the "
-       "camera (y up), true = counter-clockwise; unknown: the README study's best");
+       "camera (y up), true = counter-clockwise; unknown: docs/table-study.md's best");
 }
 
 po::options_description describe(Options& o) {
