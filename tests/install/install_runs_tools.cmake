@@ -6,11 +6,8 @@
 #    topo-cosim run passes; the installed register header compiles by itself.
 # 3. With the installed az_bins.txt broken, topo-cosim fails naming that file: the tools read
 #    the installed tables, not the source tree's.
-foreach(var BUILD WORK CXX BINDIR INCLUDEDIR TABLESDIR)
-  if(NOT DEFINED ${var})
-    message(FATAL_ERROR "-D${var}=... is required")
-  endif()
-endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/../../cmake/TopoScript.cmake")
+topo_script_require(BUILD WORK CXX BINDIR INCLUDEDIR TABLESDIR)
 set(prefix "${WORK}/prefix")
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${prefix}")

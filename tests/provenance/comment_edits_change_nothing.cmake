@@ -12,21 +12,12 @@
 # 3. One table entry, one reset value and one port's description changed in the copy: the same
 #    build now writes cores, register files and the board's instance include that differ from
 #    the committed ones (the up-to-date tests would fail).
-foreach(var SOURCE WORK COMMITTED REGS BOARD_TOP)
-  if(NOT DEFINED ${var})
-    message(FATAL_ERROR "-D${var}=... is required")
-  endif()
-endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/../../cmake/TopoScript.cmake")
+topo_script_require(SOURCE WORK COMMITTED REGS BOARD_TOP)
 string(REPLACE "|" ";" committed "${COMMITTED}")
 set(copy "${WORK}/source")
 set(build "${WORK}/build")
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "failed (${status}): ${ARGN}\n${out}")
-  endif()
-endfunction()
 
 # The copy: everything but the version control and build folders.
 # A fresh copy and a fresh build: nothing left from an earlier run (or layout) may answer.
@@ -73,8 +64,8 @@ append(README.md "\nA line of prose added by tests/provenance.\n")
 append(${BOARD_TOP} "\n// A comment-only edit (tests/provenance).\n")
 
 # 2. The generated files equal the committed ones.
-run(${CMAKE_COMMAND} -S "${copy}" -B "${build}" -DCMAKE_BUILD_TYPE=Debug)
-run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_regs_generated)
+topo_script_run(${CMAKE_COMMAND} -S "${copy}" -B "${build}" -DCMAKE_BUILD_TYPE=Debug)
+topo_script_run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_regs_generated)
 function(compare expect_same)
   foreach(file ${committed})
     get_filename_component(name "${file}" NAME)
@@ -98,6 +89,6 @@ edit(tables/selection.txt "\n19-49     0 : 0, 1, 2\n" "\n19-49     0 : 0, 1\n")
 edit(${REGS} "m1_delay reset 0 " "m1_delay reset 1 ")
 # ... and a port's description in the board top's port list (its instance include follows).
 edit(${BOARD_TOP} "// board clock, " "// the board clock, ")
-run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_regs_generated)
+topo_script_run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_regs_generated)
 compare(FALSE)
 message(STATUS "comment edits changed no generated file; a table and a reset value did")

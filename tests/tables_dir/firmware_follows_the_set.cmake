@@ -5,11 +5,8 @@
 #    the formal reference (a Debug build, to compile fast).
 # 3. The core generated there differs from the committed one; the decision proof passes on it
 #    and fails (a counterexample) on the committed core; rtl/ is unchanged.
-foreach(var SOURCE WORK YOSYS)
-  if(NOT DEFINED ${var})
-    message(FATAL_ERROR "-D${var}=... is required")
-  endif()
-endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/../../cmake/TopoScript.cmake")
+topo_script_require(SOURCE WORK YOSYS)
 set(set_dir "${WORK}/altered_tables")
 set(build "${WORK}/build")
 set(committed "${SOURCE}/rtl/topo_veto_core_200mhz.v")
@@ -31,15 +28,9 @@ foreach(edit "19-49     0 : 0, 1, 2=19-49     0 : 0, 1" "19-49     8 : 8=19-49  
 endforeach()
 file(WRITE "${set_dir}/selection.txt" "${selection}")
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "failed (${status}): ${ARGN}\n${out}")
-  endif()
-endfunction()
-run(${CMAKE_COMMAND} -S "${SOURCE}" -B "${build}" -DTOPO_TABLES_DIR=${set_dir}
+topo_script_run(${CMAKE_COMMAND} -S "${SOURCE}" -B "${build}" -DTOPO_TABLES_DIR=${set_dir}
     -DCMAKE_BUILD_TYPE=Debug)
-run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_formal_inputs)
+topo_script_run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_formal_inputs)
 
 set(generated "${build}/rtl_generated/topo_veto_core_200mhz.v")
 execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${generated}" "${committed}"
@@ -57,9 +48,9 @@ set(proof_args -DYOSYS=${YOSYS} -DSCRIPT=${SOURCE}/tests/formal/proof_decision.y
     "-DFAIL_REGEX=SAT proof finished - model found: FAIL!")
 set(reference "${build}/tests/formal/topo_decision_ref.v")
 set(miter "${SOURCE}/tests/formal/decision_miter.v")
-run(${CMAKE_COMMAND} ${proof_args} -DEXPECT=pass "-DSOURCES=${generated}|${reference}|${miter}"
+topo_script_run(${CMAKE_COMMAND} ${proof_args} -DEXPECT=pass "-DSOURCES=${generated}|${reference}|${miter}"
     -DLOG=${WORK}/proof_generated.log -P ${SOURCE}/tests/formal/run_proof.cmake)
-run(${CMAKE_COMMAND} ${proof_args} -DEXPECT=fail "-DSOURCES=${committed}|${reference}|${miter}"
+topo_script_run(${CMAKE_COMMAND} ${proof_args} -DEXPECT=fail "-DSOURCES=${committed}|${reference}|${miter}"
     -DLOG=${WORK}/proof_committed.log -P ${SOURCE}/tests/formal/run_proof.cmake)
 
 file(SHA256 "${committed}" committed_after)
