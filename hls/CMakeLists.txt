@@ -37,7 +37,7 @@ target_link_libraries(topo_netlist PUBLIC topo_kernel)
 topo_warnings(topo_netlist)
 
 # The deliberately broken copies of the core (topo-rtlgen --mutate), as netlist transformations.
-add_library(topo_mutate STATIC gen/mutate.cpp)
+add_library(topo_mutate STATIC gen/mutate.cpp gen/mutants.cpp)
 target_link_libraries(topo_mutate PUBLIC topo_netlist)
 topo_warnings(topo_mutate)
 

@@ -9,6 +9,55 @@
 
 namespace topo::hls {
 
+// The node as the original has it, built from the copy's operands.
+int copy_node(const Netlist& net, Netlist& out, int i, const std::function<int(int)>& at) {
+  const Node& n = net.nodes()[i];
+  switch (n.op) {
+    case Op::constant: return out.constant(n.width, n.value);
+    case Op::not_:
+    case Op::any: return out.unary(n.op, n.width, at(n.a));
+    case Op::and_:
+    case Op::or_:
+    case Op::xor_:
+    case Op::add:
+    case Op::sub:
+    case Op::eq:
+    case Op::ne:
+    case Op::lt: return out.binary(n.op, n.width, at(n.a), at(n.b));
+    case Op::shl: return out.shift_left(at(n.a), at(n.b));
+    case Op::mux:
+      return net.is_enable_mux(i) ? out.enable_mux(at(n.a), at(n.b), at(n.c))
+                                  : out.mux(at(n.a), at(n.b), at(n.c));
+    case Op::slice: return out.slice(n.width, at(n.a), n.lo);
+    case Op::concat: return out.concat(at(n.a), at(n.b));
+    case Op::rom_read: return out.rom_read(n.index, at(n.a));
+    case Op::mem_read: return out.mem_read(n.index, at(n.a));
+    default: throw std::logic_error("copy_netlist: an operation it does not know");
+  }
+}
+
+namespace {
+
+// `plain` with the selected edits of one node or next state around it, the first edit
+// outermost.
+int with_selected(Netlist& out, const CopyEdits& edits,
+                  const std::map<int, std::vector<std::pair<int, Rebuild>>>& table, int key,
+                  int plain, const std::vector<int>& map) {
+  const auto found = table.find(key);
+  if (found == table.end()) return plain;
+  if (!edits.selected) throw std::logic_error("copy_netlist: selected edits without a selector");
+  int id = plain;
+  for (auto it = found->second.rbegin(); it != found->second.rend(); ++it) {
+    const int replacement = it->second(out, map);
+    if (out.nodes().at(replacement).width != out.nodes().at(plain).width)
+      throw std::logic_error("copy_netlist: a replacement of another width");
+    id = out.mux(edits.selected(out, it->first), replacement, id);
+  }
+  return id;
+}
+
+}  // namespace
+
 Netlist copy_netlist(const Netlist& net, const CopyEdits& edits) {
   Netlist out;
   std::vector<RomInfo> roms = net.roms();
@@ -21,7 +70,7 @@ Netlist copy_netlist(const Netlist& net, const CopyEdits& edits) {
   for (const MemInfo& m : net.memories()) out.add_memory(m.name, m.addr_bits, m.data_bits, m.comment);
 
   std::vector<int> map(net.nodes().size(), -1);
-  auto at = [&](int id) {
+  const std::function<int(int)> at = [&](int id) {
     if (id < 0 || map.at(id) < 0) throw std::logic_error("copy_netlist: operand not copied yet");
     return map[id];
   };
@@ -35,7 +84,9 @@ Netlist copy_netlist(const Netlist& net, const CopyEdits& edits) {
       id = out.input(p.name, p.width, p.comment);
     } else if (n.op == Op::reg_q) {
       const RegInfo& r = net.regs().at(n.index);
-      id = out.reg(r.name, r.width, r.comment, r.reset, r.keep, r.reset_value);
+      const auto reset = edits.reset_values.find(n.index);
+      id = out.reg(r.name, r.width, r.comment, r.reset, r.keep,
+                   reset != edits.reset_values.end() ? reset->second : r.reset_value);
     }
     const auto edit = edits.nodes.find(static_cast<int>(i));
     if (edit != edits.nodes.end()) {
@@ -43,37 +94,19 @@ Netlist copy_netlist(const Netlist& net, const CopyEdits& edits) {
       if (out.nodes().at(id).width != n.width)
         throw std::logic_error("copy_netlist: a replacement of another width");
     } else if (id < 0) {
-      switch (n.op) {
-        case Op::constant: id = out.constant(n.width, n.value); break;
-        case Op::not_:
-        case Op::any: id = out.unary(n.op, n.width, at(n.a)); break;
-        case Op::and_:
-        case Op::or_:
-        case Op::xor_:
-        case Op::add:
-        case Op::sub:
-        case Op::eq:
-        case Op::ne:
-        case Op::lt: id = out.binary(n.op, n.width, at(n.a), at(n.b)); break;
-        case Op::shl: id = out.shift_left(at(n.a), at(n.b)); break;
-        case Op::mux:
-          id = net.is_enable_mux(static_cast<int>(i)) ? out.enable_mux(at(n.a), at(n.b), at(n.c))
-                                                      : out.mux(at(n.a), at(n.b), at(n.c));
-          break;
-        case Op::slice: id = out.slice(n.width, at(n.a), n.lo); break;
-        case Op::concat: id = out.concat(at(n.a), at(n.b)); break;
-        case Op::rom_read: id = out.rom_read(n.index, at(n.a)); break;
-        case Op::mem_read: id = out.mem_read(n.index, at(n.a)); break;
-        default: throw std::logic_error("copy_netlist: an operation it does not know");
-      }
+      id = copy_node(net, out, static_cast<int>(i), at);
+      if (n.op == Op::rom_read && edits.rom_reads) id = edits.rom_reads(out, id, at(n.a), n.index);
     }
+    id = with_selected(out, edits, edits.selected_nodes, static_cast<int>(i), id, map);
     if (!n.label.empty()) out.label(id, n.label);
     map[i] = id;
   }
   for (std::size_t r = 0; r < net.regs().size(); ++r) {
     const auto edit = edits.next_states.find(static_cast<int>(r));
+    const int d =
+        edit != edits.next_states.end() ? edit->second(out, map) : at(net.regs()[r].d_node);
     out.set_next(static_cast<int>(r),
-                 edit != edits.next_states.end() ? edit->second(out, map) : at(net.regs()[r].d_node));
+                 with_selected(out, edits, edits.selected_next_states, static_cast<int>(r), d, map));
   }
   for (std::size_t m = 0; m < net.memories().size(); ++m) {
     const MemInfo& mem = net.memories()[m];
@@ -144,28 +177,29 @@ int other_operand(const Netlist& net, const std::string& mutant, int reg, Op op,
 // rom_bit: `selection_rom[9'h0] = 19'b0000000000000000111;` -> `...101;`. The selection ROM's
 // word 0 (Az bin 19-49, MAGIC-I macrocell 0) loses bit 1: it no longer accepts MAGIC-II
 // macrocell 1.
-Netlist rom_bit(const Netlist& net) {
+CopyEdits rom_bit(const Netlist& net) {
   const std::string m = "rom_bit";
+  const auto is_target = [](const RomInfo& rom) { return rom.name == "selection_rom"; };
+  bool found = false;
+  for (const RomInfo& rom : net.roms()) {
+    if (!is_target(rom)) continue;
+    if (rom.words.empty() || ((rom.words[0] >> 1) & 1) == 0)
+      missing(m, "bit 1 of word 0 set in selection_rom (Az bin 19-49, MAGIC-I 0 accepting "
+                 "MAGIC-II 1)");
+    found = true;
+  }
+  if (!found) missing(m, "ROM selection_rom");
   CopyEdits edits;
-  bool done = false;
-  edits.roms = [&](std::vector<RomInfo>& roms) {
-    for (RomInfo& rom : roms) {
-      if (rom.name != "selection_rom") continue;
-      if (rom.words.empty() || ((rom.words[0] >> 1) & 1) == 0)
-        missing(m, "bit 1 of word 0 set in selection_rom (Az bin 19-49, MAGIC-I 0 accepting "
-                   "MAGIC-II 1)");
-      rom.words[0] &= ~std::uint64_t{2};
-      done = true;
-    }
+  edits.roms = [is_target](std::vector<RomInfo>& roms) {
+    for (RomInfo& rom : roms)
+      if (is_target(rom)) rom.words[0] &= ~std::uint64_t{2};
   };
-  Netlist out = copy_netlist(net, edits);
-  if (!done) missing(m, "ROM selection_rom");
-  return out;
+  return edits;
 }
 
 // hit_gate: `(pair_m1_q[7] ? table_row7_q : 19'h0)` -> `(1'b1 ? table_row7_q : 19'h0)`. A
 // broken gate in the decision: table row 7 counts whether or not MAGIC-I macrocell 7 fired.
-Netlist hit_gate(const Netlist& net) {
+CopyEdits hit_gate(const Netlist& net) {
   const std::string m = "hit_gate";
   const int pair_m1 = reg_q(net, m, "pair_m1");
   const int row7 = reg_q(net, m, "table_row7");
@@ -179,12 +213,12 @@ Netlist hit_gate(const Netlist& net) {
     const Node& n = net.nodes()[gate];
     return out.mux(out.constant(1, 1), map.at(n.b), map.at(n.c));
   };
-  return copy_netlist(net, edits);
+  return edits;
 }
 
 // fail_open: `assign tables_decide1_d = (ctrl_az_valid_q & ...)` -> `(1'b1 & ...)`. A broken
 // gate in the fail-open term: az_valid no longer forces an accept.
-Netlist fail_open(const Netlist& net) {
+CopyEdits fail_open(const Netlist& net) {
   const std::string m = "fail_open";
   const int reg = reg_index(net, m, "tables_decide1");
   const int valid = reg_q(net, m, "ctrl_az_valid");
@@ -195,12 +229,12 @@ Netlist fail_open(const Netlist& net) {
   edits.next_states[reg] = [rest, width](Netlist& out, const std::vector<int>& map) {
     return out.binary(Op::and_, width, out.constant(width, width_mask(width)), map.at(rest));
   };
-  return copy_netlist(net, edits);
+  return edits;
 }
 
 // veto_hold: `assign veto_d = (vetoes | ...)` -> `(vetoes | (|m1_l1_i) | ...)`. The veto line
 // rises with the raw MAGIC-I L1 line, either sample (a veto without a decision).
-Netlist veto_hold(const Netlist& net) {
+CopyEdits veto_hold(const Netlist& net) {
   const std::string m = "veto_hold";
   const int reg = reg_index(net, m, "veto");
   const int l1 = input_node(net, m, "m1_l1");
@@ -210,14 +244,14 @@ Netlist veto_hold(const Netlist& net) {
   edits.next_states[reg] = [d, l1](Netlist& out, const std::vector<int>& map) {
     return out.binary(Op::or_, 1, map.at(d), out.unary(Op::any, 1, map.at(l1)));
   };
-  return copy_netlist(net, edits);
+  return edits;
 }
 
 // latency: `assign m2_capture_done_d = (... | m2_rise_done);` ->
 // `(... | m2_capture_starts_d[0]);`. MAGIC-II's completion of a capture from a rising-edge
 // sample reads the start in front of its register instead of the registered one: such captures
 // complete (and pair) one cycle early.
-Netlist latency(const Netlist& net) {
+CopyEdits latency(const Netlist& net) {
   const std::string m = "latency";
   const int reg = reg_index(net, m, "m2_capture_done");
   const int starts = reg_index(net, m, "m2_capture_starts");
@@ -228,14 +262,14 @@ Netlist latency(const Netlist& net) {
   edits.next_states[reg] = [rest, starts_d](Netlist& out, const std::vector<int>& map) {
     return out.binary(Op::or_, 1, map.at(rest), out.slice(1, map.at(starts_d), 0));
   };
-  return copy_netlist(net, edits);
+  return edits;
 }
 
 // latency_fall: `= m1_window_fall_q[0];` -> `= m1_capture_starts_q[1];`. A MAGIC-I capture that
 // starts in a falling-edge sample completes one step early, in the step a capture from the
 // rising-edge sample of its step completes (its window shift reads the start instead of its
 // first stage: one cycle short): the decision is no longer one step later for it.
-Netlist latency_fall(const Netlist& net) {
+CopyEdits latency_fall(const Netlist& net) {
   const std::string m = "latency_fall";
   const int window_fall = reg_q(net, m, "m1_window_fall");
   const int starts = reg_q(net, m, "m1_capture_starts");
@@ -246,7 +280,7 @@ Netlist latency_fall(const Netlist& net) {
   edits.nodes[bit] = [starts](Netlist& out, const std::vector<int>& map) {
     return out.slice(1, map.at(starts), 1);
   };
-  return copy_netlist(net, edits);
+  return edits;
 }
 
 }  // namespace

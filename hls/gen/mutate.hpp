@@ -5,10 +5,12 @@
 // on an unmodified copy.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "topo_hls/netlist.hpp"
@@ -33,6 +35,18 @@ struct CopyEdits {
   std::map<int, Rebuild> next_states;
   // Applied to the ROMs before they are added to the copy.
   std::function<void(std::vector<RomInfo>&)> roms;
+  // Register index -> the reset value it loads instead of its own.
+  std::map<int, std::uint64_t> reset_values;
+
+  // A selectable copy (mutants.hpp): edits that apply only while the mutant of their number is
+  // selected. `selected(out, k)` builds the one-bit condition "mutant k is selected"; each such
+  // edit becomes mux(condition, replacement, what the copy has without it).
+  std::map<int, std::vector<std::pair<int, Rebuild>>> selected_nodes;
+  std::map<int, std::vector<std::pair<int, Rebuild>>> selected_next_states;
+  std::function<int(Netlist& out, int k)> selected;
+  // Wraps every ROM read of the copy: (out, the read, its address in the copy, ROM index) ->
+  // the value used in its place.
+  std::function<int(Netlist& out, int read, int addr, int rom)> rom_reads;
 };
 
 // The netlist copied node by node, in order, through its own constructors (so folded and shared
@@ -40,10 +54,18 @@ struct CopyEdits {
 // nodes with the same ids (tests/hls checks that its Verilog is the same).
 Netlist copy_netlist(const Netlist& net, const CopyEdits& edits = {});
 
+// Node `i` of `net` built in `out` as `net` has it (its operation, width and constants), with
+// its operands taken through `at` (a node id of `net` -> its id in `out`).
+int copy_node(const Netlist& net, Netlist& out, int i, const std::function<int(int)>& at);
+
 struct Mutant {
   std::string name;
   std::string summary;  // one line: what is broken
-  Netlist (*apply)(const Netlist& net);
+  // The edits that make it (MutationError if its target is not in the netlist); they may refer
+  // to `net`, which must outlive them.
+  CopyEdits (*edits)(const Netlist& net);
+
+  Netlist apply(const Netlist& net) const { return copy_netlist(net, edits(net)); }
 };
 
 // Every mutant of the core, in the order `topo-rtlgen --help` lists them.

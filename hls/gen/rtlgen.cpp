@@ -6,6 +6,7 @@
 #include <boost/program_options.hpp>
 
 #include <algorithm>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include "formal_params.hpp"
 #include "instance.hpp"
 #include "mutate.hpp"
+#include "mutants.hpp"
 #include "topo/file_hash.hpp"
 #include "topo/cli.hpp"
 #include "topo_hls/record.hpp"
@@ -113,35 +115,99 @@ std::vector<std::string> header_lines(const topo::hls::Netlist& net,
   return lines;
 }
 
-// Writes the core, or with `mutant` its deliberately broken copy (the same module name, so that
-// the tests instantiate it in place of the core), its first lines saying so.
+// What a written copy of the core is instead of the core, if it is one: its first lines, and
+// the netlist in place of the recorded one.
+struct Variant {
+  std::vector<std::string> header;
+  std::function<topo::hls::Netlist(const topo::hls::Netlist&)> make;
+  std::string module_suffix;  // appended to the module's name ("" keeps the core's)
+  bool instance_include = true;
+};
+
+// Writes the core, or the variant of it (the same module name unless it says otherwise, so
+// that the tests instantiate a mutant in place of the core), its first lines saying so.
 template <class Cfg>
-void write_module(const std::string& dir, const topo::hls::Mutant* mutant = nullptr) {
+void write_module(const std::string& dir, const Variant* variant = nullptr) {
   topo::hls::Netlist net = topo::hls::record_kernel<Cfg>();
   std::vector<std::string> header;
-  if (mutant) {
+  if (variant) {
     try {
-      net = mutant->apply(net);
+      net = variant->make(net);
     } catch (const topo::hls::MutationError& e) {
       throw std::runtime_error(std::string(e.what()) + " (" + module_name<Cfg>() + ")");
     }
-    header = {"DELIBERATELY BROKEN COPY of " + module_name<Cfg>() + ", mutant " + mutant->name +
-                  ": for the tests that must fail on it; never for a board.",
-              "Mutant " + mutant->name + ": " + mutant->summary + " (hls/gen/mutate.cpp).",
-              "Written by: topo-rtlgen --mutate " + mutant->name, ""};
+    header = variant->header;
   }
-  topo::hls::VerilogModule module{module_name<Cfg>(), {},
-                                  "board clock, " + std::to_string(Cfg::clock_mhz) + " MHz"};
+  topo::hls::VerilogModule module{module_name<Cfg>() + (variant ? variant->module_suffix : ""),
+                                  {}, "board clock, " + std::to_string(Cfg::clock_mhz) + " MHz"};
   const std::string module_hash = topo::sha256_text(topo::hls::write_verilog(net, module));
   for (std::string& line : header_lines<Cfg>(net, module_hash)) header.push_back(std::move(line));
   module.header_lines = header;
   const std::string path = dir + "/" + module.name + ".v";
   topo::cli::write_file_atomically(path, topo::hls::write_verilog(net, module));
   std::cout << "topo-rtlgen: wrote " << path << "\n";
+  if (variant && !variant->instance_include) return;
   // The core's instantiation for the harnesses, the benches and the board top.
   const std::string inst = dir + "/" + module.name + "_inst.vh";
   topo::cli::write_file_atomically(inst, topo::hls::write_instance_include(net, module));
   std::cout << "topo-rtlgen: wrote " << inst << "\n";
+}
+
+Variant named_mutant_variant(const topo::hls::Mutant& mutant) {
+  return {{"DELIBERATELY BROKEN COPY of the core, mutant " + mutant.name +
+               ": for the tests that must fail on it; never for a board.",
+           "Mutant " + mutant.name + ": " + mutant.summary + " (hls/gen/mutate.cpp).",
+           "Written by: topo-rtlgen --mutate " + mutant.name, ""},
+          [&mutant](const topo::hls::Netlist& net) { return mutant.apply(net); }, "", true};
+}
+
+// Mutant `id` of the clock's list (topo-rtlgen --list-mutants); throws std::invalid_argument
+// for an id outside it.
+template <class Cfg>
+topo::hls::CoreMutant listed_mutant(const topo::hls::Netlist& net, int id) {
+  const std::vector<topo::hls::CoreMutant> list = topo::hls::list_core_mutants(net);
+  if (id < 1 || id > static_cast<int>(list.size()))
+    throw std::invalid_argument("--mutate-id " + std::to_string(id) + ": " + module_name<Cfg>() +
+                                " has mutants 1 to " + std::to_string(list.size()));
+  return list[id - 1];
+}
+
+std::string describe(const topo::hls::CoreMutant& m) {
+  return std::string(topo::hls::kind_name(m.kind)) + ", " + m.signal + ": " + m.change;
+}
+
+template <class Cfg>
+Variant listed_mutant_variant(int id) {
+  const topo::hls::CoreMutant m = listed_mutant<Cfg>(topo::hls::record_kernel<Cfg>(), id);
+  return {{"DELIBERATELY BROKEN COPY of the core, mutant " + std::to_string(id) +
+               " of topo-rtlgen --list-mutants: for the mutation run; never for a board.",
+           "Mutant " + std::to_string(id) + ": " + describe(m) + " (hls/gen/mutants.hpp).",
+           "Written by: topo-rtlgen --mutate-id " + std::to_string(id) + " --clock " +
+               std::to_string(Cfg::clock_mhz),
+           ""},
+          [m](const topo::hls::Netlist& net) { return topo::hls::apply_core_mutant(net, m); }, "",
+          true};
+}
+
+template <class Cfg>
+Variant mutants_model_variant() {
+  return {{"EVERY MUTANT of the core behind a selector (topo-rtlgen --list-mutants): for the "
+           "mutation run; never for a board.",
+           "mutant_select_i = id of a logic mutant, mutant_rom_word_i / mutant_rom_mask_i = the "
+           "ROM bits a rom_bit mutant flips; all 0: the core (hls/gen/mutants.hpp).",
+           "Written by: topo-rtlgen --mutants-model", ""},
+          [](const topo::hls::Netlist& net) {
+            return topo::hls::selectable_core(net, topo::hls::list_core_mutants(net));
+          },
+          "_mutants", false};
+}
+
+// One line per mutant: clock, id, kind, signal, change (tab-separated, with a header line).
+template <class Cfg>
+void list_mutants(std::ostream& out) {
+  for (const topo::hls::CoreMutant& m : topo::hls::list_core_mutants(topo::hls::record_kernel<Cfg>()))
+    out << Cfg::clock_mhz << "\t" << m.id << "\t" << topo::hls::kind_name(m.kind) << "\t"
+        << m.signal << "\t" << m.change << "\n";
 }
 
 template <class Cfg>
@@ -189,42 +255,84 @@ int main(int argc, char** argv) {
       "topo-rtlgen: generate the veto core's Verilog from the kernel, one module per clock\n\n"
       "Usage: topo-rtlgen --out-dir DIR [--clock MHZ...]\n"
       "       topo-rtlgen --out-dir DIR --mutate NAME [--clock MHZ...]\n"
+      "       topo-rtlgen --out-dir DIR --mutate-id N --clock MHZ\n"
+      "       topo-rtlgen --mutants-model DIR [--clock MHZ...]\n"
+      "       topo-rtlgen --list-mutants [--clock MHZ...]\n"
       "       topo-rtlgen --formal-params DIR [--clock MHZ...]\n" +
       mutant_list() + "\nOptions";
   po::options_description opts(usage);
-  std::string out_dir, mutate, formal_dir;
+  std::string out_dir, mutate, formal_dir, model_dir;
   std::vector<int> clocks;
+  int mutate_id = 0;
   opts.add_options()("help,h", "show this help")
       ("out-dir", po::value(&out_dir), "directory for topo_veto_core_<f>mhz.v and _inst.vh")
       ("clock", po::value(&clocks)->multitoken(), "only these clocks, MHz (default: every one)")
       ("mutate", po::value(&mutate),
        "write the deliberately broken copy NAME of the core (listed above) instead of the core")
+      ("mutate-id", po::value(&mutate_id),
+       "write mutant N of --list-mutants (at the one --clock) instead of the core")
+      ("list-mutants",
+       "print every single-point mutant of the core: clock, id, kind, signal, change")
+      ("mutants-model", po::value(&model_dir),
+       "write DIR/topo_veto_core_<f>mhz_mutants.v: every mutant behind a selector")
       ("formal-params", po::value(&formal_dir),
        "write DIR/formal_params_<f>mhz.cmake, the formal proofs' parameters, instead of Verilog");
   po::variables_map vm;
   if (const auto stop = topo::cli::parse(argc, argv, opts, "topo-rtlgen", vm)) return *stop;
   const topo::hls::Mutant* mutant = nullptr;
+  const bool list = vm.count("list-mutants") != 0;
   try {
     for (int mhz : clocks)
       if (std::find(std::begin(topo::supported_clocks_mhz), std::end(topo::supported_clocks_mhz),
                     mhz) == std::end(topo::supported_clocks_mhz))
         throw std::invalid_argument("--clock " + std::to_string(mhz) + ": not a supported clock");
     if (!mutate.empty()) mutant = &topo::hls::find_core_mutant(mutate);
-    if (formal_dir.empty() == out_dir.empty())
-      throw std::invalid_argument("give one of --out-dir and --formal-params");
-    if (!formal_dir.empty() && mutant)
-      throw std::invalid_argument("--mutate writes Verilog (--out-dir), not --formal-params");
+    const int outputs = !out_dir.empty() + !formal_dir.empty() + !model_dir.empty() + list;
+    if (outputs != 1)
+      throw std::invalid_argument(
+          "give one of --out-dir, --formal-params, --mutants-model and --list-mutants");
+    if ((mutant || vm.count("mutate-id")) && out_dir.empty())
+      throw std::invalid_argument("--mutate and --mutate-id write Verilog (--out-dir)");
+    if (mutant && vm.count("mutate-id"))
+      throw std::invalid_argument("give one of --mutate and --mutate-id");
+    if (vm.count("mutate-id") && clocks.size() != 1)
+      throw std::invalid_argument(
+          "--mutate-id needs one --clock: each clock's core has its own list of mutants");
   } catch (const std::invalid_argument& e) {
     std::cerr << "topo-rtlgen: " << e.what() << " (see --help)\n";
     return topo::cli::exit_usage;
   }
   try {
-    const std::string& dir = formal_dir.empty() ? out_dir : formal_dir;
+    if (list) {
+      std::ostringstream text;
+      text << "clock_mhz\tid\tkind\tsignal\tchange\n";
+      for_each_clock(clocks, [&](auto clock) { list_mutants<typename decltype(clock)::type>(text); });
+      std::cout << text.str();
+      return topo::cli::exit_ok;
+    }
+    const std::string& dir = !formal_dir.empty() ? formal_dir : !model_dir.empty() ? model_dir : out_dir;
     if (!std::filesystem::is_directory(dir))
       throw std::runtime_error(dir + ": not a directory");
     if (!formal_dir.empty()) {
       for_each_clock(clocks, [&](auto clock) {
         write_formal_params<typename decltype(clock)::type>(formal_dir);
+      });
+    } else if (!model_dir.empty()) {
+      for_each_clock(clocks, [&](auto clock) {
+        using Cfg = typename decltype(clock)::type;
+        const Variant variant = mutants_model_variant<Cfg>();
+        write_module<Cfg>(model_dir, &variant);
+      });
+    } else if (vm.count("mutate-id")) {
+      for_each_clock(clocks, [&](auto clock) {
+        using Cfg = typename decltype(clock)::type;
+        Variant variant;
+        try {
+          variant = listed_mutant_variant<Cfg>(mutate_id);
+        } catch (const std::invalid_argument& e) {
+          throw std::runtime_error(e.what());
+        }
+        write_module<Cfg>(out_dir, &variant);
       });
     } else {
       // A mutant is applied at every clock before anything is written: a mutant that does not
@@ -238,8 +346,9 @@ int main(int argc, char** argv) {
             throw std::runtime_error(std::string(e.what()) + " (" + module_name<Cfg>() + ")");
           }
         });
+      const Variant named = mutant ? named_mutant_variant(*mutant) : Variant{};
       for_each_clock(clocks, [&](auto clock) {
-        write_module<typename decltype(clock)::type>(out_dir, mutant);
+        write_module<typename decltype(clock)::type>(out_dir, mutant ? &named : nullptr);
       });
     }
   } catch (const std::exception& e) {

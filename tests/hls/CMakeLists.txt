@@ -72,3 +72,7 @@ add_dependencies(test_hls_rtl hls_test_written)  # the models' port glue (V<modu
 topo_hls_test(test_hls_mutate topo_mutate topo_kernel topo_test_run_tool)
 target_compile_definitions(test_hls_mutate PRIVATE TOPO_RTLGEN_BIN="$<TARGET_FILE:topo-rtlgen>")
 add_dependencies(test_hls_mutate topo-rtlgen)
+# The enumerated mutants (hls/gen/mutants.hpp) and topo-rtlgen --list-mutants / --mutate-id.
+topo_hls_test(test_hls_mutants topo_mutate topo_kernel topo_test_run_tool)
+target_compile_definitions(test_hls_mutants PRIVATE TOPO_RTLGEN_BIN="$<TARGET_FILE:topo-rtlgen>")
+add_dependencies(test_hls_mutants topo-rtlgen)

@@ -22,8 +22,14 @@ struct ModelSet {
   // closes it when called with "". Empty otherwise.
   std::function<void(const std::string&)> trace_rtl;
 
-  // reference first: the lockstep driver compares every other model with models()[0].
-  std::vector<BoardModel*> models() const { return {reference.get(), native.get(), rtl.get()}; }
+  // reference first: the lockstep driver compares every other model with models()[0]. A set
+  // may leave native or rtl empty (the mutation run compares one model): those are left out.
+  std::vector<BoardModel*> models() const {
+    std::vector<BoardModel*> list = {reference.get()};
+    for (BoardModel* m : {native.get(), rtl.get()})
+      if (m) list.push_back(m);
+    return list;
+  }
 };
 
 // Throws std::invalid_argument naming the supported clocks for any other frequency.

@@ -72,6 +72,10 @@ class RtlModel : public BoardModel {
     return o;
   }
 
+ protected:
+  // The Verilated top, for a model with ports beyond the board's (the mutants' selector).
+  V& top() { return *top_; }
+
  private:
   // Verilator's port types: CData, SData, IData or QData by the width.
   template <class Port>

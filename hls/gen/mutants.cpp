@@ -1,0 +1,522 @@
+// The enumerated mutants of a recorded core (mutants.hpp): the list, one mutant applied, and
+// all of them behind a selector. Each mutant is a set of copy edits (mutate.hpp); applied alone
+// they are unconditional, in the selectable core each applies while the selector names it.
+#include "mutants.hpp"
+
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace topo::hls {
+
+namespace {
+
+struct KindRow {
+  MutantKind kind;
+  const char* name;
+};
+constexpr KindRow kind_rows[] = {
+    {MutantKind::operator_, "operator"},       {MutantKind::select_0, "select_0"},
+    {MutantKind::select_1, "select_1"},        {MutantKind::arms_swapped, "arms_swapped"},
+    {MutantKind::inversion, "inversion"},      {MutantKind::constant_bit, "constant_bit"},
+    {MutantKind::reset_value, "reset_value"},  {MutantKind::register_hold, "register_hold"},
+    {MutantKind::rom_bit, "rom_bit"},          {MutantKind::named, "named"},
+};
+
+// Nodes whose value can reach a register, an output or a memory port.
+std::vector<bool> reachable_nodes(const Netlist& net) {
+  std::vector<bool> seen(net.nodes().size(), false);
+  std::vector<int> todo;
+  for (const RegInfo& r : net.regs()) todo.push_back(r.d_node);
+  for (const PortInfo& p : net.outputs()) todo.push_back(p.node);
+  for (const MemInfo& m : net.memories()) todo.insert(todo.end(), {m.we, m.waddr, m.wdata});
+  while (!todo.empty()) {
+    const int id = todo.back();
+    todo.pop_back();
+    if (id < 0 || seen[id]) continue;
+    seen[id] = true;
+    const Node& n = net.nodes()[id];
+    for (int operand : {n.a, n.b, n.c}) todo.push_back(operand);
+  }
+  return seen;
+}
+
+// The kernel's name for each node: its label, the register or output it is the next state or
+// driver of, else the name of the nearest named node it feeds (its last user's).
+std::vector<std::string> signal_names(const Netlist& net) {
+  std::vector<std::string> names(net.nodes().size());
+  for (std::size_t i = 0; i < net.nodes().size(); ++i) {
+    const Node& n = net.nodes()[i];
+    if (!n.label.empty()) names[i] = n.label;
+    if (n.op == Op::input) names[i] = net.inputs()[n.index].name + "_i";
+    if (n.op == Op::reg_q) names[i] = net.regs()[n.index].name + "_q";
+  }
+  for (const RegInfo& r : net.regs())
+    if (names[r.d_node].empty()) names[r.d_node] = r.name + "_d";
+  for (const PortInfo& p : net.outputs())
+    if (names[p.node].empty()) names[p.node] = p.name + "_o";
+  for (const MemInfo& m : net.memories())
+    for (int root : {m.we, m.waddr, m.wdata})
+      if (names[root].empty()) names[root] = m.name + " write port";
+  // Users have higher ids than their operands: a node's name is final before its operands.
+  for (int id = static_cast<int>(net.nodes().size()) - 1; id >= 0; --id) {
+    const Node& n = net.nodes()[id];
+    if (names[id].empty()) continue;
+    for (int operand : {n.a, n.b, n.c})
+      if (operand >= 0 && names[operand].empty()) names[operand] = names[id];
+  }
+  return names;
+}
+
+bool has_enable(const Netlist& net, const RegInfo& r) {
+  return net.is_enable_mux(r.d_node) && net.nodes()[r.d_node].c == r.q_node;
+}
+
+std::string literal(int width, std::uint64_t value) {
+  std::ostringstream s;
+  s << width << "'h" << std::hex << value;
+  return s.str();
+}
+
+struct Lister {
+  const Netlist& net;
+  std::vector<CoreMutant> list;
+
+  void add(CoreMutant m) {
+    m.id = static_cast<int>(list.size()) + 1;
+    list.push_back(std::move(m));
+  }
+
+  void node_mutants(int id, const std::string& signal) {
+    const Node& n = net.nodes()[id];
+    auto at_node = [&](MutantKind kind, const std::string& change) {
+      CoreMutant m;
+      m.kind = kind;
+      m.node = id;
+      m.signal = signal;
+      m.change = change;
+      return m;
+    };
+    auto op_to = [&](Op op, bool swap, bool invert, const std::string& change) {
+      CoreMutant m = at_node(MutantKind::operator_, change);
+      m.op = op;
+      m.swap_operands = swap;
+      m.invert = invert;
+      add(m);
+    };
+    switch (n.op) {
+      case Op::and_: op_to(Op::or_, false, false, "& -> |"); op_to(Op::xor_, false, false, "& -> ^"); break;
+      case Op::or_: op_to(Op::and_, false, false, "| -> &"); op_to(Op::xor_, false, false, "| -> ^"); break;
+      case Op::xor_: op_to(Op::and_, false, false, "^ -> &"); op_to(Op::or_, false, false, "^ -> |"); break;
+      case Op::add: op_to(Op::sub, false, false, "+ -> -"); break;
+      case Op::sub: op_to(Op::add, false, false, "- -> +"); break;
+      case Op::eq: op_to(Op::ne, false, false, "== -> !="); break;
+      case Op::ne: op_to(Op::eq, false, false, "!= -> =="); break;
+      case Op::lt:
+        op_to(Op::lt, true, false, "< -> >");
+        op_to(Op::lt, true, true, "< -> <=");
+        op_to(Op::lt, false, true, "< -> >=");
+        break;
+      case Op::mux:
+        add(at_node(MutantKind::select_0, "select stuck at 0"));
+        add(at_node(MutantKind::select_1, "select stuck at 1"));
+        add(at_node(MutantKind::arms_swapped, "arms swapped"));
+        break;
+      case Op::not_: add(at_node(MutantKind::inversion, "~ dropped")); break;
+      case Op::constant:
+        for (int b = 0; b < n.width; ++b) {
+          CoreMutant m = at_node(MutantKind::constant_bit,
+                                 "bit " + std::to_string(b) + " of " + literal(n.width, n.value) +
+                                     " flipped");
+          m.bit = b;
+          add(m);
+        }
+        break;
+      default: break;
+    }
+  }
+
+  void register_mutants(int r) {
+    const RegInfo& reg = net.regs()[r];
+    if (reg.reset)
+      for (int b = 0; b < reg.width; ++b) {
+        CoreMutant m;
+        m.kind = MutantKind::reset_value;
+        m.reg = r;
+        m.bit = b;
+        m.signal = reg.name + "_q";
+        m.change = "reset value bit " + std::to_string(b) + " flipped to " +
+                   std::to_string(((reg.reset_value >> b) & 1) ^ 1);
+        add(m);
+      }
+    if (!has_enable(net, reg)) {
+      CoreMutant m;
+      m.kind = MutantKind::register_hold;
+      m.reg = r;
+      m.signal = reg.name + "_q";
+      m.change = "holds its value";
+      add(m);
+    }
+  }
+
+  void rom_mutants(int r) {
+    const RomInfo& rom = net.roms()[r];
+    for (std::size_t w = 0; w < rom.words.size(); ++w) {
+      const std::string& label = rom.word_labels[w];
+      if (label.empty()) continue;  // an address the core never forms
+      for (int b = 0; b < rom.data_bits; ++b) {
+        CoreMutant m;
+        m.kind = MutantKind::rom_bit;
+        m.rom = r;
+        m.word = static_cast<int>(w);
+        m.bit = b;
+        m.signal = rom.name + "[" + std::to_string(w) + "] (" + label.substr(0, label.find(':')) + ")";
+        m.change = "bit " + std::to_string(b) + " flipped to " +
+                   std::to_string(((rom.words[w] >> b) & 1) ^ 1);
+        add(m);
+      }
+    }
+  }
+
+  void named_mutants() {
+    for (const Mutant& named : core_mutants()) {
+      try {
+        named.edits(net);
+      } catch (const MutationError&) {
+        continue;  // its target is not in this netlist (another clock's pipeline)
+      }
+      CoreMutant m;
+      m.kind = MutantKind::named;
+      m.named = &named;
+      m.signal = named.name;
+      m.change = named.summary;
+      add(m);
+    }
+  }
+};
+
+// The replacement of the mutant's node, built in the copy.
+Rebuild node_replacement(const Netlist& net, const CoreMutant& m) {
+  const Node n = net.nodes()[m.node];
+  switch (m.kind) {
+    case MutantKind::operator_:
+      return [n, m](Netlist& out, const std::vector<int>& map) {
+        int a = map.at(n.a), b = map.at(n.b);
+        if (m.swap_operands) std::swap(a, b);
+        int id = out.binary(m.op, n.width, a, b);
+        if (m.invert) id = out.unary(Op::not_, 1, id);
+        return id;
+      };
+    case MutantKind::select_0:
+      return [n](Netlist&, const std::vector<int>& map) { return map.at(n.c); };
+    case MutantKind::select_1:
+      return [n](Netlist&, const std::vector<int>& map) { return map.at(n.b); };
+    case MutantKind::arms_swapped:
+      return [n](Netlist& out, const std::vector<int>& map) {
+        return out.mux(map.at(n.a), map.at(n.c), map.at(n.b));
+      };
+    case MutantKind::inversion:
+      return [n](Netlist&, const std::vector<int>& map) { return map.at(n.a); };
+    case MutantKind::constant_bit:
+      return [n, m](Netlist& out, const std::vector<int>&) {
+        return out.constant(n.width, n.value ^ (std::uint64_t{1} << m.bit));
+      };
+    default: throw std::logic_error("node_replacement: not a node mutant");
+  }
+}
+
+bool is_node_kind(MutantKind k) {
+  return k == MutantKind::operator_ || k == MutantKind::select_0 || k == MutantKind::select_1 ||
+         k == MutantKind::arms_swapped || k == MutantKind::inversion ||
+         k == MutantKind::constant_bit;
+}
+
+// The ROM words a named mutant changes: (ROM, word, bits flipped).
+struct RomChange {
+  int rom = -1;
+  int word = -1;
+  std::uint64_t mask = 0;
+};
+std::vector<RomChange> rom_changes(const Netlist& net, const CopyEdits& edits) {
+  std::vector<RomChange> changes;
+  if (!edits.roms) return changes;
+  std::vector<RomInfo> roms = net.roms();
+  edits.roms(roms);
+  for (std::size_t r = 0; r < roms.size(); ++r)
+    for (std::size_t w = 0; w < roms[r].words.size(); ++w)
+      if (roms[r].words[w] != net.roms()[r].words[w])
+        changes.push_back({static_cast<int>(r), static_cast<int>(w),
+                           roms[r].words[w] ^ net.roms()[r].words[w]});
+  return changes;
+}
+
+}  // namespace
+
+const char* kind_name(MutantKind kind) {
+  for (const KindRow& row : kind_rows)
+    if (row.kind == kind) return row.name;
+  throw std::logic_error("kind_name: an unknown kind");
+}
+
+const std::vector<MutantKind>& all_kinds() {
+  static const std::vector<MutantKind> kinds = [] {
+    std::vector<MutantKind> k;
+    for (const KindRow& row : kind_rows) k.push_back(row.kind);
+    return k;
+  }();
+  return kinds;
+}
+
+std::vector<CoreMutant> list_core_mutants(const Netlist& net) {
+  const std::vector<bool> reachable = reachable_nodes(net);
+  const std::vector<std::string> names = signal_names(net);
+  Lister lister{net, {}};
+  for (std::size_t i = 0; i < net.nodes().size(); ++i)
+    if (reachable[i]) lister.node_mutants(static_cast<int>(i), names[i]);
+  for (std::size_t r = 0; r < net.regs().size(); ++r) lister.register_mutants(static_cast<int>(r));
+  for (std::size_t r = 0; r < net.roms().size(); ++r) lister.rom_mutants(static_cast<int>(r));
+  lister.named_mutants();
+  return lister.list;
+}
+
+Netlist apply_core_mutant(const Netlist& net, const CoreMutant& m) {
+  if (m.kind == MutantKind::named) return m.named->apply(net);
+  CopyEdits edits;
+  if (is_node_kind(m.kind)) {
+    edits.nodes[m.node] = node_replacement(net, m);
+  } else if (m.kind == MutantKind::reset_value) {
+    edits.reset_values[m.reg] = net.regs()[m.reg].reset_value ^ (std::uint64_t{1} << m.bit);
+  } else if (m.kind == MutantKind::register_hold) {
+    const int reg = m.reg;
+    edits.next_states[reg] = [reg](Netlist& out, const std::vector<int>&) {
+      return out.regs()[reg].q_node;
+    };
+  } else if (m.kind == MutantKind::rom_bit) {
+    const CoreMutant mutant = m;
+    edits.roms = [mutant](std::vector<RomInfo>& roms) {
+      roms.at(mutant.rom).words.at(mutant.word) ^= std::uint64_t{1} << mutant.bit;
+    };
+  }
+  return copy_netlist(net, edits);
+}
+
+MutantInputs mutant_inputs(const Netlist& net, const CoreMutant& m) {
+  MutantInputs in;
+  if (m.kind == MutantKind::rom_bit) {
+    in.rom_word = static_cast<std::uint64_t>(m.word);
+    in.rom_mask = std::uint64_t{1} << m.bit;
+    return in;
+  }
+  if (m.kind == MutantKind::named) {
+    const std::vector<RomChange> changes = rom_changes(net, m.named->edits(net));
+    if (changes.size() > 1)
+      throw std::logic_error("mutant " + m.named->name + " changes more than one ROM word");
+    if (!changes.empty()) {
+      in.rom_word = static_cast<std::uint64_t>(changes[0].word);
+      in.rom_mask = changes[0].mask;
+      return in;
+    }
+  }
+  in.select = static_cast<std::uint64_t>(m.id);
+  return in;
+}
+
+Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutants) {
+  if (net.roms().size() != 1)
+    throw std::logic_error("selectable_core: the ROM mutants' inputs address one ROM");
+  if (!mutants.empty() && mutants.back().id >= (1 << mutant_select_bits))
+    throw std::logic_error("selectable_core: more mutants than mutant_select can number");
+  CopyEdits edits;
+  auto select = std::make_shared<int>(-1);
+  edits.selected = [select](Netlist& out, int k) {
+    if (*select < 0)
+      *select = out.input("mutant_select", mutant_select_bits,
+                          "the logic mutant in force (topo-rtlgen --list-mutants), 0: none");
+    return out.binary(Op::eq, 1, *select, out.constant(mutant_select_bits, k));
+  };
+  auto rom_inputs = std::make_shared<std::pair<int, int>>(-1, -1);
+  const RomInfo& rom = net.roms()[0];
+  edits.rom_reads = [rom_inputs, addr_bits = rom.addr_bits, data_bits = rom.data_bits](
+                        Netlist& out, int read, int addr, int) {
+    if (rom_inputs->first < 0) {
+      rom_inputs->first =
+          out.input("mutant_rom_word", addr_bits, "the ROM word whose bits mutant_rom_mask flips");
+      rom_inputs->second =
+          out.input("mutant_rom_mask", data_bits, "the bits flipped in that word, 0: none");
+    }
+    const int hit = out.binary(Op::eq, 1, addr, rom_inputs->first);
+    return out.binary(Op::xor_, data_bits, read,
+                      out.mux(hit, rom_inputs->second, out.constant(data_bits, 0)));
+  };
+  for (const CoreMutant& m : mutants) {
+    const int k = m.id;
+    if (is_node_kind(m.kind)) {
+      edits.selected_nodes[m.node].push_back({k, node_replacement(net, m)});
+    } else if (m.kind == MutantKind::reset_value) {
+      // The register holds its value XOR the flipped bit while the mutant is selected, and its
+      // next state is stored XOR the same bit: after a reset it reads the flipped reset value,
+      // then its own next state, as a register with that reset value would.
+      const int reg = m.reg;
+      const int width = net.regs()[reg].width;
+      const std::uint64_t mask = std::uint64_t{1} << m.bit;
+      const int q = net.regs()[reg].q_node, d = net.regs()[reg].d_node;
+      edits.selected_nodes[q].push_back({k, [reg, width, mask](Netlist& out, const std::vector<int>&) {
+        return out.binary(Op::xor_, width, out.regs()[reg].q_node, out.constant(width, mask));
+      }});
+      edits.selected_next_states[reg].push_back(
+          {k, [d, width, mask](Netlist& out, const std::vector<int>& map) {
+             return out.binary(Op::xor_, width, map.at(d), out.constant(width, mask));
+           }});
+    } else if (m.kind == MutantKind::register_hold) {
+      const int reg = m.reg;
+      edits.selected_next_states[reg].push_back(
+          {k, [reg](Netlist& out, const std::vector<int>&) { return out.regs()[reg].q_node; }});
+    } else if (m.kind == MutantKind::named) {
+      const CopyEdits named = m.named->edits(net);
+      for (const auto& [node, rebuild] : named.nodes) edits.selected_nodes[node].push_back({k, rebuild});
+      for (const auto& [reg, rebuild] : named.next_states)
+        edits.selected_next_states[reg].push_back({k, rebuild});
+      if (!named.reset_values.empty() || !named.selected_nodes.empty() ||
+          !named.selected_next_states.empty())
+        throw std::logic_error("selectable_core: mutant " + m.named->name +
+                               " has edits a selector cannot hold");
+    }
+    // rom_bit: through mutant_rom_word / mutant_rom_mask, no edit.
+  }
+  return copy_netlist(net, edits);
+}
+
+namespace {
+
+// Marks what the mutant's change can reach: the nodes it edits, then every node with a marked
+// operand, every register whose next state is marked (and so its output), until nothing new.
+std::vector<bool> forward_cone(const Netlist& net, const CoreMutant& m) {
+  std::vector<bool> in(net.nodes().size(), false);
+  if (is_node_kind(m.kind)) in[m.node] = true;
+  if (m.kind == MutantKind::reset_value || m.kind == MutantKind::register_hold)
+    in[net.regs()[m.reg].q_node] = true;
+  if (m.kind == MutantKind::rom_bit)
+    for (std::size_t i = 0; i < net.nodes().size(); ++i)
+      if (net.nodes()[i].op == Op::rom_read && net.nodes()[i].index == m.rom) in[i] = true;
+  if (m.kind == MutantKind::named) {
+    const CopyEdits e = m.named->edits(net);
+    for (const auto& [node, rebuild] : e.nodes) in[node] = true;
+    for (const auto& [reg, rebuild] : e.next_states) in[net.regs()[reg].q_node] = true;
+    for (const RomChange& c : rom_changes(net, e))
+      for (std::size_t i = 0; i < net.nodes().size(); ++i)
+        if (net.nodes()[i].op == Op::rom_read && net.nodes()[i].index == c.rom) in[i] = true;
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < net.nodes().size(); ++i) {
+      const Node& n = net.nodes()[i];
+      if (in[i]) continue;
+      bool reached = false;
+      for (int operand : {n.a, n.b, n.c}) reached = reached || (operand >= 0 && in[operand]);
+      if (reached) in[i] = changed = true;
+    }
+    for (const RegInfo& r : net.regs())
+      if (in[r.d_node] && !in[r.q_node]) in[r.q_node] = changed = true;
+    for (const MemInfo& mem : net.memories())
+      for (int port : {mem.we, mem.waddr, mem.wdata})
+        if (port >= 0 && in[port])
+          for (std::size_t i = 0; i < net.nodes().size(); ++i)
+            if (net.nodes()[i].op == Op::mem_read && !in[i]) in[i] = changed = true;
+  }
+  return in;
+}
+
+}  // namespace
+
+Netlist miter_netlist(const Netlist& net, const CoreMutant& m) {
+  if (!net.memories().empty())
+    throw std::logic_error("miter_netlist: a core with memories is not supported");
+  // The mutant alone, node for node as the core (copy_netlist keeps ids where nothing is
+  // edited), gives the gate's side; the core itself the gold's.
+  const Netlist mutant = apply_core_mutant(net, m);
+  const std::vector<bool> cone = forward_cone(net, m);
+  Netlist out;
+  for (const RomInfo& rom : net.roms()) out.add_rom(rom);
+  std::vector<RomInfo> gate_roms = mutant.roms();
+  std::vector<int> gate_rom_index(gate_roms.size());
+  for (std::size_t r = 0; r < gate_roms.size(); ++r) {
+    if (gate_roms[r].words == net.roms()[r].words) {
+      gate_rom_index[r] = static_cast<int>(r);
+      continue;
+    }
+    gate_roms[r].name += "_mutant";
+    gate_rom_index[r] = out.add_rom(gate_roms[r]);
+  }
+  std::vector<int> gold(net.nodes().size(), -1);
+  const std::function<int(int)> at_gold = [&](int id) { return gold.at(id); };
+  for (std::size_t i = 0; i < net.nodes().size(); ++i) {
+    const Node& n = net.nodes()[i];
+    if (n.op == Op::input) {
+      const PortInfo& p = net.inputs()[n.index];
+      gold[i] = out.input(p.name, p.width, p.comment);
+    } else if (n.op == Op::reg_q) {
+      const RegInfo& r = net.regs()[n.index];
+      gold[i] = out.reg(r.name, r.width, r.comment, r.reset, r.keep, r.reset_value);
+    } else {
+      gold[i] = copy_node(net, out, static_cast<int>(i), at_gold);
+    }
+  }
+  for (std::size_t r = 0; r < net.regs().size(); ++r)
+    out.set_next(static_cast<int>(r), gold[net.regs()[r].d_node]);
+
+  // The gate: the mutant's nodes, shared with the gold's where the change cannot reach. The
+  // mutant's ids may differ from the core's past an edit, so it is walked on its own.
+  std::vector<int> gate(mutant.nodes().size(), -1);
+  const std::vector<bool> gate_cone = [&] {
+    // A node of the mutant is outside the change's reach when it is the core's node of the
+    // same id and that one is outside the cone (ids agree up to the first edited node).
+    std::vector<bool> c(mutant.nodes().size(), true);
+    for (std::size_t i = 0; i < mutant.nodes().size() && i < net.nodes().size(); ++i) {
+      const Node& a = mutant.nodes()[i];
+      const Node& b = net.nodes()[i];
+      const bool same = a.op == b.op && a.width == b.width && a.a == b.a && a.b == b.b &&
+                        a.c == b.c && a.value == b.value && a.lo == b.lo && a.index == b.index;
+      if (!same) break;
+      c[i] = cone[i];
+    }
+    return c;
+  }();
+  std::vector<int> gate_regs(mutant.regs().size(), -1);
+  const std::function<int(int)> at_gate = [&](int id) { return gate.at(id); };
+  for (std::size_t i = 0; i < mutant.nodes().size(); ++i) {
+    const Node& n = mutant.nodes()[i];
+    if (!gate_cone[i]) {
+      gate[i] = gold[i];
+    } else if (n.op == Op::input) {
+      gate[i] = gold[net.inputs()[n.index].node];
+    } else if (n.op == Op::reg_q) {
+      const RegInfo& r = mutant.regs()[n.index];
+      gate_regs[n.index] = static_cast<int>(out.regs().size());
+      gate[i] = out.reg(r.name + "_mutant", r.width, r.comment, r.reset, r.keep, r.reset_value);
+    } else if (n.op == Op::rom_read) {
+      gate[i] = out.rom_read(gate_rom_index[n.index], gate[n.a]);
+    } else {
+      gate[i] = copy_node(mutant, out, static_cast<int>(i), at_gate);
+    }
+  }
+  for (std::size_t r = 0; r < mutant.regs().size(); ++r) {
+    if (gate_regs[r] < 0) {
+      // Shared with the gold's: its next state must be the same node, or it is in the cone.
+      if (gate[mutant.regs()[r].d_node] != gold[net.regs()[r].d_node])
+        throw std::logic_error("miter_netlist: register " + mutant.regs()[r].name +
+                               " outside the cone with another next state");
+      continue;
+    }
+    out.set_next(gate_regs[r], gate[mutant.regs()[r].d_node]);
+  }
+  int differ = out.constant(1, 0);
+  for (std::size_t o = 0; o < net.outputs().size(); ++o) {
+    const int g = gold[net.outputs()[o].node], x = gate[mutant.outputs()[o].node];
+    differ = out.binary(Op::or_, 1, differ, out.binary(Op::ne, 1, g, x));
+  }
+  out.output("differ", differ, "an output of the mutant differs from the core's this cycle");
+  out.check();
+  return out;
+}
+
+}  // namespace topo::hls

@@ -1,0 +1,96 @@
+// Every single-point mutant of a recorded core, enumerated (topo-rtlgen --list-mutants,
+// --mutate-id N), and one netlist that holds them all behind a selector (topo-rtlgen
+// --mutants-model), so that one compiled model runs every mutant (topo-mutants).
+//
+// The list is made from the netlist alone, in node order, so that an id names the same
+// mutation for as long as the netlist is the same. Kinds:
+//   operator       and/or/xor each to the other two, eq <-> ne, add <-> sub, a < b to
+//                  a > b, a <= b and a >= b
+//   select_0/1     a multiplexer's select stuck at 0 / at 1
+//   arms_swapped   a multiplexer's two data arms swapped
+//   inversion      a ~ dropped
+//   constant_bit   one bit of a constant flipped (a constant node is shared by its users)
+//   reset_value    one bit of a register's reset value flipped
+//   register_hold  a register stuck holding its value (registers without an enable; for one
+//                  with an enable, select_0 of its load is the same mutant)
+//   rom_bit        one bit of a ROM word that the core can address (a word with a label)
+//   named          the hand-written mutants of mutate.hpp (topo-rtlgen --mutate NAME)
+// Only logic that reaches a register, an output or a memory port is mutated: a change
+// elsewhere could not show.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mutate.hpp"
+#include "topo_hls/netlist.hpp"
+
+namespace topo::hls {
+
+enum class MutantKind {
+  operator_,
+  select_0,
+  select_1,
+  arms_swapped,
+  inversion,
+  constant_bit,
+  reset_value,
+  register_hold,
+  rom_bit,
+  named,
+};
+
+// "operator", "select_0", ...: the names the list and the reports use.
+const char* kind_name(MutantKind kind);
+const std::vector<MutantKind>& all_kinds();
+
+struct CoreMutant {
+  int id = 0;  // 1, 2, ... in list order; 0 is the unmutated core
+  MutantKind kind = MutantKind::operator_;
+  std::string signal;  // the kernel's name for what it changes (a wire, a register, a ROM word)
+  std::string change;  // what it does, e.g. "and -> or", "bit 3 flipped to 1"
+  // What it edits, by kind: the node (operator, select, arms, inversion, constant_bit), the
+  // register (reset_value, register_hold), the bit (constant_bit, reset_value, rom_bit), the
+  // replacement operator (operator: `op`, and `swap_operands`/`invert` for the compares), the
+  // ROM word (rom_bit), the named mutant (named).
+  int node = -1;
+  int reg = -1;
+  int bit = -1;
+  Op op = Op::input;
+  bool swap_operands = false;
+  bool invert = false;
+  int rom = -1;
+  int word = -1;
+  const Mutant* named = nullptr;
+};
+
+// Every mutant of the netlist, ids from 1.
+std::vector<CoreMutant> list_core_mutants(const Netlist& net);
+
+// The netlist with that one mutant.
+Netlist apply_core_mutant(const Netlist& net, const CoreMutant& mutant);
+
+// The netlist with every mutant of `mutants` behind three inputs: mutant_select (the id of a
+// logic mutant, 0 for none), mutant_rom_word and mutant_rom_mask (the bits flipped in that
+// word of the ROM whenever it is read; mask 0 for none). mutant_inputs() gives a mutant's
+// values for them. With all three 0 it is the core.
+Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutants);
+
+// The equivalence miter of the core and one mutant, for a proof: one netlist with the core's
+// inputs and one output, `differ`, high in a cycle in which any output of the mutant differs
+// from the core's. Only the mutant's sequential fan-out (the logic and registers its change can
+// reach, through register feedback) is built twice; everything else is shared, so that the
+// proof's size is that of the change's reach, not of the core.
+Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant);
+
+struct MutantInputs {
+  std::uint64_t select = 0;
+  std::uint64_t rom_word = 0;
+  std::uint64_t rom_mask = 0;
+};
+MutantInputs mutant_inputs(const Netlist& net, const CoreMutant& mutant);
+
+inline constexpr int mutant_select_bits = 16;
+
+}  // namespace topo::hls

@@ -1,0 +1,55 @@
+// The mutation run of the core (topo-mutants): every single-point mutant of the recorded core
+// (hls/gen/mutants.hpp, the list of topo-rtlgen --list-mutants) runs in one Verilated model
+// that holds them all behind a selector (topo-rtlgen --mutants-model), in lockstep with the
+// golden cycle reference on a fixed set of discriminating stimuli. A mutant is killed by the
+// first output that differs from the reference's.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "topo/tables.hpp"
+
+namespace topo::tb {
+
+// One mutant as the run reports it.
+struct MutantRecord {
+  int id = 0;
+  std::string kind;
+  std::string signal;
+  std::string change;
+};
+
+// What one mutant did against the checks.
+struct MutantVerdict {
+  bool killed = false;
+  std::string check;      // the stimulus that killed it (empty when it survived)
+  std::string detail;     // the first mismatch: step, fields, inputs, expected, got
+  std::int64_t steps = 0;  // clock steps run, over every stimulus
+};
+
+// The core's mutants at one supported clock, and the checks they run against. Thread-safe:
+// run() may be called from several threads at once (each call builds its own models).
+class CoreMutationRun {
+ public:
+  virtual ~CoreMutationRun() = default;
+  virtual int clock_mhz() const = 0;
+  virtual const std::vector<MutantRecord>& mutants() const = 0;
+  // id 0 is the unmutated core: it must survive every check, or the checks are wrong.
+  virtual MutantVerdict run(int id) const = 0;
+  // The names of the stimuli, in the order every mutant runs them.
+  virtual std::vector<std::string> checks() const = 0;
+  // The Verilog of mutant `id` alone (0: the core), as topo-rtlgen --mutate-id writes it,
+  // under the module name `module`, for the equivalence check.
+  virtual std::string mutant_verilog(int id, const std::string& module) const = 0;
+  // The equivalence miter of the core and mutant `id` (hls/gen/mutants.hpp miter_netlist) as
+  // Verilog, module `miter`: the core's inputs, one output differ_o.
+  virtual std::string miter_verilog(int id) const = 0;
+};
+
+// Throws std::invalid_argument naming the supported clocks for any other.
+std::unique_ptr<CoreMutationRun> core_mutation_run(int clock_mhz, const Tables& tables);
+
+}  // namespace topo::tb

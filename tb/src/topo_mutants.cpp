@@ -1,0 +1,463 @@
+// topo-mutants: how much breakage the checks notice. Every single-point mutant of the core (at
+// each supported clock) runs against the co-simulation's checks in one compiled model per
+// clock (topo_tb/core_mutants.hpp); each survivor then goes to a Yosys equivalence proof
+// against the unmutated design: proven equivalent (harmless), or undetected. The report gives
+// per module and kind the mutants run, killed, proven equivalent and undetected, and lists
+// every undetected mutant; the exit code is 0 only when none is left and the unmutated design
+// passes every check.
+#include <boost/program_options.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <random>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "topo/cli.hpp"
+#include "topo/tables.hpp"
+#include "topo/timing_contract.hpp"
+#include "topo_tb/core_mutants.hpp"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace {
+
+using topo::tb::MutantRecord;
+using topo::tb::MutantVerdict;
+
+// The equivalence proof's answer for a survivor.
+struct Equivalence {
+  bool equivalent = false;
+  std::string detail;  // how it was proven, or the counterexample / why no proof was found
+};
+
+// One compiled model and its mutants: the core at one clock, or the board.
+struct Target {
+  std::string module;  // "core" or "board"
+  int clock_mhz = 0;   // the core's clock; the board runs the 200 MHz core
+  std::vector<MutantRecord> mutants;
+  std::function<MutantVerdict(int)> run;
+  std::function<Equivalence(int)> prove;
+  std::vector<std::string> checks;
+
+  std::string label() const { return module + " " + std::to_string(clock_mhz) + " MHz"; }
+};
+
+enum class Status { killed, equivalent, undetected };
+
+struct Outcome {
+  const Target* target = nullptr;
+  const MutantRecord* mutant = nullptr;
+  Status status = Status::killed;
+  std::string check;   // the killer, or "equivalence"
+  std::string detail;  // the undetected mutant's evidence
+};
+
+struct Options {
+  std::string module = "all";
+  int clock_mhz = 0;  // 0: every supported clock
+  std::int64_t sample = 0;
+  std::uint64_t seed = 1;
+  int jobs = 0;
+  std::string json;
+  int equivalence_steps = 10;
+  bool quiet = false;
+  bool list = false;
+  bool prove = true;
+  int id = 0;  // one mutant only
+};
+
+// --- The equivalence proof (Yosys) ------------------------------------------------------------
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The miter of the unmutated core and the mutant (only the mutant's reach built twice),
+// proven by temporal induction from the state after a reset: every register starts at zero,
+// rst_i is high in the first step (so that each register holds its reset value from the second
+// on), and `differ_o` must be 0 from the second step on. Induction proves it for every later
+// step; a failed base case is a counterexample (the mutant differs and the checks missed it);
+// neither within `steps` steps leaves the mutant undetected, with that said.
+Equivalence prove_core(const topo::tb::CoreMutationRun& run, int id, int steps,
+                       const fs::path& work) {
+  const fs::path dir = work / ("core_" + std::to_string(run.clock_mhz()) + "_" + std::to_string(id));
+  fs::create_directories(dir);
+  std::ofstream(dir / "miter.v") << run.miter_verilog(id);
+  const std::string script =
+      "read_verilog " + (dir / "miter.v").string() +
+      "; proc; memory; opt -fast; "
+      "sat -tempinduct -prove differ_o 0 -set-init-zero -set-at 1 rst_i 1 -seq 1 -maxsteps " +
+      std::to_string(steps) + " -dump_vcd " + (dir / "counterexample.vcd").string() + " miter";
+  const fs::path log = dir / "yosys.log";
+  const std::string command = std::string(TOPO_YOSYS) + " -q -l " + log.string() + " -p '" +
+                              script + "' > /dev/null 2>&1";
+  const int rc = std::system(command.c_str());
+  const std::string text = read_file(log);
+  Equivalence e;
+  if (rc == 0 && text.find("Induction step proven: SUCCESS!") != std::string::npos) {
+    e.equivalent = true;
+    e.detail = "proven by induction (Yosys sat -tempinduct on the miter)";
+    fs::remove_all(dir);
+    return e;
+  }
+  const auto failed = text.find("failed in step");
+  if (text.find("failed in step") != std::string::npos || text.find("SAT temporal induction proof finished - model found") != std::string::npos || text.find("model found") != std::string::npos) {
+    const std::string line = failed != std::string::npos
+                                 ? text.substr(failed, text.find('\n', failed) - failed)
+                                 : std::string("a model was found");
+    e.detail = "counterexample from reset (" + line + "; waveform " +
+               (dir / "counterexample.vcd").string() + ")";
+  } else if (text.find("Reached maximum number of time steps") != std::string::npos) {
+    e.detail = "no counterexample within " + std::to_string(steps) +
+               " steps of reset, and induction did not prove it (Yosys log " + log.string() + ")";
+  } else {
+    e.detail = "the proof did not run (Yosys exit " + std::to_string(rc) + ", log " + log.string() + ")";
+  }
+  return e;
+}
+
+// --- Running -------------------------------------------------------------------------------------
+
+struct Job {
+  const Target* target;
+  const MutantRecord* mutant;
+};
+
+// The mutants to run: all of them, or a seeded sample of `n` drawn in three equal parts from
+// the core's logic mutants, the core's ROM bits and the board (each part uniformly over its
+// mutants; a part with fewer mutants gives all of them).
+std::vector<Job> select_jobs(const std::vector<Target>& targets, std::int64_t n, std::uint64_t seed) {
+  std::vector<Job> all;
+  for (const Target& t : targets)
+    for (const MutantRecord& m : t.mutants) all.push_back({&t, &m});
+  if (n <= 0) return all;
+  std::map<std::string, std::vector<Job>> strata;
+  for (const Job& j : all)
+    strata[j.target->module == "board" ? "board" : j.mutant->kind == "rom_bit" ? "rom" : "logic"]
+        .push_back(j);
+  std::mt19937_64 rng(seed);
+  std::vector<Job> chosen;
+  const std::int64_t parts = static_cast<std::int64_t>(strata.size());
+  std::int64_t left = n;
+  std::int64_t remaining_parts = parts;
+  for (auto& [name, jobs] : strata) {
+    const std::int64_t want = std::min<std::int64_t>(
+        static_cast<std::int64_t>(jobs.size()), (left + remaining_parts - 1) / remaining_parts);
+    std::shuffle(jobs.begin(), jobs.end(), rng);
+    chosen.insert(chosen.end(), jobs.begin(), jobs.begin() + want);
+    left -= want;
+    --remaining_parts;
+  }
+  std::sort(chosen.begin(), chosen.end(), [](const Job& a, const Job& b) {
+    return std::tie(a.target, a.mutant->id) < std::tie(b.target, b.mutant->id);
+  });
+  return chosen;
+}
+
+class Progress {
+ public:
+  Progress(std::size_t total, bool quiet) : total_(total), quiet_(quiet), start_(clock::now()) {}
+  void done(bool killed) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++done_;
+    killed_ += killed;
+    const auto now = clock::now();
+    if (quiet_ || (now - last_ < std::chrono::seconds(2) && done_ != total_)) return;
+    last_ = now;
+    std::cerr << "topo-mutants: " << done_ << "/" << total_ << " mutants run, " << killed_
+              << " killed, " << std::fixed << std::setprecision(0) << seconds() << " s\n";
+  }
+  void note(const std::string& line) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::cerr << "topo-mutants: " << line << "\n";
+  }
+  double seconds() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  std::mutex mutex_;
+  std::size_t total_, done_ = 0, killed_ = 0;
+  bool quiet_;
+  clock::time_point start_, last_{};
+};
+
+// Runs `work(i)` for i in [0, n) on `jobs` threads.
+void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)>& work) {
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < jobs; ++t)
+    threads.emplace_back([&]() {
+      for (std::size_t i = next++; i < n; i = next++) work(i);
+    });
+  for (std::thread& t : threads) t.join();
+}
+
+// --- Report --------------------------------------------------------------------------------------
+
+struct Counts {
+  std::int64_t run = 0, killed = 0, equivalent = 0, undetected = 0;
+  void add(Status s) {
+    ++run;
+    killed += s == Status::killed;
+    equivalent += s == Status::equivalent;
+    undetected += s == Status::undetected;
+  }
+  nlohmann::json json() const {
+    return {{"run", run}, {"killed", killed}, {"equivalent", equivalent}, {"undetected", undetected}};
+  }
+};
+
+double score(const Counts& c) {
+  const std::int64_t relevant = c.run - c.equivalent;
+  return relevant == 0 ? 100.0 : 100.0 * static_cast<double>(c.killed) / static_cast<double>(relevant);
+}
+
+nlohmann::json report_json(const std::vector<Outcome>& outcomes, double seconds,
+                           const Options& o) {
+  std::map<std::string, std::map<std::string, Counts>> kinds;
+  std::map<std::string, std::map<int, Counts>> clocks;
+  std::map<std::string, nlohmann::json> undetected;
+  Counts all;
+  for (const Outcome& x : outcomes) {
+    kinds[x.target->module][x.mutant->kind].add(x.status);
+    clocks[x.target->module][x.target->clock_mhz].add(x.status);
+    all.add(x.status);
+    if (x.status == Status::undetected)
+      undetected[x.target->module].push_back({{"id", x.mutant->id},
+                                              {"clock_mhz", x.target->clock_mhz},
+                                              {"kind", x.mutant->kind},
+                                              {"signal", x.mutant->signal},
+                                              {"change", x.mutant->change},
+                                              {"evidence", x.detail}});
+  }
+  nlohmann::json modules = nlohmann::json::object();
+  for (const auto& [module, by_kind] : kinds) {
+    nlohmann::json k = nlohmann::json::object();
+    Counts total;
+    for (const auto& [kind, c] : by_kind) {
+      k[kind] = c.json();
+      total.run += c.run, total.killed += c.killed, total.equivalent += c.equivalent,
+          total.undetected += c.undetected;
+    }
+    nlohmann::json per_clock = nlohmann::json::object();
+    for (const auto& [mhz, c] : clocks[module]) per_clock[std::to_string(mhz)] = c.json();
+    modules[module] = {{"kinds", k},
+                       {"clocks_mhz", per_clock},
+                       {"total", total.json()},
+                       {"score_percent", score(total)},
+                       {"undetected", undetected.count(module) ? undetected[module]
+                                                               : nlohmann::json::array()}};
+  }
+  return {{"total", all.run},
+          {"totals", all.json()},
+          {"score_percent", score(all)},
+          {"modules", modules},
+          {"sample", o.sample > 0 ? nlohmann::json(o.sample) : nlohmann::json(nullptr)},
+          {"seed", o.sample > 0 ? nlohmann::json(o.seed) : nlohmann::json(nullptr)},
+          {"seconds", seconds}};
+}
+
+void print_report(const nlohmann::json& r) {
+  std::cout << "\nmodule  kind            run   killed  equivalent  undetected\n";
+  for (const auto& [module, m] : r["modules"].items())
+    for (const auto& [kind, c] : m["kinds"].items())
+      std::cout << std::left << std::setw(8) << module << std::setw(14) << kind << std::right
+                << std::setw(6) << c["run"].get<std::int64_t>() << std::setw(9)
+                << c["killed"].get<std::int64_t>() << std::setw(12)
+                << c["equivalent"].get<std::int64_t>() << std::setw(12)
+                << c["undetected"].get<std::int64_t>() << "\n";
+  const auto& t = r["totals"];
+  std::cout << std::left << std::setw(22) << "all" << std::right << std::setw(6)
+            << t["run"].get<std::int64_t>() << std::setw(9) << t["killed"].get<std::int64_t>()
+            << std::setw(12) << t["equivalent"].get<std::int64_t>() << std::setw(12)
+            << t["undetected"].get<std::int64_t>() << "\n\n";
+  std::cout << "score: killed / (run - equivalent) = " << std::fixed << std::setprecision(2)
+            << r["score_percent"].get<double>() << "% in " << std::setprecision(0)
+            << r["seconds"].get<double>() << " s\n";
+  for (const auto& [module, m] : r["modules"].items())
+    for (const auto& u : m["undetected"])
+      std::cout << "UNDETECTED " << module << " " << u["clock_mhz"].get<int>() << " MHz #"
+                << u["id"].get<int>() << " " << u["kind"].get<std::string>() << " "
+                << u["signal"].get<std::string>() << ": " << u["change"].get<std::string>()
+                << "\n    " << u["evidence"].get<std::string>() << "\n";
+}
+
+// --- Command line --------------------------------------------------------------------------------
+
+Options parse(int argc, char** argv, bool& help) {
+  Options o;
+  std::string seed = "1";
+  po::options_description opts(
+      "topo-mutants: run every single-point mutant of the core and the board against the "
+      "checks\n\nUsage: topo-mutants [--module core|board|all] [--clock-mhz C] "
+      "[--sample N --seed S] [--jobs N] [--json FILE]\n\nOptions");
+  opts.add_options()("help,h", "show this help")
+      ("module", po::value(&o.module)->default_value(o.module), "core, board or all")
+      ("clock-mhz", po::value(&o.clock_mhz), "the core at this clock only (default: every one)")
+      ("sample", po::value(&o.sample),
+       "a seeded sample of N mutants, a third each from the core's logic, the core's ROM bits "
+       "and the board (default: every mutant)")
+      ("seed", po::value(&seed)->default_value(seed), "the sample's seed")
+      ("jobs,j", po::value(&o.jobs), "threads (default: every core)")
+      ("json", po::value(&o.json), "write the report as JSON to FILE")
+      ("equivalence-steps", po::value(&o.equivalence_steps)->default_value(o.equivalence_steps),
+       "the equivalence proof's induction length, steps")
+      ("id", po::value(&o.id), "run this one mutant (with --clock-mhz for the core) and print "
+       "what killed it, or its proof")
+      ("no-equivalence", "report survivors as undetected without the equivalence proof (fast)")
+      ("list", po::bool_switch(&o.list), "print the mutants (module, clock, id, kind, signal, "
+       "change) and run nothing")
+      ("quiet,q", po::bool_switch(&o.quiet), "no progress output");
+  po::variables_map vm;
+  help = topo::cli::store_or_usage_error(argc, argv, opts, nullptr, vm);
+  if (help) {
+    std::cout << opts << "\n";
+    return o;
+  }
+  if (o.module != "core" && o.module != "board" && o.module != "all")
+    throw topo::cli::UsageError("--module '" + o.module + "': expected core, board or all");
+  if (vm.count("clock-mhz")) {
+    if (std::find(std::begin(topo::supported_clocks_mhz), std::end(topo::supported_clocks_mhz),
+                  o.clock_mhz) == std::end(topo::supported_clocks_mhz))
+      throw topo::cli::UsageError("--clock-mhz " + std::to_string(o.clock_mhz) +
+                                  ": not a supported clock");
+    if (o.module == "board")
+      throw topo::cli::UsageError("--clock-mhz selects the core's clock; the board runs at 200 MHz");
+  }
+  if (vm.count("sample") && o.sample < 1)
+    throw topo::cli::UsageError("--sample " + std::to_string(o.sample) + ": expected at least 1");
+  if (vm.count("seed") && !vm["seed"].defaulted() && !vm.count("sample"))
+    throw topo::cli::UsageError("--seed draws a --sample: give --sample too");
+  o.seed = topo::cli::parse_seed(seed, "--seed");
+  if (vm.count("jobs") && (o.jobs < 1 || o.jobs > 256))
+    throw topo::cli::UsageError("--jobs " + std::to_string(o.jobs) + ": expected 1 to 256");
+  o.prove = vm.count("no-equivalence") == 0;
+  if (vm.count("id")) {
+    if (o.id < 1) throw topo::cli::UsageError("--id " + std::to_string(o.id) + ": expected 1 or more");
+    if (o.module == "all" || (o.module == "core" && !vm.count("clock-mhz")))
+      throw topo::cli::UsageError("--id names a mutant of one model: give --module board, or "
+                                  "--module core with --clock-mhz");
+    if (vm.count("sample")) throw topo::cli::UsageError("give one of --id and --sample");
+  }
+  if (o.jobs == 0) o.jobs = std::max(1u, std::thread::hardware_concurrency());
+  if (o.equivalence_steps < 1 || o.equivalence_steps > 1000)
+    throw topo::cli::UsageError("--equivalence-steps " + std::to_string(o.equivalence_steps) +
+                                ": expected 1 to 1000");
+  if (!o.json.empty()) topo::cli::check_outputs({{"--json", o.json}});
+  return o;
+}
+
+int run(const Options& o) {
+  const topo::Tables tables = topo::load_tables(topo::TableFiles::project_defaults());
+  std::vector<std::unique_ptr<topo::tb::CoreMutationRun>> core_runs;
+  std::vector<Target> targets;
+  const fs::path work = fs::temp_directory_path() / ("topo-mutants-" + std::to_string(::getpid()));
+  if (o.module != "board")
+    for (int mhz : topo::supported_clocks_mhz) {
+      if (o.clock_mhz != 0 && mhz != o.clock_mhz) continue;
+      core_runs.push_back(topo::tb::core_mutation_run(mhz, tables));
+      const topo::tb::CoreMutationRun& r = *core_runs.back();
+      targets.push_back({"core", mhz, r.mutants(), [&r](int id) { return r.run(id); },
+                         [&r, &o, work](int id) { return prove_core(r, id, o.equivalence_steps, work); },
+                         r.checks()});
+    }
+  if (o.module == "board")
+    throw std::runtime_error("--module board: the board's mutants are not built into this tool");
+
+  if (o.list) {
+    std::cout << "module\tclock_mhz\tid\tkind\tsignal\tchange\n";
+    for (const Target& t : targets)
+      for (const MutantRecord& m : t.mutants)
+        std::cout << t.module << "\t" << t.clock_mhz << "\t" << m.id << "\t" << m.kind << "\t"
+                  << m.signal << "\t" << m.change << "\n";
+    return topo::cli::exit_ok;
+  }
+
+  // The checks must pass on the unmutated design, or a kill means nothing.
+  for (const Target& t : targets) {
+    const MutantVerdict v = t.run(0);
+    if (v.killed) {
+      std::cerr << "topo-mutants: the checks fail on the unmutated " << t.label() << " ("
+                << v.check << "):\n" << v.detail << "\n";
+      return topo::cli::exit_failed;
+    }
+    if (!o.quiet)
+      std::cerr << "topo-mutants: " << t.label() << ": " << t.mutants.size()
+                << " mutants; the unmutated design passes every check (" << v.steps
+                << " steps)\n";
+  }
+
+  std::vector<Job> jobs = select_jobs(targets, o.sample, o.seed);
+  if (o.id > 0) {
+    const Target& t = targets.front();
+    if (o.id > static_cast<int>(t.mutants.size()))
+      throw topo::cli::UsageError("--id " + std::to_string(o.id) + ": " + t.label() +
+                                  " has mutants 1 to " + std::to_string(t.mutants.size()));
+    jobs = {{&t, &t.mutants[o.id - 1]}};
+  }
+  std::vector<Outcome> outcomes(jobs.size());
+  Progress progress(jobs.size(), o.quiet);
+  parallel_for(jobs.size(), o.jobs, [&](std::size_t i) {
+    const MutantVerdict v = jobs[i].target->run(jobs[i].mutant->id);
+    outcomes[i] = {jobs[i].target, jobs[i].mutant, Status::killed, v.check, v.detail};
+    if (o.id > 0 && v.killed)
+      std::cout << "killed by " << v.check << " after " << v.steps << " steps:\n" << v.detail << "\n";
+    if (!v.killed) {
+      outcomes[i].status = Status::undetected;  // until the proof says otherwise
+      outcomes[i].detail = "survived every check; not proven equivalent (--no-equivalence)";
+      if (!o.quiet)
+        progress.note("survived: " + jobs[i].target->label() + " #" +
+                      std::to_string(jobs[i].mutant->id) + " " + jobs[i].mutant->kind + " " +
+                      jobs[i].mutant->signal + ": " + jobs[i].mutant->change);
+    }
+    progress.done(v.killed);
+  });
+
+  std::vector<std::size_t> survivors;
+  for (std::size_t i = 0; i < outcomes.size(); ++i)
+    if (outcomes[i].status != Status::killed && o.prove) survivors.push_back(i);
+  if (!o.quiet && !survivors.empty())
+    std::cerr << "topo-mutants: " << survivors.size()
+              << " survivors: proving each equivalent to the unmutated design (Yosys)\n";
+  Progress proofs(survivors.size(), o.quiet);
+  parallel_for(survivors.size(), o.jobs, [&](std::size_t k) {
+    Outcome& x = outcomes[survivors[k]];
+    const Equivalence e = x.target->prove(x.mutant->id);
+    x.check = "equivalence";
+    x.status = e.equivalent ? Status::equivalent : Status::undetected;
+    x.detail = e.detail;
+    if (o.id > 0) std::cout << (e.equivalent ? "equivalent: " : "undetected: ") << e.detail << "\n";
+    proofs.done(e.equivalent);
+  });
+  const nlohmann::json report = report_json(outcomes, progress.seconds(), o);
+  // The proofs of equivalent mutants leave nothing; the evidence of undetected ones stays.
+  if (report["totals"]["undetected"].get<std::int64_t>() == 0) fs::remove_all(work);
+  print_report(report);
+  if (!o.json.empty()) topo::cli::write_file_atomically(o.json, report.dump(2) + "\n");
+  return report["totals"]["undetected"].get<std::int64_t>() == 0 ? topo::cli::exit_ok
+                                                                 : topo::cli::exit_failed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return topo::cli::guarded_main("topo-mutants", argc, argv, parse, run);
+}

@@ -1,0 +1,183 @@
+// The enumerated mutants of the core (hls/gen/mutants.hpp, topo-rtlgen --list-mutants,
+// --mutate-id, --mutants-model): the list is complete and stable, every kind changes the core,
+// and the selectable core is the core with nothing selected and each mutant with it selected,
+// cycle by cycle under the netlist interpreter on random inputs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+
+#include "interpret.hpp"
+#include "mutants.hpp"
+#include "run_tool.hpp"
+#include "topo_hls/config.hpp"
+#include "topo_hls/record.hpp"
+#include "verilog.hpp"
+
+using topo::hls::CoreMutant;
+using topo::hls::MutantKind;
+using topo::hls::Netlist;
+
+namespace {
+
+const Netlist& core200() {
+  static const Netlist net = topo::hls::record_kernel<topo::Board200>();
+  return net;
+}
+
+const std::vector<CoreMutant>& list200() {
+  static const std::vector<CoreMutant> list = topo::hls::list_core_mutants(core200());
+  return list;
+}
+
+std::string verilog(const Netlist& net) {
+  return topo::hls::write_verilog(net, {"topo_veto_core_200mhz", {}, "board clock"});
+}
+
+TEST(HlsMutants, IdsRunFromOneAndEveryKindIsThere) {
+  std::map<MutantKind, int> per_kind;
+  for (std::size_t i = 0; i < list200().size(); ++i) {
+    ASSERT_EQ(list200()[i].id, static_cast<int>(i) + 1);
+    EXPECT_FALSE(list200()[i].signal.empty()) << "mutant " << i + 1;
+    ++per_kind[list200()[i].kind];
+  }
+  for (MutantKind k : topo::hls::all_kinds())
+    EXPECT_GT(per_kind[k], 0) << topo::hls::kind_name(k);
+  // Every bit of every word the core can address, and no other.
+  int addressable_bits = 0;
+  for (const auto& rom : core200().roms())
+    for (const std::string& label : rom.word_labels) addressable_bits += label.empty() ? 0 : rom.data_bits;
+  EXPECT_EQ(per_kind[MutantKind::rom_bit], addressable_bits);
+  EXPECT_EQ(addressable_bits, 13 * 19 * 19);  // 12 Az tables and the ring, 19 rows of 19 bits
+  // A register with a reset: one mutant per bit of its reset value.
+  int reset_bits = 0;
+  for (const auto& r : core200().regs()) reset_bits += r.reset ? r.width : 0;
+  EXPECT_EQ(per_kind[MutantKind::reset_value], reset_bits);
+  EXPECT_EQ(per_kind[MutantKind::named], static_cast<int>(topo::hls::core_mutants().size()));
+}
+
+TEST(HlsMutants, TheListIsTheSameForTheSameNetlist) {
+  const std::vector<CoreMutant> again =
+      topo::hls::list_core_mutants(topo::hls::record_kernel<topo::Board200>());
+  ASSERT_EQ(again.size(), list200().size());
+  for (std::size_t i = 0; i < again.size(); ++i) {
+    EXPECT_EQ(again[i].kind, list200()[i].kind);
+    EXPECT_EQ(again[i].signal, list200()[i].signal);
+    EXPECT_EQ(again[i].change, list200()[i].change);
+  }
+}
+
+// The first and the last mutant of each kind.
+std::vector<CoreMutant> ends_of_each_kind() {
+  std::map<MutantKind, std::vector<CoreMutant>> by_kind;
+  for (const CoreMutant& m : list200()) by_kind[m.kind].push_back(m);
+  std::vector<CoreMutant> picked;
+  for (const auto& [kind, list] : by_kind) {
+    picked.push_back(list.front());
+    if (list.size() > 1) picked.push_back(list.back());
+  }
+  return picked;
+}
+
+TEST(HlsMutants, EachKindChangesTheCore) {
+  const std::string original = verilog(core200());
+  for (const CoreMutant& m : ends_of_each_kind()) {
+    const Netlist mutant = topo::hls::apply_core_mutant(core200(), m);
+    EXPECT_NO_THROW(mutant.check());
+    EXPECT_NE(verilog(mutant), original)
+        << "#" << m.id << " " << topo::hls::kind_name(m.kind) << " " << m.signal;
+  }
+}
+
+// Steps `a` and `b` (b with extra inputs set to `extra`) on the same random inputs, with a
+// reset first and at random; returns the first step whose outputs differ, or -1.
+int first_difference(const Netlist& a, const Netlist& b, const std::vector<std::uint64_t>& extra,
+                     int steps, std::uint64_t seed) {
+  topo::hls::Interpreter x(a), y(b);
+  std::mt19937_64 rng(seed);
+  for (int step = 0; step < steps; ++step) {
+    std::vector<std::uint64_t> in;
+    for (const auto& p : a.inputs()) {
+      std::uint64_t v = rng();
+      // Sparse trigger lines, so that captures complete and pair.
+      if (p.name.find("_l1") != std::string::npos || p.name.find("_mc") != std::string::npos)
+        v &= rng() & rng() & rng();
+      in.push_back(v);
+    }
+    std::vector<std::uint64_t> in_b = in;
+    in_b.insert(in_b.end(), extra.begin(), extra.end());
+    x.set_inputs(in);
+    y.set_inputs(in_b);
+    if (x.outputs() != y.outputs()) return step;
+    const bool rst = step == 0 || rng() % 997 == 0;
+    x.clock(rst);
+    y.clock(rst);
+  }
+  return -1;
+}
+
+TEST(HlsMutants, TheSelectableCoreIsTheCoreWithNothingSelected) {
+  const Netlist selectable = topo::hls::selectable_core(core200(), list200());
+  ASSERT_EQ(selectable.inputs().size(), core200().inputs().size() + 3);
+  for (std::size_t i = 0; i < core200().inputs().size(); ++i)
+    EXPECT_EQ(selectable.inputs()[i].name, core200().inputs()[i].name);
+  EXPECT_EQ(first_difference(core200(), selectable, {0, 0, 0}, 3000, 1), -1);
+}
+
+TEST(HlsMutants, TheSelectableCoreIsEachMutantWithItSelected) {
+  const Netlist selectable = topo::hls::selectable_core(core200(), list200());
+  for (const CoreMutant& m : ends_of_each_kind()) {
+    const topo::hls::MutantInputs in = topo::hls::mutant_inputs(core200(), m);
+    const Netlist alone = topo::hls::apply_core_mutant(core200(), m);
+    EXPECT_EQ(first_difference(alone, selectable, {in.select, in.rom_word, in.rom_mask}, 3000, 2), -1)
+        << "#" << m.id << " " << topo::hls::kind_name(m.kind) << " " << m.signal;
+  }
+}
+
+TEST(HlsMutants, SelectingAMutantChangesWhatTheSelectableCoreDoes) {
+  // The reset value of a register that the outputs show at once: the veto line.
+  const Netlist selectable = topo::hls::selectable_core(core200(), list200());
+  for (const CoreMutant& m : list200())
+    if (m.kind == MutantKind::reset_value && m.signal == "veto_q") {
+      const topo::hls::MutantInputs in = topo::hls::mutant_inputs(core200(), m);
+      EXPECT_EQ(first_difference(core200(), selectable, {in.select, in.rom_word, in.rom_mask}, 10, 3), 1);
+      return;
+    }
+  FAIL() << "no reset_value mutant of veto_q";
+}
+
+TEST(HlsMutants, TheGeneratorListsWritesAndRefuses) {
+  const std::string rtlgen = TOPO_RTLGEN_BIN;
+  const topo_test::ToolRun list = topo_test::run_tool(rtlgen + " --list-mutants --clock 200");
+  ASSERT_EQ(list.status, 0) << list.err;
+  EXPECT_EQ(std::count(list.out.begin(), list.out.end(), '\n'),
+            static_cast<long>(list200().size()) + 1);  // and the header line
+  const std::filesystem::path dir = topo_test::make_temp_dir("topo_mutants_test");
+  const topo_test::ToolRun one =
+      topo_test::run_tool(rtlgen + " --out-dir " + dir.string() + " --mutate-id 5 --clock 200");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const std::string text = topo_test::slurp(dir / "topo_veto_core_200mhz.v");
+  EXPECT_EQ(text.rfind("// DELIBERATELY BROKEN COPY", 0), 0u);
+  EXPECT_NE(text.find("Mutant 5: " + std::string(topo::hls::kind_name(list200()[4].kind))),
+            std::string::npos);
+  EXPECT_NE(text.find(verilog(topo::hls::apply_core_mutant(core200(), list200()[4]))
+                          .substr(verilog(core200()).find("/* verilator"))),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
+
+  const std::filesystem::path empty = topo_test::make_temp_dir("topo_mutants_test_refuse");
+  for (const std::string& bad :
+       {" --mutate-id 0 --clock 200", " --mutate-id " + std::to_string(list200().size() + 1) + " --clock 200",
+        std::string(" --mutate-id 5"), std::string(" --mutate-id 5 --mutate hit_gate --clock 200")}) {
+    const topo_test::ToolRun r = topo_test::run_tool(rtlgen + " --out-dir " + empty.string() + bad);
+    EXPECT_NE(r.status, 0) << bad;
+    EXPECT_NE(r.err.find("--mutate"), std::string::npos) << bad << ": " << r.err;
+    EXPECT_TRUE(std::filesystem::is_empty(empty)) << bad;
+  }
+  std::filesystem::remove_all(empty);
+}
+
+}  // namespace
