@@ -5,6 +5,7 @@
 // generated text.
 #pragma once
 
+#include <cstdint>
 #include <sstream>
 #include <string>
 
@@ -46,6 +47,15 @@ std::string formal_params_cmake(const std::string& module) {
   // STAGES + 1 steps after that, and sat counts steps from 1.
   constexpr int bounded_seq = core_front + max_delay + (coinc + window) / 2 + stages + 2;
 
+  // The Az age proofs (az_age_checker.sv): the millisecond, the core's two counters of it and
+  // the age's width and lag, from the configuration; the induction's largest length.
+  constexpr std::int64_t cycles_per_ms = Cfg::cycles_per_age_unit;
+  constexpr int stale_lag = Cfg::az_stale_lag_cycles;
+  constexpr int az_age_steps = stale_lag + 3;
+  // (c) unbounded: the induction's largest length, past the decision's control lag (the
+  // pipeline from the controls to the decision is checked by unrolling it, not by invariants).
+  constexpr int induct_steps = ctl_lag + 4;
+
   std::ostringstream s;
   s << "# The formal proofs' parameters for " << module << " (" << Cfg::clock_mhz
     << " MHz). Generated file: do not edit.\n"
@@ -71,14 +81,23 @@ std::string formal_params_cmake(const std::string& module) {
   set("refresh_all", refresh_all, "(a) change_recent after a reset: table_stages - 3 ones");
   set("bounded_seq", bounded_seq,
       "(c) sat -seq: CORE_FRONT + MAX_DELAY + (COINC + WINDOW) / 2 + D + 2");
-  std::ostringstream checker, miter;
+  set("cycles_per_ms", cycles_per_ms, "steps per millisecond of Az age");
+  set("stale_lag", stale_lag, "steps from the Az age to az_stale");
+  set("az_age_steps", az_age_steps, "Az age proofs: sat -tempinduct -maxsteps, STALE_LAG + 3");
+  set("induct_steps", induct_steps, "(c) unbounded: sat -tempinduct -maxsteps, CTL_LAG + 4");
+  std::ostringstream checker, miter, az_age;
   checker << "\"chparam -set CORE_FRONT " << core_front << " -set WINDOW " << window
           << " -set COINC " << coinc << " -set HOLD " << hold << " -set MAX_DELAY " << max_delay
           << " -set STAGES " << stages << " -set TABLE_STAGES " << table_stages
-          << " props_checker\"";
+          << " -set HOLD_BITS " << Cfg::hold_bits << " props_checker\"";
   miter << "\"chparam -set CTL_LAG " << ctl_lag << " -set STALE_LAG " << stages
         << " decision_miter\"";
+  az_age << "\"chparam -set CYCLES_PER_MS " << cycles_per_ms << " -set MS_CYCLE_BITS "
+         << Cfg::ms_cycle_count_bits << " -set MS_WRAP_BITS " << Cfg::ms_wrap_count_bits
+         << " -set AGE_BITS " << Cfg::az_age_bits << " -set STALE_LAG " << stale_lag
+         << " az_age_checker\"";
   set("checker_params", checker.str(), "props_checker's parameters");
+  set("az_age_params", az_age.str(), "az_age_checker's parameters");
   set("miter_params", miter.str(), "decision_miter's parameters");
   return s.str();
 }

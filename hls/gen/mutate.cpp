@@ -249,6 +249,33 @@ Netlist latency_fall(const Netlist& net) {
   return copy_netlist(net, edits);
 }
 
+// A register's next state tied to 0 (the register must be `width` bits wide).
+Netlist next_state_zero(const Netlist& net, const std::string& mutant, const std::string& name,
+                        int width) {
+  const int reg = reg_index(net, mutant, name);
+  if (net.regs()[reg].width != width) missing(mutant, std::to_string(width) + "-bit register " + name);
+  CopyEdits edits;
+  edits.next_states[reg] = [width](Netlist& out, const std::vector<int>&) {
+    return out.constant(width, 0);
+  };
+  return copy_netlist(net, edits);
+}
+
+// age_high_stuck: `assign age_high_above_limit_d = (...);` -> `= 1'b0;`. The high byte of the
+// Az age compare never says "above": with a limit of 256 ms or more the Az counts as stale
+// only while the age's high byte equals the limit's (at the reset value of 1000 ms: from 1000
+// to 1023 ms), and the board vetoes again on a stale Az.
+Netlist age_high_stuck(const Netlist& net) {
+  return next_state_zero(net, "age_high_stuck", "age_high_above_limit", 1);
+}
+
+// age_no_saturate: `assign az_age_full_d = (az_age_at_max_q & ~...);` -> `= 1'b0;`. The Az age
+// no longer stops at its maximum: 65,535 ms after the last write it wraps to 0, and a stale Az
+// becomes fresh again.
+Netlist age_no_saturate(const Netlist& net) {
+  return next_state_zero(net, "age_no_saturate", "az_age_full", 1);
+}
+
 }  // namespace
 
 const std::vector<Mutant>& core_mutants() {
@@ -264,6 +291,10 @@ const std::vector<Mutant>& core_mutants() {
        latency},
       {"latency_fall", "MAGIC-I captures from a falling-edge sample complete one step early",
        latency_fall},
+      {"age_high_stuck", "the high byte of the Az age compare never above the limit's (stale "
+                         "only while the high bytes are equal)", age_high_stuck},
+      {"age_no_saturate", "the Az age wraps to 0 after 65,535 ms instead of staying there",
+       age_no_saturate},
   };
   return list;
 }

@@ -369,6 +369,96 @@ TEST(BoardTriggerPath, AzTimeoutFailsOpenAndRaisesStatus) {
   expect_lockstep(b);
 }
 
+// The Az timeout at its reset value (1000 ms, past 255 ms: the high byte of the age compare
+// takes part), on every cycle of 1.1 s without an AZ write (every clock edge run: the age counts
+// the board's own millisecond ticks): a far pair every millisecond is vetoed until the limit,
+// STATUS (read every cycle) follows the reference's az_stale and rises between limit - 1 and
+// limit ms after the write (plus the write latency, the compare's lag and the read's), then stays
+// up to the end (past 1024 ms, where the age's high byte passes the limit's) with no veto at all;
+// the next AZ write clears it and the pair is vetoed again.
+TEST(BoardTriggerPath, AzTimeoutAtItsResetValueOver1100MsWithoutAWrite) {
+  const auto [f1, f2] = far_pair();
+  ASSERT_GE(f1, 0);
+  const std::int64_t cycles_per_ms = Board200::cycles_per_age_unit;
+  const std::int64_t limit_ms = regs::az_timeout::timeout_ms.decode(regs::az_timeout::reset);
+  ASSERT_GT(limit_ms, 255) << "the reset value must exercise the age compare's high byte";
+  const std::int64_t run_ms = limit_ms * 11 / 10;
+  ASSERT_GE(run_ms, 1025) << "the run must pass 1024 ms, where the age's high byte grows";
+  Bench b(tables());
+  ASSERT_EQ(b.read(regs::az_timeout::addr), static_cast<std::uint32_t>(limit_ms));
+  const std::int64_t written = b.cycles();
+  point(b, 0);  // AZ written (valid) in cycle `written`, MODE az_tables
+  // Latest cycle whose STATUS read may still show the age of before the write, and the latest
+  // at which the stale flag may rise: write latency, the compare's lag, the read's.
+  const std::int64_t slack = regs::write_latency + Board200::az_stale_lag_cycles +
+                             regs::read_latency;
+  std::int64_t stale_from = -1;
+  std::int64_t vetoed = 0, passed = 0, vetoed_after = 0;
+  auto status_cycle = [&](const TelescopeLines& m1, const TelescopeLines& m2) {
+    b.present(regs::status::addr);
+    b.cycle(m1, m2);
+    const std::int64_t k = b.cycles() - 1;
+    const bool stale = regs::status::az_stale.decode(b.rdata());
+    if (stale != b.reference_stale(k - (regs::read_latency - 2))) {
+      ADD_FAILURE() << "STATUS at cycle " << k << " (" << (k - written) / cycles_per_ms
+                    << " ms after the AZ write) reads az_stale " << stale << ", reference "
+                    << !stale;
+      return false;
+    }
+    if (stale && stale_from < 0) stale_from = k;
+    if (!stale && stale_from >= 0) {
+      ADD_FAILURE() << "az_stale fell at cycle " << k << " ("
+                    << (k - written) / cycles_per_ms << " ms) without an AZ write";
+      return false;
+    }
+    return true;
+  };
+  // One far pair in the middle of every millisecond after the write.
+  const std::int64_t end = written + run_ms * cycles_per_ms;
+  bool ok = true;
+  while (ok && b.cycles() < end) {
+    const std::int64_t ms = (b.cycles() - written) / cycles_per_ms;
+    const std::int64_t pair_at = written + ms * cycles_per_ms + cycles_per_ms / 2;
+    while (ok && b.cycles() < pair_at) ok = status_cycle({}, {});
+    if (!ok) break;
+    const std::int64_t start = b.cycles();
+    const bool stale_before = stale_from >= 0;
+    for (int c = 0; ok && c < 90; ++c)
+      ok = c < 2 ? status_cycle(lines(true, cell(f1)), lines(true, cell(f2))) : status_cycle({}, {});
+    const bool veto = !b.veto_rises(start).empty();
+    ++(veto ? vetoed : passed);
+    if (veto && stale_before) ++vetoed_after;
+    // Clearly before the limit: vetoed.
+    if (ms + 1 < limit_ms && !veto) {
+      ADD_FAILURE() << "the far pair " << ms << " ms after the AZ write was not vetoed";
+      ok = false;
+    }
+    while (ok && b.cycles() < written + (ms + 1) * cycles_per_ms) ok = status_cycle({}, {});
+  }
+  ASSERT_TRUE(ok);
+  ASSERT_GE(stale_from, 0) << "az_stale never rose";
+  EXPECT_GT(stale_from - written, (limit_ms - 1) * cycles_per_ms) << "az_stale rose early";
+  EXPECT_LE(stale_from - written, limit_ms * cycles_per_ms + slack) << "az_stale rose late";
+  EXPECT_EQ(vetoed_after, 0) << "pairs vetoed with a stale Az";
+  EXPECT_TRUE(b.veto_rises(stale_from).empty()) << "veto_o rose with a stale Az";
+  EXPECT_GE(vetoed, limit_ms - 1);
+  EXPECT_GE(passed, run_ms - limit_ms - 1);
+  // The next write: STATUS clear within the lag, and the far pair vetoed again.
+  b.write(regs::az::addr, regs::az::encode(az_turn_of_bin(0), 1));
+  const std::int64_t rewritten = b.cycles() - 1;
+  std::int64_t clear_at = -1;
+  for (int i = 0; i < 4 * slack && clear_at < 0; ++i) {
+    b.present(regs::status::addr);
+    b.cycle();
+    if (!regs::status::az_stale.decode(b.rdata())) clear_at = b.cycles() - 1;
+  }
+  ASSERT_GE(clear_at, 0) << "az_stale not cleared by the AZ write";
+  EXPECT_LE(clear_at - rewritten, slack + 1);
+  EXPECT_TRUE(coincidence(b, cell(f1), cell(f2))) << "not vetoed after the AZ write";
+  EXPECT_EQ(regs::status::az_stale.decode(b.read(regs::status::addr)), 0u);
+  expect_lockstep(b);
+}
+
 // Controls rewritten every few hundred cycles under dense traffic: the reference, told each
 // write write_latency edges later, agrees on every cycle of the veto line.
 TEST(BoardTriggerPath, ControlsChangedUnderTrafficStayInLockstep) {

@@ -62,7 +62,8 @@ add_custom_command(
 
 # Deliberately broken copies of the core, written by topo-rtlgen --mutate (hls/gen/mutate.cpp
 # says what each changes), at the clock of the *_detects_* tests.
-set(formal_mutants rom_bit hit_gate fail_open veto_hold latency latency_fall)
+set(formal_mutants rom_bit hit_gate fail_open veto_hold latency latency_fall age_high_stuck
+  age_no_saturate)
 set(formal_broken "")
 foreach(mutant ${formal_mutants})
   set(out "${formal_out}/mutant_${mutant}/topo_veto_core_${formal_detects_clock}mhz.v")
@@ -83,9 +84,9 @@ set(sat_fail "SAT proof finished - model found: FAIL!")
 
 # topo_formal_test(NAME <test> SCRIPT <ys> EXPECT pass|fail SOURCES <v...> [PARAMS <cmake>]
 #                  [PASS_REGEX r] [FAIL_REGEX r] [PRE yosys-commands] [SUBST N=path|...]
-#                  [MUTATION <ys>])
+#                  [MUTATION <ys>] [VALUES N=text|...])
 function(topo_formal_test)
-  cmake_parse_arguments(arg "" "NAME;SCRIPT;EXPECT;PASS_REGEX;FAIL_REGEX;PRE;SUBST;PARAMS;MUTATION"
+  cmake_parse_arguments(arg "" "NAME;SCRIPT;EXPECT;PASS_REGEX;FAIL_REGEX;PRE;SUBST;PARAMS;MUTATION;VALUES"
     "SOURCES" ${ARGN})
   if(NOT arg_PASS_REGEX)
     set(arg_PASS_REGEX "${sat_pass}")
@@ -101,7 +102,7 @@ function(topo_formal_test)
   add_test(NAME ${arg_NAME}
     COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} "-DSOURCES=${sources}"
       -DSCRIPT=${script} -DLOG=${formal_out}/${arg_NAME}.log -DPARAMS=${arg_PARAMS}
-      -DMUTATION=${arg_MUTATION}
+      -DMUTATION=${arg_MUTATION} "-DVALUES=${arg_VALUES}"
       -DEXPECT=${arg_EXPECT} "-DPRE=${arg_PRE}" "-DSUBST=${arg_SUBST}" "-DPASS_REGEX=${arg_PASS_REGEX}" "-DFAIL_REGEX=${arg_FAIL_REGEX}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_proof.cmake)
   # 30 min: the slowest proof (400 MHz latency) takes minutes of CPU and several times that
@@ -118,6 +119,16 @@ set(miter "${CMAKE_CURRENT_SOURCE_DIR}/decision_miter.v")
 set(checker "${CMAKE_CURRENT_SOURCE_DIR}/props_checker.sv")
 set(equiv_pass "Equivalence successfully proven!")
 set(equiv_fail "Found [0-9]+ unproven \\$equiv cells")
+
+set(az_age_checker "${CMAKE_CURRENT_SOURCE_DIR}/az_age_checker.sv")
+set(az_age_prove "PROVE=-prove ok_tick_o 1 -prove ok_age_o 1")
+set(az_stale_prove "PROVE=-prove ok_tick_o 1 -prove ok_age_o 1 -prove ok_stale_o 1")
+set(tempinduct_pass "Induction step proven: SUCCESS!")
+set(tempinduct_fail "SAT temporal induction proof finished - model found for base case: FAIL!")
+# A broken copy whose failure no bounded search from reset reaches (a wrap after 2^32 events, an
+# Az age past 1024 ms): the induction step fails at every length up to -maxsteps, the base case
+# holding (run_proof.cmake checks that Yosys failed and its log says this).
+set(tempinduct_unproven "Induction step failed. Incrementing induction length.*Reached maximum number of time steps -> proof failed.")
 
 foreach(mhz ${formal_clocks})
   set(core "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_${mhz}mhz.v")
@@ -138,6 +149,18 @@ foreach(mhz ${formal_clocks})
     topo_formal_test(NAME ${name} SCRIPT proof_${property}.ys.in PARAMS "${params}"
       EXPECT pass PRE "@formal_checker_params@" SOURCES "${core}" "${checker}")
   endforeach()
+
+  # The Az age, unbounded (az_age_checker.sv): (b) the age counts the model's millisecond ticks,
+  # saturates and clears only on a write; (a) az_stale is "limit set and age at or past it",
+  # STALE_LAG steps late, proved together with (b), which its induction needs.
+  formal_test_name(formal_induct_az_age ${mhz} name)
+  topo_formal_test(NAME ${name} SCRIPT proof_az_age.ys.in PARAMS "${params}" EXPECT pass
+    PRE "@formal_az_age_params@" SOURCES "${core}" "${az_age_checker}"
+    PASS_REGEX "${tempinduct_pass}" FAIL_REGEX "${tempinduct_fail}" VALUES "${az_age_prove}")
+  formal_test_name(formal_induct_az_stale ${mhz} name)
+  topo_formal_test(NAME ${name} SCRIPT proof_az_age.ys.in PARAMS "${params}" EXPECT pass
+    PRE "@formal_az_age_params@" SOURCES "${core}" "${az_age_checker}"
+    PASS_REGEX "${tempinduct_pass}" FAIL_REGEX "${tempinduct_fail}" VALUES "${az_stale_prove}")
 
   # (b) The synth_ice40 netlist equals the RTL. The fixture test synthesizes the core, writes
   # the broken netlist (one LUT inverted) and flattens both with the cell models (1-2 min).
@@ -175,6 +198,20 @@ foreach(mhz ${formal_clocks})
         SCRIPT proof_${property}.ys.in PARAMS "${params}"
         EXPECT fail PRE "@formal_checker_params@" SOURCES "${broken}" "${checker}")
     endforeach()
+    # The Az age proofs on the broken copies, whose failures come only after 1024 ms
+    # (age_high_stuck) and 65,535 ms (age_no_saturate) from a write: no bounded search reaches
+    # them, the induction step fails.
+    foreach(triple "az_stale:age_high_stuck:az_stale_prove" "az_age:age_no_saturate:az_age_prove")
+      string(REPLACE ":" ";" triple "${triple}")
+      list(GET triple 0 property)
+      list(GET triple 1 mutant)
+      list(GET triple 2 prove)
+      broken_core(${mutant} broken)
+      topo_formal_test(NAME formal_induct_${property}_detects_${mutant} SCRIPT proof_az_age.ys.in
+        PARAMS "${params}" EXPECT fail PRE "@formal_az_age_params@"
+        SOURCES "${broken}" "${az_age_checker}" PASS_REGEX "${tempinduct_pass}"
+        FAIL_REGEX "${tempinduct_unproven}" VALUES "${${prove}}")
+    endforeach()
     topo_formal_test(NAME formal_synth_detects_broken_lut SCRIPT proof_synth.ys EXPECT fail
       PARAMS "${params}" SUBST "GOLD=${core}|GATE=${netlist_broken}.il"
       PASS_REGEX "${equiv_pass}" FAIL_REGEX "${equiv_fail}")
@@ -189,16 +226,67 @@ endforeach()
 # state from its logic and ties it to 0 in Yosys's netlist of the counter (failing if the one
 # cell it replaces is not found).
 set(counter_v "${TOPO_BOARD_DIR}/topo_veto_board_counter.v")
-set(tempinduct_pass "Induction step proven: SUCCESS!")
-set(tempinduct_fail "SAT temporal induction proof finished - model found for base case: FAIL!")
 set(counter_checker "${CMAKE_CURRENT_SOURCE_DIR}/board_counter_checker.v")
+# The counter at width 5 / segment 2 (three segments, the top one narrower, which the board
+# does not use) : there the broken copy wraps within 40 steps, a counterexample from reset.
 topo_formal_test(NAME formal_board_counter_saturates SCRIPT proof_board_counter.ys EXPECT pass
   SOURCES "${counter_v}" "${counter_checker}" PASS_REGEX "${tempinduct_pass}"
-  FAIL_REGEX "${tempinduct_fail}")
+  FAIL_REGEX "${tempinduct_fail}" VALUES "MAXSTEPS=40"
+  PRE "chparam -set Width 5 -set SegWidth 2 counter_checker")
 topo_formal_test(NAME formal_board_counter_detects_counter_wrap SCRIPT proof_board_counter.ys
   EXPECT fail SOURCES "${counter_v}" "${counter_checker}" PASS_REGEX "${tempinduct_pass}"
-  FAIL_REGEX "${tempinduct_fail}"
+  FAIL_REGEX "${tempinduct_fail}" VALUES "MAXSTEPS=40"
+  PRE "chparam -set Width 5 -set SegWidth 2 counter_checker"
   MUTATION "${CMAKE_CURRENT_SOURCE_DIR}/mutate_board_counter_wrap.ys")
+# The counter at every width / segment width the board top instantiates it with, read from
+# board/topo_veto_board.v (a parameter the instance does not set: the module's default, read
+# from topo_veto_board_counter.v), so that they are not written down twice.
+file(READ "${TOPO_BOARD_TOP}" board_top_text)
+file(READ "${counter_v}" counter_text)
+foreach(param Width SegWidth)
+  if(NOT counter_text MATCHES "parameter +integer +${param} *= *([0-9]+)")
+    message(FATAL_ERROR "tests/formal: no default of parameter ${param} in ${counter_v}")
+  endif()
+  set(counter_default_${param} ${CMAKE_MATCH_1})
+endforeach()
+string(REGEX MATCHALL "topo_veto_board_counter *#\\([^;]*\\) *u_[a-z0-9_]+" counter_insts
+  "${board_top_text}")
+string(REGEX MATCHALL "topo_veto_board_counter +u_[a-z0-9_]+" counter_plain "${board_top_text}")
+list(APPEND counter_insts ${counter_plain})
+if(NOT counter_insts)
+  message(FATAL_ERROR "tests/formal: no instance of topo_veto_board_counter in ${TOPO_BOARD_TOP}")
+endif()
+set(board_counter_shapes "")
+foreach(inst ${counter_insts})
+  foreach(param Width SegWidth)
+    set(${param} ${counter_default_${param}})
+    if(inst MATCHES "\\.${param} *\\(([^)]*)\\)")
+      set(${param} "${CMAKE_MATCH_1}")
+      if(NOT ${param} MATCHES "^[0-9]+$")
+        message(FATAL_ERROR "tests/formal: ${TOPO_BOARD_TOP}: counter parameter ${param} is "
+          "'${${param}}', not a number this file can read: '${inst}'")
+      endif()
+    endif()
+  endforeach()
+  list(APPEND board_counter_shapes "${Width}x${SegWidth}")
+endforeach()
+list(REMOVE_DUPLICATES board_counter_shapes)
+foreach(shape ${board_counter_shapes})
+  string(REPLACE "x" ";" ws "${shape}")
+  list(GET ws 0 width)
+  list(GET ws 1 seg)
+  # Proven at induction length Latency = ceil(width / seg) + 2 or less; twice that bounds the
+  # search of the broken copy, whose wrap (after 2^width events) no bounded search reaches.
+  math(EXPR steps "2 * ((${width} + ${seg} - 1) / ${seg} + 2)")
+  set(pre "chparam -set Width ${width} -set SegWidth ${seg} counter_checker")
+  topo_formal_test(NAME formal_board_counter_saturates_${width}_${seg} SCRIPT proof_board_counter.ys
+    EXPECT pass SOURCES "${counter_v}" "${counter_checker}" PASS_REGEX "${tempinduct_pass}"
+    FAIL_REGEX "${tempinduct_fail}" VALUES "MAXSTEPS=${steps}" PRE "${pre}")
+  topo_formal_test(NAME formal_board_counter_${width}_${seg}_detects_counter_wrap
+    SCRIPT proof_board_counter.ys EXPECT fail SOURCES "${counter_v}" "${counter_checker}"
+    PASS_REGEX "${tempinduct_pass}" FAIL_REGEX "${tempinduct_unproven}" VALUES "MAXSTEPS=${steps}"
+    PRE "${pre}" MUTATION "${CMAKE_CURRENT_SOURCE_DIR}/mutate_board_counter_wrap.ys")
+endforeach()
 
 # The order in which ctest -j starts these on a machine without its cost data (a fresh clone,
 # as in CI): the longest first, so that the suite does not end with one proof running alone.

@@ -5,9 +5,9 @@
 // cleared. So a count never wraps silently, never skips and never loses an event.
 
 module counter_checker #(
-  // Width 5 keeps a wrap within 40 steps, so the broken copy fails fast (the logic is the same
-  // for every width); SegWidth 2 makes three segments (2, 2 and 1 bits), so carries between
-  // segments and a narrower top segment are covered.
+  // Set by each proof (CMakeLists.txt): the board's widths, read from the board top, and
+  // width 5 / segment 2, where a wrap comes within 40 steps (a counterexample from reset for the
+  // broken copy) and the three segments (2, 2 and 1 bits) have a narrower top one.
   parameter integer Width    = 5,  // counter width
   parameter integer SegWidth = 2   // segment width
 ) (

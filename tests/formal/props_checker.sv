@@ -34,6 +34,18 @@
 //                 before that one's (or in the same sample): a paired coincidence
 // Each ok is also 1 in every step once a delay input changed (ok_latency_o; the others hold
 // for any delays).
+//
+// Strengthening invariants, for the unbounded proofs (sat -tempinduct) of ok_veto_o and
+// ok_fail_open_o, proved with them (they are properties too):
+// ok_veto_held_o      while the veto line is high, the last vetoing decision was veto_age steps
+//                     ago (this step: 0), and the core's hold counter agrees: veto_left_q =
+//                     HOLD - 1 - veto_age, veto_ending_q = (no decision this step and
+//                     veto_left_q = 0)
+// ok_fail_open_run_o  while the veto line is high, the run of fail-open controls ending CTL_LAG
+//                     steps back is at most veto_age long (the vetoing decision's own controls,
+//                     CTL_LAG steps before it, were not fail-open)
+// The core's hold counter is internal: the unbounded proofs' script connects the probes
+// core_veto_left and core_veto_ending to u_core.veto_left_q and u_core.veto_ending_q.
 
 // The core's generated instantiation (rtl/, read with -I rtl); another clock's with
 // -DCORE_INST='"topo_veto_core_<f>mhz_inst.vh"'.
@@ -48,7 +60,8 @@ module props_checker #(
   parameter int TABLE_STAGES = 6,   // slow control presented -> table rows in use
   parameter int COINC        = 36,  // coincidence window, +- samples
   parameter int HOLD         = 20,  // veto hold, cycles
-  parameter int MAX_DELAY    = 15   // largest input delay, cycles
+  parameter int MAX_DELAY    = 15,  // largest input delay, cycles
+  parameter int HOLD_BITS    = 5    // width of the core's veto hold counter (veto_left_q)
 ) (
   input  wire        clk_i,           // clock
   input  wire        rst_i,           // synchronous reset of the core (held low by the proofs)
@@ -57,7 +70,9 @@ module props_checker #(
 `include `CORE_INST
   output wire        ok_veto_o,       // veto only after a vetoing decision, held at most HOLD
   output wire        ok_fail_open_o,  // no veto from fail-open controls or empty patterns
-  output wire        ok_latency_o     // constant decision latency after a paired coincidence
+  output wire        ok_latency_o,    // constant decision latency after a paired coincidence
+  output wire        ok_veto_held_o,  // invariant: the hold counter while the veto line is high
+  output wire        ok_fail_open_run_o  // invariant: the fail-open run while it is high
 );
 
   localparam int CTL_LAG = STAGES + TABLE_STAGES;
@@ -97,6 +112,14 @@ module props_checker #(
   wire vetoed_pair_ok = ctl_ok_q[CTL_LAG-1] & (|decision_m1_o) & (|decision_m2_o);
   assign ok_fail_open_o = (~veto_decision | vetoed_pair_ok) &
                           ~(veto_o & (fo_q[CTL_LAG-1] >= HOLD));
+
+  // --- ok_veto_held_o, ok_fail_open_run_o (the unbounded proofs' invariants) ----------------
+  wire [HOLD_BITS-1:0] core_veto_left;    // u_core.veto_left_q (connected by the proof script)
+  wire                 core_veto_ending;  // u_core.veto_ending_q
+  assign ok_veto_held_o = ~veto_o |
+      ((veto_decision | seen_veto_q) && ({1'b0, veto_age} + core_veto_left == HOLD - 1) &&
+       (core_veto_ending == (~decision_valid_o && core_veto_left == 0)));
+  assign ok_fail_open_run_o = ~veto_o | (fo_q[CTL_LAG-1] <= veto_age);
 
   // --- ok_latency_o ------------------------------------------------------------------------
   // The raw L1 rises, one bit per sample, the newest first: after step t - 1, bit j stands for

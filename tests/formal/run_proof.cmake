@@ -3,6 +3,8 @@
 #         -DEXPECT=pass|fail -DPASS_REGEX=<regex> -DFAIL_REGEX=<regex> -P run_proof.cmake
 # Optional -DSUBST=<NAME=path|NAME=path...>: each @NAME@ in the script is replaced by the path
 # (the script then reads its own sources; SOURCES may be empty).
+# Optional -DVALUES=<NAME=text|NAME=text...>: each @NAME@ in the script is replaced by the text
+# (e.g. the properties a script proves).
 # Optional -DPRE=<yosys commands> run after reading the sources and before the script
 # (e.g. chparam).
 # Optional -DPARAMS=<formal_params_<f>mhz.cmake>: the proofs' parameters at one clock, written by
@@ -78,6 +80,21 @@ if(DEFINED MUTATION AND NOT MUTATION STREQUAL "")
 else()
   string(REPLACE "\n@MUTATION@\n" "\n# (no mutation: the design as written)\n" script_text
     "${script_text}")
+endif()
+if(DEFINED VALUES AND NOT VALUES STREQUAL "")
+  string(REPLACE "|" ";" VALUES "${VALUES}")
+  foreach(item ${VALUES})
+    if(NOT item MATCHES "^([A-Z_]+)=(.+)$")
+      message(FATAL_ERROR "run_proof: bad VALUES item '${item}' (NAME=text)")
+    endif()
+    set(name "${CMAKE_MATCH_1}")
+    set(text "${CMAKE_MATCH_2}")
+    string(FIND "${script_text}" "@${name}@" at)
+    if(at LESS 0)
+      message(FATAL_ERROR "run_proof: ${SCRIPT} has no @${name}@ (VALUES)")
+    endif()
+    string(REPLACE "@${name}@" "${text}" script_text "${script_text}")
+  endforeach()
 endif()
 if(DEFINED SUBST AND NOT SUBST STREQUAL "")
   string(REPLACE "|" ";" SUBST "${SUBST}")
