@@ -123,6 +123,9 @@ set(equiv_fail "Found [0-9]+ unproven \\$equiv cells")
 set(az_age_checker "${CMAKE_CURRENT_SOURCE_DIR}/az_age_checker.sv")
 set(az_age_prove "PROVE=-prove ok_tick_o 1 -prove ok_age_o 1")
 set(az_stale_prove "PROVE=-prove ok_tick_o 1 -prove ok_age_o 1 -prove ok_stale_o 1")
+set(induct_veto_prove "PROVE=-prove ok_veto_o 1 -prove ok_veto_held_o 1")
+set(induct_fail_open_prove
+  "PROVE=-prove ok_fail_open_o 1 -prove ok_veto_held_o 1 -prove ok_fail_open_run_o 1")
 set(tempinduct_pass "Induction step proven: SUCCESS!")
 set(tempinduct_fail "SAT temporal induction proof finished - model found for base case: FAIL!")
 # A broken copy whose failure no bounded search from reset reaches (a wrap after 2^32 events, an
@@ -148,6 +151,16 @@ foreach(mhz ${formal_clocks})
     formal_test_name(formal_bounded_${property} ${mhz} name)
     topo_formal_test(NAME ${name} SCRIPT proof_${property}.ys.in PARAMS "${params}"
       EXPECT pass PRE "@formal_checker_params@" SOURCES "${core}" "${checker}")
+  endforeach()
+
+  # (c) unbounded: the veto and fail-open properties by induction, with the strengthening
+  # invariants of props_checker.sv that their induction needs.
+  foreach(property veto fail_open)
+    formal_test_name(formal_induct_${property} ${mhz} name)
+    topo_formal_test(NAME ${name} SCRIPT proof_induct.ys.in PARAMS "${params}" EXPECT pass
+      PRE "@formal_checker_params@" SOURCES "${core}" "${checker}"
+      PASS_REGEX "${tempinduct_pass}" FAIL_REGEX "${tempinduct_fail}"
+      VALUES "${induct_${property}_prove}")
   endforeach()
 
   # The Az age, unbounded (az_age_checker.sv): (b) the age counts the model's millisecond ticks,
@@ -197,6 +210,17 @@ foreach(mhz ${formal_clocks})
       topo_formal_test(NAME formal_bounded_${property}_detects_${mutant}
         SCRIPT proof_${property}.ys.in PARAMS "${params}"
         EXPECT fail PRE "@formal_checker_params@" SOURCES "${broken}" "${checker}")
+    endforeach()
+    # The unbounded (c) on the broken copies of the bounded ones: a counterexample from reset.
+    foreach(pair "veto:veto_hold" "fail_open:fail_open")
+      string(REPLACE ":" ";" pair "${pair}")
+      list(GET pair 0 property)
+      list(GET pair 1 mutant)
+      broken_core(${mutant} broken)
+      topo_formal_test(NAME formal_induct_${property}_detects_${mutant} SCRIPT proof_induct.ys.in
+        PARAMS "${params}" EXPECT fail PRE "@formal_checker_params@"
+        SOURCES "${broken}" "${checker}" PASS_REGEX "${tempinduct_pass}"
+        FAIL_REGEX "${tempinduct_fail}" VALUES "${induct_${property}_prove}")
     endforeach()
     # The Az age proofs on the broken copies, whose failures come only after 1024 ms
     # (age_high_stuck) and 65,535 ms (age_no_saturate) from a write: no bounded search reaches
