@@ -29,6 +29,14 @@ topo_board_test(test_board_regs Vtopo_veto_board "${TOPO_BOARD_DIR}"
   "${TOPO_BOARD_DIR}/topo_veto_board_regs.vh")
 gtest_discover_tests(test_board_regs TEST_PREFIX "board_regs." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS board)
+# The 1.1 s Az timeout run (2.2e8 cycles, about 140 s on one core) first under ctest -j on a
+# machine without cost data (a fresh clone): a COST for that one discovered test, set after
+# the discovered tests are added (this include follows gtest_discover_tests' own).
+set(board_regs_cost "${CMAKE_CURRENT_BINARY_DIR}/board_regs_cost.cmake")
+file(WRITE "${board_regs_cost}"
+  "set_tests_properties(board_regs.BoardTriggerPath.AzTimeoutAtItsResetValueOver1100MsWithoutAWrite
+    PROPERTIES COST 150)\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${board_regs_cost}")
 
 # The mutant: MASK_M1 and MASK_M2 trade addresses in the register map (the write decode and the
 # read table alike, so every register still reads back what was written to its address). The

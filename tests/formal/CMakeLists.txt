@@ -319,7 +319,9 @@ foreach(test_cost formal_bounded_latency_400mhz:180 formal_bounded_fail_open_400
         formal_bounded_veto_400mhz:108 formal_bounded_latency:77 formal_synth_netlist:76
         formal_bounded_latency_detects_latency_fall:73 formal_bounded_latency_detects_latency:66
         formal_bounded_veto_detects_veto_hold:56 formal_bounded_fail_open_detects_fail_open:54
-        formal_bounded_fail_open:53 formal_bounded_veto_100mhz:52)
+        formal_bounded_fail_open:53 formal_bounded_veto_100mhz:52
+        formal_induct_fail_open_detects_fail_open:60 formal_induct_fail_open_400mhz:55
+        formal_induct_fail_open:50 formal_induct_fail_open_100mhz:42)
   string(REPLACE ":" ";" test_cost "${test_cost}")
   list(GET test_cost 0 test_name)
   list(GET test_cost 1 seconds)
