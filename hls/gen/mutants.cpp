@@ -390,16 +390,16 @@ namespace {
 
 // Marks what the mutant's change can reach: the nodes it edits, then every node with a marked
 // operand, every register whose next state is marked (and so its output), until nothing new.
-std::vector<bool> forward_cone(const Netlist& net, const CoreMutant& m) {
+std::vector<bool> forward_cone(const Netlist& net, const CoreMutant& mutant) {
   std::vector<bool> in(net.nodes().size(), false);
-  if (is_node_kind(m.kind)) in[m.node] = true;
-  if (m.kind == MutantKind::reset_value || m.kind == MutantKind::register_hold)
-    in[net.regs()[m.reg].q_node] = true;
-  if (m.kind == MutantKind::rom_bit)
+  if (is_node_kind(mutant.kind)) in[mutant.node] = true;
+  if (mutant.kind == MutantKind::reset_value || mutant.kind == MutantKind::register_hold)
+    in[net.regs()[mutant.reg].q_node] = true;
+  if (mutant.kind == MutantKind::rom_bit)
     for (std::size_t i = 0; i < net.nodes().size(); ++i)
-      if (net.nodes()[i].op == Op::rom_read && net.nodes()[i].index == m.rom) in[i] = true;
-  if (m.kind == MutantKind::named) {
-    const CopyEdits e = m.named->edits(net);
+      if (net.nodes()[i].op == Op::rom_read && net.nodes()[i].index == mutant.rom) in[i] = true;
+  if (mutant.kind == MutantKind::named) {
+    const CopyEdits e = mutant.named->edits(net);
     for (const auto& [node, rebuild] : e.nodes) in[node] = true;
     for (const auto& [reg, rebuild] : e.next_states) in[net.regs()[reg].q_node] = true;
     for (const RomChange& c : rom_changes(net, e))
@@ -417,24 +417,27 @@ std::vector<bool> forward_cone(const Netlist& net, const CoreMutant& m) {
     }
     for (const RegInfo& r : net.regs())
       if (in[r.d_node] && !in[r.q_node]) in[r.q_node] = changed = true;
-    for (const MemInfo& mem : net.memories())
-      for (int port : {mem.we, mem.waddr, mem.wdata})
-        if (port >= 0 && in[port])
-          for (std::size_t i = 0; i < net.nodes().size(); ++i)
-            if (net.nodes()[i].op == Op::mem_read && !in[i]) in[i] = changed = true;
+    for (std::size_t m = 0; m < net.memories().size(); ++m) {
+      const MemInfo& mem = net.memories()[m];
+      bool reached = false;
+      for (int port : {mem.we, mem.waddr, mem.wdata}) reached = reached || (port >= 0 && in[port]);
+      if (!reached) continue;
+      for (std::size_t i = 0; i < net.nodes().size(); ++i) {
+        const Node& n = net.nodes()[i];
+        if (n.op == Op::mem_read && n.index == static_cast<int>(m) && !in[i]) in[i] = changed = true;
+      }
+    }
   }
   return in;
 }
 
 }  // namespace
 
-Netlist miter_netlist(const Netlist& net, const CoreMutant& m) {
-  if (!net.memories().empty())
-    throw std::logic_error("miter_netlist: a core with memories is not supported");
+Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point) {
   // The mutant alone, node for node as the core (copy_netlist keeps ids where nothing is
   // edited), gives the gate's side; the core itself the gold's.
-  const Netlist mutant = apply_core_mutant(net, m);
-  const std::vector<bool> cone = forward_cone(net, m);
+  const Netlist mutant = apply_core_mutant(net, mutant_point);
+  const std::vector<bool> cone = forward_cone(net, mutant_point);
   Netlist out;
   for (const RomInfo& rom : net.roms()) out.add_rom(rom);
   std::vector<RomInfo> gate_roms = mutant.roms();
@@ -447,6 +450,8 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& m) {
     gate_roms[r].name += "_mutant";
     gate_rom_index[r] = out.add_rom(gate_roms[r]);
   }
+  for (const MemInfo& mem : net.memories())
+    out.add_memory(mem.name, mem.addr_bits, mem.data_bits, mem.comment);
   std::vector<int> gold(net.nodes().size(), -1);
   const std::function<int(int)> at_gold = [&](int id) { return gold.at(id); };
   for (std::size_t i = 0; i < net.nodes().size(); ++i) {
@@ -463,6 +468,20 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& m) {
   }
   for (std::size_t r = 0; r < net.regs().size(); ++r)
     out.set_next(static_cast<int>(r), gold[net.regs()[r].d_node]);
+  for (std::size_t m = 0; m < net.memories().size(); ++m) {
+    const MemInfo& mem = net.memories()[m];
+    out.set_write(static_cast<int>(m), gold[mem.we], gold[mem.waddr], gold[mem.wdata]);
+  }
+  // A memory whose write port the change reaches is built twice; the others are shared.
+  std::vector<int> gate_memory(mutant.memories().size(), -1);
+  for (std::size_t m = 0; m < mutant.memories().size(); ++m) {
+    const MemInfo& mem = net.memories()[m];
+    bool reached = false;
+    for (int port : {mem.we, mem.waddr, mem.wdata}) reached = reached || cone[port];
+    gate_memory[m] = reached ? out.add_memory(mem.name + "_mutant", mem.addr_bits, mem.data_bits,
+                                              mem.comment)
+                             : static_cast<int>(m);
+  }
 
   // The gate: the mutant's nodes, shared with the gold's where the change cannot reach. The
   // mutant's ids may differ from the core's past an edit, so it is walked on its own.
@@ -495,6 +514,8 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& m) {
       gate[i] = out.reg(r.name + "_mutant", r.width, r.comment, r.reset, r.keep, r.reset_value);
     } else if (n.op == Op::rom_read) {
       gate[i] = out.rom_read(gate_rom_index[n.index], gate[n.a]);
+    } else if (n.op == Op::mem_read) {
+      gate[i] = out.mem_read(gate_memory[n.index], gate[n.a]);
     } else {
       gate[i] = copy_node(mutant, out, static_cast<int>(i), at_gate);
     }
@@ -509,12 +530,28 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& m) {
     }
     out.set_next(gate_regs[r], gate[mutant.regs()[r].d_node]);
   }
+  for (std::size_t m = 0; m < mutant.memories().size(); ++m) {
+    if (gate_memory[m] == static_cast<int>(m)) continue;
+    const MemInfo& mem = mutant.memories()[m];
+    out.set_write(gate_memory[m], gate[mem.we], gate[mem.waddr], gate[mem.wdata]);
+  }
   int differ = out.constant(1, 0);
   for (std::size_t o = 0; o < net.outputs().size(); ++o) {
     const int g = gold[net.outputs()[o].node], x = gate[mutant.outputs()[o].node];
     differ = out.binary(Op::or_, 1, differ, out.binary(Op::ne, 1, g, x));
   }
   out.output("differ", differ, "an output of the mutant differs from the core's this cycle");
+  // Every register built twice holds the same value in both (and no memory is built twice):
+  // from such a state on, a mutant that changes only a reset value behaves as the core.
+  int converged = out.constant(1, 1);
+  for (std::size_t r = 0; r < mutant.regs().size(); ++r)
+    if (gate_regs[r] >= 0)
+      converged = out.binary(Op::and_, 1, converged,
+                             out.binary(Op::eq, 1, gold[net.regs()[r].q_node],
+                                        out.regs()[gate_regs[r]].q_node));
+  for (std::size_t m = 0; m < gate_memory.size(); ++m)
+    if (gate_memory[m] != static_cast<int>(m)) converged = out.constant(1, 0);
+  out.output("converged", converged, "the mutant's registers equal the core's");
   out.check();
   return out;
 }

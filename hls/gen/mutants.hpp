@@ -81,7 +81,8 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
 // inputs and one output, `differ`, high in a cycle in which any output of the mutant differs
 // from the core's. Only the mutant's sequential fan-out (the logic and registers its change can
 // reach, through register feedback) is built twice; everything else is shared, so that the
-// proof's size is that of the change's reach, not of the core.
+// proof's size is that of the change's reach, not of the core. A second output, `converged`,
+// is high when every register built twice holds the same value in both.
 Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant);
 
 struct MutantInputs {

@@ -74,7 +74,7 @@ struct Options {
   std::uint64_t seed = 1;
   int jobs = 0;
   std::string json;
-  int equivalence_steps = 10;
+  int equivalence_steps = 8;
   bool quiet = false;
   bool list = false;
   bool prove = true;
@@ -82,6 +82,11 @@ struct Options {
 };
 
 // --- The equivalence proof (Yosys) ------------------------------------------------------------
+
+// A reset-value mutant is harmless when the registers it reaches agree with the core's this
+// many steps after a reset: longer than the core's deepest pipeline (sync, the largest delay,
+// capture, pairing, decision).
+constexpr int convergence_steps = 32;
 
 std::string read_file(const fs::path& path) {
   std::ifstream in(path);
@@ -101,33 +106,60 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, int id, int steps,
   const fs::path dir = work / ("core_" + std::to_string(run.clock_mhz()) + "_" + std::to_string(id));
   fs::create_directories(dir);
   std::ofstream(dir / "miter.v") << run.miter_verilog(id);
-  const std::string script =
-      "read_verilog " + (dir / "miter.v").string() +
-      "; proc; memory; opt -fast; "
-      "sat -tempinduct -prove differ_o 0 -set-init-zero -set-at 1 rst_i 1 -seq 1 -maxsteps " +
-      std::to_string(steps) + " -dump_vcd " + (dir / "counterexample.vcd").string() + " miter";
+  const std::string read = "read_verilog " + (dir / "miter.v").string() + "; proc; memory; opt -fast; ";
   const fs::path log = dir / "yosys.log";
-  const std::string command = std::string(TOPO_YOSYS) + " -q -l " + log.string() + " -p '" +
-                              script + "' > /dev/null 2>&1";
-  const int rc = std::system(command.c_str());
-  const std::string text = read_file(log);
+  auto yosys = [&](const std::string& script) {
+    const std::string command = std::string(TOPO_YOSYS) + " -q -l " + log.string() + " -p '" +
+                                read + script + "' > /dev/null 2>&1";
+    const int rc = std::system(command.c_str());
+    return std::make_pair(rc, read_file(log));
+  };
   Equivalence e;
+  if (run.mutants().at(id - 1).kind == "reset_value") {
+    // Only a reset value differs: if every input sequence without a further reset leaves both
+    // with the same outputs for convergence_steps steps and the same registers at the last, the
+    // two are the same from there on (the same logic from the same state), and after every
+    // later reset again. A bounded proof from reset, then.
+    std::string no_reset;
+    for (int k = 2; k <= convergence_steps; ++k) no_reset += " -set-at " + std::to_string(k) + " rst_i 0";
+    const std::string bmc = "sat -seq " + std::to_string(convergence_steps) +
+                            " -set-init-zero -set-at 1 rst_i 1" + no_reset + " -timeout 300 ";
+    const auto [rc1, outputs] = yosys(bmc + "-prove differ_o 0 -verify miter");
+    const auto [rc2, states] = rc1 == 0 ? yosys(bmc + "-prove converged_o 1 -prove-skip " +
+                                                std::to_string(convergence_steps - 1) + " -verify miter")
+                                        : std::make_pair(1, std::string());
+    if (rc1 == 0 && rc2 == 0) {
+      e.equivalent = true;
+      e.detail = "proven: equal outputs and registers " + std::to_string(convergence_steps) +
+                 " steps after every reset (Yosys sat, bounded from reset)";
+      fs::remove_all(dir);
+      return e;
+    }
+    e.detail = rc1 != 0 ? "counterexample from reset within " + std::to_string(convergence_steps) +
+                              " steps (Yosys log " + log.string() + ")"
+                        : "unresolved: the registers do not always agree " +
+                              std::to_string(convergence_steps) + " steps after a reset (Yosys log " +
+                              log.string() + ")";
+    return e;
+  }
+  const auto [rc, text] = yosys(
+      "sat -tempinduct -prove differ_o 0 -set-init-zero -set-at 1 rst_i 1 -seq 1 -maxsteps " +
+      std::to_string(steps) + " -timeout 120 -dump_vcd " + (dir / "counterexample.vcd").string() +
+      " miter");
   if (rc == 0 && text.find("Induction step proven: SUCCESS!") != std::string::npos) {
     e.equivalent = true;
     e.detail = "proven by induction (Yosys sat -tempinduct on the miter)";
     fs::remove_all(dir);
     return e;
   }
-  const auto failed = text.find("failed in step");
-  if (text.find("failed in step") != std::string::npos || text.find("SAT temporal induction proof finished - model found") != std::string::npos || text.find("model found") != std::string::npos) {
-    const std::string line = failed != std::string::npos
-                                 ? text.substr(failed, text.find('\n', failed) - failed)
-                                 : std::string("a model was found");
-    e.detail = "counterexample from reset (" + line + "; waveform " +
-               (dir / "counterexample.vcd").string() + ")";
+  if (text.find("TIMEOUT") != std::string::npos) {
+    e.detail = "unresolved: a SAT step took over 120 s (Yosys log " + log.string() + ")";
   } else if (text.find("Reached maximum number of time steps") != std::string::npos) {
-    e.detail = "no counterexample within " + std::to_string(steps) +
+    e.detail = "unresolved: no counterexample within " + std::to_string(steps) +
                " steps of reset, and induction did not prove it (Yosys log " + log.string() + ")";
+  } else if (text.find("failed") != std::string::npos) {
+    e.detail = "counterexample from reset (waveform " + (dir / "counterexample.vcd").string() +
+               ", Yosys log " + log.string() + ")";
   } else {
     e.detail = "the proof did not run (Yosys exit " + std::to_string(rc) + ", log " + log.string() + ")";
   }
@@ -416,7 +448,12 @@ int run(const Options& o) {
   std::vector<Outcome> outcomes(jobs.size());
   Progress progress(jobs.size(), o.quiet);
   parallel_for(jobs.size(), o.jobs, [&](std::size_t i) {
-    const MutantVerdict v = jobs[i].target->run(jobs[i].mutant->id);
+    MutantVerdict v;
+    try {
+      v = jobs[i].target->run(jobs[i].mutant->id);
+    } catch (const std::exception& error) {
+      v = {false, "error", std::string("the run stopped: ") + error.what(), 0};
+    }
     outcomes[i] = {jobs[i].target, jobs[i].mutant, Status::killed, v.check, v.detail};
     if (o.id > 0 && v.killed)
       std::cout << "killed by " << v.check << " after " << v.steps << " steps:\n" << v.detail << "\n";
@@ -440,7 +477,12 @@ int run(const Options& o) {
   Progress proofs(survivors.size(), o.quiet);
   parallel_for(survivors.size(), o.jobs, [&](std::size_t k) {
     Outcome& x = outcomes[survivors[k]];
-    const Equivalence e = x.target->prove(x.mutant->id);
+    Equivalence e;
+    try {
+      e = x.target->prove(x.mutant->id);
+    } catch (const std::exception& error) {
+      e.detail = std::string("the proof could not be set up: ") + error.what();
+    }
     x.check = "equivalence";
     x.status = e.equivalent ? Status::equivalent : Status::undetected;
     x.detail = e.detail;

@@ -43,6 +43,28 @@ target_compile_definitions(test_topo_cosim_cli PRIVATE TOPO_COSIM_BIN="$<TARGET_
 target_link_libraries(test_topo_cosim_cli PRIVATE topo_test_run_tool)
 add_dependencies(test_topo_cosim_cli topo-cosim)
 
+# topo-mutants: its command line, and single mutants the checks must kill.
+topo_cosim_test(test_topo_mutants_cli)
+target_compile_definitions(test_topo_mutants_cli PRIVATE TOPO_MUTANTS_BIN="$<TARGET_FILE:topo-mutants>"
+  TOPO_RTLGEN_BIN="$<TARGET_FILE:topo-rtlgen>")
+target_link_libraries(test_topo_mutants_cli PRIVATE topo_test_run_tool)
+add_dependencies(test_topo_mutants_cli topo-mutants topo-rtlgen)
+
+# The mutation run's sample in the default suite: a fixed, seeded sample over the core's logic,
+# its ROM bits and the board, each mutant killed or proven equivalent (topo-mutants exits 1
+# otherwise, listing the undetected ones).
+add_test(NAME mutants_sample
+  COMMAND topo-mutants --sample 150 --seed 1 --jobs 2 --quiet
+          --json "${CMAKE_CURRENT_BINARY_DIR}/mutants_sample.json")
+set_tests_properties(mutants_sample PROPERTIES LABELS mutants COST 300 TIMEOUT 900)
+
+# The full mutation run, a build target (not a test): its figures go into docs/measurements.md.
+add_custom_target(mutation-run
+  COMMAND topo-mutants --json "${CMAKE_BINARY_DIR}/mutation_run.json"
+  DEPENDS topo-mutants
+  COMMENT "Running every mutant of the core and the board against the checks"
+  USES_TERMINAL)
+
 # topo-bench-cosim --instructions: callgrind counts the instructions of each co-simulation loop
 # per cycle, a figure that does not depend on the machine's load or clock. Neither test exists
 # in the sanitizer build: valgrind cannot run an ASan binary, and instrumented code would not be

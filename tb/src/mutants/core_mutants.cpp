@@ -43,17 +43,22 @@ struct ScenarioCheck {
   Stimulus stimulus;
 };
 
-// The scenarios every mutant runs, with their lengths: short, so that a survivor costs little,
-// and seeded, so that every run is the same. pileup is the densest in pairs; the fault and
-// slow-control scenarios reach the fail-open paths.
+// The scenarios every mutant runs, with their lengths: short and dense in pairs (the slow
+// traffic scenarios at 1 MHz of L1s per telescope rather than their own rates), so that a
+// survivor costs little, and seeded, so that every run is the same. The Az timeout, the
+// masks and the delays are driven directly (CoreRun::controls_cases).
 struct ScenarioPlan {
   const char* scenario;
-  std::int64_t events;
+  std::int64_t events;  // 0: the scenario's default
+  double l1_rate_hz;    // 0: the scenario's own
 };
+constexpr double dense_hz = 1e6;
 constexpr ScenarioPlan scenario_plan[] = {
-    {"pileup", 300},          {"edges", 0},          {"mixed", 150},  {"glitches", 100},
-    {"edge-aligned", 100},    {"az-outage", 400},    {"l1-faults", 200},
-    {"stuck-macrocell", 200}, {"gamma", 60},         {"accidental", 100},
+    {"pileup", 300, 0},           {"gamma", 60, 0},
+    {"edges", 0, 0},              {"mixed", 200, dense_hz},
+    {"glitches", 100, dense_hz},  {"edge-aligned", 100, dense_hz},
+    {"l1-faults", 200, dense_hz}, {"stuck-macrocell", 200, dense_hz},
+    {"accidental", 100, dense_hz},
 };
 constexpr std::uint64_t scenario_seed = 24;
 
@@ -86,6 +91,7 @@ class CoreRun final : public CoreMutationRun {
       ScenarioConfig config;
       config.scenario = plan.scenario;
       if (plan.events > 0) config.events = plan.events;
+      if (plan.l1_rate_hz > 0) config.l1_rate_m1_hz = config.l1_rate_m2_hz = plan.l1_rate_hz;
       config.seed = scenario_seed;
       config.shower_tables = &tables_;
       scenarios_.push_back({plan.scenario, generate_stimulus(config, tables_.geometry, timing_)});

@@ -1,0 +1,94 @@
+// topo-mutants as a user runs it: clear errors for bad options, the list it runs (the
+// generator's), and single mutants that the checks must kill, each by the check meant for it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+
+#include "tool_test_util.hpp"
+
+namespace topo::tb {
+namespace {
+
+class TopoMutantsCli : public ToolTest {
+ protected:
+  TopoMutantsCli() : ToolTest(TOPO_MUTANTS_BIN) {}
+
+  // The id of the first core mutant at 200 MHz whose list line holds `text`.
+  int first_id(const std::string& text) {
+    const ToolRun r = run("--list --module core --clock-mhz 200");
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);)
+      if (line.find(text) != std::string::npos) {
+        std::istringstream fields(line);
+        std::string module, clock, id;
+        std::getline(fields, module, '\t');
+        std::getline(fields, clock, '\t');
+        std::getline(fields, id, '\t');
+        return std::stoi(id);
+      }
+    return 0;
+  }
+
+  void expect_killed_by(const std::string& list_text, const std::string& check) {
+    const int id = first_id(list_text);
+    ASSERT_GT(id, 0) << list_text;
+    const ToolRun r =
+        run("--module core --clock-mhz 200 --id " + std::to_string(id) + " --no-equivalence");
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("killed by " + check), std::string::npos) << list_text << ":\n" << r.out;
+  }
+};
+
+TEST_F(TopoMutantsCli, HelpListsTheOptions) {
+  const ToolRun r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* option : {"--module", "--clock-mhz", "--sample", "--seed", "--jobs", "--json",
+                             "--id", "--list"})
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+}
+
+TEST_F(TopoMutantsCli, BadOptionsAreUsageErrors) {
+  expect_usage_error("--module rtl", "--module 'rtl'");
+  expect_usage_error("--clock-mhz 150", "--clock-mhz 150");
+  expect_usage_error("--sample 0", "--sample 0");
+  expect_usage_error("--seed 4", "--seed draws a --sample");
+  expect_usage_error("--jobs 0", "--jobs 0");
+  expect_usage_error("--id 3", "--id names a mutant of one model");
+  expect_usage_error("--module core --clock-mhz 200 --id 99999999", "--id 99999999");
+  expect_usage_error("--frobnicate", "frobnicate");
+}
+
+TEST_F(TopoMutantsCli, ItRunsTheGeneratorsList) {
+  const ToolRun mine = run("--list --module core --clock-mhz 200");
+  const ToolRun generator = topo_test::run_tool(std::string(TOPO_RTLGEN_BIN) + " --list-mutants --clock 200");
+  ASSERT_EQ(mine.status, 0) << mine.err;
+  ASSERT_EQ(generator.status, 0) << generator.err;
+  // The same lines, each with the module in front.
+  std::istringstream a(mine.out), b(generator.out);
+  std::string x, y;
+  std::getline(a, x);
+  std::getline(b, y);  // the header lines
+  int lines = 0;
+  while (std::getline(a, x) && std::getline(b, y)) {
+    ASSERT_EQ(x, "core\t" + y);
+    ++lines;
+  }
+  EXPECT_FALSE(std::getline(a, x)) << "more lines than the generator's";
+  EXPECT_FALSE(std::getline(b, y)) << "fewer lines than the generator's";
+  EXPECT_GT(lines, 7000);
+}
+
+TEST_F(TopoMutantsCli, TheNamedMutantsAreKilled) {
+  expect_killed_by("\tnamed\thit_gate\t", "pairs");
+  expect_killed_by("\tnamed\tveto_hold\t", "pileup");
+  expect_killed_by("\tnamed\tfail_open\t", "pairs");
+}
+
+TEST_F(TopoMutantsCli, ARomBitIsKilledByThePairSweep) {
+  expect_killed_by("\trom_bit\tselection_rom[", "pairs");
+}
+
+}  // namespace
+}  // namespace topo::tb
