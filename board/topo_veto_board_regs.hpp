@@ -1,7 +1,7 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-regmap, from the register description.
 // Inputs (SHA-256):
-//   fc34d3ba4ec4d24d242fe63c995a6d9a1688bdcccfe08ba947c5b43ad589c43e  board/topo_veto_board_regs.txt
+//   02936238baac27894f686e29c15dffc606ff03583d29ce1ff7c868749dbc0f94  board/topo_veto_board_regs.txt
 //   fe132a24a8f293a1d45eb960b2d282edee28600d3e832bf5a3c8364e609d8584  mode codes (their values, one 'name code' line each)
 //
 // The board's slow-control registers (board/topo_veto_board.v) for slow-control software
@@ -200,8 +200,9 @@ namespace status {
 inline constexpr std::uint32_t addr = 0x0c;
 inline constexpr Access access = Access::ro;
 inline constexpr std::uint32_t reset = 0x00000000;
-inline constexpr std::uint32_t bits = 0x00000001;
+inline constexpr std::uint32_t bits = 0x00000003;
 inline constexpr Field az_stale{0, 1};  // [0] the Az is older than AZ_TIMEOUT: the board does not veto; reset 0
+inline constexpr Field delay_out_of_contract{1, 1};  // [1] a DELAY in force is above the largest delay that meets the prescaler's latch at this clock (docs/board.md): the board does not veto; reset 0
 }  // namespace status
 
 // MC_M1 (0x20 + i, i = 0 .. 18, ro): decided pairs with MAGIC-I macrocell i in the capture
@@ -300,7 +301,7 @@ inline constexpr Register registers[] = {
     {"MASK_M1", 0x09, 1, Access::rw, 0x00000000, 0x0007ffff, "MAGIC-I macrocells left out of every pattern (a stuck channel)"},
     {"MASK_M2", 0x0a, 1, Access::rw, 0x00000000, 0x0007ffff, "MAGIC-II macrocells left out of every pattern"},
     {"AZ_TIMEOUT", 0x0b, 1, Access::rw, 0x000003e8, 0x0000ffff, "Az age limit: fail open when AZ was not written for this long"},
-    {"STATUS", 0x0c, 1, Access::ro, 0x00000000, 0x00000001, "status"},
+    {"STATUS", 0x0c, 1, Access::ro, 0x00000000, 0x00000003, "status"},
     {"MC_M1", 0x20, 19, Access::ro, 0x00000000, 0x0000ffff, "decided pairs with MAGIC-I macrocell i in the capture"},
     {"MC_M2", 0x40, 19, Access::ro, 0x00000000, 0x0000ffff, "decided pairs with MAGIC-II macrocell i in the capture"},
 };

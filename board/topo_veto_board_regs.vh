@@ -1,7 +1,7 @@
 // Generated file: do not edit. Regenerate with: cmake --build <build> --target regen-rtl
 // Generator: topo-regmap, from the register description.
 // Inputs (SHA-256):
-//   fc34d3ba4ec4d24d242fe63c995a6d9a1688bdcccfe08ba947c5b43ad589c43e  board/topo_veto_board_regs.txt
+//   02936238baac27894f686e29c15dffc606ff03583d29ce1ff7c868749dbc0f94  board/topo_veto_board_regs.txt
 //   fe132a24a8f293a1d45eb960b2d282edee28600d3e832bf5a3c8364e609d8584  mode codes (their values, one 'name code' line each)
 //
 // The board's register map, included three times by board/topo_veto_board.v: at the
@@ -46,7 +46,7 @@ wire [32*16-1:0] regs_lo_table = {
   32'h0,  // 0x0f nothing
   32'h0,  // 0x0e nothing
   32'h0,  // 0x0d nothing
-  {31'h0, core_az_stale_o},  // 0x0c STATUS
+  {30'h0, core_delay_out_of_contract_o, core_az_stale_o},  // 0x0c STATUS
   {16'h0, az_timeout_q},  // 0x0b AZ_TIMEOUT
   {13'h0, m2_mask_q},  // 0x0a MASK_M2
   {13'h0, m1_mask_q},  // 0x09 MASK_M1
@@ -180,6 +180,9 @@ localparam [31:0] RegStatusReset = 32'h0;
 localparam integer RegStatusAzStaleLsb = 0;  // [0] az_stale: the Az is older than AZ_TIMEOUT: the board does not veto
 localparam integer RegStatusAzStaleWidth = 1;
 localparam [0:0] RegStatusAzStaleReset = 1'h0;
+localparam integer RegStatusDelayOutOfContractLsb = 1;  // [1] delay_out_of_contract: a DELAY in force is above the largest delay that meets the prescaler's latch at this clock (docs/board.md): the board does not veto
+localparam integer RegStatusDelayOutOfContractWidth = 1;
+localparam [0:0] RegStatusDelayOutOfContractReset = 1'h0;
 // MC_M1 (0x20 + i, i = 0 .. 18, ro): decided pairs with MAGIC-I macrocell i in the capture
 localparam [6:0] RegMcM1Addr = 7'h20;
 localparam integer RegMcM1Count = 19;

@@ -3,14 +3,14 @@
 // Timing (sim/TIMING.md): window 4, busy 40, coincidence +-36, veto hold 40 cycles at 400 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 8, busy 80, coincidence +-72 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 150 registers, 1629 flip-flops
+// Size: 152 registers, 1631 flip-flops
 // Inputs (SHA-256):
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
 //   805e5fe0e84c8cbd6deccb05aba76893aec544295f8a46dd4caaece616c66417  BoardConfig<400> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_400mhz.v without this header:
-//   30b68ee22b58942a56141e7b8ec33d6a38df3f45008c99776cb8372e4ac9143f
+//   fd7ab67baf855b1b3c5d86d05ab2091bf033f53719b7a1b5f6a61ecd3197eb12
 
 /* verilator lint_off MULTITOP */
 module topo_veto_core_400mhz (
@@ -34,7 +34,8 @@ module topo_veto_core_400mhz (
   output wire         veto_o,               // veto line to the prescaler, held after a veto
   output wire [18:0]  decision_m1_o,        // MAGIC-I macrocell pattern of the decided pair
   output wire [18:0]  decision_m2_o,        // MAGIC-II macrocell pattern of the decided pair
-  output wire         az_stale_o            // status: Az not written within its limit, no veto
+  output wire         az_stale_o,           // status: Az not written within its limit, no veto
+  output wire         delay_out_of_contract_o // status: an input delay in force misses the prescaler's latch at this clock, no veto
 );
 
   // ROM: selection tables: word {table, M1 macrocell} = accepted M2 macrocells
@@ -329,6 +330,10 @@ module topo_veto_core_400mhz (
   wire         ctrl_az_strobe_d;
   reg  [15:0]  ctrl_az_timeout_q;    // Az age limit of the previous cycle, ms
   wire [15:0]  ctrl_az_timeout_d;
+  reg          ctrl_delay_above_limit_q; // an input delay of the previous cycle above the largest delay in contract
+  wire         ctrl_delay_above_limit_d;
+  reg          ctrl_delay_out_of_contract_q; // an input delay in force above the largest delay in contract: decisions fail open
+  wire         ctrl_delay_out_of_contract_d;
   reg  [11:0]  az_high_above_edge_q; // Az high byte above each bin edge's
   wire [11:0]  az_high_above_edge_d;
   reg  [11:0]  az_high_equal_edge_q; // Az high byte equal to each bin edge's
@@ -580,120 +585,120 @@ module topo_veto_core_400mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t245 = az_turn_i[15:8];
-  wire [7:0] t246 = az_turn_i[7:0];
-  wire t249 = ctrl_az_high0_q[0];
-  wire t250 = ctrl_az_high0_q[1];
-  wire t251 = ctrl_az_high0_q[2];
-  wire t253 = ctrl_az_high0_q[3];
-  wire t255 = ctrl_az_high0_q[4];
-  wire t257 = ctrl_az_high0_q[5];
-  wire t258 = ((t250 & t251 & t253) | t255 | t257);
-  wire t259 = ctrl_az_high0_q[6];
-  wire t260 = (t258 | t259);
-  wire t261 = ctrl_az_high0_q[7];
-  wire t269 = ctrl_az_low_q[0];
-  wire t270 = ctrl_az_low_q[1];
-  wire t272 = ctrl_az_low_q[2];
-  wire t274 = ctrl_az_low_q[3];
-  wire t276 = ctrl_az_low_q[4];
-  wire t278 = ctrl_az_low_q[5];
-  wire t280 = ctrl_az_low_q[6];
-  wire t282 = ctrl_az_low_q[7];
-  wire t283 = (((t269 & t270) | t272 | t274 | t276 | t278 | t280) & t282);
-  wire t289 = (t257 & (t255 | t253 | t251 | (t249 & t250)));
-  wire t290 = (t259 | t289);
-  wire t305 = (t282 & t280 & (t278 | (t276 & t274 & (t272 | t269 | t270))));
-  wire t312 = (t257 & t255 & t253 & (t251 | t249 | t250));
-  wire t313 = (t259 | t312);
-  wire t327 = (t282 | t280 | (t278 & (t276 | (t274 & t270 & t272))));
-  wire t330 = (t258 & t259);
-  wire t341 = (t259 & t289);
-  wire t352 = (t259 & t312);
-  wire t426 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t638 = {~ctrl_m1_mask_q, 1'd1};
-  wire t654 = ctrl_m1_delay_one_hot_q[2];
-  wire [39:0] t663 = ({t638, t638} & (ctrl_m1_delay_one_hot_q[0] ? m1_sync0_q : m1_delay_out_q));
-  wire t665 = m1_window_fall_q[2];
-  wire t676 = t663[0];
-  wire [18:0] t681 = m1_masked_lines_q[18:0];
-  wire [18:0] t682 = m1_masked_lines_q[38:20];
-  wire t683 = m1_capture_starts_q[0];
-  wire t684 = m1_capture_starts_q[1];
-  wire m1_start = (t683 | t684);
-  wire t686 = (m1_start ? t684 : m1_edge_was_fall_q);
-  wire t689 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
-  wire t694 = (m1_busy_left_q == 6'h1);
-  wire t695 = (m1_busy_q & t694);
-  wire t702 = ~m1_start;
-  wire t710 = (t689 & ~t695);
-  wire t715 = (t694 & m1_busy_q & m1_may_pair_q);
-  wire [18:0] m1_pattern = (t682 | t681 | m1_pattern_rise_q | m1_pattern_fall_q);
-  wire [18:0] t727 = (t702 ? 19'h7ffff : 19'h0);
+  wire [7:0] t247 = az_turn_i[15:8];
+  wire [7:0] t248 = az_turn_i[7:0];
+  wire t251 = ctrl_az_high0_q[0];
+  wire t252 = ctrl_az_high0_q[1];
+  wire t253 = ctrl_az_high0_q[2];
+  wire t255 = ctrl_az_high0_q[3];
+  wire t257 = ctrl_az_high0_q[4];
+  wire t259 = ctrl_az_high0_q[5];
+  wire t260 = ((t252 & t253 & t255) | t257 | t259);
+  wire t261 = ctrl_az_high0_q[6];
+  wire t262 = (t260 | t261);
+  wire t263 = ctrl_az_high0_q[7];
+  wire t271 = ctrl_az_low_q[0];
+  wire t272 = ctrl_az_low_q[1];
+  wire t274 = ctrl_az_low_q[2];
+  wire t276 = ctrl_az_low_q[3];
+  wire t278 = ctrl_az_low_q[4];
+  wire t280 = ctrl_az_low_q[5];
+  wire t282 = ctrl_az_low_q[6];
+  wire t284 = ctrl_az_low_q[7];
+  wire t285 = (((t271 & t272) | t274 | t276 | t278 | t280 | t282) & t284);
+  wire t291 = (t259 & (t257 | t255 | t253 | (t251 & t252)));
+  wire t292 = (t261 | t291);
+  wire t307 = (t284 & t282 & (t280 | (t278 & t276 & (t274 | t271 | t272))));
+  wire t314 = (t259 & t257 & t255 & (t253 | t251 | t252));
+  wire t315 = (t261 | t314);
+  wire t329 = (t284 | t282 | (t280 & (t278 | (t276 & t272 & t274))));
+  wire t332 = (t260 & t261);
+  wire t343 = (t261 & t291);
+  wire t354 = (t261 & t314);
+  wire t428 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t640 = {~ctrl_m1_mask_q, 1'd1};
+  wire t656 = ctrl_m1_delay_one_hot_q[2];
+  wire [39:0] t665 = ({t640, t640} & (ctrl_m1_delay_one_hot_q[0] ? m1_sync0_q : m1_delay_out_q));
+  wire t667 = m1_window_fall_q[2];
+  wire t678 = t665[0];
+  wire [18:0] t683 = m1_masked_lines_q[18:0];
+  wire [18:0] t684 = m1_masked_lines_q[38:20];
+  wire t685 = m1_capture_starts_q[0];
+  wire t686 = m1_capture_starts_q[1];
+  wire m1_start = (t685 | t686);
+  wire t688 = (m1_start ? t686 : m1_edge_was_fall_q);
+  wire t691 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t696 = (m1_busy_left_q == 6'h1);
+  wire t697 = (m1_busy_q & t696);
+  wire t704 = ~m1_start;
+  wire t712 = (t691 & ~t697);
+  wire t717 = (t696 & m1_busy_q & m1_may_pair_q);
+  wire [18:0] m1_pattern = (t684 | t683 | m1_pattern_rise_q | m1_pattern_fall_q);
+  wire [18:0] t729 = (t704 ? 19'h7ffff : 19'h0);
   wire m1_rise_done = m1_window_rise_q[1];
-  wire [19:0] t745 = {~ctrl_m2_mask_q, 1'd1};
-  wire t759 = ctrl_m2_delay_one_hot_q[2];
-  wire [39:0] t768 = ({t745, t745} & (ctrl_m2_delay_one_hot_q[0] ? m2_sync0_q : m2_delay_out_q));
-  wire t770 = m2_window_fall_q[2];
-  wire t779 = t768[0];
-  wire [18:0] t784 = m2_masked_lines_q[18:0];
-  wire [18:0] t785 = m2_masked_lines_q[38:20];
-  wire t786 = m2_capture_starts_q[0];
-  wire t787 = m2_capture_starts_q[1];
-  wire m2_start = (t786 | t787);
-  wire t789 = (m2_start ? t787 : m2_edge_was_fall_q);
-  wire t792 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
-  wire t795 = (m2_busy_left_q == 6'h1);
-  wire t796 = (m2_busy_q & t795);
-  wire t803 = ~m2_start;
-  wire t811 = (t792 & ~t796);
-  wire t816 = (t795 & m2_busy_q & m2_may_pair_q);
-  wire [18:0] m2_pattern = (t785 | t784 | m2_pattern_rise_q | m2_pattern_fall_q);
-  wire [18:0] t828 = (t803 ? 19'h7ffff : 19'h0);
+  wire [19:0] t747 = {~ctrl_m2_mask_q, 1'd1};
+  wire t761 = ctrl_m2_delay_one_hot_q[2];
+  wire [39:0] t770 = ({t747, t747} & (ctrl_m2_delay_one_hot_q[0] ? m2_sync0_q : m2_delay_out_q));
+  wire t772 = m2_window_fall_q[2];
+  wire t781 = t770[0];
+  wire [18:0] t786 = m2_masked_lines_q[18:0];
+  wire [18:0] t787 = m2_masked_lines_q[38:20];
+  wire t788 = m2_capture_starts_q[0];
+  wire t789 = m2_capture_starts_q[1];
+  wire m2_start = (t788 | t789);
+  wire t791 = (m2_start ? t789 : m2_edge_was_fall_q);
+  wire t794 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t797 = (m2_busy_left_q == 6'h1);
+  wire t798 = (m2_busy_q & t797);
+  wire t805 = ~m2_start;
+  wire t813 = (t794 & ~t798);
+  wire t818 = (t797 & m2_busy_q & m2_may_pair_q);
+  wire [18:0] m2_pattern = (t787 | t786 | m2_pattern_rise_q | m2_pattern_fall_q);
+  wire [18:0] t830 = (t805 ? 19'h7ffff : 19'h0);
   wire m2_rise_done = m2_window_rise_q[1];
-  wire t842 = (m1_capture_done_q & ~m2_capture_done_q);
-  wire t844 = ((m1_window_fall_q[3] | ~m2_waiting_fall_only_q) & m2_waiting_q & t842);
-  wire t848 = (m2_capture_done_q & ~m1_capture_done_q);
-  wire t850 = ((m2_window_fall_q[3] | ~m1_waiting_fall_only_q) & m1_waiting_q & t848);
-  wire paired = (t850 | (m1_capture_done_q & m2_capture_done_q) | t844);
-  wire t853 = ~t844;
-  wire m1_waits = (t842 & t853);
-  wire t855 = ~t850;
-  wire t856 = (m1_waiting_q & t855);
-  wire m1_keeps = (m1_may_pair_q & t856);
-  wire t858 = (m1_may_pair_fall_only_q & t856);
-  wire [18:0] t863 = (m1_capture_done_q ? m1_pattern : m1_waiting_pattern_q);
-  wire m2_waits = (t848 & t855);
-  wire t865 = (m2_waiting_q & t853);
-  wire m2_keeps = (m2_may_pair_q & t865);
-  wire t867 = (m2_may_pair_fall_only_q & t865);
-  wire [18:0] t872 = (m2_capture_done_q ? m2_pattern : m2_waiting_pattern_q);
+  wire t844 = (m1_capture_done_q & ~m2_capture_done_q);
+  wire t846 = ((m1_window_fall_q[3] | ~m2_waiting_fall_only_q) & m2_waiting_q & t844);
+  wire t850 = (m2_capture_done_q & ~m1_capture_done_q);
+  wire t852 = ((m2_window_fall_q[3] | ~m1_waiting_fall_only_q) & m1_waiting_q & t850);
+  wire paired = (t852 | (m1_capture_done_q & m2_capture_done_q) | t846);
+  wire t855 = ~t846;
+  wire m1_waits = (t844 & t855);
+  wire t857 = ~t852;
+  wire t858 = (m1_waiting_q & t857);
+  wire m1_keeps = (m1_may_pair_q & t858);
+  wire t860 = (m1_may_pair_fall_only_q & t858);
+  wire [18:0] t865 = (m1_capture_done_q ? m1_pattern : m1_waiting_pattern_q);
+  wire m2_waits = (t850 & t857);
+  wire t867 = (m2_waiting_q & t855);
+  wire m2_keeps = (m2_may_pair_q & t867);
+  wire t869 = (m2_may_pair_fall_only_q & t867);
+  wire [18:0] t874 = (m2_capture_done_q ? m2_pattern : m2_waiting_pattern_q);
   wire [18:0] accepted = ((pair_m1_q[18] ? table_row18_q : 19'h0) | (pair_m1_q[16] ? table_row16_q : 19'h0) | (pair_m1_q[17] ? table_row17_q : 19'h0) | (pair_m1_q[0] ? table_row0_q : 19'h0) | (pair_m1_q[1] ? table_row1_q : 19'h0) | (pair_m1_q[2] ? table_row2_q : 19'h0) | (pair_m1_q[3] ? table_row3_q : 19'h0) | (pair_m1_q[4] ? table_row4_q : 19'h0) | (pair_m1_q[5] ? table_row5_q : 19'h0) | (pair_m1_q[6] ? table_row6_q : 19'h0) | (pair_m1_q[7] ? table_row7_q : 19'h0) | (pair_m1_q[8] ? table_row8_q : 19'h0) | (pair_m1_q[9] ? table_row9_q : 19'h0) | (pair_m1_q[10] ? table_row10_q : 19'h0) | (pair_m1_q[11] ? table_row11_q : 19'h0) | (pair_m1_q[12] ? table_row12_q : 19'h0) | (pair_m1_q[13] ? table_row13_q : 19'h0) | (pair_m1_q[14] ? table_row14_q : 19'h0) | (pair_m1_q[15] ? table_row15_q : 19'h0));
-  wire [18:0] t941 = (accept_stage_cells_q & accept_stage_m2_q);
-  wire [2:0] hit_parts = {(|t941[18:16]), {(|t941[15:8]), (|t941[7:0])}};
+  wire [18:0] t944 = (accept_stage_cells_q & accept_stage_m2_q);
+  wire [2:0] hit_parts = {(|t944[18:16]), {(|t944[15:8]), (|t944[7:0])}};
   wire vetoes = (match_stage_tables_decide_q & ~(|match_stage_hit_q));
-  wire [18:0] t961 = (match_stage_valid_q ? 19'h7ffff : 19'h0);
-  wire t964 = ~match_stage_valid_q;
-  wire t987 = (ctrl_az_strobe_q | az_strobe_prev_q);
-  wire [1:0] t1001 = az_age_q[1:0];
-  wire [1:0] t1002 = ctrl_az_timeout_q[1:0];
-  wire [1:0] t1008 = az_age_q[3:2];
-  wire [1:0] t1009 = ctrl_az_timeout_q[3:2];
-  wire [1:0] t1017 = az_age_q[5:4];
-  wire [1:0] t1018 = ctrl_az_timeout_q[5:4];
-  wire [1:0] t1026 = az_age_q[7:6];
-  wire [1:0] t1027 = ctrl_az_timeout_q[7:6];
-  wire [1:0] t1035 = az_age_q[9:8];
-  wire [1:0] t1036 = ctrl_az_timeout_q[9:8];
-  wire [1:0] t1044 = az_age_q[11:10];
-  wire [1:0] t1045 = ctrl_az_timeout_q[11:10];
-  wire [1:0] t1053 = az_age_q[13:12];
-  wire [1:0] t1054 = ctrl_az_timeout_q[13:12];
-  wire [1:0] t1062 = az_age_q[15:14];
-  wire [1:0] t1063 = ctrl_az_timeout_q[15:14];
-  wire t1088 = age_equal_limit_q[5];
-  wire t1093 = age_equal_limit_q[6];
-  wire t1098 = age_equal_limit_q[7];
+  wire [18:0] t964 = (match_stage_valid_q ? 19'h7ffff : 19'h0);
+  wire t967 = ~match_stage_valid_q;
+  wire t990 = (ctrl_az_strobe_q | az_strobe_prev_q);
+  wire [1:0] t1004 = az_age_q[1:0];
+  wire [1:0] t1005 = ctrl_az_timeout_q[1:0];
+  wire [1:0] t1011 = az_age_q[3:2];
+  wire [1:0] t1012 = ctrl_az_timeout_q[3:2];
+  wire [1:0] t1020 = az_age_q[5:4];
+  wire [1:0] t1021 = ctrl_az_timeout_q[5:4];
+  wire [1:0] t1029 = az_age_q[7:6];
+  wire [1:0] t1030 = ctrl_az_timeout_q[7:6];
+  wire [1:0] t1038 = az_age_q[9:8];
+  wire [1:0] t1039 = ctrl_az_timeout_q[9:8];
+  wire [1:0] t1047 = az_age_q[11:10];
+  wire [1:0] t1048 = ctrl_az_timeout_q[11:10];
+  wire [1:0] t1056 = az_age_q[13:12];
+  wire [1:0] t1057 = ctrl_az_timeout_q[13:12];
+  wire [1:0] t1065 = az_age_q[15:14];
+  wire [1:0] t1066 = ctrl_az_timeout_q[15:14];
+  wire t1091 = age_equal_limit_q[5];
+  wire t1096 = age_equal_limit_q[6];
+  wire t1101 = age_equal_limit_q[7];
   wire az_too_old = (age_limit_set_prev_q & (age_high_above_limit_q | (age_low_at_least_limit_q & age_high_equal_limit_q)));
 
   // Next state of every register.
@@ -703,27 +708,29 @@ module topo_veto_core_400mhz (
   assign ctrl_m2_delay_one_hot_d = {{{{{{{{{{{{{{{(m2_delay_i == 4'd15), (m2_delay_i == 4'd14)}, (m2_delay_i == 4'd13)}, (m2_delay_i == 4'd12)}, (m2_delay_i == 4'd11)}, (m2_delay_i == 4'd10)}, (m2_delay_i == 4'd9)}, (m2_delay_i == 4'd8)}, (m2_delay_i == 4'd7)}, (m2_delay_i == 4'd6)}, (m2_delay_i == 4'd5)}, (m2_delay_i == 4'd4)}, (m2_delay_i == 4'd3)}, (m2_delay_i == 4'd2)}, (m2_delay_i == 4'd1)}, (m2_delay_i == 4'd0)};
   assign ctrl_m1_uses_memory_d = (m1_delay_i >= 4'd4);
   assign ctrl_m2_uses_memory_d = (m2_delay_i >= 4'd4);
-  assign ctrl_az_high0_d = t245;
-  assign ctrl_az_high1_d = t245;
-  assign ctrl_az_low_d = t246;
+  assign ctrl_az_high0_d = t247;
+  assign ctrl_az_high1_d = t247;
+  assign ctrl_az_low_d = t248;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign az_high_above_edge_d = (((t260 | t261) ? 12'h1 : 12'h0) | ((t261 | t290) ? 12'h2 : 12'h0) | ((t261 | t313) ? 12'h4 : 12'h0) | ((t261 | t330) ? 12'h8 : 12'h0) | ((t261 | t341) ? 12'h10 : 12'h0) | ((t261 | t352) ? 12'h20 : 12'h0) | ((t260 & t261) ? 12'h40 : 12'h0) | ((t261 & t290) ? 12'h80 : 12'h0) | ((t261 & t313) ? 12'h100 : 12'h0) | ((t261 & t330) ? 12'h200 : 12'h0) | ((t261 & t341) ? 12'h400 : 12'h0) | ((t261 & t352) ? 12'h800 : 12'h0));
+  assign ctrl_delay_above_limit_d = 1'd0;
+  assign ctrl_delay_out_of_contract_d = ctrl_delay_above_limit_q;
+  assign az_high_above_edge_d = (((t262 | t263) ? 12'h1 : 12'h0) | ((t263 | t292) ? 12'h2 : 12'h0) | ((t263 | t315) ? 12'h4 : 12'h0) | ((t263 | t332) ? 12'h8 : 12'h0) | ((t263 | t343) ? 12'h10 : 12'h0) | ((t263 | t354) ? 12'h20 : 12'h0) | ((t262 & t263) ? 12'h40 : 12'h0) | ((t263 & t292) ? 12'h80 : 12'h0) | ((t263 & t315) ? 12'h100 : 12'h0) | ((t263 & t332) ? 12'h200 : 12'h0) | ((t263 & t343) ? 12'h400 : 12'h0) | ((t263 & t354) ? 12'h800 : 12'h0));
   assign az_high_equal_edge_d = (((ctrl_az_high1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_high1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_high1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_high1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_high1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_high1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_high1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_high1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_high1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_high1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_high1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_high1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign az_low_at_least_edge_d = ((t283 ? 12'h1 : 12'h0) | (t305 ? 12'h2 : 12'h0) | (t327 ? 12'h4 : 12'h0) | (t283 ? 12'h8 : 12'h0) | (t305 ? 12'h10 : 12'h0) | (t327 ? 12'h20 : 12'h0) | (t283 ? 12'h40 : 12'h0) | (t305 ? 12'h80 : 12'h0) | (t327 ? 12'h100 : 12'h0) | (t283 ? 12'h200 : 12'h0) | (t305 ? 12'h400 : 12'h0) | (t327 ? 12'h800 : 12'h0));
+  assign az_low_at_least_edge_d = ((t285 ? 12'h1 : 12'h0) | (t307 ? 12'h2 : 12'h0) | (t329 ? 12'h4 : 12'h0) | (t285 ? 12'h8 : 12'h0) | (t307 ? 12'h10 : 12'h0) | (t329 ? 12'h20 : 12'h0) | (t285 ? 12'h40 : 12'h0) | (t307 ? 12'h80 : 12'h0) | (t329 ? 12'h100 : 12'h0) | (t285 ? 12'h200 : 12'h0) | (t307 ? 12'h400 : 12'h0) | (t329 ? 12'h800 : 12'h0));
   assign az_at_least_edge_d = (az_high_above_edge_q | (az_high_equal_edge_q & az_low_at_least_edge_q));
-  assign tables_decide1_d = (ctrl_az_valid_q & (t426 | (ctrl_mode_q == 2'd0)));
-  assign ring_selected1_d = t426;
+  assign tables_decide1_d = (ctrl_az_valid_q & (t428 | (ctrl_mode_q == 2'd0)));
+  assign ring_selected1_d = t428;
   assign tables_decide2_d = tables_decide1_q;
   assign tables_decide3_d = tables_decide2_q;
   assign tables_decide4_d = tables_decide3_q;
   assign tables_decide5_d = tables_decide4_q;
   assign ring_selected2_d = ring_selected1_q;
-  assign controls_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_high0_q != t245), (ctrl_az_low_q != t246)}};
+  assign controls_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_high0_q != t247), (ctrl_az_low_q != t248)}};
   assign change_seen_d = (|controls_changed_q);
   assign change_recent_d = {change_recent_q[1:0], change_seen_q};
   assign lookup_load_d = (change_seen_q | (|change_recent_q));
@@ -733,74 +740,74 @@ module topo_veto_core_400mhz (
   assign m1_read_word_d = m1_delay_mem[m1_read_slot_q];
   assign m1_memory_holds_d = ({ctrl_m1_delay_one_hot_q[15:4], 1'd0} | {1'd0, m1_memory_holds_q[12:1]});
   assign m1_memory_word_d = (m1_read_word_q & (m1_memory_holds_q[0] ? 40'hffffffffff : 40'h0));
-  assign m1_short_delay_word_d = (t654 ? m1_sync0_q : m1_sync_prev_q);
-  assign m1_short_delay_valid_d = (m1_sync_prev_delay3_q | t654);
+  assign m1_short_delay_word_d = (t656 ? m1_sync0_q : m1_sync_prev_q);
+  assign m1_short_delay_valid_d = (m1_sync_prev_delay3_q | t656);
   assign m1_sync_prev_d = m1_sync0_q;
   assign m1_sync_prev_delay3_d = ctrl_m1_delay_one_hot_q[3];
   assign m1_delay_out_d =
       ctrl_m1_delay_one_hot_q[1] ? m1_sync0_q :
       m1_short_delay_valid_q ? m1_short_delay_word_q :
       m1_memory_word_q;
-  assign m1_masked_lines_d = ({{(~t665 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t663[39:1]);
-  assign m1_capture_starts_d = {(~m1_blocked_fall_q & ~t676 & t663[20] & t702), (~m1_blocked_rise_q & ~m1_masked_lines_q[19] & t676 & t702)};
-  assign m1_blocked_rise_d = (t710 | (t686 & t689 & t695));
-  assign m1_blocked_fall_d = t710;
-  assign m1_edge_was_fall_d = t686;
-  assign m1_busy_d = t689;
+  assign m1_masked_lines_d = ({{(~t667 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t665[39:1]);
+  assign m1_capture_starts_d = {(~m1_blocked_fall_q & ~t678 & t665[20] & t704), (~m1_blocked_rise_q & ~m1_masked_lines_q[19] & t678 & t704)};
+  assign m1_blocked_rise_d = (t712 | (t688 & t691 & t697));
+  assign m1_blocked_fall_d = t712;
+  assign m1_edge_was_fall_d = t688;
+  assign m1_busy_d = t691;
   assign m1_busy_left_d = (m1_start ? 6'h26 : (m1_busy_left_q - 6'h1));
-  assign m1_busy_ending_d = t695;
-  assign m1_may_pair_d = (m1_start | (m1_may_pair_q & ~t715));
-  assign m1_may_pair_fall_only_d = (m1_edge_was_fall_q & t715);
-  assign m1_window_rise_d = {m1_window_rise_q[0], t683};
-  assign m1_capture_done_d = (t665 | m1_rise_done);
-  assign m1_window_fall_d = {m1_window_fall_q[2:0], t684};
-  assign m1_pattern_rise_d = ((~t684 ? 19'h7ffff : 19'h0) & (t681 | (m1_pattern_rise_q & t727)));
-  assign m1_pattern_fall_d = (t682 | (m1_pattern_fall_q & t727));
-  assign m1_waiting_d = (t858 | m1_waits | m1_keeps);
-  assign m1_waiting_fall_only_d = (t858 & ~m1_waits);
-  assign m1_waiting_pattern_d = t863;
+  assign m1_busy_ending_d = t697;
+  assign m1_may_pair_d = (m1_start | (m1_may_pair_q & ~t717));
+  assign m1_may_pair_fall_only_d = (m1_edge_was_fall_q & t717);
+  assign m1_window_rise_d = {m1_window_rise_q[0], t685};
+  assign m1_capture_done_d = (t667 | m1_rise_done);
+  assign m1_window_fall_d = {m1_window_fall_q[2:0], t686};
+  assign m1_pattern_rise_d = ((~t686 ? 19'h7ffff : 19'h0) & (t683 | (m1_pattern_rise_q & t729)));
+  assign m1_pattern_fall_d = (t684 | (m1_pattern_fall_q & t729));
+  assign m1_waiting_d = (t860 | m1_waits | m1_keeps);
+  assign m1_waiting_fall_only_d = (t860 & ~m1_waits);
+  assign m1_waiting_pattern_d = t865;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
   assign m2_current_slot_d = (m2_current_slot_q + 4'd1);
   assign m2_read_slot_d = (m2_read_slot_q + 4'd1);
   assign m2_read_word_d = m2_delay_mem[m2_read_slot_q];
   assign m2_memory_holds_d = ({ctrl_m2_delay_one_hot_q[15:4], 1'd0} | {1'd0, m2_memory_holds_q[12:1]});
   assign m2_memory_word_d = (m2_read_word_q & (m2_memory_holds_q[0] ? 40'hffffffffff : 40'h0));
-  assign m2_short_delay_word_d = (t759 ? m2_sync0_q : m2_sync_prev_q);
-  assign m2_short_delay_valid_d = (m2_sync_prev_delay3_q | t759);
+  assign m2_short_delay_word_d = (t761 ? m2_sync0_q : m2_sync_prev_q);
+  assign m2_short_delay_valid_d = (m2_sync_prev_delay3_q | t761);
   assign m2_sync_prev_d = m2_sync0_q;
   assign m2_sync_prev_delay3_d = ctrl_m2_delay_one_hot_q[3];
   assign m2_delay_out_d =
       ctrl_m2_delay_one_hot_q[1] ? m2_sync0_q :
       m2_short_delay_valid_q ? m2_short_delay_word_q :
       m2_memory_word_q;
-  assign m2_masked_lines_d = ({{(~t770 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t768[39:1]);
-  assign m2_capture_starts_d = {(~m2_blocked_fall_q & ~t779 & t768[20] & t803), (~m2_blocked_rise_q & ~m2_masked_lines_q[19] & t779 & t803)};
-  assign m2_blocked_rise_d = (t811 | (t789 & t792 & t796));
-  assign m2_blocked_fall_d = t811;
-  assign m2_edge_was_fall_d = t789;
-  assign m2_busy_d = t792;
+  assign m2_masked_lines_d = ({{(~t772 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t770[39:1]);
+  assign m2_capture_starts_d = {(~m2_blocked_fall_q & ~t781 & t770[20] & t805), (~m2_blocked_rise_q & ~m2_masked_lines_q[19] & t781 & t805)};
+  assign m2_blocked_rise_d = (t813 | (t791 & t794 & t798));
+  assign m2_blocked_fall_d = t813;
+  assign m2_edge_was_fall_d = t791;
+  assign m2_busy_d = t794;
   assign m2_busy_left_d = (m2_start ? 6'h26 : (m2_busy_left_q - 6'h1));
-  assign m2_busy_ending_d = t796;
-  assign m2_may_pair_d = (m2_start | (m2_may_pair_q & ~t816));
-  assign m2_may_pair_fall_only_d = (m2_edge_was_fall_q & t816);
-  assign m2_window_rise_d = {m2_window_rise_q[0], t786};
-  assign m2_capture_done_d = (t770 | m2_rise_done);
-  assign m2_window_fall_d = {m2_window_fall_q[2:0], t787};
-  assign m2_pattern_rise_d = ((~t787 ? 19'h7ffff : 19'h0) & (t784 | (m2_pattern_rise_q & t828)));
-  assign m2_pattern_fall_d = (t785 | (m2_pattern_fall_q & t828));
-  assign m2_waiting_d = (t867 | m2_waits | m2_keeps);
-  assign m2_waiting_fall_only_d = (t867 & ~m2_waits);
-  assign m2_waiting_pattern_d = t872;
+  assign m2_busy_ending_d = t798;
+  assign m2_may_pair_d = (m2_start | (m2_may_pair_q & ~t818));
+  assign m2_may_pair_fall_only_d = (m2_edge_was_fall_q & t818);
+  assign m2_window_rise_d = {m2_window_rise_q[0], t788};
+  assign m2_capture_done_d = (t772 | m2_rise_done);
+  assign m2_window_fall_d = {m2_window_fall_q[2:0], t789};
+  assign m2_pattern_rise_d = ((~t789 ? 19'h7ffff : 19'h0) & (t786 | (m2_pattern_rise_q & t830)));
+  assign m2_pattern_fall_d = (t787 | (m2_pattern_fall_q & t830));
+  assign m2_waiting_d = (t869 | m2_waits | m2_keeps);
+  assign m2_waiting_fall_only_d = (t869 & ~m2_waits);
+  assign m2_waiting_pattern_d = t874;
   assign pair_valid_d = paired;
-  assign pair_m1_d = t863;
-  assign pair_m2_d = t872;
+  assign pair_m1_d = t865;
+  assign pair_m2_d = t874;
   assign accept_stage_valid_d = pair_valid_q;
   assign accept_stage_cells_d = accepted;
   assign accept_stage_m1_d = pair_m1_q;
   assign accept_stage_m2_d = pair_m2_q;
   assign accept_stage_m1_any_d = {(|pair_m1_q[18:16]), (|pair_m1_q[15:0])};
   assign accept_stage_m2_any_d = {(|pair_m2_q[18:16]), (|pair_m2_q[15:0])};
-  assign accept_stage_fail_open_d = (az_stale_q | ~tables_decide5_q);
+  assign accept_stage_fail_open_d = (ctrl_delay_out_of_contract_q | az_stale_q | ~tables_decide5_q);
   assign match_stage_valid_d = accept_stage_valid_q;
   assign match_stage_hit_d = hit_parts;
   assign match_stage_tables_decide_d = ((|accept_stage_m2_any_q) & (|accept_stage_m1_any_q) & accept_stage_valid_q & ~accept_stage_fail_open_q);
@@ -808,11 +815,11 @@ module topo_veto_core_400mhz (
   assign match_stage_m2_d = accept_stage_m2_q;
   assign decision_valid_d = match_stage_valid_q;
   assign accept_d = (match_stage_valid_q & ~vetoes);
-  assign decision_m1_d = (match_stage_m1_q & t961);
-  assign decision_m2_d = (match_stage_m2_q & t961);
-  assign veto_d = (vetoes | (t964 & veto_q & ~veto_ending_q));
+  assign decision_m1_d = (match_stage_m1_q & t964);
+  assign decision_m2_d = (match_stage_m2_q & t964);
+  assign veto_d = (vetoes | (t967 & veto_q & ~veto_ending_q));
   assign veto_left_d = (match_stage_valid_q ? 6'h27 : (veto_left_q - 6'h1));
-  assign veto_ending_d = (t964 & (veto_left_q == 6'h1));
+  assign veto_ending_d = (t967 & (veto_left_q == 6'h1));
   assign ms_cycle_count_d = (ms_cycle_count_q + 7'h1);
   assign ms_wrap_count_d = ((ms_cycle_count_q == 7'h7f) ? (ms_wrap_count_at_last_q ? 12'h0 : ms_wrap_count_plus1_q) : ms_wrap_count_q);
   assign ms_wrap_count_plus1_d = (ms_wrap_count_q + 12'h1);
@@ -821,14 +828,14 @@ module topo_veto_core_400mhz (
   assign az_age_d = (((ms_tick_q & ~az_age_full_q) ? az_age_next_q : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
   assign az_strobe_prev_d = ctrl_az_strobe_q;
   assign az_age_plus1_d = (az_age_q + 16'h1);
-  assign az_age_next_d = (t987 ? 16'h1 : az_age_plus1_q);
+  assign az_age_next_d = (t990 ? 16'h1 : az_age_plus1_q);
   assign az_age_at_max_d = (az_age_q == 16'hffff);
-  assign az_age_full_d = (az_age_at_max_q & ~t987);
-  assign age_above_limit_d = (((t1002 < t1001) ? 8'h1 : 8'h0) | ((t1009 < t1008) ? 8'h2 : 8'h0) | ((t1018 < t1017) ? 8'h4 : 8'h0) | ((t1027 < t1026) ? 8'h8 : 8'h0) | ((t1036 < t1035) ? 8'h10 : 8'h0) | ((t1045 < t1044) ? 8'h20 : 8'h0) | ((t1054 < t1053) ? 8'h40 : 8'h0) | ((t1063 < t1062) ? 8'h80 : 8'h0));
-  assign age_equal_limit_d = (((t1001 == t1002) ? 8'h1 : 8'h0) | ((t1008 == t1009) ? 8'h2 : 8'h0) | ((t1017 == t1018) ? 8'h4 : 8'h0) | ((t1026 == t1027) ? 8'h8 : 8'h0) | ((t1035 == t1036) ? 8'h10 : 8'h0) | ((t1044 == t1045) ? 8'h20 : 8'h0) | ((t1053 == t1054) ? 8'h40 : 8'h0) | ((t1062 == t1063) ? 8'h80 : 8'h0));
+  assign az_age_full_d = (az_age_at_max_q & ~t990);
+  assign age_above_limit_d = (((t1005 < t1004) ? 8'h1 : 8'h0) | ((t1012 < t1011) ? 8'h2 : 8'h0) | ((t1021 < t1020) ? 8'h4 : 8'h0) | ((t1030 < t1029) ? 8'h8 : 8'h0) | ((t1039 < t1038) ? 8'h10 : 8'h0) | ((t1048 < t1047) ? 8'h20 : 8'h0) | ((t1057 < t1056) ? 8'h40 : 8'h0) | ((t1066 < t1065) ? 8'h80 : 8'h0));
+  assign age_equal_limit_d = (((t1004 == t1005) ? 8'h1 : 8'h0) | ((t1011 == t1012) ? 8'h2 : 8'h0) | ((t1020 == t1021) ? 8'h4 : 8'h0) | ((t1029 == t1030) ? 8'h8 : 8'h0) | ((t1038 == t1039) ? 8'h10 : 8'h0) | ((t1047 == t1048) ? 8'h20 : 8'h0) | ((t1056 == t1057) ? 8'h40 : 8'h0) | ((t1065 == t1066) ? 8'h80 : 8'h0));
   assign age_low_at_least_limit_d = (((((((age_equal_limit_q[0] | age_above_limit_q[0]) & age_equal_limit_q[1]) | age_above_limit_q[1]) & age_equal_limit_q[2]) | age_above_limit_q[2]) & age_equal_limit_q[3]) | age_above_limit_q[3]);
-  assign age_high_above_limit_d = ((((((age_above_limit_q[4] & t1088) | age_above_limit_q[5]) & t1093) | age_above_limit_q[6]) & t1098) | age_above_limit_q[7]);
-  assign age_high_equal_limit_d = (age_equal_limit_q[4] & t1088 & t1093 & t1098);
+  assign age_high_above_limit_d = ((((((age_above_limit_q[4] & t1091) | age_above_limit_q[5]) & t1096) | age_above_limit_q[6]) & t1101) | age_above_limit_q[7]);
+  assign age_high_equal_limit_d = (age_equal_limit_q[4] & t1091 & t1096 & t1101);
   assign age_limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign age_limit_set_prev_d = age_limit_set_q;
   assign az_stale_d = az_too_old;
@@ -844,6 +851,8 @@ module topo_veto_core_400mhz (
       ctrl_m2_mask_q <= 19'h0;
       ctrl_az_strobe_q <= 1'd0;
       ctrl_az_timeout_q <= 16'h0;
+      ctrl_delay_above_limit_q <= 1'd0;
+      ctrl_delay_out_of_contract_q <= 1'd0;
       az_high_above_edge_q <= 12'h0;
       az_high_equal_edge_q <= 12'h0;
       az_low_at_least_edge_q <= 12'h0;
@@ -937,6 +946,8 @@ module topo_veto_core_400mhz (
       ctrl_m2_mask_q <= ctrl_m2_mask_d;
       ctrl_az_strobe_q <= ctrl_az_strobe_d;
       ctrl_az_timeout_q <= ctrl_az_timeout_d;
+      ctrl_delay_above_limit_q <= ctrl_delay_above_limit_d;
+      ctrl_delay_out_of_contract_q <= ctrl_delay_out_of_contract_d;
       az_high_above_edge_q <= az_high_above_edge_d;
       az_high_equal_edge_q <= az_high_equal_edge_d;
       az_low_at_least_edge_q <= az_low_at_least_edge_d;
@@ -1095,5 +1106,6 @@ module topo_veto_core_400mhz (
   assign decision_m1_o = decision_m1_q;
   assign decision_m2_o = decision_m2_q;
   assign az_stale_o = az_stale_q;
+  assign delay_out_of_contract_o = ctrl_delay_out_of_contract_q;
 
 endmodule

@@ -356,6 +356,8 @@ int run_timed(const Settings& settings) {
   const topo::Tables tables = topo::load_tables(topo::TableFiles::project_defaults());
   topo::tb::ModelSet set = topo::tb::make_models(mhz, tables);
   const topo::Stimulus stimulus = topo::generate_stimulus(scenario, tables.geometry, set.timing);
+  for (const std::string& w : topo::stimulus_delay_warnings(stimulus, set.timing))
+    std::cerr << "topo-bench-cosim: warning: " << w << "\n";
   std::cerr << "topo-bench-cosim: sampling the stimulus\n";
   const std::vector<topo::RawInputs> inputs = sample_all(stimulus, set.timing.period_ps);
   const std::size_t cycles = inputs.size();

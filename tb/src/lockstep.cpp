@@ -57,7 +57,9 @@ bool same_timing(const CycleTiming& a, const CycleTiming& b) {
          a.front_latency_cycles == b.front_latency_cycles && a.line_stages == b.line_stages &&
          a.decision_stages == b.decision_stages &&
          a.table_control_stages == b.table_control_stages &&
-         a.az_stale_lag_cycles == b.az_stale_lag_cycles;
+         a.az_stale_lag_cycles == b.az_stale_lag_cycles &&
+         a.max_contract_delay_cycles == b.max_contract_delay_cycles &&
+         a.prescaler_latch_ps == b.prescaler_latch_ps;
 }
 
 CycleReference& reference_of(const std::vector<BoardModel*>& models, const CycleTiming& timing) {
@@ -183,12 +185,14 @@ class Run {
 
   void account(const BoardOutputs& out, const std::optional<TriggerPair>& decided) {
     if (out.az_stale) ++summary_.az_stale_cycles;
+    if (out.delay_out_of_contract) ++summary_.delay_out_of_contract_cycles;
     if (!out.decision_valid) return;
     ++summary_.pairs;
     ++(out.accept ? summary_.accepted : summary_.vetoed);
     if (!decided) return;
     const DecisionTrace& trace = *reference_.last_decision();
-    prescaler_.on_decision(decided->m1, decided->m2, trace.shown_step, trace.accept);
+    prescaler_.on_decision(decided->m1, decided->m2, trace.shown_step, trace.accept,
+                           trace.out_of_contract);
     record_latency(trace, decided->m1, decided->m2);
     if (!trace.accept) mark_gamma_vetoed(*decided);
   }
@@ -245,6 +249,8 @@ class Run {
     summary_.l3 = p.l3;
     summary_.l3_undecided = p.l3_undecided;
     summary_.timing_violations = p.timing_violations;
+    summary_.late_out_of_contract = p.late_out_of_contract;
+    summary_.max_contract_delay_cycles = timing_.max_contract_delay_cycles;
     summary_.violation_details = prescaler_.violations();
     if (options_.checksums)
       summary_.checksums = RunChecksums{output_hash_.value(), input_hash_.value()};
@@ -335,6 +341,9 @@ nlohmann::json Summary::to_json() const {
           {"gamma_vetoed", gamma_vetoed},
           {"gammas_lost", gammas_lost},
           {"az_stale_cycles", az_stale_cycles},
+          {"max_contract_delay_cycles", max_contract_delay_cycles},
+          {"delay_out_of_contract_cycles", delay_out_of_contract_cycles},
+          {"late_out_of_contract", late_out_of_contract},
           {"cycles_per_second", cycles_per_second},
           {"seconds", seconds},
           {"output_checksum", checksums ? nlohmann::json(hex64(checksums->outputs)) : nullptr},

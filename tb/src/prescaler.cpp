@@ -79,7 +79,7 @@ std::int64_t Prescaler::settle_step(const L3Trigger& l3) const {
 }
 
 void Prescaler::on_decision(std::size_t m1_index, std::size_t m2_index, std::int64_t step,
-                            bool accept) {
+                            bool accept, bool out_of_contract) {
   auto it = l3_of_m1_.find(m1_index);
   if (it == l3_of_m1_.end() || l3s_[it->second].m2 != m2_index) {
     ++counts_.decisions_without_l3;
@@ -90,6 +90,7 @@ void Prescaler::on_decision(std::size_t m1_index, std::size_t m2_index, std::int
   o.decided = true;
   o.decision_step = step;
   o.accept = accept;
+  o.out_of_contract = out_of_contract;
 }
 
 void Prescaler::on_step(std::int64_t step, bool veto) {
@@ -116,6 +117,10 @@ void Prescaler::settle(std::size_t index) {
   const std::int64_t decision_ps = o.decision_step * timing_.period_ps;
   std::string reason;
   if (decision_ps > l3.t_latch_ps) {
+    if (o.out_of_contract && o.accept && !o.veto_at_latch) {
+      ++counts_.late_out_of_contract;
+      return;
+    }
     reason = "decided after the latch";
   } else if (o.veto_at_latch == o.accept) {
     reason = o.accept ? "accepted, but the veto line was high at the latch"

@@ -15,6 +15,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "topo_tb/checksum.hpp"
 #include "topo/cli.hpp"
@@ -37,6 +38,9 @@ struct Options {
   int clock_mhz = 200;
   std::string mode = "az_tables";
   bool mode_given = false;
+  // Fixed input delays (--delay-m1, --delay-m2), cycles; unset: the scenario's.
+  std::optional<unsigned> delay_m1;
+  std::optional<unsigned> delay_m2;
   std::string trace_path;
   std::string json_path;
   std::string mismatch_fst = "topo-cosim-mismatch.fst";
@@ -53,6 +57,8 @@ struct RawFigures {
   double rate_m1 = 0;
   double rate_m2 = 0;
   double pulse_width_ns = topo::StimulusDefaults::pulse_width_ps / 1000.0;
+  int delay_m1 = 0;
+  int delay_m2 = 0;
 };
 
 // Longer pulses cover a whole run anyway; the limit keeps the conversion to ps in range.
@@ -97,6 +103,12 @@ po::options_description describe_options(Options& o, RawFigures& f) {
       ("az", po::value(&f.az_deg), "fixed pointing Az in degrees (default: the scenario's)")
       ("mode", po::value(&o.mode), "fixed mode: az_tables, ring or bypass (default: the "
                                    "scenario's, az_tables for most)")
+      ("delay-m1", po::value(&f.delay_m1),
+       ("fixed MAGIC-I input delay in cycles, 0 to " +
+        std::to_string(topo::TimingContract::max_input_delay_cycles) +
+        ", for the whole run (default: the scenario's); above the largest delay in contract at "
+        "the clock (sim/TIMING.md) a warning, and the board does not veto").c_str())
+      ("delay-m2", po::value(&f.delay_m2), "fixed MAGIC-II input delay, the same way")
       ("l1-rate-m1", po::value(&f.rate_m1), "MAGIC-I accidental L1 rate, Hz (accidental scenarios)")
       ("l1-rate-m2", po::value(&f.rate_m2), "MAGIC-II accidental L1 rate, Hz")
       ("pulse-width-ns", po::value(&f.pulse_width_ns)->default_value(f.pulse_width_ns),
@@ -154,6 +166,15 @@ Options parse(int argc, char** argv, bool& help) {
     o.scenario.l1_rate_m2_hz = f.rate_m2;
   }
   o.scenario.pulse_width_ps = pulse_width_ps_of(f.pulse_width_ns);
+  const auto delay_option = [&](const char* name, int value) {
+    constexpr int max = topo::TimingContract::max_input_delay_cycles;
+    if (value < 0 || value > max)
+      throw UsageError(std::string("--") + name + " " + std::to_string(value) +
+                       ": expected an input delay of 0 to " + std::to_string(max) + " cycles");
+    return static_cast<unsigned>(value);
+  };
+  if (vm.count("delay-m1")) o.delay_m1 = delay_option("delay-m1", f.delay_m1);
+  if (vm.count("delay-m2")) o.delay_m2 = delay_option("delay-m2", f.delay_m2);
   if (o.scenario.events < 1) throw UsageError("--events must be at least 1");
   if (!topo::find_scenario(o.scenario.scenario))
     throw UsageError("--scenario " + o.scenario.scenario + ": unknown; expected one of " +
@@ -194,6 +215,32 @@ void fix_mode(topo::Stimulus& stimulus, const Options& o) {
   const unsigned code = mode_code(topo::parse_mode(o.mode));
   stimulus.initial.mode = code;
   for (topo::ControlChange& c : stimulus.controls) c.state.mode = code;
+}
+
+// Delays given on the command line hold for the whole run.
+void fix_delays(topo::Stimulus& stimulus, const Options& o) {
+  if (o.delay_m1) topo::fix_delay(stimulus, topo::TelescopeId::m1, *o.delay_m1);
+  if (o.delay_m2) topo::fix_delay(stimulus, topo::TelescopeId::m2, *o.delay_m2);
+}
+
+// On stderr, before the run: every delay of the run above the largest one in contract, from an
+// option or from the scenario. Not an error: the DELAY register takes it.
+void warn_out_of_contract(const topo::Stimulus& stimulus, const Options& o,
+                          const topo::CycleTiming& timing) {
+  std::vector<std::string> warnings;
+  std::vector<topo::TelescopeId> fixed;
+  const auto option = [&](const char* name, const std::optional<unsigned>& delay,
+                          topo::TelescopeId telescope) {
+    if (!delay) return;
+    fixed.push_back(telescope);
+    const std::string subject = std::string("--") + name + " " + std::to_string(*delay);
+    if (auto w = topo::delay_contract_warning(subject, *delay, timing)) warnings.push_back(*w);
+  };
+  option("delay-m1", o.delay_m1, topo::TelescopeId::m1);
+  option("delay-m2", o.delay_m2, topo::TelescopeId::m2);
+  for (std::string& w : topo::stimulus_delay_warnings(stimulus, timing, fixed))
+    warnings.push_back(std::move(w));
+  for (const std::string& w : warnings) std::cerr << "topo-cosim: warning: " << w << "\n";
 }
 
 // Replays the stimulus through a fresh RTL model and writes the waveform of the cycles around
@@ -274,10 +321,22 @@ bool passed(const topo::Summary& s) {
          s.gammas_lost == 0;
 }
 
+// "out of contract: input delay above 6 cycles for 1234 cycles, no veto; 5 decisions after the
+// latch"; empty for a run whose delays were all in contract.
+std::string out_of_contract_text(const topo::Summary& s) {
+  if (s.delay_out_of_contract_cycles == 0) return "";
+  return "out of contract: input delay above " + std::to_string(s.max_contract_delay_cycles) +
+         " cycles for " + std::to_string(s.delay_out_of_contract_cycles) +
+         " cycles, no veto; " + std::to_string(s.late_out_of_contract) +
+         " decisions after the latch";
+}
+
 // Undecided L3s do not fail the run (the board fails open), but the result line says so: a run
-// where the board decided few pairs must not pass unnoticed.
+// where the board decided few pairs must not pass unnoticed. So does a run with a delay out of
+// contract: its decisions after the latch fail open, which is what the board does then.
 std::string result_line(const topo::Summary& s) {
   std::string line = passed(s) ? "PASS" : "FAIL";
+  if (s.delay_out_of_contract_cycles > 0) line += " — " + out_of_contract_text(s);
   if (s.l3_undecided == 0) return line;
   line += " — " + std::to_string(s.l3_undecided) + (s.l3_undecided == 1 ? " L3" : " L3s") +
           " undecided";
@@ -319,6 +378,10 @@ void print_summary(const Options& o, const topo::Summary& s, const topo::CycleTi
                               " after the later L1 edge");
   row("deadline", fmt_latency(static_cast<double>(s.decision_deadline_ps) / 1000.0) + ", " +
                       std::to_string(s.deadline_misses) + " decisions later (at delay 0)");
+  row("input delays", "in contract up to " + std::to_string(s.max_contract_delay_cycles) +
+                          " cycles at " + std::to_string(t.clock_mhz) + " MHz" +
+                          (s.delay_out_of_contract_cycles > 0 ? "; " + out_of_contract_text(s)
+                                                              : ""));
   row("timing violations", std::to_string(s.timing_violations));
   row("mismatches", std::to_string(s.mismatches));
   std::ostringstream speed;
@@ -339,6 +402,7 @@ void write_json(const std::string& path, const Options& o, const topo::Summary& 
   j["seed"] = o.scenario.seed;
   j["clock_mhz"] = o.clock_mhz;
   j["pulse_width_ps"] = o.scenario.pulse_width_ps;
+  j["out_of_contract"] = s.delay_out_of_contract_cycles > 0;
   const auto undecided = undecided_fraction(s);
   j["l3_undecided_fraction"] = undecided ? nlohmann::json(*undecided) : nlohmann::json();
   if (reports_rejection(o)) {
@@ -359,6 +423,8 @@ int run(const Options& o) {
   scenario.shower_tables = &tables;  // toy showers land where the tables say showers land
   topo::Stimulus stimulus = topo::generate_stimulus(scenario, tables.geometry, set.timing);
   fix_mode(stimulus, o);
+  fix_delays(stimulus, o);
+  warn_out_of_contract(stimulus, o, set.timing);
   if (!o.trace_path.empty()) set.trace_rtl(o.trace_path);
 
   topo::LockstepOptions options;

@@ -318,6 +318,20 @@ TEST(Stimulus, MixedChangesControlsUnlessAzIsFixed) {
   for (const auto& c : fixed.controls) EXPECT_EQ(c.state.az_turn, topo::az_turn_of_deg(123.0));
 }
 
+// At every clock the sweep's delays go up to the largest one in contract and no further, so
+// that every shipped scenario meets the prescaler's latch (TIMING.md).
+TEST(Stimulus, EdgeSweepDelaysStayWithinTheContractAtEveryClock) {
+  for (int mhz : topo::supported_clocks_mhz) {
+    const topo::CycleTiming timing = topo::cycle_timing_of(mhz);
+    topo::ScenarioConfig cfg;
+    cfg.scenario = "edges";
+    cfg.events = 400;
+    const Stimulus s = topo::generate_stimulus(cfg, project_tables().geometry, timing);
+    const auto limit = static_cast<unsigned>(timing.max_contract_delay_cycles);
+    EXPECT_EQ(topo::largest_delay(s), limit) << mhz << " MHz";
+  }
+}
+
 TEST(Stimulus, AzTurnRoundsAndWraps) {
   EXPECT_EQ(topo::az_turn_of_deg(30.0), az_30deg);
   EXPECT_EQ(topo::az_turn_of_deg(60.0), az_60deg);
@@ -332,9 +346,10 @@ TEST(Stimulus, EdgeSweepCoversDelaysResetsAndShortPulses) {
   const Stimulus s = make("edges", 400);
   bool delay = false;
   bool max_delay = false;
+  const auto limit = static_cast<unsigned>(timing200().max_contract_delay_cycles);
   for (const auto& c : s.controls) {
     delay |= c.state.m1_delay != 0 || c.state.m2_delay != 0;
-    max_delay |= c.state.m1_delay == 15 && c.state.m2_delay == 15;
+    max_delay |= c.state.m1_delay == limit && c.state.m2_delay == limit;
   }
   EXPECT_TRUE(delay);
   EXPECT_TRUE(max_delay);

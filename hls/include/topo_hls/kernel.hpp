@@ -91,12 +91,14 @@ struct VetoKernel {
     o.decision_m1 = q.out.decision_m1;
     o.decision_m2 = q.out.decision_m2;
     o.az_stale = q.age.az_stale;
+    o.delay_out_of_contract = q.ctrl.delay_out_of_contract;
     return o;
   }
 
   // The next state d from the state q and the inputs of this cycle.
   static void step(const State& q, const Inputs& in, State& d) {
     Control::next(in, d.ctrl);
+    Control::contract_next(in, q.ctrl, d.ctrl);
     if constexpr (Cfg::table_control_enable && runs_natively<B>) {
       // Natively the compare stages are skipped too while their controls have not changed (they
       // would load what they hold: Controls the same this step and the last). The hardware loads
@@ -126,7 +128,9 @@ struct VetoKernel {
         {q.ctrl.m2_delay, q.ctrl.m2_delay_one_hot, q.ctrl.m2_uses_memory, q.ctrl.m2_mask},
         Front::m2_labels, d.m2);
     Decision::pairing_next(q.m1, q.m2, c1, c2, d.m1, d.m2, d.pair);
-    Decision::next(q.pair, q.table_lookup.row, q.table_flags.tables_decide.back(), q.age.az_stale,
+    // The board does not veto while the Az is stale or a delay is out of contract.
+    const B<1> fails_open = q.age.az_stale | q.ctrl.delay_out_of_contract;
+    Decision::next(q.pair, q.table_lookup.row, q.table_flags.tables_decide.back(), fails_open,
                    q.accept_stage, q.match_stage, q.out, d.accept_stage, d.match_stage, d.out);
     Age::next(q.ctrl, q.age, d.age);
   }

@@ -29,10 +29,14 @@ struct TimingContract {
   // Az age: counted in milliseconds up to a 16-bit timeout (65 s), saturating.
   static constexpr std::int64_t az_age_unit_ps = 1'000'000'000;  // 1 ms
   static constexpr int az_age_bits = 16;
+  // The prescaler latches the veto line this long after the later raw L1 edge (its L3 latency
+  // and latch delay: placeholders until its documentation gives them, TIMING.md). A decision
+  // later than this is of no use: the largest input delay in contract is derived from it.
+  static constexpr std::int64_t prescaler_latch_ps = 110'000;
   // Latency budget (from the prescaler): a pair's decision is on the veto line at most this long
-  // after the later raw L1 edge, at input delay 0. The prescaler latches the line 110 ns after the
-  // later L1 and the veto is held 100 ns, so any decision from 10 ns to 110 ns is seen; the 60 ns
-  // left over cover cables and the prescaler's unknown figures.
+  // after the later raw L1 edge, at input delay 0. The veto is held 100 ns, so any decision from
+  // 10 ns to the latch is seen; the 60 ns left before the latch cover cables and the
+  // prescaler's unknown figures, and are what an input delay may take.
   static constexpr std::int64_t decision_deadline_ps = 50'000;
   // Fastest clock whose core still decides in two stages after pairing with the trigger lines
   // used straight off the delay line (about four LUT4 levels per stage on the iCE40); faster
@@ -104,6 +108,15 @@ struct BoardTiming {
   static constexpr int raw_decision_cycles = front_latency_cycles + decision_latency_cycles;
   static constexpr std::int64_t decision_deadline_ps = Contract::decision_deadline_ps;
   static constexpr std::int64_t worst_latency_ps = (raw_decision_cycles + 1) * period_ps;
+  // The largest input delay (either telescope) whose decisions all meet the prescaler's latch:
+  // a decision comes less than worst_latency_ps + d * T after the later raw L1 (TIMING.md,
+  // "Latency in nanoseconds"), at most the register's range. A larger delay is legal for the
+  // register but out of contract: the core raises delay_out_of_contract and fails open.
+  static constexpr std::int64_t prescaler_latch_ps = Contract::prescaler_latch_ps;
+  static constexpr int max_contract_delay_cycles = static_cast<int>(
+      (prescaler_latch_ps - worst_latency_ps) / period_ps < max_delay_cycles
+          ? (prescaler_latch_ps - worst_latency_ps) / period_ps
+          : max_delay_cycles);
 
   static_assert(1'000'000 % ClockMHz == 0, "clock period must be a whole number of ps");
   static_assert(period_ps % samples_per_cycle == 0, "the sample period must be whole ps");
@@ -121,6 +134,10 @@ struct BoardTiming {
   static_assert(worst_latency_ps <= decision_deadline_ps,
                 "the decision misses its deadline (TimingContract::decision_deadline_ps) at this "
                 "clock: fewer pipeline stages or a faster clock");
+  static_assert(decision_deadline_ps < prescaler_latch_ps,
+                "the decision deadline must come before the prescaler's latch");
+  static_assert(max_contract_delay_cycles >= 0 && max_contract_delay_cycles <= max_delay_cycles,
+                "the largest delay in contract is within the register's range");
 };
 
 // Run-time copy of a configuration's cycle counts, for code that is not templated on it
@@ -147,6 +164,8 @@ struct CycleTiming {
   int sync_stages;                   // synchronizer flip-flops on every trigger line
   int core_sync_stages;              // ... of them in the core (after the DDR input register)
   int az_stale_lag_cycles;           // Az age -> az_stale status
+  int max_contract_delay_cycles;     // largest input delay that meets the prescaler's latch
+  std::int64_t prescaler_latch_ps;   // the latch after the later raw L1 edge
 
   template <class Cfg>
   static constexpr CycleTiming of() {
@@ -158,7 +177,8 @@ struct CycleTiming {
             Cfg::cycles_per_age_unit, Cfg::front_latency_cycles,
             Cfg::line_stages,        Cfg::decision_stages,
             Cfg::table_control_stages, Cfg::decision_deadline_ps,
-            Cfg::sync_stages,        Cfg::core_sync_stages,   Cfg::az_stale_lag_cycles};
+            Cfg::sync_stages,        Cfg::core_sync_stages,   Cfg::az_stale_lag_cycles,
+            Cfg::max_contract_delay_cycles, Cfg::prescaler_latch_ps};
   }
 };
 

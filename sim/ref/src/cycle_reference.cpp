@@ -48,6 +48,9 @@ void validate_cycle_timing(const CycleTiming& t) {
   require(t.max_delay_cycles >= 0 && t.max_delay_cycles <= delay_input_max,
           "max_delay_cycles must be within 0.." + std::to_string(delay_input_max) + ", got " +
               std::to_string(t.max_delay_cycles));
+  require(t.max_contract_delay_cycles >= 0 && t.max_contract_delay_cycles <= t.max_delay_cycles,
+          "max_contract_delay_cycles must be within 0..max_delay_cycles, got " +
+              std::to_string(t.max_contract_delay_cycles));
   require(t.decision_stages >= 1,
           "decision_stages must be at least 1, got " + std::to_string(t.decision_stages));
   require(t.line_stages >= 0, "line_stages must not be negative");
@@ -133,10 +136,13 @@ BoardOutputs CycleReference::step(const RawInputs& in) {
   }
   advance_az_age(ctrl);
   out.az_stale = az_age_.stale;
+  // TIMING.md step 2: a delay in force above the largest one that meets the prescaler's latch.
+  const auto limit = static_cast<unsigned>(timing_.max_contract_delay_cycles);
+  out.delay_out_of_contract = ctrl.m1_delay > limit || ctrl.m2_delay > limit;
   for (DecisionTrace& pair : formed) {
     // TIMING.md step 8: the controls presented table_control_stages - 1 steps ago and the
     // status shown after this step.
-    decide_pair(pair, decision_ctrl, az_age_.stale);
+    decide_pair(pair, decision_ctrl, az_age_.stale, out.delay_out_of_contract);
     decision_queue_.push_back(pair);
   }
   presented_.push_front(in);
@@ -301,13 +307,15 @@ void CycleReference::advance_az_age(const RawInputs& ctrl) {
   limit_history_.pop_back();
 }
 
-// TIMING.md step 8: fail open for bypass / reserved / invalid Az / an empty pattern, otherwise
-// the event-level decision with the slow-control inputs in effect at the pairing step.
-void CycleReference::decide_pair(DecisionTrace& trace, const RawInputs& ctrl,
-                                 bool az_stale) const {
+// TIMING.md step 8: fail open for bypass / reserved / invalid Az / a stale Az / a delay out of
+// contract / an empty pattern, otherwise the event-level decision with the slow-control inputs
+// in effect at the pairing step.
+void CycleReference::decide_pair(DecisionTrace& trace, const RawInputs& ctrl, bool az_stale,
+                                 bool delay_out_of_contract) const {
   const auto mode = static_cast<ModeCode>(ctrl.mode);
+  trace.out_of_contract = delay_out_of_contract;
   trace.fail_open = mode == ModeCode::bypass || mode == ModeCode::reserved || !ctrl.az_valid ||
-                    az_stale ||
+                    az_stale || delay_out_of_contract ||
                     trace.m1.none() || trace.m2.none();
   if (trace.fail_open) {
     trace.accept = true;

@@ -92,6 +92,12 @@ struct Summary {
   // counts): must be 0. The run stops at the first mismatch, so this is 0 or 1 per model.
   std::int64_t gammas_lost = 0;
   std::int64_t az_stale_cycles = 0;  // steps with the az_stale status high
+  // Steps with the delay_out_of_contract status high (an input delay above the largest one in
+  // contract, max_contract_delay_cycles, copied from the timing); decisions after the latch
+  // that failed open for it (not timing violations, PrescalerCounts::late_out_of_contract).
+  std::int64_t delay_out_of_contract_cycles = 0;
+  std::int64_t late_out_of_contract = 0;
+  int max_contract_delay_cycles = 0;
   double cycles_per_second = 0;
   double seconds = 0;
 

@@ -17,9 +17,10 @@ namespace topo {
 
 struct PrescalerConfig {
   // Placeholders, to be set from the prescaler board's documentation (no public figure gives
-  // them); see TIMING.md.
-  std::int64_t l3_latency_ps = 40'000;   // L3 issued this long after the later L1
-  std::int64_t latch_delay_ps = 70'000;  // veto line latched this long after the L3
+  // them); see TIMING.md. Together they are the contract's latch after the later L1.
+  std::int64_t l3_latency_ps = 40'000;  // L3 issued this long after the later L1
+  std::int64_t latch_delay_ps =         // veto line latched this long after the L3
+      TimingContract::prescaler_latch_ps - l3_latency_ps;
   std::int64_t coincidence_ps = TimingContract::coincidence_ps;  // |t1 - t2| <= this
   std::size_t max_violation_details = 10;
 };
@@ -57,6 +58,9 @@ struct PrescalerCounts {
   std::int64_t vetoed = 0;             // veto high at the latch
   std::int64_t l3_undecided = 0;       // the board never decided that L1 pair
   std::int64_t timing_violations = 0;  // decided, but not on the line at the latch
+  // Decided after the latch while an input delay was out of contract, failed open, the line low
+  // at the latch: what the board does out of contract (no veto), not a violation.
+  std::int64_t late_out_of_contract = 0;
   std::int64_t decisions_without_l3 = 0;  // board pairs that are no L3 (info only)
 };
 
@@ -65,8 +69,10 @@ class Prescaler {
   // The stimulus must be finalized and outlive the prescaler.
   Prescaler(const Stimulus& stimulus, const CycleTiming& timing, PrescalerConfig config = {});
 
-  // The reference decided the pair of these triggers, shown after `step`.
-  void on_decision(std::size_t m1_index, std::size_t m2_index, std::int64_t step, bool accept);
+  // The reference decided the pair of these triggers, shown after `step`; `out_of_contract`:
+  // while an input delay was out of contract (so the decision failed open).
+  void on_decision(std::size_t m1_index, std::size_t m2_index, std::int64_t step, bool accept,
+                   bool out_of_contract = false);
   // The veto line after `step`, i.e. from t_step on. Call once per step, in order, after the
   // step's on_decision.
   void on_step(std::int64_t step, bool veto);
@@ -84,6 +90,7 @@ class Prescaler {
     bool decided = false;
     std::int64_t decision_step = 0;
     bool accept = false;
+    bool out_of_contract = false;
   };
 
   std::int64_t latch_step(const L3Trigger& l3) const;

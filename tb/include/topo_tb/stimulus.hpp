@@ -174,4 +174,21 @@ std::string scenario_list();
 Stimulus generate_stimulus(const ScenarioConfig& config, const Geometry& geometry,
                            const CycleTiming& timing);
 
+// The largest input delay, of one telescope or of either, that the stimulus sets at any time.
+unsigned largest_delay(const Stimulus& stimulus, TelescopeId telescope);
+unsigned largest_delay(const Stimulus& stimulus);
+// Sets one telescope's input delay for the whole run (initially and at every control change).
+void fix_delay(Stimulus& stimulus, TelescopeId telescope, unsigned delay);
+// For a delay above the largest one in contract at this clock (CycleTiming::
+// max_contract_delay_cycles): "<subject> is out of contract at <f> MHz: ...", naming the limit
+// and what the board does; nothing for a delay in contract. A delay out of contract is legal for
+// the register, so the tools warn rather than refuse it.
+std::optional<std::string> delay_contract_warning(const std::string& subject, unsigned delay,
+                                                  const CycleTiming& timing);
+// The same for the largest delay of each telescope that a stimulus sets (its subject names the
+// scenario), for the telescopes whose delay is not in `fixed`.
+std::vector<std::string> stimulus_delay_warnings(const Stimulus& stimulus,
+                                                 const CycleTiming& timing,
+                                                 std::vector<TelescopeId> fixed = {});
+
 }  // namespace topo

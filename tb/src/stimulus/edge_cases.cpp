@@ -172,19 +172,27 @@ void add_reset_cases(std::vector<EdgeCase>& cases, const CycleTiming& tm) {
   }
 }
 
+// The delays go up to the largest one in contract at this clock (max_contract_delay_cycles),
+// whose decisions all meet the prescaler's latch; the later L1 of a pair comes either on a
+// clock edge or 1 ps after one, which makes its decision the latest for its delay. (Delays
+// beyond the contract are a case of their own: the board fails open, TIMING.md step 8.)
 void add_delay_cases(std::vector<EdgeCase>& cases, const CycleTiming& tm) {
   const std::int64_t T = tm.period_ps;
   const int C = tm.coincidence_cycles;
-  const auto D = static_cast<unsigned>(tm.max_delay_cycles);
-  const std::pair<unsigned, unsigned> settings[] = {{1, 0}, {0, 1}, {3, 7}, {D, 0}, {0, D}, {D, D}};
+  const auto D = static_cast<unsigned>(tm.max_contract_delay_cycles);
+  const std::pair<unsigned, unsigned> settings[] = {
+      {std::min(1u, D), 0}, {0, std::min(1u, D)}, {std::min(3u, D), std::min(7u, D)},
+      {D, 0},               {0, D},               {D, D}};
+  const std::pair<int, std::int64_t> pairs[] = {{0, 0}, {0, 1}, {C, 1}, {-C, 1}, {C + 1, 0}};
   for (auto [d1, d2] : settings) {
-    for (int dc : {0, C, -C, C + 1}) {
-      cases.push_back([=](EdgeContext& c) {
+    for (auto [dc, phase] : pairs) {
+      cases.push_back([=, dc = dc, phase = phase](EdgeContext& c) {
         c.slot_control([=](ControlState& s) {
           s.m1_delay = d1;
           s.m2_delay = d2;
         });
-        c.coincidence(dc * T);
+        c.l1(TelescopeId::m1, phase);
+        c.l1(TelescopeId::m2, phase + dc * T);
       });
     }
   }

@@ -83,4 +83,53 @@ std::optional<std::size_t> Stimulus::index_of(TelescopeId t, std::int64_t id) co
   if (it == index.end()) return std::nullopt;
   return it->second;
 }
+unsigned largest_delay(const Stimulus& stimulus, TelescopeId telescope) {
+  const auto of = [&](const ControlState& s) {
+    return telescope == TelescopeId::m1 ? s.m1_delay : s.m2_delay;
+  };
+  unsigned largest = of(stimulus.initial);
+  for (const ControlChange& c : stimulus.controls) largest = std::max(largest, of(c.state));
+  return largest;
+}
+
+unsigned largest_delay(const Stimulus& stimulus) {
+  return std::max(largest_delay(stimulus, TelescopeId::m1),
+                  largest_delay(stimulus, TelescopeId::m2));
+}
+
+void fix_delay(Stimulus& stimulus, TelescopeId telescope, unsigned delay) {
+  const auto set = [&](ControlState& s) {
+    (telescope == TelescopeId::m1 ? s.m1_delay : s.m2_delay) = delay;
+  };
+  set(stimulus.initial);
+  for (ControlChange& c : stimulus.controls) set(c.state);
+}
+
+std::optional<std::string> delay_contract_warning(const std::string& subject, unsigned delay,
+                                                  const CycleTiming& timing) {
+  const auto limit = static_cast<unsigned>(timing.max_contract_delay_cycles);
+  if (delay <= limit) return std::nullopt;
+  return subject + " is out of contract at " + std::to_string(timing.clock_mhz) +
+         " MHz: above " + std::to_string(limit) +
+         " cycles, the largest input delay whose decisions meet the prescaler's latch " +
+         std::to_string(timing.prescaler_latch_ps / 1000) +
+         " ns after the later L1 (sim/TIMING.md); legal for the DELAY register, but the board "
+         "raises delay_out_of_contract and does not veto while such a delay is in force";
+}
+
+std::vector<std::string> stimulus_delay_warnings(const Stimulus& stimulus,
+                                                 const CycleTiming& timing,
+                                                 std::vector<TelescopeId> fixed) {
+  std::vector<std::string> warnings;
+  for (TelescopeId t : {TelescopeId::m1, TelescopeId::m2}) {
+    if (std::find(fixed.begin(), fixed.end(), t) != fixed.end()) continue;
+    const unsigned delay = largest_delay(stimulus, t);
+    const std::string subject = "scenario " + stimulus.scenario + ": a " +
+                                (t == TelescopeId::m1 ? "MAGIC-I" : "MAGIC-II") +
+                                " input delay of " + std::to_string(delay) + " cycles";
+    if (auto w = delay_contract_warning(subject, delay, timing)) warnings.push_back(*w);
+  }
+  return warnings;
+}
+
 }  // namespace topo

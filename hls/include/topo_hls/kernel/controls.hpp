@@ -40,7 +40,11 @@ struct ControlLogic {
   REG(m1_mask, mc_lines, state_reg, "MAGIC-I macrocell mask of the previous cycle")             \
   REG(m2_mask, mc_lines, state_reg, "MAGIC-II macrocell mask of the previous cycle")            \
   REG(az_strobe, 1, state_reg, "Az write strobe of the previous cycle")                         \
-  REG(az_timeout, Cfg::az_age_bits, state_reg, "Az age limit of the previous cycle, ms")
+  REG(az_timeout, Cfg::az_age_bits, state_reg, "Az age limit of the previous cycle, ms")     \
+  REG(delay_above_limit, 1, state_reg,                                                          \
+      "an input delay of the previous cycle above the largest delay in contract")               \
+  REG(delay_out_of_contract, 1, state_reg,                                                      \
+      "an input delay in force above the largest delay in contract: decisions fail open")
 
   struct Controls {
     TOPO_HLS_REGISTERS(TOPO_HLS_CONTROL_REGS)
@@ -63,6 +67,20 @@ struct ControlLogic {
     d.m2_mask = in.m2_mask;
     d.az_strobe = in.az_strobe;
     d.az_timeout = in.az_timeout;
+  }
+
+  // The delays against the largest one that meets the prescaler's latch (TIMING.md step 2):
+  // compared as presented, then shown one step later, when they are in force. Both registers
+  // reset, so that a delay presented at a reset step (ignored by the contract) raises nothing.
+  static void contract_next(const KernelInputs<B>& in, const Controls& q, Controls& d) {
+    using Delay = B<Cfg::delay_bits>;
+    if constexpr (Cfg::max_contract_delay_cycles < Cfg::max_delay_cycles) {
+      const Delay limit = Delay(Cfg::max_contract_delay_cycles);
+      d.delay_above_limit = (in.m1_delay > limit) | (in.m2_delay > limit);
+    } else {
+      d.delay_above_limit = B<1>(0);  // every delay the register takes is in contract
+    }
+    d.delay_out_of_contract = q.delay_above_limit;
   }
 
  private:

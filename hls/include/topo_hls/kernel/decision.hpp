@@ -99,12 +99,13 @@ struct DecisionLogic {
   }
 
   // The decision in decision_stages register stages after the pair register. `rows` are the
-  // selection table's rows; the tables decide unless `tables_decide` is low or the Az stale.
+  // selection table's rows; the tables decide unless `tables_decide` is low or `fails_open` is
+  // high (the Az stale, a delay out of contract).
   static void next(const Pair& pair, const std::array<B<mc_lines>, mc_lines>& rows,
-                   const B<1>& tables_decide, const B<1>& az_stale, const AcceptStage& q_accept,
+                   const B<1>& tables_decide, const B<1>& fails_open, const AcceptStage& q_accept,
                    const MatchStage& q_match, const DecisionOutput& q, AcceptStage& d_accept,
                    MatchStage& d_match, DecisionOutput& d) {
-    AcceptStage accepted = accept_stage(pair, rows, tables_decide, az_stale);
+    AcceptStage accepted = accept_stage(pair, rows, tables_decide, fails_open);
     if constexpr (Cfg::decision_stages >= 3) {
       d_accept = accepted;
       accepted = q_accept;
@@ -145,7 +146,7 @@ struct DecisionLogic {
   // The accept stage: the table rows of the fired MAGIC-I cells OR-ed into the MAGIC-II cells
   // they accept; the emptiness of both patterns in two partial ORs each; the controls' verdict.
   static AcceptStage accept_stage(const Pair& pair, const std::array<B<mc_lines>, mc_lines>& rows,
-                                  const B<1>& tables_decide, const B<1>& az_stale) {
+                                  const B<1>& tables_decide, const B<1>& fails_open) {
     std::array<B<mc_lines>, mc_lines> selected;
     for (int row = 0; row < mc_lines; ++row)
       selected[row] = mux(bit(pair.m1, row), rows[row], B<mc_lines>(0));
@@ -154,7 +155,7 @@ struct DecisionLogic {
       return concat(any(slice<3>(p, 16)), any(slice<16>(p, 0)));
     };
     return {pair.valid, name("accepted", cells), pair.m1, pair.m2, halves(pair.m1),
-            halves(pair.m2), ~tables_decide | az_stale};
+            halves(pair.m2), ~tables_decide | fails_open};
   }
 
   // The match stage: the accepted cells met with the MAGIC-II pattern, per group of cells.

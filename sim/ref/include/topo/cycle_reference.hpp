@@ -40,6 +40,7 @@ struct DecisionTrace {
   Pattern m2;
   bool accept = false;
   bool fail_open = false;  // accepted without consulting a table (bypass, az invalid, empty)
+  bool out_of_contract = false;  // decided while an input delay was out of contract
 };
 
 class CycleReference : public BoardModel {
@@ -107,7 +108,8 @@ class CycleReference : public BoardModel {
   std::optional<DecisionTrace> try_pair(Telescope& own, std::int64_t own_edge, Telescope& other,
                                         bool own_is_m1);
   void drop_stale(Telescope& t) const;
-  void decide_pair(DecisionTrace& trace, const RawInputs& ctrl, bool az_stale) const;
+  void decide_pair(DecisionTrace& trace, const RawInputs& ctrl, bool az_stale,
+                   bool delay_out_of_contract) const;
 
   const Tables& tables_;
   CycleTiming timing_;
