@@ -313,13 +313,8 @@ std::string undecided_count(const topo::Summary& s) {
   return text;
 }
 
-// PASS, and exit 0: every model agreed with the reference on every step, every decision was on
-// the veto line at the prescaler's latch and within the decision deadline, and no shower the
-// reference keeps was vetoed.
-bool passed(const topo::Summary& s) {
-  return s.mismatches == 0 && s.timing_violations == 0 && s.deadline_misses == 0 &&
-         s.gammas_lost == 0;
-}
+// PASS, and exit 0: Summary::passed().
+bool passed(const topo::Summary& s) { return s.passed(); }
 
 // "out of contract: input delay above 6 cycles for 1234 cycles, no veto; 5 decisions after the
 // latch"; empty for a run whose delays were all in contract.

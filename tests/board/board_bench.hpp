@@ -121,6 +121,7 @@ class BoardBench {
     if (bus_we_ && bus_addr_ == regs::clear::addr && regs::clear::clear.decode(bus_wdata_))
       counts_ = {};
     stale_.push_back(want.az_stale);
+    out_of_contract_.push_back(want.delay_out_of_contract);
 
     // The board: bus, reset and the rise samples, then the rising edge.
     top_->rst_ni = rst_n_;
@@ -185,6 +186,10 @@ class BoardBench {
   }
   // The reference's az_stale after the step of rising edge `cycle`.
   bool reference_stale(std::int64_t cycle) const { return stale_.at(static_cast<std::size_t>(cycle)); }
+  // The reference's delay_out_of_contract after the step of rising edge `cycle`.
+  bool reference_out_of_contract(std::int64_t cycle) const {
+    return out_of_contract_.at(static_cast<std::size_t>(cycle));
+  }
   const std::optional<std::string>& mismatch() const { return mismatch_; }
   const ReferenceCounts& reference_counts() const { return counts_; }
   // The cycles whose rising edge gave a decision (the reference's decision_valid, out of reset).
@@ -241,6 +246,7 @@ class BoardBench {
   TelescopeLines prev_m2_;
   std::vector<bool> vetoes_;
   std::vector<bool> stale_;
+  std::vector<bool> out_of_contract_;
   std::optional<std::string> mismatch_;
   ReferenceCounts counts_;
   std::vector<std::int64_t> decisions_;

@@ -310,8 +310,11 @@ TEST(BoardTriggerPath, DelaysTakeEffect) {
   Bench b(tables());
   point(b, 0);
   // Simultaneous L1s: the decision comes later by the delay of the later line.
+  // Up to the largest delay in contract at the board's clock (14 cycles at 200 MHz).
+  const auto limit = static_cast<unsigned>(Board200::max_contract_delay_cycles);
   std::vector<std::int64_t> decided_after;  // cycles from the first L1 to the veto
-  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{0, 0}, {7, 7}, {15, 0}, {0, 11}}) {
+  for (const auto& [d1, d2] :
+       {std::pair<unsigned, unsigned>{0, 0}, {7, 7}, {limit, 0}, {0, 11}}) {
     set(b, regs::delay::addr, regs::delay::encode(d1, d2));
     const std::int64_t start = b.cycles();
     EXPECT_TRUE(coincidence(b, cell(f1), cell(f2))) << "delays " << d1 << ", " << d2;
@@ -319,15 +322,49 @@ TEST(BoardTriggerPath, DelaysTakeEffect) {
     decided_after.push_back(rises.empty() ? -1 : rises.front() - start);
   }
   EXPECT_EQ(decided_after[1], decided_after[0] + 7);
-  EXPECT_EQ(decided_after[2], decided_after[0] + 15);
+  EXPECT_EQ(decided_after[2], decided_after[0] + limit);
   EXPECT_EQ(decided_after[3], decided_after[0] + 11);
   // MAGIC-II's L1 16 cycles (80 ns) after MAGIC-I's, within the +-90 ns coincidence: MAGIC-I
-  // delayed by 15 still pairs (1 cycle apart), MAGIC-II delayed by 15 does not (155 ns).
+  // delayed by the limit still pairs (2 cycles apart), MAGIC-II delayed by it does not
+  // (150 ns).
   const int lag = 16;
-  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{0, 0}, {15, 0}, {0, 15}}) {
+  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{0, 0}, {limit, 0}, {0, limit}}) {
     set(b, regs::delay::addr, regs::delay::encode(d1, d2));
-    EXPECT_EQ(coincidence(b, cell(f1), cell(f2), lag), d2 != 15) << "delays " << d1 << ", " << d2
-                                                                 << ", MAGIC-II " << lag << " cycles later";
+    EXPECT_EQ(coincidence(b, cell(f1), cell(f2), lag), d2 != limit)
+        << "delays " << d1 << ", " << d2 << ", MAGIC-II " << lag << " cycles later";
+  }
+  expect_lockstep(b);
+}
+
+// A DELAY above the largest delay in contract at the board's clock (legal for the register):
+// STATUS bit delay_out_of_contract follows the reference's status on every cycle, the board
+// does not veto while it is set, and a DELAY back in contract clears it and vetoes again.
+TEST(BoardTriggerPath, DelayOutOfContractFailsOpenAndRaisesStatus) {
+  const auto [f1, f2] = far_pair();
+  ASSERT_GE(f1, 0);
+  const auto limit = static_cast<unsigned>(Board200::max_contract_delay_cycles);
+  ASSERT_LT(limit, static_cast<unsigned>(Board200::max_delay_cycles));
+  Bench b(tables());
+  point(b, 0);
+  EXPECT_EQ(regs::status::delay_out_of_contract.decode(b.read(regs::status::addr)), 0u);
+  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{limit + 1, 0}, {0, limit + 1},
+                               {limit, limit}, {15, 15}, {0, 0}}) {
+    const bool out = d1 > limit || d2 > limit;
+    b.write(regs::delay::addr, regs::delay::encode(d1, d2));
+    // STATUS read every cycle: it follows the reference, read_latency - 1 cycles late.
+    std::int64_t raised = -1;
+    for (int i = 0; i < 12; ++i) {
+      b.present(regs::status::addr);
+      b.cycle();
+      const std::int64_t k = b.cycles() - 1;
+      const bool flag = regs::status::delay_out_of_contract.decode(b.rdata());
+      ASSERT_EQ(flag, b.reference_out_of_contract(k - (regs::read_latency - 2)))
+          << "STATUS at cycle " << k << ", delays " << d1 << ", " << d2;
+      if (flag && raised < 0) raised = k;
+    }
+    EXPECT_EQ(raised >= 0, out) << "delays " << d1 << ", " << d2;
+    EXPECT_EQ(regs::status::az_stale.decode(b.read(regs::status::addr)), 0u);
+    EXPECT_EQ(coincidence(b, cell(f1), cell(f2)), !out) << "delays " << d1 << ", " << d2;
   }
   expect_lockstep(b);
 }

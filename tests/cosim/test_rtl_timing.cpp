@@ -285,10 +285,13 @@ std::string clock_name(const ::testing::TestParamInfo<int>& p) {
 
 INSTANTIATE_TEST_SUITE_P(Clocks, RtlTiming, ::testing::ValuesIn(supported_clocks_mhz), clock_name);
 
-// Every scenario at every clock: zero mismatches between the three models.
+// Every scenario the project ships passes at every clock, as topo-cosim's PASS has it: zero
+// mismatches between the three models, every decision on the line at the prescaler's latch and
+// within the deadline, no shower lost; and no input delay out of contract (the edge sweep's go
+// up to the largest delay in contract at the clock).
 class RtlScenarios : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
-TEST_P(RtlScenarios, LockstepHasNoMismatch) {
+TEST_P(RtlScenarios, PassesInLockstep) {
   const auto& [scenario, mhz] = GetParam();
   ModelSet set = make_models(mhz, project_tables());
   ScenarioConfig config;
@@ -298,22 +301,53 @@ TEST_P(RtlScenarios, LockstepHasNoMismatch) {
   const Stimulus st = generate_stimulus(config, project_tables().geometry, set.timing);
   const Summary s = run_lockstep(set.models(), st, set.timing);
   EXPECT_EQ(s.mismatches, 0) << (s.first_mismatch ? s.first_mismatch->text() : "");
-  EXPECT_EQ(s.gammas_lost, 0);
   EXPECT_GT(s.pairs, 0);
-  if (scenario != "edges") {
-    EXPECT_EQ(s.timing_violations, 0);
-    return;
-  }
-  // The edge sweep sets input delays up to 15 cycles: 150 ns at 100 MHz, more than the
-  // placeholder latch (110 ns after the later L1) allows. Those decisions must be flagged as
-  // late; no violation may be a wrong value on the line.
-  for (const TimingViolation& v : s.violation_details) {
-    EXPECT_GT(v.decision_ps, v.l3.t_latch_ps) << v.reason;
-  }
-  if (mhz >= 200) {
-    EXPECT_EQ(s.timing_violations, 0);
-  }
+  EXPECT_TRUE(s.passed()) << s.to_json_with_details().dump(1);
+  EXPECT_EQ(s.delay_out_of_contract_cycles, 0);
+  EXPECT_TRUE(stimulus_delay_warnings(st, set.timing).empty());
 }
+
+// A delay one cycle above the largest in contract: all three models raise
+// delay_out_of_contract on every step it is in force (the lockstep compares it) and fail every
+// pair open, so the board never vetoes; its decisions after the latch are what it does out of
+// contract, not violations. At the largest delay in contract the same stimulus vetoes.
+class RtlDelayContract : public ::testing::TestWithParam<int> {};
+
+Summary gamma_at_delay(ModelSet& set, unsigned delay) {
+  ScenarioConfig config;
+  config.scenario = "gamma";
+  config.events = 200;
+  Stimulus st = generate_stimulus(config, project_tables().geometry, set.timing);
+  fix_delay(st, TelescopeId::m1, delay);
+  fix_delay(st, TelescopeId::m2, delay);
+  return run_lockstep(set.models(), st, set.timing);
+}
+
+TEST_P(RtlDelayContract, OneCycleAboveTheLimitRaisesTheStatusAndFailsOpen) {
+  const int mhz = GetParam();
+  ModelSet set = make_models(mhz, project_tables());
+  const auto limit = static_cast<unsigned>(set.timing.max_contract_delay_cycles);
+  if (limit >= static_cast<unsigned>(set.timing.max_delay_cycles))
+    GTEST_SKIP() << "every delay the register takes is in contract at " << mhz << " MHz";
+  const Summary out = gamma_at_delay(set, limit + 1);
+  EXPECT_EQ(out.mismatches, 0) << (out.first_mismatch ? out.first_mismatch->text() : "");
+  ASSERT_GT(out.pairs, 50);
+  EXPECT_EQ(out.delay_out_of_contract_cycles, out.cycles - 1);
+  EXPECT_EQ(out.vetoed, 0);
+  EXPECT_GT(out.late_out_of_contract, 0);
+  EXPECT_TRUE(out.passed()) << out.to_json_with_details().dump(1);
+
+  ModelSet fresh = make_models(mhz, project_tables());
+  const Summary in = gamma_at_delay(fresh, limit);
+  EXPECT_EQ(in.mismatches, 0) << (in.first_mismatch ? in.first_mismatch->text() : "");
+  EXPECT_EQ(in.delay_out_of_contract_cycles, 0);
+  EXPECT_GT(in.vetoed, 0);
+  EXPECT_EQ(in.late_out_of_contract, 0);
+  EXPECT_TRUE(in.passed()) << in.to_json_with_details().dump(1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Clocks, RtlDelayContract, ::testing::ValuesIn(supported_clocks_mhz),
+                         clock_name);
 
 INSTANTIATE_TEST_SUITE_P(
     All, RtlScenarios,

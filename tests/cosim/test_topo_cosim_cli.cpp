@@ -40,7 +40,8 @@ TEST_F(TopoCosimCli, HelpListsTheOptionsAndExitsZero) {
   const ToolRun r = run("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* option : {"--events", "--seed", "--scenario", "--clock-mhz", "--az", "--mode",
-                             "--trace", "--json", "--pulse-width-ns arg (=5.5)", "--checksum"})
+                             "--trace", "--json", "--pulse-width-ns arg (=5.5)", "--checksum",
+                             "--delay-m1", "--delay-m2"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
   for (const Scenario& scenario : scenarios())  // the help lists the scenario table
     EXPECT_NE(r.out.find(std::string(scenario.name) + " "), std::string::npos) << scenario.name;
@@ -121,8 +122,54 @@ TEST_F(TopoCosimCli, BadOptionsAreUsageErrorsNamingTheOption) {
                {"stray-word", "stray-word"},
                {"--trace ''", "--trace"},
                {"--trace never.json", "the same file"},
-               {"--mismatch-fst no/such/dir/m.fst", "--mismatch-fst"}};
+               {"--mismatch-fst no/such/dir/m.fst", "--mismatch-fst"},
+               {"--delay-m1 16", "--delay-m1 16: expected an input delay of 0 to 15 cycles"},
+               {"--delay-m2 -1", "--delay-m2 -1: expected an input delay of 0 to 15 cycles"},
+               {"--delay-m1 x", "delay-m1"}};
   for (const auto& c : cases) expect_usage_error(c.args, c.phrase);
+}
+
+// A delay above the largest one in contract at the clock: a warning on stderr naming the
+// option, the value, the clock and the limit (the contract's, not typed here); the run goes
+// on (the register takes the value), the board does not veto, and the summary says out of
+// contract. At the limit: no warning, and the board vetoes.
+TEST_F(TopoCosimCli, ADelayOutOfContractWarnsAndTheSummarySaysSo) {
+  for (int mhz : supported_clocks_mhz) {
+    const CycleTiming timing = cycle_timing_of(mhz);
+    const int limit = timing.max_contract_delay_cycles;
+    const std::string clock = " --clock-mhz " + std::to_string(mhz);
+    const std::string base = "--scenario edges --events 120 -q" + clock;
+    const ToolRun in = run(base + " --delay-m1 " + std::to_string(limit) + " --delay-m2 " +
+                           std::to_string(limit) + " --json in.json");
+    ASSERT_EQ(in.status, 0) << in.err;
+    EXPECT_EQ(in.err.find("warning"), std::string::npos) << in.err;
+    EXPECT_EQ(in.out.find("out of contract"), std::string::npos) << in.out;
+    EXPECT_EQ(row(in.out, "input delays"), "in contract up to " + std::to_string(limit) +
+                                                " cycles at " + std::to_string(mhz) + " MHz");
+    const nlohmann::json ij = nlohmann::json::parse(slurp(dir / "in.json"));
+    EXPECT_FALSE(ij["out_of_contract"].get<bool>());
+    EXPECT_GT(ij["vetoed"].get<long>(), 0);
+    if (limit >= timing.max_delay_cycles) continue;  // no delay is out of contract here
+
+    const std::string above = std::to_string(limit + 1);
+    const ToolRun out = run(base + " --delay-m2 " + above + " --json out.json");
+    ASSERT_EQ(out.status, 0) << out.err;
+    EXPECT_NE(out.err.find("topo-cosim: warning: --delay-m2 " + above +
+                           " is out of contract at " + std::to_string(mhz) + " MHz: above " +
+                           std::to_string(limit) + " cycles"),
+              std::string::npos)
+        << out.err;
+    EXPECT_EQ(out.err.find("--delay-m1"), std::string::npos) << out.err;
+    EXPECT_NE(row(out.out, "result").find("PASS — out of contract: input delay above " +
+                                          std::to_string(limit) + " cycles"),
+              std::string::npos)
+        << out.out;
+    const nlohmann::json oj = nlohmann::json::parse(slurp(dir / "out.json"));
+    EXPECT_TRUE(oj["out_of_contract"].get<bool>());
+    EXPECT_GT(oj["delay_out_of_contract_cycles"].get<long>(), 0);
+    EXPECT_EQ(oj["vetoed"].get<long>(), 0);
+    EXPECT_EQ(oj["max_contract_delay_cycles"].get<int>(), limit);
+  }
 }
 
 TEST_F(TopoCosimCli, APulseWidthThatIsNoPositiveNumberIsAUsageError) {

@@ -275,23 +275,83 @@ void run_edges(const topo::CycleTiming& timing) {
   EXPECT_GT(s.pairs, 100);
   EXPECT_GT(s.l3_undecided, 0);  // C + 1 and missed short pulses
   ASSERT_TRUE(s.latency_ns_max);
-  // The largest delay (15 cycles) shows in the latency.
-  EXPECT_GE(*s.latency_ns_max, 15.0 * static_cast<double>(timing.period_ps) / 1000.0);
+  // The largest delay in contract shows in the latency.
+  EXPECT_GE(*s.latency_ns_max, timing.max_contract_delay_cycles *
+                                   static_cast<double>(timing.period_ps) / 1000.0);
 }
 
 class LockstepAtEveryClock : public ::testing::TestWithParam<int> {};
 
 TEST_P(LockstepAtEveryClock, EdgeSweep) { run_edges(topo::cycle_timing_of(GetParam())); }
 
-// At 100 MHz the sweep's largest input delays (15 cycles, 150 ns) put decisions after the
-// prescaler's latch; from 200 MHz on every latch is met.
-TEST_P(LockstepAtEveryClock, EdgeSweepMeetsTheLatchFrom200MHz) {
+// The sweep's delays stay within the contract, so every decision meets the prescaler's latch
+// and no delay is flagged, at every clock.
+TEST_P(LockstepAtEveryClock, EdgeSweepMeetsTheLatch) {
   const topo::CycleTiming timing = topo::cycle_timing_of(GetParam());
   CycleReference ref(project_tables(), timing);
   const topo::Summary s = topo::run_lockstep({&ref}, make("edges", 260, timing), timing);
-  if (timing.clock_mhz >= 200) {
-    EXPECT_EQ(s.timing_violations, 0) << s.to_json_with_details().dump(1);
+  EXPECT_EQ(s.timing_violations, 0) << s.to_json_with_details().dump(1);
+  EXPECT_EQ(s.delay_out_of_contract_cycles, 0);
+  EXPECT_EQ(s.late_out_of_contract, 0);
+}
+
+// The edge sweep (its late phases make each delay's latest decision) with both input delays
+// fixed at `delay`, run by a reference that flags no delay (its limit is the register's
+// maximum), so that a decision after the latch is a timing violation.
+topo::Summary edges_at_delay(const topo::CycleTiming& timing, unsigned delay) {
+  topo::CycleTiming unflagged = timing;
+  unflagged.max_contract_delay_cycles = timing.max_delay_cycles;
+  Stimulus stim = make("edges", 260, timing);
+  topo::fix_delay(stim, TelescopeId::m1, delay);
+  topo::fix_delay(stim, TelescopeId::m2, delay);
+  CycleReference ref(project_tables(), unflagged);
+  return topo::run_lockstep({&ref}, stim, unflagged);
+}
+
+// The contract's limit is exact: at max_contract_delay_cycles every decision meets the
+// prescaler's latch, one cycle more misses it (unless the limit is the register's maximum).
+// A limit off by one either way fails one of the two.
+TEST_P(LockstepAtEveryClock, LargestDelayInContractMeetsTheLatchAndOneMoreMissesIt) {
+  const topo::CycleTiming timing = topo::cycle_timing_of(GetParam());
+  const auto limit = static_cast<unsigned>(timing.max_contract_delay_cycles);
+  const topo::Summary at_limit = edges_at_delay(timing, limit);
+  ASSERT_GT(at_limit.pairs, 100);
+  EXPECT_EQ(at_limit.timing_violations, 0) << at_limit.to_json_with_details().dump(1);
+  if (limit < static_cast<unsigned>(timing.max_delay_cycles)) {
+    const topo::Summary above = edges_at_delay(timing, limit + 1);
+    EXPECT_GT(above.timing_violations, 0);
   }
+  // (At a limit of the register's maximum, a limit one too low fails the first branch.)
+}
+
+// Out of contract the reference raises the status on every step the delay is in force, fails
+// every pair open (no veto at all), and its decisions after the latch are counted as such, not
+// as timing violations.
+TEST_P(LockstepAtEveryClock, DelayOutOfContractFailsOpen) {
+  const topo::CycleTiming timing = topo::cycle_timing_of(GetParam());
+  const auto limit = static_cast<unsigned>(timing.max_contract_delay_cycles);
+  if (limit >= static_cast<unsigned>(timing.max_delay_cycles))
+    GTEST_SKIP() << "every delay the register takes is in contract at this clock";
+  Stimulus stim = make("gamma", 200, timing);
+  topo::fix_delay(stim, TelescopeId::m1, limit + 1);
+  topo::fix_delay(stim, TelescopeId::m2, limit + 1);
+  CycleReference ref(project_tables(), timing);
+  const topo::Summary s = topo::run_lockstep({&ref}, stim, timing);
+  ASSERT_GT(s.pairs, 50);
+  EXPECT_EQ(s.vetoed, 0);
+  EXPECT_EQ(s.vetoed_by_prescaler, 0);
+  EXPECT_EQ(s.timing_violations, 0) << s.to_json_with_details().dump(1);
+  EXPECT_GT(s.late_out_of_contract, 0);
+  // Every step but the first (the delay comes into force one step after it is presented).
+  EXPECT_EQ(s.delay_out_of_contract_cycles, s.cycles - 1);
+  // The same stimulus in contract vetoes.
+  Stimulus in_contract = make("gamma", 200, timing);
+  topo::fix_delay(in_contract, TelescopeId::m1, limit);
+  topo::fix_delay(in_contract, TelescopeId::m2, limit);
+  CycleReference ref2(project_tables(), timing);
+  const topo::Summary t = topo::run_lockstep({&ref2}, in_contract, timing);
+  EXPECT_GT(t.vetoed, 0);
+  EXPECT_EQ(t.delay_out_of_contract_cycles, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Clocks, LockstepAtEveryClock,

@@ -105,6 +105,14 @@ struct Summary {
   std::vector<TimingViolation> violation_details;  // the first few, see PrescalerConfig
   std::optional<RunChecksums> checksums;           // with LockstepOptions::checksums
 
+  // The run passed (topo-cosim's PASS): every model agreed with the reference on every step,
+  // every decision was on the veto line at the prescaler's latch and within the decision
+  // deadline, and no shower the reference keeps was vetoed. Decisions after the latch that
+  // failed open for a delay out of contract (late_out_of_contract) do not fail it.
+  bool passed() const {
+    return mismatches == 0 && timing_violations == 0 && deadline_misses == 0 && gammas_lost == 0;
+  }
+
   // The fields above but the details, by these names (scripts rely on them); null latencies
   // without pairs; the checksums as "0x" and 16 hex digits, null when not computed.
   nlohmann::json to_json() const;
