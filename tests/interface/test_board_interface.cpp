@@ -125,13 +125,15 @@ TEST(BoardInterface, RecordsDescribeEveryListedField) {
   out.veto = true;
   out.decision_m1 = topo::Pattern(0x5);
   out.az_stale = true;
+  out.delay_out_of_contract = true;
   EXPECT_EQ(topo::describe(out),
-            "decision_valid = 1\n"
-            "accept         = 0\n"
-            "veto           = 1\n"
-            "decision_m1    = 0x00005 {0,2}\n"
-            "decision_m2    = 0x00000 {}\n"
-            "az_stale       = 1\n");
+            "decision_valid        = 1\n"
+            "accept                = 0\n"
+            "veto                  = 1\n"
+            "decision_m1           = 0x00005 {0,2}\n"
+            "decision_m2           = 0x00000 {}\n"
+            "az_stale              = 1\n"
+            "delay_out_of_contract = 1\n");
   topo::RawInputs in;
   in.m1.fall.l1 = true;
   in.m2.rise.mc = topo::Pattern(0x40000);
