@@ -93,6 +93,10 @@ struct Options {
   std::string device = "hx8k";
   std::string package = "ct256";
   std::string pcf;
+  // Outputs of the core kept off the pins in its own iCE40 run: the core has one port more
+  // than the ct256 package has pins (206). A status output the board reads over its bus is the
+  // one left internal; its logic stays (it feeds the decision).
+  std::string internal_outputs = "delay_out_of_contract_o";
   std::string ice40_synth_options = default_ice40_synth_options;
   std::string nextpnr_options = default_nextpnr_options;
   std::string seeds_text = default_seeds;
@@ -223,8 +227,14 @@ SynthResult run_yosys(const Options& o, const Family& f, const Design& d) {
   }
   for (const auto& dir : include_dirs) ys << " -I" << dir;
   for (const auto& v : d.rtl) ys << " " << v;
-  ys << "\n"
-     << synth_command(o, f, d) << "\n"
+  ys << "\n";
+  if (f.key == "ice40" && d.name.empty() && !o.internal_outputs.empty()) {
+    ys << "hierarchy -top " << d.top << "\n";
+    std::istringstream ports(o.internal_outputs);
+    for (std::string port; std::getline(ports, port, ',');)
+      if (!port.empty()) ys << "delete -output " << d.top << "/" << port << "\n";
+  }
+  ys << synth_command(o, f, d) << "\n"
      << "tee -q -o " << path_in(o, key + ".stat.json") << " stat -json\n"
      << "tee -q -o " << path_in(o, key + ".ltp.txt") << " ltp -noff " << logic_selection(f)
      << "\n";
@@ -665,6 +675,9 @@ int main(int argc, char** argv) {
       "device", po::value(&o.device)->default_value(o.device), "iCE40 device (nextpnr flag)")(
       "package", po::value(&o.package)->default_value(o.package), "iCE40 package")(
       "pcf", po::value(&o.pcf), "pin constraints of the core (default: unconstrained pins)")(
+      "internal-outputs", po::value(&o.internal_outputs)->default_value(o.internal_outputs),
+      "outputs of the core (comma-separated) left off the pins in its iCE40 run, so that it "
+      "fits the package; empty: every port on a pin")(
       "board-rtl", po::value(&o.board_rtl),
       "Verilog files of the iCE40 board example (comma-separated; with --board-top, "
       "--board-pcf): reported at the PLL clock nextpnr derives")(

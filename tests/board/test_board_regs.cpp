@@ -143,6 +143,15 @@ TEST(BoardRegs, ResetValues) {
   expect_lockstep(b);
 }
 
+// STATUS with the Az fresh and the DELAY register holding `delay`: delay_out_of_contract set
+// when either delay is above the largest one in contract at the board's clock.
+std::uint32_t status_of_delays(std::uint32_t delay) {
+  const auto limit = static_cast<std::uint32_t>(Board200::max_contract_delay_cycles);
+  const bool out = regs::delay::m1_delay.decode(delay) > limit ||
+                   regs::delay::m2_delay.decode(delay) > limit;
+  return regs::status::reset | regs::status::delay_out_of_contract.encode(out ? 1 : 0);
+}
+
 TEST(BoardRegs, EveryRegisterWrittenAndReadBack) {
   Bench b(tables());
   std::mt19937 rng(13);
@@ -155,12 +164,17 @@ TEST(BoardRegs, EveryRegisterWrittenAndReadBack) {
       b.write(r.addr, v);
       written.push_back({&r, v});
     }
+    std::uint32_t written_delay = 0;
+    for (const auto& [r, v] : written)
+      if (r->addr == regs::delay::addr) written_delay = v;
     for (const auto& [r, v] : written) {
       const std::uint32_t got = b.read(r->addr);
       if (r->access == regs::Access::rw)
         EXPECT_EQ(got, v & r->bits) << r->name << " (rw) round " << round;
       else if (r->access == regs::Access::wo)
         EXPECT_EQ(got, 0u) << r->name << " (wo) reads 0";
+      else if (r->addr == regs::status::addr)  // ignores writes; shows the delays written
+        EXPECT_EQ(got, status_of_delays(written_delay)) << r->name << " round " << round;
       else
         EXPECT_EQ(got, r->reset) << r->name << " (ro) ignores writes";
       EXPECT_EQ(got & ~r->bits, 0u) << r->name << ": bits no field holds read 0";
@@ -351,18 +365,20 @@ TEST(BoardTriggerPath, DelayOutOfContractFailsOpenAndRaisesStatus) {
                                {limit, limit}, {15, 15}, {0, 0}}) {
     const bool out = d1 > limit || d2 > limit;
     b.write(regs::delay::addr, regs::delay::encode(d1, d2));
-    // STATUS read every cycle: it follows the reference, read_latency - 1 cycles late.
-    std::int64_t raised = -1;
-    for (int i = 0; i < 12; ++i) {
+    // STATUS read every cycle: it follows the reference, read_latency - 1 cycles late (the
+    // first read_latency cycles still carry the read data of the DELAY write's address).
+    bool last = false;  // STATUS once the write has come through
+    for (int i = 0; i < 24; ++i) {
       b.present(regs::status::addr);
       b.cycle();
+      if (i < static_cast<int>(regs::read_latency)) continue;
       const std::int64_t k = b.cycles() - 1;
       const bool flag = regs::status::delay_out_of_contract.decode(b.rdata());
       ASSERT_EQ(flag, b.reference_out_of_contract(k - (regs::read_latency - 2)))
           << "STATUS at cycle " << k << ", delays " << d1 << ", " << d2;
-      if (flag && raised < 0) raised = k;
+      last = flag;
     }
-    EXPECT_EQ(raised >= 0, out) << "delays " << d1 << ", " << d2;
+    EXPECT_EQ(last, out) << "delays " << d1 << ", " << d2;
     EXPECT_EQ(regs::status::az_stale.decode(b.read(regs::status::addr)), 0u);
     EXPECT_EQ(coincidence(b, cell(f1), cell(f2)), !out) << "delays " << d1 << ", " << d2;
   }
