@@ -42,14 +42,15 @@ module decision_miter #(
 `include `CORE_INST
 
   // Slow-control inputs 1 .. CTL_LAG steps back (ctl_q[CTL_LAG - 1] is the oldest) and the
-  // az_stale status 1 .. STALE_LAG steps back.
+  // statuses that make the core fail open (az_stale, delay_out_of_contract) 1 .. STALE_LAG
+  // steps back.
   reg [18:0] ctl_q [0:CTL_LAG-1];
   reg        stale_q [0:STALE_LAG-1];
   integer i;
   // A reset clears the history: controls presented before it read as zero (TIMING.md step 2).
   always @(posedge clk_i) begin
     ctl_q[0]   <= rst_i ? 19'h0 : {mode_i, az_valid_i, az_turn_i};
-    stale_q[0] <= az_stale_o;
+    stale_q[0] <= az_stale_o | delay_out_of_contract_o;
     for (i = 1; i < CTL_LAG; i = i + 1) ctl_q[i] <= rst_i ? 19'h0 : ctl_q[i - 1];
     for (i = 1; i < STALE_LAG; i = i + 1) stale_q[i] <= stale_q[i - 1];
   end
