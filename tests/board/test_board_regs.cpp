@@ -143,6 +143,15 @@ TEST(BoardRegs, ResetValues) {
   expect_lockstep(b);
 }
 
+// STATUS with the Az fresh and the DELAY register holding `delay`: delay_out_of_contract set
+// when either delay is above the largest one in contract at the board's clock.
+std::uint32_t status_of_delays(std::uint32_t delay) {
+  const auto limit = static_cast<std::uint32_t>(Board200::max_contract_delay_cycles);
+  const bool out = regs::delay::m1_delay.decode(delay) > limit ||
+                   regs::delay::m2_delay.decode(delay) > limit;
+  return regs::status::reset | regs::status::delay_out_of_contract.encode(out ? 1 : 0);
+}
+
 TEST(BoardRegs, EveryRegisterWrittenAndReadBack) {
   Bench b(tables());
   std::mt19937 rng(13);
@@ -155,12 +164,17 @@ TEST(BoardRegs, EveryRegisterWrittenAndReadBack) {
       b.write(r.addr, v);
       written.push_back({&r, v});
     }
+    std::uint32_t written_delay = 0;
+    for (const auto& [r, v] : written)
+      if (r->addr == regs::delay::addr) written_delay = v;
     for (const auto& [r, v] : written) {
       const std::uint32_t got = b.read(r->addr);
       if (r->access == regs::Access::rw)
         EXPECT_EQ(got, v & r->bits) << r->name << " (rw) round " << round;
       else if (r->access == regs::Access::wo)
         EXPECT_EQ(got, 0u) << r->name << " (wo) reads 0";
+      else if (r->addr == regs::status::addr)  // ignores writes; shows the delays written
+        EXPECT_EQ(got, status_of_delays(written_delay)) << r->name << " round " << round;
       else
         EXPECT_EQ(got, r->reset) << r->name << " (ro) ignores writes";
       EXPECT_EQ(got & ~r->bits, 0u) << r->name << ": bits no field holds read 0";
@@ -310,8 +324,11 @@ TEST(BoardTriggerPath, DelaysTakeEffect) {
   Bench b(tables());
   point(b, 0);
   // Simultaneous L1s: the decision comes later by the delay of the later line.
+  // Up to the largest delay in contract at the board's clock (14 cycles at 200 MHz).
+  const auto limit = static_cast<unsigned>(Board200::max_contract_delay_cycles);
   std::vector<std::int64_t> decided_after;  // cycles from the first L1 to the veto
-  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{0, 0}, {7, 7}, {15, 0}, {0, 11}}) {
+  for (const auto& [d1, d2] :
+       {std::pair<unsigned, unsigned>{0, 0}, {7, 7}, {limit, 0}, {0, 11}}) {
     set(b, regs::delay::addr, regs::delay::encode(d1, d2));
     const std::int64_t start = b.cycles();
     EXPECT_TRUE(coincidence(b, cell(f1), cell(f2))) << "delays " << d1 << ", " << d2;
@@ -319,15 +336,51 @@ TEST(BoardTriggerPath, DelaysTakeEffect) {
     decided_after.push_back(rises.empty() ? -1 : rises.front() - start);
   }
   EXPECT_EQ(decided_after[1], decided_after[0] + 7);
-  EXPECT_EQ(decided_after[2], decided_after[0] + 15);
+  EXPECT_EQ(decided_after[2], decided_after[0] + limit);
   EXPECT_EQ(decided_after[3], decided_after[0] + 11);
   // MAGIC-II's L1 16 cycles (80 ns) after MAGIC-I's, within the +-90 ns coincidence: MAGIC-I
-  // delayed by 15 still pairs (1 cycle apart), MAGIC-II delayed by 15 does not (155 ns).
+  // delayed by the limit still pairs (2 cycles apart), MAGIC-II delayed by it does not
+  // (150 ns).
   const int lag = 16;
-  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{0, 0}, {15, 0}, {0, 15}}) {
+  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{0, 0}, {limit, 0}, {0, limit}}) {
     set(b, regs::delay::addr, regs::delay::encode(d1, d2));
-    EXPECT_EQ(coincidence(b, cell(f1), cell(f2), lag), d2 != 15) << "delays " << d1 << ", " << d2
-                                                                 << ", MAGIC-II " << lag << " cycles later";
+    EXPECT_EQ(coincidence(b, cell(f1), cell(f2), lag), d2 != limit)
+        << "delays " << d1 << ", " << d2 << ", MAGIC-II " << lag << " cycles later";
+  }
+  expect_lockstep(b);
+}
+
+// A DELAY above the largest delay in contract at the board's clock (legal for the register):
+// STATUS bit delay_out_of_contract follows the reference's status on every cycle, the board
+// does not veto while it is set, and a DELAY back in contract clears it and vetoes again.
+TEST(BoardTriggerPath, DelayOutOfContractFailsOpenAndRaisesStatus) {
+  const auto [f1, f2] = far_pair();
+  ASSERT_GE(f1, 0);
+  const auto limit = static_cast<unsigned>(Board200::max_contract_delay_cycles);
+  ASSERT_LT(limit, static_cast<unsigned>(Board200::max_delay_cycles));
+  Bench b(tables());
+  point(b, 0);
+  EXPECT_EQ(regs::status::delay_out_of_contract.decode(b.read(regs::status::addr)), 0u);
+  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{limit + 1, 0}, {0, limit + 1},
+                               {limit, limit}, {15, 15}, {0, 0}}) {
+    const bool out = d1 > limit || d2 > limit;
+    b.write(regs::delay::addr, regs::delay::encode(d1, d2));
+    // STATUS read every cycle: it follows the reference, read_latency - 1 cycles late (the
+    // first read_latency cycles still carry the read data of the DELAY write's address).
+    bool last = false;  // STATUS once the write has come through
+    for (int i = 0; i < 24; ++i) {
+      b.present(regs::status::addr);
+      b.cycle();
+      if (i < static_cast<int>(regs::read_latency)) continue;
+      const std::int64_t k = b.cycles() - 1;
+      const bool flag = regs::status::delay_out_of_contract.decode(b.rdata());
+      ASSERT_EQ(flag, b.reference_out_of_contract(k - (regs::read_latency - 2)))
+          << "STATUS at cycle " << k << ", delays " << d1 << ", " << d2;
+      last = flag;
+    }
+    EXPECT_EQ(last, out) << "delays " << d1 << ", " << d2;
+    EXPECT_EQ(regs::status::az_stale.decode(b.read(regs::status::addr)), 0u);
+    EXPECT_EQ(coincidence(b, cell(f1), cell(f2)), !out) << "delays " << d1 << ", " << d2;
   }
   expect_lockstep(b);
 }

@@ -92,12 +92,26 @@ struct Summary {
   // counts): must be 0. The run stops at the first mismatch, so this is 0 or 1 per model.
   std::int64_t gammas_lost = 0;
   std::int64_t az_stale_cycles = 0;  // steps with the az_stale status high
+  // Steps with the delay_out_of_contract status high (an input delay above the largest one in
+  // contract, max_contract_delay_cycles, copied from the timing); decisions after the latch
+  // that failed open for it (not timing violations, PrescalerCounts::late_out_of_contract).
+  std::int64_t delay_out_of_contract_cycles = 0;
+  std::int64_t late_out_of_contract = 0;
+  int max_contract_delay_cycles = 0;
   double cycles_per_second = 0;
   double seconds = 0;
 
   std::optional<MismatchReport> first_mismatch;
   std::vector<TimingViolation> violation_details;  // the first few, see PrescalerConfig
   std::optional<RunChecksums> checksums;           // with LockstepOptions::checksums
+
+  // The run passed (topo-cosim's PASS): every model agreed with the reference on every step,
+  // every decision was on the veto line at the prescaler's latch and within the decision
+  // deadline, and no shower the reference keeps was vetoed. Decisions after the latch that
+  // failed open for a delay out of contract (late_out_of_contract) do not fail it.
+  bool passed() const {
+    return mismatches == 0 && timing_violations == 0 && deadline_misses == 0 && gammas_lost == 0;
+  }
 
   // The fields above but the details, by these names (scripts rely on them); null latencies
   // without pairs; the checksums as "0x" and 16 hex digits, null when not computed.
