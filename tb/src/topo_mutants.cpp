@@ -19,6 +19,7 @@
 #include <map>
 #include <mutex>
 #include <random>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -57,7 +58,7 @@ struct Target {
   std::string label() const { return module + " " + std::to_string(clock_mhz) + " MHz"; }
 };
 
-enum class Status { killed, equivalent, undetected };
+enum class Status { killed, equivalent, undetected, known };
 
 struct Outcome {
   const Target* target = nullptr;
@@ -79,7 +80,43 @@ struct Options {
   bool list = false;
   bool prove = true;
   int id = 0;  // one mutant only
+  std::string known_survivors;  // the reviewed list of survivors not yet killed or proven
 };
+
+// A survivor listed in the reviewed file: by module, clock, kind, signal and change (not by
+// id, which moves when the netlist does), with why it is not killed yet.
+struct KnownSurvivor {
+  std::string key;
+  std::string why;
+  int line = 0;
+  bool seen = false;
+};
+
+std::string survivor_key(const std::string& module, int clock_mhz, const MutantRecord& m) {
+  return module + "\t" + std::to_string(clock_mhz) + "\t" + m.kind + "\t" + m.signal + "\t" + m.change;
+}
+
+// Lines "module<TAB>clock<TAB>kind<TAB>signal<TAB>change<TAB>why"; '#' starts a comment line.
+std::map<std::string, KnownSurvivor> read_known_survivors(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  std::map<std::string, KnownSurvivor> known;
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::istringstream s(line);
+    for (std::string f; std::getline(s, f, '\t');) fields.push_back(f);
+    if (fields.size() != 6 || fields[5].empty())
+      throw std::runtime_error(path + ":" + std::to_string(n) +
+                               ": expected module, clock, kind, signal, change and why, tab-separated");
+    const std::string key = fields[0] + "\t" + fields[1] + "\t" + fields[2] + "\t" + fields[3] + "\t" + fields[4];
+    if (!known.emplace(key, KnownSurvivor{key, fields[5], n, false}).second)
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": listed twice");
+  }
+  return known;
+}
 
 // --- The equivalence proof (Yosys) ------------------------------------------------------------
 
@@ -245,15 +282,17 @@ void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)
 // --- Report --------------------------------------------------------------------------------------
 
 struct Counts {
-  std::int64_t run = 0, killed = 0, equivalent = 0, undetected = 0;
+  std::int64_t run = 0, killed = 0, equivalent = 0, undetected = 0, known = 0;
   void add(Status s) {
     ++run;
     killed += s == Status::killed;
     equivalent += s == Status::equivalent;
     undetected += s == Status::undetected;
+    known += s == Status::known;
   }
   nlohmann::json json() const {
-    return {{"run", run}, {"killed", killed}, {"equivalent", equivalent}, {"undetected", undetected}};
+    return {{"run", run}, {"killed", killed}, {"equivalent", equivalent},
+            {"undetected", undetected}, {"known_survivors", known}};
   }
 };
 
@@ -272,12 +311,13 @@ nlohmann::json report_json(const std::vector<Outcome>& outcomes, double seconds,
     kinds[x.target->module][x.mutant->kind].add(x.status);
     clocks[x.target->module][x.target->clock_mhz].add(x.status);
     all.add(x.status);
-    if (x.status == Status::undetected)
+    if (x.status == Status::undetected || x.status == Status::known)
       undetected[x.target->module].push_back({{"id", x.mutant->id},
                                               {"clock_mhz", x.target->clock_mhz},
                                               {"kind", x.mutant->kind},
                                               {"signal", x.mutant->signal},
                                               {"change", x.mutant->change},
+                                              {"known", x.status == Status::known},
                                               {"evidence", x.detail}});
   }
   nlohmann::json modules = nlohmann::json::object();
@@ -287,7 +327,7 @@ nlohmann::json report_json(const std::vector<Outcome>& outcomes, double seconds,
     for (const auto& [kind, c] : by_kind) {
       k[kind] = c.json();
       total.run += c.run, total.killed += c.killed, total.equivalent += c.equivalent,
-          total.undetected += c.undetected;
+          total.undetected += c.undetected, total.known += c.known;
     }
     nlohmann::json per_clock = nlohmann::json::object();
     for (const auto& [mhz, c] : clocks[module]) per_clock[std::to_string(mhz)] = c.json();
@@ -308,25 +348,27 @@ nlohmann::json report_json(const std::vector<Outcome>& outcomes, double seconds,
 }
 
 void print_report(const nlohmann::json& r) {
-  std::cout << "\nmodule  kind            run   killed  equivalent  undetected\n";
+  std::cout << "\nmodule  kind            run   killed  equivalent  undetected  known\n";
   for (const auto& [module, m] : r["modules"].items())
     for (const auto& [kind, c] : m["kinds"].items())
       std::cout << std::left << std::setw(8) << module << std::setw(14) << kind << std::right
                 << std::setw(6) << c["run"].get<std::int64_t>() << std::setw(9)
                 << c["killed"].get<std::int64_t>() << std::setw(12)
                 << c["equivalent"].get<std::int64_t>() << std::setw(12)
-                << c["undetected"].get<std::int64_t>() << "\n";
+                << c["undetected"].get<std::int64_t>() << std::setw(7)
+                << c["known_survivors"].get<std::int64_t>() << "\n";
   const auto& t = r["totals"];
   std::cout << std::left << std::setw(22) << "all" << std::right << std::setw(6)
             << t["run"].get<std::int64_t>() << std::setw(9) << t["killed"].get<std::int64_t>()
             << std::setw(12) << t["equivalent"].get<std::int64_t>() << std::setw(12)
-            << t["undetected"].get<std::int64_t>() << "\n\n";
+            << t["undetected"].get<std::int64_t>() << std::setw(7)
+            << t["known_survivors"].get<std::int64_t>() << "\n\n";
   std::cout << "score: killed / (run - equivalent) = " << std::fixed << std::setprecision(2)
             << r["score_percent"].get<double>() << "% in " << std::setprecision(0)
             << r["seconds"].get<double>() << " s\n";
   for (const auto& [module, m] : r["modules"].items())
     for (const auto& u : m["undetected"])
-      std::cout << "UNDETECTED " << module << " " << u["clock_mhz"].get<int>() << " MHz #"
+      std::cout << (u["known"].get<bool>() ? "KNOWN SURVIVOR " : "UNDETECTED ") << module << " " << u["clock_mhz"].get<int>() << " MHz #"
                 << u["id"].get<int>() << " " << u["kind"].get<std::string>() << " "
                 << u["signal"].get<std::string>() << ": " << u["change"].get<std::string>()
                 << "\n    " << u["evidence"].get<std::string>() << "\n";
@@ -354,6 +396,9 @@ Options parse(int argc, char** argv, bool& help) {
        "the equivalence proof's induction length, steps")
       ("id", po::value(&o.id), "run this one mutant (with --clock-mhz for the core) and print "
        "what killed it, or its proof")
+      ("known-survivors", po::value(&o.known_survivors),
+       "a reviewed list of survivors (tab-separated: module, clock, kind, signal, change, why): "
+       "those are reported as known, not undetected; one that is killed or proven is an error")
       ("no-equivalence", "report survivors as undetected without the equivalence proof (fast)")
       ("list", po::bool_switch(&o.list), "print the mutants (module, clock, id, kind, signal, "
        "change) and run nothing")
@@ -398,6 +443,7 @@ Options parse(int argc, char** argv, bool& help) {
 }
 
 int run(const Options& o) {
+  if (!o.known_survivors.empty()) read_known_survivors(o.known_survivors);  // a bad file stops here
   const topo::Tables tables = topo::load_tables(topo::TableFiles::project_defaults());
   std::vector<std::unique_ptr<topo::tb::CoreMutationRun>> core_runs;
   std::vector<Target> targets;
@@ -489,13 +535,35 @@ int run(const Options& o) {
     if (o.id > 0) std::cout << (e.equivalent ? "equivalent: " : "undetected: ") << e.detail << "\n";
     proofs.done(e.equivalent);
   });
+  int stale = 0;
+  if (!o.known_survivors.empty()) {
+    std::map<std::string, KnownSurvivor> known = read_known_survivors(o.known_survivors);
+    std::set<std::string> run_keys;
+    for (Outcome& x : outcomes) {
+      const std::string key = survivor_key(x.target->module, x.target->clock_mhz, *x.mutant);
+      run_keys.insert(key);
+      const auto k = known.find(key);
+      if (k == known.end()) continue;
+      k->second.seen = true;
+      if (x.status == Status::undetected) {
+        x.status = Status::known;
+        x.detail = k->second.why;
+      } else {
+        ++stale;
+        std::cerr << "topo-mutants: " << o.known_survivors << ":" << k->second.line
+                  << ": listed as a survivor, but it was " << (x.status == Status::killed ? "killed" : "proven equivalent")
+                  << ": remove it\n";
+      }
+    }
+  }
   const nlohmann::json report = report_json(outcomes, progress.seconds(), o);
   // The proofs of equivalent mutants leave nothing; the evidence of undetected ones stays.
   if (report["totals"]["undetected"].get<std::int64_t>() == 0) fs::remove_all(work);
   print_report(report);
   if (!o.json.empty()) topo::cli::write_file_atomically(o.json, report.dump(2) + "\n");
-  return report["totals"]["undetected"].get<std::int64_t>() == 0 ? topo::cli::exit_ok
-                                                                 : topo::cli::exit_failed;
+  return report["totals"]["undetected"].get<std::int64_t>() == 0 && stale == 0
+             ? topo::cli::exit_ok
+             : topo::cli::exit_failed;
 }
 
 }  // namespace

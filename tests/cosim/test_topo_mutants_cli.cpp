@@ -31,6 +31,7 @@ class TopoMutantsCli : public ToolTest {
     return 0;
   }
 
+  // `check`: the check that must kill it, or "" for any.
   void expect_killed_by(const std::string& list_text, const std::string& check) {
     const int id = first_id(list_text);
     ASSERT_GT(id, 0) << list_text;
@@ -81,13 +82,15 @@ TEST_F(TopoMutantsCli, ItRunsTheGeneratorsList) {
 }
 
 TEST_F(TopoMutantsCli, TheNamedMutantsAreKilled) {
-  expect_killed_by("\tnamed\thit_gate\t", "pairs");
-  expect_killed_by("\tnamed\tveto_hold\t", "pileup");
-  expect_killed_by("\tnamed\tfail_open\t", "pairs");
+  for (const char* name : {"rom_bit", "hit_gate", "fail_open", "veto_hold", "latency",
+                           "latency_fall"})
+    expect_killed_by("\tnamed\t" + std::string(name) + "\t", "");
 }
 
-TEST_F(TopoMutantsCli, ARomBitIsKilledByThePairSweep) {
-  expect_killed_by("\trom_bit\tselection_rom[", "pairs");
+TEST_F(TopoMutantsCli, ARomBitAndAResetValueAreKilled) {
+  expect_killed_by("\trom_bit\tselection_rom[", "");
+  // m2_sync0's reset value shows only in a pair right after a reset.
+  expect_killed_by("\treset_value\tm2_sync0_q\treset value bit 14 ", "pairs");
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ const std::vector<CoreMutant>& list200() {
 }
 
 std::string verilog(const Netlist& net) {
-  return topo::hls::write_verilog(net, {"topo_veto_core_200mhz", {}, "board clock"});
+  return topo::hls::write_verilog(net, {"topo_veto_core_200mhz", {}, "board clock, 200 MHz"});
 }
 
 TEST(HlsMutants, IdsRunFromOneAndEveryKindIsThere) {
@@ -138,12 +138,13 @@ TEST(HlsMutants, TheSelectableCoreIsEachMutantWithItSelected) {
 }
 
 TEST(HlsMutants, SelectingAMutantChangesWhatTheSelectableCoreDoes) {
-  // The reset value of a register that the outputs show at once: the veto line.
+  // The reset value of a register that the outputs show at once, before the first clock edge
+  // (the interpreter starts every register at its reset value): the veto line.
   const Netlist selectable = topo::hls::selectable_core(core200(), list200());
   for (const CoreMutant& m : list200())
     if (m.kind == MutantKind::reset_value && m.signal == "veto_q") {
       const topo::hls::MutantInputs in = topo::hls::mutant_inputs(core200(), m);
-      EXPECT_EQ(first_difference(core200(), selectable, {in.select, in.rom_word, in.rom_mask}, 10, 3), 1);
+      EXPECT_EQ(first_difference(core200(), selectable, {in.select, in.rom_word, in.rom_mask}, 10, 3), 0);
       return;
     }
   FAIL() << "no reset_value mutant of veto_q";
@@ -170,7 +171,7 @@ TEST(HlsMutants, TheGeneratorListsWritesAndRefuses) {
 
   const std::filesystem::path empty = topo_test::make_temp_dir("topo_mutants_test_refuse");
   for (const std::string& bad :
-       {" --mutate-id 0 --clock 200", " --mutate-id " + std::to_string(list200().size() + 1) + " --clock 200",
+       {std::string(" --mutate-id 0 --clock 200"), " --mutate-id " + std::to_string(list200().size() + 1) + " --clock 200",
         std::string(" --mutate-id 5"), std::string(" --mutate-id 5 --mutate hit_gate --clock 200")}) {
     const topo_test::ToolRun r = topo_test::run_tool(rtlgen + " --out-dir " + empty.string() + bad);
     EXPECT_NE(r.status, 0) << bad;

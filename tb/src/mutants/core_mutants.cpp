@@ -207,7 +207,7 @@ class CoreRun final : public CoreMutationRun {
     return false;
   }
 
-  // The slow control around single coincidences: every delay against a few of the other's,
+  // Pairs right after a reset; the slow control around single coincidences: every delay against a few of the other's,
   // with the lines apart by a few steps either way; masks that empty a pattern or leave part of
   // it; random multi-macrocell patterns; and the Az timeout: a pair vetoed while the Az is
   // fresh, accepted (fail open) once it is older than the limit, vetoed again after a write.
@@ -220,6 +220,21 @@ class CoreRun final : public CoreMutationRun {
       for (int b = 0; b < n_macrocells && m1.none(); ++b)
         if (!table.selected(a, b)) m1.set(a), m2.set(b);
     RawInputs c = controls(az, ModeCode::az_tables, true);
+    // A reset, then both L1 lines a few steps after it: what a register loads at a reset
+    // shows in the first pair's patterns and verdict.
+    for (int after = 0; after < 6; ++after)
+      for (const auto& [a, b] : {std::pair<int, int>{3, 15}, std::pair<int, int>{10, 1}}) {
+        RawInputs r = c;
+        r.reset = true;
+        driver.step(r);
+        driver.idle(EventDriver::quiet(c), after);
+        RawInputs in = c;
+        in.m1 = TelescopeLines::held(true, Pattern().set(a));
+        in.m2 = TelescopeLines::held(true, Pattern().set(b));
+        driver.step(in);
+        driver.idle(EventDriver::quiet(c), driver.settle_steps());
+        if (killed()) return true;
+      }
     const int max_delay = (1 << BoardPortBits::delay) - 1;
     for (int d1 : {0, 1, 2, 3, 5, 8, max_delay})
       for (int d2 : {0, d1, max_delay})
