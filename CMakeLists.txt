@@ -21,6 +21,13 @@ if(TOPO_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# -DTOPO_COVERAGE=ON: the coverage build (build-cov/, cmake/TopoCoverage.cmake and
+# docs/verification.md "Coverage"): the Verilated core and board with Verilator's line and
+# toggle coverage, the project's C++ with gcov, and the coverage-report target. Off by default,
+# and when off nothing of it is configured.
+option(TOPO_COVERAGE "Build with Verilator line/toggle coverage and gcov (coverage-report)" OFF)
+include(cmake/TopoCoverage.cmake)
+
 # The table set that the kernel ROM, the core generated in the build folder, the reference and
 # the tools' default (--tables) come from. -DTOPO_TABLES_DIR=DIR builds them from another set
 # (e.g. one that topo-derive wrote); the committed rtl/ stays the one made from tables/
@@ -89,4 +96,7 @@ add_subdirectory(tests/provenance)
 add_subdirectory(tests/docs)
 if(NOT TOPO_OTHER_TABLES)
   add_subdirectory(tests/tables_dir)
+endif()
+if(TOPO_COVERAGE)
+  add_subdirectory(tests/coverage)
 endif()

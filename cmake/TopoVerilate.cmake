@@ -16,18 +16,26 @@ add_library(topo_verilated_runtime STATIC "${VERILATOR_ROOT}/include/verilated.c
   "${VERILATOR_ROOT}/include/verilated_threads.cpp")
 target_include_directories(topo_verilated_runtime SYSTEM PUBLIC "${VERILATOR_ROOT}/include"
   "${VERILATOR_ROOT}/include/vltstd")
-target_compile_definitions(topo_verilated_runtime PUBLIC VM_COVERAGE=0 VM_SC=0 VM_TRACE=0
+target_compile_definitions(topo_verilated_runtime PUBLIC VM_COVERAGE=$<BOOL:${TOPO_COVERAGE}> VM_SC=0 VM_TRACE=0
   VM_TRACE_FST=0 VM_TRACE_VCD=0)
 target_link_libraries(topo_verilated_runtime PUBLIC Threads::Threads)
+if(TOPO_COVERAGE)
+  # The coverage build's models (topo_verilate_library(... COVERAGE)) need Verilator's
+  # coverage runtime; it is not the project's C++ (cmake/TopoCoverage.cmake).
+  target_sources(topo_verilated_runtime PRIVATE "${VERILATOR_ROOT}/include/verilated_cov.cpp")
+  set_target_properties(topo_verilated_runtime PROPERTIES COMPILE_OPTIONS
+    "${TOPO_COVERAGE_NOT_PROJECT_OPTIONS}")
+endif()
 
 # topo_verilate_library(<target> PREFIX <model class> TOP <module> SOURCES <file.v>...
-#                       [INCLUDE_DIRS <dir>...] [DEPENDS <file>...] [RUNTIME])
+#                       [INCLUDE_DIRS <dir>...] [DEPENDS <file>...] [RUNTIME] [COVERAGE])
 # Verilates the sources into <current binary dir>/<prefix>/ and compiles them with Verilator's
 # makefile into <prefix>__ALL.a; <target> is an INTERFACE library that links it and gives its
 # header <prefix>.h (with RUNTIME, also topo_verilated_runtime). DEPENDS: further files that
-# remake the model (included files).
+# remake the model (included files). COVERAGE: in the coverage build, with Verilator's line and
+# toggle coverage (the models of the real core or board top; not mutants or test kernels).
 function(topo_verilate_library target)
-  cmake_parse_arguments(arg "RUNTIME" "PREFIX;TOP" "SOURCES;INCLUDE_DIRS;DEPENDS" ${ARGN})
+  cmake_parse_arguments(arg "RUNTIME;COVERAGE" "PREFIX;TOP" "SOURCES;INCLUDE_DIRS;DEPENDS" ${ARGN})
   foreach(required PREFIX TOP SOURCES)
     if(NOT arg_${required})
       message(FATAL_ERROR "topo_verilate_library(${target}): ${required} is required")
@@ -38,9 +46,13 @@ function(topo_verilate_library target)
   foreach(dir ${arg_INCLUDE_DIRS})
     list(APPEND includes "-I${dir}")
   endforeach()
+  set(coverage "")
+  if(arg_COVERAGE)
+    set(coverage ${TOPO_VERILATOR_COVERAGE_ARGS})
+  endif()
   add_custom_command(
     OUTPUT "${mdir}/${arg_PREFIX}__ALL.a" "${mdir}/${arg_PREFIX}.h"
-    COMMAND ${VERILATOR_BIN} --cc ${TOPO_VERILATOR_ARGS} --Mdir "${mdir}" --prefix ${arg_PREFIX}
+    COMMAND ${VERILATOR_BIN} --cc ${TOPO_VERILATOR_ARGS} ${coverage} --Mdir "${mdir}" --prefix ${arg_PREFIX}
             --top-module ${arg_TOP} ${includes} ${arg_SOURCES}
     # One compile at a time, outside the build's job server (a shared machine).
     COMMAND ${CMAKE_COMMAND} -E env MAKEFLAGS= ${MAKE_BIN} -s -C "${mdir}" -f ${arg_PREFIX}.mk

@@ -28,13 +28,13 @@ foreach(mhz ${TOPO_SUPPORTED_CLOCKS_MHZ})
     SOURCES "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_${mhz}mhz.v"
     TOP_MODULE topo_veto_core_${mhz}mhz
     PREFIX Vtopo_veto_core_${mhz}mhz
-    VERILATOR_ARGS ${TOPO_VERILATOR_ARGS})
+    VERILATOR_ARGS ${TOPO_VERILATOR_ARGS} ${TOPO_VERILATOR_COVERAGE_ARGS})
   verilate(topo_rtl_models
     SOURCES "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_${mhz}mhz.v"
     TOP_MODULE topo_veto_core_${mhz}mhz
     PREFIX Vtopo_veto_core_${mhz}mhz_traced
     TRACE_FST
-    VERILATOR_ARGS ${TOPO_VERILATOR_ARGS})
+    VERILATOR_ARGS ${TOPO_VERILATOR_ARGS} ${TOPO_VERILATOR_COVERAGE_ARGS})
 endforeach()
 # The cores by clock for models.cpp (VerilatedCore<MHz>::fast and ::traced).
 set(TOPO_CORE_INCLUDES "")
@@ -67,6 +67,27 @@ target_compile_definitions(topo-bench-cosim PRIVATE TOPO_IVERILOG="${IVERILOG_BI
   TOPO_VVP="${VVP_BIN}" TOPO_VALGRIND="${VALGRIND_BIN}" TOPO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 topo_warnings(topo-bench-cosim)
 topo_tool(topo-bench-cosim)
+
+if(TOPO_COVERAGE)
+  # The coverage build (cmake/TopoCoverage.cmake): the cores' generated C++ and Verilator's
+  # runtime are not the project's C++, so no gcov and -O3; every RtlModel hands its counts to
+  # the collection, which writes them into the raw folder.
+  get_target_property(rtl_model_sources topo_rtl_models SOURCES)
+  foreach(src ${rtl_model_sources})
+    if(src MATCHES "/Vtopo_veto_core_[^/]*\\.cpp$" OR src MATCHES "^${VERILATOR_ROOT}/include/")
+      set_source_files_properties("${src}" PROPERTIES COMPILE_OPTIONS
+        "${TOPO_COVERAGE_NOT_PROJECT_OPTIONS}")
+    endif()
+  endforeach()
+  add_library(topo_verilated_coverage STATIC src/verilated_coverage.cpp)
+  target_include_directories(topo_verilated_coverage PUBLIC include)
+  target_include_directories(topo_verilated_coverage SYSTEM PRIVATE "${VERILATOR_ROOT}/include"
+    "${VERILATOR_ROOT}/include/vltstd")
+  target_compile_definitions(topo_verilated_coverage PUBLIC TOPO_COVERAGE=1
+    PRIVATE TOPO_VERILATED_COVERAGE_DIR="${TOPO_COVERAGE_RAW_DIR}")
+  topo_warnings(topo_verilated_coverage)
+  target_link_libraries(topo_rtl_models PUBLIC topo_verilated_coverage)
+endif()
 
 if(TOPO_SANITIZE)
   # The code Verilator writes for the cores and its runtime (verilated*.cpp, with gtkwave's FST

@@ -10,8 +10,14 @@ set(board_test_rtl ${TOPO_BOARD_RTL} ${TOPO_BOARD_DDR_GENERIC})
 # topo_board_test(<test executable> <model prefix> <folder of topo_veto_board_regs.vh> <its
 # file>): the board Verilated with that register map into model <prefix> (at build time: the
 # mutant's register map is written by topo-regmap), and the test built against it.
+# COVERAGE: with line and toggle coverage in the coverage build (the committed board only).
 function(topo_board_test name prefix regs_dir regs_file)
-  topo_verilate_library(${prefix}_model PREFIX ${prefix} TOP topo_veto_board RUNTIME
+  cmake_parse_arguments(arg "COVERAGE" "" "" ${ARGN})
+  set(coverage "")
+  if(arg_COVERAGE)
+    set(coverage COVERAGE)
+  endif()
+  topo_verilate_library(${prefix}_model PREFIX ${prefix} TOP topo_veto_board RUNTIME ${coverage}
     SOURCES ${board_test_rtl}
     INCLUDE_DIRS "${regs_dir}" "${CMAKE_SOURCE_DIR}/rtl"
     DEPENDS "${regs_file}" "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz_inst.vh")
@@ -19,6 +25,10 @@ function(topo_board_test name prefix regs_dir regs_file)
   target_compile_definitions(${name} PRIVATE TOPO_BOARD_MODEL=${prefix}
     "TOPO_BOARD_MODEL_HEADER=\"${prefix}.h\""
     "TOPO_BOARD_MODEL_ROOT_HEADER=\"${prefix}___024root.h\"")
+  if(TOPO_COVERAGE)
+    # Before the model: it calls into the Verilator runtime the model brings.
+    target_link_libraries(${name} PRIVATE topo_verilated_coverage)
+  endif()
   target_link_libraries(${name} PRIVATE ${prefix}_model topo_tb topo_kernel topo_board_regs
     GTest::gtest_main)
   topo_warnings(${name})
@@ -26,7 +36,7 @@ endfunction()
 
 # The board as committed.
 topo_board_test(test_board_regs Vtopo_veto_board "${TOPO_BOARD_DIR}"
-  "${TOPO_BOARD_DIR}/topo_veto_board_regs.vh")
+  "${TOPO_BOARD_DIR}/topo_veto_board_regs.vh" COVERAGE)
 gtest_discover_tests(test_board_regs TEST_PREFIX "board_regs." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS board)
 

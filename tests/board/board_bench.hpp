@@ -38,6 +38,9 @@
 #include "topo/tables.hpp"
 #include "topo_hls/config.hpp"
 #include "topo_veto_board_regs.hpp"
+#ifdef TOPO_COVERAGE
+#include "topo_tb/verilated_coverage.hpp"
+#endif
 
 namespace topo::board_test {
 
@@ -70,7 +73,12 @@ class BoardBench {
     top_->eval();
     reset();
   }
-  ~BoardBench() { top_->final(); }
+  ~BoardBench() {
+    top_->final();
+#ifdef TOPO_COVERAGE
+    topo::tb::collect_verilated_coverage(*context_);  // while the model still exists
+#endif
+  }
 
   // rst_ni low for `low_cycles`, then high until the board is out of reset (plus a few
   // cycles): every register at its reset value, the counters cleared.

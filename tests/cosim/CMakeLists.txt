@@ -46,8 +46,9 @@ add_dependencies(test_topo_cosim_cli topo-cosim)
 # topo-bench-cosim --instructions: callgrind counts the instructions of each co-simulation loop
 # per cycle, a figure that does not depend on the machine's load or clock. Neither test exists
 # in the sanitizer build: valgrind cannot run an ASan binary, and instrumented code would not be
-# what the figures describe.
-if(NOT TOPO_SANITIZE)
+# what the figures describe. Nor in the coverage build: its gcov-instrumented -Og lockstep is
+# not what the budgets are for.
+if(NOT TOPO_SANITIZE AND NOT TOPO_COVERAGE)
   topo_cosim_test(test_bench_cosim_cli)
   target_compile_definitions(test_bench_cosim_cli PRIVATE
     TOPO_BENCH_COSIM_BIN="$<TARGET_FILE:topo-bench-cosim>")

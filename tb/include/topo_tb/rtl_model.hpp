@@ -13,6 +13,9 @@
 
 #include "topo/board_io.hpp"
 #include "topo_tb/native_model.hpp"
+#ifdef TOPO_COVERAGE
+#include "topo_tb/verilated_coverage.hpp"
+#endif
 
 namespace topo::tb {
 
@@ -34,6 +37,9 @@ class RtlModel : public BoardModel {
   ~RtlModel() override {
     if (trace_) trace_->close();
     top_->final();
+#ifdef TOPO_COVERAGE
+    collect_verilated_coverage(*context_);  // while the model (its counters) still exists
+#endif
   }
 
   const char* name() const override { return "Verilated RTL"; }
