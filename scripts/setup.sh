@@ -21,6 +21,8 @@ packages=(
   zlib1g-dev                    # FST waveform writer used by Verilator traces
   clang                         # fuzz targets (tests/fuzz, -DTOPO_FUZZ=ON)
   libclang-rt-dev               # libFuzzer and clang's ASan/UBSan runtimes (libclang_rt.*)
+  lcov                          # coverage build: gcov capture and genhtml's HTML report
+  gcovr                         # coverage build: C++ line and branch figures per folder
 )
 
 missing=()

@@ -12,6 +12,8 @@ add_executable(topo-coverage-summary coverage_summary.cpp)
 target_link_libraries(topo-coverage-summary PRIVATE nlohmann_json::nlohmann_json
   Boost::program_options)
 topo_warnings(topo-coverage-summary)
+# Not measured itself: it runs after the measurement.
+target_compile_options(topo-coverage-summary PRIVATE ${TOPO_COVERAGE_NOT_PROJECT_OPTIONS})
 
 find_program(VERILATOR_COVERAGE_BIN verilator_coverage REQUIRED)
 set(TOPO_TOGGLE_WAIVERS "${CMAKE_CURRENT_SOURCE_DIR}/toggle_waivers.txt")

@@ -23,8 +23,28 @@ step("verilator_coverage --write-info" ${VERILATOR_COVERAGE}
   --write-info "${COVERAGE_DIR}/verilog.info" ${dat_files})
 # The project's C++ (gcov data of every test process), without the build tree's generated
 # code, the tests themselves and the system's headers.
-step("lcov --capture" ${LCOV} --quiet ${lcov_rc} --gcov-tool ${GCOV} --capture
-  --directory "${BINARY_DIR}" --base-directory "${SOURCE_DIR}"
+# One capture per folder the compiler ran in: a source name in the gcov data may be relative
+# to it (ccache's base_dir rewrites the paths so), and lcov takes one base folder per capture.
+file(GLOB_RECURSE gcda_files "${BINARY_DIR}/*.gcda")
+set(compile_dirs "")
+foreach(f ${gcda_files})
+  string(REGEX REPLACE "/CMakeFiles/.*$" "" d "${f}")
+  list(APPEND compile_dirs "${d}")
+endforeach()
+list(REMOVE_DUPLICATES compile_dirs)
+if(NOT compile_dirs)
+  message(FATAL_ERROR "coverage-report: no gcov data (*.gcda) in ${BINARY_DIR}: run ctest first")
+endif()
+set(captures "")
+set(i 0)
+foreach(d ${compile_dirs})
+  math(EXPR i "${i} + 1")
+  set(info "${COVERAGE_DIR}/cpp_capture_${i}.info")
+  step("lcov --capture in ${d}" ${LCOV} --quiet ${lcov_rc} --gcov-tool ${GCOV} --capture
+    --directory "${d}/CMakeFiles" --base-directory "${d}" --output-file "${info}")
+  list(APPEND captures --add-tracefile "${info}")
+endforeach()
+step("lcov --add-tracefile" ${LCOV} --quiet ${lcov_rc} ${captures}
   --output-file "${COVERAGE_DIR}/cpp_all.info")
 step("lcov --extract" ${LCOV} --quiet ${lcov_rc} --extract "${COVERAGE_DIR}/cpp_all.info"
   "${SOURCE_DIR}/sim/*" "${SOURCE_DIR}/tb/*" "${SOURCE_DIR}/hls/*" "${SOURCE_DIR}/board/*"

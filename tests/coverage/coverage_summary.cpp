@@ -250,7 +250,7 @@ int run(const Options& o) {
     s.branches += file.at("branch_total").get<std::uint64_t>();
     s.branches_hit += file.at("branch_covered").get<std::uint64_t>();
   }
-  nlohmann::json cpp = nlohmann::json::object();
+  nlohmann::ordered_json cpp = nlohmann::ordered_json::object();
   for (const auto& [folder, s] : folders) {
     cpp[folder] = {{"lines", pct(s.lines_hit, s.lines)},
                    {"branches", pct(s.branches_hit, s.branches)}};
@@ -272,7 +272,7 @@ int run(const Options& o) {
     }
   }
 
-  const nlohmann::json summary = {
+  const nlohmann::ordered_json summary = {
       {"toggle", {{"total", total}, {"hit_both_ways", hit}, {"waived", waived}}}, {"cpp", cpp}};
   const std::string tmp = o.json + ".tmp";
   {
