@@ -21,8 +21,13 @@ target_compile_definitions(topo_verilated_runtime PUBLIC VM_COVERAGE=$<BOOL:${TO
 target_link_libraries(topo_verilated_runtime PUBLIC Threads::Threads)
 if(TOPO_COVERAGE)
   # The coverage build's models (topo_verilate_library(... COVERAGE)) need Verilator's
-  # coverage runtime; it is not the project's C++ (cmake/TopoCoverage.cmake).
-  target_sources(topo_verilated_runtime PRIVATE "${VERILATOR_ROOT}/include/verilated_cov.cpp")
+  # coverage runtime, and their harnesses tb/'s collection of the counts (as topo_rtl_models
+  # has them); neither is the project's C++ that is measured (cmake/TopoCoverage.cmake).
+  target_sources(topo_verilated_runtime PRIVATE "${VERILATOR_ROOT}/include/verilated_cov.cpp"
+    "${CMAKE_SOURCE_DIR}/tb/src/verilated_coverage.cpp")
+  target_include_directories(topo_verilated_runtime PRIVATE "${CMAKE_SOURCE_DIR}/tb/include")
+  target_compile_definitions(topo_verilated_runtime PUBLIC TOPO_COVERAGE=1
+    PRIVATE TOPO_VERILATED_COVERAGE_DIR="${TOPO_COVERAGE_RAW_DIR}")
   set_target_properties(topo_verilated_runtime PROPERTIES COMPILE_OPTIONS
     "${TOPO_COVERAGE_NOT_PROJECT_OPTIONS}")
 endif()

@@ -79,14 +79,13 @@ if(TOPO_COVERAGE)
         "${TOPO_COVERAGE_NOT_PROJECT_OPTIONS}")
     endif()
   endforeach()
-  add_library(topo_verilated_coverage STATIC src/verilated_coverage.cpp)
-  target_include_directories(topo_verilated_coverage PUBLIC include)
-  target_include_directories(topo_verilated_coverage SYSTEM PRIVATE "${VERILATOR_ROOT}/include"
-    "${VERILATOR_ROOT}/include/vltstd")
-  target_compile_definitions(topo_verilated_coverage PUBLIC TOPO_COVERAGE=1
-    PRIVATE TOPO_VERILATED_COVERAGE_DIR="${TOPO_COVERAGE_RAW_DIR}")
-  topo_warnings(topo_verilated_coverage)
-  target_link_libraries(topo_rtl_models PUBLIC topo_verilated_coverage)
+  # The collection is part of the models' library (it calls Verilator's coverage runtime, which
+  # is in there too); measurement machinery, not measured itself.
+  target_sources(topo_rtl_models PRIVATE src/verilated_coverage.cpp)
+  set_source_files_properties(src/verilated_coverage.cpp PROPERTIES
+    COMPILE_OPTIONS "${TOPO_COVERAGE_NOT_PROJECT_OPTIONS}"
+    COMPILE_DEFINITIONS "TOPO_VERILATED_COVERAGE_DIR=\"${TOPO_COVERAGE_RAW_DIR}\"")
+  target_compile_definitions(topo_rtl_models PUBLIC TOPO_COVERAGE=1)
 endif()
 
 if(TOPO_SANITIZE)

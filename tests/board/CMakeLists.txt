@@ -25,10 +25,6 @@ function(topo_board_test name prefix regs_dir regs_file)
   target_compile_definitions(${name} PRIVATE TOPO_BOARD_MODEL=${prefix}
     "TOPO_BOARD_MODEL_HEADER=\"${prefix}.h\""
     "TOPO_BOARD_MODEL_ROOT_HEADER=\"${prefix}___024root.h\"")
-  if(TOPO_COVERAGE)
-    # Before the model: it calls into the Verilator runtime the model brings.
-    target_link_libraries(${name} PRIVATE topo_verilated_coverage)
-  endif()
   target_link_libraries(${name} PRIVATE ${prefix}_model topo_tb topo_kernel topo_board_regs
     GTest::gtest_main)
   topo_warnings(${name})
