@@ -222,15 +222,19 @@ class CoreRun final : public CoreMutationRun {
     RawInputs c = controls(az, ModeCode::az_tables, true);
     // A reset, then both L1 lines a few steps after it: what a register loads at a reset
     // shows in the first pair's patterns and verdict.
+    // Single cells show a register that sets a cell; every cell, one that clears one.
+    const Pattern all = Pattern().set();
+    const std::pair<Pattern, Pattern> after_reset_pairs[] = {
+        {Pattern().set(3), Pattern().set(15)}, {Pattern().set(10), Pattern().set(1)}, {all, all}};
     for (int after = 0; after < 6; ++after)
-      for (const auto& [a, b] : {std::pair<int, int>{3, 15}, std::pair<int, int>{10, 1}}) {
+      for (const auto& [a, b] : after_reset_pairs) {
         RawInputs r = c;
         r.reset = true;
         driver.step(r);
         driver.idle(EventDriver::quiet(c), after);
         RawInputs in = c;
-        in.m1 = TelescopeLines::held(true, Pattern().set(a));
-        in.m2 = TelescopeLines::held(true, Pattern().set(b));
+        in.m1 = TelescopeLines::held(true, a);
+        in.m2 = TelescopeLines::held(true, b);
         driver.step(in);
         driver.idle(EventDriver::quiet(c), driver.settle_steps());
         if (killed()) return true;
