@@ -119,3 +119,6 @@ else()
   message(WARNING "tests/board: Yosys's ice40/cells_sim.v not found under ${yosys_datdir}: "
     "board_smoke_ice40_sb_io is not run")
 endif()
+
+# --- The board's mutants (Yosys mutate, one model behind a selector): tests/board/mutants/ ----
+add_subdirectory(mutants)

@@ -27,6 +27,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -57,11 +58,15 @@ struct ReferenceCounts {
 template <class V>
 class BoardBench {
  public:
-  explicit BoardBench(const Tables& tables)
+  explicit BoardBench(const Tables& tables) : BoardBench(tables, [](V&) {}) {}
+  // `setup` sets the model's further inputs before its first evaluation and the reset (the
+  // mutant model's selector, tests/board/mutants/).
+  BoardBench(const Tables& tables, const std::function<void(V&)>& setup)
       : context_(std::make_unique<VerilatedContext>()),
         top_(std::make_unique<V>(context_.get(), "board")),
         reference_(tables, CycleTiming::of<Board200>()) {
     reset_controls();
+    setup(*top_);
     top_->clk_i = 0;
     top_->rst_ni = 0;
     top_->reg_we_i = 0;

@@ -1,0 +1,82 @@
+# tests/board/mutants/: the board's mutants. Yosys's `mutate` draws them over the hand-written
+# board modules (board/topo_veto_board.v, topo_veto_board_counter.v, topo_ddr_in.v; the generated
+# core is read as a black box and not mutated), all in one netlist behind the selector mutsel
+# (gen_board_mutants.cmake); Verilated once with the committed core; the runner library
+# (topo_board_mutants: board_mutants.hpp) runs the board bench's checks on a mutant and proves a
+# survivor equivalent with Yosys. The product tool that runs them all is topo-mutants.
+#
+# The iCE40 shell (board/examples/ice40_hx8k/) is not mutated: its PLL and SB_IO cells have no
+# simulation model the board bench can clock (the shell's clock is the PLL's output from a
+# 12 MHz pin), and Yosys's mutate finds no logic cell in them but the reset's AND gate.
+
+find_program(YOSYS_BIN yosys REQUIRED)
+
+# How many, which: one seed, Yosys's even sampling over the design (see gen_board_mutants.cmake).
+set(TOPO_BOARD_MUTANTS_COUNT 600)
+set(TOPO_BOARD_MUTANTS_SEED 1)
+set(TOPO_BOARD_MUTANTS_SEL_BITS 10)
+
+set(out "${CMAKE_CURRENT_BINARY_DIR}/generated")
+set(TOPO_BOARD_MUTANTS_NETLIST "${out}/board_mutants.v")
+set(TOPO_BOARD_MUTANTS_JSON "${out}/board_mutants.json")
+set(mutant_sources "${TOPO_BOARD_DIR}/topo_veto_board.v" "${TOPO_BOARD_DIR}/topo_veto_board_counter.v"
+  "${TOPO_BOARD_DDR_GENERIC}")
+set(rel_sources "")
+foreach(src ${mutant_sources})
+  file(RELATIVE_PATH rel "${CMAKE_SOURCE_DIR}" "${src}")
+  list(APPEND rel_sources "${rel}")
+endforeach()
+string(REPLACE ";" "|" rel_sources "${rel_sources}")
+file(RELATIVE_PATH rel_core "${CMAKE_SOURCE_DIR}" "${TOPO_BOARD_CORE}")
+set(rel_includes "")
+foreach(dir ${TOPO_BOARD_INCLUDE_DIRS})
+  file(RELATIVE_PATH rel "${CMAKE_SOURCE_DIR}" "${dir}")
+  list(APPEND rel_includes "${rel}")
+endforeach()
+string(REPLACE ";" "|" rel_includes "${rel_includes}")
+add_custom_command(
+  OUTPUT "${TOPO_BOARD_MUTANTS_NETLIST}" "${out}/board_mutants.inc" "${TOPO_BOARD_MUTANTS_JSON}"
+  COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT_DIR=${out}
+    -DCOUNT=${TOPO_BOARD_MUTANTS_COUNT} -DSEED=${TOPO_BOARD_MUTANTS_SEED}
+    -DSEL_BITS=${TOPO_BOARD_MUTANTS_SEL_BITS} "-DSOURCES=${rel_sources}" -DBLACKBOX=${rel_core}
+    "-DINCLUDE_DIRS=${rel_includes}" -P ${CMAKE_CURRENT_SOURCE_DIR}/gen_board_mutants.cmake
+  DEPENDS ${mutant_sources} "${TOPO_BOARD_CORE}" "${TOPO_BOARD_DIR}/topo_veto_board_regs.vh"
+    "${CMAKE_SOURCE_DIR}/rtl/topo_veto_core_200mhz_inst.vh"
+    ${CMAKE_CURRENT_SOURCE_DIR}/gen_board_mutants.cmake
+  COMMENT "Drawing the board's mutants (Yosys mutate, ${TOPO_BOARD_MUTANTS_COUNT}, seed ${TOPO_BOARD_MUTANTS_SEED})"
+  VERBATIM)
+add_custom_target(topo_board_mutants_generated DEPENDS "${TOPO_BOARD_MUTANTS_NETLIST}"
+  "${out}/board_mutants.inc" "${TOPO_BOARD_MUTANTS_JSON}")
+
+# One model: the mutant netlist with the committed core, under a top with the board's ports
+# and mutsel (board_mutants_top.sv.in).
+set(SEL_BITS ${TOPO_BOARD_MUTANTS_SEL_BITS})
+configure_file(board_mutants_top.sv.in "${out}/board_mutants_top.sv" @ONLY)
+topo_verilate_library(topo_board_mutants_model PREFIX Vtopo_veto_board_mutants
+  TOP topo_veto_board RUNTIME
+  SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/board_mutants.vlt" "${out}/board_mutants_top.sv"
+    "${TOPO_BOARD_MUTANTS_NETLIST}" "${TOPO_BOARD_CORE}"
+  INCLUDE_DIRS "${TOPO_BOARD_DIR}")
+# (The netlist is written by one target only: two targets running its command at once collide.)
+add_dependencies(topo_board_mutants_model_verilated topo_board_mutants_generated)
+
+# The runner and the equivalence check, for the tests here and for topo-mutants.
+add_library(topo_board_mutants STATIC board_mutants.cpp board_mutants_equiv.cpp)
+add_dependencies(topo_board_mutants topo_board_mutants_generated)
+target_include_directories(topo_board_mutants PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
+  PRIVATE "${out}" "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_compile_definitions(topo_board_mutants PRIVATE
+  TOPO_YOSYS_BIN="${YOSYS_BIN}"
+  TOPO_BOARD_MUTANTS_NETLIST="${TOPO_BOARD_MUTANTS_NETLIST}"
+  TOPO_BOARD_MUTANTS_CORE="${TOPO_BOARD_CORE}"
+  TOPO_BOARD_MUTANTS_SEL_BITS=${TOPO_BOARD_MUTANTS_SEL_BITS}
+  TOPO_BOARD_MUTANTS_WORK="${CMAKE_CURRENT_BINARY_DIR}/equiv")
+target_link_libraries(topo_board_mutants PRIVATE topo_board_mutants_model topo_tb topo_kernel
+  topo_board_regs)
+topo_warnings(topo_board_mutants)
+
+# A command line for debugging: one mutant, all, or a seeded sample (the product tool is
+# topo-mutants --module board).
+add_executable(board_mutants_run board_mutants_run.cpp)
+target_link_libraries(board_mutants_run PRIVATE topo_board_mutants)
+topo_warnings(board_mutants_run)
