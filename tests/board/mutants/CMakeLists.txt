@@ -80,3 +80,22 @@ topo_warnings(topo_board_mutants)
 add_executable(board_mutants_run board_mutants_run.cpp)
 target_link_libraries(board_mutants_run PRIVATE topo_board_mutants)
 topo_warnings(board_mutants_run)
+
+# The tests: the list, the checks on the unmutated board and on known mutants, the equivalence
+# check both ways.
+add_executable(test_board_mutants test_board_mutants.cpp)
+target_link_libraries(test_board_mutants PRIVATE topo_board_mutants GTest::gtest_main)
+target_compile_definitions(test_board_mutants PRIVATE
+  TOPO_BOARD_MUTANTS_NETLIST="${TOPO_BOARD_MUTANTS_NETLIST}")
+topo_warnings(test_board_mutants)
+gtest_discover_tests(test_board_mutants TEST_PREFIX "board_mutants." DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS board)
+# Same seed, same list: drawn again into another folder, the same records and netlist.
+add_test(NAME board_mutants_list_reproducible
+  COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/redrawn
+    -DCOUNT=${TOPO_BOARD_MUTANTS_COUNT} -DSEED=${TOPO_BOARD_MUTANTS_SEED}
+    -DSEL_BITS=${TOPO_BOARD_MUTANTS_SEL_BITS} "-DSOURCES=${rel_sources}" -DBLACKBOX=${rel_core}
+    "-DINCLUDE_DIRS=${rel_includes}" -DCOMPARE_WITH=${out}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/gen_board_mutants.cmake)
+set_tests_properties(board_mutants_list_reproducible PROPERTIES LABELS board)

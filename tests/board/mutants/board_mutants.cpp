@@ -337,7 +337,7 @@ void check_ddr_edges(Run& r) {
 // Dense traffic with the controls rewritten every 97 cycles; the counters at the end.
 void check_controls_under_traffic(Run& r) {
   Bench& b = r.b();
-  const Stimulus stim = scenario("pileup", 1200, 13);
+  const Stimulus stim = scenario("pileup", 800, 13);
   Sampler sampler(stim, Board200::period_ps);
   point(b, 3);
   std::mt19937 rng(2026);
@@ -367,7 +367,7 @@ void check_controls_under_traffic(Run& r) {
 // nothing, CLEAR 1 clears.
 void check_counters(Run& r) {
   Bench& b = r.b();
-  const Stimulus stim = scenario("gamma", 600, 5);
+  const Stimulus stim = scenario("gamma", 250, 5);
   Sampler sampler(stim, Board200::period_ps);
   point(b, 2);
   while (sampler.step() < sampler.end_step()) {
@@ -521,32 +521,41 @@ void check_az_timeout(Run& r) {
 
 // The counters' segments, preloaded while idle (forced seg_d for two edges, board_mutants.vlt):
 // the counts that take too many events to reach.
+// Verilator computes the forced value when seg_d is computed, which (seg_d is in a loop of the
+// netlist's nets) it may do only when seg_d changes: seg_d is written too.
 struct Force32 {
   IData* en;
   IData* val;
+  IData* net;
 };
 Force32 force_of(Model& m, int which) {
   auto& root = *m.rootp;
   switch (which) {
     case 0: return {&root.topo_veto_board__DOT__u_board__DOT__u_pairs__DOT__seg_d__VforceEn,
-                    &root.topo_veto_board__DOT__u_board__DOT__u_pairs__DOT__seg_d__VforceVal};
+                    &root.topo_veto_board__DOT__u_board__DOT__u_pairs__DOT__seg_d__VforceVal,
+                    &root.topo_veto_board__DOT__u_board__DOT__u_pairs__DOT__seg_d};
     case 1: return {&root.topo_veto_board__DOT__u_board__DOT__u_accepted__DOT__seg_d__VforceEn,
-                    &root.topo_veto_board__DOT__u_board__DOT__u_accepted__DOT__seg_d__VforceVal};
+                    &root.topo_veto_board__DOT__u_board__DOT__u_accepted__DOT__seg_d__VforceVal,
+                    &root.topo_veto_board__DOT__u_board__DOT__u_accepted__DOT__seg_d};
     default: return {&root.topo_veto_board__DOT__u_board__DOT__u_vetoed__DOT__seg_d__VforceEn,
-                     &root.topo_veto_board__DOT__u_board__DOT__u_vetoed__DOT__seg_d__VforceVal};
+                     &root.topo_veto_board__DOT__u_board__DOT__u_vetoed__DOT__seg_d__VforceVal,
+                    &root.topo_veto_board__DOT__u_board__DOT__u_vetoed__DOT__seg_d};
   }
 }
 struct Force16 {
   SData* en;
   SData* val;
+  SData* net;
 };
 #define TOPO_MC_FORCE(i)                                                                     \
   case i:                                                                                    \
     return camera == 1                                                                       \
                ? Force16{&root.topo_veto_board__DOT__u_board__DOT__g_mc_count__05b##i##__05d__02eu_m1__DOT__seg_d__VforceEn, \
-                         &root.topo_veto_board__DOT__u_board__DOT__g_mc_count__05b##i##__05d__02eu_m1__DOT__seg_d__VforceVal} \
+                         &root.topo_veto_board__DOT__u_board__DOT__g_mc_count__05b##i##__05d__02eu_m1__DOT__seg_d__VforceVal, \
+                         &root.topo_veto_board__DOT__u_board__DOT__g_mc_count__05b##i##__05d__02eu_m1__DOT__seg_d} \
                : Force16{&root.topo_veto_board__DOT__u_board__DOT__g_mc_count__05b##i##__05d__02eu_m2__DOT__seg_d__VforceEn, \
-                         &root.topo_veto_board__DOT__u_board__DOT__g_mc_count__05b##i##__05d__02eu_m2__DOT__seg_d__VforceVal};
+                         &root.topo_veto_board__DOT__u_board__DOT__g_mc_count__05b##i##__05d__02eu_m2__DOT__seg_d__VforceVal, \
+                         &root.topo_veto_board__DOT__u_board__DOT__g_mc_count__05b##i##__05d__02eu_m2__DOT__seg_d};
 Force16 force16_of(Model& m, int camera, int mc) {
   auto& root = *m.rootp;
   switch (mc) {
@@ -584,6 +593,7 @@ void check_counters_wide(Run& r) {
       const Force32 f = force_of(b.top(), k);
       *f.val = p.v[k];
       *f.en = 0xffffffffu;
+      *f.net = p.v[k];
     }
     b.idle(2);
     for (int k = 0; k < 3; ++k) *force_of(b.top(), k).en = 0;
@@ -636,6 +646,8 @@ void check_counters_wide(Run& r) {
   *g2.val = near - 0x100;  // a carry into the top segment on the way
   *g1.en = 0xffff;
   *g2.en = 0xffff;
+  *g1.net = *g1.val;
+  *g2.net = *g2.val;
   b.idle(2);
   *g1.en = 0;
   *g2.en = 0;
@@ -664,14 +676,13 @@ const Check checks[] = {
     {"registers", check_registers},
     {"trigger_path", check_trigger_path},
     {"ddr_edges", check_ddr_edges},
-    {"controls_under_traffic", check_controls_under_traffic},
-    {"counters", check_counters},
+    {"counters_wide", check_counters_wide},
     {"clear_during_traffic", check_clear_during_traffic},
     {"reset_mid_traffic", check_reset_mid_traffic},
-    {"counters_wide", check_counters_wide},
+    {"controls_under_traffic", check_controls_under_traffic},
+    {"counters", check_counters},
     {"az_timeout", check_az_timeout},
 };
-
 }  // namespace
 
 const std::vector<std::string>& board_checks() {

@@ -105,7 +105,7 @@ EquivResult prove_board_mutant_equivalent(int id, int depth) {
     {
       std::ofstream out(script);
       out << prepare(id) << "equiv_make -blacklist " << bl.string() << " gold gate equiv\n"
-          << "hierarchy -top equiv\nequiv_induct -seq 1\ntee -o " << (work / "status.txt").string()
+          << "hierarchy -top equiv\nequiv_simple\nequiv_induct -seq 1\ntee -o " << (work / "status.txt").string()
           << " equiv_status\n";
     }
     res.log = log.string();

@@ -170,3 +170,16 @@ file(WRITE "${OUT_DIR}/board_mutants.json.tmp" "${json}")
 foreach(f board_mutants.v board_mutants.inc board_mutants.json)
   file(RENAME "${OUT_DIR}/${f}.tmp" "${OUT_DIR}/${f}")
 endforeach()
+
+# For the reproducibility test: the same as a previous draw (-DCOMPARE_WITH=<its OUT_DIR>).
+if(DEFINED COMPARE_WITH)
+  foreach(f board_mutants_list.txt board_mutants.inc board_mutants.v)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${OUT_DIR}/${f}" "${COMPARE_WITH}/${f}"
+      RESULT_VARIABLE differ)
+    if(NOT differ EQUAL 0)
+      message(FATAL_ERROR "gen_board_mutants: ${OUT_DIR}/${f} differs from ${COMPARE_WITH}/${f}: "
+        "the same seed drew another list")
+    endif()
+  endforeach()
+  message(STATUS "gen_board_mutants: the same ${COUNT} mutants as in ${COMPARE_WITH}")
+endif()

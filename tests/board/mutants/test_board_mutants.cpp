@@ -1,0 +1,89 @@
+// The board's mutants (board_mutants.hpp): the list, the runner's checks on the unmutated board
+// (they must pass: this shows the checks themselves are right) and on mutants (they must kill
+// them), and the equivalence check both ways.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "board_mutants.hpp"
+
+namespace bm = topo::board_mutants;
+
+namespace {
+
+TEST(BoardMutants, ListHasAtLeast500WithStableIds) {
+  const auto& list = bm::board_mutants();
+  ASSERT_GE(list.size(), 500u);
+  const std::set<std::string> kinds = {"inv", "const0", "const1", "cnot0", "cnot1"};
+  std::map<std::string, int> per_module;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    EXPECT_EQ(list[i].id, static_cast<int>(i) + 1);
+    EXPECT_TRUE(kinds.count(list[i].kind)) << list[i].id << ": " << list[i].kind;
+    EXPECT_FALSE(list[i].signal.empty()) << list[i].id;
+    ++per_module[list[i].module];
+  }
+  // Every hand-written module has mutants (the counter at both of its widths).
+  for (const char* m : {"topo_veto_board", "topo_veto_board_counter_w32",
+                        "topo_veto_board_counter_w16", "topo_ddr_in_w20"})
+    EXPECT_GT(per_module[m], 10) << m;
+  EXPECT_EQ(per_module.size(), 4u);
+  EXPECT_THROW(bm::run_board_mutant(static_cast<int>(list.size()) + 1), std::out_of_range);
+}
+
+TEST(BoardMutants, UnmutatedBoardPassesEveryCheck) {
+  const bm::MutantResult r = bm::run_board_mutant(0);
+  EXPECT_FALSE(r.killed) << r.check << ": " << r.detail;
+  EXPECT_GT(r.cycles, 300000);
+}
+
+// The first mutant of each module and kind: killed (the full run, topo-mutants, runs them all).
+TEST(BoardMutants, KnownMutantsAreKilled) {
+  std::set<std::string> seen;
+  int run = 0;
+  for (const bm::BoardMutant& m : bm::board_mutants()) {
+    if (!seen.insert(m.module + " " + m.kind).second) continue;
+    const bm::MutantResult r = bm::run_board_mutant(m.id);
+    EXPECT_TRUE(r.killed) << m.id << " " << m.module << " " << m.kind << " " << m.signal;
+    ++run;
+  }
+  EXPECT_GE(run, 16);
+}
+
+// A mutant that sets a constant bit to its own value (the netlist: `_n_ = <enable> ? 1'h0 :
+// 1'h0`, Yosys's const0 on a bit that is 0) is proven equivalent; a mutant the runner kills is
+// not.
+TEST(BoardMutants, EquivalenceProvesAHarmlessMutantAndRejectsAKilledOne) {
+  std::ifstream in(TOPO_BOARD_MUTANTS_NETLIST);
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string text = s.str();
+  std::map<std::string, int> enable_of;  // enable net -> id
+  const std::regex enable(R"(assign (\S+) = mutsel == \d+'h([0-9a-f]+);)");
+  for (std::sregex_iterator it(text.begin(), text.end(), enable), end; it != end; ++it)
+    enable_of[(*it)[1].str()] = std::stoi((*it)[2].str(), nullptr, 16);
+  const std::regex same(R"(assign \S+ = (\S+) \? 1'h0 : 1'h0;)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(text, m, same)) << "no mutant of a constant to itself";
+  ASSERT_TRUE(enable_of.count(m[1].str()));
+  const int harmless = enable_of[m[1].str()];
+  EXPECT_FALSE(bm::run_board_mutant(harmless).killed) << harmless;
+  const bm::EquivResult eq = bm::prove_board_mutant_equivalent(harmless);
+  EXPECT_EQ(eq.verdict, bm::EquivResult::Verdict::equivalent) << harmless << ": " << eq.detail
+                                                              << ", " << eq.log;
+  // The first mutant that the register check kills.
+  int killed = 0;
+  for (const bm::BoardMutant& b : bm::board_mutants())
+    if (b.module == "topo_veto_board" && bm::run_board_mutant(b.id, "registers").killed) {
+      killed = b.id;
+      break;
+    }
+  ASSERT_GT(killed, 0);
+  const bm::EquivResult ne = bm::prove_board_mutant_equivalent(killed);
+  EXPECT_EQ(ne.verdict, bm::EquivResult::Verdict::undetected) << killed << ": " << ne.detail
+                                                              << ", " << ne.log;
+}
+
+}  // namespace
