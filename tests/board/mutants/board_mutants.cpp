@@ -199,6 +199,24 @@ void check_registers(Run& r) {
       r.expect_eq(b.read(g->addr), want, std::string(g->name) + " round " + std::to_string(round));
     }
   }
+  // Each rw register holds a value while every other address is written (all ones, then
+  // zeros with the values complemented): no decode aliases another address onto it.
+  for (int round = 0; round < 2; ++round) {
+    std::vector<std::pair<const regs::Register*, std::uint32_t>> held;
+    for (const regs::Register& g : regs::registers)
+      if (g.access == regs::Access::rw) {
+        const std::uint32_t v = (round == 0 ? 0x5a5a5a5au : 0xa5a5a5a5u) ^ (g.addr * 0x01010101u);
+        b.write(g.addr, v);
+        held.push_back({&g, v & g.bits});
+      }
+    for (std::uint32_t a = 0; a < (1u << regs::addr_bits); ++a) {
+      bool rw = false;
+      for (const auto& [g, v] : held) rw |= g->addr == a;
+      if (!rw) b.write(a, round == 0 ? 0xffffffffu : 0u);
+    }
+    for (const auto& [g, v] : held)
+      r.expect_eq(b.read(g->addr), v, std::string(g->name) + " after writes to every other address");
+  }
   std::vector<bool> mapped(1u << regs::addr_bits, false);
   for (const regs::Register& g : regs::registers)
     for (std::uint32_t i = 0; i < g.count; ++i) mapped[g.addr + i] = true;
@@ -664,6 +682,59 @@ void check_counters_wide(Run& r) {
   r.expect_eq(b.read(regs::mc_m2::addr_of(f2)), 0xffffu, "MC_M2 saturated");
   r.expect_eq(b.read(regs::pairs::addr), std::min<std::uint64_t>(pairs0 + n, 0xffffffffu),
               "PAIRS counts on");
+  // Every macrocell counter preloaded with a pattern and then its complement, read back through
+  // the bus: each bit of each (and of the read multiplexer's every path) seen 0 and 1.
+  // (CLEAR first: the saturated ones stay saturated, whatever their segments hold.)
+  b.write(regs::clear::addr, regs::clear::encode(1));
+  b.clear_reference_counts();
+  for (int round = 0; round < 2; ++round) {
+    b.idle(20);
+    const auto value = [&](int cam, int mc) {
+      const std::uint16_t v = static_cast<std::uint16_t>(0x5a3cu ^ (0x0f0fu * cam) ^ (mc * 0x1357u));
+      return static_cast<std::uint16_t>(round == 0 ? v : ~v);
+    };
+    for (int cam = 1; cam <= 2; ++cam)
+      for (int mc = 0; mc < n_macrocells; ++mc) {
+        const Force16 f = force16_of(b.top(), cam, mc);
+        *f.val = value(cam, mc);
+        *f.en = 0xffff;
+        *f.net = *f.val;
+      }
+    b.idle(2);
+    for (int cam = 1; cam <= 2; ++cam)
+      for (int mc = 0; mc < n_macrocells; ++mc) *force16_of(b.top(), cam, mc).en = 0;
+    b.idle(20);
+    for (int cam = 1; cam <= 2; ++cam)
+      for (int mc = 0; mc < n_macrocells; ++mc)
+        r.expect_eq(b.read(cam == 1 ? regs::mc_m1::addr_of(mc) : regs::mc_m2::addr_of(mc)),
+                    value(cam, mc),
+                    "MC_M" + std::to_string(cam) + " " + std::to_string(mc) + " preloaded");
+  }
+  // With every counter non-zero: the addresses that hold nothing read 0 (no group decode
+  // aliases them onto a register).
+  std::vector<bool> mapped(1u << regs::addr_bits, false);
+  for (const regs::Register& g : regs::registers)
+    for (std::uint32_t i = 0; i < g.count; ++i) mapped[g.addr + i] = true;
+  for (std::uint32_t a = 0; a < mapped.size(); ++a)
+    if (!mapped[a]) r.expect_eq(b.read(a), 0u, "unmapped address " + std::to_string(a));
+  // A carry into the top segment below its top value: no saturation there.
+  b.idle(20);
+  Force16 h1 = force16_of(b.top(), 1, f1), h2 = force16_of(b.top(), 2, f2);
+  *h1.val = 0x01f8;
+  *h2.val = 0x7ef8;
+  *h1.en = *h2.en = 0xffff;
+  *h1.net = *h1.val;
+  *h2.net = *h2.val;
+  b.idle(2);
+  *h1.en = *h2.en = 0;
+  b.idle(20);
+  for (int e = 0; e < 20; ++e) {
+    b.cycle(lines(true, cell(f1)), lines(true, cell(f2)));
+    b.idle(period - 1);
+  }
+  b.idle(40);
+  r.expect_eq(b.read(regs::mc_m1::addr_of(f1)), 0x01f8u + 20, "MC_M1 past a segment");
+  r.expect_eq(b.read(regs::mc_m2::addr_of(f2)), 0x7ef8u + 20, "MC_M2 past a segment");
   r.lockstep();
 }
 
