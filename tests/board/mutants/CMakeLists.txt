@@ -90,7 +90,7 @@ target_compile_definitions(test_board_mutants PRIVATE
 topo_warnings(test_board_mutants)
 gtest_discover_tests(test_board_mutants TEST_PREFIX "board_mutants." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS board)
-# Same seed, same list: drawn again into another folder, the same records and netlist.
+# Same seed, same list: drawn again into another folder, the same records.
 add_test(NAME board_mutants_list_reproducible
   COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
     -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/redrawn

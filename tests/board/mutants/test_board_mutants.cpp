@@ -3,7 +3,9 @@
 // them), and the equivalence check both ways.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -39,17 +41,34 @@ TEST(BoardMutants, UnmutatedBoardPassesEveryCheck) {
   EXPECT_GT(r.cycles, 300000);
 }
 
-// The first mutant of each module and kind: killed (the full run, topo-mutants, runs them all).
+// Mutants of every module, each killed by a different check (found by the full run; named by
+// their records, so that a changed list shows here rather than testing other mutants).
 TEST(BoardMutants, KnownMutantsAreKilled) {
-  std::set<std::string> seen;
-  int run = 0;
-  for (const bm::BoardMutant& m : bm::board_mutants()) {
-    if (!seen.insert(m.module + " " + m.kind).second) continue;
-    const bm::MutantResult r = bm::run_board_mutant(m.id);
-    EXPECT_TRUE(r.killed) << m.id << " " << m.module << " " << m.kind << " " << m.signal;
-    ++run;
+  struct Known {
+    const char* module;
+    const char* kind;
+    const char* signal;
+    const char* check;
+  };
+  const Known known[] = {
+      {"topo_veto_board", "inv", "regs_mc_m1_table[297]", "registers"},
+      {"topo_veto_board_counter_w16", "cnot0", "seg_q[12]", "registers"},
+      {"topo_ddr_in_w20", "cnot1", "q_fall_o[17]", "trigger_path"},
+      {"topo_veto_board", "inv", "g_mc[4].m2_hit_q[0]", "ddr_edges"},
+      {"topo_veto_board_counter_w32", "const0", "seg_q[18]", "counters_wide"},
+      {"topo_veto_board", "cnot0", "last_m2_d_q[10]", "clear_during_traffic"},
+  };
+  for (const Known& k : known) {
+    const auto& list = bm::board_mutants();
+    const auto it = std::find_if(list.begin(), list.end(), [&](const bm::BoardMutant& m) {
+      return m.module == k.module && m.kind == k.kind && m.signal == k.signal;
+    });
+    ASSERT_NE(it, list.end()) << k.module << " " << k.kind << " " << k.signal
+                              << " is not in the list any more: the list changed, pick others";
+    const bm::MutantResult r = bm::run_board_mutant(it->id);
+    EXPECT_TRUE(r.killed) << it->id << " " << k.signal;
+    EXPECT_EQ(r.check, k.check) << it->id << " " << k.signal << ": " << r.detail;
   }
-  EXPECT_GE(run, 16);
 }
 
 // A mutant that sets a constant bit to its own value (the netlist: `_n_ = <enable> ? 1'h0 :
