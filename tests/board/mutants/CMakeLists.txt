@@ -89,7 +89,16 @@ target_compile_definitions(test_board_mutants PRIVATE
   TOPO_BOARD_MUTANTS_NETLIST="${TOPO_BOARD_MUTANTS_NETLIST}")
 topo_warnings(test_board_mutants)
 gtest_discover_tests(test_board_mutants TEST_PREFIX "board_mutants." DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS board)
+  TEST_FILTER "-*Equivalence*" PROPERTIES LABELS board)
+# The equivalence check both ways runs Yosys on the whole board twice (minutes on this machine):
+# not in the default suite; -DTOPO_BOARD_MUTANTS_EQUIV_TEST=ON adds it (label mutants_equiv).
+option(TOPO_BOARD_MUTANTS_EQUIV_TEST "Test the board mutants' equivalence check (slow)" OFF)
+if(TOPO_BOARD_MUTANTS_EQUIV_TEST)
+  add_test(NAME board_mutants_equivalence COMMAND test_board_mutants
+    --gtest_filter=*Equivalence*)
+  set_tests_properties(board_mutants_equivalence PROPERTIES LABELS "board;mutants_equiv"
+    TIMEOUT 3600)
+endif()
 # Same seed, same list: drawn again into another folder, the same records.
 add_test(NAME board_mutants_list_reproducible
   COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}

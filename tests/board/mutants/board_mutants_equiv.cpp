@@ -8,18 +8,21 @@
 //   - two copies, gold with mutsel tied to 0 and gate to the id; clk2fflogic, so that the DDR
 //     register's falling-edge flip-flops sample between the rising edges (the clock a free
 //     input);
-//   - a miter of the two from power-up (every register 0, as in Verilator and on the iCE40) with
-//     rst_ni low in the first step, the copies' identical logic merged (opt_merge -share_all):
-//     sat -tempinduct proves the outputs equal in every step (induction: "equivalent"), or finds
-//     a counterexample ("undetected": which output, which step, the trace), or neither within
-//     the bound ("unknown").
+//   - equivalence: equiv_make matches the two copies' nets by name (all of them: the netlist is
+//     the same), equiv_induct proves the matched nets equal in every state reachable from equal
+//     states (both copies power up alike), by induction. A net that differs (the mutated net
+//     itself, where its difference is masked downstream) is left out of the matching and the
+//     proof repeated, until every matched net is proven; the mutant is equivalent when no
+//     output of the board (or input of the core) was left out;
+//   - otherwise a bounded miter (miter -equiv, sat -seq) from power-up (every register 0, as in
+//     Verilator and the iCE40) with rst_ni low in the first step, whose counterexample names the
+//     output that differs and the step: undetected; no counterexample within the bound: unknown.
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -62,56 +65,106 @@ std::string prepare(int id) {
   return s.str();
 }
 
+// The board's outputs after the cut: its ports and the core's inputs.
+bool is_output(const std::string& name) {
+  return name == "veto_o" || name == "reg_rdata_o" ||
+         (name.rfind("u_core.", 0) == 0 && name.size() > 2 && name.substr(name.size() - 2) == "_i");
+}
+
 }  // namespace
 
 EquivResult prove_board_mutant_equivalent(int id, int depth) {
   if (id < 1 || id > static_cast<int>(board_mutants().size()))
     throw std::out_of_range("board mutant " + std::to_string(id) + ": ids are 1.." +
                             std::to_string(board_mutants().size()));
-  if (depth <= 0) depth = 24;
+  if (depth <= 0) depth = 40;
   const fs::path work = fs::path(TOPO_BOARD_MUTANTS_WORK) / std::to_string(id);
   fs::create_directories(work);
   EquivResult res;
-  const fs::path script = work / "equiv.ys";
-  const fs::path log = work / "equiv.log";
+
+  // Left out of the matching from the start: the selector and every mutant's enable (the
+  // comparisons of mutsel, `assign _N_ = mutsel == W'hK;`), which differ by construction.
+  std::set<std::string> left_out = {"mutsel"};
+  {
+    const std::string netlist = read_file(TOPO_BOARD_MUTANTS_NETLIST);
+    const std::regex enable(R"(assign (\S+) = mutsel == )");
+    for (std::sregex_iterator it(netlist.begin(), netlist.end(), enable), end; it != end; ++it)
+      left_out.insert((*it)[1].str());
+    if (left_out.size() < 2) throw std::runtime_error("no mutant enables in the netlist");
+  }
+  const std::regex unproven_re(R"(Unproven \$equiv \S+ \\(\S+)_gold)");
+  const std::regex counts_re(R"(Of those cells (\d+) are proven and (\d+) are unproven)");
+  for (int round = 0; round < 6; ++round) {
+    const fs::path bl = work / "blacklist.txt";
+    {
+      std::ofstream out(bl);
+      for (const std::string& n : left_out) out << n << '\n';
+    }
+    const fs::path script = work / ("induct" + std::to_string(round) + ".ys");
+    const fs::path log = work / ("induct" + std::to_string(round) + ".log");
+    {
+      std::ofstream out(script);
+      out << prepare(id) << "equiv_make -blacklist " << bl.string() << " gold gate equiv\n"
+          << "hierarchy -top equiv\nequiv_simple\nequiv_induct -seq 1\ntee -o " << (work / "status.txt").string()
+          << " equiv_status\n";
+    }
+    res.log = log.string();
+    if (run_yosys(script, log) != 0)
+      throw std::runtime_error("yosys failed on " + script.string() + ", see " + log.string());
+    const std::string status = read_file(work / "status.txt");
+    std::smatch m;
+    if (!std::regex_search(status, m, counts_re))
+      throw std::runtime_error("no equiv_status summary in " + (work / "status.txt").string());
+    if (std::stoul(m[2].str()) == 0) {
+      bool output_left_out = false;
+      for (const std::string& n : left_out) output_left_out |= is_output(n);
+      if (!output_left_out) {
+        res.verdict = EquivResult::Verdict::equivalent;
+        res.method = "induction";
+        res.detail = std::to_string(left_out.size() - 1) + " nets left out of the matching";
+        return res;
+      }
+      break;
+    }
+    std::size_t before = left_out.size();
+    bool output = false;
+    for (std::sregex_iterator it(status.begin(), status.end(), unproven_re), end; it != end; ++it) {
+      left_out.insert((*it)[1].str());
+      output |= is_output((*it)[1].str());
+    }
+    if (output || left_out.size() == before) break;
+  }
+
+  // A bounded search for the difference, from power-up through a reset.
+  const fs::path script = work / "bmc.ys";
+  const fs::path log = work / "bmc.log";
   {
     std::ofstream out(script);
-    // opt_merge -share_all merges the two copies' identical logic: what is left twice is the
-    // mutation's cone, which is what the induction has to relate.
     out << prepare(id) << "miter -equiv -flatten -make_outputs -ignore_gold_x gold gate miter\n"
-        << "hierarchy -top miter\nopt -fast\nopt_merge -share_all\nopt_clean\n"
-        << "sat -tempinduct -prove trigger 0 -set-init-zero -set-at 1 in_rst_ni 0 -seq 1 "
-        << "-maxsteps " << depth << " -show-outputs -dump_vcd "
-        << (work / "counterexample.vcd").string() << " miter\n";
+        << "hierarchy -top miter\n"
+        << "sat -seq " << depth << " -prove trigger 0 -set-init-zero -set-at 1 in_rst_ni 0 "
+        << "-show-outputs -dump_vcd " << (work / "counterexample.vcd").string() << " miter\n";
   }
   res.log = log.string();
   run_yosys(script, log);
   const std::string text = read_file(log);
-  if (text.find("Induction step proven: SUCCESS!") != std::string::npos) {
-    res.verdict = EquivResult::Verdict::equivalent;
-    res.method = "induction";
+  if (text.find("SAT proof finished - no model found: SUCCESS") != std::string::npos) {
+    res.verdict = EquivResult::Verdict::unknown;
+    res.method = "bounded " + std::to_string(depth);
+    res.detail = "no difference within " + std::to_string(depth) +
+                 " steps (half cycles) from reset, not proven by induction";
     return res;
   }
-  if (text.find("model found") == std::string::npos) {
-    if (text.find("Reached maximum number of time steps") != std::string::npos ||
-        text.find("reached maximum number") != std::string::npos) {
-      res.verdict = EquivResult::Verdict::unknown;
-      res.method = "bounded " + std::to_string(depth);
-      res.detail = "no difference within " + std::to_string(depth) +
-                   " steps (half cycles) from power-up; the induction did not close";
-      return res;
-    }
+  if (text.find("model found") == std::string::npos)
     throw std::runtime_error("yosys failed on " + script.string() + ", see " + log.string());
-  }
   // The first step at which a gold and a gate output differ, from the model's table.
   std::istringstream lines(text);
   std::string line;
-  std::map<std::string, std::map<int, std::string>> values;  // side signal -> step -> value
-  const std::regex row(R"(^\s*(\d+)\s+\\(gold|gate)_(\S+)\s+\S+\s+\S+\s+(\S+)\s*$)");
+  std::map<std::string, std::map<int, std::string>> values;  // signal -> step -> value
+  const std::regex row(R"(^\s*(\d+)\s+\\((gold|gate)_(\S+))\s+\S+\s+\S+\s+(\S+)\s*$)");
   while (std::getline(lines, line)) {
     std::smatch m;
-    if (std::regex_match(line, m, row))
-      values[m[2].str() + " " + m[3].str()][std::stoi(m[1].str())] = m[4].str();
+    if (std::regex_match(line, m, row)) values[m[3].str() + " " + m[4].str()][std::stoi(m[1].str())] = m[5].str();
   }
   int first = -1;
   std::string what;
@@ -130,10 +183,10 @@ EquivResult prove_board_mutant_equivalent(int id, int depth) {
   }
   res.verdict = EquivResult::Verdict::undetected;
   res.method = "bounded " + std::to_string(depth);
-  res.detail = (first < 0 ? std::string("a counterexample")
-                          : "differs at step " + std::to_string(first) +
-                                " (half cycles from power-up, rst_ni low in step 1): " + what) +
-               "; trace " + (work / "counterexample.vcd").string();
+  res.detail = first < 0 ? "counterexample in " + (work / "counterexample.vcd").string()
+                         : "differs at step " + std::to_string(first) + " (half cycles from " +
+                               "power-up, reset in step 1): " + what + "; trace " +
+                               (work / "counterexample.vcd").string();
   return res;
 }
 
