@@ -529,6 +529,17 @@ void check_az_timeout(Run& r) {
     if (stale && stale_from < 0) stale_from = k;
   }
   r.expect(stale_from >= 0 && stale_from - written > per_ms * 9 / 10, "az_stale rose at 1 ms");
+  // STATUS is the one register whose bit is 1 here: no read-multiplexer path carries it to
+  // another address (the counters and captures read the reference's, the rest 0).
+  r.expect_eq(b.read(regs::status::addr), 1u, "STATUS while stale");
+  expect_counters(r, "while stale");
+  {
+    std::vector<bool> mapped(1u << regs::addr_bits, false);
+    for (const regs::Register& g : regs::registers)
+      for (std::uint32_t i = 0; i < g.count; ++i) mapped[g.addr + i] = true;
+    for (std::uint32_t a = 0; a < mapped.size(); ++a)
+      if (!mapped[a]) r.expect_eq(b.read(a), 0u, "unmapped address " + std::to_string(a) + " while stale");
+  }
   r.expect(!coincidence(r, cell(f1), cell(f2)), "vetoed with a stale Az");
   b.write(regs::az::addr, regs::az::encode(az_turn_of_bin(0), 1));
   b.idle(8);
