@@ -77,7 +77,9 @@ EquivResult prove_board_mutant_equivalent(int id, int depth) {
   if (id < 1 || id > static_cast<int>(board_mutants().size()))
     throw std::out_of_range("board mutant " + std::to_string(id) + ": ids are 1.." +
                             std::to_string(board_mutants().size()));
-  if (depth <= 0) depth = 40;
+  // The bounded search holds both copies of the whole board per step (about 0.5 GB a step:
+  // 40 steps ran out of 24 GB); 24 steps (12 cycles) reach a read after the reset.
+  if (depth <= 0) depth = 24;
   const fs::path work = fs::path(TOPO_BOARD_MUTANTS_WORK) / std::to_string(id);
   fs::create_directories(work);
   EquivResult res;
