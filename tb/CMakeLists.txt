@@ -82,7 +82,7 @@ target_link_libraries(topo_core_mutation PUBLIC topo_rtl_models PRIVATE topo_mut
 topo_warnings(topo_core_mutation)
 
 add_executable(topo-mutants src/topo_mutants.cpp)
-target_link_libraries(topo-mutants PRIVATE topo_core_mutation Boost::program_options)
+target_link_libraries(topo-mutants PRIVATE topo_core_mutation topo_board_mutants Boost::program_options)
 find_program(YOSYS_BIN yosys REQUIRED)
 target_compile_definitions(topo-mutants PRIVATE TOPO_YOSYS="${YOSYS_BIN}")
 topo_warnings(topo-mutants)

@@ -30,6 +30,7 @@
 #include "topo/cli.hpp"
 #include "topo/tables.hpp"
 #include "topo/timing_contract.hpp"
+#include "board_mutants.hpp"  // tests/board/mutants: the board's Yosys mutants
 #include "topo_tb/core_mutants.hpp"
 
 namespace po = boost::program_options;
@@ -55,7 +56,9 @@ struct Target {
   std::function<Equivalence(int)> prove;
   std::vector<std::string> checks;
 
-  std::string label() const { return module + " " + std::to_string(clock_mhz) + " MHz"; }
+  std::string label() const {
+    return module == "board" ? std::string("board") : module + " " + std::to_string(clock_mhz) + " MHz";
+  }
 };
 
 enum class Status { killed, equivalent, undetected, known };
@@ -442,6 +445,32 @@ Options parse(int argc, char** argv, bool& help) {
   return o;
 }
 
+// The board's mutants (tests/board/mutants/board_mutants.hpp): Yosys's draw over the board's
+// hand-written Verilog, run by the board bench's checks around the 200 MHz core.
+Target board_target() {
+  namespace bm = topo::board_mutants;
+  Target t;
+  t.module = "board";
+  t.clock_mhz = 200;
+  for (const bm::BoardMutant& m : bm::board_mutants())
+    t.mutants.push_back({m.id, m.kind, m.module + " " + m.signal, "Yosys mutate -mode " + m.kind});
+  t.run = [](int id) {
+    const bm::MutantResult r = bm::run_board_mutant(id);
+    return MutantVerdict{r.killed, r.check, r.detail, r.cycles};
+  };
+  t.prove = [](int id) {
+    // The board's proof works on the whole board twice and takes gigabytes: one at a time.
+    static std::mutex one_at_a_time;
+    std::lock_guard<std::mutex> lock(one_at_a_time);
+    const bm::EquivResult e = bm::prove_board_mutant_equivalent(id);
+    return Equivalence{e.verdict == bm::EquivResult::Verdict::equivalent,
+                       std::string(bm::to_string(e.verdict)) + " (" + e.method + "): " + e.detail +
+                           " (Yosys log " + e.log + ")"};
+  };
+  t.checks = bm::board_checks();
+  return t;
+}
+
 int run(const Options& o) {
   if (!o.known_survivors.empty()) read_known_survivors(o.known_survivors);  // a bad file stops here
   const topo::Tables tables = topo::load_tables(topo::TableFiles::project_defaults());
@@ -457,8 +486,7 @@ int run(const Options& o) {
                          [&r, &o, work](int id) { return prove_core(r, id, o.equivalence_steps, work); },
                          r.checks()});
     }
-  if (o.module == "board")
-    throw std::runtime_error("--module board: the board's mutants are not built into this tool");
+  if (o.module != "core") targets.push_back(board_target());
 
   if (o.list) {
     std::cout << "module\tclock_mhz\tid\tkind\tsignal\tchange\n";

@@ -51,10 +51,13 @@ target_link_libraries(test_topo_mutants_cli PRIVATE topo_test_run_tool)
 add_dependencies(test_topo_mutants_cli topo-mutants topo-rtlgen)
 
 # The mutation run's sample in the default suite: a fixed, seeded sample over the core's logic,
-# its ROM bits and the board, each mutant killed or proven equivalent (topo-mutants exits 1
-# otherwise, listing the undetected ones).
+# its ROM bits and the board. Every mutant must be killed, or be a reviewed known survivor
+# (mutants_known_survivors.txt, with why); a new survivor, or a listed one that is now killed,
+# fails. The equivalence proofs take minutes each, so the sample runs without them (the full
+# run, target mutation-run, has them).
 add_test(NAME mutants_sample
-  COMMAND topo-mutants --sample 150 --seed 1 --jobs 2 --quiet
+  COMMAND topo-mutants --sample 150 --seed 1 --jobs 2 --quiet --no-equivalence
+          --known-survivors "${CMAKE_CURRENT_SOURCE_DIR}/mutants_known_survivors.txt"
           --json "${CMAKE_CURRENT_BINARY_DIR}/mutants_sample.json")
 set_tests_properties(mutants_sample PROPERTIES LABELS mutants COST 300 TIMEOUT 900)
 

@@ -192,10 +192,20 @@ void check_registers(Run& r) {
       b.write(g.addr, v);
       written.push_back({&g, v});
     }
+    // STATUS shows a DELAY in force above the contract's limit (delay_out_of_contract).
+    std::uint32_t delay_written = regs::delay::reset;
+    for (const auto& [g, v] : written)
+      if (g->addr == regs::delay::addr) delay_written = v;
+    const auto limit = static_cast<std::uint32_t>(Board200::max_contract_delay_cycles);
+    const bool out_of_contract = regs::delay::m1_delay.decode(delay_written) > limit ||
+                                 regs::delay::m2_delay.decode(delay_written) > limit;
     for (const auto& [g, v] : written) {
-      const std::uint32_t want = g->access == regs::Access::rw   ? v & g->bits
-                                 : g->access == regs::Access::wo ? 0
-                                                                 : g->reset;
+      const std::uint32_t want =
+          g->access == regs::Access::rw   ? v & g->bits
+          : g->access == regs::Access::wo ? 0
+          : g->addr == regs::status::addr
+              ? regs::status::delay_out_of_contract.encode(out_of_contract ? 1u : 0u)
+              : g->reset;
       r.expect_eq(b.read(g->addr), want, std::string(g->name) + " round " + std::to_string(round));
     }
   }
@@ -298,9 +308,11 @@ void check_trigger_path(Run& r) {
       set(b, addr, 0);
     }
   }
-  // Delays: the veto later by the later line's delay; every delay bit of both cameras.
+  // Delays: the veto later by the later line's delay; every delay bit of both cameras, within
+  // the contract (a larger delay fails open: the largest is the contract's limit).
   std::vector<std::int64_t> after;
-  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{0, 0}, {7, 7}, {15, 0}, {0, 11},
+  const auto limit = static_cast<unsigned>(Board200::max_contract_delay_cycles);
+  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{0, 0}, {7, 7}, {limit, 0}, {0, 11},
                                {8, 0}, {0, 4}, {1, 0}, {0, 2}}) {
     set(b, regs::delay::addr, regs::delay::encode(d1, d2));
     const std::int64_t start = b.cycles();
@@ -311,9 +323,9 @@ void check_trigger_path(Run& r) {
   }
   for (std::size_t i = 1; i < after.size(); ++i)
     r.expect_eq(after[i], after[0], "veto time with delays, case " + std::to_string(i));
-  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{15, 0}, {0, 15}}) {
+  for (const auto& [d1, d2] : {std::pair<unsigned, unsigned>{limit, 0}, {0, limit}}) {
     set(b, regs::delay::addr, regs::delay::encode(d1, d2));
-    r.expect(coincidence(r, cell(f1), cell(f2), 16) == (d2 != 15), "MAGIC-II 16 cycles later");
+    r.expect(coincidence(r, cell(f1), cell(f2), 16) == (d2 != limit), "MAGIC-II 16 cycles later");
   }
   r.lockstep();
 }
