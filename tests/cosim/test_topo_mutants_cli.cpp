@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -89,8 +90,42 @@ TEST_F(TopoMutantsCli, TheNamedMutantsAreKilled) {
 
 TEST_F(TopoMutantsCli, ARomBitAndAResetValueAreKilled) {
   expect_killed_by("\trom_bit\tselection_rom[", "");
-  // m2_sync0's reset value shows only in a pair right after a reset.
-  expect_killed_by("\treset_value\tm2_sync0_q\treset value bit 14 ", "pairs");
+  // The veto line's reset value shows from the first step.
+  expect_killed_by("\treset_value\tveto_q\t", "");
+}
+
+TEST_F(TopoMutantsCli, AListedSurvivorThatIsKilledFailsTheRun) {
+  const int id = first_id("\tnamed\thit_gate\t");
+  ASSERT_GT(id, 0);
+  const ToolRun list = run("--list --module core --clock-mhz 200");
+  std::istringstream lines(list.out);
+  std::string line;
+  for (std::getline(lines, line); std::getline(lines, line);)
+    if (line.find("\t" + std::to_string(id) + "\t") != std::string::npos) break;
+  // The list line without its id, and a reason.
+  std::string fields[6];
+  std::istringstream f(line);
+  for (std::string& x : fields) std::getline(f, x, '\t');
+  {
+    std::ofstream known(dir / "known.txt");
+    known << "# a comment\n" << fields[0] << "\t" << fields[1] << "\t" << fields[3] << "\t"
+          << fields[4] << "\t" << fields[5] << "\tlisted by the test\n";
+  }
+  const ToolRun r = run("--module core --clock-mhz 200 --id " + std::to_string(id) +
+                        " --no-equivalence --known-survivors known.txt");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("known.txt:2: listed as a survivor, but it was killed"), std::string::npos)
+      << r.err;
+  {
+    std::ofstream bad(dir / "bad.txt");
+    bad << "core\t200\tnamed\n";
+  }
+  const ToolRun b = run("--module core --clock-mhz 200 --id " + std::to_string(id) +
+                        " --known-survivors bad.txt");
+  EXPECT_EQ(b.status, 1);
+  EXPECT_NE(b.err.find("bad.txt:1: expected module, clock, kind, signal, change and why"),
+            std::string::npos)
+      << b.err;
 }
 
 }  // namespace
