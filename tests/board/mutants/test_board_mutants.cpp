@@ -51,12 +51,12 @@ TEST(BoardMutants, KnownMutantsAreKilled) {
     const char* check;
   };
   const Known known[] = {
-      {"topo_veto_board", "inv", "regs_mc_m1_table[297]", "registers"},
-      {"topo_veto_board_counter_w16", "cnot0", "seg_q[12]", "registers"},
-      {"topo_ddr_in_w20", "cnot1", "q_fall_o[17]", "trigger_path"},
-      {"topo_veto_board", "inv", "g_mc[4].m2_hit_q[0]", "ddr_edges"},
-      {"topo_veto_board_counter_w32", "const0", "seg_q[18]", "counters_wide"},
-      {"topo_veto_board", "cnot0", "last_m2_d_q[10]", "clear_during_traffic"},
+      {"topo_veto_board", "const0", "lo_sel_b[3]", "registers"},
+      {"topo_veto_board_counter_w32", "const1", "seg_d[10]", "registers"},
+      {"topo_ddr_in_w20", "cnot0", "q_rise_o[16]", "trigger_path"},
+      {"topo_veto_board_counter_w16", "const0", "inc_i[0]", "ddr_edges"},
+      {"topo_veto_board_counter_w32", "const0", "full_d[2]", "counters_wide"},
+      {"topo_veto_board", "const0", "az_wr_p_q[0]", "az_timeout"},
   };
   for (const Known& k : known) {
     const auto& list = bm::board_mutants();
