@@ -19,7 +19,6 @@
 #include <map>
 #include <mutex>
 #include <random>
-#include <set>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -54,7 +53,6 @@ struct Target {
   std::vector<MutantRecord> mutants;
   std::function<MutantVerdict(int)> run;
   std::function<Equivalence(int)> prove;
-  std::vector<std::string> checks;
 
   std::string label() const {
     return module == "board" ? std::string("board") : module + " " + std::to_string(clock_mhz) + " MHz";
@@ -92,7 +90,6 @@ struct KnownSurvivor {
   std::string key;
   std::string why;
   int line = 0;
-  bool seen = false;
 };
 
 std::string survivor_key(const std::string& module, int clock_mhz, const MutantRecord& m) {
@@ -115,7 +112,7 @@ std::map<std::string, KnownSurvivor> read_known_survivors(const std::string& pat
       throw std::runtime_error(path + ":" + std::to_string(n) +
                                ": expected module, clock, kind, signal, change and why, tab-separated");
     const std::string key = fields[0] + "\t" + fields[1] + "\t" + fields[2] + "\t" + fields[3] + "\t" + fields[4];
-    if (!known.emplace(key, KnownSurvivor{key, fields[5], n, false}).second)
+    if (!known.emplace(key, KnownSurvivor{key, fields[5], n}).second)
       throw std::runtime_error(path + ":" + std::to_string(n) + ": listed twice");
   }
   return known;
@@ -467,7 +464,6 @@ Target board_target() {
                        std::string(bm::to_string(e.verdict)) + " (" + e.method + "): " + e.detail +
                            " (Yosys log " + e.log + ")"};
   };
-  t.checks = bm::board_checks();
   return t;
 }
 
@@ -483,8 +479,7 @@ int run(const Options& o) {
       core_runs.push_back(topo::tb::core_mutation_run(mhz, tables));
       const topo::tb::CoreMutationRun& r = *core_runs.back();
       targets.push_back({"core", mhz, r.mutants(), [&r](int id) { return r.run(id); },
-                         [&r, &o, work](int id) { return prove_core(r, id, o.equivalence_steps, work); },
-                         r.checks()});
+                         [&r, &o, work](int id) { return prove_core(r, id, o.equivalence_steps, work); }});
     }
   if (o.module != "core") targets.push_back(board_target());
 
@@ -566,13 +561,10 @@ int run(const Options& o) {
   int stale = 0;
   if (!o.known_survivors.empty()) {
     std::map<std::string, KnownSurvivor> known = read_known_survivors(o.known_survivors);
-    std::set<std::string> run_keys;
     for (Outcome& x : outcomes) {
       const std::string key = survivor_key(x.target->module, x.target->clock_mhz, *x.mutant);
-      run_keys.insert(key);
       const auto k = known.find(key);
       if (k == known.end()) continue;
-      k->second.seen = true;
       if (x.status == Status::undetected) {
         x.status = Status::known;
         x.detail = k->second.why;

@@ -39,13 +39,8 @@ class CoreMutationRun {
   virtual const std::vector<MutantRecord>& mutants() const = 0;
   // id 0 is the unmutated core: it must survive every check, or the checks are wrong.
   virtual MutantVerdict run(int id) const = 0;
-  // The names of the stimuli, in the order every mutant runs them.
-  virtual std::vector<std::string> checks() const = 0;
-  // The Verilog of mutant `id` alone (0: the core), as topo-rtlgen --mutate-id writes it,
-  // under the module name `module`, for the equivalence check.
-  virtual std::string mutant_verilog(int id, const std::string& module) const = 0;
   // The equivalence miter of the core and mutant `id` (hls/gen/mutants.hpp miter_netlist) as
-  // Verilog, module `miter`: the core's inputs, one output differ_o.
+  // Verilog, module `miter`: the core's inputs, the outputs differ_o and converged_o.
   virtual std::string miter_verilog(int id) const = 0;
 };
 

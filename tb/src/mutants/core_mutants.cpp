@@ -101,14 +101,6 @@ class CoreRun final : public CoreMutationRun {
   int clock_mhz() const override { return MHz; }
   const std::vector<MutantRecord>& mutants() const override { return records_; }
 
-  std::vector<std::string> checks() const override {
-    std::vector<std::string> names;
-    names.push_back(scenarios_[0].name);
-    names.push_back("pairs");
-    for (std::size_t i = 1; i < scenarios_.size(); ++i) names.push_back(scenarios_[i].name);
-    return names;
-  }
-
   MutantVerdict run(int id) const override {
     const hls::MutantInputs selected =
         id == 0 ? hls::MutantInputs{} : hls::mutant_inputs(net_, list_.at(id - 1));
@@ -126,11 +118,6 @@ class CoreRun final : public CoreMutationRun {
     for (std::size_t i = 1; i < scenarios_.size(); ++i)
       if (scenario(scenarios_[i])) return verdict;
     return verdict;
-  }
-
-  std::string mutant_verilog(int id, const std::string& module) const override {
-    const hls::Netlist net = id == 0 ? net_ : hls::apply_core_mutant(net_, list_.at(id - 1));
-    return hls::write_verilog(net, {module, {}, "board clock"});
   }
 
   std::string miter_verilog(int id) const override {
