@@ -32,7 +32,8 @@ add_dependencies(topo_kernel topo_rom_data)
 
 # Netlist recording, the Verilog writer (with the instantiation include) and the netlist
 # interpreter.
-add_library(topo_netlist STATIC gen/netlist.cpp gen/verilog.cpp gen/instance.cpp gen/interpret.cpp)
+add_library(topo_netlist STATIC gen/netlist.cpp gen/constant_bits.cpp gen/verilog.cpp gen/instance.cpp
+  gen/interpret.cpp)
 target_include_directories(topo_netlist PUBLIC include gen)
 target_link_libraries(topo_netlist PUBLIC topo_kernel)
 topo_warnings(topo_netlist)

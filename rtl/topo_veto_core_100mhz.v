@@ -3,14 +3,14 @@
 // Timing (sim/TIMING.md): window 1, busy 10, coincidence +-9, veto hold 10 cycles at 100 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 2, busy 20, coincidence +-18 samples; core front latency 1 cycles (after the DDR input register)
 // Pipeline: front latency 2, decision stages 2, table control stages 6, max delay 15 cycles
-// Size: 141 registers, 1470 flip-flops
+// Size: 141 registers, 1193 flip-flops
 // Inputs (SHA-256):
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
 //   c2d80d3834ce7005b1ae478442b52cd06f9719ee4e37f8554f2b5b54e477a89a  BoardConfig<100> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_100mhz.v without this header:
-//   2b6778baf9ac5c475950f505c0d43914243a2e38e7b2be6339ee928852db5214
+//   6b513d3a8d6f644cb608b469d11cbbfdaec98a4ee610037cd015bd8e5d22cf72
 
 /* verilator lint_off MULTITOP */
 module topo_veto_core_100mhz (
@@ -351,25 +351,25 @@ module topo_veto_core_100mhz (
   wire         ring_selected1_d;
   reg  [11:0]  table_one_hot_q;      // selection table, one-hot (bit t - 1: table t; none: table 0) (no reset) (loads when lookup_load_q)
   reg  [3:0]   table_index_q;        // selection table in use (Az bin or ring) (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row0_q;         // MAGIC-II cells accepted with MAGIC-I cell 0 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row1_q;         // MAGIC-II cells accepted with MAGIC-I cell 1 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row2_q;         // MAGIC-II cells accepted with MAGIC-I cell 2 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row3_q;         // MAGIC-II cells accepted with MAGIC-I cell 3 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row4_q;         // MAGIC-II cells accepted with MAGIC-I cell 4 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row5_q;         // MAGIC-II cells accepted with MAGIC-I cell 5 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row6_q;         // MAGIC-II cells accepted with MAGIC-I cell 6 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row7_q;         // MAGIC-II cells accepted with MAGIC-I cell 7 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row8_q;         // MAGIC-II cells accepted with MAGIC-I cell 8 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row9_q;         // MAGIC-II cells accepted with MAGIC-I cell 9 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row10_q;        // MAGIC-II cells accepted with MAGIC-I cell 10 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row11_q;        // MAGIC-II cells accepted with MAGIC-I cell 11 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row12_q;        // MAGIC-II cells accepted with MAGIC-I cell 12 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row13_q;        // MAGIC-II cells accepted with MAGIC-I cell 13 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row14_q;        // MAGIC-II cells accepted with MAGIC-I cell 14 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row15_q;        // MAGIC-II cells accepted with MAGIC-I cell 15 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row16_q;        // MAGIC-II cells accepted with MAGIC-I cell 16 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row17_q;        // MAGIC-II cells accepted with MAGIC-I cell 17 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row18_q;        // MAGIC-II cells accepted with MAGIC-I cell 18 (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row0_q;         // MAGIC-II cells accepted with MAGIC-I cell 0 (bits 6:1 of 19; bit 0 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row1_q;         // MAGIC-II cells accepted with MAGIC-I cell 1 (bits 18, 8:6, 2, 0 of 19; bit 1 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row2_q;         // MAGIC-II cells accepted with MAGIC-I cell 2 (bits 10:8, 3, 1:0 of 19; bit 2 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row3_q;         // MAGIC-II cells accepted with MAGIC-I cell 3 (bits 12:10, 4, 2, 0 of 19; bit 3 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row4_q;         // MAGIC-II cells accepted with MAGIC-I cell 4 (bits 14:12, 5, 3, 0 of 19; bit 4 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row5_q;         // MAGIC-II cells accepted with MAGIC-I cell 5 (bits 16:14, 6, 4, 0 of 19; bit 5 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row6_q;         // MAGIC-II cells accepted with MAGIC-I cell 6 (bits 18:16, 5, 1:0 of 19; bit 6 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row7_q;         // MAGIC-II cells accepted with MAGIC-I cell 7 (bits 18, 8, 1 of 19; bit 7 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row8_q;         // MAGIC-II cells accepted with MAGIC-I cell 8 (bits 9, 7, 2:1 of 19; bit 8 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row9_q;         // MAGIC-II cells accepted with MAGIC-I cell 9 (bits 10, 8, 2 of 19; bit 9 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row10_q;        // MAGIC-II cells accepted with MAGIC-I cell 10 (bits 11, 9, 3:2 of 19; bit 10 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row11_q;        // MAGIC-II cells accepted with MAGIC-I cell 11 (bits 12, 10, 3 of 19; bit 11 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row12_q;        // MAGIC-II cells accepted with MAGIC-I cell 12 (bits 13, 11, 4:3 of 19; bit 12 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row13_q;        // MAGIC-II cells accepted with MAGIC-I cell 13 (bits 14, 12, 4 of 19; bit 13 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row14_q;        // MAGIC-II cells accepted with MAGIC-I cell 14 (bits 15, 13, 5:4 of 19; bit 14 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row15_q;        // MAGIC-II cells accepted with MAGIC-I cell 15 (bits 16, 14, 5 of 19; bit 15 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row16_q;        // MAGIC-II cells accepted with MAGIC-I cell 16 (bits 17, 15, 6:5 of 19; bit 16 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row17_q;        // MAGIC-II cells accepted with MAGIC-I cell 17 (bits 18, 16, 6 of 19; bit 17 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row18_q;        // MAGIC-II cells accepted with MAGIC-I cell 18 (bits 17, 7:6, 1 of 19; bit 18 always 1, the others always 0) (no reset) (loads when lookup_load_q)
   reg          tables_decide2_q;     // controls let the tables decide (mode 0/1, Az valid), stage 2
   wire         tables_decide2_d;
   reg          tables_decide3_q;     // controls let the tables decide (mode 0/1, Az valid), stage 3
@@ -566,114 +566,114 @@ module topo_veto_core_100mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t236 = az_turn_i[15:8];
-  wire [7:0] t237 = az_turn_i[7:0];
-  wire t243 = ctrl_az_high0_q[0];
-  wire t244 = ctrl_az_high0_q[1];
-  wire t245 = ctrl_az_high0_q[2];
-  wire t247 = ctrl_az_high0_q[3];
-  wire t249 = ctrl_az_high0_q[4];
-  wire t251 = ctrl_az_high0_q[5];
-  wire t252 = ((t244 & t245 & t247) | t249 | t251);
-  wire t253 = ctrl_az_high0_q[6];
-  wire t254 = (t252 | t253);
-  wire t255 = ctrl_az_high0_q[7];
-  wire t263 = ctrl_az_low_q[0];
-  wire t264 = ctrl_az_low_q[1];
-  wire t266 = ctrl_az_low_q[2];
-  wire t268 = ctrl_az_low_q[3];
-  wire t270 = ctrl_az_low_q[4];
-  wire t272 = ctrl_az_low_q[5];
-  wire t274 = ctrl_az_low_q[6];
-  wire t276 = ctrl_az_low_q[7];
-  wire t277 = (((t263 & t264) | t266 | t268 | t270 | t272 | t274) & t276);
-  wire t283 = (t251 & (t249 | t247 | t245 | (t243 & t244)));
-  wire t284 = (t253 | t283);
-  wire t299 = (t276 & t274 & (t272 | (t270 & t268 & (t266 | t263 | t264))));
-  wire t306 = (t251 & t249 & t247 & (t245 | t243 | t244));
-  wire t307 = (t253 | t306);
-  wire t321 = (t276 | t274 | (t272 & (t270 | (t268 & t264 & t266))));
-  wire t324 = (t252 & t253);
-  wire t335 = (t253 & t283);
-  wire t346 = (t253 & t306);
-  wire t420 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t632 = {~ctrl_m1_mask_q, 1'd1};
-  wire t648 = ctrl_m1_delay_one_hot_q[2];
-  wire [39:0] m1_lines_used = ({t632, t632} & (ctrl_m1_delay_one_hot_q[0] ? m1_sync0_q : m1_delay_out_q));
-  wire t658 = m1_lines_used[0];
-  wire t659 = m1_lines_used[20];
-  wire [18:0] t660 = m1_lines_used[19:1];
-  wire [18:0] t666 = ((~m1_window_fall_q ? 19'h7ffff : 19'h0) & m1_lines_used[39:21]);
-  wire t669 = (m1_free_rise_q & t658 & ~m1_l1_prev_q);
-  wire t672 = (m1_free_fall_q & t659 & ~t658);
-  wire m1_start = (t669 | t672);
-  wire t677 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
-  wire t680 = (m1_busy_left_q == 4'd1);
-  wire t684 = ~t677;
-  wire t688 = (t680 & m1_busy_q & m1_may_pair_q);
-  wire [18:0] m1_pattern = (t666 | t660 | m1_pattern_rise_q | m1_pattern_fall_q);
-  wire [18:0] t699 = (~m1_start ? 19'h7ffff : 19'h0);
-  wire t705 = (m1_window_fall_q | t669);
-  wire [19:0] t716 = {~ctrl_m2_mask_q, 1'd1};
-  wire t730 = ctrl_m2_delay_one_hot_q[2];
-  wire [39:0] m2_lines_used = ({t716, t716} & (ctrl_m2_delay_one_hot_q[0] ? m2_sync0_q : m2_delay_out_q));
-  wire t740 = m2_lines_used[0];
-  wire t741 = m2_lines_used[20];
-  wire [18:0] t742 = m2_lines_used[19:1];
-  wire [18:0] t746 = ((~m2_window_fall_q ? 19'h7ffff : 19'h0) & m2_lines_used[39:21]);
-  wire t749 = (m2_free_rise_q & t740 & ~m2_l1_prev_q);
-  wire t752 = (m2_free_fall_q & t741 & ~t740);
-  wire m2_start = (t749 | t752);
-  wire t757 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
-  wire t760 = (m2_busy_left_q == 4'd1);
-  wire t764 = ~t757;
-  wire t768 = (t760 & m2_busy_q & m2_may_pair_q);
-  wire [18:0] m2_pattern = (t746 | t742 | m2_pattern_rise_q | m2_pattern_fall_q);
-  wire [18:0] t779 = (~m2_start ? 19'h7ffff : 19'h0);
-  wire t785 = (m2_window_fall_q | t749);
-  wire t792 = (t705 & ~t785);
-  wire t794 = ((m1_window_fall_q | ~m2_waiting_fall_only_q) & m2_waiting_q & t792);
-  wire t798 = (t785 & ~t705);
-  wire t800 = ((m2_window_fall_q | ~m1_waiting_fall_only_q) & m1_waiting_q & t798);
-  wire paired = (t800 | (t705 & t785) | t794);
-  wire t803 = ~t794;
-  wire m1_waits = (t792 & t803);
-  wire t805 = ~t800;
-  wire t806 = (m1_waiting_q & t805);
-  wire m1_keeps = (m1_may_pair_q & t806);
-  wire t808 = (m1_may_pair_fall_only_q & t806);
-  wire [18:0] t813 = (t705 ? (t669 ? (t660 | t666) : m1_pattern) : m1_waiting_pattern_q);
-  wire m2_waits = (t798 & t805);
-  wire t815 = (m2_waiting_q & t803);
-  wire m2_keeps = (m2_may_pair_q & t815);
-  wire t817 = (m2_may_pair_fall_only_q & t815);
-  wire [18:0] t822 = (t785 ? (t749 ? (t742 | t746) : m2_pattern) : m2_waiting_pattern_q);
-  wire [18:0] accepted = ((pair_m1_q[18] ? table_row18_q : 19'h0) | (pair_m1_q[16] ? table_row16_q : 19'h0) | (pair_m1_q[17] ? table_row17_q : 19'h0) | (pair_m1_q[0] ? table_row0_q : 19'h0) | (pair_m1_q[1] ? table_row1_q : 19'h0) | (pair_m1_q[2] ? table_row2_q : 19'h0) | (pair_m1_q[3] ? table_row3_q : 19'h0) | (pair_m1_q[4] ? table_row4_q : 19'h0) | (pair_m1_q[5] ? table_row5_q : 19'h0) | (pair_m1_q[6] ? table_row6_q : 19'h0) | (pair_m1_q[7] ? table_row7_q : 19'h0) | (pair_m1_q[8] ? table_row8_q : 19'h0) | (pair_m1_q[9] ? table_row9_q : 19'h0) | (pair_m1_q[10] ? table_row10_q : 19'h0) | (pair_m1_q[11] ? table_row11_q : 19'h0) | (pair_m1_q[12] ? table_row12_q : 19'h0) | (pair_m1_q[13] ? table_row13_q : 19'h0) | (pair_m1_q[14] ? table_row14_q : 19'h0) | (pair_m1_q[15] ? table_row15_q : 19'h0));
-  wire [18:0] t892 = (pair_m2_q & accepted);
-  wire [2:0] hit_parts = {(|t892[18:16]), {(|t892[15:8]), (|t892[7:0])}};
+  wire [7:0] t414 = az_turn_i[15:8];
+  wire [7:0] t415 = az_turn_i[7:0];
+  wire t419 = ctrl_az_high0_q[0];
+  wire t420 = ctrl_az_high0_q[1];
+  wire t421 = ctrl_az_high0_q[2];
+  wire t423 = ctrl_az_high0_q[3];
+  wire t425 = ctrl_az_high0_q[4];
+  wire t427 = ctrl_az_high0_q[5];
+  wire t428 = ((t420 & t421 & t423) | t425 | t427);
+  wire t429 = ctrl_az_high0_q[6];
+  wire t430 = (t428 | t429);
+  wire t431 = ctrl_az_high0_q[7];
+  wire t438 = ctrl_az_low_q[0];
+  wire t439 = ctrl_az_low_q[1];
+  wire t441 = ctrl_az_low_q[2];
+  wire t443 = ctrl_az_low_q[3];
+  wire t445 = ctrl_az_low_q[4];
+  wire t447 = ctrl_az_low_q[5];
+  wire t449 = ctrl_az_low_q[6];
+  wire t451 = ctrl_az_low_q[7];
+  wire t452 = (((t438 & t439) | t441 | t443 | t445 | t447 | t449) & t451);
+  wire t458 = (t427 & (t425 | t423 | t421 | (t419 & t420)));
+  wire t459 = (t429 | t458);
+  wire t474 = (t451 & t449 & (t447 | (t445 & t443 & (t441 | t438 | t439))));
+  wire t481 = (t427 & t425 & t423 & (t421 | t419 | t420));
+  wire t482 = (t429 | t481);
+  wire t496 = (t451 | t449 | (t447 & (t445 | (t443 & t439 & t441))));
+  wire t499 = (t428 & t429);
+  wire t510 = (t429 & t458);
+  wire t521 = (t429 & t481);
+  wire t595 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t805 = {~ctrl_m1_mask_q, 1'd1};
+  wire t821 = ctrl_m1_delay_one_hot_q[2];
+  wire [39:0] m1_lines_used = ({t805, t805} & (ctrl_m1_delay_one_hot_q[0] ? m1_sync0_q : m1_delay_out_q));
+  wire t831 = m1_lines_used[0];
+  wire t832 = m1_lines_used[20];
+  wire [18:0] t833 = m1_lines_used[19:1];
+  wire [18:0] t839 = ((~m1_window_fall_q ? 19'h7ffff : 19'h0) & m1_lines_used[39:21]);
+  wire t842 = (m1_free_rise_q & t831 & ~m1_l1_prev_q);
+  wire t845 = (m1_free_fall_q & t832 & ~t831);
+  wire m1_start = (t842 | t845);
+  wire t850 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t853 = (m1_busy_left_q == 4'd1);
+  wire t857 = ~t850;
+  wire t861 = (t853 & m1_busy_q & m1_may_pair_q);
+  wire [18:0] m1_pattern = (t839 | t833 | m1_pattern_rise_q | m1_pattern_fall_q);
+  wire [18:0] t872 = (~m1_start ? 19'h7ffff : 19'h0);
+  wire t878 = (m1_window_fall_q | t842);
+  wire [19:0] t889 = {~ctrl_m2_mask_q, 1'd1};
+  wire t903 = ctrl_m2_delay_one_hot_q[2];
+  wire [39:0] m2_lines_used = ({t889, t889} & (ctrl_m2_delay_one_hot_q[0] ? m2_sync0_q : m2_delay_out_q));
+  wire t913 = m2_lines_used[0];
+  wire t914 = m2_lines_used[20];
+  wire [18:0] t915 = m2_lines_used[19:1];
+  wire [18:0] t919 = ((~m2_window_fall_q ? 19'h7ffff : 19'h0) & m2_lines_used[39:21]);
+  wire t922 = (m2_free_rise_q & t913 & ~m2_l1_prev_q);
+  wire t925 = (m2_free_fall_q & t914 & ~t913);
+  wire m2_start = (t922 | t925);
+  wire t930 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t933 = (m2_busy_left_q == 4'd1);
+  wire t937 = ~t930;
+  wire t941 = (t933 & m2_busy_q & m2_may_pair_q);
+  wire [18:0] m2_pattern = (t919 | t915 | m2_pattern_rise_q | m2_pattern_fall_q);
+  wire [18:0] t952 = (~m2_start ? 19'h7ffff : 19'h0);
+  wire t958 = (m2_window_fall_q | t922);
+  wire t965 = (t878 & ~t958);
+  wire t967 = ((m1_window_fall_q | ~m2_waiting_fall_only_q) & m2_waiting_q & t965);
+  wire t971 = (t958 & ~t878);
+  wire t973 = ((m2_window_fall_q | ~m1_waiting_fall_only_q) & m1_waiting_q & t971);
+  wire paired = (t973 | (t878 & t958) | t967);
+  wire t976 = ~t967;
+  wire m1_waits = (t965 & t976);
+  wire t978 = ~t973;
+  wire t979 = (m1_waiting_q & t978);
+  wire m1_keeps = (m1_may_pair_q & t979);
+  wire t981 = (m1_may_pair_fall_only_q & t979);
+  wire [18:0] t986 = (t878 ? (t842 ? (t833 | t839) : m1_pattern) : m1_waiting_pattern_q);
+  wire m2_waits = (t971 & t978);
+  wire t988 = (m2_waiting_q & t976);
+  wire m2_keeps = (m2_may_pair_q & t988);
+  wire t990 = (m2_may_pair_fall_only_q & t988);
+  wire [18:0] t995 = (t958 ? (t922 ? (t915 | t919) : m2_pattern) : m2_waiting_pattern_q);
+  wire [18:0] accepted = ((pair_m1_q[18] ? {{{{{{1'd1, table_row18_q[3]}, 9'h0}, table_row18_q[2:1]}, 4'd0}, table_row18_q[0]}, 1'd0} : 19'h0) | (pair_m1_q[16] ? {{{{{{1'd0, table_row16_q[3]}, 1'd1}, table_row16_q[2]}, 8'h0}, table_row16_q[1:0]}, 5'h0} : 19'h0) | (pair_m1_q[17] ? {{{{{table_row17_q[2], 1'd1}, table_row17_q[1]}, 9'h0}, table_row17_q[0]}, 6'h0} : 19'h0) | (pair_m1_q[0] ? {{12'h0, table_row0_q}, 1'd1} : 19'h0) | (pair_m1_q[1] ? {{{{{{table_row1_q[5], 9'h0}, table_row1_q[4:2]}, 3'd0}, table_row1_q[1]}, 1'd1}, table_row1_q[0]} : 19'h0) | (pair_m1_q[2] ? {{{{{8'h0, table_row2_q[5:3]}, 4'd0}, table_row2_q[2]}, 1'd1}, table_row2_q[1:0]} : 19'h0) | (pair_m1_q[3] ? {{{{{{{6'h0, table_row3_q[5:3]}, 5'h0}, table_row3_q[2]}, 1'd1}, table_row3_q[1]}, 1'd0}, table_row3_q[0]} : 19'h0) | (pair_m1_q[4] ? {{{{{{{4'd0, table_row4_q[5:3]}, 6'h0}, table_row4_q[2]}, 1'd1}, table_row4_q[1]}, 2'd0}, table_row4_q[0]} : 19'h0) | (pair_m1_q[5] ? {{{{{{{2'd0, table_row5_q[5:3]}, 7'h0}, table_row5_q[2]}, 1'd1}, table_row5_q[1]}, 3'd0}, table_row5_q[0]} : 19'h0) | (pair_m1_q[6] ? {{{{table_row6_q[5:3], 10'h1}, table_row6_q[2]}, 3'd0}, table_row6_q[1:0]} : 19'h0) | (pair_m1_q[7] ? {{{{{table_row7_q[2], 9'h0}, table_row7_q[1]}, 6'h20}, table_row7_q[0]}, 1'd0} : 19'h0) | (pair_m1_q[8] ? {{{{{{9'h0, table_row8_q[3]}, 1'd1}, table_row8_q[2]}, 4'd0}, table_row8_q[1:0]}, 1'd0} : 19'h0) | (pair_m1_q[9] ? {{{{{{8'h0, table_row9_q[2]}, 1'd1}, table_row9_q[1]}, 5'h0}, table_row9_q[0]}, 2'd0} : 19'h0) | (pair_m1_q[10] ? {{{{{{7'h0, table_row10_q[3]}, 1'd1}, table_row10_q[2]}, 5'h0}, table_row10_q[1:0]}, 2'd0} : 19'h0) | (pair_m1_q[11] ? {{{{{{6'h0, table_row11_q[2]}, 1'd1}, table_row11_q[1]}, 6'h0}, table_row11_q[0]}, 3'd0} : 19'h0) | (pair_m1_q[12] ? {{{{{{5'h0, table_row12_q[3]}, 1'd1}, table_row12_q[2]}, 6'h0}, table_row12_q[1:0]}, 3'd0} : 19'h0) | (pair_m1_q[13] ? {{{{{{4'd0, table_row13_q[2]}, 1'd1}, table_row13_q[1]}, 7'h0}, table_row13_q[0]}, 4'd0} : 19'h0) | (pair_m1_q[14] ? {{{{{{3'd0, table_row14_q[3]}, 1'd1}, table_row14_q[2]}, 7'h0}, table_row14_q[1:0]}, 4'd0} : 19'h0) | (pair_m1_q[15] ? {{{{{{2'd0, table_row15_q[2]}, 1'd1}, table_row15_q[1]}, 8'h0}, table_row15_q[0]}, 5'h0} : 19'h0));
+  wire [18:0] t1065 = (pair_m2_q & accepted);
+  wire [2:0] hit_parts = {(|t1065[18:16]), {(|t1065[15:8]), (|t1065[7:0])}};
   wire vetoes = (match_stage_tables_decide_q & ~(|match_stage_hit_q));
-  wire [18:0] t912 = (match_stage_valid_q ? 19'h7ffff : 19'h0);
-  wire t915 = ~match_stage_valid_q;
-  wire t936 = (ctrl_az_strobe_q | az_strobe_prev_q);
-  wire [1:0] t950 = az_age_q[1:0];
-  wire [1:0] t951 = ctrl_az_timeout_q[1:0];
-  wire [1:0] t957 = az_age_q[3:2];
-  wire [1:0] t958 = ctrl_az_timeout_q[3:2];
-  wire [1:0] t966 = az_age_q[5:4];
-  wire [1:0] t967 = ctrl_az_timeout_q[5:4];
-  wire [1:0] t975 = az_age_q[7:6];
-  wire [1:0] t976 = ctrl_az_timeout_q[7:6];
-  wire [1:0] t984 = az_age_q[9:8];
-  wire [1:0] t985 = ctrl_az_timeout_q[9:8];
-  wire [1:0] t993 = az_age_q[11:10];
-  wire [1:0] t994 = ctrl_az_timeout_q[11:10];
-  wire [1:0] t1002 = az_age_q[13:12];
-  wire [1:0] t1003 = ctrl_az_timeout_q[13:12];
-  wire [1:0] t1011 = az_age_q[15:14];
-  wire [1:0] t1012 = ctrl_az_timeout_q[15:14];
-  wire t1037 = age_equal_limit_q[5];
-  wire t1042 = age_equal_limit_q[6];
-  wire t1047 = age_equal_limit_q[7];
+  wire [18:0] t1085 = (match_stage_valid_q ? 19'h7ffff : 19'h0);
+  wire t1088 = ~match_stage_valid_q;
+  wire t1109 = (ctrl_az_strobe_q | az_strobe_prev_q);
+  wire [1:0] t1122 = az_age_q[1:0];
+  wire [1:0] t1123 = ctrl_az_timeout_q[1:0];
+  wire [1:0] t1129 = az_age_q[3:2];
+  wire [1:0] t1130 = ctrl_az_timeout_q[3:2];
+  wire [1:0] t1138 = az_age_q[5:4];
+  wire [1:0] t1139 = ctrl_az_timeout_q[5:4];
+  wire [1:0] t1147 = az_age_q[7:6];
+  wire [1:0] t1148 = ctrl_az_timeout_q[7:6];
+  wire [1:0] t1156 = az_age_q[9:8];
+  wire [1:0] t1157 = ctrl_az_timeout_q[9:8];
+  wire [1:0] t1165 = az_age_q[11:10];
+  wire [1:0] t1166 = ctrl_az_timeout_q[11:10];
+  wire [1:0] t1174 = az_age_q[13:12];
+  wire [1:0] t1175 = ctrl_az_timeout_q[13:12];
+  wire [1:0] t1183 = az_age_q[15:14];
+  wire [1:0] t1184 = ctrl_az_timeout_q[15:14];
+  wire t1209 = age_equal_limit_q[5];
+  wire t1214 = age_equal_limit_q[6];
+  wire t1219 = age_equal_limit_q[7];
   wire az_too_old = (age_limit_set_prev_q & (age_high_above_limit_q | (age_low_at_least_limit_q & age_high_equal_limit_q)));
 
   // Next state of every register.
@@ -683,9 +683,9 @@ module topo_veto_core_100mhz (
   assign ctrl_m2_delay_one_hot_d = {{{{{{{{{{{{{{{(m2_delay_i == 4'd15), (m2_delay_i == 4'd14)}, (m2_delay_i == 4'd13)}, (m2_delay_i == 4'd12)}, (m2_delay_i == 4'd11)}, (m2_delay_i == 4'd10)}, (m2_delay_i == 4'd9)}, (m2_delay_i == 4'd8)}, (m2_delay_i == 4'd7)}, (m2_delay_i == 4'd6)}, (m2_delay_i == 4'd5)}, (m2_delay_i == 4'd4)}, (m2_delay_i == 4'd3)}, (m2_delay_i == 4'd2)}, (m2_delay_i == 4'd1)}, (m2_delay_i == 4'd0)};
   assign ctrl_m1_uses_memory_d = (m1_delay_i >= 4'd4);
   assign ctrl_m2_uses_memory_d = (m2_delay_i >= 4'd4);
-  assign ctrl_az_high0_d = t236;
-  assign ctrl_az_high1_d = t236;
-  assign ctrl_az_low_d = t237;
+  assign ctrl_az_high0_d = t414;
+  assign ctrl_az_high1_d = t414;
+  assign ctrl_az_low_d = t415;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
@@ -694,18 +694,18 @@ module topo_veto_core_100mhz (
   assign ctrl_az_timeout_d = az_timeout_i;
   assign ctrl_delay_above_limit_d = ((4'd6 < m2_delay_i) | (4'd6 < m1_delay_i));
   assign ctrl_delay_out_of_contract_d = ctrl_delay_above_limit_q;
-  assign az_high_above_edge_d = (((t254 | t255) ? 12'h1 : 12'h0) | ((t255 | t284) ? 12'h2 : 12'h0) | ((t255 | t307) ? 12'h4 : 12'h0) | ((t255 | t324) ? 12'h8 : 12'h0) | ((t255 | t335) ? 12'h10 : 12'h0) | ((t255 | t346) ? 12'h20 : 12'h0) | ((t254 & t255) ? 12'h40 : 12'h0) | ((t255 & t284) ? 12'h80 : 12'h0) | ((t255 & t307) ? 12'h100 : 12'h0) | ((t255 & t324) ? 12'h200 : 12'h0) | ((t255 & t335) ? 12'h400 : 12'h0) | ((t255 & t346) ? 12'h800 : 12'h0));
+  assign az_high_above_edge_d = (((t430 | t431) ? 12'h1 : 12'h0) | ((t431 | t459) ? 12'h2 : 12'h0) | ((t431 | t482) ? 12'h4 : 12'h0) | ((t431 | t499) ? 12'h8 : 12'h0) | ((t431 | t510) ? 12'h10 : 12'h0) | ((t431 | t521) ? 12'h20 : 12'h0) | ((t430 & t431) ? 12'h40 : 12'h0) | ((t431 & t459) ? 12'h80 : 12'h0) | ((t431 & t482) ? 12'h100 : 12'h0) | ((t431 & t499) ? 12'h200 : 12'h0) | ((t431 & t510) ? 12'h400 : 12'h0) | ((t431 & t521) ? 12'h800 : 12'h0));
   assign az_high_equal_edge_d = (((ctrl_az_high1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_high1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_high1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_high1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_high1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_high1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_high1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_high1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_high1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_high1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_high1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_high1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign az_low_at_least_edge_d = ((t277 ? 12'h1 : 12'h0) | (t299 ? 12'h2 : 12'h0) | (t321 ? 12'h4 : 12'h0) | (t277 ? 12'h8 : 12'h0) | (t299 ? 12'h10 : 12'h0) | (t321 ? 12'h20 : 12'h0) | (t277 ? 12'h40 : 12'h0) | (t299 ? 12'h80 : 12'h0) | (t321 ? 12'h100 : 12'h0) | (t277 ? 12'h200 : 12'h0) | (t299 ? 12'h400 : 12'h0) | (t321 ? 12'h800 : 12'h0));
+  assign az_low_at_least_edge_d = ((t452 ? 12'h1 : 12'h0) | (t474 ? 12'h2 : 12'h0) | (t496 ? 12'h4 : 12'h0) | (t452 ? 12'h8 : 12'h0) | (t474 ? 12'h10 : 12'h0) | (t496 ? 12'h20 : 12'h0) | (t452 ? 12'h40 : 12'h0) | (t474 ? 12'h80 : 12'h0) | (t496 ? 12'h100 : 12'h0) | (t452 ? 12'h200 : 12'h0) | (t474 ? 12'h400 : 12'h0) | (t496 ? 12'h800 : 12'h0));
   assign az_at_least_edge_d = (az_high_above_edge_q | (az_high_equal_edge_q & az_low_at_least_edge_q));
-  assign tables_decide1_d = (ctrl_az_valid_q & (t420 | (ctrl_mode_q == 2'd0)));
-  assign ring_selected1_d = t420;
+  assign tables_decide1_d = (ctrl_az_valid_q & (t595 | (ctrl_mode_q == 2'd0)));
+  assign ring_selected1_d = t595;
   assign tables_decide2_d = tables_decide1_q;
   assign tables_decide3_d = tables_decide2_q;
   assign tables_decide4_d = tables_decide3_q;
   assign tables_decide5_d = tables_decide4_q;
   assign ring_selected2_d = ring_selected1_q;
-  assign controls_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_high0_q != t236), (ctrl_az_low_q != t237)}};
+  assign controls_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_high0_q != t414), (ctrl_az_low_q != t415)}};
   assign change_seen_d = (|controls_changed_q);
   assign change_recent_d = {change_recent_q[1:0], change_seen_q};
   assign lookup_load_d = (change_seen_q | (|change_recent_q));
@@ -715,63 +715,63 @@ module topo_veto_core_100mhz (
   assign m1_read_word_d = m1_delay_mem[m1_read_slot_q];
   assign m1_memory_holds_d = ({ctrl_m1_delay_one_hot_q[15:4], 1'd0} | {1'd0, m1_memory_holds_q[12:1]});
   assign m1_memory_word_d = (m1_read_word_q & (m1_memory_holds_q[0] ? 40'hffffffffff : 40'h0));
-  assign m1_short_delay_word_d = (t648 ? m1_sync0_q : m1_sync_prev_q);
-  assign m1_short_delay_valid_d = (m1_sync_prev_delay3_q | t648);
+  assign m1_short_delay_word_d = (t821 ? m1_sync0_q : m1_sync_prev_q);
+  assign m1_short_delay_valid_d = (m1_sync_prev_delay3_q | t821);
   assign m1_sync_prev_d = m1_sync0_q;
   assign m1_sync_prev_delay3_d = ctrl_m1_delay_one_hot_q[3];
   assign m1_delay_out_d =
       ctrl_m1_delay_one_hot_q[1] ? m1_sync0_q :
       m1_short_delay_valid_q ? m1_short_delay_word_q :
       m1_memory_word_q;
-  assign m1_l1_prev_d = t659;
-  assign m1_free_rise_d = (t684 & ~(m1_edge_was_fall_q & m1_busy_q & m1_busy_ending_q));
-  assign m1_free_fall_d = t684;
-  assign m1_edge_was_fall_d = (m1_start ? t672 : m1_edge_was_fall_q);
-  assign m1_busy_d = t677;
+  assign m1_l1_prev_d = t832;
+  assign m1_free_rise_d = (t857 & ~(m1_edge_was_fall_q & m1_busy_q & m1_busy_ending_q));
+  assign m1_free_fall_d = t857;
+  assign m1_edge_was_fall_d = (m1_start ? t845 : m1_edge_was_fall_q);
+  assign m1_busy_d = t850;
   assign m1_busy_left_d = (m1_start ? 4'd8 : (m1_busy_left_q - 4'd1));
-  assign m1_busy_ending_d = (m1_busy_q & t680);
-  assign m1_may_pair_d = (m1_start | (m1_may_pair_q & ~t688));
-  assign m1_may_pair_fall_only_d = (m1_edge_was_fall_q & t688);
-  assign m1_window_fall_d = t672;
-  assign m1_pattern_rise_d = ((~t672 ? 19'h7ffff : 19'h0) & (t660 | (m1_pattern_rise_q & t699)));
-  assign m1_pattern_fall_d = (t666 | (m1_pattern_fall_q & t699));
-  assign m1_waiting_d = (t808 | m1_waits | m1_keeps);
-  assign m1_waiting_fall_only_d = (t808 & ~m1_waits);
-  assign m1_waiting_pattern_d = t813;
-  assign m1_l1_taken_d = t705;
+  assign m1_busy_ending_d = (m1_busy_q & t853);
+  assign m1_may_pair_d = (m1_start | (m1_may_pair_q & ~t861));
+  assign m1_may_pair_fall_only_d = (m1_edge_was_fall_q & t861);
+  assign m1_window_fall_d = t845;
+  assign m1_pattern_rise_d = ((~t845 ? 19'h7ffff : 19'h0) & (t833 | (m1_pattern_rise_q & t872)));
+  assign m1_pattern_fall_d = (t839 | (m1_pattern_fall_q & t872));
+  assign m1_waiting_d = (t981 | m1_waits | m1_keeps);
+  assign m1_waiting_fall_only_d = (t981 & ~m1_waits);
+  assign m1_waiting_pattern_d = t986;
+  assign m1_l1_taken_d = t878;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
   assign m2_current_slot_d = (m2_current_slot_q + 4'd1);
   assign m2_read_slot_d = (m2_read_slot_q + 4'd1);
   assign m2_read_word_d = m2_delay_mem[m2_read_slot_q];
   assign m2_memory_holds_d = ({ctrl_m2_delay_one_hot_q[15:4], 1'd0} | {1'd0, m2_memory_holds_q[12:1]});
   assign m2_memory_word_d = (m2_read_word_q & (m2_memory_holds_q[0] ? 40'hffffffffff : 40'h0));
-  assign m2_short_delay_word_d = (t730 ? m2_sync0_q : m2_sync_prev_q);
-  assign m2_short_delay_valid_d = (m2_sync_prev_delay3_q | t730);
+  assign m2_short_delay_word_d = (t903 ? m2_sync0_q : m2_sync_prev_q);
+  assign m2_short_delay_valid_d = (m2_sync_prev_delay3_q | t903);
   assign m2_sync_prev_d = m2_sync0_q;
   assign m2_sync_prev_delay3_d = ctrl_m2_delay_one_hot_q[3];
   assign m2_delay_out_d =
       ctrl_m2_delay_one_hot_q[1] ? m2_sync0_q :
       m2_short_delay_valid_q ? m2_short_delay_word_q :
       m2_memory_word_q;
-  assign m2_l1_prev_d = t741;
-  assign m2_free_rise_d = (t764 & ~(m2_edge_was_fall_q & m2_busy_q & m2_busy_ending_q));
-  assign m2_free_fall_d = t764;
-  assign m2_edge_was_fall_d = (m2_start ? t752 : m2_edge_was_fall_q);
-  assign m2_busy_d = t757;
+  assign m2_l1_prev_d = t914;
+  assign m2_free_rise_d = (t937 & ~(m2_edge_was_fall_q & m2_busy_q & m2_busy_ending_q));
+  assign m2_free_fall_d = t937;
+  assign m2_edge_was_fall_d = (m2_start ? t925 : m2_edge_was_fall_q);
+  assign m2_busy_d = t930;
   assign m2_busy_left_d = (m2_start ? 4'd8 : (m2_busy_left_q - 4'd1));
-  assign m2_busy_ending_d = (m2_busy_q & t760);
-  assign m2_may_pair_d = (m2_start | (m2_may_pair_q & ~t768));
-  assign m2_may_pair_fall_only_d = (m2_edge_was_fall_q & t768);
-  assign m2_window_fall_d = t752;
-  assign m2_pattern_rise_d = ((~t752 ? 19'h7ffff : 19'h0) & (t742 | (m2_pattern_rise_q & t779)));
-  assign m2_pattern_fall_d = (t746 | (m2_pattern_fall_q & t779));
-  assign m2_waiting_d = (t817 | m2_waits | m2_keeps);
-  assign m2_waiting_fall_only_d = (t817 & ~m2_waits);
-  assign m2_waiting_pattern_d = t822;
-  assign m2_l1_taken_d = t785;
+  assign m2_busy_ending_d = (m2_busy_q & t933);
+  assign m2_may_pair_d = (m2_start | (m2_may_pair_q & ~t941));
+  assign m2_may_pair_fall_only_d = (m2_edge_was_fall_q & t941);
+  assign m2_window_fall_d = t925;
+  assign m2_pattern_rise_d = ((~t925 ? 19'h7ffff : 19'h0) & (t915 | (m2_pattern_rise_q & t952)));
+  assign m2_pattern_fall_d = (t919 | (m2_pattern_fall_q & t952));
+  assign m2_waiting_d = (t990 | m2_waits | m2_keeps);
+  assign m2_waiting_fall_only_d = (t990 & ~m2_waits);
+  assign m2_waiting_pattern_d = t995;
+  assign m2_l1_taken_d = t958;
   assign pair_valid_d = paired;
-  assign pair_m1_d = t813;
-  assign pair_m2_d = t822;
+  assign pair_m1_d = t986;
+  assign pair_m2_d = t995;
   assign match_stage_valid_d = pair_valid_q;
   assign match_stage_hit_d = hit_parts;
   assign match_stage_tables_decide_d = ((|{(|pair_m2_q[18:16]), (|pair_m2_q[15:0])}) & (|{(|pair_m1_q[18:16]), (|pair_m1_q[15:0])}) & pair_valid_q & ~(ctrl_delay_out_of_contract_q | az_stale_q | ~tables_decide5_q));
@@ -779,11 +779,11 @@ module topo_veto_core_100mhz (
   assign match_stage_m2_d = pair_m2_q;
   assign decision_valid_d = match_stage_valid_q;
   assign accept_d = (match_stage_valid_q & ~vetoes);
-  assign decision_m1_d = (match_stage_m1_q & t912);
-  assign decision_m2_d = (match_stage_m2_q & t912);
-  assign veto_d = (vetoes | (t915 & veto_q & ~veto_ending_q));
+  assign decision_m1_d = (match_stage_m1_q & t1085);
+  assign decision_m2_d = (match_stage_m2_q & t1085);
+  assign veto_d = (vetoes | (t1088 & veto_q & ~veto_ending_q));
   assign veto_left_d = (match_stage_valid_q ? 4'd9 : (veto_left_q - 4'd1));
-  assign veto_ending_d = (t915 & (veto_left_q == 4'd1));
+  assign veto_ending_d = (t1088 & (veto_left_q == 4'd1));
   assign ms_cycle_count_d = (ms_cycle_count_q + 5'h1);
   assign ms_wrap_count_d = ((ms_cycle_count_q == 5'h1f) ? (ms_wrap_count_at_last_q ? 12'h0 : ms_wrap_count_plus1_q) : ms_wrap_count_q);
   assign ms_wrap_count_plus1_d = (ms_wrap_count_q + 12'h1);
@@ -792,14 +792,14 @@ module topo_veto_core_100mhz (
   assign az_age_d = (((ms_tick_q & ~az_age_full_q) ? az_age_next_q : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
   assign az_strobe_prev_d = ctrl_az_strobe_q;
   assign az_age_plus1_d = (az_age_q + 16'h1);
-  assign az_age_next_d = (t936 ? 16'h1 : az_age_plus1_q);
+  assign az_age_next_d = (t1109 ? 16'h1 : az_age_plus1_q);
   assign az_age_at_max_d = (az_age_q == 16'hffff);
-  assign az_age_full_d = (az_age_at_max_q & ~t936);
-  assign age_above_limit_d = (((t951 < t950) ? 8'h1 : 8'h0) | ((t958 < t957) ? 8'h2 : 8'h0) | ((t967 < t966) ? 8'h4 : 8'h0) | ((t976 < t975) ? 8'h8 : 8'h0) | ((t985 < t984) ? 8'h10 : 8'h0) | ((t994 < t993) ? 8'h20 : 8'h0) | ((t1003 < t1002) ? 8'h40 : 8'h0) | ((t1012 < t1011) ? 8'h80 : 8'h0));
-  assign age_equal_limit_d = (((t950 == t951) ? 8'h1 : 8'h0) | ((t957 == t958) ? 8'h2 : 8'h0) | ((t966 == t967) ? 8'h4 : 8'h0) | ((t975 == t976) ? 8'h8 : 8'h0) | ((t984 == t985) ? 8'h10 : 8'h0) | ((t993 == t994) ? 8'h20 : 8'h0) | ((t1002 == t1003) ? 8'h40 : 8'h0) | ((t1011 == t1012) ? 8'h80 : 8'h0));
+  assign az_age_full_d = (az_age_at_max_q & ~t1109);
+  assign age_above_limit_d = (((t1123 < t1122) ? 8'h1 : 8'h0) | ((t1130 < t1129) ? 8'h2 : 8'h0) | ((t1139 < t1138) ? 8'h4 : 8'h0) | ((t1148 < t1147) ? 8'h8 : 8'h0) | ((t1157 < t1156) ? 8'h10 : 8'h0) | ((t1166 < t1165) ? 8'h20 : 8'h0) | ((t1175 < t1174) ? 8'h40 : 8'h0) | ((t1184 < t1183) ? 8'h80 : 8'h0));
+  assign age_equal_limit_d = (((t1122 == t1123) ? 8'h1 : 8'h0) | ((t1129 == t1130) ? 8'h2 : 8'h0) | ((t1138 == t1139) ? 8'h4 : 8'h0) | ((t1147 == t1148) ? 8'h8 : 8'h0) | ((t1156 == t1157) ? 8'h10 : 8'h0) | ((t1165 == t1166) ? 8'h20 : 8'h0) | ((t1174 == t1175) ? 8'h40 : 8'h0) | ((t1183 == t1184) ? 8'h80 : 8'h0));
   assign age_low_at_least_limit_d = (((((((age_equal_limit_q[0] | age_above_limit_q[0]) & age_equal_limit_q[1]) | age_above_limit_q[1]) & age_equal_limit_q[2]) | age_above_limit_q[2]) & age_equal_limit_q[3]) | age_above_limit_q[3]);
-  assign age_high_above_limit_d = ((((((age_above_limit_q[4] & t1037) | age_above_limit_q[5]) & t1042) | age_above_limit_q[6]) & t1047) | age_above_limit_q[7]);
-  assign age_high_equal_limit_d = (age_equal_limit_q[4] & t1037 & t1042 & t1047);
+  assign age_high_above_limit_d = ((((((age_above_limit_q[4] & t1209) | age_above_limit_q[5]) & t1214) | age_above_limit_q[6]) & t1219) | age_above_limit_q[7]);
+  assign age_high_equal_limit_d = (age_equal_limit_q[4] & t1209 & t1214 & t1219);
   assign age_limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign age_limit_set_prev_d = age_limit_set_q;
   assign az_stale_d = az_too_old;
@@ -1024,25 +1024,25 @@ module topo_veto_core_100mhz (
     if (lookup_load_q) begin
       table_one_hot_q <= ((ring_selected2_q ? 12'h800 : 12'h0) | ((~ring_selected2_q & ~az_at_least_edge_q[0]) ? 12'h400 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[1] & ~az_at_least_edge_q[2]) ? 12'h1 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[2] & ~az_at_least_edge_q[3]) ? 12'h2 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[3] & ~az_at_least_edge_q[4]) ? 12'h4 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[4] & ~az_at_least_edge_q[5]) ? 12'h8 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[5] & ~az_at_least_edge_q[6]) ? 12'h10 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[6] & ~az_at_least_edge_q[7]) ? 12'h20 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[7] & ~az_at_least_edge_q[8]) ? 12'h40 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[8] & ~az_at_least_edge_q[9]) ? 12'h80 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[9] & ~az_at_least_edge_q[10]) ? 12'h100 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[10] & ~az_at_least_edge_q[11]) ? 12'h200 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[11]) ? 12'h400 : 12'h0));
       table_index_q <= ((table_one_hot_q[0] ? 4'd1 : 4'd0) | (table_one_hot_q[1] ? 4'd2 : 4'd0) | (table_one_hot_q[2] ? 4'd3 : 4'd0) | (table_one_hot_q[3] ? 4'd4 : 4'd0) | (table_one_hot_q[4] ? 4'd5 : 4'd0) | (table_one_hot_q[5] ? 4'd6 : 4'd0) | (table_one_hot_q[6] ? 4'd7 : 4'd0) | (table_one_hot_q[7] ? 4'd8 : 4'd0) | (table_one_hot_q[8] ? 4'd9 : 4'd0) | (table_one_hot_q[9] ? 4'd10 : 4'd0) | (table_one_hot_q[10] ? 4'd11 : 4'd0) | (table_one_hot_q[11] ? 4'd12 : 4'd0));
-      table_row0_q <= selection_rom[{table_index_q, 5'h0}];
-      table_row1_q <= selection_rom[{table_index_q, 5'h1}];
-      table_row2_q <= selection_rom[{table_index_q, 5'h2}];
-      table_row3_q <= selection_rom[{table_index_q, 5'h3}];
-      table_row4_q <= selection_rom[{table_index_q, 5'h4}];
-      table_row5_q <= selection_rom[{table_index_q, 5'h5}];
-      table_row6_q <= selection_rom[{table_index_q, 5'h6}];
-      table_row7_q <= selection_rom[{table_index_q, 5'h7}];
-      table_row8_q <= selection_rom[{table_index_q, 5'h8}];
-      table_row9_q <= selection_rom[{table_index_q, 5'h9}];
-      table_row10_q <= selection_rom[{table_index_q, 5'ha}];
-      table_row11_q <= selection_rom[{table_index_q, 5'hb}];
-      table_row12_q <= selection_rom[{table_index_q, 5'hc}];
-      table_row13_q <= selection_rom[{table_index_q, 5'hd}];
-      table_row14_q <= selection_rom[{table_index_q, 5'he}];
-      table_row15_q <= selection_rom[{table_index_q, 5'hf}];
-      table_row16_q <= selection_rom[{table_index_q, 5'h10}];
-      table_row17_q <= selection_rom[{table_index_q, 5'h11}];
-      table_row18_q <= selection_rom[{table_index_q, 5'h12}];
+      table_row0_q <= selection_rom[{table_index_q, 5'h0}][6:1];
+      table_row1_q <= {{{selection_rom[{table_index_q, 5'h1}][18], selection_rom[{table_index_q, 5'h1}][8:6]}, selection_rom[{table_index_q, 5'h1}][2]}, selection_rom[{table_index_q, 5'h1}][0]};
+      table_row2_q <= {{selection_rom[{table_index_q, 5'h2}][10:8], selection_rom[{table_index_q, 5'h2}][3]}, selection_rom[{table_index_q, 5'h2}][1:0]};
+      table_row3_q <= {{{selection_rom[{table_index_q, 5'h3}][12:10], selection_rom[{table_index_q, 5'h3}][4]}, selection_rom[{table_index_q, 5'h3}][2]}, selection_rom[{table_index_q, 5'h3}][0]};
+      table_row4_q <= {{{selection_rom[{table_index_q, 5'h4}][14:12], selection_rom[{table_index_q, 5'h4}][5]}, selection_rom[{table_index_q, 5'h4}][3]}, selection_rom[{table_index_q, 5'h4}][0]};
+      table_row5_q <= {{{selection_rom[{table_index_q, 5'h5}][16:14], selection_rom[{table_index_q, 5'h5}][6]}, selection_rom[{table_index_q, 5'h5}][4]}, selection_rom[{table_index_q, 5'h5}][0]};
+      table_row6_q <= {{selection_rom[{table_index_q, 5'h6}][18:16], selection_rom[{table_index_q, 5'h6}][5]}, selection_rom[{table_index_q, 5'h6}][1:0]};
+      table_row7_q <= {{selection_rom[{table_index_q, 5'h7}][18], selection_rom[{table_index_q, 5'h7}][8]}, selection_rom[{table_index_q, 5'h7}][1]};
+      table_row8_q <= {{selection_rom[{table_index_q, 5'h8}][9], selection_rom[{table_index_q, 5'h8}][7]}, selection_rom[{table_index_q, 5'h8}][2:1]};
+      table_row9_q <= {{selection_rom[{table_index_q, 5'h9}][10], selection_rom[{table_index_q, 5'h9}][8]}, selection_rom[{table_index_q, 5'h9}][2]};
+      table_row10_q <= {{selection_rom[{table_index_q, 5'ha}][11], selection_rom[{table_index_q, 5'ha}][9]}, selection_rom[{table_index_q, 5'ha}][3:2]};
+      table_row11_q <= {{selection_rom[{table_index_q, 5'hb}][12], selection_rom[{table_index_q, 5'hb}][10]}, selection_rom[{table_index_q, 5'hb}][3]};
+      table_row12_q <= {{selection_rom[{table_index_q, 5'hc}][13], selection_rom[{table_index_q, 5'hc}][11]}, selection_rom[{table_index_q, 5'hc}][4:3]};
+      table_row13_q <= {{selection_rom[{table_index_q, 5'hd}][14], selection_rom[{table_index_q, 5'hd}][12]}, selection_rom[{table_index_q, 5'hd}][4]};
+      table_row14_q <= {{selection_rom[{table_index_q, 5'he}][15], selection_rom[{table_index_q, 5'he}][13]}, selection_rom[{table_index_q, 5'he}][5:4]};
+      table_row15_q <= {{selection_rom[{table_index_q, 5'hf}][16], selection_rom[{table_index_q, 5'hf}][14]}, selection_rom[{table_index_q, 5'hf}][5]};
+      table_row16_q <= {{selection_rom[{table_index_q, 5'h10}][17], selection_rom[{table_index_q, 5'h10}][15]}, selection_rom[{table_index_q, 5'h10}][6:5]};
+      table_row17_q <= {{selection_rom[{table_index_q, 5'h11}][18], selection_rom[{table_index_q, 5'h11}][16]}, selection_rom[{table_index_q, 5'h11}][6]};
+      table_row18_q <= {{selection_rom[{table_index_q, 5'h12}][17], selection_rom[{table_index_q, 5'h12}][7:6]}, selection_rom[{table_index_q, 5'h12}][1]};
     end
     if (ctrl_m1_uses_memory_q) m1_delay_mem[(ctrl_m1_delay_q + m1_current_slot_q)] <= m1_sync0_q;
     if (ctrl_m2_uses_memory_q) m2_delay_mem[(ctrl_m2_delay_q + m2_current_slot_q)] <= m2_sync0_q;

@@ -3,14 +3,14 @@
 // Timing (sim/TIMING.md): window 1, busy 10, coincidence +-9, veto hold 10 cycles at 100 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 2, busy 20, coincidence +-18 samples; core front latency 1 cycles (after the DDR input register)
 // Pipeline: front latency 2, decision stages 2, table control stages 6, max delay 15 cycles
-// Size: 141 registers, 1470 flip-flops
+// Size: 141 registers, 1193 flip-flops
 // Inputs (SHA-256):
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
 //   c2d80d3834ce7005b1ae478442b52cd06f9719ee4e37f8554f2b5b54e477a89a  BoardConfig<100> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_100mhz.v without this header:
-//   2b6778baf9ac5c475950f505c0d43914243a2e38e7b2be6339ee928852db5214
+//   6b513d3a8d6f644cb608b469d11cbbfdaec98a4ee610037cd015bd8e5d22cf72
 //
 // Instantiates topo_veto_core_100mhz as u_core. Define one macro before the include:
 //   (none)                    the instance, every port connected to the signal of its

@@ -3,14 +3,14 @@
 // Timing (sim/TIMING.md): window 2, busy 18, coincidence +-16, veto hold 18 cycles at 180 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 4, busy 36, coincidence +-32 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 152 registers, 1622 flip-flops
+// Size: 152 registers, 1345 flip-flops
 // Inputs (SHA-256):
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
 //   a1cd98ab38f06e9b731b20e24ac20783404e0d97cfd8b6503d29095fca1a3a6e  BoardConfig<180> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_180mhz.v without this header:
-//   5a6bc173e5254937a0c71dfc47792e0594870e5c397f58425854601ae3b3ee89
+//   5606d42408a18e5cf3f6e1ec48de1e8d52b2d5d6676537a1a6d0cbb722379263
 //
 // Instantiates topo_veto_core_180mhz as u_core. Define one macro before the include:
 //   (none)                    the instance, every port connected to the signal of its

@@ -3,14 +3,14 @@
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 4, busy 40, coincidence +-36 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 152 registers, 1621 flip-flops
+// Size: 152 registers, 1344 flip-flops
 // Inputs (SHA-256):
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
 //   3322a749d2fc31ab96ac88b3d04123ad00c51e3cc7d913ffa8b14219d7856fc3  BoardConfig<200> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_200mhz.v without this header:
-//   aeaeab4b5500a6b9f622ed4d2e8e6589bfc2f9b33a04f1dd2fb548cc2f783776
+//   e4b06cbc8ac51d07acca5f391bac3923bed7e00a7244f25f67a5ab4ba99d02d6
 
 /* verilator lint_off MULTITOP */
 module topo_veto_core_200mhz (
@@ -351,25 +351,25 @@ module topo_veto_core_200mhz (
   wire         ring_selected1_d;
   reg  [11:0]  table_one_hot_q;      // selection table, one-hot (bit t - 1: table t; none: table 0) (no reset) (loads when lookup_load_q)
   reg  [3:0]   table_index_q;        // selection table in use (Az bin or ring) (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row0_q;         // MAGIC-II cells accepted with MAGIC-I cell 0 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row1_q;         // MAGIC-II cells accepted with MAGIC-I cell 1 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row2_q;         // MAGIC-II cells accepted with MAGIC-I cell 2 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row3_q;         // MAGIC-II cells accepted with MAGIC-I cell 3 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row4_q;         // MAGIC-II cells accepted with MAGIC-I cell 4 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row5_q;         // MAGIC-II cells accepted with MAGIC-I cell 5 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row6_q;         // MAGIC-II cells accepted with MAGIC-I cell 6 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row7_q;         // MAGIC-II cells accepted with MAGIC-I cell 7 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row8_q;         // MAGIC-II cells accepted with MAGIC-I cell 8 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row9_q;         // MAGIC-II cells accepted with MAGIC-I cell 9 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row10_q;        // MAGIC-II cells accepted with MAGIC-I cell 10 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row11_q;        // MAGIC-II cells accepted with MAGIC-I cell 11 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row12_q;        // MAGIC-II cells accepted with MAGIC-I cell 12 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row13_q;        // MAGIC-II cells accepted with MAGIC-I cell 13 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row14_q;        // MAGIC-II cells accepted with MAGIC-I cell 14 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row15_q;        // MAGIC-II cells accepted with MAGIC-I cell 15 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row16_q;        // MAGIC-II cells accepted with MAGIC-I cell 16 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row17_q;        // MAGIC-II cells accepted with MAGIC-I cell 17 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row18_q;        // MAGIC-II cells accepted with MAGIC-I cell 18 (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row0_q;         // MAGIC-II cells accepted with MAGIC-I cell 0 (bits 6:1 of 19; bit 0 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row1_q;         // MAGIC-II cells accepted with MAGIC-I cell 1 (bits 18, 8:6, 2, 0 of 19; bit 1 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row2_q;         // MAGIC-II cells accepted with MAGIC-I cell 2 (bits 10:8, 3, 1:0 of 19; bit 2 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row3_q;         // MAGIC-II cells accepted with MAGIC-I cell 3 (bits 12:10, 4, 2, 0 of 19; bit 3 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row4_q;         // MAGIC-II cells accepted with MAGIC-I cell 4 (bits 14:12, 5, 3, 0 of 19; bit 4 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row5_q;         // MAGIC-II cells accepted with MAGIC-I cell 5 (bits 16:14, 6, 4, 0 of 19; bit 5 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row6_q;         // MAGIC-II cells accepted with MAGIC-I cell 6 (bits 18:16, 5, 1:0 of 19; bit 6 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row7_q;         // MAGIC-II cells accepted with MAGIC-I cell 7 (bits 18, 8, 1 of 19; bit 7 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row8_q;         // MAGIC-II cells accepted with MAGIC-I cell 8 (bits 9, 7, 2:1 of 19; bit 8 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row9_q;         // MAGIC-II cells accepted with MAGIC-I cell 9 (bits 10, 8, 2 of 19; bit 9 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row10_q;        // MAGIC-II cells accepted with MAGIC-I cell 10 (bits 11, 9, 3:2 of 19; bit 10 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row11_q;        // MAGIC-II cells accepted with MAGIC-I cell 11 (bits 12, 10, 3 of 19; bit 11 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row12_q;        // MAGIC-II cells accepted with MAGIC-I cell 12 (bits 13, 11, 4:3 of 19; bit 12 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row13_q;        // MAGIC-II cells accepted with MAGIC-I cell 13 (bits 14, 12, 4 of 19; bit 13 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row14_q;        // MAGIC-II cells accepted with MAGIC-I cell 14 (bits 15, 13, 5:4 of 19; bit 14 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row15_q;        // MAGIC-II cells accepted with MAGIC-I cell 15 (bits 16, 14, 5 of 19; bit 15 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row16_q;        // MAGIC-II cells accepted with MAGIC-I cell 16 (bits 17, 15, 6:5 of 19; bit 16 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row17_q;        // MAGIC-II cells accepted with MAGIC-I cell 17 (bits 18, 16, 6 of 19; bit 17 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row18_q;        // MAGIC-II cells accepted with MAGIC-I cell 18 (bits 17, 7:6, 1 of 19; bit 18 always 1, the others always 0) (no reset) (loads when lookup_load_q)
   reg          tables_decide2_q;     // controls let the tables decide (mode 0/1, Az valid), stage 2
   wire         tables_decide2_d;
   reg          tables_decide3_q;     // controls let the tables decide (mode 0/1, Az valid), stage 3
@@ -588,118 +588,118 @@ module topo_veto_core_200mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t247 = az_turn_i[15:8];
-  wire [7:0] t248 = az_turn_i[7:0];
-  wire t254 = ctrl_az_high0_q[0];
-  wire t255 = ctrl_az_high0_q[1];
-  wire t256 = ctrl_az_high0_q[2];
-  wire t258 = ctrl_az_high0_q[3];
-  wire t260 = ctrl_az_high0_q[4];
-  wire t262 = ctrl_az_high0_q[5];
-  wire t263 = ((t255 & t256 & t258) | t260 | t262);
-  wire t264 = ctrl_az_high0_q[6];
-  wire t265 = (t263 | t264);
-  wire t266 = ctrl_az_high0_q[7];
-  wire t274 = ctrl_az_low_q[0];
-  wire t275 = ctrl_az_low_q[1];
-  wire t277 = ctrl_az_low_q[2];
-  wire t279 = ctrl_az_low_q[3];
-  wire t281 = ctrl_az_low_q[4];
-  wire t283 = ctrl_az_low_q[5];
-  wire t285 = ctrl_az_low_q[6];
-  wire t287 = ctrl_az_low_q[7];
-  wire t288 = (((t274 & t275) | t277 | t279 | t281 | t283 | t285) & t287);
-  wire t294 = (t262 & (t260 | t258 | t256 | (t254 & t255)));
-  wire t295 = (t264 | t294);
-  wire t310 = (t287 & t285 & (t283 | (t281 & t279 & (t277 | t274 | t275))));
-  wire t317 = (t262 & t260 & t258 & (t256 | t254 | t255));
-  wire t318 = (t264 | t317);
-  wire t332 = (t287 | t285 | (t283 & (t281 | (t279 & t275 & t277))));
-  wire t335 = (t263 & t264);
-  wire t346 = (t264 & t294);
-  wire t357 = (t264 & t317);
-  wire t431 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t643 = {~ctrl_m1_mask_q, 1'd1};
-  wire t659 = ctrl_m1_delay_one_hot_q[2];
-  wire [39:0] t668 = ({t643, t643} & (ctrl_m1_delay_one_hot_q[0] ? m1_sync0_q : m1_delay_out_q));
-  wire t670 = m1_window_fall_q[0];
-  wire t681 = t668[0];
-  wire [18:0] t686 = m1_masked_lines_q[18:0];
-  wire [18:0] t687 = m1_masked_lines_q[38:20];
+  wire [7:0] t425 = az_turn_i[15:8];
+  wire [7:0] t426 = az_turn_i[7:0];
+  wire t430 = ctrl_az_high0_q[0];
+  wire t431 = ctrl_az_high0_q[1];
+  wire t432 = ctrl_az_high0_q[2];
+  wire t434 = ctrl_az_high0_q[3];
+  wire t436 = ctrl_az_high0_q[4];
+  wire t438 = ctrl_az_high0_q[5];
+  wire t439 = ((t431 & t432 & t434) | t436 | t438);
+  wire t440 = ctrl_az_high0_q[6];
+  wire t441 = (t439 | t440);
+  wire t442 = ctrl_az_high0_q[7];
+  wire t449 = ctrl_az_low_q[0];
+  wire t450 = ctrl_az_low_q[1];
+  wire t452 = ctrl_az_low_q[2];
+  wire t454 = ctrl_az_low_q[3];
+  wire t456 = ctrl_az_low_q[4];
+  wire t458 = ctrl_az_low_q[5];
+  wire t460 = ctrl_az_low_q[6];
+  wire t462 = ctrl_az_low_q[7];
+  wire t463 = (((t449 & t450) | t452 | t454 | t456 | t458 | t460) & t462);
+  wire t469 = (t438 & (t436 | t434 | t432 | (t430 & t431)));
+  wire t470 = (t440 | t469);
+  wire t485 = (t462 & t460 & (t458 | (t456 & t454 & (t452 | t449 | t450))));
+  wire t492 = (t438 & t436 & t434 & (t432 | t430 | t431));
+  wire t493 = (t440 | t492);
+  wire t507 = (t462 | t460 | (t458 & (t456 | (t454 & t450 & t452))));
+  wire t510 = (t439 & t440);
+  wire t521 = (t440 & t469);
+  wire t532 = (t440 & t492);
+  wire t606 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t816 = {~ctrl_m1_mask_q, 1'd1};
+  wire t832 = ctrl_m1_delay_one_hot_q[2];
+  wire [39:0] t841 = ({t816, t816} & (ctrl_m1_delay_one_hot_q[0] ? m1_sync0_q : m1_delay_out_q));
+  wire t843 = m1_window_fall_q[0];
+  wire t854 = t841[0];
+  wire [18:0] t859 = m1_masked_lines_q[18:0];
+  wire [18:0] t860 = m1_masked_lines_q[38:20];
   wire m1_rise_done = m1_capture_starts_q[0];
-  wire t689 = m1_capture_starts_q[1];
-  wire m1_start = (m1_rise_done | t689);
-  wire t691 = (m1_start ? t689 : m1_edge_was_fall_q);
-  wire t694 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
-  wire t697 = (m1_busy_left_q == 5'h1);
-  wire t698 = (m1_busy_q & t697);
-  wire t705 = ~m1_start;
-  wire t713 = (t694 & ~t698);
-  wire t718 = (t697 & m1_busy_q & m1_may_pair_q);
-  wire [18:0] m1_pattern = (t687 | t686 | m1_pattern_rise_q | m1_pattern_fall_q);
-  wire [18:0] t729 = (t705 ? 19'h7ffff : 19'h0);
-  wire [19:0] t744 = {~ctrl_m2_mask_q, 1'd1};
-  wire t758 = ctrl_m2_delay_one_hot_q[2];
-  wire [39:0] t767 = ({t744, t744} & (ctrl_m2_delay_one_hot_q[0] ? m2_sync0_q : m2_delay_out_q));
-  wire t769 = m2_window_fall_q[0];
-  wire t778 = t767[0];
-  wire [18:0] t783 = m2_masked_lines_q[18:0];
-  wire [18:0] t784 = m2_masked_lines_q[38:20];
+  wire t862 = m1_capture_starts_q[1];
+  wire m1_start = (m1_rise_done | t862);
+  wire t864 = (m1_start ? t862 : m1_edge_was_fall_q);
+  wire t867 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t870 = (m1_busy_left_q == 5'h1);
+  wire t871 = (m1_busy_q & t870);
+  wire t878 = ~m1_start;
+  wire t886 = (t867 & ~t871);
+  wire t891 = (t870 & m1_busy_q & m1_may_pair_q);
+  wire [18:0] m1_pattern = (t860 | t859 | m1_pattern_rise_q | m1_pattern_fall_q);
+  wire [18:0] t902 = (t878 ? 19'h7ffff : 19'h0);
+  wire [19:0] t917 = {~ctrl_m2_mask_q, 1'd1};
+  wire t931 = ctrl_m2_delay_one_hot_q[2];
+  wire [39:0] t940 = ({t917, t917} & (ctrl_m2_delay_one_hot_q[0] ? m2_sync0_q : m2_delay_out_q));
+  wire t942 = m2_window_fall_q[0];
+  wire t951 = t940[0];
+  wire [18:0] t956 = m2_masked_lines_q[18:0];
+  wire [18:0] t957 = m2_masked_lines_q[38:20];
   wire m2_rise_done = m2_capture_starts_q[0];
-  wire t786 = m2_capture_starts_q[1];
-  wire m2_start = (m2_rise_done | t786);
-  wire t788 = (m2_start ? t786 : m2_edge_was_fall_q);
-  wire t791 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
-  wire t794 = (m2_busy_left_q == 5'h1);
-  wire t795 = (m2_busy_q & t794);
-  wire t802 = ~m2_start;
-  wire t810 = (t791 & ~t795);
-  wire t815 = (t794 & m2_busy_q & m2_may_pair_q);
-  wire [18:0] m2_pattern = (t784 | t783 | m2_pattern_rise_q | m2_pattern_fall_q);
-  wire [18:0] t826 = (t802 ? 19'h7ffff : 19'h0);
-  wire t837 = (m1_capture_done_q & ~m2_capture_done_q);
-  wire t839 = ((m1_window_fall_q[1] | ~m2_waiting_fall_only_q) & m2_waiting_q & t837);
-  wire t843 = (m2_capture_done_q & ~m1_capture_done_q);
-  wire t845 = ((m2_window_fall_q[1] | ~m1_waiting_fall_only_q) & m1_waiting_q & t843);
-  wire paired = (t845 | (m1_capture_done_q & m2_capture_done_q) | t839);
-  wire t848 = ~t839;
-  wire m1_waits = (t837 & t848);
-  wire t850 = ~t845;
-  wire t851 = (m1_waiting_q & t850);
-  wire m1_keeps = (m1_may_pair_q & t851);
-  wire t853 = (m1_may_pair_fall_only_q & t851);
-  wire [18:0] t858 = (m1_capture_done_q ? m1_pattern : m1_waiting_pattern_q);
-  wire m2_waits = (t843 & t850);
-  wire t860 = (m2_waiting_q & t848);
-  wire m2_keeps = (m2_may_pair_q & t860);
-  wire t862 = (m2_may_pair_fall_only_q & t860);
-  wire [18:0] t867 = (m2_capture_done_q ? m2_pattern : m2_waiting_pattern_q);
-  wire [18:0] accepted = ((pair_m1_q[18] ? table_row18_q : 19'h0) | (pair_m1_q[16] ? table_row16_q : 19'h0) | (pair_m1_q[17] ? table_row17_q : 19'h0) | (pair_m1_q[0] ? table_row0_q : 19'h0) | (pair_m1_q[1] ? table_row1_q : 19'h0) | (pair_m1_q[2] ? table_row2_q : 19'h0) | (pair_m1_q[3] ? table_row3_q : 19'h0) | (pair_m1_q[4] ? table_row4_q : 19'h0) | (pair_m1_q[5] ? table_row5_q : 19'h0) | (pair_m1_q[6] ? table_row6_q : 19'h0) | (pair_m1_q[7] ? table_row7_q : 19'h0) | (pair_m1_q[8] ? table_row8_q : 19'h0) | (pair_m1_q[9] ? table_row9_q : 19'h0) | (pair_m1_q[10] ? table_row10_q : 19'h0) | (pair_m1_q[11] ? table_row11_q : 19'h0) | (pair_m1_q[12] ? table_row12_q : 19'h0) | (pair_m1_q[13] ? table_row13_q : 19'h0) | (pair_m1_q[14] ? table_row14_q : 19'h0) | (pair_m1_q[15] ? table_row15_q : 19'h0));
-  wire [18:0] t937 = (accept_stage_cells_q & accept_stage_m2_q);
-  wire [2:0] hit_parts = {(|t937[18:16]), {(|t937[15:8]), (|t937[7:0])}};
+  wire t959 = m2_capture_starts_q[1];
+  wire m2_start = (m2_rise_done | t959);
+  wire t961 = (m2_start ? t959 : m2_edge_was_fall_q);
+  wire t964 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t967 = (m2_busy_left_q == 5'h1);
+  wire t968 = (m2_busy_q & t967);
+  wire t975 = ~m2_start;
+  wire t983 = (t964 & ~t968);
+  wire t988 = (t967 & m2_busy_q & m2_may_pair_q);
+  wire [18:0] m2_pattern = (t957 | t956 | m2_pattern_rise_q | m2_pattern_fall_q);
+  wire [18:0] t999 = (t975 ? 19'h7ffff : 19'h0);
+  wire t1010 = (m1_capture_done_q & ~m2_capture_done_q);
+  wire t1012 = ((m1_window_fall_q[1] | ~m2_waiting_fall_only_q) & m2_waiting_q & t1010);
+  wire t1016 = (m2_capture_done_q & ~m1_capture_done_q);
+  wire t1018 = ((m2_window_fall_q[1] | ~m1_waiting_fall_only_q) & m1_waiting_q & t1016);
+  wire paired = (t1018 | (m1_capture_done_q & m2_capture_done_q) | t1012);
+  wire t1021 = ~t1012;
+  wire m1_waits = (t1010 & t1021);
+  wire t1023 = ~t1018;
+  wire t1024 = (m1_waiting_q & t1023);
+  wire m1_keeps = (m1_may_pair_q & t1024);
+  wire t1026 = (m1_may_pair_fall_only_q & t1024);
+  wire [18:0] t1031 = (m1_capture_done_q ? m1_pattern : m1_waiting_pattern_q);
+  wire m2_waits = (t1016 & t1023);
+  wire t1033 = (m2_waiting_q & t1021);
+  wire m2_keeps = (m2_may_pair_q & t1033);
+  wire t1035 = (m2_may_pair_fall_only_q & t1033);
+  wire [18:0] t1040 = (m2_capture_done_q ? m2_pattern : m2_waiting_pattern_q);
+  wire [18:0] accepted = ((pair_m1_q[18] ? {{{{{{1'd1, table_row18_q[3]}, 9'h0}, table_row18_q[2:1]}, 4'd0}, table_row18_q[0]}, 1'd0} : 19'h0) | (pair_m1_q[16] ? {{{{{{1'd0, table_row16_q[3]}, 1'd1}, table_row16_q[2]}, 8'h0}, table_row16_q[1:0]}, 5'h0} : 19'h0) | (pair_m1_q[17] ? {{{{{table_row17_q[2], 1'd1}, table_row17_q[1]}, 9'h0}, table_row17_q[0]}, 6'h0} : 19'h0) | (pair_m1_q[0] ? {{12'h0, table_row0_q}, 1'd1} : 19'h0) | (pair_m1_q[1] ? {{{{{{table_row1_q[5], 9'h0}, table_row1_q[4:2]}, 3'd0}, table_row1_q[1]}, 1'd1}, table_row1_q[0]} : 19'h0) | (pair_m1_q[2] ? {{{{{8'h0, table_row2_q[5:3]}, 4'd0}, table_row2_q[2]}, 1'd1}, table_row2_q[1:0]} : 19'h0) | (pair_m1_q[3] ? {{{{{{{6'h0, table_row3_q[5:3]}, 5'h0}, table_row3_q[2]}, 1'd1}, table_row3_q[1]}, 1'd0}, table_row3_q[0]} : 19'h0) | (pair_m1_q[4] ? {{{{{{{4'd0, table_row4_q[5:3]}, 6'h0}, table_row4_q[2]}, 1'd1}, table_row4_q[1]}, 2'd0}, table_row4_q[0]} : 19'h0) | (pair_m1_q[5] ? {{{{{{{2'd0, table_row5_q[5:3]}, 7'h0}, table_row5_q[2]}, 1'd1}, table_row5_q[1]}, 3'd0}, table_row5_q[0]} : 19'h0) | (pair_m1_q[6] ? {{{{table_row6_q[5:3], 10'h1}, table_row6_q[2]}, 3'd0}, table_row6_q[1:0]} : 19'h0) | (pair_m1_q[7] ? {{{{{table_row7_q[2], 9'h0}, table_row7_q[1]}, 6'h20}, table_row7_q[0]}, 1'd0} : 19'h0) | (pair_m1_q[8] ? {{{{{{9'h0, table_row8_q[3]}, 1'd1}, table_row8_q[2]}, 4'd0}, table_row8_q[1:0]}, 1'd0} : 19'h0) | (pair_m1_q[9] ? {{{{{{8'h0, table_row9_q[2]}, 1'd1}, table_row9_q[1]}, 5'h0}, table_row9_q[0]}, 2'd0} : 19'h0) | (pair_m1_q[10] ? {{{{{{7'h0, table_row10_q[3]}, 1'd1}, table_row10_q[2]}, 5'h0}, table_row10_q[1:0]}, 2'd0} : 19'h0) | (pair_m1_q[11] ? {{{{{{6'h0, table_row11_q[2]}, 1'd1}, table_row11_q[1]}, 6'h0}, table_row11_q[0]}, 3'd0} : 19'h0) | (pair_m1_q[12] ? {{{{{{5'h0, table_row12_q[3]}, 1'd1}, table_row12_q[2]}, 6'h0}, table_row12_q[1:0]}, 3'd0} : 19'h0) | (pair_m1_q[13] ? {{{{{{4'd0, table_row13_q[2]}, 1'd1}, table_row13_q[1]}, 7'h0}, table_row13_q[0]}, 4'd0} : 19'h0) | (pair_m1_q[14] ? {{{{{{3'd0, table_row14_q[3]}, 1'd1}, table_row14_q[2]}, 7'h0}, table_row14_q[1:0]}, 4'd0} : 19'h0) | (pair_m1_q[15] ? {{{{{{2'd0, table_row15_q[2]}, 1'd1}, table_row15_q[1]}, 8'h0}, table_row15_q[0]}, 5'h0} : 19'h0));
+  wire [18:0] t1110 = (accept_stage_cells_q & accept_stage_m2_q);
+  wire [2:0] hit_parts = {(|t1110[18:16]), {(|t1110[15:8]), (|t1110[7:0])}};
   wire vetoes = (match_stage_tables_decide_q & ~(|match_stage_hit_q));
-  wire [18:0] t957 = (match_stage_valid_q ? 19'h7ffff : 19'h0);
-  wire t960 = ~match_stage_valid_q;
-  wire t983 = (ctrl_az_strobe_q | az_strobe_prev_q);
-  wire [1:0] t997 = az_age_q[1:0];
-  wire [1:0] t998 = ctrl_az_timeout_q[1:0];
-  wire [1:0] t1004 = az_age_q[3:2];
-  wire [1:0] t1005 = ctrl_az_timeout_q[3:2];
-  wire [1:0] t1013 = az_age_q[5:4];
-  wire [1:0] t1014 = ctrl_az_timeout_q[5:4];
-  wire [1:0] t1022 = az_age_q[7:6];
-  wire [1:0] t1023 = ctrl_az_timeout_q[7:6];
-  wire [1:0] t1031 = az_age_q[9:8];
-  wire [1:0] t1032 = ctrl_az_timeout_q[9:8];
-  wire [1:0] t1040 = az_age_q[11:10];
-  wire [1:0] t1041 = ctrl_az_timeout_q[11:10];
-  wire [1:0] t1049 = az_age_q[13:12];
-  wire [1:0] t1050 = ctrl_az_timeout_q[13:12];
-  wire [1:0] t1058 = az_age_q[15:14];
-  wire [1:0] t1059 = ctrl_az_timeout_q[15:14];
-  wire t1084 = age_equal_limit_q[5];
-  wire t1089 = age_equal_limit_q[6];
-  wire t1094 = age_equal_limit_q[7];
+  wire [18:0] t1130 = (match_stage_valid_q ? 19'h7ffff : 19'h0);
+  wire t1133 = ~match_stage_valid_q;
+  wire t1156 = (ctrl_az_strobe_q | az_strobe_prev_q);
+  wire [1:0] t1169 = az_age_q[1:0];
+  wire [1:0] t1170 = ctrl_az_timeout_q[1:0];
+  wire [1:0] t1176 = az_age_q[3:2];
+  wire [1:0] t1177 = ctrl_az_timeout_q[3:2];
+  wire [1:0] t1185 = az_age_q[5:4];
+  wire [1:0] t1186 = ctrl_az_timeout_q[5:4];
+  wire [1:0] t1194 = az_age_q[7:6];
+  wire [1:0] t1195 = ctrl_az_timeout_q[7:6];
+  wire [1:0] t1203 = az_age_q[9:8];
+  wire [1:0] t1204 = ctrl_az_timeout_q[9:8];
+  wire [1:0] t1212 = az_age_q[11:10];
+  wire [1:0] t1213 = ctrl_az_timeout_q[11:10];
+  wire [1:0] t1221 = az_age_q[13:12];
+  wire [1:0] t1222 = ctrl_az_timeout_q[13:12];
+  wire [1:0] t1230 = az_age_q[15:14];
+  wire [1:0] t1231 = ctrl_az_timeout_q[15:14];
+  wire t1256 = age_equal_limit_q[5];
+  wire t1261 = age_equal_limit_q[6];
+  wire t1266 = age_equal_limit_q[7];
   wire az_too_old = (age_limit_set_prev_q & (age_high_above_limit_q | (age_low_at_least_limit_q & age_high_equal_limit_q)));
 
   // Next state of every register.
@@ -709,9 +709,9 @@ module topo_veto_core_200mhz (
   assign ctrl_m2_delay_one_hot_d = {{{{{{{{{{{{{{{(m2_delay_i == 4'd15), (m2_delay_i == 4'd14)}, (m2_delay_i == 4'd13)}, (m2_delay_i == 4'd12)}, (m2_delay_i == 4'd11)}, (m2_delay_i == 4'd10)}, (m2_delay_i == 4'd9)}, (m2_delay_i == 4'd8)}, (m2_delay_i == 4'd7)}, (m2_delay_i == 4'd6)}, (m2_delay_i == 4'd5)}, (m2_delay_i == 4'd4)}, (m2_delay_i == 4'd3)}, (m2_delay_i == 4'd2)}, (m2_delay_i == 4'd1)}, (m2_delay_i == 4'd0)};
   assign ctrl_m1_uses_memory_d = (m1_delay_i >= 4'd4);
   assign ctrl_m2_uses_memory_d = (m2_delay_i >= 4'd4);
-  assign ctrl_az_high0_d = t247;
-  assign ctrl_az_high1_d = t247;
-  assign ctrl_az_low_d = t248;
+  assign ctrl_az_high0_d = t425;
+  assign ctrl_az_high1_d = t425;
+  assign ctrl_az_low_d = t426;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
@@ -720,18 +720,18 @@ module topo_veto_core_200mhz (
   assign ctrl_az_timeout_d = az_timeout_i;
   assign ctrl_delay_above_limit_d = ((4'd14 < m2_delay_i) | (4'd14 < m1_delay_i));
   assign ctrl_delay_out_of_contract_d = ctrl_delay_above_limit_q;
-  assign az_high_above_edge_d = (((t265 | t266) ? 12'h1 : 12'h0) | ((t266 | t295) ? 12'h2 : 12'h0) | ((t266 | t318) ? 12'h4 : 12'h0) | ((t266 | t335) ? 12'h8 : 12'h0) | ((t266 | t346) ? 12'h10 : 12'h0) | ((t266 | t357) ? 12'h20 : 12'h0) | ((t265 & t266) ? 12'h40 : 12'h0) | ((t266 & t295) ? 12'h80 : 12'h0) | ((t266 & t318) ? 12'h100 : 12'h0) | ((t266 & t335) ? 12'h200 : 12'h0) | ((t266 & t346) ? 12'h400 : 12'h0) | ((t266 & t357) ? 12'h800 : 12'h0));
+  assign az_high_above_edge_d = (((t441 | t442) ? 12'h1 : 12'h0) | ((t442 | t470) ? 12'h2 : 12'h0) | ((t442 | t493) ? 12'h4 : 12'h0) | ((t442 | t510) ? 12'h8 : 12'h0) | ((t442 | t521) ? 12'h10 : 12'h0) | ((t442 | t532) ? 12'h20 : 12'h0) | ((t441 & t442) ? 12'h40 : 12'h0) | ((t442 & t470) ? 12'h80 : 12'h0) | ((t442 & t493) ? 12'h100 : 12'h0) | ((t442 & t510) ? 12'h200 : 12'h0) | ((t442 & t521) ? 12'h400 : 12'h0) | ((t442 & t532) ? 12'h800 : 12'h0));
   assign az_high_equal_edge_d = (((ctrl_az_high1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_high1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_high1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_high1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_high1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_high1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_high1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_high1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_high1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_high1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_high1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_high1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign az_low_at_least_edge_d = ((t288 ? 12'h1 : 12'h0) | (t310 ? 12'h2 : 12'h0) | (t332 ? 12'h4 : 12'h0) | (t288 ? 12'h8 : 12'h0) | (t310 ? 12'h10 : 12'h0) | (t332 ? 12'h20 : 12'h0) | (t288 ? 12'h40 : 12'h0) | (t310 ? 12'h80 : 12'h0) | (t332 ? 12'h100 : 12'h0) | (t288 ? 12'h200 : 12'h0) | (t310 ? 12'h400 : 12'h0) | (t332 ? 12'h800 : 12'h0));
+  assign az_low_at_least_edge_d = ((t463 ? 12'h1 : 12'h0) | (t485 ? 12'h2 : 12'h0) | (t507 ? 12'h4 : 12'h0) | (t463 ? 12'h8 : 12'h0) | (t485 ? 12'h10 : 12'h0) | (t507 ? 12'h20 : 12'h0) | (t463 ? 12'h40 : 12'h0) | (t485 ? 12'h80 : 12'h0) | (t507 ? 12'h100 : 12'h0) | (t463 ? 12'h200 : 12'h0) | (t485 ? 12'h400 : 12'h0) | (t507 ? 12'h800 : 12'h0));
   assign az_at_least_edge_d = (az_high_above_edge_q | (az_high_equal_edge_q & az_low_at_least_edge_q));
-  assign tables_decide1_d = (ctrl_az_valid_q & (t431 | (ctrl_mode_q == 2'd0)));
-  assign ring_selected1_d = t431;
+  assign tables_decide1_d = (ctrl_az_valid_q & (t606 | (ctrl_mode_q == 2'd0)));
+  assign ring_selected1_d = t606;
   assign tables_decide2_d = tables_decide1_q;
   assign tables_decide3_d = tables_decide2_q;
   assign tables_decide4_d = tables_decide3_q;
   assign tables_decide5_d = tables_decide4_q;
   assign ring_selected2_d = ring_selected1_q;
-  assign controls_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_high0_q != t247), (ctrl_az_low_q != t248)}};
+  assign controls_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_high0_q != t425), (ctrl_az_low_q != t426)}};
   assign change_seen_d = (|controls_changed_q);
   assign change_recent_d = {change_recent_q[1:0], change_seen_q};
   assign lookup_load_d = (change_seen_q | (|change_recent_q));
@@ -741,31 +741,31 @@ module topo_veto_core_200mhz (
   assign m1_read_word_d = m1_delay_mem[m1_read_slot_q];
   assign m1_memory_holds_d = ({ctrl_m1_delay_one_hot_q[15:4], 1'd0} | {1'd0, m1_memory_holds_q[12:1]});
   assign m1_memory_word_d = (m1_read_word_q & (m1_memory_holds_q[0] ? 40'hffffffffff : 40'h0));
-  assign m1_short_delay_word_d = (t659 ? m1_sync0_q : m1_sync_prev_q);
-  assign m1_short_delay_valid_d = (m1_sync_prev_delay3_q | t659);
+  assign m1_short_delay_word_d = (t832 ? m1_sync0_q : m1_sync_prev_q);
+  assign m1_short_delay_valid_d = (m1_sync_prev_delay3_q | t832);
   assign m1_sync_prev_d = m1_sync0_q;
   assign m1_sync_prev_delay3_d = ctrl_m1_delay_one_hot_q[3];
   assign m1_delay_out_d =
       ctrl_m1_delay_one_hot_q[1] ? m1_sync0_q :
       m1_short_delay_valid_q ? m1_short_delay_word_q :
       m1_memory_word_q;
-  assign m1_masked_lines_d = ({{(~t670 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t668[39:1]);
-  assign m1_capture_starts_d = {(~m1_blocked_fall_q & ~t681 & t668[20] & t705), (~m1_blocked_rise_q & ~m1_masked_lines_q[19] & t681 & t705)};
-  assign m1_blocked_rise_d = (t713 | (t691 & t694 & t698));
-  assign m1_blocked_fall_d = t713;
-  assign m1_edge_was_fall_d = t691;
-  assign m1_busy_d = t694;
+  assign m1_masked_lines_d = ({{(~t843 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t841[39:1]);
+  assign m1_capture_starts_d = {(~m1_blocked_fall_q & ~t854 & t841[20] & t878), (~m1_blocked_rise_q & ~m1_masked_lines_q[19] & t854 & t878)};
+  assign m1_blocked_rise_d = (t886 | (t864 & t867 & t871));
+  assign m1_blocked_fall_d = t886;
+  assign m1_edge_was_fall_d = t864;
+  assign m1_busy_d = t867;
   assign m1_busy_left_d = (m1_start ? 5'h12 : (m1_busy_left_q - 5'h1));
-  assign m1_busy_ending_d = t698;
-  assign m1_may_pair_d = (m1_start | (m1_may_pair_q & ~t718));
-  assign m1_may_pair_fall_only_d = (m1_edge_was_fall_q & t718);
-  assign m1_capture_done_d = (t670 | m1_rise_done);
-  assign m1_window_fall_d = {t670, t689};
-  assign m1_pattern_rise_d = ((~t689 ? 19'h7ffff : 19'h0) & (t686 | (m1_pattern_rise_q & t729)));
-  assign m1_pattern_fall_d = (t687 | (m1_pattern_fall_q & t729));
-  assign m1_waiting_d = (t853 | m1_waits | m1_keeps);
-  assign m1_waiting_fall_only_d = (t853 & ~m1_waits);
-  assign m1_waiting_pattern_d = t858;
+  assign m1_busy_ending_d = t871;
+  assign m1_may_pair_d = (m1_start | (m1_may_pair_q & ~t891));
+  assign m1_may_pair_fall_only_d = (m1_edge_was_fall_q & t891);
+  assign m1_capture_done_d = (t843 | m1_rise_done);
+  assign m1_window_fall_d = {t843, t862};
+  assign m1_pattern_rise_d = ((~t862 ? 19'h7ffff : 19'h0) & (t859 | (m1_pattern_rise_q & t902)));
+  assign m1_pattern_fall_d = (t860 | (m1_pattern_fall_q & t902));
+  assign m1_waiting_d = (t1026 | m1_waits | m1_keeps);
+  assign m1_waiting_fall_only_d = (t1026 & ~m1_waits);
+  assign m1_waiting_pattern_d = t1031;
   assign m1_l1_taken_d = m1_capture_done_q;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
   assign m2_current_slot_d = (m2_current_slot_q + 4'd1);
@@ -773,35 +773,35 @@ module topo_veto_core_200mhz (
   assign m2_read_word_d = m2_delay_mem[m2_read_slot_q];
   assign m2_memory_holds_d = ({ctrl_m2_delay_one_hot_q[15:4], 1'd0} | {1'd0, m2_memory_holds_q[12:1]});
   assign m2_memory_word_d = (m2_read_word_q & (m2_memory_holds_q[0] ? 40'hffffffffff : 40'h0));
-  assign m2_short_delay_word_d = (t758 ? m2_sync0_q : m2_sync_prev_q);
-  assign m2_short_delay_valid_d = (m2_sync_prev_delay3_q | t758);
+  assign m2_short_delay_word_d = (t931 ? m2_sync0_q : m2_sync_prev_q);
+  assign m2_short_delay_valid_d = (m2_sync_prev_delay3_q | t931);
   assign m2_sync_prev_d = m2_sync0_q;
   assign m2_sync_prev_delay3_d = ctrl_m2_delay_one_hot_q[3];
   assign m2_delay_out_d =
       ctrl_m2_delay_one_hot_q[1] ? m2_sync0_q :
       m2_short_delay_valid_q ? m2_short_delay_word_q :
       m2_memory_word_q;
-  assign m2_masked_lines_d = ({{(~t769 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t767[39:1]);
-  assign m2_capture_starts_d = {(~m2_blocked_fall_q & ~t778 & t767[20] & t802), (~m2_blocked_rise_q & ~m2_masked_lines_q[19] & t778 & t802)};
-  assign m2_blocked_rise_d = (t810 | (t788 & t791 & t795));
-  assign m2_blocked_fall_d = t810;
-  assign m2_edge_was_fall_d = t788;
-  assign m2_busy_d = t791;
+  assign m2_masked_lines_d = ({{(~t942 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t940[39:1]);
+  assign m2_capture_starts_d = {(~m2_blocked_fall_q & ~t951 & t940[20] & t975), (~m2_blocked_rise_q & ~m2_masked_lines_q[19] & t951 & t975)};
+  assign m2_blocked_rise_d = (t983 | (t961 & t964 & t968));
+  assign m2_blocked_fall_d = t983;
+  assign m2_edge_was_fall_d = t961;
+  assign m2_busy_d = t964;
   assign m2_busy_left_d = (m2_start ? 5'h12 : (m2_busy_left_q - 5'h1));
-  assign m2_busy_ending_d = t795;
-  assign m2_may_pair_d = (m2_start | (m2_may_pair_q & ~t815));
-  assign m2_may_pair_fall_only_d = (m2_edge_was_fall_q & t815);
-  assign m2_capture_done_d = (t769 | m2_rise_done);
-  assign m2_window_fall_d = {t769, t786};
-  assign m2_pattern_rise_d = ((~t786 ? 19'h7ffff : 19'h0) & (t783 | (m2_pattern_rise_q & t826)));
-  assign m2_pattern_fall_d = (t784 | (m2_pattern_fall_q & t826));
-  assign m2_waiting_d = (t862 | m2_waits | m2_keeps);
-  assign m2_waiting_fall_only_d = (t862 & ~m2_waits);
-  assign m2_waiting_pattern_d = t867;
+  assign m2_busy_ending_d = t968;
+  assign m2_may_pair_d = (m2_start | (m2_may_pair_q & ~t988));
+  assign m2_may_pair_fall_only_d = (m2_edge_was_fall_q & t988);
+  assign m2_capture_done_d = (t942 | m2_rise_done);
+  assign m2_window_fall_d = {t942, t959};
+  assign m2_pattern_rise_d = ((~t959 ? 19'h7ffff : 19'h0) & (t956 | (m2_pattern_rise_q & t999)));
+  assign m2_pattern_fall_d = (t957 | (m2_pattern_fall_q & t999));
+  assign m2_waiting_d = (t1035 | m2_waits | m2_keeps);
+  assign m2_waiting_fall_only_d = (t1035 & ~m2_waits);
+  assign m2_waiting_pattern_d = t1040;
   assign m2_l1_taken_d = m2_capture_done_q;
   assign pair_valid_d = paired;
-  assign pair_m1_d = t858;
-  assign pair_m2_d = t867;
+  assign pair_m1_d = t1031;
+  assign pair_m2_d = t1040;
   assign accept_stage_valid_d = pair_valid_q;
   assign accept_stage_cells_d = accepted;
   assign accept_stage_m1_d = pair_m1_q;
@@ -816,11 +816,11 @@ module topo_veto_core_200mhz (
   assign match_stage_m2_d = accept_stage_m2_q;
   assign decision_valid_d = match_stage_valid_q;
   assign accept_d = (match_stage_valid_q & ~vetoes);
-  assign decision_m1_d = (match_stage_m1_q & t957);
-  assign decision_m2_d = (match_stage_m2_q & t957);
-  assign veto_d = (vetoes | (t960 & veto_q & ~veto_ending_q));
+  assign decision_m1_d = (match_stage_m1_q & t1130);
+  assign decision_m2_d = (match_stage_m2_q & t1130);
+  assign veto_d = (vetoes | (t1133 & veto_q & ~veto_ending_q));
   assign veto_left_d = (match_stage_valid_q ? 5'h13 : (veto_left_q - 5'h1));
-  assign veto_ending_d = (t960 & (veto_left_q == 5'h1));
+  assign veto_ending_d = (t1133 & (veto_left_q == 5'h1));
   assign ms_cycle_count_d = (ms_cycle_count_q + 6'h1);
   assign ms_wrap_count_d = ((ms_cycle_count_q == 6'h3f) ? (ms_wrap_count_at_last_q ? 12'h0 : ms_wrap_count_plus1_q) : ms_wrap_count_q);
   assign ms_wrap_count_plus1_d = (ms_wrap_count_q + 12'h1);
@@ -829,14 +829,14 @@ module topo_veto_core_200mhz (
   assign az_age_d = (((ms_tick_q & ~az_age_full_q) ? az_age_next_q : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
   assign az_strobe_prev_d = ctrl_az_strobe_q;
   assign az_age_plus1_d = (az_age_q + 16'h1);
-  assign az_age_next_d = (t983 ? 16'h1 : az_age_plus1_q);
+  assign az_age_next_d = (t1156 ? 16'h1 : az_age_plus1_q);
   assign az_age_at_max_d = (az_age_q == 16'hffff);
-  assign az_age_full_d = (az_age_at_max_q & ~t983);
-  assign age_above_limit_d = (((t998 < t997) ? 8'h1 : 8'h0) | ((t1005 < t1004) ? 8'h2 : 8'h0) | ((t1014 < t1013) ? 8'h4 : 8'h0) | ((t1023 < t1022) ? 8'h8 : 8'h0) | ((t1032 < t1031) ? 8'h10 : 8'h0) | ((t1041 < t1040) ? 8'h20 : 8'h0) | ((t1050 < t1049) ? 8'h40 : 8'h0) | ((t1059 < t1058) ? 8'h80 : 8'h0));
-  assign age_equal_limit_d = (((t997 == t998) ? 8'h1 : 8'h0) | ((t1004 == t1005) ? 8'h2 : 8'h0) | ((t1013 == t1014) ? 8'h4 : 8'h0) | ((t1022 == t1023) ? 8'h8 : 8'h0) | ((t1031 == t1032) ? 8'h10 : 8'h0) | ((t1040 == t1041) ? 8'h20 : 8'h0) | ((t1049 == t1050) ? 8'h40 : 8'h0) | ((t1058 == t1059) ? 8'h80 : 8'h0));
+  assign az_age_full_d = (az_age_at_max_q & ~t1156);
+  assign age_above_limit_d = (((t1170 < t1169) ? 8'h1 : 8'h0) | ((t1177 < t1176) ? 8'h2 : 8'h0) | ((t1186 < t1185) ? 8'h4 : 8'h0) | ((t1195 < t1194) ? 8'h8 : 8'h0) | ((t1204 < t1203) ? 8'h10 : 8'h0) | ((t1213 < t1212) ? 8'h20 : 8'h0) | ((t1222 < t1221) ? 8'h40 : 8'h0) | ((t1231 < t1230) ? 8'h80 : 8'h0));
+  assign age_equal_limit_d = (((t1169 == t1170) ? 8'h1 : 8'h0) | ((t1176 == t1177) ? 8'h2 : 8'h0) | ((t1185 == t1186) ? 8'h4 : 8'h0) | ((t1194 == t1195) ? 8'h8 : 8'h0) | ((t1203 == t1204) ? 8'h10 : 8'h0) | ((t1212 == t1213) ? 8'h20 : 8'h0) | ((t1221 == t1222) ? 8'h40 : 8'h0) | ((t1230 == t1231) ? 8'h80 : 8'h0));
   assign age_low_at_least_limit_d = (((((((age_equal_limit_q[0] | age_above_limit_q[0]) & age_equal_limit_q[1]) | age_above_limit_q[1]) & age_equal_limit_q[2]) | age_above_limit_q[2]) & age_equal_limit_q[3]) | age_above_limit_q[3]);
-  assign age_high_above_limit_d = ((((((age_above_limit_q[4] & t1084) | age_above_limit_q[5]) & t1089) | age_above_limit_q[6]) & t1094) | age_above_limit_q[7]);
-  assign age_high_equal_limit_d = (age_equal_limit_q[4] & t1084 & t1089 & t1094);
+  assign age_high_above_limit_d = ((((((age_above_limit_q[4] & t1256) | age_above_limit_q[5]) & t1261) | age_above_limit_q[6]) & t1266) | age_above_limit_q[7]);
+  assign age_high_equal_limit_d = (age_equal_limit_q[4] & t1256 & t1261 & t1266);
   assign age_limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign age_limit_set_prev_d = age_limit_set_q;
   assign az_stale_d = az_too_old;
@@ -1077,25 +1077,25 @@ module topo_veto_core_200mhz (
     if (lookup_load_q) begin
       table_one_hot_q <= ((ring_selected2_q ? 12'h800 : 12'h0) | ((~ring_selected2_q & ~az_at_least_edge_q[0]) ? 12'h400 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[1] & ~az_at_least_edge_q[2]) ? 12'h1 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[2] & ~az_at_least_edge_q[3]) ? 12'h2 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[3] & ~az_at_least_edge_q[4]) ? 12'h4 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[4] & ~az_at_least_edge_q[5]) ? 12'h8 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[5] & ~az_at_least_edge_q[6]) ? 12'h10 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[6] & ~az_at_least_edge_q[7]) ? 12'h20 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[7] & ~az_at_least_edge_q[8]) ? 12'h40 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[8] & ~az_at_least_edge_q[9]) ? 12'h80 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[9] & ~az_at_least_edge_q[10]) ? 12'h100 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[10] & ~az_at_least_edge_q[11]) ? 12'h200 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[11]) ? 12'h400 : 12'h0));
       table_index_q <= ((table_one_hot_q[0] ? 4'd1 : 4'd0) | (table_one_hot_q[1] ? 4'd2 : 4'd0) | (table_one_hot_q[2] ? 4'd3 : 4'd0) | (table_one_hot_q[3] ? 4'd4 : 4'd0) | (table_one_hot_q[4] ? 4'd5 : 4'd0) | (table_one_hot_q[5] ? 4'd6 : 4'd0) | (table_one_hot_q[6] ? 4'd7 : 4'd0) | (table_one_hot_q[7] ? 4'd8 : 4'd0) | (table_one_hot_q[8] ? 4'd9 : 4'd0) | (table_one_hot_q[9] ? 4'd10 : 4'd0) | (table_one_hot_q[10] ? 4'd11 : 4'd0) | (table_one_hot_q[11] ? 4'd12 : 4'd0));
-      table_row0_q <= selection_rom[{table_index_q, 5'h0}];
-      table_row1_q <= selection_rom[{table_index_q, 5'h1}];
-      table_row2_q <= selection_rom[{table_index_q, 5'h2}];
-      table_row3_q <= selection_rom[{table_index_q, 5'h3}];
-      table_row4_q <= selection_rom[{table_index_q, 5'h4}];
-      table_row5_q <= selection_rom[{table_index_q, 5'h5}];
-      table_row6_q <= selection_rom[{table_index_q, 5'h6}];
-      table_row7_q <= selection_rom[{table_index_q, 5'h7}];
-      table_row8_q <= selection_rom[{table_index_q, 5'h8}];
-      table_row9_q <= selection_rom[{table_index_q, 5'h9}];
-      table_row10_q <= selection_rom[{table_index_q, 5'ha}];
-      table_row11_q <= selection_rom[{table_index_q, 5'hb}];
-      table_row12_q <= selection_rom[{table_index_q, 5'hc}];
-      table_row13_q <= selection_rom[{table_index_q, 5'hd}];
-      table_row14_q <= selection_rom[{table_index_q, 5'he}];
-      table_row15_q <= selection_rom[{table_index_q, 5'hf}];
-      table_row16_q <= selection_rom[{table_index_q, 5'h10}];
-      table_row17_q <= selection_rom[{table_index_q, 5'h11}];
-      table_row18_q <= selection_rom[{table_index_q, 5'h12}];
+      table_row0_q <= selection_rom[{table_index_q, 5'h0}][6:1];
+      table_row1_q <= {{{selection_rom[{table_index_q, 5'h1}][18], selection_rom[{table_index_q, 5'h1}][8:6]}, selection_rom[{table_index_q, 5'h1}][2]}, selection_rom[{table_index_q, 5'h1}][0]};
+      table_row2_q <= {{selection_rom[{table_index_q, 5'h2}][10:8], selection_rom[{table_index_q, 5'h2}][3]}, selection_rom[{table_index_q, 5'h2}][1:0]};
+      table_row3_q <= {{{selection_rom[{table_index_q, 5'h3}][12:10], selection_rom[{table_index_q, 5'h3}][4]}, selection_rom[{table_index_q, 5'h3}][2]}, selection_rom[{table_index_q, 5'h3}][0]};
+      table_row4_q <= {{{selection_rom[{table_index_q, 5'h4}][14:12], selection_rom[{table_index_q, 5'h4}][5]}, selection_rom[{table_index_q, 5'h4}][3]}, selection_rom[{table_index_q, 5'h4}][0]};
+      table_row5_q <= {{{selection_rom[{table_index_q, 5'h5}][16:14], selection_rom[{table_index_q, 5'h5}][6]}, selection_rom[{table_index_q, 5'h5}][4]}, selection_rom[{table_index_q, 5'h5}][0]};
+      table_row6_q <= {{selection_rom[{table_index_q, 5'h6}][18:16], selection_rom[{table_index_q, 5'h6}][5]}, selection_rom[{table_index_q, 5'h6}][1:0]};
+      table_row7_q <= {{selection_rom[{table_index_q, 5'h7}][18], selection_rom[{table_index_q, 5'h7}][8]}, selection_rom[{table_index_q, 5'h7}][1]};
+      table_row8_q <= {{selection_rom[{table_index_q, 5'h8}][9], selection_rom[{table_index_q, 5'h8}][7]}, selection_rom[{table_index_q, 5'h8}][2:1]};
+      table_row9_q <= {{selection_rom[{table_index_q, 5'h9}][10], selection_rom[{table_index_q, 5'h9}][8]}, selection_rom[{table_index_q, 5'h9}][2]};
+      table_row10_q <= {{selection_rom[{table_index_q, 5'ha}][11], selection_rom[{table_index_q, 5'ha}][9]}, selection_rom[{table_index_q, 5'ha}][3:2]};
+      table_row11_q <= {{selection_rom[{table_index_q, 5'hb}][12], selection_rom[{table_index_q, 5'hb}][10]}, selection_rom[{table_index_q, 5'hb}][3]};
+      table_row12_q <= {{selection_rom[{table_index_q, 5'hc}][13], selection_rom[{table_index_q, 5'hc}][11]}, selection_rom[{table_index_q, 5'hc}][4:3]};
+      table_row13_q <= {{selection_rom[{table_index_q, 5'hd}][14], selection_rom[{table_index_q, 5'hd}][12]}, selection_rom[{table_index_q, 5'hd}][4]};
+      table_row14_q <= {{selection_rom[{table_index_q, 5'he}][15], selection_rom[{table_index_q, 5'he}][13]}, selection_rom[{table_index_q, 5'he}][5:4]};
+      table_row15_q <= {{selection_rom[{table_index_q, 5'hf}][16], selection_rom[{table_index_q, 5'hf}][14]}, selection_rom[{table_index_q, 5'hf}][5]};
+      table_row16_q <= {{selection_rom[{table_index_q, 5'h10}][17], selection_rom[{table_index_q, 5'h10}][15]}, selection_rom[{table_index_q, 5'h10}][6:5]};
+      table_row17_q <= {{selection_rom[{table_index_q, 5'h11}][18], selection_rom[{table_index_q, 5'h11}][16]}, selection_rom[{table_index_q, 5'h11}][6]};
+      table_row18_q <= {{selection_rom[{table_index_q, 5'h12}][17], selection_rom[{table_index_q, 5'h12}][7:6]}, selection_rom[{table_index_q, 5'h12}][1]};
     end
     if (ctrl_m1_uses_memory_q) m1_delay_mem[(ctrl_m1_delay_q + m1_current_slot_q)] <= m1_sync0_q;
     if (ctrl_m2_uses_memory_q) m2_delay_mem[(ctrl_m2_delay_q + m2_current_slot_q)] <= m2_sync0_q;

@@ -3,14 +3,14 @@
 // Timing (sim/TIMING.md): window 2, busy 20, coincidence +-18, veto hold 20 cycles at 200 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 4, busy 40, coincidence +-36 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 152 registers, 1621 flip-flops
+// Size: 152 registers, 1344 flip-flops
 // Inputs (SHA-256):
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
 //   3322a749d2fc31ab96ac88b3d04123ad00c51e3cc7d913ffa8b14219d7856fc3  BoardConfig<200> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_200mhz.v without this header:
-//   aeaeab4b5500a6b9f622ed4d2e8e6589bfc2f9b33a04f1dd2fb548cc2f783776
+//   e4b06cbc8ac51d07acca5f391bac3923bed7e00a7244f25f67a5ab4ba99d02d6
 //
 // Instantiates topo_veto_core_200mhz as u_core. Define one macro before the include:
 //   (none)                    the instance, every port connected to the signal of its

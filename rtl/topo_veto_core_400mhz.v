@@ -3,14 +3,14 @@
 // Timing (sim/TIMING.md): window 4, busy 40, coincidence +-36, veto hold 40 cycles at 400 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 8, busy 80, coincidence +-72 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 154 registers, 1633 flip-flops
+// Size: 152 registers, 1354 flip-flops
 // Inputs (SHA-256):
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
 //   a43b6fbfb75e37409d18a5ef8d5c4437f94ec9f740f02fa23429ac813625ad71  BoardConfig<400> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_400mhz.v without this header:
-//   db0a7a7fa6eb041c4bd23fa5464ea118e4f2c14abbcab459ad3bb649367defdd
+//   6a8bef81f932fe5f0294ebdc5bcb4f04660ff4995a348945f47deacc25035bcb
 
 /* verilator lint_off MULTITOP */
 module topo_veto_core_400mhz (
@@ -302,6 +302,10 @@ module topo_veto_core_400mhz (
   // Memory (no reset; a word counts only with its valid bit): delay line: {fall, rise} x {mc, l1} samples, by the cycle they leave (mod depth)
   (* no_rw_check *) reg [39:0] m2_delay_mem [0:15];
 
+  // Registers of the kernel that are constants at this configuration (no flip-flop):
+  //   ctrl_delay_above_limit = 1'd0: an input delay of the previous cycle above the largest delay in contract
+  //   ctrl_delay_out_of_contract = 1'd0: an input delay in force above the largest delay in contract: decisions fail open
+
   // Registers: <name>_q is the register, <name>_d its next state.
   reg  [3:0]   ctrl_m1_delay_q;      // MAGIC-I input delay, previous cycle (no reset)
   wire [3:0]   ctrl_m1_delay_d;
@@ -333,10 +337,6 @@ module topo_veto_core_400mhz (
   wire         ctrl_az_strobe_d;
   reg  [15:0]  ctrl_az_timeout_q;    // Az age limit of the previous cycle, ms
   wire [15:0]  ctrl_az_timeout_d;
-  reg          ctrl_delay_above_limit_q; // an input delay of the previous cycle above the largest delay in contract
-  wire         ctrl_delay_above_limit_d;
-  reg          ctrl_delay_out_of_contract_q; // an input delay in force above the largest delay in contract: decisions fail open
-  wire         ctrl_delay_out_of_contract_d;
   reg  [11:0]  az_high_above_edge_q; // Az high byte above each bin edge's
   wire [11:0]  az_high_above_edge_d;
   reg  [11:0]  az_high_equal_edge_q; // Az high byte equal to each bin edge's
@@ -351,25 +351,25 @@ module topo_veto_core_400mhz (
   wire         ring_selected1_d;
   reg  [11:0]  table_one_hot_q;      // selection table, one-hot (bit t - 1: table t; none: table 0) (no reset) (loads when lookup_load_q)
   reg  [3:0]   table_index_q;        // selection table in use (Az bin or ring) (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row0_q;         // MAGIC-II cells accepted with MAGIC-I cell 0 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row1_q;         // MAGIC-II cells accepted with MAGIC-I cell 1 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row2_q;         // MAGIC-II cells accepted with MAGIC-I cell 2 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row3_q;         // MAGIC-II cells accepted with MAGIC-I cell 3 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row4_q;         // MAGIC-II cells accepted with MAGIC-I cell 4 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row5_q;         // MAGIC-II cells accepted with MAGIC-I cell 5 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row6_q;         // MAGIC-II cells accepted with MAGIC-I cell 6 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row7_q;         // MAGIC-II cells accepted with MAGIC-I cell 7 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row8_q;         // MAGIC-II cells accepted with MAGIC-I cell 8 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row9_q;         // MAGIC-II cells accepted with MAGIC-I cell 9 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row10_q;        // MAGIC-II cells accepted with MAGIC-I cell 10 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row11_q;        // MAGIC-II cells accepted with MAGIC-I cell 11 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row12_q;        // MAGIC-II cells accepted with MAGIC-I cell 12 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row13_q;        // MAGIC-II cells accepted with MAGIC-I cell 13 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row14_q;        // MAGIC-II cells accepted with MAGIC-I cell 14 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row15_q;        // MAGIC-II cells accepted with MAGIC-I cell 15 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row16_q;        // MAGIC-II cells accepted with MAGIC-I cell 16 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row17_q;        // MAGIC-II cells accepted with MAGIC-I cell 17 (no reset) (loads when lookup_load_q)
-  reg  [18:0]  table_row18_q;        // MAGIC-II cells accepted with MAGIC-I cell 18 (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row0_q;         // MAGIC-II cells accepted with MAGIC-I cell 0 (bits 6:1 of 19; bit 0 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row1_q;         // MAGIC-II cells accepted with MAGIC-I cell 1 (bits 18, 8:6, 2, 0 of 19; bit 1 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row2_q;         // MAGIC-II cells accepted with MAGIC-I cell 2 (bits 10:8, 3, 1:0 of 19; bit 2 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row3_q;         // MAGIC-II cells accepted with MAGIC-I cell 3 (bits 12:10, 4, 2, 0 of 19; bit 3 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row4_q;         // MAGIC-II cells accepted with MAGIC-I cell 4 (bits 14:12, 5, 3, 0 of 19; bit 4 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row5_q;         // MAGIC-II cells accepted with MAGIC-I cell 5 (bits 16:14, 6, 4, 0 of 19; bit 5 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [5:0]   table_row6_q;         // MAGIC-II cells accepted with MAGIC-I cell 6 (bits 18:16, 5, 1:0 of 19; bit 6 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row7_q;         // MAGIC-II cells accepted with MAGIC-I cell 7 (bits 18, 8, 1 of 19; bit 7 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row8_q;         // MAGIC-II cells accepted with MAGIC-I cell 8 (bits 9, 7, 2:1 of 19; bit 8 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row9_q;         // MAGIC-II cells accepted with MAGIC-I cell 9 (bits 10, 8, 2 of 19; bit 9 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row10_q;        // MAGIC-II cells accepted with MAGIC-I cell 10 (bits 11, 9, 3:2 of 19; bit 10 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row11_q;        // MAGIC-II cells accepted with MAGIC-I cell 11 (bits 12, 10, 3 of 19; bit 11 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row12_q;        // MAGIC-II cells accepted with MAGIC-I cell 12 (bits 13, 11, 4:3 of 19; bit 12 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row13_q;        // MAGIC-II cells accepted with MAGIC-I cell 13 (bits 14, 12, 4 of 19; bit 13 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row14_q;        // MAGIC-II cells accepted with MAGIC-I cell 14 (bits 15, 13, 5:4 of 19; bit 14 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row15_q;        // MAGIC-II cells accepted with MAGIC-I cell 15 (bits 16, 14, 5 of 19; bit 15 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row16_q;        // MAGIC-II cells accepted with MAGIC-I cell 16 (bits 17, 15, 6:5 of 19; bit 16 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [2:0]   table_row17_q;        // MAGIC-II cells accepted with MAGIC-I cell 17 (bits 18, 16, 6 of 19; bit 17 always 1, the others always 0) (no reset) (loads when lookup_load_q)
+  reg  [3:0]   table_row18_q;        // MAGIC-II cells accepted with MAGIC-I cell 18 (bits 17, 7:6, 1 of 19; bit 18 always 1, the others always 0) (no reset) (loads when lookup_load_q)
   reg          tables_decide2_q;     // controls let the tables decide (mode 0/1, Az valid), stage 2
   wire         tables_decide2_d;
   reg          tables_decide3_q;     // controls let the tables decide (mode 0/1, Az valid), stage 3
@@ -592,120 +592,120 @@ module topo_veto_core_400mhz (
   wire         az_stale_d;
 
   // Combinational logic, in the order the kernel computes it.
-  wire [7:0] t249 = az_turn_i[15:8];
-  wire [7:0] t250 = az_turn_i[7:0];
-  wire t253 = ctrl_az_high0_q[0];
-  wire t254 = ctrl_az_high0_q[1];
-  wire t255 = ctrl_az_high0_q[2];
-  wire t257 = ctrl_az_high0_q[3];
-  wire t259 = ctrl_az_high0_q[4];
-  wire t261 = ctrl_az_high0_q[5];
-  wire t262 = ((t254 & t255 & t257) | t259 | t261);
-  wire t263 = ctrl_az_high0_q[6];
-  wire t264 = (t262 | t263);
-  wire t265 = ctrl_az_high0_q[7];
-  wire t273 = ctrl_az_low_q[0];
-  wire t274 = ctrl_az_low_q[1];
-  wire t276 = ctrl_az_low_q[2];
-  wire t278 = ctrl_az_low_q[3];
-  wire t280 = ctrl_az_low_q[4];
-  wire t282 = ctrl_az_low_q[5];
-  wire t284 = ctrl_az_low_q[6];
-  wire t286 = ctrl_az_low_q[7];
-  wire t287 = (((t273 & t274) | t276 | t278 | t280 | t282 | t284) & t286);
-  wire t293 = (t261 & (t259 | t257 | t255 | (t253 & t254)));
-  wire t294 = (t263 | t293);
-  wire t309 = (t286 & t284 & (t282 | (t280 & t278 & (t276 | t273 | t274))));
-  wire t316 = (t261 & t259 & t257 & (t255 | t253 | t254));
-  wire t317 = (t263 | t316);
-  wire t331 = (t286 | t284 | (t282 & (t280 | (t278 & t274 & t276))));
-  wire t334 = (t262 & t263);
-  wire t345 = (t263 & t293);
-  wire t356 = (t263 & t316);
-  wire t430 = (ctrl_mode_q == 2'd1);
-  wire [19:0] t642 = {~ctrl_m1_mask_q, 1'd1};
-  wire t658 = ctrl_m1_delay_one_hot_q[2];
-  wire [39:0] t667 = ({t642, t642} & (ctrl_m1_delay_one_hot_q[0] ? m1_sync0_q : m1_delay_out_q));
-  wire t669 = m1_window_fall_q[2];
-  wire t680 = t667[0];
-  wire [18:0] t685 = m1_masked_lines_q[18:0];
-  wire [18:0] t686 = m1_masked_lines_q[38:20];
-  wire t687 = m1_capture_starts_q[0];
-  wire t688 = m1_capture_starts_q[1];
-  wire m1_start = (t687 | t688);
-  wire t690 = (m1_start ? t688 : m1_edge_was_fall_q);
-  wire t693 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
-  wire t698 = (m1_busy_left_q == 6'h1);
-  wire t699 = (m1_busy_q & t698);
-  wire t706 = ~m1_start;
-  wire t714 = (t693 & ~t699);
-  wire t719 = (t698 & m1_busy_q & m1_may_pair_q);
-  wire [18:0] m1_pattern = (t686 | t685 | m1_pattern_rise_q | m1_pattern_fall_q);
-  wire [18:0] t731 = (t706 ? 19'h7ffff : 19'h0);
+  wire [7:0] t425 = az_turn_i[15:8];
+  wire [7:0] t426 = az_turn_i[7:0];
+  wire t427 = ctrl_az_high0_q[0];
+  wire t428 = ctrl_az_high0_q[1];
+  wire t429 = ctrl_az_high0_q[2];
+  wire t431 = ctrl_az_high0_q[3];
+  wire t433 = ctrl_az_high0_q[4];
+  wire t435 = ctrl_az_high0_q[5];
+  wire t436 = ((t428 & t429 & t431) | t433 | t435);
+  wire t437 = ctrl_az_high0_q[6];
+  wire t438 = (t436 | t437);
+  wire t439 = ctrl_az_high0_q[7];
+  wire t446 = ctrl_az_low_q[0];
+  wire t447 = ctrl_az_low_q[1];
+  wire t449 = ctrl_az_low_q[2];
+  wire t451 = ctrl_az_low_q[3];
+  wire t453 = ctrl_az_low_q[4];
+  wire t455 = ctrl_az_low_q[5];
+  wire t457 = ctrl_az_low_q[6];
+  wire t459 = ctrl_az_low_q[7];
+  wire t460 = (((t446 & t447) | t449 | t451 | t453 | t455 | t457) & t459);
+  wire t466 = (t435 & (t433 | t431 | t429 | (t427 & t428)));
+  wire t467 = (t437 | t466);
+  wire t482 = (t459 & t457 & (t455 | (t453 & t451 & (t449 | t446 | t447))));
+  wire t489 = (t435 & t433 & t431 & (t429 | t427 | t428));
+  wire t490 = (t437 | t489);
+  wire t504 = (t459 | t457 | (t455 & (t453 | (t451 & t447 & t449))));
+  wire t507 = (t436 & t437);
+  wire t518 = (t437 & t466);
+  wire t529 = (t437 & t489);
+  wire t603 = (ctrl_mode_q == 2'd1);
+  wire [19:0] t813 = {~ctrl_m1_mask_q, 1'd1};
+  wire t829 = ctrl_m1_delay_one_hot_q[2];
+  wire [39:0] t838 = ({t813, t813} & (ctrl_m1_delay_one_hot_q[0] ? m1_sync0_q : m1_delay_out_q));
+  wire t840 = m1_window_fall_q[2];
+  wire t851 = t838[0];
+  wire [18:0] t856 = m1_masked_lines_q[18:0];
+  wire [18:0] t857 = m1_masked_lines_q[38:20];
+  wire t858 = m1_capture_starts_q[0];
+  wire t859 = m1_capture_starts_q[1];
+  wire m1_start = (t858 | t859);
+  wire t861 = (m1_start ? t859 : m1_edge_was_fall_q);
+  wire t864 = (m1_start | (m1_busy_q & ~m1_busy_ending_q));
+  wire t869 = (m1_busy_left_q == 6'h1);
+  wire t870 = (m1_busy_q & t869);
+  wire t877 = ~m1_start;
+  wire t885 = (t864 & ~t870);
+  wire t890 = (t869 & m1_busy_q & m1_may_pair_q);
+  wire [18:0] m1_pattern = (t857 | t856 | m1_pattern_rise_q | m1_pattern_fall_q);
+  wire [18:0] t902 = (t877 ? 19'h7ffff : 19'h0);
   wire m1_rise_done = m1_window_rise_q[1];
-  wire [19:0] t749 = {~ctrl_m2_mask_q, 1'd1};
-  wire t763 = ctrl_m2_delay_one_hot_q[2];
-  wire [39:0] t772 = ({t749, t749} & (ctrl_m2_delay_one_hot_q[0] ? m2_sync0_q : m2_delay_out_q));
-  wire t774 = m2_window_fall_q[2];
-  wire t783 = t772[0];
-  wire [18:0] t788 = m2_masked_lines_q[18:0];
-  wire [18:0] t789 = m2_masked_lines_q[38:20];
-  wire t790 = m2_capture_starts_q[0];
-  wire t791 = m2_capture_starts_q[1];
-  wire m2_start = (t790 | t791);
-  wire t793 = (m2_start ? t791 : m2_edge_was_fall_q);
-  wire t796 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
-  wire t799 = (m2_busy_left_q == 6'h1);
-  wire t800 = (m2_busy_q & t799);
-  wire t807 = ~m2_start;
-  wire t815 = (t796 & ~t800);
-  wire t820 = (t799 & m2_busy_q & m2_may_pair_q);
-  wire [18:0] m2_pattern = (t789 | t788 | m2_pattern_rise_q | m2_pattern_fall_q);
-  wire [18:0] t832 = (t807 ? 19'h7ffff : 19'h0);
+  wire [19:0] t920 = {~ctrl_m2_mask_q, 1'd1};
+  wire t934 = ctrl_m2_delay_one_hot_q[2];
+  wire [39:0] t943 = ({t920, t920} & (ctrl_m2_delay_one_hot_q[0] ? m2_sync0_q : m2_delay_out_q));
+  wire t945 = m2_window_fall_q[2];
+  wire t954 = t943[0];
+  wire [18:0] t959 = m2_masked_lines_q[18:0];
+  wire [18:0] t960 = m2_masked_lines_q[38:20];
+  wire t961 = m2_capture_starts_q[0];
+  wire t962 = m2_capture_starts_q[1];
+  wire m2_start = (t961 | t962);
+  wire t964 = (m2_start ? t962 : m2_edge_was_fall_q);
+  wire t967 = (m2_start | (m2_busy_q & ~m2_busy_ending_q));
+  wire t970 = (m2_busy_left_q == 6'h1);
+  wire t971 = (m2_busy_q & t970);
+  wire t978 = ~m2_start;
+  wire t986 = (t967 & ~t971);
+  wire t991 = (t970 & m2_busy_q & m2_may_pair_q);
+  wire [18:0] m2_pattern = (t960 | t959 | m2_pattern_rise_q | m2_pattern_fall_q);
+  wire [18:0] t1003 = (t978 ? 19'h7ffff : 19'h0);
   wire m2_rise_done = m2_window_rise_q[1];
-  wire t846 = (m1_capture_done_q & ~m2_capture_done_q);
-  wire t848 = ((m1_window_fall_q[3] | ~m2_waiting_fall_only_q) & m2_waiting_q & t846);
-  wire t852 = (m2_capture_done_q & ~m1_capture_done_q);
-  wire t854 = ((m2_window_fall_q[3] | ~m1_waiting_fall_only_q) & m1_waiting_q & t852);
-  wire paired = (t854 | (m1_capture_done_q & m2_capture_done_q) | t848);
-  wire t857 = ~t848;
-  wire m1_waits = (t846 & t857);
-  wire t859 = ~t854;
-  wire t860 = (m1_waiting_q & t859);
-  wire m1_keeps = (m1_may_pair_q & t860);
-  wire t862 = (m1_may_pair_fall_only_q & t860);
-  wire [18:0] t867 = (m1_capture_done_q ? m1_pattern : m1_waiting_pattern_q);
-  wire m2_waits = (t852 & t859);
-  wire t869 = (m2_waiting_q & t857);
-  wire m2_keeps = (m2_may_pair_q & t869);
-  wire t871 = (m2_may_pair_fall_only_q & t869);
-  wire [18:0] t876 = (m2_capture_done_q ? m2_pattern : m2_waiting_pattern_q);
-  wire [18:0] accepted = ((pair_m1_q[18] ? table_row18_q : 19'h0) | (pair_m1_q[16] ? table_row16_q : 19'h0) | (pair_m1_q[17] ? table_row17_q : 19'h0) | (pair_m1_q[0] ? table_row0_q : 19'h0) | (pair_m1_q[1] ? table_row1_q : 19'h0) | (pair_m1_q[2] ? table_row2_q : 19'h0) | (pair_m1_q[3] ? table_row3_q : 19'h0) | (pair_m1_q[4] ? table_row4_q : 19'h0) | (pair_m1_q[5] ? table_row5_q : 19'h0) | (pair_m1_q[6] ? table_row6_q : 19'h0) | (pair_m1_q[7] ? table_row7_q : 19'h0) | (pair_m1_q[8] ? table_row8_q : 19'h0) | (pair_m1_q[9] ? table_row9_q : 19'h0) | (pair_m1_q[10] ? table_row10_q : 19'h0) | (pair_m1_q[11] ? table_row11_q : 19'h0) | (pair_m1_q[12] ? table_row12_q : 19'h0) | (pair_m1_q[13] ? table_row13_q : 19'h0) | (pair_m1_q[14] ? table_row14_q : 19'h0) | (pair_m1_q[15] ? table_row15_q : 19'h0));
-  wire [18:0] t946 = (accept_stage_cells_q & accept_stage_m2_q);
-  wire [2:0] hit_parts = {(|t946[18:16]), {(|t946[15:8]), (|t946[7:0])}};
+  wire t1017 = (m1_capture_done_q & ~m2_capture_done_q);
+  wire t1019 = ((m1_window_fall_q[3] | ~m2_waiting_fall_only_q) & m2_waiting_q & t1017);
+  wire t1023 = (m2_capture_done_q & ~m1_capture_done_q);
+  wire t1025 = ((m2_window_fall_q[3] | ~m1_waiting_fall_only_q) & m1_waiting_q & t1023);
+  wire paired = (t1025 | (m1_capture_done_q & m2_capture_done_q) | t1019);
+  wire t1028 = ~t1019;
+  wire m1_waits = (t1017 & t1028);
+  wire t1030 = ~t1025;
+  wire t1031 = (m1_waiting_q & t1030);
+  wire m1_keeps = (m1_may_pair_q & t1031);
+  wire t1033 = (m1_may_pair_fall_only_q & t1031);
+  wire [18:0] t1038 = (m1_capture_done_q ? m1_pattern : m1_waiting_pattern_q);
+  wire m2_waits = (t1023 & t1030);
+  wire t1040 = (m2_waiting_q & t1028);
+  wire m2_keeps = (m2_may_pair_q & t1040);
+  wire t1042 = (m2_may_pair_fall_only_q & t1040);
+  wire [18:0] t1047 = (m2_capture_done_q ? m2_pattern : m2_waiting_pattern_q);
+  wire [18:0] accepted = ((pair_m1_q[18] ? {{{{{{1'd1, table_row18_q[3]}, 9'h0}, table_row18_q[2:1]}, 4'd0}, table_row18_q[0]}, 1'd0} : 19'h0) | (pair_m1_q[16] ? {{{{{{1'd0, table_row16_q[3]}, 1'd1}, table_row16_q[2]}, 8'h0}, table_row16_q[1:0]}, 5'h0} : 19'h0) | (pair_m1_q[17] ? {{{{{table_row17_q[2], 1'd1}, table_row17_q[1]}, 9'h0}, table_row17_q[0]}, 6'h0} : 19'h0) | (pair_m1_q[0] ? {{12'h0, table_row0_q}, 1'd1} : 19'h0) | (pair_m1_q[1] ? {{{{{{table_row1_q[5], 9'h0}, table_row1_q[4:2]}, 3'd0}, table_row1_q[1]}, 1'd1}, table_row1_q[0]} : 19'h0) | (pair_m1_q[2] ? {{{{{8'h0, table_row2_q[5:3]}, 4'd0}, table_row2_q[2]}, 1'd1}, table_row2_q[1:0]} : 19'h0) | (pair_m1_q[3] ? {{{{{{{6'h0, table_row3_q[5:3]}, 5'h0}, table_row3_q[2]}, 1'd1}, table_row3_q[1]}, 1'd0}, table_row3_q[0]} : 19'h0) | (pair_m1_q[4] ? {{{{{{{4'd0, table_row4_q[5:3]}, 6'h0}, table_row4_q[2]}, 1'd1}, table_row4_q[1]}, 2'd0}, table_row4_q[0]} : 19'h0) | (pair_m1_q[5] ? {{{{{{{2'd0, table_row5_q[5:3]}, 7'h0}, table_row5_q[2]}, 1'd1}, table_row5_q[1]}, 3'd0}, table_row5_q[0]} : 19'h0) | (pair_m1_q[6] ? {{{{table_row6_q[5:3], 10'h1}, table_row6_q[2]}, 3'd0}, table_row6_q[1:0]} : 19'h0) | (pair_m1_q[7] ? {{{{{table_row7_q[2], 9'h0}, table_row7_q[1]}, 6'h20}, table_row7_q[0]}, 1'd0} : 19'h0) | (pair_m1_q[8] ? {{{{{{9'h0, table_row8_q[3]}, 1'd1}, table_row8_q[2]}, 4'd0}, table_row8_q[1:0]}, 1'd0} : 19'h0) | (pair_m1_q[9] ? {{{{{{8'h0, table_row9_q[2]}, 1'd1}, table_row9_q[1]}, 5'h0}, table_row9_q[0]}, 2'd0} : 19'h0) | (pair_m1_q[10] ? {{{{{{7'h0, table_row10_q[3]}, 1'd1}, table_row10_q[2]}, 5'h0}, table_row10_q[1:0]}, 2'd0} : 19'h0) | (pair_m1_q[11] ? {{{{{{6'h0, table_row11_q[2]}, 1'd1}, table_row11_q[1]}, 6'h0}, table_row11_q[0]}, 3'd0} : 19'h0) | (pair_m1_q[12] ? {{{{{{5'h0, table_row12_q[3]}, 1'd1}, table_row12_q[2]}, 6'h0}, table_row12_q[1:0]}, 3'd0} : 19'h0) | (pair_m1_q[13] ? {{{{{{4'd0, table_row13_q[2]}, 1'd1}, table_row13_q[1]}, 7'h0}, table_row13_q[0]}, 4'd0} : 19'h0) | (pair_m1_q[14] ? {{{{{{3'd0, table_row14_q[3]}, 1'd1}, table_row14_q[2]}, 7'h0}, table_row14_q[1:0]}, 4'd0} : 19'h0) | (pair_m1_q[15] ? {{{{{{2'd0, table_row15_q[2]}, 1'd1}, table_row15_q[1]}, 8'h0}, table_row15_q[0]}, 5'h0} : 19'h0));
+  wire [18:0] t1116 = (accept_stage_cells_q & accept_stage_m2_q);
+  wire [2:0] hit_parts = {(|t1116[18:16]), {(|t1116[15:8]), (|t1116[7:0])}};
   wire vetoes = (match_stage_tables_decide_q & ~(|match_stage_hit_q));
-  wire [18:0] t966 = (match_stage_valid_q ? 19'h7ffff : 19'h0);
-  wire t969 = ~match_stage_valid_q;
-  wire t992 = (ctrl_az_strobe_q | az_strobe_prev_q);
-  wire [1:0] t1006 = az_age_q[1:0];
-  wire [1:0] t1007 = ctrl_az_timeout_q[1:0];
-  wire [1:0] t1013 = az_age_q[3:2];
-  wire [1:0] t1014 = ctrl_az_timeout_q[3:2];
-  wire [1:0] t1022 = az_age_q[5:4];
-  wire [1:0] t1023 = ctrl_az_timeout_q[5:4];
-  wire [1:0] t1031 = az_age_q[7:6];
-  wire [1:0] t1032 = ctrl_az_timeout_q[7:6];
-  wire [1:0] t1040 = az_age_q[9:8];
-  wire [1:0] t1041 = ctrl_az_timeout_q[9:8];
-  wire [1:0] t1049 = az_age_q[11:10];
-  wire [1:0] t1050 = ctrl_az_timeout_q[11:10];
-  wire [1:0] t1058 = az_age_q[13:12];
-  wire [1:0] t1059 = ctrl_az_timeout_q[13:12];
-  wire [1:0] t1067 = az_age_q[15:14];
-  wire [1:0] t1068 = ctrl_az_timeout_q[15:14];
-  wire t1093 = age_equal_limit_q[5];
-  wire t1098 = age_equal_limit_q[6];
-  wire t1103 = age_equal_limit_q[7];
+  wire [18:0] t1136 = (match_stage_valid_q ? 19'h7ffff : 19'h0);
+  wire t1139 = ~match_stage_valid_q;
+  wire t1162 = (ctrl_az_strobe_q | az_strobe_prev_q);
+  wire [1:0] t1175 = az_age_q[1:0];
+  wire [1:0] t1176 = ctrl_az_timeout_q[1:0];
+  wire [1:0] t1182 = az_age_q[3:2];
+  wire [1:0] t1183 = ctrl_az_timeout_q[3:2];
+  wire [1:0] t1191 = az_age_q[5:4];
+  wire [1:0] t1192 = ctrl_az_timeout_q[5:4];
+  wire [1:0] t1200 = az_age_q[7:6];
+  wire [1:0] t1201 = ctrl_az_timeout_q[7:6];
+  wire [1:0] t1209 = az_age_q[9:8];
+  wire [1:0] t1210 = ctrl_az_timeout_q[9:8];
+  wire [1:0] t1218 = az_age_q[11:10];
+  wire [1:0] t1219 = ctrl_az_timeout_q[11:10];
+  wire [1:0] t1227 = az_age_q[13:12];
+  wire [1:0] t1228 = ctrl_az_timeout_q[13:12];
+  wire [1:0] t1236 = az_age_q[15:14];
+  wire [1:0] t1237 = ctrl_az_timeout_q[15:14];
+  wire t1262 = age_equal_limit_q[5];
+  wire t1267 = age_equal_limit_q[6];
+  wire t1272 = age_equal_limit_q[7];
   wire az_too_old = (age_limit_set_prev_q & (age_high_above_limit_q | (age_low_at_least_limit_q & age_high_equal_limit_q)));
 
   // Next state of every register.
@@ -715,29 +715,27 @@ module topo_veto_core_400mhz (
   assign ctrl_m2_delay_one_hot_d = {{{{{{{{{{{{{{{(m2_delay_i == 4'd15), (m2_delay_i == 4'd14)}, (m2_delay_i == 4'd13)}, (m2_delay_i == 4'd12)}, (m2_delay_i == 4'd11)}, (m2_delay_i == 4'd10)}, (m2_delay_i == 4'd9)}, (m2_delay_i == 4'd8)}, (m2_delay_i == 4'd7)}, (m2_delay_i == 4'd6)}, (m2_delay_i == 4'd5)}, (m2_delay_i == 4'd4)}, (m2_delay_i == 4'd3)}, (m2_delay_i == 4'd2)}, (m2_delay_i == 4'd1)}, (m2_delay_i == 4'd0)};
   assign ctrl_m1_uses_memory_d = (m1_delay_i >= 4'd4);
   assign ctrl_m2_uses_memory_d = (m2_delay_i >= 4'd4);
-  assign ctrl_az_high0_d = t249;
-  assign ctrl_az_high1_d = t249;
-  assign ctrl_az_low_d = t250;
+  assign ctrl_az_high0_d = t425;
+  assign ctrl_az_high1_d = t425;
+  assign ctrl_az_low_d = t426;
   assign ctrl_az_valid_d = az_valid_i;
   assign ctrl_mode_d = mode_i;
   assign ctrl_m1_mask_d = m1_mask_i;
   assign ctrl_m2_mask_d = m2_mask_i;
   assign ctrl_az_strobe_d = az_strobe_i;
   assign ctrl_az_timeout_d = az_timeout_i;
-  assign ctrl_delay_above_limit_d = 1'd0;
-  assign ctrl_delay_out_of_contract_d = ctrl_delay_above_limit_q;
-  assign az_high_above_edge_d = (((t264 | t265) ? 12'h1 : 12'h0) | ((t265 | t294) ? 12'h2 : 12'h0) | ((t265 | t317) ? 12'h4 : 12'h0) | ((t265 | t334) ? 12'h8 : 12'h0) | ((t265 | t345) ? 12'h10 : 12'h0) | ((t265 | t356) ? 12'h20 : 12'h0) | ((t264 & t265) ? 12'h40 : 12'h0) | ((t265 & t294) ? 12'h80 : 12'h0) | ((t265 & t317) ? 12'h100 : 12'h0) | ((t265 & t334) ? 12'h200 : 12'h0) | ((t265 & t345) ? 12'h400 : 12'h0) | ((t265 & t356) ? 12'h800 : 12'h0));
+  assign az_high_above_edge_d = (((t438 | t439) ? 12'h1 : 12'h0) | ((t439 | t467) ? 12'h2 : 12'h0) | ((t439 | t490) ? 12'h4 : 12'h0) | ((t439 | t507) ? 12'h8 : 12'h0) | ((t439 | t518) ? 12'h10 : 12'h0) | ((t439 | t529) ? 12'h20 : 12'h0) | ((t438 & t439) ? 12'h40 : 12'h0) | ((t439 & t467) ? 12'h80 : 12'h0) | ((t439 & t490) ? 12'h100 : 12'h0) | ((t439 & t507) ? 12'h200 : 12'h0) | ((t439 & t518) ? 12'h400 : 12'h0) | ((t439 & t529) ? 12'h800 : 12'h0));
   assign az_high_equal_edge_d = (((ctrl_az_high1_q == 8'hd) ? 12'h1 : 12'h0) | ((ctrl_az_high1_q == 8'h22) ? 12'h2 : 12'h0) | ((ctrl_az_high1_q == 8'h38) ? 12'h4 : 12'h0) | ((ctrl_az_high1_q == 8'h4d) ? 12'h8 : 12'h0) | ((ctrl_az_high1_q == 8'h62) ? 12'h10 : 12'h0) | ((ctrl_az_high1_q == 8'h78) ? 12'h20 : 12'h0) | ((ctrl_az_high1_q == 8'h8d) ? 12'h40 : 12'h0) | ((ctrl_az_high1_q == 8'ha2) ? 12'h80 : 12'h0) | ((ctrl_az_high1_q == 8'hb8) ? 12'h100 : 12'h0) | ((ctrl_az_high1_q == 8'hcd) ? 12'h200 : 12'h0) | ((ctrl_az_high1_q == 8'he2) ? 12'h400 : 12'h0) | ((ctrl_az_high1_q == 8'hf8) ? 12'h800 : 12'h0));
-  assign az_low_at_least_edge_d = ((t287 ? 12'h1 : 12'h0) | (t309 ? 12'h2 : 12'h0) | (t331 ? 12'h4 : 12'h0) | (t287 ? 12'h8 : 12'h0) | (t309 ? 12'h10 : 12'h0) | (t331 ? 12'h20 : 12'h0) | (t287 ? 12'h40 : 12'h0) | (t309 ? 12'h80 : 12'h0) | (t331 ? 12'h100 : 12'h0) | (t287 ? 12'h200 : 12'h0) | (t309 ? 12'h400 : 12'h0) | (t331 ? 12'h800 : 12'h0));
+  assign az_low_at_least_edge_d = ((t460 ? 12'h1 : 12'h0) | (t482 ? 12'h2 : 12'h0) | (t504 ? 12'h4 : 12'h0) | (t460 ? 12'h8 : 12'h0) | (t482 ? 12'h10 : 12'h0) | (t504 ? 12'h20 : 12'h0) | (t460 ? 12'h40 : 12'h0) | (t482 ? 12'h80 : 12'h0) | (t504 ? 12'h100 : 12'h0) | (t460 ? 12'h200 : 12'h0) | (t482 ? 12'h400 : 12'h0) | (t504 ? 12'h800 : 12'h0));
   assign az_at_least_edge_d = (az_high_above_edge_q | (az_high_equal_edge_q & az_low_at_least_edge_q));
-  assign tables_decide1_d = (ctrl_az_valid_q & (t430 | (ctrl_mode_q == 2'd0)));
-  assign ring_selected1_d = t430;
+  assign tables_decide1_d = (ctrl_az_valid_q & (t603 | (ctrl_mode_q == 2'd0)));
+  assign ring_selected1_d = t603;
   assign tables_decide2_d = tables_decide1_q;
   assign tables_decide3_d = tables_decide2_q;
   assign tables_decide4_d = tables_decide3_q;
   assign tables_decide5_d = tables_decide4_q;
   assign ring_selected2_d = ring_selected1_q;
-  assign controls_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_high0_q != t249), (ctrl_az_low_q != t250)}};
+  assign controls_changed_d = {((az_valid_i != ctrl_az_valid_q) | (mode_i != ctrl_mode_q)), {(ctrl_az_high0_q != t425), (ctrl_az_low_q != t426)}};
   assign change_seen_d = (|controls_changed_q);
   assign change_recent_d = {change_recent_q[1:0], change_seen_q};
   assign lookup_load_d = (change_seen_q | (|change_recent_q));
@@ -747,32 +745,32 @@ module topo_veto_core_400mhz (
   assign m1_read_word_d = m1_delay_mem[m1_read_slot_q];
   assign m1_memory_holds_d = ({ctrl_m1_delay_one_hot_q[15:4], 1'd0} | {1'd0, m1_memory_holds_q[12:1]});
   assign m1_memory_word_d = (m1_read_word_q & (m1_memory_holds_q[0] ? 40'hffffffffff : 40'h0));
-  assign m1_short_delay_word_d = (t658 ? m1_sync0_q : m1_sync_prev_q);
-  assign m1_short_delay_valid_d = (m1_sync_prev_delay3_q | t658);
+  assign m1_short_delay_word_d = (t829 ? m1_sync0_q : m1_sync_prev_q);
+  assign m1_short_delay_valid_d = (m1_sync_prev_delay3_q | t829);
   assign m1_sync_prev_d = m1_sync0_q;
   assign m1_sync_prev_delay3_d = ctrl_m1_delay_one_hot_q[3];
   assign m1_delay_out_d =
       ctrl_m1_delay_one_hot_q[1] ? m1_sync0_q :
       m1_short_delay_valid_q ? m1_short_delay_word_q :
       m1_memory_word_q;
-  assign m1_masked_lines_d = ({{(~t669 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t667[39:1]);
-  assign m1_capture_starts_d = {(~m1_blocked_fall_q & ~t680 & t667[20] & t706), (~m1_blocked_rise_q & ~m1_masked_lines_q[19] & t680 & t706)};
-  assign m1_blocked_rise_d = (t714 | (t690 & t693 & t699));
-  assign m1_blocked_fall_d = t714;
-  assign m1_edge_was_fall_d = t690;
-  assign m1_busy_d = t693;
+  assign m1_masked_lines_d = ({{(~t840 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t838[39:1]);
+  assign m1_capture_starts_d = {(~m1_blocked_fall_q & ~t851 & t838[20] & t877), (~m1_blocked_rise_q & ~m1_masked_lines_q[19] & t851 & t877)};
+  assign m1_blocked_rise_d = (t885 | (t861 & t864 & t870));
+  assign m1_blocked_fall_d = t885;
+  assign m1_edge_was_fall_d = t861;
+  assign m1_busy_d = t864;
   assign m1_busy_left_d = (m1_start ? 6'h26 : (m1_busy_left_q - 6'h1));
-  assign m1_busy_ending_d = t699;
-  assign m1_may_pair_d = (m1_start | (m1_may_pair_q & ~t719));
-  assign m1_may_pair_fall_only_d = (m1_edge_was_fall_q & t719);
-  assign m1_window_rise_d = {m1_window_rise_q[0], t687};
-  assign m1_capture_done_d = (t669 | m1_rise_done);
-  assign m1_window_fall_d = {m1_window_fall_q[2:0], t688};
-  assign m1_pattern_rise_d = ((~t688 ? 19'h7ffff : 19'h0) & (t685 | (m1_pattern_rise_q & t731)));
-  assign m1_pattern_fall_d = (t686 | (m1_pattern_fall_q & t731));
-  assign m1_waiting_d = (t862 | m1_waits | m1_keeps);
-  assign m1_waiting_fall_only_d = (t862 & ~m1_waits);
-  assign m1_waiting_pattern_d = t867;
+  assign m1_busy_ending_d = t870;
+  assign m1_may_pair_d = (m1_start | (m1_may_pair_q & ~t890));
+  assign m1_may_pair_fall_only_d = (m1_edge_was_fall_q & t890);
+  assign m1_window_rise_d = {m1_window_rise_q[0], t858};
+  assign m1_capture_done_d = (t840 | m1_rise_done);
+  assign m1_window_fall_d = {m1_window_fall_q[2:0], t859};
+  assign m1_pattern_rise_d = ((~t859 ? 19'h7ffff : 19'h0) & (t856 | (m1_pattern_rise_q & t902)));
+  assign m1_pattern_fall_d = (t857 | (m1_pattern_fall_q & t902));
+  assign m1_waiting_d = (t1033 | m1_waits | m1_keeps);
+  assign m1_waiting_fall_only_d = (t1033 & ~m1_waits);
+  assign m1_waiting_pattern_d = t1038;
   assign m1_l1_taken_d = m1_capture_done_q;
   assign m2_sync0_d = {{m2_mc_i[37:19], m2_l1_i[1]}, {m2_mc_i[18:0], m2_l1_i[0]}};
   assign m2_current_slot_d = (m2_current_slot_q + 4'd1);
@@ -780,43 +778,43 @@ module topo_veto_core_400mhz (
   assign m2_read_word_d = m2_delay_mem[m2_read_slot_q];
   assign m2_memory_holds_d = ({ctrl_m2_delay_one_hot_q[15:4], 1'd0} | {1'd0, m2_memory_holds_q[12:1]});
   assign m2_memory_word_d = (m2_read_word_q & (m2_memory_holds_q[0] ? 40'hffffffffff : 40'h0));
-  assign m2_short_delay_word_d = (t763 ? m2_sync0_q : m2_sync_prev_q);
-  assign m2_short_delay_valid_d = (m2_sync_prev_delay3_q | t763);
+  assign m2_short_delay_word_d = (t934 ? m2_sync0_q : m2_sync_prev_q);
+  assign m2_short_delay_valid_d = (m2_sync_prev_delay3_q | t934);
   assign m2_sync_prev_d = m2_sync0_q;
   assign m2_sync_prev_delay3_d = ctrl_m2_delay_one_hot_q[3];
   assign m2_delay_out_d =
       ctrl_m2_delay_one_hot_q[1] ? m2_sync0_q :
       m2_short_delay_valid_q ? m2_short_delay_word_q :
       m2_memory_word_q;
-  assign m2_masked_lines_d = ({{(~t774 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t772[39:1]);
-  assign m2_capture_starts_d = {(~m2_blocked_fall_q & ~t783 & t772[20] & t807), (~m2_blocked_rise_q & ~m2_masked_lines_q[19] & t783 & t807)};
-  assign m2_blocked_rise_d = (t815 | (t793 & t796 & t800));
-  assign m2_blocked_fall_d = t815;
-  assign m2_edge_was_fall_d = t793;
-  assign m2_busy_d = t796;
+  assign m2_masked_lines_d = ({{(~t945 ? 19'h7ffff : 19'h0), 1'd1}, 19'h7ffff} & t943[39:1]);
+  assign m2_capture_starts_d = {(~m2_blocked_fall_q & ~t954 & t943[20] & t978), (~m2_blocked_rise_q & ~m2_masked_lines_q[19] & t954 & t978)};
+  assign m2_blocked_rise_d = (t986 | (t964 & t967 & t971));
+  assign m2_blocked_fall_d = t986;
+  assign m2_edge_was_fall_d = t964;
+  assign m2_busy_d = t967;
   assign m2_busy_left_d = (m2_start ? 6'h26 : (m2_busy_left_q - 6'h1));
-  assign m2_busy_ending_d = t800;
-  assign m2_may_pair_d = (m2_start | (m2_may_pair_q & ~t820));
-  assign m2_may_pair_fall_only_d = (m2_edge_was_fall_q & t820);
-  assign m2_window_rise_d = {m2_window_rise_q[0], t790};
-  assign m2_capture_done_d = (t774 | m2_rise_done);
-  assign m2_window_fall_d = {m2_window_fall_q[2:0], t791};
-  assign m2_pattern_rise_d = ((~t791 ? 19'h7ffff : 19'h0) & (t788 | (m2_pattern_rise_q & t832)));
-  assign m2_pattern_fall_d = (t789 | (m2_pattern_fall_q & t832));
-  assign m2_waiting_d = (t871 | m2_waits | m2_keeps);
-  assign m2_waiting_fall_only_d = (t871 & ~m2_waits);
-  assign m2_waiting_pattern_d = t876;
+  assign m2_busy_ending_d = t971;
+  assign m2_may_pair_d = (m2_start | (m2_may_pair_q & ~t991));
+  assign m2_may_pair_fall_only_d = (m2_edge_was_fall_q & t991);
+  assign m2_window_rise_d = {m2_window_rise_q[0], t961};
+  assign m2_capture_done_d = (t945 | m2_rise_done);
+  assign m2_window_fall_d = {m2_window_fall_q[2:0], t962};
+  assign m2_pattern_rise_d = ((~t962 ? 19'h7ffff : 19'h0) & (t959 | (m2_pattern_rise_q & t1003)));
+  assign m2_pattern_fall_d = (t960 | (m2_pattern_fall_q & t1003));
+  assign m2_waiting_d = (t1042 | m2_waits | m2_keeps);
+  assign m2_waiting_fall_only_d = (t1042 & ~m2_waits);
+  assign m2_waiting_pattern_d = t1047;
   assign m2_l1_taken_d = m2_capture_done_q;
   assign pair_valid_d = paired;
-  assign pair_m1_d = t867;
-  assign pair_m2_d = t876;
+  assign pair_m1_d = t1038;
+  assign pair_m2_d = t1047;
   assign accept_stage_valid_d = pair_valid_q;
   assign accept_stage_cells_d = accepted;
   assign accept_stage_m1_d = pair_m1_q;
   assign accept_stage_m2_d = pair_m2_q;
   assign accept_stage_m1_any_d = {(|pair_m1_q[18:16]), (|pair_m1_q[15:0])};
   assign accept_stage_m2_any_d = {(|pair_m2_q[18:16]), (|pair_m2_q[15:0])};
-  assign accept_stage_fail_open_d = (ctrl_delay_out_of_contract_q | az_stale_q | ~tables_decide5_q);
+  assign accept_stage_fail_open_d = (az_stale_q | ~tables_decide5_q);
   assign match_stage_valid_d = accept_stage_valid_q;
   assign match_stage_hit_d = hit_parts;
   assign match_stage_tables_decide_d = ((|accept_stage_m2_any_q) & (|accept_stage_m1_any_q) & accept_stage_valid_q & ~accept_stage_fail_open_q);
@@ -824,11 +822,11 @@ module topo_veto_core_400mhz (
   assign match_stage_m2_d = accept_stage_m2_q;
   assign decision_valid_d = match_stage_valid_q;
   assign accept_d = (match_stage_valid_q & ~vetoes);
-  assign decision_m1_d = (match_stage_m1_q & t966);
-  assign decision_m2_d = (match_stage_m2_q & t966);
-  assign veto_d = (vetoes | (t969 & veto_q & ~veto_ending_q));
+  assign decision_m1_d = (match_stage_m1_q & t1136);
+  assign decision_m2_d = (match_stage_m2_q & t1136);
+  assign veto_d = (vetoes | (t1139 & veto_q & ~veto_ending_q));
   assign veto_left_d = (match_stage_valid_q ? 6'h27 : (veto_left_q - 6'h1));
-  assign veto_ending_d = (t969 & (veto_left_q == 6'h1));
+  assign veto_ending_d = (t1139 & (veto_left_q == 6'h1));
   assign ms_cycle_count_d = (ms_cycle_count_q + 7'h1);
   assign ms_wrap_count_d = ((ms_cycle_count_q == 7'h7f) ? (ms_wrap_count_at_last_q ? 12'h0 : ms_wrap_count_plus1_q) : ms_wrap_count_q);
   assign ms_wrap_count_plus1_d = (ms_wrap_count_q + 12'h1);
@@ -837,14 +835,14 @@ module topo_veto_core_400mhz (
   assign az_age_d = (((ms_tick_q & ~az_age_full_q) ? az_age_next_q : az_age_q) & (ctrl_az_strobe_q ? 16'h0 : 16'hffff));
   assign az_strobe_prev_d = ctrl_az_strobe_q;
   assign az_age_plus1_d = (az_age_q + 16'h1);
-  assign az_age_next_d = (t992 ? 16'h1 : az_age_plus1_q);
+  assign az_age_next_d = (t1162 ? 16'h1 : az_age_plus1_q);
   assign az_age_at_max_d = (az_age_q == 16'hffff);
-  assign az_age_full_d = (az_age_at_max_q & ~t992);
-  assign age_above_limit_d = (((t1007 < t1006) ? 8'h1 : 8'h0) | ((t1014 < t1013) ? 8'h2 : 8'h0) | ((t1023 < t1022) ? 8'h4 : 8'h0) | ((t1032 < t1031) ? 8'h8 : 8'h0) | ((t1041 < t1040) ? 8'h10 : 8'h0) | ((t1050 < t1049) ? 8'h20 : 8'h0) | ((t1059 < t1058) ? 8'h40 : 8'h0) | ((t1068 < t1067) ? 8'h80 : 8'h0));
-  assign age_equal_limit_d = (((t1006 == t1007) ? 8'h1 : 8'h0) | ((t1013 == t1014) ? 8'h2 : 8'h0) | ((t1022 == t1023) ? 8'h4 : 8'h0) | ((t1031 == t1032) ? 8'h8 : 8'h0) | ((t1040 == t1041) ? 8'h10 : 8'h0) | ((t1049 == t1050) ? 8'h20 : 8'h0) | ((t1058 == t1059) ? 8'h40 : 8'h0) | ((t1067 == t1068) ? 8'h80 : 8'h0));
+  assign az_age_full_d = (az_age_at_max_q & ~t1162);
+  assign age_above_limit_d = (((t1176 < t1175) ? 8'h1 : 8'h0) | ((t1183 < t1182) ? 8'h2 : 8'h0) | ((t1192 < t1191) ? 8'h4 : 8'h0) | ((t1201 < t1200) ? 8'h8 : 8'h0) | ((t1210 < t1209) ? 8'h10 : 8'h0) | ((t1219 < t1218) ? 8'h20 : 8'h0) | ((t1228 < t1227) ? 8'h40 : 8'h0) | ((t1237 < t1236) ? 8'h80 : 8'h0));
+  assign age_equal_limit_d = (((t1175 == t1176) ? 8'h1 : 8'h0) | ((t1182 == t1183) ? 8'h2 : 8'h0) | ((t1191 == t1192) ? 8'h4 : 8'h0) | ((t1200 == t1201) ? 8'h8 : 8'h0) | ((t1209 == t1210) ? 8'h10 : 8'h0) | ((t1218 == t1219) ? 8'h20 : 8'h0) | ((t1227 == t1228) ? 8'h40 : 8'h0) | ((t1236 == t1237) ? 8'h80 : 8'h0));
   assign age_low_at_least_limit_d = (((((((age_equal_limit_q[0] | age_above_limit_q[0]) & age_equal_limit_q[1]) | age_above_limit_q[1]) & age_equal_limit_q[2]) | age_above_limit_q[2]) & age_equal_limit_q[3]) | age_above_limit_q[3]);
-  assign age_high_above_limit_d = ((((((age_above_limit_q[4] & t1093) | age_above_limit_q[5]) & t1098) | age_above_limit_q[6]) & t1103) | age_above_limit_q[7]);
-  assign age_high_equal_limit_d = (age_equal_limit_q[4] & t1093 & t1098 & t1103);
+  assign age_high_above_limit_d = ((((((age_above_limit_q[4] & t1262) | age_above_limit_q[5]) & t1267) | age_above_limit_q[6]) & t1272) | age_above_limit_q[7]);
+  assign age_high_equal_limit_d = (age_equal_limit_q[4] & t1262 & t1267 & t1272);
   assign age_limit_set_d = (ctrl_az_timeout_q != 16'h0);
   assign age_limit_set_prev_d = age_limit_set_q;
   assign az_stale_d = az_too_old;
@@ -860,8 +858,6 @@ module topo_veto_core_400mhz (
       ctrl_m2_mask_q <= 19'h0;
       ctrl_az_strobe_q <= 1'd0;
       ctrl_az_timeout_q <= 16'h0;
-      ctrl_delay_above_limit_q <= 1'd0;
-      ctrl_delay_out_of_contract_q <= 1'd0;
       az_high_above_edge_q <= 12'h0;
       az_high_equal_edge_q <= 12'h0;
       az_low_at_least_edge_q <= 12'h0;
@@ -957,8 +953,6 @@ module topo_veto_core_400mhz (
       ctrl_m2_mask_q <= ctrl_m2_mask_d;
       ctrl_az_strobe_q <= ctrl_az_strobe_d;
       ctrl_az_timeout_q <= ctrl_az_timeout_d;
-      ctrl_delay_above_limit_q <= ctrl_delay_above_limit_d;
-      ctrl_delay_out_of_contract_q <= ctrl_delay_out_of_contract_d;
       az_high_above_edge_q <= az_high_above_edge_d;
       az_high_equal_edge_q <= az_high_equal_edge_d;
       az_low_at_least_edge_q <= az_low_at_least_edge_d;
@@ -1089,25 +1083,25 @@ module topo_veto_core_400mhz (
     if (lookup_load_q) begin
       table_one_hot_q <= ((ring_selected2_q ? 12'h800 : 12'h0) | ((~ring_selected2_q & ~az_at_least_edge_q[0]) ? 12'h400 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[1] & ~az_at_least_edge_q[2]) ? 12'h1 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[2] & ~az_at_least_edge_q[3]) ? 12'h2 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[3] & ~az_at_least_edge_q[4]) ? 12'h4 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[4] & ~az_at_least_edge_q[5]) ? 12'h8 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[5] & ~az_at_least_edge_q[6]) ? 12'h10 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[6] & ~az_at_least_edge_q[7]) ? 12'h20 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[7] & ~az_at_least_edge_q[8]) ? 12'h40 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[8] & ~az_at_least_edge_q[9]) ? 12'h80 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[9] & ~az_at_least_edge_q[10]) ? 12'h100 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[10] & ~az_at_least_edge_q[11]) ? 12'h200 : 12'h0) | ((~ring_selected2_q & az_at_least_edge_q[11]) ? 12'h400 : 12'h0));
       table_index_q <= ((table_one_hot_q[0] ? 4'd1 : 4'd0) | (table_one_hot_q[1] ? 4'd2 : 4'd0) | (table_one_hot_q[2] ? 4'd3 : 4'd0) | (table_one_hot_q[3] ? 4'd4 : 4'd0) | (table_one_hot_q[4] ? 4'd5 : 4'd0) | (table_one_hot_q[5] ? 4'd6 : 4'd0) | (table_one_hot_q[6] ? 4'd7 : 4'd0) | (table_one_hot_q[7] ? 4'd8 : 4'd0) | (table_one_hot_q[8] ? 4'd9 : 4'd0) | (table_one_hot_q[9] ? 4'd10 : 4'd0) | (table_one_hot_q[10] ? 4'd11 : 4'd0) | (table_one_hot_q[11] ? 4'd12 : 4'd0));
-      table_row0_q <= selection_rom[{table_index_q, 5'h0}];
-      table_row1_q <= selection_rom[{table_index_q, 5'h1}];
-      table_row2_q <= selection_rom[{table_index_q, 5'h2}];
-      table_row3_q <= selection_rom[{table_index_q, 5'h3}];
-      table_row4_q <= selection_rom[{table_index_q, 5'h4}];
-      table_row5_q <= selection_rom[{table_index_q, 5'h5}];
-      table_row6_q <= selection_rom[{table_index_q, 5'h6}];
-      table_row7_q <= selection_rom[{table_index_q, 5'h7}];
-      table_row8_q <= selection_rom[{table_index_q, 5'h8}];
-      table_row9_q <= selection_rom[{table_index_q, 5'h9}];
-      table_row10_q <= selection_rom[{table_index_q, 5'ha}];
-      table_row11_q <= selection_rom[{table_index_q, 5'hb}];
-      table_row12_q <= selection_rom[{table_index_q, 5'hc}];
-      table_row13_q <= selection_rom[{table_index_q, 5'hd}];
-      table_row14_q <= selection_rom[{table_index_q, 5'he}];
-      table_row15_q <= selection_rom[{table_index_q, 5'hf}];
-      table_row16_q <= selection_rom[{table_index_q, 5'h10}];
-      table_row17_q <= selection_rom[{table_index_q, 5'h11}];
-      table_row18_q <= selection_rom[{table_index_q, 5'h12}];
+      table_row0_q <= selection_rom[{table_index_q, 5'h0}][6:1];
+      table_row1_q <= {{{selection_rom[{table_index_q, 5'h1}][18], selection_rom[{table_index_q, 5'h1}][8:6]}, selection_rom[{table_index_q, 5'h1}][2]}, selection_rom[{table_index_q, 5'h1}][0]};
+      table_row2_q <= {{selection_rom[{table_index_q, 5'h2}][10:8], selection_rom[{table_index_q, 5'h2}][3]}, selection_rom[{table_index_q, 5'h2}][1:0]};
+      table_row3_q <= {{{selection_rom[{table_index_q, 5'h3}][12:10], selection_rom[{table_index_q, 5'h3}][4]}, selection_rom[{table_index_q, 5'h3}][2]}, selection_rom[{table_index_q, 5'h3}][0]};
+      table_row4_q <= {{{selection_rom[{table_index_q, 5'h4}][14:12], selection_rom[{table_index_q, 5'h4}][5]}, selection_rom[{table_index_q, 5'h4}][3]}, selection_rom[{table_index_q, 5'h4}][0]};
+      table_row5_q <= {{{selection_rom[{table_index_q, 5'h5}][16:14], selection_rom[{table_index_q, 5'h5}][6]}, selection_rom[{table_index_q, 5'h5}][4]}, selection_rom[{table_index_q, 5'h5}][0]};
+      table_row6_q <= {{selection_rom[{table_index_q, 5'h6}][18:16], selection_rom[{table_index_q, 5'h6}][5]}, selection_rom[{table_index_q, 5'h6}][1:0]};
+      table_row7_q <= {{selection_rom[{table_index_q, 5'h7}][18], selection_rom[{table_index_q, 5'h7}][8]}, selection_rom[{table_index_q, 5'h7}][1]};
+      table_row8_q <= {{selection_rom[{table_index_q, 5'h8}][9], selection_rom[{table_index_q, 5'h8}][7]}, selection_rom[{table_index_q, 5'h8}][2:1]};
+      table_row9_q <= {{selection_rom[{table_index_q, 5'h9}][10], selection_rom[{table_index_q, 5'h9}][8]}, selection_rom[{table_index_q, 5'h9}][2]};
+      table_row10_q <= {{selection_rom[{table_index_q, 5'ha}][11], selection_rom[{table_index_q, 5'ha}][9]}, selection_rom[{table_index_q, 5'ha}][3:2]};
+      table_row11_q <= {{selection_rom[{table_index_q, 5'hb}][12], selection_rom[{table_index_q, 5'hb}][10]}, selection_rom[{table_index_q, 5'hb}][3]};
+      table_row12_q <= {{selection_rom[{table_index_q, 5'hc}][13], selection_rom[{table_index_q, 5'hc}][11]}, selection_rom[{table_index_q, 5'hc}][4:3]};
+      table_row13_q <= {{selection_rom[{table_index_q, 5'hd}][14], selection_rom[{table_index_q, 5'hd}][12]}, selection_rom[{table_index_q, 5'hd}][4]};
+      table_row14_q <= {{selection_rom[{table_index_q, 5'he}][15], selection_rom[{table_index_q, 5'he}][13]}, selection_rom[{table_index_q, 5'he}][5:4]};
+      table_row15_q <= {{selection_rom[{table_index_q, 5'hf}][16], selection_rom[{table_index_q, 5'hf}][14]}, selection_rom[{table_index_q, 5'hf}][5]};
+      table_row16_q <= {{selection_rom[{table_index_q, 5'h10}][17], selection_rom[{table_index_q, 5'h10}][15]}, selection_rom[{table_index_q, 5'h10}][6:5]};
+      table_row17_q <= {{selection_rom[{table_index_q, 5'h11}][18], selection_rom[{table_index_q, 5'h11}][16]}, selection_rom[{table_index_q, 5'h11}][6]};
+      table_row18_q <= {{selection_rom[{table_index_q, 5'h12}][17], selection_rom[{table_index_q, 5'h12}][7:6]}, selection_rom[{table_index_q, 5'h12}][1]};
     end
     if (ctrl_m1_uses_memory_q) m1_delay_mem[(ctrl_m1_delay_q + m1_current_slot_q)] <= m1_sync0_q;
     if (ctrl_m2_uses_memory_q) m2_delay_mem[(ctrl_m2_delay_q + m2_current_slot_q)] <= m2_sync0_q;
@@ -1119,7 +1113,7 @@ module topo_veto_core_400mhz (
   assign decision_m1_o = decision_m1_q;
   assign decision_m2_o = decision_m2_q;
   assign az_stale_o = az_stale_q;
-  assign delay_out_of_contract_o = ctrl_delay_out_of_contract_q;
+  assign delay_out_of_contract_o = 1'd0;
   assign az_age_o = az_age_q;
   assign m1_l1_taken_o = m1_l1_taken_q;
   assign m2_l1_taken_o = m2_l1_taken_q;

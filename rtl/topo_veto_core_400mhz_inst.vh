@@ -3,14 +3,14 @@
 // Timing (sim/TIMING.md): window 4, busy 40, coincidence +-36, veto hold 40 cycles at 400 MHz
 // Sampling: trigger lines on both clock edges, 2 samples per cycle; window 8, busy 80, coincidence +-72 samples; core front latency 2 cycles (after the DDR input register)
 // Pipeline: front latency 3, decision stages 3, table control stages 6, max delay 15 cycles
-// Size: 154 registers, 1633 flip-flops
+// Size: 152 registers, 1354 flip-flops
 // Inputs (SHA-256):
 //   2d6afafb768e2e14f0c7a96f960503a1e5698ccf93456b39bf44c5c1470fea32  tables/geometry.txt
 //   e042d3726bbd455c2d7e851b265517efbe9d455782fa50c41b969d9f9ad032ce  tables/az_bins.txt
 //   fbd0360201436903efcaa146b614d93d2516e8453a8cb7f778ee4bc5a5da6e49  tables/selection.txt
 //   a43b6fbfb75e37409d18a5ef8d5c4437f94ec9f740f02fa23429ac813625ad71  BoardConfig<400> (its values, one 'name value' line each)
 // Netlist: SHA-256 of topo_veto_core_400mhz.v without this header:
-//   db0a7a7fa6eb041c4bd23fa5464ea118e4f2c14abbcab459ad3bb649367defdd
+//   6a8bef81f932fe5f0294ebdc5bcb4f04660ff4995a348945f47deacc25035bcb
 //
 // Instantiates topo_veto_core_400mhz as u_core. Define one macro before the include:
 //   (none)                    the instance, every port connected to the signal of its

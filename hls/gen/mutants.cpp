@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "topo_hls/constant_bits.hpp"
+
 namespace topo::hls {
 
 namespace {
@@ -161,10 +163,14 @@ struct Lister {
 
   void rom_mutants(int r) {
     const RomInfo& rom = net.roms()[r];
+    // The bits some read passes on (the recorder makes a ROM column of one value a constant
+    // of the register it loads, which then reads no bit of that column).
+    const std::vector<std::uint64_t> read = rom_bits_read(net, r);
     for (std::size_t w = 0; w < rom.words.size(); ++w) {
       const std::string& label = rom.word_labels[w];
       if (label.empty()) continue;  // an address the core never forms
       for (int b = 0; b < rom.data_bits; ++b) {
+        if (((read[w] >> b) & 1) == 0) continue;
         CoreMutant m;
         m.kind = MutantKind::rom_bit;
         m.rom = r;

@@ -197,16 +197,31 @@ CopyEdits rom_bit(const Netlist& net) {
   return edits;
 }
 
-// hit_gate: `(pair_m1_q[7] ? table_row7_q : 19'h0)` -> `(1'b1 ? table_row7_q : 19'h0)`. A
-// broken gate in the decision: table row 7 counts whether or not MAGIC-I macrocell 7 fired.
+// Whether node `id` is register `q`, or its bits put together with constants (a register
+// whose other bits are constants, topo_hls/constant_bits.hpp).
+bool is_register_value(const Netlist& net, int id, int q) {
+  const Node& n = net.nodes()[id];
+  if (id == q) return true;
+  if (n.op == Op::slice) return n.a == q;
+  if (n.op != Op::concat) return false;
+  const auto part = [&](int p) {
+    return net.nodes()[p].op == Op::constant || is_register_value(net, p, q);
+  };
+  return part(n.a) && part(n.b);
+}
+
+// hit_gate: `(pair_m1_q[7] ? table_row7_q : 19'h0)` -> `(1'b1 ? table_row7_q : 19'h0)` (the
+// row's bits with its constant bits). A broken gate in the decision: table row 7 counts
+// whether or not MAGIC-I macrocell 7 fired.
 CopyEdits hit_gate(const Netlist& net) {
   const std::string m = "hit_gate";
   const int pair_m1 = reg_q(net, m, "pair_m1");
   const int row7 = reg_q(net, m, "table_row7");
   const int gate =
       the_node(net, m, "the gate (pair_m1_q[7] ? table_row7_q : 0)", [&](const Node& n) {
-        return n.op == Op::mux && is_bit_of(net, n.a, pair_m1, 7) && n.b == row7 &&
-               net.nodes()[n.c].op == Op::constant && net.nodes()[n.c].value == 0;
+        return n.op == Op::mux && is_bit_of(net, n.a, pair_m1, 7) &&
+               is_register_value(net, n.b, row7) && net.nodes()[n.c].op == Op::constant &&
+               net.nodes()[n.c].value == 0;
       });
   CopyEdits edits;
   edits.nodes[gate] = [&net, gate](Netlist& out, const std::vector<int>& map) {

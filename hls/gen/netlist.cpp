@@ -80,6 +80,26 @@ void Netlist::set_next(int reg_index, int d_node) {
   r.d_node = d_node;
 }
 
+void Netlist::set_kernel_bits(int reg_index, int kernel_width, std::uint64_t bits,
+                              std::uint64_t constants) {
+  RegInfo& r = regs_.at(reg_index);
+  int count = 0;
+  for (std::uint64_t b = bits; b; b &= b - 1) ++count;
+  if (kernel_width < r.width || kernel_width > 64 || count != r.width ||
+      (bits & ~width_mask(kernel_width)) != 0 ||
+      (constants & (bits | ~width_mask(kernel_width))) != 0)
+    throw std::logic_error("register " + r.name + ": kernel bits that are not its width");
+  r.kernel_width = kernel_width;
+  r.kernel_bits = bits;
+  r.kernel_constants = constants;
+}
+
+int Netlist::constant_register(const std::string& name, int width, const std::string& comment,
+                               std::uint64_t value) {
+  constant_regs_.push_back({name, width, comment, value & width_mask(width)});
+  return constant(width, value);
+}
+
 void Netlist::output(const std::string& name, int node, const std::string& comment) {
   outputs_.push_back({name, nodes_.at(node).width, comment, node});
 }

@@ -172,9 +172,12 @@ class Writer {
       if (n.op == Op::input) names_[i] = net_.inputs()[n.index].name + "_i";
       if (n.op == Op::reg_q) names_[i] = net_.regs()[n.index].name + "_q";
       if (!reachable_[i] || is_leaf(n.op)) continue;
-      // A Verilog expression cannot be sliced: a sliced node is a wire wherever it is used.
+      // A Verilog expression cannot be sliced: a sliced node is a wire wherever it is used,
+      // but for a ROM's word (rom[a][hi:lo] is Verilog), which can then stay inside the enable
+      // of the register it loads.
       const bool in_enable = private_to_[i] >= 0;
-      const bool wire = !n.label.empty() || sliced_[i] ||
+      const bool sliced = sliced_[i] && n.op != Op::rom_read;
+      const bool wire = !n.label.empty() || sliced ||
                         (!in_enable && (uses_[i] > 1 || mux_tree_level(n)));
       if (!wire) continue;
       std::string name = n.label.empty() ? "t" + std::to_string(i) : n.label;
@@ -323,6 +326,11 @@ class Writer {
   }
 
   void registers() {
+    if (!net_.constant_regs().empty()) {
+      out_ << "\n  // Registers of the kernel that are constants at this configuration (no flip-flop):\n";
+      for (const ConstantRegInfo& r : net_.constant_regs())
+        out_ << "  //   " << r.name << " = " << literal(r.width, r.value) << ": " << r.comment << "\n";
+    }
     out_ << "\n  // Registers: <name>_q is the register, <name>_d its next state.\n";
     for (std::size_t i = 0; i < net_.regs().size(); ++i) {
       const RegInfo& r = net_.regs()[i];

@@ -63,6 +63,7 @@ endfunction()
 topo_hls_test(test_hls_folding)
 topo_hls_test(test_hls_checks)
 topo_hls_test(test_hls_interpret)
+topo_hls_test(test_hls_constant_bits)
 
 # The Verilated test kernels against the same kernels run natively.
 topo_hls_test(test_hls_rtl ${hls_test_models} topo_verilated_runtime)

@@ -177,12 +177,36 @@ class RealKernelRun {
     q_ = d;
   }
 
+  // A register the recorder narrowed (its other bits constants, RegInfo::kernel_bits) holds
+  // the native register's bits it keeps, and the native register's other bits are the
+  // constants; a register it made a constant (Netlist::constant_regs) holds that natively:
+  // the recorder's constant bits, checked against the kernel as it runs.
   void expect_same_registers(int cycle) {
     std::size_t i = 0;
+    std::size_t constants = 0;
     q_.visit([&](const std::string& name, auto& reg, const std::string&, topo::hls::RegKind) {
-      EXPECT_EQ(interpreter_.reg(static_cast<int>(i++)), reg.v) << name << " at cycle " << cycle;
+      if (constants < net_.constant_regs().size() &&
+          net_.constant_regs()[constants].name == name) {
+        EXPECT_EQ(reg.v, net_.constant_regs()[constants++].value)
+            << name << " (a constant of the netlist) at cycle " << cycle;
+        return;
+      }
+      ASSERT_LT(i, net_.regs().size());
+      const topo::hls::RegInfo& r = net_.regs()[i];
+      ASSERT_EQ(r.name, name);
+      std::uint64_t held = reg.v;
+      if (r.kernel_width != 0) {
+        EXPECT_EQ(reg.v & ~r.kernel_bits, r.kernel_constants)
+            << name << "'s constant bits at cycle " << cycle;
+        held = 0;
+        int k = 0;
+        for (int b = 0; b < r.kernel_width; ++b)
+          if ((r.kernel_bits >> b) & 1) held |= ((reg.v >> b) & 1) << k++;
+      }
+      EXPECT_EQ(interpreter_.reg(static_cast<int>(i++)), held) << name << " at cycle " << cycle;
     });
     ASSERT_EQ(i, net_.regs().size());
+    ASSERT_EQ(constants, net_.constant_regs().size());
   }
 
   // Random values for every input, each line with probability 1 / sparse per bit (1: any).

@@ -14,6 +14,7 @@
 #include "mutants.hpp"
 #include "run_tool.hpp"
 #include "topo_hls/config.hpp"
+#include "topo_hls/constant_bits.hpp"
 #include "topo_hls/record.hpp"
 #include "verilog.hpp"
 
@@ -46,12 +47,21 @@ TEST(HlsMutants, IdsRunFromOneAndEveryKindIsThere) {
   }
   for (MutantKind k : topo::hls::all_kinds())
     EXPECT_GT(per_kind[k], 0) << topo::hls::kind_name(k);
-  // Every bit of every word the core can address, and no other.
+  // Every bit that a read passes on of every word the core can address, and no other: not the
+  // table rows' bits that are one value in every table, which the recorder makes constants
+  // (topo_hls/constant_bits.hpp).
   int addressable_bits = 0;
-  for (const auto& rom : core200().roms())
-    for (const std::string& label : rom.word_labels) addressable_bits += label.empty() ? 0 : rom.data_bits;
+  for (std::size_t r = 0; r < core200().roms().size(); ++r) {
+    const auto& rom = core200().roms()[r];
+    const std::vector<std::uint64_t> read = topo::hls::rom_bits_read(core200(), static_cast<int>(r));
+    for (std::size_t w = 0; w < rom.words.size(); ++w)
+      if (!rom.word_labels[w].empty())
+        for (std::uint64_t b = read[w]; b; b &= b - 1) ++addressable_bits;
+  }
   EXPECT_EQ(per_kind[MutantKind::rom_bit], addressable_bits);
-  EXPECT_EQ(addressable_bits, 13 * 19 * 19);  // 12 Az tables and the ring, 19 rows of 19 bits
+  // 12 Az tables and the ring, 19 rows of 19 bits, of which 277 per table (258 always 0, 19
+  // always 1) are constants.
+  EXPECT_EQ(addressable_bits, 13 * (19 * 19 - 277));
   // A register with a reset: one mutant per bit of its reset value.
   int reset_bits = 0;
   for (const auto& r : core200().regs()) reset_bits += r.reset ? r.width : 0;

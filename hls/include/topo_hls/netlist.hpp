@@ -41,6 +41,21 @@ struct RegInfo {
   bool reset = true;    // cleared by the synchronous reset; false: a pure pipeline stage
   bool keep = false;    // a replica synthesis must not merge with registers of the same input
   std::uint64_t reset_value = 0;  // loaded by the synchronous reset
+  // The kernel's register may be wider: this one holds the bits `kernel_bits` of it, in order,
+  // and the others are the constants `kernel_constants` (topo_hls/constant_bits.hpp). 0: it
+  // is the kernel's register.
+  int kernel_width = 0;
+  std::uint64_t kernel_bits = 0;
+  std::uint64_t kernel_constants = 0;
+};
+
+// A register of the kernel whose every bit is a constant (topo_hls/constant_bits.hpp): no
+// register of the netlist, its users read `value`.
+struct ConstantRegInfo {
+  std::string name;
+  int width;
+  std::string comment;
+  std::uint64_t value;
 };
 
 struct RomInfo {
@@ -71,6 +86,13 @@ class Netlist {
   int reg(const std::string& name, int width, const std::string& comment, bool reset = true,
           bool keep = false, std::uint64_t reset_value = 0);
   void set_next(int reg_index, int d_node);
+  // The register holds the bits `bits` of a kernel register `kernel_width` wide, whose other
+  // bits are `constants` (RegInfo).
+  void set_kernel_bits(int reg_index, int kernel_width, std::uint64_t bits,
+                       std::uint64_t constants);
+  // A kernel register that is a constant: returns the constant's node.
+  int constant_register(const std::string& name, int width, const std::string& comment,
+                        std::uint64_t value);
   void output(const std::string& name, int node, const std::string& comment);
   int constant(int width, std::uint64_t value);
   int unary(Op op, int width, int a);
@@ -103,6 +125,7 @@ class Netlist {
   const std::vector<PortInfo>& inputs() const { return inputs_; }
   const std::vector<PortInfo>& outputs() const { return outputs_; }
   const std::vector<RegInfo>& regs() const { return regs_; }
+  const std::vector<ConstantRegInfo>& constant_regs() const { return constant_regs_; }
   const std::vector<RomInfo>& roms() const { return roms_; }
   const std::vector<MemInfo>& memories() const { return memories_; }
 
@@ -125,6 +148,7 @@ class Netlist {
   std::vector<PortInfo> inputs_;
   std::vector<PortInfo> outputs_;
   std::vector<RegInfo> regs_;
+  std::vector<ConstantRegInfo> constant_regs_;
   std::vector<RomInfo> roms_;
   std::vector<MemInfo> memories_;
   std::set<int> enable_muxes_;
