@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -131,6 +132,13 @@ TEST(ProjectTables, RingSelectionHas103Pairs) {
   EXPECT_TRUE(tables.ring.selected(0, 6));
   EXPECT_TRUE(tables.ring.selected(18, 18));
   EXPECT_FALSE(tables.ring.selected(0, 7));
+}
+
+// A macrocell outside the camera is a caller's mistake, not "not selected".
+TEST(ProjectTables, SelectedRefusesAMacrocellOutsideTheCamera) {
+  const auto& tables = project_tables();
+  EXPECT_THROW(static_cast<void>(tables.ring.selected(19, 0)), std::out_of_range);
+  EXPECT_THROW(static_cast<void>(tables.ring.selected(0, 19)), std::out_of_range);
 }
 
 TEST(ProjectTables, EverySelectedPairIsSameOrNeighbour) {

@@ -61,6 +61,17 @@ step("gcovr" ${GCOVR} --root "${SOURCE_DIR}" --gcov-executable ${GCOV} -j 2
   --exclude-throw-branches --exclude-unreachable-branches
   --json-summary "${COVERAGE_DIR}/gcovr_summary.json" --json-summary-pretty
   "${BINARY_DIR}")
+# sim/include over sim/'s own objects only: its headers are compiled into every translation unit
+# that includes them, and the port list (topo/board_interface.def) is an X-macro list whose
+# lines carry the branches of every function that expands it, tb/'s lockstep and bench code
+# and the tests that include tb/'s headers among them. Measured over the objects of sim/'s
+# libraries and tools (whatever test runs them) and of sim/'s own unit tests (tests/*.cpp,
+# which link nothing of tb/ or hls/), a line's branches are those of sim/'s code.
+string(REPLACE "|" ";" own_dirs "${SIM_INCLUDE_OBJECT_DIRS}")
+step("gcovr (sim/include over sim/'s own objects)" ${GCOVR} --root "${SOURCE_DIR}"
+  --gcov-executable ${GCOV} -j 2 --filter "${source_re}/sim/include/"
+  --exclude-throw-branches --exclude-unreachable-branches
+  --json-summary "${COVERAGE_DIR}/gcovr_sim_include.json" --json-summary-pretty ${own_dirs})
 string(REPLACE "|" ";" flop_files "${FLOP_FILES}")
 set(flop_args "")
 foreach(f ${flop_files})
@@ -73,7 +84,8 @@ foreach(g ${goals})
 endforeach()
 step("topo-coverage-summary (the goals: see its messages above)" ${SUMMARY_TOOL}
   --raw-dir "${RAW_DIR}" --source-dir "${SOURCE_DIR}" ${flop_args} --waivers "${WAIVERS}"
-  --gcovr-json "${COVERAGE_DIR}/gcovr_summary.json" ${goal_args}
+  --gcovr-json "${COVERAGE_DIR}/gcovr_summary.json"
+  --folder-gcovr-json "sim/include=${COVERAGE_DIR}/gcovr_sim_include.json" ${goal_args}
   --branch-goal-pct ${BRANCH_GOAL_PCT}
   --json "${COVERAGE_DIR}/summary.json" --misses "${COVERAGE_DIR}/toggle_misses.txt")
 message(STATUS "coverage-report: ${COVERAGE_DIR}/index.html, ${COVERAGE_DIR}/summary.json")

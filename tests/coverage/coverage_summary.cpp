@@ -15,7 +15,8 @@
 // matches no such point, or when the waived points reach 1% of all.
 //
 // C++: gcovr's --json-summary (--gcovr-json), lines and branches summed per folder (the first two
-// parts of the path below the source folder, or the first for a file directly in it); fails when
+// parts of the path below the source folder, or the first for a file directly in it), a folder
+// of --folder-gcovr-json from its own summary (sim/include over sim/'s own objects); fails when
 // a folder of --branch-goal is below --branch-goal-pct.
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
@@ -124,7 +125,7 @@ std::vector<Waiver> read_waivers(const std::string& path) {
 
 struct Options {
   std::string raw_dir, source_dir, waivers, gcovr_json, json, misses;
-  std::vector<std::string> flop_files, branch_goal;
+  std::vector<std::string> flop_files, branch_goal, folder_gcovr_json;
   double branch_goal_pct = 95.0;
 };
 
@@ -236,19 +237,44 @@ int run(const Options& o) {
   struct Sums {
     std::uint64_t lines = 0, lines_hit = 0, branches = 0, branches_hit = 0;
   };
-  std::map<std::string, Sums> folders;
-  for (const auto& file : g.at("files")) {
-    fs::path rel = fs::path(file.at("filename").get<std::string>());
-    if (rel.is_absolute()) rel = rel.lexically_relative(o.source_dir);
-    auto it = rel.begin();
-    if (it == rel.end()) continue;
-    std::string folder = it->string();
-    if (++it != rel.end() && std::next(it) != rel.end()) folder += "/" + it->string();
-    Sums& s = folders[folder];
-    s.lines += file.at("line_total").get<std::uint64_t>();
-    s.lines_hit += file.at("line_covered").get<std::uint64_t>();
-    s.branches += file.at("branch_total").get<std::uint64_t>();
-    s.branches_hit += file.at("branch_covered").get<std::uint64_t>();
+  const auto sums_per_folder = [&](const nlohmann::json& summary) {
+    std::map<std::string, Sums> folders;
+    for (const auto& file : summary.at("files")) {
+      fs::path rel = fs::path(file.at("filename").get<std::string>());
+      if (rel.is_absolute()) rel = rel.lexically_relative(o.source_dir);
+      auto it = rel.begin();
+      if (it == rel.end()) continue;
+      std::string folder = it->string();
+      if (++it != rel.end() && std::next(it) != rel.end()) folder += "/" + it->string();
+      Sums& s = folders[folder];
+      s.lines += file.at("line_total").get<std::uint64_t>();
+      s.lines_hit += file.at("line_covered").get<std::uint64_t>();
+      s.branches += file.at("branch_total").get<std::uint64_t>();
+      s.branches_hit += file.at("branch_covered").get<std::uint64_t>();
+    }
+    return folders;
+  };
+  std::map<std::string, Sums> folders = sums_per_folder(g);
+  // A folder measured over other objects (--folder-gcovr-json FOLDER=FILE): its figures from
+  // that summary.
+  for (const std::string& spec : o.folder_gcovr_json) {
+    const std::size_t eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+      throw Failure("--folder-gcovr-json " + spec + ": expected FOLDER=FILE");
+    const std::string folder = spec.substr(0, eq), path = spec.substr(eq + 1);
+    std::ifstream fin(path);
+    if (!fin) throw Failure(path + ": cannot read gcovr's summary (--folder-gcovr-json)");
+    nlohmann::json fg;
+    try {
+      fin >> fg;
+    } catch (const nlohmann::json::exception& e) {
+      throw Failure(path + ": " + e.what());
+    }
+    const std::map<std::string, Sums> own = sums_per_folder(fg);
+    const auto it = own.find(folder);
+    if (it == own.end())
+      throw Failure("--folder-gcovr-json " + spec + ": no file of " + folder + " in " + path);
+    folders[folder] = it->second;
   }
   nlohmann::ordered_json cpp = nlohmann::ordered_json::object();
   for (const auto& [folder, s] : folders) {
@@ -301,6 +327,8 @@ int main(int argc, char** argv) {
       "branch-goal", po::value(&o.branch_goal), "a folder held to --branch-goal-pct (repeatable)")(
       "branch-goal-pct", po::value(&o.branch_goal_pct)->default_value(95.0),
       "the least branch coverage of a --branch-goal folder, %")(
+      "folder-gcovr-json", po::value(&o.folder_gcovr_json),
+      "FOLDER=FILE: that folder's figures from this gcovr summary instead (repeatable)")(
       "json", po::value(&o.json)->required(), "the summary.json to write")(
       "misses", po::value(&o.misses), "also write the missed toggle points to this file");
   po::variables_map vm;

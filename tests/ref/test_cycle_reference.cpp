@@ -986,6 +986,25 @@ TEST(BoardIo, DescribeNamesTheMacrocellsOfAPatternAndTheDifferingOutputs) {
   EXPECT_TRUE(a != b);
 }
 
+// Each output on its own: a difference in it alone is found by == and named, for every output of
+// the port list.
+TEST(BoardIo, EachOutputAloneMakesTheOutputsDifferAndIsNamed) {
+  using topo::Pattern;  // the list's type names
+  int outputs = 0;
+#define TOPO_OUTPUT(port, type, width, format, doc)                                         \
+  {                                                                                         \
+    const BoardOutputs a;                                                                   \
+    BoardOutputs b;                                                                         \
+    b.port = type(1);                                                                       \
+    EXPECT_FALSE(a == b) << #port;                                                          \
+    EXPECT_FALSE(b == a) << #port;                                                          \
+    EXPECT_EQ(topo::differing_outputs(a, b), (std::vector<std::string>{#port})) << #port;   \
+    ++outputs;                                                                              \
+  }
+#include "topo/board_interface.def"
+  EXPECT_EQ(outputs, 10);
+}
+
 TEST(BoardIo, DescribeShowsEveryInputInItsFormat) {
   RawInputs in;
   in.m1 = topo::TelescopeLines::held(true, cells({1, 18}));

@@ -99,6 +99,13 @@ std::string describe(const BoardOutputs& out) {
   return s.str();
 }
 
+bool BoardOutputs::operator==(const BoardOutputs& o) const {
+  bool same = true;
+#define TOPO_OUTPUT(port, type, width, format, doc) same = same && port == o.port;
+#include "topo/board_interface.def"
+  return same;
+}
+
 std::vector<std::string> differing_outputs(const BoardOutputs& a, const BoardOutputs& b) {
   std::vector<std::string> fields;
 #define TOPO_OUTPUT(port, type, width, format, doc) \

@@ -66,12 +66,9 @@ struct BoardOutputs {
 #define TOPO_OUTPUT(port, type, width, format, doc) type port{};
 #include "topo/board_interface.def"
 
-  bool operator==(const BoardOutputs& o) const {
-    bool same = true;
-#define TOPO_OUTPUT(port, type, width, format, doc) same = same && port == o.port;
-#include "topo/board_interface.def"
-    return same;
-  }
+  // Every output the same (board_io.cpp: a function of sim/, not an expansion of the port list
+  // in each caller, so that its branches are sim/'s wherever it is called).
+  bool operator==(const BoardOutputs& o) const;
   bool operator!=(const BoardOutputs& o) const { return !(*this == o); }
 };
 
