@@ -79,7 +79,7 @@ TEST(CheckOutputs, EachBadPathIsRefusedNamingTheOption) {
 TEST(ParseSeed, DigitsOnlyUpTo64Bits) {
   EXPECT_EQ(topo::cli::parse_seed("0", "--seed"), 0u);
   EXPECT_EQ(topo::cli::parse_seed("18446744073709551615", "--seed"), UINT64_MAX);
-  for (const char* bad : {"", "-1", "1x", "18446744073709551616", "+5"}) {
+  for (const char* bad : {"", "-1", "1x", "18446744073709551616", "+5", "000000000000000000001"}) {
     try {
       topo::cli::parse_seed(bad, "--seed");
       ADD_FAILURE() << "accepted '" << bad << "'";
