@@ -142,6 +142,7 @@ struct OpsKernel {
     B<32> named;
     B<12> rom32_word;
     B<64> rom2_word;
+    B<3> rom32_slice;  // a ROM word sliced where it is used: rom32[a][10:8] in the Verilog
     // shl(x, n) at several widths of x and of n, with amounts below, at and above x's width.
     B<1> shl1_1;
     B<7> shl7_3, shl7_5, shl7_64;
@@ -178,6 +179,7 @@ struct OpsKernel {
       f("named", named, "a32 + b32, labelled ops_sum");
       f("rom32_word", rom32_word, "rom32[addr5]");
       f("rom2_word", rom2_word, "rom2[a1]");
+      f("rom32_slice", rom32_slice, "rom32[a7[4:0]][10:8]");
       f("shl1_1", shl1_1, "a1 << b1");
       f("shl7_3", shl7_3, "a7 << sh3 (sh3 = 7 shifts all out)");
       f("shl7_5", shl7_5, "a7 << addr5");
@@ -222,6 +224,7 @@ struct OpsKernel {
     o.named = name("ops_sum", in.a32 + in.b32);
     o.rom32_word = rom_read(rom32, in.addr5);
     o.rom2_word = rom_read(rom2, in.a1);
+    o.rom32_slice = slice<3>(rom_read(rom32, slice<5>(in.a7, 0)), 8);
     o.shl1_1 = shl(in.a1, in.b1);
     o.shl7_3 = shl(in.a7, in.sh3);
     o.shl7_5 = shl(in.a7, in.addr5);
