@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "topo/supported_clocks.hpp"
 #include "topo_hls/config.hpp"
 #include "topo_hls/constant_bits.hpp"
 #include "topo_hls/kernel.hpp"
@@ -164,7 +163,8 @@ TEST(HlsConstantBits, TableRowBitsOneValueInEveryTableAreConstantsAtEveryClock) 
 // With the tables of this repository (tables/): 258 bits 0 in every table (pairs neither the
 // same macrocell nor neighbours) and 19 that are 1 in every one (each macrocell with itself).
 TEST(HlsConstantBits, TheRepositorysTablesGive277ConstantBitsPerCore) {
-  if (topo::hls::rom::n_tables != 13) GTEST_SKIP() << "a build of another table set";
+  if (std::string(topo::hls::rom::table_files[2][1]) != "tables/selection.txt")
+    GTEST_SKIP() << "a build of another table set (" << topo::hls::rom::table_files[2][1] << ")";
   int zeros = 0, ones = 0;
   for (int row = 0; row < topo::hls::mc_lines; ++row) {
     const ConstantBits c = table_column(row);
