@@ -26,6 +26,8 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "topo/cli.hpp"
@@ -69,6 +71,9 @@ struct Outcome {
   Status status = Status::killed;
   std::string check;   // the killer, or "equivalence"
   std::string detail;  // the undetected mutant's evidence
+  double check_seconds = 0;  // CPU seconds of its thread in the checks
+  double proof_seconds = 0;  // wall seconds of its proof (Yosys runs in child processes)
+  std::string killer;        // the check that killed it, kept when the proof overwrites `check`
 };
 
 struct Options {
@@ -367,6 +372,14 @@ class AzAgeProof {
 
 // --- Running -------------------------------------------------------------------------------------
 
+// CPU seconds of the calling thread: what one mutant's checks cost, whatever else the machine
+// runs (the wall clock of a shared machine is not).
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 struct Job {
   const Target* target;
   const MutantRecord* mutant;
@@ -445,16 +458,34 @@ void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)
 
 struct Counts {
   std::int64_t run = 0, killed = 0, equivalent = 0, undetected = 0, known = 0;
-  void add(Status s) {
+  // CPU seconds of the checks (killed and survivors apart) and wall seconds of the proofs.
+  double killed_seconds = 0, survivor_seconds = 0, proof_seconds = 0;
+  std::map<std::string, std::int64_t> killed_by;  // kills per check
+  void add(const Outcome& x) {
+    const Status s = x.status;
     ++run;
     killed += s == Status::killed;
     equivalent += s == Status::equivalent;
     undetected += s == Status::undetected;
     known += s == Status::known;
+    (x.killer.empty() ? survivor_seconds : killed_seconds) += x.check_seconds;
+    proof_seconds += x.proof_seconds;
+    if (!x.killer.empty()) ++killed_by[x.killer];
+  }
+  void add(const Counts& c) {
+    run += c.run, killed += c.killed, equivalent += c.equivalent, undetected += c.undetected,
+        known += c.known;
+    killed_seconds += c.killed_seconds, survivor_seconds += c.survivor_seconds,
+        proof_seconds += c.proof_seconds;
+    for (const auto& [check, n] : c.killed_by) killed_by[check] += n;
   }
   nlohmann::json json() const {
     return {{"run", run}, {"killed", killed}, {"equivalent", equivalent},
-            {"undetected", undetected}, {"known_survivors", known}};
+            {"undetected", undetected}, {"known_survivors", known},
+            {"seconds", killed_seconds + survivor_seconds},
+            {"killed_seconds", killed_seconds}, {"survivor_seconds", survivor_seconds},
+            {"proof_seconds", proof_seconds},
+            {"killed_by", killed_by}};
   }
 };
 
@@ -463,16 +494,38 @@ double score(const Counts& c) {
   return relevant == 0 ? 100.0 : 100.0 * static_cast<double>(c.killed) / static_cast<double>(relevant);
 }
 
-nlohmann::json report_json(const std::vector<Outcome>& outcomes, double seconds,
+// The run's times besides the mutants': each model's start-up (building it and checking the
+// unmutated design), wall and CPU seconds; the whole process's CPU seconds.
+struct RunTimes {
+  double seconds = 0;  // wall, from the first mutant to the report
+  std::map<std::string, std::pair<double, double>> startup;  // label: wall, CPU of the process
+  double cpu_seconds = 0;       // the process, every thread
+  double child_cpu_seconds = 0;  // Yosys and the other child processes
+};
+
+// CPU seconds of the process (every thread) and of its finished children.
+std::pair<double, double> process_cpu_seconds() {
+  auto of = [](int who) {
+    rusage u{};
+    getrusage(who, &u);
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  };
+  return {of(RUSAGE_SELF), of(RUSAGE_CHILDREN)};
+}
+
+nlohmann::json report_json(const std::vector<Outcome>& outcomes, const RunTimes& times,
                            const Options& o) {
   std::map<std::string, std::map<std::string, Counts>> kinds;
   std::map<std::string, std::map<int, Counts>> clocks;
+  std::map<std::string, std::map<int, std::map<std::string, Counts>>> clock_kinds;
   std::map<std::string, nlohmann::json> undetected;
   Counts all;
   for (const Outcome& x : outcomes) {
-    kinds[x.target->module][x.mutant->kind].add(x.status);
-    clocks[x.target->module][x.target->clock_mhz].add(x.status);
-    all.add(x.status);
+    kinds[x.target->module][x.mutant->kind].add(x);
+    clocks[x.target->module][x.target->clock_mhz].add(x);
+    clock_kinds[x.target->module][x.target->clock_mhz][x.mutant->kind].add(x);
+    all.add(x);
     if (x.status == Status::undetected || x.status == Status::known)
       undetected[x.target->module].push_back({{"id", x.mutant->id},
                                               {"clock_mhz", x.target->clock_mhz},
@@ -488,11 +541,14 @@ nlohmann::json report_json(const std::vector<Outcome>& outcomes, double seconds,
     Counts total;
     for (const auto& [kind, c] : by_kind) {
       k[kind] = c.json();
-      total.run += c.run, total.killed += c.killed, total.equivalent += c.equivalent,
-          total.undetected += c.undetected, total.known += c.known;
+      total.add(c);
     }
     nlohmann::json per_clock = nlohmann::json::object();
-    for (const auto& [mhz, c] : clocks[module]) per_clock[std::to_string(mhz)] = c.json();
+    for (const auto& [mhz, c] : clocks[module]) {
+      nlohmann::json j = c.json();
+      for (const auto& [kind, ck] : clock_kinds[module][mhz]) j["kinds"][kind] = ck.json();
+      per_clock[std::to_string(mhz)] = j;
+    }
     modules[module] = {{"kinds", k},
                        {"clocks_mhz", per_clock},
                        {"total", total.json()},
@@ -506,28 +562,44 @@ nlohmann::json report_json(const std::vector<Outcome>& outcomes, double seconds,
           {"modules", modules},
           {"sample", o.sample > 0 ? nlohmann::json(o.sample) : nlohmann::json(nullptr)},
           {"seed", o.sample > 0 ? nlohmann::json(o.seed) : nlohmann::json(nullptr)},
-          {"seconds", seconds}};
+          {"seconds", times.seconds},
+          {"cpu_seconds", times.cpu_seconds},
+          {"child_cpu_seconds", times.child_cpu_seconds},
+          {"startup", [&] {
+             nlohmann::json j = nlohmann::json::object();
+             for (const auto& [label, t] : times.startup)
+               j[label] = {{"seconds", t.first}, {"cpu_seconds", t.second}};
+             return j;
+           }()}};
 }
 
 void print_report(const nlohmann::json& r) {
-  std::cout << "\nmodule  kind            run   killed  equivalent  undetected  known\n";
-  for (const auto& [module, m] : r["modules"].items())
-    for (const auto& [kind, c] : m["kinds"].items())
-      std::cout << std::left << std::setw(8) << module << std::setw(14) << kind << std::right
-                << std::setw(6) << c["run"].get<std::int64_t>() << std::setw(9)
-                << c["killed"].get<std::int64_t>() << std::setw(12)
-                << c["equivalent"].get<std::int64_t>() << std::setw(12)
-                << c["undetected"].get<std::int64_t>() << std::setw(7)
-                << c["known_survivors"].get<std::int64_t>() << "\n";
-  const auto& t = r["totals"];
-  std::cout << std::left << std::setw(22) << "all" << std::right << std::setw(6)
-            << t["run"].get<std::int64_t>() << std::setw(9) << t["killed"].get<std::int64_t>()
-            << std::setw(12) << t["equivalent"].get<std::int64_t>() << std::setw(12)
-            << t["undetected"].get<std::int64_t>() << std::setw(7)
-            << t["known_survivors"].get<std::int64_t>() << "\n\n";
-  std::cout << "score: killed / (run - equivalent) = " << std::fixed << std::setprecision(2)
+  // CPU seconds of the checks, of the killed mutants and of the survivors; wall seconds of
+  // the survivors' proofs.
+  std::cout << "\nmodule  kind            run   killed  equivalent  undetected  known"
+               "  checks s  killed s  surv. s  proof s\n";
+  auto line = [](const std::string& module, const std::string& kind, const nlohmann::json& c) {
+    std::cout << std::left << std::setw(8) << module << std::setw(14) << kind << std::right
+              << std::setw(6) << c["run"].get<std::int64_t>() << std::setw(9)
+              << c["killed"].get<std::int64_t>() << std::setw(12)
+              << c["equivalent"].get<std::int64_t>() << std::setw(12)
+              << c["undetected"].get<std::int64_t>() << std::setw(7)
+              << c["known_survivors"].get<std::int64_t>() << std::fixed << std::setprecision(1)
+              << std::setw(10) << c["seconds"].get<double>() << std::setw(10)
+              << c["killed_seconds"].get<double>() << std::setw(9)
+              << c["survivor_seconds"].get<double>() << std::setw(9)
+              << c["proof_seconds"].get<double>() << "\n";
+  };
+  for (const auto& [module, m] : r["modules"].items()) {
+    for (const auto& [kind, c] : m["kinds"].items()) line(module, kind, c);
+    if (m["clocks_mhz"].size() > 1)
+      for (const auto& [mhz, c] : m["clocks_mhz"].items()) line(module, mhz + " MHz", c);
+  }
+  line("all", "", r["totals"]);
+  std::cout << "\nscore: killed / (run - equivalent) = " << std::fixed << std::setprecision(2)
             << r["score_percent"].get<double>() << "% in " << std::setprecision(0)
-            << r["seconds"].get<double>() << " s\n";
+            << r["seconds"].get<double>() << " s (CPU " << r["cpu_seconds"].get<double>()
+            << " s, child processes " << r["child_cpu_seconds"].get<double>() << " s)\n";
   for (const auto& [module, m] : r["modules"].items())
     for (const auto& u : m["undetected"])
       std::cout << (u["known"].get<bool>() ? "KNOWN SURVIVOR " : "UNDETECTED ") << module << " " << u["clock_mhz"].get<int>() << " MHz #"
@@ -658,10 +730,20 @@ int run(const Options& o) {
   std::vector<std::unique_ptr<AzAgeProof>> az_age_proofs;
   std::vector<Target> targets;
   const fs::path work = fs::temp_directory_path() / ("topo-mutants-" + std::to_string(::getpid()));
+  RunTimes times;
+  auto timed = [&times](const std::string& label, const auto& what) {
+    const auto wall = std::chrono::steady_clock::now();
+    const double cpu = process_cpu_seconds().first;
+    what();
+    auto& [w, c] = times.startup[label];
+    w += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+    c += process_cpu_seconds().first - cpu;
+  };
   if (o.module != "board")
     for (int mhz : topo::mutant_clocks_mhz) {
       if (o.clock_mhz != 0 && mhz != o.clock_mhz) continue;
-      core_runs.push_back(topo::tb::core_mutation_run(mhz, tables));
+      timed("core " + std::to_string(mhz) + " MHz",
+            [&] { core_runs.push_back(topo::tb::core_mutation_run(mhz, tables)); });
       const topo::tb::CoreMutationRun& r = *core_runs.back();
       az_age_proofs.push_back(std::make_unique<AzAgeProof>(r, work));
       AzAgeProof& az_age = *az_age_proofs.back();
@@ -674,7 +756,7 @@ int run(const Options& o) {
       targets.push_back({"core", mhz, r.mutants(), checks,
                          [&r, &o, work](int id) { return prove_core(r, id, o.equivalence_steps, work); }});
     }
-  if (o.module != "core") targets.push_back(board_target(o.board_proof));
+  if (o.module != "core") timed("board", [&] { targets.push_back(board_target(o.board_proof)); });
 
   if (o.list) {
     std::cout << "module\tclock_mhz\tid\tkind\tsignal\tchange\n";
@@ -687,7 +769,8 @@ int run(const Options& o) {
 
   // The checks must pass on the unmutated design, or a kill means nothing.
   for (const Target& t : targets) {
-    const MutantVerdict v = t.run(0);
+    MutantVerdict v;
+    timed(t.label(), [&] { v = t.run(0); });
     if (v.killed) {
       std::cerr << "topo-mutants: the checks fail on the unmutated " << t.label() << " ("
                 << v.check << "):\n" << v.detail << "\n";
@@ -711,12 +794,14 @@ int run(const Options& o) {
   Progress progress(jobs.size(), o.quiet);
   parallel_for(jobs.size(), o.jobs, [&](std::size_t i) {
     MutantVerdict v;
+    const double cpu_start = thread_cpu_seconds();
     try {
       v = jobs[i].target->run(jobs[i].mutant->id);
     } catch (const std::exception& error) {
       v = {false, "error", std::string("the run stopped: ") + error.what(), 0};
     }
-    outcomes[i] = {jobs[i].target, jobs[i].mutant, Status::killed, v.check, v.detail};
+    outcomes[i] = {jobs[i].target, jobs[i].mutant, Status::killed, v.check, v.detail,
+                   thread_cpu_seconds() - cpu_start, 0, v.killed ? v.check : std::string()};
     if (o.id > 0 && v.killed)
       std::cout << "killed by " << v.check << " after " << v.steps << " steps:\n" << v.detail << "\n";
     if (v.check == "error") progress.note(jobs[i].target->label() + " #" +
@@ -755,11 +840,14 @@ int run(const Options& o) {
   parallel_for(survivors.size(), o.jobs, [&](std::size_t k) {
     Outcome& x = outcomes[survivors[k]];
     Equivalence e;
+    const auto proof_start = std::chrono::steady_clock::now();
     try {
       e = x.target->prove(x.mutant->id);
     } catch (const std::exception& error) {
       e.detail = std::string("the proof could not be set up: ") + error.what();
     }
+    x.proof_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - proof_start).count();
     x.check = "equivalence";
     x.status = e.equivalent ? Status::equivalent : Status::undetected;
     x.detail = e.detail;
@@ -783,7 +871,9 @@ int run(const Options& o) {
       }
     }
   }
-  const nlohmann::json report = report_json(outcomes, progress.seconds(), o);
+  times.seconds = progress.seconds();
+  std::tie(times.cpu_seconds, times.child_cpu_seconds) = process_cpu_seconds();
+  const nlohmann::json report = report_json(outcomes, times, o);
   // The proofs of equivalent mutants leave nothing; the evidence of undetected ones stays.
   if (report["totals"]["undetected"].get<std::int64_t>() == 0) fs::remove_all(work);
   print_report(report);
