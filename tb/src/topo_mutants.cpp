@@ -91,6 +91,7 @@ struct Options {
   std::string board_proof = "full";  // the board's: "local" (the mutated cell alone) or "full"
   int id = 0;  // one mutant only
   std::string known_survivors;  // the reviewed list of survivors not yet killed or proven
+  std::string kind;  // only the mutants of this kind ("": every kind)
 };
 
 // A survivor listed in the reviewed file: by module, clock, kind, signal and change (not by
@@ -643,6 +644,8 @@ Options parse(int argc, char** argv, bool& help) {
        "local or full: the board's survivors get the local proof only (the mutated cell alone "
        "equals the unmutated one for every input: seconds), or that and then the whole board's "
        "(minutes and gigabytes each)")
+      ("kind", po::value(&o.kind), "only the mutants of this kind (operator, rom_bit, reset_value, "
+       "...: the kinds of --list), for the figures of one kind")
       ("list", po::bool_switch(&o.list), "print the mutants (module, clock, id, kind, signal, "
        "change) and run nothing")
       ("quiet,q", po::bool_switch(&o.quiet), "no progress output");
@@ -681,6 +684,7 @@ Options parse(int argc, char** argv, bool& help) {
   if (!vm["board-proof"].defaulted() && (!o.prove || o.prove_module == "core" || o.module == "core"))
     throw topo::cli::UsageError("--board-proof: the board's survivors get no proof here (--module, "
                                 "--equivalence-module or --no-equivalence)");
+  if (vm.count("kind") && vm.count("id")) throw topo::cli::UsageError("give one of --id and --kind");
   if (vm.count("id")) {
     if (o.id < 1) throw topo::cli::UsageError("--id " + std::to_string(o.id) + ": expected 1 or more");
     if (o.module == "all" || (o.module == "core" && !vm.count("clock-mhz")))
@@ -758,6 +762,18 @@ int run(const Options& o) {
     }
   if (o.module != "core") timed("board", [&] { targets.push_back(board_target(o.board_proof)); });
 
+  if (!o.kind.empty()) {
+    std::size_t left = 0;
+    for (Target& t : targets) {
+      std::vector<MutantRecord> kept;
+      for (const MutantRecord& m : t.mutants)
+        if (m.kind == o.kind) kept.push_back(m);
+      t.mutants = std::move(kept);
+      left += t.mutants.size();
+    }
+    if (left == 0)
+      throw topo::cli::UsageError("--kind " + o.kind + ": no mutant of that kind (the kinds of --list)");
+  }
   if (o.list) {
     std::cout << "module\tclock_mhz\tid\tkind\tsignal\tchange\n";
     for (const Target& t : targets)

@@ -75,8 +75,8 @@ class EventDriver {
 
   // Steps after which an event has left every register: sync, the largest delay, busy,
   // pairing, decision and the veto hold.
-  int settle_steps() const {
-    const CycleTiming& t = set_.timing;
+  int settle_steps() const { return settle_steps(set_.timing); }
+  static int settle_steps(const CycleTiming& t) {
     return t.front_latency_cycles + t.max_delay_cycles + t.busy_cycles + t.coincidence_cycles +
            t.decision_latency_cycles + t.table_control_stages + t.veto_hold_cycles + 4;
   }

@@ -1,12 +1,17 @@
 // The core's mutation run (topo_tb/core_mutants.hpp). The stimuli are the co-simulation's own:
 // the shipped scenarios at short lengths and the single-pair sweep of every Az table, in an
-// order that puts the cheap, dense ones first (a mutant stops at its first mismatch).
+// order per kind of mutant that puts the checks most likely to kill it first (a mutant stops
+// at its first mismatch). No stimulus reacts to the models' outputs, so the reference's
+// outputs for each are recorded once, when the run is built, and a mutant is compared with
+// the record: it runs alone.
 #include "topo_tb/core_mutants.hpp"
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <random>
 #include <iterator>
+#include <map>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -15,10 +20,13 @@
 #include "instance.hpp"       // hls/gen: the core's instantiation include
 #include "mutants.hpp"  // hls/gen: the list, the selector's values, one mutant's netlist
 #include "topo/decision.hpp"
+#include "topo_hls/kernel/table.hpp"  // the selection ROM's address: {table, M1 macrocell}
 #include "topo_hls/record.hpp"
+#include "topo_tb/checksum.hpp"
 #include "topo_tb/event_driver.hpp"
 #include "topo_tb/lockstep.hpp"
 #include "topo_tb/rtl_model.hpp"
+#include "topo_tb/sampler.hpp"
 #include "verilog.hpp"
 #include "verilated_mutant_cores.hpp"  // generated: VerilatedMutantCore<MHz>
 
@@ -39,10 +47,141 @@ class MutantCoreModel : public RtlModel<Cfg, V> {
   const char* name() const override { return "mutant"; }
 };
 
-// A scenario run of the co-simulation: its stimulus, made once per run and shared.
-struct ScenarioCheck {
-  std::string name;
-  Stimulus stimulus;
+// Every output of one step from its packed word: the inverse of packed() (topo_tb/checksum.hpp),
+// field by field in the same order.
+BoardOutputs unpacked(std::uint64_t word) {
+  BoardOutputs out;
+  int pos = 0;
+  const auto field = [&](int width) {
+    const std::uint64_t v = (word >> pos) & ((std::uint64_t{1} << width) - 1);
+    pos += width;
+    return v;
+  };
+#define TOPO_OUTPUT(port, type, width, format, doc) \
+  if ((width) > 1) out.port = from_port<type>(field(width));
+#include "topo/board_interface.def"
+#define TOPO_OUTPUT(port, type, width, format, doc) \
+  if ((width) == 1) out.port = from_port<type>(field(width));
+#include "topo/board_interface.def"
+  return out;
+}
+
+// The reference's outputs on one check's inputs, packed, one word a step, and a fingerprint of
+// those inputs.
+struct Tape {
+  std::vector<std::uint64_t> outputs;
+  std::uint64_t inputs = 0;
+};
+
+// Drives one check's inputs step by step and compares a model with the reference: recording
+// the reference alone onto a tape, replaying a tape against a model, or both models live. The
+// first step on which the model differs is kept, as the lockstep reports it (inputs, expected,
+// got, the inputs before); the steps after it are not run.
+class CheckDriver {
+ public:
+  // Records the reference's outputs.
+  CheckDriver(const CycleTiming& timing, CycleReference& reference, Tape& record)
+      : timing_(timing), reference_(&reference), record_(&record) {}
+  // Compares `model` with the record; `verify_inputs`: and checks at the end that the inputs
+  // were the recorded ones (the unmutated run, so that a check whose inputs are not the same
+  // every time fails there).
+  CheckDriver(const CycleTiming& timing, BoardModel& model, const Tape& replay, bool verify_inputs)
+      : timing_(timing), model_(&model), replay_(&replay), verify_(verify_inputs) {}
+  // Compares `model` with the reference, both stepped.
+  CheckDriver(const CycleTiming& timing, CycleReference& reference, BoardModel& model)
+      : timing_(timing), reference_(&reference), model_(&model) {}
+
+  void step(const RawInputs& in) {
+    if (mismatch_) {  // not run; counted, as a check may wait for a step number
+      ++step_;
+      return;
+    }
+    if (verify_ || record_) add_inputs(inputs_, in);
+    if (record_) {
+      const BoardOutputs out = reference_->step(in);
+      const std::uint64_t word = packed(out);
+      if (unpacked(word) != out) throw std::logic_error("the mutation run's record loses an output");
+      record_->outputs.push_back(word);
+    } else {
+      const BoardOutputs got = model_->step(in);
+      if (replay_) {
+        if (step_ >= static_cast<std::int64_t>(replay_->outputs.size()))
+          throw std::logic_error("a check of the mutation run runs past its record");
+        const std::uint64_t expected = replay_->outputs[static_cast<std::size_t>(step_)];
+        if (packed(got) != expected) report(in, unpacked(expected), got);
+      } else {
+        const BoardOutputs expected = reference_->step(in);
+        if (got != expected) report(in, expected, got);
+      }
+      history_[static_cast<std::size_t>(step_) % history_.size()] = in;
+    }
+    ++step_;
+  }
+
+  void idle(const RawInputs& in, int count) {
+    for (int i = 0; i < count && !mismatch_; ++i) step(in);
+  }
+
+  // One coincidence, as EventDriver::coincidence makes it: the controls presented until they
+  // are in force, MAGIC-I's lines high for one step, MAGIC-II's `dt_steps` later (or earlier,
+  // when negative), then quiet until every register is idle again.
+  void coincidence(const RawInputs& controls, const Pattern& m1, const Pattern& m2, int dt_steps = 0) {
+    idle(EventDriver::quiet(controls), timing_.table_control_stages);
+    const int m1_at = dt_steps < 0 ? -dt_steps : 0;
+    const int m2_at = dt_steps < 0 ? 0 : dt_steps;
+    for (int n = 0; n <= std::max(m1_at, m2_at); ++n) {
+      RawInputs in = controls;
+      in.m1 = n == m1_at ? TelescopeLines::held(true, m1) : TelescopeLines{};
+      in.m2 = n == m2_at ? TelescopeLines::held(true, m2) : TelescopeLines{};
+      step(in);
+    }
+    idle(EventDriver::quiet(controls), settle_steps());
+  }
+
+  int settle_steps() const { return EventDriver::settle_steps(timing_); }
+  std::int64_t steps() const { return step_; }
+  bool killed() const { return mismatch_.has_value(); }
+  const std::optional<MismatchReport>& mismatch() const { return mismatch_; }
+  // The part of the check running now, for the verdict ("" for the whole check).
+  void part(const char* name) { part_ = name; }
+  const std::string& part_of_mismatch() const { return mismatch_part_; }
+
+  // After the check: the record's length and the inputs' fingerprint.
+  void finish() {
+    if (record_) record_->inputs = inputs_.value();
+    if (mismatch_ || !replay_) return;
+    if (step_ != static_cast<std::int64_t>(replay_->outputs.size()) ||
+        (verify_ && inputs_.value() != replay_->inputs))
+      throw std::logic_error("a check of the mutation run drove other inputs than it recorded");
+  }
+
+ private:
+  void report(const RawInputs& in, const BoardOutputs& expected, const BoardOutputs& got) {
+    MismatchReport r;
+    r.step = step_;
+    r.model = "mutant";
+    r.fields = differing_fields(expected, got);
+    r.inputs = in;
+    r.expected = expected;
+    r.got = got;
+    const std::int64_t first = std::max<std::int64_t>(0, step_ - static_cast<std::int64_t>(history_.size()));
+    for (std::int64_t n = first; n < step_; ++n)
+      r.preceding.emplace_back(n, history_[static_cast<std::size_t>(n) % history_.size()]);
+    mismatch_ = std::move(r);
+    mismatch_part_ = part_;
+  }
+
+  CycleTiming timing_;
+  CycleReference* reference_ = nullptr;
+  BoardModel* model_ = nullptr;
+  Tape* record_ = nullptr;
+  const Tape* replay_ = nullptr;
+  bool verify_ = false;
+  std::int64_t step_ = 0;
+  Fnv1a64 inputs_;
+  std::array<RawInputs, 8> history_{};  // the inputs of the latest steps, for the report
+  std::optional<MismatchReport> mismatch_;
+  std::string part_, mismatch_part_;
 };
 
 // The scenarios every mutant runs, with their lengths: short and dense in pairs (the slow
@@ -96,7 +235,24 @@ class CoreRun final : public CoreMutationRun {
       if (plan.l1_rate_hz > 0) config.l1_rate_m1_hz = config.l1_rate_m2_hz = plan.l1_rate_hz;
       config.seed = scenario_seed;
       config.shower_tables = &tables_;
-      scenarios_.push_back({plan.scenario, generate_stimulus(config, tables_.geometry, timing_)});
+      stimuli_.push_back(generate_stimulus(config, tables_.geometry, timing_));
+    }
+    // The scenario pileup first (dense: most mutants stop there), then the pairs, then the
+    // other scenarios.
+    const auto scenario = [this](std::size_t i) {
+      return Check{scenario_plan[i].scenario, [this, i](CheckDriver& d) {
+                     Sampler sampler(stimuli_[i], timing_);
+                     while (sampler.step() < sampler.end_step() && !d.killed()) d.step(sampler.next());
+                   }, {}};
+    };
+    checks_.push_back(scenario(0));
+    checks_.push_back({"pairs", [this](CheckDriver& d) { pairs(d); }, {}});
+    for (std::size_t i = 1; i < stimuli_.size(); ++i) checks_.push_back(scenario(i));
+    for (Check& c : checks_) {
+      CycleReference reference(tables_, timing_);
+      CheckDriver record(timing_, reference, c.tape);
+      c.inputs(record);
+      record.finish();
     }
   }
 
@@ -107,18 +263,32 @@ class CoreRun final : public CoreMutationRun {
     const hls::MutantInputs selected =
         id == 0 ? hls::MutantInputs{} : hls::mutant_inputs(net_, list_.at(id - 1));
     MutantVerdict verdict;
-    auto scenario = [&](const ScenarioCheck& check) {
-      CycleReference reference(tables_, timing_);
-      MutantCoreModel<Cfg, V> mutant(selected);
-      const Summary s = run_lockstep({&reference, &mutant}, check.stimulus, timing_);
-      verdict.steps += s.cycles;
-      if (!s.first_mismatch) return false;
-      verdict = {true, check.name, s.first_mismatch->text(), verdict.steps};
+    // Whether the driver found a mismatch; the verdict then names the check (and its part).
+    const auto killed = [&](const CheckDriver& d, const std::string& name) {
+      verdict.steps += d.killed() ? d.mismatch()->step + 1 : d.steps();
+      if (!d.killed()) return false;
+      verdict.killed = true;
+      verdict.check = d.part_of_mismatch().empty() ? name : name + "/" + d.part_of_mismatch();
+      verdict.detail = d.mismatch()->text();
       return true;
     };
-    if (scenario(scenarios_[0]) || pairs(selected, verdict)) return verdict;
-    for (std::size_t i = 1; i < scenarios_.size(); ++i)
-      if (scenario(scenarios_[i])) return verdict;
+    // A ROM bit's own pair first, from reset, against the reference stepped beside it.
+    if (id != 0 && list_.at(id - 1).kind == hls::MutantKind::rom_bit) {
+      if (const std::optional<std::pair<RawInputs, std::pair<int, int>>> pair = rom_pair(list_.at(id - 1))) {
+        CycleReference reference(tables_, timing_);
+        MutantCoreModel<Cfg, V> mutant(selected);
+        CheckDriver d(timing_, reference, mutant);
+        d.coincidence(pair->first, Pattern().set(pair->second.first), Pattern().set(pair->second.second));
+        if (killed(d, "rom_pair")) return verdict;
+      }
+    }
+    for (const Check& c : checks_) {
+      MutantCoreModel<Cfg, V> mutant(selected);
+      CheckDriver d(timing_, mutant, c.tape, id == 0);
+      c.inputs(d);
+      if (killed(d, c.name)) return verdict;
+      d.finish();
+    }
     return verdict;
   }
 
@@ -163,19 +333,31 @@ class CoreRun final : public CoreMutationRun {
     return id == 0 ? net_ : hls::apply_core_mutant(net_, list_.at(id - 1));
   }
 
+  // The pair a bit of the selection ROM decides: the controls that select its table (an Az
+  // bin's centre or the ring) and its word's MAGIC-I macrocell with its bit's MAGIC-II one.
+  std::optional<std::pair<RawInputs, std::pair<int, int>>> rom_pair(const hls::CoreMutant& m) const {
+    if (net_.roms().at(static_cast<std::size_t>(m.rom)).name != hls::selection_rom.name) return std::nullopt;
+    const int table = m.word >> hls::row_bits;
+    const int row = m.word & ((1 << hls::row_bits) - 1);
+    const RawInputs c =
+        table == hls::rom::ring_table
+            ? controls(0, ModeCode::ring, true)
+            : controls(bin_centre(tables_.az_bins.bins.at(static_cast<std::size_t>(table))),
+                       ModeCode::az_tables, true);
+    return std::pair{c, std::pair{row, m.bit}};
+  }
+
+  // A check: its inputs, driven into a CheckDriver, and the reference's outputs on them.
+  struct Check {
+    std::string name;
+    std::function<void(CheckDriver&)> inputs;
+    Tape tape;
+  };
+
   // The single-pair sweep: every (MAGIC-I, MAGIC-II) macrocell pair of every Az table and of
   // the ring, then single pairs that must fail open (Az invalid, bypass, an empty pattern).
-  bool pairs(const hls::MutantInputs& selected, MutantVerdict& verdict) const {
-    ModelSet set;
-    set.timing = timing_;
-    set.reference = std::make_unique<CycleReference>(tables_, timing_);
-    set.rtl = std::make_unique<MutantCoreModel<Cfg, V>>(selected);
-    EventDriver driver(set);
-    auto killed = [&]() {
-      if (!driver.first_mismatch()) return false;
-      verdict = {true, "pairs", *driver.first_mismatch(), verdict.steps + driver.steps()};
-      return true;
-    };
+  void pairs(CheckDriver& driver) const {
+    const auto killed = [&driver]() { return driver.killed(); };
     auto sweep = [&](const RawInputs& c) {
       for (int m1 = 0; m1 < n_macrocells; ++m1)
         for (int m2 = 0; m2 < n_macrocells; ++m2) {
@@ -185,13 +367,19 @@ class CoreRun final : public CoreMutationRun {
       return false;
     };
     for (const AzBin& bin : tables_.az_bins.bins)
-      if (sweep(controls(bin_centre(bin), ModeCode::az_tables, true))) return true;
-    if (sweep(controls(0, ModeCode::ring, true))) return true;
-    if (bin_edges(driver, killed)) return true;
-    if (controls_cases(driver, killed)) return true;
-    if (row_overlaps(driver, killed)) return true;
-    if (traffic(driver, killed)) return true;
-    if (traffic_from_resets(driver, killed)) return true;
+      if (sweep(controls(bin_centre(bin), ModeCode::az_tables, true))) return;
+    if (sweep(controls(0, ModeCode::ring, true))) return;
+    driver.part("bin_edges");
+    if (bin_edges(driver, killed)) return;
+    driver.part("controls");
+    if (controls_cases(driver, killed)) return;
+    driver.part("row_overlaps");
+    if (row_overlaps(driver, killed)) return;
+    driver.part("traffic");
+    if (traffic(driver, killed)) return;
+    driver.part("traffic_from_resets");
+    if (traffic_from_resets(driver, killed)) return;
+    driver.part("fail_open");
     // A pair that the first bin's table vetoes, which the fail-open cases must accept.
     const std::uint16_t az = bin_centre(tables_.az_bins.bins.at(0));
     Pattern m1, m2;
@@ -201,19 +389,16 @@ class CoreRun final : public CoreMutationRun {
     for (const RawInputs& c : {controls(az, ModeCode::az_tables, false),
                                controls(az, ModeCode::bypass, true)}) {
       driver.coincidence(c, m1, m2);
-      if (killed()) return true;
+      if (killed()) return;
     }
     driver.coincidence(controls(az, ModeCode::az_tables, true), Pattern(), m2);
-    if (killed()) return true;
-    verdict.steps += driver.steps();
-    return false;
   }
 
   // Every Az bin edge, from both sides and at the byte boundaries of its compare (the core
   // compares the Az with each edge high byte first): a pair on which the two tables around
   // the edge disagree shows which one the core used.
   template <class Killed>
-  bool bin_edges(EventDriver& driver, Killed killed) const {
+  bool bin_edges(CheckDriver& driver, Killed killed) const {
     const auto& bins = tables_.az_bins.bins;
     for (std::size_t b = 0; b < bins.size(); ++b) {
       const SelectionTable& below = tables_.az_tables[(b + bins.size() - 1) % bins.size()];
@@ -240,7 +425,7 @@ class CoreRun final : public CoreMutationRun {
   // it; random multi-macrocell patterns; and the Az timeout: a pair vetoed while the Az is
   // fresh, accepted (fail open) once it is older than the limit, vetoed again after a write.
   template <class Killed>
-  bool controls_cases(EventDriver& driver, Killed killed) const {
+  bool controls_cases(CheckDriver& driver, Killed killed) const {
     const std::uint16_t az = bin_centre(tables_.az_bins.bins.at(0));
     const SelectionTable& table = tables_.az_tables.at(0);
     Pattern m1, m2;  // a pair the table vetoes
@@ -375,7 +560,7 @@ class CoreRun final : public CoreMutationRun {
   // of the fired cells are OR-ed, and a cell that several rows accept is where an OR that
   // became another gate shows. Then pairs of MAGIC-I cells, for the OR tree's inner nodes.
   template <class Killed>
-  bool row_overlaps(EventDriver& driver, Killed killed) const {
+  bool row_overlaps(CheckDriver& driver, Killed killed) const {
     std::vector<RawInputs> settings;
     for (const AzBin& bin : tables_.az_bins.bins)
       settings.push_back(controls(bin_centre(bin), ModeCode::az_tables, true));
@@ -397,7 +582,7 @@ class CoreRun final : public CoreMutationRun {
   // Az; L1s on either DDR half or both, macrocells with and without an L1, the two
   // telescopes a few steps apart. The reference in lockstep on every step.
   template <class Killed>
-  bool traffic(EventDriver& driver, Killed killed) const {
+  bool traffic(CheckDriver& driver, Killed killed) const {
     constexpr int traffic_steps = 6000;
     const int max_delay = (1 << BoardPortBits::delay) - 1;
     std::mt19937_64 rng(scenario_seed + 3);
@@ -438,7 +623,7 @@ class CoreRun final : public CoreMutationRun {
   // (delays, masks, both DDR halves of each line): what the reset loads into a register
   // reaches the delay line's memory and the captures through paths no hand-made case takes.
   template <class Killed>
-  bool traffic_from_resets(EventDriver& driver, Killed killed) const {
+  bool traffic_from_resets(CheckDriver& driver, Killed killed) const {
     constexpr int bursts = 200, burst_steps = 12;
     const int max_delay = (1 << BoardPortBits::delay) - 1;
     const auto& bins = tables_.az_bins.bins;
@@ -479,7 +664,8 @@ class CoreRun final : public CoreMutationRun {
   hls::Netlist net_;
   std::vector<hls::CoreMutant> list_;
   std::vector<MutantRecord> records_;
-  std::vector<ScenarioCheck> scenarios_;
+  std::vector<Stimulus> stimuli_;  // the scenarios' (scenario_plan)
+  std::vector<Check> checks_;      // in the order a mutant runs them
 };
 
 // The mutation run's clocks (a subset of the supported ones: the Verilated mutant cores).
