@@ -20,7 +20,6 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <random>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -35,6 +34,7 @@
 #include "topo/timing_contract.hpp"
 #include "board_mutants.hpp"  // tests/board/mutants: the board's Yosys mutants
 #include "topo_tb/core_mutants.hpp"
+#include "topo_tb/mutant_draw.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -387,33 +387,20 @@ struct Job {
 };
 
 // The mutants to run: all of them, or a seeded sample of `n` drawn in three equal parts from
-// the core's logic mutants, the core's ROM bits and the board (each part uniformly over its
-// mutants; a part with fewer mutants gives all of them).
+// the core's logic mutants, the core's ROM bits and the board (topo_tb/mutant_draw.hpp: by a
+// hash of the seed and what each mutant is, so that a changed netlist redraws only the
+// mutants it changes; a part with fewer mutants gives all of them).
 std::vector<Job> select_jobs(const std::vector<Target>& targets, std::int64_t n, std::uint64_t seed) {
   std::vector<Job> all;
   for (const Target& t : targets)
     for (const MutantRecord& m : t.mutants) all.push_back({&t, &m});
   if (n <= 0) return all;
-  std::map<std::string, std::vector<Job>> strata;
+  std::vector<topo::tb::DrawEntry> entries;
   for (const Job& j : all)
-    strata[j.target->module == "board" ? "board" : j.mutant->kind == "rom_bit" ? "rom" : "logic"]
-        .push_back(j);
-  std::mt19937_64 rng(seed);
+    entries.push_back({j.target->module == "board" ? "board" : j.mutant->kind == "rom_bit" ? "rom" : "logic",
+                       survivor_key(j.target->module, j.target->clock_mhz, *j.mutant)});
   std::vector<Job> chosen;
-  const std::int64_t parts = static_cast<std::int64_t>(strata.size());
-  std::int64_t left = n;
-  std::int64_t remaining_parts = parts;
-  for (auto& [name, jobs] : strata) {
-    const std::int64_t want = std::min<std::int64_t>(
-        static_cast<std::int64_t>(jobs.size()), (left + remaining_parts - 1) / remaining_parts);
-    std::shuffle(jobs.begin(), jobs.end(), rng);
-    chosen.insert(chosen.end(), jobs.begin(), jobs.begin() + want);
-    left -= want;
-    --remaining_parts;
-  }
-  std::sort(chosen.begin(), chosen.end(), [](const Job& a, const Job& b) {
-    return std::tie(a.target, a.mutant->id) < std::tie(b.target, b.mutant->id);
-  });
+  for (std::size_t i : topo::tb::draw_sample(entries, n, seed)) chosen.push_back(all[i]);
   return chosen;
 }
 

@@ -43,6 +43,8 @@ target_compile_definitions(test_topo_cosim_cli PRIVATE TOPO_COSIM_BIN="$<TARGET_
 target_link_libraries(test_topo_cosim_cli PRIVATE topo_test_run_tool)
 add_dependencies(test_topo_cosim_cli topo-cosim)
 
+# The mutation run's seeded draw: stable when one entry of the list changes (milliseconds).
+topo_cosim_test(test_mutant_draw)
 # topo-mutants: its command line, and single mutants the checks must kill.
 topo_cosim_test(test_topo_mutants_cli)
 target_compile_definitions(test_topo_mutants_cli PRIVATE TOPO_MUTANTS_BIN="$<TARGET_FILE:topo-mutants>"
