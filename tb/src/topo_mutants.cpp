@@ -489,6 +489,8 @@ struct RunTimes {
   std::map<std::string, std::pair<double, double>> startup;  // label: wall, CPU of the process
   double cpu_seconds = 0;       // the process, every thread
   double child_cpu_seconds = 0;  // Yosys and the other child processes
+  // The core's checks at each clock, in order, with their steps (label: name, steps).
+  std::map<std::string, std::vector<std::pair<std::string, std::int64_t>>> check_steps;
 };
 
 // CPU seconds of the process (every thread) and of its finished children.
@@ -557,6 +559,14 @@ nlohmann::json report_json(const std::vector<Outcome>& outcomes, const RunTimes&
              nlohmann::json j = nlohmann::json::object();
              for (const auto& [label, t] : times.startup)
                j[label] = {{"seconds", t.first}, {"cpu_seconds", t.second}};
+             return j;
+           }()},
+          {"check_steps", [&] {
+             nlohmann::json j = nlohmann::json::object();
+             for (const auto& [label, steps] : times.check_steps) {
+               j[label] = nlohmann::json::array();
+               for (const auto& [name, n] : steps) j[label].push_back({{"check", name}, {"steps", n}});
+             }
              return j;
            }()}};
 }
@@ -785,6 +795,15 @@ int run(const Options& o) {
                 << " steps)\n";
   }
 
+  for (const auto& r : core_runs) {
+    const std::string label = "core " + std::to_string(r->clock_mhz()) + " MHz";
+    times.check_steps[label] = r->check_steps();
+    if (!o.quiet) {
+      std::string line = "topo-mutants: " + label + ": the checks' steps:";
+      for (const auto& [name, n] : times.check_steps[label]) line += " " + name + " " + std::to_string(n);
+      std::cerr << line << "\n";
+    }
+  }
   std::vector<Job> jobs = select_jobs(targets, o.sample, o.seed);
   if (o.id > 0) {
     const Target& t = targets.front();

@@ -2,6 +2,8 @@
 // generator's), and single mutants that the checks must kill, each by the check meant for it.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -132,6 +134,44 @@ TEST_F(TopoMutantsCli, AListedSurvivorThatIsKilledFailsTheRun) {
   EXPECT_NE(b.err.find("bad.txt:1: expected module, clock, kind, signal, change and why"),
             std::string::npos)
       << b.err;
+}
+
+// The checks' cost (the "full" helper's part of issue 24): every ROM bit of a clock is killed by
+// its own pair from reset (check rom_pair; a word or bit mapped to another pair would leave
+// them to the whole list), and the report gives each kind's CPU seconds, its kills per check,
+// the start-up and the checks' steps.
+TEST_F(TopoMutantsCli, EveryRomBitIsKilledByItsOwnPair) {
+  const ToolRun r = run("--module core --clock-mhz 100 --kind rom_bit --no-equivalence --quiet "
+                        "--json rom.json");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "rom.json"));
+  const nlohmann::json& k = j["modules"]["core"]["kinds"]["rom_bit"];
+  EXPECT_GT(k["run"].get<int>(), 4000);
+  EXPECT_EQ(k["killed"], k["run"]);
+  EXPECT_EQ(k["killed_by"], nlohmann::json({{"rom_pair", k["run"]}})) << k.dump();
+  EXPECT_GT(k["seconds"].get<double>(), 0.0);
+  EXPECT_EQ(k["survivor_seconds"].get<double>(), 0.0);
+  EXPECT_EQ(j["modules"]["core"]["kinds"].size(), 1u) << "--kind runs one kind";
+  EXPECT_GT(j["startup"]["core 100 MHz"]["cpu_seconds"].get<double>(), 0.0);
+  const nlohmann::json& steps = j["check_steps"]["core 100 MHz"];
+  ASSERT_GT(steps.size(), 10u);
+  EXPECT_EQ(steps[0]["check"], "rom_pair");
+  for (const auto& c : steps) EXPECT_GT(c["steps"].get<int>(), 0) << c.dump();
+  expect_usage_error("--module core --clock-mhz 100 --kind no_such", "--kind no_such: no mutant");
+  expect_usage_error("--module core --clock-mhz 100 --kind rom_bit --id 3",
+                     "give one of --id and --kind");
+}
+
+// A mutant compared with the record of the reference's outputs is reported as the lockstep
+// reports a mismatch: the step, the fields, the inputs, expected and got.
+TEST_F(TopoMutantsCli, AKillIsReportedWithTheMismatch) {
+  const int id = first_id("\treset_value\tveto_q\t");
+  ASSERT_GT(id, 0);
+  const ToolRun r = run("--module core --clock-mhz 200 --id " + std::to_string(id) + " --no-equivalence");
+  EXPECT_EQ(r.status, 0) << r.err;
+  for (const char* text : {"killed by pileup after 1 steps", "MISMATCH at step 0: model 'mutant' differs "
+                           "from the reference in veto", "--- expected (reference)", "--- got (mutant)"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << ":\n" << r.out;
 }
 
 }  // namespace

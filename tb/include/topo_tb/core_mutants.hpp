@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "topo/tables.hpp"
@@ -39,6 +40,9 @@ class CoreMutationRun {
   virtual const std::vector<MutantRecord>& mutants() const = 0;
   // id 0 is the unmutated core: it must survive every check, or the checks are wrong.
   virtual MutantVerdict run(int id) const = 0;
+  // The checks a mutant may run, in order, each with its steps (a ROM bit's own pair, then
+  // those a logic mutant runs first, then the list every mutant runs).
+  virtual std::vector<std::pair<std::string, std::int64_t>> check_steps() const = 0;
   // The equivalence miter of the core and mutant `id` (hls/gen/mutants.hpp miter_netlist) as
   // Verilog, module `miter`: the core's inputs, the outputs differ_o and converged_o.
   virtual std::string miter_verilog(int id) const = 0;

@@ -12,6 +12,7 @@
 #include <random>
 #include <iterator>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -248,18 +249,36 @@ class CoreRun final : public CoreMutationRun {
     checks_.push_back(scenario(0));
     checks_.push_back({"pairs", [this](CheckDriver& d) { pairs(d); }, {}});
     for (std::size_t i = 1; i < stimuli_.size(); ++i) checks_.push_back(scenario(i));
-    for (Check& c : checks_) {
-      CycleReference reference(tables_, timing_);
-      CheckDriver record(timing_, reference, c.tape);
-      c.inputs(record);
-      record.finish();
-    }
+    // Before them, for a logic mutant: short, dense parts of the pairs check, each alone from
+    // reset, where most logic mutants show (a kill there is a mismatch like any other; the
+    // whole list follows for a mutant they miss).
+    const auto part = [this](const char* name, auto check) {
+      return Check{name, [check](CheckDriver& d) { check(d, [&d] { return d.killed(); }); }, {}};
+    };
+    first_.push_back(part("bin_edges", [this](CheckDriver& d, auto k) { bin_edges(d, k); }));
+    first_.push_back(part("controls", [this](CheckDriver& d, auto k) { controls_cases(d, k, false); }));
+    first_.push_back(part("resets", [this](CheckDriver& d, auto k) { traffic_from_resets(d, k); }));
+    first_.push_back(part("traffic", [this](CheckDriver& d, auto k) { traffic(d, k); }));
+  }
+
+  // The reference's outputs on every check, recorded at the first run (not for --list).
+  void record() const {
+    std::call_once(recorded_, [this] {
+      for (std::vector<Check>* list : {&first_, &checks_})
+        for (Check& c : *list) {
+          CycleReference reference(tables_, timing_);
+          CheckDriver record(timing_, reference, c.tape);
+          c.inputs(record);
+          record.finish();
+        }
+    });
   }
 
   int clock_mhz() const override { return MHz; }
   const std::vector<MutantRecord>& mutants() const override { return records_; }
 
   MutantVerdict run(int id) const override {
+    record();
     const hls::MutantInputs selected =
         id == 0 ? hls::MutantInputs{} : hls::mutant_inputs(net_, list_.at(id - 1));
     MutantVerdict verdict;
@@ -282,14 +301,23 @@ class CoreRun final : public CoreMutationRun {
         if (killed(d, "rom_pair")) return verdict;
       }
     }
-    for (const Check& c : checks_) {
+    const bool logic = id == 0 || list_.at(id - 1).kind != hls::MutantKind::rom_bit;
+    for (const Check* c : logic ? logic_order() : rom_order()) {
       MutantCoreModel<Cfg, V> mutant(selected);
-      CheckDriver d(timing_, mutant, c.tape, id == 0);
-      c.inputs(d);
-      if (killed(d, c.name)) return verdict;
+      CheckDriver d(timing_, mutant, c->tape, id == 0);
+      c->inputs(d);
+      if (killed(d, c->name)) return verdict;
       d.finish();
     }
     return verdict;
+  }
+
+  std::vector<std::pair<std::string, std::int64_t>> check_steps() const override {
+    record();
+    std::vector<std::pair<std::string, std::int64_t>> steps = {
+        {"rom_pair", timing_.table_control_stages + 1 + EventDriver::settle_steps(timing_)}};
+    for (const Check* c : logic_order()) steps.emplace_back(c->name, static_cast<std::int64_t>(c->tape.outputs.size()));
+    return steps;
   }
 
   std::string miter_verilog(int id) const override {
@@ -353,6 +381,22 @@ class CoreRun final : public CoreMutationRun {
     std::function<void(CheckDriver&)> inputs;
     Tape tape;
   };
+
+  // The checks in the order a logic mutant runs them: the scenario pileup (dense: the most
+  // kills per step), the parts of the pairs check alone, then the rest of the list.
+  std::vector<const Check*> logic_order() const {
+    std::vector<const Check*> order = {&checks_.front()};
+    for (const Check& c : first_) order.push_back(&c);
+    for (std::size_t i = 1; i < checks_.size(); ++i) order.push_back(&checks_[i]);
+    return order;
+  }
+  // A ROM bit, whose own pair came first: the list.
+  std::vector<const Check*> rom_order() const {
+    std::vector<const Check*> order;
+    for (const Check& c : checks_) order.push_back(&c);
+    return order;
+  }
+
 
   // The single-pair sweep: every (MAGIC-I, MAGIC-II) macrocell pair of every Az table and of
   // the ring, then single pairs that must fail open (Az invalid, bypass, an empty pattern).
@@ -424,8 +468,9 @@ class CoreRun final : public CoreMutationRun {
   // with the lines apart by a few steps either way; masks that empty a pattern or leave part of
   // it; random multi-macrocell patterns; and the Az timeout: a pair vetoed while the Az is
   // fresh, accepted (fail open) once it is older than the limit, vetoed again after a write.
+  // `az_timeout`: and the Az timeout at 1 ms, which takes a millisecond of steps.
   template <class Killed>
-  bool controls_cases(CheckDriver& driver, Killed killed) const {
+  bool controls_cases(CheckDriver& driver, Killed killed, bool az_timeout = true) const {
     const std::uint16_t az = bin_centre(tables_.az_bins.bins.at(0));
     const SelectionTable& table = tables_.az_tables.at(0);
     Pattern m1, m2;  // a pair the table vetoes
@@ -523,6 +568,7 @@ class CoreRun final : public CoreMutationRun {
       driver.coincidence(c, m1, m2);
       if (killed()) return true;
     }
+    if (!az_timeout) return false;
     c.az_timeout_ms = 1;
     RawInputs write = c;
     write.az_strobe = true;
@@ -665,7 +711,10 @@ class CoreRun final : public CoreMutationRun {
   std::vector<hls::CoreMutant> list_;
   std::vector<MutantRecord> records_;
   std::vector<Stimulus> stimuli_;  // the scenarios' (scenario_plan)
-  std::vector<Check> checks_;      // in the order a mutant runs them
+  // The checks and, once recorded, their tapes (written once, under recorded_, then only read).
+  mutable std::vector<Check> checks_;  // the list every mutant runs
+  mutable std::vector<Check> first_;   // run by a logic mutant before the list's second
+  mutable std::once_flag recorded_;
 };
 
 // The mutation run's clocks (a subset of the supported ones: the Verilated mutant cores).
