@@ -427,10 +427,14 @@ std::vector<bool> mutant_reach(const Netlist& net, const CoreMutant& mutant) {
   return in;
 }
 
-Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point) {
+Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point, bool any_reset_value) {
+  if (any_reset_value && mutant_point.kind != MutantKind::reset_value)
+    throw std::logic_error("miter_netlist: any reset value asked of a " +
+                           std::string(kind_name(mutant_point.kind)) + " mutant");
   // The mutant alone, node for node as the core (copy_netlist keeps ids where nothing is
-  // edited), gives the gate's side; the core itself the gold's.
-  const Netlist mutant = apply_core_mutant(net, mutant_point);
+  // edited), gives the gate's side; the core itself the gold's. With any reset value, the gate
+  // is the core itself and its register the free constant below.
+  const Netlist mutant = any_reset_value ? net : apply_core_mutant(net, mutant_point);
   const std::vector<bool> cone = mutant_reach(net, mutant_point);
   Netlist out;
   for (const RomInfo& rom : net.roms()) out.add_rom(rom);
@@ -495,6 +499,12 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point) {
     return c;
   }();
   std::vector<int> gate_regs(mutant.regs().size(), -1);
+  // The gate's value of each register built twice: its register's output, but for the one of
+  // any reset value, which stores its value XOR a held free constant and reads it back through
+  // the same XOR: after a reset it reads the core's reset value XOR that constant (any value),
+  // then its own next state, as a register with that reset value would.
+  std::vector<int> gate_q(mutant.regs().size(), -1);
+  int any_delta = -1;  // the held constant's register
   const std::function<int(int)> at_gate = [&](int id) { return gate.at(id); };
   for (std::size_t i = 0; i < mutant.nodes().size(); ++i) {
     const Node& n = mutant.nodes()[i];
@@ -506,6 +516,14 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point) {
       const RegInfo& r = mutant.regs()[n.index];
       gate_regs[n.index] = static_cast<int>(out.regs().size());
       gate[i] = out.reg(r.name + "_mutant", r.width, r.comment, r.reset, r.keep, r.reset_value);
+      if (any_reset_value && n.index == mutant_point.reg) {
+        any_delta = static_cast<int>(out.regs().size());
+        const int delta = out.reg(r.name + "_reset_delta", r.width,
+                                  "any reset value of " + r.name + ": XORed in, held for ever",
+                                  false);
+        gate[i] = out.binary(Op::xor_, r.width, gate[i], delta);
+      }
+      gate_q[n.index] = gate[i];
     } else if (n.op == Op::rom_read) {
       gate[i] = out.rom_read(gate_rom_index[n.index], gate[n.a]);
     } else if (n.op == Op::mem_read) {
@@ -522,8 +540,18 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point) {
                                " outside the cone with another next state");
       continue;
     }
+    if (any_reset_value && static_cast<int>(r) == mutant_point.reg) {
+      const int delta = out.regs()[any_delta].q_node;
+      out.set_next(gate_regs[r], out.binary(Op::xor_, mutant.regs()[r].width,
+                                            gate[mutant.regs()[r].d_node], delta));
+      out.set_next(any_delta, delta);
+      continue;
+    }
     out.set_next(gate_regs[r], gate[mutant.regs()[r].d_node]);
   }
+  if (any_reset_value && any_delta < 0)
+    throw std::logic_error("miter_netlist: register " + net.regs()[mutant_point.reg].name +
+                           " is not built twice");
   for (std::size_t m = 0; m < mutant.memories().size(); ++m) {
     if (gate_memory[m] == static_cast<int>(m)) continue;
     const MemInfo& mem = mutant.memories()[m];
@@ -541,8 +569,7 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point) {
   for (std::size_t r = 0; r < mutant.regs().size(); ++r)
     if (gate_regs[r] >= 0)
       converged = out.binary(Op::and_, 1, converged,
-                             out.binary(Op::eq, 1, gold[net.regs()[r].q_node],
-                                        out.regs()[gate_regs[r]].q_node));
+                             out.binary(Op::eq, 1, gold[net.regs()[r].q_node], gate_q[r]));
   for (std::size_t m = 0; m < gate_memory.size(); ++m)
     if (gate_memory[m] != static_cast<int>(m)) converged = out.constant(1, 0);
   out.output("converged", converged, "the mutant's registers equal the core's");
@@ -553,14 +580,13 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point) {
   for (std::size_t r = 0; r < mutant.regs().size(); ++r)
     if (gate_regs[r] >= 0)
       init_equal = out.binary(Op::and_, 1, init_equal,
-                              out.binary(Op::eq, 1, gold[net.regs()[r].q_node],
-                                         out.regs()[gate_regs[r]].q_node));
+                              out.binary(Op::eq, 1, gold[net.regs()[r].q_node], gate_q[r]));
   // One flag per register built twice, for a proof that looks for the registers that agree
   // in both copies in every reachable state (topo-mutants' candidate invariants).
   for (std::size_t r = 0; r < mutant.regs().size(); ++r)
     if (gate_regs[r] >= 0)
       out.output("same_" + mutant.regs()[r].name,
-                 out.binary(Op::eq, 1, gold[net.regs()[r].q_node], out.regs()[gate_regs[r]].q_node),
+                 out.binary(Op::eq, 1, gold[net.regs()[r].q_node], gate_q[r]),
                  "register " + mutant.regs()[r].name + " holds the same value in both");
   out.output("init_equal", init_equal, "the mutant's registers equal the core's (memories aside)");
   out.check();

@@ -85,7 +85,10 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
 // is high when every register built twice holds the same value in both (and no memory is built
 // twice); `init_equal` when those registers do (memories aside: the constraint of a power-up
 // state, every register any value, the same in both); `same_<register>` when that one does.
-Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant);
+// `any_reset_value` (a reset_value mutant only): the mutant's register resets to a free
+// constant instead of the one flipped bit (any value, chosen at power-up and held for ever), so
+// that one proof covers every reset value of that register.
+Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant, bool any_reset_value = false);
 
 // What the mutant's change can reach, one flag per node of `net`: the nodes it edits, every
 // node with a flagged operand, every register whose next state is flagged (its output then),

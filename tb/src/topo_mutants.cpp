@@ -9,11 +9,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <future>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -26,7 +29,13 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+extern char** environ;
 
 #include "topo/cli.hpp"
 #include "topo/tables.hpp"
@@ -79,8 +88,10 @@ struct Options {
   int jobs = 0;
   std::string json;
   int equivalence_steps = 8;
+  double proof_budget = 60;  // CPU seconds per survivor of the core
   bool quiet = false;
   bool list = false;
+  bool prove_only = false;  // with --id: the proof alone, the checks not run
   bool prove = true;
   std::string prove_module = "all";  // whose survivors the proof is tried on
   std::string board_proof = "full";  // the board's: "local" (the mutated cell alone) or "full"
@@ -131,6 +142,58 @@ std::string read_file(const fs::path& path) {
   return s.str();
 }
 
+// One Yosys run and what it cost.
+struct YosysRun {
+  int rc = -1;               // its exit status; -1 when a signal stopped it
+  std::string text;          // its log
+  double cpu = 0;            // CPU seconds (user and system) of Yosys and of what it waited for
+  bool over_budget = false;  // stopped at its CPU limit
+};
+
+// Runs Yosys (`args`, a shell-quoted argument list) with at most `cpu_limit` CPU seconds (the
+// kernel's RLIMIT_CPU, whole seconds) and measures the CPU time it took (wait4). A budget of
+// CPU seconds, not wall-clock ones, so that a proof's verdict does not depend on what else
+// runs on the machine.
+YosysRun run_yosys(const std::string& args, const fs::path& log, double cpu_limit) {
+  const long limit = std::max(1L, static_cast<long>(std::ceil(cpu_limit)));
+  const std::string command = "ulimit -c 0; ulimit -t " + std::to_string(limit) + "; exec " +
+                              std::string(TOPO_YOSYS) + " -q -l '" + log.string() + "' " + args +
+                              " > /dev/null 2>&1";
+  fs::remove(log);
+  const char* argv[] = {"/bin/sh", "-c", command.c_str(), nullptr};
+  pid_t pid = 0;
+  if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char* const*>(argv), environ) != 0)
+    throw std::runtime_error("cannot start /bin/sh for Yosys");
+  int status = 0;
+  rusage usage{};
+  while (wait4(pid, &status, 0, &usage) < 0)
+    if (errno != EINTR) throw std::runtime_error("lost the Yosys process");
+  YosysRun r;
+  r.cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+          static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.over_budget = WIFSIGNALED(status) && (WTERMSIG(status) == SIGXCPU || WTERMSIG(status) == SIGKILL);
+  r.text = read_file(log);
+  return r;
+}
+
+// A survivor's proof budget and what its proof has used so far.
+struct ProofBudget {
+  double limit = 0;  // CPU seconds
+  double used = 0;
+  int rounds = 0;    // Yosys inductions run
+  int longest = 0;   // the longest induction tried, steps
+
+  double left() const { return limit - used; }
+  std::string summary() const {
+    std::ostringstream s;
+    s << rounds << (rounds == 1 ? " induction" : " inductions") << " of up to " << longest
+      << (longest == 1 ? " step" : " steps") << ", " << std::fixed << std::setprecision(1) << used
+      << " s CPU";
+    return s.str();
+  }
+};
+
 // The values of the signals a Yosys sat model shows at its last step, from the log's text
 // after `from` (the model printed after that line).
 std::map<std::string, std::string> last_step_values(const std::string& text, std::size_t from) {
@@ -151,16 +214,16 @@ std::map<std::string, std::string> last_step_values(const std::string& text, std
 // the outputs and every remaining candidate agree on every step after a reset, by temporal
 // induction from the state after one (rst_i high in the first step and free after it, so that
 // a reset mid-run is covered too; every register starts with any value at power-up, the same
-// in both copies: init_equal_o in the first step). A base case that fails on the outputs is a counterexample; one that
-// fails on candidates only drops those (a reachable state in which they differ), and so does
-// an induction step that fails (its last state); the proof then runs again. What remains when
-// the induction closes is an invariant, so the outputs agree forever. Unlike requiring every
-// register to converge, it proves a mutant whose difference stays in a register that is
-// overwritten before any output sees it (a capture's accumulator, after a reset value).
+// in both copies: init_equal_o in the first step). A base case that fails on the outputs is a
+// counterexample; one that fails on candidates only drops those (a reachable state in which
+// they differ), and so does an induction step that fails (its last state); the proof then
+// runs again. What remains when the induction closes is an invariant, so the
+// outputs agree forever. Unlike requiring every register to converge, it proves a mutant whose
+// difference stays in a register that is overwritten before any output sees it (a capture's
+// accumulator, after a reset value).
 struct Candidates {
-  std::vector<std::string> kept;  // the candidates not refuted yet
+  std::vector<std::string> kept;  // the candidates not dropped yet
   std::size_t all = 0;
-  int rounds = 0;
 };
 
 // The candidates of a miter: its same_<register>_o outputs.
@@ -177,97 +240,180 @@ Candidates candidates_of(const std::string& miter) {
   return c;
 }
 
-// Up to `rounds` rounds of it from `c` (which keeps what is left). `power_up`: the sat options
-// of the state before the first step. Returns the verdict once there is one (proven, a
-// counterexample, or no candidate left to drop), nothing when the rounds ran out first.
-template <class Yosys>
-std::optional<Equivalence> prove_by_candidates(Candidates& c, int rounds, const std::string& power_up,
-                                               int steps, Yosys& yosys, const fs::path& dir,
-                                               const fs::path& log) {
-  Equivalence e;
+// What a series of rounds ended in.
+struct Round {
+  // stuck: the rounds ran out; no_drop: an induction failed with no candidate left to drop
+  enum class End { proven, counterexample, stuck, no_drop, over_budget, error } end;
+  std::string detail;
+};
+
+// Up to `rounds` rounds of it from `c` (which keeps what is left), each an induction of up to
+// `steps` steps. `power_up`: the sat options of the state before the first step. Returns the
+// end once there is one, `stuck` when the rounds ran out first.
+Round prove_by_candidates(Candidates& c, int rounds, const std::string& power_up, int steps,
+                          const std::string& read, const fs::path& dir, ProofBudget& budget) {
+  const fs::path log = dir / "yosys.log";
   for (int round = 0; round < rounds; ++round) {
-    ++c.rounds;
+    if (budget.left() <= 0) return {Round::End::over_budget, ""};
+    ++budget.rounds;
+    budget.longest = std::max(budget.longest, steps);
     std::string props = " -prove differ_o 0 -show differ_o";
     for (const std::string& name : c.kept) props += " -prove " + name + " 1 -show " + name;
-    const auto [rc, text] = yosys("sat -tempinduct -seq 1 -set-at 1 rst_i 1 " + power_up + props +
-                                  " -maxsteps " + std::to_string(steps) + " -timeout 120 -dump_vcd " +
-                                  (dir / "counterexample.vcd").string() + " miter");
-    if (rc == 0 && text.find("Induction step proven: SUCCESS!") != std::string::npos) {
-      e.equivalent = true;
-      e.detail = "proven by induction on the outputs and " + std::to_string(c.kept.size()) +
-                 " of the " + std::to_string(c.all) + " registers built twice agreeing in both "
-                 "copies (candidate invariants, " + std::to_string(c.rounds) + " rounds; Yosys sat "
-                 "-tempinduct on the miter)";
-      return e;
-    }
+    const YosysRun y = run_yosys(
+        "-p '" + read + "sat -tempinduct -seq 1 -set-at 1 rst_i 1 " + power_up + props +
+            " -maxsteps " + std::to_string(steps) + " -dump_vcd " +
+            (dir / "counterexample.vcd").string() + " miter'",
+        log, budget.left());
+    budget.used += y.cpu;
+    const std::string& text = y.text;
+    if (y.over_budget) return {Round::End::over_budget, ""};
+    if (y.rc == 0 && text.find("Induction step proven: SUCCESS!") != std::string::npos)
+      return {Round::End::proven,
+              "proven by induction on the outputs and " + std::to_string(c.kept.size()) + " of the " +
+                  std::to_string(c.all) + " registers built twice agreeing in both copies "
+                  "(candidate invariants; Yosys sat -tempinduct on the miter)"};
     const std::size_t base = text.find("model found for base case: FAIL!");
     const std::size_t induct = text.rfind("Induction step failed.");
     const bool at_max = text.find("Reached maximum number of time steps") != std::string::npos;
-    if (base == std::string::npos && !(at_max && induct != std::string::npos)) {
-      e.detail = text.find("TIMEOUT") != std::string::npos
-                     ? "unresolved: a SAT step took over 120 s (Yosys log " + log.string() + ")"
-                     : "the proof did not run (Yosys exit " + std::to_string(rc) + ", log " +
-                           log.string() + ")";
-      return e;
-    }
+    if (base == std::string::npos && !(at_max && induct != std::string::npos))
+      return {Round::End::error, "the proof did not run (Yosys exit " + std::to_string(y.rc) +
+                                     ", log " + log.string() + ")"};
     const auto values = last_step_values(text, base != std::string::npos ? base : induct);
-    if (base != std::string::npos && values.count("differ_o") && values.at("differ_o") != "0") {
-      e.detail = "counterexample from reset (waveform " + (dir / "counterexample.vcd").string() +
-                 ", Yosys log " + log.string() + ")";
-      return e;
-    }
+    if (base != std::string::npos && values.count("differ_o") && values.at("differ_o") != "0")
+      return {Round::End::counterexample, "counterexample from reset (waveform " +
+                                              (dir / "counterexample.vcd").string() +
+                                              ", Yosys log " + log.string() + ")"};
     std::vector<std::string> kept;
     for (const std::string& name : c.kept)
       if (!values.count(name) || values.at(name) != "0") kept.push_back(name);
-    if (kept.size() == c.kept.size()) {
-      e.detail = "unresolved: the outputs' induction fails on states the agreeing registers do not "
-                 "exclude, within " + std::to_string(steps) + " steps (Yosys log " + log.string() + ")";
-      return e;
-    }
+    if (kept.size() == c.kept.size())
+      return {Round::End::no_drop, "unresolved: the outputs' induction fails on states the "
+                                   "agreeing registers do not exclude, within " +
+                                       std::to_string(steps) + " steps (Yosys log " + log.string() + ")"};
     c.kept = kept;
   }
-  return std::nullopt;
+  return {Round::End::stuck, "candidates still refuted after " + std::to_string(budget.rounds) + " rounds"};
 }
 
 // The candidate proof's rounds after the first, at most: each costs up to a full induction.
 constexpr int max_candidate_rounds = 6;
 
-// The miter of the unmutated core and the mutant (only the mutant's reach built twice),
-// proven by candidate invariants (prove_by_candidates): every kind of mutant, a reset value
-// too (its register differs right after every reset, so its own candidate is dropped at once).
-Equivalence prove_core(const topo::tb::CoreMutationRun& run, int id, int steps,
-                       const fs::path& work) {
-  const fs::path dir = work / ("core_" + std::to_string(run.clock_mhz()) + "_" + std::to_string(id));
+// The proof of one miter within `budget`: the miter read and prepared once (Yosys's RTLIL, which
+// each round reads in a fraction of the time), one round of the candidate induction; then,
+// once, the claim from the iCE40's power-up (every register 0), which the report names; then
+// the rounds left. (A first induction of one step, dropping candidates on its failures, took
+// longer on the survivors measured: the candidates it drops are often ones a longer induction
+// needs, so the long one had to run as well.)
+Equivalence prove_miter(const std::string& miter_text, int steps, const fs::path& dir,
+                        ProofBudget& budget) {
   fs::create_directories(dir);
-  std::ofstream(dir / "miter.v") << run.miter_verilog(id);
-  const std::string read = "read_verilog " + (dir / "miter.v").string() + "; proc; memory; opt -fast; ";
-  const fs::path log = dir / "yosys.log";
-  auto yosys = [&](const std::string& script) {
-    const std::string command = std::string(TOPO_YOSYS) + " -q -l " + log.string() + " -p '" +
-                                read + script + "' > /dev/null 2>&1";
-    const int rc = std::system(command.c_str());
-    return std::make_pair(rc, read_file(log));
+  std::ofstream(dir / "miter.v") << miter_text;
+  const fs::path log = dir / "yosys.log", prepared = dir / "miter.il";
+  // No opt_dff: it turns a flip-flop whose next state is itself and that has no reset (the
+  // held constant of any reset value; a register_hold mutant of a pipeline stage) into an
+  // undefined constant, which sat reads as one value: the proof would no longer be the miter's.
+  const YosysRun prepare = run_yosys("-p 'read_verilog " + (dir / "miter.v").string() +
+                                         "; proc; memory; opt_expr; opt_merge; opt_clean; "
+                                         "write_rtlil " + prepared.string() + "'",
+                                     log, budget.left());
+  budget.used += prepare.cpu;
+  auto over = [&] {
+    return Equivalence{false, "unresolved: over the proof budget (" + budget.summary() + " of " +
+                                  std::to_string(static_cast<int>(budget.limit)) +
+                                  " s; Yosys log " + log.string() + ")"};
   };
-  // Every register at any value at power-up, the same in both copies (init_equal_o); the
-  // iCE40's power-up, every register 0 (its flip-flops' configured state), only as the second
-  // claim, which the report names.
+  if (prepare.over_budget) return over();
+  if (prepare.rc != 0 || !fs::exists(prepared))
+    return {false, "the proof did not run (Yosys exit " + std::to_string(prepare.rc) + " reading the "
+                   "miter, log " + log.string() + ")"};
+  const std::string read = "read_rtlil " + prepared.string() + "; ";
+  // Every register at any value at power-up, the same in both copies (init_equal_o).
   const std::string any = "-set-at 1 init_equal_o 1", zero = "-set-init-zero";
-  const Candidates every = candidates_of(read_file(dir / "miter.v"));
-  Candidates c = every;
-  std::optional<Equivalence> e = prove_by_candidates(c, 1, any, steps, yosys, dir, log);
-  if (!e) {
-    Candidates all = every;
-    if (std::optional<Equivalence> z = prove_by_candidates(all, 1, zero, steps, yosys, dir, log);
-        z && z->equivalent) {
-      z->detail += ", from the iCE40's power-up (every register 0) only: not shown for any power-up value";
-      e = z;
+  const Candidates every = candidates_of(miter_text);
+  auto verdict = [&](const Round& r) {
+    switch (r.end) {
+      case Round::End::proven: return Equivalence{true, r.detail + ", " + budget.summary()};
+      case Round::End::over_budget: return over();
+      default: return Equivalence{false, r.detail + " (" + budget.summary() + ")"};
     }
+  };
+  Candidates c = every;
+  Round r = prove_by_candidates(c, 1, any, steps, read, dir, budget);
+  if (r.end != Round::End::stuck) return verdict(r);
+  {
+    Candidates all = every;
+    Round z = prove_by_candidates(all, 1, zero, steps, read, dir, budget);
+    if (z.end == Round::End::proven) {
+      z.detail += ", from the iCE40's power-up (every register 0) only: not shown for any power-up value";
+      return verdict(z);
+    }
+    if (z.end == Round::End::over_budget) return verdict(z);
   }
-  if (!e) e = prove_by_candidates(c, max_candidate_rounds, any, steps, yosys, dir, log);
-  if (!e) e = Equivalence{false, "unresolved: candidates still refuted after " +
-                                     std::to_string(c.rounds) + " rounds (Yosys log " + log.string() + ")"};
-  if (e->equivalent) fs::remove_all(dir);
-  return *e;
+  r = prove_by_candidates(c, max_candidate_rounds, any, steps, read, dir, budget);
+  if (r.end == Round::End::stuck)
+    r.detail = "unresolved: " + r.detail + " (Yosys log " + log.string() + ")";
+  return verdict(r);
+}
+
+// The proofs of "any reset value" of a register, one per (clock, register) in a run, shared by
+// every reset-value survivor of that register: a thread that asks for one being proven waits
+// for it.
+class AnyResetValueProofs {
+ public:
+  Equivalence get(const std::string& key, const std::function<Equivalence()>& prove) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (const auto found = proofs_.find(key); found != proofs_.end()) {
+      std::shared_future<Equivalence> f = found->second;
+      lock.unlock();
+      return f.get();
+    }
+    std::promise<Equivalence> promise;
+    const std::shared_future<Equivalence> f = promise.get_future().share();
+    proofs_.emplace(key, f);
+    lock.unlock();
+    try {
+      promise.set_value(prove());
+    } catch (const std::exception& error) {
+      promise.set_value({false, std::string("the proof could not be set up: ") + error.what()});
+    }
+    return f.get();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_future<Equivalence>> proofs_;
+};
+
+// A core survivor's proof (the miter of hls/gen/mutants.hpp, only the mutant's reach built
+// twice, proven by prove_miter) within `budget_s` CPU seconds. A reset value first gets the
+// proof of its register at any reset value, which proves every reset-value mutant of that
+// register at once (shared through `any_reset`); only when that one fails, its own.
+Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord& mutant, int steps,
+                       double budget_s, const fs::path& work, AnyResetValueProofs& any_reset) {
+  const std::string name = "core_" + std::to_string(run.clock_mhz()) + "_" + std::to_string(mutant.id);
+  ProofBudget budget{budget_s};
+  std::string any_detail;
+  if (mutant.kind == "reset_value") {
+    const Equivalence any = any_reset.get(
+        std::to_string(run.clock_mhz()) + " " + mutant.signal, [&] {
+          ProofBudget own{budget_s / 2};
+          const fs::path dir = work / (name + "_any_reset_value");
+          Equivalence e = prove_miter(run.miter_verilog(mutant.id, true), steps, dir, own);
+          if (e.equivalent) fs::remove_all(dir);
+          return e;
+        });
+    if (any.equivalent)
+      return {true, "every reset value of " + mutant.signal + " (a free constant in the mutant's "
+                    "copy, one proof per register and clock): " + any.detail};
+    any_detail = "; at any reset value of " + mutant.signal + ": " + any.detail;
+  }
+  const fs::path dir = work / name;
+  Equivalence e = prove_miter(run.miter_verilog(mutant.id), steps, dir, budget);
+  if (e.equivalent)
+    fs::remove_all(dir);
+  else
+    e.detail += any_detail;
+  return e;
 }
 
 // --- The Az age proofs as a check ----------------------------------------------------------------
@@ -556,7 +702,9 @@ Options parse(int argc, char** argv, bool& help) {
       ("jobs,j", po::value(&o.jobs), "threads (default: every core)")
       ("json", po::value(&o.json), "write the report as JSON to FILE")
       ("equivalence-steps", po::value(&o.equivalence_steps)->default_value(o.equivalence_steps),
-       "the equivalence proof's induction length, steps")
+       "the equivalence proof's longest induction, steps (it tries one step first)")
+      ("proof-budget", po::value(&o.proof_budget)->default_value(o.proof_budget, "60"),
+       "CPU seconds of Yosys per survivor of the core; a proof over it is unresolved")
       ("id", po::value(&o.id), "run this one mutant (with --clock-mhz for the core) and print "
        "what killed it, or its proof")
       ("known-survivors", po::value(&o.known_survivors),
@@ -571,6 +719,8 @@ Options parse(int argc, char** argv, bool& help) {
        "local or full: the board's survivors get the local proof only (the mutated cell alone "
        "equals the unmutated one for every input: seconds), or that and then the whole board's "
        "(minutes and gigabytes each)")
+      ("prove-only", po::bool_switch(&o.prove_only), "with --id: run the equivalence proof alone, "
+       "not the checks (a mutant the checks kill must not be proven: the proof's own test)")
       ("list", po::bool_switch(&o.list), "print the mutants (module, clock, id, kind, signal, "
        "change) and run nothing")
       ("quiet,q", po::bool_switch(&o.quiet), "no progress output");
@@ -616,7 +766,13 @@ Options parse(int argc, char** argv, bool& help) {
                                   "--module core with --clock-mhz");
     if (vm.count("sample")) throw topo::cli::UsageError("give one of --id and --sample");
   }
+  if (o.prove_only && (!vm.count("id") || !o.prove))
+    throw topo::cli::UsageError("--prove-only proves the mutant of --id: give --id, and not "
+                                "--no-equivalence");
   if (o.jobs == 0) o.jobs = std::max(1u, std::thread::hardware_concurrency());
+  if (!(o.proof_budget >= 1 && o.proof_budget <= 86400))
+    throw topo::cli::UsageError("--proof-budget " + std::to_string(o.proof_budget) +
+                                ": expected 1 to 86400 CPU seconds");
   if (o.equivalence_steps < 1 || o.equivalence_steps > 1000)
     throw topo::cli::UsageError("--equivalence-steps " + std::to_string(o.equivalence_steps) +
                                 ": expected 1 to 1000");
@@ -657,6 +813,7 @@ int run(const Options& o) {
   std::vector<std::unique_ptr<topo::tb::CoreMutationRun>> core_runs;
   std::vector<std::unique_ptr<AzAgeProof>> az_age_proofs;
   std::vector<Target> targets;
+  AnyResetValueProofs any_reset;
   const fs::path work = fs::temp_directory_path() / ("topo-mutants-" + std::to_string(::getpid()));
   if (o.module != "board")
     for (int mhz : topo::mutant_clocks_mhz) {
@@ -672,7 +829,10 @@ int run(const Options& o) {
         return v.killed || id == 0 || !az_age.applies(id) ? v : az_age.check(id, v);
       };
       targets.push_back({"core", mhz, r.mutants(), checks,
-                         [&r, &o, work](int id) { return prove_core(r, id, o.equivalence_steps, work); }});
+                         [&r, &o, work, &any_reset](int id) {
+                           return prove_core(r, r.mutants().at(id - 1), o.equivalence_steps,
+                                             o.proof_budget, work, any_reset);
+                         }});
     }
   if (o.module != "core") targets.push_back(board_target(o.board_proof));
 
@@ -685,8 +845,10 @@ int run(const Options& o) {
     return topo::cli::exit_ok;
   }
 
-  // The checks must pass on the unmutated design, or a kill means nothing.
+  // The checks must pass on the unmutated design, or a kill means nothing (and none is run
+  // with --prove-only).
   for (const Target& t : targets) {
+    if (o.prove_only) break;
     const MutantVerdict v = t.run(0);
     if (v.killed) {
       std::cerr << "topo-mutants: the checks fail on the unmutated " << t.label() << " ("
@@ -712,7 +874,7 @@ int run(const Options& o) {
   parallel_for(jobs.size(), o.jobs, [&](std::size_t i) {
     MutantVerdict v;
     try {
-      v = jobs[i].target->run(jobs[i].mutant->id);
+      if (!o.prove_only) v = jobs[i].target->run(jobs[i].mutant->id);
     } catch (const std::exception& error) {
       v = {false, "error", std::string("the run stopped: ") + error.what(), 0};
     }

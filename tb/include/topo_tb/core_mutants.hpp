@@ -41,7 +41,8 @@ class CoreMutationRun {
   virtual MutantVerdict run(int id) const = 0;
   // The equivalence miter of the core and mutant `id` (hls/gen/mutants.hpp miter_netlist) as
   // Verilog, module `miter`: the core's inputs, the outputs differ_o and converged_o.
-  virtual std::string miter_verilog(int id) const = 0;
+  // `any_reset_value` (a reset_value mutant only): its register resets to any value instead.
+  virtual std::string miter_verilog(int id, bool any_reset_value = false) const = 0;
 
   // Mutant `id` (0: the core) as the core's own module (topo_veto_core_<f>mhz, its ports
   // unchanged), and its generated instantiation include (topo_veto_core_<f>mhz_inst.vh), for

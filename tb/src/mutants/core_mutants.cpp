@@ -122,8 +122,9 @@ class CoreRun final : public CoreMutationRun {
     return verdict;
   }
 
-  std::string miter_verilog(int id) const override {
-    return hls::write_verilog(hls::miter_netlist(net_, list_.at(id - 1)), {"miter", {}, "board clock"});
+  std::string miter_verilog(int id, bool any_reset_value) const override {
+    return hls::write_verilog(hls::miter_netlist(net_, list_.at(id - 1), any_reset_value),
+                              {"miter", {}, "board clock"});
   }
 
   std::string module_name() const override { return "topo_veto_core_" + std::to_string(MHz) + "mhz"; }
