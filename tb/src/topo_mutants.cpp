@@ -300,12 +300,13 @@ constexpr int max_candidate_rounds = 6;
 
 // The proof of one miter within `budget`: the miter read and prepared once (Yosys's RTLIL, which
 // each round reads in a fraction of the time), one round of the candidate induction; then,
-// once, the claim from the iCE40's power-up (every register 0), which the report names; then
-// the rounds left. (A first induction of one step, dropping candidates on its failures, took
+// once, the claim from the iCE40's power-up (every register 0), which the report names (not
+// for a reset value: with every candidate it fails at once, on the register itself); then the
+// rounds left. (A first induction of one step, dropping candidates on its failures, took
 // longer on the survivors measured: the candidates it drops are often ones a longer induction
 // needs, so the long one had to run as well.)
-Equivalence prove_miter(const std::string& miter_text, int steps, const fs::path& dir,
-                        ProofBudget& budget) {
+Equivalence prove_miter(const std::string& miter_text, int steps, bool try_zero,
+                        const fs::path& dir, ProofBudget& budget) {
   fs::create_directories(dir);
   std::ofstream(dir / "miter.v") << miter_text;
   const fs::path log = dir / "yosys.log", prepared = dir / "miter.il";
@@ -340,7 +341,7 @@ Equivalence prove_miter(const std::string& miter_text, int steps, const fs::path
   Candidates c = every;
   Round r = prove_by_candidates(c, 1, any, steps, read, dir, budget);
   if (r.end != Round::End::stuck) return verdict(r);
-  {
+  if (try_zero) {
     Candidates all = every;
     Round z = prove_by_candidates(all, 1, zero, steps, read, dir, budget);
     if (z.end == Round::End::proven) {
@@ -398,7 +399,7 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
         std::to_string(run.clock_mhz()) + " " + mutant.signal, [&] {
           ProofBudget own{budget_s / 2};
           const fs::path dir = work / (name + "_any_reset_value");
-          Equivalence e = prove_miter(run.miter_verilog(mutant.id, true), steps, dir, own);
+          Equivalence e = prove_miter(run.miter_verilog(mutant.id, true), steps, false, dir, own);
           if (e.equivalent) fs::remove_all(dir);
           return e;
         });
@@ -408,7 +409,8 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
     any_detail = "; at any reset value of " + mutant.signal + ": " + any.detail;
   }
   const fs::path dir = work / name;
-  Equivalence e = prove_miter(run.miter_verilog(mutant.id), steps, dir, budget);
+  Equivalence e = prove_miter(run.miter_verilog(mutant.id), steps, mutant.kind != "reset_value",
+                              dir, budget);
   if (e.equivalent)
     fs::remove_all(dir);
   else
@@ -771,7 +773,7 @@ Options parse(int argc, char** argv, bool& help) {
                                 "--no-equivalence");
   if (o.jobs == 0) o.jobs = std::max(1u, std::thread::hardware_concurrency());
   if (!(o.proof_budget >= 1 && o.proof_budget <= 86400))
-    throw topo::cli::UsageError("--proof-budget " + std::to_string(o.proof_budget) +
+    throw topo::cli::UsageError("--proof-budget " + (std::ostringstream() << o.proof_budget).str() +
                                 ": expected 1 to 86400 CPU seconds");
   if (o.equivalence_steps < 1 || o.equivalence_steps > 1000)
     throw topo::cli::UsageError("--equivalence-steps " + std::to_string(o.equivalence_steps) +

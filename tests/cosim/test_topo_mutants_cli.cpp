@@ -47,7 +47,8 @@ TEST_F(TopoMutantsCli, HelpListsTheOptions) {
   const ToolRun r = run("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* option : {"--module", "--clock-mhz", "--sample", "--seed", "--jobs", "--json",
-                             "--id", "--list", "--equivalence-module", "--board-proof"})
+                             "--id", "--list", "--equivalence-module", "--board-proof", "--proof-budget",
+                             "--prove-only"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 
@@ -65,6 +66,7 @@ TEST_F(TopoMutantsCli, BadOptionsAreUsageErrors) {
   expect_usage_error("--board-proof some", "--board-proof 'some'");
   expect_usage_error("--module core --board-proof local",
                      "--board-proof: the board's survivors get no proof here");
+  expect_usage_error("--proof-budget 0", "--proof-budget 0");
   expect_usage_error("--frobnicate", "frobnicate");
 }
 
@@ -98,6 +100,24 @@ TEST_F(TopoMutantsCli, ARomBitAndAResetValueAreKilled) {
   expect_killed_by("\trom_bit\tselection_rom[", "");
   // The veto line's reset value shows from the first step.
   expect_killed_by("\treset_value\tveto_q\t", "");
+}
+
+// The proof must not prove a mutant that is not equivalent: the veto line's reset value, which
+// the checks kill at the first step, tried by the proof alone. Its register's proof at any
+// reset value (a held free constant) comes first and must fail too: a proof that lost the
+// constant (Yosys's opt_dff makes a held flip-flop without reset an undefined constant, which
+// sat reads as 0) would prove the unmutated core against itself.
+TEST_F(TopoMutantsCli, TheProofDoesNotProveAKilledMutant) {
+  const int id = first_id("\treset_value\tveto_q\t");
+  ASSERT_GT(id, 0);
+  const ToolRun r = run("--module core --clock-mhz 200 --id " + std::to_string(id) +
+                        " --prove-only --quiet");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("undetected: counterexample from reset"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("at any reset value of veto_q: counterexample from reset"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("equivalent: "), std::string::npos) << r.out;
+  expect_usage_error("--module core --clock-mhz 200 --prove-only", "--prove-only proves the mutant of --id");
 }
 
 TEST_F(TopoMutantsCli, AListedSurvivorThatIsKilledFailsTheRun) {
