@@ -100,18 +100,22 @@ EquivResult prove_board_mutant_locally(int id) {
   fs::create_directories(work);
   const fs::path script = work / "local.ys", log = work / "local.log";
   {
-    // The cell alone (one cell in local_cell, its constant inputs kept), the copy mutated
-    // unconditionally (the list's command without its selector: at least one cell more, or
-    // the mutation did not apply), and a combinational miter of the two: the cell's state is
-    // none, so equal outputs for every input is equal behaviour wherever the cell is.
+    // The cell alone (one cell in local_cell, its constant inputs kept), the copy mutated by
+    // the list's command behind a selector of its own tied to 1 (a selector, so that the
+    // mutation adds cells whatever its mode: const0 / const1 rewire a port bit without a cell,
+    // and a bit already at that constant would otherwise leave no trace that the command
+    // applied), and a combinational miter of the two: the cell's state is none, so equal
+    // outputs for every input is equal behaviour wherever the cell is.
     std::ofstream out(script);
     out << preamble << "submod -name local_cell " << module << "/" << cell << "\n"
         << "select -assert-count 1 local_cell/c:*\n"
         << "select -assert-none local_cell/t:$dff local_cell/t:$sdff local_cell/t:$adff "
            "local_cell/t:$dffe local_cell/t:$sdffe local_cell/t:$mem*\n"
         << "copy local_cell gate_cell\n"
-        << "mutate " << m[2].str() << " -module gate_cell -cell " << cell << m[5].str() << "\n"
-        << "select -assert-min 2 gate_cell/c:*\n"
+        << "mutate -ctrl local_sel 1 1 " << m[2].str() << " -module gate_cell -cell " << cell
+        << m[5].str() << "\n"
+        << "select -assert-min 3 gate_cell/c:*\n"
+        << "cd gate_cell\ndelete -port w:local_sel\nconnect -set local_sel 1'1\ncd\n"
         << "miter -equiv -flatten -make_assert local_cell gate_cell local_miter\n"
         << "hierarchy -top local_miter\n"
         << "sat -verify -prove-asserts -show-ports local_miter\n";

@@ -130,6 +130,19 @@ TEST(BoardMutants, LocalProofProvesAMaskedMutantAndRejectsAKilledOne) {
       break;
     }
   ASSERT_GT(rejected, 0) << "no mutant of the board top that the register check kills";
+  // And a constant one (const0 / const1 rewire a port bit; the local proof applies them behind
+  // a selector of its own): one that the register check kills must not be proven either.
+  int rejected_constant = 0;
+  for (const bm::BoardMutant& b : bm::board_mutants())
+    if (b.module == "topo_veto_board" && (b.kind == "const0" || b.kind == "const1") &&
+        b.signal.rfind("$", 0) == 0 && b.signal.rfind("$procdff", 0) != 0 &&
+        bm::run_board_mutant(b.id, "registers").killed) {
+      const bm::EquivResult r = bm::prove_board_mutant_locally(b.id);
+      EXPECT_EQ(r.verdict, bm::EquivResult::Verdict::unknown) << b.id << ": " << r.detail << ", " << r.log;
+      rejected_constant = b.id;
+      break;
+    }
+  ASSERT_GT(rejected_constant, 0) << "no constant mutant of the board top that the register check kills";
   int proven = 0, tried = 0;
   for (const bm::BoardMutant& b : bm::board_mutants()) {
     if (b.kind != "cnot1" || b.signal.rfind("$mul$", 0) != 0) continue;
