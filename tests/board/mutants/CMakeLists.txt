@@ -10,6 +10,8 @@
 # 12 MHz pin), and Yosys's mutate finds no logic cell in them but the reset's AND gate.
 
 find_program(YOSYS_BIN yosys REQUIRED)
+# ABC as Yosys ships it (the yosys package): its PDR proves a counter's mutant in the module alone.
+find_program(YOSYS_ABC_BIN yosys-abc REQUIRED)
 
 # How many, which: one seed, Yosys's even sampling over the design (see gen_board_mutants.cmake).
 set(TOPO_BOARD_MUTANTS_COUNT 600)
@@ -71,6 +73,7 @@ target_include_directories(topo_board_mutants PUBLIC "${CMAKE_CURRENT_SOURCE_DIR
   PRIVATE "${out}" "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_compile_definitions(topo_board_mutants PRIVATE
   TOPO_YOSYS_BIN="${YOSYS_BIN}"
+  TOPO_YOSYS_ABC_BIN="${YOSYS_ABC_BIN}"
   TOPO_BOARD_MUTANTS_NETLIST="${TOPO_BOARD_MUTANTS_NETLIST}"
   TOPO_BOARD_MUTANTS_CORE="${TOPO_BOARD_CORE}"
   TOPO_BOARD_MUTANTS_SEL_BITS=${TOPO_BOARD_MUTANTS_SEL_BITS}

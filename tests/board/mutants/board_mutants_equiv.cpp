@@ -130,9 +130,56 @@ EquivResult prove_board_mutant_locally(int id) {
   if (rc == 0 && read_file(log).find("SAT proof finished - no model found: SUCCESS!") != std::string::npos) {
     res.verdict = EquivResult::Verdict::equivalent;
     res.detail = "the mutated cell " + cell + " of " + module + " equals the unmutated one for every input";
+    return res;
+  }
+  res.verdict = EquivResult::Verdict::unknown;
+  res.detail = "the mutated cell alone differs from the unmutated one, or is not combinational";
+  if (module.rfind("topo_veto_board_counter_w", 0) != 0) return res;
+  // A counter's cell: the counter alone (a few dozen flip-flops), the unmutated module against
+  // the mutated one (behind its own selector tied to 1), from the power-up state, every
+  // register 0, which is also the state its clear loads (every register of the counter is
+  // cleared by clr_i), so that it covers every state the counter reaches on the board; any
+  // inputs on every cycle. ABC's PDR finds the invariant itself (a counter's mutant may be
+  // harmless only because a segment above the lowest never steps on two cycles in a row).
+  const fs::path module_script = work / "module.ys", module_log = work / "module.log",
+                 aiger = work / "module.aig", abc_log = work / "module_pdr.log";
+  {
+    std::ofstream out(module_script);
+    out << preamble << "hierarchy -top " << module << "\n"
+        << "copy " << module << " gate_module\nrename " << module << " gold_module\n"
+        << "mutate -ctrl local_sel 1 1 " << m[2].str() << " -module gate_module -cell " << cell
+        << m[5].str() << "\n"
+        << "cd gate_module\ndelete -port w:local_sel\nconnect -set local_sel 1'1\ncd\n"
+        << "miter -equiv -flatten -make_assert gold_module gate_module module_miter\n"
+        << "hierarchy -top module_miter\nflatten\n"
+        // No opt_dff (it may turn a flip-flop into a constant of its undefined init value).
+        << "opt_expr\nopt_clean\nsetundef -zero -init\nasync2sync\ntechmap\nopt_expr\nopt_clean\n"
+        << "dffunmap\nabc -g AND -fast\nopt_clean\n"
+        << "select -assert-min 1 t:$_DFF_*\n"
+        << "write_aiger -zinit " << aiger.string() << "\n";
+  }
+  const std::string module_cmd = "cd '" + std::string(TOPO_BOARD_MUTANTS_SOURCE_DIR) + "' && '" +
+                                 TOPO_YOSYS_BIN + "' -q -l '" + module_log.string() + "' '" +
+                                 module_script.string() + "' > /dev/null 2>&1";
+  if (std::system(module_cmd.c_str()) != 0 || !fs::exists(aiger)) {
+    res.detail += "; the counter's module proof did not run (Yosys log " + module_log.string() + ")";
+    return res;
+  }
+  // ABC's own time limit (pdr -T, its CPU seconds) and the kernel's behind it; "Property
+  // proved" only when it closes.
+  const std::string abc_cmd = "ulimit -c 0; ulimit -t 45; exec '" + std::string(TOPO_YOSYS_ABC_BIN) +
+                              "' -c 'read_aiger " + aiger.string() + "; pdr -T 30' > '" +
+                              abc_log.string() + "' 2>&1";
+  const int abc_rc = std::system(abc_cmd.c_str());
+  const std::string abc = read_file(abc_log);
+  res.log = abc_log.string();
+  if (abc_rc == 0 && abc.find("Property proved.") != std::string::npos) {
+    res.verdict = EquivResult::Verdict::equivalent;
+    res.method = "module";
+    res.detail = "the mutated " + module + " equals the unmutated one from power-up (every register 0, "
+                 "as its clear leaves it) for any inputs (ABC pdr on the miter of the module alone)";
   } else {
-    res.verdict = EquivResult::Verdict::unknown;
-    res.detail = "the mutated cell alone differs from the unmutated one, or is not combinational";
+    res.detail += "; the counter alone differs, or ABC's PDR did not conclude within 30 s";
   }
   return res;
 }

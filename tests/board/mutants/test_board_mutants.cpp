@@ -143,6 +143,17 @@ TEST(BoardMutants, LocalProofProvesAMaskedMutantAndRejectsAKilledOne) {
       break;
     }
   ASSERT_GT(rejected_constant, 0) << "no constant mutant of the board top that the register check kills";
+  // And a counter's (the module proof, ABC's PDR on the counter alone): a killed inversion in a
+  // 32-bit counter must not be proven (its counterexample is a few steps deep).
+  int rejected_counter = 0;
+  for (const bm::BoardMutant& b : bm::board_mutants())
+    if (b.module == "topo_veto_board_counter_w32" && b.kind == "inv" && bm::run_board_mutant(b.id).killed) {
+      const bm::EquivResult r = bm::prove_board_mutant_locally(b.id);
+      EXPECT_EQ(r.verdict, bm::EquivResult::Verdict::unknown) << b.id << ": " << r.detail << ", " << r.log;
+      rejected_counter = b.id;
+      break;
+    }
+  ASSERT_GT(rejected_counter, 0) << "no inversion in a 32-bit counter that the checks kill";
   int proven = 0, tried = 0;
   for (const bm::BoardMutant& b : bm::board_mutants()) {
     if (b.kind != "cnot1" || b.signal.rfind("$mul$", 0) != 0) continue;
