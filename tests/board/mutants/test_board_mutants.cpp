@@ -130,6 +130,30 @@ TEST(BoardMutants, LocalProofProvesAMaskedMutantAndRejectsAKilledOne) {
       break;
     }
   ASSERT_GT(rejected, 0) << "no mutant of the board top that the register check kills";
+  // And a constant one (const0 / const1 rewire a port bit; the local proof applies them behind
+  // a selector of its own): one that the register check kills must not be proven either.
+  int rejected_constant = 0;
+  for (const bm::BoardMutant& b : bm::board_mutants())
+    if (b.module == "topo_veto_board" && (b.kind == "const0" || b.kind == "const1") &&
+        b.signal.rfind("$", 0) == 0 && b.signal.rfind("$procdff", 0) != 0 &&
+        bm::run_board_mutant(b.id, "registers").killed) {
+      const bm::EquivResult r = bm::prove_board_mutant_locally(b.id);
+      EXPECT_EQ(r.verdict, bm::EquivResult::Verdict::unknown) << b.id << ": " << r.detail << ", " << r.log;
+      rejected_constant = b.id;
+      break;
+    }
+  ASSERT_GT(rejected_constant, 0) << "no constant mutant of the board top that the register check kills";
+  // And a counter's (the module proof, ABC's PDR on the counter alone): a killed inversion in a
+  // 32-bit counter must not be proven (its counterexample is a few steps deep).
+  int rejected_counter = 0;
+  for (const bm::BoardMutant& b : bm::board_mutants())
+    if (b.module == "topo_veto_board_counter_w32" && b.kind == "inv" && bm::run_board_mutant(b.id).killed) {
+      const bm::EquivResult r = bm::prove_board_mutant_locally(b.id);
+      EXPECT_EQ(r.verdict, bm::EquivResult::Verdict::unknown) << b.id << ": " << r.detail << ", " << r.log;
+      rejected_counter = b.id;
+      break;
+    }
+  ASSERT_GT(rejected_counter, 0) << "no inversion in a 32-bit counter that the checks kill";
   int proven = 0, tried = 0;
   for (const bm::BoardMutant& b : bm::board_mutants()) {
     if (b.kind != "cnot1" || b.signal.rfind("$mul$", 0) != 0) continue;
