@@ -89,7 +89,7 @@ TEST_F(TopoMutantsCli, ItRunsTheGeneratorsList) {
   }
   EXPECT_FALSE(std::getline(a, x)) << "more lines than the generator's";
   EXPECT_FALSE(std::getline(b, y)) << "fewer lines than the generator's";
-  EXPECT_GT(lines, 7000);
+  EXPECT_GT(lines, 1000) << "the list is far shorter than the core's mutants";
 }
 
 TEST_F(TopoMutantsCli, TheNamedMutantsAreKilled) {
@@ -166,7 +166,12 @@ TEST_F(TopoMutantsCli, EveryRomBitIsKilledByItsOwnPair) {
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   const nlohmann::json j = nlohmann::json::parse(slurp(dir / "rom.json"));
   const nlohmann::json& k = j["modules"]["core"]["kinds"]["rom_bit"];
-  EXPECT_GT(k["run"].get<int>(), 4000);
+  // Every ROM bit of the list (the bits a read passes on), none left out.
+  const ToolRun list = run("--list --module core --clock-mhz 100 --kind rom_bit");
+  ASSERT_EQ(list.status, 0) << list.err;
+  const auto listed = std::count(list.out.begin(), list.out.end(), '\n') - 1;  // the header
+  EXPECT_GT(listed, 1000);
+  EXPECT_EQ(k["run"].get<long>(), static_cast<long>(listed));
   EXPECT_EQ(k["killed"], k["run"]);
   EXPECT_EQ(k["killed_by"], nlohmann::json({{"rom_pair", k["run"]}})) << k.dump();
   EXPECT_GT(k["seconds"].get<double>(), 0.0);

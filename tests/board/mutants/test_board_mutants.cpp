@@ -51,19 +51,21 @@ TEST(BoardMutants, KnownMutantsAreKilled) {
     const char* check;
   };
   const Known known[] = {
-      {"topo_veto_board", "const1", "g_lo[3].miss_p_q[0]", "registers"},
-      {"topo_veto_board_counter_w32", "inv", "seg_d[11]", "registers"},
-      {"topo_ddr_in_w20", "cnot0", "q_rise_o[16]", "trigger_path"},
-      {"topo_veto_board_counter_w16", "const0", "inc_i[0]", "ddr_edges"},
-      {"topo_veto_board_counter_w32", "const0", "carry_d[1]", "counters_wide"},
-      {"topo_veto_board", "const0", "az_wr_p_q[0]", "az_timeout"},
-      // A bit that a counter's clear loads as 1 and the next cycle overwrites: seen only by a
-      // read in the cycles right after CLEAR.
-      {"topo_veto_board_counter_w16", "const1", "$procmux$1097.B[11]", "counters_after_clear"},
+      {"topo_veto_board", "const1", "g_lo[2].miss_p_q[0]", "registers"},
+      {"topo_veto_board_counter_w32", "inv", "seg_q[18]", "registers"},
+      {"topo_ddr_in_w20", "cnot0", "q_rise_o[6]", "trigger_path"},
+      {"topo_veto_board_counter_w16", "const0", "step[0]", "ddr_edges"},
+      {"topo_veto_board_counter_w32", "const0", "g_align[0].g_delay.delay_q[23]", "counters_wide"},
+      {"topo_veto_board", "const0", "az_wr_q[0]", "az_timeout"},
+      // A counter bit that CLEAR's cycle leaves set (the clear's mux arm inverted): seen only
+      // by a read in the cycles right after CLEAR.
+      {"topo_veto_board_counter_w32", "inv", "$procmux$1183.B[7]", "counters_after_clear"},
+      // LAST's load enable stuck at 1: LAST reloads the decision right after a CLEAR.
+      {"topo_veto_board", "const1", "last_ld_q[0]", "clear_during_traffic"},
       // The L1 counter's event stuck at 0; an unmapped address of L1_M2's group of four read as
       // L1_M2 (seen only with the 32-bit counters preloaded).
       {"topo_veto_board", "const0", "l1_m1_inc_q[0]", "ddr_edges"},
-      {"topo_veto_board", "const0", "g_lo[4].idx_q[0]", "counters_wide"},
+      {"topo_veto_board", "const0", "g_lo[4].idx_q[1]", "counters_wide"},
   };
   for (const Known& k : known) {
     const auto& list = bm::board_mutants();
