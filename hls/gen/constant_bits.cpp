@@ -233,20 +233,7 @@ int held_bits(Netlist& net, int node, std::uint64_t fixed_mask) {
 std::vector<std::uint64_t> rom_bits_read(const Netlist& net, int rom_index) {
   const RomInfo& rom = net.roms().at(rom_index);
   const std::vector<Node>& nodes = net.nodes();
-  // The nodes that reach a register, an output or a memory port (the others are left over
-  // from recording and use nothing).
-  std::vector<bool> live(nodes.size(), false);
-  std::vector<int> todo;
-  for (const RegInfo& r : net.regs()) todo.push_back(r.d_node);
-  for (const PortInfo& p : net.outputs()) todo.push_back(p.node);
-  for (const MemInfo& m : net.memories()) todo.insert(todo.end(), {m.we, m.waddr, m.wdata});
-  while (!todo.empty()) {
-    const int id = todo.back();
-    todo.pop_back();
-    if (id < 0 || live[id]) continue;
-    live[id] = true;
-    for (int operand : {nodes[id].a, nodes[id].b, nodes[id].c}) todo.push_back(operand);
-  }
+  const std::vector<bool> live = reachable_nodes(net);
   // The bits of each read node that its users take.
   std::vector<std::uint64_t> used(nodes.size(), 0);
   auto use_all = [&](int id) {

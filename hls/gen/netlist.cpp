@@ -347,4 +347,21 @@ void Netlist::check() const {
   }
 }
 
+std::vector<bool> reachable_nodes(const Netlist& net) {
+  std::vector<bool> seen(net.nodes().size(), false);
+  std::vector<int> todo;
+  for (const RegInfo& r : net.regs()) todo.push_back(r.d_node);
+  for (const PortInfo& p : net.outputs()) todo.push_back(p.node);
+  for (const MemInfo& m : net.memories()) todo.insert(todo.end(), {m.we, m.waddr, m.wdata});
+  while (!todo.empty()) {
+    const int id = todo.back();
+    todo.pop_back();
+    if (id < 0 || seen[id]) continue;
+    seen[id] = true;
+    const Node& n = net.nodes()[id];
+    for (int operand : {n.a, n.b, n.c}) todo.push_back(operand);
+  }
+  return seen;
+}
+
 }  // namespace topo::hls

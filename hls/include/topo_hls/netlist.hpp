@@ -155,6 +155,10 @@ class Netlist {
   bool folding_ = true;
 };
 
+// The nodes whose value can reach a register, an output or a memory port (the others are
+// left over from recording and use nothing).
+std::vector<bool> reachable_nodes(const Netlist& net);
+
 // The netlist that sym<W> operations record into while a Recording is alive.
 Netlist& current_netlist();
 
