@@ -19,6 +19,7 @@
 #include <future>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -156,12 +157,15 @@ struct YosysRun {
 };
 
 // Runs Yosys (`args`, a shell-quoted argument list) with at most `cpu_limit` CPU seconds (the
-// kernel's RLIMIT_CPU, whole seconds) and measures the CPU time it took (wait4). A budget of
-// CPU seconds, not wall-clock ones, so that a proof's verdict does not depend on what else
-// runs on the machine.
+// kernel's RLIMIT_CPU, whole seconds; infinity: no limit) and measures the CPU time it took
+// (wait4). A budget of CPU seconds, not wall-clock ones, so that a proof's verdict does not
+// depend on what else runs on the machine.
 YosysRun run_yosys(const std::string& args, const fs::path& log, double cpu_limit) {
-  const long limit = std::max(1L, static_cast<long>(std::ceil(cpu_limit)));
-  const std::string command = "ulimit -c 0; ulimit -t " + std::to_string(limit) + "; exec " +
+  const std::string limit =
+      std::isfinite(cpu_limit)
+          ? std::to_string(std::max(1L, static_cast<long>(std::ceil(cpu_limit))))
+          : "unlimited";
+  const std::string command = "ulimit -c 0; ulimit -t " + limit + "; exec " +
                               std::string(TOPO_YOSYS) + " -q -l '" + log.string() + "' " + args +
                               " > /dev/null 2>&1";
   fs::remove(log);
@@ -489,13 +493,14 @@ class AzAgeProof {
       return {Outcome::error, "proof_az_age.ys.in has a placeholder topo-mutants does not fill"};
     std::ofstream(dir / "proof.ys") << script;
     const fs::path log = dir / "yosys.log";
-    const std::string command =
-        std::string(TOPO_YOSYS) + " -q -l " + log.string() + " -p 'read_verilog -sv -I" +
-        dir.string() + " -DCORE_INST=\"" + module + "_inst.vh\" " + (dir / (module + ".v")).string() +
-        " " + (fs::path(TOPO_FORMAL_DIR) / "az_age_checker.sv").string() + "; " +
-        run_.az_age_checker_chparam() + "; script " + (dir / "proof.ys").string() + "' > /dev/null 2>&1";
-    const int rc = std::system(command.c_str());
-    const std::string text = read_file(log);
+    const YosysRun y = run_yosys(
+        "-p 'read_verilog -sv -I" + dir.string() + " -DCORE_INST=\"" + module + "_inst.vh\" " +
+            (dir / (module + ".v")).string() + " " +
+            (fs::path(TOPO_FORMAL_DIR) / "az_age_checker.sv").string() + "; " +
+            run_.az_age_checker_chparam() + "; script " + (dir / "proof.ys").string() + "'",
+        log, std::numeric_limits<double>::infinity());
+    const int rc = y.rc;
+    const std::string& text = y.text;
     if (rc == 0 && text.find("Induction step proven: SUCCESS!") != std::string::npos) {
       fs::remove_all(dir);
       return {Outcome::proven, "proven"};
