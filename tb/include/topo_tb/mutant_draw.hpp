@@ -13,6 +13,8 @@
 #include <tuple>
 #include <vector>
 
+#include "topo_tb/checksum.hpp"  // Fnv1a64
+
 namespace topo::tb {
 
 struct DrawEntry {
@@ -23,13 +25,10 @@ struct DrawEntry {
 // FNV-1a 64 of the seed's eight bytes and the key, then SplitMix64's finaliser (FNV alone keeps
 // the low bits of similar keys close).
 inline std::uint64_t draw_score(std::uint64_t seed, const std::string& key) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  const auto add = [&h](unsigned char byte) {
-    h ^= byte;
-    h *= 0x100000001b3ull;
-  };
-  for (int i = 0; i < 8; ++i) add(static_cast<unsigned char>(seed >> (8 * i)));
-  for (const char c : key) add(static_cast<unsigned char>(c));
+  Fnv1a64 fnv;
+  fnv.add(seed);
+  for (const char c : key) fnv.add(static_cast<unsigned char>(c), 1);
+  std::uint64_t h = fnv.value();
   h ^= h >> 30;
   h *= 0xbf58476d1ce4e5b9ull;
   h ^= h >> 27;
