@@ -4,6 +4,9 @@
 # *_detects_*), so that it is known to be able to fail.
 
 find_program(YOSYS_BIN yosys REQUIRED)
+# ABC (Debian's yosys package) runs the latency and the veto / fail-open proofs on an AIGER file
+# of the checker: its bmc3 and pdr take seconds where Yosys's sat took minutes.
+find_program(YOSYS_ABC_BIN yosys-abc REQUIRED)
 
 set(formal_out "${CMAKE_CURRENT_BINARY_DIR}")
 # The proofs run at every supported clock (sim/CMakeLists.txt, the one list); the proofs on the
@@ -84,10 +87,16 @@ set(sat_fail "SAT proof finished - model found: FAIL!")
 
 # topo_formal_test(NAME <test> SCRIPT <ys> EXPECT pass|fail SOURCES <v...> [PARAMS <cmake>]
 #                  [PASS_REGEX r] [FAIL_REGEX r] [PRE yosys-commands] [SUBST N=path|...]
-#                  [MUTATION <ys>] [VALUES N=text|...])
+#                  [MUTATION <ys>] [VALUES N=text|...] [ABC abc-commands])
+# ABC: cmd|cmd...: the proof runs in ABC on the AIGER file of the design the script leaves
+# (run_proof.cmake says how).
 function(topo_formal_test)
-  cmake_parse_arguments(arg "" "NAME;SCRIPT;EXPECT;PASS_REGEX;FAIL_REGEX;PRE;SUBST;PARAMS;MUTATION;VALUES"
+  cmake_parse_arguments(arg "" "NAME;SCRIPT;EXPECT;PASS_REGEX;FAIL_REGEX;PRE;SUBST;PARAMS;MUTATION;VALUES;ABC"
     "SOURCES" ${ARGN})
+  set(abc_options "")
+  if(arg_ABC)
+    set(abc_options -DABC=${YOSYS_ABC_BIN} "-DABC_COMMANDS=${arg_ABC}")
+  endif()
   if(NOT arg_PASS_REGEX)
     set(arg_PASS_REGEX "${sat_pass}")
   endif()
@@ -102,11 +111,11 @@ function(topo_formal_test)
   add_test(NAME ${arg_NAME}
     COMMAND ${CMAKE_COMMAND} -DYOSYS=${YOSYS_BIN} "-DSOURCES=${sources}"
       -DSCRIPT=${script} -DLOG=${formal_out}/${arg_NAME}.log -DPARAMS=${arg_PARAMS}
-      -DMUTATION=${arg_MUTATION} "-DVALUES=${arg_VALUES}"
+      -DMUTATION=${arg_MUTATION} "-DVALUES=${arg_VALUES}" ${abc_options}
       -DEXPECT=${arg_EXPECT} "-DPRE=${arg_PRE}" "-DSUBST=${arg_SUBST}" "-DPASS_REGEX=${arg_PASS_REGEX}" "-DFAIL_REGEX=${arg_FAIL_REGEX}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_proof.cmake)
-  # 30 min: the slowest proof (400 MHz latency) takes minutes of CPU and several times that
-  # of wall time on two shared cores under load (docs/measurements.md).
+  # 30 min: a margin far above any proof's time (the slowest take tens of seconds of CPU, and
+  # several times that of wall time on two shared cores under load; docs/measurements.md).
   set_tests_properties(${arg_NAME} PROPERTIES LABELS formal TIMEOUT 1800)
 endfunction()
 
@@ -123,9 +132,20 @@ set(equiv_fail "Found [0-9]+ unproven \\$equiv cells")
 set(az_age_checker "${CMAKE_CURRENT_SOURCE_DIR}/az_age_checker.sv")
 set(az_age_prove "PROVE=-prove ok_tick_o 1 -prove ok_age_o 1")
 set(az_stale_prove "PROVE=-prove ok_tick_o 1 -prove ok_age_o 1 -prove ok_stale_o 1")
-set(induct_veto_prove "PROVE=-prove ok_veto_o 1 -prove ok_veto_held_o 1")
+set(induct_veto_prove "PROVE=-set PROVE_VETO 1 -set PROVE_VETO_HELD 1")
 set(induct_fail_open_prove
-  "PROVE=-prove ok_fail_open_o 1 -prove ok_veto_held_o 1 -prove ok_fail_open_run_o 1")
+  "PROVE=-set PROVE_FAIL_OPEN 1 -set PROVE_VETO_HELD 1 -set PROVE_FAIL_OPEN_RUN 1")
+set(props_aiger_top "${CMAKE_CURRENT_SOURCE_DIR}/props_aiger_top.sv")
+# The proofs run by ABC (props_aiger_top.sv, one output: a failure of the selected properties).
+# bmc3 -F N: every step of the first N from reset; pdr: every step (unbounded). A pass is ABC's
+# own line saying so (bmc3: all N frames done, none failing: a time or resource limit that
+# stopped it earlier names fewer frames); a failure is a counterexample from reset, which
+# testcex -a replays on the AIGER network.
+set(abc_bmc "bmc3 -F @formal_bounded_seq@|testcex -a")
+set(abc_bmc_pass "No output asserted in @formal_bounded_seq@ frames\\.")
+set(abc_pdr "pdr -T 900|testcex -a")
+set(abc_pdr_pass "Property proved\\.")
+set(abc_cex "Output 0 of miter \"[^\"]*\" was asserted in frame [0-9]+\\..*Main AIG: The cex is correct\\.")
 set(tempinduct_pass "Induction step proven: SUCCESS!")
 set(tempinduct_fail "SAT temporal induction proof finished - model found for base case: FAIL!")
 # A broken copy whose failure no bounded search from reset reaches (a wrap after 2^32 events, an
@@ -146,20 +166,26 @@ foreach(mhz ${formal_clocks})
   topo_formal_test(NAME ${name} SCRIPT proof_decision.ys.in PARAMS "${params}"
     EXPECT pass PRE "@formal_miter_params@" SOURCES "${decision_core}" "${formal_ref}" "${miter}")
 
-  # (c) The latency, bounded (props_checker.sv states it). The veto and fail-open properties
-  # are proved unbounded below: the induction's base case starts from the same reset and its
-  # step covers every later step with rst_i free, so a bounded proof of them adds nothing.
+  # (c) The latency (props_checker.sv states it), bounded (bmc3, the first N steps from reset)
+  # and unbounded (pdr, every step), rst_i held low. The veto and fail-open properties are
+  # proved unbounded below, rst_i free: that covers every run a bounded proof from the same
+  # reset would, so none is run.
   formal_test_name(formal_bounded_latency ${mhz} name)
   topo_formal_test(NAME ${name} SCRIPT proof_latency.ys.in PARAMS "${params}"
-    EXPECT pass PRE "@formal_checker_params@" SOURCES "${core}" "${checker}")
+    EXPECT pass PRE "@formal_checker_params@" SOURCES "${core}" "${checker}" "${props_aiger_top}"
+    ABC "${abc_bmc}" PASS_REGEX "${abc_bmc_pass}" FAIL_REGEX "${abc_cex}")
+  formal_test_name(formal_induct_latency ${mhz} name)
+  topo_formal_test(NAME ${name} SCRIPT proof_latency.ys.in PARAMS "${params}"
+    EXPECT pass PRE "@formal_checker_params@" SOURCES "${core}" "${checker}" "${props_aiger_top}"
+    ABC "${abc_pdr}" PASS_REGEX "${abc_pdr_pass}" FAIL_REGEX "${abc_cex}")
 
-  # (c) unbounded: the veto and fail-open properties by induction, with the strengthening
-  # invariants of props_checker.sv that their induction needs.
+  # (c) unbounded: the veto and fail-open properties, each with the strengthening invariants of
+  # props_checker.sv that an induction needs (proved with it).
   foreach(property veto fail_open)
     formal_test_name(formal_induct_${property} ${mhz} name)
     topo_formal_test(NAME ${name} SCRIPT proof_induct.ys.in PARAMS "${params}" EXPECT pass
-      PRE "@formal_checker_params@" SOURCES "${core}" "${checker}"
-      PASS_REGEX "${tempinduct_pass}" FAIL_REGEX "${tempinduct_fail}"
+      PRE "@formal_checker_params@" SOURCES "${core}" "${checker}" "${props_aiger_top}"
+      ABC "${abc_pdr}" PASS_REGEX "${abc_pdr_pass}" FAIL_REGEX "${abc_cex}"
       VALUES "${induct_${property}_prove}")
   endforeach()
 
@@ -201,12 +227,18 @@ foreach(mhz ${formal_clocks})
         PARAMS "${params}" EXPECT fail PRE "@formal_miter_params@"
         SOURCES "${broken}" "${formal_ref}" "${miter}")
     endforeach()
-    # The latency proof on the broken copies it must catch.
+    # The latency proofs on the broken copies they must catch: a counterexample from reset.
     foreach(mutant latency latency_fall)
       broken_core(${mutant} broken)
-      topo_formal_test(NAME formal_bounded_latency_detects_${mutant}
-        SCRIPT proof_latency.ys.in PARAMS "${params}"
-        EXPECT fail PRE "@formal_checker_params@" SOURCES "${broken}" "${checker}")
+      foreach(kind bounded:bmc induct:pdr)
+        string(REPLACE ":" ";" kind "${kind}")
+        list(GET kind 0 prefix)
+        list(GET kind 1 engine)
+        topo_formal_test(NAME formal_${prefix}_latency_detects_${mutant}
+          SCRIPT proof_latency.ys.in PARAMS "${params}" EXPECT fail PRE "@formal_checker_params@"
+          SOURCES "${broken}" "${checker}" "${props_aiger_top}"
+          ABC "${abc_${engine}}" PASS_REGEX "${abc_${engine}_pass}" FAIL_REGEX "${abc_cex}")
+      endforeach()
     endforeach()
     # The unbounded (c) on the broken copies they must catch: a counterexample from reset.
     foreach(pair "veto:veto_hold" "fail_open:fail_open")
@@ -216,8 +248,8 @@ foreach(mhz ${formal_clocks})
       broken_core(${mutant} broken)
       topo_formal_test(NAME formal_induct_${property}_detects_${mutant} SCRIPT proof_induct.ys.in
         PARAMS "${params}" EXPECT fail PRE "@formal_checker_params@"
-        SOURCES "${broken}" "${checker}" PASS_REGEX "${tempinduct_pass}"
-        FAIL_REGEX "${tempinduct_fail}" VALUES "${induct_${property}_prove}")
+        SOURCES "${broken}" "${checker}" "${props_aiger_top}" ABC "${abc_pdr}"
+        PASS_REGEX "${abc_pdr_pass}" FAIL_REGEX "${abc_cex}" VALUES "${induct_${property}_prove}")
     endforeach()
     # The Az age proofs on the broken copies, whose failures come only after 1024 ms
     # (age_high_stuck) and 65,535 ms (age_no_saturate) from a write: no bounded search reaches
@@ -312,10 +344,8 @@ endforeach()
 # The order in which ctest -j starts these on a machine without its cost data (a fresh clone,
 # as in CI): the longest first, so that the suite does not end with one proof running alone.
 # The figures are approximate run times in seconds on two cores, for the order only.
-foreach(test_cost formal_bounded_latency_400mhz:180 formal_bounded_latency:77 formal_synth_netlist:76
-        formal_bounded_latency_detects_latency_fall:73 formal_bounded_latency_detects_latency:66
-        formal_induct_fail_open_detects_fail_open:60 formal_induct_fail_open_400mhz:55
-        formal_induct_fail_open:50 formal_induct_fail_open_100mhz:42)
+foreach(test_cost formal_synth_netlist:40 formal_induct_fail_open_400mhz:20
+        formal_induct_latency_400mhz:12 formal_decision_equals_tables:12)
   string(REPLACE ":" ";" test_cost "${test_cost}")
   list(GET test_cost 0 test_name)
   list(GET test_cost 1 seconds)

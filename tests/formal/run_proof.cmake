@@ -14,10 +14,18 @@
 # Optional -DMUTATION=<ys file>: a deliberately broken copy made in Yosys's netlist (for a
 # hand-written module): the script's line @MUTATION@ becomes `script <file>` (without MUTATION,
 # a comment).
-# EXPECT=pass: Yosys must exit 0 and its log must match PASS_REGEX.
+# Optional -DABC=<yosys-abc> -DABC_COMMANDS=<cmd|cmd...> (ABC commands, | for ABC's ;): the proof is run by ABC, not by
+# Yosys's sat: after the script, which leaves the checker with one output, its bad state
+# (props_aiger_top.sv), aiger_lower.ys lowers the design and Yosys writes it as <log>.aig
+# (write_aiger -zinit: every register zero at the start); then ABC reads the file and runs
+# ABC_COMMANDS (@formal_<name>@ filled in as above), its output appended to the log, and the
+# outcome is read from ABC's output alone (ABC exits 0 whatever it found).
+# EXPECT=pass: Yosys (and ABC) must exit 0 and the log must match PASS_REGEX.
 # EXPECT=fail: (a proof on a deliberately broken copy) Yosys must exit non-zero and its log
 # must match FAIL_REGEX, i.e. it failed because the proof found a counterexample, not because
-# of a missing file or a syntax error.
+# of a missing file or a syntax error. With ABC: Yosys must exit 0 (the design was written),
+# and ABC's output must match FAIL_REGEX (the counterexample).
+# PASS_REGEX and FAIL_REGEX may name @formal_<name>@ parameters (e.g. the bound).
 cmake_policy(VERSION 3.20)  # script mode: today's rules for @...@ in strings (CMP0053)
 foreach(var YOSYS SCRIPT LOG EXPECT PASS_REGEX FAIL_REGEX)
   if(NOT DEFINED ${var})
@@ -54,6 +62,17 @@ function(fill_params text_var)
   set(${text_var} "${text}" PARENT_SCOPE)
 endfunction()
 fill_params(PRE)
+fill_params(PASS_REGEX)
+fill_params(FAIL_REGEX)
+set(with_abc FALSE)
+if(DEFINED ABC AND NOT ABC STREQUAL "")
+  set(with_abc TRUE)
+  if(NOT DEFINED ABC_COMMANDS OR ABC_COMMANDS STREQUAL "")
+    message(FATAL_ERROR "run_proof: -DABC=${ABC} without -DABC_COMMANDS=...")
+  endif()
+  fill_params(ABC_COMMANDS)
+  string(REPLACE "|" "; " ABC_COMMANDS "${ABC_COMMANDS}")
+endif()
 set(commands "")
 get_filename_component(rtl_dir "${CMAKE_CURRENT_LIST_DIR}/../../rtl" ABSOLUTE)
 string(REPLACE "|" ";" SOURCES "${SOURCES}")
@@ -116,24 +135,54 @@ foreach(text_var script_text PRE)
 endforeach()
 file(WRITE "${LOG}.ys" "${script_text}")
 string(APPEND commands "script ${LOG}.ys")
+set(aiger "${LOG}.aig")
+if(with_abc)
+  file(REMOVE "${aiger}")
+  string(APPEND commands "; script ${CMAKE_CURRENT_LIST_DIR}/aiger_lower.ys; write_aiger -zinit ${aiger}")
+endif()
 string(TIMESTAMP start "%s")
 execute_process(COMMAND ${YOSYS} -l "${LOG}" -q -p "${commands}"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(with_abc)
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${aiger}")
+    message(FATAL_ERROR "run_proof: Yosys did not write the AIGER file for ABC (exit ${rc}); "
+      "see ${LOG}\n${out}${err}")
+  endif()
+  execute_process(COMMAND ${ABC} -c "read_aiger ${aiger}; print_stats; ${ABC_COMMANDS}"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE abc_out ERROR_VARIABLE abc_err)
+  file(APPEND "${LOG}" "\n-- ABC: ${ABC_COMMANDS}\n${abc_out}${abc_err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "run_proof: ABC failed (exit ${rc}); see ${LOG}\n${abc_out}${abc_err}")
+  endif()
+endif()
 string(TIMESTAMP stop "%s")
 math(EXPR seconds "${stop} - ${start}")
 file(READ "${LOG}" log)
+if(with_abc)
+  # ABC exits 0 whatever it found: the outcome is read from its output alone.
+  set(log "${abc_out}")
+  set(failed TRUE)
+  if(log MATCHES "${PASS_REGEX}" AND NOT log MATCHES "${FAIL_REGEX}")
+    set(failed FALSE)
+  endif()
+else()
+  set(failed TRUE)
+  if(rc EQUAL 0)
+    set(failed FALSE)
+  endif()
+endif()
 if(EXPECT STREQUAL "pass")
-  if(NOT rc EQUAL 0 OR NOT log MATCHES "${PASS_REGEX}")
+  if(failed OR NOT log MATCHES "${PASS_REGEX}")
     message(FATAL_ERROR "run_proof: proof FAILED (exit ${rc}); see ${LOG}\n${out}${err}")
   endif()
   message(STATUS "run_proof: proved in ${seconds} s (${SCRIPT}); log ${LOG}")
 elseif(EXPECT STREQUAL "fail")
-  if(rc EQUAL 0)
+  if(NOT failed)
     message(FATAL_ERROR "run_proof: the proof PASSED on a deliberately broken copy: it cannot "
       "detect this defect; see ${LOG}")
   endif()
   if(NOT log MATCHES "${FAIL_REGEX}")
-    message(FATAL_ERROR "run_proof: Yosys failed (exit ${rc}) but not with a counterexample "
+    message(FATAL_ERROR "run_proof: the proof failed (exit ${rc}) but not with a counterexample "
       "(expected /${FAIL_REGEX}/); see ${LOG}\n${out}${err}")
   endif()
   message(STATUS "run_proof: counterexample found on the broken copy, as it must (${seconds} s)")
