@@ -136,7 +136,7 @@ set(induct_veto_prove "PROVE=-set PROVE_VETO 1 -set PROVE_VETO_HELD 1")
 set(induct_fail_open_prove
   "PROVE=-set PROVE_FAIL_OPEN 1 -set PROVE_VETO_HELD 1 -set PROVE_FAIL_OPEN_RUN 1")
 set(props_aiger_top "${CMAKE_CURRENT_SOURCE_DIR}/props_aiger_top.sv")
-# The proofs run by ABC (props_aiger_top.sv, one output: a failure of the selected properties).
+# The proofs run by ABC (props_aiger_top.sv, decision_aiger_top.sv: one output, the bad state).
 # bmc3 -F N: every step of the first N from reset; pdr: every step (unbounded). A pass is ABC's
 # own line saying so (bmc3: all N frames done, none failing: a time or resource limit that
 # stopped it earlier names fewer frames); a failure is a counterexample from reset, which
@@ -146,6 +146,10 @@ set(abc_bmc_pass "No output asserted in @formal_bounded_seq@ frames\\.")
 set(abc_pdr "pdr -T 900|testcex -a")
 set(abc_pdr_pass "Property proved\\.")
 set(abc_cex "Output 0 of miter \"[^\"]*\" was asserted in frame [0-9]+\\..*Main AIG: The cex is correct\\.")
+# (a), decision_aiger_top.sv: the first N steps from an arbitrary state, ok_o checked at the last.
+set(decision_aiger_top "${CMAKE_CURRENT_SOURCE_DIR}/decision_aiger_top.sv")
+set(abc_decision "bmc3 -F @formal_decision_seq@|testcex -a")
+set(abc_decision_pass "No output asserted in @formal_decision_seq@ frames\\.")
 set(tempinduct_pass "Induction step proven: SUCCESS!")
 set(tempinduct_fail "SAT temporal induction proof finished - model found for base case: FAIL!")
 # A broken copy whose failure no bounded search from reset reaches (a wrap after 2^32 events, an
@@ -164,7 +168,9 @@ foreach(mhz ${formal_clocks})
   endif()
   formal_test_name(formal_decision_equals_tables ${mhz} name)
   topo_formal_test(NAME ${name} SCRIPT proof_decision.ys.in PARAMS "${params}"
-    EXPECT pass PRE "@formal_miter_params@" SOURCES "${decision_core}" "${formal_ref}" "${miter}")
+    EXPECT pass PRE "@formal_miter_params@"
+    SOURCES "${decision_core}" "${formal_ref}" "${miter}" "${decision_aiger_top}"
+    ABC "${abc_decision}" PASS_REGEX "${abc_decision_pass}" FAIL_REGEX "${abc_cex}")
 
   # (c) The latency (props_checker.sv states it), bounded (bmc3, the first N steps from reset)
   # and unbounded (pdr, every step), rst_i held low. The veto and fail-open properties are
@@ -225,7 +231,8 @@ foreach(mhz ${formal_clocks})
       broken_core(${mutant} broken)
       topo_formal_test(NAME formal_decision_detects_${mutant} SCRIPT proof_decision.ys.in
         PARAMS "${params}" EXPECT fail PRE "@formal_miter_params@"
-        SOURCES "${broken}" "${formal_ref}" "${miter}")
+        SOURCES "${broken}" "${formal_ref}" "${miter}" "${decision_aiger_top}"
+        ABC "${abc_decision}" PASS_REGEX "${abc_decision_pass}" FAIL_REGEX "${abc_cex}")
     endforeach()
     # The latency proofs on the broken copies they must catch: a counterexample from reset.
     foreach(mutant latency latency_fall)

@@ -1,4 +1,5 @@
-# cmake -DSOURCE=<project> -DWORK=<scratch dir> -DYOSYS=<yosys> -P firmware_follows_the_set.cmake
+# cmake -DSOURCE=<project> -DWORK=<scratch dir> -DYOSYS=<yosys> -DYOSYS_ABC=<yosys-abc>
+#       -P firmware_follows_the_set.cmake
 #
 # 1. An altered set: tables/ with one pair removed and one added in bin 19-49.
 # 2. A build of the project with -DTOPO_TABLES_DIR=<altered set>: only the generated core and
@@ -6,7 +7,7 @@
 # 3. The core generated there differs from the committed one; the decision proof passes on it
 #    and fails (a counterexample) on the committed core; rtl/ is unchanged.
 include("${CMAKE_CURRENT_LIST_DIR}/../../cmake/TopoScript.cmake")
-topo_script_require(SOURCE WORK YOSYS)
+topo_script_require(SOURCE WORK YOSYS YOSYS_ABC)
 set(set_dir "${WORK}/altered_tables")
 set(build "${WORK}/build")
 set(committed "${SOURCE}/rtl/topo_veto_core_200mhz.v")
@@ -41,16 +42,22 @@ endif()
 
 # The miter's parameters and the proof's depth from the configuration, as tests/formal takes
 # them: formal_params_200mhz.cmake, written in that build by topo-rtlgen --formal-params.
-set(proof_args -DYOSYS=${YOSYS} -DSCRIPT=${SOURCE}/tests/formal/proof_decision.ys.in
+# The proof is run by ABC's bmc3, with the commands and the outcomes tests/formal uses for
+# formal_decision_equals_tables (its CMakeLists.txt: abc_decision, abc_decision_pass, abc_cex).
+set(proof_args -DYOSYS=${YOSYS} -DABC=${YOSYS_ABC} -DSCRIPT=${SOURCE}/tests/formal/proof_decision.ys.in
     -DPARAMS=${build}/tests/formal/formal_params_200mhz.cmake
     "-DPRE=@formal_miter_params@"
-    "-DPASS_REGEX=SAT proof finished - no model found: SUCCESS!"
-    "-DFAIL_REGEX=SAT proof finished - model found: FAIL!")
+    "-DABC_COMMANDS=bmc3 -F @formal_decision_seq@|testcex -a"
+    "-DPASS_REGEX=No output asserted in @formal_decision_seq@ frames\\."
+    "-DFAIL_REGEX=Output 0 of miter \"[^\"]*\" was asserted in frame [0-9]+\\..*Main AIG: The cex is correct\\.")
 set(reference "${build}/tests/formal/topo_decision_ref.v")
 set(miter "${SOURCE}/tests/formal/decision_miter.v")
-topo_script_run(${CMAKE_COMMAND} ${proof_args} -DEXPECT=pass "-DSOURCES=${generated}|${reference}|${miter}"
+set(top "${SOURCE}/tests/formal/decision_aiger_top.sv")
+topo_script_run(${CMAKE_COMMAND} ${proof_args} -DEXPECT=pass
+    "-DSOURCES=${generated}|${reference}|${miter}|${top}"
     -DLOG=${WORK}/proof_generated.log -P ${SOURCE}/tests/formal/run_proof.cmake)
-topo_script_run(${CMAKE_COMMAND} ${proof_args} -DEXPECT=fail "-DSOURCES=${committed}|${reference}|${miter}"
+topo_script_run(${CMAKE_COMMAND} ${proof_args} -DEXPECT=fail
+    "-DSOURCES=${committed}|${reference}|${miter}|${top}"
     -DLOG=${WORK}/proof_committed.log -P ${SOURCE}/tests/formal/run_proof.cmake)
 
 file(SHA256 "${committed}" committed_after)
