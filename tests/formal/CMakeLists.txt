@@ -352,7 +352,7 @@ endforeach()
 # as in CI): the longest first, so that the suite does not end with one proof running alone.
 # The figures are approximate run times in seconds on two cores, for the order only.
 foreach(test_cost formal_synth_netlist:40 formal_induct_fail_open_400mhz:20
-        formal_induct_latency_400mhz:12 formal_decision_equals_tables:12)
+        formal_induct_latency_400mhz:12)
   string(REPLACE ":" ";" test_cost "${test_cost}")
   list(GET test_cost 0 test_name)
   list(GET test_cost 1 seconds)

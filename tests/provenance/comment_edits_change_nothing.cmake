@@ -64,7 +64,9 @@ append(README.md "\nA line of prose added by tests/provenance.\n")
 append(${BOARD_TOP} "\n// A comment-only edit (tests/provenance).\n")
 
 # 2. The generated files equal the committed ones.
-topo_script_run(${CMAKE_COMMAND} -S "${copy}" -B "${build}" -DCMAKE_BUILD_TYPE=Debug)
+# Debug without debug information (-O0 alone): the generators compile about a fifth faster.
+topo_script_run(${CMAKE_COMMAND} -S "${copy}" -B "${build}" -DCMAKE_BUILD_TYPE=Debug
+    -DCMAKE_CXX_FLAGS_DEBUG=-O0)
 topo_script_run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_regs_generated)
 function(compare expect_same)
   foreach(file ${committed})

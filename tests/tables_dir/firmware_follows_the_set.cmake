@@ -3,7 +3,7 @@
 #
 # 1. An altered set: tables/ with one pair removed and one added in bin 19-49.
 # 2. A build of the project with -DTOPO_TABLES_DIR=<altered set>: only the generated core and
-#    the formal reference (a Debug build, to compile fast).
+#    the formal reference (a Debug build without debug information, to compile fast).
 # 3. The core generated there differs from the committed one; the decision proof passes on it
 #    and fails (a counterexample) on the committed core; rtl/ is unchanged.
 include("${CMAKE_CURRENT_LIST_DIR}/../../cmake/TopoScript.cmake")
@@ -29,8 +29,9 @@ foreach(edit "19-49     0 : 0, 1, 2=19-49     0 : 0, 1" "19-49     8 : 8=19-49  
 endforeach()
 file(WRITE "${set_dir}/selection.txt" "${selection}")
 
+# Debug without debug information (-O0 alone): the generators compile about a fifth faster.
 topo_script_run(${CMAKE_COMMAND} -S "${SOURCE}" -B "${build}" -DTOPO_TABLES_DIR=${set_dir}
-    -DCMAKE_BUILD_TYPE=Debug)
+    -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0)
 topo_script_run(${CMAKE_COMMAND} --build "${build}" --target topo_rtl_generated topo_formal_inputs)
 
 set(generated "${build}/rtl_generated/topo_veto_core_200mhz.v")
