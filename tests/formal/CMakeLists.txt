@@ -4,8 +4,9 @@
 # *_detects_*), so that it is known to be able to fail.
 
 find_program(YOSYS_BIN yosys REQUIRED)
-# ABC (Debian's yosys package) runs the latency and the veto / fail-open proofs on an AIGER file
-# of the checker: its bmc3 and pdr take seconds where Yosys's sat took minutes.
+# ABC (yosys-abc, in Debian's yosys package) runs the decision, latency, veto and fail-open
+# proofs on an AIGER file of their harness: its bmc3 and pdr take seconds where Yosys's sat took
+# up to minutes.
 find_program(YOSYS_ABC_BIN yosys-abc REQUIRED)
 
 set(formal_out "${CMAKE_CURRENT_BINARY_DIR}")
@@ -139,8 +140,8 @@ set(props_aiger_top "${CMAKE_CURRENT_SOURCE_DIR}/props_aiger_top.sv")
 # The proofs run by ABC (props_aiger_top.sv, decision_aiger_top.sv: one output, the bad state).
 # bmc3 -F N: every step of the first N from reset; pdr: every step (unbounded). A pass is ABC's
 # own line saying so (bmc3: all N frames done, none failing: a time or resource limit that
-# stopped it earlier names fewer frames); a failure is a counterexample from reset, which
-# testcex -a replays on the AIGER network.
+# stopped it earlier names fewer frames); a failure is a counterexample (from reset, or from the
+# arbitrary state of (a)), which testcex -a replays on the AIGER network.
 set(abc_bmc "bmc3 -F @formal_bounded_seq@|testcex -a")
 set(abc_bmc_pass "No output asserted in @formal_bounded_seq@ frames\\.")
 set(abc_pdr "pdr -T 900|testcex -a")
