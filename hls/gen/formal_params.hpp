@@ -1,7 +1,7 @@
 // The formal proofs' parameters at one clock (tests/formal), from the configuration: the
-// parameters of props_checker.sv and decision_miter.v and the depths of their `sat -seq`
-// proofs. `topo-rtlgen --formal-params DIR` writes them as DIR/formal_params_<f>mhz.cmake, which
-// tests/formal/run_proof.cmake includes when the proof runs. Nothing here is read back from
+// parameters of props_checker.sv and decision_miter.v and the depths of their bounded proofs
+// (ABC bmc3 -F). `topo-rtlgen --formal-params DIR` writes them as DIR/formal_params_<f>mhz.cmake,
+// which tests/formal/run_proof.cmake includes when the proof runs. Nothing here is read back from
 // generated text.
 #pragma once
 
@@ -61,7 +61,8 @@ std::string formal_params_cmake(const std::string& module) {
   // MAX_DELAY it is edge sample e = 2 (CORE_FRONT + MAX_DELAY) + 1, the later edge is
   // e + COINC, its window completes at step floor((e + COINC + WINDOW - 1) / 2) =
   // CORE_FRONT + MAX_DELAY + floor((COINC + WINDOW) / 2), the decision is on the outputs
-  // STAGES + 1 steps after that, and sat counts steps from 1.
+  // STAGES + 1 steps after that, and the depth counts steps from 1 (bmc3 -F N checks frames
+  // 0 to N - 1).
   constexpr int bounded_seq = core_front + max_delay + (coinc + window) / 2 + stages + 2;
 
   // The Az age proofs (az_age_checker.sv): the millisecond, the core's two counters of it and
@@ -69,9 +70,6 @@ std::string formal_params_cmake(const std::string& module) {
   constexpr std::int64_t cycles_per_ms = Cfg::cycles_per_age_unit;
   constexpr int stale_lag = Cfg::az_stale_lag_cycles;
   constexpr int az_age_steps = az_age_proof_steps<Cfg>();
-  // (c) unbounded: the induction's largest length, past the decision's control lag (the
-  // pipeline from the controls to the decision is checked by unrolling it, not by invariants).
-  constexpr int induct_steps = ctl_lag + 4;
 
   std::ostringstream s;
   s << "# The formal proofs' parameters for " << module << " (" << Cfg::clock_mhz
@@ -93,15 +91,14 @@ std::string formal_params_cmake(const std::string& module) {
   set("stages", stages, "STAGES (D): decision stages after the pairing register");
   set("table_stages", table_stages, "TABLE_STAGES (S): slow control presented -> table rows");
   set("ctl_lag", ctl_lag, "CTL_LAG = D + S");
-  set("decision_seq", decision_seq, "(a) sat -seq: CTL_LAG + 1");
-  set("decision_skip", decision_skip, "(a) sat -prove-skip: CTL_LAG");
+  set("decision_seq", decision_seq, "(a) ABC bmc3 -F: CTL_LAG + 1");
+  set("decision_skip", decision_skip, "(a) the step ok_o is checked at (decision_aiger_top CHECK_STEP): CTL_LAG");
   set("refresh_all", refresh_all, "(a) change_recent after a reset: table_stages - 3 ones");
   set("bounded_seq", bounded_seq,
-      "(c) sat -seq: CORE_FRONT + MAX_DELAY + (COINC + WINDOW) / 2 + D + 2");
+      "(c) ABC bmc3 -F: CORE_FRONT + MAX_DELAY + (COINC + WINDOW) / 2 + D + 2");
   set("cycles_per_ms", cycles_per_ms, "steps per millisecond of Az age");
   set("stale_lag", stale_lag, "steps from the Az age to az_stale");
   set("az_age_steps", az_age_steps, "Az age proofs: sat -tempinduct -maxsteps, STALE_LAG + 3");
-  set("induct_steps", induct_steps, "(c) unbounded: sat -tempinduct -maxsteps, CTL_LAG + 4");
   std::ostringstream checker, miter;
   checker << "\"chparam -set CORE_FRONT " << core_front << " -set WINDOW " << window
           << " -set COINC " << coinc << " -set HOLD " << hold << " -set MAX_DELAY " << max_delay
