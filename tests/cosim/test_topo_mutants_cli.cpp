@@ -104,6 +104,13 @@ TEST_F(TopoMutantsCli, ARomBitAndAResetValueAreKilled) {
   expect_killed_by("\treset_value\tveto_q\t", "");
 }
 
+// An OR of the selection rows that became an XOR differs only when two fired MAGIC-I cells
+// both accept the MAGIC-II cell: it survived every other check (the first of them, the OR of
+// rows 0 and 1), and the pairs of cells that share a row kill it.
+TEST_F(TopoMutantsCli, AnXorOfTheSelectionRowsIsKilledByTwoCellsSharingARow) {
+  expect_killed_by("\toperator\taccepted\t| -> ^", "row_pairs");
+}
+
 // The proof must not prove a mutant that is not equivalent: the veto line's reset value, which
 // the checks kill at the first step, tried by the proof alone. Its register's proof at any
 // reset value (a held free constant) comes first and must fail too: a proof that lost the

@@ -259,6 +259,7 @@ class CoreRun final : public CoreMutationRun {
     first_.push_back(part("controls", [this](CheckDriver& d, auto k) { controls_cases(d, k, false); }));
     first_.push_back(part("resets", [this](CheckDriver& d, auto k) { traffic_from_resets(d, k); }));
     first_.push_back(part("traffic", [this](CheckDriver& d, auto k) { traffic(d, k); }));
+    first_.push_back(part("row_pairs", [this](CheckDriver& d, auto k) { row_pairs(d, k); }));
   }
 
   // The reference's outputs on every check, recorded at the first run (not for --list).
@@ -420,6 +421,8 @@ class CoreRun final : public CoreMutationRun {
     if (controls_cases(driver, killed)) return;
     driver.part("row_overlaps");
     if (row_overlaps(driver, killed)) return;
+    driver.part("row_pairs");
+    if (row_pairs(driver, killed)) return;
     driver.part("traffic");
     if (traffic(driver, killed)) return;
     driver.part("traffic_from_resets");
@@ -621,6 +624,32 @@ class CoreRun final : public CoreMutationRun {
         driver.coincidence(c, two, Pattern().set(m2));
         if (killed()) return true;
       }
+    return false;
+  }
+
+  // Every two MAGIC-I cells fired together against one MAGIC-II cell that both their rows
+  // accept, in the first table where they share one: the only pair on which an OR of the rows
+  // that became an XOR (1 with 1 gives 0: a veto) shows, at the node joining the two rows, for
+  // any shape of the OR tree. With more cells fired, another row usually covers the cell
+  // (row_overlaps), and the scenarios' patterns rarely put two cells of one cluster on a row.
+  template <class Killed>
+  bool row_pairs(CheckDriver& driver, Killed killed) const {
+    std::vector<std::pair<RawInputs, const SelectionTable*>> settings;
+    for (std::size_t t = 0; t < tables_.az_bins.bins.size(); ++t)
+      settings.emplace_back(controls(bin_centre(tables_.az_bins.bins[t]), ModeCode::az_tables, true),
+                            &tables_.az_tables.at(t));
+    settings.emplace_back(controls(0, ModeCode::ring, true), &tables_.ring);
+    for (int a = 0; a < n_macrocells; ++a)
+      for (int b = a + 1; b < n_macrocells; ++b)
+        for (const auto& [c, table] : settings) {
+          int shared = -1;
+          for (int m2 = 0; m2 < n_macrocells && shared < 0; ++m2)
+            if (table->selected(a, m2) && table->selected(b, m2)) shared = m2;
+          if (shared < 0) continue;
+          driver.coincidence(c, Pattern().set(a).set(b), Pattern().set(shared));
+          if (killed()) return true;
+          break;
+        }
     return false;
   }
 
