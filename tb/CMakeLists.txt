@@ -84,9 +84,11 @@ topo_warnings(topo_core_mutation)
 add_executable(topo-mutants src/topo_mutants.cpp)
 target_link_libraries(topo-mutants PRIVATE topo_core_mutation topo_board_mutants Boost::program_options)
 find_program(YOSYS_BIN yosys REQUIRED)
+# ABC as Yosys ships it: its PDR proves a core survivor whose candidate induction is unresolved.
+find_program(YOSYS_ABC_BIN yosys-abc REQUIRED)
 # The Az age proofs run on the core's survivors as a check (tests/formal's checker and script).
 target_compile_definitions(topo-mutants PRIVATE TOPO_YOSYS="${YOSYS_BIN}"
-  TOPO_FORMAL_DIR="${CMAKE_SOURCE_DIR}/tests/formal")
+  TOPO_YOSYS_ABC="${YOSYS_ABC_BIN}" TOPO_FORMAL_DIR="${CMAKE_SOURCE_DIR}/tests/formal")
 topo_warnings(topo-mutants)
 topo_tool(topo-mutants)
 

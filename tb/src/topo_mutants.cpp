@@ -160,14 +160,19 @@ struct YosysRun {
 // kernel's RLIMIT_CPU, whole seconds; infinity: no limit) and measures the CPU time it took
 // (wait4). A budget of CPU seconds, not wall-clock ones, so that a proof's verdict does not
 // depend on what else runs on the machine.
+YosysRun run_limited(const std::string& exec, const fs::path& log, double cpu_limit);
 YosysRun run_yosys(const std::string& args, const fs::path& log, double cpu_limit) {
+  return run_limited(std::string(TOPO_YOSYS) + " -q -l '" + log.string() + "' " + args + " > /dev/null 2>&1",
+                     log, cpu_limit);
+}
+
+// Runs `exec` (a shell command line, which writes its log to `log`) as run_yosys runs Yosys.
+YosysRun run_limited(const std::string& exec, const fs::path& log, double cpu_limit) {
   const std::string limit =
       std::isfinite(cpu_limit)
           ? std::to_string(std::max(1L, static_cast<long>(std::ceil(cpu_limit))))
           : "unlimited";
-  const std::string command = "ulimit -c 0; ulimit -t " + limit + "; exec " +
-                              std::string(TOPO_YOSYS) + " -q -l '" + log.string() + "' " + args +
-                              " > /dev/null 2>&1";
+  const std::string command = "ulimit -c 0; ulimit -t " + limit + "; exec " + exec;
   fs::remove(log);
   const char* argv[] = {"/bin/sh", "-c", command.c_str(), nullptr};
   pid_t pid = 0;
@@ -365,6 +370,50 @@ Equivalence prove_miter(const std::string& miter_text, int steps, bool try_zero,
   return verdict(r);
 }
 
+// The miter's claim by ABC's PDR (yosys-abc, as the board's counter proof runs it), when the
+// candidate induction is unresolved: PDR finds the strengthening invariant itself (a reset
+// value that one stage passes on to registers that later loads overwrite, which the inductions
+// of up to `steps` steps do not reach). The miter prepared by prove_miter (`dir`/miter.il),
+// flattened, its one output differ_o, into an AIG whose registers all start at 0: the claim
+// from the iCE40's power-up (every register 0), with rst_i and every input free on every step
+// (a reset at any time). Within `cpu_limit` CPU seconds (ABC's own -T and the kernel's limit).
+Equivalence prove_by_pdr(const fs::path& dir, double cpu_limit) {
+  const fs::path prepared = dir / "miter.il", aiger = dir / "miter.aig", log = dir / "pdr_yosys.log",
+                 abc_log = dir / "pdr.log";
+  // No opt_dff (as in prove_miter). -zinit: every register starts at 0.
+  const YosysRun y = run_yosys(
+      "-p 'read_rtlil " + prepared.string() + "; hierarchy -top miter; flatten; "
+      "delete -port miter/same_* miter/converged_o miter/init_equal_o; opt_expr; opt_clean; "
+      "setundef -zero -init; async2sync; techmap; opt_expr; opt_clean; dffunmap; "
+      "abc -g AND -fast; opt_clean; select -assert-count 1 miter/o:*; "
+      "write_aiger -zinit " + aiger.string() + "'",
+      log, cpu_limit);
+  if (y.over_budget) return {false, "unresolved: ABC's PDR not run, the AIG's Yosys run over " +
+                                        std::to_string(static_cast<int>(cpu_limit)) + " s CPU"};
+  if (y.rc != 0 || !fs::exists(aiger))
+    return {false, "the PDR proof did not run (Yosys exit " + std::to_string(y.rc) + ", log " + log.string() + ")"};
+  const double left = std::max(1.0, cpu_limit - y.cpu);
+  const std::string seconds = std::to_string(static_cast<long>(std::ceil(left)));
+  // ABC's -T first; the kernel's limit a few seconds behind it.
+  const YosysRun abc = run_limited("'" + std::string(TOPO_YOSYS_ABC) + "' -c 'read_aiger " +
+                                       aiger.string() + "; pdr -T " + seconds + "' > '" +
+                                       abc_log.string() + "' 2>&1",
+                                   abc_log, left + 5);
+  const int rc = abc.rc;
+  const std::string& text = abc.text;
+  std::ostringstream used;
+  used << std::fixed << std::setprecision(1) << y.cpu + abc.cpu << " s CPU";
+  if (rc == 0 && text.find("Property proved.") != std::string::npos)
+    return {true, "proven by ABC's PDR on the miter (yosys-abc pdr, " + used.str() +
+                      "), from the iCE40's power-up (every register 0) with the reset and every "
+                      "input free: not shown for any power-up value"};
+  if (text.find("was asserted in frame") != std::string::npos)
+    return {false, "undetected: ABC's PDR finds a counterexample from the iCE40's power-up (log " +
+                       abc_log.string() + ")"};
+  return {false, "unresolved: ABC's PDR did not conclude within " + seconds + " s (" + used.str() +
+                     "; log " + abc_log.string() + ")"};
+}
+
 // The proofs of "any reset value" of a register, one per (clock, register) in a run, shared by
 // every reset-value survivor of that register: a thread that asks for one being proven waits
 // for it.
@@ -420,6 +469,14 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
   const fs::path dir = work / name;
   Equivalence e = prove_miter(run.miter_verilog(mutant.id), steps, mutant.kind != "reset_value",
                               dir, budget);
+  // Unresolved (not a counterexample): ABC's PDR on the same miter, with a budget of its own.
+  if (!e.equivalent && e.detail.rfind("unresolved", 0) == 0 && fs::exists(dir / "miter.il")) {
+    const Equivalence pdr = prove_by_pdr(dir, budget_s);
+    if (pdr.equivalent)
+      e = {true, pdr.detail + " (the candidate induction: " + e.detail + ")"};
+    else
+      e.detail += "; " + pdr.detail;
+  }
   if (e.equivalent)
     fs::remove_all(dir);
   else
@@ -780,7 +837,8 @@ Options parse(int argc, char** argv, bool& help) {
       ("equivalence-steps", po::value(&o.equivalence_steps)->default_value(o.equivalence_steps),
        "the equivalence proof's longest induction, steps (it tries one step first)")
       ("proof-budget", po::value(&o.proof_budget)->default_value(o.proof_budget, "60"),
-       "CPU seconds of Yosys per survivor of the core; a proof over it is unresolved")
+       "CPU seconds of Yosys per survivor of the core (and as many for ABC's PDR after an "
+       "unresolved induction); a proof over it is unresolved")
       ("id", po::value(&o.id), "run this one mutant (with --clock-mhz for the core) and print "
        "what killed it, or its proof")
       ("known-survivors", po::value(&o.known_survivors),

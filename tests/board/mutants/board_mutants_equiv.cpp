@@ -134,6 +134,39 @@ EquivResult prove_board_mutant_locally(int id) {
   }
   res.verdict = EquivResult::Verdict::unknown;
   res.detail = "the mutated cell alone differs from the unmutated one, or is not combinational";
+  // The cell with its combinational input cone (Yosys %cie*: every combinational cell that
+  // drives it, up to flip-flops, memories, submodules and the module's ports), the same miter:
+  // a difference of the cell that its own inputs can never show (a read multiplexer's data bit
+  // at an offset its index computation cannot reach) is proven harmless here, and the cone's
+  // inputs are still free, so the proof holds wherever the cone is.
+  const fs::path cone_script = work / "cone.ys", cone_log = work / "cone.log";
+  {
+    std::ofstream out(cone_script);
+    out << preamble << "submod -name local_cone " << module << "/" << cell << " %cie*\n"
+        << "select -assert-min 2 local_cone/c:*\n"
+        << "select -assert-none local_cone/t:$dff local_cone/t:$sdff local_cone/t:$adff "
+           "local_cone/t:$dffe local_cone/t:$sdffe local_cone/t:$mem*\n"
+        << "copy local_cone gate_cone\n"
+        << "mutate -ctrl local_sel 1 1 " << m[2].str() << " -module gate_cone -cell " << cell
+        << m[5].str() << "\n"
+        << "cd gate_cone\ndelete -port w:local_sel\nconnect -set local_sel 1'1\ncd\n"
+        << "miter -equiv -flatten -make_assert local_cone gate_cone cone_miter\n"
+        << "hierarchy -top cone_miter\n"
+        << "sat -verify -prove-asserts -show-ports cone_miter\n";
+  }
+  const std::string cone_cmd = "cd '" + std::string(TOPO_BOARD_MUTANTS_SOURCE_DIR) + "' && '" +
+                               TOPO_YOSYS_BIN + "' -q -l '" + cone_log.string() + "' '" +
+                               cone_script.string() + "' > /dev/null 2>&1";
+  if (std::system(cone_cmd.c_str()) == 0 &&
+      read_file(cone_log).find("SAT proof finished - no model found: SUCCESS!") != std::string::npos) {
+    res.verdict = EquivResult::Verdict::equivalent;
+    res.method = "cone";
+    res.log = cone_log.string();
+    res.detail = "the mutated cell " + cell + " of " + module + " with its combinational input cone "
+                 "equals the unmutated cone for every input";
+    return res;
+  }
+  res.detail += "; with its combinational input cone too";
   if (module.rfind("topo_veto_board_counter_w", 0) != 0) return res;
   // A counter's cell: the counter alone (a few dozen flip-flops), the unmutated module against
   // the mutated one (behind its own selector tied to 1), from the power-up state, every

@@ -96,8 +96,16 @@ file(WRITE "${list}" "${kept}")
 # The netlist's nets one bit each (splitnets; seg_d, which the runner may force, kept whole):
 # Yosys assigns a vector's bits from different cells, which Verilator takes for combinational
 # loops through the vector and re-evaluates until they settle, many times slower.
+# Every part-select read of a variable offset ($shiftx) becomes a right shift ($shr, the offset
+# unsigned): a read out of range gives 0 instead of x. Verilator would otherwise take the
+# offset's low bits only, so that a mutant that moves a read out of range (an undefined read
+# data word in Yosys's semantics, which synthesis may resolve to anything) would read the
+# unmutated word in the model and survive every check; a read in range is the same. (The
+# whole board's proof reads this netlist too: it takes such a read as 0, as the bench does.)
 file(WRITE "${OUT_DIR}/mutate.ys" "${read}proc\nopt_clean\n${renames}"
-  "script ${list}\nopt_clean\nsplitnets w:* w:seg_d %d\nopt_clean\n"
+  "script ${list}\nopt_clean\n"
+  "setparam -set B_SIGNED 0 t:$shiftx\nchtype -map $shiftx $shr t:$shiftx\n"
+  "splitnets w:* w:seg_d %d\nopt_clean\n"
   "rename topo_veto_board topo_veto_board_mutated\n"
   "write_verilog -noattr ${OUT_DIR}/board_mutants.v.tmp\n")
 topo_script_run(${CMAKE_COMMAND} -E chdir "${SOURCE_DIR}" "${YOSYS}" -q "${OUT_DIR}/mutate.ys")

@@ -66,6 +66,10 @@ TEST(BoardMutants, KnownMutantsAreKilled) {
       // L1_M2 (seen only with the 32-bit counters preloaded).
       {"topo_veto_board", "const0", "l1_m1_inc_q[0]", "ddr_edges"},
       {"topo_veto_board", "const0", "g_lo[4].idx_q[1]", "counters_wide"},
+      // A read offset moved out of range (bit 24 of MC_M2's 16 * idx): x in Yosys, which the
+      // model reads as 0 (gen_board_mutants.cmake), not as the in-range word Verilator's own
+      // part-select gives.
+      {"topo_veto_board", "inv", "$mul$board/topo_veto_board.v:339$1077.Y[24]", "ddr_edges"},
   };
   for (const Known& k : known) {
     const auto& list = bm::board_mutants();
@@ -170,6 +174,34 @@ TEST(BoardMutants, LocalProofProvesAMaskedMutantAndRejectsAKilledOne) {
   }
   if (tried == 0) GTEST_SKIP() << "the draw holds no cnot1 mutant of a product to prove";
   EXPECT_GT(proven, 0) << "none of the " << tried << " cnot1 mutants of a product proven locally";
+}
+
+// The local proof's second part, the mutated cell with its combinational input cone: a read
+// multiplexer's data bit that its group's index (16 * (4g + idx), idx two bits) can never
+// select, forced to 1, is proven (it survives every check, and the cell alone is refused: its
+// offset input is free there); the same mutant on a bit that its group does read, which the
+// register check kills, is not. Named by their records (the list changes with the board).
+TEST(BoardMutants, ConeProofProvesAnUnreachableReadBitAndRejectsAReadOne) {
+  const auto find = [](const std::string& signal) {
+    const auto& list = bm::board_mutants();
+    const auto it = std::find_if(list.begin(), list.end(), [&](const bm::BoardMutant& m) {
+      return m.module == "topo_veto_board" && m.kind == "const1" && m.signal == signal;
+    });
+    return it == list.end() ? 0 : it->id;
+  };
+  const int unread = find("$shiftx$board/topo_veto_board.v:0$1061.A[268]");
+  const int read = find("$shiftx$board/topo_veto_board.v:0$981.A[236]");
+  ASSERT_GT(unread, 0) << "not in the list any more: the list changed, pick others";
+  ASSERT_GT(read, 0) << "not in the list any more: the list changed, pick others";
+  const bm::EquivResult proven = bm::prove_board_mutant_locally(unread);
+  EXPECT_EQ(proven.verdict, bm::EquivResult::Verdict::equivalent) << unread << ": " << proven.detail
+                                                                  << ", " << proven.log;
+  EXPECT_EQ(proven.method, "cone");
+  EXPECT_FALSE(bm::run_board_mutant(unread).killed) << unread << " proven, yet killed";
+  EXPECT_TRUE(bm::run_board_mutant(read, "registers").killed) << read;
+  const bm::EquivResult refused = bm::prove_board_mutant_locally(read);
+  EXPECT_EQ(refused.verdict, bm::EquivResult::Verdict::unknown) << read << ": " << refused.detail
+                                                                << ", " << refused.log;
 }
 
 }  // namespace
