@@ -55,8 +55,10 @@ EquivResult prove_board_mutant_equivalent(int id, int depth = 0);
 
 // The local proof (seconds, no whole board): the mutated cell alone, cut out of its module
 // (Yosys submod) from the drawing's own netlist, equals the unmutated cell for every input.
-// Then the mutant is the board: equivalent (method "local"). Otherwise unknown: the whole
-// board's proof may still conclude.
+// Then the mutant is the board: equivalent (method "local"). Else the cell with its
+// combinational input cone, up to flip-flops, submodules and ports (method "cone"); a counter's
+// cell, the counter alone (method "module"). Otherwise unknown: the whole board's proof may
+// still conclude.
 EquivResult prove_board_mutant_locally(int id);
 
 const char* to_string(EquivResult::Verdict v);
