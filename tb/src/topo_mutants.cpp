@@ -312,15 +312,17 @@ Round prove_by_candidates(Candidates& c, int rounds, const std::string& power_up
 // The candidate proof's rounds after the first, at most: each costs up to a full induction.
 constexpr int max_candidate_rounds = 6;
 
-// The proof of one miter within `budget`: the miter read and prepared once (Yosys's RTLIL, which
-// each round reads in a fraction of the time), one round of the candidate induction; then,
-// once, the claim from the iCE40's power-up (every register 0), which the report names (not
-// for a reset value: with every candidate it fails at once, on the register itself); then the
-// rounds left. (A first induction of one step, dropping candidates on its failures, took
-// longer on the survivors measured: the candidates it drops are often ones a longer induction
-// needs, so the long one had to run as well.)
-Equivalence prove_miter(const std::string& miter_text, int steps, bool try_zero,
-                        const fs::path& dir, ProofBudget& budget) {
+// The verdict of a proof over its budget (`log`: the Yosys log of the step that ran over).
+Equivalence over_budget(const ProofBudget& budget, const fs::path& log) {
+  return {false, "unresolved: over the proof budget (" + budget.summary() + " of " +
+                     std::to_string(static_cast<int>(budget.limit)) + " s; Yosys log " +
+                     log.string() + ")"};
+}
+
+// The miter written to `dir` and read and prepared once into Yosys's RTLIL (dir/miter.il),
+// which the candidate induction's rounds and ABC's PDR read. A verdict only when that failed.
+std::optional<Equivalence> prepare_miter(const std::string& miter_text, const fs::path& dir,
+                                         ProofBudget& budget) {
   fs::create_directories(dir);
   std::ofstream(dir / "miter.v") << miter_text;
   const fs::path log = dir / "yosys.log", prepared = dir / "miter.il";
@@ -332,15 +334,25 @@ Equivalence prove_miter(const std::string& miter_text, int steps, bool try_zero,
                                          "write_rtlil " + prepared.string() + "'",
                                      log, budget.left());
   budget.used += prepare.cpu;
-  auto over = [&] {
-    return Equivalence{false, "unresolved: over the proof budget (" + budget.summary() + " of " +
-                                  std::to_string(static_cast<int>(budget.limit)) +
-                                  " s; Yosys log " + log.string() + ")"};
-  };
-  if (prepare.over_budget) return over();
+  if (prepare.over_budget) return over_budget(budget, log);
   if (prepare.rc != 0 || !fs::exists(prepared))
-    return {false, "the proof did not run (Yosys exit " + std::to_string(prepare.rc) + " reading the "
-                   "miter, log " + log.string() + ")"};
+    return Equivalence{false, "the proof did not run (Yosys exit " + std::to_string(prepare.rc) +
+                                  " reading the miter, log " + log.string() + ")"};
+  return std::nullopt;
+}
+
+// The proof of one miter within `budget`: the miter read and prepared once (Yosys's RTLIL, which
+// each round reads in a fraction of the time), one round of the candidate induction; then,
+// once, the claim from the iCE40's power-up (every register 0), which the report names (not
+// for a reset value: with every candidate it fails at once, on the register itself); then the
+// rounds left. (A first induction of one step, dropping candidates on its failures, took
+// longer on the survivors measured: the candidates it drops are often ones a longer induction
+// needs, so the long one had to run as well.)
+Equivalence prove_miter(const std::string& miter_text, int steps, bool try_zero,
+                        const fs::path& dir, ProofBudget& budget) {
+  if (const std::optional<Equivalence> failed = prepare_miter(miter_text, dir, budget)) return *failed;
+  const fs::path log = dir / "yosys.log", prepared = dir / "miter.il";
+  auto over = [&] { return over_budget(budget, log); };
   const std::string read = "read_rtlil " + prepared.string() + "; ";
   // Every register at any value at power-up, the same in both copies (init_equal_o).
   const std::string any = "-set-at 1 init_equal_o 1", zero = "-set-init-zero";
@@ -408,7 +420,7 @@ Equivalence prove_by_pdr(const fs::path& dir, double cpu_limit) {
                       "), from the iCE40's power-up (every register 0) with the reset and every "
                       "input free: not shown for any power-up value"};
   if (text.find("was asserted in frame") != std::string::npos)
-    return {false, "undetected: ABC's PDR finds a counterexample from the iCE40's power-up (log " +
+    return {false, "counterexample from the iCE40's power-up, by ABC's PDR (log " +
                        abc_log.string() + ")"};
   return {false, "unresolved: ABC's PDR did not conclude within " + seconds + " s (" + used.str() +
                      "; log " + abc_log.string() + ")"};
@@ -452,6 +464,7 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
   const std::string name = "core_" + std::to_string(run.clock_mhz()) + "_" + std::to_string(mutant.id);
   ProofBudget budget{budget_s};
   std::string any_detail;
+  Equivalence any_reset_verdict{false, ""};
   if (mutant.kind == "reset_value") {
     const Equivalence any = any_reset.get(
         std::to_string(run.clock_mhz()) + " " + mutant.signal, [&] {
@@ -465,12 +478,30 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
       return {true, "every reset value of " + mutant.signal + " (a free constant in the mutant's "
                     "copy, one proof per register and clock): " + any.detail};
     any_detail = "; at any reset value of " + mutant.signal + ": " + any.detail;
+    any_reset_verdict = any;
   }
   const fs::path dir = work / name;
+  const auto unresolved = [](const Equivalence& v) { return v.detail.rfind("unresolved", 0) == 0; };
+  // A reset value whose register's proof at any value did not conclude: the candidate
+  // induction of the one value gets stuck on the same registers, so ABC's PDR on its miter
+  // first (with a budget of its own), and the induction only when PDR does not conclude.
+  bool pdr_tried = false;
+  if (mutant.kind == "reset_value" && unresolved(any_reset_verdict)) {
+    ProofBudget prepare{budget_s};
+    if (!prepare_miter(run.miter_verilog(mutant.id), dir, prepare)) {
+      const Equivalence pdr = prove_by_pdr(dir, budget_s);
+      pdr_tried = true;
+      if (pdr.equivalent || !unresolved(pdr)) {
+        if (pdr.equivalent) fs::remove_all(dir);
+        return {pdr.equivalent, pdr.detail + any_detail};
+      }
+      any_detail = "; " + pdr.detail + any_detail;
+    }
+  }
   Equivalence e = prove_miter(run.miter_verilog(mutant.id), steps, mutant.kind != "reset_value",
                               dir, budget);
   // Unresolved (not a counterexample): ABC's PDR on the same miter, with a budget of its own.
-  if (!e.equivalent && e.detail.rfind("unresolved", 0) == 0 && fs::exists(dir / "miter.il")) {
+  if (!pdr_tried && !e.equivalent && unresolved(e) && fs::exists(dir / "miter.il")) {
     const Equivalence pdr = prove_by_pdr(dir, budget_s);
     if (pdr.equivalent)
       e = {true, pdr.detail + " (the candidate induction: " + e.detail + ")"};

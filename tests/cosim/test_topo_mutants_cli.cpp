@@ -129,6 +129,21 @@ TEST_F(TopoMutantsCli, TheProofDoesNotProveAKilledMutant) {
   expect_usage_error("--module core --clock-mhz 200 --prove-only", "--prove-only proves the mutant of --id");
 }
 
+// With a budget too small for the register's proof at any reset value (1 s of the 2; here it
+// needs about 2.5 s of CPU), a reset value goes to ABC's PDR first (prove_core): PDR must not
+// prove a mutant the checks kill either, and finds its counterexample from the power-up. (On a
+// machine fast enough to finish the register's proof within 1 s, that proof's counterexample
+// from reset ends it instead; the verdict must be the same.)
+TEST_F(TopoMutantsCli, ThePdrProofDoesNotProveAKilledResetValue) {
+  const int id = first_id("\treset_value\tveto_q\t");
+  ASSERT_GT(id, 0);
+  const ToolRun r = run("--module core --clock-mhz 200 --id " + std::to_string(id) +
+                        " --prove-only --quiet --proof-budget 2");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("undetected: counterexample from"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("equivalent: "), std::string::npos) << r.out;
+}
+
 TEST_F(TopoMutantsCli, AListedSurvivorThatIsKilledFailsTheRun) {
   const int id = first_id("\tnamed\thit_gate\t");
   ASSERT_GT(id, 0);
