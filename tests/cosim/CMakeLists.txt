@@ -38,6 +38,40 @@ target_link_libraries(test_rtl_corrupted PRIVATE corrupt_rom_model topo_rtl_mode
 topo_warnings(test_rtl_corrupted)
 gtest_discover_tests(test_rtl_corrupted DISCOVERY_TIMEOUT 60)
 
+# The Az age's high bits and saturation, loaded through Verilator's root (milliseconds): the
+# cores of every clock (topo_rtl_models, listed in a generated header), and two broken copies
+# of the 200 MHz core it must fail on, written and Verilated at build time as rom_bit above:
+# age_high_stuck (the high byte of the age compare never above the limit's) and
+# age_no_saturate (the age wraps to 0 after 65,535 ms).
+set(TOPO_AGE_BACKDOOR_INCLUDES "")
+set(TOPO_AGE_BACKDOOR_CORES "")
+foreach(mhz ${TOPO_SUPPORTED_CLOCKS_MHZ})
+  set(v Vtopo_veto_core_${mhz}mhz)
+  string(APPEND TOPO_AGE_BACKDOOR_INCLUDES "#include \"${v}.h\"\n#include \"${v}___024root.h\"\n")
+  string(APPEND TOPO_AGE_BACKDOOR_CORES " X(${mhz}, ${v}, topo_veto_core_${mhz}mhz)")
+endforeach()
+set(age_backdoor_generated "${CMAKE_CURRENT_BINARY_DIR}/age_backdoor_generated")
+configure_file(az_age_backdoor_models.hpp.in "${age_backdoor_generated}/az_age_backdoor_models.hpp"
+  @ONLY)
+add_executable(test_az_age_backdoor test_az_age_backdoor.cpp)
+target_include_directories(test_az_age_backdoor PRIVATE "${age_backdoor_generated}")
+target_link_libraries(test_az_age_backdoor PRIVATE topo_rtl_models GTest::gtest_main)
+foreach(mutant age_high_stuck age_no_saturate)
+  set(mutant_dir "${CMAKE_CURRENT_BINARY_DIR}/mutant_${mutant}")
+  add_custom_command(
+    OUTPUT "${mutant_dir}/topo_veto_core_200mhz.v"
+    COMMAND ${CMAKE_COMMAND} -E make_directory "${mutant_dir}"
+    COMMAND topo-rtlgen --out-dir "${mutant_dir}" --mutate ${mutant} --clock 200
+    DEPENDS topo-rtlgen ${TOPO_RTL_INPUTS}
+    COMMENT "Writing a broken copy of the 200 MHz core (mutant ${mutant}) for test_az_age_backdoor"
+    VERBATIM)
+  topo_verilate_library(${mutant}_model PREFIX V${mutant} TOP topo_veto_core_200mhz
+    SOURCES "${mutant_dir}/topo_veto_core_200mhz.v")
+  target_link_libraries(test_az_age_backdoor PRIVATE ${mutant}_model)
+endforeach()
+topo_warnings(test_az_age_backdoor)
+gtest_discover_tests(test_az_age_backdoor DISCOVERY_TIMEOUT 60)
+
 topo_cosim_test(test_topo_cosim_cli)
 target_compile_definitions(test_topo_cosim_cli PRIVATE TOPO_COSIM_BIN="$<TARGET_FILE:topo-cosim>")
 target_link_libraries(test_topo_cosim_cli PRIVATE topo_test_run_tool)
