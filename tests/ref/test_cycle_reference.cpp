@@ -703,6 +703,30 @@ TEST_P(CycleReferenceAzAge, AResetRestartsTheAgeAndItsTick) {
   EXPECT_EQ(az_stale_steps(out), expected);
 }
 
+TEST_P(CycleReferenceAzAge, TheAgeSaturatesAtItsMaximumUntilAWrite) {
+  // A one-step "millisecond": a tick at every step from step 0, so the age is n + 1 after step
+  // n up to its 16-bit maximum, 65,535 after step 65,534, where it stays (the saturation that
+  // 65.5 s of real time would take). The limit 65,535 is reached there: the flag after step
+  // 65,534 + lag. The Az written at step W (in force at W + 1): the age is 0 after W + 1, 1
+  // after W + 2; the flag low after W + 1 + lag.
+  constexpr int age_max = 0xffff;
+  const int write_at = age_max + 20;
+  Script s(write_at + 10);
+  s.from(0, [](RawInputs& in) { in.az_timeout_ms = age_max; });
+  s.at(write_at, [](RawInputs& in) { in.az_strobe = true; });
+  CycleTiming t = timing();
+  t.cycles_per_age_unit = 1;
+  const auto out = run_reference(s, t);
+  int wrong = 0;
+  for (int n = 0; n <= write_at; ++n)
+    if (out[static_cast<std::size_t>(n)].az_age != std::min(n + 1, age_max) && ++wrong < 5)
+      ADD_FAILURE() << "az_age " << out[static_cast<std::size_t>(n)].az_age << " after step " << n;
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(out[write_at + 1].az_age, 0);
+  EXPECT_EQ(out[write_at + 2].az_age, 1);
+  EXPECT_EQ(az_stale_steps(out), range(age_max - 1 + lag, write_at + lag));
+}
+
 TEST_P(CycleReferenceAzAge, StaleAtThePairingStepFailsOpen) {
   // The vetoed (0,9) pair forms at 14 and is decided with az_stale shown after step 14. The
   // limit 1 presented from step 11 raises the flag after 14 (the age is 3 after step 11): the
