@@ -1,6 +1,7 @@
 // topo-filter and topo-sim run as a user would: exit codes, outputs, no half-written files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -221,6 +222,36 @@ TEST(TopoFilter, EveryBadOptionIsAUsageError) {
   };
   for (const BadCommand& c : bad) expect_usage_error(c);
   fs::remove_all(fs::path(in).parent_path());
+}
+
+// A malformed table set (--tables): exit 1 (bad data, not a bad command line), one line naming
+// the file and the line, and no output written; the same through each tool that reads tables.
+TEST(ChainTools, AMalformedTableSetExitsOneNamingFileAndLine) {
+  const fs::path d = temp_dir();
+  const fs::path set = d / "set";
+  fs::create_directories(set);
+  const topo::TableFiles project = topo::TableFiles::project_defaults();
+  fs::copy_file(project.geometry, set / "geometry.txt");
+  fs::copy_file(project.selection, set / "selection.txt");
+  std::ifstream bins(project.az_bins);
+  std::string text(std::istreambuf_iterator<char>(bins), {});
+  const int bad_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+  write(set / "az_bins.txt", text + "19 49 extra\n");
+  write(d / "in.txt", "e1 10 0 0\n");
+  const std::string where = (set / "az_bins.txt").string() + ":" + std::to_string(bad_line) + ":";
+  const std::string tables = " --tables " + set.string();
+  const std::string out = (d / "out.txt").string();
+  for (const std::string& command :
+       {filter + " " + (d / "in.txt").string() + tables + " --out " + out,
+        sim + tables + " --duration 0.01 -q --json " + out}) {
+    const Outcome r = run(command);
+    EXPECT_EQ(r.status, 1) << command << "\n" << r.out;
+    EXPECT_NE(r.out.find("--stderr--\ntopo-"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(where), std::string::npos) << command << "\n" << r.out;
+    EXPECT_EQ(r.out.find("see --help"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(out)) << command;
+  }
+  fs::remove_all(d);
 }
 
 // The checks do not reject what is meant: zero L1 rates with showers, the largest seed, an
