@@ -67,11 +67,37 @@ step("gcovr" ${GCOVR} --root "${SOURCE_DIR}" --gcov-executable ${GCOV} -j 2
 # and the tests that include tb/'s headers among them. Measured over the objects of sim/'s
 # libraries and tools (whatever test runs them) and of sim/'s own unit tests (tests/*.cpp,
 # which link nothing of tb/ or hls/), a line's branches are those of sim/'s code.
+# From gcov's own JSON (one file per object), not gcovr's: a header's function is compiled
+# into each tool that uses it, and where a block of it did not run in a tool gcov's text output
+# prints its arcs as "never executed" without telling the exception arcs ("throw") from the
+# branches, which gcovr 5.2 then counts as branches and merges by position with the other
+# tools' lists (a tool that never took an error path of the header added its exception arcs as
+# missed branches). The JSON flags every arc, run or not; topo-coverage-summary leaves the
+# exception arcs out, as --exclude-throw-branches does for the rest.
 string(REPLACE "|" ";" own_dirs "${SIM_INCLUDE_OBJECT_DIRS}")
-step("gcovr (sim/include over sim/'s own objects)" ${GCOVR} --root "${SOURCE_DIR}"
-  --gcov-executable ${GCOV} -j 2 --filter "${source_re}/sim/include/"
-  --exclude-throw-branches --exclude-unreachable-branches
-  --json-summary "${COVERAGE_DIR}/gcovr_sim_include.json" --json-summary-pretty ${own_dirs})
+set(gcov_json_dir "${COVERAGE_DIR}/gcov_json_sim_include")
+file(REMOVE_RECURSE "${gcov_json_dir}")
+file(MAKE_DIRECTORY "${gcov_json_dir}")
+set(n_own 0)
+foreach(d ${own_dirs})
+  file(GLOB_RECURSE own_gcda "${d}/*.gcda")
+  foreach(g ${own_gcda})
+    math(EXPR n_own "${n_own} + 1")
+    get_filename_component(obj_dir "${g}" DIRECTORY)
+    execute_process(COMMAND ${GCOV} --json-format --stdout --branch-probabilities
+        --object-directory "${obj_dir}" "${g}"
+      WORKING_DIRECTORY "${gcov_json_dir}" OUTPUT_FILE "${gcov_json_dir}/${n_own}.json"
+      ERROR_VARIABLE gcov_err RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "coverage-report: gcov --json-format ${g} failed (exit ${rc}): ${gcov_err}")
+    endif()
+  endforeach()
+endforeach()
+if(n_own EQUAL 0)
+  message(FATAL_ERROR "coverage-report: no gcov data (*.gcda) of sim/'s own objects in "
+    "${SIM_INCLUDE_OBJECT_DIRS}: run ctest first")
+endif()
+message(STATUS "coverage-report: sim/include over ${n_own} of sim/'s own objects")
 string(REPLACE "|" ";" flop_files "${FLOP_FILES}")
 set(flop_args "")
 foreach(f ${flop_files})
@@ -85,7 +111,7 @@ endforeach()
 step("topo-coverage-summary (the goals: see its messages above)" ${SUMMARY_TOOL}
   --raw-dir "${RAW_DIR}" --source-dir "${SOURCE_DIR}" ${flop_args} --waivers "${WAIVERS}"
   --gcovr-json "${COVERAGE_DIR}/gcovr_summary.json"
-  --folder-gcovr-json "sim/include=${COVERAGE_DIR}/gcovr_sim_include.json" ${goal_args}
+  --folder-gcov-json "sim/include=${gcov_json_dir}" ${goal_args}
   --branch-goal-pct ${BRANCH_GOAL_PCT}
   --json "${COVERAGE_DIR}/summary.json" --misses "${COVERAGE_DIR}/toggle_misses.txt")
 message(STATUS "coverage-report: ${COVERAGE_DIR}/index.html, ${COVERAGE_DIR}/summary.json")

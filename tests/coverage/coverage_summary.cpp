@@ -16,8 +16,9 @@
 //
 // C++: gcovr's --json-summary (--gcovr-json), lines and branches summed per folder (the first two
 // parts of the path below the source folder, or the first for a file directly in it), a folder
-// of --folder-gcovr-json from its own summary (sim/include over sim/'s own objects); fails when
-// a folder of --branch-goal is below --branch-goal-pct.
+// of --folder-gcov-json from gcov's own JSON of the objects it is measured over (sim/include over
+// sim/'s own objects; a line's arcs merged over the objects, the exception arcs left out);
+// fails when a folder of --branch-goal is below --branch-goal-pct.
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
@@ -125,7 +126,7 @@ std::vector<Waiver> read_waivers(const std::string& path) {
 
 struct Options {
   std::string raw_dir, source_dir, waivers, gcovr_json, json, misses;
-  std::vector<std::string> flop_files, branch_goal, folder_gcovr_json;
+  std::vector<std::string> flop_files, branch_goal, folder_gcov_json;
   double branch_goal_pct = 95.0;
 };
 
@@ -255,26 +256,75 @@ int run(const Options& o) {
     return folders;
   };
   std::map<std::string, Sums> folders = sums_per_folder(g);
-  // A folder measured over other objects (--folder-gcovr-json FOLDER=FILE): its figures from
-  // that summary.
-  for (const std::string& spec : o.folder_gcovr_json) {
+  // A folder measured over other objects (--folder-gcov-json FOLDER=DIR): its figures from
+  // gcov's JSON intermediate format of each object (gcov --json-format --stdout, one *.json per
+  // object in DIR). A header's line is compiled into each object that includes it; its arcs are
+  // merged over the objects by position (the same source, the same arcs), an arc counting as
+  // taken when any object took it. Arcs that gcov flags "throw" (the exception edges of calls)
+  // are left out, as gcovr's --exclude-throw-branches does: gcov's JSON flags them whether or
+  // not their block ran, its text output (gcovr's input) only where it ran.
+  for (const std::string& spec : o.folder_gcov_json) {
     const std::size_t eq = spec.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
-      throw Failure("--folder-gcovr-json " + spec + ": expected FOLDER=FILE");
-    const std::string folder = spec.substr(0, eq), path = spec.substr(eq + 1);
-    std::ifstream fin(path);
-    if (!fin) throw Failure(path + ": cannot read gcovr's summary (--folder-gcovr-json)");
-    nlohmann::json fg;
-    try {
-      fin >> fg;
-    } catch (const nlohmann::json::exception& e) {
-      throw Failure(path + ": " + e.what());
+      throw Failure("--folder-gcov-json " + spec + ": expected FOLDER=DIR");
+    const std::string folder = spec.substr(0, eq), dir = spec.substr(eq + 1);
+    if (!fs::is_directory(dir))
+      throw Failure("--folder-gcov-json " + spec + ": " + dir + " is no folder");
+    struct Line {
+      std::uint64_t count = 0;
+      std::vector<bool> taken;  // the arcs that are no exception edges, in gcov's order
+    };
+    std::map<std::pair<std::string, std::uint64_t>, Line> lines;
+    const fs::path source = fs::weakly_canonical(o.source_dir);
+    int objects = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().extension() != ".json") continue;
+      std::ifstream in(entry.path());
+      std::string text;
+      for (int n = 1; std::getline(in, text); ++n) {
+        if (trim(text).empty()) continue;
+        nlohmann::json doc;
+        try {
+          doc = nlohmann::json::parse(text);
+          ++objects;
+          const fs::path cwd = doc.value("current_working_directory", std::string());
+          for (const auto& file : doc.at("files")) {
+            fs::path path = file.at("file").get<std::string>();
+            if (path.is_relative()) path = cwd / path;
+            const fs::path rel = path.lexically_normal().lexically_relative(source);
+            if (rel.empty() || *rel.begin() == "..") continue;
+            const std::string name = rel.generic_string();
+            if (name.rfind(folder + "/", 0) != 0) continue;
+            for (const auto& l : file.at("lines")) {
+              Line& line = lines[{name, l.at("line_number").get<std::uint64_t>()}];
+              line.count += l.at("count").get<std::uint64_t>();
+              std::size_t i = 0;
+              for (const auto& b : l.value("branches", nlohmann::json::array())) {
+                if (b.at("throw").get<bool>()) continue;
+                if (line.taken.size() <= i) line.taken.resize(i + 1, false);
+                if (b.at("count").get<std::uint64_t>() > 0) line.taken[i] = true;
+                ++i;
+              }
+            }
+          }
+        } catch (const nlohmann::json::exception& e) {
+          throw Failure(entry.path().string() + ":" + std::to_string(n) +
+                        ": not gcov's JSON (--folder-gcov-json): " + e.what());
+        }
+      }
     }
-    const std::map<std::string, Sums> own = sums_per_folder(fg);
-    const auto it = own.find(folder);
-    if (it == own.end())
-      throw Failure("--folder-gcovr-json " + spec + ": no file of " + folder + " in " + path);
-    folders[folder] = it->second;
+    if (lines.empty())
+      throw Failure("--folder-gcov-json " + spec + ": no line of " + folder + " in " +
+                    std::to_string(objects) + " objects' gcov data");
+    Sums s;
+    for (const auto& [key, line] : lines) {
+      ++s.lines;
+      s.lines_hit += line.count > 0;
+      s.branches += line.taken.size();
+      s.branches_hit += static_cast<std::uint64_t>(
+          std::count(line.taken.begin(), line.taken.end(), true));
+    }
+    folders[folder] = s;
   }
   nlohmann::ordered_json cpp = nlohmann::ordered_json::object();
   for (const auto& [folder, s] : folders) {
@@ -327,8 +377,9 @@ int main(int argc, char** argv) {
       "branch-goal", po::value(&o.branch_goal), "a folder held to --branch-goal-pct (repeatable)")(
       "branch-goal-pct", po::value(&o.branch_goal_pct)->default_value(95.0),
       "the least branch coverage of a --branch-goal folder, %")(
-      "folder-gcovr-json", po::value(&o.folder_gcovr_json),
-      "FOLDER=FILE: that folder's figures from this gcovr summary instead (repeatable)")(
+      "folder-gcov-json", po::value(&o.folder_gcov_json),
+      "FOLDER=DIR: that folder's figures from the gcov --json-format files in DIR instead "
+      "(repeatable)")(
       "json", po::value(&o.json)->required(), "the summary.json to write")(
       "misses", po::value(&o.misses), "also write the missed toggle points to this file");
   po::variables_map vm;
