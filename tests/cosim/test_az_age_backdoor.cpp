@@ -6,9 +6,10 @@
 // the carry at the next millisecond tick; then 65,534 and two ticks into saturation; an Az
 // write clears the age each time. The core's millisecond counter is moved to the last wrap of
 // its millisecond the same way, so that the tick comes within 2^ms_cycle_count_bits steps
-// instead of a millisecond. At every step the core's outputs must equal a model of step 10:
-// the age counts one per tick, saturates at 65,535 and is 0 after a write; az_stale is
-// "limit != 0 and age >= limit" once its lag has passed. Every limit at a bit's boundary is
+// instead of a millisecond. The core's outputs must equal a model of step 10 after each load,
+// tick and write (once the write strobe's register and az_stale's lag have passed) and at every
+// step while the age waits for its tick: the age counts one per tick, saturates at 65,535 and
+// is 0 after a write; az_stale is "limit != 0 and age >= limit". Every limit at a bit's boundary is
 // tried, so a wrong compare of any chunk or byte of the age, or a wrong saturation, fails.
 //
 // The coverage build counts toggles (tests/coverage): Verilator 5 counts every change of a bit
