@@ -28,9 +28,10 @@ string(REPLACE ";" "|" flop_files "${flop_files}")
 # The issue's goal: at least 95% branch coverage of the golden reference and the specification.
 set(TOPO_COVERAGE_BRANCH_GOAL_PCT 95)
 set(branch_goals "sim/ref|sim/src|sim/include")
-# The objects sim/include is measured over (coverage_report.cmake): sim/'s libraries and tools,
-# and sim/'s own unit tests (tests/*.cpp: topo_test() in tests/CMakeLists.txt).
-set(sim_include_object_dirs "${CMAKE_BINARY_DIR}/sim|${CMAKE_BINARY_DIR}/tests/CMakeFiles")
+# The objects the goal folders (sim/ref, sim/src, sim/include) are measured over
+# (coverage_report.cmake): sim/'s libraries and tools, and sim/'s own unit tests (tests/*.cpp:
+# topo_test() in tests/CMakeLists.txt).
+set(sim_own_object_dirs "${CMAKE_BINARY_DIR}/sim|${CMAKE_BINARY_DIR}/tests/CMakeFiles")
 add_custom_target(coverage-report
   COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBINARY_DIR=${CMAKE_BINARY_DIR}
@@ -39,7 +40,7 @@ add_custom_target(coverage-report
     -DVERILATOR_COVERAGE=${VERILATOR_COVERAGE_BIN}
     -DSUMMARY_TOOL=$<TARGET_FILE:topo-coverage-summary> -DWAIVERS=${TOPO_TOGGLE_WAIVERS}
     "-DFLOP_FILES=${flop_files}" "-DBRANCH_GOALS=${branch_goals}"
-    "-DSIM_INCLUDE_OBJECT_DIRS=${sim_include_object_dirs}"
+    "-DSIM_OWN_OBJECT_DIRS=${sim_own_object_dirs}"
     -DBRANCH_GOAL_PCT=${TOPO_COVERAGE_BRANCH_GOAL_PCT}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/coverage_report.cmake
   DEPENDS topo-coverage-summary

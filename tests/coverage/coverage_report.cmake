@@ -61,12 +61,13 @@ step("gcovr" ${GCOVR} --root "${SOURCE_DIR}" --gcov-executable ${GCOV} -j 2
   --exclude-throw-branches --exclude-unreachable-branches
   --json-summary "${COVERAGE_DIR}/gcovr_summary.json" --json-summary-pretty
   "${BINARY_DIR}")
-# sim/include over sim/'s own objects only: its headers are compiled into every translation unit
-# that includes them, and the port list (topo/board_interface.def) is an X-macro list whose
-# lines carry the branches of every function that expands it, tb/'s lockstep and bench code
-# and the tests that include tb/'s headers among them. Measured over the objects of sim/'s
-# libraries and tools (whatever test runs them) and of sim/'s own unit tests (tests/*.cpp,
-# which link nothing of tb/ or hls/), a line's branches are those of sim/'s code.
+# The goal folders (sim/ref, sim/src, sim/include) over sim/'s own objects only. Their headers
+# are compiled into every translation unit that includes them, and the port list
+# (topo/board_interface.def) is an X-macro list whose lines carry the branches of every function
+# that expands it (topo/board_io.hpp's records among them), tb/'s lockstep and bench code and the
+# tests that include tb/'s headers too. Measured over the objects of sim/'s libraries and tools
+# (whatever test runs them: a library's counts are its objects') and of sim/'s own unit tests
+# (tests/*.cpp, which link nothing of tb/ or hls/), a line's branches are those of sim/'s code.
 # From gcov's own JSON (one file per object), not gcovr's: a header's function is compiled
 # into each tool that uses it, and where a block of it did not run in a tool gcov's text output
 # prints its arcs as "never executed" without telling the exception arcs ("throw") from the
@@ -74,8 +75,8 @@ step("gcovr" ${GCOVR} --root "${SOURCE_DIR}" --gcov-executable ${GCOV} -j 2
 # tools' lists (a tool that never took an error path of the header added its exception arcs as
 # missed branches). The JSON flags every arc, run or not; topo-coverage-summary leaves the
 # exception arcs out, as --exclude-throw-branches does for the rest.
-string(REPLACE "|" ";" own_dirs "${SIM_INCLUDE_OBJECT_DIRS}")
-set(gcov_json_dir "${COVERAGE_DIR}/gcov_json_sim_include")
+string(REPLACE "|" ";" own_dirs "${SIM_OWN_OBJECT_DIRS}")
+set(gcov_json_dir "${COVERAGE_DIR}/gcov_json_sim_own")
 file(REMOVE_RECURSE "${gcov_json_dir}")
 file(MAKE_DIRECTORY "${gcov_json_dir}")
 set(n_own 0)
@@ -95,9 +96,9 @@ foreach(d ${own_dirs})
 endforeach()
 if(n_own EQUAL 0)
   message(FATAL_ERROR "coverage-report: no gcov data (*.gcda) of sim/'s own objects in "
-    "${SIM_INCLUDE_OBJECT_DIRS}: run ctest first")
+    "${SIM_OWN_OBJECT_DIRS}: run ctest first")
 endif()
-message(STATUS "coverage-report: sim/include over ${n_own} of sim/'s own objects")
+message(STATUS "coverage-report: the goal folders over ${n_own} of sim/'s own objects")
 string(REPLACE "|" ";" flop_files "${FLOP_FILES}")
 set(flop_args "")
 foreach(f ${flop_files})
@@ -106,12 +107,12 @@ endforeach()
 string(REPLACE "|" ";" goals "${BRANCH_GOALS}")
 set(goal_args "")
 foreach(g ${goals})
-  list(APPEND goal_args --branch-goal "${g}")
+  list(APPEND goal_args --branch-goal "${g}" --folder-gcov-json "${g}=${gcov_json_dir}")
 endforeach()
 step("topo-coverage-summary (the goals: see its messages above)" ${SUMMARY_TOOL}
   --raw-dir "${RAW_DIR}" --source-dir "${SOURCE_DIR}" ${flop_args} --waivers "${WAIVERS}"
   --gcovr-json "${COVERAGE_DIR}/gcovr_summary.json"
-  --folder-gcov-json "sim/include=${gcov_json_dir}" ${goal_args}
+  ${goal_args}
   --branch-goal-pct ${BRANCH_GOAL_PCT}
   --json "${COVERAGE_DIR}/summary.json" --misses "${COVERAGE_DIR}/toggle_misses.txt")
 message(STATUS "coverage-report: ${COVERAGE_DIR}/index.html, ${COVERAGE_DIR}/summary.json")
