@@ -923,11 +923,17 @@ TEST(BoardCounters, CountersPast2To19AndIntoSaturationThroughTheBus) {
   EXPECT_EQ(seen_zero, 0xffffffffu);
   expect_counters(b, "past 2^19");
 
-  // Bits 20..31 and the saturation at 2^32 - 1 through the bus: the three counters' segments
+  // Bits 20..31 and the saturation at 2^32 - 1 through the bus: the three counters' segments,
+  // and those of the two L1 counters (L1_M1, L1_M2: every pair here has an L1 on each side),
   // preloaded near the top while idle (4 billion pairs are out of reach; the counter settles
   // its carry flags and output alignment from its segments within a few idle cycles), then
-  // pairs on until all three saturate.
-  const std::uint32_t preload[3] = {0xffffff00u, 0xffffff80u, 0xffffff80u};
+  // pairs on until all five saturate.
+  constexpr int n_sat = 5;
+  const std::uint32_t sat_addrs[n_sat] = {regs::pairs::addr, regs::accepted::addr,
+                                          regs::vetoed::addr, regs::l1_m1::addr,
+                                          regs::l1_m2::addr};
+  const std::uint32_t preload[n_sat] = {0xffffff00u, 0xffffff80u, 0xffffff80u, 0xffffff00u,
+                                        0xffffff00u};
   // (seg_d too: the model computed the next segments before this write, and idle they hold.)
   auto& root = *b.top().rootp;
   root.topo_veto_board__DOT__u_pairs__DOT__seg_q = preload[0];
@@ -936,24 +942,30 @@ TEST(BoardCounters, CountersPast2To19AndIntoSaturationThroughTheBus) {
   root.topo_veto_board__DOT__u_accepted__DOT__seg_d = preload[1];
   root.topo_veto_board__DOT__u_vetoed__DOT__seg_q = preload[2];
   root.topo_veto_board__DOT__u_vetoed__DOT__seg_d = preload[2];
+  root.topo_veto_board__DOT__u_l1_m1__DOT__seg_q = preload[3];
+  root.topo_veto_board__DOT__u_l1_m1__DOT__seg_d = preload[3];
+  root.topo_veto_board__DOT__u_l1_m2__DOT__seg_q = preload[4];
+  root.topo_veto_board__DOT__u_l1_m2__DOT__seg_d = preload[4];
   b.idle(20);
   const ReferenceCounts at_preload = b.reference_counts();
   const auto board_count = [&](int r) {
     const ReferenceCounts& w = b.reference_counts();
     const std::uint64_t since = r == 0   ? w.pairs - at_preload.pairs
                                 : r == 1 ? w.accepted - at_preload.accepted
-                                         : w.vetoed - at_preload.vetoed;
+                                : r == 2 ? w.vetoed - at_preload.vetoed
+                                : r == 3 ? w.l1_m1 - at_preload.l1_m1
+                                         : w.l1_m2 - at_preload.l1_m2;
     return std::min<std::uint64_t>(preload[r] + since, 0xffffffffu);
   };
-  for (int r = 0; r < 3; ++r) EXPECT_EQ(b.read(addrs[r]), preload[r]) << "preloaded " << r;
+  for (int r = 0; r < n_sat; ++r) EXPECT_EQ(b.read(sat_addrs[r]), preload[r]) << "preloaded " << r;
   for (std::uint64_t e = 0; e < 400; ++e) {
     const bool accept = e % 2 == 0;
     b.cycle(lines(true, accept ? cell(c.m1) : cell(f1)), lines(true, accept ? cell(c.m2) : cell(f2)));
     b.idle(period - 1);
     if (e % 8 == 0) {
       b.idle(20);
-      for (int r = 0; r < 3; ++r) {
-        const std::uint32_t v = b.read(addrs[r]);
+      for (int r = 0; r < n_sat; ++r) {
+        const std::uint32_t v = b.read(sat_addrs[r]);
         seen_one |= v;
         seen_zero |= ~v;
         EXPECT_EQ(v, board_count(r)) << "register " << r << " after " << e + 1 << " pairs";
@@ -961,12 +973,13 @@ TEST(BoardCounters, CountersPast2To19AndIntoSaturationThroughTheBus) {
     }
   }
   b.idle(100);
-  for (int r = 0; r < 3; ++r) EXPECT_EQ(b.read(addrs[r]), 0xffffffffu) << "saturated " << r;
+  for (int r = 0; r < n_sat; ++r)
+    EXPECT_EQ(b.read(sat_addrs[r]), 0xffffffffu) << "saturated " << r;
   EXPECT_EQ(seen_one, 0xffffffffu) << "every read-data bit seen 1";
-  // CLEAR from saturation: every bit of the three counters and of the read data falls too.
+  // CLEAR from saturation: every bit of the five counters and of the read data falls too.
   b.write(regs::clear::addr, regs::clear::encode(1));
   b.idle(10);
-  for (int r = 0; r < 3; ++r) EXPECT_EQ(b.read(addrs[r]), 0u) << "cleared " << r;
+  for (int r = 0; r < n_sat; ++r) EXPECT_EQ(b.read(sat_addrs[r]), 0u) << "cleared " << r;
   expect_lockstep(b);
 }
 
