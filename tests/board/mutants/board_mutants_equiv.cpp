@@ -42,12 +42,51 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-// Runs Yosys on the script; its log in `log`. Returns the exit status.
+// Runs Yosys on the script in the source folder (the drawing's script reads the board's files
+// by paths relative to it; every other path is absolute); its log in `log`. Returns the exit
+// status.
 int run_yosys(const fs::path& script, const fs::path& log) {
-  const std::string cmd = std::string("'") + TOPO_YOSYS_BIN + "' -q -l '" + log.string() +
-                          "' '" + script.string() + "' > /dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return rc;
+  const std::string cmd = "cd '" + std::string(TOPO_BOARD_MUTANTS_SOURCE_DIR) + "' && '" +
+                          TOPO_YOSYS_BIN + "' -q -l '" + log.string() + "' '" + script.string() +
+                          "' > /dev/null 2>&1";
+  return std::system(cmd.c_str());
+}
+
+// One line of the drawn list: mutate -ctrl mutsel <bits> <id> <mode...> -module <module>
+// -cell <cell><rest>.
+struct ListedMutation {
+  std::string mode, module, cell, rest;
+};
+
+// A combinational miter of a cut of the mutation's module: the cells `selection` in a module of
+// their own (submod `name`), none a flip-flop or a memory, `cut_checks` (Yosys select
+// assertions on it), against its copy mutated by the list's command behind a selector of its
+// own tied to 1 (a selector, so that the mutation adds cells whatever its mode: const0 / const1
+// rewire a port bit without a cell, and a bit already at that constant would otherwise leave no
+// trace that the command applied), `gate_checks` on that copy. The cut has no state, so equal
+// outputs for every input is equal behaviour wherever the cut is. True when sat proves that.
+bool cut_equals_its_mutation(const std::string& preamble, const ListedMutation& mu,
+                             const std::string& selection, const std::string& name,
+                             const std::string& cut_checks, const std::string& gate_checks,
+                             const fs::path& script, const fs::path& log) {
+  const std::string gate = "gate_" + name, miter = name + "_miter";
+  {
+    std::ofstream out(script);
+    out << preamble << "submod -name " << name << " " << mu.module << "/" << selection << "\n"
+        << cut_checks
+        << "select -assert-none " << name << "/t:$dff " << name << "/t:$sdff " << name
+        << "/t:$adff " << name << "/t:$dffe " << name << "/t:$sdffe " << name << "/t:$mem*\n"
+        << "copy " << name << " " << gate << "\n"
+        << "mutate -ctrl local_sel 1 1 " << mu.mode << " -module " << gate << " -cell " << mu.cell
+        << mu.rest << "\n"
+        << gate_checks
+        << "cd " << gate << "\ndelete -port w:local_sel\nconnect -set local_sel 1'1\ncd\n"
+        << "miter -equiv -flatten -make_assert " << name << " " << gate << " " << miter << "\n"
+        << "hierarchy -top " << miter << "\n"
+        << "sat -verify -prove-asserts -show-ports " << miter << "\n";
+  }
+  return run_yosys(script, log) == 0 &&
+         read_file(log).find("SAT proof finished - no model found: SUCCESS!") != std::string::npos;
 }
 
 // The two copies, gold (mutsel 0) and gate (mutsel id), prepared for the proofs.
@@ -88,7 +127,9 @@ EquivResult prove_board_mutant_locally(int id) {
   if (!std::regex_match(line, m, command) || std::stoi(m[1].str()) != id)
     throw std::runtime_error(std::string(TOPO_BOARD_MUTANTS_LIST) + ":" + std::to_string(id) +
                              ": not the mutate command of mutant " + std::to_string(id));
-  const std::string module = m[3].str(), cell = m[4].str();
+  const ListedMutation mu{m[2].str(), m[3].str(), m[4].str(), m[5].str()};
+  const std::string& module = mu.module;
+  const std::string& cell = mu.cell;
   // The drawing's reads and renames (its script up to the list), so that the cell is the one
   // the list names.
   std::string preamble;
@@ -98,36 +139,13 @@ EquivResult prove_board_mutant_locally(int id) {
   }
   const fs::path work = fs::path(TOPO_BOARD_MUTANTS_WORK) / std::to_string(id);
   fs::create_directories(work);
-  const fs::path script = work / "local.ys", log = work / "local.log";
-  {
-    // The cell alone (one cell in local_cell, its constant inputs kept), the copy mutated by
-    // the list's command behind a selector of its own tied to 1 (a selector, so that the
-    // mutation adds cells whatever its mode: const0 / const1 rewire a port bit without a cell,
-    // and a bit already at that constant would otherwise leave no trace that the command
-    // applied), and a combinational miter of the two: the cell's state is none, so equal
-    // outputs for every input is equal behaviour wherever the cell is.
-    std::ofstream out(script);
-    out << preamble << "submod -name local_cell " << module << "/" << cell << "\n"
-        << "select -assert-count 1 local_cell/c:*\n"
-        << "select -assert-none local_cell/t:$dff local_cell/t:$sdff local_cell/t:$adff "
-           "local_cell/t:$dffe local_cell/t:$sdffe local_cell/t:$mem*\n"
-        << "copy local_cell gate_cell\n"
-        << "mutate -ctrl local_sel 1 1 " << m[2].str() << " -module gate_cell -cell " << cell
-        << m[5].str() << "\n"
-        << "select -assert-min 3 gate_cell/c:*\n"
-        << "cd gate_cell\ndelete -port w:local_sel\nconnect -set local_sel 1'1\ncd\n"
-        << "miter -equiv -flatten -make_assert local_cell gate_cell local_miter\n"
-        << "hierarchy -top local_miter\n"
-        << "sat -verify -prove-asserts -show-ports local_miter\n";
-  }
-  const std::string cmd = "cd '" + std::string(TOPO_BOARD_MUTANTS_SOURCE_DIR) + "' && '" +
-                          TOPO_YOSYS_BIN + "' -q -l '" + log.string() + "' '" + script.string() +
-                          "' > /dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
   EquivResult res;
+  // The cell alone (its constant inputs kept).
+  const fs::path log = work / "local.log";
   res.log = log.string();
   res.method = "local";
-  if (rc == 0 && read_file(log).find("SAT proof finished - no model found: SUCCESS!") != std::string::npos) {
+  if (cut_equals_its_mutation(preamble, mu, cell, "local_cell", "select -assert-count 1 local_cell/c:*\n",
+                              "select -assert-min 3 gate_local_cell/c:*\n", work / "local.ys", log)) {
     res.verdict = EquivResult::Verdict::equivalent;
     res.detail = "the mutated cell " + cell + " of " + module + " equals the unmutated one for every input";
     return res;
@@ -135,30 +153,13 @@ EquivResult prove_board_mutant_locally(int id) {
   res.verdict = EquivResult::Verdict::unknown;
   res.detail = "the mutated cell alone differs from the unmutated one, or is not combinational";
   // The cell with its combinational input cone (Yosys %cie*: every combinational cell that
-  // drives it, up to flip-flops, memories, submodules and the module's ports), the same miter:
-  // a difference of the cell that its own inputs can never show (a read multiplexer's data bit
-  // at an offset its index computation cannot reach) is proven harmless here, and the cone's
-  // inputs are still free, so the proof holds wherever the cone is.
-  const fs::path cone_script = work / "cone.ys", cone_log = work / "cone.log";
-  {
-    std::ofstream out(cone_script);
-    out << preamble << "submod -name local_cone " << module << "/" << cell << " %cie*\n"
-        << "select -assert-min 2 local_cone/c:*\n"
-        << "select -assert-none local_cone/t:$dff local_cone/t:$sdff local_cone/t:$adff "
-           "local_cone/t:$dffe local_cone/t:$sdffe local_cone/t:$mem*\n"
-        << "copy local_cone gate_cone\n"
-        << "mutate -ctrl local_sel 1 1 " << m[2].str() << " -module gate_cone -cell " << cell
-        << m[5].str() << "\n"
-        << "cd gate_cone\ndelete -port w:local_sel\nconnect -set local_sel 1'1\ncd\n"
-        << "miter -equiv -flatten -make_assert local_cone gate_cone cone_miter\n"
-        << "hierarchy -top cone_miter\n"
-        << "sat -verify -prove-asserts -show-ports cone_miter\n";
-  }
-  const std::string cone_cmd = "cd '" + std::string(TOPO_BOARD_MUTANTS_SOURCE_DIR) + "' && '" +
-                               TOPO_YOSYS_BIN + "' -q -l '" + cone_log.string() + "' '" +
-                               cone_script.string() + "' > /dev/null 2>&1";
-  if (std::system(cone_cmd.c_str()) == 0 &&
-      read_file(cone_log).find("SAT proof finished - no model found: SUCCESS!") != std::string::npos) {
+  // drives it, up to flip-flops, memories, submodules and the module's ports): a difference of
+  // the cell that its own inputs can never show (a read multiplexer's data bit at an offset its
+  // index computation cannot reach) is proven harmless here, and the cone's inputs are still
+  // free, so the proof holds wherever the cone is.
+  const fs::path cone_log = work / "cone.log";
+  if (cut_equals_its_mutation(preamble, mu, cell + " %cie*", "local_cone",
+                              "select -assert-min 2 local_cone/c:*\n", "", work / "cone.ys", cone_log)) {
     res.verdict = EquivResult::Verdict::equivalent;
     res.method = "cone";
     res.log = cone_log.string();
@@ -180,8 +181,8 @@ EquivResult prove_board_mutant_locally(int id) {
     std::ofstream out(module_script);
     out << preamble << "hierarchy -top " << module << "\n"
         << "copy " << module << " gate_module\nrename " << module << " gold_module\n"
-        << "mutate -ctrl local_sel 1 1 " << m[2].str() << " -module gate_module -cell " << cell
-        << m[5].str() << "\n"
+        << "mutate -ctrl local_sel 1 1 " << mu.mode << " -module gate_module -cell " << cell
+        << mu.rest << "\n"
         << "cd gate_module\ndelete -port w:local_sel\nconnect -set local_sel 1'1\ncd\n"
         << "miter -equiv -flatten -make_assert gold_module gate_module module_miter\n"
         << "hierarchy -top module_miter\nflatten\n"
@@ -191,10 +192,7 @@ EquivResult prove_board_mutant_locally(int id) {
         << "select -assert-min 1 t:$_DFF_*\n"
         << "write_aiger -zinit " << aiger.string() << "\n";
   }
-  const std::string module_cmd = "cd '" + std::string(TOPO_BOARD_MUTANTS_SOURCE_DIR) + "' && '" +
-                                 TOPO_YOSYS_BIN + "' -q -l '" + module_log.string() + "' '" +
-                                 module_script.string() + "' > /dev/null 2>&1";
-  if (std::system(module_cmd.c_str()) != 0 || !fs::exists(aiger)) {
+  if (run_yosys(module_script, module_log) != 0 || !fs::exists(aiger)) {
     res.detail += "; the counter's module proof did not run (Yosys log " + module_log.string() + ")";
     return res;
   }
