@@ -100,6 +100,7 @@ struct Options {
   bool prove = true;
   std::string prove_module = "all";  // whose survivors the proof is tried on
   std::string board_proof = "full";  // the board's: "local" (the mutated cell alone) or "full"
+  std::string proof_engine = "induction";  // the core's: "induction" (then PDR) or "pdr" alone
   int id = 0;  // one mutant only
   std::string known_survivors;  // the reviewed list of survivors not yet killed or proven
   std::string kind;  // only the mutants of this kind ("": every kind)
@@ -460,8 +461,19 @@ class AnyResetValueProofs {
 // proof of its register at any reset value, which proves every reset-value mutant of that
 // register at once (shared through `any_reset`); only when that one fails, its own.
 Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord& mutant, int steps,
-                       double budget_s, const fs::path& work, AnyResetValueProofs& any_reset) {
+                       double budget_s, bool pdr_only, const fs::path& work,
+                       AnyResetValueProofs& any_reset) {
   const std::string name = "core_" + std::to_string(run.clock_mhz()) + "_" + std::to_string(mutant.id);
+  if (pdr_only) {
+    // --proof-engine pdr: ABC's PDR on the mutant's own miter, nothing else.
+    const fs::path dir = work / name;
+    ProofBudget prepare{budget_s};
+    if (const std::optional<Equivalence> failed = prepare_miter(run.miter_verilog(mutant.id), dir, prepare))
+      return *failed;
+    const Equivalence pdr = prove_by_pdr(dir, budget_s);
+    if (pdr.equivalent) fs::remove_all(dir);
+    return pdr;
+  }
   ProofBudget budget{budget_s};
   std::string any_detail;
   Equivalence any_reset_verdict{false, ""};
@@ -870,6 +882,10 @@ Options parse(int argc, char** argv, bool& help) {
       ("proof-budget", po::value(&o.proof_budget)->default_value(o.proof_budget, "60"),
        "CPU seconds of Yosys per survivor of the core (and as many for ABC's PDR after an "
        "unresolved induction); a proof over it is unresolved")
+      ("proof-engine", po::value(&o.proof_engine)->default_value(o.proof_engine),
+       "induction or pdr: a core survivor's proof by the candidate induction from any power-up "
+       "value (ABC's PDR after it when it does not conclude), or by ABC's PDR alone, from the "
+       "iCE40's power-up (every register 0; faster on most survivors, a weaker claim)")
       ("id", po::value(&o.id), "run this one mutant (with --clock-mhz for the core) and print "
        "what killed it, or its proof")
       ("known-survivors", po::value(&o.known_survivors),
@@ -925,6 +941,11 @@ Options parse(int argc, char** argv, bool& help) {
     throw topo::cli::UsageError("--board-proof '" + o.board_proof + "': expected local or full");
   if (!vm["board-proof"].defaulted() && (!o.prove || o.prove_module == "core" || o.module == "core"))
     throw topo::cli::UsageError("--board-proof: the board's survivors get no proof here (--module, "
+                                "--equivalence-module or --no-equivalence)");
+  if (o.proof_engine != "induction" && o.proof_engine != "pdr")
+    throw topo::cli::UsageError("--proof-engine '" + o.proof_engine + "': expected induction or pdr");
+  if (!vm["proof-engine"].defaulted() && (!o.prove || o.prove_module == "board" || o.module == "board"))
+    throw topo::cli::UsageError("--proof-engine: the core's survivors get no proof here (--module, "
                                 "--equivalence-module or --no-equivalence)");
   if (vm.count("kind") && vm.count("id")) throw topo::cli::UsageError("give one of --id and --kind");
   if (vm.count("id")) {
@@ -1009,7 +1030,8 @@ int run(const Options& o) {
       targets.push_back({"core", mhz, r.mutants(), checks,
                          [&r, &o, work, &any_reset](int id) {
                            return prove_core(r, r.mutants().at(id - 1), o.equivalence_steps,
-                                             o.proof_budget, work, any_reset);
+                                             o.proof_budget, o.proof_engine == "pdr", work,
+                                             any_reset);
                          }});
     }
   if (o.module != "core") timed("board", [&] { targets.push_back(board_target(o.board_proof)); });

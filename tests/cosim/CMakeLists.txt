@@ -89,13 +89,15 @@ add_dependencies(test_topo_mutants_cli topo-mutants topo-rtlgen)
 # The mutation run's sample in the default suite: a fixed, seeded sample over the core's logic,
 # its ROM bits and the board. Every mutant must be killed, or be a reviewed known survivor
 # (mutants_known_survivors.txt, with why), or be proven equivalent: a new survivor, or a
-# listed one that is now killed, fails. The unlisted survivors go to the proof: the core's
-# (the induction of the miter, seconds each), the board's to the local one only (the mutated
-# cell alone, seconds); the whole board's takes minutes and gigabytes per mutant, so the sample
-# leaves it to the full run (target mutation-run).
+# listed one that is now killed, fails. The unlisted survivors go to the proof: the core's to
+# ABC's PDR on the miter (seconds each, from the iCE40's power-up: the candidate induction,
+# which also covers any power-up value, took four times as long on this sample's survivors and
+# has a test of its own in test_topo_mutants_cli), the board's to the local one only (the
+# mutated cell alone, seconds); the whole board's takes minutes and gigabytes per mutant, so the
+# sample leaves it to the full run (target mutation-run).
 add_test(NAME mutants_sample
   COMMAND topo-mutants --sample 150 --seed 1 --jobs 2 --quiet --equivalence-module all
-          --board-proof local
+          --board-proof local --proof-engine pdr
           --known-survivors "${CMAKE_CURRENT_SOURCE_DIR}/mutants_known_survivors.txt"
           --json "${CMAKE_CURRENT_BINARY_DIR}/mutants_sample.json")
 set_tests_properties(mutants_sample PROPERTIES LABELS mutants COST 300 TIMEOUT 900)

@@ -129,19 +129,34 @@ TEST_F(TopoMutantsCli, TheProofDoesNotProveAKilledMutant) {
   expect_usage_error("--module core --clock-mhz 200 --prove-only", "--prove-only proves the mutant of --id");
 }
 
-// With a budget too small for the register's proof at any reset value (1 s of the 2; here it
-// needs about 2.5 s of CPU), a reset value goes to ABC's PDR first (prove_core): PDR must not
-// prove a mutant the checks kill either, and finds its counterexample from the power-up. (On a
-// machine fast enough to finish the register's proof within 1 s, that proof's counterexample
-// from reset ends it instead; the verdict must be the same.)
+// The candidate induction (the default engine, the full run's) proves a harmless reset value:
+// the MAGIC-I mask's, which a reset loads and the controls overwrite before a decision uses it,
+// at any reset value of the register and any power-up value.
+TEST_F(TopoMutantsCli, TheInductionProvesAHarmlessResetValueAtAnyValue) {
+  const int id = first_id("\treset_value\tctrl_m1_mask_q\t");
+  ASSERT_GT(id, 0);
+  const ToolRun r = run("--module core --clock-mhz 200 --id " + std::to_string(id) +
+                        " --prove-only --quiet");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("equivalent: every reset value of ctrl_m1_mask_q"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("iCE40's power-up"), std::string::npos) << r.out;
+}
+
+// ABC's PDR (prove_by_pdr: the engine of --proof-engine pdr, and the induction's fallback) must
+// not prove a mutant the checks kill: it finds the counterexample from the power-up.
 TEST_F(TopoMutantsCli, ThePdrProofDoesNotProveAKilledResetValue) {
   const int id = first_id("\treset_value\tveto_q\t");
   ASSERT_GT(id, 0);
   const ToolRun r = run("--module core --clock-mhz 200 --id " + std::to_string(id) +
-                        " --prove-only --quiet --proof-budget 2");
+                        " --prove-only --quiet --proof-engine pdr");
   EXPECT_EQ(r.status, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("undetected: counterexample from"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("undetected: counterexample from the iCE40's power-up, by ABC's PDR"),
+            std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("equivalent: "), std::string::npos) << r.out;
+  expect_usage_error("--module core --clock-mhz 200 --id 1 --proof-engine sat",
+                     "--proof-engine 'sat': expected induction or pdr");
+  expect_usage_error("--module core --no-equivalence --proof-engine pdr",
+                     "--proof-engine: the core's survivors get no proof here");
 }
 
 TEST_F(TopoMutantsCli, AListedSurvivorThatIsKilledFailsTheRun) {
