@@ -464,50 +464,53 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
                        double budget_s, bool pdr_only, const fs::path& work,
                        AnyResetValueProofs& any_reset) {
   const std::string name = "core_" + std::to_string(run.clock_mhz()) + "_" + std::to_string(mutant.id);
-  if (pdr_only) {
-    // --proof-engine pdr: ABC's PDR on the mutant's own miter, nothing else.
-    const fs::path dir = work / name;
+  const fs::path dir = work / name;
+  // ABC's PDR on the mutant's own miter, written and prepared first (the folder removed when
+  // proven); nothing when the preparation failed, its verdict in `failed`.
+  const auto pdr_on_own_miter = [&](Equivalence& failed) -> std::optional<Equivalence> {
     ProofBudget prepare{budget_s};
-    if (const std::optional<Equivalence> failed = prepare_miter(run.miter_verilog(mutant.id), dir, prepare))
-      return *failed;
+    if (std::optional<Equivalence> f = prepare_miter(run.miter_verilog(mutant.id), dir, prepare)) {
+      failed = *f;
+      return std::nullopt;
+    }
     const Equivalence pdr = prove_by_pdr(dir, budget_s);
     if (pdr.equivalent) fs::remove_all(dir);
     return pdr;
+  };
+  if (pdr_only) {
+    // --proof-engine pdr: ABC's PDR on the mutant's own miter, nothing else.
+    Equivalence failed;
+    return pdr_on_own_miter(failed).value_or(failed);
   }
   ProofBudget budget{budget_s};
   std::string any_detail;
-  Equivalence any_reset_verdict{false, ""};
+  bool any_reset_unresolved = false;
   if (mutant.kind == "reset_value") {
     const Equivalence any = any_reset.get(
         std::to_string(run.clock_mhz()) + " " + mutant.signal, [&] {
           ProofBudget own{budget_s / 2};
-          const fs::path dir = work / (name + "_any_reset_value");
-          Equivalence e = prove_miter(run.miter_verilog(mutant.id, true), steps, false, dir, own);
-          if (e.equivalent) fs::remove_all(dir);
+          const fs::path any_dir = work / (name + "_any_reset_value");
+          Equivalence e = prove_miter(run.miter_verilog(mutant.id, true), steps, false, any_dir, own);
+          if (e.equivalent) fs::remove_all(any_dir);
           return e;
         });
     if (any.equivalent)
       return {true, "every reset value of " + mutant.signal + " (a free constant in the mutant's "
                     "copy, one proof per register and clock): " + any.detail};
     any_detail = "; at any reset value of " + mutant.signal + ": " + any.detail;
-    any_reset_verdict = any;
+    any_reset_unresolved = any.detail.rfind("unresolved", 0) == 0;
   }
-  const fs::path dir = work / name;
   const auto unresolved = [](const Equivalence& v) { return v.detail.rfind("unresolved", 0) == 0; };
   // A reset value whose register's proof at any value did not conclude: the candidate
   // induction of the one value gets stuck on the same registers, so ABC's PDR on its miter
   // first (with a budget of its own), and the induction only when PDR does not conclude.
   bool pdr_tried = false;
-  if (mutant.kind == "reset_value" && unresolved(any_reset_verdict)) {
-    ProofBudget prepare{budget_s};
-    if (!prepare_miter(run.miter_verilog(mutant.id), dir, prepare)) {
-      const Equivalence pdr = prove_by_pdr(dir, budget_s);
+  Equivalence not_prepared;
+  if (any_reset_unresolved) {
+    if (const std::optional<Equivalence> pdr = pdr_on_own_miter(not_prepared)) {
       pdr_tried = true;
-      if (pdr.equivalent || !unresolved(pdr)) {
-        if (pdr.equivalent) fs::remove_all(dir);
-        return {pdr.equivalent, pdr.detail + any_detail};
-      }
-      any_detail = "; " + pdr.detail + any_detail;
+      if (pdr->equivalent || !unresolved(*pdr)) return {pdr->equivalent, pdr->detail + any_detail};
+      any_detail = "; " + pdr->detail + any_detail;
     }
   }
   Equivalence e = prove_miter(run.miter_verilog(mutant.id), steps, mutant.kind != "reset_value",
