@@ -488,11 +488,18 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point, bool a
   }();
   std::vector<int> gate_regs(mutant.regs().size(), -1);
   // The gate's value of each register built twice: its register's output, but for the one of
-  // any reset value, which stores its value XOR a held free constant and reads it back through
-  // the same XOR: after a reset it reads the core's reset value XOR that constant (any value),
-  // then its own next state, as a register with that reset value would.
+  // any reset value, which stores its value XOR a free constant and reads it back through the
+  // same XOR: after a reset it reads the core's reset value XOR that constant (any value), then
+  // its own next state, as a register with that reset value would. The constant is taken from
+  // a free input in the cycle of the first reset and held from then on; before the first reset
+  // nothing is XORed in, so that from a power-up of every register at 0 (the iCE40's, the one
+  // ABC's PDR starts from) the register powers up at 0 as the mutant's would, and from any
+  // power-up the constant may be anything too.
   std::vector<int> gate_q(mutant.regs().size(), -1);
-  int any_delta = -1;  // the held constant's register
+  int any_delta = -1;    // the held constant's register
+  int any_armed = -1;    // its "a reset has been" flag's register
+  int any_applied = -1;  // the constant while armed, else 0: what the register XORs in
+  int any_input = -1;    // the free value the constant is taken from
   const std::function<int(int)> at_gate = [&](int id) { return gate.at(id); };
   for (std::size_t i = 0; i < mutant.nodes().size(); ++i) {
     const Node& n = mutant.nodes()[i];
@@ -505,11 +512,19 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point, bool a
       gate_regs[n.index] = static_cast<int>(out.regs().size());
       gate[i] = out.reg(r.name + "_mutant", r.width, r.comment, r.reset, r.keep, r.reset_value);
       if (any_reset_value && n.index == mutant_point.reg) {
+        any_input = out.input(r.name + "_any_reset", r.width,
+                              "any reset value of " + r.name + ": the value XORed in, taken at "
+                              "the first reset");
         any_delta = static_cast<int>(out.regs().size());
         const int delta = out.reg(r.name + "_reset_delta", r.width,
-                                  "any reset value of " + r.name + ": XORed in, held for ever",
-                                  false);
-        gate[i] = out.binary(Op::xor_, r.width, gate[i], delta);
+                                  "any reset value of " + r.name + ": XORed in, held from the "
+                                  "first reset on", false);
+        any_armed = static_cast<int>(out.regs().size());
+        const int armed = out.reg(r.name + "_reset_armed", 1,
+                                  "any reset value of " + r.name + ": a reset has been", true,
+                                  false, 1);
+        any_applied = out.mux(armed, delta, out.constant(r.width, 0));
+        gate[i] = out.binary(Op::xor_, r.width, gate[i], any_applied);
       }
       gate_q[n.index] = gate[i];
     } else if (n.op == Op::rom_read) {
@@ -529,10 +544,13 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point, bool a
       continue;
     }
     if (any_reset_value && static_cast<int>(r) == mutant_point.reg) {
-      const int delta = out.regs()[any_delta].q_node;
+      // A reset loads the register's reset value and arms the flag; the constant is the input
+      // until then. Without a reset the register stores its next state XOR what it XORs in.
+      const int delta = out.regs()[any_delta].q_node, armed = out.regs()[any_armed].q_node;
       out.set_next(gate_regs[r], out.binary(Op::xor_, mutant.regs()[r].width,
-                                            gate[mutant.regs()[r].d_node], delta));
-      out.set_next(any_delta, delta);
+                                            gate[mutant.regs()[r].d_node], any_applied));
+      out.set_next(any_delta, out.mux(armed, delta, any_input));
+      out.set_next(any_armed, armed);
       continue;
     }
     out.set_next(gate_regs[r], gate[mutant.regs()[r].d_node]);

@@ -86,8 +86,10 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
 // twice); `init_equal` when those registers do (memories aside: the constraint of a power-up
 // state, every register any value, the same in both); `same_<register>` when that one does.
 // `any_reset_value` (a reset_value mutant only): the mutant's register resets to a free
-// constant instead of the one flipped bit (any value, chosen at power-up and held for ever), so
-// that one proof covers every reset value of that register.
+// constant instead of the one flipped bit (any value, taken from an input of its own at the
+// first reset and held from then on; before it the register is the core's), so that one proof
+// covers every reset value of that register, from any power-up state or from every register
+// at 0.
 Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant, bool any_reset_value = false);
 
 // What the mutant's change can reach, one flag per node of `net`: the nodes it edits, every

@@ -66,6 +66,9 @@ struct Target {
   std::vector<MutantRecord> mutants;
   std::function<MutantVerdict(int)> run;
   std::function<Equivalence(int)> prove;
+  // A proof tried before the checks, for mutants that it proves more cheaply than the checks
+  // run (an equivalent mutant cannot be killed); nothing when it does not prove this one.
+  std::function<std::optional<Equivalence>(int)> prove_first;
 
   std::string label() const {
     return module == "board" ? std::string("board") : module + " " + std::to_string(clock_mhz) + " MHz";
@@ -456,6 +459,35 @@ class AnyResetValueProofs {
   std::map<std::string, std::shared_future<Equivalence>> proofs_;
 };
 
+// The proof that every reset value of a reset_value mutant's register is harmless (the miter
+// of hls/gen/mutants.hpp with any reset value), one per (clock, register) in a run, shared
+// through `any_reset`: by the candidate induction from any power-up state (half the budget),
+// or with `pdr_only` by ABC's PDR from the iCE40's power-up.
+Equivalence prove_any_reset_value(const topo::tb::CoreMutationRun& run, const MutantRecord& mutant,
+                                  int steps, double budget_s, bool pdr_only, const fs::path& work,
+                                  AnyResetValueProofs& any_reset) {
+  const std::string key = std::to_string(run.clock_mhz()) + " " + mutant.signal;
+  const Equivalence any = any_reset.get(key, [&] {
+    const fs::path dir = work / ("core_" + std::to_string(run.clock_mhz()) + "_" +
+                                 std::to_string(mutant.id) + "_any_reset_value");
+    const std::string miter = run.miter_verilog(mutant.id, true);
+    Equivalence e;
+    if (pdr_only) {
+      ProofBudget prepare{budget_s};
+      if (std::optional<Equivalence> failed = prepare_miter(miter, dir, prepare)) return *failed;
+      e = prove_by_pdr(dir, budget_s);
+    } else {
+      ProofBudget own{budget_s / 2};
+      e = prove_miter(miter, steps, false, dir, own);
+    }
+    if (e.equivalent) fs::remove_all(dir);
+    return e;
+  });
+  if (!any.equivalent) return any;
+  return {true, "every reset value of " + mutant.signal + " (a free constant in the mutant's "
+                "copy, one proof per register and clock): " + any.detail};
+}
+
 // A core survivor's proof (the miter of hls/gen/mutants.hpp, only the mutant's reach built
 // twice, proven by prove_miter) within `budget_s` CPU seconds. A reset value first gets the
 // proof of its register at any reset value, which proves every reset-value mutant of that
@@ -477,29 +509,22 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
     if (pdr.equivalent) fs::remove_all(dir);
     return pdr;
   };
-  if (pdr_only) {
-    // --proof-engine pdr: ABC's PDR on the mutant's own miter, nothing else.
-    Equivalence failed;
-    return pdr_on_own_miter(failed).value_or(failed);
-  }
-  ProofBudget budget{budget_s};
   std::string any_detail;
   bool any_reset_unresolved = false;
   if (mutant.kind == "reset_value") {
-    const Equivalence any = any_reset.get(
-        std::to_string(run.clock_mhz()) + " " + mutant.signal, [&] {
-          ProofBudget own{budget_s / 2};
-          const fs::path any_dir = work / (name + "_any_reset_value");
-          Equivalence e = prove_miter(run.miter_verilog(mutant.id, true), steps, false, any_dir, own);
-          if (e.equivalent) fs::remove_all(any_dir);
-          return e;
-        });
-    if (any.equivalent)
-      return {true, "every reset value of " + mutant.signal + " (a free constant in the mutant's "
-                    "copy, one proof per register and clock): " + any.detail};
+    const Equivalence any = prove_any_reset_value(run, mutant, steps, budget_s, pdr_only, work, any_reset);
+    if (any.equivalent) return any;
     any_detail = "; at any reset value of " + mutant.signal + ": " + any.detail;
     any_reset_unresolved = any.detail.rfind("unresolved", 0) == 0;
   }
+  if (pdr_only) {
+    // --proof-engine pdr: ABC's PDR on the mutant's own miter, nothing else.
+    Equivalence failed;
+    Equivalence e = pdr_on_own_miter(failed).value_or(failed);
+    if (!e.equivalent) e.detail += any_detail;
+    return e;
+  }
+  ProofBudget budget{budget_s};
   const auto unresolved = [](const Equivalence& v) { return v.detail.rfind("unresolved", 0) == 0; };
   // A reset value whose register's proof at any value did not conclude: the candidate
   // induction of the one value gets stuck on the same registers, so ABC's PDR on its miter
@@ -1030,12 +1055,26 @@ int run(const Options& o) {
         const MutantVerdict v = r.run(id);
         return v.killed || id == 0 || !az_age.applies(id) ? v : az_age.check(id, v);
       };
+      // A reset value first gets its register's proof at any reset value, shared by every bit
+      // of that register: most reset values are harmless, and one proof per register costs
+      // less than every check on each of its bits. Only when that proof fails do the checks run.
+      auto reset_value_first = [&r, &o, work, &any_reset](int id) -> std::optional<Equivalence> {
+        const MutantRecord& m = r.mutants().at(id - 1);
+        if (m.kind != "reset_value") return std::nullopt;
+        Equivalence e = prove_any_reset_value(r, m, o.equivalence_steps, o.proof_budget,
+                                              o.proof_engine == "pdr", work, any_reset);
+        if (!e.equivalent) return std::nullopt;
+        return e;
+      };
+      const bool proofs_first = o.prove && o.prove_module != "board" && !o.prove_only;
       targets.push_back({"core", mhz, r.mutants(), checks,
                          [&r, &o, work, &any_reset](int id) {
                            return prove_core(r, r.mutants().at(id - 1), o.equivalence_steps,
                                              o.proof_budget, o.proof_engine == "pdr", work,
                                              any_reset);
-                         }});
+                         },
+                         proofs_first ? std::function<std::optional<Equivalence>(int)>(reset_value_first)
+                                      : nullptr});
     }
   if (o.module != "core") timed("board", [&] { targets.push_back(board_target(o.board_proof)); });
 
@@ -1094,9 +1133,34 @@ int run(const Options& o) {
                                   " has mutants 1 to " + std::to_string(t.mutants.size()));
     jobs = {{&t, &t.mutants[o.id - 1]}};
   }
+  // A listed survivor is not proven again: its line says that no proof is known yet, and the
+  // sample of the default suite runs with the list. Nor is a module's the proof is not tried on.
+  std::map<std::string, KnownSurvivor> known;
+  if (!o.known_survivors.empty()) known = read_known_survivors(o.known_survivors);
   std::vector<Outcome> outcomes(jobs.size());
   Progress progress(jobs.size(), o.quiet);
   parallel_for(jobs.size(), o.jobs, [&](std::size_t i) {
+    const Target& t = *jobs[i].target;
+    const MutantRecord& m = *jobs[i].mutant;
+    if (t.prove_first && !known.count(survivor_key(t.module, t.clock_mhz, m))) {
+      const auto proof_start = std::chrono::steady_clock::now();
+      std::optional<Equivalence> e;
+      try {
+        e = t.prove_first(m.id);
+      } catch (const std::exception& error) {
+        progress.note(t.label() + " #" + std::to_string(m.id) +
+                      ": the proof before the checks could not be set up: " + error.what());
+      }
+      if (e) {
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - proof_start).count();
+        outcomes[i] = {&t, &m, Status::equivalent, "equivalence",
+                       e->detail + " (before the checks)", 0, seconds, std::string()};
+        if (o.id > 0) std::cout << "equivalent: " << outcomes[i].detail << "\n";
+        progress.done(false);
+        return;
+      }
+    }
     MutantVerdict v;
     const double cpu_start = thread_cpu_seconds();
     try {
@@ -1121,14 +1185,10 @@ int run(const Options& o) {
     progress.done(v.killed);
   });
 
-  // A listed survivor is not proven again: its line says that no proof is known yet, and the
-  // sample of the default suite runs with the list. Nor is a module's the proof is not tried on.
-  std::map<std::string, KnownSurvivor> known;
-  if (!o.known_survivors.empty()) known = read_known_survivors(o.known_survivors);
   std::vector<std::size_t> survivors;
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const Outcome& x = outcomes[i];
-    if (x.status == Status::killed || !o.prove) continue;
+    if (x.status != Status::undetected || !o.prove) continue;
     if (o.prove_module != "all" && x.target->module != o.prove_module) {
       outcomes[i].detail = "survived every check; the proof was not tried (--equivalence-module " +
                            o.prove_module + ")";

@@ -152,11 +152,30 @@ TEST_F(TopoMutantsCli, ThePdrProofDoesNotProveAKilledResetValue) {
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("undetected: counterexample from the iCE40's power-up, by ABC's PDR"),
             std::string::npos) << r.out;
+  // Its register's proof at any reset value came first and failed too: a miter that lost the
+  // free constant (never XORed in) would prove the unmutated core against itself.
+  EXPECT_NE(r.out.find("at any reset value of veto_q: counterexample from the iCE40's power-up"),
+            std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("equivalent: "), std::string::npos) << r.out;
   expect_usage_error("--module core --clock-mhz 200 --id 1 --proof-engine sat",
                      "--proof-engine 'sat': expected induction or pdr");
   expect_usage_error("--module core --no-equivalence --proof-engine pdr",
                      "--proof-engine: the core's survivors get no proof here");
+}
+
+// A reset value is proven harmless, at every reset value of its register, before the checks
+// run (the proof shared by every bit of the register costs less than the checks of each): ABC's
+// PDR on the MAGIC-I mask's, which the controls overwrite before a decision reads it.
+TEST_F(TopoMutantsCli, AHarmlessResetValueIsProvenBeforeTheChecks) {
+  const int id = first_id("\treset_value\tctrl_m1_mask_q\t");
+  ASSERT_GT(id, 0);
+  const ToolRun r = run("--module core --clock-mhz 200 --id " + std::to_string(id) +
+                        " --quiet --proof-engine pdr");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("equivalent: every reset value of ctrl_m1_mask_q"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("by ABC's PDR"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(before the checks)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("killed by"), std::string::npos) << r.out;
 }
 
 TEST_F(TopoMutantsCli, AListedSurvivorThatIsKilledFailsTheRun) {
