@@ -6,6 +6,7 @@
 // the record: it runs alone.
 #include "topo_tb/core_mutants.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -249,6 +250,7 @@ class CoreRun final : public CoreMutationRun {
     checks_.push_back(scenario(0));
     checks_.push_back({"pairs", [this](CheckDriver& d) { pairs(d); }, {}});
     for (std::size_t i = 1; i < stimuli_.size(); ++i) checks_.push_back(scenario(i));
+    checks_.push_back({"az_bytes", [this](CheckDriver& d) { az_bytes(d); }, {}});
     // Before them, for a logic mutant: short, dense parts of the pairs check, each alone from
     // reset, where most logic mutants show (a kill there is a mismatch like any other; the
     // whole list follows for a mutant they miss).
@@ -651,6 +653,81 @@ class CoreRun final : public CoreMutationRun {
           break;
         }
     return false;
+  }
+
+  // Every value of each byte of the Az compare, which the core makes with each bin edge byte
+  // by byte in gates of the byte's bits: a fault in one of them shows only at the byte values
+  // it gets wrong, which the edges' neighbourhoods (bin_edges) need not include.
+  //  - Every high byte, with the low byte 255 (at least every edge's low byte, so that a high
+  //    byte wrongly above or equal to an edge's moves the Az to another bin), and pairs on
+  //    which the Az's table differs from every other table: the bin the core used shows.
+  //  - Every low byte at the high byte of each edge: a fault in that edge's low byte compare
+  //    moves the Az across that edge only, which the pair of bin_edges shows.
+  void az_bytes(CheckDriver& driver) const {
+    const auto& bins = tables_.az_bins.bins;
+    const auto at = [&](int az, const std::vector<std::pair<int, int>>& pairs) {
+      for (const auto& [m1, m2] : pairs) {
+        driver.coincidence(controls(static_cast<std::uint16_t>(az), ModeCode::az_tables, true),
+                           Pattern().set(m1), Pattern().set(m2));
+        if (driver.killed()) return true;
+      }
+      return false;
+    };
+    std::vector<std::vector<std::pair<int, int>>> telling(bins.size());
+    for (std::size_t t = 0; t < bins.size(); ++t) telling[t] = pairs_telling_apart(t);
+    for (int high = 0; high < 0x100; ++high) {
+      const int az = high << 8 | 0xff;
+      const int bin = tables_.az_bins.bin_of(az_deg_of_turn(static_cast<std::uint16_t>(az)));
+      if (at(az, telling.at(static_cast<std::size_t>(bin)))) return;
+    }
+    for (std::size_t b = 0; b < bins.size(); ++b) {
+      const std::optional<std::pair<int, int>> pair = pair_telling_apart(
+          tables_.az_tables[(b + bins.size() - 1) % bins.size()], tables_.az_tables[b]);
+      if (!pair) continue;  // the same table on both sides: nothing to see
+      const int high = az_turn_at_least(bins[b].from_deg) & ~0xff;
+      for (int low = 0; low < 0x100; ++low)
+        if (at(high | low, {*pair})) return;
+    }
+  }
+
+  // The first single pair on which two tables differ.
+  static std::optional<std::pair<int, int>> pair_telling_apart(const SelectionTable& a,
+                                                                const SelectionTable& b) {
+    for (int x = 0; x < n_macrocells; ++x)
+      for (int y = 0; y < n_macrocells; ++y)
+        if (a.selected(x, y) != b.selected(x, y)) return std::make_pair(x, y);
+    return std::nullopt;
+  }
+
+  // Single pairs (MAGIC-I cell, MAGIC-II cell) on which table `t` differs from each other
+  // table (the Az tables and the ring), chosen greedily: the pair that tells it apart from the
+  // most tables not yet told apart, until none is left.
+  std::vector<std::pair<int, int>> pairs_telling_apart(std::size_t t) const {
+    std::vector<const SelectionTable*> others;
+    for (std::size_t u = 0; u < tables_.az_tables.size(); ++u)
+      if (u != t) others.push_back(&tables_.az_tables[u]);
+    others.push_back(&tables_.ring);
+    const SelectionTable& mine = tables_.az_tables.at(t);
+    std::vector<std::pair<int, int>> chosen;
+    while (!others.empty()) {
+      std::pair<int, int> best{-1, -1};
+      std::size_t best_count = 0;
+      for (int a = 0; a < n_macrocells; ++a)
+        for (int b = 0; b < n_macrocells; ++b) {
+          std::size_t count = 0;
+          for (const SelectionTable* o : others) count += o->selected(a, b) != mine.selected(a, b);
+          if (count > best_count) best_count = count, best = {a, b};
+        }
+      if (best_count == 0) break;  // a table equal to this one: no pair can tell them apart
+      chosen.push_back(best);
+      others.erase(std::remove_if(others.begin(), others.end(),
+                                  [&](const SelectionTable* o) {
+                                    return o->selected(best.first, best.second) !=
+                                           mine.selected(best.first, best.second);
+                                  }),
+                   others.end());
+    }
+    return chosen;
   }
 
   // Dense random traffic in which the controls change under the captures: the delays (a step
