@@ -111,6 +111,15 @@ TEST_F(TopoMutantsCli, AnXorOfTheSelectionRowsIsKilledByTwoCellsSharingARow) {
   expect_killed_by("\toperator\taccepted\t| -> ^", "row_pairs");
 }
 
+// A fault in the gates of one byte compare of the Az with a bin edge shows only at the byte
+// values it gets wrong, away from the edges that bin_edges drives: these survived every other
+// check (an Az high byte with bits 1 to 4 set and bit 5 clear, compared as not above the edge;
+// a low byte likewise), and every value of each byte kills them.
+TEST_F(TopoMutantsCli, AFaultOfOneAzByteCompareIsKilledByEveryValueOfTheByte) {
+  expect_killed_by("\toperator\taz_high_above_edge_d\t| -> ^", "az_bytes");
+  expect_killed_by("\toperator\taz_low_at_least_edge_d\t| -> ^", "az_bytes");
+}
+
 // The proof must not prove a mutant that is not equivalent: the veto line's reset value, which
 // the checks kill at the first step, tried by the proof alone. Its register's proof at any
 // reset value (a held free constant) comes first and must fail too: a proof that lost the
