@@ -137,6 +137,7 @@ set(induct_veto_prove "PROVE=-set PROVE_VETO 1 -set PROVE_VETO_HELD 1")
 set(induct_fail_open_prove
   "PROVE=-set PROVE_FAIL_OPEN 1 -set PROVE_VETO_HELD 1 -set PROVE_FAIL_OPEN_RUN 1")
 set(props_aiger_top "${CMAKE_CURRENT_SOURCE_DIR}/props_aiger_top.sv")
+set(patterns_gated_aiger_top "${CMAKE_CURRENT_SOURCE_DIR}/patterns_gated_aiger_top.sv")
 # The proofs run by ABC (props_aiger_top.sv, decision_aiger_top.sv: one output, the bad state).
 # bmc3 -F N: every step of the first N from reset; pdr: every step (unbounded). A pass is ABC's
 # own line saying so (bmc3: all N frames done, none failing: a time or resource limit that
@@ -195,6 +196,13 @@ foreach(mhz ${formal_clocks})
       ABC "${abc_pdr}" PASS_REGEX "${abc_pdr_pass}" FAIL_REGEX "${abc_cex}"
       VALUES "${induct_${property}_prove}")
   endforeach()
+
+  # The guarantee the board's mutant proofs assume of the core (patterns_gated_aiger_top.sv):
+  # no pattern without a decision, unbounded (pdr), rst_i and every input free.
+  formal_test_name(formal_induct_patterns_gated ${mhz} name)
+  topo_formal_test(NAME ${name} SCRIPT proof_patterns_gated.ys.in PARAMS "${params}" EXPECT pass
+    SOURCES "${core}" "${patterns_gated_aiger_top}"
+    ABC "${abc_pdr}" PASS_REGEX "${abc_pdr_pass}" FAIL_REGEX "${abc_cex}")
 
   # The Az age, unbounded (az_age_checker.sv): (b) the age counts the model's millisecond ticks,
   # saturates and clears only on a write; (a) az_stale is "limit set and age at or past it",
@@ -259,6 +267,13 @@ foreach(mhz ${formal_clocks})
         SOURCES "${broken}" "${checker}" "${props_aiger_top}" ABC "${abc_pdr}"
         PASS_REGEX "${abc_pdr_pass}" FAIL_REGEX "${abc_cex}" VALUES "${induct_${property}_prove}")
     endforeach()
+    # The guarantee's proof on a core whose MAGIC-I pattern is not AND-ed with the valid bit
+    # (made in Yosys by mutate_patterns_ungated.ys): a counterexample from reset.
+    topo_formal_test(NAME formal_induct_patterns_gated_detects_pattern_ungated
+      SCRIPT proof_patterns_gated.ys.in PARAMS "${params}" EXPECT fail
+      SOURCES "${core}" "${patterns_gated_aiger_top}"
+      MUTATION "${CMAKE_CURRENT_SOURCE_DIR}/mutate_patterns_ungated.ys"
+      ABC "${abc_pdr}" PASS_REGEX "${abc_pdr_pass}" FAIL_REGEX "${abc_cex}")
     # The Az age proofs on the broken copies, whose failures come only after 1024 ms
     # (age_high_stuck) and 65,535 ms (age_no_saturate) from a write: no bounded search reaches
     # them, the induction step fails.
