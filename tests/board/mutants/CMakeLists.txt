@@ -76,6 +76,12 @@ target_compile_definitions(topo_board_mutants PRIVATE
   TOPO_YOSYS_ABC_BIN="${YOSYS_ABC_BIN}"
   TOPO_BOARD_MUTANTS_NETLIST="${TOPO_BOARD_MUTANTS_NETLIST}"
   TOPO_BOARD_MUTANTS_CORE="${TOPO_BOARD_CORE}"
+  # The board top's proof assumes a guarantee of the core, proven on it first with the formal
+  # tests' harness and script (tests/formal: formal_induct_patterns_gated*).
+  TOPO_BOARD_MUTANTS_CORE_INST="${TOPO_BOARD_CORE_INST}"
+  TOPO_BOARD_MUTANTS_GUARANTEE_HARNESS="${CMAKE_SOURCE_DIR}/tests/formal/patterns_gated_aiger_top.sv"
+  TOPO_BOARD_MUTANTS_GUARANTEE_SCRIPT="${CMAKE_SOURCE_DIR}/tests/formal/proof_patterns_gated.ys.in"
+  TOPO_BOARD_MUTANTS_AIGER_LOWER="${CMAKE_SOURCE_DIR}/tests/formal/aiger_lower.ys"
   TOPO_BOARD_MUTANTS_SEL_BITS=${TOPO_BOARD_MUTANTS_SEL_BITS}
   TOPO_BOARD_MUTANTS_WORK="${CMAKE_CURRENT_BINARY_DIR}/equiv"
   # The local proof: the drawing's script (its reads, relative to the source tree) and list.
@@ -97,7 +103,9 @@ topo_warnings(board_mutants_run)
 add_executable(test_board_mutants test_board_mutants.cpp)
 target_link_libraries(test_board_mutants PRIVATE topo_board_mutants GTest::gtest_main)
 target_compile_definitions(test_board_mutants PRIVATE
-  TOPO_BOARD_MUTANTS_NETLIST="${TOPO_BOARD_MUTANTS_NETLIST}")
+  TOPO_BOARD_MUTANTS_NETLIST="${TOPO_BOARD_MUTANTS_NETLIST}"
+  # The formal test's broken copy of the core for the guarantee (a pattern not AND-ed with valid).
+  TOPO_BOARD_MUTANTS_UNGATED="${CMAKE_SOURCE_DIR}/tests/formal/mutate_patterns_ungated.ys")
 topo_warnings(test_board_mutants)
 gtest_discover_tests(test_board_mutants TEST_PREFIX "board_mutants." DISCOVERY_TIMEOUT 60
   TEST_FILTER "-*Equivalence*" PROPERTIES LABELS board)

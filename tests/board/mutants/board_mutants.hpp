@@ -56,10 +56,34 @@ EquivResult prove_board_mutant_equivalent(int id, int depth = 0);
 // The local proof (seconds, no whole board): the mutated cell alone, cut out of its module
 // (Yosys submod) from the drawing's own netlist, equals the unmutated cell for every input.
 // Then the mutant is the board: equivalent (method "local"). Else the cell with its
-// combinational input cone, up to flip-flops, submodules and ports (method "cone"); a counter's
-// cell, the counter alone (method "module"). Otherwise unknown: the whole board's proof may
-// still conclude.
+// combinational input cone, up to flip-flops, submodules and ports (method "cone"); a cell of
+// the board top, the top alone with the core's guarantee (prove_board_top_mutant, method
+// "assume-guarantee"); a counter's cell, the counter alone (method "module"). Otherwise
+// unknown: the whole board's proof may still conclude.
 EquivResult prove_board_mutant_locally(int id);
+
+// The guarantee the board top's proof assumes of its core: decision_m1_o and decision_m2_o are
+// 0 in every cycle in which decision_valid_o is 0, from the iCE40's power-up (every register
+// 0), rst_i and every input free on every cycle. Proven here on the board's core by ABC's PDR
+// with the formal tests' harness and script (tests/formal: patterns_gated_aiger_top.sv,
+// proof_patterns_gated.ys.in; the tests formal_induct_patterns_gated* prove it at every
+// clock); `mutation`: a Yosys script run on the core first (its line @MUTATION@), as
+// run_proof.cmake -DMUTATION does.
+struct GuaranteeProof {
+  bool proven = false;
+  std::string detail;  // what was proven and how, or why not
+  std::string log;     // ABC's log (Yosys's when ABC did not run)
+};
+GuaranteeProof prove_core_guarantee(const std::string& mutation = {});
+
+// A mutant of the board top, the top alone (the local proof's step after the cone, method
+// "assume-guarantee"): its submodules cut out (their inputs compared, their outputs free), the
+// unmutated top against the mutated one from power-up by ABC's PDR; with `assume_guarantee`,
+// the core's patterns constrained to the guarantee's form (pattern AND valid), and only when
+// prove_core_guarantee() passed on the board's core in this process (else the proof runs
+// without it, method "top", and says why). Throws std::invalid_argument for a mutant of
+// another module.
+EquivResult prove_board_top_mutant(int id, bool assume_guarantee = true);
 
 const char* to_string(EquivResult::Verdict v);
 

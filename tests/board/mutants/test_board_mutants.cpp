@@ -205,3 +205,49 @@ TEST(BoardMutants, ConeProofProvesAnUnreachableReadBitAndRejectsAReadOne) {
 }
 
 }  // namespace
+
+namespace {
+
+// The board top's proof with the core's guarantee (the local proof's step after the cone):
+// LAST's load enable with its decision operand stuck at 1 (last_ld_q <= 1 & ~cnt_clr_q) ORs
+// the delayed patterns into LAST on every cycle, which is harmless only because the core's
+// patterns are 0 without a decision: no check kills it (mutants_sample runs it), and the cell
+// and its cone are refused (the patterns are free there). The top alone is proven with the
+// guarantee and refused without it (a counterexample: a pattern without a decision). Named by
+// its record (the list changes with the board).
+TEST(BoardMutants, AssumeGuaranteeProofProvesTheLastLoadMutantOnlyWithTheGuarantee) {
+  const auto& list = bm::board_mutants();
+  const auto it = std::find_if(list.begin(), list.end(), [](const bm::BoardMutant& m) {
+    return m.module == "topo_veto_board" && m.kind == "const1" &&
+           m.signal == "$and$board/topo_veto_board.v:256$876.A[0]";
+  });
+  ASSERT_NE(it, list.end()) << "not in the list any more: the list changed, pick another";
+  const int id = it->id;
+  const bm::EquivResult proven = bm::prove_board_top_mutant(id);
+  EXPECT_EQ(proven.verdict, bm::EquivResult::Verdict::equivalent) << id << ": " << proven.detail << ", "
+                                                                  << proven.log;
+  EXPECT_EQ(proven.method, "assume-guarantee");
+  // The verdict names what it rests on: the guarantee and its proof.
+  EXPECT_NE(proven.detail.find("decision_valid_o is 0"), std::string::npos) << proven.detail;
+  EXPECT_NE(proven.detail.find("formal_induct_patterns_gated"), std::string::npos) << proven.detail;
+  const bm::EquivResult refused = bm::prove_board_top_mutant(id, false);
+  EXPECT_EQ(refused.verdict, bm::EquivResult::Verdict::unknown) << id << ": " << refused.detail << ", "
+                                                                << refused.log;
+  EXPECT_EQ(refused.method, "top");
+  EXPECT_THROW(bm::prove_board_top_mutant(std::find_if(list.begin(), list.end(), [](const bm::BoardMutant& m) {
+                                            return m.module != "topo_veto_board";
+                                          })->id),
+               std::invalid_argument);
+}
+
+// The guarantee's proof as the board's proofs run it: proven on the board's core, refused on
+// the formal test's broken copy (the MAGIC-I pattern not AND-ed with the valid bit).
+TEST(BoardMutants, CoreGuaranteeIsProvenAndRefusedOnAnUngatedPattern) {
+  const bm::GuaranteeProof proven = bm::prove_core_guarantee();
+  EXPECT_TRUE(proven.proven) << proven.detail << ", " << proven.log;
+  const bm::GuaranteeProof refused = bm::prove_core_guarantee(TOPO_BOARD_MUTANTS_UNGATED);
+  EXPECT_FALSE(refused.proven) << refused.detail << ", " << refused.log;
+  EXPECT_NE(refused.detail.find("counterexample"), std::string::npos) << refused.detail;
+}
+
+}  // namespace
