@@ -900,8 +900,9 @@ Options parse(int argc, char** argv, bool& help) {
        "core, board or all: try the equivalence proof on this module's survivors only (the "
        "board's takes minutes and gigabytes each); the others' are undetected unless listed")
       ("board-proof", po::value(&o.board_proof)->default_value(o.board_proof),
-       "local or full: the board's survivors get the local proof only (the mutated cell alone "
-       "equals the unmutated one for every input: seconds), or that and then the whole board's "
+       "local or full: the board's survivors get the local proof only (the mutated cell alone, "
+       "or with its input cone, equals the unmutated one for every input; the board top alone "
+       "with the core's guarantee, a counter alone: seconds), or that and then the whole board's "
        "(minutes and gigabytes each)")
       ("kind", po::value(&o.kind), "only the mutants of this kind (operator, rom_bit, reset_value, "
        "...: the kinds of --list), for the figures of one kind")

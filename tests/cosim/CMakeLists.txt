@@ -100,7 +100,9 @@ add_test(NAME mutants_sample
           --board-proof local --proof-engine pdr
           --known-survivors "${CMAKE_CURRENT_SOURCE_DIR}/mutants_known_survivors.txt"
           --json "${CMAKE_CURRENT_BINARY_DIR}/mutants_sample.json")
-set_tests_properties(mutants_sample PROPERTIES LABELS mutants COST 300 TIMEOUT 900)
+# RESOURCE_LOCK: the board's proofs write into the board mutants' folder (tests/board/mutants).
+set_tests_properties(mutants_sample PROPERTIES LABELS mutants COST 300 TIMEOUT 900
+  RESOURCE_LOCK board_mutants_equiv)
 
 # The full mutation run, a build target (not a test): its figures go into docs/measurements.md.
 add_custom_target(mutation-run

@@ -107,8 +107,10 @@ target_compile_definitions(test_board_mutants PRIVATE
   # The formal test's broken copy of the core for the guarantee (a pattern not AND-ed with valid).
   TOPO_BOARD_MUTANTS_UNGATED="${CMAKE_SOURCE_DIR}/tests/formal/mutate_patterns_ungated.ys")
 topo_warnings(test_board_mutants)
+# The proofs write their files into one folder per mutant (equiv/<id>), as topo-mutants does in
+# mutants_sample: never at the same time (RESOURCE_LOCK).
 gtest_discover_tests(test_board_mutants TEST_PREFIX "board_mutants." DISCOVERY_TIMEOUT 60
-  TEST_FILTER "-*Equivalence*" PROPERTIES LABELS board)
+  TEST_FILTER "-*Equivalence*" PROPERTIES LABELS board RESOURCE_LOCK board_mutants_equiv)
 # The equivalence check both ways runs Yosys on the whole board twice (minutes on this machine):
 # not in the default suite; -DTOPO_BOARD_MUTANTS_EQUIV_TEST=ON adds it (label mutants_equiv).
 option(TOPO_BOARD_MUTANTS_EQUIV_TEST "Test the board mutants' equivalence check (slow)" OFF)

@@ -14,6 +14,10 @@
 //     itself, where its difference is masked downstream) is left out of the matching and the
 //     proof repeated, until every matched net is proven; the mutant is equivalent when no
 //     output of the board (or input of the core) was left out;
+//   - the local proofs, tried first (prove_board_mutant_locally): the mutated cell alone, with its
+//     combinational input cone, a counter alone; for the board top, the top alone with its
+//     submodules cut out and the core's outputs constrained to a guarantee that is proven on
+//     the core first (prove_board_top_mutant, prove_core_guarantee: assume-guarantee);
 //   - otherwise a bounded miter (miter -equiv, sat -seq) from power-up (every register 0, as in
 //     Verilator and the iCE40) with rst_ni low in the first step, whose counterexample names the
 //     output that differs and the step: undetected; no counterexample within the bound: unknown.
@@ -28,6 +32,8 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include <unistd.h>
 
 #include "board_mutants.hpp"
 
@@ -386,7 +392,9 @@ EquivResult prove_board_mutant_locally(int id) {
 }
 
 GuaranteeProof prove_core_guarantee(const std::string& mutation) {
-  const fs::path work = fs::path(TOPO_BOARD_MUTANTS_WORK) / (mutation.empty() ? "guarantee" : "guarantee_mutated");
+  // A folder of the process's own: every process that proves a board top mutant runs this.
+  const fs::path work = fs::path(TOPO_BOARD_MUTANTS_WORK) /
+                        ((mutation.empty() ? "guarantee_" : "guarantee_mutated_") + std::to_string(::getpid()));
   fs::create_directories(work);
   // The formal test's script (tests/formal/proof_patterns_gated.ys.in), its one placeholder
   // filled in as run_proof.cmake does.
@@ -434,6 +442,7 @@ GuaranteeProof prove_core_guarantee(const std::string& mutation) {
                               abc_log.string() + "' 2>&1";
   const int abc_rc = std::system(abc_cmd.c_str());
   const std::string abc = read_file(abc_log);
+  fs::remove(aiger);  // the core's AIG, a few hundred kB in a folder of each process
   g.log = abc_log.string();
   g.proven = abc_rc == 0 && abc.find("Property proved.") != std::string::npos;
   g.detail = what + (g.proven ? ": proved from the iCE40's power-up (every register 0), rst_i and every "
