@@ -118,7 +118,6 @@ bool is_output(const std::string& name) {
          (name.rfind("u_core.", 0) == 0 && name.size() > 2 && name.substr(name.size() - 2) == "_i");
 }
 
-
 // Mutant `id`'s line of the drawn list (line `id`): its mutate command.
 ListedMutation listed_mutation(int id) {
   if (id < 1 || id > static_cast<int>(board_mutants().size()))
@@ -324,6 +323,7 @@ const GuaranteeProof& board_core_guarantee() {
   if (!proof) proof = prove_core_guarantee();
   return *proof;
 }
+
 }  // namespace
 
 EquivResult prove_board_mutant_locally(int id) {
