@@ -442,9 +442,12 @@ GuaranteeProof prove_core_guarantee(const std::string& mutation) {
                               abc_log.string() + "' 2>&1";
   const int abc_rc = std::system(abc_cmd.c_str());
   const std::string abc = read_file(abc_log);
-  fs::remove(aiger);  // the core's AIG, a few hundred kB in a folder of each process
   g.log = abc_log.string();
   g.proven = abc_rc == 0 && abc.find("Property proved.") != std::string::npos;
+  // A folder of each process: the core's AIG and Yosys's log (half a megabyte) kept only as the
+  // evidence of a failure.
+  fs::remove(aiger);
+  if (g.proven) fs::remove(log);
   g.detail = what + (g.proven ? ": proved from the iCE40's power-up (every register 0), rst_i and every "
                                 "input free on every cycle"
                               : abc.find("was asserted in frame") != std::string::npos
