@@ -59,8 +59,9 @@ EquivResult prove_board_mutant_equivalent(int id, int depth = 0);
 // combinational input cone, up to flip-flops, submodules and ports (method "cone"); a cell of
 // the board top, the top alone with the core's guarantee (prove_board_top_mutant, method
 // "assume-guarantee"); a counter's cell, the counter alone (method "module"). Otherwise
-// unknown: the whole board's proof may still conclude.
-EquivResult prove_board_mutant_locally(int id);
+// unknown: the whole board's proof may still conclude. `with_board_top` false: without the
+// board top's step (seconds more per mutant of the top), for the tests of the other steps.
+EquivResult prove_board_mutant_locally(int id, bool with_board_top = true);
 
 // The guarantee the board top's proof assumes of its core: decision_m1_o and decision_m2_o are
 // 0 in every cycle in which decision_valid_o is 0, from the iCE40's power-up (every register

@@ -326,7 +326,7 @@ const GuaranteeProof& board_core_guarantee() {
 
 }  // namespace
 
-EquivResult prove_board_mutant_locally(int id) {
+EquivResult prove_board_mutant_locally(int id, bool with_board_top) {
   const ListedMutation mu = listed_mutation(id);
   const std::string& module = mu.module;
   const std::string& cell = mu.cell;
@@ -363,6 +363,7 @@ EquivResult prove_board_mutant_locally(int id) {
   }
   res.detail += "; with its combinational input cone too";
   if (module == board_top) {
+    if (!with_board_top) return res;
     // A cell of the board top: the top alone, sequentially, with the core's guarantee.
     const EquivResult top = prove_board_top_mutant(id);
     if (top.verdict == EquivResult::Verdict::equivalent) return top;

@@ -130,7 +130,8 @@ TEST(BoardMutants, LocalProofProvesAMaskedMutantAndRejectsAKilledOne) {
     if (b.module == "topo_veto_board" && b.kind != "const0" && b.kind != "const1" &&
         b.signal.rfind("$", 0) == 0 && b.signal.rfind("$procdff", 0) != 0 &&
         bm::run_board_mutant(b.id, "registers").killed) {
-      const bm::EquivResult r = bm::prove_board_mutant_locally(b.id);
+      // The cell's and the cone's steps (the board top's is AssumeGuarantee...'s).
+      const bm::EquivResult r = bm::prove_board_mutant_locally(b.id, false);
       EXPECT_EQ(r.verdict, bm::EquivResult::Verdict::unknown) << b.id << ": " << r.detail << ", " << r.log;
       rejected = b.id;
       break;
@@ -143,7 +144,7 @@ TEST(BoardMutants, LocalProofProvesAMaskedMutantAndRejectsAKilledOne) {
     if (b.module == "topo_veto_board" && (b.kind == "const0" || b.kind == "const1") &&
         b.signal.rfind("$", 0) == 0 && b.signal.rfind("$procdff", 0) != 0 &&
         bm::run_board_mutant(b.id, "registers").killed) {
-      const bm::EquivResult r = bm::prove_board_mutant_locally(b.id);
+      const bm::EquivResult r = bm::prove_board_mutant_locally(b.id, false);
       EXPECT_EQ(r.verdict, bm::EquivResult::Verdict::unknown) << b.id << ": " << r.detail << ", " << r.log;
       rejected_constant = b.id;
       break;
@@ -164,7 +165,7 @@ TEST(BoardMutants, LocalProofProvesAMaskedMutantAndRejectsAKilledOne) {
   for (const bm::BoardMutant& b : bm::board_mutants()) {
     if (b.kind != "cnot1" || b.signal.rfind("$mul$", 0) != 0) continue;
     ++tried;
-    const bm::EquivResult r = bm::prove_board_mutant_locally(b.id);
+    const bm::EquivResult r = bm::prove_board_mutant_locally(b.id, false);
     if (r.verdict == bm::EquivResult::Verdict::equivalent) {
       EXPECT_EQ(r.method, "local");
       EXPECT_FALSE(bm::run_board_mutant(b.id).killed) << b.id << " proven, yet killed";
@@ -199,7 +200,7 @@ TEST(BoardMutants, ConeProofProvesAnUnreachableReadBitAndRejectsAReadOne) {
   EXPECT_EQ(proven.method, "cone");
   EXPECT_FALSE(bm::run_board_mutant(unread).killed) << unread << " proven, yet killed";
   EXPECT_TRUE(bm::run_board_mutant(read, "registers").killed) << read;
-  const bm::EquivResult refused = bm::prove_board_mutant_locally(read);
+  const bm::EquivResult refused = bm::prove_board_mutant_locally(read, false);
   EXPECT_EQ(refused.verdict, bm::EquivResult::Verdict::unknown) << read << ": " << refused.detail
                                                                 << ", " << refused.log;
 }
@@ -213,8 +214,9 @@ namespace {
 // the delayed patterns into LAST on every cycle, which is harmless only because the core's
 // patterns are 0 without a decision: no check kills it (mutants_sample runs it), and the cell
 // and its cone are refused (the patterns are free there). The top alone is proven with the
-// guarantee and refused without it (a counterexample: a pattern without a decision). Named by
-// its record (the list changes with the board).
+// guarantee and refused without it (a counterexample: a pattern without a decision); a killed
+// mutant of the top is refused with it. Named by their records (the list changes with the
+// board).
 TEST(BoardMutants, AssumeGuaranteeProofProvesTheLastLoadMutantOnlyWithTheGuarantee) {
   const auto& list = bm::board_mutants();
   const auto it = std::find_if(list.begin(), list.end(), [](const bm::BoardMutant& m) {
@@ -234,6 +236,18 @@ TEST(BoardMutants, AssumeGuaranteeProofProvesTheLastLoadMutantOnlyWithTheGuarant
   EXPECT_EQ(refused.verdict, bm::EquivResult::Verdict::unknown) << id << ": " << refused.detail << ", "
                                                                 << refused.log;
   EXPECT_EQ(refused.method, "top");
+  // A mutant of the top that the register check kills (a read multiplexer's data bit that its
+  // group reads, forced to 1) is refused with the guarantee too.
+  const auto killed = std::find_if(list.begin(), list.end(), [](const bm::BoardMutant& m) {
+    return m.module == "topo_veto_board" && m.kind == "const1" &&
+           m.signal == "$shiftx$board/topo_veto_board.v:0$981.A[236]";
+  });
+  ASSERT_NE(killed, list.end()) << "not in the list any more: the list changed, pick another";
+  EXPECT_TRUE(bm::run_board_mutant(killed->id, "registers").killed) << killed->id;
+  const bm::EquivResult wrong = bm::prove_board_top_mutant(killed->id);
+  EXPECT_EQ(wrong.verdict, bm::EquivResult::Verdict::unknown) << killed->id << ": " << wrong.detail << ", "
+                                                              << wrong.log;
+  EXPECT_EQ(wrong.method, "assume-guarantee");
   EXPECT_THROW(bm::prove_board_top_mutant(std::find_if(list.begin(), list.end(), [](const bm::BoardMutant& m) {
                                             return m.module != "topo_veto_board";
                                           })->id),
