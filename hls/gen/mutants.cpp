@@ -569,6 +569,14 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point, bool a
     differ = out.binary(Op::or_, 1, differ, out.binary(Op::ne, 1, g, x));
   }
   out.output("differ", differ, "an output of the mutant differs from the core's this cycle");
+  // The same from the cycle after the first reset on: the core's contract (the board's reset
+  // synchronizer holds the core in reset from power-up until the clock runs), the claim that
+  // ABC's PDR proves from the iCE40's power-up (every register 0, this flag too).
+  const int reset_seen_reg = static_cast<int>(out.regs().size());
+  const int reset_seen = out.reg("reset_seen", 1, "a reset has been", true, false, 1);
+  out.set_next(reset_seen_reg, reset_seen);
+  out.output("differ_after_reset", out.binary(Op::and_, 1, differ, reset_seen),
+             "an output of the mutant differs from the core's this cycle, after a reset");
   // Every register built twice holds the same value in both (and no memory is built twice):
   // from such a state on, a mutant that changes only a reset value behaves as the core.
   int converged = out.constant(1, 1);

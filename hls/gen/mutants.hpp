@@ -79,7 +79,8 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
 
 // The equivalence miter of the core and one mutant, for a proof: one netlist with the core's
 // inputs and one output, `differ`, high in a cycle in which any output of the mutant differs
-// from the core's. Only the mutant's sequential fan-out (the logic and registers its change can
+// from the core's (`differ_after_reset`: the same from the cycle after the first reset on, for
+// a proof from the iCE40's power-up). Only the mutant's sequential fan-out (the logic and registers its change can
 // reach, through register feedback) is built twice; everything else is shared, so that the
 // proof's size is that of the change's reach, not of the core. A second output, `converged`,
 // is high when every register built twice holds the same value in both (and no memory is built

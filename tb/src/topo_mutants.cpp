@@ -390,16 +390,18 @@ Equivalence prove_miter(const std::string& miter_text, int steps, bool try_zero,
 // candidate induction is unresolved: PDR finds the strengthening invariant itself (a reset
 // value that one stage passes on to registers that later loads overwrite, which the inductions
 // of up to `steps` steps do not reach). The miter prepared by prove_miter (`dir`/miter.il),
-// flattened, its one output differ_o, into an AIG whose registers all start at 0: the claim
-// from the iCE40's power-up (every register 0), with rst_i and every input free on every step
-// (a reset at any time). Within `cpu_limit` CPU seconds (ABC's own -T and the kernel's limit).
+// flattened, its one output differ_after_reset_o, into an AIG whose registers all start at 0:
+// the claim from the iCE40's power-up (every register 0), with rst_i and every input free on
+// every step (a reset at any time), on every cycle after the first reset (the core's contract:
+// the board's reset synchronizer resets it before it runs). Within `cpu_limit` CPU seconds (ABC's own -T and the kernel's limit).
 Equivalence prove_by_pdr(const fs::path& dir, double cpu_limit) {
   const fs::path prepared = dir / "miter.il", aiger = dir / "miter.aig", log = dir / "pdr_yosys.log",
                  abc_log = dir / "pdr.log";
   // No opt_dff (as in prove_miter). -zinit: every register starts at 0.
   const YosysRun y = run_yosys(
       "-p 'read_rtlil " + prepared.string() + "; hierarchy -top miter; flatten; "
-      "delete -port miter/same_* miter/converged_o miter/init_equal_o; opt_expr; opt_clean; "
+      "delete -port miter/same_* miter/converged_o miter/init_equal_o miter/differ_o; "
+      "opt_expr; opt_clean; "
       "setundef -zero -init; async2sync; techmap; opt_expr; opt_clean; dffunmap; "
       "abc -g AND -fast; opt_clean; select -assert-count 1 miter/o:*; "
       "write_aiger -zinit " + aiger.string() + "'",
@@ -422,7 +424,7 @@ Equivalence prove_by_pdr(const fs::path& dir, double cpu_limit) {
   if (rc == 0 && text.find("Property proved.") != std::string::npos)
     return {true, "proven by ABC's PDR on the miter (yosys-abc pdr, " + used.str() +
                       "), from the iCE40's power-up (every register 0) with the reset and every "
-                      "input free: not shown for any power-up value"};
+                      "input free, after the first reset: not shown for any power-up value"};
   if (text.find("was asserted in frame") != std::string::npos)
     return {false, "counterexample from the iCE40's power-up, by ABC's PDR (log " +
                        abc_log.string() + ")"};
@@ -1004,7 +1006,7 @@ Target board_target(const std::string& proof) {
   namespace bm = topo::board_mutants;
   Target t;
   t.module = "board";
-  t.clock_mhz = 200;
+  t.clock_mhz = topo::board_clock_mhz;  // the board runs the board clock's core
   for (const bm::BoardMutant& m : bm::board_mutants())
     t.mutants.push_back({m.id, m.kind, m.module + " " + m.signal, "Yosys mutate -mode " + m.kind});
   t.run = [](int id) {
