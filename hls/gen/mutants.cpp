@@ -213,6 +213,13 @@ Rebuild node_replacement(const Netlist& net, const CoreMutant& m) {
   }
 }
 
+// The output of the copy's register of that name.
+int copied_q(const Netlist& out, const std::string& name) {
+  for (const RegInfo& r : out.regs())
+    if (r.name == name) return r.q_node;
+  throw std::logic_error("selectable_core: register " + name + " not copied yet");
+}
+
 bool is_node_kind(MutantKind k) {
   return k == MutantKind::operator_ || k == MutantKind::select_0 || k == MutantKind::select_1 ||
          k == MutantKind::arms_swapped || k == MutantKind::inversion ||
@@ -315,22 +322,38 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
   if (!mutants.empty() && mutants.back().id >= (1 << mutant_select_bits))
     throw std::logic_error("selectable_core: more mutants than mutant_select can number");
   CopyEdits edits;
+  // The mutation points read the selector's inputs through registers without a reset, each
+  // loading its input at every clock edge: Verilator evaluates the logic that hangs off an
+  // input at every eval (twice a step), the rest once a step, and with the points on the
+  // inputs that was nearly all of the core. A model sets the inputs before its first clock
+  // edge (MutantCoreModel: before its reset), so that the mutant is in force from its first
+  // step. Made at the first point reached: the core's registers after it have other indices
+  // in the copy, so that the edits below find their registers by name.
+  const auto latched = [](Netlist& out, const std::string& name, int width,
+                          const std::string& comment) {
+    const int in = out.input(name, width, comment);
+    const int reg = static_cast<int>(out.regs().size());
+    const int q = out.reg(name, width, comment + " (" + name + "_i, latched at every clock edge)",
+                          false);
+    out.set_next(reg, in);
+    return q;
+  };
   auto select = std::make_shared<int>(-1);
-  edits.selected = [select](Netlist& out, int k) {
+  edits.selected = [select, latched](Netlist& out, int k) {
     if (*select < 0)
-      *select = out.input("mutant_select", mutant_select_bits,
-                          "the logic mutant in force (topo-rtlgen --list-mutants), 0: none");
+      *select = latched(out, "mutant_select", mutant_select_bits,
+                        "the logic mutant in force (topo-rtlgen --list-mutants), 0: none");
     return out.binary(Op::eq, 1, *select, out.constant(mutant_select_bits, k));
   };
   auto rom_inputs = std::make_shared<std::pair<int, int>>(-1, -1);
   const RomInfo& rom = net.roms()[0];
-  edits.rom_reads = [rom_inputs, addr_bits = rom.addr_bits, data_bits = rom.data_bits](
+  edits.rom_reads = [rom_inputs, latched, addr_bits = rom.addr_bits, data_bits = rom.data_bits](
                         Netlist& out, int read, int addr, int) {
     if (rom_inputs->first < 0) {
-      rom_inputs->first =
-          out.input("mutant_rom_word", addr_bits, "the ROM word whose bits mutant_rom_mask flips");
+      rom_inputs->first = latched(out, "mutant_rom_word", addr_bits,
+                                  "the ROM word whose bits mutant_rom_mask flips");
       rom_inputs->second =
-          out.input("mutant_rom_mask", data_bits, "the bits flipped in that word, 0: none");
+          latched(out, "mutant_rom_mask", data_bits, "the bits flipped in that word, 0: none");
     }
     const int hit = out.binary(Op::eq, 1, addr, rom_inputs->first);
     return out.binary(Op::xor_, data_bits, read,
@@ -348,8 +371,9 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
       const int width = net.regs()[reg].width;
       const std::uint64_t mask = std::uint64_t{1} << m.bit;
       const int q = net.regs()[reg].q_node, d = net.regs()[reg].d_node;
-      edits.selected_nodes[q].push_back({k, [reg, width, mask](Netlist& out, const std::vector<int>&) {
-        return out.binary(Op::xor_, width, out.regs()[reg].q_node, out.constant(width, mask));
+      const std::string name = net.regs()[reg].name;
+      edits.selected_nodes[q].push_back({k, [name, width, mask](Netlist& out, const std::vector<int>&) {
+        return out.binary(Op::xor_, width, copied_q(out, name), out.constant(width, mask));
       }});
       edits.selected_next_states[reg].push_back(
           {k, [d, width, mask](Netlist& out, const std::vector<int>& map) {
@@ -357,8 +381,9 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
            }});
     } else if (m.kind == MutantKind::register_hold) {
       const int reg = m.reg;
+      const std::string name = net.regs()[reg].name;
       edits.selected_next_states[reg].push_back(
-          {k, [reg](Netlist& out, const std::vector<int>&) { return out.regs()[reg].q_node; }});
+          {k, [name](Netlist& out, const std::vector<int>&) { return copied_q(out, name); }});
     } else if (m.kind == MutantKind::named) {
       const CopyEdits named = m.named->edits(net);
       for (const auto& [node, rebuild] : named.nodes) edits.selected_nodes[node].push_back({k, rebuild});

@@ -74,7 +74,10 @@ Netlist apply_core_mutant(const Netlist& net, const CoreMutant& mutant);
 // The netlist with every mutant of `mutants` behind three inputs: mutant_select (the id of a
 // logic mutant, 0 for none), mutant_rom_word and mutant_rom_mask (the bits flipped in that
 // word of the ROM whenever it is read; mask 0 for none). mutant_inputs() gives a mutant's
-// values for them. With all three 0 it is the core.
+// values for them. The core reads each through a register of the same name, without a reset,
+// that loads the input at every clock edge: the selection is in force from the cycle after
+// the first edge with the inputs set (or from the first, with the registers set: a model sets
+// the inputs before its reset). With all three 0 it is the core.
 Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutants);
 
 // The equivalence miter of the core and one mutant, for a proof: one netlist with the core's

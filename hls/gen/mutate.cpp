@@ -70,6 +70,9 @@ Netlist copy_netlist(const Netlist& net, const CopyEdits& edits) {
   for (const MemInfo& m : net.memories()) out.add_memory(m.name, m.addr_bits, m.data_bits, m.comment);
 
   std::vector<int> map(net.nodes().size(), -1);
+  // The copy's index of each register: the original's, unless an edit makes registers of its
+  // own before it (the selectable core's selector, mutants.hpp).
+  std::vector<int> reg_index(net.regs().size(), -1);
   const std::function<int(int)> at = [&](int id) {
     if (id < 0 || map.at(id) < 0) throw std::logic_error("copy_netlist: operand not copied yet");
     return map[id];
@@ -85,6 +88,7 @@ Netlist copy_netlist(const Netlist& net, const CopyEdits& edits) {
     } else if (n.op == Op::reg_q) {
       const RegInfo& r = net.regs().at(n.index);
       const auto reset = edits.reset_values.find(n.index);
+      reg_index.at(n.index) = static_cast<int>(out.regs().size());
       id = out.reg(r.name, r.width, r.comment, r.reset, r.keep,
                    reset != edits.reset_values.end() ? reset->second : r.reset_value);
     }
@@ -105,7 +109,7 @@ Netlist copy_netlist(const Netlist& net, const CopyEdits& edits) {
     const auto edit = edits.next_states.find(static_cast<int>(r));
     const int d =
         edit != edits.next_states.end() ? edit->second(out, map) : at(net.regs()[r].d_node);
-    out.set_next(static_cast<int>(r),
+    out.set_next(reg_index.at(r),
                  with_selected(out, edits, edits.selected_next_states, static_cast<int>(r), d, map));
   }
   for (std::size_t m = 0; m < net.memories().size(); ++m) {

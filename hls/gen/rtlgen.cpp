@@ -193,7 +193,8 @@ Variant mutants_model_variant() {
   return {{"EVERY MUTANT of the core behind a selector (topo-rtlgen --list-mutants): for the "
            "mutation run; never for a board.",
            "mutant_select_i = id of a logic mutant, mutant_rom_word_i / mutant_rom_mask_i = the "
-           "ROM bits a rom_bit mutant flips; all 0: the core (hls/gen/mutants.hpp).",
+           "ROM bits a rom_bit mutant flips; all 0: the core; each latched at every clock edge, in "
+           "force from the cycle after the first edge with it set (hls/gen/mutants.hpp).",
            "Written by: topo-rtlgen --mutants-model", ""},
           [](const topo::hls::Netlist& net) {
             return topo::hls::selectable_core(net, topo::hls::list_core_mutants(net));

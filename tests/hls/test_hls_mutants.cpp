@@ -8,6 +8,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <string>
 
 #include "interpret.hpp"
@@ -102,11 +103,25 @@ TEST(HlsMutants, EachKindChangesTheCore) {
   }
 }
 
+// The index of b's register of that name, or -1.
+int reg_named(const Netlist& b, const std::string& name) {
+  for (std::size_t r = 0; r < b.regs().size(); ++r)
+    if (b.regs()[r].name == name) return static_cast<int>(r);
+  return -1;
+}
+
 // Steps `a` and `b` (b with extra inputs set to `extra`) on the same random inputs, with a
-// reset first and at random; returns the first step whose outputs differ, or -1.
+// reset first and at random; returns the first step whose outputs differ, or -1. `latched`:
+// b's registers that latch the extra inputs (the selector's) hold them from the start, as
+// in a model that sets them before its reset (MutantCoreModel); else they start at 0.
 int first_difference(const Netlist& a, const Netlist& b, const std::vector<std::uint64_t>& extra,
-                     int steps, std::uint64_t seed) {
+                     int steps, std::uint64_t seed, bool latched = true) {
   topo::hls::Interpreter x(a), y(b);
+  for (std::size_t i = 0; latched && i < extra.size(); ++i) {
+    const int r = reg_named(b, b.inputs().at(a.inputs().size() + i).name);
+    if (r < 0) throw std::logic_error("no register latches input " + b.inputs()[a.inputs().size() + i].name);
+    y.set_reg(r, extra[i]);
+  }
   std::mt19937_64 rng(seed);
   for (int step = 0; step < steps; ++step) {
     std::vector<std::uint64_t> in;
@@ -155,6 +170,11 @@ TEST(HlsMutants, SelectingAMutantChangesWhatTheSelectableCoreDoes) {
     if (m.kind == MutantKind::reset_value && m.signal == "veto_q") {
       const topo::hls::MutantInputs in = topo::hls::mutant_inputs(core200(), m);
       EXPECT_EQ(first_difference(core200(), selectable, {in.select, in.rom_word, in.rom_mask}, 10, 3), 0);
+      // The selector is latched: with its registers at 0, the core until the first clock edge
+      // has loaded them.
+      EXPECT_EQ(first_difference(core200(), selectable, {in.select, in.rom_word, in.rom_mask}, 10, 3,
+                                 false),
+                1);
       return;
     }
   FAIL() << "no reset_value mutant of veto_q";

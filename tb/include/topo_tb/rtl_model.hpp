@@ -22,18 +22,7 @@ namespace topo::tb {
 template <class Cfg, class V, bool Traced = false>
 class RtlModel : public BoardModel {
  public:
-  RtlModel() : context_(std::make_unique<VerilatedContext>()) {
-    if constexpr (Traced) context_->traceEverOn(true);
-    top_ = std::make_unique<V>(context_.get(), "top");
-    top_->clk_i = 0;
-    top_->rst_i = 1;  // registers start cleared, as the native models do
-    top_->eval();
-    top_->clk_i = 1;
-    top_->eval();
-    top_->rst_i = 0;
-    top_->clk_i = 0;
-    top_->eval();
-  }
+  RtlModel() : RtlModel([](V&) {}) {}
   ~RtlModel() override {
     if (trace_) trace_->close();
     top_->final();
@@ -79,6 +68,23 @@ class RtlModel : public BoardModel {
   }
 
  protected:
+  // `set_ports(top)` sets the ports beyond the board's (the mutants' selector) before the
+  // reset, so that a register that loads one at that clock edge holds it from the first step.
+  template <class SetPorts>
+  explicit RtlModel(SetPorts set_ports) : context_(std::make_unique<VerilatedContext>()) {
+    if constexpr (Traced) context_->traceEverOn(true);
+    top_ = std::make_unique<V>(context_.get(), "top");
+    set_ports(*top_);
+    top_->clk_i = 0;
+    top_->rst_i = 1;  // registers start cleared, as the native models do
+    top_->eval();
+    top_->clk_i = 1;
+    top_->eval();
+    top_->rst_i = 0;
+    top_->clk_i = 0;
+    top_->eval();
+  }
+
   // The Verilated top, for a model with ports beyond the board's (the mutants' selector).
   V& top() { return *top_; }
 

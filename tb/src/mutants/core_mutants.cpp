@@ -35,16 +35,18 @@ namespace topo::tb {
 
 namespace {
 
-// The selectable core with one mutant selected (all selector inputs 0: the core itself).
+// The selectable core with one mutant selected (all selector inputs 0: the core itself). The
+// core latches the selector at every clock edge (hls/gen/mutants.hpp): set before the reset
+// that RtlModel's constructor clocks, it is in force from the first step.
 template <class Cfg, class V>
 class MutantCoreModel : public RtlModel<Cfg, V> {
  public:
-  explicit MutantCoreModel(const hls::MutantInputs& selected) {
-    V& top = this->top();
-    top.mutant_select_i = static_cast<std::remove_reference_t<decltype(top.mutant_select_i)>>(selected.select);
-    top.mutant_rom_word_i = static_cast<std::remove_reference_t<decltype(top.mutant_rom_word_i)>>(selected.rom_word);
-    top.mutant_rom_mask_i = static_cast<std::remove_reference_t<decltype(top.mutant_rom_mask_i)>>(selected.rom_mask);
-  }
+  explicit MutantCoreModel(const hls::MutantInputs& selected)
+      : RtlModel<Cfg, V>([&selected](V& top) {
+          top.mutant_select_i = static_cast<std::remove_reference_t<decltype(top.mutant_select_i)>>(selected.select);
+          top.mutant_rom_word_i = static_cast<std::remove_reference_t<decltype(top.mutant_rom_word_i)>>(selected.rom_word);
+          top.mutant_rom_mask_i = static_cast<std::remove_reference_t<decltype(top.mutant_rom_mask_i)>>(selected.rom_mask);
+        }) {}
   const char* name() const override { return "mutant"; }
 };
 
