@@ -3,6 +3,7 @@
 // they are unconditional, in the selectable core each applies while the selector names it.
 #include "mutants.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -344,6 +345,16 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
       *select = latched(out, "mutant_select", mutant_select_bits,
                         "the logic mutant in force (topo-rtlgen --list-mutants), 0: none");
     return out.binary(Op::eq, 1, *select, out.constant(mutant_select_bits, k));
+  };
+  // A point's mutants have consecutive ids (the list makes them together): one compare of
+  // the id's distance from the first, where none of them is selected.
+  edits.selected_any = [select](Netlist& out, const std::vector<int>& ks) {
+    const auto [lo, hi] = std::minmax_element(ks.begin(), ks.end());
+    if (*select < 0) throw std::logic_error("selectable_core: a point's range before its mutants");
+    const int offset = out.binary(Op::sub, mutant_select_bits, *select,
+                                  out.constant(mutant_select_bits, static_cast<std::uint64_t>(*lo)));
+    return out.binary(Op::lt, 1, offset,
+                      out.constant(mutant_select_bits, static_cast<std::uint64_t>(*hi - *lo + 1)));
   };
   auto rom_inputs = std::make_shared<std::pair<int, int>>(-1, -1);
   const RomInfo& rom = net.roms()[0];

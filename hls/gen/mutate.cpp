@@ -53,6 +53,11 @@ int with_selected(Netlist& out, const CopyEdits& edits,
       throw std::logic_error("copy_netlist: a replacement of another width");
     id = out.mux(edits.selected(out, it->first), replacement, id);
   }
+  if (edits.selected_any && found->second.size() > 1) {
+    std::vector<int> ks;
+    for (const auto& edit : found->second) ks.push_back(edit.first);
+    id = out.mux(edits.selected_any(out, ks), id, plain);
+  }
   return id;
 }
 
