@@ -34,15 +34,18 @@ endif()
 
 # topo_verilate_library(<target> PREFIX <model class> TOP <module> SOURCES <file.v>...
 #                       [INCLUDE_DIRS <dir>...] [DEPENDS <file>...] [ARGS <arg>...]
-#                       [RUNTIME] [COVERAGE])
+#                       [MAKE_ARGS <var=value>...] [RUNTIME] [COVERAGE])
 # Verilates the sources into <current binary dir>/<prefix>/ and compiles them with Verilator's
 # makefile into <prefix>__ALL.a; <target> is an INTERFACE library that links it and gives its
 # header <prefix>.h (with RUNTIME, also topo_verilated_runtime). DEPENDS: further files that
 # remake the model (included files). ARGS: further Verilator arguments (e.g. -G parameters of
-# the top). COVERAGE: in the coverage build, with Verilator's line and
-# toggle coverage (the models of the real core or board top; not mutants or test kernels).
+# the top). MAKE_ARGS: variables for Verilator's makefile (e.g. OPT_FAST=-O2: the model's
+# optimisation in place of Verilator's -Os). COVERAGE: in the coverage build, with Verilator's
+# line and toggle coverage (the models of the real core or board top; not mutants or test
+# kernels).
 function(topo_verilate_library target)
-  cmake_parse_arguments(arg "RUNTIME;COVERAGE" "PREFIX;TOP" "SOURCES;INCLUDE_DIRS;DEPENDS;ARGS" ${ARGN})
+  cmake_parse_arguments(arg "RUNTIME;COVERAGE" "PREFIX;TOP" "SOURCES;INCLUDE_DIRS;DEPENDS;ARGS;MAKE_ARGS"
+    ${ARGN})
   foreach(required PREFIX TOP SOURCES)
     if(NOT arg_${required})
       message(FATAL_ERROR "topo_verilate_library(${target}): ${required} is required")
@@ -63,7 +66,7 @@ function(topo_verilate_library target)
             --top-module ${arg_TOP} ${includes} ${arg_ARGS} ${arg_SOURCES}
     # One compile at a time, outside the build's job server (a shared machine).
     COMMAND ${CMAKE_COMMAND} -E env MAKEFLAGS= ${MAKE_BIN} -s -C "${mdir}" -f ${arg_PREFIX}.mk
-            ${arg_PREFIX}__ALL.a
+            ${arg_PREFIX}__ALL.a ${arg_MAKE_ARGS}
     DEPENDS ${arg_SOURCES} ${arg_DEPENDS}
     COMMENT "Verilating ${arg_TOP} (${arg_PREFIX})"
     VERBATIM)

@@ -67,8 +67,10 @@ foreach(mhz ${TOPO_MUTANT_CLOCKS_MHZ})  # sim/CMakeLists.txt: 100, 200, 400 only
     DEPENDS topo-rtlgen
     COMMENT "Writing every mutant of the ${mhz} MHz core behind a selector"
     VERBATIM)
+  # -O2 rather than Verilator's -Os: the mutation run's steps, about a fifth faster, for about
+  # a twentieth more compile time.
   topo_verilate_library(topo_core_mutants_${mhz}mhz PREFIX Vtopo_veto_core_${mhz}mhz_mutants
-    TOP topo_veto_core_${mhz}mhz_mutants SOURCES "${v}")
+    TOP topo_veto_core_${mhz}mhz_mutants SOURCES "${v}" MAKE_ARGS OPT_FAST=-O2)
   target_link_libraries(topo_core_mutation PRIVATE topo_core_mutants_${mhz}mhz)
   string(APPEND TOPO_MUTANT_INCLUDES "#include \"Vtopo_veto_core_${mhz}mhz_mutants.h\"\n")
   string(APPEND TOPO_MUTANT_TYPES "template <>\nstruct VerilatedMutantCore<${mhz}> {\n"
