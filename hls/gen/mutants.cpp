@@ -410,6 +410,52 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
   return copy_netlist(net, edits);
 }
 
+namespace {
+
+// The logic mutants' positions in `mutants` (every kind but rom_bit).
+std::vector<std::size_t> logic_positions(const std::vector<CoreMutant>& mutants) {
+  std::vector<std::size_t> logic;
+  for (std::size_t i = 0; i < mutants.size(); ++i)
+    if (mutants[i].kind != MutantKind::rom_bit) logic.push_back(i);
+  return logic;
+}
+
+void check_part(int parts, int part) {
+  if (parts < 1 || part < 0 || part >= parts)
+    throw std::logic_error("part " + std::to_string(part) + " of " + std::to_string(parts) +
+                           " mutant models");
+}
+
+}  // namespace
+
+std::vector<CoreMutant> part_mutants(const std::vector<CoreMutant>& mutants, int parts, int part) {
+  check_part(parts, part);
+  const std::vector<std::size_t> logic = logic_positions(mutants);
+  const std::size_t n = logic.size();
+  const std::size_t from = n * static_cast<std::size_t>(part) / static_cast<std::size_t>(parts);
+  const std::size_t to = n * static_cast<std::size_t>(part + 1) / static_cast<std::size_t>(parts);
+  std::vector<CoreMutant> out;
+  for (std::size_t i = from; i < to; ++i) out.push_back(mutants[logic[i]]);
+  for (const CoreMutant& m : mutants)
+    if (m.kind == MutantKind::rom_bit) out.push_back(m);
+  std::sort(out.begin(), out.end(), [](const CoreMutant& a, const CoreMutant& b) { return a.id < b.id; });
+  return out;
+}
+
+int mutant_part(const std::vector<CoreMutant>& mutants, int parts, int id) {
+  check_part(parts, 0);
+  if (id == 0) return 0;
+  const std::vector<std::size_t> logic = logic_positions(mutants);
+  for (std::size_t k = 0; k < logic.size(); ++k)
+    if (mutants[logic[k]].id == id)
+      for (int p = 0; p < parts; ++p)
+        if (k < logic.size() * static_cast<std::size_t>(p + 1) / static_cast<std::size_t>(parts))
+          return p;
+  for (const CoreMutant& m : mutants)
+    if (m.id == id) return 0;  // a ROM bit
+  throw std::logic_error("mutant_part: no mutant " + std::to_string(id));
+}
+
 std::vector<bool> mutant_reach(const Netlist& net, const CoreMutant& mutant) {
   std::vector<bool> in(net.nodes().size(), false);
   if (is_node_kind(mutant.kind)) in[mutant.node] = true;

@@ -80,6 +80,14 @@ Netlist apply_core_mutant(const Netlist& net, const CoreMutant& mutant);
 // the inputs before its reset). With all three 0 it is the core.
 Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutants);
 
+// The selectable core in `parts` models (topo-rtlgen --mutants-model --parts), so that a
+// step of one evaluates only its share of the mutation points: part p holds the p-th of
+// `parts` runs of the logic mutants in id order (as near equal in number as they divide), and
+// every part the ROM bits. mutant_part(): the part that runs a mutant: its run's for a logic
+// mutant, 0 for a ROM bit and for the core itself (id 0).
+std::vector<CoreMutant> part_mutants(const std::vector<CoreMutant>& mutants, int parts, int part);
+int mutant_part(const std::vector<CoreMutant>& mutants, int parts, int id);
+
 // The equivalence miter of the core and one mutant, for a proof: one netlist with the core's
 // inputs and one output, `differ`, high in a cycle in which any output of the mutant differs
 // from the core's. Only the mutant's sequential fan-out (the logic and registers its change can

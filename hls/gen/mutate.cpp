@@ -5,6 +5,8 @@
 // generated Verilog (the line each replaced is quoted below, as it reads in the 200 MHz core).
 #include "mutate.hpp"
 
+#include <algorithm>
+
 #include <sstream>
 
 namespace topo::hls {
@@ -46,18 +48,24 @@ int with_selected(Netlist& out, const CopyEdits& edits,
   const auto found = table.find(key);
   if (found == table.end()) return plain;
   if (!edits.selected) throw std::logic_error("copy_netlist: selected edits without a selector");
+  const auto& list = found->second;
+  // Numbered k, k + 1, ... (in any order): behind selected_any, the chain needs no compare for
+  // its last edit, and `plain` is used once (the Verilog writer inlines a node used only in a
+  // register's enable at each use).
+  std::vector<int> ks;
+  for (const auto& edit : list) ks.push_back(edit.first);
+  std::sort(ks.begin(), ks.end());
+  bool consecutive = edits.selected_any && ks.size() > 1;
+  for (std::size_t i = 1; consecutive && i < ks.size(); ++i) consecutive = ks[i] == ks[0] + static_cast<int>(i);
   int id = plain;
-  for (auto it = found->second.rbegin(); it != found->second.rend(); ++it) {
+  for (auto it = list.rbegin(); it != list.rend(); ++it) {
     const int replacement = it->second(out, map);
     if (out.nodes().at(replacement).width != out.nodes().at(plain).width)
       throw std::logic_error("copy_netlist: a replacement of another width");
-    id = out.mux(edits.selected(out, it->first), replacement, id);
+    id = consecutive && it == list.rbegin() ? replacement
+                                            : out.mux(edits.selected(out, it->first), replacement, id);
   }
-  if (edits.selected_any && found->second.size() > 1) {
-    std::vector<int> ks;
-    for (const auto& edit : found->second) ks.push_back(edit.first);
-    id = out.mux(edits.selected_any(out, ks), id, plain);
-  }
+  if (consecutive) id = out.mux(edits.selected_any(out, ks), id, plain);
   return id;
 }
 
@@ -106,8 +114,13 @@ Netlist copy_netlist(const Netlist& net, const CopyEdits& edits) {
       id = copy_node(net, out, static_cast<int>(i), at);
       if (n.op == Op::rom_read && edits.rom_reads) id = edits.rom_reads(out, id, at(n.a), n.index);
     }
+    const int unselected = id;
     id = with_selected(out, edits, edits.selected_nodes, static_cast<int>(i), id, map);
     if (!n.label.empty()) out.label(id, n.label);
+    // A mutation point is a wire of its own: the Verilog writer writes a node used only in a
+    // register's enable inline at each use, and a point uses its operands once per mutant,
+    // which nested points would multiply.
+    if (id != unselected) out.label(id, "mutation_point");
     map[i] = id;
   }
   for (std::size_t r = 0; r < net.regs().size(); ++r) {

@@ -44,10 +44,10 @@ struct CopyEdits {
   std::map<int, std::vector<std::pair<int, Rebuild>>> selected_nodes;
   std::map<int, std::vector<std::pair<int, Rebuild>>> selected_next_states;
   std::function<int(Netlist& out, int k)> selected;
-  // Optional: `selected_any(out, ks)` builds a condition that holds whenever one of the
-  // mutants `ks` is selected (it may hold for other numbers too). A node or next state with
-  // more than one selected edit is then mux(it, the edits' muxes, what the copy has without
-  // them): a simulation of the copy tests one condition there while none of them is selected.
+  // Optional: `selected_any(out, ks)` builds the condition "one of the mutants ks is
+  // selected", for ks numbered k, k + 1, ... A node or next state with more than one selected
+  // edit so numbered is then mux(it, the edits' muxes, what the copy has without them): a
+  // simulation of the copy tests one condition there while none of them is selected.
   std::function<int(Netlist& out, const std::vector<int>& ks)> selected_any;
   // Wraps every ROM read of the copy: (out, the read, its address in the copy, ROM index) ->
   // the value used in its place.

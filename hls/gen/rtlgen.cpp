@@ -188,18 +188,33 @@ Variant listed_mutant_variant(int id) {
           true};
 }
 
+// Part `part` of `parts` of the selectable core (mutants.hpp part_mutants); one part: all of it.
 template <class Cfg>
-Variant mutants_model_variant() {
-  return {{"EVERY MUTANT of the core behind a selector (topo-rtlgen --list-mutants): for the "
+Variant mutants_model_variant(int parts, int part) {
+  const std::vector<topo::hls::CoreMutant> all =
+      topo::hls::list_core_mutants(topo::hls::record_kernel<Cfg>());
+  const std::vector<topo::hls::CoreMutant> mine = topo::hls::part_mutants(all, parts, part);
+  int first = 0, last = 0;
+  for (const topo::hls::CoreMutant& m : mine)
+    if (m.kind != topo::hls::MutantKind::rom_bit) {
+      if (first == 0) first = m.id;
+      last = m.id;
+    }
+  const std::string which =
+      parts == 1 ? "EVERY MUTANT of the core"
+                 : "PART " + std::to_string(part) + " OF " + std::to_string(parts) +
+                       " of the core's mutants (the logic mutants " + std::to_string(first) +
+                       "-" + std::to_string(last) + " of them, and every ROM bit)";
+  return {{which + " behind a selector (topo-rtlgen --list-mutants): for the "
            "mutation run; never for a board.",
            "mutant_select_i = id of a logic mutant, mutant_rom_word_i / mutant_rom_mask_i = the "
            "ROM bits a rom_bit mutant flips; all 0: the core; each latched at every clock edge, in "
            "force from the cycle after the first edge with it set (hls/gen/mutants.hpp).",
-           "Written by: topo-rtlgen --mutants-model", ""},
-          [](const topo::hls::Netlist& net) {
-            return topo::hls::selectable_core(net, topo::hls::list_core_mutants(net));
-          },
-          "_mutants", false};
+           "Written by: topo-rtlgen --mutants-model" +
+               (parts == 1 ? std::string() : " --parts " + std::to_string(parts)),
+           ""},
+          [mine](const topo::hls::Netlist& net) { return topo::hls::selectable_core(net, mine); },
+          parts == 1 ? "_mutants" : "_mutants_" + std::to_string(part), false};
 }
 
 // One line per mutant: clock, id, kind, signal, change (tab-separated, with a header line).
@@ -256,14 +271,14 @@ int main(int argc, char** argv) {
       "Usage: topo-rtlgen --out-dir DIR [--clock MHZ...]\n"
       "       topo-rtlgen --out-dir DIR --mutate NAME [--clock MHZ...]\n"
       "       topo-rtlgen --out-dir DIR --mutate-id N --clock MHZ\n"
-      "       topo-rtlgen --mutants-model DIR [--clock MHZ...]\n"
+      "       topo-rtlgen --mutants-model DIR [--parts N] [--clock MHZ...]\n"
       "       topo-rtlgen --list-mutants [--clock MHZ...]\n"
       "       topo-rtlgen --formal-params DIR [--clock MHZ...]\n" +
       mutant_list() + "\nOptions";
   po::options_description opts(usage);
   std::string out_dir, mutate, formal_dir, model_dir;
   std::vector<int> clocks;
-  int mutate_id = 0;
+  int mutate_id = 0, parts = 1;
   opts.add_options()("help,h", "show this help")
       ("out-dir", po::value(&out_dir), "directory for topo_veto_core_<f>mhz.v and _inst.vh")
       ("clock", po::value(&clocks)->multitoken(), "only these clocks, MHz (default: every one)")
@@ -275,6 +290,9 @@ int main(int argc, char** argv) {
        "print every single-point mutant of the core: clock, id, kind, signal, change")
       ("mutants-model", po::value(&model_dir),
        "write DIR/topo_veto_core_<f>mhz_mutants.v: every mutant behind a selector")
+      ("parts", po::value(&parts),
+       "with --mutants-model: N models, topo_veto_core_<f>mhz_mutants_<p>.v for p = 0 to N-1, "
+       "each with its share of the logic mutants and every ROM bit (default 1: one model)")
       ("formal-params", po::value(&formal_dir),
        "write DIR/formal_params_<f>mhz.cmake, the formal proofs' parameters, instead of Verilog");
   po::variables_map vm;
@@ -295,6 +313,10 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--mutate and --mutate-id write Verilog (--out-dir)");
     if (mutant && vm.count("mutate-id"))
       throw std::invalid_argument("give one of --mutate and --mutate-id");
+    if (vm.count("parts") && model_dir.empty())
+      throw std::invalid_argument("--parts divides the mutants' model (--mutants-model)");
+    if (parts < 1 || parts > 16)
+      throw std::invalid_argument("--parts " + std::to_string(parts) + ": give 1 to 16");
     if (vm.count("mutate-id") && clocks.size() != 1)
       throw std::invalid_argument(
           "--mutate-id needs one --clock: each clock's core has its own list of mutants");
@@ -320,8 +342,10 @@ int main(int argc, char** argv) {
     } else if (!model_dir.empty()) {
       for_each_clock(clocks, [&](auto clock) {
         using Cfg = typename decltype(clock)::type;
-        const Variant variant = mutants_model_variant<Cfg>();
-        write_module<Cfg>(model_dir, &variant);
+        for (int part = 0; part < parts; ++part) {
+          const Variant variant = mutants_model_variant<Cfg>(parts, part);
+          write_module<Cfg>(model_dir, &variant);
+        }
       });
     } else if (vm.count("mutate-id")) {
       for_each_clock(clocks, [&](auto clock) {

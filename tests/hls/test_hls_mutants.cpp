@@ -180,6 +180,43 @@ TEST(HlsMutants, SelectingAMutantChangesWhatTheSelectableCoreDoes) {
   FAIL() << "no reset_value mutant of veto_q";
 }
 
+TEST(HlsMutants, ThePartsHoldEachLogicMutantOnceAndEveryRomBit) {
+  int roms = 0;
+  for (const CoreMutant& m : list200()) roms += m.kind == MutantKind::rom_bit;
+  for (int parts : {1, 3, 4}) {
+    std::map<int, int> part_of;
+    for (int p = 0; p < parts; ++p) {
+      int rom_bits = 0, logic = 0;
+      for (const CoreMutant& m : topo::hls::part_mutants(list200(), parts, p)) {
+        if (m.kind == MutantKind::rom_bit) {
+          ++rom_bits;
+          continue;
+        }
+        ++logic;
+        EXPECT_TRUE(part_of.emplace(m.id, p).second) << "#" << m.id << " in two parts";
+        EXPECT_EQ(topo::hls::mutant_part(list200(), parts, m.id), p) << "#" << m.id;
+      }
+      EXPECT_EQ(rom_bits, roms);
+      EXPECT_NEAR(logic, static_cast<double>(static_cast<int>(list200().size()) - roms) / parts, 1);
+    }
+    EXPECT_EQ(part_of.size(), list200().size() - static_cast<std::size_t>(roms));
+    EXPECT_EQ(topo::hls::mutant_part(list200(), parts, 0), 0);
+  }
+  // A part is the selectable core of its mutants: its first and last logic mutant selected.
+  const std::vector<CoreMutant> part = topo::hls::part_mutants(list200(), 4, 2);
+  const Netlist selectable = topo::hls::selectable_core(core200(), part);
+  EXPECT_EQ(first_difference(core200(), selectable, {0, 0, 0}, 1000, 4), -1);
+  std::vector<CoreMutant> ends;
+  for (const CoreMutant& m : part)
+    if (m.kind != MutantKind::rom_bit) ends.push_back(m);
+  for (const CoreMutant& m : {ends.front(), ends.back()}) {
+    const topo::hls::MutantInputs in = topo::hls::mutant_inputs(core200(), m);
+    EXPECT_EQ(first_difference(topo::hls::apply_core_mutant(core200(), m), selectable,
+                               {in.select, in.rom_word, in.rom_mask}, 1000, 5), -1)
+        << "#" << m.id;
+  }
+}
+
 TEST(HlsMutants, TheGeneratorListsWritesAndRefuses) {
   const std::string rtlgen = TOPO_RTLGEN_BIN;
   const topo_test::ToolRun list = topo_test::run_tool(rtlgen + " --list-mutants --clock 200");
@@ -197,9 +234,26 @@ TEST(HlsMutants, TheGeneratorListsWritesAndRefuses) {
   EXPECT_NE(text.find(verilog(topo::hls::apply_core_mutant(core200(), list200()[4]))
                           .substr(verilog(core200()).find("/* verilator"))),
             std::string::npos);
+  // The selectable core in parts: one file each.
+  const topo_test::ToolRun parts =
+      topo_test::run_tool(rtlgen + " --mutants-model " + dir.string() + " --parts 3 --clock 200");
+  ASSERT_EQ(parts.status, 0) << parts.err;
+  for (int p = 0; p < 3; ++p)
+    EXPECT_EQ(topo_test::slurp(dir / ("topo_veto_core_200mhz_mutants_" + std::to_string(p) + ".v"))
+                  .rfind("// PART " + std::to_string(p) + " OF 3", 0),
+              0u);
+  EXPECT_FALSE(std::filesystem::exists(dir / "topo_veto_core_200mhz_mutants_3.v"));
   std::filesystem::remove_all(dir);
 
   const std::filesystem::path empty = topo_test::make_temp_dir("topo_mutants_test_refuse");
+  for (const std::string& bad : {std::string(" --mutants-model ") + empty.string() + " --parts 0",
+                                 std::string(" --mutants-model ") + empty.string() + " --parts 17",
+                                 std::string(" --list-mutants --parts 2")}) {
+    const topo_test::ToolRun r = topo_test::run_tool(rtlgen + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--parts"), std::string::npos) << bad << ": " << r.err;
+    EXPECT_TRUE(std::filesystem::is_empty(empty)) << bad;
+  }
   for (const std::string& bad :
        {std::string(" --mutate-id 0 --clock 200"), " --mutate-id " + std::to_string(list200().size() + 1) + " --clock 200",
         std::string(" --mutate-id 5"), std::string(" --mutate-id 5 --mutate hit_gate --clock 200")}) {

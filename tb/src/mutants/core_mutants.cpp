@@ -29,7 +29,7 @@
 #include "topo_tb/rtl_model.hpp"
 #include "topo_tb/sampler.hpp"
 #include "verilog.hpp"
-#include "verilated_mutant_cores.hpp"  // generated: VerilatedMutantCore<MHz>
+#include "verilated_mutant_cores.hpp"  // generated: VerilatedMutantCore<MHz, Part>
 
 namespace topo::tb {
 
@@ -49,6 +49,26 @@ class MutantCoreModel : public RtlModel<Cfg, V> {
         }) {}
   const char* name() const override { return "mutant"; }
 };
+
+// f(model) on a fresh MutantCoreModel of part `part` of the selectable core (its models:
+// hls/gen/mutants.hpp part_mutants) with `selected`.
+template <int MHz, class F, int... Part>
+void with_part_model(int part, const hls::MutantInputs& selected, F&& f,
+                     std::integer_sequence<int, Part...>) {
+  const auto run = [&](auto tag) {
+    MutantCoreModel<BoardConfig<MHz>, typename VerilatedMutantCore<MHz, decltype(tag)::value>::model>
+        model(selected);
+    f(static_cast<BoardModel&>(model));
+    return true;
+  };
+  if (!((part == Part && run(std::integral_constant<int, Part>{})) || ...))
+    throw std::logic_error("no model of part " + std::to_string(part) + " of the mutants");
+}
+template <int MHz, class F>
+void with_part_model(int part, const hls::MutantInputs& selected, F&& f) {
+  with_part_model<MHz>(part, selected, std::forward<F>(f),
+                       std::make_integer_sequence<int, mutant_model_parts>{});
+}
 
 // Every output of one step from its packed word: the inverse of packed() (topo_tb/checksum.hpp),
 // field by field in the same order.
@@ -223,7 +243,6 @@ std::uint16_t bin_centre(const AzBin& bin) {
 template <int MHz>
 class CoreRun final : public CoreMutationRun {
   using Cfg = BoardConfig<MHz>;
-  using V = typename VerilatedMutantCore<MHz>::model;
 
  public:
   explicit CoreRun(const Tables& tables)
@@ -294,24 +313,33 @@ class CoreRun final : public CoreMutationRun {
       verdict.detail = d.mismatch()->text();
       return true;
     };
+    const int part = hls::mutant_part(list_, mutant_model_parts, id);
     // A ROM bit's own pair first, from reset, against the reference stepped beside it.
     if (id != 0 && list_.at(id - 1).kind == hls::MutantKind::rom_bit) {
       if (const std::optional<std::pair<RawInputs, std::pair<int, int>>> pair = rom_pair(list_.at(id - 1))) {
         CycleReference reference(tables_, timing_);
-        MutantCoreModel<Cfg, V> mutant(selected);
-        CheckDriver d(timing_, reference, mutant);
-        d.coincidence(pair->first, Pattern().set(pair->second.first), Pattern().set(pair->second.second));
-        if (killed(d, "rom_pair")) return verdict;
+        bool k = false;
+        with_part_model<MHz>(part, selected, [&](BoardModel& mutant) {
+          CheckDriver d(timing_, reference, mutant);
+          d.coincidence(pair->first, Pattern().set(pair->second.first), Pattern().set(pair->second.second));
+          k = killed(d, "rom_pair");
+        });
+        if (k) return verdict;
       }
     }
     const bool logic = id == 0 || list_.at(id - 1).kind != hls::MutantKind::rom_bit;
-    for (const Check* c : logic ? logic_order() : rom_order()) {
-      MutantCoreModel<Cfg, V> mutant(selected);
-      CheckDriver d(timing_, mutant, c->tape, id == 0);
-      c->inputs(d);
-      if (killed(d, c->name)) return verdict;
-      d.finish();
-    }
+    // The core itself (id 0) in every part: each must be the core with nothing selected.
+    for (int p = id == 0 ? 0 : part; p <= (id == 0 ? mutant_model_parts - 1 : part); ++p)
+      for (const Check* c : logic ? logic_order() : rom_order()) {
+        bool k = false;
+        with_part_model<MHz>(p, selected, [&](BoardModel& mutant) {
+          CheckDriver d(timing_, mutant, c->tape, id == 0);
+          c->inputs(d);
+          k = killed(d, c->name);
+          if (!k) d.finish();
+        });
+        if (k) return verdict;
+      }
     return verdict;
   }
 
