@@ -6,7 +6,6 @@
 #include "mutate.hpp"
 
 #include <algorithm>
-
 #include <sstream>
 
 namespace topo::hls {
@@ -56,7 +55,8 @@ int with_selected(Netlist& out, const CopyEdits& edits,
   for (const auto& edit : list) ks.push_back(edit.first);
   std::sort(ks.begin(), ks.end());
   bool consecutive = edits.selected_any && ks.size() > 1;
-  for (std::size_t i = 1; consecutive && i < ks.size(); ++i) consecutive = ks[i] == ks[0] + static_cast<int>(i);
+  for (std::size_t i = 1; consecutive && i < ks.size(); ++i)
+    consecutive = ks[i] == ks[0] + static_cast<int>(i);
   int id = plain;
   for (auto it = list.rbegin(); it != list.rend(); ++it) {
     const int replacement = it->second(out, map);
