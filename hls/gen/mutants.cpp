@@ -3,6 +3,7 @@
 // they are unconditional, in the selectable core each applies while the selector names it.
 #include "mutants.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -213,6 +214,13 @@ Rebuild node_replacement(const Netlist& net, const CoreMutant& m) {
   }
 }
 
+// The output of the copy's register of that name.
+int copied_q(const Netlist& out, const std::string& name) {
+  for (const RegInfo& r : out.regs())
+    if (r.name == name) return r.q_node;
+  throw std::logic_error("selectable_core: register " + name + " not copied yet");
+}
+
 bool is_node_kind(MutantKind k) {
   return k == MutantKind::operator_ || k == MutantKind::select_0 || k == MutantKind::select_1 ||
          k == MutantKind::arms_swapped || k == MutantKind::inversion ||
@@ -315,22 +323,48 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
   if (!mutants.empty() && mutants.back().id >= (1 << mutant_select_bits))
     throw std::logic_error("selectable_core: more mutants than mutant_select can number");
   CopyEdits edits;
+  // The mutation points read the selector's inputs through registers without a reset, each
+  // loading its input at every clock edge: Verilator evaluates the logic that hangs off an
+  // input at every eval (twice a step), the rest once a step, and with the points on the
+  // inputs that was nearly all of the core. A model sets the inputs before its first clock
+  // edge (MutantCoreModel: before its reset), so that the mutant is in force from its first
+  // step. Made at the first point reached: the core's registers after it have other indices
+  // in the copy, so that the edits below find their registers by name.
+  const auto latched = [](Netlist& out, const std::string& name, int width,
+                          const std::string& comment) {
+    const int in = out.input(name, width, comment);
+    const int reg = static_cast<int>(out.regs().size());
+    const int q = out.reg(name, width, comment + " (" + name + "_i, latched at every clock edge)",
+                          false);
+    out.set_next(reg, in);
+    return q;
+  };
   auto select = std::make_shared<int>(-1);
-  edits.selected = [select](Netlist& out, int k) {
+  edits.selected = [select, latched](Netlist& out, int k) {
     if (*select < 0)
-      *select = out.input("mutant_select", mutant_select_bits,
-                          "the logic mutant in force (topo-rtlgen --list-mutants), 0: none");
+      *select = latched(out, "mutant_select", mutant_select_bits,
+                        "the logic mutant in force (topo-rtlgen --list-mutants), 0: none");
     return out.binary(Op::eq, 1, *select, out.constant(mutant_select_bits, k));
+  };
+  // A point's mutants have consecutive ids (the list makes them together): one compare of
+  // the id's distance from the first, where none of them is selected.
+  edits.selected_any = [select](Netlist& out, const std::vector<int>& ks) {
+    const auto [lo, hi] = std::minmax_element(ks.begin(), ks.end());
+    if (*select < 0) throw std::logic_error("selectable_core: a point's range before its mutants");
+    const int offset = out.binary(Op::sub, mutant_select_bits, *select,
+                                  out.constant(mutant_select_bits, static_cast<std::uint64_t>(*lo)));
+    return out.binary(Op::lt, 1, offset,
+                      out.constant(mutant_select_bits, static_cast<std::uint64_t>(*hi - *lo + 1)));
   };
   auto rom_inputs = std::make_shared<std::pair<int, int>>(-1, -1);
   const RomInfo& rom = net.roms()[0];
-  edits.rom_reads = [rom_inputs, addr_bits = rom.addr_bits, data_bits = rom.data_bits](
+  edits.rom_reads = [rom_inputs, latched, addr_bits = rom.addr_bits, data_bits = rom.data_bits](
                         Netlist& out, int read, int addr, int) {
     if (rom_inputs->first < 0) {
-      rom_inputs->first =
-          out.input("mutant_rom_word", addr_bits, "the ROM word whose bits mutant_rom_mask flips");
+      rom_inputs->first = latched(out, "mutant_rom_word", addr_bits,
+                                  "the ROM word whose bits mutant_rom_mask flips");
       rom_inputs->second =
-          out.input("mutant_rom_mask", data_bits, "the bits flipped in that word, 0: none");
+          latched(out, "mutant_rom_mask", data_bits, "the bits flipped in that word, 0: none");
     }
     const int hit = out.binary(Op::eq, 1, addr, rom_inputs->first);
     return out.binary(Op::xor_, data_bits, read,
@@ -348,8 +382,9 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
       const int width = net.regs()[reg].width;
       const std::uint64_t mask = std::uint64_t{1} << m.bit;
       const int q = net.regs()[reg].q_node, d = net.regs()[reg].d_node;
-      edits.selected_nodes[q].push_back({k, [reg, width, mask](Netlist& out, const std::vector<int>&) {
-        return out.binary(Op::xor_, width, out.regs()[reg].q_node, out.constant(width, mask));
+      const std::string name = net.regs()[reg].name;
+      edits.selected_nodes[q].push_back({k, [name, width, mask](Netlist& out, const std::vector<int>&) {
+        return out.binary(Op::xor_, width, copied_q(out, name), out.constant(width, mask));
       }});
       edits.selected_next_states[reg].push_back(
           {k, [d, width, mask](Netlist& out, const std::vector<int>& map) {
@@ -357,8 +392,9 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
            }});
     } else if (m.kind == MutantKind::register_hold) {
       const int reg = m.reg;
+      const std::string name = net.regs()[reg].name;
       edits.selected_next_states[reg].push_back(
-          {k, [reg](Netlist& out, const std::vector<int>&) { return out.regs()[reg].q_node; }});
+          {k, [name](Netlist& out, const std::vector<int>&) { return copied_q(out, name); }});
     } else if (m.kind == MutantKind::named) {
       const CopyEdits named = m.named->edits(net);
       for (const auto& [node, rebuild] : named.nodes) edits.selected_nodes[node].push_back({k, rebuild});
@@ -372,6 +408,52 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
     // rom_bit: through mutant_rom_word / mutant_rom_mask, no edit.
   }
   return copy_netlist(net, edits);
+}
+
+namespace {
+
+// The logic mutants' positions in `mutants` (every kind but rom_bit).
+std::vector<std::size_t> logic_positions(const std::vector<CoreMutant>& mutants) {
+  std::vector<std::size_t> logic;
+  for (std::size_t i = 0; i < mutants.size(); ++i)
+    if (mutants[i].kind != MutantKind::rom_bit) logic.push_back(i);
+  return logic;
+}
+
+void check_part(int parts, int part) {
+  if (parts < 1 || part < 0 || part >= parts)
+    throw std::logic_error("part " + std::to_string(part) + " of " + std::to_string(parts) +
+                           " mutant models");
+}
+
+}  // namespace
+
+std::vector<CoreMutant> part_mutants(const std::vector<CoreMutant>& mutants, int parts, int part) {
+  check_part(parts, part);
+  const std::vector<std::size_t> logic = logic_positions(mutants);
+  const std::size_t n = logic.size();
+  const std::size_t from = n * static_cast<std::size_t>(part) / static_cast<std::size_t>(parts);
+  const std::size_t to = n * static_cast<std::size_t>(part + 1) / static_cast<std::size_t>(parts);
+  std::vector<CoreMutant> out;
+  for (std::size_t i = from; i < to; ++i) out.push_back(mutants[logic[i]]);
+  for (const CoreMutant& m : mutants)
+    if (m.kind == MutantKind::rom_bit) out.push_back(m);
+  std::sort(out.begin(), out.end(), [](const CoreMutant& a, const CoreMutant& b) { return a.id < b.id; });
+  return out;
+}
+
+int mutant_part(const std::vector<CoreMutant>& mutants, int parts, int id) {
+  check_part(parts, 0);
+  if (id == 0) return 0;
+  const std::vector<std::size_t> logic = logic_positions(mutants);
+  for (std::size_t k = 0; k < logic.size(); ++k)
+    if (mutants[logic[k]].id == id)
+      for (int p = 0; p < parts; ++p)
+        if (k < logic.size() * static_cast<std::size_t>(p + 1) / static_cast<std::size_t>(parts))
+          return p;
+  for (const CoreMutant& m : mutants)
+    if (m.id == id) return 0;  // a ROM bit
+  throw std::logic_error("mutant_part: no mutant " + std::to_string(id));
 }
 
 std::vector<bool> mutant_reach(const Netlist& net, const CoreMutant& mutant) {

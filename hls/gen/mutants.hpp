@@ -74,8 +74,19 @@ Netlist apply_core_mutant(const Netlist& net, const CoreMutant& mutant);
 // The netlist with every mutant of `mutants` behind three inputs: mutant_select (the id of a
 // logic mutant, 0 for none), mutant_rom_word and mutant_rom_mask (the bits flipped in that
 // word of the ROM whenever it is read; mask 0 for none). mutant_inputs() gives a mutant's
-// values for them. With all three 0 it is the core.
+// values for them. The core reads each through a register of the same name, without a reset,
+// that loads the input at every clock edge: the selection is in force from the cycle after
+// the first edge with the inputs set (or from the first, with the registers set: a model sets
+// the inputs before its reset). With all three 0 it is the core.
 Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutants);
+
+// The selectable core in `parts` models (topo-rtlgen --mutants-model --parts), so that a
+// step of one evaluates only its share of the mutation points: part p holds the p-th of
+// `parts` runs of the logic mutants in id order (as near equal in number as they divide), and
+// every part the ROM bits. mutant_part(): the part that runs a mutant: its run's for a logic
+// mutant, 0 for a ROM bit and for the core itself (id 0).
+std::vector<CoreMutant> part_mutants(const std::vector<CoreMutant>& mutants, int parts, int part);
+int mutant_part(const std::vector<CoreMutant>& mutants, int parts, int id);
 
 // The equivalence miter of the core and one mutant, for a proof: one netlist with the core's
 // inputs and one output, `differ`, high in a cycle in which any output of the mutant differs

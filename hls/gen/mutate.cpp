@@ -5,6 +5,7 @@
 // generated Verilog (the line each replaced is quoted below, as it reads in the 200 MHz core).
 #include "mutate.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace topo::hls {
@@ -46,13 +47,25 @@ int with_selected(Netlist& out, const CopyEdits& edits,
   const auto found = table.find(key);
   if (found == table.end()) return plain;
   if (!edits.selected) throw std::logic_error("copy_netlist: selected edits without a selector");
+  const auto& list = found->second;
+  // Numbered k, k + 1, ... (in any order): behind selected_any, the chain needs no compare for
+  // its last edit, and `plain` is used once (the Verilog writer inlines a node used only in a
+  // register's enable at each use).
+  std::vector<int> ks;
+  for (const auto& edit : list) ks.push_back(edit.first);
+  std::sort(ks.begin(), ks.end());
+  bool consecutive = edits.selected_any && ks.size() > 1;
+  for (std::size_t i = 1; consecutive && i < ks.size(); ++i)
+    consecutive = ks[i] == ks[0] + static_cast<int>(i);
   int id = plain;
-  for (auto it = found->second.rbegin(); it != found->second.rend(); ++it) {
+  for (auto it = list.rbegin(); it != list.rend(); ++it) {
     const int replacement = it->second(out, map);
     if (out.nodes().at(replacement).width != out.nodes().at(plain).width)
       throw std::logic_error("copy_netlist: a replacement of another width");
-    id = out.mux(edits.selected(out, it->first), replacement, id);
+    id = consecutive && it == list.rbegin() ? replacement
+                                            : out.mux(edits.selected(out, it->first), replacement, id);
   }
+  if (consecutive) id = out.mux(edits.selected_any(out, ks), id, plain);
   return id;
 }
 
@@ -70,6 +83,9 @@ Netlist copy_netlist(const Netlist& net, const CopyEdits& edits) {
   for (const MemInfo& m : net.memories()) out.add_memory(m.name, m.addr_bits, m.data_bits, m.comment);
 
   std::vector<int> map(net.nodes().size(), -1);
+  // The copy's index of each register: the original's, unless an edit makes registers of its
+  // own before it (the selectable core's selector, mutants.hpp).
+  std::vector<int> reg_index(net.regs().size(), -1);
   const std::function<int(int)> at = [&](int id) {
     if (id < 0 || map.at(id) < 0) throw std::logic_error("copy_netlist: operand not copied yet");
     return map[id];
@@ -85,6 +101,7 @@ Netlist copy_netlist(const Netlist& net, const CopyEdits& edits) {
     } else if (n.op == Op::reg_q) {
       const RegInfo& r = net.regs().at(n.index);
       const auto reset = edits.reset_values.find(n.index);
+      reg_index.at(n.index) = static_cast<int>(out.regs().size());
       id = out.reg(r.name, r.width, r.comment, r.reset, r.keep,
                    reset != edits.reset_values.end() ? reset->second : r.reset_value);
     }
@@ -97,15 +114,20 @@ Netlist copy_netlist(const Netlist& net, const CopyEdits& edits) {
       id = copy_node(net, out, static_cast<int>(i), at);
       if (n.op == Op::rom_read && edits.rom_reads) id = edits.rom_reads(out, id, at(n.a), n.index);
     }
+    const int unselected = id;
     id = with_selected(out, edits, edits.selected_nodes, static_cast<int>(i), id, map);
     if (!n.label.empty()) out.label(id, n.label);
+    // A mutation point is a wire of its own: the Verilog writer writes a node used only in a
+    // register's enable inline at each use, and a point uses its operands once per mutant,
+    // which nested points would multiply.
+    if (id != unselected) out.label(id, "mutation_point");
     map[i] = id;
   }
   for (std::size_t r = 0; r < net.regs().size(); ++r) {
     const auto edit = edits.next_states.find(static_cast<int>(r));
     const int d =
         edit != edits.next_states.end() ? edit->second(out, map) : at(net.regs()[r].d_node);
-    out.set_next(static_cast<int>(r),
+    out.set_next(reg_index.at(r),
                  with_selected(out, edits, edits.selected_next_states, static_cast<int>(r), d, map));
   }
   for (std::size_t m = 0; m < net.memories().size(); ++m) {
