@@ -120,6 +120,14 @@ TEST_F(TopoMutantsCli, AFaultOfOneAzByteCompareIsKilledByEveryValueOfTheByte) {
   expect_killed_by("\toperator\taz_low_at_least_edge_d\t| -> ^", "az_bytes");
 }
 
+// The Az low byte's change detection inverted (the lookup stages then stop loading while that
+// byte changes on steps in a row, and load when nothing changes): it survived every other
+// check, since the slow control never writes on consecutive steps, and a burst of such changes
+// with a pair in it kills it.
+TEST_F(TopoMutantsCli, AChangeDetectionFaultIsKilledByAPartChangingOnStepsInARow) {
+  expect_killed_by("\toperator\tcontrols_changed_d\t!= -> ==", "control_bursts");
+}
+
 // The proof must not prove a mutant that is not equivalent: the veto line's reset value, which
 // the checks kill at the first step, tried by the proof alone. Its register's proof at any
 // reset value (a held free constant) comes first and must fail too: a proof that lost the

@@ -272,6 +272,7 @@ class CoreRun final : public CoreMutationRun {
     checks_.push_back({"pairs", [this](CheckDriver& d) { pairs(d); }, {}});
     for (std::size_t i = 1; i < stimuli_.size(); ++i) checks_.push_back(scenario(i));
     checks_.push_back({"az_bytes", [this](CheckDriver& d) { az_bytes(d); }, {}});
+    checks_.push_back({"control_bursts", [this](CheckDriver& d) { control_bursts(d); }, {}});
     // Before them, for a logic mutant: short, dense parts of the pairs check, each alone from
     // reset, where most logic mutants show (a kill there is a mismatch like any other; the
     // whole list follows for a mutant they miss).
@@ -800,6 +801,62 @@ class CoreRun final : public CoreMutationRun {
     }
     driver.idle(EventDriver::quiet(c), driver.settle_steps());
     return killed();
+  }
+
+  // Bursts in which one part of the controls (the Az's low byte, its high byte, the mode, the Az
+  // valid flag) changes on every step while the others stay, between two settings whose
+  // verdicts on a pair differ, with the pair at every step of the burst and after it. The
+  // lookup stages load for a few steps after each change of each part (controls_changed); a
+  // fault in one part's change detection shows only while that part changes on steps in a
+  // row, which the slow control's writes never make (and which the core must still follow).
+  void control_bursts(CheckDriver& driver) const {
+    constexpr int burst_steps[] = {6, 7};  // past the load's window, ending on either setting
+    const auto& bins = tables_.az_bins.bins;
+    const auto burst = [&](const RawInputs& a, const RawInputs& b, const std::pair<int, int>& pair) {
+      for (int length : burst_steps)
+        for (int at = 0; at < length + 4; ++at) {
+          // a, then b and a in turn for `length` steps, then the last of them held.
+          const RawInputs& last = (length - 1) % 2 == 0 ? b : a;
+          driver.idle(EventDriver::quiet(a), driver.settle_steps());
+          for (int n = 0; n < length + 4; ++n) {
+            RawInputs in = EventDriver::quiet(n >= length ? last : n % 2 == 0 ? b : a);
+            if (n == at) {
+              in.m1 = TelescopeLines::held(true, Pattern().set(pair.first));
+              in.m2 = TelescopeLines::held(true, Pattern().set(pair.second));
+            }
+            driver.step(in);
+          }
+          driver.idle(EventDriver::quiet(last), driver.settle_steps());
+          if (driver.killed()) return true;
+        }
+      return false;
+    };
+    for (std::size_t e = 0; e < bins.size(); ++e) {
+      const SelectionTable& below = tables_.az_tables[(e + bins.size() - 1) % bins.size()];
+      const SelectionTable& above = tables_.az_tables[e];
+      const int edge = az_turn_at_least(bins[e].from_deg);
+      const auto at_edge = [&](int az, ModeCode mode, bool valid) {
+        return controls(static_cast<std::uint16_t>(az & 0xffff), mode, valid);
+      };
+      if (const auto pair = pair_telling_apart(below, above)) {
+        if ((edge & 0xff) != 0 &&  // the low byte alone: edge - 1 and edge share the high byte
+            burst(at_edge(edge - 1, ModeCode::az_tables, true), at_edge(edge, ModeCode::az_tables, true), *pair))
+          return;
+        if (burst(at_edge(edge - 0x100, ModeCode::az_tables, true),  // the high byte alone
+                  at_edge(edge, ModeCode::az_tables, true), *pair))
+          return;
+      }
+      if (const auto pair = pair_telling_apart(above, tables_.ring))
+        if (burst(at_edge(edge, ModeCode::az_tables, true), at_edge(edge, ModeCode::ring, true), *pair))
+          return;
+      for (int x = 0; x < n_macrocells; ++x)  // the valid flag: a pair the table vetoes
+        for (int y = 0; y < n_macrocells; ++y)
+          if (!above.selected(x, y)) {
+            if (burst(at_edge(edge, ModeCode::az_tables, true), at_edge(edge, ModeCode::az_tables, false), {x, y}))
+              return;
+            x = y = n_macrocells;
+          }
+    }
   }
 
   // Short bursts of random traffic right after a reset, every input changing on every step
