@@ -212,5 +212,5 @@ add_test(NAME board_ice40_pins_detects_missing
   COMMAND ${CMAKE_COMMAND} ${board_pins_args} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pins_missing
     -DDROP_PORT=veto_o -P ${CMAKE_CURRENT_SOURCE_DIR}/run_board_pins.cmake)
 set_tests_properties(board_ice40_pins_detects_missing PROPERTIES
-  PASS_REGULAR_EXPRESSION "no pin for[ \n]+port\\(s\\)[ \n]+of[ \n]+${TOPO_BOARD_ICE40_TOP}[^:]*:[ \n]+veto_o")
+  PASS_REGULAR_EXPRESSION "no[ \n]+pin[ \n]+for[ \n]+port\\(s\\)[ \n]+of[ \n]+${TOPO_BOARD_ICE40_TOP}[^:]*:[ \n]+veto_o")
 set_tests_properties(board_ice40_pins board_ice40_pins_detects_missing PROPERTIES LABELS board)
