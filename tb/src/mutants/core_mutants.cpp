@@ -804,7 +804,7 @@ class CoreRun final : public CoreMutationRun {
   }
 
   // Bursts in which one part of the controls (the Az's low byte, its high byte, the mode, the Az
-  // valid flag) changes on every step while the others stay, between two settings whose
+  // valid flag, the mode and the valid flag together) changes on every step while the others stay, between two settings whose
   // verdicts on a pair differ, with the pair at every step of the burst and after it. The
   // lookup stages load for a few steps after each change of each part (controls_changed); a
   // fault in one part's change detection shows only while that part changes on steps in a
@@ -846,9 +846,13 @@ class CoreRun final : public CoreMutationRun {
                   at_edge(edge, ModeCode::az_tables, true), *pair))
           return;
       }
-      if (const auto pair = pair_telling_apart(above, tables_.ring))
+      if (const auto pair = pair_telling_apart(above, tables_.ring)) {
         if (burst(at_edge(edge, ModeCode::az_tables, true), at_edge(edge, ModeCode::ring, true), *pair))
           return;
+        // The mode and the valid flag at once (their change detection is one OR of the two).
+        if (burst(at_edge(edge, ModeCode::ring, false), at_edge(edge, ModeCode::az_tables, true), *pair))
+          return;
+      }
       for (int x = 0; x < n_macrocells; ++x)  // the valid flag: a pair the table vetoes
         for (int y = 0; y < n_macrocells; ++y)
           if (!above.selected(x, y)) {
