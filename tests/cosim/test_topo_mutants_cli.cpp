@@ -126,6 +126,8 @@ TEST_F(TopoMutantsCli, AFaultOfOneAzByteCompareIsKilledByEveryValueOfTheByte) {
 // with a pair in it kills it.
 TEST_F(TopoMutantsCli, AChangeDetectionFaultIsKilledByAPartChangingOnStepsInARow) {
   expect_killed_by("\toperator\tcontrols_changed_d\t!= -> ==", "control_bursts");
+  // The OR of the mode's and the valid flag's changes as an XOR: both at once go unseen.
+  expect_killed_by("\toperator\tcontrols_changed_d\t| -> ^", "control_bursts");
 }
 
 // The proof must not prove a mutant that is not equivalent: the veto line's reset value, which
