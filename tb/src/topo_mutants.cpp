@@ -432,6 +432,20 @@ Equivalence prove_by_pdr(const fs::path& dir, double cpu_limit) {
                      "; log " + abc_log.string() + ")"};
 }
 
+// ABC's PDR on `miter_text`, written to `dir` and prepared first (the folder removed when
+// proven); nothing when the preparation failed, its verdict in `failed`.
+std::optional<Equivalence> pdr_on_miter(const std::string& miter_text, const fs::path& dir,
+                                        double budget_s, Equivalence& failed) {
+  ProofBudget prepare{budget_s};
+  if (std::optional<Equivalence> f = prepare_miter(miter_text, dir, prepare)) {
+    failed = *f;
+    return std::nullopt;
+  }
+  const Equivalence pdr = prove_by_pdr(dir, budget_s);
+  if (pdr.equivalent) fs::remove_all(dir);
+  return pdr;
+}
+
 // The proofs of "any reset value" of a register, one per (clock, register) in a run, shared by
 // every reset-value survivor of that register: a thread that asks for one being proven waits
 // for it.
@@ -473,15 +487,12 @@ Equivalence prove_any_reset_value(const topo::tb::CoreMutationRun& run, const Mu
     const fs::path dir = work / ("core_" + std::to_string(run.clock_mhz()) + "_" +
                                  std::to_string(mutant.id) + "_any_reset_value");
     const std::string miter = run.miter_verilog(mutant.id, true);
-    Equivalence e;
     if (pdr_only) {
-      ProofBudget prepare{budget_s};
-      if (std::optional<Equivalence> failed = prepare_miter(miter, dir, prepare)) return *failed;
-      e = prove_by_pdr(dir, budget_s);
-    } else {
-      ProofBudget own{budget_s / 2};
-      e = prove_miter(miter, steps, false, dir, own);
+      Equivalence failed;
+      return pdr_on_miter(miter, dir, budget_s, failed).value_or(failed);
     }
+    ProofBudget own{budget_s / 2};
+    Equivalence e = prove_miter(miter, steps, false, dir, own);
     if (e.equivalent) fs::remove_all(dir);
     return e;
   });
@@ -499,17 +510,9 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
                        AnyResetValueProofs& any_reset) {
   const std::string name = "core_" + std::to_string(run.clock_mhz()) + "_" + std::to_string(mutant.id);
   const fs::path dir = work / name;
-  // ABC's PDR on the mutant's own miter, written and prepared first (the folder removed when
-  // proven); nothing when the preparation failed, its verdict in `failed`.
-  const auto pdr_on_own_miter = [&](Equivalence& failed) -> std::optional<Equivalence> {
-    ProofBudget prepare{budget_s};
-    if (std::optional<Equivalence> f = prepare_miter(run.miter_verilog(mutant.id), dir, prepare)) {
-      failed = *f;
-      return std::nullopt;
-    }
-    const Equivalence pdr = prove_by_pdr(dir, budget_s);
-    if (pdr.equivalent) fs::remove_all(dir);
-    return pdr;
+  // ABC's PDR on the mutant's own miter.
+  const auto pdr_on_own_miter = [&](Equivalence& failed) {
+    return pdr_on_miter(run.miter_verilog(mutant.id), dir, budget_s, failed);
   };
   std::string any_detail;
   bool any_reset_unresolved = false;
