@@ -464,9 +464,8 @@ class CoreRun final : public CoreMutationRun {
     // A pair that the first bin's table vetoes, which the fail-open cases must accept.
     const std::uint16_t az = bin_centre(tables_.az_bins.bins.at(0));
     Pattern m1, m2;
-    for (int a = 0; a < n_macrocells && m1.none(); ++a)
-      for (int b = 0; b < n_macrocells && m1.none(); ++b)
-        if (!tables_.az_tables.at(0).selected(a, b)) m1.set(a), m2.set(b);
+    if (const auto pair = pair_telling_apart(tables_.az_tables.at(0), all_accepted()))
+      m1.set(pair->first), m2.set(pair->second);
     for (const RawInputs& c : {controls(az, ModeCode::az_tables, false),
                                controls(az, ModeCode::bypass, true)}) {
       driver.coincidence(c, m1, m2);
@@ -482,13 +481,10 @@ class CoreRun final : public CoreMutationRun {
   bool bin_edges(CheckDriver& driver, Killed killed) const {
     const auto& bins = tables_.az_bins.bins;
     for (std::size_t b = 0; b < bins.size(); ++b) {
-      const SelectionTable& below = tables_.az_tables[(b + bins.size() - 1) % bins.size()];
-      const SelectionTable& above = tables_.az_tables[b];
-      Pattern m1, m2;
-      for (int x = 0; x < n_macrocells && m1.none(); ++x)
-        for (int y = 0; y < n_macrocells && m1.none(); ++y)
-          if (below.selected(x, y) != above.selected(x, y)) m1.set(x), m2.set(y);
-      if (m1.none()) continue;  // the same table on both sides: nothing to see
+      const std::optional<std::pair<int, int>> pair = pair_telling_apart(
+          tables_.az_tables[(b + bins.size() - 1) % bins.size()], tables_.az_tables[b]);
+      if (!pair) continue;  // the same table on both sides: nothing to see
+      const Pattern m1 = Pattern().set(pair->first), m2 = Pattern().set(pair->second);
       const int edge = az_turn_at_least(bins[b].from_deg);
       const int high = edge & ~0xff;
       for (int az : {edge - 1, edge, edge + 1, high - 1, high, high + 0xff, high + 0x100,
@@ -511,9 +507,7 @@ class CoreRun final : public CoreMutationRun {
     const std::uint16_t az = bin_centre(tables_.az_bins.bins.at(0));
     const SelectionTable& table = tables_.az_tables.at(0);
     Pattern m1, m2;  // a pair the table vetoes
-    for (int a = 0; a < n_macrocells && m1.none(); ++a)
-      for (int b = 0; b < n_macrocells && m1.none(); ++b)
-        if (!table.selected(a, b)) m1.set(a), m2.set(b);
+    if (const auto pair = pair_telling_apart(table, all_accepted())) m1.set(pair->first), m2.set(pair->second);
     RawInputs c = controls(az, ModeCode::az_tables, true);
     // A reset, then both L1 lines a few steps after it: what a register loads at a reset
     // shows in the first pair's patterns and verdict.
@@ -721,6 +715,16 @@ class CoreRun final : public CoreMutationRun {
     }
   }
 
+  // A table that accepts every pair: what the core does when it fails open.
+  static const SelectionTable& all_accepted() {
+    static const SelectionTable table = [] {
+      SelectionTable t;
+      for (Pattern& row : t.rows) row.set();
+      return t;
+    }();
+    return table;
+  }
+
   // The first single pair on which two tables differ.
   static std::optional<std::pair<int, int>> pair_telling_apart(const SelectionTable& a,
                                                                 const SelectionTable& b) {
@@ -853,13 +857,10 @@ class CoreRun final : public CoreMutationRun {
         if (burst(at_edge(edge, ModeCode::ring, false), at_edge(edge, ModeCode::az_tables, true), *pair))
           return;
       }
-      for (int x = 0; x < n_macrocells; ++x)  // the valid flag: a pair the table vetoes
-        for (int y = 0; y < n_macrocells; ++y)
-          if (!above.selected(x, y)) {
-            if (burst(at_edge(edge, ModeCode::az_tables, true), at_edge(edge, ModeCode::az_tables, false), {x, y}))
-              return;
-            x = y = n_macrocells;
-          }
+      // The valid flag: a pair the table vetoes (accepted, failing open, without a valid Az).
+      if (const auto pair = pair_telling_apart(above, all_accepted()))
+        if (burst(at_edge(edge, ModeCode::az_tables, true), at_edge(edge, ModeCode::az_tables, false), *pair))
+          return;
     }
   }
 
