@@ -212,10 +212,11 @@ struct ProofBudget {
   }
 };
 
-// The values of the signals a Yosys sat model shows at its last step, from the log's text
-// after `from` (the model printed after that line).
-std::map<std::string, std::string> last_step_values(const std::string& text, std::size_t from) {
-  std::map<int, std::map<std::string, std::string>> steps;
+// The values of the signals a Yosys sat model shows at each of its steps (from 1), from the
+// log's text after `from` (the model printed after that line).
+using StepValues = std::map<int, std::map<std::string, std::string>>;
+StepValues step_values(const std::string& text, std::size_t from) {
+  StepValues steps;
   std::istringstream in(text.substr(from));
   for (std::string line; std::getline(in, line);) {
     std::istringstream f(line);
@@ -224,7 +225,7 @@ std::map<std::string, std::string> last_step_values(const std::string& text, std
     if (step.find_first_not_of("0123456789") != std::string::npos) continue;
     steps[std::stoi(step)][name.substr(1)] = value;
   }
-  return steps.empty() ? std::map<std::string, std::string>{} : steps.rbegin()->second;
+  return steps;
 }
 
 // The equivalence by candidate invariants (the Houdini algorithm): the candidates are "register
@@ -296,14 +297,25 @@ Round prove_by_candidates(Candidates& c, int rounds, const std::string& power_up
     if (base == std::string::npos && !(at_max && induct != std::string::npos))
       return {Round::End::error, "the proof did not run (Yosys exit " + std::to_string(y.rc) +
                                      ", log " + log.string() + ")"};
-    const auto values = last_step_values(text, base != std::string::npos ? base : induct);
-    if (base != std::string::npos && values.count("differ_o") && values.at("differ_o") != "0")
+    const StepValues model = step_values(text, base != std::string::npos ? base : induct);
+    const std::map<std::string, std::string> last =
+        model.empty() ? std::map<std::string, std::string>{} : model.rbegin()->second;
+    if (base != std::string::npos && last.count("differ_o") && last.at("differ_o") != "0")
       return {Round::End::counterexample, "counterexample from reset (waveform " +
                                               (dir / "counterexample.vcd").string() +
                                               ", Yosys log " + log.string() + ")"};
+    // A candidate false in a state of the model is dropped. The base case's states after the
+    // first step (the reset) are all reachable, so every one of them refutes; an induction
+    // step's earlier states are not (they only satisfy the candidates), so its last one alone.
+    const auto refuted = [&](const std::string& name) {
+      if (base == std::string::npos) return last.count(name) && last.at(name) == "0";
+      for (const auto& [step, values] : model)
+        if (step > 1 && values.count(name) && values.at(name) == "0") return true;
+      return false;
+    };
     std::vector<std::string> kept;
     for (const std::string& name : c.kept)
-      if (!values.count(name) || values.at(name) != "0") kept.push_back(name);
+      if (!refuted(name)) kept.push_back(name);
     if (kept.size() == c.kept.size())
       return {Round::End::no_drop, "unresolved: the outputs' induction fails on states the "
                                    "agreeing registers do not exclude, within " +
@@ -314,7 +326,7 @@ Round prove_by_candidates(Candidates& c, int rounds, const std::string& power_up
 }
 
 // The candidate proof's rounds after the first, at most: each costs up to a full induction.
-constexpr int max_candidate_rounds = 6;
+constexpr int max_candidate_rounds = 12;
 
 // The verdict of a proof over its budget (`log`: the Yosys log of the step that ran over).
 Equivalence over_budget(const ProofBudget& budget, const fs::path& log) {
@@ -345,22 +357,30 @@ std::optional<Equivalence> prepare_miter(const std::string& miter_text, const fs
   return std::nullopt;
 }
 
-// The proof of one miter within `budget`: the miter read and prepared once (Yosys's RTLIL, which
+// The proof of one miter within `budget`, its candidates less those `refuted` (by the random
+// simulation): the miter read and prepared once (Yosys's RTLIL, which
 // each round reads in a fraction of the time), one round of the candidate induction; then,
 // once, the claim from the iCE40's power-up (every register 0), which the report names (not
 // for a reset value: with every candidate it fails at once, on the register itself); then the
 // rounds left. (A first induction of one step, dropping candidates on its failures, took
 // longer on the survivors measured: the candidates it drops are often ones a longer induction
 // needs, so the long one had to run as well.)
-Equivalence prove_miter(const std::string& miter_text, int steps, bool try_zero,
-                        const fs::path& dir, ProofBudget& budget) {
+Equivalence prove_miter(const std::string& miter_text, const std::vector<std::string>& refuted,
+                        int steps, bool try_zero, const fs::path& dir, ProofBudget& budget) {
   if (const std::optional<Equivalence> failed = prepare_miter(miter_text, dir, budget)) return *failed;
   const fs::path log = dir / "yosys.log", prepared = dir / "miter.il";
   auto over = [&] { return over_budget(budget, log); };
   const std::string read = "read_rtlil " + prepared.string() + "; ";
   // Every register at any value at power-up, the same in both copies (init_equal_o).
   const std::string any = "-set-at 1 init_equal_o 1", zero = "-set-init-zero";
-  const Candidates every = candidates_of(miter_text);
+  const Candidates every = [&] {
+    Candidates c = candidates_of(miter_text);
+    std::vector<std::string> kept;
+    for (const std::string& name : c.kept)
+      if (std::find(refuted.begin(), refuted.end(), name) == refuted.end()) kept.push_back(name);
+    c.kept = kept;
+    return c;
+  }();
   auto verdict = [&](const Round& r) {
     switch (r.end) {
       case Round::End::proven: return Equivalence{true, r.detail + ", " + budget.summary()};
@@ -446,6 +466,10 @@ std::optional<Equivalence> pdr_on_miter(const std::string& miter_text, const fs:
   return pdr;
 }
 
+// The candidates that the miter's random simulation refutes (CoreMutationRun::
+// refuted_by_simulation), dropped before the candidate induction's first round.
+constexpr int simulation_steps = 3072;
+
 // The proofs of "any reset value" of a register, one per (clock, register) in a run, shared by
 // every reset-value survivor of that register: a thread that asks for one being proven waits
 // for it.
@@ -492,7 +516,8 @@ Equivalence prove_any_reset_value(const topo::tb::CoreMutationRun& run, const Mu
       return pdr_on_miter(miter, dir, budget_s, failed).value_or(failed);
     }
     ProofBudget own{budget_s / 2};
-    Equivalence e = prove_miter(miter, steps, false, dir, own);
+    Equivalence e = prove_miter(miter, run.refuted_by_simulation(mutant.id, true, simulation_steps),
+                                steps, false, dir, own);
     if (e.equivalent) fs::remove_all(dir);
     return e;
   });
@@ -543,8 +568,9 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
       any_detail = "; " + pdr->detail + any_detail;
     }
   }
-  Equivalence e = prove_miter(run.miter_verilog(mutant.id), steps, mutant.kind != "reset_value",
-                              dir, budget);
+  Equivalence e = prove_miter(run.miter_verilog(mutant.id),
+                              run.refuted_by_simulation(mutant.id, false, simulation_steps), steps,
+                              mutant.kind != "reset_value", dir, budget);
   // Unresolved (not a counterexample): ABC's PDR on the same miter, with a budget of its own.
   if (!pdr_tried && !e.equivalent && unresolved(e) && fs::exists(dir / "miter.il")) {
     const Equivalence pdr = prove_by_pdr(dir, budget_s);

@@ -18,12 +18,13 @@ class TopoMutantsCli : public ToolTest {
  protected:
   TopoMutantsCli() : ToolTest(TOPO_MUTANTS_BIN) {}
 
-  // The id of the first core mutant at 200 MHz whose list line holds `text`.
-  int first_id(const std::string& text) {
+  // The id of the first core mutant at 200 MHz whose list line holds `text` (`nth`: the
+  // nth such, from 1).
+  int first_id(const std::string& text, int nth = 1) {
     const ToolRun r = run("--list --module core --clock-mhz 200");
     std::istringstream lines(r.out);
     for (std::string line; std::getline(lines, line);)
-      if (line.find(text) != std::string::npos) {
+      if (line.find(text) != std::string::npos && --nth == 0) {
         std::istringstream fields(line);
         std::string module, clock, id;
         std::getline(fields, module, '\t');
@@ -128,6 +129,29 @@ TEST_F(TopoMutantsCli, AChangeDetectionFaultIsKilledByAPartChangingOnStepsInARow
   expect_killed_by("\toperator\tcontrols_changed_d\t!= -> ==", "control_bursts");
   // The OR of the mode's and the valid flag's changes as an XOR: both at once go unseen.
   expect_killed_by("\toperator\tcontrols_changed_d\t| -> ^", "control_bursts");
+}
+
+// A table row that loads when the core holds it and holds when the core loads it (its enable
+// mux's arms swapped) keeps the old table's row while an Az change comes through: it survived
+// every other check, whose pairs come after the reload, and a pair of that row at each step of
+// the reload kills it.
+TEST_F(TopoMutantsCli, ATableRowLoadedAtOtherTimesIsKilledByAPairDuringItsReload) {
+  expect_killed_by("\tarms_swapped\ttable_row5_d\t", "table_reloads");
+}
+
+// The Az valid flag's change detection inverted (the third `!=` of controls_changed_d: the
+// low byte's, the high byte's, the valid flag's, the mode's): the lookup stages then load
+// whenever the flag stays and hold while it toggles, but their contents do not depend on it.
+// The induction proves it only with the candidates that each register with an enable holds
+// what it would load (hold_<register>), and within the budget only with the candidates the
+// random simulation refutes dropped first.
+TEST_F(TopoMutantsCli, TheInductionProvesAStageLoadedAtOtherTimesHarmless) {
+  const int id = first_id("\toperator\tcontrols_changed_d\t!= -> ==", 3);
+  ASSERT_GT(id, 0);
+  const ToolRun r = run("--module core --clock-mhz 200 --id " + std::to_string(id) +
+                        " --prove-only --quiet");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("equivalent: proven by induction"), std::string::npos) << r.out;
 }
 
 // The proof must not prove a mutant that is not equivalent: the veto line's reset value, which

@@ -14,12 +14,15 @@
 #include <iterator>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 
 #include "formal_params.hpp"  // hls/gen: the Az age proofs' parameters
 #include "instance.hpp"       // hls/gen: the core's instantiation include
+#include "interpret.hpp"      // hls/gen: the netlist interpreter, for the miter's candidates
 #include "mutants.hpp"  // hls/gen: the list, the selector's values, one mutant's netlist
 #include "topo/decision.hpp"
 #include "topo_hls/kernel/table.hpp"  // the selection ROM's address: {table, M1 macrocell}
@@ -273,6 +276,7 @@ class CoreRun final : public CoreMutationRun {
     for (std::size_t i = 1; i < stimuli_.size(); ++i) checks_.push_back(scenario(i));
     checks_.push_back({"az_bytes", [this](CheckDriver& d) { az_bytes(d); }, {}});
     checks_.push_back({"control_bursts", [this](CheckDriver& d) { control_bursts(d); }, {}});
+    checks_.push_back({"table_reloads", [this](CheckDriver& d) { table_reloads(d); }, {}});
     // Before them, for a logic mutant: short, dense parts of the pairs check, each alone from
     // reset, where most logic mutants show (a kill there is a mismatch like any other; the
     // whole list follows for a mutant they miss).
@@ -357,6 +361,57 @@ class CoreRun final : public CoreMutationRun {
   std::string miter_verilog(int id, bool any_reset_value) const override {
     return hls::write_verilog(hls::miter_netlist(net_, list_.at(id - 1), any_reset_value),
                               {"miter", {}, "board clock"});
+  }
+
+  std::vector<std::string> refuted_by_simulation(int id, bool any_reset_value,
+                                                 int steps) const override {
+    const hls::Netlist miter = hls::miter_netlist(net_, list_.at(id - 1), any_reset_value);
+    hls::Interpreter sim(miter);
+    std::mt19937_64 rng(scenario_seed + static_cast<std::uint64_t>(id));
+    const auto& ports = miter.outputs();
+    std::vector<bool> candidate(ports.size()), refuted(ports.size(), false);
+    for (std::size_t o = 0; o < ports.size(); ++o) candidate[o] = ports[o].name.rfind("same_", 0) == 0;
+    // Runs from a power-up, reset at its first edge, each until the next power-up: every
+    // register at 0 (the iCE40's) or at random values, the same in both copies (the induction's
+    // power-up: a register without a reset keeps its value past the reset). A state after the
+    // reset is reachable and refutes a candidate.
+    const auto& regs = miter.regs();
+    const auto power_up = [&] {
+      const bool from_zero = rng() % 2 == 0;
+      std::map<std::string, std::uint64_t> values;
+      for (std::size_t r = 0; r < regs.size(); ++r) {
+        const std::string& name = regs[r].name;
+        const bool gate = name.size() > 7 && name.compare(name.size() - 7, 7, "_mutant") == 0;
+        const auto at =
+            values.emplace(gate ? name.substr(0, name.size() - 7) : name, from_zero ? 0 : rng()).first;
+        sim.set_reg(static_cast<int>(r), at->second);
+      }
+    };
+    // Each input keeps its value for a while and then takes a random one, with a chance a step
+    // that changes every 256 steps (every step, one in 8, one in 64): stretches in which the
+    // controls stand still, as the lookup stages' enable needs, and ones in which they do not.
+    std::vector<std::uint64_t> in(miter.inputs().size(), 0);
+    constexpr unsigned change_odds[] = {1, 8, 64};
+    bool from_reset = false;  // a reset since the last power-up
+    for (int n = 0; n < steps; ++n) {
+      const bool fresh = n == 0 || rng() % 128 == 0;  // a new power-up, reset at its first edge
+      if (fresh) power_up();
+      const unsigned odds = change_odds[(n / 256) % 3];
+      for (std::uint64_t& v : in)
+        if (rng() % odds == 0) v = rng();
+      sim.set_inputs(in);
+      const std::vector<std::uint64_t> out = sim.outputs();
+      if (from_reset && !fresh) {  // after a power-up's reset, every state is reachable
+        for (std::size_t o = 0; o < ports.size(); ++o)
+          if (candidate[o] && out[o] == 0) refuted[o] = true;
+      }
+      sim.clock(fresh || rng() % 512 == 0);
+      from_reset = true;
+    }
+    std::vector<std::string> names;
+    for (std::size_t o = 0; o < ports.size(); ++o)
+      if (refuted[o]) names.push_back(ports[o].name + "_o");
+    return names;
   }
 
   std::string module_name() const override { return "topo_veto_core_" + std::to_string(MHz) + "mhz"; }
@@ -861,6 +916,40 @@ class CoreRun final : public CoreMutationRun {
       if (const auto pair = pair_telling_apart(above, all_accepted()))
         if (burst(at_edge(edge, ModeCode::az_tables, true), at_edge(edge, ModeCode::az_tables, false), *pair))
           return;
+    }
+  }
+
+  // A pair at each step of the table's reload after an Az change, for every table row (each
+  // MAGIC-I cell): the row, the table index and its one-hot load while the change comes
+  // through (lookup_load) and hold otherwise; a row that loads at other times than these
+  // shows, on a pair of that row whose verdict the two tables disagree on, at the steps in
+  // which it holds the old table's row. The single pairs of the other checks come after the
+  // reload is over.
+  void table_reloads(CheckDriver& driver) const {
+    const auto& bins = tables_.az_bins.bins;
+    const int window = timing_.table_control_stages + 3;  // past the reload's last step
+    for (int row = 0; row < n_macrocells; ++row) {
+      // Two Az tables and a MAGIC-II cell on which they disagree in this row.
+      std::optional<std::tuple<std::size_t, std::size_t, int>> found;
+      for (std::size_t a = 0; a < bins.size() && !found; ++a)
+        for (std::size_t b = 0; b < bins.size() && !found; ++b)
+          for (int cell = 0; cell < n_macrocells && !found; ++cell)
+            if (tables_.az_tables[a].selected(row, cell) != tables_.az_tables[b].selected(row, cell))
+              found = std::make_tuple(a, b, cell);
+      if (!found) continue;  // a row every table agrees on: no pair of it tells them apart
+      const auto [a, b, cell] = *found;
+      const RawInputs from = controls(bin_centre(bins[a]), ModeCode::az_tables, true);
+      const RawInputs to = controls(bin_centre(bins[b]), ModeCode::az_tables, true);
+      for (int at = 0; at <= window; ++at) {
+        driver.idle(EventDriver::quiet(from), driver.settle_steps());
+        driver.idle(EventDriver::quiet(to), at);
+        RawInputs in = to;
+        in.m1 = TelescopeLines::held(true, Pattern().set(row));
+        in.m2 = TelescopeLines::held(true, Pattern().set(cell));
+        driver.step(in);
+        driver.idle(EventDriver::quiet(to), driver.settle_steps());
+        if (driver.killed()) return;
+      }
     }
   }
 
