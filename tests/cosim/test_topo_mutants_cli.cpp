@@ -139,6 +139,14 @@ TEST_F(TopoMutantsCli, ATableRowLoadedAtOtherTimesIsKilledByAPairDuringItsReload
   expect_killed_by("\tarms_swapped\ttable_row5_d\t", "table_reloads");
 }
 
+// A step of the delay line that no sample is bound for shows zeros; a fault that lets the
+// memory's old word through there (a bit of the gate's 0 flipped) shows only when the delay
+// grows, or changes on steps in a row, under traffic whose captures are open into that step:
+// it survived every other check, and such delay changes kill it.
+TEST_F(TopoMutantsCli, AGapOfTheDelayLineShowingAnOldWordIsKilledByDelaysChangingUnderTraffic) {
+  expect_killed_by("\tconstant_bit\tm2_memory_word_d\tbit 7 of 40'h0 flipped", "delay_gaps");
+}
+
 // The Az valid flag's change detection inverted (the third `!=` of controls_changed_d: the
 // low byte's, the high byte's, the valid flag's, the mode's): the lookup stages then load
 // whenever the flag stays and hold while it toggles, but their contents do not depend on it.

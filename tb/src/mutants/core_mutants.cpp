@@ -277,6 +277,7 @@ class CoreRun final : public CoreMutationRun {
     checks_.push_back({"az_bytes", [this](CheckDriver& d) { az_bytes(d); }, {}});
     checks_.push_back({"control_bursts", [this](CheckDriver& d) { control_bursts(d); }, {}});
     checks_.push_back({"table_reloads", [this](CheckDriver& d) { table_reloads(d); }, {}});
+    checks_.push_back({"delay_gaps", [this](CheckDriver& d) { delay_gaps(d); }, {}});
     // Before them, for a logic mutant: short, dense parts of the pairs check, each alone from
     // reset, where most logic mutants show (a kill there is a mismatch like any other; the
     // whole list follows for a mutant they miss).
@@ -950,6 +951,64 @@ class CoreRun final : public CoreMutationRun {
         driver.idle(EventDriver::quiet(to), driver.settle_steps());
         if (driver.killed()) return;
       }
+    }
+  }
+
+  // A delay made longer under dense traffic, for each telescope: the steps between the old
+  // delay's last sample and the new one's first get none and show zeros, where the delay
+  // line's memory still holds older words for them (written a memory depth earlier, gated off
+  // by memory_holds). Every cell on both DDR halves and the L1 rising on every step, on one
+  // half or the other, before the change, so that the words it left behind are all ones and a
+  // capture is open into the gap; the other telescope's L1 likewise, with one cell, so that
+  // the captures pair.
+  void delay_gaps(CheckDriver& driver) const {
+    const int max_delay = (1 << BoardPortBits::delay) - 1;
+    const RawInputs c = controls(bin_centre(tables_.az_bins.bins.at(0)), ModeCode::az_tables, true);
+    const Pattern all = Pattern().set();
+    constexpr int traffic_steps = 24;  // past the memory's depth: every word written
+    for (int telescope = 0; telescope < 2; ++telescope)
+      for (int from : {0, 1, 2, 3, 4, 6, 9})
+        for (int to : {from + 1, max_delay}) {
+          RawInputs in = c;
+          unsigned& delay = telescope == 0 ? in.m1_delay : in.m2_delay;
+          delay = static_cast<unsigned>(from);
+          driver.idle(EventDriver::quiet(in), driver.settle_steps());
+          for (int n = 0; n < traffic_steps + to + 4; ++n) {
+            if (n == traffic_steps) delay = static_cast<unsigned>(to);
+            TelescopeLines& mine = telescope == 0 ? in.m1 : in.m2;
+            TelescopeLines& other = telescope == 0 ? in.m2 : in.m1;
+            // The L1 on the rising half of even steps and the falling half of odd ones: a
+            // capture starts on either half, and one that starts on the falling half of the
+            // old delay's last step takes in the first step of the gap.
+            const Pattern one = Pattern().set(static_cast<std::size_t>(n % n_macrocells));
+            mine.rise = {n % 2 == 0, all};
+            mine.fall = {n % 2 == 1, all};
+            other.rise = {n % 2 == 0, one};
+            other.fall = {n % 2 == 1, one};
+            driver.step(in);
+          }
+          driver.idle(EventDriver::quiet(in), driver.settle_steps());
+          if (driver.killed()) return;
+        }
+    // Then the delay changed on every step of short bursts, to random values, under the same
+    // traffic: a step's sample bound for a step that a later one, or none, is bound for, with
+    // the memory's words written under the delays just before.
+    std::mt19937_64 rng(scenario_seed + 5);
+    for (int burst = 0; burst < 200; ++burst) {
+      RawInputs in = c;
+      driver.idle(EventDriver::quiet(in), driver.settle_steps());
+      for (int n = 0; n < 16; ++n) {
+        in.m1_delay = static_cast<unsigned>(rng() % (max_delay + 1));
+        in.m2_delay = static_cast<unsigned>(rng() % (max_delay + 1));
+        for (TelescopeLines* t : {&in.m1, &in.m2}) {
+          const Pattern p = rng() % 2 == 0 ? all : Pattern().set(rng() % n_macrocells);
+          t->rise = {rng() % 2 == 0, p};
+          t->fall = {rng() % 2 == 0, p};
+        }
+        driver.step(in);
+      }
+      driver.idle(EventDriver::quiet(in), driver.settle_steps());
+      if (driver.killed()) return;
     }
   }
 
