@@ -150,9 +150,9 @@ TEST_F(TopoMutantsCli, AGapOfTheDelayLineShowingAnOldWordIsKilledByDelaysChangin
 // The Az valid flag's change detection inverted (the third `!=` of controls_changed_d: the
 // low byte's, the high byte's, the valid flag's, the mode's): the lookup stages then load
 // whenever the flag stays and hold while it toggles, but their contents do not depend on it.
-// The induction proves it only with the candidates that each register with an enable holds
-// what it would load (hold_<register>), and within the budget only with the candidates the
-// random simulation refutes dropped first.
+// The induction proves it within the budget only with the candidates that the random
+// simulation refutes dropped first (without them, a base case refutes one register of the
+// chain controls_changed, change_seen, change_recent, lookup_load a round).
 TEST_F(TopoMutantsCli, TheInductionProvesAStageLoadedAtOtherTimesHarmless) {
   const int id = first_id("\toperator\tcontrols_changed_d\t!= -> ==", 3);
   ASSERT_GT(id, 0);

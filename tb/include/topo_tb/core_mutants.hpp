@@ -47,11 +47,11 @@ class CoreMutationRun {
   // Verilog, module `miter`: the core's inputs, the outputs differ_o and converged_o.
   // `any_reset_value` (a reset_value mutant only): its register resets to any value instead.
   virtual std::string miter_verilog(int id, bool any_reset_value = false) const = 0;
-  // The candidate outputs of that miter (same_<register>_o) that are 0 in
-  // some cycle of `steps` cycles of seeded random inputs after a reset, from power-ups at 0 and
-  // at random values, the same in both copies (the netlist interpreter, hls/gen/interpret.hpp):
-  // reachable states refute them, so that the candidate induction need not find that out one
-  // round at a time.
+  // The candidate outputs of that miter (same_<register>_o) that are 0 in some cycle of
+  // `steps` cycles of seeded random inputs after a reset, from power-ups at 0 and at random
+  // values, the same in both copies (the netlist interpreter, hls/gen/interpret.hpp): reachable
+  // states refute them, so that the candidate induction need not find that out one round at a
+  // time.
   virtual std::vector<std::string> refuted_by_simulation(int id, bool any_reset_value,
                                                          int steps) const = 0;
 

@@ -971,12 +971,12 @@ class CoreRun final : public CoreMutationRun {
         for (int to : {from + 1, max_delay}) {
           RawInputs in = c;
           unsigned& delay = telescope == 0 ? in.m1_delay : in.m2_delay;
+          TelescopeLines& mine = telescope == 0 ? in.m1 : in.m2;
+          TelescopeLines& other = telescope == 0 ? in.m2 : in.m1;
           delay = static_cast<unsigned>(from);
           driver.idle(EventDriver::quiet(in), driver.settle_steps());
           for (int n = 0; n < traffic_steps + to + 4; ++n) {
             if (n == traffic_steps) delay = static_cast<unsigned>(to);
-            TelescopeLines& mine = telescope == 0 ? in.m1 : in.m2;
-            TelescopeLines& other = telescope == 0 ? in.m2 : in.m1;
             // The L1 on the rising half of even steps and the falling half of odd ones: a
             // capture starts on either half, and one that starts on the falling half of the
             // old delay's last step takes in the first step of the gap.

@@ -122,8 +122,9 @@ TEST(BoardMutants, EquivalenceProvesAHarmlessMutantAndRejectsAKilledOne) {
 // check kills is not proven; and a Yosys cnot1 (a bit XOR another bit of the same signal) that
 // leaves its cell the same for every input is proven: a product's bit with its bit 0, where a
 // constant factor 32 (the read mux's 32 * index) keeps bit 0 at 0, or an address compare's bit
-// with one that the compare needs to be 0 anyway. The first such mutant of the seeded draw
-// (which changes with the board) that survives the checks is tried, up to 20 of them.
+// with one that the compare needs to be 0 anyway. The seeded draw (which changes with the
+// board) holds a few cnot1 mutants of products and compares; the first one proven must
+// survive the checks.
 TEST(BoardMutants, LocalProofProvesAMaskedMutantAndRejectsAKilledOne) {
   // One that adds a cell (inv, cnot) on a combinational one.
   int rejected = 0;
@@ -164,20 +165,19 @@ TEST(BoardMutants, LocalProofProvesAMaskedMutantAndRejectsAKilledOne) {
   ASSERT_GT(rejected_counter, 0) << "no inversion in a 32-bit counter that the checks kill";
   int proven = 0, tried = 0;
   for (const bm::BoardMutant& b : bm::board_mutants()) {
-    if (tried == 20) break;
-    if (b.kind != "cnot1" || (b.signal.rfind("$mul$", 0) != 0 && b.signal.rfind("$eq$", 0) != 0) ||
-        bm::run_board_mutant(b.id).killed)
+    if (b.kind != "cnot1" || (b.signal.rfind("$mul$", 0) != 0 && b.signal.rfind("$eq$", 0) != 0))
       continue;
     ++tried;
     const bm::EquivResult r = bm::prove_board_mutant_locally(b.id, false);
     if (r.verdict == bm::EquivResult::Verdict::equivalent) {
       EXPECT_EQ(r.method, "local");
+      EXPECT_FALSE(bm::run_board_mutant(b.id).killed) << b.id << " proven, yet killed";
       proven = b.id;
       break;
     }
   }
   EXPECT_GT(proven, 0) << "none of the " << tried
-                       << " surviving cnot1 mutants of a product or a compare proven locally";
+                       << " cnot1 mutants of a product or a compare proven locally";
 }
 
 // The local proof's second part, the mutated cell with its combinational input cone: a read
