@@ -47,7 +47,9 @@ std::uint32_t BoardLink::transact(std::uint8_t cmd, std::uint32_t addr, std::uin
     port_.write_all(req.data(), req.size());
 
     // The reply: skip anything before its sync, then the rest of the frame; a whole frame of
-    // another seq is a late reply to an earlier request (of this run or another): skipped.
+    // another seq or address is a late reply to an earlier request (of this run, of another
+    // run, or of a frame another program wrote to the line): skipped. The seq alone does not
+    // pair: every run starts from its own, and 1 run in 256 starts where another left off.
     Frame rep{};
     std::optional<Reply> reply;
     bool got = false;
@@ -65,7 +67,7 @@ std::uint32_t BoardLink::transact(std::uint8_t cmd, std::uint32_t addr, std::uin
         crc_error = true;
         break;
       }
-      if (reply->seq == seq) {
+      if (reply->seq == seq && reply->addr == static_cast<std::uint8_t>(addr)) {
         got = true;
         break;
       }

@@ -1,5 +1,5 @@
 // Register reads and writes over the UART protocol (docs/slow-control.md): one request frame,
-// one reply, paired by seq, checked by CRC; retried on no reply or a bad CRC. The frame layout,
+// one reply, paired by seq and address, checked by CRC; retried on no reply or a bad CRC. The frame layout,
 // the commands, the status codes and the CRC come from the generated protocol header.
 #pragma once
 

@@ -1,5 +1,5 @@
 // host/ctl's BoardLink against a scripted board on a pseudo-terminal: a good reply, a late
-// reply of an earlier request skipped, every reply with a bad CRC (a CRC error after the
+// reply of an earlier request skipped (another seq, or the same seq and another address), every reply with a bad CRC (a CRC error after the
 // tries), no reply (no reply after the tries), an error status.
 #include <gtest/gtest.h>
 
@@ -87,6 +87,21 @@ TEST(BoardLink, ReadsTheReplysDataAndSkipsALateReplyOfAnotherSeq) {
   topo::host::SerialPort port(board.name(), proto::baud);
   BoardLink link(port, 200, 1);
   EXPECT_EQ(link.read(0x04), 0x12345u);
+}
+
+// A late reply with our seq to a request of another address (the first seq of a run equals
+// another run's, or a frame another program wrote): skipped, not taken as ours. Its status is
+// an error, so that taking it would throw.
+TEST(BoardLink, SkipsALateReplyOfTheSameSeqAndAnotherAddress) {
+  ScriptedBoard board([](const topo::host::Frame& req) {
+    topo::host::Reply late = reply_to(req, 0xdead, proto::Status::unknown_addr);
+    late.addr = static_cast<std::uint8_t>(late.addr ^ 0x12);
+    return std::vector{topo::host::encode_reply(late),
+                       topo::host::encode_reply(reply_to(req, 0x2a))};
+  });
+  topo::host::SerialPort port(board.name(), proto::baud);
+  BoardLink link(port, 200, 1);
+  EXPECT_EQ(link.read(0x0d), 0x2au);
 }
 
 TEST(BoardLink, ACrcErrorOnEveryTryIsACrcErrorAfterTheTries) {
