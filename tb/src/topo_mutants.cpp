@@ -406,7 +406,18 @@ Equivalence prove_miter(const std::string& miter_text, const std::vector<std::st
   return verdict(r);
 }
 
-// The miter's claim by ABC's PDR (yosys-abc, as the board's counter proof runs it), when the
+// ABC's commands on the miter's AIG: signal correspondence first (scorr: registers and gates
+// of the two copies that hold the same value in every state reachable from the AIG's initial
+// state, shown by induction, are merged; dc2 rewrites what is left), then PDR on what remains.
+// Both keep the output's value on every input sequence from that state, so PDR's verdict is
+// the miter's. What scorr merges is the bulk of a change's reach that the change never
+// reaches in value: a reset value of one bit of the delay line's input register duplicates the
+// whole delay memory, of which one column can differ (100 MHz #2123: 3,537 registers, 2,311
+// after scorr; PDR alone 784 s of CPU, after scorr 0.2 s).
+constexpr const char* pdr_commands = "scorr; dc2; pdr";
+std::string pdr_script(const std::string& seconds) { return std::string(pdr_commands) + " -T " + seconds; }
+
+// The miter's claim by ABC's PDR (yosys-abc, after scorr: pdr_commands), when the
 // candidate induction is unresolved: PDR finds the strengthening invariant itself (a reset
 // value that one stage passes on to registers that later loads overwrite, which the inductions
 // of up to `steps` steps do not reach). The miter prepared by prove_miter (`dir`/miter.il),
@@ -434,7 +445,7 @@ Equivalence prove_by_pdr(const fs::path& dir, double cpu_limit) {
   const std::string seconds = std::to_string(static_cast<long>(std::ceil(left)));
   // ABC's -T first; the kernel's limit a few seconds behind it.
   const YosysRun abc = run_limited("'" + std::string(TOPO_YOSYS_ABC) + "' -c 'read_aiger " +
-                                       aiger.string() + "; pdr -T " + seconds + "' > '" +
+                                       aiger.string() + "; " + pdr_script(seconds) + "' > '" +
                                        abc_log.string() + "' 2>&1",
                                    abc_log, left + 5);
   const int rc = abc.rc;
@@ -442,7 +453,7 @@ Equivalence prove_by_pdr(const fs::path& dir, double cpu_limit) {
   std::ostringstream used;
   used << std::fixed << std::setprecision(1) << y.cpu + abc.cpu << " s CPU";
   if (rc == 0 && text.find("Property proved.") != std::string::npos)
-    return {true, "proven by ABC's PDR on the miter (yosys-abc pdr, " + used.str() +
+    return {true, "proven by ABC's PDR on the miter (yosys-abc " + std::string(pdr_commands) + ", " + used.str() +
                       "), from the iCE40's power-up (every register 0) with the reset and every "
                       "input free, after the first reset: not shown for any power-up value"};
   if (text.find("was asserted in frame") != std::string::npos)
@@ -540,12 +551,12 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
     return pdr_on_miter(run.miter_verilog(mutant.id), dir, budget_s, failed);
   };
   std::string any_detail;
-  bool any_reset_unresolved = false;
+  bool any_reset_failed = false;
   if (mutant.kind == "reset_value") {
     const Equivalence any = prove_any_reset_value(run, mutant, steps, budget_s, pdr_only, work, any_reset);
     if (any.equivalent) return any;
     any_detail = "; at any reset value of " + mutant.signal + ": " + any.detail;
-    any_reset_unresolved = any.detail.rfind("unresolved", 0) == 0;
+    any_reset_failed = true;
   }
   if (pdr_only) {
     // --proof-engine pdr: ABC's PDR on the mutant's own miter, nothing else.
@@ -556,12 +567,13 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
   }
   ProofBudget budget{budget_s};
   const auto unresolved = [](const Equivalence& v) { return v.detail.rfind("unresolved", 0) == 0; };
-  // A reset value whose register's proof at any value did not conclude: the candidate
-  // induction of the one value gets stuck on the same registers, so ABC's PDR on its miter
-  // first (with a budget of its own), and the induction only when PDR does not conclude.
+  // A reset value whose register's proof at any value failed (a counterexample: another
+  // reset value matters; or unresolved): the candidate induction of the one value gets stuck
+  // on the same registers, so ABC's PDR on its miter first (with a budget of its own; seconds
+  // after scorr), and the induction only when PDR does not conclude.
   bool pdr_tried = false;
   Equivalence not_prepared;
-  if (any_reset_unresolved) {
+  if (any_reset_failed) {
     if (const std::optional<Equivalence> pdr = pdr_on_own_miter(not_prepared)) {
       pdr_tried = true;
       if (pdr->equivalent || !unresolved(*pdr)) return {pdr->equivalent, pdr->detail + any_detail};
@@ -717,16 +729,21 @@ std::vector<Job> select_jobs(const std::vector<Target>& targets, std::int64_t n,
 
 class Progress {
  public:
-  Progress(std::size_t total, bool quiet) : total_(total), quiet_(quiet), start_(clock::now()) {}
-  void done(bool killed) {
+  // `what` counts the items done ("mutants run"), `counted` those of the kind done() flags.
+  Progress(std::size_t total, bool quiet, std::string what = "mutants run",
+           std::string counted = "killed")
+      : total_(total), quiet_(quiet), what_(std::move(what)), counted_(std::move(counted)),
+        start_(clock::now()) {}
+  void done(bool flagged) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
-    killed_ += killed;
+    flagged_ += flagged;
     const auto now = clock::now();
     if (quiet_ || (now - last_ < std::chrono::seconds(2) && done_ != total_)) return;
     last_ = now;
-    std::cerr << "topo-mutants: " << done_ << "/" << total_ << " mutants run, " << killed_
-              << " killed, " << std::fixed << std::setprecision(0) << seconds() << " s\n";
+    std::cerr << "topo-mutants: " << done_ << "/" << total_ << " " << what_ << ", " << flagged_
+              << " " << counted_ << ", " << std::fixed << std::setprecision(0) << seconds()
+              << " s\n";
   }
   void note(const std::string& line) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -737,8 +754,9 @@ class Progress {
  private:
   using clock = std::chrono::steady_clock;
   std::mutex mutex_;
-  std::size_t total_, done_ = 0, killed_ = 0;
+  std::size_t total_, done_ = 0, flagged_ = 0;
   bool quiet_;
+  std::string what_, counted_;
   clock::time_point start_, last_{};
 };
 
@@ -1232,7 +1250,7 @@ int run(const Options& o) {
   if (!o.quiet && !survivors.empty())
     std::cerr << "topo-mutants: " << survivors.size()
               << " survivors: proving each equivalent to the unmutated design (Yosys)\n";
-  Progress proofs(survivors.size(), o.quiet);
+  Progress proofs(survivors.size(), o.quiet, "proofs of survivors done", "equivalent");
   parallel_for(survivors.size(), o.jobs, [&](std::size_t k) {
     Outcome& x = outcomes[survivors[k]];
     Equivalence e;

@@ -18,10 +18,10 @@ class TopoMutantsCli : public ToolTest {
  protected:
   TopoMutantsCli() : ToolTest(TOPO_MUTANTS_BIN) {}
 
-  // The id of the first core mutant at 200 MHz whose list line holds `text` (`nth`: the
+  // The id of the first core mutant at `clock_mhz` whose list line holds `text` (`nth`: the
   // nth such, from 1).
-  int first_id(const std::string& text, int nth = 1) {
-    const ToolRun r = run("--list --module core --clock-mhz 200");
+  int first_id(const std::string& text, int nth = 1, int clock_mhz = 200) {
+    const ToolRun r = run("--list --module core --clock-mhz " + std::to_string(clock_mhz));
     std::istringstream lines(r.out);
     for (std::string line; std::getline(lines, line);)
       if (line.find(text) != std::string::npos && --nth == 0) {
@@ -166,14 +166,17 @@ TEST_F(TopoMutantsCli, TheInductionProvesAStageLoadedAtOtherTimesHarmless) {
 // the checks kill at the first step, tried by the proof alone. Its register's proof at any
 // reset value (a held free constant) comes first and must fail too: a proof that lost the
 // constant (Yosys's opt_dff makes a held flip-flop without reset an undefined constant, which
-// sat reads as 0) would prove the unmutated core against itself.
+// sat reads as 0) would prove the unmutated core against itself. The mutant's own proof
+// then starts with ABC's PDR (a reset value whose register's proof failed), which finds the
+// counterexample too.
 TEST_F(TopoMutantsCli, TheProofDoesNotProveAKilledMutant) {
   const int id = first_id("\treset_value\tveto_q\t");
   ASSERT_GT(id, 0);
   const ToolRun r = run("--module core --clock-mhz 200 --id " + std::to_string(id) +
                         " --prove-only --quiet");
   EXPECT_EQ(r.status, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("undetected: counterexample from reset"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("undetected: counterexample from the iCE40's power-up, by ABC's PDR"),
+            std::string::npos) << r.out;
   EXPECT_NE(r.out.find("at any reset value of veto_q: counterexample from reset"), std::string::npos)
       << r.out;
   EXPECT_EQ(r.out.find("equivalent: "), std::string::npos) << r.out;
@@ -212,6 +215,20 @@ TEST_F(TopoMutantsCli, ThePdrProofDoesNotProveAKilledResetValue) {
                      "--proof-engine 'sat': expected induction or pdr");
   expect_usage_error("--module core --no-equivalence --proof-engine pdr",
                      "--proof-engine: the core's survivors get no proof here");
+}
+
+// A reset value of one bit of a delay line's input register (a macrocell's bit, which no
+// capture takes unless its own L1 bit is set) builds the whole delay memory twice in the
+// miter. ABC's PDR alone took 784 s of CPU on it; after scorr merges the memory's columns that
+// cannot differ, seconds: proven within the default budget (60 s), where without scorr it is
+// unresolved.
+TEST_F(TopoMutantsCli, ADelayLineResetValueIsProvenWithinTheBudget) {
+  const int id = first_id("\treset_value\tm1_sync0_q\treset value bit 29 flipped", 1, 100);
+  ASSERT_GT(id, 0);
+  const ToolRun r = run("--module core --clock-mhz 100 --id " + std::to_string(id) +
+                        " --prove-only --quiet --proof-engine pdr");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("equivalent: proven by ABC's PDR"), std::string::npos) << r.out;
 }
 
 // A reset value is proven harmless, at every reset value of its register, before the checks
