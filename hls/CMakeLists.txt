@@ -30,10 +30,10 @@ target_include_directories(topo_kernel INTERFACE include "${TOPO_GENERATED_DIR}"
 target_link_libraries(topo_kernel INTERFACE topo_spec)  # topo/timing_contract.hpp
 add_dependencies(topo_kernel topo_rom_data)
 
-# Netlist recording, the Verilog writer (with the instantiation include) and the netlist
-# interpreter.
+# Netlist recording, the Verilog writer (with the instantiation include), the AIGER writer
+# and the netlist interpreter.
 add_library(topo_netlist STATIC gen/netlist.cpp gen/constant_bits.cpp gen/verilog.cpp gen/instance.cpp
-  gen/interpret.cpp)
+  gen/interpret.cpp gen/aiger.cpp)
 target_include_directories(topo_netlist PUBLIC include gen)
 target_link_libraries(topo_netlist PUBLIC topo_kernel)
 topo_warnings(topo_netlist)

@@ -417,64 +417,40 @@ Equivalence prove_miter(const std::string& miter_text, const std::vector<std::st
 constexpr const char* pdr_commands = "scorr; dc2; pdr";
 std::string pdr_script(const std::string& seconds) { return std::string(pdr_commands) + " -T " + seconds; }
 
-// The miter's claim by ABC's PDR (yosys-abc, after scorr: pdr_commands), when the
-// candidate induction is unresolved: PDR finds the strengthening invariant itself (a reset
-// value that one stage passes on to registers that later loads overwrite, which the inductions
-// of up to `steps` steps do not reach). The miter prepared by prove_miter (`dir`/miter.il),
-// flattened, its one output differ_after_reset_o, into an AIG whose registers all start at 0:
-// the claim from the iCE40's power-up (every register 0), with rst_i and every input free on
-// every step (a reset at any time), on every cycle after the first reset (the core's contract:
-// the board's reset synchronizer resets it before it runs). Within `cpu_limit` CPU seconds (ABC's own -T and the kernel's limit).
-Equivalence prove_by_pdr(const fs::path& dir, double cpu_limit) {
-  const fs::path prepared = dir / "miter.il", aiger = dir / "miter.aig", log = dir / "pdr_yosys.log",
-                 abc_log = dir / "pdr.log";
-  // No opt_dff (as in prove_miter). -zinit: every register starts at 0.
-  const YosysRun y = run_yosys(
-      "-p 'read_rtlil " + prepared.string() + "; hierarchy -top miter; flatten; "
-      "delete -port miter/same_* miter/converged_o miter/init_equal_o miter/differ_o; "
-      "opt_expr; opt_clean; "
-      "setundef -zero -init; async2sync; techmap; opt_expr; opt_clean; dffunmap; "
-      "abc -g AND -fast; opt_clean; select -assert-count 1 miter/o:*; "
-      "write_aiger -zinit " + aiger.string() + "'",
-      log, cpu_limit);
-  if (y.over_budget) return {false, "unresolved: ABC's PDR not run, the AIG's Yosys run over " +
-                                        std::to_string(static_cast<int>(cpu_limit)) + " s CPU"};
-  if (y.rc != 0 || !fs::exists(aiger))
-    return {false, "the PDR proof did not run (Yosys exit " + std::to_string(y.rc) + ", log " + log.string() + ")"};
-  const double left = std::max(1.0, cpu_limit - y.cpu);
-  const std::string seconds = std::to_string(static_cast<long>(std::ceil(left)));
+// The miter's claim by ABC's PDR, after scorr (pdr_commands), when the candidate induction is
+// unresolved or for a reset value whose register's proof failed: PDR finds the strengthening
+// invariant itself (a reset value that one stage passes on to registers that later loads
+// overwrite, which the inductions of up to `steps` steps do not reach). `aiger`: the miter as
+// an AIG (CoreMutationRun::miter_aiger: the netlist bit-blasted, its one output
+// differ_after_reset, every latch starting at 0): the claim from the iCE40's power-up (every
+// register 0), with rst_i and every input free on every step (a reset at any time), on every
+// cycle after the first reset (the core's contract: the board's reset synchronizer resets it
+// before it runs). Written to `dir` (removed when proven), within `cpu_limit` CPU seconds
+// (ABC's own -T and the kernel's limit).
+Equivalence prove_by_pdr(const std::string& aiger, const fs::path& dir, double cpu_limit) {
+  fs::create_directories(dir);
+  const fs::path file = dir / "miter.aig", abc_log = dir / "pdr.log";
+  std::ofstream(file, std::ios::binary) << aiger;
+  const std::string seconds = std::to_string(static_cast<long>(std::ceil(std::max(1.0, cpu_limit))));
   // ABC's -T first; the kernel's limit a few seconds behind it.
   const YosysRun abc = run_limited("'" + std::string(TOPO_YOSYS_ABC) + "' -c 'read_aiger " +
-                                       aiger.string() + "; " + pdr_script(seconds) + "' > '" +
+                                       file.string() + "; " + pdr_script(seconds) + "' > '" +
                                        abc_log.string() + "' 2>&1",
-                                   abc_log, left + 5);
-  const int rc = abc.rc;
-  const std::string& text = abc.text;
+                                   abc_log, cpu_limit + 5);
   std::ostringstream used;
-  used << std::fixed << std::setprecision(1) << y.cpu + abc.cpu << " s CPU";
-  if (rc == 0 && text.find("Property proved.") != std::string::npos)
-    return {true, "proven by ABC's PDR on the miter (yosys-abc " + std::string(pdr_commands) + ", " + used.str() +
+  used << std::fixed << std::setprecision(1) << abc.cpu << " s CPU";
+  if (abc.rc == 0 && abc.text.find("Property proved.") != std::string::npos) {
+    fs::remove_all(dir);
+    return {true, "proven by ABC's PDR on the miter (its AIG; yosys-abc " + std::string(pdr_commands) +
+                      ", " + used.str() +
                       "), from the iCE40's power-up (every register 0) with the reset and every "
                       "input free, after the first reset: not shown for any power-up value"};
-  if (text.find("was asserted in frame") != std::string::npos)
+  }
+  if (abc.text.find("was asserted in frame") != std::string::npos)
     return {false, "counterexample from the iCE40's power-up, by ABC's PDR (log " +
                        abc_log.string() + ")"};
   return {false, "unresolved: ABC's PDR did not conclude within " + seconds + " s (" + used.str() +
                      "; log " + abc_log.string() + ")"};
-}
-
-// ABC's PDR on `miter_text`, written to `dir` and prepared first (the folder removed when
-// proven); nothing when the preparation failed, its verdict in `failed`.
-std::optional<Equivalence> pdr_on_miter(const std::string& miter_text, const fs::path& dir,
-                                        double budget_s, Equivalence& failed) {
-  ProofBudget prepare{budget_s};
-  if (std::optional<Equivalence> f = prepare_miter(miter_text, dir, prepare)) {
-    failed = *f;
-    return std::nullopt;
-  }
-  const Equivalence pdr = prove_by_pdr(dir, budget_s);
-  if (pdr.equivalent) fs::remove_all(dir);
-  return pdr;
 }
 
 // The candidates that the miter's random simulation refutes (CoreMutationRun::
@@ -521,13 +497,10 @@ Equivalence prove_any_reset_value(const topo::tb::CoreMutationRun& run, const Mu
   const Equivalence any = any_reset.get(key, [&] {
     const fs::path dir = work / ("core_" + std::to_string(run.clock_mhz()) + "_" +
                                  std::to_string(mutant.id) + "_any_reset_value");
-    const std::string miter = run.miter_verilog(mutant.id, true);
-    if (pdr_only) {
-      Equivalence failed;
-      return pdr_on_miter(miter, dir, budget_s, failed).value_or(failed);
-    }
+    if (pdr_only) return prove_by_pdr(run.miter_aiger(mutant.id, true), dir, budget_s);
     ProofBudget own{budget_s / 2};
-    Equivalence e = prove_miter(miter, run.refuted_by_simulation(mutant.id, true, simulation_steps),
+    Equivalence e = prove_miter(run.miter_verilog(mutant.id, true),
+                                run.refuted_by_simulation(mutant.id, true, simulation_steps),
                                 steps, false, dir, own);
     if (e.equivalent) fs::remove_all(dir);
     return e;
@@ -546,9 +519,9 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
                        AnyResetValueProofs& any_reset) {
   const std::string name = "core_" + std::to_string(run.clock_mhz()) + "_" + std::to_string(mutant.id);
   const fs::path dir = work / name;
-  // ABC's PDR on the mutant's own miter.
-  const auto pdr_on_own_miter = [&](Equivalence& failed) {
-    return pdr_on_miter(run.miter_verilog(mutant.id), dir, budget_s, failed);
+  // ABC's PDR on the mutant's own miter (in a folder of its own: the induction's stays).
+  const auto pdr_on_own_miter = [&] {
+    return prove_by_pdr(run.miter_aiger(mutant.id, false), work / (name + "_pdr"), budget_s);
   };
   std::string any_detail;
   bool any_reset_failed = false;
@@ -560,8 +533,7 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
   }
   if (pdr_only) {
     // --proof-engine pdr: ABC's PDR on the mutant's own miter, nothing else.
-    Equivalence failed;
-    Equivalence e = pdr_on_own_miter(failed).value_or(failed);
+    Equivalence e = pdr_on_own_miter();
     if (!e.equivalent) e.detail += any_detail;
     return e;
   }
@@ -572,20 +544,18 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
   // on the same registers, so ABC's PDR on its miter first (with a budget of its own; seconds
   // after scorr), and the induction only when PDR does not conclude.
   bool pdr_tried = false;
-  Equivalence not_prepared;
   if (any_reset_failed) {
-    if (const std::optional<Equivalence> pdr = pdr_on_own_miter(not_prepared)) {
-      pdr_tried = true;
-      if (pdr->equivalent || !unresolved(*pdr)) return {pdr->equivalent, pdr->detail + any_detail};
-      any_detail = "; " + pdr->detail + any_detail;
-    }
+    const Equivalence pdr = pdr_on_own_miter();
+    pdr_tried = true;
+    if (pdr.equivalent || !unresolved(pdr)) return {pdr.equivalent, pdr.detail + any_detail};
+    any_detail = "; " + pdr.detail + any_detail;
   }
   Equivalence e = prove_miter(run.miter_verilog(mutant.id),
                               run.refuted_by_simulation(mutant.id, false, simulation_steps), steps,
                               mutant.kind != "reset_value", dir, budget);
   // Unresolved (not a counterexample): ABC's PDR on the same miter, with a budget of its own.
-  if (!pdr_tried && !e.equivalent && unresolved(e) && fs::exists(dir / "miter.il")) {
-    const Equivalence pdr = prove_by_pdr(dir, budget_s);
+  if (!pdr_tried && !e.equivalent && unresolved(e)) {
+    const Equivalence pdr = pdr_on_own_miter();
     if (pdr.equivalent)
       e = {true, pdr.detail + " (the candidate induction: " + e.detail + ")"};
     else

@@ -75,5 +75,6 @@ target_compile_definitions(test_hls_mutate PRIVATE TOPO_RTLGEN_BIN="$<TARGET_FIL
 add_dependencies(test_hls_mutate topo-rtlgen)
 # The enumerated mutants (hls/gen/mutants.hpp) and topo-rtlgen --list-mutants / --mutate-id.
 topo_hls_test(test_hls_mutants topo_mutate topo_kernel topo_test_run_tool)
+topo_hls_test(test_hls_aiger topo_mutate topo_kernel)
 target_compile_definitions(test_hls_mutants PRIVATE TOPO_RTLGEN_BIN="$<TARGET_FILE:topo-rtlgen>")
 add_dependencies(test_hls_mutants topo-rtlgen)

@@ -47,6 +47,9 @@ class CoreMutationRun {
   // Verilog, module `miter`: the core's inputs, the outputs differ_o and converged_o.
   // `any_reset_value` (a reset_value mutant only): its register resets to any value instead.
   virtual std::string miter_verilog(int id, bool any_reset_value = false) const = 0;
+  // The same miter as a binary AIGER graph (hls/gen/aiger.hpp) for ABC: its one output
+  // differ_after_reset, every latch starting at 0 (the iCE40's power-up), rst_i its last input.
+  virtual std::string miter_aiger(int id, bool any_reset_value) const = 0;
   // The candidate outputs of that miter (same_<register>_o) that are 0 in some cycle of
   // `steps` cycles of seeded random inputs after a reset, from power-ups at 0 and at random
   // values, the same in both copies (the netlist interpreter, hls/gen/interpret.hpp): reachable

@@ -20,6 +20,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "aiger.hpp"          // hls/gen: the miter as an AIG, for ABC
 #include "formal_params.hpp"  // hls/gen: the Az age proofs' parameters
 #include "instance.hpp"       // hls/gen: the core's instantiation include
 #include "interpret.hpp"      // hls/gen: the netlist interpreter, for the miter's candidates
@@ -362,6 +363,11 @@ class CoreRun final : public CoreMutationRun {
   std::string miter_verilog(int id, bool any_reset_value) const override {
     return hls::write_verilog(hls::miter_netlist(net_, list_.at(id - 1), any_reset_value),
                               {"miter", {}, "board clock"});
+  }
+
+  std::string miter_aiger(int id, bool any_reset_value) const override {
+    return hls::write_aiger(hls::miter_netlist(net_, list_.at(id - 1), any_reset_value),
+                            {"differ_after_reset"});
   }
 
   std::vector<std::string> refuted_by_simulation(int id, bool any_reset_value,
