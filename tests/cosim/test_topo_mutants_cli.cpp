@@ -139,6 +139,21 @@ TEST_F(TopoMutantsCli, ATableRowLoadedAtOtherTimesIsKilledByAPairDuringItsReload
   expect_killed_by("\tarms_swapped\ttable_row5_d\t", "table_reloads");
 }
 
+// Two reasons to fail open at once (a stale Az and a delay past the contract at 200 MHz; a
+// stale Az in bypass at 400 MHz, which has no delay past the contract): a decision that ORs
+// them with an XOR fails open on each alone and vetoes on both. It survived every other
+// check; the controls' stale Az with each of the other reasons kills it.
+TEST_F(TopoMutantsCli, FailingOpenOnTwoReasonsAtOnceIsKilled) {
+  for (const int mhz : {200, 400}) {
+    const int id = first_id("\toperator\taccept_stage_fail_open_d\t| -> ^", 1, mhz);
+    ASSERT_GT(id, 0) << mhz;
+    const ToolRun r = run("--module core --clock-mhz " + std::to_string(mhz) + " --id " +
+                          std::to_string(id) + " --no-equivalence");
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("killed by pairs/controls"), std::string::npos) << mhz << ":\n" << r.out;
+  }
+}
+
 // A step of the delay line that no sample is bound for shows zeros; a fault that lets the
 // memory's old word through there (a bit of the gate's 0 flipped) shows only when the delay
 // grows, or changes on steps in a row, under traffic whose captures are open into that step:

@@ -684,6 +684,22 @@ class CoreRun final : public CoreMutationRun {
     }
     driver.idle(EventDriver::quiet(c), driver.settle_steps());
     if (killed()) return true;
+    // Stale, and another reason to fail open at the same time: bypass (the tables do not
+    // decide), and a delay past the contract (at a clock that has one). A decision that fails
+    // open on either alone but not on both (the reasons XOR-ed instead of OR-ed: 100 MHz
+    // #1409, 200 MHz #1413, 400 MHz #1511) survived every other check.
+    RawInputs bypass = c;
+    bypass.mode = static_cast<unsigned>(ModeCode::bypass);
+    driver.coincidence(bypass, m1, m2);
+    driver.idle(EventDriver::quiet(c), driver.settle_steps());
+    if (killed()) return true;
+    if (timing_.max_contract_delay_cycles < timing_.max_delay_cycles) {
+      RawInputs late = c;
+      late.m1_delay = static_cast<unsigned>(timing_.max_contract_delay_cycles + 1);
+      driver.coincidence(late, m1, m2);
+      driver.idle(EventDriver::quiet(c), driver.settle_steps());
+      if (killed()) return true;
+    }
     // The limit at 2 ms, the age 1 since that tick: fresh again (a veto), which an age that
     // steps by more than one is not.
     c.az_timeout_ms = 2;
