@@ -5,6 +5,7 @@
 // the arm.
 #include "aiger.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <unordered_map>
