@@ -524,12 +524,12 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
     return prove_by_pdr(run.miter_aiger(mutant.id, false), work / (name + "_pdr"), budget_s);
   };
   std::string any_detail;
-  bool any_reset_failed = false;
-  if (mutant.kind == "reset_value") {
+  // A reset value from here on is one whose register's proof at any reset value failed.
+  const bool any_reset_failed = mutant.kind == "reset_value";
+  if (any_reset_failed) {
     const Equivalence any = prove_any_reset_value(run, mutant, steps, budget_s, pdr_only, work, any_reset);
     if (any.equivalent) return any;
     any_detail = "; at any reset value of " + mutant.signal + ": " + any.detail;
-    any_reset_failed = true;
   }
   if (pdr_only) {
     // --proof-engine pdr: ABC's PDR on the mutant's own miter, nothing else.
@@ -543,10 +543,8 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
   // reset value matters; or unresolved): the candidate induction of the one value gets stuck
   // on the same registers, so ABC's PDR on its miter first (with a budget of its own; seconds
   // after scorr), and the induction only when PDR does not conclude.
-  bool pdr_tried = false;
   if (any_reset_failed) {
     const Equivalence pdr = pdr_on_own_miter();
-    pdr_tried = true;
     if (pdr.equivalent || !unresolved(pdr)) return {pdr.equivalent, pdr.detail + any_detail};
     any_detail = "; " + pdr.detail + any_detail;
   }
@@ -554,7 +552,7 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
                               run.refuted_by_simulation(mutant.id, false, simulation_steps), steps,
                               mutant.kind != "reset_value", dir, budget);
   // Unresolved (not a counterexample): ABC's PDR on the same miter, with a budget of its own.
-  if (!pdr_tried && !e.equivalent && unresolved(e)) {
+  if (!any_reset_failed && !e.equivalent && unresolved(e)) {
     const Equivalence pdr = pdr_on_own_miter();
     if (pdr.equivalent)
       e = {true, pdr.detail + " (the candidate induction: " + e.detail + ")"};
