@@ -162,6 +162,15 @@ TEST_F(TopoMutantsCli, AGapOfTheDelayLineShowingAnOldWordIsKilledByDelaysChangin
   expect_killed_by("\tconstant_bit\tm2_memory_word_d\tbit 7 of 40'h0 flipped", "delay_gaps");
 }
 
+// A valid bit of the delay line whose reset value is flipped lets the samples that the line's
+// registers kept through a reset (they have none) out after it. Only a reset during traffic
+// leaves such samples: every other check resets after quiet steps, and this one survived
+// them, with a counterexample from ABC's PDR (a one-step reset just after an L1).
+TEST_F(TopoMutantsCli, AValidBitResetToOneLetsAWordKeptThroughAResetInTrafficOut) {
+  expect_killed_by("\treset_value\tm1_short_delay_valid_q\t", "resets_in_traffic");
+  expect_killed_by("\treset_value\tm2_sync_prev_delay3_q\t", "resets_in_traffic");
+}
+
 // The Az valid flag's change detection inverted (the third `!=` of controls_changed_d: the
 // low byte's, the high byte's, the valid flag's, the mode's): the lookup stages then load
 // whenever the flag stays and hold while it toggles, but their contents do not depend on it.

@@ -279,6 +279,7 @@ class CoreRun final : public CoreMutationRun {
     checks_.push_back({"control_bursts", [this](CheckDriver& d) { control_bursts(d); }, {}});
     checks_.push_back({"table_reloads", [this](CheckDriver& d) { table_reloads(d); }, {}});
     checks_.push_back({"delay_gaps", [this](CheckDriver& d) { delay_gaps(d); }, {}});
+    checks_.push_back({"resets_in_traffic", [this](CheckDriver& d) { resets_in_traffic(d); }, {}});
     // Before them, for a logic mutant: short, dense parts of the pairs check, each alone from
     // reset, where most logic mutants show (a kill there is a mismatch like any other; the
     // whole list follows for a mutant they miss).
@@ -1030,6 +1031,39 @@ class CoreRun final : public CoreMutationRun {
         driver.step(in);
       }
       driver.idle(EventDriver::quiet(in), driver.settle_steps());
+      if (driver.killed()) return;
+    }
+  }
+
+  // Resets in the middle of traffic, one step long. The delay line's data registers and its
+  // memory have no reset and keep the samples of the steps before it; the valid bits that the
+  // reset clears keep those samples out. Random traffic under a delay held up to the reset (the
+  // memory's words written under it), the reset, then quiet lines under another delay, so
+  // that a sample let through shows as an L1 of its own.
+  void resets_in_traffic(CheckDriver& driver) const {
+    const int max_delay = (1 << BoardPortBits::delay) - 1;
+    const RawInputs c = controls(bin_centre(tables_.az_bins.bins.at(0)), ModeCode::az_tables, true);
+    const Pattern all = Pattern().set();
+    std::mt19937_64 rng(scenario_seed + 6);
+    for (int burst = 0; burst < 300; ++burst) {
+      RawInputs in = c;
+      in.m1_delay = static_cast<unsigned>(rng() % (max_delay + 1));
+      in.m2_delay = static_cast<unsigned>(rng() % (max_delay + 1));
+      const int traffic_steps = 1 + static_cast<int>(rng() % 20);  // up to past the memory's depth
+      for (int n = 0; n < traffic_steps; ++n) {
+        for (TelescopeLines* t : {&in.m1, &in.m2}) {
+          const Pattern p = rng() % 2 == 0 ? all : Pattern().set(rng() % n_macrocells);
+          t->rise = {rng() % 2 == 0, p};
+          t->fall = {rng() % 2 == 0, p};
+        }
+        driver.step(in);
+      }
+      in.reset = true;
+      driver.step(in);
+      RawInputs after = EventDriver::quiet(c);
+      after.m1_delay = static_cast<unsigned>(rng() % (max_delay + 1));
+      after.m2_delay = static_cast<unsigned>(rng() % (max_delay + 1));
+      driver.idle(after, driver.settle_steps());
       if (driver.killed()) return;
     }
   }
