@@ -42,6 +42,7 @@ extern char** environ;
 #include "topo/tables.hpp"
 #include "topo/timing_contract.hpp"
 #include "board_mutants.hpp"  // tests/board/mutants: the board's Yosys mutants
+#include "topo_tb/abc_pdr.hpp"
 #include "topo_tb/core_mutants.hpp"
 #include "topo_tb/mutant_draw.hpp"
 
@@ -406,19 +407,8 @@ Equivalence prove_miter(const std::string& miter_text, const std::vector<std::st
   return verdict(r);
 }
 
-// ABC's commands on the miter's AIG: signal correspondence first (scorr: registers and gates
-// of the two copies that hold the same value in every state reachable from the AIG's initial
-// state, shown by induction, are merged; dc2 rewrites what is left), then PDR on what remains.
-// Both keep the output's value on every input sequence from that state, so PDR's verdict is
-// the miter's. What scorr merges is the bulk of a change's reach that the change never
-// reaches in value: a reset value of one bit of the delay line's input register duplicates the
-// whole delay memory, of which one column can differ (100 MHz #2123: 3,537 registers, 2,311
-// after scorr; PDR alone 784 s of CPU, after scorr 0.2 s).
-constexpr const char* pdr_commands = "scorr; dc2; pdr";
-std::string pdr_script(const std::string& seconds) { return std::string(pdr_commands) + " -T " + seconds; }
-
-// The miter's claim by ABC's PDR, after scorr (pdr_commands), when the candidate induction is
-// unresolved or for a reset value whose register's proof failed: PDR finds the strengthening
+// The miter's claim by ABC's PDR, after scorr (topo::tb::abc_pdr_commands), when the candidate
+// induction is unresolved or for a reset value whose register's proof failed: PDR finds the strengthening
 // invariant itself (a reset value that one stage passes on to registers that later loads
 // overwrite, which the inductions of up to `steps` steps do not reach). `aiger`: the miter as
 // an AIG (CoreMutationRun::miter_aiger: the netlist bit-blasted, its one output
@@ -431,25 +421,25 @@ Equivalence prove_by_pdr(const std::string& aiger, const fs::path& dir, double c
   fs::create_directories(dir);
   const fs::path file = dir / "miter.aig", abc_log = dir / "pdr.log";
   std::ofstream(file, std::ios::binary) << aiger;
-  const std::string seconds = std::to_string(static_cast<long>(std::ceil(std::max(1.0, cpu_limit))));
+  const long seconds = static_cast<long>(std::ceil(std::max(1.0, cpu_limit)));
   // ABC's -T first; the kernel's limit a few seconds behind it.
-  const YosysRun abc = run_limited("'" + std::string(TOPO_YOSYS_ABC) + "' -c 'read_aiger " +
-                                       file.string() + "; " + pdr_script(seconds) + "' > '" +
+  const YosysRun abc = run_limited("'" + std::string(TOPO_YOSYS_ABC) + "' -c '" +
+                                       topo::tb::abc_pdr_script(file.string(), seconds) + "' > '" +
                                        abc_log.string() + "' 2>&1",
                                    abc_log, cpu_limit + 5);
   std::ostringstream used;
   used << std::fixed << std::setprecision(1) << abc.cpu << " s CPU";
   if (abc.rc == 0 && abc.text.find("Property proved.") != std::string::npos) {
     fs::remove_all(dir);
-    return {true, "proven by ABC's PDR on the miter (its AIG; yosys-abc " + std::string(pdr_commands) +
-                      ", " + used.str() +
+    return {true, "proven by ABC's PDR on the miter (its AIG; yosys-abc " +
+                      std::string(topo::tb::abc_pdr_commands) + ", " + used.str() +
                       "), from the iCE40's power-up (every register 0) with the reset and every "
                       "input free, after the first reset: not shown for any power-up value"};
   }
   if (abc.text.find("was asserted in frame") != std::string::npos)
     return {false, "counterexample from the iCE40's power-up, by ABC's PDR (log " +
                        abc_log.string() + ")"};
-  return {false, "unresolved: ABC's PDR did not conclude within " + seconds + " s (" + used.str() +
+  return {false, "unresolved: ABC's PDR did not conclude within " + std::to_string(seconds) + " s (" + used.str() +
                      "; log " + abc_log.string() + ")"};
 }
 

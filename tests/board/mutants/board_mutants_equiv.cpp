@@ -36,6 +36,7 @@
 #include <unistd.h>
 
 #include "board_mutants.hpp"
+#include "topo_tb/abc_pdr.hpp"
 
 namespace topo::board_mutants {
 
@@ -182,7 +183,7 @@ PdrOutcome pdr_on_module_miter(const std::string& setup, const std::string& modu
   // ABC's own time limit (pdr -T, its CPU seconds) and the kernel's behind it; "Property
   // proved" only when it closes.
   const std::string abc_cmd = "ulimit -c 0; ulimit -t 45; exec '" + std::string(TOPO_YOSYS_ABC_BIN) +
-                              "' -c 'read_aiger " + aiger.string() + "; pdr -T 30' > '" +
+                              "' -c '" + topo::tb::abc_pdr_script(aiger.string(), 30) + "' > '" +
                               abc_log.string() + "' 2>&1";
   const int abc_rc = std::system(abc_cmd.c_str());
   out.ran = true;
@@ -439,7 +440,7 @@ GuaranteeProof prove_core_guarantee(const std::string& mutation) {
     return g;
   }
   const std::string abc_cmd = "ulimit -c 0; ulimit -t 45; exec '" + std::string(TOPO_YOSYS_ABC_BIN) +
-                              "' -c 'read_aiger " + aiger.string() + "; pdr -T 30' > '" +
+                              "' -c '" + topo::tb::abc_pdr_script(aiger.string(), 30) + "' > '" +
                               abc_log.string() + "' 2>&1";
   const int abc_rc = std::system(abc_cmd.c_str());
   const std::string abc = read_file(abc_log);

@@ -1,0 +1,25 @@
+// ABC's proof of a miter's AIG (its one output never 1), shared by the core's and the board's
+// equivalence proofs of the mutation run.
+#pragma once
+
+#include <string>
+
+namespace topo::tb {
+
+// Signal correspondence first (scorr: registers and gates of the two copies that hold the same
+// value in every state reachable from the AIG's initial state, shown by induction, are merged;
+// dc2 rewrites what is left), then PDR on what remains. Both keep the output's value on every
+// input sequence from that state, so PDR's verdict is the miter's. What scorr merges is the
+// bulk of a change's reach that the change never reaches in value: a reset value of one bit of
+// the core's delay line input register duplicates the whole delay memory, of which one column
+// can differ (100 MHz #2123: 3,537 registers, 2,311 after scorr; PDR alone 784 s of CPU, after
+// scorr 0.2 s).
+inline constexpr const char* abc_pdr_commands = "scorr; dc2; pdr";
+
+// The script for `yosys-abc -c`: read `aiger`, then abc_pdr_commands within `seconds` of CPU
+// (PDR's own -T). ABC prints "Property proved." or "... was asserted in frame N".
+inline std::string abc_pdr_script(const std::string& aiger, long seconds) {
+  return "read_aiger " + aiger + "; " + abc_pdr_commands + " -T " + std::to_string(seconds);
+}
+
+}  // namespace topo::tb
