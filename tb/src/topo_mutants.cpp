@@ -1180,9 +1180,13 @@ int run(const Options& o) {
                    thread_cpu_seconds() - cpu_start, 0, v.killed ? v.check : std::string()};
     if (o.id > 0 && v.killed)
       std::cout << "killed by " << v.check << " after " << v.steps << " steps:\n" << v.detail << "\n";
-    if (v.check == "error") progress.note(jobs[i].target->label() + " #" +
-                                          std::to_string(jobs[i].mutant->id) + ": " + v.detail);
-    if (!v.killed) {
+    if (v.check == "error") {
+      // Not a survivor: the checks did not run to their end (a proof that could not run, a
+      // file missing). Undetected and not proven, so that the exit code says so.
+      outcomes[i].status = Status::undetected;
+      progress.note(jobs[i].target->label() + " #" + std::to_string(jobs[i].mutant->id) + ": " +
+                    v.detail);
+    } else if (!v.killed) {
       outcomes[i].status = Status::undetected;  // until the proof says otherwise
       outcomes[i].detail = "survived every check; not proven equivalent (--no-equivalence)";
       if (!o.quiet)
@@ -1196,7 +1200,7 @@ int run(const Options& o) {
   std::vector<std::size_t> survivors;
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const Outcome& x = outcomes[i];
-    if (x.status != Status::undetected || !o.prove) continue;
+    if (x.status != Status::undetected || !o.prove || x.check == "error") continue;
     if (o.prove_module != "all" && x.target->module != o.prove_module) {
       outcomes[i].detail = "survived every check; the proof was not tried (--equivalence-module " +
                            o.prove_module + ")";

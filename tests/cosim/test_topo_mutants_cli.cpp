@@ -154,6 +154,27 @@ TEST_F(TopoMutantsCli, FailingOpenOnTwoReasonsAtOnceIsKilled) {
   }
 }
 
+// A check that cannot run (here the Az age proof, whose folder cannot be made: TMPDIR is /proc)
+// is no survivor: its mutant is undetected with the reason, not handed to a proof that might
+// call it equivalent, and the exit code says so. #1610 (the Az age's clear mask, bit 15) reaches
+// the Az age, and the Az age proof is the only check that kills it.
+TEST_F(TopoMutantsCli, ACheckThatCannotRunLeavesItsMutantUndetectedAndUnproven) {
+  const int id = first_id("\tconstant_bit\taz_age_d\tbit 15 of 16'hffff flipped");
+  ASSERT_GT(id, 0);
+  const std::string args = "--module core --clock-mhz 200 --id " + std::to_string(id) + " --proof-engine pdr";
+  const ToolRun broken =
+      topo_test::run_tool("TMPDIR=/proc " + topo_test::shell_quote(TOPO_MUTANTS_BIN) + " " + args, dir);
+  EXPECT_EQ(broken.status, 1) << broken.out << broken.err;
+  EXPECT_NE(broken.out.find("UNDETECTED core 200 MHz #" + std::to_string(id)), std::string::npos) << broken.out;
+  EXPECT_NE(broken.out.find("the run stopped: "), std::string::npos) << broken.out;
+  EXPECT_EQ(broken.err.find("survivors: proving"), std::string::npos) << broken.err;
+  EXPECT_EQ(broken.out.find("the proof could not be set up"), std::string::npos) << broken.out;
+  // Where the folder can be made, the proof kills it.
+  const ToolRun r = run(args);
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("killed by proof az_age"), std::string::npos) << r.out;
+}
+
 // A step of the delay line that no sample is bound for shows zeros; a fault that lets the
 // memory's old word through there (a bit of the gate's 0 flipped) shows only when the delay
 // grows, or changes on steps in a row, under traffic whose captures are open into that step:
