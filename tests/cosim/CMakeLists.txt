@@ -105,8 +105,10 @@ set_tests_properties(mutants_sample PROPERTIES LABELS mutants COST 300 TIMEOUT 9
   RESOURCE_LOCK board_mutants_equiv)
 
 # The full mutation run, a build target (not a test): its figures go into docs/measurements.md.
+# ABC's PDR for the core's survivors (seconds each; the claim from the iCE40's power-up) and the
+# board's local proofs: the figures of docs/measurements.md come from this command.
 add_custom_target(mutation-run
-  COMMAND topo-mutants --json "${CMAKE_BINARY_DIR}/mutation_run.json"
+  COMMAND topo-mutants --proof-engine pdr --board-proof local --json "${CMAKE_BINARY_DIR}/mutation_run.json"
   DEPENDS topo-mutants
   COMMENT "Running every mutant of the core and the board against the checks"
   USES_TERMINAL)
