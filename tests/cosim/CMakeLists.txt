@@ -105,10 +105,12 @@ set_tests_properties(mutants_sample PROPERTIES LABELS mutants COST 300 TIMEOUT 9
   RESOURCE_LOCK board_mutants_equiv)
 
 # The full mutation run, a build target (not a test): its figures go into docs/measurements.md.
-# ABC's PDR for the core's survivors (seconds each; the claim from the iCE40's power-up) and the
-# board's local proofs: the figures of docs/measurements.md come from this command.
+# ABC's PDR for the core's survivors (seconds each; the claim from the iCE40's power-up); the
+# board's survivors get the local proof, and the whole board's (minutes and about 1.7 GB each)
+# only when the local one cannot show them: the figures of docs/measurements.md come from this
+# command.
 add_custom_target(mutation-run
-  COMMAND topo-mutants --proof-engine pdr --board-proof local --json "${CMAKE_BINARY_DIR}/mutation_run.json"
+  COMMAND topo-mutants --proof-engine pdr --json "${CMAKE_BINARY_DIR}/mutation_run.json"
   DEPENDS topo-mutants
   COMMENT "Running every mutant of the core and the board against the checks"
   USES_TERMINAL)

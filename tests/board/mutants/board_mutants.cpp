@@ -420,7 +420,9 @@ void check_counters(Run& r) {
 }
 
 // CLEAR presented at every offset from 12 cycles before to 12 after a decision, with a pair
-// after it or not (the clear wins over a simultaneous count and capture).
+// after it or not (the clear wins over a simultaneous count and capture); then once more with
+// every cell in both patterns: a fault in one bit of LAST's load (its enable stuck at 1 on
+// that bit) shows only when a CLEAR meets a decision whose pattern holds that cell.
 void check_clear_during_traffic(Run& r) {
   Bench& b = r.b();
   const auto [f1, f2] = far_pair();
@@ -432,17 +434,19 @@ void check_clear_during_traffic(Run& r) {
   const std::int64_t latency = b.decisions().back() - s;
   const int period = 25;
   std::mt19937 rng(23);
-  for (int later = 0; later <= 1; ++later) {
+  for (int later = 0; later <= 2; ++later) {
+    const bool every_cell = later == 2;
     for (int offset = -12; offset <= 12; ++offset) {
-      const int n_pairs = 2 + later;
+      const int n_pairs = every_cell ? 2 : 2 + later;
       const std::int64_t start = b.cycles();
       const std::int64_t clear_at = start + period + latency + offset;
       std::vector<std::pair<Pattern, Pattern>> pairs;
       for (int p = 0; p < n_pairs; ++p) {
         const bool veto = rng() % 2;
         Pattern m1 = veto ? cell(f1) : cell(a.m1);
-        const Pattern m2 = veto ? cell(f2) : cell(a.m2);
+        Pattern m2 = veto ? cell(f2) : cell(a.m2);
         if (rng() % 3 == 0) m1.set(rng() % n_macrocells);
+        if (every_cell) m1.set(), m2.set();
         pairs.push_back({m1, m2});
       }
       for (std::int64_t c = start; c < start + n_pairs * period + latency + 20; ++c) {
@@ -455,7 +459,8 @@ void check_clear_during_traffic(Run& r) {
       }
       r.lockstep();
       expect_counters(r, "CLEAR " + std::to_string(offset) + " cycles after a decision, " +
-                             std::to_string(later) + " pair(s) after it");
+                             std::to_string(n_pairs - 2) + " pair(s) after it" +
+                             (every_cell ? ", every cell" : ""));
     }
   }
 }
