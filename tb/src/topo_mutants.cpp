@@ -408,10 +408,10 @@ Equivalence prove_miter(const std::string& miter_text, const std::vector<std::st
 }
 
 // The miter's claim by ABC's PDR, after scorr (topo::tb::abc_pdr_commands), when the candidate
-// induction is unresolved or for a reset value whose register's proof failed: PDR finds the strengthening
-// invariant itself (a reset value that one stage passes on to registers that later loads
-// overwrite, which the inductions of up to `steps` steps do not reach). `aiger`: the miter as
-// an AIG (CoreMutationRun::miter_aiger: the netlist bit-blasted, its one output
+// induction is unresolved or for a reset value whose register's proof failed: PDR finds the
+// strengthening invariant itself (a reset value that one stage passes on to registers that
+// later loads overwrite, which the inductions of up to `steps` steps do not reach). `aiger`:
+// the miter as an AIG (CoreMutationRun::miter_aiger: the netlist bit-blasted, its one output
 // differ_after_reset, every latch starting at 0): the claim from the iCE40's power-up (every
 // register 0), with rst_i and every input free on every step (a reset at any time), on every
 // cycle after the first reset (the core's contract: the board's reset synchronizer resets it
@@ -439,8 +439,8 @@ Equivalence prove_by_pdr(const std::string& aiger, const fs::path& dir, double c
   if (abc.text.find("was asserted in frame") != std::string::npos)
     return {false, "counterexample from the iCE40's power-up, by ABC's PDR (log " +
                        abc_log.string() + ")"};
-  return {false, "unresolved: ABC's PDR did not conclude within " + std::to_string(seconds) + " s (" + used.str() +
-                     "; log " + abc_log.string() + ")"};
+  return {false, "unresolved: ABC's PDR did not conclude within " + std::to_string(seconds) +
+                     " s (" + used.str() + "; log " + abc_log.string() + ")"};
 }
 
 // The candidates that the miter's random simulation refutes (CoreMutationRun::

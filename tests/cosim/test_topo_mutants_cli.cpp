@@ -161,11 +161,13 @@ TEST_F(TopoMutantsCli, FailingOpenOnTwoReasonsAtOnceIsKilled) {
 TEST_F(TopoMutantsCli, ACheckThatCannotRunLeavesItsMutantUndetectedAndUnproven) {
   const int id = first_id("\tconstant_bit\taz_age_d\tbit 15 of 16'hffff flipped");
   ASSERT_GT(id, 0);
-  const std::string args = "--module core --clock-mhz 200 --id " + std::to_string(id) + " --proof-engine pdr";
-  const ToolRun broken =
-      topo_test::run_tool("TMPDIR=/proc " + topo_test::shell_quote(TOPO_MUTANTS_BIN) + " " + args, dir);
+  const std::string args =
+      "--module core --clock-mhz 200 --id " + std::to_string(id) + " --proof-engine pdr";
+  const ToolRun broken = topo_test::run_tool(
+      "TMPDIR=/proc " + topo_test::shell_quote(TOPO_MUTANTS_BIN) + " " + args, dir);
   EXPECT_EQ(broken.status, 1) << broken.out << broken.err;
-  EXPECT_NE(broken.out.find("UNDETECTED core 200 MHz #" + std::to_string(id)), std::string::npos) << broken.out;
+  EXPECT_NE(broken.out.find("UNDETECTED core 200 MHz #" + std::to_string(id)), std::string::npos)
+      << broken.out;
   EXPECT_NE(broken.out.find("the run stopped: "), std::string::npos) << broken.out;
   EXPECT_EQ(broken.err.find("survivors: proving"), std::string::npos) << broken.err;
   EXPECT_EQ(broken.out.find("the proof could not be set up"), std::string::npos) << broken.out;

@@ -65,8 +65,10 @@ TEST(BoardMutants, KnownMutantsAreKilled) {
       // One bit of LAST's load: MAGIC-I's enable stuck at 1 on bit 14, MAGIC-II's pattern bit
       // 11 replaced: seen only when a CLEAR meets a decision whose pattern holds that cell (the
       // full mutation run's escapes; the check's case with every cell set).
-      {"topo_veto_board", "const1", "$and$board/topo_veto_board.v:257$877.B[14]", "clear_during_traffic"},
-      {"topo_veto_board", "cnot1", "$and$board/topo_veto_board.v:258$883.A[11]", "clear_during_traffic"},
+      {"topo_veto_board", "const1", "$and$board/topo_veto_board.v:257$877.B[14]",
+       "clear_during_traffic"},
+      {"topo_veto_board", "cnot1", "$and$board/topo_veto_board.v:258$883.A[11]",
+       "clear_during_traffic"},
       // The L1 counter's event stuck at 0; an unmapped address of L1_M2's group of four read as
       // L1_M2 (seen only with the 32-bit counters preloaded).
       {"topo_veto_board", "const0", "l1_m1_inc_q[0]", "ddr_edges"},
