@@ -1023,15 +1023,21 @@ class CoreRun final : public CoreMutationRun {
       for (int n = 0; n < 16; ++n) {
         in.m1_delay = static_cast<unsigned>(rng() % (max_delay + 1));
         in.m2_delay = static_cast<unsigned>(rng() % (max_delay + 1));
-        for (TelescopeLines* t : {&in.m1, &in.m2}) {
-          const Pattern p = rng() % 2 == 0 ? all : Pattern().set(rng() % n_macrocells);
-          t->rise = {rng() % 2 == 0, p};
-          t->fall = {rng() % 2 == 0, p};
-        }
+        random_dense_lines(rng, in);
         driver.step(in);
       }
       driver.idle(EventDriver::quiet(in), driver.settle_steps());
       if (driver.killed()) return;
+    }
+  }
+
+  // Both telescopes' lines on random DDR halves, each with every cell or one random cell.
+  static void random_dense_lines(std::mt19937_64& rng, RawInputs& in) {
+    const Pattern all = Pattern().set();
+    for (TelescopeLines* t : {&in.m1, &in.m2}) {
+      const Pattern p = rng() % 2 == 0 ? all : Pattern().set(rng() % n_macrocells);
+      t->rise = {rng() % 2 == 0, p};
+      t->fall = {rng() % 2 == 0, p};
     }
   }
 
@@ -1043,7 +1049,6 @@ class CoreRun final : public CoreMutationRun {
   void resets_in_traffic(CheckDriver& driver) const {
     const int max_delay = (1 << BoardPortBits::delay) - 1;
     const RawInputs c = controls(bin_centre(tables_.az_bins.bins.at(0)), ModeCode::az_tables, true);
-    const Pattern all = Pattern().set();
     std::mt19937_64 rng(scenario_seed + 6);
     for (int burst = 0; burst < 300; ++burst) {
       RawInputs in = c;
@@ -1051,11 +1056,7 @@ class CoreRun final : public CoreMutationRun {
       in.m2_delay = static_cast<unsigned>(rng() % (max_delay + 1));
       const int traffic_steps = 1 + static_cast<int>(rng() % 20);  // up to past the memory's depth
       for (int n = 0; n < traffic_steps; ++n) {
-        for (TelescopeLines* t : {&in.m1, &in.m2}) {
-          const Pattern p = rng() % 2 == 0 ? all : Pattern().set(rng() % n_macrocells);
-          t->rise = {rng() % 2 == 0, p};
-          t->fall = {rng() % 2 == 0, p};
-        }
+        random_dense_lines(rng, in);
         driver.step(in);
       }
       in.reset = true;
