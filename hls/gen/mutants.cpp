@@ -4,6 +4,7 @@
 #include "mutants.hpp"
 
 #include <algorithm>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -246,6 +247,48 @@ std::vector<RomChange> rom_changes(const Netlist& net, const CopyEdits& edits) {
   return changes;
 }
 
+// The edits of each of `mutants` as selected edits (CopyEdits::selected_nodes and
+// selected_next_states, numbered by id), for a copy whose `selected` says which is in force.
+void add_selected_edits(const Netlist& net, const std::vector<CoreMutant>& mutants, CopyEdits& edits) {
+  for (const CoreMutant& m : mutants) {
+    const int k = m.id;
+    if (is_node_kind(m.kind)) {
+      edits.selected_nodes[m.node].push_back({k, node_replacement(net, m)});
+    } else if (m.kind == MutantKind::reset_value) {
+      // The register holds its value XOR the flipped bit while the mutant is selected, and its
+      // next state is stored XOR the same bit: after a reset it reads the flipped reset value,
+      // then its own next state, as a register with that reset value would.
+      const int reg = m.reg;
+      const int width = net.regs()[reg].width;
+      const std::uint64_t mask = std::uint64_t{1} << m.bit;
+      const int q = net.regs()[reg].q_node, d = net.regs()[reg].d_node;
+      const std::string name = net.regs()[reg].name;
+      edits.selected_nodes[q].push_back({k, [name, width, mask](Netlist& out, const std::vector<int>&) {
+        return out.binary(Op::xor_, width, copied_q(out, name), out.constant(width, mask));
+      }});
+      edits.selected_next_states[reg].push_back(
+          {k, [d, width, mask](Netlist& out, const std::vector<int>& map) {
+             return out.binary(Op::xor_, width, map.at(d), out.constant(width, mask));
+           }});
+    } else if (m.kind == MutantKind::register_hold) {
+      const int reg = m.reg;
+      const std::string name = net.regs()[reg].name;
+      edits.selected_next_states[reg].push_back(
+          {k, [name](Netlist& out, const std::vector<int>&) { return copied_q(out, name); }});
+    } else if (m.kind == MutantKind::named) {
+      const CopyEdits named = m.named->edits(net);
+      for (const auto& [node, rebuild] : named.nodes) edits.selected_nodes[node].push_back({k, rebuild});
+      for (const auto& [reg, rebuild] : named.next_states)
+        edits.selected_next_states[reg].push_back({k, rebuild});
+      if (!named.reset_values.empty() || !named.selected_nodes.empty() ||
+          !named.selected_next_states.empty())
+        throw std::logic_error("selectable_core: mutant " + m.named->name +
+                               " has edits a selector cannot hold");
+    }
+    // rom_bit: through mutant_rom_word / mutant_rom_mask, no edit.
+  }
+}
+
 }  // namespace
 
 const char* kind_name(MutantKind kind) {
@@ -370,43 +413,7 @@ Netlist selectable_core(const Netlist& net, const std::vector<CoreMutant>& mutan
     return out.binary(Op::xor_, data_bits, read,
                       out.mux(hit, rom_inputs->second, out.constant(data_bits, 0)));
   };
-  for (const CoreMutant& m : mutants) {
-    const int k = m.id;
-    if (is_node_kind(m.kind)) {
-      edits.selected_nodes[m.node].push_back({k, node_replacement(net, m)});
-    } else if (m.kind == MutantKind::reset_value) {
-      // The register holds its value XOR the flipped bit while the mutant is selected, and its
-      // next state is stored XOR the same bit: after a reset it reads the flipped reset value,
-      // then its own next state, as a register with that reset value would.
-      const int reg = m.reg;
-      const int width = net.regs()[reg].width;
-      const std::uint64_t mask = std::uint64_t{1} << m.bit;
-      const int q = net.regs()[reg].q_node, d = net.regs()[reg].d_node;
-      const std::string name = net.regs()[reg].name;
-      edits.selected_nodes[q].push_back({k, [name, width, mask](Netlist& out, const std::vector<int>&) {
-        return out.binary(Op::xor_, width, copied_q(out, name), out.constant(width, mask));
-      }});
-      edits.selected_next_states[reg].push_back(
-          {k, [d, width, mask](Netlist& out, const std::vector<int>& map) {
-             return out.binary(Op::xor_, width, map.at(d), out.constant(width, mask));
-           }});
-    } else if (m.kind == MutantKind::register_hold) {
-      const int reg = m.reg;
-      const std::string name = net.regs()[reg].name;
-      edits.selected_next_states[reg].push_back(
-          {k, [name](Netlist& out, const std::vector<int>&) { return copied_q(out, name); }});
-    } else if (m.kind == MutantKind::named) {
-      const CopyEdits named = m.named->edits(net);
-      for (const auto& [node, rebuild] : named.nodes) edits.selected_nodes[node].push_back({k, rebuild});
-      for (const auto& [reg, rebuild] : named.next_states)
-        edits.selected_next_states[reg].push_back({k, rebuild});
-      if (!named.reset_values.empty() || !named.selected_nodes.empty() ||
-          !named.selected_next_states.empty())
-        throw std::logic_error("selectable_core: mutant " + m.named->name +
-                               " has edits a selector cannot hold");
-    }
-    // rom_bit: through mutant_rom_word / mutant_rom_mask, no edit.
-  }
+  add_selected_edits(net, mutants, edits);
   return copy_netlist(net, edits);
 }
 
@@ -497,15 +504,14 @@ std::vector<bool> mutant_reach(const Netlist& net, const CoreMutant& mutant) {
   return in;
 }
 
-Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point, bool any_reset_value) {
-  if (any_reset_value && mutant_point.kind != MutantKind::reset_value)
-    throw std::logic_error("miter_netlist: any reset value asked of a " +
-                           std::string(kind_name(mutant_point.kind)) + " mutant");
-  // The mutant alone, node for node as the core (copy_netlist keeps ids where nothing is
-  // edited), gives the gate's side; the core itself the gold's. With any reset value, the gate
-  // is the core itself and its register the free constant below.
-  const Netlist mutant = any_reset_value ? net : apply_core_mutant(net, mutant_point);
-  const std::vector<bool> cone = mutant_reach(net, mutant_point);
+namespace {
+
+// The miter of the core `net` and `mutant` (the gate), where only `cone` (the change's reach,
+// one flag per node of `net`) is built twice; `free_reset_bits`: the registers whose gate copy
+// resets to the core's reset value XOR a free constant in those bits (the mutant is then the
+// core itself).
+Netlist build_miter(const Netlist& net, const Netlist& mutant, const std::vector<bool>& cone,
+                    const std::map<int, std::uint64_t>& free_reset_bits) {
   Netlist out;
   for (const RomInfo& rom : net.roms()) out.add_rom(rom);
   std::vector<RomInfo> gate_roms = mutant.roms();
@@ -578,35 +584,48 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point, bool a
   // ABC's PDR starts from) the register powers up at 0 as the mutant's would, and from any
   // power-up the constant may be anything too.
   std::vector<int> gate_q(mutant.regs().size(), -1);
-  int any_delta = -1;    // the held constant's register
-  int any_armed = -1;    // its "a reset has been" flag's register
-  int any_applied = -1;  // the constant while armed, else 0: what the register XORs in
-  int any_input = -1;    // the free value the constant is taken from
+  // Per register of free_reset_bits: the free constant's registers and nodes.
+  struct FreeReset {
+    int delta = -1;    // the held constant's register
+    int armed = -1;    // its "a reset has been" flag's register
+    int applied = -1;  // the constant while armed, else 0: what the register XORs in
+    int input = -1;    // the free value the constant is taken from (its free bits alone)
+  };
+  std::map<int, FreeReset> free_resets;
   const std::function<int(int)> at_gate = [&](int id) { return gate.at(id); };
   for (std::size_t i = 0; i < mutant.nodes().size(); ++i) {
     const Node& n = mutant.nodes()[i];
     if (!gate_cone[i]) {
       gate[i] = gold[i];
     } else if (n.op == Op::input) {
-      gate[i] = gold[net.inputs()[n.index].node];
+      // The core's inputs are shared; one of the gate's own (a selector) is the miter's too.
+      if (n.index < static_cast<int>(net.inputs().size())) {
+        gate[i] = gold[net.inputs()[n.index].node];
+      } else {
+        const PortInfo& p = mutant.inputs()[n.index];
+        gate[i] = out.input(p.name, p.width, p.comment);
+      }
     } else if (n.op == Op::reg_q) {
       const RegInfo& r = mutant.regs()[n.index];
       gate_regs[n.index] = static_cast<int>(out.regs().size());
       gate[i] = out.reg(r.name + "_mutant", r.width, r.comment, r.reset, r.keep, r.reset_value);
-      if (any_reset_value && n.index == mutant_point.reg) {
-        any_input = out.input(r.name + "_any_reset", r.width,
-                              "any reset value of " + r.name + ": the value XORed in, taken at "
-                              "the first reset");
-        any_delta = static_cast<int>(out.regs().size());
+      if (const auto bits = free_reset_bits.find(n.index); bits != free_reset_bits.end()) {
+        FreeReset& f = free_resets[n.index];
+        f.input = out.input(r.name + "_any_reset", r.width,
+                            "any reset value of " + r.name + ": the value XORed in, taken at "
+                            "the first reset");
+        if (bits->second != width_mask(r.width))
+          f.input = out.binary(Op::and_, r.width, f.input, out.constant(r.width, bits->second));
+        f.delta = static_cast<int>(out.regs().size());
         const int delta = out.reg(r.name + "_reset_delta", r.width,
                                   "any reset value of " + r.name + ": XORed in, held from the "
                                   "first reset on", false);
-        any_armed = static_cast<int>(out.regs().size());
+        f.armed = static_cast<int>(out.regs().size());
         const int armed = out.reg(r.name + "_reset_armed", 1,
                                   "any reset value of " + r.name + ": a reset has been", true,
                                   false, 1);
-        any_applied = out.mux(armed, delta, out.constant(r.width, 0));
-        gate[i] = out.binary(Op::xor_, r.width, gate[i], any_applied);
+        f.applied = out.mux(armed, delta, out.constant(r.width, 0));
+        gate[i] = out.binary(Op::xor_, r.width, gate[i], f.applied);
       }
       gate_q[n.index] = gate[i];
     } else if (n.op == Op::rom_read) {
@@ -625,21 +644,23 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point, bool a
                                " outside the cone with another next state");
       continue;
     }
-    if (any_reset_value && static_cast<int>(r) == mutant_point.reg) {
+    if (const auto f = free_resets.find(static_cast<int>(r)); f != free_resets.end()) {
       // A reset loads the register's reset value and arms the flag; the constant is the input
       // until then. Without a reset the register stores its next state XOR what it XORs in.
-      const int delta = out.regs()[any_delta].q_node, armed = out.regs()[any_armed].q_node;
+      const FreeReset& any = f->second;
+      const int delta = out.regs()[any.delta].q_node, armed = out.regs()[any.armed].q_node;
       out.set_next(gate_regs[r], out.binary(Op::xor_, mutant.regs()[r].width,
-                                            gate[mutant.regs()[r].d_node], any_applied));
-      out.set_next(any_delta, out.mux(armed, delta, any_input));
-      out.set_next(any_armed, armed);
+                                            gate[mutant.regs()[r].d_node], any.applied));
+      out.set_next(any.delta, out.mux(armed, delta, any.input));
+      out.set_next(any.armed, armed);
       continue;
     }
     out.set_next(gate_regs[r], gate[mutant.regs()[r].d_node]);
   }
-  if (any_reset_value && any_delta < 0)
-    throw std::logic_error("miter_netlist: register " + net.regs()[mutant_point.reg].name +
-                           " is not built twice");
+  for (const auto& [reg, bits] : free_reset_bits)
+    if (!free_resets.count(reg))
+      throw std::logic_error("miter_netlist: register " + net.regs()[reg].name +
+                             " is not built twice");
   for (std::size_t m = 0; m < mutant.memories().size(); ++m) {
     if (gate_memory[m] == static_cast<int>(m)) continue;
     const MemInfo& mem = mutant.memories()[m];
@@ -687,6 +708,56 @@ Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant_point, bool a
   out.output("init_equal", init_equal, "the mutant's registers equal the core's (memories aside)");
   out.check();
   return out;
+}
+
+}  // namespace
+
+Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant, bool any_reset_value) {
+  if (!any_reset_value) return build_miter(net, apply_core_mutant(net, mutant), mutant_reach(net, mutant), {});
+  if (mutant.kind != MutantKind::reset_value)
+    throw std::logic_error("miter_netlist: any reset value asked of a " +
+                           std::string(kind_name(mutant.kind)) + " mutant");
+  // The gate is the core itself, its register the free constant of build_miter.
+  return build_miter(net, net, mutant_reach(net, mutant),
+                     {{mutant.reg, width_mask(net.regs()[mutant.reg].width)}});
+}
+
+Netlist logic_mutants_miter(const Netlist& net, const std::vector<CoreMutant>& mutants) {
+  if (mutants.empty()) throw std::logic_error("logic_mutants_miter: no mutant");
+  for (const CoreMutant& m : mutants) {
+    if (!is_node_kind(m.kind) && m.kind != MutantKind::register_hold)
+      throw std::logic_error("logic_mutants_miter: a " + std::string(kind_name(m.kind)) + " mutant");
+    if (m.id >= (1 << mutant_select_bits))
+      throw std::logic_error("logic_mutants_miter: more mutants than mutant_select can number");
+  }
+  // The selector is a free input of every cycle, not latched: the mutant in force may change
+  // at any cycle, the first included, so that each mutant held from power-up is one of the
+  // miter's input sequences.
+  CopyEdits edits;
+  auto select = std::make_shared<int>(-1);
+  edits.selected = [select](Netlist& out, int k) {
+    if (*select < 0)
+      *select = out.input("mutant_select", mutant_select_bits,
+                          "the mutant in force this cycle (any of the set, or none)");
+    return out.binary(Op::eq, 1, *select, out.constant(mutant_select_bits, static_cast<std::uint64_t>(k)));
+  };
+  add_selected_edits(net, mutants, edits);
+  // Built twice whole: the gate's node ids are not the core's past the first point.
+  return build_miter(net, copy_netlist(net, edits), std::vector<bool>(net.nodes().size(), true), {});
+}
+
+Netlist reset_values_miter(const Netlist& net, const std::vector<CoreMutant>& mutants) {
+  if (mutants.empty()) throw std::logic_error("reset_values_miter: no mutant");
+  std::vector<bool> cone(net.nodes().size(), false);
+  std::map<int, std::uint64_t> bits;
+  for (const CoreMutant& m : mutants) {
+    if (m.kind != MutantKind::reset_value)
+      throw std::logic_error("reset_values_miter: a " + std::string(kind_name(m.kind)) + " mutant");
+    const std::vector<bool> reach = mutant_reach(net, m);
+    for (std::size_t i = 0; i < cone.size(); ++i) cone[i] = cone[i] || reach[i];
+    bits[m.reg] |= std::uint64_t{1} << m.bit;
+  }
+  return build_miter(net, net, cone, bits);
 }
 
 }  // namespace topo::hls

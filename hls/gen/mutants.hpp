@@ -104,6 +104,21 @@ int mutant_part(const std::vector<CoreMutant>& mutants, int parts, int id);
 // at 0.
 Netlist miter_netlist(const Netlist& net, const CoreMutant& mutant, bool any_reset_value = false);
 
+// The miter of the core and a set of reset_value mutants at once: each register they name
+// resets to its reset value XOR a free constant in the bits they flip (the constants of
+// miter_netlist's `any_reset_value`, one per register, masked to those bits). Each mutant of
+// the set is one choice of those constants, so that a proof of this miter proves every one
+// of them equivalent; a counterexample says nothing of any one alone.
+Netlist reset_values_miter(const Netlist& net, const std::vector<CoreMutant>& mutants);
+
+// The miter of the core and a set of logic mutants (the node kinds and register_hold) behind a
+// selector that is a free input of every cycle (mutant_select: the id of the one in force, or
+// none), the core built twice whole. Each mutant held from power-up is one of its input
+// sequences, so that a proof of this miter proves every one of them equivalent; it claims
+// more (the mutant in force changing at any cycle), so a counterexample says nothing of any
+// one alone.
+Netlist logic_mutants_miter(const Netlist& net, const std::vector<CoreMutant>& mutants);
+
 // What the mutant's change can reach, one flag per node of `net`: the nodes it edits, every
 // node with a flagged operand, every register whose next state is flagged (its output then),
 // every read of a memory whose write port is flagged. Outside it, the mutant is the core.

@@ -24,6 +24,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -70,6 +71,15 @@ struct Target {
   // A proof tried before the checks, for mutants that it proves more cheaply than the checks
   // run (an equivalent mutant cannot be killed); nothing when it does not prove this one.
   std::function<std::optional<Equivalence>(int)> prove_first;
+  // Mutants of one non-empty group (the core's reset values of one register) share their
+  // proof before the checks, which runs once per group before the checks start (a thread of
+  // the checks would otherwise wait for another's).
+  std::function<std::string(const MutantRecord&)> first_proof_group;
+  // Sets of survivors proven together first: together_sets divides the survivors' ids into
+  // the sets (the core's reset values of one register; runs of its logic mutants), and
+  // prove_together gives those of a set that it proves; the others are proven alone.
+  std::function<std::vector<std::vector<int>>(const std::vector<int>&)> together_sets;
+  std::function<std::map<int, Equivalence>(const std::vector<int>&)> prove_together;
 
   std::string label() const {
     return module == "board" ? std::string("board") : module + " " + std::to_string(clock_mhz) + " MHz";
@@ -108,6 +118,7 @@ struct Options {
   int id = 0;  // one mutant only
   std::string known_survivors;  // the reviewed list of survivors not yet killed or proven
   std::string kind;  // only the mutants of this kind ("": every kind)
+  std::string signal;  // only the mutants of this signal ("": every signal)
 };
 
 // A survivor listed in the reviewed file: by module, clock, kind, signal and change (not by
@@ -556,6 +567,102 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
   return e;
 }
 
+// Reset-value survivors of one register (`ids`, two or more), proven together by ABC's PDR
+// on one miter (hls/gen/mutants.hpp reset_values_miter: each surviving bit's reset value free
+// at once) within `budget_s` CPU seconds: their register's proof at any reset value failed
+// (some bit of it matters), but the bits that every check left alone are usually harmless
+// together, and one proof then stands for all. Nothing when it fails: each is proven alone.
+// The CPU seconds a proof of a register's survivors together may take (at most the budget of
+// one survivor's): where it holds, it takes seconds (100 MHz: 38 bits of m1_memory_word_q in
+// 1.9 s); where the bits' effects must be ruled out one by one (100 MHz: 19 bits of
+// m1_sync0_q, 7 s each alone), PDR did not conclude in 300 s, and the time is better spent on
+// each alone.
+constexpr double together_budget_s = 20;
+
+std::map<int, Equivalence> prove_reset_values_together(const topo::tb::CoreMutationRun& run,
+                                                       const std::vector<int>& ids, double budget_s,
+                                                       const fs::path& work) {
+  const MutantRecord& first = run.mutants().at(ids.front() - 1);
+  const fs::path dir = work / ("core_" + std::to_string(run.clock_mhz()) + "_" +
+                               std::to_string(first.id) + "_reset_values_together");
+  const Equivalence e = prove_by_pdr(run.reset_values_miter_aiger(ids), dir,
+                                     std::min(budget_s, together_budget_s));
+  if (!e.equivalent) {
+    fs::remove_all(dir);  // a counterexample of the set says nothing of any one bit
+    return {};
+  }
+  std::map<int, Equivalence> proven;
+  for (int id : ids)
+    proven[id] = {true, "with every other reset value of " + first.signal + " that survived (" +
+                            std::to_string(ids.size()) + " bits, each reset value free at once, "
+                            "one proof): " + e.detail};
+  return proven;
+}
+
+// The sizes of the sets of logic survivors proven together. PDR's time grows faster than the
+// set (100 MHz operators: 8 in 0.6 s of CPU, 15 in 1.4 s, 29 in 2.5 s, 58 in 19 s; one alone
+// about 1 s, most of it signal correspondence on the whole core), and a larger set more
+// likely holds two mutants that together differ: runs of max_logic_set in id order (near in
+// the netlist), halved where a set fails, down to min_logic_set.
+constexpr std::size_t max_logic_set = 24;
+constexpr std::size_t min_logic_set = 6;
+
+// The core's sets of survivors (`ids`, in id order) proven together: the reset values of
+// each register with two or more, and runs of the logic mutants (the node kinds and
+// register_hold: those behind the selector of logic_mutants_miter).
+std::vector<std::vector<int>> core_together_sets(const topo::tb::CoreMutationRun& run,
+                                                 const std::vector<int>& ids) {
+  std::map<std::string, std::vector<int>> registers;
+  std::vector<int> logic;
+  for (int id : ids) {
+    const MutantRecord& m = run.mutants().at(id - 1);
+    if (m.kind == "reset_value")
+      registers[m.signal].push_back(id);
+    else if (m.kind != "rom_bit" && m.kind != "named")
+      logic.push_back(id);
+  }
+  std::vector<std::vector<int>> sets;
+  for (auto& [name, bits] : registers)
+    if (bits.size() > 1) sets.push_back(std::move(bits));
+  // Runs of as near max_logic_set as the survivors divide into.
+  const std::size_t runs = (logic.size() + max_logic_set - 1) / max_logic_set;
+  for (std::size_t k = 0; k < runs; ++k) {
+    const auto from = logic.begin() + static_cast<std::ptrdiff_t>(logic.size() * k / runs);
+    const auto to = logic.begin() + static_cast<std::ptrdiff_t>(logic.size() * (k + 1) / runs);
+    if (static_cast<std::size_t>(to - from) >= min_logic_set) sets.emplace_back(from, to);
+  }
+  return sets;
+}
+
+// Logic survivors of the core (`ids`), proven together by ABC's PDR on one miter
+// (hls/gen/mutants.hpp logic_mutants_miter: every one behind a selector free in every cycle)
+// within together_budget_s of CPU; where that fails, each half of the set likewise, down to
+// min_logic_set. The survivors it proves, each with how.
+std::map<int, Equivalence> prove_logic_mutants_together(const topo::tb::CoreMutationRun& run,
+                                                        const std::vector<int>& ids, double budget_s,
+                                                        const fs::path& work) {
+  std::map<int, Equivalence> proven;
+  const std::function<void(std::vector<int>)> prove = [&](std::vector<int> set) {
+    if (set.size() < min_logic_set) return;
+    const fs::path dir = work / ("core_" + std::to_string(run.clock_mhz()) + "_" +
+                                 std::to_string(set.front()) + "_logic_" + std::to_string(set.size()));
+    const Equivalence e = prove_by_pdr(run.logic_mutants_miter_aiger(set), dir,
+                                       std::min(budget_s, together_budget_s));
+    if (e.equivalent) {
+      for (int id : set)
+        proven[id] = {true, "with " + std::to_string(set.size() - 1) + " other logic survivors, "
+                            "each behind a selector free in every cycle (one proof): " + e.detail};
+      return;
+    }
+    fs::remove_all(dir);  // a counterexample of the set says nothing of any one
+    const auto half = set.begin() + static_cast<std::ptrdiff_t>(set.size() / 2);
+    prove(std::vector<int>(set.begin(), half));
+    prove(std::vector<int>(half, set.end()));
+  };
+  prove(ids);
+  return proven;
+}
+
 // --- The Az age proofs as a check ----------------------------------------------------------------
 
 // The unbounded proofs of the Az age (tests/formal: az_age_checker.sv, proof_az_age.ys.in, the
@@ -727,6 +834,103 @@ void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)
       for (std::size_t i = next++; i < n; i = next++) work(i);
     });
   for (std::thread& t : threads) t.join();
+}
+
+// The proofs before the checks that the mutants of a group share (Target::first_proof_group), one
+// per group, all run before the checks: in the checks, a thread that needs a proof another
+// thread runs waits for it. Their wall seconds, per job (the first of its group's).
+std::vector<double> run_shared_proofs_first(const std::vector<Job>& jobs,
+                                            const std::map<std::string, KnownSurvivor>& known,
+                                            const Options& o) {
+  std::vector<double> seconds(jobs.size(), 0);
+  std::vector<std::size_t> first_of_group;
+  std::set<std::pair<const Target*, std::string>> seen;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const Target& t = *jobs[i].target;
+    if (!t.prove_first || !t.first_proof_group ||
+        known.count(survivor_key(t.module, t.clock_mhz, *jobs[i].mutant)))
+      continue;
+    const std::string group = t.first_proof_group(*jobs[i].mutant);
+    if (!group.empty() && seen.insert({&t, group}).second) first_of_group.push_back(i);
+  }
+  if (first_of_group.empty()) return seconds;
+  if (!o.quiet)
+    std::cerr << "topo-mutants: reset values of " << first_of_group.size()
+              << " registers: proving each register harmless at any reset value\n";
+  Progress progress(first_of_group.size(), o.quiet, "registers' proofs done", "proven");
+  parallel_for(first_of_group.size(), o.jobs, [&](std::size_t k) {
+    const Job& j = jobs[first_of_group[k]];
+    const auto start = std::chrono::steady_clock::now();
+    bool proven = false;
+    try {
+      proven = j.target->prove_first(j.mutant->id).has_value();
+    } catch (const std::exception&) {
+      // Kept for the checks: their call of the same proof reports it.
+    }
+    seconds[first_of_group[k]] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress.done(proven);
+  });
+  return seconds;
+}
+
+// The sets of survivors that their targets prove together (Target::together_sets), proven
+// first (Target::prove_together); the survivors left to prove one by one, in their order.
+std::vector<std::size_t> prove_sets_together(std::vector<Outcome>& outcomes,
+                                             const std::vector<std::size_t>& survivors,
+                                             const Options& o) {
+  std::map<const Target*, std::vector<int>> ids;
+  std::map<std::pair<const Target*, int>, std::size_t> outcome_of;
+  for (std::size_t i : survivors) {
+    const Target* t = outcomes[i].target;
+    if (!t->prove_together || !t->together_sets) continue;
+    ids[t].push_back(outcomes[i].mutant->id);
+    outcome_of[{t, outcomes[i].mutant->id}] = i;
+  }
+  std::vector<std::pair<const Target*, std::vector<int>>> sets;
+  for (auto& [t, its] : ids) {
+    std::sort(its.begin(), its.end());
+    for (std::vector<int>& set : t->together_sets(its)) sets.emplace_back(t, std::move(set));
+  }
+  if (sets.empty()) return survivors;
+  // The largest first, so that the last to finish are short.
+  std::stable_sort(sets.begin(), sets.end(),
+                   [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
+  if (!o.quiet)
+    std::cerr << "topo-mutants: " << sets.size()
+              << " sets of survivors (a register's reset values, runs of logic mutants): "
+                 "proving each set together\n";
+  Progress progress(sets.size(), o.quiet, "proofs of sets of survivors done", "proven whole");
+  std::vector<bool> proven(outcomes.size(), false);
+  parallel_for(sets.size(), o.jobs, [&](std::size_t k) {
+    const Target& t = *sets[k].first;
+    const std::vector<int>& set = sets[k].second;
+    const auto start = std::chrono::steady_clock::now();
+    std::map<int, Equivalence> e;
+    try {
+      e = t.prove_together(set);
+    } catch (const std::exception& error) {
+      progress.note(t.label() + " #" + std::to_string(set.front()) +
+                    ": the proof of a set of survivors could not be set up: " + error.what());
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (int id : set) {
+      Outcome& x = outcomes[outcome_of.at({&t, id})];
+      x.proof_seconds += seconds / static_cast<double>(set.size());
+      const auto found = e.find(id);
+      if (found == e.end()) continue;
+      x.check = "equivalence";
+      x.status = Status::equivalent;
+      x.detail = found->second.detail;
+      proven[outcome_of.at({&t, id})] = true;
+    }
+    progress.done(e.size() == set.size());
+  });
+  std::vector<std::size_t> left;
+  for (std::size_t i : survivors)
+    if (!proven[i]) left.push_back(i);
+  return left;
 }
 
 // --- Report --------------------------------------------------------------------------------------
@@ -938,6 +1142,8 @@ Options parse(int argc, char** argv, bool& help) {
        "(minutes and gigabytes each)")
       ("kind", po::value(&o.kind), "only the mutants of this kind (operator, rom_bit, reset_value, "
        "...: the kinds of --list), for the figures of one kind")
+      ("signal", po::value(&o.signal), "only the mutants of this signal (a signal of --list, e.g. "
+       "a register's name), alone or with --kind")
       ("prove-only", po::bool_switch(&o.prove_only), "with --id: run the equivalence proof alone, "
        "not the checks (a mutant the checks kill must not be proven: the proof's own test)")
       ("list", po::bool_switch(&o.list), "print the mutants (module, clock, id, kind, signal, "
@@ -984,6 +1190,7 @@ Options parse(int argc, char** argv, bool& help) {
     throw topo::cli::UsageError("--proof-engine: the core's survivors get no proof here (--module, "
                                 "--equivalence-module or --no-equivalence)");
   if (vm.count("kind") && vm.count("id")) throw topo::cli::UsageError("give one of --id and --kind");
+  if (vm.count("signal") && vm.count("id")) throw topo::cli::UsageError("give one of --id and --signal");
   if (vm.count("id")) {
     if (o.id < 1) throw topo::cli::UsageError("--id " + std::to_string(o.id) + ": expected 1 or more");
     if (o.module == "all" || (o.module == "core" && !vm.count("clock-mhz")))
@@ -1075,28 +1282,41 @@ int run(const Options& o) {
         return e;
       };
       const bool proofs_first = o.prove && o.prove_module != "board" && !o.prove_only;
-      targets.push_back({"core", mhz, r.mutants(), checks,
-                         [&r, &o, work, &any_reset](int id) {
-                           return prove_core(r, r.mutants().at(id - 1), o.equivalence_steps,
-                                             o.proof_budget, o.proof_engine == "pdr", work,
-                                             any_reset);
-                         },
-                         proofs_first ? std::function<std::optional<Equivalence>(int)>(reset_value_first)
-                                      : nullptr});
+      Target t{"core", mhz, r.mutants(), checks,
+               [&r, &o, work, &any_reset](int id) {
+                 return prove_core(r, r.mutants().at(id - 1), o.equivalence_steps,
+                                   o.proof_budget, o.proof_engine == "pdr", work, any_reset);
+               },
+               nullptr, nullptr, nullptr, nullptr};
+      if (proofs_first) t.prove_first = reset_value_first;
+      t.first_proof_group = [](const MutantRecord& m) {
+        return m.kind == "reset_value" ? m.signal : std::string();
+      };
+      t.together_sets = [&r](const std::vector<int>& ids) { return core_together_sets(r, ids); };
+      t.prove_together = [&r, &o, work](const std::vector<int>& ids) {
+        return r.mutants().at(ids.front() - 1).kind == "reset_value"
+                   ? prove_reset_values_together(r, ids, o.proof_budget, work)
+                   : prove_logic_mutants_together(r, ids, o.proof_budget, work);
+      };
+      targets.push_back(std::move(t));
     }
   if (o.module != "core") timed("board", [&] { targets.push_back(board_target(o.board_proof)); });
 
-  if (!o.kind.empty()) {
+  if (!o.kind.empty() || !o.signal.empty()) {
     std::size_t left = 0;
     for (Target& t : targets) {
       std::vector<MutantRecord> kept;
       for (const MutantRecord& m : t.mutants)
-        if (m.kind == o.kind) kept.push_back(m);
+        if ((o.kind.empty() || m.kind == o.kind) && (o.signal.empty() || m.signal == o.signal))
+          kept.push_back(m);
       t.mutants = std::move(kept);
       left += t.mutants.size();
     }
-    if (left == 0)
+    if (left == 0 && o.signal.empty())
       throw topo::cli::UsageError("--kind " + o.kind + ": no mutant of that kind (the kinds of --list)");
+    if (left == 0)
+      throw topo::cli::UsageError("--signal " + o.signal + (o.kind.empty() ? "" : " --kind " + o.kind) +
+                                  ": no such mutant (the signals and kinds of --list)");
   }
   if (o.list) {
     std::cout << "module\tclock_mhz\tid\tkind\tsignal\tchange\n";
@@ -1146,7 +1366,8 @@ int run(const Options& o) {
   std::map<std::string, KnownSurvivor> known;
   if (!o.known_survivors.empty()) known = read_known_survivors(o.known_survivors);
   std::vector<Outcome> outcomes(jobs.size());
-  Progress progress(jobs.size(), o.quiet);
+  Progress progress(jobs.size(), o.quiet);  // from here on: the run's seconds
+  const std::vector<double> shared_proof_seconds = run_shared_proofs_first(jobs, known, o);
   parallel_for(jobs.size(), o.jobs, [&](std::size_t i) {
     const Target& t = *jobs[i].target;
     const MutantRecord& m = *jobs[i].mutant;
@@ -1161,7 +1382,8 @@ int run(const Options& o) {
       }
       if (e) {
         const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - proof_start).count();
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - proof_start).count() +
+            shared_proof_seconds[i];
         outcomes[i] = {&t, &m, Status::equivalent, "equivalence",
                        e->detail + " (before the checks)", 0, seconds, std::string()};
         if (o.id > 0) std::cout << "equivalent: " << outcomes[i].detail << "\n";
@@ -1177,7 +1399,8 @@ int run(const Options& o) {
       v = {false, "error", std::string("the run stopped: ") + error.what(), 0};
     }
     outcomes[i] = {jobs[i].target, jobs[i].mutant, Status::killed, v.check, v.detail,
-                   thread_cpu_seconds() - cpu_start, 0, v.killed ? v.check : std::string()};
+                   thread_cpu_seconds() - cpu_start, shared_proof_seconds[i],
+                   v.killed ? v.check : std::string()};
     if (o.id > 0 && v.killed)
       std::cout << "killed by " << v.check << " after " << v.steps << " steps:\n" << v.detail << "\n";
     if (v.check == "error") {
@@ -1209,6 +1432,11 @@ int run(const Options& o) {
     if (known.count(survivor_key(x.target->module, x.target->clock_mhz, *x.mutant))) continue;
     survivors.push_back(i);
   }
+  survivors = prove_sets_together(outcomes, survivors, o);
+  // The board's first: its whole-board proofs take minutes each, and started last they would
+  // run on one core while the others idle.
+  std::stable_partition(survivors.begin(), survivors.end(),
+                        [&](std::size_t i) { return outcomes[i].target->module == "board"; });
   if (!o.quiet && !survivors.empty())
     std::cerr << "topo-mutants: " << survivors.size()
               << " survivors: proving each equivalent to the unmutated design (Yosys)\n";
@@ -1222,7 +1450,7 @@ int run(const Options& o) {
     } catch (const std::exception& error) {
       e.detail = std::string("the proof could not be set up: ") + error.what();
     }
-    x.proof_seconds =
+    x.proof_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - proof_start).count();
     x.check = "equivalence";
     x.status = e.equivalent ? Status::equivalent : Status::undetected;

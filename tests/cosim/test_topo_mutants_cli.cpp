@@ -358,6 +358,33 @@ TEST_F(TopoMutantsCli, EveryRomBitIsKilledByItsOwnPair) {
                      "give one of --id and --kind");
 }
 
+// The reset-value survivors of one register are proven together before each alone: at
+// 100 MHz 38 of the 40 bits of m1_memory_word_q, the word leaving MAGIC-I's delay memory, in
+// one run of ABC's PDR (the checks kill the other two, on which the register's proof at any
+// reset value fails).
+TEST_F(TopoMutantsCli, TheResetValueSurvivorsOfARegisterAreProvenTogether) {
+  const ToolRun r = run("--module core --clock-mhz 100 --kind reset_value --signal m1_memory_word_q "
+                        "--proof-engine pdr --json together.json");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "together.json"));
+  const nlohmann::json& k = j["modules"]["core"]["kinds"]["reset_value"];
+  EXPECT_EQ(k["run"].get<int>(), 40);
+  EXPECT_EQ(k["killed"].get<int>(), 2);
+  EXPECT_EQ(k["equivalent"].get<int>(), 38);
+  EXPECT_NE(r.err.find("reset values of 1 registers: proving each register harmless"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("1 sets of survivors (a register's reset values, runs of logic mutants)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("1/1 proofs of sets of survivors done, 1 proven whole"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("survivors: proving each equivalent"), std::string::npos)
+      << "no survivor left to prove alone:\n" << r.err;
+  expect_usage_error("--module core --clock-mhz 100 --signal no_such", "--signal no_such: no such mutant");
+  expect_usage_error("--module core --clock-mhz 100 --signal veto_q --id 3",
+                     "give one of --id and --signal");
+}
+
 // A mutant compared with the record of the reference's outputs is reported as the lockstep
 // reports a mismatch: the step, the fields, the inputs, expected and got.
 TEST_F(TopoMutantsCli, AKillIsReportedWithTheMismatch) {

@@ -14,10 +14,9 @@
 #include <vector>
 
 #include "aiger.hpp"
+#include "core200.hpp"
 #include "interpret.hpp"
 #include "mutants.hpp"
-#include "topo_hls/config.hpp"
-#include "topo_hls/record.hpp"
 
 namespace {
 
@@ -138,10 +137,7 @@ int first_mismatch(const Netlist& net, int cycles, std::uint64_t seed, std::stri
   return -1;
 }
 
-const Netlist& core200() {
-  static const Netlist net = topo::hls::record_kernel<topo::Board200>();
-  return net;
-}
+using topo_hls_test::core200;
 
 TEST(HlsAiger, TheCoreIsTheInterpretersCoreCycleForCycle) {
   std::string what;

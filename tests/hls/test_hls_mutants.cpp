@@ -4,6 +4,7 @@
 // cycle by cycle under the netlist interpreter on random inputs.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <random>
@@ -11,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core200.hpp"
 #include "interpret.hpp"
 #include "mutants.hpp"
 #include "run_tool.hpp"
@@ -25,10 +27,7 @@ using topo::hls::Netlist;
 
 namespace {
 
-const Netlist& core200() {
-  static const Netlist net = topo::hls::record_kernel<topo::Board200>();
-  return net;
-}
+using topo_hls_test::core200;
 
 const std::vector<CoreMutant>& list200() {
   static const std::vector<CoreMutant> list = topo::hls::list_core_mutants(core200());
@@ -114,9 +113,13 @@ int reg_named(const Netlist& b, const std::string& name) {
 // reset first and at random; returns the first step whose outputs differ, or -1. `latched`:
 // b's registers that latch the extra inputs (the selector's) hold them from the start, as
 // in a model that sets them before its reset (MutantCoreModel); else they start at 0.
+// `from_zero`: every register of both powers up at 0 (ABC's PDR's power-up, the iCE40's), not
+// at its reset value.
 int first_difference(const Netlist& a, const Netlist& b, const std::vector<std::uint64_t>& extra,
-                     int steps, std::uint64_t seed, bool latched = true) {
+                     int steps, std::uint64_t seed, bool latched = true, bool from_zero = false) {
   topo::hls::Interpreter x(a), y(b);
+  for (std::size_t r = 0; from_zero && r < a.regs().size(); ++r) x.set_reg(static_cast<int>(r), 0);
+  for (std::size_t r = 0; from_zero && r < b.regs().size(); ++r) y.set_reg(static_cast<int>(r), 0);
   for (std::size_t i = 0; latched && i < extra.size(); ++i) {
     const int r = reg_named(b, b.inputs().at(a.inputs().size() + i).name);
     if (r < 0) throw std::logic_error("no register latches input " + b.inputs()[a.inputs().size() + i].name);
@@ -178,6 +181,133 @@ TEST(HlsMutants, SelectingAMutantChangesWhatTheSelectableCoreDoes) {
       return;
     }
   FAIL() << "no reset_value mutant of veto_q";
+}
+
+// Two reset values of MAGIC-I's first input register that the outputs show (the checks kill
+// them), for the miter of several reset values at once.
+std::vector<CoreMutant> two_reset_values_of_one_register() {
+  std::vector<CoreMutant> two;
+  for (const CoreMutant& m : list200())
+    if (m.kind == MutantKind::reset_value && m.signal == "m1_sync0_q" && (m.bit == 0 || m.bit == 2))
+      two.push_back(m);
+  return two;
+}
+
+TEST(HlsMutants, TheMiterOfSeveralResetValuesIsEachOneWithItsConstantChosen) {
+  const std::vector<CoreMutant> two = two_reset_values_of_one_register();
+  ASSERT_EQ(two.size(), 2u);
+  const Netlist together = topo::hls::reset_values_miter(core200(), two);
+  for (const CoreMutant& m : two) {
+    const Netlist alone = topo::hls::miter_netlist(core200(), m);
+    ASSERT_EQ(together.inputs().size(), alone.inputs().size() + 1) << "one free constant";
+    // From the power-up the proof starts from, every register 0: the free constant is taken
+    // at the first reset. With the constant at 0 the set's miter is the core's against itself,
+    // which the mutant is not: the comparison below can fail.
+    EXPECT_NE(first_difference(alone, together, {0}, 3000, 4, false, true), -1) << "#" << m.id;
+    EXPECT_EQ(first_difference(alone, together, {std::uint64_t{1} << m.bit}, 3000, 4, false, true), -1)
+        << "#" << m.id << ": the set's miter with its constant at bit " << m.bit;
+  }
+  // The constant holds the set's bits alone: every bit asked for is both of them.
+  const std::uint64_t both = (std::uint64_t{1} << two[0].bit) | (std::uint64_t{1} << two[1].bit);
+  topo::hls::Interpreter all_ones(together), set_bits(together);
+  for (std::size_t r = 0; r < together.regs().size(); ++r) {
+    all_ones.set_reg(static_cast<int>(r), 0);
+    set_bits.set_reg(static_cast<int>(r), 0);
+  }
+  std::mt19937_64 rng(5);
+  for (int step = 0; step < 1000; ++step) {
+    std::vector<std::uint64_t> in;
+    for (std::size_t i = 0; i + 1 < together.inputs().size(); ++i) in.push_back(rng() & rng() & rng());
+    std::vector<std::uint64_t> in_ones = in, in_set = in;
+    in_ones.push_back(~std::uint64_t{0});
+    in_set.push_back(both);
+    all_ones.set_inputs(in_ones);
+    set_bits.set_inputs(in_set);
+    ASSERT_EQ(all_ones.outputs(), set_bits.outputs()) << "step " << step;
+    const bool rst = step == 0 || rng() % 101 == 0;
+    all_ones.clock(rst);
+    set_bits.clock(rst);
+  }
+}
+
+TEST(HlsMutants, TheMiterOfSeveralResetValuesTakesResetValuesOnly) {
+  EXPECT_THROW(topo::hls::reset_values_miter(core200(), {}), std::logic_error);
+  std::vector<CoreMutant> mixed = two_reset_values_of_one_register();
+  for (const CoreMutant& m : list200())
+    if (m.kind == MutantKind::operator_) {
+      mixed.push_back(m);
+      break;
+    }
+  EXPECT_THROW(topo::hls::reset_values_miter(core200(), mixed), std::logic_error);
+}
+
+// The index of the output of that name.
+std::size_t output_named(const Netlist& net, const std::string& name) {
+  for (std::size_t o = 0; o < net.outputs().size(); ++o)
+    if (net.outputs()[o].name == name) return o;
+  throw std::logic_error("no output " + name);
+}
+
+// Steps the miter of one mutant and a miter of a set (its selector held at `select`) on the
+// same random inputs, with a reset first and at random: the first step at which their
+// `differ` outputs disagree, or -1; `shown` tells whether the one mutant's differed at all.
+int first_differ_mismatch(const Netlist& alone, const Netlist& set, std::uint64_t select, int steps,
+                          std::uint64_t seed, bool& shown) {
+  topo::hls::Interpreter x(alone), y(set);
+  const std::size_t dx = output_named(alone, "differ"), dy = output_named(set, "differ");
+  std::mt19937_64 rng(seed);
+  shown = false;
+  for (int step = 0; step < steps; ++step) {
+    std::vector<std::uint64_t> in;
+    for (const auto& p : alone.inputs()) {
+      std::uint64_t v = rng();
+      if (p.name.find("_l1") != std::string::npos || p.name.find("_mc") != std::string::npos)
+        v &= rng() & rng() & rng();
+      in.push_back(v);
+    }
+    std::vector<std::uint64_t> in_set = in;
+    in_set.push_back(select);
+    x.set_inputs(in);
+    y.set_inputs(in_set);
+    const std::uint64_t a = x.outputs()[dx], b = y.outputs()[dy];
+    shown = shown || a != 0;
+    if (a != b) return step;
+    const bool rst = step == 0 || rng() % 997 == 0;
+    x.clock(rst);
+    y.clock(rst);
+  }
+  return -1;
+}
+
+TEST(HlsMutants, TheMiterOfSeveralLogicMutantsIsEachOneWithItSelected) {
+  std::vector<CoreMutant> set;
+  for (const CoreMutant& m : ends_of_each_kind())
+    if (m.kind != MutantKind::rom_bit && m.kind != MutantKind::reset_value && m.kind != MutantKind::named)
+      set.push_back(m);
+  ASSERT_GE(set.size(), 8u);
+  const Netlist together = topo::hls::logic_mutants_miter(core200(), set);
+  int shown = 0;
+  for (const CoreMutant& m : set) {
+    const Netlist alone = topo::hls::miter_netlist(core200(), m);
+    ASSERT_EQ(together.inputs().size(), alone.inputs().size() + 1) << "one selector";
+    bool visible = false;
+    EXPECT_EQ(first_differ_mismatch(alone, together, static_cast<std::uint64_t>(m.id), 3000, 6, visible), -1)
+        << "#" << m.id << " " << topo::hls::kind_name(m.kind) << " " << m.signal;
+    shown += visible;
+    // With none of the set selected, the set's miter is the core against itself, which a
+    // mutant that shows is not.
+    bool core_shown = false;
+    if (visible) {
+      EXPECT_NE(first_differ_mismatch(alone, together, 0, 3000, 6, core_shown), -1) << "#" << m.id;
+    }
+  }
+  EXPECT_GE(shown, 4) << "most of the set shows on random inputs: the comparison can fail";
+}
+
+TEST(HlsMutants, TheMiterOfSeveralLogicMutantsTakesLogicMutantsOnly) {
+  EXPECT_THROW(topo::hls::logic_mutants_miter(core200(), {}), std::logic_error);
+  EXPECT_THROW(topo::hls::logic_mutants_miter(core200(), two_reset_values_of_one_register()),
+               std::logic_error);
 }
 
 TEST(HlsMutants, ThePartsHoldEachLogicMutantOnceAndEveryRomBit) {

@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "core200.hpp"
 #include "mutate.hpp"
 #include "run_tool.hpp"
 #include "test_kernels.hpp"
@@ -28,10 +29,7 @@ std::string verilog(const Netlist& net) {
   return topo::hls::write_verilog(net, {"topo_veto_core_200mhz", {}, "board clock"});
 }
 
-const Netlist& core200() {
-  static const Netlist net = topo::hls::record_kernel<topo::Board200>();
-  return net;
-}
+using topo_hls_test::core200;
 
 TEST(HlsMutate, CopyWithoutEditsIsTheSameNetlist) {
   const Netlist copy = topo::hls::copy_netlist(core200());

@@ -50,6 +50,12 @@ class CoreMutationRun {
   // The same miter as a binary AIGER graph (hls/gen/aiger.hpp) for ABC: its one output
   // differ_after_reset, every latch starting at 0 (the iCE40's power-up), rst_i its last input.
   virtual std::string miter_aiger(int id, bool any_reset_value) const = 0;
+  // The same for several reset_value mutants at once (hls/gen/mutants.hpp reset_values_miter):
+  // proven, it proves each of them equivalent.
+  virtual std::string reset_values_miter_aiger(const std::vector<int>& ids) const = 0;
+  // The same for several logic mutants (the node kinds and register_hold) behind a selector
+  // free in every cycle (hls/gen/mutants.hpp logic_mutants_miter).
+  virtual std::string logic_mutants_miter_aiger(const std::vector<int>& ids) const = 0;
   // The candidate outputs of that miter (same_<register>_o) that are 0 in some cycle of
   // `steps` cycles of seeded random inputs after a reset, from power-ups at 0 and at random
   // values, the same in both copies (the netlist interpreter, hls/gen/interpret.hpp): reachable

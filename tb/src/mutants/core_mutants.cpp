@@ -361,6 +361,13 @@ class CoreRun final : public CoreMutationRun {
     return steps;
   }
 
+  // The mutants of these ids.
+  std::vector<hls::CoreMutant> listed(const std::vector<int>& ids) const {
+    std::vector<hls::CoreMutant> mutants;
+    for (int id : ids) mutants.push_back(list_.at(id - 1));
+    return mutants;
+  }
+
   std::string miter_verilog(int id, bool any_reset_value) const override {
     return hls::write_verilog(hls::miter_netlist(net_, list_.at(id - 1), any_reset_value),
                               {"miter", {}, "board clock"});
@@ -369,6 +376,14 @@ class CoreRun final : public CoreMutationRun {
   std::string miter_aiger(int id, bool any_reset_value) const override {
     return hls::write_aiger(hls::miter_netlist(net_, list_.at(id - 1), any_reset_value),
                             {"differ_after_reset"});
+  }
+
+  std::string reset_values_miter_aiger(const std::vector<int>& ids) const override {
+    return hls::write_aiger(hls::reset_values_miter(net_, listed(ids)), {"differ_after_reset"});
+  }
+
+  std::string logic_mutants_miter_aiger(const std::vector<int>& ids) const override {
+    return hls::write_aiger(hls::logic_mutants_miter(net_, listed(ids)), {"differ_after_reset"});
   }
 
   std::vector<std::string> refuted_by_simulation(int id, bool any_reset_value,
