@@ -385,6 +385,24 @@ TEST_F(TopoMutantsCli, TheResetValueSurvivorsOfARegisterAreProvenTogether) {
                      "give one of --id and --signal");
 }
 
+// The logic survivors are proven in runs before each alone: at 100 MHz the 12 survivors among
+// the mutants of az_high_above_edge_d (the Az high byte's compare with the bin edges; an OR of
+// terms that never hold together, made an XOR, and the like) in one run of ABC's PDR on one
+// miter with all twelve behind a selector.
+TEST_F(TopoMutantsCli, TheLogicSurvivorsAreProvenInRuns) {
+  const ToolRun r = run("--module core --clock-mhz 100 --signal az_high_above_edge_d "
+                        "--proof-engine pdr --json runs.json");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "runs.json"));
+  EXPECT_EQ(j["totals"]["equivalent"].get<int>(), 12) << j["totals"].dump();
+  EXPECT_EQ(j["totals"]["undetected"].get<int>(), 0);
+  EXPECT_NE(r.err.find("1 sets of survivors"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1/1 proofs of sets of survivors done, 1 proven whole"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("survivors: proving each equivalent"), std::string::npos)
+      << "no survivor left to prove alone:\n" << r.err;
+}
+
 // A mutant compared with the record of the reference's outputs is reported as the lockstep
 // reports a mismatch: the step, the fields, the inputs, expected and got.
 TEST_F(TopoMutantsCli, AKillIsReportedWithTheMismatch) {

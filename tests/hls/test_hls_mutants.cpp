@@ -109,6 +109,19 @@ int reg_named(const Netlist& b, const std::string& name) {
   return -1;
 }
 
+// Random values for the inputs of `net`, in port order, the trigger lines sparse so that
+// captures complete and pair.
+std::vector<std::uint64_t> random_inputs(const Netlist& net, std::mt19937_64& rng) {
+  std::vector<std::uint64_t> in;
+  for (const auto& p : net.inputs()) {
+    std::uint64_t v = rng();
+    if (p.name.find("_l1") != std::string::npos || p.name.find("_mc") != std::string::npos)
+      v &= rng() & rng() & rng();
+    in.push_back(v);
+  }
+  return in;
+}
+
 // Steps `a` and `b` (b with extra inputs set to `extra`) on the same random inputs, with a
 // reset first and at random; returns the first step whose outputs differ, or -1. `latched`:
 // b's registers that latch the extra inputs (the selector's) hold them from the start, as
@@ -127,14 +140,7 @@ int first_difference(const Netlist& a, const Netlist& b, const std::vector<std::
   }
   std::mt19937_64 rng(seed);
   for (int step = 0; step < steps; ++step) {
-    std::vector<std::uint64_t> in;
-    for (const auto& p : a.inputs()) {
-      std::uint64_t v = rng();
-      // Sparse trigger lines, so that captures complete and pair.
-      if (p.name.find("_l1") != std::string::npos || p.name.find("_mc") != std::string::npos)
-        v &= rng() & rng() & rng();
-      in.push_back(v);
-    }
+    const std::vector<std::uint64_t> in = random_inputs(a, rng);
     std::vector<std::uint64_t> in_b = in;
     in_b.insert(in_b.end(), extra.begin(), extra.end());
     x.set_inputs(in);
@@ -258,13 +264,7 @@ int first_differ_mismatch(const Netlist& alone, const Netlist& set, std::uint64_
   std::mt19937_64 rng(seed);
   shown = false;
   for (int step = 0; step < steps; ++step) {
-    std::vector<std::uint64_t> in;
-    for (const auto& p : alone.inputs()) {
-      std::uint64_t v = rng();
-      if (p.name.find("_l1") != std::string::npos || p.name.find("_mc") != std::string::npos)
-        v &= rng() & rng() & rng();
-      in.push_back(v);
-    }
+    const std::vector<std::uint64_t> in = random_inputs(alone, rng);
     std::vector<std::uint64_t> in_set = in;
     in_set.push_back(select);
     x.set_inputs(in);
