@@ -1292,7 +1292,10 @@ int run(const Options& o) {
       t.first_proof_group = [](const MutantRecord& m) {
         return m.kind == "reset_value" ? m.signal : std::string();
       };
-      t.together_sets = [&r](const std::vector<int>& ids) { return core_together_sets(r, ids); };
+      // The sets' proofs are ABC's PDR, from the iCE40's power-up: not the claim of the
+      // induction engine (from any power-up), so with it each survivor has its own proof.
+      if (o.proof_engine == "pdr")
+        t.together_sets = [&r](const std::vector<int>& ids) { return core_together_sets(r, ids); };
       t.prove_together = [&r, &o, work](const std::vector<int>& ids) {
         return r.mutants().at(ids.front() - 1).kind == "reset_value"
                    ? prove_reset_values_together(r, ids, o.proof_budget, work)
