@@ -68,13 +68,14 @@ struct Target {
   std::vector<MutantRecord> mutants;
   std::function<MutantVerdict(int)> run;
   std::function<Equivalence(int)> prove;
-  // A proof tried before the checks, for mutants that it proves more cheaply than the checks
-  // run (an equivalent mutant cannot be killed); nothing when it does not prove this one.
-  std::function<std::optional<Equivalence>(int)> prove_first;
-  // Mutants of one non-empty group (the core's reset values of one register) share their
-  // proof before the checks, which runs once per group before the checks start (a thread of
-  // the checks would otherwise wait for another's).
+  // Mutants of one non-empty group (the core's reset values of one register) are decided
+  // before the checks, most of them more cheaply than by every check: first_checks (the
+  // cheapest checks) runs on each, then prove_group proves the group's survivors of those
+  // together (`whole`: none of the group was killed), all before the checks start. The
+  // mutants it proves are not checked further; the others run every check.
   std::function<std::string(const MutantRecord&)> first_proof_group;
+  std::function<MutantVerdict(int)> first_checks;
+  std::function<std::map<int, Equivalence>(const std::vector<int>&, bool whole)> prove_group;
   // Sets of survivors proven together first: together_sets divides the survivors' ids into
   // the sets (the core's reset values of one register; runs of its logic mutants), and
   // prove_together gives those of a set that it proves; the others are proven alone.
@@ -482,9 +483,38 @@ class AnyResetValueProofs {
     return f.get();
   }
 
+  // The answer for `key` known without a proof (a bit of the register killed: some reset value
+  // matters), unless a proof already gave one.
+  void record(const std::string& key, const Equivalence& known) {
+    std::promise<Equivalence> promise;
+    promise.set_value(known);
+    std::lock_guard<std::mutex> lock(mutex_);
+    proofs_.emplace(key, promise.get_future().share());
+  }
+
  private:
   std::mutex mutex_;
   std::map<std::string, std::shared_future<Equivalence>> proofs_;
+};
+
+// The key of a reset_value mutant's register in AnyResetValueProofs.
+std::string any_reset_key(const topo::tb::CoreMutationRun& run, const MutantRecord& mutant) {
+  return std::to_string(run.clock_mhz()) + " " + mutant.signal;
+}
+
+// The sets of survivors whose proof together was tried, so that none is tried twice (before
+// the checks and after them, when the checks killed none of the set's).
+class TriedSets {
+ public:
+  // Whether `ids` of the run at `clock_mhz` is tried for the first time.
+  bool first_try(int clock_mhz, const std::vector<int>& ids) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return tried_.insert({clock_mhz, ids}).second;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::set<std::pair<int, std::vector<int>>> tried_;
 };
 
 // The proof that every reset value of a reset_value mutant's register is harmless (the miter
@@ -494,8 +524,7 @@ class AnyResetValueProofs {
 Equivalence prove_any_reset_value(const topo::tb::CoreMutationRun& run, const MutantRecord& mutant,
                                   int steps, double budget_s, bool pdr_only, const fs::path& work,
                                   AnyResetValueProofs& any_reset) {
-  const std::string key = std::to_string(run.clock_mhz()) + " " + mutant.signal;
-  const Equivalence any = any_reset.get(key, [&] {
+  const Equivalence any = any_reset.get(any_reset_key(run, mutant), [&] {
     const fs::path dir = work / ("core_" + std::to_string(run.clock_mhz()) + "_" +
                                  std::to_string(mutant.id) + "_any_reset_value");
     if (pdr_only) return prove_by_pdr(run.miter_aiger(mutant.id, true), dir, budget_s);
@@ -567,11 +596,13 @@ Equivalence prove_core(const topo::tb::CoreMutationRun& run, const MutantRecord&
   return e;
 }
 
-// Reset-value survivors of one register (`ids`, two or more), proven together by ABC's PDR
-// on one miter (hls/gen/mutants.hpp reset_values_miter: each surviving bit's reset value free
-// at once) within `budget_s` CPU seconds: their register's proof at any reset value failed
-// (some bit of it matters), but the bits that every check left alone are usually harmless
-// together, and one proof then stands for all. Nothing when it fails: each is proven alone.
+// Reset-value survivors of one register (`ids`: those of the first checks, before the checks,
+// or of every check, after them), proven together by ABC's PDR on one miter (hls/gen/
+// mutants.hpp reset_values_miter: each surviving bit's reset value free at once) within
+// `budget_s` CPU seconds: some bit of the register matters (a check killed it), so its proof at
+// any reset value cannot hold, but the bits that the checks left alone are usually harmless
+// together, and one proof then stands for all. Nothing when it fails (then each is checked,
+// or proven alone) or when the same set was tried before (`tried`).
 // The CPU seconds a proof of a register's survivors together may take (at most the budget of
 // one survivor's): where it holds, it takes seconds (100 MHz: 38 bits of m1_memory_word_q in
 // 1.9 s); where the bits' effects must be ruled out one by one (100 MHz: 19 bits of
@@ -581,10 +612,11 @@ constexpr double together_budget_s = 20;
 
 std::map<int, Equivalence> prove_reset_values_together(const topo::tb::CoreMutationRun& run,
                                                        const std::vector<int>& ids, double budget_s,
-                                                       const fs::path& work) {
+                                                       const fs::path& work, TriedSets& tried) {
+  if (!tried.first_try(run.clock_mhz(), ids)) return {};
   const MutantRecord& first = run.mutants().at(ids.front() - 1);
   const fs::path dir = work / ("core_" + std::to_string(run.clock_mhz()) + "_" +
-                               std::to_string(first.id) + "_reset_values_together");
+                               std::to_string(first.id) + "_reset_values_" + std::to_string(ids.size()));
   const Equivalence e = prove_by_pdr(run.reset_values_miter_aiger(ids), dir,
                                      std::min(budget_s, together_budget_s));
   if (!e.equivalent) {
@@ -596,6 +628,37 @@ std::map<int, Equivalence> prove_reset_values_together(const topo::tb::CoreMutat
     proven[id] = {true, "with every other reset value of " + first.signal + " that survived (" +
                             std::to_string(ids.size()) + " bits, each reset value free at once, "
                             "one proof): " + e.detail};
+  return proven;
+}
+
+// The proof before the checks of a register's reset values that survived the first checks
+// (Target::prove_group): with `whole` (the first checks killed none of them), the register's
+// proof at any reset value, which proves every bit at once (with a survivor's budget: at
+// 400 MHz, four registers took 23 to 51 s of CPU); otherwise (some bit matters, so
+// that proof cannot hold) the survivors together, by ABC's PDR only (as every set: see
+// core_together_sets's caller). The survivors it proves, each with how.
+std::map<int, Equivalence> prove_reset_value_group(const topo::tb::CoreMutationRun& run,
+                                                   const std::vector<int>& ids, bool whole,
+                                                   const Options& o, const fs::path& work,
+                                                   AnyResetValueProofs& any_reset, TriedSets& tried) {
+  const MutantRecord& first = run.mutants().at(ids.front() - 1);
+  if (!whole) {
+    any_reset.record(any_reset_key(run, first),
+                     {false, "not proven: the first checks kill a reset value of " + first.signal});
+    return o.proof_engine == "pdr" ? prove_reset_values_together(run, ids, o.proof_budget, work, tried)
+                                   : std::map<int, Equivalence>{};
+  }
+  // With every bit of the register here (not a sample's few), the same claim as their set's
+  // (every bit free): not tried again after the checks.
+  const auto bits = std::count_if(run.mutants().begin(), run.mutants().end(), [&](const MutantRecord& m) {
+    return m.kind == "reset_value" && m.signal == first.signal;
+  });
+  if (static_cast<std::size_t>(bits) == ids.size()) tried.first_try(run.clock_mhz(), ids);
+  const Equivalence e = prove_any_reset_value(run, first, o.equivalence_steps, o.proof_budget,
+                                              o.proof_engine == "pdr", work, any_reset);
+  std::map<int, Equivalence> proven;
+  if (e.equivalent)
+    for (int id : ids) proven[id] = e;
   return proven;
 }
 
@@ -836,42 +899,96 @@ void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)
   for (std::thread& t : threads) t.join();
 }
 
-// The proofs before the checks that the mutants of a group share (Target::first_proof_group), one
-// per group, all run before the checks: in the checks, a thread that needs a proof another
-// thread runs waits for it. Their wall seconds, per job (the first of its group's).
-std::vector<double> run_shared_proofs_first(const std::vector<Job>& jobs,
-                                            const std::map<std::string, KnownSurvivor>& known,
-                                            const Options& o) {
-  std::vector<double> seconds(jobs.size(), 0);
-  std::vector<std::size_t> first_of_group;
-  std::set<std::pair<const Target*, std::string>> seen;
+// What --id prints of its one mutant's kill.
+void print_kill(const MutantVerdict& v) {
+  std::cout << "killed by " << v.check << " after " << v.steps << " steps:\n" << v.detail << "\n";
+}
+
+// The mutants of the groups (Target::first_proof_group) that are decided before the checks: each
+// runs the first checks, and the survivors of each group are proven together, one proof per
+// group, all before the checks start (in the checks, a thread that needs a proof another thread
+// runs would wait for it). Fills in the outcome of each job it decides (killed or proven) and
+// says which; of the others in a group, the outcome holds the seconds spent on them so far.
+std::vector<bool> decide_groups_first(const std::vector<Job>& jobs,
+                                      const std::map<std::string, KnownSurvivor>& known,
+                                      const Options& o, std::vector<Outcome>& outcomes) {
+  std::vector<bool> decided(jobs.size(), false);
+  std::vector<std::size_t> grouped;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const Target& t = *jobs[i].target;
-    if (!t.prove_first || !t.first_proof_group ||
-        known.count(survivor_key(t.module, t.clock_mhz, *jobs[i].mutant)))
-      continue;
-    const std::string group = t.first_proof_group(*jobs[i].mutant);
-    if (!group.empty() && seen.insert({&t, group}).second) first_of_group.push_back(i);
+    if (t.first_checks && t.prove_group && t.first_proof_group &&
+        !t.first_proof_group(*jobs[i].mutant).empty() &&
+        !known.count(survivor_key(t.module, t.clock_mhz, *jobs[i].mutant)))
+      grouped.push_back(i);
   }
-  if (first_of_group.empty()) return seconds;
+  if (grouped.empty()) return decided;
   if (!o.quiet)
-    std::cerr << "topo-mutants: reset values of " << first_of_group.size()
-              << " registers: proving each register harmless at any reset value\n";
-  Progress progress(first_of_group.size(), o.quiet, "registers' proofs done", "proven");
-  parallel_for(first_of_group.size(), o.jobs, [&](std::size_t k) {
-    const Job& j = jobs[first_of_group[k]];
-    const auto start = std::chrono::steady_clock::now();
-    bool proven = false;
+    std::cerr << "topo-mutants: " << grouped.size()
+              << " reset values: the first checks on each, then each register's survivors of "
+                 "them proven harmless together\n";
+  Progress checked(grouped.size(), o.quiet, "reset values' first checks run");
+  parallel_for(grouped.size(), o.jobs, [&](std::size_t k) {
+    const std::size_t i = grouped[k];
+    const double cpu_start = thread_cpu_seconds();
+    MutantVerdict v;
     try {
-      proven = j.target->prove_first(j.mutant->id).has_value();
+      v = jobs[i].target->first_checks(jobs[i].mutant->id);
     } catch (const std::exception&) {
-      // Kept for the checks: their call of the same proof reports it.
+      // Left to every check, whose call reports it.
     }
-    seconds[first_of_group[k]] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    progress.done(proven);
+    const double cpu = thread_cpu_seconds() - cpu_start;
+    if (v.killed) {
+      outcomes[i] = {jobs[i].target, jobs[i].mutant, Status::killed, v.check, v.detail, cpu, 0, v.check};
+      decided[i] = true;
+      if (o.id > 0) print_kill(v);
+    } else {
+      outcomes[i].check_seconds = cpu;
+    }
+    checked.done(v.killed);
   });
-  return seconds;
+  // Each group's members and its survivors of the first checks.
+  std::map<std::pair<const Target*, std::string>, std::pair<std::size_t, std::vector<std::size_t>>> groups;
+  for (std::size_t i : grouped) {
+    auto& [members, survivors] = groups[{jobs[i].target, jobs[i].target->first_proof_group(*jobs[i].mutant)}];
+    ++members;
+    if (!decided[i]) survivors.push_back(i);
+  }
+  std::vector<std::pair<bool, std::vector<std::size_t>>> proofs;  // whole, survivors
+  for (auto& [group, g] : groups)
+    if (!g.second.empty()) proofs.emplace_back(g.second.size() == g.first, std::move(g.second));
+  // The most survivors first, so that the last proofs to finish are short.
+  std::stable_sort(proofs.begin(), proofs.end(),
+                   [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
+  if (!o.quiet)
+    std::cerr << "topo-mutants: " << proofs.size() << " registers with survivors of the first "
+              << "checks: proving them harmless together\n";
+  Progress progress(proofs.size(), o.quiet, "registers' proofs done", "proven");
+  parallel_for(proofs.size(), o.jobs, [&](std::size_t k) {
+    const auto& [whole, members] = proofs[k];
+    const Target& t = *jobs[members.front()].target;
+    std::vector<int> ids;
+    for (std::size_t i : members) ids.push_back(jobs[i].mutant->id);
+    const auto start = std::chrono::steady_clock::now();
+    std::map<int, Equivalence> proven;
+    try {
+      proven = t.prove_group(ids, whole);
+    } catch (const std::exception&) {
+      // Left to every check; the survivor's own proof reports it.
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (std::size_t i : members) {
+      outcomes[i].proof_seconds = seconds / static_cast<double>(members.size());
+      const auto found = proven.find(jobs[i].mutant->id);
+      if (found == proven.end()) continue;
+      outcomes[i] = {&t, jobs[i].mutant, Status::equivalent, "equivalence",
+                     found->second.detail + " (before the checks)", outcomes[i].check_seconds,
+                     outcomes[i].proof_seconds, std::string()};
+      decided[i] = true;
+      if (o.id > 0) std::cout << "equivalent: " << outcomes[i].detail << "\n";
+    }
+    progress.done(proven.size() == members.size());
+  });
+  return decided;
 }
 
 // The sets of survivors that their targets prove together (Target::together_sets), proven
@@ -1246,6 +1363,7 @@ int run(const Options& o) {
   std::vector<std::unique_ptr<AzAgeProof>> az_age_proofs;
   std::vector<Target> targets;
   AnyResetValueProofs any_reset;
+  TriedSets tried;
   const fs::path work = fs::temp_directory_path() / ("topo-mutants-" + std::to_string(::getpid()));
   RunTimes times;
   auto timed = [&times](const std::string& label, const auto& what) {
@@ -1270,35 +1388,31 @@ int run(const Options& o) {
         const MutantVerdict v = r.run(id);
         return v.killed || id == 0 || !az_age.applies(id) ? v : az_age.check(id, v);
       };
-      // A reset value first gets its register's proof at any reset value, shared by every bit
-      // of that register: most reset values are harmless, and one proof per register costs
-      // less than every check on each of its bits. Only when that proof fails do the checks run.
-      auto reset_value_first = [&r, &o, work, &any_reset](int id) -> std::optional<Equivalence> {
-        const MutantRecord& m = r.mutants().at(id - 1);
-        if (m.kind != "reset_value") return std::nullopt;
-        Equivalence e = prove_any_reset_value(r, m, o.equivalence_steps, o.proof_budget,
-                                              o.proof_engine == "pdr", work, any_reset);
-        if (!e.equivalent) return std::nullopt;
-        return e;
-      };
       const bool proofs_first = o.prove && o.prove_module != "board" && !o.prove_only;
       Target t{"core", mhz, r.mutants(), checks,
                [&r, &o, work, &any_reset](int id) {
                  return prove_core(r, r.mutants().at(id - 1), o.equivalence_steps,
                                    o.proof_budget, o.proof_engine == "pdr", work, any_reset);
                },
-               nullptr, nullptr, nullptr, nullptr};
-      if (proofs_first) t.prove_first = reset_value_first;
+               nullptr, nullptr, nullptr, nullptr, nullptr};
+      // A reset value is decided before the checks: most are harmless, and one proof per
+      // register costs less than every check on each of its bits.
       t.first_proof_group = [](const MutantRecord& m) {
         return m.kind == "reset_value" ? m.signal : std::string();
       };
+      if (proofs_first) {
+        t.first_checks = [&r](int id) { return r.run_first_checks(id); };
+        t.prove_group = [&r, &o, work, &any_reset, &tried](const std::vector<int>& ids, bool whole) {
+          return prove_reset_value_group(r, ids, whole, o, work, any_reset, tried);
+        };
+      }
       // The sets' proofs are ABC's PDR, from the iCE40's power-up: not the claim of the
       // induction engine (from any power-up), so with it each survivor has its own proof.
       if (o.proof_engine == "pdr")
         t.together_sets = [&r](const std::vector<int>& ids) { return core_together_sets(r, ids); };
-      t.prove_together = [&r, &o, work](const std::vector<int>& ids) {
+      t.prove_together = [&r, &o, work, &tried](const std::vector<int>& ids) {
         return r.mutants().at(ids.front() - 1).kind == "reset_value"
-                   ? prove_reset_values_together(r, ids, o.proof_budget, work)
+                   ? prove_reset_values_together(r, ids, o.proof_budget, work, tried)
                    : prove_logic_mutants_together(r, ids, o.proof_budget, work);
       };
       targets.push_back(std::move(t));
@@ -1370,30 +1484,15 @@ int run(const Options& o) {
   if (!o.known_survivors.empty()) known = read_known_survivors(o.known_survivors);
   std::vector<Outcome> outcomes(jobs.size());
   Progress progress(jobs.size(), o.quiet);  // from here on: the run's seconds
-  const std::vector<double> shared_proof_seconds = run_shared_proofs_first(jobs, known, o);
+  const std::vector<bool> decided = decide_groups_first(jobs, known, o, outcomes);
   parallel_for(jobs.size(), o.jobs, [&](std::size_t i) {
-    const Target& t = *jobs[i].target;
-    const MutantRecord& m = *jobs[i].mutant;
-    if (t.prove_first && !known.count(survivor_key(t.module, t.clock_mhz, m))) {
-      const auto proof_start = std::chrono::steady_clock::now();
-      std::optional<Equivalence> e;
-      try {
-        e = t.prove_first(m.id);
-      } catch (const std::exception& error) {
-        progress.note(t.label() + " #" + std::to_string(m.id) +
-                      ": the proof before the checks could not be set up: " + error.what());
-      }
-      if (e) {
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - proof_start).count() +
-            shared_proof_seconds[i];
-        outcomes[i] = {&t, &m, Status::equivalent, "equivalence",
-                       e->detail + " (before the checks)", 0, seconds, std::string()};
-        if (o.id > 0) std::cout << "equivalent: " << outcomes[i].detail << "\n";
-        progress.done(false);
-        return;
-      }
+    if (decided[i]) {
+      progress.done(outcomes[i].status == Status::killed);
+      return;
     }
+    // The seconds of a grouped mutant's first checks and its group's proof, when they ran.
+    const double first_check_seconds = outcomes[i].check_seconds;
+    const double first_proof_seconds = outcomes[i].proof_seconds;
     MutantVerdict v;
     const double cpu_start = thread_cpu_seconds();
     try {
@@ -1402,10 +1501,9 @@ int run(const Options& o) {
       v = {false, "error", std::string("the run stopped: ") + error.what(), 0};
     }
     outcomes[i] = {jobs[i].target, jobs[i].mutant, Status::killed, v.check, v.detail,
-                   thread_cpu_seconds() - cpu_start, shared_proof_seconds[i],
+                   first_check_seconds + thread_cpu_seconds() - cpu_start, first_proof_seconds,
                    v.killed ? v.check : std::string()};
-    if (o.id > 0 && v.killed)
-      std::cout << "killed by " << v.check << " after " << v.steps << " steps:\n" << v.detail << "\n";
+    if (o.id > 0 && v.killed) print_kill(v);
     if (v.check == "error") {
       // Not a survivor: the checks did not run to their end (a proof that could not run, a
       // file missing). Undetected and not proven, so that the exit code says so.

@@ -367,10 +367,10 @@ TEST_F(TopoMutantsCli, EveryRomBitIsKilledByItsOwnPair) {
                      "give one of --id and --kind");
 }
 
-// The reset-value survivors of one register are proven together before each alone: at
-// 100 MHz 38 of the 40 bits of m1_memory_word_q, the word leaving MAGIC-I's delay memory, in
-// one run of ABC's PDR (the checks kill the other two, on which the register's proof at any
-// reset value fails).
+// The reset values are decided before the checks: the first checks on each, then the
+// survivors of one register proven together. At 100 MHz the controls kill 2 of the 40 bits of
+// m1_memory_word_q, the word leaving MAGIC-I's delay memory (so its proof at any reset value
+// cannot hold), and one run of ABC's PDR proves the other 38, none of which runs every check.
 TEST_F(TopoMutantsCli, TheResetValueSurvivorsOfARegisterAreProvenTogether) {
   const ToolRun r = run("--module core --clock-mhz 100 --kind reset_value --signal m1_memory_word_q "
                         "--proof-engine pdr --json together.json");
@@ -379,13 +379,13 @@ TEST_F(TopoMutantsCli, TheResetValueSurvivorsOfARegisterAreProvenTogether) {
   const nlohmann::json& k = j["modules"]["core"]["kinds"]["reset_value"];
   EXPECT_EQ(k["run"].get<int>(), 40);
   EXPECT_EQ(k["killed"].get<int>(), 2);
+  EXPECT_EQ(k["killed_by"], nlohmann::json({{"controls", 2}})) << k.dump();
   EXPECT_EQ(k["equivalent"].get<int>(), 38);
-  EXPECT_NE(r.err.find("reset values of 1 registers: proving each register harmless"), std::string::npos)
-      << r.err;
-  EXPECT_NE(r.err.find("1 sets of survivors (a register's reset values, runs of logic mutants)"),
-            std::string::npos)
-      << r.err;
-  expect_one_set_proven_whole(r);
+  EXPECT_NE(r.err.find("40/40 reset values' first checks run, 2 killed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1/1 registers' proofs done, 1 proven"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("survived:"), std::string::npos) << "none runs every check:\n" << r.err;
+  EXPECT_EQ(r.err.find("sets of survivors"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("survivors: proving each equivalent"), std::string::npos) << r.err;
   expect_usage_error("--module core --clock-mhz 100 --signal no_such", "--signal no_such: no such mutant");
   expect_usage_error("--module core --clock-mhz 100 --signal veto_q --id 3",
                      "give one of --id and --signal");

@@ -40,6 +40,9 @@ class CoreMutationRun {
   virtual const std::vector<MutantRecord>& mutants() const = 0;
   // id 0 is the unmutated core: it must survive every check, or the checks are wrong.
   virtual MutantVerdict run(int id) const = 0;
+  // The first few checks of run(id) only (the cheapest, which kill most mutants that any check
+  // kills): a survivor of these may still be killed by run(id).
+  virtual MutantVerdict run_first_checks(int id) const = 0;
   // The checks a mutant may run, in order, each with its steps (a ROM bit's own pair, then
   // those a logic mutant runs first, then the list every mutant runs).
   virtual std::vector<std::pair<std::string, std::int64_t>> check_steps() const = 0;

@@ -12,6 +12,7 @@
 #include <functional>
 #include <random>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -231,6 +232,13 @@ constexpr ScenarioPlan scenario_plan[] = {
 };
 constexpr std::uint64_t scenario_seed = 24;
 
+// The checks of run_first_checks: the first four of the order a logic mutant runs (pileup,
+// bin_edges, controls, resets), 1.5-2% of its steps, which kill nine in ten of the reset
+// values that any check kills (the full run at 5184981: 163 of 187 at 100 MHz). The next ones
+// would not pay: with the pairs check and the two before it, the reset values' first checks
+// at 400 MHz took 102 s instead of 21 s, for 18 more kills.
+constexpr std::size_t first_checks = 4;
+
 RawInputs controls(std::uint16_t az_turn, ModeCode mode, bool az_valid) {
   RawInputs in;
   in.az_turn = az_turn;
@@ -310,48 +318,10 @@ class CoreRun final : public CoreMutationRun {
   const std::vector<MutantRecord>& mutants() const override { return records_; }
 
   MutantVerdict run(int id) const override {
-    record();
-    const hls::MutantInputs selected =
-        id == 0 ? hls::MutantInputs{} : hls::mutant_inputs(net_, list_.at(id - 1));
-    MutantVerdict verdict;
-    // Whether the driver found a mismatch; the verdict then names the check (and its part).
-    const auto killed = [&](const CheckDriver& d, const std::string& name) {
-      verdict.steps += d.killed() ? d.mismatch()->step + 1 : d.steps();
-      if (!d.killed()) return false;
-      verdict.killed = true;
-      verdict.check = d.part_of_mismatch().empty() ? name : name + "/" + d.part_of_mismatch();
-      verdict.detail = d.mismatch()->text();
-      return true;
-    };
-    const int part = hls::mutant_part(list_, mutant_model_parts, id);
-    // A ROM bit's own pair first, from reset, against the reference stepped beside it.
-    if (id != 0 && list_.at(id - 1).kind == hls::MutantKind::rom_bit) {
-      if (const std::optional<std::pair<RawInputs, std::pair<int, int>>> pair = rom_pair(list_.at(id - 1))) {
-        CycleReference reference(tables_, timing_);
-        bool k = false;
-        with_part_model<MHz>(part, selected, [&](BoardModel& mutant) {
-          CheckDriver d(timing_, reference, mutant);
-          d.coincidence(pair->first, Pattern().set(pair->second.first), Pattern().set(pair->second.second));
-          k = killed(d, "rom_pair");
-        });
-        if (k) return verdict;
-      }
-    }
-    const bool logic = id == 0 || list_.at(id - 1).kind != hls::MutantKind::rom_bit;
-    // The core itself (id 0) in every part: each must be the core with nothing selected.
-    for (int p = id == 0 ? 0 : part; p <= (id == 0 ? mutant_model_parts - 1 : part); ++p)
-      for (const Check* c : logic ? logic_order() : rom_order()) {
-        bool k = false;
-        with_part_model<MHz>(p, selected, [&](BoardModel& mutant) {
-          CheckDriver d(timing_, mutant, c->tape, id == 0);
-          c->inputs(d);
-          k = killed(d, c->name);
-          if (!k) d.finish();
-        });
-        if (k) return verdict;
-      }
-    return verdict;
+    return run_checks(id, std::numeric_limits<std::size_t>::max());
   }
+
+  MutantVerdict run_first_checks(int id) const override { return run_checks(id, first_checks); }
 
   std::vector<std::pair<std::string, std::int64_t>> check_steps() const override {
     record();
@@ -470,6 +440,54 @@ class CoreRun final : public CoreMutationRun {
   int az_age_proof_steps() const override { return hls::az_age_proof_steps<Cfg>(); }
 
  private:
+  // The checks of mutant `id` up to the first mismatch, of its order (logic_order or, after a
+  // ROM bit's own pair, rom_order) the first `checks` only.
+  MutantVerdict run_checks(int id, std::size_t checks) const {
+    record();
+    const hls::MutantInputs selected =
+        id == 0 ? hls::MutantInputs{} : hls::mutant_inputs(net_, list_.at(id - 1));
+    MutantVerdict verdict;
+    // Whether the driver found a mismatch; the verdict then names the check (and its part).
+    const auto killed = [&](const CheckDriver& d, const std::string& name) {
+      verdict.steps += d.killed() ? d.mismatch()->step + 1 : d.steps();
+      if (!d.killed()) return false;
+      verdict.killed = true;
+      verdict.check = d.part_of_mismatch().empty() ? name : name + "/" + d.part_of_mismatch();
+      verdict.detail = d.mismatch()->text();
+      return true;
+    };
+    const int part = hls::mutant_part(list_, mutant_model_parts, id);
+    // A ROM bit's own pair first, from reset, against the reference stepped beside it.
+    if (id != 0 && list_.at(id - 1).kind == hls::MutantKind::rom_bit) {
+      if (const std::optional<std::pair<RawInputs, std::pair<int, int>>> pair = rom_pair(list_.at(id - 1))) {
+        CycleReference reference(tables_, timing_);
+        bool k = false;
+        with_part_model<MHz>(part, selected, [&](BoardModel& mutant) {
+          CheckDriver d(timing_, reference, mutant);
+          d.coincidence(pair->first, Pattern().set(pair->second.first), Pattern().set(pair->second.second));
+          k = killed(d, "rom_pair");
+        });
+        if (k) return verdict;
+      }
+    }
+    const bool logic = id == 0 || list_.at(id - 1).kind != hls::MutantKind::rom_bit;
+    std::vector<const Check*> order = logic ? logic_order() : rom_order();
+    order.resize(std::min(order.size(), checks));
+    // The core itself (id 0) in every part: each must be the core with nothing selected.
+    for (int p = id == 0 ? 0 : part; p <= (id == 0 ? mutant_model_parts - 1 : part); ++p)
+      for (const Check* c : order) {
+        bool k = false;
+        with_part_model<MHz>(p, selected, [&](BoardModel& mutant) {
+          CheckDriver d(timing_, mutant, c->tape, id == 0);
+          c->inputs(d);
+          k = killed(d, c->name);
+          if (!k) d.finish();
+        });
+        if (k) return verdict;
+      }
+    return verdict;
+  }
+
   hls::Netlist netlist_of(int id) const {
     return id == 0 ? net_ : hls::apply_core_mutant(net_, list_.at(id - 1));
   }
