@@ -1397,10 +1397,10 @@ int run(const Options& o) {
                nullptr, nullptr, nullptr, nullptr, nullptr};
       // A reset value is decided before the checks: most are harmless, and one proof per
       // register costs less than every check on each of its bits.
-      t.first_proof_group = [](const MutantRecord& m) {
-        return m.kind == "reset_value" ? m.signal : std::string();
-      };
       if (proofs_first) {
+        t.first_proof_group = [](const MutantRecord& m) {
+          return m.kind == "reset_value" ? m.signal : std::string();
+        };
         t.first_checks = [&r](int id) { return r.run_first_checks(id); };
         t.prove_group = [&r, &o, work, &any_reset, &tried](const std::vector<int>& ids, bool whole) {
           return prove_reset_value_group(r, ids, whole, o, work, any_reset, tried);

@@ -35,15 +35,6 @@ class TopoMutantsCli : public ToolTest {
     return 0;
   }
 
-  // The run's survivors went to one set, proven whole, and none was left to prove alone.
-  void expect_one_set_proven_whole(const ToolRun& r) {
-    EXPECT_NE(r.err.find("1 sets of survivors"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("1/1 proofs of sets of survivors done, 1 proven whole"), std::string::npos)
-        << r.err;
-    EXPECT_EQ(r.err.find("survivors: proving each equivalent"), std::string::npos)
-        << "no survivor left to prove alone:\n" << r.err;
-  }
-
   // `check`: the check that must kill it, or "" for any.
   void expect_killed_by(const std::string& list_text, const std::string& check) {
     const int id = first_id(list_text);
@@ -402,7 +393,12 @@ TEST_F(TopoMutantsCli, TheLogicSurvivorsAreProvenInRuns) {
   const nlohmann::json j = nlohmann::json::parse(slurp(dir / "runs.json"));
   EXPECT_EQ(j["totals"]["equivalent"].get<int>(), 12) << j["totals"].dump();
   EXPECT_EQ(j["totals"]["undetected"].get<int>(), 0);
-  expect_one_set_proven_whole(r);
+  // The survivors went to one set, proven whole, and none was left to prove alone.
+  EXPECT_NE(r.err.find("1 sets of survivors"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1/1 proofs of sets of survivors done, 1 proven whole"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("survivors: proving each equivalent"), std::string::npos)
+      << "no survivor left to prove alone:\n" << r.err;
 }
 
 // A mutant compared with the record of the reference's outputs is reported as the lockstep
