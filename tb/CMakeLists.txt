@@ -98,9 +98,18 @@ target_link_libraries(topo-mutants PRIVATE topo_core_mutation topo_board_mutants
 find_program(YOSYS_BIN yosys REQUIRED)
 # ABC as Yosys ships it: its PDR proves a core survivor whose candidate induction is unresolved.
 find_program(YOSYS_ABC_BIN yosys-abc REQUIRED)
+# The module preloaded into every ABC run of the mutation run (src/abc_cpu_clock.cpp says why).
+# It runs inside yosys-abc, which has neither the sanitizers' runtime nor gcov's: none of the
+# build's instrumentation, whatever the build.
+add_library(topo_abc_cpu_clock MODULE src/abc_cpu_clock.cpp)
+set_target_properties(topo_abc_cpu_clock PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "")
+target_compile_options(topo_abc_cpu_clock PRIVATE -O2)
+topo_warnings(topo_abc_cpu_clock)
 # The Az age proofs run on the core's survivors as a check (tests/formal's checker and script).
 target_compile_definitions(topo-mutants PRIVATE TOPO_YOSYS="${YOSYS_BIN}"
-  TOPO_YOSYS_ABC="${YOSYS_ABC_BIN}" TOPO_FORMAL_DIR="${CMAKE_SOURCE_DIR}/tests/formal")
+  TOPO_YOSYS_ABC="${YOSYS_ABC_BIN}" TOPO_ABC_CPU_CLOCK="$<TARGET_FILE:topo_abc_cpu_clock>"
+  TOPO_FORMAL_DIR="${CMAKE_SOURCE_DIR}/tests/formal")
+add_dependencies(topo-mutants topo_abc_cpu_clock)
 topo_warnings(topo-mutants)
 topo_tool(topo-mutants)
 

@@ -78,3 +78,12 @@ topo_hls_test(test_hls_mutants topo_mutate topo_kernel topo_test_run_tool)
 topo_hls_test(test_hls_aiger topo_mutate topo_kernel)
 target_compile_definitions(test_hls_mutants PRIVATE TOPO_RTLGEN_BIN="$<TARGET_FILE:topo-rtlgen>")
 add_dependencies(test_hls_mutants topo-rtlgen)
+
+# The module preloaded into yosys-abc by the mutation run (tb/src/abc_cpu_clock.cpp), and ABC's
+# proof of a mutant's miter of this core with and without it (seconds).
+find_program(YOSYS_ABC_BIN yosys-abc REQUIRED)
+topo_hls_test(test_abc_cpu_clock topo_mutate topo_kernel topo_test_run_tool)
+target_include_directories(test_abc_cpu_clock PRIVATE "${CMAKE_SOURCE_DIR}/tb/include")
+target_compile_definitions(test_abc_cpu_clock PRIVATE TOPO_YOSYS_ABC_BIN="${YOSYS_ABC_BIN}"
+  TOPO_ABC_CPU_CLOCK="$<TARGET_FILE:topo_abc_cpu_clock>")
+add_dependencies(test_abc_cpu_clock topo_abc_cpu_clock)

@@ -22,4 +22,11 @@ inline std::string abc_pdr_script(const std::string& aiger, long seconds) {
   return "read_aiger " + aiger + "; " + abc_pdr_commands + " -T " + std::to_string(seconds);
 }
 
+// The words of a /bin/sh command line that start yosys-abc (`abc`, its path) with the module
+// `cpu_clock` preloaded (tb/src/abc_cpu_clock.cpp: its reads of the thread's CPU clock without
+// a system call each, which halves a proof's time); its arguments follow.
+inline std::string abc_command(const std::string& abc, const std::string& cpu_clock) {
+  return "env LD_PRELOAD='" + cpu_clock + "' '" + abc + "'";
+}
+
 }  // namespace topo::tb

@@ -68,12 +68,13 @@ add_dependencies(topo_board_mutants_model_verilated topo_board_mutants_generated
 
 # The runner and the equivalence check, for the tests here and for topo-mutants.
 add_library(topo_board_mutants STATIC board_mutants.cpp board_mutants_equiv.cpp)
-add_dependencies(topo_board_mutants topo_board_mutants_generated)
+add_dependencies(topo_board_mutants topo_board_mutants_generated topo_abc_cpu_clock)
 target_include_directories(topo_board_mutants PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
   PRIVATE "${out}" "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_compile_definitions(topo_board_mutants PRIVATE
   TOPO_YOSYS_BIN="${YOSYS_BIN}"
   TOPO_YOSYS_ABC_BIN="${YOSYS_ABC_BIN}"
+  TOPO_ABC_CPU_CLOCK="$<TARGET_FILE:topo_abc_cpu_clock>"
   TOPO_BOARD_MUTANTS_NETLIST="${TOPO_BOARD_MUTANTS_NETLIST}"
   TOPO_BOARD_MUTANTS_CORE="${TOPO_BOARD_CORE}"
   # The board top's proof assumes a guarantee of the core, proven on it first with the formal

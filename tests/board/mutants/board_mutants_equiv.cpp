@@ -157,6 +157,16 @@ struct PdrOutcome {
   std::string log;      // ABC's log when it ran, else Yosys's
 };
 
+// ABC's PDR on `aiger` within 30 s of its own CPU time (pdr -T) and the kernel's 45 s behind
+// it, its output in `log`; the shell's exit status.
+int run_abc_pdr(const fs::path& aiger, const fs::path& log) {
+  const std::string command = "ulimit -c 0; ulimit -t 45; exec " +
+                              topo::tb::abc_command(TOPO_YOSYS_ABC_BIN, TOPO_ABC_CPU_CLOCK) +
+                              " -c '" + topo::tb::abc_pdr_script(aiger.string(), 30) + "' > '" +
+                              log.string() + "' 2>&1";
+  return std::system(command.c_str());
+}
+
 PdrOutcome pdr_on_module_miter(const std::string& setup, const std::string& module,
                                const ListedMutation& mu, const fs::path& work, const std::string& tag) {
   const fs::path script = work / (tag + ".ys"), log = work / (tag + ".log"),
@@ -182,10 +192,7 @@ PdrOutcome pdr_on_module_miter(const std::string& setup, const std::string& modu
   if (run_yosys(script, log) != 0 || !fs::exists(aiger)) return out;
   // ABC's own time limit (pdr -T, its CPU seconds) and the kernel's behind it; "Property
   // proved" only when it closes.
-  const std::string abc_cmd = "ulimit -c 0; ulimit -t 45; exec '" + std::string(TOPO_YOSYS_ABC_BIN) +
-                              "' -c '" + topo::tb::abc_pdr_script(aiger.string(), 30) + "' > '" +
-                              abc_log.string() + "' 2>&1";
-  const int abc_rc = std::system(abc_cmd.c_str());
+  const int abc_rc = run_abc_pdr(aiger, abc_log);
   out.ran = true;
   out.log = abc_log.string();
   out.proved = abc_rc == 0 && read_file(abc_log).find("Property proved.") != std::string::npos;
@@ -439,10 +446,7 @@ GuaranteeProof prove_core_guarantee(const std::string& mutation) {
     g.detail = what + ": not run, Yosys failed (log " + log.string() + ")";
     return g;
   }
-  const std::string abc_cmd = "ulimit -c 0; ulimit -t 45; exec '" + std::string(TOPO_YOSYS_ABC_BIN) +
-                              "' -c '" + topo::tb::abc_pdr_script(aiger.string(), 30) + "' > '" +
-                              abc_log.string() + "' 2>&1";
-  const int abc_rc = std::system(abc_cmd.c_str());
+  const int abc_rc = run_abc_pdr(aiger, abc_log);
   const std::string abc = read_file(abc_log);
   g.log = abc_log.string();
   g.proven = abc_rc == 0 && abc.find("Property proved.") != std::string::npos;
