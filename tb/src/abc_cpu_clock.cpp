@@ -1,11 +1,11 @@
-// A module preloaded into yosys-abc (LD_PRELOAD; topo::tb::abc_exec in abc_pdr.hpp) that makes
+// A module preloaded into yosys-abc (LD_PRELOAD; topo::tb::abc_command in abc_pdr.hpp) that makes
 // its reads of the thread's CPU clock cheap.
 //
 // Why: ABC times its steps with Abc_Clock(), clock_gettime(CLOCK_THREAD_CPUTIME_ID), around
 // every SAT call of scorr and PDR: 2.2 million reads in a 6 s proof of a core mutant's miter.
 // Linux has no vDSO path for the CPU-time clocks, so each read is a system call; they were
-// 1.7 s of system time in that proof, and the entries and exits slowed the rest as well (the
-// same proof with this module: 3.2 s instead of 6.2; docs/measurements.md).
+// 1.7 s of system time in that proof, and the entries and exits slowed the rest as well (a
+// proof of 7.8 s takes 4.0 with this module; docs/measurements.md).
 //
 // What: a read of CLOCK_THREAD_CPUTIME_ID returns the thread's last real reading, and reads the
 // clock again (a system call) once the monotonic clock, which the vDSO reads without one, has
