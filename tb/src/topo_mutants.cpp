@@ -435,9 +435,8 @@ Equivalence prove_by_pdr(const std::string& aiger, const fs::path& dir, double c
   std::ofstream(file, std::ios::binary) << aiger;
   const long seconds = static_cast<long>(std::ceil(std::max(1.0, cpu_limit)));
   // ABC's -T first; the kernel's limit a few seconds behind it.
-  const YosysRun abc = run_limited(topo::tb::abc_command(TOPO_YOSYS_ABC, TOPO_ABC_CPU_CLOCK) +
-                                       " -c '" + topo::tb::abc_pdr_script(file.string(), seconds) +
-                                       "' > '" + abc_log.string() + "' 2>&1",
+  const YosysRun abc = run_limited(topo::tb::abc_pdr_command(TOPO_YOSYS_ABC, TOPO_ABC_CPU_CLOCK,
+                                                              file.string(), seconds, abc_log.string()),
                                    abc_log, cpu_limit + 5);
   std::ostringstream used;
   used << std::fixed << std::setprecision(1) << abc.cpu << " s CPU";

@@ -115,14 +115,18 @@ std::string without_times(const std::string& log) {
   return std::regex_replace(log, times, "");
 }
 
-// ABC's output for the mutation run's script on `aiger`, with or without the module.
+// ABC's output for the mutation run's script on `aiger`: with the module, by the mutation run's
+// own command line (abc_pdr_command); without it, by the same without the preload.
 std::string run_abc(const fs::path& aiger, bool preload) {
-  const std::string script = "'" + topo::tb::abc_pdr_script(aiger.string(), 60) + "'";
-  const std::string command = preload ? topo::tb::abc_command(TOPO_YOSYS_ABC_BIN, TOPO_ABC_CPU_CLOCK)
-                                      : "'" + std::string(TOPO_YOSYS_ABC_BIN) + "'";
-  const topo_test::ToolRun r = topo_test::run_tool(command + " -c " + script);
+  const fs::path log = aiger.parent_path() / (preload ? "preloaded.log" : "plain.log");
+  const std::string command =
+      preload ? topo::tb::abc_pdr_command(TOPO_YOSYS_ABC_BIN, TOPO_ABC_CPU_CLOCK, aiger.string(), 60,
+                                          log.string())
+              : "'" + std::string(TOPO_YOSYS_ABC_BIN) + "' -c '" +
+                    topo::tb::abc_pdr_script(aiger.string(), 60) + "' > '" + log.string() + "' 2>&1";
+  const topo_test::ToolRun r = topo_test::run_tool(command);
   EXPECT_EQ(r.status, 0) << r.err;
-  return r.out;
+  return topo_test::slurp(log);
 }
 
 // The miter of the reset_value mutant of `bit` of `reg` (the AIG of the mutation run's proof).

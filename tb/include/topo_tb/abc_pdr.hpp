@@ -29,4 +29,12 @@ inline std::string abc_command(const std::string& abc, const std::string& cpu_cl
   return "env LD_PRELOAD='" + cpu_clock + "' '" + abc + "'";
 }
 
+// The /bin/sh words that run abc_pdr_script on `aiger` within `seconds` in yosys-abc, started
+// by abc_command, its output (stdout and stderr) written to `log`.
+inline std::string abc_pdr_command(const std::string& abc, const std::string& cpu_clock,
+                                   const std::string& aiger, long seconds, const std::string& log) {
+  return abc_command(abc, cpu_clock) + " -c '" + abc_pdr_script(aiger, seconds) + "' > '" + log +
+         "' 2>&1";
+}
+
 }  // namespace topo::tb

@@ -161,9 +161,8 @@ struct PdrOutcome {
 // it, its output in `log`; the shell's exit status.
 int run_abc_pdr(const fs::path& aiger, const fs::path& log) {
   const std::string command = "ulimit -c 0; ulimit -t 45; exec " +
-                              topo::tb::abc_command(TOPO_YOSYS_ABC_BIN, TOPO_ABC_CPU_CLOCK) +
-                              " -c '" + topo::tb::abc_pdr_script(aiger.string(), 30) + "' > '" +
-                              log.string() + "' 2>&1";
+                              topo::tb::abc_pdr_command(TOPO_YOSYS_ABC_BIN, TOPO_ABC_CPU_CLOCK,
+                                                        aiger.string(), 30, log.string());
   return std::system(command.c_str());
 }
 
